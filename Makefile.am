@@ -1,0 +1,136 @@
+ACLOCAL_AMFLAGS = -I m4
+
+# Each area appends its sources in its own block below, so that work on
+# one area never touches another's lines.
+
+AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L \
+	-I$(top_srcdir)/src -I$(top_srcdir)/db
+AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(SAN_CFLAGS)
+AM_LDFLAGS = $(SAN_LDFLAGS)
+
+# The core (src/, no store, no curses) and the store (db/) are libraries
+# that the unit tests link without curses.
+noinst_LIBRARIES = libavcore.a libavstore.a libavtui.a
+libavcore_a_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS) $(PNG_CFLAGS) \
+	$(JPEG_CFLAGS) $(NETTLE_CFLAGS) $(LAPACKE_CFLAGS) $(FFTW_CFLAGS) \
+	$(SNDFILE_CFLAGS) $(ESPEAK_CFLAGS)
+libavcore_a_SOURCES = \
+	src/error.c src/error.h \
+	src/matrix.c src/matrix.h \
+	src/fileio.c src/fileio.h \
+	src/image.c src/image.h \
+	src/mesh.c src/mesh.h \
+	src/csv.c src/csv.h \
+	src/matfile.c src/matfile.h \
+	src/featureset.c src/featureset.h \
+	src/segment.c src/segment.h \
+	src/face.c src/face.h \
+	src/json.c src/json.h \
+	src/table.c src/table.h \
+	src/progress.c src/progress.h
+# --- training core ---
+# --- evaluation core ---
+# --- rendering core ---
+# --- audio and demo core ---
+
+libavstore_a_CFLAGS = $(AM_CFLAGS) $(SQLITE_CFLAGS)
+libavstore_a_SOURCES = \
+	db/store.c db/store.h db/store-internal.h \
+	db/schema.c \
+	db/store-set.c db/store-face.c
+# --- training store ---
+# --- evaluation store ---
+# --- rendering store ---
+
+libavtui_a_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS)
+libavtui_a_SOURCES = tui/tui.h tui/stub.c
+# --- workbench ---
+
+CORE_LIBS = $(MATIO_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) \
+	$(LAPACKE_LIBS) $(BLAS_LIBS) $(FFTW_LIBS) $(SNDFILE_LIBS) \
+	$(ESPEAK_LIBS) $(LIBS)
+
+bin_PROGRAMS = avanim
+avanim_SOURCES = \
+	src/main.c src/cmd.c src/cmd.h \
+	src/cmd-init.c src/cmd-import.c src/cmd-list.c src/cmd-show.c \
+	src/cmd-delete.c src/cmd-help.c
+# --- training commands ---
+# --- evaluation commands ---
+# --- rendering commands ---
+# --- audio and demo commands ---
+# --- workbench command ---
+avanim_LDADD = libavtui.a libavstore.a libavcore.a $(CURSES_LIBS) \
+	$(SQLITE_LIBS) $(CORE_LIBS)
+
+# --- man pages ---
+dist_man_MANS = man/avanim.1 man/avanim.5 man/avanim-init.1 \
+	man/avanim-import.1 man/avanim-list.1 man/avanim-show.1 \
+	man/avanim-delete.1 man/avanim-help.1
+# --- training man pages ---
+# --- evaluation man pages ---
+# --- rendering man pages ---
+# --- audio and demo man pages ---
+# --- workbench man pages ---
+
+# --- tests ---
+# Unit tests are cmocka programs; end-to-end tests are shell scripts that
+# run the built binary. Tests that need the ECE417 data find it through
+# ECE417_DIR and skip (exit 77) when it is missing.
+TEST_EXTENSIONS = .sh
+SH_LOG_COMPILER = $(SHELL)
+AM_TESTS_ENVIRONMENT = \
+	AVANIM="$(abs_top_builddir)/avanim"; export AVANIM; \
+	top_srcdir="$(abs_top_srcdir)"; export top_srcdir; \
+	ECE417_DIR="$${ECE417_DIR:-$(abs_top_srcdir)/../shared/data/ece417}"; \
+	export ECE417_DIR; \
+	PYTHON3_SYSTEM="$(PYTHON3_SYSTEM)"; export PYTHON3_SYSTEM;
+
+SH_TESTS = tests/layout.sh tests/e2e-import.sh tests/e2e-bad-input.sh \
+	tests/e2e-concurrent.sh tests/man-help.sh
+check_PROGRAMS =
+if HAVE_CMOCKA
+UNIT_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS) $(MATIO_CFLAGS) $(SQLITE_CFLAGS)
+UNIT_LDADD = libavstore.a libavcore.a $(CMOCKA_LIBS) $(SQLITE_LIBS) \
+	$(CORE_LIBS)
+check_PROGRAMS += tests/test-matrix tests/test-csv tests/test-mesh \
+	tests/test-store tests/test-matfile
+tests_test_matrix_CFLAGS = $(UNIT_CFLAGS)
+tests_test_matrix_LDADD = $(UNIT_LDADD)
+tests_test_csv_CFLAGS = $(UNIT_CFLAGS)
+tests_test_csv_LDADD = $(UNIT_LDADD)
+tests_test_mesh_CFLAGS = $(UNIT_CFLAGS)
+tests_test_mesh_LDADD = $(UNIT_LDADD)
+tests_test_store_CFLAGS = $(UNIT_CFLAGS)
+tests_test_store_LDADD = $(UNIT_LDADD)
+tests_test_matfile_CFLAGS = $(UNIT_CFLAGS)
+tests_test_matfile_LDADD = $(UNIT_LDADD)
+# --- training unit tests ---
+# --- evaluation unit tests ---
+# --- rendering unit tests ---
+# --- audio and demo unit tests ---
+# --- workbench unit tests ---
+endif
+TESTS = $(SH_TESTS) $(check_PROGRAMS)
+# --- training e2e tests ---
+# --- evaluation e2e tests ---
+# --- rendering e2e tests ---
+# --- audio and demo e2e tests ---
+# --- workbench e2e tests ---
+
+EXTRA_DIST = README.md tests/lib.sh $(SH_TESTS) bench/run
+# --- extra dist ---
+
+# --- benchmarks ---
+# make bench runs every bench/bench-*.sh in turn and prints its figures.
+bench: all
+	@AVANIM="$(abs_top_builddir)/avanim" top_srcdir="$(abs_top_srcdir)" \
+	 top_builddir="$(abs_top_builddir)" \
+	 ECE417_DIR="$${ECE417_DIR:-$(abs_top_srcdir)/../shared/data/ece417}" \
+	 PYTHON3_SYSTEM="$(PYTHON3_SYSTEM)" \
+	 $(SHELL) $(top_srcdir)/bench/run
+.PHONY: bench
+
+CLEANFILES = tests/*.db tests/*.db-wal tests/*.db-shm
+clean-local:
+	-rm -rf tests/tmp.*

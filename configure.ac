@@ -1,0 +1,108 @@
+AC_PREREQ([2.69])
+AC_INIT([avanim], [0.1.0], [], [avanim])
+AC_CONFIG_SRCDIR([src/main.c])
+AC_CONFIG_AUX_DIR([build-aux])
+AC_CONFIG_MACRO_DIR([m4])
+AC_CONFIG_HEADERS([config.h])
+AM_INIT_AUTOMAKE([-Wall -Werror foreign subdir-objects parallel-tests color-tests])
+AM_SILENT_RULES([yes])
+
+AC_PROG_CC
+AM_PROG_AR
+AC_PROG_RANLIB
+PKG_PROG_PKG_CONFIG
+
+# C11 is required; ask for it explicitly so gcc and clang agree.
+AX_SAVE_CFLAGS="$CFLAGS"
+CFLAGS="$CFLAGS -std=c11"
+AC_COMPILE_IFELSE([AC_LANG_PROGRAM([[_Static_assert(1, "c11");]], [[]])],
+  [], [AC_MSG_ERROR([a C11 compiler is required (install gcc)])])
+CFLAGS="$AX_SAVE_CFLAGS"
+
+# avanim_dep(VAR, PKG-CONFIG NAME, DEBIAN PACKAGE)
+AC_DEFUN([AVANIM_DEP], [
+  PKG_CHECK_MODULES([$1], [$2], [],
+    [AC_MSG_ERROR([$2 not found: install the Debian package $3 (apt-get install $3)])])
+])
+
+AVANIM_DEP([SQLITE], [sqlite3 >= 3.31], [libsqlite3-dev])
+AVANIM_DEP([MATIO], [matio], [libmatio-dev])
+AVANIM_DEP([PNG], [libpng], [libpng-dev])
+AVANIM_DEP([JPEG], [libjpeg], [libjpeg62-turbo-dev])
+AVANIM_DEP([NETTLE], [nettle], [nettle-dev])
+AVANIM_DEP([LAPACKE], [lapacke], [liblapacke-dev])
+AVANIM_DEP([BLAS], [blas], [libopenblas-dev])
+AVANIM_DEP([FFTW], [fftw3], [libfftw3-dev])
+AVANIM_DEP([SNDFILE], [sndfile], [libsndfile1-dev])
+AVANIM_DEP([ESPEAK], [espeak-ng], [libespeak-ng-dev])
+AVANIM_DEP([CURSES], [ncursesw], [libncurses-dev])
+AC_SEARCH_LIBS([pthread_create], [pthread], [],
+  [AC_MSG_ERROR([POSIX threads are required (install libc6-dev)])])
+AC_SEARCH_LIBS([sqrt], [m])
+
+# Unit tests use cmocka; without it the unit tests are skipped, not the build.
+PKG_CHECK_MODULES([CMOCKA], [cmocka], [have_cmocka=yes],
+  [have_cmocka=no
+   AC_MSG_WARN([cmocka not found: unit tests need the Debian package libcmocka-dev])])
+AM_CONDITIONAL([HAVE_CMOCKA], [test "x$have_cmocka" = xyes])
+
+# The training benchmark compares with FANN when it is there.
+PKG_CHECK_MODULES([FANN], [fann], [have_fann=yes], [have_fann=no])
+AM_CONDITIONAL([HAVE_FANN], [test "x$have_fann" = xyes])
+
+# Warnings: keep those the compiler understands.
+WARN_CFLAGS=""
+for flag in -Wall -Wextra -Wshadow -Wpointer-arith -Wmissing-prototypes \
+            -Wstrict-prototypes -Wformat=2 -Wvla -Wno-unused-parameter; do
+  AC_MSG_CHECKING([whether $CC accepts $flag])
+  save_CFLAGS="$CFLAGS"
+  CFLAGS="$CFLAGS -Werror $flag"
+  AC_COMPILE_IFELSE([AC_LANG_PROGRAM([[]], [[]])],
+    [WARN_CFLAGS="$WARN_CFLAGS $flag"; AC_MSG_RESULT([yes])],
+    [AC_MSG_RESULT([no])])
+  CFLAGS="$save_CFLAGS"
+done
+
+AC_ARG_ENABLE([werror],
+  [AS_HELP_STRING([--enable-werror], [treat compiler warnings as errors])],
+  [], [enable_werror=no])
+AS_IF([test "x$enable_werror" = xyes], [WARN_CFLAGS="$WARN_CFLAGS -Werror"])
+AC_SUBST([WARN_CFLAGS])
+
+AC_ARG_ENABLE([sanitizers],
+  [AS_HELP_STRING([--enable-sanitizers], [build with AddressSanitizer and UndefinedBehaviorSanitizer])],
+  [], [enable_sanitizers=no])
+SAN_CFLAGS=""
+SAN_LDFLAGS=""
+AS_IF([test "x$enable_sanitizers" = xyes], [
+  SAN_CFLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+  SAN_LDFLAGS="-fsanitize=address,undefined"
+])
+AC_SUBST([SAN_CFLAGS])
+AC_SUBST([SAN_LDFLAGS])
+
+AC_ARG_ENABLE([fuzzing],
+  [AS_HELP_STRING([--enable-fuzzing], [build the libFuzzer targets in tests/fuzz (needs clang)])],
+  [], [enable_fuzzing=no])
+AM_CONDITIONAL([ENABLE_FUZZING], [test "x$enable_fuzzing" = xyes])
+AS_IF([test "x$enable_fuzzing" = xyes], [
+  FUZZ_CFLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer"
+  FUZZ_LDFLAGS="-fsanitize=fuzzer,address,undefined"
+])
+AC_SUBST([FUZZ_CFLAGS])
+AC_SUBST([FUZZ_LDFLAGS])
+
+AC_PATH_PROG([PYTHON3_SYSTEM], [python3], [], [/usr/bin])
+
+AC_CONFIG_FILES([Makefile])
+AC_OUTPUT
+
+AC_MSG_NOTICE([
+  avanim $PACKAGE_VERSION
+    compiler:     $CC
+    warnings:     $WARN_CFLAGS
+    sanitizers:   $enable_sanitizers
+    fuzzing:      $enable_fuzzing
+    cmocka tests: $have_cmocka
+    FANN (bench): $have_fann
+])

@@ -1,0 +1,54 @@
+/* store-internal.h: what the files of db/ share; never included outside. */
+#ifndef AVANIM_STORE_INTERNAL_H
+#define AVANIM_STORE_INTERNAL_H
+
+#include <sqlite3.h>
+
+#include "store.h"
+
+struct store {
+	sqlite3 *db;
+	char *path;
+	int in_tx;
+};
+
+/* The migrations: migration[k] takes the schema from version k to k+1.
+ * Defined in schema.c. */
+extern const char *const store_migrations[];
+extern const int store_migration_count;
+
+/* Fill err with "PATH: store: WHAT: sqlite's message"; returns -1. */
+int store_fail(struct store *st, struct averr *err, const char *what);
+
+/* Prepare sql; on failure fill err. */
+int store_prepare(struct store *st, sqlite3_stmt **stmt, const char *sql,
+    struct averr *err);
+
+/* Step a statement that returns no rows, then finalize it. */
+int store_step_done(struct store *st, sqlite3_stmt *stmt, const char *what,
+    struct averr *err);
+
+/* Copy a text column (NULL stays NULL); NULL on out of memory too. */
+char *store_column_strdup(sqlite3_stmt *stmt, int col);
+
+/* Bind a text that may be NULL. */
+int store_bind_text(sqlite3_stmt *stmt, int idx, const char *text);
+
+/* Run a query returning one integer (e.g. a count); *out is 0 when no
+ * row. The ? in sql, if any, is bound to the text arg. */
+int store_query_int(struct store *st, const char *sql, const char *arg,
+    int64_t *out, struct averr *err);
+
+/* Copy the created column text into a char[32]. */
+void store_copy_created(sqlite3_stmt *stmt, int col, char out[32]);
+
+/*
+ * Before storing an imported object named name in table ("featureset"
+ * or "face"): refuse a second import of the same file (same sha256)
+ * under the same name, and any other object of that name, unless
+ * replace, in which case the old one is deleted.
+ */
+int store_check_existing(struct store *st, const char *table,
+    const char *name, const char *sha256, int replace, struct averr *err);
+
+#endif

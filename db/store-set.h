@@ -1,0 +1,54 @@
+/* store-set.h: feature sets in the store. */
+#ifndef AVANIM_STORE_SET_H
+#define AVANIM_STORE_SET_H
+
+#include "featureset.h"
+#include "store.h"
+
+/* One line of the list of sets: no matrices. Strings owned (free with
+ * store_set_summaries_free). */
+struct set_summary {
+	int64_t id;
+	char *name;
+	size_t frames;
+	size_t audio_dims;
+	size_t visual_dims;	/* 0 when there is no visual track */
+	size_t speech_frames;
+	int utterances;
+	int labelled;		/* utterances that have a label */
+	double fps;
+	char *source;
+	char created[32];
+};
+
+/*
+ * Store fs under fs->name with its segments; sets fs->id. When a set of
+ * that name exists: with replace it is replaced (its runs keep pointing
+ * at the name they were trained on), without it the call fails saying
+ * so, and fails with "already imported" when the same source sha256 is
+ * already stored under that name. Call inside a transaction.
+ */
+int store_set_put(struct store *st, struct featureset *fs, int replace,
+    struct averr *err);
+
+/* Load the set named name whole (matrices, segments, provenance). */
+int store_set_get(struct store *st, const char *name, struct featureset *fs,
+    struct averr *err);
+
+/* Load the set with this id. */
+int store_set_get_id(struct store *st, int64_t id, struct featureset *fs,
+    struct averr *err);
+
+/* Replace the set's segments (labels included). In a transaction. */
+int store_set_put_segments(struct store *st, int64_t set_id,
+    const struct segment *segs, int nsegs, struct averr *err);
+
+/* All sets by name; *out owned by the caller. */
+int store_set_list(struct store *st, struct set_summary **out, size_t *n,
+    struct averr *err);
+void store_set_summaries_free(struct set_summary *list, size_t n);
+
+/* Whether a set of that name exists (1), not (0), or error (-1). */
+int store_set_exists(struct store *st, const char *name, struct averr *err);
+
+#endif

@@ -1,0 +1,577 @@
+/* store.c: opening the store, transactions, and what all objects share. */
+#include "config.h"
+
+#include "store.h"
+#include "store-internal.h"
+
+#include <errno.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+int
+store_fail(struct store *st, struct averr *err, const char *what)
+{
+	return averr_set(err, "%s: %s: %s", st->path, what,
+	    sqlite3_errmsg(st->db));
+}
+
+int
+store_prepare(struct store *st, sqlite3_stmt **stmt, const char *sql,
+    struct averr *err)
+{
+	if (sqlite3_prepare_v2(st->db, sql, -1, stmt, NULL) != SQLITE_OK) {
+		*stmt = NULL;
+		return store_fail(st, err, "cannot prepare a query");
+	}
+	return 0;
+}
+
+int
+store_step_done(struct store *st, sqlite3_stmt *stmt, const char *what,
+    struct averr *err)
+{
+	int rc = sqlite3_step(stmt);
+
+	sqlite3_finalize(stmt);
+	if (rc != SQLITE_DONE && rc != SQLITE_ROW)
+		return store_fail(st, err, what);
+	return 0;
+}
+
+char *
+store_column_strdup(sqlite3_stmt *stmt, int col)
+{
+	const unsigned char *s = sqlite3_column_text(stmt, col);
+
+	return s != NULL ? strdup((const char *)s) : NULL;
+}
+
+int
+store_bind_text(sqlite3_stmt *stmt, int idx, const char *text)
+{
+	if (text == NULL)
+		return sqlite3_bind_null(stmt, idx);
+	return sqlite3_bind_text(stmt, idx, text, -1, SQLITE_TRANSIENT);
+}
+
+void
+store_copy_created(sqlite3_stmt *stmt, int col, char out[32])
+{
+	const unsigned char *s = sqlite3_column_text(stmt, col);
+
+	snprintf(out, 32, "%s", s != NULL ? (const char *)s : "");
+}
+
+int
+store_query_int(struct store *st, const char *sql, const char *arg,
+    int64_t *out, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	int rc;
+
+	*out = 0;
+	if (store_prepare(st, &stmt, sql, err) != 0)
+		return -1;
+	if (arg != NULL)
+		store_bind_text(stmt, 1, arg);
+	rc = sqlite3_step(stmt);
+	if (rc == SQLITE_ROW)
+		*out = sqlite3_column_int64(stmt, 0);
+	sqlite3_finalize(stmt);
+	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
+		return store_fail(st, err, "query failed");
+	return 0;
+}
+
+/* Refuse a second import of the same file under the same name, and a
+ * different one without replace; delete the old one with replace. */
+int
+store_check_existing(struct store *st, const char *table, const char *name,
+    const char *sha256, int replace, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	char sql[128];
+	int64_t id = 0;
+	char *old_sha = NULL;
+
+	snprintf(sql, sizeof sql, "SELECT id, sha256 FROM %s WHERE name = ?",
+	    table);
+	if (store_prepare(st, &stmt, sql, err) != 0)
+		return -1;
+	store_bind_text(stmt, 1, name);
+	if (sqlite3_step(stmt) == SQLITE_ROW) {
+		id = sqlite3_column_int64(stmt, 0);
+		old_sha = store_column_strdup(stmt, 1);
+	}
+	sqlite3_finalize(stmt);
+	if (id == 0)
+		return 0;
+	if (!replace) {
+		int same = old_sha != NULL && sha256 != NULL &&
+		    sha256[0] != '\0' && strcmp(old_sha, sha256) == 0;
+
+		free(old_sha);
+		if (same)
+			return averr_set(err, "'%s' is already imported from "
+			    "this file (same sha256); use --replace to import "
+			    "it again", name);
+		return averr_set(err, "a %s named '%s' exists already; choose "
+		    "another name or use --replace", strcmp(table, "face") == 0
+		    ? "face" : "set", name);
+	}
+	free(old_sha);
+	snprintf(sql, sizeof sql, "DELETE FROM %s WHERE id = ?", table);
+	if (store_prepare(st, &stmt, sql, err) != 0)
+		return -1;
+	sqlite3_bind_int64(stmt, 1, id);
+	return store_step_done(st, stmt, "cannot replace", err);
+}
+
+static int
+exec_sql(struct store *st, const char *sql, const char *what,
+    struct averr *err)
+{
+	char *msg = NULL;
+
+	if (sqlite3_exec(st->db, sql, NULL, NULL, &msg) != SQLITE_OK) {
+		averr_set(err, "%s: %s: %s", st->path, what,
+		    msg != NULL ? msg : sqlite3_errmsg(st->db));
+		sqlite3_free(msg);
+		return -1;
+	}
+	return 0;
+}
+
+int
+store_begin(struct store *st, struct averr *err)
+{
+	if (exec_sql(st, "BEGIN IMMEDIATE", "cannot start a transaction",
+	    err) != 0)
+		return -1;
+	st->in_tx = 1;
+	return 0;
+}
+
+int
+store_commit(struct store *st, struct averr *err)
+{
+	if (exec_sql(st, "COMMIT", "cannot commit", err) != 0) {
+		store_rollback(st);
+		return -1;
+	}
+	st->in_tx = 0;
+	return 0;
+}
+
+void
+store_rollback(struct store *st)
+{
+	if (st != NULL && st->in_tx) {
+		sqlite3_exec(st->db, "ROLLBACK", NULL, NULL, NULL);
+		st->in_tx = 0;
+	}
+}
+
+static int
+migrate(struct store *st, struct averr *err)
+{
+	int64_t version;
+
+	if (store_begin(st, err) != 0)
+		return -1;
+	if (store_query_int(st, "PRAGMA user_version", NULL, &version,
+	    err) != 0)
+		goto fail;
+	if (version > store_migration_count) {
+		averr_set(err, "%s: store has schema version %lld, newer than "
+		    "this avanim knows (%d): upgrade avanim", st->path,
+		    (long long)version, store_migration_count);
+		goto fail;
+	}
+	for (int v = (int)version; v < store_migration_count; v++) {
+		char pragma[64];
+
+		if (exec_sql(st, store_migrations[v], "cannot migrate the "
+		    "schema", err) != 0)
+			goto fail;
+		snprintf(pragma, sizeof pragma, "PRAGMA user_version = %d",
+		    v + 1);
+		if (exec_sql(st, pragma, "cannot migrate the schema", err) != 0)
+			goto fail;
+	}
+	return store_commit(st, err);
+fail:
+	store_rollback(st);
+	return -1;
+}
+
+/* Runs and exports whose process on this host is gone are not running:
+ * mark them so, the first time anybody opens the store after. */
+static int
+reap_dead(struct store *st, struct averr *err)
+{
+	static const char *const tables[] = { "run", "export" };
+	char host[256] = "";
+	int64_t pids[64];
+	int found = 0;
+
+	gethostname(host, sizeof host - 1);
+	for (int t = 0; t < 2; t++) {
+		sqlite3_stmt *stmt;
+		char sql[160];
+		int n = 0;
+
+		snprintf(sql, sizeof sql, "SELECT DISTINCT pid FROM %s WHERE "
+		    "status = 'running' AND host = ?", tables[t]);
+		if (store_prepare(st, &stmt, sql, err) != 0)
+			return -1;
+		store_bind_text(stmt, 1, host);
+		while (sqlite3_step(stmt) == SQLITE_ROW && n < 64) {
+			int64_t pid = sqlite3_column_int64(stmt, 0);
+
+			if (pid > 0 && kill((pid_t)pid, 0) != 0 &&
+			    errno == ESRCH)
+				pids[n++] = pid;
+		}
+		sqlite3_finalize(stmt);
+		for (int k = 0; k < n; k++) {
+			if (!found && store_begin(st, err) != 0)
+				return -1;
+			found = 1;
+			snprintf(sql, sizeof sql, t == 0 ?
+			    "UPDATE run SET status = 'failed', stop_reason = "
+			    "'process died', finished = datetime('now') "
+			    "WHERE status = 'running' AND host = ? AND pid = ?" :
+			    "UPDATE export SET status = 'incomplete', "
+			    "finished = datetime('now') WHERE status = "
+			    "'running' AND host = ? AND pid = ?");
+			if (store_prepare(st, &stmt, sql, err) != 0)
+				goto fail;
+			store_bind_text(stmt, 1, host);
+			sqlite3_bind_int64(stmt, 2, pids[k]);
+			if (store_step_done(st, stmt, "cannot mark a dead run",
+			    err) != 0)
+				goto fail;
+		}
+	}
+	return found ? store_commit(st, err) : 0;
+fail:
+	store_rollback(st);
+	return -1;
+}
+
+int
+store_open(struct store **out, const char *path, enum store_open_mode mode,
+    struct averr *err)
+{
+	struct store *st;
+	struct stat sb;
+	int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX;
+
+	*out = NULL;
+	if (stat(path, &sb) != 0) {
+		if (mode != STORE_OPEN_CREATE)
+			return averr_set(err, "%s: no store here (create one "
+			    "with 'avanim init', or choose another with -d)",
+			    path);
+		flags |= SQLITE_OPEN_CREATE;
+	} else if (!S_ISREG(sb.st_mode)) {
+		return averr_set(err, "%s: not a regular file", path);
+	}
+	st = calloc(1, sizeof *st);
+	if (st == NULL || (st->path = strdup(path)) == NULL) {
+		free(st);
+		return averr_set(err, "%s: out of memory", path);
+	}
+	if (sqlite3_open_v2(path, &st->db, flags, NULL) != SQLITE_OK) {
+		averr_set(err, "%s: cannot open the store: %s", path,
+		    st->db != NULL ? sqlite3_errmsg(st->db) : "out of memory");
+		store_close(st);
+		return -1;
+	}
+	sqlite3_busy_timeout(st->db, STORE_BUSY_TIMEOUT_MS);
+	sqlite3_extended_result_codes(st->db, 1);
+	if (exec_sql(st, "PRAGMA foreign_keys = ON", "not a store", err) != 0 ||
+	    exec_sql(st, "PRAGMA journal_mode = WAL", "not a store (or not an "
+	    "SQLite file)", err) != 0 ||
+	    exec_sql(st, "PRAGMA synchronous = NORMAL", "not a store",
+	    err) != 0 ||
+	    migrate(st, err) != 0 || reap_dead(st, err) != 0) {
+		store_close(st);
+		return -1;
+	}
+	*out = st;
+	return 0;
+}
+
+void
+store_close(struct store *st)
+{
+	if (st == NULL)
+		return;
+	store_rollback(st);
+	sqlite3_close_v2(st->db);
+	free(st->path);
+	free(st);
+}
+
+const char *
+store_path(const struct store *st)
+{
+	return st->path;
+}
+
+int
+store_counts(struct store *st, struct store_counts *c, struct averr *err)
+{
+	int64_t v[5];
+	static const char *const sql[5] = {
+		"SELECT count(*) FROM featureset", "SELECT count(*) FROM face",
+		"SELECT count(*) FROM run", "SELECT count(*) FROM evaluation",
+		"SELECT count(*) FROM export"
+	};
+
+	for (int k = 0; k < 5; k++)
+		if (store_query_int(st, sql[k], NULL, &v[k], err) != 0)
+			return -1;
+	c->sets = (int)v[0];
+	c->faces = (int)v[1];
+	c->runs = (int)v[2];
+	c->evals = (int)v[3];
+	c->exports = (int)v[4];
+	return 0;
+}
+
+int
+store_integrity_check(struct store *st, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	int rc = -1;
+
+	if (store_prepare(st, &stmt, "PRAGMA integrity_check", err) != 0)
+		return -1;
+	if (sqlite3_step(stmt) == SQLITE_ROW) {
+		const char *s = (const char *)sqlite3_column_text(stmt, 0);
+
+		if (s != NULL && strcmp(s, "ok") == 0)
+			rc = 0;
+		else
+			averr_set(err, "%s: integrity check: %s", st->path,
+			    s != NULL ? s : "no answer");
+	} else {
+		store_fail(st, err, "integrity check failed");
+	}
+	sqlite3_finalize(stmt);
+	return rc;
+}
+
+/* --- dump ------------------------------------------------------------ */
+
+struct strbuf {
+	char *s;
+	size_t n, cap;
+};
+
+static int
+sb_add(struct strbuf *b, const char *s, size_t len)
+{
+	if (b->n + len + 1 > b->cap) {
+		size_t ncap = b->cap == 0 ? 4096 : b->cap;
+		char *g;
+
+		while (ncap < b->n + len + 1)
+			ncap *= 2;
+		g = realloc(b->s, ncap);
+		if (g == NULL)
+			return -1;
+		b->s = g;
+		b->cap = ncap;
+	}
+	memcpy(b->s + b->n, s, len);
+	b->n += len;
+	b->s[b->n] = '\0';
+	return 0;
+}
+
+/* A short digest of a BLOB for the dump (FNV-1a, 64 bits): a change of
+ * any byte changes it, which is all the dump is for. */
+static unsigned long long
+fnv1a(const unsigned char *p, int n)
+{
+	unsigned long long h = 1469598103934665603ULL;
+
+	for (int i = 0; i < n; i++) {
+		h ^= p[i];
+		h *= 1099511628211ULL;
+	}
+	return h;
+}
+
+static int
+dump_table(struct store *st, const char *table, struct strbuf *b,
+    struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	char sql[128], cell[128];
+
+	snprintf(sql, sizeof sql, "SELECT * FROM \"%s\" ORDER BY 1, 2", table);
+	if (store_prepare(st, &stmt, sql, err) != 0)
+		return -1;
+	sb_add(b, "table ", 6);
+	sb_add(b, table, strlen(table));
+	sb_add(b, "\n", 1);
+	while (sqlite3_step(stmt) == SQLITE_ROW) {
+		int ncol = sqlite3_column_count(stmt);
+
+		for (int c = 0; c < ncol; c++) {
+			const char *txt;
+
+			switch (sqlite3_column_type(stmt, c)) {
+			case SQLITE_NULL:
+				snprintf(cell, sizeof cell, "NULL");
+				txt = cell;
+				break;
+			case SQLITE_BLOB:
+				snprintf(cell, sizeof cell, "blob:%d:%016llx",
+				    sqlite3_column_bytes(stmt, c),
+				    fnv1a(sqlite3_column_blob(stmt, c),
+				    sqlite3_column_bytes(stmt, c)));
+				txt = cell;
+				break;
+			default:
+				txt = (const char *)sqlite3_column_text(stmt,
+				    c);
+			}
+			if (c > 0)
+				sb_add(b, "|", 1);
+			sb_add(b, txt, strlen(txt));
+		}
+		sb_add(b, "\n", 1);
+	}
+	sqlite3_finalize(stmt);
+	return 0;
+}
+
+int
+store_dump(struct store *st, char **out, struct averr *err)
+{
+	struct strbuf b = { NULL, 0, 0 };
+	sqlite3_stmt *stmt;
+	char *names[64];
+	int n = 0, rc = 0;
+
+	*out = NULL;
+	if (store_prepare(st, &stmt, "SELECT name FROM sqlite_schema WHERE "
+	    "type = 'table' ORDER BY name", err) != 0)
+		return -1;
+	while (sqlite3_step(stmt) == SQLITE_ROW && n < 64)
+		names[n++] = store_column_strdup(stmt, 0);
+	sqlite3_finalize(stmt);
+	for (int k = 0; k < n; k++) {
+		if (rc == 0 && dump_table(st, names[k], &b, err) != 0)
+			rc = -1;
+		free(names[k]);
+	}
+	if (rc != 0) {
+		free(b.s);
+		return -1;
+	}
+	*out = b.s != NULL ? b.s : strdup("");
+	return 0;
+}
+
+/* --- names ----------------------------------------------------------- */
+
+static const struct {
+	enum store_kind kind;
+	const char *word;
+	const char *lookup;	/* id by name */
+	const char *remove;
+} kinds[] = {
+	{ STORE_SET, "set", "SELECT id FROM featureset WHERE name = ?",
+	  "DELETE FROM featureset WHERE id = ?" },
+	{ STORE_FACE, "face", "SELECT id FROM face WHERE name = ?",
+	  "DELETE FROM face WHERE id = ?" },
+	{ STORE_RUN, "run", "SELECT id FROM run WHERE name = ?",
+	  "DELETE FROM run WHERE id = ?" },
+	{ STORE_EVAL, "eval", "SELECT id FROM evaluation WHERE name = ? OR "
+	  "('eval-' || id) = ?1", "DELETE FROM evaluation WHERE id = ?" },
+	{ STORE_EXPORT, "export", "SELECT id FROM export WHERE "
+	  "('export-' || id) = ? OR path = ?1",
+	  "DELETE FROM export WHERE id = ?" },
+};
+#define NKINDS ((int)(sizeof kinds / sizeof kinds[0]))
+
+const char *
+store_kind_name(enum store_kind kind)
+{
+	for (int k = 0; k < NKINDS; k++)
+		if (kinds[k].kind == kind)
+			return kinds[k].word;
+	return "object";
+}
+
+int
+store_resolve(struct store *st, const char *name, enum store_kind *kind,
+    int64_t *id, struct averr *err)
+{
+	const char *colon = strchr(name, ':');
+	int found = 0;
+
+	*kind = STORE_NONE;
+	*id = 0;
+	for (int k = 0; k < NKINDS; k++) {
+		size_t wl = strlen(kinds[k].word);
+		const char *bare = name;
+		int64_t got;
+
+		if (colon != NULL && (size_t)(colon - name) == wl &&
+		    strncmp(name, kinds[k].word, wl) == 0)
+			bare = colon + 1;
+		else if (colon != NULL && strncmp(name, "set:", 4) != 0 &&
+		    strncmp(name, "face:", 5) != 0 &&
+		    strncmp(name, "run:", 4) != 0 &&
+		    strncmp(name, "eval:", 5) != 0 &&
+		    strncmp(name, "export:", 7) != 0)
+			bare = name;	/* a name that merely has a colon */
+		else if (colon != NULL)
+			continue;
+		if (store_query_int(st, kinds[k].lookup, bare, &got, err) != 0)
+			return -1;
+		if (got == 0)
+			continue;
+		if (found)
+			return averr_set(err, "'%s' names both a %s and a %s: "
+			    "say %s:%s or %s:%s", name, store_kind_name(*kind),
+			    kinds[k].word, store_kind_name(*kind), name,
+			    kinds[k].word, name);
+		found = 1;
+		*kind = kinds[k].kind;
+		*id = got;
+	}
+	if (!found)
+		return averr_set(err, "no set, face, run or evaluation named "
+		    "'%s'", name);
+	return 0;
+}
+
+int
+store_delete(struct store *st, enum store_kind kind, int64_t id,
+    struct averr *err)
+{
+	sqlite3_stmt *stmt;
+
+	for (int k = 0; k < NKINDS; k++) {
+		if (kinds[k].kind != kind)
+			continue;
+		if (store_prepare(st, &stmt, kinds[k].remove, err) != 0)
+			return -1;
+		sqlite3_bind_int64(stmt, 1, id);
+		return store_step_done(st, stmt, "cannot delete", err);
+	}
+	return averr_set(err, "cannot delete an object of unknown kind");
+}

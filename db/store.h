@@ -1,0 +1,93 @@
+/* store.h: the SQLite store: opening, transactions, and what it holds. */
+#ifndef AVANIM_STORE_H
+#define AVANIM_STORE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "error.h"
+
+struct store;
+
+/* The schema version this build writes (PRAGMA user_version). */
+#define STORE_SCHEMA_VERSION 1
+
+/* How long a second process waits for a lock before failing, in ms. */
+#define STORE_BUSY_TIMEOUT_MS 30000
+
+enum store_open_mode {
+	STORE_OPEN_EXISTING,	/* fail with a hint to run init if missing */
+	STORE_OPEN_CREATE	/* create the file and schema when missing */
+};
+
+/*
+ * Open the store at path: WAL mode, foreign keys on, a busy timeout, and
+ * the schema migrated forward to STORE_SCHEMA_VERSION in one
+ * transaction. A store from a newer avanim is refused. Runs and exports
+ * left "running" by a process on this host that no longer exists are
+ * marked failed (exports incomplete). *out is owned by the caller (close
+ * with store_close).
+ */
+int store_open(struct store **out, const char *path, enum store_open_mode mode,
+    struct averr *err);
+
+/* Close the store; NULL is allowed. */
+void store_close(struct store *st);
+
+/* The path the store was opened with. */
+const char *store_path(const struct store *st);
+
+/*
+ * Transactions. Every command's change to the store is one transaction:
+ * store_begin takes the write lock at once (BEGIN IMMEDIATE, waiting up
+ * to the busy timeout), store_commit makes the change durable,
+ * store_rollback undoes it (safe to call when none is open).
+ */
+int store_begin(struct store *st, struct averr *err);
+int store_commit(struct store *st, struct averr *err);
+void store_rollback(struct store *st);
+
+/* Counts of each kind of object, for headers and "list". */
+struct store_counts {
+	int sets, faces, runs, evals, exports;
+};
+int store_counts(struct store *st, struct store_counts *c, struct averr *err);
+
+/* PRAGMA integrity_check: 0 when "ok", else -1 with the first problem. */
+int store_integrity_check(struct store *st, struct averr *err);
+
+/*
+ * A text dump of the store's content (every table's rows in primary key
+ * order, BLOBs as hex digests), for tests that check a failed command
+ * left the store exactly as it was. *out is malloc'd, owned by the caller.
+ */
+int store_dump(struct store *st, char **out, struct averr *err);
+
+/* What kind of object a name refers to. */
+enum store_kind {
+	STORE_NONE = 0,
+	STORE_SET,
+	STORE_FACE,
+	STORE_RUN,
+	STORE_EVAL,
+	STORE_EXPORT
+};
+
+/*
+ * Resolve a name as "show" and "delete" do: "set:N", "face:N", "run:N",
+ * "eval:N", "export:N" name a kind; a bare name is looked up as a set,
+ * a face, a run, then an evaluation, and is an error when it names more
+ * than one. *id is the object's id.
+ */
+int store_resolve(struct store *st, const char *name, enum store_kind *kind,
+    int64_t *id, struct averr *err);
+
+/* The word for a kind: "set", "face", ... */
+const char *store_kind_name(enum store_kind kind);
+
+/* Delete one object (and what hangs on it: a set's segments, a run's
+ * epochs and evaluations). Does not open its own transaction. */
+int store_delete(struct store *st, enum store_kind kind, int64_t id,
+    struct averr *err);
+
+#endif

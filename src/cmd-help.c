@@ -1,0 +1,44 @@
+/* cmd-help.c: avanim help [COMMAND]. */
+#include "config.h"
+
+#include <stdio.h>
+
+#include "cmd.h"
+
+static int cmd_help_exec(struct cmd_ctx *, int, char **);
+
+const struct cmd_entry cmd_help_entry = {
+	.name = "help",
+	.usage = "[COMMAND]",
+	.summary = "List the commands, or explain one.",
+	.options = NULL,
+	.exec = cmd_help_exec,
+};
+
+static int
+cmd_help_exec(struct cmd_ctx *ctx, int argc, char **argv)
+{
+	const struct cmd_entry *cmd;
+
+	(void)ctx;
+	if (argc > 2)
+		return cmd_usage(&cmd_help_entry, "too many arguments");
+	if (argc == 2) {
+		cmd = cmd_find(argv[1]);
+		if (cmd == NULL) {
+			fprintf(stderr, "avanim: help: no command '%s'\n",
+			    argv[1]);
+			return CMD_USAGE;
+		}
+		cmd_print_help(cmd, stdout);
+		return CMD_OK;
+	}
+	printf("usage: avanim [-d DB] COMMAND [ARG...]\n\n"
+	    "The store is ./avanim.db unless -d DB or AVANIM_DB says "
+	    "otherwise.\n\ncommands:\n");
+	for (int k = 0; cmd_table[k] != NULL; k++)
+		printf("  %-10s %s\n", cmd_table[k]->name,
+		    cmd_table[k]->summary);
+	printf("\navanim help COMMAND and man avanim-COMMAND explain each.\n");
+	return CMD_OK;
+}

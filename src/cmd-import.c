@@ -1,0 +1,456 @@
+/* cmd-import.c: avanim import mat|csv|face: bring data into the store. */
+#include "config.h"
+
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cmd.h"
+#include "csv.h"
+#include "face.h"
+#include "featureset.h"
+#include "fileio.h"
+#include "matfile.h"
+#include "store.h"
+#include "store-face.h"
+#include "store-set.h"
+
+static int cmd_import_exec(struct cmd_ctx *, int, char **);
+
+const struct cmd_entry cmd_import_entry = {
+	.name = "import",
+	.usage = "mat FILE --name PREFIX [--fps RATE] [--replace]\n"
+	    "csv --audio A.csv [--visual V.csv] --name NAME "
+	    "[--silence T1,T2] [--fps RATE] [--replace]\n"
+	    "face --image IMG --mesh MESH --name NAME [--rig FILE] "
+	    "[--replace]",
+	.summary = "Import feature sets from a MAT-file or CSV files, or a "
+	    "face from an image and a mesh.",
+	.options =
+	    "  --name NAME       the name (for mat, the prefix of NAME/train, "
+	    "NAME/validate, NAME/test)\n"
+	    "  --audio FILE      csv: audio features, one row per frame\n"
+	    "  --visual FILE     csv: visual features (w,h1,h2), one row per "
+	    "frame\n"
+	    "  --silence T1,T2   csv: the silence model thresholds\n"
+	    "  --fps RATE        frames a second (default 30)\n"
+	    "  --image FILE      face: the neutral image, PNG or JPEG\n"
+	    "  --mesh FILE       face: the triangle mesh\n"
+	    "  --rig FILE        face: a rig file (default: the ece417 rig for "
+	    "a 33-vertex mesh)\n"
+	    "  --replace         replace an object of the same name\n",
+	.exec = cmd_import_exec,
+};
+
+/* Options of every import kind; each kind checks what it needs. */
+struct import_opts {
+	const char *name;
+	const char *audio;
+	const char *visual;
+	const char *image;
+	const char *mesh;
+	const char *rig;
+	double fps;
+	int has_silence;
+	double silence[2];
+	int replace;
+	int nfiles;
+	char **files;
+};
+
+enum { OPT_NAME = 256, OPT_AUDIO, OPT_VISUAL, OPT_SILENCE, OPT_FPS,
+    OPT_IMAGE, OPT_MESH, OPT_RIG, OPT_REPLACE };
+
+static const struct option import_longopts[] = {
+	{ "name", required_argument, NULL, OPT_NAME },
+	{ "audio", required_argument, NULL, OPT_AUDIO },
+	{ "visual", required_argument, NULL, OPT_VISUAL },
+	{ "silence", required_argument, NULL, OPT_SILENCE },
+	{ "fps", required_argument, NULL, OPT_FPS },
+	{ "image", required_argument, NULL, OPT_IMAGE },
+	{ "mesh", required_argument, NULL, OPT_MESH },
+	{ "rig", required_argument, NULL, OPT_RIG },
+	{ "replace", no_argument, NULL, OPT_REPLACE },
+	{ NULL, 0, NULL, 0 }
+};
+
+static int
+parse_silence(const char *arg, double out[2])
+{
+	char *end;
+
+	out[0] = strtod(arg, &end);
+	if (end == arg || *end != ',')
+		return -1;
+	arg = end + 1;
+	out[1] = strtod(arg, &end);
+	return end == arg || *end != '\0' ? -1 : 0;
+}
+
+static int
+parse_import_opts(int argc, char **argv, struct import_opts *o)
+{
+	int c;
+
+	memset(o, 0, sizeof *o);
+	o->fps = 30;
+	optind = 1;
+	while ((c = cmd_getopt(&cmd_import_entry, argc, argv, "",
+	    import_longopts)) != -1) {
+		switch (c) {
+		case OPT_NAME: o->name = optarg; break;
+		case OPT_AUDIO: o->audio = optarg; break;
+		case OPT_VISUAL: o->visual = optarg; break;
+		case OPT_IMAGE: o->image = optarg; break;
+		case OPT_MESH: o->mesh = optarg; break;
+		case OPT_RIG: o->rig = optarg; break;
+		case OPT_REPLACE: o->replace = 1; break;
+		case OPT_FPS:
+			if (cmd_parse_double(&cmd_import_entry, "--fps", optarg,
+			    &o->fps) != 0)
+				return -1;
+			if (o->fps <= 0 || o->fps > 1000) {
+				cmd_usage(&cmd_import_entry, "--fps must be "
+				    "above 0 and at most 1000");
+				return -1;
+			}
+			break;
+		case OPT_SILENCE:
+			if (parse_silence(optarg, o->silence) != 0) {
+				cmd_usage(&cmd_import_entry, "--silence takes "
+				    "two numbers, T1,T2");
+				return -1;
+			}
+			o->has_silence = 1;
+			break;
+		default:
+			return -1;
+		}
+	}
+	o->nfiles = argc - optind;
+	o->files = argv + optind;
+	if (o->name == NULL) {
+		cmd_usage(&cmd_import_entry, "--name is required");
+		return -1;
+	}
+	if (o->name[0] == '\0' || strlen(o->name) > 200 ||
+	    strpbrk(o->name, " \t\n:") != NULL) {
+		cmd_usage(&cmd_import_entry, "--name must be 1 to 200 "
+		    "characters without spaces or ':'");
+		return -1;
+	}
+	return 0;
+}
+
+/* Open the store, store what put does in one transaction, close. */
+typedef int (*put_fn)(struct store *st, void *arg, struct averr *err);
+
+static int
+store_in_one_transaction(struct cmd_ctx *ctx, put_fn put, void *arg,
+    struct averr *err)
+{
+	struct store *st;
+	int rc;
+
+	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, err) != 0)
+		return -1;
+	if (store_begin(st, err) != 0) {
+		store_close(st);
+		return -1;
+	}
+	rc = put(st, arg, err);
+	if (rc == 0)
+		rc = store_commit(st, err);
+	else
+		store_rollback(st);
+	store_close(st);
+	return rc;
+}
+
+static void
+print_set_line(const struct featureset *fs)
+{
+	printf("%-24s %6zu frames  audio %zu x %zu  visual %s%zu x %zu  "
+	    "%d utterances\n", fs->name, fs->audio.rows, fs->audio.rows,
+	    fs->audio.cols, "", fs->visual.rows, fs->visual.cols, fs->nsegs);
+}
+
+/* --- mat ------------------------------------------------------------ */
+
+struct mat_sets {
+	struct featureset fs[3];
+	int replace;
+};
+
+static int
+put_sets(struct store *st, void *arg, struct averr *err)
+{
+	struct mat_sets *m = arg;
+
+	for (int k = 0; k < 3; k++)
+		if (store_set_put(st, &m->fs[k], m->replace, err) != 0)
+			return -1;
+	return 0;
+}
+
+static char *
+join_name(const char *prefix, const char *suffix)
+{
+	size_t n = strlen(prefix) + strlen(suffix) + 2;
+	char *s = malloc(n);
+
+	if (s != NULL)
+		snprintf(s, n, "%s/%s", prefix, suffix);
+	return s;
+}
+
+static int
+import_mat(struct cmd_ctx *ctx, const struct import_opts *o)
+{
+	static const char *const suffix[3] = { "train", "validate", "test" };
+	static const char *const var[3] = { "av_train", "av_validate",
+	    "testAudio" };
+	struct matfile_av av;
+	struct mat_sets sets;
+	struct averr err;
+	char sha[65];
+	int rc = CMD_FAIL;
+
+	if (o->nfiles != 1)
+		return cmd_usage(&cmd_import_entry, "import mat takes one "
+		    "MAT-file");
+	if (o->audio || o->visual || o->image || o->mesh || o->rig ||
+	    o->has_silence)
+		return cmd_usage(&cmd_import_entry, "import mat takes only "
+		    "--name, --fps and --replace");
+	if (matfile_read_av(o->files[0], &av, &err) != 0)
+		return cmd_error(&cmd_import_entry, &err);
+	if (sha256_file(o->files[0], sha, &err) != 0) {
+		matfile_free(&av);
+		return cmd_error(&cmd_import_entry, &err);
+	}
+	memset(&sets, 0, sizeof sets);
+	sets.replace = o->replace;
+	/* The matrices move into the sets, which free them. */
+	sets.fs[0].audio = av.train_audio;
+	sets.fs[0].visual = av.train_visual;
+	sets.fs[1].audio = av.valid_audio;
+	sets.fs[1].visual = av.valid_visual;
+	sets.fs[2].audio = av.test_audio;
+	for (int k = 0; k < 3; k++) {
+		struct featureset *fs = &sets.fs[k];
+		char prov[64];
+
+		fs->name = join_name(o->name, suffix[k]);
+		fs->source = strdup(o->files[0]);
+		memcpy(fs->sha256, sha, sizeof sha);
+		snprintf(prov, sizeof prov, "MAT-file variable %s", var[k]);
+		fs->provenance = strdup(prov);
+		fs->fps = o->fps;
+		fs->has_silence = 1;
+		fs->silence[0] = av.silence[0];
+		fs->silence[1] = av.silence[1];
+		if (featureset_validate(fs, o->files[0], &err) != 0 ||
+		    featureset_segment_default(fs, &err) != 0)
+			goto out;
+	}
+	if (store_in_one_transaction(ctx, put_sets, &sets, &err) != 0)
+		goto out;
+	for (int k = 0; k < 3; k++)
+		print_set_line(&sets.fs[k]);
+	rc = CMD_OK;
+out:
+	if (rc != CMD_OK)
+		cmd_error(&cmd_import_entry, &err);
+	for (int k = 0; k < 3; k++)
+		featureset_free(&sets.fs[k]);
+	return rc;
+}
+
+/* --- csv ------------------------------------------------------------ */
+
+static int
+put_one_set(struct store *st, void *arg, struct averr *err)
+{
+	struct mat_sets *m = arg;
+
+	return store_set_put(st, &m->fs[0], m->replace, err);
+}
+
+static int
+import_csv(struct cmd_ctx *ctx, const struct import_opts *o)
+{
+	struct mat_sets sets;
+	struct featureset *fs = &sets.fs[0];
+	struct averr err;
+	char vsha[65] = "";
+	char prov[512];
+	int rc = CMD_FAIL;
+
+	if (o->nfiles != 0 || o->audio == NULL)
+		return cmd_usage(&cmd_import_entry, "import csv takes --audio "
+		    "FILE and no other file arguments");
+	if (o->image || o->mesh || o->rig)
+		return cmd_usage(&cmd_import_entry, "--image, --mesh and --rig "
+		    "are for import face");
+	memset(&sets, 0, sizeof sets);
+	sets.replace = o->replace;
+	if (csv_load(o->audio, &fs->audio, NULL, &err) != 0 ||
+	    sha256_file(o->audio, fs->sha256, &err) != 0)
+		goto out;
+	if (o->visual != NULL) {
+		if (csv_load(o->visual, &fs->visual, NULL, &err) != 0 ||
+		    sha256_file(o->visual, vsha, &err) != 0)
+			goto out;
+		if (fs->visual.cols != 3) {
+			averr_set(&err, "%s: %zu values a row, expected 3 (w, "
+			    "h1, h2)", o->visual, fs->visual.cols);
+			goto out;
+		}
+		if (fs->visual.rows != fs->audio.rows) {
+			averr_set(&err, "%s: %zu frames, but %s has %zu",
+			    o->visual, fs->visual.rows, o->audio,
+			    fs->audio.rows);
+			goto out;
+		}
+	}
+	if (o->has_silence && fs->audio.cols < 2) {
+		averr_set(&err, "%s: a silence model needs at least 2 values "
+		    "a row, the file has %zu", o->audio, fs->audio.cols);
+		goto out;
+	}
+	fs->name = strdup(o->name);
+	fs->source = strdup(o->audio);
+	fs->fps = o->fps;
+	fs->has_silence = o->has_silence;
+	fs->silence[0] = o->silence[0];
+	fs->silence[1] = o->silence[1];
+	if (o->visual != NULL)
+		snprintf(prov, sizeof prov, "CSV files: audio %s, visual %s "
+		    "(sha256 %s)", o->audio, o->visual, vsha);
+	else
+		snprintf(prov, sizeof prov, "CSV file: audio %s", o->audio);
+	fs->provenance = strdup(prov);
+	if (featureset_validate(fs, o->audio, &err) != 0 ||
+	    featureset_segment_default(fs, &err) != 0 ||
+	    store_in_one_transaction(ctx, put_one_set, &sets, &err) != 0)
+		goto out;
+	print_set_line(fs);
+	rc = CMD_OK;
+out:
+	if (rc != CMD_OK)
+		cmd_error(&cmd_import_entry, &err);
+	featureset_free(fs);
+	return rc;
+}
+
+/* --- face ----------------------------------------------------------- */
+
+struct face_put {
+	struct face face;
+	int replace;
+};
+
+static int
+put_face(struct store *st, void *arg, struct averr *err)
+{
+	struct face_put *p = arg;
+
+	return store_face_put(st, &p->face, p->replace, err);
+}
+
+static int
+import_face(struct cmd_ctx *ctx, const struct import_opts *o)
+{
+	struct face_put p;
+	struct face *f = &p.face;
+	struct filebuf buf;
+	struct averr err;
+	int rc = CMD_FAIL;
+
+	if (o->nfiles != 0 || o->image == NULL || o->mesh == NULL)
+		return cmd_usage(&cmd_import_entry, "import face takes --image "
+		    "IMG and --mesh MESH");
+	if (o->audio || o->visual || o->has_silence)
+		return cmd_usage(&cmd_import_entry, "--audio, --visual and "
+		    "--silence are for import csv");
+	face_init(f);
+	p.replace = o->replace;
+	if (image_load(&f->image, o->image, &err) != 0 ||
+	    sha256_file(o->image, f->sha256, &err) != 0)
+		goto out;
+	if (filebuf_read(&buf, o->mesh, FILE_MAX_BYTES, &err) != 0)
+		goto out;
+	rc = mesh_parse(&f->mesh, buf.data, buf.size, o->mesh, &err);
+	sha256_hex(buf.data, buf.size, f->mesh_sha256);
+	filebuf_free(&buf);
+	if (rc != 0) {
+		rc = CMD_FAIL;
+		goto out;
+	}
+	rc = CMD_FAIL;
+	/* A vertex outside the image means the image is too small for the
+	 * mesh: the message names the image. */
+	if (mesh_check_fits(&f->mesh, f->image.width, f->image.height,
+	    o->image, &err) != 0)
+		goto out;
+	if (o->rig != NULL) {
+		if (filebuf_read(&buf, o->rig, FILE_MAX_BYTES, &err) != 0)
+			goto out;
+		f->rig = buf.data;	/* checked by the renderer's rig parser */
+	} else if (f->mesh.nverts == FACE_ECE417_VERTICES) {
+		f->rig = strdup("ece417");
+	} else {
+		averr_set(&err, "%s: %d vertices, but the ece417 rig needs %d: "
+		    "give a rig file with --rig", o->mesh, f->mesh.nverts,
+		    FACE_ECE417_VERTICES);
+		goto out;
+	}
+	f->name = strdup(o->name);
+	f->source = strdup(o->image);
+	f->mesh_source = strdup(o->mesh);
+	if (store_in_one_transaction(ctx, put_face, &p, &err) != 0)
+		goto out;
+	printf("%-24s %d x %d %s  %d vertices  %d triangles  rig %s\n",
+	    f->name, f->image.width, f->image.height,
+	    f->image.channels == 1 ? "gray" : "RGB", f->mesh.nverts,
+	    f->mesh.ntris, face_rig_kind(f));
+	rc = CMD_OK;
+out:
+	if (rc != CMD_OK)
+		cmd_error(&cmd_import_entry, &err);
+	face_free(f);
+	return rc;
+}
+
+/* --- dispatch ------------------------------------------------------- */
+
+static const struct {
+	const char *kind;
+	int (*run)(struct cmd_ctx *, const struct import_opts *);
+} import_kinds[] = {
+	{ "mat", import_mat },
+	{ "csv", import_csv },
+	{ "face", import_face },
+};
+
+static int
+cmd_import_exec(struct cmd_ctx *ctx, int argc, char **argv)
+{
+	struct import_opts o;
+
+	if (argc < 2)
+		return cmd_usage(&cmd_import_entry, "what to import? mat, csv "
+		    "or face");
+	for (size_t k = 0; k < sizeof import_kinds / sizeof import_kinds[0];
+	    k++) {
+		if (strcmp(argv[1], import_kinds[k].kind) != 0)
+			continue;
+		if (parse_import_opts(argc - 1, argv + 1, &o) != 0)
+			return CMD_USAGE;
+		return import_kinds[k].run(ctx, &o);
+	}
+	return cmd_usage(&cmd_import_entry, "unknown kind of import (mat, csv "
+	    "or face)");
+}

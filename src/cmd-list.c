@@ -1,0 +1,175 @@
+/* cmd-list.c: avanim list [sets|faces|runs|evals|exports] [--json]. */
+#include "config.h"
+
+#include <getopt.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cmd.h"
+#include "fileio.h"
+#include "json.h"
+#include "store.h"
+#include "store-face.h"
+#include "store-set.h"
+#include "table.h"
+
+static int cmd_list_exec(struct cmd_ctx *, int, char **);
+
+const struct cmd_entry cmd_list_entry = {
+	.name = "list",
+	.usage = "[sets|faces|runs|evals|exports] [--json]",
+	.summary = "List the objects in the store (all kinds by default).",
+	.options = "  --json            print JSON instead of tables\n",
+	.exec = cmd_list_exec,
+};
+
+static int
+list_sets(struct store *st, struct json *j, struct averr *err)
+{
+	struct set_summary *s;
+	size_t n;
+	struct table t;
+	static const char *const head[] = { "SET", ">FRAMES", ">AUDIO",
+	    ">VISUAL", ">SPEECH", ">UTTS", "LABELS", "SOURCE" };
+
+	if (store_set_list(st, &s, &n, err) != 0)
+		return -1;
+	if (j != NULL) {
+		json_array_begin(j);
+		for (size_t k = 0; k < n; k++) {
+			json_object_begin(j);
+			json_kv_string(j, "name", s[k].name);
+			json_kv_int(j, "frames", (int64_t)s[k].frames);
+			json_kv_int(j, "audio_dims", (int64_t)s[k].audio_dims);
+			json_kv_int(j, "visual_dims",
+			    (int64_t)s[k].visual_dims);
+			json_kv_int(j, "speech_frames",
+			    (int64_t)s[k].speech_frames);
+			json_kv_int(j, "utterances", s[k].utterances);
+			json_kv_int(j, "labelled", s[k].labelled);
+			json_kv_double(j, "fps", s[k].fps);
+			json_kv_string(j, "source", s[k].source);
+			json_kv_string(j, "created", s[k].created);
+			json_object_end(j);
+		}
+		json_array_end(j);
+	} else {
+		table_init(&t, 8, head);
+		for (size_t k = 0; k < n; k++)
+			table_addf(&t, "%s\t%zu\t%zu\t%s\t%zu\t%d\t%s\t%s",
+			    s[k].name, s[k].frames, s[k].audio_dims,
+			    s[k].visual_dims ? "3" : "-", s[k].speech_frames,
+			    s[k].utterances, s[k].utterances == 0 ? "-" :
+			    s[k].labelled == s[k].utterances ? "yes" :
+			    s[k].labelled == 0 ? "no" : "some",
+			    s[k].source ? path_basename(s[k].source) : "-");
+		table_print(&t, stdout);
+	}
+	store_set_summaries_free(s, n);
+	return 0;
+}
+
+static int
+list_faces(struct store *st, struct json *j, struct averr *err)
+{
+	struct face_summary *f;
+	size_t n;
+	struct table t;
+	static const char *const head[] = { "FACE", ">WIDTH", ">HEIGHT",
+	    "COLOUR", ">VERTICES", ">TRIANGLES", "RIG", "SOURCE" };
+
+	if (store_face_list(st, &f, &n, err) != 0)
+		return -1;
+	if (j != NULL) {
+		json_array_begin(j);
+		for (size_t k = 0; k < n; k++) {
+			json_object_begin(j);
+			json_kv_string(j, "name", f[k].name);
+			json_kv_int(j, "width", f[k].width);
+			json_kv_int(j, "height", f[k].height);
+			json_kv_int(j, "channels", f[k].channels);
+			json_kv_int(j, "vertices", f[k].vertices);
+			json_kv_int(j, "triangles", f[k].triangles);
+			json_kv_string(j, "rig", f[k].rig);
+			json_kv_string(j, "source", f[k].source);
+			json_kv_string(j, "created", f[k].created);
+			json_object_end(j);
+		}
+		json_array_end(j);
+	} else {
+		table_init(&t, 8, head);
+		for (size_t k = 0; k < n; k++)
+			table_addf(&t, "%s\t%d\t%d\t%s\t%d\t%d\t%s\t%s",
+			    f[k].name, f[k].width, f[k].height,
+			    f[k].channels == 1 ? "gray" : "RGB", f[k].vertices,
+			    f[k].triangles, f[k].rig,
+			    f[k].source ? path_basename(f[k].source) : "-");
+		table_print(&t, stdout);
+	}
+	store_face_summaries_free(f, n);
+	return 0;
+}
+
+/* Each kind of object "list" knows: its word and its lister. */
+static const struct {
+	const char *word;
+	int (*list)(struct store *, struct json *, struct averr *);
+} list_kinds[] = {
+	{ "sets", list_sets },
+	{ "faces", list_faces },
+	/* --- list kinds: runs, evals, exports --- */
+};
+#define NLIST ((int)(sizeof list_kinds / sizeof list_kinds[0]))
+
+static int
+cmd_list_exec(struct cmd_ctx *ctx, int argc, char **argv)
+{
+	static const struct option longopts[] = {
+		{ "json", no_argument, NULL, 'j' },
+		{ NULL, 0, NULL, 0 }
+	};
+	struct store *st;
+	struct averr err;
+	struct json j;
+	const char *only = NULL;
+	int c, as_json = 0, rc = 0, shown = 0;
+
+	optind = 1;
+	while ((c = cmd_getopt(&cmd_list_entry, argc, argv, "", longopts)) !=
+	    -1) {
+		if (c != 'j')
+			return CMD_USAGE;
+		as_json = 1;
+	}
+	if (argc - optind > 1)
+		return cmd_usage(&cmd_list_entry, "one kind at a time");
+	if (argc - optind == 1) {
+		only = argv[optind];
+		for (c = 0; c < NLIST; c++)
+			if (strcmp(list_kinds[c].word, only) == 0)
+				break;
+		if (c == NLIST)
+			return cmd_usage(&cmd_list_entry, "unknown kind");
+	}
+	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, &err) != 0)
+		return cmd_error(&cmd_list_entry, &err);
+	json_init(&j, stdout);
+	if (as_json && only == NULL)
+		json_object_begin(&j);
+	for (c = 0; c < NLIST && rc == 0; c++) {
+		if (only != NULL && strcmp(list_kinds[c].word, only) != 0)
+			continue;
+		if (as_json && only == NULL)
+			json_key(&j, list_kinds[c].word);
+		else if (!as_json && only == NULL)
+			printf("%s%s:\n", shown++ ? "\n" : "",
+			    list_kinds[c].word);
+		rc = list_kinds[c].list(st, as_json ? &j : NULL, &err);
+	}
+	if (as_json && only == NULL)
+		json_object_end(&j);
+	if (as_json && rc == 0)
+		json_finish(&j);
+	store_close(st);
+	return rc == 0 ? CMD_OK : cmd_error(&cmd_list_entry, &err);
+}

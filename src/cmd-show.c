@@ -1,0 +1,248 @@
+/* cmd-show.c: avanim show NAME [--json]: one object in full. */
+#include "config.h"
+
+#include <getopt.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cmd.h"
+#include "face.h"
+#include "featureset.h"
+#include "json.h"
+#include "store.h"
+#include "store-face.h"
+#include "store-set.h"
+#include "table.h"
+
+static int cmd_show_exec(struct cmd_ctx *, int, char **);
+
+const struct cmd_entry cmd_show_entry = {
+	.name = "show",
+	.usage = "NAME [--json]",
+	.summary = "Show a set, face, run or evaluation in full.",
+	.options = "  --json            print JSON instead of text\n",
+	.exec = cmd_show_exec,
+};
+
+static void
+json_shape(struct json *j, const char *key, const struct matrix *m)
+{
+	json_key(j, key);
+	if (m->rows == 0) {
+		json_null(j);
+		return;
+	}
+	json_object_begin(j);
+	json_kv_int(j, "rows", (int64_t)m->rows);
+	json_kv_int(j, "cols", (int64_t)m->cols);
+	json_object_end(j);
+}
+
+static void
+show_set_json(const struct featureset *fs)
+{
+	struct json j;
+
+	json_init(&j, stdout);
+	json_object_begin(&j);
+	json_kv_string(&j, "kind", "set");
+	json_kv_string(&j, "name", fs->name);
+	json_kv_int(&j, "frames", (int64_t)fs->audio.rows);
+	json_shape(&j, "audio", &fs->audio);
+	json_shape(&j, "visual", &fs->visual);
+	json_kv_double(&j, "fps", fs->fps);
+	json_key(&j, "silence");
+	if (fs->has_silence) {
+		json_array_begin(&j);
+		json_double(&j, fs->silence[0]);
+		json_double(&j, fs->silence[1]);
+		json_array_end(&j);
+	} else {
+		json_null(&j);
+	}
+	json_kv_int(&j, "speech_frames",
+	    (int64_t)featureset_speech_frames(fs));
+	json_kv_string(&j, "source", fs->source);
+	json_kv_string(&j, "sha256", fs->sha256[0] ? fs->sha256 : NULL);
+	json_kv_string(&j, "parent", fs->parent);
+	json_kv_string(&j, "provenance", fs->provenance);
+	json_kv_string(&j, "created", fs->created);
+	json_kv_int(&j, "utterances", fs->nsegs);
+	json_key(&j, "segments");
+	json_array_begin(&j);
+	for (int k = 0; k < fs->nsegs; k++) {
+		json_object_begin(&j);
+		json_kv_int(&j, "index", k);
+		json_kv_int(&j, "first", fs->segs[k].first);
+		json_kv_int(&j, "last", fs->segs[k].last);
+		json_kv_int(&j, "frames",
+		    fs->segs[k].last - fs->segs[k].first + 1);
+		json_kv_string(&j, "label", fs->segs[k].label[0] ?
+		    fs->segs[k].label : NULL);
+		json_object_end(&j);
+	}
+	json_array_end(&j);
+	json_object_end(&j);
+	json_finish(&j);
+}
+
+static void
+show_set_text(const struct featureset *fs)
+{
+	struct table t;
+	static const char *const head[] = { ">UTT", ">FIRST", ">LAST",
+	    ">FRAMES", "LABEL" };
+
+	printf("set          %s\n", fs->name);
+	printf("frames       %zu at %g fps (%.2f s)\n", fs->audio.rows,
+	    fs->fps, (double)fs->audio.rows / fs->fps);
+	printf("audio        %zu x %zu\n", fs->audio.rows, fs->audio.cols);
+	if (fs->visual.rows)
+		printf("visual       %zu x %zu (w, h1, h2)\n",
+		    fs->visual.rows, fs->visual.cols);
+	else
+		printf("visual       none\n");
+	if (fs->has_silence)
+		printf("silence      speech when audio 1 > %.8g and audio 2 > "
+		    "%.8g\n", fs->silence[0], fs->silence[1]);
+	else
+		printf("silence      none (every frame is speech)\n");
+	printf("speech       %zu frames\n", featureset_speech_frames(fs));
+	printf("source       %s\n", fs->source ? fs->source : "-");
+	if (fs->sha256[0])
+		printf("sha256       %s\n", fs->sha256);
+	if (fs->parent)
+		printf("parent       %s\n", fs->parent);
+	if (fs->provenance)
+		printf("provenance   %s\n", fs->provenance);
+	printf("created      %s UTC\n", fs->created);
+	printf("utterances   %d\n", fs->nsegs);
+	if (fs->nsegs == 0)
+		return;
+	putchar('\n');
+	table_init(&t, 5, head);
+	for (int k = 0; k < fs->nsegs; k++)
+		table_addf(&t, "%d\t%d\t%d\t%d\t%s", k, fs->segs[k].first,
+		    fs->segs[k].last, fs->segs[k].last - fs->segs[k].first + 1,
+		    fs->segs[k].label[0] ? fs->segs[k].label : "-");
+	table_print(&t, stdout);
+}
+
+static int
+show_set(struct store *st, int64_t id, int as_json, struct averr *err)
+{
+	struct featureset fs;
+
+	if (store_set_get_id(st, id, &fs, err) != 0)
+		return -1;
+	if (as_json)
+		show_set_json(&fs);
+	else
+		show_set_text(&fs);
+	featureset_free(&fs);
+	return 0;
+}
+
+static int
+show_face(struct store *st, const char *name, int as_json, struct averr *err)
+{
+	struct face f;
+	struct json j;
+
+	if (store_face_get(st, name, &f, err) != 0)
+		return -1;
+	if (as_json) {
+		json_init(&j, stdout);
+		json_object_begin(&j);
+		json_kv_string(&j, "kind", "face");
+		json_kv_string(&j, "name", f.name);
+		json_kv_int(&j, "width", f.image.width);
+		json_kv_int(&j, "height", f.image.height);
+		json_kv_int(&j, "channels", f.image.channels);
+		json_kv_int(&j, "vertices", f.mesh.nverts);
+		json_kv_int(&j, "triangles", f.mesh.ntris);
+		json_kv_string(&j, "rig", face_rig_kind(&f));
+		json_kv_string(&j, "source", f.source);
+		json_kv_string(&j, "sha256", f.sha256);
+		json_kv_string(&j, "mesh_source", f.mesh_source);
+		json_kv_string(&j, "mesh_sha256", f.mesh_sha256);
+		json_kv_string(&j, "created", f.created);
+		json_object_end(&j);
+		json_finish(&j);
+	} else {
+		printf("face         %s\n", f.name);
+		printf("image        %d x %d %s\n", f.image.width,
+		    f.image.height, f.image.channels == 1 ? "gray" : "RGB");
+		printf("mesh         %d vertices, %d triangles\n",
+		    f.mesh.nverts, f.mesh.ntris);
+		printf("rig          %s\n", face_rig_kind(&f));
+		printf("source       %s\n", f.source ? f.source : "-");
+		printf("sha256       %s\n", f.sha256);
+		printf("mesh source  %s\n", f.mesh_source ? f.mesh_source :
+		    "-");
+		printf("created      %s UTC\n", f.created);
+	}
+	face_free(&f);
+	return 0;
+}
+
+static int
+show_face_id(struct store *st, int64_t id, int as_json, struct averr *err)
+{
+	struct face_summary *list;
+	size_t n;
+	int rc = averr_set(err, "face:%lld vanished", (long long)id);
+
+	if (store_face_list(st, &list, &n, err) != 0)
+		return -1;
+	for (size_t k = 0; k < n; k++)
+		if (list[k].id == id)
+			rc = show_face(st, list[k].name, as_json, err);
+	store_face_summaries_free(list, n);
+	return rc;
+}
+
+/* What "show" does for each kind of object. */
+static const struct {
+	enum store_kind kind;
+	int (*show)(struct store *, int64_t, int, struct averr *);
+} show_kinds[] = {
+	{ STORE_SET, show_set },
+	{ STORE_FACE, show_face_id },
+	/* --- show kinds: runs, evals, exports --- */
+};
+
+static int
+cmd_show_exec(struct cmd_ctx *ctx, int argc, char **argv)
+{
+	static const struct option longopts[] = {
+		{ "json", no_argument, NULL, 'j' },
+		{ NULL, 0, NULL, 0 }
+	};
+	struct store *st;
+	struct averr err;
+	enum store_kind kind;
+	int64_t id;
+	int c, as_json = 0, rc = -1;
+
+	optind = 1;
+	while ((c = cmd_getopt(&cmd_show_entry, argc, argv, "", longopts)) !=
+	    -1) {
+		if (c != 'j')
+			return CMD_USAGE;
+		as_json = 1;
+	}
+	if (argc - optind != 1)
+		return cmd_usage(&cmd_show_entry, "show takes one NAME");
+	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, &err) != 0)
+		return cmd_error(&cmd_show_entry, &err);
+	if (store_resolve(st, argv[optind], &kind, &id, &err) == 0) {
+		averr_set(&err, "cannot show a %s yet", store_kind_name(kind));
+		for (size_t k = 0; k < sizeof show_kinds / sizeof show_kinds[0];
+		    k++)
+			if (show_kinds[k].kind == kind)
+				rc = show_kinds[k].show(st, id, as_json, &err);
+	}
+	store_close(st);
+	return rc == 0 ? CMD_OK : cmd_error(&cmd_show_entry, &err);
+}

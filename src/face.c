@@ -1,0 +1,33 @@
+/* face.c: a face: a neutral image, a mesh over it and a rig. */
+#include "config.h"
+
+#include "face.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+void
+face_init(struct face *f)
+{
+	memset(f, 0, sizeof *f);
+}
+
+void
+face_free(struct face *f)
+{
+	free(f->name);
+	image_free(&f->image);
+	mesh_free(&f->mesh);
+	free(f->rig);
+	free(f->source);
+	free(f->mesh_source);
+	face_init(f);
+}
+
+const char *
+face_rig_kind(const struct face *f)
+{
+	if (f->rig == NULL)
+		return "none";
+	return strcmp(f->rig, "ece417") == 0 ? "ece417" : "file";
+}

@@ -1,0 +1,169 @@
+/* fileio.c: reading a user's file whole, safely, and its sha256. */
+#include "config.h"
+
+#include "fileio.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <nettle/sha2.h>
+
+/* Open path for reading and check it is a regular file; returns the fd. */
+static int
+open_regular(const char *path, struct stat *st, struct averr *err)
+{
+	int fd;
+
+	fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+	if (fd < 0)
+		return averr_set(err, "%s: %s", path, strerror(errno));
+	if (fstat(fd, st) != 0) {
+		averr_set(err, "%s: %s", path, strerror(errno));
+		close(fd);
+		return -1;
+	}
+	if (!S_ISREG(st->st_mode)) {
+		averr_set(err, "%s: not a regular file (%s)", path,
+		    S_ISDIR(st->st_mode) ? "a directory" :
+		    S_ISFIFO(st->st_mode) ? "a FIFO" : "a device or socket");
+		close(fd);
+		return -1;
+	}
+	/* Reads of a regular file never block; clear the flag anyway. */
+	fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+	return fd;
+}
+
+int
+file_check_regular(const char *path, struct averr *err)
+{
+	struct stat st;
+	int fd = open_regular(path, &st, err);
+
+	if (fd < 0)
+		return -1;
+	close(fd);
+	return 0;
+}
+
+int
+filebuf_read(struct filebuf *buf, const char *path, size_t max,
+    struct averr *err)
+{
+	struct stat st;
+	size_t got = 0;
+	int fd;
+
+	buf->data = NULL;
+	buf->size = 0;
+	fd = open_regular(path, &st, err);
+	if (fd < 0)
+		return -1;
+	if ((unsigned long long)st.st_size > max) {
+		close(fd);
+		return averr_set(err, "%s: file of %lld bytes is larger than "
+		    "the limit of %zu", path, (long long)st.st_size, max);
+	}
+	buf->data = malloc((size_t)st.st_size + 1);
+	if (buf->data == NULL) {
+		close(fd);
+		return averr_set(err, "%s: out of memory", path);
+	}
+	while (got < (size_t)st.st_size) {
+		ssize_t n = read(fd, buf->data + got, (size_t)st.st_size - got);
+
+		if (n < 0 && errno == EINTR)
+			continue;
+		if (n < 0) {
+			averr_set(err, "%s: %s", path, strerror(errno));
+			close(fd);
+			filebuf_free(buf);
+			return -1;
+		}
+		if (n == 0)
+			break;	/* the file shrank while we read it */
+		got += (size_t)n;
+	}
+	close(fd);
+	buf->data[got] = '\0';
+	buf->size = got;
+	return 0;
+}
+
+void
+filebuf_free(struct filebuf *buf)
+{
+	free(buf->data);
+	buf->data = NULL;
+	buf->size = 0;
+}
+
+static void
+hex_digest(const unsigned char *d, char out[65])
+{
+	static const char hex[] = "0123456789abcdef";
+
+	for (int i = 0; i < 32; i++) {
+		out[2 * i] = hex[d[i] >> 4];
+		out[2 * i + 1] = hex[d[i] & 15];
+	}
+	out[64] = '\0';
+}
+
+void
+sha256_hex(const void *data, size_t size, char out[65])
+{
+	struct sha256_ctx ctx;
+	unsigned char d[SHA256_DIGEST_SIZE];
+
+	sha256_init(&ctx);
+	sha256_update(&ctx, size, data);
+	sha256_digest(&ctx, sizeof d, d);
+	hex_digest(d, out);
+}
+
+int
+sha256_file(const char *path, char out[65], struct averr *err)
+{
+	struct sha256_ctx ctx;
+	unsigned char d[SHA256_DIGEST_SIZE];
+	unsigned char chunk[65536];
+	struct stat st;
+	int fd;
+
+	fd = open_regular(path, &st, err);
+	if (fd < 0)
+		return -1;
+	sha256_init(&ctx);
+	for (;;) {
+		ssize_t n = read(fd, chunk, sizeof chunk);
+
+		if (n < 0 && errno == EINTR)
+			continue;
+		if (n < 0) {
+			averr_set(err, "%s: %s", path, strerror(errno));
+			close(fd);
+			return -1;
+		}
+		if (n == 0)
+			break;
+		sha256_update(&ctx, (size_t)n, chunk);
+	}
+	close(fd);
+	sha256_digest(&ctx, sizeof d, d);
+	hex_digest(d, out);
+	return 0;
+}
+
+const char *
+path_basename(const char *path)
+{
+	const char *slash = strrchr(path, '/');
+
+	return slash != NULL ? slash + 1 : path;
+}

@@ -1,0 +1,313 @@
+/* image.c: reading PNG and JPEG, writing PNG (libpng, libjpeg-turbo). */
+#include "config.h"
+
+#include "image.h"
+
+#include <errno.h>
+#include <setjmp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <jpeglib.h>
+#include <png.h>
+
+#include "fileio.h"
+
+int
+image_init(struct image *img, int width, int height, int channels,
+    struct averr *err)
+{
+	img->width = img->height = img->channels = 0;
+	img->px = NULL;
+	if (width <= 0 || height <= 0 || width > IMAGE_MAX_SIDE ||
+	    height > IMAGE_MAX_SIDE ||
+	    (size_t)width * (size_t)height > IMAGE_MAX_PIXELS)
+		return averr_set(err, "image of %d x %d pixels is outside the "
+		    "limits (1 to %d a side, %zu pixels)", width, height,
+		    IMAGE_MAX_SIDE, IMAGE_MAX_PIXELS);
+	if (channels != 1 && channels != 3)
+		return averr_set(err, "image with %d channels (1 or 3 expected)",
+		    channels);
+	img->px = calloc((size_t)width * (size_t)height, (size_t)channels);
+	if (img->px == NULL)
+		return averr_set(err, "out of memory for a %d x %d image",
+		    width, height);
+	img->width = width;
+	img->height = height;
+	img->channels = channels;
+	return 0;
+}
+
+void
+image_free(struct image *img)
+{
+	free(img->px);
+	img->px = NULL;
+	img->width = img->height = img->channels = 0;
+}
+
+/* --- PNG ------------------------------------------------------------ */
+
+struct png_reader {
+	const unsigned char *data;
+	size_t size;
+	size_t pos;
+};
+
+struct png_failure {
+	char msg[256];
+};
+
+static void
+png_read_mem(png_structp png, png_bytep out, png_size_t n)
+{
+	struct png_reader *r = png_get_io_ptr(png);
+
+	if (n > r->size - r->pos)
+		png_error(png, "file is truncated");
+	memcpy(out, r->data + r->pos, n);
+	r->pos += n;
+}
+
+static void
+png_on_error(png_structp png, png_const_charp msg)
+{
+	struct png_failure *f = png_get_error_ptr(png);
+
+	snprintf(f->msg, sizeof f->msg, "%s", msg);
+	png_longjmp(png, 1);
+}
+
+static void
+png_on_warning(png_structp png, png_const_charp msg)
+{
+	(void)png;
+	(void)msg;
+}
+
+static int
+png_decode(struct image *img, const void *data, size_t size, const char *name,
+    struct averr *err)
+{
+	struct png_reader reader = { data, size, 0 };
+	struct png_failure fail = { "" };
+	png_structp png;
+	png_infop info;
+	png_bytep *volatile rows = NULL;
+	png_uint_32 w, h;
+	int depth, type, channels;
+
+	img->px = NULL;
+	png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &fail,
+	    png_on_error, png_on_warning);
+	if (png == NULL)
+		return averr_set(err, "%s: out of memory", name);
+	info = png_create_info_struct(png);
+	if (info == NULL) {
+		png_destroy_read_struct(&png, NULL, NULL);
+		return averr_set(err, "%s: out of memory", name);
+	}
+	if (setjmp(png_jmpbuf(png))) {
+		free(rows);
+		image_free(img);
+		png_destroy_read_struct(&png, &info, NULL);
+		return averr_set(err, "%s: not a readable PNG: %s", name,
+		    fail.msg);
+	}
+	png_set_read_fn(png, &reader, png_read_mem);
+	png_set_user_limits(png, IMAGE_MAX_SIDE, IMAGE_MAX_SIDE);
+	png_read_info(png, info);
+	png_get_IHDR(png, info, &w, &h, &depth, &type, NULL, NULL, NULL);
+	if ((size_t)w * h > IMAGE_MAX_PIXELS)
+		png_error(png, "image larger than the limit");
+	if (depth == 16)
+		png_set_strip_16(png);
+	if (type & PNG_COLOR_MASK_ALPHA)
+		png_set_strip_alpha(png);
+	if (type == PNG_COLOR_TYPE_PALETTE)
+		png_set_palette_to_rgb(png);
+	if (type == PNG_COLOR_TYPE_GRAY && depth < 8)
+		png_set_expand_gray_1_2_4_to_8(png);
+	if (png_get_valid(png, info, PNG_INFO_tRNS))
+		png_set_strip_alpha(png);
+	png_set_interlace_handling(png);
+	png_read_update_info(png, info);
+	channels = png_get_channels(png, info);
+	if (channels != 1 && channels != 3)
+		png_error(png, "unsupported channel layout");
+	if (image_init(img, (int)w, (int)h, channels, err) != 0) {
+		png_destroy_read_struct(&png, &info, NULL);
+		return averr_prefix(err, name);
+	}
+	rows = malloc(h * sizeof *rows);
+	if (rows == NULL)
+		png_error(png, "out of memory");
+	for (png_uint_32 y = 0; y < h; y++)
+		rows[y] = img->px + (size_t)y * w * (size_t)channels;
+	png_read_image(png, rows);
+	png_read_end(png, NULL);
+	free(rows);
+	png_destroy_read_struct(&png, &info, NULL);
+	return 0;
+}
+
+int
+image_save_png(const struct image *img, const char *path, int compression,
+    struct averr *err)
+{
+	struct png_failure fail = { "" };
+	png_structp png;
+	png_infop info;
+	FILE *volatile fp;
+
+	fp = fopen(path, "wb");
+	if (fp == NULL)
+		return averr_set(err, "%s: %s", path, strerror(errno));
+	png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &fail,
+	    png_on_error, png_on_warning);
+	info = png != NULL ? png_create_info_struct(png) : NULL;
+	if (info == NULL) {
+		png_destroy_write_struct(&png, NULL);
+		fclose(fp);
+		return averr_set(err, "%s: out of memory", path);
+	}
+	if (setjmp(png_jmpbuf(png))) {
+		png_destroy_write_struct(&png, &info);
+		fclose(fp);
+		return averr_set(err, "%s: cannot write PNG: %s", path,
+		    fail.msg);
+	}
+	png_init_io(png, fp);
+	png_set_compression_level(png, compression);
+	/* Frames are mostly smooth: the "up" filter alone is fast and good. */
+	png_set_filter(png, 0, compression <= 1 ? PNG_FILTER_UP :
+	    PNG_ALL_FILTERS);
+	png_set_IHDR(png, info, (png_uint_32)img->width,
+	    (png_uint_32)img->height, 8,
+	    img->channels == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB,
+	    PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+	    PNG_FILTER_TYPE_DEFAULT);
+	png_write_info(png, info);
+	for (int y = 0; y < img->height; y++)
+		png_write_row(png, img->px +
+		    (size_t)y * (size_t)img->width * (size_t)img->channels);
+	png_write_end(png, NULL);
+	png_destroy_write_struct(&png, &info);
+	if (fclose(fp) != 0)
+		return averr_set(err, "%s: %s", path, strerror(errno));
+	return 0;
+}
+
+/* --- JPEG ----------------------------------------------------------- */
+
+struct jpeg_failure {
+	struct jpeg_error_mgr mgr;
+	jmp_buf jump;
+	char msg[JMSG_LENGTH_MAX];
+};
+
+static void
+jpeg_on_error(j_common_ptr cinfo)
+{
+	struct jpeg_failure *f = (struct jpeg_failure *)cinfo->err;
+
+	(*cinfo->err->format_message)(cinfo, f->msg);
+	longjmp(f->jump, 1);
+}
+
+static void
+jpeg_on_message(j_common_ptr cinfo, int level)
+{
+	struct jpeg_failure *f = (struct jpeg_failure *)cinfo->err;
+
+	/* A corrupt-data warning means the pixels are not what the file
+	 * meant: refuse it rather than import a damaged face. */
+	if (level < 0) {
+		(*cinfo->err->format_message)(cinfo, f->msg);
+		longjmp(f->jump, 1);
+	}
+}
+
+static int
+jpeg_decode(struct image *img, const void *data, size_t size,
+    const char *name, struct averr *err)
+{
+	struct jpeg_decompress_struct cinfo;
+	struct jpeg_failure fail;
+
+	img->px = NULL;
+	cinfo.err = jpeg_std_error(&fail.mgr);
+	fail.mgr.error_exit = jpeg_on_error;
+	fail.mgr.emit_message = jpeg_on_message;
+	fail.msg[0] = '\0';
+	if (setjmp(fail.jump)) {
+		jpeg_destroy_decompress(&cinfo);
+		image_free(img);
+		return averr_set(err, "%s: not a readable JPEG: %s", name,
+		    fail.msg);
+	}
+	jpeg_create_decompress(&cinfo);
+	jpeg_mem_src(&cinfo, data, (unsigned long)size);
+	jpeg_read_header(&cinfo, TRUE);
+	cinfo.out_color_space = cinfo.num_components == 1 ? JCS_GRAYSCALE :
+	    JCS_RGB;
+	if (cinfo.image_width > IMAGE_MAX_SIDE ||
+	    cinfo.image_height > IMAGE_MAX_SIDE) {
+		jpeg_destroy_decompress(&cinfo);
+		return averr_set(err, "%s: image of %u x %u pixels is larger "
+		    "than the limit of %d a side", name, cinfo.image_width,
+		    cinfo.image_height, IMAGE_MAX_SIDE);
+	}
+	jpeg_start_decompress(&cinfo);
+	if (image_init(img, (int)cinfo.output_width, (int)cinfo.output_height,
+	    cinfo.output_components, err) != 0) {
+		jpeg_destroy_decompress(&cinfo);
+		return averr_prefix(err, name);
+	}
+	while (cinfo.output_scanline < cinfo.output_height) {
+		JSAMPROW row = img->px + (size_t)cinfo.output_scanline *
+		    (size_t)img->width * (size_t)img->channels;
+
+		jpeg_read_scanlines(&cinfo, &row, 1);
+	}
+	jpeg_finish_decompress(&cinfo);
+	jpeg_destroy_decompress(&cinfo);
+	return 0;
+}
+
+/* --- either --------------------------------------------------------- */
+
+int
+image_decode(struct image *img, const void *data, size_t size,
+    const char *name, struct averr *err)
+{
+	static const unsigned char png_sig[8] = { 0x89, 'P', 'N', 'G', '\r',
+	    '\n', 0x1a, '\n' };
+	const unsigned char *p = data;
+
+	img->width = img->height = img->channels = 0;
+	img->px = NULL;
+	if (size >= 8 && memcmp(p, png_sig, 8) == 0)
+		return png_decode(img, data, size, name, err);
+	if (size >= 3 && p[0] == 0xff && p[1] == 0xd8 && p[2] == 0xff)
+		return jpeg_decode(img, data, size, name, err);
+	if (size == 0)
+		return averr_set(err, "%s: empty file, not an image", name);
+	return averr_set(err, "%s: not a PNG or JPEG image", name);
+}
+
+int
+image_load(struct image *img, const char *path, struct averr *err)
+{
+	struct filebuf buf;
+	int rc;
+
+	img->width = img->height = img->channels = 0;
+	img->px = NULL;
+	if (filebuf_read(&buf, path, IMAGE_FILE_MAX, err) != 0)
+		return -1;
+	rc = image_decode(img, buf.data, buf.size, path, err);
+	filebuf_free(&buf);
+	return rc;
+}

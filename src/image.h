@@ -1,0 +1,52 @@
+/* image.h: 8-bit gray and RGB images, read from PNG or JPEG, written as PNG. */
+#ifndef AVANIM_IMAGE_H
+#define AVANIM_IMAGE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "error.h"
+
+/* The largest image avanim reads or makes: each side at most
+ * IMAGE_MAX_SIDE pixels, at most IMAGE_MAX_PIXELS pixels in all. */
+#define IMAGE_MAX_SIDE   16384
+#define IMAGE_MAX_PIXELS ((size_t)64 * 1024 * 1024)
+/* The largest image file avanim reads, in bytes. */
+#define IMAGE_FILE_MAX   ((size_t)256 * 1024 * 1024)
+
+/*
+ * width x height pixels, channels 1 (gray) or 3 (RGB), 8 bits each,
+ * row-major with rows of width * channels bytes and no padding: the value
+ * of channel c at column x, row y (0-based) is px[(y * width + x) *
+ * channels + c]. The struct owns px.
+ */
+struct image {
+	int width;
+	int height;
+	int channels;
+	uint8_t *px;
+};
+
+/* Allocate a black image; fails over the limits above. */
+int image_init(struct image *img, int width, int height, int channels,
+    struct averr *err);
+
+/* Free the pixels and leave img empty; safe on an empty image. */
+void image_free(struct image *img);
+
+/* Read a PNG or JPEG file (chosen by its first bytes, not its name). Gray
+ * stays gray; RGB, palette and gray+alpha become RGB or gray with alpha
+ * dropped; 16-bit samples are reduced to 8. Errors name the file. */
+int image_load(struct image *img, const char *path, struct averr *err);
+
+/* Decode a PNG or JPEG held in memory (size bytes); name is used only in
+ * error messages. */
+int image_decode(struct image *img, const void *data, size_t size,
+    const char *name, struct averr *err);
+
+/* Write img as an 8-bit PNG (gray or RGB) at path. compression is zlib's
+ * level 0-9; avanim uses 1 for frame sequences (fast) and 6 otherwise. */
+int image_save_png(const struct image *img, const char *path, int compression,
+    struct averr *err);
+
+#endif

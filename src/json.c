@@ -1,0 +1,174 @@
+/* json.c: a small streaming JSON writer for --json output. */
+#include "config.h"
+
+#include "json.h"
+
+#include <inttypes.h>
+#include <math.h>
+
+void
+json_init(struct json *j, FILE *fp)
+{
+	j->fp = fp;
+	j->depth = 0;
+	j->count[0] = 0;
+	j->after_key = 0;
+}
+
+static void
+indent(struct json *j)
+{
+	fputc('\n', j->fp);
+	for (int i = 0; i < j->depth; i++)
+		fputs("  ", j->fp);
+}
+
+/* Before any value: a comma and a new line unless it follows a key. */
+static void
+before_value(struct json *j)
+{
+	if (j->after_key) {
+		j->after_key = 0;
+		return;
+	}
+	if (j->depth > 0) {
+		if (j->count[j->depth] > 0)
+			fputc(',', j->fp);
+		indent(j);
+	}
+	j->count[j->depth]++;
+}
+
+static void
+open_container(struct json *j, int c)
+{
+	before_value(j);
+	fputc(c, j->fp);
+	if (j->depth + 1 < JSON_MAX_DEPTH)
+		j->depth++;
+	j->count[j->depth] = 0;
+}
+
+static void
+close_container(struct json *j, int c)
+{
+	int had = j->count[j->depth] > 0;
+
+	if (j->depth > 0)
+		j->depth--;
+	if (had)
+		indent(j);
+	fputc(c, j->fp);
+}
+
+void json_object_begin(struct json *j) { open_container(j, '{'); }
+void json_object_end(struct json *j) { close_container(j, '}'); }
+void json_array_begin(struct json *j) { open_container(j, '['); }
+void json_array_end(struct json *j) { close_container(j, ']'); }
+
+static void
+write_string(FILE *fp, const char *s)
+{
+	fputc('"', fp);
+	for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
+		switch (*p) {
+		case '"': fputs("\\\"", fp); break;
+		case '\\': fputs("\\\\", fp); break;
+		case '\n': fputs("\\n", fp); break;
+		case '\r': fputs("\\r", fp); break;
+		case '\t': fputs("\\t", fp); break;
+		default:
+			if (*p < 0x20)
+				fprintf(fp, "\\u%04x", *p);
+			else
+				fputc(*p, fp);
+		}
+	}
+	fputc('"', fp);
+}
+
+void
+json_key(struct json *j, const char *key)
+{
+	before_value(j);
+	write_string(j->fp, key);
+	fputs(": ", j->fp);
+	j->after_key = 1;
+}
+
+void
+json_string(struct json *j, const char *s)
+{
+	before_value(j);
+	if (s == NULL)
+		fputs("null", j->fp);
+	else
+		write_string(j->fp, s);
+}
+
+void
+json_int(struct json *j, int64_t v)
+{
+	before_value(j);
+	fprintf(j->fp, "%" PRId64, v);
+}
+
+void
+json_double(struct json *j, double v)
+{
+	before_value(j);
+	if (!isfinite(v))
+		fputs("null", j->fp);
+	else if (v == floor(v) && fabs(v) < 1e15)
+		fprintf(j->fp, "%.1f", v);
+	else
+		fprintf(j->fp, "%.17g", v);
+}
+
+void
+json_bool(struct json *j, int v)
+{
+	before_value(j);
+	fputs(v ? "true" : "false", j->fp);
+}
+
+void
+json_null(struct json *j)
+{
+	before_value(j);
+	fputs("null", j->fp);
+}
+
+void
+json_raw(struct json *j, const char *text)
+{
+	before_value(j);
+	fputs(text, j->fp);
+}
+
+void
+json_finish(struct json *j)
+{
+	fputc('\n', j->fp);
+}
+
+void
+json_kv_string(struct json *j, const char *key, const char *s)
+{
+	json_key(j, key);
+	json_string(j, s);
+}
+
+void
+json_kv_int(struct json *j, const char *key, int64_t v)
+{
+	json_key(j, key);
+	json_int(j, v);
+}
+
+void
+json_kv_double(struct json *j, const char *key, double v)
+{
+	json_key(j, key);
+	json_double(j, v);
+}

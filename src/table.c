@@ -1,0 +1,130 @@
+/* table.c: plain-text tables for the human-readable output. */
+#include "config.h"
+
+#include "table.h"
+
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int
+add_row(struct table *t, char **cells)
+{
+	if (t->nrows == t->cap) {
+		int ncap = t->cap == 0 ? 16 : t->cap * 2;
+		char **grown = realloc(t->cells,
+		    (size_t)ncap * (size_t)t->ncols * sizeof *grown);
+
+		if (grown == NULL)
+			return -1;
+		t->cells = grown;
+		t->cap = ncap;
+	}
+	memcpy(&t->cells[(size_t)t->nrows * (size_t)t->ncols], cells,
+	    (size_t)t->ncols * sizeof *cells);
+	t->nrows++;
+	return 0;
+}
+
+int
+table_init(struct table *t, int ncols, const char *const *header)
+{
+	char *cells[TABLE_MAX_COLS];
+
+	memset(t, 0, sizeof *t);
+	if (ncols < 1 || ncols > TABLE_MAX_COLS)
+		return -1;
+	t->ncols = ncols;
+	for (int c = 0; c < ncols; c++) {
+		const char *h = header[c];
+
+		t->right[c] = h[0] == '>';
+		cells[c] = strdup(t->right[c] ? h + 1 : h);
+	}
+	return add_row(t, cells);
+}
+
+int
+table_addf(struct table *t, const char *fmt, ...)
+{
+	char *cells[TABLE_MAX_COLS];
+	char *line, *p;
+	va_list ap;
+	int n, c = 0;
+
+	va_start(ap, fmt);
+	n = vsnprintf(NULL, 0, fmt, ap);
+	va_end(ap);
+	if (n < 0 || (line = malloc((size_t)n + 1)) == NULL)
+		return -1;
+	va_start(ap, fmt);
+	vsnprintf(line, (size_t)n + 1, fmt, ap);
+	va_end(ap);
+	p = line;
+	for (c = 0; c < t->ncols; c++) {
+		size_t len = strcspn(p, "\t");
+
+		cells[c] = strndup(p, len);
+		p += len;
+		if (*p == '\t')
+			p++;
+	}
+	free(line);
+	return add_row(t, cells);
+}
+
+/* Display width of a UTF-8 string: count the bytes that start a code
+ * point (cells hold block characters for bars). */
+static size_t
+display_width(const char *s)
+{
+	size_t w = 0;
+
+	for (; *s; s++)
+		if (((unsigned char)*s & 0xc0) != 0x80)
+			w++;
+	return w;
+}
+
+void
+table_print(struct table *t, FILE *fp)
+{
+	size_t width[TABLE_MAX_COLS] = { 0 };
+
+	for (int r = 0; r < t->nrows; r++)
+		for (int c = 0; c < t->ncols; c++) {
+			size_t w = display_width(
+			    t->cells[(size_t)r * (size_t)t->ncols + (size_t)c]);
+
+			if (w > width[c])
+				width[c] = w;
+		}
+	for (int r = 0; r < t->nrows; r++) {
+		for (int c = 0; c < t->ncols; c++) {
+			const char *s =
+			    t->cells[(size_t)r * (size_t)t->ncols + (size_t)c];
+			size_t pad = width[c] - display_width(s);
+			int last = c == t->ncols - 1;
+
+			if (t->right[c])
+				fprintf(fp, "%*s%s", (int)pad, "", s);
+			else if (last)
+				fputs(s, fp);
+			else
+				fprintf(fp, "%s%*s", s, (int)pad, "");
+			if (!last)
+				fputs("  ", fp);
+		}
+		fputc('\n', fp);
+	}
+	table_free(t);
+}
+
+void
+table_free(struct table *t)
+{
+	for (int k = 0; k < t->nrows * t->ncols; k++)
+		free(t->cells[k]);
+	free(t->cells);
+	memset(t, 0, sizeof *t);
+}

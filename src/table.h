@@ -1,0 +1,35 @@
+/* table.h: plain-text tables for the human-readable output. */
+#ifndef AVANIM_TABLE_H
+#define AVANIM_TABLE_H
+
+#include <stdio.h>
+
+#define TABLE_MAX_COLS 16
+
+/*
+ * A table collected row by row, then printed with each column as wide as
+ * its widest cell, two spaces apart; columns marked right-aligned (for
+ * numbers) are padded on the left. Cells are copied.
+ */
+struct table {
+	int ncols;
+	int right[TABLE_MAX_COLS];
+	char **cells;		/* nrows x ncols, row 0 is the header */
+	int nrows;
+	int cap;
+};
+
+/* Start a table with the header cells (ncols of them); a header that
+ * begins with '>' is right-aligned (the '>' is not printed). */
+int table_init(struct table *t, int ncols, const char *const *header);
+
+/* Add a row of printf-formatted cells: fmt has one "%s"-like directive
+ * per cell separated by '\t', e.g. table_addf(t, "%s\t%d\t%.3f", ...). */
+int table_addf(struct table *t, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+
+/* Print and free. */
+void table_print(struct table *t, FILE *fp);
+void table_free(struct table *t);
+
+#endif

@@ -1,0 +1,68 @@
+# lib.sh: what the shell tests share. Source it first:  . "$top_srcdir/tests/lib.sh"
+#
+# Environment (set by make check): AVANIM (the built binary), top_srcdir,
+# ECE417_DIR (the real data set, may be missing).
+
+set -u
+: "${AVANIM:?run this test through make check}"
+: "${top_srcdir:?run this test through make check}"
+
+# A private folder for this test, removed on exit.
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/avanim-test.XXXXXX")
+trap 'rm -rf "$TMP"' EXIT
+DB="$TMP/store.db"
+failures=0
+
+# Skip the whole test (automake SKIP) with a reason.
+skip() { echo "SKIP: $*"; exit 77; }
+
+# Skip unless the ECE417 data is there.
+need_ece417() {
+	[ -f "$ECE417_DIR/ECE417_MP5_AV_Data.mat" ] ||
+		skip "the ECE417 data is not at $ECE417_DIR"
+	MAT="$ECE417_DIR/ECE417_MP5_AV_Data.mat"
+}
+
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+pass() { echo "ok: $*"; }
+
+# av ARGS...: run avanim on the test store; output in $TMP/out, $TMP/err,
+# status in $rc.
+av() {
+	"$AVANIM" -d "$DB" "$@" >"$TMP/out" 2>"$TMP/err"
+	rc=$?
+	return 0
+}
+
+# expect_rc N WHAT: the last av call exited with N.
+expect_rc() {
+	if [ "$rc" -eq "$1" ]; then pass "$2 (exit $rc)"
+	else fail "$2: exit $rc, expected $1; stderr: $(head -c 400 "$TMP/err")"; fi
+}
+
+# expect_err_line PATTERN WHAT: stderr is exactly one line matching PATTERN.
+expect_err_line() {
+	lines=$(wc -l <"$TMP/err")
+	if [ "$lines" -eq 1 ] && grep -Eq -- "$1" "$TMP/err"; then pass "$2"
+	else fail "$2: stderr was: $(head -c 400 "$TMP/err")"; fi
+}
+
+# expect_out PATTERN WHAT: stdout matches the extended regex PATTERN.
+expect_out() {
+	if grep -Eq -- "$1" "$TMP/out"; then pass "$2"
+	else fail "$2: stdout was: $(head -c 600 "$TMP/out")"; fi
+}
+
+# store_dump FILE: the store's content as text, for before/after checks.
+store_dump() {
+	sqlite3 "$DB" .dump >"$1" 2>&1
+}
+
+# Finish: exit 1 when anything failed.
+finish() {
+	if [ "$failures" -ne 0 ]; then
+		echo "$failures check(s) failed"
+		exit 1
+	fi
+	exit 0
+}
