@@ -53,7 +53,7 @@ CORE_LIBS = $(MATIO_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) \
 bin_PROGRAMS = avanim
 avanim_SOURCES = \
 	src/main.c src/cmd.c src/cmd.h \
-	src/cmd-init.c src/cmd-import.c src/cmd-list.c src/cmd-show.c \
+	src/cmd-init.c src/cmd-import.c src/cmd-import.h src/cmd-list.c src/cmd-show.c \
 	src/cmd-delete.c src/cmd-help.c
 # --- training commands ---
 # --- evaluation commands ---

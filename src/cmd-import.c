@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cmd.h"
+#include "cmd-import.h"
 #include "csv.h"
 #include "face.h"
 #include "featureset.h"
@@ -43,22 +44,6 @@ const struct cmd_entry cmd_import_entry = {
 	.exec = cmd_import_exec,
 };
 
-/* Options of every import kind; each kind checks what it needs. */
-struct import_opts {
-	const char *name;
-	const char *audio;
-	const char *visual;
-	const char *image;
-	const char *mesh;
-	const char *rig;
-	double fps;
-	int has_silence;
-	double silence[2];
-	int replace;
-	int nfiles;
-	char **files;
-};
-
 enum { OPT_NAME = 256, OPT_AUDIO, OPT_VISUAL, OPT_SILENCE, OPT_FPS,
     OPT_IMAGE, OPT_MESH, OPT_RIG, OPT_REPLACE };
 
@@ -74,6 +59,28 @@ static const struct option import_longopts[] = {
 	{ "replace", no_argument, NULL, OPT_REPLACE },
 	{ NULL, 0, NULL, 0 }
 };
+
+int
+import_in_one_transaction(struct cmd_ctx *ctx, put_fn put, void *arg,
+    struct averr *err)
+{
+	struct store *st;
+	int rc;
+
+	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, err) != 0)
+		return -1;
+	if (store_begin(st, err) != 0) {
+		store_close(st);
+		return -1;
+	}
+	rc = put(st, arg, err);
+	if (rc == 0)
+		rc = store_commit(st, err);
+	else
+		store_rollback(st);
+	store_close(st);
+	return rc;
+}
 
 static int
 parse_silence(const char *arg, double out[2])
@@ -141,31 +148,6 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 		return -1;
 	}
 	return 0;
-}
-
-/* Open the store, store what put does in one transaction, close. */
-typedef int (*put_fn)(struct store *st, void *arg, struct averr *err);
-
-static int
-store_in_one_transaction(struct cmd_ctx *ctx, put_fn put, void *arg,
-    struct averr *err)
-{
-	struct store *st;
-	int rc;
-
-	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, err) != 0)
-		return -1;
-	if (store_begin(st, err) != 0) {
-		store_close(st);
-		return -1;
-	}
-	rc = put(st, arg, err);
-	if (rc == 0)
-		rc = store_commit(st, err);
-	else
-		store_rollback(st);
-	store_close(st);
-	return rc;
 }
 
 static void
@@ -255,7 +237,7 @@ import_mat(struct cmd_ctx *ctx, const struct import_opts *o)
 		    featureset_segment_default(fs, &err) != 0)
 			goto out;
 	}
-	if (store_in_one_transaction(ctx, put_sets, &sets, &err) != 0)
+	if (import_in_one_transaction(ctx, put_sets, &sets, &err) != 0)
 		goto out;
 	for (int k = 0; k < 3; k++)
 		print_set_line(&sets.fs[k]);
@@ -334,7 +316,7 @@ import_csv(struct cmd_ctx *ctx, const struct import_opts *o)
 	fs->provenance = strdup(prov);
 	if (featureset_validate(fs, o->audio, &err) != 0 ||
 	    featureset_segment_default(fs, &err) != 0 ||
-	    store_in_one_transaction(ctx, put_one_set, &sets, &err) != 0)
+	    import_in_one_transaction(ctx, put_one_set, &sets, &err) != 0)
 		goto out;
 	print_set_line(fs);
 	rc = CMD_OK;
@@ -410,7 +392,7 @@ import_face(struct cmd_ctx *ctx, const struct import_opts *o)
 	f->name = strdup(o->name);
 	f->source = strdup(o->image);
 	f->mesh_source = strdup(o->mesh);
-	if (store_in_one_transaction(ctx, put_face, &p, &err) != 0)
+	if (import_in_one_transaction(ctx, put_face, &p, &err) != 0)
 		goto out;
 	printf("%-24s %d x %d %s  %d vertices  %d triangles  rig %s\n",
 	    f->name, f->image.width, f->image.height,

@@ -1,0 +1,33 @@
+/* cmd-import.h: what the kinds of "avanim import" share. */
+#ifndef AVANIM_CMD_IMPORT_H
+#define AVANIM_CMD_IMPORT_H
+
+#include "cmd.h"
+#include "store.h"
+
+/* Options of every import kind; each kind checks what it needs. */
+struct import_opts {
+	const char *name;
+	const char *audio;
+	const char *visual;
+	const char *image;
+	const char *mesh;
+	const char *rig;
+	double fps;
+	int has_silence;
+	double silence[2];
+	int replace;
+	int nfiles;
+	char **files;
+};
+
+/* The import command's entry (for usage errors). */
+extern const struct cmd_entry cmd_import_entry;
+
+/* Open the store, run put in one transaction (commit when it returns 0,
+ * roll back otherwise) and close it. */
+typedef int (*put_fn)(struct store *st, void *arg, struct averr *err);
+int import_in_one_transaction(struct cmd_ctx *ctx, put_fn put, void *arg,
+    struct averr *err);
+
+#endif

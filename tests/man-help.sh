@@ -1,0 +1,38 @@
+#!/bin/sh
+# Every command has its man page, and "avanim help COMMAND" and the page
+# name the same long options.
+. "$top_srcdir/tests/lib.sh"
+
+"$AVANIM" help >"$TMP/help" || fail "avanim help exits non-zero"
+cmds=$(sed -n 's/^  \([a-z][a-z-]*\) .*/\1/p' "$TMP/help")
+[ -n "$cmds" ] || fail "avanim help lists no commands"
+[ -f "$top_srcdir/man/avanim.1" ] || fail "man/avanim.1 is missing"
+for c in $cmds; do
+	page="$top_srcdir/man/avanim-$c.1"
+	if [ ! -f "$page" ]; then
+		fail "$c: no man page man/avanim-$c.1"
+		continue
+	fi
+	"$AVANIM" help "$c" >"$TMP/h.$c" || fail "$c: avanim help $c fails"
+	# Long options in help ("--name") and in the page (".Fl \-name").
+	grep -o -- '--[a-z][a-z0-9-]*' "$TMP/h.$c" | sort -u >"$TMP/ho"
+	grep -o 'Fl \\\?-[a-z][a-z0-9-]*' "$page" | sed 's/Fl \\\?-/--/' |
+		sort -u >"$TMP/mo"
+	if cmp -s "$TMP/ho" "$TMP/mo"; then
+		pass "$c: help and man page agree on options"
+	else
+		fail "$c: help and man page differ: $(diff "$TMP/ho" "$TMP/mo" | grep '^[<>]' | tr '\n' ' ')"
+	fi
+	grep -q "^\.Nm avanim-$c\$\|^\.Nm avanim $c\|^\.Dt AVANIM-$(echo "$c" | tr a-z A-Z) 1" "$page" ||
+		fail "$c: the page does not name avanim-$c"
+	# The page's synopsis names the command.
+	grep -q "$c" "$page" || fail "$c: page does not mention the command"
+done
+# The man pages are well-formed mdoc when mandoc or man is there.
+if command -v mandoc >/dev/null 2>&1; then
+	for p in "$top_srcdir"/man/*.[15]; do
+		mandoc -Tlint -Wwarning "$p" >"$TMP/lint" 2>&1 ||
+			fail "$(basename "$p"): mandoc -Tlint: $(head -3 "$TMP/lint")"
+	done
+fi
+finish
