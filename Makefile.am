@@ -43,8 +43,12 @@ libavstore_a_SOURCES = \
 # --- rendering store ---
 
 libavtui_a_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS)
-libavtui_a_SOURCES = tui/tui.h tui/stub.c
+libavtui_a_SOURCES = tui/tui.h
 # --- workbench ---
+libavtui_a_SOURCES += tui/workbench.c tui/workbench.h tui/keys.c tui/keys.h \
+	tui/colour.c tui/colour.h tui/draw.c tui/draw.h tui/list.c tui/list.h \
+	tui/screen-data.c tui/screen-runs.c tui/screen-eval.c \
+	tui/screen-preview.c tui/screen-export.c
 
 CORE_LIBS = $(MATIO_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) \
 	$(LAPACKE_LIBS) $(BLAS_LIBS) $(FFTW_LIBS) $(SNDFILE_LIBS) \
@@ -60,6 +64,7 @@ avanim_SOURCES = \
 # --- rendering commands ---
 # --- audio and demo commands ---
 # --- workbench command ---
+avanim_SOURCES += src/cmd-tui.c
 avanim_LDADD = libavtui.a libavstore.a libavcore.a $(CURSES_LIBS) \
 	$(SQLITE_LIBS) $(CORE_LIBS)
 
@@ -72,6 +77,7 @@ dist_man_MANS = man/avanim.1 man/avanim.5 man/avanim-init.1 \
 # --- rendering man pages ---
 # --- audio and demo man pages ---
 # --- workbench man pages ---
+dist_man_MANS += man/avanim-tui.1
 
 # --- tests ---
 # Unit tests are cmocka programs; end-to-end tests are shell scripts that
@@ -117,6 +123,7 @@ TESTS = $(SH_TESTS) $(check_PROGRAMS)
 # --- rendering e2e tests ---
 # --- audio and demo e2e tests ---
 # --- workbench e2e tests ---
+SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh
 
 EXTRA_DIST = README.md tests/lib.sh $(SH_TESTS) bench/run
 # --- extra dist ---

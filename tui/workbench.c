@@ -1,0 +1,485 @@
+/* workbench.c: the workbench: the one input loop, the header, the tab bar,
+ * the status line, the help overlay and the screens' switching. */
+#include "config.h"
+
+#include "tui.h"
+
+#include <curses.h>
+#include <errno.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "colour.h"
+#include "draw.h"
+#include "keys.h"
+#include "progress.h"
+#include "store.h"
+#include "workbench.h"
+
+enum {
+	ACT_HELP = TUI_ACT_OWN,
+	ACT_QUIT,
+	ACT_BACK,
+	ACT_NEXT,
+	ACT_PREV,
+	ACT_SCREEN,
+	ACT_REFRESH
+};
+
+static const struct tui_key global_keys[] = {
+	{ { '?', KEY_F(1) }, ACT_HELP, "show or hide the keys of this screen" },
+	{ { 'q' }, ACT_QUIT, "go back; quit from the top of a screen" },
+	{ { 27 }, ACT_BACK, "go back, close a form or the help" },
+	{ { '\t' }, ACT_NEXT, "the next screen" },
+	{ { KEY_BTAB }, ACT_PREV, "the previous screen" },
+	{ { '1', '2', '3', '4', '5' }, ACT_SCREEN,
+	    "Data, Runs, Evaluate, Preview, Export" },
+	{ { 'r', KEY_F(5) }, ACT_REFRESH, "reread the store and redraw" },
+	{ { 0 }, 0, NULL }
+};
+
+static const struct screen_ops *const screens[SCREEN_COUNT] = {
+	[SCREEN_DATA] = &screen_data_ops,
+	[SCREEN_RUNS] = &screen_runs_ops,
+	[SCREEN_EVAL] = &screen_eval_ops,
+	[SCREEN_PREVIEW] = &screen_preview_ops,
+	[SCREEN_EXPORT] = &screen_export_ops,
+};
+
+/* Set by signal handlers, read by the loop. */
+static volatile sig_atomic_t got_quit;
+static volatile sig_atomic_t got_child;
+
+static void
+on_quit(int sig)
+{
+	(void)sig;
+	got_quit = 1;
+}
+
+static void
+on_child(int sig)
+{
+	(void)sig;
+	got_child = 1;
+}
+
+static void
+set_status(struct tui *t, int bad, double secs, const char *fmt, va_list ap)
+{
+	vsnprintf(t->status, sizeof t->status, fmt, ap);
+	t->status_bad = bad;
+	t->status_until = secs > 0 ? progress_now() + secs : 0;
+}
+
+void
+tui_status(struct tui *t, const char *fmt, ...)
+{
+	va_list ap;
+
+	va_start(ap, fmt);
+	set_status(t, 0, 4, fmt, ap);
+	va_end(ap);
+}
+
+void
+tui_error(struct tui *t, const char *fmt, ...)
+{
+	va_list ap;
+
+	va_start(ap, fmt);
+	set_status(t, 1, 0, fmt, ap);
+	va_end(ap);
+	beep();
+}
+
+void
+tui_edit_begin(struct tui *t, const char *prompt, char *buf, size_t n)
+{
+	t->edit = buf;
+	t->edit_size = n;
+	t->edit_prompt = prompt;
+	curs_set(1);
+}
+
+void
+tui_switch(struct tui *t, int k)
+{
+	if (k < 0 || k >= SCREEN_COUNT || k == t->cur)
+		return;
+	if (screens[t->cur]->leave != NULL)
+		screens[t->cur]->leave(t);
+	t->cur = k;
+	t->status[0] = '\0';
+	if (screens[k]->enter != NULL)
+		screens[k]->enter(t);
+	if (screens[k]->resize != NULL)
+		screens[k]->resize(t, t->rows, t->cols);
+}
+
+static void
+draw_header(struct tui *t)
+{
+	int w = COLS;
+
+	draw_fill(0, 0, w, COLOR_TITLE);
+	draw_text(0, 1, w - 2, COLOR_TITLE, "avanim  %s  %d sets  %d faces  "
+	    "%d runs  %d evals  %d exports", t->db_path, t->counts.sets,
+	    t->counts.faces, t->counts.runs, t->counts.evals,
+	    t->counts.exports);
+}
+
+/* The column where tab k starts, and its width. */
+static int
+tab_pos(int k, int *width)
+{
+	int x = 0;
+
+	for (int i = 0; i < k; i++)
+		x += (int)strlen(screens[i]->name) + 5;
+	*width = (int)strlen(screens[k]->name) + 4;
+	return x;
+}
+
+static void
+draw_tabs(struct tui *t)
+{
+	draw_fill(1, 0, COLS, COLOR_TAB);
+	for (int k = 0; k < SCREEN_COUNT; k++) {
+		int w, x = tab_pos(k, &w);
+
+		draw_text(1, x, w, k == t->cur ? COLOR_TAB_ACTIVE : COLOR_TAB,
+		    " %d %s ", k + 1, screens[k]->name);
+	}
+}
+
+static void
+draw_status(struct tui *t)
+{
+	int y = LINES - 1;
+
+	draw_fill(y, 0, COLS, COLOR_STATUS);
+	if (t->edit != NULL) {
+		draw_text(y, 0, COLS - 1, COLOR_STATUS, "%s%s", t->edit_prompt,
+		    t->edit);
+		move(y, (int)(strlen(t->edit_prompt) + strlen(t->edit)));
+		return;
+	}
+	if (t->status[0] != '\0')
+		draw_text(y, 0, COLS, t->status_bad ? COLOR_BAD : COLOR_STATUS,
+		    "%s", t->status);
+	else
+		draw_text(y, 0, COLS, COLOR_STATUS, "%s  ? help  q quit",
+		    screens[t->cur]->hints != NULL ? screens[t->cur]->hints :
+		    "");
+}
+
+static int help_shown;
+
+static void
+draw_help(struct tui *t)
+{
+	const struct tui_key *tables[2] = { screens[t->cur]->keys, global_keys };
+	const char *titles[2] = { screens[t->cur]->name, "Everywhere" };
+	int n = 0, w = COLS - 8, top = 3, y;
+	char names[128];
+
+	for (int k = 0; k < 2; k++)
+		for (const struct tui_key *r = tables[k]; r->help; r++)
+			n++;
+	n += 4;
+	if (n > LINES - 4)
+		n = LINES - 4;
+	for (int r = 0; r < n; r++)
+		draw_fill(top + r, 4, w, COLOR_STATUS);
+	y = top;
+	draw_text(y++, 6, w - 4, COLOR_STATUS, "Keys of the %s screen "
+	    "(any key closes)", screens[t->cur]->name);
+	for (int k = 0; k < 2; k++) {
+		draw_text(y++, 6, w - 4, COLOR_STATUS, "%s:", titles[k]);
+		for (const struct tui_key *r = tables[k]; r->help; r++) {
+			if (y >= top + n)
+				break;
+			draw_text(y, 8, 18, COLOR_STATUS, "%s",
+			    tui_key_names(r, names, sizeof names));
+			draw_text(y++, 28, w - 26, COLOR_STATUS, "%s", r->help);
+		}
+	}
+}
+
+static void
+draw_all(struct tui *t)
+{
+	erase();
+	curs_set(t->edit != NULL);
+	if (COLS < TUI_MIN_COLS || LINES < TUI_MIN_ROWS) {
+		draw_text(LINES / 2 - 1, 0, COLS, COLOR_BAD, "The terminal is "
+		    "%dx%d.", COLS, LINES);
+		draw_text(LINES / 2, 0, COLS, COLOR_NORMAL, "avanim needs at "
+		    "least %dx%d:", TUI_MIN_COLS, TUI_MIN_ROWS);
+		draw_text(LINES / 2 + 1, 0, COLS, COLOR_NORMAL, "make it "
+		    "larger, or q to quit.");
+		refresh();
+		return;
+	}
+	draw_header(t);
+	draw_tabs(t);
+	screens[t->cur]->draw(t, t->body_top, t->rows, t->cols);
+	if (help_shown)
+		draw_help(t);
+	draw_status(t);
+	refresh();
+}
+
+static void
+layout(struct tui *t)
+{
+	t->body_top = 2;
+	t->rows = LINES - 3;
+	t->cols = COLS;
+	if (screens[t->cur]->resize != NULL)
+		screens[t->cur]->resize(t, t->rows, t->cols);
+}
+
+static void
+poll_store(struct tui *t)
+{
+	struct averr err;
+	struct store_counts c;
+
+	if (store_counts(t->st, &c, &err) == 0)
+		t->counts = c;
+	if (screens[t->cur]->tick != NULL && screens[t->cur]->tick(t))
+		t->redraw = 1;
+}
+
+/* Keys typed into the status line (a filter); 1 when it took the key. */
+static int
+edit_key(struct tui *t, int ch)
+{
+	size_t n;
+
+	if (t->edit == NULL)
+		return 0;
+	n = strlen(t->edit);
+	if (ch == 27) {
+		t->edit[0] = '\0';
+		t->edit = NULL;
+	} else if (ch == '\n' || ch == '\r' || ch == KEY_ENTER) {
+		t->edit = NULL;
+	} else if (ch == KEY_BACKSPACE || ch == 127 || ch == 8) {
+		if (n > 0)
+			t->edit[n - 1] = '\0';
+	} else if (ch >= 32 && ch < 127 && n + 1 < t->edit_size) {
+		t->edit[n] = (char)ch;
+		t->edit[n + 1] = '\0';
+	} else {
+		return 1;
+	}
+	/* The screen sees the change as an action of its own. */
+	screens[t->cur]->key(t, TUI_ACT_FILTER, 0);
+	return 1;
+}
+
+static void
+mouse_key(struct tui *t)
+{
+	MEVENT ev;
+
+	if (getmouse(&ev) != OK)
+		return;
+	if (ev.y == 1) {
+		for (int k = 0; k < SCREEN_COUNT; k++) {
+			int w, x = tab_pos(k, &w);
+
+			if (ev.x >= x && ev.x < x + w)
+				tui_switch(t, k);
+		}
+		return;
+	}
+	if (ev.y >= t->body_top && ev.y < t->body_top + t->rows) {
+		t->click_row = ev.y - t->body_top;
+		t->click_col = ev.x;
+		screens[t->cur]->key(t, TUI_ACT_CLICK, KEY_MOUSE);
+	}
+}
+
+static void
+handle_key(struct tui *t, int ch)
+{
+	int small = COLS < TUI_MIN_COLS || LINES < TUI_MIN_ROWS;
+	int action;
+
+	if (ch == KEY_RESIZE) {
+		layout(t);
+		return;
+	}
+	if (small) {
+		if (ch == 'q')
+			t->quit = 1;
+		return;
+	}
+	if (help_shown) {
+		help_shown = 0;
+		return;
+	}
+	if (edit_key(t, ch))
+		return;
+	if (ch == KEY_MOUSE) {
+		mouse_key(t);
+		return;
+	}
+	if (t->status_bad)
+		t->status[0] = '\0', t->status_bad = 0;
+	action = tui_key_lookup(screens[t->cur]->keys, ch);
+	if (screens[t->cur]->key(t, action, ch))
+		return;
+	switch (tui_key_lookup(global_keys, ch)) {
+	case ACT_HELP:
+		help_shown = 1;
+		break;
+	case ACT_QUIT:
+		t->quit = 1;
+		break;
+	case ACT_NEXT:
+		tui_switch(t, (t->cur + 1) % SCREEN_COUNT);
+		break;
+	case ACT_PREV:
+		tui_switch(t, (t->cur + SCREEN_COUNT - 1) % SCREEN_COUNT);
+		break;
+	case ACT_SCREEN:
+		tui_switch(t, ch - '1');
+		break;
+	case ACT_REFRESH:
+		if (screens[t->cur]->enter != NULL)
+			screens[t->cur]->enter(t);
+		layout(t);
+		clearok(curscr, TRUE);
+		tui_status(t, "reread the store");
+		break;
+	default:
+		break;
+	}
+}
+
+static void
+reap_children(struct tui *t)
+{
+	int status;
+	pid_t pid;
+
+	while ((pid = waitpid(-1, &status, WNOHANG)) > 0)
+		if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0))
+			tui_error(t, "background job %ld ended with status %d",
+			    (long)pid, WIFEXITED(status) ?
+			    WEXITSTATUS(status) : 128 + WTERMSIG(status));
+}
+
+static void
+loop(struct tui *t)
+{
+	double last_poll = 0;
+
+	t->redraw = 1;
+	while (!t->quit && !got_quit) {
+		int ch;
+		double now;
+
+		if (t->redraw) {
+			draw_all(t);
+			t->redraw = 0;
+		}
+		timeout(t->wake_ms);
+		ch = getch();
+		t->wake_ms = TUI_POLL_MS;
+		if (got_child) {
+			got_child = 0;
+			reap_children(t);
+		}
+		if (ch != ERR) {
+			handle_key(t, ch);
+			t->redraw = 1;
+		}
+		now = progress_now();
+		if (t->status_until > 0 && now > t->status_until) {
+			t->status[0] = '\0';
+			t->status_until = 0;
+			t->redraw = 1;
+		}
+		if (ch == ERR || now - last_poll >= TUI_POLL_MS / 1000.0) {
+			poll_store(t);
+			last_poll = now;
+		}
+	}
+}
+
+int
+tui_run(const char *db_path, struct averr *err)
+{
+	struct tui t;
+	struct sigaction sa;
+	SCREEN *scr;
+
+	if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO))
+		return averr_set(err, "the workbench needs a terminal "
+		    "(use the other commands in scripts)");
+	memset(&t, 0, sizeof t);
+	t.db_path = db_path;
+	t.wake_ms = TUI_POLL_MS;
+	if (store_open(&t.st, db_path, STORE_OPEN_EXISTING, err) != 0)
+		return -1;
+	if (store_counts(t.st, &t.counts, err) != 0) {
+		store_close(t.st);
+		return -1;
+	}
+	scr = newterm(NULL, stdout, stdin);
+	if (scr == NULL) {
+		store_close(t.st);
+		return averr_set(err, "cannot set up the terminal (TERM=%s)",
+		    getenv("TERM") ? getenv("TERM") : "");
+	}
+	set_term(scr);
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = on_quit;
+	sigemptyset(&sa.sa_mask);
+	sigaction(SIGTERM, &sa, NULL);
+	sigaction(SIGHUP, &sa, NULL);
+	sigaction(SIGINT, &sa, NULL);
+	sa.sa_handler = on_child;
+	sa.sa_flags = SA_NOCLDSTOP | SA_RESTART;
+	sigaction(SIGCHLD, &sa, NULL);
+	cbreak();
+	noecho();
+	nonl();
+	keypad(stdscr, TRUE);
+	set_escdelay(25);
+	curs_set(0);
+	colour_init();
+	mousemask(BUTTON1_CLICKED | BUTTON1_PRESSED, NULL);
+	mouseinterval(0);
+	t.cur = SCREEN_DATA;
+	layout(&t);
+	if (screens[t.cur]->enter != NULL)
+		screens[t.cur]->enter(&t);
+	layout(&t);
+	loop(&t);
+	for (int k = 0; k < SCREEN_COUNT; k++)
+		if (screens[k]->leave != NULL)
+			screens[k]->leave(&t);
+	endwin();
+	delscreen(scr);
+	store_close(t.st);
+	return 0;
+}
+
+void
+tui_print_keys(FILE *fp)
+{
+	tui_keys_print(fp, "All", global_keys);
+	for (int k = 0; k < SCREEN_COUNT; k++)
+		tui_keys_print(fp, screens[k]->name, screens[k]->keys);
+}

@@ -1,0 +1,116 @@
+/* workbench.h: what the workbench's screens share: the state, the screen
+ * operations, the status line. Only tui/ includes it. */
+#ifndef AVANIM_TUI_WORKBENCH_H
+#define AVANIM_TUI_WORKBENCH_H
+
+#include <stdarg.h>
+
+#include "keys.h"
+#include "store.h"
+
+/* The screens, in tab order (keys 1-5). */
+enum {
+	SCREEN_DATA,
+	SCREEN_RUNS,
+	SCREEN_EVAL,
+	SCREEN_PREVIEW,
+	SCREEN_EXPORT,
+	SCREEN_COUNT
+};
+
+/* The smallest terminal the layout is made for. */
+#define TUI_MIN_COLS 80
+#define TUI_MIN_ROWS 24
+/* How often the store is polled while no key comes, in ms. */
+#define TUI_POLL_MS 250
+
+#define TUI_NAME_MAX 128
+
+/* Mouse and other inputs reach a screen's key op as these actions. */
+enum {
+	TUI_ACT_CLICK = 90	/* a click in the body: tui.click_row/col */
+};
+
+struct tui;
+
+/*
+ * One screen. The workbench draws the header, the tab bar and the status
+ * line; the screen owns the rows between them (the body). Every member
+ * may be NULL except name, keys and draw.
+ */
+struct screen_ops {
+	const char *name;		/* the tab's title: "Data" */
+	const struct tui_key *keys;	/* its key table (help, man page) */
+	/* It became the current screen: load what it shows. */
+	void (*enter)(struct tui *t);
+	/* Paint the body: rows top .. top + rows - 1, cols columns. */
+	void (*draw)(struct tui *t, int top, int rows, int cols);
+	/* A key (action from its table, or TUI_ACT_NONE, and the raw code
+	 * ch): 1 when it used the key, 0 to let the workbench have it. */
+	int (*key)(struct tui *t, int action, int ch);
+	/* The body is now rows x cols. */
+	void (*resize)(struct tui *t, int rows, int cols);
+	/* Called every poll (at most TUI_POLL_MS apart): reread the store
+	 * or advance playback; 1 when the body must be redrawn. */
+	int (*tick)(struct tui *t);
+	/* Another screen becomes current, or the workbench quits: free
+	 * what enter loaded. */
+	void (*leave)(struct tui *t);
+	/* The short key hints for the status line. */
+	const char *hints;
+};
+
+/* What the screens hand each other: the selection that Evaluate,
+ * Preview and Export start from. "" when none. */
+struct tui_selection {
+	char run[TUI_NAME_MAX];
+	char set[TUI_NAME_MAX];
+	char face[TUI_NAME_MAX];
+};
+
+struct tui {
+	struct store *st;		/* open read-mostly; no transaction
+					 * is ever held across getch */
+	const char *db_path;
+	struct store_counts counts;
+	int cur;			/* the current screen */
+	int rows, cols;			/* the body's size */
+	int body_top;
+	int redraw;			/* the whole screen must be redrawn */
+	int quit;
+	int wake_ms;			/* the next getch timeout; screens
+					 * may lower it (playback) */
+	int click_row, click_col;	/* body-relative, for TUI_ACT_CLICK */
+	char status[256];
+	int status_bad;
+	double status_until;		/* monotonic s; 0 = until replaced */
+	char *edit;			/* the text being typed in the
+					 * status line (a filter), or NULL */
+	size_t edit_size;
+	const char *edit_prompt;
+	struct tui_selection sel;
+};
+
+/* The screens, indexed by SCREEN_*; defined in their files. */
+extern const struct screen_ops screen_data_ops;
+extern const struct screen_ops screen_runs_ops;
+extern const struct screen_ops screen_eval_ops;
+extern const struct screen_ops screen_preview_ops;
+extern const struct screen_ops screen_export_ops;
+
+/* Put a message in the status line for a few seconds. */
+void tui_status(struct tui *t, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+
+/* Put an error in the status line (kept until the next message). */
+void tui_error(struct tui *t, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+
+/* Start typing into buf (size n) in the status line after prompt: the
+ * typed text is kept in buf as it changes; Enter ends, Esc empties it. */
+void tui_edit_begin(struct tui *t, const char *prompt, char *buf, size_t n);
+
+/* Switch to screen k (SCREEN_*). */
+void tui_switch(struct tui *t, int k);
+
+#endif
