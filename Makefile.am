@@ -88,6 +88,10 @@ AM_TESTS_ENVIRONMENT = \
 
 SH_TESTS = tests/layout.sh tests/e2e-import.sh tests/e2e-bad-input.sh \
 	tests/e2e-concurrent.sh tests/man-help.sh
+# mkdata writes MAT-files and PNGs for the shell tests (not a test).
+noinst_PROGRAMS = tests/mkdata
+tests_mkdata_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS)
+tests_mkdata_LDADD = libavcore.a $(CORE_LIBS)
 check_PROGRAMS =
 if HAVE_CMOCKA
 UNIT_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS) $(MATIO_CFLAGS) $(SQLITE_CFLAGS)
@@ -118,7 +122,7 @@ TESTS = $(SH_TESTS) $(check_PROGRAMS)
 # --- audio and demo e2e tests ---
 # --- workbench e2e tests ---
 
-EXTRA_DIST = README.md tests/lib.sh $(SH_TESTS) bench/run
+EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp $(SH_TESTS) bench/run
 # --- extra dist ---
 
 # --- benchmarks ---

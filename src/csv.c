@@ -45,8 +45,9 @@ is_blank(const char *p, const char *end)
 }
 
 /*
- * Parse one field [p, end) as a finite double. Returns 0, or 1 when it is
- * not a number (*why says how), or 2 when it is NaN or infinite.
+ * Parse one field [p, end) as a finite double into *out, its trimmed text
+ * into tok. Returns 0, or 1 when it is not a number, 2 when it is NaN or
+ * infinite, 3 when it is empty.
  */
 static int
 parse_field(const char *p, const char *end, double *out, char *tok,
@@ -65,7 +66,9 @@ parse_field(const char *p, const char *end, double *out, char *tok,
 		len = toksz - 1;
 	memcpy(tok, p, len);
 	tok[len] = '\0';
-	if (len == 0 || (size_t)(end - p) >= toksz)
+	if (len == 0)
+		return 3;
+	if ((size_t)(end - p) >= toksz)
 		return 1;
 	errno = 0;
 	*out = strtod(tok, &endp);
@@ -97,7 +100,7 @@ csv_parse(const char *text, size_t size, const char *name,
 		const char *eol = memchr(p, '\n', (size_t)(end - p));
 		const char *f;
 		size_t ncols = 0;
-		int bad = 0, badkind = 0;
+		int bad = 0, badkind = 0, empty = 0;
 
 		if (eol == NULL)
 			eol = end;
@@ -128,6 +131,7 @@ csv_parse(const char *text, size_t size, const char *name,
 				return averr_set(err, "%s: line %d: more than "
 				    "%d fields", name, line, CSV_MAX_COLS);
 			}
+			empty |= rc == 3;
 			if (rc != 0 && bad == 0) {
 				bad = (int)ncols;
 				badkind = rc;
@@ -142,7 +146,7 @@ csv_parse(const char *text, size_t size, const char *name,
 				break;
 			f = comma + 1;
 		}
-		if (bad != 0 && rows == 0 && !header && badkind == 1) {
+		if (bad != 0 && rows == 0 && !header && !empty) {
 			/* The first line names its columns. */
 			header = 1;
 			vals.n = start;
@@ -161,7 +165,7 @@ csv_parse(const char *text, size_t size, const char *name,
 			parse_field(q, qe != NULL ? qe : eol, &x, tok,
 			    sizeof tok);
 			free(vals.v);
-			if (tok[0] == '\0')
+			if (badkind == 3)
 				return averr_set(err, "%s: line %d, field %d: "
 				    "empty field", name, line, bad);
 			return averr_set(err, "%s: line %d, field %d: '%s' is "

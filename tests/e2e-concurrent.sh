@@ -1,0 +1,59 @@
+#!/bin/sh
+# Two processes on one store: a writer that finds the store locked waits
+# for the lock and then succeeds; readers during an import see all of it or
+# none of it.
+. "$top_srcdir/tests/lib.sh"
+command -v sqlite3 >/dev/null || skip "the sqlite3 CLI is not installed"
+MKDATA="${MKDATA:-$(dirname "$AVANIM")/tests/mkdata}"
+
+av init
+printf '1,2\n3,4\n' >"$TMP/a.csv"
+
+# Hold the write lock from another process for a while.
+rm -f "$TMP/released"
+{
+	echo "BEGIN IMMEDIATE;"
+	echo "SELECT 'locked';"
+	sleep 3
+	echo "COMMIT;"
+} | sqlite3 "$DB" >"$TMP/locker.out" 2>&1 && touch "$TMP/released" &
+locker=$!
+# Wait (bounded) until the lock is really held.
+n=0
+while ! grep -q locked "$TMP/locker.out" 2>/dev/null && [ $n -lt 100 ]; do
+	sleep 0.1
+	n=$((n + 1))
+done
+grep -q locked "$TMP/locker.out" || fail "the lock was never taken"
+
+av import csv --audio "$TMP/a.csv" --name waited
+expect_rc 0 "import while another process holds the lock"
+[ -f "$TMP/released" ] && pass "the import finished only after the lock was released" ||
+	fail "the import did not wait for the lock"
+wait $locker
+av show waited --json
+expect_rc 0 "the waiting import is in the store"
+
+# Readers during an import see 0 or 3 sets of it, never part.
+if [ -x "$MKDATA" ]; then
+	need_ece417
+	"$AVANIM" -d "$DB" import mat "$MAT" --name big >"$TMP/imp.out" 2>&1 &
+	importer=$!
+	bad=0 reads=0
+	while kill -0 $importer 2>/dev/null; do
+		if "$AVANIM" -d "$DB" list sets >"$TMP/l.out" 2>"$TMP/l.err"; then
+			c=$(grep -c '^big/' "$TMP/l.out")
+			[ "$c" -eq 0 ] || [ "$c" -eq 3 ] || bad=1
+			reads=$((reads + 1))
+		else
+			fail "a reader failed during the import: $(cat "$TMP/l.err")"
+		fi
+	done
+	wait $importer || fail "the import failed: $(cat "$TMP/imp.out")"
+	[ $bad -eq 0 ] && pass "$reads reads during the import saw all or none" ||
+		fail "a reader saw a partial import"
+	av list sets
+	[ "$(grep -c '^big/' "$TMP/out")" -eq 3 ] && pass "all three sets afterwards" ||
+		fail "the import is incomplete"
+fi
+finish
