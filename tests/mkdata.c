@@ -50,9 +50,13 @@ matrix_var(const char *name, size_t rows, size_t cols, double *data,
     enum matio_classes cls)
 {
 	size_t dims[2] = { rows, cols };
+	matvar_t *v;
 
-	return Mat_VarCreate(name, cls, cls == MAT_C_INT32 ? MAT_T_INT32 :
+	/* matio copies the data; the copy goes with Mat_VarFree. */
+	v = Mat_VarCreate(name, cls, cls == MAT_C_INT32 ? MAT_T_INT32 :
 	    MAT_T_DOUBLE, 2, dims, data, 0);
+	free(data);
+	return v;
 }
 
 static matvar_t *
@@ -104,7 +108,6 @@ write_mat(const char *kind, const char *out)
 
 		write_var(mat, matrix_var("testAudio", DIMS, 10, (double *)d,
 		    MAT_C_INT32));
-		free(d);
 	} else if (strcmp(kind, "test-nan") == 0) {
 		double *d = audio_data(DIMS, 10);
 
@@ -121,8 +124,6 @@ write_mat(const char *kind, const char *out)
 	else
 		free(sil);
 	Mat_Close(mat);
-	/* matio frees the data of variables it created only when told to;
-	 * this program exits at once, so what it allocated goes with it. */
 	return ok ? 0 : 1;
 }
 
