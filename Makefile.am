@@ -37,7 +37,7 @@ libavstore_a_CFLAGS = $(AM_CFLAGS) $(SQLITE_CFLAGS)
 libavstore_a_SOURCES = \
 	db/store.c db/store.h db/store-internal.h \
 	db/schema.c \
-	db/store-set.c db/store-face.c
+	db/store-set.c db/store-set.h db/store-face.c db/store-face.h
 # --- training store ---
 # --- evaluation store ---
 # --- rendering store ---
