@@ -37,7 +37,7 @@ libavstore_a_CFLAGS = $(AM_CFLAGS) $(SQLITE_CFLAGS)
 libavstore_a_SOURCES = \
 	db/store.c db/store.h db/store-internal.h \
 	db/schema.c \
-	db/store-set.c db/store-face.c
+	db/store-set.c db/store-set.h db/store-face.c db/store-face.h
 # --- training store ---
 # --- evaluation store ---
 # --- rendering store ---
@@ -94,6 +94,10 @@ AM_TESTS_ENVIRONMENT = \
 
 SH_TESTS = tests/layout.sh tests/e2e-import.sh tests/e2e-bad-input.sh \
 	tests/e2e-concurrent.sh tests/man-help.sh
+# mkdata writes MAT-files and PNGs for the shell tests (not a test).
+noinst_PROGRAMS = tests/mkdata
+tests_mkdata_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS)
+tests_mkdata_LDADD = libavcore.a $(CORE_LIBS)
 check_PROGRAMS =
 if HAVE_CMOCKA
 UNIT_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS) $(MATIO_CFLAGS) $(SQLITE_CFLAGS)
@@ -125,7 +129,7 @@ TESTS = $(SH_TESTS) $(check_PROGRAMS)
 # --- workbench e2e tests ---
 SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh
 
-EXTRA_DIST = README.md tests/lib.sh $(SH_TESTS) bench/run
+EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp $(SH_TESTS) bench/run
 # --- extra dist ---
 
 # --- benchmarks ---
