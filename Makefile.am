@@ -29,6 +29,8 @@ libavcore_a_SOURCES = \
 	src/table.c src/table.h \
 	src/progress.c src/progress.h
 # --- training core ---
+libavcore_a_SOURCES += src/rng.c src/rng.h src/mlp.c src/mlp.h \
+	src/model.c src/model.h src/predict.c src/predict.h
 # --- evaluation core ---
 # --- rendering core ---
 # --- audio and demo core ---
@@ -39,6 +41,7 @@ libavstore_a_SOURCES = \
 	db/schema.c \
 	db/store-set.c db/store-face.c
 # --- training store ---
+libavstore_a_SOURCES += db/store-run.c db/store-run.h
 # --- evaluation store ---
 # --- rendering store ---
 

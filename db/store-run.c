@@ -1,0 +1,362 @@
+/* store-run.c: training runs and their per-epoch curves in the store. */
+#include "config.h"
+
+#include "store-run.h"
+#include "store-internal.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+static int
+bind_double_or_null(sqlite3_stmt *stmt, int idx, double v)
+{
+	if (!isfinite(v))
+		return sqlite3_bind_null(stmt, idx);
+	return sqlite3_bind_double(stmt, idx, v);
+}
+
+static double
+column_double_or_nan(sqlite3_stmt *stmt, int col)
+{
+	if (sqlite3_column_type(stmt, col) == SQLITE_NULL)
+		return NAN;
+	return sqlite3_column_double(stmt, col);
+}
+
+static int
+column_int_or(sqlite3_stmt *stmt, int col, int dflt)
+{
+	if (sqlite3_column_type(stmt, col) == SQLITE_NULL)
+		return dflt;
+	return sqlite3_column_int(stmt, col);
+}
+
+int
+store_run_default_name(struct store *st, char *out, size_t size,
+    struct averr *err)
+{
+	int64_t next, taken;
+
+	if (store_query_int(st, "SELECT coalesce(max(id), 0) + 1 FROM run",
+	    NULL, &next, err) != 0)
+		return -1;
+	for (;; next++) {
+		snprintf(out, size, "run-%lld", (long long)next);
+		if (store_query_int(st, "SELECT count(*) FROM run WHERE name = "
+		    "?", out, &taken, err) != 0)
+			return -1;
+		if (taken == 0)
+			return 0;
+	}
+}
+
+int
+store_run_begin(struct store *st, const struct run_new *r, int64_t *id,
+    struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	char host[256] = "";
+	int64_t taken;
+
+	if (store_query_int(st, "SELECT count(*) FROM run WHERE name = ?",
+	    r->name, &taken, err) != 0)
+		return -1;
+	if (taken != 0)
+		return averr_set(err, "a run named '%s' exists already; choose "
+		    "another name", r->name);
+	gethostname(host, sizeof host - 1);
+	if (store_prepare(st, &stmt, "INSERT INTO run (name, status, algo, "
+	    "hidden, nets, config, train_set_id, valid_set_id, train_set, "
+	    "valid_set, seed, pid, host, updated, max_epochs) VALUES (?1, "
+	    "'running', ?2, ?3, ?4, ?5, (SELECT id FROM featureset WHERE name "
+	    "= ?6), (SELECT id FROM featureset WHERE name = ?7), ?6, ?7, ?8, "
+	    "?9, ?10, datetime('now'), ?11)", err) != 0)
+		return -1;
+	store_bind_text(stmt, 1, r->name);
+	store_bind_text(stmt, 2, r->algo);
+	store_bind_text(stmt, 3, r->hidden);
+	sqlite3_bind_int(stmt, 4, r->nets);
+	store_bind_text(stmt, 5, r->config != NULL ? r->config : "{}");
+	store_bind_text(stmt, 6, r->train_set);
+	store_bind_text(stmt, 7, r->valid_set);
+	sqlite3_bind_int64(stmt, 8, r->seed);
+	sqlite3_bind_int64(stmt, 9, (int64_t)getpid());
+	store_bind_text(stmt, 10, host);
+	sqlite3_bind_int(stmt, 11, r->max_epochs);
+	if (store_step_done(st, stmt, "cannot record the run", err) != 0)
+		return -1;
+	*id = sqlite3_last_insert_rowid(st->db);
+	return 0;
+}
+
+int
+store_run_progress(struct store *st, int64_t id, const struct train_epoch *e,
+    size_t n, int epochs, double elapsed_s, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+
+	if (n > 0) {
+		if (store_prepare(st, &stmt, "INSERT OR REPLACE INTO run_epoch "
+		    "(run_id, net, epoch, train_mse, valid_mse, mu, grad_norm, "
+		    "elapsed_s) VALUES (?, ?, ?, ?, ?, ?, ?, ?)", err) != 0)
+			return -1;
+		for (size_t k = 0; k < n; k++) {
+			sqlite3_reset(stmt);
+			sqlite3_bind_int64(stmt, 1, id);
+			sqlite3_bind_int(stmt, 2, e[k].net);
+			sqlite3_bind_int(stmt, 3, e[k].epoch);
+			bind_double_or_null(stmt, 4, e[k].train_mse);
+			bind_double_or_null(stmt, 5, e[k].valid_mse);
+			bind_double_or_null(stmt, 6, e[k].mu);
+			bind_double_or_null(stmt, 7, e[k].grad_norm);
+			bind_double_or_null(stmt, 8, e[k].elapsed_s);
+			if (sqlite3_step(stmt) != SQLITE_DONE) {
+				store_fail(st, err, "cannot record an epoch");
+				sqlite3_finalize(stmt);
+				return -1;
+			}
+		}
+		sqlite3_finalize(stmt);
+	}
+	if (store_prepare(st, &stmt, "UPDATE run SET epochs = ?, elapsed_s = "
+	    "?, updated = datetime('now') WHERE id = ?", err) != 0)
+		return -1;
+	sqlite3_bind_int(stmt, 1, epochs);
+	bind_double_or_null(stmt, 2, elapsed_s);
+	sqlite3_bind_int64(stmt, 3, id);
+	return store_step_done(st, stmt, "cannot record progress", err);
+}
+
+int
+store_run_finish(struct store *st, int64_t id, const char *status,
+    const char *stop_reason, int best_epoch, double best_valid_mse,
+    int epochs, double elapsed_s, const char *weights, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+
+	if (store_prepare(st, &stmt, "UPDATE run SET status = ?, stop_reason "
+	    "= ?, best_epoch = ?, best_valid_mse = ?, epochs = ?, elapsed_s = "
+	    "?, weights = coalesce(?, weights), finished = datetime('now'), "
+	    "updated = datetime('now') WHERE id = ?", err) != 0)
+		return -1;
+	store_bind_text(stmt, 1, status);
+	store_bind_text(stmt, 2, stop_reason);
+	if (best_epoch >= 0)
+		sqlite3_bind_int(stmt, 3, best_epoch);
+	else
+		sqlite3_bind_null(stmt, 3);
+	bind_double_or_null(stmt, 4, best_valid_mse);
+	sqlite3_bind_int(stmt, 5, epochs);
+	bind_double_or_null(stmt, 6, elapsed_s);
+	store_bind_text(stmt, 7, weights);
+	sqlite3_bind_int64(stmt, 8, id);
+	return store_step_done(st, stmt, "cannot finish the run", err);
+}
+
+#define RUN_COLUMNS "id, name, status, algo, hidden, nets, config, " \
+	"train_set, valid_set, seed, pid, host, started, updated, finished, " \
+	"epochs, max_epochs, elapsed_s, best_epoch, best_valid_mse, " \
+	"stop_reason, weights IS NOT NULL"
+
+static void
+read_run(sqlite3_stmt *stmt, struct run_info *r)
+{
+	memset(r, 0, sizeof *r);
+	r->id = sqlite3_column_int64(stmt, 0);
+	r->name = store_column_strdup(stmt, 1);
+	r->status = store_column_strdup(stmt, 2);
+	r->algo = store_column_strdup(stmt, 3);
+	r->hidden = store_column_strdup(stmt, 4);
+	r->nets = sqlite3_column_int(stmt, 5);
+	r->config = store_column_strdup(stmt, 6);
+	r->train_set = store_column_strdup(stmt, 7);
+	r->valid_set = store_column_strdup(stmt, 8);
+	r->seed = sqlite3_column_int64(stmt, 9);
+	r->pid = sqlite3_column_int64(stmt, 10);
+	r->host = store_column_strdup(stmt, 11);
+	store_copy_created(stmt, 12, r->started);
+	store_copy_created(stmt, 13, r->updated);
+	store_copy_created(stmt, 14, r->finished);
+	r->epochs = sqlite3_column_int(stmt, 15);
+	r->max_epochs = column_int_or(stmt, 16, -1);
+	r->elapsed_s = column_double_or_nan(stmt, 17);
+	r->best_epoch = column_int_or(stmt, 18, -1);
+	r->best_valid_mse = column_double_or_nan(stmt, 19);
+	r->stop_reason = store_column_strdup(stmt, 20);
+	r->has_weights = sqlite3_column_int(stmt, 21);
+}
+
+void
+store_run_free(struct run_info *r)
+{
+	free(r->name);
+	free(r->status);
+	free(r->algo);
+	free(r->hidden);
+	free(r->config);
+	free(r->train_set);
+	free(r->valid_set);
+	free(r->host);
+	free(r->stop_reason);
+	memset(r, 0, sizeof *r);
+}
+
+static int
+get_one(struct store *st, const char *sql, const char *name, int64_t id,
+    struct run_info *r, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	int rc;
+
+	memset(r, 0, sizeof *r);
+	if (store_prepare(st, &stmt, sql, err) != 0)
+		return -1;
+	if (name != NULL)
+		store_bind_text(stmt, 1, name);
+	else
+		sqlite3_bind_int64(stmt, 1, id);
+	rc = sqlite3_step(stmt);
+	if (rc == SQLITE_ROW)
+		read_run(stmt, r);
+	sqlite3_finalize(stmt);
+	if (rc == SQLITE_ROW)
+		return 0;
+	if (rc != SQLITE_DONE)
+		return store_fail(st, err, "cannot read the run");
+	if (name != NULL)
+		return averr_set(err, "no run named '%s'", name);
+	return averr_set(err, "no run with id %lld", (long long)id);
+}
+
+int
+store_run_get(struct store *st, const char *name, struct run_info *r,
+    struct averr *err)
+{
+	if (strncmp(name, "run:", 4) == 0)
+		name += 4;
+	return get_one(st, "SELECT " RUN_COLUMNS " FROM run WHERE name = ?",
+	    name, 0, r, err);
+}
+
+int
+store_run_get_id(struct store *st, int64_t id, struct run_info *r,
+    struct averr *err)
+{
+	return get_one(st, "SELECT " RUN_COLUMNS " FROM run WHERE id = ?",
+	    NULL, id, r, err);
+}
+
+int
+store_run_list(struct store *st, struct run_info **out, size_t *n,
+    struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	struct run_info *list = NULL;
+	size_t count = 0;
+
+	*out = NULL;
+	*n = 0;
+	if (store_prepare(st, &stmt, "SELECT " RUN_COLUMNS " FROM run ORDER "
+	    "BY id", err) != 0)
+		return -1;
+	while (sqlite3_step(stmt) == SQLITE_ROW) {
+		struct run_info *g = realloc(list, (count + 1) * sizeof *g);
+
+		if (g == NULL) {
+			sqlite3_finalize(stmt);
+			store_run_list_free(list, count);
+			return averr_set(err, "out of memory");
+		}
+		list = g;
+		read_run(stmt, &list[count++]);
+	}
+	sqlite3_finalize(stmt);
+	*out = list;
+	*n = count;
+	return 0;
+}
+
+void
+store_run_list_free(struct run_info *list, size_t n)
+{
+	for (size_t k = 0; k < n; k++)
+		store_run_free(&list[k]);
+	free(list);
+}
+
+int
+store_run_curves(struct store *st, int64_t id, struct train_epoch **out,
+    size_t *n, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	struct train_epoch *list = NULL;
+	size_t count = 0, cap = 0;
+
+	*out = NULL;
+	*n = 0;
+	if (store_prepare(st, &stmt, "SELECT net, epoch, train_mse, "
+	    "valid_mse, mu, grad_norm, elapsed_s FROM run_epoch WHERE run_id "
+	    "= ? ORDER BY net, epoch", err) != 0)
+		return -1;
+	sqlite3_bind_int64(stmt, 1, id);
+	while (sqlite3_step(stmt) == SQLITE_ROW) {
+		struct train_epoch *e;
+
+		if (count == cap) {
+			size_t ncap = cap ? cap * 2 : 256;
+			struct train_epoch *g = realloc(list, ncap * sizeof *g);
+
+			if (g == NULL) {
+				sqlite3_finalize(stmt);
+				free(list);
+				return averr_set(err, "out of memory");
+			}
+			list = g;
+			cap = ncap;
+		}
+		e = &list[count++];
+		e->net = sqlite3_column_int(stmt, 0);
+		e->epoch = sqlite3_column_int(stmt, 1);
+		e->train_mse = column_double_or_nan(stmt, 2);
+		e->valid_mse = column_double_or_nan(stmt, 3);
+		e->mu = column_double_or_nan(stmt, 4);
+		e->grad_norm = column_double_or_nan(stmt, 5);
+		e->elapsed_s = column_double_or_nan(stmt, 6);
+	}
+	sqlite3_finalize(stmt);
+	*out = list;
+	*n = count;
+	return 0;
+}
+
+int
+store_run_weights(struct store *st, const char *name, char **text,
+    struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	int rc, found = 0;
+
+	*text = NULL;
+	if (strncmp(name, "run:", 4) == 0)
+		name += 4;
+	if (store_prepare(st, &stmt, "SELECT weights, status FROM run WHERE "
+	    "name = ?", err) != 0)
+		return -1;
+	store_bind_text(stmt, 1, name);
+	rc = sqlite3_step(stmt);
+	if (rc == SQLITE_ROW) {
+		found = 1;
+		*text = store_column_strdup(stmt, 0);
+	}
+	sqlite3_finalize(stmt);
+	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
+		return store_fail(st, err, "cannot read the run's weights");
+	if (!found)
+		return averr_set(err, "no run named '%s'", name);
+	if (*text == NULL)
+		return averr_set(err, "run '%s' has no weights yet", name);
+	return 0;
+}

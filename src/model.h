@@ -1,0 +1,57 @@
+/* model.h: a trained audio-to-visual mapping and its weights text. */
+#ifndef AVANIM_MODEL_H
+#define AVANIM_MODEL_H
+
+#include <stddef.h>
+
+#include "error.h"
+#include "featureset.h"
+#include "mlp.h"
+
+/* The largest weights text avanim reads, in bytes. */
+#define MODEL_MAX_TEXT ((size_t)256 * 1024 * 1024)
+
+/*
+ * A mapping from audio frames to the visual track: nnets networks, net k
+ * predicting visual dimensions first_dim[k] .. first_dim[k] + outputs - 1
+ * (one network per dimension, or one with all 3), together covering w,
+ * h1, h2 once each; and the window of the moving average that smooths
+ * the predicted track (odd, 1 for none). Owns its networks.
+ */
+struct model {
+	int nnets;
+	struct mlp net[VIS_DIMS];
+	int first_dim[VIS_DIMS];
+	int smooth;
+};
+
+/* An empty model. */
+void model_init(struct model *m);
+
+/* Free the networks and leave m empty. */
+void model_free(struct model *m);
+
+/* Number of audio inputs the model takes (0 when empty). */
+int model_inputs(const struct model *m);
+
+/* Check that the networks agree on the inputs, cover each visual
+ * dimension once, and that smooth is odd and at least 1. */
+int model_check(const struct model *m, struct averr *err);
+
+/*
+ * The weights text of m (see avanim-weights(1)): architecture, scaling
+ * and weights, every double with 17 significant digits so that parsing
+ * it gives back the same bits. *text is malloc'd, owned by the caller.
+ */
+int model_format(const struct model *m, char **text, struct averr *err);
+
+/*
+ * Parse a weights text of size bytes into m (initialised here). Strict:
+ * any unknown word, wrong count, non-finite or extra value fails with
+ * "NAME: line N: problem"; sizes are checked against the limits before
+ * anything is allocated. name is the file, for messages.
+ */
+int model_parse(const char *text, size_t size, const char *name,
+    struct model *m, struct averr *err);
+
+#endif

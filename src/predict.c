@@ -1,0 +1,91 @@
+/* predict.c: the visual track of a feature set under a trained mapping. */
+#include "config.h"
+
+#include "predict.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+int
+predict_smooth(struct matrix *track, int window, struct averr *err)
+{
+	size_t n = track->rows, c = track->cols;
+	int h;
+	double *col;
+
+	if (window < 1 || window % 2 == 0)
+		return averr_set(err, "smoothing window %d: it must be odd and "
+		    "at least 1", window);
+	h = (window - 1) / 2;
+	if (h == 0 || n < 3)
+		return 0;
+	col = malloc(n * sizeof *col);
+	if (col == NULL)
+		return averr_set(err, "out of memory for %zu frames", n);
+	for (size_t j = 0; j < c; j++) {
+		for (size_t t = 0; t < n; t++)
+			col[t] = MATRIX_AT(track, t, j);
+		for (size_t t = 0; t < n; t++) {
+			size_t r = (size_t)h, lo, hi;
+			double s = 0;
+
+			if (t < r)
+				r = t;
+			if (n - 1 - t < r)
+				r = n - 1 - t;
+			lo = t - r;
+			hi = t + r;
+			for (size_t k = lo; k <= hi; k++)
+				s += col[k];
+			MATRIX_AT(track, t, j) = s / (double)(hi - lo + 1);
+		}
+	}
+	free(col);
+	return 0;
+}
+
+int
+predict_track(const struct model *m, const struct featureset *fs,
+    struct matrix *track, struct averr *err)
+{
+	size_t n = fs->audio.rows, nin;
+	double *out = NULL;
+	int rc = -1;
+
+	track->rows = track->cols = 0;
+	track->data = NULL;
+	if (model_check(m, err) != 0)
+		return -1;
+	nin = (size_t)model_inputs(m);
+	if (fs->audio.cols != nin)
+		return averr_set(err, "%s: %zu audio dimensions, the model "
+		    "takes %zu", fs->name != NULL ? fs->name : "set",
+		    fs->audio.cols, nin);
+	if (matrix_init(track, n, VIS_DIMS, err) != 0)
+		return -1;
+	if (n == 0)
+		return 0;
+	out = malloc(n * VIS_DIMS * sizeof *out);
+	if (out == NULL) {
+		averr_set(err, "out of memory for %zu frames", n);
+		goto done;
+	}
+	for (int k = 0; k < m->nnets; k++) {
+		const struct mlp *net = &m->net[k];
+		int nout = net->size[net->nlayers];
+
+		if (mlp_predict(net, fs->audio.data, n, out, err) != 0)
+			goto done;
+		for (size_t t = 0; t < n; t++)
+			for (int o = 0; o < nout; o++)
+				MATRIX_AT(track, t, m->first_dim[k] + o) =
+				    featureset_is_speech(fs, t) ?
+				    out[t * (size_t)nout + (size_t)o] : 0;
+	}
+	rc = predict_smooth(track, m->smooth, err);
+done:
+	free(out);
+	if (rc != 0)
+		matrix_free(track);
+	return rc;
+}
