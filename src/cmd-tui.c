@@ -17,6 +17,19 @@ const struct cmd_entry cmd_tui_entry = {
 	.exec = cmd_tui_exec,
 };
 
+/* What background work runs with: the workbench's own context. */
+static struct cmd_ctx *tui_ctx;
+
+static int
+run_subcommand(int argc, char **argv)
+{
+	const struct cmd_entry *cmd = cmd_find(argv[0]);
+
+	if (cmd == NULL)
+		return cmd_errorf(&cmd_tui_entry, "no command '%s'", argv[0]);
+	return cmd->exec(tui_ctx, argc, argv);
+}
+
 static int
 cmd_tui_exec(struct cmd_ctx *ctx, int argc, char **argv)
 {
@@ -40,7 +53,8 @@ cmd_tui_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		tui_print_keys(stdout);
 		return CMD_OK;
 	}
-	if (tui_run(ctx->db_path, &err) != 0)
+	tui_ctx = ctx;
+	if (tui_run(ctx->db_path, run_subcommand, &err) != 0)
 		return cmd_error(&cmd_tui_entry, &err);
 	return CMD_OK;
 }

@@ -6,6 +6,7 @@
 
 #include <curses.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -366,6 +367,100 @@ handle_key(struct tui *t, int ch)
 	}
 }
 
+/* The children tui_spawn started and the pipes of their stderr. */
+#define MAX_JOBS 16
+static struct {
+	pid_t pid;
+	int fd;
+	char name[32];
+} jobs[MAX_JOBS];
+
+pid_t
+tui_spawn(struct tui *t, char **argv)
+{
+	int fds[2], slot = -1, argc = 0;
+	pid_t pid;
+
+	for (int k = 0; k < MAX_JOBS; k++)
+		if (jobs[k].pid == 0)
+			slot = k;
+	if (slot < 0) {
+		tui_error(t, "too many background jobs");
+		return -1;
+	}
+	if (pipe(fds) != 0) {
+		tui_error(t, "cannot start %s: %s", argv[0], strerror(errno));
+		return -1;
+	}
+	while (argv[argc] != NULL)
+		argc++;
+	pid = fork();
+	if (pid < 0) {
+		close(fds[0]);
+		close(fds[1]);
+		tui_error(t, "cannot start %s: %s", argv[0], strerror(errno));
+		return -1;
+	}
+	if (pid == 0) {
+		/* The child: its own process group (a Ctrl-C in the
+		 * workbench is not for it), default signals, no terminal. */
+		struct sigaction sa;
+		int null = open("/dev/null", O_RDWR);
+
+		memset(&sa, 0, sizeof sa);
+		sa.sa_handler = SIG_DFL;
+		sigemptyset(&sa.sa_mask);
+		sigaction(SIGTERM, &sa, NULL);
+		sigaction(SIGHUP, &sa, NULL);
+		sigaction(SIGINT, &sa, NULL);
+		sigaction(SIGCHLD, &sa, NULL);
+		sigaction(SIGWINCH, &sa, NULL);
+		setpgid(0, 0);
+		dup2(null, STDIN_FILENO);
+		dup2(null, STDOUT_FILENO);
+		dup2(fds[1], STDERR_FILENO);
+		close(null);
+		close(fds[0]);
+		close(fds[1]);
+		_exit(t->run_cmd(argc, argv));
+	}
+	close(fds[1]);
+	fcntl(fds[0], F_SETFL, O_NONBLOCK);
+	jobs[slot].pid = pid;
+	jobs[slot].fd = fds[0];
+	snprintf(jobs[slot].name, sizeof jobs[slot].name, "%s", argv[0]);
+	return pid;
+}
+
+/* The last line of what a finished job wrote to its stderr. */
+static void
+job_last_line(int fd, char *out, size_t n)
+{
+	char buf[4096];
+	const char *last;
+	ssize_t got;
+	size_t len = 0;
+
+	out[0] = '\0';
+	while ((got = read(fd, buf + len, sizeof buf - 1 - len)) > 0) {
+		len += (size_t)got;
+		if (len == sizeof buf - 1) {
+			/* Keep the last half. */
+			memmove(buf, buf + len / 2, len - len / 2);
+			len -= len / 2;
+		}
+	}
+	buf[len] = '\0';
+	while (len > 0 && buf[len - 1] == '\n')
+		buf[--len] = '\0';
+	last = strrchr(buf, '\n') != NULL ? strrchr(buf, '\n') + 1 : buf;
+	len = strlen(last);
+	if (len >= n)
+		len = n - 1;
+	memcpy(out, last, len);
+	out[len] = '\0';
+}
+
 static void
 reap_children(struct tui *t)
 {
@@ -373,10 +468,35 @@ reap_children(struct tui *t)
 	pid_t pid;
 
 	while ((pid = waitpid(-1, &status, WNOHANG)) > 0)
-		if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0))
-			tui_error(t, "background job %ld ended with status %d",
-			    (long)pid, WIFEXITED(status) ?
-			    WEXITSTATUS(status) : 128 + WTERMSIG(status));
+		for (int k = 0; k < MAX_JOBS; k++) {
+			char line[200];
+
+			if (jobs[k].pid != pid)
+				continue;
+			job_last_line(jobs[k].fd, line, sizeof line);
+			close(jobs[k].fd);
+			jobs[k].pid = 0;
+			if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
+				tui_status(t, "%s finished", jobs[k].name);
+			else if (line[0] != '\0')
+				tui_error(t, "%s", line);
+			else
+				tui_error(t, "%s ended with status %d",
+				    jobs[k].name, WIFEXITED(status) ?
+				    WEXITSTATUS(status) :
+				    128 + WTERMSIG(status));
+		}
+}
+
+/* Forget the jobs (they go on running) and close their pipes. */
+static void
+drop_jobs(void)
+{
+	for (int k = 0; k < MAX_JOBS; k++)
+		if (jobs[k].pid != 0) {
+			close(jobs[k].fd);
+			jobs[k].pid = 0;
+		}
 }
 
 static void
@@ -418,7 +538,7 @@ loop(struct tui *t)
 }
 
 int
-tui_run(const char *db_path, struct averr *err)
+tui_run(const char *db_path, tui_cmd_fn run_cmd, struct averr *err)
 {
 	struct tui t;
 	struct sigaction sa;
@@ -430,6 +550,7 @@ tui_run(const char *db_path, struct averr *err)
 	memset(&t, 0, sizeof t);
 	t.db_path = db_path;
 	t.wake_ms = TUI_POLL_MS;
+	t.run_cmd = run_cmd;
 	if (store_open(&t.st, db_path, STORE_OPEN_EXISTING, err) != 0)
 		return -1;
 	if (store_counts(t.st, &t.counts, err) != 0) {
@@ -472,6 +593,7 @@ tui_run(const char *db_path, struct averr *err)
 			screens[k]->leave(&t);
 	endwin();
 	delscreen(scr);
+	drop_jobs();
 	store_close(t.st);
 	return 0;
 }

@@ -4,9 +4,11 @@
 #define AVANIM_TUI_WORKBENCH_H
 
 #include <stdarg.h>
+#include <sys/types.h>
 
 #include "keys.h"
 #include "store.h"
+#include "tui.h"
 
 /* The screens, in tab order (keys 1-5). */
 enum {
@@ -89,6 +91,7 @@ struct tui {
 	size_t edit_size;
 	const char *edit_prompt;
 	struct tui_selection sel;
+	tui_cmd_fn run_cmd;		/* runs a subcommand in a child */
 };
 
 /* The screens, indexed by SCREEN_*; defined in their files. */
@@ -109,6 +112,15 @@ void tui_error(struct tui *t, const char *fmt, ...)
 /* Start typing into buf (size n) in the status line after prompt: the
  * typed text is kept in buf as it changes; Enter ends, Esc empties it. */
 void tui_edit_begin(struct tui *t, const char *prompt, char *buf, size_t n);
+
+/*
+ * Run the subcommand argv (NULL-terminated, argv[0] the command) in a
+ * child process: fork, no shell, the same code as on the command line.
+ * Its output is dropped; when it fails, its last error line appears in
+ * the status line. It goes on if the workbench quits. Returns its pid,
+ * or -1 with the reason in the status line.
+ */
+pid_t tui_spawn(struct tui *t, char **argv);
 
 /* Switch to screen k (SCREEN_*). */
 void tui_switch(struct tui *t, int k);
