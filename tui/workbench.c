@@ -180,35 +180,67 @@ draw_status(struct tui *t)
 }
 
 static int help_shown;
+static int help_top;		/* the first help line shown */
 
 static void
 draw_help(struct tui *t)
 {
 	const struct tui_key *tables[2] = { screens[t->cur]->keys, global_keys };
 	const char *titles[2] = { screens[t->cur]->name, "Everywhere" };
-	int n = 0, w = COLS - 8, top = 3, y;
+	int n = 0, w = COLS - 8, top = 3, h = LINES - 5, line = 0, y;
 	char names[128];
 
-	for (int k = 0; k < 2; k++)
+	for (int k = 0; k < 2; k++) {
+		n++;
 		for (const struct tui_key *r = tables[k]; r->help; r++)
 			n++;
-	n += 4;
-	if (n > LINES - 4)
-		n = LINES - 4;
-	for (int r = 0; r < n; r++)
+	}
+	if (help_top > n - (h - 1))
+		help_top = n - (h - 1);
+	if (help_top < 0)
+		help_top = 0;
+	for (int r = 0; r < h; r++)
 		draw_fill(top + r, 4, w, COLOR_STATUS);
-	y = top;
-	draw_text(y++, 6, w - 4, COLOR_STATUS, "Keys of the %s screen "
-	    "(any key closes)", screens[t->cur]->name);
+	draw_text(top, 6, w - 4, COLOR_STATUS, "Keys of the %s screen "
+	    "(%sany other key closes)", screens[t->cur]->name, n > h - 1 ?
+	    "j, k scroll, " : "");
+	y = top + 1;
 	for (int k = 0; k < 2; k++) {
-		draw_text(y++, 6, w - 4, COLOR_STATUS, "%s:", titles[k]);
+		if (line >= help_top && y < top + h)
+			draw_text(y++, 6, w - 4, COLOR_STATUS, "%s:", titles[k]);
+		line++;
 		for (const struct tui_key *r = tables[k]; r->help; r++) {
-			if (y >= top + n)
-				break;
+			if (line++ < help_top || y >= top + h)
+				continue;
 			draw_text(y, 8, 18, COLOR_STATUS, "%s",
 			    tui_key_names(r, names, sizeof names));
 			draw_text(y++, 28, w - 26, COLOR_STATUS, "%s", r->help);
 		}
+	}
+}
+
+/* Keys while the help shows: scroll it, or close it. */
+static void
+help_key(int ch)
+{
+	switch (ch) {
+	case 'j':
+	case KEY_DOWN:
+		help_top++;
+		break;
+	case 'k':
+	case KEY_UP:
+		help_top--;
+		break;
+	case KEY_NPAGE:
+		help_top += LINES / 2;
+		break;
+	case KEY_PPAGE:
+		help_top -= LINES / 2;
+		break;
+	default:
+		help_shown = 0;
+		break;
 	}
 }
 
@@ -325,7 +357,7 @@ handle_key(struct tui *t, int ch)
 		return;
 	}
 	if (help_shown) {
-		help_shown = 0;
+		help_key(ch);
 		return;
 	}
 	if (edit_key(t, ch))
@@ -342,6 +374,7 @@ handle_key(struct tui *t, int ch)
 	switch (tui_key_lookup(global_keys, ch)) {
 	case ACT_HELP:
 		help_shown = 1;
+		help_top = 0;
 		break;
 	case ACT_QUIT:
 		t->quit = 1;

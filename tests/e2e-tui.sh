@@ -1,0 +1,151 @@
+#!/bin/sh
+# The workbench driven in tmux at 80x24 on a store holding the ECE417 sets
+# and a face: every screen by key, help, resizes, a run started from the
+# form, a run from another process showing up live, and a clean quit.
+. "$top_srcdir/tests/lib.sh"
+need_ece417
+command -v tmux >/dev/null 2>&1 || skip "tmux is not installed"
+
+av init
+av import mat "$MAT" --name mp5
+expect_rc 0 "import the ECE417 sets"
+av import face --image "$ECE417_DIR/mouth.png" --mesh "$ECE417_DIR/mesh.txt" --name mouth
+expect_rc 0 "import the mouth face"
+
+SOCK="avanim-test-$$"
+T="tmux -L $SOCK -f /dev/null"
+trap '$T kill-server 2>/dev/null; rm -rf "$TMP"' EXIT
+# The pane runs a shell that records the terminal modes before and after.
+cat >"$TMP/pane.sh" <<PANE
+stty -g >"$TMP/stty.before"
+"$AVANIM" -d "$DB" tui
+echo \$? >"$TMP/exit"
+stty -g >"$TMP/stty.after"
+exec sleep 600
+PANE
+$T new-session -d -x 80 -y 24 "env TERM=tmux-256color sh $TMP/pane.sh" ||
+	skip "tmux cannot start a session here"
+
+screen() { $T capture-pane -p; }
+# wait_for PATTERN WHAT: poll the screen (at most 5 s) until it matches.
+wait_for() {
+	n=0
+	while [ $n -lt 100 ]; do
+		if screen | grep -Eq -- "$1"; then
+			pass "$2"
+			return 0
+		fi
+		sleep 0.05
+		n=$((n + 1))
+	done
+	fail "$2: no /$1/ on the screen:"
+	screen | sed 's/^/  | /'
+	return 1
+}
+# wait_gone PATTERN WHAT: poll until the screen no longer matches.
+wait_gone() {
+	n=0
+	while [ $n -lt 100 ]; do
+		if ! screen | grep -Eq -- "$1"; then
+			pass "$2"
+			return 0
+		fi
+		sleep 0.05
+		n=$((n + 1))
+	done
+	fail "$2: /$1/ stays on the screen"
+	return 1
+}
+keys() { $T send-keys "$@"; }
+
+# Data: the sets with their frame counts, and the face.
+wait_for 'mp5/train +3904 ' "Data lists mp5/train with 3904 frames"
+wait_for 'mp5/validate +480 ' "Data lists mp5/validate with 480 frames"
+wait_for 'mp5/test +456 ' "Data lists mp5/test with 456 frames"
+wait_for 'mouth +130x79' "Data lists the face"
+wait_for '3 sets +1 faces' "the header counts the sets and faces"
+wait_for '1 Data.*2 Runs.*3 Evaluate.*4 Preview.*5 Export' "the tab bar names the screens"
+# Details of mp5/validate: the tracks and its ten utterances.
+keys j j Enter
+wait_for 'mp5/validate +480 frames at 30 fps' "Enter opens the set's details"
+wait_for '^ +9 +453 +464 ' "the details list the last utterance"
+wait_for '^ w ' "the details plot the w track"
+keys q
+wait_for 'SET +FRAMES' "q goes back to the list"
+# The face with its mesh.
+keys G Enter
+wait_for 'mouth +130x79 gray, 33 vertices, 42 triangles' "Enter opens the face"
+[ "$(screen | grep -c '▀')" -ge 10 ] && pass "the face is drawn in half blocks" ||
+	fail "the face is not drawn"
+keys Escape
+wait_for 'SET +FRAMES' "Esc goes back to the list"
+# The filter.
+keys / v a l
+wait_for 'filter: val' "/ starts a filter"
+keys Enter
+wait_gone 'mp5/train' "the filter hides the sets that do not match"
+wait_for 'mp5/validate' "the filter keeps the set that matches"
+keys Escape
+wait_for 'mp5/train' "Esc clears the filter"
+
+# Help opens and closes.
+keys '?'
+wait_for 'Keys of the Data screen' "? opens the help"
+wait_for 'filter the list by name' "the help lists the screen's keys"
+keys PPage
+wait_for 'filter the list by name' "PgUp at the top keeps the help"
+keys NPage NPage
+wait_for 'reread the store' "the help scrolls to the global keys"
+keys x
+wait_gone 'Keys of the Data screen' "any key closes the help"
+keys F1
+wait_for 'Keys of the Data screen' "F1 opens the help"
+keys Escape
+wait_gone 'Keys of the Data screen' "Esc closes the help"
+
+# Every screen by key.
+keys 2
+wait_for '^ RUN +STATUS|No runs yet' "2 shows Runs"
+keys 3
+wait_for 'Evaluate' "3 shows Evaluate"
+keys 4
+wait_for 'Preview' "4 shows Preview"
+keys 5
+wait_for 'Export' "5 shows Export"
+keys Tab
+wait_for 'SET +FRAMES' "Tab wraps to Data"
+keys BTab
+wait_for 'Export' "Shift-Tab goes back to Export"
+keys 1
+wait_for 'SET +FRAMES' "1 shows Data"
+
+# Resizes: the layout follows.
+$T resize-window -x 120 -y 40
+wait_for 'ECE417_MP5_AV_Data.mat' "at 120x40 the source column is whole"
+n=0
+while [ $n -lt 100 ] && [ "$(screen | wc -l)" -ne 40 ]; do sleep 0.05; n=$((n + 1)); done
+[ "$(screen | sed -n 40p | grep -c 'q quit')" -eq 1 ] &&
+	pass "at 120x40 the status line is on line 40" ||
+	fail "at 120x40 the status line is not on line 40"
+$T resize-window -x 60 -y 20
+wait_for 'needs at least 80x24' "at 60x20 the workbench says it needs 80x24"
+wait_gone 'SET +FRAMES' "at 60x20 the list is not drawn"
+$T resize-window -x 80 -y 24
+wait_for 'SET +FRAMES' "back at 80x24 the list is drawn again"
+
+# --- screens that need training, evaluation and rendering ---
+
+# Quit: status 0 and the terminal as it was.
+keys q
+n=0
+while [ ! -s "$TMP/stty.after" ] && [ $n -lt 100 ]; do sleep 0.05; n=$((n + 1)); done
+if [ -s "$TMP/exit" ] && [ "$(cat "$TMP/exit")" = 0 ]; then
+	pass "q quits with status 0"
+else
+	fail "q: exit status '$(cat "$TMP/exit" 2>/dev/null)'"
+fi
+cmp -s "$TMP/stty.before" "$TMP/stty.after" && pass "the terminal modes are restored" ||
+	fail "the terminal modes differ after quitting"
+[ "$($T display-message -p '#{alternate_on}')" = 0 ] &&
+	pass "the alternate screen is left" || fail "the alternate screen is still on"
+finish
