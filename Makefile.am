@@ -30,6 +30,7 @@ libavcore_a_SOURCES = \
 	src/progress.c src/progress.h
 # --- training core ---
 # --- evaluation core ---
+libavcore_a_SOURCES += src/utterance.c src/utterance.h
 # --- rendering core ---
 # --- audio and demo core ---
 
@@ -57,6 +58,7 @@ avanim_SOURCES = \
 	src/cmd-delete.c src/cmd-help.c
 # --- training commands ---
 # --- evaluation commands ---
+avanim_SOURCES += src/cmd-segment.c src/cmd-split.c
 # --- rendering commands ---
 # --- audio and demo commands ---
 # --- workbench command ---

@@ -13,6 +13,7 @@
 #include "store-face.h"
 #include "store-set.h"
 #include "table.h"
+#include "utterance.h"
 
 static int cmd_show_exec(struct cmd_ctx *, int, char **);
 
@@ -121,10 +122,15 @@ show_set_text(const struct featureset *fs)
 		return;
 	putchar('\n');
 	table_init(&t, 5, head);
-	for (int k = 0; k < fs->nsegs; k++)
+	for (int k = 0; k < fs->nsegs; k++) {
+		char label[SEGMENT_LABEL_MAX];
+
+		/* Unlabelled: "#i", the index within its repetition. */
+		utterance_label(fs->segs, k, label);
 		table_addf(&t, "%d\t%d\t%d\t%d\t%s", k, fs->segs[k].first,
 		    fs->segs[k].last, fs->segs[k].last - fs->segs[k].first + 1,
-		    fs->segs[k].label[0] ? fs->segs[k].label : "-");
+		    label);
+	}
 	table_print(&t, stdout);
 }
 

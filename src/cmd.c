@@ -16,6 +16,8 @@ extern const struct cmd_entry cmd_list_entry;
 extern const struct cmd_entry cmd_show_entry;
 extern const struct cmd_entry cmd_delete_entry;
 extern const struct cmd_entry cmd_help_entry;
+extern const struct cmd_entry cmd_segment_entry;
+extern const struct cmd_entry cmd_split_entry;
 
 const struct cmd_entry *const cmd_table[] = {
 	&cmd_init_entry,
@@ -24,6 +26,8 @@ const struct cmd_entry *const cmd_table[] = {
 	&cmd_show_entry,
 	&cmd_delete_entry,
 	&cmd_help_entry,
+	&cmd_segment_entry,
+	&cmd_split_entry,
 	NULL
 };
 

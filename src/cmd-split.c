@@ -1,0 +1,249 @@
+/* cmd-split.c: avanim split SET: new sets from ranges of utterances. */
+#include "config.h"
+
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cmd.h"
+#include "cmd-import.h"
+#include "featureset.h"
+#include "matrix.h"
+#include "segment.h"
+#include "store.h"
+#include "store-set.h"
+#include "utterance.h"
+
+static int cmd_split_exec(struct cmd_ctx *, int, char **);
+
+const struct cmd_entry cmd_split_entry = {
+	.name = "split",
+	.usage = "SET [--train A-B] [--valid C-D] [--test E-F] "
+	    "[--name PREFIX]",
+	.summary = "Make new sets from ranges of a set's utterances.",
+	.options =
+	    "  --train A-B       utterances A to B (0-based, inclusive) become "
+	    "PREFIX/train\n"
+	    "  --valid C-D       utterances C to D become PREFIX/valid\n"
+	    "  --test E-F        utterances E to F become PREFIX/test\n"
+	    "  --name PREFIX     the prefix of the new sets' names (default: "
+	    "SET)\n",
+	.exec = cmd_split_exec,
+};
+
+enum { PART_TRAIN, PART_VALID, PART_TEST, NPARTS };
+enum { OPT_PART = 256 };
+
+static const char *const part_name[NPARTS] = { "train", "valid", "test" };
+
+struct split_job {
+	const char *set;
+	const char *prefix;
+	int given[NPARTS];
+	long lo[NPARTS], hi[NPARTS];	/* utterance indices, inclusive */
+	/* What was made, for the report. */
+	struct featureset out[NPARTS];
+};
+
+/* Parse "A-B" or "A" (0-based utterance indices). */
+static int
+parse_range(const char *opt, const char *arg, long *lo, long *hi)
+{
+	char *end;
+	char why[160];
+
+	*lo = strtol(arg, &end, 10);
+	if (end != arg && *end == '\0') {
+		*hi = *lo;
+	} else if (end != arg && *end == '-') {
+		const char *b = end + 1;
+
+		*hi = strtol(b, &end, 10);
+		if (end == b || *end != '\0')
+			goto bad;
+	} else {
+		goto bad;
+	}
+	if (*lo < 0 || *hi < *lo || arg[0] == '-' || arg[0] == '+')
+		goto bad;
+	return 0;
+bad:
+	snprintf(why, sizeof why, "--%s: '%s' is not a range A-B of "
+	    "utterances (0-based, A <= B)", opt, arg);
+	cmd_usage(&cmd_split_entry, why);
+	return -1;
+}
+
+/* Refuse ranges outside the set and ranges that overlap. */
+static int
+check_ranges(const struct split_job *job, int nsegs, struct averr *err)
+{
+	for (int p = 0; p < NPARTS; p++) {
+		if (!job->given[p])
+			continue;
+		if (job->hi[p] >= nsegs)
+			return averr_set(err, "--%s %ld-%ld: %s has %s%d "
+			    "utterance%s (0-%d)", part_name[p], job->lo[p],
+			    job->hi[p], job->set, nsegs == 0 ? "no " : "",
+			    nsegs, nsegs == 1 ? "" : "s", nsegs - 1);
+		for (int q = p + 1; q < NPARTS; q++) {
+			long a, b;
+
+			if (!job->given[q])
+				continue;
+			a = job->lo[p] > job->lo[q] ? job->lo[p] : job->lo[q];
+			b = job->hi[p] < job->hi[q] ? job->hi[p] : job->hi[q];
+			if (a <= b)
+				return averr_set(err, "--%s %ld-%ld and --%s "
+				    "%ld-%ld overlap (utterances %ld-%ld)",
+				    part_name[p], job->lo[p], job->hi[p],
+				    part_name[q], job->lo[q], job->hi[q], a, b);
+		}
+	}
+	return 0;
+}
+
+/* Copy rows [begin, end) of src into dst (empty stays empty). */
+static int
+copy_rows(struct matrix *dst, const struct matrix *src, size_t begin,
+    size_t end, struct averr *err)
+{
+	if (src->rows == 0)
+		return matrix_init(dst, 0, 0, err);
+	if (matrix_init(dst, end - begin, src->cols, err) != 0)
+		return -1;
+	memcpy(dst->data, src->data + begin * src->cols,
+	    (end - begin) * src->cols * sizeof *dst->data);
+	return 0;
+}
+
+/* Make part p of the split from the parent set. */
+static int
+make_part(struct split_job *job, int p, const struct featureset *parent,
+    struct averr *err)
+{
+	struct featureset *fs = &job->out[p];
+	size_t begin, end, dummy;
+	int lo = (int)job->lo[p], hi = (int)job->hi[p];
+	char prov[256];
+	size_t n;
+
+	utterance_span(parent->segs, parent->nsegs, lo, parent->audio.rows,
+	    &begin, &dummy);
+	utterance_span(parent->segs, parent->nsegs, hi, parent->audio.rows,
+	    &dummy, &end);
+	featureset_init(fs);
+	n = strlen(job->prefix) + strlen(part_name[p]) + 2;
+	if ((fs->name = malloc(n)) == NULL)
+		return averr_set(err, "out of memory");
+	snprintf(fs->name, n, "%s/%s", job->prefix, part_name[p]);
+	if (copy_rows(&fs->audio, &parent->audio, begin, end, err) != 0 ||
+	    copy_rows(&fs->visual, &parent->visual, begin, end, err) != 0)
+		return -1;
+	fs->fps = parent->fps;
+	fs->has_silence = parent->has_silence;
+	fs->silence[0] = parent->silence[0];
+	fs->silence[1] = parent->silence[1];
+	fs->nsegs = hi - lo + 1;
+	fs->segs = calloc((size_t)fs->nsegs, sizeof *fs->segs);
+	if (fs->segs == NULL)
+		return averr_set(err, "out of memory");
+	for (int k = 0; k < fs->nsegs; k++) {
+		fs->segs[k] = parent->segs[lo + k];
+		fs->segs[k].first -= (int)begin;
+		fs->segs[k].last -= (int)begin;
+	}
+	snprintf(prov, sizeof prov, "split of %s: utterances %d-%d, frames "
+	    "%zu-%zu", parent->name, lo, hi, begin, end - 1);
+	fs->provenance = strdup(prov);
+	fs->parent = strdup(parent->name);
+	fs->source = parent->source != NULL ? strdup(parent->source) : NULL;
+	memcpy(fs->sha256, parent->sha256, sizeof fs->sha256);
+	if (fs->provenance == NULL || fs->parent == NULL ||
+	    (parent->source != NULL && fs->source == NULL))
+		return averr_set(err, "out of memory");
+	return 0;
+}
+
+static int
+put_split(struct store *st, void *arg, struct averr *err)
+{
+	struct split_job *job = arg;
+	struct featureset parent;
+	int rc = -1;
+
+	if (store_set_get(st, job->set, &parent, err) != 0)
+		return -1;
+	if (check_ranges(job, parent.nsegs, err) != 0)
+		goto out;
+	for (int p = 0; p < NPARTS; p++) {
+		if (!job->given[p])
+			continue;
+		if (make_part(job, p, &parent, err) != 0 ||
+		    store_set_put(st, &job->out[p], 0, err) != 0)
+			goto out;
+	}
+	rc = 0;
+out:
+	featureset_free(&parent);
+	return rc;
+}
+
+static int
+cmd_split_exec(struct cmd_ctx *ctx, int argc, char **argv)
+{
+	static const struct option longopts[] = {
+		{ "train", required_argument, NULL, OPT_PART + PART_TRAIN },
+		{ "valid", required_argument, NULL, OPT_PART + PART_VALID },
+		{ "test", required_argument, NULL, OPT_PART + PART_TEST },
+		{ "name", required_argument, NULL, 'n' },
+		{ NULL, 0, NULL, 0 }
+	};
+	struct split_job job;
+	struct averr err;
+	int c, rc = CMD_OK, any = 0;
+
+	memset(&job, 0, sizeof job);
+	optind = 1;
+	while ((c = cmd_getopt(&cmd_split_entry, argc, argv, "",
+	    longopts)) != -1) {
+		if (c == 'n') {
+			job.prefix = optarg;
+		} else if (c >= OPT_PART && c < OPT_PART + NPARTS) {
+			c -= OPT_PART;
+			if (parse_range(part_name[c], optarg, &job.lo[c],
+			    &job.hi[c]) != 0)
+				return CMD_USAGE;
+			job.given[c] = 1;
+			any = 1;
+		} else {
+			return CMD_USAGE;
+		}
+	}
+	if (argc - optind != 1)
+		return cmd_usage(&cmd_split_entry, "split takes one SET");
+	if (!any)
+		return cmd_usage(&cmd_split_entry, "give at least one of "
+		    "--train, --valid and --test");
+	job.set = argv[optind];
+	if (job.prefix == NULL)
+		job.prefix = job.set;
+	if (job.prefix[0] == '\0' || strlen(job.prefix) > 200 ||
+	    strpbrk(job.prefix, " \t\n:") != NULL)
+		return cmd_usage(&cmd_split_entry, "--name must be 1 to 200 "
+		    "characters without spaces or ':'");
+	if (import_in_one_transaction(ctx, put_split, &job, &err) != 0) {
+		rc = cmd_error(&cmd_split_entry, &err);
+	} else {
+		for (int p = 0; p < NPARTS; p++)
+			if (job.given[p])
+				printf("%-24s %6zu frames  %d utterances "
+				    "(%ld-%ld of %s)\n", job.out[p].name,
+				    job.out[p].audio.rows, job.out[p].nsegs,
+				    job.lo[p], job.hi[p], job.set);
+	}
+	for (int p = 0; p < NPARTS; p++)
+		featureset_free(&job.out[p]);
+	return rc;
+}

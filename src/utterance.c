@@ -1,0 +1,161 @@
+/* utterance.c: utterances as units of a set: frame spans and labels. */
+#include "config.h"
+
+#include "utterance.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+int
+utterance_speech_mask(const struct featureset *fs, unsigned char **mask,
+    struct averr *err)
+{
+	*mask = malloc(fs->audio.rows > 0 ? fs->audio.rows : 1);
+	if (*mask == NULL)
+		return averr_set(err, "out of memory");
+	for (size_t t = 0; t < fs->audio.rows; t++)
+		(*mask)[t] = (unsigned char)featureset_is_speech(fs, t);
+	return 0;
+}
+
+int
+utterance_find(const struct featureset *fs, int gap, int min,
+    struct segment **out, int *nout, struct averr *err)
+{
+	unsigned char *mask;
+	int rc;
+
+	*out = NULL;
+	*nout = 0;
+	if (utterance_speech_mask(fs, &mask, err) != 0)
+		return -1;
+	rc = segment_find(mask, fs->audio.rows, gap, min, out, nout, err);
+	free(mask);
+	return rc;
+}
+
+void
+utterance_span(const struct segment *segs, int nsegs, int k, size_t nframes,
+    size_t *begin, size_t *end)
+{
+	*begin = (size_t)segs[k].first;
+	*end = k + 1 < nsegs ? (size_t)segs[k + 1].first : nframes;
+	if (*end > nframes)
+		*end = nframes;
+	if (*begin > *end)
+		*begin = *end;
+}
+
+void
+utterance_label(const struct segment *segs, int k, char out[SEGMENT_LABEL_MAX])
+{
+	if (segs[k].label[0] != '\0')
+		snprintf(out, SEGMENT_LABEL_MAX, "%s", segs[k].label);
+	else
+		snprintf(out, SEGMENT_LABEL_MAX, "#%d",
+		    k % UTTERANCE_REPETITION);
+}
+
+/* Copy one label of len bytes into out, refusing what cannot be one.
+ * Returns 0, or -1 with the reason in why. */
+static int
+take_label(const char *s, size_t len, char out[SEGMENT_LABEL_MAX],
+    const char **why)
+{
+	if (len == 0) {
+		*why = "empty label";
+		return -1;
+	}
+	if (len >= SEGMENT_LABEL_MAX) {
+		*why = "label longer than 31 bytes";
+		return -1;
+	}
+	for (size_t i = 0; i < len; i++)
+		if ((unsigned char)s[i] < 0x20 || s[i] == 0x7f) {
+			*why = "control character in a label";
+			return -1;
+		}
+	memcpy(out, s, len);
+	out[len] = '\0';
+	return 0;
+}
+
+int
+utterance_label_cycle(struct segment *segs, int nsegs, const char *spec,
+    struct averr *err)
+{
+	char labels[UTTERANCE_CYCLE_MAX][SEGMENT_LABEL_MAX];
+	const char *why, *p = spec;
+	int n = 0, comma = strchr(spec, ',') != NULL;
+
+	if (spec[0] == '\0')
+		return averr_set(err, "--labels: empty label string");
+	for (;;) {
+		size_t len = 1;
+
+		if (comma)
+			len = strcspn(p, ",");
+		else	/* one UTF-8 character */
+			while (((unsigned char)p[len] & 0xc0) == 0x80)
+				len++;
+		if (n == UTTERANCE_CYCLE_MAX)
+			return averr_set(err, "--labels: more than %d labels",
+			    UTTERANCE_CYCLE_MAX);
+		if (take_label(p, len, labels[n], &why) != 0)
+			return averr_set(err, "--labels: label %d: %s", n + 1,
+			    why);
+		n++;
+		p += len;
+		if (*p == '\0')
+			break;
+		if (comma)
+			p++;
+	}
+	for (int k = 0; k < nsegs; k++)
+		memcpy(segs[k].label, labels[k % n], SEGMENT_LABEL_MAX);
+	return 0;
+}
+
+int
+utterance_label_text(struct segment *segs, int nsegs, const char *text,
+    size_t size, const char *name, struct averr *err)
+{
+	const char *p = text, *endp = text + size, *why;
+	int n = 0, line = 0, blank_from = 0;
+
+	/* Count the lines up to the last one that is not blank. */
+	while (p < endp) {
+		const char *nl = memchr(p, '\n', (size_t)(endp - p));
+		const char *e = nl != NULL ? nl : endp;
+		const char *s = p;
+		char label[SEGMENT_LABEL_MAX];
+
+		line++;
+		while (s < e && (*s == ' ' || *s == '\t'))
+			s++;
+		while (e > s && (e[-1] == ' ' || e[-1] == '\t' ||
+		    e[-1] == '\r'))
+			e--;
+		if (s == e) {
+			if (blank_from == 0)
+				blank_from = line;
+		} else {
+			if (blank_from != 0)
+				return averr_set(err, "%s: line %d: empty "
+				    "label", name, blank_from);
+			if (take_label(s, (size_t)(e - s), label, &why) != 0)
+				return averr_set(err, "%s: line %d: %s", name,
+				    line, why);
+			if (n < nsegs)
+				memcpy(segs[n].label, label, sizeof label);
+			n++;
+		}
+		p = nl != NULL ? nl + 1 : endp;
+	}
+	if (n != nsegs)
+		return averr_set(err, "%s: %d label%s, but the set has %d "
+		    "utterance%s", name, n, n == 1 ? "" : "s", nsegs,
+		    nsegs == 1 ? "" : "s");
+	return 0;
+}
