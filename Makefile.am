@@ -30,7 +30,8 @@ libavcore_a_SOURCES = \
 	src/progress.c src/progress.h
 # --- training core ---
 # --- evaluation core ---
-libavcore_a_SOURCES += src/utterance.c src/utterance.h
+libavcore_a_SOURCES += src/utterance.c src/utterance.h \
+	src/metrics.c src/metrics.h
 # --- rendering core ---
 # --- audio and demo core ---
 
@@ -109,6 +110,9 @@ tests_test_matfile_CFLAGS = $(UNIT_CFLAGS)
 tests_test_matfile_LDADD = $(UNIT_LDADD)
 # --- training unit tests ---
 # --- evaluation unit tests ---
+check_PROGRAMS += tests/test-metrics
+tests_test_metrics_CFLAGS = $(UNIT_CFLAGS)
+tests_test_metrics_LDADD = $(UNIT_LDADD)
 # --- rendering unit tests ---
 # --- audio and demo unit tests ---
 # --- workbench unit tests ---

@@ -83,10 +83,11 @@ put_segments(struct store *st, void *arg, struct averr *err)
 		job->labelled = 1;
 	} else if (same_bounds(segs, nsegs, fs.segs, fs.nsegs)) {
 		/* The same utterances: they keep their labels. */
-		for (int k = 0; k < nsegs; k++)
+		for (int k = 0; k < nsegs; k++) {
 			memcpy(segs[k].label, fs.segs[k].label,
 			    SEGMENT_LABEL_MAX);
-		job->kept = 1;
+			job->kept |= segs[k].label[0] != '\0';
+		}
 	}
 	if (store_set_put_segments(st, fs.id, segs, nsegs, err) != 0)
 		goto out;
