@@ -31,7 +31,8 @@ libavcore_a_SOURCES = \
 # --- training core ---
 # --- evaluation core ---
 libavcore_a_SOURCES += src/utterance.c src/utterance.h \
-	src/metrics.c src/metrics.h
+	src/metrics.c src/metrics.h src/evalreport.c src/evalreport.h \
+	src/jsonread.c src/jsonread.h
 # --- rendering core ---
 # --- audio and demo core ---
 
@@ -42,6 +43,7 @@ libavstore_a_SOURCES = \
 	db/store-set.c db/store-face.c
 # --- training store ---
 # --- evaluation store ---
+libavstore_a_SOURCES += db/store-eval.c db/store-eval.h
 # --- rendering store ---
 
 libavtui_a_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS)

@@ -1,0 +1,276 @@
+/* jsonread.c: a small JSON reader, for the JSON texts avanim stores. */
+#include "config.h"
+
+#include "jsonread.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct reader {
+	const char *s;
+	const char *p;
+	const char *name;
+	struct averr *err;
+};
+
+static int
+fail(struct reader *r, const char *what)
+{
+	return averr_set(r->err, "%s: offset %zu: %s", r->name,
+	    (size_t)(r->p - r->s), what);
+}
+
+static void
+skip_space(struct reader *r)
+{
+	while (*r->p == ' ' || *r->p == '\t' || *r->p == '\n' ||
+	    *r->p == '\r')
+		r->p++;
+}
+
+/* Append code point c as UTF-8. */
+static char *
+put_utf8(char *o, unsigned long c)
+{
+	if (c < 0x80) {
+		*o++ = (char)c;
+	} else if (c < 0x800) {
+		*o++ = (char)(0xc0 | (c >> 6));
+		*o++ = (char)(0x80 | (c & 0x3f));
+	} else if (c < 0x10000) {
+		*o++ = (char)(0xe0 | (c >> 12));
+		*o++ = (char)(0x80 | ((c >> 6) & 0x3f));
+		*o++ = (char)(0x80 | (c & 0x3f));
+	} else {
+		*o++ = (char)(0xf0 | (c >> 18));
+		*o++ = (char)(0x80 | ((c >> 12) & 0x3f));
+		*o++ = (char)(0x80 | ((c >> 6) & 0x3f));
+		*o++ = (char)(0x80 | (c & 0x3f));
+	}
+	return o;
+}
+
+static int
+hex4(const char *p, unsigned long *out)
+{
+	*out = 0;
+	for (int i = 0; i < 4; i++) {
+		int c = p[i], v;
+
+		if (c >= '0' && c <= '9')
+			v = c - '0';
+		else if (c >= 'a' && c <= 'f')
+			v = c - 'a' + 10;
+		else if (c >= 'A' && c <= 'F')
+			v = c - 'A' + 10;
+		else
+			return -1;
+		*out = *out * 16 + (unsigned long)v;
+	}
+	return 0;
+}
+
+/* A string at r->p (at its opening quote); *out is malloc'd. */
+static int
+read_string(struct reader *r, char **out)
+{
+	const char *q = ++r->p;
+	char *o;
+
+	/* The decoded text is never longer than the encoded one. */
+	while (*q != '"' && *q != '\0')
+		q += (*q == '\\' && q[1] != '\0') ? 2 : 1;
+	if (*q != '"')
+		return fail(r, "unterminated string");
+	if ((*out = o = malloc((size_t)(q - r->p) + 1)) == NULL)
+		return fail(r, "out of memory");
+	while (r->p < q) {
+		unsigned long c;
+
+		if ((unsigned char)*r->p < 0x20) {
+			free(*out);
+			return fail(r, "control character in a string");
+		}
+		if (*r->p != '\\') {
+			*o++ = *r->p++;
+			continue;
+		}
+		r->p++;
+		switch (*r->p++) {
+		case '"': *o++ = '"'; break;
+		case '\\': *o++ = '\\'; break;
+		case '/': *o++ = '/'; break;
+		case 'b': *o++ = '\b'; break;
+		case 'f': *o++ = '\f'; break;
+		case 'n': *o++ = '\n'; break;
+		case 'r': *o++ = '\r'; break;
+		case 't': *o++ = '\t'; break;
+		case 'u':
+			if (q - r->p < 4 || hex4(r->p, &c) != 0) {
+				free(*out);
+				return fail(r, "bad \\u escape");
+			}
+			r->p += 4;
+			o = put_utf8(o, c);
+			break;
+		default:
+			free(*out);
+			return fail(r, "bad escape");
+		}
+	}
+	*o = '\0';
+	r->p = q + 1;
+	return 0;
+}
+
+static int read_value(struct reader *r, struct jsonread *v, int depth);
+
+/* The elements of an array or the members of an object. */
+static int
+read_container(struct reader *r, struct jsonread *v, int depth)
+{
+	int is_object = *r->p == '{';
+	char close = is_object ? '}' : ']';
+	size_t cap = 0;
+
+	v->type = is_object ? JSON_OBJECT : JSON_ARRAY;
+	r->p++;
+	skip_space(r);
+	if (*r->p == close) {
+		r->p++;
+		return 0;
+	}
+	for (;;) {
+		struct jsonread *kid;
+		char *key = NULL;
+
+		skip_space(r);
+		if (is_object) {
+			if (*r->p != '"')
+				return fail(r, "expected a key");
+			if (read_string(r, &key) != 0)
+				return -1;
+			skip_space(r);
+			if (*r->p != ':') {
+				free(key);
+				return fail(r, "expected ':'");
+			}
+			r->p++;
+		}
+		if (v->nkids == cap) {
+			size_t ncap = cap == 0 ? 8 : cap * 2;
+			struct jsonread *g = realloc(v->kids,
+			    ncap * sizeof *g);
+
+			if (g == NULL) {
+				free(key);
+				return fail(r, "out of memory");
+			}
+			v->kids = g;
+			cap = ncap;
+		}
+		kid = &v->kids[v->nkids++];
+		memset(kid, 0, sizeof *kid);
+		kid->key = key;
+		if (read_value(r, kid, depth + 1) != 0)
+			return -1;
+		skip_space(r);
+		if (*r->p == ',') {
+			r->p++;
+			continue;
+		}
+		if (*r->p != close)
+			return fail(r, is_object ? "expected ',' or '}'" :
+			    "expected ',' or ']'");
+		r->p++;
+		return 0;
+	}
+}
+
+static int
+read_value(struct reader *r, struct jsonread *v, int depth)
+{
+	static const struct {
+		const char *word;
+		enum jsonread_type type;
+	} words[] = {
+		{ "null", JSON_NULL }, { "true", JSON_TRUE },
+		{ "false", JSON_FALSE }
+	};
+	char *end;
+
+	if (depth > JSONREAD_MAX_DEPTH)
+		return fail(r, "nested too deeply");
+	skip_space(r);
+	if (*r->p == '{' || *r->p == '[')
+		return read_container(r, v, depth);
+	if (*r->p == '"') {
+		v->type = JSON_STRING;
+		return read_string(r, &v->string);
+	}
+	for (size_t k = 0; k < sizeof words / sizeof words[0]; k++)
+		if (strncmp(r->p, words[k].word, strlen(words[k].word)) == 0) {
+			v->type = words[k].type;
+			r->p += strlen(words[k].word);
+			return 0;
+		}
+	if (*r->p == '-' || (*r->p >= '0' && *r->p <= '9')) {
+		v->type = JSON_NUMBER;
+		v->number = strtod(r->p, &end);
+		if (end == r->p)
+			return fail(r, "bad number");
+		r->p = end;
+		return 0;
+	}
+	return fail(r, "expected a value");
+}
+
+int
+jsonread_parse(const char *text, const char *name, struct jsonread *out,
+    struct averr *err)
+{
+	struct reader r = { text, text, name, err };
+
+	memset(out, 0, sizeof *out);
+	if (read_value(&r, out, 0) != 0) {
+		jsonread_free(out);
+		return -1;
+	}
+	skip_space(&r);
+	if (*r.p != '\0') {
+		jsonread_free(out);
+		return fail(&r, "text after the value");
+	}
+	return 0;
+}
+
+void
+jsonread_free(struct jsonread *v)
+{
+	for (size_t k = 0; k < v->nkids; k++)
+		jsonread_free(&v->kids[k]);
+	free(v->kids);
+	free(v->key);
+	free(v->string);
+	memset(v, 0, sizeof *v);
+}
+
+const struct jsonread *
+jsonread_get(const struct jsonread *v, const char *key)
+{
+	if (v == NULL || v->type != JSON_OBJECT)
+		return NULL;
+	for (size_t k = 0; k < v->nkids; k++)
+		if (strcmp(v->kids[k].key, key) == 0)
+			return &v->kids[k];
+	return NULL;
+}
+
+double
+jsonread_number(const struct jsonread *v, const char *key)
+{
+	const struct jsonread *m = jsonread_get(v, key);
+
+	return m != NULL && m->type == JSON_NUMBER ? m->number : NAN;
+}
