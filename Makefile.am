@@ -122,12 +122,14 @@ endif
 TESTS = $(SH_TESTS) $(check_PROGRAMS)
 # --- training e2e tests ---
 # --- evaluation e2e tests ---
+SH_TESTS += tests/e2e-segment.sh
 # --- rendering e2e tests ---
 # --- audio and demo e2e tests ---
 # --- workbench e2e tests ---
 
 EXTRA_DIST = README.md tests/lib.sh $(SH_TESTS) bench/run
 # --- extra dist ---
+EXTRA_DIST += tests/mat5.py
 
 # --- benchmarks ---
 # make bench runs every bench/bench-*.sh in turn and prints its figures.
