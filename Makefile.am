@@ -64,7 +64,8 @@ avanim_SOURCES = \
 	src/cmd-delete.c src/cmd-help.c
 # --- training commands ---
 # --- evaluation commands ---
-avanim_SOURCES += src/cmd-segment.c src/cmd-split.c
+avanim_SOURCES += src/cmd-segment.c src/cmd-split.c src/cmd-eval.c \
+	src/cmd-eval.h src/cmd-compare.c
 # --- rendering commands ---
 # --- audio and demo commands ---
 # --- workbench command ---

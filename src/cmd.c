@@ -18,6 +18,8 @@ extern const struct cmd_entry cmd_delete_entry;
 extern const struct cmd_entry cmd_help_entry;
 extern const struct cmd_entry cmd_segment_entry;
 extern const struct cmd_entry cmd_split_entry;
+extern const struct cmd_entry cmd_eval_entry;
+extern const struct cmd_entry cmd_compare_entry;
 
 const struct cmd_entry *const cmd_table[] = {
 	&cmd_init_entry,
@@ -28,6 +30,8 @@ const struct cmd_entry *const cmd_table[] = {
 	&cmd_help_entry,
 	&cmd_segment_entry,
 	&cmd_split_entry,
+	&cmd_eval_entry,
+	&cmd_compare_entry,
 	NULL
 };
 

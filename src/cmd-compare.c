@@ -1,0 +1,228 @@
+/* cmd-compare.c: avanim compare RUN... --on SET: runs side by side. */
+#include "config.h"
+
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cmd.h"
+#include "cmd-eval.h"
+#include "evalreport.h"
+#include "json.h"
+#include "metrics.h"
+#include "store.h"
+#include "store-set.h"
+#include "table.h"
+
+static int cmd_compare_exec(struct cmd_ctx *, int, char **);
+
+const struct cmd_entry cmd_compare_entry = {
+	.name = "compare",
+	.usage = "RUN... --on SET [--json]",
+	.summary = "Compare runs on a set, per dimension and per digit, the "
+	    "best of each row marked.",
+	.options =
+	    "  --on SET          the set to measure on (it needs a visual "
+	    "track)\n"
+	    "  --json            print JSON instead of a table\n",
+	.exec = cmd_compare_exec,
+};
+
+/* The most runs one table takes (it has TABLE_MAX_COLS columns). */
+#define COMPARE_MAX_RUNS (TABLE_MAX_COLS - 2)
+
+static const char *const dim_key[METRIC_SLOTS] = { "w", "h1", "h2", "all" };
+
+/* The index of the best of n figures (lowest, or highest when high),
+ * ignoring NaN; -1 when none is defined. */
+static int
+best_of(const double *v, int n, int high)
+{
+	int best = -1;
+
+	for (int k = 0; k < n; k++)
+		if (isfinite(v[k]) && (best < 0 || (high ? v[k] > v[best] :
+		    v[k] < v[best])))
+			best = k;
+	return best;
+}
+
+/* One row of the table: the runs' figures, the best marked with '*',
+ * and the neutral reference (or "-"). */
+static void
+add_row(struct table *t, const char *name, const double *v, int n, int high,
+    double neutral)
+{
+	char line[TABLE_MAX_COLS * 32], *p = line;
+	size_t left = sizeof line;
+	int best = best_of(v, n, high), w;
+
+	w = snprintf(p, left, "%s", name);
+	p += w;
+	left -= (size_t)w;
+	for (int k = 0; k < n; k++) {
+		if (isfinite(v[k]))
+			w = snprintf(p, left, "\t%.3f%s", v[k],
+			    k == best ? " *" : "  ");
+		else
+			w = snprintf(p, left, "\t-  ");
+		p += w;
+		left -= (size_t)w;
+	}
+	if (isfinite(neutral))
+		snprintf(p, left, "\t%.3f", neutral);
+	else
+		snprintf(p, left, "\t-");
+	table_addf(t, "%s", line);
+}
+
+static void
+print_table(char **runs, int n, const struct metrics_result *r)
+{
+	struct table t;
+	const char *head[TABLE_MAX_COLS];
+	char heads[COMPARE_MAX_RUNS][64];
+	double v[COMPARE_MAX_RUNS];
+	char name[64];
+
+	head[0] = "";
+	for (int k = 0; k < n; k++) {
+		snprintf(heads[k], sizeof heads[k], ">%s  ", runs[k]);
+		head[k + 1] = heads[k];
+	}
+	head[n + 1] = ">NEUTRAL";
+	table_init(&t, n + 2, head);
+	for (int d = 0; d < METRIC_SLOTS; d++) {
+		for (int k = 0; k < n; k++)
+			v[k] = r[k].overall.rmse[d];
+		snprintf(name, sizeof name, "rmse %s", dim_key[d]);
+		add_row(&t, name, v, n, 0, r[0].overall.neutral_rmse[d]);
+	}
+	for (int d = 0; d < METRIC_SLOTS; d++) {
+		for (int k = 0; k < n; k++)
+			v[k] = r[k].overall.corr[d];
+		snprintf(name, sizeof name, "corr %s", dim_key[d]);
+		add_row(&t, name, v, n, 1, NAN);
+	}
+	for (int g = 0; g < r[0].ndigits; g++) {
+		for (int k = 0; k < n; k++)
+			v[k] = g < r[k].ndigits ? r[k].digits[g].rmse[METRIC_ALL] :
+			    NAN;
+		snprintf(name, sizeof name, "digit %s", r[0].digits[g].label);
+		add_row(&t, name, v, n, 0,
+		    r[0].digits[g].neutral_rmse[METRIC_ALL]);
+	}
+	table_print(&t, stdout);
+	printf("\nRMSE over the non-silent frames (%zu), in pixels; * marks the "
+	    "best run of each row.\n", r[0].overall.frames);
+}
+
+static void
+print_json(char **runs, int n, const char *set,
+    const struct metrics_result *r)
+{
+	struct json j;
+	double v[COMPARE_MAX_RUNS];
+	int b;
+
+	json_init(&j, stdout);
+	json_object_begin(&j);
+	json_kv_string(&j, "set", set);
+	json_key(&j, "runs");
+	json_array_begin(&j);
+	for (int k = 0; k < n; k++) {
+		json_object_begin(&j);
+		json_kv_string(&j, "run", runs[k]);
+		evalreport_json(&j, &r[k]);
+		json_object_end(&j);
+	}
+	json_array_end(&j);
+	json_key(&j, "best");
+	json_object_begin(&j);
+	for (int c = 0; c < 2; c++) {
+		json_key(&j, c == 0 ? "rmse" : "corr");
+		json_object_begin(&j);
+		for (int d = 0; d < METRIC_SLOTS; d++) {
+			for (int k = 0; k < n; k++)
+				v[k] = c == 0 ? r[k].overall.rmse[d] :
+				    r[k].overall.corr[d];
+			b = best_of(v, n, c == 1);
+			json_kv_string(&j, dim_key[d], b >= 0 ? runs[b] : NULL);
+		}
+		json_object_end(&j);
+	}
+	json_key(&j, "digits");
+	json_array_begin(&j);
+	for (int g = 0; g < r[0].ndigits; g++) {
+		for (int k = 0; k < n; k++)
+			v[k] = g < r[k].ndigits ? r[k].digits[g].rmse[METRIC_ALL] :
+			    NAN;
+		b = best_of(v, n, 0);
+		json_object_begin(&j);
+		json_kv_string(&j, "label", r[0].digits[g].label);
+		json_kv_string(&j, "run", b >= 0 ? runs[b] : NULL);
+		json_object_end(&j);
+	}
+	json_array_end(&j);
+	json_object_end(&j);
+	json_object_end(&j);
+	json_finish(&j);
+}
+
+static int
+cmd_compare_exec(struct cmd_ctx *ctx, int argc, char **argv)
+{
+	static const struct option longopts[] = {
+		{ "on", required_argument, NULL, 'o' },
+		{ "json", no_argument, NULL, 'j' },
+		{ NULL, 0, NULL, 0 }
+	};
+	struct store *st;
+	struct featureset fs;
+	struct metrics_result r[COMPARE_MAX_RUNS];
+	struct averr err;
+	const char *on = NULL;
+	char **runs;
+	int c, n, as_json = 0, rc = 0;
+
+	optind = 1;
+	while ((c = cmd_getopt(&cmd_compare_entry, argc, argv, "",
+	    longopts)) != -1) {
+		if (c == 'o')
+			on = optarg;
+		else if (c == 'j')
+			as_json = 1;
+		else
+			return CMD_USAGE;
+	}
+	n = argc - optind;
+	runs = argv + optind;
+	if (n < 1)
+		return cmd_usage(&cmd_compare_entry, "compare takes one or more "
+		    "RUNs");
+	if (n > COMPARE_MAX_RUNS)
+		return cmd_usage(&cmd_compare_entry, "compare takes at most 14 "
+		    "RUNs");
+	if (on == NULL)
+		return cmd_usage(&cmd_compare_entry, "--on SET is required");
+	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, &err) != 0)
+		return cmd_error(&cmd_compare_entry, &err);
+	memset(r, 0, sizeof r);
+	if (store_set_get(st, on, &fs, &err) != 0) {
+		store_close(st);
+		return cmd_error(&cmd_compare_entry, &err);
+	}
+	for (int k = 0; k < n && rc == 0; k++)
+		rc = eval_run_on_set(st, runs[k], &fs, &r[k], &err);
+	if (rc == 0 && as_json)
+		print_json(runs, n, on, r);
+	else if (rc == 0)
+		print_table(runs, n, r);
+	for (int k = 0; k < n; k++)
+		metrics_result_free(&r[k]);
+	featureset_free(&fs);
+	store_close(st);
+	return rc == 0 ? CMD_OK : cmd_error(&cmd_compare_entry, &err);
+}
