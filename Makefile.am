@@ -78,6 +78,8 @@ dist_man_MANS = man/avanim.1 man/avanim.5 man/avanim-init.1 \
 	man/avanim-delete.1 man/avanim-help.1
 # --- training man pages ---
 # --- evaluation man pages ---
+dist_man_MANS += man/avanim-segment.1 man/avanim-split.1 man/avanim-eval.1 \
+	man/avanim-compare.1
 # --- rendering man pages ---
 # --- audio and demo man pages ---
 # --- workbench man pages ---
