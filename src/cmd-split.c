@@ -104,20 +104,6 @@ check_ranges(const struct split_job *job, int nsegs, struct averr *err)
 	return 0;
 }
 
-/* Copy rows [begin, end) of src into dst (empty stays empty). */
-static int
-copy_rows(struct matrix *dst, const struct matrix *src, size_t begin,
-    size_t end, struct averr *err)
-{
-	if (src->rows == 0)
-		return matrix_init(dst, 0, 0, err);
-	if (matrix_init(dst, end - begin, src->cols, err) != 0)
-		return -1;
-	memcpy(dst->data, src->data + begin * src->cols,
-	    (end - begin) * src->cols * sizeof *dst->data);
-	return 0;
-}
-
 /* Make part p of the split from the parent set. */
 static int
 make_part(struct split_job *job, int p, const struct featureset *parent,
@@ -133,35 +119,17 @@ make_part(struct split_job *job, int p, const struct featureset *parent,
 	    &begin, &dummy);
 	utterance_span(parent->segs, parent->nsegs, hi, parent->audio.rows,
 	    &dummy, &end);
-	featureset_init(fs);
+	if (utterance_subset(parent, &lo, &hi, 1, fs, err) != 0)
+		return -1;
 	n = strlen(job->prefix) + strlen(part_name[p]) + 2;
 	if ((fs->name = malloc(n)) == NULL)
 		return averr_set(err, "out of memory");
 	snprintf(fs->name, n, "%s/%s", job->prefix, part_name[p]);
-	if (copy_rows(&fs->audio, &parent->audio, begin, end, err) != 0 ||
-	    copy_rows(&fs->visual, &parent->visual, begin, end, err) != 0)
-		return -1;
-	fs->fps = parent->fps;
-	fs->has_silence = parent->has_silence;
-	fs->silence[0] = parent->silence[0];
-	fs->silence[1] = parent->silence[1];
-	fs->nsegs = hi - lo + 1;
-	fs->segs = calloc((size_t)fs->nsegs, sizeof *fs->segs);
-	if (fs->segs == NULL)
-		return averr_set(err, "out of memory");
-	for (int k = 0; k < fs->nsegs; k++) {
-		fs->segs[k] = parent->segs[lo + k];
-		fs->segs[k].first -= (int)begin;
-		fs->segs[k].last -= (int)begin;
-	}
 	snprintf(prov, sizeof prov, "split of %s: utterances %d-%d, frames "
 	    "%zu-%zu", parent->name, lo, hi, begin, end - 1);
 	fs->provenance = strdup(prov);
 	fs->parent = strdup(parent->name);
-	fs->source = parent->source != NULL ? strdup(parent->source) : NULL;
-	memcpy(fs->sha256, parent->sha256, sizeof fs->sha256);
-	if (fs->provenance == NULL || fs->parent == NULL ||
-	    (parent->source != NULL && fs->source == NULL))
+	if (fs->provenance == NULL || fs->parent == NULL)
 		return averr_set(err, "out of memory");
 	return 0;
 }

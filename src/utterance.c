@@ -159,3 +159,63 @@ utterance_label_text(struct segment *segs, int nsegs, const char *text,
 		    nsegs == 1 ? "" : "s");
 	return 0;
 }
+
+int
+utterance_subset(const struct featureset *parent, const int *lo,
+    const int *hi, int nranges, struct featureset *out, struct averr *err)
+{
+	const struct matrix *a = &parent->audio, *v = &parent->visual;
+	size_t frames = 0, at = 0, begin, end, dummy;
+	int nsegs = 0, k = 0;
+
+	featureset_init(out);
+	for (int r = 0; r < nranges; r++) {
+		if (lo[r] < 0 || hi[r] < lo[r] || hi[r] >= parent->nsegs)
+			return averr_set(err, "utterances %d-%d: not in %s",
+			    lo[r], hi[r], parent->name);
+		utterance_span(parent->segs, parent->nsegs, lo[r], a->rows,
+		    &begin, &dummy);
+		utterance_span(parent->segs, parent->nsegs, hi[r], a->rows,
+		    &dummy, &end);
+		frames += end - begin;
+		nsegs += hi[r] - lo[r] + 1;
+	}
+	if (matrix_init(&out->audio, frames, a->cols, err) != 0 ||
+	    (v->rows > 0 && matrix_init(&out->visual, frames, v->cols,
+	    err) != 0)) {
+		featureset_free(out);
+		return -1;
+	}
+	if ((out->segs = calloc((size_t)nsegs, sizeof *out->segs)) == NULL)
+		goto oom;
+	for (int r = 0; r < nranges; r++) {
+		utterance_span(parent->segs, parent->nsegs, lo[r], a->rows,
+		    &begin, &dummy);
+		utterance_span(parent->segs, parent->nsegs, hi[r], a->rows,
+		    &dummy, &end);
+		memcpy(out->audio.data + at * a->cols, a->data + begin * a->cols,
+		    (end - begin) * a->cols * sizeof *a->data);
+		if (v->rows > 0)
+			memcpy(out->visual.data + at * v->cols,
+			    v->data + begin * v->cols,
+			    (end - begin) * v->cols * sizeof *v->data);
+		for (int u = lo[r]; u <= hi[r]; u++, k++) {
+			out->segs[k] = parent->segs[u];
+			out->segs[k].first += (int)at - (int)begin;
+			out->segs[k].last += (int)at - (int)begin;
+		}
+		at += end - begin;
+	}
+	out->nsegs = nsegs;
+	out->fps = parent->fps;
+	out->has_silence = parent->has_silence;
+	memcpy(out->silence, parent->silence, sizeof out->silence);
+	memcpy(out->sha256, parent->sha256, sizeof out->sha256);
+	if (parent->source != NULL &&
+	    (out->source = strdup(parent->source)) == NULL)
+		goto oom;
+	return 0;
+oom:
+	featureset_free(out);
+	return averr_set(err, "out of memory");
+}

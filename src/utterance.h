@@ -64,4 +64,17 @@ int utterance_label_cycle(struct segment *segs, int nsegs, const char *spec,
 int utterance_label_text(struct segment *segs, int nsegs, const char *text,
     size_t size, const char *name, struct averr *err);
 
+/*
+ * A new set made of the frames of utterance ranges of parent: range r
+ * is utterances lo[r] to hi[r] (inclusive, valid and in order, not
+ * overlapping), and its frames run from the first frame of the span of
+ * lo[r] to the last of the span of hi[r]; the ranges' frames are joined
+ * in order. out gets the audio and visual frames, the frame rate,
+ * silence model, source and sha256, and the utterances with their
+ * labels re-based to its frames; name, parent and provenance are left
+ * NULL for the caller. out is initialised here and freed on failure.
+ */
+int utterance_subset(const struct featureset *parent, const int *lo,
+    const int *hi, int nranges, struct featureset *out, struct averr *err);
+
 #endif
