@@ -32,6 +32,9 @@ libavcore_a_SOURCES = \
 libavcore_a_SOURCES += src/rng.c src/rng.h src/mlp.c src/mlp.h \
 	src/model.c src/model.h src/predict.c src/predict.h
 # --- evaluation core ---
+libavcore_a_SOURCES += src/utterance.c src/utterance.h \
+	src/metrics.c src/metrics.h src/evalreport.c src/evalreport.h \
+	src/jsonread.c src/jsonread.h
 # --- rendering core ---
 # --- audio and demo core ---
 
@@ -43,6 +46,7 @@ libavstore_a_SOURCES = \
 # --- training store ---
 libavstore_a_SOURCES += db/store-run.c db/store-run.h
 # --- evaluation store ---
+libavstore_a_SOURCES += db/store-eval.c db/store-eval.h
 # --- rendering store ---
 
 libavtui_a_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS)
@@ -64,6 +68,8 @@ avanim_SOURCES = \
 	src/cmd-delete.c src/cmd-help.c
 # --- training commands ---
 # --- evaluation commands ---
+avanim_SOURCES += src/cmd-segment.c src/cmd-split.c src/cmd-eval.c \
+	src/cmd-eval.h src/cmd-compare.c
 # --- rendering commands ---
 # --- audio and demo commands ---
 # --- workbench command ---
@@ -77,6 +83,8 @@ dist_man_MANS = man/avanim.1 man/avanim.5 man/avanim-init.1 \
 	man/avanim-delete.1 man/avanim-help.1
 # --- training man pages ---
 # --- evaluation man pages ---
+dist_man_MANS += man/avanim-segment.1 man/avanim-split.1 man/avanim-eval.1 \
+	man/avanim-compare.1
 # --- rendering man pages ---
 # --- audio and demo man pages ---
 # --- workbench man pages ---
@@ -120,6 +128,9 @@ tests_test_matfile_CFLAGS = $(UNIT_CFLAGS)
 tests_test_matfile_LDADD = $(UNIT_LDADD)
 # --- training unit tests ---
 # --- evaluation unit tests ---
+check_PROGRAMS += tests/test-metrics
+tests_test_metrics_CFLAGS = $(UNIT_CFLAGS)
+tests_test_metrics_LDADD = $(UNIT_LDADD)
 # --- rendering unit tests ---
 # --- audio and demo unit tests ---
 # --- workbench unit tests ---
@@ -127,6 +138,7 @@ endif
 TESTS = $(SH_TESTS) $(check_PROGRAMS)
 # --- training e2e tests ---
 # --- evaluation e2e tests ---
+SH_TESTS += tests/e2e-segment.sh
 # --- rendering e2e tests ---
 # --- audio and demo e2e tests ---
 # --- workbench e2e tests ---
@@ -134,6 +146,7 @@ SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh
 
 EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp $(SH_TESTS) bench/run
 # --- extra dist ---
+EXTRA_DIST += tests/mat5.py
 
 # --- benchmarks ---
 # make bench runs every bench/bench-*.sh in turn and prints its figures.

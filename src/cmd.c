@@ -16,6 +16,10 @@ extern const struct cmd_entry cmd_list_entry;
 extern const struct cmd_entry cmd_show_entry;
 extern const struct cmd_entry cmd_delete_entry;
 extern const struct cmd_entry cmd_help_entry;
+extern const struct cmd_entry cmd_segment_entry;
+extern const struct cmd_entry cmd_split_entry;
+extern const struct cmd_entry cmd_eval_entry;
+extern const struct cmd_entry cmd_compare_entry;
 extern const struct cmd_entry cmd_tui_entry;
 
 const struct cmd_entry *const cmd_table[] = {
@@ -25,6 +29,10 @@ const struct cmd_entry *const cmd_table[] = {
 	&cmd_show_entry,
 	&cmd_delete_entry,
 	&cmd_help_entry,
+	&cmd_segment_entry,
+	&cmd_split_entry,
+	&cmd_eval_entry,
+	&cmd_compare_entry,
 	&cmd_tui_entry,
 	NULL
 };
