@@ -1,38 +1,445 @@
-/* screen-preview.c: the Preview screen. */
+/* screen-preview.c: the Preview screen: the face animated in the terminal
+ * from a run's prediction on a set, or from the set's own track, with a
+ * timeline of the three tracks and the utterance labels. */
 #include "config.h"
 
 #include <curses.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include "colour.h"
 #include "draw.h"
+#include "face.h"
+#include "featureset.h"
 #include "keys.h"
+#include "matrix.h"
+#include "model.h"
+#include "predict.h"
+#include "progress.h"
+#include "store-face.h"
+#include "store-run.h"
+#include "store-set.h"
 #include "workbench.h"
 
+enum {
+	ACT_PLAY = TUI_ACT_OWN,
+	ACT_STEP_BACK,
+	ACT_STEP,
+	ACT_FIRST,
+	ACT_LAST,
+	ACT_UTT_PREV,
+	ACT_UTT_NEXT,
+	ACT_TRACK,
+	ACT_SET,
+	ACT_FACE,
+	ACT_EXPORT
+};
+
 static const struct tui_key preview_keys[] = {
-	TUI_LIST_KEYS,
+	{ { ' ' }, ACT_PLAY, "play or pause at the set's frame rate" },
+	{ { 'h', KEY_LEFT }, ACT_STEP_BACK, "one frame back" },
+	{ { 'l', KEY_RIGHT }, ACT_STEP, "one frame on" },
+	{ { KEY_HOME, 'g' }, ACT_FIRST, "the first frame" },
+	{ { KEY_END, 'G' }, ACT_LAST, "the last frame" },
+	{ { KEY_PPAGE, 'k', KEY_UP }, ACT_UTT_PREV,
+	    "the start of the previous utterance" },
+	{ { KEY_NPAGE, 'j', KEY_DOWN }, ACT_UTT_NEXT,
+	    "the start of the next utterance" },
+	{ { 't' }, ACT_TRACK, "the next track: the set's own, then each "
+	    "run's prediction" },
+	{ { 's' }, ACT_SET, "the next set" },
+	{ { 'f' }, ACT_FACE, "the next face" },
+	{ { 'x' }, ACT_EXPORT, "export this track (the Export screen)" },
 	{ { 0 }, 0, NULL }
 };
+
+static struct {
+	char **sets;
+	int nsets;
+	char **runs;		/* runs with weights */
+	int nruns;
+	char **faces;
+	int nfaces;
+	int set, run, face;	/* run == -1: the set's own track */
+	struct featureset fs;
+	int fs_loaded;
+	struct face fc;
+	int face_loaded;
+	struct matrix track;	/* frames x 3 */
+	int frame;
+	int playing;
+	double play_t0;		/* monotonic s when frame play_f0 showed */
+	int play_f0;
+	int loaded;
+} p;
+
+static void
+free_names(char ***v, int *n)
+{
+	for (int k = 0; k < *n; k++)
+		free((*v)[k]);
+	free(*v);
+	*v = NULL;
+	*n = 0;
+}
+
+static int
+index_of(char **v, int n, const char *name)
+{
+	for (int k = 0; k < n; k++)
+		if (strcmp(v[k], name) == 0)
+			return k;
+	return -1;
+}
+
+static void
+unload(void)
+{
+	if (p.fs_loaded)
+		featureset_free(&p.fs);
+	if (p.face_loaded)
+		face_free(&p.fc);
+	matrix_free(&p.track);
+	p.fs_loaded = p.face_loaded = 0;
+	p.playing = 0;
+}
+
+static int
+load_names(struct tui *t)
+{
+	struct averr err;
+	struct set_summary *s;
+	struct run_info *r;
+	struct face_summary *f;
+	size_t ns, nr, nf;
+
+	if (store_set_list(t->st, &s, &ns, &err) != 0)
+		goto fail;
+	if (store_run_list(t->st, &r, &nr, &err) != 0) {
+		store_set_summaries_free(s, ns);
+		goto fail;
+	}
+	if (store_face_list(t->st, &f, &nf, &err) != 0) {
+		store_set_summaries_free(s, ns);
+		store_run_list_free(r, nr);
+		goto fail;
+	}
+	p.sets = calloc(ns + 1, sizeof *p.sets);
+	p.runs = calloc(nr + 1, sizeof *p.runs);
+	p.faces = calloc(nf + 1, sizeof *p.faces);
+	for (size_t k = 0; p.sets != NULL && k < ns; k++)
+		p.sets[p.nsets++] = strdup(s[k].name);
+	for (size_t k = 0; p.runs != NULL && k < nr; k++)
+		if (r[k].has_weights)
+			p.runs[p.nruns++] = strdup(r[k].name);
+	for (size_t k = 0; p.faces != NULL && k < nf; k++)
+		p.faces[p.nfaces++] = strdup(f[k].name);
+	store_set_summaries_free(s, ns);
+	store_run_list_free(r, nr);
+	store_face_summaries_free(f, nf);
+	return 0;
+fail:
+	tui_error(t, "%s", err.msg);
+	return -1;
+}
+
+/* Load the chosen set, face and track. */
+static void
+load(struct tui *t)
+{
+	struct averr err;
+	char *text = NULL;
+	struct model m;
+
+	unload();
+	p.loaded = 1;
+	if (p.nsets == 0)
+		return;
+	featureset_init(&p.fs);
+	if (store_set_get(t->st, p.sets[p.set], &p.fs, &err) != 0) {
+		featureset_free(&p.fs);
+		tui_error(t, "%s", err.msg);
+		return;
+	}
+	p.fs_loaded = 1;
+	if (p.nfaces > 0) {
+		face_init(&p.fc);
+		if (store_face_get(t->st, p.faces[p.face], &p.fc, &err) != 0) {
+			face_free(&p.fc);
+			tui_error(t, "%s", err.msg);
+		} else {
+			p.face_loaded = 1;
+		}
+	}
+	if (p.run < 0) {
+		if (p.fs.visual.rows == 0) {
+			tui_status(t, "%s has no visual track of its own: t "
+			    "picks a run's prediction", p.fs.name);
+			return;
+		}
+		if (matrix_copy(&p.track, &p.fs.visual, &err) != 0)
+			tui_error(t, "%s", err.msg);
+	} else {
+		model_init(&m);
+		if (store_run_weights(t->st, p.runs[p.run], &text, &err) != 0 ||
+		    model_parse(text, strlen(text), p.runs[p.run], &m,
+		    &err) != 0 || predict_track(&m, &p.fs, &p.track,
+		    &err) != 0)
+			tui_error(t, "%s", err.msg);
+		free(text);
+		model_free(&m);
+	}
+	if (p.frame >= (int)p.track.rows)
+		p.frame = 0;
+	snprintf(t->sel.set, sizeof t->sel.set, "%s", p.sets[p.set]);
+	if (p.run >= 0)
+		snprintf(t->sel.run, sizeof t->sel.run, "%s", p.runs[p.run]);
+	else
+		t->sel.run[0] = '\0';
+	if (p.face_loaded)
+		snprintf(t->sel.face, sizeof t->sel.face, "%s", p.fc.name);
+}
+
+static void
+preview_enter(struct tui *t)
+{
+	int k;
+
+	free_names(&p.sets, &p.nsets);
+	free_names(&p.runs, &p.nruns);
+	free_names(&p.faces, &p.nfaces);
+	if (load_names(t) != 0)
+		return;
+	p.set = p.face = 0;
+	p.run = -1;
+	if ((k = index_of(p.sets, p.nsets, t->sel.set)) >= 0)
+		p.set = k;
+	if ((k = index_of(p.runs, p.nruns, t->sel.run)) >= 0)
+		p.run = k;
+	if ((k = index_of(p.faces, p.nfaces, t->sel.face)) >= 0)
+		p.face = k;
+	p.frame = 0;
+	load(t);
+}
+
+static void
+preview_leave(struct tui *t)
+{
+	(void)t;
+	unload();
+	free_names(&p.sets, &p.nsets);
+	free_names(&p.runs, &p.nruns);
+	free_names(&p.faces, &p.nfaces);
+	p.loaded = 0;
+}
+
+/*
+ * The face at the visual parameters vis (w, h1, h2): the image to draw
+ * and the mesh's vertex positions in it. Until the rig and the warp are
+ * in this build it is the neutral face with its neutral mesh.
+ */
+static const struct image *
+face_at(const double vis[VIS_DIMS], const double **xy)
+{
+	(void)vis;
+	*xy = p.fc.mesh.xy;
+	return &p.fc.image;
+}
+
+static void
+draw_timeline(int y, int cols, int x0)
+{
+	static const enum colour_role roles[VIS_DIMS] = {
+		COLOR_TRACK_W, COLOR_TRACK_H1, COLOR_TRACK_H2
+	};
+	static const char *const names[VIS_DIMS] = { "w", "h1", "h2" };
+	size_t n = p.track.rows;
+	int w = cols - x0 - 1, cur, last_end = -1;
+
+	if (n == 0 || w < 1)
+		return;
+	cur = (int)((size_t)p.frame * (size_t)w / n);
+	for (int d = 0; d < VIS_DIMS; d++) {
+		double lo, hi;
+
+		draw_range(p.track.data + d, VIS_DIMS, n, &lo, &hi);
+		draw_text(y + d, 1, x0 - 1, COLOR_NORMAL, "%-3s%5.1f", names[d],
+		    MATRIX_AT(&p.track, p.frame, d));
+		draw_track(y + d, x0, w, 1, p.track.data + d, VIS_DIMS, 0, n,
+		    lo, hi, roles[d]);
+		draw_text(y + d, x0 + cur, 1, COLOR_SELECTED, "%s", "\u2502");
+	}
+	/* The utterances under the tracks, with their labels. */
+	draw_text(y + 3, 1, x0 - 1, COLOR_DIM, "utts");
+	for (int s = 0; s < p.fs.nsegs; s++) {
+		int a = (int)((size_t)p.fs.segs[s].first * (size_t)w / n);
+		int b = (int)((size_t)p.fs.segs[s].last * (size_t)w / n);
+		char label[SEGMENT_LABEL_MAX + 4];
+
+		if (p.fs.segs[s].label[0] != '\0')
+			snprintf(label, sizeof label, "%s", p.fs.segs[s].label);
+		else
+			snprintf(label, sizeof label, "#%d", s);
+		for (int c = a; c <= b && c < w; c++)
+			draw_text(y + 3, x0 + c, 1, COLOR_GOOD, "\u2500");
+		/* A label that would run into the one before is left out. */
+		if (a <= last_end)
+			continue;
+		draw_text(y + 3, x0 + a, w - a, p.frame >= p.fs.segs[s].first &&
+		    p.frame <= p.fs.segs[s].last ? COLOR_SELECTED : COLOR_GOOD,
+		    "%s", label);
+		last_end = a + (int)strlen(label);
+	}
+	draw_text(y + 4, x0 + cur, 1, COLOR_SELECTED, "\u25b2");
+}
 
 static void
 preview_draw(struct tui *t, int top, int rows, int cols)
 {
-	(void)t;
-	(void)rows;
-	draw_text(top + 1, 1, cols - 2, COLOR_DIM, "not in this build yet");
+	int y = top, iw, ih, tl = 5;
+	double fps;
+
+	if (!p.loaded)
+		preview_enter(t);
+	if (p.nsets == 0) {
+		draw_text(y + 1, 1, cols - 2, COLOR_DIM, "No sets: import one "
+		    "first.");
+		return;
+	}
+	fps = p.fs_loaded ? p.fs.fps : 30;
+	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%s on %s, face %s",
+	    p.run < 0 ? "own track" : p.runs[p.run], p.sets[p.set],
+	    p.face_loaded ? p.fc.name : "(none)");
+	if (p.track.rows > 0)
+		draw_text(y, 1, cols - 2, COLOR_NORMAL, "frame %d of %zu  %6.2f s"
+		    "  %g fps  %s", p.frame, p.track.rows, p.frame / fps, fps,
+		    p.playing ? "playing" : "paused");
+	y++;
+	if (p.face_loaded && p.track.rows > 0) {
+		const double *xy;
+		const struct image *img = face_at(&MATRIX_AT(&p.track, p.frame,
+		    0), &xy);
+
+		draw_fit(img->width, img->height, cols - 2, rows - tl - 3, &iw,
+		    &ih);
+		draw_image(y, (cols - iw) / 2, iw, ih, img, NULL, xy);
+	} else if (!p.face_loaded) {
+		draw_text(y + 1, 1, cols - 2, COLOR_DIM, "No face: import one "
+		    "with 'avanim import face'.");
+	}
+	draw_timeline(top + rows - tl, cols, 10);
+}
+
+static void
+go_frame(int f)
+{
+	int n = (int)p.track.rows;
+
+	if (n == 0)
+		return;
+	p.frame = f < 0 ? 0 : f >= n ? n - 1 : f;
+	p.play_f0 = p.frame;
+	p.play_t0 = progress_now();
+}
+
+static void
+go_utterance(int dir)
+{
+	int best = dir < 0 ? 0 : p.frame;
+
+	for (int s = 0; s < p.fs.nsegs; s++) {
+		int f = p.fs.segs[s].first;
+
+		if (dir > 0 && f > p.frame) {
+			best = f;
+			break;
+		}
+		if (dir < 0 && f < p.frame)
+			best = f;
+	}
+	go_frame(best);
 }
 
 static int
 preview_key(struct tui *t, int action, int ch)
 {
-	(void)t;
-	(void)action;
 	(void)ch;
-	return 0;
+	switch (action) {
+	case ACT_PLAY:
+		p.playing = !p.playing && p.track.rows > 0;
+		if (p.playing && p.frame >= (int)p.track.rows - 1)
+			p.frame = 0;
+		go_frame(p.frame);
+		return 1;
+	case ACT_STEP_BACK:
+		p.playing = 0;
+		go_frame(p.frame - 1);
+		return 1;
+	case ACT_STEP:
+		p.playing = 0;
+		go_frame(p.frame + 1);
+		return 1;
+	case ACT_FIRST:
+		go_frame(0);
+		return 1;
+	case ACT_LAST:
+		go_frame((int)p.track.rows - 1);
+		return 1;
+	case ACT_UTT_PREV:
+	case ACT_UTT_NEXT:
+		go_utterance(action == ACT_UTT_NEXT ? 1 : -1);
+		return 1;
+	case ACT_TRACK:
+		p.run = p.run + 1 < p.nruns ? p.run + 1 : -1;
+		load(t);
+		return 1;
+	case ACT_SET:
+		if (p.nsets > 0)
+			p.set = (p.set + 1) % p.nsets;
+		load(t);
+		return 1;
+	case ACT_FACE:
+		if (p.nfaces > 0)
+			p.face = (p.face + 1) % p.nfaces;
+		load(t);
+		return 1;
+	case ACT_EXPORT:
+		tui_switch(t, SCREEN_EXPORT);
+		return 1;
+	default:
+		return 0;
+	}
+}
+
+static int
+preview_tick(struct tui *t)
+{
+	double fps = p.fs_loaded && p.fs.fps > 0 ? p.fs.fps : 30;
+	int f;
+
+	if (!p.playing)
+		return 0;
+	f = p.play_f0 + (int)((progress_now() - p.play_t0) * fps);
+	if (f >= (int)p.track.rows) {
+		f = (int)p.track.rows - 1;
+		p.playing = 0;
+	}
+	t->wake_ms = (int)(1000 / fps / 2) + 1;
+	if (f == p.frame)
+		return 0;
+	p.frame = f;
+	return 1;
 }
 
 const struct screen_ops screen_preview_ops = {
 	.name = "Preview",
 	.keys = preview_keys,
+	.enter = preview_enter,
 	.draw = preview_draw,
 	.key = preview_key,
+	.tick = preview_tick,
+	.leave = preview_leave,
+	.hints = "Space play  h/l step  j/k utterance  t track  s set  f face",
 };
