@@ -143,10 +143,10 @@ SH_TESTS += tests/e2e-segment.sh
 # --- audio and demo e2e tests ---
 # --- workbench e2e tests ---
 SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh
-EXTRA_DIST += bench/bench-tui.sh
 
 EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp $(SH_TESTS) bench/run
 # --- extra dist ---
+EXTRA_DIST += bench/bench-tui.sh
 EXTRA_DIST += tests/mat5.py
 
 # --- benchmarks ---
