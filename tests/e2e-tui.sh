@@ -88,6 +88,23 @@ wait_for 'mp5/validate' "the filter keeps the set that matches"
 keys Escape
 wait_for 'mp5/train' "Esc clears the filter"
 
+# The mouse (X10 reports: ESC [ M, button, column and row, each + 32,
+# 1-based): a click on the Evaluate tab, then on the face's row.
+click() {
+	$T send-keys -H 1b 5b 4d 20 "$(printf %x $(($1 + 33)))" "$(printf %x $(($2 + 33)))"
+	$T send-keys -H 1b 5b 4d 23 "$(printf %x $(($1 + 33)))" "$(printf %x $(($2 + 33)))"
+}
+click 20 1
+wait_for ' 3 Evaluate .*' "a click on a tab switches screens"
+screen | grep -q 'SET +FRAMES' && fail "the click left Data on the screen"
+keys 1
+wait_for 'SET +FRAMES' "back on Data"
+row=$(screen | grep -n '^ mouth ' | cut -d: -f1)
+click 5 $((row - 1))
+keys Enter
+wait_for 'mouth +130x79 gray, 33 vertices' "a click on a row selects it"
+keys q
+
 # Help opens and closes.
 keys '?'
 wait_for 'Keys of the Data screen' "? opens the help"
@@ -134,6 +151,28 @@ $T resize-window -x 80 -y 24
 wait_for 'SET +FRAMES' "back at 80x24 the list is drawn again"
 
 # --- screens that need training, evaluation and rendering ---
+
+# Without colours (NO_COLOR) the face is drawn in shading characters and
+# nothing on the screen has a colour.
+$T new-window -d -n mono "env TERM=tmux-256color NO_COLOR=1 $AVANIM -d $DB tui"
+mono() { $T capture-pane -p -t mono "$@"; }
+n=0
+until mono | grep -q 'SET *FRAMES' || [ $n -gt 100 ]; do sleep 0.05; n=$((n + 1)); done
+$T send-keys -t mono 4
+n=0
+until mono | grep -q 'frame 0 of' || [ $n -gt 100 ]; do sleep 0.05; n=$((n + 1)); done
+if [ "$(mono | grep -c '[.:=+*#%@-]\{20\}')" -ge 5 ] && ! mono | grep -q '▀'; then
+	pass "NO_COLOR: the face is drawn in shading characters"
+else
+	fail "NO_COLOR: no shaded face:"
+	mono | sed 's/^/  | /'
+fi
+if mono -e | grep -q '\[[0-9;]*3[0-9]*;5;\|\[3[0-7]m\|\[4[0-7]m'; then
+	fail "NO_COLOR: the screen has colours"
+else
+	pass "NO_COLOR: no colours on the screen"
+fi
+$T send-keys -t mono q
 
 # Quit: status 0 and the terminal as it was.
 keys q

@@ -58,6 +58,7 @@ static const struct tui_key preview_keys[] = {
 static struct {
 	char **sets;
 	int nsets;
+	unsigned char *set_visual;	/* whether set k has its own track */
 	char **runs;		/* runs with weights */
 	int nruns;
 	char **faces;
@@ -129,8 +130,13 @@ load_names(struct tui *t)
 	p.sets = calloc(ns + 1, sizeof *p.sets);
 	p.runs = calloc(nr + 1, sizeof *p.runs);
 	p.faces = calloc(nf + 1, sizeof *p.faces);
-	for (size_t k = 0; p.sets != NULL && k < ns; k++)
+	free(p.set_visual);
+	p.set_visual = calloc(ns + 1, 1);
+	for (size_t k = 0; p.sets != NULL && p.set_visual != NULL && k < ns;
+	    k++) {
+		p.set_visual[p.nsets] = s[k].visual_dims > 0;
 		p.sets[p.nsets++] = strdup(s[k].name);
+	}
 	for (size_t k = 0; p.runs != NULL && k < nr; k++)
 		if (r[k].has_weights)
 			p.runs[p.nruns++] = strdup(r[k].name);
@@ -214,6 +220,10 @@ preview_enter(struct tui *t)
 		return;
 	p.set = p.face = 0;
 	p.run = -1;
+	/* Without a choice made elsewhere: the first set with a track. */
+	for (k = p.nsets - 1; k >= 0; k--)
+		if (p.set_visual[k])
+			p.set = k;
 	if ((k = index_of(p.sets, p.nsets, t->sel.set)) >= 0)
 		p.set = k;
 	if ((k = index_of(p.runs, p.nruns, t->sel.run)) >= 0)
@@ -232,6 +242,8 @@ preview_leave(struct tui *t)
 	free_names(&p.sets, &p.nsets);
 	free_names(&p.runs, &p.nruns);
 	free_names(&p.faces, &p.nfaces);
+	free(p.set_visual);
+	p.set_visual = NULL;
 	p.loaded = 0;
 }
 
@@ -316,11 +328,14 @@ preview_draw(struct tui *t, int top, int rows, int cols)
 		draw_text(y, 1, cols - 2, COLOR_NORMAL, "frame %d of %zu  %6.2f s"
 		    "  %g fps  %s", p.frame, p.track.rows, p.frame / fps, fps,
 		    p.playing ? "playing" : "paused");
+	else
+		draw_text(y, 1, cols - 2, COLOR_DIM, "no track: the neutral face");
 	y++;
-	if (p.face_loaded && p.track.rows > 0) {
+	if (p.face_loaded) {
+		static const double neutral[VIS_DIMS];
 		const double *xy;
-		const struct image *img = face_at(&MATRIX_AT(&p.track, p.frame,
-		    0), &xy);
+		const struct image *img = face_at(p.track.rows > 0 ?
+		    &MATRIX_AT(&p.track, p.frame, 0) : neutral, &xy);
 
 		draw_fit(img->width, img->height, cols - 2, rows - tl - 3, &iw,
 		    &ih);
