@@ -223,9 +223,10 @@ draw_list(struct tui *t, int top, int rows, int cols)
 	if (d.list.filter[0] != '\0')
 		draw_text(top + rows - 2, 1, cols - 2, COLOR_DIM, "filter: %s "
 		    "(%d of %d)", d.list.filter, d.list.nvis, d.list.n);
-	draw_text(top + rows - 1, 1, cols - 2, COLOR_DIM, "%zu sets, %zu "
-	    "faces; faces are rows %zu-%zu", d.nsets, d.nfaces,
-	    d.nsets + (d.nfaces > 0), d.nsets + d.nfaces);
+	draw_text(top + rows - 1, 1, cols - 2, COLOR_DIM, "%zu set%s, then "
+	    "%zu face%s; Enter shows the tracks and utterances of a set, the "
+	    "mesh of a face", d.nsets, d.nsets == 1 ? "" : "s", d.nfaces,
+	    d.nfaces == 1 ? "" : "s");
 	(void)t;
 }
 
