@@ -150,7 +150,87 @@ wait_gone 'SET +FRAMES' "at 60x20 the list is not drawn"
 $T resize-window -x 80 -y 24
 wait_for 'SET +FRAMES' "back at 80x24 the list is drawn again"
 
-# --- screens that need training, evaluation and rendering ---
+# --- screens that need training and evaluation ---
+if "$AVANIM" help train >/dev/null 2>&1; then
+	# Evaluate: one finished run, on a set labelled with the digits.
+	"$AVANIM" -d "$DB" segment mp5/validate --labels 1234567890 >"$TMP/out" 2>&1 ||
+		fail "segment --labels: $(cat "$TMP/out")"
+	"$AVANIM" -d "$DB" train --train mp5/train --valid mp5/validate \
+	    --hidden 5 --epochs 30 --seed 1 --name fin >"$TMP/out" 2>&1 ||
+		fail "train fin: $(tail -1 "$TMP/out")"
+	keys 2
+	wait_for '^ fin +done ' "Runs shows the finished run with its status"
+	keys Enter
+	wait_for 'stopped: ' "Enter shows the run's stop reason"
+	if screen | grep -q '[⠁-⣿]'; then pass "the curves are drawn in braille"
+	else fail "no braille chart:"; screen | sed 's/^/  | /'; fi
+	keys L
+	wait_for 'log axis' "L switches the chart to a log axis"
+	keys q
+	wait_for '^ RUN +STATUS' "q goes back to the list of runs"
+	keys 3
+	wait_for 'RMSE w' "Evaluate shows the per-digit table"
+	n=0
+	while [ $n -lt 100 ] && [ "$(screen | grep -cE '^ [0-9] +[0-9]+ +[0-9]+\.[0-9]+')" -ne 10 ]; do
+		sleep 0.05; n=$((n + 1))
+	done
+	[ "$(screen | grep -cE '^ [0-9] +[0-9]+ +[0-9]+\.[0-9]+')" -eq 10 ] &&
+		pass "Evaluate has ten digit rows" ||
+		{ fail "Evaluate does not have ten digit rows:"; screen | sed 's/^/  | /'; }
+	wait_for '^ neutral ' "Evaluate shows the neutral reference"
+	keys 4 t
+	wait_for 'fin on mp5/' "Preview takes the run's prediction"
+	[ "$(screen | grep -c '▀▀▀▀▀▀▀▀▀▀')" -ge 5 ] && pass "Preview draws a frame" ||
+		fail "Preview draws no frame"
+
+	# A run started from the form reaches done with no key pressed.
+	keys 2 n
+	wait_for 'New run' "n opens the form"
+	keys Down Down Down Down BSpace BSpace BSpace 2 0 0 Enter
+	wait_for '^ run-[0-9]+ +(running|done) ' "the form's run shows up in Runs"
+	wait_for '^ run-[0-9]+ +done ' "the form's run reaches done while the screen updates itself"
+
+	# A run from another window shows up and advances by itself; then
+	# it is cancelled from the workbench.
+	$T new-window -d -n trainer "$AVANIM -d $DB train --train mp5/train --hidden 8 --epochs 100000 --name ext; sleep 600"
+	wait_for '^ ext +running ' "a run from another process appears in Runs"
+	e1=$(screen | sed -n 's/^ ext .* \([0-9][0-9]*\)\/100000 .*/\1/p')
+	n=0
+	while [ $n -lt 100 ]; do
+		e2=$(screen | sed -n 's/^ ext .* \([0-9][0-9]*\)\/100000 .*/\1/p')
+		[ -n "$e2" ] && [ "$e2" != "$e1" ] && break
+		sleep 0.05; n=$((n + 1))
+	done
+	[ -n "$e2" ] && [ "$e2" != "$e1" ] && pass "its epoch count advances without a key ($e1, then $e2)" ||
+		fail "its epoch count does not advance ($e1, $e2)"
+	# The answer to a key while it trains, loosely (bench-tui has the figure).
+	best=999999
+	for i in 1 2 3; do
+		t0=$(date +%s%3N)
+		keys 3
+		wait_for 'RMSE w' "Evaluate while a run trains" >/dev/null
+		t1=$(date +%s%3N)
+		[ $((t1 - t0)) -lt $best ] && best=$((t1 - t0))
+		keys 2
+		wait_for '^ RUN +STATUS' "Runs again" >/dev/null
+	done
+	[ "$best" -lt 500 ] && pass "a key is answered in ${best} ms while a run trains" ||
+		fail "a key took ${best} ms while a run trains"
+	keys G
+	wait_for '^ ext ' "ext is in the list"
+	ext_row=$(screen | grep -n '^ ext ' | cut -d: -f1)
+	click 3 $((ext_row - 1))
+	keys c
+	wait_for 'cancel run ext\?' "c asks before cancelling"
+	keys y
+	wait_for '^ ext +stopped ' "y cancels the run"
+	[ "$(sqlite3 "$DB" "SELECT stop_reason FROM run WHERE name = 'ext'" 2>/dev/null)" = signal ] &&
+		pass "the store says the run was stopped by a signal" ||
+		fail "the run's stop reason is not signal"
+	keys 1
+else
+	echo "note: no train command in this build; Runs, Evaluate and a run's Preview are not checked"
+fi
 
 # Without colours (NO_COLOR) the face is drawn in shading characters and
 # nothing on the screen has a colour.

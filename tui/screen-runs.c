@@ -406,7 +406,7 @@ open_form(struct tui *t)
 		if (strstr(r.sets[k], "valid") != NULL)
 			r.valid_set = k;
 	}
-	r.algo = 0;
+	r.algo = 1;	/* rprop, the train command's default */
 	snprintf(r.num[0], sizeof r.num[0], "%s", "5");
 	snprintf(r.num[1], sizeof r.num[1], "%s", "30");
 	snprintf(r.num[2], sizeof r.num[2], "%s", "1");
