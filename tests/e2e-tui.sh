@@ -63,7 +63,7 @@ wait_for 'mp5/train +3904 ' "Data lists mp5/train with 3904 frames"
 wait_for 'mp5/validate +480 ' "Data lists mp5/validate with 480 frames"
 wait_for 'mp5/test +456 ' "Data lists mp5/test with 456 frames"
 wait_for 'mouth +130x79' "Data lists the face"
-wait_for '3 sets +1 faces' "the header counts the sets and faces"
+wait_for '3 sets +1 face ' "the header counts the sets and faces"
 wait_for '1 Data.*2 Runs.*3 Evaluate.*4 Preview.*5 Export' "the tab bar names the screens"
 # Details of mp5/validate: the tracks and its ten utterances.
 keys j j Enter

@@ -50,6 +50,7 @@ static struct {
 	size_t view_first;	/* tracks: the first frame shown */
 	size_t view_count;	/* frames shown; 0 = all */
 	struct tui_list segs;
+	int segs_row;		/* body row of the first utterance drawn */
 	int loaded;
 } d;
 
@@ -307,6 +308,7 @@ draw_set_detail(int top, int rows, int cols)
 	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-5s %6s %6s %6s  %s",
 	    "UTT", "FIRST", "LAST", "FRAMES", "LABEL");
 	list_scroll(&d.segs, top + rows - y);
+	d.segs_row = y - top;
 	for (int r = 0; y < top + rows && d.segs.top + r < d.segs.nvis; r++) {
 		int s = d.segs.vis[d.segs.top + r];
 		int selected = d.segs.top + r == d.segs.sel;
@@ -409,8 +411,7 @@ set_detail_key(struct tui *t, int action)
 		zoom(2);
 		return 1;
 	case TUI_ACT_CLICK:
-		return list_click(&d.segs, t->click_row - (t->rows -
-		    d.segs.nvis));
+		return list_click(&d.segs, t->click_row - d.segs_row);
 	case TUI_ACT_OPEN:
 		/* Zoom on the selected utterance. */
 		s = list_selected(&d.segs);

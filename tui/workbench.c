@@ -126,12 +126,14 @@ static void
 draw_header(struct tui *t)
 {
 	int w = COLS;
+	const struct store_counts *c = &t->counts;
 
 	draw_fill(0, 0, w, COLOR_TITLE);
-	draw_text(0, 1, w - 2, COLOR_TITLE, "avanim  %s  %d sets  %d faces  "
-	    "%d runs  %d evals  %d exports", t->db_path, t->counts.sets,
-	    t->counts.faces, t->counts.runs, t->counts.evals,
-	    t->counts.exports);
+	draw_text(0, 1, w - 2, COLOR_TITLE, "avanim  %s  %d set%s  %d face%s  "
+	    "%d run%s  %d eval%s  %d export%s", t->db_path, c->sets,
+	    c->sets == 1 ? "" : "s", c->faces, c->faces == 1 ? "" : "s",
+	    c->runs, c->runs == 1 ? "" : "s", c->evals, c->evals == 1 ? "" :
+	    "s", c->exports, c->exports == 1 ? "" : "s");
 }
 
 /* The column where tab k starts, and its width. */
