@@ -30,7 +30,8 @@ libavcore_a_SOURCES = \
 	src/progress.c src/progress.h
 # --- training core ---
 libavcore_a_SOURCES += src/rng.c src/rng.h src/mlp.c src/mlp.h \
-	src/model.c src/model.h src/predict.c src/predict.h
+	src/model.c src/model.h src/predict.c src/predict.h \
+	src/train.c src/train.h
 # --- evaluation core ---
 # --- rendering core ---
 # --- audio and demo core ---
@@ -59,6 +60,8 @@ avanim_SOURCES = \
 	src/cmd-init.c src/cmd-import.c src/cmd-import.h src/cmd-list.c src/cmd-show.c \
 	src/cmd-delete.c src/cmd-help.c
 # --- training commands ---
+avanim_SOURCES += src/cmd-train.c src/cmd-predict.c src/cmd-weights.c \
+	src/cmd-runs.c src/cmd-runs.h
 # --- evaluation commands ---
 # --- rendering commands ---
 # --- audio and demo commands ---

@@ -360,3 +360,19 @@ store_run_weights(struct store *st, const char *name, char **text,
 		return averr_set(err, "run '%s' has no weights yet", name);
 	return 0;
 }
+
+int
+store_run_model(struct store *st, const char *name, struct model *model,
+    struct averr *err)
+{
+	char *text, label[300];
+	int rc;
+
+	model_init(model);
+	if (store_run_weights(st, name, &text, err) != 0)
+		return -1;
+	snprintf(label, sizeof label, "run %s: weights", name);
+	rc = model_parse(text, strlen(text), label, model, err);
+	free(text);
+	return rc;
+}

@@ -5,6 +5,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "model.h"
 #include "store.h"
 #include "train.h"
 
@@ -95,6 +96,11 @@ int store_run_curves(struct store *st, int64_t id, struct train_epoch **out,
 /* The run's weights text (malloc'd, owned by the caller); fails saying
  * so when the run has none yet. */
 int store_run_weights(struct store *st, const char *name, char **text,
+    struct averr *err);
+
+/* The run's trained mapping, parsed from its weights text (model is
+ * initialised here; free with model_free). */
+int store_run_model(struct store *st, const char *name, struct model *model,
     struct averr *err);
 
 #endif

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cmd.h"
+#include "cmd-runs.h"
 #include "fileio.h"
 #include "json.h"
 #include "store.h"
@@ -117,6 +118,7 @@ static const struct {
 } list_kinds[] = {
 	{ "sets", list_sets },
 	{ "faces", list_faces },
+	{ "runs", list_runs },
 	/* --- list kinds: runs, evals, exports --- */
 };
 #define NLIST ((int)(sizeof list_kinds / sizeof list_kinds[0]))

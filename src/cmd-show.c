@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cmd.h"
+#include "cmd-runs.h"
 #include "face.h"
 #include "featureset.h"
 #include "json.h"
@@ -209,6 +210,7 @@ static const struct {
 } show_kinds[] = {
 	{ STORE_SET, show_set },
 	{ STORE_FACE, show_face_id },
+	{ STORE_RUN, show_run },
 	/* --- show kinds: runs, evals, exports --- */
 };
 

@@ -25,11 +25,12 @@ enum train_stop {
 	TRAIN_STOP_MU,		/* LM's mu above mu_max */
 	TRAIN_STOP_GRAD,	/* gradient norm below min_grad */
 	TRAIN_STOP_EPOCHS,	/* the epoch limit */
-	TRAIN_STOP_CANCEL	/* the callback asked to stop */
+	TRAIN_STOP_CANCEL,	/* the callback asked to stop */
+	TRAIN_STOP_SOLVED	/* ridge: solved in closed form */
 };
 
 /* The word for a stop reason, as stored: "goal", "validation", "mu",
- * "gradient", "epochs", "signal" (cancel), or "none". */
+ * "gradient", "epochs", "signal" (cancel), "solved", or "none". */
 const char *train_stop_word(enum train_stop s);
 
 /* The name of an algorithm ("lm", ...), and its parse; -1 if unknown. */
@@ -51,7 +52,7 @@ struct train_opts {
 	/* LM */
 	double mu, mu_dec, mu_inc, mu_max;	/* 1e-3, 0.1, 10, 1e10 */
 	/* RPROP */
-	double rp_delta0, rp_inc, rp_dec, rp_max;	/* .07, 1.2, .5, 50 */
+	double rp_delta0, rp_inc, rp_dec, rp_max;	/* .001, 1.2, .5, 50 */
 	/* Adam */
 	double lr, beta1, beta2, weight_decay;	/* .01, .9, .999, 1e-4 */
 	/* ridge */

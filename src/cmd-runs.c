@@ -1,0 +1,266 @@
+/* cmd-runs.c: how "list" and "show" present training runs. */
+#include "config.h"
+
+#include "cmd-runs.h"
+
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "store-run.h"
+#include "table.h"
+#include "train.h"
+
+int
+list_runs(struct store *st, struct json *j, struct averr *err)
+{
+	struct run_info *r;
+	size_t n;
+	struct table t;
+	static const char *const head[] = { "RUN", "STATUS", "ALGO", "HIDDEN",
+	    ">NETS", ">EPOCHS", ">BEST_VALID_MSE", "STOP", "TRAIN", "VALID",
+	    "STARTED" };
+
+	if (store_run_list(st, &r, &n, err) != 0)
+		return -1;
+	if (j != NULL) {
+		json_array_begin(j);
+		for (size_t k = 0; k < n; k++) {
+			json_object_begin(j);
+			json_kv_string(j, "name", r[k].name);
+			json_kv_string(j, "status", r[k].status);
+			json_kv_string(j, "algo", r[k].algo);
+			json_kv_string(j, "hidden", r[k].hidden);
+			json_kv_int(j, "nets", r[k].nets);
+			json_kv_int(j, "epochs", r[k].epochs);
+			json_kv_double(j, "best_valid_mse",
+			    r[k].best_valid_mse);
+			json_kv_string(j, "stop_reason", r[k].stop_reason);
+			json_kv_string(j, "train_set", r[k].train_set);
+			json_kv_string(j, "valid_set", r[k].valid_set);
+			json_kv_string(j, "started", r[k].started);
+			json_object_end(j);
+		}
+		json_array_end(j);
+	} else {
+		table_init(&t, 11, head);
+		for (size_t k = 0; k < n; k++) {
+			char mse[32] = "-";
+
+			if (r[k].best_valid_mse == r[k].best_valid_mse)
+				snprintf(mse, sizeof mse, "%.5g",
+				    r[k].best_valid_mse);
+			table_addf(&t, "%s\t%s\t%s\t%s\t%d\t%d\t%s\t%s\t%s\t"
+			    "%s\t%s", r[k].name, r[k].status, r[k].algo,
+			    r[k].hidden ? r[k].hidden : "-", r[k].nets,
+			    r[k].epochs, mse, r[k].stop_reason ?
+			    r[k].stop_reason : "-", r[k].train_set ?
+			    r[k].train_set : "-", r[k].valid_set ?
+			    r[k].valid_set : "-", r[k].started);
+		}
+		table_print(&t, stdout);
+	}
+	store_run_list_free(r, n);
+	return 0;
+}
+
+/* A summary of one network's curve. */
+struct curve_summary {
+	int epochs;		/* the last epoch */
+	int best_epoch;		/* the lowest valid MSE (or train MSE) */
+	double first_train, last_train, best_train, best_valid;
+};
+
+static void
+summarise(const struct train_epoch *e, size_t n, int net,
+    struct curve_summary *c)
+{
+	int seen = 0;
+
+	memset(c, 0, sizeof *c);
+	c->first_train = c->last_train = c->best_train = NAN;
+	c->best_valid = NAN;
+	for (size_t k = 0; k < n; k++) {
+		double key, best;
+
+		if (e[k].net != net)
+			continue;
+		if (!seen++)
+			c->first_train = e[k].train_mse;
+		c->last_train = e[k].train_mse;
+		c->epochs = e[k].epoch;
+		key = isnan(e[k].valid_mse) ? e[k].train_mse : e[k].valid_mse;
+		best = isnan(e[k].valid_mse) ? c->best_train : c->best_valid;
+		if (seen == 1 || key < best) {
+			c->best_epoch = e[k].epoch;
+			c->best_train = e[k].train_mse;
+			c->best_valid = e[k].valid_mse;
+		}
+	}
+}
+
+/* One field of a network's epochs as a JSON array: the epoch numbers
+ * (field 0) or the double at that offset (NaN becomes null). */
+static void
+json_curve_array(struct json *j, const char *key, const struct train_epoch *e,
+    size_t n, int net, size_t field)
+{
+	json_key(j, key);
+	json_array_begin(j);
+	for (size_t k = 0; k < n; k++) {
+		if (e[k].net != net)
+			continue;
+		if (field == 0)
+			json_int(j, e[k].epoch);
+		else
+			json_double(j, *(const double *)((const char *)&e[k] +
+			    field));
+	}
+	json_array_end(j);
+}
+
+static void
+show_run_json(const struct run_info *r, const struct train_epoch *e,
+    size_t n)
+{
+	struct json j;
+
+	json_init(&j, stdout);
+	json_object_begin(&j);
+	json_kv_string(&j, "kind", "run");
+	json_kv_string(&j, "name", r->name);
+	json_kv_string(&j, "status", r->status);
+	json_kv_string(&j, "algo", r->algo);
+	json_kv_string(&j, "hidden", r->hidden);
+	json_kv_int(&j, "nets", r->nets);
+	json_key(&j, "config");
+	if (r->config != NULL)
+		json_raw(&j, r->config);
+	else
+		json_null(&j);
+	json_kv_string(&j, "train_set", r->train_set);
+	json_kv_string(&j, "valid_set", r->valid_set);
+	json_kv_int(&j, "seed", r->seed);
+	json_kv_int(&j, "pid", r->pid);
+	json_kv_string(&j, "host", r->host);
+	json_kv_string(&j, "started", r->started);
+	json_kv_string(&j, "updated", r->updated[0] ? r->updated : NULL);
+	json_kv_string(&j, "finished", r->finished[0] ? r->finished : NULL);
+	json_kv_int(&j, "epochs", r->epochs);
+	json_key(&j, "max_epochs");
+	if (r->max_epochs >= 0)
+		json_int(&j, r->max_epochs);
+	else
+		json_null(&j);
+	json_kv_double(&j, "elapsed_s", r->elapsed_s);
+	json_key(&j, "best_epoch");
+	if (r->best_epoch >= 0)
+		json_int(&j, r->best_epoch);
+	else
+		json_null(&j);
+	json_kv_double(&j, "best_valid_mse", r->best_valid_mse);
+	json_kv_string(&j, "stop_reason", r->stop_reason);
+	json_key(&j, "has_weights");
+	json_bool(&j, r->has_weights);
+	json_key(&j, "curves");
+	json_array_begin(&j);
+	for (int net = 0; net < r->nets; net++) {
+		struct curve_summary c;
+
+		summarise(e, n, net, &c);
+		json_object_begin(&j);
+		json_kv_int(&j, "net", net);
+		json_kv_int(&j, "epochs", c.epochs);
+		json_kv_int(&j, "best_epoch", c.best_epoch);
+		json_kv_double(&j, "best_train_mse", c.best_train);
+		json_kv_double(&j, "best_valid_mse", c.best_valid);
+		json_curve_array(&j, "epoch", e, n, net, 0);
+		json_curve_array(&j, "train_mse", e, n, net,
+		    offsetof(struct train_epoch, train_mse));
+		json_curve_array(&j, "valid_mse", e, n, net,
+		    offsetof(struct train_epoch, valid_mse));
+		json_curve_array(&j, "mu", e, n, net,
+		    offsetof(struct train_epoch, mu));
+		json_curve_array(&j, "grad_norm", e, n, net,
+		    offsetof(struct train_epoch, grad_norm));
+		json_curve_array(&j, "elapsed_s", e, n, net,
+		    offsetof(struct train_epoch, elapsed_s));
+		json_object_end(&j);
+	}
+	json_array_end(&j);
+	json_object_end(&j);
+	json_finish(&j);
+}
+
+static void
+show_run_text(const struct run_info *r, const struct train_epoch *e,
+    size_t n)
+{
+	static const char *const dims[] = { "w", "h1", "h2" };
+	static const char *const head[] = { ">NET", "PREDICTS", ">EPOCHS",
+	    ">BEST", ">FIRST_TRAIN", ">BEST_TRAIN", ">BEST_VALID",
+	    ">LAST_TRAIN" };
+	struct table t;
+
+	printf("run          %s\n", r->name);
+	printf("status       %s%s%s%s\n", r->status, r->stop_reason ? " (" :
+	    "", r->stop_reason ? r->stop_reason : "", r->stop_reason ? ")" :
+	    "");
+	printf("algorithm    %s, hidden %s, %d network%s\n", r->algo,
+	    r->hidden ? r->hidden : "none", r->nets, r->nets == 1 ? "" : "s");
+	printf("train        %s\n", r->train_set ? r->train_set : "-");
+	printf("valid        %s\n", r->valid_set ? r->valid_set : "-");
+	printf("seed         %lld\n", (long long)r->seed);
+	printf("epochs       %d", r->epochs);
+	if (r->best_epoch >= 0)
+		printf(" (best %d)", r->best_epoch);
+	putchar('\n');
+	if (!isnan(r->best_valid_mse))
+		printf("best valid   %.6g MSE (pixels^2)\n", r->best_valid_mse);
+	if (!isnan(r->elapsed_s))
+		printf("elapsed      %.2f s\n", r->elapsed_s);
+	printf("started      %s UTC by pid %lld on %s\n", r->started,
+	    (long long)r->pid, r->host ? r->host : "-");
+	if (r->finished[0])
+		printf("finished     %s UTC\n", r->finished);
+	printf("weights      %s\n", r->has_weights ? "yes" : "none yet");
+	printf("config       %s\n", r->config ? r->config : "-");
+	if (n == 0)
+		return;
+	putchar('\n');
+	table_init(&t, 8, head);
+	for (int net = 0; net < r->nets; net++) {
+		struct curve_summary c;
+
+		summarise(e, n, net, &c);
+		table_addf(&t, "%d\t%s\t%d\t%d\t%.5g\t%.5g\t%.5g\t%.5g",
+		    net + 1, r->nets == 1 ? "w,h1,h2" : net < 3 ? dims[net] :
+		    "?", c.epochs, c.best_epoch, c.first_train, c.best_train,
+		    c.best_valid, c.last_train);
+	}
+	table_print(&t, stdout);
+}
+
+int
+show_run(struct store *st, int64_t id, int as_json, struct averr *err)
+{
+	struct run_info r;
+	struct train_epoch *e;
+	size_t n;
+
+	if (store_run_get_id(st, id, &r, err) != 0)
+		return -1;
+	if (store_run_curves(st, id, &e, &n, err) != 0) {
+		store_run_free(&r);
+		return -1;
+	}
+	if (as_json)
+		show_run_json(&r, e, n);
+	else
+		show_run_text(&r, e, n);
+	free(e);
+	store_run_free(&r);
+	return 0;
+}

@@ -1,0 +1,170 @@
+/* cmd-weights.c: avanim weights export|import: trained mappings as text. */
+#include "config.h"
+
+#include <errno.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cmd.h"
+#include "fileio.h"
+#include "json.h"
+#include "model.h"
+#include "store.h"
+#include "store-run.h"
+
+static int cmd_weights_exec(struct cmd_ctx *, int, char **);
+
+const struct cmd_entry cmd_weights_entry = {
+	.name = "weights",
+	.usage = "export RUN -o FILE\n"
+	    "import FILE --name NAME",
+	.summary = "Export a run's trained mapping as a weights text file, or "
+	    "import one as a new run.",
+	.options =
+	    "  -o, --output FILE export: the file to write\n"
+	    "  --name NAME       import: the name of the new run\n",
+	.exec = cmd_weights_exec,
+};
+
+static int
+weights_export(struct cmd_ctx *ctx, const char *run, const char *output,
+    struct averr *err)
+{
+	struct store *st;
+	struct model model;
+	char *text;
+	FILE *fp;
+	int rc;
+
+	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, err) != 0)
+		return -1;
+	rc = store_run_weights(st, run, &text, err);
+	store_close(st);
+	if (rc != 0)
+		return -1;
+	/* only a text that reads back is written out */
+	if (model_parse(text, strlen(text), run, &model, err) != 0) {
+		free(text);
+		return -1;
+	}
+	model_free(&model);
+	fp = fopen(output, "w");
+	if (fp == NULL) {
+		free(text);
+		return averr_set(err, "%s: cannot create: %s", output,
+		    strerror(errno));
+	}
+	rc = fputs(text, fp) < 0;
+	free(text);
+	if (fclose(fp) != 0 || rc != 0)
+		return averr_set(err, "%s: cannot write: %s", output,
+		    strerror(errno));
+	return 0;
+}
+
+static int
+weights_import(struct cmd_ctx *ctx, const char *path, const char *name,
+    struct averr *err)
+{
+	struct filebuf fb = { 0 };
+	struct store *st;
+	struct model model;
+	struct run_new rn;
+	char hidden[128] = "", config[512];
+	char *text = NULL;
+	int64_t id;
+	int rc = -1;
+
+	if (filebuf_read(&fb, path, MODEL_MAX_TEXT, err) != 0)
+		return -1;
+	if (model_parse(fb.data, fb.size, path, &model, err) != 0) {
+		filebuf_free(&fb);
+		return -1;
+	}
+	filebuf_free(&fb);
+	/* store the canonical text, which is the same as the file's when
+	 * avanim wrote it */
+	if (model_format(&model, &text, err) != 0)
+		goto done;
+	for (int l = 1, len = 0; l < model.net[0].nlayers; l++)
+		len += snprintf(hidden + len, sizeof hidden - (size_t)len,
+		    "%s%d", l > 1 ? "," : "", model.net[0].size[l]);
+	snprintf(config, sizeof config, "{\n  \"algo\": \"imported\",\n  "
+	    "\"source\": \"%s\",\n  \"mode\": \"%s\",\n  \"smooth\": %d\n}",
+	    path_basename(path), model.nnets == 1 ? "joint" : "per-dim",
+	    model.smooth);
+	if (strpbrk(path_basename(path), "\"\\") != NULL)
+		snprintf(config, sizeof config, "{\n  \"algo\": \"imported\"\n}");
+	memset(&rn, 0, sizeof rn);
+	rn.name = name;
+	rn.algo = "imported";
+	rn.hidden = hidden[0] != '\0' ? hidden : NULL;
+	rn.nets = model.nnets;
+	rn.config = config;
+	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, err) != 0)
+		goto done;
+	if (store_begin(st, err) == 0) {
+		if (store_run_begin(st, &rn, &id, err) == 0 &&
+		    store_run_finish(st, id, "done", "imported", -1, NAN, 0,
+		    NAN, text, err) == 0)
+			rc = store_commit(st, err);
+		else
+			store_rollback(st);
+	}
+	store_close(st);
+	if (rc == 0)
+		printf("run %s: imported from %s (%d network%s)\n", name,
+		    path, model.nnets, model.nnets == 1 ? "" : "s");
+done:
+	free(text);
+	model_free(&model);
+	return rc;
+}
+
+static int
+cmd_weights_exec(struct cmd_ctx *ctx, int argc, char **argv)
+{
+	static const struct option longopts[] = {
+		{ "output", required_argument, NULL, 'o' },
+		{ "name", required_argument, NULL, 'n' },
+		{ NULL, 0, NULL, 0 }
+	};
+	const struct cmd_entry *cmd = &cmd_weights_entry;
+	const char *output = NULL, *name = NULL, *what;
+	struct averr err;
+	int c, rc;
+
+	optind = 1;
+	while ((c = cmd_getopt(cmd, argc, argv, "o:", longopts)) != -1) {
+		if (c == 'o')
+			output = optarg;
+		else if (c == 'n')
+			name = optarg;
+		else
+			return CMD_USAGE;
+	}
+	if (argc - optind != 2)
+		return cmd_usage(cmd, "weights takes export RUN or import FILE");
+	what = argv[optind];
+	if (strcmp(what, "export") == 0) {
+		if (output == NULL || name != NULL)
+			return cmd_usage(cmd, "weights export takes RUN -o "
+			    "FILE");
+		rc = weights_export(ctx, argv[optind + 1], output, &err);
+	} else if (strcmp(what, "import") == 0) {
+		if (name == NULL || output != NULL)
+			return cmd_usage(cmd, "weights import takes FILE "
+			    "--name NAME");
+		if (name[0] == '\0' || strlen(name) > 200 ||
+		    strpbrk(name, " \t\n:") != NULL)
+			return cmd_usage(cmd, "--name must be 1 to 200 "
+			    "characters without spaces or ':'");
+		rc = weights_import(ctx, argv[optind + 1], name, &err);
+	} else {
+		return cmd_usage(cmd, "weights export or weights import?");
+	}
+	return rc == 0 ? CMD_OK : cmd_error(cmd, &err);
+}

@@ -1,0 +1,659 @@
+/* train.c: full-batch training: LM, iRPROP-, Adam, and ridge regression. */
+#include "config.h"
+
+#include "train.h"
+
+#include <cblas.h>
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "progress.h"
+#include "rng.h"
+
+static const char *const stop_words[] = {
+	[TRAIN_STOP_NONE] = "none",
+	[TRAIN_STOP_GOAL] = "goal",
+	[TRAIN_STOP_VALID] = "validation",
+	[TRAIN_STOP_MU] = "mu",
+	[TRAIN_STOP_GRAD] = "gradient",
+	[TRAIN_STOP_EPOCHS] = "epochs",
+	[TRAIN_STOP_CANCEL] = "signal",
+	[TRAIN_STOP_SOLVED] = "solved",
+};
+
+static const char *const algo_names[] = {
+	[TRAIN_LM] = "lm",
+	[TRAIN_RPROP] = "rprop",
+	[TRAIN_ADAM] = "adam",
+	[TRAIN_RIDGE] = "ridge",
+};
+
+const char *
+train_stop_word(enum train_stop s)
+{
+	if ((int)s < 0 || (size_t)s >= sizeof stop_words / sizeof *stop_words)
+		return "none";
+	return stop_words[s];
+}
+
+const char *
+train_algo_name(enum train_algo a)
+{
+	if ((int)a < 0 || (size_t)a >= sizeof algo_names / sizeof *algo_names)
+		return "?";
+	return algo_names[a];
+}
+
+int
+train_algo_parse(const char *s, enum train_algo *out)
+{
+	for (size_t k = 0; k < sizeof algo_names / sizeof *algo_names; k++)
+		if (strcmp(s, algo_names[k]) == 0) {
+			*out = (enum train_algo)k;
+			return 0;
+		}
+	return -1;
+}
+
+void
+train_opts_default(struct train_opts *o)
+{
+	memset(o, 0, sizeof *o);
+	o->algo = TRAIN_RPROP;
+	o->hidden[0] = 20;
+	o->nhidden = 1;
+	o->max_epochs = 1000;
+	o->goal = 0;
+	o->max_fail = 6;
+	o->min_grad = 1e-7;
+	o->seed = 1;
+	o->smooth = 3;
+	o->mu = 1e-3;
+	o->mu_dec = 0.1;
+	o->mu_inc = 10;
+	o->mu_max = 1e10;
+	o->rp_delta0 = 0.001;
+	o->rp_inc = 1.2;
+	o->rp_dec = 0.5;
+	o->rp_max = 50;
+	o->lr = 0.01;
+	o->beta1 = 0.9;
+	o->beta2 = 0.999;
+	o->weight_decay = 1e-4;
+	o->lambda = 1e-3;
+}
+
+/* --- one network ------------------------------------------------------ */
+
+/* The data of one network, scaled, with the buffers of its passes. */
+struct batch {
+	size_t n;
+	double *xs, *ys;	/* n x inputs, n x outputs */
+	struct mlp_work wk;
+};
+
+static void
+batch_free(struct batch *b)
+{
+	free(b->xs);
+	free(b->ys);
+	mlp_work_free(&b->wk);
+	memset(b, 0, sizeof *b);
+}
+
+static int
+batch_init(struct batch *b, const struct mlp *m, const struct matrix *X,
+    const struct matrix *Y, struct averr *err)
+{
+	int nin = m->size[0], nout = m->size[m->nlayers];
+
+	memset(b, 0, sizeof *b);
+	if (X == NULL || X->rows == 0)
+		return 0;
+	if (X->cols != (size_t)nin || Y->cols != (size_t)nout ||
+	    Y->rows != X->rows)
+		return averr_set(err, "training data of %zu x %zu and %zu x %zu "
+		    "for a network of %d inputs and %d outputs", X->rows,
+		    X->cols, Y->rows, Y->cols, nin, nout);
+	b->n = X->rows;
+	b->xs = malloc(b->n * (size_t)nin * sizeof *b->xs);
+	b->ys = malloc(b->n * (size_t)nout * sizeof *b->ys);
+	if (b->xs == NULL || b->ys == NULL) {
+		batch_free(b);
+		return averr_set(err, "out of memory for %zu frames", X->rows);
+	}
+	mlp_scale_inputs(m, X->data, b->n, b->xs);
+	mlp_scale_outputs(m, Y->data, b->n, b->ys);
+	if (mlp_work_init(&b->wk, m, b->n, err) != 0) {
+		batch_free(b);
+		return -1;
+	}
+	return 0;
+}
+
+/* After a forward pass: the MSE in original units, averaged over the
+ * outputs. */
+static double
+batch_mse_orig(const struct mlp *m, const struct batch *b)
+{
+	int nout = m->size[m->nlayers];
+	const double *y = mlp_work_output(&b->wk);
+	double s = 0;
+
+	if (b->n == 0)
+		return NAN;
+	for (size_t t = 0; t < b->n; t++)
+		for (int o = 0; o < nout; o++) {
+			size_t k = t * (size_t)nout + (size_t)o;
+			double e = (y[k] - b->ys[k]) * mlp_output_gain(m, o);
+
+			s += e * e;
+		}
+	return s / ((double)b->n * nout);
+}
+
+static double
+batch_valid_mse(const struct mlp *m, struct batch *v)
+{
+	if (v->n == 0)
+		return NAN;
+	mlp_forward(m, &v->wk, v->xs);
+	return batch_mse_orig(m, v);
+}
+
+static double
+norm2(const double *v, size_t n)
+{
+	return cblas_dnrm2((int)n, v, 1);
+}
+
+/* Algorithm state across epochs. */
+struct state {
+	const struct train_opts *o;
+	struct mlp *m;
+	struct batch *tr;
+	double perf;		/* scaled training MSE at the current w */
+	double *grad;		/* its gradient */
+	double mu;
+	/* LM */
+	double *J, *JtJ, *A, *step, *wold, *err;
+	/* RPROP */
+	double *delta, *gprev;
+	/* Adam */
+	double *am, *av;
+	int t;
+};
+
+static void
+state_free(struct state *s)
+{
+	free(s->grad);
+	free(s->J);
+	free(s->JtJ);
+	free(s->A);
+	free(s->step);
+	free(s->wold);
+	free(s->err);
+	free(s->delta);
+	free(s->gprev);
+	free(s->am);
+	free(s->av);
+}
+
+static int
+state_init(struct state *s, const struct train_opts *o, struct mlp *m,
+    struct batch *tr, struct averr *err)
+{
+	size_t np = m->nparams, rows = tr->n * (size_t)m->size[m->nlayers];
+	int bad = 0;
+
+	memset(s, 0, sizeof *s);
+	s->o = o;
+	s->m = m;
+	s->tr = tr;
+	s->mu = o->mu;
+	s->grad = calloc(np, sizeof(double));
+	bad |= s->grad == NULL;
+	switch (o->algo) {
+	case TRAIN_LM:
+		if (rows != 0 && (np > MATRIX_MAX_ELEMS / rows ||
+		    np > MATRIX_MAX_ELEMS / np)) {
+			free(s->grad);
+			return averr_set(err, "Levenberg-Marquardt needs a %zu x "
+			    "%zu Jacobian: too big; use --algo rprop or adam",
+			    rows, np);
+		}
+		s->J = malloc((rows ? rows : 1) * np * sizeof(double));
+		s->JtJ = malloc(np * np * sizeof(double));
+		s->A = malloc(np * np * sizeof(double));
+		s->step = malloc(np * sizeof(double));
+		s->wold = malloc(np * sizeof(double));
+		s->err = malloc((rows ? rows : 1) * sizeof(double));
+		bad |= s->J == NULL || s->JtJ == NULL || s->A == NULL ||
+		    s->step == NULL || s->wold == NULL || s->err == NULL;
+		break;
+	case TRAIN_RPROP:
+		s->delta = malloc(np * sizeof(double));
+		s->gprev = calloc(np, sizeof(double));
+		bad |= s->delta == NULL || s->gprev == NULL;
+		for (size_t k = 0; !bad && k < np; k++)
+			s->delta[k] = o->rp_delta0;
+		break;
+	case TRAIN_ADAM:
+		s->am = calloc(np, sizeof(double));
+		s->av = calloc(np, sizeof(double));
+		bad |= s->am == NULL || s->av == NULL;
+		break;
+	case TRAIN_RIDGE:
+		break;
+	}
+	if (bad) {
+		state_free(s);
+		return averr_set(err, "out of memory for training");
+	}
+	return 0;
+}
+
+/* Forward and gradient at the current weights. */
+static void
+evaluate(struct state *s)
+{
+	mlp_forward(s->m, &s->tr->wk, s->tr->xs);
+	s->perf = mlp_gradient(s->m, &s->tr->wk, s->tr->ys, s->grad);
+}
+
+/*
+ * One Levenberg-Marquardt epoch as trainlm does it: solve
+ * (J'J + mu I) dw = -J'e by Cholesky; accept the step and lower mu when
+ * the error falls, else raise mu and try again, up to mu_max.
+ */
+static enum train_stop
+lm_epoch(struct state *s)
+{
+	struct mlp *m = s->m;
+	size_t np = m->nparams;
+	size_t rows = s->tr->n * (size_t)m->size[m->nlayers];
+	const double *y = mlp_work_output(&s->tr->wk);
+
+	/* the forward pass of the current weights is in the work */
+	mlp_jacobian(m, &s->tr->wk, s->J);
+	for (size_t k = 0; k < rows; k++)
+		s->err[k] = y[k] - s->tr->ys[k];
+	cblas_dsyrk(CblasRowMajor, CblasUpper, CblasTrans, (int)np, (int)rows,
+	    1.0, s->J, (int)np, 0.0, s->JtJ, (int)np);
+	cblas_dgemv(CblasRowMajor, CblasTrans, (int)rows, (int)np, 1.0, s->J,
+	    (int)np, s->err, 1, 0.0, s->step, 1);
+	memcpy(s->wold, m->w, np * sizeof *m->w);
+	double *jte = s->grad;	/* reuse: J'e, kept across mu tries */
+
+	memcpy(jte, s->step, np * sizeof *jte);
+	while (s->mu <= s->o->mu_max) {
+		double old = s->perf;
+
+		memcpy(s->A, s->JtJ, np * np * sizeof *s->A);
+		for (size_t k = 0; k < np; k++) {
+			s->A[k * np + k] += s->mu;
+			s->step[k] = -jte[k];
+		}
+		if (LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', (lapack_int)np, 1,
+		    s->A, (lapack_int)np, s->step, 1) == 0) {
+			for (size_t k = 0; k < np; k++)
+				m->w[k] = s->wold[k] + s->step[k];
+			mlp_forward(m, &s->tr->wk, s->tr->xs);
+			double perf = mlp_gradient(m, &s->tr->wk, s->tr->ys,
+			    NULL);
+
+			if (perf < old) {
+				s->mu *= s->o->mu_dec;
+				if (s->mu < 1e-20)
+					s->mu = 1e-20;
+				evaluate(s);
+				return TRAIN_STOP_NONE;
+			}
+		}
+		s->mu *= s->o->mu_inc;
+	}
+	memcpy(m->w, s->wold, np * sizeof *m->w);
+	evaluate(s);
+	return TRAIN_STOP_MU;
+}
+
+/* One iRPROP- epoch: per-weight steps grow while the gradient keeps its
+ * sign and shrink when it flips, when the gradient is then forgotten. */
+static void
+rprop_epoch(struct state *s)
+{
+	struct mlp *m = s->m;
+	const struct train_opts *o = s->o;
+
+	for (size_t k = 0; k < m->nparams; k++) {
+		double g = s->grad[k], p = g * s->gprev[k];
+
+		if (p > 0) {
+			s->delta[k] *= o->rp_inc;
+			if (s->delta[k] > o->rp_max)
+				s->delta[k] = o->rp_max;
+		} else if (p < 0) {
+			s->delta[k] *= o->rp_dec;
+			if (s->delta[k] < 1e-6)
+				s->delta[k] = 1e-6;
+			g = 0;
+		}
+		if (g > 0)
+			m->w[k] -= s->delta[k];
+		else if (g < 0)
+			m->w[k] += s->delta[k];
+		s->gprev[k] = g;
+	}
+	evaluate(s);
+}
+
+/* One Adam epoch with decoupled weight decay (AdamW). */
+static void
+adam_epoch(struct state *s)
+{
+	struct mlp *m = s->m;
+	const struct train_opts *o = s->o;
+	double c1, c2;
+
+	s->t++;
+	c1 = 1 - pow(o->beta1, s->t);
+	c2 = 1 - pow(o->beta2, s->t);
+	for (size_t k = 0; k < m->nparams; k++) {
+		double g = s->grad[k];
+
+		s->am[k] = o->beta1 * s->am[k] + (1 - o->beta1) * g;
+		s->av[k] = o->beta2 * s->av[k] + (1 - o->beta2) * g * g;
+		m->w[k] -= o->lr * ((s->am[k] / c1) /
+		    (sqrt(s->av[k] / c2) + 1e-8) + o->weight_decay * m->w[k]);
+	}
+	evaluate(s);
+}
+
+/*
+ * Ridge regression in closed form of the scaled targets ys (n x no) on
+ * the rows a (n x ni): minimise (1/n) |[a 1] w - y|^2 + lambda |W|^2
+ * (biases not penalised), so (A'A + n lambda I) w = A'y with the bias
+ * row and column unpenalised. The solution goes into w as a layer is
+ * kept: no x ni weights row-major, then no biases.
+ */
+static int
+ridge_solve(const double *a, size_t n, int ni, const double *ys, int no,
+    double lambda, double *w, struct averr *err)
+{
+	size_t d = (size_t)ni + 1;
+	double *xa, *A, *B;
+	int rc = 0;
+
+	xa = malloc((n ? n : 1) * d * sizeof *xa);
+	A = malloc(d * d * sizeof *A);
+	B = malloc(d * (size_t)no * sizeof *B);
+	if (xa == NULL || A == NULL || B == NULL) {
+		free(xa);
+		free(A);
+		free(B);
+		return averr_set(err, "out of memory for ridge regression");
+	}
+	for (size_t t = 0; t < n; t++) {
+		memcpy(xa + t * d, a + t * (size_t)ni, (size_t)ni * sizeof *xa);
+		xa[t * d + (size_t)ni] = 1;
+	}
+	cblas_dsyrk(CblasRowMajor, CblasUpper, CblasTrans, (int)d, (int)n, 1.0,
+	    xa, (int)d, 0.0, A, (int)d);
+	cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)d, no,
+	    (int)n, 1.0, xa, (int)d, ys, no, 0.0, B, no);
+	for (size_t k = 0; k < (size_t)ni; k++)
+		A[k * d + k] += (double)n * lambda;
+	/* a tiny ridge on the bias keeps a degenerate set solvable */
+	A[(d - 1) * d + d - 1] += 1e-12 * (double)(n ? n : 1);
+	if (LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', (lapack_int)d, no, A,
+	    (lapack_int)d, B, no) != 0) {
+		rc = averr_set(err, "ridge regression: the system is singular; "
+		    "use a larger --lambda");
+	} else {
+		for (int o = 0; o < no; o++) {
+			for (int i = 0; i < ni; i++)
+				w[(size_t)o * (size_t)ni + (size_t)i] =
+				    B[(size_t)i * (size_t)no + (size_t)o];
+			w[(size_t)no * (size_t)ni + (size_t)o] =
+			    B[(size_t)ni * (size_t)no + (size_t)o];
+		}
+	}
+	free(xa);
+	free(A);
+	free(B);
+	return rc;
+}
+
+/* Fit the output layer by ridge regression on the last hidden layer's
+ * activations (or, without hidden layers, on the inputs). */
+static int
+fit_output_layer(struct mlp *m, struct batch *tr, double lambda,
+    struct averr *err)
+{
+	int L = m->nlayers;
+	const double *a = tr->xs;
+
+	if (L > 1) {
+		mlp_forward(m, &tr->wk, tr->xs);
+		a = tr->wk.act[L - 1];
+	}
+	return ridge_solve(a, tr->n, m->size[L - 1], tr->ys, m->size[L],
+	    lambda, m->w + mlp_layer_offset(m, L), err);
+}
+
+int
+train_net(struct mlp *m, const struct matrix *X, const struct matrix *Y,
+    const struct matrix *Xv, const struct matrix *Yv,
+    const struct train_opts *o, int net, train_epoch_fn cb, void *ctx,
+    double t0, struct train_net_result *res, struct averr *err)
+{
+	struct batch tr, va;
+	struct state s;
+	double *best = NULL;
+	double best_v = INFINITY;
+	int fails = 0, rc = -1;
+	enum train_stop stop = TRAIN_STOP_NONE;
+
+	memset(res, 0, sizeof *res);
+	res->best_valid_mse = NAN;
+	res->best_train_mse = NAN;
+	if (batch_init(&tr, m, X, Y, err) != 0)
+		return -1;
+	if (tr.n == 0) {
+		batch_free(&tr);
+		return averr_set(err, "no speech frames to train on");
+	}
+	if (batch_init(&va, m, Xv, Yv, err) != 0) {
+		batch_free(&tr);
+		return -1;
+	}
+	if (state_init(&s, o, m, &tr, err) != 0)
+		goto done;
+	best = malloc(m->nparams * sizeof *best);
+	if (best == NULL) {
+		averr_set(err, "out of memory for training");
+		goto done;
+	}
+	if (o->algo == TRAIN_RIDGE && fit_output_layer(m, &tr, o->lambda,
+	    err) != 0)
+		goto done;
+	evaluate(&s);
+	for (int epoch = o->algo == TRAIN_RIDGE ? 1 : 0;; epoch++) {
+		struct train_epoch e;
+		double train_mse, valid_mse;
+
+		if (epoch > 0 && o->algo != TRAIN_RIDGE) {
+			if (o->algo == TRAIN_LM)
+				stop = lm_epoch(&s);
+			else if (o->algo == TRAIN_RPROP)
+				rprop_epoch(&s);
+			else
+				adam_epoch(&s);
+		}
+		train_mse = batch_mse_orig(m, &tr);
+		valid_mse = batch_valid_mse(m, &va);
+		if (va.n == 0 || valid_mse < best_v || epoch == 0 ||
+		    o->algo == TRAIN_RIDGE) {
+			best_v = va.n == 0 ? NAN : valid_mse;
+			res->best_epoch = epoch;
+			res->best_valid_mse = best_v;
+			res->best_train_mse = train_mse;
+			memcpy(best, m->w, m->nparams * sizeof *best);
+			fails = 0;
+		} else {
+			fails++;
+		}
+		e.net = net;
+		e.epoch = epoch;
+		e.train_mse = train_mse;
+		e.valid_mse = valid_mse;
+		e.mu = o->algo == TRAIN_LM ? s.mu : NAN;
+		e.grad_norm = norm2(s.grad, m->nparams);
+		e.elapsed_s = progress_now() - t0;
+		res->epochs = epoch;
+		if (o->algo == TRAIN_RIDGE)
+			stop = TRAIN_STOP_SOLVED;
+		else if (stop == TRAIN_STOP_NONE && train_mse <= o->goal)
+			stop = TRAIN_STOP_GOAL;
+		else if (stop == TRAIN_STOP_NONE && epoch >= o->max_epochs)
+			stop = TRAIN_STOP_EPOCHS;
+		else if (stop == TRAIN_STOP_NONE && e.grad_norm < o->min_grad)
+			stop = TRAIN_STOP_GRAD;
+		else if (stop == TRAIN_STOP_NONE && va.n > 0 &&
+		    fails >= o->max_fail)
+			stop = TRAIN_STOP_VALID;
+		if (cb != NULL && cb(ctx, &e) != 0 && stop == TRAIN_STOP_NONE)
+			stop = TRAIN_STOP_CANCEL;
+		if (stop != TRAIN_STOP_NONE)
+			break;
+	}
+	memcpy(m->w, best, m->nparams * sizeof *best);
+	res->stop = stop;
+	rc = 0;
+done:
+	free(best);
+	state_free(&s);
+	batch_free(&tr);
+	batch_free(&va);
+	return rc;
+}
+
+/* --- a whole model ---------------------------------------------------- */
+
+/* The speech frames of fs: audio into X, visual into Y. */
+static int
+speech_frames(const struct featureset *fs, struct matrix *X, struct matrix *Y,
+    struct averr *err)
+{
+	size_t n = featureset_speech_frames(fs), r = 0;
+
+	if (fs->visual.rows != fs->audio.rows || fs->visual.cols != VIS_DIMS)
+		return averr_set(err, "%s has no visual track to train on",
+		    fs->name != NULL ? fs->name : "the set");
+	if (matrix_init(X, n, fs->audio.cols, err) != 0)
+		return -1;
+	if (matrix_init(Y, n, VIS_DIMS, err) != 0) {
+		matrix_free(X);
+		return -1;
+	}
+	for (size_t t = 0; t < fs->audio.rows; t++) {
+		if (!featureset_is_speech(fs, t))
+			continue;
+		memcpy(X->data + r * X->cols, fs->audio.data + t * X->cols,
+		    X->cols * sizeof(double));
+		memcpy(Y->data + r * VIS_DIMS, fs->visual.data + t * VIS_DIMS,
+		    VIS_DIMS * sizeof(double));
+		r++;
+	}
+	return 0;
+}
+
+/* Columns first .. first + count - 1 of Y. */
+static int
+columns(const struct matrix *Y, int first, int count, struct matrix *out,
+    struct averr *err)
+{
+	if (matrix_init(out, Y->rows, (size_t)count, err) != 0)
+		return -1;
+	for (size_t t = 0; t < Y->rows; t++)
+		for (int c = 0; c < count; c++)
+			MATRIX_AT(out, t, c) = MATRIX_AT(Y, t, first + c);
+	return 0;
+}
+
+int
+train_model(struct model *model, const struct featureset *train,
+    const struct featureset *valid, const struct train_opts *o,
+    train_epoch_fn cb, void *ctx, struct train_result *res,
+    struct averr *err)
+{
+	struct matrix X = { 0 }, Y = { 0 }, Xv = { 0 }, Yv = { 0 };
+	double t0 = progress_now(), vsum = 0;
+	int rc = -1, nh = o->algo == TRAIN_RIDGE ? 0 : o->nhidden;
+
+	model_init(model);
+	memset(res, 0, sizeof *res);
+	res->best_valid_mse = NAN;
+	model->nnets = o->joint ? 1 : VIS_DIMS;
+	model->smooth = o->smooth;
+	res->nnets = model->nnets;
+	if (o->smooth < 1 || o->smooth % 2 == 0)
+		return averr_set(err, "smoothing window %d: it must be odd and "
+		    "at least 1", o->smooth);
+	if (valid != NULL && valid->audio.cols != train->audio.cols)
+		return averr_set(err, "%s has %zu audio dimensions, %s has %zu",
+		    train->name, train->audio.cols, valid->name,
+		    valid->audio.cols);
+	if (speech_frames(train, &X, &Y, err) != 0)
+		return -1;
+	if (valid != NULL && speech_frames(valid, &Xv, &Yv, err) != 0)
+		goto done;
+	for (int k = 0; k < model->nnets; k++) {
+		struct mlp *m = &model->net[k];
+		struct matrix Yk = { 0 }, Yvk = { 0 };
+		int nout = o->joint ? VIS_DIMS : 1;
+		struct rng r;
+
+		model->first_dim[k] = o->joint ? 0 : k;
+		if (mlp_init(m, (int)X.cols, o->hidden, nh, nout, err) != 0)
+			goto done;
+		if (columns(&Y, model->first_dim[k], nout, &Yk, err) != 0 ||
+		    columns(&Yv, model->first_dim[k], nout, &Yvk, err) != 0) {
+			matrix_free(&Yk);
+			goto done;
+		}
+		mlp_set_ranges(m, &X, &Yk);
+		rng_seed(&r, o->seed, (uint64_t)k);
+		mlp_init_weights(m, &r);
+		if (res->stop != TRAIN_STOP_CANCEL) {
+			struct train_net_result *nr = &res->net[k];
+
+			if (train_net(m, &X, &Yk, &Xv, &Yvk, o, k, cb, ctx, t0,
+			    nr, err) != 0) {
+				matrix_free(&Yk);
+				matrix_free(&Yvk);
+				goto done;
+			}
+			res->stop = nr->stop;
+			res->epochs += nr->epochs;
+			if (nr->best_epoch > res->best_epoch)
+				res->best_epoch = nr->best_epoch;
+			vsum += nr->best_valid_mse * nout;
+		}
+		matrix_free(&Yk);
+		matrix_free(&Yvk);
+	}
+	if (Xv.rows > 0 && res->stop != TRAIN_STOP_CANCEL)
+		res->best_valid_mse = vsum / VIS_DIMS;
+	rc = 0;
+done:
+	res->elapsed_s = progress_now() - t0;
+	matrix_free(&X);
+	matrix_free(&Y);
+	matrix_free(&Xv);
+	matrix_free(&Yv);
+	return rc;
+}
