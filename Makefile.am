@@ -74,6 +74,7 @@ dist_man_MANS = man/avanim.1 man/avanim.5 man/avanim-init.1 \
 	man/avanim-import.1 man/avanim-list.1 man/avanim-show.1 \
 	man/avanim-delete.1 man/avanim-help.1
 # --- training man pages ---
+dist_man_MANS += man/avanim-train.1 man/avanim-predict.1 man/avanim-weights.1
 # --- evaluation man pages ---
 # --- rendering man pages ---
 # --- audio and demo man pages ---
