@@ -113,6 +113,11 @@ tests_test_store_LDADD = $(UNIT_LDADD)
 tests_test_matfile_CFLAGS = $(UNIT_CFLAGS)
 tests_test_matfile_LDADD = $(UNIT_LDADD)
 # --- training unit tests ---
+check_PROGRAMS += tests/test-mlp tests/test-train
+tests_test_mlp_CFLAGS = $(UNIT_CFLAGS)
+tests_test_mlp_LDADD = $(UNIT_LDADD)
+tests_test_train_CFLAGS = $(UNIT_CFLAGS)
+tests_test_train_LDADD = $(UNIT_LDADD)
 # --- evaluation unit tests ---
 # --- rendering unit tests ---
 # --- audio and demo unit tests ---

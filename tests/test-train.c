@@ -1,0 +1,405 @@
+/* test-train.c: the training algorithms on small known functions, early
+ * stopping, ridge regression, cancelling, and determinism. */
+#include "config.h"
+
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "featureset.h"
+#include "matrix.h"
+#include "mlp.h"
+#include "model.h"
+#include "rng.h"
+#include "train.h"
+
+/* y = sin(x) + noise (sd 0.05) on x in [-3, 3]: the noise alone has MSE
+ * 0.0025. */
+static void
+noisy_sine(struct matrix *X, struct matrix *Y, size_t n, uint64_t seed)
+{
+	struct averr err;
+	struct rng r;
+
+	rng_seed(&r, seed, 9);
+	assert_int_equal(matrix_init(X, n, 1, &err), 0);
+	assert_int_equal(matrix_init(Y, n, 1, &err), 0);
+	for (size_t t = 0; t < n; t++) {
+		double x = -3 + 6 * (double)t / (double)(n - 1);
+		/* a sum of uniforms: near-normal noise of sd 0.05 */
+		double e = (rng_uniform(&r) + rng_uniform(&r) +
+		    rng_uniform(&r) - 1.5) * 0.1;
+
+		X->data[t] = x;
+		Y->data[t] = sin(x) + e;
+	}
+}
+
+/* An XOR-like surface: y = x1 x2 on a grid of [-1, 1]^2 (positive in two
+ * opposite quadrants, negative in the others). Its variance is 1/9. */
+static void
+xor_surface(struct matrix *X, struct matrix *Y, int side)
+{
+	struct averr err;
+	size_t n = (size_t)side * (size_t)side;
+
+	assert_int_equal(matrix_init(X, n, 2, &err), 0);
+	assert_int_equal(matrix_init(Y, n, 1, &err), 0);
+	for (int i = 0; i < side; i++)
+		for (int j = 0; j < side; j++) {
+			size_t t = (size_t)i * (size_t)side + (size_t)j;
+			double a = -1 + 2.0 * i / (side - 1);
+			double b = -1 + 2.0 * j / (side - 1);
+
+			MATRIX_AT(X, t, 0) = a;
+			MATRIX_AT(X, t, 1) = b;
+			Y->data[t] = a * b;
+		}
+}
+
+/* Train one network with hidden units on X, Y (no validation) and return
+ * its final training MSE, recomputed from its predictions. */
+static double
+fit(enum train_algo algo, const struct matrix *X, const struct matrix *Y,
+    int hidden, int epochs, struct train_net_result *res)
+{
+	struct train_opts o;
+	struct mlp m;
+	struct averr err;
+	struct rng r;
+	double *pred, mse = 0;
+
+	train_opts_default(&o);
+	o.algo = algo;
+	o.max_epochs = epochs;
+	assert_int_equal(mlp_init(&m, (int)X->cols, &hidden, 1, 1, &err), 0);
+	mlp_set_ranges(&m, X, Y);
+	rng_seed(&r, 3, 0);
+	mlp_init_weights(&m, &r);
+	if (train_net(&m, X, Y, NULL, NULL, &o, 0, NULL, NULL, 0, res,
+	    &err) != 0)
+		fail_msg("%s", err.msg);
+	pred = malloc(X->rows * sizeof *pred);
+	assert_int_equal(mlp_predict(&m, X->data, X->rows, pred, &err), 0);
+	for (size_t t = 0; t < X->rows; t++)
+		mse += (pred[t] - Y->data[t]) * (pred[t] - Y->data[t]);
+	mse /= (double)X->rows;
+	/* the reported error is the same quantity */
+	assert_true(fabs(mse - res->best_train_mse) < 1e-9 * (1 + mse));
+	free(pred);
+	mlp_free(&m);
+	return mse;
+}
+
+/* Each algorithm fits the noisy sine to within 4 times the noise's MSE
+ * (0.01) and the XOR-like surface to 0.005 (its variance is 0.111). */
+static void
+test_fit_known_functions(void **state)
+{
+	static const struct {
+		enum train_algo algo;
+		int epochs;
+	} algos[] = {
+		{ TRAIN_LM, 200 }, { TRAIN_RPROP, 3000 }, { TRAIN_ADAM, 3000 }
+	};
+	struct matrix X, Y;
+	struct train_net_result res;
+
+	(void)state;
+	for (size_t k = 0; k < 3; k++) {
+		double sine, xr;
+
+		noisy_sine(&X, &Y, 200, 1);
+		sine = fit(algos[k].algo, &X, &Y, 10, algos[k].epochs, &res);
+		matrix_free(&X);
+		matrix_free(&Y);
+		xor_surface(&X, &Y, 15);
+		xr = fit(algos[k].algo, &X, &Y, 8, algos[k].epochs, &res);
+		matrix_free(&X);
+		matrix_free(&Y);
+		print_message("%s: sine MSE %.5f, xor MSE %.5f\n",
+		    train_algo_name(algos[k].algo), sine, xr);
+		assert_true(sine < 0.01);
+		assert_true(xr < 0.005);
+	}
+}
+
+/* What the callback saw. */
+struct seen {
+	double valid[100000];
+	int n;
+	int cancel_at;
+};
+
+static int
+record(void *ctx, const struct train_epoch *e)
+{
+	struct seen *s = ctx;
+
+	assert_int_equal(e->epoch, s->n);
+	s->valid[s->n++] = e->valid_mse;
+	return s->cancel_at > 0 && e->epoch >= s->cancel_at;
+}
+
+/* Early stopping: training a big network on few points of the sine,
+ * validated on the true sine elsewhere, overfits; it stops 6 epochs
+ * after the best validation epoch and keeps that epoch's weights, whose
+ * validation MSE (recomputed) is the lowest seen. */
+static void
+test_early_stopping(void **state)
+{
+	struct matrix X, Y, Xv, Yv;
+	struct train_opts o;
+	struct train_net_result res;
+	struct mlp m;
+	struct averr err;
+	struct rng r;
+	struct seen *s = calloc(1, sizeof *s);
+	int hidden = 30, best = 0;
+	double *pred, mse = 0;
+
+	(void)state;
+	noisy_sine(&X, &Y, 12, 2);
+	for (size_t t = 0; t < 12; t++)
+		Y.data[t] += (t % 2 ? 0.3 : -0.3);	/* noise to overfit */
+	noisy_sine(&Xv, &Yv, 101, 3);
+	train_opts_default(&o);
+	o.algo = TRAIN_RPROP;
+	o.max_epochs = 20000;
+	assert_int_equal(mlp_init(&m, 1, &hidden, 1, 1, &err), 0);
+	mlp_set_ranges(&m, &X, &Y);
+	rng_seed(&r, 1, 0);
+	mlp_init_weights(&m, &r);
+	assert_int_equal(train_net(&m, &X, &Y, &Xv, &Yv, &o, 0, record, s, 0,
+	    &res, &err), 0);
+	assert_int_equal(res.stop, TRAIN_STOP_VALID);
+	for (int k = 1; k < s->n; k++)
+		if (s->valid[k] < s->valid[best])
+			best = k;
+	assert_int_equal(res.best_epoch, best);
+	assert_int_equal(res.epochs, best + 6);
+	assert_int_equal(s->n, best + 7);
+	pred = malloc(Xv.rows * sizeof *pred);
+	assert_int_equal(mlp_predict(&m, Xv.data, Xv.rows, pred, &err), 0);
+	for (size_t t = 0; t < Xv.rows; t++)
+		mse += (pred[t] - Yv.data[t]) * (pred[t] - Yv.data[t]);
+	mse /= (double)Xv.rows;
+	assert_true(fabs(mse - s->valid[best]) < 1e-9);
+	assert_true(fabs(res.best_valid_mse - s->valid[best]) < 1e-12);
+	free(pred);
+	free(s);
+	mlp_free(&m);
+	matrix_free(&X);
+	matrix_free(&Y);
+	matrix_free(&Xv);
+	matrix_free(&Yv);
+}
+
+/* A cancel from the callback stops at once with reason cancel. */
+static void
+test_cancel(void **state)
+{
+	struct matrix X, Y;
+	struct train_opts o;
+	struct train_net_result res;
+	struct mlp m;
+	struct averr err;
+	struct rng r;
+	struct seen *s = calloc(1, sizeof *s);
+	int hidden = 5;
+
+	(void)state;
+	noisy_sine(&X, &Y, 50, 1);
+	train_opts_default(&o);
+	o.max_epochs = 1000;
+	s->cancel_at = 5;
+	assert_int_equal(mlp_init(&m, 1, &hidden, 1, 1, &err), 0);
+	mlp_set_ranges(&m, &X, &Y);
+	rng_seed(&r, 1, 0);
+	mlp_init_weights(&m, &r);
+	assert_int_equal(train_net(&m, &X, &Y, NULL, NULL, &o, 0, record, s, 0,
+	    &res, &err), 0);
+	assert_int_equal(res.stop, TRAIN_STOP_CANCEL);
+	assert_int_equal(res.epochs, 5);
+	free(s);
+	mlp_free(&m);
+	matrix_free(&X);
+	matrix_free(&Y);
+}
+
+/* Ridge with lambda 0 recovers an exact linear function, and a large
+ * lambda shrinks the weights toward 0. */
+static void
+test_ridge(void **state)
+{
+	struct matrix X, Y;
+	struct train_opts o;
+	struct train_net_result res;
+	struct mlp m;
+	struct averr err;
+	struct rng r;
+	double pred[40];
+
+	(void)state;
+	assert_int_equal(matrix_init(&X, 40, 3, &err), 0);
+	assert_int_equal(matrix_init(&Y, 40, 1, &err), 0);
+	rng_seed(&r, 4, 0);
+	for (size_t t = 0; t < 40; t++) {
+		for (int i = 0; i < 3; i++)
+			MATRIX_AT(&X, t, i) = rng_range(&r, -5, 5);
+		Y.data[t] = 2 * MATRIX_AT(&X, t, 0) - 3 * MATRIX_AT(&X, t, 1) +
+		    0.5 * MATRIX_AT(&X, t, 2) + 1;
+	}
+	train_opts_default(&o);
+	o.algo = TRAIN_RIDGE;
+	o.lambda = 0;
+	assert_int_equal(mlp_init(&m, 3, NULL, 0, 1, &err), 0);
+	mlp_set_ranges(&m, &X, &Y);
+	assert_int_equal(train_net(&m, &X, &Y, NULL, NULL, &o, 0, NULL, NULL,
+	    0, &res, &err), 0);
+	assert_int_equal(res.stop, TRAIN_STOP_SOLVED);
+	assert_int_equal(mlp_predict(&m, X.data, 40, pred, &err), 0);
+	for (size_t t = 0; t < 40; t++)
+		assert_true(fabs(pred[t] - Y.data[t]) < 1e-9);
+	o.lambda = 1e6;
+	assert_int_equal(train_net(&m, &X, &Y, NULL, NULL, &o, 0, NULL, NULL,
+	    0, &res, &err), 0);
+	for (int i = 0; i < 3; i++)
+		assert_true(fabs(m.w[i]) < 1e-5);
+	mlp_free(&m);
+	matrix_free(&X);
+	matrix_free(&Y);
+}
+
+/* A small feature set: 6 audio dims, a visual track that depends on
+ * them, every 5th frame silent. */
+static void
+make_set(struct featureset *fs, const char *name, uint64_t seed)
+{
+	struct averr err;
+	struct rng r;
+	size_t n = 120;
+
+	featureset_init(fs);
+	fs->name = strdup(name);
+	fs->fps = 30;
+	fs->has_silence = 1;
+	fs->silence[0] = -0.9;
+	fs->silence[1] = -2;
+	rng_seed(&r, seed, 0);
+	assert_int_equal(matrix_init(&fs->audio, n, 6, &err), 0);
+	assert_int_equal(matrix_init(&fs->visual, n, 3, &err), 0);
+	for (size_t t = 0; t < n; t++) {
+		double *a = fs->audio.data + t * 6;
+
+		for (int i = 0; i < 6; i++)
+			a[i] = rng_range(&r, -0.8, 1);
+		if (t % 5 == 0)
+			a[0] = -1;
+		MATRIX_AT(&fs->visual, t, 0) = 3 * sin(a[2]) + a[3];
+		MATRIX_AT(&fs->visual, t, 1) = a[4] * a[5];
+		MATRIX_AT(&fs->visual, t, 2) = 5 * tanh(a[1] + a[2]);
+	}
+}
+
+/* Two trainings with the same seed give the same weights text; another
+ * seed gives another. */
+static void
+test_same_seed_same_weights(void **state)
+{
+	struct featureset tr, va;
+	struct train_opts o;
+	struct train_result res;
+	struct model m1, m2, m3;
+	struct averr err;
+	char *t1, *t2, *t3;
+
+	(void)state;
+	make_set(&tr, "tr", 1);
+	make_set(&va, "va", 2);
+	for (int algo = TRAIN_LM; algo <= TRAIN_ADAM; algo++) {
+		train_opts_default(&o);
+		o.algo = (enum train_algo)algo;
+		o.hidden[0] = 6;
+		o.max_epochs = 50;
+		assert_int_equal(train_model(&m1, &tr, &va, &o, NULL, NULL,
+		    &res, &err), 0);
+		assert_int_equal(train_model(&m2, &tr, &va, &o, NULL, NULL,
+		    &res, &err), 0);
+		o.seed = 2;
+		assert_int_equal(train_model(&m3, &tr, &va, &o, NULL, NULL,
+		    &res, &err), 0);
+		assert_int_equal(model_format(&m1, &t1, &err), 0);
+		assert_int_equal(model_format(&m2, &t2, &err), 0);
+		assert_int_equal(model_format(&m3, &t3, &err), 0);
+		assert_string_equal(t1, t2);
+		assert_true(strcmp(t1, t3) != 0);
+		free(t1);
+		free(t2);
+		free(t3);
+		model_free(&m1);
+		model_free(&m2);
+		model_free(&m3);
+	}
+	featureset_free(&tr);
+	featureset_free(&va);
+}
+
+/* Silent frames are left out: changing the visual track on them changes
+ * nothing. */
+static void
+test_silence_left_out(void **state)
+{
+	struct featureset tr, va;
+	struct train_opts o;
+	struct train_result res;
+	struct model m1, m2;
+	struct averr err;
+	char *t1, *t2;
+
+	(void)state;
+	make_set(&tr, "tr", 1);
+	make_set(&va, "va", 2);
+	train_opts_default(&o);
+	o.hidden[0] = 4;
+	o.max_epochs = 20;
+	assert_int_equal(train_model(&m1, &tr, &va, &o, NULL, NULL, &res,
+	    &err), 0);
+	for (size_t t = 0; t < tr.audio.rows; t += 5) {
+		MATRIX_AT(&tr.visual, t, 2) = 1000;
+		MATRIX_AT(&va.visual, t, 0) = -1000;
+	}
+	assert_int_equal(train_model(&m2, &tr, &va, &o, NULL, NULL, &res,
+	    &err), 0);
+	assert_int_equal(model_format(&m1, &t1, &err), 0);
+	assert_int_equal(model_format(&m2, &t2, &err), 0);
+	assert_string_equal(t1, t2);
+	free(t1);
+	free(t2);
+	model_free(&m1);
+	model_free(&m2);
+	featureset_free(&tr);
+	featureset_free(&va);
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_fit_known_functions),
+		cmocka_unit_test(test_early_stopping),
+		cmocka_unit_test(test_cancel),
+		cmocka_unit_test(test_ridge),
+		cmocka_unit_test(test_same_seed_same_weights),
+		cmocka_unit_test(test_silence_left_out),
+	};
+
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
