@@ -125,6 +125,7 @@ tests_test_train_LDADD = $(UNIT_LDADD)
 endif
 TESTS = $(SH_TESTS) $(check_PROGRAMS)
 # --- training e2e tests ---
+SH_TESTS += tests/e2e-train.sh tests/e2e-train-real.sh
 # --- evaluation e2e tests ---
 # --- rendering e2e tests ---
 # --- audio and demo e2e tests ---
@@ -132,6 +133,7 @@ TESTS = $(SH_TESTS) $(check_PROGRAMS)
 
 EXTRA_DIST = README.md tests/lib.sh $(SH_TESTS) bench/run
 # --- extra dist ---
+EXTRA_DIST += tests/honest-split.sh
 
 # --- benchmarks ---
 # make bench runs every bench/bench-*.sh in turn and prints its figures.

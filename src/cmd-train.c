@@ -313,7 +313,29 @@ hidden_text(const struct train_opts *o)
 	return strdup(buf);
 }
 
-/* The configuration as JSON text (malloc'd). */
+/* Put a pretty-printed JSON text on one line, in place: a newline and
+ * the indent after it become one space (strings hold no raw newlines,
+ * the writer escapes them). */
+static void
+compact(char *s)
+{
+	char *out = s;
+
+	for (char *p = s; *p != '\0'; p++) {
+		if (*p == '\n') {
+			while (p[1] == ' ')
+				p++;
+			if (out > s && out[-1] != '{' && out[-1] != '[' &&
+			    p[1] != '}' && p[1] != ']' && p[1] != '\0')
+				*out++ = ' ';
+			continue;
+		}
+		*out++ = *p;
+	}
+	*out = '\0';
+}
+
+/* The configuration as JSON text on one line (malloc'd). */
 static char *
 config_json(const struct train_args *a)
 {
@@ -365,6 +387,7 @@ config_json(const struct train_args *a)
 		free(text);
 		return NULL;
 	}
+	compact(text);
 	return text;
 }
 

@@ -92,12 +92,12 @@ weights_import(struct cmd_ctx *ctx, const char *path, const char *name,
 	for (int l = 1, len = 0; l < model.net[0].nlayers; l++)
 		len += snprintf(hidden + len, sizeof hidden - (size_t)len,
 		    "%s%d", l > 1 ? "," : "", model.net[0].size[l]);
-	snprintf(config, sizeof config, "{\n  \"algo\": \"imported\",\n  "
-	    "\"source\": \"%s\",\n  \"mode\": \"%s\",\n  \"smooth\": %d\n}",
+	snprintf(config, sizeof config, "{\"algo\": \"imported\", "
+	    "\"source\": \"%s\", \"mode\": \"%s\", \"smooth\": %d}",
 	    path_basename(path), model.nnets == 1 ? "joint" : "per-dim",
 	    model.smooth);
 	if (strpbrk(path_basename(path), "\"\\") != NULL)
-		snprintf(config, sizeof config, "{\n  \"algo\": \"imported\"\n}");
+		snprintf(config, sizeof config, "{\"algo\": \"imported\"}");
 	memset(&rn, 0, sizeof rn);
 	rn.name = name;
 	rn.algo = "imported";

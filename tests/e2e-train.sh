@@ -1,0 +1,204 @@
+#!/bin/sh
+# Training end to end on synthetic sets: train, show, predict, weights
+# export and import, determinism, live progress, SIGINT and kill -9.
+. "$top_srcdir/tests/lib.sh"
+
+command -v sqlite3 >/dev/null 2>&1 || skip "the sqlite3 program is missing"
+
+# gen N SEED NOISE: audio.csv and visual.csv in $TMP/$4 of N frames: 8
+# audio dims uniform in [-1, 1), frames whose first value is at most
+# -0.98 silent under --silence -0.98,-2, and a visual track that is a
+# smooth function of a few dims (plus NOISE times uniform noise).
+gen() {
+	mkdir -p "$TMP/$4"
+	awk -v n="$1" -v seed="$2" -v noise="$3" -v dir="$TMP/$4" 'BEGIN {
+		srand(seed)
+		for (t = 0; t < n; t++) {
+			line = ""
+			for (i = 1; i <= 8; i++) {
+				a[i] = rand() * 2 - 1
+				line = line (i > 1 ? "," : "") a[i]
+			}
+			if (t % 9 == 4) { a[1] = -1; sub(/^[^,]*/, "-1", line) }
+			print line > (dir "/audio.csv")
+			w = 3 * sin(2 * a[2]) + a[3] + noise * (rand() - 0.5)
+			h1 = 2 * a[4] * a[5] + noise * (rand() - 0.5)
+			e = exp(2 * (a[6] + a[7]))
+			h2 = 4 * (e - 1) / (e + 1) + noise * (rand() - 0.5)
+			printf "%.10g,%.10g,%.10g\n", w, h1, h2 > (dir "/visual.csv")
+		}
+	}'
+}
+
+import_set() {
+	av import csv --audio "$TMP/$1/audio.csv" --visual "$TMP/$1/visual.csv" \
+	    --silence -0.98,-2 --name "$2"
+	expect_rc 0 "import $2"
+}
+
+# field KEY: a top-level number or string of the last av's JSON output.
+field() {
+	sed -n -e "s/^  \"$1\": \"\(.*\)\",\{0,1\}\$/\1/p" \
+	    -e "s/^  \"$1\": \([^\"]*[^\",]\),\{0,1\}\$/\1/p" "$TMP/out" | head -1
+}
+
+av init
+gen 400 1 0.2 train
+gen 150 2 0.2 valid
+gen 3000 3 40 big
+import_set train syn/train
+import_set valid syn/valid
+import_set big syn/big
+
+# --- a run, shown and predicted ---
+av train --train syn/train --valid syn/valid --name r1 --seed 5
+expect_rc 0 "train r1"
+expect_out '^run r1: done \((validation|epochs|gradient)\)' "train prints the result"
+av show r1 --json
+expect_rc 0 "show r1"
+[ "$(field status)" = done ] && pass "r1 is done" || fail "r1 status $(field status)"
+[ "$(field has_weights)" = true ] && pass "r1 has weights" || fail "r1 has no weights"
+[ "$(field epochs)" -gt 0 ] && pass "r1 recorded epochs" || fail "r1 epochs $(field epochs)"
+n=$(grep -c '"valid_mse"' "$TMP/out")
+[ "$n" -eq 3 ] && pass "show --json has a curve per network" || fail "$n curves"
+av list runs
+expect_out '^r1 +done +rprop +20 +3 ' "list runs shows r1"
+
+av predict r1 --on syn/valid -o "$TMP/p1.csv"
+expect_rc 0 "predict to a file"
+[ "$(head -1 "$TMP/p1.csv")" = "w,h1,h2" ] && pass "track header" || fail "track header $(head -1 "$TMP/p1.csv")"
+[ "$(wc -l <"$TMP/p1.csv")" -eq 151 ] && pass "a row per frame" || fail "$(wc -l <"$TMP/p1.csv") rows"
+av predict r1 --on syn/valid
+cmp -s "$TMP/out" "$TMP/p1.csv" && pass "stdout is the same track" || fail "stdout differs from -o"
+# --smooth 1: silent frames are exactly 0
+av train --train syn/train --valid syn/valid --name raw --smooth 1
+expect_rc 0 "train with --smooth 1"
+av predict raw --on syn/valid -o "$TMP/raw.csv"
+bad=$(awk -F, 'NR == FNR { s[FNR] = ($1 <= -0.98); next }
+	FNR > 1 && s[FNR - 1] && ($1 != 0 || $2 != 0 || $3 != 0)' \
+	"$TMP/valid/audio.csv" "$TMP/raw.csv" | wc -l)
+sil=$(awk -F, '$1 <= -0.98' "$TMP/valid/audio.csv" | wc -l)
+[ "$sil" -gt 0 ] && [ "$bad" -eq 0 ] && pass "the $sil silent frames predict 0" ||
+	fail "$bad of $sil silent frames are not 0"
+# the unsmoothed track fits the nonlinear w on the speech frames: MSE
+# below 0.1, where the best linear fit (ridge) has about 0.26
+mse=$(paste -d, "$TMP/valid/audio.csv" "$TMP/valid/visual.csv" |
+	awk -F, -v pred="$TMP/raw.csv" 'BEGIN { getline line < pred }
+	{ getline line < pred; split(line, p, ",")
+	  if ($1 > -0.98) { d = p[1] - $9; s += d * d; n++ } }
+	END { printf "%.4f", s / n }')
+awk -v m="$mse" 'BEGIN { exit !(m < 0.1) }' && pass "w MSE $mse < 0.1 on speech frames" || fail "w MSE $mse"
+
+# --- weights round trip ---
+av weights export r1 -o "$TMP/w1.txt"
+expect_rc 0 "weights export"
+head -1 "$TMP/w1.txt" | grep -q '^avanim-weights 1$' && pass "weights text header" || fail "weights header"
+av weights import "$TMP/w1.txt" --name r1copy
+expect_rc 0 "weights import"
+av predict r1copy --on syn/valid -o "$TMP/p2.csv"
+cmp -s "$TMP/p1.csv" "$TMP/p2.csv" && pass "imported weights predict the same" || fail "imported weights predict otherwise"
+av weights export r1copy -o "$TMP/w2.txt"
+cmp -s "$TMP/w1.txt" "$TMP/w2.txt" && pass "export of the import is the same text" || fail "weights text changed"
+sed 's/^layer 1$/layer 7/' "$TMP/w1.txt" >"$TMP/bad.txt"
+store_dump "$TMP/before"
+av weights import "$TMP/bad.txt" --name broken
+expect_rc 1 "a damaged weights file is refused"
+expect_err_line 'bad\.txt: line [0-9]+: the layer number .7.' "the error names the file and line"
+store_dump "$TMP/after"
+cmp -s "$TMP/before" "$TMP/after" && pass "a refused import leaves the store as it was" || fail "the store changed"
+
+# --- determinism ---
+for k in 1 2; do
+	av train --train syn/train --valid syn/valid --name same$k --algo adam --seed 9
+	expect_rc 0 "train same$k"
+	av weights export same$k -o "$TMP/same$k.txt"
+done
+cmp -s "$TMP/same1.txt" "$TMP/same2.txt" && pass "same seed, same weights" || fail "same seed gave other weights"
+sqlite3 "$DB" "SELECT count(DISTINCT weights) FROM run WHERE name IN ('same1', 'same2')" >"$TMP/n"
+[ "$(cat "$TMP/n")" = 1 ] && pass "the stored weights are identical" || fail "stored weights differ"
+
+# --- ridge, joint, lm ---
+av train --train syn/train --valid syn/valid --name ridge --algo ridge --json
+expect_rc 0 "train ridge"
+[ "$(field stop_reason)" = solved ] && pass "ridge is solved" || fail "ridge stop $(field stop_reason)"
+av train --train syn/train --valid syn/valid --name joint --joint --layers 8,4 --algo lm
+expect_rc 0 "train a joint two-layer LM network"
+av show joint --json
+[ "$(field nets)" = 1 ] && [ "$(field hidden)" = "8,4" ] && pass "joint run has 1 network 8,4" || fail "joint: nets $(field nets) hidden $(field hidden)"
+grep -q '"mu": \[' "$TMP/out" && ! grep -A2 '"mu": \[' "$TMP/out" | grep -q null &&
+	pass "LM records mu" || fail "LM mu missing"
+av predict joint --on syn/valid -o "$TMP/pj.csv"
+expect_rc 0 "predict with the joint run"
+
+# --- usage and bad data ---
+store_dump "$TMP/before"
+av train --train syn/train --valid syn/valid --smooth 2
+expect_rc 2 "--smooth 2 is bad usage"
+av train --train syn/train
+expect_rc 2 "--valid is required"
+av train --train syn/train --valid syn/valid --name r1
+expect_rc 1 "a taken name is refused"
+av train --train nosuch --valid syn/valid
+expect_rc 1 "a missing set is refused"
+store_dump "$TMP/after"
+cmp -s "$TMP/before" "$TMP/after" && pass "refused trainings leave the store as it was" || fail "the store changed"
+av predict nosuch --on syn/valid
+expect_rc 1 "predict with a missing run"
+
+# --- live progress, SIGINT, kill -9 ---
+# A slow run that keeps improving: a big network memorising noise, with
+# the training set as its validation set.
+start_slow() {
+	"$AVANIM" -d "$DB" train --train syn/big --valid syn/big --name "$1" \
+	    --hidden 60 --epochs 10000000 --goal 0 >"$TMP/slow.out" \
+	    2>"$TMP/slow.err" &
+	pid=$!
+	i=0
+	while [ $i -lt 100 ]; do
+		av show "$1" --json
+		[ "$(field status)" = running ] && [ "$(field epochs)" -gt 0 ] && return 0
+		sleep 0.1
+		i=$((i + 1))
+	done
+	return 1
+}
+
+if start_slow live; then
+	e1=$(field epochs)
+	sleep 1
+	av show live --json
+	e2=$(field epochs)
+	[ "$(field status)" = running ] && [ "$e2" -gt "$e1" ] &&
+		pass "a second process sees the epochs advance ($e1, $e2)" ||
+		fail "epochs did not advance: $e1, $e2, $(field status)"
+	kill -INT $pid
+	wait $pid
+	rc=$?
+	[ $rc -eq 1 ] && pass "SIGINT ends train with 1" || fail "SIGINT: exit $rc"
+	av show live --json
+	[ "$(field status)" = stopped ] && [ "$(field stop_reason)" = signal ] &&
+		[ "$(field has_weights)" = true ] &&
+		pass "SIGINT leaves a stopped run with weights" ||
+		fail "after SIGINT: $(field status) $(field stop_reason) $(field has_weights)"
+	av predict live --on syn/valid -o "$TMP/pl.csv"
+	expect_rc 0 "the stopped run predicts"
+else
+	fail "the slow run never showed as running: $(cat "$TMP/slow.err")"
+	kill -9 $pid 2>/dev/null
+	wait $pid
+fi
+[ "$(sqlite3 "$DB" 'PRAGMA integrity_check')" = ok ] && pass "integrity after SIGINT" || fail "integrity after SIGINT"
+
+if start_slow killed; then
+	kill -9 $pid
+	wait $pid
+	[ "$(sqlite3 "$DB" 'PRAGMA integrity_check')" = ok ] && pass "integrity after kill -9" || fail "integrity after kill -9"
+	av show killed --json
+	expect_rc 0 "the store opens after kill -9"
+	[ "$(field status)" = failed ] && pass "the killed run shows failed" || fail "killed run: $(field status)"
+else
+	fail "the second slow run never showed as running"
+	kill -9 $pid 2>/dev/null
+	wait $pid
+fi
+finish
