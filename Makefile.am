@@ -144,6 +144,15 @@ bench: all
 	 PYTHON3_SYSTEM="$(PYTHON3_SYSTEM)" \
 	 $(SHELL) $(top_srcdir)/bench/run
 .PHONY: bench
+# --- training benchmark ---
+# FANN's side of bench/bench-train.sh, built when FANN is there.
+if HAVE_FANN
+noinst_PROGRAMS += bench/fann-train
+bench_fann_train_SOURCES = bench/fann-train.c
+bench_fann_train_CFLAGS = $(AM_CFLAGS) $(FANN_CFLAGS)
+bench_fann_train_LDADD = libavcore.a $(FANN_LIBS) $(CORE_LIBS)
+endif
+EXTRA_DIST += bench/bench-train.sh
 
 CLEANFILES = tests/*.db tests/*.db-wal tests/*.db-shm
 clean-local:
