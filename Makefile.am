@@ -125,6 +125,70 @@ TESTS = $(SH_TESTS) $(check_PROGRAMS)
 EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp $(SH_TESTS) bench/run
 # --- extra dist ---
 
+# --- fuzzing ---
+# The fuzz targets (tests/fuzz/) are replayed over their seeds and the kept
+# regression inputs by make check; ./configure --enable-fuzzing also
+# builds them as libFuzzer programs for make fuzz-smoke.
+FUZZ_SOURCES = tests/fuzz/fuzz.h tests/fuzz/fuzz-csv.c tests/fuzz/fuzz-mesh.c \
+	tests/fuzz/fuzz-image.c tests/fuzz/fuzz-matfile.c
+noinst_PROGRAMS += tests/fuzz-replay
+tests_fuzz_replay_SOURCES = tests/fuzz/replay.c $(FUZZ_SOURCES)
+tests_fuzz_replay_LDADD = libavcore.a $(CORE_LIBS)
+SH_TESTS += tests/fuzz-replay.sh
+EXTRA_DIST += tests/fuzz/make-seeds.sh tests/fuzz/regress
+FUZZ_LIBS = libavcore.a $(CORE_LIBS)
+FUZZ_TARGETS =
+if ENABLE_FUZZING
+FUZZ_TARGETS += tests/fuzz/fuzz-csv tests/fuzz/fuzz-mesh \
+	tests/fuzz/fuzz-image tests/fuzz/fuzz-matfile
+noinst_PROGRAMS += $(FUZZ_TARGETS)
+FUZZ_COMPILE_FLAGS = $(AM_CFLAGS) -DAVANIM_FUZZER
+FUZZ_LINK_FLAGS = $(AM_LDFLAGS) $(FUZZ_LDFLAGS)
+tests_fuzz_fuzz_csv_SOURCES = tests/fuzz/fuzz-csv.c tests/fuzz/fuzz.h
+tests_fuzz_fuzz_csv_CFLAGS = $(FUZZ_COMPILE_FLAGS)
+tests_fuzz_fuzz_csv_LDFLAGS = $(FUZZ_LINK_FLAGS)
+tests_fuzz_fuzz_csv_LDADD = $(FUZZ_LIBS)
+tests_fuzz_fuzz_mesh_SOURCES = tests/fuzz/fuzz-mesh.c tests/fuzz/fuzz.h
+tests_fuzz_fuzz_mesh_CFLAGS = $(FUZZ_COMPILE_FLAGS)
+tests_fuzz_fuzz_mesh_LDFLAGS = $(FUZZ_LINK_FLAGS)
+tests_fuzz_fuzz_mesh_LDADD = $(FUZZ_LIBS)
+tests_fuzz_fuzz_image_SOURCES = tests/fuzz/fuzz-image.c tests/fuzz/fuzz.h
+tests_fuzz_fuzz_image_CFLAGS = $(FUZZ_COMPILE_FLAGS)
+tests_fuzz_fuzz_image_LDFLAGS = $(FUZZ_LINK_FLAGS)
+tests_fuzz_fuzz_image_LDADD = $(FUZZ_LIBS)
+tests_fuzz_fuzz_matfile_SOURCES = tests/fuzz/fuzz-matfile.c tests/fuzz/fuzz.h
+tests_fuzz_fuzz_matfile_CFLAGS = $(FUZZ_COMPILE_FLAGS)
+tests_fuzz_fuzz_matfile_LDFLAGS = $(FUZZ_LINK_FLAGS)
+tests_fuzz_fuzz_matfile_LDADD = $(FUZZ_LIBS)
+# --- more fuzz targets ---
+endif
+
+# make fuzz-smoke: each target for FUZZ_SECONDS from its seeds; any crash,
+# leak or sanitizer report fails, leaving the input in fuzz-work/.
+FUZZ_SECONDS = 60
+fuzz-smoke: tests/mkdata $(FUZZ_TARGETS)
+	@if test -z "$(FUZZ_TARGETS)"; then \
+	  echo "fuzz-smoke: configure with --enable-fuzzing CC=clang first"; \
+	  exit 1; fi
+	@rm -rf fuzz-work && \
+	sh $(srcdir)/tests/fuzz/make-seeds.sh tests/mkdata fuzz-work/seeds && \
+	for t in $(FUZZ_TARGETS); do \
+	  name=$${t#tests/fuzz/fuzz-}; \
+	  mkdir -p fuzz-work/corpus-$$name; \
+	  regress=; test -d $(srcdir)/tests/fuzz/regress/$$name && \
+	    regress=$(srcdir)/tests/fuzz/regress/$$name; \
+	  ./$$t -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 \
+	    -malloc_limit_mb=1024 -detect_leaks=1 -print_final_stats=1 \
+	    -artifact_prefix=fuzz-work/$$name- fuzz-work/corpus-$$name \
+	    fuzz-work/seeds/$$name $$regress >fuzz-work/$$name.log 2>&1 || \
+	    { echo "fuzz-$$name: FINDING (see fuzz-work/$$name.log)"; \
+	      tail -30 fuzz-work/$$name.log; exit 1; }; \
+	  runs=$$(sed -n 's/^stat::number_of_executed_units: *//p' \
+	    fuzz-work/$$name.log); \
+	  echo "fuzz-$$name: $$runs executions in $(FUZZ_SECONDS) s, no finding"; \
+	done
+.PHONY: fuzz-smoke
+
 # --- benchmarks ---
 # make bench runs every bench/bench-*.sh in turn and prints its figures.
 bench: all
@@ -137,4 +201,4 @@ bench: all
 
 CLEANFILES = tests/*.db tests/*.db-wal tests/*.db-shm
 clean-local:
-	-rm -rf tests/tmp.*
+	-rm -rf tests/tmp.* fuzz-work

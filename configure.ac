@@ -86,10 +86,14 @@ AC_ARG_ENABLE([fuzzing],
   [], [enable_fuzzing=no])
 AM_CONDITIONAL([ENABLE_FUZZING], [test "x$enable_fuzzing" = xyes])
 AS_IF([test "x$enable_fuzzing" = xyes], [
-  FUZZ_CFLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer"
-  FUZZ_LDFLAGS="-fsanitize=fuzzer,address,undefined"
+  # Everything is built for coverage and with the sanitizers; the fuzz
+  # targets alone link libFuzzer's main.
+  SAN_CFLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+  SAN_LDFLAGS="-fsanitize=address,undefined"
+  FUZZ_LDFLAGS="-fsanitize=fuzzer"
+  AS_CASE([$CC], [*clang*], [],
+    [AC_MSG_ERROR([--enable-fuzzing needs clang: ./configure --enable-fuzzing CC=clang (apt-get install clang)])])
 ])
-AC_SUBST([FUZZ_CFLAGS])
 AC_SUBST([FUZZ_LDFLAGS])
 
 AC_PATH_PROG([PYTHON3_SYSTEM], [python3], [], [/usr/bin])

@@ -3,6 +3,7 @@
  *
  *   mkdata mat KIND OUT.mat    KIND is one of the names in mat_kinds
  *   mkdata png W H CHANNELS OUT.png
+ *   mkdata jpg W H CHANNELS OUT.jpg
  */
 #include "config.h"
 
@@ -11,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <jpeglib.h>
 #include <matio.h>
 
 #include "image.h"
@@ -127,12 +129,43 @@ write_mat(const char *kind, const char *out)
 	return ok ? 0 : 1;
 }
 
+static int
+write_jpeg(const struct image *img, const char *out)
+{
+	struct jpeg_compress_struct c;
+	struct jpeg_error_mgr jerr;
+	FILE *fp = fopen(out, "wb");
+
+	if (fp == NULL)
+		return 1;
+	c.err = jpeg_std_error(&jerr);
+	jpeg_create_compress(&c);
+	jpeg_stdio_dest(&c, fp);
+	c.image_width = (JDIMENSION)img->width;
+	c.image_height = (JDIMENSION)img->height;
+	c.input_components = img->channels;
+	c.in_color_space = img->channels == 1 ? JCS_GRAYSCALE : JCS_RGB;
+	jpeg_set_defaults(&c);
+	jpeg_set_quality(&c, 90, TRUE);
+	jpeg_start_compress(&c, TRUE);
+	while (c.next_scanline < c.image_height) {
+		JSAMPROW row = img->px + (size_t)c.next_scanline *
+		    (size_t)img->width * (size_t)img->channels;
+
+		jpeg_write_scanlines(&c, &row, 1);
+	}
+	jpeg_finish_compress(&c);
+	jpeg_destroy_compress(&c);
+	return fclose(fp) == 0 ? 0 : 1;
+}
+
 int
 main(int argc, char **argv)
 {
 	if (argc == 4 && strcmp(argv[1], "mat") == 0)
 		return write_mat(argv[2], argv[3]);
-	if (argc == 6 && strcmp(argv[1], "png") == 0) {
+	if (argc == 6 && (strcmp(argv[1], "png") == 0 ||
+	    strcmp(argv[1], "jpg") == 0)) {
 		struct image img;
 		struct averr err;
 
@@ -144,6 +177,12 @@ main(int argc, char **argv)
 		for (size_t k = 0; k < (size_t)img.width * (size_t)img.height *
 		    (size_t)img.channels; k++)
 			img.px[k] = (uint8_t)(k * 13 % 251);
+		if (strcmp(argv[1], "jpg") == 0) {
+			int rc = write_jpeg(&img, argv[5]);
+
+			image_free(&img);
+			return rc;
+		}
 		if (image_save_png(&img, argv[5], 6, &err) != 0) {
 			fprintf(stderr, "mkdata: %s\n", err.msg);
 			return 1;
@@ -151,6 +190,6 @@ main(int argc, char **argv)
 		image_free(&img);
 		return 0;
 	}
-	fprintf(stderr, "usage: mkdata mat KIND OUT | mkdata png W H C OUT\n");
+	fprintf(stderr, "usage: mkdata mat KIND OUT | mkdata png|jpg W H C OUT\n");
 	return 2;
 }
