@@ -11,7 +11,7 @@ AM_LDFLAGS = $(SAN_LDFLAGS)
 # The core (src/, no store, no curses) and the store (db/) are libraries
 # that the unit tests link without curses.
 noinst_LIBRARIES = libavcore.a libavstore.a libavtui.a
-libavcore_a_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS) $(PNG_CFLAGS) \
+libavcore_a_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS) $(ZLIB_CFLAGS) $(PNG_CFLAGS) \
 	$(JPEG_CFLAGS) $(NETTLE_CFLAGS) $(LAPACKE_CFLAGS) $(FFTW_CFLAGS) \
 	$(SNDFILE_CFLAGS) $(ESPEAK_CFLAGS)
 libavcore_a_SOURCES = \
@@ -22,6 +22,7 @@ libavcore_a_SOURCES = \
 	src/mesh.c src/mesh.h \
 	src/csv.c src/csv.h \
 	src/matfile.c src/matfile.h \
+	src/mat5check.c src/mat5check.h \
 	src/featureset.c src/featureset.h \
 	src/segment.c src/segment.h \
 	src/face.c src/face.h \
@@ -46,7 +47,7 @@ libavtui_a_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS)
 libavtui_a_SOURCES = tui/tui.h tui/stub.c
 # --- workbench ---
 
-CORE_LIBS = $(MATIO_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) \
+CORE_LIBS = $(MATIO_LIBS) $(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) \
 	$(LAPACKE_LIBS) $(BLAS_LIBS) $(FFTW_LIBS) $(SNDFILE_LIBS) \
 	$(ESPEAK_LIBS) $(LIBS)
 

@@ -27,6 +27,7 @@ AC_DEFUN([AVANIM_DEP], [
 
 AVANIM_DEP([SQLITE], [sqlite3 >= 3.31], [libsqlite3-dev])
 AVANIM_DEP([MATIO], [matio], [libmatio-dev])
+AVANIM_DEP([ZLIB], [zlib], [zlib1g-dev])
 AVANIM_DEP([PNG], [libpng], [libpng-dev])
 AVANIM_DEP([JPEG], [libjpeg], [libjpeg62-turbo-dev])
 AVANIM_DEP([NETTLE], [nettle], [nettle-dev])

@@ -11,6 +11,7 @@
 #include <matio.h>
 
 #include "fileio.h"
+#include "mat5check.h"
 
 static const char *
 class_name(enum matio_classes c)
@@ -218,80 +219,18 @@ read_av(mat_t *mat, const char *path, struct matfile_av *out,
 	return 0;
 }
 
-/*
- * Walk the top-level elements of a level-5 MAT-file and check that each
- * lies inside the file. libmatio trusts the sizes it reads, so a file cut
- * short would otherwise be read past its end or come back part zeros.
- * A level-7.3 file (HDF5) is left to libmatio.
- */
+/* Check the file's layout before libmatio reads it (see mat5check.h). */
 static int
-check_level5_layout(const char *path, struct averr *err)
+check_layout(const char *path, struct averr *err)
 {
 	struct filebuf buf;
-	const unsigned char *p;
-	size_t pos = 128;
-	int swap;
+	int rc;
 
 	if (filebuf_read(&buf, path, FILE_MAX_BYTES, err) != 0)
 		return -1;
-	p = (const unsigned char *)buf.data;
-	if (buf.size < 128) {
-		filebuf_free(&buf);
-		return averr_set(err, "%s: not a readable MAT-file (%zu bytes, "
-		    "shorter than its header)", path, buf.size);
-	}
-	if (p[124] == 0x00 && p[125] == 0x02) {
-		filebuf_free(&buf);
-		return 0;	/* 7.3: an HDF5 file */
-	}
-	if (p[126] == 'I' && p[127] == 'M')
-		swap = 0;
-	else if (p[126] == 'M' && p[127] == 'I')
-		swap = 1;
-	else {
-		filebuf_free(&buf);
-		return averr_set(err, "%s: not a readable MAT-file (no level-5 "
-		    "header)", path);
-	}
-	while (pos < buf.size) {
-		uint32_t type, nbytes;
-
-		if (buf.size - pos < 8)
-			goto truncated;
-		if (swap) {
-			type = (uint32_t)p[pos] << 24 | (uint32_t)p[pos + 1] << 16 |
-			    (uint32_t)p[pos + 2] << 8 | p[pos + 3];
-			nbytes = (uint32_t)p[pos + 4] << 24 |
-			    (uint32_t)p[pos + 5] << 16 |
-			    (uint32_t)p[pos + 6] << 8 | p[pos + 7];
-		} else {
-			type = (uint32_t)p[pos + 3] << 24 |
-			    (uint32_t)p[pos + 2] << 16 |
-			    (uint32_t)p[pos + 1] << 8 | p[pos];
-			nbytes = (uint32_t)p[pos + 7] << 24 |
-			    (uint32_t)p[pos + 6] << 16 |
-			    (uint32_t)p[pos + 5] << 8 | p[pos + 4];
-		}
-		if (type != 14 && type != 15) {
-			filebuf_free(&buf);
-			return averr_set(err, "%s: not a readable MAT-file "
-			    "(element of type %u at byte %zu)", path, type,
-			    pos);
-		}
-		pos += 8;
-		if (nbytes > buf.size - pos)
-			goto truncated;
-		pos += nbytes;
-		/* Uncompressed matrices are padded to 8 bytes. */
-		if (type == 14 && pos % 8 != 0)
-			pos += 8 - pos % 8;
-	}
+	rc = mat5_check((const unsigned char *)buf.data, buf.size, path, err);
 	filebuf_free(&buf);
-	return 0;
-truncated:
-	filebuf_free(&buf);
-	return averr_set(err, "%s: the MAT-file is truncated (an element at "
-	    "byte %zu runs past the end)", path, pos);
+	return rc;
 }
 
 /* libmatio prints its own complaints to stderr; avanim prints one line
@@ -310,7 +249,7 @@ matfile_read_av(const char *path, struct matfile_av *out, struct averr *err)
 	int rc;
 
 	memset(out, 0, sizeof *out);
-	if (check_level5_layout(path, err) != 0)
+	if (check_layout(path, err) != 0)
 		return -1;
 	Mat_LogInitFunc("avanim", quiet_logger);
 	mat = Mat_Open(path, MAT_ACC_RDONLY);

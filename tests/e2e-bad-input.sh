@@ -44,6 +44,16 @@ for cut in 0 64 127 200 $((size / 2)) $((size - 8)); do
 	head -c $cut "$TMP/ok.mat" >"$TMP/cut$cut.mat"
 	refused "$TMP/cut$cut.mat" "(not a readable MAT-file|missing|cannot be read|truncated|damaged|no field|expected)" "MAT truncated at $cut bytes" mat "$TMP/cut$cut.mat" --name x
 done
+# Compressed (MATLAB -v7) files: a good one imports, cut ones do not.
+"$MKDATA" mat zlib "$TMP/zlib.mat"
+av import mat "$TMP/zlib.mat" --name zlib
+expect_rc 0 "a compressed MAT-file imports"
+zsize=$(wc -c <"$TMP/zlib.mat")
+for cut in 200 $((zsize / 2)) $((zsize - 30)); do
+	head -c $cut "$TMP/zlib.mat" >"$TMP/zcut$cut.mat"
+	refused "$TMP/zcut$cut.mat" "(damaged or truncated|does not inflate)" "compressed MAT truncated at $cut bytes" mat "$TMP/zcut$cut.mat" --name x
+done
+refused "$top_srcdir/tests/fuzz/regress/matfile/huge-field-dims.mat" "claims more than the limit" "MAT whose field claims 60 x 4294967080 values" mat "$top_srcdir/tests/fuzz/regress/matfile/huge-field-dims.mat" --name x
 head -c 4000 /dev/urandom >"$TMP/garbage.mat" 2>/dev/null ||
 	dd if=/dev/urandom of="$TMP/garbage.mat" bs=4000 count=1 2>/dev/null
 refused "$TMP/garbage.mat" "not a readable MAT-file" "MAT of random bytes" mat "$TMP/garbage.mat" --name x

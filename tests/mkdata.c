@@ -77,10 +77,14 @@ av_struct(const char *name, size_t arows, size_t frames, size_t vrows,
 	return s;
 }
 
+/* Kind "zlib" writes every variable compressed, as MATLAB's -v7 does. */
+static int compress_vars;
+
 static void
 write_var(mat_t *mat, matvar_t *v)
 {
-	Mat_VarWrite(mat, v, MAT_COMPRESSION_NONE);
+	Mat_VarWrite(mat, v, compress_vars ? MAT_COMPRESSION_ZLIB :
+	    MAT_COMPRESSION_NONE);
 	Mat_VarFree(v);
 }
 
@@ -93,6 +97,7 @@ write_mat(const char *kind, const char *out)
 
 	if (mat == NULL)
 		return 1;
+	compress_vars = strcmp(kind, "zlib") == 0;
 	sil[0] = -2.0;
 	sil[1] = 0.5;
 	sil[2] = 0.0;

@@ -36,4 +36,6 @@ for f in "$out"/image/*.png "$out"/image/*.jpg; do truncations "$f"; done
 "$mkdata" mat ok "$out/matfile/ok.mat"
 "$mkdata" mat test-nan "$out/matfile/nan.mat"
 "$mkdata" mat no-visual-field "$out/matfile/nofield.mat"
+"$mkdata" mat zlib "$out/matfile/zlib.mat"
+truncations "$out/matfile/zlib.mat"
 truncations "$out/matfile/ok.mat"
