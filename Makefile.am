@@ -55,7 +55,7 @@ bin_PROGRAMS = avanim
 avanim_SOURCES = \
 	src/main.c src/cmd.c src/cmd.h \
 	src/cmd-init.c src/cmd-import.c src/cmd-import.h src/cmd-list.c src/cmd-show.c \
-	src/cmd-delete.c src/cmd-help.c
+	src/cmd-delete.c src/cmd-help.c src/cmd-check.c
 # --- training commands ---
 # --- evaluation commands ---
 # --- rendering commands ---
@@ -67,7 +67,7 @@ avanim_LDADD = libavtui.a libavstore.a libavcore.a $(CURSES_LIBS) \
 # --- man pages ---
 dist_man_MANS = man/avanim.1 man/avanim.5 man/avanim-init.1 \
 	man/avanim-import.1 man/avanim-list.1 man/avanim-show.1 \
-	man/avanim-delete.1 man/avanim-help.1
+	man/avanim-delete.1 man/avanim-help.1 man/avanim-check.1
 # --- training man pages ---
 # --- evaluation man pages ---
 # --- rendering man pages ---

@@ -103,6 +103,22 @@ expect_rc 0 "delete small"
 av show small
 expect_rc 1 "small is gone"
 
+# check: a sound store passes; a damaged copy does not.
+av check
+expect_rc 0 "check on a sound store"
+expect_out "integrity_check: ok" "check runs integrity_check"
+expect_out "^[0-9]+ objects checked, 0 problems" "check counts the objects"
+cp "$DB" "$TMP/bad.db"
+sqlite3 "$TMP/bad.db" "PRAGMA ignore_check_constraints = 1;
+    UPDATE featureset SET audio_rows = 400, frames = 400 WHERE name = 'mp5/test';
+    UPDATE segment SET last_frame = 9999 WHERE idx = 3 AND set_id =
+      (SELECT id FROM featureset WHERE name = 'mp5/train');"
+"$AVANIM" -d "$TMP/bad.db" check --quiet >"$TMP/out" 2>&1
+rc=$?
+expect_rc 1 "check on a damaged store"
+expect_out "problem: set mp5/test: .*needs 192000 bytes, blob has 218880" "check finds the wrong shape"
+expect_out "problem: set mp5/train: utterance 3" "check finds the bad utterance"
+
 # Usage errors exit 2 with a usage line.
 av import mat
 expect_rc 2 "import mat without a file"

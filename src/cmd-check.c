@@ -1,0 +1,159 @@
+/* cmd-check.c: avanim check: is the store sound? */
+#include "config.h"
+
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cmd.h"
+#include "face.h"
+#include "featureset.h"
+#include "store.h"
+#include "store-face.h"
+#include "store-set.h"
+
+static int cmd_check_exec(struct cmd_ctx *, int, char **);
+
+const struct cmd_entry cmd_check_entry = {
+	.name = "check",
+	.usage = "[--quiet]",
+	.summary = "Check the store: SQLite's integrity check and avanim's own "
+	    "consistency checks.",
+	.options = "  --quiet           print only the problems\n",
+	.exec = cmd_check_exec,
+};
+
+/* One problem found: printed at once, counted. */
+struct check_report {
+	int problems;
+	int checked;
+};
+
+static void
+problem(struct check_report *r, const char *what, const char *name,
+    const char *msg)
+{
+	printf("problem: %s %s: %s\n", what, name, msg);
+	r->problems++;
+}
+
+static void
+check_set(struct store *st, const struct set_summary *s,
+    struct check_report *r)
+{
+	struct featureset fs;
+	struct averr err;
+
+	r->checked++;
+	if (store_set_get_id(st, s->id, &fs, &err) != 0) {
+		problem(r, "set", s->name, err.msg);
+		return;
+	}
+	if (featureset_validate(&fs, fs.name, &err) != 0)
+		problem(r, "set", s->name, err.msg);
+	if (fs.audio.rows != s->frames)
+		problem(r, "set", s->name, "frame count differs from its "
+		    "matrix");
+	for (int k = 0; k < fs.nsegs; k++) {
+		const struct segment *g = &fs.segs[k];
+
+		if (g->first < 0 || g->last < g->first ||
+		    (size_t)g->last >= fs.audio.rows ||
+		    (k > 0 && g->first <= fs.segs[k - 1].last)) {
+			char msg[96];
+
+			snprintf(msg, sizeof msg, "utterance %d (%d-%d) is "
+			    "outside the set or overlaps the one before", k,
+			    g->first, g->last);
+			problem(r, "set", s->name, msg);
+			break;
+		}
+	}
+	featureset_free(&fs);
+}
+
+static void
+check_face(struct store *st, const struct face_summary *s,
+    struct check_report *r)
+{
+	struct face f;
+	struct averr err;
+
+	r->checked++;
+	if (store_face_get(st, s->name, &f, &err) != 0) {
+		problem(r, "face", s->name, err.msg);
+		return;
+	}
+	if (mesh_check_fits(&f.mesh, f.image.width, f.image.height, f.name,
+	    &err) != 0)
+		problem(r, "face", s->name, err.msg);
+	for (int t = 0; t < f.mesh.ntris; t++)
+		if (mesh_triangle_area2(&f.mesh, f.mesh.xy, t) == 0) {
+			problem(r, "face", s->name, "a degenerate triangle");
+			break;
+		}
+	face_free(&f);
+}
+
+/* What "check" checks beyond SQLite's own check, kind by kind. */
+static int
+check_objects(struct store *st, struct check_report *r, struct averr *err)
+{
+	struct set_summary *sets;
+	struct face_summary *faces;
+	size_t n;
+
+	if (store_set_list(st, &sets, &n, err) != 0)
+		return -1;
+	for (size_t k = 0; k < n; k++)
+		check_set(st, &sets[k], r);
+	store_set_summaries_free(sets, n);
+	if (store_face_list(st, &faces, &n, err) != 0)
+		return -1;
+	for (size_t k = 0; k < n; k++)
+		check_face(st, &faces[k], r);
+	store_face_summaries_free(faces, n);
+	/* --- check kinds: runs --- */
+	return 0;
+}
+
+static int
+cmd_check_exec(struct cmd_ctx *ctx, int argc, char **argv)
+{
+	static const struct option longopts[] = {
+		{ "quiet", no_argument, NULL, 'q' },
+		{ NULL, 0, NULL, 0 }
+	};
+	struct check_report r = { 0, 0 };
+	struct store *st;
+	struct averr err;
+	int c, quiet = 0;
+
+	optind = 1;
+	while ((c = cmd_getopt(&cmd_check_entry, argc, argv, "", longopts)) !=
+	    -1) {
+		if (c != 'q')
+			return CMD_USAGE;
+		quiet = 1;
+	}
+	if (optind != argc)
+		return cmd_usage(&cmd_check_entry, "check takes no arguments");
+	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, &err) != 0)
+		return cmd_error(&cmd_check_entry, &err);
+	if (store_integrity_check(st, &err) != 0) {
+		printf("problem: %s\n", err.msg);
+		r.problems++;
+	} else if (!quiet) {
+		printf("integrity_check: ok\n");
+	}
+	if (check_objects(st, &r, &err) != 0) {
+		printf("problem: %s\n", err.msg);
+		r.problems++;
+	}
+	store_close(st);
+	if (!quiet || r.problems > 0)
+		printf("%d objects checked, %d problem%s\n", r.checked,
+		    r.problems, r.problems == 1 ? "" : "s");
+	return r.problems == 0 ? CMD_OK : CMD_FAIL;
+}
