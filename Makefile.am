@@ -88,7 +88,7 @@ AM_TESTS_ENVIRONMENT = \
 	PYTHON3_SYSTEM="$(PYTHON3_SYSTEM)"; export PYTHON3_SYSTEM;
 
 SH_TESTS = tests/layout.sh tests/e2e-import.sh tests/e2e-bad-input.sh \
-	tests/e2e-concurrent.sh tests/man-help.sh
+	tests/e2e-concurrent.sh tests/man-help.sh tests/e2e-crash.sh
 # mkdata writes MAT-files and PNGs for the shell tests (not a test).
 noinst_PROGRAMS = tests/mkdata
 tests_mkdata_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS)

@@ -100,6 +100,30 @@ if [ -f "$ECE417_DIR/mouth.jpg" ]; then
 	refused "$TMP/cut.jpg" "not a readable JPEG" "truncated JPEG" face --image "$TMP/cut.jpg" --mesh "$ECE417_DIR/mesh.txt" --name y
 fi
 
+# --- files that are not files, and awkward paths ---
+mkfifo "$TMP/fifo"
+refused "$TMP/fifo" "not a regular file \(a FIFO\)" "MAT that is a FIFO" mat "$TMP/fifo" --name x
+refused "$TMP/fifo" "not a regular file \(a FIFO\)" "CSV that is a FIFO" csv --audio "$TMP/fifo" --name x
+refused "$TMP/fifo" "not a regular file \(a FIFO\)" "image that is a FIFO" face --image "$TMP/fifo" --mesh "$M" --name y --rig "$M"
+refused "$TMP/fifo" "not a regular file \(a FIFO\)" "mesh that is a FIFO" face --image "$TMP/ok.png" --mesh "$TMP/fifo" --name y --rig "$M"
+refused "$TMP" "not a regular file \(a directory\)" "CSV that is a directory" csv --audio "$TMP" --name x
+odd="$TMP/dir with spaces/données é"
+mkdir -p "$odd"
+cp "$TMP/ok.mat" "$odd/good file.mat"
+av import mat "$odd/good file.mat" --name odd
+expect_rc 0 "a MAT-file at a path with spaces and non-ASCII"
+cp "$TMP/ragged.csv" "$odd/bad file.csv"
+refused "$odd/bad file.csv" "line 2: 2 fields" "a bad CSV at a path with spaces and non-ASCII" csv --audio "$odd/bad file.csv" --name x
+printf '\377\376garbage\000\001' >"$TMP/bin.csv"
+refused "$TMP/bin.csv" "binary data, not a CSV text" "CSV of binary garbage" csv --audio "$TMP/bin.csv" --name x
+printf '1,2\n3,4' >"$TMP/noeol.csv"
+av import csv --audio "$TMP/noeol.csv" --name noeol
+expect_rc 0 "a CSV without a final newline imports"
+head -c 30 "$M" >"$TMP/cutmesh.txt"
+refused "$TMP/cutmesh.txt" "file ends before" "truncated mesh" face --image "$TMP/ok.png" --mesh "$TMP/cutmesh.txt" --name y --rig "$M"
+printf '1e9\n' >"$TMP/hugemesh.txt"
+refused "$TMP/hugemesh.txt" "vertex count 1e\+09 is out of range" "mesh claiming 10^9 vertices" face --image "$TMP/ok.png" --mesh "$TMP/hugemesh.txt" --name y --rig "$M"
+
 # --- usage ---
 store_dump "$TMP/before"
 av import csv --name x
