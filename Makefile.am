@@ -85,10 +85,12 @@ AM_TESTS_ENVIRONMENT = \
 	top_srcdir="$(abs_top_srcdir)"; export top_srcdir; \
 	ECE417_DIR="$${ECE417_DIR:-$(abs_top_srcdir)/../shared/data/ece417}"; \
 	export ECE417_DIR; \
-	PYTHON3_SYSTEM="$(PYTHON3_SYSTEM)"; export PYTHON3_SYSTEM;
+	PYTHON3_SYSTEM="$(PYTHON3_SYSTEM)"; export PYTHON3_SYSTEM; \
+	AVANIM_SANITIZED="$(AVANIM_SANITIZED)"; export AVANIM_SANITIZED;
 
 SH_TESTS = tests/layout.sh tests/e2e-import.sh tests/e2e-bad-input.sh \
-	tests/e2e-concurrent.sh tests/man-help.sh tests/e2e-crash.sh
+	tests/e2e-concurrent.sh tests/man-help.sh tests/e2e-crash.sh \
+	tests/e2e-valgrind.sh
 # mkdata writes MAT-files and PNGs for the shell tests (not a test).
 noinst_PROGRAMS = tests/mkdata
 tests_mkdata_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS)
@@ -123,7 +125,7 @@ TESTS = $(SH_TESTS) $(check_PROGRAMS)
 # --- audio and demo e2e tests ---
 # --- workbench e2e tests ---
 
-EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp $(SH_TESTS) bench/run
+EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp $(SH_TESTS) bench/run
 # --- extra dist ---
 
 # --- fuzzing ---

@@ -79,6 +79,10 @@ AS_IF([test "x$enable_sanitizers" = xyes], [
   SAN_CFLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
   SAN_LDFLAGS="-fsanitize=address,undefined"
 ])
+AVANIM_SANITIZED=no
+AS_IF([test "x$enable_sanitizers" = xyes || test "x$enable_fuzzing" = xyes],
+  [AVANIM_SANITIZED=yes])
+AC_SUBST([AVANIM_SANITIZED])
 AC_SUBST([SAN_CFLAGS])
 AC_SUBST([SAN_LDFLAGS])
 
