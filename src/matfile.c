@@ -4,11 +4,14 @@
 #include "matfile.h"
 
 #include <math.h>
+#include <stdint.h>
+#include <stdio.h>
 #include <string.h>
 
 #include <matio.h>
 
 #include "fileio.h"
+#include "mat5check.h"
 
 static const char *
 class_name(enum matio_classes c)
@@ -48,11 +51,17 @@ check_double(const char *path, const char *what, const matvar_t *v,
 		    "elements, more than the limit of %zu", path, what,
 		    v->dims[0], v->dims[1], MATRIX_MAX_ELEMS);
 	if ((rows != 0 && v->dims[0] != rows) ||
-	    (cols != 0 && v->dims[1] != cols))
+	    (cols != 0 && v->dims[1] != cols)) {
+		char want_r[32] = "N", want_c[32] = "N";
+
+		if (rows != 0)
+			snprintf(want_r, sizeof want_r, "%zu", rows);
+		if (cols != 0)
+			snprintf(want_c, sizeof want_c, "%zu", cols);
 		return averr_set(err, "%s: variable '%s' is %zu x %zu, "
-		    "expected %s%zu x %s%zu", path, what, v->dims[0],
-		    v->dims[1], rows ? "" : "any ", rows ? rows : v->dims[0],
-		    cols ? "" : "any ", cols ? cols : v->dims[1]);
+		    "expected %s x %s", path, what, v->dims[0], v->dims[1],
+		    want_r, want_c);
+	}
 	if (v->dims[0] == 0 || v->dims[1] == 0)
 		return averr_set(err, "%s: variable '%s' is empty", path, what);
 	if (v->data == NULL)
@@ -210,6 +219,20 @@ read_av(mat_t *mat, const char *path, struct matfile_av *out,
 	return 0;
 }
 
+/* Check the file's layout before libmatio reads it (see mat5check.h). */
+static int
+check_layout(const char *path, struct averr *err)
+{
+	struct filebuf buf;
+	int rc;
+
+	if (filebuf_read(&buf, path, FILE_MAX_BYTES, err) != 0)
+		return -1;
+	rc = mat5_check((const unsigned char *)buf.data, buf.size, path, err);
+	filebuf_free(&buf);
+	return rc;
+}
+
 /* libmatio prints its own complaints to stderr; avanim prints one line
  * of its own instead. */
 static void
@@ -226,7 +249,7 @@ matfile_read_av(const char *path, struct matfile_av *out, struct averr *err)
 	int rc;
 
 	memset(out, 0, sizeof *out);
-	if (file_check_regular(path, err) != 0)
+	if (check_layout(path, err) != 0)
 		return -1;
 	Mat_LogInitFunc("avanim", quiet_logger);
 	mat = Mat_Open(path, MAT_ACC_RDONLY);
