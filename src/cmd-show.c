@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cmd.h"
+#include "cmd-runs.h"
 #include "evalreport.h"
 #include "face.h"
 #include "featureset.h"
@@ -252,6 +253,7 @@ static const struct {
 } show_kinds[] = {
 	{ STORE_SET, show_set },
 	{ STORE_FACE, show_face_id },
+	{ STORE_RUN, show_run },
 	{ STORE_EVAL, show_eval },
 	/* --- show kinds: runs, evals, exports --- */
 };
