@@ -162,7 +162,7 @@ if "$AVANIM" help train >/dev/null 2>&1; then
 	wait_for '^ fin +done ' "Runs shows the finished run with its status"
 	keys Enter
 	wait_for 'stopped: ' "Enter shows the run's stop reason"
-	if screen | grep -q '[⠁-⣿]'; then pass "the curves are drawn in braille"
+	if screen | grep -q -e '⠉' -e '⠒' -e '⠤' -e '⣀' -e '⠑' -e '⡀'; then pass "the curves are drawn in braille"
 	else fail "no braille chart:"; screen | sed 's/^/  | /'; fi
 	keys L
 	wait_for 'log axis' "L switches the chart to a log axis"
@@ -178,8 +178,8 @@ if "$AVANIM" help train >/dev/null 2>&1; then
 		pass "Evaluate has ten digit rows" ||
 		{ fail "Evaluate does not have ten digit rows:"; screen | sed 's/^/  | /'; }
 	wait_for '^ neutral ' "Evaluate shows the neutral reference"
-	keys 4 t
-	wait_for 'fin on mp5/' "Preview takes the run's prediction"
+	keys 4
+	wait_for 'fin on mp5/' "Preview takes the selected run's prediction"
 	[ "$(screen | grep -c '▀▀▀▀▀▀▀▀▀▀')" -ge 5 ] && pass "Preview draws a frame" ||
 		fail "Preview draws no frame"
 
@@ -192,12 +192,12 @@ if "$AVANIM" help train >/dev/null 2>&1; then
 
 	# A run from another window shows up and advances by itself; then
 	# it is cancelled from the workbench.
-	$T new-window -d -n trainer "$AVANIM -d $DB train --train mp5/train --hidden 8 --epochs 100000 --name ext; sleep 600"
+	$T new-window -d -n trainer "$AVANIM -d $DB train --train mp5/train --valid mp5/train --hidden 20 --epochs 100000 --name ext; sleep 600"
 	wait_for '^ ext +running ' "a run from another process appears in Runs"
-	e1=$(screen | sed -n 's/^ ext .* \([0-9][0-9]*\)\/100000 .*/\1/p')
+	e1=$(screen | sed -n 's/^ ext .* \([0-9][0-9]*\)\/300000 .*/\1/p')
 	n=0
 	while [ $n -lt 100 ]; do
-		e2=$(screen | sed -n 's/^ ext .* \([0-9][0-9]*\)\/100000 .*/\1/p')
+		e2=$(screen | sed -n 's/^ ext .* \([0-9][0-9]*\)\/300000 .*/\1/p')
 		[ -n "$e2" ] && [ "$e2" != "$e1" ] && break
 		sleep 0.05; n=$((n + 1))
 	done

@@ -69,7 +69,7 @@ static struct {
 	int field;
 	char **sets;			/* sets with a visual track */
 	int nsets;
-	int train_set, valid_set;	/* valid_set == nsets: none */
+	int train_set, valid_set;
 	int algo;
 	char num[3][16];		/* hidden, epochs, seed */
 	int loaded;
@@ -177,6 +177,15 @@ runs_leave(struct tui *t)
 	r.loaded = 0;
 }
 
+/* The most epochs the run can take: its limit for each network, all
+ * networks together (epochs counts those of every network). */
+static int
+epoch_limit(const struct run_info *u)
+{
+	return u->max_epochs > 0 ? u->max_epochs * (u->nets > 0 ? u->nets :
+	    1) : 0;
+}
+
 static enum colour_role
 status_role(const char *status)
 {
@@ -216,7 +225,7 @@ draw_list(int top, int rows, int cols)
 		fmt_mse(mse, sizeof mse, u->best_valid_mse);
 		if (u->max_epochs > 0)
 			snprintf(ep, sizeof ep, "%d/%d", u->epochs,
-			    u->max_epochs);
+			    epoch_limit(u));
 		else
 			snprintf(ep, sizeof ep, "%d", u->epochs);
 		if (sel)
@@ -228,11 +237,11 @@ draw_list(int top, int rows, int cols)
 		    "  %s", u->algo, u->hidden ? u->hidden : "-", mse, ep,
 		    isnan(u->elapsed_s) ? 0.0 : u->elapsed_s, u->started);
 		y++;
-		if (strcmp(u->status, "running") == 0 && u->max_epochs > 0 &&
+		if (strcmp(u->status, "running") == 0 && epoch_limit(u) > 0 &&
 		    y < top + body + 1 && k + 1 < body) {
 			draw_text(y, 3, 14, COLOR_DIM, "training");
 			draw_bar(y, 18, cols - 30, (double)u->epochs /
-			    u->max_epochs, COLOR_BUSY);
+			    epoch_limit(u), COLOR_BUSY);
 			y++;
 			body--;
 		}
@@ -262,21 +271,24 @@ draw_detail(int top, int rows, int cols)
 	draw_text(y++, 2 + (int)strlen(u->name), 10, status_role(u->status),
 	    " %s", u->status);
 	draw_text(y++, 1, cols - 2, COLOR_NORMAL, "%s, hidden %s, %d net%s, "
-	    "seed %lld; trained on %s, validated on %s", u->algo,
-	    u->hidden ? u->hidden : "-", nnets, nnets == 1 ? "" : "s",
-	    (long long)u->seed, u->train_set ? u->train_set : "-",
-	    u->valid_set ? u->valid_set : "-");
-	draw_text(y++, 1, cols - 2, COLOR_NORMAL, "epochs %d of %d, %.1f s; "
-	    "best epoch %d, valid MSE %s; stopped: %s", u->epochs,
+	    "seed %lld", u->algo, u->hidden ? u->hidden : "-", nnets,
+	    nnets == 1 ? "" : "s", (long long)u->seed);
+	draw_text(y++, 1, cols - 2, COLOR_NORMAL, "trained on %s, validated on "
+	    "%s", u->train_set ? u->train_set : "-", u->valid_set ?
+	    u->valid_set : "-");
+	draw_text(y++, 1, cols - 2, COLOR_NORMAL, "%d epochs (at most %d a "
+	    "network), %.1f s; best epoch %d, valid MSE %s", u->epochs,
 	    u->max_epochs, isnan(u->elapsed_s) ? 0.0 : u->elapsed_s,
-	    u->best_epoch, mse, u->stop_reason ? u->stop_reason : "-");
-	draw_text(y++, 1, cols - 2, COLOR_DIM, "config %s", u->config ?
-	    u->config : "-");
-	if (strcmp(u->status, "running") == 0 && u->max_epochs > 0) {
-		draw_bar(y, 1, cols - 14, (double)u->epochs / u->max_epochs,
+	    u->best_epoch, mse);
+	draw_text(y++, 1, cols - 2, COLOR_NORMAL, "stopped: %s", u->stop_reason ?
+	    u->stop_reason : "-");
+	draw_text(y - 1, 12 + (u->stop_reason ? (int)strlen(u->stop_reason) :
+	    1), cols - 14, COLOR_DIM, "config %s", u->config ? u->config : "-");
+	if (strcmp(u->status, "running") == 0 && epoch_limit(u) > 0) {
+		draw_bar(y, 1, cols - 14, (double)u->epochs / epoch_limit(u),
 		    COLOR_BUSY);
 		draw_text(y, cols - 12, 11, COLOR_BUSY, " %3.0f%%", 100.0 *
-		    u->epochs / u->max_epochs);
+		    u->epochs / epoch_limit(u));
 	}
 	y++;
 	if (r.net >= nnets)
@@ -337,8 +349,7 @@ draw_form(int top, int rows, int cols)
 			    "visual track)";
 			break;
 		case F_VALID:
-			v = r.valid_set < r.nsets ? r.sets[r.valid_set] :
-			    "none";
+			v = r.nsets ? r.sets[r.valid_set] : "";
 			break;
 		case F_ALGO:
 			v = algos[r.algo];
@@ -399,7 +410,7 @@ open_form(struct tui *t)
 	store_set_summaries_free(s, n);
 	/* Defaults: a set named like ".../train" and ".../validate". */
 	r.train_set = 0;
-	r.valid_set = r.nsets;
+	r.valid_set = 0;
 	for (int k = 0; k < r.nsets; k++) {
 		if (strstr(r.sets[k], "train") != NULL)
 			r.train_set = k;
@@ -432,10 +443,8 @@ start_run(struct tui *t)
 	argv[a++] = "train";
 	argv[a++] = "--train";
 	argv[a++] = r.sets[r.train_set];
-	if (r.valid_set < r.nsets) {
-		argv[a++] = "--valid";
-		argv[a++] = r.sets[r.valid_set];
-	}
+	argv[a++] = "--valid";
+	argv[a++] = r.sets[r.valid_set];
 	argv[a++] = "--algo";
 	argv[a++] = (char *)algos[r.algo];
 	if (strcmp(algos[r.algo], "ridge") != 0) {
@@ -515,8 +524,8 @@ form_key(struct tui *t, int ch)
 	}
 	if (r.field == F_TRAIN && r.nsets > 0)
 		r.train_set = (r.train_set + dir + r.nsets) % r.nsets;
-	else if (r.field == F_VALID)
-		r.valid_set = (r.valid_set + dir + r.nsets + 1) % (r.nsets + 1);
+	else if (r.field == F_VALID && r.nsets > 0)
+		r.valid_set = (r.valid_set + dir + r.nsets) % r.nsets;
 	else if (r.field == F_ALGO)
 		r.algo = (r.algo + dir + NALGOS) % NALGOS;
 	return 1;
