@@ -39,6 +39,11 @@ static const struct tui_key eval_keys[] = {
 
 enum { CH_RUN, CH_SET, CH_OTHER, CH_COUNT };
 
+/* The per-dimension columns of the table: where they start, how wide
+ * each is (value and bar). */
+#define EVAL_X0 15
+#define EVAL_DIM_W 16
+
 static struct {
 	char **runs;		/* runs with weights */
 	int nruns;
@@ -226,16 +231,16 @@ draw_one(int y, int cols, const struct metrics_row *row, const char *name,
 		COLOR_TRACK_W, COLOR_TRACK_H1, COLOR_TRACK_H2
 	};
 	const double *v = neutral_row ? row->neutral_rmse : row->rmse;
-	int x = 15;
+	int x = EVAL_X0;
 
 	draw_text(y, 1, 14, neutral_row ? COLOR_DIM : COLOR_NORMAL, "%-7s%6zu",
 	    name, row->frames);
-	for (int d = 0; d < VIS_DIMS; d++, x += 17) {
+	for (int d = 0; d < VIS_DIMS; d++, x += EVAL_DIM_W) {
 		draw_text(y, x, 6, COLOR_NORMAL, "%5.2f", v[d]);
-		bar_with_mark(y, x + 6, 10, v[d], neutral_row ? NAN :
+		bar_with_mark(y, x + 6, EVAL_DIM_W - 7, v[d], neutral_row ? NAN :
 		    row->neutral_rmse[d], scale_of(d), roles[d]);
 	}
-	draw_text(y, x, cols - x - 1, COLOR_NORMAL, "%5.2f  %7.2f", v[METRIC_ALL],
+	draw_text(y, x, cols - x - 1, COLOR_NORMAL, "%5.2f %7.2f", v[METRIC_ALL],
 	    row->neutral_rmse[METRIC_ALL]);
 }
 
@@ -308,13 +313,13 @@ eval_draw(struct tui *t, int top, int rows, int cols)
 		return;
 	two = e.have[1];
 	if (two)
-		draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-7s%6s  %-26s %-26s "
-		    "%s", "DIGIT", "FRAMES", val[CH_RUN], val[CH_OTHER],
+		draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-7s%6s %-28.27s"
+		    "%-28.27s%s", "DIGIT", "FRAMES", val[CH_RUN], val[CH_OTHER],
 		    "NEUTRAL");
 	else
-		draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-7s%6s  %-16s %-16s "
-		    "%-16s %5s  %7s", "DIGIT", "FRAMES", "RMSE w (px)", "h1",
-		    "h2", "ALL", "NEUTRAL");
+		draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-7s%6s %-*s%-*s%-*s"
+		    "%5s %7s", "DIGIT", "FRAMES", EVAL_DIM_W, "RMSE w (px)",
+		    EVAL_DIM_W, "h1", EVAL_DIM_W, "h2", "ALL", "NEUTRAL");
 	for (int i = 0; i < a->ndigits && y < top + rows - 3; i++, y++) {
 		if (two)
 			draw_two(y, cols, &a->digits[i], same_label(&e.res[1],

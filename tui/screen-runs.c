@@ -212,9 +212,9 @@ draw_list(int top, int rows, int cols)
 {
 	int y = top, body = rows - 2;
 
-	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-16s %-8s %-6s %-7s "
-	    "%10s %13s %8s  %s", "RUN", "STATUS", "ALGO", "HIDDEN",
-	    "BEST VALID", "EPOCHS", "TIME", "STARTED");
+	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-14s %-8s %-5s %-6s %10s "
+	    "%11s %6s %s", "RUN", "STATUS", "ALGO", "HIDDEN", "BEST VALID",
+	    "EPOCHS", "TIME s", "STARTED (UTC)");
 	list_scroll(&r.list, body);
 	for (int k = 0; k < body && r.list.top + k < r.list.nvis; k++) {
 		const struct run_info *u = &r.runs[r.list.vis[r.list.top + k]];
@@ -230,17 +230,19 @@ draw_list(int top, int rows, int cols)
 			snprintf(ep, sizeof ep, "%d", u->epochs);
 		if (sel)
 			draw_fill(y, 0, cols, COLOR_SELECTED);
-		draw_text(y, 1, 16, role, "%s", u->name);
-		draw_text(y, 18, 8, sel ? role : status_role(u->status), "%s",
+		draw_text(y, 1, 14, role, "%s", u->name);
+		draw_text(y, 16, 8, sel ? role : status_role(u->status), "%s",
 		    u->status);
-		draw_text(y, 27, cols - 28, role, "%-6s %-7s %10s %13s %7.1fs"
-		    "  %s", u->algo, u->hidden ? u->hidden : "-", mse, ep,
-		    isnan(u->elapsed_s) ? 0.0 : u->elapsed_s, u->started);
+		/* The start without the year: "MM-DD HH:MM:SS". */
+		draw_text(y, 25, cols - 26, role, "%-5s %-6s %10s %11s %6.1f %s",
+		    u->algo, u->hidden ? u->hidden : "-", mse, ep,
+		    isnan(u->elapsed_s) ? 0.0 : u->elapsed_s,
+		    strlen(u->started) > 5 ? u->started + 5 : u->started);
 		y++;
 		if (strcmp(u->status, "running") == 0 && epoch_limit(u) > 0 &&
 		    y < top + body + 1 && k + 1 < body) {
-			draw_text(y, 3, 14, COLOR_DIM, "training");
-			draw_bar(y, 18, cols - 30, (double)u->epochs /
+			draw_text(y, 3, 12, COLOR_DIM, "training");
+			draw_bar(y, 16, cols - 30, (double)u->epochs /
 			    epoch_limit(u), COLOR_BUSY);
 			y++;
 			body--;
@@ -259,7 +261,7 @@ static void
 draw_detail(int top, int rows, int cols)
 {
 	const struct run_info *u = &r.run;
-	int y = top, nnets = u->nets > 0 ? u->nets : 1;
+	int y = top, x, nnets = u->nets > 0 ? u->nets : 1;
 	double *tr, *va, lo, hi;
 	size_t n = 0;
 	char mse[24];
@@ -282,8 +284,9 @@ draw_detail(int top, int rows, int cols)
 	    u->best_epoch, mse);
 	draw_text(y++, 1, cols - 2, COLOR_NORMAL, "stopped: %s", u->stop_reason ?
 	    u->stop_reason : "-");
-	draw_text(y - 1, 12 + (u->stop_reason ? (int)strlen(u->stop_reason) :
-	    1), cols - 14, COLOR_DIM, "config %s", u->config ? u->config : "-");
+	x = 12 + (u->stop_reason ? (int)strlen(u->stop_reason) : 1);
+	draw_text(y - 1, x, cols - x - 1, COLOR_DIM, "config %s", u->config ?
+	    u->config : "-");
 	if (strcmp(u->status, "running") == 0 && epoch_limit(u) > 0) {
 		draw_bar(y, 1, cols - 14, (double)u->epochs / epoch_limit(u),
 		    COLOR_BUSY);
@@ -646,7 +649,11 @@ runs_key(struct tui *t, int action, int ch)
 	default:
 		if (r.detail)
 			return action != TUI_ACT_NONE;
-		return list_key(&r.list, action, t->rows - 2);
+		if (!list_key(&r.list, action, t->rows - 2))
+			return 0;
+		if ((i = list_selected(&r.list)) >= 0)
+			select_run(t, &r.runs[i]);
+		return 1;
 	}
 }
 
