@@ -31,6 +31,7 @@ libavcore_a_SOURCES = \
 # --- training core ---
 # --- evaluation core ---
 # --- rendering core ---
+libavcore_a_SOURCES += src/rig.c src/rig.h src/warp.c src/warp.h
 # --- audio and demo core ---
 
 libavstore_a_CFLAGS = $(AM_CFLAGS) $(SQLITE_CFLAGS)
@@ -58,6 +59,10 @@ avanim_SOURCES = \
 # --- training commands ---
 # --- evaluation commands ---
 # --- rendering commands ---
+# (other areas add their bench programs with noinst_PROGRAMS +=)
+noinst_PROGRAMS = bench/bench-warp
+bench_bench_warp_SOURCES = bench/bench-warp.c
+bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
 # --- audio and demo commands ---
 # --- workbench command ---
 avanim_LDADD = libavtui.a libavstore.a libavcore.a $(CURSES_LIBS) \
