@@ -113,6 +113,11 @@ tests_test_matfile_LDADD = $(UNIT_LDADD)
 # --- training unit tests ---
 # --- evaluation unit tests ---
 # --- rendering unit tests ---
+check_PROGRAMS += tests/test-rig tests/test-warp
+tests_test_rig_CFLAGS = $(UNIT_CFLAGS)
+tests_test_rig_LDADD = $(UNIT_LDADD)
+tests_test_warp_CFLAGS = $(UNIT_CFLAGS)
+tests_test_warp_LDADD = $(UNIT_LDADD)
 # --- audio and demo unit tests ---
 # --- workbench unit tests ---
 endif

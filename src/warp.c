@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(WARP_NO_SIMD)
 #include <immintrin.h>
 #define WARP_HAVE_AVX2 1
 #endif
