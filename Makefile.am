@@ -31,7 +31,9 @@ libavcore_a_SOURCES = \
 # --- training core ---
 # --- evaluation core ---
 # --- rendering core ---
-libavcore_a_SOURCES += src/rig.c src/rig.h src/warp.c src/warp.h
+libavcore_a_SOURCES += src/rig.c src/rig.h src/warp.c src/warp.h \
+	src/y4m.c src/y4m.h src/mp4.c src/mp4.h src/font.c src/font.h \
+	src/sheet.c src/sheet.h src/render.c src/render.h
 # --- audio and demo core ---
 
 libavstore_a_CFLAGS = $(AM_CFLAGS) $(SQLITE_CFLAGS)
@@ -42,6 +44,7 @@ libavstore_a_SOURCES = \
 # --- training store ---
 # --- evaluation store ---
 # --- rendering store ---
+libavstore_a_SOURCES += db/store-export.c db/store-export.h
 
 libavtui_a_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS)
 libavtui_a_SOURCES = tui/tui.h tui/stub.c
@@ -59,6 +62,7 @@ avanim_SOURCES = \
 # --- training commands ---
 # --- evaluation commands ---
 # --- rendering commands ---
+avanim_SOURCES += src/cmd-render.c
 # (other areas add their bench programs with noinst_PROGRAMS +=)
 noinst_PROGRAMS = bench/bench-warp
 bench_bench_warp_SOURCES = bench/bench-warp.c
@@ -75,6 +79,7 @@ dist_man_MANS = man/avanim.1 man/avanim.5 man/avanim-init.1 \
 # --- training man pages ---
 # --- evaluation man pages ---
 # --- rendering man pages ---
+dist_man_MANS += man/avanim-render.1
 # --- audio and demo man pages ---
 # --- workbench man pages ---
 
@@ -125,11 +130,13 @@ TESTS = $(SH_TESTS) $(check_PROGRAMS)
 # --- training e2e tests ---
 # --- evaluation e2e tests ---
 # --- rendering e2e tests ---
+SH_TESTS += tests/e2e-render.sh
 # --- audio and demo e2e tests ---
 # --- workbench e2e tests ---
 
 EXTRA_DIST = README.md tests/lib.sh $(SH_TESTS) bench/run
 # --- extra dist ---
+EXTRA_DIST += bench/bench-warp.sh bench/bench-warp-peers.py
 
 # --- benchmarks ---
 # make bench runs every bench/bench-*.sh in turn and prints its figures.

@@ -9,6 +9,7 @@
 #include "fileio.h"
 #include "json.h"
 #include "store.h"
+#include "store-export.h"
 #include "store-face.h"
 #include "store-set.h"
 #include "table.h"
@@ -110,6 +111,54 @@ list_faces(struct store *st, struct json *j, struct averr *err)
 	return 0;
 }
 
+static int
+list_exports(struct store *st, struct json *j, struct averr *err)
+{
+	struct export_record *e;
+	size_t n;
+	struct table t;
+	static const char *const head[] = { "EXPORT", "STATUS", "FORMAT",
+	    ">FRAMES", ">SIZE", ">FPS", "FACE", "TRACK", "PATH" };
+
+	if (store_export_list(st, &e, &n, err) != 0)
+		return -1;
+	if (j != NULL) {
+		json_array_begin(j);
+		for (size_t k = 0; k < n; k++) {
+			char name[40];
+
+			snprintf(name, sizeof name, "export-%lld",
+			    (long long)e[k].id);
+			json_object_begin(j);
+			json_kv_string(j, "name", name);
+			json_kv_string(j, "status", e[k].status);
+			json_kv_string(j, "format", e[k].format);
+			json_kv_int(j, "frames", e[k].frames);
+			json_kv_int(j, "width", e[k].width);
+			json_kv_int(j, "height", e[k].height);
+			json_kv_double(j, "fps", e[k].fps);
+			json_kv_string(j, "face", e[k].face_name);
+			json_kv_string(j, "track", e[k].track);
+			json_kv_string(j, "path", e[k].path);
+			json_kv_string(j, "created", e[k].created);
+			json_object_end(j);
+		}
+		json_array_end(j);
+	} else {
+		table_init(&t, 9, head);
+		for (size_t k = 0; k < n; k++)
+			table_addf(&t, "export-%lld\t%s\t%s\t%lld\t%dx%d\t%g\t"
+			    "%s\t%s\t%s", (long long)e[k].id, e[k].status,
+			    e[k].format, (long long)e[k].frames, e[k].width,
+			    e[k].height, e[k].fps, e[k].face_name ?
+			    e[k].face_name : "-", e[k].track ?
+			    path_basename(e[k].track) : "-", e[k].path);
+		table_print(&t, stdout);
+	}
+	store_export_list_free(e, n);
+	return 0;
+}
+
 /* Each kind of object "list" knows: its word and its lister. */
 static const struct {
 	const char *word;
@@ -118,6 +167,7 @@ static const struct {
 	{ "sets", list_sets },
 	{ "faces", list_faces },
 	/* --- list kinds: runs, evals, exports --- */
+	{ "exports", list_exports },
 };
 #define NLIST ((int)(sizeof list_kinds / sizeof list_kinds[0]))
 

@@ -10,6 +10,7 @@
 #include "featureset.h"
 #include "json.h"
 #include "store.h"
+#include "store-export.h"
 #include "store-face.h"
 #include "store-set.h"
 #include "table.h"
@@ -202,6 +203,56 @@ show_face_id(struct store *st, int64_t id, int as_json, struct averr *err)
 	return rc;
 }
 
+static int
+show_export(struct store *st, int64_t id, int as_json, struct averr *err)
+{
+	struct export_record e;
+	struct json j;
+	char name[40];
+
+	if (store_export_get(st, id, &e, err) != 0)
+		return -1;
+	snprintf(name, sizeof name, "export-%lld", (long long)e.id);
+	if (as_json) {
+		json_init(&j, stdout);
+		json_object_begin(&j);
+		json_kv_string(&j, "kind", "export");
+		json_kv_string(&j, "name", name);
+		json_kv_string(&j, "status", e.status);
+		json_kv_string(&j, "format", e.format);
+		json_kv_int(&j, "frames", e.frames);
+		json_kv_int(&j, "width", e.width);
+		json_kv_int(&j, "height", e.height);
+		json_kv_double(&j, "fps", e.fps);
+		json_kv_string(&j, "face", e.face_name);
+		json_kv_string(&j, "track", e.track);
+		json_kv_string(&j, "path", e.path);
+		json_kv_int(&j, "pid", e.pid);
+		json_kv_string(&j, "host", e.host);
+		json_kv_string(&j, "created", e.created);
+		json_kv_string(&j, "finished", e.finished[0] ? e.finished :
+		    NULL);
+		json_object_end(&j);
+		json_finish(&j);
+	} else {
+		printf("export       %s\n", name);
+		printf("status       %s\n", e.status);
+		printf("format       %s\n", e.format);
+		printf("frames       %lld, %d x %d at %g fps\n",
+		    (long long)e.frames, e.width, e.height, e.fps);
+		printf("face         %s\n", e.face_name ? e.face_name : "-");
+		printf("track        %s\n", e.track ? e.track : "-");
+		printf("path         %s\n", e.path);
+		printf("process      %lld on %s\n", (long long)e.pid,
+		    e.host ? e.host : "-");
+		printf("created      %s UTC\n", e.created);
+		if (e.finished[0])
+			printf("finished     %s UTC\n", e.finished);
+	}
+	store_export_free(&e);
+	return 0;
+}
+
 /* What "show" does for each kind of object. */
 static const struct {
 	enum store_kind kind;
@@ -210,6 +261,7 @@ static const struct {
 	{ STORE_SET, show_set },
 	{ STORE_FACE, show_face_id },
 	/* --- show kinds: runs, evals, exports --- */
+	{ STORE_EXPORT, show_export },
 };
 
 static int

@@ -1,0 +1,198 @@
+/* store-export.c: exports (rendered frame sequences and videos) in the
+ * store. */
+#include "config.h"
+
+#include "store-export.h"
+#include "store-internal.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+static void
+bind_id(sqlite3_stmt *stmt, int idx, int64_t id)
+{
+	if (id > 0)
+		sqlite3_bind_int64(stmt, idx, id);
+	else
+		sqlite3_bind_null(stmt, idx);
+}
+
+int
+store_export_begin(struct store *st, struct export_record *e,
+    struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	char host[256] = "";
+
+	gethostname(host, sizeof host - 1);
+	if (store_prepare(st, &stmt, "INSERT INTO export (run_id, set_id, "
+	    "face_id, track, face_name, path, format, frames, width, height, "
+	    "fps, status, pid, host) VALUES (?, ?, ?, ?, ?, ?, ?, 0, ?, ?, ?, "
+	    "'running', ?, ?)", err) != 0)
+		return -1;
+	bind_id(stmt, 1, e->run_id);
+	bind_id(stmt, 2, e->set_id);
+	bind_id(stmt, 3, e->face_id);
+	store_bind_text(stmt, 4, e->track);
+	store_bind_text(stmt, 5, e->face_name);
+	store_bind_text(stmt, 6, e->path);
+	store_bind_text(stmt, 7, e->format);
+	sqlite3_bind_int(stmt, 8, e->width);
+	sqlite3_bind_int(stmt, 9, e->height);
+	sqlite3_bind_double(stmt, 10, e->fps);
+	sqlite3_bind_int64(stmt, 11, (int64_t)getpid());
+	store_bind_text(stmt, 12, host);
+	if (store_step_done(st, stmt, "cannot record the export", err) != 0)
+		return -1;
+	e->id = sqlite3_last_insert_rowid(st->db);
+	return 0;
+}
+
+static int
+export_end(struct store *st, int64_t id, const char *status, int64_t frames,
+    struct averr *err)
+{
+	sqlite3_stmt *stmt;
+
+	if (store_prepare(st, &stmt, "UPDATE export SET status = ?, frames = "
+	    "?, finished = datetime('now') WHERE id = ?", err) != 0)
+		return -1;
+	store_bind_text(stmt, 1, status);
+	sqlite3_bind_int64(stmt, 2, frames);
+	sqlite3_bind_int64(stmt, 3, id);
+	if (store_step_done(st, stmt, "cannot update the export", err) != 0)
+		return -1;
+	if (sqlite3_changes(st->db) != 1)
+		return averr_set(err, "%s: export-%lld is gone", st->path,
+		    (long long)id);
+	return 0;
+}
+
+int
+store_export_finish(struct store *st, int64_t id, int64_t frames, int width,
+    int height, double fps, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+
+	if (export_end(st, id, "done", frames, err) != 0 ||
+	    store_prepare(st, &stmt, "UPDATE export SET width = ?, height = ?, "
+	    "fps = ? WHERE id = ?", err) != 0)
+		return -1;
+	sqlite3_bind_int(stmt, 1, width);
+	sqlite3_bind_int(stmt, 2, height);
+	sqlite3_bind_double(stmt, 3, fps);
+	sqlite3_bind_int64(stmt, 4, id);
+	return store_step_done(st, stmt, "cannot update the export", err);
+}
+
+int
+store_export_abandon(struct store *st, int64_t id, int64_t frames,
+    struct averr *err)
+{
+	return export_end(st, id, "incomplete", frames, err);
+}
+
+#define EXPORT_COLUMNS "id, run_id, set_id, face_id, track, face_name, " \
+	"path, format, frames, width, height, fps, status, pid, host, " \
+	"created, finished"
+
+static void
+read_row(sqlite3_stmt *stmt, struct export_record *e)
+{
+	const unsigned char *s;
+
+	memset(e, 0, sizeof *e);
+	e->id = sqlite3_column_int64(stmt, 0);
+	e->run_id = sqlite3_column_int64(stmt, 1);
+	e->set_id = sqlite3_column_int64(stmt, 2);
+	e->face_id = sqlite3_column_int64(stmt, 3);
+	e->track = store_column_strdup(stmt, 4);
+	e->face_name = store_column_strdup(stmt, 5);
+	e->path = store_column_strdup(stmt, 6);
+	s = sqlite3_column_text(stmt, 7);
+	snprintf(e->format, sizeof e->format, "%s", s ? (const char *)s : "");
+	e->frames = sqlite3_column_int64(stmt, 8);
+	e->width = sqlite3_column_int(stmt, 9);
+	e->height = sqlite3_column_int(stmt, 10);
+	e->fps = sqlite3_column_double(stmt, 11);
+	s = sqlite3_column_text(stmt, 12);
+	snprintf(e->status, sizeof e->status, "%s", s ? (const char *)s : "");
+	e->pid = sqlite3_column_int64(stmt, 13);
+	e->host = store_column_strdup(stmt, 14);
+	store_copy_created(stmt, 15, e->created);
+	store_copy_created(stmt, 16, e->finished);
+}
+
+int
+store_export_get(struct store *st, int64_t id, struct export_record *e,
+    struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	int rc;
+
+	memset(e, 0, sizeof *e);
+	if (store_prepare(st, &stmt, "SELECT " EXPORT_COLUMNS " FROM export "
+	    "WHERE id = ?", err) != 0)
+		return -1;
+	sqlite3_bind_int64(stmt, 1, id);
+	rc = sqlite3_step(stmt);
+	if (rc == SQLITE_ROW)
+		read_row(stmt, e);
+	sqlite3_finalize(stmt);
+	if (rc == SQLITE_DONE)
+		return averr_set(err, "no export-%lld", (long long)id);
+	if (rc != SQLITE_ROW)
+		return store_fail(st, err, "cannot read an export");
+	return 0;
+}
+
+int
+store_export_list(struct store *st, struct export_record **out, size_t *n,
+    struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	struct export_record *list = NULL;
+	size_t count = 0;
+
+	*out = NULL;
+	*n = 0;
+	if (store_prepare(st, &stmt, "SELECT " EXPORT_COLUMNS " FROM export "
+	    "ORDER BY id DESC", err) != 0)
+		return -1;
+	while (sqlite3_step(stmt) == SQLITE_ROW) {
+		struct export_record *g = realloc(list, (count + 1) *
+		    sizeof *g);
+
+		if (g == NULL) {
+			sqlite3_finalize(stmt);
+			store_export_list_free(list, count);
+			return averr_set(err, "out of memory");
+		}
+		list = g;
+		read_row(stmt, &list[count++]);
+	}
+	sqlite3_finalize(stmt);
+	*out = list;
+	*n = count;
+	return 0;
+}
+
+void
+store_export_free(struct export_record *e)
+{
+	free(e->track);
+	free(e->face_name);
+	free(e->path);
+	free(e->host);
+	memset(e, 0, sizeof *e);
+}
+
+void
+store_export_list_free(struct export_record *list, size_t n)
+{
+	for (size_t k = 0; k < n; k++)
+		store_export_free(&list[k]);
+	free(list);
+}

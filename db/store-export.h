@@ -1,0 +1,58 @@
+/* store-export.h: exports (rendered frame sequences and videos) in the
+ * store. */
+#ifndef AVANIM_STORE_EXPORT_H
+#define AVANIM_STORE_EXPORT_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "store.h"
+
+/*
+ * One export. Ids are 0 when there is none (or it was deleted since);
+ * track says what was rendered ("RUN on SET" or the track file); status
+ * is "running", "done" or "incomplete" (the process died or failed).
+ * Strings owned (free with store_export_free).
+ */
+struct export_record {
+	int64_t id;
+	int64_t run_id, set_id, face_id;
+	char *track;
+	char *face_name;
+	char *path;		/* the video file, or the frames' folder */
+	char format[8];		/* "png", "y4m", "mp4" */
+	int64_t frames;
+	int width, height;
+	double fps;
+	char status[16];
+	int64_t pid;
+	char *host;
+	char created[32];
+	char finished[32];	/* "" while running */
+};
+
+/* Record e as running, by this process on this host, before any file is
+ * written; sets e->id. Call inside a transaction. */
+int store_export_begin(struct store *st, struct export_record *e,
+    struct averr *err);
+
+/* Mark export id done with what was made. Inside a transaction. */
+int store_export_finish(struct store *st, int64_t id, int64_t frames,
+    int width, int height, double fps, struct averr *err);
+
+/* Mark export id incomplete after frames frames (a failed render). */
+int store_export_abandon(struct store *st, int64_t id, int64_t frames,
+    struct averr *err);
+
+/* One export by id. */
+int store_export_get(struct store *st, int64_t id, struct export_record *e,
+    struct averr *err);
+
+/* Every export, newest first; *out owned by the caller. */
+int store_export_list(struct store *st, struct export_record **out,
+    size_t *n, struct averr *err);
+
+void store_export_free(struct export_record *e);
+void store_export_list_free(struct export_record *list, size_t n);
+
+#endif

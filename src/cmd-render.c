@@ -1,0 +1,385 @@
+/* cmd-render.c: avanim render: a visual track made into frames or a video. */
+#include "config.h"
+
+#include <getopt.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cmd.h"
+#include "csv.h"
+#include "face.h"
+#include "fileio.h"
+#include "json.h"
+#include "matrix.h"
+#include "mp4.h"
+#include "progress.h"
+#include "render.h"
+#include "rig.h"
+#include "store.h"
+#include "store-export.h"
+#include "store-face.h"
+
+static int cmd_render_exec(struct cmd_ctx *, int, char **);
+
+const struct cmd_entry cmd_render_entry = {
+	.name = "render",
+	.usage = "(RUN --on SET | --track TRACK.csv) --face FACE -o DIR "
+	    "[--format png|y4m|mp4]\n"
+	    "[--scale S] [--outside source|black] [--fps RATE] [--audio WAV] "
+	    "[--sheet] [--json]",
+	.summary = "Animate a face with a visual track: numbered PNG frames, "
+	    "a Y4M or an MP4 video.",
+	.options =
+	    "  --track FILE      the visual track, a CSV of w,h1,h2 a frame "
+	    "(as predict writes)\n"
+	    "  --on SET          with RUN: the set whose track the run "
+	    "predicts\n"
+	    "  --face FACE       the face to animate\n"
+	    "  -o, --output DIR  the folder to write (made when missing)\n"
+	    "  --format F        png (frame_0000.png, ...), y4m (video.y4m) or "
+	    "mp4 (video.mp4, needs ffmpeg); default png\n"
+	    "  --scale S         multiply the track by S (fScale; default 1)\n"
+	    "  --outside WHAT    pixels no triangle covers: source (the neutral "
+	    "image, default) or black\n"
+	    "  --fps RATE        frames a second (default 30, or the set's)\n"
+	    "  --audio WAV       mp4: the sound track\n"
+	    "  --sheet           also write sheet.png, a contact sheet of "
+	    "numbered frames\n"
+	    "  --json            print the export as JSON\n",
+	.exec = cmd_render_exec,
+};
+
+enum { OPT_TRACK = 256, OPT_ON, OPT_FACE, OPT_FORMAT, OPT_SCALE,
+    OPT_OUTSIDE, OPT_FPS, OPT_AUDIO, OPT_SHEET, OPT_JSON };
+
+/* The most runs of bad frames the warning lists one by one. */
+#define RENDER_WARN_RUNS 12
+
+struct render_args {
+	const char *run;
+	const char *on;
+	const char *track;
+	const char *face;
+	const char *dir;
+	enum render_format format;
+	double scale;
+	enum warp_outside outside;
+	double fps;
+	int has_fps;
+	const char *audio;
+	int sheet;
+	int json;
+};
+
+static int
+parse_args(int argc, char **argv, struct render_args *a)
+{
+	static const struct option longopts[] = {
+		{ "track", required_argument, NULL, OPT_TRACK },
+		{ "on", required_argument, NULL, OPT_ON },
+		{ "face", required_argument, NULL, OPT_FACE },
+		{ "output", required_argument, NULL, 'o' },
+		{ "format", required_argument, NULL, OPT_FORMAT },
+		{ "scale", required_argument, NULL, OPT_SCALE },
+		{ "outside", required_argument, NULL, OPT_OUTSIDE },
+		{ "fps", required_argument, NULL, OPT_FPS },
+		{ "audio", required_argument, NULL, OPT_AUDIO },
+		{ "sheet", no_argument, NULL, OPT_SHEET },
+		{ "json", no_argument, NULL, OPT_JSON },
+		{ NULL, 0, NULL, 0 }
+	};
+	const struct cmd_entry *cmd = &cmd_render_entry;
+	int c;
+
+	memset(a, 0, sizeof *a);
+	a->format = RENDER_PNG;
+	a->scale = 1;
+	a->fps = 30;
+	a->outside = WARP_OUTSIDE_SOURCE;
+	optind = 1;
+	while ((c = cmd_getopt(cmd, argc, argv, "o:", longopts)) != -1) {
+		switch (c) {
+		case OPT_TRACK: a->track = optarg; break;
+		case OPT_ON: a->on = optarg; break;
+		case OPT_FACE: a->face = optarg; break;
+		case 'o': a->dir = optarg; break;
+		case OPT_AUDIO: a->audio = optarg; break;
+		case OPT_SHEET: a->sheet = 1; break;
+		case OPT_JSON: a->json = 1; break;
+		case OPT_FORMAT:
+			if (render_format_parse(optarg, &a->format) != 0) {
+				cmd_usage(cmd, "--format is png, y4m or mp4");
+				return -1;
+			}
+			break;
+		case OPT_OUTSIDE:
+			if (strcmp(optarg, "source") == 0)
+				a->outside = WARP_OUTSIDE_SOURCE;
+			else if (strcmp(optarg, "black") == 0)
+				a->outside = WARP_OUTSIDE_BLACK;
+			else {
+				cmd_usage(cmd, "--outside is source or black");
+				return -1;
+			}
+			break;
+		case OPT_SCALE:
+			if (cmd_parse_double(cmd, "--scale", optarg,
+			    &a->scale) != 0)
+				return -1;
+			if (a->scale <= 0 || a->scale > 100) {
+				cmd_usage(cmd, "--scale must be above 0 and at "
+				    "most 100");
+				return -1;
+			}
+			break;
+		case OPT_FPS:
+			if (cmd_parse_double(cmd, "--fps", optarg, &a->fps) != 0)
+				return -1;
+			if (a->fps <= 0 || a->fps > 1000) {
+				cmd_usage(cmd, "--fps must be above 0 and at "
+				    "most 1000");
+				return -1;
+			}
+			a->has_fps = 1;
+			break;
+		default:
+			return -1;
+		}
+	}
+	if (argc - optind > 1) {
+		cmd_usage(cmd, "one RUN at most");
+		return -1;
+	}
+	if (argc - optind == 1)
+		a->run = argv[optind];
+	if ((a->run != NULL) == (a->track != NULL) ||
+	    (a->run != NULL) != (a->on != NULL)) {
+		cmd_usage(cmd, "give either RUN --on SET or --track FILE");
+		return -1;
+	}
+	if (a->face == NULL || a->dir == NULL) {
+		cmd_usage(cmd, "--face and -o are required");
+		return -1;
+	}
+	if (a->audio != NULL && a->format != RENDER_MP4) {
+		cmd_usage(cmd, "--audio needs --format mp4");
+		return -1;
+	}
+	return 0;
+}
+
+/* Read the track file: frames x 3, every value finite. */
+static int
+load_track(const char *path, struct matrix *track, struct averr *err)
+{
+	if (csv_load(path, track, NULL, err) != 0)
+		return -1;
+	if (track->cols != RIG_PARAMS) {
+		averr_set(err, "%s: %zu values a row, expected %d (w, h1, h2)",
+		    path, track->cols, RIG_PARAMS);
+		matrix_free(track);
+		return -1;
+	}
+	return 0;
+}
+
+/* "12-14, 40, 52-60" for the sorted frames, at most RENDER_WARN_RUNS
+ * runs and then "...". */
+static void
+print_frame_runs(FILE *fp, const int *frames, size_t n)
+{
+	int runs = 0;
+
+	for (size_t k = 0; k < n;) {
+		size_t e = k;
+
+		while (e + 1 < n && frames[e + 1] == frames[e] + 1)
+			e++;
+		if (runs == RENDER_WARN_RUNS) {
+			fputs(", ...", fp);
+			return;
+		}
+		fprintf(fp, "%s%d", runs ? ", " : "", frames[k]);
+		if (e > k)
+			fprintf(fp, "-%d", frames[e]);
+		runs++;
+		k = e + 1;
+	}
+}
+
+/* The store's part: begin, then finish or abandon, each in its own
+ * transaction. */
+static int
+export_step(struct store *st, struct export_record *e, int step,
+    struct averr *err)
+{
+	int rc;
+
+	if (store_begin(st, err) != 0)
+		return -1;
+	if (step == 0)
+		rc = store_export_begin(st, e, err);
+	else if (step == 1)
+		rc = store_export_finish(st, e->id, e->frames, e->width,
+		    e->height, e->fps, err);
+	else
+		rc = store_export_abandon(st, e->id, e->frames, err);
+	if (rc != 0) {
+		store_rollback(st);
+		return -1;
+	}
+	return store_commit(st, err);
+}
+
+static void
+print_result(const struct export_record *e, const struct render_result *res,
+    const int *bad, size_t nbad, int as_json)
+{
+	struct json j;
+	char name[40];
+
+	snprintf(name, sizeof name, "export-%lld", (long long)e->id);
+	if (!as_json) {
+		printf("%-12s %lld frames  %d x %d  %s  %g fps  %s\n", name,
+		    (long long)e->frames, e->width, e->height, e->format,
+		    e->fps, res->path);
+		if (res->sheet[0] != '\0')
+			printf("%-12s %s\n", "sheet", res->sheet);
+		return;
+	}
+	json_init(&j, stdout);
+	json_object_begin(&j);
+	json_kv_string(&j, "export", name);
+	json_kv_int(&j, "id", e->id);
+	json_kv_string(&j, "format", e->format);
+	json_kv_int(&j, "frames", e->frames);
+	json_kv_int(&j, "width", e->width);
+	json_kv_int(&j, "height", e->height);
+	json_kv_double(&j, "fps", e->fps);
+	json_kv_string(&j, "path", res->path);
+	json_kv_string(&j, "sheet", res->sheet[0] ? res->sheet : NULL);
+	json_kv_string(&j, "face", e->face_name);
+	json_kv_string(&j, "track", e->track);
+	json_key(&j, "bad_frames");
+	json_array_begin(&j);
+	for (size_t k = 0; k < nbad; k++)
+		json_int(&j, bad[k]);
+	json_array_end(&j);
+	json_object_end(&j);
+	json_finish(&j);
+}
+
+static int
+render_from(struct cmd_ctx *ctx, const struct render_args *a,
+    struct matrix *track, struct averr *err)
+{
+	struct store *st = NULL;
+	struct face f;
+	struct rig rig;
+	struct render_opts o;
+	struct render_result res;
+	struct export_record e;
+	struct progress_bar bar;
+	char path[4096];
+	int *bad = NULL;
+	size_t nbad = 0;
+	int rc = -1;
+
+	face_init(&f);
+	memset(&rig, 0, sizeof rig);
+	memset(&e, 0, sizeof e);
+	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, err) != 0 ||
+	    store_face_get(st, a->face, &f, err) != 0)
+		goto out;
+	snprintf(path, sizeof path, "face '%s'", f.name);
+	if (rig_from_text(&rig, f.rig, path, err) != 0 ||
+	    rig_check_mesh(&rig, &f.mesh, path, err) != 0)
+		goto out;
+	rig.scale = a->scale;
+	if (rig_check_track(&rig, &f.mesh, track, &bad, &nbad, err) != 0)
+		goto out;
+	if (nbad > 0) {
+		fprintf(stderr, "avanim: render: warning: flipped or degenerate "
+		    "triangles in %zu frame%s: ", nbad, nbad == 1 ? "" : "s");
+		print_frame_runs(stderr, bad, nbad);
+		fputc('\n', stderr);
+	}
+	if (render_make_dir(a->dir, err) != 0)
+		goto out;
+	snprintf(path, sizeof path, "%s%s", a->dir, a->format == RENDER_PNG ?
+	    "" : a->format == RENDER_Y4M ? "/video.y4m" : "/video.mp4");
+	e.face_id = f.id;
+	e.face_name = f.name;
+	e.track = (char *)a->track;
+	e.path = path;
+	snprintf(e.format, sizeof e.format, "%s",
+	    render_format_name(a->format));
+	e.width = f.image.width;
+	e.height = f.image.height;
+	e.fps = a->fps;
+	if (export_step(st, &e, 0, err) != 0)
+		goto out;
+	memset(&o, 0, sizeof o);
+	o.format = a->format;
+	o.dir = a->dir;
+	o.fps = a->fps;
+	o.outside = a->outside;
+	o.audio = a->audio;
+	o.sheet = a->sheet;
+	progress_bar_init(&bar, stderr);
+	o.progress = progress_bar_update;
+	o.progress_ctx = &bar;
+	rc = render_track(&f.image, &f.mesh, &rig, track, &o, &res, err);
+	progress_bar_end(&bar);
+	e.frames = (int64_t)res.frames;
+	if (rc == 0) {
+		rc = export_step(st, &e, 1, err);
+		if (rc == 0)
+			print_result(&e, &res, bad, nbad, a->json);
+	} else {
+		struct averr ignored;
+
+		export_step(st, &e, 2, &ignored);
+	}
+out:
+	e.face_name = NULL;
+	e.track = NULL;
+	e.path = NULL;
+	free(bad);
+	rig_free(&rig);
+	face_free(&f);
+	store_close(st);
+	return rc;
+}
+
+static int
+cmd_render_exec(struct cmd_ctx *ctx, int argc, char **argv)
+{
+	struct render_args a;
+	struct matrix track = { 0, 0, NULL };
+	struct averr err;
+	char ffmpeg[4096];
+	int rc;
+
+	if (parse_args(argc, argv, &a) != 0)
+		return CMD_USAGE;
+	if (a.run != NULL)
+		return cmd_errorf(&cmd_render_entry, "rendering from a run "
+		    "(%s --on %s) is not available in this build yet: write "
+		    "its track with 'avanim predict' and use --track", a.run,
+		    a.on);
+	if (a.format == RENDER_MP4 &&
+	    mp4_find_ffmpeg(ffmpeg, sizeof ffmpeg, &err) != 0)
+		return cmd_error(&cmd_render_entry, &err);
+	if (a.audio != NULL && file_check_regular(a.audio, &err) != 0)
+		return cmd_error(&cmd_render_entry, &err);
+	if (load_track(a.track, &track, &err) != 0)
+		return cmd_error(&cmd_render_entry, &err);
+	/* A dead ffmpeg must make a write fail, not kill avanim. */
+	signal(SIGPIPE, SIG_IGN);
+	rc = render_from(ctx, &a, &track, &err);
+	matrix_free(&track);
+	return rc == 0 ? CMD_OK : cmd_error(&cmd_render_entry, &err);
+}

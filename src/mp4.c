@@ -1,0 +1,262 @@
+/* mp4.c: MP4 video (H.264 when it can) made by ffmpeg from a Y4M pipe. */
+#include "config.h"
+
+#include "mp4.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char **environ;
+
+int
+mp4_find_ffmpeg(char *out, size_t outsz, struct averr *err)
+{
+	const char *path = getenv("PATH");
+
+	while (path != NULL && *path != '\0') {
+		size_t n = strcspn(path, ":");
+		struct stat sb;
+
+		if (n > 0 && (size_t)snprintf(out, outsz, "%.*s/ffmpeg",
+		    (int)n, path) < outsz && stat(out, &sb) == 0 &&
+		    S_ISREG(sb.st_mode) && access(out, X_OK) == 0)
+			return 0;
+		path += n;
+		if (*path == ':')
+			path++;
+	}
+	return averr_set(err, "ffmpeg is not on the PATH, and MP4 needs it: "
+	    "install ffmpeg (apt-get install ffmpeg) or use --format y4m or "
+	    "png");
+}
+
+/* Start argv[0] with its standard input from in_fd (or /dev/null when
+ * -1), standard output to out_fd (or /dev/null) and standard error to
+ * the file errpath (or /dev/null). */
+static int
+spawn(pid_t *pid, char *const argv[], int in_fd, int out_fd,
+    const char *errpath)
+{
+	posix_spawn_file_actions_t fa;
+	int rc;
+
+	if (posix_spawn_file_actions_init(&fa) != 0)
+		return -1;
+	if (in_fd >= 0)
+		posix_spawn_file_actions_adddup2(&fa, in_fd, 0);
+	else
+		posix_spawn_file_actions_addopen(&fa, 0, "/dev/null",
+		    O_RDONLY, 0);
+	if (out_fd >= 0)
+		posix_spawn_file_actions_adddup2(&fa, out_fd, 1);
+	else
+		posix_spawn_file_actions_addopen(&fa, 1, "/dev/null",
+		    O_WRONLY, 0);
+	posix_spawn_file_actions_addopen(&fa, 2, errpath != NULL ? errpath :
+	    "/dev/null", O_WRONLY | O_CREAT | O_TRUNC, 0644);
+	rc = posix_spawn(pid, argv[0], &fa, NULL, argv, environ);
+	posix_spawn_file_actions_destroy(&fa);
+	errno = rc;
+	return rc == 0 ? 0 : -1;
+}
+
+static int
+wait_exit(pid_t pid)
+{
+	int status;
+
+	while (waitpid(pid, &status, 0) < 0)
+		if (errno != EINTR)
+			return -1;
+	return WIFEXITED(status) ? WEXITSTATUS(status) : 128 +
+	    (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+/* Whether ffmpeg lists the encoder name. */
+static int
+has_encoder(const char *ffmpeg, const char *name)
+{
+	char *argv[] = { (char *)ffmpeg, "-hide_banner", "-encoders", NULL };
+	char buf[65536];
+	size_t n = 0;
+	ssize_t got;
+	pid_t pid;
+	int fds[2], found;
+	char want[64];
+
+	if (pipe(fds) != 0)
+		return 0;
+	fcntl(fds[0], F_SETFD, FD_CLOEXEC);
+	fcntl(fds[1], F_SETFD, FD_CLOEXEC);
+	if (spawn(&pid, argv, -1, fds[1], NULL) != 0) {
+		close(fds[0]);
+		close(fds[1]);
+		return 0;
+	}
+	close(fds[1]);
+	while (n + 1 < sizeof buf && ((got = read(fds[0], buf + n,
+	    sizeof buf - 1 - n)) > 0 || (got < 0 && errno == EINTR)))
+		if (got > 0)
+			n += (size_t)got;
+	/* Drain the rest so that ffmpeg never blocks on a full pipe. */
+	while ((got = read(fds[0], want, sizeof want)) > 0 ||
+	    (got < 0 && errno == EINTR))
+		;
+	close(fds[0]);
+	wait_exit(pid);
+	buf[n] = '\0';
+	snprintf(want, sizeof want, " %s ", name);
+	found = strstr(buf, want) != NULL;
+	return found;
+}
+
+int
+mp4_open(struct mp4_writer *m, const char *path, int width, int height,
+    int channels, double fps, const char *audio, struct averr *err)
+{
+	char ffmpeg[4096];
+	char *argv[40];
+	int fds[2], k = 0;
+
+	memset(m, 0, sizeof *m);
+	m->pid = -1;
+	if (mp4_find_ffmpeg(ffmpeg, sizeof ffmpeg, err) != 0)
+		return -1;
+	if (snprintf(m->path, sizeof m->path, "%s", path) >=
+	    (int)sizeof m->path || snprintf(m->log, sizeof m->log, "%s.log",
+	    path) >= (int)sizeof m->log)
+		return averr_set(err, "%s: path too long", path);
+	m->h264 = has_encoder(ffmpeg, "libx264");
+	argv[k++] = ffmpeg;
+	argv[k++] = "-hide_banner";
+	argv[k++] = "-loglevel";
+	argv[k++] = "error";
+	argv[k++] = "-y";
+	argv[k++] = "-f";
+	argv[k++] = "yuv4mpegpipe";
+	argv[k++] = "-i";
+	argv[k++] = "pipe:0";
+	if (audio != NULL) {
+		argv[k++] = "-i";
+		argv[k++] = (char *)audio;
+	}
+	argv[k++] = "-map";
+	argv[k++] = "0:v:0";
+	if (audio != NULL) {
+		argv[k++] = "-map";
+		argv[k++] = "1:a:0";
+		argv[k++] = "-c:a";
+		argv[k++] = "aac";
+		argv[k++] = "-b:a";
+		argv[k++] = "128k";
+	}
+	/* H.264 in 4:2:0 needs even sides. */
+	argv[k++] = "-vf";
+	argv[k++] = "pad=ceil(iw/2)*2:ceil(ih/2)*2";
+	argv[k++] = "-c:v";
+	if (m->h264) {
+		argv[k++] = "libx264";
+		argv[k++] = "-preset";
+		argv[k++] = "veryfast";
+		argv[k++] = "-crf";
+		argv[k++] = "18";
+	} else {
+		argv[k++] = "mpeg4";
+		argv[k++] = "-q:v";
+		argv[k++] = "3";
+	}
+	argv[k++] = "-pix_fmt";
+	argv[k++] = "yuv420p";
+	argv[k++] = "-movflags";
+	argv[k++] = "+faststart";
+	argv[k++] = (char *)path;
+	argv[k] = NULL;
+	if (pipe(fds) != 0)
+		return averr_set(err, "%s: cannot make a pipe: %s", path,
+		    strerror(errno));
+	fcntl(fds[0], F_SETFD, FD_CLOEXEC);
+	fcntl(fds[1], F_SETFD, FD_CLOEXEC);
+	if (spawn(&m->pid, argv, fds[0], -1, m->log) != 0) {
+		int e = errno;
+
+		close(fds[0]);
+		close(fds[1]);
+		return averr_set(err, "%s: cannot start ffmpeg: %s", path,
+		    strerror(e));
+	}
+	close(fds[0]);
+	m->pipe = fdopen(fds[1], "wb");
+	if (m->pipe == NULL) {
+		close(fds[1]);
+		wait_exit(m->pid);
+		return averr_set(err, "%s: out of memory", path);
+	}
+	if (y4m_open(&m->y4m, m->pipe, path, width, height, channels, fps,
+	    err) != 0) {
+		mp4_close(m, 1, NULL);
+		return -1;
+	}
+	return 0;
+}
+
+int
+mp4_write_frame(struct mp4_writer *m, const struct image *img,
+    struct averr *err)
+{
+	return y4m_write_frame(&m->y4m, img, err);
+}
+
+/* The last non-blank line of the log, for a message. */
+static void
+last_log_line(const char *log, char *out, size_t outsz)
+{
+	char line[512];
+	FILE *fp = fopen(log, "r");
+
+	snprintf(out, outsz, "no message");
+	if (fp == NULL)
+		return;
+	while (fgets(line, sizeof line, fp) != NULL) {
+		line[strcspn(line, "\r\n")] = '\0';
+		if (line[0] != '\0')
+			snprintf(out, outsz, "%s", line);
+	}
+	fclose(fp);
+}
+
+int
+mp4_close(struct mp4_writer *m, int abandon, struct averr *err)
+{
+	char why[512];
+	int closed = 0, status;
+
+	if (m->pid <= 0)
+		return 0;
+	if (abandon)
+		kill(m->pid, SIGTERM);
+	if (m->pipe != NULL)
+		closed = fclose(m->pipe);
+	m->pipe = NULL;
+	y4m_close(&m->y4m);
+	status = wait_exit(m->pid);
+	m->pid = -1;
+	if (abandon) {
+		unlink(m->path);
+		unlink(m->log);
+		return 0;
+	}
+	if (status != 0 || closed != 0) {
+		last_log_line(m->log, why, sizeof why);
+		return averr_set(err, "%s: ffmpeg failed (exit %d): %s (see "
+		    "%s)", m->path, status, why, m->log);
+	}
+	unlink(m->log);
+	return 0;
+}

@@ -1,0 +1,46 @@
+/* mp4.h: MP4 video (H.264 when it can) made by ffmpeg from a Y4M pipe. */
+#ifndef AVANIM_MP4_H
+#define AVANIM_MP4_H
+
+#include <stdio.h>
+#include <sys/types.h>
+
+#include "error.h"
+#include "image.h"
+#include "y4m.h"
+
+/*
+ * An ffmpeg process turning the frames written to it into an MP4 file:
+ * avanim writes YUV4MPEG2 into its standard input. The video is H.264
+ * (libx264) when ffmpeg has that encoder, MPEG-4 part 2 otherwise;
+ * odd sizes are padded to even ones. With a WAV file, its sound becomes
+ * the audio track (AAC). ffmpeg's messages go to PATH.log, which is
+ * removed when all went well. A SIGPIPE from a dead ffmpeg must be
+ * ignored by the caller (the write then fails with a message).
+ */
+struct mp4_writer {
+	pid_t pid;
+	FILE *pipe;
+	struct y4m_writer y4m;
+	char path[4096];
+	char log[4096];
+	int h264;		/* 1 when libx264 is used */
+};
+
+/* The ffmpeg on the PATH (a full path in out), or -1 with a message
+ * saying it is missing and what to do instead. */
+int mp4_find_ffmpeg(char *out, size_t outsz, struct averr *err);
+
+/* Start ffmpeg writing path; audio is a WAV file or NULL. */
+int mp4_open(struct mp4_writer *m, const char *path, int width, int height,
+    int channels, double fps, const char *audio, struct averr *err);
+
+int mp4_write_frame(struct mp4_writer *m, const struct image *img,
+    struct averr *err);
+
+/* Finish: close the pipe and wait for ffmpeg; fails with ffmpeg's last
+ * message when it did. With abandon, ffmpeg is stopped and the partial
+ * file removed. */
+int mp4_close(struct mp4_writer *m, int abandon, struct averr *err);
+
+#endif

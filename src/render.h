@@ -1,0 +1,62 @@
+/* render.h: a visual track made into frames: PNG files, Y4M or MP4. */
+#ifndef AVANIM_RENDER_H
+#define AVANIM_RENDER_H
+
+#include <stddef.h>
+
+#include "error.h"
+#include "image.h"
+#include "matrix.h"
+#include "mesh.h"
+#include "progress.h"
+#include "rig.h"
+#include "warp.h"
+
+enum render_format {
+	RENDER_PNG,	/* DIR/frame_0000.png ... */
+	RENDER_Y4M,	/* DIR/video.y4m */
+	RENDER_MP4	/* DIR/video.mp4, through ffmpeg */
+};
+
+/* Zlib level of the frames of a PNG sequence: fast, as the warp is. */
+#define RENDER_PNG_LEVEL 1
+
+struct render_opts {
+	enum render_format format;
+	const char *dir;		/* made when missing (one level) */
+	double fps;
+	enum warp_outside outside;
+	const char *audio;		/* MP4 only: a WAV file, or NULL */
+	int sheet;			/* also DIR/sheet.png */
+	progress_fn progress;		/* may be NULL */
+	void *progress_ctx;
+};
+
+/* What render_track made. */
+struct render_result {
+	size_t frames;
+	char path[4096];		/* the video, or the frames' folder */
+	char sheet[4096];		/* the contact sheet, or "" */
+};
+
+/* The format named "png", "y4m" or "mp4"; -1 for another word. */
+int render_format_parse(const char *word, enum render_format *out);
+const char *render_format_name(enum render_format f);
+
+/* Make the output folder dir when it is not there (its parent must be),
+ * and refuse a path that is not a folder. */
+int render_make_dir(const char *dir, struct averr *err);
+
+/*
+ * Render every frame of track (frames x 3: w, h1, h2) over the neutral
+ * image img and mesh m, moved by rig r (rig_check_mesh must have
+ * passed), into o->dir as o->format says, with progress reported per
+ * frame (a nonzero return from it cancels: the partial video is
+ * removed). Fails on the first error with a message naming the file.
+ */
+int render_track(const struct image *img, const struct mesh *m,
+    const struct rig *r, const struct matrix *track,
+    const struct render_opts *o, struct render_result *res,
+    struct averr *err);
+
+#endif

@@ -1,0 +1,142 @@
+/* y4m.c: YUV4MPEG2 video files (what ffmpeg and players read as .y4m). */
+#include "config.h"
+
+#include "y4m.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int
+gcd(int a, int b)
+{
+	while (b != 0) {
+		int t = a % b;
+
+		a = b;
+		b = t;
+	}
+	return a;
+}
+
+void
+y4m_rate(double fps, int *num, int *den)
+{
+	double ntsc = fps * 1.001;
+
+	if (fabs(fps - round(fps)) < 1e-9) {
+		*num = (int)round(fps);
+		*den = 1;
+	} else if (fabs(ntsc - round(ntsc)) < 1e-6) {
+		*num = (int)round(ntsc) * 1000;
+		*den = 1001;
+	} else {
+		int a = (int)round(fps * 1000), g = gcd(a, 1000);
+
+		*num = a / g;
+		*den = 1000 / g;
+	}
+}
+
+int
+y4m_open(struct y4m_writer *y, FILE *fp, const char *name, int width,
+    int height, int channels, double fps, struct averr *err)
+{
+	size_t cw = ((size_t)width + 1) / 2, ch = ((size_t)height + 1) / 2;
+	int num, den;
+
+	memset(y, 0, sizeof *y);
+	if (channels != 1 && channels != 3)
+		return averr_set(err, "%s: %d channels (1 or 3)", name,
+		    channels);
+	y->planes = malloc((size_t)width * (size_t)height + 2 * cw * ch);
+	if (y->planes == NULL)
+		return averr_set(err, "%s: out of memory", name);
+	y->fp = fp;
+	y->name = name;
+	y->width = width;
+	y->height = height;
+	y->channels = channels;
+	y4m_rate(fps, &num, &den);
+	if (fprintf(fp, "YUV4MPEG2 W%d H%d F%d:%d Ip A1:1 C420jpeg "
+	    "XYSCSS=420JPEG\n", width, height, num, den) < 0) {
+		y4m_close(y);
+		return averr_set(err, "%s: %s", name, strerror(errno));
+	}
+	return 0;
+}
+
+/* BT.601 in studio range, in the usual 8-bit integer form. */
+static inline int
+luma(int r, int g, int b)
+{
+	return ((66 * r + 129 * g + 25 * b + 128) >> 8) + 16;
+}
+
+static inline int
+chroma_b(int r, int g, int b)
+{
+	return ((-38 * r - 74 * g + 112 * b + 128) >> 8) + 128;
+}
+
+static inline int
+chroma_r(int r, int g, int b)
+{
+	return ((112 * r - 94 * g - 18 * b + 128) >> 8) + 128;
+}
+
+int
+y4m_write_frame(struct y4m_writer *y, const struct image *img,
+    struct averr *err)
+{
+	int w = y->width, h = y->height, c = y->channels;
+	size_t cw = ((size_t)w + 1) / 2, chh = ((size_t)h + 1) / 2;
+	uint8_t *py = y->planes, *pu = py + (size_t)w * h, *pv = pu + cw * chh;
+
+	if (img->width != w || img->height != h || img->channels != c)
+		return averr_set(err, "%s: frame %zu is %d x %d, the video %d x "
+		    "%d", y->name, y->frames, img->width, img->height, w, h);
+	for (size_t i = 0; i < (size_t)w * h; i++) {
+		const uint8_t *p = img->px + i * c;
+
+		py[i] = (uint8_t)(c == 1 ? luma(p[0], p[0], p[0]) :
+		    luma(p[0], p[1], p[2]));
+	}
+	for (size_t by = 0; by < chh; by++)
+		for (size_t bx = 0; bx < cw; bx++) {
+			int sr = 0, sg = 0, sb = 0, n = 0;
+
+			for (size_t yy = 2 * by; yy < 2 * by + 2 &&
+			    yy < (size_t)h; yy++)
+				for (size_t xx = 2 * bx; xx < 2 * bx + 2 &&
+				    xx < (size_t)w; xx++) {
+					const uint8_t *p = img->px +
+					    (yy * w + xx) * c;
+
+					sr += p[0];
+					sg += p[c == 1 ? 0 : 1];
+					sb += p[c == 1 ? 0 : 2];
+					n++;
+				}
+			sr = (sr + n / 2) / n;
+			sg = (sg + n / 2) / n;
+			sb = (sb + n / 2) / n;
+			pu[by * cw + bx] = (uint8_t)chroma_b(sr, sg, sb);
+			pv[by * cw + bx] = (uint8_t)chroma_r(sr, sg, sb);
+		}
+	if (fputs("FRAME\n", y->fp) == EOF ||
+	    fwrite(y->planes, 1, (size_t)w * h + 2 * cw * chh, y->fp) !=
+	    (size_t)w * h + 2 * cw * chh)
+		return averr_set(err, "%s: %s", y->name, errno ? strerror(errno) :
+		    "write failed");
+	y->frames++;
+	return 0;
+}
+
+void
+y4m_close(struct y4m_writer *y)
+{
+	free(y->planes);
+	y->planes = NULL;
+}
