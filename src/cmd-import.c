@@ -13,6 +13,7 @@
 #include "featureset.h"
 #include "fileio.h"
 #include "matfile.h"
+#include "rig.h"
 #include "store.h"
 #include "store-face.h"
 #include "store-set.h"
@@ -378,9 +379,19 @@ import_face(struct cmd_ctx *ctx, const struct import_opts *o)
 	    o->image, &err) != 0)
 		goto out;
 	if (o->rig != NULL) {
+		struct rig rig;
+
 		if (filebuf_read(&buf, o->rig, FILE_MAX_BYTES, &err) != 0)
 			goto out;
-		f->rig = buf.data;	/* checked by the renderer's rig parser */
+		f->rig = buf.data;
+		if (rig_parse(&rig, buf.data, buf.size, o->rig, &err) != 0)
+			goto out;
+		rc = rig_check_mesh(&rig, &f->mesh, o->rig, &err);
+		rig_free(&rig);
+		if (rc != 0) {
+			rc = CMD_FAIL;
+			goto out;
+		}
 	} else if (f->mesh.nverts == FACE_ECE417_VERTICES) {
 		f->rig = strdup("ece417");
 	} else {
