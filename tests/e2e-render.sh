@@ -1,0 +1,208 @@
+#!/bin/sh
+# avanim render as a user runs it: PNG frames and a contact sheet, a
+# 456-frame Y4M that ffprobe reads, an MP4 with sound, the export records
+# (a killed render left incomplete), and the errors.
+. "$top_srcdir/tests/lib.sh"
+need_ece417
+
+av init
+av import face --image "$ECE417_DIR/mouth.png" --mesh "$ECE417_DIR/mesh.txt" \
+	--name mouth
+expect_rc 0 "import the mouth"
+
+# A deterministic 456-frame track in the data's ranges, silent (all 0)
+# every 7th frame.
+awk 'BEGIN {
+	print "w,h1,h2"
+	for (i = 0; i < 456; i++) {
+		if (i % 7 == 0) { print "0,0,0"; continue }
+		printf "%.6f,%.6f,%.6f\n", -3 + 4 * sin(i * 0.13),
+		    1.5 * sin(i * 0.07 + 1), 8 + 8 * sin(i * 0.11)
+	}
+}' >"$TMP/track.csv"
+
+# --- PNG frames and the contact sheet -------------------------------
+av render --track "$TMP/track.csv" --face mouth -o "$TMP/png" --sheet --json
+expect_rc 0 "render 456 PNG frames"
+n=$(ls "$TMP/png" | grep -c '^frame_[0-9][0-9][0-9][0-9]\.png$')
+[ "$n" -eq 456 ] && pass "456 numbered frames" || fail "$n frames, expected 456"
+[ -f "$TMP/png/frame_0000.png" ] && [ -f "$TMP/png/frame_0455.png" ] &&
+	pass "frame_0000.png to frame_0455.png" || fail "frame names"
+[ -s "$TMP/png/sheet.png" ] && pass "contact sheet written" || fail "no sheet.png"
+expect_out '"frames": 456' "JSON names the frame count"
+expect_out '"bad_frames": \[\]' "no bad triangles in the track"
+if file "$TMP/png/frame_0007.png" | grep -q '130 x 79, 8-bit grayscale'; then
+	pass "frames are 130 x 79 gray PNG"
+else
+	fail "frame_0007.png: $(file "$TMP/png/frame_0007.png")"
+fi
+if file "$TMP/png/sheet.png" | grep -q 'PNG image data'; then
+	pass "the sheet is a PNG"
+else
+	fail "sheet.png: $(file "$TMP/png/sheet.png")"
+fi
+
+av list exports --json
+expect_out '"status": "done"' "the export is done"
+expect_out '"frames": 456' "the export has 456 frames"
+av show export-1
+expect_rc 0 "show export-1"
+expect_out '^status +done' "show says done"
+
+# --- Y4M: 456 frames of 130 x 79 -------------------------------------
+av render --track "$TMP/track.csv" --face mouth -o "$TMP/y4m" --format y4m
+expect_rc 0 "render a Y4M"
+head -c 9 "$TMP/y4m/video.y4m" | grep -q '^YUV4MPEG2' &&
+	pass "YUV4MPEG2 header" || fail "not a YUV4MPEG2 file"
+# 130 x 79 luma and two 65 x 40 chroma planes, each after "FRAME\n".
+hdr=$(head -1 "$TMP/y4m/video.y4m" | wc -c)
+size=$(wc -c <"$TMP/y4m/video.y4m")
+want=$((hdr + 456 * (6 + 130 * 79 + 2 * 65 * 40)))
+[ "$size" -eq "$want" ] && pass "456 frames of 4:2:0 in the file" ||
+	fail "video.y4m is $size bytes, expected $want"
+if command -v ffprobe >/dev/null 2>&1; then
+	got=$(ffprobe -v error -count_frames -select_streams v:0 \
+		-show_entries stream=nb_read_frames,width,height -of csv=p=0 \
+		"$TMP/y4m/video.y4m")
+	[ "$got" = "130,79,456" ] && pass "ffprobe reads 456 frames of 130 x 79" ||
+		fail "ffprobe says '$got', expected 130,79,456"
+else
+	echo "ffprobe is not installed: not checking the Y4M with it"
+fi
+
+# --outside black: the top left corner (no triangle there) goes black,
+# which is Y = 16 in studio range; with the default it is the mouth's.
+printf 'w,h1,h2\n2,1,5\n' >"$TMP/one.csv"
+av render --track "$TMP/one.csv" --face mouth -o "$TMP/black" --format y4m \
+	--outside black
+expect_rc 0 "render with --outside black"
+y00=$(tail -c +$((hdr + 7)) "$TMP/black/video.y4m" | head -c 1 | od -An -tu1 | tr -d ' ')
+[ "$y00" = 16 ] && pass "uncovered pixel is black" || fail "Y(0,0) = $y00, expected 16"
+av render --track "$TMP/one.csv" --face mouth -o "$TMP/source" --format y4m
+y00=$(tail -c +$((hdr + 7)) "$TMP/source/video.y4m" | head -c 1 | od -An -tu1 | tr -d ' ')
+[ "$y00" != 16 ] && pass "uncovered pixel keeps the neutral image" ||
+	fail "Y(0,0) is black with --outside source"
+
+# --- MP4 with sound ---------------------------------------------------
+if command -v ffmpeg >/dev/null 2>&1 && command -v ffprobe >/dev/null 2>&1; then
+	wav=""
+	if command -v sox >/dev/null 2>&1; then
+		sox -n -r 16000 -c 1 "$TMP/speech.wav" synth 15.2 sine 300 \
+			2>/dev/null && wav="$TMP/speech.wav"
+	fi
+	if [ -z "$wav" ] && command -v espeak-ng >/dev/null 2>&1; then
+		espeak-ng -w "$TMP/speech.wav" "one two three four five" \
+			2>/dev/null && wav="$TMP/speech.wav"
+	fi
+	if [ -n "$wav" ]; then
+		av render --track "$TMP/track.csv" --face mouth -o "$TMP/mp4" \
+			--format mp4 --audio "$wav"
+		expect_rc 0 "render an MP4 with sound"
+		streams=$(ffprobe -v error -show_entries stream=codec_type \
+			-of csv=p=0 "$TMP/mp4/video.mp4" | sort | tr '\n' ' ')
+		[ "$streams" = "audio video " ] && pass "MP4 has video and audio" ||
+			fail "MP4 streams: '$streams'"
+		frames=$(ffprobe -v error -select_streams v:0 -count_frames \
+			-show_entries stream=nb_read_frames -of csv=p=0 \
+			"$TMP/mp4/video.mp4")
+		[ "$frames" = 456 ] && pass "MP4 has 456 frames" ||
+			fail "MP4 has $frames frames"
+		[ ! -e "$TMP/mp4/video.mp4.log" ] && pass "ffmpeg's log removed" ||
+			fail "video.mp4.log left behind"
+	else
+		echo "neither sox nor espeak-ng: not checking MP4 with sound"
+	fi
+else
+	echo "ffmpeg or ffprobe is not installed: not checking MP4"
+fi
+
+# ffmpeg missing: one clear line, nothing stored.
+store_dump "$TMP/before"
+PATH=/nonexistent "$AVANIM" -d "$DB" render --track "$TMP/track.csv" \
+	--face mouth -o "$TMP/nompeg" --format mp4 >"$TMP/out" 2>"$TMP/err"
+rc=$?
+expect_rc 1 "mp4 without ffmpeg fails"
+expect_err_line '^avanim: render: ffmpeg is not on the PATH' "says ffmpeg is missing"
+
+# --- errors -----------------------------------------------------------
+printf 'w,h1\n1,2\n3,4\n' >"$TMP/two.csv"
+av render --track "$TMP/two.csv" --face mouth -o "$TMP/bad"
+expect_rc 1 "a track with 2 columns"
+expect_err_line 'two\.csv: 2 values a row, expected 3' "names the file and the problem"
+printf 'w,h1,h2\n1,2,3\n4,x,6\n' >"$TMP/nan.csv"
+av render --track "$TMP/nan.csv" --face mouth -o "$TMP/bad"
+expect_rc 1 "a track with a non-number"
+expect_err_line 'nan\.csv: line 3' "names the line"
+av render --track "$TMP/track.csv" --face nobody -o "$TMP/bad"
+expect_rc 1 "an unknown face"
+expect_err_line "no face named 'nobody'" "names the face"
+store_dump "$TMP/after"
+cmp -s "$TMP/before" "$TMP/after" && pass "failed renders left the store alone" ||
+	fail "the store changed: $(diff "$TMP/before" "$TMP/after" | head -5)"
+
+av render --track "$TMP/track.csv" --face mouth
+expect_rc 2 "no -o is a usage error"
+av render --track "$TMP/track.csv" --face mouth -o "$TMP/x" --audio "$TMP/track.csv"
+expect_rc 2 "--audio without mp4 is a usage error"
+av render --track "$TMP/track.csv" --face mouth -o "$TMP/x" --format gif
+expect_rc 2 "an unknown format is a usage error"
+av render run-1 --on ece417/test --face mouth -o "$TMP/x"
+expect_rc 1 "RUN --on SET"
+expect_err_line 'not available' "says rendering from a run is not available"
+
+# A scale that folds the lips over: a warning naming the frames, and
+# the frames still made.
+av render --track "$TMP/track.csv" --face mouth -o "$TMP/fold" --format y4m \
+	--scale 6
+expect_rc 0 "render with flipped triangles"
+expect_err_line '^avanim: render: warning: flipped or degenerate triangles in [0-9]+ frames: [0-9]' \
+	"warns with the frames"
+
+# A rig file: checked at import, used by render.
+cat >"$TMP/lips.rig" <<'EOF'
+avanim-rig 1
+vertices 33
+clamp h2 -5 20
+param w
+1 -0.5 0
+7  0.5 0
+param h2
+31 0 1
+EOF
+av import face --image "$ECE417_DIR/mouth.png" --mesh "$ECE417_DIR/mesh.txt" \
+	--name rigged --rig "$TMP/lips.rig"
+expect_rc 0 "import a face with a rig file"
+echo "9 0 1 2" >>"$TMP/lips.rig"
+av import face --image "$ECE417_DIR/mouth.png" --mesh "$ECE417_DIR/mesh.txt" \
+	--name broken --rig "$TMP/lips.rig"
+expect_rc 1 "a bad rig file"
+expect_err_line 'lips\.rig: line 9: 4 fields, expected 3' "names the rig file and line"
+av render --track "$TMP/one.csv" --face rigged -o "$TMP/rigged"
+expect_rc 0 "render with a rig file"
+
+# --- a killed render stays incomplete ---------------------------------
+# The video is a FIFO nobody reads, so the render waits at its first
+# write with its export recorded as running; then it is killed.
+mkdir "$TMP/killed"
+mkfifo "$TMP/killed/video.y4m"
+"$AVANIM" -d "$DB" render --track "$TMP/track.csv" --face mouth \
+	-o "$TMP/killed" --format y4m >/dev/null 2>&1 &
+pid=$!
+i=0
+until sqlite3 "$DB" "SELECT count(*) FROM export WHERE status = 'running'" \
+	2>/dev/null | grep -q '^1$'; do
+	i=$((i + 1))
+	[ "$i" -gt 300 ] && break
+	sleep 0.1
+done
+kill -9 "$pid" 2>/dev/null
+wait "$pid" 2>/dev/null
+av list exports
+expect_rc 0 "list exports after the kill"
+if grep "killed/video.y4m" "$TMP/out" | grep -q incomplete; then
+	pass "the killed render is incomplete"
+else
+	fail "the killed render: $(grep killed "$TMP/out")"
+fi
+
+finish
