@@ -37,13 +37,15 @@ def read_verts(path):
 
 
 def timed(warp_one, frames, budget):
-    """Warp frames in order (cycling) until budget seconds pass."""
+    """Warp frames in order (cycling) until budget CPU seconds pass (CPU
+    time, as bench-warp measures, so other work on the machine does not
+    count)."""
     done = 0
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     while True:
         warp_one(frames[done % len(frames)])
         done += 1
-        t = time.perf_counter() - t0
+        t = time.process_time() - t0
         if t >= budget and done >= 3:
             return done / t
 
