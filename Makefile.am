@@ -38,6 +38,9 @@ libavcore_a_SOURCES += src/utterance.c src/utterance.h \
 	src/metrics.c src/metrics.h src/evalreport.c src/evalreport.h \
 	src/jsonread.c src/jsonread.h
 # --- rendering core ---
+libavcore_a_SOURCES += src/rig.c src/rig.h src/warp.c src/warp.h \
+	src/y4m.c src/y4m.h src/mp4.c src/mp4.h src/font.c src/font.h \
+	src/sheet.c src/sheet.h src/render.c src/render.h
 # --- audio and demo core ---
 
 libavstore_a_CFLAGS = $(AM_CFLAGS) $(SQLITE_CFLAGS)
@@ -50,6 +53,7 @@ libavstore_a_SOURCES += db/store-run.c db/store-run.h
 # --- evaluation store ---
 libavstore_a_SOURCES += db/store-eval.c db/store-eval.h
 # --- rendering store ---
+libavstore_a_SOURCES += db/store-export.c db/store-export.h
 
 libavtui_a_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS)
 libavtui_a_SOURCES = tui/tui.h
@@ -75,6 +79,11 @@ avanim_SOURCES += src/cmd-train.c src/cmd-predict.c src/cmd-weights.c \
 avanim_SOURCES += src/cmd-segment.c src/cmd-split.c src/cmd-eval.c \
 	src/cmd-eval.h src/cmd-compare.c
 # --- rendering commands ---
+avanim_SOURCES += src/cmd-render.c
+# (other areas add their bench programs with noinst_PROGRAMS +=)
+noinst_PROGRAMS = bench/bench-warp
+bench_bench_warp_SOURCES = bench/bench-warp.c
+bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
 # --- audio and demo commands ---
 # --- workbench command ---
 avanim_SOURCES += src/cmd-tui.c
@@ -91,6 +100,7 @@ dist_man_MANS += man/avanim-train.1 man/avanim-predict.1 man/avanim-weights.1
 dist_man_MANS += man/avanim-segment.1 man/avanim-split.1 man/avanim-eval.1 \
 	man/avanim-compare.1
 # --- rendering man pages ---
+dist_man_MANS += man/avanim-render.1
 # --- audio and demo man pages ---
 # --- workbench man pages ---
 dist_man_MANS += man/avanim-tui.1
@@ -144,6 +154,11 @@ check_PROGRAMS += tests/test-metrics
 tests_test_metrics_CFLAGS = $(UNIT_CFLAGS)
 tests_test_metrics_LDADD = $(UNIT_LDADD)
 # --- rendering unit tests ---
+check_PROGRAMS += tests/test-rig tests/test-warp
+tests_test_rig_CFLAGS = $(UNIT_CFLAGS)
+tests_test_rig_LDADD = $(UNIT_LDADD)
+tests_test_warp_CFLAGS = $(UNIT_CFLAGS)
+tests_test_warp_LDADD = $(UNIT_LDADD)
 # --- audio and demo unit tests ---
 # --- workbench unit tests ---
 endif
@@ -153,6 +168,7 @@ SH_TESTS += tests/e2e-train.sh tests/e2e-train-real.sh
 # --- evaluation e2e tests ---
 SH_TESTS += tests/e2e-segment.sh
 # --- rendering e2e tests ---
+SH_TESTS += tests/e2e-render.sh
 # --- audio and demo e2e tests ---
 # --- workbench e2e tests ---
 SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh
@@ -226,6 +242,7 @@ fuzz-smoke: tests/mkdata $(FUZZ_TARGETS)
 	  echo "fuzz-$$name: $$runs executions in $(FUZZ_SECONDS) s, no finding"; \
 	done
 .PHONY: fuzz-smoke
+EXTRA_DIST += bench/bench-warp.sh bench/bench-warp-peers.py
 
 # --- benchmarks ---
 # make bench runs every bench/bench-*.sh in turn and prints its figures.
