@@ -80,10 +80,6 @@ avanim_SOURCES += src/cmd-segment.c src/cmd-split.c src/cmd-eval.c \
 	src/cmd-eval.h src/cmd-compare.c
 # --- rendering commands ---
 avanim_SOURCES += src/cmd-render.c
-# (other areas add their bench programs with noinst_PROGRAMS +=)
-noinst_PROGRAMS = bench/bench-warp
-bench_bench_warp_SOURCES = bench/bench-warp.c
-bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
 # --- audio and demo commands ---
 # --- workbench command ---
 avanim_SOURCES += src/cmd-tui.c
@@ -126,6 +122,9 @@ SH_TESTS = tests/layout.sh tests/e2e-import.sh tests/e2e-bad-input.sh \
 noinst_PROGRAMS = tests/mkdata
 tests_mkdata_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS)
 tests_mkdata_LDADD = libavcore.a $(CORE_LIBS)
+noinst_PROGRAMS += bench/bench-warp
+bench_bench_warp_SOURCES = bench/bench-warp.c
+bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
 check_PROGRAMS =
 if HAVE_CMOCKA
 UNIT_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS) $(MATIO_CFLAGS) $(SQLITE_CFLAGS)
