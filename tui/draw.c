@@ -336,6 +336,17 @@ draw_image(int y, int x, int cols, int rows, const struct image *img,
 				    (p[2 * b + 1] + 0.5) * sy - 0.5);
 			}
 	}
+	if (mode == IMAGE_ASCII || levels < 2) {
+		/* Ten shades are few: stretch the image's range over them. */
+		int lo = 255, hi = 0;
+
+		for (size_t i = 0; i < (size_t)pw * (size_t)ph; i++) {
+			lo = buf[i] < lo ? buf[i] : lo;
+			hi = buf[i] > hi ? buf[i] : hi;
+		}
+		for (size_t i = 0; hi > lo && i < (size_t)pw * (size_t)ph; i++)
+			buf[i] = (uint8_t)((buf[i] - lo) * 255 / (hi - lo));
+	}
 	for (int r = 0; r < rows; r++)
 		for (int c = 0; c < cols; c++) {
 			int top = buf[(size_t)(2 * r) * (size_t)pw + (size_t)c];

@@ -18,9 +18,11 @@
 #include "model.h"
 #include "predict.h"
 #include "progress.h"
+#include "rig.h"
 #include "store-face.h"
 #include "store-run.h"
 #include "store-set.h"
+#include "warp.h"
 #include "workbench.h"
 
 enum {
@@ -34,6 +36,7 @@ enum {
 	ACT_TRACK,
 	ACT_SET,
 	ACT_FACE,
+	ACT_MESH,
 	ACT_EXPORT
 };
 
@@ -51,6 +54,7 @@ static const struct tui_key preview_keys[] = {
 	    "run's prediction" },
 	{ { 's' }, ACT_SET, "the next set" },
 	{ { 'f' }, ACT_FACE, "the next face" },
+	{ { 'm' }, ACT_MESH, "show or hide the mesh over the face" },
 	{ { 'x' }, ACT_EXPORT, "export this track (the Export screen)" },
 	{ { 0 }, 0, NULL }
 };
@@ -68,6 +72,12 @@ static struct {
 	int fs_loaded;
 	struct face fc;
 	int face_loaded;
+	struct rig rig;		/* the face's rig, */
+	struct warp warp;	/* its warper, */
+	double *xy;		/* the deformed vertices */
+	struct image out;	/* and the frame, when animate is set */
+	int animate;
+	int mesh_shown;
 	struct matrix track;	/* frames x 3 */
 	int frame;
 	int playing;
@@ -100,6 +110,14 @@ unload(void)
 {
 	if (p.fs_loaded)
 		featureset_free(&p.fs);
+	if (p.animate) {
+		warp_free(&p.warp);
+		image_free(&p.out);
+	}
+	rig_free(&p.rig);
+	free(p.xy);
+	p.xy = NULL;
+	p.animate = 0;
 	if (p.face_loaded)
 		face_free(&p.fc);
 	matrix_free(&p.track);
@@ -151,6 +169,38 @@ fail:
 	return -1;
 }
 
+/* Make the rig and the warper of the loaded face; without them the face
+ * shows neutral, and the status line says why. */
+static void
+setup_animation(struct tui *t)
+{
+	struct averr err;
+
+	memset(&p.rig, 0, sizeof p.rig);
+	if (rig_from_text(&p.rig, p.fc.rig, p.fc.name, &err) != 0 ||
+	    rig_check_mesh(&p.rig, &p.fc.mesh, p.fc.name, &err) != 0) {
+		tui_error(t, "%s: shown neutral", err.msg);
+		return;
+	}
+	p.xy = malloc((size_t)p.fc.mesh.nverts * 2 * sizeof *p.xy);
+	if (p.xy == NULL) {
+		tui_error(t, "out of memory");
+		return;
+	}
+	if (warp_init(&p.warp, &p.fc.image, &p.fc.mesh, WARP_OUTSIDE_SOURCE,
+	    &err) != 0) {
+		tui_error(t, "%s", err.msg);
+		return;
+	}
+	if (image_init(&p.out, p.fc.image.width, p.fc.image.height,
+	    p.fc.image.channels, &err) != 0) {
+		warp_free(&p.warp);
+		tui_error(t, "%s", err.msg);
+		return;
+	}
+	p.animate = 1;
+}
+
 /* Load the chosen set, face and track. */
 static void
 load(struct tui *t)
@@ -177,6 +227,7 @@ load(struct tui *t)
 			tui_error(t, "%s", err.msg);
 		} else {
 			p.face_loaded = 1;
+			setup_animation(t);
 		}
 	}
 	if (p.run < 0) {
@@ -248,16 +299,21 @@ preview_leave(struct tui *t)
 }
 
 /*
- * The face at the visual parameters vis (w, h1, h2): the image to draw
- * and the mesh's vertex positions in it. Until the rig and the warp are
- * in this build it is the neutral face with its neutral mesh.
+ * The face at the visual parameters vis (w, h1, h2): the frame the rig
+ * and the warp make, as "avanim render" makes it, and the deformed
+ * vertices; the neutral face when the face cannot be animated.
  */
 static const struct image *
 face_at(const double vis[VIS_DIMS], const double **xy)
 {
-	(void)vis;
-	*xy = p.fc.mesh.xy;
-	return &p.fc.image;
+	if (!p.animate) {
+		*xy = p.fc.mesh.xy;
+		return &p.fc.image;
+	}
+	rig_deform(&p.rig, p.fc.mesh.xy, p.fc.mesh.nverts, vis, p.xy);
+	warp_frame(&p.warp, p.xy, &p.out);
+	*xy = p.xy;
+	return &p.out;
 }
 
 static void
@@ -339,7 +395,8 @@ preview_draw(struct tui *t, int top, int rows, int cols)
 
 		draw_fit(img->width, img->height, cols - 2, rows - tl - 3, &iw,
 		    &ih);
-		draw_image(y, (cols - iw) / 2, iw, ih, img, NULL, xy);
+		draw_image(y, (cols - iw) / 2, iw, ih, img, p.mesh_shown ?
+		    &p.fc.mesh : NULL, xy);
 	} else if (!p.face_loaded) {
 		draw_text(y + 1, 1, cols - 2, COLOR_DIM, "No face: import one "
 		    "with 'avanim import face'.");
@@ -419,6 +476,9 @@ preview_key(struct tui *t, int action, int ch)
 		if (p.nfaces > 0)
 			p.face = (p.face + 1) % p.nfaces;
 		load(t);
+		return 1;
+	case ACT_MESH:
+		p.mesh_shown = !p.mesh_shown;
 		return 1;
 	case ACT_EXPORT:
 		tui_switch(t, SCREEN_EXPORT);
