@@ -61,7 +61,7 @@ libavtui_a_SOURCES = tui/tui.h
 libavtui_a_SOURCES += tui/workbench.c tui/workbench.h tui/keys.c tui/keys.h \
 	tui/colour.c tui/colour.h tui/draw.c tui/draw.h tui/list.c tui/list.h \
 	tui/screen-data.c tui/screen-runs.c tui/screen-eval.c \
-	tui/screen-preview.c tui/screen-export.c
+	tui/screen-preview.c tui/screen-export.c tui/track.c tui/track.h
 
 CORE_LIBS = $(MATIO_LIBS) $(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) \
 	$(LAPACKE_LIBS) $(BLAS_LIBS) $(FFTW_LIBS) $(SNDFILE_LIBS) \

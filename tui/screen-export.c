@@ -1,38 +1,385 @@
-/* screen-export.c: the Export screen. */
+/* screen-export.c: the Export screen: render the previewed track to PNG
+ * frames, a Y4M or an MP4 in the background with a progress bar, then
+ * say where it went; the exports in the store. */
 #include "config.h"
 
 #include <curses.h>
+#include <dirent.h>
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
 
 #include "colour.h"
+#include "csv.h"
 #include "draw.h"
+#include "featureset.h"
 #include "keys.h"
+#include "list.h"
+#include "progress.h"
+#include "store-export.h"
+#include "store-face.h"
+#include "store-set.h"
+#include "track.h"
 #include "workbench.h"
 
+enum {
+	ACT_RENDER = TUI_ACT_OWN,
+	ACT_FORMAT_NEXT,
+	ACT_FORMAT_PREV,
+	ACT_OUTPUT,
+	ACT_SHEET
+};
+
 static const struct tui_key export_keys[] = {
-	TUI_LIST_KEYS,
+	{ { '\n', '\r', KEY_ENTER }, ACT_RENDER,
+	    "render the track in the background" },
+	{ { 'l', KEY_RIGHT }, ACT_FORMAT_NEXT, "the next format: png, y4m, mp4" },
+	{ { 'h', KEY_LEFT }, ACT_FORMAT_PREV, "the previous format" },
+	{ { 'o' }, ACT_OUTPUT, "type the folder to write" },
+	{ { 'c' }, ACT_SHEET, "a contact sheet too, or not" },
+	{ { 'j', KEY_DOWN }, TUI_ACT_DOWN, "select the next export" },
+	{ { 'k', KEY_UP }, TUI_ACT_UP, "select the previous export" },
+	{ { KEY_NPAGE }, TUI_ACT_PGDN, "one page of exports down" },
+	{ { KEY_PPAGE }, TUI_ACT_PGUP, "one page of exports up" },
 	{ { 0 }, 0, NULL }
 };
+
+static const char *const formats[] = { "png", "y4m", "mp4" };
+#define NFORMATS ((int)(sizeof formats / sizeof formats[0]))
+
+static struct {
+	struct export_record *list;
+	size_t n;
+	struct tui_list rows;
+	int format;
+	int sheet;
+	char out[512];
+	char face[TUI_NAME_MAX];
+	size_t frames;		/* of the track to render */
+	int width, height;	/* of the face */
+	pid_t pid;		/* the last render started from here, or 0 */
+	int running;		/* and whether it still runs */
+	double started;		/* monotonic s */
+	int loaded;
+} x;
+
+static const char *
+export_name(void *ctx, int i)
+{
+	(void)ctx;
+	return x.list[i].path;
+}
+
+static int
+reload(struct tui *t)
+{
+	struct averr err;
+	struct export_record *list;
+	size_t n;
+
+	if (store_export_list(t->st, &list, &n, &err) != 0) {
+		tui_error(t, "%s", err.msg);
+		return 0;
+	}
+	if (x.list != NULL)
+		store_export_list_free(x.list, x.n);
+	x.list = list;
+	x.n = n;
+	list_update(&x.rows, (int)n, export_name, NULL);
+	return 1;
+}
+
+/* The track and face the render would use, from the other screens. */
+static void
+pick(struct tui *t)
+{
+	struct averr err;
+	struct set_summary *s;
+	struct face_summary *f;
+	size_t ns, nf;
+
+	x.frames = 0;
+	x.face[0] = '\0';
+	if (store_set_list(t->st, &s, &ns, &err) == 0) {
+		for (size_t k = 0; k < ns; k++)
+			if (strcmp(s[k].name, t->sel.set) == 0)
+				x.frames = s[k].frames;
+		store_set_summaries_free(s, ns);
+	}
+	if (store_face_list(t->st, &f, &nf, &err) == 0) {
+		for (size_t k = 0; k < nf; k++)
+			if (k == 0 || strcmp(f[k].name, t->sel.face) == 0) {
+				snprintf(x.face, sizeof x.face, "%s",
+				    f[k].name);
+				x.width = f[k].width;
+				x.height = f[k].height;
+			}
+		store_face_summaries_free(f, nf);
+	}
+	if (x.out[0] == '\0' && t->sel.set[0] != '\0') {
+		/* export-RUN-SET, with the set's slashes as dashes. */
+		snprintf(x.out, sizeof x.out, "export-%s%s%s",
+		    t->sel.run, t->sel.run[0] ? "-" : "", t->sel.set);
+		for (char *c = x.out; *c != '\0'; c++)
+			if (*c == '/')
+				*c = '-';
+	}
+}
+
+static void
+export_enter(struct tui *t)
+{
+	pick(t);
+	reload(t);
+	x.loaded = 1;
+}
+
+static void
+export_leave(struct tui *t)
+{
+	(void)t;
+	if (x.list != NULL)
+		store_export_list_free(x.list, x.n);
+	x.list = NULL;
+	x.n = 0;
+	list_free(&x.rows);
+	x.loaded = 0;
+}
+
+/* Write the previewed track where render reads it: OUT/track.csv. */
+static int
+write_track(struct tui *t, char *path, size_t n)
+{
+	struct averr err;
+	struct featureset fs;
+	struct matrix track;
+	FILE *fp;
+	int rc;
+
+	if (mkdir(x.out, 0777) != 0 && errno != EEXIST) {
+		tui_error(t, "%s: %s", x.out, strerror(errno));
+		return -1;
+	}
+	snprintf(path, n, "%s/track.csv", x.out);
+	featureset_init(&fs);
+	if (store_set_get(t->st, t->sel.set, &fs, &err) != 0 ||
+	    track_of(t->st, t->sel.run, &fs, &track, &err) != 0) {
+		featureset_free(&fs);
+		tui_error(t, "%s", err.msg);
+		return -1;
+	}
+	featureset_free(&fs);
+	fp = fopen(path, "w");
+	rc = fp != NULL ? csv_write(fp, &track, "w,h1,h2") : -1;
+	if (fp != NULL && fclose(fp) != 0)
+		rc = -1;
+	matrix_free(&track);
+	if (rc != 0)
+		tui_error(t, "%s: cannot write: %s", path, strerror(errno));
+	return rc;
+}
+
+static void
+start_render(struct tui *t)
+{
+	char track[600];
+	char *argv[16];
+	int a = 0;
+	pid_t pid;
+
+	if (x.running) {
+		tui_error(t, "a render from here is still running");
+		return;
+	}
+	if (t->sel.set[0] == '\0' || x.face[0] == '\0' || x.out[0] == '\0') {
+		tui_error(t, "choose a set (and a run) on Preview, and have a "
+		    "face");
+		return;
+	}
+	/* The track goes as a file: the one Preview showed, exactly. */
+	if (write_track(t, track, sizeof track) != 0)
+		return;
+	argv[a++] = "render";
+	argv[a++] = "--track";
+	argv[a++] = track;
+	argv[a++] = "--face";
+	argv[a++] = x.face;
+	argv[a++] = "-o";
+	argv[a++] = x.out;
+	argv[a++] = "--format";
+	argv[a++] = (char *)formats[x.format];
+	if (x.sheet)
+		argv[a++] = "--sheet";
+	argv[a] = NULL;
+	pid = tui_spawn(t, argv);
+	if (pid > 0) {
+		x.pid = pid;
+		x.running = 1;
+		x.started = progress_now();
+		tui_status(t, "rendering into %s", x.out);
+	}
+}
+
+/* How many frames of the running render are written: PNG files in the
+ * folder, or the Y4M's frames by its size; -1 when it cannot tell. */
+static long
+frames_written(void)
+{
+	char path[600];
+	struct stat sb;
+	long n = 0;
+
+	if (x.format == 0) {
+		DIR *dir = opendir(x.out);
+		struct dirent *de;
+
+		if (dir == NULL)
+			return 0;
+		while ((de = readdir(dir)) != NULL)
+			if (strncmp(de->d_name, "frame_", 6) == 0)
+				n++;
+		closedir(dir);
+		return n;
+	}
+	if (x.format == 1 && x.width > 0) {
+		snprintf(path, sizeof path, "%s/video.y4m", x.out);
+		if (stat(path, &sb) != 0)
+			return 0;
+		/* 4:2:0 frames of 1.5 bytes a pixel and a "FRAME\n". */
+		return (long)(sb.st_size / ((long)x.width * x.height * 3 / 2 +
+		    6));
+	}
+	return -1;
+}
+
+/* The export the running render recorded, or NULL. */
+static const struct export_record *
+mine(void)
+{
+	for (size_t k = 0; k < x.n; k++)
+		if (x.pid != 0 && x.list[k].pid == x.pid)
+			return &x.list[k];
+	return NULL;
+}
 
 static void
 export_draw(struct tui *t, int top, int rows, int cols)
 {
-	(void)t;
-	(void)rows;
-	draw_text(top + 1, 1, cols - 2, COLOR_DIM, "not in this build yet");
+	const struct export_record *m;
+	int y = top, body;
+
+	if (!x.loaded)
+		export_enter(t);
+	draw_text(y++, 1, cols - 2, COLOR_HEADING, "Render");
+	if (t->sel.run[0] != '\0')
+		draw_text(y++, 3, cols - 4, COLOR_NORMAL, "track   %s on %s "
+		    "(%zu frames)", t->sel.run, t->sel.set, x.frames);
+	else if (t->sel.set[0] != '\0')
+		draw_text(y++, 3, cols - 4, COLOR_NORMAL, "track   the own "
+		    "track of %s (%zu frames)", t->sel.set, x.frames);
+	else
+		draw_text(y++, 3, cols - 4, COLOR_DIM, "track   none: choose "
+		    "one on the Preview screen");
+	draw_text(y++, 3, cols - 4, COLOR_NORMAL, "face    %s", x.face[0] ?
+	    x.face : "(none)");
+	draw_text(y, 3, 8, COLOR_NORMAL, "format");
+	for (int k = 0, cx = 11; k < NFORMATS; k++, cx += 6)
+		draw_text(y, cx, 5, k == x.format ? COLOR_SELECTED :
+		    COLOR_NORMAL, " %s ", formats[k]);
+	draw_text(y++, 31, cols - 32, COLOR_NORMAL, "contact sheet %s",
+	    x.sheet ? "yes" : "no");
+	draw_text(y++, 3, cols - 4, COLOR_NORMAL, "folder  %s", x.out);
+	if (((m = mine()) != NULL && strcmp(m->status, "running") != 0) ||
+	    (x.running && !tui_job_alive(x.pid)))
+		x.running = 0;
+	if (x.running) {
+		long done = frames_written();
+
+		if (done >= 0 && x.frames > 0) {
+			draw_bar(y, 3, cols - 20, (double)done / x.frames,
+			    COLOR_BUSY);
+			draw_text(y, cols - 16, 15, COLOR_BUSY, " %ld/%zu", done,
+			    x.frames);
+		} else {
+			draw_text(y, 3, cols - 4, COLOR_BUSY, "rendering, %.0f s",
+			    progress_now() - x.started);
+		}
+		t->wake_ms = 100;
+	} else if (m != NULL) {
+		draw_text(y, 3, cols - 4, strcmp(m->status, "done") == 0 ?
+		    COLOR_GOOD : COLOR_BAD, "%s: %lld frames in %s", m->status,
+		    (long long)m->frames, m->path);
+	}
+	y += 2;
+	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-11s %-10s %-6s %6s %-9s "
+	    "%s", "EXPORT", "STATUS", "FORMAT", "FRAMES", "SIZE", "PATH");
+	body = top + rows - y;
+	list_scroll(&x.rows, body);
+	for (int r = 0; r < body && x.rows.top + r < x.rows.nvis; r++) {
+		const struct export_record *e =
+		    &x.list[x.rows.vis[x.rows.top + r]];
+		int sel = x.rows.top + r == x.rows.sel;
+
+		if (sel)
+			draw_fill(y, 0, cols, COLOR_SELECTED);
+		draw_text(y++, 1, cols - 2, sel ? COLOR_SELECTED : COLOR_NORMAL,
+		    "export-%-4lld %-10s %-6s %6lld %4dx%-4d %s",
+		    (long long)e->id, e->status, e->format,
+		    (long long)e->frames, e->width, e->height, e->path);
+	}
+	if (x.n == 0)
+		draw_text(y, 1, cols - 2, COLOR_DIM, "No exports yet.");
 }
 
 static int
 export_key(struct tui *t, int action, int ch)
 {
-	(void)t;
-	(void)action;
 	(void)ch;
-	return 0;
+	switch (action) {
+	case ACT_RENDER:
+		start_render(t);
+		return 1;
+	case ACT_FORMAT_NEXT:
+	case ACT_FORMAT_PREV:
+		x.format = (x.format + (action == ACT_FORMAT_NEXT ? 1 :
+		    NFORMATS - 1)) % NFORMATS;
+		return 1;
+	case ACT_OUTPUT:
+		tui_edit_begin(t, "folder: ", x.out, sizeof x.out);
+		return 1;
+	case ACT_SHEET:
+		x.sheet = !x.sheet;
+		return 1;
+	case TUI_ACT_CLICK:
+		list_click(&x.rows, t->click_row - (t->rows - x.rows.nvis));
+		return 1;
+	case TUI_ACT_FILTER:
+		/* The folder typed in the status line changed. */
+		return 1;
+	default:
+		return list_key(&x.rows, action, t->rows / 2);
+	}
+}
+
+static int
+export_tick(struct tui *t)
+{
+	static int polls;
+
+	if (!x.running && ++polls % 4 != 0)
+		return 0;
+	return reload(t);
 }
 
 const struct screen_ops screen_export_ops = {
 	.name = "Export",
 	.keys = export_keys,
+	.enter = export_enter,
 	.draw = export_draw,
 	.key = export_key,
+	.tick = export_tick,
+	.leave = export_leave,
+	.hints = "Enter render  h/l format  o folder  c sheet",
 };

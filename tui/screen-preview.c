@@ -15,13 +15,12 @@
 #include "featureset.h"
 #include "keys.h"
 #include "matrix.h"
-#include "model.h"
-#include "predict.h"
 #include "progress.h"
 #include "rig.h"
 #include "store-face.h"
 #include "store-run.h"
 #include "store-set.h"
+#include "track.h"
 #include "warp.h"
 #include "workbench.h"
 
@@ -206,8 +205,6 @@ static void
 load(struct tui *t)
 {
 	struct averr err;
-	char *text = NULL;
-	struct model m;
 
 	unload();
 	p.loaded = 1;
@@ -230,24 +227,9 @@ load(struct tui *t)
 			setup_animation(t);
 		}
 	}
-	if (p.run < 0) {
-		if (p.fs.visual.rows == 0) {
-			tui_status(t, "%s has no visual track of its own: t "
-			    "picks a run's prediction", p.fs.name);
-			return;
-		}
-		if (matrix_copy(&p.track, &p.fs.visual, &err) != 0)
-			tui_error(t, "%s", err.msg);
-	} else {
-		model_init(&m);
-		if (store_run_weights(t->st, p.runs[p.run], &text, &err) != 0 ||
-		    model_parse(text, strlen(text), p.runs[p.run], &m,
-		    &err) != 0 || predict_track(&m, &p.fs, &p.track,
-		    &err) != 0)
-			tui_error(t, "%s", err.msg);
-		free(text);
-		model_free(&m);
-	}
+	if (track_of(t->st, p.run < 0 ? NULL : p.runs[p.run], &p.fs, &p.track,
+	    &err) != 0)
+		tui_status(t, "%s", err.msg);
 	if (p.frame >= (int)p.track.rows)
 		p.frame = 0;
 	snprintf(t->sel.set, sizeof t->sel.set, "%s", p.sets[p.set]);

@@ -467,6 +467,15 @@ tui_spawn(struct tui *t, char **argv)
 	return pid;
 }
 
+int
+tui_job_alive(pid_t pid)
+{
+	for (int k = 0; k < MAX_JOBS; k++)
+		if (jobs[k].pid == pid)
+			return 1;
+	return 0;
+}
+
 /* The last line of what a finished job wrote to its stderr. */
 static void
 job_last_line(int fd, char *out, size_t n)

@@ -122,6 +122,9 @@ void tui_edit_begin(struct tui *t, const char *prompt, char *buf, size_t n);
  */
 pid_t tui_spawn(struct tui *t, char **argv);
 
+/* Whether the job tui_spawn started as pid is still running. */
+int tui_job_alive(pid_t pid);
+
 /* Switch to screen k (SCREEN_*). */
 void tui_switch(struct tui *t, int k);
 
