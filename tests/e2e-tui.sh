@@ -17,6 +17,7 @@ T="tmux -L $SOCK -f /dev/null"
 trap '$T kill-server 2>/dev/null; rm -rf "$TMP"' EXIT
 # The pane runs a shell that records the terminal modes before and after.
 cat >"$TMP/pane.sh" <<PANE
+cd "$TMP"
 stty -g >"$TMP/stty.before"
 "$AVANIM" -d "$DB" tui
 echo \$? >"$TMP/exit"
@@ -182,6 +183,30 @@ if "$AVANIM" help train >/dev/null 2>&1; then
 	wait_for 'fin on mp5/' "Preview takes the selected run's prediction"
 	[ "$(screen | grep -c '▀▀▀▀▀▀▀▀▀▀')" -ge 5 ] && pass "Preview draws a frame" ||
 		fail "Preview draws no frame"
+	# The face moves: frame 25 (in the first utterance) is not frame 0.
+	$T capture-pane -p -e | sed -n 5,17p >"$TMP/frame0"
+	i=0
+	while [ $i -lt 25 ]; do keys l; i=$((i + 1)); done
+	wait_for 'frame 25 of 480' "l steps to frame 25"
+	$T capture-pane -p -e | sed -n 5,17p >"$TMP/frame25"
+	cmp -s "$TMP/frame0" "$TMP/frame25" && fail "frame 25 looks like frame 0" ||
+		pass "the face is animated (frame 25 differs from frame 0)"
+	keys Home
+	wait_for 'frame 0 of 480' "Home goes back to frame 0"
+	keys ' '
+	wait_for 'playing' "Space plays"
+	wait_gone 'frame 0 of 480' "playing advances the frames"
+	keys ' '
+	wait_for 'paused' "Space pauses"
+
+	# Export: the previewed track rendered to PNG frames.
+	keys x
+	wait_for 'track +fin on mp5/validate' "x opens Export with the previewed track"
+	keys Enter
+	wait_for 'done: 480 frames in export-fin-mp5-validate' "the render finishes and says where it went"
+	[ -f "$TMP/export-fin-mp5-validate/frame_0479.png" ] && pass "the frames are there" ||
+		fail "no frame_0479.png in the export folder"
+	wait_for '^ export-1 +done +png +480 ' "the export is listed"
 
 	# A run started from the form reaches done with no key pressed.
 	keys 2 n

@@ -56,6 +56,7 @@ static struct {
 	int format;
 	int sheet;
 	char out[512];
+	int out_typed;		/* out was typed, not made from the track */
 	char face[TUI_NAME_MAX];
 	size_t frames;		/* of the track to render */
 	int width, height;	/* of the face */
@@ -118,7 +119,7 @@ pick(struct tui *t)
 			}
 		store_face_summaries_free(f, nf);
 	}
-	if (x.out[0] == '\0' && t->sel.set[0] != '\0') {
+	if (!x.out_typed && t->sel.set[0] != '\0') {
 		/* export-RUN-SET, with the set's slashes as dashes. */
 		snprintf(x.out, sizeof x.out, "export-%s%s%s",
 		    t->sel.run, t->sel.run[0] ? "-" : "", t->sel.set);
@@ -348,6 +349,7 @@ export_key(struct tui *t, int action, int ch)
 		return 1;
 	case ACT_OUTPUT:
 		tui_edit_begin(t, "folder: ", x.out, sizeof x.out);
+		x.out_typed = 1;
 		return 1;
 	case ACT_SHEET:
 		x.sheet = !x.sheet;
