@@ -46,11 +46,13 @@ cap=$(( ($(now_ms) - t0) / 10 ))
 printf "%-34s %6s %8s %6s\n" "key to changed screen (ms)" "min" "median" "max"
 series "idle"
 if "$AVANIM" help train >/dev/null 2>&1; then
-	"$AVANIM" -d "$DB" train --train mp5/train --valid mp5/validate \
-		--epochs 100000 >/dev/null 2>&1 &
+	# Validating on the training set, so that it does not stop early.
+	"$AVANIM" -d "$DB" train --train mp5/train --valid mp5/train \
+		--epochs 100000 --name bench >/dev/null 2>&1 &
 	trainer=$!
 	sleep 1
 	series "while a run trains"
+	"$AVANIM" -d "$DB" list runs | awk '$1 == "bench" { print "(the run was " $2 " after the presses)" }'
 	kill "$trainer" 2>/dev/null
 	wait "$trainer" 2>/dev/null
 	trainer=
