@@ -88,7 +88,7 @@ list_scroll(struct tui_list *l, int rows)
 int
 list_selected(const struct tui_list *l)
 {
-	if (l->vis == NULL || l->nvis == 0)
+	if (l->vis == NULL || l->sel < 0 || l->sel >= l->nvis)
 		return -1;
 	return l->vis[l->sel];
 }

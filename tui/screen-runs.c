@@ -64,6 +64,8 @@ static struct {
 	int net;			/* the network whose curves show */
 	int logscale;
 	int confirm;			/* asking whether to cancel */
+	int select_new;			/* select the last run once there
+					 * are this many */
 	/* The form. */
 	int form;
 	int field;
@@ -127,6 +129,10 @@ reload(struct tui *t)
 	r.runs = list;
 	r.nruns = n;
 	list_update(&r.list, (int)n, run_name, NULL);
+	if (r.select_new > 0 && (int)n >= r.select_new) {
+		list_key(&r.list, TUI_ACT_END, 1);
+		r.select_new = 0;
+	}
 	r.loaded = 1;
 	return 1;
 }
@@ -465,7 +471,7 @@ start_run(struct tui *t)
 		r.form = 0;
 		free_form_sets();
 		/* The new run is the last: select it when it shows. */
-		r.list.sel = r.list.nvis;
+		r.select_new = (int)r.nruns + 1;
 	}
 }
 
