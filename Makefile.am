@@ -170,11 +170,11 @@ SH_TESTS += tests/e2e-segment.sh
 SH_TESTS += tests/e2e-render.sh
 # --- audio and demo e2e tests ---
 # --- workbench e2e tests ---
-SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh
+SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh tests/e2e-tui-valgrind.sh
 
 EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp $(SH_TESTS) bench/run
 # --- extra dist ---
-EXTRA_DIST += bench/bench-tui.sh
+EXTRA_DIST += bench/bench-tui.sh tests/tui-lib.sh
 EXTRA_DIST += tests/mat5.py
 EXTRA_DIST += tests/honest-split.sh
 

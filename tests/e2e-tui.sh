@@ -4,7 +4,6 @@
 # form, a run from another process showing up live, and a clean quit.
 . "$top_srcdir/tests/lib.sh"
 need_ece417
-command -v tmux >/dev/null 2>&1 || skip "tmux is not installed"
 
 av init
 av import mat "$MAT" --name mp5
@@ -12,52 +11,8 @@ expect_rc 0 "import the ECE417 sets"
 av import face --image "$ECE417_DIR/mouth.png" --mesh "$ECE417_DIR/mesh.txt" --name mouth
 expect_rc 0 "import the mouth face"
 
-SOCK="avanim-test-$$"
-T="tmux -L $SOCK -f /dev/null"
-trap '$T kill-server 2>/dev/null; rm -rf "$TMP"' EXIT
-# The pane runs a shell that records the terminal modes before and after.
-cat >"$TMP/pane.sh" <<PANE
-cd "$TMP"
-stty -g >"$TMP/stty.before"
-"$AVANIM" -d "$DB" tui
-echo \$? >"$TMP/exit"
-stty -g >"$TMP/stty.after"
-exec sleep 600
-PANE
-$T new-session -d -x 80 -y 24 "env TERM=tmux-256color sh $TMP/pane.sh" ||
-	skip "tmux cannot start a session here"
-
-screen() { $T capture-pane -p; }
-# wait_for PATTERN WHAT: poll the screen (at most 5 s) until it matches.
-wait_for() {
-	n=0
-	while [ $n -lt 100 ]; do
-		if screen | grep -Eq -- "$1"; then
-			pass "$2"
-			return 0
-		fi
-		sleep 0.05
-		n=$((n + 1))
-	done
-	fail "$2: no /$1/ on the screen:"
-	screen | sed 's/^/  | /'
-	return 1
-}
-# wait_gone PATTERN WHAT: poll until the screen no longer matches.
-wait_gone() {
-	n=0
-	while [ $n -lt 100 ]; do
-		if ! screen | grep -Eq -- "$1"; then
-			pass "$2"
-			return 0
-		fi
-		sleep 0.05
-		n=$((n + 1))
-	done
-	fail "$2: /$1/ stays on the screen"
-	return 1
-}
-keys() { $T send-keys "$@"; }
+. "$top_srcdir/tests/tui-lib.sh"
+tui_start "\"$AVANIM\" -d \"$DB\" tui"
 
 # Data: the sets with their frame counts, and the face.
 wait_for 'mp5/train +3904 ' "Data lists mp5/train with 3904 frames"
@@ -281,13 +236,7 @@ $T send-keys -t mono q
 
 # Quit: status 0 and the terminal as it was.
 keys q
-n=0
-while [ ! -s "$TMP/stty.after" ] && [ $n -lt 100 ]; do sleep 0.05; n=$((n + 1)); done
-if [ -s "$TMP/exit" ] && [ "$(cat "$TMP/exit")" = 0 ]; then
-	pass "q quits with status 0"
-else
-	fail "q: exit status '$(cat "$TMP/exit" 2>/dev/null)'"
-fi
+wait_exit "q quits"
 cmp -s "$TMP/stty.before" "$TMP/stty.after" && pass "the terminal modes are restored" ||
 	fail "the terminal modes differ after quitting"
 [ "$($T display-message -p '#{alternate_on}')" = 0 ] &&
