@@ -50,13 +50,16 @@ click() {
 	$T send-keys -H 1b 5b 4d 20 "$(printf %x $(($1 + 33)))" "$(printf %x $(($2 + 33)))"
 	$T send-keys -H 1b 5b 4d 23 "$(printf %x $(($1 + 33)))" "$(printf %x $(($2 + 33)))"
 }
+# click_row PATTERN: click on the first line that matches.
+click_row() {
+	click 5 $(($(screen | grep -n -- "$1" | head -1 | cut -d: -f1) - 1))
+}
 click 20 1
 wait_for ' 3 Evaluate .*' "a click on a tab switches screens"
 screen | grep -q 'SET +FRAMES' && fail "the click left Data on the screen"
 keys 1
 wait_for 'SET +FRAMES' "back on Data"
-row=$(screen | grep -n '^ mouth ' | cut -d: -f1)
-click 5 $((row - 1))
+click_row '^ mouth '
 keys Enter
 wait_for 'mouth +130x79 gray, 33 vertices' "a click on a row selects it"
 keys q
@@ -198,8 +201,7 @@ if "$AVANIM" help train >/dev/null 2>&1; then
 		fail "a key took ${best} ms while a run trains"
 	keys G
 	wait_for '^ ext ' "ext is in the list"
-	ext_row=$(screen | grep -n '^ ext ' | cut -d: -f1)
-	click 3 $((ext_row - 1))
+	click_row '^ ext '
 	keys c
 	wait_for 'cancel run ext\?' "c asks before cancelling"
 	keys y

@@ -447,21 +447,12 @@ data_key(struct tui *t, int action, int ch)
 		return set_detail_key(t, action);
 	if (d.detail == DETAIL_FACE)
 		return action != TUI_ACT_NONE;
-	if (ch == 27 && d.list.filter[0] != '\0') {
-		d.list.filter[0] = '\0';
-		list_update(&d.list, d.list.n, row_name, NULL);
+	if (list_filter_key(t, &d.list, action, ch, row_name, NULL))
 		return 1;
-	}
 	switch (action) {
 	case TUI_ACT_OPEN:
 		remember_selection(t);
 		open_detail(t);
-		return 1;
-	case TUI_ACT_FILTER:
-		if (t->edit == NULL && ch == '/')
-			tui_edit_begin(t, "filter: ", d.list.filter,
-			    sizeof d.list.filter);
-		list_update(&d.list, d.list.n, row_name, NULL);
 		return 1;
 	case TUI_ACT_CLICK:
 		if (list_click(&d.list, t->click_row - 1))

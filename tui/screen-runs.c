@@ -594,11 +594,9 @@ runs_key(struct tui *t, int action, int ch)
 		free_detail();
 		return 1;
 	}
-	if (!r.detail && ch == 27 && r.list.filter[0] != '\0') {
-		r.list.filter[0] = '\0';
-		list_update(&r.list, r.list.n, run_name, NULL);
+	if (!r.detail && list_filter_key(t, &r.list, action, ch, run_name,
+	    NULL))
 		return 1;
-	}
 	switch (action) {
 	case ACT_NEW:
 		open_form(t);
@@ -641,12 +639,6 @@ runs_key(struct tui *t, int action, int ch)
 			r.net = 0;
 			reload_detail(t);
 		}
-		return 1;
-	case TUI_ACT_FILTER:
-		if (t->edit == NULL && ch == '/')
-			tui_edit_begin(t, "filter: ", r.list.filter,
-			    sizeof r.list.filter);
-		list_update(&r.list, r.list.n, run_name, NULL);
 		return 1;
 	case TUI_ACT_CLICK:
 		if (!r.detail)
