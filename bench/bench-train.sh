@@ -1,0 +1,111 @@
+#!/bin/sh
+# bench-train.sh: training on the honest split of the ECE417 data (train
+# on utterances 0-59 of mp5/train, stop early on 60-69, test on 70-79):
+# wall time and held-out RMSE per visual dimension (pixels, over every
+# frame of the test repetition) for avanim's algorithms, FANN and the
+# always-0 predictor. Never fails the build.
+: "${AVANIM:?run through make bench}"
+: "${top_srcdir:?run through make bench}"
+top_builddir=${top_builddir:-.}
+MAT="${ECE417_DIR:-}/ECE417_MP5_AV_Data.mat"
+if [ ! -f "$MAT" ]; then
+	echo "skipped: the ECE417 data is not at ${ECE417_DIR:-(unset)}"
+	exit 0
+fi
+. "$top_srcdir/tests/honest-split.sh"
+if ! honest_python >/dev/null; then
+	echo "skipped: no python3 with scipy to cut the honest split"
+	exit 0
+fi
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/avanim-bench.XXXXXX")
+trap 'rm -rf "$TMP"' EXIT
+DB="$TMP/store.db"
+if ! honest_split "$DB" >"$TMP/split.log" 2>&1; then
+	echo "skipped: could not make the honest split:"
+	cat "$TMP/split.log"
+	exit 0
+fi
+
+now() { date +%s.%N; }
+
+# rmse PRED: the RMSE of w, h1, h2 of the track PRED against the truth.
+rmse() {
+	awk -F, 'NR == FNR { if (FNR > 1) for (i = 1; i <= 3; i++) p[FNR - 1, i] = $i; next }
+	{ for (i = 1; i <= 3; i++) { d = p[FNR, i] - $i; s[i] += d * d } n++ }
+	END { if (n == 0) print "- - -"; else
+	    printf "%.4f %.4f %.4f\n", sqrt(s[1] / n), sqrt(s[2] / n), sqrt(s[3] / n) }' \
+	    "$1" "$TMP/test-visual.csv"
+}
+
+row() { printf '%-34s %8s %8s %8s %8s\n' "$@"; }
+
+# avanim_run LABEL SEED ARGS...: train, predict, print a row.
+avanim_run() {
+	label=$1 seed=$2
+	shift 2
+	name="b$(date +%s%N)"
+	t0=$(now)
+	if ! "$AVANIM" -d "$DB" train --train hs/train --valid hs/valid \
+	    --name "$name" --seed "$seed" "$@" >"$TMP/train.out" 2>&1; then
+		row "$label" failed - - -
+		return
+	fi
+	t1=$(now)
+	"$AVANIM" -d "$DB" predict "$name" --on hs/test -o "$TMP/p.csv"
+	set -- $(rmse "$TMP/p.csv")
+	row "$label" "$(echo "$t1 - $t0" | bc -l | xargs printf '%.3f')" "$1" "$2" "$3"
+	echo "$label $1 $2 $3" >>"$TMP/rows"
+}
+
+# mean_of LABEL: the mean RMSE of the rows whose label starts so.
+mean_of() {
+	awk -v l="$1" 'index($0, l) == 1 { w += $(NF - 2); a += $(NF - 1); b += $NF; n++ }
+	END { if (n) printf "%.4f %.4f %.4f\n", w / n, a / n, b / n }' "$TMP/rows"
+}
+
+echo "honest split: $(sed -n 's/^train \([0-9]*\) \([0-9]*\)$/train frames \1-\2/p' "$TMP/split.log"),"\
+" $(sed -n 's/^valid \([0-9]*\) \([0-9]*\)$/valid \1-\2/p' "$TMP/split.log"),"\
+" $(sed -n 's/^test \([0-9]*\) \([0-9]*\)$/test \1-\2/p' "$TMP/split.log") of mp5/train"
+echo "20 hidden tanh units, one network per dimension, seed 1; time is the"
+echo "wall time of avanim train (or fann-train), RMSE in pixels"
+echo
+row MODEL TIME_S RMSE_W RMSE_H1 RMSE_H2
+: >"$TMP/rows"
+avanim_run "avanim rprop (default)" 1
+avanim_run "avanim lm" 1 --algo lm
+avanim_run "avanim adam" 1 --algo adam
+avanim_run "avanim ridge (lambda 0.001)" 1 --algo ridge
+avanim_run "avanim rprop --joint" 1 --joint
+if [ -x "$top_builddir/bench/fann-train" ]; then
+	sil=$(cat "$TMP/silence.txt")
+	t0=$(now)
+	if "$top_builddir/bench/fann-train" "$TMP/train-audio.csv" \
+	    "$TMP/train-visual.csv" "$TMP/valid-audio.csv" \
+	    "$TMP/valid-visual.csv" "$TMP/test-audio.csv" "${sil%,*}" \
+	    "${sil#*,}" 1 "$TMP/fann.csv"; then
+		t1=$(now)
+		set -- $(rmse "$TMP/fann.csv")
+		row "FANN 2.2 rprop" "$(echo "$t1 - $t0" | bc -l | xargs printf '%.3f')" "$1" "$2" "$3"
+	else
+		row "FANN 2.2 rprop" failed - - -
+	fi
+else
+	row "FANN 2.2 rprop" "not built" - - -
+fi
+awk 'BEGIN { print "w,h1,h2" } { print "0,0,0" }' "$TMP/test-visual.csv" >"$TMP/zero.csv"
+set -- $(rmse "$TMP/zero.csv")
+row "always 0" 0 "$1" "$2" "$3"
+
+echo
+echo "the same over seeds 1-8 (mean RMSE; seed-to-seed spread is large on"
+echo "this small split: 889 training and 154 validation speech frames)"
+echo
+row MODEL "" RMSE_W RMSE_H1 RMSE_H2
+for algo in rprop adam lm; do
+	for s in 1 2 3 4 5 6 7 8; do
+		avanim_run "seeds $algo" $s --algo $algo >/dev/null
+	done
+	set -- $(mean_of "seeds $algo")
+	row "avanim $algo, mean of 8 seeds" "" "$1" "$2" "$3"
+done
+exit 0
