@@ -66,16 +66,21 @@ mean_of() {
 echo "honest split: $(sed -n 's/^train \([0-9]*\) \([0-9]*\)$/train frames \1-\2/p' "$TMP/split.log"),"\
 " $(sed -n 's/^valid \([0-9]*\) \([0-9]*\)$/valid \1-\2/p' "$TMP/split.log"),"\
 " $(sed -n 's/^test \([0-9]*\) \([0-9]*\)$/test \1-\2/p' "$TMP/split.log") of mp5/train"
-echo "20 hidden tanh units, one network per dimension, seed 1; time is the"
-echo "wall time of avanim train (or fann-train), RMSE in pixels"
+echo "20 hidden tanh units per network, per dimension, seed 1; a committee"
+echo "averages K networks per dimension; time is the wall time of avanim"
+echo "train (or fann-train), RMSE in pixels over every test frame"
 echo
 row MODEL TIME_S RMSE_W RMSE_H1 RMSE_H2
 : >"$TMP/rows"
-avanim_run "avanim rprop (default)" 1
-avanim_run "avanim lm" 1 --algo lm
-avanim_run "avanim adam" 1 --algo adam
+avanim_run "avanim rprop, committee 3 (default)" 1
+avanim_run "avanim rprop, 1 net" 1 --committee 1
+avanim_run "avanim lm, 1 net" 1 --algo lm --committee 1
+avanim_run "avanim adam, 1 net" 1 --algo adam --committee 1
+avanim_run "avanim lm, committee 3" 1 --algo lm
+avanim_run "avanim adam, committee 3" 1 --algo adam
+avanim_run "avanim rprop --joint, 1 net" 1 --joint --committee 1
 avanim_run "avanim ridge (lambda 0.001)" 1 --algo ridge
-avanim_run "avanim rprop --joint" 1 --joint
+fv=$(pkg-config --modversion fann 2>/dev/null || echo "")
 if [ -x "$top_builddir/bench/fann-train" ]; then
 	sil=$(cat "$TMP/silence.txt")
 	t0=$(now)
@@ -85,12 +90,12 @@ if [ -x "$top_builddir/bench/fann-train" ]; then
 	    "${sil#*,}" 1 "$TMP/fann.csv"; then
 		t1=$(now)
 		set -- $(rmse "$TMP/fann.csv")
-		row "FANN 2.2 rprop" "$(echo "$t1 - $t0" | bc -l | xargs printf '%.3f')" "$1" "$2" "$3"
+		row "FANN $fv rprop, 1 net" "$(echo "$t1 - $t0" | bc -l | xargs printf '%.3f')" "$1" "$2" "$3"
 	else
-		row "FANN 2.2 rprop" failed - - -
+		row "FANN $fv rprop, 1 net" failed - - -
 	fi
 else
-	row "FANN 2.2 rprop" "not built" - - -
+	row "FANN rprop" "not built" - - -
 fi
 awk 'BEGIN { print "w,h1,h2" } { print "0,0,0" }' "$TMP/test-visual.csv" >"$TMP/zero.csv"
 set -- $(rmse "$TMP/zero.csv")
@@ -101,11 +106,16 @@ echo "the same over seeds 1-8 (mean RMSE; seed-to-seed spread is large on"
 echo "this small split: 889 training and 154 validation speech frames)"
 echo
 row MODEL "" RMSE_W RMSE_H1 RMSE_H2
+for s in 1 2 3 4 5 6 7 8; do
+	avanim_run "seeds default" $s >/dev/null
+done
+set -- $(mean_of "seeds default")
+row "avanim rprop, committee 3 (default)" "" "$1" "$2" "$3"
 for algo in rprop adam lm; do
 	for s in 1 2 3 4 5 6 7 8; do
-		avanim_run "seeds $algo" $s --algo $algo >/dev/null
+		avanim_run "seeds $algo" $s --algo $algo --committee 1 >/dev/null
 	done
 	set -- $(mean_of "seeds $algo")
-	row "avanim $algo, mean of 8 seeds" "" "$1" "$2" "$3"
+	row "avanim $algo, 1 net" "" "$1" "$2" "$3"
 done
 exit 0

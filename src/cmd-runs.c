@@ -203,6 +203,8 @@ show_run_text(const struct run_info *r, const struct train_epoch *e,
 	    ">BEST", ">FIRST_TRAIN", ">BEST_TRAIN", ">BEST_VALID",
 	    ">LAST_TRAIN" };
 	struct table t;
+	int joint = r->config != NULL &&
+	    strstr(r->config, "\"mode\": \"joint\"") != NULL;
 
 	printf("run          %s\n", r->name);
 	printf("status       %s%s%s%s\n", r->status, r->stop_reason ? " (" :
@@ -236,8 +238,7 @@ show_run_text(const struct run_info *r, const struct train_epoch *e,
 
 		summarise(e, n, net, &c);
 		table_addf(&t, "%d\t%s\t%d\t%d\t%.5g\t%.5g\t%.5g\t%.5g",
-		    net + 1, r->nets == 1 ? "w,h1,h2" : net < 3 ? dims[net] :
-		    "?", c.epochs, c.best_epoch, c.first_train, c.best_train,
+		    net + 1, joint ? "w,h1,h2" : dims[net % 3], c.epochs, c.best_epoch, c.first_train, c.best_train,
 		    c.best_valid, c.last_train);
 	}
 	table_print(&t, stdout);

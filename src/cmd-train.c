@@ -27,8 +27,8 @@ const struct cmd_entry cmd_train_entry = {
 	.usage = "--train SET --valid SET [--name NAME] "
 	    "[--algo lm|rprop|adam|ridge]\n"
 	    "[--hidden N | --layers N,N...] [--epochs N] [--goal MSE] "
-	    "[--seed N] [--per-dim | --joint] [--smooth N] [--lambda L] "
-	    "[--json]",
+	    "[--seed N] [--per-dim | --joint] [--committee K] [--smooth N] "
+	    "[--lambda L] [--json]",
 	.summary = "Train an audio-to-visual mapping; the run is recorded in "
 	    "the store as it goes.",
 	.options =
@@ -46,6 +46,8 @@ const struct cmd_entry cmd_train_entry = {
 	    "(default 1)\n"
 	    "  --per-dim         one network per visual dimension (default)\n"
 	    "  --joint           one network with the 3 outputs\n"
+	    "  --committee K     K networks for each, their predictions "
+	    "averaged (default 3)\n"
 	    "  --smooth N        moving-average window of the predicted "
 	    "track, odd (default 3; 1 for none)\n"
 	    "  --lambda L        ridge: the penalty (default 0.001)\n"
@@ -55,7 +57,7 @@ const struct cmd_entry cmd_train_entry = {
 
 enum { OPT_TRAIN = 256, OPT_VALID, OPT_NAME, OPT_ALGO, OPT_HIDDEN,
     OPT_LAYERS, OPT_EPOCHS, OPT_GOAL, OPT_SEED, OPT_PERDIM, OPT_JOINT,
-    OPT_SMOOTH, OPT_LAMBDA, OPT_JSON };
+    OPT_SMOOTH, OPT_LAMBDA, OPT_JSON, OPT_COMMITTEE };
 
 static const struct option train_longopts[] = {
 	{ "train", required_argument, NULL, OPT_TRAIN },
@@ -69,6 +71,7 @@ static const struct option train_longopts[] = {
 	{ "seed", required_argument, NULL, OPT_SEED },
 	{ "per-dim", no_argument, NULL, OPT_PERDIM },
 	{ "joint", no_argument, NULL, OPT_JOINT },
+	{ "committee", required_argument, NULL, OPT_COMMITTEE },
 	{ "smooth", required_argument, NULL, OPT_SMOOTH },
 	{ "lambda", required_argument, NULL, OPT_LAMBDA },
 	{ "json", no_argument, NULL, OPT_JSON },
@@ -253,6 +256,12 @@ parse_args(int argc, char **argv, struct train_args *a)
 			mode = c;
 			a->o.joint = c == OPT_JOINT;
 			break;
+		case OPT_COMMITTEE:
+			if (cmd_parse_long(cmd, "--committee", optarg, 1,
+			    MODEL_MAX_COMMITTEE, &v) != 0)
+				return -1;
+			a->o.committee = (int)v;
+			break;
 		case OPT_SMOOTH:
 			if (cmd_parse_long(cmd, "--smooth", optarg, 1, 1001,
 			    &v) != 0)
@@ -356,6 +365,7 @@ config_json(const struct train_args *a)
 		json_int(&j, o->hidden[l]);
 	json_array_end(&j);
 	json_kv_string(&j, "mode", o->joint ? "joint" : "per-dim");
+	json_kv_int(&j, "committee", o->committee);
 	json_kv_string(&j, "train", a->train);
 	json_kv_string(&j, "valid", a->valid);
 	json_kv_int(&j, "epochs", o->max_epochs);
@@ -393,7 +403,7 @@ config_json(const struct train_args *a)
 
 static void
 print_result(const char *name, const char *status,
-    const struct train_result *r, int as_json)
+    const struct train_result *r, int joint, int as_json)
 {
 	static const char *const dims[] = { "w", "h1", "h2" };
 	static const char *const head[] = { ">NET", "PREDICTS", ">EPOCHS",
@@ -437,7 +447,7 @@ print_result(const char *name, const char *status,
 	table_init(&t, 7, head);
 	for (int k = 0; k < r->nnets; k++)
 		table_addf(&t, "%d\t%s\t%d\t%d\t%.6g\t%.6g\t%s", k + 1,
-		    r->nnets == 1 ? "w,h1,h2" : dims[k], r->net[k].epochs,
+		    joint ? "w,h1,h2" : dims[k % VIS_DIMS], r->net[k].epochs,
 		    r->net[k].best_epoch, r->net[k].best_train_mse,
 		    r->net[k].best_valid_mse, train_stop_word(r->net[k].stop));
 	table_print(&t, stdout);
@@ -518,7 +528,7 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	rn.name = name;
 	rn.algo = train_algo_name(a.o.algo);
 	rn.hidden = hidden;
-	rn.nets = a.o.joint ? 1 : VIS_DIMS;
+	rn.nets = (a.o.joint ? 1 : VIS_DIMS) * a.o.committee;
 	rn.config = config;
 	rn.train_set = tr.name;
 	rn.valid_set = va.name;
@@ -575,7 +585,7 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		}
 	}
 	if (trc == 0) {
-		print_result(name, status, &res, a.as_json);
+		print_result(name, status, &res, a.o.joint, a.as_json);
 		if (res.stop == TRAIN_STOP_CANCEL)
 			fprintf(stderr, "avanim: train: stopped by a signal; "
 			    "run %s keeps the best weights so far\n", name);

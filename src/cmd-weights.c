@@ -94,7 +94,8 @@ weights_import(struct cmd_ctx *ctx, const char *path, const char *name,
 		    "%s%d", l > 1 ? "," : "", model.net[0].size[l]);
 	snprintf(config, sizeof config, "{\"algo\": \"imported\", "
 	    "\"source\": \"%s\", \"mode\": \"%s\", \"smooth\": %d}",
-	    path_basename(path), model.nnets == 1 ? "joint" : "per-dim",
+	    path_basename(path), model.net[0].size[model.net[0].nlayers] > 1 ?
+	    "joint" : "per-dim",
 	    model.smooth);
 	if (strpbrk(path_basename(path), "\"\\") != NULL)
 		snprintf(config, sizeof config, "{\"algo\": \"imported\"}");

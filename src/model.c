@@ -22,7 +22,7 @@ model_init(struct model *m)
 void
 model_free(struct model *m)
 {
-	for (int k = 0; k < VIS_DIMS; k++)
+	for (int k = 0; k < MODEL_MAX_NETS; k++)
 		mlp_free(&m->net[k]);
 	model_init(m);
 }
@@ -38,9 +38,9 @@ model_check(const struct model *m, struct averr *err)
 {
 	int covered[VIS_DIMS] = { 0 };
 
-	if (m->nnets < 1 || m->nnets > VIS_DIMS)
+	if (m->nnets < 1 || m->nnets > MODEL_MAX_NETS)
 		return averr_set(err, "%d networks: 1 to %d allowed",
-		    m->nnets, VIS_DIMS);
+		    m->nnets, MODEL_MAX_NETS);
 	if (m->smooth < 1 || m->smooth % 2 == 0)
 		return averr_set(err, "smoothing window %d: it must be odd and "
 		    "at least 1", m->smooth);
@@ -59,11 +59,25 @@ model_check(const struct model *m, struct averr *err)
 		for (int o = 0; o < nout; o++)
 			covered[m->first_dim[k] + o]++;
 	}
-	for (int d = 0; d < VIS_DIMS; d++)
-		if (covered[d] != 1)
+	for (int d = 1; d < VIS_DIMS; d++)
+		if (covered[d] != covered[0])
 			return averr_set(err, "visual dimension %d is predicted "
-			    "by %d networks, expected 1", d, covered[d]);
+			    "by %d networks, dimension 0 by %d", d, covered[d],
+			    covered[0]);
+	if (covered[0] == 0)
+		return averr_set(err, "no network predicts the visual "
+		    "dimensions");
 	return 0;
+}
+
+int
+model_committee(const struct model *m)
+{
+	int n = 0;
+
+	for (int k = 0; k < m->nnets; k++)
+		n += m->first_dim[k] == 0;
+	return n;
 }
 
 /* --- writing --------------------------------------------------------- */
@@ -306,7 +320,7 @@ rd_net(struct reader *r, struct model *m, int k)
 	char msg[160], *t;
 
 	if (rd_word(r, "net") != 0 || rd_int(r, "the network number", 1,
-	    VIS_DIMS, &num) != 0 || rd_end_of_line(r) != 0)
+	    MODEL_MAX_NETS, &num) != 0 || rd_end_of_line(r) != 0)
 		return -1;
 	if (num != k + 1) {
 		snprintf(msg, sizeof msg, "network %d where %d was expected",
@@ -389,7 +403,7 @@ parse_all(struct reader *r, struct model *m)
 		return rd_fail(r, "a weights file of a newer version: upgrade "
 		    "avanim");
 	if (rd_word(r, "nets") != 0 || rd_int(r, "the network count", 1,
-	    VIS_DIMS, &m->nnets) != 0 || rd_end_of_line(r) != 0)
+	    MODEL_MAX_NETS, &m->nnets) != 0 || rd_end_of_line(r) != 0)
 		return -1;
 	if (rd_word(r, "smooth") != 0 || rd_int(r, "the smoothing window", 1,
 	    1001, &m->smooth) != 0 || rd_end_of_line(r) != 0)

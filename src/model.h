@@ -8,20 +8,27 @@
 #include "featureset.h"
 #include "mlp.h"
 
+/* The most networks a model has: a committee of up to 16 for each of
+ * the 3 visual dimensions. */
+#define MODEL_MAX_COMMITTEE 16
+#define MODEL_MAX_NETS (MODEL_MAX_COMMITTEE * VIS_DIMS)
+
 /* The largest weights text avanim reads, in bytes. */
 #define MODEL_MAX_TEXT ((size_t)256 * 1024 * 1024)
 
 /*
  * A mapping from audio frames to the visual track: nnets networks, net k
  * predicting visual dimensions first_dim[k] .. first_dim[k] + outputs - 1
- * (one network per dimension, or one with all 3), together covering w,
- * h1, h2 once each; and the window of the moving average that smooths
- * the predicted track (odd, 1 for none). Owns its networks.
+ * (one network per dimension, or one with all 3). Together they cover
+ * w, h1 and h2 the same number of times, the committee size: a
+ * dimension's prediction is the mean of its networks'. smooth is the
+ * window of the moving average that smooths the predicted track (odd, 1
+ * for none). Owns its networks.
  */
 struct model {
 	int nnets;
-	struct mlp net[VIS_DIMS];
-	int first_dim[VIS_DIMS];
+	struct mlp net[MODEL_MAX_NETS];
+	int first_dim[MODEL_MAX_NETS];
 	int smooth;
 };
 
@@ -35,8 +42,12 @@ void model_free(struct model *m);
 int model_inputs(const struct model *m);
 
 /* Check that the networks agree on the inputs, cover each visual
- * dimension once, and that smooth is odd and at least 1. */
+ * dimension the same number of times, and that smooth is odd and at
+ * least 1. */
 int model_check(const struct model *m, struct averr *err);
+
+/* How many networks predict each visual dimension (after model_check). */
+int model_committee(const struct model *m);
 
 /*
  * The weights text of m (see avanim-weights(1)): architecture, scaling

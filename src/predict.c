@@ -70,6 +70,7 @@ predict_track(const struct model *m, const struct featureset *fs,
 		averr_set(err, "out of memory for %zu frames", n);
 		goto done;
 	}
+	/* the mean of the committee's networks, in their order */
 	for (int k = 0; k < m->nnets; k++) {
 		const struct mlp *net = &m->net[k];
 		int nout = net->size[net->nlayers];
@@ -78,10 +79,13 @@ predict_track(const struct model *m, const struct featureset *fs,
 			goto done;
 		for (size_t t = 0; t < n; t++)
 			for (int o = 0; o < nout; o++)
-				MATRIX_AT(track, t, m->first_dim[k] + o) =
-				    featureset_is_speech(fs, t) ?
-				    out[t * (size_t)nout + (size_t)o] : 0;
+				MATRIX_AT(track, t, m->first_dim[k] + o) +=
+				    out[t * (size_t)nout + (size_t)o];
 	}
+	for (size_t t = 0; t < n; t++)
+		for (int d = 0; d < VIS_DIMS; d++)
+			MATRIX_AT(track, t, d) = featureset_is_speech(fs, t) ?
+			    MATRIX_AT(track, t, d) / model_committee(m) : 0;
 	rc = predict_smooth(track, m->smooth, err);
 done:
 	free(out);

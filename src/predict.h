@@ -10,9 +10,9 @@
 /*
  * The visual track of fs under m, exactly as "avanim predict" writes it:
  * track becomes fs's frames x 3 (w, h1, h2, pixels, caller frees with
- * matrix_free). Frames the set's silence model calls silent are 0
- * (neutral); then the track is smoothed with m->smooth (see
- * predict_smooth). Fails when the set's audio dimensions differ from
+ * matrix_free). Each dimension is the mean of the networks that predict
+ * it; frames the set's silence model calls silent are 0 (neutral); then
+ * the track is smoothed with m->smooth (see predict_smooth). Fails when the set's audio dimensions differ from
  * the model's inputs.
  */
 int predict_track(const struct model *m, const struct featureset *fs,

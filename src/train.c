@@ -64,6 +64,7 @@ train_opts_default(struct train_opts *o)
 	o->algo = TRAIN_RPROP;
 	o->hidden[0] = 20;
 	o->nhidden = 1;
+	o->committee = 3;
 	o->max_epochs = 1000;
 	o->goal = 0;
 	o->max_fail = 6;
@@ -597,7 +598,10 @@ train_model(struct model *model, const struct featureset *train,
 	model_init(model);
 	memset(res, 0, sizeof *res);
 	res->best_valid_mse = NAN;
-	model->nnets = o->joint ? 1 : VIS_DIMS;
+	if (o->committee < 1 || o->committee > MODEL_MAX_COMMITTEE)
+		return averr_set(err, "a committee of %d: 1 to %d allowed",
+		    o->committee, MODEL_MAX_COMMITTEE);
+	model->nnets = (o->joint ? 1 : VIS_DIMS) * o->committee;
 	model->smooth = o->smooth;
 	res->nnets = model->nnets;
 	if (o->smooth < 1 || o->smooth % 2 == 0)
@@ -617,7 +621,7 @@ train_model(struct model *model, const struct featureset *train,
 		int nout = o->joint ? VIS_DIMS : 1;
 		struct rng r;
 
-		model->first_dim[k] = o->joint ? 0 : k;
+		model->first_dim[k] = o->joint ? 0 : k % VIS_DIMS;
 		if (mlp_init(m, (int)X.cols, o->hidden, nh, nout, err) != 0)
 			goto done;
 		if (columns(&Y, model->first_dim[k], nout, &Yk, err) != 0 ||
@@ -647,7 +651,7 @@ train_model(struct model *model, const struct featureset *train,
 		matrix_free(&Yvk);
 	}
 	if (Xv.rows > 0 && res->stop != TRAIN_STOP_CANCEL)
-		res->best_valid_mse = vsum / VIS_DIMS;
+		res->best_valid_mse = vsum / (VIS_DIMS * o->committee);
 	rc = 0;
 done:
 	res->elapsed_s = progress_now() - t0;

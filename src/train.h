@@ -43,6 +43,7 @@ struct train_opts {
 	int hidden[MLP_MAX_LAYERS - 1];	/* hidden layer sizes */
 	int nhidden;
 	int joint;		/* one network with 3 outputs, else 3 */
+	int committee;		/* networks per output, averaged: 3 */
 	int max_epochs;		/* 1000 */
 	double goal;		/* training MSE to stop at, pixels^2; 0 */
 	int max_fail;		/* validation checks: 6 */
@@ -107,12 +108,13 @@ int train_net(struct mlp *m, const struct matrix *X, const struct matrix *Y,
 /* What training a whole model ended with. */
 struct train_result {
 	int nnets;
-	struct train_net_result net[VIS_DIMS];
+	struct train_net_result net[MODEL_MAX_NETS];
 	enum train_stop stop;	/* the first net's that was cancelled, else
 				 * the last net's */
 	int epochs;		/* epochs over all networks */
 	int best_epoch;		/* the largest of the networks' best epochs */
-	double best_valid_mse;	/* mean over visual dims, pixels^2 */
+	double best_valid_mse;	/* mean over the networks and visual dims,
+				 * pixels^2 */
 	double elapsed_s;
 };
 
@@ -120,8 +122,10 @@ struct train_result {
  * Train a mapping from the speech frames of train (silent frames under
  * its silence model are left out) with early stopping on the speech
  * frames of valid (which may be NULL): one network per visual dimension,
- * or one joint network, as o says, each with its own random stream of
- * o->seed. Both sets need a visual track and the same audio dims. The
+ * or one joint network, as o says, or a committee of o->committee of
+ * them, each with its own random stream of o->seed. Networks are in
+ * committee order: member c's networks are c * per .. c * per + per - 1,
+ * per 3 (per-dim, network d predicting dimension d) or 1 (joint). Both sets need a visual track and the same audio dims. The
  * model is initialised here; the caller frees it, also on failure. When
  * the callback cancels, networks not yet trained keep their initial
  * weights.

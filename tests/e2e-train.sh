@@ -60,9 +60,9 @@ expect_rc 0 "show r1"
 [ "$(field has_weights)" = true ] && pass "r1 has weights" || fail "r1 has no weights"
 [ "$(field epochs)" -gt 0 ] && pass "r1 recorded epochs" || fail "r1 epochs $(field epochs)"
 n=$(grep -c '"valid_mse"' "$TMP/out")
-[ "$n" -eq 3 ] && pass "show --json has a curve per network" || fail "$n curves"
+[ "$n" -eq 9 ] && pass "show --json has a curve per network" || fail "$n curves"
 av list runs
-expect_out '^r1 +done +rprop +20 +3 ' "list runs shows r1"
+expect_out '^r1 +done +rprop +20 +9 ' "list runs shows r1 (3 networks for each of 3 dims)"
 
 av predict r1 --on syn/valid -o "$TMP/p1.csv"
 expect_rc 0 "predict to a file"
@@ -121,7 +121,7 @@ sqlite3 "$DB" "SELECT count(DISTINCT weights) FROM run WHERE name IN ('same1', '
 av train --train syn/train --valid syn/valid --name ridge --algo ridge --json
 expect_rc 0 "train ridge"
 [ "$(field stop_reason)" = solved ] && pass "ridge is solved" || fail "ridge stop $(field stop_reason)"
-av train --train syn/train --valid syn/valid --name joint --joint --layers 8,4 --algo lm
+av train --train syn/train --valid syn/valid --name joint --joint --layers 8,4 --algo lm --committee 1
 expect_rc 0 "train a joint two-layer LM network"
 av show joint --json
 [ "$(field nets)" = 1 ] && [ "$(field hidden)" = "8,4" ] && pass "joint run has 1 network 8,4" || fail "joint: nets $(field nets) hidden $(field hidden)"

@@ -13,6 +13,7 @@
 
 #include <cmocka.h>
 
+#include "featureset.h"
 #include "matrix.h"
 #include "mlp.h"
 #include "model.h"
@@ -300,8 +301,8 @@ test_weights_errors(void **state)
 	make_model(&a);
 	assert_int_equal(model_format(&a, &t, &err), 0);
 	expect_parse_error("hello\n", "not an avanim weights file");
-	bad = edit(t, "nets 3", "nets 4");
-	expect_parse_error(bad, "w.txt: line 2:");
+	bad = edit(t, "nets 3", "nets 99");
+	expect_parse_error(bad, "w.txt: line 2: the network count '99'");
 	free(bad);
 	bad = edit(t, "layers 4 3 1", "layers 4 99999 1");
 	expect_parse_error(bad, "line 6: a layer size '99999'");
@@ -364,6 +365,54 @@ test_smooth(void **state)
 	matrix_free(&m);
 }
 
+/* A committee: each dimension is the mean of its networks; silent frames
+ * are 0. Linear networks with known weights make the expected values
+ * plain arithmetic. */
+static void
+test_committee_mean(void **state)
+{
+	struct model md;
+	struct featureset fs;
+	struct matrix track;
+	struct averr err;
+
+	(void)state;
+	model_init(&md);
+	md.nnets = 6;
+	for (int k = 0; k < 6; k++) {
+		struct mlp *m = &md.net[k];
+
+		assert_int_equal(mlp_init(m, 2, NULL, 0, 1, &err), 0);
+		md.first_dim[k] = k % 3;
+		/* ranges [-1, 1] everywhere: scaling is the identity */
+		m->w[0] = k + 1;	/* output = (k+1) x0 + bias k */
+		m->w[1] = 0;
+		m->w[2] = k;
+	}
+	featureset_init(&fs);
+	fs.has_silence = 1;
+	fs.silence[0] = -0.5;
+	fs.silence[1] = -2;
+	assert_int_equal(matrix_init(&fs.audio, 3, 2, &err), 0);
+	MATRIX_AT(&fs.audio, 0, 0) = 0.5;
+	MATRIX_AT(&fs.audio, 1, 0) = -1;	/* silent */
+	MATRIX_AT(&fs.audio, 2, 0) = 0.25;
+	assert_int_equal(model_committee(&md), 2);
+	assert_int_equal(predict_track(&md, &fs, &track, &err), 0);
+	for (int t = 0; t < 3; t++)
+		for (int d = 0; d < 3; d++) {
+			double x = MATRIX_AT(&fs.audio, t, 0);
+			double a = (d + 1) * x + d, b = (d + 4) * x + d + 3;
+			double want = t == 1 ? 0 : (a + b) / 2;
+
+			assert_true(fabs(MATRIX_AT(&track, t, d) - want) <
+			    1e-12);
+		}
+	matrix_free(&track);
+	featureset_free(&fs);
+	model_free(&md);
+}
+
 int
 main(void)
 {
@@ -376,6 +425,7 @@ main(void)
 		cmocka_unit_test(test_weights_roundtrip),
 		cmocka_unit_test(test_weights_errors),
 		cmocka_unit_test(test_smooth),
+		cmocka_unit_test(test_committee_mean),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
