@@ -475,7 +475,8 @@ load_sets(struct store *st, const struct train_args *a,
 	} else if (featureset_speech_frames(tr) == 0) {
 		averr_set(err, "%s has no speech frames to train on",
 		    tr->name);
-	} else {
+	} else if (train_check(&a->o, (int)tr->audio.cols,
+	    featureset_speech_frames(tr), err) == 0) {
 		return 0;
 	}
 	featureset_free(tr);

@@ -544,6 +544,33 @@ done:
 
 /* --- a whole model ---------------------------------------------------- */
 
+int
+train_check(const struct train_opts *o, int nin, size_t frames,
+    struct averr *err)
+{
+	struct mlp m;
+	int nout = o->joint ? VIS_DIMS : 1;
+	size_t rows = frames * (size_t)nout, np;
+
+	if (o->committee < 1 || o->committee > MODEL_MAX_COMMITTEE)
+		return averr_set(err, "a committee of %d: 1 to %d allowed",
+		    o->committee, MODEL_MAX_COMMITTEE);
+	if (o->smooth < 1 || o->smooth % 2 == 0)
+		return averr_set(err, "smoothing window %d: it must be odd and "
+		    "at least 1", o->smooth);
+	if (mlp_init(&m, nin, o->hidden, o->algo == TRAIN_RIDGE ? 0 :
+	    o->nhidden, nout, err) != 0)
+		return -1;
+	np = m.nparams;
+	mlp_free(&m);
+	if (o->algo == TRAIN_LM && rows != 0 &&
+	    (np > MATRIX_MAX_ELEMS / rows || np > MATRIX_MAX_ELEMS / np))
+		return averr_set(err, "Levenberg-Marquardt would need a %zu x "
+		    "%zu Jacobian: too big; use --algo rprop or adam", rows,
+		    np);
+	return 0;
+}
+
 /* The speech frames of fs: audio into X, visual into Y. */
 static int
 speech_frames(const struct featureset *fs, struct matrix *X, struct matrix *Y,
@@ -598,15 +625,12 @@ train_model(struct model *model, const struct featureset *train,
 	model_init(model);
 	memset(res, 0, sizeof *res);
 	res->best_valid_mse = NAN;
-	if (o->committee < 1 || o->committee > MODEL_MAX_COMMITTEE)
-		return averr_set(err, "a committee of %d: 1 to %d allowed",
-		    o->committee, MODEL_MAX_COMMITTEE);
+	if (train_check(o, (int)train->audio.cols,
+	    featureset_speech_frames(train), err) != 0)
+		return -1;
 	model->nnets = (o->joint ? 1 : VIS_DIMS) * o->committee;
 	model->smooth = o->smooth;
 	res->nnets = model->nnets;
-	if (o->smooth < 1 || o->smooth % 2 == 0)
-		return averr_set(err, "smoothing window %d: it must be odd and "
-		    "at least 1", o->smooth);
 	if (valid != NULL && valid->audio.cols != train->audio.cols)
 		return averr_set(err, "%s has %zu audio dimensions, %s has %zu",
 		    train->name, train->audio.cols, valid->name,

@@ -105,6 +105,12 @@ int train_net(struct mlp *m, const struct matrix *X, const struct matrix *Y,
     const struct train_opts *o, int net, train_epoch_fn cb, void *ctx,
     double t0, struct train_net_result *res, struct averr *err);
 
+/* Check, before any work, that networks of nin inputs can be trained as
+ * o says on frames speech frames: the sizes of the networks, and for LM
+ * of its Jacobian and normal equations. */
+int train_check(const struct train_opts *o, int nin, size_t frames,
+    struct averr *err);
+
 /* What training a whole model ended with. */
 struct train_result {
 	int nnets;
