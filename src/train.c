@@ -170,6 +170,14 @@ norm2(const double *v, size_t n)
 	return cblas_dnrm2((int)n, v, 1);
 }
 
+/* The order of the system LM solves: the smaller of the parameters and
+ * the residuals (see lm_epoch). */
+static size_t
+lm_order(size_t rows, size_t np)
+{
+	return rows != 0 && rows < np ? rows : np;
+}
+
 /* Algorithm state across epochs. */
 struct state {
 	const struct train_opts *o;
@@ -218,23 +226,26 @@ state_init(struct state *s, const struct train_opts *o, struct mlp *m,
 	s->grad = calloc(np, sizeof(double));
 	bad |= s->grad == NULL;
 	switch (o->algo) {
-	case TRAIN_LM:
+	case TRAIN_LM: {
+		size_t d = lm_order(rows, np);
+
 		if (rows != 0 && (np > MATRIX_MAX_ELEMS / rows ||
-		    np > MATRIX_MAX_ELEMS / np)) {
+		    d > MATRIX_MAX_ELEMS / d)) {
 			free(s->grad);
 			return averr_set(err, "Levenberg-Marquardt needs a %zu x "
 			    "%zu Jacobian: too big; use --algo rprop or adam",
 			    rows, np);
 		}
 		s->J = malloc((rows ? rows : 1) * np * sizeof(double));
-		s->JtJ = malloc(np * np * sizeof(double));
-		s->A = malloc(np * np * sizeof(double));
-		s->step = malloc(np * sizeof(double));
+		s->JtJ = malloc(d * d * sizeof(double));
+		s->A = malloc(d * d * sizeof(double));
+		s->step = malloc((np > rows ? np : rows) * sizeof(double));
 		s->wold = malloc(np * sizeof(double));
 		s->err = malloc((rows ? rows : 1) * sizeof(double));
 		bad |= s->J == NULL || s->JtJ == NULL || s->A == NULL ||
 		    s->step == NULL || s->wold == NULL || s->err == NULL;
 		break;
+	}
 	case TRAIN_RPROP:
 		s->delta = malloc(np * sizeof(double));
 		s->gprev = calloc(np, sizeof(double));
@@ -268,7 +279,10 @@ evaluate(struct state *s)
 /*
  * One Levenberg-Marquardt epoch as trainlm does it: solve
  * (J'J + mu I) dw = -J'e by Cholesky; accept the step and lower mu when
- * the error falls, else raise mu and try again, up to mu_max.
+ * the error falls, else raise mu and try again, up to mu_max. With fewer
+ * residuals than parameters the same step is found from the smaller
+ * system: dw = -J' z with (J J' + mu I) z = e, the same solution since
+ * J'(J J' + mu I) = (J'J + mu I) J'.
  */
 static enum train_stop
 lm_epoch(struct state *s)
@@ -276,36 +290,50 @@ lm_epoch(struct state *s)
 	struct mlp *m = s->m;
 	size_t np = m->nparams;
 	size_t rows = s->tr->n * (size_t)m->size[m->nlayers];
+	size_t d = lm_order(rows, np);
+	int dual = d != np;
 	const double *y = mlp_work_output(&s->tr->wk);
+	double *jte = s->grad;	/* J'e, kept across the tries of mu */
 
 	/* the forward pass of the current weights is in the work */
 	mlp_jacobian(m, &s->tr->wk, s->J);
 	for (size_t k = 0; k < rows; k++)
 		s->err[k] = y[k] - s->tr->ys[k];
-	cblas_dsyrk(CblasRowMajor, CblasUpper, CblasTrans, (int)np, (int)rows,
-	    1.0, s->J, (int)np, 0.0, s->JtJ, (int)np);
+	if (dual)
+		cblas_dsyrk(CblasRowMajor, CblasUpper, CblasNoTrans, (int)d,
+		    (int)np, 1.0, s->J, (int)np, 0.0, s->JtJ, (int)d);
+	else
+		cblas_dsyrk(CblasRowMajor, CblasUpper, CblasTrans, (int)d,
+		    (int)rows, 1.0, s->J, (int)np, 0.0, s->JtJ, (int)d);
 	cblas_dgemv(CblasRowMajor, CblasTrans, (int)rows, (int)np, 1.0, s->J,
-	    (int)np, s->err, 1, 0.0, s->step, 1);
+	    (int)np, s->err, 1, 0.0, jte, 1);
 	memcpy(s->wold, m->w, np * sizeof *m->w);
-	double *jte = s->grad;	/* reuse: J'e, kept across mu tries */
-
-	memcpy(jte, s->step, np * sizeof *jte);
 	while (s->mu <= s->o->mu_max) {
 		double old = s->perf;
+		int ok;
 
-		memcpy(s->A, s->JtJ, np * np * sizeof *s->A);
-		for (size_t k = 0; k < np; k++) {
-			s->A[k * np + k] += s->mu;
-			s->step[k] = -jte[k];
+		memcpy(s->A, s->JtJ, d * d * sizeof *s->A);
+		for (size_t k = 0; k < d; k++) {
+			s->A[k * d + k] += s->mu;
+			s->step[k] = dual ? s->err[k] : -jte[k];
 		}
-		if (LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', (lapack_int)np, 1,
-		    s->A, (lapack_int)np, s->step, 1) == 0) {
+		ok = LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', (lapack_int)d, 1,
+		    s->A, (lapack_int)d, s->step, 1) == 0;
+		if (ok && dual) {
+			/* dw = -J' z, into the weights directly */
+			memcpy(m->w, s->wold, np * sizeof *m->w);
+			cblas_dgemv(CblasRowMajor, CblasTrans, (int)rows,
+			    (int)np, -1.0, s->J, (int)np, s->step, 1, 1.0,
+			    m->w, 1);
+		} else if (ok) {
 			for (size_t k = 0; k < np; k++)
 				m->w[k] = s->wold[k] + s->step[k];
-			mlp_forward(m, &s->tr->wk, s->tr->xs);
-			double perf = mlp_gradient(m, &s->tr->wk, s->tr->ys,
-			    NULL);
+		}
+		if (ok) {
+			double perf;
 
+			mlp_forward(m, &s->tr->wk, s->tr->xs);
+			perf = mlp_gradient(m, &s->tr->wk, s->tr->ys, NULL);
 			if (perf < old) {
 				s->mu *= s->o->mu_dec;
 				if (s->mu < 1e-20)
@@ -564,7 +592,8 @@ train_check(const struct train_opts *o, int nin, size_t frames,
 	np = m.nparams;
 	mlp_free(&m);
 	if (o->algo == TRAIN_LM && rows != 0 &&
-	    (np > MATRIX_MAX_ELEMS / rows || np > MATRIX_MAX_ELEMS / np))
+	    (np > MATRIX_MAX_ELEMS / rows ||
+	    lm_order(rows, np) > MATRIX_MAX_ELEMS / lm_order(rows, np)))
 		return averr_set(err, "Levenberg-Marquardt would need a %zu x "
 		    "%zu Jacobian: too big; use --algo rprop or adam", rows,
 		    np);

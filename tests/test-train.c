@@ -131,6 +131,25 @@ test_fit_known_functions(void **state)
 	}
 }
 
+/* With fewer frames than weights, LM solves the smaller system J J' and
+ * must still interpolate: 12 noisy points, 31 weights. */
+static void
+test_lm_few_frames(void **state)
+{
+	struct matrix X, Y;
+	struct train_net_result res;
+	double mse;
+
+	(void)state;
+	noisy_sine(&X, &Y, 12, 5);
+	mse = fit(TRAIN_LM, &X, &Y, 10, 200, &res);
+	print_message("lm, 12 frames: MSE %.3g after %d epochs\n", mse,
+	    res.epochs);
+	assert_true(mse < 1e-6);
+	matrix_free(&X);
+	matrix_free(&Y);
+}
+
 /* What the callback saw. */
 struct seen {
 	double valid[100000];
@@ -394,6 +413,7 @@ main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_fit_known_functions),
+		cmocka_unit_test(test_lm_few_frames),
 		cmocka_unit_test(test_early_stopping),
 		cmocka_unit_test(test_cancel),
 		cmocka_unit_test(test_ridge),
