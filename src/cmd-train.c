@@ -517,10 +517,18 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		averr_set(&err, "out of memory");
 		goto out;
 	}
+	/* from here a signal stops the run instead of the process */
+	stop_signal = 0;
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = on_signal;
+	sigemptyset(&sa.sa_mask);
+	sa.sa_flags = SA_RESTART;
+	sigaction(SIGINT, &sa, &old_int);
+	sigaction(SIGTERM, &sa, &old_term);
 	/* the run is recorded before training starts, in its own
 	 * transaction, so that others see it running */
 	if (store_begin(st, &err) != 0)
-		goto out;
+		goto restore;
 	if (a.name != NULL)
 		snprintf(name, sizeof name, "%s", a.name);
 	else if (store_run_default_name(st, name, sizeof name, &err) != 0)
@@ -538,20 +546,13 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	if (store_run_begin(st, &rn, &lv.run_id, &err) != 0)
 		goto rollback;
 	if (store_commit(st, &err) != 0)
-		goto out;
+		goto restore;
 
 	lv.st = st;
 	lv.nnets = rn.nets;
 	lv.max_epochs = a.o.max_epochs;
 	lv.last_flush = progress_now();
 	progress_bar_init(&lv.bar, stderr);
-	stop_signal = 0;
-	memset(&sa, 0, sizeof sa);
-	sa.sa_handler = on_signal;
-	sigemptyset(&sa.sa_mask);
-	sa.sa_flags = SA_RESTART;
-	sigaction(SIGINT, &sa, &old_int);
-	sigaction(SIGTERM, &sa, &old_term);
 	trc = train_model(&model, &tr, &va, &a.o, on_epoch, &lv, &res, &err);
 	progress_bar_end(&lv.bar);
 	if (lv.failed) {
@@ -592,12 +593,12 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 			    "run %s keeps the best weights so far\n", name);
 		rc = res.stop == TRAIN_STOP_CANCEL ? CMD_FAIL : CMD_OK;
 	}
+	goto restore;
+rollback:
+	store_rollback(st);
 restore:
 	sigaction(SIGINT, &old_int, NULL);
 	sigaction(SIGTERM, &old_term, NULL);
-	goto out;
-rollback:
-	store_rollback(st);
 out:
 	free(lv.buf);
 	free(weights);

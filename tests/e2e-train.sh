@@ -140,7 +140,7 @@ av train --train syn/train --valid syn/valid --name r1
 expect_rc 1 "a taken name is refused"
 av train --train nosuch --valid syn/valid
 expect_rc 1 "a missing set is refused"
-av train --train syn/train --valid syn/valid --algo lm --hidden 4000
+av train --train syn/big --valid syn/valid --algo lm --hidden 4096
 expect_rc 1 "an LM system too big is refused before the run begins"
 store_dump "$TMP/after"
 cmp -s "$TMP/before" "$TMP/after" && pass "refused trainings leave the store as it was" || fail "the store changed"
