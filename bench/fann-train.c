@@ -9,7 +9,8 @@
  * network per visual dimension, 20 tanh hidden units (symmetric sigmoid,
  * steepness 1) and a linear output, inputs and outputs scaled to
  * [-1, 1] from the training speech frames as avanim does, Nguyen-Widrow
- * initial weights, full-batch RPROP epochs with FANN's defaults, stopped
+ * initial weights (rand() seeded with SEED + dimension), full-batch RPROP
+ * epochs with FANN's defaults, stopped
  * after 6 epochs without a better validation MSE (at most 1000) and kept
  * at the best. The test track (silent frames 0, smoothed over 3 frames
  * as avanim does) is written to OUT with the header w,h1,h2.
@@ -101,7 +102,6 @@ main(int argc, char **argv)
 		return 1;
 	t1 = strtod(argv[6], NULL);
 	t2 = strtod(argv[7], NULL);
-	srand((unsigned int)strtoul(argv[8], NULL, 10));
 	in = calloc(ta.cols, sizeof *in);
 	for (size_t i = 0; i < ta.cols; i++) {
 		int first = 1;
@@ -148,6 +148,9 @@ main(int argc, char **argv)
 		fann_set_activation_steepness_hidden(ann, 1);
 		fann_set_activation_steepness_output(ann, 1);
 		fann_set_training_algorithm(ann, FANN_TRAIN_RPROP);
+		/* FANN seeds rand() from the clock when it creates a
+		 * network: seed it again for repeatable weights */
+		srand((unsigned int)strtoul(argv[8], NULL, 10) + (unsigned)d);
 		fann_init_weights(ann, tr);
 		for (int e = 0; e <= MAX_EPOCHS && fails < MAX_FAIL; e++) {
 			float mse;
