@@ -10,7 +10,6 @@
 
 #include "cmd.h"
 #include "fileio.h"
-#include "json.h"
 #include "model.h"
 #include "store.h"
 #include "store-run.h"
@@ -65,6 +64,19 @@ weights_export(struct cmd_ctx *ctx, const char *run, const char *output,
 	return 0;
 }
 
+/* Whether s can go between JSON quotes as it is, and is short enough
+ * for the configuration text. */
+static int
+json_safe(const char *s)
+{
+	if (strlen(s) > 200)
+		return 0;
+	for (; *s != '\0'; s++)
+		if ((unsigned char)*s < 0x20 || *s == '"' || *s == '\\')
+			return 0;
+	return 1;
+}
+
 static int
 weights_import(struct cmd_ctx *ctx, const char *path, const char *name,
     struct averr *err)
@@ -97,7 +109,7 @@ weights_import(struct cmd_ctx *ctx, const char *path, const char *name,
 	    path_basename(path), model.net[0].size[model.net[0].nlayers] > 1 ?
 	    "joint" : "per-dim",
 	    model.smooth);
-	if (strpbrk(path_basename(path), "\"\\") != NULL)
+	if (!json_safe(path_basename(path)))
 		snprintf(config, sizeof config, "{\"algo\": \"imported\"}");
 	memset(&rn, 0, sizeof rn);
 	rn.name = name;
