@@ -64,6 +64,7 @@ train_opts_default(struct train_opts *o)
 	o->algo = TRAIN_RPROP;
 	o->hidden[0] = 20;
 	o->nhidden = 1;
+	o->committee = 3;
 	o->max_epochs = 1000;
 	o->goal = 0;
 	o->max_fail = 6;
@@ -169,6 +170,14 @@ norm2(const double *v, size_t n)
 	return cblas_dnrm2((int)n, v, 1);
 }
 
+/* The order of the system LM solves: the smaller of the parameters and
+ * the residuals (see lm_epoch). */
+static size_t
+lm_order(size_t rows, size_t np)
+{
+	return rows != 0 && rows < np ? rows : np;
+}
+
 /* Algorithm state across epochs. */
 struct state {
 	const struct train_opts *o;
@@ -217,23 +226,26 @@ state_init(struct state *s, const struct train_opts *o, struct mlp *m,
 	s->grad = calloc(np, sizeof(double));
 	bad |= s->grad == NULL;
 	switch (o->algo) {
-	case TRAIN_LM:
+	case TRAIN_LM: {
+		size_t d = lm_order(rows, np);
+
 		if (rows != 0 && (np > MATRIX_MAX_ELEMS / rows ||
-		    np > MATRIX_MAX_ELEMS / np)) {
+		    d > MATRIX_MAX_ELEMS / d)) {
 			free(s->grad);
 			return averr_set(err, "Levenberg-Marquardt needs a %zu x "
 			    "%zu Jacobian: too big; use --algo rprop or adam",
 			    rows, np);
 		}
 		s->J = malloc((rows ? rows : 1) * np * sizeof(double));
-		s->JtJ = malloc(np * np * sizeof(double));
-		s->A = malloc(np * np * sizeof(double));
-		s->step = malloc(np * sizeof(double));
+		s->JtJ = malloc(d * d * sizeof(double));
+		s->A = malloc(d * d * sizeof(double));
+		s->step = malloc((np > rows ? np : rows) * sizeof(double));
 		s->wold = malloc(np * sizeof(double));
 		s->err = malloc((rows ? rows : 1) * sizeof(double));
 		bad |= s->J == NULL || s->JtJ == NULL || s->A == NULL ||
 		    s->step == NULL || s->wold == NULL || s->err == NULL;
 		break;
+	}
 	case TRAIN_RPROP:
 		s->delta = malloc(np * sizeof(double));
 		s->gprev = calloc(np, sizeof(double));
@@ -267,7 +279,10 @@ evaluate(struct state *s)
 /*
  * One Levenberg-Marquardt epoch as trainlm does it: solve
  * (J'J + mu I) dw = -J'e by Cholesky; accept the step and lower mu when
- * the error falls, else raise mu and try again, up to mu_max.
+ * the error falls, else raise mu and try again, up to mu_max. With fewer
+ * residuals than parameters the same step is found from the smaller
+ * system: dw = -J' z with (J J' + mu I) z = e, the same solution since
+ * J'(J J' + mu I) = (J'J + mu I) J'.
  */
 static enum train_stop
 lm_epoch(struct state *s)
@@ -275,36 +290,50 @@ lm_epoch(struct state *s)
 	struct mlp *m = s->m;
 	size_t np = m->nparams;
 	size_t rows = s->tr->n * (size_t)m->size[m->nlayers];
+	size_t d = lm_order(rows, np);
+	int dual = d != np;
 	const double *y = mlp_work_output(&s->tr->wk);
+	double *jte = s->grad;	/* J'e, kept across the tries of mu */
 
 	/* the forward pass of the current weights is in the work */
 	mlp_jacobian(m, &s->tr->wk, s->J);
 	for (size_t k = 0; k < rows; k++)
 		s->err[k] = y[k] - s->tr->ys[k];
-	cblas_dsyrk(CblasRowMajor, CblasUpper, CblasTrans, (int)np, (int)rows,
-	    1.0, s->J, (int)np, 0.0, s->JtJ, (int)np);
+	if (dual)
+		cblas_dsyrk(CblasRowMajor, CblasUpper, CblasNoTrans, (int)d,
+		    (int)np, 1.0, s->J, (int)np, 0.0, s->JtJ, (int)d);
+	else
+		cblas_dsyrk(CblasRowMajor, CblasUpper, CblasTrans, (int)d,
+		    (int)rows, 1.0, s->J, (int)np, 0.0, s->JtJ, (int)d);
 	cblas_dgemv(CblasRowMajor, CblasTrans, (int)rows, (int)np, 1.0, s->J,
-	    (int)np, s->err, 1, 0.0, s->step, 1);
+	    (int)np, s->err, 1, 0.0, jte, 1);
 	memcpy(s->wold, m->w, np * sizeof *m->w);
-	double *jte = s->grad;	/* reuse: J'e, kept across mu tries */
-
-	memcpy(jte, s->step, np * sizeof *jte);
 	while (s->mu <= s->o->mu_max) {
 		double old = s->perf;
+		int ok;
 
-		memcpy(s->A, s->JtJ, np * np * sizeof *s->A);
-		for (size_t k = 0; k < np; k++) {
-			s->A[k * np + k] += s->mu;
-			s->step[k] = -jte[k];
+		memcpy(s->A, s->JtJ, d * d * sizeof *s->A);
+		for (size_t k = 0; k < d; k++) {
+			s->A[k * d + k] += s->mu;
+			s->step[k] = dual ? s->err[k] : -jte[k];
 		}
-		if (LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', (lapack_int)np, 1,
-		    s->A, (lapack_int)np, s->step, 1) == 0) {
+		ok = LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', (lapack_int)d, 1,
+		    s->A, (lapack_int)d, s->step, 1) == 0;
+		if (ok && dual) {
+			/* dw = -J' z, into the weights directly */
+			memcpy(m->w, s->wold, np * sizeof *m->w);
+			cblas_dgemv(CblasRowMajor, CblasTrans, (int)rows,
+			    (int)np, -1.0, s->J, (int)np, s->step, 1, 1.0,
+			    m->w, 1);
+		} else if (ok) {
 			for (size_t k = 0; k < np; k++)
 				m->w[k] = s->wold[k] + s->step[k];
-			mlp_forward(m, &s->tr->wk, s->tr->xs);
-			double perf = mlp_gradient(m, &s->tr->wk, s->tr->ys,
-			    NULL);
+		}
+		if (ok) {
+			double perf;
 
+			mlp_forward(m, &s->tr->wk, s->tr->xs);
+			perf = mlp_gradient(m, &s->tr->wk, s->tr->ys, NULL);
 			if (perf < old) {
 				s->mu *= s->o->mu_dec;
 				if (s->mu < 1e-20)
@@ -543,6 +572,34 @@ done:
 
 /* --- a whole model ---------------------------------------------------- */
 
+int
+train_check(const struct train_opts *o, int nin, size_t frames,
+    struct averr *err)
+{
+	struct mlp m;
+	int nout = o->joint ? VIS_DIMS : 1;
+	size_t rows = frames * (size_t)nout, np;
+
+	if (o->committee < 1 || o->committee > MODEL_MAX_COMMITTEE)
+		return averr_set(err, "a committee of %d: 1 to %d allowed",
+		    o->committee, MODEL_MAX_COMMITTEE);
+	if (o->smooth < 1 || o->smooth % 2 == 0)
+		return averr_set(err, "smoothing window %d: it must be odd and "
+		    "at least 1", o->smooth);
+	if (mlp_init(&m, nin, o->hidden, o->algo == TRAIN_RIDGE ? 0 :
+	    o->nhidden, nout, err) != 0)
+		return -1;
+	np = m.nparams;
+	mlp_free(&m);
+	if (o->algo == TRAIN_LM && rows != 0 &&
+	    (np > MATRIX_MAX_ELEMS / rows ||
+	    lm_order(rows, np) > MATRIX_MAX_ELEMS / lm_order(rows, np)))
+		return averr_set(err, "Levenberg-Marquardt would need a %zu x "
+		    "%zu Jacobian: too big; use --algo rprop or adam", rows,
+		    np);
+	return 0;
+}
+
 /* The speech frames of fs: audio into X, visual into Y. */
 static int
 speech_frames(const struct featureset *fs, struct matrix *X, struct matrix *Y,
@@ -597,12 +654,12 @@ train_model(struct model *model, const struct featureset *train,
 	model_init(model);
 	memset(res, 0, sizeof *res);
 	res->best_valid_mse = NAN;
-	model->nnets = o->joint ? 1 : VIS_DIMS;
+	if (train_check(o, (int)train->audio.cols,
+	    featureset_speech_frames(train), err) != 0)
+		return -1;
+	model->nnets = (o->joint ? 1 : VIS_DIMS) * o->committee;
 	model->smooth = o->smooth;
 	res->nnets = model->nnets;
-	if (o->smooth < 1 || o->smooth % 2 == 0)
-		return averr_set(err, "smoothing window %d: it must be odd and "
-		    "at least 1", o->smooth);
 	if (valid != NULL && valid->audio.cols != train->audio.cols)
 		return averr_set(err, "%s has %zu audio dimensions, %s has %zu",
 		    train->name, train->audio.cols, valid->name,
@@ -617,7 +674,7 @@ train_model(struct model *model, const struct featureset *train,
 		int nout = o->joint ? VIS_DIMS : 1;
 		struct rng r;
 
-		model->first_dim[k] = o->joint ? 0 : k;
+		model->first_dim[k] = o->joint ? 0 : k % VIS_DIMS;
 		if (mlp_init(m, (int)X.cols, o->hidden, nh, nout, err) != 0)
 			goto done;
 		if (columns(&Y, model->first_dim[k], nout, &Yk, err) != 0 ||
@@ -647,7 +704,7 @@ train_model(struct model *model, const struct featureset *train,
 		matrix_free(&Yvk);
 	}
 	if (Xv.rows > 0 && res->stop != TRAIN_STOP_CANCEL)
-		res->best_valid_mse = vsum / VIS_DIMS;
+		res->best_valid_mse = vsum / (VIS_DIMS * o->committee);
 	rc = 0;
 done:
 	res->elapsed_s = progress_now() - t0;
