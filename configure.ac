@@ -27,6 +27,7 @@ AC_DEFUN([AVANIM_DEP], [
 
 AVANIM_DEP([SQLITE], [sqlite3 >= 3.31], [libsqlite3-dev])
 AVANIM_DEP([MATIO], [matio], [libmatio-dev])
+AVANIM_DEP([ZLIB], [zlib], [zlib1g-dev])
 AVANIM_DEP([PNG], [libpng], [libpng-dev])
 AVANIM_DEP([JPEG], [libjpeg], [libjpeg62-turbo-dev])
 AVANIM_DEP([NETTLE], [nettle], [nettle-dev])
@@ -78,6 +79,10 @@ AS_IF([test "x$enable_sanitizers" = xyes], [
   SAN_CFLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
   SAN_LDFLAGS="-fsanitize=address,undefined"
 ])
+AVANIM_SANITIZED=no
+AS_IF([test "x$enable_sanitizers" = xyes || test "x$enable_fuzzing" = xyes],
+  [AVANIM_SANITIZED=yes])
+AC_SUBST([AVANIM_SANITIZED])
 AC_SUBST([SAN_CFLAGS])
 AC_SUBST([SAN_LDFLAGS])
 
@@ -86,10 +91,14 @@ AC_ARG_ENABLE([fuzzing],
   [], [enable_fuzzing=no])
 AM_CONDITIONAL([ENABLE_FUZZING], [test "x$enable_fuzzing" = xyes])
 AS_IF([test "x$enable_fuzzing" = xyes], [
-  FUZZ_CFLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer"
-  FUZZ_LDFLAGS="-fsanitize=fuzzer,address,undefined"
+  # Everything is built for coverage and with the sanitizers; the fuzz
+  # targets alone link libFuzzer's main.
+  SAN_CFLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+  SAN_LDFLAGS="-fsanitize=address,undefined"
+  FUZZ_LDFLAGS="-fsanitize=fuzzer"
+  AS_CASE([$CC], [*clang*], [],
+    [AC_MSG_ERROR([--enable-fuzzing needs clang: ./configure --enable-fuzzing CC=clang (apt-get install clang)])])
 ])
-AC_SUBST([FUZZ_CFLAGS])
 AC_SUBST([FUZZ_LDFLAGS])
 
 AC_PATH_PROG([PYTHON3_SYSTEM], [python3], [], [/usr/bin])
