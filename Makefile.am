@@ -64,9 +64,6 @@ avanim_SOURCES = \
 # --- evaluation commands ---
 # --- rendering commands ---
 avanim_SOURCES += src/cmd-render.c
-noinst_PROGRAMS += bench/bench-warp
-bench_bench_warp_SOURCES = bench/bench-warp.c
-bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
 # --- audio and demo commands ---
 # --- workbench command ---
 avanim_LDADD = libavtui.a libavstore.a libavcore.a $(CURSES_LIBS) \
@@ -137,6 +134,10 @@ TESTS = $(SH_TESTS) $(check_PROGRAMS)
 # --- evaluation e2e tests ---
 # --- rendering e2e tests ---
 SH_TESTS += tests/e2e-render.sh
+# The warp benchmark's program (make bench runs it, not make check).
+noinst_PROGRAMS += bench/bench-warp
+bench_bench_warp_SOURCES = bench/bench-warp.c
+bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
 # --- audio and demo e2e tests ---
 # --- workbench e2e tests ---
 
