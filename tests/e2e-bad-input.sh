@@ -81,19 +81,22 @@ refused "$TMP/v3x2.csv" "2 values a row, expected 3" "visual with 2 columns" csv
 # --- faces ---
 M="$TMP/mesh.txt"
 printf '4\n1 1\n20 1\n20 20\n1 20\n2\n1 2 3\n1 3 4\n' >"$M"
+R="$TMP/sq.rig"
+printf 'avanim-rig 1\nvertices 4\nparam h2\n3 0 1\n4 0 1\n' >"$R"
 printf '4\n1 1\n20 1\n20 20\n1 20\n2\n1 2 3\n1 3 5\n' >"$TMP/range.txt"
 printf '4\n1 1\n10 10\n20 20\n1 20\n2\n1 2 3\n1 3 4\n' >"$TMP/flat.txt"
 "$MKDATA" png 30 30 1 "$TMP/ok.png"
 "$MKDATA" png 12 30 3 "$TMP/small.png"
 printf 'this is not an image' >"$TMP/text.png"
 head -c 60 "$TMP/ok.png" >"$TMP/cut.png"
-av import face --image "$TMP/ok.png" --mesh "$M" --name sq --rig "$M"
+av import face --image "$TMP/ok.png" --mesh "$M" --name sq --rig "$R"
 expect_rc 0 "a good face with a rig file"
-refused "$TMP/range.txt" "vertex 3 of triangle 2 5 is out of range \(1 to 4\)" "mesh with an out-of-range triangle" face --image "$TMP/ok.png" --mesh "$TMP/range.txt" --name y --rig "$M"
-refused "$TMP/flat.txt" "triangle 1 \(vertices 1 2 3\) is degenerate" "mesh with a degenerate triangle" face --image "$TMP/ok.png" --mesh "$TMP/flat.txt" --name y --rig "$M"
-refused "$TMP/text.png" "not a PNG or JPEG image" "image that is text" face --image "$TMP/text.png" --mesh "$M" --name y --rig "$M"
-refused "$TMP/cut.png" "not a readable PNG" "truncated PNG" face --image "$TMP/cut.png" --mesh "$M" --name y --rig "$M"
-refused "$TMP/small.png" "vertex 2 at \(20, 1\) lies outside the 12 x 30 image" "image smaller than the mesh needs" face --image "$TMP/small.png" --mesh "$M" --name y --rig "$M"
+refused "$M" "line 1: not a rig file" "a mesh given as the rig file" face --image "$TMP/ok.png" --mesh "$M" --name y --rig "$M"
+refused "$TMP/range.txt" "vertex 3 of triangle 2 5 is out of range \(1 to 4\)" "mesh with an out-of-range triangle" face --image "$TMP/ok.png" --mesh "$TMP/range.txt" --name y --rig "$R"
+refused "$TMP/flat.txt" "triangle 1 \(vertices 1 2 3\) is degenerate" "mesh with a degenerate triangle" face --image "$TMP/ok.png" --mesh "$TMP/flat.txt" --name y --rig "$R"
+refused "$TMP/text.png" "not a PNG or JPEG image" "image that is text" face --image "$TMP/text.png" --mesh "$M" --name y --rig "$R"
+refused "$TMP/cut.png" "not a readable PNG" "truncated PNG" face --image "$TMP/cut.png" --mesh "$M" --name y --rig "$R"
+refused "$TMP/small.png" "vertex 2 at \(20, 1\) lies outside the 12 x 30 image" "image smaller than the mesh needs" face --image "$TMP/small.png" --mesh "$M" --name y --rig "$R"
 refused "$M" "4 vertices, but the ece417 rig needs 33" "mesh of 4 vertices without a rig" face --image "$TMP/ok.png" --mesh "$M" --name y
 if [ -f "$ECE417_DIR/mouth.jpg" ]; then
 	head -c 2000 "$ECE417_DIR/mouth.jpg" >"$TMP/cut.jpg"
@@ -104,8 +107,8 @@ fi
 mkfifo "$TMP/fifo"
 refused "$TMP/fifo" "not a regular file \(a FIFO\)" "MAT that is a FIFO" mat "$TMP/fifo" --name x
 refused "$TMP/fifo" "not a regular file \(a FIFO\)" "CSV that is a FIFO" csv --audio "$TMP/fifo" --name x
-refused "$TMP/fifo" "not a regular file \(a FIFO\)" "image that is a FIFO" face --image "$TMP/fifo" --mesh "$M" --name y --rig "$M"
-refused "$TMP/fifo" "not a regular file \(a FIFO\)" "mesh that is a FIFO" face --image "$TMP/ok.png" --mesh "$TMP/fifo" --name y --rig "$M"
+refused "$TMP/fifo" "not a regular file \(a FIFO\)" "image that is a FIFO" face --image "$TMP/fifo" --mesh "$M" --name y --rig "$R"
+refused "$TMP/fifo" "not a regular file \(a FIFO\)" "mesh that is a FIFO" face --image "$TMP/ok.png" --mesh "$TMP/fifo" --name y --rig "$R"
 refused "$TMP" "not a regular file \(a directory\)" "CSV that is a directory" csv --audio "$TMP" --name x
 odd="$TMP/dir with spaces/données é"
 mkdir -p "$odd"
@@ -120,9 +123,9 @@ printf '1,2\n3,4' >"$TMP/noeol.csv"
 av import csv --audio "$TMP/noeol.csv" --name noeol
 expect_rc 0 "a CSV without a final newline imports"
 head -c 30 "$M" >"$TMP/cutmesh.txt"
-refused "$TMP/cutmesh.txt" "file ends before" "truncated mesh" face --image "$TMP/ok.png" --mesh "$TMP/cutmesh.txt" --name y --rig "$M"
+refused "$TMP/cutmesh.txt" "file ends before" "truncated mesh" face --image "$TMP/ok.png" --mesh "$TMP/cutmesh.txt" --name y --rig "$R"
 printf '1e9\n' >"$TMP/hugemesh.txt"
-refused "$TMP/hugemesh.txt" "vertex count 1e\+09 is out of range" "mesh claiming 10^9 vertices" face --image "$TMP/ok.png" --mesh "$TMP/hugemesh.txt" --name y --rig "$M"
+refused "$TMP/hugemesh.txt" "vertex count 1e\+09 is out of range" "mesh claiming 10^9 vertices" face --image "$TMP/ok.png" --mesh "$TMP/hugemesh.txt" --name y --rig "$R"
 
 # --- usage ---
 store_dump "$TMP/before"
