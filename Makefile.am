@@ -30,6 +30,9 @@ libavcore_a_SOURCES = \
 	src/table.c src/table.h \
 	src/progress.c src/progress.h
 # --- training core ---
+libavcore_a_SOURCES += src/rng.c src/rng.h src/mlp.c src/mlp.h \
+	src/model.c src/model.h src/predict.c src/predict.h \
+	src/train.c src/train.h
 # --- evaluation core ---
 # --- rendering core ---
 libavcore_a_SOURCES += src/rig.c src/rig.h src/warp.c src/warp.h \
@@ -43,6 +46,7 @@ libavstore_a_SOURCES = \
 	db/schema.c \
 	db/store-set.c db/store-set.h db/store-face.c db/store-face.h
 # --- training store ---
+libavstore_a_SOURCES += db/store-run.c db/store-run.h
 # --- evaluation store ---
 # --- rendering store ---
 libavstore_a_SOURCES += db/store-export.c db/store-export.h
@@ -61,6 +65,8 @@ avanim_SOURCES = \
 	src/cmd-init.c src/cmd-import.c src/cmd-import.h src/cmd-list.c src/cmd-show.c \
 	src/cmd-delete.c src/cmd-help.c src/cmd-check.c
 # --- training commands ---
+avanim_SOURCES += src/cmd-train.c src/cmd-predict.c src/cmd-weights.c \
+	src/cmd-runs.c src/cmd-runs.h
 # --- evaluation commands ---
 # --- rendering commands ---
 avanim_SOURCES += src/cmd-render.c
@@ -74,6 +80,7 @@ dist_man_MANS = man/avanim.1 man/avanim.5 man/avanim-init.1 \
 	man/avanim-import.1 man/avanim-list.1 man/avanim-show.1 \
 	man/avanim-delete.1 man/avanim-help.1 man/avanim-check.1
 # --- training man pages ---
+dist_man_MANS += man/avanim-train.1 man/avanim-predict.1 man/avanim-weights.1
 # --- evaluation man pages ---
 # --- rendering man pages ---
 dist_man_MANS += man/avanim-render.1
@@ -119,6 +126,11 @@ tests_test_store_LDADD = $(UNIT_LDADD)
 tests_test_matfile_CFLAGS = $(UNIT_CFLAGS)
 tests_test_matfile_LDADD = $(UNIT_LDADD)
 # --- training unit tests ---
+check_PROGRAMS += tests/test-mlp tests/test-train
+tests_test_mlp_CFLAGS = $(UNIT_CFLAGS)
+tests_test_mlp_LDADD = $(UNIT_LDADD)
+tests_test_train_CFLAGS = $(UNIT_CFLAGS)
+tests_test_train_LDADD = $(UNIT_LDADD)
 # --- evaluation unit tests ---
 # --- rendering unit tests ---
 check_PROGRAMS += tests/test-rig tests/test-warp
@@ -131,6 +143,7 @@ tests_test_warp_LDADD = $(UNIT_LDADD)
 endif
 TESTS = $(SH_TESTS) $(check_PROGRAMS)
 # --- training e2e tests ---
+SH_TESTS += tests/e2e-train.sh tests/e2e-train-real.sh
 # --- evaluation e2e tests ---
 # --- rendering e2e tests ---
 SH_TESTS += tests/e2e-render.sh
@@ -143,6 +156,7 @@ bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
 
 EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp $(SH_TESTS) bench/run
 # --- extra dist ---
+EXTRA_DIST += tests/honest-split.sh
 EXTRA_DIST += bench/bench-warp.sh bench/bench-warp-peers.py
 
 # --- fuzzing ---
@@ -218,6 +232,15 @@ bench: all
 	 PYTHON3_SYSTEM="$(PYTHON3_SYSTEM)" \
 	 $(SHELL) $(top_srcdir)/bench/run
 .PHONY: bench
+# --- training benchmark ---
+# FANN's side of bench/bench-train.sh, built when FANN is there.
+if HAVE_FANN
+noinst_PROGRAMS += bench/fann-train
+bench_fann_train_SOURCES = bench/fann-train.c
+bench_fann_train_CFLAGS = $(AM_CFLAGS) $(FANN_CFLAGS)
+bench_fann_train_LDADD = libavcore.a $(FANN_LIBS) $(CORE_LIBS)
+endif
+EXTRA_DIST += bench/bench-train.sh
 
 CLEANFILES = tests/*.db tests/*.db-wal tests/*.db-shm
 clean-local:

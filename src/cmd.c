@@ -17,6 +17,9 @@ extern const struct cmd_entry cmd_show_entry;
 extern const struct cmd_entry cmd_delete_entry;
 extern const struct cmd_entry cmd_help_entry;
 extern const struct cmd_entry cmd_check_entry;
+extern const struct cmd_entry cmd_train_entry;
+extern const struct cmd_entry cmd_predict_entry;
+extern const struct cmd_entry cmd_weights_entry;
 extern const struct cmd_entry cmd_render_entry;
 
 const struct cmd_entry *const cmd_table[] = {
@@ -27,6 +30,9 @@ const struct cmd_entry *const cmd_table[] = {
 	&cmd_delete_entry,
 	&cmd_check_entry,
 	&cmd_help_entry,
+	&cmd_train_entry,
+	&cmd_predict_entry,
+	&cmd_weights_entry,
 	&cmd_render_entry,
 	NULL
 };
