@@ -10,16 +10,21 @@
 #include "cmd.h"
 #include "csv.h"
 #include "face.h"
+#include "featureset.h"
 #include "fileio.h"
 #include "json.h"
 #include "matrix.h"
+#include "model.h"
 #include "mp4.h"
+#include "predict.h"
 #include "progress.h"
 #include "render.h"
 #include "rig.h"
 #include "store.h"
 #include "store-export.h"
 #include "store-face.h"
+#include "store-run.h"
+#include "store-set.h"
 
 static int cmd_render_exec(struct cmd_ctx *, int, char **);
 
@@ -209,6 +214,38 @@ print_frame_runs(FILE *fp, const int *frames, size_t n)
 	}
 }
 
+/*
+ * The track RUN predicts for SET, as "avanim predict" writes it; the
+ * run's and set's ids and the set's frame rate go to the record.
+ */
+static int
+load_run_track(struct store *st, const struct render_args *a,
+    struct matrix *track, struct export_record *e, struct averr *err)
+{
+	struct model model;
+	struct featureset fs;
+	struct run_info run;
+	int rc = -1;
+
+	model_init(&model);
+	featureset_init(&fs);
+	memset(&run, 0, sizeof run);
+	if (store_run_get(st, a->run, &run, err) == 0 &&
+	    store_run_model(st, a->run, &model, err) == 0 &&
+	    store_set_get(st, a->on, &fs, err) == 0 &&
+	    predict_track(&model, &fs, track, err) == 0) {
+		e->run_id = run.id;
+		e->set_id = fs.id;
+		if (!a->has_fps)
+			e->fps = fs.fps;
+		rc = 0;
+	}
+	store_run_free(&run);
+	featureset_free(&fs);
+	model_free(&model);
+	return rc;
+}
+
 /* The store's part: begin, then finish or abandon, each in its own
  * transaction. */
 static int
@@ -275,6 +312,7 @@ static int
 render_from(struct cmd_ctx *ctx, const struct render_args *a,
     struct matrix *track, struct averr *err)
 {
+	char what[512];
 	struct store *st = NULL;
 	struct face f;
 	struct rig rig;
@@ -290,7 +328,9 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	face_init(&f);
 	memset(&rig, 0, sizeof rig);
 	memset(&e, 0, sizeof e);
+	e.fps = a->fps;
 	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, err) != 0 ||
+	    (a->run != NULL && load_run_track(st, a, track, &e, err) != 0) ||
 	    store_face_get(st, a->face, &f, err) != 0)
 		goto out;
 	snprintf(path, sizeof path, "face '%s'", f.name);
@@ -312,19 +352,20 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	    "" : a->format == RENDER_Y4M ? "/video.y4m" : "/video.mp4");
 	e.face_id = f.id;
 	e.face_name = f.name;
-	e.track = (char *)a->track;
+	if (a->run != NULL)
+		snprintf(what, sizeof what, "%s on %s", a->run, a->on);
+	e.track = a->run != NULL ? what : (char *)a->track;
 	e.path = path;
 	snprintf(e.format, sizeof e.format, "%s",
 	    render_format_name(a->format));
 	e.width = f.image.width;
 	e.height = f.image.height;
-	e.fps = a->fps;
 	if (export_step(st, &e, 0, err) != 0)
 		goto out;
 	memset(&o, 0, sizeof o);
 	o.format = a->format;
 	o.dir = a->dir;
-	o.fps = a->fps;
+	o.fps = e.fps;
 	o.outside = a->outside;
 	o.audio = a->audio;
 	o.sheet = a->sheet;
@@ -365,17 +406,12 @@ cmd_render_exec(struct cmd_ctx *ctx, int argc, char **argv)
 
 	if (parse_args(argc, argv, &a) != 0)
 		return CMD_USAGE;
-	if (a.run != NULL)
-		return cmd_errorf(&cmd_render_entry, "rendering from a run "
-		    "(%s --on %s) is not available in this build yet: write "
-		    "its track with 'avanim predict' and use --track", a.run,
-		    a.on);
 	if (a.format == RENDER_MP4 &&
 	    mp4_find_ffmpeg(ffmpeg, sizeof ffmpeg, &err) != 0)
 		return cmd_error(&cmd_render_entry, &err);
 	if (a.audio != NULL && file_check_regular(a.audio, &err) != 0)
 		return cmd_error(&cmd_render_entry, &err);
-	if (load_track(a.track, &track, &err) != 0)
+	if (a.track != NULL && load_track(a.track, &track, &err) != 0)
 		return cmd_error(&cmd_render_entry, &err);
 	/* A dead ffmpeg must make a write fail, not kill avanim. */
 	signal(SIGPIPE, SIG_IGN);

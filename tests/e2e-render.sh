@@ -146,9 +146,29 @@ av render --track "$TMP/track.csv" --face mouth -o "$TMP/x" --audio "$TMP/track.
 expect_rc 2 "--audio without mp4 is a usage error"
 av render --track "$TMP/track.csv" --face mouth -o "$TMP/x" --format gif
 expect_rc 2 "an unknown format is a usage error"
-av render run-1 --on ece417/test --face mouth -o "$TMP/x"
-expect_rc 1 "RUN --on SET"
-expect_err_line 'not available' "says rendering from a run is not available"
+av render no-such-run --on ece/test --face mouth -o "$TMP/x"
+expect_rc 1 "an unknown run"
+
+# --- from a trained run -------------------------------------------------
+# The same frames as predict's track given with --track.
+av import mat "$MAT" --name ece
+expect_rc 0 "import the MAT-file"
+av train --train ece/train --valid ece/validate --name fast --algo ridge
+expect_rc 0 "train a ridge mapping"
+av render fast --on ece/test --face mouth -o "$TMP/run" --format y4m --json
+expect_rc 0 "render RUN --on SET"
+expect_out '"frames": 456' "456 frames, as ece/test has"
+expect_out '"track": "fast on ece/test"' "the export names the run and set"
+av predict fast --on ece/test -o "$TMP/pred.csv"
+expect_rc 0 "predict the same track"
+av render --track "$TMP/pred.csv" --face mouth -o "$TMP/pred" --format y4m
+expect_rc 0 "render the predicted track"
+cmp -s "$TMP/run/video.y4m" "$TMP/pred/video.y4m" &&
+	pass "RUN --on SET renders what predict's track renders" ||
+	fail "RUN --on SET and predict's track give different videos"
+n=$(sqlite3 "$DB" "SELECT count(*) FROM export WHERE run_id IS NOT NULL AND set_id IS NOT NULL AND track = 'fast on ece/test'")
+[ "$n" = 1 ] && pass "the export points at the run and the set" ||
+	fail "$n exports point at the run and set"
 
 # A scale that folds the lips over: a warning naming the frames, and
 # the frames still made.
