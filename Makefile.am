@@ -138,6 +138,11 @@ tests_test_rig_CFLAGS = $(UNIT_CFLAGS)
 tests_test_rig_LDADD = $(UNIT_LDADD)
 tests_test_warp_CFLAGS = $(UNIT_CFLAGS)
 tests_test_warp_LDADD = $(UNIT_LDADD)
+# The same tests on the plain C warp that machines without AVX2 use.
+check_PROGRAMS += tests/test-warp-scalar
+tests_test_warp_scalar_SOURCES = tests/test-warp.c src/warp.c
+tests_test_warp_scalar_CFLAGS = $(UNIT_CFLAGS) -DWARP_NO_SIMD
+tests_test_warp_scalar_LDADD = $(UNIT_LDADD)
 # --- audio and demo unit tests ---
 # --- workbench unit tests ---
 endif

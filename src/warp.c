@@ -256,14 +256,36 @@ affine_setup(struct affine *f, const double *d[3], const double *s[3])
 	return 1;
 }
 
-/* One span of a row: n pixels from (x, y), sampled from the padded
- * image. */
-struct span {
-	uint8_t *out;		/* the first output pixel */
-	int64_t u, v;		/* 32.32 source position of the first */
-	int64_t du, dv;		/* its step per pixel */
-	int n;
+/*
+ * A triangle's rows as the samplers walk them: the raster, and the
+ * 32.32 source position at the box's left column of the current row,
+ * stepped by one addition per row and per pixel.
+ */
+struct walk {
+	struct raster r;
+	int64_t u, v;		/* at (xs, current row) */
+	int64_t du, dv;		/* step per pixel */
+	int64_t du_row, dv_row;	/* step per row */
 };
+
+/* The current row's span (its first pixel *x0, *n pixels, the source
+ * position *u, *v there), then a step to the next row; 0 when the row
+ * has none. */
+static inline int
+walk_row(struct walk *k, int *x0, int *n, int64_t *u, int64_t *v)
+{
+	int a, b, got = raster_row(&k->r, &a, &b);
+
+	if (got) {
+		*x0 = a;
+		*n = b - a + 1;
+		*u = k->u + (int64_t)(a - k->r.xs) * k->du;
+		*v = k->v + (int64_t)(a - k->r.xs) * k->dv;
+	}
+	k->u += k->du_row;
+	k->v += k->dv_row;
+	return got;
+}
 
 /*
  * A gray sample from the packed neighbours q (see struct warp) at the
@@ -326,8 +348,9 @@ block_start(int64_t u, int size)
 }
 
 #ifdef WARP_HAVE_AVX2
+/* The gray triangle's rows, eight pixels at a time (see above). */
 __attribute__((target("avx2"))) static void
-span_gray_avx2(const struct warp *w, const struct span *s)
+walk_gray_avx2(const struct warp *w, struct walk *k, struct image *out)
 {
 	const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
 	const __m256i zero = _mm256_setzero_si256();
@@ -338,59 +361,79 @@ span_gray_avx2(const struct warp *w, const struct span *s)
 	const __m256i vwidth = _mm256_set1_epi32(w->width);
 	const __m256i round = _mm256_set1_epi32(1 << 22);
 	const __m256i du16 = _mm256_mullo_epi32(lane,
-	    _mm256_set1_epi32((int32_t)(s->du >> 16)));
+	    _mm256_set1_epi32((int32_t)(k->du >> 16)));
 	const __m256i dv16 = _mm256_mullo_epi32(lane,
-	    _mm256_set1_epi32((int32_t)(s->dv >> 16)));
+	    _mm256_set1_epi32((int32_t)(k->dv >> 16)));
 	const int *quad = (const int *)w->quad;
-	uint8_t *o = s->out;
-	int64_t u = s->u, v = s->v;
-	int n = s->n;
+	const uint8_t *end = out->px + (size_t)w->width * w->height;
+	int64_t u, v;
+	int x0, n;
 
-	for (int k = 0; k < n; k += WARP_LANES, u += WARP_LANES * s->du,
-	    v += WARP_LANES * s->dv, o += WARP_LANES) {
-		/* Lanes past the span's end read pixel 0 and are not
-		 * stored. */
-		__m256i live = _mm256_cmpgt_epi32(_mm256_set1_epi32(n - k),
-		    lane);
-		__m256i uu = _mm256_min_epi32(umax, _mm256_max_epi32(zero,
-		    _mm256_add_epi32(_mm256_set1_epi32(block_start(u,
-		    w->width)), du16)));
-		__m256i vv = _mm256_min_epi32(vmax, _mm256_max_epi32(zero,
-		    _mm256_add_epi32(_mm256_set1_epi32(block_start(v,
-		    w->height)), dv16)));
-		__m256i off = _mm256_and_si256(live, _mm256_add_epi32(
-		    _mm256_mullo_epi32(_mm256_srli_epi32(vv, 16), vwidth),
-		    _mm256_srli_epi32(uu, 16)));
-		__m256i q = _mm256_i32gather_epi32(quad, off, 4);
-		__m256i fx = _mm256_and_si256(uu, mask16);
-		__m256i fy = _mm256_srli_epi32(_mm256_and_si256(vv, mask16),
-		    1);
-		__m256i p00 = _mm256_and_si256(q, mask8);
-		__m256i p01 = _mm256_and_si256(_mm256_srli_epi32(q, 8),
-		    mask8);
-		__m256i p10 = _mm256_and_si256(_mm256_srli_epi32(q, 16),
-		    mask8);
-		__m256i p11 = _mm256_srli_epi32(q, 24);
-		__m256i top = _mm256_srai_epi32(_mm256_add_epi32(
-		    _mm256_slli_epi32(p00, 16), _mm256_mullo_epi32(
-		    _mm256_sub_epi32(p01, p00), fx)), 8);
-		__m256i bot = _mm256_srai_epi32(_mm256_add_epi32(
-		    _mm256_slli_epi32(p10, 16), _mm256_mullo_epi32(
-		    _mm256_sub_epi32(p11, p10), fx)), 8);
-		__m256i val = _mm256_srai_epi32(_mm256_add_epi32(
-		    _mm256_add_epi32(_mm256_slli_epi32(top, 15),
-		    _mm256_mullo_epi32(_mm256_sub_epi32(bot, top), fy)),
-		    round), 23);
-		__m256i w16 = _mm256_packs_epi32(val, val);
-		__m256i w8 = _mm256_packus_epi16(w16, w16);
-		uint32_t px[2];
+	for (int y = k->r.ys; y <= k->r.ye; y++) {
+		uint8_t *o;
 
-		px[0] = (uint32_t)_mm_cvtsi128_si32(_mm256_castsi256_si128(
-		    w8));
-		px[1] = (uint32_t)_mm_cvtsi128_si32(_mm256_extracti128_si256(
-		    w8, 1));
-		memcpy(o, px, n - k >= WARP_LANES ? WARP_LANES :
-		    (size_t)(n - k));
+		if (!walk_row(k, &x0, &n, &u, &v))
+			continue;
+		o = out->px + (size_t)y * w->width + x0;
+		for (int i = 0; i < n; i += WARP_LANES, u += WARP_LANES * k->du,
+		    v += WARP_LANES * k->dv, o += WARP_LANES) {
+			/* Lanes past the span's end read pixel 0 and are
+			 * not stored. */
+			__m256i live = _mm256_cmpgt_epi32(_mm256_set1_epi32(
+			    n - i), lane);
+			__m256i uu = _mm256_min_epi32(umax, _mm256_max_epi32(
+			    zero, _mm256_add_epi32(_mm256_set1_epi32(
+			    block_start(u, w->width)), du16)));
+			__m256i vv = _mm256_min_epi32(vmax, _mm256_max_epi32(
+			    zero, _mm256_add_epi32(_mm256_set1_epi32(
+			    block_start(v, w->height)), dv16)));
+			__m256i off = _mm256_and_si256(live, _mm256_add_epi32(
+			    _mm256_mullo_epi32(_mm256_srli_epi32(vv, 16),
+			    vwidth), _mm256_srli_epi32(uu, 16)));
+			__m256i q = _mm256_i32gather_epi32(quad, off, 4);
+			__m256i fx = _mm256_and_si256(uu, mask16);
+			__m256i fy = _mm256_srli_epi32(_mm256_and_si256(vv,
+			    mask16), 1);
+			__m256i p00 = _mm256_and_si256(q, mask8);
+			__m256i p01 = _mm256_and_si256(_mm256_srli_epi32(q, 8),
+			    mask8);
+			__m256i p10 = _mm256_and_si256(_mm256_srli_epi32(q,
+			    16), mask8);
+			__m256i p11 = _mm256_srli_epi32(q, 24);
+			__m256i top = _mm256_srai_epi32(_mm256_add_epi32(
+			    _mm256_slli_epi32(p00, 16), _mm256_mullo_epi32(
+			    _mm256_sub_epi32(p01, p00), fx)), 8);
+			__m256i bot = _mm256_srai_epi32(_mm256_add_epi32(
+			    _mm256_slli_epi32(p10, 16), _mm256_mullo_epi32(
+			    _mm256_sub_epi32(p11, p10), fx)), 8);
+			__m256i val = _mm256_srai_epi32(_mm256_add_epi32(
+			    _mm256_add_epi32(_mm256_slli_epi32(top, 15),
+			    _mm256_mullo_epi32(_mm256_sub_epi32(bot, top),
+			    fy)), round), 23);
+			__m256i w16 = _mm256_packs_epi32(val, val);
+			__m256i w8 = _mm256_packus_epi16(w16, w16);
+			uint64_t px = (uint64_t)(uint32_t)_mm_cvtsi128_si32(
+			    _mm256_castsi256_si128(w8)) |
+			    (uint64_t)(uint32_t)_mm_cvtsi128_si32(
+			    _mm256_extracti128_si256(w8, 1)) << 32;
+			int m = n - i;
+
+			if (m >= WARP_LANES) {
+				memcpy(o, &px, 8);
+			} else if (o + 8 <= end) {
+				/* A short end: merge into the 8 bytes there
+				 * (x86 is little-endian: byte j is bits
+				 * 8j..8j+7). */
+				uint64_t old, keep = ~(((uint64_t)1 <<
+				    (8 * m)) - 1);
+
+				memcpy(&old, o, 8);
+				old = (old & keep) | (px & ~keep);
+				memcpy(o, &old, 8);
+			} else {
+				memcpy(o, &px, (size_t)m);
+			}
+		}
 	}
 }
 
@@ -408,59 +451,88 @@ have_avx2(void)
 #endif
 
 static void
-span_gray(const struct warp *w, const struct span *s)
+walk_gray(const struct warp *w, struct walk *k, struct image *out)
 {
 	const uint32_t *restrict quad = w->quad;
-	uint8_t *restrict o = s->out;
 	int32_t umax = (w->width - 1) << 16, vmax = (w->height - 1) << 16;
-	int32_t du16 = (int32_t)(s->du >> 16), dv16 = (int32_t)(s->dv >> 16);
-	int64_t u = s->u, v = s->v;
-	int n = s->n;
+	int32_t du16 = (int32_t)(k->du >> 16), dv16 = (int32_t)(k->dv >> 16);
+	int64_t u, v;
+	int x0, n;
 
 #ifdef WARP_HAVE_AVX2
 	if (have_avx2()) {
-		span_gray_avx2(w, s);
+		walk_gray_avx2(w, k, out);
 		return;
 	}
 #endif
-	for (int k = 0; k < n; k += WARP_LANES, u += WARP_LANES * s->du,
-	    v += WARP_LANES * s->dv) {
-		int32_t ub = block_start(u, w->width);
-		int32_t vb = block_start(v, w->height);
-		int m = n - k < WARP_LANES ? n - k : WARP_LANES;
+	for (int y = k->r.ys; y <= k->r.ye; y++) {
+		uint8_t *restrict o;
 
-		for (int l = 0; l < m; l++) {
-			int32_t uu = clamp32(ub + l * du16, umax);
-			int32_t vv = clamp32(vb + l * dv16, vmax);
+		if (!walk_row(k, &x0, &n, &u, &v))
+			continue;
+		o = out->px + (size_t)y * w->width + x0;
+		for (int i = 0; i < n; i += WARP_LANES, u += WARP_LANES * k->du,
+		    v += WARP_LANES * k->dv) {
+			int32_t ub = block_start(u, w->width);
+			int32_t vb = block_start(v, w->height);
+			int m = n - i < WARP_LANES ? n - i : WARP_LANES;
 
-			o[k + l] = bilinear_quad(quad[(size_t)(vv >> 16) *
-			    (size_t)w->width + (size_t)(uu >> 16)], uu, vv);
+			for (int l = 0; l < m; l++) {
+				int32_t uu = clamp32(ub + l * du16, umax);
+				int32_t vv = clamp32(vb + l * dv16, vmax);
+
+				o[i + l] = bilinear_quad(quad[(size_t)(vv >>
+				    16) * (size_t)w->width + (size_t)(uu >> 16)],
+				    uu, vv);
+			}
 		}
 	}
 }
 
 static void
-span_rgb(const struct warp *w, const struct span *s)
+walk_rgb(const struct warp *w, struct walk *k, struct image *out)
 {
 	const uint8_t *restrict pad = w->pad;
-	uint8_t *restrict o = s->out;
 	size_t stride = ((size_t)w->width + 1) * 3;
 	int64_t umax = (int64_t)(w->width - 1) << FIX_BITS;
 	int64_t vmax = (int64_t)(w->height - 1) << FIX_BITS;
-	int64_t u = s->u, v = s->v, du = s->du, dv = s->dv;
-	int n = s->n;
+	int64_t u, v;
+	int x0, n;
 
-	for (int k = 0; k < n; k++, u += du, v += dv, o += 3) {
-		int64_t cu = clamp64(u, 0, umax), cv = clamp64(v, 0, vmax);
-		int32_t fx = (int32_t)((cu >> 16) & 0xffff);
-		int32_t fy = (int32_t)((cv >> 16) & 0xffff);
-		const uint8_t *p = pad + (size_t)(cv >> FIX_BITS) * stride +
-		    (size_t)(cu >> FIX_BITS) * 3;
+	for (int y = k->r.ys; y <= k->r.ye; y++) {
+		uint8_t *restrict o;
 
-		o[0] = bilinear3(p, stride, fx, fy);
-		o[1] = bilinear3(p + 1, stride, fx, fy);
-		o[2] = bilinear3(p + 2, stride, fx, fy);
+		if (!walk_row(k, &x0, &n, &u, &v))
+			continue;
+		o = out->px + ((size_t)y * w->width + x0) * 3;
+		for (int i = 0; i < n; i++, u += k->du, v += k->dv, o += 3) {
+			int64_t cu = clamp64(u, 0, umax);
+			int64_t cv = clamp64(v, 0, vmax);
+			int32_t fx = (int32_t)((cu >> 16) & 0xffff);
+			int32_t fy = (int32_t)((cv >> 16) & 0xffff);
+			const uint8_t *p = pad + (size_t)(cv >> FIX_BITS) *
+			    stride + (size_t)(cu >> FIX_BITS) * 3;
+
+			o[0] = bilinear3(p, stride, fx, fy);
+			o[1] = bilinear3(p + 1, stride, fx, fy);
+			o[2] = bilinear3(p + 2, stride, fx, fy);
+		}
 	}
+}
+
+/* An unmoved triangle's rows: the neutral pixels. */
+static void
+walk_copy(const struct warp *w, struct walk *k, struct image *out)
+{
+	size_t row = (size_t)w->width * (size_t)w->channels;
+	int64_t u, v;
+	int x0, n;
+
+	for (int y = k->r.ys; y <= k->r.ye; y++)
+		if (walk_row(k, &x0, &n, &u, &v))
+			memcpy(out->px + (size_t)y * row + (size_t)x0 *
+			    w->channels, w->src + (size_t)y * row +
+			    (size_t)x0 * w->channels, (size_t)n * w->channels);
 }
 
 /* x pixels in 32.32 fixed point, first limited to +-lim pixels so that a
@@ -486,56 +558,36 @@ warp_frame(const struct warp *w, const double *xy, struct image *out)
 	for (int t = 0; t < m->ntris; t++) {
 		const int *tv = &m->tri[3 * t];
 		const double *d[3], *s[3];
-		struct raster r;
+		struct walk k;
 		struct affine f;
-		struct span sp;
-		int64_t u_row, v_row, du_row, dv_row;
-		int same = 1, x0, x1;
+		int same = 1;
 
-		for (int k = 0; k < 3; k++) {
-			d[k] = &xy[2 * tv[k]];
-			s[k] = &m->xy[2 * tv[k]];
-			same &= d[k][0] == s[k][0] && d[k][1] == s[k][1];
+		for (int i = 0; i < 3; i++) {
+			d[i] = &xy[2 * tv[i]];
+			s[i] = &m->xy[2 * tv[i]];
+			same &= d[i][0] == s[i][0] && d[i][1] == s[i][1];
 		}
 		/* An unmoved triangle over the neutral image is already
 		 * there. */
 		if (same && w->outside == WARP_OUTSIDE_SOURCE)
 			continue;
-		if (!raster_begin(&r, d, w->width, w->height) ||
+		if (!raster_begin(&k.r, d, w->width, w->height) ||
 		    !affine_setup(&f, d, s))
 			continue;
-		/* The source position at the box's left column, stepped down
-		 * row by row in fixed point, and its step along a row. */
-		sp.du = to_fix(f.ux, FIX_STEP_MAX);
-		sp.dv = to_fix(f.vx, FIX_STEP_MAX);
-		du_row = to_fix(f.uy, FIX_STEP_MAX);
-		dv_row = to_fix(f.vy, FIX_STEP_MAX);
-		u_row = to_fix(f.s0x + f.ux * (r.xs - f.d0x) +
-		    f.uy * (r.ys - f.d0y), FIX_POS_MAX);
-		v_row = to_fix(f.s0y + f.vx * (r.xs - f.d0x) +
-		    f.vy * (r.ys - f.d0y), FIX_POS_MAX);
-		for (int y = r.ys; y <= r.ye; y++, u_row += du_row,
-		    v_row += dv_row) {
-			uint8_t *orow = out->px + (size_t)y * row;
-
-			if (!raster_row(&r, &x0, &x1))
-				continue;
-			if (same) {
-				/* An unmoved triangle: the neutral pixels. */
-				memcpy(orow + (size_t)x0 * ch, w->src +
-				    (size_t)y * row + (size_t)x0 * ch,
-				    (size_t)(x1 - x0 + 1) * ch);
-				continue;
-			}
-			sp.out = orow + (size_t)x0 * ch;
-			sp.u = u_row + (int64_t)(x0 - r.xs) * sp.du;
-			sp.v = v_row + (int64_t)(x0 - r.xs) * sp.dv;
-			sp.n = x1 - x0 + 1;
-			if (ch == 1)
-				span_gray(w, &sp);
-			else
-				span_rgb(w, &sp);
-		}
+		k.du = to_fix(f.ux, FIX_STEP_MAX);
+		k.dv = to_fix(f.vx, FIX_STEP_MAX);
+		k.du_row = to_fix(f.uy, FIX_STEP_MAX);
+		k.dv_row = to_fix(f.vy, FIX_STEP_MAX);
+		k.u = to_fix(f.s0x + f.ux * (k.r.xs - f.d0x) +
+		    f.uy * (k.r.ys - f.d0y), FIX_POS_MAX);
+		k.v = to_fix(f.s0y + f.vx * (k.r.xs - f.d0x) +
+		    f.vy * (k.r.ys - f.d0y), FIX_POS_MAX);
+		if (same)
+			walk_copy(w, &k, out);
+		else if (ch == 1)
+			walk_gray(w, &k, out);
+		else
+			walk_rgb(w, &k, out);
 	}
 }
 
