@@ -46,8 +46,8 @@ const struct cmd_entry cmd_render_entry = {
 	    "  --format F        png (frame_0000.png, ...), y4m (video.y4m) or "
 	    "mp4 (video.mp4, needs ffmpeg); default png\n"
 	    "  --scale S         multiply the track by S (fScale; default 1)\n"
-	    "  --outside WHAT    pixels no triangle covers: source (the neutral "
-	    "image, default) or black\n"
+	    "  --outside WHAT    pixels no triangle covers: source (the "
+	    "neutral image, default) or black\n"
 	    "  --fps RATE        frames a second (default 30, or the set's)\n"
 	    "  --audio WAV       mp4: the sound track\n"
 	    "  --sheet           also write sheet.png, a contact sheet of "
@@ -140,7 +140,8 @@ parse_args(int argc, char **argv, struct render_args *a)
 			}
 			break;
 		case OPT_FPS:
-			if (cmd_parse_double(cmd, "--fps", optarg, &a->fps) != 0)
+			if (cmd_parse_double(cmd, "--fps", optarg,
+			    &a->fps) != 0)
 				return -1;
 			if (a->fps <= 0 || a->fps > 1000) {
 				cmd_usage(cmd, "--fps must be above 0 and at "
@@ -341,8 +342,9 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	if (rig_check_track(&rig, &f.mesh, track, &bad, &nbad, err) != 0)
 		goto out;
 	if (nbad > 0) {
-		fprintf(stderr, "avanim: render: warning: flipped or degenerate "
-		    "triangles in %zu frame%s: ", nbad, nbad == 1 ? "" : "s");
+		fprintf(stderr, "avanim: render: warning: flipped or "
+		    "degenerate triangles in %zu frame%s: ", nbad,
+		    nbad == 1 ? "" : "s");
 		print_frame_runs(stderr, bad, nbad);
 		fputc('\n', stderr);
 	}

@@ -226,9 +226,9 @@ parse_rig_line(struct rig_parser *p, struct rig_line *ln, struct averr *err)
 
 	if (!p->seen_magic) {
 		if (ln->ntok != 2 || strcmp(ln->tok[0], "avanim-rig") != 0)
-			return averr_set(err, "%s: line %d: not a rig file (the "
-			    "first line must be 'avanim-rig 1')", p->name,
-			    ln->num);
+			return averr_set(err, "%s: line %d: not a rig file "
+			    "(the first line must be 'avanim-rig 1')",
+			    p->name, ln->num);
 		if (strcmp(ln->tok[1], "1") != 0)
 			return averr_set(err, "%s: line %d: rig format version "
 			    "%s, this avanim reads version 1", p->name,

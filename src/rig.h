@@ -41,7 +41,8 @@ void rig_ece417(struct rig *r);
 
 /*
  * Parse a rig file (the format is in avanim-render(1)): "avanim-rig 1",
- * "vertices N", optional "neutral W H1 H2" and "clamp NAME LO HI" lines, then for each parameter a "param NAME" line followed by
+ * "vertices N", optional "neutral W H1 H2" and "clamp NAME LO HI"
+ * lines, then for each parameter a "param NAME" line followed by
  * "VERTEX DX DY" lines (1-based vertex numbers, pixels per unit of the
  * parameter; vertices not listed do not move). '#' starts a comment.
  * Strict: unknown words, repeated vertices or parameters, numbers out of

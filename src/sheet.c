@@ -70,10 +70,13 @@ sheet_put(struct sheet *s, int k, const struct image *img)
 				unsigned sum = 0;
 
 				for (int dy = 0; dy < f; dy++)
-					for (int dx = 0; dx < f; dx++)
-						sum += img->px[((size_t)(y * f +
-						    dy) * img->width + (size_t)(x *
-						    f + dx)) * c + ch];
+					for (int dx = 0; dx < f; dx++) {
+						size_t at = (size_t)(y * f +
+						    dy) * img->width +
+						    (size_t)(x * f + dx);
+
+						sum += img->px[at * c + ch];
+					}
 				s->img.px[((size_t)(y0 + y) * s->img.width +
 				    (size_t)(x0 + x)) * c + ch] = (uint8_t)
 				    ((sum + (unsigned)(f * f) / 2) /

@@ -481,9 +481,10 @@ walk_gray(const struct warp *w, struct walk *k, struct image *out)
 				int32_t uu = clamp32(ub + l * du16, umax);
 				int32_t vv = clamp32(vb + l * dv16, vmax);
 
-				o[i + l] = bilinear_quad(quad[(size_t)(vv >>
-				    16) * (size_t)w->width + (size_t)(uu >> 16)],
-				    uu, vv);
+				size_t at = (size_t)(vv >> 16) *
+				    (size_t)w->width + (size_t)(uu >> 16);
+
+				o[i + l] = bilinear_quad(quad[at], uu, vv);
 			}
 		}
 	}

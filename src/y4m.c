@@ -95,8 +95,9 @@ y4m_write_frame(struct y4m_writer *y, const struct image *img,
 	uint8_t *py = y->planes, *pu = py + (size_t)w * h, *pv = pu + cw * chh;
 
 	if (img->width != w || img->height != h || img->channels != c)
-		return averr_set(err, "%s: frame %zu is %d x %d, the video %d x "
-		    "%d", y->name, y->frames, img->width, img->height, w, h);
+		return averr_set(err, "%s: frame %zu is %d x %d, the video "
+		    "%d x %d", y->name, y->frames, img->width, img->height, w,
+		    h);
 	for (size_t i = 0; i < (size_t)w * h; i++) {
 		const uint8_t *p = img->px + i * c;
 
@@ -128,8 +129,8 @@ y4m_write_frame(struct y4m_writer *y, const struct image *img,
 	if (fputs("FRAME\n", y->fp) == EOF ||
 	    fwrite(y->planes, 1, (size_t)w * h + 2 * cw * chh, y->fp) !=
 	    (size_t)w * h + 2 * cw * chh)
-		return averr_set(err, "%s: %s", y->name, errno ? strerror(errno) :
-		    "write failed");
+		return averr_set(err, "%s: %s", y->name,
+		    errno ? strerror(errno) : "write failed");
 	y->frames++;
 	return 0;
 }

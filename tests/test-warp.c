@@ -180,8 +180,11 @@ check_against_reference(const struct image *src, const struct mesh *m,
 					double sx = 0, sy = 0;
 
 					for (int k = 0; k < 3; k++) {
-						sx += l[k] * m->xy[2 * v[k]];
-						sy += l[k] * m->xy[2 * v[k] + 1];
+						const double *p =
+						    &m->xy[2 * v[k]];
+
+						sx += l[k] * p[0];
+						sy += l[k] * p[1];
 					}
 					cand[ncand++] = sample(src, sx, sy, c);
 				}
@@ -299,7 +302,8 @@ test_translation(void **state)
 		/* Inside the moved grid's rectangle, strictly. */
 		for (int y = 0; y < 50; y++)
 			for (int x = 0; x < 64; x++) {
-				double gx = x - shift[s][0], gy = y - shift[s][1];
+				double gx = x - shift[s][0];
+				double gy = y - shift[s][1];
 
 				if (gx <= 10.25 || gx >= 10.25 + 5 * 8.75 ||
 				    gy <= 8.5 || gy >= 8.5 + 4 * 8.75)
