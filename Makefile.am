@@ -158,6 +158,11 @@ tests_test_rig_CFLAGS = $(UNIT_CFLAGS)
 tests_test_rig_LDADD = $(UNIT_LDADD)
 tests_test_warp_CFLAGS = $(UNIT_CFLAGS)
 tests_test_warp_LDADD = $(UNIT_LDADD)
+# The same tests on the plain C warp that machines without AVX2 use.
+check_PROGRAMS += tests/test-warp-scalar
+tests_test_warp_scalar_SOURCES = tests/test-warp.c src/warp.c
+tests_test_warp_scalar_CFLAGS = $(UNIT_CFLAGS) -DWARP_NO_SIMD
+tests_test_warp_scalar_LDADD = $(UNIT_LDADD)
 # --- audio and demo unit tests ---
 # --- workbench unit tests ---
 endif
@@ -168,6 +173,10 @@ SH_TESTS += tests/e2e-train.sh tests/e2e-train-real.sh
 SH_TESTS += tests/e2e-segment.sh
 # --- rendering e2e tests ---
 SH_TESTS += tests/e2e-render.sh
+# The warp benchmark's program (make bench runs it, not make check).
+noinst_PROGRAMS += bench/bench-warp
+bench_bench_warp_SOURCES = bench/bench-warp.c
+bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
 # --- audio and demo e2e tests ---
 # --- workbench e2e tests ---
 SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh tests/e2e-tui-valgrind.sh
@@ -177,6 +186,7 @@ EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp $(SH_TES
 EXTRA_DIST += bench/bench-tui.sh tests/tui-lib.sh
 EXTRA_DIST += tests/mat5.py
 EXTRA_DIST += tests/honest-split.sh
+EXTRA_DIST += bench/bench-warp.sh bench/bench-warp-peers.py
 
 # --- fuzzing ---
 # The fuzz targets (tests/fuzz/) are replayed over their seeds and the kept
