@@ -122,9 +122,6 @@ SH_TESTS = tests/layout.sh tests/e2e-import.sh tests/e2e-bad-input.sh \
 noinst_PROGRAMS = tests/mkdata
 tests_mkdata_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS)
 tests_mkdata_LDADD = libavcore.a $(CORE_LIBS)
-noinst_PROGRAMS += bench/bench-warp
-bench_bench_warp_SOURCES = bench/bench-warp.c
-bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
 check_PROGRAMS =
 if HAVE_CMOCKA
 UNIT_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS) $(MATIO_CFLAGS) $(SQLITE_CFLAGS)
@@ -251,7 +248,6 @@ fuzz-smoke: tests/mkdata $(FUZZ_TARGETS)
 	  echo "fuzz-$$name: $$runs executions in $(FUZZ_SECONDS) s, no finding"; \
 	done
 .PHONY: fuzz-smoke
-EXTRA_DIST += bench/bench-warp.sh bench/bench-warp-peers.py
 
 # --- benchmarks ---
 # make bench runs every bench/bench-*.sh in turn and prints its figures.
