@@ -177,10 +177,10 @@ if "$AVANIM" help train >/dev/null 2>&1; then
 	# it is cancelled from the workbench.
 	$T new-window -d -n trainer "$AVANIM -d $DB train --train mp5/train --valid mp5/train --hidden 20 --epochs 100000 --name ext; sleep 600"
 	wait_for '^ ext +running ' "a run from another process appears in Runs"
-	e1=$(screen | sed -n 's/^ ext .* \([0-9][0-9]*\)\/300000 .*/\1/p')
+	e1=$(screen | sed -n 's/^ ext .* \([0-9][0-9]*\)\/[0-9][0-9]* .*/\1/p')
 	n=0
 	while [ $n -lt 100 ]; do
-		e2=$(screen | sed -n 's/^ ext .* \([0-9][0-9]*\)\/300000 .*/\1/p')
+		e2=$(screen | sed -n 's/^ ext .* \([0-9][0-9]*\)\/[0-9][0-9]* .*/\1/p')
 		[ -n "$e2" ] && [ "$e2" != "$e1" ] && break
 		sleep 0.05; n=$((n + 1))
 	done

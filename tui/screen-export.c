@@ -149,7 +149,7 @@ export_leave(struct tui *t)
 	x.loaded = 0;
 }
 
-/* Write the previewed track where render reads it: OUT/track.csv. */
+/* Write the set's own track where render reads it: OUT/track.csv. */
 static int
 write_track(struct tui *t, char *path, size_t n)
 {
@@ -199,12 +199,18 @@ start_render(struct tui *t)
 		    "face");
 		return;
 	}
-	/* The track goes as a file: the one Preview showed, exactly. */
-	if (write_track(t, track, sizeof track) != 0)
-		return;
 	argv[a++] = "render";
-	argv[a++] = "--track";
-	argv[a++] = track;
+	if (t->sel.run[0] != '\0') {
+		argv[a++] = t->sel.run;
+		argv[a++] = "--on";
+		argv[a++] = t->sel.set;
+	} else {
+		/* A set's own track goes as a file. */
+		if (write_track(t, track, sizeof track) != 0)
+			return;
+		argv[a++] = "--track";
+		argv[a++] = track;
+	}
 	argv[a++] = "--face";
 	argv[a++] = x.face;
 	argv[a++] = "-o";
@@ -248,9 +254,10 @@ frames_written(void)
 		snprintf(path, sizeof path, "%s/video.y4m", x.out);
 		if (stat(path, &sb) != 0)
 			return 0;
-		/* 4:2:0 frames of 1.5 bytes a pixel and a "FRAME\n". */
-		return (long)(sb.st_size / ((long)x.width * x.height * 3 / 2 +
-		    6));
+		/* 4:2:0 frames (chroma planes of half the size, rounded
+		 * up) after a "FRAME\n" each. */
+		return (long)(sb.st_size / ((long)x.width * x.height + 2L *
+		    ((x.width + 1) / 2) * ((x.height + 1) / 2) + 6));
 	}
 	return -1;
 }
