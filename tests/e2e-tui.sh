@@ -165,6 +165,15 @@ if "$AVANIM" help train >/dev/null 2>&1; then
 	[ -f "$TMP/export-fin-mp5-validate/frame_0479.png" ] && pass "the frames are there" ||
 		fail "no frame_0479.png in the export folder"
 	wait_for '^ export-1 +done +png +480 ' "the export is listed"
+	# The set's own track, as a Y4M video.
+	keys 4 t
+	wait_for 'own track on mp5/validate' "t switches Preview to the set's own track"
+	keys x l
+	wait_for 'track +the own track of mp5/validate' "Export takes the own track"
+	keys Enter
+	wait_for 'done: 480 frames in export-mp5-validate/video.y4m' "the Y4M render finishes"
+	[ -f "$TMP/export-mp5-validate/track.csv" ] && [ -s "$TMP/export-mp5-validate/video.y4m" ] &&
+		pass "the track file and the video are there" || fail "no track.csv or video.y4m"
 
 	# A run started from the form reaches done with no key pressed.
 	keys 2 n
