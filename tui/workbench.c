@@ -69,6 +69,9 @@ on_child(int sig)
 	got_child = 1;
 }
 
+static void set_status(struct tui *, int, double, const char *, va_list)
+    __attribute__((format(printf, 4, 0)));
+
 static void
 set_status(struct tui *t, int bad, double secs, const char *fmt, va_list ap)
 {
