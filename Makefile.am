@@ -139,7 +139,7 @@ SH_TESTS += tests/e2e-segment.sh
 
 EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp $(SH_TESTS) bench/run
 # --- extra dist ---
-EXTRA_DIST += tests/mat5.py
+EXTRA_DIST += tests/mat5.py bench/bench-cv.sh
 
 # --- benchmarks ---
 # make bench runs every bench/bench-*.sh in turn and prints its figures.
