@@ -12,6 +12,10 @@
 
 #include <cmocka.h>
 
+#include "evalreport.h"
+#include "featureset.h"
+#include "json.h"
+#include "jsonread.h"
 #include "metrics.h"
 #include "utterance.h"
 
@@ -259,6 +263,103 @@ test_spans(void **state)
 	assert_string_equal(err.msg, "l.txt: line 2: empty label");
 }
 
+/* A set of utterance ranges: frames joined, segments re-based. */
+static void
+test_subset(void **state)
+{
+	struct featureset fs, out;
+	struct segment s[3] = { { 5, 9, "a" }, { 20, 24, "b" },
+	    { 40, 44, "c" } };
+	int lo[2] = { 0, 2 }, hi[2] = { 0, 2 };
+	struct averr err;
+
+	(void)state;
+	featureset_init(&fs);
+	fs.name = strdup("p");
+	assert_int_equal(matrix_init(&fs.audio, N, 2, NULL), 0);
+	assert_int_equal(matrix_init(&fs.visual, N, 3, NULL), 0);
+	for (int i = 0; i < N; i++) {
+		MATRIX_AT(&fs.audio, i, 0) = i;
+		MATRIX_AT(&fs.visual, i, 2) = -i;
+	}
+	fs.segs = s;
+	fs.nsegs = 3;
+	fs.fps = 30;
+	assert_int_equal(utterance_subset(&fs, lo, hi, 2, &out, NULL), 0);
+	/* 5-19 and 40-59: 15 + 20 frames. */
+	assert_int_equal(out.audio.rows, 35);
+	assert_int_equal(out.visual.rows, 35);
+	assert_float_equal(MATRIX_AT(&out.audio, 0, 0), 5, 0);
+	assert_float_equal(MATRIX_AT(&out.audio, 15, 0), 40, 0);
+	assert_float_equal(MATRIX_AT(&out.visual, 34, 2), -59, 0);
+	assert_int_equal(out.nsegs, 2);
+	assert_int_equal(out.segs[0].first, 0);
+	assert_int_equal(out.segs[1].first, 15);
+	assert_int_equal(out.segs[1].last, 19);
+	assert_string_equal(out.segs[1].label, "c");
+	assert_float_equal(out.fps, 30, 0);
+	featureset_free(&out);
+	hi[1] = 3;
+	assert_int_equal(utterance_subset(&fs, lo, hi, 2, &out, &err), -1);
+	assert_string_equal(err.msg, "utterances 2-3: not in p");
+	fs.segs = NULL;
+	featureset_free(&fs);
+}
+
+/* The report's JSON reads back to the same figures. */
+static void
+test_report_roundtrip(void **state)
+{
+	struct matrix t, p;
+	struct metrics m;
+	struct metrics_result r, back;
+	struct json j;
+	char *text = NULL;
+	size_t len;
+	FILE *fp;
+	struct averr err;
+	struct jsonread v;
+
+	(void)state;
+	make_track(&t, &p, 5);
+	metrics_init(&m);
+	assert_int_equal(metrics_add(&m, &t, &p, NULL, segs, 3, NULL), 0);
+	assert_int_equal(metrics_finish(&m, &r, NULL), 0);
+	fp = open_memstream(&text, &len);
+	assert_non_null(fp);
+	json_init(&j, fp);
+	json_object_begin(&j);
+	json_kv_string(&j, "note", "tab\t \"quoted\" \u00e9");
+	evalreport_json(&j, &r);
+	json_object_end(&j);
+	fclose(fp);
+	assert_int_equal(evalreport_parse(text, "t", &back, NULL), 0);
+	assert_int_equal(back.ndigits, 2);
+	assert_string_equal(back.digits[1].label, "b");
+	assert_int_equal(back.overall.frames, r.overall.frames);
+	for (int d = 0; d < 4; d++) {
+		assert_true(back.overall.rmse[d] == r.overall.rmse[d]);
+		assert_true(back.digits[1].corr[d] == r.digits[1].corr[d]);
+		assert_true(back.overall.neutral_rmse[d] ==
+		    r.overall.neutral_rmse[d]);
+	}
+	assert_int_equal(jsonread_parse(text, "t", &v, NULL), 0);
+	assert_string_equal(jsonread_get(&v, "note")->string,
+	    "tab\t \"quoted\" \u00e9");
+	jsonread_free(&v);
+	assert_int_equal(jsonread_parse("{\"a\": [1, 2,]}", "x.json", &v,
+	    &err), -1);
+	assert_string_equal(err.msg, "x.json: offset 12: expected a value");
+	assert_int_equal(jsonread_parse("[1] 2", "x.json", &v, &err), -1);
+	assert_string_equal(err.msg, "x.json: offset 4: text after the value");
+	free(text);
+	metrics_result_free(&r);
+	metrics_result_free(&back);
+	metrics_free(&m);
+	matrix_free(&t);
+	matrix_free(&p);
+}
+
 int
 main(void)
 {
@@ -267,6 +368,8 @@ main(void)
 		cmocka_unit_test(test_pooled),
 		cmocka_unit_test(test_neutral_and_shapes),
 		cmocka_unit_test(test_spans),
+		cmocka_unit_test(test_subset),
+		cmocka_unit_test(test_report_roundtrip),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
