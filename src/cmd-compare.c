@@ -174,29 +174,17 @@ print_json(char **runs, int n, const char *set,
 static int
 cmd_compare_exec(struct cmd_ctx *ctx, int argc, char **argv)
 {
-	static const struct option longopts[] = {
-		{ "on", required_argument, NULL, 'o' },
-		{ "json", no_argument, NULL, 'j' },
-		{ NULL, 0, NULL, 0 }
-	};
 	struct store *st;
 	struct featureset fs;
 	struct metrics_result r[COMPARE_MAX_RUNS];
 	struct averr err;
-	const char *on = NULL;
+	const char *on;
 	char **runs;
-	int c, n, as_json = 0, rc = 0;
+	int n, as_json, rc = 0;
 
-	optind = 1;
-	while ((c = cmd_getopt(&cmd_compare_entry, argc, argv, "",
-	    longopts)) != -1) {
-		if (c == 'o')
-			on = optarg;
-		else if (c == 'j')
-			as_json = 1;
-		else
-			return CMD_USAGE;
-	}
+	if (eval_parse_on_json(&cmd_compare_entry, argc, argv, &on,
+	    &as_json) != 0)
+		return CMD_USAGE;
 	n = argc - optind;
 	runs = argv + optind;
 	if (n < 1)
@@ -205,8 +193,6 @@ cmd_compare_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	if (n > COMPARE_MAX_RUNS)
 		return cmd_usage(&cmd_compare_entry, "compare takes at most 14 "
 		    "RUNs");
-	if (on == NULL)
-		return cmd_usage(&cmd_compare_entry, "--on SET is required");
 	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, &err) != 0)
 		return cmd_error(&cmd_compare_entry, &err);
 	memset(r, 0, sizeof r);

@@ -42,7 +42,7 @@ eval_check_set(const struct featureset *fs, struct averr *err)
 
 int
 eval_model_on_set(const struct model *model, const struct featureset *fs,
-    struct metrics *m, struct averr *err)
+    struct metrics *m, struct metrics *also, struct averr *err)
 {
 	struct matrix track;
 	unsigned char *speech;
@@ -58,6 +58,9 @@ eval_model_on_set(const struct model *model, const struct featureset *fs,
 	}
 	rc = metrics_add(m, &fs->visual, &track, speech, fs->segs, fs->nsegs,
 	    err);
+	if (rc == 0 && also != NULL)
+		rc = metrics_add(also, &fs->visual, &track, speech, fs->segs,
+		    fs->nsegs, err);
 	free(speech);
 	matrix_free(&track);
 	return rc;
@@ -81,7 +84,7 @@ eval_run_on_set(struct store *st, const char *run,
 	if (rc != 0)
 		return -1;
 	metrics_init(&m);
-	rc = eval_model_on_set(&model, fs, &m, err);
+	rc = eval_model_on_set(&model, fs, &m, NULL, err);
 	if (rc == 0)
 		rc = metrics_finish(&m, out, err);
 	metrics_free(&m);
@@ -113,9 +116,38 @@ eval_store(struct store *st, const char *kind, const char *run,
 	return store_commit(st, err);
 }
 
-/* The JSON of an evaluation, as stored and printed; malloc'd. */
-static char *
-eval_json(const char *run, const char *set, const struct metrics_result *r)
+int
+eval_parse_on_json(const struct cmd_entry *cmd, int argc, char **argv,
+    const char **on, int *as_json)
+{
+	static const struct option longopts[] = {
+		{ "on", required_argument, NULL, 'o' },
+		{ "json", no_argument, NULL, 'j' },
+		{ NULL, 0, NULL, 0 }
+	};
+	int c;
+
+	*on = NULL;
+	*as_json = 0;
+	optind = 1;
+	while ((c = cmd_getopt(cmd, argc, argv, "", longopts)) != -1) {
+		if (c == 'o')
+			*on = optarg;
+		else if (c == 'j')
+			*as_json = 1;
+		else
+			return -1;
+	}
+	if (*on == NULL) {
+		cmd_usage(cmd, "--on SET is required");
+		return -1;
+	}
+	return 0;
+}
+
+char *
+eval_json_text(void (*write)(struct json *j, const void *arg),
+    const void *arg)
 {
 	struct json j;
 	char *text = NULL;
@@ -125,12 +157,7 @@ eval_json(const char *run, const char *set, const struct metrics_result *r)
 	if (fp == NULL)
 		return NULL;
 	json_init(&j, fp);
-	json_object_begin(&j);
-	json_kv_string(&j, "kind", "eval");
-	json_kv_string(&j, "run", run);
-	json_kv_string(&j, "set", set);
-	evalreport_json(&j, r);
-	json_object_end(&j);
+	write(&j, arg);
 	json_finish(&j);
 	if (fclose(fp) != 0) {
 		free(text);
@@ -139,37 +166,43 @@ eval_json(const char *run, const char *set, const struct metrics_result *r)
 	return text;
 }
 
+struct eval_doc {
+	const char *run, *set;
+	const struct metrics_result *r;
+};
+
+/* The JSON of an evaluation, as stored and printed. */
+static void
+write_eval(struct json *j, const void *arg)
+{
+	const struct eval_doc *d = arg;
+
+	json_object_begin(j);
+	json_kv_string(j, "kind", "eval");
+	json_kv_string(j, "run", d->run);
+	json_kv_string(j, "set", d->set);
+	evalreport_json(j, d->r);
+	json_object_end(j);
+}
+
 static int
 cmd_eval_exec(struct cmd_ctx *ctx, int argc, char **argv)
 {
-	static const struct option longopts[] = {
-		{ "on", required_argument, NULL, 'o' },
-		{ "json", no_argument, NULL, 'j' },
-		{ NULL, 0, NULL, 0 }
-	};
 	struct store *st;
 	struct featureset fs;
 	struct metrics_result r;
+	struct eval_doc doc;
 	struct averr err;
-	const char *on = NULL, *run;
+	const char *on, *run;
 	char *json = NULL;
 	int64_t id;
-	int c, as_json = 0, rc = -1;
+	int as_json, rc = -1;
 
-	optind = 1;
-	while ((c = cmd_getopt(&cmd_eval_entry, argc, argv, "", longopts)) !=
-	    -1) {
-		if (c == 'o')
-			on = optarg;
-		else if (c == 'j')
-			as_json = 1;
-		else
-			return CMD_USAGE;
-	}
+	if (eval_parse_on_json(&cmd_eval_entry, argc, argv, &on,
+	    &as_json) != 0)
+		return CMD_USAGE;
 	if (argc - optind != 1)
 		return cmd_usage(&cmd_eval_entry, "eval takes one RUN");
-	if (on == NULL)
-		return cmd_usage(&cmd_eval_entry, "--on SET is required");
 	run = argv[optind];
 	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, &err) != 0)
 		return cmd_error(&cmd_eval_entry, &err);
@@ -178,7 +211,10 @@ cmd_eval_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	if (store_set_get(st, on, &fs, &err) != 0 ||
 	    eval_run_on_set(st, run, &fs, &r, &err) != 0)
 		goto out;
-	if ((json = eval_json(run, on, &r)) == NULL) {
+	doc.run = run;
+	doc.set = on;
+	doc.r = &r;
+	if ((json = eval_json_text(write_eval, &doc)) == NULL) {
 		averr_set(&err, "out of memory");
 		goto out;
 	}

@@ -2,10 +2,22 @@
 #ifndef AVANIM_CMD_EVAL_H
 #define AVANIM_CMD_EVAL_H
 
+#include "cmd.h"
 #include "featureset.h"
+#include "json.h"
 #include "metrics.h"
 #include "model.h"
 #include "store.h"
+
+/* Parse the options of eval and compare, --on SET and --json, leaving
+ * the operands at argv[optind]; -1 after a usage error. */
+int eval_parse_on_json(const struct cmd_entry *cmd, int argc, char **argv,
+    const char **on, int *as_json);
+
+/* A JSON document made by write(j, arg) as malloc'd text (NULL when out
+ * of memory). */
+char *eval_json_text(void (*write)(struct json *j, const void *arg),
+    const void *arg);
 
 /* Refuse a set without a visual track or utterances to measure on. */
 int eval_check_set(const struct featureset *fs, struct averr *err);
@@ -13,10 +25,10 @@ int eval_check_set(const struct featureset *fs, struct averr *err);
 /*
  * Measure model on the non-silent frames of fs: the track exactly as
  * "avanim predict" makes it (predict_track), then the metrics, added to
- * m (so that folds pool).
+ * m and, when it is not NULL, to also (so that folds pool).
  */
 int eval_model_on_set(const struct model *model, const struct featureset *fs,
-    struct metrics *m, struct averr *err);
+    struct metrics *m, struct metrics *also, struct averr *err);
 
 /* Measure the stored run named run on fs; *out as metrics_finish. */
 int eval_run_on_set(struct store *st, const char *run,
