@@ -30,7 +30,8 @@ libavcore_a_SOURCES = \
 	src/progress.c src/progress.h
 # --- training core ---
 libavcore_a_SOURCES += src/rng.c src/rng.h src/mlp.c src/mlp.h \
-	src/model.c src/model.h src/predict.c src/predict.h
+	src/model.c src/model.h src/predict.c src/predict.h \
+	src/train.c src/train.h
 # --- evaluation core ---
 libavcore_a_SOURCES += src/utterance.c src/utterance.h \
 	src/metrics.c src/metrics.h src/evalreport.c src/evalreport.h \
@@ -63,6 +64,8 @@ avanim_SOURCES = \
 	src/cmd-init.c src/cmd-import.c src/cmd-import.h src/cmd-list.c src/cmd-show.c \
 	src/cmd-delete.c src/cmd-help.c
 # --- training commands ---
+avanim_SOURCES += src/cmd-train.c src/cmd-predict.c src/cmd-weights.c \
+	src/cmd-runs.c src/cmd-runs.h
 # --- evaluation commands ---
 avanim_SOURCES += src/cmd-segment.c src/cmd-split.c src/cmd-eval.c \
 	src/cmd-eval.h src/cmd-compare.c
@@ -77,6 +80,7 @@ dist_man_MANS = man/avanim.1 man/avanim.5 man/avanim-init.1 \
 	man/avanim-import.1 man/avanim-list.1 man/avanim-show.1 \
 	man/avanim-delete.1 man/avanim-help.1
 # --- training man pages ---
+dist_man_MANS += man/avanim-train.1 man/avanim-predict.1 man/avanim-weights.1
 # --- evaluation man pages ---
 dist_man_MANS += man/avanim-segment.1 man/avanim-split.1 man/avanim-eval.1 \
 	man/avanim-compare.1
@@ -121,6 +125,11 @@ tests_test_store_LDADD = $(UNIT_LDADD)
 tests_test_matfile_CFLAGS = $(UNIT_CFLAGS)
 tests_test_matfile_LDADD = $(UNIT_LDADD)
 # --- training unit tests ---
+check_PROGRAMS += tests/test-mlp tests/test-train
+tests_test_mlp_CFLAGS = $(UNIT_CFLAGS)
+tests_test_mlp_LDADD = $(UNIT_LDADD)
+tests_test_train_CFLAGS = $(UNIT_CFLAGS)
+tests_test_train_LDADD = $(UNIT_LDADD)
 # --- evaluation unit tests ---
 check_PROGRAMS += tests/test-metrics
 tests_test_metrics_CFLAGS = $(UNIT_CFLAGS)
