@@ -68,7 +68,7 @@ avanim_SOURCES += src/cmd-train.c src/cmd-predict.c src/cmd-weights.c \
 	src/cmd-runs.c src/cmd-runs.h
 # --- evaluation commands ---
 avanim_SOURCES += src/cmd-segment.c src/cmd-split.c src/cmd-eval.c \
-	src/cmd-eval.h src/cmd-compare.c
+	src/cmd-eval.h src/cmd-compare.c src/cmd-cv.c
 # --- rendering commands ---
 # --- audio and demo commands ---
 # --- workbench command ---
@@ -83,7 +83,7 @@ dist_man_MANS = man/avanim.1 man/avanim.5 man/avanim-init.1 \
 dist_man_MANS += man/avanim-train.1 man/avanim-predict.1 man/avanim-weights.1
 # --- evaluation man pages ---
 dist_man_MANS += man/avanim-segment.1 man/avanim-split.1 man/avanim-eval.1 \
-	man/avanim-compare.1
+	man/avanim-compare.1 man/avanim-cv.1
 # --- rendering man pages ---
 # --- audio and demo man pages ---
 # --- workbench man pages ---
@@ -141,7 +141,7 @@ endif
 TESTS = $(SH_TESTS) $(check_PROGRAMS)
 # --- training e2e tests ---
 # --- evaluation e2e tests ---
-SH_TESTS += tests/e2e-segment.sh
+SH_TESTS += tests/e2e-segment.sh tests/e2e-eval.sh
 # --- rendering e2e tests ---
 # --- audio and demo e2e tests ---
 # --- workbench e2e tests ---

@@ -23,6 +23,7 @@ extern const struct cmd_entry cmd_segment_entry;
 extern const struct cmd_entry cmd_split_entry;
 extern const struct cmd_entry cmd_eval_entry;
 extern const struct cmd_entry cmd_compare_entry;
+extern const struct cmd_entry cmd_cv_entry;
 
 const struct cmd_entry *const cmd_table[] = {
 	&cmd_init_entry,
@@ -38,6 +39,7 @@ const struct cmd_entry *const cmd_table[] = {
 	&cmd_split_entry,
 	&cmd_eval_entry,
 	&cmd_compare_entry,
+	&cmd_cv_entry,
 	NULL
 };
 

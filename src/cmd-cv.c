@@ -1,0 +1,468 @@
+/* cmd-cv.c: avanim cv --on SET --by repetition: cross-validation. */
+#include "config.h"
+
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cmd.h"
+#include "cmd-eval.h"
+#include "evalreport.h"
+#include "featureset.h"
+#include "json.h"
+#include "metrics.h"
+#include "mlp.h"
+#include "model.h"
+#include "progress.h"
+#include "store.h"
+#include "store-set.h"
+#include "table.h"
+#include "train.h"
+#include "utterance.h"
+
+static int cmd_cv_exec(struct cmd_ctx *, int, char **);
+
+const struct cmd_entry cmd_cv_entry = {
+	.name = "cv",
+	.usage = "--on SET [--by repetition] [--reps N] "
+	    "[--algo lm|rprop|adam|ridge]\n"
+	    "[--hidden N | --layers N,N...] [--epochs N] [--goal MSE] "
+	    "[--seed N] [--per-dim | --joint] [--smooth N] [--lambda L] "
+	    "[--json]",
+	.summary = "Cross-validate training by repetition: each repetition "
+	    "held out in turn; the pooled errors are stored.",
+	.options =
+	    "  --on SET          the set to cross-validate on (with a visual "
+	    "track)\n"
+	    "  --by repetition   what the folds are (the only kind: "
+	    "repetitions of the utterances)\n"
+	    "  --reps N          the set's utterances are N repetitions "
+	    "(default 8); one fold each\n"
+	    "  --algo ALGO       as train: lm, rprop (default), adam or ridge\n"
+	    "  --hidden N        as train: one hidden layer of N units "
+	    "(default 20)\n"
+	    "  --layers N,N...   as train: several hidden layers\n"
+	    "  --epochs N        as train: the most epochs per network "
+	    "(default 1000)\n"
+	    "  --goal MSE        as train: stop at this training MSE "
+	    "(pixels^2)\n"
+	    "  --seed N          as train: the random seed (default 1)\n"
+	    "  --per-dim         as train: one network per dimension "
+	    "(default)\n"
+	    "  --joint           as train: one network with 3 outputs\n"
+	    "  --smooth N        as train: moving-average window, odd "
+	    "(default 3)\n"
+	    "  --lambda L        as train: the ridge penalty\n"
+	    "  --json            print the result as JSON\n",
+	.exec = cmd_cv_exec,
+};
+
+enum { OPT_ON = 256, OPT_BY, OPT_REPS, OPT_ALGO, OPT_HIDDEN, OPT_LAYERS,
+    OPT_EPOCHS, OPT_GOAL, OPT_SEED, OPT_PERDIM, OPT_JOINT, OPT_SMOOTH,
+    OPT_LAMBDA, OPT_JSON };
+
+static const struct option cv_longopts[] = {
+	{ "on", required_argument, NULL, OPT_ON },
+	{ "by", required_argument, NULL, OPT_BY },
+	{ "reps", required_argument, NULL, OPT_REPS },
+	{ "algo", required_argument, NULL, OPT_ALGO },
+	{ "hidden", required_argument, NULL, OPT_HIDDEN },
+	{ "layers", required_argument, NULL, OPT_LAYERS },
+	{ "epochs", required_argument, NULL, OPT_EPOCHS },
+	{ "goal", required_argument, NULL, OPT_GOAL },
+	{ "seed", required_argument, NULL, OPT_SEED },
+	{ "per-dim", no_argument, NULL, OPT_PERDIM },
+	{ "joint", no_argument, NULL, OPT_JOINT },
+	{ "smooth", required_argument, NULL, OPT_SMOOTH },
+	{ "lambda", required_argument, NULL, OPT_LAMBDA },
+	{ "json", no_argument, NULL, OPT_JSON },
+	{ NULL, 0, NULL, 0 }
+};
+
+/* The most folds (repetitions). */
+#define CV_MAX_REPS 100
+
+struct cv_args {
+	const char *on;
+	long reps;
+	int as_json;
+	struct train_opts o;
+};
+
+/* One fold's figures, for the report. */
+struct cv_fold {
+	int test_rep, valid_rep;	/* 0-based */
+	size_t train_frames;		/* speech frames trained on */
+	struct metrics_row test;	/* on the held-out repetition */
+	int epochs;
+	double elapsed_s;
+};
+
+static int
+usage_fail(const char *why)
+{
+	cmd_usage(&cmd_cv_entry, why);
+	return -1;
+}
+
+/* "20,10": hidden layer sizes. */
+static int
+parse_layers(const char *arg, struct train_opts *o)
+{
+	const char *p = arg;
+	char *end;
+
+	o->nhidden = 0;
+	do {
+		long v = strtol(p, &end, 10);
+
+		if (end == p || v < 1 || v > MLP_MAX_UNITS ||
+		    o->nhidden == MLP_MAX_LAYERS - 1 ||
+		    (*end != ',' && *end != '\0'))
+			return -1;
+		o->hidden[o->nhidden++] = (int)v;
+		p = end + 1;
+	} while (*end == ',');
+	return 0;
+}
+
+/* One training option, as train takes it; 1 when c is not one. */
+static int
+parse_train_opt(int c, const char *arg, struct train_opts *o, int *shape,
+    int *mode)
+{
+	const struct cmd_entry *cmd = &cmd_cv_entry;
+	long v;
+	double d;
+
+	switch (c) {
+	case OPT_ALGO:
+		if (train_algo_parse(arg, &o->algo) != 0)
+			return usage_fail("--algo is lm, rprop, adam or ridge");
+		return 0;
+	case OPT_HIDDEN:
+		if ((*shape)++)
+			return usage_fail("give --hidden or --layers once");
+		if (cmd_parse_long(cmd, "--hidden", arg, 1, MLP_MAX_UNITS,
+		    &v) != 0)
+			return -1;
+		o->hidden[0] = (int)v;
+		o->nhidden = 1;
+		return 0;
+	case OPT_LAYERS:
+		if ((*shape)++)
+			return usage_fail("give --hidden or --layers once");
+		if (parse_layers(arg, o) != 0)
+			return usage_fail("--layers takes sizes like 20,10 (at "
+			    "most 7 layers)");
+		return 0;
+	case OPT_EPOCHS:
+		if (cmd_parse_long(cmd, "--epochs", arg, 1, 100000000, &v) != 0)
+			return -1;
+		o->max_epochs = (int)v;
+		return 0;
+	case OPT_GOAL:
+		if (cmd_parse_double(cmd, "--goal", arg, &d) != 0)
+			return -1;
+		if (d < 0)
+			return usage_fail("--goal must be at least 0");
+		o->goal = d;
+		return 0;
+	case OPT_SEED:
+		if (cmd_parse_long(cmd, "--seed", arg, 0, 2147483647L, &v) != 0)
+			return -1;
+		o->seed = (uint64_t)v;
+		return 0;
+	case OPT_PERDIM:
+	case OPT_JOINT:
+		if (*mode != 0 && *mode != c)
+			return usage_fail("--per-dim and --joint exclude each "
+			    "other");
+		*mode = c;
+		o->joint = c == OPT_JOINT;
+		return 0;
+	case OPT_SMOOTH:
+		if (cmd_parse_long(cmd, "--smooth", arg, 1, 1001, &v) != 0)
+			return -1;
+		if (v % 2 == 0)
+			return usage_fail("--smooth must be odd (1, 3, 5, ...)");
+		o->smooth = (int)v;
+		return 0;
+	case OPT_LAMBDA:
+		if (cmd_parse_double(cmd, "--lambda", arg, &d) != 0)
+			return -1;
+		if (d < 0)
+			return usage_fail("--lambda must be at least 0");
+		o->lambda = d;
+		return 0;
+	default:
+		return 1;
+	}
+}
+
+static int
+parse_args(int argc, char **argv, struct cv_args *a)
+{
+	int c, shape = 0, mode = 0, rc;
+
+	memset(a, 0, sizeof *a);
+	a->reps = 8;
+	train_opts_default(&a->o);
+	optind = 1;
+	while ((c = cmd_getopt(&cmd_cv_entry, argc, argv, "",
+	    cv_longopts)) != -1) {
+		switch (c) {
+		case OPT_ON: a->on = optarg; break;
+		case OPT_JSON: a->as_json = 1; break;
+		case OPT_BY:
+			if (strcmp(optarg, "repetition") != 0)
+				return usage_fail("--by: the folds are by "
+				    "repetition");
+			break;
+		case OPT_REPS:
+			if (cmd_parse_long(&cmd_cv_entry, "--reps", optarg, 3,
+			    CV_MAX_REPS, &a->reps) != 0)
+				return -1;
+			break;
+		default:
+			rc = parse_train_opt(c, optarg, &a->o, &shape, &mode);
+			if (rc != 0)
+				return -1;
+		}
+	}
+	if (optind != argc)
+		return usage_fail("cv takes no operands");
+	if (a->on == NULL)
+		return usage_fail("--on SET is required");
+	if (a->o.algo == TRAIN_RIDGE && shape)
+		return usage_fail("ridge regression has no hidden layer");
+	return 0;
+}
+
+/* Train on all repetitions but test and valid, stop early on valid,
+ * measure on test: into pooled and the fold's own figures. */
+static int
+run_fold(const struct featureset *fs, const struct cv_args *a, int per,
+    struct cv_fold *f, struct metrics *pooled, struct averr *err)
+{
+	int lo[CV_MAX_REPS], hi[CV_MAX_REPS], n = 0, rc = -1;
+	int tl = f->test_rep * per, th = tl + per - 1;
+	int vl = f->valid_rep * per, vh = vl + per - 1;
+	struct featureset tr, va, te;
+	struct model model;
+	struct train_result res;
+	struct metrics own;
+	struct metrics_result r;
+
+	for (int k = 0; k < a->reps; k++)
+		if (k != f->test_rep && k != f->valid_rep) {
+			lo[n] = k * per;
+			hi[n++] = k * per + per - 1;
+		}
+	featureset_init(&tr);
+	featureset_init(&va);
+	featureset_init(&te);
+	model_init(&model);
+	metrics_init(&own);
+	if (utterance_subset(fs, lo, hi, n, &tr, err) != 0 ||
+	    utterance_subset(fs, &vl, &vh, 1, &va, err) != 0 ||
+	    utterance_subset(fs, &tl, &th, 1, &te, err) != 0)
+		goto out;
+	tr.name = strdup("train");
+	va.name = strdup("valid");
+	te.name = strdup("test");
+	f->train_frames = featureset_speech_frames(&tr);
+	if (train_model(&model, &tr, &va, &a->o, NULL, NULL, &res, err) != 0 ||
+	    eval_model_on_set(&model, &te, pooled, &own, err) != 0 ||
+	    metrics_finish(&own, &r, err) != 0)
+		goto out;
+	f->test = r.overall;
+	f->epochs = res.epochs;
+	f->elapsed_s = res.elapsed_s;
+	metrics_result_free(&r);
+	rc = 0;
+out:
+	if (rc != 0) {
+		char what[64];
+
+		snprintf(what, sizeof what, "fold %d (repetition %d held out)",
+		    f->test_rep + 1, f->test_rep + 1);
+		averr_prefix(err, what);
+	}
+	metrics_free(&own);
+	model_free(&model);
+	featureset_free(&tr);
+	featureset_free(&va);
+	featureset_free(&te);
+	return rc;
+}
+
+static void
+json_rmse(struct json *j, const double *v)
+{
+	static const char *const key[METRIC_SLOTS] = { "w", "h1", "h2", "all" };
+
+	json_key(j, "rmse");
+	json_object_begin(j);
+	for (int d = 0; d < METRIC_SLOTS; d++)
+		json_kv_double(j, key[d], v[d]);
+	json_object_end(j);
+}
+
+struct cv_doc {
+	const struct cv_args *a;
+	const struct metrics_result *r;
+	const struct cv_fold *folds;
+	double elapsed_s;
+};
+
+/* The JSON of the cross-validation, as stored and printed. */
+static void
+write_cv(struct json *j, const void *arg)
+{
+	const struct cv_doc *doc = arg;
+	const struct cv_args *a = doc->a;
+	const struct cv_fold *folds = doc->folds;
+	const struct train_opts *o = &a->o;
+
+	json_object_begin(j);
+	json_kv_string(j, "kind", "cv");
+	json_kv_string(j, "set", a->on);
+	json_kv_string(j, "by", "repetition");
+	json_kv_int(j, "reps", a->reps);
+	json_key(j, "config");
+	json_object_begin(j);
+	json_kv_string(j, "algo", train_algo_name(o->algo));
+	json_key(j, "hidden");
+	json_array_begin(j);
+	for (int l = 0; o->algo != TRAIN_RIDGE && l < o->nhidden; l++)
+		json_int(j, o->hidden[l]);
+	json_array_end(j);
+	json_kv_string(j, "mode", o->joint ? "joint" : "per-dim");
+	json_kv_int(j, "epochs", o->max_epochs);
+	json_kv_double(j, "goal", o->goal);
+	json_kv_int(j, "seed", (int64_t)o->seed);
+	json_kv_int(j, "smooth", o->smooth);
+	if (o->algo == TRAIN_RIDGE)
+		json_kv_double(j, "lambda", o->lambda);
+	json_object_end(j);
+	json_kv_double(j, "elapsed_s", doc->elapsed_s);
+	evalreport_json(j, doc->r);
+	json_key(j, "folds");
+	json_array_begin(j);
+	for (int k = 0; k < a->reps; k++) {
+		json_object_begin(j);
+		json_kv_int(j, "test_rep", folds[k].test_rep + 1);
+		json_kv_int(j, "valid_rep", folds[k].valid_rep + 1);
+		json_kv_int(j, "train_frames",
+		    (int64_t)folds[k].train_frames);
+		json_kv_int(j, "frames", (int64_t)folds[k].test.frames);
+		json_rmse(j, folds[k].test.rmse);
+		json_kv_int(j, "epochs", folds[k].epochs);
+		json_kv_double(j, "elapsed_s", folds[k].elapsed_s);
+		json_object_end(j);
+	}
+	json_array_end(j);
+	json_object_end(j);
+}
+
+static void
+print_text(const struct cv_args *a, int64_t id,
+    const struct metrics_result *r, const struct cv_fold *folds,
+    double elapsed_s)
+{
+	static const char *const head[] = { ">FOLD", ">TEST REP",
+	    ">VALID REP", ">TRAIN FRAMES", ">TEST FRAMES", ">RMSE W", ">H1",
+	    ">H2", ">ALL", ">EPOCHS" };
+	struct table t;
+
+	printf("eval-%lld: cv on %s by repetition, %ld folds, %s, %.1f s\n\n",
+	    (long long)id, a->on, a->reps, train_algo_name(a->o.algo),
+	    elapsed_s);
+	table_init(&t, 10, head);
+	for (int k = 0; k < a->reps; k++)
+		table_addf(&t, "%d\t%d\t%d\t%zu\t%zu\t%.3f\t%.3f\t%.3f\t%.3f\t%d",
+		    k + 1, folds[k].test_rep + 1, folds[k].valid_rep + 1,
+		    folds[k].train_frames, folds[k].test.frames,
+		    folds[k].test.rmse[VIS_W], folds[k].test.rmse[VIS_H1],
+		    folds[k].test.rmse[VIS_H2], folds[k].test.rmse[METRIC_ALL],
+		    folds[k].epochs);
+	table_print(&t, stdout);
+	printf("\npooled over the held-out frames:\n\n");
+	evalreport_print(stdout, r);
+}
+
+static int
+cmd_cv_exec(struct cmd_ctx *ctx, int argc, char **argv)
+{
+	struct cv_args a;
+	struct store *st;
+	struct featureset fs;
+	struct metrics pooled;
+	struct metrics_result r;
+	struct cv_fold folds[CV_MAX_REPS];
+	struct progress_bar bar;
+	struct cv_doc doc;
+	struct averr err;
+	char *json = NULL;
+	double t0;
+	int64_t id;
+	int per, rc = -1;
+
+	if (parse_args(argc, argv, &a) != 0)
+		return CMD_USAGE;
+	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, &err) != 0)
+		return cmd_error(&cmd_cv_entry, &err);
+	metrics_init(&pooled);
+	memset(&r, 0, sizeof r);
+	if (store_set_get(st, a.on, &fs, &err) != 0) {
+		store_close(st);
+		return cmd_error(&cmd_cv_entry, &err);
+	}
+	if (eval_check_set(&fs, &err) != 0)
+		goto out;
+	if (fs.nsegs == 0 || fs.nsegs % a.reps != 0) {
+		averr_set(&err, "%s: %d utterances do not make %ld repetitions "
+		    "of the same length (see --reps)", a.on, fs.nsegs, a.reps);
+		goto out;
+	}
+	per = fs.nsegs / (int)a.reps;
+	t0 = progress_now();
+	progress_bar_init(&bar, stderr);
+	for (int k = 0; k < a.reps; k++) {
+		memset(&folds[k], 0, sizeof folds[k]);
+		folds[k].test_rep = k;
+		folds[k].valid_rep = (k + 1) % (int)a.reps;
+		progress_bar_update(&bar, k, (double)a.reps, "fold");
+		if (run_fold(&fs, &a, per, &folds[k], &pooled, &err) != 0) {
+			progress_bar_end(&bar);
+			goto out;
+		}
+	}
+	progress_bar_end(&bar);
+	if (metrics_finish(&pooled, &r, &err) != 0)
+		goto out;
+	doc.a = &a;
+	doc.r = &r;
+	doc.folds = folds;
+	doc.elapsed_s = progress_now() - t0;
+	if ((json = eval_json_text(write_cv, &doc)) == NULL) {
+		averr_set(&err, "out of memory");
+		goto out;
+	}
+	if (eval_store(st, "cv", NULL, a.on, &r, json, &id, &err) != 0)
+		goto out;
+	if (a.as_json)
+		fputs(json, stdout);
+	else
+		print_text(&a, id, &r, folds, progress_now() - t0);
+	rc = 0;
+out:
+	free(json);
+	metrics_result_free(&r);
+	metrics_free(&pooled);
+	featureset_free(&fs);
+	store_close(st);
+	return rc == 0 ? CMD_OK : cmd_error(&cmd_cv_entry, &err);
+}
