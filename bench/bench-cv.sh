@@ -65,9 +65,14 @@ ref = net or ridge
 row('always neutral', ref['neutral']['rmse'] if ref else None, '-')
 if net:
     print()
-    print('%-6s %8s %8s %8s' % ('DIGIT', 'FRAMES', 'NETWORK', 'NEUTRAL'))
+    print('RMSE over w, h1 and h2 per digit:')
+    print('%-6s %8s %8s %8s %8s' % ('DIGIT', 'FRAMES', 'NETWORK', 'RIDGE',
+                                    'NEUTRAL'))
+    rd = {g['label']: g for g in ridge['digits']} if ridge else {}
     for g in net['digits']:
-        print('%-6s %8d %8.3f %8.3f' % (g['label'], g['frames'],
-              g['rmse']['all'], g['neutral_rmse']['all']))
+        r = rd.get(g['label'])
+        print('%-6s %8d %8.3f %8s %8.3f' % (g['label'], g['frames'],
+              g['rmse']['all'], '%.3f' % r['rmse']['all'] if r else '-',
+              g['neutral_rmse']['all']))
 PYEOF
 exit 0
