@@ -4,6 +4,7 @@
 #include "metrics.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -67,7 +68,7 @@ label_group(struct metrics *m, const char *label)
 		m->cap = ncap;
 	}
 	memset(&m->by_label[m->nlabels], 0, sizeof m->by_label[0]);
-	memcpy(m->labels[m->nlabels], label, SEGMENT_LABEL_MAX);
+	snprintf(m->labels[m->nlabels], SEGMENT_LABEL_MAX, "%s", label);
 	return m->nlabels++;
 }
 
@@ -118,7 +119,7 @@ sums_row(const struct metrics_sums *s, const char *label,
 	double sse = 0, ssn = 0, corr = 0;
 
 	memset(r, 0, sizeof *r);
-	memcpy(r->label, label, SEGMENT_LABEL_MAX);
+	snprintf(r->label, sizeof r->label, "%s", label);
 	r->frames = s->frames;
 	for (int d = 0; d < VIS_DIMS; d++) {
 		double den = sqrt(s->m2_t[d] * s->m2_p[d]);
