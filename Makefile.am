@@ -68,7 +68,8 @@ avanim_SOURCES += src/cmd-train.c src/cmd-predict.c src/cmd-weights.c \
 	src/cmd-runs.c src/cmd-runs.h
 # --- evaluation commands ---
 avanim_SOURCES += src/cmd-segment.c src/cmd-split.c src/cmd-eval.c \
-	src/cmd-eval.h src/cmd-compare.c src/cmd-cv.c
+	src/cmd-eval.h src/cmd-compare.c src/cmd-cv.c src/cmd-evals.c \
+	src/cmd-evals.h
 # --- rendering commands ---
 # --- audio and demo commands ---
 # --- workbench command ---

@@ -6,11 +6,11 @@
 #include <string.h>
 
 #include "cmd.h"
+#include "cmd-evals.h"
 #include "cmd-runs.h"
 #include "fileio.h"
 #include "json.h"
 #include "store.h"
-#include "store-eval.h"
 #include "store-face.h"
 #include "store-set.h"
 #include "table.h"
@@ -109,55 +109,6 @@ list_faces(struct store *st, struct json *j, struct averr *err)
 		table_print(&t, stdout);
 	}
 	store_face_summaries_free(f, n);
-	return 0;
-}
-
-static int
-list_evals(struct store *st, struct json *j, struct averr *err)
-{
-	struct eval_record *e;
-	size_t n;
-	struct table t;
-	static const char *const head[] = { "EVAL", "KIND", "RUN", "SET",
-	    ">FRAMES", ">RMSE W", ">H1", ">H2", ">ALL", "CREATED" };
-	static const char *const dim[4] = { "w", "h1", "h2", "all" };
-
-	if (store_eval_list(st, &e, &n, err) != 0)
-		return -1;
-	if (j != NULL) {
-		json_array_begin(j);
-		for (size_t k = 0; k < n; k++) {
-			char name[32];
-
-			snprintf(name, sizeof name, "eval-%lld",
-			    (long long)e[k].id);
-			json_object_begin(j);
-			json_kv_string(j, "name", name);
-			json_kv_string(j, "kind", e[k].kind);
-			json_kv_string(j, "run", e[k].run_name);
-			json_kv_string(j, "set", e[k].set_name);
-			json_kv_int(j, "frames", e[k].frames);
-			json_key(j, "rmse");
-			json_object_begin(j);
-			for (int d = 0; d < 4; d++)
-				json_kv_double(j, dim[d], e[k].rmse[d]);
-			json_object_end(j);
-			json_kv_string(j, "created", e[k].created);
-			json_object_end(j);
-		}
-		json_array_end(j);
-	} else {
-		table_init(&t, 10, head);
-		for (size_t k = 0; k < n; k++)
-			table_addf(&t, "eval-%lld\t%s\t%s\t%s\t%lld\t%.3f\t"
-			    "%.3f\t%.3f\t%.3f\t%s", (long long)e[k].id,
-			    e[k].kind, e[k].run_name ? e[k].run_name : "-",
-			    e[k].set_name ? e[k].set_name : "-",
-			    (long long)e[k].frames, e[k].rmse[0], e[k].rmse[1],
-			    e[k].rmse[2], e[k].rmse[3], e[k].created);
-		table_print(&t, stdout);
-	}
-	store_eval_list_free(e, n);
 	return 0;
 }
 

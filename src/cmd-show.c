@@ -6,13 +6,12 @@
 #include <string.h>
 
 #include "cmd.h"
+#include "cmd-evals.h"
 #include "cmd-runs.h"
-#include "evalreport.h"
 #include "face.h"
 #include "featureset.h"
 #include "json.h"
 #include "store.h"
-#include "store-eval.h"
 #include "store-face.h"
 #include "store-set.h"
 #include "table.h"
@@ -209,41 +208,6 @@ show_face_id(struct store *st, int64_t id, int as_json, struct averr *err)
 			rc = show_face(st, list[k].name, as_json, err);
 	store_face_summaries_free(list, n);
 	return rc;
-}
-
-static int
-show_eval(struct store *st, int64_t id, int as_json, struct averr *err)
-{
-	struct eval_record ev;
-	struct metrics_result r;
-	char name[32];
-
-	if (store_eval_get(st, id, &ev, err) != 0)
-		return -1;
-	snprintf(name, sizeof name, "eval-%lld", (long long)id);
-	if (as_json) {
-		/* The result as "eval --json" or "cv --json" printed it. */
-		fputs(ev.result, stdout);
-		if (ev.result[0] != '\0' &&
-		    ev.result[strlen(ev.result) - 1] != '\n')
-			putchar('\n');
-		store_eval_free(&ev);
-		return 0;
-	}
-	if (evalreport_parse(ev.result, name, &r, err) != 0) {
-		store_eval_free(&ev);
-		return -1;
-	}
-	printf("evaluation   %s (%s)\n", name, ev.kind);
-	if (ev.run_name != NULL)
-		printf("run          %s\n", ev.run_name);
-	printf("set          %s\n", ev.set_name ? ev.set_name : "-");
-	printf("frames       %lld non-silent\n", (long long)ev.frames);
-	printf("created      %s UTC\n\n", ev.created);
-	evalreport_print(stdout, &r);
-	metrics_result_free(&r);
-	store_eval_free(&ev);
-	return 0;
 }
 
 /* What "show" does for each kind of object. */
