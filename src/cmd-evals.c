@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "evalreport.h"
+#include "jsonread.h"
 #include "metrics.h"
 #include "store-eval.h"
 #include "table.h"
@@ -60,6 +61,28 @@ list_evals(struct store *st, struct json *j, struct averr *err)
 	return 0;
 }
 
+/* The lines a cross-validation adds: what was trained, and the folds. */
+static void
+show_cv_lines(const char *result, const char *name)
+{
+	struct jsonread doc;
+	const struct jsonread *config, *algo, *hidden;
+
+	if (jsonread_parse(result, name, &doc, NULL) != 0)
+		return;
+	config = jsonread_get(&doc, "config");
+	algo = jsonread_get(config, "algo");
+	hidden = jsonread_get(config, "hidden");
+	printf("folds        %g, by repetition, each held out once\n",
+	    jsonread_number(&doc, "reps"));
+	printf("training     %s", algo != NULL && algo->type == JSON_STRING ?
+	    algo->string : "?");
+	for (size_t k = 0; hidden != NULL && k < hidden->nkids; k++)
+		printf("%s%g", k == 0 ? " " : ",", hidden->kids[k].number);
+	printf(", %.1f s for all folds\n", jsonread_number(&doc, "elapsed_s"));
+	jsonread_free(&doc);
+}
+
 int
 show_eval(struct store *st, int64_t id, int as_json, struct averr *err)
 {
@@ -88,6 +111,8 @@ show_eval(struct store *st, int64_t id, int as_json, struct averr *err)
 		printf("run          %s\n", ev.run_name);
 	printf("set          %s\n", ev.set_name ? ev.set_name : "-");
 	printf("frames       %lld non-silent\n", (long long)ev.frames);
+	if (strcmp(ev.kind, "cv") == 0)
+		show_cv_lines(ev.result, name);
 	printf("created      %s UTC\n\n", ev.created);
 	evalreport_print(stdout, &r);
 	metrics_result_free(&r);
