@@ -175,6 +175,14 @@ if [ $? -eq 0 ]; then pass "cv pools the 8 held-out repetitions"
 else fail "cv figures: $(tail -3 "$TMP/check" | tr '\n' ' ')"; fi
 av list evals
 expect_out '^eval-[0-9]+ +cv +- +mp5/train ' "the cv is stored"
+cvid=$(awk '$2 == "cv" { print $1 }' "$TMP/out" | tail -1)
+av show "$cvid"
+expect_out '^folds +8, by repetition' "show $cvid names the folds"
+grep -qE '^overall +[0-9]+ ' "$TMP/out" && pass "show $cvid has the pooled table" ||
+	fail "show $cvid: $(head -c 300 "$TMP/out")"
+av cv --on mp5/train --algo ridge --seed 3
+folds=$(grep -cE '^ +[1-8] +[1-8] +[1-8] +[0-9]+ +[0-9]+ ' "$TMP/out")
+[ "$folds" -eq 8 ] && pass "cv prints one line per fold" || fail "$folds fold lines: $(head -c 400 "$TMP/out")"
 av cv --on mp5/train --reps 7 --algo ridge
 expect_rc 1 "80 utterances in 7 repetitions"
 expect_err_line "80 utterances do not make 7 repetitions" "the message says why"
