@@ -16,6 +16,7 @@ extern const struct cmd_entry cmd_list_entry;
 extern const struct cmd_entry cmd_show_entry;
 extern const struct cmd_entry cmd_delete_entry;
 extern const struct cmd_entry cmd_help_entry;
+extern const struct cmd_entry cmd_check_entry;
 extern const struct cmd_entry cmd_train_entry;
 extern const struct cmd_entry cmd_predict_entry;
 extern const struct cmd_entry cmd_weights_entry;
@@ -31,6 +32,7 @@ const struct cmd_entry *const cmd_table[] = {
 	&cmd_list_entry,
 	&cmd_show_entry,
 	&cmd_delete_entry,
+	&cmd_check_entry,
 	&cmd_help_entry,
 	&cmd_train_entry,
 	&cmd_predict_entry,
