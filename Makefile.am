@@ -144,6 +144,7 @@ tests_test_metrics_LDADD = $(UNIT_LDADD)
 endif
 TESTS = $(SH_TESTS) $(check_PROGRAMS)
 # --- training e2e tests ---
+SH_TESTS += tests/e2e-train.sh tests/e2e-train-real.sh
 # --- evaluation e2e tests ---
 SH_TESTS += tests/e2e-segment.sh tests/e2e-eval.sh
 # --- rendering e2e tests ---
@@ -152,6 +153,7 @@ SH_TESTS += tests/e2e-segment.sh tests/e2e-eval.sh
 
 EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp $(SH_TESTS) bench/run
 # --- extra dist ---
+EXTRA_DIST += tests/honest-split.sh
 EXTRA_DIST += tests/mat5.py bench/bench-cv.sh
 
 # --- fuzzing ---
@@ -227,6 +229,15 @@ bench: all
 	 PYTHON3_SYSTEM="$(PYTHON3_SYSTEM)" \
 	 $(SHELL) $(top_srcdir)/bench/run
 .PHONY: bench
+# --- training benchmark ---
+# FANN's side of bench/bench-train.sh, built when FANN is there.
+if HAVE_FANN
+noinst_PROGRAMS += bench/fann-train
+bench_fann_train_SOURCES = bench/fann-train.c
+bench_fann_train_CFLAGS = $(AM_CFLAGS) $(FANN_CFLAGS)
+bench_fann_train_LDADD = libavcore.a $(FANN_LIBS) $(CORE_LIBS)
+endif
+EXTRA_DIST += bench/bench-train.sh
 
 CLEANFILES = tests/*.db tests/*.db-wal tests/*.db-shm
 clean-local:
