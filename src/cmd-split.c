@@ -82,11 +82,14 @@ check_ranges(const struct split_job *job, int nsegs, struct averr *err)
 	for (int p = 0; p < NPARTS; p++) {
 		if (!job->given[p])
 			continue;
+		if (nsegs == 0)
+			return averr_set(err, "%s has no utterances to split "
+			    "(see avanim segment)", job->set);
 		if (job->hi[p] >= nsegs)
-			return averr_set(err, "--%s %ld-%ld: %s has %s%d "
+			return averr_set(err, "--%s %ld-%ld: %s has %d "
 			    "utterance%s (0-%d)", part_name[p], job->lo[p],
-			    job->hi[p], job->set, nsegs == 0 ? "no " : "",
-			    nsegs, nsegs == 1 ? "" : "s", nsegs - 1);
+			    job->hi[p], job->set, nsegs, nsegs == 1 ? "" : "s",
+			    nsegs - 1);
 		for (int q = p + 1; q < NPARTS; q++) {
 			long a, b;
 
@@ -206,9 +209,10 @@ cmd_split_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	} else {
 		for (int p = 0; p < NPARTS; p++)
 			if (job.given[p])
-				printf("%-24s %6zu frames  %d utterances "
+				printf("%-24s %6zu frames  %d utterance%s "
 				    "(%ld-%ld of %s)\n", job.out[p].name,
 				    job.out[p].audio.rows, job.out[p].nsegs,
+				    job.out[p].nsegs == 1 ? "" : "s",
 				    job.lo[p], job.hi[p], job.set);
 	}
 	for (int p = 0; p < NPARTS; p++)
