@@ -77,7 +77,8 @@ avanim_SOURCES += src/cmd-train.c src/cmd-predict.c src/cmd-weights.c \
 	src/cmd-runs.c src/cmd-runs.h
 # --- evaluation commands ---
 avanim_SOURCES += src/cmd-segment.c src/cmd-split.c src/cmd-eval.c \
-	src/cmd-eval.h src/cmd-compare.c
+	src/cmd-eval.h src/cmd-compare.c src/cmd-cv.c src/cmd-evals.c \
+	src/cmd-evals.h
 # --- rendering commands ---
 avanim_SOURCES += src/cmd-render.c
 # --- audio and demo commands ---
@@ -94,7 +95,7 @@ dist_man_MANS = man/avanim.1 man/avanim.5 man/avanim-init.1 \
 dist_man_MANS += man/avanim-train.1 man/avanim-predict.1 man/avanim-weights.1
 # --- evaluation man pages ---
 dist_man_MANS += man/avanim-segment.1 man/avanim-split.1 man/avanim-eval.1 \
-	man/avanim-compare.1
+	man/avanim-compare.1 man/avanim-cv.1
 # --- rendering man pages ---
 dist_man_MANS += man/avanim-render.1
 # --- audio and demo man pages ---
@@ -167,7 +168,7 @@ TESTS = $(SH_TESTS) $(check_PROGRAMS)
 # --- training e2e tests ---
 SH_TESTS += tests/e2e-train.sh tests/e2e-train-real.sh
 # --- evaluation e2e tests ---
-SH_TESTS += tests/e2e-segment.sh
+SH_TESTS += tests/e2e-segment.sh tests/e2e-eval.sh
 # --- rendering e2e tests ---
 SH_TESTS += tests/e2e-render.sh
 # The warp benchmark's program (make bench runs it, not make check).
@@ -181,8 +182,8 @@ SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh tests/e2e-tui-valgrind.sh
 EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp $(SH_TESTS) bench/run
 # --- extra dist ---
 EXTRA_DIST += bench/bench-tui.sh tests/tui-lib.sh
-EXTRA_DIST += tests/mat5.py
 EXTRA_DIST += tests/honest-split.sh
+EXTRA_DIST += tests/mat5.py bench/bench-cv.sh
 EXTRA_DIST += bench/bench-warp.sh bench/bench-warp-peers.py
 
 # --- fuzzing ---
