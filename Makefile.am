@@ -163,6 +163,11 @@ tests_test_warp_scalar_CFLAGS = $(UNIT_CFLAGS) -DWARP_NO_SIMD
 tests_test_warp_scalar_LDADD = $(UNIT_LDADD)
 # --- audio and demo unit tests ---
 # --- workbench unit tests ---
+check_PROGRAMS += tests/test-tui
+tests_test_tui_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/tui
+tests_test_tui_CFLAGS = $(UNIT_CFLAGS) $(CURSES_CFLAGS)
+tests_test_tui_SOURCES = tests/test-tui.c tui/list.c tui/keys.c
+tests_test_tui_LDADD = $(CMOCKA_LIBS) $(CURSES_LIBS)
 endif
 TESTS = $(SH_TESTS) $(check_PROGRAMS)
 # --- training e2e tests ---

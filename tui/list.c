@@ -7,7 +7,6 @@
 #include <string.h>
 
 #include "keys.h"
-#include "workbench.h"
 
 void
 list_init(struct tui_list *l)
@@ -101,21 +100,4 @@ list_free(struct tui_list *l)
 	l->vis = NULL;
 	l->nvis = 0;
 	l->n = 0;
-}
-
-int
-list_filter_key(struct tui *t, struct tui_list *l, int action, int ch,
-    list_name_fn name, void *ctx)
-{
-	if (ch == 27 && l->filter[0] != '\0') {
-		l->filter[0] = '\0';
-		list_update(l, l->n, name, ctx);
-		return 1;
-	}
-	if (action != TUI_ACT_FILTER)
-		return 0;
-	if (t->edit == NULL && ch == '/')
-		tui_edit_begin(t, "filter: ", l->filter, sizeof l->filter);
-	list_update(l, l->n, name, ctx);
-	return 1;
 }

@@ -45,15 +45,4 @@ int list_selected(const struct tui_list *l);
 
 void list_free(struct tui_list *l);
 
-struct tui;
-
-/*
- * The filter keys of a list screen: '/' (action TUI_ACT_FILTER) starts
- * typing the filter in the status line, every change of it (the same
- * action with ch 0) reapplies it, and Esc clears a filter that is set.
- * 1 when the key was one of these.
- */
-int list_filter_key(struct tui *t, struct tui_list *l, int action, int ch,
-    list_name_fn name, void *ctx);
-
 #endif

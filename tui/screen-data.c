@@ -447,7 +447,7 @@ data_key(struct tui *t, int action, int ch)
 		return set_detail_key(t, action);
 	if (d.detail == DETAIL_FACE)
 		return action != TUI_ACT_NONE;
-	if (list_filter_key(t, &d.list, action, ch, row_name, NULL))
+	if (tui_list_filter_key(t, &d.list, action, ch, row_name, NULL))
 		return 1;
 	switch (action) {
 	case TUI_ACT_OPEN:

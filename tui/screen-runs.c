@@ -594,7 +594,7 @@ runs_key(struct tui *t, int action, int ch)
 		free_detail();
 		return 1;
 	}
-	if (!r.detail && list_filter_key(t, &r.list, action, ch, run_name,
+	if (!r.detail && tui_list_filter_key(t, &r.list, action, ch, run_name,
 	    NULL))
 		return 1;
 	switch (action) {

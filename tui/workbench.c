@@ -17,6 +17,7 @@
 #include "colour.h"
 #include "draw.h"
 #include "keys.h"
+#include "list.h"
 #include "progress.h"
 #include "store.h"
 #include "workbench.h"
@@ -123,6 +124,23 @@ tui_switch(struct tui *t, int k)
 		screens[k]->enter(t);
 	if (screens[k]->resize != NULL)
 		screens[k]->resize(t, t->rows, t->cols);
+}
+
+int
+tui_list_filter_key(struct tui *t, struct tui_list *l, int action,
+    int ch, list_name_fn name, void *ctx)
+{
+	if (ch == 27 && l->filter[0] != '\0') {
+		l->filter[0] = '\0';
+		list_update(l, l->n, name, ctx);
+		return 1;
+	}
+	if (action != TUI_ACT_FILTER)
+		return 0;
+	if (t->edit == NULL && ch == '/')
+		tui_edit_begin(t, "filter: ", l->filter, sizeof l->filter);
+	list_update(l, l->n, name, ctx);
+	return 1;
 }
 
 static void

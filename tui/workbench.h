@@ -7,6 +7,7 @@
 #include <sys/types.h>
 
 #include "keys.h"
+#include "list.h"
 #include "store.h"
 #include "tui.h"
 
@@ -124,6 +125,15 @@ pid_t tui_spawn(struct tui *t, char **argv);
 
 /* Whether the job tui_spawn started as pid is still running. */
 int tui_job_alive(pid_t pid);
+
+/*
+ * The filter keys of a list screen: '/' (action TUI_ACT_FILTER) starts
+ * typing the filter in the status line, every change of it (the same
+ * action with ch 0) reapplies it, and Esc clears a filter that is set.
+ * 1 when the key was one of these.
+ */
+int tui_list_filter_key(struct tui *t, struct tui_list *l, int action,
+    int ch, list_name_fn name, void *ctx);
 
 /* Switch to screen k (SCREEN_*). */
 void tui_switch(struct tui *t, int k);
