@@ -388,16 +388,6 @@ runs_draw(struct tui *t, int top, int rows, int cols)
 		draw_detail(top, rows, cols);
 	else
 		draw_list(top, rows, cols);
-	if (r.confirm) {
-		const struct run_info *u = r.detail ? &r.run : NULL;
-		int i = list_selected(&r.list);
-
-		if (u == NULL && i >= 0)
-			u = &r.runs[i];
-		if (u != NULL)
-			tui_error(t, "cancel run %s? y cancels it, any other "
-			    "key keeps it", u->name);
-	}
 }
 
 static void
@@ -602,8 +592,11 @@ runs_key(struct tui *t, int action, int ch)
 		open_form(t);
 		return 1;
 	case ACT_CANCEL:
-		if (u != NULL)
+		if (u != NULL) {
 			r.confirm = 1;
+			tui_ask(t, "cancel run %s? y cancels it, any other key "
+			    "keeps it", u->name);
+		}
 		return 1;
 	case ACT_LOG:
 		r.logscale = !r.logscale;

@@ -103,6 +103,16 @@ tui_error(struct tui *t, const char *fmt, ...)
 }
 
 void
+tui_ask(struct tui *t, const char *fmt, ...)
+{
+	va_list ap;
+
+	va_start(ap, fmt);
+	set_status(t, 1, 0, fmt, ap);
+	va_end(ap);
+}
+
+void
 tui_edit_begin(struct tui *t, const char *prompt, char *buf, size_t n)
 {
 	t->edit = buf;

@@ -110,6 +110,10 @@ void tui_status(struct tui *t, const char *fmt, ...)
 void tui_error(struct tui *t, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
 
+/* Ask a question in the status line (kept until the next key). */
+void tui_ask(struct tui *t, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+
 /* Start typing into buf (size n) in the status line after prompt: the
  * typed text is kept in buf as it changes; Enter ends, Esc empties it. */
 void tui_edit_begin(struct tui *t, const char *prompt, char *buf, size_t n);
