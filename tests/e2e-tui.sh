@@ -245,6 +245,34 @@ else
 fi
 $T send-keys -t mono q
 
+# The gray ramp of 256 colours by default, 24-bit gray when COLORTERM
+# says so on a direct-colour terminal (a terminfo entry made here).
+$T send-keys 4
+wait_for 'frame 0 of|no track' "Preview for the colour checks"
+$T capture-pane -p -e | grep -q '38;5;2[3-5][0-9]m.*▀' &&
+	pass "images use the 256-colour gray ramp" || fail "no gray ramp in the image"
+$T send-keys 1
+if command -v tic >/dev/null 2>&1; then
+	cat >"$TMP/direct.src" <<'TI'
+avanim-direct|tmux-256color with direct colour,
+	colors#0x1000000, pairs#0x10000, RGB,
+	setab=\E[%?%p1%{8}%<%t4%p1%d%e48;2;%p1%{65536}%/%d;%p1%{256}%/%{255}%&%d;%p1%{255}%&%d%;m,
+	setaf=\E[%?%p1%{8}%<%t3%p1%d%e38;2;%p1%{65536}%/%d;%p1%{256}%/%{255}%&%d;%p1%{255}%&%d%;m,
+	use=tmux-256color,
+TI
+	tic -x -o "$TMP/terminfo" "$TMP/direct.src" 2>/dev/null
+	$T new-window -d -n direct "env TERMINFO=$TMP/terminfo TERM=avanim-direct COLORTERM=truecolor $AVANIM -d $DB tui"
+	n=0
+	until $T capture-pane -p -t direct | grep -q 'SET *FRAMES' || [ $n -gt 100 ]; do sleep 0.05; n=$((n + 1)); done
+	$T send-keys -t direct 4
+	n=0
+	until $T capture-pane -p -t direct | grep -q 'frame 0 of' || [ $n -gt 100 ]; do sleep 0.05; n=$((n + 1)); done
+	$T capture-pane -p -e -t direct | grep -q '38;2;[0-9]*;[0-9]*;[0-9]*m.*▀' &&
+		pass "COLORTERM=truecolor: images in 24-bit gray" ||
+		fail "COLORTERM=truecolor: no 24-bit colour in the image"
+	$T send-keys -t direct q
+fi
+
 # Quit: status 0 and the terminal as it was.
 keys q
 wait_exit "q quits"
