@@ -178,6 +178,20 @@ lm_order(size_t rows, size_t np)
 	return rows != 0 && rows < np ? rows : np;
 }
 
+/*
+ * Whether LM can use the structure of a network of one hidden layer and
+ * one output with fewer frames than weights: row t of J is
+ * [d_t1 x_t, ..., d_tH x_t, d_t, a_t, 1] (d_th = v_h (1 - a_th^2) the
+ * hidden deltas, a_t the hidden activations), so
+ * J J' = (D D') .* (X X' + 1) + A A' + 1 without forming J.
+ */
+static int
+lm_structured(const struct mlp *m, size_t rows)
+{
+	return m->nlayers == 2 && m->size[2] == 1 &&
+	    lm_order(rows, m->nparams) == rows;
+}
+
 /* Algorithm state across epochs. */
 struct state {
 	const struct train_opts *o;
@@ -188,6 +202,10 @@ struct state {
 	double mu;
 	/* LM */
 	double *J, *JtJ, *A, *step, *wold, *err;
+	/* LM on one hidden layer and one output, fewer frames than weights:
+	 * G = X X' + 1 (frames x frames), the hidden deltas D and
+	 * activations H at the epoch's weights */
+	double *G, *D, *H;
 	/* RPROP */
 	double *delta, *gprev;
 	/* Adam */
@@ -205,6 +223,9 @@ state_free(struct state *s)
 	free(s->step);
 	free(s->wold);
 	free(s->err);
+	free(s->G);
+	free(s->D);
+	free(s->H);
 	free(s->delta);
 	free(s->gprev);
 	free(s->am);
@@ -244,6 +265,23 @@ state_init(struct state *s, const struct train_opts *o, struct mlp *m,
 		s->err = malloc((rows ? rows : 1) * sizeof(double));
 		bad |= s->J == NULL || s->JtJ == NULL || s->A == NULL ||
 		    s->step == NULL || s->wold == NULL || s->err == NULL;
+		if (!bad && lm_structured(m, rows)) {
+			size_t n = tr->n, ni = (size_t)m->size[0];
+
+			s->G = malloc(n * n * sizeof(double));
+			s->D = malloc(n * (size_t)m->size[1] * sizeof(double));
+			s->H = malloc(n * (size_t)m->size[1] * sizeof(double));
+			bad |= s->G == NULL || s->D == NULL || s->H == NULL;
+			if (!bad) {
+				/* G = X X' + 1, upper triangle */
+				cblas_dsyrk(CblasRowMajor, CblasUpper,
+				    CblasNoTrans, (int)n, (int)ni, 1.0, tr->xs,
+				    (int)ni, 0.0, s->G, (int)n);
+				for (size_t a = 0; a < n; a++)
+					for (size_t b = a; b < n; b++)
+						s->G[a * n + b] += 1;
+			}
+		}
 		break;
 	}
 	case TRAIN_RPROP:
@@ -276,6 +314,61 @@ evaluate(struct state *s)
 	s->perf = mlp_gradient(s->m, &s->tr->wk, s->tr->ys, s->grad);
 }
 
+/* J J' into JtJ (upper triangle) from the structure (lm_structured),
+ * after a forward pass; the hidden deltas go to D and the activations to
+ * H, for the steps (the tries of mu overwrite the work's). */
+static void
+lm_structured_jjt(struct state *s)
+{
+	const struct mlp *m = s->m;
+	size_t n = s->tr->n, h = (size_t)m->size[1];
+	const double *a = s->tr->wk.act[1];
+	const double *v = m->w + mlp_layer_offset(m, 2);
+	double *K = s->JtJ;
+
+	memcpy(s->H, a, n * h * sizeof *s->H);
+	for (size_t t = 0; t < n; t++)
+		for (size_t j = 0; j < h; j++)
+			s->D[t * h + j] = v[j] * (1 - a[t * h + j] *
+			    a[t * h + j]);
+	/* K = D D' .* G, then += A A' + 1 */
+	cblas_dsyrk(CblasRowMajor, CblasUpper, CblasNoTrans, (int)n, (int)h,
+	    1.0, s->D, (int)h, 0.0, K, (int)n);
+	for (size_t t = 0; t < n; t++)
+		for (size_t u = t; u < n; u++)
+			K[t * n + u] = K[t * n + u] * s->G[t * n + u] + 1;
+	cblas_dsyrk(CblasRowMajor, CblasUpper, CblasNoTrans, (int)n, (int)h,
+	    1.0, a, (int)h, 1.0, K, (int)n);
+}
+
+/* w += -J' z for z in step, from the structure: the hidden weights get
+ * -(D .* z)' X, their biases -(D .* z)' 1, the output weights -A' z and
+ * its bias -sum z. Uses J as scratch. */
+static void
+lm_structured_step(struct state *s)
+{
+	struct mlp *m = s->m;
+	size_t n = s->tr->n, h = (size_t)m->size[1], ni = (size_t)m->size[0];
+	const double *a = s->H, *z = s->step;
+	double *w1 = m->w, *b1 = w1 + h * ni;
+	double *v = m->w + mlp_layer_offset(m, 2), *c = v + h;
+	double *dz = s->J;	/* n x h, J is not formed here */
+
+	for (size_t t = 0; t < n; t++)
+		for (size_t j = 0; j < h; j++)
+			dz[t * h + j] = s->D[t * h + j] * z[t];
+	/* W1 (h x ni) -= dz' (h x n) X (n x ni) */
+	cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)h, (int)ni,
+	    (int)n, -1.0, dz, (int)h, s->tr->xs, (int)ni, 1.0, w1, (int)ni);
+	for (size_t t = 0; t < n; t++) {
+		for (size_t j = 0; j < h; j++) {
+			b1[j] -= dz[t * h + j];
+			v[j] -= a[t * h + j] * z[t];
+		}
+		c[0] -= z[t];
+	}
+}
+
 /*
  * One Levenberg-Marquardt epoch as trainlm does it: solve
  * (J'J + mu I) dw = -J'e by Cholesky; accept the step and lower mu when
@@ -296,17 +389,23 @@ lm_epoch(struct state *s)
 	double *jte = s->grad;	/* J'e, kept across the tries of mu */
 
 	/* the forward pass of the current weights is in the work */
-	mlp_jacobian(m, &s->tr->wk, s->J);
 	for (size_t k = 0; k < rows; k++)
 		s->err[k] = y[k] - s->tr->ys[k];
-	if (dual)
-		cblas_dsyrk(CblasRowMajor, CblasUpper, CblasNoTrans, (int)d,
-		    (int)np, 1.0, s->J, (int)np, 0.0, s->JtJ, (int)d);
-	else
-		cblas_dsyrk(CblasRowMajor, CblasUpper, CblasTrans, (int)d,
-		    (int)rows, 1.0, s->J, (int)np, 0.0, s->JtJ, (int)d);
-	cblas_dgemv(CblasRowMajor, CblasTrans, (int)rows, (int)np, 1.0, s->J,
-	    (int)np, s->err, 1, 0.0, jte, 1);
+	if (s->G != NULL) {
+		lm_structured_jjt(s);
+	} else {
+		mlp_jacobian(m, &s->tr->wk, s->J);
+		if (dual)
+			cblas_dsyrk(CblasRowMajor, CblasUpper, CblasNoTrans,
+			    (int)d, (int)np, 1.0, s->J, (int)np, 0.0, s->JtJ,
+			    (int)d);
+		else
+			cblas_dsyrk(CblasRowMajor, CblasUpper, CblasTrans,
+			    (int)d, (int)rows, 1.0, s->J, (int)np, 0.0,
+			    s->JtJ, (int)d);
+		cblas_dgemv(CblasRowMajor, CblasTrans, (int)rows, (int)np,
+		    1.0, s->J, (int)np, s->err, 1, 0.0, jte, 1);
+	}
 	memcpy(s->wold, m->w, np * sizeof *m->w);
 	while (s->mu <= s->o->mu_max) {
 		double old = s->perf;
@@ -322,9 +421,12 @@ lm_epoch(struct state *s)
 		if (ok && dual) {
 			/* dw = -J' z, into the weights directly */
 			memcpy(m->w, s->wold, np * sizeof *m->w);
-			cblas_dgemv(CblasRowMajor, CblasTrans, (int)rows,
-			    (int)np, -1.0, s->J, (int)np, s->step, 1, 1.0,
-			    m->w, 1);
+			if (s->G != NULL)
+				lm_structured_step(s);
+			else
+				cblas_dgemv(CblasRowMajor, CblasTrans,
+				    (int)rows, (int)np, -1.0, s->J, (int)np,
+				    s->step, 1, 1.0, m->w, 1);
 		} else if (ok) {
 			for (size_t k = 0; k < np; k++)
 				m->w[k] = s->wold[k] + s->step[k];
