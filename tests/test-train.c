@@ -150,6 +150,44 @@ test_lm_few_frames(void **state)
 	matrix_free(&Y);
 }
 
+/* The same with two outputs, where LM forms the Jacobian: 24 residuals,
+ * 42 weights. */
+static void
+test_lm_few_frames_two_outputs(void **state)
+{
+	struct matrix X, Y, Y2;
+	struct train_opts o;
+	struct train_net_result res;
+	struct mlp m;
+	struct averr err;
+	struct rng r;
+	int hidden = 10;
+
+	(void)state;
+	noisy_sine(&X, &Y, 12, 6);
+	assert_int_equal(matrix_init(&Y2, 12, 2, &err), 0);
+	for (size_t t = 0; t < 12; t++) {
+		MATRIX_AT(&Y2, t, 0) = Y.data[t];
+		MATRIX_AT(&Y2, t, 1) = cos(X.data[t]);
+	}
+	train_opts_default(&o);
+	o.algo = TRAIN_LM;
+	o.max_epochs = 200;
+	assert_int_equal(mlp_init(&m, 1, &hidden, 1, 2, &err), 0);
+	mlp_set_ranges(&m, &X, &Y2);
+	rng_seed(&r, 3, 0);
+	mlp_init_weights(&m, &r);
+	assert_int_equal(train_net(&m, &X, &Y2, NULL, NULL, &o, 0, NULL, NULL,
+	    0, &res, &err), 0);
+	print_message("lm, 12 frames, 2 outputs: MSE %.3g after %d epochs\n",
+	    res.best_train_mse, res.epochs);
+	assert_true(res.best_train_mse < 1e-6);
+	mlp_free(&m);
+	matrix_free(&X);
+	matrix_free(&Y);
+	matrix_free(&Y2);
+}
+
 /* What the callback saw. */
 struct seen {
 	double valid[100000];
@@ -414,6 +452,7 @@ main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_fit_known_functions),
 		cmocka_unit_test(test_lm_few_frames),
+		cmocka_unit_test(test_lm_few_frames_two_outputs),
 		cmocka_unit_test(test_early_stopping),
 		cmocka_unit_test(test_cancel),
 		cmocka_unit_test(test_ridge),
