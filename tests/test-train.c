@@ -64,6 +64,22 @@ xor_surface(struct matrix *X, struct matrix *Y, int side)
 		}
 }
 
+/* A network of one hidden layer for X -> Y, its ranges from them and
+ * Nguyen-Widrow weights from seed. */
+static void
+new_net(struct mlp *m, const struct matrix *X, const struct matrix *Y,
+    int hidden, uint64_t seed)
+{
+	struct averr err;
+	struct rng r;
+
+	assert_int_equal(mlp_init(m, (int)X->cols, &hidden, 1, (int)Y->cols,
+	    &err), 0);
+	mlp_set_ranges(m, X, Y);
+	rng_seed(&r, seed, 0);
+	mlp_init_weights(m, &r);
+}
+
 /* Train one network with hidden units on X, Y (no validation) and return
  * its final training MSE, recomputed from its predictions. */
 static double
@@ -73,16 +89,12 @@ fit(enum train_algo algo, const struct matrix *X, const struct matrix *Y,
 	struct train_opts o;
 	struct mlp m;
 	struct averr err;
-	struct rng r;
 	double *pred, mse = 0;
 
 	train_opts_default(&o);
 	o.algo = algo;
 	o.max_epochs = epochs;
-	assert_int_equal(mlp_init(&m, (int)X->cols, &hidden, 1, 1, &err), 0);
-	mlp_set_ranges(&m, X, Y);
-	rng_seed(&r, 3, 0);
-	mlp_init_weights(&m, &r);
+	new_net(&m, X, Y, hidden, 3);
 	if (train_net(&m, X, Y, NULL, NULL, &o, 0, NULL, NULL, 0, res,
 	    &err) != 0)
 		fail_msg("%s", err.msg);
@@ -160,7 +172,6 @@ test_lm_few_frames_two_outputs(void **state)
 	struct train_net_result res;
 	struct mlp m;
 	struct averr err;
-	struct rng r;
 	int hidden = 10;
 
 	(void)state;
@@ -173,10 +184,7 @@ test_lm_few_frames_two_outputs(void **state)
 	train_opts_default(&o);
 	o.algo = TRAIN_LM;
 	o.max_epochs = 200;
-	assert_int_equal(mlp_init(&m, 1, &hidden, 1, 2, &err), 0);
-	mlp_set_ranges(&m, &X, &Y2);
-	rng_seed(&r, 3, 0);
-	mlp_init_weights(&m, &r);
+	new_net(&m, &X, &Y2, hidden, 3);
 	assert_int_equal(train_net(&m, &X, &Y2, NULL, NULL, &o, 0, NULL, NULL,
 	    0, &res, &err), 0);
 	print_message("lm, 12 frames, 2 outputs: MSE %.3g after %d epochs\n",
@@ -217,7 +225,6 @@ test_early_stopping(void **state)
 	struct train_net_result res;
 	struct mlp m;
 	struct averr err;
-	struct rng r;
 	struct seen *s = calloc(1, sizeof *s);
 	int hidden = 30, best = 0;
 	double *pred, mse = 0;
@@ -230,10 +237,7 @@ test_early_stopping(void **state)
 	train_opts_default(&o);
 	o.algo = TRAIN_RPROP;
 	o.max_epochs = 20000;
-	assert_int_equal(mlp_init(&m, 1, &hidden, 1, 1, &err), 0);
-	mlp_set_ranges(&m, &X, &Y);
-	rng_seed(&r, 1, 0);
-	mlp_init_weights(&m, &r);
+	new_net(&m, &X, &Y, hidden, 1);
 	assert_int_equal(train_net(&m, &X, &Y, &Xv, &Yv, &o, 0, record, s, 0,
 	    &res, &err), 0);
 	assert_int_equal(res.stop, TRAIN_STOP_VALID);
@@ -268,7 +272,6 @@ test_cancel(void **state)
 	struct train_net_result res;
 	struct mlp m;
 	struct averr err;
-	struct rng r;
 	struct seen *s = calloc(1, sizeof *s);
 	int hidden = 5;
 
@@ -277,10 +280,7 @@ test_cancel(void **state)
 	train_opts_default(&o);
 	o.max_epochs = 1000;
 	s->cancel_at = 5;
-	assert_int_equal(mlp_init(&m, 1, &hidden, 1, 1, &err), 0);
-	mlp_set_ranges(&m, &X, &Y);
-	rng_seed(&r, 1, 0);
-	mlp_init_weights(&m, &r);
+	new_net(&m, &X, &Y, hidden, 1);
 	assert_int_equal(train_net(&m, &X, &Y, NULL, NULL, &o, 0, record, s, 0,
 	    &res, &err), 0);
 	assert_int_equal(res.stop, TRAIN_STOP_CANCEL);
