@@ -64,6 +64,22 @@ xor_surface(struct matrix *X, struct matrix *Y, int side)
 		}
 }
 
+/* A network of one hidden layer for X -> Y, its ranges from them and
+ * Nguyen-Widrow weights from seed. */
+static void
+new_net(struct mlp *m, const struct matrix *X, const struct matrix *Y,
+    int hidden, uint64_t seed)
+{
+	struct averr err;
+	struct rng r;
+
+	assert_int_equal(mlp_init(m, (int)X->cols, &hidden, 1, (int)Y->cols,
+	    &err), 0);
+	mlp_set_ranges(m, X, Y);
+	rng_seed(&r, seed, 0);
+	mlp_init_weights(m, &r);
+}
+
 /* Train one network with hidden units on X, Y (no validation) and return
  * its final training MSE, recomputed from its predictions. */
 static double
@@ -73,16 +89,12 @@ fit(enum train_algo algo, const struct matrix *X, const struct matrix *Y,
 	struct train_opts o;
 	struct mlp m;
 	struct averr err;
-	struct rng r;
 	double *pred, mse = 0;
 
 	train_opts_default(&o);
 	o.algo = algo;
 	o.max_epochs = epochs;
-	assert_int_equal(mlp_init(&m, (int)X->cols, &hidden, 1, 1, &err), 0);
-	mlp_set_ranges(&m, X, Y);
-	rng_seed(&r, 3, 0);
-	mlp_init_weights(&m, &r);
+	new_net(&m, X, Y, hidden, 3);
 	if (train_net(&m, X, Y, NULL, NULL, &o, 0, NULL, NULL, 0, res,
 	    &err) != 0)
 		fail_msg("%s", err.msg);
@@ -150,6 +162,40 @@ test_lm_few_frames(void **state)
 	matrix_free(&Y);
 }
 
+/* The same with two outputs, where LM forms the Jacobian: 24 residuals,
+ * 42 weights. */
+static void
+test_lm_few_frames_two_outputs(void **state)
+{
+	struct matrix X, Y, Y2;
+	struct train_opts o;
+	struct train_net_result res;
+	struct mlp m;
+	struct averr err;
+	int hidden = 10;
+
+	(void)state;
+	noisy_sine(&X, &Y, 12, 6);
+	assert_int_equal(matrix_init(&Y2, 12, 2, &err), 0);
+	for (size_t t = 0; t < 12; t++) {
+		MATRIX_AT(&Y2, t, 0) = Y.data[t];
+		MATRIX_AT(&Y2, t, 1) = cos(X.data[t]);
+	}
+	train_opts_default(&o);
+	o.algo = TRAIN_LM;
+	o.max_epochs = 200;
+	new_net(&m, &X, &Y2, hidden, 3);
+	assert_int_equal(train_net(&m, &X, &Y2, NULL, NULL, &o, 0, NULL, NULL,
+	    0, &res, &err), 0);
+	print_message("lm, 12 frames, 2 outputs: MSE %.3g after %d epochs\n",
+	    res.best_train_mse, res.epochs);
+	assert_true(res.best_train_mse < 1e-6);
+	mlp_free(&m);
+	matrix_free(&X);
+	matrix_free(&Y);
+	matrix_free(&Y2);
+}
+
 /* What the callback saw. */
 struct seen {
 	double valid[100000];
@@ -179,7 +225,6 @@ test_early_stopping(void **state)
 	struct train_net_result res;
 	struct mlp m;
 	struct averr err;
-	struct rng r;
 	struct seen *s = calloc(1, sizeof *s);
 	int hidden = 30, best = 0;
 	double *pred, mse = 0;
@@ -192,10 +237,7 @@ test_early_stopping(void **state)
 	train_opts_default(&o);
 	o.algo = TRAIN_RPROP;
 	o.max_epochs = 20000;
-	assert_int_equal(mlp_init(&m, 1, &hidden, 1, 1, &err), 0);
-	mlp_set_ranges(&m, &X, &Y);
-	rng_seed(&r, 1, 0);
-	mlp_init_weights(&m, &r);
+	new_net(&m, &X, &Y, hidden, 1);
 	assert_int_equal(train_net(&m, &X, &Y, &Xv, &Yv, &o, 0, record, s, 0,
 	    &res, &err), 0);
 	assert_int_equal(res.stop, TRAIN_STOP_VALID);
@@ -230,7 +272,6 @@ test_cancel(void **state)
 	struct train_net_result res;
 	struct mlp m;
 	struct averr err;
-	struct rng r;
 	struct seen *s = calloc(1, sizeof *s);
 	int hidden = 5;
 
@@ -239,10 +280,7 @@ test_cancel(void **state)
 	train_opts_default(&o);
 	o.max_epochs = 1000;
 	s->cancel_at = 5;
-	assert_int_equal(mlp_init(&m, 1, &hidden, 1, 1, &err), 0);
-	mlp_set_ranges(&m, &X, &Y);
-	rng_seed(&r, 1, 0);
-	mlp_init_weights(&m, &r);
+	new_net(&m, &X, &Y, hidden, 1);
 	assert_int_equal(train_net(&m, &X, &Y, NULL, NULL, &o, 0, record, s, 0,
 	    &res, &err), 0);
 	assert_int_equal(res.stop, TRAIN_STOP_CANCEL);
@@ -414,6 +452,7 @@ main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_fit_known_functions),
 		cmocka_unit_test(test_lm_few_frames),
+		cmocka_unit_test(test_lm_few_frames_two_outputs),
 		cmocka_unit_test(test_early_stopping),
 		cmocka_unit_test(test_cancel),
 		cmocka_unit_test(test_ridge),
