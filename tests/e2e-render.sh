@@ -31,16 +31,31 @@ n=$(ls "$TMP/png" | grep -c '^frame_[0-9][0-9][0-9][0-9]\.png$')
 [ -s "$TMP/png/sheet.png" ] && pass "contact sheet written" || fail "no sheet.png"
 expect_out '"frames": 456' "JSON names the frame count"
 expect_out '"bad_frames": \[\]' "no bad triangles in the track"
-if file "$TMP/png/frame_0007.png" | grep -q '130 x 79, 8-bit grayscale'; then
-	pass "frames are 130 x 79 gray PNG"
+# A PNG's signature, then IHDR: width, height (4 bytes each, big-endian),
+# bit depth and colour type (0 gray).
+ihdr() { od -An -tu1 -j 16 -N 10 "$1" | tr -s ' ' | sed 's/^ //'; }
+sig=$(od -An -tx1 -N 8 "$TMP/png/frame_0007.png" | tr -d ' ')
+[ "$sig" = 89504e470d0a1a0a ] && pass "frames are PNG files" || fail "frame_0007.png: signature $sig"
+got=$(ihdr "$TMP/png/frame_0007.png")
+[ "$got" = "0 0 0 130 0 0 0 79 8 0" ] && pass "frames are 130 x 79 8-bit gray" ||
+	fail "frame_0007.png: IHDR $got"
+# Frame 0 of the track is silent (0, 0, 0): the mouth, pixel for pixel.
+PY=${PYTHON3_SYSTEM:-/usr/bin/python3}
+if [ -x "$PY" ] && "$PY" -c 'import cv2' 2>/dev/null; then
+	if "$PY" -c 'import sys, cv2
+a = cv2.imread(sys.argv[1], cv2.IMREAD_UNCHANGED)
+b = cv2.imread(sys.argv[2], cv2.IMREAD_UNCHANGED)
+sys.exit(0 if a.shape == b.shape and (a == b).all() else 1)' \
+		"$TMP/png/frame_0000.png" "$ECE417_DIR/mouth.png"; then
+		pass "a neutral frame is the mouth image bit for bit"
+	else
+		fail "frame_0000.png differs from mouth.png"
+	fi
 else
-	fail "frame_0007.png: $(file "$TMP/png/frame_0007.png")"
+	echo "no python3 with cv2: not decoding the frames"
 fi
-if file "$TMP/png/sheet.png" | grep -q 'PNG image data'; then
-	pass "the sheet is a PNG"
-else
-	fail "sheet.png: $(file "$TMP/png/sheet.png")"
-fi
+sig=$(od -An -tx1 -N 8 "$TMP/png/sheet.png" | tr -d ' ')
+[ "$sig" = 89504e470d0a1a0a ] && pass "the sheet is a PNG" || fail "sheet.png: signature $sig"
 
 av list exports --json
 expect_out '"status": "done"' "the export is done"
