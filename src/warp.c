@@ -289,21 +289,22 @@ walk_row(struct walk *k, int *x0, int *n, int64_t *u, int64_t *v)
 
 /*
  * A gray sample from the packed neighbours q (see struct warp) at the
- * 16.16 position (u, v): 16-bit weights across, the result kept with 8
- * fraction bits, then 15-bit weights down, all in int32 (every partial
- * sum is a convex combination, so none overflows). At a whole pixel it
- * is that pixel exactly.
+ * 16.16 position (u, v), in int32: 14-bit weights across (16384 - f and
+ * f), the two results kept with 7 fraction bits, then 14-bit weights
+ * down. Every partial sum is a convex combination, so none overflows,
+ * and at a whole pixel the sample is that pixel exactly. These are the
+ * sums pmaddwd makes, so the vector loop computes the same numbers.
  */
 static inline uint8_t
 bilinear_quad(uint32_t q, int32_t u, int32_t v)
 {
-	int32_t fx = u & 0xffff, fy = (v & 0xffff) >> 1;
+	int32_t fx = (u & 0xffff) >> 2, fy = (v & 0xffff) >> 2;
 	int32_t p00 = (int32_t)(q & 0xff), p01 = (int32_t)(q >> 8 & 0xff);
 	int32_t p10 = (int32_t)(q >> 16 & 0xff), p11 = (int32_t)(q >> 24);
-	int32_t top = ((p00 << 16) + (p01 - p00) * fx) >> 8;
-	int32_t bot = ((p10 << 16) + (p11 - p10) * fx) >> 8;
+	int32_t top = (p00 * (16384 - fx) + p01 * fx) >> 7;
+	int32_t bot = (p10 * (16384 - fx) + p11 * fx) >> 7;
 
-	return (uint8_t)(((top << 15) + (bot - top) * fy + (1 << 22)) >> 23);
+	return (uint8_t)((top * (16384 - fy) + bot * fy + (1 << 20)) >> 21);
 }
 
 static inline uint8_t
@@ -355,11 +356,19 @@ walk_gray_avx2(const struct warp *w, struct walk *k, struct image *out)
 	const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
 	const __m256i zero = _mm256_setzero_si256();
 	const __m256i mask16 = _mm256_set1_epi32(0xffff);
-	const __m256i mask8 = _mm256_set1_epi32(0xff);
+	const __m256i one14 = _mm256_set1_epi32(16384);
 	const __m256i umax = _mm256_set1_epi32((w->width - 1) << 16);
 	const __m256i vmax = _mm256_set1_epi32((w->height - 1) << 16);
-	const __m256i vwidth = _mm256_set1_epi32(w->width);
-	const __m256i round = _mm256_set1_epi32(1 << 22);
+	const __m256i xy1 = _mm256_set1_epi32(w->width << 16 | 1);
+	const __m256i round = _mm256_set1_epi32(1 << 20);
+	/* Bytes 0, 1 (and 2, 3) of each word to the low bytes of its two
+	 * 16-bit halves; -128 clears a byte. */
+	const __m256i pick_top = _mm256_setr_epi8(0, -128, 1, -128, 4, -128,
+	    5, -128, 8, -128, 9, -128, 12, -128, 13, -128, 0, -128, 1, -128,
+	    4, -128, 5, -128, 8, -128, 9, -128, 12, -128, 13, -128);
+	const __m256i pick_bot = _mm256_setr_epi8(2, -128, 3, -128, 6, -128,
+	    7, -128, 10, -128, 11, -128, 14, -128, 15, -128, 2, -128, 3, -128,
+	    6, -128, 7, -128, 10, -128, 11, -128, 14, -128, 15, -128);
 	const __m256i du16 = _mm256_mullo_epi32(lane,
 	    _mm256_set1_epi32((int32_t)(k->du >> 16)));
 	const __m256i dv16 = _mm256_mullo_epi32(lane,
@@ -387,29 +396,28 @@ walk_gray_avx2(const struct warp *w, struct walk *k, struct image *out)
 			__m256i vv = _mm256_min_epi32(vmax, _mm256_max_epi32(
 			    zero, _mm256_add_epi32(_mm256_set1_epi32(
 			    block_start(v, w->height)), dv16)));
-			__m256i off = _mm256_and_si256(live, _mm256_add_epi32(
-			    _mm256_mullo_epi32(_mm256_srli_epi32(vv, 16),
-			    vwidth), _mm256_srli_epi32(uu, 16)));
+			/* iy width + ix by pmaddwd on the pairs (ix, iy). */
+			__m256i off = _mm256_and_si256(live, _mm256_madd_epi16(
+			    _mm256_blend_epi16(_mm256_srli_epi32(uu, 16), vv,
+			    0xaa), xy1));
 			__m256i q = _mm256_i32gather_epi32(quad, off, 4);
-			__m256i fx = _mm256_and_si256(uu, mask16);
+			/* Weights (16384 - f, f) as 16-bit pairs. */
+			__m256i fx = _mm256_srli_epi32(_mm256_and_si256(uu,
+			    mask16), 2);
 			__m256i fy = _mm256_srli_epi32(_mm256_and_si256(vv,
-			    mask16), 1);
-			__m256i p00 = _mm256_and_si256(q, mask8);
-			__m256i p01 = _mm256_and_si256(_mm256_srli_epi32(q, 8),
-			    mask8);
-			__m256i p10 = _mm256_and_si256(_mm256_srli_epi32(q,
-			    16), mask8);
-			__m256i p11 = _mm256_srli_epi32(q, 24);
-			__m256i top = _mm256_srai_epi32(_mm256_add_epi32(
-			    _mm256_slli_epi32(p00, 16), _mm256_mullo_epi32(
-			    _mm256_sub_epi32(p01, p00), fx)), 8);
-			__m256i bot = _mm256_srai_epi32(_mm256_add_epi32(
-			    _mm256_slli_epi32(p10, 16), _mm256_mullo_epi32(
-			    _mm256_sub_epi32(p11, p10), fx)), 8);
-			__m256i val = _mm256_srai_epi32(_mm256_add_epi32(
-			    _mm256_add_epi32(_mm256_slli_epi32(top, 15),
-			    _mm256_mullo_epi32(_mm256_sub_epi32(bot, top),
-			    fy)), round), 23);
+			    mask16), 2);
+			__m256i wx = _mm256_or_si256(_mm256_sub_epi32(one14, fx),
+			    _mm256_slli_epi32(fx, 16));
+			__m256i wy = _mm256_or_si256(_mm256_sub_epi32(one14, fy),
+			    _mm256_slli_epi32(fy, 16));
+			/* (p00, p01) and (p10, p11) as 16-bit pairs. */
+			__m256i top = _mm256_srli_epi32(_mm256_madd_epi16(
+			    _mm256_shuffle_epi8(q, pick_top), wx), 7);
+			__m256i bot = _mm256_srli_epi32(_mm256_madd_epi16(
+			    _mm256_shuffle_epi8(q, pick_bot), wx), 7);
+			__m256i val = _mm256_srli_epi32(_mm256_add_epi32(
+			    _mm256_madd_epi16(_mm256_or_si256(top,
+			    _mm256_slli_epi32(bot, 16)), wy), round), 21);
 			__m256i w16 = _mm256_packs_epi32(val, val);
 			__m256i w8 = _mm256_packus_epi16(w16, w16);
 			uint64_t px = (uint64_t)(uint32_t)_mm_cvtsi128_si32(
@@ -480,7 +488,6 @@ walk_gray(const struct warp *w, struct walk *k, struct image *out)
 			for (int l = 0; l < m; l++) {
 				int32_t uu = clamp32(ub + l * du16, umax);
 				int32_t vv = clamp32(vb + l * dv16, vmax);
-
 				size_t at = (size_t)(vv >> 16) *
 				    (size_t)w->width + (size_t)(uu >> 16);
 
