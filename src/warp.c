@@ -18,7 +18,11 @@
  * two triangles on each side of an edge see exactly opposite values and
  * the top-left rule gives every pixel centre on the edge to one of them.
  * Source coordinates are 32.32 fixed point, stepped by one addition per
- * pixel from a start computed per row; bilinear weights are 16 bits.
+ * row and per block of pixels (see block_start), with no division in
+ * any row; gray samples are made eight at a time with AVX2 when the CPU
+ * has it, by integer sums that the plain C loop repeats exactly, so a
+ * frame is the same on every machine. A triangle whose vertices did not
+ * move is copied (or, over the neutral image, skipped).
  */
 #define SUB_BITS 12
 #define SUB ((int64_t)1 << SUB_BITS)

@@ -50,7 +50,7 @@ int warp_init(struct warp *w, const struct image *src, const struct mesh *m,
  * two triangles share is drawn once) takes the bilinear sample of the
  * neutral image at its affine preimage, rounded to the nearest level.
  * With xy equal to the neutral vertices the result is the neutral image
- * exactly.
+ * exactly. The same frame on every machine (with or without AVX2).
  */
 void warp_frame(const struct warp *w, const double *xy, struct image *out);
 
