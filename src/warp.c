@@ -449,16 +449,12 @@ walk_gray_avx2(const struct warp *w, struct walk *k, struct image *out)
 	}
 }
 
+/* Whether this CPU has AVX2 (a read of what the runtime found at start,
+ * so it is safe from any thread). */
 static int
 have_avx2(void)
 {
-	static int known = -1;
-
-	if (known < 0) {
-		__builtin_cpu_init();
-		known = __builtin_cpu_supports("avx2") ? 1 : 0;
-	}
-	return known;
+	return __builtin_cpu_supports("avx2") != 0;
 }
 #endif
 
