@@ -313,7 +313,6 @@ static int
 render_from(struct cmd_ctx *ctx, const struct render_args *a,
     struct matrix *track, struct averr *err)
 {
-	char what[512];
 	struct store *st = NULL;
 	struct face f;
 	struct rig rig;
@@ -321,7 +320,7 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	struct render_result res;
 	struct export_record e;
 	struct progress_bar bar;
-	char path[4096];
+	char path[4096], what[512];
 	int *bad = NULL;
 	size_t nbad = 0;
 	int rc = -1;
