@@ -34,6 +34,9 @@ libavcore_a_SOURCES += src/rng.c src/rng.h src/mlp.c src/mlp.h \
 	src/model.c src/model.h src/predict.c src/predict.h \
 	src/train.c src/train.h
 # --- evaluation core ---
+libavcore_a_SOURCES += src/utterance.c src/utterance.h \
+	src/metrics.c src/metrics.h src/evalreport.c src/evalreport.h \
+	src/jsonread.c src/jsonread.h
 # --- rendering core ---
 libavcore_a_SOURCES += src/rig.c src/rig.h src/warp.c src/warp.h \
 	src/y4m.c src/y4m.h src/mp4.c src/mp4.h src/font.c src/font.h \
@@ -48,6 +51,7 @@ libavstore_a_SOURCES = \
 # --- training store ---
 libavstore_a_SOURCES += db/store-run.c db/store-run.h
 # --- evaluation store ---
+libavstore_a_SOURCES += db/store-eval.c db/store-eval.h
 # --- rendering store ---
 libavstore_a_SOURCES += db/store-export.c db/store-export.h
 
@@ -68,6 +72,9 @@ avanim_SOURCES = \
 avanim_SOURCES += src/cmd-train.c src/cmd-predict.c src/cmd-weights.c \
 	src/cmd-runs.c src/cmd-runs.h
 # --- evaluation commands ---
+avanim_SOURCES += src/cmd-segment.c src/cmd-split.c src/cmd-eval.c \
+	src/cmd-eval.h src/cmd-compare.c src/cmd-cv.c src/cmd-evals.c \
+	src/cmd-evals.h
 # --- rendering commands ---
 avanim_SOURCES += src/cmd-render.c
 # --- audio and demo commands ---
@@ -82,6 +89,8 @@ dist_man_MANS = man/avanim.1 man/avanim.5 man/avanim-init.1 \
 # --- training man pages ---
 dist_man_MANS += man/avanim-train.1 man/avanim-predict.1 man/avanim-weights.1
 # --- evaluation man pages ---
+dist_man_MANS += man/avanim-segment.1 man/avanim-split.1 man/avanim-eval.1 \
+	man/avanim-compare.1 man/avanim-cv.1
 # --- rendering man pages ---
 dist_man_MANS += man/avanim-render.1
 # --- audio and demo man pages ---
@@ -132,6 +141,9 @@ tests_test_mlp_LDADD = $(UNIT_LDADD)
 tests_test_train_CFLAGS = $(UNIT_CFLAGS)
 tests_test_train_LDADD = $(UNIT_LDADD)
 # --- evaluation unit tests ---
+check_PROGRAMS += tests/test-metrics
+tests_test_metrics_CFLAGS = $(UNIT_CFLAGS)
+tests_test_metrics_LDADD = $(UNIT_LDADD)
 # --- rendering unit tests ---
 check_PROGRAMS += tests/test-rig tests/test-warp
 tests_test_rig_CFLAGS = $(UNIT_CFLAGS)
@@ -150,6 +162,7 @@ TESTS = $(SH_TESTS) $(check_PROGRAMS)
 # --- training e2e tests ---
 SH_TESTS += tests/e2e-train.sh tests/e2e-train-real.sh
 # --- evaluation e2e tests ---
+SH_TESTS += tests/e2e-segment.sh tests/e2e-eval.sh
 # --- rendering e2e tests ---
 SH_TESTS += tests/e2e-render.sh
 # The warp benchmark's program (make bench runs it, not make check).
@@ -162,6 +175,7 @@ bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
 EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp $(SH_TESTS) bench/run
 # --- extra dist ---
 EXTRA_DIST += tests/honest-split.sh
+EXTRA_DIST += tests/mat5.py bench/bench-cv.sh
 EXTRA_DIST += bench/bench-warp.sh bench/bench-warp-peers.py
 
 # --- fuzzing ---

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cmd.h"
+#include "cmd-evals.h"
 #include "cmd-runs.h"
 #include "fileio.h"
 #include "json.h"
@@ -168,6 +169,7 @@ static const struct {
 	{ "sets", list_sets },
 	{ "faces", list_faces },
 	{ "runs", list_runs },
+	{ "evals", list_evals },
 	/* --- list kinds: runs, evals, exports --- */
 	{ "exports", list_exports },
 };

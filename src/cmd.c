@@ -20,6 +20,11 @@ extern const struct cmd_entry cmd_check_entry;
 extern const struct cmd_entry cmd_train_entry;
 extern const struct cmd_entry cmd_predict_entry;
 extern const struct cmd_entry cmd_weights_entry;
+extern const struct cmd_entry cmd_segment_entry;
+extern const struct cmd_entry cmd_split_entry;
+extern const struct cmd_entry cmd_eval_entry;
+extern const struct cmd_entry cmd_compare_entry;
+extern const struct cmd_entry cmd_cv_entry;
 extern const struct cmd_entry cmd_render_entry;
 
 const struct cmd_entry *const cmd_table[] = {
@@ -33,6 +38,11 @@ const struct cmd_entry *const cmd_table[] = {
 	&cmd_train_entry,
 	&cmd_predict_entry,
 	&cmd_weights_entry,
+	&cmd_segment_entry,
+	&cmd_split_entry,
+	&cmd_eval_entry,
+	&cmd_compare_entry,
+	&cmd_cv_entry,
 	&cmd_render_entry,
 	NULL
 };
