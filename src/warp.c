@@ -135,7 +135,7 @@ raster_begin(struct raster *r, const double *p[3], int width, int height)
 
 /* The pixels [*x0, *x1] of the current row inside the triangle (0 when
  * there are none), and a step to the next row. */
-static int
+static inline int
 raster_row(struct raster *r, int *x0, int *x1)
 {
 	int64_t lo = 0, hi = r->xe - r->xs;
@@ -353,6 +353,12 @@ block_start(int64_t u, int size)
 }
 
 #ifdef WARP_HAVE_AVX2
+/* The low m bytes of a word set, for m = 0 to 8. */
+static const uint64_t lane_bytes[WARP_LANES + 1] = {
+	0, 0xff, 0xffff, 0xffffff, 0xffffffff, 0xffffffffffULL,
+	0xffffffffffffULL, 0xffffffffffffffULL, 0xffffffffffffffffULL
+};
+
 /* The gray triangle's rows, eight pixels at a time (see above). */
 __attribute__((target("avx2"))) static void
 walk_gray_avx2(const struct warp *w, struct walk *k, struct image *out)
@@ -428,19 +434,17 @@ walk_gray_avx2(const struct warp *w, struct walk *k, struct image *out)
 			    _mm256_castsi256_si128(w8)) |
 			    (uint64_t)(uint32_t)_mm_cvtsi128_si32(
 			    _mm256_extracti128_si256(w8, 1)) << 32;
-			int m = n - i;
+			int m = n - i < WARP_LANES ? n - i : WARP_LANES;
 
-			if (m >= WARP_LANES) {
-				memcpy(o, &px, 8);
-			} else if (o + 8 <= end) {
-				/* A short end: merge into the 8 bytes there
-				 * (x86 is little-endian: byte j is bits
-				 * 8j..8j+7). */
-				uint64_t old, keep = ~(((uint64_t)1 <<
-				    (8 * m)) - 1);
+			if (o + 8 <= end) {
+				/* Merge the m new bytes into the 8 there,
+				 * without a branch on m (x86 is
+				 * little-endian: byte j is bits 8j..8j+7). */
+				uint64_t old;
 
 				memcpy(&old, o, 8);
-				old = (old & keep) | (px & ~keep);
+				old = (old & ~lane_bytes[m]) |
+				    (px & lane_bytes[m]);
 				memcpy(o, &old, 8);
 			} else {
 				memcpy(o, &px, (size_t)m);
