@@ -78,6 +78,24 @@ struct render_args {
 	int json;
 };
 
+/* A number above 0 and at most max for option opt; -1 after a usage
+ * message. */
+static int
+parse_positive(const char *opt, const char *arg, double max, double *out)
+{
+	char why[96];
+
+	if (cmd_parse_double(&cmd_render_entry, opt, arg, out) != 0)
+		return -1;
+	if (*out <= 0 || *out > max) {
+		snprintf(why, sizeof why, "%s must be above 0 and at most %g",
+		    opt, max);
+		cmd_usage(&cmd_render_entry, why);
+		return -1;
+	}
+	return 0;
+}
+
 static int
 parse_args(int argc, char **argv, struct render_args *a)
 {
@@ -130,24 +148,13 @@ parse_args(int argc, char **argv, struct render_args *a)
 			}
 			break;
 		case OPT_SCALE:
-			if (cmd_parse_double(cmd, "--scale", optarg,
+			if (parse_positive("--scale", optarg, 100,
 			    &a->scale) != 0)
 				return -1;
-			if (a->scale <= 0 || a->scale > 100) {
-				cmd_usage(cmd, "--scale must be above 0 and at "
-				    "most 100");
-				return -1;
-			}
 			break;
 		case OPT_FPS:
-			if (cmd_parse_double(cmd, "--fps", optarg,
-			    &a->fps) != 0)
+			if (parse_positive("--fps", optarg, 1000, &a->fps) != 0)
 				return -1;
-			if (a->fps <= 0 || a->fps > 1000) {
-				cmd_usage(cmd, "--fps must be above 0 and at "
-				    "most 1000");
-				return -1;
-			}
 			a->has_fps = 1;
 			break;
 		default:
