@@ -170,6 +170,28 @@ norm2(const double *v, size_t n)
 	return cblas_dnrm2((int)n, v, 1);
 }
 
+/* The order of the system LM solves: the smaller of the parameters and
+ * the residuals (see lm_epoch). */
+static size_t
+lm_order(size_t rows, size_t np)
+{
+	return rows != 0 && rows < np ? rows : np;
+}
+
+/*
+ * Whether LM can use the structure of a network of one hidden layer and
+ * one output with fewer frames than weights: row t of J is
+ * [d_t1 x_t, ..., d_tH x_t, d_t, a_t, 1] (d_th = v_h (1 - a_th^2) the
+ * hidden deltas, a_t the hidden activations), so
+ * J J' = (D D') .* (X X' + 1) + A A' + 1 without forming J.
+ */
+static int
+lm_structured(const struct mlp *m, size_t rows)
+{
+	return m->nlayers == 2 && m->size[2] == 1 &&
+	    lm_order(rows, m->nparams) == rows;
+}
+
 /* Algorithm state across epochs. */
 struct state {
 	const struct train_opts *o;
@@ -180,6 +202,10 @@ struct state {
 	double mu;
 	/* LM */
 	double *J, *JtJ, *A, *step, *wold, *err;
+	/* LM on one hidden layer and one output, fewer frames than weights:
+	 * G = X X' + 1 (frames x frames), the hidden deltas D and
+	 * activations H at the epoch's weights */
+	double *G, *D, *H;
 	/* RPROP */
 	double *delta, *gprev;
 	/* Adam */
@@ -197,6 +223,9 @@ state_free(struct state *s)
 	free(s->step);
 	free(s->wold);
 	free(s->err);
+	free(s->G);
+	free(s->D);
+	free(s->H);
 	free(s->delta);
 	free(s->gprev);
 	free(s->am);
@@ -218,23 +247,43 @@ state_init(struct state *s, const struct train_opts *o, struct mlp *m,
 	s->grad = calloc(np, sizeof(double));
 	bad |= s->grad == NULL;
 	switch (o->algo) {
-	case TRAIN_LM:
+	case TRAIN_LM: {
+		size_t d = lm_order(rows, np);
+
 		if (rows != 0 && (np > MATRIX_MAX_ELEMS / rows ||
-		    np > MATRIX_MAX_ELEMS / np)) {
+		    d > MATRIX_MAX_ELEMS / d)) {
 			free(s->grad);
 			return averr_set(err, "Levenberg-Marquardt needs a %zu x "
 			    "%zu Jacobian: too big; use --algo rprop or adam",
 			    rows, np);
 		}
 		s->J = malloc((rows ? rows : 1) * np * sizeof(double));
-		s->JtJ = malloc(np * np * sizeof(double));
-		s->A = malloc(np * np * sizeof(double));
-		s->step = malloc(np * sizeof(double));
+		s->JtJ = malloc(d * d * sizeof(double));
+		s->A = malloc(d * d * sizeof(double));
+		s->step = malloc((np > rows ? np : rows) * sizeof(double));
 		s->wold = malloc(np * sizeof(double));
 		s->err = malloc((rows ? rows : 1) * sizeof(double));
 		bad |= s->J == NULL || s->JtJ == NULL || s->A == NULL ||
 		    s->step == NULL || s->wold == NULL || s->err == NULL;
+		if (!bad && lm_structured(m, rows)) {
+			size_t n = tr->n, ni = (size_t)m->size[0];
+
+			s->G = malloc(n * n * sizeof(double));
+			s->D = malloc(n * (size_t)m->size[1] * sizeof(double));
+			s->H = malloc(n * (size_t)m->size[1] * sizeof(double));
+			bad |= s->G == NULL || s->D == NULL || s->H == NULL;
+			if (!bad) {
+				/* G = X X' + 1, upper triangle */
+				cblas_dsyrk(CblasRowMajor, CblasUpper,
+				    CblasNoTrans, (int)n, (int)ni, 1.0, tr->xs,
+				    (int)ni, 0.0, s->G, (int)n);
+				for (size_t a = 0; a < n; a++)
+					for (size_t b = a; b < n; b++)
+						s->G[a * n + b] += 1;
+			}
+		}
 		break;
+	}
 	case TRAIN_RPROP:
 		s->delta = malloc(np * sizeof(double));
 		s->gprev = calloc(np, sizeof(double));
@@ -265,10 +314,68 @@ evaluate(struct state *s)
 	s->perf = mlp_gradient(s->m, &s->tr->wk, s->tr->ys, s->grad);
 }
 
+/* J J' into JtJ (upper triangle) from the structure (lm_structured),
+ * after a forward pass; the hidden deltas go to D and the activations to
+ * H, for the steps (the tries of mu overwrite the work's). */
+static void
+lm_structured_jjt(struct state *s)
+{
+	const struct mlp *m = s->m;
+	size_t n = s->tr->n, h = (size_t)m->size[1];
+	const double *a = s->tr->wk.act[1];
+	const double *v = m->w + mlp_layer_offset(m, 2);
+	double *K = s->JtJ;
+
+	memcpy(s->H, a, n * h * sizeof *s->H);
+	for (size_t t = 0; t < n; t++)
+		for (size_t j = 0; j < h; j++)
+			s->D[t * h + j] = v[j] * (1 - a[t * h + j] *
+			    a[t * h + j]);
+	/* K = D D' .* G, then += A A' + 1 */
+	cblas_dsyrk(CblasRowMajor, CblasUpper, CblasNoTrans, (int)n, (int)h,
+	    1.0, s->D, (int)h, 0.0, K, (int)n);
+	for (size_t t = 0; t < n; t++)
+		for (size_t u = t; u < n; u++)
+			K[t * n + u] = K[t * n + u] * s->G[t * n + u] + 1;
+	cblas_dsyrk(CblasRowMajor, CblasUpper, CblasNoTrans, (int)n, (int)h,
+	    1.0, a, (int)h, 1.0, K, (int)n);
+}
+
+/* w += -J' z for z in step, from the structure: the hidden weights get
+ * -(D .* z)' X, their biases -(D .* z)' 1, the output weights -A' z and
+ * its bias -sum z. Uses J as scratch. */
+static void
+lm_structured_step(struct state *s)
+{
+	struct mlp *m = s->m;
+	size_t n = s->tr->n, h = (size_t)m->size[1], ni = (size_t)m->size[0];
+	const double *a = s->H, *z = s->step;
+	double *w1 = m->w, *b1 = w1 + h * ni;
+	double *v = m->w + mlp_layer_offset(m, 2), *c = v + h;
+	double *dz = s->J;	/* n x h, J is not formed here */
+
+	for (size_t t = 0; t < n; t++)
+		for (size_t j = 0; j < h; j++)
+			dz[t * h + j] = s->D[t * h + j] * z[t];
+	/* W1 (h x ni) -= dz' (h x n) X (n x ni) */
+	cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)h, (int)ni,
+	    (int)n, -1.0, dz, (int)h, s->tr->xs, (int)ni, 1.0, w1, (int)ni);
+	for (size_t t = 0; t < n; t++) {
+		for (size_t j = 0; j < h; j++) {
+			b1[j] -= dz[t * h + j];
+			v[j] -= a[t * h + j] * z[t];
+		}
+		c[0] -= z[t];
+	}
+}
+
 /*
  * One Levenberg-Marquardt epoch as trainlm does it: solve
  * (J'J + mu I) dw = -J'e by Cholesky; accept the step and lower mu when
- * the error falls, else raise mu and try again, up to mu_max.
+ * the error falls, else raise mu and try again, up to mu_max. With fewer
+ * residuals than parameters the same step is found from the smaller
+ * system: dw = -J' z with (J J' + mu I) z = e, the same solution since
+ * J'(J J' + mu I) = (J'J + mu I) J'.
  */
 static enum train_stop
 lm_epoch(struct state *s)
@@ -276,36 +383,59 @@ lm_epoch(struct state *s)
 	struct mlp *m = s->m;
 	size_t np = m->nparams;
 	size_t rows = s->tr->n * (size_t)m->size[m->nlayers];
+	size_t d = lm_order(rows, np);
+	int dual = d != np;
 	const double *y = mlp_work_output(&s->tr->wk);
+	double *jte = s->grad;	/* J'e, kept across the tries of mu */
 
 	/* the forward pass of the current weights is in the work */
-	mlp_jacobian(m, &s->tr->wk, s->J);
 	for (size_t k = 0; k < rows; k++)
 		s->err[k] = y[k] - s->tr->ys[k];
-	cblas_dsyrk(CblasRowMajor, CblasUpper, CblasTrans, (int)np, (int)rows,
-	    1.0, s->J, (int)np, 0.0, s->JtJ, (int)np);
-	cblas_dgemv(CblasRowMajor, CblasTrans, (int)rows, (int)np, 1.0, s->J,
-	    (int)np, s->err, 1, 0.0, s->step, 1);
+	if (s->G != NULL) {
+		lm_structured_jjt(s);
+	} else {
+		mlp_jacobian(m, &s->tr->wk, s->J);
+		if (dual)
+			cblas_dsyrk(CblasRowMajor, CblasUpper, CblasNoTrans,
+			    (int)d, (int)np, 1.0, s->J, (int)np, 0.0, s->JtJ,
+			    (int)d);
+		else
+			cblas_dsyrk(CblasRowMajor, CblasUpper, CblasTrans,
+			    (int)d, (int)rows, 1.0, s->J, (int)np, 0.0,
+			    s->JtJ, (int)d);
+		cblas_dgemv(CblasRowMajor, CblasTrans, (int)rows, (int)np,
+		    1.0, s->J, (int)np, s->err, 1, 0.0, jte, 1);
+	}
 	memcpy(s->wold, m->w, np * sizeof *m->w);
-	double *jte = s->grad;	/* reuse: J'e, kept across mu tries */
-
-	memcpy(jte, s->step, np * sizeof *jte);
 	while (s->mu <= s->o->mu_max) {
 		double old = s->perf;
+		int ok;
 
-		memcpy(s->A, s->JtJ, np * np * sizeof *s->A);
-		for (size_t k = 0; k < np; k++) {
-			s->A[k * np + k] += s->mu;
-			s->step[k] = -jte[k];
+		memcpy(s->A, s->JtJ, d * d * sizeof *s->A);
+		for (size_t k = 0; k < d; k++) {
+			s->A[k * d + k] += s->mu;
+			s->step[k] = dual ? s->err[k] : -jte[k];
 		}
-		if (LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', (lapack_int)np, 1,
-		    s->A, (lapack_int)np, s->step, 1) == 0) {
+		ok = LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', (lapack_int)d, 1,
+		    s->A, (lapack_int)d, s->step, 1) == 0;
+		if (ok && dual) {
+			/* dw = -J' z, into the weights directly */
+			memcpy(m->w, s->wold, np * sizeof *m->w);
+			if (s->G != NULL)
+				lm_structured_step(s);
+			else
+				cblas_dgemv(CblasRowMajor, CblasTrans,
+				    (int)rows, (int)np, -1.0, s->J, (int)np,
+				    s->step, 1, 1.0, m->w, 1);
+		} else if (ok) {
 			for (size_t k = 0; k < np; k++)
 				m->w[k] = s->wold[k] + s->step[k];
-			mlp_forward(m, &s->tr->wk, s->tr->xs);
-			double perf = mlp_gradient(m, &s->tr->wk, s->tr->ys,
-			    NULL);
+		}
+		if (ok) {
+			double perf;
 
+			mlp_forward(m, &s->tr->wk, s->tr->xs);
+			perf = mlp_gradient(m, &s->tr->wk, s->tr->ys, NULL);
 			if (perf < old) {
 				s->mu *= s->o->mu_dec;
 				if (s->mu < 1e-20)
@@ -544,6 +674,34 @@ done:
 
 /* --- a whole model ---------------------------------------------------- */
 
+int
+train_check(const struct train_opts *o, int nin, size_t frames,
+    struct averr *err)
+{
+	struct mlp m;
+	int nout = o->joint ? VIS_DIMS : 1;
+	size_t rows = frames * (size_t)nout, np;
+
+	if (o->committee < 1 || o->committee > MODEL_MAX_COMMITTEE)
+		return averr_set(err, "a committee of %d: 1 to %d allowed",
+		    o->committee, MODEL_MAX_COMMITTEE);
+	if (o->smooth < 1 || o->smooth % 2 == 0)
+		return averr_set(err, "smoothing window %d: it must be odd and "
+		    "at least 1", o->smooth);
+	if (mlp_init(&m, nin, o->hidden, o->algo == TRAIN_RIDGE ? 0 :
+	    o->nhidden, nout, err) != 0)
+		return -1;
+	np = m.nparams;
+	mlp_free(&m);
+	if (o->algo == TRAIN_LM && rows != 0 &&
+	    (np > MATRIX_MAX_ELEMS / rows ||
+	    lm_order(rows, np) > MATRIX_MAX_ELEMS / lm_order(rows, np)))
+		return averr_set(err, "Levenberg-Marquardt would need a %zu x "
+		    "%zu Jacobian: too big; use --algo rprop or adam", rows,
+		    np);
+	return 0;
+}
+
 /* The speech frames of fs: audio into X, visual into Y. */
 static int
 speech_frames(const struct featureset *fs, struct matrix *X, struct matrix *Y,
@@ -598,15 +756,12 @@ train_model(struct model *model, const struct featureset *train,
 	model_init(model);
 	memset(res, 0, sizeof *res);
 	res->best_valid_mse = NAN;
-	if (o->committee < 1 || o->committee > MODEL_MAX_COMMITTEE)
-		return averr_set(err, "a committee of %d: 1 to %d allowed",
-		    o->committee, MODEL_MAX_COMMITTEE);
+	if (train_check(o, (int)train->audio.cols,
+	    featureset_speech_frames(train), err) != 0)
+		return -1;
 	model->nnets = (o->joint ? 1 : VIS_DIMS) * o->committee;
 	model->smooth = o->smooth;
 	res->nnets = model->nnets;
-	if (o->smooth < 1 || o->smooth % 2 == 0)
-		return averr_set(err, "smoothing window %d: it must be odd and "
-		    "at least 1", o->smooth);
 	if (valid != NULL && valid->audio.cols != train->audio.cols)
 		return averr_set(err, "%s has %zu audio dimensions, %s has %zu",
 		    train->name, train->audio.cols, valid->name,
