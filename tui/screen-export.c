@@ -119,6 +119,8 @@ pick(struct tui *t)
 			}
 		store_face_summaries_free(f, nf);
 	}
+	if (x.out[0] == '\0')
+		x.out_typed = 0;	/* emptied (Esc): made from the track */
 	if (!x.out_typed && t->sel.set[0] != '\0') {
 		/* export-RUN-SET, with the set's slashes as dashes. */
 		snprintf(x.out, sizeof x.out, "export-%s%s%s",
@@ -365,7 +367,10 @@ export_key(struct tui *t, int action, int ch)
 		list_click(&x.rows, t->click_row - (t->rows - x.rows.nvis));
 		return 1;
 	case TUI_ACT_FILTER:
-		/* The folder typed in the status line changed. */
+		/* The folder typed in the status line changed; an emptied
+		 * one goes back to the default when typing ends. */
+		if (t->edit == NULL && x.out[0] == '\0')
+			pick(t);
 		return 1;
 	default:
 		return list_key(&x.rows, action, t->rows / 2);
