@@ -13,8 +13,8 @@ if [ ! -f "$MAT" ]; then
 	exit 0
 fi
 . "$top_srcdir/tests/honest-split.sh"
-if ! honest_python >/dev/null; then
-	echo "skipped: no python3 with scipy to cut the honest split"
+if ! command -v jq >/dev/null; then
+	echo "skipped: jq is not installed"
 	exit 0
 fi
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/avanim-bench.XXXXXX")
@@ -23,6 +23,12 @@ DB="$TMP/store.db"
 if ! honest_split "$DB" >"$TMP/split.log" 2>&1; then
 	echo "skipped: could not make the honest split:"
 	cat "$TMP/split.log"
+	exit 0
+fi
+# The same frames as CSV, for FANN and the truth of the test frames.
+if ! "${PYTHON3_SYSTEM:-python3}" "$top_srcdir/bench/split-csv.py" "$MAT" \
+    "$TMP/split.log" "$TMP"; then
+	echo "skipped: could not write the split as CSV"
 	exit 0
 fi
 

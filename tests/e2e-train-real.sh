@@ -5,7 +5,7 @@
 . "$top_srcdir/tests/lib.sh"
 . "$top_srcdir/tests/honest-split.sh"
 need_ece417
-honest_python >/dev/null || skip "no python3 with scipy to cut the honest split"
+command -v jq >/dev/null || skip "jq is not installed"
 
 honest_split "$DB" >"$TMP/split.log" 2>&1 || { cat "$TMP/split.log"; fail "honest split"; finish; }
 pass "honest split made"
@@ -17,19 +17,16 @@ av predict course --on mp5/test -o "$TMP/test.csv"
 expect_rc 0 "predict mp5/test"
 [ "$(wc -l <"$TMP/test.csv")" -eq 457 ] && pass "456 frames and a header" || fail "$(wc -l <"$TMP/test.csv") lines"
 
-# rmse PRED TRUTH: the RMSE of each column over all frames.
-rmse() {
-	awk -F, 'NR == FNR { if (FNR > 1) for (i = 1; i <= 3; i++) p[FNR - 1, i] = $i; next }
-	{ for (i = 1; i <= 3; i++) { d = p[FNR, i] - $i; s[i] += d * d; z[i] += $i * $i } n++ }
-	END { printf "%.4f %.4f %.4f %.4f %.4f %.4f\n", sqrt(s[1] / n), sqrt(s[2] / n),
-	    sqrt(s[3] / n), sqrt(z[1] / n), sqrt(z[2] / n), sqrt(z[3] / n) }' "$1" "$2"
-}
-
 av train --train hs/train --valid hs/valid --name honest
 expect_rc 0 "train on the honest split"
 av predict honest --on hs/test -o "$TMP/hs.csv"
 expect_rc 0 "predict the held-out repetition"
-set -- $(rmse "$TMP/hs.csv" "$TMP/test-visual.csv")
+# The held-out error over the speech frames, as eval measures it (its own
+# test checks eval against an independent computation).
+av eval honest --on hs/test --json
+expect_rc 0 "eval on the held-out repetition"
+set -- $(jq -r '[.overall.rmse.w, .overall.rmse.h1, .overall.rmse.h2,
+    .neutral.rmse.w, .neutral.rmse.h1, .neutral.rmse.h2] | map(tostring) | join(" ")' "$TMP/out")
 echo "held-out RMSE w $1 h1 $2 h2 $3; always 0: w $4 h1 $5 h2 $6"
 awk -v a="$1" -v b="$4" 'BEGIN { exit !(a < b) }' && pass "w beats always-0 ($1 < $4)" || fail "w RMSE $1, always-0 $4"
 awk -v a="$3" -v b="$6" 'BEGIN { exit !(a < b) }' && pass "h2 beats always-0 ($3 < $6)" || fail "h2 RMSE $3, always-0 $6"
