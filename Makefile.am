@@ -38,6 +38,9 @@ libavcore_a_SOURCES += src/utterance.c src/utterance.h \
 	src/metrics.c src/metrics.h src/evalreport.c src/evalreport.h \
 	src/jsonread.c src/jsonread.h
 # --- rendering core ---
+libavcore_a_SOURCES += src/rig.c src/rig.h src/warp.c src/warp.h \
+	src/y4m.c src/y4m.h src/mp4.c src/mp4.h src/font.c src/font.h \
+	src/sheet.c src/sheet.h src/render.c src/render.h
 # --- audio and demo core ---
 
 libavstore_a_CFLAGS = $(AM_CFLAGS) $(SQLITE_CFLAGS)
@@ -50,6 +53,7 @@ libavstore_a_SOURCES += db/store-run.c db/store-run.h
 # --- evaluation store ---
 libavstore_a_SOURCES += db/store-eval.c db/store-eval.h
 # --- rendering store ---
+libavstore_a_SOURCES += db/store-export.c db/store-export.h
 
 libavtui_a_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS)
 libavtui_a_SOURCES = tui/tui.h tui/stub.c
@@ -72,6 +76,7 @@ avanim_SOURCES += src/cmd-segment.c src/cmd-split.c src/cmd-eval.c \
 	src/cmd-eval.h src/cmd-compare.c src/cmd-cv.c src/cmd-evals.c \
 	src/cmd-evals.h
 # --- rendering commands ---
+avanim_SOURCES += src/cmd-render.c
 # --- audio and demo commands ---
 # --- workbench command ---
 avanim_LDADD = libavtui.a libavstore.a libavcore.a $(CURSES_LIBS) \
@@ -87,6 +92,7 @@ dist_man_MANS += man/avanim-train.1 man/avanim-predict.1 man/avanim-weights.1
 dist_man_MANS += man/avanim-segment.1 man/avanim-split.1 man/avanim-eval.1 \
 	man/avanim-compare.1 man/avanim-cv.1
 # --- rendering man pages ---
+dist_man_MANS += man/avanim-render.1
 # --- audio and demo man pages ---
 # --- workbench man pages ---
 
@@ -139,6 +145,16 @@ check_PROGRAMS += tests/test-metrics
 tests_test_metrics_CFLAGS = $(UNIT_CFLAGS)
 tests_test_metrics_LDADD = $(UNIT_LDADD)
 # --- rendering unit tests ---
+check_PROGRAMS += tests/test-rig tests/test-warp
+tests_test_rig_CFLAGS = $(UNIT_CFLAGS)
+tests_test_rig_LDADD = $(UNIT_LDADD)
+tests_test_warp_CFLAGS = $(UNIT_CFLAGS)
+tests_test_warp_LDADD = $(UNIT_LDADD)
+# The same tests on the plain C warp that machines without AVX2 use.
+check_PROGRAMS += tests/test-warp-scalar
+tests_test_warp_scalar_SOURCES = tests/test-warp.c src/warp.c
+tests_test_warp_scalar_CFLAGS = $(UNIT_CFLAGS) -DWARP_NO_SIMD
+tests_test_warp_scalar_LDADD = $(UNIT_LDADD)
 # --- audio and demo unit tests ---
 # --- workbench unit tests ---
 endif
@@ -148,6 +164,11 @@ SH_TESTS += tests/e2e-train.sh tests/e2e-train-real.sh
 # --- evaluation e2e tests ---
 SH_TESTS += tests/e2e-segment.sh tests/e2e-eval.sh
 # --- rendering e2e tests ---
+SH_TESTS += tests/e2e-render.sh
+# The warp benchmark's program (make bench runs it, not make check).
+noinst_PROGRAMS += bench/bench-warp
+bench_bench_warp_SOURCES = bench/bench-warp.c
+bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
 # --- audio and demo e2e tests ---
 # --- workbench e2e tests ---
 
@@ -155,6 +176,7 @@ EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp $(SH_TES
 # --- extra dist ---
 EXTRA_DIST += tests/honest-split.sh
 EXTRA_DIST += tests/mat5.py bench/bench-cv.sh
+EXTRA_DIST += bench/bench-warp.sh bench/bench-warp-peers.py
 
 # --- fuzzing ---
 # The fuzz targets (tests/fuzz/) are replayed over their seeds and the kept

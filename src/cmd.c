@@ -25,6 +25,7 @@ extern const struct cmd_entry cmd_split_entry;
 extern const struct cmd_entry cmd_eval_entry;
 extern const struct cmd_entry cmd_compare_entry;
 extern const struct cmd_entry cmd_cv_entry;
+extern const struct cmd_entry cmd_render_entry;
 
 const struct cmd_entry *const cmd_table[] = {
 	&cmd_init_entry,
@@ -42,6 +43,7 @@ const struct cmd_entry *const cmd_table[] = {
 	&cmd_eval_entry,
 	&cmd_compare_entry,
 	&cmd_cv_entry,
+	&cmd_render_entry,
 	NULL
 };
 
