@@ -196,7 +196,8 @@ EXTRA_DIST += bench/bench-warp.sh bench/bench-warp-peers.py
 # regression inputs by make check; ./configure --enable-fuzzing also
 # builds them as libFuzzer programs for make fuzz-smoke.
 FUZZ_SOURCES = tests/fuzz/fuzz.h tests/fuzz/fuzz-csv.c tests/fuzz/fuzz-mesh.c \
-	tests/fuzz/fuzz-image.c tests/fuzz/fuzz-matfile.c
+	tests/fuzz/fuzz-image.c tests/fuzz/fuzz-matfile.c tests/fuzz/fuzz-rig.c \
+	tests/fuzz/fuzz-weights.c
 noinst_PROGRAMS += tests/fuzz-replay
 tests_fuzz_replay_SOURCES = tests/fuzz/replay.c $(FUZZ_SOURCES)
 tests_fuzz_replay_LDADD = libavcore.a $(CORE_LIBS)
@@ -206,7 +207,8 @@ FUZZ_LIBS = libavcore.a $(CORE_LIBS)
 FUZZ_TARGETS =
 if ENABLE_FUZZING
 FUZZ_TARGETS += tests/fuzz/fuzz-csv tests/fuzz/fuzz-mesh \
-	tests/fuzz/fuzz-image tests/fuzz/fuzz-matfile
+	tests/fuzz/fuzz-image tests/fuzz/fuzz-matfile tests/fuzz/fuzz-rig \
+	tests/fuzz/fuzz-weights
 noinst_PROGRAMS += $(FUZZ_TARGETS)
 FUZZ_COMPILE_FLAGS = $(AM_CFLAGS) -DAVANIM_FUZZER
 FUZZ_LINK_FLAGS = $(AM_LDFLAGS) $(FUZZ_LDFLAGS)
@@ -226,6 +228,14 @@ tests_fuzz_fuzz_matfile_SOURCES = tests/fuzz/fuzz-matfile.c tests/fuzz/fuzz.h
 tests_fuzz_fuzz_matfile_CFLAGS = $(FUZZ_COMPILE_FLAGS)
 tests_fuzz_fuzz_matfile_LDFLAGS = $(FUZZ_LINK_FLAGS)
 tests_fuzz_fuzz_matfile_LDADD = $(FUZZ_LIBS)
+tests_fuzz_fuzz_rig_SOURCES = tests/fuzz/fuzz-rig.c tests/fuzz/fuzz.h
+tests_fuzz_fuzz_rig_CFLAGS = $(FUZZ_COMPILE_FLAGS)
+tests_fuzz_fuzz_rig_LDFLAGS = $(FUZZ_LINK_FLAGS)
+tests_fuzz_fuzz_rig_LDADD = $(FUZZ_LIBS)
+tests_fuzz_fuzz_weights_SOURCES = tests/fuzz/fuzz-weights.c tests/fuzz/fuzz.h
+tests_fuzz_fuzz_weights_CFLAGS = $(FUZZ_COMPILE_FLAGS)
+tests_fuzz_fuzz_weights_LDFLAGS = $(FUZZ_LINK_FLAGS)
+tests_fuzz_fuzz_weights_LDADD = $(FUZZ_LIBS)
 # --- more fuzz targets ---
 endif
 

@@ -23,6 +23,8 @@ static const struct {
 	{ "mesh", fuzz_mesh },
 	{ "image", fuzz_image },
 	{ "matfile", fuzz_matfile },
+	{ "rig", fuzz_rig },
+	{ "weights", fuzz_weights },
 	/* --- more fuzz targets --- */
 };
 
