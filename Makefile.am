@@ -32,6 +32,7 @@ libavcore_a_SOURCES = \
 # --- evaluation core ---
 # --- rendering core ---
 # --- audio and demo core ---
+libavcore_a_SOURCES += src/audio.c src/audio.h
 
 libavstore_a_CFLAGS = $(AM_CFLAGS) $(SQLITE_CFLAGS)
 libavstore_a_SOURCES = \
@@ -59,6 +60,7 @@ avanim_SOURCES = \
 # --- evaluation commands ---
 # --- rendering commands ---
 # --- audio and demo commands ---
+avanim_SOURCES += src/cmd-import-wav.c
 # --- workbench command ---
 avanim_LDADD = libavtui.a libavstore.a libavcore.a $(CURSES_LIBS) \
 	$(SQLITE_LIBS) $(CORE_LIBS)
@@ -109,6 +111,9 @@ tests_test_matfile_LDADD = $(UNIT_LDADD)
 # --- evaluation unit tests ---
 # --- rendering unit tests ---
 # --- audio and demo unit tests ---
+check_PROGRAMS += tests/test-audio
+tests_test_audio_CFLAGS = $(UNIT_CFLAGS) $(SNDFILE_CFLAGS)
+tests_test_audio_LDADD = $(UNIT_LDADD)
 # --- workbench unit tests ---
 endif
 TESTS = $(SH_TESTS) $(check_PROGRAMS)
@@ -116,6 +121,7 @@ TESTS = $(SH_TESTS) $(check_PROGRAMS)
 # --- evaluation e2e tests ---
 # --- rendering e2e tests ---
 # --- audio and demo e2e tests ---
+SH_TESTS += tests/e2e-wav.sh
 # --- workbench e2e tests ---
 
 EXTRA_DIST = README.md tests/lib.sh $(SH_TESTS) bench/run

@@ -1,0 +1,403 @@
+/* audio.c: speech signals (libsndfile) and their real cepstra (FFTW3). */
+#include "config.h"
+
+#include "audio.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <fftw3.h>
+#include <sndfile.h>
+
+#include "fileio.h"
+
+static const double TWO_PI = 6.283185307179586476925;
+
+void
+audio_opts_default(struct audio_opts *o)
+{
+	o->fps = 30;
+	o->window = 0;
+	o->coeffs = 12;
+	o->context = 2;
+}
+
+size_t
+audio_feature_dims(const struct audio_opts *o)
+{
+	return (size_t)o->coeffs * (size_t)(2 * o->context + 1);
+}
+
+size_t
+audio_frame_count(size_t n, double rate, double fps)
+{
+	double q;
+
+	if (rate == floor(rate) && fps == floor(fps) && rate >= 1 &&
+	    fps >= 1) {
+		uint64_t r = (uint64_t)rate, f = (uint64_t)fps;
+
+		return (size_t)(((uint64_t)n * f + r - 1) / r);
+	}
+	/* A rate or frame rate with a fraction: a quotient within rounding
+	 * of a whole number is that number. */
+	q = (double)n * fps / rate;
+	if (fabs(q - nearbyint(q)) < 1e-9 * (q > 1 ? q : 1))
+		return (size_t)nearbyint(q);
+	return (size_t)ceil(q);
+}
+
+size_t
+audio_window_length(const struct audio_opts *o, double rate)
+{
+	double len = o->window > 0 ? o->window * rate : 2 * rate / o->fps;
+	size_t n = (size_t)llround(len);
+
+	return n < 8 ? 8 : n;
+}
+
+int
+audio_opts_check(const struct audio_opts *o, double rate, const char *name,
+    struct averr *err)
+{
+	if (!(o->fps > 0 && o->fps <= 1000))
+		return averr_set(err, "%s: frame rate %g is not in (0, 1000]",
+		    name, o->fps);
+	if (rate / o->fps < 1)
+		return averr_set(err, "%s: %g Hz gives less than one sample a "
+		    "frame at %g frames a second", name, rate, o->fps);
+	if (o->coeffs < 2 || o->coeffs > AUDIO_MAX_COEFFS)
+		return averr_set(err, "%s: %d coefficients, expected 2 to %d",
+		    name, o->coeffs, AUDIO_MAX_COEFFS);
+	if (o->context < 0 || o->context > AUDIO_MAX_CONTEXT)
+		return averr_set(err, "%s: context %d, expected 0 to %d", name,
+		    o->context, AUDIO_MAX_CONTEXT);
+	if (o->window < 0 || o->window > 1)
+		return averr_set(err, "%s: window of %g s, expected 0 (twice "
+		    "the hop) to 1 s", name, o->window);
+	if ((size_t)o->coeffs > audio_window_length(o, rate) / 2 + 1)
+		return averr_set(err, "%s: %d coefficients need a window of at "
+		    "least %d samples, it has %zu", name, o->coeffs,
+		    2 * (o->coeffs - 1), audio_window_length(o, rate));
+	return 0;
+}
+
+void
+audio_signal_free(struct audio_signal *s)
+{
+	free(s->x);
+	memset(s, 0, sizeof *s);
+}
+
+int
+audio_load(const char *path, struct audio_signal *out, struct averr *err)
+{
+	SF_INFO info;
+	SNDFILE *sf;
+	double *buf = NULL;
+	size_t want, got = 0;
+	enum { CHUNK = 4096 };
+
+	memset(out, 0, sizeof *out);
+	if (file_check_regular(path, err) != 0)
+		return -1;
+	memset(&info, 0, sizeof info);
+	sf = sf_open(path, SFM_READ, &info);
+	if (sf == NULL)
+		return averr_set(err, "%s: not a sound file avanim can read "
+		    "(WAV, FLAC, OGG): %s", path, sf_strerror(NULL));
+	if (info.channels < 1 || info.channels > AUDIO_MAX_CHANNELS) {
+		averr_set(err, "%s: %d channels, expected 1 to %d", path,
+		    info.channels, AUDIO_MAX_CHANNELS);
+		goto fail;
+	}
+	if (info.samplerate < AUDIO_MIN_RATE ||
+	    info.samplerate > AUDIO_MAX_RATE) {
+		averr_set(err, "%s: sample rate %d Hz, expected %d to %d", path,
+		    info.samplerate, AUDIO_MIN_RATE, AUDIO_MAX_RATE);
+		goto fail;
+	}
+	if (info.frames <= 0) {
+		averr_set(err, "%s: no samples", path);
+		goto fail;
+	}
+	if ((uint64_t)info.frames > AUDIO_MAX_SAMPLES) {
+		averr_set(err, "%s: %lld samples, more than the %zu avanim "
+		    "reads", path, (long long)info.frames, AUDIO_MAX_SAMPLES);
+		goto fail;
+	}
+	want = (size_t)info.frames;
+	out->x = malloc(want * sizeof *out->x);
+	buf = malloc((size_t)CHUNK * (size_t)info.channels * sizeof *buf);
+	if (out->x == NULL || buf == NULL) {
+		averr_set(err, "%s: out of memory for %zu samples", path, want);
+		goto fail;
+	}
+	while (got < want) {
+		sf_count_t ask = (sf_count_t)(want - got < CHUNK ? want - got :
+		    CHUNK);
+		sf_count_t n = sf_readf_double(sf, buf, ask);
+
+		if (n <= 0)
+			break;
+		for (sf_count_t i = 0; i < n; i++) {
+			double sum = 0;
+
+			for (int c = 0; c < info.channels; c++)
+				sum += buf[(size_t)i * (size_t)info.channels +
+				    (size_t)c];
+			sum /= info.channels;
+			if (!isfinite(sum)) {
+				averr_set(err, "%s: sample %zu is not finite",
+				    path, got + (size_t)i + 1);
+				goto fail;
+			}
+			out->x[got + (size_t)i] = sum;
+		}
+		got += (size_t)n;
+	}
+	if (got < want) {
+		averr_set(err, "%s: the file ends after %zu of the %zu samples "
+		    "its header claims", path, got, want);
+		goto fail;
+	}
+	free(buf);
+	sf_close(sf);
+	out->n = want;
+	out->rate = info.samplerate;
+	return 0;
+fail:
+	free(buf);
+	sf_close(sf);
+	audio_signal_free(out);
+	return -1;
+}
+
+int
+audio_save_wav(const char *path, const struct audio_signal *s,
+    struct averr *err)
+{
+	SF_INFO info;
+	SNDFILE *sf;
+	sf_count_t n;
+
+	memset(&info, 0, sizeof info);
+	info.samplerate = (int)s->rate;
+	info.channels = 1;
+	info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
+	sf = sf_open(path, SFM_WRITE, &info);
+	if (sf == NULL)
+		return averr_set(err, "%s: cannot write: %s", path,
+		    sf_strerror(NULL));
+	sf_command(sf, SFC_SET_CLIPPING, NULL, SF_TRUE);
+	n = sf_write_double(sf, s->x, (sf_count_t)s->n);
+	if (n != (sf_count_t)s->n) {
+		averr_set(err, "%s: cannot write: %s", path, sf_strerror(sf));
+		sf_close(sf);
+		return -1;
+	}
+	if (sf_close(sf) != 0)
+		return averr_set(err, "%s: cannot write", path);
+	return 0;
+}
+
+int
+audio_cepstra(const struct audio_signal *s, const struct audio_opts *o,
+    struct matrix *out, struct averr *err)
+{
+	size_t frames, len, nbins;
+	double hop, *win = NULL, *in = NULL, *cep = NULL;
+	fftw_complex *spec = NULL;
+	fftw_plan fwd = NULL, inv = NULL;
+	int rc = -1;
+
+	memset(out, 0, sizeof *out);
+	if (audio_opts_check(o, s->rate, "signal", err) != 0)
+		return -1;
+	frames = audio_frame_count(s->n, s->rate, o->fps);
+	if (frames == 0)
+		return averr_set(err, "no samples");
+	if (matrix_init(out, frames, (size_t)o->coeffs, err) != 0)
+		return -1;
+	hop = s->rate / o->fps;
+	len = audio_window_length(o, s->rate);
+	nbins = len / 2 + 1;
+	win = malloc(len * sizeof *win);
+	in = fftw_malloc(len * sizeof *in);
+	cep = fftw_malloc(len * sizeof *cep);
+	spec = fftw_malloc(nbins * sizeof *spec);
+	if (win == NULL || in == NULL || cep == NULL || spec == NULL) {
+		averr_set(err, "out of memory for a window of %zu samples",
+		    len);
+		goto out;
+	}
+	/* FFTW_ESTIMATE plans without timing runs: the same plan, and so
+	 * the same bits, on every run. */
+	fwd = fftw_plan_dft_r2c_1d((int)len, in, spec, FFTW_ESTIMATE);
+	inv = fftw_plan_dft_c2r_1d((int)len, spec, cep, FFTW_ESTIMATE);
+	if (fwd == NULL || inv == NULL) {
+		averr_set(err, "cannot plan an FFT of %zu samples", len);
+		goto out;
+	}
+	for (size_t i = 0; i < len; i++)
+		win[i] = 0.54 - 0.46 * cos(TWO_PI * (double)i /
+		    (double)(len - 1));
+	for (size_t t = 0; t < frames; t++) {
+		long long centre = llround(((double)t + 0.5) * hop);
+		long long start = centre - (long long)(len / 2);
+
+		for (size_t i = 0; i < len; i++) {
+			long long k = start + (long long)i;
+
+			in[i] = k >= 0 && (size_t)k < s->n ?
+			    s->x[k] * win[i] : 0;
+		}
+		fftw_execute(fwd);
+		for (size_t k = 0; k < nbins; k++) {
+			double mag = hypot(spec[k][0], spec[k][1]);
+
+			spec[k][0] = log(mag > AUDIO_LOG_FLOOR ? mag :
+			    AUDIO_LOG_FLOOR);
+			spec[k][1] = 0;
+		}
+		/* The c2r transform of the half spectrum is the unscaled
+		 * inverse DFT of the whole (even) log spectrum. */
+		fftw_execute(inv);
+		for (int c = 0; c < o->coeffs; c++)
+			MATRIX_AT(out, t, c) = cep[c] / (double)len;
+	}
+	rc = 0;
+out:
+	if (fwd != NULL)
+		fftw_destroy_plan(fwd);
+	if (inv != NULL)
+		fftw_destroy_plan(inv);
+	free(win);
+	fftw_free(in);
+	fftw_free(cep);
+	fftw_free(spec);
+	if (rc != 0)
+		matrix_free(out);
+	return rc;
+}
+
+int
+audio_stack_context(const struct matrix *ceps, int context,
+    struct matrix *out, struct averr *err)
+{
+	size_t nc = ceps->cols, width = (size_t)(2 * context + 1);
+
+	if (matrix_init(out, ceps->rows, nc * width, err) != 0)
+		return -1;
+	for (size_t t = 0; t < ceps->rows; t++) {
+		for (size_t j = 0; j < width; j++) {
+			long long src = (long long)t - context + (long long)j;
+
+			if (src < 0)
+				src = 0;
+			if ((size_t)src >= ceps->rows)
+				src = (long long)ceps->rows - 1;
+			memcpy(&MATRIX_AT(out, t, j * nc),
+			    &MATRIX_AT(ceps, src, 0), nc * sizeof(double));
+		}
+	}
+	return 0;
+}
+
+int
+audio_features(const struct audio_signal *s, const struct audio_opts *o,
+    struct matrix *out, struct averr *err)
+{
+	struct matrix ceps;
+	int rc;
+
+	if (audio_cepstra(s, o, &ceps, err) != 0)
+		return -1;
+	rc = audio_stack_context(&ceps, o->context, out, err);
+	matrix_free(&ceps);
+	return rc;
+}
+
+static int
+cmp_double(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+
+	return (x > y) - (x < y);
+}
+
+/* Otsu's threshold on the values v[0..n-1] (n > 0, lo < hi). */
+static double
+otsu_threshold(const double *v, size_t n, double lo, double hi)
+{
+	enum { BINS = 256 };
+	double hist[BINS] = { 0 };
+	double total = 0, sum_all = 0, sum0 = 0, w0 = 0, best = -1;
+	double width = (hi - lo) / BINS, t = lo;
+
+	for (size_t i = 0; i < n; i++) {
+		int b = (int)((v[i] - lo) / width);
+
+		hist[b < 0 ? 0 : b >= BINS ? BINS - 1 : b] += 1;
+	}
+	for (int b = 0; b < BINS; b++) {
+		total += hist[b];
+		sum_all += hist[b] * (b + 0.5);
+	}
+	for (int b = 0; b < BINS - 1; b++) {
+		double w1, m0, m1, between;
+
+		w0 += hist[b];
+		sum0 += hist[b] * (b + 0.5);
+		w1 = total - w0;
+		if (w0 == 0 || w1 == 0)
+			continue;
+		m0 = sum0 / w0;
+		m1 = (sum_all - sum0) / w1;
+		between = w0 * w1 * (m0 - m1) * (m0 - m1);
+		if (between > best) {
+			best = between;
+			t = lo + (b + 1) * width;
+		}
+	}
+	return t;
+}
+
+int
+audio_silence_estimate(const struct matrix *f, double out[2],
+    struct averr *err)
+{
+	double lo, hi, *v;
+	size_t m = 0;
+
+	if (f->rows == 0 || f->cols < 2)
+		return averr_set(err, "a silence model needs frames of at least "
+		    "2 values");
+	v = malloc(f->rows * sizeof *v);
+	if (v == NULL)
+		return averr_set(err, "out of memory");
+	lo = hi = MATRIX_AT(f, 0, 0);
+	for (size_t t = 0; t < f->rows; t++) {
+		v[t] = MATRIX_AT(f, t, 0);
+		lo = v[t] < lo ? v[t] : lo;
+		hi = v[t] > hi ? v[t] : hi;
+	}
+	if (hi - lo <= 1e-9 * (fabs(hi) > 1 ? fabs(hi) : 1)) {
+		out[0] = hi;
+		out[1] = MATRIX_AT(f, 0, 1);
+		free(v);
+		return 0;
+	}
+	out[0] = otsu_threshold(v, f->rows, lo, hi);
+	for (size_t t = 0; t < f->rows; t++)
+		if (MATRIX_AT(f, t, 0) > out[0])
+			v[m++] = MATRIX_AT(f, t, 1);
+	qsort(v, m, sizeof *v, cmp_double);
+	/* Just under the 1st percentile, so that frame itself is speech. */
+	out[1] = m > 0 ? v[(size_t)(0.01 * (double)(m - 1))] : 0;
+	out[1] -= 1e-9 * (fabs(out[1]) > 1 ? fabs(out[1]) : 1);
+	free(v);
+	return 0;
+}

@@ -1,0 +1,129 @@
+/* audio.h: speech signals and their cepstral features, one row per video frame. */
+#ifndef AVANIM_AUDIO_H
+#define AVANIM_AUDIO_H
+
+#include <stddef.h>
+
+#include "error.h"
+#include "matrix.h"
+
+/* The longest signal avanim reads: samples per channel (about 25 minutes
+ * at 44.1 kHz; 512 MiB as doubles). Checked before anything is allocated. */
+#define AUDIO_MAX_SAMPLES ((size_t)64 * 1024 * 1024)
+/* The most channels a file may have (all are mixed down to mono). */
+#define AUDIO_MAX_CHANNELS 64
+/* Sample rates avanim accepts, in Hz. */
+#define AUDIO_MIN_RATE 1000
+#define AUDIO_MAX_RATE 384000
+
+/*
+ * The floor under the magnitude spectrum before the logarithm, in the
+ * units of the FFT of samples in [-1, 1]: log(max(|X(k)|, floor)). A
+ * frame of digital silence has the cepstrum (log(floor), 0, 0, ...).
+ */
+#define AUDIO_LOG_FLOOR 1e-4
+
+/* Limits of the options. */
+#define AUDIO_MAX_COEFFS 64
+#define AUDIO_MAX_CONTEXT 10
+
+/*
+ * A mono signal: n samples at rate Hz, each in [-1, 1] (full scale).
+ * The struct owns x.
+ */
+struct audio_signal {
+	double rate;
+	size_t n;
+	double *x;
+};
+
+/*
+ * How features are cut from a signal.
+ * fps: frames a second; the hop is rate / fps samples, which need not be
+ *   whole: frame t covers samples [round(t * hop), round((t+1) * hop)),
+ *   so hops alternate between floor and ceil and never drift.
+ * frames: a signal of n samples gives ceil(n * fps / rate) frames (the
+ *   last one may be partial; a sample count that is a multiple of the
+ *   hop gives exactly n / hop).
+ * window: the analysis window in seconds; 0 means twice the hop. The
+ *   window is round(window * rate) samples of a Hamming window (but at
+ *   least 8), centred on the middle of the frame, round((t + 0.5) * hop);
+ *   samples before the start or after the end count as 0.
+ * coeffs: real cepstral coefficients kept per frame, c(0) .. c(coeffs-1),
+ *   where c = IDFT(log max(|DFT(windowed frame)|, AUDIO_LOG_FLOOR)).
+ * context: frames stacked on each side: a row holds the coefficients of
+ *   frames t-context .. t+context (indices clamped to the signal), the
+ *   earliest first, so column 0 is c(0) of frame t-context and a row has
+ *   coeffs * (2 context + 1) values (60 with the defaults).
+ */
+struct audio_opts {
+	double fps;
+	double window;
+	int coeffs;
+	int context;
+};
+
+/* The defaults: 30 fps, window 0 (twice the hop), 12 coeffs, context 2. */
+void audio_opts_default(struct audio_opts *o);
+
+/* Check the options for a signal of rate Hz; the message names name. */
+int audio_opts_check(const struct audio_opts *o, double rate,
+    const char *name, struct averr *err);
+
+/* Values per feature row: coeffs * (2 context + 1). */
+size_t audio_feature_dims(const struct audio_opts *o);
+
+/* The frame count for n samples at rate Hz: ceil(n * fps / rate),
+ * computed exactly for whole rates and frame rates. */
+size_t audio_frame_count(size_t n, double rate, double fps);
+
+/* The window length in samples for rate Hz (see struct audio_opts). */
+size_t audio_window_length(const struct audio_opts *o, double rate);
+
+/*
+ * Read a WAV, FLAC or OGG file (anything libsndfile reads) and mix its
+ * channels down to mono (the mean of the channels). The sizes the file
+ * claims are checked against the limits above before any allocation.
+ * Errors name path. out is owned by the caller (audio_signal_free).
+ */
+int audio_load(const char *path, struct audio_signal *out, struct averr *err);
+
+/* Write s as a 16-bit PCM mono WAV (samples clipped to [-1, 1]). */
+int audio_save_wav(const char *path, const struct audio_signal *s,
+    struct averr *err);
+
+/* Free the samples and leave s empty. */
+void audio_signal_free(struct audio_signal *s);
+
+/*
+ * The cepstra of s: a new audio_frame_count x coeffs matrix (owned by
+ * the caller), one row per frame. The FFT plan is made once per window
+ * length with FFTW_ESTIMATE, so results do not depend on timing.
+ */
+int audio_cepstra(const struct audio_signal *s, const struct audio_opts *o,
+    struct matrix *out, struct averr *err);
+
+/* Stack context frames (see struct audio_opts) onto the cepstra: a new
+ * matrix of ceps->rows x coeffs * (2 context + 1). */
+int audio_stack_context(const struct matrix *ceps, int context,
+    struct matrix *out, struct averr *err);
+
+/* audio_cepstra then audio_stack_context: the feature matrix. */
+int audio_features(const struct audio_signal *s, const struct audio_opts *o,
+    struct matrix *out, struct averr *err);
+
+/*
+ * Estimate a silence model from features (at least 2 columns): t1 is
+ * the threshold on column 0 that best splits its values into two groups
+ * (Otsu's rule on a 256-bin histogram between the column's minimum and
+ * maximum: the bin edge with the largest between-group variance); t2 is
+ * the 1st percentile of column 1 over the frames above t1, so the second
+ * threshold trims only the odd frame whose spectrum is unlike speech. A
+ * frame is speech when column 0 > t1 and column 1 > t2. When column 0
+ * does not vary (all silence, say), t1 is its value and no frame is
+ * speech.
+ */
+int audio_silence_estimate(const struct matrix *features, double out[2],
+    struct averr *err);
+
+#endif
