@@ -320,6 +320,40 @@ audio_features(const struct audio_signal *s, const struct audio_opts *o,
 	return rc;
 }
 
+int
+audio_features_concat(const struct audio_signal *s, size_t n,
+    const struct audio_opts *o, struct matrix *out, size_t *counts,
+    struct averr *err)
+{
+	size_t rows = 0, at = 0, dims = audio_feature_dims(o);
+
+	memset(out, 0, sizeof *out);
+	for (size_t k = 0; k < n; k++) {
+		if (audio_opts_check(o, s[k].rate, "signal", err) != 0)
+			return -1;
+		rows += audio_frame_count(s[k].n, s[k].rate, o->fps);
+	}
+	if (rows == 0)
+		return averr_set(err, "no samples");
+	if (matrix_init(out, rows, dims, err) != 0)
+		return -1;
+	for (size_t k = 0; k < n; k++) {
+		struct matrix f;
+
+		if (audio_features(&s[k], o, &f, err) != 0) {
+			matrix_free(out);
+			return -1;
+		}
+		memcpy(&MATRIX_AT(out, at, 0), f.data,
+		    f.rows * dims * sizeof(double));
+		at += f.rows;
+		if (counts != NULL)
+			counts[k] = f.rows;
+		matrix_free(&f);
+	}
+	return 0;
+}
+
 static int
 cmp_double(const void *a, const void *b)
 {

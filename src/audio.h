@@ -113,6 +113,16 @@ int audio_features(const struct audio_signal *s, const struct audio_opts *o,
     struct matrix *out, struct averr *err);
 
 /*
+ * The features of several signals, one after the other (utterances in
+ * order): each signal is framed on its own, so context is clamped at its
+ * own ends, and the rows are concatenated. counts, when not NULL, gets
+ * each signal's frame count (n of them).
+ */
+int audio_features_concat(const struct audio_signal *s, size_t n,
+    const struct audio_opts *o, struct matrix *out, size_t *counts,
+    struct averr *err);
+
+/*
  * Estimate a silence model from features (at least 2 columns): t1 is
  * the threshold on column 0 that best splits its values into two groups
  * (Otsu's rule on a 256-bin histogram between the column's minimum and

@@ -1,4 +1,4 @@
-/* cmd-import.c: avanim import mat|csv|face: bring data into the store. */
+/* cmd-import.c: avanim import mat|csv|wav|face: bring data into the store. */
 #include "config.h"
 
 #include <getopt.h>
@@ -24,17 +24,29 @@ const struct cmd_entry cmd_import_entry = {
 	.usage = "mat FILE --name PREFIX [--fps RATE] [--replace]\n"
 	    "csv --audio A.csv [--visual V.csv] --name NAME "
 	    "[--silence T1,T2] [--fps RATE] [--replace]\n"
+	    "wav FILE... --name NAME [--visual V.csv] [--labels STRING] "
+	    "[--silence T1,T2] [--fps RATE] [--coeffs N] [--context N] "
+	    "[--window SECONDS] [--replace]\n"
 	    "face --image IMG --mesh MESH --name NAME [--rig FILE] "
 	    "[--replace]",
-	.summary = "Import feature sets from a MAT-file or CSV files, or a "
-	    "face from an image and a mesh.",
+	.summary = "Import feature sets from a MAT-file, CSV files or speech "
+	    "recordings, or a face from an image and a mesh.",
 	.options =
 	    "  --name NAME       the name (for mat, the prefix of NAME/train, "
 	    "NAME/validate, NAME/test)\n"
 	    "  --audio FILE      csv: audio features, one row per frame\n"
-	    "  --visual FILE     csv: visual features (w,h1,h2), one row per "
+	    "  --visual FILE     csv, wav: visual features (w,h1,h2), one row per "
 	    "frame\n"
-	    "  --silence T1,T2   csv: the silence model thresholds\n"
+	    "  --silence T1,T2   csv, wav: the silence model thresholds (wav: "
+	    "estimated when not given)\n"
+	    "  --labels STRING   wav: utterance labels, one character each, "
+	    "cycling (1234567890)\n"
+	    "  --coeffs N        wav: cepstral coefficients a frame (default "
+	    "12)\n"
+	    "  --context N       wav: frames of context on each side (default "
+	    "2)\n"
+	    "  --window SECONDS  wav: the analysis window (default twice the "
+	    "hop, 1/15 s at 30 fps)\n"
 	    "  --fps RATE        frames a second (default 30)\n"
 	    "  --image FILE      face: the neutral image, PNG or JPEG\n"
 	    "  --mesh FILE       face: the triangle mesh\n"
@@ -45,7 +57,8 @@ const struct cmd_entry cmd_import_entry = {
 };
 
 enum { OPT_NAME = 256, OPT_AUDIO, OPT_VISUAL, OPT_SILENCE, OPT_FPS,
-    OPT_IMAGE, OPT_MESH, OPT_RIG, OPT_REPLACE };
+    OPT_IMAGE, OPT_MESH, OPT_RIG, OPT_REPLACE, OPT_LABELS, OPT_COEFFS,
+    OPT_CONTEXT, OPT_WINDOW };
 
 static const struct option import_longopts[] = {
 	{ "name", required_argument, NULL, OPT_NAME },
@@ -57,6 +70,10 @@ static const struct option import_longopts[] = {
 	{ "mesh", required_argument, NULL, OPT_MESH },
 	{ "rig", required_argument, NULL, OPT_RIG },
 	{ "replace", no_argument, NULL, OPT_REPLACE },
+	{ "labels", required_argument, NULL, OPT_LABELS },
+	{ "coeffs", required_argument, NULL, OPT_COEFFS },
+	{ "context", required_argument, NULL, OPT_CONTEXT },
+	{ "window", required_argument, NULL, OPT_WINDOW },
 	{ NULL, 0, NULL, 0 }
 };
 
@@ -100,8 +117,12 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 {
 	int c;
 
+	long n;
+
 	memset(o, 0, sizeof *o);
 	o->fps = 30;
+	o->coeffs = 12;
+	o->context = 2;
 	optind = 1;
 	while ((c = cmd_getopt(&cmd_import_entry, argc, argv, "",
 	    import_longopts)) != -1) {
@@ -113,6 +134,29 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 		case OPT_MESH: o->mesh = optarg; break;
 		case OPT_RIG: o->rig = optarg; break;
 		case OPT_REPLACE: o->replace = 1; break;
+		case OPT_LABELS: o->labels = optarg; break;
+		case OPT_COEFFS:
+			if (cmd_parse_long(&cmd_import_entry, "--coeffs", optarg,
+			    2, 64, &n) != 0)
+				return -1;
+			o->coeffs = (int)n;
+			break;
+		case OPT_CONTEXT:
+			if (cmd_parse_long(&cmd_import_entry, "--context",
+			    optarg, 0, 10, &n) != 0)
+				return -1;
+			o->context = (int)n;
+			break;
+		case OPT_WINDOW:
+			if (cmd_parse_double(&cmd_import_entry, "--window",
+			    optarg, &o->window) != 0)
+				return -1;
+			if (o->window <= 0 || o->window > 1) {
+				cmd_usage(&cmd_import_entry, "--window must be "
+				    "above 0 and at most 1 second");
+				return -1;
+			}
+			break;
 		case OPT_FPS:
 			if (cmd_parse_double(&cmd_import_entry, "--fps", optarg,
 			    &o->fps) != 0)
@@ -414,6 +458,7 @@ static const struct {
 } import_kinds[] = {
 	{ "mat", import_mat },
 	{ "csv", import_csv },
+	{ "wav", import_wav },
 	{ "face", import_face },
 };
 
@@ -423,8 +468,8 @@ cmd_import_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	struct import_opts o;
 
 	if (argc < 2)
-		return cmd_usage(&cmd_import_entry, "what to import? mat, csv "
-		    "or face");
+		return cmd_usage(&cmd_import_entry, "what to import? mat, csv, "
+		    "wav or face");
 	for (size_t k = 0; k < sizeof import_kinds / sizeof import_kinds[0];
 	    k++) {
 		if (strcmp(argv[1], import_kinds[k].kind) != 0)
@@ -433,6 +478,6 @@ cmd_import_exec(struct cmd_ctx *ctx, int argc, char **argv)
 			return CMD_USAGE;
 		return import_kinds[k].run(ctx, &o);
 	}
-	return cmd_usage(&cmd_import_entry, "unknown kind of import (mat, csv "
-	    "or face)");
+	return cmd_usage(&cmd_import_entry, "unknown kind of import (mat, csv, "
+	    "wav or face)");
 }

@@ -17,12 +17,20 @@ struct import_opts {
 	int has_silence;
 	double silence[2];
 	int replace;
+	/* wav */
+	const char *labels;
+	int coeffs;
+	int context;
+	double window;
 	int nfiles;
 	char **files;
 };
 
 /* The import command's entry (for usage errors). */
 extern const struct cmd_entry cmd_import_entry;
+
+/* avanim import wav (src/cmd-import-wav.c). */
+int import_wav(struct cmd_ctx *ctx, const struct import_opts *o);
 
 /* Open the store, run put in one transaction (commit when it returns 0,
  * roll back otherwise) and close it. */

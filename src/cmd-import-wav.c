@@ -1,0 +1,194 @@
+/* cmd-import-wav.c: avanim import wav: audio features from speech recordings. */
+#include "config.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "audio.h"
+#include "cmd.h"
+#include "cmd-import.h"
+#include "csv.h"
+#include "featureset.h"
+#include "fileio.h"
+#include "store.h"
+#include "store-set.h"
+
+struct wav_put {
+	struct featureset fs;
+	int replace;
+};
+
+static int
+put_wav_set(struct store *st, void *arg, struct averr *err)
+{
+	struct wav_put *p = arg;
+
+	return store_set_put(st, &p->fs, p->replace, err);
+}
+
+/* Label utterance k with character k mod strlen(labels) of labels. */
+static void
+label_cycle(struct featureset *fs, const char *labels)
+{
+	size_t n = strlen(labels);
+
+	for (int k = 0; k < fs->nsegs; k++) {
+		fs->segs[k].label[0] = labels[(size_t)k % n];
+		fs->segs[k].label[1] = '\0';
+	}
+}
+
+/* The provenance text: the files with their hashes and the framing. */
+static char *
+wav_provenance(const struct import_opts *o, const struct audio_opts *ao,
+    const struct audio_signal *sig, char (*sha)[65], const char *vsha,
+    int estimated)
+{
+	size_t cap = 512 + (size_t)o->nfiles * 600 +
+	    (o->visual ? strlen(o->visual) : 0);
+	char *s = malloc(cap);
+	size_t at = 0;
+
+	if (s == NULL)
+		return NULL;
+	at += (size_t)snprintf(s + at, cap - at, "speech recordings:");
+	for (int k = 0; k < o->nfiles; k++)
+		at += (size_t)snprintf(s + at, cap - at, " %s (%g Hz, %zu "
+		    "samples, sha256 %s)%s", o->files[k], sig[k].rate,
+		    sig[k].n, sha[k], k + 1 < o->nfiles ? ";" : "");
+	at += (size_t)snprintf(s + at, cap - at, "; real cepstrum, %d "
+	    "coefficients, context %d, window %s%g s, %g fps; silence model "
+	    "%s", ao->coeffs, ao->context, ao->window > 0 ? "" : "2 hops = ",
+	    ao->window > 0 ? ao->window : 2.0 / ao->fps, ao->fps,
+	    estimated ? "estimated (Otsu)" : "given");
+	if (o->visual != NULL)
+		snprintf(s + at, cap - at, "; visual %s (sha256 %s)", o->visual,
+		    vsha);
+	return s;
+}
+
+/* The sha256 that identifies the import: the file's, or for several
+ * files the sha256 of their hashes one after the other. */
+static void
+wav_identity(char (*sha)[65], int n, char out[65])
+{
+	char *all;
+
+	if (n == 1) {
+		memcpy(out, sha[0], 65);
+		return;
+	}
+	all = malloc((size_t)n * 64 + 1);
+	if (all == NULL) {
+		out[0] = '\0';
+		return;
+	}
+	for (int k = 0; k < n; k++)
+		memcpy(all + (size_t)k * 64, sha[k], 64);
+	sha256_hex(all, (size_t)n * 64, out);
+	free(all);
+}
+
+int
+import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
+{
+	struct wav_put p;
+	struct featureset *fs = &p.fs;
+	struct audio_signal *sig = NULL;
+	struct audio_opts ao;
+	char (*sha)[65] = NULL;
+	char vsha[65] = "";
+	struct averr err;
+	int rc = CMD_FAIL;
+
+	if (o->nfiles < 1)
+		return cmd_usage(&cmd_import_entry, "import wav takes one or "
+		    "more sound files");
+	if (o->audio || o->image || o->mesh || o->rig)
+		return cmd_usage(&cmd_import_entry, "--audio, --image, --mesh "
+		    "and --rig are not for import wav");
+	if (o->labels != NULL && (o->labels[0] == '\0' ||
+	    strlen(o->labels) > 1000))
+		return cmd_usage(&cmd_import_entry, "--labels takes 1 to 1000 "
+		    "characters");
+	featureset_init(fs);
+	p.replace = o->replace;
+	audio_opts_default(&ao);
+	ao.fps = o->fps;
+	ao.coeffs = o->coeffs;
+	ao.context = o->context;
+	ao.window = o->window;
+	sig = calloc((size_t)o->nfiles, sizeof *sig);
+	sha = calloc((size_t)o->nfiles, sizeof *sha);
+	if (sig == NULL || sha == NULL) {
+		averr_set(&err, "out of memory");
+		goto out;
+	}
+	for (int k = 0; k < o->nfiles; k++) {
+		const char *f = o->files[k];
+
+		if (audio_load(f, &sig[k], &err) != 0 ||
+		    sha256_file(f, sha[k], &err) != 0 ||
+		    audio_opts_check(&ao, sig[k].rate, f, &err) != 0)
+			goto out;
+	}
+	if (audio_features_concat(sig, (size_t)o->nfiles, &ao, &fs->audio,
+	    NULL, &err) != 0)
+		goto out;
+	if (o->visual != NULL) {
+		if (csv_load(o->visual, &fs->visual, NULL, &err) != 0 ||
+		    sha256_file(o->visual, vsha, &err) != 0)
+			goto out;
+		if (fs->visual.cols != 3) {
+			averr_set(&err, "%s: %zu values a row, expected 3 (w, "
+			    "h1, h2)", o->visual, fs->visual.cols);
+			goto out;
+		}
+		if (fs->visual.rows != fs->audio.rows) {
+			averr_set(&err, "%s: %zu frames, but the audio of %s%s "
+			    "gives %zu at %g fps", o->visual, fs->visual.rows,
+			    o->files[0], o->nfiles > 1 ? " and the rest" : "",
+			    fs->audio.rows, o->fps);
+			goto out;
+		}
+	}
+	fs->has_silence = 1;
+	if (o->has_silence) {
+		fs->silence[0] = o->silence[0];
+		fs->silence[1] = o->silence[1];
+	} else if (audio_silence_estimate(&fs->audio, fs->silence, &err) != 0) {
+		goto out;
+	}
+	fs->name = strdup(o->name);
+	fs->source = strdup(o->files[0]);
+	fs->fps = o->fps;
+	wav_identity(sha, o->nfiles, fs->sha256);
+	fs->provenance = wav_provenance(o, &ao, sig, sha, vsha,
+	    !o->has_silence);
+	if (fs->name == NULL || fs->source == NULL || fs->provenance == NULL) {
+		averr_set(&err, "out of memory");
+		goto out;
+	}
+	if (featureset_validate(fs, o->files[0], &err) != 0 ||
+	    featureset_segment_default(fs, &err) != 0)
+		goto out;
+	if (o->labels != NULL)
+		label_cycle(fs, o->labels);
+	if (import_in_one_transaction(ctx, put_wav_set, &p, &err) != 0)
+		goto out;
+	printf("%-24s %6zu frames  audio %zu x %zu  visual %zu x %zu  "
+	    "%d utterances  silence %.6g,%.6g\n", fs->name, fs->audio.rows,
+	    fs->audio.rows, fs->audio.cols, fs->visual.rows, fs->visual.cols,
+	    fs->nsegs, fs->silence[0], fs->silence[1]);
+	rc = CMD_OK;
+out:
+	if (rc != CMD_OK)
+		cmd_error(&cmd_import_entry, &err);
+	for (int k = 0; sig != NULL && k < o->nfiles; k++)
+		audio_signal_free(&sig[k]);
+	free(sig);
+	free(sha);
+	featureset_free(fs);
+	return rc;
+}
