@@ -32,7 +32,8 @@ libavcore_a_SOURCES = \
 # --- evaluation core ---
 # --- rendering core ---
 # --- audio and demo core ---
-libavcore_a_SOURCES += src/audio.c src/audio.h
+libavcore_a_SOURCES += src/audio.c src/audio.h src/synth.c src/synth.h \
+	src/viseme.c src/viseme.h src/mouth.c src/mouth.h src/demo.c src/demo.h
 
 libavstore_a_CFLAGS = $(AM_CFLAGS) $(SQLITE_CFLAGS)
 libavstore_a_SOURCES = \

@@ -403,7 +403,7 @@ int
 audio_silence_estimate(const struct matrix *f, double out[2],
     struct averr *err)
 {
-	double lo, hi, *v;
+	double lo, hi, otsu, *v;
 	size_t m = 0;
 
 	if (f->rows == 0 || f->cols < 2)
@@ -424,7 +424,22 @@ audio_silence_estimate(const struct matrix *f, double out[2],
 		free(v);
 		return 0;
 	}
-	out[0] = otsu_threshold(v, f->rows, lo, hi);
+	/* Otsu splits silence from speech; the threshold then sits a
+	 * quarter of the way from the silent group's median to the speech
+	 * group's, close to the silence, which is narrow, so that the quiet
+	 * edges of speech count as speech. */
+	otsu = otsu_threshold(v, f->rows, lo, hi);
+	qsort(v, f->rows, sizeof *v, cmp_double);
+	while (m < f->rows && v[m] < otsu)
+		m++;
+	if (m == 0 || m == f->rows) {
+		out[0] = otsu;
+	} else {
+		double low = v[m / 2], high = v[m + (f->rows - m) / 2];
+
+		out[0] = low + 0.25 * (high - low);
+	}
+	m = 0;
 	for (size_t t = 0; t < f->rows; t++)
 		if (MATRIX_AT(f, t, 0) > out[0])
 			v[m++] = MATRIX_AT(f, t, 1);

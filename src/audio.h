@@ -123,11 +123,13 @@ int audio_features_concat(const struct audio_signal *s, size_t n,
     struct averr *err);
 
 /*
- * Estimate a silence model from features (at least 2 columns): t1 is
- * the threshold on column 0 that best splits its values into two groups
- * (Otsu's rule on a 256-bin histogram between the column's minimum and
- * maximum: the bin edge with the largest between-group variance); t2 is
- * the 1st percentile of column 1 over the frames above t1, so the second
+ * Estimate a silence model from features (at least 2 columns). Column 0
+ * (log energy) is split into a silent and a speech group by Otsu's rule
+ * (on a 256-bin histogram between its minimum and maximum, the bin edge
+ * with the largest between-group variance); t1 lies a quarter of the way
+ * from the silent group's median to the speech group's, near the narrow
+ * silent group, so the quiet edges of speech count as speech. t2 is the
+ * 1st percentile of column 1 over the frames above t1, so the second
  * threshold trims only the odd frame whose spectrum is unlike speech. A
  * frame is speech when column 0 > t1 and column 1 > t2. When column 0
  * does not vary (all silence, say), t1 is its value and no frame is

@@ -1,0 +1,524 @@
+/* demo.c: the built-in demo corpus: digits spoken by eSpeak NG with lip tracks. */
+#include "config.h"
+
+#include "demo.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fileio.h"
+#include "mouth.h"
+#include "segment.h"
+#include "synth.h"
+#include "viseme.h"
+
+const char *const demo_set_suffix[DEMO_SETS] = { "train", "validate",
+    "test" };
+
+static const char *const digit_words[10] = { "zero", "one", "two", "three",
+    "four", "five", "six", "seven", "eight", "nine" };
+
+/* Accents and voice variants the repetitions draw from. */
+static const char *const demo_voices[] = { "en", "en-us", "en-gb-x-rp",
+    "en-gb-scotland", "en-029", "en-us-nyc" };
+static const char *const demo_variants[] = { "", "+m1", "+m3", "+m7",
+    "+f2", "+f4" };
+
+#define NELEM(a) (sizeof (a) / sizeof (a)[0])
+
+void
+demo_opts_default(struct demo_opts *o)
+{
+	o->seed = 1;
+	o->reps[DEMO_TRAIN] = 8;
+	o->reps[DEMO_VALIDATE] = 2;
+	o->reps[DEMO_TEST] = 2;
+	o->fps = 30;
+}
+
+/* splitmix64: a small generator whose stream depends only on the seed. */
+static uint64_t
+rng_next(uint64_t *s)
+{
+	uint64_t z = (*s += 0x9e3779b97f4a7c15ULL);
+
+	z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+	z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+	return z ^ (z >> 31);
+}
+
+/* Uniform in [lo, hi). */
+static double
+rng_uniform(uint64_t *s, double lo, double hi)
+{
+	return lo + (hi - lo) * (double)(rng_next(s) >> 11) /
+	    9007199254740992.0;
+}
+
+/* A growing sample buffer and phoneme span list for one repetition. */
+struct rep_build {
+	double *x;
+	size_t n, cap;
+	struct viseme_span *spans;
+	size_t nspans, spcap;
+	/* Each digit's speech, [start, end) in samples. */
+	size_t word_start[10], word_end[10];
+};
+
+static int
+rep_silence(struct rep_build *r, size_t n, struct averr *err)
+{
+	if (r->n + n > r->cap) {
+		size_t ncap = r->cap ? r->cap : 1 << 18;
+		double *x;
+
+		while (ncap < r->n + n)
+			ncap *= 2;
+		x = realloc(r->x, ncap * sizeof *x);
+		if (x == NULL)
+			return averr_set(err, "out of memory");
+		r->x = x;
+		r->cap = ncap;
+	}
+	memset(r->x + r->n, 0, n * sizeof *r->x);
+	r->n += n;
+	return 0;
+}
+
+static int
+rep_span(struct rep_build *r, double start, double end, const char *ph,
+    struct averr *err)
+{
+	if (r->nspans == r->spcap) {
+		size_t ncap = r->spcap ? r->spcap * 2 : 128;
+		struct viseme_span *p = realloc(r->spans, ncap * sizeof *p);
+
+		if (p == NULL)
+			return averr_set(err, "out of memory");
+		r->spans = p;
+		r->spcap = ncap;
+	}
+	r->spans[r->nspans++] = (struct viseme_span){ start, end, ph };
+	return 0;
+}
+
+/* The phoneme names of a spoken word live as long as the corpus build:
+ * they are interned here (a fixed set: eSpeak's English inventory). */
+struct names {
+	char (*name)[8];
+	size_t n, cap;
+};
+
+static const char *
+intern(struct names *nm, const char *s)
+{
+	for (size_t k = 0; k < nm->n; k++)
+		if (strcmp(nm->name[k], s) == 0)
+			return nm->name[k];
+	if (nm->n == nm->cap) {
+		size_t ncap = nm->cap ? nm->cap * 2 : 64;
+		char (*p)[8] = realloc(nm->name, ncap * sizeof *p);
+
+		if (p == NULL)
+			return NULL;
+		nm->name = p;
+		nm->cap = ncap;
+	}
+	snprintf(nm->name[nm->n], 8, "%s", s);
+	return nm->name[nm->n++];
+}
+
+/*
+ * Speak one repetition of the ten digits into r: a lead-in silence, then
+ * each digit followed by a pause, the phonemes as spans in seconds.
+ */
+static int
+speak_repetition(struct rep_build *r, const struct synth_voice *v,
+    uint64_t *rng, double rate, struct names *nm, struct averr *err)
+{
+	const char *digits = DEMO_DIGITS;
+	size_t lead = (size_t)(rng_uniform(rng, 0.35, 0.6) * rate);
+
+	if (rep_silence(r, lead, err) != 0 ||
+	    rep_span(r, 0, (double)lead / rate, "_", err) != 0)
+		return -1;
+	for (int k = 0; k < 10; k++) {
+		int d = digits[k] - '0';
+		struct synth_speech sp;
+		size_t at = r->n, pause, end_speech;
+
+		if (synth_speak(v, digit_words[d], &sp, err) != 0)
+			return -1;
+		if (rep_silence(r, sp.n, err) != 0) {
+			synth_speech_free(&sp);
+			return -1;
+		}
+		memcpy(r->x + at, sp.x, sp.n * sizeof *sp.x);
+		end_speech = sp.n;
+		for (size_t p = 0; p < sp.nph; p++) {
+			size_t s0 = sp.ph[p].start;
+			size_t s1 = p + 1 < sp.nph ? sp.ph[p + 1].start : sp.n;
+			const char *name = intern(nm, sp.ph[p].name);
+
+			if (name == NULL) {
+				synth_speech_free(&sp);
+				return averr_set(err, "out of memory");
+			}
+			if (name[0] == '_' && s0 < end_speech && p > 0)
+				end_speech = s0;
+			if (s1 > s0 && rep_span(r, (double)(at + s0) / rate,
+			    (double)(at + s1) / rate, name, err) != 0) {
+				synth_speech_free(&sp);
+				return -1;
+			}
+		}
+		r->word_start[d] = at + (sp.nph > 0 ? sp.ph[0].start : 0);
+		r->word_end[d] = at + end_speech;
+		synth_speech_free(&sp);
+		/* A pause longer than the gap segmentation merges across. */
+		pause = (size_t)(rng_uniform(rng, 0.5, 0.85) * rate);
+		if (rep_span(r, (double)r->n / rate, (double)(r->n + pause) /
+		    rate, "_", err) != 0 || rep_silence(r, pause, err) != 0)
+			return -1;
+	}
+	return 0;
+}
+
+/* Append rows of src to dst (same columns); dst grows. */
+static int
+append_rows(struct matrix *dst, const struct matrix *src, struct averr *err)
+{
+	struct matrix m;
+
+	if (dst->rows == 0)
+		return matrix_copy(dst, src, err);
+	if (matrix_init(&m, dst->rows + src->rows, src->cols, err) != 0)
+		return -1;
+	memcpy(m.data, dst->data, dst->rows * dst->cols * sizeof(double));
+	memcpy(m.data + dst->rows * dst->cols, src->data,
+	    src->rows * src->cols * sizeof(double));
+	matrix_free(dst);
+	*dst = m;
+	return 0;
+}
+
+/* Where each digit is, in frames of the set, for labelling segments. */
+struct word_frames {
+	int first, last;
+	char label;
+};
+
+static int
+build_set(struct demo_set *s, const struct demo_opts *o, int which,
+    uint64_t *rng, double rate, struct names *nm, struct word_frames *wf,
+    int *nwf, progress_fn progress, void *ctx, double *done, double total,
+    struct averr *err)
+{
+	double hop = rate / o->fps;
+	struct audio_opts ao;
+	size_t frame_at = 0;
+
+	audio_opts_default(&ao);
+	ao.fps = o->fps;
+	s->nreps = o->reps[which];
+	s->reps = calloc((size_t)s->nreps, sizeof *s->reps);
+	s->voices = calloc((size_t)s->nreps, sizeof *s->voices);
+	if (s->reps == NULL || s->voices == NULL)
+		return averr_set(err, "out of memory");
+	*nwf = 0;
+	for (int r = 0; r < s->nreps; r++) {
+		struct rep_build rb;
+		struct synth_voice v;
+		char vname[40];
+		struct matrix feat, vis;
+		double gain;
+		size_t frames;
+		int rc;
+
+		memset(&rb, 0, sizeof rb);
+		snprintf(vname, sizeof vname, "%s%s",
+		    demo_voices[rng_next(rng) % NELEM(demo_voices)],
+		    demo_variants[rng_next(rng) % NELEM(demo_variants)]);
+		v.name = vname;
+		v.rate_wpm = 135 + (int)(rng_next(rng) % 56);
+		v.pitch = 30 + (int)(rng_next(rng) % 41);
+		snprintf(s->voices[r], sizeof s->voices[r], "%s %d wpm pitch %d",
+		    vname, v.rate_wpm, v.pitch);
+		gain = rng_uniform(rng, 0.7, 1.0);
+		if (speak_repetition(&rb, &v, rng, rate, nm, err) != 0)
+			goto fail_rep;
+		/* A whole number of frames, so repetitions join exactly. */
+		frames = (size_t)ceil((double)rb.n / hop);
+		if (rep_silence(&rb, frames * (size_t)hop - rb.n, err) != 0)
+			goto fail_rep;
+		/* The room: a little noise, so silence is not digital zero. */
+		for (size_t i = 0; i < rb.n; i++)
+			rb.x[i] = gain * rb.x[i] + 0.0008 *
+			    (rng_uniform(rng, -1, 1) + rng_uniform(rng, -1, 1));
+		s->reps[r].rate = rate;
+		s->reps[r].n = rb.n;
+		s->reps[r].x = rb.x;
+		rb.x = NULL;
+		frames = audio_frame_count(s->reps[r].n, rate, o->fps);
+		rc = audio_features(&s->reps[r], &ao, &feat, err);
+		if (rc == 0)
+			rc = viseme_track(rb.spans, rb.nspans, frames, o->fps,
+			    MOUTH_SCALE, &vis, err);
+		if (rc == 0) {
+			rc = append_rows(&s->fs.audio, &feat, err);
+			if (rc == 0)
+				rc = append_rows(&s->fs.visual, &vis, err);
+			matrix_free(&vis);
+		}
+		matrix_free(&feat);
+		if (rc != 0)
+			goto fail_rep;
+		for (int d = 0; d < 10; d++) {
+			int k = DEMO_DIGITS[d] - '0';
+
+			/* Segments are found on the features' first columns,
+			 * which belong to the frame ao.context before. */
+			wf[*nwf].first = (int)(frame_at +
+			    (size_t)floor((double)rb.word_start[k] / hop)) +
+			    ao.context;
+			wf[*nwf].last = (int)(frame_at +
+			    (size_t)floor((double)rb.word_end[k] / hop)) +
+			    ao.context;
+			wf[*nwf].label = DEMO_DIGITS[d];
+			(*nwf)++;
+		}
+		frame_at += frames;
+		free(rb.spans);
+		*done += 1;
+		if (progress != NULL && progress(ctx, *done, total, "corpus"))
+			return averr_set(err, "cancelled");
+		continue;
+fail_rep:
+		free(rb.x);
+		free(rb.spans);
+		return -1;
+	}
+	return 0;
+}
+
+/* Label each segment with the digit whose speech overlaps it most. */
+static void
+label_segments(struct featureset *fs, const struct word_frames *wf, int nwf)
+{
+	for (int k = 0; k < fs->nsegs; k++) {
+		int best = -1, best_overlap = 0;
+
+		for (int w = 0; w < nwf; w++) {
+			int a = wf[w].first > fs->segs[k].first ? wf[w].first :
+			    fs->segs[k].first;
+			int b = wf[w].last < fs->segs[k].last ? wf[w].last :
+			    fs->segs[k].last;
+
+			if (b - a + 1 > best_overlap) {
+				best_overlap = b - a + 1;
+				best = w;
+			}
+		}
+		fs->segs[k].label[0] = best >= 0 ? wf[best].label : '?';
+		fs->segs[k].label[1] = '\0';
+	}
+}
+
+int
+demo_build(struct demo_corpus *c, const struct demo_opts *o,
+    const char *prefix, progress_fn progress, void *ctx, struct averr *err)
+{
+	struct word_frames *wf[DEMO_SETS] = { NULL, NULL, NULL };
+	int nwf[DEMO_SETS] = { 0, 0, 0 };
+	struct names nm = { NULL, 0, 0 };
+	double rate, done = 0, total = 0, silence[2];
+	uint64_t rng = o->seed;
+	char name[256], prov[512];
+	int rc = -1;
+
+	memset(c, 0, sizeof *c);
+	face_init(&c->face);
+	for (int k = 0; k < DEMO_SETS; k++) {
+		featureset_init(&c->set[k].fs);
+		if (o->reps[k] < 1 || o->reps[k] > 100)
+			return averr_set(err, "%d repetitions in a set; 1 to "
+			    "100 expected", o->reps[k]);
+		total += o->reps[k];
+	}
+	if (synth_open(&rate, err) != 0)
+		return -1;
+	if (!(o->fps > 0) || fmod(rate, o->fps) != 0)
+		return averr_set(err, "the demo needs a frame rate that divides "
+		    "the synthesizer's %g Hz", rate);
+	for (int k = 0; k < DEMO_SETS; k++) {
+		struct featureset *fs = &c->set[k].fs;
+
+		wf[k] = calloc((size_t)o->reps[k] * 10, sizeof *wf[k]);
+		if (wf[k] == NULL) {
+			averr_set(err, "out of memory");
+			goto out;
+		}
+		if (build_set(&c->set[k], o, k, &rng, rate, &nm, wf[k], &nwf[k],
+		    progress, ctx, &done, total, err) != 0)
+			goto out;
+		snprintf(name, sizeof name, "%s/%s", prefix,
+		    demo_set_suffix[k]);
+		snprintf(prov, sizeof prov, "avanim demo corpus, seed %llu: "
+		    "%d repetitions of the digits %s spoken by eSpeak NG; "
+		    "visual track from its phonemes through the viseme table "
+		    "of avanim-demo(1), in pixels of the face %s",
+		    (unsigned long long)o->seed, o->reps[k], DEMO_DIGITS,
+		    DEMO_FACE_NAME);
+		fs->name = strdup(name);
+		fs->source = strdup("avanim demo");
+		fs->provenance = strdup(prov);
+		fs->fps = o->fps;
+		if (fs->name == NULL || fs->source == NULL ||
+		    fs->provenance == NULL) {
+			averr_set(err, "out of memory");
+			goto out;
+		}
+	}
+	/* One silence model for the corpus, estimated on the training set
+	 * as import wav does it. */
+	if (audio_silence_estimate(&c->set[DEMO_TRAIN].fs.audio, silence,
+	    err) != 0)
+		goto out;
+	for (int k = 0; k < DEMO_SETS; k++) {
+		struct featureset *fs = &c->set[k].fs;
+		char sha[65];
+		size_t n = matrix_blob_size(&fs->audio);
+		unsigned char *blob = malloc(n);
+
+		fs->has_silence = 1;
+		fs->silence[0] = silence[0];
+		fs->silence[1] = silence[1];
+		if (blob == NULL) {
+			averr_set(err, "out of memory");
+			goto out;
+		}
+		matrix_to_blob(&fs->audio, blob);
+		sha256_hex(blob, n, sha);
+		free(blob);
+		memcpy(fs->sha256, sha, sizeof sha);
+		if (featureset_validate(fs, fs->name, err) != 0 ||
+		    featureset_segment_default(fs, err) != 0)
+			goto out;
+		label_segments(fs, wf[k], nwf[k]);
+	}
+	/* The face. */
+	if (mouth_draw(&c->face.image, err) != 0 ||
+	    mouth_mesh(&c->face.mesh, err) != 0)
+		goto out;
+	c->face.name = strdup(DEMO_FACE_NAME);
+	c->face.rig = strdup("ece417");
+	c->face.source = strdup("avanim demo (drawn)");
+	c->face.mesh_source = strdup("avanim demo (fitted)");
+	if (c->face.name == NULL || c->face.rig == NULL ||
+	    c->face.source == NULL || c->face.mesh_source == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	sha256_hex(c->face.image.px, (size_t)c->face.image.width *
+	    (size_t)c->face.image.height, c->face.sha256);
+	sha256_hex(c->face.mesh.xy, 66 * sizeof(double), c->face.mesh_sha256);
+	rc = 0;
+out:
+	for (int k = 0; k < DEMO_SETS; k++)
+		free(wf[k]);
+	free(nm.name);
+	if (rc != 0)
+		demo_free(c);
+	return rc;
+}
+
+void
+demo_free(struct demo_corpus *c)
+{
+	for (int k = 0; k < DEMO_SETS; k++) {
+		struct demo_set *s = &c->set[k];
+
+		featureset_free(&s->fs);
+		for (int r = 0; s->reps != NULL && r < s->nreps; r++)
+			audio_signal_free(&s->reps[r]);
+		free(s->reps);
+		free(s->voices);
+		s->reps = NULL;
+		s->voices = NULL;
+		s->nreps = 0;
+	}
+	face_free(&c->face);
+}
+
+int
+demo_set_signal(const struct demo_set *s, struct audio_signal *out,
+    struct averr *err)
+{
+	size_t n = 0, at = 0;
+
+	memset(out, 0, sizeof *out);
+	for (int r = 0; r < s->nreps; r++)
+		n += s->reps[r].n;
+	out->x = malloc((n ? n : 1) * sizeof *out->x);
+	if (out->x == NULL)
+		return averr_set(err, "out of memory for %zu samples", n);
+	for (int r = 0; r < s->nreps; r++) {
+		memcpy(out->x + at, s->reps[r].x, s->reps[r].n * sizeof *out->x);
+		at += s->reps[r].n;
+	}
+	out->n = n;
+	out->rate = s->nreps > 0 ? s->reps[0].rate : 0;
+	return 0;
+}
+
+int
+demo_digest(const struct demo_corpus *c, char out[65], struct averr *err)
+{
+	size_t size = 0, at = 0;
+	unsigned char *buf;
+
+	for (int k = 0; k < DEMO_SETS; k++) {
+		const struct featureset *fs = &c->set[k].fs;
+
+		size += matrix_blob_size(&fs->audio) +
+		    matrix_blob_size(&fs->visual) + 2 * sizeof(double) +
+		    (size_t)fs->nsegs * sizeof(struct segment);
+	}
+	size += (size_t)c->face.image.width * (size_t)c->face.image.height +
+	    (size_t)c->face.mesh.nverts * 2 * sizeof(double);
+	buf = malloc(size ? size : 1);
+	if (buf == NULL)
+		return averr_set(err, "out of memory");
+	for (int k = 0; k < DEMO_SETS; k++) {
+		const struct featureset *fs = &c->set[k].fs;
+
+		matrix_to_blob(&fs->audio, buf + at);
+		at += matrix_blob_size(&fs->audio);
+		matrix_to_blob(&fs->visual, buf + at);
+		at += matrix_blob_size(&fs->visual);
+		memcpy(buf + at, fs->silence, 2 * sizeof(double));
+		at += 2 * sizeof(double);
+		for (int s = 0; s < fs->nsegs; s++) {
+			struct segment seg;
+
+			/* Copy field by field so padding is zero. */
+			memset(&seg, 0, sizeof seg);
+			seg.first = fs->segs[s].first;
+			seg.last = fs->segs[s].last;
+			memcpy(seg.label, fs->segs[s].label, sizeof seg.label);
+			memcpy(buf + at, &seg, sizeof seg);
+			at += sizeof seg;
+		}
+	}
+	memcpy(buf + at, c->face.image.px, (size_t)c->face.image.width *
+	    (size_t)c->face.image.height);
+	at += (size_t)c->face.image.width * (size_t)c->face.image.height;
+	memcpy(buf + at, c->face.mesh.xy, (size_t)c->face.mesh.nverts * 2 *
+	    sizeof(double));
+	at += (size_t)c->face.mesh.nverts * 2 * sizeof(double);
+	sha256_hex(buf, at, out);
+	free(buf);
+	return 0;
+}

@@ -1,0 +1,186 @@
+/* viseme.c: lip-shape targets for phonemes, and a coarticulated track from them. */
+#include "config.h"
+
+#include "viseme.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/*
+ * Targets in pixels of the ECE417 mouth, chosen from the shapes its data
+ * shows (w -10..5, h1 -10..3, h2 -7..22) and the usual viseme classes of
+ * English. The man page avanim-demo(1) lists the same table.
+ */
+const struct viseme viseme_table[] = {
+	{ "rest",		 0.0,  0.0,  0.0, 1.0 },
+	{ "bilabial",		-1.0, -3.0, -4.0, 4.0 },
+	{ "labiodental",	 0.0,  0.0, -2.0, 3.0 },
+	{ "dental",		 1.0,  1.0,  5.0, 0.6 },
+	{ "alveolar",		 2.0,  0.5,  3.0, 0.4 },
+	{ "postalveolar",	-4.0, -2.0,  4.0, 1.5 },
+	{ "velar",		 1.0,  0.5,  6.0, 0.4 },
+	{ "glottal",		 0.0,  1.0,  8.0, 0.3 },
+	{ "rhotic",		-5.0, -3.0,  4.0, 1.5 },
+	{ "labial-glide",	-9.0, -6.0,  1.0, 2.0 },
+	{ "palatal-glide",	 3.0,  0.5,  3.0, 0.8 },
+	{ "open",		 1.0,  2.5, 20.0, 1.0 },
+	{ "open-mid-front",	 3.0,  2.0, 12.0, 1.0 },
+	{ "mid-central",	 1.0,  1.0,  8.0, 0.7 },
+	{ "open-mid-back",	-5.0, -2.0, 13.0, 1.0 },
+	{ "close-front",	 4.0,  1.0,  5.0, 1.0 },
+	{ "close-back",		-8.0, -5.0,  4.0, 1.2 },
+	{ "neutral-vowel",	 1.0,  1.0,  9.0, 0.8 },
+};
+const size_t viseme_count = sizeof viseme_table / sizeof viseme_table[0];
+
+enum { V_REST, V_BILABIAL, V_LABIODENTAL, V_DENTAL, V_ALVEOLAR,
+    V_POSTALVEOLAR, V_VELAR, V_GLOTTAL, V_RHOTIC, V_LABIAL_GLIDE,
+    V_PALATAL_GLIDE, V_OPEN, V_OPEN_MID_FRONT, V_MID_CENTRAL,
+    V_OPEN_MID_BACK, V_CLOSE_FRONT, V_CLOSE_BACK, V_NEUTRAL_VOWEL,
+    V_NONE = -1 };
+
+/* eSpeak NG's English phoneme names; a name matches when the phoneme
+ * equals it or equals it followed by eSpeak's variant marks (a digit,
+ * '[', '#', ';'), so "aI2" is "aI" and "t[" is "t". */
+static const struct {
+	const char *ph;
+	int first, second;
+} phoneme_map[] = {
+	{ "_:", V_REST, V_NONE }, { "_", V_REST, V_NONE },
+	{ "p", V_BILABIAL, V_NONE }, { "b", V_BILABIAL, V_NONE },
+	{ "m", V_BILABIAL, V_NONE },
+	{ "f", V_LABIODENTAL, V_NONE }, { "v", V_LABIODENTAL, V_NONE },
+	{ "T", V_DENTAL, V_NONE }, { "D", V_DENTAL, V_NONE },
+	{ "tS", V_POSTALVEOLAR, V_NONE }, { "dZ", V_POSTALVEOLAR, V_NONE },
+	{ "S", V_POSTALVEOLAR, V_NONE }, { "Z", V_POSTALVEOLAR, V_NONE },
+	{ "t", V_ALVEOLAR, V_NONE }, { "d", V_ALVEOLAR, V_NONE },
+	{ "n", V_ALVEOLAR, V_NONE }, { "l", V_ALVEOLAR, V_NONE },
+	{ "s", V_ALVEOLAR, V_NONE }, { "z", V_ALVEOLAR, V_NONE },
+	{ "k", V_VELAR, V_NONE }, { "g", V_VELAR, V_NONE },
+	{ "N", V_VELAR, V_NONE }, { "x", V_VELAR, V_NONE },
+	{ "h", V_GLOTTAL, V_NONE }, { "?", V_GLOTTAL, V_NONE },
+	{ "r", V_RHOTIC, V_NONE }, { "w", V_LABIAL_GLIDE, V_NONE },
+	{ "j", V_PALATAL_GLIDE, V_NONE },
+	/* Diphthongs glide from the first viseme to the second. */
+	{ "aI@", V_OPEN, V_MID_CENTRAL }, { "aU@", V_OPEN, V_MID_CENTRAL },
+	{ "aI", V_OPEN, V_CLOSE_FRONT }, { "aU", V_OPEN, V_CLOSE_BACK },
+	{ "eI", V_OPEN_MID_FRONT, V_CLOSE_FRONT },
+	{ "e@", V_OPEN_MID_FRONT, V_MID_CENTRAL },
+	{ "oU", V_OPEN_MID_BACK, V_CLOSE_BACK },
+	{ "OI", V_OPEN_MID_BACK, V_CLOSE_FRONT },
+	{ "o@", V_OPEN_MID_BACK, V_MID_CENTRAL },
+	{ "O@", V_OPEN_MID_BACK, V_MID_CENTRAL },
+	{ "i@", V_CLOSE_FRONT, V_MID_CENTRAL },
+	{ "U@", V_CLOSE_BACK, V_MID_CENTRAL },
+	/* Monophthongs. */
+	{ "a", V_OPEN, V_NONE }, { "A:", V_OPEN, V_NONE },
+	{ "A@", V_OPEN, V_NONE }, { "0", V_OPEN, V_NONE },
+	{ "V", V_OPEN, V_NONE },
+	{ "E", V_OPEN_MID_FRONT, V_NONE }, { "e", V_OPEN_MID_FRONT, V_NONE },
+	{ "@", V_MID_CENTRAL, V_NONE }, { "3:", V_MID_CENTRAL, V_NONE },
+	{ "3", V_MID_CENTRAL, V_NONE }, { "@L", V_MID_CENTRAL, V_NONE },
+	{ "O:", V_OPEN_MID_BACK, V_NONE }, { "O", V_OPEN_MID_BACK, V_NONE },
+	{ "o", V_OPEN_MID_BACK, V_NONE },
+	{ "i:", V_CLOSE_FRONT, V_NONE }, { "i", V_CLOSE_FRONT, V_NONE },
+	{ "I", V_CLOSE_FRONT, V_NONE },
+	{ "u:", V_CLOSE_BACK, V_NONE }, { "U", V_CLOSE_BACK, V_NONE },
+};
+
+/* Whether name is ph followed only by variant marks. */
+static int
+phoneme_matches(const char *name, const char *ph)
+{
+	size_t n = strlen(ph);
+
+	if (strncmp(name, ph, n) != 0)
+		return 0;
+	for (const char *p = name + n; *p != '\0'; p++)
+		if (!((*p >= '0' && *p <= '9') || *p == '[' || *p == '#' ||
+		    *p == ';' || *p == '\''))
+			return 0;
+	return 1;
+}
+
+const struct viseme *
+viseme_of(const char *phoneme, const struct viseme **second)
+{
+	*second = NULL;
+	/* Longest names first: the table lists "aI@" before "aI", "tS"
+	 * before "t". */
+	for (size_t k = 0; k < sizeof phoneme_map / sizeof phoneme_map[0];
+	    k++) {
+		if (!phoneme_matches(phoneme, phoneme_map[k].ph))
+			continue;
+		if (phoneme_map[k].second != V_NONE)
+			*second = &viseme_table[phoneme_map[k].second];
+		return &viseme_table[phoneme_map[k].first];
+	}
+	return &viseme_table[V_NEUTRAL_VOWEL];
+}
+
+/* One target with its span and weight. */
+struct target {
+	double start, end;
+	const struct viseme *v;
+};
+
+int
+viseme_track(const struct viseme_span *spans, size_t n, size_t frames,
+    double fps, double scale, struct matrix *out, struct averr *err)
+{
+	const double decay = 0.035;	/* seconds */
+	const double rest_weight = 0.02;
+	struct target *tg;
+	size_t nt = 0, first = 0;
+
+	if (matrix_init(out, frames, 3, err) != 0)
+		return -1;
+	tg = malloc((2 * n + 1) * sizeof *tg);
+	if (tg == NULL) {
+		matrix_free(out);
+		return averr_set(err, "out of memory");
+	}
+	for (size_t k = 0; k < n; k++) {
+		const struct viseme *second, *v = viseme_of(spans[k].phoneme,
+		    &second);
+		double mid = spans[k].start + 0.55 * (spans[k].end -
+		    spans[k].start);
+
+		if (second == NULL) {
+			tg[nt++] = (struct target){ spans[k].start,
+			    spans[k].end, v };
+		} else {
+			tg[nt++] = (struct target){ spans[k].start, mid, v };
+			tg[nt++] = (struct target){ mid, spans[k].end, second };
+		}
+	}
+	for (size_t t = 0; t < frames; t++) {
+		double time = ((double)t + 0.5) / fps;
+		double sw = rest_weight, sx[3] = { 0, 0, 0 };
+
+		/* Targets more than 12 decay lengths away weigh < 1e-5 of
+		 * their dominance: skip them (spans are in time order). */
+		while (first < nt && tg[first].end < time - 12 * decay)
+			first++;
+		for (size_t k = first; k < nt; k++) {
+			double len = tg[k].end - tg[k].start;
+			double c = 0.5 * (tg[k].start + tg[k].end);
+			double d = fabs(time - c) - 0.25 * len;
+			double wgt;
+
+			if (tg[k].start > time + 12 * decay)
+				break;
+			wgt = tg[k].v->dominance * (d > 0 ? exp(-d / decay) :
+			    1.0);
+			sw += wgt;
+			sx[0] += wgt * tg[k].v->w;
+			sx[1] += wgt * tg[k].v->h1;
+			sx[2] += wgt * tg[k].v->h2;
+		}
+		for (int j = 0; j < 3; j++)
+			MATRIX_AT(out, t, j) = scale * sx[j] / sw;
+	}
+	free(tg);
+	return 0;
+}

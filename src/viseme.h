@@ -1,0 +1,57 @@
+/* viseme.h: lip-shape targets for phonemes, and a coarticulated track from them. */
+#ifndef AVANIM_VISEME_H
+#define AVANIM_VISEME_H
+
+#include <stddef.h>
+
+#include "error.h"
+#include "matrix.h"
+
+/*
+ * One viseme: a lip-shape target as the change from the neutral mouth of
+ * the width w, the upper-lip height h1 and the lower-lip height h2, in
+ * pixels of the ECE417 mouth (130 x 79; scale for another mouth), and the
+ * strength with which it holds the lips against its neighbours
+ * (dominance: 1 for a vowel, more for sounds that must close or round
+ * the lips, less for tongue sounds the lips hardly show).
+ */
+struct viseme {
+	const char *name;	/* "open", "bilabial", ... */
+	double w, h1, h2;
+	double dominance;
+};
+
+/* The viseme table, in the order of the man page, and its size. */
+extern const struct viseme viseme_table[];
+extern const size_t viseme_count;
+
+/*
+ * The viseme of an eSpeak phoneme name ("aI", "T", "_:"), and for a
+ * diphthong the one it glides to (*second, NULL when it does not glide).
+ * Pauses ("_", "_:") are the "rest" viseme; a phoneme the table does not
+ * know is "neutral-vowel".
+ */
+const struct viseme *viseme_of(const char *phoneme, const struct viseme **second);
+
+/* A timed phoneme for the track: [start, end) in seconds. */
+struct viseme_span {
+	double start, end;
+	const char *phoneme;
+};
+
+/*
+ * The visual track (frames x 3: w, h1, h2) of a phoneme sequence, at fps
+ * frames a second, frame t sampled at its middle, (t + 0.5) / fps, and
+ * scaled by scale (pixels of the target mouth per ECE417 pixel).
+ * Coarticulation follows Cohen and Massaro's dominance model: each
+ * phoneme pulls the lips toward its target with a weight that is its
+ * dominance over the middle half of its span and falls off as
+ * exp(-(distance) / 0.035 s) outside it; the lips take the weighted mean
+ * of the targets, with the neutral mouth as one more target of weight
+ * 0.02 so that long silences rest at 0. A diphthong is two spans, 55 %
+ * and 45 % of its length. out is owned by the caller.
+ */
+int viseme_track(const struct viseme_span *spans, size_t n, size_t frames,
+    double fps, double scale, struct matrix *out, struct averr *err);
+
+#endif
