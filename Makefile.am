@@ -61,7 +61,7 @@ avanim_SOURCES = \
 # --- evaluation commands ---
 # --- rendering commands ---
 # --- audio and demo commands ---
-avanim_SOURCES += src/cmd-import-wav.c
+avanim_SOURCES += src/cmd-import-wav.c src/cmd-demo.c
 # --- workbench command ---
 avanim_LDADD = libavtui.a libavstore.a libavcore.a $(CURSES_LIBS) \
 	$(SQLITE_LIBS) $(CORE_LIBS)
