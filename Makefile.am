@@ -116,9 +116,11 @@ tests_test_matfile_LDADD = $(UNIT_LDADD)
 # --- evaluation unit tests ---
 # --- rendering unit tests ---
 # --- audio and demo unit tests ---
-check_PROGRAMS += tests/test-audio
+check_PROGRAMS += tests/test-audio tests/test-demo
 tests_test_audio_CFLAGS = $(UNIT_CFLAGS) $(SNDFILE_CFLAGS)
 tests_test_audio_LDADD = $(UNIT_LDADD)
+tests_test_demo_CFLAGS = $(UNIT_CFLAGS)
+tests_test_demo_LDADD = $(UNIT_LDADD)
 # --- workbench unit tests ---
 endif
 TESTS = $(SH_TESTS) $(check_PROGRAMS)

@@ -18,7 +18,6 @@
 #include "store.h"
 #include "store-face.h"
 #include "store-set.h"
-#include "synth.h"
 
 static int cmd_demo_exec(struct cmd_ctx *, int, char **);
 
@@ -243,7 +242,6 @@ cmd_demo_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	rc = run_demo(&r, &err);
 	progress_bar_end(&r.bar);
 	demo_free(&r.corpus);
-	synth_close();
 	if (rc != 0)
 		return cmd_error(&cmd_demo_entry, &err);
 	printf("demo: done in %.2f s\n", progress_now() - r.t0);

@@ -105,10 +105,13 @@ rep_span(struct rep_build *r, double start, double end, const char *ph,
 }
 
 /* The phoneme names of a spoken word live as long as the corpus build:
- * they are interned here (a fixed set: eSpeak's English inventory). */
+ * they are interned here, in a table that never moves (the spans point
+ * into it), large enough for eSpeak's English inventory. */
+#define DEMO_MAX_PHONEMES 256
+
 struct names {
-	char (*name)[8];
-	size_t n, cap;
+	char name[DEMO_MAX_PHONEMES][8];
+	size_t n;
 };
 
 static const char *
@@ -117,68 +120,77 @@ intern(struct names *nm, const char *s)
 	for (size_t k = 0; k < nm->n; k++)
 		if (strcmp(nm->name[k], s) == 0)
 			return nm->name[k];
-	if (nm->n == nm->cap) {
-		size_t ncap = nm->cap ? nm->cap * 2 : 64;
-		char (*p)[8] = realloc(nm->name, ncap * sizeof *p);
-
-		if (p == NULL)
-			return NULL;
-		nm->name = p;
-		nm->cap = ncap;
-	}
+	if (nm->n == DEMO_MAX_PHONEMES)
+		return NULL;
 	snprintf(nm->name[nm->n], 8, "%s", s);
 	return nm->name[nm->n++];
 }
 
+/* The random choices for one repetition, all made before any speech
+ * is synthesized. */
+struct rep_plan {
+	char voice[40];
+	int rate_wpm, pitch;
+	double gain;		/* loudness, 0.7 to 1 */
+	double lead;		/* silence before the first digit, s */
+	double pause[10];	/* silence after each digit, s */
+};
+
+static void
+plan_repetition(struct rep_plan *p, uint64_t *rng)
+{
+	snprintf(p->voice, sizeof p->voice, "%s%s",
+	    demo_voices[rng_next(rng) % NELEM(demo_voices)],
+	    demo_variants[rng_next(rng) % NELEM(demo_variants)]);
+	p->rate_wpm = 135 + (int)(rng_next(rng) % 56);
+	p->pitch = 30 + (int)(rng_next(rng) % 41);
+	p->gain = rng_uniform(rng, 0.7, 1.0);
+	p->lead = rng_uniform(rng, 0.35, 0.6);
+	/* Pauses longer than the gap that segmentation merges across. */
+	for (int k = 0; k < 10; k++)
+		p->pause[k] = rng_uniform(rng, 0.5, 0.85);
+}
+
 /*
- * Speak one repetition of the ten digits into r: a lead-in silence, then
- * each digit followed by a pause, the phonemes as spans in seconds.
+ * Put one repetition of the ten digits together in r from their speech
+ * (sp[k] is digit DEMO_DIGITS[k]): a lead-in silence, then each digit
+ * followed by its pause, the phonemes as spans in seconds.
  */
 static int
-speak_repetition(struct rep_build *r, const struct synth_voice *v,
-    uint64_t *rng, double rate, struct names *nm, struct averr *err)
+assemble_repetition(struct rep_build *r, const struct rep_plan *plan,
+    const struct synth_speech *sp, double rate, struct names *nm,
+    struct averr *err)
 {
-	const char *digits = DEMO_DIGITS;
-	size_t lead = (size_t)(rng_uniform(rng, 0.35, 0.6) * rate);
+	size_t lead = (size_t)(plan->lead * rate);
 
 	if (rep_silence(r, lead, err) != 0 ||
 	    rep_span(r, 0, (double)lead / rate, "_", err) != 0)
 		return -1;
 	for (int k = 0; k < 10; k++) {
-		int d = digits[k] - '0';
-		struct synth_speech sp;
-		size_t at = r->n, pause, end_speech;
+		int d = DEMO_DIGITS[k] - '0';
+		size_t at = r->n, pause, end_speech = sp[k].n;
 
-		if (synth_speak(v, digit_words[d], &sp, err) != 0)
+		if (rep_silence(r, sp[k].n, err) != 0)
 			return -1;
-		if (rep_silence(r, sp.n, err) != 0) {
-			synth_speech_free(&sp);
-			return -1;
-		}
-		memcpy(r->x + at, sp.x, sp.n * sizeof *sp.x);
-		end_speech = sp.n;
-		for (size_t p = 0; p < sp.nph; p++) {
-			size_t s0 = sp.ph[p].start;
-			size_t s1 = p + 1 < sp.nph ? sp.ph[p + 1].start : sp.n;
-			const char *name = intern(nm, sp.ph[p].name);
+		memcpy(r->x + at, sp[k].x, sp[k].n * sizeof *sp[k].x);
+		for (size_t p = 0; p < sp[k].nph; p++) {
+			size_t s0 = sp[k].ph[p].start;
+			size_t s1 = p + 1 < sp[k].nph ? sp[k].ph[p + 1].start :
+			    sp[k].n;
+			const char *name = intern(nm, sp[k].ph[p].name);
 
-			if (name == NULL) {
-				synth_speech_free(&sp);
-				return averr_set(err, "out of memory");
-			}
+			if (name == NULL)
+				return averr_set(err, "more than %d kinds of "
+				    "phoneme", DEMO_MAX_PHONEMES);
 			if (name[0] == '_' && s0 < end_speech && p > 0)
 				end_speech = s0;
 			if (s1 > s0 && rep_span(r, (double)(at + s0) / rate,
-			    (double)(at + s1) / rate, name, err) != 0) {
-				synth_speech_free(&sp);
+			    (double)(at + s1) / rate, name, err) != 0)
 				return -1;
-			}
 		}
-		r->word_start[d] = at + (sp.nph > 0 ? sp.ph[0].start : 0);
+		r->word_start[d] = at + (sp[k].nph > 0 ? sp[k].ph[0].start : 0);
 		r->word_end[d] = at + end_speech;
-		synth_speech_free(&sp);
-		/* A pause longer than the gap segmentation merges across. */
-		pause = (size_t)(rng_uniform(rng, 0.5, 0.85) * rate);
+		pause = (size_t)(plan->pause[k] * rate);
 		if (rep_span(r, (double)r->n / rate, (double)(r->n + pause) /
 		    rate, "_", err) != 0 || rep_silence(r, pause, err) != 0)
 			return -1;
@@ -211,8 +223,9 @@ struct word_frames {
 };
 
 static int
-build_set(struct demo_set *s, const struct demo_opts *o, int which,
-    uint64_t *rng, double rate, struct names *nm, struct word_frames *wf,
+build_set(struct demo_set *s, const struct demo_opts *o,
+    const struct rep_plan *plans, const struct synth_speech *speech,
+    uint64_t *noise, double rate, struct names *nm, struct word_frames *wf,
     int *nwf, progress_fn progress, void *ctx, double *done, double total,
     struct averr *err)
 {
@@ -222,32 +235,23 @@ build_set(struct demo_set *s, const struct demo_opts *o, int which,
 
 	audio_opts_default(&ao);
 	ao.fps = o->fps;
-	s->nreps = o->reps[which];
 	s->reps = calloc((size_t)s->nreps, sizeof *s->reps);
 	s->voices = calloc((size_t)s->nreps, sizeof *s->voices);
 	if (s->reps == NULL || s->voices == NULL)
 		return averr_set(err, "out of memory");
 	*nwf = 0;
 	for (int r = 0; r < s->nreps; r++) {
+		const struct rep_plan *plan = &plans[r];
 		struct rep_build rb;
-		struct synth_voice v;
-		char vname[40];
 		struct matrix feat, vis;
-		double gain;
 		size_t frames;
 		int rc;
 
 		memset(&rb, 0, sizeof rb);
-		snprintf(vname, sizeof vname, "%s%s",
-		    demo_voices[rng_next(rng) % NELEM(demo_voices)],
-		    demo_variants[rng_next(rng) % NELEM(demo_variants)]);
-		v.name = vname;
-		v.rate_wpm = 135 + (int)(rng_next(rng) % 56);
-		v.pitch = 30 + (int)(rng_next(rng) % 41);
 		snprintf(s->voices[r], sizeof s->voices[r], "%s %d wpm pitch %d",
-		    vname, v.rate_wpm, v.pitch);
-		gain = rng_uniform(rng, 0.7, 1.0);
-		if (speak_repetition(&rb, &v, rng, rate, nm, err) != 0)
+		    plan->voice, plan->rate_wpm, plan->pitch);
+		if (assemble_repetition(&rb, plan, &speech[10 * r], rate, nm,
+		    err) != 0)
 			goto fail_rep;
 		/* A whole number of frames, so repetitions join exactly. */
 		frames = (size_t)ceil((double)rb.n / hop);
@@ -255,13 +259,13 @@ build_set(struct demo_set *s, const struct demo_opts *o, int which,
 			goto fail_rep;
 		/* The room: a little noise, so silence is not digital zero. */
 		for (size_t i = 0; i < rb.n; i++)
-			rb.x[i] = gain * rb.x[i] + 0.0008 *
-			    (rng_uniform(rng, -1, 1) + rng_uniform(rng, -1, 1));
+			rb.x[i] = plan->gain * rb.x[i] + 0.0008 *
+			    (rng_uniform(noise, -1, 1) +
+			    rng_uniform(noise, -1, 1));
 		s->reps[r].rate = rate;
 		s->reps[r].n = rb.n;
 		s->reps[r].x = rb.x;
 		rb.x = NULL;
-		frames = audio_frame_count(s->reps[r].n, rate, o->fps);
 		rc = audio_features(&s->reps[r], &ao, &feat, err);
 		if (rc == 0)
 			rc = viseme_track(rb.spans, rb.nspans, frames, o->fps,
@@ -332,11 +336,14 @@ demo_build(struct demo_corpus *c, const struct demo_opts *o,
 {
 	struct word_frames *wf[DEMO_SETS] = { NULL, NULL, NULL };
 	int nwf[DEMO_SETS] = { 0, 0, 0 };
-	struct names nm = { NULL, 0, 0 };
+	struct names *nm = NULL;
+	struct rep_plan *plans = NULL;
+	struct synth_request *req = NULL;
+	struct synth_speech *speech = NULL;
 	double rate, done = 0, total = 0, silence[2];
-	uint64_t rng = o->seed;
+	uint64_t rng = o->seed, noise = o->seed ^ 0x6e6f697365ULL;
 	char name[256], prov[512];
-	int rc = -1;
+	int rc = -1, nreps = 0;
 
 	memset(c, 0, sizeof *c);
 	face_init(&c->face);
@@ -345,14 +352,39 @@ demo_build(struct demo_corpus *c, const struct demo_opts *o,
 		if (o->reps[k] < 1 || o->reps[k] > 100)
 			return averr_set(err, "%d repetitions in a set; 1 to "
 			    "100 expected", o->reps[k]);
-		total += o->reps[k];
+		c->set[k].nreps = o->reps[k];
+		nreps += o->reps[k];
 	}
-	if (synth_open(&rate, err) != 0)
-		return -1;
-	if (!(o->fps > 0) || fmod(rate, o->fps) != 0)
-		return averr_set(err, "the demo needs a frame rate that divides "
-		    "the synthesizer's %g Hz", rate);
-	for (int k = 0; k < DEMO_SETS; k++) {
+	total = nreps;
+	/* Every random choice first, then all the speech in one batch. */
+	nm = calloc(1, sizeof *nm);
+	plans = calloc((size_t)nreps, sizeof *plans);
+	req = calloc((size_t)nreps * 10, sizeof *req);
+	speech = calloc((size_t)nreps * 10, sizeof *speech);
+	if (nm == NULL || plans == NULL || req == NULL || speech == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	for (int r = 0; r < nreps; r++) {
+		plan_repetition(&plans[r], &rng);
+		for (int k = 0; k < 10; k++) {
+			struct synth_request *q = &req[10 * r + k];
+
+			q->voice.name = plans[r].voice;
+			q->voice.rate_wpm = plans[r].rate_wpm;
+			q->voice.pitch = plans[r].pitch;
+			q->text = digit_words[DEMO_DIGITS[k] - '0'];
+		}
+	}
+	if (synth_batch(req, (size_t)nreps * 10, speech, err) != 0)
+		goto out;
+	rate = speech[0].rate;
+	if (!(o->fps > 0) || fmod(rate, o->fps) != 0) {
+		averr_set(err, "the demo needs a frame rate that divides the "
+		    "synthesizer's %g Hz", rate);
+		goto out;
+	}
+	for (int k = 0, first = 0; k < DEMO_SETS; k++) {
 		struct featureset *fs = &c->set[k].fs;
 
 		wf[k] = calloc((size_t)o->reps[k] * 10, sizeof *wf[k]);
@@ -360,9 +392,11 @@ demo_build(struct demo_corpus *c, const struct demo_opts *o,
 			averr_set(err, "out of memory");
 			goto out;
 		}
-		if (build_set(&c->set[k], o, k, &rng, rate, &nm, wf[k], &nwf[k],
+		if (build_set(&c->set[k], o, &plans[first],
+		    &speech[10 * first], &noise, rate, nm, wf[k], &nwf[k],
 		    progress, ctx, &done, total, err) != 0)
 			goto out;
+		first += o->reps[k];
 		snprintf(name, sizeof name, "%s/%s", prefix,
 		    demo_set_suffix[k]);
 		snprintf(prov, sizeof prov, "avanim demo corpus, seed %llu: "
@@ -428,7 +462,12 @@ demo_build(struct demo_corpus *c, const struct demo_opts *o,
 out:
 	for (int k = 0; k < DEMO_SETS; k++)
 		free(wf[k]);
-	free(nm.name);
+	for (int k = 0; speech != NULL && k < nreps * 10; k++)
+		synth_speech_free(&speech[k]);
+	free(speech);
+	free(req);
+	free(plans);
+	free(nm);
 	if (rc != 0)
 		demo_free(c);
 	return rc;

@@ -3,10 +3,21 @@
 
 #include "synth.h"
 
+#include <errno.h>
+#include <signal.h>
+#include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <espeak-ng/speak_lib.h>
+
+/* The most a child may send for one text: samples and phonemes. */
+#define SYNTH_MAX_SAMPLES ((uint64_t)16 * 1024 * 1024)
+#define SYNTH_MAX_PHONEMES ((uint64_t)1024 * 1024)
 
 static int synth_started;
 static double synth_rate;
@@ -76,7 +87,7 @@ collect_samples(short *wav, int n, espeak_EVENT *ev)
 	return 0;
 }
 
-int
+static int
 synth_open(double *rate, struct averr *err)
 {
 	int r;
@@ -96,7 +107,7 @@ synth_open(double *rate, struct averr *err)
 	return 0;
 }
 
-void
+static void
 synth_close(void)
 {
 	if (synth_started)
@@ -112,7 +123,7 @@ synth_speech_free(struct synth_speech *s)
 	memset(s, 0, sizeof *s);
 }
 
-int
+static int
 synth_speak(const struct synth_voice *voice, const char *text,
     struct synth_speech *out, struct averr *err)
 {
@@ -147,4 +158,167 @@ synth_speak(const struct synth_voice *voice, const char *text,
 		if (out->ph[k].start > out->n)
 			out->ph[k].start = out->n;
 	return 0;
+}
+
+/* --- the child that speaks, and the pipe back -------------------------- */
+
+static int
+write_all(int fd, const void *buf, size_t n)
+{
+	const char *p = buf;
+
+	while (n > 0) {
+		ssize_t w = write(fd, p, n);
+
+		if (w < 0 && errno == EINTR)
+			continue;
+		if (w <= 0)
+			return -1;
+		p += w;
+		n -= (size_t)w;
+	}
+	return 0;
+}
+
+static int
+read_all(int fd, void *buf, size_t n)
+{
+	char *p = buf;
+
+	while (n > 0) {
+		ssize_t r = read(fd, p, n);
+
+		if (r < 0 && errno == EINTR)
+			continue;
+		if (r <= 0)
+			return -1;
+		p += r;
+		n -= (size_t)r;
+	}
+	return 0;
+}
+
+/* In the child: speak every request and send each result as a status
+ * (0, or -1 followed by a message length and text), the rate, the sample
+ * and phoneme counts, the samples and the phonemes. */
+static int
+child_speak(int fd, const struct synth_request *req, size_t n)
+{
+	struct averr err;
+	double rate;
+
+	for (size_t k = 0; k < n; k++) {
+		struct synth_speech sp;
+		int32_t status = 0;
+		uint64_t head[2];
+
+		if ((k == 0 && synth_open(&rate, &err) != 0) ||
+		    synth_speak(&req[k].voice, req[k].text, &sp, &err) != 0) {
+			uint32_t len = (uint32_t)strlen(err.msg);
+
+			status = -1;
+			write_all(fd, &status, sizeof status);
+			write_all(fd, &len, sizeof len);
+			write_all(fd, err.msg, len);
+			return -1;
+		}
+		head[0] = sp.n;
+		head[1] = sp.nph;
+		if (write_all(fd, &status, sizeof status) != 0 ||
+		    write_all(fd, &rate, sizeof rate) != 0 ||
+		    write_all(fd, head, sizeof head) != 0 ||
+		    write_all(fd, sp.x, sp.n * sizeof *sp.x) != 0 ||
+		    write_all(fd, sp.ph, sp.nph * sizeof *sp.ph) != 0) {
+			synth_speech_free(&sp);
+			return -1;
+		}
+		synth_speech_free(&sp);
+	}
+	synth_close();
+	return 0;
+}
+
+/* In the parent: read one result. */
+static int
+read_result(int fd, struct synth_speech *out, struct averr *err)
+{
+	int32_t status;
+	uint64_t head[2];
+
+	memset(out, 0, sizeof *out);
+	if (read_all(fd, &status, sizeof status) != 0)
+		return averr_set(err, "the speech synthesizer stopped");
+	if (status != 0) {
+		uint32_t len;
+		char msg[AVERR_MAX];
+
+		if (read_all(fd, &len, sizeof len) != 0 || len >= sizeof msg ||
+		    read_all(fd, msg, len) != 0)
+			return averr_set(err, "the speech synthesizer failed");
+		msg[len] = '\0';
+		return averr_set(err, "%s", msg);
+	}
+	if (read_all(fd, &out->rate, sizeof out->rate) != 0 ||
+	    read_all(fd, head, sizeof head) != 0)
+		return averr_set(err, "the speech synthesizer stopped");
+	if (head[0] > SYNTH_MAX_SAMPLES || head[1] > SYNTH_MAX_PHONEMES)
+		return averr_set(err, "the speech synthesizer sent too much");
+	out->n = (size_t)head[0];
+	out->nph = (size_t)head[1];
+	out->x = malloc((out->n ? out->n : 1) * sizeof *out->x);
+	out->ph = malloc((out->nph ? out->nph : 1) * sizeof *out->ph);
+	if (out->x == NULL || out->ph == NULL) {
+		synth_speech_free(out);
+		return averr_set(err, "out of memory for synthesized speech");
+	}
+	if (read_all(fd, out->x, out->n * sizeof *out->x) != 0 ||
+	    read_all(fd, out->ph, out->nph * sizeof *out->ph) != 0) {
+		synth_speech_free(out);
+		return averr_set(err, "the speech synthesizer stopped");
+	}
+	return 0;
+}
+
+int
+synth_batch(const struct synth_request *req, size_t n,
+    struct synth_speech *out, struct averr *err)
+{
+	int fd[2], status, rc = 0;
+	size_t got = 0;
+	pid_t pid;
+
+	for (size_t k = 0; k < n; k++)
+		memset(&out[k], 0, sizeof out[k]);
+	if (n == 0)
+		return 0;
+	if (pipe(fd) != 0)
+		return averr_set(err, "cannot start the speech synthesizer: %s",
+		    strerror(errno));
+	fflush(NULL);
+	pid = fork();
+	if (pid < 0) {
+		close(fd[0]);
+		close(fd[1]);
+		return averr_set(err, "cannot start the speech synthesizer: %s",
+		    strerror(errno));
+	}
+	if (pid == 0) {
+		close(fd[0]);
+		_exit(child_speak(fd[1], req, n) == 0 ? 0 : 1);
+	}
+	close(fd[1]);
+	for (got = 0; got < n; got++)
+		if ((rc = read_result(fd[0], &out[got], err)) != 0)
+			break;
+	if (rc != 0)
+		kill(pid, SIGKILL);	/* it may be blocked writing */
+	close(fd[0]);
+	while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+		;
+	if (rc == 0 && !(WIFEXITED(status) && WEXITSTATUS(status) == 0))
+		rc = averr_set(err, "the speech synthesizer failed");
+	if (rc != 0)
+		for (size_t k = 0; k < n; k++)
+			synth_speech_free(&out[k]);
+	return rc;
 }

@@ -32,22 +32,24 @@ struct synth_voice {
 	int pitch;
 };
 
-/*
- * Start the synthesizer (once per process, synchronous output, phoneme
- * events on). *rate is its sample rate in Hz (22050 for eSpeak NG).
- * Fails with a message when the eSpeak NG data is missing.
- */
-int synth_open(double *rate, struct averr *err);
-
-/* Stop the synthesizer; safe when it was not started. */
-void synth_close(void);
+/* One text to speak with one voice. */
+struct synth_request {
+	struct synth_voice voice;
+	const char *text;
+};
 
 /*
- * Speak text with voice into out (owned by the caller, free with
- * synth_speech_free). Deterministic: the same text and voice give the
- * same samples and phonemes.
+ * Speak n texts, in order, into out[0..n-1] (each owned by the caller,
+ * free with synth_speech_free). eSpeak NG keeps state from one text to
+ * the next (the phase of the voice source, and so on), and cannot be
+ * started twice in a process, so each batch is spoken by a child
+ * process of its own that starts the synthesizer afresh (synchronous
+ * output, phoneme events on) and sends the samples back through a pipe:
+ * the same requests give the same samples and phonemes, bit for bit,
+ * however often and in whatever order batches are made. Fails with a
+ * message when the eSpeak NG data or a voice is missing.
  */
-int synth_speak(const struct synth_voice *voice, const char *text,
+int synth_batch(const struct synth_request *req, size_t n,
     struct synth_speech *out, struct averr *err);
 
 void synth_speech_free(struct synth_speech *s);

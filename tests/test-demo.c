@@ -1,0 +1,304 @@
+/* test-demo.c: the demo corpus: determinism, labels, lip tracks, the drawn mouth. */
+#include "config.h"
+
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "demo.h"
+#include "fileio.h"
+#include "mouth.h"
+#include "viseme.h"
+
+/* A small corpus, quick to build: 2 / 1 / 1 repetitions. */
+static void
+small_opts(struct demo_opts *o, uint64_t seed)
+{
+	demo_opts_default(o);
+	o->seed = seed;
+	o->reps[DEMO_TRAIN] = 2;
+	o->reps[DEMO_VALIDATE] = 1;
+	o->reps[DEMO_TEST] = 1;
+}
+
+static struct demo_corpus corpus;	/* seed 1, built once */
+
+static int
+build_corpus(void **state)
+{
+	struct demo_opts o;
+	struct averr err;
+
+	(void)state;
+	small_opts(&o, 1);
+	if (demo_build(&corpus, &o, "demo", NULL, NULL, &err) != 0) {
+		fprintf(stderr, "demo_build: %s\n", err.msg);
+		return -1;
+	}
+	return 0;
+}
+
+static int
+free_corpus(void **state)
+{
+	(void)state;
+	demo_free(&corpus);
+	return 0;
+}
+
+static void
+test_same_seed_same_corpus(void **state)
+{
+	struct demo_corpus again, other;
+	struct demo_opts o;
+	struct averr err;
+	char d1[65], d2[65], d3[65];
+
+	(void)state;
+	small_opts(&o, 1);
+	assert_int_equal(demo_build(&again, &o, "demo", NULL, NULL, &err), 0);
+	small_opts(&o, 2);
+	assert_int_equal(demo_build(&other, &o, "demo", NULL, NULL, &err), 0);
+	assert_int_equal(demo_digest(&corpus, d1, &err), 0);
+	assert_int_equal(demo_digest(&again, d2, &err), 0);
+	assert_int_equal(demo_digest(&other, d3, &err), 0);
+	assert_string_equal(d1, d2);
+	assert_string_not_equal(d1, d3);
+	/* Bit for bit, not only the digest. */
+	for (int k = 0; k < DEMO_SETS; k++) {
+		const struct featureset *a = &corpus.set[k].fs;
+		const struct featureset *b = &again.set[k].fs;
+
+		assert_int_equal(a->audio.rows, b->audio.rows);
+		assert_memory_equal(a->audio.data, b->audio.data,
+		    a->audio.rows * a->audio.cols * sizeof(double));
+		assert_memory_equal(a->visual.data, b->visual.data,
+		    a->visual.rows * 3 * sizeof(double));
+	}
+	demo_free(&again);
+	demo_free(&other);
+}
+
+static void
+test_every_utterance_has_its_digit(void **state)
+{
+	(void)state;
+	for (int k = 0; k < DEMO_SETS; k++) {
+		const struct demo_set *s = &corpus.set[k];
+		const struct featureset *fs = &s->fs;
+		size_t frames = 0;
+
+		assert_int_equal(fs->nsegs, 10 * s->nreps);
+		for (int u = 0; u < fs->nsegs; u++) {
+			/* The digits in the order spoken, each repetition. */
+			assert_int_equal(fs->segs[u].label[0],
+			    DEMO_DIGITS[u % 10]);
+			assert_int_equal(fs->segs[u].label[1], '\0');
+			if (u > 0)
+				assert_true(fs->segs[u].first >
+				    fs->segs[u - 1].last);
+		}
+		/* Each repetition is a whole number of frames, and the set's
+		 * frames are theirs one after the other. */
+		for (int r = 0; r < s->nreps; r++) {
+			assert_int_equal(s->reps[r].n % 735, 0);
+			frames += audio_frame_count(s->reps[r].n, s->reps[r].rate,
+			    fs->fps);
+		}
+		assert_int_equal(fs->audio.rows, frames);
+		assert_int_equal(fs->visual.rows, frames);
+		assert_int_equal(fs->audio.cols, 60);
+		assert_true(matrix_all_finite(&fs->audio, NULL, NULL));
+		assert_true(matrix_all_finite(&fs->visual, NULL, NULL));
+		assert_true(fs->has_silence);
+	}
+}
+
+/* The largest value of column j over the frames of utterance u. */
+static double
+seg_max(const struct featureset *fs, int u, int j)
+{
+	double m = -1e9;
+
+	for (int t = fs->segs[u].first; t <= fs->segs[u].last; t++)
+		if (MATRIX_AT(&fs->visual, t, j) > m)
+			m = MATRIX_AT(&fs->visual, t, j);
+	return m;
+}
+
+static void
+test_lip_tracks(void **state)
+{
+	const struct featureset *fs = &corpus.set[DEMO_TRAIN].fs;
+	double open = 0, closed = 0;
+	int nopen = 0, nclosed = 0;
+
+	(void)state;
+	/* Within the ECE417 ranges, scaled to the drawn mouth. */
+	for (size_t t = 0; t < fs->visual.rows; t++) {
+		double w = MATRIX_AT(&fs->visual, t, 0);
+		double h1 = MATRIX_AT(&fs->visual, t, 1);
+		double h2 = MATRIX_AT(&fs->visual, t, 2);
+
+		assert_true(w >= -11 * MOUTH_SCALE && w <= 5 * MOUTH_SCALE);
+		assert_true(h1 >= -10 * MOUTH_SCALE && h1 <= 3 * MOUTH_SCALE);
+		assert_true(h2 >= -7 * MOUTH_SCALE && h2 <= 23 * MOUTH_SCALE);
+	}
+	/* The recording starts at rest. */
+	for (int j = 0; j < 3; j++)
+		assert_true(fabs(MATRIX_AT(&fs->visual, 0, j)) < 0.5);
+	/* "five" and "nine" (aI) open the jaw far more than "two" (u:) and
+	 * "three" (i:). */
+	for (int u = 0; u < fs->nsegs; u++) {
+		char d = fs->segs[u].label[0];
+
+		if (d == '5' || d == '9') {
+			open += seg_max(fs, u, 2);
+			nopen++;
+		} else if (d == '2' || d == '3') {
+			closed += seg_max(fs, u, 2);
+			nclosed++;
+		}
+	}
+	assert_true(nopen > 0 && nclosed > 0);
+	assert_true(open / nopen > 15 * MOUTH_SCALE);
+	assert_true(closed / nclosed < 10 * MOUTH_SCALE);
+	/* "two" rounds the lips: the width shrinks. */
+	for (int u = 0; u < fs->nsegs; u++) {
+		double wmin = 1e9;
+
+		if (fs->segs[u].label[0] != '2')
+			continue;
+		for (int t = fs->segs[u].first; t <= fs->segs[u].last; t++)
+			if (MATRIX_AT(&fs->visual, t, 0) < wmin)
+				wmin = MATRIX_AT(&fs->visual, t, 0);
+		assert_true(wmin < -5 * MOUTH_SCALE);
+	}
+}
+
+static void
+test_viseme_table_and_track(void **state)
+{
+	const struct viseme *v, *second;
+	struct viseme_span spans[3] = {
+		{ 0.0, 1.0, "_" }, { 1.0, 1.6, "a" }, { 1.6, 3.0, "_:" },
+	};
+	struct matrix m;
+	struct averr err;
+
+	(void)state;
+	v = viseme_of("aI2", &second);
+	assert_string_equal(v->name, "open");
+	assert_non_null(second);
+	assert_string_equal(second->name, "close-front");
+	v = viseme_of("t[", &second);
+	assert_string_equal(v->name, "alveolar");
+	assert_null(second);
+	assert_string_equal(viseme_of("tS", &second)->name, "postalveolar");
+	assert_string_equal(viseme_of("_:", &second)->name, "rest");
+	assert_string_equal(viseme_of("@@@", &second)->name, "neutral-vowel");
+	/* A long open vowel between pauses: the jaw reaches the target in
+	 * the middle, the mouth rests far from it, and moves smoothly. */
+	assert_int_equal(viseme_track(spans, 3, 90, 30, 2, &m, &err), 0);
+	v = viseme_of("a", &second);
+	/* Frame 39 is at 1.3 s, the vowel's middle: its weight is 1 against
+	 * the pauses' exp(-0.15 / 0.035) and the rest's 0.02. */
+	assert_true(fabs(MATRIX_AT(&m, 39, 2) - 2 * v->h2) < 0.04 * 2 * v->h2);
+	assert_true(fabs(MATRIX_AT(&m, 10, 2)) < 1e-3);
+	assert_true(fabs(MATRIX_AT(&m, 85, 2)) < 1e-3);
+	for (size_t t = 1; t < m.rows; t++)
+		assert_true(fabs(MATRIX_AT(&m, t, 2) - MATRIX_AT(&m, t - 1, 2)) <
+		    0.5 * 2 * v->h2);
+	matrix_free(&m);
+}
+
+static void
+test_mouth_image_and_mesh(void **state)
+{
+	const struct face *f = &corpus.face;
+	struct averr err;
+	int x0, y0, x1, y1, xc;
+	const char *dir = getenv("ECE417_DIR");
+	char path[4096];
+	struct filebuf buf;
+	struct mesh ref;
+
+	(void)state;
+	assert_int_equal(f->image.width, MOUTH_WIDTH);
+	assert_int_equal(f->image.height, MOUTH_HEIGHT);
+	assert_true(MOUTH_WIDTH >= 260 && MOUTH_HEIGHT >= 158);
+	assert_int_equal(f->image.channels, 1);
+	assert_string_equal(f->rig, "ece417");
+	assert_int_equal(f->mesh.nverts, 33);
+	assert_int_equal(f->mesh.ntris, 42);
+	assert_int_equal(mesh_check_fits(&f->mesh, f->image.width,
+	    f->image.height, "mouth", &err), 0);
+	/* The line between the lips is dark, the lips darker than the
+	 * skin. */
+	mouth_inner_box(&x0, &y0, &x1, &y1);
+	xc = (x0 + x1) / 2;
+	{
+		const uint8_t *px = f->image.px;
+		int w = f->image.width;
+		/* Halfway between vertices 4 and 26: the upper lip. */
+		int lip_y = (int)((f->mesh.xy[2 * 3 + 1] +
+		    f->mesh.xy[2 * 25 + 1]) / 2);
+		int line = 255;
+
+		for (int y = y0; y <= y0 + 4; y++)
+			line = px[y * w + xc] < line ? px[y * w + xc] : line;
+		assert_true(line < 70);
+		assert_true(px[lip_y * w + xc] < px[5 * w + 5] - 30);
+		assert_true(px[5 * w + 5] > 150);
+	}
+	/* Vertex roles of DATA.md: corners outermost, upper middle above
+	 * the inner edges, the lower lip below them. */
+	{
+		const double *xy = f->mesh.xy;
+
+		assert_true(xy[2 * 0] < xy[2 * 1] && xy[2 * 6] > xy[2 * 5]);
+		assert_true(xy[2 * 3 + 1] < xy[2 * 25 + 1]);
+		assert_true(xy[2 * 25 + 1] < xy[2 * 30 + 1]);
+		assert_true(xy[2 * 30 + 1] < xy[2 * 8 + 1]);
+		for (int v = 11; v < 23; v++)	/* the frame: on the border */
+			assert_true(xy[2 * v] == 0 || xy[2 * v + 1] == 0 ||
+			    xy[2 * v] == MOUTH_WIDTH - 1 ||
+			    xy[2 * v + 1] == MOUTH_HEIGHT - 1);
+	}
+	/* The ECE417 mesh's topology, triangle for triangle, with the same
+	 * orientation, when the real data is there. */
+	if (dir == NULL)
+		return;
+	snprintf(path, sizeof path, "%s/mesh.txt", dir);
+	if (filebuf_read(&buf, path, FILE_MAX_BYTES, &err) != 0)
+		return;
+	assert_int_equal(mesh_parse(&ref, buf.data, buf.size, path, &err), 0);
+	filebuf_free(&buf);
+	assert_int_equal(ref.ntris, f->mesh.ntris);
+	assert_memory_equal(ref.tri, f->mesh.tri, 126 * sizeof(int));
+	for (int t = 0; t < 42; t++)
+		assert_true((mesh_triangle_area2(&ref, ref.xy, t) > 0) ==
+		    (mesh_triangle_area2(&f->mesh, f->mesh.xy, t) > 0));
+	mesh_free(&ref);
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_same_seed_same_corpus),
+		cmocka_unit_test(test_every_utterance_has_its_digit),
+		cmocka_unit_test(test_lip_tracks),
+		cmocka_unit_test(test_viseme_table_and_track),
+		cmocka_unit_test(test_mouth_image_and_mesh),
+	};
+
+	return cmocka_run_group_tests(tests, build_corpus, free_corpus);
+}
