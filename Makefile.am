@@ -74,6 +74,7 @@ dist_man_MANS = man/avanim.1 man/avanim.5 man/avanim-init.1 \
 # --- evaluation man pages ---
 # --- rendering man pages ---
 # --- audio and demo man pages ---
+dist_man_MANS += man/avanim-demo.1
 # --- workbench man pages ---
 
 # --- tests ---
@@ -128,7 +129,7 @@ TESTS = $(SH_TESTS) $(check_PROGRAMS)
 # --- evaluation e2e tests ---
 # --- rendering e2e tests ---
 # --- audio and demo e2e tests ---
-SH_TESTS += tests/e2e-wav.sh
+SH_TESTS += tests/e2e-wav.sh tests/e2e-demo.sh
 # --- workbench e2e tests ---
 
 EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp $(SH_TESTS) bench/run
