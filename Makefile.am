@@ -11,7 +11,7 @@ AM_LDFLAGS = $(SAN_LDFLAGS)
 # The core (src/, no store, no curses) and the store (db/) are libraries
 # that the unit tests link without curses.
 noinst_LIBRARIES = libavcore.a libavstore.a libavtui.a
-libavcore_a_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS) $(PNG_CFLAGS) \
+libavcore_a_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS) $(ZLIB_CFLAGS) $(PNG_CFLAGS) \
 	$(JPEG_CFLAGS) $(NETTLE_CFLAGS) $(LAPACKE_CFLAGS) $(FFTW_CFLAGS) \
 	$(SNDFILE_CFLAGS) $(ESPEAK_CFLAGS)
 libavcore_a_SOURCES = \
@@ -22,6 +22,7 @@ libavcore_a_SOURCES = \
 	src/mesh.c src/mesh.h \
 	src/csv.c src/csv.h \
 	src/matfile.c src/matfile.h \
+	src/mat5check.c src/mat5check.h \
 	src/featureset.c src/featureset.h \
 	src/segment.c src/segment.h \
 	src/face.c src/face.h \
@@ -48,7 +49,7 @@ libavtui_a_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS)
 libavtui_a_SOURCES = tui/tui.h tui/stub.c
 # --- workbench ---
 
-CORE_LIBS = $(MATIO_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) \
+CORE_LIBS = $(MATIO_LIBS) $(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) \
 	$(LAPACKE_LIBS) $(BLAS_LIBS) $(FFTW_LIBS) $(SNDFILE_LIBS) \
 	$(ESPEAK_LIBS) $(LIBS)
 
@@ -56,7 +57,7 @@ bin_PROGRAMS = avanim
 avanim_SOURCES = \
 	src/main.c src/cmd.c src/cmd.h \
 	src/cmd-init.c src/cmd-import.c src/cmd-import.h src/cmd-list.c src/cmd-show.c \
-	src/cmd-delete.c src/cmd-help.c
+	src/cmd-delete.c src/cmd-help.c src/cmd-check.c
 # --- training commands ---
 # --- evaluation commands ---
 # --- rendering commands ---
@@ -69,7 +70,7 @@ avanim_LDADD = libavtui.a libavstore.a libavcore.a $(CURSES_LIBS) \
 # --- man pages ---
 dist_man_MANS = man/avanim.1 man/avanim.5 man/avanim-init.1 \
 	man/avanim-import.1 man/avanim-list.1 man/avanim-show.1 \
-	man/avanim-delete.1 man/avanim-help.1
+	man/avanim-delete.1 man/avanim-help.1 man/avanim-check.1
 # --- training man pages ---
 # --- evaluation man pages ---
 # --- rendering man pages ---
@@ -88,10 +89,12 @@ AM_TESTS_ENVIRONMENT = \
 	top_srcdir="$(abs_top_srcdir)"; export top_srcdir; \
 	ECE417_DIR="$${ECE417_DIR:-$(abs_top_srcdir)/../shared/data/ece417}"; \
 	export ECE417_DIR; \
-	PYTHON3_SYSTEM="$(PYTHON3_SYSTEM)"; export PYTHON3_SYSTEM;
+	PYTHON3_SYSTEM="$(PYTHON3_SYSTEM)"; export PYTHON3_SYSTEM; \
+	AVANIM_SANITIZED="$(AVANIM_SANITIZED)"; export AVANIM_SANITIZED;
 
 SH_TESTS = tests/layout.sh tests/e2e-import.sh tests/e2e-bad-input.sh \
-	tests/e2e-concurrent.sh tests/man-help.sh
+	tests/e2e-concurrent.sh tests/man-help.sh tests/e2e-crash.sh \
+	tests/e2e-valgrind.sh
 # mkdata writes MAT-files and PNGs for the shell tests (not a test).
 noinst_PROGRAMS = tests/mkdata
 tests_mkdata_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS)
@@ -132,8 +135,72 @@ TESTS = $(SH_TESTS) $(check_PROGRAMS)
 SH_TESTS += tests/e2e-wav.sh tests/e2e-demo.sh
 # --- workbench e2e tests ---
 
-EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp $(SH_TESTS) bench/run
+EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp $(SH_TESTS) bench/run
 # --- extra dist ---
+
+# --- fuzzing ---
+# The fuzz targets (tests/fuzz/) are replayed over their seeds and the kept
+# regression inputs by make check; ./configure --enable-fuzzing also
+# builds them as libFuzzer programs for make fuzz-smoke.
+FUZZ_SOURCES = tests/fuzz/fuzz.h tests/fuzz/fuzz-csv.c tests/fuzz/fuzz-mesh.c \
+	tests/fuzz/fuzz-image.c tests/fuzz/fuzz-matfile.c
+noinst_PROGRAMS += tests/fuzz-replay
+tests_fuzz_replay_SOURCES = tests/fuzz/replay.c $(FUZZ_SOURCES)
+tests_fuzz_replay_LDADD = libavcore.a $(CORE_LIBS)
+SH_TESTS += tests/fuzz-replay.sh
+EXTRA_DIST += tests/fuzz/make-seeds.sh tests/fuzz/regress
+FUZZ_LIBS = libavcore.a $(CORE_LIBS)
+FUZZ_TARGETS =
+if ENABLE_FUZZING
+FUZZ_TARGETS += tests/fuzz/fuzz-csv tests/fuzz/fuzz-mesh \
+	tests/fuzz/fuzz-image tests/fuzz/fuzz-matfile
+noinst_PROGRAMS += $(FUZZ_TARGETS)
+FUZZ_COMPILE_FLAGS = $(AM_CFLAGS) -DAVANIM_FUZZER
+FUZZ_LINK_FLAGS = $(AM_LDFLAGS) $(FUZZ_LDFLAGS)
+tests_fuzz_fuzz_csv_SOURCES = tests/fuzz/fuzz-csv.c tests/fuzz/fuzz.h
+tests_fuzz_fuzz_csv_CFLAGS = $(FUZZ_COMPILE_FLAGS)
+tests_fuzz_fuzz_csv_LDFLAGS = $(FUZZ_LINK_FLAGS)
+tests_fuzz_fuzz_csv_LDADD = $(FUZZ_LIBS)
+tests_fuzz_fuzz_mesh_SOURCES = tests/fuzz/fuzz-mesh.c tests/fuzz/fuzz.h
+tests_fuzz_fuzz_mesh_CFLAGS = $(FUZZ_COMPILE_FLAGS)
+tests_fuzz_fuzz_mesh_LDFLAGS = $(FUZZ_LINK_FLAGS)
+tests_fuzz_fuzz_mesh_LDADD = $(FUZZ_LIBS)
+tests_fuzz_fuzz_image_SOURCES = tests/fuzz/fuzz-image.c tests/fuzz/fuzz.h
+tests_fuzz_fuzz_image_CFLAGS = $(FUZZ_COMPILE_FLAGS)
+tests_fuzz_fuzz_image_LDFLAGS = $(FUZZ_LINK_FLAGS)
+tests_fuzz_fuzz_image_LDADD = $(FUZZ_LIBS)
+tests_fuzz_fuzz_matfile_SOURCES = tests/fuzz/fuzz-matfile.c tests/fuzz/fuzz.h
+tests_fuzz_fuzz_matfile_CFLAGS = $(FUZZ_COMPILE_FLAGS)
+tests_fuzz_fuzz_matfile_LDFLAGS = $(FUZZ_LINK_FLAGS)
+tests_fuzz_fuzz_matfile_LDADD = $(FUZZ_LIBS)
+# --- more fuzz targets ---
+endif
+
+# make fuzz-smoke: each target for FUZZ_SECONDS from its seeds; any crash,
+# leak or sanitizer report fails, leaving the input in fuzz-work/.
+FUZZ_SECONDS = 60
+fuzz-smoke: tests/mkdata $(FUZZ_TARGETS)
+	@if test -z "$(FUZZ_TARGETS)"; then \
+	  echo "fuzz-smoke: configure with --enable-fuzzing CC=clang first"; \
+	  exit 1; fi
+	@rm -rf fuzz-work && \
+	sh $(srcdir)/tests/fuzz/make-seeds.sh tests/mkdata fuzz-work/seeds && \
+	for t in $(FUZZ_TARGETS); do \
+	  name=$${t#tests/fuzz/fuzz-}; \
+	  mkdir -p fuzz-work/corpus-$$name; \
+	  regress=; test -d $(srcdir)/tests/fuzz/regress/$$name && \
+	    regress=$(srcdir)/tests/fuzz/regress/$$name; \
+	  ./$$t -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 \
+	    -malloc_limit_mb=1024 -detect_leaks=1 -print_final_stats=1 \
+	    -artifact_prefix=fuzz-work/$$name- fuzz-work/corpus-$$name \
+	    fuzz-work/seeds/$$name $$regress >fuzz-work/$$name.log 2>&1 || \
+	    { echo "fuzz-$$name: FINDING (see fuzz-work/$$name.log)"; \
+	      tail -30 fuzz-work/$$name.log; exit 1; }; \
+	  runs=$$(sed -n 's/^stat::number_of_executed_units: *//p' \
+	    fuzz-work/$$name.log); \
+	  echo "fuzz-$$name: $$runs executions in $(FUZZ_SECONDS) s, no finding"; \
+	done
+.PHONY: fuzz-smoke
 
 # --- benchmarks ---
 # make bench runs every bench/bench-*.sh in turn and prints its figures.
@@ -147,4 +214,4 @@ bench: all
 
 CLEANFILES = tests/*.db tests/*.db-wal tests/*.db-shm
 clean-local:
-	-rm -rf tests/tmp.*
+	-rm -rf tests/tmp.* fuzz-work
