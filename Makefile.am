@@ -30,7 +30,13 @@ libavcore_a_SOURCES = \
 	src/table.c src/table.h \
 	src/progress.c src/progress.h
 # --- training core ---
+libavcore_a_SOURCES += src/rng.c src/rng.h src/mlp.c src/mlp.h \
+	src/model.c src/model.h src/predict.c src/predict.h \
+	src/train.c src/train.h
 # --- evaluation core ---
+libavcore_a_SOURCES += src/utterance.c src/utterance.h \
+	src/metrics.c src/metrics.h src/evalreport.c src/evalreport.h \
+	src/jsonread.c src/jsonread.h
 # --- rendering core ---
 # --- audio and demo core ---
 libavcore_a_SOURCES += src/audio.c src/audio.h src/synth.c src/synth.h \
@@ -42,7 +48,9 @@ libavstore_a_SOURCES = \
 	db/schema.c \
 	db/store-set.c db/store-set.h db/store-face.c db/store-face.h
 # --- training store ---
+libavstore_a_SOURCES += db/store-run.c db/store-run.h
 # --- evaluation store ---
+libavstore_a_SOURCES += db/store-eval.c db/store-eval.h
 # --- rendering store ---
 
 libavtui_a_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS)
@@ -59,7 +67,12 @@ avanim_SOURCES = \
 	src/cmd-init.c src/cmd-import.c src/cmd-import.h src/cmd-list.c src/cmd-show.c \
 	src/cmd-delete.c src/cmd-help.c src/cmd-check.c
 # --- training commands ---
+avanim_SOURCES += src/cmd-train.c src/cmd-predict.c src/cmd-weights.c \
+	src/cmd-runs.c src/cmd-runs.h
 # --- evaluation commands ---
+avanim_SOURCES += src/cmd-segment.c src/cmd-split.c src/cmd-eval.c \
+	src/cmd-eval.h src/cmd-compare.c src/cmd-cv.c src/cmd-evals.c \
+	src/cmd-evals.h
 # --- rendering commands ---
 # --- audio and demo commands ---
 avanim_SOURCES += src/cmd-import-wav.c src/cmd-demo.c
@@ -72,7 +85,10 @@ dist_man_MANS = man/avanim.1 man/avanim.5 man/avanim-init.1 \
 	man/avanim-import.1 man/avanim-list.1 man/avanim-show.1 \
 	man/avanim-delete.1 man/avanim-help.1 man/avanim-check.1
 # --- training man pages ---
+dist_man_MANS += man/avanim-train.1 man/avanim-predict.1 man/avanim-weights.1
 # --- evaluation man pages ---
+dist_man_MANS += man/avanim-segment.1 man/avanim-split.1 man/avanim-eval.1 \
+	man/avanim-compare.1 man/avanim-cv.1
 # --- rendering man pages ---
 # --- audio and demo man pages ---
 dist_man_MANS += man/avanim-demo.1
@@ -117,7 +133,15 @@ tests_test_store_LDADD = $(UNIT_LDADD)
 tests_test_matfile_CFLAGS = $(UNIT_CFLAGS)
 tests_test_matfile_LDADD = $(UNIT_LDADD)
 # --- training unit tests ---
+check_PROGRAMS += tests/test-mlp tests/test-train
+tests_test_mlp_CFLAGS = $(UNIT_CFLAGS)
+tests_test_mlp_LDADD = $(UNIT_LDADD)
+tests_test_train_CFLAGS = $(UNIT_CFLAGS)
+tests_test_train_LDADD = $(UNIT_LDADD)
 # --- evaluation unit tests ---
+check_PROGRAMS += tests/test-metrics
+tests_test_metrics_CFLAGS = $(UNIT_CFLAGS)
+tests_test_metrics_LDADD = $(UNIT_LDADD)
 # --- rendering unit tests ---
 # --- audio and demo unit tests ---
 check_PROGRAMS += tests/test-audio tests/test-demo
@@ -129,7 +153,9 @@ tests_test_demo_LDADD = $(UNIT_LDADD)
 endif
 TESTS = $(SH_TESTS) $(check_PROGRAMS)
 # --- training e2e tests ---
+SH_TESTS += tests/e2e-train.sh tests/e2e-train-real.sh
 # --- evaluation e2e tests ---
+SH_TESTS += tests/e2e-segment.sh tests/e2e-eval.sh
 # --- rendering e2e tests ---
 # --- audio and demo e2e tests ---
 SH_TESTS += tests/e2e-wav.sh tests/e2e-demo.sh
@@ -137,6 +163,8 @@ SH_TESTS += tests/e2e-wav.sh tests/e2e-demo.sh
 
 EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp $(SH_TESTS) bench/run
 # --- extra dist ---
+EXTRA_DIST += tests/honest-split.sh
+EXTRA_DIST += tests/mat5.py bench/bench-cv.sh
 
 # --- fuzzing ---
 # The fuzz targets (tests/fuzz/) are replayed over their seeds and the kept
@@ -211,6 +239,15 @@ bench: all
 	 PYTHON3_SYSTEM="$(PYTHON3_SYSTEM)" \
 	 $(SHELL) $(top_srcdir)/bench/run
 .PHONY: bench
+# --- training benchmark ---
+# FANN's side of bench/bench-train.sh, built when FANN is there.
+if HAVE_FANN
+noinst_PROGRAMS += bench/fann-train
+bench_fann_train_SOURCES = bench/fann-train.c
+bench_fann_train_CFLAGS = $(AM_CFLAGS) $(FANN_CFLAGS)
+bench_fann_train_LDADD = libavcore.a $(FANN_LIBS) $(CORE_LIBS)
+endif
+EXTRA_DIST += bench/bench-train.sh
 
 CLEANFILES = tests/*.db tests/*.db-wal tests/*.db-shm
 clean-local:

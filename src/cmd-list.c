@@ -6,6 +6,8 @@
 #include <string.h>
 
 #include "cmd.h"
+#include "cmd-evals.h"
+#include "cmd-runs.h"
 #include "fileio.h"
 #include "json.h"
 #include "store.h"
@@ -117,6 +119,8 @@ static const struct {
 } list_kinds[] = {
 	{ "sets", list_sets },
 	{ "faces", list_faces },
+	{ "runs", list_runs },
+	{ "evals", list_evals },
 	/* --- list kinds: runs, evals, exports --- */
 };
 #define NLIST ((int)(sizeof list_kinds / sizeof list_kinds[0]))

@@ -6,6 +6,8 @@
 #include <string.h>
 
 #include "cmd.h"
+#include "cmd-evals.h"
+#include "cmd-runs.h"
 #include "face.h"
 #include "featureset.h"
 #include "json.h"
@@ -13,6 +15,7 @@
 #include "store-face.h"
 #include "store-set.h"
 #include "table.h"
+#include "utterance.h"
 
 static int cmd_show_exec(struct cmd_ctx *, int, char **);
 
@@ -121,10 +124,15 @@ show_set_text(const struct featureset *fs)
 		return;
 	putchar('\n');
 	table_init(&t, 5, head);
-	for (int k = 0; k < fs->nsegs; k++)
+	for (int k = 0; k < fs->nsegs; k++) {
+		char label[SEGMENT_LABEL_MAX];
+
+		/* Unlabelled: "#i", the index within its repetition. */
+		utterance_label(fs->segs, k, label);
 		table_addf(&t, "%d\t%d\t%d\t%d\t%s", k, fs->segs[k].first,
 		    fs->segs[k].last, fs->segs[k].last - fs->segs[k].first + 1,
-		    fs->segs[k].label[0] ? fs->segs[k].label : "-");
+		    label);
+	}
 	table_print(&t, stdout);
 }
 
@@ -209,6 +217,8 @@ static const struct {
 } show_kinds[] = {
 	{ STORE_SET, show_set },
 	{ STORE_FACE, show_face_id },
+	{ STORE_RUN, show_run },
+	{ STORE_EVAL, show_eval },
 	/* --- show kinds: runs, evals, exports --- */
 };
 

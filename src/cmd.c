@@ -17,6 +17,14 @@ extern const struct cmd_entry cmd_show_entry;
 extern const struct cmd_entry cmd_delete_entry;
 extern const struct cmd_entry cmd_help_entry;
 extern const struct cmd_entry cmd_check_entry;
+extern const struct cmd_entry cmd_train_entry;
+extern const struct cmd_entry cmd_predict_entry;
+extern const struct cmd_entry cmd_weights_entry;
+extern const struct cmd_entry cmd_segment_entry;
+extern const struct cmd_entry cmd_split_entry;
+extern const struct cmd_entry cmd_eval_entry;
+extern const struct cmd_entry cmd_compare_entry;
+extern const struct cmd_entry cmd_cv_entry;
 extern const struct cmd_entry cmd_demo_entry;
 
 const struct cmd_entry *const cmd_table[] = {
@@ -27,6 +35,14 @@ const struct cmd_entry *const cmd_table[] = {
 	&cmd_delete_entry,
 	&cmd_check_entry,
 	&cmd_help_entry,
+	&cmd_train_entry,
+	&cmd_predict_entry,
+	&cmd_weights_entry,
+	&cmd_segment_entry,
+	&cmd_split_entry,
+	&cmd_eval_entry,
+	&cmd_compare_entry,
+	&cmd_cv_entry,
 	&cmd_demo_entry,
 	NULL
 };
