@@ -11,13 +11,25 @@
 
 #include "audio.h"
 #include "cmd.h"
+#include "cmd-eval.h"
 #include "csv.h"
 #include "demo.h"
+#include "evalreport.h"
+#include "json.h"
+#include "metrics.h"
+#include "model.h"
 #include "mouth.h"
+#include "mp4.h"
+#include "predict.h"
 #include "progress.h"
+#include "render.h"
+#include "rig.h"
 #include "store.h"
+#include "store-export.h"
 #include "store-face.h"
+#include "store-run.h"
 #include "store-set.h"
+#include "train.h"
 
 static int cmd_demo_exec(struct cmd_ctx *, int, char **);
 
@@ -52,6 +64,15 @@ struct demo_run {
 	struct progress_bar bar;
 	double t0;		/* when the demo began */
 	double stage_t0;	/* when the current stage began */
+	struct store *st;	/* open from the store stage on */
+	/* training */
+	struct model model;
+	struct train_result res;
+	struct train_epoch *epochs;	/* every epoch of every network */
+	size_t nepochs, cap;
+	int failed;
+	char run[64];		/* the run's name */
+	int64_t run_id;
 };
 
 static void
@@ -149,44 +170,362 @@ write_files(struct demo_run *r, struct averr *err)
 static int
 store_corpus(struct demo_run *r, struct averr *err)
 {
-	struct store *st;
+	if (store_open(&r->st, r->ctx->db_path, STORE_OPEN_CREATE, err) != 0)
+		return -1;
+	if (store_begin(r->st, err) != 0)
+		return -1;
+	for (int k = 0; k < DEMO_SETS; k++)
+		if (store_set_put(r->st, &r->corpus.set[k].fs, 1, err) != 0)
+			goto fail;
+	if (store_face_put(r->st, &r->corpus.face, 1, err) != 0)
+		goto fail;
+	return store_commit(r->st, err);
+fail:
+	store_rollback(r->st);
+	return -1;
+}
+
+/* --- training ------------------------------------------------------- */
+
+/* Keep every epoch for the run's curves, and move the bar. */
+static int
+on_epoch(void *ctx, const struct train_epoch *e)
+{
+	struct demo_run *r = ctx;
+
+	if (r->nepochs == r->cap) {
+		size_t ncap = r->cap ? r->cap * 2 : 1024;
+		struct train_epoch *p = realloc(r->epochs, ncap * sizeof *p);
+
+		if (p == NULL) {
+			r->failed = 1;
+			return 1;
+		}
+		r->epochs = p;
+		r->cap = ncap;
+	}
+	r->epochs[r->nepochs++] = *e;
+	progress_bar_update(&r->bar, e->net, VIS_DIMS * 3, "train");
+	return 0;
+}
+
+/* The run's configuration as one line of JSON (malloc'd). */
+static char *
+run_config(const struct train_opts *o)
+{
+	char *text = NULL;
+	size_t len;
+	FILE *fp = open_memstream(&text, &len);
+	struct json j;
+
+	if (fp == NULL)
+		return NULL;
+	json_init(&j, fp);
+	json_object_begin(&j);
+	json_kv_string(&j, "algo", train_algo_name(o->algo));
+	json_key(&j, "hidden");
+	json_array_begin(&j);
+	for (int l = 0; l < o->nhidden; l++)
+		json_int(&j, o->hidden[l]);
+	json_array_end(&j);
+	json_kv_string(&j, "mode", o->joint ? "joint" : "per-dim");
+	json_kv_int(&j, "committee", o->committee);
+	json_kv_string(&j, "train", DEMO_PREFIX "/train");
+	json_kv_string(&j, "valid", DEMO_PREFIX "/validate");
+	json_kv_int(&j, "epochs", o->max_epochs);
+	json_kv_int(&j, "max_fail", o->max_fail);
+	json_kv_int(&j, "seed", (int64_t)o->seed);
+	json_kv_int(&j, "smooth", o->smooth);
+	json_kv_string(&j, "by", "avanim demo");
+	json_object_end(&j);
+	if (fclose(fp) != 0) {
+		free(text);
+		return NULL;
+	}
+	for (char *p = text; *p != '\0'; p++)	/* one line */
+		if (*p == '\n')
+			*p = ' ';
+	return text;
+}
+
+/* The first of "demo", "demo-2", "demo-3", ... that no run has. */
+static int
+free_run_name(struct demo_run *r, struct averr *err)
+{
+	for (int k = 1; k < 10000; k++) {
+		struct run_info info;
+		struct averr ignored;
+
+		if (k == 1)
+			snprintf(r->run, sizeof r->run, "%s", DEMO_PREFIX);
+		else
+			snprintf(r->run, sizeof r->run, "%s-%d", DEMO_PREFIX, k);
+		memset(&info, 0, sizeof info);
+		if (store_run_get(r->st, r->run, &info, &ignored) != 0)
+			return 0;
+		store_run_free(&info);
+	}
+	return averr_set(err, "no free run name for the demo");
+}
+
+/* Train the default network on demo/train, stopping early on
+ * demo/validate, and record the run with its curves and weights in one
+ * transaction. */
+static int
+train_stage(struct demo_run *r, struct averr *err)
+{
+	struct train_opts o;
+	struct run_new rn;
+	char *config = NULL, *weights = NULL, hidden[64] = "";
+	size_t len = 0;
 	int rc = -1;
 
-	if (store_open(&st, r->ctx->db_path, STORE_OPEN_CREATE, err) != 0)
+	train_opts_default(&o);
+	o.seed = r->opts.seed;
+	model_init(&r->model);
+	if (train_model(&r->model, &r->corpus.set[DEMO_TRAIN].fs,
+	    &r->corpus.set[DEMO_VALIDATE].fs, &o, on_epoch, r, &r->res,
+	    err) != 0)
 		return -1;
-	if (store_begin(st, err) != 0)
+	if (r->failed)
+		return averr_set(err, "out of memory for the training curves");
+	if (model_format(&r->model, &weights, err) != 0)
+		return -1;
+	config = run_config(&o);
+	for (int l = 0; l < o.nhidden; l++)
+		len += (size_t)snprintf(hidden + len, sizeof hidden - len,
+		    "%s%d", l ? "," : "", o.hidden[l]);
+	if (config == NULL) {
+		averr_set(err, "out of memory");
 		goto out;
-	for (int k = 0; k < DEMO_SETS; k++)
-		if (store_set_put(st, &r->corpus.set[k].fs, 1, err) != 0)
-			goto fail;
-	if (store_face_put(st, &r->corpus.face, 1, err) != 0)
-		goto fail;
-	rc = store_commit(st, err);
+	}
+	if (store_begin(r->st, err) != 0)
+		goto out;
+	if (free_run_name(r, err) != 0)
+		goto rollback;
+	memset(&rn, 0, sizeof rn);
+	rn.name = r->run;
+	rn.algo = train_algo_name(o.algo);
+	rn.hidden = o.algo == TRAIN_RIDGE ? NULL : hidden;
+	rn.nets = r->res.nnets;
+	rn.config = config;
+	rn.train_set = r->corpus.set[DEMO_TRAIN].fs.name;
+	rn.valid_set = r->corpus.set[DEMO_VALIDATE].fs.name;
+	rn.seed = (int64_t)o.seed;
+	rn.max_epochs = o.max_epochs;
+	if (store_run_begin(r->st, &rn, &r->run_id, err) != 0 ||
+	    store_run_progress(r->st, r->run_id, r->epochs, r->nepochs,
+	    r->res.epochs, r->res.elapsed_s, err) != 0 ||
+	    store_run_finish(r->st, r->run_id, "done",
+	    train_stop_word(r->res.stop), r->res.best_epoch,
+	    r->res.best_valid_mse, r->res.epochs, r->res.elapsed_s, weights,
+	    err) != 0)
+		goto rollback;
+	rc = store_commit(r->st, err);
 	goto out;
-fail:
-	store_rollback(st);
+rollback:
+	store_rollback(r->st);
 out:
-	store_close(st);
+	free(config);
+	free(weights);
+	return rc;
+}
+
+/* --- evaluation ----------------------------------------------------- */
+
+struct eval_doc {
+	const char *run, *set;
+	const struct metrics_result *r;
+};
+
+/* The evaluation's JSON, as "avanim eval" stores it. */
+static void
+write_eval(struct json *j, const void *arg)
+{
+	const struct eval_doc *d = arg;
+
+	json_object_begin(j);
+	json_kv_string(j, "kind", "eval");
+	json_kv_string(j, "run", d->run);
+	json_kv_string(j, "set", d->set);
+	evalreport_json(j, d->r);
+	json_object_end(j);
+}
+
+/* Measure the run on demo/test per digit, store the evaluation and print
+ * the table. */
+static int
+eval_stage(struct demo_run *r, double rmse[3], double neutral[3],
+    int *digits, struct averr *err)
+{
+	const struct featureset *test = &r->corpus.set[DEMO_TEST].fs;
+	struct metrics m;
+	struct metrics_result res;
+	struct eval_doc doc;
+	char *json = NULL;
+	int64_t id;
+	int rc = -1;
+
+	memset(&res, 0, sizeof res);
+	metrics_init(&m);
+	if (eval_model_on_set(&r->model, test, &m, NULL, err) != 0 ||
+	    metrics_finish(&m, &res, err) != 0)
+		goto out;
+	doc.run = r->run;
+	doc.set = test->name;
+	doc.r = &res;
+	json = eval_json_text(write_eval, &doc);
+	if (json == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	if (eval_store(r->st, "eval", r->run, test->name, &res, json, &id,
+	    err) != 0)
+		goto out;
+	for (int j = 0; j < 3; j++) {
+		rmse[j] = res.overall.rmse[j];
+		neutral[j] = res.overall.neutral_rmse[j];
+	}
+	*digits = res.ndigits;
+	progress_bar_end(&r->bar);
+	printf("\neval-%lld: run %s on %s\n\n", (long long)id, r->run,
+	    test->name);
+	evalreport_print(stdout, &res);
+	putchar('\n');
+	rc = 0;
+out:
+	free(json);
+	metrics_result_free(&res);
+	metrics_free(&m);
+	return rc;
+}
+
+/* --- rendering ------------------------------------------------------ */
+
+/* Render track into sub (a folder under the output folder) as format,
+ * with the store's export record around it. */
+static int
+render_one(struct demo_run *r, const struct rig *rig,
+    const struct matrix *track, enum render_format format, const char *sub,
+    const char *audio, int sheet, struct render_result *res,
+    struct averr *err)
+{
+	const struct face *f = &r->corpus.face;
+	struct export_record e;
+	struct render_opts o;
+	char dir[4000], path[4096], what[256];
+	struct averr ignored, *ferr = err;
+	int rc;
+
+	snprintf(dir, sizeof dir, "%s/%s", r->dir, sub);
+	if (render_make_dir(dir, err) != 0)
+		return -1;
+	snprintf(path, sizeof path, "%s%s", dir, format == RENDER_PNG ? "" :
+	    format == RENDER_Y4M ? "/video.y4m" : "/video.mp4");
+	snprintf(what, sizeof what, "%s on %s", r->run,
+	    r->corpus.set[DEMO_TEST].fs.name);
+	memset(&e, 0, sizeof e);
+	e.run_id = r->run_id;
+	e.set_id = r->corpus.set[DEMO_TEST].fs.id;
+	e.face_id = f->id;
+	e.face_name = f->name;
+	e.track = what;
+	e.path = path;
+	snprintf(e.format, sizeof e.format, "%s", render_format_name(format));
+	e.width = f->image.width;
+	e.height = f->image.height;
+	e.fps = r->opts.fps;
+	if (store_begin(r->st, err) != 0)
+		return -1;
+	if (store_export_begin(r->st, &e, err) != 0) {
+		store_rollback(r->st);
+		return -1;
+	}
+	if (store_commit(r->st, err) != 0)
+		return -1;
+	memset(&o, 0, sizeof o);
+	o.format = format;
+	o.dir = dir;
+	o.fps = r->opts.fps;
+	/* The mesh covers all but the mouth opening, which is dark. */
+	o.outside = WARP_OUTSIDE_BLACK;
+	o.audio = audio;
+	o.sheet = sheet;
+	o.progress = progress_bar_update;
+	o.progress_ctx = &r->bar;
+	rc = render_track(&f->image, &f->mesh, rig, track, &o, res, err);
+	progress_bar_end(&r->bar);
+	/* A failed render keeps its own message; the record says so. */
+	if (rc != 0)
+		ferr = &ignored;
+	if (store_begin(r->st, ferr) != 0)
+		return -1;
+	if ((rc == 0 ? store_export_finish(r->st, e.id, (int64_t)res->frames,
+	    e.width, e.height, e.fps, ferr) : store_export_abandon(r->st, e.id,
+	    (int64_t)res->frames, ferr)) != 0) {
+		store_rollback(r->st);
+		return -1;
+	}
+	if (store_commit(r->st, ferr) != 0)
+		return -1;
+	return rc;
+}
+
+/* The test set's predicted track as PNG frames with a contact sheet, and
+ * as a video: MP4 with the speech when ffmpeg is there, Y4M otherwise. */
+static int
+render_stage(struct demo_run *r, struct render_result *frames,
+    struct render_result *video, struct averr *err)
+{
+	struct matrix track;
+	struct rig rig;
+	char ffmpeg[4096], wav[4096];
+	struct averr no_ffmpeg;
+	int rc = -1;
+
+	memset(&rig, 0, sizeof rig);
+	if (predict_track(&r->model, &r->corpus.set[DEMO_TEST].fs, &track,
+	    err) != 0)
+		return -1;
+	if (rig_from_text(&rig, r->corpus.face.rig, DEMO_FACE_NAME, err) != 0 ||
+	    rig_check_mesh(&rig, &r->corpus.face.mesh, DEMO_FACE_NAME,
+	    err) != 0)
+		goto out;
+	if (render_one(r, &rig, &track, RENDER_PNG, "frames", NULL, 1, frames,
+	    err) != 0)
+		goto out;
+	out_path(r, "test.wav", wav, sizeof wav);
+	if (mp4_find_ffmpeg(ffmpeg, sizeof ffmpeg, &no_ffmpeg) == 0)
+		rc = render_one(r, &rig, &track, RENDER_MP4, "video", wav, 0,
+		    video, err);
+	else
+		rc = render_one(r, &rig, &track, RENDER_Y4M, "video", NULL, 0,
+		    video, err);
+out:
+	rig_free(&rig);
+	matrix_free(&track);
 	return rc;
 }
 
 static int
 run_demo(struct demo_run *r, struct averr *err)
 {
-	size_t frames = 0;
-	int utts = 0;
+	struct render_result frames, video;
+	double rmse[3], neutral[3];
+	size_t nframes = 0;
+	int utts = 0, digits = 0;
 
 	stage_begin(r);
 	if (demo_build(&r->corpus, &r->opts, DEMO_PREFIX, progress_bar_update,
 	    &r->bar, err) != 0)
 		return -1;
 	for (int k = 0; k < DEMO_SETS; k++) {
-		frames += r->corpus.set[k].fs.audio.rows;
+		nframes += r->corpus.set[k].fs.audio.rows;
 		utts += r->corpus.set[k].fs.nsegs;
 	}
 	stage_end(r, "corpus", "%d utterances of the ten digits in %d voices, "
 	    "%zu frames (seed %llu)", utts, r->opts.reps[DEMO_TRAIN] +
-	    r->opts.reps[DEMO_VALIDATE] + r->opts.reps[DEMO_TEST], frames,
+	    r->opts.reps[DEMO_VALIDATE] + r->opts.reps[DEMO_TEST], nframes,
 	    (unsigned long long)r->opts.seed);
 
 	stage_begin(r);
@@ -201,6 +540,38 @@ run_demo(struct demo_run *r, struct averr *err)
 	stage_end(r, "store", "%s: sets %s/train, %s/validate, %s/test and "
 	    "face %s", r->ctx->db_path, DEMO_PREFIX, DEMO_PREFIX, DEMO_PREFIX,
 	    DEMO_FACE_NAME);
+
+	stage_begin(r);
+	if (train_stage(r, err) != 0)
+		return -1;
+	stage_end(r, "train", "run %s: %d networks, %d epochs, best valid MSE "
+	    "%.4g px^2 (%s)", r->run, r->res.nnets, r->res.epochs,
+	    r->res.best_valid_mse, train_stop_word(r->res.stop));
+
+	stage_begin(r);
+	if (eval_stage(r, rmse, neutral, &digits, err) != 0)
+		return -1;
+	stage_end(r, "eval", "%d digits; RMSE w %.2f h1 %.2f h2 %.2f px "
+	    "(always neutral: %.2f %.2f %.2f)", digits, rmse[0], rmse[1],
+	    rmse[2], neutral[0], neutral[1], neutral[2]);
+
+	stage_begin(r);
+	if (render_stage(r, &frames, &video, err) != 0)
+		return -1;
+	stage_end(r, "render", "%zu frames in %s, sheet %s, video %s",
+	    frames.frames, frames.path, frames.sheet, video.path);
+
+	printf("\nThe demo is in the store %s and the folder %s:\n"
+	    "  sets      demo/train, demo/validate, demo/test (avanim show "
+	    "demo/test)\n"
+	    "  face      %s (%s/mouth.png, %s/mouth-mesh.txt)\n"
+	    "  run       %s (avanim show %s), evaluated on demo/test\n"
+	    "  frames    %s/frame_0000.png ...\n"
+	    "  sheet     %s\n"
+	    "  video     %s\n"
+	    "Open the workbench on it with:  avanim -d %s tui\n",
+	    r->ctx->db_path, r->dir, DEMO_FACE_NAME, r->dir, r->dir, r->run,
+	    r->run, frames.path, frames.sheet, video.path, r->ctx->db_path);
 	return 0;
 }
 
@@ -215,6 +586,7 @@ cmd_demo_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	memset(&r, 0, sizeof r);
 	r.ctx = ctx;
 	r.dir = "avanim-demo";
+	model_init(&r.model);
 	demo_opts_default(&r.opts);
 	while ((c = cmd_getopt(&cmd_demo_entry, argc, argv, "o:",
 	    demo_longopts)) != -1) {
@@ -241,6 +613,9 @@ cmd_demo_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	r.t0 = progress_now();
 	rc = run_demo(&r, &err);
 	progress_bar_end(&r.bar);
+	model_free(&r.model);
+	free(r.epochs);
+	store_close(r.st);
 	demo_free(&r.corpus);
 	if (rc != 0)
 		return cmd_error(&cmd_demo_entry, &err);

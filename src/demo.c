@@ -32,7 +32,7 @@ void
 demo_opts_default(struct demo_opts *o)
 {
 	o->seed = 1;
-	o->reps[DEMO_TRAIN] = 8;
+	o->reps[DEMO_TRAIN] = 12;
 	o->reps[DEMO_VALIDATE] = 2;
 	o->reps[DEMO_TEST] = 2;
 	o->fps = 30;
