@@ -14,8 +14,13 @@
 
 #include "demo.h"
 #include "fileio.h"
+#include "model.h"
 #include "mouth.h"
+#include "predict.h"
+#include "rig.h"
+#include "train.h"
 #include "viseme.h"
+#include "warp.h"
 
 /* A small corpus, quick to build: 2 / 1 / 1 repetitions. */
 static void
@@ -289,6 +294,106 @@ test_mouth_image_and_mesh(void **state)
 	mesh_free(&ref);
 }
 
+/*
+ * The mean darkness (255 - gray) of the mouth opening in the frames of
+ * track rendered over the drawn mouth, split by the true track of the
+ * set: frames with the jaw open (h2 above 15 ECE417 pixels) and frames at
+ * rest (every value within 0.5 px of neutral).
+ */
+static void
+darkness(const struct featureset *fs, const struct matrix *track,
+    double *open, double *rest)
+{
+	const struct face *f = &corpus.face;
+	struct rig rig;
+	struct warp w;
+	struct image frame;
+	struct averr err;
+	double *xy = malloc(66 * sizeof *xy);
+	int x0, y0, x1, y1, nopen = 0, nrest = 0;
+
+	assert_non_null(xy);
+	rig_ece417(&rig);
+	assert_int_equal(rig_check_mesh(&rig, &f->mesh, "mouth", &err), 0);
+	assert_int_equal(warp_init(&w, &f->image, &f->mesh, WARP_OUTSIDE_BLACK,
+	    &err), 0);
+	assert_int_equal(image_init(&frame, f->image.width, f->image.height, 1,
+	    &err), 0);
+	mouth_inner_box(&x0, &y0, &x1, &y1);
+	*open = *rest = 0;
+	for (size_t t = 0; t < fs->visual.rows; t++) {
+		double h2 = MATRIX_AT(&fs->visual, t, 2), sum = 0;
+		int is_open = h2 > 15 * MOUTH_SCALE;
+		int is_rest = fabs(h2) < 0.5 &&
+		    fabs(MATRIX_AT(&fs->visual, t, 0)) < 0.5 &&
+		    fabs(MATRIX_AT(&fs->visual, t, 1)) < 0.5;
+
+		if (!is_open && !is_rest)
+			continue;
+		rig_deform(&rig, f->mesh.xy, 33, &MATRIX_AT(track, t, 0), xy);
+		warp_frame(&w, xy, &frame);
+		for (int y = y0; y <= y1; y++)
+			for (int x = x0; x <= x1; x++)
+				sum += 255 - frame.px[y * frame.width + x];
+		sum /= (double)((x1 - x0 + 1) * (y1 - y0 + 1));
+		if (is_open) {
+			*open += sum;
+			nopen++;
+		} else {
+			*rest += sum;
+			nrest++;
+		}
+	}
+	assert_true(nopen > 5 && nrest > 5);
+	*open /= nopen;
+	*rest /= nrest;
+	image_free(&frame);
+	warp_free(&w);
+	rig_free(&rig);
+	free(xy);
+}
+
+static void
+test_mouth_opens_on_vowels(void **state)
+{
+	const struct featureset *test = &corpus.set[DEMO_TEST].fs;
+	struct train_opts o;
+	struct train_result res;
+	struct model model;
+	struct matrix track;
+	struct averr err;
+	struct rig rig;
+	int *bad;
+	size_t nbad;
+	double open, rest;
+
+	(void)state;
+	/* The true track: the rig never flips a triangle of the fitted
+	 * mesh, and the opening darkens on the open vowels. */
+	rig_ece417(&rig);
+	for (int k = 0; k < DEMO_SETS; k++) {
+		assert_int_equal(rig_check_track(&rig, &corpus.face.mesh,
+		    &corpus.set[k].fs.visual, &bad, &nbad, &err), 0);
+		assert_int_equal(nbad, 0);
+		free(bad);
+	}
+	rig_free(&rig);
+	darkness(test, &test->visual, &open, &rest);
+	assert_true(open > rest + 40);
+	/* The track a network trained on the corpus predicts from the
+	 * speech alone: the mouth opens on the same frames. */
+	train_opts_default(&o);
+	o.committee = 1;
+	model_init(&model);
+	assert_int_equal(train_model(&model, &corpus.set[DEMO_TRAIN].fs,
+	    &corpus.set[DEMO_VALIDATE].fs, &o, NULL, NULL, &res, &err), 0);
+	assert_int_equal(predict_track(&model, test, &track, &err), 0);
+	darkness(test, &track, &open, &rest);
+	assert_true(open > rest + 25);
+	matrix_free(&track);
+	model_free(&model);
+}
+
 int
 main(void)
 {
@@ -298,6 +403,7 @@ main(void)
 		cmocka_unit_test(test_lip_tracks),
 		cmocka_unit_test(test_viseme_table_and_track),
 		cmocka_unit_test(test_mouth_image_and_mesh),
+		cmocka_unit_test(test_mouth_opens_on_vowels),
 	};
 
 	return cmocka_run_group_tests(tests, build_corpus, free_corpus);
