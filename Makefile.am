@@ -179,6 +179,7 @@ SH_TESTS += tests/e2e-wav.sh tests/e2e-demo.sh
 
 EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp $(SH_TESTS) bench/run
 # --- extra dist ---
+EXTRA_DIST += bench/bench-demo.sh
 EXTRA_DIST += tests/honest-split.sh
 EXTRA_DIST += tests/mat5.py bench/bench-cv.sh
 EXTRA_DIST += bench/bench-warp.sh bench/bench-warp-peers.py

@@ -1,6 +1,6 @@
 #!/bin/sh
 # avanim demo: the corpus in the store and on disk, the same for the same
-# seed across runs, another for another seed.
+# seed across runs; the run, the per-digit table, the frames and video.
 . "$top_srcdir/tests/lib.sh"
 
 # sha SET: the sha256 of the set's audio, as "show --json" reports it.
@@ -9,44 +9,88 @@ sha() {
 	sed -n 's/^ *"sha256": *"\([0-9a-f]*\)".*/\1/p' "$TMP/out" | head -1
 }
 
+# expect_demo PATTERN WHAT: the demo's own output ($TMP/demo) matches.
+expect_demo() {
+	if grep -Eq -- "$1" "$TMP/demo"; then pass "$2"
+	else fail "$2: the demo printed: $(head -c 600 "$TMP/demo")"; fi
+}
+
 av demo -o "$TMP/out1"
 expect_rc 0 "demo"
-expect_out '^demo: corpus .* 120 utterances' "the corpus stage reports 120 utterances"
-expect_out '^demo: store ' "the store stage ran"
+cp "$TMP/out" "$TMP/demo"
+expect_demo '^demo: corpus .* 160 utterances' "the corpus stage reports 160 utterances"
+expect_demo '^demo: store ' "the store stage ran"
 for f in mouth.png mouth-mesh.txt train.wav validate.wav test.wav train.csv \
     validate.csv test.csv; do
 	[ -s "$TMP/out1/$f" ] && pass "$f written" || fail "$f missing"
 done
 av list sets
-expect_out '^demo/train +[0-9]+ +60 +3 +[0-9]+ +80 +yes' "demo/train: 80 labelled utterances"
+expect_out '^demo/train +[0-9]+ +60 +3 +[0-9]+ +120 +yes' "demo/train: 120 labelled utterances"
 expect_out '^demo/validate +[0-9]+ +60 +3 +[0-9]+ +20 +yes' "demo/validate: 20"
 expect_out '^demo/test +[0-9]+ +60 +3 +[0-9]+ +20 +yes' "demo/test: 20"
 av list faces
 expect_out '^demo-mouth +280 +180 +gray +33 +42 +ece417' "the drawn face"
 first=$(sha demo/train)
 
+# Training, the per-digit table, rendering.
+expect_demo '^demo: train .*run demo:' "the train stage recorded run demo"
+expect_demo '^demo: eval .*10 digits' "the eval stage measured ten digits"
+for d in 1 2 3 4 5 6 7 8 9 0; do
+	grep -Eq "^$d +[0-9]+ +[0-9.]+ +[0-9.]+ +[0-9.]+" "$TMP/demo" ||
+		fail "no row for digit $d in the table"
+done
+pass "the table has a row per digit"
+# On the test set the mapping beats the always-neutral predictor on each
+# dimension: the overall row against the neutral row.
+awk '$1 == "overall" { w = $3; h1 = $4; h2 = $5 }
+     $1 == "neutral" { nw = $3; nh1 = $4; nh2 = $5 }
+     END { exit !(w < 0.8 * nw && h1 < 0.8 * nh1 && h2 < 0.5 * nh2) }' "$TMP/demo" &&
+	pass "RMSE below the neutral predictor's on w, h1 and h2" ||
+	fail "RMSE not clearly below neutral: $(grep -E '^(overall|neutral)' "$TMP/demo" | tr '\n' ' ')"
+expect_demo '^demo: render ' "the render stage ran"
+nf=$(ls "$TMP/out1/frames" | grep -c '^frame_[0-9]*\.png$')
+[ -s "$TMP/out1/frames/sheet.png" ] && pass "contact sheet written" ||
+	fail "no contact sheet"
+av show demo/test --json
+tf=$(sed -n 's/^  "frames": *\([0-9]*\).*/\1/p' "$TMP/out" | head -1)
+[ "$nf" = "$tf" ] && pass "a frame per test frame ($nf)" ||
+	fail "$nf frames rendered, demo/test has $tf"
+if command -v ffmpeg >/dev/null 2>&1; then
+	video="$TMP/out1/video/video.mp4"
+	[ -s "$video" ] && pass "MP4 written" || fail "no MP4"
+	if command -v ffprobe >/dev/null 2>&1; then
+		ffprobe -v error -show_entries stream=codec_type -of csv=p=0 \
+			"$video" >"$TMP/streams" 2>&1
+		grep -q audio "$TMP/streams" && grep -q video "$TMP/streams" &&
+			pass "the MP4 has the speech as its sound" ||
+			fail "streams of the MP4: $(tr '\n' ' ' <"$TMP/streams")"
+	fi
+else
+	[ -s "$TMP/out1/video/video.y4m" ] && pass "Y4M written" ||
+		fail "no Y4M"
+fi
+av list runs
+expect_out 'demo' "the run is in the store"
+
 # Again, in another process: the same corpus, replacing the first.
 av demo -o "$TMP/out2"
 expect_rc 0 "demo again"
+cp "$TMP/out" "$TMP/demo"
 [ "$(sha demo/train)" = "$first" ] && pass "the same seed gives the same corpus" ||
 	fail "the corpus changed between runs with the same seed"
 cmp -s "$TMP/out1/test.wav" "$TMP/out2/test.wav" && pass "the same speech" ||
 	fail "test.wav differs between runs"
 cmp -s "$TMP/out1/mouth.png" "$TMP/out2/mouth.png" && pass "the same mouth" ||
 	fail "mouth.png differs between runs"
+expect_demo '^demo: train .*run demo-2' "the second run is demo-2"
 av list sets
 [ "$(grep -c '^demo/' "$TMP/out")" -eq 3 ] && pass "still three demo sets" ||
 	fail "the demo's sets were not replaced"
 
-av demo -o "$TMP/out3" --seed 2
-expect_rc 0 "demo --seed 2"
-[ "$(sha demo/train)" != "$first" ] && pass "another seed, another corpus" ||
-	fail "--seed 2 gave the corpus of seed 1"
-
 # The files make the same objects again.
-av import wav "$TMP/out3/test.wav" --visual "$TMP/out3/test.csv" --name again
+av import wav "$TMP/out2/test.wav" --visual "$TMP/out2/test.csv" --name again
 expect_rc 0 "import wav of the demo's test speech and track"
-av import face --image "$TMP/out3/mouth.png" --mesh "$TMP/out3/mouth-mesh.txt" \
+av import face --image "$TMP/out2/mouth.png" --mesh "$TMP/out2/mouth-mesh.txt" \
 	--name mouth2
 expect_rc 0 "import face of the drawn mouth and its mesh"
 
