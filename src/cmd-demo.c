@@ -333,25 +333,6 @@ out:
 
 /* --- evaluation ----------------------------------------------------- */
 
-struct eval_doc {
-	const char *run, *set;
-	const struct metrics_result *r;
-};
-
-/* The evaluation's JSON, as "avanim eval" stores it. */
-static void
-write_eval(struct json *j, const void *arg)
-{
-	const struct eval_doc *d = arg;
-
-	json_object_begin(j);
-	json_kv_string(j, "kind", "eval");
-	json_kv_string(j, "run", d->run);
-	json_kv_string(j, "set", d->set);
-	evalreport_json(j, d->r);
-	json_object_end(j);
-}
-
 /* Measure the run on demo/test per digit, store the evaluation and print
  * the table. */
 static int
@@ -361,7 +342,6 @@ eval_stage(struct demo_run *r, double rmse[3], double neutral[3],
 	const struct featureset *test = &r->corpus.set[DEMO_TEST].fs;
 	struct metrics m;
 	struct metrics_result res;
-	struct eval_doc doc;
 	char *json = NULL;
 	int64_t id;
 	int rc = -1;
@@ -371,10 +351,7 @@ eval_stage(struct demo_run *r, double rmse[3], double neutral[3],
 	if (eval_model_on_set(&r->model, test, &m, NULL, err) != 0 ||
 	    metrics_finish(&m, &res, err) != 0)
 		goto out;
-	doc.run = r->run;
-	doc.set = test->name;
-	doc.r = &res;
-	json = eval_json_text(write_eval, &doc);
+	json = eval_doc_json(r->run, test->name, &res);
 	if (json == NULL) {
 		averr_set(err, "out of memory");
 		goto out;

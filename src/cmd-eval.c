@@ -185,6 +185,15 @@ write_eval(struct json *j, const void *arg)
 	json_object_end(j);
 }
 
+char *
+eval_doc_json(const char *run, const char *set,
+    const struct metrics_result *r)
+{
+	struct eval_doc doc = { run, set, r };
+
+	return eval_json_text(write_eval, &doc);
+}
+
 static int
 cmd_eval_exec(struct cmd_ctx *ctx, int argc, char **argv)
 {

@@ -19,6 +19,11 @@ int eval_parse_on_json(const struct cmd_entry *cmd, int argc, char **argv,
 char *eval_json_text(void (*write)(struct json *j, const void *arg),
     const void *arg);
 
+/* The JSON of an evaluation of run on set, as "avanim eval" stores and
+ * prints it (malloc'd text, NULL when out of memory). */
+char *eval_doc_json(const char *run, const char *set,
+    const struct metrics_result *r);
+
 /* Refuse a set without a visual track or utterances to measure on. */
 int eval_check_set(const struct featureset *fs, struct averr *err);
 
