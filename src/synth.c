@@ -58,10 +58,12 @@ collect_samples(short *wav, int n, espeak_EVENT *ev)
 		}
 		struct synth_phoneme *p = &c->out->ph[c->out->nph++];
 
+		/* The name ends at its NUL or after 8 bytes; what follows the
+		 * NUL in eSpeak's buffer is not set. */
 		memset(p->name, 0, sizeof p->name);
-		memcpy(p->name, e->id.string, sizeof e->id.string <
-		    sizeof p->name ? sizeof e->id.string : sizeof p->name - 1);
-		p->name[sizeof p->name - 1] = '\0';
+		memcpy(p->name, e->id.string, strnlen(e->id.string,
+		    sizeof e->id.string < sizeof p->name ?
+		    sizeof e->id.string : sizeof p->name - 1));
 		/* audio_position is in ms from the start of the text. */
 		p->start = (size_t)((double)e->audio_position * synth_rate /
 		    1000.0 + 0.5);
