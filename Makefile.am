@@ -190,6 +190,7 @@ EXTRA_DIST += bench/bench-warp.sh bench/bench-warp-peers.py
 # builds them as libFuzzer programs for make fuzz-smoke.
 FUZZ_SOURCES = tests/fuzz/fuzz.h tests/fuzz/fuzz-csv.c tests/fuzz/fuzz-mesh.c \
 	tests/fuzz/fuzz-image.c tests/fuzz/fuzz-matfile.c
+FUZZ_SOURCES += tests/fuzz/fuzz-wav.c
 noinst_PROGRAMS += tests/fuzz-replay
 tests_fuzz_replay_SOURCES = tests/fuzz/replay.c $(FUZZ_SOURCES)
 tests_fuzz_replay_LDADD = libavcore.a $(CORE_LIBS)
@@ -220,6 +221,11 @@ tests_fuzz_fuzz_matfile_CFLAGS = $(FUZZ_COMPILE_FLAGS)
 tests_fuzz_fuzz_matfile_LDFLAGS = $(FUZZ_LINK_FLAGS)
 tests_fuzz_fuzz_matfile_LDADD = $(FUZZ_LIBS)
 # --- more fuzz targets ---
+FUZZ_TARGETS += tests/fuzz/fuzz-wav
+tests_fuzz_fuzz_wav_SOURCES = tests/fuzz/fuzz-wav.c tests/fuzz/fuzz.h
+tests_fuzz_fuzz_wav_CFLAGS = $(FUZZ_COMPILE_FLAGS)
+tests_fuzz_fuzz_wav_LDFLAGS = $(FUZZ_LINK_FLAGS)
+tests_fuzz_fuzz_wav_LDADD = $(FUZZ_LIBS)
 endif
 
 # make fuzz-smoke: each target for FUZZ_SECONDS from its seeds; any crash,

@@ -4,6 +4,7 @@
 #include "audio.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -91,48 +92,41 @@ audio_signal_free(struct audio_signal *s)
 	memset(s, 0, sizeof *s);
 }
 
-int
-audio_load(const char *path, struct audio_signal *out, struct averr *err)
+/* Read the opened sound file sf (info as sf_open filled it) into out and
+ * close it; name is for messages. */
+static int
+decode(SNDFILE *sf, const SF_INFO *info, const char *name,
+    struct audio_signal *out, struct averr *err)
 {
-	SF_INFO info;
-	SNDFILE *sf;
 	double *buf = NULL;
 	size_t want, got = 0;
 	enum { CHUNK = 4096 };
 
-	memset(out, 0, sizeof *out);
-	if (file_check_regular(path, err) != 0)
-		return -1;
-	memset(&info, 0, sizeof info);
-	sf = sf_open(path, SFM_READ, &info);
-	if (sf == NULL)
-		return averr_set(err, "%s: not a sound file avanim can read "
-		    "(WAV, FLAC, OGG): %s", path, sf_strerror(NULL));
-	if (info.channels < 1 || info.channels > AUDIO_MAX_CHANNELS) {
-		averr_set(err, "%s: %d channels, expected 1 to %d", path,
-		    info.channels, AUDIO_MAX_CHANNELS);
+	if (info->channels < 1 || info->channels > AUDIO_MAX_CHANNELS) {
+		averr_set(err, "%s: %d channels, expected 1 to %d", name,
+		    info->channels, AUDIO_MAX_CHANNELS);
 		goto fail;
 	}
-	if (info.samplerate < AUDIO_MIN_RATE ||
-	    info.samplerate > AUDIO_MAX_RATE) {
-		averr_set(err, "%s: sample rate %d Hz, expected %d to %d", path,
-		    info.samplerate, AUDIO_MIN_RATE, AUDIO_MAX_RATE);
+	if (info->samplerate < AUDIO_MIN_RATE ||
+	    info->samplerate > AUDIO_MAX_RATE) {
+		averr_set(err, "%s: sample rate %d Hz, expected %d to %d", name,
+		    info->samplerate, AUDIO_MIN_RATE, AUDIO_MAX_RATE);
 		goto fail;
 	}
-	if (info.frames <= 0) {
-		averr_set(err, "%s: no samples", path);
+	if (info->frames <= 0) {
+		averr_set(err, "%s: no samples", name);
 		goto fail;
 	}
-	if ((uint64_t)info.frames > AUDIO_MAX_SAMPLES) {
+	if ((uint64_t)info->frames > AUDIO_MAX_SAMPLES) {
 		averr_set(err, "%s: %lld samples, more than the %zu avanim "
-		    "reads", path, (long long)info.frames, AUDIO_MAX_SAMPLES);
+		    "reads", name, (long long)info->frames, AUDIO_MAX_SAMPLES);
 		goto fail;
 	}
-	want = (size_t)info.frames;
+	want = (size_t)info->frames;
 	out->x = malloc(want * sizeof *out->x);
-	buf = malloc((size_t)CHUNK * (size_t)info.channels * sizeof *buf);
+	buf = malloc((size_t)CHUNK * (size_t)info->channels * sizeof *buf);
 	if (out->x == NULL || buf == NULL) {
-		averr_set(err, "%s: out of memory for %zu samples", path, want);
+		averr_set(err, "%s: out of memory for %zu samples", name, want);
 		goto fail;
 	}
 	while (got < want) {
@@ -145,13 +139,13 @@ audio_load(const char *path, struct audio_signal *out, struct averr *err)
 		for (sf_count_t i = 0; i < n; i++) {
 			double sum = 0;
 
-			for (int c = 0; c < info.channels; c++)
-				sum += buf[(size_t)i * (size_t)info.channels +
+			for (int c = 0; c < info->channels; c++)
+				sum += buf[(size_t)i * (size_t)info->channels +
 				    (size_t)c];
-			sum /= info.channels;
+			sum /= info->channels;
 			if (!isfinite(sum)) {
 				averr_set(err, "%s: sample %zu is not finite",
-				    path, got + (size_t)i + 1);
+				    name, got + (size_t)i + 1);
 				goto fail;
 			}
 			out->x[got + (size_t)i] = sum;
@@ -160,19 +154,109 @@ audio_load(const char *path, struct audio_signal *out, struct averr *err)
 	}
 	if (got < want) {
 		averr_set(err, "%s: the file ends after %zu of the %zu samples "
-		    "its header claims", path, got, want);
+		    "its header claims", name, got, want);
 		goto fail;
 	}
 	free(buf);
 	sf_close(sf);
 	out->n = want;
-	out->rate = info.samplerate;
+	out->rate = info->samplerate;
 	return 0;
 fail:
 	free(buf);
 	sf_close(sf);
 	audio_signal_free(out);
 	return -1;
+}
+
+int
+audio_load(const char *path, struct audio_signal *out, struct averr *err)
+{
+	SF_INFO info;
+	SNDFILE *sf;
+
+	memset(out, 0, sizeof *out);
+	if (file_check_regular(path, err) != 0)
+		return -1;
+	memset(&info, 0, sizeof info);
+	sf = sf_open(path, SFM_READ, &info);
+	if (sf == NULL)
+		return averr_set(err, "%s: not a sound file avanim can read "
+		    "(WAV, FLAC, OGG): %s", path, sf_strerror(NULL));
+	return decode(sf, &info, path, out, err);
+}
+
+/* libsndfile's virtual I/O over a buffer in memory. */
+struct membuf {
+	const unsigned char *data;
+	sf_count_t size, pos;
+};
+
+static sf_count_t
+mem_length(void *user)
+{
+	return ((struct membuf *)user)->size;
+}
+
+static sf_count_t
+mem_seek(sf_count_t offset, int whence, void *user)
+{
+	struct membuf *m = user;
+	sf_count_t to = whence == SEEK_SET ? offset : whence == SEEK_CUR ?
+	    m->pos + offset : m->size + offset;
+
+	if (to < 0 || to > m->size)
+		return -1;
+	m->pos = to;
+	return to;
+}
+
+static sf_count_t
+mem_read(void *ptr, sf_count_t count, void *user)
+{
+	struct membuf *m = user;
+
+	if (count > m->size - m->pos)
+		count = m->size - m->pos;
+	if (count <= 0)
+		return 0;
+	memcpy(ptr, m->data + m->pos, (size_t)count);
+	m->pos += count;
+	return count;
+}
+
+static sf_count_t
+mem_write(const void *ptr, sf_count_t count, void *user)
+{
+	(void)ptr;
+	(void)count;
+	(void)user;
+	return 0;
+}
+
+static sf_count_t
+mem_tell(void *user)
+{
+	return ((struct membuf *)user)->pos;
+}
+
+int
+audio_decode(const void *data, size_t size, const char *name,
+    struct audio_signal *out, struct averr *err)
+{
+	SF_VIRTUAL_IO io = { mem_length, mem_seek, mem_read, mem_write,
+	    mem_tell };
+	struct membuf m = { data, (sf_count_t)size, 0 };
+	SF_INFO info;
+	SNDFILE *sf;
+
+	memset(out, 0, sizeof *out);
+	memset(&info, 0, sizeof info);
+	sf = sf_open_virtual(&io, SFM_READ, &info, &m);
+	if (sf == NULL)
+		return averr_set(err, "%s: not a sound file avanim can read "
+		    "(WAV, FLAC, OGG): %s", name, sf_strerror(NULL));
+	return decode(sf, &info, name, out, err);
 }
 
 int

@@ -88,6 +88,11 @@ size_t audio_window_length(const struct audio_opts *o, double rate);
  */
 int audio_load(const char *path, struct audio_signal *out, struct averr *err);
 
+/* The same for a sound file held in memory (size bytes); name is used
+ * only in messages. */
+int audio_decode(const void *data, size_t size, const char *name,
+    struct audio_signal *out, struct averr *err);
+
 /* Write s as a 16-bit PCM mono WAV (samples clipped to [-1, 1]). */
 int audio_save_wav(const char *path, const struct audio_signal *s,
     struct averr *err);

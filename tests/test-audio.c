@@ -375,6 +375,8 @@ test_mixdown_and_bad_files(void **state)
 {
 	char path[512];
 	double st[8] = { 0.5, -0.5, 0.25, 0.75, 1, 0, -1, -0.5 };
+	unsigned char bytes[4096];
+	size_t n;
 	struct audio_signal s;
 	struct averr err;
 	FILE *fp;
@@ -387,6 +389,27 @@ test_mixdown_and_bad_files(void **state)
 	assert_true(s.x[0] == 0 && s.x[1] == 0.5 && s.x[2] == 0.5 &&
 	    s.x[3] == -0.75);
 	audio_signal_free(&s);
+	/* The same bytes from memory give the same samples; cut short they
+	 * give the samples that are there (libsndfile trusts the file's
+	 * length over its header) or are refused, naming the file. */
+	fp = fopen(path, "rb");
+	assert_non_null(fp);
+	n = fread(bytes, 1, sizeof bytes, fp);
+	fclose(fp);
+	assert_true(n > 44 && n < sizeof bytes);
+	assert_int_equal(audio_decode(bytes, n, "mem.wav", &s, &err), 0);
+	assert_int_equal(s.n, 4);
+	assert_true(s.x[0] == 0 && s.x[3] == -0.75);
+	audio_signal_free(&s);
+	if (audio_decode(bytes, n - 5, "cut.wav", &s, &err) == 0) {
+		assert_int_equal(s.n, 3);
+		assert_true(s.x[0] == 0 && s.x[2] == 0.5);
+		audio_signal_free(&s);
+	} else {
+		assert_non_null(strstr(err.msg, "cut.wav"));
+	}
+	assert_int_equal(audio_decode(bytes, 12, "tiny.wav", &s, &err), -1);
+	assert_non_null(strstr(err.msg, "tiny.wav"));
 	/* Not a sound file: the message names the file. */
 	fp = fopen(path, "w");
 	assert_non_null(fp);

@@ -14,6 +14,7 @@ int fuzz_csv(const uint8_t *data, size_t size);
 int fuzz_mesh(const uint8_t *data, size_t size);
 int fuzz_image(const uint8_t *data, size_t size);
 int fuzz_matfile(const uint8_t *data, size_t size);
+int fuzz_wav(const uint8_t *data, size_t size);
 
 /* In a libFuzzer build, one target per program. */
 #ifdef AVANIM_FUZZER

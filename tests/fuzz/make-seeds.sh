@@ -39,3 +39,25 @@ for f in "$out"/image/*.png "$out"/image/*.jpg; do truncations "$f"; done
 "$mkdata" mat zlib "$out/matfile/zlib.mat"
 truncations "$out/matfile/zlib.mat"
 truncations "$out/matfile/ok.mat"
+
+# WAV: 16 samples of 16-bit mono at 8000 Hz; the same claiming far more
+# data than it has; a 2-channel 32-bit float one; truncations.
+mkdir -p "$out/wav"
+wavhead() {	# wavhead CHANNELS FORMAT BITS RATE-BYTES BYTERATE-BYTES ALIGN DATASIZE
+	printf 'RIFF\044\000\000\000WAVEfmt \020\000\000\000'
+	printf "$2\000$1\000$4$5$6\000$3\000data$7"
+}
+{ wavhead '\001' '\001' '\020' '\100\037\000\000' '\200\076\000\000' '\002' \
+	'\040\000\000\000'
+  printf '\000\000\377\177\000\200\001\000\000\020\000\360\377\377\000\000'
+  printf '\000\001\000\002\000\003\000\004\000\005\000\006\000\007\000\010'
+} >"$out/wav/pcm16.wav"
+{ wavhead '\001' '\001' '\020' '\100\037\000\000' '\200\076\000\000' '\002' \
+	'\377\377\377\177'
+  printf '\000\000\377\177\000\200\001\000'
+} >"$out/wav/claims-more.wav"
+{ wavhead '\002' '\003' '\040' '\100\037\000\000' '\000\372\000\000' '\010' \
+	'\020\000\000\000'
+  printf '\000\000\200\077\000\000\200\277\000\000\300\177\000\000\000\000'
+} >"$out/wav/float-nan.wav"
+truncations "$out/wav/pcm16.wav"

@@ -23,6 +23,7 @@ static const struct {
 	{ "mesh", fuzz_mesh },
 	{ "image", fuzz_image },
 	{ "matfile", fuzz_matfile },
+	{ "wav", fuzz_wav },
 	/* --- more fuzz targets --- */
 };
 
