@@ -99,7 +99,7 @@ decode(SNDFILE *sf, const SF_INFO *info, const char *name,
     struct audio_signal *out, struct averr *err)
 {
 	double *buf = NULL;
-	size_t want, got = 0;
+	size_t want, got = 0, cap;
 	enum { CHUNK = 4096 };
 
 	if (info->channels < 1 || info->channels > AUDIO_MAX_CHANNELS) {
@@ -123,10 +123,13 @@ decode(SNDFILE *sf, const SF_INFO *info, const char *name,
 		goto fail;
 	}
 	want = (size_t)info->frames;
-	out->x = malloc(want * sizeof *out->x);
+	/* The samples grow as they are read, so memory follows what the
+	 * file holds, not what its header claims. */
+	cap = want < CHUNK ? want : CHUNK;
+	out->x = malloc(cap * sizeof *out->x);
 	buf = malloc((size_t)CHUNK * (size_t)info->channels * sizeof *buf);
 	if (out->x == NULL || buf == NULL) {
-		averr_set(err, "%s: out of memory for %zu samples", name, want);
+		averr_set(err, "%s: out of memory", name);
 		goto fail;
 	}
 	while (got < want) {
@@ -136,6 +139,18 @@ decode(SNDFILE *sf, const SF_INFO *info, const char *name,
 
 		if (n <= 0)
 			break;
+		if (got + (size_t)n > cap) {
+			size_t ncap = cap * 2 < want ? cap * 2 : want;
+			double *x = realloc(out->x, ncap * sizeof *x);
+
+			if (x == NULL) {
+				averr_set(err, "%s: out of memory for %zu "
+				    "samples", name, ncap);
+				goto fail;
+			}
+			out->x = x;
+			cap = ncap;
+		}
 		for (sf_count_t i = 0; i < n; i++) {
 			double sum = 0;
 
