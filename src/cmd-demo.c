@@ -500,8 +500,8 @@ run_demo(struct demo_run *r, struct averr *err)
 		nframes += r->corpus.set[k].fs.audio.rows;
 		utts += r->corpus.set[k].fs.nsegs;
 	}
-	stage_end(r, "corpus", "%d utterances of the ten digits in %d voices, "
-	    "%zu frames (seed %llu)", utts, r->opts.reps[DEMO_TRAIN] +
+	stage_end(r, "corpus", "%d utterances: the ten digits %d times, each "
+	    "time in its own voice, %zu frames (seed %llu)", utts, r->opts.reps[DEMO_TRAIN] +
 	    r->opts.reps[DEMO_VALIDATE] + r->opts.reps[DEMO_TEST], nframes,
 	    (unsigned long long)r->opts.seed);
 

@@ -28,7 +28,7 @@ struct demo_opts {
 	double fps;
 };
 
-/* The defaults: seed 1, 8 / 2 / 2 repetitions, 30 fps. */
+/* The defaults: seed 1, 12 / 2 / 2 repetitions, 30 fps. */
 void demo_opts_default(struct demo_opts *o);
 
 /*
