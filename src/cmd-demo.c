@@ -535,8 +535,10 @@ run_demo(struct demo_run *r, struct averr *err)
 	stage_begin(r);
 	if (render_stage(r, &frames, &video, err) != 0)
 		return -1;
-	stage_end(r, "render", "%zu frames in %s, sheet %s, video %s",
-	    frames.frames, frames.path, frames.sheet, video.path);
+	stage_end(r, "render", "%zu frames in %s, sheet %s, video %s%s",
+	    frames.frames, frames.path, frames.sheet, video.path,
+	    strstr(video.path, ".y4m") != NULL ? " (no ffmpeg on the PATH: "
+	    "Y4M, without sound)" : " (with the speech)");
 
 	printf("\nThe demo is in the store %s and the folder %s:\n"
 	    "  sets      demo/train, demo/validate, demo/test (avanim show "

@@ -72,10 +72,17 @@ fi
 av list runs
 expect_out 'demo' "the run is in the store"
 
-# Again, in another process: the same corpus, replacing the first.
-av demo -o "$TMP/out2"
+# Again, in another process: the same corpus, replacing the first; and
+# without ffmpeg on the PATH, the video is a Y4M.
+PATH=/nonexistent-avanim-test "$AVANIM" -d "$DB" demo -o "$TMP/out2" \
+	>"$TMP/out" 2>"$TMP/err"
+rc=$?
 expect_rc 0 "demo again"
 cp "$TMP/out" "$TMP/demo"
+expect_demo 'video\.y4m \(no ffmpeg' "without ffmpeg the demo says so"
+[ -s "$TMP/out2/video/video.y4m" ] && head -c 9 "$TMP/out2/video/video.y4m" |
+	grep -q YUV4MPEG2 && pass "a Y4M video without ffmpeg" ||
+	fail "no Y4M video without ffmpeg"
 [ "$(sha demo/train)" = "$first" ] && pass "the same seed gives the same corpus" ||
 	fail "the corpus changed between runs with the same seed"
 cmp -s "$TMP/out1/test.wav" "$TMP/out2/test.wav" && pass "the same speech" ||
