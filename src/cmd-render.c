@@ -46,8 +46,8 @@ const struct cmd_entry cmd_render_entry = {
 	    "  --format F        png (frame_0000.png, ...), y4m (video.y4m) or "
 	    "mp4 (video.mp4, needs ffmpeg); default png\n"
 	    "  --scale S         multiply the track by S (fScale; default 1)\n"
-	    "  --outside WHAT    pixels no triangle covers: source (the neutral "
-	    "image, default) or black\n"
+	    "  --outside WHAT    pixels no triangle covers: source (the "
+	    "neutral image, default) or black\n"
 	    "  --fps RATE        frames a second (default 30, or the set's)\n"
 	    "  --audio WAV       mp4: the sound track\n"
 	    "  --sheet           also write sheet.png, a contact sheet of "
@@ -77,6 +77,24 @@ struct render_args {
 	int sheet;
 	int json;
 };
+
+/* A number above 0 and at most max for option opt; -1 after a usage
+ * message. */
+static int
+parse_positive(const char *opt, const char *arg, double max, double *out)
+{
+	char why[96];
+
+	if (cmd_parse_double(&cmd_render_entry, opt, arg, out) != 0)
+		return -1;
+	if (*out <= 0 || *out > max) {
+		snprintf(why, sizeof why, "%s must be above 0 and at most %g",
+		    opt, max);
+		cmd_usage(&cmd_render_entry, why);
+		return -1;
+	}
+	return 0;
+}
 
 static int
 parse_args(int argc, char **argv, struct render_args *a)
@@ -130,23 +148,13 @@ parse_args(int argc, char **argv, struct render_args *a)
 			}
 			break;
 		case OPT_SCALE:
-			if (cmd_parse_double(cmd, "--scale", optarg,
+			if (parse_positive("--scale", optarg, 100,
 			    &a->scale) != 0)
 				return -1;
-			if (a->scale <= 0 || a->scale > 100) {
-				cmd_usage(cmd, "--scale must be above 0 and at "
-				    "most 100");
-				return -1;
-			}
 			break;
 		case OPT_FPS:
-			if (cmd_parse_double(cmd, "--fps", optarg, &a->fps) != 0)
+			if (parse_positive("--fps", optarg, 1000, &a->fps) != 0)
 				return -1;
-			if (a->fps <= 0 || a->fps > 1000) {
-				cmd_usage(cmd, "--fps must be above 0 and at "
-				    "most 1000");
-				return -1;
-			}
 			a->has_fps = 1;
 			break;
 		default:
@@ -312,7 +320,6 @@ static int
 render_from(struct cmd_ctx *ctx, const struct render_args *a,
     struct matrix *track, struct averr *err)
 {
-	char what[512];
 	struct store *st = NULL;
 	struct face f;
 	struct rig rig;
@@ -320,7 +327,7 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	struct render_result res;
 	struct export_record e;
 	struct progress_bar bar;
-	char path[4096];
+	char path[4096], what[512];
 	int *bad = NULL;
 	size_t nbad = 0;
 	int rc = -1;
@@ -341,8 +348,9 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	if (rig_check_track(&rig, &f.mesh, track, &bad, &nbad, err) != 0)
 		goto out;
 	if (nbad > 0) {
-		fprintf(stderr, "avanim: render: warning: flipped or degenerate "
-		    "triangles in %zu frame%s: ", nbad, nbad == 1 ? "" : "s");
+		fprintf(stderr, "avanim: render: warning: flipped or "
+		    "degenerate triangles in %zu frame%s: ", nbad,
+		    nbad == 1 ? "" : "s");
 		print_frame_runs(stderr, bad, nbad);
 		fputc('\n', stderr);
 	}
