@@ -135,18 +135,23 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 		case OPT_MESH: o->mesh = optarg; break;
 		case OPT_RIG: o->rig = optarg; break;
 		case OPT_REPLACE: o->replace = 1; break;
-		case OPT_LABELS: o->labels = optarg; break;
+		case OPT_LABELS:
+			o->labels = optarg;
+			o->wav_opts = 1;
+			break;
 		case OPT_COEFFS:
 			if (cmd_parse_long(&cmd_import_entry, "--coeffs", optarg,
 			    2, 64, &n) != 0)
 				return -1;
 			o->coeffs = (int)n;
+			o->wav_opts = 1;
 			break;
 		case OPT_CONTEXT:
 			if (cmd_parse_long(&cmd_import_entry, "--context",
 			    optarg, 0, 10, &n) != 0)
 				return -1;
 			o->context = (int)n;
+			o->wav_opts = 1;
 			break;
 		case OPT_WINDOW:
 			if (cmd_parse_double(&cmd_import_entry, "--window",
@@ -157,6 +162,7 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 				    "above 0 and at most 1 second");
 				return -1;
 			}
+			o->wav_opts = 1;
 			break;
 		case OPT_FPS:
 			if (cmd_parse_double(&cmd_import_entry, "--fps", optarg,
@@ -487,6 +493,9 @@ cmd_import_exec(struct cmd_ctx *ctx, int argc, char **argv)
 			continue;
 		if (parse_import_opts(argc - 1, argv + 1, &o) != 0)
 			return CMD_USAGE;
+		if (o.wav_opts && import_kinds[k].run != import_wav)
+			return cmd_usage(&cmd_import_entry, "--labels, --coeffs, "
+			    "--context and --window are for import wav");
 		return import_kinds[k].run(ctx, &o);
 	}
 	return cmd_usage(&cmd_import_entry, "unknown kind of import (mat, csv, "

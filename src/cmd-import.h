@@ -22,6 +22,7 @@ struct import_opts {
 	int coeffs;
 	int context;
 	double window;
+	int wav_opts;		/* one of the four above was given */
 	int nfiles;
 	char **files;
 };

@@ -117,6 +117,8 @@ av import wav "$TMP/a.wav" --name x --coeffs 1
 expect_rc 2 "--coeffs 1"
 av import wav "$TMP/a.wav" --name x --window -1
 expect_rc 2 "--window -1"
+av import csv --audio "$TMP/v120.csv" --name x --labels 12
+expect_rc 2 "--labels is for import wav only"
 
 # The same file under the same name again is refused.
 av import wav "$TMP/a.wav" --name a
