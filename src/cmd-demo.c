@@ -7,7 +7,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include "audio.h"
 #include "cmd.h"
@@ -100,19 +99,6 @@ stage_end(struct demo_run *r, const char *stage, const char *fmt, ...)
 	fflush(stdout);
 }
 
-static int
-make_dir(const char *dir, struct averr *err)
-{
-	struct stat sb;
-
-	if (mkdir(dir, 0777) == 0)
-		return 0;
-	if (errno == EEXIST && stat(dir, &sb) == 0 && S_ISDIR(sb.st_mode))
-		return 0;
-	return averr_set(err, "%s: cannot make the folder: %s", dir,
-	    strerror(errno));
-}
-
 /* DIR/NAME into out. */
 static void
 out_path(const struct demo_run *r, const char *name, char *out, size_t n)
@@ -128,6 +114,7 @@ write_files(struct demo_run *r, struct averr *err)
 {
 	char path[4096];
 	FILE *fp;
+	int bad;
 
 	out_path(r, "mouth.png", path, sizeof path);
 	if (image_save_png(&r->corpus.face.image, path, 6, err) != 0)
@@ -136,8 +123,8 @@ write_files(struct demo_run *r, struct averr *err)
 	fp = fopen(path, "w");
 	if (fp == NULL)
 		return averr_set(err, "%s: %s", path, strerror(errno));
-	if (mouth_mesh_write(&r->corpus.face.mesh, fp) != 0 ||
-	    fclose(fp) != 0)
+	bad = mouth_mesh_write(&r->corpus.face.mesh, fp) != 0;
+	if (fclose(fp) != 0 || bad)
 		return averr_set(err, "%s: cannot write", path);
 	for (int k = 0; k < DEMO_SETS; k++) {
 		const struct demo_set *s = &r->corpus.set[k];
@@ -158,8 +145,8 @@ write_files(struct demo_run *r, struct averr *err)
 		fp = fopen(path, "w");
 		if (fp == NULL)
 			return averr_set(err, "%s: %s", path, strerror(errno));
-		if (csv_write(fp, &s->fs.visual, "w,h1,h2") != 0 ||
-		    fclose(fp) != 0)
+		bad = csv_write(fp, &s->fs.visual, "w,h1,h2") != 0;
+		if (fclose(fp) != 0 || bad)
 			return averr_set(err, "%s: cannot write", path);
 	}
 	return 0;
@@ -506,7 +493,7 @@ run_demo(struct demo_run *r, struct averr *err)
 	    (unsigned long long)r->opts.seed);
 
 	stage_begin(r);
-	if (make_dir(r->dir, err) != 0 || write_files(r, err) != 0)
+	if (render_make_dir(r->dir, err) != 0 || write_files(r, err) != 0)
 		return -1;
 	stage_end(r, "files", "%s/: mouth.png, mouth-mesh.txt, "
 	    "{train,validate,test}.{wav,csv}", r->dir);
