@@ -27,7 +27,8 @@ tmp_path(char *out, size_t n, const char *what)
 	    (long)getpid(), what);
 }
 
-/* Write channels x n samples (interleaved) as a WAV of the given format. */
+/* Write channels x n samples (interleaved) as a sound file: a WAV of the
+ * given sample format, or format whole when it names a container. */
 static void
 write_wav(const char *path, const double *x, size_t n, int rate, int channels,
     int format)
@@ -38,7 +39,8 @@ write_wav(const char *path, const double *x, size_t n, int rate, int channels,
 	memset(&info, 0, sizeof info);
 	info.samplerate = rate;
 	info.channels = channels;
-	info.format = SF_FORMAT_WAV | format;
+	info.format = (format & SF_FORMAT_TYPEMASK) ? format :
+	    SF_FORMAT_WAV | format;
 	sf = sf_open(path, SFM_WRITE, &info);
 	assert_non_null(sf);
 	assert_int_equal(sf_writef_double(sf, x, (sf_count_t)n), (sf_count_t)n);
@@ -242,6 +244,50 @@ test_silence_and_tone_wavs(void **state)
 }
 
 static void
+test_flac_and_ogg(void **state)
+{
+	char path[512];
+	size_t n = 16000;
+	double *x = calloc(n, sizeof *x);
+	struct audio_signal s;
+	struct audio_opts o;
+	struct matrix f;
+	struct averr err;
+	double buzz = 0;
+
+	(void)state;
+	assert_non_null(x);
+	for (size_t i = 0; i < n; i++) {
+		buzz = (i % 160 == 0 ? 0.3 : 0) + 0.9 * buzz;
+		/* On the 16-bit grid, so FLAC keeps every sample exactly. */
+		x[i] = round(buzz * 32768) / 32768;
+	}
+	audio_opts_default(&o);
+	/* FLAC is lossless. */
+	tmp_path(path, sizeof path, "buzz.flac");
+	write_wav(path, x, n, 16000, 1, SF_FORMAT_FLAC | SF_FORMAT_PCM_16);
+	assert_int_equal(audio_load(path, &s, &err), 0);
+	assert_int_equal(s.n, n);
+	for (size_t i = 0; i < n; i++)
+		assert_true(s.x[i] == x[i]);
+	audio_signal_free(&s);
+	unlink(path);
+	/* Ogg Vorbis is not, but keeps the length and gives finite
+	 * features, one row per frame. */
+	tmp_path(path, sizeof path, "buzz.ogg");
+	write_wav(path, x, n, 16000, 1, SF_FORMAT_OGG | SF_FORMAT_VORBIS);
+	assert_int_equal(audio_load(path, &s, &err), 0);
+	assert_int_equal(s.n, n);
+	assert_int_equal(audio_features(&s, &o, &f, &err), 0);
+	assert_int_equal(f.rows, 30);
+	assert_true(matrix_all_finite(&f, NULL, NULL));
+	matrix_free(&f);
+	audio_signal_free(&s);
+	unlink(path);
+	free(x);
+}
+
+static void
 test_frame_counts_follow_length(void **state)
 {
 	static const size_t lens[] = { 1, 734, 735, 736, 1470, 22050, 22051,
@@ -429,6 +475,7 @@ main(void)
 		cmocka_unit_test(test_cepstrum_matches_direct_dft),
 		cmocka_unit_test(test_non_integer_hop_matches_direct_dft),
 		cmocka_unit_test(test_silence_and_tone_wavs),
+		cmocka_unit_test(test_flac_and_ogg),
 		cmocka_unit_test(test_frame_counts_follow_length),
 		cmocka_unit_test(test_context_layout),
 		cmocka_unit_test(test_silence_model_from_bursts),
