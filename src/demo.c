@@ -10,6 +10,7 @@
 
 #include "fileio.h"
 #include "mouth.h"
+#include "rng.h"
 #include "segment.h"
 #include "synth.h"
 #include "viseme.h"
@@ -36,25 +37,6 @@ demo_opts_default(struct demo_opts *o)
 	o->reps[DEMO_VALIDATE] = 2;
 	o->reps[DEMO_TEST] = 2;
 	o->fps = 30;
-}
-
-/* splitmix64: a small generator whose stream depends only on the seed. */
-static uint64_t
-rng_next(uint64_t *s)
-{
-	uint64_t z = (*s += 0x9e3779b97f4a7c15ULL);
-
-	z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-	z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-	return z ^ (z >> 31);
-}
-
-/* Uniform in [lo, hi). */
-static double
-rng_uniform(uint64_t *s, double lo, double hi)
-{
-	return lo + (hi - lo) * (double)(rng_next(s) >> 11) /
-	    9007199254740992.0;
 }
 
 /* A growing sample buffer and phoneme span list for one repetition. */
@@ -137,18 +119,18 @@ struct rep_plan {
 };
 
 static void
-plan_repetition(struct rep_plan *p, uint64_t *rng)
+plan_repetition(struct rep_plan *p, struct rng *rng)
 {
 	snprintf(p->voice, sizeof p->voice, "%s%s",
 	    demo_voices[rng_next(rng) % NELEM(demo_voices)],
 	    demo_variants[rng_next(rng) % NELEM(demo_variants)]);
 	p->rate_wpm = 135 + (int)(rng_next(rng) % 56);
 	p->pitch = 30 + (int)(rng_next(rng) % 41);
-	p->gain = rng_uniform(rng, 0.7, 1.0);
-	p->lead = rng_uniform(rng, 0.35, 0.6);
+	p->gain = rng_range(rng, 0.7, 1.0);
+	p->lead = rng_range(rng, 0.35, 0.6);
 	/* Pauses longer than the gap that segmentation merges across. */
 	for (int k = 0; k < 10; k++)
-		p->pause[k] = rng_uniform(rng, 0.5, 0.85);
+		p->pause[k] = rng_range(rng, 0.5, 0.85);
 }
 
 /*
@@ -225,7 +207,7 @@ struct word_frames {
 static int
 build_set(struct demo_set *s, const struct demo_opts *o,
     const struct rep_plan *plans, const struct synth_speech *speech,
-    uint64_t *noise, double rate, struct names *nm, struct word_frames *wf,
+    struct rng *noise, double rate, struct names *nm, struct word_frames *wf,
     int *nwf, progress_fn progress, void *ctx, double *done, double total,
     struct averr *err)
 {
@@ -260,8 +242,8 @@ build_set(struct demo_set *s, const struct demo_opts *o,
 		/* The room: a little noise, so silence is not digital zero. */
 		for (size_t i = 0; i < rb.n; i++)
 			rb.x[i] = plan->gain * rb.x[i] + 0.0008 *
-			    (rng_uniform(noise, -1, 1) +
-			    rng_uniform(noise, -1, 1));
+			    (rng_range(noise, -1, 1) +
+			    rng_range(noise, -1, 1));
 		s->reps[r].rate = rate;
 		s->reps[r].n = rb.n;
 		s->reps[r].x = rb.x;
@@ -341,7 +323,7 @@ demo_build(struct demo_corpus *c, const struct demo_opts *o,
 	struct synth_request *req = NULL;
 	struct synth_speech *speech = NULL;
 	double rate, done = 0, total = 0, silence[2];
-	uint64_t rng = o->seed, noise = o->seed ^ 0x6e6f697365ULL;
+	struct rng rng, noise;
 	char name[256], prov[512];
 	int rc = -1, nreps = 0;
 
@@ -356,6 +338,9 @@ demo_build(struct demo_corpus *c, const struct demo_opts *o,
 		nreps += o->reps[k];
 	}
 	total = nreps;
+	/* One stream for the choices, another for the background noise. */
+	rng_seed(&rng, o->seed, 0);
+	rng_seed(&noise, o->seed, 1);
 	/* Every random choice first, then all the speech in one batch. */
 	nm = calloc(1, sizeof *nm);
 	plans = calloc((size_t)nreps, sizeof *plans);
