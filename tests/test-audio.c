@@ -115,6 +115,22 @@ pulse_train(size_t n)
 	return y;
 }
 
+/* Every step-th frame of the cepstra c of s matches the direct
+ * computation with that hop and window length. */
+static void
+check_direct(const struct audio_signal *s, const struct matrix *c, double hop,
+    size_t len, size_t step)
+{
+	double want[12];
+
+	assert_int_equal(c->cols, 12);
+	for (size_t t = 0; t < c->rows; t += step) {
+		direct_cepstrum(s->x, s->n, hop, len, t, 12, want);
+		for (int q = 0; q < 12; q++)
+			assert_true(fabs(MATRIX_AT(c, t, q) - want[q]) < 1e-9);
+	}
+}
+
 static void
 test_cepstrum_matches_direct_dft(void **state)
 {
@@ -122,7 +138,6 @@ test_cepstrum_matches_direct_dft(void **state)
 	struct audio_opts o;
 	struct matrix c;
 	struct averr err;
-	double want[12];
 
 	(void)state;
 	s.x = pulse_train(s.n);
@@ -130,12 +145,7 @@ test_cepstrum_matches_direct_dft(void **state)
 	o.fps = 50;	/* hop 160, window 320 */
 	assert_int_equal(audio_cepstra(&s, &o, &c, &err), 0);
 	assert_int_equal(c.rows, 13);	/* ceil(2000 / 160) */
-	assert_int_equal(c.cols, 12);
-	for (size_t t = 0; t < c.rows; t += 3) {
-		direct_cepstrum(s.x, s.n, 160, 320, t, 12, want);
-		for (int q = 0; q < 12; q++)
-			assert_true(fabs(MATRIX_AT(&c, t, q) - want[q]) < 1e-9);
-	}
+	check_direct(&s, &c, 160, 320, 3);
 	/* The filter 1/(1 - a z^-1) has the real cepstrum a^q / (2q) for
 	 * q >= 1; the pulse train adds only at multiples of its period (80),
 	 * so the low coefficients of an inner frame are close to it. */
@@ -153,7 +163,6 @@ test_non_integer_hop_matches_direct_dft(void **state)
 	struct audio_opts o;
 	struct matrix c;
 	struct averr err;
-	double want[12];
 
 	(void)state;
 	s.x = pulse_train(s.n);
@@ -162,11 +171,7 @@ test_non_integer_hop_matches_direct_dft(void **state)
 	assert_int_equal(audio_window_length(&o, 8000), 533);
 	assert_int_equal(audio_cepstra(&s, &o, &c, &err), 0);
 	assert_int_equal(c.rows, 6);	/* ceil(1500 * 30 / 8000) = ceil(5.625) */
-	for (size_t t = 0; t < c.rows; t++) {
-		direct_cepstrum(s.x, s.n, 8000.0 / 30, 533, t, 12, want);
-		for (int q = 0; q < 12; q++)
-			assert_true(fabs(MATRIX_AT(&c, t, q) - want[q]) < 1e-9);
-	}
+	check_direct(&s, &c, 8000.0 / 30, 533, 1);
 	matrix_free(&c);
 	free(s.x);
 }
