@@ -534,10 +534,11 @@ run_demo(struct demo_run *r, struct averr *err)
 	    "  run       %s (avanim show %s), evaluated on demo/test\n"
 	    "  frames    %s/frame_0000.png ...\n"
 	    "  sheet     %s\n"
-	    "  video     %s\n"
+	    "  video     %s (play it with: ffplay %s)\n"
 	    "Open the workbench on it with:  avanim -d %s tui\n",
 	    r->ctx->db_path, r->dir, DEMO_FACE_NAME, r->dir, r->dir, r->run,
-	    r->run, frames.path, frames.sheet, video.path, r->ctx->db_path);
+	    r->run, frames.path, frames.sheet, video.path, video.path,
+	    r->ctx->db_path);
 	return 0;
 }
 
