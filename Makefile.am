@@ -58,8 +58,12 @@ libavstore_a_SOURCES += db/store-eval.c db/store-eval.h
 libavstore_a_SOURCES += db/store-export.c db/store-export.h
 
 libavtui_a_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS)
-libavtui_a_SOURCES = tui/tui.h tui/stub.c
+libavtui_a_SOURCES = tui/tui.h
 # --- workbench ---
+libavtui_a_SOURCES += tui/workbench.c tui/workbench.h tui/keys.c tui/keys.h \
+	tui/colour.c tui/colour.h tui/draw.c tui/draw.h tui/list.c tui/list.h \
+	tui/screen-data.c tui/screen-runs.c tui/screen-eval.c \
+	tui/screen-preview.c tui/screen-export.c tui/track.c tui/track.h
 
 CORE_LIBS = $(MATIO_LIBS) $(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) \
 	$(LAPACKE_LIBS) $(BLAS_LIBS) $(FFTW_LIBS) $(SNDFILE_LIBS) \
@@ -82,6 +86,7 @@ avanim_SOURCES += src/cmd-render.c
 # --- audio and demo commands ---
 avanim_SOURCES += src/cmd-import-wav.c src/cmd-demo.c
 # --- workbench command ---
+avanim_SOURCES += src/cmd-tui.c
 avanim_LDADD = libavtui.a libavstore.a libavcore.a $(CURSES_LIBS) \
 	$(SQLITE_LIBS) $(CORE_LIBS)
 
@@ -99,6 +104,7 @@ dist_man_MANS += man/avanim-render.1
 # --- audio and demo man pages ---
 dist_man_MANS += man/avanim-demo.1
 # --- workbench man pages ---
+dist_man_MANS += man/avanim-tui.1
 
 # --- tests ---
 # Unit tests are cmocka programs; end-to-end tests are shell scripts that
@@ -166,6 +172,11 @@ tests_test_audio_LDADD = $(UNIT_LDADD)
 tests_test_demo_CFLAGS = $(UNIT_CFLAGS)
 tests_test_demo_LDADD = $(UNIT_LDADD)
 # --- workbench unit tests ---
+check_PROGRAMS += tests/test-tui
+tests_test_tui_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/tui
+tests_test_tui_CFLAGS = $(UNIT_CFLAGS) $(CURSES_CFLAGS)
+tests_test_tui_SOURCES = tests/test-tui.c tui/list.c tui/keys.c
+tests_test_tui_LDADD = $(CMOCKA_LIBS) $(CURSES_LIBS)
 endif
 TESTS = $(SH_TESTS) $(check_PROGRAMS)
 # --- training e2e tests ---
@@ -181,10 +192,12 @@ bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
 # --- audio and demo e2e tests ---
 SH_TESTS += tests/e2e-wav.sh tests/e2e-demo.sh
 # --- workbench e2e tests ---
+SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh tests/e2e-tui-valgrind.sh
 
 EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp $(SH_TESTS) bench/run
 # --- extra dist ---
 EXTRA_DIST += bench/bench-demo.sh
+EXTRA_DIST += bench/bench-tui.sh tests/tui-lib.sh
 EXTRA_DIST += tests/honest-split.sh
 EXTRA_DIST += tests/mat5.py bench/bench-cv.sh
 EXTRA_DIST += bench/bench-warp.sh bench/bench-warp-peers.py

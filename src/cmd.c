@@ -26,6 +26,7 @@ extern const struct cmd_entry cmd_eval_entry;
 extern const struct cmd_entry cmd_compare_entry;
 extern const struct cmd_entry cmd_cv_entry;
 extern const struct cmd_entry cmd_demo_entry;
+extern const struct cmd_entry cmd_tui_entry;
 extern const struct cmd_entry cmd_render_entry;
 
 const struct cmd_entry *const cmd_table[] = {
@@ -45,6 +46,7 @@ const struct cmd_entry *const cmd_table[] = {
 	&cmd_compare_entry,
 	&cmd_cv_entry,
 	&cmd_demo_entry,
+	&cmd_tui_entry,
 	&cmd_render_entry,
 	NULL
 };
