@@ -42,6 +42,8 @@ libavcore_a_SOURCES += src/rig.c src/rig.h src/warp.c src/warp.h \
 	src/y4m.c src/y4m.h src/mp4.c src/mp4.h src/font.c src/font.h \
 	src/sheet.c src/sheet.h src/render.c src/render.h
 # --- audio and demo core ---
+libavcore_a_SOURCES += src/audio.c src/audio.h src/synth.c src/synth.h \
+	src/viseme.c src/viseme.h src/mouth.c src/mouth.h src/demo.c src/demo.h
 
 libavstore_a_CFLAGS = $(AM_CFLAGS) $(SQLITE_CFLAGS)
 libavstore_a_SOURCES = \
@@ -82,6 +84,7 @@ avanim_SOURCES += src/cmd-segment.c src/cmd-split.c src/cmd-eval.c \
 # --- rendering commands ---
 avanim_SOURCES += src/cmd-render.c
 # --- audio and demo commands ---
+avanim_SOURCES += src/cmd-import-wav.c src/cmd-demo.c
 # --- workbench command ---
 avanim_SOURCES += src/cmd-tui.c
 avanim_LDADD = libavtui.a libavstore.a libavcore.a $(CURSES_LIBS) \
@@ -99,6 +102,7 @@ dist_man_MANS += man/avanim-segment.1 man/avanim-split.1 man/avanim-eval.1 \
 # --- rendering man pages ---
 dist_man_MANS += man/avanim-render.1
 # --- audio and demo man pages ---
+dist_man_MANS += man/avanim-demo.1
 # --- workbench man pages ---
 dist_man_MANS += man/avanim-tui.1
 
@@ -162,6 +166,11 @@ tests_test_warp_scalar_SOURCES = tests/test-warp.c src/warp.c
 tests_test_warp_scalar_CFLAGS = $(UNIT_CFLAGS) -DWARP_NO_SIMD
 tests_test_warp_scalar_LDADD = $(UNIT_LDADD)
 # --- audio and demo unit tests ---
+check_PROGRAMS += tests/test-audio tests/test-demo
+tests_test_audio_CFLAGS = $(UNIT_CFLAGS) $(SNDFILE_CFLAGS)
+tests_test_audio_LDADD = $(UNIT_LDADD)
+tests_test_demo_CFLAGS = $(UNIT_CFLAGS)
+tests_test_demo_LDADD = $(UNIT_LDADD)
 # --- workbench unit tests ---
 check_PROGRAMS += tests/test-tui
 tests_test_tui_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/tui
@@ -181,11 +190,13 @@ noinst_PROGRAMS += bench/bench-warp
 bench_bench_warp_SOURCES = bench/bench-warp.c
 bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
 # --- audio and demo e2e tests ---
+SH_TESTS += tests/e2e-wav.sh tests/e2e-demo.sh
 # --- workbench e2e tests ---
 SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh tests/e2e-tui-valgrind.sh
 
 EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp $(SH_TESTS) bench/run
 # --- extra dist ---
+EXTRA_DIST += bench/bench-demo.sh
 EXTRA_DIST += bench/bench-tui.sh tests/tui-lib.sh
 EXTRA_DIST += tests/honest-split.sh
 EXTRA_DIST += tests/mat5.py bench/bench-cv.sh
@@ -198,6 +209,7 @@ EXTRA_DIST += bench/bench-warp.sh bench/bench-warp-peers.py
 FUZZ_SOURCES = tests/fuzz/fuzz.h tests/fuzz/fuzz-csv.c tests/fuzz/fuzz-mesh.c \
 	tests/fuzz/fuzz-image.c tests/fuzz/fuzz-matfile.c tests/fuzz/fuzz-rig.c \
 	tests/fuzz/fuzz-weights.c
+FUZZ_SOURCES += tests/fuzz/fuzz-wav.c
 noinst_PROGRAMS += tests/fuzz-replay
 tests_fuzz_replay_SOURCES = tests/fuzz/replay.c $(FUZZ_SOURCES)
 tests_fuzz_replay_LDADD = libavcore.a $(CORE_LIBS)
@@ -237,6 +249,11 @@ tests_fuzz_fuzz_weights_CFLAGS = $(FUZZ_COMPILE_FLAGS)
 tests_fuzz_fuzz_weights_LDFLAGS = $(FUZZ_LINK_FLAGS)
 tests_fuzz_fuzz_weights_LDADD = $(FUZZ_LIBS)
 # --- more fuzz targets ---
+FUZZ_TARGETS += tests/fuzz/fuzz-wav
+tests_fuzz_fuzz_wav_SOURCES = tests/fuzz/fuzz-wav.c tests/fuzz/fuzz.h
+tests_fuzz_fuzz_wav_CFLAGS = $(FUZZ_COMPILE_FLAGS)
+tests_fuzz_fuzz_wav_LDFLAGS = $(FUZZ_LINK_FLAGS)
+tests_fuzz_fuzz_wav_LDADD = $(FUZZ_LIBS)
 endif
 
 # make fuzz-smoke: each target for FUZZ_SECONDS from its seeds; any crash,

@@ -25,6 +25,7 @@ static const struct {
 	{ "matfile", fuzz_matfile },
 	{ "rig", fuzz_rig },
 	{ "weights", fuzz_weights },
+	{ "wav", fuzz_wav },
 	/* --- more fuzz targets --- */
 };
 

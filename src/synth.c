@@ -1,0 +1,326 @@
+/* synth.c: speech synthesis with libespeak-ng, with the phonemes it reports. */
+#include "config.h"
+
+#include "synth.h"
+
+#include <errno.h>
+#include <signal.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <espeak-ng/speak_lib.h>
+
+/* The most a child may send for one text: samples and phonemes. */
+#define SYNTH_MAX_SAMPLES ((uint64_t)16 * 1024 * 1024)
+#define SYNTH_MAX_PHONEMES ((uint64_t)1024 * 1024)
+
+static int synth_started;
+static double synth_rate;
+
+/* What the callback collects for one synth_speak call. */
+struct collect {
+	struct synth_speech *out;
+	size_t cap, phcap;
+	int failed;
+};
+
+/* The call being collected: eSpeak's synchronous mode calls back on the
+ * caller's thread before espeak_Synchronize returns. */
+static struct collect *synth_current;
+
+static int
+collect_samples(short *wav, int n, espeak_EVENT *ev)
+{
+	struct collect *c = synth_current;
+
+	if (c == NULL || c->failed)
+		return 0;
+	for (espeak_EVENT *e = ev; e != NULL && e->type !=
+	    espeakEVENT_LIST_TERMINATED; e++) {
+		if (e->type != espeakEVENT_PHONEME)
+			continue;
+		if (c->out->nph == c->phcap) {
+			size_t ncap = c->phcap ? c->phcap * 2 : 32;
+			struct synth_phoneme *p = realloc(c->out->ph,
+			    ncap * sizeof *p);
+
+			if (p == NULL) {
+				c->failed = 1;
+				continue;
+			}
+			c->out->ph = p;
+			c->phcap = ncap;
+		}
+		struct synth_phoneme *p = &c->out->ph[c->out->nph++];
+
+		/* The name ends at its NUL or after 8 bytes; what follows the
+		 * NUL in eSpeak's buffer is not set. */
+		memset(p->name, 0, sizeof p->name);
+		memcpy(p->name, e->id.string, strnlen(e->id.string,
+		    sizeof e->id.string < sizeof p->name ?
+		    sizeof e->id.string : sizeof p->name - 1));
+		/* audio_position is in ms from the start of the text. */
+		p->start = (size_t)((double)e->audio_position * synth_rate /
+		    1000.0 + 0.5);
+	}
+	if (c->failed || wav == NULL || n <= 0)
+		return 0;
+	if (c->out->n + (size_t)n > c->cap) {
+		size_t ncap = c->cap ? c->cap * 2 : 65536;
+		double *x;
+
+		while (ncap < c->out->n + (size_t)n)
+			ncap *= 2;
+		x = realloc(c->out->x, ncap * sizeof *x);
+		if (x == NULL) {
+			c->failed = 1;
+			return 0;
+		}
+		c->out->x = x;
+		c->cap = ncap;
+	}
+	for (int i = 0; i < n; i++)
+		c->out->x[c->out->n++] = wav[i] / 32768.0;
+	return 0;
+}
+
+static int
+synth_open(double *rate, struct averr *err)
+{
+	int r;
+
+	if (!synth_started) {
+		r = espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, NULL,
+		    espeakINITIALIZE_PHONEME_EVENTS |
+		    espeakINITIALIZE_DONT_EXIT);
+		if (r <= 0)
+			return averr_set(err, "the speech synthesizer (eSpeak "
+			    "NG) cannot start: is espeak-ng-data installed?");
+		espeak_SetSynthCallback(collect_samples);
+		synth_rate = r;
+		synth_started = 1;
+	}
+	*rate = synth_rate;
+	return 0;
+}
+
+static void
+synth_close(void)
+{
+	if (synth_started)
+		espeak_Terminate();
+	synth_started = 0;
+}
+
+void
+synth_speech_free(struct synth_speech *s)
+{
+	free(s->x);
+	free(s->ph);
+	memset(s, 0, sizeof *s);
+}
+
+static int
+synth_speak(const struct synth_voice *voice, const char *text,
+    struct synth_speech *out, struct averr *err)
+{
+	struct collect c;
+
+	memset(out, 0, sizeof *out);
+	if (!synth_started)
+		return averr_set(err, "the speech synthesizer is not started");
+	if (espeak_SetVoiceByName(voice->name) != EE_OK)
+		return averr_set(err, "eSpeak NG has no voice '%s'",
+		    voice->name);
+	espeak_SetParameter(espeakRATE, voice->rate_wpm, 0);
+	espeak_SetParameter(espeakPITCH, voice->pitch, 0);
+	memset(&c, 0, sizeof c);
+	c.out = out;
+	out->rate = synth_rate;
+	synth_current = &c;
+	if (espeak_Synth(text, strlen(text) + 1, 0, POS_CHARACTER, 0,
+	    espeakCHARS_UTF8, NULL, NULL) != EE_OK ||
+	    espeak_Synchronize() != EE_OK) {
+		synth_current = NULL;
+		synth_speech_free(out);
+		return averr_set(err, "eSpeak NG failed to speak '%s'", text);
+	}
+	synth_current = NULL;
+	if (c.failed) {
+		synth_speech_free(out);
+		return averr_set(err, "out of memory for synthesized speech");
+	}
+	/* Phoneme times past the end of the samples are clamped to it. */
+	for (size_t k = 0; k < out->nph; k++)
+		if (out->ph[k].start > out->n)
+			out->ph[k].start = out->n;
+	return 0;
+}
+
+/* --- the child that speaks, and the pipe back -------------------------- */
+
+static int
+write_all(int fd, const void *buf, size_t n)
+{
+	const char *p = buf;
+
+	while (n > 0) {
+		ssize_t w = write(fd, p, n);
+
+		if (w < 0 && errno == EINTR)
+			continue;
+		if (w <= 0)
+			return -1;
+		p += w;
+		n -= (size_t)w;
+	}
+	return 0;
+}
+
+static int
+read_all(int fd, void *buf, size_t n)
+{
+	char *p = buf;
+
+	while (n > 0) {
+		ssize_t r = read(fd, p, n);
+
+		if (r < 0 && errno == EINTR)
+			continue;
+		if (r <= 0)
+			return -1;
+		p += r;
+		n -= (size_t)r;
+	}
+	return 0;
+}
+
+/* In the child: speak every request and send each result as a status
+ * (0, or -1 followed by a message length and text), the rate, the sample
+ * and phoneme counts, the samples and the phonemes. */
+static int
+child_speak(int fd, const struct synth_request *req, size_t n)
+{
+	struct averr err;
+	double rate;
+
+	for (size_t k = 0; k < n; k++) {
+		struct synth_speech sp;
+		int32_t status = 0;
+		uint64_t head[2];
+
+		if ((k == 0 && synth_open(&rate, &err) != 0) ||
+		    synth_speak(&req[k].voice, req[k].text, &sp, &err) != 0) {
+			uint32_t len = (uint32_t)strlen(err.msg);
+
+			status = -1;
+			write_all(fd, &status, sizeof status);
+			write_all(fd, &len, sizeof len);
+			write_all(fd, err.msg, len);
+			return -1;
+		}
+		head[0] = sp.n;
+		head[1] = sp.nph;
+		if (write_all(fd, &status, sizeof status) != 0 ||
+		    write_all(fd, &rate, sizeof rate) != 0 ||
+		    write_all(fd, head, sizeof head) != 0 ||
+		    write_all(fd, sp.x, sp.n * sizeof *sp.x) != 0 ||
+		    write_all(fd, sp.ph, sp.nph * sizeof *sp.ph) != 0) {
+			synth_speech_free(&sp);
+			return -1;
+		}
+		synth_speech_free(&sp);
+	}
+	synth_close();
+	return 0;
+}
+
+/* In the parent: read one result. */
+static int
+read_result(int fd, struct synth_speech *out, struct averr *err)
+{
+	int32_t status;
+	uint64_t head[2];
+
+	memset(out, 0, sizeof *out);
+	if (read_all(fd, &status, sizeof status) != 0)
+		return averr_set(err, "the speech synthesizer stopped");
+	if (status != 0) {
+		uint32_t len;
+		char msg[AVERR_MAX];
+
+		if (read_all(fd, &len, sizeof len) != 0 || len >= sizeof msg ||
+		    read_all(fd, msg, len) != 0)
+			return averr_set(err, "the speech synthesizer failed");
+		msg[len] = '\0';
+		return averr_set(err, "%s", msg);
+	}
+	if (read_all(fd, &out->rate, sizeof out->rate) != 0 ||
+	    read_all(fd, head, sizeof head) != 0)
+		return averr_set(err, "the speech synthesizer stopped");
+	if (head[0] > SYNTH_MAX_SAMPLES || head[1] > SYNTH_MAX_PHONEMES)
+		return averr_set(err, "the speech synthesizer sent too much");
+	out->n = (size_t)head[0];
+	out->nph = (size_t)head[1];
+	out->x = malloc((out->n ? out->n : 1) * sizeof *out->x);
+	out->ph = malloc((out->nph ? out->nph : 1) * sizeof *out->ph);
+	if (out->x == NULL || out->ph == NULL) {
+		synth_speech_free(out);
+		return averr_set(err, "out of memory for synthesized speech");
+	}
+	if (read_all(fd, out->x, out->n * sizeof *out->x) != 0 ||
+	    read_all(fd, out->ph, out->nph * sizeof *out->ph) != 0) {
+		synth_speech_free(out);
+		return averr_set(err, "the speech synthesizer stopped");
+	}
+	return 0;
+}
+
+int
+synth_batch(const struct synth_request *req, size_t n,
+    struct synth_speech *out, struct averr *err)
+{
+	int fd[2], status, rc = 0;
+	size_t got = 0;
+	pid_t pid;
+
+	for (size_t k = 0; k < n; k++)
+		memset(&out[k], 0, sizeof out[k]);
+	if (n == 0)
+		return 0;
+	if (pipe(fd) != 0)
+		return averr_set(err, "cannot start the speech synthesizer: %s",
+		    strerror(errno));
+	fflush(NULL);
+	pid = fork();
+	if (pid < 0) {
+		close(fd[0]);
+		close(fd[1]);
+		return averr_set(err, "cannot start the speech synthesizer: %s",
+		    strerror(errno));
+	}
+	if (pid == 0) {
+		close(fd[0]);
+		_exit(child_speak(fd[1], req, n) == 0 ? 0 : 1);
+	}
+	close(fd[1]);
+	for (got = 0; got < n; got++)
+		if ((rc = read_result(fd[0], &out[got], err)) != 0)
+			break;
+	if (rc != 0)
+		kill(pid, SIGKILL);	/* it may be blocked writing */
+	close(fd[0]);
+	while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+		;
+	if (rc == 0 && !(WIFEXITED(status) && WEXITSTATUS(status) == 0))
+		rc = averr_set(err, "the speech synthesizer failed");
+	if (rc != 0)
+		for (size_t k = 0; k < n; k++)
+			synth_speech_free(&out[k]);
+	return rc;
+}
