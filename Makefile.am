@@ -259,12 +259,12 @@ endif
 # make fuzz-smoke: each target for FUZZ_SECONDS from its seeds; any crash,
 # leak or sanitizer report fails, leaving the input in fuzz-work/.
 FUZZ_SECONDS = 60
-fuzz-smoke: tests/mkdata $(FUZZ_TARGETS)
+fuzz-smoke: tests/mkdata avanim $(FUZZ_TARGETS)
 	@if test -z "$(FUZZ_TARGETS)"; then \
 	  echo "fuzz-smoke: configure with --enable-fuzzing CC=clang first"; \
 	  exit 1; fi
 	@rm -rf fuzz-work && \
-	sh $(srcdir)/tests/fuzz/make-seeds.sh tests/mkdata fuzz-work/seeds && \
+	sh $(srcdir)/tests/fuzz/make-seeds.sh tests/mkdata fuzz-work/seeds ./avanim && \
 	for t in $(FUZZ_TARGETS); do \
 	  name=$${t#tests/fuzz/fuzz-}; \
 	  mkdir -p fuzz-work/corpus-$$name; \

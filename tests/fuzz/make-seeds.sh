@@ -61,3 +61,26 @@ wavhead() {	# wavhead CHANNELS FORMAT BITS RATE-BYTES BYTERATE-BYTES ALIGN DATAS
   printf '\000\000\200\077\000\000\200\277\000\000\300\177\000\000\000\000'
 } >"$out/wav/float-nan.wav"
 truncations "$out/wav/pcm16.wav"
+
+# Rig files: a good one, and a few broken ones.
+mkdir -p "$out/rig"
+printf 'avanim-rig 1\nvertices 4\nneutral 0 0 0\nclamp h2 -5 25\n# the jaw\nparam w\n1 -0.5 0\n2 0.5 0\nparam h2\n3 0 1\n4 0 1\n' >"$out/rig/good.rig"
+printf 'avanim-rig 1\nvertices 4\nparam w\n9 1 1\n' >"$out/rig/range.rig"
+printf 'avanim-rig 2\n' >"$out/rig/version.rig"
+truncations "$out/rig/good.rig"
+
+# Weights: what avanim itself exports for a tiny run, when it is given.
+mkdir -p "$out/weights"
+if [ -n "${3:-}" ] && [ -x "$3" ]; then
+	wdb="$out/weights-store.db"
+	awk 'BEGIN { for (t = 0; t < 40; t++) printf "%g,%g\n", sin(t / 5), cos(t / 7) }' >"$out/wa.csv"
+	awk 'BEGIN { for (t = 0; t < 40; t++) printf "%g,%g,%g\n", sin(t / 5), 0, t % 3 }' >"$out/wv.csv"
+	"$3" -d "$wdb" init >/dev/null &&
+	"$3" -d "$wdb" import csv --audio "$out/wa.csv" --visual "$out/wv.csv" --name s >/dev/null &&
+	"$3" -d "$wdb" train --train s --valid s --hidden 2 --epochs 3 --name w >/dev/null 2>&1 &&
+	"$3" -d "$wdb" weights export w -o "$out/weights/tiny.txt" >/dev/null &&
+	"$3" -d "$wdb" train --train s --valid s --layers 3,2 --joint --epochs 2 --name j >/dev/null 2>&1 &&
+	"$3" -d "$wdb" weights export j -o "$out/weights/joint.txt" >/dev/null
+	rm -f "$wdb" "$wdb-wal" "$wdb-shm" "$out/wa.csv" "$out/wv.csv"
+	for f in "$out"/weights/*.txt; do [ -f "$f" ] && truncations "$f"; done
+fi
