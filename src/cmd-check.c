@@ -5,12 +5,16 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cmd.h"
 #include "face.h"
 #include "featureset.h"
+#include "model.h"
 #include "store.h"
+#include "store-export.h"
 #include "store-face.h"
+#include "store-run.h"
 #include "store-set.h"
 
 static int cmd_check_exec(struct cmd_ctx *, int, char **);
@@ -34,7 +38,14 @@ static void
 problem(struct check_report *r, const char *what, const char *name,
     const char *msg)
 {
-	printf("problem: %s %s: %s\n", what, name, msg);
+	size_t wl = strlen(what), nl = strlen(name);
+
+	/* Messages from the store often name the object already. */
+	if (strncmp(msg, what, wl) == 0 && msg[wl] == ' ' &&
+	    strncmp(msg + wl + 1, name, nl) == 0)
+		printf("problem: %s\n", msg);
+	else
+		printf("problem: %s %s: %s\n", what, name, msg);
 	r->problems++;
 }
 
@@ -96,6 +107,44 @@ check_face(struct store *st, const struct face_summary *s,
 	face_free(&f);
 }
 
+/* A run that has weights must decode to a sound model; a finished run
+ * (done or stopped) must have them. */
+static void
+check_run(struct store *st, const struct run_info *ri,
+    struct check_report *r)
+{
+	struct model m;
+	struct averr err;
+
+	r->checked++;
+	if (!ri->has_weights) {
+		if (strcmp(ri->status, "done") == 0)
+			problem(r, "run", ri->name, "done but has no weights");
+		return;
+	}
+	if (store_run_model(st, ri->name, &m, &err) != 0) {
+		problem(r, "run", ri->name, err.msg);
+		return;
+	}
+	if (model_check(&m, &err) != 0)
+		problem(r, "run", ri->name, err.msg);
+	model_free(&m);
+}
+
+/* A finished export names its files; they should still be there. */
+static void
+check_export(const struct export_record *e, struct check_report *r)
+{
+	char name[32];
+
+	r->checked++;
+	snprintf(name, sizeof name, "export-%lld", (long long)e->id);
+	if (strcmp(e->status, "done") == 0 && e->path != NULL &&
+	    access(e->path, F_OK) != 0)
+		problem(r, "export", name, "its files are gone (moved or "
+		    "deleted since)");
+}
+
 /* What "check" checks beyond SQLite's own check, kind by kind. */
 static int
 check_objects(struct store *st, struct check_report *r, struct averr *err)
@@ -114,7 +163,21 @@ check_objects(struct store *st, struct check_report *r, struct averr *err)
 	for (size_t k = 0; k < n; k++)
 		check_face(st, &faces[k], r);
 	store_face_summaries_free(faces, n);
-	/* --- check kinds: runs --- */
+	{
+		struct run_info *runs;
+		struct export_record *exports;
+
+		if (store_run_list(st, &runs, &n, err) != 0)
+			return -1;
+		for (size_t k = 0; k < n; k++)
+			check_run(st, &runs[k], r);
+		store_run_list_free(runs, n);
+		if (store_export_list(st, &exports, &n, err) != 0)
+			return -1;
+		for (size_t k = 0; k < n; k++)
+			check_export(&exports[k], r);
+		store_export_list_free(exports, n);
+	}
 	return 0;
 }
 
