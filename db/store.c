@@ -176,6 +176,24 @@ store_rollback(struct store *st)
 	}
 }
 
+int
+store_read_begin(struct store *st, struct averr *err)
+{
+	if (exec_sql(st, "BEGIN DEFERRED", "cannot start reading", err) != 0)
+		return -1;
+	st->in_tx = 1;
+	return 0;
+}
+
+void
+store_read_end(struct store *st)
+{
+	if (st->in_tx) {
+		sqlite3_exec(st->db, "COMMIT", NULL, NULL, NULL);
+		st->in_tx = 0;
+	}
+}
+
 static int
 migrate(struct store *st, struct averr *err)
 {

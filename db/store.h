@@ -47,6 +47,15 @@ int store_begin(struct store *st, struct averr *err);
 int store_commit(struct store *st, struct averr *err);
 void store_rollback(struct store *st);
 
+/*
+ * A snapshot for reading: between store_read_begin and store_read_end
+ * every query sees the store as it was at the first one, so an object
+ * read in several queries (a run and its curves) is never seen half
+ * written. Takes no lock that blocks writers (WAL).
+ */
+int store_read_begin(struct store *st, struct averr *err);
+void store_read_end(struct store *st);
+
 /* Counts of each kind of object, for headers and "list". */
 struct store_counts {
 	int sets, faces, runs, evals, exports;

@@ -208,6 +208,11 @@ cmd_list_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, &err) != 0)
 		return cmd_error(&cmd_list_entry, &err);
 	json_init(&j, stdout);
+	/* Every kind from one snapshot of the store. */
+	if (store_read_begin(st, &err) != 0) {
+		store_close(st);
+		return cmd_error(&cmd_list_entry, &err);
+	}
 	if (as_json && only == NULL)
 		json_object_begin(&j);
 	for (c = 0; c < NLIST && rc == 0; c++) {
@@ -224,6 +229,7 @@ cmd_list_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		json_object_end(&j);
 	if (as_json && rc == 0)
 		json_finish(&j);
+	store_read_end(st);
 	store_close(st);
 	return rc == 0 ? CMD_OK : cmd_error(&cmd_list_entry, &err);
 }

@@ -298,13 +298,17 @@ cmd_show_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		return cmd_usage(&cmd_show_entry, "show takes one NAME");
 	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, &err) != 0)
 		return cmd_error(&cmd_show_entry, &err);
-	if (store_resolve(st, argv[optind], &kind, &id, &err) == 0) {
+	/* One snapshot: a run that is training is shown as it was at one
+	 * moment, its row and its curves together. */
+	if (store_read_begin(st, &err) == 0 &&
+	    store_resolve(st, argv[optind], &kind, &id, &err) == 0) {
 		averr_set(&err, "cannot show a %s yet", store_kind_name(kind));
 		for (size_t k = 0; k < sizeof show_kinds / sizeof show_kinds[0];
 		    k++)
 			if (show_kinds[k].kind == kind)
 				rc = show_kinds[k].show(st, id, as_json, &err);
 	}
+	store_read_end(st);
 	store_close(st);
 	return rc == 0 ? CMD_OK : cmd_error(&cmd_show_entry, &err);
 }
