@@ -132,6 +132,13 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 		    sha256_file(f, sha[k], &err) != 0 ||
 		    audio_opts_check(&ao, sig[k].rate, f, &err) != 0)
 			goto out;
+		/* Shorter than one video frame is no recording to learn
+		 * from; it is most often a header with no data behind it. */
+		if ((double)sig[k].n < sig[k].rate / ao.fps) {
+			averr_set(&err, "%s: %zu samples, shorter than one "
+			    "frame (1/%g s)", f, sig[k].n, ao.fps);
+			goto out;
+		}
 	}
 	if (audio_features_concat(sig, (size_t)o->nfiles, &ao, &fs->audio,
 	    NULL, &err) != 0)

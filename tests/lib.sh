@@ -66,3 +66,20 @@ finish() {
 	fi
 	exit 0
 }
+
+# expect_refused PATTERN WHAT ARGS...: "avanim ARGS" fails with exit 1 and
+# one line on stderr matching PATTERN, and the store is as it was.
+expect_refused() {
+	_pat=$1 _what=$2
+	shift 2
+	store_dump "$TMP/refused.before"
+	av "$@"
+	expect_rc 1 "$_what"
+	expect_err_line "$_pat" "$_what: message"
+	store_dump "$TMP/refused.after"
+	if cmp -s "$TMP/refused.before" "$TMP/refused.after"; then
+		pass "$_what: store unchanged"
+	else
+		fail "$_what: the store changed"
+	fi
+}
