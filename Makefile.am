@@ -134,7 +134,9 @@ UNIT_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS) $(MATIO_CFLAGS) $(SQLITE_CFLAGS)
 UNIT_LDADD = libavstore.a libavcore.a $(CMOCKA_LIBS) $(SQLITE_LIBS) \
 	$(CORE_LIBS)
 check_PROGRAMS += tests/test-matrix tests/test-csv tests/test-mesh \
-	tests/test-store tests/test-matfile
+	tests/test-store tests/test-matfile tests/test-image
+tests_test_image_CFLAGS = $(UNIT_CFLAGS) $(ZLIB_CFLAGS)
+tests_test_image_LDADD = $(UNIT_LDADD)
 tests_test_matrix_CFLAGS = $(UNIT_CFLAGS)
 tests_test_matrix_LDADD = $(UNIT_LDADD)
 tests_test_csv_CFLAGS = $(UNIT_CFLAGS)

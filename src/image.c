@@ -47,6 +47,62 @@ image_free(struct image *img)
 	img->width = img->height = img->channels = 0;
 }
 
+/*
+ * Pixels that grow with the rows a decoder actually produces, so that a
+ * small file claiming a large image costs only the rows it holds. An
+ * image that must be decoded whole (interlaced PNG, progressive JPEG)
+ * is refused when it claims more pixel bytes than IMAGE_CLAIM_RATIO per
+ * byte of file, which no real photograph or drawing of that size needs.
+ */
+#define IMAGE_CLAIM_RATIO 4096
+
+struct rowbuf {
+	uint8_t *px;
+	size_t rowbytes;
+	size_t rows;		/* room for this many rows */
+};
+
+/* Row y of b, making room for it; NULL when memory runs out. */
+static uint8_t *
+rowbuf_row(struct rowbuf *b, size_t y, size_t height)
+{
+	if (y >= b->rows) {
+		size_t n = b->rows == 0 ? 16 : b->rows * 2;
+		uint8_t *g;
+
+		if (n > height)
+			n = height;
+		if (n <= y)
+			n = y + 1;
+		g = realloc(b->px, n * b->rowbytes);
+		if (g == NULL)
+			return NULL;
+		b->px = g;
+		b->rows = n;
+	}
+	return b->px + y * b->rowbytes;
+}
+
+/* Check that decoding w x h x channels whole is plausible for size
+ * bytes of file. */
+static int
+plausible_whole(size_t w, size_t h, int channels, size_t size)
+{
+	return w * h * (size_t)channels / IMAGE_CLAIM_RATIO <= size;
+}
+
+/* Hand b over to img as its pixels. */
+static void
+rowbuf_to_image(struct rowbuf *b, struct image *img, int w, int h,
+    int channels)
+{
+	img->px = b->px;
+	img->width = w;
+	img->height = h;
+	img->channels = channels;
+	b->px = NULL;
+}
+
 /* --- PNG ------------------------------------------------------------ */
 
 struct png_reader {
@@ -94,9 +150,10 @@ png_decode(struct image *img, const void *data, size_t size, const char *name,
 	struct png_failure fail = { "" };
 	png_structp png;
 	png_infop info;
-	png_bytep *volatile rows = NULL;
+	struct rowbuf buf = { NULL, 0, 0 };
+	struct rowbuf *volatile bufp = &buf;
 	png_uint_32 w, h;
-	int depth, type, channels;
+	int depth, type, channels, interlaced;
 
 	img->px = NULL;
 	png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &fail,
@@ -109,8 +166,7 @@ png_decode(struct image *img, const void *data, size_t size, const char *name,
 		return averr_set(err, "%s: out of memory", name);
 	}
 	if (setjmp(png_jmpbuf(png))) {
-		free(rows);
-		image_free(img);
+		free(bufp->px);
 		png_destroy_read_struct(&png, &info, NULL);
 		return averr_set(err, "%s: not a readable PNG: %s", name,
 		    fail.msg);
@@ -118,7 +174,8 @@ png_decode(struct image *img, const void *data, size_t size, const char *name,
 	png_set_read_fn(png, &reader, png_read_mem);
 	png_set_user_limits(png, IMAGE_MAX_SIDE, IMAGE_MAX_SIDE);
 	png_read_info(png, info);
-	png_get_IHDR(png, info, &w, &h, &depth, &type, NULL, NULL, NULL);
+	png_get_IHDR(png, info, &w, &h, &depth, &type, &interlaced, NULL,
+	    NULL);
 	if ((size_t)w * h > IMAGE_MAX_PIXELS)
 		png_error(png, "image larger than the limit");
 	if (depth == 16)
@@ -131,24 +188,38 @@ png_decode(struct image *img, const void *data, size_t size, const char *name,
 		png_set_expand_gray_1_2_4_to_8(png);
 	if (png_get_valid(png, info, PNG_INFO_tRNS))
 		png_set_strip_alpha(png);
-	png_set_interlace_handling(png);
 	png_read_update_info(png, info);
 	channels = png_get_channels(png, info);
 	if (channels != 1 && channels != 3)
 		png_error(png, "unsupported channel layout");
-	if (image_init(img, (int)w, (int)h, channels, err) != 0) {
-		png_destroy_read_struct(&png, &info, NULL);
-		return averr_prefix(err, name);
+	buf.rowbytes = (size_t)w * (size_t)channels;
+	if (interlaced != PNG_INTERLACE_NONE) {
+		/* Seven passes over the whole image: it is decoded whole. */
+		png_bytep *rows;
+		png_set_interlace_handling(png);
+
+		if (!plausible_whole(w, h, channels, size))
+			png_error(png, "an interlaced image of that size in "
+			    "so few bytes is implausible");
+		if (rowbuf_row(&buf, h - 1, h) == NULL ||
+		    (rows = malloc(h * sizeof *rows)) == NULL)
+			png_error(png, "out of memory");
+		for (png_uint_32 y = 0; y < h; y++)
+			rows[y] = buf.px + y * buf.rowbytes;
+		png_read_image(png, rows);
+		free(rows);
+	} else {
+		for (png_uint_32 y = 0; y < h; y++) {
+			png_bytep row = rowbuf_row(&buf, y, h);
+
+			if (row == NULL)
+				png_error(png, "out of memory");
+			png_read_row(png, row, NULL);
+		}
 	}
-	rows = malloc(h * sizeof *rows);
-	if (rows == NULL)
-		png_error(png, "out of memory");
-	for (png_uint_32 y = 0; y < h; y++)
-		rows[y] = img->px + (size_t)y * w * (size_t)channels;
-	png_read_image(png, rows);
 	png_read_end(png, NULL);
-	free(rows);
 	png_destroy_read_struct(&png, &info, NULL);
+	rowbuf_to_image(&buf, img, (int)w, (int)h, channels);
 	return 0;
 }
 
@@ -235,6 +306,8 @@ jpeg_decode(struct image *img, const void *data, size_t size,
 {
 	struct jpeg_decompress_struct cinfo;
 	struct jpeg_failure fail;
+	struct rowbuf buf = { NULL, 0, 0 };
+	struct rowbuf *volatile bufp = &buf;
 
 	img->px = NULL;
 	cinfo.err = jpeg_std_error(&fail.mgr);
@@ -243,7 +316,8 @@ jpeg_decode(struct image *img, const void *data, size_t size,
 	fail.msg[0] = '\0';
 	if (setjmp(fail.jump)) {
 		jpeg_destroy_decompress(&cinfo);
-		image_free(img);
+		free(bufp->px);
+		bufp->px = NULL;
 		return averr_set(err, "%s: not a readable JPEG: %s", name,
 		    fail.msg);
 	}
@@ -259,19 +333,33 @@ jpeg_decode(struct image *img, const void *data, size_t size,
 		    "than the limit of %d a side", name, cinfo.image_width,
 		    cinfo.image_height, IMAGE_MAX_SIDE);
 	}
-	jpeg_start_decompress(&cinfo);
-	if (image_init(img, (int)cinfo.output_width, (int)cinfo.output_height,
-	    cinfo.output_components, err) != 0) {
+	/* libjpeg's own buffers (a progressive image's coefficients) are
+	 * capped too. */
+	cinfo.mem->max_memory_to_use = 512L * 1024 * 1024;
+	if (cinfo.progressive_mode &&
+	    !plausible_whole(cinfo.image_width, cinfo.image_height,
+	    cinfo.num_components, size)) {
 		jpeg_destroy_decompress(&cinfo);
-		return averr_prefix(err, name);
+		return averr_set(err, "%s: a progressive image of %u x %u "
+		    "pixels in %zu bytes is implausible", name,
+		    cinfo.image_width, cinfo.image_height, size);
 	}
+	jpeg_start_decompress(&cinfo);
+	buf.rowbytes = (size_t)cinfo.output_width *
+	    (size_t)cinfo.output_components;
 	while (cinfo.output_scanline < cinfo.output_height) {
-		JSAMPROW row = img->px + (size_t)cinfo.output_scanline *
-		    (size_t)img->width * (size_t)img->channels;
+		JSAMPROW row = rowbuf_row(bufp, cinfo.output_scanline,
+		    cinfo.output_height);
 
+		if (row == NULL) {
+			snprintf(fail.msg, sizeof fail.msg, "out of memory");
+			longjmp(fail.jump, 1);
+		}
 		jpeg_read_scanlines(&cinfo, &row, 1);
 	}
 	jpeg_finish_decompress(&cinfo);
+	rowbuf_to_image(&buf, img, (int)cinfo.output_width,
+	    (int)cinfo.output_height, cinfo.output_components);
 	jpeg_destroy_decompress(&cinfo);
 	return 0;
 }
