@@ -75,7 +75,8 @@ avanim_SOURCES = \
 	src/cmd-init.c src/cmd-import.c src/cmd-import.h src/cmd-list.c src/cmd-show.c \
 	src/cmd-delete.c src/cmd-help.c src/cmd-check.c
 # --- training commands ---
-avanim_SOURCES += src/cmd-train.c src/cmd-predict.c src/cmd-weights.c \
+avanim_SOURCES += src/cmd-train.c src/cmd-train-opts.c src/cmd-train-opts.h \
+	src/cmd-predict.c src/cmd-weights.c \
 	src/cmd-runs.c src/cmd-runs.h
 # --- evaluation commands ---
 avanim_SOURCES += src/cmd-segment.c src/cmd-split.c src/cmd-eval.c \

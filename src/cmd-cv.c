@@ -8,11 +8,11 @@
 
 #include "cmd.h"
 #include "cmd-eval.h"
+#include "cmd-train-opts.h"
 #include "evalreport.h"
 #include "featureset.h"
 #include "json.h"
 #include "metrics.h"
-#include "mlp.h"
 #include "model.h"
 #include "progress.h"
 #include "store.h"
@@ -26,10 +26,7 @@ static int cmd_cv_exec(struct cmd_ctx *, int, char **);
 const struct cmd_entry cmd_cv_entry = {
 	.name = "cv",
 	.usage = "--on SET [--by repetition] [--reps N] "
-	    "[--algo lm|rprop|adam|ridge]\n"
-	    "[--hidden N | --layers N,N...] [--epochs N] [--goal MSE] "
-	    "[--seed N] [--per-dim | --joint] [--smooth N] [--lambda L] "
-	    "[--json]",
+	    TRAIN_OPTIONS_USAGE " [--json]",
 	.summary = "Cross-validate training by repetition: each repetition "
 	    "held out in turn; the pooled errors are stored.",
 	.options =
@@ -39,43 +36,18 @@ const struct cmd_entry cmd_cv_entry = {
 	    "repetitions of the utterances)\n"
 	    "  --reps N          the set's utterances are N repetitions "
 	    "(default 8); one fold each\n"
-	    "  --algo ALGO       as train: lm, rprop (default), adam or ridge\n"
-	    "  --hidden N        as train: one hidden layer of N units "
-	    "(default 20)\n"
-	    "  --layers N,N...   as train: several hidden layers\n"
-	    "  --epochs N        as train: the most epochs per network "
-	    "(default 1000)\n"
-	    "  --goal MSE        as train: stop at this training MSE "
-	    "(pixels^2)\n"
-	    "  --seed N          as train: the random seed (default 1)\n"
-	    "  --per-dim         as train: one network per dimension "
-	    "(default)\n"
-	    "  --joint           as train: one network with 3 outputs\n"
-	    "  --smooth N        as train: moving-average window, odd "
-	    "(default 3)\n"
-	    "  --lambda L        as train: the ridge penalty\n"
+	    TRAIN_OPTIONS_HELP
 	    "  --json            print the result as JSON\n",
 	.exec = cmd_cv_exec,
 };
 
-enum { OPT_ON = 256, OPT_BY, OPT_REPS, OPT_ALGO, OPT_HIDDEN, OPT_LAYERS,
-    OPT_EPOCHS, OPT_GOAL, OPT_SEED, OPT_PERDIM, OPT_JOINT, OPT_SMOOTH,
-    OPT_LAMBDA, OPT_JSON };
+enum { OPT_ON = TRAIN_OPT_NEXT, OPT_BY, OPT_REPS, OPT_JSON };
 
 static const struct option cv_longopts[] = {
 	{ "on", required_argument, NULL, OPT_ON },
 	{ "by", required_argument, NULL, OPT_BY },
 	{ "reps", required_argument, NULL, OPT_REPS },
-	{ "algo", required_argument, NULL, OPT_ALGO },
-	{ "hidden", required_argument, NULL, OPT_HIDDEN },
-	{ "layers", required_argument, NULL, OPT_LAYERS },
-	{ "epochs", required_argument, NULL, OPT_EPOCHS },
-	{ "goal", required_argument, NULL, OPT_GOAL },
-	{ "seed", required_argument, NULL, OPT_SEED },
-	{ "per-dim", no_argument, NULL, OPT_PERDIM },
-	{ "joint", no_argument, NULL, OPT_JOINT },
-	{ "smooth", required_argument, NULL, OPT_SMOOTH },
-	{ "lambda", required_argument, NULL, OPT_LAMBDA },
+	TRAIN_OPTIONS_LONG,
 	{ "json", no_argument, NULL, OPT_JSON },
 	{ NULL, 0, NULL, 0 }
 };
@@ -99,6 +71,7 @@ struct cv_fold {
 	double elapsed_s;
 };
 
+/* Print a usage error for cv; return -1. */
 static int
 usage_fail(const char *why)
 {
@@ -106,105 +79,12 @@ usage_fail(const char *why)
 	return -1;
 }
 
-/* "20,10": hidden layer sizes. */
-static int
-parse_layers(const char *arg, struct train_opts *o)
-{
-	const char *p = arg;
-	char *end;
-
-	o->nhidden = 0;
-	do {
-		long v = strtol(p, &end, 10);
-
-		if (end == p || v < 1 || v > MLP_MAX_UNITS ||
-		    o->nhidden == MLP_MAX_LAYERS - 1 ||
-		    (*end != ',' && *end != '\0'))
-			return -1;
-		o->hidden[o->nhidden++] = (int)v;
-		p = end + 1;
-	} while (*end == ',');
-	return 0;
-}
-
-/* One training option, as train takes it; 1 when c is not one. */
-static int
-parse_train_opt(int c, const char *arg, struct train_opts *o, int *shape,
-    int *mode)
-{
-	const struct cmd_entry *cmd = &cmd_cv_entry;
-	long v;
-	double d;
-
-	switch (c) {
-	case OPT_ALGO:
-		if (train_algo_parse(arg, &o->algo) != 0)
-			return usage_fail("--algo is lm, rprop, adam or ridge");
-		return 0;
-	case OPT_HIDDEN:
-		if ((*shape)++)
-			return usage_fail("give --hidden or --layers once");
-		if (cmd_parse_long(cmd, "--hidden", arg, 1, MLP_MAX_UNITS,
-		    &v) != 0)
-			return -1;
-		o->hidden[0] = (int)v;
-		o->nhidden = 1;
-		return 0;
-	case OPT_LAYERS:
-		if ((*shape)++)
-			return usage_fail("give --hidden or --layers once");
-		if (parse_layers(arg, o) != 0)
-			return usage_fail("--layers takes sizes like 20,10 (at "
-			    "most 7 layers)");
-		return 0;
-	case OPT_EPOCHS:
-		if (cmd_parse_long(cmd, "--epochs", arg, 1, 100000000, &v) != 0)
-			return -1;
-		o->max_epochs = (int)v;
-		return 0;
-	case OPT_GOAL:
-		if (cmd_parse_double(cmd, "--goal", arg, &d) != 0)
-			return -1;
-		if (d < 0)
-			return usage_fail("--goal must be at least 0");
-		o->goal = d;
-		return 0;
-	case OPT_SEED:
-		if (cmd_parse_long(cmd, "--seed", arg, 0, 2147483647L, &v) != 0)
-			return -1;
-		o->seed = (uint64_t)v;
-		return 0;
-	case OPT_PERDIM:
-	case OPT_JOINT:
-		if (*mode != 0 && *mode != c)
-			return usage_fail("--per-dim and --joint exclude each "
-			    "other");
-		*mode = c;
-		o->joint = c == OPT_JOINT;
-		return 0;
-	case OPT_SMOOTH:
-		if (cmd_parse_long(cmd, "--smooth", arg, 1, 1001, &v) != 0)
-			return -1;
-		if (v % 2 == 0)
-			return usage_fail("--smooth must be odd (1, 3, 5, ...)");
-		o->smooth = (int)v;
-		return 0;
-	case OPT_LAMBDA:
-		if (cmd_parse_double(cmd, "--lambda", arg, &d) != 0)
-			return -1;
-		if (d < 0)
-			return usage_fail("--lambda must be at least 0");
-		o->lambda = d;
-		return 0;
-	default:
-		return 1;
-	}
-}
-
+/* The command line into a; -1 after a usage error. */
 static int
 parse_args(int argc, char **argv, struct cv_args *a)
 {
-	int c, shape = 0, mode = 0, rc;
+	struct train_opt_state s = { 0, 0 };
+	int c;
 
 	memset(a, 0, sizeof *a);
 	a->reps = 8;
@@ -226,8 +106,8 @@ parse_args(int argc, char **argv, struct cv_args *a)
 				return -1;
 			break;
 		default:
-			rc = parse_train_opt(c, optarg, &a->o, &shape, &mode);
-			if (rc != 0)
+			if (train_opt_parse(&cmd_cv_entry, c, optarg, &a->o,
+			    &s) != TRAIN_OPT_DONE)
 				return -1;
 		}
 	}
@@ -235,9 +115,7 @@ parse_args(int argc, char **argv, struct cv_args *a)
 		return usage_fail("cv takes no operands");
 	if (a->on == NULL)
 		return usage_fail("--on SET is required");
-	if (a->o.algo == TRAIN_RIDGE && shape)
-		return usage_fail("ridge regression has no hidden layer");
-	return 0;
+	return train_opt_finish(&cmd_cv_entry, &a->o, &s);
 }
 
 /* Train on all repetitions but test and valid, stop early on valid,
@@ -340,6 +218,7 @@ write_cv(struct json *j, const void *arg)
 		json_int(j, o->hidden[l]);
 	json_array_end(j);
 	json_kv_string(j, "mode", o->joint ? "joint" : "per-dim");
+	json_kv_int(j, "committee", o->committee);
 	json_kv_int(j, "epochs", o->max_epochs);
 	json_kv_double(j, "goal", o->goal);
 	json_kv_int(j, "seed", (int64_t)o->seed);

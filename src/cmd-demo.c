@@ -11,10 +11,10 @@
 #include "audio.h"
 #include "cmd.h"
 #include "cmd-eval.h"
+#include "cmd-train-opts.h"
 #include "csv.h"
 #include "demo.h"
 #include "evalreport.h"
-#include "json.h"
 #include "metrics.h"
 #include "model.h"
 #include "mouth.h"
@@ -196,45 +196,6 @@ on_epoch(void *ctx, const struct train_epoch *e)
 	return 0;
 }
 
-/* The run's configuration as one line of JSON (malloc'd). */
-static char *
-run_config(const struct train_opts *o)
-{
-	char *text = NULL;
-	size_t len;
-	FILE *fp = open_memstream(&text, &len);
-	struct json j;
-
-	if (fp == NULL)
-		return NULL;
-	json_init(&j, fp);
-	json_object_begin(&j);
-	json_kv_string(&j, "algo", train_algo_name(o->algo));
-	json_key(&j, "hidden");
-	json_array_begin(&j);
-	for (int l = 0; l < o->nhidden; l++)
-		json_int(&j, o->hidden[l]);
-	json_array_end(&j);
-	json_kv_string(&j, "mode", o->joint ? "joint" : "per-dim");
-	json_kv_int(&j, "committee", o->committee);
-	json_kv_string(&j, "train", DEMO_PREFIX "/train");
-	json_kv_string(&j, "valid", DEMO_PREFIX "/validate");
-	json_kv_int(&j, "epochs", o->max_epochs);
-	json_kv_int(&j, "max_fail", o->max_fail);
-	json_kv_int(&j, "seed", (int64_t)o->seed);
-	json_kv_int(&j, "smooth", o->smooth);
-	json_kv_string(&j, "by", "avanim demo");
-	json_object_end(&j);
-	if (fclose(fp) != 0) {
-		free(text);
-		return NULL;
-	}
-	for (char *p = text; *p != '\0'; p++)	/* one line */
-		if (*p == '\n')
-			*p = ' ';
-	return text;
-}
-
 /* The first of "demo", "demo-2", "demo-3", ... that no run has. */
 static int
 free_run_name(struct demo_run *r, struct averr *err)
@@ -263,8 +224,7 @@ train_stage(struct demo_run *r, struct averr *err)
 {
 	struct train_opts o;
 	struct run_new rn;
-	char *config = NULL, *weights = NULL, hidden[64] = "";
-	size_t len = 0;
+	char *config = NULL, *weights = NULL, hidden[128];
 	int rc = -1;
 
 	train_opts_default(&o);
@@ -278,10 +238,9 @@ train_stage(struct demo_run *r, struct averr *err)
 		return averr_set(err, "out of memory for the training curves");
 	if (model_format(&r->model, &weights, err) != 0)
 		return -1;
-	config = run_config(&o);
-	for (int l = 0; l < o.nhidden; l++)
-		len += (size_t)snprintf(hidden + len, sizeof hidden - len,
-		    "%s%d", l ? "," : "", o.hidden[l]);
+	config = train_config_json(&o, DEMO_PREFIX "/train",
+	    DEMO_PREFIX "/validate", "avanim demo");
+	train_opt_hidden_text(&o, hidden, sizeof hidden);
 	if (config == NULL) {
 		averr_set(err, "out of memory");
 		goto out;

@@ -8,24 +8,8 @@
 #include "audio.h"
 #include "cmd.h"
 #include "cmd-import.h"
-#include "csv.h"
 #include "featureset.h"
 #include "fileio.h"
-#include "store.h"
-#include "store-set.h"
-
-struct wav_put {
-	struct featureset fs;
-	int replace;
-};
-
-static int
-put_wav_set(struct store *st, void *arg, struct averr *err)
-{
-	struct wav_put *p = arg;
-
-	return store_set_put(st, &p->fs, p->replace, err);
-}
 
 /* Label utterance k with character k mod strlen(labels) of labels. */
 static void
@@ -93,7 +77,7 @@ wav_identity(char (*sha)[65], int n, char out[65])
 int
 import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 {
-	struct wav_put p;
+	struct import_set p;
 	struct featureset *fs = &p.fs;
 	struct audio_signal *sig = NULL;
 	struct audio_opts ao;
@@ -144,14 +128,9 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 	    NULL, &err) != 0)
 		goto out;
 	if (o->visual != NULL) {
-		if (csv_load(o->visual, &fs->visual, NULL, &err) != 0 ||
-		    sha256_file(o->visual, vsha, &err) != 0)
+		if (import_load_visual(o->visual, &fs->visual, vsha,
+		    &err) != 0)
 			goto out;
-		if (fs->visual.cols != 3) {
-			averr_set(&err, "%s: %zu values a row, expected 3 (w, "
-			    "h1, h2)", o->visual, fs->visual.cols);
-			goto out;
-		}
 		if (fs->visual.rows != fs->audio.rows) {
 			averr_set(&err, "%s: %zu frames, but the audio of %s%s "
 			    "gives %zu at %g fps", o->visual, fs->visual.rows,
@@ -182,7 +161,7 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 		goto out;
 	if (o->labels != NULL)
 		label_cycle(fs, o->labels);
-	if (import_in_one_transaction(ctx, put_wav_set, &p, &err) != 0)
+	if (import_in_one_transaction(ctx, import_put_set, &p, &err) != 0)
 		goto out;
 	printf("%-24s %6zu frames  audio %zu x %zu  visual %zu x %zu  "
 	    "%d utterances  silence %.6g,%.6g\n", fs->name, fs->audio.rows,

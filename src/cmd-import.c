@@ -100,6 +100,27 @@ import_in_one_transaction(struct cmd_ctx *ctx, put_fn put, void *arg,
 	return rc;
 }
 
+int
+import_put_set(struct store *st, void *arg, struct averr *err)
+{
+	struct import_set *p = arg;
+
+	return store_set_put(st, &p->fs, p->replace, err);
+}
+
+int
+import_load_visual(const char *path, struct matrix *v, char sha[65],
+    struct averr *err)
+{
+	if (csv_load(path, v, NULL, err) != 0 ||
+	    sha256_file(path, sha, err) != 0)
+		return -1;
+	if (v->cols != 3)
+		return averr_set(err, "%s: %zu values a row, expected 3 (w, "
+		    "h1, h2)", path, v->cols);
+	return 0;
+}
+
 static int
 parse_silence(const char *arg, double out[2])
 {
@@ -304,18 +325,10 @@ out:
 /* --- csv ------------------------------------------------------------ */
 
 static int
-put_one_set(struct store *st, void *arg, struct averr *err)
-{
-	struct mat_sets *m = arg;
-
-	return store_set_put(st, &m->fs[0], m->replace, err);
-}
-
-static int
 import_csv(struct cmd_ctx *ctx, const struct import_opts *o)
 {
-	struct mat_sets sets;
-	struct featureset *fs = &sets.fs[0];
+	struct import_set set;
+	struct featureset *fs = &set.fs;
 	struct averr err;
 	char vsha[65] = "";
 	char prov[512];
@@ -327,20 +340,15 @@ import_csv(struct cmd_ctx *ctx, const struct import_opts *o)
 	if (o->image || o->mesh || o->rig)
 		return cmd_usage(&cmd_import_entry, "--image, --mesh and --rig "
 		    "are for import face");
-	memset(&sets, 0, sizeof sets);
-	sets.replace = o->replace;
+	memset(&set, 0, sizeof set);
+	set.replace = o->replace;
 	if (csv_load(o->audio, &fs->audio, NULL, &err) != 0 ||
 	    sha256_file(o->audio, fs->sha256, &err) != 0)
 		goto out;
 	if (o->visual != NULL) {
-		if (csv_load(o->visual, &fs->visual, NULL, &err) != 0 ||
-		    sha256_file(o->visual, vsha, &err) != 0)
+		if (import_load_visual(o->visual, &fs->visual, vsha,
+		    &err) != 0)
 			goto out;
-		if (fs->visual.cols != 3) {
-			averr_set(&err, "%s: %zu values a row, expected 3 (w, "
-			    "h1, h2)", o->visual, fs->visual.cols);
-			goto out;
-		}
 		if (fs->visual.rows != fs->audio.rows) {
 			averr_set(&err, "%s: %zu frames, but %s has %zu",
 			    o->visual, fs->visual.rows, o->audio,
@@ -367,7 +375,7 @@ import_csv(struct cmd_ctx *ctx, const struct import_opts *o)
 	fs->provenance = strdup(prov);
 	if (featureset_validate(fs, o->audio, &err) != 0 ||
 	    featureset_segment_default(fs, &err) != 0 ||
-	    import_in_one_transaction(ctx, put_one_set, &sets, &err) != 0)
+	    import_in_one_transaction(ctx, import_put_set, &set, &err) != 0)
 		goto out;
 	print_set_line(fs);
 	rc = CMD_OK;

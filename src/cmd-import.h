@@ -3,6 +3,8 @@
 #define AVANIM_CMD_IMPORT_H
 
 #include "cmd.h"
+#include "featureset.h"
+#include "matrix.h"
 #include "store.h"
 
 /* Options of every import kind; each kind checks what it needs. */
@@ -37,6 +39,20 @@ int import_wav(struct cmd_ctx *ctx, const struct import_opts *o);
  * roll back otherwise) and close it. */
 typedef int (*put_fn)(struct store *st, void *arg, struct averr *err);
 int import_in_one_transaction(struct cmd_ctx *ctx, put_fn put, void *arg,
+    struct averr *err);
+
+/* One set to store; --replace lets it take the place of one so named. */
+struct import_set {
+	struct featureset fs;
+	int replace;
+};
+
+/* The put_fn that stores the struct import_set arg. */
+int import_put_set(struct store *st, void *arg, struct averr *err);
+
+/* Load the visual track CSV path into v (frames x 3: w, h1, h2, pixels)
+ * and its SHA-256 in hex into sha; v is the caller's to free. */
+int import_load_visual(const char *path, struct matrix *v, char sha[65],
     struct averr *err);
 
 #endif

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "cmd.h"
+#include "cmd-train-opts.h"
 #include "featureset.h"
 #include "json.h"
 #include "model.h"
@@ -25,55 +26,25 @@ static int cmd_train_exec(struct cmd_ctx *, int, char **);
 const struct cmd_entry cmd_train_entry = {
 	.name = "train",
 	.usage = "--train SET --valid SET [--name NAME] "
-	    "[--algo lm|rprop|adam|ridge]\n"
-	    "[--hidden N | --layers N,N...] [--epochs N] [--goal MSE] "
-	    "[--seed N] [--per-dim | --joint] [--committee K] [--smooth N] "
-	    "[--lambda L] [--json]",
+	    TRAIN_OPTIONS_USAGE " [--json]",
 	.summary = "Train an audio-to-visual mapping; the run is recorded in "
 	    "the store as it goes.",
 	.options =
 	    "  --train SET       the set to train on (its speech frames)\n"
 	    "  --valid SET       the set to stop early on\n"
 	    "  --name NAME       the run's name (default run-N)\n"
-	    "  --algo ALGO       lm, rprop (default), adam or ridge\n"
-	    "  --hidden N        one hidden layer of N tanh units (default "
-	    "20)\n"
-	    "  --layers N,N...   several hidden layers, e.g. 20,10\n"
-	    "  --epochs N        the most epochs per network (default 1000)\n"
-	    "  --goal MSE        stop when the training MSE is this low "
-	    "(pixels^2, default 0)\n"
-	    "  --seed N          the random seed of the initial weights "
-	    "(default 1)\n"
-	    "  --per-dim         one network per visual dimension (default)\n"
-	    "  --joint           one network with the 3 outputs\n"
-	    "  --committee K     K networks for each, their predictions "
-	    "averaged (default 3)\n"
-	    "  --smooth N        moving-average window of the predicted "
-	    "track, odd (default 3; 1 for none)\n"
-	    "  --lambda L        ridge: the penalty (default 0.001)\n"
+	    TRAIN_OPTIONS_HELP
 	    "  --json            print the result as JSON\n",
 	.exec = cmd_train_exec,
 };
 
-enum { OPT_TRAIN = 256, OPT_VALID, OPT_NAME, OPT_ALGO, OPT_HIDDEN,
-    OPT_LAYERS, OPT_EPOCHS, OPT_GOAL, OPT_SEED, OPT_PERDIM, OPT_JOINT,
-    OPT_SMOOTH, OPT_LAMBDA, OPT_JSON, OPT_COMMITTEE };
+enum { OPT_TRAIN = TRAIN_OPT_NEXT, OPT_VALID, OPT_NAME, OPT_JSON };
 
 static const struct option train_longopts[] = {
 	{ "train", required_argument, NULL, OPT_TRAIN },
 	{ "valid", required_argument, NULL, OPT_VALID },
 	{ "name", required_argument, NULL, OPT_NAME },
-	{ "algo", required_argument, NULL, OPT_ALGO },
-	{ "hidden", required_argument, NULL, OPT_HIDDEN },
-	{ "layers", required_argument, NULL, OPT_LAYERS },
-	{ "epochs", required_argument, NULL, OPT_EPOCHS },
-	{ "goal", required_argument, NULL, OPT_GOAL },
-	{ "seed", required_argument, NULL, OPT_SEED },
-	{ "per-dim", no_argument, NULL, OPT_PERDIM },
-	{ "joint", no_argument, NULL, OPT_JOINT },
-	{ "committee", required_argument, NULL, OPT_COMMITTEE },
-	{ "smooth", required_argument, NULL, OPT_SMOOTH },
-	{ "lambda", required_argument, NULL, OPT_LAMBDA },
+	TRAIN_OPTIONS_LONG,
 	{ "json", no_argument, NULL, OPT_JSON },
 	{ NULL, 0, NULL, 0 }
 };
@@ -154,41 +125,19 @@ on_epoch(void *ctx, const struct train_epoch *e)
 	return stop_signal != 0;
 }
 
-static int
-parse_layers(const char *arg, struct train_opts *o)
-{
-	const char *p = arg;
-
-	o->nhidden = 0;
-	while (*p != '\0') {
-		char *end;
-		long v = strtol(p, &end, 10);
-
-		if (end == p || v < 1 || v > MLP_MAX_UNITS ||
-		    o->nhidden == MLP_MAX_LAYERS - 1 ||
-		    (*end != ',' && *end != '\0'))
-			return -1;
-		o->hidden[o->nhidden++] = (int)v;
-		p = *end == ',' ? end + 1 : end;
-		if (*end == ',' && *p == '\0')
-			return -1;
-	}
-	return o->nhidden > 0 ? 0 : -1;
-}
-
 struct train_args {
 	const char *train, *valid, *name;
 	int as_json;
 	struct train_opts o;
 };
 
+/* The command line into a; -1 after a usage error. */
 static int
 parse_args(int argc, char **argv, struct train_args *a)
 {
 	const struct cmd_entry *cmd = &cmd_train_entry;
-	int c, shape = 0, mode = 0;
-	long v;
-	double d;
+	struct train_opt_state s = { 0, 0 };
+	int c;
 
 	memset(a, 0, sizeof *a);
 	train_opts_default(&a->o);
@@ -199,91 +148,10 @@ parse_args(int argc, char **argv, struct train_args *a)
 		case OPT_VALID: a->valid = optarg; break;
 		case OPT_NAME: a->name = optarg; break;
 		case OPT_JSON: a->as_json = 1; break;
-		case OPT_ALGO:
-			if (train_algo_parse(optarg, &a->o.algo) != 0) {
-				cmd_usage(cmd, "--algo is lm, rprop, adam or "
-				    "ridge");
-				return -1;
-			}
-			break;
-		case OPT_HIDDEN:
-			if (shape++ || cmd_parse_long(cmd, "--hidden", optarg,
-			    1, MLP_MAX_UNITS, &v) != 0) {
-				if (shape > 1)
-					cmd_usage(cmd, "give --hidden or "
-					    "--layers once");
-				return -1;
-			}
-			a->o.hidden[0] = (int)v;
-			a->o.nhidden = 1;
-			break;
-		case OPT_LAYERS:
-			if (shape++ || parse_layers(optarg, &a->o) != 0) {
-				cmd_usage(cmd, shape > 1 ? "give --hidden or "
-				    "--layers once" : "--layers takes sizes "
-				    "like 20,10 (at most 7 layers)");
-				return -1;
-			}
-			break;
-		case OPT_EPOCHS:
-			if (cmd_parse_long(cmd, "--epochs", optarg, 1,
-			    100000000, &v) != 0)
-				return -1;
-			a->o.max_epochs = (int)v;
-			break;
-		case OPT_GOAL:
-			if (cmd_parse_double(cmd, "--goal", optarg, &d) != 0)
-				return -1;
-			if (d < 0) {
-				cmd_usage(cmd, "--goal must be at least 0");
-				return -1;
-			}
-			a->o.goal = d;
-			break;
-		case OPT_SEED:
-			if (cmd_parse_long(cmd, "--seed", optarg, 0,
-			    2147483647L, &v) != 0)
-				return -1;
-			a->o.seed = (uint64_t)v;
-			break;
-		case OPT_PERDIM:
-		case OPT_JOINT:
-			if (mode != 0 && mode != c) {
-				cmd_usage(cmd, "--per-dim and --joint exclude "
-				    "each other");
-				return -1;
-			}
-			mode = c;
-			a->o.joint = c == OPT_JOINT;
-			break;
-		case OPT_COMMITTEE:
-			if (cmd_parse_long(cmd, "--committee", optarg, 1,
-			    MODEL_MAX_COMMITTEE, &v) != 0)
-				return -1;
-			a->o.committee = (int)v;
-			break;
-		case OPT_SMOOTH:
-			if (cmd_parse_long(cmd, "--smooth", optarg, 1, 1001,
-			    &v) != 0)
-				return -1;
-			if (v % 2 == 0) {
-				cmd_usage(cmd, "--smooth must be odd (1, 3, 5, "
-				    "...)");
-				return -1;
-			}
-			a->o.smooth = (int)v;
-			break;
-		case OPT_LAMBDA:
-			if (cmd_parse_double(cmd, "--lambda", optarg, &d) != 0)
-				return -1;
-			if (d < 0) {
-				cmd_usage(cmd, "--lambda must be at least 0");
-				return -1;
-			}
-			a->o.lambda = d;
-			break;
 		default:
-			return -1;
+			if (train_opt_parse(cmd, c, optarg, &a->o, &s) !=
+			    TRAIN_OPT_DONE)
+				return -1;
 		}
 	}
 	if (optind != argc) {
@@ -300,105 +168,7 @@ parse_args(int argc, char **argv, struct train_args *a)
 		    "spaces or ':'");
 		return -1;
 	}
-	if (a->o.algo == TRAIN_RIDGE && shape) {
-		cmd_usage(cmd, "ridge regression has no hidden layer");
-		return -1;
-	}
-	return 0;
-}
-
-/* "20" or "20,10"; NULL for ridge. */
-static char *
-hidden_text(const struct train_opts *o)
-{
-	char buf[128] = "";
-	size_t len = 0;
-
-	if (o->algo == TRAIN_RIDGE)
-		return NULL;
-	for (int l = 0; l < o->nhidden; l++)
-		len += (size_t)snprintf(buf + len, sizeof buf - len, "%s%d",
-		    l ? "," : "", o->hidden[l]);
-	return strdup(buf);
-}
-
-/* Put a pretty-printed JSON text on one line, in place: a newline and
- * the indent after it become one space (strings hold no raw newlines,
- * the writer escapes them). */
-static void
-compact(char *s)
-{
-	char *out = s;
-
-	for (char *p = s; *p != '\0'; p++) {
-		if (*p == '\n') {
-			while (p[1] == ' ')
-				p++;
-			if (out > s && out[-1] != '{' && out[-1] != '[' &&
-			    p[1] != '}' && p[1] != ']' && p[1] != '\0')
-				*out++ = ' ';
-			continue;
-		}
-		*out++ = *p;
-	}
-	*out = '\0';
-}
-
-/* The configuration as JSON text on one line (malloc'd). */
-static char *
-config_json(const struct train_args *a)
-{
-	const struct train_opts *o = &a->o;
-	char *text = NULL;
-	size_t len;
-	FILE *fp = open_memstream(&text, &len);
-	struct json j;
-
-	if (fp == NULL)
-		return NULL;
-	json_init(&j, fp);
-	json_object_begin(&j);
-	json_kv_string(&j, "algo", train_algo_name(o->algo));
-	json_key(&j, "hidden");
-	json_array_begin(&j);
-	for (int l = 0; o->algo != TRAIN_RIDGE && l < o->nhidden; l++)
-		json_int(&j, o->hidden[l]);
-	json_array_end(&j);
-	json_kv_string(&j, "mode", o->joint ? "joint" : "per-dim");
-	json_kv_int(&j, "committee", o->committee);
-	json_kv_string(&j, "train", a->train);
-	json_kv_string(&j, "valid", a->valid);
-	json_kv_int(&j, "epochs", o->max_epochs);
-	json_kv_double(&j, "goal", o->goal);
-	json_kv_int(&j, "max_fail", o->max_fail);
-	json_kv_double(&j, "min_grad", o->min_grad);
-	json_kv_int(&j, "seed", (int64_t)o->seed);
-	json_kv_int(&j, "smooth", o->smooth);
-	if (o->algo == TRAIN_LM) {
-		json_kv_double(&j, "mu", o->mu);
-		json_kv_double(&j, "mu_dec", o->mu_dec);
-		json_kv_double(&j, "mu_inc", o->mu_inc);
-		json_kv_double(&j, "mu_max", o->mu_max);
-	} else if (o->algo == TRAIN_RPROP) {
-		json_kv_double(&j, "delta0", o->rp_delta0);
-		json_kv_double(&j, "delta_inc", o->rp_inc);
-		json_kv_double(&j, "delta_dec", o->rp_dec);
-		json_kv_double(&j, "delta_max", o->rp_max);
-	} else if (o->algo == TRAIN_ADAM) {
-		json_kv_double(&j, "lr", o->lr);
-		json_kv_double(&j, "beta1", o->beta1);
-		json_kv_double(&j, "beta2", o->beta2);
-		json_kv_double(&j, "weight_decay", o->weight_decay);
-	} else {
-		json_kv_double(&j, "lambda", o->lambda);
-	}
-	json_object_end(&j);
-	if (fclose(fp) != 0) {
-		free(text);
-		return NULL;
-	}
-	compact(text);
-	return text;
+	return train_opt_finish(cmd, &a->o, &s);
 }
 
 static void
@@ -497,7 +267,7 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	struct train_result res;
 	struct run_new rn;
 	struct sigaction sa, old_int, old_term;
-	char name[256], *config = NULL, *hidden = NULL, *weights = NULL;
+	char name[256], hidden[128], *config = NULL, *weights = NULL;
 	const char *status;
 	int trc, rc = CMD_FAIL;
 
@@ -511,9 +281,9 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	}
 	memset(&lv, 0, sizeof lv);
 	err.msg[0] = '\0';
-	config = config_json(&a);
-	hidden = hidden_text(&a.o);
-	if (config == NULL || (a.o.algo != TRAIN_RIDGE && hidden == NULL)) {
+	config = train_config_json(&a.o, a.train, a.valid, NULL);
+	train_opt_hidden_text(&a.o, hidden, sizeof hidden);
+	if (config == NULL) {
 		averr_set(&err, "out of memory");
 		goto out;
 	}
@@ -536,7 +306,7 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	memset(&rn, 0, sizeof rn);
 	rn.name = name;
 	rn.algo = train_algo_name(a.o.algo);
-	rn.hidden = hidden;
+	rn.hidden = a.o.algo == TRAIN_RIDGE ? NULL : hidden;
 	rn.nets = (a.o.joint ? 1 : VIS_DIMS) * a.o.committee;
 	rn.config = config;
 	rn.train_set = tr.name;
@@ -603,7 +373,6 @@ out:
 	free(lv.buf);
 	free(weights);
 	free(config);
-	free(hidden);
 	featureset_free(&tr);
 	featureset_free(&va);
 	store_close(st);
