@@ -130,10 +130,12 @@ cmd_getopt(const struct cmd_entry *cmd, int argc, char **argv,
 	if (c == '?' || c == ':') {
 		char why[128];
 
-		if (optopt != 0 && c == ':')
+		/* optopt is a short option's letter, or the code of a
+		 * long option missing its value (from 256 on) */
+		if (optopt > 0 && optopt < 256 && c == ':')
 			snprintf(why, sizeof why, "option -%c needs a value",
 			    optopt);
-		else if (optopt != 0)
+		else if (optopt > 0 && optopt < 256)
 			snprintf(why, sizeof why, "unknown option -%c", optopt);
 		else
 			snprintf(why, sizeof why, "unknown option or missing "
