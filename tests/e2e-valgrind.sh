@@ -47,5 +47,29 @@ if [ -x "$MKDATA" ]; then
 fi
 head -c 3000 "$ECE417_DIR/mouth.jpg" >"$TMP/cut.jpg"
 vg "refused: truncated JPEG" import face --image "$TMP/cut.jpg" --mesh "$ECE417_DIR/mesh.txt" --name x
+# Training, prediction, evaluation, rendering, on a small split so that
+# valgrind's slowness stays bearable.
+vg "segment with labels" segment mp5/validate --labels 1234567890
+vg "split" split mp5/validate --train 0-5 --valid 6-7 --test 8-9 --name v
+vg "train (rprop, committee 1)" train --train v/train --valid v/valid --committee 1 --epochs 30 --name r
+vg "train (ridge)" train --train v/train --valid v/valid --algo ridge --name rr
+vg "train (lm, joint)" train --train v/train --valid v/valid --algo lm --joint --hidden 4 --epochs 3 --name rl
+vg "show run --json" show r --json
+vg "list runs" list runs
+vg "predict" predict r --on v/test -o "$TMP/track.csv"
+vg "eval" eval r --on v/test
+vg "eval --json" eval r --on v/test --json
+vg "compare" compare r rr --on v/test
+vg "weights export" weights export r -o "$TMP/w.txt"
+vg "weights import" weights import "$TMP/w.txt" --name rcopy
+vg "render PNG frames" render r --on v/test --face mouth -o "$TMP/frames" --sheet
+vg "render Y4M from a track" render --track "$TMP/track.csv" --face mouth -o "$TMP/video" --format y4m
+vg "list exports" list exports
+vg "check with runs and exports" check
+vg "refused: render of a missing run" render nothing --on v/test --face mouth -o "$TMP/x"
+if command -v sox >/dev/null; then
+	sox -n -r 16000 -c 1 -b 16 "$TMP/tone.wav" synth 0.3 sine 440 pad 0.2 0.2 2>/dev/null
+	vg "import wav" import wav "$TMP/tone.wav" --name tone --labels 1
+fi
 # --- more valgrind paths ---
 finish
