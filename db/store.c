@@ -533,30 +533,40 @@ store_kind_name(enum store_kind kind)
 	return "object";
 }
 
+/* The kind a "kind:" prefix of name names, or -1; *bare is the rest. */
+static int
+prefix_kind(const char *name, const char **bare)
+{
+	const char *colon = strchr(name, ':');
+
+	*bare = name;
+	if (colon == NULL)
+		return -1;
+	for (int k = 0; k < NKINDS; k++) {
+		size_t wl = strlen(kinds[k].word);
+
+		if ((size_t)(colon - name) == wl &&
+		    strncmp(name, kinds[k].word, wl) == 0) {
+			*bare = colon + 1;
+			return k;
+		}
+	}
+	return -1;	/* a name that merely has a colon */
+}
+
 int
 store_resolve(struct store *st, const char *name, enum store_kind *kind,
     int64_t *id, struct averr *err)
 {
-	const char *colon = strchr(name, ':');
-	int found = 0;
+	const char *bare;
+	int only = prefix_kind(name, &bare), found = 0;
 
 	*kind = STORE_NONE;
 	*id = 0;
 	for (int k = 0; k < NKINDS; k++) {
-		size_t wl = strlen(kinds[k].word);
-		const char *bare = name;
 		int64_t got;
 
-		if (colon != NULL && (size_t)(colon - name) == wl &&
-		    strncmp(name, kinds[k].word, wl) == 0)
-			bare = colon + 1;
-		else if (colon != NULL && strncmp(name, "set:", 4) != 0 &&
-		    strncmp(name, "face:", 5) != 0 &&
-		    strncmp(name, "run:", 4) != 0 &&
-		    strncmp(name, "eval:", 5) != 0 &&
-		    strncmp(name, "export:", 7) != 0)
-			bare = name;	/* a name that merely has a colon */
-		else if (colon != NULL)
+		if (only >= 0 && k != only)
 			continue;
 		if (store_query_int(st, kinds[k].lookup, bare, &got, err) != 0)
 			return -1;
