@@ -196,7 +196,8 @@ bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
 # --- audio and demo e2e tests ---
 SH_TESTS += tests/e2e-wav.sh tests/e2e-demo.sh
 # --- workbench e2e tests ---
-SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh tests/e2e-tui-valgrind.sh
+SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh tests/e2e-tui-valgrind.sh \
+	tests/e2e-tui-rows.sh
 
 EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp $(SH_TESTS) bench/run
 # --- extra dist ---

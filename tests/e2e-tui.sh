@@ -44,16 +44,7 @@ wait_for 'mp5/validate' "the filter keeps the set that matches"
 keys Escape
 wait_for 'mp5/train' "Esc clears the filter"
 
-# The mouse (X10 reports: ESC [ M, button, column and row, each + 32,
-# 1-based): a click on the Evaluate tab, then on the face's row.
-click() {
-	$T send-keys -H 1b 5b 4d 20 "$(printf %x $(($1 + 33)))" "$(printf %x $(($2 + 33)))"
-	$T send-keys -H 1b 5b 4d 23 "$(printf %x $(($1 + 33)))" "$(printf %x $(($2 + 33)))"
-}
-# click_row PATTERN: click on the first line that matches.
-click_row() {
-	click 5 $(($(screen | grep -n -- "$1" | head -1 | cut -d: -f1) - 1))
-}
+# The mouse: a click on the Evaluate tab, then on the face's row.
 click 20 1
 wait_for ' 3 Evaluate .*' "a click on a tab switches screens"
 screen | grep -q 'SET +FRAMES' && fail "the click left Data on the screen"
@@ -137,6 +128,14 @@ if "$AVANIM" help train >/dev/null 2>&1; then
 		pass "Evaluate has ten digit rows" ||
 		{ fail "Evaluate does not have ten digit rows:"; screen | sed 's/^/  | /'; }
 	wait_for '^ neutral ' "Evaluate shows the neutral reference"
+	# The only trained run is not beside itself.
+	keys j j l
+	settle
+	wait_for 'beside <\(none\)>' "with one run, the second run stays (none)"
+	keys h
+	settle
+	wait_for 'beside <\(none\)>' "and (none) backwards too"
+	keys k k
 	keys 4
 	wait_for 'fin on mp5/' "Preview takes the selected run's prediction"
 	[ "$(screen | grep -c '▀▀▀▀▀▀▀▀▀▀')" -ge 5 ] && pass "Preview draws a frame" ||

@@ -29,6 +29,18 @@ PANE
 screen() { $T capture-pane -p; }
 keys() { $T send-keys "$@"; }
 
+# click COL ROW: a click of the left button at 0-based COL, ROW (X10
+# reports: ESC [ M, button, column and row, each + 32, 1-based).
+click() {
+	$T send-keys -H 1b 5b 4d 20 "$(printf %x $(($1 + 33)))" "$(printf %x $(($2 + 33)))"
+	$T send-keys -H 1b 5b 4d 23 "$(printf %x $(($1 + 33)))" "$(printf %x $(($2 + 33)))"
+}
+
+# click_row PATTERN: click on the first line of the screen that matches.
+click_row() {
+	click 5 $(($(screen | grep -En -- "$1" | head -1 | cut -d: -f1) - 1))
+}
+
 # wait_for PATTERN WHAT: poll the screen until it matches.
 wait_for() {
 	n=0
@@ -58,6 +70,15 @@ wait_gone() {
 	done
 	fail "$2: /$1/ stays on the screen"
 	return 1
+}
+
+# settle: wait until the workbench has handled the keys sent so far (the
+# help opens, then closes), so that the screen shows their effect.
+settle() {
+	keys '?'
+	wait_for '^ +Keys of the ' "the help opens" >/dev/null
+	keys Escape
+	wait_gone '^ +Keys of the ' "the help closes" >/dev/null
 }
 
 # wait_exit WHAT: the workbench has quit with status 0.

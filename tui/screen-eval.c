@@ -356,6 +356,11 @@ eval_key(struct tui *t, int action, int ch)
 	case ACT_VALUE_PREV:
 		if (n > 0)
 			*p = (*p + (action == ACT_VALUE_NEXT ? 1 : n - 1)) % n;
+		/* The second run is never the first: step over it. */
+		if (e.focus == CH_OTHER && *p == e.pick[CH_RUN] && n > 0)
+			*p = (*p + (action == ACT_VALUE_NEXT ? 1 : n - 1)) % n;
+		if (e.focus == CH_RUN && e.pick[CH_OTHER] == *p)
+			e.pick[CH_OTHER] = e.nruns;
 		e.stale = 1;
 		if (e.nruns > 0)
 			snprintf(t->sel.run, sizeof t->sel.run, "%s",
@@ -401,6 +406,8 @@ eval_tick(struct tui *t)
 	e.pick[CH_OTHER] = (k = find_name(e.runs, e.nruns, other)) >= 0 ? k :
 	    e.nruns;
 	e.pick[CH_SET] = (k = find_name(e.sets, e.nsets, set)) >= 0 ? k : 0;
+	if (e.pick[CH_OTHER] == e.pick[CH_RUN])
+		e.pick[CH_OTHER] = e.nruns;
 	e.stale = 1;
 	return 1;
 }

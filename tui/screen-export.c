@@ -63,6 +63,7 @@ static struct {
 	pid_t pid;		/* the last render started from here, or 0 */
 	int running;		/* and whether it still runs */
 	double started;		/* monotonic s */
+	int rows_row;		/* body row of the first export drawn */
 	int loaded;
 } x;
 
@@ -326,6 +327,7 @@ export_draw(struct tui *t, int top, int rows, int cols)
 	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-11s %-10s %-6s %6s %-9s "
 	    "%s", "EXPORT", "STATUS", "FORMAT", "FRAMES", "SIZE", "PATH");
 	body = top + rows - y;
+	x.rows_row = y - top;
 	list_scroll(&x.rows, body);
 	for (int r = 0; r < body && x.rows.top + r < x.rows.nvis; r++) {
 		const struct export_record *e =
@@ -364,7 +366,7 @@ export_key(struct tui *t, int action, int ch)
 		x.sheet = !x.sheet;
 		return 1;
 	case TUI_ACT_CLICK:
-		list_click(&x.rows, t->click_row - (t->rows - x.rows.nvis));
+		list_click(&x.rows, t->click_row - x.rows_row);
 		return 1;
 	case TUI_ACT_FILTER:
 		/* The folder typed in the status line changed; an emptied

@@ -50,6 +50,9 @@ static const struct tui_key runs_keys[] = {
 /* The fields of the new-run form. */
 enum { F_TRAIN, F_VALID, F_ALGO, F_HIDDEN, F_EPOCHS, F_SEED, F_COUNT };
 
+/* The most body rows the list keeps track of for clicks. */
+#define RUNS_ROWS_MAX 512
+
 static const char *const algos[] = { "lm", "rprop", "adam", "ridge" };
 #define NALGOS ((int)(sizeof algos / sizeof algos[0]))
 
@@ -75,6 +78,9 @@ static struct {
 	int algo;
 	char num[3][16];		/* hidden, epochs, seed */
 	int loaded;
+	/* The list's row at each body row as last drawn (its index in
+	 * list.vis), -1 where there is none: what a click selects. */
+	int at[RUNS_ROWS_MAX];
 } r;
 
 static const char *
@@ -213,18 +219,48 @@ fmt_mse(char *buf, size_t n, double v)
 		snprintf(buf, n, "%.4g", v);
 }
 
+/* The lines row k of the list (an index in list.vis) takes: 2 for a
+ * running run with a limit, whose progress shows under it. */
+static int
+row_lines(int k)
+{
+	const struct run_info *u = &r.runs[r.list.vis[k]];
+
+	return strcmp(u->status, "running") == 0 && epoch_limit(u) > 0 ? 2 :
+	    1;
+}
+
+/* Scroll so that the selected row shows in a window of body lines,
+ * counting the progress lines of the rows above it. */
+static void
+scroll_list(int body)
+{
+	list_scroll(&r.list, body);
+	while (r.list.top < r.list.sel) {
+		int used = 1;
+
+		for (int k = r.list.top; k < r.list.sel; k++)
+			used += row_lines(k);
+		if (used <= body)
+			break;
+		r.list.top++;
+	}
+}
+
 static void
 draw_list(int top, int rows, int cols)
 {
-	int y = top, body = rows - 2;
+	int y = top, end = top + rows - 1;
 
+	for (int k = 0; k < RUNS_ROWS_MAX; k++)
+		r.at[k] = -1;
 	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-14s %-8s %-5s %-6s %10s "
 	    "%11s %6s %s", "RUN", "STATUS", "ALGO", "HIDDEN", "BEST VALID",
 	    "EPOCHS", "TIME s", "STARTED (UTC)");
-	list_scroll(&r.list, body);
-	for (int k = 0; k < body && r.list.top + k < r.list.nvis; k++) {
-		const struct run_info *u = &r.runs[r.list.vis[r.list.top + k]];
-		int sel = r.list.top + k == r.list.sel;
+	scroll_list(rows - 2);
+	for (int k = r.list.top; k < r.list.nvis && y < end; k++) {
+		const struct run_info *u = &r.runs[r.list.vis[k]];
+		int sel = k == r.list.sel;
 		char mse[24], ep[24];
 		enum colour_role role = sel ? COLOR_SELECTED : COLOR_NORMAL;
 
@@ -244,14 +280,17 @@ draw_list(int top, int rows, int cols)
 		    u->algo, u->hidden ? u->hidden : "-", mse, ep,
 		    isnan(u->elapsed_s) ? 0.0 : u->elapsed_s,
 		    strlen(u->started) > 5 ? u->started + 5 : u->started);
+		if (y - top < RUNS_ROWS_MAX)
+			r.at[y - top] = k;
 		y++;
-		if (strcmp(u->status, "running") == 0 && epoch_limit(u) > 0 &&
-		    y < top + body + 1 && k + 1 < body) {
+		if (row_lines(k) == 2 && y < end) {
 			draw_text(y, 3, 12, COLOR_DIM, "training");
 			draw_bar(y, 16, cols - 30, (double)u->epochs /
 			    epoch_limit(u), COLOR_BUSY);
+			/* A click on the progress selects its run. */
+			if (y - top < RUNS_ROWS_MAX)
+				r.at[y - top] = k;
 			y++;
-			body--;
 		}
 	}
 	if (r.list.nvis == 0)
@@ -634,8 +673,12 @@ runs_key(struct tui *t, int action, int ch)
 		}
 		return 1;
 	case TUI_ACT_CLICK:
-		if (!r.detail)
-			list_click(&r.list, t->click_row - 1);
+		if (!r.detail && t->click_row >= 0 &&
+		    t->click_row < RUNS_ROWS_MAX && r.at[t->click_row] >= 0 &&
+		    r.at[t->click_row] < r.list.nvis) {
+			r.list.sel = r.at[t->click_row];
+			select_run(t, &r.runs[r.list.vis[r.list.sel]]);
+		}
 		return 1;
 	default:
 		if (r.detail)

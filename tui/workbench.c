@@ -132,8 +132,6 @@ tui_switch(struct tui *t, int k)
 	t->status[0] = '\0';
 	if (screens[k]->enter != NULL)
 		screens[k]->enter(t);
-	if (screens[k]->resize != NULL)
-		screens[k]->resize(t, t->rows, t->cols);
 }
 
 int
@@ -307,8 +305,6 @@ layout(struct tui *t)
 	t->body_top = 2;
 	t->rows = LINES - 3;
 	t->cols = COLS;
-	if (screens[t->cur]->resize != NULL)
-		screens[t->cur]->resize(t, t->rows, t->cols);
 }
 
 static void

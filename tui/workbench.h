@@ -46,13 +46,13 @@ struct screen_ops {
 	const struct tui_key *keys;	/* its key table (help, man page) */
 	/* It became the current screen: load what it shows. */
 	void (*enter)(struct tui *t);
-	/* Paint the body: rows top .. top + rows - 1, cols columns. */
+	/* Paint the body: rows top .. top + rows - 1, cols columns. The
+	 * size may differ from one call to the next (a resize): what
+	 * depends on it (scrolling, image sizes) is worked out here. */
 	void (*draw)(struct tui *t, int top, int rows, int cols);
 	/* A key (action from its table, or TUI_ACT_NONE, and the raw code
 	 * ch): 1 when it used the key, 0 to let the workbench have it. */
 	int (*key)(struct tui *t, int action, int ch);
-	/* The body is now rows x cols. */
-	void (*resize)(struct tui *t, int rows, int cols);
 	/* Called every poll (at most TUI_POLL_MS apart): reread the store
 	 * or advance playback; 1 when the body must be redrawn. */
 	int (*tick)(struct tui *t);

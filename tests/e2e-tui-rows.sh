@@ -1,0 +1,125 @@
+#!/bin/sh
+# The workbench's lists driven in tmux at 120x40, 80x24 and 60x20: a long
+# list keeps its selection on the screen when the terminal shrinks; in
+# Runs a click selects the row under the pointer when a running run's
+# progress line is above it; in Evaluate the second run is never the
+# first.
+. "$top_srcdir/tests/lib.sh"
+
+av init
+expect_rc 0 "a new store"
+# 30 small sets from CSV files made here: 40 frames, 4 audio columns,
+# a visual track.
+awk 'BEGIN { for (i = 0; i < 40; i++) { printf "%d", i % 7
+    for (j = 1; j < 4; j++) printf ",%d", (i * j) % 5; print "" } }' \
+    >"$TMP/audio.csv"
+awk 'BEGIN { for (i = 0; i < 40; i++) printf "%d,%d,%d\n", i % 3, i % 4,
+    -(i % 2) }' >"$TMP/visual.csv"
+i=1
+while [ $i -le 30 ]; do
+	av import csv --audio "$TMP/audio.csv" --visual "$TMP/visual.csv" \
+	    --name "$(printf 'set%02d' $i)"
+	[ "$rc" -eq 0 ] || fail "import set$i: $(cat "$TMP/err")"
+	i=$((i + 1))
+done
+
+. "$top_srcdir/tests/tui-lib.sh"
+tui_start "\"$AVANIM\" -d \"$DB\" tui"
+wait_for '^ set01 +40 ' "Data lists the sets"
+
+# The last of 30 sets selected at 120x40 still shows at 80x24, and is
+# the one Enter opens.
+$T resize-window -x 120 -y 40
+wait_for '^ set30 +40 ' "at 120x40 all 30 sets show"
+keys G
+$T resize-window -x 80 -y 24
+wait_gone '^ set01 +40 ' "at 80x24 the list scrolls"
+wait_for '^ set30 +40 ' "at 80x24 the selected last set still shows"
+keys Enter
+wait_for 'set30 +40 frames at 30 fps' "Enter opens the selected set"
+keys q
+# Too small, then 80x24 again: the selection is where it was.
+$T resize-window -x 60 -y 20
+wait_for 'needs at least 80x24' "at 60x20 the workbench asks for 80x24"
+$T resize-window -x 80 -y 24
+wait_for '^ set30 +40 ' "back at 80x24 the selected set shows"
+# A selection in the middle of the list, then a shrink.
+$T resize-window -x 120 -y 40
+keys g
+i=0
+while [ $i -lt 25 ]; do keys j; i=$((i + 1)); done
+$T resize-window -x 80 -y 24
+wait_for '^ set26 +40 ' "set26 selected at 120x40 shows at 80x24"
+keys Enter
+wait_for 'set26 +40 frames at 30 fps' "and is the one selected"
+keys q
+
+if [ -f "$ECE417_DIR/ECE417_MP5_AV_Data.mat" ] &&
+    "$AVANIM" help train >/dev/null 2>&1; then
+	# Runs: a (done), b (running, with its progress line), c (done).
+	av import mat "$ECE417_DIR/ECE417_MP5_AV_Data.mat" --name mp5
+	expect_rc 0 "import the ECE417 sets"
+	av train --train set01 --valid set02 --hidden 2 --epochs 5 --name a
+	expect_rc 0 "train a"
+	keys 2
+	wait_for '^ a +done ' "Runs lists a"
+	$T new-window -d -n trainer "$AVANIM -d $DB train --train mp5/train --valid mp5/train --hidden 20 --epochs 100000 --name b; sleep 600"
+	wait_for '^ b +running ' "b is running"
+	av train --train set03 --valid set04 --hidden 2 --epochs 5 --name c
+	expect_rc 0 "train c"
+	wait_for '^ c +done ' "Runs lists c"
+	wait_for '^   training ' "b's progress shows under it"
+	click_row '^ c +done '
+	keys Enter
+	wait_for 'trained on set03, validated on set04' "a click on c, under b's progress, selects c"
+	keys q
+	wait_for '^ RUN +STATUS' "back to the list"
+	click_row '^   training '
+	keys Enter
+	wait_for 'trained on mp5/train, validated on mp5/train' "a click on the progress line selects its run"
+	keys q
+	wait_for '^ RUN +STATUS' "back to the list"
+
+	# Evaluate: the second run steps over the first, to (none).
+	keys 3
+	wait_for 'run <' "Evaluate shows its choices"
+	keys j j
+	choices() {
+		screen | sed -n 's/.*run <\([^>]*\)>.*beside <\([^>]*\)>.*/\1 \2/p'
+	}
+	pair=$(choices)
+	i=0
+	while [ $i -lt 4 ]; do
+		keys l
+		# Each l changes the second run: wait for the change.
+		before=$pair
+		n=0
+		while [ "$pair" = "$before" ] && [ $n -lt "$TUI_WAIT" ]; do
+			sleep 0.05
+			pair=$(choices)
+			n=$((n + 1))
+		done
+		set -- $pair
+		if [ $# -eq 2 ] && [ "$1" != "$2" ]; then
+			pass "beside is not the run ($pair)"
+		else
+			fail "beside is the run or missing: '$pair'"
+		fi
+		i=$((i + 1))
+	done
+
+	# b is cancelled from the workbench.
+	keys 2
+	wait_for '^ b +running ' "b still runs"
+	click_row '^ b +running '
+	keys c
+	wait_for 'cancel run b\?' "c asks"
+	keys y
+	wait_for '^ b +stopped ' "b is cancelled"
+else
+	echo "note: no ECE417 data or no train command; Runs and Evaluate are not checked"
+fi
+
+keys q
+wait_exit "q quits"
+finish
