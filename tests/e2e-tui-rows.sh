@@ -26,6 +26,13 @@ done
 . "$top_srcdir/tests/tui-lib.sh"
 tui_start "\"$AVANIM\" -d \"$DB\" tui"
 wait_for '^ set01 +40 ' "Data lists the sets"
+# The columns line up under their headings (the visual column is as
+# wide as "w,h1,h2").
+h=$(screen | grep '^ SET ' | awk '{ print index($0, " LABELS ") }')
+v=$(screen | grep '^ set01 ' | awk '{ print index($0, " no ") }')
+[ -n "$h" ] && [ "$h" -gt 0 ] && [ "$h" = "$v" ] &&
+	pass "the labels column lines up with its heading" ||
+	{ fail "the labels column is at $v, its heading at $h:"; screen | sed -n 3,4p; }
 
 # The last of 30 sets selected at 120x40 still shows at 80x24, and is
 # the one Enter opens.
@@ -69,6 +76,7 @@ if [ -f "$ECE417_DIR/ECE417_MP5_AV_Data.mat" ] &&
 	expect_rc 0 "train c"
 	wait_for '^ c +done ' "Runs lists c"
 	wait_for '^   training ' "b's progress shows under it"
+	wait_for 'TIME s STARTED UTC *$' "the heading of the start column is whole at 80 columns"
 	click_row '^ c +done '
 	keys Enter
 	wait_for 'trained on set03, validated on set04' "a click on c, under b's progress, selects c"
@@ -116,6 +124,20 @@ if [ -f "$ECE417_DIR/ECE417_MP5_AV_Data.mat" ] &&
 	wait_for 'cancel run b\?' "c asks"
 	keys y
 	wait_for '^ b +stopped ' "b is cancelled"
+	# A run that is not running is not asked about.
+	keys c
+	wait_for 'b is stopped, not running' "c on a stopped run says so"
+	screen | grep -q 'cancel run b?' && fail "c asks about a stopped run"
+	# The help opens over the form.
+	keys n
+	wait_for 'New run' "n opens the form"
+	keys '?'
+	wait_for 'Keys of the Runs screen' "? opens the help over the form"
+	keys Escape
+	wait_gone 'Keys of the Runs screen' "Esc closes the help"
+	wait_for 'New run' "the form is still open"
+	keys Escape
+	wait_for '^ RUN +STATUS' "Esc closes the form"
 else
 	echo "note: no ECE417 data or no train command; Runs and Evaluate are not checked"
 fi

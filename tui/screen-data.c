@@ -184,7 +184,7 @@ draw_list(struct tui *t, int top, int rows, int cols)
 {
 	int y = top, body;
 
-	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-24s %7s %5s %6s %7s %5s "
+	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-24s %7s %5s %7s %7s %5s "
 	    "%-6s %s", "SET", "FRAMES", "DIMS", "VISUAL", "SPEECH", "UTTS",
 	    "LABELS", "SOURCE");
 	body = rows - 4 - (d.list.filter[0] != '\0');
@@ -200,7 +200,7 @@ draw_list(struct tui *t, int top, int rows, int cols)
 		if ((size_t)i < d.nsets) {
 			const struct set_summary *s = &d.sets[i];
 
-			draw_text(y, 1, cols - 2, role, "%-24s %7zu %5zu %6s "
+			draw_text(y, 1, cols - 2, role, "%-24s %7zu %5zu %7s "
 			    "%7zu %5d %-6s %s", s->name, s->frames,
 			    s->audio_dims, s->visual_dims ? "w,h1,h2" : "-",
 			    s->speech_frames, s->utterances, labels_word(s),

@@ -256,7 +256,7 @@ draw_list(int top, int rows, int cols)
 		r.at[k] = -1;
 	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-14s %-8s %-5s %-6s %10s "
 	    "%11s %6s %s", "RUN", "STATUS", "ALGO", "HIDDEN", "BEST VALID",
-	    "EPOCHS", "TIME s", "STARTED (UTC)");
+	    "EPOCHS", "TIME s", "STARTED UTC");
 	scroll_list(rows - 2);
 	for (int k = r.list.top; k < r.list.nvis && y < end; k++) {
 		const struct run_info *u = &r.runs[r.list.vis[k]];
@@ -510,6 +510,9 @@ form_key(struct tui *t, int ch)
 	int dir = 0;
 
 	switch (ch) {
+	case '?':
+	case KEY_F(1):
+		return 0;	/* the help */
 	case 27:
 	case 'q':
 		r.form = 0;
@@ -631,7 +634,10 @@ runs_key(struct tui *t, int action, int ch)
 		open_form(t);
 		return 1;
 	case ACT_CANCEL:
-		if (u != NULL) {
+		if (u != NULL && strcmp(u->status, "running") != 0)
+			tui_error(t, "%s is %s, not running", u->name,
+			    u->status);
+		else if (u != NULL) {
 			r.confirm = 1;
 			tui_ask(t, "cancel run %s? y cancels it, any other key "
 			    "keeps it", u->name);
