@@ -173,6 +173,13 @@ if "$AVANIM" help train >/dev/null 2>&1; then
 	wait_for 'done: 480 frames in export-mp5-validate/video.y4m' "the Y4M render finishes"
 	[ -f "$TMP/export-mp5-validate/track.csv" ] && [ -s "$TMP/export-mp5-validate/video.y4m" ] &&
 		pass "the track file and the video are there" || fail "no track.csv or video.y4m"
+	# A click selects an export (drawn black on cyan, the newest first).
+	wait_for '^ export-1 +done ' "both exports are listed"
+	click_row '^ export-1 '
+	settle
+	$T capture-pane -p -e | grep ' export-1 ' | grep -q '\[46m' &&
+		pass "a click on an export selects it" ||
+		fail "a click on export-1 does not select it"
 
 	# A run started from the form reaches done with no key pressed.
 	keys 2 n

@@ -76,9 +76,9 @@ wait_gone() {
 # help opens, then closes), so that the screen shows their effect.
 settle() {
 	keys '?'
-	wait_for '^ +Keys of the ' "the help opens" >/dev/null
+	wait_for 'Keys of the [A-Za-z]+ screen' "the help opens" >/dev/null
 	keys Escape
-	wait_gone '^ +Keys of the ' "the help closes" >/dev/null
+	wait_gone 'Keys of the [A-Za-z]+ screen' "the help closes" >/dev/null
 }
 
 # wait_exit WHAT: the workbench has quit with status 0.
