@@ -138,6 +138,14 @@ if [ -f "$ECE417_DIR/ECE417_MP5_AV_Data.mat" ] &&
 	wait_for 'New run' "the form is still open"
 	keys Escape
 	wait_for '^ RUN +STATUS' "Esc closes the form"
+
+	# Data: the frames the tracks show stay on the screen at 80 columns.
+	keys 1 g j j Enter
+	wait_for 'mp5/validate +480 frames at 30 fps' "the details of mp5/validate"
+	wait_for 'tracks: frames 0-479' "the tracks show all the frames"
+	keys Enter
+	wait_for 'tracks: frames 0-60' "Enter zooms on the first utterance, and says so"
+	keys q
 else
 	echo "note: no ECE417 data or no train command; Runs and Evaluate are not checked"
 fi

@@ -259,10 +259,9 @@ draw_set_detail(int top, int rows, int cols)
 	if (first + count > n)
 		first = n > count ? n - count : 0;
 	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%s  %zu frames at %g fps "
-	    "(%.2f s), %zu speech, %d utterances; frames %zu-%zu shown",
-	    fs->name, n, fs->fps, fs->fps > 0 ? (double)n / fs->fps : 0.0,
-	    featureset_speech_frames(fs), fs->nsegs, first,
-	    first + count - (count > 0));
+	    "(%.2f s), %zu speech, %d utterances", fs->name, n, fs->fps,
+	    fs->fps > 0 ? (double)n / fs->fps : 0.0,
+	    featureset_speech_frames(fs), fs->nsegs);
 	for (int k = 0; k < VIS_DIMS; k++) {
 		if (fs->visual.rows == 0) {
 			if (k == 0)
@@ -305,8 +304,12 @@ draw_set_detail(int top, int rows, int cols)
 				    sel ? "^" : "=");
 	}
 	y += 1;
-	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-5s %6s %6s %6s  %s",
+	draw_text(y, 1, cols - 2, COLOR_HEADING, "%-5s %6s %6s %6s  %s",
 	    "UTT", "FIRST", "LAST", "FRAMES", "LABEL");
+	/* The frames the tracks show, where a long name cannot push
+	 * them off the line. */
+	draw_text(y++, 40, cols - 41, COLOR_DIM, "tracks: frames %zu-%zu",
+	    first, first + count - (count > 0));
 	list_scroll(&d.segs, top + rows - y);
 	d.segs_row = y - top;
 	for (int r = 0; y < top + rows && d.segs.top + r < d.segs.nvis; r++) {
