@@ -50,6 +50,14 @@ $T resize-window -x 60 -y 20
 wait_for 'needs at least 80x24' "at 60x20 the workbench asks for 80x24"
 $T resize-window -x 80 -y 24
 wait_for '^ set30 +40 ' "back at 80x24 the selected set shows"
+# A click on the line under the list (its footer) selects nothing, though
+# more sets follow those shown.
+keys g
+settle
+click_row ' 30 sets, then 0 faces'
+keys Enter
+wait_for 'set01 +40 frames at 30 fps' "a click under the list keeps the selection"
+keys q
 # A selection in the middle of the list, then a shrink.
 $T resize-window -x 120 -y 40
 keys g

@@ -61,10 +61,18 @@ test_list_scroll_and_click(void **state)
 	list_scroll(&l, 2);
 	/* The last row shows at the bottom of a window of two. */
 	assert_int_equal(l.top, NNAMES - 2);
-	assert_true(list_click(&l, 0));
+	assert_true(list_click(&l, 0, 2));
 	assert_int_equal(list_selected(&l), NNAMES - 2);
-	assert_false(list_click(&l, 2));
-	assert_false(list_click(&l, -1));
+	assert_false(list_click(&l, 2, 2));
+	assert_false(list_click(&l, -1, 2));
+	/* A row under the window (a footer) is not a row of the list,
+	 * even when there are rows beyond the window. */
+	list_key(&l, TUI_ACT_HOME, 2);
+	list_scroll(&l, 2);
+	assert_false(list_click(&l, 3, 2));
+	assert_int_equal(list_selected(&l), 0);
+	assert_true(list_click(&l, 1, 2));
+	assert_int_equal(list_selected(&l), 1);
 	list_key(&l, TUI_ACT_HOME, 2);
 	list_scroll(&l, 2);
 	assert_int_equal(l.top, 0);

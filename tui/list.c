@@ -62,9 +62,9 @@ list_key(struct tui_list *l, int action, int page)
 }
 
 int
-list_click(struct tui_list *l, int r)
+list_click(struct tui_list *l, int r, int rows)
 {
-	if (r < 0 || l->top + r >= l->nvis)
+	if (r < 0 || r >= rows || l->top + r >= l->nvis)
 		return 0;
 	l->sel = l->top + r;
 	return 1;

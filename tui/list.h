@@ -33,9 +33,10 @@ int list_update(struct tui_list *l, int n, list_name_fn name, void *ctx);
  * 1 when action was a movement. */
 int list_key(struct tui_list *l, int action, int page);
 
-/* Select the row drawn at body-relative row r of a list drawn rows
- * tall; 1 when r was on a row. */
-int list_click(struct tui_list *l, int r);
+/* Select the row drawn at row r of the list's window, rows rows tall
+ * (r 0 is its first row, where row top of vis shows); 1 when r was on
+ * a row. */
+int list_click(struct tui_list *l, int r, int rows);
 
 /* Scroll so that the selection shows in a window of rows rows. */
 void list_scroll(struct tui_list *l, int rows);

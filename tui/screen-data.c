@@ -49,8 +49,10 @@ static struct {
 	struct face face;
 	size_t view_first;	/* tracks: the first frame shown */
 	size_t view_count;	/* frames shown; 0 = all */
+	int list_rows;		/* rows of the list as last drawn */
 	struct tui_list segs;
 	int segs_row;		/* body row of the first utterance drawn */
+	int segs_rows;		/* and how many rows of them there are */
 	int loaded;
 } d;
 
@@ -188,6 +190,7 @@ draw_list(struct tui *t, int top, int rows, int cols)
 	    "%-6s %s", "SET", "FRAMES", "DIMS", "VISUAL", "SPEECH", "UTTS",
 	    "LABELS", "SOURCE");
 	body = rows - 4 - (d.list.filter[0] != '\0');
+	d.list_rows = body;
 	list_scroll(&d.list, body);
 	for (int r = 0; r < body && d.list.top + r < d.list.nvis; r++) {
 		int i = d.list.vis[d.list.top + r];
@@ -312,6 +315,7 @@ draw_set_detail(int top, int rows, int cols)
 	    first, first + count - (count > 0));
 	list_scroll(&d.segs, top + rows - y);
 	d.segs_row = y - top;
+	d.segs_rows = top + rows - y;
 	for (int r = 0; y < top + rows && d.segs.top + r < d.segs.nvis; r++) {
 		int s = d.segs.vis[d.segs.top + r];
 		int selected = d.segs.top + r == d.segs.sel;
@@ -414,7 +418,8 @@ set_detail_key(struct tui *t, int action)
 		zoom(2);
 		return 1;
 	case TUI_ACT_CLICK:
-		return list_click(&d.segs, t->click_row - d.segs_row);
+		return list_click(&d.segs, t->click_row - d.segs_row,
+		    d.segs_rows);
 	case TUI_ACT_OPEN:
 		/* Zoom on the selected utterance. */
 		s = list_selected(&d.segs);
@@ -458,7 +463,7 @@ data_key(struct tui *t, int action, int ch)
 		open_detail(t);
 		return 1;
 	case TUI_ACT_CLICK:
-		if (list_click(&d.list, t->click_row - 1))
+		if (list_click(&d.list, t->click_row - 1, d.list_rows))
 			remember_selection(t);
 		return 1;
 	default:

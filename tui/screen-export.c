@@ -64,6 +64,7 @@ static struct {
 	int running;		/* and whether it still runs */
 	double started;		/* monotonic s */
 	int rows_row;		/* body row of the first export drawn */
+	int rows_shown;		/* and how many rows the list has */
 	int loaded;
 } x;
 
@@ -328,6 +329,7 @@ export_draw(struct tui *t, int top, int rows, int cols)
 	    "%s", "EXPORT", "STATUS", "FORMAT", "FRAMES", "SIZE", "PATH");
 	body = top + rows - y;
 	x.rows_row = y - top;
+	x.rows_shown = body;
 	list_scroll(&x.rows, body);
 	for (int r = 0; r < body && x.rows.top + r < x.rows.nvis; r++) {
 		const struct export_record *e =
@@ -366,7 +368,7 @@ export_key(struct tui *t, int action, int ch)
 		x.sheet = !x.sheet;
 		return 1;
 	case TUI_ACT_CLICK:
-		list_click(&x.rows, t->click_row - x.rows_row);
+		list_click(&x.rows, t->click_row - x.rows_row, x.rows_shown);
 		return 1;
 	case TUI_ACT_FILTER:
 		/* The folder typed in the status line changed; an emptied
