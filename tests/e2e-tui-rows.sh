@@ -154,6 +154,12 @@ if [ -f "$ECE417_DIR/ECE417_MP5_AV_Data.mat" ] &&
 	keys Enter
 	wait_for 'tracks: frames 0-60' "Enter zooms on the first utterance, and says so"
 	keys q
+
+	# Preview: on mp5/train (80 utterances, about one a column at 80
+	# columns) the labels are whole over the utterances' lines.
+	keys g j p
+	wait_for ' on mp5/train, face' "p previews mp5/train"
+	wait_for '^ utts +#0─#' "the first utterance's label is whole"
 else
 	echo "note: no ECE417 data or no train command; Runs and Evaluate are not checked"
 fi

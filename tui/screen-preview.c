@@ -321,19 +321,24 @@ draw_timeline(int y, int cols, int x0)
 		    lo, hi, roles[d]);
 		draw_text(y + d, x0 + cur, 1, COLOR_SELECTED, "%s", "\u2502");
 	}
-	/* The utterances under the tracks, with their labels. */
+	/* The utterances under the tracks, then their labels over them
+	 * (the next utterance's line does not cut a label short). */
 	draw_text(y + 3, 1, x0 - 1, COLOR_DIM, "utts");
 	for (int s = 0; s < p.fs.nsegs; s++) {
 		int a = (int)((size_t)p.fs.segs[s].first * (size_t)w / n);
 		int b = (int)((size_t)p.fs.segs[s].last * (size_t)w / n);
+
+		for (int c = a; c <= b && c < w; c++)
+			draw_text(y + 3, x0 + c, 1, COLOR_GOOD, "\u2500");
+	}
+	for (int s = 0; s < p.fs.nsegs; s++) {
+		int a = (int)((size_t)p.fs.segs[s].first * (size_t)w / n);
 		char label[SEGMENT_LABEL_MAX + 4];
 
 		if (p.fs.segs[s].label[0] != '\0')
 			snprintf(label, sizeof label, "%s", p.fs.segs[s].label);
 		else
 			snprintf(label, sizeof label, "#%d", s);
-		for (int c = a; c <= b && c < w; c++)
-			draw_text(y + 3, x0 + c, 1, COLOR_GOOD, "\u2500");
 		/* A label that would run into the one before is left out. */
 		if (a <= last_end)
 			continue;
