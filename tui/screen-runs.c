@@ -634,14 +634,16 @@ runs_key(struct tui *t, int action, int ch)
 		open_form(t);
 		return 1;
 	case ACT_CANCEL:
-		if (u != NULL && strcmp(u->status, "running") != 0)
+		if (u == NULL)
+			return 1;
+		if (strcmp(u->status, "running") != 0) {
 			tui_error(t, "%s is %s, not running", u->name,
 			    u->status);
-		else if (u != NULL) {
-			r.confirm = 1;
-			tui_ask(t, "cancel run %s? y cancels it, any other key "
-			    "keeps it", u->name);
+			return 1;
 		}
+		r.confirm = 1;
+		tui_ask(t, "cancel run %s? y cancels it, any other key keeps "
+		    "it", u->name);
 		return 1;
 	case ACT_LOG:
 		r.logscale = !r.logscale;
