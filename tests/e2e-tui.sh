@@ -116,6 +116,7 @@ if "$AVANIM" help train >/dev/null 2>&1; then
 	else fail "no braille chart:"; screen | sed 's/^/  | /'; fi
 	keys L
 	wait_for 'log axis' "L switches the chart to a log axis"
+	wait_for 'log axis; train  valid' "the legend follows the heading"
 	keys q
 	wait_for '^ RUN +STATUS' "q goes back to the list of runs"
 	keys 3

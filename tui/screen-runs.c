@@ -354,11 +354,14 @@ draw_detail(int top, int rows, int cols)
 			va[n] = r.curves[k].valid_mse;
 			n++;
 		}
-	draw_text(y++, 1, cols - 2, COLOR_HEADING, "network %d of %d: MSE "
+	/* The legend follows the heading, however long its numbers. */
+	x = 1 + snprintf(NULL, 0, "network %d of %d: MSE (px^2) by epoch, %s "
+	    "axis; ", r.net + 1, nnets, r.logscale ? "log" : "linear");
+	draw_text(y, 1, cols - 2, COLOR_HEADING, "network %d of %d: MSE "
 	    "(px^2) by epoch, %s axis; ", r.net + 1, nnets, r.logscale ?
 	    "log" : "linear");
-	draw_text(y - 1, 52, 8, COLOR_TRAIN, "train");
-	draw_text(y - 1, 59, 8, COLOR_VALID, "valid");
+	draw_text(y, x, cols - x - 1, COLOR_TRAIN, "train");
+	draw_text(y++, x + 7, cols - x - 8, COLOR_VALID, "valid");
 	s[0] = (struct chart_series){ tr, n, COLOR_TRAIN };
 	s[1] = (struct chart_series){ va, n, COLOR_VALID };
 	ch = top + rows - y - 1;
