@@ -44,16 +44,7 @@ wait_for 'mp5/validate' "the filter keeps the set that matches"
 keys Escape
 wait_for 'mp5/train' "Esc clears the filter"
 
-# The mouse (X10 reports: ESC [ M, button, column and row, each + 32,
-# 1-based): a click on the Evaluate tab, then on the face's row.
-click() {
-	$T send-keys -H 1b 5b 4d 20 "$(printf %x $(($1 + 33)))" "$(printf %x $(($2 + 33)))"
-	$T send-keys -H 1b 5b 4d 23 "$(printf %x $(($1 + 33)))" "$(printf %x $(($2 + 33)))"
-}
-# click_row PATTERN: click on the first line that matches.
-click_row() {
-	click 5 $(($(screen | grep -n -- "$1" | head -1 | cut -d: -f1) - 1))
-}
+# The mouse: a click on the Evaluate tab, then on the face's row.
 click 20 1
 wait_for ' 3 Evaluate .*' "a click on a tab switches screens"
 screen | grep -q 'SET +FRAMES' && fail "the click left Data on the screen"
@@ -125,6 +116,7 @@ if "$AVANIM" help train >/dev/null 2>&1; then
 	else fail "no braille chart:"; screen | sed 's/^/  | /'; fi
 	keys L
 	wait_for 'log axis' "L switches the chart to a log axis"
+	wait_for 'log axis; train  valid' "the legend follows the heading"
 	keys q
 	wait_for '^ RUN +STATUS' "q goes back to the list of runs"
 	keys 3
@@ -137,6 +129,14 @@ if "$AVANIM" help train >/dev/null 2>&1; then
 		pass "Evaluate has ten digit rows" ||
 		{ fail "Evaluate does not have ten digit rows:"; screen | sed 's/^/  | /'; }
 	wait_for '^ neutral ' "Evaluate shows the neutral reference"
+	# The only trained run is not beside itself.
+	keys j j l
+	settle
+	wait_for 'beside <\(none\)>' "with one run, the second run stays (none)"
+	keys h
+	settle
+	wait_for 'beside <\(none\)>' "and (none) backwards too"
+	keys k k
 	keys 4
 	wait_for 'fin on mp5/' "Preview takes the selected run's prediction"
 	[ "$(screen | grep -c '▀▀▀▀▀▀▀▀▀▀')" -ge 5 ] && pass "Preview draws a frame" ||
@@ -174,6 +174,13 @@ if "$AVANIM" help train >/dev/null 2>&1; then
 	wait_for 'done: 480 frames in export-mp5-validate/video.y4m' "the Y4M render finishes"
 	[ -f "$TMP/export-mp5-validate/track.csv" ] && [ -s "$TMP/export-mp5-validate/video.y4m" ] &&
 		pass "the track file and the video are there" || fail "no track.csv or video.y4m"
+	# A click selects an export (drawn black on cyan, the newest first).
+	wait_for '^ export-1 +done ' "both exports are listed"
+	click_row '^ export-1 '
+	settle
+	$T capture-pane -p -e | grep ' export-1 ' | grep -q '\[46m' &&
+		pass "a click on an export selects it" ||
+		fail "a click on export-1 does not select it"
 
 	# A run started from the form reaches done with no key pressed.
 	keys 2 n

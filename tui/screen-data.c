@@ -49,8 +49,10 @@ static struct {
 	struct face face;
 	size_t view_first;	/* tracks: the first frame shown */
 	size_t view_count;	/* frames shown; 0 = all */
+	int list_rows;		/* rows of the list as last drawn */
 	struct tui_list segs;
 	int segs_row;		/* body row of the first utterance drawn */
+	int segs_rows;		/* and how many rows of them there are */
 	int loaded;
 } d;
 
@@ -184,10 +186,11 @@ draw_list(struct tui *t, int top, int rows, int cols)
 {
 	int y = top, body;
 
-	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-24s %7s %5s %6s %7s %5s "
+	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-24s %7s %5s %7s %7s %5s "
 	    "%-6s %s", "SET", "FRAMES", "DIMS", "VISUAL", "SPEECH", "UTTS",
 	    "LABELS", "SOURCE");
 	body = rows - 4 - (d.list.filter[0] != '\0');
+	d.list_rows = body;
 	list_scroll(&d.list, body);
 	for (int r = 0; r < body && d.list.top + r < d.list.nvis; r++) {
 		int i = d.list.vis[d.list.top + r];
@@ -200,7 +203,7 @@ draw_list(struct tui *t, int top, int rows, int cols)
 		if ((size_t)i < d.nsets) {
 			const struct set_summary *s = &d.sets[i];
 
-			draw_text(y, 1, cols - 2, role, "%-24s %7zu %5zu %6s "
+			draw_text(y, 1, cols - 2, role, "%-24s %7zu %5zu %7s "
 			    "%7zu %5d %-6s %s", s->name, s->frames,
 			    s->audio_dims, s->visual_dims ? "w,h1,h2" : "-",
 			    s->speech_frames, s->utterances, labels_word(s),
@@ -259,10 +262,9 @@ draw_set_detail(int top, int rows, int cols)
 	if (first + count > n)
 		first = n > count ? n - count : 0;
 	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%s  %zu frames at %g fps "
-	    "(%.2f s), %zu speech, %d utterances; frames %zu-%zu shown",
-	    fs->name, n, fs->fps, fs->fps > 0 ? (double)n / fs->fps : 0.0,
-	    featureset_speech_frames(fs), fs->nsegs, first,
-	    first + count - (count > 0));
+	    "(%.2f s), %zu speech, %d utterances", fs->name, n, fs->fps,
+	    fs->fps > 0 ? (double)n / fs->fps : 0.0,
+	    featureset_speech_frames(fs), fs->nsegs);
 	for (int k = 0; k < VIS_DIMS; k++) {
 		if (fs->visual.rows == 0) {
 			if (k == 0)
@@ -305,10 +307,15 @@ draw_set_detail(int top, int rows, int cols)
 				    sel ? "^" : "=");
 	}
 	y += 1;
-	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-5s %6s %6s %6s  %s",
+	draw_text(y, 1, cols - 2, COLOR_HEADING, "%-5s %6s %6s %6s  %s",
 	    "UTT", "FIRST", "LAST", "FRAMES", "LABEL");
+	/* The frames the tracks show, where a long name cannot push
+	 * them off the line. */
+	draw_text(y++, 40, cols - 41, COLOR_DIM, "tracks: frames %zu-%zu",
+	    first, first + count - (count > 0));
 	list_scroll(&d.segs, top + rows - y);
 	d.segs_row = y - top;
+	d.segs_rows = top + rows - y;
 	for (int r = 0; y < top + rows && d.segs.top + r < d.segs.nvis; r++) {
 		int s = d.segs.vis[d.segs.top + r];
 		int selected = d.segs.top + r == d.segs.sel;
@@ -411,7 +418,8 @@ set_detail_key(struct tui *t, int action)
 		zoom(2);
 		return 1;
 	case TUI_ACT_CLICK:
-		return list_click(&d.segs, t->click_row - d.segs_row);
+		return list_click(&d.segs, t->click_row - d.segs_row,
+		    d.segs_rows);
 	case TUI_ACT_OPEN:
 		/* Zoom on the selected utterance. */
 		s = list_selected(&d.segs);
@@ -455,7 +463,7 @@ data_key(struct tui *t, int action, int ch)
 		open_detail(t);
 		return 1;
 	case TUI_ACT_CLICK:
-		if (list_click(&d.list, t->click_row - 1))
+		if (list_click(&d.list, t->click_row - 1, d.list_rows))
 			remember_selection(t);
 		return 1;
 	default:
