@@ -115,21 +115,19 @@ load_mesh(sqlite3_stmt *stmt, struct mesh *m, const char *name,
 	return 0;
 }
 
-int
-store_face_get(struct store *st, const char *name, struct face *f,
-    struct averr *err)
+#define FACE_COLUMNS "SELECT id, name, width, height, channels, pixels, " \
+	"vertices, triangles, mesh_xy, mesh_tri, rig, source, sha256, " \
+	"mesh_source, mesh_sha256, created FROM face "
+
+/* The face of the prepared, bound query stmt (finalized here); name is
+ * how it was asked for, for messages. */
+static int
+load_face(struct store *st, sqlite3_stmt *stmt, const char *name,
+    struct face *f, struct averr *err)
 {
-	sqlite3_stmt *stmt;
 	const unsigned char *s;
 	int rc;
 
-	face_init(f);
-	if (store_prepare(st, &stmt, "SELECT id, name, width, height, "
-	    "channels, pixels, vertices, triangles, mesh_xy, mesh_tri, rig, "
-	    "source, sha256, mesh_source, mesh_sha256, created FROM face "
-	    "WHERE name = ?", err) != 0)
-		return -1;
-	store_bind_text(stmt, 1, name);
 	rc = sqlite3_step(stmt);
 	if (rc != SQLITE_ROW) {
 		sqlite3_finalize(stmt);
@@ -163,6 +161,34 @@ store_face_get(struct store *st, const char *name, struct face *f,
 	store_copy_created(stmt, 15, f->created);
 	sqlite3_finalize(stmt);
 	return 0;
+}
+
+int
+store_face_get(struct store *st, const char *name, struct face *f,
+    struct averr *err)
+{
+	sqlite3_stmt *stmt;
+
+	face_init(f);
+	if (store_prepare(st, &stmt, FACE_COLUMNS "WHERE name = ?", err) != 0)
+		return -1;
+	store_bind_text(stmt, 1, name);
+	return load_face(st, stmt, name, f, err);
+}
+
+int
+store_face_get_id(struct store *st, int64_t id, struct face *f,
+    struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	char key[32];
+
+	face_init(f);
+	snprintf(key, sizeof key, "face:%lld", (long long)id);
+	if (store_prepare(st, &stmt, FACE_COLUMNS "WHERE id = ?", err) != 0)
+		return -1;
+	sqlite3_bind_int64(stmt, 1, id);
+	return load_face(st, stmt, key, f, err);
 }
 
 int

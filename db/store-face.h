@@ -24,6 +24,10 @@ int store_face_put(struct store *st, struct face *f, int replace,
 int store_face_get(struct store *st, const char *name, struct face *f,
     struct averr *err);
 
+/* Load the face with this id. */
+int store_face_get_id(struct store *st, int64_t id, struct face *f,
+    struct averr *err);
+
 /* All faces by name; *out owned by the caller. */
 int store_face_list(struct store *st, struct face_summary **out, size_t *n,
     struct averr *err);

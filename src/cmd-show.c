@@ -153,12 +153,12 @@ show_set(struct store *st, int64_t id, int as_json, struct averr *err)
 }
 
 static int
-show_face(struct store *st, const char *name, int as_json, struct averr *err)
+show_face(struct store *st, int64_t id, int as_json, struct averr *err)
 {
 	struct face f;
 	struct json j;
 
-	if (store_face_get(st, name, &f, err) != 0)
+	if (store_face_get_id(st, id, &f, err) != 0)
 		return -1;
 	if (as_json) {
 		json_init(&j, stdout);
@@ -193,22 +193,6 @@ show_face(struct store *st, const char *name, int as_json, struct averr *err)
 	}
 	face_free(&f);
 	return 0;
-}
-
-static int
-show_face_id(struct store *st, int64_t id, int as_json, struct averr *err)
-{
-	struct face_summary *list;
-	size_t n;
-	int rc = averr_set(err, "face:%lld vanished", (long long)id);
-
-	if (store_face_list(st, &list, &n, err) != 0)
-		return -1;
-	for (size_t k = 0; k < n; k++)
-		if (list[k].id == id)
-			rc = show_face(st, list[k].name, as_json, err);
-	store_face_summaries_free(list, n);
-	return rc;
 }
 
 static int
@@ -267,7 +251,7 @@ static const struct {
 	int (*show)(struct store *, int64_t, int, struct averr *);
 } show_kinds[] = {
 	{ STORE_SET, show_set },
-	{ STORE_FACE, show_face_id },
+	{ STORE_FACE, show_face },
 	{ STORE_RUN, show_run },
 	{ STORE_EVAL, show_eval },
 	/* --- show kinds: runs, evals, exports --- */
