@@ -13,8 +13,16 @@ trap 'rm -rf "$TMP"' EXIT
 DB="$TMP/store.db"
 failures=0
 
-# Skip the whole test (automake SKIP) with a reason.
-skip() { echo "SKIP: $*"; exit 77; }
+# Skip the whole test (automake SKIP) with a reason. A skip after a
+# counted failure is a failure: the failure must not be hidden.
+skip() {
+	if [ "$failures" -ne 0 ]; then
+		echo "$failures check(s) failed before the skip ($*)"
+		exit 1
+	fi
+	echo "SKIP: $*"
+	exit 77
+}
 
 # Skip unless the ECE417 data is there.
 need_ece417() {
