@@ -374,6 +374,8 @@ render_one(struct demo_run *r, const struct rig *rig,
 	o.outside = WARP_OUTSIDE_BLACK;
 	o.audio = audio;
 	o.sheet = sheet;
+	o.segs = r->corpus.set[DEMO_TEST].fs.segs;
+	o.nsegs = r->corpus.set[DEMO_TEST].fs.nsegs;
 	o.progress = progress_bar_update;
 	o.progress_ctx = &r->bar;
 	rc = render_track(&f->image, &f->mesh, rig, track, &o, res, err);

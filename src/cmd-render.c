@@ -50,8 +50,9 @@ const struct cmd_entry cmd_render_entry = {
 	    "neutral image, default) or black\n"
 	    "  --fps RATE        frames a second (default 30, or the set's)\n"
 	    "  --audio WAV       mp4: the sound track\n"
-	    "  --sheet           also write sheet.png, a contact sheet of "
-	    "numbered frames\n"
+	    "  --sheet           also write sheet.png, a contact sheet: the "
+	    "neutral face and the most open frame of each digit or "
+	    "utterance\n"
 	    "  --json            print the export as JSON\n",
 	.exec = cmd_render_exec,
 };
@@ -223,33 +224,32 @@ print_frame_runs(FILE *fp, const int *frames, size_t n)
 }
 
 /*
- * The track RUN predicts for SET, as "avanim predict" writes it; the
- * run's and set's ids and the set's frame rate go to the record.
+ * The track RUN predicts for SET, as "avanim predict" writes it, and the
+ * set into fs (its utterances label the contact sheet); the run's and
+ * set's ids and the set's frame rate go to the record.
  */
 static int
 load_run_track(struct store *st, const struct render_args *a,
-    struct matrix *track, struct export_record *e, struct averr *err)
+    struct matrix *track, struct featureset *fs, struct export_record *e,
+    struct averr *err)
 {
 	struct model model;
-	struct featureset fs;
 	struct run_info run;
 	int rc = -1;
 
 	model_init(&model);
-	featureset_init(&fs);
 	memset(&run, 0, sizeof run);
 	if (store_run_get(st, a->run, &run, err) == 0 &&
 	    store_run_model(st, a->run, &model, err) == 0 &&
-	    store_set_get(st, a->on, &fs, err) == 0 &&
-	    predict_track(&model, &fs, track, err) == 0) {
+	    store_set_get(st, a->on, fs, err) == 0 &&
+	    predict_track(&model, fs, track, err) == 0) {
 		e->run_id = run.id;
-		e->set_id = fs.id;
+		e->set_id = fs->id;
 		if (!a->has_fps)
-			e->fps = fs.fps;
+			e->fps = fs->fps;
 		rc = 0;
 	}
 	store_run_free(&run);
-	featureset_free(&fs);
 	model_free(&model);
 	return rc;
 }
@@ -305,6 +305,19 @@ print_result(const struct export_record *e, const struct render_result *res,
 	json_kv_double(&j, "fps", e->fps);
 	json_kv_string(&j, "path", res->path);
 	json_kv_string(&j, "sheet", res->sheet[0] ? res->sheet : NULL);
+	json_key(&j, "sheet_cells");
+	json_array_begin(&j);
+	for (int k = 0; k < res->sheet_cells; k++) {
+		json_object_begin(&j);
+		json_key(&j, "frame");
+		if (res->sheet_frame[k] == SHEET_NEUTRAL)
+			json_null(&j);
+		else
+			json_int(&j, res->sheet_frame[k]);
+		json_kv_string(&j, "label", res->sheet_label[k]);
+		json_object_end(&j);
+	}
+	json_array_end(&j);
 	json_kv_string(&j, "face", e->face_name);
 	json_kv_string(&j, "track", e->track);
 	json_key(&j, "bad_frames");
@@ -322,6 +335,7 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 {
 	struct store *st = NULL;
 	struct face f;
+	struct featureset fs;
 	struct rig rig;
 	struct render_opts o;
 	struct render_result res;
@@ -333,11 +347,13 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	int rc = -1;
 
 	face_init(&f);
+	featureset_init(&fs);
 	memset(&rig, 0, sizeof rig);
 	memset(&e, 0, sizeof e);
 	e.fps = a->fps;
 	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, err) != 0 ||
-	    (a->run != NULL && load_run_track(st, a, track, &e, err) != 0) ||
+	    (a->run != NULL && load_run_track(st, a, track, &fs, &e,
+	    err) != 0) ||
 	    store_face_get(st, a->face, &f, err) != 0)
 		goto out;
 	snprintf(path, sizeof path, "face '%s'", f.name);
@@ -377,6 +393,8 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	o.outside = a->outside;
 	o.audio = a->audio;
 	o.sheet = a->sheet;
+	o.segs = fs.segs;
+	o.nsegs = fs.nsegs;
 	progress_bar_init(&bar, stderr);
 	o.progress = progress_bar_update;
 	o.progress_ctx = &bar;
@@ -398,6 +416,7 @@ out:
 	e.path = NULL;
 	free(bad);
 	rig_free(&rig);
+	featureset_free(&fs);
 	face_free(&f);
 	store_close(st);
 	return rc;

@@ -19,6 +19,35 @@ static const uint8_t digits[10][FONT_H] = {
 	{ 0x0e, 0x11, 0x11, 0x0f, 0x01, 0x02, 0x0c },	/* 9 */
 };
 
+/* The few other characters labels use, in the same layout. */
+static const struct {
+	char c;
+	uint8_t rows[FONT_H];
+} others[] = {
+	{ 'A', { 0x0e, 0x11, 0x11, 0x1f, 0x11, 0x11, 0x11 } },
+	{ 'E', { 0x1f, 0x10, 0x10, 0x1e, 0x10, 0x10, 0x1f } },
+	{ 'L', { 0x10, 0x10, 0x10, 0x10, 0x10, 0x10, 0x1f } },
+	{ 'N', { 0x11, 0x19, 0x15, 0x13, 0x11, 0x11, 0x11 } },
+	{ 'R', { 0x1e, 0x11, 0x11, 0x1e, 0x14, 0x12, 0x11 } },
+	{ 'T', { 0x1f, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04 } },
+	{ 'U', { 0x11, 0x11, 0x11, 0x11, 0x11, 0x11, 0x0e } },
+	{ '#', { 0x0a, 0x0a, 0x1f, 0x0a, 0x1f, 0x0a, 0x0a } },
+	{ ':', { 0x00, 0x0c, 0x0c, 0x00, 0x0c, 0x0c, 0x00 } },
+	{ '-', { 0x00, 0x00, 0x00, 0x1f, 0x00, 0x00, 0x00 } },
+};
+
+/* The rows of character c, or NULL when the font has none. */
+static const uint8_t *
+glyph(char c)
+{
+	if (c >= '0' && c <= '9')
+		return digits[c - '0'];
+	for (size_t k = 0; k < sizeof others / sizeof others[0]; k++)
+		if (others[k].c == c)
+			return others[k].rows;
+	return NULL;
+}
+
 int
 font_text_width(const char *text, int scale)
 {
@@ -49,9 +78,8 @@ font_draw(struct image *img, int x, int y, const char *text, int scale,
 	for (; *text != '\0'; text++, x += (FONT_W + FONT_GAP) * scale) {
 		const uint8_t *g;
 
-		if (*text < '0' || *text > '9')
+		if ((g = glyph(*text)) == NULL)
 			continue;
-		g = digits[*text - '0'];
 		for (int row = 0; row < FONT_H; row++)
 			for (int col = 0; col < FONT_W; col++)
 				if (g[row] & (1 << (FONT_W - 1 - col)))

@@ -169,11 +169,17 @@ render_track(const struct image *img, const struct mesh *m,
 		goto out;
 	}
 	if (render_make_dir(o->dir, err) != 0 ||
-	    (o->sheet && sheet_init(&sh, (int)track->rows, img->width,
-	    img->height, img->channels, err) != 0) ||
+	    (o->sheet && sheet_init(&sh, track, o->segs, o->nsegs,
+	    img->width, img->height, img->channels, err) != 0) ||
 	    sink_open(&sink, o, img, err) != 0)
 		goto out;
 	opened = 1;
+	if (o->sheet) {
+		/* The face at rest, for comparison. */
+		rig_deform(r, m->xy, m->nverts, r->neutral, xy);
+		warp_frame(&w, xy, &frame);
+		sheet_put(&sh, sheet_cell(&sh, SHEET_NEUTRAL), &frame);
+	}
 	for (size_t f = 0; f < track->rows; f++) {
 		int cell;
 
@@ -202,6 +208,9 @@ render_track(const struct image *img, const struct mesh *m,
 		snprintf(res->sheet, sizeof res->sheet, "%s/sheet.png", o->dir);
 		if (image_save_png(&sh.img, res->sheet, 6, err) != 0)
 			goto out;
+		res->sheet_cells = sh.ncells;
+		memcpy(res->sheet_frame, sh.frame, sizeof sh.frame);
+		memcpy(res->sheet_label, sh.label, sizeof sh.label);
 	}
 	rc = 0;
 out:

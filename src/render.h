@@ -10,6 +10,8 @@
 #include "mesh.h"
 #include "progress.h"
 #include "rig.h"
+#include "segment.h"
+#include "sheet.h"
 #include "warp.h"
 
 enum render_format {
@@ -28,6 +30,9 @@ struct render_opts {
 	enum warp_outside outside;
 	const char *audio;		/* MP4 only: a WAV file, or NULL */
 	int sheet;			/* also DIR/sheet.png */
+	const struct segment *segs;	/* the track's utterances, for the
+					 * sheet; may be NULL */
+	int nsegs;
 	progress_fn progress;		/* may be NULL */
 	void *progress_ctx;
 };
@@ -37,6 +42,11 @@ struct render_result {
 	size_t frames;
 	char path[4096];		/* the video, or the frames' folder */
 	char sheet[4096];		/* the contact sheet, or "" */
+	int sheet_cells;		/* its cells: the frame each shows
+					 * (SHEET_NEUTRAL for the face at
+					 * rest) and its label */
+	int sheet_frame[SHEET_MAX_CELLS];
+	char sheet_label[SHEET_MAX_CELLS][SHEET_LABEL_MAX];
 };
 
 /* The format named "png", "y4m" or "mp4"; -1 for another word. */
