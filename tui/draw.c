@@ -29,42 +29,177 @@ put_wch(int y, int x, wchar_t wc, attr_t attr, int pair)
 	mvadd_wch(y, x, &cc);
 }
 
+/* The character that ends a text cut short: an ellipsis, or '~' where
+ * the locale has no such character. */
+static wchar_t
+ellipsis(void)
+{
+	return MB_CUR_MAX > 1 ? L'\u2026' : L'~';
+}
+
+/* text as wide characters in wbuf (n of them at most); bytes that are not
+ * valid in this locale become '?'. */
+static void
+widen(const char *text, wchar_t *wbuf, size_t n)
+{
+	size_t k = mbstowcs(wbuf, text, n - 1);
+
+	if (k == (size_t)-1) {
+		for (k = 0; text[k] != '\0' && k < n - 1; k++)
+			wbuf[k] = (unsigned char)text[k] < 128 ?
+			    (wchar_t)text[k] : L'?';
+	}
+	wbuf[k] = 0;
+}
+
+/* How many characters of wbuf fit in w columns (all when they do); *cols
+ * gets their width. Unprintable characters become '?'. */
+static int
+fit(wchar_t *wbuf, int w, int *cols)
+{
+	int k = 0;
+
+	*cols = 0;
+	while (wbuf[k] != 0) {
+		int cw = wcwidth(wbuf[k]);
+
+		if (cw < 0)
+			wbuf[k] = L'?', cw = 1;
+		if (*cols + cw > w)
+			break;
+		*cols += cw;
+		k++;
+	}
+	return k;
+}
+
+/* A cut goes back at most this many characters to end at a space. */
+#define CUT_BACK_MAX 10
+
+/* Cut wbuf, which does not fit in w columns, to what fits with an
+ * ellipsis after it: at the last space when a word would be cut and the
+ * space is near, else within the word (a long name). */
+static void
+cut_words(wchar_t *wbuf, int w)
+{
+	int cols, k = fit(wbuf, w - 1, &cols), sp = k;
+
+	if (w < 2) {
+		wbuf[fit(wbuf, w, &cols)] = 0;
+		return;
+	}
+	if (wbuf[k] != L' ' && k > 0 && wbuf[k - 1] != L' ') {
+		while (sp > 0 && wbuf[sp - 1] != L' ')
+			sp--;
+		if (sp > 0 && k - sp <= CUT_BACK_MAX)
+			k = sp;
+	}
+	while (k > 0 && wbuf[k - 1] == L' ')
+		k--;
+	wbuf[k] = ellipsis();
+	wbuf[k + 1] = 0;
+}
+
 void
 draw_text(int y, int x, int w, enum colour_role role, const char *fmt, ...)
 {
 	char buf[1024];
 	wchar_t wbuf[1024];
 	va_list ap;
-	size_t n;
-	int cols = 0, k = 0;
+	int cols;
 
 	if (w <= 0)
 		return;
 	va_start(ap, fmt);
 	vsnprintf(buf, sizeof buf, fmt, ap);
 	va_end(ap);
-	n = mbstowcs(wbuf, buf, sizeof wbuf / sizeof wbuf[0] - 1);
-	if (n == (size_t)-1) {
-		/* Not valid in this locale: show the bytes as '?'. */
-		for (n = 0; buf[n] != '\0' && n < 1023; n++)
-			wbuf[n] = (unsigned char)buf[n] < 128 ?
-			    (wchar_t)buf[n] : L'?';
-	}
-	wbuf[n] = 0;
-	while (wbuf[k] != 0) {
-		int cw = wcwidth(wbuf[k]);
-
-		if (cw < 0)
-			wbuf[k] = L'?', cw = 1;
-		if (cols + cw > w)
-			break;
-		cols += cw;
-		k++;
-	}
-	wbuf[k] = 0;
+	widen(buf, wbuf, sizeof wbuf / sizeof wbuf[0]);
+	if (wbuf[fit(wbuf, w, &cols)] != 0)
+		cut_words(wbuf, w);
 	attrset(colour_attr(role));
 	mvaddwstr(y, x, wbuf);
 	attrset(A_NORMAL);
+}
+
+/* The length of the line that starts at p (no leading space) in w
+ * columns: up to its last space when the next word does not fit, or
+ * cut within a word longer than the line. */
+static int
+line_end(wchar_t *p, int w)
+{
+	int cols, k = fit(p, w, &cols), end = k;
+
+	if (p[k] == 0 || p[k] == L' ')
+		return k;
+	while (end > 0 && p[end - 1] != L' ')
+		end--;
+	return end > 0 ? end : k;
+}
+
+/* Lay text out in w columns over at most maxrows rows, drawing it at
+ * (y, x) when draw, and putting row only (when >= 0) into out (size n)
+ * as text; returns the rows used. */
+static int
+wrap(int y, int x, int w, int maxrows, enum colour_role role,
+    const char *text, int draw, int only, char *out, size_t n)
+{
+	wchar_t wbuf[1024];
+	wchar_t *p = wbuf;
+	int rows = 0;
+
+	if (w <= 0 || maxrows <= 0)
+		return 0;
+	widen(text, wbuf, sizeof wbuf / sizeof wbuf[0]);
+	while (*p == L' ')
+		p++;
+	while (*p != 0 && rows < maxrows) {
+		int end = line_end(p, w);
+		wchar_t keep;
+
+		if (rows == maxrows - 1 && p[end] != 0) {
+			cut_words(p, w);
+			end = (int)wcslen(p);
+		}
+		keep = p[end];
+		p[end] = 0;
+		if (draw) {
+			attrset(colour_attr(role));
+			mvaddwstr(y + rows, x, p);
+			attrset(A_NORMAL);
+		}
+		if (rows == only && wcstombs(out, p, n) == (size_t)-1)
+			out[0] = '\0';
+		p[end] = keep;
+		p += end;
+		rows++;
+		while (*p == L' ')
+			p++;
+	}
+	return rows;
+}
+
+int
+draw_wrap(int y, int x, int w, int maxrows, enum colour_role role,
+    const char *text)
+{
+	return wrap(y, x, w, maxrows, role, text, 1, -1, NULL, 0);
+}
+
+int
+draw_wrap_rows(int w, const char *text)
+{
+	return wrap(0, 0, w, 1 << 20, COLOR_NORMAL, text, 0, -1, NULL, 0);
+}
+
+int
+draw_wrap_line(int w, const char *text, int row, char *out, size_t n)
+{
+	if (n == 0)
+		return 0;
+	out[0] = '\0';
+	out[n - 1] = '\0';
+	return row >= 0 && row < wrap(0, 0, w, 1 << 20, COLOR_NORMAL, text, 0,
+	    row, out, n - 1);
 }
 
 void

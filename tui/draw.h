@@ -13,9 +13,24 @@
 struct image;
 struct mesh;
 
-/* printf text at (y, x), cut at w columns, with role's attributes. */
+/* printf text at (y, x) in w columns with role's attributes; text that
+ * does not fit ends with an ellipsis ('~' without Unicode), after its
+ * last whole word when that is near the cut. */
 void draw_text(int y, int x, int w, enum colour_role role, const char *fmt,
     ...) __attribute__((format(printf, 5, 6)));
+
+/* text at (y, x) wrapped at spaces to w columns over at most maxrows
+ * rows (the last ends with an ellipsis when the text goes on); returns
+ * the rows used. */
+int draw_wrap(int y, int x, int w, int maxrows, enum colour_role role,
+    const char *text);
+
+/* The rows draw_wrap would use for text in w columns, without drawing. */
+int draw_wrap_rows(int w, const char *text);
+
+/* Row row (from 0) of text wrapped to w columns, into out (size n);
+ * 0 when the text has no such row. */
+int draw_wrap_line(int w, const char *text, int row, char *out, size_t n);
 
 /* Fill w columns of row y with blanks in role's attributes. */
 void draw_fill(int y, int x, int w, enum colour_role role);

@@ -181,15 +181,35 @@ labels_word(const struct set_summary *s)
 	return s->labelled == 0 ? "no" : "some";
 }
 
+/* The width of the name column: the longest name, 8 to 24. */
+static int
+name_width(void)
+{
+	int w = 8;
+
+	for (size_t k = 0; k < d.nsets; k++)
+		if ((int)strlen(d.sets[k].name) > w)
+			w = (int)strlen(d.sets[k].name);
+	for (size_t k = 0; k < d.nfaces; k++)
+		if ((int)strlen(d.faces[k].name) > w)
+			w = (int)strlen(d.faces[k].name);
+	return w < 24 ? w : 24;
+}
+
 static void
 draw_list(struct tui *t, int top, int rows, int cols)
 {
-	int y = top, body;
+	int y = top, body, nw = name_width();
+	char foot[256];
 
-	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-24s %7s %5s %7s %7s %5s "
-	    "%-6s %s", "SET", "FRAMES", "DIMS", "VISUAL", "SPEECH", "UTTS",
+	snprintf(foot, sizeof foot, "%zu set%s, then %zu face%s; Enter shows "
+	    "the tracks and utterances of a set, the mesh of a face", d.nsets,
+	    d.nsets == 1 ? "" : "s", d.nfaces, d.nfaces == 1 ? "" : "s");
+	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-*s %7s %5s %7s %7s %5s "
+	    "%-6s %s", nw, "SET", "FRAMES", "DIMS", "VISUAL", "SPEECH", "UTTS",
 	    "LABELS", "SOURCE");
-	body = rows - 4 - (d.list.filter[0] != '\0');
+	body = rows - 3 - draw_wrap_rows(cols - 2, foot) -
+	    (d.list.filter[0] != '\0');
 	d.list_rows = body;
 	list_scroll(&d.list, body);
 	for (int r = 0; r < body && d.list.top + r < d.list.nvis; r++) {
@@ -203,8 +223,8 @@ draw_list(struct tui *t, int top, int rows, int cols)
 		if ((size_t)i < d.nsets) {
 			const struct set_summary *s = &d.sets[i];
 
-			draw_text(y, 1, cols - 2, role, "%-24s %7zu %5zu %7s "
-			    "%7zu %5d %-6s %s", s->name, s->frames,
+			draw_text(y, 1, cols - 2, role, "%-*s %7zu %5zu %7s "
+			    "%7zu %5d %-6s %s", nw, s->name, s->frames,
 			    s->audio_dims, s->visual_dims ? "w,h1,h2" : "-",
 			    s->speech_frames, s->utterances, labels_word(s),
 			    s->source ? path_basename(s->source) : "-");
@@ -212,10 +232,10 @@ draw_list(struct tui *t, int top, int rows, int cols)
 			const struct face_summary *f =
 			    &d.faces[(size_t)i - d.nsets];
 
-			draw_text(y, 1, cols - 2, role, "%-24s %4dx%-4d %s  "
-			    "%d vertices  %d triangles  rig %s  %s", f->name,
-			    f->width, f->height, f->channels == 1 ? "gray" :
-			    "RGB", f->vertices, f->triangles, f->rig,
+			draw_text(y, 1, cols - 2, role, "%-*s %4dx%-4d %s  "
+			    "%d vertices  %d triangles  rig %s  %s", nw,
+			    f->name, f->width, f->height, f->channels == 1 ?
+			    "gray" : "RGB", f->vertices, f->triangles, f->rig,
 			    f->source ? path_basename(f->source) : "-");
 		}
 		y++;
@@ -225,12 +245,10 @@ draw_list(struct tui *t, int top, int rows, int cols)
 		    "The store holds no sets or faces: import some with "
 		    "'avanim import'." : "Nothing matches the filter.");
 	if (d.list.filter[0] != '\0')
-		draw_text(top + rows - 2, 1, cols - 2, COLOR_DIM, "filter: %s "
+		draw_text(top + body + 1, 1, cols - 2, COLOR_DIM, "filter: %s "
 		    "(%d of %d)", d.list.filter, d.list.nvis, d.list.n);
-	draw_text(top + rows - 1, 1, cols - 2, COLOR_DIM, "%zu set%s, then "
-	    "%zu face%s; Enter shows the tracks and utterances of a set, the "
-	    "mesh of a face", d.nsets, d.nsets == 1 ? "" : "s", d.nfaces,
-	    d.nfaces == 1 ? "" : "s");
+	y = top + rows - draw_wrap_rows(cols - 2, foot);
+	draw_wrap(y, 1, cols - 2, top + rows - y, COLOR_DIM, foot);
 	(void)t;
 }
 

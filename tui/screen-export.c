@@ -335,13 +335,16 @@ export_draw(struct tui *t, int top, int rows, int cols)
 		const struct export_record *e =
 		    &x.list[x.rows.vis[x.rows.top + r]];
 		int sel = x.rows.top + r == x.rows.sel;
+		char size[32];
 
+		/* The size starts under its heading, whatever its digits. */
+		snprintf(size, sizeof size, "%dx%d", e->width, e->height);
 		if (sel)
 			draw_fill(y, 0, cols, COLOR_SELECTED);
 		draw_text(y++, 1, cols - 2, sel ? COLOR_SELECTED : COLOR_NORMAL,
-		    "export-%-4lld %-10s %-6s %6lld %4dx%-4d %s",
+		    "export-%-4lld %-10s %-6s %6lld %-9s %s",
 		    (long long)e->id, e->status, e->format,
-		    (long long)e->frames, e->width, e->height, e->path);
+		    (long long)e->frames, size, e->path);
 	}
 	if (x.n == 0)
 		draw_text(y, 1, cols - 2, COLOR_DIM, "No exports yet.");

@@ -12,6 +12,7 @@
 
 #include "colour.h"
 #include "draw.h"
+#include "jsonread.h"
 #include "keys.h"
 #include "list.h"
 #include "store-run.h"
@@ -302,6 +303,64 @@ draw_list(int top, int rows, int cols)
 		    "(%d of %d)", r.list.filter, r.list.nvis, r.list.n);
 }
 
+/* The most rows a run's configuration takes in its details. */
+#define CONFIG_ROWS 3
+
+/* One value of a run's configuration as text: arrays as [a,b]. */
+static size_t
+config_value(const struct jsonread *v, char *buf, size_t n)
+{
+	size_t len = 0;
+
+	switch (v->type) {
+	case JSON_STRING:
+		return (size_t)snprintf(buf, n, "%s", v->string);
+	case JSON_NUMBER:
+		return (size_t)snprintf(buf, n, "%.10g", v->number);
+	case JSON_TRUE:
+	case JSON_FALSE:
+		return (size_t)snprintf(buf, n, "%s", v->type == JSON_TRUE ?
+		    "yes" : "no");
+	case JSON_ARRAY:
+		len = (size_t)snprintf(buf, n, "[");
+		for (size_t k = 0; k < v->nkids && len < n; k++) {
+			if (k > 0)
+				len += (size_t)snprintf(buf + len, n - len, ",");
+			if (len < n)
+				len += config_value(&v->kids[k], buf + len,
+				    n - len);
+		}
+		if (len < n)
+			len += (size_t)snprintf(buf + len, n - len, "]");
+		return len;
+	default:
+		return (size_t)snprintf(buf, n, "-");
+	}
+}
+
+/* A run's configuration (a JSON object) as "config: key=value, ..." in
+ * buf (size n), which wraps at its spaces. */
+static void
+config_text(const char *json, char *buf, size_t n)
+{
+	struct jsonread v;
+	struct averr err;
+	size_t len;
+
+	len = (size_t)snprintf(buf, n, "config:");
+	if (json == NULL || jsonread_parse(json, "config", &v, &err) != 0) {
+		snprintf(buf + len, n - len, " -");
+		return;
+	}
+	for (size_t k = 0; k < v.nkids && len + 1 < n; k++) {
+		len += (size_t)snprintf(buf + len, n - len, "%s %s=", k ? "," :
+		    "", v.kids[k].key);
+		if (len < n)
+			len += config_value(&v.kids[k], buf + len, n - len);
+	}
+	jsonread_free(&v);
+}
+
 static void
 draw_detail(int top, int rows, int cols)
 {
@@ -309,7 +368,7 @@ draw_detail(int top, int rows, int cols)
 	int y = top, x, nnets = u->nets > 0 ? u->nets : 1;
 	double *tr, *va, lo, hi;
 	size_t n = 0;
-	char mse[24];
+	char mse[24], conf[1024];
 	struct chart_series s[2];
 	int ch, cw;
 
@@ -329,9 +388,8 @@ draw_detail(int top, int rows, int cols)
 	    u->best_epoch, mse);
 	draw_text(y++, 1, cols - 2, COLOR_NORMAL, "stopped: %s", u->stop_reason ?
 	    u->stop_reason : "-");
-	x = 12 + (u->stop_reason ? (int)strlen(u->stop_reason) : 1);
-	draw_text(y - 1, x, cols - x - 1, COLOR_DIM, "config %s", u->config ?
-	    u->config : "-");
+	config_text(u->config, conf, sizeof conf);
+	y += draw_wrap(y, 1, cols - 2, CONFIG_ROWS, COLOR_DIM, conf);
 	if (strcmp(u->status, "running") == 0 && epoch_limit(u) > 0) {
 		draw_bar(y, 1, cols - 14, (double)u->epochs / epoch_limit(u),
 		    COLOR_BUSY);
@@ -712,6 +770,17 @@ runs_tick(struct tui *t)
 	return changed && !r.form;
 }
 
+static const char *
+runs_hints_now(struct tui *t)
+{
+	(void)t;
+	if (r.form)
+		return "Enter start  Up/Down field  Left/Right choice  Esc close";
+	if (r.detail)
+		return "h/l network  L log axis  e evaluate  p preview  q back";
+	return NULL;
+}
+
 const struct screen_ops screen_runs_ops = {
 	.name = "Runs",
 	.keys = runs_keys,
@@ -721,4 +790,5 @@ const struct screen_ops screen_runs_ops = {
 	.tick = runs_tick,
 	.leave = runs_leave,
 	.hints = "Enter curves  n new run  c cancel  e evaluate  p preview",
+	.hints_now = runs_hints_now,
 };

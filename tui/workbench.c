@@ -156,13 +156,19 @@ draw_header(struct tui *t)
 {
 	int w = COLS;
 	const struct store_counts *c = &t->counts;
+	const char *path = t->db_path, *slash = strrchr(path, '/');
+	char counts[200];
 
+	snprintf(counts, sizeof counts, "%d set%s  %d face%s  %d run%s  "
+	    "%d eval%s  %d export%s", c->sets, c->sets == 1 ? "" : "s",
+	    c->faces, c->faces == 1 ? "" : "s", c->runs, c->runs == 1 ? "" :
+	    "s", c->evals, c->evals == 1 ? "" : "s", c->exports,
+	    c->exports == 1 ? "" : "s");
+	/* The store's name alone when its path leaves no room. */
+	if (slash != NULL && (int)(strlen(path) + strlen(counts)) + 12 > w)
+		path = slash + 1;
 	draw_fill(0, 0, w, COLOR_TITLE);
-	draw_text(0, 1, w - 2, COLOR_TITLE, "avanim  %s  %d set%s  %d face%s  "
-	    "%d run%s  %d eval%s  %d export%s", t->db_path, c->sets,
-	    c->sets == 1 ? "" : "s", c->faces, c->faces == 1 ? "" : "s",
-	    c->runs, c->runs == 1 ? "" : "s", c->evals, c->evals == 1 ? "" :
-	    "s", c->exports, c->exports == 1 ? "" : "s");
+	draw_text(0, 1, w - 2, COLOR_TITLE, "avanim  %s  %s", path, counts);
 }
 
 /* The column where tab k starts, and its width. */
@@ -189,10 +195,27 @@ draw_tabs(struct tui *t)
 	}
 }
 
+/* The current screen's hints for what it shows now, into buf: its own
+ * hints end with how to go back, the list's with help and quit. */
+static const char *
+screen_hints(struct tui *t, char *buf, size_t n)
+{
+	const struct screen_ops *s = screens[t->cur];
+	const char *h = s->hints_now != NULL ? s->hints_now(t) : NULL;
+
+	if (h != NULL)
+		snprintf(buf, n, "%s  ? help", h);
+	else
+		snprintf(buf, n, "%s  ? help  q quit", s->hints != NULL ?
+		    s->hints : "");
+	return buf;
+}
+
 static void
 draw_status(struct tui *t)
 {
 	int y = LINES - 1;
+	char hints[256];
 
 	draw_fill(y, 0, COLS, COLOR_STATUS);
 	if (t->edit != NULL) {
@@ -205,48 +228,66 @@ draw_status(struct tui *t)
 		draw_text(y, 0, COLS, t->status_bad ? COLOR_BAD : COLOR_STATUS,
 		    "%s", t->status);
 	else
-		draw_text(y, 0, COLS, COLOR_STATUS, "%s  ? help  q quit",
-		    screens[t->cur]->hints != NULL ? screens[t->cur]->hints :
-		    "");
+		draw_text(y, 0, COLS, COLOR_STATUS, "%s", screen_hints(t, hints,
+		    sizeof hints));
 }
 
 static int help_shown;
 static int help_top;		/* the first help line shown */
+
+/* The columns of the help overlay: keys at HELP_KEYS_X, their help
+ * wrapped from HELP_TEXT_X to the overlay's right edge less 2. */
+#define HELP_LEFT 4
+#define HELP_KEYS_X 8
+#define HELP_TEXT_X 28
 
 static void
 draw_help(struct tui *t)
 {
 	const struct tui_key *tables[2] = { screens[t->cur]->keys, global_keys };
 	const char *titles[2] = { screens[t->cur]->name, "Everywhere" };
-	int n = 0, w = COLS - 8, top = 3, h = LINES - 5, line = 0, y;
-	char names[128];
+	int n = 0, w = COLS - 2 * HELP_LEFT, top = 3, h = LINES - 5, line = 0;
+	int tw = HELP_LEFT + w - 2 - HELP_TEXT_X, y;
+	char names[128], text[512];
 
 	for (int k = 0; k < 2; k++) {
 		n++;
 		for (const struct tui_key *r = tables[k]; r->help; r++)
-			n++;
+			n += draw_wrap_rows(tw, r->help);
 	}
 	if (help_top > n - (h - 1))
 		help_top = n - (h - 1);
 	if (help_top < 0)
 		help_top = 0;
-	for (int r = 0; r < h; r++)
-		draw_fill(top + r, 4, w, COLOR_STATUS);
-	draw_text(top, 6, w - 4, COLOR_STATUS, "Keys of the %s screen "
-	    "(%sany other key closes)", screens[t->cur]->name, n > h - 1 ?
-	    "j, k scroll, " : "");
+	/* The overlay's rows are its own: what the screen had beside it
+	 * would show as cut pieces of words. */
+	for (int r = 0; r < h; r++) {
+		draw_fill(top + r, 0, COLS, COLOR_NORMAL);
+		draw_fill(top + r, HELP_LEFT, w, COLOR_STATUS);
+	}
+	draw_text(top, HELP_LEFT + 2, w - 4, COLOR_STATUS, "Keys of the %s "
+	    "screen (%sany other key closes)", screens[t->cur]->name,
+	    n > h - 1 ? "j, k scroll, " : "");
 	y = top + 1;
+	/* Line by line: a title, then each key's help wrapped, its keys on
+	 * the first of its lines. */
 	for (int k = 0; k < 2; k++) {
-		if (line >= help_top && y < top + h)
-			draw_text(y++, 6, w - 4, COLOR_STATUS, "%s:", titles[k]);
-		line++;
-		for (const struct tui_key *r = tables[k]; r->help; r++) {
-			if (line++ < help_top || y >= top + h)
-				continue;
-			draw_text(y, 8, 18, COLOR_STATUS, "%s",
-			    tui_key_names(r, names, sizeof names));
-			draw_text(y++, 28, w - 26, COLOR_STATUS, "%s", r->help);
-		}
+		if (line++ >= help_top && y < top + h)
+			draw_text(y++, HELP_LEFT + 2, w - 4, COLOR_STATUS, "%s:",
+			    titles[k]);
+		for (const struct tui_key *r = tables[k]; r->help; r++)
+			for (int i = 0; draw_wrap_line(tw, r->help, i, text,
+			    sizeof text); i++) {
+				if (line++ < help_top || y >= top + h)
+					continue;
+				if (i == 0)
+					draw_text(y, HELP_KEYS_X, HELP_TEXT_X -
+					    HELP_KEYS_X - 2, COLOR_STATUS, "%s",
+					    tui_key_names(r, names,
+					    sizeof names));
+				draw_text(y++, HELP_TEXT_X, tw, COLOR_STATUS,
+				    "%s", text);
+			}
 	}
 }
 

@@ -61,6 +61,9 @@ struct screen_ops {
 	void (*leave)(struct tui *t);
 	/* The short key hints for the status line. */
 	const char *hints;
+	/* The hints for what the screen shows now (a form, a run's
+	 * details), or NULL for hints; may itself be NULL. */
+	const char *(*hints_now)(struct tui *t);
 };
 
 /* What the screens hand each other: the selection that Evaluate,
