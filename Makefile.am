@@ -15,7 +15,7 @@ libavcore_a_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS) $(ZLIB_CFLAGS) $(PNG_CFLAGS) \
 	$(JPEG_CFLAGS) $(NETTLE_CFLAGS) $(LAPACKE_CFLAGS) $(FFTW_CFLAGS) \
 	$(SNDFILE_CFLAGS) $(ESPEAK_CFLAGS)
 libavcore_a_SOURCES = \
-	src/error.c src/error.h \
+	src/error.c src/error.h src/fault.c src/fault.h \
 	src/matrix.c src/matrix.h \
 	src/fileio.c src/fileio.h \
 	src/image.c src/image.h \
@@ -119,7 +119,8 @@ AM_TESTS_ENVIRONMENT = \
 	ECE417_DIR="$${ECE417_DIR:-$(abs_top_srcdir)/../shared/data/ece417}"; \
 	export ECE417_DIR; \
 	PYTHON3_SYSTEM="$(PYTHON3_SYSTEM)"; export PYTHON3_SYSTEM; \
-	AVANIM_SANITIZED="$(AVANIM_SANITIZED)"; export AVANIM_SANITIZED;
+	AVANIM_SANITIZED="$(AVANIM_SANITIZED)"; export AVANIM_SANITIZED; \
+	AVANIM_FAULTS="$(AVANIM_FAULTS)"; export AVANIM_FAULTS;
 
 SH_TESTS = tests/layout.sh tests/e2e-import.sh tests/e2e-bad-input.sh \
 	tests/e2e-concurrent.sh tests/man-help.sh tests/e2e-crash.sh \

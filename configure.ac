@@ -86,6 +86,14 @@ AC_SUBST([AVANIM_SANITIZED])
 AC_SUBST([SAN_CFLAGS])
 AC_SUBST([SAN_LDFLAGS])
 
+AC_ARG_ENABLE([fault-injection],
+  [AS_HELP_STRING([--enable-fault-injection], [compile in the named fault points (AVANIM_FAULT) that the crash tests use])],
+  [], [enable_fault_injection=no])
+AS_IF([test "x$enable_fault_injection" = xyes],
+  [AC_DEFINE([AVANIM_FAULT_INJECTION], [1], [Define to compile in the named fault points.])])
+AVANIM_FAULTS=$enable_fault_injection
+AC_SUBST([AVANIM_FAULTS])
+
 AC_ARG_ENABLE([fuzzing],
   [AS_HELP_STRING([--enable-fuzzing], [build the libFuzzer targets in tests/fuzz (needs clang)])],
   [], [enable_fuzzing=no])
@@ -112,6 +120,7 @@ AC_MSG_NOTICE([
     warnings:     $WARN_CFLAGS
     sanitizers:   $enable_sanitizers
     fuzzing:      $enable_fuzzing
+    fault points: $enable_fault_injection
     cmocka tests: $have_cmocka
     FANN (bench): $have_fann
 ])

@@ -10,6 +10,7 @@ struct store {
 	sqlite3 *db;
 	char *path;
 	int in_tx;
+	sqlite3_int64 changes_at_begin;	/* total_changes at store_begin */
 };
 
 /* The migrations: migration[k] takes the schema from version k to k+1.

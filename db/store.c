@@ -3,6 +3,7 @@
 
 #include "store.h"
 #include "store-internal.h"
+#include "fault.h"
 
 #include <errno.h>
 #include <signal.h>
@@ -153,17 +154,27 @@ store_begin(struct store *st, struct averr *err)
 	    err) != 0)
 		return -1;
 	st->in_tx = 1;
+	st->changes_at_begin = sqlite3_total_changes64(st->db);
 	return 0;
 }
 
 int
 store_commit(struct store *st, struct averr *err)
 {
+	/* The fault points count the transactions that write, so that a
+	 * test's "commit:N" does not depend on housekeeping that found
+	 * nothing to do. */
+	int wrote = sqlite3_total_changes64(st->db) != st->changes_at_begin;
+
+	if (wrote)
+		fault_point("commit");
 	if (exec_sql(st, "COMMIT", "cannot commit", err) != 0) {
 		store_rollback(st);
 		return -1;
 	}
 	st->in_tx = 0;
+	if (wrote)
+		fault_point("committed");
 	return 0;
 }
 

@@ -2,6 +2,7 @@
 #include "config.h"
 
 #include "render.h"
+#include "fault.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -183,6 +184,7 @@ render_track(const struct image *img, const struct mesh *m,
 			opened = o->format != RENDER_MP4;
 			goto out;
 		}
+		fault_point("render-frame");
 		if (o->sheet && (cell = sheet_cell(&sh, (int)f)) >= 0)
 			sheet_put(&sh, cell, &frame);
 		res->frames = f + 1;

@@ -31,6 +31,20 @@ need_ece417() {
 	MAT="$ECE417_DIR/ECE417_MP5_AV_Data.mat"
 }
 
+# Make the course-shaped data of tests/mkdata in $TMP/course: a MAT-file
+# laid out as the ECE417 one ($MAT: sets NAME/train, /validate, /test),
+# and the drawn mouth with its mesh ($FACE_IMG, $FACE_MESH). Core tests
+# run on it, so a fresh clone needs nothing beside it.
+need_course() {
+	_mk="${MKDATA:-$(dirname "$AVANIM")/tests/mkdata}"
+	[ -x "$_mk" ] || skip "tests/mkdata is not built"
+	mkdir -p "$TMP/course"
+	"$_mk" course "$TMP/course" || skip "tests/mkdata cannot write the course data"
+	MAT="$TMP/course/course.mat"
+	FACE_IMG="$TMP/course/mouth.png"
+	FACE_MESH="$TMP/course/mesh.txt"
+}
+
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 pass() { echo "ok: $*"; }
 

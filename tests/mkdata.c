@@ -4,6 +4,15 @@
  *   mkdata mat KIND OUT.mat    KIND is one of the names in mat_kinds
  *   mkdata png W H CHANNELS OUT.png
  *   mkdata jpg W H CHANNELS OUT.jpg
+ *   mkdata course DIR          DIR/course.mat, DIR/mouth.png, DIR/mesh.txt
+ *
+ * "course" is data shaped as the ECE417 set is (60 audio features of 12
+ * cepstra in 5 frames of context, 3 visual, 30 frames a second, the ten
+ * digits spoken 8 times for training and once each for validation and
+ * test, a silence model on the first two features), made from a hidden
+ * lip track that the cepstra depend on, so a mapping can be learned;
+ * with the demo's drawn mouth and its mesh as the face. The same bytes
+ * every time.
  */
 #include "config.h"
 
@@ -16,6 +25,9 @@
 #include <matio.h>
 
 #include "image.h"
+#include "mesh.h"
+#include "mouth.h"
+#include "rng.h"
 
 #define FRAMES 40
 #define DIMS 60
@@ -134,6 +146,177 @@ write_mat(const char *kind, const char *out)
 	return ok ? 0 : 1;
 }
 
+/* --- a course-shaped corpus ------------------------------------------ */
+
+#define COURSE_PI 3.14159265358979323846
+#define COURSE_CEPS 12
+#define COURSE_CONTEXT 2	/* frames each side */
+#define COURSE_MAX_FRAMES 8192
+
+/* One set being made: frames x 12 cepstra and frames x 3 lip values. */
+struct course_set {
+	size_t n;
+	double ceps[COURSE_MAX_FRAMES][COURSE_CEPS];
+	double lips[COURSE_MAX_FRAMES][3];
+};
+
+/* Append one spoken digit d: a few frames of silence, then the digit's
+ * lip gesture (its own opening, scaled and stretched per repetition),
+ * with cepstra that follow the lips through a fixed mixing, plus noise. */
+static void
+course_utterance(struct course_set *cs, int d, struct rng *r)
+{
+	static const double open[10] = { 6, 4, 5, 3, 5, 9, 4, 6, 4, 9 };
+	static const double wide[10] = { -3, 2, 4, 4, -2, 3, 2, 3, 1, 4 };
+	size_t gap = 12 + (size_t)(rng_uniform(r) * 8);
+	size_t len = 18 + (size_t)d + (size_t)(rng_uniform(r) * 8);
+	double amp = rng_range(r, 0.8, 1.2);
+
+	for (size_t k = 0; k < gap + len && cs->n < COURSE_MAX_FRAMES; k++) {
+		double *c = cs->ceps[cs->n], *v = cs->lips[cs->n];
+		int speech = k >= gap;
+		double ph = speech ? (double)(k - gap) / (double)len : 0;
+		double env = speech ? sin(COURSE_PI * ph) : 0;
+
+		v[0] = amp * wide[d] * env;
+		v[1] = -amp * 0.3 * open[d] * env * env;
+		v[2] = amp * open[d] * env * (0.7 + 0.3 * sin(3 * COURSE_PI * ph));
+		/* c0, c1: energy, which the silence model reads. */
+		c[0] = speech ? 1.0 + env + 0.1 * rng_uniform(r) :
+		    -4.0 + 0.3 * rng_uniform(r);
+		c[1] = speech ? 0.8 + 0.2 * rng_uniform(r) :
+		    -1.0 + 0.2 * rng_uniform(r);
+		for (int i = 2; i < COURSE_CEPS; i++)
+			c[i] = 0.08 * (v[0] * cos(i) + v[1] * sin(2.0 * i) +
+			    v[2] * cos(0.7 * i)) + 0.15 * (d % 3 == i % 3) *
+			    speech + 0.05 * (rng_uniform(r) - 0.5);
+		cs->n++;
+	}
+}
+
+/* The set as the MAT-file holds it: 60 x frames audio (the cepstra of
+ * frames t-2 .. t+2, clamped at the ends), 3 x frames visual. */
+static void
+course_matrices(const struct course_set *cs, double **audio,
+    double **visual)
+{
+	size_t n = cs->n, dims = COURSE_CEPS * (2 * COURSE_CONTEXT + 1);
+
+	*audio = calloc(dims * n, sizeof **audio);
+	*visual = calloc(3 * n, sizeof **visual);
+	if (*audio == NULL || *visual == NULL)
+		return;
+	/* Column-major as MATLAB stores it: element (i, t) at t * rows + i. */
+	for (size_t t = 0; t < n; t++) {
+		for (int j = -COURSE_CONTEXT; j <= COURSE_CONTEXT; j++) {
+			long u = (long)t + j;
+
+			u = u < 0 ? 0 : u >= (long)n ? (long)n - 1 : u;
+			for (int i = 0; i < COURSE_CEPS; i++)
+				(*audio)[t * dims + (size_t)((j +
+				    COURSE_CONTEXT) * COURSE_CEPS + i)] =
+				    cs->ceps[u][i];
+		}
+		for (int i = 0; i < 3; i++)
+			(*visual)[t * 3 + (size_t)i] = cs->lips[t][i];
+	}
+}
+
+static matvar_t *
+course_var(const char *name, size_t rows, size_t cols, double *data)
+{
+	size_t dims[2] = { rows, cols };
+	matvar_t *v = Mat_VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
+	    data, 0);
+
+	free(data);
+	return v;
+}
+
+/* Write the sets of reps repetitions of the ten digits as a struct with
+ * audio and visual fields (or, without vname, the audio alone). */
+static void
+course_write(mat_t *mat, const char *name, int reps, int with_visual,
+    struct rng *r)
+{
+	struct course_set *cs = calloc(1, sizeof *cs);
+	size_t dims = COURSE_CEPS * (2 * COURSE_CONTEXT + 1);
+	double *audio = NULL, *visual = NULL;
+
+	if (cs == NULL)
+		return;
+	for (int k = 0; k < reps; k++)
+		for (int d = 0; d < 10; d++)
+			course_utterance(cs, (d + 1) % 10, r);
+	/* Silence at the end too, as a recording has. */
+	for (int k = 0; k < 10 && cs->n < COURSE_MAX_FRAMES; k++, cs->n++) {
+		cs->ceps[cs->n][0] = -4.0 + 0.3 * rng_uniform(r);
+		cs->ceps[cs->n][1] = -1.0;
+	}
+	course_matrices(cs, &audio, &visual);
+	if (with_visual) {
+		const char *fields[2] = { "audio", "visual" };
+		size_t one[2] = { 1, 1 };
+		matvar_t *s = Mat_VarCreateStruct(name, 2, one, fields, 2);
+
+		Mat_VarSetStructFieldByName(s, "audio", 0,
+		    course_var("audio", dims, cs->n, audio));
+		Mat_VarSetStructFieldByName(s, "visual", 0,
+		    course_var("visual", 3, cs->n, visual));
+		write_var(mat, s);
+	} else {
+		free(visual);
+		write_var(mat, course_var(name, dims, cs->n, audio));
+	}
+	free(cs);
+}
+
+static int
+write_course(const char *dir)
+{
+	char path[4096];
+	struct rng r;
+	struct image img;
+	struct mesh m;
+	struct averr err;
+	mat_t *mat;
+	double *sil = malloc(2 * sizeof *sil);
+	FILE *fp;
+
+	if (sil == NULL)
+		return 1;
+	rng_seed(&r, 417, 0);
+	snprintf(path, sizeof path, "%s/course.mat", dir);
+	if ((mat = Mat_CreateVer(path, NULL, MAT_FT_MAT5)) == NULL) {
+		free(sil);
+		return 1;
+	}
+	compress_vars = 0;
+	course_write(mat, "av_train", 8, 1, &r);
+	course_write(mat, "av_validate", 1, 1, &r);
+	course_write(mat, "testAudio", 1, 0, &r);
+	sil[0] = -1.5;
+	sil[1] = 0.0;
+	write_var(mat, course_var("silenceModel", 1, 2, sil));
+	Mat_Close(mat);
+	if (mouth_draw(&img, &err) != 0 || mouth_mesh(&m, &err) != 0) {
+		fprintf(stderr, "mkdata: %s\n", err.msg);
+		return 1;
+	}
+	snprintf(path, sizeof path, "%s/mouth.png", dir);
+	if (image_save_png(&img, path, 6, &err) != 0) {
+		fprintf(stderr, "mkdata: %s\n", err.msg);
+		return 1;
+	}
+	snprintf(path, sizeof path, "%s/mesh.txt", dir);
+	if ((fp = fopen(path, "w")) == NULL)
+		return 1;
+	mouth_mesh_write(&m, fp);
+	image_free(&img);
+	mesh_free(&m);
+	return fclose(fp) == 0 ? 0 : 1;
+}
+
 static int
 write_jpeg(const struct image *img, const char *out)
 {
@@ -167,6 +350,8 @@ write_jpeg(const struct image *img, const char *out)
 int
 main(int argc, char **argv)
 {
+	if (argc == 3 && strcmp(argv[1], "course") == 0)
+		return write_course(argv[2]);
 	if (argc == 4 && strcmp(argv[1], "mat") == 0)
 		return write_mat(argv[2], argv[3]);
 	if (argc == 6 && (strcmp(argv[1], "png") == 0 ||
