@@ -816,3 +816,39 @@ done:
 	matrix_free(&Yv);
 	return rc;
 }
+
+double
+train_progress(const struct train_epoch *e, size_t n, int nets,
+    int max_epochs, int max_fail)
+{
+	int net = -1, epochs = 0, since = 0;
+	double best = NAN, cur;
+
+	if (nets < 1)
+		nets = 1;
+	for (size_t k = 0; k < n; k++) {
+		if (e[k].net != net) {
+			net = e[k].net;
+			epochs = 0;
+			since = 0;
+			best = NAN;
+		}
+		if (e[k].epoch > epochs)
+			epochs = e[k].epoch;
+		if (isnan(best) || e[k].valid_mse < best) {
+			best = e[k].valid_mse;
+			since = 0;
+		} else {
+			since++;
+		}
+	}
+	if (net < 0)
+		return 0;
+	cur = max_epochs > 0 ? (double)epochs / max_epochs : 0;
+	if (max_fail > 0 && !isnan(best) && (double)since / max_fail > cur)
+		cur = (double)since / max_fail;
+	if (cur > 0.99)
+		cur = 0.99;
+	cur = (net + cur) / nets;
+	return cur < 1 ? cur : 0.99;
+}

@@ -141,4 +141,15 @@ int train_model(struct model *model, const struct featureset *train,
     train_epoch_fn cb, void *ctx, struct train_result *res,
     struct averr *err);
 
+/*
+ * How far training has come, from its epochs so far (in network then
+ * epoch order, as a run's curves are): the networks done, and of the
+ * current one the larger of its share of max_epochs and its share of
+ * the stopping rule (epochs since its best validation error, of
+ * max_fail). A fraction 0 .. 1 of nets networks; under 1 while the last
+ * network trains.
+ */
+double train_progress(const struct train_epoch *e, size_t n, int nets,
+    int max_epochs, int max_fail);
+
 #endif

@@ -60,6 +60,7 @@ static const char *const algos[] = { "lm", "rprop", "adam", "ridge" };
 static struct {
 	struct run_info *runs;
 	size_t nruns;
+	double *progress;		/* of each running run, 0 .. 1 */
 	struct tui_list list;
 	int detail;			/* showing one run */
 	struct run_info run;		/* the one shown */
@@ -98,6 +99,45 @@ free_runs(void)
 		store_run_list_free(r.runs, r.nruns);
 	r.runs = NULL;
 	r.nruns = 0;
+	free(r.progress);
+	r.progress = NULL;
+}
+
+/* The stopping rule's patience in a run's configuration (6 when it does
+ * not say). */
+static int
+config_max_fail(const char *config)
+{
+	struct jsonread v;
+	struct averr err;
+	double m;
+
+	if (config == NULL || jsonread_parse(config, "config", &v, &err) != 0)
+		return 6;
+	m = jsonread_number(&v, "max_fail");
+	jsonread_free(&v);
+	return isnan(m) ? 6 : (int)m;
+}
+
+/* How far running run u is, from its curves: what its algorithm will
+ * really do (the networks, their epochs, the stopping rule). */
+static double
+run_progress(struct tui *t, const struct run_info *u,
+    const struct train_epoch *c, size_t n)
+{
+	struct train_epoch *own = NULL;
+	struct averr err;
+	double p;
+
+	if (c == NULL) {
+		if (store_run_curves(t->st, u->id, &own, &n, &err) != 0)
+			return 0;
+		c = own;
+	}
+	p = train_progress(c, n, u->nets, u->max_epochs,
+	    config_max_fail(u->config));
+	free(own);
+	return p;
 }
 
 static void
@@ -135,6 +175,10 @@ reload(struct tui *t)
 	free_runs();
 	r.runs = list;
 	r.nruns = n;
+	r.progress = calloc(n + 1, sizeof *r.progress);
+	for (size_t k = 0; r.progress != NULL && k < n; k++)
+		if (strcmp(list[k].status, "running") == 0)
+			r.progress[k] = run_progress(t, &list[k], NULL, 0);
 	list_update(&r.list, (int)n, run_name, NULL);
 	if (r.select_new > 0 && (int)n >= r.select_new) {
 		list_key(&r.list, TUI_ACT_END, 1);
@@ -266,7 +310,7 @@ draw_list(int top, int rows, int cols)
 		enum colour_role role = sel ? COLOR_SELECTED : COLOR_NORMAL;
 
 		fmt_mse(mse, sizeof mse, u->best_valid_mse);
-		if (u->max_epochs > 0)
+		if (u->max_epochs > 0 && strcmp(u->status, "running") == 0)
 			snprintf(ep, sizeof ep, "%d/%d", u->epochs,
 			    epoch_limit(u));
 		else
@@ -276,9 +320,9 @@ draw_list(int top, int rows, int cols)
 		draw_text(y, 1, 14, role, "%s", u->name);
 		draw_text(y, 16, 8, sel ? role : status_role(u->status), "%s",
 		    u->status);
-		/* The start without the year: "MM-DD HH:MM:SS". */
-		draw_text(y, 25, cols - 26, role, "%-5s %-6s %10s %11s %6.1f %s",
-		    u->algo, u->hidden ? u->hidden : "-", mse, ep,
+		/* The start without the year and seconds: "MM-DD HH:MM". */
+		draw_text(y, 25, cols - 26, role, "%-5s %-6s %10s %11s %6.1f "
+		    "%.11s", u->algo, u->hidden ? u->hidden : "-", mse, ep,
 		    isnan(u->elapsed_s) ? 0.0 : u->elapsed_s,
 		    strlen(u->started) > 5 ? u->started + 5 : u->started);
 		if (y - top < RUNS_ROWS_MAX)
@@ -286,8 +330,8 @@ draw_list(int top, int rows, int cols)
 		y++;
 		if (row_lines(k) == 2 && y < end) {
 			draw_text(y, 3, 12, COLOR_DIM, "training");
-			draw_bar(y, 16, cols - 30, (double)u->epochs /
-			    epoch_limit(u), COLOR_BUSY);
+			draw_bar(y, 16, cols - 30, r.progress != NULL ?
+			    r.progress[r.list.vis[k]] : 0, COLOR_BUSY);
 			/* A click on the progress selects its run. */
 			if (y - top < RUNS_ROWS_MAX)
 				r.at[y - top] = k;
@@ -362,13 +406,13 @@ config_text(const char *json, char *buf, size_t n)
 }
 
 static void
-draw_detail(int top, int rows, int cols)
+draw_detail(struct tui *t, int top, int rows, int cols)
 {
 	const struct run_info *u = &r.run;
 	int y = top, x, nnets = u->nets > 0 ? u->nets : 1;
 	double *tr, *va, lo, hi;
 	size_t n = 0;
-	char mse[24], conf[1024];
+	char mse[24], conf[1024], best[24];
 	struct chart_series s[2];
 	int ch, cw;
 
@@ -382,19 +426,23 @@ draw_detail(int top, int rows, int cols)
 	draw_text(y++, 1, cols - 2, COLOR_NORMAL, "trained on %s, validated on "
 	    "%s", u->train_set ? u->train_set : "-", u->valid_set ?
 	    u->valid_set : "-");
+	if (u->best_epoch >= 0)
+		snprintf(best, sizeof best, "%d", u->best_epoch);
+	else
+		snprintf(best, sizeof best, "-");
 	draw_text(y++, 1, cols - 2, COLOR_NORMAL, "%d epochs (at most %d a "
-	    "network), %.1f s; best epoch %d, valid MSE %s", u->epochs,
-	    u->max_epochs, isnan(u->elapsed_s) ? 0.0 : u->elapsed_s,
-	    u->best_epoch, mse);
+	    "network), %.1f s; best epoch %s, valid MSE %s", u->epochs,
+	    u->max_epochs, isnan(u->elapsed_s) ? 0.0 : u->elapsed_s, best,
+	    mse);
 	draw_text(y++, 1, cols - 2, COLOR_NORMAL, "stopped: %s", u->stop_reason ?
 	    u->stop_reason : "-");
 	config_text(u->config, conf, sizeof conf);
 	y += draw_wrap(y, 1, cols - 2, CONFIG_ROWS, COLOR_DIM, conf);
 	if (strcmp(u->status, "running") == 0 && epoch_limit(u) > 0) {
-		draw_bar(y, 1, cols - 14, (double)u->epochs / epoch_limit(u),
-		    COLOR_BUSY);
-		draw_text(y, cols - 12, 11, COLOR_BUSY, " %3.0f%%", 100.0 *
-		    u->epochs / epoch_limit(u));
+		double p = run_progress(t, u, r.curves, r.ncurves);
+
+		draw_bar(y, 1, cols - 14, p, COLOR_BUSY);
+		draw_text(y, cols - 12, 11, COLOR_BUSY, " %3.0f%%", 100.0 * p);
 	}
 	y++;
 	if (r.net >= nnets)
@@ -485,7 +533,7 @@ runs_draw(struct tui *t, int top, int rows, int cols)
 	if (r.form)
 		draw_form(top, rows, cols);
 	else if (r.detail)
-		draw_detail(top, rows, cols);
+		draw_detail(t, top, rows, cols);
 	else
 		draw_list(top, rows, cols);
 }

@@ -591,7 +591,8 @@ reap_children(struct tui *t)
 			if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
 				tui_status(t, "%s finished", jobs[k].name);
 			else if (line[0] != '\0')
-				tui_error(t, "%s", line);
+				tui_error(t, "%s", strncmp(line, "avanim: ", 8) ==
+				    0 ? line + 8 : line);
 			else
 				tui_error(t, "%s ended with status %d",
 				    jobs[k].name, WIFEXITED(status) ?
