@@ -28,7 +28,8 @@ const struct cmd_entry cmd_segment_entry = {
 	    "silent frames (default 10)\n"
 	    "  --min FRAMES      drop runs shorter than this (default 5)\n"
 	    "  --labels STRING   labels that cycle over the utterances: one "
-	    "character each (1234567890) or comma-separated\n"
+	    "character each (1234567890) or comma-separated; their number "
+	    "must divide the utterances'\n"
 	    "  --labels-file FILE  one label a line, one line per utterance\n",
 	.exec = cmd_segment_exec,
 };

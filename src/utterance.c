@@ -112,6 +112,14 @@ utterance_label_cycle(struct segment *segs, int nsegs, const char *spec,
 		if (comma)
 			p++;
 	}
+	/* A string that does not fit the utterances a whole number of
+	 * times is most likely a mistake: cycling it would shift every
+	 * repetition after the first. */
+	if (nsegs % n != 0)
+		return averr_set(err, "--labels: %d label%s do not fit the %d "
+		    "utterances a whole number of times (give a number of "
+		    "labels that divides %d, or --labels-file)", n,
+		    n == 1 ? "" : "s", nsegs, nsegs);
 	for (int k = 0; k < nsegs; k++)
 		memcpy(segs[k].label, labels[k % n], SEGMENT_LABEL_MAX);
 	return 0;

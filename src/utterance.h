@@ -48,8 +48,9 @@ void utterance_label(const struct segment *segs, int k,
  * Label the nsegs utterances from a label string that cycles: one
  * character a label ("1234567890"), or, when the string has a comma,
  * comma-separated labels ("one,two,three"). Empty labels, labels longer
- * than SEGMENT_LABEL_MAX - 1 bytes and control characters are refused.
- * On failure some labels may already have been changed.
+ * than SEGMENT_LABEL_MAX - 1 bytes and control characters are refused,
+ * and so is a string whose label count does not divide nsegs. On
+ * failure some labels may already have been changed.
  */
 int utterance_label_cycle(struct segment *segs, int nsegs, const char *spec,
     struct averr *err);

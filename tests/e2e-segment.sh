@@ -90,6 +90,19 @@ expect_rc 1 "a labels file with 9 labels for 10 utterances"
 expect_err_line "nine.txt: 9 labels, but the set has 10 utterances" "the message names the file and both counts"
 store_dump "$TMP/after"
 cmp -s "$TMP/before" "$TMP/after" && pass "store unchanged" || fail "store changed"
+# A label string whose length does not divide the utterances would
+# shift every repetition after the first: refused, the store unchanged.
+av segment mp5/validate --labels 12345678
+expect_rc 1 "8 labels for 10 utterances"
+expect_err_line "segment: mp5/validate: --labels: 8 labels do not fit the 10 utterances a whole number of times" \
+	"the message gives both counts"
+av segment mp5/validate --labels one,two,three
+expect_rc 1 "3 comma-separated labels for 10 utterances"
+store_dump "$TMP/after"
+cmp -s "$TMP/before" "$TMP/after" && pass "store unchanged by the refused labels" ||
+	fail "store changed by refused labels"
+av segment mp5/validate --labels 12345
+expect_rc 0 "5 labels for 10 utterances fit twice"
 printf '1\n2\n3\n4\n5\n6\n7\n8\n9\n0\n' >"$TMP/ten.txt"
 av segment mp5/validate --labels-file "$TMP/ten.txt"
 expect_rc 0 "a labels file with 10 labels"
