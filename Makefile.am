@@ -27,7 +27,7 @@ libavcore_a_SOURCES = \
 	src/segment.c src/segment.h \
 	src/face.c src/face.h \
 	src/json.c src/json.h \
-	src/table.c src/table.h \
+	src/table.c src/table.h src/spark.c src/spark.h \
 	src/progress.c src/progress.h
 # --- training core ---
 libavcore_a_SOURCES += src/rng.c src/rng.h src/mlp.c src/mlp.h \
@@ -200,7 +200,8 @@ SH_TESTS += tests/e2e-wav.sh tests/e2e-demo.sh
 SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh tests/e2e-tui-valgrind.sh \
 	tests/e2e-tui-rows.sh
 # --- usability e2e tests ---
-SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh
+SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \
+	tests/e2e-ux.sh
 
 EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp $(SH_TESTS) bench/run
 # --- extra dist ---

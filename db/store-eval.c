@@ -33,6 +33,61 @@ store_eval_put(struct store *st, struct eval_record *ev, struct averr *err)
 	return 0;
 }
 
+/* The newest evaluation of ev's kind of its run on its set into *id (0
+ * when there is none). */
+static int
+same_eval(struct store *st, const struct eval_record *ev, int64_t *id,
+    struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	int rc;
+
+	*id = 0;
+	if (store_prepare(st, &stmt, "SELECT max(id) FROM evaluation WHERE "
+	    "kind = ?1 AND run_id = (SELECT id FROM run WHERE name = ?2) AND "
+	    "set_id = (SELECT id FROM featureset WHERE name = ?3)", err) != 0)
+		return -1;
+	store_bind_text(stmt, 1, ev->kind);
+	store_bind_text(stmt, 2, ev->run_name);
+	store_bind_text(stmt, 3, ev->set_name);
+	rc = sqlite3_step(stmt);
+	if (rc == SQLITE_ROW)
+		*id = sqlite3_column_int64(stmt, 0);
+	sqlite3_finalize(stmt);
+	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
+		return store_fail(st, err, "cannot look for an evaluation");
+	return 0;
+}
+
+int
+store_eval_replace(struct store *st, struct eval_record *ev, int *replaced,
+    struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	int64_t id;
+
+	*replaced = 0;
+	if (same_eval(st, ev, &id, err) != 0)
+		return -1;
+	if (id == 0)
+		return store_eval_put(st, ev, err);
+	if (store_prepare(st, &stmt, "UPDATE evaluation SET frames = ?2, "
+	    "rmse_w = ?3, rmse_h1 = ?4, rmse_h2 = ?5, rmse = ?6, result = ?7, "
+	    "created = datetime('now') WHERE id = ?1", err) != 0)
+		return -1;
+	sqlite3_bind_int64(stmt, 1, id);
+	sqlite3_bind_int64(stmt, 2, ev->frames);
+	for (int d = 0; d < 4; d++)
+		sqlite3_bind_double(stmt, 3 + d, ev->rmse[d]);
+	store_bind_text(stmt, 7, ev->result);
+	if (store_step_done(st, stmt, "cannot replace the evaluation",
+	    err) != 0)
+		return -1;
+	ev->id = id;
+	*replaced = 1;
+	return 0;
+}
+
 #define EVAL_COLUMNS "id, kind, run_name, set_name, frames, rmse_w, " \
 	"rmse_h1, rmse_h2, rmse, created"
 

@@ -33,6 +33,14 @@ struct eval_record {
 int store_eval_put(struct store *st, struct eval_record *ev,
     struct averr *err);
 
+/*
+ * Store ev in place of the newest evaluation of the same kind of the
+ * same run on the same set (its id kept, its time now), or as a new one
+ * when there is none; *replaced says which. Call inside a transaction.
+ */
+int store_eval_replace(struct store *st, struct eval_record *ev,
+    int *replaced, struct averr *err);
+
 /* Load the evaluation with this id, result included. */
 int store_eval_get(struct store *st, int64_t id, struct eval_record *ev,
     struct averr *err);

@@ -183,7 +183,7 @@ cmd_compare_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	int n, as_json, rc = 0;
 
 	if (eval_parse_on_json(&cmd_compare_entry, argc, argv, &on,
-	    &as_json) != 0)
+	    &as_json, NULL) != 0)
 		return CMD_USAGE;
 	n = argc - optind;
 	runs = argv + optind;

@@ -115,6 +115,7 @@ parse_args(int argc, char **argv, struct cv_args *a)
 		return usage_fail("cv takes no operands");
 	if (a->on == NULL)
 		return usage_fail("--on SET is required");
+	train_opts_settle(&a->o);
 	return train_opt_finish(&cmd_cv_entry, &a->o, &s);
 }
 
@@ -330,7 +331,7 @@ cmd_cv_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		averr_set(&err, "out of memory");
 		goto out;
 	}
-	if (eval_store(st, "cv", NULL, a.on, &r, json, &id, &err) != 0)
+	if (eval_store(st, "cv", NULL, a.on, &r, json, &id, NULL, &err) != 0)
 		goto out;
 	if (a.as_json)
 		fputs(json, stdout);

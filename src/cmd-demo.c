@@ -302,7 +302,7 @@ eval_stage(struct demo_run *r, double rmse[3], double neutral[3],
 		averr_set(err, "out of memory");
 		goto out;
 	}
-	if (eval_store(r->st, "eval", r->run, test->name, &res, json, &id,
+	if (eval_store(r->st, "eval", r->run, test->name, &res, json, &id, NULL,
 	    err) != 0)
 		goto out;
 	for (int j = 0; j < 3; j++) {

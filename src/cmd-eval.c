@@ -21,12 +21,14 @@ static int cmd_eval_exec(struct cmd_ctx *, int, char **);
 
 const struct cmd_entry cmd_eval_entry = {
 	.name = "eval",
-	.usage = "RUN --on SET [--json]",
+	.usage = "RUN --on SET [--new] [--json]",
 	.summary = "Measure a run on a set, per dimension and per digit, and "
 	    "store the evaluation.",
 	.options =
 	    "  --on SET          the set to measure on (it needs a visual "
 	    "track)\n"
+	    "  --new             keep the run's earlier evaluation on the set "
+	    "and add another (by default it is replaced)\n"
 	    "  --json            print the result as JSON\n",
 	.exec = cmd_eval_exec,
 };
@@ -95,9 +97,10 @@ eval_run_on_set(struct store *st, const char *run,
 int
 eval_store(struct store *st, const char *kind, const char *run,
     const char *set, const struct metrics_result *r, const char *result,
-    int64_t *id, struct averr *err)
+    int64_t *id, int *replaced, struct averr *err)
 {
 	struct eval_record ev;
+	int rc;
 
 	memset(&ev, 0, sizeof ev);
 	snprintf(ev.kind, sizeof ev.kind, "%s", kind);
@@ -108,7 +111,11 @@ eval_store(struct store *st, const char *kind, const char *run,
 	ev.result = (char *)result;
 	if (store_begin(st, err) != 0)
 		return -1;
-	if (store_eval_put(st, &ev, err) != 0) {
+	if (replaced != NULL)
+		rc = store_eval_replace(st, &ev, replaced, err);
+	else
+		rc = store_eval_put(st, &ev, err);
+	if (rc != 0) {
 		store_rollback(st);
 		return -1;
 	}
@@ -118,25 +125,31 @@ eval_store(struct store *st, const char *kind, const char *run,
 
 int
 eval_parse_on_json(const struct cmd_entry *cmd, int argc, char **argv,
-    const char **on, int *as_json)
+    const char **on, int *as_json, int *add_new)
 {
 	static const struct option longopts[] = {
 		{ "on", required_argument, NULL, 'o' },
 		{ "json", no_argument, NULL, 'j' },
+		{ "new", no_argument, NULL, 'n' },
 		{ NULL, 0, NULL, 0 }
 	};
 	int c;
 
 	*on = NULL;
 	*as_json = 0;
+	if (add_new != NULL)
+		*add_new = 0;
 	optind = 1;
 	while ((c = cmd_getopt(cmd, argc, argv, "", longopts)) != -1) {
 		if (c == 'o')
 			*on = optarg;
 		else if (c == 'j')
 			*as_json = 1;
+		else if (c == 'n' && add_new != NULL)
+			*add_new = 1;
 		else
-			return -1;
+			return c == 'n' ? cmd_usage(cmd, "unknown option "
+			    "--new"), -1 : -1;
 	}
 	if (*on == NULL) {
 		cmd_usage(cmd, "--on SET is required");
@@ -205,10 +218,10 @@ cmd_eval_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	const char *on, *run;
 	char *json = NULL;
 	int64_t id;
-	int as_json, rc = -1;
+	int as_json, add_new, replaced = 0, rc = -1;
 
-	if (eval_parse_on_json(&cmd_eval_entry, argc, argv, &on,
-	    &as_json) != 0)
+	if (eval_parse_on_json(&cmd_eval_entry, argc, argv, &on, &as_json,
+	    &add_new) != 0)
 		return CMD_USAGE;
 	if (argc - optind != 1)
 		return cmd_usage(&cmd_eval_entry, "eval takes one RUN");
@@ -227,12 +240,14 @@ cmd_eval_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		averr_set(&err, "out of memory");
 		goto out;
 	}
-	if (eval_store(st, "eval", run, on, &r, json, &id, &err) != 0)
+	if (eval_store(st, "eval", run, on, &r, json, &id, add_new ? NULL :
+	    &replaced, &err) != 0)
 		goto out;
 	if (as_json) {
 		fputs(json, stdout);
 	} else {
-		printf("eval-%lld: %s on %s\n\n", (long long)id, run, on);
+		printf("eval-%lld: %s on %s%s\n\n", (long long)id, run, on,
+		    replaced ? " (replaces the earlier evaluation)" : "");
 		evalreport_print(stdout, &r);
 	}
 	rc = 0;

@@ -9,10 +9,11 @@
 #include "model.h"
 #include "store.h"
 
-/* Parse the options of eval and compare, --on SET and --json, leaving
- * the operands at argv[optind]; -1 after a usage error. */
+/* Parse the options of eval and compare, --on SET and --json, and, when
+ * add_new is not NULL, eval's --new, leaving the operands at
+ * argv[optind]; -1 after a usage error. */
 int eval_parse_on_json(const struct cmd_entry *cmd, int argc, char **argv,
-    const char **on, int *as_json);
+    const char **on, int *as_json, int *add_new);
 
 /* A JSON document made by write(j, arg) as malloc'd text (NULL when out
  * of memory). */
@@ -42,10 +43,12 @@ int eval_run_on_set(struct store *st, const char *run,
 
 /*
  * Store an evaluation of kind ("eval" or "cv") in one transaction, with
- * result as its JSON text; *id is its id.
+ * result as its JSON text; *id is its id. With replaced not NULL, it
+ * replaces the evaluation of the same kind of the run on the set if
+ * there is one (keeping its id), and *replaced says whether it did.
  */
 int eval_store(struct store *st, const char *kind, const char *run,
     const char *set, const struct metrics_result *r, const char *result,
-    int64_t *id, struct averr *err);
+    int64_t *id, int *replaced, struct averr *err);
 
 #endif

@@ -147,14 +147,16 @@ list_exports(struct store *st, struct json *j, struct averr *err)
 		}
 		json_array_end(j);
 	} else {
+		/* The track whole: "RUN on SET", or the track file as
+		 * given. */
 		table_init(&t, 9, head);
 		for (size_t k = 0; k < n; k++)
 			table_addf(&t, "export-%lld\t%s\t%s\t%lld\t%dx%d\t%g\t"
 			    "%s\t%s\t%s", (long long)e[k].id, e[k].status,
 			    e[k].format, (long long)e[k].frames, e[k].width,
 			    e[k].height, e[k].fps, e[k].face_name ?
-			    e[k].face_name : "-", e[k].track ?
-			    path_basename(e[k].track) : "-", e[k].path);
+			    e[k].face_name : "-", e[k].track ? e[k].track :
+			    "-", e[k].path);
 		table_print(&t, stdout);
 	}
 	store_export_list_free(e, n);

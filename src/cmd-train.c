@@ -168,6 +168,7 @@ parse_args(int argc, char **argv, struct train_args *a)
 		    "spaces or ':'");
 		return -1;
 	}
+	train_opts_settle(&a->o);
 	return train_opt_finish(cmd, &a->o, &s);
 }
 

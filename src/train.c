@@ -743,6 +743,14 @@ columns(const struct matrix *Y, int first, int count, struct matrix *out,
 	return 0;
 }
 
+void
+train_opts_settle(struct train_opts *o)
+{
+	/* Every member of a ridge committee would be the same model. */
+	if (o->algo == TRAIN_RIDGE)
+		o->committee = 1;
+}
+
 int
 train_model(struct model *model, const struct featureset *train,
     const struct featureset *valid, const struct train_opts *o,
@@ -750,9 +758,12 @@ train_model(struct model *model, const struct featureset *train,
     struct averr *err)
 {
 	struct matrix X = { 0 }, Y = { 0 }, Xv = { 0 }, Yv = { 0 };
+	struct train_opts settled = *o;
 	double t0 = progress_now(), vsum = 0;
 	int rc = -1, nh = o->algo == TRAIN_RIDGE ? 0 : o->nhidden;
 
+	train_opts_settle(&settled);
+	o = &settled;
 	model_init(model);
 	memset(res, 0, sizeof *res);
 	res->best_valid_mse = NAN;

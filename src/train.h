@@ -62,6 +62,10 @@ struct train_opts {
 
 void train_opts_default(struct train_opts *o);
 
+/* Make o say what training will do: a deterministic algorithm (ridge)
+ * gives the same model whatever the seed, so its committee is one. */
+void train_opts_settle(struct train_opts *o);
+
 /*
  * One epoch of one network, as reported to the callback and stored.
  * Errors are mean squared errors in the visual units (pixels^2),

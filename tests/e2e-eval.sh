@@ -102,7 +102,7 @@ fi
 # Stored: list and show.
 av list evals
 expect_out '^eval-1 +eval +r1 +mp5/validate +138 ' "list evals shows the evaluation"
-av show eval-2 --json
+av show eval-1 --json
 cmp -s "$TMP/out" "$TMP/eval.json" && pass "show --json gives the stored JSON" ||
 	fail "show --json differs from eval --json"
 av show eval-1

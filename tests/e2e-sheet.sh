@@ -7,11 +7,7 @@
 need_ece417
 command -v jq >/dev/null 2>&1 || skip "jq is not installed"
 
-av init
-av import mat "$MAT" --name mp5
-expect_rc 0 "import the ECE417 sets"
-av import face --image "$ECE417_DIR/mouth.png" --mesh "$ECE417_DIR/mesh.txt" --name mouth
-expect_rc 0 "import the mouth"
+ece417_store
 av train --train mp5/train --valid mp5/validate --algo ridge --name rr
 expect_rc 0 "train a ridge run"
 av predict rr --on mp5/validate -o "$TMP/track.csv"

@@ -12,11 +12,7 @@ command -v jq >/dev/null 2>&1 || skip "jq is not installed"
 # A long store path, as people have.
 DB="$TMP/a-store-in-a-folder-with-a-long-name/workbench-store.db"
 mkdir -p "$(dirname "$DB")"
-av init
-av import mat "$MAT" --name mp5
-expect_rc 0 "import the ECE417 sets"
-av import face --image "$ECE417_DIR/mouth.png" --mesh "$ECE417_DIR/mesh.txt" --name mouth
-expect_rc 0 "import the mouth"
+ece417_store
 av segment mp5/validate --labels 1234567890
 expect_rc 0 "label the validation set"
 av train --train mp5/train --valid mp5/validate --algo ridge --name rr
