@@ -3,7 +3,7 @@
 # the workbench shows them without a key press, and a reader polling a
 # run while it trains never sees it half written.
 . "$top_srcdir/tests/lib.sh"
-need_ece417
+need_course
 command -v jq >/dev/null || skip "jq is not installed"
 . "$top_srcdir/tests/tui-lib.sh"
 TUI_WAIT=600	# 30 s: two trainings share two cores with the workbench

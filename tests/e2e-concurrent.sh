@@ -36,7 +36,7 @@ expect_rc 0 "the waiting import is in the store"
 
 # Readers during an import see 0 or 3 sets of it, never part.
 if [ -x "$MKDATA" ]; then
-	need_ece417
+	need_course
 	"$AVANIM" -d "$DB" import mat "$MAT" --name big >"$TMP/imp.out" 2>&1 &
 	importer=$!
 	bad=0 reads=0

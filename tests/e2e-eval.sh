@@ -1,10 +1,10 @@
 #!/bin/sh
-# eval, compare and cv on the ECE417 data. The figures avanim prints are
+# eval, compare and cv on course-shaped data. The figures avanim prints are
 # recomputed here from predict's CSV and the MAT-file, read by the test's
 # own reader (tests/mat5.py), with the utterances found by the test's own
 # segmentation.
 . "$top_srcdir/tests/lib.sh"
-need_ece417
+need_course
 PY=${PYTHON3_SYSTEM:-/usr/bin/python3}
 [ -x "$PY" ] || skip "no python3 at $PY"
 export PYTHONPATH="$top_srcdir/tests"
@@ -27,9 +27,9 @@ rows=$(grep -cE '^[0-9] +[0-9]+ ' "$TMP/table")
 [ "$rows" -eq 10 ] && pass "ten digit rows" || fail "$rows digit rows: $(cat "$TMP/table")"
 digits=$(grep -E '^[0-9] +[0-9]+ ' "$TMP/table" | cut -c1 | tr -d '\n')
 [ "$digits" = 1234567890 ] && pass "digits in label order" || fail "digits '$digits'"
-grep -qE '^overall +138 ' "$TMP/table" && pass "the overall row over 138 speech frames" ||
+grep -qE '^overall +[0-9]+ ' "$TMP/table" && pass "the overall row with its speech frames" ||
 	fail "no overall row: $(cat "$TMP/table")"
-grep -qE '^neutral +138 ' "$TMP/table" && pass "the neutral row" || fail "no neutral row"
+grep -qE '^neutral +[0-9]+ ' "$TMP/table" && pass "the neutral row" || fail "no neutral row"
 grep -q '█' "$TMP/table" && pass "bars in block characters" || fail "no bars"
 
 av eval r1 --on mp5/validate --json
@@ -101,13 +101,13 @@ fi
 
 # Stored: list and show.
 av list evals
-expect_out '^eval-1 +eval +r1 +mp5/validate +138 ' "list evals shows the evaluation"
+expect_out '^eval-1 +eval +r1 +mp5/validate +[0-9]+ ' "list evals shows the evaluation"
 av show eval-2 --json
 cmp -s "$TMP/out" "$TMP/eval.json" && pass "show --json gives the stored JSON" ||
 	fail "show --json differs from eval --json"
 av show eval-1
 rows=$(grep -cE '^[0-9] +[0-9]+ ' "$TMP/out")
-[ "$rows" -eq 10 ] && grep -qE '^overall +138 ' "$TMP/out" &&
+[ "$rows" -eq 10 ] && grep -qE '^overall +[0-9]+ ' "$TMP/out" &&
 	pass "show eval-1 prints the same table" || fail "show eval-1: $(head -c 300 "$TMP/out")"
 
 # Refusals.

@@ -3,10 +3,10 @@
 # 456-frame Y4M that ffprobe reads, an MP4 with sound, the export records
 # (a killed render left incomplete), and the errors.
 . "$top_srcdir/tests/lib.sh"
-need_ece417
+need_course
 
 av init
-av import face --image "$ECE417_DIR/mouth.png" --mesh "$ECE417_DIR/mesh.txt" \
+av import face --image "$FACE_IMG" --mesh "$FACE_MESH" \
 	--name mouth
 expect_rc 0 "import the mouth"
 
@@ -46,7 +46,7 @@ if [ -x "$PY" ] && "$PY" -c 'import cv2' 2>/dev/null; then
 a = cv2.imread(sys.argv[1], cv2.IMREAD_UNCHANGED)
 b = cv2.imread(sys.argv[2], cv2.IMREAD_UNCHANGED)
 sys.exit(0 if a.shape == b.shape and (a == b).all() else 1)' \
-		"$TMP/png/frame_0000.png" "$ECE417_DIR/mouth.png"; then
+		"$TMP/png/frame_0000.png" "$FACE_IMG"; then
 		pass "a neutral frame is the mouth image bit for bit"
 	else
 		fail "frame_0000.png differs from mouth.png"
@@ -85,18 +85,24 @@ else
 	echo "ffprobe is not installed: not checking the Y4M with it"
 fi
 
-# --outside black: the top left corner (no triangle there) goes black,
-# which is Y = 16 in studio range; with the default it is the mouth's.
+# --outside black: pixels no triangle covers (the opening between the
+# lips of an open mouth) go black, which is Y = 16 in studio range; with
+# the default they are the mouth's.
 printf 'w,h1,h2\n2,1,5\n' >"$TMP/one.csv"
 av render --track "$TMP/one.csv" --face mouth -o "$TMP/black" --format y4m \
 	--outside black
 expect_rc 0 "render with --outside black"
-y00=$(tail -c +$((hdr + 7)) "$TMP/black/video.y4m" | head -c 1 | od -An -tu1 | tr -d ' ')
-[ "$y00" = 16 ] && pass "uncovered pixel is black" || fail "Y(0,0) = $y00, expected 16"
+# luma16 FILE: how many pixels of the first frame's luma are 16.
+luma16() {
+	tail -c +$((hdr + 7)) "$1" | head -c $((130 * 79)) | od -An -v -tu1 |
+		tr -s ' ' '\n' | grep -c '^16$'
+}
+nb=$(luma16 "$TMP/black/video.y4m")
+[ "$nb" -gt 0 ] && pass "uncovered pixels are black ($nb)" || fail "no black pixel with --outside black"
 av render --track "$TMP/one.csv" --face mouth -o "$TMP/source" --format y4m
-y00=$(tail -c +$((hdr + 7)) "$TMP/source/video.y4m" | head -c 1 | od -An -tu1 | tr -d ' ')
-[ "$y00" != 16 ] && pass "uncovered pixel keeps the neutral image" ||
-	fail "Y(0,0) is black with --outside source"
+ns=$(luma16 "$TMP/source/video.y4m")
+[ "$ns" -lt "$nb" ] && pass "uncovered pixels keep the neutral image ($ns black)" ||
+	fail "as many black pixels with --outside source ($ns) as with black"
 
 # --- MP4 with sound ---------------------------------------------------
 if command -v ffmpeg >/dev/null 2>&1 && command -v ffprobe >/dev/null 2>&1; then
@@ -204,11 +210,11 @@ param w
 param h2
 31 0 1
 EOF
-av import face --image "$ECE417_DIR/mouth.png" --mesh "$ECE417_DIR/mesh.txt" \
+av import face --image "$FACE_IMG" --mesh "$FACE_MESH" \
 	--name rigged --rig "$TMP/lips.rig"
 expect_rc 0 "import a face with a rig file"
 echo "9 0 1 2" >>"$TMP/lips.rig"
-av import face --image "$ECE417_DIR/mouth.png" --mesh "$ECE417_DIR/mesh.txt" \
+av import face --image "$FACE_IMG" --mesh "$FACE_MESH" \
 	--name broken --rig "$TMP/lips.rig"
 expect_rc 1 "a bad rig file"
 expect_err_line 'lips\.rig: line 9: 4 fields, expected 3' "names the rig file and line"

@@ -1,10 +1,10 @@
 #!/bin/sh
-# segment and split on the ECE417 data: the utterances avanim finds are
+# segment and split on course-shaped data: the utterances avanim finds are
 # those of a second implementation of the silence rule and the merging
 # (tests/mat5.py, reading the MAT-file itself), and split cuts the sets
 # where the utterance spans say, or refuses and leaves the store as it was.
 . "$top_srcdir/tests/lib.sh"
-need_ece417
+need_course
 PY=${PYTHON3_SYSTEM:-/usr/bin/python3}
 [ -x "$PY" ] || skip "no python3 at $PY"
 
@@ -70,7 +70,7 @@ expect_out 'labels kept' "segment with the same rule keeps the labels"
 av show mp5/train --json
 grep -c '"label": "' "$TMP/out" | grep -qx 80 && pass "80 labels still there" ||
 	fail "labels lost"
-for rule in "30 5" "2 3"; do
+for rule in "15 5" "2 3"; do
 	set -- $rule
 	av segment mp5/train --gap "$1" --min "$2"
 	n=$(PYTHONPATH="$top_srcdir/tests" "$PY" -c "

@@ -3,7 +3,7 @@
 # leaves no invalid access and no leak (definite or indirect) of avanim's
 # own; ncurses keeps what it keeps.
 . "$top_srcdir/tests/lib.sh"
-need_ece417
+need_course
 command -v valgrind >/dev/null || skip "valgrind is not installed"
 [ "${AVANIM_SANITIZED:-no}" = no ] || skip "this build uses the sanitizers, which valgrind cannot run with"
 . "$top_srcdir/tests/tui-lib.sh"
@@ -11,7 +11,7 @@ TUI_WAIT=400
 
 av init
 av import mat "$MAT" --name mp5
-av import face --image "$ECE417_DIR/mouth.png" --mesh "$ECE417_DIR/mesh.txt" --name mouth
+av import face --image "$FACE_IMG" --mesh "$FACE_MESH" --name mouth
 if "$AVANIM" help train >/dev/null 2>&1; then
 	av train --train mp5/train --valid mp5/validate --hidden 4 --epochs 10 --name fin
 	expect_rc 0 "a short run to look at"
@@ -42,7 +42,7 @@ keys '?'
 wait_for 'Keys of the Export screen' "help"
 keys x 1 / v Enter Escape
 $T resize-window -x 120 -y 40
-wait_for 'ECE417_MP5_AV_Data.mat' "a resize"
+wait_for 'made_course_av_data.mat' "a resize"
 keys q
 wait_exit "q quits"
 if [ -s "$TMP/vg.log" ]; then

@@ -1,14 +1,14 @@
 #!/bin/sh
-# The workbench driven in tmux at 80x24 on a store holding the ECE417 sets
+# The workbench driven in tmux at 80x24 on a store holding course-shaped sets
 # and a face: every screen by key, help, resizes, a run started from the
 # form, a run from another process showing up live, and a clean quit.
 . "$top_srcdir/tests/lib.sh"
-need_ece417
+need_course
 
 av init
 av import mat "$MAT" --name mp5
-expect_rc 0 "import the ECE417 sets"
-av import face --image "$ECE417_DIR/mouth.png" --mesh "$ECE417_DIR/mesh.txt" --name mouth
+expect_rc 0 "import the course-shaped sets"
+av import face --image "$FACE_IMG" --mesh "$FACE_MESH" --name mouth
 expect_rc 0 "import the mouth face"
 
 . "$top_srcdir/tests/tui-lib.sh"
@@ -24,7 +24,7 @@ wait_for '1 Data.*2 Runs.*3 Evaluate.*4 Preview.*5 Export' "the tab bar names th
 # Details of mp5/validate: the tracks and its ten utterances.
 keys j j Enter
 wait_for 'mp5/validate +480 frames at 30 fps' "Enter opens the set's details"
-wait_for '^ +9 +453 +464 ' "the details list the last utterance"
+wait_for '^ +9 +[0-9]+ +[0-9]+ ' "the details list the last utterance"
 wait_for '^ w ' "the details plot the w track"
 keys q
 wait_for 'SET +FRAMES' "q goes back to the list"
@@ -88,7 +88,7 @@ wait_for 'SET +FRAMES' "1 shows Data"
 
 # Resizes: the layout follows.
 $T resize-window -x 120 -y 40
-wait_for 'ECE417_MP5_AV_Data.mat' "at 120x40 the source column is whole"
+wait_for 'made_course_av_data.mat' "at 120x40 the source column is whole"
 n=0
 while [ $n -lt 100 ] && [ "$(screen | wc -l)" -ne 40 ]; do sleep 0.05; n=$((n + 1)); done
 [ "$(screen | sed -n 40p | grep -c 'q quit')" -eq 1 ] &&

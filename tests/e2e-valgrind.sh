@@ -2,7 +2,7 @@
 # The command-line paths under valgrind: no invalid access, no leak
 # (definite or indirect) attributable to avanim.
 . "$top_srcdir/tests/lib.sh"
-need_ece417
+need_course
 command -v valgrind >/dev/null || skip "valgrind is not installed"
 [ "${AVANIM_SANITIZED:-no}" = no ] || skip "this build uses the sanitizers, which valgrind cannot run with"
 MKDATA="$(dirname "$AVANIM")/tests/mkdata"
@@ -26,8 +26,8 @@ vg() {
 
 vg "init" init
 vg "import mat" import mat "$MAT" --name mp5
-vg "import face" import face --image "$ECE417_DIR/mouth.jpg" --mesh "$ECE417_DIR/mesh.txt" --name mouth
-vg "import face from PNG" import face --image "$ECE417_DIR/mouth.png" --mesh "$ECE417_DIR/mesh.txt" --name mouth2
+vg "import face" import face --image "$FACE_JPG" --mesh "$FACE_MESH" --name mouth
+vg "import face from PNG" import face --image "$FACE_IMG" --mesh "$FACE_MESH" --name mouth2
 printf 'a,b\n1,2\n3,4\n' >"$TMP/a.csv"
 vg "import csv" import csv --audio "$TMP/a.csv" --name small --silence 0,0
 vg "list" list
@@ -45,8 +45,8 @@ if [ -x "$MKDATA" ]; then
 	"$MKDATA" mat zlib "$TMP/z.mat"
 	vg "import compressed mat" import mat "$TMP/z.mat" --name z
 fi
-head -c 3000 "$ECE417_DIR/mouth.jpg" >"$TMP/cut.jpg"
-vg "refused: truncated JPEG" import face --image "$TMP/cut.jpg" --mesh "$ECE417_DIR/mesh.txt" --name x
+head -c 3000 "$FACE_JPG" >"$TMP/cut.jpg"
+vg "refused: truncated JPEG" import face --image "$TMP/cut.jpg" --mesh "$FACE_MESH" --name x
 # Training, prediction, evaluation, rendering, on a small split so that
 # valgrind's slowness stays bearable.
 vg "segment with labels" segment mp5/validate --labels 1234567890

@@ -33,15 +33,16 @@ need_ece417() {
 
 # Make the course-shaped data of tests/mkdata in $TMP/course: a MAT-file
 # laid out as the ECE417 one ($MAT: sets NAME/train, /validate, /test),
-# and the drawn mouth with its mesh ($FACE_IMG, $FACE_MESH). Core tests
+# and the drawn mouth with its mesh ($FACE_IMG, $FACE_JPG, $FACE_MESH). Core tests
 # run on it, so a fresh clone needs nothing beside it.
 need_course() {
 	_mk="${MKDATA:-$(dirname "$AVANIM")/tests/mkdata}"
 	[ -x "$_mk" ] || skip "tests/mkdata is not built"
 	mkdir -p "$TMP/course"
 	"$_mk" course "$TMP/course" || skip "tests/mkdata cannot write the course data"
-	MAT="$TMP/course/course.mat"
+	MAT="$TMP/course/made_course_av_data.mat"
 	FACE_IMG="$TMP/course/mouth.png"
+	FACE_JPG="$TMP/course/mouth.jpg"
 	FACE_MESH="$TMP/course/mesh.txt"
 }
 

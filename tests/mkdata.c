@@ -4,14 +4,16 @@
  *   mkdata mat KIND OUT.mat    KIND is one of the names in mat_kinds
  *   mkdata png W H CHANNELS OUT.png
  *   mkdata jpg W H CHANNELS OUT.jpg
- *   mkdata course DIR          DIR/course.mat, DIR/mouth.png, DIR/mesh.txt
+ *   mkdata course DIR          DIR/made_course_av_data.mat, mouth.png, mouth.jpg, mesh.txt
  *
  * "course" is data shaped as the ECE417 set is (60 audio features of 12
  * cepstra in 5 frames of context, 3 visual, 30 frames a second, the ten
  * digits spoken 8 times for training and once each for validation and
- * test, a silence model on the first two features), made from a hidden
+ * test, as many frames as each ECE417 set, a silence model on the first
+ * two features), made from a hidden
  * lip track that the cepstra depend on, so a mapping can be learned;
- * with the demo's drawn mouth and its mesh as the face. The same bytes
+ * with the demo's drawn mouth and its mesh, shrunk to the course's
+ * 130 x 79, as the face. The same bytes
  * every time.
  */
 #include "config.h"
@@ -146,6 +148,8 @@ write_mat(const char *kind, const char *out)
 	return ok ? 0 : 1;
 }
 
+static int write_jpeg(const struct image *img, const char *out);
+
 /* --- a course-shaped corpus ------------------------------------------ */
 
 #define COURSE_PI 3.14159265358979323846
@@ -236,8 +240,8 @@ course_var(const char *name, size_t rows, size_t cols, double *data)
 /* Write the sets of reps repetitions of the ten digits as a struct with
  * audio and visual fields (or, without vname, the audio alone). */
 static void
-course_write(mat_t *mat, const char *name, int reps, int with_visual,
-    struct rng *r)
+course_write(mat_t *mat, const char *name, int reps, size_t frames,
+    int with_visual, struct rng *r)
 {
 	struct course_set *cs = calloc(1, sizeof *cs);
 	size_t dims = COURSE_CEPS * (2 * COURSE_CONTEXT + 1);
@@ -248,8 +252,9 @@ course_write(mat_t *mat, const char *name, int reps, int with_visual,
 	for (int k = 0; k < reps; k++)
 		for (int d = 0; d < 10; d++)
 			course_utterance(cs, (d + 1) % 10, r);
-	/* Silence at the end too, as a recording has. */
-	for (int k = 0; k < 10 && cs->n < COURSE_MAX_FRAMES; k++, cs->n++) {
+	/* Silence at the end, as a recording has, up to the ECE417 set's
+	 * frame count. */
+	for (; cs->n < frames && cs->n < COURSE_MAX_FRAMES; cs->n++) {
 		cs->ceps[cs->n][0] = -4.0 + 0.3 * rng_uniform(r);
 		cs->ceps[cs->n][1] = -1.0;
 	}
@@ -271,9 +276,48 @@ course_write(mat_t *mat, const char *name, int reps, int with_visual,
 	free(cs);
 }
 
+/* The course's face size, 130 x 79: the drawn mouth shrunk to it (each
+ * pixel the mean of the drawn pixels it covers) and its mesh with it. */
+#define COURSE_FACE_W 130
+#define COURSE_FACE_H 79
+
+static int
+course_face(const struct image *big, struct mesh *m, struct image *out,
+    struct averr *err)
+{
+	double sx = (double)big->width / COURSE_FACE_W;
+	double sy = (double)big->height / COURSE_FACE_H;
+
+	if (image_init(out, COURSE_FACE_W, COURSE_FACE_H, 1, err) != 0)
+		return -1;
+	for (int y = 0; y < COURSE_FACE_H; y++)
+		for (int x = 0; x < COURSE_FACE_W; x++) {
+			int x0 = (int)(x * sx), x1 = (int)((x + 1) * sx);
+			int y0 = (int)(y * sy), y1 = (int)((y + 1) * sy);
+			double sum = 0;
+			int n = 0;
+
+			for (int v = y0; v < y1 && v < big->height; v++)
+				for (int u = x0; u < x1 && u < big->width; u++) {
+					sum += big->px[v * big->width + u];
+					n++;
+				}
+			out->px[y * COURSE_FACE_W + x] =
+			    (uint8_t)(n ? sum / n + 0.5 : 0);
+		}
+	/* Border vertices stay on the border: scale 0 .. size-1. */
+	for (int k = 0; k < m->nverts; k++) {
+		m->xy[2 * k] *= (COURSE_FACE_W - 1.0) / (big->width - 1.0);
+		m->xy[2 * k + 1] *= (COURSE_FACE_H - 1.0) /
+		    (big->height - 1.0);
+	}
+	return 0;
+}
+
 static int
 write_course(const char *dir)
 {
+	struct image small;
 	char path[4096];
 	struct rng r;
 	struct image img;
@@ -286,33 +330,38 @@ write_course(const char *dir)
 	if (sil == NULL)
 		return 1;
 	rng_seed(&r, 417, 0);
-	snprintf(path, sizeof path, "%s/course.mat", dir);
+	snprintf(path, sizeof path, "%s/made_course_av_data.mat", dir);
 	if ((mat = Mat_CreateVer(path, NULL, MAT_FT_MAT5)) == NULL) {
 		free(sil);
 		return 1;
 	}
 	compress_vars = 0;
-	course_write(mat, "av_train", 8, 1, &r);
-	course_write(mat, "av_validate", 1, 1, &r);
-	course_write(mat, "testAudio", 1, 0, &r);
+	course_write(mat, "av_train", 8, 3904, 1, &r);
+	course_write(mat, "av_validate", 1, 480, 1, &r);
+	course_write(mat, "testAudio", 1, 456, 0, &r);
 	sil[0] = -1.5;
 	sil[1] = 0.0;
 	write_var(mat, course_var("silenceModel", 1, 2, sil));
 	Mat_Close(mat);
-	if (mouth_draw(&img, &err) != 0 || mouth_mesh(&m, &err) != 0) {
+	if (mouth_draw(&img, &err) != 0 || mouth_mesh(&m, &err) != 0 ||
+	    course_face(&img, &m, &small, &err) != 0) {
 		fprintf(stderr, "mkdata: %s\n", err.msg);
 		return 1;
 	}
 	snprintf(path, sizeof path, "%s/mouth.png", dir);
-	if (image_save_png(&img, path, 6, &err) != 0) {
+	if (image_save_png(&small, path, 6, &err) != 0) {
 		fprintf(stderr, "mkdata: %s\n", err.msg);
 		return 1;
 	}
+	snprintf(path, sizeof path, "%s/mouth.jpg", dir);
+	if (write_jpeg(&small, path) != 0)
+		return 1;
 	snprintf(path, sizeof path, "%s/mesh.txt", dir);
 	if ((fp = fopen(path, "w")) == NULL)
 		return 1;
 	mouth_mesh_write(&m, fp);
 	image_free(&img);
+	image_free(&small);
 	mesh_free(&m);
 	return fclose(fp) == 0 ? 0 : 1;
 }
