@@ -4,10 +4,10 @@
 # of each utterance of an unlabelled one, or of equal stretches of a
 # track file; checked against the predicted track itself.
 . "$top_srcdir/tests/lib.sh"
-need_ece417
+need_course
 command -v jq >/dev/null 2>&1 || skip "jq is not installed"
 
-ece417_store
+course_store
 av train --train mp5/train --valid mp5/validate --algo ridge --name rr
 expect_rc 0 "train a ridge run"
 av predict rr --on mp5/validate -o "$TMP/track.csv"

@@ -6,13 +6,13 @@
 # the workbench's own texts (the string literals of tui/) and the
 # store's names, paths and configurations (the JSON of list and show).
 . "$top_srcdir/tests/lib.sh"
-need_ece417
+need_course
 command -v jq >/dev/null 2>&1 || skip "jq is not installed"
 
 # A long store path, as people have.
 DB="$TMP/a-store-in-a-folder-with-a-long-name/workbench-store.db"
 mkdir -p "$(dirname "$DB")"
-ece417_store
+course_store
 av segment mp5/validate --labels 1234567890
 expect_rc 0 "label the validation set"
 av train --train mp5/train --valid mp5/validate --algo ridge --name rr

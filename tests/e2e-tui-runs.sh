@@ -6,11 +6,11 @@
 # 1/9 done, not 0%); a cancelled run from the form: its message is in the
 # status line.
 . "$top_srcdir/tests/lib.sh"
-need_ece417
+need_course
 
 av init
 av import mat "$MAT" --name mp5
-expect_rc 0 "import the ECE417 sets"
+expect_rc 0 "import the course-shaped sets"
 
 . "$top_srcdir/tests/tui-lib.sh"
 tui_start "\"$AVANIM\" -d \"$DB\" tui"

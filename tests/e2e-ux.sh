@@ -1,13 +1,13 @@
 #!/bin/sh
-# What a new user meets on the command line, on the ECE417 sets: list
+# What a new user meets on the command line, on the course-shaped sets: list
 # exports names the whole track, a ridge committee is one model, eval of
 # the same run on the same set twice replaces its evaluation unless
 # --new, and show RUN draws each network's validation curve.
 . "$top_srcdir/tests/lib.sh"
-need_ece417
+need_course
 command -v jq >/dev/null 2>&1 || skip "jq is not installed"
 
-ece417_store
+course_store
 
 # --- ridge with the default committee: one model, 3 networks ---------
 av train --train mp5/train --valid mp5/validate --algo ridge --name rr --json

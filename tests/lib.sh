@@ -31,15 +31,6 @@ need_ece417() {
 	MAT="$ECE417_DIR/ECE417_MP5_AV_Data.mat"
 }
 
-# ece417_store: a new test store with the ECE417 sets (mp5/train,
-# mp5/validate, mp5/test) and the mouth face (mouth), after need_ece417.
-ece417_store() {
-	av init
-	av import mat "$MAT" --name mp5
-	expect_rc 0 "import the ECE417 sets"
-	av import face --image "$ECE417_DIR/mouth.png" --mesh "$ECE417_DIR/mesh.txt" --name mouth
-	expect_rc 0 "import the mouth"
-}
 
 # Make the course-shaped data of tests/mkdata in $TMP/course: a MAT-file
 # laid out as the ECE417 one ($MAT: sets NAME/train, /validate, /test),
@@ -54,6 +45,16 @@ need_course() {
 	FACE_IMG="$TMP/course/mouth.png"
 	FACE_JPG="$TMP/course/mouth.jpg"
 	FACE_MESH="$TMP/course/mesh.txt"
+}
+
+# course_store: a new test store with the course-shaped sets (mp5/train,
+# mp5/validate, mp5/test) and the mouth face (mouth), after need_course.
+course_store() {
+	av init
+	av import mat "$MAT" --name mp5
+	expect_rc 0 "import the course-shaped sets"
+	av import face --image "$FACE_IMG" --mesh "$FACE_MESH" --name mouth
+	expect_rc 0 "import the mouth"
 }
 
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
