@@ -254,7 +254,8 @@ store_set_list(struct store *st, struct set_summary **out, size_t *n,
 	    "s.audio_cols, s.visual_cols, s.speech_frames, s.fps, s.source, "
 	    "s.created, (SELECT count(*) FROM segment g WHERE g.set_id = s.id),"
 	    " (SELECT count(*) FROM segment g WHERE g.set_id = s.id AND "
-	    "g.label IS NOT NULL) FROM featureset s ORDER BY s.name",
+	    "g.label IS NOT NULL), (SELECT p.name FROM featureset p WHERE "
+	    "p.id = s.parent_id) FROM featureset s ORDER BY s.name",
 	    err) != 0)
 		return -1;
 	while (sqlite3_step(stmt) == SQLITE_ROW) {
@@ -280,6 +281,7 @@ store_set_list(struct store *st, struct set_summary **out, size_t *n,
 		store_copy_created(stmt, 8, s->created);
 		s->utterances = sqlite3_column_int(stmt, 9);
 		s->labelled = sqlite3_column_int(stmt, 10);
+		s->parent = store_column_strdup(stmt, 11);
 	}
 	sqlite3_finalize(stmt);
 	*out = list;
@@ -293,6 +295,7 @@ store_set_summaries_free(struct set_summary *list, size_t n)
 	for (size_t k = 0; k < n; k++) {
 		free(list[k].name);
 		free(list[k].source);
+		free(list[k].parent);
 	}
 	free(list);
 }

@@ -18,6 +18,7 @@ struct set_summary {
 	int labelled;		/* utterances that have a label */
 	double fps;
 	char *source;
+	char *parent;		/* the set it was split from, or NULL */
 	char created[32];
 };
 

@@ -21,8 +21,8 @@ static int cmd_compare_exec(struct cmd_ctx *, int, char **);
 const struct cmd_entry cmd_compare_entry = {
 	.name = "compare",
 	.usage = "RUN... --on SET [--json]",
-	.summary = "Compare runs on a set, per dimension and per digit, the "
-	    "best of each row marked.",
+	.summary = "Compare runs on a set, per dimension and per digit, "
+	    "against always-neutral, the best of each row marked.",
 	.options =
 	    "  --on SET          the set to measure on (it needs a visual "
 	    "track)\n"
@@ -36,9 +36,10 @@ const struct cmd_entry cmd_compare_entry = {
 static const char *const dim_key[METRIC_SLOTS] = { "w", "h1", "h2", "all" };
 
 /* The index of the best of n figures (lowest, or highest when high),
- * ignoring NaN; -1 when none is defined. */
+ * ignoring NaN; -1 when none is defined, or when the best error is not
+ * below neutral (NaN: no reference), which then beats every run. */
 static int
-best_of(const double *v, int n, int high)
+best_of(const double *v, int n, int high, double neutral)
 {
 	int best = -1;
 
@@ -46,18 +47,28 @@ best_of(const double *v, int n, int high)
 		if (isfinite(v[k]) && (best < 0 || (high ? v[k] > v[best] :
 		    v[k] < v[best])))
 			best = k;
+	if (best >= 0 && !high && isfinite(neutral) && !(v[best] < neutral))
+		return -1;
 	return best;
 }
 
-/* One row of the table: the runs' figures, the best marked with '*',
- * and the neutral reference (or "-"). */
+/* Whether an error is worse than predicting neutral. */
+static int
+worse_than_neutral(double v, double neutral)
+{
+	return isfinite(v) && isfinite(neutral) && v > neutral;
+}
+
+/* One row of the table: the runs' figures, the best marked with '*'
+ * when it beats neutral, those worse than neutral with '!', and the
+ * neutral reference (or "-"). */
 static void
 add_row(struct table *t, const char *name, const double *v, int n, int high,
     double neutral)
 {
 	char line[TABLE_MAX_COLS * 32], *p = line;
 	size_t left = sizeof line;
-	int best = best_of(v, n, high), w;
+	int best = best_of(v, n, high, neutral), w;
 
 	w = snprintf(p, left, "%s", name);
 	p += w;
@@ -65,7 +76,8 @@ add_row(struct table *t, const char *name, const double *v, int n, int high,
 	for (int k = 0; k < n; k++) {
 		if (isfinite(v[k]))
 			w = snprintf(p, left, "\t%.3f%s", v[k],
-			    k == best ? " *" : "  ");
+			    k == best ? " *" : worse_than_neutral(v[k],
+			    neutral) ? " !" : "  ");
 		else
 			w = snprintf(p, left, "\t-  ");
 		p += w;
@@ -116,7 +128,30 @@ print_table(char **runs, int n, const struct metrics_result *r)
 	}
 	table_print(&t, stdout);
 	printf("\nRMSE over the non-silent frames (%zu), in pixels; * marks the "
-	    "best run of each row.\n", r[0].overall.frames);
+	    "best run of each row when it beats always-neutral, ! a run worse "
+	    "than neutral.\n", r[0].overall.frames);
+}
+
+/* Which of run r's figures are worse than neutral, into the open
+ * object j: the overall RMSEs by dimension, and the digits' labels. */
+static void
+json_worse(struct json *j, const struct metrics_result *r)
+{
+	json_key(j, "worse_than_neutral");
+	json_object_begin(j);
+	for (int d = 0; d < METRIC_SLOTS; d++) {
+		json_key(j, dim_key[d]);
+		json_bool(j, worse_than_neutral(r->overall.rmse[d],
+		    r->overall.neutral_rmse[d]));
+	}
+	json_key(j, "digits");
+	json_array_begin(j);
+	for (int g = 0; g < r->ndigits; g++)
+		if (worse_than_neutral(r->digits[g].rmse[METRIC_ALL],
+		    r->digits[g].neutral_rmse[METRIC_ALL]))
+			json_string(j, r->digits[g].label);
+	json_array_end(j);
+	json_object_end(j);
 }
 
 static void
@@ -130,12 +165,22 @@ print_json(char **runs, int n, const char *set,
 	json_init(&j, stdout);
 	json_object_begin(&j);
 	json_kv_string(&j, "set", set);
+	/* Neutral's errors, shaped as each run's "neutral". */
+	json_key(&j, "neutral");
+	json_object_begin(&j);
+	json_key(&j, "rmse");
+	json_object_begin(&j);
+	for (int d = 0; d < METRIC_SLOTS; d++)
+		json_kv_double(&j, dim_key[d], r[0].overall.neutral_rmse[d]);
+	json_object_end(&j);
+	json_object_end(&j);
 	json_key(&j, "runs");
 	json_array_begin(&j);
 	for (int k = 0; k < n; k++) {
 		json_object_begin(&j);
 		json_kv_string(&j, "run", runs[k]);
 		evalreport_json(&j, &r[k]);
+		json_worse(&j, &r[k]);
 		json_object_end(&j);
 	}
 	json_array_end(&j);
@@ -148,7 +193,8 @@ print_json(char **runs, int n, const char *set,
 			for (int k = 0; k < n; k++)
 				v[k] = c == 0 ? r[k].overall.rmse[d] :
 				    r[k].overall.corr[d];
-			b = best_of(v, n, c == 1);
+			b = best_of(v, n, c == 1, c == 0 ?
+			    r[0].overall.neutral_rmse[d] : NAN);
 			json_kv_string(&j, dim_key[d], b >= 0 ? runs[b] : NULL);
 		}
 		json_object_end(&j);
@@ -159,7 +205,7 @@ print_json(char **runs, int n, const char *set,
 		for (int k = 0; k < n; k++)
 			v[k] = g < r[k].ndigits ? r[k].digits[g].rmse[METRIC_ALL] :
 			    NAN;
-		b = best_of(v, n, 0);
+		b = best_of(v, n, 0, r[0].digits[g].neutral_rmse[METRIC_ALL]);
 		json_object_begin(&j);
 		json_kv_string(&j, "label", r[0].digits[g].label);
 		json_kv_string(&j, "run", b >= 0 ? runs[b] : NULL);

@@ -80,4 +80,45 @@ if locale -a 2>/dev/null | grep -qi '^c\.utf-\?8$'; then
 else
 	echo "no C.UTF-8 locale: not checking the block characters"
 fi
+# --- compare against neutral ------------------------------------------
+# A barely trained run is worse than predicting neutral on some rows:
+# there no run is best, and its cells are flagged.
+av train --train mp5/train --valid mp5/validate --hidden 3 --epochs 2 --committee 1 --name bad
+expect_rc 0 "train a barely trained run"
+av compare rr bad --on mp5/validate
+expect_rc 0 "compare two runs"
+cp "$TMP/out" "$TMP/cmp"
+# Each rmse and digit row: RUN1 MARK1 RUN2 MARK2 NEUTRAL, marks '*', '!'
+# or none; '*' on the lower run only when it is below neutral, '!' on
+# every run above neutral.
+awk '/^(rmse|digit) / {
+	line = $0; sub(/^(rmse|digit) [^ ]+/, "", line)
+	n = split(line, f, " "); k = 0; m = 0
+	for (i = 1; i <= n; i++) {
+		if (f[i] == "*" || f[i] == "!") { mark[k] = f[i]; continue }
+		v[++k] = f[i]; mark[k] = ""
+	}
+	neutral = v[k]; best = (v[1] <= v[2]) ? 1 : 2
+	for (r = 1; r < k; r++) {
+		want = (r == best && v[r] < neutral) ? "*" : (v[r] > neutral ? "!" : "")
+		if (mark[r] != want) { print "bad marks: " $0; bad = 1 }
+	}
+	rows++
+} END { if (rows < 14) { print rows " rows"; bad = 1 } exit bad }' "$TMP/cmp" &&
+	pass "* only on a best run below neutral, ! on every run above it" ||
+	{ fail "compare marks:"; cat "$TMP/cmp"; }
+grep -q ' !' "$TMP/cmp" && pass "some cells are worse than neutral" ||
+	fail "no cell is worse than neutral: the test shows nothing"
+grep -q '^rmse all .*NEUTRAL\|NEUTRAL' "$TMP/cmp" && pass "the neutral reference is shown" ||
+	fail "no neutral reference"
+av compare bad --on mp5/validate --json
+expect_rc 0 "compare --json"
+jq -e '.neutral.rmse.all > 0' "$TMP/out" >/dev/null && pass "the JSON gives neutral's RMSE" ||
+	fail "no neutral in the JSON"
+jq -r '("w", "h1", "h2", "all") as $d | "\($d) \(.runs[0].overall.rmse[$d]) \(.neutral.rmse[$d]) \(.runs[0].worse_than_neutral[$d]) \(.best.rmse[$d])"' \
+    "$TMP/out" >"$TMP/worse"
+awk '{ worse = ($2 > $3) ? "true" : "false"; best = ($2 < $3) ? "bad" : "null"
+	if ($4 != worse || $5 != best) { print "bad: " $0; bad = 1 } } END { exit bad }' "$TMP/worse" &&
+	pass "JSON: worse_than_neutral and best agree with the figures" ||
+	{ fail "JSON flags:"; cat "$TMP/worse"; }
 finish

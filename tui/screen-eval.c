@@ -47,8 +47,13 @@ enum { CH_RUN, CH_SET, CH_OTHER, CH_COUNT };
 static struct {
 	char **runs;		/* runs with weights */
 	int nruns;
+	char **trained_on;	/* each run's training set, or NULL */
+	char **validated_on;	/* and its validation set */
 	char **sets;		/* sets with a visual track and utterances */
 	int nsets;
+	char **all_sets;	/* every set, and the set each was split */
+	char **parents;		/* from (or NULL), for what a run saw */
+	int nall;
 	int pick[CH_COUNT];	/* CH_OTHER == nruns: none */
 	int focus;
 	struct featureset fs;	/* the chosen set, loaded */
@@ -99,22 +104,124 @@ load_lists(struct tui *t)
 		goto fail;
 	}
 	free_names(e.runs, e.nruns);
+	free_names(e.trained_on, e.nruns);
+	free_names(e.validated_on, e.nruns);
 	free_names(e.sets, e.nsets);
 	e.runs = calloc(nr + 1, sizeof *e.runs);
+	e.trained_on = calloc(nr + 1, sizeof *e.trained_on);
+	e.validated_on = calloc(nr + 1, sizeof *e.validated_on);
 	e.sets = calloc(ns + 1, sizeof *e.sets);
 	e.nruns = e.nsets = 0;
-	for (size_t k = 0; e.runs != NULL && k < nr; k++)
-		if (runs[k].has_weights)
+	for (size_t k = 0; e.runs != NULL && e.trained_on != NULL &&
+	    e.validated_on != NULL && k < nr; k++)
+		if (runs[k].has_weights) {
+			e.trained_on[e.nruns] = runs[k].train_set ?
+			    strdup(runs[k].train_set) : NULL;
+			e.validated_on[e.nruns] = runs[k].valid_set ?
+			    strdup(runs[k].valid_set) : NULL;
 			e.runs[e.nruns++] = strdup(runs[k].name);
+		}
 	for (size_t k = 0; e.sets != NULL && k < ns; k++)
 		if (sets[k].visual_dims > 0 && sets[k].utterances > 0)
 			e.sets[e.nsets++] = strdup(sets[k].name);
+	free_names(e.all_sets, e.nall);
+	free_names(e.parents, e.nall);
+	e.all_sets = calloc(ns + 1, sizeof *e.all_sets);
+	e.parents = calloc(ns + 1, sizeof *e.parents);
+	e.nall = 0;
+	for (size_t k = 0; e.all_sets != NULL && e.parents != NULL && k < ns;
+	    k++, e.nall++) {
+		e.all_sets[k] = strdup(sets[k].name);
+		e.parents[k] = sets[k].parent ? strdup(sets[k].parent) : NULL;
+	}
 	store_run_list_free(runs, nr);
 	store_set_summaries_free(sets, ns);
 	return 0;
 fail:
 	tui_error(t, "%s", err.msg);
 	return -1;
+}
+
+/* Whether set a is b or was split, at some remove, from b. */
+static int
+within(const char *a, const char *b)
+{
+	for (int hops = 0; a != NULL && hops <= e.nall; hops++) {
+		int k;
+
+		if (strcmp(a, b) == 0)
+			return 1;
+		k = find_name(e.all_sets, e.nall, a);
+		a = k >= 0 ? e.parents[k] : NULL;
+	}
+	return 0;
+}
+
+/* Whether run k saw frames of set (trained or stopped early on it, on a
+ * set it was split from or on one split from it). */
+static int
+seen_by(int k, const char *set)
+{
+	const char *used[2];
+
+	if (k >= e.nruns)
+		return 0;
+	used[0] = e.trained_on[k];
+	used[1] = e.validated_on[k];
+	for (int u = 0; u < 2; u++)
+		if (used[u] != NULL && (within(set, used[u]) ||
+		    within(used[u], set)))
+			return 1;
+	return 0;
+}
+
+/* How much of a name two share up to its last '/': "hs/" of "hs/valid"
+ * and "hs/test". */
+static int
+same_prefix(const char *a, const char *b)
+{
+	const char *sa = strrchr(a, '/'), *sb = strrchr(b, '/');
+
+	return sa != NULL && sb != NULL && sa - a == sb - b &&
+	    strncmp(a, b, (size_t)(sa - a)) == 0;
+}
+
+/* The set to measure the chosen run on: the selection when the run did
+ * not see it; else a set it did not see, the test set of its split
+ * first; else (none) its validation set, with the set chooser focused
+ * and the user asked to choose. */
+static void
+pick_unseen_set(struct tui *t)
+{
+	int run = e.pick[CH_RUN], best = -1, score = -1, k;
+	const char *valid;
+
+	if (e.nruns == 0 || e.nsets == 0)
+		return;
+	if ((k = find_name(e.sets, e.nsets, t->sel.set)) >= 0 &&
+	    !seen_by(run, t->sel.set)) {
+		e.pick[CH_SET] = k;
+		return;
+	}
+	valid = e.validated_on[run] != NULL ? e.validated_on[run] : "";
+	for (k = 0; k < e.nsets; k++) {
+		int sc;
+
+		if (seen_by(run, e.sets[k]))
+			continue;
+		sc = 2 * same_prefix(e.sets[k], valid) +
+		    (strstr(e.sets[k], "test") != NULL);
+		if (sc > score)
+			best = k, score = sc;
+	}
+	if (best >= 0) {
+		e.pick[CH_SET] = best;
+		return;
+	}
+	e.pick[CH_SET] = (k = find_name(e.sets, e.nsets, valid)) >= 0 ? k : 0;
+	e.focus = CH_SET;
+	tui_ask(t, "%s saw every set with a visual track: choose one (h/l)",
+	    e.runs[run]);
 }
 
 static void
@@ -129,11 +236,7 @@ eval_enter(struct tui *t)
 	e.pick[CH_OTHER] = e.nruns;
 	if ((k = find_name(e.runs, e.nruns, t->sel.run)) >= 0)
 		e.pick[CH_RUN] = k;
-	for (k = 0; k < e.nsets; k++)
-		if (strstr(e.sets[k], "valid") != NULL)
-			e.pick[CH_SET] = k;
-	if ((k = find_name(e.sets, e.nsets, t->sel.set)) >= 0)
-		e.pick[CH_SET] = k;
+	pick_unseen_set(t);
 	if (e.fs_loaded)
 		featureset_free(&e.fs);
 	e.fs_loaded = 0;
@@ -146,8 +249,14 @@ eval_leave(struct tui *t)
 	(void)t;
 	free_results();
 	free_names(e.runs, e.nruns);
+	free_names(e.trained_on, e.nruns);
+	free_names(e.validated_on, e.nruns);
 	free_names(e.sets, e.nsets);
-	e.runs = e.sets = NULL;
+	free_names(e.all_sets, e.nall);
+	free_names(e.parents, e.nall);
+	e.runs = e.sets = e.trained_on = e.validated_on = NULL;
+	e.all_sets = e.parents = NULL;
+	e.nall = 0;
 	e.nruns = e.nsets = 0;
 	if (e.fs_loaded)
 		featureset_free(&e.fs);
@@ -223,6 +332,18 @@ bar_with_mark(int y, int x, int w, double value, double neutral,
 		draw_text(y, x + m, 1, COLOR_DIM, "\u2502");
 }
 
+/* How an error shows: worse than neutral is bad; the best of a row is
+ * good only when it beats neutral. */
+static enum colour_role
+value_role(double v, double neutral, int best)
+{
+	if (isfinite(neutral) && v > neutral)
+		return COLOR_BAD;
+	if (best && (!isfinite(neutral) || v < neutral))
+		return COLOR_GOOD;
+	return COLOR_NORMAL;
+}
+
 static void
 draw_one(int y, int cols, const struct metrics_row *row, const char *name,
     int neutral_row)
@@ -236,11 +357,15 @@ draw_one(int y, int cols, const struct metrics_row *row, const char *name,
 	draw_text(y, 1, 14, neutral_row ? COLOR_DIM : COLOR_NORMAL, "%-7s%6zu",
 	    name, row->frames);
 	for (int d = 0; d < VIS_DIMS; d++, x += EVAL_DIM_W) {
-		draw_text(y, x, 6, COLOR_NORMAL, "%5.2f", v[d]);
+		draw_text(y, x, 6, neutral_row ? COLOR_NORMAL :
+		    value_role(v[d], row->neutral_rmse[d], 0), "%5.2f", v[d]);
 		bar_with_mark(y, x + 6, EVAL_DIM_W - 7, v[d], neutral_row ? NAN :
 		    row->neutral_rmse[d], scale_of(d), roles[d]);
 	}
-	draw_text(y, x, cols - x - 1, COLOR_NORMAL, "%5.2f %7.2f", v[METRIC_ALL],
+	draw_text(y, x, 6, neutral_row ? COLOR_NORMAL : value_role(
+	    v[METRIC_ALL], row->neutral_rmse[METRIC_ALL], 0), "%5.2f",
+	    v[METRIC_ALL]);
+	draw_text(y, x + 5, cols - x - 6, COLOR_NORMAL, " %7.2f",
 	    row->neutral_rmse[METRIC_ALL]);
 }
 
@@ -248,14 +373,13 @@ static void
 draw_two(int y, int cols, const struct metrics_row *a,
     const struct metrics_row *b, const char *name)
 {
-	double full = scale_of(METRIC_ALL);
-	enum colour_role ra = COLOR_NORMAL, rb = COLOR_NORMAL;
+	double full = scale_of(METRIC_ALL), n = a->neutral_rmse[METRIC_ALL];
+	int a_best = b == NULL || a->rmse[METRIC_ALL] < b->rmse[METRIC_ALL];
+	enum colour_role ra = value_role(a->rmse[METRIC_ALL], n, a_best);
+	enum colour_role rb = b != NULL ? value_role(b->rmse[METRIC_ALL], n,
+	    !a_best) : COLOR_NORMAL;
 
 	(void)cols;
-	if (b != NULL && a->rmse[METRIC_ALL] < b->rmse[METRIC_ALL])
-		ra = COLOR_GOOD;
-	else if (b != NULL)
-		rb = COLOR_GOOD;
 	draw_text(y, 1, 14, COLOR_NORMAL, "%-7s%6zu", name, a->frames);
 	draw_text(y, 15, 6, ra, "%5.2f", a->rmse[METRIC_ALL]);
 	bar_with_mark(y, 21, 20, a->rmse[METRIC_ALL],
@@ -308,7 +432,11 @@ eval_draw(struct tui *t, int top, int rows, int cols)
 		    "<%s>", val[c]);
 		x += 22;
 	}
-	y += 2;
+	y++;
+	draw_text(y++, 1, cols - 2, seen_by(e.pick[CH_RUN], val[CH_SET]) ?
+	    COLOR_BAD : COLOR_DIM, "%s", seen_by(e.pick[CH_RUN],
+	    val[CH_SET]) ? "a set the run saw in training: its error is "
+	    "not honest" : "a set the run did not see in training");
 	if (!e.have[0])
 		return;
 	two = e.have[1];
@@ -334,7 +462,7 @@ eval_draw(struct tui *t, int top, int rows, int cols)
 		draw_one(y++, cols, &a->overall, "neutral", 1);
 	}
 	draw_text(y, 1, cols - 2, COLOR_DIM, "RMSE over speech frames, pixels; "
-	    "\u2502 marks the always-neutral reference");
+	    "\u2502 marks neutral; worse than neutral in red");
 }
 
 static int
