@@ -6,7 +6,7 @@
 need_course
 command -v jq >/dev/null || skip "jq is not installed"
 . "$top_srcdir/tests/tui-lib.sh"
-TUI_WAIT=600	# 30 s: two trainings share two cores with the workbench
+TUI_WAIT=1200	# 60 s: two trainings share two cores with the workbench
 
 av init
 av import mat "$MAT" --name mp5

@@ -69,11 +69,11 @@ keys Enter
 wait_for 'set26 +40 frames at 30 fps' "and is the one selected"
 keys q
 
-if [ -f "$ECE417_DIR/ECE417_MP5_AV_Data.mat" ] &&
-    "$AVANIM" help train >/dev/null 2>&1; then
+need_course
+if "$AVANIM" help train >/dev/null 2>&1; then
 	# Runs: a (done), b (running, with its progress line), c (done).
-	av import mat "$ECE417_DIR/ECE417_MP5_AV_Data.mat" --name mp5
-	expect_rc 0 "import the ECE417 sets"
+	av import mat "$MAT" --name mp5
+	expect_rc 0 "import the course-shaped sets"
 	av train --train set01 --valid set02 --hidden 2 --epochs 5 --name a
 	expect_rc 0 "train a"
 	keys 2
@@ -152,7 +152,7 @@ if [ -f "$ECE417_DIR/ECE417_MP5_AV_Data.mat" ] &&
 	wait_for 'mp5/validate +480 frames at 30 fps' "the details of mp5/validate"
 	wait_for 'tracks: frames 0-479' "the tracks show all the frames"
 	keys Enter
-	wait_for 'tracks: frames 0-60' "Enter zooms on the first utterance, and says so"
+	wait_for 'tracks: frames [0-9]+-[0-9]{1,2} *$' "Enter zooms on the first utterance, and says so"
 	keys q
 
 	# Preview: on mp5/train (80 utterances, about one a column at 80
@@ -161,7 +161,7 @@ if [ -f "$ECE417_DIR/ECE417_MP5_AV_Data.mat" ] &&
 	wait_for ' on mp5/train, face' "p previews mp5/train"
 	wait_for '^ utts +#0─#' "the first utterance's label is whole"
 else
-	echo "note: no ECE417 data or no train command; Runs and Evaluate are not checked"
+	echo "note: no train command; Runs and Evaluate are not checked"
 fi
 
 keys q

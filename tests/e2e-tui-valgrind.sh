@@ -7,7 +7,7 @@ need_course
 command -v valgrind >/dev/null || skip "valgrind is not installed"
 [ "${AVANIM_SANITIZED:-no}" = no ] || skip "this build uses the sanitizers, which valgrind cannot run with"
 . "$top_srcdir/tests/tui-lib.sh"
-TUI_WAIT=400
+TUI_WAIT=1200
 
 av init
 av import mat "$MAT" --name mp5

@@ -90,7 +90,7 @@ wait_for 'SET +FRAMES' "1 shows Data"
 $T resize-window -x 120 -y 40
 wait_for 'made_course_av_data.mat' "at 120x40 the source column is whole"
 n=0
-while [ $n -lt 100 ] && [ "$(screen | wc -l)" -ne 40 ]; do sleep 0.05; n=$((n + 1)); done
+while [ $n -lt "$TUI_WAIT" ] && [ "$(screen | wc -l)" -ne 40 ]; do sleep 0.05; n=$((n + 1)); done
 [ "$(screen | sed -n 40p | grep -c 'q quit')" -eq 1 ] &&
 	pass "at 120x40 the status line is on line 40" ||
 	fail "at 120x40 the status line is not on line 40"
@@ -122,7 +122,7 @@ if "$AVANIM" help train >/dev/null 2>&1; then
 	keys 3
 	wait_for 'RMSE w' "Evaluate shows the per-digit table"
 	n=0
-	while [ $n -lt 100 ] && [ "$(screen | grep -cE '^ [0-9] +[0-9]+ +[0-9]+\.[0-9]+')" -ne 10 ]; do
+	while [ $n -lt "$TUI_WAIT" ] && [ "$(screen | grep -cE '^ [0-9] +[0-9]+ +[0-9]+\.[0-9]+')" -ne 10 ]; do
 		sleep 0.05; n=$((n + 1))
 	done
 	[ "$(screen | grep -cE '^ [0-9] +[0-9]+ +[0-9]+\.[0-9]+')" -eq 10 ] &&
@@ -195,7 +195,7 @@ if "$AVANIM" help train >/dev/null 2>&1; then
 	wait_for '^ ext +running ' "a run from another process appears in Runs"
 	e1=$(screen | sed -n 's/^ ext .* \([0-9][0-9]*\)\/[0-9][0-9]* .*/\1/p')
 	n=0
-	while [ $n -lt 100 ]; do
+	while [ $n -lt "$TUI_WAIT" ]; do
 		e2=$(screen | sed -n 's/^ ext .* \([0-9][0-9]*\)\/[0-9][0-9]* .*/\1/p')
 		[ -n "$e2" ] && [ "$e2" != "$e1" ] && break
 		sleep 0.05; n=$((n + 1))
@@ -235,10 +235,10 @@ fi
 $T new-window -d -n mono "env TERM=tmux-256color NO_COLOR=1 $AVANIM -d $DB tui"
 mono() { $T capture-pane -p -t mono "$@"; }
 n=0
-until mono | grep -q 'SET *FRAMES' || [ $n -gt 100 ]; do sleep 0.05; n=$((n + 1)); done
+until mono | grep -q 'SET *FRAMES' || [ $n -gt "$TUI_WAIT" ]; do sleep 0.05; n=$((n + 1)); done
 $T send-keys -t mono 4
 n=0
-until mono | grep -q 'frame 0 of' || [ $n -gt 100 ]; do sleep 0.05; n=$((n + 1)); done
+until mono | grep -q 'frame 0 of' || [ $n -gt "$TUI_WAIT" ]; do sleep 0.05; n=$((n + 1)); done
 if [ "$(mono | grep -c '[.:=+*#%@-]\{20\}')" -ge 5 ] && ! mono | grep -q '▀'; then
 	pass "NO_COLOR: the face is drawn in shading characters"
 else
@@ -270,10 +270,10 @@ TI
 	tic -x -o "$TMP/terminfo" "$TMP/direct.src" 2>/dev/null
 	$T new-window -d -n direct "env TERMINFO=$TMP/terminfo TERM=avanim-direct COLORTERM=truecolor $AVANIM -d $DB tui"
 	n=0
-	until $T capture-pane -p -t direct | grep -q 'SET *FRAMES' || [ $n -gt 100 ]; do sleep 0.05; n=$((n + 1)); done
+	until $T capture-pane -p -t direct | grep -q 'SET *FRAMES' || [ $n -gt "$TUI_WAIT" ]; do sleep 0.05; n=$((n + 1)); done
 	$T send-keys -t direct 4
 	n=0
-	until $T capture-pane -p -t direct | grep -q 'frame 0 of' || [ $n -gt 100 ]; do sleep 0.05; n=$((n + 1)); done
+	until $T capture-pane -p -t direct | grep -q 'frame 0 of' || [ $n -gt "$TUI_WAIT" ]; do sleep 0.05; n=$((n + 1)); done
 	$T capture-pane -p -e -t direct | grep -q '38;2;[0-9]*;[0-9]*;[0-9]*m.*▀' &&
 		pass "COLORTERM=truecolor: images in 24-bit gray" ||
 		fail "COLORTERM=truecolor: no 24-bit colour in the image"

@@ -1,11 +1,13 @@
 # tui-lib.sh: driving the workbench in tmux. Source it after lib.sh, then
 # tui_start COMMAND... to run the workbench in a detached 80x24 pane.
 #
-# TUI_WAIT is how many 50 ms polls wait_for makes (100: 5 s) before it
-# gives up; the server is killed on exit, even on failure.
+# TUI_WAIT is how many 50 ms polls wait_for makes (600: 30 s) before it
+# gives up: a wait ends as soon as its condition holds, so the deadline
+# costs nothing on a fast machine and saves a slow, busy one. The server
+# is killed on exit, even on failure.
 
 command -v tmux >/dev/null 2>&1 || skip "tmux is not installed"
-TUI_WAIT=${TUI_WAIT:-100}
+TUI_WAIT=${TUI_WAIT:-600}
 SOCK="avanim-test-$$"
 T="tmux -L $SOCK -f /dev/null"
 trap '$T kill-server 2>/dev/null; rm -rf "$TMP"' EXIT
