@@ -4,13 +4,14 @@ ACLOCAL_AMFLAGS = -I m4
 # one area never touches another's lines.
 
 AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L \
-	-I$(top_srcdir)/src -I$(top_srcdir)/db
+	-I$(top_srcdir)/src -I$(top_srcdir)/db -I$(top_srcdir)/app
 AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(SAN_CFLAGS)
 AM_LDFLAGS = $(SAN_LDFLAGS)
 
-# The core (src/, no store, no curses) and the store (db/) are libraries
-# that the unit tests link without curses.
-noinst_LIBRARIES = libavcore.a libavstore.a libavtui.a
+# The core (src/, no store, no curses), the store (db/) and the operations
+# that join them (app/) are libraries that the unit tests link without
+# curses.
+noinst_LIBRARIES = libavcore.a libavstore.a libavapp.a libavtui.a
 libavcore_a_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS) $(ZLIB_CFLAGS) $(PNG_CFLAGS) \
 	$(JPEG_CFLAGS) $(NETTLE_CFLAGS) $(LAPACKE_CFLAGS) $(FFTW_CFLAGS) \
 	$(SNDFILE_CFLAGS) $(ESPEAK_CFLAGS)
@@ -28,7 +29,8 @@ libavcore_a_SOURCES = \
 	src/face.c src/face.h \
 	src/json.c src/json.h \
 	src/table.c src/table.h \
-	src/progress.c src/progress.h
+	src/progress.c src/progress.h \
+	src/optdef.c src/optdef.h
 # --- training core ---
 libavcore_a_SOURCES += src/rng.c src/rng.h src/mlp.c src/mlp.h \
 	src/model.c src/model.h src/predict.c src/predict.h \
@@ -57,6 +59,14 @@ libavstore_a_SOURCES += db/store-eval.c db/store-eval.h
 # --- rendering store ---
 libavstore_a_SOURCES += db/store-export.c db/store-export.h
 
+libavapp_a_CFLAGS = $(AM_CFLAGS)
+libavapp_a_SOURCES = \
+	app/eval.c app/eval.h \
+	app/run.c app/run.h \
+	app/present.c app/present.h \
+	app/train-opts.c app/train-opts.h \
+	app/import.c app/import.h
+
 libavtui_a_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS)
 libavtui_a_SOURCES = tui/tui.h
 # --- workbench ---
@@ -72,23 +82,20 @@ CORE_LIBS = $(MATIO_LIBS) $(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) \
 bin_PROGRAMS = avanim
 avanim_SOURCES = \
 	src/main.c src/cmd.c src/cmd.h \
-	src/cmd-init.c src/cmd-import.c src/cmd-import.h src/cmd-list.c src/cmd-show.c \
+	src/cmd-init.c src/cmd-import.c src/cmd-list.c src/cmd-show.c \
 	src/cmd-delete.c src/cmd-help.c src/cmd-check.c
 # --- training commands ---
-avanim_SOURCES += src/cmd-train.c src/cmd-train-opts.c src/cmd-train-opts.h \
-	src/cmd-predict.c src/cmd-weights.c \
-	src/cmd-runs.c src/cmd-runs.h
+avanim_SOURCES += src/cmd-train.c src/cmd-predict.c src/cmd-weights.c
 # --- evaluation commands ---
 avanim_SOURCES += src/cmd-segment.c src/cmd-split.c src/cmd-eval.c \
-	src/cmd-eval.h src/cmd-compare.c src/cmd-cv.c src/cmd-evals.c \
-	src/cmd-evals.h
+	src/cmd-compare.c src/cmd-cv.c
 # --- rendering commands ---
 avanim_SOURCES += src/cmd-render.c
 # --- audio and demo commands ---
-avanim_SOURCES += src/cmd-import-wav.c src/cmd-demo.c
+avanim_SOURCES += src/cmd-demo.c
 # --- workbench command ---
 avanim_SOURCES += src/cmd-tui.c
-avanim_LDADD = libavtui.a libavstore.a libavcore.a $(CURSES_LIBS) \
+avanim_LDADD = libavtui.a libavapp.a libavstore.a libavcore.a $(CURSES_LIBS) \
 	$(SQLITE_LIBS) $(CORE_LIBS)
 
 # --- man pages ---

@@ -1,7 +1,6 @@
 /* cmd-check.c: avanim check: is the store sound? */
 #include "config.h"
 
-#include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -19,12 +18,19 @@
 
 static int cmd_check_exec(struct cmd_ctx *, int, char **);
 
+enum { OPT_QUIET = OPTDEF_LONG_ONLY };
+
+static const struct optdef check_options[] = {
+	{ "quiet", OPT_QUIET, NULL, "print only the problems" },
+	{ NULL, 0, NULL, NULL }
+};
+
 const struct cmd_entry cmd_check_entry = {
 	.name = "check",
 	.usage = "[--quiet]",
 	.summary = "Check the store: SQLite's integrity check and avanim's own "
 	    "consistency checks.",
-	.options = "  --quiet           print only the problems\n",
+	.options = check_options,
 	.exec = cmd_check_exec,
 };
 
@@ -184,23 +190,19 @@ check_objects(struct store *st, struct check_report *r, struct averr *err)
 static int
 cmd_check_exec(struct cmd_ctx *ctx, int argc, char **argv)
 {
-	static const struct option longopts[] = {
-		{ "quiet", no_argument, NULL, 'q' },
-		{ NULL, 0, NULL, 0 }
-	};
+	struct cmd_parse p;
 	struct check_report r = { 0, 0 };
 	struct store *st;
 	struct averr err;
 	int c, quiet = 0;
 
-	optind = 1;
-	while ((c = cmd_getopt(&cmd_check_entry, argc, argv, "", longopts)) !=
-	    -1) {
-		if (c != 'q')
+	cmd_parse_init(&p, &cmd_check_entry, argc, argv);
+	while ((c = cmd_getopt(&p)) != -1) {
+		if (c == '?')
 			return CMD_USAGE;
 		quiet = 1;
 	}
-	if (optind != argc)
+	if (p.nargs != 0)
 		return cmd_usage(&cmd_check_entry, "check takes no arguments");
 	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, &err) != 0)
 		return cmd_error(&cmd_check_entry, &err);

@@ -1,14 +1,13 @@
 /* cmd-compare.c: avanim compare RUN... --on SET: runs side by side. */
 #include "config.h"
 
-#include <getopt.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cmd.h"
-#include "cmd-eval.h"
+#include "eval.h"
 #include "evalreport.h"
 #include "json.h"
 #include "metrics.h"
@@ -18,15 +17,21 @@
 
 static int cmd_compare_exec(struct cmd_ctx *, int, char **);
 
+enum { OPT_ON = OPTDEF_LONG_ONLY, OPT_JSON };
+
+static const struct optdef compare_options[] = {
+	{ "on", OPT_ON, "SET", "the set to measure on (it needs a visual "
+	    "track)" },
+	{ "json", OPT_JSON, NULL, "print JSON instead of a table" },
+	{ NULL, 0, NULL, NULL }
+};
+
 const struct cmd_entry cmd_compare_entry = {
 	.name = "compare",
 	.usage = "RUN... --on SET [--json]",
 	.summary = "Compare runs on a set, per dimension and per digit, the "
 	    "best of each row marked.",
-	.options =
-	    "  --on SET          the set to measure on (it needs a visual "
-	    "track)\n"
-	    "  --json            print JSON instead of a table\n",
+	.options = compare_options,
 	.exec = cmd_compare_exec,
 };
 
@@ -174,19 +179,28 @@ print_json(char **runs, int n, const char *set,
 static int
 cmd_compare_exec(struct cmd_ctx *ctx, int argc, char **argv)
 {
+	struct cmd_parse p;
 	struct store *st;
 	struct featureset fs;
 	struct metrics_result r[COMPARE_MAX_RUNS];
 	struct averr err;
-	const char *on;
+	const char *on = NULL;
 	char **runs;
-	int n, as_json, rc = 0;
+	int c, n, as_json = 0, rc = 0;
 
-	if (eval_parse_on_json(&cmd_compare_entry, argc, argv, &on,
-	    &as_json) != 0)
-		return CMD_USAGE;
-	n = argc - optind;
-	runs = argv + optind;
+	cmd_parse_init(&p, &cmd_compare_entry, argc, argv);
+	while ((c = cmd_getopt(&p)) != -1) {
+		if (c == OPT_ON)
+			on = p.arg;
+		else if (c == OPT_JSON)
+			as_json = 1;
+		else
+			return CMD_USAGE;
+	}
+	if (on == NULL)
+		return cmd_usage(&cmd_compare_entry, "--on SET is required");
+	n = p.nargs;
+	runs = p.args;
 	if (n < 1)
 		return cmd_usage(&cmd_compare_entry, "compare takes one or more "
 		    "RUNs");

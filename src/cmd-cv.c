@@ -1,14 +1,12 @@
 /* cmd-cv.c: avanim cv --on SET --by repetition: cross-validation. */
 #include "config.h"
 
-#include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cmd.h"
-#include "cmd-eval.h"
-#include "cmd-train-opts.h"
+#include "eval.h"
 #include "evalreport.h"
 #include "featureset.h"
 #include "json.h"
@@ -19,9 +17,24 @@
 #include "store-set.h"
 #include "table.h"
 #include "train.h"
+#include "train-opts.h"
 #include "utterance.h"
 
 static int cmd_cv_exec(struct cmd_ctx *, int, char **);
+
+enum { OPT_ON = TRAIN_OPT_NEXT, OPT_BY, OPT_REPS, OPT_JSON };
+
+static const struct optdef cv_options[] = {
+	{ "on", OPT_ON, "SET", "the set to cross-validate on (with a visual "
+	    "track)" },
+	{ "by", OPT_BY, "repetition", "what the folds are (the only kind: "
+	    "repetitions of the utterances)" },
+	{ "reps", OPT_REPS, "N", "the set's utterances are N repetitions "
+	    "(default 8); one fold each" },
+	TRAIN_OPTIONS,
+	{ "json", OPT_JSON, NULL, "print the result as JSON" },
+	{ NULL, 0, NULL, NULL }
+};
 
 const struct cmd_entry cmd_cv_entry = {
 	.name = "cv",
@@ -29,28 +42,10 @@ const struct cmd_entry cmd_cv_entry = {
 	    TRAIN_OPTIONS_USAGE " [--json]",
 	.summary = "Cross-validate training by repetition: each repetition "
 	    "held out in turn; the pooled errors are stored.",
-	.options =
-	    "  --on SET          the set to cross-validate on (with a visual "
-	    "track)\n"
-	    "  --by repetition   what the folds are (the only kind: "
-	    "repetitions of the utterances)\n"
-	    "  --reps N          the set's utterances are N repetitions "
-	    "(default 8); one fold each\n"
-	    TRAIN_OPTIONS_HELP
-	    "  --json            print the result as JSON\n",
+	.options = cv_options,
 	.exec = cmd_cv_exec,
 };
 
-enum { OPT_ON = TRAIN_OPT_NEXT, OPT_BY, OPT_REPS, OPT_JSON };
-
-static const struct option cv_longopts[] = {
-	{ "on", required_argument, NULL, OPT_ON },
-	{ "by", required_argument, NULL, OPT_BY },
-	{ "reps", required_argument, NULL, OPT_REPS },
-	TRAIN_OPTIONS_LONG,
-	{ "json", no_argument, NULL, OPT_JSON },
-	{ NULL, 0, NULL, 0 }
-};
 
 /* The most folds (repetitions). */
 #define CV_MAX_REPS 100
@@ -84,38 +79,42 @@ static int
 parse_args(int argc, char **argv, struct cv_args *a)
 {
 	struct train_opt_state s = { 0, 0 };
+	struct cmd_parse p;
+	struct averr err;
 	int c;
 
 	memset(a, 0, sizeof *a);
 	a->reps = 8;
 	train_opts_default(&a->o);
-	optind = 1;
-	while ((c = cmd_getopt(&cmd_cv_entry, argc, argv, "",
-	    cv_longopts)) != -1) {
+	cmd_parse_init(&p, &cmd_cv_entry, argc, argv);
+	while ((c = cmd_getopt(&p)) != -1) {
 		switch (c) {
-		case OPT_ON: a->on = optarg; break;
+		case OPT_ON: a->on = p.arg; break;
 		case OPT_JSON: a->as_json = 1; break;
 		case OPT_BY:
-			if (strcmp(optarg, "repetition") != 0)
+			if (strcmp(p.arg, "repetition") != 0)
 				return usage_fail("--by: the folds are by "
 				    "repetition");
 			break;
 		case OPT_REPS:
-			if (cmd_parse_long(&cmd_cv_entry, "--reps", optarg, 3,
+			if (cmd_parse_long(&cmd_cv_entry, "--reps", p.arg, 3,
 			    CV_MAX_REPS, &a->reps) != 0)
 				return -1;
 			break;
+		case '?': return -1;
 		default:
-			if (train_opt_parse(&cmd_cv_entry, c, optarg, &a->o,
-			    &s) != TRAIN_OPT_DONE)
-				return -1;
+			if (train_opt_parse(c, p.arg, &a->o, &s, &err) !=
+			    TRAIN_OPT_DONE)
+				return usage_fail(err.msg);
 		}
 	}
-	if (optind != argc)
+	if (p.nargs != 0)
 		return usage_fail("cv takes no operands");
 	if (a->on == NULL)
 		return usage_fail("--on SET is required");
-	return train_opt_finish(&cmd_cv_entry, &a->o, &s);
+	if (train_opt_finish(&a->o, &s, &err) != 0)
+		return usage_fail(err.msg);
+	return 0;
 }
 
 /* Train on all repetitions but test and valid, stop early on valid,

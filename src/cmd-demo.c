@@ -2,7 +2,6 @@
 #include "config.h"
 
 #include <errno.h>
-#include <getopt.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,8 +9,7 @@
 
 #include "audio.h"
 #include "cmd.h"
-#include "cmd-eval.h"
-#include "cmd-train-opts.h"
+#include "eval.h"
 #include "csv.h"
 #include "demo.h"
 #include "evalreport.h"
@@ -23,33 +21,35 @@
 #include "progress.h"
 #include "render.h"
 #include "rig.h"
+#include "run.h"
 #include "store.h"
 #include "store-export.h"
 #include "store-face.h"
 #include "store-run.h"
 #include "store-set.h"
 #include "train.h"
+#include "train-opts.h"
 
 static int cmd_demo_exec(struct cmd_ctx *, int, char **);
+
+enum { OPT_SEED = OPTDEF_LONG_ONLY };
+
+static const struct optdef demo_options[] = {
+	{ "output", 'o', "DIR", "where the files go (default avanim-demo)" },
+	{ "seed", OPT_SEED, "N", "the corpus's and the training's seed "
+	    "(default 1)" },
+	{ NULL, 0, NULL, NULL }
+};
 
 const struct cmd_entry cmd_demo_entry = {
 	.name = "demo",
 	.usage = "[-o DIR] [--seed N]",
 	.summary = "Build the demo corpus (digits spoken by eSpeak NG, a drawn "
 	    "mouth), train, evaluate per digit and render a video.",
-	.options =
-	    "  -o DIR            where the files go (default avanim-demo)\n"
-	    "  --seed N          the corpus's and the training's seed "
-	    "(default 1)\n",
+	.options = demo_options,
 	.exec = cmd_demo_exec,
 };
 
-enum { OPT_SEED = 256 };
-
-static const struct option demo_longopts[] = {
-	{ "seed", required_argument, NULL, OPT_SEED },
-	{ NULL, 0, NULL, 0 }
-};
 
 /* The prefix of the demo's sets in the store. */
 #define DEMO_PREFIX "demo"
@@ -67,10 +67,9 @@ struct demo_run {
 	/* training */
 	struct model model;
 	struct train_result res;
-	struct train_epoch *epochs;	/* every epoch of every network */
-	size_t nepochs, cap;
+	struct run_record rec;	/* the run, recorded as it trains */
 	int failed;
-	char run[64];		/* the run's name */
+	char run[256];		/* the run's name */
 	int64_t run_id;
 };
 
@@ -174,105 +173,58 @@ fail:
 
 /* --- training ------------------------------------------------------- */
 
-/* Keep every epoch for the run's curves, and move the bar. */
+/* Record the epoch, and move the bar. */
 static int
 on_epoch(void *ctx, const struct train_epoch *e)
 {
 	struct demo_run *r = ctx;
 
-	if (r->nepochs == r->cap) {
-		size_t ncap = r->cap ? r->cap * 2 : 1024;
-		struct train_epoch *p = realloc(r->epochs, ncap * sizeof *p);
-
-		if (p == NULL) {
-			r->failed = 1;
-			return 1;
-		}
-		r->epochs = p;
-		r->cap = ncap;
+	if (run_record_epoch(&r->rec, e) != 0) {
+		r->failed = 1;
+		return 1;
 	}
-	r->epochs[r->nepochs++] = *e;
 	progress_bar_update(&r->bar, e->net, VIS_DIMS * 3, "train");
 	return 0;
 }
 
-/* The first of "demo", "demo-2", "demo-3", ... that no run has. */
-static int
-free_run_name(struct demo_run *r, struct averr *err)
-{
-	for (int k = 1; k < 10000; k++) {
-		struct run_info info;
-		struct averr ignored;
-
-		if (k == 1)
-			snprintf(r->run, sizeof r->run, "%s", DEMO_PREFIX);
-		else
-			snprintf(r->run, sizeof r->run, "%s-%d", DEMO_PREFIX, k);
-		memset(&info, 0, sizeof info);
-		if (store_run_get(r->st, r->run, &info, &ignored) != 0)
-			return 0;
-		store_run_free(&info);
-	}
-	return averr_set(err, "no free run name for the demo");
-}
-
 /* Train the default network on demo/train, stopping early on
- * demo/validate, and record the run with its curves and weights in one
- * transaction. */
+ * demo/validate, recorded as the run "demo" (or "demo-2", ...) with its
+ * curves and weights. */
 static int
 train_stage(struct demo_run *r, struct averr *err)
 {
 	struct train_opts o;
-	struct run_new rn;
-	char *config = NULL, *weights = NULL, hidden[128];
-	int rc = -1;
+	struct run_start rs;
+	struct averr ferr;
+	char *weights = NULL;
+	int rc;
 
 	train_opts_default(&o);
 	o.seed = r->opts.seed;
 	model_init(&r->model);
-	if (train_model(&r->model, &r->corpus.set[DEMO_TRAIN].fs,
-	    &r->corpus.set[DEMO_VALIDATE].fs, &o, on_epoch, r, &r->res,
-	    err) != 0)
+	memset(&rs, 0, sizeof rs);
+	rs.prefix = DEMO_PREFIX;
+	rs.opts = &o;
+	rs.train = &r->corpus.set[DEMO_TRAIN].fs;
+	rs.valid = &r->corpus.set[DEMO_VALIDATE].fs;
+	rs.by = "avanim demo";
+	if (run_record_begin(&r->rec, r->st, &rs, err) != 0)
 		return -1;
-	if (r->failed)
-		return averr_set(err, "out of memory for the training curves");
-	if (model_format(&r->model, &weights, err) != 0)
-		return -1;
-	config = train_config_json(&o, DEMO_PREFIX "/train",
-	    DEMO_PREFIX "/validate", "avanim demo");
-	train_opt_hidden_text(&o, hidden, sizeof hidden);
-	if (config == NULL) {
-		averr_set(err, "out of memory");
-		goto out;
+	snprintf(r->run, sizeof r->run, "%s", r->rec.name);
+	r->run_id = r->rec.id;
+	rc = train_model(&r->model, rs.train, rs.valid, &o, on_epoch, r,
+	    &r->res, err);
+	if (r->failed) {
+		*err = r->rec.err;
+		rc = -1;
 	}
-	if (store_begin(r->st, err) != 0)
-		goto out;
-	if (free_run_name(r, err) != 0)
-		goto rollback;
-	memset(&rn, 0, sizeof rn);
-	rn.name = r->run;
-	rn.algo = train_algo_name(o.algo);
-	rn.hidden = o.algo == TRAIN_RIDGE ? NULL : hidden;
-	rn.nets = r->res.nnets;
-	rn.config = config;
-	rn.train_set = r->corpus.set[DEMO_TRAIN].fs.name;
-	rn.valid_set = r->corpus.set[DEMO_VALIDATE].fs.name;
-	rn.seed = (int64_t)o.seed;
-	rn.max_epochs = o.max_epochs;
-	if (store_run_begin(r->st, &rn, &r->run_id, err) != 0 ||
-	    store_run_progress(r->st, r->run_id, r->epochs, r->nepochs,
-	    r->res.epochs, r->res.elapsed_s, err) != 0 ||
-	    store_run_finish(r->st, r->run_id, "done",
-	    train_stop_word(r->res.stop), r->res.best_epoch,
-	    r->res.best_valid_mse, r->res.epochs, r->res.elapsed_s, weights,
-	    err) != 0)
-		goto rollback;
-	rc = store_commit(r->st, err);
-	goto out;
-rollback:
-	store_rollback(r->st);
-out:
-	free(config);
+	if (rc == 0 && model_format(&r->model, &weights, err) != 0)
+		rc = -1;
+	if (run_record_finish(&r->rec, rc, &r->res, weights, err->msg,
+	    &ferr) != 0 && rc == 0) {
+		*err = ferr;
+		rc = -1;
+	}
 	free(weights);
 	return rc;
 }
@@ -336,7 +288,7 @@ render_one(struct demo_run *r, const struct rig *rig,
 	const struct face *f = &r->corpus.face;
 	struct export_record e;
 	struct render_opts o;
-	char dir[4000], path[4096], what[256];
+	char dir[4000], path[4096], what[600];
 	struct averr ignored, *ferr = err;
 	int rc;
 
@@ -505,6 +457,7 @@ static int
 cmd_demo_exec(struct cmd_ctx *ctx, int argc, char **argv)
 {
 	struct demo_run r;
+	struct cmd_parse p;
 	struct averr err;
 	long seed;
 	int c, rc;
@@ -514,17 +467,17 @@ cmd_demo_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	r.dir = "avanim-demo";
 	model_init(&r.model);
 	demo_opts_default(&r.opts);
-	while ((c = cmd_getopt(&cmd_demo_entry, argc, argv, "o:",
-	    demo_longopts)) != -1) {
+	cmd_parse_init(&p, &cmd_demo_entry, argc, argv);
+	while ((c = cmd_getopt(&p)) != -1) {
 		switch (c) {
 		case 'o':
-			if (optarg[0] == '\0')
+			if (p.arg[0] == '\0')
 				return cmd_usage(&cmd_demo_entry, "-o needs a "
 				    "folder");
-			r.dir = optarg;
+			r.dir = p.arg;
 			break;
 		case OPT_SEED:
-			if (cmd_parse_long(&cmd_demo_entry, "--seed", optarg, 0,
+			if (cmd_parse_long(&cmd_demo_entry, "--seed", p.arg, 0,
 			    2147483647L, &seed) != 0)
 				return CMD_USAGE;
 			r.opts.seed = (uint64_t)seed;
@@ -533,14 +486,14 @@ cmd_demo_exec(struct cmd_ctx *ctx, int argc, char **argv)
 			return CMD_USAGE;
 		}
 	}
-	if (optind != argc)
+	if (p.nargs != 0)
 		return cmd_usage(&cmd_demo_entry, "demo takes no arguments");
 	progress_bar_init(&r.bar, stderr);
 	r.t0 = progress_now();
 	rc = run_demo(&r, &err);
 	progress_bar_end(&r.bar);
 	model_free(&r.model);
-	free(r.epochs);
+	run_record_free(&r.rec);
 	store_close(r.st);
 	demo_free(&r.corpus);
 	if (rc != 0)

@@ -1,218 +1,62 @@
 /* cmd-eval.c: avanim eval RUN --on SET: per-digit error, stored. */
 #include "config.h"
 
-#include "cmd-eval.h"
-
-#include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cmd.h"
+#include "eval.h"
 #include "evalreport.h"
-#include "json.h"
-#include "predict.h"
-#include "store-eval.h"
-#include "store-run.h"
 #include "store-set.h"
-#include "utterance.h"
 
 static int cmd_eval_exec(struct cmd_ctx *, int, char **);
+
+enum { OPT_ON = OPTDEF_LONG_ONLY, OPT_JSON };
+
+static const struct optdef eval_options[] = {
+	{ "on", OPT_ON, "SET", "the set to measure on (it needs a visual "
+	    "track)" },
+	{ "json", OPT_JSON, NULL, "print the result as JSON" },
+	{ NULL, 0, NULL, NULL }
+};
 
 const struct cmd_entry cmd_eval_entry = {
 	.name = "eval",
 	.usage = "RUN --on SET [--json]",
 	.summary = "Measure a run on a set, per dimension and per digit, and "
 	    "store the evaluation.",
-	.options =
-	    "  --on SET          the set to measure on (it needs a visual "
-	    "track)\n"
-	    "  --json            print the result as JSON\n",
+	.options = eval_options,
 	.exec = cmd_eval_exec,
 };
-
-int
-eval_check_set(const struct featureset *fs, struct averr *err)
-{
-	if (fs->visual.rows == 0)
-		return averr_set(err, "%s has no visual track to measure "
-		    "against", fs->name);
-	return 0;
-}
-
-int
-eval_model_on_set(const struct model *model, const struct featureset *fs,
-    struct metrics *m, struct metrics *also, struct averr *err)
-{
-	struct matrix track;
-	unsigned char *speech;
-	int rc;
-
-	if (eval_check_set(fs, err) != 0)
-		return -1;
-	if (predict_track(model, fs, &track, err) != 0)
-		return -1;
-	if (utterance_speech_mask(fs, &speech, err) != 0) {
-		matrix_free(&track);
-		return -1;
-	}
-	rc = metrics_add(m, &fs->visual, &track, speech, fs->segs, fs->nsegs,
-	    err);
-	if (rc == 0 && also != NULL)
-		rc = metrics_add(also, &fs->visual, &track, speech, fs->segs,
-		    fs->nsegs, err);
-	free(speech);
-	matrix_free(&track);
-	return rc;
-}
-
-int
-eval_run_on_set(struct store *st, const char *run,
-    const struct featureset *fs, struct metrics_result *out,
-    struct averr *err)
-{
-	struct model model;
-	struct metrics m;
-	char *text;
-	int rc;
-
-	memset(out, 0, sizeof *out);
-	if (store_run_weights(st, run, &text, err) != 0)
-		return -1;
-	rc = model_parse(text, strlen(text), run, &model, err);
-	free(text);
-	if (rc != 0)
-		return -1;
-	metrics_init(&m);
-	rc = eval_model_on_set(&model, fs, &m, NULL, err);
-	if (rc == 0)
-		rc = metrics_finish(&m, out, err);
-	metrics_free(&m);
-	model_free(&model);
-	return rc;
-}
-
-int
-eval_store(struct store *st, const char *kind, const char *run,
-    const char *set, const struct metrics_result *r, const char *result,
-    int64_t *id, struct averr *err)
-{
-	struct eval_record ev;
-
-	memset(&ev, 0, sizeof ev);
-	snprintf(ev.kind, sizeof ev.kind, "%s", kind);
-	ev.run_name = (char *)run;
-	ev.set_name = (char *)set;
-	ev.frames = (int64_t)r->overall.frames;
-	memcpy(ev.rmse, r->overall.rmse, sizeof ev.rmse);
-	ev.result = (char *)result;
-	if (store_begin(st, err) != 0)
-		return -1;
-	if (store_eval_put(st, &ev, err) != 0) {
-		store_rollback(st);
-		return -1;
-	}
-	*id = ev.id;
-	return store_commit(st, err);
-}
-
-int
-eval_parse_on_json(const struct cmd_entry *cmd, int argc, char **argv,
-    const char **on, int *as_json)
-{
-	static const struct option longopts[] = {
-		{ "on", required_argument, NULL, 'o' },
-		{ "json", no_argument, NULL, 'j' },
-		{ NULL, 0, NULL, 0 }
-	};
-	int c;
-
-	*on = NULL;
-	*as_json = 0;
-	optind = 1;
-	while ((c = cmd_getopt(cmd, argc, argv, "", longopts)) != -1) {
-		if (c == 'o')
-			*on = optarg;
-		else if (c == 'j')
-			*as_json = 1;
-		else
-			return -1;
-	}
-	if (*on == NULL) {
-		cmd_usage(cmd, "--on SET is required");
-		return -1;
-	}
-	return 0;
-}
-
-char *
-eval_json_text(void (*write)(struct json *j, const void *arg),
-    const void *arg)
-{
-	struct json j;
-	char *text = NULL;
-	size_t len;
-	FILE *fp = open_memstream(&text, &len);
-
-	if (fp == NULL)
-		return NULL;
-	json_init(&j, fp);
-	write(&j, arg);
-	json_finish(&j);
-	if (fclose(fp) != 0) {
-		free(text);
-		return NULL;
-	}
-	return text;
-}
-
-struct eval_doc {
-	const char *run, *set;
-	const struct metrics_result *r;
-};
-
-/* The JSON of an evaluation, as stored and printed. */
-static void
-write_eval(struct json *j, const void *arg)
-{
-	const struct eval_doc *d = arg;
-
-	json_object_begin(j);
-	json_kv_string(j, "kind", "eval");
-	json_kv_string(j, "run", d->run);
-	json_kv_string(j, "set", d->set);
-	evalreport_json(j, d->r);
-	json_object_end(j);
-}
-
-char *
-eval_doc_json(const char *run, const char *set,
-    const struct metrics_result *r)
-{
-	struct eval_doc doc = { run, set, r };
-
-	return eval_json_text(write_eval, &doc);
-}
 
 static int
 cmd_eval_exec(struct cmd_ctx *ctx, int argc, char **argv)
 {
+	struct cmd_parse p;
 	struct store *st;
 	struct featureset fs;
 	struct metrics_result r;
-	struct eval_doc doc;
 	struct averr err;
-	const char *on, *run;
+	const char *on = NULL, *run;
 	char *json = NULL;
 	int64_t id;
-	int as_json, rc = -1;
+	int c, as_json = 0, rc = -1;
 
-	if (eval_parse_on_json(&cmd_eval_entry, argc, argv, &on,
-	    &as_json) != 0)
-		return CMD_USAGE;
-	if (argc - optind != 1)
+	cmd_parse_init(&p, &cmd_eval_entry, argc, argv);
+	while ((c = cmd_getopt(&p)) != -1) {
+		if (c == OPT_ON)
+			on = p.arg;
+		else if (c == OPT_JSON)
+			as_json = 1;
+		else
+			return CMD_USAGE;
+	}
+	if (on == NULL)
+		return cmd_usage(&cmd_eval_entry, "--on SET is required");
+	if (p.nargs != 1)
 		return cmd_usage(&cmd_eval_entry, "eval takes one RUN");
-	run = argv[optind];
+	run = p.args[0];
 	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, &err) != 0)
 		return cmd_error(&cmd_eval_entry, &err);
 	featureset_init(&fs);
@@ -220,10 +64,7 @@ cmd_eval_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	if (store_set_get(st, on, &fs, &err) != 0 ||
 	    eval_run_on_set(st, run, &fs, &r, &err) != 0)
 		goto out;
-	doc.run = run;
-	doc.set = on;
-	doc.r = &r;
-	if ((json = eval_json_text(write_eval, &doc)) == NULL) {
+	if ((json = eval_doc_json(run, on, &r)) == NULL) {
 		averr_set(&err, "out of memory");
 		goto out;
 	}

@@ -19,15 +19,19 @@ static int
 cmd_help_exec(struct cmd_ctx *ctx, int argc, char **argv)
 {
 	const struct cmd_entry *cmd;
+	struct cmd_parse p;
 
 	(void)ctx;
-	if (argc > 2)
+	cmd_parse_init(&p, &cmd_help_entry, argc, argv);
+	if (cmd_getopt(&p) != -1)
+		return CMD_USAGE;
+	if (p.nargs > 1)
 		return cmd_usage(&cmd_help_entry, "too many arguments");
-	if (argc == 2) {
-		cmd = cmd_find(argv[1]);
+	if (p.nargs == 1) {
+		cmd = cmd_find(p.args[0]);
 		if (cmd == NULL) {
 			fprintf(stderr, "avanim: help: no command '%s'\n",
-			    argv[1]);
+			    p.args[0]);
 			return CMD_USAGE;
 		}
 		cmd_print_help(cmd, stdout);

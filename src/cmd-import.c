@@ -1,17 +1,16 @@
 /* cmd-import.c: avanim import mat|csv|wav|face: bring data into the store. */
 #include "config.h"
 
-#include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cmd.h"
-#include "cmd-import.h"
 #include "csv.h"
 #include "face.h"
 #include "featureset.h"
 #include "fileio.h"
+#include "import.h"
 #include "matfile.h"
 #include "rig.h"
 #include "store.h"
@@ -19,6 +18,36 @@
 #include "store-set.h"
 
 static int cmd_import_exec(struct cmd_ctx *, int, char **);
+
+enum { OPT_NAME = OPTDEF_LONG_ONLY, OPT_AUDIO, OPT_VISUAL, OPT_SILENCE,
+    OPT_FPS, OPT_IMAGE, OPT_MESH, OPT_RIG, OPT_REPLACE, OPT_LABELS,
+    OPT_COEFFS, OPT_CONTEXT, OPT_WINDOW };
+
+static const struct optdef import_options[] = {
+	{ "name", OPT_NAME, "NAME", "the name (for mat, the prefix of "
+	    "NAME/train, NAME/validate, NAME/test)" },
+	{ "audio", OPT_AUDIO, "FILE", "csv: audio features, one row per "
+	    "frame" },
+	{ "visual", OPT_VISUAL, "FILE", "csv, wav: visual features (w,h1,h2), "
+	    "one row per frame" },
+	{ "silence", OPT_SILENCE, "T1,T2", "csv, wav: the silence model "
+	    "thresholds (wav: estimated when not given)" },
+	{ "labels", OPT_LABELS, "STRING", "wav: utterance labels, one "
+	    "character each, cycling (1234567890)" },
+	{ "coeffs", OPT_COEFFS, "N", "wav: cepstral coefficients a frame "
+	    "(default 12)" },
+	{ "context", OPT_CONTEXT, "N", "wav: frames of context on each side "
+	    "(default 2)" },
+	{ "window", OPT_WINDOW, "SECONDS", "wav: the analysis window (default "
+	    "twice the hop, 1/15 s at 30 fps)" },
+	{ "fps", OPT_FPS, "RATE", "frames a second (default 30)" },
+	{ "image", OPT_IMAGE, "FILE", "face: the neutral image, PNG or JPEG" },
+	{ "mesh", OPT_MESH, "FILE", "face: the triangle mesh" },
+	{ "rig", OPT_RIG, "FILE", "face: a rig file (default: the ece417 rig "
+	    "for a 33-vertex mesh)" },
+	{ "replace", OPT_REPLACE, NULL, "replace an object of the same name" },
+	{ NULL, 0, NULL, NULL }
+};
 
 const struct cmd_entry cmd_import_entry = {
 	.name = "import",
@@ -32,94 +61,9 @@ const struct cmd_entry cmd_import_entry = {
 	    "[--replace]",
 	.summary = "Import feature sets from a MAT-file, CSV files or speech "
 	    "recordings, or a face from an image and a mesh.",
-	.options =
-	    "  --name NAME       the name (for mat, the prefix of NAME/train, "
-	    "NAME/validate, NAME/test)\n"
-	    "  --audio FILE      csv: audio features, one row per frame\n"
-	    "  --visual FILE     csv, wav: visual features (w,h1,h2), one row per "
-	    "frame\n"
-	    "  --silence T1,T2   csv, wav: the silence model thresholds (wav: "
-	    "estimated when not given)\n"
-	    "  --labels STRING   wav: utterance labels, one character each, "
-	    "cycling (1234567890)\n"
-	    "  --coeffs N        wav: cepstral coefficients a frame (default "
-	    "12)\n"
-	    "  --context N       wav: frames of context on each side (default "
-	    "2)\n"
-	    "  --window SECONDS  wav: the analysis window (default twice the "
-	    "hop, 1/15 s at 30 fps)\n"
-	    "  --fps RATE        frames a second (default 30)\n"
-	    "  --image FILE      face: the neutral image, PNG or JPEG\n"
-	    "  --mesh FILE       face: the triangle mesh\n"
-	    "  --rig FILE        face: a rig file (default: the ece417 rig for "
-	    "a 33-vertex mesh)\n"
-	    "  --replace         replace an object of the same name\n",
+	.options = import_options,
 	.exec = cmd_import_exec,
 };
-
-enum { OPT_NAME = 256, OPT_AUDIO, OPT_VISUAL, OPT_SILENCE, OPT_FPS,
-    OPT_IMAGE, OPT_MESH, OPT_RIG, OPT_REPLACE, OPT_LABELS, OPT_COEFFS,
-    OPT_CONTEXT, OPT_WINDOW };
-
-static const struct option import_longopts[] = {
-	{ "name", required_argument, NULL, OPT_NAME },
-	{ "audio", required_argument, NULL, OPT_AUDIO },
-	{ "visual", required_argument, NULL, OPT_VISUAL },
-	{ "silence", required_argument, NULL, OPT_SILENCE },
-	{ "fps", required_argument, NULL, OPT_FPS },
-	{ "image", required_argument, NULL, OPT_IMAGE },
-	{ "mesh", required_argument, NULL, OPT_MESH },
-	{ "rig", required_argument, NULL, OPT_RIG },
-	{ "replace", no_argument, NULL, OPT_REPLACE },
-	{ "labels", required_argument, NULL, OPT_LABELS },
-	{ "coeffs", required_argument, NULL, OPT_COEFFS },
-	{ "context", required_argument, NULL, OPT_CONTEXT },
-	{ "window", required_argument, NULL, OPT_WINDOW },
-	{ NULL, 0, NULL, 0 }
-};
-
-int
-import_in_one_transaction(struct cmd_ctx *ctx, put_fn put, void *arg,
-    struct averr *err)
-{
-	struct store *st;
-	int rc;
-
-	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, err) != 0)
-		return -1;
-	if (store_begin(st, err) != 0) {
-		store_close(st);
-		return -1;
-	}
-	rc = put(st, arg, err);
-	if (rc == 0)
-		rc = store_commit(st, err);
-	else
-		store_rollback(st);
-	store_close(st);
-	return rc;
-}
-
-int
-import_put_set(struct store *st, void *arg, struct averr *err)
-{
-	struct import_set *p = arg;
-
-	return store_set_put(st, &p->fs, p->replace, err);
-}
-
-int
-import_load_visual(const char *path, struct matrix *v, char sha[65],
-    struct averr *err)
-{
-	if (csv_load(path, v, NULL, err) != 0 ||
-	    sha256_file(path, sha, err) != 0)
-		return -1;
-	if (v->cols != 3)
-		return averr_set(err, "%s: %zu values a row, expected 3 (w, "
-		    "h1, h2)", path, v->cols);
-	return 0;
-}
 
 static int
 parse_silence(const char *arg, double out[2])
@@ -137,31 +81,30 @@ parse_silence(const char *arg, double out[2])
 static int
 parse_import_opts(int argc, char **argv, struct import_opts *o)
 {
-	int c;
-
+	struct cmd_parse p;
 	long n;
+	int c;
 
 	memset(o, 0, sizeof *o);
 	o->fps = 30;
 	o->coeffs = 12;
 	o->context = 2;
-	optind = 1;
-	while ((c = cmd_getopt(&cmd_import_entry, argc, argv, "",
-	    import_longopts)) != -1) {
+	cmd_parse_init(&p, &cmd_import_entry, argc, argv);
+	while ((c = cmd_getopt(&p)) != -1) {
 		switch (c) {
-		case OPT_NAME: o->name = optarg; break;
-		case OPT_AUDIO: o->audio = optarg; break;
-		case OPT_VISUAL: o->visual = optarg; break;
-		case OPT_IMAGE: o->image = optarg; break;
-		case OPT_MESH: o->mesh = optarg; break;
-		case OPT_RIG: o->rig = optarg; break;
+		case OPT_NAME: o->name = p.arg; break;
+		case OPT_AUDIO: o->audio = p.arg; break;
+		case OPT_VISUAL: o->visual = p.arg; break;
+		case OPT_IMAGE: o->image = p.arg; break;
+		case OPT_MESH: o->mesh = p.arg; break;
+		case OPT_RIG: o->rig = p.arg; break;
 		case OPT_REPLACE: o->replace = 1; break;
 		case OPT_LABELS:
-			o->labels = optarg;
+			o->labels = p.arg;
 			o->wav_opts = 1;
 			break;
 		case OPT_COEFFS:
-			if (cmd_parse_long(&cmd_import_entry, "--coeffs", optarg,
+			if (cmd_parse_long(&cmd_import_entry, "--coeffs", p.arg,
 			    2, 64, &n) != 0)
 				return -1;
 			o->coeffs = (int)n;
@@ -169,14 +112,14 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 			break;
 		case OPT_CONTEXT:
 			if (cmd_parse_long(&cmd_import_entry, "--context",
-			    optarg, 0, 10, &n) != 0)
+			    p.arg, 0, 10, &n) != 0)
 				return -1;
 			o->context = (int)n;
 			o->wav_opts = 1;
 			break;
 		case OPT_WINDOW:
 			if (cmd_parse_double(&cmd_import_entry, "--window",
-			    optarg, &o->window) != 0)
+			    p.arg, &o->window) != 0)
 				return -1;
 			if (o->window <= 0 || o->window > 1) {
 				cmd_usage(&cmd_import_entry, "--window must be "
@@ -186,7 +129,7 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 			o->wav_opts = 1;
 			break;
 		case OPT_FPS:
-			if (cmd_parse_double(&cmd_import_entry, "--fps", optarg,
+			if (cmd_parse_double(&cmd_import_entry, "--fps", p.arg,
 			    &o->fps) != 0)
 				return -1;
 			if (o->fps <= 0 || o->fps > 1000) {
@@ -196,7 +139,7 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 			}
 			break;
 		case OPT_SILENCE:
-			if (parse_silence(optarg, o->silence) != 0) {
+			if (parse_silence(p.arg, o->silence) != 0) {
 				cmd_usage(&cmd_import_entry, "--silence takes "
 				    "two numbers, T1,T2");
 				return -1;
@@ -207,8 +150,8 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 			return -1;
 		}
 	}
-	o->nfiles = argc - optind;
-	o->files = argv + optind;
+	o->nfiles = p.nargs;
+	o->files = p.args;
 	if (o->name == NULL) {
 		cmd_usage(&cmd_import_entry, "--name is required");
 		return -1;
@@ -220,6 +163,38 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 		return -1;
 	}
 	return 0;
+}
+
+/* avanim import wav: audio features from speech recordings. */
+static int
+import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
+{
+	struct import_set p;
+	struct averr err;
+	int rc;
+
+	if (o->nfiles < 1)
+		return cmd_usage(&cmd_import_entry, "import wav takes one or "
+		    "more sound files");
+	if (o->audio || o->image || o->mesh || o->rig)
+		return cmd_usage(&cmd_import_entry, "--audio, --image, --mesh "
+		    "and --rig are not for import wav");
+	if (o->labels != NULL && (o->labels[0] == '\0' ||
+	    strlen(o->labels) > 1000))
+		return cmd_usage(&cmd_import_entry, "--labels takes 1 to 1000 "
+		    "characters");
+	p.replace = o->replace;
+	if (import_wav_set(o, &p.fs, &err) != 0)
+		return cmd_error(&cmd_import_entry, &err);
+	rc = import_in_one_transaction(ctx->db_path, import_put_set, &p, &err);
+	if (rc == 0)
+		printf("%-24s %6zu frames  audio %zu x %zu  visual %zu x %zu  "
+		    "%d utterances  silence %.6g,%.6g\n", p.fs.name,
+		    p.fs.audio.rows, p.fs.audio.rows, p.fs.audio.cols,
+		    p.fs.visual.rows, p.fs.visual.cols, p.fs.nsegs,
+		    p.fs.silence[0], p.fs.silence[1]);
+	featureset_free(&p.fs);
+	return rc == 0 ? CMD_OK : cmd_error(&cmd_import_entry, &err);
 }
 
 static void
@@ -309,7 +284,7 @@ import_mat(struct cmd_ctx *ctx, const struct import_opts *o)
 		    featureset_segment_default(fs, &err) != 0)
 			goto out;
 	}
-	if (import_in_one_transaction(ctx, put_sets, &sets, &err) != 0)
+	if (import_in_one_transaction(ctx->db_path, put_sets, &sets, &err) != 0)
 		goto out;
 	for (int k = 0; k < 3; k++)
 		print_set_line(&sets.fs[k]);
@@ -375,7 +350,7 @@ import_csv(struct cmd_ctx *ctx, const struct import_opts *o)
 	fs->provenance = strdup(prov);
 	if (featureset_validate(fs, o->audio, &err) != 0 ||
 	    featureset_segment_default(fs, &err) != 0 ||
-	    import_in_one_transaction(ctx, import_put_set, &set, &err) != 0)
+	    import_in_one_transaction(ctx->db_path, import_put_set, &set, &err) != 0)
 		goto out;
 	print_set_line(fs);
 	rc = CMD_OK;
@@ -461,7 +436,7 @@ import_face(struct cmd_ctx *ctx, const struct import_opts *o)
 	f->name = strdup(o->name);
 	f->source = strdup(o->image);
 	f->mesh_source = strdup(o->mesh);
-	if (import_in_one_transaction(ctx, put_face, &p, &err) != 0)
+	if (import_in_one_transaction(ctx->db_path, put_face, &p, &err) != 0)
 		goto out;
 	printf("%-24s %d x %d %s  %d vertices  %d triangles  rig %s\n",
 	    f->name, f->image.width, f->image.height,

@@ -23,10 +23,13 @@ cmd_init_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	struct store *st;
 	struct averr err;
 	struct stat sb;
+	struct cmd_parse p;
 	int existed;
 
-	(void)argv;
-	if (argc != 1)
+	cmd_parse_init(&p, &cmd_init_entry, argc, argv);
+	if (cmd_getopt(&p) != -1)
+		return CMD_USAGE;
+	if (p.nargs != 0)
 		return cmd_usage(&cmd_init_entry, "init takes no arguments");
 	existed = stat(ctx->db_path, &sb) == 0;
 	if (store_open(&st, ctx->db_path, STORE_OPEN_CREATE, &err) != 0)

@@ -1,15 +1,13 @@
 /* cmd-list.c: avanim list [sets|faces|runs|evals|exports] [--json]. */
 #include "config.h"
 
-#include <getopt.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "cmd.h"
-#include "cmd-evals.h"
-#include "cmd-runs.h"
 #include "fileio.h"
 #include "json.h"
+#include "present.h"
 #include "store.h"
 #include "store-export.h"
 #include "store-face.h"
@@ -18,11 +16,18 @@
 
 static int cmd_list_exec(struct cmd_ctx *, int, char **);
 
+enum { OPT_JSON = OPTDEF_LONG_ONLY };
+
+static const struct optdef list_options[] = {
+	{ "json", OPT_JSON, NULL, "print JSON instead of tables" },
+	{ NULL, 0, NULL, NULL }
+};
+
 const struct cmd_entry cmd_list_entry = {
 	.name = "list",
 	.usage = "[sets|faces|runs|evals|exports] [--json]",
 	.summary = "List the objects in the store (all kinds by default).",
-	.options = "  --json            print JSON instead of tables\n",
+	.options = list_options,
 	.exec = cmd_list_exec,
 };
 
@@ -178,27 +183,23 @@ static const struct {
 static int
 cmd_list_exec(struct cmd_ctx *ctx, int argc, char **argv)
 {
-	static const struct option longopts[] = {
-		{ "json", no_argument, NULL, 'j' },
-		{ NULL, 0, NULL, 0 }
-	};
+	struct cmd_parse p;
 	struct store *st;
 	struct averr err;
 	struct json j;
 	const char *only = NULL;
 	int c, as_json = 0, rc = 0, shown = 0;
 
-	optind = 1;
-	while ((c = cmd_getopt(&cmd_list_entry, argc, argv, "", longopts)) !=
-	    -1) {
-		if (c != 'j')
+	cmd_parse_init(&p, &cmd_list_entry, argc, argv);
+	while ((c = cmd_getopt(&p)) != -1) {
+		if (c == '?')
 			return CMD_USAGE;
 		as_json = 1;
 	}
-	if (argc - optind > 1)
+	if (p.nargs > 1)
 		return cmd_usage(&cmd_list_entry, "one kind at a time");
-	if (argc - optind == 1) {
-		only = argv[optind];
+	if (p.nargs == 1) {
+		only = p.args[0];
 		for (c = 0; c < NLIST; c++)
 			if (strcmp(list_kinds[c].word, only) == 0)
 				break;

@@ -2,7 +2,6 @@
 #include "config.h"
 
 #include <errno.h>
-#include <getopt.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -17,15 +16,21 @@
 
 static int cmd_predict_exec(struct cmd_ctx *, int, char **);
 
+enum { OPT_ON = OPTDEF_LONG_ONLY };
+
+static const struct optdef predict_options[] = {
+	{ "on", OPT_ON, "SET", "the set whose audio to map" },
+	{ "output", 'o', "FILE", "write the CSV there (default: standard "
+	    "output)" },
+	{ NULL, 0, NULL, NULL }
+};
+
 const struct cmd_entry cmd_predict_entry = {
 	.name = "predict",
 	.usage = "RUN --on SET [-o FILE]",
 	.summary = "Write the visual track (w, h1, h2 per frame) that a run "
 	    "predicts for a set, as CSV.",
-	.options =
-	    "  --on SET          the set whose audio to map\n"
-	    "  -o, --output FILE write the CSV there (default: standard "
-	    "output)\n",
+	.options = predict_options,
 	.exec = cmd_predict_exec,
 };
 
@@ -49,12 +54,8 @@ write_track(const char *path, const struct matrix *track, struct averr *err)
 static int
 cmd_predict_exec(struct cmd_ctx *ctx, int argc, char **argv)
 {
-	static const struct option longopts[] = {
-		{ "on", required_argument, NULL, 'n' },
-		{ "output", required_argument, NULL, 'o' },
-		{ NULL, 0, NULL, 0 }
-	};
 	const struct cmd_entry *cmd = &cmd_predict_entry;
+	struct cmd_parse p;
 	const char *on = NULL, *output = NULL;
 	struct store *st;
 	struct averr err;
@@ -63,16 +64,16 @@ cmd_predict_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	struct matrix track = { 0 };
 	int c, rc = -1;
 
-	optind = 1;
-	while ((c = cmd_getopt(cmd, argc, argv, "o:", longopts)) != -1) {
-		if (c == 'n')
-			on = optarg;
+	cmd_parse_init(&p, cmd, argc, argv);
+	while ((c = cmd_getopt(&p)) != -1) {
+		if (c == OPT_ON)
+			on = p.arg;
 		else if (c == 'o')
-			output = optarg;
+			output = p.arg;
 		else
 			return CMD_USAGE;
 	}
-	if (argc - optind != 1)
+	if (p.nargs != 1)
 		return cmd_usage(cmd, "predict takes one RUN");
 	if (on == NULL)
 		return cmd_usage(cmd, "--on SET is required");
@@ -80,7 +81,7 @@ cmd_predict_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		return cmd_error(cmd, &err);
 	featureset_init(&fs);
 	model_init(&model);
-	if (store_run_model(st, argv[optind], &model, &err) == 0 &&
+	if (store_run_model(st, p.args[0], &model, &err) == 0 &&
 	    store_set_get(st, on, &fs, &err) == 0 &&
 	    predict_track(&model, &fs, &track, &err) == 0) {
 		if (output == NULL) {

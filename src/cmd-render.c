@@ -1,7 +1,6 @@
 /* cmd-render.c: avanim render: a visual track made into frames or a video. */
 #include "config.h"
 
-#include <getopt.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,6 +27,30 @@
 
 static int cmd_render_exec(struct cmd_ctx *, int, char **);
 
+enum { OPT_TRACK = OPTDEF_LONG_ONLY, OPT_ON, OPT_FACE, OPT_FORMAT, OPT_SCALE,
+    OPT_OUTSIDE, OPT_FPS, OPT_AUDIO, OPT_SHEET, OPT_JSON };
+
+static const struct optdef render_options[] = {
+	{ "track", OPT_TRACK, "FILE", "the visual track, a CSV of w,h1,h2 a "
+	    "frame (as predict writes)" },
+	{ "on", OPT_ON, "SET", "with RUN: the set whose track the run "
+	    "predicts" },
+	{ "face", OPT_FACE, "FACE", "the face to animate" },
+	{ "output", 'o', "DIR", "the folder to write (made when missing)" },
+	{ "format", OPT_FORMAT, "F", "png (frame_0000.png, ...), y4m "
+	    "(video.y4m) or mp4 (video.mp4, needs ffmpeg); default png" },
+	{ "scale", OPT_SCALE, "S", "multiply the track by S (fScale; default "
+	    "1)" },
+	{ "outside", OPT_OUTSIDE, "WHAT", "pixels no triangle covers: source "
+	    "(the neutral image, default) or black" },
+	{ "fps", OPT_FPS, "RATE", "frames a second (default 30, or the set's)" },
+	{ "audio", OPT_AUDIO, "WAV", "mp4: the sound track" },
+	{ "sheet", OPT_SHEET, NULL, "also write sheet.png, a contact sheet of "
+	    "numbered frames" },
+	{ "json", OPT_JSON, NULL, "print the export as JSON" },
+	{ NULL, 0, NULL, NULL }
+};
+
 const struct cmd_entry cmd_render_entry = {
 	.name = "render",
 	.usage = "(RUN --on SET | --track TRACK.csv) --face FACE -o DIR "
@@ -36,28 +59,10 @@ const struct cmd_entry cmd_render_entry = {
 	    "[--sheet] [--json]",
 	.summary = "Animate a face with a visual track: numbered PNG frames, "
 	    "a Y4M or an MP4 video.",
-	.options =
-	    "  --track FILE      the visual track, a CSV of w,h1,h2 a frame "
-	    "(as predict writes)\n"
-	    "  --on SET          with RUN: the set whose track the run "
-	    "predicts\n"
-	    "  --face FACE       the face to animate\n"
-	    "  -o, --output DIR  the folder to write (made when missing)\n"
-	    "  --format F        png (frame_0000.png, ...), y4m (video.y4m) or "
-	    "mp4 (video.mp4, needs ffmpeg); default png\n"
-	    "  --scale S         multiply the track by S (fScale; default 1)\n"
-	    "  --outside WHAT    pixels no triangle covers: source (the "
-	    "neutral image, default) or black\n"
-	    "  --fps RATE        frames a second (default 30, or the set's)\n"
-	    "  --audio WAV       mp4: the sound track\n"
-	    "  --sheet           also write sheet.png, a contact sheet of "
-	    "numbered frames\n"
-	    "  --json            print the export as JSON\n",
+	.options = render_options,
 	.exec = cmd_render_exec,
 };
 
-enum { OPT_TRACK = 256, OPT_ON, OPT_FACE, OPT_FORMAT, OPT_SCALE,
-    OPT_OUTSIDE, OPT_FPS, OPT_AUDIO, OPT_SHEET, OPT_JSON };
 
 /* The most runs of bad frames the warning lists one by one. */
 #define RENDER_WARN_RUNS 12
@@ -99,20 +104,7 @@ parse_positive(const char *opt, const char *arg, double max, double *out)
 static int
 parse_args(int argc, char **argv, struct render_args *a)
 {
-	static const struct option longopts[] = {
-		{ "track", required_argument, NULL, OPT_TRACK },
-		{ "on", required_argument, NULL, OPT_ON },
-		{ "face", required_argument, NULL, OPT_FACE },
-		{ "output", required_argument, NULL, 'o' },
-		{ "format", required_argument, NULL, OPT_FORMAT },
-		{ "scale", required_argument, NULL, OPT_SCALE },
-		{ "outside", required_argument, NULL, OPT_OUTSIDE },
-		{ "fps", required_argument, NULL, OPT_FPS },
-		{ "audio", required_argument, NULL, OPT_AUDIO },
-		{ "sheet", no_argument, NULL, OPT_SHEET },
-		{ "json", no_argument, NULL, OPT_JSON },
-		{ NULL, 0, NULL, 0 }
-	};
+	struct cmd_parse p;
 	const struct cmd_entry *cmd = &cmd_render_entry;
 	int c;
 
@@ -121,26 +113,26 @@ parse_args(int argc, char **argv, struct render_args *a)
 	a->scale = 1;
 	a->fps = 30;
 	a->outside = WARP_OUTSIDE_SOURCE;
-	optind = 1;
-	while ((c = cmd_getopt(cmd, argc, argv, "o:", longopts)) != -1) {
+	cmd_parse_init(&p, cmd, argc, argv);
+	while ((c = cmd_getopt(&p)) != -1) {
 		switch (c) {
-		case OPT_TRACK: a->track = optarg; break;
-		case OPT_ON: a->on = optarg; break;
-		case OPT_FACE: a->face = optarg; break;
-		case 'o': a->dir = optarg; break;
-		case OPT_AUDIO: a->audio = optarg; break;
+		case OPT_TRACK: a->track = p.arg; break;
+		case OPT_ON: a->on = p.arg; break;
+		case OPT_FACE: a->face = p.arg; break;
+		case 'o': a->dir = p.arg; break;
+		case OPT_AUDIO: a->audio = p.arg; break;
 		case OPT_SHEET: a->sheet = 1; break;
 		case OPT_JSON: a->json = 1; break;
 		case OPT_FORMAT:
-			if (render_format_parse(optarg, &a->format) != 0) {
+			if (render_format_parse(p.arg, &a->format) != 0) {
 				cmd_usage(cmd, "--format is png, y4m or mp4");
 				return -1;
 			}
 			break;
 		case OPT_OUTSIDE:
-			if (strcmp(optarg, "source") == 0)
+			if (strcmp(p.arg, "source") == 0)
 				a->outside = WARP_OUTSIDE_SOURCE;
-			else if (strcmp(optarg, "black") == 0)
+			else if (strcmp(p.arg, "black") == 0)
 				a->outside = WARP_OUTSIDE_BLACK;
 			else {
 				cmd_usage(cmd, "--outside is source or black");
@@ -148,12 +140,12 @@ parse_args(int argc, char **argv, struct render_args *a)
 			}
 			break;
 		case OPT_SCALE:
-			if (parse_positive("--scale", optarg, 100,
+			if (parse_positive("--scale", p.arg, 100,
 			    &a->scale) != 0)
 				return -1;
 			break;
 		case OPT_FPS:
-			if (parse_positive("--fps", optarg, 1000, &a->fps) != 0)
+			if (parse_positive("--fps", p.arg, 1000, &a->fps) != 0)
 				return -1;
 			a->has_fps = 1;
 			break;
@@ -161,12 +153,12 @@ parse_args(int argc, char **argv, struct render_args *a)
 			return -1;
 		}
 	}
-	if (argc - optind > 1) {
+	if (p.nargs > 1) {
 		cmd_usage(cmd, "one RUN at most");
 		return -1;
 	}
-	if (argc - optind == 1)
-		a->run = argv[optind];
+	if (p.nargs == 1)
+		a->run = p.args[0];
 	if ((a->run != NULL) == (a->track != NULL) ||
 	    (a->run != NULL) != (a->on != NULL)) {
 		cmd_usage(cmd, "give either RUN --on SET or --track FILE");

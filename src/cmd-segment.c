@@ -1,13 +1,12 @@
 /* cmd-segment.c: avanim segment SET: find utterances and label them. */
 #include "config.h"
 
-#include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cmd.h"
-#include "cmd-import.h"
+#include "import.h"
 #include "featureset.h"
 #include "fileio.h"
 #include "segment.h"
@@ -17,23 +16,28 @@
 
 static int cmd_segment_exec(struct cmd_ctx *, int, char **);
 
+enum { OPT_GAP = OPTDEF_LONG_ONLY, OPT_MIN, OPT_LABELS, OPT_LABELS_FILE };
+
+static const struct optdef segment_options[] = {
+	{ "gap", OPT_GAP, "FRAMES", "merge speech runs across at most this "
+	    "many silent frames (default 10)" },
+	{ "min", OPT_MIN, "FRAMES", "drop runs shorter than this (default 5)" },
+	{ "labels", OPT_LABELS, "STRING", "labels that cycle over the "
+	    "utterances: one character each (1234567890) or comma-separated" },
+	{ "labels-file", OPT_LABELS_FILE, "FILE", "one label a line, one line "
+	    "per utterance" },
+	{ NULL, 0, NULL, NULL }
+};
+
 const struct cmd_entry cmd_segment_entry = {
 	.name = "segment",
 	.usage = "SET [--gap FRAMES] [--min FRAMES] "
 	    "[--labels STRING | --labels-file FILE]",
 	.summary = "Find a set's utterances with its silence model and label "
 	    "them.",
-	.options =
-	    "  --gap FRAMES      merge speech runs across at most this many "
-	    "silent frames (default 10)\n"
-	    "  --min FRAMES      drop runs shorter than this (default 5)\n"
-	    "  --labels STRING   labels that cycle over the utterances: one "
-	    "character each (1234567890) or comma-separated\n"
-	    "  --labels-file FILE  one label a line, one line per utterance\n",
+	.options = segment_options,
 	.exec = cmd_segment_exec,
 };
-
-enum { OPT_GAP = 256, OPT_MIN, OPT_LABELS, OPT_LABELS_FILE };
 
 struct segment_job {
 	const char *set;
@@ -104,13 +108,7 @@ out:
 static int
 cmd_segment_exec(struct cmd_ctx *ctx, int argc, char **argv)
 {
-	static const struct option longopts[] = {
-		{ "gap", required_argument, NULL, OPT_GAP },
-		{ "min", required_argument, NULL, OPT_MIN },
-		{ "labels", required_argument, NULL, OPT_LABELS },
-		{ "labels-file", required_argument, NULL, OPT_LABELS_FILE },
-		{ NULL, 0, NULL, 0 }
-	};
+	struct cmd_parse p;
 	struct segment_job job;
 	struct averr err;
 	int c, rc;
@@ -118,36 +116,35 @@ cmd_segment_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	memset(&job, 0, sizeof job);
 	job.gap = SEGMENT_DEFAULT_GAP;
 	job.min = SEGMENT_DEFAULT_MIN;
-	optind = 1;
-	while ((c = cmd_getopt(&cmd_segment_entry, argc, argv, "",
-	    longopts)) != -1) {
+	cmd_parse_init(&p, &cmd_segment_entry, argc, argv);
+	while ((c = cmd_getopt(&p)) != -1) {
 		switch (c) {
 		case OPT_GAP:
-			if (cmd_parse_long(&cmd_segment_entry, "--gap", optarg,
+			if (cmd_parse_long(&cmd_segment_entry, "--gap", p.arg,
 			    0, 100000, &job.gap) != 0)
 				return CMD_USAGE;
 			break;
 		case OPT_MIN:
-			if (cmd_parse_long(&cmd_segment_entry, "--min", optarg,
+			if (cmd_parse_long(&cmd_segment_entry, "--min", p.arg,
 			    1, 100000, &job.min) != 0)
 				return CMD_USAGE;
 			break;
-		case OPT_LABELS: job.labels = optarg; break;
-		case OPT_LABELS_FILE: job.labels_file = optarg; break;
+		case OPT_LABELS: job.labels = p.arg; break;
+		case OPT_LABELS_FILE: job.labels_file = p.arg; break;
 		default:
 			return CMD_USAGE;
 		}
 	}
-	if (argc - optind != 1)
+	if (p.nargs != 1)
 		return cmd_usage(&cmd_segment_entry, "segment takes one SET");
 	if (job.labels != NULL && job.labels_file != NULL)
 		return cmd_usage(&cmd_segment_entry, "--labels and "
 		    "--labels-file exclude each other");
-	job.set = argv[optind];
+	job.set = p.args[0];
 	if (job.labels_file != NULL && filebuf_read(&job.file,
 	    job.labels_file, FILE_MAX_BYTES, &err) != 0)
 		return cmd_error(&cmd_segment_entry, &err);
-	rc = import_in_one_transaction(ctx, put_segments, &job, &err);
+	rc = import_in_one_transaction(ctx->db_path, put_segments, &job, &err);
 	filebuf_free(&job.file);
 	if (rc != 0)
 		return cmd_error(&cmd_segment_entry, &err);

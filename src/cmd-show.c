@@ -1,16 +1,14 @@
 /* cmd-show.c: avanim show NAME [--json]: one object in full. */
 #include "config.h"
 
-#include <getopt.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "cmd.h"
-#include "cmd-evals.h"
-#include "cmd-runs.h"
 #include "face.h"
 #include "featureset.h"
 #include "json.h"
+#include "present.h"
 #include "store.h"
 #include "store-export.h"
 #include "store-face.h"
@@ -20,11 +18,18 @@
 
 static int cmd_show_exec(struct cmd_ctx *, int, char **);
 
+enum { OPT_JSON = OPTDEF_LONG_ONLY };
+
+static const struct optdef show_options[] = {
+	{ "json", OPT_JSON, NULL, "print JSON instead of text" },
+	{ NULL, 0, NULL, NULL }
+};
+
 const struct cmd_entry cmd_show_entry = {
 	.name = "show",
 	.usage = "NAME [--json]",
 	.summary = "Show a set, face, run or evaluation in full.",
-	.options = "  --json            print JSON instead of text\n",
+	.options = show_options,
 	.exec = cmd_show_exec,
 };
 
@@ -261,31 +266,27 @@ static const struct {
 static int
 cmd_show_exec(struct cmd_ctx *ctx, int argc, char **argv)
 {
-	static const struct option longopts[] = {
-		{ "json", no_argument, NULL, 'j' },
-		{ NULL, 0, NULL, 0 }
-	};
+	struct cmd_parse p;
 	struct store *st;
 	struct averr err;
 	enum store_kind kind;
 	int64_t id;
 	int c, as_json = 0, rc = -1;
 
-	optind = 1;
-	while ((c = cmd_getopt(&cmd_show_entry, argc, argv, "", longopts)) !=
-	    -1) {
-		if (c != 'j')
+	cmd_parse_init(&p, &cmd_show_entry, argc, argv);
+	while ((c = cmd_getopt(&p)) != -1) {
+		if (c == '?')
 			return CMD_USAGE;
 		as_json = 1;
 	}
-	if (argc - optind != 1)
+	if (p.nargs != 1)
 		return cmd_usage(&cmd_show_entry, "show takes one NAME");
 	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, &err) != 0)
 		return cmd_error(&cmd_show_entry, &err);
 	/* One snapshot: a run that is training is shown as it was at one
 	 * moment, its row and its curves together. */
 	if (store_read_begin(st, &err) == 0 &&
-	    store_resolve(st, argv[optind], &kind, &id, &err) == 0) {
+	    store_resolve(st, p.args[0], &kind, &id, &err) == 0) {
 		averr_set(&err, "cannot show a %s yet", store_kind_name(kind));
 		for (size_t k = 0; k < sizeof show_kinds / sizeof show_kinds[0];
 		    k++)

@@ -1,13 +1,12 @@
 /* cmd-split.c: avanim split SET: new sets from ranges of utterances. */
 #include "config.h"
 
-#include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cmd.h"
-#include "cmd-import.h"
+#include "import.h"
 #include "featureset.h"
 #include "matrix.h"
 #include "segment.h"
@@ -17,23 +16,29 @@
 
 static int cmd_split_exec(struct cmd_ctx *, int, char **);
 
+enum { PART_TRAIN, PART_VALID, PART_TEST, NPARTS };
+enum { OPT_PART = OPTDEF_LONG_ONLY, OPT_NAME = OPT_PART + NPARTS };
+
+static const struct optdef split_options[] = {
+	{ "train", OPT_PART + PART_TRAIN, "A-B", "utterances A to B (0-based, "
+	    "inclusive) become PREFIX/train" },
+	{ "valid", OPT_PART + PART_VALID, "C-D", "utterances C to D become "
+	    "PREFIX/valid" },
+	{ "test", OPT_PART + PART_TEST, "E-F", "utterances E to F become "
+	    "PREFIX/test" },
+	{ "name", OPT_NAME, "PREFIX", "the prefix of the new sets' names "
+	    "(default: SET)" },
+	{ NULL, 0, NULL, NULL }
+};
+
 const struct cmd_entry cmd_split_entry = {
 	.name = "split",
 	.usage = "SET [--train A-B] [--valid C-D] [--test E-F] "
 	    "[--name PREFIX]",
 	.summary = "Make new sets from ranges of a set's utterances.",
-	.options =
-	    "  --train A-B       utterances A to B (0-based, inclusive) become "
-	    "PREFIX/train\n"
-	    "  --valid C-D       utterances C to D become PREFIX/valid\n"
-	    "  --test E-F        utterances E to F become PREFIX/test\n"
-	    "  --name PREFIX     the prefix of the new sets' names (default: "
-	    "SET)\n",
+	.options = split_options,
 	.exec = cmd_split_exec,
 };
-
-enum { PART_TRAIN, PART_VALID, PART_TEST, NPARTS };
-enum { OPT_PART = 256 };
 
 static const char *const part_name[NPARTS] = { "train", "valid", "test" };
 
@@ -164,26 +169,19 @@ out:
 static int
 cmd_split_exec(struct cmd_ctx *ctx, int argc, char **argv)
 {
-	static const struct option longopts[] = {
-		{ "train", required_argument, NULL, OPT_PART + PART_TRAIN },
-		{ "valid", required_argument, NULL, OPT_PART + PART_VALID },
-		{ "test", required_argument, NULL, OPT_PART + PART_TEST },
-		{ "name", required_argument, NULL, 'n' },
-		{ NULL, 0, NULL, 0 }
-	};
+	struct cmd_parse p;
 	struct split_job job;
 	struct averr err;
 	int c, rc = CMD_OK, any = 0;
 
 	memset(&job, 0, sizeof job);
-	optind = 1;
-	while ((c = cmd_getopt(&cmd_split_entry, argc, argv, "",
-	    longopts)) != -1) {
-		if (c == 'n') {
-			job.prefix = optarg;
+	cmd_parse_init(&p, &cmd_split_entry, argc, argv);
+	while ((c = cmd_getopt(&p)) != -1) {
+		if (c == OPT_NAME) {
+			job.prefix = p.arg;
 		} else if (c >= OPT_PART && c < OPT_PART + NPARTS) {
 			c -= OPT_PART;
-			if (parse_range(part_name[c], optarg, &job.lo[c],
+			if (parse_range(part_name[c], p.arg, &job.lo[c],
 			    &job.hi[c]) != 0)
 				return CMD_USAGE;
 			job.given[c] = 1;
@@ -192,30 +190,30 @@ cmd_split_exec(struct cmd_ctx *ctx, int argc, char **argv)
 			return CMD_USAGE;
 		}
 	}
-	if (argc - optind != 1)
+	if (p.nargs != 1)
 		return cmd_usage(&cmd_split_entry, "split takes one SET");
 	if (!any)
 		return cmd_usage(&cmd_split_entry, "give at least one of "
 		    "--train, --valid and --test");
-	job.set = argv[optind];
+	job.set = p.args[0];
 	if (job.prefix == NULL)
 		job.prefix = job.set;
 	if (job.prefix[0] == '\0' || strlen(job.prefix) > 200 ||
 	    strpbrk(job.prefix, " \t\n:") != NULL)
 		return cmd_usage(&cmd_split_entry, "--name must be 1 to 200 "
 		    "characters without spaces or ':'");
-	if (import_in_one_transaction(ctx, put_split, &job, &err) != 0) {
+	if (import_in_one_transaction(ctx->db_path, put_split, &job, &err) != 0) {
 		rc = cmd_error(&cmd_split_entry, &err);
 	} else {
-		for (int p = 0; p < NPARTS; p++)
-			if (job.given[p])
+		for (int k = 0; k < NPARTS; k++)
+			if (job.given[k])
 				printf("%-24s %6zu frames  %d utterance%s "
-				    "(%ld-%ld of %s)\n", job.out[p].name,
-				    job.out[p].audio.rows, job.out[p].nsegs,
-				    job.out[p].nsegs == 1 ? "" : "s",
-				    job.lo[p], job.hi[p], job.set);
+				    "(%ld-%ld of %s)\n", job.out[k].name,
+				    job.out[k].audio.rows, job.out[k].nsegs,
+				    job.out[k].nsegs == 1 ? "" : "s",
+				    job.lo[k], job.hi[k], job.set);
 	}
-	for (int p = 0; p < NPARTS; p++)
-		featureset_free(&job.out[p]);
+	for (int k = 0; k < NPARTS; k++)
+		featureset_free(&job.out[k]);
 	return rc;
 }

@@ -1,8 +1,6 @@
 /* cmd-train.c: avanim train: train a mapping, recorded live in the store. */
 #include "config.h"
 
-#include <getopt.h>
-#include <math.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,18 +8,31 @@
 #include <unistd.h>
 
 #include "cmd.h"
-#include "cmd-train-opts.h"
 #include "featureset.h"
 #include "json.h"
 #include "model.h"
 #include "progress.h"
+#include "run.h"
 #include "store.h"
 #include "store-run.h"
 #include "store-set.h"
 #include "table.h"
 #include "train.h"
+#include "train-opts.h"
 
 static int cmd_train_exec(struct cmd_ctx *, int, char **);
+
+enum { OPT_TRAIN = TRAIN_OPT_NEXT, OPT_VALID, OPT_NAME, OPT_JSON };
+
+static const struct optdef train_options[] = {
+	{ "train", OPT_TRAIN, "SET", "the set to train on (its speech "
+	    "frames)" },
+	{ "valid", OPT_VALID, "SET", "the set to stop early on" },
+	{ "name", OPT_NAME, "NAME", "the run's name (default run-N)" },
+	TRAIN_OPTIONS,
+	{ "json", OPT_JSON, NULL, "print the result as JSON" },
+	{ NULL, 0, NULL, NULL }
+};
 
 const struct cmd_entry cmd_train_entry = {
 	.name = "train",
@@ -29,24 +40,8 @@ const struct cmd_entry cmd_train_entry = {
 	    TRAIN_OPTIONS_USAGE " [--json]",
 	.summary = "Train an audio-to-visual mapping; the run is recorded in "
 	    "the store as it goes.",
-	.options =
-	    "  --train SET       the set to train on (its speech frames)\n"
-	    "  --valid SET       the set to stop early on\n"
-	    "  --name NAME       the run's name (default run-N)\n"
-	    TRAIN_OPTIONS_HELP
-	    "  --json            print the result as JSON\n",
+	.options = train_options,
 	.exec = cmd_train_exec,
-};
-
-enum { OPT_TRAIN = TRAIN_OPT_NEXT, OPT_VALID, OPT_NAME, OPT_JSON };
-
-static const struct option train_longopts[] = {
-	{ "train", required_argument, NULL, OPT_TRAIN },
-	{ "valid", required_argument, NULL, OPT_VALID },
-	{ "name", required_argument, NULL, OPT_NAME },
-	TRAIN_OPTIONS_LONG,
-	{ "json", no_argument, NULL, OPT_JSON },
-	{ NULL, 0, NULL, 0 }
 };
 
 /* Set by SIGINT and SIGTERM; training stops after the current epoch. */
@@ -58,64 +53,22 @@ on_signal(int sig)
 	stop_signal = sig;
 }
 
-/* How often the run's progress is written, in seconds. */
-#define FLUSH_EVERY_S 0.25
-
 /* What the epoch callback needs. */
 struct live {
-	struct store *st;
-	int64_t run_id;
-	struct train_epoch *buf;
-	size_t n, cap;
-	int epochs;		/* over all networks */
-	double last_flush;
+	struct run_record rec;
 	int nnets, max_epochs;
 	struct progress_bar bar;
 	int failed;
-	struct averr err;
 };
 
-/* Write the buffered epochs and the progress, in one short transaction. */
-static int
-live_flush(struct live *lv, double elapsed_s)
-{
-	if (store_begin(lv->st, &lv->err) != 0)
-		return -1;
-	if (store_run_progress(lv->st, lv->run_id, lv->buf, lv->n, lv->epochs,
-	    elapsed_s, &lv->err) != 0) {
-		store_rollback(lv->st);
-		return -1;
-	}
-	if (store_commit(lv->st, &lv->err) != 0)
-		return -1;
-	lv->n = 0;
-	lv->last_flush = progress_now();
-	return 0;
-}
-
+/* Record the epoch and move the bar; stop on a signal. */
 static int
 on_epoch(void *ctx, const struct train_epoch *e)
 {
 	struct live *lv = ctx;
 	char stage[32];
 
-	if (lv->n == lv->cap) {
-		size_t ncap = lv->cap ? lv->cap * 2 : 256;
-		struct train_epoch *g = realloc(lv->buf, ncap * sizeof *g);
-
-		if (g == NULL) {
-			averr_set(&lv->err, "out of memory");
-			lv->failed = 1;
-			return 1;
-		}
-		lv->buf = g;
-		lv->cap = ncap;
-	}
-	lv->buf[lv->n++] = *e;
-	if (e->epoch > 0)
-		lv->epochs++;
-	if (progress_now() - lv->last_flush >= FLUSH_EVERY_S &&
-	    live_flush(lv, e->elapsed_s) != 0) {
+	if (run_record_epoch(&lv->rec, e) != 0) {
 		lv->failed = 1;
 		return 1;
 	}
@@ -137,24 +90,29 @@ parse_args(int argc, char **argv, struct train_args *a)
 {
 	const struct cmd_entry *cmd = &cmd_train_entry;
 	struct train_opt_state s = { 0, 0 };
+	struct cmd_parse p;
+	struct averr err;
 	int c;
 
 	memset(a, 0, sizeof *a);
 	train_opts_default(&a->o);
-	optind = 1;
-	while ((c = cmd_getopt(cmd, argc, argv, "", train_longopts)) != -1) {
+	cmd_parse_init(&p, cmd, argc, argv);
+	while ((c = cmd_getopt(&p)) != -1) {
 		switch (c) {
-		case OPT_TRAIN: a->train = optarg; break;
-		case OPT_VALID: a->valid = optarg; break;
-		case OPT_NAME: a->name = optarg; break;
+		case OPT_TRAIN: a->train = p.arg; break;
+		case OPT_VALID: a->valid = p.arg; break;
+		case OPT_NAME: a->name = p.arg; break;
 		case OPT_JSON: a->as_json = 1; break;
+		case '?': return -1;
 		default:
-			if (train_opt_parse(cmd, c, optarg, &a->o, &s) !=
-			    TRAIN_OPT_DONE)
+			if (train_opt_parse(c, p.arg, &a->o, &s, &err) !=
+			    TRAIN_OPT_DONE) {
+				cmd_usage(cmd, err.msg);
 				return -1;
+			}
 		}
 	}
-	if (optind != argc) {
+	if (p.nargs != 0) {
 		cmd_usage(cmd, "train takes no operands");
 		return -1;
 	}
@@ -168,7 +126,11 @@ parse_args(int argc, char **argv, struct train_args *a)
 		    "spaces or ':'");
 		return -1;
 	}
-	return train_opt_finish(cmd, &a->o, &s);
+	if (train_opt_finish(&a->o, &s, &err) != 0) {
+		cmd_usage(cmd, err.msg);
+		return -1;
+	}
+	return 0;
 }
 
 static void
@@ -261,14 +223,13 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	struct train_args a;
 	struct featureset tr, va;
 	struct store *st;
-	struct averr err;
+	struct averr err, ferr;
 	struct live lv;
 	struct model model;
 	struct train_result res;
-	struct run_new rn;
+	struct run_start rs;
 	struct sigaction sa, old_int, old_term;
-	char name[256], hidden[128], *config = NULL, *weights = NULL;
-	const char *status;
+	char *weights = NULL;
 	int trc, rc = CMD_FAIL;
 
 	if (parse_args(argc, argv, &a) != 0)
@@ -281,12 +242,6 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	}
 	memset(&lv, 0, sizeof lv);
 	err.msg[0] = '\0';
-	config = train_config_json(&a.o, a.train, a.valid, NULL);
-	train_opt_hidden_text(&a.o, hidden, sizeof hidden);
-	if (config == NULL) {
-		averr_set(&err, "out of memory");
-		goto out;
-	}
 	/* from here a signal stops the run instead of the process */
 	stop_signal = 0;
 	memset(&sa, 0, sizeof sa);
@@ -297,82 +252,46 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	sigaction(SIGTERM, &sa, &old_term);
 	/* the run is recorded before training starts, in its own
 	 * transaction, so that others see it running */
-	if (store_begin(st, &err) != 0)
+	memset(&rs, 0, sizeof rs);
+	rs.name = a.name;
+	rs.opts = &a.o;
+	rs.train = &tr;
+	rs.valid = &va;
+	if (run_record_begin(&lv.rec, st, &rs, &err) != 0)
 		goto restore;
-	if (a.name != NULL)
-		snprintf(name, sizeof name, "%s", a.name);
-	else if (store_run_default_name(st, name, sizeof name, &err) != 0)
-		goto rollback;
-	memset(&rn, 0, sizeof rn);
-	rn.name = name;
-	rn.algo = train_algo_name(a.o.algo);
-	rn.hidden = a.o.algo == TRAIN_RIDGE ? NULL : hidden;
-	rn.nets = (a.o.joint ? 1 : VIS_DIMS) * a.o.committee;
-	rn.config = config;
-	rn.train_set = tr.name;
-	rn.valid_set = va.name;
-	rn.seed = (int64_t)a.o.seed;
-	rn.max_epochs = a.o.max_epochs;
-	if (store_run_begin(st, &rn, &lv.run_id, &err) != 0)
-		goto rollback;
-	if (store_commit(st, &err) != 0)
-		goto restore;
-
-	lv.st = st;
-	lv.nnets = rn.nets;
+	lv.nnets = lv.rec.nnets;
 	lv.max_epochs = a.o.max_epochs;
-	lv.last_flush = progress_now();
 	progress_bar_init(&lv.bar, stderr);
 	trc = train_model(&model, &tr, &va, &a.o, on_epoch, &lv, &res, &err);
 	progress_bar_end(&lv.bar);
 	if (lv.failed) {
-		err = lv.err;
+		err = lv.rec.err;
 		trc = -1;
 	}
 	if (trc == 0 && model_format(&model, &weights, &err) != 0)
 		trc = -1;
 	model_free(&model);
-	status = trc != 0 ? "failed" : res.stop == TRAIN_STOP_CANCEL ?
-	    "stopped" : "done";
-
 	/* the end of the run: the last epochs and the result together */
-	{
-		struct averr ferr;
-		char why[AVERR_MAX + 16];
-
-		snprintf(why, sizeof why, "error: %s", err.msg);
-		if (store_begin(st, &ferr) != 0 ||
-		    store_run_progress(st, lv.run_id, lv.buf, lv.n,
-		    lv.epochs, res.elapsed_s, &ferr) != 0 ||
-		    store_run_finish(st, lv.run_id, status, trc != 0 ? why :
-		    train_stop_word(res.stop), trc != 0 ? -1 : res.best_epoch,
-		    trc != 0 ? NAN : res.best_valid_mse, lv.epochs,
-		    res.elapsed_s, weights, &ferr) != 0 ||
-		    store_commit(st, &ferr) != 0) {
-			store_rollback(st);
-			if (trc == 0)
-				err = ferr;
-			trc = -1;
-			goto restore;
-		}
+	if (run_record_finish(&lv.rec, trc, &res, weights, err.msg,
+	    &ferr) != 0) {
+		if (trc == 0)
+			err = ferr;
+		goto restore;
 	}
 	if (trc == 0) {
-		print_result(name, status, &res, a.o.joint, a.as_json);
+		print_result(lv.rec.name, res.stop == TRAIN_STOP_CANCEL ?
+		    "stopped" : "done", &res, a.o.joint, a.as_json);
 		if (res.stop == TRAIN_STOP_CANCEL)
 			fprintf(stderr, "avanim: train: stopped by a signal; "
-			    "run %s keeps the best weights so far\n", name);
+			    "run %s keeps the best weights so far\n",
+			    lv.rec.name);
 		rc = res.stop == TRAIN_STOP_CANCEL ? CMD_FAIL : CMD_OK;
 	}
-	goto restore;
-rollback:
-	store_rollback(st);
 restore:
 	sigaction(SIGINT, &old_int, NULL);
 	sigaction(SIGTERM, &old_term, NULL);
-out:
-	free(lv.buf);
+	run_record_free(&lv.rec);
 	free(weights);
-	free(config);
 	featureset_free(&tr);
 	featureset_free(&va);
 	store_close(st);

@@ -1,7 +1,6 @@
 /* cmd-tui.c: avanim tui [--keys]: the workbench. */
 #include "config.h"
 
-#include <getopt.h>
 #include <stdio.h>
 
 #include "cmd.h"
@@ -9,11 +8,18 @@
 
 static int cmd_tui_exec(struct cmd_ctx *, int, char **);
 
+enum { OPT_KEYS = OPTDEF_LONG_ONLY };
+
+static const struct optdef tui_options[] = {
+	{ "keys", OPT_KEYS, NULL, "print every screen's keys and exit" },
+	{ NULL, 0, NULL, NULL }
+};
+
 const struct cmd_entry cmd_tui_entry = {
 	.name = "tui",
 	.usage = "[--keys]",
 	.summary = "Open the workbench: the store full screen, in the terminal.",
-	.options = "  --keys            print every screen's keys and exit\n",
+	.options = tui_options,
 	.exec = cmd_tui_exec,
 };
 
@@ -33,21 +39,17 @@ run_subcommand(int argc, char **argv)
 static int
 cmd_tui_exec(struct cmd_ctx *ctx, int argc, char **argv)
 {
-	static const struct option longopts[] = {
-		{ "keys", no_argument, NULL, 'k' },
-		{ NULL, 0, NULL, 0 }
-	};
+	struct cmd_parse p;
 	struct averr err;
 	int c, keys = 0;
 
-	optind = 1;
-	while ((c = cmd_getopt(&cmd_tui_entry, argc, argv, "", longopts)) !=
-	    -1) {
-		if (c != 'k')
+	cmd_parse_init(&p, &cmd_tui_entry, argc, argv);
+	while ((c = cmd_getopt(&p)) != -1) {
+		if (c == '?')
 			return CMD_USAGE;
 		keys = 1;
 	}
-	if (optind != argc)
+	if (p.nargs != 0)
 		return cmd_usage(&cmd_tui_entry, "no arguments expected");
 	if (keys) {
 		tui_print_keys(stdout);

@@ -2,7 +2,6 @@
 #include "config.h"
 
 #include <errno.h>
-#include <getopt.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -16,15 +15,21 @@
 
 static int cmd_weights_exec(struct cmd_ctx *, int, char **);
 
+enum { OPT_NAME = OPTDEF_LONG_ONLY };
+
+static const struct optdef weights_options[] = {
+	{ "output", 'o', "FILE", "export: the file to write" },
+	{ "name", OPT_NAME, "NAME", "import: the name of the new run" },
+	{ NULL, 0, NULL, NULL }
+};
+
 const struct cmd_entry cmd_weights_entry = {
 	.name = "weights",
 	.usage = "export RUN -o FILE\n"
 	    "import FILE --name NAME",
 	.summary = "Export a run's trained mapping as a weights text file, or "
 	    "import one as a new run.",
-	.options =
-	    "  -o, --output FILE export: the file to write\n"
-	    "  --name NAME       import: the name of the new run\n",
+	.options = weights_options,
 	.exec = cmd_weights_exec,
 };
 
@@ -140,33 +145,29 @@ done:
 static int
 cmd_weights_exec(struct cmd_ctx *ctx, int argc, char **argv)
 {
-	static const struct option longopts[] = {
-		{ "output", required_argument, NULL, 'o' },
-		{ "name", required_argument, NULL, 'n' },
-		{ NULL, 0, NULL, 0 }
-	};
 	const struct cmd_entry *cmd = &cmd_weights_entry;
+	struct cmd_parse p;
 	const char *output = NULL, *name = NULL, *what;
 	struct averr err;
 	int c, rc;
 
-	optind = 1;
-	while ((c = cmd_getopt(cmd, argc, argv, "o:", longopts)) != -1) {
+	cmd_parse_init(&p, cmd, argc, argv);
+	while ((c = cmd_getopt(&p)) != -1) {
 		if (c == 'o')
-			output = optarg;
-		else if (c == 'n')
-			name = optarg;
+			output = p.arg;
+		else if (c == OPT_NAME)
+			name = p.arg;
 		else
 			return CMD_USAGE;
 	}
-	if (argc - optind != 2)
+	if (p.nargs != 2)
 		return cmd_usage(cmd, "weights takes export RUN or import FILE");
-	what = argv[optind];
+	what = p.args[0];
 	if (strcmp(what, "export") == 0) {
 		if (output == NULL || name != NULL)
 			return cmd_usage(cmd, "weights export takes RUN -o "
 			    "FILE");
-		rc = weights_export(ctx, argv[optind + 1], output, &err);
+		rc = weights_export(ctx, p.args[1], output, &err);
 	} else if (strcmp(what, "import") == 0) {
 		if (name == NULL || output != NULL)
 			return cmd_usage(cmd, "weights import takes FILE "
@@ -175,7 +176,7 @@ cmd_weights_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		    strpbrk(name, " \t\n:") != NULL)
 			return cmd_usage(cmd, "--name must be 1 to 200 "
 			    "characters without spaces or ':'");
-		rc = weights_import(ctx, argv[optind + 1], name, &err);
+		rc = weights_import(ctx, p.args[1], name, &err);
 	} else {
 		return cmd_usage(cmd, "weights export or weights import?");
 	}

@@ -3,9 +3,7 @@
 
 #include "cmd.h"
 
-#include <errno.h>
 #include <getopt.h>
-#include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -109,39 +107,119 @@ cmd_usage(const struct cmd_entry *cmd, const char *why)
 	return CMD_USAGE;
 }
 
+/* The width of the option column of the help, less the space after it. */
+#define HELP_WORDS 19
+
+/* An option's left column in the help: "-o, --output FILE". */
+static void
+option_words(const struct optdef *o, char *buf, size_t size)
+{
+	char letter[8] = "";
+
+	if (o->key < OPTDEF_LONG_ONLY)
+		snprintf(letter, sizeof letter, "-%c, ", o->key);
+	snprintf(buf, size, "%s--%s%s%s", letter, o->name,
+	    o->arg != NULL ? " " : "", o->arg != NULL ? o->arg : "");
+}
+
 void
 cmd_print_help(const struct cmd_entry *cmd, FILE *fp)
 {
+	char words[128];
+
 	print_usage_lines(cmd, fp, "usage:");
 	fprintf(fp, "\n%s\n", cmd->summary);
-	if (cmd->options != NULL)
-		fprintf(fp, "\noptions:\n%s", cmd->options);
+	if (cmd->options != NULL && cmd->options[0].name != NULL) {
+		fprintf(fp, "\noptions:\n");
+		for (const struct optdef *o = cmd->options; o->name != NULL;
+		    o++) {
+			/* the words and the help are at least two spaces
+			 * apart, so that scripts can tell them apart */
+			option_words(o, words, sizeof words);
+			if (strlen(words) >= HELP_WORDS)
+				fprintf(fp, "  %s\n  %-*s %s\n", words,
+				    HELP_WORDS, "", o->help);
+			else
+				fprintf(fp, "  %-*s %s\n", HELP_WORDS, words,
+				    o->help);
+		}
+	}
 	fprintf(fp, "\nSee man avanim-%s for the whole story.\n", cmd->name);
 }
 
+/* Make the getopt_long tables of cmd's options into p. */
+static void
+build_tables(struct cmd_parse *p)
+{
+	size_t n = 0, s = 0;
+
+	p->shortopts[s++] = ':';
+	for (const struct optdef *o = p->cmd->options; o != NULL &&
+	    o->name != NULL && n < CMD_MAX_OPTIONS; o++, n++) {
+		p->longopts[n].name = o->name;
+		p->longopts[n].has_arg = o->arg != NULL ? required_argument :
+		    no_argument;
+		p->longopts[n].flag = NULL;
+		p->longopts[n].val = o->key;
+		if (o->key < OPTDEF_LONG_ONLY) {
+			p->shortopts[s++] = (char)o->key;
+			if (o->arg != NULL)
+				p->shortopts[s++] = ':';
+		}
+	}
+	memset(&p->longopts[n], 0, sizeof p->longopts[n]);
+	p->shortopts[s] = '\0';
+}
+
+void
+cmd_parse_init(struct cmd_parse *p, const struct cmd_entry *cmd, int argc,
+    char **argv)
+{
+	memset(p, 0, sizeof *p);
+	p->cmd = cmd;
+	p->argc = argc;
+	p->argv = argv;
+	build_tables(p);
+}
+
+/* The usage error of the option getopt_long refused. */
+static void
+option_error(struct cmd_parse *p, int c)
+{
+	char why[160];
+
+	/* optopt is a short option's letter, or the key of a long
+	 * option missing its value (from OPTDEF_LONG_ONLY on) */
+	if (optopt > 0 && optopt < OPTDEF_LONG_ONLY && c == ':')
+		snprintf(why, sizeof why, "option -%c needs a value", optopt);
+	else if (optopt > 0 && optopt < OPTDEF_LONG_ONLY)
+		snprintf(why, sizeof why, "unknown option -%c", optopt);
+	else
+		snprintf(why, sizeof why, "unknown option or missing value: %s",
+		    p->argv[optind - 1]);
+	cmd_usage(p->cmd, why);
+}
+
 int
-cmd_getopt(const struct cmd_entry *cmd, int argc, char **argv,
-    const char *shortopts, const struct option *longopts)
+cmd_getopt(struct cmd_parse *p)
 {
 	int c;
 
+	if (!p->started) {
+		/* 0, not 1: glibc then forgets a half-read "-abc" too */
+		optind = 0;
+		p->started = 1;
+	}
 	opterr = 0;
-	c = getopt_long(argc, argv, shortopts, longopts, NULL);
+	c = getopt_long(p->argc, p->argv, p->shortopts, p->longopts, NULL);
+	p->arg = optarg;
 	if (c == '?' || c == ':') {
-		char why[128];
-
-		/* optopt is a short option's letter, or the code of a
-		 * long option missing its value (from 256 on) */
-		if (optopt > 0 && optopt < 256 && c == ':')
-			snprintf(why, sizeof why, "option -%c needs a value",
-			    optopt);
-		else if (optopt > 0 && optopt < 256)
-			snprintf(why, sizeof why, "unknown option -%c", optopt);
-		else
-			snprintf(why, sizeof why, "unknown option or missing "
-			    "value: %s", argv[optind - 1]);
-		cmd_usage(cmd, why);
+		option_error(p, c);
 		return '?';
+	}
+	if (c == -1) {
+		p->nargs = p->argc - optind;
+		p->args = p->argv + optind;
 	}
 	return c;
 }
@@ -150,14 +228,10 @@ int
 cmd_parse_double(const struct cmd_entry *cmd, const char *opt,
     const char *arg, double *out)
 {
-	char *end;
-	char why[160];
+	struct averr err;
 
-	errno = 0;
-	*out = strtod(arg, &end);
-	if (end == arg || *end != '\0' || errno == ERANGE || !isfinite(*out)) {
-		snprintf(why, sizeof why, "%s: '%s' is not a number", opt, arg);
-		cmd_usage(cmd, why);
+	if (optdef_parse_double(opt, arg, out, &err) != 0) {
+		cmd_usage(cmd, err.msg);
 		return -1;
 	}
 	return 0;
@@ -167,16 +241,10 @@ int
 cmd_parse_long(const struct cmd_entry *cmd, const char *opt, const char *arg,
     long lo, long hi, long *out)
 {
-	char *end;
-	char why[160];
+	struct averr err;
 
-	errno = 0;
-	*out = strtol(arg, &end, 10);
-	if (end == arg || *end != '\0' || errno == ERANGE || *out < lo ||
-	    *out > hi) {
-		snprintf(why, sizeof why, "%s: '%s' is not a whole number "
-		    "from %ld to %ld", opt, arg, lo, hi);
-		cmd_usage(cmd, why);
+	if (optdef_parse_long(opt, arg, lo, hi, out, &err) != 0) {
+		cmd_usage(cmd, err.msg);
 		return -1;
 	}
 	return 0;

@@ -2,9 +2,11 @@
 #ifndef AVANIM_CMD_H
 #define AVANIM_CMD_H
 
+#include <getopt.h>
 #include <stdio.h>
 
 #include "error.h"
+#include "optdef.h"
 
 /* Exit status of every command. */
 enum {
@@ -27,7 +29,9 @@ struct cmd_entry {
 	const char *name;	/* "import" */
 	const char *usage;	/* synopsis after the name; lines split by \n */
 	const char *summary;	/* one line for "avanim help" */
-	const char *options;	/* "  --name P   text\n" lines, or NULL */
+	/* Its options, ending with { NULL }; NULL for none. The parser,
+	 * the help and the man-page check are made from this table. */
+	const struct optdef *options;
 	/* Run with argv[0] == name; returns a CMD_* status. Errors are
 	 * printed by the command with cmd_error. */
 	int (*exec)(struct cmd_ctx *ctx, int argc, char **argv);
@@ -53,14 +57,39 @@ int cmd_usage(const struct cmd_entry *cmd, const char *why);
 /* Print the full help of cmd (usage, summary, options) to fp. */
 void cmd_print_help(const struct cmd_entry *cmd, FILE *fp);
 
+/* The most options a command declares. */
+#define CMD_MAX_OPTIONS 48
+
 /*
- * Parse argv with getopt_long for cmd: resets getopt, and turns an
- * unknown option or missing argument into a usage error. Callers loop
- * "while ((c = cmd_getopt(...)) != -1)"; '?' means usage was printed.
+ * The state of parsing one command line with cmd_getopt: a command fills
+ * it with cmd_parse_init and reads arg after each option, and args and
+ * nargs (the operands) once cmd_getopt has returned -1.
  */
-struct option;
-int cmd_getopt(const struct cmd_entry *cmd, int argc, char **argv,
-    const char *shortopts, const struct option *longopts);
+struct cmd_parse {
+	const struct cmd_entry *cmd;
+	int argc;
+	char **argv;
+	const char *arg;	/* the value of the option just returned */
+	int nargs;		/* the operands, once parsing is done */
+	char **args;
+	/* private: the getopt_long tables made from cmd->options */
+	int started;
+	struct option longopts[CMD_MAX_OPTIONS + 1];
+	char shortopts[3 * CMD_MAX_OPTIONS + 2];
+};
+
+/* Start parsing argv (argv[0] is the command's name) for cmd. */
+void cmd_parse_init(struct cmd_parse *p, const struct cmd_entry *cmd,
+    int argc, char **argv);
+
+/*
+ * The next option of p as its key (struct optdef), with its value in
+ * p->arg; -1 when the options are done (operands in p->args); '?' after
+ * printing a usage error for an unknown option or a missing value.
+ * getopt's own state is reset on the first call; commands never touch
+ * optind or optarg.
+ */
+int cmd_getopt(struct cmd_parse *p);
 
 /* Parse a number option; on failure print a usage error and return -1. */
 int cmd_parse_double(const struct cmd_entry *cmd, const char *opt,

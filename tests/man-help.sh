@@ -3,6 +3,28 @@
 # name the same long options.
 . "$top_srcdir/tests/lib.sh"
 
+# help_options HELP: the options of a command's help, one a line: "-o V",
+# "--output V" (V: it takes a value) or "--json". The option words end
+# at the first two spaces.
+help_options() {
+	sed -n '/^options:$/,/^$/p' "$1" | grep '^  -' |
+		sed 's/^  //; s/  .*//' |
+		awk '{ v = $NF !~ /^-/ ? " V" : ""
+		       for (i = 1; i <= NF; i++) if ($i ~ /^-/) { sub(/,$/, "", $i); print $i v } }' |
+		sort -u
+}
+
+# man_options PAGE: the options of the page's OPTIONS list, as
+# help_options prints them (.It Fl o Ar FILE , Fl \-output Ar FILE).
+man_options() {
+	awk '/^\.Sh / { s = $2 } s == "OPTIONS" && /^\.It Fl/' "$1" |
+		awk '{ for (i = 2; i <= NF; i++) if ($i == "Fl") {
+			n = $(i + 1); sub(/^\\-/, "--", n); if (n !~ /^--/) n = "-" n
+			v = ($(i + 2) == "Ar" || $(i + 2) == "Cm") ? " V" : ""
+			print n v } }' |
+		sort -u
+}
+
 "$AVANIM" help >"$TMP/help" || fail "avanim help exits non-zero"
 cmds=$(sed -n 's/^  \([a-z][a-z-]*\) .*/\1/p' "$TMP/help")
 [ -n "$cmds" ] || fail "avanim help lists no commands"
@@ -22,6 +44,16 @@ for c in $cmds; do
 		pass "$c: help and man page agree on options"
 	else
 		fail "$c: help and man page differ: $(diff "$TMP/ho" "$TMP/mo" | grep '^[<>]' | tr '\n' ' ')"
+	fi
+	# Every option of the command's table (its help) is in the page's
+	# OPTIONS, and every option there is in the table: the long name,
+	# the short letter and whether it takes a value.
+	help_options "$TMP/h.$c" >"$TMP/hopts"
+	man_options "$page" >"$TMP/mopts"
+	if cmp -s "$TMP/hopts" "$TMP/mopts"; then
+		pass "$c: the option table and the page's OPTIONS agree"
+	else
+		fail "$c: option table (<) and OPTIONS (>) differ: $(diff "$TMP/hopts" "$TMP/mopts" | grep '^[<>]' | tr '\n' ' ')"
 	fi
 	grep -q "^\.Nm avanim-$c\$\|^\.Nm avanim $c\|^\.Dt AVANIM-$(echo "$c" | tr a-z A-Z) 1" "$page" ||
 		fail "$c: the page does not name avanim-$c"

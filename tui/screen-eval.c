@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cmd-eval.h"
+#include "eval.h"
 #include "colour.h"
 #include "draw.h"
 #include "featureset.h"

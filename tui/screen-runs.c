@@ -4,16 +4,15 @@
 
 #include <curses.h>
 #include <math.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "colour.h"
 #include "draw.h"
 #include "keys.h"
 #include "list.h"
+#include "run.h"
 #include "store-run.h"
 #include "store-set.h"
 #include "train.h"
@@ -578,24 +577,12 @@ form_key(struct tui *t, int ch)
 static void
 cancel_run(struct tui *t, const struct run_info *u)
 {
-	char host[256] = "";
+	struct averr err;
 
-	gethostname(host, sizeof host - 1);
-	if (strcmp(u->status, "running") != 0) {
-		tui_error(t, "%s is %s, not running", u->name, u->status);
-		return;
-	}
-	if (u->pid <= 0 || u->host == NULL || strcmp(u->host, host) != 0) {
-		tui_error(t, "%s runs on %s: cancel it there", u->name,
-		    u->host ? u->host : "another host");
-		return;
-	}
-	if (kill((pid_t)u->pid, SIGTERM) != 0) {
-		tui_error(t, "cannot stop process %lld of %s", (long long)u->pid,
-		    u->name);
-		return;
-	}
-	tui_status(t, "asked %s to stop", u->name);
+	if (run_cancel(u, &err) != 0)
+		tui_error(t, "%s", err.msg);
+	else
+		tui_status(t, "asked %s to stop", u->name);
 }
 
 static void

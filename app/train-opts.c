@@ -1,18 +1,22 @@
-/* cmd-train-opts.c: the training options that train and cv share. */
+/* train-opts.c: the training options that train and cv share. */
 #include "config.h"
 
-#include "cmd-train-opts.h"
+#include "train-opts.h"
 
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "cmd.h"
 #include "json.h"
 #include "mlp.h"
 #include "model.h"
 #include "train.h"
+
+const struct optdef train_optdefs[] = {
+	TRAIN_OPTIONS,
+	{ NULL, 0, NULL, NULL }
+};
 
 /* "20,10": hidden layer sizes into o; -1 when arg is not such a list. */
 static int
@@ -35,30 +39,31 @@ parse_layers(const char *arg, struct train_opts *o)
 	return 0;
 }
 
-/* Print a usage error for cmd; return TRAIN_OPT_USAGE. */
+/* Say the usage error why in err; return TRAIN_OPT_USAGE. */
 static int
-usage_fail(const struct cmd_entry *cmd, const char *why)
+usage_fail(struct averr *err, const char *why)
 {
-	cmd_usage(cmd, why);
+	averr_set(err, "%s", why);
 	return TRAIN_OPT_USAGE;
 }
 
 /* --hidden N or --layers N,N..., once between them. */
 static int
-parse_shape(const struct cmd_entry *cmd, int c, const char *arg,
-    struct train_opts *o, struct train_opt_state *s)
+parse_shape(int c, const char *arg, struct train_opts *o,
+    struct train_opt_state *s, struct averr *err)
 {
 	long v;
 
 	if (s->shape++)
-		return usage_fail(cmd, "give --hidden or --layers once");
+		return usage_fail(err, "give --hidden or --layers once");
 	if (c == TRAIN_OPT_LAYERS) {
 		if (parse_layers(arg, o) != 0)
-			return usage_fail(cmd, "--layers takes sizes like "
+			return usage_fail(err, "--layers takes sizes like "
 			    "20,10 (at most 7 layers)");
 		return TRAIN_OPT_DONE;
 	}
-	if (cmd_parse_long(cmd, "--hidden", arg, 1, MLP_MAX_UNITS, &v) != 0)
+	if (optdef_parse_long("--hidden", arg, 1, MLP_MAX_UNITS, &v,
+	    err) != 0)
 		return TRAIN_OPT_USAGE;
 	o->hidden[0] = (int)v;
 	o->nhidden = 1;
@@ -67,17 +72,16 @@ parse_shape(const struct cmd_entry *cmd, int c, const char *arg,
 
 /* A number at least 0 into out, for --goal and --lambda. */
 static int
-parse_nonneg(const struct cmd_entry *cmd, const char *opt, const char *arg,
-    double *out)
+parse_nonneg(const char *opt, const char *arg, double *out,
+    struct averr *err)
 {
-	char why[64];
 	double d;
 
-	if (cmd_parse_double(cmd, opt, arg, &d) != 0)
+	if (optdef_parse_double(opt, arg, &d, err) != 0)
 		return TRAIN_OPT_USAGE;
 	if (d < 0) {
-		snprintf(why, sizeof why, "%s must be at least 0", opt);
-		return usage_fail(cmd, why);
+		averr_set(err, "%s must be at least 0", opt);
+		return TRAIN_OPT_USAGE;
 	}
 	*out = d;
 	return TRAIN_OPT_DONE;
@@ -85,12 +89,12 @@ parse_nonneg(const struct cmd_entry *cmd, const char *opt, const char *arg,
 
 /* An integer option in lo..hi into out. */
 static int
-parse_int(const struct cmd_entry *cmd, const char *opt, const char *arg,
-    long lo, long hi, int *out)
+parse_int(const char *opt, const char *arg, long lo, long hi, int *out,
+    struct averr *err)
 {
 	long v;
 
-	if (cmd_parse_long(cmd, opt, arg, lo, hi, &v) != 0)
+	if (optdef_parse_long(opt, arg, lo, hi, &v, err) != 0)
 		return TRAIN_OPT_USAGE;
 	*out = (int)v;
 	return TRAIN_OPT_DONE;
@@ -98,27 +102,25 @@ parse_int(const struct cmd_entry *cmd, const char *opt, const char *arg,
 
 /* --smooth N: an odd window. */
 static int
-parse_smooth(const struct cmd_entry *cmd, const char *arg,
-    struct train_opts *o)
+parse_smooth(const char *arg, struct train_opts *o, struct averr *err)
 {
 	int v;
 
-	if (parse_int(cmd, "--smooth", arg, 1, 1001, &v) != TRAIN_OPT_DONE)
+	if (parse_int("--smooth", arg, 1, 1001, &v, err) != TRAIN_OPT_DONE)
 		return TRAIN_OPT_USAGE;
 	if (v % 2 == 0)
-		return usage_fail(cmd, "--smooth must be odd (1, 3, 5, ...)");
+		return usage_fail(err, "--smooth must be odd (1, 3, 5, ...)");
 	o->smooth = v;
 	return TRAIN_OPT_DONE;
 }
 
 /* --seed N: 0 to 2^31-1. */
 static int
-parse_seed(const struct cmd_entry *cmd, const char *arg,
-    struct train_opts *o)
+parse_seed(const char *arg, struct train_opts *o, struct averr *err)
 {
 	long v;
 
-	if (cmd_parse_long(cmd, "--seed", arg, 0, 2147483647L, &v) != 0)
+	if (optdef_parse_long("--seed", arg, 0, 2147483647L, &v, err) != 0)
 		return TRAIN_OPT_USAGE;
 	o->seed = (uint64_t)v;
 	return TRAIN_OPT_DONE;
@@ -126,11 +128,11 @@ parse_seed(const struct cmd_entry *cmd, const char *arg,
 
 /* --per-dim or --joint, not both. */
 static int
-parse_mode(const struct cmd_entry *cmd, int c, struct train_opts *o,
-    struct train_opt_state *s)
+parse_mode(int c, struct train_opts *o, struct train_opt_state *s,
+    struct averr *err)
 {
 	if (s->mode != 0 && s->mode != c)
-		return usage_fail(cmd, "--per-dim and --joint exclude each "
+		return usage_fail(err, "--per-dim and --joint exclude each "
 		    "other");
 	s->mode = c;
 	o->joint = c == TRAIN_OPT_JOINT;
@@ -138,48 +140,46 @@ parse_mode(const struct cmd_entry *cmd, int c, struct train_opts *o,
 }
 
 int
-train_opt_parse(const struct cmd_entry *cmd, int c, const char *arg,
-    struct train_opts *o, struct train_opt_state *s)
+train_opt_parse(int c, const char *arg, struct train_opts *o,
+    struct train_opt_state *s, struct averr *err)
 {
 	switch (c) {
 	case TRAIN_OPT_ALGO:
 		if (train_algo_parse(arg, &o->algo) != 0)
-			return usage_fail(cmd, "--algo is lm, rprop, adam or "
+			return usage_fail(err, "--algo is lm, rprop, adam or "
 			    "ridge");
 		return TRAIN_OPT_DONE;
 	case TRAIN_OPT_HIDDEN:
 	case TRAIN_OPT_LAYERS:
-		return parse_shape(cmd, c, arg, o, s);
+		return parse_shape(c, arg, o, s, err);
 	case TRAIN_OPT_EPOCHS:
-		return parse_int(cmd, "--epochs", arg, 1, 100000000,
-		    &o->max_epochs);
+		return parse_int("--epochs", arg, 1, 100000000,
+		    &o->max_epochs, err);
 	case TRAIN_OPT_GOAL:
-		return parse_nonneg(cmd, "--goal", arg, &o->goal);
+		return parse_nonneg("--goal", arg, &o->goal, err);
 	case TRAIN_OPT_SEED:
-		return parse_seed(cmd, arg, o);
+		return parse_seed(arg, o, err);
 	case TRAIN_OPT_PERDIM:
 	case TRAIN_OPT_JOINT:
-		return parse_mode(cmd, c, o, s);
+		return parse_mode(c, o, s, err);
 	case TRAIN_OPT_COMMITTEE:
-		return parse_int(cmd, "--committee", arg, 1,
-		    MODEL_MAX_COMMITTEE, &o->committee);
+		return parse_int("--committee", arg, 1, MODEL_MAX_COMMITTEE,
+		    &o->committee, err);
 	case TRAIN_OPT_SMOOTH:
-		return parse_smooth(cmd, arg, o);
+		return parse_smooth(arg, o, err);
 	case TRAIN_OPT_LAMBDA:
-		return parse_nonneg(cmd, "--lambda", arg, &o->lambda);
+		return parse_nonneg("--lambda", arg, &o->lambda, err);
 	default:
 		return TRAIN_OPT_NOT_MINE;
 	}
 }
 
 int
-train_opt_finish(const struct cmd_entry *cmd, const struct train_opts *o,
-    const struct train_opt_state *s)
+train_opt_finish(const struct train_opts *o, const struct train_opt_state *s,
+    struct averr *err)
 {
-	if (o->algo == TRAIN_RIDGE && s->shape) {
-		cmd_usage(cmd, "ridge regression has no hidden layer");
-		return -1;
-	}
+	if (o->algo == TRAIN_RIDGE && s->shape)
+		return averr_set(err, "ridge regression has no hidden layer");
 	return 0;
 }
 

@@ -1,18 +1,13 @@
-/* cmd-eval.h: what eval, compare and cv share. */
-#ifndef AVANIM_CMD_EVAL_H
-#define AVANIM_CMD_EVAL_H
+/* eval.h: measure a run on a set and store the evaluation; what eval,
+ * compare, cv, demo and the workbench share. */
+#ifndef AVANIM_APP_EVAL_H
+#define AVANIM_APP_EVAL_H
 
-#include "cmd.h"
 #include "featureset.h"
 #include "json.h"
 #include "metrics.h"
 #include "model.h"
 #include "store.h"
-
-/* Parse the options of eval and compare, --on SET and --json, leaving
- * the operands at argv[optind]; -1 after a usage error. */
-int eval_parse_on_json(const struct cmd_entry *cmd, int argc, char **argv,
-    const char **on, int *as_json);
 
 /* A JSON document made by write(j, arg) as malloc'd text (NULL when out
  * of memory). */

@@ -1,15 +1,62 @@
-/* cmd-import-wav.c: avanim import wav: audio features from speech recordings. */
+/* import.c: what the imports share: one transaction, the visual track,
+ * and a feature set made from speech recordings. */
 #include "config.h"
+
+#include "import.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "audio.h"
-#include "cmd.h"
-#include "cmd-import.h"
+#include "csv.h"
 #include "featureset.h"
 #include "fileio.h"
+#include "store-set.h"
+
+int
+import_in_one_transaction(const char *db_path, put_fn put, void *arg,
+    struct averr *err)
+{
+	struct store *st;
+	int rc;
+
+	if (store_open(&st, db_path, STORE_OPEN_EXISTING, err) != 0)
+		return -1;
+	if (store_begin(st, err) != 0) {
+		store_close(st);
+		return -1;
+	}
+	rc = put(st, arg, err);
+	if (rc == 0)
+		rc = store_commit(st, err);
+	else
+		store_rollback(st);
+	store_close(st);
+	return rc;
+}
+
+int
+import_put_set(struct store *st, void *arg, struct averr *err)
+{
+	struct import_set *p = arg;
+
+	return store_set_put(st, &p->fs, p->replace, err);
+}
+
+int
+import_load_visual(const char *path, struct matrix *v, char sha[65],
+    struct averr *err)
+{
+	if (csv_load(path, v, NULL, err) != 0 ||
+	    sha256_file(path, sha, err) != 0)
+		return -1;
+	if (v->cols != 3)
+		return averr_set(err, "%s: %zu values a row, expected 3 (w, "
+		    "h1, h2)", path, v->cols);
+	return 0;
+}
+
 
 /* Label utterance k with character k mod strlen(labels) of labels. */
 static void
@@ -75,29 +122,16 @@ wav_identity(char (*sha)[65], int n, char out[65])
 }
 
 int
-import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
+import_wav_set(const struct import_opts *o, struct featureset *fs,
+    struct averr *err)
 {
-	struct import_set p;
-	struct featureset *fs = &p.fs;
 	struct audio_signal *sig = NULL;
 	struct audio_opts ao;
 	char (*sha)[65] = NULL;
 	char vsha[65] = "";
-	struct averr err;
-	int rc = CMD_FAIL;
+	int rc = -1;
 
-	if (o->nfiles < 1)
-		return cmd_usage(&cmd_import_entry, "import wav takes one or "
-		    "more sound files");
-	if (o->audio || o->image || o->mesh || o->rig)
-		return cmd_usage(&cmd_import_entry, "--audio, --image, --mesh "
-		    "and --rig are not for import wav");
-	if (o->labels != NULL && (o->labels[0] == '\0' ||
-	    strlen(o->labels) > 1000))
-		return cmd_usage(&cmd_import_entry, "--labels takes 1 to 1000 "
-		    "characters");
 	featureset_init(fs);
-	p.replace = o->replace;
 	audio_opts_default(&ao);
 	ao.fps = o->fps;
 	ao.coeffs = o->coeffs;
@@ -106,33 +140,33 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 	sig = calloc((size_t)o->nfiles, sizeof *sig);
 	sha = calloc((size_t)o->nfiles, sizeof *sha);
 	if (sig == NULL || sha == NULL) {
-		averr_set(&err, "out of memory");
+		averr_set(err, "out of memory");
 		goto out;
 	}
 	for (int k = 0; k < o->nfiles; k++) {
 		const char *f = o->files[k];
 
-		if (audio_load(f, &sig[k], &err) != 0 ||
-		    sha256_file(f, sha[k], &err) != 0 ||
-		    audio_opts_check(&ao, sig[k].rate, f, &err) != 0)
+		if (audio_load(f, &sig[k], err) != 0 ||
+		    sha256_file(f, sha[k], err) != 0 ||
+		    audio_opts_check(&ao, sig[k].rate, f, err) != 0)
 			goto out;
 		/* Shorter than one video frame is no recording to learn
 		 * from; it is most often a header with no data behind it. */
 		if ((double)sig[k].n < sig[k].rate / ao.fps) {
-			averr_set(&err, "%s: %zu samples, shorter than one "
+			averr_set(err, "%s: %zu samples, shorter than one "
 			    "frame (1/%g s)", f, sig[k].n, ao.fps);
 			goto out;
 		}
 	}
 	if (audio_features_concat(sig, (size_t)o->nfiles, &ao, &fs->audio,
-	    NULL, &err) != 0)
+	    NULL, err) != 0)
 		goto out;
 	if (o->visual != NULL) {
 		if (import_load_visual(o->visual, &fs->visual, vsha,
-		    &err) != 0)
+		    err) != 0)
 			goto out;
 		if (fs->visual.rows != fs->audio.rows) {
-			averr_set(&err, "%s: %zu frames, but the audio of %s%s "
+			averr_set(err, "%s: %zu frames, but the audio of %s%s "
 			    "gives %zu at %g fps", o->visual, fs->visual.rows,
 			    o->files[0], o->nfiles > 1 ? " and the rest" : "",
 			    fs->audio.rows, o->fps);
@@ -143,7 +177,7 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 	if (o->has_silence) {
 		fs->silence[0] = o->silence[0];
 		fs->silence[1] = o->silence[1];
-	} else if (audio_silence_estimate(&fs->audio, fs->silence, &err) != 0) {
+	} else if (audio_silence_estimate(&fs->audio, fs->silence, err) != 0) {
 		goto out;
 	}
 	fs->name = strdup(o->name);
@@ -153,28 +187,21 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 	fs->provenance = wav_provenance(o, &ao, sig, sha, vsha,
 	    !o->has_silence);
 	if (fs->name == NULL || fs->source == NULL || fs->provenance == NULL) {
-		averr_set(&err, "out of memory");
+		averr_set(err, "out of memory");
 		goto out;
 	}
-	if (featureset_validate(fs, o->files[0], &err) != 0 ||
-	    featureset_segment_default(fs, &err) != 0)
+	if (featureset_validate(fs, o->files[0], err) != 0 ||
+	    featureset_segment_default(fs, err) != 0)
 		goto out;
 	if (o->labels != NULL)
 		label_cycle(fs, o->labels);
-	if (import_in_one_transaction(ctx, import_put_set, &p, &err) != 0)
-		goto out;
-	printf("%-24s %6zu frames  audio %zu x %zu  visual %zu x %zu  "
-	    "%d utterances  silence %.6g,%.6g\n", fs->name, fs->audio.rows,
-	    fs->audio.rows, fs->audio.cols, fs->visual.rows, fs->visual.cols,
-	    fs->nsegs, fs->silence[0], fs->silence[1]);
-	rc = CMD_OK;
+	rc = 0;
 out:
-	if (rc != CMD_OK)
-		cmd_error(&cmd_import_entry, &err);
+	if (rc != 0)
+		featureset_free(fs);
 	for (int k = 0; sig != NULL && k < o->nfiles; k++)
 		audio_signal_free(&sig[k]);
 	free(sig);
 	free(sha);
-	featureset_free(fs);
 	return rc;
 }

@@ -1,8 +1,9 @@
-/* cmd-import.h: what the kinds of "avanim import" share. */
-#ifndef AVANIM_CMD_IMPORT_H
-#define AVANIM_CMD_IMPORT_H
+/* import.h: what the kinds of "avanim import", segment and split share:
+ * one transaction, the visual track, a set made from speech recordings. */
+#ifndef AVANIM_APP_IMPORT_H
+#define AVANIM_APP_IMPORT_H
 
-#include "cmd.h"
+#include "error.h"
 #include "featureset.h"
 #include "matrix.h"
 #include "store.h"
@@ -29,16 +30,19 @@ struct import_opts {
 	char **files;
 };
 
-/* The import command's entry (for usage errors). */
-extern const struct cmd_entry cmd_import_entry;
+/*
+ * The feature set of the speech recordings o->files (import wav): their
+ * cepstral features one after the other, o's visual track, the silence
+ * model given or estimated, the utterances found and labelled with
+ * o->labels. fs is initialised here and the caller's to free.
+ */
+int import_wav_set(const struct import_opts *o, struct featureset *fs,
+    struct averr *err);
 
-/* avanim import wav (src/cmd-import-wav.c). */
-int import_wav(struct cmd_ctx *ctx, const struct import_opts *o);
-
-/* Open the store, run put in one transaction (commit when it returns 0,
- * roll back otherwise) and close it. */
+/* Open the store db_path, run put in one transaction (commit when it
+ * returns 0, roll back otherwise) and close it. */
 typedef int (*put_fn)(struct store *st, void *arg, struct averr *err);
-int import_in_one_transaction(struct cmd_ctx *ctx, put_fn put, void *arg,
+int import_in_one_transaction(const char *db_path, put_fn put, void *arg,
     struct averr *err);
 
 /* One set to store; --replace lets it take the place of one so named. */

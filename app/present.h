@@ -1,0 +1,29 @@
+/* present.h: how "list" and "show" present training runs and
+ * evaluations. */
+#ifndef AVANIM_APP_PRESENT_H
+#define AVANIM_APP_PRESENT_H
+
+#include <stdint.h>
+
+#include "error.h"
+#include "json.h"
+#include "store.h"
+
+/* The table of runs on stdout, or a JSON array into j when j is not
+ * NULL. */
+int list_runs(struct store *st, struct json *j, struct averr *err);
+
+/* One run in full on stdout: configuration, status, stop reason,
+ * epochs, best epoch and a summary of each network's curve; as JSON
+ * with the per-epoch arrays when as_json. */
+int show_run(struct store *st, int64_t id, int as_json, struct averr *err);
+
+/* The table of evaluations on stdout (eval-N, kind, run, set, frames,
+ * overall RMSEs), or a JSON array into j when j is not NULL. */
+int list_evals(struct store *st, struct json *j, struct averr *err);
+
+/* One evaluation in full on stdout: its run and set and the per-digit
+ * table; with as_json, the JSON stored when it was made. */
+int show_eval(struct store *st, int64_t id, int as_json, struct averr *err);
+
+#endif
