@@ -30,7 +30,10 @@ libavcore_a_SOURCES = \
 	src/json.c src/json.h \
 	src/table.c src/table.h \
 	src/progress.c src/progress.h \
-	src/optdef.c src/optdef.h
+	src/optdef.c src/optdef.h \
+	src/suggest.c src/suggest.h \
+	src/vec.c src/vec.h \
+	src/strlist.c src/strlist.h
 # --- training core ---
 libavcore_a_SOURCES += src/rng.c src/rng.h src/mlp.c src/mlp.h \
 	src/model.c src/model.h src/predict.c src/predict.h \
@@ -131,7 +134,7 @@ AM_TESTS_ENVIRONMENT = \
 SH_TESTS = tests/layout.sh tests/e2e-import.sh tests/e2e-bad-input.sh \
 	tests/e2e-concurrent.sh tests/man-help.sh tests/e2e-crash.sh \
 	tests/e2e-valgrind.sh tests/e2e-concurrent-train.sh \
-	tests/e2e-hostile.sh
+	tests/e2e-hostile.sh tests/e2e-cli.sh
 # mkdata writes MAT-files and PNGs for the shell tests (not a test).
 noinst_PROGRAMS = tests/mkdata
 tests_mkdata_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS)

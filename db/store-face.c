@@ -132,7 +132,8 @@ load_face(struct store *st, sqlite3_stmt *stmt, const char *name,
 	if (rc != SQLITE_ROW) {
 		sqlite3_finalize(stmt);
 		if (rc == SQLITE_DONE)
-			return averr_set(err, "no face named '%s'", name);
+			return store_no_such(st, "face", "SELECT name FROM "
+			    "face", name, err);
 		return store_fail(st, err, "cannot read a face");
 	}
 	f->id = sqlite3_column_int64(stmt, 0);

@@ -39,6 +39,11 @@ int store_bind_text(sqlite3_stmt *stmt, int idx, const char *text);
 int store_query_int(struct store *st, const char *sql, const char *arg,
     int64_t *out, struct averr *err);
 
+/* "no WHAT named 'NAME'" into err, with "; did you mean NEAR?" when one
+ * of the names that sql selects is near name (a typing slip); -1. */
+int store_no_such(struct store *st, const char *what, const char *sql,
+    const char *name, struct averr *err);
+
 /* Copy the created column text into a char[32]. */
 void store_copy_created(sqlite3_stmt *stmt, int col, char out[32]);
 

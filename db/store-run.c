@@ -227,7 +227,8 @@ get_one(struct store *st, const char *sql, const char *name, int64_t id,
 	if (rc != SQLITE_DONE)
 		return store_fail(st, err, "cannot read the run");
 	if (name != NULL)
-		return averr_set(err, "no run named '%s'", name);
+		return store_no_such(st, "run", "SELECT name FROM run", name,
+		    err);
 	return averr_set(err, "no run with id %lld", (long long)id);
 }
 
@@ -355,7 +356,8 @@ store_run_weights(struct store *st, const char *name, char **text,
 	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
 		return store_fail(st, err, "cannot read the run's weights");
 	if (!found)
-		return averr_set(err, "no run named '%s'", name);
+		return store_no_such(st, "run", "SELECT name FROM run", name,
+		    err);
 	if (*text == NULL)
 		return averr_set(err, "run '%s' has no weights yet", name);
 	return 0;

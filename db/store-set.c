@@ -169,7 +169,8 @@ load_set(struct store *st, sqlite3_stmt *stmt, const char *key,
 	if (rc != SQLITE_ROW) {
 		sqlite3_finalize(stmt);
 		if (rc == SQLITE_DONE)
-			return averr_set(err, "no set named '%s'", key);
+			return store_no_such(st, "set", "SELECT name FROM "
+			    "featureset", key, err);
 		return store_fail(st, err, "cannot read a set");
 	}
 	fs->id = sqlite3_column_int64(stmt, 0);

@@ -12,6 +12,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "suggest.h"
+
 int
 store_fail(struct store *st, struct averr *err, const char *what)
 {
@@ -555,6 +557,30 @@ prefix_kind(const char *name, const char **bare)
 }
 
 int
+store_no_such(struct store *st, const char *what, const char *sql,
+    const char *name, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	struct suggest s;
+	struct averr ignored;
+
+	suggest_init(&s, name);
+	if (store_prepare(st, &stmt, sql, &ignored) == 0) {
+		while (sqlite3_step(stmt) == SQLITE_ROW) {
+			const unsigned char *t = sqlite3_column_text(stmt, 0);
+
+			if (t != NULL)
+				suggest_offer(&s, (const char *)t);
+		}
+		sqlite3_finalize(stmt);
+	}
+	if (suggest_best(&s) != NULL)
+		return averr_set(err, "no %s named '%s'; did you mean %s?", what,
+		    name, suggest_best(&s));
+	return averr_set(err, "no %s named '%s'", what, name);
+}
+
+int
 store_resolve(struct store *st, const char *name, enum store_kind *kind,
     int64_t *id, struct averr *err)
 {
@@ -582,8 +608,9 @@ store_resolve(struct store *st, const char *name, enum store_kind *kind,
 		*id = got;
 	}
 	if (!found)
-		return averr_set(err, "no set, face, run or evaluation named "
-		    "'%s'", name);
+		return store_no_such(st, "set, face, run or evaluation",
+		    "SELECT name FROM featureset UNION ALL SELECT name FROM "
+		    "face UNION ALL SELECT name FROM run", name, err);
 	return 0;
 }
 

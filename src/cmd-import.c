@@ -309,9 +309,12 @@ import_csv(struct cmd_ctx *ctx, const struct import_opts *o)
 	char prov[512];
 	int rc = CMD_FAIL;
 
-	if (o->nfiles != 0 || o->audio == NULL)
-		return cmd_usage(&cmd_import_entry, "import csv takes --audio "
-		    "FILE and no other file arguments");
+	if (o->audio == NULL)
+		return cmd_usage(&cmd_import_entry, "import csv: --audio FILE "
+		    "is missing");
+	if (o->nfiles != 0)
+		return cmd_usage(&cmd_import_entry, "import csv takes no file "
+		    "arguments: give the files with --audio and --visual");
 	if (o->image || o->mesh || o->rig)
 		return cmd_usage(&cmd_import_entry, "--image, --mesh and --rig "
 		    "are for import face");

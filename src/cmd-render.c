@@ -165,7 +165,9 @@ parse_args(int argc, char **argv, struct render_args *a)
 		return -1;
 	}
 	if (a->face == NULL || a->dir == NULL) {
-		cmd_usage(cmd, "--face and -o are required");
+		cmd_usage(cmd, a->dir != NULL ? "--face FACE is missing" :
+		    a->face != NULL ? "-o DIR is missing" :
+		    "--face FACE and -o DIR are missing");
 		return -1;
 	}
 	if (a->audio != NULL && a->format != RENDER_MP4) {

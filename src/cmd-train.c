@@ -117,7 +117,9 @@ parse_args(int argc, char **argv, struct train_args *a)
 		return -1;
 	}
 	if (a->train == NULL || a->valid == NULL) {
-		cmd_usage(cmd, "--train SET and --valid SET are required");
+		cmd_usage(cmd, a->valid != NULL ? "--train SET is missing" :
+		    a->train != NULL ? "--valid SET is missing" :
+		    "--train SET and --valid SET are missing");
 		return -1;
 	}
 	if (a->name != NULL && (a->name[0] == '\0' || strlen(a->name) > 200 ||

@@ -33,7 +33,7 @@ run_subcommand(int argc, char **argv)
 
 	if (cmd == NULL)
 		return cmd_errorf(&cmd_tui_entry, "no command '%s'", argv[0]);
-	return cmd->exec(tui_ctx, argc, argv);
+	return cmd_run(cmd, tui_ctx, argc, argv);
 }
 
 static int

@@ -8,6 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "suggest.h"
+
 extern const struct cmd_entry cmd_init_entry;
 extern const struct cmd_entry cmd_import_entry;
 extern const struct cmd_entry cmd_list_entry;
@@ -147,15 +149,23 @@ cmd_print_help(const struct cmd_entry *cmd, FILE *fp)
 	fprintf(fp, "\nSee man avanim-%s for the whole story.\n", cmd->name);
 }
 
-/* Make the getopt_long tables of cmd's options into p. */
+/* Make the getopt_long tables of cmd's options into p, with -h and
+ * --help, which every command takes. */
 static void
 build_tables(struct cmd_parse *p)
 {
 	size_t n = 0, s = 0;
 
 	p->shortopts[s++] = ':';
+	p->shortopts[s++] = 'h';
+	p->longopts[n].name = "help";
+	p->longopts[n].has_arg = no_argument;
+	p->longopts[n].flag = NULL;
+	p->longopts[n++].val = 'h';
 	for (const struct optdef *o = p->cmd->options; o != NULL &&
 	    o->name != NULL && n < CMD_MAX_OPTIONS; o++, n++) {
+		if (o->key == 'h' || strcmp(o->name, "help") == 0)
+			continue;
 		p->longopts[n].name = o->name;
 		p->longopts[n].has_arg = o->arg != NULL ? required_argument :
 		    no_argument;
@@ -182,21 +192,64 @@ cmd_parse_init(struct cmd_parse *p, const struct cmd_entry *cmd, int argc,
 	build_tables(p);
 }
 
+/* The declared option whose key is key, or NULL. */
+static const struct optdef *
+option_by_key(const struct cmd_entry *cmd, int key)
+{
+	for (const struct optdef *o = cmd->options; o != NULL &&
+	    o->name != NULL; o++)
+		if (o->key == key)
+			return o;
+	return NULL;
+}
+
+/* "unknown option --WORD", and the nearest option when one is near. */
+static void
+unknown_long(struct cmd_parse *p, const char *text, char *why, size_t size)
+{
+	char word[SUGGEST_MAX + 1];
+	struct suggest s;
+
+	snprintf(word, sizeof word, "%.*s", (int)strcspn(text + 2, "="),
+	    text + 2);
+	suggest_init(&s, word);
+	suggest_offer(&s, "help");
+	for (const struct optdef *o = p->cmd->options; o != NULL &&
+	    o->name != NULL; o++)
+		suggest_offer(&s, o->name);
+	if (suggest_best(&s) != NULL)
+		snprintf(why, size, "unknown option --%s; did you mean --%s?",
+		    word, suggest_best(&s));
+	else
+		snprintf(why, size, "unknown option --%s", word);
+}
+
 /* The usage error of the option getopt_long refused. */
 static void
 option_error(struct cmd_parse *p, int c)
 {
-	char why[160];
+	const char *text = p->argv[optind - 1];
+	const struct optdef *o;
+	char why[SUGGEST_MAX * 2 + 64];
 
 	/* optopt is a short option's letter, or the key of a long
-	 * option missing its value (from OPTDEF_LONG_ONLY on) */
-	if (optopt > 0 && optopt < OPTDEF_LONG_ONLY && c == ':')
+	 * option missing its value (from OPTDEF_LONG_ONLY on); 0 for an
+	 * unknown long option */
+	if (c == ':' && (o = option_by_key(p->cmd, optopt)) != NULL &&
+	    strncmp(text, "--", 2) == 0)
+		snprintf(why, sizeof why, "option --%s needs a value",
+		    o->name);
+	else if (c == '?' && (o = option_by_key(p->cmd, optopt)) != NULL &&
+	    strncmp(text, "--", 2) == 0)
+		snprintf(why, sizeof why, "option --%s takes no value", o->name);
+	else if (c == ':' && optopt > 0 && optopt < OPTDEF_LONG_ONLY)
 		snprintf(why, sizeof why, "option -%c needs a value", optopt);
 	else if (optopt > 0 && optopt < OPTDEF_LONG_ONLY)
 		snprintf(why, sizeof why, "unknown option -%c", optopt);
+	else if (strncmp(text, "--", 2) == 0)
+		unknown_long(p, text, why, sizeof why);
 	else
-		snprintf(why, sizeof why, "unknown option or missing value: %s",
-		    p->argv[optind - 1]);
+		snprintf(why, sizeof why, "unknown option %s", text);
 	cmd_usage(p->cmd, why);
 }
 
@@ -215,6 +268,12 @@ cmd_getopt(struct cmd_parse *p)
 	p->arg = optarg;
 	if (c == '?' || c == ':') {
 		option_error(p, c);
+		p->status = CMD_USAGE;
+		return '?';
+	}
+	if (c == 'h' && option_by_key(p->cmd, 'h') == NULL) {
+		cmd_print_help(p->cmd, stdout);
+		p->status = CMD_OK;
 		return '?';
 	}
 	if (c == -1) {
@@ -222,6 +281,32 @@ cmd_getopt(struct cmd_parse *p)
 		p->args = p->argv + optind;
 	}
 	return c;
+}
+
+int
+cmd_run(const struct cmd_entry *cmd, struct cmd_ctx *ctx, int argc,
+    char **argv)
+{
+	struct cmd_parse p;
+	char **copy;
+	int c;
+
+	/* A first pass over a copy (getopt_long reorders what it reads),
+	 * so that -h, --help and a wrong option are answered alike for
+	 * every command before it runs. */
+	copy = malloc(((size_t)argc + 1) * sizeof *copy);
+	if (copy == NULL) {
+		fprintf(stderr, "avanim: %s: out of memory\n", cmd->name);
+		return CMD_FAIL;
+	}
+	memcpy(copy, argv, ((size_t)argc + 1) * sizeof *copy);
+	cmd_parse_init(&p, cmd, argc, copy);
+	while ((c = cmd_getopt(&p)) != -1 && c != '?')
+		;
+	free(copy);
+	if (c == '?')
+		return p.status;
+	return cmd->exec(ctx, argc, argv);
 }
 
 int

@@ -74,8 +74,9 @@ struct cmd_parse {
 	char **args;
 	/* private: the getopt_long tables made from cmd->options */
 	int started;
-	struct option longopts[CMD_MAX_OPTIONS + 1];
-	char shortopts[3 * CMD_MAX_OPTIONS + 2];
+	int status;		/* after '?': CMD_OK for help, else CMD_USAGE */
+	struct option longopts[CMD_MAX_OPTIONS + 2];
+	char shortopts[3 * CMD_MAX_OPTIONS + 4];
 };
 
 /* Start parsing argv (argv[0] is the command's name) for cmd. */
@@ -85,11 +86,21 @@ void cmd_parse_init(struct cmd_parse *p, const struct cmd_entry *cmd,
 /*
  * The next option of p as its key (struct optdef), with its value in
  * p->arg; -1 when the options are done (operands in p->args); '?' after
- * printing a usage error for an unknown option or a missing value.
+ * printing a usage error for an unknown option (with the nearest one,
+ * "did you mean --valid?") or a missing value, or after printing the
+ * help for -h or --help, which every command takes.
  * getopt's own state is reset on the first call; commands never touch
  * optind or optarg.
  */
 int cmd_getopt(struct cmd_parse *p);
+
+/*
+ * Run cmd on argv (argv[0] is its name): answer -h and --help with the
+ * help (CMD_OK) and an unknown option or a missing value with a usage
+ * error (CMD_USAGE), the same for every command, or else call its exec.
+ */
+int cmd_run(const struct cmd_entry *cmd, struct cmd_ctx *ctx, int argc,
+    char **argv);
 
 /* Parse a number option; on failure print a usage error and return -1. */
 int cmd_parse_double(const struct cmd_entry *cmd, const char *opt,

@@ -73,5 +73,5 @@ main(int argc, char **argv)
 		    "lists them)\n", argv[i]);
 		return CMD_USAGE;
 	}
-	return cmd->exec(&ctx, argc - i, argv + i);
+	return cmd_run(cmd, &ctx, argc - i, argv + i);
 }
