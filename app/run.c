@@ -55,10 +55,13 @@ int
 run_record_begin(struct run_record *r, struct store *st,
     const struct run_start *s, struct averr *err)
 {
-	const struct train_opts *o = s->opts;
+	struct train_opts settled = *s->opts;
+	const struct train_opts *o = &settled;
 	struct run_new rn;
 	char hidden[128], *config;
 
+	/* The run records what training will do (one ridge model). */
+	train_opts_settle(&settled);
 	memset(r, 0, sizeof *r);
 	r->st = st;
 	r->nnets = (o->joint ? 1 : VIS_DIMS) * o->committee;
