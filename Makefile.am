@@ -211,7 +211,7 @@ SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh tests/e2e-tui-valgrind.sh \
 	tests/e2e-tui-rows.sh
 # --- usability e2e tests ---
 SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \
-	tests/e2e-ux.sh tests/e2e-tui-eval.sh
+	tests/e2e-ux.sh tests/e2e-tui-eval.sh tests/e2e-tui-form.sh
 
 EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp $(SH_TESTS) bench/run
 # --- extra dist ---

@@ -183,6 +183,44 @@ train_opt_finish(const struct train_opts *o, const struct train_opt_state *s,
 	return 0;
 }
 
+int
+train_opt_text(int key, const struct train_opts *o, char *buf, size_t size)
+{
+	buf[0] = '\0';
+	switch (key) {
+	case TRAIN_OPT_ALGO:
+		snprintf(buf, size, "%s", train_algo_name(o->algo));
+		return 0;
+	case TRAIN_OPT_HIDDEN:
+	case TRAIN_OPT_LAYERS:
+		if ((o->nhidden > 1) == (key == TRAIN_OPT_LAYERS))
+			train_opt_hidden_text(o, buf, size);
+		return 0;
+	case TRAIN_OPT_EPOCHS:
+	case TRAIN_OPT_COMMITTEE:
+	case TRAIN_OPT_SMOOTH:
+		snprintf(buf, size, "%d", key == TRAIN_OPT_EPOCHS ?
+		    o->max_epochs : key == TRAIN_OPT_COMMITTEE ? o->committee :
+		    o->smooth);
+		return 0;
+	case TRAIN_OPT_GOAL:
+	case TRAIN_OPT_LAMBDA:
+		snprintf(buf, size, "%g", key == TRAIN_OPT_GOAL ? o->goal :
+		    o->lambda);
+		return 0;
+	case TRAIN_OPT_SEED:
+		snprintf(buf, size, "%llu", (unsigned long long)o->seed);
+		return 0;
+	case TRAIN_OPT_PERDIM:
+	case TRAIN_OPT_JOINT:
+		snprintf(buf, size, "%s", (key == TRAIN_OPT_JOINT) == !!o->joint ?
+		    "yes" : "no");
+		return 0;
+	default:
+		return -1;
+	}
+}
+
 void
 train_opt_hidden_text(const struct train_opts *o, char *buf, size_t size)
 {

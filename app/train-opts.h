@@ -79,6 +79,16 @@ int train_opt_parse(int c, const char *arg, struct train_opts *o,
 int train_opt_finish(const struct train_opts *o,
     const struct train_opt_state *s, struct averr *err);
 
+/*
+ * The value of the training option key in o as its command line gives
+ * it ("rprop", "20", "0.001") into buf of size bytes: what the new-run
+ * form shows and starts train with. For a flag, "yes" when o has it set,
+ * "no" when not; "" for --hidden or --layers when o has the other
+ * shape. -1 (buf "") for a key it does not know.
+ */
+int train_opt_text(int key, const struct train_opts *o, char *buf,
+    size_t size);
+
 /* The hidden layer sizes as text ("20" or "20,10") into buf of size
  * bytes; "" for ridge, which has none. */
 void train_opt_hidden_text(const struct train_opts *o, char *buf,

@@ -830,34 +830,31 @@ done:
 
 double
 train_progress(const struct train_epoch *e, size_t n, int nets,
-    int max_epochs, int max_fail)
+    int max_epochs)
 {
-	int net = -1, epochs = 0, since = 0;
-	double best = NAN, cur;
+	int net = -1, epochs = 0, done = 0, done_epochs = 0;
+	double expect, cur;
 
 	if (nets < 1)
 		nets = 1;
 	for (size_t k = 0; k < n; k++) {
 		if (e[k].net != net) {
+			if (net >= 0)
+				done++, done_epochs += epochs;
 			net = e[k].net;
 			epochs = 0;
-			since = 0;
-			best = NAN;
 		}
 		if (e[k].epoch > epochs)
 			epochs = e[k].epoch;
-		if (isnan(best) || e[k].valid_mse < best) {
-			best = e[k].valid_mse;
-			since = 0;
-		} else {
-			since++;
-		}
 	}
 	if (net < 0)
 		return 0;
-	cur = max_epochs > 0 ? (double)epochs / max_epochs : 0;
-	if (max_fail > 0 && !isnan(best) && (double)since / max_fail > cur)
-		cur = (double)since / max_fail;
+	/* The networks done show how long one takes under the stopping
+	 * rule; before the first is done, the epoch limit is all there is. */
+	expect = done > 0 ? (double)done_epochs / done : max_epochs;
+	if (max_epochs > 0 && expect > max_epochs)
+		expect = max_epochs;
+	cur = expect > 0 ? epochs / expect : 0;
 	if (cur > 0.99)
 		cur = 0.99;
 	cur = (net + cur) / nets;

@@ -147,13 +147,13 @@ int train_model(struct model *model, const struct featureset *train,
 
 /*
  * How far training has come, from its epochs so far (in network then
- * epoch order, as a run's curves are): the networks done, and of the
- * current one the larger of its share of max_epochs and its share of
- * the stopping rule (epochs since its best validation error, of
- * max_fail). A fraction 0 .. 1 of nets networks; under 1 while the last
- * network trains.
+ * epoch order, as a run's curves are), as a fraction 0 .. 1 of nets
+ * networks: the networks done, and of the current one its epochs over
+ * what a network takes under the stopping rule (the mean of those done;
+ * max_epochs before the first is done). Under 1 while training, and it
+ * grows as epochs come within a network.
  */
 double train_progress(const struct train_epoch *e, size_t n, int nets,
-    int max_epochs, int max_fail);
+    int max_epochs);
 
 #endif

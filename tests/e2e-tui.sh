@@ -185,7 +185,7 @@ if "$AVANIM" help train >/dev/null 2>&1; then
 	# A run started from the form reaches done with no key pressed.
 	keys 2 n
 	wait_for 'New run' "n opens the form"
-	keys Down Down Down Down BSpace BSpace BSpace 2 0 0 Enter
+	keys Down Down Down Down Down Down BSpace BSpace BSpace BSpace 3 0 Enter
 	wait_for '^ run-[0-9]+ +(running|done) ' "the form's run shows up in Runs"
 	wait_for '^ run-[0-9]+ +done ' "the form's run reaches done while the screen updates itself"
 

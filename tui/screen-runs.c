@@ -16,6 +16,7 @@
 #include "run.h"
 #include "store-run.h"
 #include "store-set.h"
+#include "train-opts.h"
 #include "train.h"
 #include "workbench.h"
 
@@ -41,20 +42,32 @@ static const struct tui_key runs_keys[] = {
 	{ { 'e' }, ACT_EVAL, "evaluate the selected run" },
 	{ { 'p' }, ACT_PREVIEW, "preview the selected run's prediction" },
 	{ { KEY_F(2) }, ACT_FORM_CHANGE,
-	    "form: Left, Right or Space change a choice, digits edit" },
+	    "form: Left, Right or Space change a choice or a yes/no; typing "
+	    "edits a value, Backspace erases" },
 	{ { KEY_F(10) }, ACT_FORM_START,
 	    "form: Enter starts the run, Up, Down, Tab move, Esc closes" },
 	{ { 0 }, 0, NULL }
 };
 
-/* The fields of the new-run form. */
-enum { F_TRAIN, F_VALID, F_ALGO, F_HIDDEN, F_EPOCHS, F_SEED, F_COUNT };
+/* The new-run form: the sets, the name, then every training option of
+ * the table train takes them from (train_optdefs), each with train's
+ * default. */
+enum { F_TRAIN, F_VALID, F_NAME, F_OPTS };
+#define FORM_FIELDS_MAX 64
+#define FORM_VALUE_MAX 64
 
 /* The most body rows the list keeps track of for clicks. */
 #define RUNS_ROWS_MAX 512
 
-static const char *const algos[] = { "lm", "rprop", "adam", "ridge" };
-#define NALGOS ((int)(sizeof algos / sizeof algos[0]))
+/* One field of the form: a set (a choice), the name (text), or a
+ * training option (opt: a choice for the algorithm, yes/no for a flag,
+ * text for a value), with its default as train has it. */
+struct form_field {
+	const struct optdef *opt;	/* NULL for the sets and the name */
+	char value[FORM_VALUE_MAX];
+	char dflt[FORM_VALUE_MAX];
+	char flag[FORM_VALUE_MAX];	/* "--NAME", for the command line */
+};
 
 static struct {
 	struct run_info *runs;
@@ -76,8 +89,9 @@ static struct {
 	char **sets;			/* sets with a visual track */
 	int nsets;
 	int train_set, valid_set;
-	int algo;
-	char num[3][16];		/* hidden, epochs, seed */
+	struct form_field fields[FORM_FIELDS_MAX];
+	int nfields;
+	int form_top;			/* the first field shown */
 	int loaded;
 	/* The list's row at each body row as last drawn (its index in
 	 * list.vis), -1 where there is none: what a click selects. */
@@ -102,22 +116,6 @@ free_runs(void)
 	r.progress = NULL;
 }
 
-/* The stopping rule's patience in a run's configuration (6 when it does
- * not say). */
-static int
-config_max_fail(const char *config)
-{
-	struct jsonread v;
-	struct averr err;
-	double m;
-
-	if (config == NULL || jsonread_parse(config, "config", &v, &err) != 0)
-		return 6;
-	m = jsonread_number(&v, "max_fail");
-	jsonread_free(&v);
-	return isnan(m) ? 6 : (int)m;
-}
-
 /* How far running run u is, from its curves: what its algorithm will
  * really do (the networks, their epochs, the stopping rule). */
 static double
@@ -133,8 +131,7 @@ run_progress(struct tui *t, const struct run_info *u,
 			return 0;
 		c = own;
 	}
-	p = train_progress(c, n, u->nets, u->max_epochs,
-	    config_max_fail(u->config));
+	p = train_progress(c, n, u->nets, u->max_epochs);
 	free(own);
 	return p;
 }
@@ -483,45 +480,81 @@ draw_detail(struct tui *t, int top, int rows, int cols)
 	free(va);
 }
 
+/* The label of field f. */
+static const char *
+field_label(int f)
+{
+	static const char *const own[F_OPTS] = { "training set",
+	    "validation set", "name" };
+
+	return f < F_OPTS ? own[f] : r.fields[f].opt->name;
+}
+
+/* Whether field f is a choice (Left and Right change it). */
+static int
+field_is_choice(int f)
+{
+	return f == F_TRAIN || f == F_VALID || (f >= F_OPTS &&
+	    (r.fields[f].opt->arg == NULL ||
+	    r.fields[f].opt->key == TRAIN_OPT_ALGO));
+}
+
+/* What field f shows. */
+static const char *
+field_value(int f)
+{
+	if (f == F_TRAIN)
+		return r.nsets ? r.sets[r.train_set] : "(no set with a visual "
+		    "track)";
+	if (f == F_VALID)
+		return r.nsets ? r.sets[r.valid_set] : "";
+	if (f == F_NAME && r.fields[f].value[0] == '\0')
+		return "(run-N)";
+	return r.fields[f].value;
+}
+
 static void
 draw_form(int top, int rows, int cols)
 {
-	static const char *const labels[F_COUNT] = {
-		"training set", "validation set", "algorithm",
-		"hidden units", "epochs", "seed"
-	};
-	int y = top + 1;
+	int y = top + 1, shown = rows - 6, f;
+	char help[512];
 
-	(void)rows;
 	draw_text(y++, 2, cols - 4, COLOR_HEADING, "New run: trains in the "
-	    "background; Enter starts it, Esc closes the form");
+	    "background with train's options and defaults");
 	y++;
-	for (int f = 0; f < F_COUNT; f++, y += 2) {
-		const char *v = "";
+	if (r.field < r.form_top)
+		r.form_top = r.field;
+	if (r.field >= r.form_top + shown)
+		r.form_top = r.field - shown + 1;
+	for (f = r.form_top; f < r.nfields && f < r.form_top + shown;
+	    f++, y++) {
+		int sel = f == r.field, choice = field_is_choice(f);
+		const struct form_field *ff = &r.fields[f];
 
-		switch (f) {
-		case F_TRAIN:
-			v = r.nsets ? r.sets[r.train_set] : "(no set with a "
-			    "visual track)";
-			break;
-		case F_VALID:
-			v = r.nsets ? r.sets[r.valid_set] : "";
-			break;
-		case F_ALGO:
-			v = algos[r.algo];
-			break;
-		default:
-			v = r.num[f - F_HIDDEN];
-			break;
-		}
-		draw_text(y, 4, 18, COLOR_NORMAL, "%s", labels[f]);
-		draw_fill(y, 22, 30, f == r.field ? COLOR_SELECTED : COLOR_DIM);
-		draw_text(y, 23, 28, f == r.field ? COLOR_SELECTED :
-		    COLOR_NORMAL, "%s%s", f <= F_ALGO ? "< " : "", v);
-		if (f <= F_ALGO)
-			draw_text(y, 49, 2, f == r.field ? COLOR_SELECTED :
+		draw_text(y, 4, 17, COLOR_NORMAL, "%s", field_label(f));
+		draw_fill(y, 22, 30, sel ? COLOR_SELECTED : COLOR_DIM);
+		draw_text(y, 23, choice ? 26 : 28, sel ? COLOR_SELECTED :
+		    COLOR_NORMAL, "%s%s", choice ? "< " : "", field_value(f));
+		if (choice)
+			draw_text(y, 49, 2, sel ? COLOR_SELECTED :
 			    COLOR_NORMAL, " >");
+		if (f >= F_OPTS && strcmp(ff->value, ff->dflt) != 0)
+			draw_text(y, 53, cols - 54, COLOR_DIM, "default %s",
+			    ff->dflt[0] ? ff->dflt : "none");
 	}
+	if (r.form_top + shown < r.nfields)
+		draw_text(y, 4, cols - 6, COLOR_DIM, "(%d more below)",
+		    r.nfields - r.form_top - shown);
+	if (r.field >= F_OPTS)
+		snprintf(help, sizeof help, "--%s%s%s: %s",
+		    r.fields[r.field].opt->name, r.fields[r.field].opt->arg ?
+		    " " : "", r.fields[r.field].opt->arg ?
+		    r.fields[r.field].opt->arg : "", r.fields[r.field].opt->help);
+	else
+		snprintf(help, sizeof help, "%s", r.field == F_NAME ? "the run's "
+		    "name; empty for the next free run-N" : "the sets with a "
+		    "visual track");
+	draw_wrap(top + rows - 2, 2, cols - 4, 2, COLOR_DIM, help);
 }
 
 static void
@@ -535,6 +568,27 @@ runs_draw(struct tui *t, int top, int rows, int cols)
 		draw_detail(t, top, rows, cols);
 	else
 		draw_list(top, rows, cols);
+}
+
+/* The form's fields: the sets, the name, and each training option with
+ * train's default, from train_opts_default and the options' table. */
+static void
+form_fields(void)
+{
+	struct train_opts o;
+
+	train_opts_default(&o);
+	memset(r.fields, 0, sizeof r.fields);
+	r.nfields = F_OPTS;
+	for (const struct optdef *d = train_optdefs; d->name != NULL &&
+	    r.nfields < FORM_FIELDS_MAX; d++) {
+		struct form_field *ff = &r.fields[r.nfields++];
+
+		ff->opt = d;
+		train_opt_text(d->key, &o, ff->dflt, sizeof ff->dflt);
+		memcpy(ff->value, ff->dflt, sizeof ff->value);
+		snprintf(ff->flag, sizeof ff->flag, "--%s", d->name);
+	}
 }
 
 static void
@@ -563,45 +617,55 @@ open_form(struct tui *t)
 		if (strstr(r.sets[k], "valid") != NULL)
 			r.valid_set = k;
 	}
-	r.algo = 1;	/* rprop, the train command's default */
-	snprintf(r.num[0], sizeof r.num[0], "%s", "5");
-	snprintf(r.num[1], sizeof r.num[1], "%s", "30");
-	snprintf(r.num[2], sizeof r.num[2], "%s", "1");
+	form_fields();
 	r.field = 0;
+	r.form_top = 0;
 	r.form = 1;
 }
 
+/* The command line of the form: train with the sets, the name when
+ * given and every option that differs from its default; n is argv's
+ * size. */
 static void
-start_run(struct tui *t)
+form_argv(char **argv, int n)
 {
-	char *argv[16];
 	int a = 0;
 
-	if (r.nsets == 0) {
-		tui_error(t, "no set with a visual track to train on");
-		return;
-	}
-	for (int k = 0; k < 3; k++)
-		if (r.num[k][0] == '\0') {
-			tui_error(t, "the form has an empty number");
-			return;
-		}
 	argv[a++] = "train";
 	argv[a++] = "--train";
 	argv[a++] = r.sets[r.train_set];
 	argv[a++] = "--valid";
 	argv[a++] = r.sets[r.valid_set];
-	argv[a++] = "--algo";
-	argv[a++] = (char *)algos[r.algo];
-	if (strcmp(algos[r.algo], "ridge") != 0) {
-		argv[a++] = "--hidden";
-		argv[a++] = r.num[0];
+	if (r.fields[F_NAME].value[0] != '\0') {
+		argv[a++] = "--name";
+		argv[a++] = r.fields[F_NAME].value;
 	}
-	argv[a++] = "--epochs";
-	argv[a++] = r.num[1];
-	argv[a++] = "--seed";
-	argv[a++] = r.num[2];
+	for (int f = F_OPTS; f < r.nfields && a + 3 < n; f++) {
+		struct form_field *ff = &r.fields[f];
+
+		if (strcmp(ff->value, ff->dflt) == 0)
+			continue;
+		if (ff->opt->arg == NULL) {
+			if (strcmp(ff->value, "yes") == 0)
+				argv[a++] = ff->flag;
+			continue;
+		}
+		argv[a++] = ff->flag;
+		argv[a++] = ff->value;
+	}
 	argv[a] = NULL;
+}
+
+static void
+start_run(struct tui *t)
+{
+	char *argv[2 * FORM_FIELDS_MAX + 8];
+
+	if (r.nsets == 0) {
+		tui_error(t, "no set with a visual track to train on");
+		return;
+	}
+	form_argv(argv, (int)(sizeof argv / sizeof argv[0]));
 	if (tui_spawn(t, argv) > 0) {
 		tui_status(t, "training %s in the background",
 		    r.sets[r.train_set]);
@@ -612,17 +676,55 @@ start_run(struct tui *t)
 	}
 }
 
+/* Change choice field f by dir: a set, the algorithm, a flag. */
+static void
+form_change(int f, int dir)
+{
+	struct form_field *ff = &r.fields[f];
+
+	if (f == F_TRAIN && r.nsets > 0)
+		r.train_set = (r.train_set + dir + r.nsets) % r.nsets;
+	else if (f == F_VALID && r.nsets > 0)
+		r.valid_set = (r.valid_set + dir + r.nsets) % r.nsets;
+	else if (f >= F_OPTS && ff->opt->arg == NULL)
+		snprintf(ff->value, sizeof ff->value, "%s",
+		    strcmp(ff->value, "yes") == 0 ? "no" : "yes");
+	else if (f >= F_OPTS && ff->opt->key == TRAIN_OPT_ALGO) {
+		enum train_algo a = TRAIN_RPROP;
+		int na = TRAIN_RIDGE + 1;
+
+		train_algo_parse(ff->value, &a);
+		snprintf(ff->value, sizeof ff->value, "%s",
+		    train_algo_name((enum train_algo)(((int)a + dir + na) %
+		    na)));
+	}
+}
+
+/* Typing into text field f: a printable character or Backspace. */
+static void
+form_type(int f, int ch)
+{
+	char *v = r.fields[f].value;
+	size_t n = strlen(v);
+
+	if (f < F_NAME || field_is_choice(f))
+		return;
+	if ((ch == KEY_BACKSPACE || ch == 127 || ch == 8) && n > 0)
+		v[n - 1] = '\0';
+	else if (ch > 32 && ch < 127 && n + 1 < FORM_VALUE_MAX) {
+		v[n] = (char)ch;
+		v[n + 1] = '\0';
+	}
+}
+
 static int
 form_key(struct tui *t, int ch)
 {
-	int dir = 0;
-
 	switch (ch) {
 	case '?':
 	case KEY_F(1):
 		return 0;	/* the help */
 	case 27:
-	case 'q':
 		r.form = 0;
 		free_form_sets();
 		return 1;
@@ -634,50 +736,24 @@ form_key(struct tui *t, int ch)
 		return 1;
 	case KEY_UP:
 	case KEY_BTAB:
-		r.field = (r.field + F_COUNT - 1) % F_COUNT;
+		r.field = (r.field + r.nfields - 1) % r.nfields;
 		return 1;
 	case KEY_DOWN:
 	case '\t':
-		r.field = (r.field + 1) % F_COUNT;
+		r.field = (r.field + 1) % r.nfields;
 		return 1;
 	case KEY_LEFT:
-		dir = -1;
-		break;
+		form_change(r.field, -1);
+		return 1;
 	case KEY_RIGHT:
 	case ' ':
 	case KEY_F(2):
-		dir = 1;
-		break;
-	case KEY_BACKSPACE:
-	case 127:
-	case 8:
-		if (r.field >= F_HIDDEN) {
-			char *v = r.num[r.field - F_HIDDEN];
-			size_t n = strlen(v);
-
-			if (n > 0)
-				v[n - 1] = '\0';
-		}
+		form_change(r.field, 1);
 		return 1;
 	default:
-		if (ch >= '0' && ch <= '9' && r.field >= F_HIDDEN) {
-			char *v = r.num[r.field - F_HIDDEN];
-			size_t n = strlen(v);
-
-			if (n < 9) {
-				v[n] = (char)ch;
-				v[n + 1] = '\0';
-			}
-		}
+		form_type(r.field, ch);
 		return 1;
 	}
-	if (r.field == F_TRAIN && r.nsets > 0)
-		r.train_set = (r.train_set + dir + r.nsets) % r.nsets;
-	else if (r.field == F_VALID && r.nsets > 0)
-		r.valid_set = (r.valid_set + dir + r.nsets) % r.nsets;
-	else if (r.field == F_ALGO)
-		r.algo = (r.algo + dir + NALGOS) % NALGOS;
-	return 1;
 }
 
 static void

@@ -1,0 +1,77 @@
+#!/bin/sh
+# The workbench's new-run form at 80x24 is train's command line: it has a
+# field for every option train has (from avanim help train), its
+# defaults are train's (a run started from the untouched form is
+# configured as "avanim train" with no options), and the options changed
+# in it reach the run.
+. "$top_srcdir/tests/lib.sh"
+command -v jq >/dev/null 2>&1 || skip "jq is not installed"
+
+av init
+# Two small sets made here: 60 frames, 4 audio columns, a visual track.
+awk 'BEGIN { for (i = 0; i < 60; i++) { printf "%.3f", sin(i * 0.3)
+    for (j = 1; j < 4; j++) printf ",%.3f", cos(i * 0.1 * j); print "" } }' >"$TMP/audio.csv"
+awk 'BEGIN { for (i = 0; i < 60; i++) printf "%.3f,%.3f,%.3f\n", sin(i * 0.3),
+    cos(i * 0.2), sin(i * 0.1) }' >"$TMP/visual.csv"
+for s in s/train s/valid; do
+	av import csv --audio "$TMP/audio.csv" --visual "$TMP/visual.csv" --name "$s"
+	expect_rc 0 "import $s"
+done
+# The command line's run, with train's defaults.
+av train --train s/train --valid s/valid --name cli --epochs 1000
+expect_rc 0 "train from the command line"
+
+. "$top_srcdir/tests/tui-lib.sh"
+tui_start "\"$AVANIM\" -d \"$DB\" tui"
+wait_for 's/train' "the workbench is up"
+keys 2 n
+wait_for 'New run' "n opens the form"
+# The field labels, as train's help names the options.
+"$AVANIM" help train | sed -n 's/^  --\([a-z-]*\) .*/\1/p' |
+    grep -v -e '^train$' -e '^valid$' -e '^name$' -e '^json$' >"$TMP/opts"
+screen >"$TMP/form"
+keys End
+missing=""
+while read -r o; do
+	grep -qE "^    $o( |\$)" "$TMP/form" || screen | grep -qE "^    $o( |\$)" || missing="$missing $o"
+done <"$TMP/opts"
+[ -z "$missing" ] && pass "the form has a field for each of train's $(wc -l <"$TMP/opts") options" ||
+	fail "the form lacks:$missing"
+grep -qE '^    training set +< s/train' "$TMP/form" && grep -qE '^    validation set +< s/valid' "$TMP/form" &&
+	grep -qE '^    name ' "$TMP/form" && pass "and the sets and the name" || fail "no sets or name field"
+
+# The untouched form's run is configured as train's defaults.
+keys Escape
+wait_gone 'New run' "Esc closes the form"
+keys n
+wait_for 'New run' "n opens it again"
+keys Enter
+wait_for '^ run-[0-9]+ +done ' "the form's run finishes"
+n=$(screen | sed -n 's/^ \(run-[0-9]*\) .*/\1/p' | head -1)
+av show cli --json
+jq -S '.config | del(.train, .valid)' "$TMP/out" >"$TMP/cli.json"
+av show "$n" --json
+jq -S '.config | del(.train, .valid)' "$TMP/out" >"$TMP/form.json"
+cmp -s "$TMP/cli.json" "$TMP/form.json" && pass "the form's defaults are train's: $(jq -c . "$TMP/form.json" | cut -c1-60)..." ||
+	{ fail "the form's run is configured otherwise:"; diff "$TMP/cli.json" "$TMP/form.json"; }
+
+# Options changed in the form reach the run: a name, adam, 40 epochs,
+# joint, a committee of 2.
+keys n
+wait_for 'New run' "the form again"
+keys Down Down f r m Down Right Down Down Down BSpace BSpace BSpace BSpace 4 0
+keys Down Down Down Down Right Down BSpace 2
+settle
+screen >"$TMP/form"
+grep -qE '^    algo +< adam ' "$TMP/form" && grep -qE '^    epochs +40 +default 1000' "$TMP/form" &&
+	grep -qE '^    joint +< yes ' "$TMP/form" && grep -qE '^    committee +2 +default 3' "$TMP/form" &&
+	pass "the form shows the changes beside train's defaults" || { fail "the form:"; sed 's/^/  | /' "$TMP/form"; }
+keys Enter
+wait_for '^ frm +done ' "the named run finishes"
+av show frm --json
+[ "$(jq -r '.config | "\(.algo) \(.epochs) \(.mode) \(.committee)"' "$TMP/out")" = "adam 40 joint 2" ] &&
+	pass "the run has the form's algo, epochs, mode and committee" ||
+	fail "config: $(jq -c .config "$TMP/out")"
+keys q
+wait_exit "q quits"
+finish
