@@ -226,7 +226,8 @@ print_sparklines(const struct run_info *r, const struct train_epoch *e,
 				valid += !isnan(e[k].valid_mse);
 		for (size_t k = 0; k < n; k++)
 			if (e[k].net == net)
-				v[m++] = valid ? e[k].valid_mse : e[k].train_mse;
+				v[m++] = valid ? e[k].valid_mse :
+				    e[k].train_mse;
 		spark_line(v, m, SPARK_WIDTH, unicode, line, sizeof line);
 		if (m == 0)
 			printf("  %2d %-7s  not trained\n", net + 1, joint ?

@@ -213,8 +213,8 @@ train_opt_text(int key, const struct train_opts *o, char *buf, size_t size)
 		return 0;
 	case TRAIN_OPT_PERDIM:
 	case TRAIN_OPT_JOINT:
-		snprintf(buf, size, "%s", (key == TRAIN_OPT_JOINT) == !!o->joint ?
-		    "yes" : "no");
+		snprintf(buf, size, "%s", (key == TRAIN_OPT_JOINT) ==
+		    !!o->joint ? "yes" : "no");
 		return 0;
 	default:
 		return -1;
