@@ -5,6 +5,7 @@
 
 #include <cblas.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -232,6 +233,74 @@ mlp_work_free(struct mlp_work *wk)
 	memset(wk, 0, sizeof *wk);
 }
 
+/*
+ * tanh of two values at once in the vector extensions GCC and Clang share
+ * (SSE2 on any x86-64): tanh |x| = e / (e + 2) with e = expm1(2 |x|),
+ * the sign put back. expm1(y) = 2^k (expm1(r) + 1) - 1 with
+ * y = k ln 2 + r, |r| <= ln(2) / 2, expm1(r) by its Taylor series to
+ * r^14 / 14! (the rest is below 3e-19 of it), so there is no
+ * cancellation near 0. y is clamped at 40, where tanh is 1 in doubles;
+ * NaN stays NaN.
+ */
+typedef double tanh_vd __attribute__((vector_size(16)));
+typedef int64_t tanh_vi __attribute__((vector_size(16)));
+
+static inline tanh_vd
+tanh_pair(tanh_vd x)
+{
+	const tanh_vi sign = { INT64_MIN, INT64_MIN };
+	const tanh_vd ln2_hi = { 0x1.62e42p-1, 0x1.62e42p-1 };
+	const tanh_vd ln2_lo = { 0x1.fdf473de6af28p-22, 0x1.fdf473de6af28p-22 };
+	const tanh_vd shift = { 0x1.8p52, 0x1.8p52 };	/* rounds to integer */
+	const tanh_vd forty = { 40, 40 };
+	tanh_vd y, t, kf, r, p, scale, e;
+	tanh_vi big, bits;
+
+	y = (tanh_vd)((tanh_vi)x & ~sign) * 2;
+	big = y > 40;
+	y = (tanh_vd)(((tanh_vi)y & ~big) | ((tanh_vi)forty & big));
+	t = y * 0x1.71547652b82fep+0 + shift;
+	kf = t - shift;
+	r = (y - kf * ln2_hi) - kf * ln2_lo;
+	p = r * (1.0 / 87178291200) + 1.0 / 6227020800;	/* 1/14!, 1/13! */
+	p = p * r + 1.0 / 479001600;
+	p = p * r + 1.0 / 39916800;
+	p = p * r + 1.0 / 3628800;
+	p = p * r + 1.0 / 362880;
+	p = p * r + 1.0 / 40320;
+	p = p * r + 1.0 / 5040;
+	p = p * r + 1.0 / 720;
+	p = p * r + 1.0 / 120;
+	p = p * r + 1.0 / 24;
+	p = p * r + 1.0 / 6;
+	p = p * r + 0.5;
+	p = (p * r) * r + r;
+	/* 2^k from the low bits of t, which hold k */
+	bits = ((tanh_vi)t - 0x4338000000000000 + 1023) << 52;
+	scale = (tanh_vd)bits;
+	e = scale * p + (scale - 1);
+	e = e / (e + 2);
+	return (tanh_vd)((tanh_vi)e | ((tanh_vi)x & sign));
+}
+
+void
+mlp_tanh(double *x, size_t n)
+{
+	tanh_vd v;
+	size_t k = 0;
+
+	for (; k + 2 <= n; k += 2) {
+		memcpy(&v, x + k, sizeof v);
+		v = tanh_pair(v);
+		memcpy(x + k, &v, sizeof v);
+	}
+	if (k < n) {
+		v = (tanh_vd){ x[k], 0 };
+		v = tanh_pair(v);
+		x[k] = v[0];
+	}
+}
+
 void
 mlp_forward(const struct mlp *m, struct mlp_work *wk, const double *xs)
 {
@@ -252,8 +321,7 @@ mlp_forward(const struct mlp *m, struct mlp_work *wk, const double *xs)
 			cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans,
 			    (int)n, nu, ni, 1.0, a, ni, w, ni, 1.0, z, nu);
 		if (l < m->nlayers)
-			for (size_t k = 0; k < n * (size_t)nu; k++)
-				z[k] = tanh(z[k]);
+			mlp_tanh(z, n * (size_t)nu);
 	}
 }
 

@@ -116,6 +116,14 @@ double mlp_gradient(const struct mlp *m, struct mlp_work *wk,
  */
 void mlp_jacobian(const struct mlp *m, struct mlp_work *wk, double *J);
 
+/*
+ * tanh of the n values x in place, vectorised: within MLP_TANH_MAX_ERR
+ * of libm's tanh (absolute, and relative to |tanh x|) at every double;
+ * tanh(+-0) is +-0, NaN stays NaN, +-inf gives +-1.
+ */
+#define MLP_TANH_MAX_ERR 5e-16
+void mlp_tanh(double *x, size_t n);
+
 /* Predict the n raw input rows x (n x size[0]) into out (n x outputs),
  * in original units. Allocates its own buffers. */
 int mlp_predict(const struct mlp *m, const double *x, size_t n, double *out,

@@ -413,6 +413,122 @@ test_committee_mean(void **state)
 	model_free(&md);
 }
 
+/* The vectorised tanh agrees with libm's within MLP_TANH_MAX_ERR,
+ * absolute and relative, over a grid through every scale of input, at
+ * random doubles, at the special values, and at every length of tail. */
+static double
+tanh_error(double x, double got)
+{
+	double want = tanh(x), d = fabs(got - want);
+
+	return fabs(want) > 1 ? d : fmax(d, d / fmax(fabs(want), 1e-300));
+}
+
+static void
+test_tanh(void **state)
+{
+	enum { N = 1 << 20 };
+	double *x = malloc(N * sizeof *x), *y = malloc(N * sizeof *y);
+	double worst = 0, special[] = { 0.0, -0.0, INFINITY, -INFINITY, 1e-300,
+		-1e-310, 0.34657359027997264, 19.0, 20.0, 40.0, 1e300 };
+	struct rng r;
+
+	(void)state;
+	assert_non_null(x);
+	assert_non_null(y);
+	rng_seed(&r, 7, 0);
+	for (size_t k = 0; k < N; k++) {
+		if (k < N / 2)
+			x[k] = -25 + 50.0 * (double)k / (N / 2);
+		else	/* |x| from 1e-12 to 30, both signs */
+			x[k] = (k % 2 ? -1 : 1) * exp(rng_range(&r, -27.6,
+			    3.4));
+	}
+	memcpy(y, x, N * sizeof *x);
+	mlp_tanh(y, N);
+	for (size_t k = 0; k < N; k++)
+		worst = fmax(worst, tanh_error(x[k], y[k]));
+	assert_true(worst <= MLP_TANH_MAX_ERR);
+	print_message("tanh: largest error %.3g over %d values\n", worst, N);
+	for (size_t k = 0; k < sizeof special / sizeof *special; k++) {
+		double v = special[k];
+
+		mlp_tanh(&v, 1);
+		assert_true(tanh_error(special[k], v) <= MLP_TANH_MAX_ERR);
+		assert_int_equal(signbit(v) != 0, signbit(special[k]) != 0);
+	}
+	y[0] = NAN;
+	mlp_tanh(y, 1);
+	assert_true(isnan(y[0]));
+	for (size_t len = 0; len < 20; len++) {
+		memcpy(y, x + 1000, 20 * sizeof *y);
+		mlp_tanh(y, len);
+		for (size_t k = 0; k < 20; k++)
+			assert_true(k < len ? tanh_error(x[1000 + k], y[k]) <=
+			    MLP_TANH_MAX_ERR : y[k] == x[1000 + k]);
+	}
+	free(x);
+	free(y);
+}
+
+/* A network's predictions with the vectorised tanh stay within the bound
+ * the tanh error implies of a forward pass written out with libm's: each
+ * hidden unit off by at most MLP_TANH_MAX_ERR, each output by the sum of
+ * |weights| times that, plus rounding. */
+static void
+test_predict_libm(void **state)
+{
+	enum { NIN = 60, NH = 20, N = 500 };
+	static const int hidden[] = { NH };
+	struct mlp m;
+	struct averr err;
+	struct rng r;
+	double *x = malloc(N * NIN * sizeof *x), out[N], vsum = 0;
+
+	(void)state;
+	assert_non_null(x);
+	assert_int_equal(mlp_init(&m, NIN, hidden, 1, 1, &err), 0);
+	rng_seed(&r, 3, 0);
+	for (size_t k = 0; k < N * NIN; k++)
+		x[k] = rng_range(&r, -5, 5);
+	{
+		struct matrix X = { .rows = N, .cols = NIN, .data = x };
+		double yv[N];
+		struct matrix Y = { .rows = N, .cols = 1, .data = yv };
+
+		for (int t = 0; t < N; t++)
+			yv[t] = rng_range(&r, 0, 100);
+		mlp_set_ranges(&m, &X, &Y);
+	}
+	mlp_init_weights(&m, &r);
+	assert_int_equal(mlp_predict(&m, x, N, out, &err), 0);
+	for (int j = 0; j < NH; j++)
+		vsum += fabs(m.w[NH * NIN + NH + j]);
+	for (int t = 0; t < N; t++) {
+		const double *w = m.w, *b = w + NH * NIN;
+		const double *v = b + NH, *c = v + NH;
+		double o = c[0], want;
+
+		for (int j = 0; j < NH; j++) {
+			double z = b[j];
+
+			for (int i = 0; i < NIN; i++) {
+				double lo = m.in_min[i], hi = m.in_max[i];
+
+				z += w[j * NIN + i] * (2 * (x[t * NIN + i] - lo) /
+				    (hi - lo) - 1);
+			}
+			o += v[j] * tanh(z);
+		}
+		want = (o + 1) * (m.out_max[0] - m.out_min[0]) / 2 +
+		    m.out_min[0];
+		assert_true(fabs(out[t] - want) <= (vsum * MLP_TANH_MAX_ERR +
+		    1e-13) * (m.out_max[0] - m.out_min[0]) / 2 + 1e-12);
+	}
+	mlp_free(&m);
+	free(x);
+}
+
 int
 main(void)
 {
@@ -426,6 +542,8 @@ main(void)
 		cmocka_unit_test(test_weights_errors),
 		cmocka_unit_test(test_smooth),
 		cmocka_unit_test(test_committee_mean),
+		cmocka_unit_test(test_tanh),
+		cmocka_unit_test(test_predict_libm),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
