@@ -6,7 +6,7 @@ ACLOCAL_AMFLAGS = -I m4
 AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L \
 	-I$(top_srcdir)/src -I$(top_srcdir)/db
 AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(SAN_CFLAGS)
-AM_LDFLAGS = $(SAN_LDFLAGS)
+AM_LDFLAGS = -Wl,--as-needed $(SAN_LDFLAGS)
 
 # The core (src/, no store, no curses) and the store (db/) are libraries
 # that the unit tests link without curses.
@@ -28,7 +28,8 @@ libavcore_a_SOURCES = \
 	src/face.c src/face.h \
 	src/json.c src/json.h \
 	src/table.c src/table.h \
-	src/progress.c src/progress.h
+	src/progress.c src/progress.h \
+	src/dynload.c src/dynload.h src/linalg.c src/linalg.h
 # --- training core ---
 libavcore_a_SOURCES += src/rng.c src/rng.h src/mlp.c src/mlp.h \
 	src/model.c src/model.h src/predict.c src/predict.h \
@@ -66,7 +67,7 @@ libavtui_a_SOURCES += tui/workbench.c tui/workbench.h tui/keys.c tui/keys.h \
 	tui/screen-preview.c tui/screen-export.c tui/track.c tui/track.h
 
 CORE_LIBS = $(MATIO_LIBS) $(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) \
-	$(LAPACKE_LIBS) $(BLAS_LIBS) $(FFTW_LIBS) $(SNDFILE_LIBS) \
+	$(FFTW_LIBS) $(SNDFILE_LIBS) \
 	$(ESPEAK_LIBS) $(LIBS)
 
 bin_PROGRAMS = avanim

@@ -33,6 +33,12 @@ AVANIM_DEP([JPEG], [libjpeg], [libjpeg62-turbo-dev])
 AVANIM_DEP([NETTLE], [nettle], [nettle-dev])
 AVANIM_DEP([LAPACKE], [lapacke], [liblapacke-dev])
 AVANIM_DEP([BLAS], [blas], [libopenblas-dev])
+# BLAS and LAPACKE are loaded by name when a command first needs them
+# (src/linalg.c): their headers come from the packages above, the
+# libraries from their Debian sonames.
+AC_DEFINE([LINALG_BLAS_SONAME], ["libblas.so.3"], [BLAS library to load])
+AC_DEFINE([LINALG_LAPACKE_SONAME], ["liblapacke.so.3"],
+  [LAPACKE library to load])
 AVANIM_DEP([FFTW], [fftw3], [libfftw3-dev])
 AVANIM_DEP([SNDFILE], [sndfile], [libsndfile1-dev])
 AVANIM_DEP([ESPEAK], [espeak-ng], [libespeak-ng-dev])

@@ -9,6 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "linalg.h"
+
 int
 mlp_init(struct mlp *m, int nin, const int *hidden, int nhidden, int nout,
     struct averr *err)
@@ -203,6 +205,8 @@ mlp_work_init(struct mlp_work *wk, const struct mlp *m, size_t n,
     struct averr *err)
 {
 	memset(wk, 0, sizeof *wk);
+	if (linalg_load(err) != 0)
+		return -1;
 	wk->n = n;
 	wk->nlayers = m->nlayers;
 	for (int l = 1; l <= m->nlayers; l++) {

@@ -39,34 +39,6 @@ y4m_rate(double fps, int *num, int *den)
 	}
 }
 
-int
-y4m_open(struct y4m_writer *y, FILE *fp, const char *name, int width,
-    int height, int channels, double fps, struct averr *err)
-{
-	size_t cw = ((size_t)width + 1) / 2, ch = ((size_t)height + 1) / 2;
-	int num, den;
-
-	memset(y, 0, sizeof *y);
-	if (channels != 1 && channels != 3)
-		return averr_set(err, "%s: %d channels (1 or 3)", name,
-		    channels);
-	y->planes = malloc((size_t)width * (size_t)height + 2 * cw * ch);
-	if (y->planes == NULL)
-		return averr_set(err, "%s: out of memory", name);
-	y->fp = fp;
-	y->name = name;
-	y->width = width;
-	y->height = height;
-	y->channels = channels;
-	y4m_rate(fps, &num, &den);
-	if (fprintf(fp, "YUV4MPEG2 W%d H%d F%d:%d Ip A1:1 C420jpeg "
-	    "XYSCSS=420JPEG\n", width, height, num, den) < 0) {
-		y4m_close(y);
-		return averr_set(err, "%s: %s", name, strerror(errno));
-	}
-	return 0;
-}
-
 /* BT.601 in studio range, in the usual 8-bit integer form. */
 static inline int
 luma(int r, int g, int b)
@@ -87,17 +59,57 @@ chroma_r(int r, int g, int b)
 }
 
 int
-y4m_write_frame(struct y4m_writer *y, const struct image *img,
-    struct averr *err)
+y4m_open(struct y4m_writer *y, FILE *fp, const char *name, int width,
+    int height, int channels, double fps, struct averr *err)
+{
+	size_t cw = ((size_t)width + 1) / 2, ch = ((size_t)height + 1) / 2;
+	int num, den;
+
+	memset(y, 0, sizeof *y);
+	if (channels != 1 && channels != 3)
+		return averr_set(err, "%s: %d channels (1 or 3)", name,
+		    channels);
+	y->planes = malloc((size_t)width * (size_t)height + 2 * cw * ch);
+	if (y->planes == NULL)
+		return averr_set(err, "%s: out of memory", name);
+	y->fp = fp;
+	y->name = name;
+	y->width = width;
+	y->height = height;
+	y->channels = channels;
+	if (channels == 1) {
+		for (int v = 0; v < 256; v++)
+			y->gray_luma[v] = (uint8_t)luma(v, v, v);
+		memset(y->planes + (size_t)width * (size_t)height, 128,
+		    2 * cw * ch);
+	}
+	y4m_rate(fps, &num, &den);
+	if (fprintf(fp, "YUV4MPEG2 W%d H%d F%d:%d Ip A1:1 C420jpeg "
+	    "XYSCSS=420JPEG\n", width, height, num, den) < 0) {
+		y4m_close(y);
+		return averr_set(err, "%s: %s", name, strerror(errno));
+	}
+	return 0;
+}
+
+/* Gray: Y by the table; the chroma planes hold 128 from y4m_open. */
+static void
+planes_gray(struct y4m_writer *y, const struct image *img)
+{
+	size_t n = (size_t)y->width * (size_t)y->height;
+
+	for (size_t i = 0; i < n; i++)
+		y->planes[i] = y->gray_luma[img->px[i]];
+}
+
+/* Any frame: Y per pixel, chroma from the means of 2 x 2 pixels. */
+static void
+planes_convert(struct y4m_writer *y, const struct image *img)
 {
 	int w = y->width, h = y->height, c = y->channels;
 	size_t cw = ((size_t)w + 1) / 2, chh = ((size_t)h + 1) / 2;
 	uint8_t *py = y->planes, *pu = py + (size_t)w * h, *pv = pu + cw * chh;
 
-	if (img->width != w || img->height != h || img->channels != c)
-		return averr_set(err, "%s: frame %zu is %d x %d, the video "
-		    "%d x %d", y->name, y->frames, img->width, img->height, w,
-		    h);
 	for (size_t i = 0; i < (size_t)w * h; i++) {
 		const uint8_t *p = img->px + i * c;
 
@@ -126,6 +138,23 @@ y4m_write_frame(struct y4m_writer *y, const struct image *img,
 			pu[by * cw + bx] = (uint8_t)chroma_b(sr, sg, sb);
 			pv[by * cw + bx] = (uint8_t)chroma_r(sr, sg, sb);
 		}
+}
+
+int
+y4m_write_frame(struct y4m_writer *y, const struct image *img,
+    struct averr *err)
+{
+	int w = y->width, h = y->height, c = y->channels;
+	size_t cw = ((size_t)w + 1) / 2, chh = ((size_t)h + 1) / 2;
+
+	if (img->width != w || img->height != h || img->channels != c)
+		return averr_set(err, "%s: frame %zu is %d x %d, the video "
+		    "%d x %d", y->name, y->frames, img->width, img->height, w,
+		    h);
+	if (c == 1)
+		planes_gray(y, img);
+	else
+		planes_convert(y, img);
 	if (fputs("FRAME\n", y->fp) == EOF ||
 	    fwrite(y->planes, 1, (size_t)w * h + 2 * cw * chh, y->fp) !=
 	    (size_t)w * h + 2 * cw * chh)

@@ -14,8 +14,9 @@
  * square pixels. Frames are converted with BT.601 in studio range (Y 16
  * to 235): RGB by its matrix, gray as R = G = B, which gives Y alone and
  * neutral chroma (128). Each chroma sample is the mean of its 2 x 2
- * pixels (fewer at an odd right or bottom edge). The struct owns its
- * plane buffer.
+ * pixels (fewer at an odd right or bottom edge). Gray frames take a
+ * fast path of the same bytes: Y from a table of the 256 levels, the
+ * chroma planes written once at 128. The struct owns its plane buffer.
  */
 struct y4m_writer {
 	FILE *fp;
@@ -23,6 +24,7 @@ struct y4m_writer {
 	int width, height, channels;
 	uint8_t *planes;	/* Y, then Cb, then Cr */
 	size_t frames;		/* written so far */
+	uint8_t gray_luma[256];	/* gray: Y of each level; chroma stays 128 */
 };
 
 /* The frame rate fps as a fraction num/den for the header: whole rates

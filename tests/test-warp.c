@@ -18,6 +18,7 @@
 #include "mesh.h"
 #include "rig.h"
 #include "warp.h"
+#include "y4m.h"
 
 /* --- what the tests make ------------------------------------------- */
 
@@ -510,11 +511,63 @@ test_mouth_identity_and_reference(void **state)
 	image_free(&out);
 }
 
+/* A Y4M video of gray frames (the fast path: a table, constant chroma)
+ * is byte for byte the video of the same frames as RGB with R = G = B
+ * (the full conversion), at odd sides and every gray level. */
+static void
+write_video(const struct image *frames, int n, char **buf, size_t *len)
+{
+	struct y4m_writer y;
+	struct averr err;
+	FILE *fp = open_memstream(buf, len);
+
+	assert_non_null(fp);
+	assert_int_equal(y4m_open(&y, fp, "mem", frames[0].width,
+	    frames[0].height, frames[0].channels, 25, &err), 0);
+	for (int f = 0; f < n; f++)
+		assert_int_equal(y4m_write_frame(&y, &frames[f], &err), 0);
+	y4m_close(&y);
+	assert_int_equal(fclose(fp), 0);
+}
+
+static void
+test_y4m_gray_fast_path(void **state)
+{
+	struct image gray[2], rgb[2];
+	struct averr err;
+	char *a = NULL, *b = NULL;
+	size_t alen = 0, blen = 0;
+
+	(void)state;
+	for (int f = 0; f < 2; f++) {
+		assert_int_equal(image_init(&gray[f], 17, 15, 1, &err), 0);
+		assert_int_equal(image_init(&rgb[f], 17, 15, 3, &err), 0);
+		for (int i = 0; i < 17 * 15; i++) {
+			uint8_t v = (uint8_t)(i * 7 + f * 101);
+
+			gray[f].px[i] = v;
+			memset(rgb[f].px + 3 * i, v, 3);
+		}
+	}
+	write_video(gray, 2, &a, &alen);
+	write_video(rgb, 2, &b, &blen);
+	assert_true(alen > 2 * 17 * 15);
+	assert_int_equal(alen, blen);
+	assert_memory_equal(a, b, alen);
+	free(a);
+	free(b);
+	for (int f = 0; f < 2; f++) {
+		image_free(&gray[f]);
+		image_free(&rgb[f]);
+	}
+}
+
 int
 main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_identity_gray),
+		cmocka_unit_test(test_y4m_gray_fast_path),
 		cmocka_unit_test(test_identity_rgb),
 		cmocka_unit_test(test_translation),
 		cmocka_unit_test(test_reference_gray),

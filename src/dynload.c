@@ -1,0 +1,34 @@
+/* dynload.c: shared libraries loaded when a command first needs them. */
+#include "config.h"
+
+#include "dynload.h"
+
+#include <dlfcn.h>
+#include <string.h>
+
+int
+dynload_open(const char *soname, const struct dynload_sym *syms, size_t n,
+    struct averr *err)
+{
+	void *h = dlopen(soname, RTLD_NOW | RTLD_LOCAL), *addr[64];
+
+	if (h == NULL)
+		return averr_set(err, "cannot load %s: %s", soname, dlerror());
+	if (n > sizeof addr / sizeof *addr) {
+		dlclose(h);
+		return averr_set(err, "%s: %zu symbols, at most %zu", soname,
+		    n, sizeof addr / sizeof *addr);
+	}
+	for (size_t k = 0; k < n; k++) {
+		dlerror();
+		addr[k] = dlsym(h, syms[k].name);
+		if (addr[k] == NULL) {
+			averr_set(err, "%s has no %s", soname, syms[k].name);
+			dlclose(h);
+			return -1;
+		}
+	}
+	for (size_t k = 0; k < n; k++)
+		memcpy(syms[k].slot, &addr[k], syms[k].size);
+	return 0;
+}
