@@ -238,28 +238,34 @@ mlp_work_free(struct mlp_work *wk)
 }
 
 /*
- * tanh of two values at once in the vector extensions GCC and Clang share
- * (SSE2 on any x86-64): tanh |x| = e / (e + 2) with e = expm1(2 |x|),
+ * tanh of four values at once in the vector extensions GCC and Clang
+ * share (two SSE2 halves on any x86-64, one AVX2 register where the
+ * processor has it; no fused multiply-add, so both give the same bits): tanh |x| = e / (e + 2) with e = expm1(2 |x|),
  * the sign put back. expm1(y) = 2^k (expm1(r) + 1) - 1 with
  * y = k ln 2 + r, |r| <= ln(2) / 2, expm1(r) by its Taylor series to
  * r^14 / 14! (the rest is below 3e-19 of it), so there is no
  * cancellation near 0. y is clamped at 40, where tanh is 1 in doubles;
  * NaN stays NaN.
  */
-typedef double tanh_vd __attribute__((vector_size(16)));
-typedef int64_t tanh_vi __attribute__((vector_size(16)));
+#define TANH_LANES 4
+typedef double tanh_vd __attribute__((vector_size(8 * TANH_LANES)));
+typedef int64_t tanh_vi __attribute__((vector_size(8 * TANH_LANES)));
 
-static inline tanh_vd
-tanh_pair(tanh_vd x)
+static inline __attribute__((always_inline)) void
+tanh_lanes(double *px)
 {
-	const tanh_vi sign = { INT64_MIN, INT64_MIN };
-	const tanh_vd ln2_hi = { 0x1.62e42p-1, 0x1.62e42p-1 };
-	const tanh_vd ln2_lo = { 0x1.fdf473de6af28p-22, 0x1.fdf473de6af28p-22 };
-	const tanh_vd shift = { 0x1.8p52, 0x1.8p52 };	/* rounds to integer */
-	const tanh_vd forty = { 40, 40 };
+	const double c = 0x1.fdf473de6af28p-22;
+	const tanh_vi sign = { INT64_MIN, INT64_MIN, INT64_MIN, INT64_MIN };
+	const tanh_vd ln2_hi = { 0x1.62e42p-1, 0x1.62e42p-1, 0x1.62e42p-1,
+		0x1.62e42p-1 };
+	const tanh_vd ln2_lo = { c, c, c, c };
+	const tanh_vd shift = { 0x1.8p52, 0x1.8p52, 0x1.8p52, 0x1.8p52 };
+	const tanh_vd forty = { 40, 40, 40, 40 };
+	tanh_vd x;
 	tanh_vd y, t, kf, r, p, scale, e;
 	tanh_vi big, bits;
 
+	memcpy(&x, px, sizeof x);
 	y = (tanh_vd)((tanh_vi)x & ~sign) * 2;
 	big = y > 40;
 	y = (tanh_vd)(((tanh_vi)y & ~big) | ((tanh_vi)forty & big));
@@ -284,24 +290,23 @@ tanh_pair(tanh_vd x)
 	scale = (tanh_vd)bits;
 	e = scale * p + (scale - 1);
 	e = e / (e + 2);
-	return (tanh_vd)((tanh_vi)e | ((tanh_vi)x & sign));
+	x = (tanh_vd)((tanh_vi)e | ((tanh_vi)x & sign));
+	memcpy(px, &x, sizeof x);
 }
 
-void
+__attribute__((target_clones("avx2", "default"))) void
 mlp_tanh(double *x, size_t n)
 {
-	tanh_vd v;
 	size_t k = 0;
 
-	for (; k + 2 <= n; k += 2) {
-		memcpy(&v, x + k, sizeof v);
-		v = tanh_pair(v);
-		memcpy(x + k, &v, sizeof v);
-	}
+	for (; k + TANH_LANES <= n; k += TANH_LANES)
+		tanh_lanes(x + k);
 	if (k < n) {
-		v = (tanh_vd){ x[k], 0 };
-		v = tanh_pair(v);
-		x[k] = v[0];
+		double tail[TANH_LANES] = { 0 };
+
+		memcpy(tail, x + k, (n - k) * sizeof *x);
+		tanh_lanes(tail);
+		memcpy(x + k, tail, (n - k) * sizeof *x);
 	}
 }
 
