@@ -194,6 +194,10 @@ SH_TESTS += tests/e2e-render.sh
 noinst_PROGRAMS += bench/bench-warp
 bench_bench_warp_SOURCES = bench/bench-warp.c
 bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
+# A whole render's frames per second (bench/bench-speed.sh).
+noinst_PROGRAMS += bench/bench-render
+bench_bench_render_SOURCES = bench/bench-render.c
+bench_bench_render_LDADD = libavcore.a $(CORE_LIBS)
 # --- audio and demo e2e tests ---
 SH_TESTS += tests/e2e-wav.sh tests/e2e-demo.sh
 # --- workbench e2e tests ---

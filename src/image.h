@@ -45,7 +45,8 @@ int image_decode(struct image *img, const void *data, size_t size,
     const char *name, struct averr *err);
 
 /* Write img as an 8-bit PNG (gray or RGB) at path. compression is zlib's
- * level 0-9; avanim uses 1 for frame sequences (fast) and 6 otherwise. */
+ * level 0-9; avanim uses 1 for frame sequences (fast: the sub filter and
+ * Huffman codes alone) and 6 otherwise (every filter, full deflate). */
 int image_save_png(const struct image *img, const char *path, int compression,
     struct averr *err);
 

@@ -1,0 +1,118 @@
+/* bench-render.c: frames per second of a whole render (rig, warp and
+ * the writer, as avanim render runs them) of a track.
+ *
+ *   bench-render MESH IMAGE TRACK.csv FORMAT OUTDIR
+ *       render the track with render_track into OUTDIR as FORMAT (png,
+ *       y4m or mp4), again and again for at least a second of CPU time,
+ *       and print "render_cpu_fps N" (frames per CPU second of the
+ *       process, every thread counted), "render_wall_fps N" and
+ *       "render_bytes N" (the output's size after one render)
+ *
+ * Built by make bench for this tree and, from the same source, against
+ * an older tree's libraries, so that both renders are measured by one
+ * driver.
+ */
+#include "config.h"
+
+#include <dirent.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+#include "csv.h"
+#include "fileio.h"
+#include "image.h"
+#include "matrix.h"
+#include "mesh.h"
+#include "render.h"
+#include "rig.h"
+
+static double
+clock_s(clockid_t c)
+{
+	struct timespec ts;
+
+	clock_gettime(c, &ts);
+	return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+/* The bytes of the regular files in dir. */
+static long long
+dir_bytes(const char *dir)
+{
+	DIR *d = opendir(dir);
+	struct dirent *e;
+	long long n = 0;
+	char path[4096 + 256];
+	struct stat sb;
+
+	if (d == NULL)
+		return -1;
+	while ((e = readdir(d)) != NULL) {
+		snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+		if (stat(path, &sb) == 0 && S_ISREG(sb.st_mode))
+			n += (long long)sb.st_size;
+	}
+	closedir(d);
+	return n;
+}
+
+int
+main(int argc, char **argv)
+{
+	struct mesh m;
+	struct image img;
+	struct matrix track;
+	struct rig rig;
+	struct filebuf buf;
+	struct averr err;
+	struct render_opts o;
+	struct render_result res;
+	double c0, w0, c1, w1;
+	size_t done = 0;
+	long long bytes = -1;
+
+	if (argc != 6) {
+		fprintf(stderr, "usage: bench-render MESH IMAGE TRACK.csv "
+		    "FORMAT OUTDIR\n");
+		return 2;
+	}
+	memset(&o, 0, sizeof o);
+	if (render_format_parse(argv[4], &o.format) != 0) {
+		fprintf(stderr, "bench-render: %s: not a format\n", argv[4]);
+		return 2;
+	}
+	if (filebuf_read(&buf, argv[1], FILE_MAX_BYTES, &err) != 0 ||
+	    mesh_parse(&m, buf.data, buf.size, argv[1], &err) != 0 ||
+	    image_load(&img, argv[2], &err) != 0 ||
+	    csv_load(argv[3], &track, NULL, &err) != 0)
+		goto fail;
+	filebuf_free(&buf);
+	rig_ece417(&rig);
+	if (rig_check_mesh(&rig, &m, argv[1], &err) != 0)
+		goto fail;
+	o.dir = argv[5];
+	o.fps = 29.97;
+	o.outside = WARP_OUTSIDE_SOURCE;
+	c0 = clock_s(CLOCK_PROCESS_CPUTIME_ID);
+	w0 = clock_s(CLOCK_MONOTONIC);
+	do {
+		if (render_track(&img, &m, &rig, &track, &o, &res, &err) != 0)
+			goto fail;
+		done += res.frames;
+		if (bytes < 0)
+			bytes = dir_bytes(argv[5]);
+		c1 = clock_s(CLOCK_PROCESS_CPUTIME_ID);
+		w1 = clock_s(CLOCK_MONOTONIC);
+	} while (c1 - c0 < 1.0);
+	printf("render_frames %zu\n", done);
+	printf("render_cpu_fps %.0f\n", (double)done / (c1 - c0));
+	printf("render_wall_fps %.0f\n", (double)done / (w1 - w0));
+	printf("render_bytes %lld\n", bytes);
+	return 0;
+fail:
+	fprintf(stderr, "bench-render: %s\n", err.msg);
+	return 1;
+}
