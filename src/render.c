@@ -5,6 +5,7 @@
 #include "fault.h"
 
 #include <errno.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -138,6 +139,137 @@ sink_close(struct sink *s, int ok, struct averr *err)
 	return rc;
 }
 
+/*
+ * Frames handed from the warp to a thread that writes them, through two
+ * buffers: frame f + 1 is warped while frame f is written. Without a
+ * thread (pthread_create failed, say under a memory limit) each frame is
+ * written in place, the same bytes.
+ */
+struct relay {
+	struct sink *sink;
+	struct image slot[2];
+	size_t index[2];	/* the frame number a full slot holds */
+	int full[2];
+	int closing;		/* no more frames will come */
+	int failed;		/* the writer stopped: err says why */
+	int threaded;
+	struct averr err;
+	pthread_t tid;
+	pthread_mutex_t lock;
+	pthread_cond_t cond;
+};
+
+static void *
+relay_run(void *arg)
+{
+	struct relay *q = arg;
+
+	pthread_mutex_lock(&q->lock);
+	for (int k = 0;; k ^= 1) {
+		struct averr err;
+		int rc;
+
+		while (!q->full[k] && !q->closing)
+			pthread_cond_wait(&q->cond, &q->lock);
+		if (!q->full[k])
+			break;
+		pthread_mutex_unlock(&q->lock);
+		rc = sink_put(q->sink, q->index[k], &q->slot[k], &err);
+		if (rc == 0)
+			fault_point("render-frame");
+		pthread_mutex_lock(&q->lock);
+		q->full[k] = 0;
+		pthread_cond_broadcast(&q->cond);
+		if (rc != 0) {
+			q->failed = 1;
+			q->err = err;
+			break;
+		}
+	}
+	pthread_mutex_unlock(&q->lock);
+	return NULL;
+}
+
+static int
+relay_open(struct relay *q, struct sink *sink, const struct image *img,
+    struct averr *err)
+{
+	memset(q, 0, sizeof *q);
+	q->sink = sink;
+	for (int k = 0; k < 2; k++)
+		if (image_init(&q->slot[k], img->width, img->height,
+		    img->channels, err) != 0) {
+			image_free(&q->slot[0]);
+			return -1;
+		}
+	pthread_mutex_init(&q->lock, NULL);
+	pthread_cond_init(&q->cond, NULL);
+	q->threaded = pthread_create(&q->tid, NULL, relay_run, q) == 0;
+	return 0;
+}
+
+/* The buffer to warp frame f into, once the writer is done with it;
+ * NULL when the writer has failed. */
+static struct image *
+relay_buffer(struct relay *q, size_t f)
+{
+	int k = (int)(f % 2), failed;
+
+	if (!q->threaded)
+		return &q->slot[0];
+	pthread_mutex_lock(&q->lock);
+	while (q->full[k] && !q->failed)
+		pthread_cond_wait(&q->cond, &q->lock);
+	failed = q->failed;
+	pthread_mutex_unlock(&q->lock);
+	return failed ? NULL : &q->slot[k];
+}
+
+/* Frame f is in its buffer: write it (or have it written). */
+static int
+relay_put(struct relay *q, size_t f, struct averr *err)
+{
+	int k = (int)(f % 2);
+
+	if (!q->threaded) {
+		if (sink_put(q->sink, f, &q->slot[0], err) != 0)
+			return -1;
+		fault_point("render-frame");
+		return 0;
+	}
+	pthread_mutex_lock(&q->lock);
+	q->index[k] = f;
+	q->full[k] = 1;
+	pthread_cond_broadcast(&q->cond);
+	pthread_mutex_unlock(&q->lock);
+	return 0;
+}
+
+/* Wait for the frames handed over to be written and stop the thread;
+ * -1 with the writer's message when it failed. */
+static int
+relay_close(struct relay *q, struct averr *err)
+{
+	int failed = 0;
+
+	if (q->threaded) {
+		pthread_mutex_lock(&q->lock);
+		q->closing = 1;
+		pthread_cond_broadcast(&q->cond);
+		pthread_mutex_unlock(&q->lock);
+		pthread_join(q->tid, NULL);
+		q->threaded = 0;
+		failed = q->failed;
+		if (failed && err != NULL)
+			*err = q->err;
+	}
+	pthread_mutex_destroy(&q->lock);
+	pthread_cond_destroy(&q->cond);
+	image_free(&q->slot[0]);
+	image_free(&q->slot[1]);
+	return failed ? -1 : 0;
+}
+
 int
 render_track(const struct image *img, const struct mesh *m,
     const struct rig *r, const struct matrix *track,
@@ -145,11 +277,11 @@ render_track(const struct image *img, const struct mesh *m,
     struct averr *err)
 {
 	struct warp w;
-	struct image frame;
 	struct sheet sh;
 	struct sink sink;
+	struct relay relay;
 	double *xy = NULL;
-	int rc = -1, opened = 0;
+	int rc = -1, opened = 0, relayed = 0;
 
 	memset(res, 0, sizeof *res);
 	memset(&sh, 0, sizeof sh);
@@ -159,11 +291,6 @@ render_track(const struct image *img, const struct mesh *m,
 		    track->cols, RIG_PARAMS);
 	if (warp_init(&w, img, m, o->outside, err) != 0)
 		return -1;
-	if (image_init(&frame, img->width, img->height, img->channels,
-	    err) != 0) {
-		warp_free(&w);
-		return -1;
-	}
 	xy = malloc((size_t)m->nverts * 2 * sizeof *xy);
 	if (xy == NULL) {
 		averr_set(err, "out of memory for a mesh");
@@ -175,18 +302,23 @@ render_track(const struct image *img, const struct mesh *m,
 	    sink_open(&sink, o, img, err) != 0)
 		goto out;
 	opened = 1;
+	if (relay_open(&relay, &sink, img, err) != 0)
+		goto out;
+	relayed = 1;
 	for (size_t f = 0; f < track->rows; f++) {
+		struct image *frame = relay_buffer(&relay, f);
 		int cell;
 
+		if (frame == NULL)
+			break;	/* the writer failed: relay_close says why */
 		rig_deform(r, m->xy, m->nverts, &MATRIX_AT(track, f, 0), xy);
-		warp_frame(&w, xy, &frame);
-		if (sink_put(&sink, f, &frame, err) != 0) {
+		warp_frame(&w, xy, frame);
+		if (o->sheet && (cell = sheet_cell(&sh, (int)f)) >= 0)
+			sheet_put(&sh, cell, frame);
+		if (relay_put(&relay, f, err) != 0) {
 			opened = o->format != RENDER_MP4;
 			goto out;
 		}
-		fault_point("render-frame");
-		if (o->sheet && (cell = sheet_cell(&sh, (int)f)) >= 0)
-			sheet_put(&sh, cell, &frame);
 		res->frames = f + 1;
 		if (o->progress != NULL && o->progress(o->progress_ctx,
 		    (double)(f + 1), (double)track->rows, "render") != 0) {
@@ -194,6 +326,11 @@ render_track(const struct image *img, const struct mesh *m,
 			    f + 1, track->rows);
 			goto out;
 		}
+	}
+	relayed = 0;
+	if (relay_close(&relay, err) != 0) {
+		opened = o->format != RENDER_MP4;
+		goto out;
 	}
 	opened = 0;
 	if (sink_close(&sink, 1, err) != 0)
@@ -207,11 +344,12 @@ render_track(const struct image *img, const struct mesh *m,
 	}
 	rc = 0;
 out:
+	if (relayed)
+		relay_close(&relay, NULL);
 	if (opened)
 		sink_close(&sink, 0, NULL);
 	sheet_free(&sh);
 	free(xy);
-	image_free(&frame);
 	warp_free(&w);
 	return rc;
 }
