@@ -29,7 +29,8 @@ libavcore_a_SOURCES = \
 	src/json.c src/json.h \
 	src/table.c src/table.h \
 	src/progress.c src/progress.h \
-	src/dynload.c src/dynload.h src/linalg.c src/linalg.h
+	src/dynload.c src/dynload.h src/linalg.c src/linalg.h \
+	src/libload.h src/load-matio.c src/load-sndfile.c src/load-espeak.c
 # --- training core ---
 libavcore_a_SOURCES += src/rng.c src/rng.h src/mlp.c src/mlp.h \
 	src/model.c src/model.h src/predict.c src/predict.h \
@@ -66,9 +67,8 @@ libavtui_a_SOURCES += tui/workbench.c tui/workbench.h tui/keys.c tui/keys.h \
 	tui/screen-data.c tui/screen-runs.c tui/screen-eval.c \
 	tui/screen-preview.c tui/screen-export.c tui/track.c tui/track.h
 
-CORE_LIBS = $(MATIO_LIBS) $(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) \
-	$(FFTW_LIBS) $(SNDFILE_LIBS) \
-	$(ESPEAK_LIBS) $(LIBS)
+CORE_LIBS = $(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) \
+	$(FFTW_LIBS) $(LIBS)
 
 bin_PROGRAMS = avanim
 avanim_SOURCES = \
@@ -130,7 +130,7 @@ SH_TESTS = tests/layout.sh tests/e2e-import.sh tests/e2e-bad-input.sh \
 # mkdata writes MAT-files and PNGs for the shell tests (not a test).
 noinst_PROGRAMS = tests/mkdata
 tests_mkdata_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS)
-tests_mkdata_LDADD = libavcore.a $(CORE_LIBS)
+tests_mkdata_LDADD = libavcore.a $(CORE_LIBS) $(MATIO_LIBS)
 check_PROGRAMS =
 if HAVE_CMOCKA
 UNIT_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS) $(MATIO_CFLAGS) $(SQLITE_CFLAGS)
@@ -174,7 +174,7 @@ tests_test_warp_scalar_LDADD = $(UNIT_LDADD)
 # --- audio and demo unit tests ---
 check_PROGRAMS += tests/test-audio tests/test-demo
 tests_test_audio_CFLAGS = $(UNIT_CFLAGS) $(SNDFILE_CFLAGS)
-tests_test_audio_LDADD = $(UNIT_LDADD)
+tests_test_audio_LDADD = $(UNIT_LDADD) $(SNDFILE_LIBS)
 tests_test_demo_CFLAGS = $(UNIT_CFLAGS)
 tests_test_demo_LDADD = $(UNIT_LDADD)
 # --- workbench unit tests ---

@@ -33,16 +33,29 @@ AVANIM_DEP([JPEG], [libjpeg], [libjpeg62-turbo-dev])
 AVANIM_DEP([NETTLE], [nettle], [nettle-dev])
 AVANIM_DEP([LAPACKE], [lapacke], [liblapacke-dev])
 AVANIM_DEP([BLAS], [blas], [libopenblas-dev])
-# BLAS and LAPACKE are loaded by name when a command first needs them
-# (src/linalg.c): their headers come from the packages above, the
-# libraries from their Debian sonames.
-AC_DEFINE([LINALG_BLAS_SONAME], ["libblas.so.3"], [BLAS library to load])
-AC_DEFINE([LINALG_LAPACKE_SONAME], ["liblapacke.so.3"],
-  [LAPACKE library to load])
 AVANIM_DEP([FFTW], [fftw3], [libfftw3-dev])
 AVANIM_DEP([SNDFILE], [sndfile], [libsndfile1-dev])
 AVANIM_DEP([ESPEAK], [espeak-ng], [libespeak-ng-dev])
 AVANIM_DEP([CURSES], [ncursesw], [libncurses-dev])
+
+# Libraries loaded when a command first needs them (src/linalg.c,
+# src/load-*.c): headers from the packages above, the shared object by
+# the soname of the one the linker would pick.
+# avanim_soname(MACRO, LIBRARY NAME, DEBIAN PACKAGE)
+AC_DEFUN([AVANIM_SONAME], [
+  AC_MSG_CHECKING([the soname of lib$2])
+  _f=`$CC -print-file-name=lib$2.so`
+  _s=`objdump -p "$_f" 2>/dev/null | awk '$[1] == "SONAME" { print $[2] }'`
+  AS_IF([test -z "$_s"],
+    [AC_MSG_ERROR([lib$2.so not found: install the Debian package $3])])
+  AC_MSG_RESULT([$_s])
+  AC_DEFINE_UNQUOTED([$1], ["$_s"], [lib$2, loaded on first need])
+])
+AVANIM_SONAME([LINALG_BLAS_SONAME], [blas], [libopenblas-dev])
+AVANIM_SONAME([LINALG_LAPACKE_SONAME], [lapacke], [liblapacke-dev])
+AVANIM_SONAME([LIBLOAD_MATIO_SONAME], [matio], [libmatio-dev])
+AVANIM_SONAME([LIBLOAD_SNDFILE_SONAME], [sndfile], [libsndfile1-dev])
+AVANIM_SONAME([LIBLOAD_ESPEAK_SONAME], [espeak-ng], [libespeak-ng-dev])
 AC_SEARCH_LIBS([pthread_create], [pthread], [],
   [AC_MSG_ERROR([POSIX threads are required (install libc6-dev)])])
 AC_SEARCH_LIBS([sqrt], [m])

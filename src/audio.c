@@ -13,6 +13,7 @@
 #include <sndfile.h>
 
 #include "fileio.h"
+#include "libload.h"
 
 static const double TWO_PI = 6.283185307179586476925;
 
@@ -194,6 +195,8 @@ audio_load(const char *path, struct audio_signal *out, struct averr *err)
 	if (file_check_regular(path, err) != 0)
 		return -1;
 	memset(&info, 0, sizeof info);
+	if (libload_sndfile(err) != 0)
+		return -1;
 	sf = sf_open(path, SFM_READ, &info);
 	if (sf == NULL)
 		return averr_set(err, "%s: not a sound file avanim can read "
@@ -267,6 +270,8 @@ audio_decode(const void *data, size_t size, const char *name,
 
 	memset(out, 0, sizeof *out);
 	memset(&info, 0, sizeof info);
+	if (libload_sndfile(err) != 0)
+		return -1;
 	sf = sf_open_virtual(&io, SFM_READ, &info, &m);
 	if (sf == NULL)
 		return averr_set(err, "%s: not a sound file avanim can read "
@@ -286,6 +291,8 @@ audio_save_wav(const char *path, const struct audio_signal *s,
 	info.samplerate = (int)s->rate;
 	info.channels = 1;
 	info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
+	if (libload_sndfile(err) != 0)
+		return -1;
 	sf = sf_open(path, SFM_WRITE, &info);
 	if (sf == NULL)
 		return averr_set(err, "%s: cannot write: %s", path,

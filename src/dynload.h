@@ -2,6 +2,7 @@
 #ifndef AVANIM_DYNLOAD_H
 #define AVANIM_DYNLOAD_H
 
+#include <pthread.h>
 #include <stddef.h>
 
 #include "error.h"
@@ -26,5 +27,28 @@ struct dynload_sym {
  */
 int dynload_open(const char *soname, const struct dynload_sym *syms,
     size_t n, struct averr *err);
+
+/* A library loaded once per process, on first need: a static of each
+ * loader file, set up by DYNLOAD_LIB. */
+struct dynload_lib {
+	const char *soname;
+	const struct dynload_sym *syms;
+	size_t nsyms;
+	pthread_mutex_t lock;
+	int state;		/* 0 not tried, 1 loaded, -1 failed */
+	struct averr err;	/* why it failed */
+};
+
+#define DYNLOAD_LIB(soname, syms) { (soname), (syms), \
+	sizeof(syms) / sizeof(syms)[0], PTHREAD_MUTEX_INITIALIZER, 0, { "" } }
+
+/* Load lib unless it is loaded; the first failure is kept and repeated.
+ * Safe from any thread. */
+int dynload_need(struct dynload_lib *lib, struct averr *err);
+
+/* For the forwarding functions: lib must be loaded; a call that skips
+ * dynload_need is a bug in avanim, stopped here (the reason on stderr)
+ * rather than jumping to NULL. */
+void dynload_require(struct dynload_lib *lib);
 
 #endif

@@ -12,6 +12,7 @@
 
 #include "fileio.h"
 #include "mat5check.h"
+#include "libload.h"
 
 static const char *
 class_name(enum matio_classes c)
@@ -249,7 +250,7 @@ matfile_read_av(const char *path, struct matfile_av *out, struct averr *err)
 	int rc;
 
 	memset(out, 0, sizeof *out);
-	if (check_layout(path, err) != 0)
+	if (check_layout(path, err) != 0 || libload_matio(err) != 0)
 		return -1;
 	Mat_LogInitFunc("avanim", quiet_logger);
 	mat = Mat_Open(path, MAT_ACC_RDONLY);

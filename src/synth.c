@@ -2,6 +2,7 @@
 #include "config.h"
 
 #include "synth.h"
+#include "libload.h"
 
 #include <errno.h>
 #include <signal.h>
@@ -95,6 +96,8 @@ synth_open(double *rate, struct averr *err)
 	int r;
 
 	if (!synth_started) {
+		if (libload_espeak(err) != 0)
+			return -1;
 		r = espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, NULL,
 		    espeakINITIALIZE_PHONEME_EVENTS |
 		    espeakINITIALIZE_DONT_EXIT);
