@@ -126,7 +126,7 @@ AM_TESTS_ENVIRONMENT = \
 SH_TESTS = tests/layout.sh tests/e2e-import.sh tests/e2e-bad-input.sh \
 	tests/e2e-concurrent.sh tests/man-help.sh tests/e2e-crash.sh \
 	tests/e2e-valgrind.sh tests/e2e-concurrent-train.sh \
-	tests/e2e-hostile.sh
+	tests/e2e-hostile.sh tests/e2e-startup.sh
 # mkdata writes MAT-files and PNGs for the shell tests (not a test).
 noinst_PROGRAMS = tests/mkdata
 tests_mkdata_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS)
