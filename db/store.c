@@ -376,6 +376,18 @@ store_counts(struct store *st, struct store_counts *c, struct averr *err)
 }
 
 int
+store_change_mark(struct store *st, int64_t *mark, struct averr *err)
+{
+	int64_t v;
+
+	if (store_query_int(st, "PRAGMA data_version", NULL, &v, err) != 0)
+		return -1;
+	/* data_version is small; our own changes count in the high bits */
+	*mark = v + ((int64_t)sqlite3_total_changes64(st->db) << 32);
+	return 0;
+}
+
+int
 store_integrity_check(struct store *st, struct averr *err)
 {
 	sqlite3_stmt *stmt;

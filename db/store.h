@@ -62,6 +62,14 @@ struct store_counts {
 };
 int store_counts(struct store *st, struct store_counts *c, struct averr *err);
 
+/*
+ * A number that changes whenever the store's content may have: SQLite's
+ * PRAGMA data_version (commits of other connections) with the changes
+ * made through st itself. Reading it touches no table, so a screen can
+ * ask often and reread only when it moved.
+ */
+int store_change_mark(struct store *st, int64_t *mark, struct averr *err);
+
 /* PRAGMA integrity_check: 0 when "ok", else -1 with the first problem. */
 int store_integrity_check(struct store *st, struct averr *err);
 

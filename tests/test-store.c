@@ -262,6 +262,39 @@ test_missing_store(void **state)
 	assert_non_null(strstr(err.msg, "avanim init"));
 }
 
+/* The change mark stays while nothing is written, and moves on a commit
+ * by another connection and on one through the store itself. */
+static void
+test_change_mark(void **state)
+{
+	struct fixture *fx = *state;
+	struct store *other;
+	struct featureset fs;
+	struct averr err;
+	int64_t a, b, c, d;
+
+	assert_int_equal(store_change_mark(fx->st, &a, &err), 0);
+	assert_int_equal(store_change_mark(fx->st, &b, &err), 0);
+	assert_true(a == b);
+	assert_int_equal(store_open(&other, fx->path, STORE_OPEN_EXISTING,
+	    &err), 0);
+	make_set(&fs, "s/other");
+	assert_int_equal(store_begin(other, &err), 0);
+	assert_int_equal(store_set_put(other, &fs, 0, &err), 0);
+	assert_int_equal(store_commit(other, &err), 0);
+	featureset_free(&fs);
+	store_close(other);
+	assert_int_equal(store_change_mark(fx->st, &c, &err), 0);
+	assert_true(c != b);
+	make_set(&fs, "s/own");
+	assert_int_equal(store_begin(fx->st, &err), 0);
+	assert_int_equal(store_set_put(fx->st, &fs, 0, &err), 0);
+	assert_int_equal(store_commit(fx->st, &err), 0);
+	featureset_free(&fs);
+	assert_int_equal(store_change_mark(fx->st, &d, &err), 0);
+	assert_true(d != c);
+}
+
 int
 main(void)
 {
@@ -281,6 +314,8 @@ main(void)
 		cmocka_unit_test_setup_teardown(test_face_round_trip, setup,
 		    teardown),
 		cmocka_unit_test(test_missing_store),
+		cmocka_unit_test_setup_teardown(test_change_mark, setup,
+		    teardown),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);

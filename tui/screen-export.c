@@ -398,6 +398,7 @@ const struct screen_ops screen_export_ops = {
 	.draw = export_draw,
 	.key = export_key,
 	.tick = export_tick,
+	.tick_always = 1,	/* the elapsed time of a render */
 	.leave = export_leave,
 	.hints = "Enter render  h/l format  o folder  c sheet",
 };

@@ -502,6 +502,7 @@ const struct screen_ops screen_preview_ops = {
 	.draw = preview_draw,
 	.key = preview_key,
 	.tick = preview_tick,
+	.tick_always = 1,
 	.leave = preview_leave,
 	.hints = "Space play  h/l step  j/k utterance  t track  s set  f face",
 };

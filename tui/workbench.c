@@ -312,10 +312,19 @@ poll_store(struct tui *t)
 {
 	struct averr err;
 	struct store_counts c;
+	int64_t mark = 0;
 
-	if (store_counts(t->st, &c, &err) == 0)
+	if (store_change_mark(t->st, &mark, &err) != 0 ||
+	    mark != t->store_mark)
+		t->quiet_polls = 0;
+	else if (t->quiet_polls <= TUI_QUIET_POLLS)
+		t->quiet_polls++;
+	t->store_mark = mark;
+	if (t->quiet_polls <= TUI_QUIET_POLLS &&
+	    store_counts(t->st, &c, &err) == 0)
 		t->counts = c;
-	if (screens[t->cur]->tick != NULL && screens[t->cur]->tick(t))
+	if (screens[t->cur]->tick != NULL && (screens[t->cur]->tick_always ||
+	    t->quiet_polls <= TUI_QUIET_POLLS) && screens[t->cur]->tick(t))
 		t->redraw = 1;
 }
 

@@ -26,6 +26,10 @@ enum {
 #define TUI_MIN_ROWS 24
 /* How often the store is polled while no key comes, in ms. */
 #define TUI_POLL_MS 250
+/* Screens' ticks go on this many polls after the store last changed, so
+ * that a tick that rereads only every few polls still sees the change;
+ * after that an idle workbench reads nothing but the change mark. */
+#define TUI_QUIET_POLLS 8
 
 #define TUI_NAME_MAX 128
 
@@ -56,6 +60,9 @@ struct screen_ops {
 	/* Called every poll (at most TUI_POLL_MS apart): reread the store
 	 * or advance playback; 1 when the body must be redrawn. */
 	int (*tick)(struct tui *t);
+	/* 1: tick every poll; 0: only while the store changes (and
+	 * TUI_QUIET_POLLS polls after), as ticks that reread it need. */
+	int tick_always;
 	/* Another screen becomes current, or the workbench quits: free
 	 * what enter loaded. */
 	void (*leave)(struct tui *t);
@@ -76,6 +83,8 @@ struct tui {
 					 * is ever held across getch */
 	const char *db_path;
 	struct store_counts counts;
+	int64_t store_mark;		/* store_change_mark at the last poll */
+	int quiet_polls;		/* polls since it last moved */
 	int cur;			/* the current screen */
 	int rows, cols;			/* the body's size */
 	int body_top;
