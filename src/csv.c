@@ -81,131 +81,180 @@ parse_field(const char *p, const char *end, double *out, char *tok,
 	return 0;
 }
 
+/* The state of a parse, line after line: the values so far (owned) and
+ * what the lines before said. */
+struct reader {
+	const char *name;
+	struct vec vals;
+	size_t cols, rows;
+	int line, header, blank_at;
+};
+
+/* One line [p, eol) (no newline); -1 with err when it is refused. */
+static int
+read_line(struct reader *r, const char *p, const char *eol, struct averr *err)
+{
+	const char *name = r->name;
+	const char *f;
+	size_t ncols = 0, start;
+	int bad = 0, badkind = 0, empty = 0, line = ++r->line;
+	char tok[80];
+
+	if (is_blank(p, eol)) {
+		if (r->blank_at == 0)
+			r->blank_at = line;
+		return 0;
+	}
+	if (r->blank_at != 0 && r->rows > 0)
+		return averr_set(err, "%s: line %d: blank line inside the data",
+		    name, r->blank_at);
+	r->blank_at = 0;
+	start = r->vals.n;
+	for (f = p;; ) {
+		const char *comma = memchr(f, ',', (size_t)(eol - f));
+		const char *fend = comma != NULL ? comma : eol;
+		double x = 0;
+		int rc = parse_field(f, fend, &x, tok, sizeof tok);
+
+		ncols++;
+		if (ncols > CSV_MAX_COLS)
+			return averr_set(err, "%s: line %d: more than %d fields",
+			    name, line, CSV_MAX_COLS);
+		empty |= rc == 3;
+		if (rc != 0 && bad == 0) {
+			bad = (int)ncols;
+			badkind = rc;
+		}
+		if (rc == 0 && vec_push(&r->vals, x) != 0)
+			return averr_set(err, "%s: line %d: more values than the "
+			    "limit of %zu", name, line, MATRIX_MAX_ELEMS);
+		if (comma == NULL)
+			break;
+		f = comma + 1;
+	}
+	if (bad != 0 && r->rows == 0 && !r->header && !empty) {
+		/* The first line names its columns. */
+		r->header = 1;
+		r->vals.n = start;
+		return 0;
+	}
+	if (bad != 0) {
+		/* Re-parse the bad field for the message. */
+		const char *q = p, *qe;
+		double x;
+
+		for (int k = 1; k < bad; k++)
+			q = (const char *)memchr(q, ',', (size_t)(eol - q)) + 1;
+		qe = memchr(q, ',', (size_t)(eol - q));
+		parse_field(q, qe != NULL ? qe : eol, &x, tok, sizeof tok);
+		if (badkind == 3)
+			return averr_set(err, "%s: line %d, field %d: empty "
+			    "field", name, line, bad);
+		return averr_set(err, "%s: line %d, field %d: '%s' is %s", name,
+		    line, bad, tok, badkind == 2 ? "not a finite number" :
+		    "not a number");
+	}
+	if (r->rows == 0)
+		r->cols = ncols;
+	else if (ncols != r->cols)
+		return averr_set(err, "%s: line %d: %zu fields, the rows before "
+		    "have %zu", name, line, ncols, r->cols);
+	r->rows++;
+	return 0;
+}
+
+/* After the last line: the matrix, its values trimmed to their size. */
+static int
+read_finish(struct reader *r, struct matrix *out, int *had_header,
+    struct averr *err)
+{
+	double *fit;
+
+	if (r->rows == 0)
+		return averr_set(err, "%s: no data rows", r->name);
+	fit = r->vals.n > 0 ? realloc(r->vals.v, r->vals.n * sizeof *fit) :
+	    NULL;
+	if (fit != NULL)
+		r->vals.v = fit;
+	out->rows = r->rows;
+	out->cols = r->cols;
+	out->data = r->vals.v;
+	r->vals.v = NULL;
+	if (had_header != NULL)
+		*had_header = r->header;
+	return 0;
+}
+
 int
 csv_parse(const char *text, size_t size, const char *name,
     struct matrix *out, int *had_header, struct averr *err)
 {
 	const char *p = text, *end = text + size;
-	struct vec vals = { NULL, 0, 0 };
-	size_t cols = 0, rows = 0;
-	int line = 0, header = 0, blank_at = 0;
-	char tok[80];
+	struct reader r = { .name = name };
+	int rc = 0;
 
 	matrix_init(out, 0, 0, NULL);
 	if (had_header != NULL)
 		*had_header = 0;
 	if (memchr(text, '\0', size) != NULL)
 		return averr_set(err, "%s: binary data, not a CSV text", name);
-	while (p < end) {
+	while (rc == 0 && p < end) {
 		const char *eol = memchr(p, '\n', (size_t)(end - p));
-		const char *f;
-		size_t ncols = 0;
-		int bad = 0, badkind = 0, empty = 0;
 
 		if (eol == NULL)
 			eol = end;
-		line++;
-		if (is_blank(p, eol)) {
-			if (blank_at == 0)
-				blank_at = line;
-			p = eol + 1;
-			continue;
-		}
-		if (blank_at != 0 && rows > 0) {
-			free(vals.v);
-			return averr_set(err, "%s: line %d: blank line inside "
-			    "the data", name, blank_at);
-		}
-		blank_at = 0;
-		size_t start = vals.n;
-
-		for (f = p;; ) {
-			const char *comma = memchr(f, ',', (size_t)(eol - f));
-			const char *fend = comma != NULL ? comma : eol;
-			double x = 0;
-			int rc = parse_field(f, fend, &x, tok, sizeof tok);
-
-			ncols++;
-			if (ncols > CSV_MAX_COLS) {
-				free(vals.v);
-				return averr_set(err, "%s: line %d: more than "
-				    "%d fields", name, line, CSV_MAX_COLS);
-			}
-			empty |= rc == 3;
-			if (rc != 0 && bad == 0) {
-				bad = (int)ncols;
-				badkind = rc;
-			}
-			if (rc == 0 && vec_push(&vals, x) != 0) {
-				free(vals.v);
-				return averr_set(err, "%s: line %d: more "
-				    "values than the limit of %zu", name, line,
-				    MATRIX_MAX_ELEMS);
-			}
-			if (comma == NULL)
-				break;
-			f = comma + 1;
-		}
-		if (bad != 0 && rows == 0 && !header && !empty) {
-			/* The first line names its columns. */
-			header = 1;
-			vals.n = start;
-			p = eol + 1;
-			continue;
-		}
-		if (bad != 0) {
-			/* Re-parse the bad field for the message. */
-			const char *q = p;
-			double x;
-
-			for (int k = 1; k < bad; k++)
-				q = (const char *)memchr(q, ',', (size_t)(eol - q)) + 1;
-			const char *qe = memchr(q, ',', (size_t)(eol - q));
-
-			parse_field(q, qe != NULL ? qe : eol, &x, tok,
-			    sizeof tok);
-			free(vals.v);
-			if (badkind == 3)
-				return averr_set(err, "%s: line %d, field %d: "
-				    "empty field", name, line, bad);
-			return averr_set(err, "%s: line %d, field %d: '%s' is "
-			    "%s", name, line, bad, tok, badkind == 2 ?
-			    "not a finite number" : "not a number");
-		}
-		if (rows == 0)
-			cols = ncols;
-		else if (ncols != cols) {
-			free(vals.v);
-			return averr_set(err, "%s: line %d: %zu fields, the "
-			    "rows before have %zu", name, line, ncols, cols);
-		}
-		rows++;
+		rc = read_line(&r, p, eol, err);
 		p = eol + 1;
 	}
-	if (rows == 0) {
-		free(vals.v);
-		return averr_set(err, "%s: no data rows", name);
-	}
-	out->rows = rows;
-	out->cols = cols;
-	out->data = vals.v;
-	if (had_header != NULL)
-		*had_header = header;
-	return 0;
+	if (rc == 0)
+		rc = read_finish(&r, out, had_header, err);
+	free(r.vals.v);
+	return rc;
 }
 
 int
 csv_load(const char *path, struct matrix *out, int *had_header,
     struct averr *err)
 {
-	struct filebuf buf;
-	int rc;
+	struct reader r = { .name = path };
+	char *line = NULL;
+	size_t cap = 0;
+	ssize_t len;
+	int rc = 0;
+	FILE *fp;
 
 	matrix_init(out, 0, 0, NULL);
-	if (filebuf_read(&buf, path, FILE_MAX_BYTES, err) != 0)
+	if (had_header != NULL)
+		*had_header = 0;
+	fp = file_open_stream(path, FILE_MAX_BYTES, err);
+	if (fp == NULL)
 		return -1;
-	rc = csv_parse(buf.data, buf.size, path, out, had_header, err);
-	filebuf_free(&buf);
+	/* Line by line: the text is never held whole, only the values. */
+	for (;;) {
+		const char *eol;
+
+		errno = 0;
+		if (rc != 0 || (len = getline(&line, &cap, fp)) <= 0)
+			break;
+		eol = line + len;
+
+		if (memchr(line, '\0', (size_t)len) != NULL) {
+			rc = averr_set(err, "%s: binary data, not a CSV text",
+			    path);
+			break;
+		}
+		if (eol[-1] == '\n')
+			eol--;
+		rc = read_line(&r, line, eol, err);
+	}
+	if (rc == 0 && !feof(fp))	/* a read error, or getline's ENOMEM */
+		rc = averr_set(err, "%s: %s", path, errno != 0 ?
+		    strerror(errno) : "read failed");
+	if (rc == 0)
+		rc = read_finish(&r, out, had_header, err);
+	free(line);
+	free(r.vals.v);
+	fclose(fp);
 	return rc;
 }
 

@@ -95,6 +95,29 @@ filebuf_read(struct filebuf *buf, const char *path, size_t max,
 	return 0;
 }
 
+FILE *
+file_open_stream(const char *path, size_t max, struct averr *err)
+{
+	struct stat st;
+	FILE *fp;
+	int fd = open_regular(path, &st, err);
+
+	if (fd < 0)
+		return NULL;
+	if ((unsigned long long)st.st_size > max) {
+		close(fd);
+		averr_set(err, "%s: file of %lld bytes is larger than the limit "
+		    "of %zu", path, (long long)st.st_size, max);
+		return NULL;
+	}
+	fp = fdopen(fd, "r");
+	if (fp == NULL) {
+		averr_set(err, "%s: %s", path, strerror(errno));
+		close(fd);
+	}
+	return fp;
+}
+
 void
 filebuf_free(struct filebuf *buf)
 {

@@ -3,6 +3,7 @@
 #define AVANIM_FILEIO_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "error.h"
 
@@ -22,6 +23,11 @@ struct filebuf {
  */
 int filebuf_read(struct filebuf *buf, const char *path, size_t max,
     struct averr *err);
+
+/* Open the regular file at path for streamed reading, refused as
+ * filebuf_read refuses (a FIFO, a device, a file over max bytes). The
+ * caller closes the stream. */
+FILE *file_open_stream(const char *path, size_t max, struct averr *err);
 
 /* Free the bytes; safe on an empty buffer. */
 void filebuf_free(struct filebuf *buf);

@@ -5,8 +5,10 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <cmocka.h>
 
@@ -117,6 +119,59 @@ test_write_reads_back_exactly(void **state)
 	matrix_free(&back);
 }
 
+/* Reading a file line by line (csv_load streams it) gives what parsing
+ * its text whole gives: the same matrix, or the same message. */
+static void
+test_load_streams_as_parse(void **state)
+{
+	static const struct {
+		const char *text;
+		size_t len;
+	} in[] = {
+#define IN(s) { s, sizeof s - 1 }
+		IN("w,h1,h2\r\n1,2,3\r\n -4.5 , 5e-1,6\n\n\n"),
+		IN("7\n8"),
+		IN("1,2,3\n4,5\n"),
+		IN("1,2\n3,x\n"),
+		IN("1,2\n\n3,4\n"),
+		IN(""),
+		IN("a,b,c\n"),
+		IN("\n\n1,2\n3,4"),
+		IN("1,2\n\0\x01\x02"),
+#undef IN
+	};
+	char dir[] = "/tmp/avanim-csv.XXXXXX", path[64];
+
+	(void)state;
+	assert_non_null(mkdtemp(dir));
+	snprintf(path, sizeof path, "%s/t.csv", dir);
+	for (size_t k = 0; k < sizeof in / sizeof in[0]; k++) {
+		struct matrix a, b;
+		struct averr ea = { "" }, eb = { "" };
+		int ha = -1, hb = -1, ra, rb;
+		FILE *fp = fopen(path, "wb");
+
+		assert_non_null(fp);
+		assert_int_equal(fwrite(in[k].text, 1, in[k].len, fp), in[k].len);
+		assert_int_equal(fclose(fp), 0);
+		ra = csv_parse(in[k].text, in[k].len, path, &a, &ha, &ea);
+		rb = csv_load(path, &b, &hb, &eb);
+		assert_int_equal(ra, rb);
+		assert_string_equal(ea.msg, eb.msg);
+		if (ra == 0) {
+			assert_int_equal(ha, hb);
+			assert_int_equal(a.rows, b.rows);
+			assert_int_equal(a.cols, b.cols);
+			assert_memory_equal(a.data, b.data,
+			    a.rows * a.cols * sizeof(double));
+			matrix_free(&a);
+			matrix_free(&b);
+		}
+	}
+	unlink(path);
+	rmdir(dir);
+}
+
 int
 main(void)
 {
@@ -125,6 +180,7 @@ main(void)
 		cmocka_unit_test(test_bad_inputs),
 		cmocka_unit_test(test_binary_refused),
 		cmocka_unit_test(test_write_reads_back_exactly),
+		cmocka_unit_test(test_load_streams_as_parse),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
