@@ -92,13 +92,31 @@ y4m_open(struct y4m_writer *y, FILE *fp, const char *name, int width,
 	return 0;
 }
 
-/* Gray: Y by the table; the chroma planes hold 128 from y4m_open. */
+/*
+ * Gray: for R = G = B = v, luma() is ((220 v + 128) >> 8) + 16, which
+ * 16-bit lanes hold (220 * 255 + 128 < 65536): 16 pixels at a time in
+ * the vector extensions of GCC and Clang, the rest by the table. The
+ * chroma planes hold 128 from y4m_open.
+ */
+typedef uint8_t gray_v8 __attribute__((vector_size(16)));
+typedef uint16_t gray_v16 __attribute__((vector_size(32)));
+
 static void
 planes_gray(struct y4m_writer *y, const struct image *img)
 {
-	size_t n = (size_t)y->width * (size_t)y->height;
+	size_t n = (size_t)y->width * (size_t)y->height, i = 0;
 
-	for (size_t i = 0; i < n; i++)
+	for (; i + 16 <= n; i += 16) {
+		gray_v8 v;
+		gray_v16 w;
+
+		memcpy(&v, img->px + i, sizeof v);
+		w = __builtin_convertvector(v, gray_v16);
+		w = ((w * 220 + 128) >> 8) + 16;
+		v = __builtin_convertvector(w, gray_v8);
+		memcpy(y->planes + i, &v, sizeof v);
+	}
+	for (; i < n; i++)
 		y->planes[i] = y->gray_luma[img->px[i]];
 }
 
