@@ -1,14 +1,14 @@
 #!/bin/sh
-# The workbench driven in tmux at 80x24 on a store holding the ECE417 sets
+# The workbench driven in tmux at 80x24 on a store holding course-shaped sets
 # and a face: every screen by key, help, resizes, a run started from the
 # form, a run from another process showing up live, and a clean quit.
 . "$top_srcdir/tests/lib.sh"
-need_ece417
+need_course
 
 av init
 av import mat "$MAT" --name mp5
-expect_rc 0 "import the ECE417 sets"
-av import face --image "$ECE417_DIR/mouth.png" --mesh "$ECE417_DIR/mesh.txt" --name mouth
+expect_rc 0 "import the course-shaped sets"
+av import face --image "$FACE_IMG" --mesh "$FACE_MESH" --name mouth
 expect_rc 0 "import the mouth face"
 
 . "$top_srcdir/tests/tui-lib.sh"
@@ -24,7 +24,7 @@ wait_for '1 Data.*2 Runs.*3 Evaluate.*4 Preview.*5 Export' "the tab bar names th
 # Details of mp5/validate: the tracks and its ten utterances.
 keys j j Enter
 wait_for 'mp5/validate +480 frames at 30 fps' "Enter opens the set's details"
-wait_for '^ +9 +453 +464 ' "the details list the last utterance"
+wait_for '^ +9 +[0-9]+ +[0-9]+ ' "the details list the last utterance"
 wait_for '^ w ' "the details plot the w track"
 keys q
 wait_for 'SET +FRAMES' "q goes back to the list"
@@ -88,9 +88,9 @@ wait_for 'SET +FRAMES' "1 shows Data"
 
 # Resizes: the layout follows.
 $T resize-window -x 120 -y 40
-wait_for 'ECE417_MP5_AV_Data.mat' "at 120x40 the source column is whole"
+wait_for 'made_course_av_data.mat' "at 120x40 the source column is whole"
 n=0
-while [ $n -lt 100 ] && [ "$(screen | wc -l)" -ne 40 ]; do sleep 0.05; n=$((n + 1)); done
+while [ $n -lt "$TUI_WAIT" ] && [ "$(screen | wc -l)" -ne 40 ]; do sleep 0.05; n=$((n + 1)); done
 [ "$(screen | sed -n 40p | grep -c 'q quit')" -eq 1 ] &&
 	pass "at 120x40 the status line is on line 40" ||
 	fail "at 120x40 the status line is not on line 40"
@@ -122,7 +122,7 @@ if "$AVANIM" help train >/dev/null 2>&1; then
 	keys 3
 	wait_for 'RMSE w' "Evaluate shows the per-digit table"
 	n=0
-	while [ $n -lt 100 ] && [ "$(screen | grep -cE '^ [0-9] +[0-9]+ +[0-9]+\.[0-9]+')" -ne 10 ]; do
+	while [ $n -lt "$TUI_WAIT" ] && [ "$(screen | grep -cE '^ [0-9] +[0-9]+ +[0-9]+\.[0-9]+')" -ne 10 ]; do
 		sleep 0.05; n=$((n + 1))
 	done
 	[ "$(screen | grep -cE '^ [0-9] +[0-9]+ +[0-9]+\.[0-9]+')" -eq 10 ] &&
@@ -195,7 +195,7 @@ if "$AVANIM" help train >/dev/null 2>&1; then
 	wait_for '^ ext +running ' "a run from another process appears in Runs"
 	e1=$(screen | sed -n 's/^ ext .* \([0-9][0-9]*\)\/[0-9][0-9]* .*/\1/p')
 	n=0
-	while [ $n -lt 100 ]; do
+	while [ $n -lt "$TUI_WAIT" ]; do
 		e2=$(screen | sed -n 's/^ ext .* \([0-9][0-9]*\)\/[0-9][0-9]* .*/\1/p')
 		[ -n "$e2" ] && [ "$e2" != "$e1" ] && break
 		sleep 0.05; n=$((n + 1))
@@ -235,10 +235,10 @@ fi
 $T new-window -d -n mono "env TERM=tmux-256color NO_COLOR=1 $AVANIM -d $DB tui"
 mono() { $T capture-pane -p -t mono "$@"; }
 n=0
-until mono | grep -q 'SET *FRAMES' || [ $n -gt 100 ]; do sleep 0.05; n=$((n + 1)); done
+until mono | grep -q 'SET *FRAMES' || [ $n -gt "$TUI_WAIT" ]; do sleep 0.05; n=$((n + 1)); done
 $T send-keys -t mono 4
 n=0
-until mono | grep -q 'frame 0 of' || [ $n -gt 100 ]; do sleep 0.05; n=$((n + 1)); done
+until mono | grep -q 'frame 0 of' || [ $n -gt "$TUI_WAIT" ]; do sleep 0.05; n=$((n + 1)); done
 if [ "$(mono | grep -c '[.:=+*#%@-]\{20\}')" -ge 5 ] && ! mono | grep -q '▀'; then
 	pass "NO_COLOR: the face is drawn in shading characters"
 else
@@ -270,10 +270,10 @@ TI
 	tic -x -o "$TMP/terminfo" "$TMP/direct.src" 2>/dev/null
 	$T new-window -d -n direct "env TERMINFO=$TMP/terminfo TERM=avanim-direct COLORTERM=truecolor $AVANIM -d $DB tui"
 	n=0
-	until $T capture-pane -p -t direct | grep -q 'SET *FRAMES' || [ $n -gt 100 ]; do sleep 0.05; n=$((n + 1)); done
+	until $T capture-pane -p -t direct | grep -q 'SET *FRAMES' || [ $n -gt "$TUI_WAIT" ]; do sleep 0.05; n=$((n + 1)); done
 	$T send-keys -t direct 4
 	n=0
-	until $T capture-pane -p -t direct | grep -q 'frame 0 of' || [ $n -gt 100 ]; do sleep 0.05; n=$((n + 1)); done
+	until $T capture-pane -p -t direct | grep -q 'frame 0 of' || [ $n -gt "$TUI_WAIT" ]; do sleep 0.05; n=$((n + 1)); done
 	$T capture-pane -p -e -t direct | grep -q '38;2;[0-9]*;[0-9]*;[0-9]*m.*▀' &&
 		pass "COLORTERM=truecolor: images in 24-bit gray" ||
 		fail "COLORTERM=truecolor: no 24-bit colour in the image"
