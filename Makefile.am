@@ -209,6 +209,12 @@ bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
 noinst_PROGRAMS += bench/bench-render
 bench_bench_render_SOURCES = bench/bench-render.c
 bench_bench_render_LDADD = libavcore.a $(CORE_LIBS)
+# BLAS threads on avanim's products (bench/bench-speed.sh); linked with
+# BLAS itself, not through src/linalg.c.
+noinst_PROGRAMS += bench/bench-blas
+bench_bench_blas_SOURCES = bench/bench-blas.c
+bench_bench_blas_CFLAGS = $(AM_CFLAGS) $(BLAS_CFLAGS)
+bench_bench_blas_LDADD = $(BLAS_LIBS) $(LIBS)
 # --- audio and demo e2e tests ---
 SH_TESTS += tests/e2e-wav.sh tests/e2e-demo.sh
 # --- workbench e2e tests ---

@@ -260,6 +260,14 @@ echo
 row "other" new old "old/new" ""
 row "workbench idle on Runs, $nruns runs, ms/10 s" "$in" "$io" "$(ratio "$io" "$in")" ""
 
+# --- BLAS threads -------------------------------------------------------------
+if [ -x "$top_builddir/bench/bench-blas" ]; then
+	echo
+	echo "  OpenBLAS, one thread and every processor, on avanim's products"
+	echo "  (avanim uses more than one from 1e9 flops, LINALG_THREAD_FLOPS):"
+	"$top_builddir/bench/bench-blas" | sed 's/^/  /'
+fi
+
 # --- start-up ---------------------------------------------------------------
 hn=$(cpu sh -c 'for i in 1 2 3 4 5 6 7 8 9 10; do "$0" help >/dev/null; done' "$NEW")
 ho=$(cpu sh -c 'for i in 1 2 3 4 5 6 7 8 9 10; do "$0" help >/dev/null; done' "$OLD")

@@ -17,7 +17,7 @@
 int linalg_load(struct averr *err);
 
 /* Floating-point operations from which a product gains from more than
- * one thread (measured by bench/bench-blas-threads). */
+ * one thread (bench/bench-blas.c, in make bench). */
 #define LINALG_THREAD_FLOPS 1e9
 
 #endif
