@@ -127,13 +127,15 @@ cn=$(cpu "$NEW" -d "$TMP/new.db" cv --on mp5/train --by repetition)
 co=$(cpu "$OLD" -d "$TMP/old.db" cv --on mp5/train --by repetition)
 row "cv, 8 folds by repetition, s" "$cn" "$co" "$(ratio "$co" "$cn")" "-"
 # The same seed's tracks.
-"$NEW" -d "$TMP/new.db" train --train hs/train --valid hs/valid --seed 1 \
-    --name same >/dev/null 2>&1
-"$OLD" -d "$TMP/old.db" train --train hs/train --valid hs/valid --seed 1 \
-    --name same >/dev/null 2>&1
-"$NEW" -d "$TMP/new.db" predict same --on mp5/test -o "$TMP/pn.csv" 2>/dev/null
-"$OLD" -d "$TMP/old.db" predict same --on mp5/test -o "$TMP/po.csv" 2>/dev/null
-diff=$(paste -d, "$TMP/pn.csv" "$TMP/po.csv" | awk -F, 'NR > 1 {
+for side in new old; do
+	if [ $side = new ]; then b=$NEW; else b=$OLD; fi
+	"$b" -d "$TMP/$side.db" train --train hs/train --valid hs/valid \
+	    --seed 1 --name same >"$TMP/same.log" 2>&1 &&
+	"$b" -d "$TMP/$side.db" predict same --on mp5/test \
+	    -o "$TMP/p-$side.csv" >>"$TMP/same.log" 2>&1 ||
+		echo "  ($side: $(tail -1 "$TMP/same.log"))"
+done
+diff=$(paste -d, "$TMP/p-new.csv" "$TMP/p-old.csv" | awk -F, 'NR > 1 {
 	for (i = 1; i <= 3; i++) { d = $i - $(i + 3); if (d < 0) d = -d
 	    if (d > m) m = d } n++ }
 	END { if (n) printf "%.2g", m; else print "?" }')
@@ -141,7 +143,7 @@ echo "  largest change of the seed-1 track, new vs old: $diff px over the 456 fr
 echo "  (* FANN: one network, 1 RPROP net per dimension, as bench-train)"
 
 # --- rendering -------------------------------------------------------------
-cp "$TMP/pn.csv" "$TMP/run.csv"
+cp "$TMP/p-new.csv" "$TMP/run.csv" || exit 0
 render_fig() { # DRIVER MESH IMAGE TRACK FORMAT: "cpu_fps wall_fps bytes"
 	[ -n "$1" ] && [ -x "$1" ] || { echo "- - -"; return; }
 	rm -rf "$TMP/out"
