@@ -90,6 +90,8 @@ struct mlp_work {
 	double *delta[MLP_MAX_LAYERS + 1];
 };
 
+/* Allocate the buffers for passes over n frames of m; loads BLAS on
+ * first use (linalg_load), so every pass after it may call BLAS. */
 int mlp_work_init(struct mlp_work *wk, const struct mlp *m, size_t n,
     struct averr *err);
 void mlp_work_free(struct mlp_work *wk);
