@@ -90,6 +90,8 @@ struct mlp_work {
 	double *delta[MLP_MAX_LAYERS + 1];
 };
 
+/* Allocate the buffers for passes over n frames of m; loads BLAS on
+ * first use (linalg_load), so every pass after it may call BLAS. */
 int mlp_work_init(struct mlp_work *wk, const struct mlp *m, size_t n,
     struct averr *err);
 void mlp_work_free(struct mlp_work *wk);
@@ -115,6 +117,14 @@ double mlp_gradient(const struct mlp *m, struct mlp_work *wk,
  * row t * outputs + o holds d output_o(frame t) / d w.
  */
 void mlp_jacobian(const struct mlp *m, struct mlp_work *wk, double *J);
+
+/*
+ * tanh of the n values x in place, vectorised: within MLP_TANH_MAX_ERR
+ * of libm's tanh (absolute, and relative to |tanh x|) at every double;
+ * tanh(+-0) is +-0, NaN stays NaN, +-inf gives +-1.
+ */
+#define MLP_TANH_MAX_ERR 5e-16
+void mlp_tanh(double *x, size_t n);
 
 /* Predict the n raw input rows x (n x size[0]) into out (n x outputs),
  * in original units. Allocates its own buffers. */
