@@ -1,45 +1,67 @@
 #!/bin/sh
-# The folders are the architecture: src/ and db/ never include curses,
-# only db/ speaks SQL, nothing but main's table reaches into tui/, and
-# every command is in the table.
+# The folders are the architecture: the core (src/ but its commands)
+# knows nothing of the store, app/ or curses; only db/ speaks SQL and db/
+# knows nothing of app/; app/ joins the core and the store without curses
+# or the commands; the workbench (tui/) calls app/, never a command; only
+# the tui command reaches into tui/; every src/cmd-*.c is a command in the
+# table.
 . "$top_srcdir/tests/lib.sh"
 cd "$top_srcdir" || exit 1
 
-if grep -ln '#include *[<"]\(n\?curses\|ncursesw/\|term\.h\|panel\.h\)' src/*.[ch] db/*.[ch] 2>/dev/null | grep .; then
-	fail "curses is included outside tui/"
-else
-	pass "no curses outside tui/"
-fi
-if grep -ln 'sqlite3\|#include *<sqlite' src/*.[ch] tui/*.[ch] 2>/dev/null | grep .; then
-	fail "SQLite is used outside db/"
-else
-	pass "no SQLite outside db/"
-fi
-if grep -lnE '"(SELECT|INSERT|UPDATE|DELETE FROM|CREATE TABLE|PRAGMA) ' src/*.c tui/*.c 2>/dev/null | grep .; then
-	fail "SQL text outside db/"
-else
-	pass "no SQL text outside db/"
-fi
-if grep -ln '#include *"tui' src/*.[ch] db/*.[ch] 2>/dev/null | grep -v 'src/cmd-tui.c' | grep .; then
-	fail "something outside tui/ includes the workbench's headers"
-else
-	pass "only the tui command reaches the workbench"
-fi
-if grep -ln '#include *"store' src/*.c 2>/dev/null | grep -v '^src/cmd' | grep .; then
-	fail "a core module in src/ uses the store"
-else
-	pass "core modules know nothing of the store"
-fi
+# headers DIR: the names of DIR's headers, as a grep -E alternation.
+headers() {
+	(cd "$1" 2>/dev/null && ls *.h 2>/dev/null) | sed 's/\./\\./g' | paste -sd'|' -
+}
+# includes FILES...: the files' lines that include one of $1's headers,
+# as FILE:LINE:TEXT.
+including() {
+	pat=$1
+	shift
+	[ -n "$pat" ] || return 1
+	grep -nE "#include *\"($pat)\"" "$@" 2>/dev/null
+}
+# rule WHAT GREP-OUTPUT: pass when the output is empty, else fail with it.
+rule() {
+	what=$1
+	shift
+	if [ -n "$*" ]; then
+		echo "$*"
+		fail "$what"
+	else
+		pass "$what: holds"
+	fi
+}
+
+CURSES='#include *[<"](n?curses|ncursesw/|term\.h|panel\.h)'
+core=$(ls src/*.[ch] | grep -v '^src/cmd')
+db_h=$(headers db)
+app_h=$(headers app)
+
+rule "the core includes no store header" "$(including "$db_h" $core)"
+rule "the core includes no app/ header" "$(including "$app_h" $core)"
+rule "no curses outside tui/" "$(grep -nE "$CURSES" src/*.[ch] db/*.[ch] app/*.[ch] 2>/dev/null)"
+rule "db/ includes no app/ header" "$(including "$app_h" db/*.[ch])"
+rule "app/ includes no command header" "$(grep -nE '#include *"cmd(-[a-z-]*)?\.h"' app/*.[ch] 2>/dev/null)"
+rule "tui/ includes no command header" "$(grep -nE '#include *"cmd(-[a-z-]*)?\.h"' tui/*.[ch] 2>/dev/null)"
+rule "SQLite is used only in db/" "$(grep -nE 'sqlite3|#include *<sqlite' src/*.[ch] app/*.[ch] tui/*.[ch] 2>/dev/null)"
+rule "SQL text is only in db/" "$(grep -nE '"(SELECT|INSERT|UPDATE|DELETE FROM|CREATE TABLE|PRAGMA) ' src/*.c app/*.c tui/*.c 2>/dev/null)"
+rule "only the tui command reaches the workbench" "$(grep -n '#include *"tui' src/*.[ch] db/*.[ch] app/*.[ch] 2>/dev/null | grep -v '^src/cmd-tui.c:')"
+rule "commands include no other command's header" "$(grep -nE '#include *"cmd-[a-z-]*\.h"' src/*.[ch] 2>/dev/null)"
+
+# Every src/cmd-NAME.c exports cmd_NAME_entry, which is in the table.
+bad=
 for f in src/cmd-*.c; do
 	base=$(basename "$f" .c)
 	name=$(echo "${base#cmd-}" | tr - _)
-	grep -q "^const struct cmd_entry cmd_${name}_entry" "$f" || continue
-	grep -q "&cmd_${name}_entry" src/cmd.c || fail "$f: cmd_${name}_entry not in the command table"
+	if ! grep -q "^const struct cmd_entry cmd_${name}_entry" "$f"; then
+		bad="$bad $f:1: exports no cmd_${name}_entry (not a command; it belongs in app/ or the core)
+"
+	elif ! grep -q "&cmd_${name}_entry" src/cmd.c; then
+		bad="$bad $f:1: cmd_${name}_entry is not in the table in src/cmd.c
+"
+	fi
 done
-pass "every command entry is in the table"
-if grep -n '\bexit *(' src/*.c db/*.c tui/*.c 2>/dev/null | grep -v '^src/main.c' | grep -v '_exit *(' | grep .; then
-	fail "exit() below main"
-else
-	pass "no exit() below main"
-fi
+rule "every src/cmd-*.c is a command in the table" "$bad"
+
+rule "no exit() below main" "$(grep -n '\bexit *(' src/*.c db/*.c app/*.c tui/*.c 2>/dev/null | grep -v '^src/main.c' | grep -v '_exit *(')"
 finish
