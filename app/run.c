@@ -12,6 +12,7 @@
 
 #include "progress.h"
 #include "train-opts.h"
+#include "vec.h"
 
 /* How often the run's progress is written, in seconds. */
 #define FLUSH_EVERY_S 0.25
@@ -115,16 +116,9 @@ flush(struct run_record *r, double elapsed_s)
 int
 run_record_epoch(struct run_record *r, const struct train_epoch *e)
 {
-	if (r->n == r->cap) {
-		size_t ncap = r->cap ? r->cap * 2 : 256;
-		struct train_epoch *g = realloc(r->buf, ncap * sizeof *g);
-
-		if (g == NULL)
-			return averr_set(&r->err, "out of memory for the "
-			    "training curves");
-		r->buf = g;
-		r->cap = ncap;
-	}
+	if (VEC_GROW_FROM(r->buf, r->n + 1, r->cap, 256) != 0)
+		return averr_set(&r->err, "out of memory for the training "
+		    "curves");
 	r->buf[r->n++] = *e;
 	if (e->epoch > 0)
 		r->epochs++;

@@ -83,34 +83,26 @@ store_eval_get(struct store *st, int64_t id, struct eval_record *ev,
 	return 0;
 }
 
+/* A row of the list, without the result (a store_rows reader). */
+static void
+read_list_row(sqlite3_stmt *stmt, void *row)
+{
+	read_row(stmt, row, 0);
+}
+
+/* Free what the struct eval_record row holds (a store_list row freer). */
+static void
+free_row(void *row)
+{
+	store_eval_free(row);
+}
+
 int
 store_eval_list(struct store *st, struct eval_record **out, size_t *n,
     struct averr *err)
 {
-	sqlite3_stmt *stmt;
-	struct eval_record *list = NULL;
-	size_t count = 0;
-
-	*out = NULL;
-	*n = 0;
-	if (store_prepare(st, &stmt, "SELECT " EVAL_COLUMNS " FROM evaluation "
-	    "ORDER BY id", err) != 0)
-		return -1;
-	while (sqlite3_step(stmt) == SQLITE_ROW) {
-		struct eval_record *g = realloc(list, (count + 1) * sizeof *g);
-
-		if (g == NULL) {
-			sqlite3_finalize(stmt);
-			store_eval_list_free(list, count);
-			return averr_set(err, "out of memory");
-		}
-		list = g;
-		read_row(stmt, &list[count++], 0);
-	}
-	sqlite3_finalize(stmt);
-	*out = list;
-	*n = count;
-	return 0;
+	return store_list(st, "SELECT " EVAL_COLUMNS " FROM evaluation ORDER "
+	    "BY id", out, n, sizeof **out, read_list_row, free_row, err);
 }
 
 void
@@ -125,7 +117,5 @@ store_eval_free(struct eval_record *ev)
 void
 store_eval_list_free(struct eval_record *list, size_t n)
 {
-	for (size_t k = 0; k < n; k++)
-		store_eval_free(&list[k]);
-	free(list);
+	store_rows_free(list, n, sizeof *list, free_row);
 }

@@ -98,9 +98,11 @@ store_export_abandon(struct store *st, int64_t id, int64_t frames,
 	"path, format, frames, width, height, fps, status, pid, host, " \
 	"created, finished"
 
+/* Fill the struct export_record row from a row of EXPORT_COLUMNS. */
 static void
-read_row(sqlite3_stmt *stmt, struct export_record *e)
+read_row(sqlite3_stmt *stmt, void *row)
 {
+	struct export_record *e = row;
 	const unsigned char *s;
 
 	memset(e, 0, sizeof *e);
@@ -148,35 +150,19 @@ store_export_get(struct store *st, int64_t id, struct export_record *e,
 	return 0;
 }
 
+/* Free what the struct export_record row holds (a store_list row freer). */
+static void
+free_row(void *row)
+{
+	store_export_free(row);
+}
+
 int
 store_export_list(struct store *st, struct export_record **out, size_t *n,
     struct averr *err)
 {
-	sqlite3_stmt *stmt;
-	struct export_record *list = NULL;
-	size_t count = 0;
-
-	*out = NULL;
-	*n = 0;
-	if (store_prepare(st, &stmt, "SELECT " EXPORT_COLUMNS " FROM export "
-	    "ORDER BY id DESC", err) != 0)
-		return -1;
-	while (sqlite3_step(stmt) == SQLITE_ROW) {
-		struct export_record *g = realloc(list, (count + 1) *
-		    sizeof *g);
-
-		if (g == NULL) {
-			sqlite3_finalize(stmt);
-			store_export_list_free(list, count);
-			return averr_set(err, "out of memory");
-		}
-		list = g;
-		read_row(stmt, &list[count++]);
-	}
-	sqlite3_finalize(stmt);
-	*out = list;
-	*n = count;
-	return 0;
+	return store_list(st, "SELECT " EXPORT_COLUMNS " FROM export ORDER "
+	    "BY id DESC", out, n, sizeof **out, read_row, free_row, err);
 }
 
 void
@@ -192,7 +178,5 @@ store_export_free(struct export_record *e)
 void
 store_export_list_free(struct export_record *list, size_t n)
 {
-	for (size_t k = 0; k < n; k++)
-		store_export_free(&list[k]);
-	free(list);
+	store_rows_free(list, n, sizeof *list, free_row);
 }

@@ -192,56 +192,48 @@ store_face_get_id(struct store *st, int64_t id, struct face *f,
 	return load_face(st, stmt, key, f, err);
 }
 
+/* Fill the struct face_summary row from a row of the list. */
+static void
+read_summary(sqlite3_stmt *stmt, void *row)
+{
+	struct face_summary *s = row;
+
+	memset(s, 0, sizeof *s);
+	s->id = sqlite3_column_int64(stmt, 0);
+	s->name = store_column_strdup(stmt, 1);
+	s->width = sqlite3_column_int(stmt, 2);
+	s->height = sqlite3_column_int(stmt, 3);
+	s->channels = sqlite3_column_int(stmt, 4);
+	s->vertices = sqlite3_column_int(stmt, 5);
+	s->triangles = sqlite3_column_int(stmt, 6);
+	snprintf(s->rig, sizeof s->rig, "%s",
+	    sqlite3_column_int(stmt, 7) ? "ece417" : "file");
+	s->source = store_column_strdup(stmt, 8);
+	store_copy_created(stmt, 9, s->created);
+}
+
+/* Free what the struct face_summary row holds (a store_list row freer). */
+static void
+free_row(void *row)
+{
+	struct face_summary *s = row;
+
+	free(s->name);
+	free(s->source);
+}
+
 int
 store_face_list(struct store *st, struct face_summary **out, size_t *n,
     struct averr *err)
 {
-	sqlite3_stmt *stmt;
-	struct face_summary *list = NULL;
-	size_t count = 0;
-
-	*out = NULL;
-	*n = 0;
-	if (store_prepare(st, &stmt, "SELECT id, name, width, height, "
+	return store_list(st, "SELECT id, name, width, height, "
 	    "channels, vertices, triangles, rig = 'ece417', source, created "
-	    "FROM face ORDER BY name", err) != 0)
-		return -1;
-	while (sqlite3_step(stmt) == SQLITE_ROW) {
-		struct face_summary *g = realloc(list, (count + 1) * sizeof *g);
-		struct face_summary *s;
-
-		if (g == NULL) {
-			sqlite3_finalize(stmt);
-			store_face_summaries_free(list, count);
-			return averr_set(err, "out of memory");
-		}
-		list = g;
-		s = &list[count++];
-		memset(s, 0, sizeof *s);
-		s->id = sqlite3_column_int64(stmt, 0);
-		s->name = store_column_strdup(stmt, 1);
-		s->width = sqlite3_column_int(stmt, 2);
-		s->height = sqlite3_column_int(stmt, 3);
-		s->channels = sqlite3_column_int(stmt, 4);
-		s->vertices = sqlite3_column_int(stmt, 5);
-		s->triangles = sqlite3_column_int(stmt, 6);
-		snprintf(s->rig, sizeof s->rig, "%s",
-		    sqlite3_column_int(stmt, 7) ? "ece417" : "file");
-		s->source = store_column_strdup(stmt, 8);
-		store_copy_created(stmt, 9, s->created);
-	}
-	sqlite3_finalize(stmt);
-	*out = list;
-	*n = count;
-	return 0;
+	    "FROM face ORDER BY name", out, n, sizeof **out, read_summary,
+	    free_row, err);
 }
 
 void
 store_face_summaries_free(struct face_summary *list, size_t n)
 {
-	for (size_t k = 0; k < n; k++) {
-		free(list[k].name);
-		free(list[k].source);
-	}
-	free(list);
+	store_rows_free(list, n, sizeof *list, free_row);
 }

@@ -45,6 +45,29 @@ int store_query_int(struct store *st, const char *sql, const char *arg,
 int store_no_such(struct store *st, const char *what, const char *sql,
     const char *name, struct averr *err);
 
+/*
+ * Step stmt through its rows into the array *list (a T **, NULL at
+ * first) of *n elements of elem bytes: one element a row, filled by
+ * read(stmt, element). Finalizes stmt. -1 with "out of memory" in err,
+ * leaving the rows read so far in *list and *n for the caller to free.
+ */
+int store_rows(sqlite3_stmt *stmt, void *list, size_t *n, size_t elem,
+    void (*read)(sqlite3_stmt *stmt, void *row), struct averr *err);
+
+/*
+ * A whole list: prepare sql, step it through store_rows into *list and
+ * *n. On failure the rows read so far are freed, each with free_row,
+ * and *list is NULL and *n 0.
+ */
+int store_list(struct store *st, const char *sql, void *list, size_t *n,
+    size_t elem, void (*read)(sqlite3_stmt *stmt, void *row),
+    void (*free_row)(void *row), struct averr *err);
+
+/* Free the n rows of elem bytes of the array rows, each with free_row
+ * (what it holds), then the array. */
+void store_rows_free(void *rows, size_t n, size_t elem,
+    void (*free_row)(void *row));
+
 /* Copy the created column text into a char[32]. */
 void store_copy_created(sqlite3_stmt *stmt, int col, char out[32]);
 

@@ -162,8 +162,10 @@ store_run_finish(struct store *st, int64_t id, const char *status,
 	"stop_reason, weights IS NOT NULL"
 
 static void
-read_run(sqlite3_stmt *stmt, struct run_info *r)
+read_run(sqlite3_stmt *stmt, void *row)
 {
+	struct run_info *r = row;
+
 	memset(r, 0, sizeof *r);
 	r->id = sqlite3_column_int64(stmt, 0);
 	r->name = store_column_strdup(stmt, 1);
@@ -250,42 +252,40 @@ store_run_get_id(struct store *st, int64_t id, struct run_info *r,
 	    NULL, id, r, err);
 }
 
+/* Free what the struct run_info row holds (a store_list row freer). */
+static void
+free_row(void *row)
+{
+	store_run_free(row);
+}
+
 int
 store_run_list(struct store *st, struct run_info **out, size_t *n,
     struct averr *err)
 {
-	sqlite3_stmt *stmt;
-	struct run_info *list = NULL;
-	size_t count = 0;
-
-	*out = NULL;
-	*n = 0;
-	if (store_prepare(st, &stmt, "SELECT " RUN_COLUMNS " FROM run ORDER "
-	    "BY id", err) != 0)
-		return -1;
-	while (sqlite3_step(stmt) == SQLITE_ROW) {
-		struct run_info *g = realloc(list, (count + 1) * sizeof *g);
-
-		if (g == NULL) {
-			sqlite3_finalize(stmt);
-			store_run_list_free(list, count);
-			return averr_set(err, "out of memory");
-		}
-		list = g;
-		read_run(stmt, &list[count++]);
-	}
-	sqlite3_finalize(stmt);
-	*out = list;
-	*n = count;
-	return 0;
+	return store_list(st, "SELECT " RUN_COLUMNS " FROM run ORDER BY id",
+	    out, n, sizeof **out, read_run, free_row, err);
 }
 
 void
 store_run_list_free(struct run_info *list, size_t n)
 {
-	for (size_t k = 0; k < n; k++)
-		store_run_free(&list[k]);
-	free(list);
+	store_rows_free(list, n, sizeof *list, free_row);
+}
+
+/* Fill the struct train_epoch row from a row of the curves. */
+static void
+read_epoch(sqlite3_stmt *stmt, void *row)
+{
+	struct train_epoch *e = row;
+
+	e->net = sqlite3_column_int(stmt, 0);
+	e->epoch = sqlite3_column_int(stmt, 1);
+	e->train_mse = column_double_or_nan(stmt, 2);
+	e->valid_mse = column_double_or_nan(stmt, 3);
+	e->mu = column_double_or_nan(stmt, 4);
+	e->grad_norm = column_double_or_nan(stmt, 5);
+	e->elapsed_s = column_double_or_nan(stmt, 6);
 }
 
 int
@@ -293,8 +293,6 @@ store_run_curves(struct store *st, int64_t id, struct train_epoch **out,
     size_t *n, struct averr *err)
 {
 	sqlite3_stmt *stmt;
-	struct train_epoch *list = NULL;
-	size_t count = 0, cap = 0;
 
 	*out = NULL;
 	*n = 0;
@@ -303,33 +301,12 @@ store_run_curves(struct store *st, int64_t id, struct train_epoch **out,
 	    "= ? ORDER BY net, epoch", err) != 0)
 		return -1;
 	sqlite3_bind_int64(stmt, 1, id);
-	while (sqlite3_step(stmt) == SQLITE_ROW) {
-		struct train_epoch *e;
-
-		if (count == cap) {
-			size_t ncap = cap ? cap * 2 : 256;
-			struct train_epoch *g = realloc(list, ncap * sizeof *g);
-
-			if (g == NULL) {
-				sqlite3_finalize(stmt);
-				free(list);
-				return averr_set(err, "out of memory");
-			}
-			list = g;
-			cap = ncap;
-		}
-		e = &list[count++];
-		e->net = sqlite3_column_int(stmt, 0);
-		e->epoch = sqlite3_column_int(stmt, 1);
-		e->train_mse = column_double_or_nan(stmt, 2);
-		e->valid_mse = column_double_or_nan(stmt, 3);
-		e->mu = column_double_or_nan(stmt, 4);
-		e->grad_norm = column_double_or_nan(stmt, 5);
-		e->elapsed_s = column_double_or_nan(stmt, 6);
+	if (store_rows(stmt, out, n, sizeof **out, read_epoch, err) != 0) {
+		free(*out);
+		*out = NULL;
+		*n = 0;
+		return -1;
 	}
-	sqlite3_finalize(stmt);
-	*out = list;
-	*n = count;
 	return 0;
 }
 

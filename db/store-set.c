@@ -120,37 +120,38 @@ load_matrix(sqlite3_stmt *stmt, int rows_col, int cols_col, int blob_col,
 	return 0;
 }
 
+/* Fill the struct segment row from a row of a set's segments. */
+static void
+read_segment(sqlite3_stmt *stmt, void *row)
+{
+	struct segment *g = row;
+	const unsigned char *label = sqlite3_column_text(stmt, 2);
+
+	memset(g, 0, sizeof *g);
+	g->first = sqlite3_column_int(stmt, 0);
+	g->last = sqlite3_column_int(stmt, 1);
+	if (label != NULL)
+		snprintf(g->label, SEGMENT_LABEL_MAX, "%s",
+		    (const char *)label);
+}
+
 static int
 load_segments(struct store *st, struct featureset *fs, struct averr *err)
 {
 	sqlite3_stmt *stmt;
+	size_t n;
+	int rc;
 
 	if (store_prepare(st, &stmt, "SELECT first_frame, last_frame, label "
 	    "FROM segment WHERE set_id = ? ORDER BY idx", err) != 0)
 		return -1;
 	sqlite3_bind_int64(stmt, 1, fs->id);
-	fs->nsegs = 0;
-	while (sqlite3_step(stmt) == SQLITE_ROW) {
-		struct segment *g = realloc(fs->segs,
-		    (size_t)(fs->nsegs + 1) * sizeof *g);
-		const unsigned char *label;
-
-		if (g == NULL) {
-			sqlite3_finalize(stmt);
-			return averr_set(err, "out of memory");
-		}
-		fs->segs = g;
-		memset(&g[fs->nsegs], 0, sizeof *g);
-		g[fs->nsegs].first = sqlite3_column_int(stmt, 0);
-		g[fs->nsegs].last = sqlite3_column_int(stmt, 1);
-		label = sqlite3_column_text(stmt, 2);
-		if (label != NULL)
-			snprintf(g[fs->nsegs].label, SEGMENT_LABEL_MAX, "%s",
-			    (const char *)label);
-		fs->nsegs++;
-	}
-	sqlite3_finalize(stmt);
-	return 0;
+	free(fs->segs);
+	fs->segs = NULL;
+	rc = store_rows(stmt, &fs->segs, &n, sizeof *fs->segs, read_segment,
+	    err);
+	fs->nsegs = (int)n;
+	return rc;
 }
 
 #define SET_COLUMNS "s.id, s.name, s.audio_rows, s.audio_cols, s.audio, " \
@@ -241,59 +242,50 @@ store_set_exists(struct store *st, const char *name, struct averr *err)
 	return n > 0;
 }
 
+/* Fill the struct set_summary row from a row of the list. */
+static void
+read_summary(sqlite3_stmt *stmt, void *row)
+{
+	struct set_summary *s = row;
+
+	memset(s, 0, sizeof *s);
+	s->id = sqlite3_column_int64(stmt, 0);
+	s->name = store_column_strdup(stmt, 1);
+	s->frames = (size_t)sqlite3_column_int64(stmt, 2);
+	s->audio_dims = (size_t)sqlite3_column_int64(stmt, 3);
+	s->visual_dims = (size_t)sqlite3_column_int64(stmt, 4);
+	s->speech_frames = (size_t)sqlite3_column_int64(stmt, 5);
+	s->fps = sqlite3_column_double(stmt, 6);
+	s->source = store_column_strdup(stmt, 7);
+	store_copy_created(stmt, 8, s->created);
+	s->utterances = sqlite3_column_int(stmt, 9);
+	s->labelled = sqlite3_column_int(stmt, 10);
+}
+
+/* Free what the struct set_summary row holds (a store_list row freer). */
+static void
+free_row(void *row)
+{
+	struct set_summary *s = row;
+
+	free(s->name);
+	free(s->source);
+}
+
 int
 store_set_list(struct store *st, struct set_summary **out, size_t *n,
     struct averr *err)
 {
-	sqlite3_stmt *stmt;
-	struct set_summary *list = NULL;
-	size_t count = 0;
-
-	*out = NULL;
-	*n = 0;
-	if (store_prepare(st, &stmt, "SELECT s.id, s.name, s.frames, "
+	return store_list(st, "SELECT s.id, s.name, s.frames, "
 	    "s.audio_cols, s.visual_cols, s.speech_frames, s.fps, s.source, "
 	    "s.created, (SELECT count(*) FROM segment g WHERE g.set_id = s.id),"
 	    " (SELECT count(*) FROM segment g WHERE g.set_id = s.id AND "
-	    "g.label IS NOT NULL) FROM featureset s ORDER BY s.name",
-	    err) != 0)
-		return -1;
-	while (sqlite3_step(stmt) == SQLITE_ROW) {
-		struct set_summary *g = realloc(list, (count + 1) * sizeof *g);
-		struct set_summary *s;
-
-		if (g == NULL) {
-			sqlite3_finalize(stmt);
-			store_set_summaries_free(list, count);
-			return averr_set(err, "out of memory");
-		}
-		list = g;
-		s = &list[count++];
-		memset(s, 0, sizeof *s);
-		s->id = sqlite3_column_int64(stmt, 0);
-		s->name = store_column_strdup(stmt, 1);
-		s->frames = (size_t)sqlite3_column_int64(stmt, 2);
-		s->audio_dims = (size_t)sqlite3_column_int64(stmt, 3);
-		s->visual_dims = (size_t)sqlite3_column_int64(stmt, 4);
-		s->speech_frames = (size_t)sqlite3_column_int64(stmt, 5);
-		s->fps = sqlite3_column_double(stmt, 6);
-		s->source = store_column_strdup(stmt, 7);
-		store_copy_created(stmt, 8, s->created);
-		s->utterances = sqlite3_column_int(stmt, 9);
-		s->labelled = sqlite3_column_int(stmt, 10);
-	}
-	sqlite3_finalize(stmt);
-	*out = list;
-	*n = count;
-	return 0;
+	    "g.label IS NOT NULL) FROM featureset s ORDER BY s.name", out, n,
+	    sizeof **out, read_summary, free_row, err);
 }
 
 void
 store_set_summaries_free(struct set_summary *list, size_t n)
 {
-	for (size_t k = 0; k < n; k++) {
-		free(list[k].name);
-		free(list[k].source);
-	}
-	free(list);
+	store_rows_free(list, n, sizeof *list, free_row);
 }

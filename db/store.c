@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "suggest.h"
+#include "vec.h"
 
 int
 store_fail(struct store *st, struct averr *err, const char *what)
@@ -410,18 +411,8 @@ struct strbuf {
 static int
 sb_add(struct strbuf *b, const char *s, size_t len)
 {
-	if (b->n + len + 1 > b->cap) {
-		size_t ncap = b->cap == 0 ? 4096 : b->cap;
-		char *g;
-
-		while (ncap < b->n + len + 1)
-			ncap *= 2;
-		g = realloc(b->s, ncap);
-		if (g == NULL)
-			return -1;
-		b->s = g;
-		b->cap = ncap;
-	}
+	if (VEC_GROW_FROM(b->s, b->n + len + 1, b->cap, 4096) != 0)
+		return -1;
 	memcpy(b->s + b->n, s, len);
 	b->n += len;
 	b->s[b->n] = '\0';
@@ -568,6 +559,59 @@ prefix_kind(const char *name, const char **bare)
 }
 
 int
+store_rows(sqlite3_stmt *stmt, void *list, size_t *n, size_t elem,
+    void (*read)(sqlite3_stmt *stmt, void *row), struct averr *err)
+{
+	size_t cap = 0;
+	char *rows;
+
+	*n = 0;
+	memcpy(&rows, list, sizeof rows);
+	while (sqlite3_step(stmt) == SQLITE_ROW) {
+		if (vec_grow(&rows, &cap, *n + 1, elem, 16) != 0) {
+			sqlite3_finalize(stmt);
+			memcpy(list, &rows, sizeof rows);
+			return averr_set(err, "out of memory");
+		}
+		read(stmt, rows + *n * elem);
+		(*n)++;
+	}
+	sqlite3_finalize(stmt);
+	memcpy(list, &rows, sizeof rows);
+	return 0;
+}
+
+int
+store_list(struct store *st, const char *sql, void *list, size_t *n,
+    size_t elem, void (*read)(sqlite3_stmt *stmt, void *row),
+    void (*free_row)(void *row), struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	char *rows = NULL;
+
+	memcpy(list, &rows, sizeof rows);
+	*n = 0;
+	if (store_prepare(st, &stmt, sql, err) != 0)
+		return -1;
+	if (store_rows(stmt, list, n, elem, read, err) == 0)
+		return 0;
+	memcpy(&rows, list, sizeof rows);
+	store_rows_free(rows, *n, elem, free_row);
+	rows = NULL;
+	memcpy(list, &rows, sizeof rows);
+	*n = 0;
+	return -1;
+}
+
+void
+store_rows_free(void *rows, size_t n, size_t elem, void (*free_row)(void *row))
+{
+	for (size_t k = 0; rows != NULL && k < n; k++)
+		free_row((char *)rows + k * elem);
+	free(rows);
+}
+
+int
 store_no_such(struct store *st, const char *what, const char *sql,
     const char *name, struct averr *err)
 {
@@ -586,8 +630,8 @@ store_no_such(struct store *st, const char *what, const char *sql,
 		sqlite3_finalize(stmt);
 	}
 	if (suggest_best(&s) != NULL)
-		return averr_set(err, "no %s named '%s'; did you mean %s?", what,
-		    name, suggest_best(&s));
+		return averr_set(err, "no %s named '%s'; did you mean %s?",
+		    what, name, suggest_best(&s));
 	return averr_set(err, "no %s named '%s'", what, name);
 }
 

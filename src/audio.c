@@ -13,6 +13,7 @@
 #include <sndfile.h>
 
 #include "fileio.h"
+#include "vec.h"
 
 static const double TWO_PI = 6.283185307179586476925;
 
@@ -139,17 +140,10 @@ decode(SNDFILE *sf, const SF_INFO *info, const char *name,
 
 		if (n <= 0)
 			break;
-		if (got + (size_t)n > cap) {
-			size_t ncap = cap * 2 < want ? cap * 2 : want;
-			double *x = realloc(out->x, ncap * sizeof *x);
-
-			if (x == NULL) {
-				averr_set(err, "%s: out of memory for %zu "
-				    "samples", name, ncap);
-				goto fail;
-			}
-			out->x = x;
-			cap = ncap;
+		if (VEC_GROW(out->x, got + (size_t)n, cap) != 0) {
+			averr_set(err, "%s: out of memory for %zu samples",
+			    name, got + (size_t)n);
+			goto fail;
 		}
 		for (sf_count_t i = 0; i < n; i++) {
 			double sum = 0;

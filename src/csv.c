@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "fileio.h"
+#include "vec.h"
 
 /* A growing array of doubles. */
 struct vec {
@@ -19,18 +20,9 @@ struct vec {
 static int
 vec_push(struct vec *a, double x)
 {
-	if (a->n == a->cap) {
-		size_t ncap = a->cap == 0 ? 1024 : a->cap * 2;
-		double *grown;
-
-		if (ncap > MATRIX_MAX_ELEMS)
-			return -1;
-		grown = realloc(a->v, ncap * sizeof *grown);
-		if (grown == NULL)
-			return -1;
-		a->v = grown;
-		a->cap = ncap;
-	}
+	if (a->n + 1 > MATRIX_MAX_ELEMS ||
+	    VEC_GROW_FROM(a->v, a->n + 1, a->cap, 1024) != 0)
+		return -1;
 	a->v[a->n++] = x;
 	return 0;
 }

@@ -13,6 +13,7 @@
 #include "rng.h"
 #include "segment.h"
 #include "synth.h"
+#include "vec.h"
 #include "viseme.h"
 
 const char *const demo_set_suffix[DEMO_SETS] = { "train", "validate",
@@ -52,18 +53,8 @@ struct rep_build {
 static int
 rep_silence(struct rep_build *r, size_t n, struct averr *err)
 {
-	if (r->n + n > r->cap) {
-		size_t ncap = r->cap ? r->cap : 1 << 18;
-		double *x;
-
-		while (ncap < r->n + n)
-			ncap *= 2;
-		x = realloc(r->x, ncap * sizeof *x);
-		if (x == NULL)
-			return averr_set(err, "out of memory");
-		r->x = x;
-		r->cap = ncap;
-	}
+	if (VEC_GROW_FROM(r->x, r->n + n, r->cap, 1 << 18) != 0)
+		return averr_set(err, "out of memory");
 	memset(r->x + r->n, 0, n * sizeof *r->x);
 	r->n += n;
 	return 0;
@@ -73,15 +64,8 @@ static int
 rep_span(struct rep_build *r, double start, double end, const char *ph,
     struct averr *err)
 {
-	if (r->nspans == r->spcap) {
-		size_t ncap = r->spcap ? r->spcap * 2 : 128;
-		struct viseme_span *p = realloc(r->spans, ncap * sizeof *p);
-
-		if (p == NULL)
-			return averr_set(err, "out of memory");
-		r->spans = p;
-		r->spcap = ncap;
-	}
+	if (VEC_GROW_FROM(r->spans, r->nspans + 1, r->spcap, 128) != 0)
+		return averr_set(err, "out of memory");
 	r->spans[r->nspans++] = (struct viseme_span){ start, end, ph };
 	return 0;
 }

@@ -7,6 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "vec.h"
+
 struct reader {
 	const char *s;
 	const char *p;
@@ -158,17 +160,9 @@ read_container(struct reader *r, struct jsonread *v, int depth)
 			}
 			r->p++;
 		}
-		if (v->nkids == cap) {
-			size_t ncap = cap == 0 ? 8 : cap * 2;
-			struct jsonread *g = realloc(v->kids,
-			    ncap * sizeof *g);
-
-			if (g == NULL) {
-				free(key);
-				return fail(r, "out of memory");
-			}
-			v->kids = g;
-			cap = ncap;
+		if (VEC_GROW_FROM(v->kids, v->nkids + 1, cap, 8) != 0) {
+			free(key);
+			return fail(r, "out of memory");
 		}
 		kid = &v->kids[v->nkids++];
 		memset(kid, 0, sizeof *kid);

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "utterance.h"
+#include "vec.h"
 
 void
 metrics_init(struct metrics *m)
@@ -52,21 +53,9 @@ label_group(struct metrics *m, const char *label)
 	for (int g = 0; g < m->nlabels; g++)
 		if (strcmp(m->labels[g], label) == 0)
 			return g;
-	if (m->nlabels == m->cap) {
-		int ncap = m->cap == 0 ? 16 : m->cap * 2;
-		struct metrics_sums *s = realloc(m->by_label,
-		    (size_t)ncap * sizeof *s);
-		char (*l)[SEGMENT_LABEL_MAX];
-
-		if (s == NULL)
-			return -1;
-		m->by_label = s;
-		l = realloc(m->labels, (size_t)ncap * sizeof *l);
-		if (l == NULL)
-			return -1;
-		m->labels = l;
-		m->cap = ncap;
-	}
+	if (VEC_GROW(m->by_label, (size_t)m->nlabels + 1, m->cap) != 0 ||
+	    VEC_GROW(m->labels, (size_t)m->nlabels + 1, m->label_cap) != 0)
+		return -1;
 	memset(&m->by_label[m->nlabels], 0, sizeof m->by_label[0]);
 	snprintf(m->labels[m->nlabels], SEGMENT_LABEL_MAX, "%s", label);
 	return m->nlabels++;

@@ -55,7 +55,7 @@ struct metrics {
 	struct metrics_sums *by_label;
 	char (*labels)[SEGMENT_LABEL_MAX];
 	int nlabels;
-	int cap;
+	size_t cap, label_cap;	/* of by_label and labels */
 };
 
 /* The result: the overall row and one row per label. Owns rows. */

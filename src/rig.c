@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "face.h"
+#include "vec.h"
 
 const char *const rig_param_names[RIG_PARAMS] = { "w", "h1", "h2" };
 
@@ -484,19 +485,12 @@ rig_check_track(const struct rig *r, const struct mesh *m,
 		rig_deform(r, m->xy, m->nverts, &MATRIX_AT(track, f, 0), xy);
 		if (rig_bad_triangles(m, xy) == 0)
 			continue;
-		if (*nbad == cap) {
-			size_t ncap = cap == 0 ? 64 : cap * 2;
-			int *g = realloc(*frames, ncap * sizeof *g);
-
-			if (g == NULL) {
+		if (VEC_GROW_FROM(*frames, *nbad + 1, cap, 64) != 0) {
 				free(xy);
 				free(*frames);
 				*frames = NULL;
 				*nbad = 0;
 				return averr_set(err, "out of memory");
-			}
-			*frames = g;
-			cap = ncap;
 		}
 		(*frames)[(*nbad)++] = (int)f;
 	}

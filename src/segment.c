@@ -6,12 +6,15 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "vec.h"
+
 int
 segment_find(const unsigned char *speech, size_t n, int gap, int min,
     struct segment **out, int *nout, struct averr *err)
 {
 	struct segment *segs = NULL;
-	int count = 0, cap = 0;
+	size_t cap = 0;
+	int count = 0;
 	size_t t = 0;
 
 	*out = NULL;
@@ -44,17 +47,9 @@ segment_find(const unsigned char *speech, size_t n, int gap, int min,
 		t = last + 1;
 		if (last - first + 1 < (size_t)min)
 			continue;
-		if (count == cap) {
-			int ncap = cap == 0 ? 64 : cap * 2;
-			struct segment *grown = realloc(segs,
-			    (size_t)ncap * sizeof *segs);
-
-			if (grown == NULL) {
-				free(segs);
-				return averr_set(err, "out of memory");
-			}
-			segs = grown;
-			cap = ncap;
+		if (VEC_GROW_FROM(segs, (size_t)count + 1, cap, 64) != 0) {
+			free(segs);
+			return averr_set(err, "out of memory");
 		}
 		memset(&segs[count], 0, sizeof segs[count]);
 		segs[count].first = (int)first;

@@ -21,6 +21,15 @@ strlist_add(struct strlist *l, const char *s)
 	return 0;
 }
 
+int
+strlist_find(const struct strlist *l, const char *s)
+{
+	for (size_t k = 0; k < l->n; k++)
+		if (strcmp(l->v[k], s) == 0)
+			return (int)k;
+	return -1;
+}
+
 void
 strlist_clear(struct strlist *l)
 {

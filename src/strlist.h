@@ -16,6 +16,9 @@ struct strlist {
 /* Append a copy of s; 0, or -1 when out of memory (the list unchanged). */
 int strlist_add(struct strlist *l, const char *s);
 
+/* The index of the first string equal to s, or -1. */
+int strlist_find(const struct strlist *l, const char *s);
+
 /* Free every string and the array; the list is empty again. */
 void strlist_clear(struct strlist *l);
 

@@ -15,6 +15,8 @@
 
 #include <espeak-ng/speak_lib.h>
 
+#include "vec.h"
+
 /* The most a child may send for one text: samples and phonemes. */
 #define SYNTH_MAX_SAMPLES ((uint64_t)16 * 1024 * 1024)
 #define SYNTH_MAX_PHONEMES ((uint64_t)1024 * 1024)
@@ -44,17 +46,10 @@ collect_samples(short *wav, int n, espeak_EVENT *ev)
 	    espeakEVENT_LIST_TERMINATED; e++) {
 		if (e->type != espeakEVENT_PHONEME)
 			continue;
-		if (c->out->nph == c->phcap) {
-			size_t ncap = c->phcap ? c->phcap * 2 : 32;
-			struct synth_phoneme *p = realloc(c->out->ph,
-			    ncap * sizeof *p);
-
-			if (p == NULL) {
-				c->failed = 1;
-				continue;
-			}
-			c->out->ph = p;
-			c->phcap = ncap;
+		if (VEC_GROW_FROM(c->out->ph, c->out->nph + 1, c->phcap,
+		    32) != 0) {
+			c->failed = 1;
+			continue;
 		}
 		struct synth_phoneme *p = &c->out->ph[c->out->nph++];
 
@@ -70,19 +65,10 @@ collect_samples(short *wav, int n, espeak_EVENT *ev)
 	}
 	if (c->failed || wav == NULL || n <= 0)
 		return 0;
-	if (c->out->n + (size_t)n > c->cap) {
-		size_t ncap = c->cap ? c->cap * 2 : 65536;
-		double *x;
-
-		while (ncap < c->out->n + (size_t)n)
-			ncap *= 2;
-		x = realloc(c->out->x, ncap * sizeof *x);
-		if (x == NULL) {
-			c->failed = 1;
-			return 0;
-		}
-		c->out->x = x;
-		c->cap = ncap;
+	if (VEC_GROW_FROM(c->out->x, c->out->n + (size_t)n, c->cap,
+	    65536) != 0) {
+		c->failed = 1;
+		return 0;
 	}
 	for (int i = 0; i < n; i++)
 		c->out->x[c->out->n++] = wav[i] / 32768.0;

@@ -7,19 +7,14 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "vec.h"
+
 static int
 add_row(struct table *t, char **cells)
 {
-	if (t->nrows == t->cap) {
-		int ncap = t->cap == 0 ? 16 : t->cap * 2;
-		char **grown = realloc(t->cells,
-		    (size_t)ncap * (size_t)t->ncols * sizeof *grown);
-
-		if (grown == NULL)
-			return -1;
-		t->cells = grown;
-		t->cap = ncap;
-	}
+	if (VEC_GROW_FROM(t->cells, (size_t)(t->nrows + 1) *
+	    (size_t)t->ncols, t->cap, 16 * (size_t)t->ncols) != 0)
+		return -1;
 	memcpy(&t->cells[(size_t)t->nrows * (size_t)t->ncols], cells,
 	    (size_t)t->ncols * sizeof *cells);
 	t->nrows++;

@@ -16,7 +16,7 @@ struct table {
 	int right[TABLE_MAX_COLS];
 	char **cells;		/* nrows x ncols, row 0 is the header */
 	int nrows;
-	int cap;
+	size_t cap;		/* cells */
 };
 
 /* Start a table with the header cells (ncols of them); a header that

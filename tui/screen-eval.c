@@ -17,6 +17,7 @@
 #include "metrics.h"
 #include "store-run.h"
 #include "store-set.h"
+#include "strlist.h"
 #include "workbench.h"
 
 enum {
@@ -45,10 +46,9 @@ enum { CH_RUN, CH_SET, CH_OTHER, CH_COUNT };
 #define EVAL_DIM_W 16
 
 static struct {
-	char **runs;		/* runs with weights */
-	int nruns;
-	char **sets;		/* sets with a visual track and utterances */
-	int nsets;
+	struct strlist runs;	/* runs with weights */
+	struct strlist sets;	/* sets with a visual track and utterances */
+	int loaded;		/* runs and sets are read */
 	int pick[CH_COUNT];	/* CH_OTHER == nruns: none */
 	int focus;
 	struct featureset fs;	/* the chosen set, loaded */
@@ -58,13 +58,9 @@ static struct {
 	int stale;		/* recompute before drawing */
 } e;
 
-static void
-free_names(char **v, int n)
-{
-	for (int k = 0; k < n; k++)
-		free(v[k]);
-	free(v);
-}
+/* How many runs and sets there are to choose from. */
+#define NRUNS ((int)e.runs.n)
+#define NSETS ((int)e.sets.n)
 
 static void
 free_results(void)
@@ -73,15 +69,6 @@ free_results(void)
 		if (e.have[k])
 			metrics_result_free(&e.res[k]);
 	e.have[0] = e.have[1] = 0;
-}
-
-static int
-find_name(char **v, int n, const char *name)
-{
-	for (int k = 0; k < n; k++)
-		if (strcmp(v[k], name) == 0)
-			return k;
-	return -1;
 }
 
 static int
@@ -98,19 +85,23 @@ load_lists(struct tui *t)
 		store_run_list_free(runs, nr);
 		goto fail;
 	}
-	free_names(e.runs, e.nruns);
-	free_names(e.sets, e.nsets);
-	e.runs = calloc(nr + 1, sizeof *e.runs);
-	e.sets = calloc(ns + 1, sizeof *e.sets);
-	e.nruns = e.nsets = 0;
-	for (size_t k = 0; e.runs != NULL && k < nr; k++)
-		if (runs[k].has_weights)
-			e.runs[e.nruns++] = strdup(runs[k].name);
-	for (size_t k = 0; e.sets != NULL && k < ns; k++)
-		if (sets[k].visual_dims > 0 && sets[k].utterances > 0)
-			e.sets[e.nsets++] = strdup(sets[k].name);
+	strlist_clear(&e.runs);
+	strlist_clear(&e.sets);
+	e.loaded = 1;
+	for (size_t k = 0; k < nr; k++)
+		if (runs[k].has_weights && strlist_add(&e.runs,
+		    runs[k].name) != 0)
+			e.loaded = 0;
+	for (size_t k = 0; k < ns; k++)
+		if (sets[k].visual_dims > 0 && sets[k].utterances > 0 &&
+		    strlist_add(&e.sets, sets[k].name) != 0)
+			e.loaded = 0;
 	store_run_list_free(runs, nr);
 	store_set_summaries_free(sets, ns);
+	if (!e.loaded) {
+		tui_error(t, "out of memory");
+		return -1;
+	}
 	return 0;
 fail:
 	tui_error(t, "%s", err.msg);
@@ -124,15 +115,15 @@ eval_enter(struct tui *t)
 
 	if (load_lists(t) != 0)
 		return;
-	e.pick[CH_RUN] = e.nruns > 0 ? e.nruns - 1 : 0;
+	e.pick[CH_RUN] = NRUNS > 0 ? NRUNS - 1 : 0;
 	e.pick[CH_SET] = 0;
-	e.pick[CH_OTHER] = e.nruns;
-	if ((k = find_name(e.runs, e.nruns, t->sel.run)) >= 0)
+	e.pick[CH_OTHER] = NRUNS;
+	if ((k = strlist_find(&e.runs, t->sel.run)) >= 0)
 		e.pick[CH_RUN] = k;
-	for (k = 0; k < e.nsets; k++)
-		if (strstr(e.sets[k], "valid") != NULL)
+	for (k = 0; k < NSETS; k++)
+		if (strstr(e.sets.v[k], "valid") != NULL)
 			e.pick[CH_SET] = k;
-	if ((k = find_name(e.sets, e.nsets, t->sel.set)) >= 0)
+	if ((k = strlist_find(&e.sets, t->sel.set)) >= 0)
 		e.pick[CH_SET] = k;
 	if (e.fs_loaded)
 		featureset_free(&e.fs);
@@ -145,10 +136,9 @@ eval_leave(struct tui *t)
 {
 	(void)t;
 	free_results();
-	free_names(e.runs, e.nruns);
-	free_names(e.sets, e.nsets);
-	e.runs = e.sets = NULL;
-	e.nruns = e.nsets = 0;
+	strlist_clear(&e.runs);
+	strlist_clear(&e.sets);
+	e.loaded = 0;
 	if (e.fs_loaded)
 		featureset_free(&e.fs);
 	e.fs_loaded = 0;
@@ -162,14 +152,14 @@ compute(struct tui *t)
 
 	e.stale = 0;
 	free_results();
-	if (e.nruns == 0 || e.nsets == 0)
+	if (NRUNS == 0 || NSETS == 0)
 		return;
-	if (!e.fs_loaded || strcmp(e.fs.name, e.sets[e.pick[CH_SET]]) != 0) {
+	if (!e.fs_loaded || strcmp(e.fs.name, e.sets.v[e.pick[CH_SET]]) != 0) {
 		if (e.fs_loaded)
 			featureset_free(&e.fs);
 		featureset_init(&e.fs);
 		e.fs_loaded = 0;
-		if (store_set_get(t->st, e.sets[e.pick[CH_SET]], &e.fs,
+		if (store_set_get(t->st, e.sets.v[e.pick[CH_SET]], &e.fs,
 		    &err) != 0) {
 			featureset_free(&e.fs);
 			tui_error(t, "%s", err.msg);
@@ -177,8 +167,8 @@ compute(struct tui *t)
 		}
 		e.fs_loaded = 1;
 	}
-	names[0] = e.runs[e.pick[CH_RUN]];
-	names[1] = e.pick[CH_OTHER] < e.nruns ? e.runs[e.pick[CH_OTHER]] : NULL;
+	names[0] = e.runs.v[e.pick[CH_RUN]];
+	names[1] = e.pick[CH_OTHER] < NRUNS ? e.runs.v[e.pick[CH_OTHER]] : NULL;
 	for (int k = 0; k < 2; k++) {
 		if (names[k] == NULL)
 			continue;
@@ -287,19 +277,19 @@ eval_draw(struct tui *t, int top, int rows, int cols)
 	int y = top, two;
 	const struct metrics_result *a = &e.res[0];
 
-	if (e.runs == NULL)
+	if (!e.loaded)
 		eval_enter(t);
 	if (e.stale)
 		compute(t);
-	if (e.nruns == 0 || e.nsets == 0) {
-		draw_text(y + 1, 1, cols - 2, COLOR_DIM, e.nruns == 0 ?
+	if (NRUNS == 0 || NSETS == 0) {
+		draw_text(y + 1, 1, cols - 2, COLOR_DIM, NRUNS == 0 ?
 		    "No trained run yet: train one on the Runs screen (n)." :
 		    "No set with a visual track and utterances to measure on.");
 		return;
 	}
-	val[CH_RUN] = e.runs[e.pick[CH_RUN]];
-	val[CH_SET] = e.sets[e.pick[CH_SET]];
-	val[CH_OTHER] = e.pick[CH_OTHER] < e.nruns ? e.runs[e.pick[CH_OTHER]] :
+	val[CH_RUN] = e.runs.v[e.pick[CH_RUN]];
+	val[CH_SET] = e.sets.v[e.pick[CH_SET]];
+	val[CH_OTHER] = e.pick[CH_OTHER] < NRUNS ? e.runs.v[e.pick[CH_OTHER]] :
 	    "(none)";
 	for (int c = 0, x = 1; c < CH_COUNT; c++) {
 		draw_text(y, x, 8, COLOR_HEADING, "%s", what[c]);
@@ -341,8 +331,8 @@ static int
 eval_key(struct tui *t, int action, int ch)
 {
 	int *p = &e.pick[e.focus];
-	int n = e.focus == CH_SET ? e.nsets : e.focus == CH_OTHER ?
-	    e.nruns + 1 : e.nruns;
+	int n = e.focus == CH_SET ? NSETS : e.focus == CH_OTHER ?
+	    NRUNS + 1 : NRUNS;
 
 	(void)ch;
 	switch (action) {
@@ -360,19 +350,19 @@ eval_key(struct tui *t, int action, int ch)
 		if (e.focus == CH_OTHER && *p == e.pick[CH_RUN] && n > 0)
 			*p = (*p + (action == ACT_VALUE_NEXT ? 1 : n - 1)) % n;
 		if (e.focus == CH_RUN && e.pick[CH_OTHER] == *p)
-			e.pick[CH_OTHER] = e.nruns;
+			e.pick[CH_OTHER] = NRUNS;
 		e.stale = 1;
-		if (e.nruns > 0)
+		if (NRUNS > 0)
 			snprintf(t->sel.run, sizeof t->sel.run, "%s",
-			    e.runs[e.pick[CH_RUN]]);
-		if (e.nsets > 0)
+			    e.runs.v[e.pick[CH_RUN]]);
+		if (NSETS > 0)
 			snprintf(t->sel.set, sizeof t->sel.set, "%s",
-			    e.sets[e.pick[CH_SET]]);
+			    e.sets.v[e.pick[CH_SET]]);
 		return 1;
 	case ACT_STORE:
 		if (e.have[0]) {
-			char *argv[] = { "eval", e.runs[e.pick[CH_RUN]], "--on",
-			    e.sets[e.pick[CH_SET]], NULL };
+			char *argv[] = { "eval", e.runs.v[e.pick[CH_RUN]],
+			    "--on", e.sets.v[e.pick[CH_SET]], NULL };
 
 			if (tui_spawn(t, argv) > 0)
 				tui_status(t, "storing the evaluation of %s on "
@@ -389,25 +379,25 @@ eval_tick(struct tui *t)
 {
 	static int polls;
 	char run[TUI_NAME_MAX], other[TUI_NAME_MAX], set[TUI_NAME_MAX];
-	int before = e.nruns, k;
+	int before = NRUNS, k;
 
 	/* Every two seconds: a run that finished elsewhere becomes a
 	 * choice; the choices made stay. */
 	if (++polls % 8 != 0)
 		return 0;
-	snprintf(run, sizeof run, "%s", e.nruns ? e.runs[e.pick[CH_RUN]] : "");
-	snprintf(other, sizeof other, "%s", e.pick[CH_OTHER] < e.nruns ?
-	    e.runs[e.pick[CH_OTHER]] : "");
-	snprintf(set, sizeof set, "%s", e.nsets ? e.sets[e.pick[CH_SET]] : "");
-	if (load_lists(t) != 0 || e.nruns == before)
+	snprintf(run, sizeof run, "%s", NRUNS ? e.runs.v[e.pick[CH_RUN]] : "");
+	snprintf(other, sizeof other, "%s", e.pick[CH_OTHER] < NRUNS ?
+	    e.runs.v[e.pick[CH_OTHER]] : "");
+	snprintf(set, sizeof set, "%s", NSETS ? e.sets.v[e.pick[CH_SET]] : "");
+	if (load_lists(t) != 0 || NRUNS == before)
 		return 0;
-	e.pick[CH_RUN] = (k = find_name(e.runs, e.nruns, run)) >= 0 ? k :
-	    e.nruns - 1;
-	e.pick[CH_OTHER] = (k = find_name(e.runs, e.nruns, other)) >= 0 ? k :
-	    e.nruns;
-	e.pick[CH_SET] = (k = find_name(e.sets, e.nsets, set)) >= 0 ? k : 0;
+	e.pick[CH_RUN] = (k = strlist_find(&e.runs, run)) >= 0 ? k :
+	    NRUNS - 1;
+	e.pick[CH_OTHER] = (k = strlist_find(&e.runs, other)) >= 0 ? k :
+	    NRUNS;
+	e.pick[CH_SET] = (k = strlist_find(&e.sets, set)) >= 0 ? k : 0;
 	if (e.pick[CH_OTHER] == e.pick[CH_RUN])
-		e.pick[CH_OTHER] = e.nruns;
+		e.pick[CH_OTHER] = NRUNS;
 	e.stale = 1;
 	return 1;
 }

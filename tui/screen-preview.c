@@ -20,6 +20,7 @@
 #include "store-face.h"
 #include "store-run.h"
 #include "store-set.h"
+#include "strlist.h"
 #include "track.h"
 #include "warp.h"
 #include "workbench.h"
@@ -59,13 +60,10 @@ static const struct tui_key preview_keys[] = {
 };
 
 static struct {
-	char **sets;
-	int nsets;
+	struct strlist sets;
 	unsigned char *set_visual;	/* whether set k has its own track */
-	char **runs;		/* runs with weights */
-	int nruns;
-	char **faces;
-	int nfaces;
+	struct strlist runs;	/* runs with weights */
+	struct strlist faces;
 	int set, run, face;	/* run == -1: the set's own track */
 	struct featureset fs;
 	int fs_loaded;
@@ -85,24 +83,10 @@ static struct {
 	int loaded;
 } p;
 
-static void
-free_names(char ***v, int *n)
-{
-	for (int k = 0; k < *n; k++)
-		free((*v)[k]);
-	free(*v);
-	*v = NULL;
-	*n = 0;
-}
-
-static int
-index_of(char **v, int n, const char *name)
-{
-	for (int k = 0; k < n; k++)
-		if (strcmp(v[k], name) == 0)
-			return k;
-	return -1;
-}
+/* How many sets, runs and faces there are to choose from. */
+#define NSETS ((int)p.sets.n)
+#define NRUNS ((int)p.runs.n)
+#define NFACES ((int)p.faces.n)
 
 static void
 unload(void)
@@ -132,6 +116,7 @@ load_names(struct tui *t)
 	struct run_info *r;
 	struct face_summary *f;
 	size_t ns, nr, nf;
+	int rc;
 
 	if (store_set_list(t->st, &s, &ns, &err) != 0)
 		goto fail;
@@ -144,25 +129,24 @@ load_names(struct tui *t)
 		store_run_list_free(r, nr);
 		goto fail;
 	}
-	p.sets = calloc(ns + 1, sizeof *p.sets);
-	p.runs = calloc(nr + 1, sizeof *p.runs);
-	p.faces = calloc(nf + 1, sizeof *p.faces);
 	free(p.set_visual);
 	p.set_visual = calloc(ns + 1, 1);
-	for (size_t k = 0; p.sets != NULL && p.set_visual != NULL && k < ns;
-	    k++) {
-		p.set_visual[p.nsets] = s[k].visual_dims > 0;
-		p.sets[p.nsets++] = strdup(s[k].name);
+	averr_set(&err, "out of memory");
+	rc = p.set_visual == NULL ? -1 : 0;
+	for (size_t k = 0; rc == 0 && k < ns; k++) {
+		p.set_visual[p.sets.n] = s[k].visual_dims > 0;
+		rc = strlist_add(&p.sets, s[k].name);
 	}
-	for (size_t k = 0; p.runs != NULL && k < nr; k++)
+	for (size_t k = 0; rc == 0 && k < nr; k++)
 		if (r[k].has_weights)
-			p.runs[p.nruns++] = strdup(r[k].name);
-	for (size_t k = 0; p.faces != NULL && k < nf; k++)
-		p.faces[p.nfaces++] = strdup(f[k].name);
+			rc = strlist_add(&p.runs, r[k].name);
+	for (size_t k = 0; rc == 0 && k < nf; k++)
+		rc = strlist_add(&p.faces, f[k].name);
 	store_set_summaries_free(s, ns);
 	store_run_list_free(r, nr);
 	store_face_summaries_free(f, nf);
-	return 0;
+	if (rc == 0)
+		return 0;
 fail:
 	tui_error(t, "%s", err.msg);
 	return -1;
@@ -208,18 +192,19 @@ load(struct tui *t)
 
 	unload();
 	p.loaded = 1;
-	if (p.nsets == 0)
+	if (NSETS == 0)
 		return;
 	featureset_init(&p.fs);
-	if (store_set_get(t->st, p.sets[p.set], &p.fs, &err) != 0) {
+	if (store_set_get(t->st, p.sets.v[p.set], &p.fs, &err) != 0) {
 		featureset_free(&p.fs);
 		tui_error(t, "%s", err.msg);
 		return;
 	}
 	p.fs_loaded = 1;
-	if (p.nfaces > 0) {
+	if (NFACES > 0) {
 		face_init(&p.fc);
-		if (store_face_get(t->st, p.faces[p.face], &p.fc, &err) != 0) {
+		if (store_face_get(t->st, p.faces.v[p.face], &p.fc,
+		    &err) != 0) {
 			face_free(&p.fc);
 			tui_error(t, "%s", err.msg);
 		} else {
@@ -227,14 +212,14 @@ load(struct tui *t)
 			setup_animation(t);
 		}
 	}
-	if (track_of(t->st, p.run < 0 ? NULL : p.runs[p.run], &p.fs, &p.track,
+	if (track_of(t->st, p.run < 0 ? NULL : p.runs.v[p.run], &p.fs, &p.track,
 	    &err) != 0)
 		tui_status(t, "%s", err.msg);
 	if (p.frame >= (int)p.track.rows)
 		p.frame = 0;
-	snprintf(t->sel.set, sizeof t->sel.set, "%s", p.sets[p.set]);
+	snprintf(t->sel.set, sizeof t->sel.set, "%s", p.sets.v[p.set]);
 	if (p.run >= 0)
-		snprintf(t->sel.run, sizeof t->sel.run, "%s", p.runs[p.run]);
+		snprintf(t->sel.run, sizeof t->sel.run, "%s", p.runs.v[p.run]);
 	else
 		t->sel.run[0] = '\0';
 	if (p.face_loaded)
@@ -246,22 +231,22 @@ preview_enter(struct tui *t)
 {
 	int k;
 
-	free_names(&p.sets, &p.nsets);
-	free_names(&p.runs, &p.nruns);
-	free_names(&p.faces, &p.nfaces);
+	strlist_clear(&p.sets);
+	strlist_clear(&p.runs);
+	strlist_clear(&p.faces);
 	if (load_names(t) != 0)
 		return;
 	p.set = p.face = 0;
 	p.run = -1;
 	/* Without a choice made elsewhere: the first set with a track. */
-	for (k = p.nsets - 1; k >= 0; k--)
+	for (k = NSETS - 1; k >= 0; k--)
 		if (p.set_visual[k])
 			p.set = k;
-	if ((k = index_of(p.sets, p.nsets, t->sel.set)) >= 0)
+	if ((k = strlist_find(&p.sets, t->sel.set)) >= 0)
 		p.set = k;
-	if ((k = index_of(p.runs, p.nruns, t->sel.run)) >= 0)
+	if ((k = strlist_find(&p.runs, t->sel.run)) >= 0)
 		p.run = k;
-	if ((k = index_of(p.faces, p.nfaces, t->sel.face)) >= 0)
+	if ((k = strlist_find(&p.faces, t->sel.face)) >= 0)
 		p.face = k;
 	p.frame = 0;
 	load(t);
@@ -272,9 +257,9 @@ preview_leave(struct tui *t)
 {
 	(void)t;
 	unload();
-	free_names(&p.sets, &p.nsets);
-	free_names(&p.runs, &p.nruns);
-	free_names(&p.faces, &p.nfaces);
+	strlist_clear(&p.sets);
+	strlist_clear(&p.runs);
+	strlist_clear(&p.faces);
 	free(p.set_visual);
 	p.set_visual = NULL;
 	p.loaded = 0;
@@ -358,14 +343,14 @@ preview_draw(struct tui *t, int top, int rows, int cols)
 
 	if (!p.loaded)
 		preview_enter(t);
-	if (p.nsets == 0) {
+	if (NSETS == 0) {
 		draw_text(y + 1, 1, cols - 2, COLOR_DIM, "No sets: import one "
 		    "first.");
 		return;
 	}
 	fps = p.fs_loaded ? p.fs.fps : 30;
 	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%s on %s, face %s",
-	    p.run < 0 ? "own track" : p.runs[p.run], p.sets[p.set],
+	    p.run < 0 ? "own track" : p.runs.v[p.run], p.sets.v[p.set],
 	    p.face_loaded ? p.fc.name : "(none)");
 	if (p.track.rows > 0)
 		draw_text(y, 1, cols - 2, COLOR_NORMAL, "frame %d of %zu  %6.2f s"
@@ -451,17 +436,17 @@ preview_key(struct tui *t, int action, int ch)
 		go_utterance(action == ACT_UTT_NEXT ? 1 : -1);
 		return 1;
 	case ACT_TRACK:
-		p.run = p.run + 1 < p.nruns ? p.run + 1 : -1;
+		p.run = p.run + 1 < NRUNS ? p.run + 1 : -1;
 		load(t);
 		return 1;
 	case ACT_SET:
-		if (p.nsets > 0)
-			p.set = (p.set + 1) % p.nsets;
+		if (NSETS > 0)
+			p.set = (p.set + 1) % NSETS;
 		load(t);
 		return 1;
 	case ACT_FACE:
-		if (p.nfaces > 0)
-			p.face = (p.face + 1) % p.nfaces;
+		if (NFACES > 0)
+			p.face = (p.face + 1) % NFACES;
 		load(t);
 		return 1;
 	case ACT_MESH:

@@ -15,6 +15,7 @@
 #include "run.h"
 #include "store-run.h"
 #include "store-set.h"
+#include "strlist.h"
 #include "train.h"
 #include "workbench.h"
 
@@ -71,8 +72,7 @@ static struct {
 	/* The form. */
 	int form;
 	int field;
-	char **sets;			/* sets with a visual track */
-	int nsets;
+	struct strlist sets;		/* sets with a visual track */
 	int train_set, valid_set;
 	int algo;
 	char num[3][16];		/* hidden, epochs, seed */
@@ -81,6 +81,9 @@ static struct {
 	 * list.vis), -1 where there is none: what a click selects. */
 	int at[RUNS_ROWS_MAX];
 } r;
+
+/* How many sets the form offers. */
+#define NSETS ((int)r.sets.n)
 
 static const char *
 run_name(void *ctx, int i)
@@ -112,11 +115,7 @@ free_detail(void)
 static void
 free_form_sets(void)
 {
-	for (int k = 0; k < r.nsets; k++)
-		free(r.sets[k]);
-	free(r.sets);
-	r.sets = NULL;
-	r.nsets = 0;
+	strlist_clear(&r.sets);
 }
 
 static int
@@ -395,11 +394,11 @@ draw_form(int top, int rows, int cols)
 
 		switch (f) {
 		case F_TRAIN:
-			v = r.nsets ? r.sets[r.train_set] : "(no set with a "
+			v = NSETS ? r.sets.v[r.train_set] : "(no set with a "
 			    "visual track)";
 			break;
 		case F_VALID:
-			v = r.nsets ? r.sets[r.valid_set] : "";
+			v = NSETS ? r.sets.v[r.valid_set] : "";
 			break;
 		case F_ALGO:
 			v = algos[r.algo];
@@ -443,18 +442,20 @@ open_form(struct tui *t)
 		tui_error(t, "%s", err.msg);
 		return;
 	}
-	r.sets = calloc(n + 1, sizeof *r.sets);
-	for (size_t k = 0; r.sets != NULL && k < n; k++)
-		if (s[k].visual_dims > 0)
-			r.sets[r.nsets++] = strdup(s[k].name);
+	for (size_t k = 0; k < n; k++)
+		if (s[k].visual_dims > 0 && strlist_add(&r.sets,
+		    s[k].name) != 0) {
+			tui_error(t, "out of memory");
+			break;
+		}
 	store_set_summaries_free(s, n);
 	/* Defaults: a set named like ".../train" and ".../validate". */
 	r.train_set = 0;
 	r.valid_set = 0;
-	for (int k = 0; k < r.nsets; k++) {
-		if (strstr(r.sets[k], "train") != NULL)
+	for (int k = 0; k < NSETS; k++) {
+		if (strstr(r.sets.v[k], "train") != NULL)
 			r.train_set = k;
-		if (strstr(r.sets[k], "valid") != NULL)
+		if (strstr(r.sets.v[k], "valid") != NULL)
 			r.valid_set = k;
 	}
 	r.algo = 1;	/* rprop, the train command's default */
@@ -471,7 +472,7 @@ start_run(struct tui *t)
 	char *argv[16];
 	int a = 0;
 
-	if (r.nsets == 0) {
+	if (NSETS == 0) {
 		tui_error(t, "no set with a visual track to train on");
 		return;
 	}
@@ -482,9 +483,9 @@ start_run(struct tui *t)
 		}
 	argv[a++] = "train";
 	argv[a++] = "--train";
-	argv[a++] = r.sets[r.train_set];
+	argv[a++] = r.sets.v[r.train_set];
 	argv[a++] = "--valid";
-	argv[a++] = r.sets[r.valid_set];
+	argv[a++] = r.sets.v[r.valid_set];
 	argv[a++] = "--algo";
 	argv[a++] = (char *)algos[r.algo];
 	if (strcmp(algos[r.algo], "ridge") != 0) {
@@ -498,7 +499,7 @@ start_run(struct tui *t)
 	argv[a] = NULL;
 	if (tui_spawn(t, argv) > 0) {
 		tui_status(t, "training %s in the background",
-		    r.sets[r.train_set]);
+		    r.sets.v[r.train_set]);
 		r.form = 0;
 		free_form_sets();
 		/* The new run is the last: select it when it shows. */
@@ -565,10 +566,10 @@ form_key(struct tui *t, int ch)
 		}
 		return 1;
 	}
-	if (r.field == F_TRAIN && r.nsets > 0)
-		r.train_set = (r.train_set + dir + r.nsets) % r.nsets;
-	else if (r.field == F_VALID && r.nsets > 0)
-		r.valid_set = (r.valid_set + dir + r.nsets) % r.nsets;
+	if (r.field == F_TRAIN && NSETS > 0)
+		r.train_set = (r.train_set + dir + NSETS) % NSETS;
+	else if (r.field == F_VALID && NSETS > 0)
+		r.valid_set = (r.valid_set + dir + NSETS) % NSETS;
 	else if (r.field == F_ALGO)
 		r.algo = (r.algo + dir + NALGOS) % NALGOS;
 	return 1;
