@@ -1,18 +1,25 @@
 ACLOCAL_AMFLAGS = -I m4
+# The libFuzzer targets build in their own folder (tests/fuzz/Makefile.am).
+SUBDIRS = . tests/fuzz
 
-# Each area appends its sources in its own block below, so that work on
-# one area never touches another's lines.
+# One block per area: the libraries (core, store, app, workbench), the
+# program, the man pages, the tests, the benchmarks. Each area appends its
+# files in its own lines ("# --- area ---"), so that work on one area
+# never touches another's lines. Flags are set once, per area.
 
+# --- flags ---
 AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L \
 	-I$(top_srcdir)/src -I$(top_srcdir)/db -I$(top_srcdir)/app
-AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(SAN_CFLAGS)
+# What every object is compiled with; an area adds its libraries' flags.
+BASE_CFLAGS = -std=c11 $(WARN_CFLAGS) $(SAN_CFLAGS)
 AM_LDFLAGS = $(SAN_LDFLAGS)
+# CORE_LIBS (what libavcore.a needs to link) is set by configure.
 
 # The core (src/, no store, no curses), the store (db/) and the operations
 # that join them (app/) are libraries that the unit tests link without
 # curses.
 noinst_LIBRARIES = libavcore.a libavstore.a libavapp.a libavtui.a
-libavcore_a_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS) $(ZLIB_CFLAGS) $(PNG_CFLAGS) \
+libavcore_a_CFLAGS = $(BASE_CFLAGS) $(MATIO_CFLAGS) $(ZLIB_CFLAGS) $(PNG_CFLAGS) \
 	$(JPEG_CFLAGS) $(NETTLE_CFLAGS) $(LAPACKE_CFLAGS) $(FFTW_CFLAGS) \
 	$(SNDFILE_CFLAGS) $(ESPEAK_CFLAGS)
 libavcore_a_SOURCES = \
@@ -50,7 +57,7 @@ libavcore_a_SOURCES += src/rig.c src/rig.h src/warp.c src/warp.h \
 libavcore_a_SOURCES += src/audio.c src/audio.h src/synth.c src/synth.h \
 	src/viseme.c src/viseme.h src/mouth.c src/mouth.h src/demo.c src/demo.h
 
-libavstore_a_CFLAGS = $(AM_CFLAGS) $(SQLITE_CFLAGS)
+libavstore_a_CFLAGS = $(BASE_CFLAGS) $(SQLITE_CFLAGS)
 libavstore_a_SOURCES = \
 	db/store.c db/store.h db/store-internal.h \
 	db/schema.c \
@@ -62,7 +69,7 @@ libavstore_a_SOURCES += db/store-eval.c db/store-eval.h
 # --- rendering store ---
 libavstore_a_SOURCES += db/store-export.c db/store-export.h
 
-libavapp_a_CFLAGS = $(AM_CFLAGS)
+libavapp_a_CFLAGS = $(BASE_CFLAGS)
 libavapp_a_SOURCES = \
 	app/eval.c app/eval.h \
 	app/run.c app/run.h \
@@ -70,7 +77,7 @@ libavapp_a_SOURCES = \
 	app/train-opts.c app/train-opts.h \
 	app/import.c app/import.h
 
-libavtui_a_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS)
+libavtui_a_CFLAGS = $(BASE_CFLAGS) $(CURSES_CFLAGS)
 libavtui_a_SOURCES = tui/tui.h
 # --- workbench ---
 libavtui_a_SOURCES += tui/workbench.c tui/workbench.h tui/keys.c tui/keys.h \
@@ -78,11 +85,9 @@ libavtui_a_SOURCES += tui/workbench.c tui/workbench.h tui/keys.c tui/keys.h \
 	tui/screen-data.c tui/screen-runs.c tui/screen-eval.c \
 	tui/screen-preview.c tui/screen-export.c tui/track.c tui/track.h
 
-CORE_LIBS = $(MATIO_LIBS) $(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) \
-	$(LAPACKE_LIBS) $(BLAS_LIBS) $(FFTW_LIBS) $(SNDFILE_LIBS) \
-	$(ESPEAK_LIBS) $(LIBS)
-
+# --- the program ---
 bin_PROGRAMS = avanim
+avanim_CFLAGS = $(BASE_CFLAGS)
 avanim_SOURCES = \
 	src/main.c src/cmd.c src/cmd.h \
 	src/cmd-init.c src/cmd-import.c src/cmd-list.c src/cmd-show.c \
@@ -120,7 +125,8 @@ dist_man_MANS += man/avanim-tui.1
 # --- tests ---
 # Unit tests are cmocka programs; end-to-end tests are shell scripts that
 # run the built binary. Tests that need the ECE417 data find it through
-# ECE417_DIR and skip (exit 77) when it is missing.
+# ECE417_DIR and skip (exit 77) when it is missing. The lists of the areas
+# follow; TESTS is made from them at the end of this block.
 TEST_EXTENSIONS = .sh
 SH_LOG_COMPILER = $(SHELL)
 AM_TESTS_ENVIRONMENT = \
@@ -132,96 +138,67 @@ AM_TESTS_ENVIRONMENT = \
 	AVANIM_SANITIZED="$(AVANIM_SANITIZED)"; export AVANIM_SANITIZED; \
 	AVANIM_FAULTS="$(AVANIM_FAULTS)"; export AVANIM_FAULTS;
 
+# The programs of tests/ and bench/ (the unit tests, mkdata, the fuzz
+# replayer, the benchmarks' helpers) compile with AM_CFLAGS; the unit
+# tests link LDADD. Set once here, for all of them.
+AM_CFLAGS = $(BASE_CFLAGS) $(CMOCKA_CFLAGS) $(MATIO_CFLAGS) $(SQLITE_CFLAGS) \
+	$(ZLIB_CFLAGS) $(SNDFILE_CFLAGS)
+LDADD = libavapp.a libavstore.a libavcore.a $(CMOCKA_LIBS) $(SQLITE_LIBS) \
+	$(CORE_LIBS)
+# mkdata writes MAT-files, PNGs and course-shaped data for the shell
+# tests (it is not a test).
+noinst_PROGRAMS = tests/mkdata
+tests_mkdata_LDADD = libavcore.a $(CORE_LIBS)
+
 SH_TESTS = tests/layout.sh tests/e2e-import.sh tests/e2e-bad-input.sh \
 	tests/e2e-concurrent.sh tests/man-help.sh tests/e2e-crash.sh \
 	tests/e2e-valgrind.sh tests/e2e-concurrent-train.sh \
 	tests/e2e-hostile.sh tests/e2e-cli.sh
-# mkdata writes MAT-files and PNGs for the shell tests (not a test).
-noinst_PROGRAMS = tests/mkdata
-tests_mkdata_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS)
-tests_mkdata_LDADD = libavcore.a $(CORE_LIBS)
 check_PROGRAMS =
 if HAVE_CMOCKA
-UNIT_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS) $(MATIO_CFLAGS) $(SQLITE_CFLAGS)
-UNIT_LDADD = libavstore.a libavcore.a $(CMOCKA_LIBS) $(SQLITE_LIBS) \
-	$(CORE_LIBS)
 check_PROGRAMS += tests/test-matrix tests/test-csv tests/test-mesh \
 	tests/test-store tests/test-matfile tests/test-image
-tests_test_image_CFLAGS = $(UNIT_CFLAGS) $(ZLIB_CFLAGS)
-tests_test_image_LDADD = $(UNIT_LDADD)
-tests_test_matrix_CFLAGS = $(UNIT_CFLAGS)
-tests_test_matrix_LDADD = $(UNIT_LDADD)
-tests_test_csv_CFLAGS = $(UNIT_CFLAGS)
-tests_test_csv_LDADD = $(UNIT_LDADD)
-tests_test_mesh_CFLAGS = $(UNIT_CFLAGS)
-tests_test_mesh_LDADD = $(UNIT_LDADD)
-tests_test_store_CFLAGS = $(UNIT_CFLAGS)
-tests_test_store_LDADD = $(UNIT_LDADD)
-tests_test_matfile_CFLAGS = $(UNIT_CFLAGS)
-tests_test_matfile_LDADD = $(UNIT_LDADD)
-# --- training unit tests ---
+endif
+# --- training tests ---
+SH_TESTS += tests/e2e-train.sh tests/e2e-train-real.sh
+if HAVE_CMOCKA
 check_PROGRAMS += tests/test-mlp tests/test-train
-tests_test_mlp_CFLAGS = $(UNIT_CFLAGS)
-tests_test_mlp_LDADD = $(UNIT_LDADD)
-tests_test_train_CFLAGS = $(UNIT_CFLAGS)
-tests_test_train_LDADD = $(UNIT_LDADD)
-# --- evaluation unit tests ---
+endif
+# --- evaluation tests ---
+SH_TESTS += tests/e2e-segment.sh tests/e2e-eval.sh
+if HAVE_CMOCKA
 check_PROGRAMS += tests/test-metrics
-tests_test_metrics_CFLAGS = $(UNIT_CFLAGS)
-tests_test_metrics_LDADD = $(UNIT_LDADD)
-# --- rendering unit tests ---
+endif
+# --- rendering tests ---
+SH_TESTS += tests/e2e-render.sh
+if HAVE_CMOCKA
 check_PROGRAMS += tests/test-rig tests/test-warp
-tests_test_rig_CFLAGS = $(UNIT_CFLAGS)
-tests_test_rig_LDADD = $(UNIT_LDADD)
-tests_test_warp_CFLAGS = $(UNIT_CFLAGS)
-tests_test_warp_LDADD = $(UNIT_LDADD)
 # The same tests on the plain C warp that machines without AVX2 use.
 check_PROGRAMS += tests/test-warp-scalar
 tests_test_warp_scalar_SOURCES = tests/test-warp.c src/warp.c
-tests_test_warp_scalar_CFLAGS = $(UNIT_CFLAGS) -DWARP_NO_SIMD
-tests_test_warp_scalar_LDADD = $(UNIT_LDADD)
-# --- audio and demo unit tests ---
+tests_test_warp_scalar_CFLAGS = $(AM_CFLAGS) -DWARP_NO_SIMD
+endif
+# --- audio and demo tests ---
+SH_TESTS += tests/e2e-wav.sh tests/e2e-demo.sh
+if HAVE_CMOCKA
 check_PROGRAMS += tests/test-audio tests/test-demo
-tests_test_audio_CFLAGS = $(UNIT_CFLAGS) $(SNDFILE_CFLAGS)
-tests_test_audio_LDADD = $(UNIT_LDADD)
-tests_test_demo_CFLAGS = $(UNIT_CFLAGS)
-tests_test_demo_LDADD = $(UNIT_LDADD)
-# --- workbench unit tests ---
+endif
+# --- workbench tests ---
+SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh tests/e2e-tui-valgrind.sh \
+	tests/e2e-tui-rows.sh
+if HAVE_CMOCKA
+# The list and key code alone, with curses and without the store.
 check_PROGRAMS += tests/test-tui
 tests_test_tui_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/tui
-tests_test_tui_CFLAGS = $(UNIT_CFLAGS) $(CURSES_CFLAGS)
+tests_test_tui_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS)
 tests_test_tui_SOURCES = tests/test-tui.c tui/list.c tui/keys.c
 tests_test_tui_LDADD = $(CMOCKA_LIBS) $(CURSES_LIBS)
 endif
-TESTS = $(SH_TESTS) $(check_PROGRAMS)
-# --- training e2e tests ---
-SH_TESTS += tests/e2e-train.sh tests/e2e-train-real.sh
-# --- evaluation e2e tests ---
-SH_TESTS += tests/e2e-segment.sh tests/e2e-eval.sh
-# --- rendering e2e tests ---
-SH_TESTS += tests/e2e-render.sh
-# The warp benchmark's program (make bench runs it, not make check).
-noinst_PROGRAMS += bench/bench-warp
-bench_bench_warp_SOURCES = bench/bench-warp.c
-bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
-# --- audio and demo e2e tests ---
-SH_TESTS += tests/e2e-wav.sh tests/e2e-demo.sh
-# --- workbench e2e tests ---
-SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh tests/e2e-tui-valgrind.sh \
-	tests/e2e-tui-rows.sh
-
-EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp $(SH_TESTS) bench/run
-# --- extra dist ---
-EXTRA_DIST += bench/bench-demo.sh
-EXTRA_DIST += bench/bench-tui.sh tests/tui-lib.sh
-EXTRA_DIST += tests/honest-split.sh
-EXTRA_DIST += tests/mat5.py bench/bench-cv.sh
-EXTRA_DIST += bench/bench-warp.sh bench/bench-warp-peers.py
-
-# --- fuzzing ---
-# The fuzz targets (tests/fuzz/) are replayed over their seeds and the kept
-# regression inputs by make check; ./configure --enable-fuzzing also
-# builds them as libFuzzer programs for make fuzz-smoke.
+# --- fuzz replay tests ---
+# make check replays every fuzz target (tests/fuzz/) over its seeds and
+# the kept regression inputs; ./configure --enable-fuzzing builds them as
+# libFuzzer programs too (tests/fuzz/Makefile.am, make fuzz-smoke).
+SH_TESTS += tests/fuzz-replay.sh
 FUZZ_SOURCES = tests/fuzz/fuzz.h tests/fuzz/fuzz-csv.c tests/fuzz/fuzz-mesh.c \
 	tests/fuzz/fuzz-image.c tests/fuzz/fuzz-matfile.c tests/fuzz/fuzz-rig.c \
 	tests/fuzz/fuzz-weights.c
@@ -229,73 +206,17 @@ FUZZ_SOURCES += tests/fuzz/fuzz-wav.c
 noinst_PROGRAMS += tests/fuzz-replay
 tests_fuzz_replay_SOURCES = tests/fuzz/replay.c $(FUZZ_SOURCES)
 tests_fuzz_replay_LDADD = libavcore.a $(CORE_LIBS)
-SH_TESTS += tests/fuzz-replay.sh
-EXTRA_DIST += tests/fuzz/make-seeds.sh tests/fuzz/regress
-FUZZ_LIBS = libavcore.a $(CORE_LIBS)
-FUZZ_TARGETS =
-if ENABLE_FUZZING
-FUZZ_TARGETS += tests/fuzz/fuzz-csv tests/fuzz/fuzz-mesh \
-	tests/fuzz/fuzz-image tests/fuzz/fuzz-matfile tests/fuzz/fuzz-rig \
-	tests/fuzz/fuzz-weights
-noinst_PROGRAMS += $(FUZZ_TARGETS)
-FUZZ_COMPILE_FLAGS = $(AM_CFLAGS) -DAVANIM_FUZZER
-FUZZ_LINK_FLAGS = $(AM_LDFLAGS) $(FUZZ_LDFLAGS)
-tests_fuzz_fuzz_csv_SOURCES = tests/fuzz/fuzz-csv.c tests/fuzz/fuzz.h
-tests_fuzz_fuzz_csv_CFLAGS = $(FUZZ_COMPILE_FLAGS)
-tests_fuzz_fuzz_csv_LDFLAGS = $(FUZZ_LINK_FLAGS)
-tests_fuzz_fuzz_csv_LDADD = $(FUZZ_LIBS)
-tests_fuzz_fuzz_mesh_SOURCES = tests/fuzz/fuzz-mesh.c tests/fuzz/fuzz.h
-tests_fuzz_fuzz_mesh_CFLAGS = $(FUZZ_COMPILE_FLAGS)
-tests_fuzz_fuzz_mesh_LDFLAGS = $(FUZZ_LINK_FLAGS)
-tests_fuzz_fuzz_mesh_LDADD = $(FUZZ_LIBS)
-tests_fuzz_fuzz_image_SOURCES = tests/fuzz/fuzz-image.c tests/fuzz/fuzz.h
-tests_fuzz_fuzz_image_CFLAGS = $(FUZZ_COMPILE_FLAGS)
-tests_fuzz_fuzz_image_LDFLAGS = $(FUZZ_LINK_FLAGS)
-tests_fuzz_fuzz_image_LDADD = $(FUZZ_LIBS)
-tests_fuzz_fuzz_matfile_SOURCES = tests/fuzz/fuzz-matfile.c tests/fuzz/fuzz.h
-tests_fuzz_fuzz_matfile_CFLAGS = $(FUZZ_COMPILE_FLAGS)
-tests_fuzz_fuzz_matfile_LDFLAGS = $(FUZZ_LINK_FLAGS)
-tests_fuzz_fuzz_matfile_LDADD = $(FUZZ_LIBS)
-tests_fuzz_fuzz_rig_SOURCES = tests/fuzz/fuzz-rig.c tests/fuzz/fuzz.h
-tests_fuzz_fuzz_rig_CFLAGS = $(FUZZ_COMPILE_FLAGS)
-tests_fuzz_fuzz_rig_LDFLAGS = $(FUZZ_LINK_FLAGS)
-tests_fuzz_fuzz_rig_LDADD = $(FUZZ_LIBS)
-tests_fuzz_fuzz_weights_SOURCES = tests/fuzz/fuzz-weights.c tests/fuzz/fuzz.h
-tests_fuzz_fuzz_weights_CFLAGS = $(FUZZ_COMPILE_FLAGS)
-tests_fuzz_fuzz_weights_LDFLAGS = $(FUZZ_LINK_FLAGS)
-tests_fuzz_fuzz_weights_LDADD = $(FUZZ_LIBS)
-# --- more fuzz targets ---
-FUZZ_TARGETS += tests/fuzz/fuzz-wav
-tests_fuzz_fuzz_wav_SOURCES = tests/fuzz/fuzz-wav.c tests/fuzz/fuzz.h
-tests_fuzz_fuzz_wav_CFLAGS = $(FUZZ_COMPILE_FLAGS)
-tests_fuzz_fuzz_wav_LDFLAGS = $(FUZZ_LINK_FLAGS)
-tests_fuzz_fuzz_wav_LDADD = $(FUZZ_LIBS)
-endif
 
-# make fuzz-smoke: each target for FUZZ_SECONDS from its seeds; any crash,
-# leak or sanitizer report fails, leaving the input in fuzz-work/.
-FUZZ_SECONDS = 60
-fuzz-smoke: tests/mkdata avanim $(FUZZ_TARGETS)
-	@if test -z "$(FUZZ_TARGETS)"; then \
-	  echo "fuzz-smoke: configure with --enable-fuzzing CC=clang first"; \
-	  exit 1; fi
-	@rm -rf fuzz-work && \
-	sh $(srcdir)/tests/fuzz/make-seeds.sh tests/mkdata fuzz-work/seeds ./avanim && \
-	for t in $(FUZZ_TARGETS); do \
-	  name=$${t#tests/fuzz/fuzz-}; \
-	  mkdir -p fuzz-work/corpus-$$name; \
-	  regress=; test -d $(srcdir)/tests/fuzz/regress/$$name && \
-	    regress=$(srcdir)/tests/fuzz/regress/$$name; \
-	  ./$$t -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 \
-	    -malloc_limit_mb=1024 -detect_leaks=1 -print_final_stats=1 \
-	    -artifact_prefix=fuzz-work/$$name- fuzz-work/corpus-$$name \
-	    fuzz-work/seeds/$$name $$regress >fuzz-work/$$name.log 2>&1 || \
-	    { echo "fuzz-$$name: FINDING (see fuzz-work/$$name.log)"; \
-	      tail -30 fuzz-work/$$name.log; exit 1; }; \
-	  runs=$$(sed -n 's/^stat::number_of_executed_units: *//p' \
-	    fuzz-work/$$name.log); \
-	  echo "fuzz-$$name: $$runs executions in $(FUZZ_SECONDS) s, no finding"; \
-	done
+TESTS = $(SH_TESTS) $(check_PROGRAMS)
+EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp \
+	$(SH_TESTS) tests/tui-lib.sh tests/honest-split.sh tests/mat5.py \
+	tests/fuzz/make-seeds.sh tests/fuzz/regress
+# --- extra test files ---
+
+# make fuzz-smoke: every libFuzzer target for FUZZ_SECONDS from its seeds
+# (tests/fuzz/Makefile.am says how).
+fuzz-smoke: tests/mkdata avanim
+	@cd tests/fuzz && $(MAKE) $(AM_MAKEFLAGS) fuzz-smoke
 .PHONY: fuzz-smoke
 
 # --- benchmarks ---
@@ -307,6 +228,11 @@ bench: all
 	 PYTHON3_SYSTEM="$(PYTHON3_SYSTEM)" \
 	 $(SHELL) $(top_srcdir)/bench/run
 .PHONY: bench
+EXTRA_DIST += bench/run bench/bench-demo.sh bench/bench-tui.sh \
+	bench/bench-cv.sh bench/bench-warp.sh bench/bench-warp-peers.py
+# The warp benchmark's program (make bench runs it, not make check).
+noinst_PROGRAMS += bench/bench-warp
+bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
 # --- training benchmark ---
 # FANN's side of bench/bench-train.sh, built when FANN is there.
 if HAVE_FANN

@@ -111,7 +111,12 @@ AC_SUBST([FUZZ_LDFLAGS])
 
 AC_PATH_PROG([PYTHON3_SYSTEM], [python3], [], [/usr/bin])
 
-AC_CONFIG_FILES([Makefile])
+# What the core library (libavcore.a) needs to link, for every program
+# that links it, in this folder and in tests/fuzz.
+CORE_LIBS='$(MATIO_LIBS) $(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) $(LAPACKE_LIBS) $(BLAS_LIBS) $(FFTW_LIBS) $(SNDFILE_LIBS) $(ESPEAK_LIBS) $(LIBS)'
+AC_SUBST([CORE_LIBS])
+
+AC_CONFIG_FILES([Makefile tests/fuzz/Makefile])
 AC_OUTPUT
 
 AC_MSG_NOTICE([
