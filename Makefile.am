@@ -205,6 +205,8 @@ FUZZ_SOURCES = tests/fuzz/fuzz.h tests/fuzz/fuzz-csv.c tests/fuzz/fuzz-mesh.c \
 FUZZ_SOURCES += tests/fuzz/fuzz-wav.c
 noinst_PROGRAMS += tests/fuzz-replay
 tests_fuzz_replay_SOURCES = tests/fuzz/replay.c $(FUZZ_SOURCES)
+# its own objects' names, apart from the libFuzzer targets' in tests/fuzz/
+tests_fuzz_replay_CFLAGS = $(AM_CFLAGS)
 tests_fuzz_replay_LDADD = libavcore.a $(CORE_LIBS)
 
 TESTS = $(SH_TESTS) $(check_PROGRAMS)
