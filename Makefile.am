@@ -12,7 +12,7 @@ AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L \
 	-I$(top_srcdir)/src -I$(top_srcdir)/db -I$(top_srcdir)/app
 # What every object is compiled with; an area adds its libraries' flags.
 BASE_CFLAGS = -std=c11 $(WARN_CFLAGS) $(SAN_CFLAGS)
-AM_LDFLAGS = $(SAN_LDFLAGS)
+AM_LDFLAGS = -Wl,--as-needed $(SAN_LDFLAGS)
 # CORE_LIBS (what libavcore.a needs to link) is set by configure.
 
 # The core (src/, no store, no curses), the store (db/) and the operations
@@ -40,7 +40,9 @@ libavcore_a_SOURCES = \
 	src/optdef.c src/optdef.h \
 	src/suggest.c src/suggest.h \
 	src/vec.c src/vec.h \
-	src/strlist.c src/strlist.h
+	src/strlist.c src/strlist.h \
+	src/dynload.c src/dynload.h src/linalg.c src/linalg.h \
+	src/libload.h src/load-matio.c src/load-sndfile.c src/load-espeak.c
 # --- training core ---
 libavcore_a_SOURCES += src/rng.c src/rng.h src/mlp.c src/mlp.h \
 	src/model.c src/model.h src/predict.c src/predict.h \
@@ -144,16 +146,16 @@ AM_TESTS_ENVIRONMENT = \
 AM_CFLAGS = $(BASE_CFLAGS) $(CMOCKA_CFLAGS) $(MATIO_CFLAGS) $(SQLITE_CFLAGS) \
 	$(ZLIB_CFLAGS) $(SNDFILE_CFLAGS)
 LDADD = libavapp.a libavstore.a libavcore.a $(CMOCKA_LIBS) $(SQLITE_LIBS) \
-	$(CORE_LIBS)
+	$(CORE_LIBS) $(SNDFILE_LIBS)
 # mkdata writes MAT-files, PNGs and course-shaped data for the shell
 # tests (it is not a test).
 noinst_PROGRAMS = tests/mkdata
-tests_mkdata_LDADD = libavcore.a $(CORE_LIBS)
+tests_mkdata_LDADD = libavcore.a $(CORE_LIBS) $(MATIO_LIBS)
 
 SH_TESTS = tests/layout.sh tests/e2e-import.sh tests/e2e-bad-input.sh \
 	tests/e2e-concurrent.sh tests/man-help.sh tests/e2e-crash.sh \
 	tests/e2e-valgrind.sh tests/e2e-concurrent-train.sh \
-	tests/e2e-hostile.sh tests/e2e-cli.sh
+	tests/e2e-hostile.sh tests/e2e-cli.sh tests/e2e-startup.sh
 check_PROGRAMS =
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-matrix tests/test-csv tests/test-mesh \
@@ -231,10 +233,19 @@ bench: all
 	 $(SHELL) $(top_srcdir)/bench/run
 .PHONY: bench
 EXTRA_DIST += bench/run bench/bench-demo.sh bench/bench-tui.sh \
-	bench/bench-cv.sh bench/bench-warp.sh bench/bench-warp-peers.py
+	bench/bench-cv.sh bench/bench-warp.sh bench/bench-warp-peers.py \
+	bench/bench-speed.sh
 # The warp benchmark's program (make bench runs it, not make check).
 noinst_PROGRAMS += bench/bench-warp
 bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
+# A whole render's frames per second (bench/bench-speed.sh).
+noinst_PROGRAMS += bench/bench-render
+bench_bench_render_LDADD = libavcore.a $(CORE_LIBS)
+# BLAS threads on avanim's products (bench/bench-speed.sh); linked with
+# BLAS itself, not through src/linalg.c.
+noinst_PROGRAMS += bench/bench-blas
+bench_bench_blas_CFLAGS = $(AM_CFLAGS) $(BLAS_CFLAGS)
+bench_bench_blas_LDADD = $(BLAS_LIBS) $(LIBS)
 # --- training benchmark ---
 # FANN's side of bench/bench-train.sh, built when FANN is there.
 if HAVE_FANN

@@ -5,8 +5,11 @@
 
 #include <cblas.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "linalg.h"
 
 int
 mlp_init(struct mlp *m, int nin, const int *hidden, int nhidden, int nout,
@@ -202,6 +205,8 @@ mlp_work_init(struct mlp_work *wk, const struct mlp *m, size_t n,
     struct averr *err)
 {
 	memset(wk, 0, sizeof *wk);
+	if (linalg_load(err) != 0)
+		return -1;
 	wk->n = n;
 	wk->nlayers = m->nlayers;
 	for (int l = 1; l <= m->nlayers; l++) {
@@ -232,6 +237,79 @@ mlp_work_free(struct mlp_work *wk)
 	memset(wk, 0, sizeof *wk);
 }
 
+/*
+ * tanh of four values at once in the vector extensions GCC and Clang
+ * share (two SSE2 halves on any x86-64, one AVX2 register where the
+ * processor has it; no fused multiply-add, so both give the same bits): tanh |x| = e / (e + 2) with e = expm1(2 |x|),
+ * the sign put back. expm1(y) = 2^k (expm1(r) + 1) - 1 with
+ * y = k ln 2 + r, |r| <= ln(2) / 2, expm1(r) by its Taylor series to
+ * r^14 / 14! (the rest is below 3e-19 of it), so there is no
+ * cancellation near 0. y is clamped at 40, where tanh is 1 in doubles;
+ * NaN stays NaN.
+ */
+#define TANH_LANES 4
+typedef double tanh_vd __attribute__((vector_size(8 * TANH_LANES)));
+typedef int64_t tanh_vi __attribute__((vector_size(8 * TANH_LANES)));
+
+static inline __attribute__((always_inline)) void
+tanh_lanes(double *px)
+{
+	const double c = 0x1.fdf473de6af28p-22;
+	const tanh_vi sign = { INT64_MIN, INT64_MIN, INT64_MIN, INT64_MIN };
+	const tanh_vd ln2_hi = { 0x1.62e42p-1, 0x1.62e42p-1, 0x1.62e42p-1,
+		0x1.62e42p-1 };
+	const tanh_vd ln2_lo = { c, c, c, c };
+	const tanh_vd shift = { 0x1.8p52, 0x1.8p52, 0x1.8p52, 0x1.8p52 };
+	const tanh_vd forty = { 40, 40, 40, 40 };
+	tanh_vd x;
+	tanh_vd y, t, kf, r, p, scale, e;
+	tanh_vi big, bits;
+
+	memcpy(&x, px, sizeof x);
+	y = (tanh_vd)((tanh_vi)x & ~sign) * 2;
+	big = y > 40;
+	y = (tanh_vd)(((tanh_vi)y & ~big) | ((tanh_vi)forty & big));
+	t = y * 0x1.71547652b82fep+0 + shift;
+	kf = t - shift;
+	r = (y - kf * ln2_hi) - kf * ln2_lo;
+	p = r * (1.0 / 87178291200) + 1.0 / 6227020800;	/* 1/14!, 1/13! */
+	p = p * r + 1.0 / 479001600;
+	p = p * r + 1.0 / 39916800;
+	p = p * r + 1.0 / 3628800;
+	p = p * r + 1.0 / 362880;
+	p = p * r + 1.0 / 40320;
+	p = p * r + 1.0 / 5040;
+	p = p * r + 1.0 / 720;
+	p = p * r + 1.0 / 120;
+	p = p * r + 1.0 / 24;
+	p = p * r + 1.0 / 6;
+	p = p * r + 0.5;
+	p = (p * r) * r + r;
+	/* 2^k from the low bits of t, which hold k */
+	bits = ((tanh_vi)t - 0x4338000000000000 + 1023) << 52;
+	scale = (tanh_vd)bits;
+	e = scale * p + (scale - 1);
+	e = e / (e + 2);
+	x = (tanh_vd)((tanh_vi)e | ((tanh_vi)x & sign));
+	memcpy(px, &x, sizeof x);
+}
+
+__attribute__((target_clones("avx2", "default"))) void
+mlp_tanh(double *x, size_t n)
+{
+	size_t k = 0;
+
+	for (; k + TANH_LANES <= n; k += TANH_LANES)
+		tanh_lanes(x + k);
+	if (k < n) {
+		double tail[TANH_LANES] = { 0 };
+
+		memcpy(tail, x + k, (n - k) * sizeof *x);
+		tanh_lanes(tail);
+		memcpy(x + k, tail, (n - k) * sizeof *x);
+	}
+}
+
 void
 mlp_forward(const struct mlp *m, struct mlp_work *wk, const double *xs)
 {
@@ -252,8 +330,7 @@ mlp_forward(const struct mlp *m, struct mlp_work *wk, const double *xs)
 			cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans,
 			    (int)n, nu, ni, 1.0, a, ni, w, ni, 1.0, z, nu);
 		if (l < m->nlayers)
-			for (size_t k = 0; k < n * (size_t)nu; k++)
-				z[k] = tanh(z[k]);
+			mlp_tanh(z, n * (size_t)nu);
 	}
 }
 

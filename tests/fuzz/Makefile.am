@@ -5,7 +5,7 @@
 # for every target.
 AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -I$(top_srcdir)/src -DAVANIM_FUZZER
 AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(SAN_CFLAGS)
-AM_LDFLAGS = $(SAN_LDFLAGS) $(FUZZ_LDFLAGS)
+AM_LDFLAGS = -Wl,--as-needed $(SAN_LDFLAGS) $(FUZZ_LDFLAGS)
 LDADD = $(top_builddir)/libavcore.a $(CORE_LIBS)
 
 # Each target is fuzz-NAME.c and fuzz.h.
