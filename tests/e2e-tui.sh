@@ -202,19 +202,22 @@ if "$AVANIM" help train >/dev/null 2>&1; then
 	done
 	[ -n "$e2" ] && [ "$e2" != "$e1" ] && pass "its epoch count advances without a key ($e1, then $e2)" ||
 		fail "its epoch count does not advance ($e1, $e2)"
-	# The answer to a key while it trains, loosely (bench-tui has the figure).
-	best=999999
+	# Keys are answered while it trains: each switch waits (with the
+	# deadline) for its screen. How fast is for bench-tui, not a test,
+	# which must pass on a slow, busy machine; the time is printed only.
+	best=999999 answered=0
 	for i in 1 2 3; do
 		t0=$(date +%s%3N)
 		keys 3
-		wait_for 'RMSE w' "Evaluate while a run trains" >/dev/null
+		wait_for 'RMSE w' "Evaluate while a run trains" >/dev/null &&
+			answered=$((answered + 1))
 		t1=$(date +%s%3N)
 		[ $((t1 - t0)) -lt $best ] && best=$((t1 - t0))
 		keys 2
 		wait_for '^ RUN +STATUS' "Runs again" >/dev/null
 	done
-	[ "$best" -lt 500 ] && pass "a key is answered in ${best} ms while a run trains" ||
-		fail "a key took ${best} ms while a run trains"
+	[ "$answered" -eq 3 ] && pass "keys are answered while a run trains (the fastest in ${best} ms)" ||
+		fail "$((3 - answered)) of 3 screen switches were not answered while a run trains"
 	keys G
 	wait_for '^ ext ' "ext is in the list"
 	click_row '^ ext '
