@@ -32,7 +32,8 @@ libavcore_a_SOURCES = \
 # --- training core ---
 libavcore_a_SOURCES += src/rng.c src/rng.h src/mlp.c src/mlp.h \
 	src/model.c src/model.h src/predict.c src/predict.h \
-	src/train.c src/train.h
+	src/train.c src/train.h src/train-model.c \
+	src/inputs.c src/inputs.h
 # --- evaluation core ---
 libavcore_a_SOURCES += src/utterance.c src/utterance.h \
 	src/metrics.c src/metrics.h src/evalreport.c src/evalreport.h \

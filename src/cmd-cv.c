@@ -83,7 +83,7 @@ usage_fail(const char *why)
 static int
 parse_args(int argc, char **argv, struct cv_args *a)
 {
-	struct train_opt_state s = { 0, 0 };
+	struct train_opt_state s = { 0 };
 	int c;
 
 	memset(a, 0, sizeof *a);
@@ -134,7 +134,8 @@ run_fold(const struct featureset *fs, const struct cv_args *a, int per,
 	struct metrics_result r;
 
 	for (int k = 0; k < a->reps; k++)
-		if (k != f->test_rep && k != f->valid_rep) {
+		if (k != f->test_rep && (f->valid_rep < 0 ||
+		    k != f->valid_rep)) {
 			lo[n] = k * per;
 			hi[n++] = k * per + per - 1;
 		}
@@ -144,14 +145,16 @@ run_fold(const struct featureset *fs, const struct cv_args *a, int per,
 	model_init(&model);
 	metrics_init(&own);
 	if (utterance_subset(fs, lo, hi, n, &tr, err) != 0 ||
-	    utterance_subset(fs, &vl, &vh, 1, &va, err) != 0 ||
+	    (f->valid_rep >= 0 &&
+	    utterance_subset(fs, &vl, &vh, 1, &va, err) != 0) ||
 	    utterance_subset(fs, &tl, &th, 1, &te, err) != 0)
 		goto out;
 	tr.name = strdup("train");
 	va.name = strdup("valid");
 	te.name = strdup("test");
 	f->train_frames = featureset_speech_frames(&tr);
-	if (train_model(&model, &tr, &va, &a->o, NULL, NULL, &res, err) != 0 ||
+	if (train_model(&model, &tr, f->valid_rep >= 0 ? &va : NULL, &a->o,
+	    NULL, NULL, &res, err) != 0 ||
 	    eval_model_on_set(&model, &te, pooled, &own, err) != 0 ||
 	    metrics_finish(&own, &r, err) != 0)
 		goto out;
@@ -211,20 +214,7 @@ write_cv(struct json *j, const void *arg)
 	json_kv_int(j, "reps", a->reps);
 	json_key(j, "config");
 	json_object_begin(j);
-	json_kv_string(j, "algo", train_algo_name(o->algo));
-	json_key(j, "hidden");
-	json_array_begin(j);
-	for (int l = 0; o->algo != TRAIN_RIDGE && l < o->nhidden; l++)
-		json_int(j, o->hidden[l]);
-	json_array_end(j);
-	json_kv_string(j, "mode", o->joint ? "joint" : "per-dim");
-	json_kv_int(j, "committee", o->committee);
-	json_kv_int(j, "epochs", o->max_epochs);
-	json_kv_double(j, "goal", o->goal);
-	json_kv_int(j, "seed", (int64_t)o->seed);
-	json_kv_int(j, "smooth", o->smooth);
-	if (o->algo == TRAIN_RIDGE)
-		json_kv_double(j, "lambda", o->lambda);
+	train_config_members(j, o);
 	json_object_end(j);
 	json_kv_double(j, "elapsed_s", doc->elapsed_s);
 	evalreport_json(j, doc->r);
@@ -233,7 +223,8 @@ write_cv(struct json *j, const void *arg)
 	for (int k = 0; k < a->reps; k++) {
 		json_object_begin(j);
 		json_kv_int(j, "test_rep", folds[k].test_rep + 1);
-		json_kv_int(j, "valid_rep", folds[k].valid_rep + 1);
+		if (folds[k].valid_rep >= 0)
+			json_kv_int(j, "valid_rep", folds[k].valid_rep + 1);
 		json_kv_int(j, "train_frames",
 		    (int64_t)folds[k].train_frames);
 		json_kv_int(j, "frames", (int64_t)folds[k].test.frames);
@@ -256,17 +247,25 @@ print_text(const struct cv_args *a, int64_t id,
 	    ">H2", ">ALL", ">EPOCHS" };
 	struct table t;
 
+	char algo[64], valid[16];
+
+	train_opts_algo_text(&a->o, algo, sizeof algo);
 	printf("eval-%lld: cv on %s by repetition, %ld folds, %s, %.1f s\n\n",
-	    (long long)id, a->on, a->reps, train_algo_name(a->o.algo),
-	    elapsed_s);
+	    (long long)id, a->on, a->reps, algo, elapsed_s);
 	table_init(&t, 10, head);
-	for (int k = 0; k < a->reps; k++)
-		table_addf(&t, "%d\t%d\t%d\t%zu\t%zu\t%.3f\t%.3f\t%.3f\t%.3f\t%d",
-		    k + 1, folds[k].test_rep + 1, folds[k].valid_rep + 1,
+	for (int k = 0; k < a->reps; k++) {
+		if (folds[k].valid_rep >= 0)
+			snprintf(valid, sizeof valid, "%d",
+			    folds[k].valid_rep + 1);
+		else
+			snprintf(valid, sizeof valid, "the rest");
+		table_addf(&t, "%d\t%d\t%s\t%zu\t%zu\t%.3f\t%.3f\t%.3f\t%.3f\t%d",
+		    k + 1, folds[k].test_rep + 1, valid,
 		    folds[k].train_frames, folds[k].test.frames,
 		    folds[k].test.rmse[VIS_W], folds[k].test.rmse[VIS_H1],
 		    folds[k].test.rmse[VIS_H2], folds[k].test.rmse[METRIC_ALL],
 		    folds[k].epochs);
+	}
 	table_print(&t, stdout);
 	printf("\npooled over the held-out frames:\n\n");
 	evalreport_print(stdout, r);
@@ -312,7 +311,10 @@ cmd_cv_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	for (int k = 0; k < a.reps; k++) {
 		memset(&folds[k], 0, sizeof folds[k]);
 		folds[k].test_rep = k;
-		folds[k].valid_rep = (k + 1) % (int)a.reps;
+		/* a committee by repetition stops on training repetitions:
+		 * no repetition is set aside */
+		folds[k].valid_rep = a.o.stop_on == TRAIN_STOP_ON_REP ? -1 :
+		    (k + 1) % (int)a.reps;
 		progress_bar_update(&bar, k, (double)a.reps, "fold");
 		if (run_fold(&fs, &a, per, &folds[k], &pooled, &err) != 0) {
 			progress_bar_end(&bar);

@@ -224,7 +224,7 @@ train_stage(struct demo_run *r, struct averr *err)
 {
 	struct train_opts o;
 	struct run_new rn;
-	char *config = NULL, *weights = NULL, hidden[128];
+	char *config = NULL, *weights = NULL, hidden[128], algo[64];
 	int rc = -1;
 
 	train_opts_default(&o);
@@ -251,8 +251,9 @@ train_stage(struct demo_run *r, struct averr *err)
 		goto rollback;
 	memset(&rn, 0, sizeof rn);
 	rn.name = r->run;
-	rn.algo = train_algo_name(o.algo);
-	rn.hidden = o.algo == TRAIN_RIDGE ? NULL : hidden;
+	train_opts_algo_text(&o, algo, sizeof algo);
+	rn.algo = algo;
+	rn.hidden = train_opts_has_hidden(&o) ? hidden : NULL;
 	rn.nets = r->res.nnets;
 	rn.config = config;
 	rn.train_set = r->corpus.set[DEMO_TRAIN].fs.name;

@@ -7,6 +7,7 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "cmd.h"
 #include "json.h"
@@ -137,16 +138,246 @@ parse_mode(const struct cmd_entry *cmd, int c, struct train_opts *o,
 	return TRAIN_OPT_DONE;
 }
 
+/* The visual dimension named s of len bytes ("w", "h1", "h2"); -1. */
+static int
+dim_index(const char *s, size_t len)
+{
+	static const char *const dim[VIS_DIMS] = { "w", "h1", "h2" };
+
+	for (int d = 0; d < VIS_DIMS; d++)
+		if (strlen(dim[d]) == len && strncmp(s, dim[d], len) == 0)
+			return d;
+	return -1;
+}
+
+/* Split arg at commas into "DIM=VALUE" items, calling item(d, value)
+ * for each; every dimension once at most. -1 when malformed. */
+static int
+per_dim(const char *arg, int (*item)(int, const char *, void *), void *ctx)
+{
+	char buf[128], *save = NULL, *tok;
+	unsigned seen = 0;
+
+	if (strlen(arg) >= sizeof buf)
+		return -1;
+	strcpy(buf, arg);
+	for (tok = strtok_r(buf, ",", &save); tok != NULL;
+	    tok = strtok_r(NULL, ",", &save)) {
+		char *eq = strchr(tok, '=');
+		int d;
+
+		if (eq == NULL || (d = dim_index(tok, (size_t)(eq - tok))) < 0 ||
+		    (seen & (1u << d)) || item(d, eq + 1, ctx) != 0)
+			return -1;
+		seen |= 1u << d;
+	}
+	return seen != 0 ? 0 : -1;
+}
+
+static int
+algo_item(int d, const char *v, void *ctx)
+{
+	struct train_opts *o = ctx;
+
+	return train_algo_parse(v, &o->dim_algo[d]);
+}
+
+/* --algo ALGO or --algo w=ALGO,h1=ALGO,h2=ALGO (all three). */
+static int
+parse_algo(const struct cmd_entry *cmd, const char *arg, struct train_opts *o)
+{
+	enum train_algo a;
+	struct train_opts t = *o;
+
+	if (train_algo_parse(arg, &a) == 0) {
+		train_opts_set_algo(o, a);
+		return TRAIN_OPT_DONE;
+	}
+	for (int d = 0; d < VIS_DIMS; d++)
+		t.dim_algo[d] = (enum train_algo)-1;
+	if (strchr(arg, '=') == NULL || per_dim(arg, algo_item, &t) != 0 ||
+	    (int)t.dim_algo[0] < 0 || (int)t.dim_algo[1] < 0 ||
+	    (int)t.dim_algo[2] < 0)
+		return usage_fail(cmd, "--algo is lm, rprop, adam, gd or ridge, "
+		    "or one for each of w, h1 and h2 (w=adam,h1=ridge,"
+		    "h2=adam)");
+	*o = t;
+	o->recipe = 1;
+	o->algo = o->dim_algo[0];
+	if (o->dim_algo[1] == o->algo && o->dim_algo[2] == o->algo)
+		o->recipe = 0;
+	return TRAIN_OPT_DONE;
+}
+
+/* "K" or "K:STEP" into in; -1 when it is not. */
+static int
+context_value(const char *v, struct train_inputs *in)
+{
+	char *end;
+	long k = strtol(v, &end, 10), step = 1;
+
+	if (end == v || k < 0 || k > INPUTS_MAX_CONTEXT)
+		return -1;
+	if (*end == ':') {
+		const char *p = end + 1;
+
+		step = strtol(p, &end, 10);
+		if (end == p || step < 1 || step > INPUTS_MAX_CONTEXT)
+			return -1;
+	}
+	if (*end != '\0' || (k > 0 && k % step != 0))
+		return -1;
+	in->context = (int)k;
+	in->step = k > 0 ? (int)step : 1;
+	return 0;
+}
+
+static int
+context_item(int d, const char *v, void *ctx)
+{
+	struct train_opts *o = ctx;
+
+	return context_value(v, &o->in[d]);
+}
+
+/* --context K[:STEP] for every dimension, or DIM=K[:STEP],... (the
+ * dimensions not named get none). */
+static int
+parse_context(const struct cmd_entry *cmd, const char *arg,
+    struct train_opts *o)
+{
+	struct train_opts t = *o;
+	int bad;
+
+	for (int d = 0; d < VIS_DIMS; d++) {
+		t.in[d].context = 0;
+		t.in[d].step = 1;
+	}
+	if (strchr(arg, '=') != NULL) {
+		bad = per_dim(arg, context_item, &t) != 0;
+	} else {
+		bad = context_value(arg, &t.in[0]) != 0;
+		t.in[1].context = t.in[2].context = t.in[0].context;
+		t.in[1].step = t.in[2].step = t.in[0].step;
+	}
+	if (bad)
+		return usage_fail(cmd, "--context takes K or K:STEP frames (K "
+		    "a multiple of STEP, at most 50), or w=K:STEP,h2=K:STEP");
+	for (int d = 0; d < VIS_DIMS; d++)
+		o->in[d] = t.in[d];
+	return TRAIN_OPT_DONE;
+}
+
+/* all (the word every), none, or dimensions "h1" or "w,h2" into *dims;
+ * -1 when arg is none of those. */
+static int
+parse_dims(const char *arg, const char *every, unsigned *dims)
+{
+	const char *p = arg;
+
+	*dims = 0;
+	if (strcmp(arg, every) == 0) {
+		*dims = 7;
+		return 0;
+	}
+	if (strcmp(arg, "none") == 0)
+		return 0;
+	while (*p != '\0') {
+		size_t len = strcspn(p, ",");
+		int d = dim_index(p, len);
+
+		if (d < 0 || (*dims & (1u << d)))
+			return -1;
+		*dims |= 1u << d;
+		p += len;
+		if (*p == ',' && *++p == '\0')
+			return -1;
+	}
+	return *dims != 0 ? 0 : -1;
+}
+
+/* --deltas all, none, or dimensions "h1" or "w,h2". */
+static int
+parse_deltas(const struct cmd_entry *cmd, const char *arg,
+    struct train_opts *o)
+{
+	unsigned dims;
+
+	if (parse_dims(arg, "all", &dims) != 0)
+		return usage_fail(cmd, "--deltas is all, none or dimensions "
+		    "such as h1 or w,h2");
+	for (int d = 0; d < VIS_DIMS; d++)
+		o->in[d].deltas = (dims >> d) & 1u;
+	return TRAIN_OPT_DONE;
+}
+
+/* An option that is one of two words; *out becomes 1 for yes, 0 for
+ * no. */
+static int
+parse_choice(const struct cmd_entry *cmd, const char *opt, const char *arg,
+    const char *yes, const char *no, int *out)
+{
+	char why[128];
+
+	if (strcmp(arg, yes) == 0 || strcmp(arg, no) == 0) {
+		*out = strcmp(arg, yes) == 0;
+		return TRAIN_OPT_DONE;
+	}
+	snprintf(why, sizeof why, "%s is %s or %s", opt, yes, no);
+	return usage_fail(cmd, why);
+}
+
+/* The options of the inputs and of early stopping. */
+static int
+parse_more(const struct cmd_entry *cmd, int c, const char *arg,
+    struct train_opts *o, struct train_opt_state *s)
+{
+	int v;
+
+	switch (c) {
+	case TRAIN_OPT_CONTEXT:
+		return parse_context(cmd, arg, o);
+	case TRAIN_OPT_DELTAS:
+		return parse_deltas(cmd, arg, o);
+	case TRAIN_OPT_NOISE:
+		return parse_nonneg(cmd, "--noise", arg, &o->noise);
+	case TRAIN_OPT_LR:
+		if (parse_nonneg(cmd, "--lr", arg, &o->lr) != TRAIN_OPT_DONE)
+			return TRAIN_OPT_USAGE;
+		return o->lr > 0 ? TRAIN_OPT_DONE :
+		    usage_fail(cmd, "--lr must be above 0");
+	case TRAIN_OPT_CENTER:
+		if (parse_dims(arg, "repetition", &o->center) != 0)
+			return usage_fail(cmd, "--center-targets is repetition "
+			    "(every dimension), none, or dimensions such as "
+			    "w,h2");
+		return TRAIN_OPT_DONE;
+	case TRAIN_OPT_COMMITTEE_BY:
+		if (parse_choice(cmd, "--committee-by", arg, "repetition",
+		    "valid", &v) != TRAIN_OPT_DONE)
+			return TRAIN_OPT_USAGE;
+		o->stop_on = v ? TRAIN_STOP_ON_REP : TRAIN_STOP_ON_VALID;
+		return TRAIN_OPT_DONE;
+	case TRAIN_OPT_PATIENCE:
+		if (cmd_parse_long(cmd, "--patience", arg, 1, 100000000,
+		    &s->patience) != 0)
+			return TRAIN_OPT_USAGE;
+		return TRAIN_OPT_DONE;
+	case TRAIN_OPT_CHECK_EVERY:
+		return parse_int(cmd, "--check-every", arg, 1, 100000,
+		    &o->valid_every);
+	default:
+		return TRAIN_OPT_NOT_MINE;
+	}
+}
+
 int
 train_opt_parse(const struct cmd_entry *cmd, int c, const char *arg,
     struct train_opts *o, struct train_opt_state *s)
 {
 	switch (c) {
 	case TRAIN_OPT_ALGO:
-		if (train_algo_parse(arg, &o->algo) != 0)
-			return usage_fail(cmd, "--algo is lm, rprop, adam or "
-			    "ridge");
-		return TRAIN_OPT_DONE;
+		return parse_algo(cmd, arg, o);
 	case TRAIN_OPT_HIDDEN:
 	case TRAIN_OPT_LAYERS:
 		return parse_shape(cmd, c, arg, o, s);
@@ -168,18 +399,21 @@ train_opt_parse(const struct cmd_entry *cmd, int c, const char *arg,
 	case TRAIN_OPT_LAMBDA:
 		return parse_nonneg(cmd, "--lambda", arg, &o->lambda);
 	default:
-		return TRAIN_OPT_NOT_MINE;
+		return parse_more(cmd, c, arg, o, s);
 	}
 }
 
 int
-train_opt_finish(const struct cmd_entry *cmd, const struct train_opts *o,
+train_opt_finish(const struct cmd_entry *cmd, struct train_opts *o,
     const struct train_opt_state *s)
 {
-	if (o->algo == TRAIN_RIDGE && s->shape) {
+	long patience = s->patience != 0 ? s->patience : TRAIN_PATIENCE;
+
+	if (!train_opts_has_hidden(o) && s->shape) {
 		cmd_usage(cmd, "ridge regression has no hidden layer");
 		return -1;
 	}
+	o->max_fail = (int)((patience + o->valid_every - 1) / o->valid_every);
 	return 0;
 }
 
@@ -189,7 +423,7 @@ train_opt_hidden_text(const struct train_opts *o, char *buf, size_t size)
 	size_t len = 0;
 
 	buf[0] = '\0';
-	for (int l = 0; o->algo != TRAIN_RIDGE && l < o->nhidden &&
+	for (int l = 0; train_opts_has_hidden(o) && l < o->nhidden &&
 	    len < size; l++)
 		len += (size_t)snprintf(buf + len, size - len, "%s%d",
 		    l ? "," : "", o->hidden[l]);
@@ -217,28 +451,88 @@ compact(char *s)
 	*out = '\0';
 }
 
-/* The parameters of o's algorithm, into the open object j. */
+/* Whether o trains any network with algorithm a. */
+static int
+uses_algo(const struct train_opts *o, enum train_algo a)
+{
+	for (int d = 0; d < VIS_DIMS; d++)
+		if (train_opts_dim_algo(o, d) == a)
+			return 1;
+	return 0;
+}
+
+/* The parameters of o's algorithms, into the open object j. */
 static void
 algo_params(struct json *j, const struct train_opts *o)
 {
-	if (o->algo == TRAIN_LM) {
+	if (uses_algo(o, TRAIN_LM)) {
 		json_kv_double(j, "mu", o->mu);
 		json_kv_double(j, "mu_dec", o->mu_dec);
 		json_kv_double(j, "mu_inc", o->mu_inc);
 		json_kv_double(j, "mu_max", o->mu_max);
-	} else if (o->algo == TRAIN_RPROP) {
+	}
+	if (uses_algo(o, TRAIN_RPROP)) {
 		json_kv_double(j, "delta0", o->rp_delta0);
 		json_kv_double(j, "delta_inc", o->rp_inc);
 		json_kv_double(j, "delta_dec", o->rp_dec);
 		json_kv_double(j, "delta_max", o->rp_max);
-	} else if (o->algo == TRAIN_ADAM) {
+	}
+	if (uses_algo(o, TRAIN_ADAM)) {
 		json_kv_double(j, "lr", o->lr);
 		json_kv_double(j, "beta1", o->beta1);
 		json_kv_double(j, "beta2", o->beta2);
 		json_kv_double(j, "weight_decay", o->weight_decay);
-	} else {
-		json_kv_double(j, "lambda", o->lambda);
 	}
+	if (uses_algo(o, TRAIN_GD)) {
+		json_kv_double(j, "gd_lr", o->gd_lr);
+		json_kv_double(j, "gd_lr_inc", o->gd_inc);
+		json_kv_double(j, "gd_lr_dec", o->gd_dec);
+		json_kv_double(j, "gd_momentum", o->gd_mc);
+		json_kv_double(j, "gd_max_perf_inc", o->gd_max_inc);
+	}
+	if (uses_algo(o, TRAIN_RIDGE))
+		json_kv_double(j, "lambda", o->lambda);
+}
+
+void
+train_config_members(struct json *j, const struct train_opts *o)
+{
+	static const char *const dim[VIS_DIMS] = { "w", "h1", "h2" };
+	char text[64];
+
+	train_opts_algo_text(o, text, sizeof text);
+	json_kv_string(j, "algo", text);
+	json_key(j, "hidden");
+	json_array_begin(j);
+	for (int l = 0; train_opts_has_hidden(o) && l < o->nhidden; l++)
+		json_int(j, o->hidden[l]);
+	json_array_end(j);
+	json_kv_string(j, "mode", o->joint ? "joint" : "per-dim");
+	json_kv_int(j, "committee", o->committee);
+	json_kv_string(j, "committee_by", o->stop_on == TRAIN_STOP_ON_REP ?
+	    "repetition" : "valid");
+	json_key(j, "inputs");
+	json_object_begin(j);
+	for (int d = 0; d < VIS_DIMS; d++) {
+		train_opts_inputs_text(o, d, text, sizeof text);
+		json_kv_string(j, dim[d], text);
+	}
+	json_object_end(j);
+	json_kv_double(j, "noise", o->noise);
+	json_key(j, "center_targets");
+	json_array_begin(j);
+	for (int d = 0; d < VIS_DIMS; d++)
+		if ((o->center >> d) & 1u)
+			json_string(j, dim[d]);
+	json_array_end(j);
+	json_kv_int(j, "epochs", o->max_epochs);
+	json_kv_double(j, "goal", o->goal);
+	json_kv_int(j, "max_fail", o->max_fail);
+	json_kv_int(j, "check_every", o->valid_every);
+	json_kv_double(j, "min_grad", o->min_grad);
+	json_kv_int(j, "seed", (int64_t)o->seed);
+	json_kv_int(j, "smooth", o->smooth);
+	algo_params(j, o);
 }
 
 /* The configuration object, pretty-printed to fp. */
@@ -250,23 +544,9 @@ write_config(FILE *fp, const struct train_opts *o, const char *train,
 
 	json_init(&j, fp);
 	json_object_begin(&j);
-	json_kv_string(&j, "algo", train_algo_name(o->algo));
-	json_key(&j, "hidden");
-	json_array_begin(&j);
-	for (int l = 0; o->algo != TRAIN_RIDGE && l < o->nhidden; l++)
-		json_int(&j, o->hidden[l]);
-	json_array_end(&j);
-	json_kv_string(&j, "mode", o->joint ? "joint" : "per-dim");
-	json_kv_int(&j, "committee", o->committee);
+	train_config_members(&j, o);
 	json_kv_string(&j, "train", train);
 	json_kv_string(&j, "valid", valid);
-	json_kv_int(&j, "epochs", o->max_epochs);
-	json_kv_double(&j, "goal", o->goal);
-	json_kv_int(&j, "max_fail", o->max_fail);
-	json_kv_double(&j, "min_grad", o->min_grad);
-	json_kv_int(&j, "seed", (int64_t)o->seed);
-	json_kv_int(&j, "smooth", o->smooth);
-	algo_params(&j, o);
 	if (by != NULL)
 		json_kv_string(&j, "by", by);
 	json_object_end(&j);

@@ -136,7 +136,7 @@ static int
 parse_args(int argc, char **argv, struct train_args *a)
 {
 	const struct cmd_entry *cmd = &cmd_train_entry;
-	struct train_opt_state s = { 0, 0 };
+	struct train_opt_state s = { 0 };
 	int c;
 
 	memset(a, 0, sizeof *a);
@@ -173,7 +173,7 @@ parse_args(int argc, char **argv, struct train_args *a)
 
 static void
 print_result(const char *name, const char *status,
-    const struct train_result *r, int joint, int as_json)
+    const struct train_result *r, const unsigned *use, int as_json)
 {
 	static const char *const dims[] = { "w", "h1", "h2" };
 	static const char *const head[] = { ">NET", "PREDICTS", ">EPOCHS",
@@ -215,11 +215,19 @@ print_result(const char *name, const char *status,
 	    "%.6g\n", name, status, train_stop_word(r->stop), r->epochs,
 	    r->elapsed_s, r->best_valid_mse);
 	table_init(&t, 7, head);
-	for (int k = 0; k < r->nnets; k++)
+	for (int k = 0; k < r->nnets; k++) {
+		char predicts[16] = "";
+
+		for (int d = 0; d < VIS_DIMS; d++)
+			if ((use[k] >> d) & 1u)
+				snprintf(predicts + strlen(predicts),
+				    sizeof predicts - strlen(predicts), "%s%s",
+				    predicts[0] != '\0' ? "," : "", dims[d]);
 		table_addf(&t, "%d\t%s\t%d\t%d\t%.6g\t%.6g\t%s", k + 1,
-		    joint ? "w,h1,h2" : dims[k % VIS_DIMS], r->net[k].epochs,
+		    predicts, r->net[k].epochs,
 		    r->net[k].best_epoch, r->net[k].best_train_mse,
 		    r->net[k].best_valid_mse, train_stop_word(r->net[k].stop));
+	}
 	table_print(&t, stdout);
 }
 
@@ -267,7 +275,8 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	struct train_result res;
 	struct run_new rn;
 	struct sigaction sa, old_int, old_term;
-	char name[256], hidden[128], *config = NULL, *weights = NULL;
+	char name[256], hidden[128], algo[64], *config = NULL, *weights = NULL;
+	unsigned use[MODEL_MAX_NETS] = { 0 };
 	const char *status;
 	int trc, rc = CMD_FAIL;
 
@@ -305,9 +314,10 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		goto rollback;
 	memset(&rn, 0, sizeof rn);
 	rn.name = name;
-	rn.algo = train_algo_name(a.o.algo);
-	rn.hidden = a.o.algo == TRAIN_RIDGE ? NULL : hidden;
-	rn.nets = (a.o.joint ? 1 : VIS_DIMS) * a.o.committee;
+	train_opts_algo_text(&a.o, algo, sizeof algo);
+	rn.algo = algo;
+	rn.hidden = train_opts_has_hidden(&a.o) ? hidden : NULL;
+	rn.nets = train_opts_nets(&a.o);
 	rn.config = config;
 	rn.train_set = tr.name;
 	rn.valid_set = va.name;
@@ -331,6 +341,7 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	}
 	if (trc == 0 && model_format(&model, &weights, &err) != 0)
 		trc = -1;
+	memcpy(use, model.use, sizeof use);
 	model_free(&model);
 	status = trc != 0 ? "failed" : res.stop == TRAIN_STOP_CANCEL ?
 	    "stopped" : "done";
@@ -357,7 +368,7 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		}
 	}
 	if (trc == 0) {
-		print_result(name, status, &res, a.o.joint, a.as_json);
+		print_result(name, status, &res, use, a.as_json);
 		if (res.stop == TRAIN_STOP_CANCEL)
 			fprintf(stderr, "avanim: train: stopped by a signal; "
 			    "run %s keeps the best weights so far\n", name);

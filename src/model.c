@@ -10,7 +10,7 @@
 #include <string.h>
 
 #define WEIGHTS_MAGIC "avanim-weights"
-#define WEIGHTS_VERSION 1
+#define WEIGHTS_VERSION 2
 
 void
 model_init(struct model *m)
@@ -30,7 +30,22 @@ model_free(struct model *m)
 int
 model_inputs(const struct model *m)
 {
-	return m->nnets > 0 ? m->net[0].size[0] : 0;
+	return m->nnets > 0 ? m->in[0].raw : 0;
+}
+
+void
+model_net_plain(struct model *m, int k)
+{
+	const struct mlp *n = &m->net[k];
+
+	inputs_plain(&m->in[k], n->size[0]);
+	m->use[k] = ((1u << n->size[n->nlayers]) - 1) << m->first_dim[k];
+}
+
+int
+model_uses(const struct model *m, int k, int d)
+{
+	return (m->use[k] >> d) & 1u;
 }
 
 int
@@ -48,16 +63,28 @@ model_check(const struct model *m, struct averr *err)
 		const struct mlp *n = &m->net[k];
 		int nout = n->size[n->nlayers];
 
-		if (n->size[0] != m->net[0].size[0])
-			return averr_set(err, "network %d has %d inputs, "
-			    "network 1 has %d", k + 1, n->size[0],
-			    m->net[0].size[0]);
+		if (inputs_check(&m->in[k], err) != 0)
+			return -1;
+		if (m->in[k].raw != m->in[0].raw)
+			return averr_set(err, "network %d takes %d audio "
+			    "dimensions, network 1 %d", k + 1, m->in[k].raw,
+			    m->in[0].raw);
+		if (n->size[0] != inputs_width(&m->in[k]))
+			return averr_set(err, "network %d has %d inputs, its "
+			    "input recipe makes %d", k + 1, n->size[0],
+			    inputs_width(&m->in[k]));
 		if (m->first_dim[k] < 0 || m->first_dim[k] + nout > VIS_DIMS)
 			return averr_set(err, "network %d predicts dimensions "
 			    "%d to %d: only 0 to 2 exist", k + 1,
 			    m->first_dim[k], m->first_dim[k] + nout - 1);
-		for (int o = 0; o < nout; o++)
-			covered[m->first_dim[k] + o]++;
+		for (int d = 0; d < VIS_DIMS; d++)
+			if (model_uses(m, k, d) && (d < m->first_dim[k] ||
+			    d >= m->first_dim[k] + nout))
+				return averr_set(err, "network %d speaks for "
+				    "dimension %d, which it does not predict",
+				    k + 1, d);
+			else if (model_uses(m, k, d))
+				covered[d]++;
 	}
 	for (int d = 1; d < VIS_DIMS; d++)
 		if (covered[d] != covered[0])
@@ -76,7 +103,7 @@ model_committee(const struct model *m)
 	int n = 0;
 
 	for (int k = 0; k < m->nnets; k++)
-		n += m->first_dim[k] == 0;
+		n += model_uses(m, k, 0);
 	return n;
 }
 
@@ -109,8 +136,17 @@ model_format(const struct model *m, char **text, struct averr *err)
 		const struct mlp *n = &m->net[k];
 		int nout = n->size[n->nlayers];
 
-		fprintf(fp, "net %d\noutputs %d %d\nlayers", k + 1,
+		const struct inputs *in = &m->in[k];
+
+		fprintf(fp, "net %d\noutputs %d %d\n", k + 1,
 		    m->first_dim[k], nout);
+		fprintf(fp, "inputs %d %d %d %d %d %d\nuses", in->raw,
+		    in->own_first, in->own_n, in->context, in->step,
+		    in->deltas);
+		for (int d = 0; d < VIS_DIMS; d++)
+			if (model_uses(m, k, d))
+				fprintf(fp, " %d", d);
+		fputs("\nlayers", fp);
 		for (int l = 0; l <= n->nlayers; l++)
 			fprintf(fp, " %d", n->size[l]);
 		fputc('\n', fp);
@@ -312,8 +348,56 @@ rd_range(struct reader *r, const char *what, const double *lo,
 	return 0;
 }
 
+/* Version 2's "inputs RAW OWN_FIRST OWN_N CONTEXT STEP DELTAS" and
+ * "uses D..." lines of network k. */
 static int
-rd_net(struct reader *r, struct model *m, int k)
+rd_inputs(struct reader *r, struct model *m, int k)
+{
+	struct inputs *in = &m->in[k];
+	int d, last = -1;
+	char *t;
+
+	if (rd_word(r, "inputs") != 0 ||
+	    rd_int(r, "the audio dimensions", 1, MLP_MAX_UNITS,
+	    &in->raw) != 0 ||
+	    rd_int(r, "the first own coefficient", 0, MLP_MAX_UNITS,
+	    &in->own_first) != 0 ||
+	    rd_int(r, "the own coefficients", 1, MLP_MAX_UNITS,
+	    &in->own_n) != 0 ||
+	    rd_int(r, "the context", 0, INPUTS_MAX_CONTEXT,
+	    &in->context) != 0 ||
+	    rd_int(r, "the context step", 1, INPUTS_MAX_CONTEXT,
+	    &in->step) != 0 ||
+	    rd_int(r, "deltas", 0, 1, &in->deltas) != 0 ||
+	    rd_end_of_line(r) != 0)
+		return -1;
+	if (inputs_check(in, r->err) != 0) {
+		char where[64];
+
+		snprintf(where, sizeof where, "line %d", r->lineno);
+		averr_prefix(r->err, where);
+		return averr_prefix(r->err, r->name);
+	}
+	if (rd_word(r, "uses") != 0)
+		return -1;
+	m->use[k] = 0;
+	while ((t = rd_token(r)) != NULL) {
+		if (rd_int_token(r, t, "a dimension", 0, VIS_DIMS - 1,
+		    &d) != 0)
+			return -1;
+		if (d <= last)
+			return rd_fail(r, "dimensions must be in order, each "
+			    "once");
+		m->use[k] |= 1u << d;
+		last = d;
+	}
+	if (m->use[k] == 0)
+		return rd_fail(r, "a network that speaks for no dimension");
+	return 0;
+}
+
+static int
+rd_net(struct reader *r, struct model *m, int k, int version)
 {
 	struct mlp *n = &m->net[k];
 	int num, first, nout, sizes[MLP_MAX_LAYERS + 1], ns = 0;
@@ -330,6 +414,8 @@ rd_net(struct reader *r, struct model *m, int k)
 	if (rd_word(r, "outputs") != 0 || rd_int(r, "the first dimension", 0,
 	    VIS_DIMS - 1, &first) != 0 || rd_int(r, "the output count", 1,
 	    VIS_DIMS, &nout) != 0 || rd_end_of_line(r) != 0)
+		return -1;
+	if (version >= 2 && rd_inputs(r, m, k) != 0)
 		return -1;
 	if (rd_word(r, "layers") != 0)
 		return -1;
@@ -351,6 +437,8 @@ rd_net(struct reader *r, struct model *m, int k)
 	if (mlp_init(n, sizes[0], sizes + 1, ns - 2, nout, r->err) != 0)
 		return averr_prefix(r->err, r->name);
 	m->first_dim[k] = first;
+	if (version < 2)
+		model_net_plain(m, k);
 	if (rd_values(r, "in_min", n->in_min, sizes[0]) != 0 ||
 	    rd_values(r, "in_max", n->in_max, sizes[0]) != 0 ||
 	    rd_range(r, "input", n->in_min, n->in_max, sizes[0]) != 0 ||
@@ -399,7 +487,7 @@ parse_all(struct reader *r, struct model *m)
 	if (rd_int(r, "the version", 1, 1000, &version) != 0 ||
 	    rd_end_of_line(r) != 0)
 		return -1;
-	if (version != WEIGHTS_VERSION)
+	if (version > WEIGHTS_VERSION)
 		return rd_fail(r, "a weights file of a newer version: upgrade "
 		    "avanim");
 	if (rd_word(r, "nets") != 0 || rd_int(r, "the network count", 1,
@@ -409,7 +497,7 @@ parse_all(struct reader *r, struct model *m)
 	    1001, &m->smooth) != 0 || rd_end_of_line(r) != 0)
 		return -1;
 	for (int k = 0; k < m->nnets; k++)
-		if (rd_net(r, m, k) != 0)
+		if (rd_net(r, m, k, version) != 0)
 			return -1;
 	if (rd_word(r, "end") != 0 || rd_end_of_line(r) != 0)
 		return -1;

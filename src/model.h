@@ -6,6 +6,7 @@
 
 #include "error.h"
 #include "featureset.h"
+#include "inputs.h"
 #include "mlp.h"
 
 /* The most networks a model has: a committee of up to 16 for each of
@@ -21,16 +22,28 @@
  * predicting visual dimensions first_dim[k] .. first_dim[k] + outputs - 1
  * (one network per dimension, or one with all 3). Together they cover
  * w, h1 and h2 the same number of times, the committee size: a
- * dimension's prediction is the mean of its networks'. smooth is the
- * window of the moving average that smooths the predicted track (odd, 1
- * for none). Owns its networks.
+ * dimension's prediction is the mean of its networks'. Network k's
+ * inputs are made from a set's audio frames as in[k] says, and it
+ * speaks only for the dimensions in use[k] (bit d for dimension d; a
+ * joint network may learn a dimension another network predicts).
+ * smooth is the window of the moving average that smooths the
+ * predicted track (odd, 1 for none). Owns its networks.
  */
 struct model {
 	int nnets;
 	struct mlp net[MODEL_MAX_NETS];
 	int first_dim[MODEL_MAX_NETS];
+	struct inputs in[MODEL_MAX_NETS];
+	unsigned use[MODEL_MAX_NETS];
 	int smooth;
 };
+
+/* Network k (its mlp and first_dim set) takes a set's features as they
+ * are and speaks for every dimension it predicts. */
+void model_net_plain(struct model *m, int k);
+
+/* Whether network k of m speaks for visual dimension d. */
+int model_uses(const struct model *m, int k, int d);
 
 /* An empty model. */
 void model_init(struct model *m);
@@ -38,7 +51,7 @@ void model_init(struct model *m);
 /* Free the networks and leave m empty. */
 void model_free(struct model *m);
 
-/* Number of audio inputs the model takes (0 when empty). */
+/* Number of audio dimensions the model takes from a set (0 when empty). */
 int model_inputs(const struct model *m);
 
 /* Check that the networks agree on the inputs, cover each visual
@@ -46,7 +59,8 @@ int model_inputs(const struct model *m);
  * least 1. */
 int model_check(const struct model *m, struct averr *err);
 
-/* How many networks predict each visual dimension (after model_check). */
+/* How many networks speak for each visual dimension (after
+ * model_check). */
 int model_committee(const struct model *m);
 
 /*

@@ -6,6 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "inputs.h"
+
 int
 predict_smooth(struct matrix *track, int window, struct averr *err)
 {
@@ -44,6 +46,39 @@ predict_smooth(struct matrix *track, int window, struct averr *err)
 	return 0;
 }
 
+/* Add what network k of m says of fs's frames to the dimensions it
+ * speaks for in track; out is scratch of frames x 3. */
+static int
+net_add(const struct model *m, int k, const struct featureset *fs,
+    double *out, struct matrix *track, struct averr *err)
+{
+	const struct mlp *net = &m->net[k];
+	int nout = net->size[net->nlayers], d;
+	size_t n = fs->audio.rows;
+	struct matrix x = { 0 };
+	const double *in = fs->audio.data;
+
+	if (!inputs_is_plain(&m->in[k])) {
+		if (inputs_apply(&m->in[k], &fs->audio, &x, err) != 0)
+			return -1;
+		in = x.data;
+	}
+	if (mlp_predict(net, in, n, out, err) != 0) {
+		matrix_free(&x);
+		return -1;
+	}
+	for (int o = 0; o < nout; o++) {
+		d = m->first_dim[k] + o;
+		if (!model_uses(m, k, d))
+			continue;
+		for (size_t t = 0; t < n; t++)
+			MATRIX_AT(track, t, d) += out[t * (size_t)nout +
+			    (size_t)o];
+	}
+	matrix_free(&x);
+	return 0;
+}
+
 int
 predict_track(const struct model *m, const struct featureset *fs,
     struct matrix *track, struct averr *err)
@@ -71,17 +106,9 @@ predict_track(const struct model *m, const struct featureset *fs,
 		goto done;
 	}
 	/* the mean of the committee's networks, in their order */
-	for (int k = 0; k < m->nnets; k++) {
-		const struct mlp *net = &m->net[k];
-		int nout = net->size[net->nlayers];
-
-		if (mlp_predict(net, fs->audio.data, n, out, err) != 0)
+	for (int k = 0; k < m->nnets; k++)
+		if (net_add(m, k, fs, out, track, err) != 0)
 			goto done;
-		for (size_t t = 0; t < n; t++)
-			for (int o = 0; o < nout; o++)
-				MATRIX_AT(track, t, m->first_dim[k] + o) +=
-				    out[t * (size_t)nout + (size_t)o];
-	}
 	for (size_t t = 0; t < n; t++)
 		for (int d = 0; d < VIS_DIMS; d++)
 			MATRIX_AT(track, t, d) = featureset_is_speech(fs, t) ?

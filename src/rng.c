@@ -3,6 +3,8 @@
 
 #include "rng.h"
 
+#include <math.h>
+
 static uint64_t
 splitmix64(uint64_t *x)
 {
@@ -54,4 +56,13 @@ double
 rng_range(struct rng *r, double lo, double hi)
 {
 	return lo + (hi - lo) * rng_uniform(r);
+}
+
+double
+rng_normal(struct rng *r)
+{
+	double u = rng_uniform(r), v = rng_uniform(r);
+
+	/* Box-Muller; 1 - u is in (0, 1], so the log is finite */
+	return sqrt(-2.0 * log(1.0 - u)) * cos(6.283185307179586 * v);
 }

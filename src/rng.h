@@ -25,4 +25,7 @@ double rng_uniform(struct rng *r);
 /* A double uniform in [lo, hi). */
 double rng_range(struct rng *r, double lo, double hi);
 
+/* A standard normal double (mean 0, standard deviation 1). */
+double rng_normal(struct rng *r);
+
 #endif

@@ -6,6 +6,7 @@
 #include <cblas.h>
 #include <lapacke.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -28,6 +29,7 @@ static const char *const algo_names[] = {
 	[TRAIN_RPROP] = "rprop",
 	[TRAIN_ADAM] = "adam",
 	[TRAIN_RIDGE] = "ridge",
+	[TRAIN_GD] = "gd",
 };
 
 const char *
@@ -57,17 +59,39 @@ train_algo_parse(const char *s, enum train_algo *out)
 	return -1;
 }
 
+int
+train_algo_zscores(enum train_algo a)
+{
+	return a == TRAIN_ADAM || a == TRAIN_GD || a == TRAIN_RIDGE;
+}
+
 void
 train_opts_default(struct train_opts *o)
 {
 	memset(o, 0, sizeof *o);
-	o->algo = TRAIN_RPROP;
+	/* chosen on splits of the training repetitions (make bench) */
+	o->algo = TRAIN_ADAM;
+	o->recipe = 1;
+	o->dim_algo[VIS_W] = TRAIN_ADAM;
+	o->dim_algo[VIS_H1] = TRAIN_RIDGE;
+	o->dim_algo[VIS_H2] = TRAIN_ADAM;
+	o->joint = 1;
+	for (int d = 0; d < VIS_DIMS; d++) {
+		o->in[d].context = d == VIS_H1 ? 0 : 10;
+		o->in[d].step = d == VIS_H1 ? 1 : 2;
+		o->in[d].deltas = d == VIS_H1;
+	}
+	o->noise = 1.0;
+	o->center = 1u << VIS_W | 1u << VIS_H2;
+	o->stop_on = TRAIN_STOP_ON_REP;
+	o->valid_every = 5;
+	o->rep_len = 10;
 	o->hidden[0] = 20;
 	o->nhidden = 1;
 	o->committee = 3;
-	o->max_epochs = 1000;
+	o->max_epochs = 3000;
 	o->goal = 0;
-	o->max_fail = 6;
+	o->max_fail = 80;
 	o->min_grad = 1e-7;
 	o->seed = 1;
 	o->smooth = 3;
@@ -79,11 +103,83 @@ train_opts_default(struct train_opts *o)
 	o->rp_inc = 1.2;
 	o->rp_dec = 0.5;
 	o->rp_max = 50;
-	o->lr = 0.01;
+	o->lr = 3e-3;
 	o->beta1 = 0.9;
 	o->beta2 = 0.999;
-	o->weight_decay = 1e-4;
-	o->lambda = 1e-3;
+	o->weight_decay = 0;
+	o->gd_lr = 0.01;
+	o->gd_inc = 1.05;
+	o->gd_dec = 0.7;
+	o->gd_mc = 0.9;
+	o->gd_max_inc = 1.04;
+	o->lambda = 10;
+}
+
+void
+train_opts_set_algo(struct train_opts *o, enum train_algo a)
+{
+	o->algo = a;
+	o->recipe = 0;
+	for (int d = 0; d < VIS_DIMS; d++)
+		o->dim_algo[d] = a;
+}
+
+enum train_algo
+train_opts_dim_algo(const struct train_opts *o, int d)
+{
+	return o->recipe ? o->dim_algo[d] : o->algo;
+}
+
+int
+train_opts_has_hidden(const struct train_opts *o)
+{
+	for (int d = 0; d < VIS_DIMS; d++)
+		if (train_opts_dim_algo(o, d) != TRAIN_RIDGE)
+			return 1;
+	return 0;
+}
+
+void
+train_opts_algo_text(const struct train_opts *o, char *buf, size_t size)
+{
+	static const char *const dim[VIS_DIMS] = { "w", "h1", "h2" };
+
+	if (!o->recipe) {
+		snprintf(buf, size, "%s", train_algo_name(o->algo));
+		return;
+	}
+	snprintf(buf, size, "%s=%s,%s=%s,%s=%s", dim[0],
+	    train_algo_name(o->dim_algo[0]), dim[1],
+	    train_algo_name(o->dim_algo[1]), dim[2],
+	    train_algo_name(o->dim_algo[2]));
+}
+
+void
+train_opts_inputs_text(const struct train_opts *o, int d, char *buf,
+    size_t size)
+{
+	struct inputs in = { .raw = 1, .own_n = 1, .context = o->in[d].context,
+	    .step = o->in[d].step, .deltas = o->in[d].deltas };
+
+	inputs_text(&in, buf, size);
+}
+
+int
+train_opts_nets(const struct train_opts *o)
+{
+	int groups = 0;
+
+	for (int d = 0; d < VIS_DIMS; d++) {
+		int first = 1;
+
+		for (int e = 0; o->joint && e < d; e++)
+			if (train_opts_dim_algo(o, e) ==
+			    train_opts_dim_algo(o, d) &&
+			    memcmp(&o->in[e], &o->in[d], sizeof o->in[d]) == 0)
+				first = 0;
+		groups += first;
+	}
+	return groups * o->committee;
 }
 
 /* --- one network ------------------------------------------------------ */
@@ -211,7 +307,17 @@ struct state {
 	/* Adam */
 	double *am, *av;
 	int t;
+	/* gradient descent: the last change, the learning rate */
+	double *dw, gd_lr;
+	/* input noise: the clean scaled inputs, each column's noise, the
+	 * normal quantiles it draws from */
+	double *xclean, *xsd, *quantile;
+	struct rng noise;
 };
+
+/* Input noise draws from this many equally likely quantiles of the
+ * standard normal (12 bits of a random word each). */
+#define NOISE_LEVELS 4096
 
 static void
 state_free(struct state *s)
@@ -230,11 +336,94 @@ state_free(struct state *s)
 	free(s->gprev);
 	free(s->am);
 	free(s->av);
+	free(s->dw);
+	free(s->xclean);
+	free(s->xsd);
+	free(s->quantile);
+}
+
+/* The standard normal's p-quantile, 0 < p < 1, by Newton's method on
+ * Phi(x) = erfc(-x / sqrt 2) / 2. */
+static double
+normal_quantile(double p)
+{
+	double x = 0;
+
+	for (int it = 0; it < 100; it++) {
+		double f = 0.5 * erfc(-x / 1.4142135623730951) - p;
+		double dens = exp(-0.5 * x * x) / 2.5066282746310002;
+		double step = f / dens;
+
+		x -= step;
+		if (fabs(step) < 1e-13)
+			break;
+	}
+	return x;
+}
+
+/* The standard deviation of each column of the n x k rows x, times
+ * sigma, into sd. */
+static void
+column_noise(const double *x, size_t n, int k, double sigma, double *sd)
+{
+	for (int c = 0; c < k; c++) {
+		double mean = 0, ss = 0;
+
+		for (size_t t = 0; t < n; t++)
+			mean += x[t * (size_t)k + (size_t)c];
+		mean /= (double)(n ? n : 1);
+		for (size_t t = 0; t < n; t++) {
+			double d = x[t * (size_t)k + (size_t)c] - mean;
+
+			ss += d * d;
+		}
+		sd[c] = sigma * sqrt(ss / (double)(n ? n : 1));
+	}
+}
+
+/* Keep the clean inputs of s's batch and the noise of its columns, for
+ * fresh noise at every evaluation. */
+static int
+noise_init(struct state *s, int net)
+{
+	size_t n = s->tr->n, k = (size_t)s->m->size[0];
+
+	s->xclean = malloc(n * k * sizeof *s->xclean);
+	s->xsd = malloc(k * sizeof *s->xsd);
+	s->quantile = malloc(NOISE_LEVELS * sizeof *s->quantile);
+	if (s->xclean == NULL || s->xsd == NULL || s->quantile == NULL)
+		return -1;
+	for (int q = 0; q < NOISE_LEVELS; q++)
+		s->quantile[q] = normal_quantile((q + 0.5) / NOISE_LEVELS);
+	memcpy(s->xclean, s->tr->xs, n * k * sizeof *s->xclean);
+	column_noise(s->xclean, n, (int)k, s->o->noise, s->xsd);
+	rng_seed(&s->noise, s->o->seed ^ 0x6e6f697365ULL, (uint64_t)net);
+	return 0;
+}
+
+/* The batch's inputs become the clean ones plus fresh Gaussian noise:
+ * each value draws one of NOISE_LEVELS normal quantiles, five draws to
+ * a random word. */
+static void
+noise_fill(struct state *s)
+{
+	size_t n = s->tr->n, k = (size_t)s->m->size[0], all = n * k;
+	const double *q = s->quantile;
+
+	for (size_t i = 0; i < all; i += 5) {
+		uint64_t bits = rng_next(&s->noise);
+
+		for (size_t j = i; j < i + 5 && j < all; j++) {
+			s->tr->xs[j] = s->xclean[j] +
+			    s->xsd[j % k] * q[bits & (NOISE_LEVELS - 1)];
+			bits >>= 12;
+		}
+	}
 }
 
 static int
 state_init(struct state *s, const struct train_opts *o, struct mlp *m,
-    struct batch *tr, struct averr *err)
+    struct batch *tr, int net, struct averr *err)
 {
 	size_t np = m->nparams, rows = tr->n * (size_t)m->size[m->nlayers];
 	int bad = 0;
@@ -296,9 +485,18 @@ state_init(struct state *s, const struct train_opts *o, struct mlp *m,
 		s->av = calloc(np, sizeof(double));
 		bad |= s->am == NULL || s->av == NULL;
 		break;
+	case TRAIN_GD:
+		s->dw = calloc(np, sizeof(double));
+		s->wold = malloc(np * sizeof(double));
+		s->gd_lr = o->gd_lr;
+		bad |= s->dw == NULL || s->wold == NULL;
+		break;
 	case TRAIN_RIDGE:
 		break;
 	}
+	if (!bad && o->noise > 0 && o->algo != TRAIN_RIDGE &&
+	    o->algo != TRAIN_LM)
+		bad |= noise_init(s, net) != 0;
 	if (bad) {
 		state_free(s);
 		return averr_set(err, "out of memory for training");
@@ -306,10 +504,29 @@ state_init(struct state *s, const struct train_opts *o, struct mlp *m,
 	return 0;
 }
 
-/* Forward and gradient at the current weights. */
+/* The training MSE in original units at the current weights on the
+ * inputs without noise (the gradient of the noisy ones is kept). */
+static double
+clean_mse(struct state *s)
+{
+	double *noisy = s->tr->xs, mse;
+
+	if (s->xclean == NULL)
+		return batch_mse_orig(s->m, s->tr);
+	s->tr->xs = s->xclean;
+	mlp_forward(s->m, &s->tr->wk, s->tr->xs);
+	mse = batch_mse_orig(s->m, s->tr);
+	s->tr->xs = noisy;
+	return mse;
+}
+
+/* Forward and gradient at the current weights (on fresh noisy inputs
+ * with input noise). */
 static void
 evaluate(struct state *s)
 {
+	if (s->xclean != NULL)
+		noise_fill(s);
 	mlp_forward(s->m, &s->tr->wk, s->tr->xs);
 	s->perf = mlp_gradient(s->m, &s->tr->wk, s->tr->ys, s->grad);
 }
@@ -504,10 +721,41 @@ adam_epoch(struct state *s)
 }
 
 /*
+ * One epoch of gradient descent with momentum and an adaptive learning
+ * rate, as MATLAB's traingdx: dw = mc dw - lr (1 - mc) g; when the
+ * error grows by more than max_inc the step is undone, the momentum
+ * forgotten and lr lowered by gd_dec, and when it falls lr grows by
+ * gd_inc.
+ */
+static void
+gd_epoch(struct state *s)
+{
+	struct mlp *m = s->m;
+	const struct train_opts *o = s->o;
+	double old = s->perf;
+
+	memcpy(s->wold, m->w, m->nparams * sizeof *m->w);
+	for (size_t k = 0; k < m->nparams; k++) {
+		s->dw[k] = o->gd_mc * s->dw[k] -
+		    s->gd_lr * (1 - o->gd_mc) * s->grad[k];
+		m->w[k] += s->dw[k];
+	}
+	evaluate(s);
+	if (s->perf > old * o->gd_max_inc) {
+		memcpy(m->w, s->wold, m->nparams * sizeof *m->w);
+		memset(s->dw, 0, m->nparams * sizeof *s->dw);
+		s->gd_lr *= o->gd_dec;
+		evaluate(s);
+	} else if (s->perf < old) {
+		s->gd_lr *= o->gd_inc;
+	}
+}
+
+/*
  * Ridge regression in closed form of the scaled targets ys (n x no) on
- * the rows a (n x ni): minimise (1/n) |[a 1] w - y|^2 + lambda |W|^2
- * (biases not penalised), so (A'A + n lambda I) w = A'y with the bias
- * row and column unpenalised. The solution goes into w as a layer is
+ * the rows a (n x ni): minimise |[a 1] w - y|^2 + lambda |W|^2 (biases
+ * not penalised), so (A'A + lambda I) w = A'y with the bias row and
+ * column unpenalised: on z-scored rows, scikit-learn's Ridge(alpha). The solution goes into w as a layer is
  * kept: no x ni weights row-major, then no biases.
  */
 static int
@@ -536,7 +784,7 @@ ridge_solve(const double *a, size_t n, int ni, const double *ys, int no,
 	cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)d, no,
 	    (int)n, 1.0, xa, (int)d, ys, no, 0.0, B, no);
 	for (size_t k = 0; k < (size_t)ni; k++)
-		A[k * d + k] += (double)n * lambda;
+		A[k * d + k] += lambda;
 	/* a tiny ridge on the bias keeps a degenerate set solvable */
 	A[(d - 1) * d + d - 1] += 1e-12 * (double)(n ? n : 1);
 	if (LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', (lapack_int)d, no, A,
@@ -601,7 +849,7 @@ train_net(struct mlp *m, const struct matrix *X, const struct matrix *Y,
 		batch_free(&tr);
 		return -1;
 	}
-	if (state_init(&s, o, m, &tr, err) != 0)
+	if (state_init(&s, o, m, &tr, net, err) != 0)
 		goto done;
 	best = malloc(m->nparams * sizeof *best);
 	if (best == NULL) {
@@ -615,18 +863,22 @@ train_net(struct mlp *m, const struct matrix *X, const struct matrix *Y,
 	for (int epoch = o->algo == TRAIN_RIDGE ? 1 : 0;; epoch++) {
 		struct train_epoch e;
 		double train_mse, valid_mse;
+		int check = o->algo == TRAIN_RIDGE || o->valid_every <= 1 ||
+		    epoch % o->valid_every == 0;
 
 		if (epoch > 0 && o->algo != TRAIN_RIDGE) {
 			if (o->algo == TRAIN_LM)
 				stop = lm_epoch(&s);
 			else if (o->algo == TRAIN_RPROP)
 				rprop_epoch(&s);
+			else if (o->algo == TRAIN_GD)
+				gd_epoch(&s);
 			else
 				adam_epoch(&s);
 		}
-		train_mse = batch_mse_orig(m, &tr);
-		valid_mse = batch_valid_mse(m, &va);
-		if (va.n == 0 || valid_mse < best_v || epoch == 0 ||
+		train_mse = check ? clean_mse(&s) : batch_mse_orig(m, &tr);
+		valid_mse = check ? batch_valid_mse(m, &va) : NAN;
+		if (va.n == 0 || (check && valid_mse < best_v) || epoch == 0 ||
 		    o->algo == TRAIN_RIDGE) {
 			best_v = va.n == 0 ? NAN : valid_mse;
 			res->best_epoch = epoch;
@@ -634,7 +886,7 @@ train_net(struct mlp *m, const struct matrix *X, const struct matrix *Y,
 			res->best_train_mse = train_mse;
 			memcpy(best, m->w, m->nparams * sizeof *best);
 			fails = 0;
-		} else {
+		} else if (check) {
 			fails++;
 		}
 		e.net = net;
@@ -656,7 +908,9 @@ train_net(struct mlp *m, const struct matrix *X, const struct matrix *Y,
 		else if (stop == TRAIN_STOP_NONE && va.n > 0 &&
 		    fails >= o->max_fail)
 			stop = TRAIN_STOP_VALID;
-		if (cb != NULL && cb(ctx, &e) != 0 && stop == TRAIN_STOP_NONE)
+		if (cb != NULL && (check || va.n == 0 ||
+		    stop != TRAIN_STOP_NONE) && cb(ctx, &e) != 0 &&
+		    stop == TRAIN_STOP_NONE)
 			stop = TRAIN_STOP_CANCEL;
 		if (stop != TRAIN_STOP_NONE)
 			break;
@@ -672,22 +926,13 @@ done:
 	return rc;
 }
 
-/* --- a whole model ---------------------------------------------------- */
-
 int
-train_check(const struct train_opts *o, int nin, size_t frames,
-    struct averr *err)
+train_net_check(const struct train_opts *o, int nin, int nout,
+    size_t frames, struct averr *err)
 {
 	struct mlp m;
-	int nout = o->joint ? VIS_DIMS : 1;
 	size_t rows = frames * (size_t)nout, np;
 
-	if (o->committee < 1 || o->committee > MODEL_MAX_COMMITTEE)
-		return averr_set(err, "a committee of %d: 1 to %d allowed",
-		    o->committee, MODEL_MAX_COMMITTEE);
-	if (o->smooth < 1 || o->smooth % 2 == 0)
-		return averr_set(err, "smoothing window %d: it must be odd and "
-		    "at least 1", o->smooth);
 	if (mlp_init(&m, nin, o->hidden, o->algo == TRAIN_RIDGE ? 0 :
 	    o->nhidden, nout, err) != 0)
 		return -1;
@@ -700,119 +945,4 @@ train_check(const struct train_opts *o, int nin, size_t frames,
 		    "%zu Jacobian: too big; use --algo rprop or adam", rows,
 		    np);
 	return 0;
-}
-
-/* The speech frames of fs: audio into X, visual into Y. */
-static int
-speech_frames(const struct featureset *fs, struct matrix *X, struct matrix *Y,
-    struct averr *err)
-{
-	size_t n = featureset_speech_frames(fs), r = 0;
-
-	if (fs->visual.rows != fs->audio.rows || fs->visual.cols != VIS_DIMS)
-		return averr_set(err, "%s has no visual track to train on",
-		    fs->name != NULL ? fs->name : "the set");
-	if (matrix_init(X, n, fs->audio.cols, err) != 0)
-		return -1;
-	if (matrix_init(Y, n, VIS_DIMS, err) != 0) {
-		matrix_free(X);
-		return -1;
-	}
-	for (size_t t = 0; t < fs->audio.rows; t++) {
-		if (!featureset_is_speech(fs, t))
-			continue;
-		memcpy(X->data + r * X->cols, fs->audio.data + t * X->cols,
-		    X->cols * sizeof(double));
-		memcpy(Y->data + r * VIS_DIMS, fs->visual.data + t * VIS_DIMS,
-		    VIS_DIMS * sizeof(double));
-		r++;
-	}
-	return 0;
-}
-
-/* Columns first .. first + count - 1 of Y. */
-static int
-columns(const struct matrix *Y, int first, int count, struct matrix *out,
-    struct averr *err)
-{
-	if (matrix_init(out, Y->rows, (size_t)count, err) != 0)
-		return -1;
-	for (size_t t = 0; t < Y->rows; t++)
-		for (int c = 0; c < count; c++)
-			MATRIX_AT(out, t, c) = MATRIX_AT(Y, t, first + c);
-	return 0;
-}
-
-int
-train_model(struct model *model, const struct featureset *train,
-    const struct featureset *valid, const struct train_opts *o,
-    train_epoch_fn cb, void *ctx, struct train_result *res,
-    struct averr *err)
-{
-	struct matrix X = { 0 }, Y = { 0 }, Xv = { 0 }, Yv = { 0 };
-	double t0 = progress_now(), vsum = 0;
-	int rc = -1, nh = o->algo == TRAIN_RIDGE ? 0 : o->nhidden;
-
-	model_init(model);
-	memset(res, 0, sizeof *res);
-	res->best_valid_mse = NAN;
-	if (train_check(o, (int)train->audio.cols,
-	    featureset_speech_frames(train), err) != 0)
-		return -1;
-	model->nnets = (o->joint ? 1 : VIS_DIMS) * o->committee;
-	model->smooth = o->smooth;
-	res->nnets = model->nnets;
-	if (valid != NULL && valid->audio.cols != train->audio.cols)
-		return averr_set(err, "%s has %zu audio dimensions, %s has %zu",
-		    train->name, train->audio.cols, valid->name,
-		    valid->audio.cols);
-	if (speech_frames(train, &X, &Y, err) != 0)
-		return -1;
-	if (valid != NULL && speech_frames(valid, &Xv, &Yv, err) != 0)
-		goto done;
-	for (int k = 0; k < model->nnets; k++) {
-		struct mlp *m = &model->net[k];
-		struct matrix Yk = { 0 }, Yvk = { 0 };
-		int nout = o->joint ? VIS_DIMS : 1;
-		struct rng r;
-
-		model->first_dim[k] = o->joint ? 0 : k % VIS_DIMS;
-		if (mlp_init(m, (int)X.cols, o->hidden, nh, nout, err) != 0)
-			goto done;
-		if (columns(&Y, model->first_dim[k], nout, &Yk, err) != 0 ||
-		    columns(&Yv, model->first_dim[k], nout, &Yvk, err) != 0) {
-			matrix_free(&Yk);
-			goto done;
-		}
-		mlp_set_ranges(m, &X, &Yk);
-		rng_seed(&r, o->seed, (uint64_t)k);
-		mlp_init_weights(m, &r);
-		if (res->stop != TRAIN_STOP_CANCEL) {
-			struct train_net_result *nr = &res->net[k];
-
-			if (train_net(m, &X, &Yk, &Xv, &Yvk, o, k, cb, ctx, t0,
-			    nr, err) != 0) {
-				matrix_free(&Yk);
-				matrix_free(&Yvk);
-				goto done;
-			}
-			res->stop = nr->stop;
-			res->epochs += nr->epochs;
-			if (nr->best_epoch > res->best_epoch)
-				res->best_epoch = nr->best_epoch;
-			vsum += nr->best_valid_mse * nout;
-		}
-		matrix_free(&Yk);
-		matrix_free(&Yvk);
-	}
-	if (Xv.rows > 0 && res->stop != TRAIN_STOP_CANCEL)
-		res->best_valid_mse = vsum / (VIS_DIMS * o->committee);
-	rc = 0;
-done:
-	res->elapsed_s = progress_now() - t0;
-	matrix_free(&X);
-	matrix_free(&Y);
-	matrix_free(&Xv);
-	matrix_free(&Yv);
-	return rc;
 }

@@ -3,6 +3,7 @@
 #define AVANIM_TRAIN_H
 
 #include <stdint.h>
+#include <stdio.h>
 
 #include "error.h"
 #include "featureset.h"
@@ -14,7 +15,21 @@ enum train_algo {
 	TRAIN_LM,	/* Levenberg-Marquardt, as MATLAB's trainlm */
 	TRAIN_RPROP,	/* resilient backpropagation, iRPROP- */
 	TRAIN_ADAM,	/* Adam with decoupled weight decay */
-	TRAIN_RIDGE	/* closed-form ridge regression, no hidden layer */
+	TRAIN_RIDGE,	/* closed-form ridge regression, no hidden layer */
+	TRAIN_GD	/* gradient descent with momentum and an adaptive
+			 * learning rate, as MATLAB's traingdx */
+};
+
+/* Whether networks of algorithm a learn from z-scored inputs and
+ * targets (adam, gd, ridge), else from inputs and targets mapped to
+ * [-1, 1] by their range (lm, rprop, as MATLAB's mapminmax). */
+int train_algo_zscores(enum train_algo a);
+
+/* What the early stopping of a committee's members is on. */
+enum train_stop_on {
+	TRAIN_STOP_ON_VALID,	/* the validation set, for every member */
+	TRAIN_STOP_ON_REP	/* member j on training repetition j from the
+				 * end; trains on the others */
 };
 
 /* Why a network stopped training. */
@@ -37,16 +52,39 @@ const char *train_stop_word(enum train_stop s);
 const char *train_algo_name(enum train_algo a);
 int train_algo_parse(const char *s, enum train_algo *out);
 
+/* The inputs of one visual dimension's networks (see inputs.h). */
+struct train_inputs {
+	int context, step;	/* frames each side, every step frames */
+	int deltas;		/* 1: add deltas and delta-deltas */
+};
+
+/* The default patience of early stopping, epochs. */
+#define TRAIN_PATIENCE 400
+
 /* Every training option. train_opts_default fills the defaults. */
 struct train_opts {
-	enum train_algo algo;
+	enum train_algo algo;	/* the algorithm of every dimension unless
+				 * recipe; of the one network train_net
+				 * trains */
+	int recipe;		/* dim_algo holds one per dimension */
+	enum train_algo dim_algo[VIS_DIMS];
+	struct train_inputs in[VIS_DIMS];
+	double noise;		/* Gaussian input noise each epoch, sd on
+				 * the z-scored inputs: 1 */
+	unsigned center;	/* bit d: centre dimension d's targets per
+				 * repetition: w and h2 */
+	enum train_stop_on stop_on;	/* TRAIN_STOP_ON_REP */
+	int valid_every;	/* epochs between validation checks: 5 */
+	int rep_len;		/* utterances in a repetition: 10 */
+	FILE *trace;		/* when not NULL, what training receives
+				 * (see avanim(1), AVANIM_TRACE_TRAINER) */
 	int hidden[MLP_MAX_LAYERS - 1];	/* hidden layer sizes */
 	int nhidden;
 	int joint;		/* one network with 3 outputs, else 3 */
 	int committee;		/* networks per output, averaged: 3 */
 	int max_epochs;		/* 1000 */
 	double goal;		/* training MSE to stop at, pixels^2; 0 */
-	int max_fail;		/* validation checks: 6 */
+	int max_fail;		/* failed validation checks: 80 */
 	double min_grad;	/* 1e-7, on the scaled MSE's gradient */
 	uint64_t seed;		/* 1 */
 	int smooth;		/* moving-average window of the track: 3 */
@@ -56,11 +94,36 @@ struct train_opts {
 	double rp_delta0, rp_inc, rp_dec, rp_max;	/* .001, 1.2, .5, 50 */
 	/* Adam */
 	double lr, beta1, beta2, weight_decay;	/* .01, .9, .999, 1e-4 */
+	/* gradient descent (traingdx) */
+	double gd_lr, gd_inc, gd_dec, gd_mc, gd_max_inc; /* .01 1.05 .7 .9
+							  * 1.04 */
 	/* ridge */
-	double lambda;		/* 1e-3, on scaled inputs and outputs */
+	double lambda;		/* the penalty on z-scored inputs, as
+				 * scikit-learn's Ridge(alpha) */
 };
 
 void train_opts_default(struct train_opts *o);
+
+/* Give every dimension the algorithm a (no recipe). */
+void train_opts_set_algo(struct train_opts *o, enum train_algo a);
+
+/* The algorithm of dimension d under o. */
+enum train_algo train_opts_dim_algo(const struct train_opts *o, int d);
+
+/* Whether o trains any network with a hidden layer (not only ridge). */
+int train_opts_has_hidden(const struct train_opts *o);
+
+/* The recipe as text: "rprop" when one algorithm does every dimension,
+ * else "w=adam,h1=ridge,h2=adam"; buf of size bytes. */
+void train_opts_algo_text(const struct train_opts *o, char *buf,
+    size_t size);
+
+/* The inputs of dimension d as text ("context 10:2", "raw+deltas"). */
+void train_opts_inputs_text(const struct train_opts *o, int d, char *buf,
+    size_t size);
+
+/* The number of networks a model trained with o has. */
+int train_opts_nets(const struct train_opts *o);
 
 /*
  * One epoch of one network, as reported to the callback and stored.
@@ -105,9 +168,15 @@ int train_net(struct mlp *m, const struct matrix *X, const struct matrix *Y,
     const struct train_opts *o, int net, train_epoch_fn cb, void *ctx,
     double t0, struct train_net_result *res, struct averr *err);
 
-/* Check, before any work, that networks of nin inputs can be trained as
- * o says on frames speech frames: the sizes of the networks, and for LM
- * of its Jacobian and normal equations. */
+/* Check that one network of nin inputs and nout outputs can be trained
+ * with o->algo on frames frames: its size, and for LM its Jacobian's
+ * and normal equations'. */
+int train_net_check(const struct train_opts *o, int nin, int nout,
+    size_t frames, struct averr *err);
+
+/* Check, before any work, that networks of nin audio dimensions can be
+ * trained as o says on frames speech frames: the committee, the
+ * smoothing, the inputs and every network's size. */
 int train_check(const struct train_opts *o, int nin, size_t frames,
     struct averr *err);
 
@@ -126,14 +195,23 @@ struct train_result {
 
 /*
  * Train a mapping from the speech frames of train (silent frames under
- * its silence model are left out) with early stopping on the speech
- * frames of valid (which may be NULL): one network per visual dimension,
- * or one joint network, as o says, or a committee of o->committee of
- * them, each with its own random stream of o->seed. Networks are in
- * committee order: member c's networks are c * per .. c * per + per - 1,
- * per 3 (per-dim, network d predicting dimension d) or 1 (joint). Both sets need a visual track and the same audio dims. The
- * model is initialised here; the caller frees it, also on failure. When
- * the callback cancels, networks not yet trained keep their initial
+ * its silence model are left out) and valid (which may be NULL): a
+ * committee of o->committee members, each of one network per visual
+ * dimension, or with o->joint one network for the dimensions that
+ * share an algorithm and inputs (a joint network of several
+ * dimensions learns all 3 and speaks for its own), each network with
+ * its own random stream of o->seed. Members stop early on the valid
+ * set (TRAIN_STOP_ON_VALID) or, with TRAIN_STOP_ON_REP, on repetitions
+ * of train and valid pooled (member j on the j-th from the end, trained
+ * on the others; a repetition is o->rep_len utterances); ridge
+ * regression trains on all it is given but the early-stopping set of
+ * TRAIN_STOP_ON_VALID. For the dimensions in o->center each
+ * repetition's targets lose their mean over its speech frames and gain
+ * the pool's. Networks are
+ * in committee order: member c's are c * per .. c * per + per - 1. Both
+ * sets need a visual track and the same audio dims. The model is
+ * initialised here; the caller frees it, also on failure. When the
+ * callback cancels, networks not yet trained keep their initial
  * weights.
  */
 int train_model(struct model *model, const struct featureset *train,

@@ -226,6 +226,7 @@ make_model(struct model *md)
 		assert_int_equal(mlp_init(m, 4, hidden, k == 2 ? 0 : 1, 1,
 		    &err), 0);
 		md->first_dim[k] = k;
+		model_net_plain(md, k);
 		for (size_t p = 0; p < m->nparams; p++)
 			m->w[p] = rng_range(&r, -1, 1) / 3;
 		for (int i = 0; i < 4; i++) {
@@ -261,6 +262,33 @@ test_weights_roundtrip(void **state)
 	free(t2);
 	model_free(&a);
 	model_free(&b);
+}
+
+/* A version 1 weights text (without inputs and uses lines) is read as
+ * networks on the set's features, each speaking for what it predicts. */
+static void
+test_weights_version1(void **state)
+{
+	static const char v1[] =
+	    "avanim-weights 1\nnets 3\nsmooth 1\n"
+	    "net 1\noutputs 0 1\nlayers 2 1\nin_min -1 -1\nin_max 1 1\n"
+	    "out_min -1\nout_max 1\nlayer 1\n1 0 0\n"
+	    "net 2\noutputs 1 1\nlayers 2 1\nin_min -1 -1\nin_max 1 1\n"
+	    "out_min -1\nout_max 1\nlayer 1\n0 1 0\n"
+	    "net 3\noutputs 2 1\nlayers 2 1\nin_min -1 -1\nin_max 1 1\n"
+	    "out_min -1\nout_max 1\nlayer 1\n1 1 0\nend\n";
+	struct model m;
+	struct averr err;
+
+	(void)state;
+	assert_int_equal(model_parse(v1, strlen(v1), "v1.txt", &m, &err), 0);
+	assert_int_equal(model_inputs(&m), 2);
+	assert_int_equal(model_committee(&m), 1);
+	for (int k = 0; k < 3; k++) {
+		assert_true(inputs_is_plain(&m.in[k]));
+		assert_true(model_uses(&m, k, k));
+	}
+	model_free(&m);
 }
 
 /* Replace the first occurrence of from by to in text (a new string). */
@@ -305,10 +333,10 @@ test_weights_errors(void **state)
 	expect_parse_error(bad, "w.txt: line 2: the network count '99'");
 	free(bad);
 	bad = edit(t, "layers 4 3 1", "layers 4 99999 1");
-	expect_parse_error(bad, "line 6: a layer size '99999'");
+	expect_parse_error(bad, "line 8: a layer size '99999'");
 	free(bad);
 	bad = edit(t, "in_min ", "in_min nan ");
-	expect_parse_error(bad, "line 7: in_min: value 1 'nan' is not a "
+	expect_parse_error(bad, "line 9: in_min: value 1 'nan' is not a "
 	    "finite number");
 	free(bad);
 	bad = edit(t, "\nlayer 2\n", " 1\nlayer 2\n");
@@ -321,7 +349,25 @@ test_weights_errors(void **state)
 	expect_parse_error(bad, "text after 'end'");
 	free(bad);
 	bad = edit(t, "outputs 2 1", "outputs 1 1");
+	expect_parse_error(bad, "speaks for dimension 2, which it does not "
+	    "predict");
+	free(bad);
+	bad = edit(t, "uses 2", "uses 1");
+	bad = edit(bad, "outputs 2 1", "outputs 1 1");
 	expect_parse_error(bad, "visual dimension 1 is predicted by 2");
+	free(bad);
+	bad = edit(t, "inputs 4 0 4 0 1 0", "inputs 4 0 4 3 2 0");
+	expect_parse_error(bad, "line 6: context 3:2");
+	free(bad);
+	bad = edit(t, "inputs 4 0 4 0 1 0", "inputs 4 2 4 0 1 0");
+	expect_parse_error(bad, "outside the frame");
+	free(bad);
+	bad = edit(t, "uses 0", "uses");
+	expect_parse_error(bad, "speaks for no dimension");
+	free(bad);
+	bad = edit(t, "inputs 4 0 4 0 1 0", "inputs 4 0 2 1 1 0");
+	expect_parse_error(bad, "network 1 has 4 inputs, its input recipe "
+	    "makes 6");
 	free(bad);
 	bad = edit(t, "smooth 3", "smooth 4");
 	expect_parse_error(bad, "must be odd");
@@ -384,6 +430,7 @@ test_committee_mean(void **state)
 
 		assert_int_equal(mlp_init(m, 2, NULL, 0, 1, &err), 0);
 		md.first_dim[k] = k % 3;
+		model_net_plain(&md, k);
 		/* ranges [-1, 1] everywhere: scaling is the identity */
 		m->w[0] = k + 1;	/* output = (k+1) x0 + bias k */
 		m->w[1] = 0;
@@ -424,6 +471,7 @@ main(void)
 		cmocka_unit_test(test_rng),
 		cmocka_unit_test(test_weights_roundtrip),
 		cmocka_unit_test(test_weights_errors),
+		cmocka_unit_test(test_weights_version1),
 		cmocka_unit_test(test_smooth),
 		cmocka_unit_test(test_committee_mean),
 	};

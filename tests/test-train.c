@@ -64,6 +64,32 @@ xor_surface(struct matrix *X, struct matrix *Y, int side)
 		}
 }
 
+/* The course's settings, of the mechanics these tests look at: one
+ * algorithm, a network per dimension on the set's features as they
+ * are, no input noise nor centring, early stopping on the validation
+ * set checked every epoch, 6 failures. */
+static void
+course_opts(struct train_opts *o, enum train_algo a)
+{
+	train_opts_default(o);
+	train_opts_set_algo(o, a);
+	o->joint = 0;
+	for (int d = 0; d < VIS_DIMS; d++) {
+		o->in[d].context = 0;
+		o->in[d].step = 1;
+		o->in[d].deltas = 0;
+	}
+	o->noise = 0;
+	o->center = 0;
+	o->stop_on = TRAIN_STOP_ON_VALID;
+	o->valid_every = 1;
+	o->max_fail = 6;
+	o->max_epochs = 1000;
+	o->lr = 0.01;
+	o->weight_decay = 1e-4;
+	o->lambda = 1e-3;
+}
+
 /* A network of one hidden layer for X -> Y, its ranges from them and
  * Nguyen-Widrow weights from seed. */
 static void
@@ -91,8 +117,7 @@ fit(enum train_algo algo, const struct matrix *X, const struct matrix *Y,
 	struct averr err;
 	double *pred, mse = 0;
 
-	train_opts_default(&o);
-	o.algo = algo;
+	course_opts(&o, algo);
 	o.max_epochs = epochs;
 	new_net(&m, X, Y, hidden, 3);
 	if (train_net(&m, X, Y, NULL, NULL, &o, 0, NULL, NULL, 0, res,
@@ -181,8 +206,7 @@ test_lm_few_frames_two_outputs(void **state)
 		MATRIX_AT(&Y2, t, 0) = Y.data[t];
 		MATRIX_AT(&Y2, t, 1) = cos(X.data[t]);
 	}
-	train_opts_default(&o);
-	o.algo = TRAIN_LM;
+	course_opts(&o, TRAIN_LM);
 	o.max_epochs = 200;
 	new_net(&m, &X, &Y2, hidden, 3);
 	assert_int_equal(train_net(&m, &X, &Y2, NULL, NULL, &o, 0, NULL, NULL,
@@ -234,8 +258,7 @@ test_early_stopping(void **state)
 	for (size_t t = 0; t < 12; t++)
 		Y.data[t] += (t % 2 ? 0.3 : -0.3);	/* noise to overfit */
 	noisy_sine(&Xv, &Yv, 101, 3);
-	train_opts_default(&o);
-	o.algo = TRAIN_RPROP;
+	course_opts(&o, TRAIN_RPROP);
 	o.max_epochs = 20000;
 	new_net(&m, &X, &Y, hidden, 1);
 	assert_int_equal(train_net(&m, &X, &Y, &Xv, &Yv, &o, 0, record, s, 0,
@@ -277,7 +300,7 @@ test_cancel(void **state)
 
 	(void)state;
 	noisy_sine(&X, &Y, 50, 1);
-	train_opts_default(&o);
+	course_opts(&o, TRAIN_RPROP);
 	o.max_epochs = 1000;
 	s->cancel_at = 5;
 	new_net(&m, &X, &Y, hidden, 1);
@@ -314,8 +337,7 @@ test_ridge(void **state)
 		Y.data[t] = 2 * MATRIX_AT(&X, t, 0) - 3 * MATRIX_AT(&X, t, 1) +
 		    0.5 * MATRIX_AT(&X, t, 2) + 1;
 	}
-	train_opts_default(&o);
-	o.algo = TRAIN_RIDGE;
+	course_opts(&o, TRAIN_RIDGE);
 	o.lambda = 0;
 	assert_int_equal(mlp_init(&m, 3, NULL, 0, 1, &err), 0);
 	mlp_set_ranges(&m, &X, &Y);
@@ -382,8 +404,7 @@ test_same_seed_same_weights(void **state)
 	make_set(&tr, "tr", 1);
 	make_set(&va, "va", 2);
 	for (int algo = TRAIN_LM; algo <= TRAIN_ADAM; algo++) {
-		train_opts_default(&o);
-		o.algo = (enum train_algo)algo;
+		course_opts(&o, (enum train_algo)algo);
 		o.hidden[0] = 6;
 		o.max_epochs = 50;
 		assert_int_equal(train_model(&m1, &tr, &va, &o, NULL, NULL,
@@ -424,7 +445,7 @@ test_silence_left_out(void **state)
 	(void)state;
 	make_set(&tr, "tr", 1);
 	make_set(&va, "va", 2);
-	train_opts_default(&o);
+	course_opts(&o, TRAIN_RPROP);
 	o.hidden[0] = 4;
 	o.max_epochs = 20;
 	assert_int_equal(train_model(&m1, &tr, &va, &o, NULL, NULL, &res,

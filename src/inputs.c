@@ -1,0 +1,167 @@
+/* inputs.c: temporal context and regression deltas of audio frames. */
+#include "config.h"
+
+#include "inputs.h"
+
+#include <stdio.h>
+#include <string.h>
+
+/* The width of the course's features: 5 frames of 12 cepstra. */
+#define COURSE_COLS 60
+#define COURSE_OWN_FIRST 24
+#define COURSE_OWN_N 12
+
+/* The half-width of the regression deltas' window, frames. */
+#define DELTA_N 2
+
+void
+inputs_own(int cols, int *first, int *n)
+{
+	if (cols == COURSE_COLS) {
+		*first = COURSE_OWN_FIRST;
+		*n = COURSE_OWN_N;
+	} else {
+		*first = 0;
+		*n = cols;
+	}
+}
+
+void
+inputs_plain(struct inputs *in, int cols)
+{
+	memset(in, 0, sizeof *in);
+	in->raw = cols;
+	in->step = 1;
+	inputs_own(cols, &in->own_first, &in->own_n);
+}
+
+int
+inputs_width(const struct inputs *in)
+{
+	int w = in->context > 0 ?
+	    (2 * in->context / in->step + 1) * in->own_n : in->raw;
+
+	return w + (in->deltas ? 2 * in->own_n : 0);
+}
+
+int
+inputs_is_plain(const struct inputs *in)
+{
+	return in->context == 0 && !in->deltas;
+}
+
+int
+inputs_check(const struct inputs *in, struct averr *err)
+{
+	if (in->raw < 1 || in->own_n < 1 || in->own_first < 0 ||
+	    in->own_first + in->own_n > in->raw)
+		return averr_set(err, "own coefficients %d to %d of %d "
+		    "columns: outside the frame", in->own_first + 1,
+		    in->own_first + in->own_n, in->raw);
+	if (in->step < 1 || in->context < 0 ||
+	    in->context > INPUTS_MAX_CONTEXT || in->context % in->step != 0)
+		return averr_set(err, "context %d:%d: the context must be 0 "
+		    "to %d frames, a multiple of the step", in->context,
+		    in->step, INPUTS_MAX_CONTEXT);
+	if (in->deltas != 0 && in->deltas != 1)
+		return averr_set(err, "deltas %d: 0 or 1", in->deltas);
+	return 0;
+}
+
+int
+inputs_equal(const struct inputs *a, const struct inputs *b)
+{
+	return a->raw == b->raw && a->own_first == b->own_first &&
+	    a->own_n == b->own_n && a->context == b->context &&
+	    (a->context == 0 || a->step == b->step) && a->deltas == b->deltas;
+}
+
+void
+inputs_text(const struct inputs *in, char *buf, size_t size)
+{
+	if (in->context > 0 && in->step > 1)
+		snprintf(buf, size, "context %d:%d%s", in->context, in->step,
+		    in->deltas ? "+deltas" : "");
+	else if (in->context > 0)
+		snprintf(buf, size, "context %d%s", in->context,
+		    in->deltas ? "+deltas" : "");
+	else
+		snprintf(buf, size, "raw%s", in->deltas ? "+deltas" : "");
+}
+
+/* Frame t + off of n frames, clamped to the set. */
+static size_t
+clamp(size_t t, long off, size_t n)
+{
+	long v = (long)t + off;
+
+	if (v < 0)
+		return 0;
+	if ((size_t)v >= n)
+		return n - 1;
+	return (size_t)v;
+}
+
+/* Regression deltas over +-DELTA_N frames of the k columns of src
+ * (n rows, stride ss, starting at column s0) into dst (stride ds, from
+ * column d0). */
+static void
+deltas(const double *src, size_t ss, int s0, double *dst, size_t ds,
+    int d0, int k, size_t n)
+{
+	double norm = 0;
+
+	for (int j = 1; j <= DELTA_N; j++)
+		norm += 2.0 * j * j;
+	for (size_t t = 0; t < n; t++)
+		for (int c = 0; c < k; c++) {
+			double s = 0;
+
+			for (int j = 1; j <= DELTA_N; j++)
+				s += j * (src[clamp(t, j, n) * ss +
+				    (size_t)(s0 + c)] - src[clamp(t, -j, n) *
+				    ss + (size_t)(s0 + c)]);
+			dst[t * ds + (size_t)(d0 + c)] = s / norm;
+		}
+}
+
+int
+inputs_apply(const struct inputs *in, const struct matrix *audio,
+    struct matrix *out, struct averr *err)
+{
+	size_t n = audio->rows, w = (size_t)inputs_width(in), raw = audio->cols;
+	int col = 0;
+
+	if (inputs_check(in, err) != 0)
+		return -1;
+	if (raw != (size_t)in->raw)
+		return averr_set(err, "%zu audio dimensions, the inputs are "
+		    "made from %d", raw, in->raw);
+	if (matrix_init(out, n, w, err) != 0)
+		return -1;
+	if (n == 0)
+		return 0;
+	if (in->context == 0) {
+		for (size_t t = 0; t < n; t++)
+			memcpy(out->data + t * w, audio->data + t * raw,
+			    raw * sizeof(double));
+		col = in->raw;
+	} else {
+		for (long off = -in->context; off <= in->context;
+		    off += in->step) {
+			for (size_t t = 0; t < n; t++)
+				memcpy(out->data + t * w + col, audio->data +
+				    clamp(t, off, n) * raw +
+				    (size_t)in->own_first,
+				    (size_t)in->own_n * sizeof(double));
+			col += in->own_n;
+		}
+	}
+	if (in->deltas) {
+		deltas(audio->data, raw, in->own_first, out->data, w, col,
+		    in->own_n, n);
+		deltas(out->data, w, col, out->data, w, col + in->own_n,
+		    in->own_n, n);
+	}
+	return 0;
+}

@@ -1,0 +1,487 @@
+/* train-model.c: a whole mapping: the recipe's networks, their inputs,
+ * the committee's early stopping and the centring of the targets. */
+#include "config.h"
+
+#include "train.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "inputs.h"
+#include "progress.h"
+#include "rng.h"
+#include "utterance.h"
+
+/* The dimensions one network of each member predicts. */
+struct group {
+	struct train_opts o;	/* the options with the group's algorithm */
+	unsigned dims;		/* bit d: speaks for dimension d */
+	int first, nout;	/* the outputs it learns */
+	struct inputs in;
+};
+
+/* The inputs of dimension d of sets of raw audio columns. */
+static void
+dim_inputs(const struct train_opts *o, int d, int raw, struct inputs *in)
+{
+	inputs_plain(in, raw);
+	in->context = o->in[d].context;
+	in->step = in->context > 0 ? o->in[d].step : 1;
+	in->deltas = o->in[d].deltas;
+}
+
+/* The groups of o for raw audio columns into g; their number. */
+static int
+plan(const struct train_opts *o, int raw, struct group *g)
+{
+	int n = 0;
+
+	for (int d = 0; d < VIS_DIMS; d++) {
+		enum train_algo a = train_opts_dim_algo(o, d);
+		struct inputs in;
+		int k;
+
+		dim_inputs(o, d, raw, &in);
+		for (k = 0; o->joint && k < n; k++)
+			if (g[k].o.algo == a && inputs_equal(&g[k].in, &in))
+				break;
+		if (k == n) {
+			g[n].o = *o;
+			g[n].o.algo = a;
+			g[n].dims = 0;
+			g[n].first = d;
+			g[n].nout = 1;
+			g[n].in = in;
+			n++;
+		}
+		g[k].dims |= 1u << d;
+		if (g[k].dims != 1u << d) {
+			/* a joint network learns all three */
+			g[k].first = 0;
+			g[k].nout = VIS_DIMS;
+		}
+	}
+	return n;
+}
+
+int
+train_check(const struct train_opts *o, int nin, size_t frames,
+    struct averr *err)
+{
+	struct group g[VIS_DIMS];
+	int n;
+
+	if (o->committee < 1 || o->committee > MODEL_MAX_COMMITTEE)
+		return averr_set(err, "a committee of %d: 1 to %d allowed",
+		    o->committee, MODEL_MAX_COMMITTEE);
+	if (o->smooth < 1 || o->smooth % 2 == 0)
+		return averr_set(err, "smoothing window %d: it must be odd and "
+		    "at least 1", o->smooth);
+	if (o->rep_len < 1)
+		return averr_set(err, "a repetition of %d utterances",
+		    o->rep_len);
+	n = plan(o, nin, g);
+	for (int k = 0; k < n; k++) {
+		if (inputs_check(&g[k].in, err) != 0)
+			return -1;
+		if (train_net_check(&g[k].o, inputs_width(&g[k].in),
+		    g[k].nout, frames, err) != 0)
+			return -1;
+	}
+	return 0;
+}
+
+/* The speech frames of train and valid, pooled, with their inputs for
+ * each group, targets, repetitions, and whether each is of valid. */
+struct pool {
+	size_t n;
+	struct matrix X[VIS_DIMS];	/* per group: n x its inputs */
+	struct matrix Y;		/* n x 3, centred when asked */
+	int *rep;			/* n: repetition, pooled, 0-based */
+	unsigned char *of_valid;	/* n */
+	int nreps;
+};
+
+static void
+pool_free(struct pool *p)
+{
+	for (int g = 0; g < VIS_DIMS; g++)
+		matrix_free(&p->X[g]);
+	matrix_free(&p->Y);
+	free(p->rep);
+	free(p->of_valid);
+	memset(p, 0, sizeof *p);
+}
+
+/* The repetition of every frame of fs (rep_len utterances each; frames
+ * before the first utterance are of the first) into rep, fs's frames;
+ * the number of repetitions. */
+static int
+frame_reps(const struct featureset *fs, int rep_len, int *rep)
+{
+	size_t nf = fs->audio.rows;
+
+	for (size_t t = 0; t < nf; t++)
+		rep[t] = 0;
+	for (int k = 0; k < fs->nsegs; k++) {
+		size_t b, e;
+
+		utterance_span(fs->segs, fs->nsegs, k, nf, &b, &e);
+		for (size_t t = b; t < e && t < nf; t++)
+			rep[t] = k / rep_len;
+	}
+	return fs->nsegs > 0 ? (fs->nsegs - 1) / rep_len + 1 : 1;
+}
+
+/* Add fs's speech frames to p at row *row, their repetitions from
+ * rep0. */
+static int
+pool_add(struct pool *p, const struct featureset *fs, const struct group *g,
+    int ng, int rep_len, int rep0, int of_valid, size_t *row,
+    struct averr *err)
+{
+	size_t nf = fs->audio.rows, r = *row;
+	struct matrix x[VIS_DIMS] = { { 0 } };
+	int *rep = malloc((nf ? nf : 1) * sizeof *rep), nreps, rc = -1;
+
+	if (rep == NULL)
+		return averr_set(err, "out of memory for %zu frames", nf);
+	nreps = frame_reps(fs, rep_len, rep);
+	for (int k = 0; k < ng; k++)
+		if (inputs_apply(&g[k].in, &fs->audio, &x[k], err) != 0)
+			goto out;
+	for (size_t t = 0; t < nf; t++) {
+		if (!featureset_is_speech(fs, t))
+			continue;
+		for (int k = 0; k < ng; k++)
+			memcpy(p->X[k].data + r * p->X[k].cols,
+			    x[k].data + t * x[k].cols,
+			    x[k].cols * sizeof(double));
+		memcpy(p->Y.data + r * VIS_DIMS, fs->visual.data +
+		    t * VIS_DIMS, VIS_DIMS * sizeof(double));
+		p->rep[r] = rep0 + rep[t];
+		p->of_valid[r] = (unsigned char)of_valid;
+		r++;
+	}
+	*row = r;
+	if (rep0 + nreps > p->nreps)
+		p->nreps = rep0 + nreps;
+	rc = 0;
+out:
+	for (int k = 0; k < ng; k++)
+		matrix_free(&x[k]);
+	free(rep);
+	return rc;
+}
+
+/* The target means of every repetition of p into mean (nreps x 3) and
+ * their frames into count; the pool's mean into all. */
+static void
+rep_means(const struct pool *p, double *mean, size_t *count, double *all)
+{
+	memset(mean, 0, (size_t)p->nreps * VIS_DIMS * sizeof *mean);
+	memset(count, 0, (size_t)p->nreps * sizeof *count);
+	memset(all, 0, VIS_DIMS * sizeof *all);
+	for (size_t t = 0; t < p->n; t++) {
+		count[p->rep[t]]++;
+		for (int d = 0; d < VIS_DIMS; d++) {
+			mean[p->rep[t] * VIS_DIMS + d] += MATRIX_AT(&p->Y, t, d);
+			all[d] += MATRIX_AT(&p->Y, t, d);
+		}
+	}
+	for (int r = 0; r < p->nreps; r++)
+		for (int d = 0; d < VIS_DIMS; d++)
+			if (count[r] > 0)
+				mean[r * VIS_DIMS + d] /= (double)count[r];
+	for (int d = 0; d < VIS_DIMS; d++)
+		all[d] /= (double)(p->n ? p->n : 1);
+}
+
+/* What the trainer received, to o->trace: the frames, and each
+ * repetition's frames and target means before any centring. */
+static void
+trace_pool(const struct train_opts *o, const struct pool *p,
+    const double *mean, const size_t *count)
+{
+	if (o->trace == NULL)
+		return;
+	fprintf(o->trace, "trainer frames %zu repetitions %d\n", p->n,
+	    p->nreps);
+	for (int r = 0; r < p->nreps; r++)
+		fprintf(o->trace, "repetition %d frames %zu mean %.6f %.6f "
+		    "%.6f\n", r + 1, count[r], mean[r * VIS_DIMS],
+		    mean[r * VIS_DIMS + 1], mean[r * VIS_DIMS + 2]);
+	fflush(o->trace);
+}
+
+/* Centre p's targets per repetition (when o says so), tracing what
+ * came. */
+static int
+pool_centre(struct pool *p, const struct train_opts *o, struct averr *err)
+{
+	double *mean = malloc((size_t)p->nreps * VIS_DIMS * sizeof *mean);
+	size_t *count = malloc((size_t)p->nreps * sizeof *count);
+	double all[VIS_DIMS];
+
+	if (mean == NULL || count == NULL) {
+		free(mean);
+		free(count);
+		return averr_set(err, "out of memory for %d repetitions",
+		    p->nreps);
+	}
+	rep_means(p, mean, count, all);
+	trace_pool(o, p, mean, count);
+	for (size_t t = 0; o->center && t < p->n; t++)
+		for (int d = 0; d < VIS_DIMS; d++)
+			if ((o->center >> d) & 1u)
+				MATRIX_AT(&p->Y, t, d) += all[d] -
+				    mean[p->rep[t] * VIS_DIMS + d];
+	free(mean);
+	free(count);
+	return 0;
+}
+
+/* The pool of train and valid for the groups g. */
+static int
+pool_init(struct pool *p, const struct featureset *train,
+    const struct featureset *valid, const struct group *g, int ng,
+    const struct train_opts *o, struct averr *err)
+{
+	size_t n = featureset_speech_frames(train), row = 0;
+
+	memset(p, 0, sizeof *p);
+	if (valid != NULL)
+		n += featureset_speech_frames(valid);
+	p->n = n;
+	for (int k = 0; k < ng; k++)
+		if (matrix_init(&p->X[k], n, (size_t)inputs_width(&g[k].in),
+		    err) != 0)
+			return -1;
+	if (matrix_init(&p->Y, n, VIS_DIMS, err) != 0)
+		return -1;
+	p->rep = malloc((n ? n : 1) * sizeof *p->rep);
+	p->of_valid = malloc(n ? n : 1);
+	if (p->rep == NULL || p->of_valid == NULL)
+		return averr_set(err, "out of memory for %zu frames", n);
+	if (pool_add(p, train, g, ng, o->rep_len, 0, 0, &row, err) != 0)
+		return -1;
+	if (valid != NULL && pool_add(p, valid, g, ng, o->rep_len, p->nreps,
+	    1, &row, err) != 0)
+		return -1;
+	return pool_centre(p, o, err);
+}
+
+/* Rows of X whose keep[] is set, columns first .. first + cols - 1. */
+static int
+select_rows(const struct matrix *X, const unsigned char *keep, size_t first,
+    size_t cols, struct matrix *out, struct averr *err)
+{
+	size_t n = 0, r = 0;
+
+	for (size_t t = 0; t < X->rows; t++)
+		n += keep[t];
+	if (matrix_init(out, n, cols, err) != 0)
+		return -1;
+	for (size_t t = 0; t < X->rows; t++)
+		if (keep[t])
+			memcpy(out->data + r++ * cols, X->data + t * X->cols +
+			    first, cols * sizeof(double));
+	return 0;
+}
+
+/* Ranges that make the network's scaling a z-score: mean -+ one
+ * standard deviation (a constant column scales to 0). */
+static void
+zscore_column(const struct matrix *X, size_t c, double *lo, double *hi)
+{
+	double mean = 0, ss = 0, sd;
+	size_t n = X->rows;
+
+	for (size_t t = 0; t < n; t++)
+		mean += MATRIX_AT(X, t, c);
+	mean /= (double)(n ? n : 1);
+	for (size_t t = 0; t < n; t++)
+		ss += (MATRIX_AT(X, t, c) - mean) * (MATRIX_AT(X, t, c) - mean);
+	sd = sqrt(ss / (double)(n ? n : 1));
+	*lo = mean - sd;
+	*hi = mean + sd;
+}
+
+static void
+zscore_ranges(struct mlp *m, const struct matrix *X, const struct matrix *Y)
+{
+	for (size_t c = 0; c < X->cols; c++)
+		zscore_column(X, c, &m->in_min[c], &m->in_max[c]);
+	for (size_t c = 0; c < Y->cols; c++)
+		zscore_column(Y, c, &m->out_min[c], &m->out_max[c]);
+}
+
+/* One member's data: which pooled frames it trains on and which it
+ * stops on. */
+struct member {
+	unsigned char *train, *stop;
+};
+
+static int
+member_split(const struct pool *p, const struct train_opts *o, int c,
+    int ridge, struct member *mb, struct averr *err)
+{
+	int stop_rep = p->nreps - 1 - c % p->nreps;
+
+	mb->train = malloc(p->n ? p->n : 1);
+	mb->stop = malloc(p->n ? p->n : 1);
+	if (mb->train == NULL || mb->stop == NULL)
+		return averr_set(err, "out of memory for %zu frames", p->n);
+	for (size_t t = 0; t < p->n; t++) {
+		if (o->stop_on == TRAIN_STOP_ON_REP)
+			mb->stop[t] = !ridge && p->rep[t] == stop_rep;
+		else
+			mb->stop[t] = p->of_valid[t];
+		mb->train[t] = !mb->stop[t] &&
+		    !(ridge && o->stop_on == TRAIN_STOP_ON_VALID &&
+		    p->of_valid[t]);
+	}
+	return 0;
+}
+
+/* Train network k of model, of group g and member c, on p. */
+static int
+train_one(struct model *model, int k, const struct group *g, int c,
+    const struct pool *p, int gi, train_epoch_fn cb, void *ctx, double t0,
+    struct train_net_result *nr, struct averr *err)
+{
+	struct mlp *m = &model->net[k];
+	struct member mb = { NULL, NULL };
+	struct matrix X = { 0 }, Y = { 0 }, Xv = { 0 }, Yv = { 0 };
+	const struct matrix *PX = &p->X[gi];
+	int ridge = g->o.algo == TRAIN_RIDGE, rc = -1;
+	struct rng r;
+
+	if (member_split(p, &g->o, c, ridge, &mb, err) != 0 ||
+	    select_rows(PX, mb.train, 0, PX->cols, &X, err) != 0 ||
+	    select_rows(&p->Y, mb.train, (size_t)g->first, (size_t)g->nout,
+	    &Y, err) != 0 ||
+	    select_rows(PX, mb.stop, 0, PX->cols, &Xv, err) != 0 ||
+	    select_rows(&p->Y, mb.stop, (size_t)g->first, (size_t)g->nout,
+	    &Yv, err) != 0)
+		goto out;
+	if (mlp_init(m, (int)PX->cols, g->o.hidden, ridge ? 0 :
+	    g->o.nhidden, g->nout, err) != 0)
+		goto out;
+	if (train_algo_zscores(g->o.algo))
+		zscore_ranges(m, &X, &Y);
+	else
+		mlp_set_ranges(m, &X, &Y);
+	rng_seed(&r, g->o.seed, (uint64_t)k);
+	mlp_init_weights(m, &r);
+	rc = train_net(m, &X, &Y, &Xv, &Yv, &g->o, k, cb, ctx, t0, nr, err);
+out:
+	free(mb.train);
+	free(mb.stop);
+	matrix_free(&X);
+	matrix_free(&Y);
+	matrix_free(&Xv);
+	matrix_free(&Yv);
+	return rc;
+}
+
+/* Check that train and valid can be trained on together as o says. */
+static int
+check_sets(const struct featureset *train, const struct featureset *valid,
+    const struct train_opts *o, struct averr *err)
+{
+	const struct featureset *s[2] = { train, valid };
+
+	for (int k = 0; k < 2 && s[k] != NULL; k++)
+		if (s[k]->visual.rows != s[k]->audio.rows ||
+		    s[k]->visual.cols != VIS_DIMS)
+			return averr_set(err, "%s has no visual track to train "
+			    "on", s[k]->name != NULL ? s[k]->name : "the set");
+	if (valid != NULL && valid->audio.cols != train->audio.cols)
+		return averr_set(err, "%s has %zu audio dimensions, %s has %zu",
+		    train->name, train->audio.cols, valid->name,
+		    valid->audio.cols);
+	if (o->stop_on == TRAIN_STOP_ON_REP && train_opts_has_hidden(o) &&
+	    (train->nsegs + (valid != NULL ? valid->nsegs : 0)) <=
+	    o->rep_len)
+		return averr_set(err, "%s: a committee that stops on "
+		    "repetitions needs at least 2 repetitions of %d "
+		    "utterances", train->name != NULL ? train->name : "the set",
+		    o->rep_len);
+	return 0;
+}
+
+int
+train_model(struct model *model, const struct featureset *train,
+    const struct featureset *valid, const struct train_opts *o,
+    train_epoch_fn cb, void *ctx, struct train_result *res,
+    struct averr *err)
+{
+	struct group g[VIS_DIMS];
+	struct pool p;
+	double t0 = progress_now(), vsum = 0;
+	int ng, rc = -1, outs = 0;
+
+	model_init(model);
+	memset(res, 0, sizeof *res);
+	memset(&p, 0, sizeof p);
+	res->best_valid_mse = NAN;
+	if (train_check(o, (int)train->audio.cols,
+	    featureset_speech_frames(train), err) != 0 ||
+	    check_sets(train, valid, o, err) != 0)
+		return -1;
+	ng = plan(o, (int)train->audio.cols, g);
+	model->nnets = ng * o->committee;
+	model->smooth = o->smooth;
+	res->nnets = model->nnets;
+	if (pool_init(&p, train, valid, g, ng, o, err) != 0)
+		goto done;
+	for (int k = 0; k < model->nnets; k++) {
+		int c = k / ng, gi = k % ng;
+		struct train_net_result *nr = &res->net[k];
+
+		model->first_dim[k] = g[gi].first;
+		model->in[k] = g[gi].in;
+		model->use[k] = g[gi].dims;
+		if (c > 0 && g[gi].o.algo == TRAIN_RIDGE) {
+			/* ridge gives the same model to every member */
+			if (mlp_copy(&model->net[k], &model->net[gi], err) != 0)
+				goto done;
+			*nr = res->net[gi];
+			continue;
+		}
+		if (res->stop == TRAIN_STOP_CANCEL) {
+			struct rng r;
+
+			if (mlp_init(&model->net[k],
+			    inputs_width(&g[gi].in), g[gi].o.hidden,
+			    g[gi].o.algo == TRAIN_RIDGE ? 0 : g[gi].o.nhidden,
+			    g[gi].nout, err) != 0)
+				goto done;
+			rng_seed(&r, o->seed, (uint64_t)k);
+			mlp_init_weights(&model->net[k], &r);
+			continue;
+		}
+		if (train_one(model, k, &g[gi], c, &p, gi, cb, ctx, t0, nr,
+		    err) != 0)
+			goto done;
+		/* the stop reason of a network that learned, not ridge's */
+		if (g[gi].o.algo != TRAIN_RIDGE || res->stop == TRAIN_STOP_NONE)
+			res->stop = nr->stop;
+		res->epochs += nr->epochs;
+		if (nr->best_epoch > res->best_epoch)
+			res->best_epoch = nr->best_epoch;
+		if (!isnan(nr->best_valid_mse)) {
+			vsum += nr->best_valid_mse * g[gi].nout;
+			outs += g[gi].nout;
+		}
+	}
+	if (outs > 0 && res->stop != TRAIN_STOP_CANCEL)
+		res->best_valid_mse = vsum / outs;
+	rc = 0;
+done:
+	res->elapsed_s = progress_now() - t0;
+	pool_free(&p);
+	return rc;
+}
