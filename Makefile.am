@@ -89,6 +89,7 @@ avanim_SOURCES += src/cmd-render.c
 avanim_SOURCES += src/cmd-import-wav.c src/cmd-demo.c
 # --- workbench command ---
 avanim_SOURCES += src/cmd-tui.c
+avanim_SOURCES += src/cmd-sweep.c src/cmd-merge.c
 avanim_LDADD = libavtui.a libavstore.a libavcore.a $(CURSES_LIBS) \
 	$(SQLITE_LIBS) $(CORE_LIBS)
 
@@ -189,6 +190,7 @@ TESTS = $(SH_TESTS) $(check_PROGRAMS)
 SH_TESTS += tests/e2e-train.sh tests/e2e-train-real.sh
 # --- evaluation e2e tests ---
 SH_TESTS += tests/e2e-segment.sh tests/e2e-eval.sh
+SH_TESTS += tests/e2e-sweep.sh tests/e2e-accuracy.sh tests/e2e-leak.sh
 # --- rendering e2e tests ---
 SH_TESTS += tests/e2e-render.sh
 # The warp benchmark's program (make bench runs it, not make check).

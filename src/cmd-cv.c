@@ -26,7 +26,7 @@ static int cmd_cv_exec(struct cmd_ctx *, int, char **);
 const struct cmd_entry cmd_cv_entry = {
 	.name = "cv",
 	.usage = "--on SET [--by repetition] [--reps N] "
-	    TRAIN_OPTIONS_USAGE " [--json]",
+	    TRAIN_OPTIONS_USAGE " [--shard FILE] [--json]",
 	.summary = "Cross-validate training by repetition: each repetition "
 	    "held out in turn; the pooled errors are stored.",
 	.options =
@@ -37,11 +37,14 @@ const struct cmd_entry cmd_cv_entry = {
 	    "  --reps N          the set's utterances are N repetitions "
 	    "(default 8); one fold each\n"
 	    TRAIN_OPTIONS_HELP
+	    "  --shard FILE      store the set and the evaluation in the store "
+	    "FILE (made\n"
+	    "                    when missing) instead of this one, for merge\n"
 	    "  --json            print the result as JSON\n",
 	.exec = cmd_cv_exec,
 };
 
-enum { OPT_ON = TRAIN_OPT_NEXT, OPT_BY, OPT_REPS, OPT_JSON };
+enum { OPT_ON = TRAIN_OPT_NEXT, OPT_BY, OPT_REPS, OPT_JSON, OPT_SHARD };
 
 static const struct option cv_longopts[] = {
 	{ "on", required_argument, NULL, OPT_ON },
@@ -49,6 +52,7 @@ static const struct option cv_longopts[] = {
 	{ "reps", required_argument, NULL, OPT_REPS },
 	TRAIN_OPTIONS_LONG,
 	{ "json", no_argument, NULL, OPT_JSON },
+	{ "shard", required_argument, NULL, OPT_SHARD },
 	{ NULL, 0, NULL, 0 }
 };
 
@@ -56,7 +60,7 @@ static const struct option cv_longopts[] = {
 #define CV_MAX_REPS 100
 
 struct cv_args {
-	const char *on;
+	const char *on, *shard;
 	long reps;
 	int as_json;
 	struct train_opts o;
@@ -95,6 +99,7 @@ parse_args(int argc, char **argv, struct cv_args *a)
 		switch (c) {
 		case OPT_ON: a->on = optarg; break;
 		case OPT_JSON: a->as_json = 1; break;
+		case OPT_SHARD: a->shard = optarg; break;
 		case OPT_BY:
 			if (strcmp(optarg, "repetition") != 0)
 				return usage_fail("--by: the folds are by "
@@ -153,6 +158,9 @@ run_fold(const struct featureset *fs, const struct cv_args *a, int per,
 	va.name = strdup("valid");
 	te.name = strdup("test");
 	f->train_frames = featureset_speech_frames(&tr);
+	if (a->o.trace != NULL)
+		fprintf(a->o.trace, "fold %d test repetition %d\n",
+		    f->test_rep + 1, f->test_rep + 1);
 	if (train_model(&model, &tr, f->valid_rep >= 0 ? &va : NULL, &a->o,
 	    NULL, NULL, &res, err) != 0 ||
 	    eval_model_on_set(&model, &te, pooled, &own, err) != 0 ||
@@ -271,6 +279,41 @@ print_text(const struct cv_args *a, int64_t id,
 	evalreport_print(stdout, r);
 }
 
+/* The set fs and the evaluation into the shard store at path (made
+ * when missing), in one transaction; a set of that name already there
+ * must be the same. */
+static int
+store_in_shard(const char *path, struct featureset *fs,
+    const struct metrics_result *r, const char *json, int64_t *id,
+    struct averr *err)
+{
+	struct store *sh;
+	int have, rc;
+
+	if (store_open(&sh, path, STORE_OPEN_CREATE, err) != 0)
+		return -1;
+	if ((have = store_set_exists(sh, fs->name, err)) < 0) {
+		store_close(sh);
+		return -1;
+	}
+	rc = 0;
+	if (!have) {
+		if (store_begin(sh, err) != 0) {
+			store_close(sh);
+			return -1;
+		}
+		rc = store_set_put(sh, fs, 0, err);
+		if (rc == 0)
+			rc = store_commit(sh, err);
+		else
+			store_rollback(sh);
+	}
+	if (rc == 0)
+		rc = eval_store(sh, "cv", NULL, fs->name, r, json, id, err);
+	store_close(sh);
+	return rc;
+}
+
 static int
 cmd_cv_exec(struct cmd_ctx *ctx, int argc, char **argv)
 {
@@ -306,6 +349,8 @@ cmd_cv_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		goto out;
 	}
 	per = fs.nsegs / (int)a.reps;
+	a.o.rep_len = per;
+	a.o.trace = train_trace_open();
 	t0 = progress_now();
 	progress_bar_init(&bar, stderr);
 	for (int k = 0; k < a.reps; k++) {
@@ -332,7 +377,9 @@ cmd_cv_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		averr_set(&err, "out of memory");
 		goto out;
 	}
-	if (eval_store(st, "cv", NULL, a.on, &r, json, &id, &err) != 0)
+	if (a.shard != NULL ? store_in_shard(a.shard, &fs, &r, json, &id,
+	    &err) != 0 : eval_store(st, "cv", NULL, a.on, &r, json, &id,
+	    &err) != 0)
 		goto out;
 	if (a.as_json)
 		fputs(json, stdout);
@@ -340,6 +387,8 @@ cmd_cv_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		print_text(&a, id, &r, folds, progress_now() - t0);
 	rc = 0;
 out:
+	if (a.o.trace != NULL)
+		fclose(a.o.trace);
 	free(json);
 	metrics_result_free(&r);
 	metrics_free(&pooled);

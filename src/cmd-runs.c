@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "model.h"
 #include "store-run.h"
 #include "table.h"
 #include "train.h"
@@ -194,11 +195,30 @@ show_run_json(const struct run_info *r, const struct train_epoch *e,
 	json_finish(&j);
 }
 
+/* What network net of model m speaks for ("w,h2"), into buf; from
+ * the configuration's mode when there are no weights (m NULL). */
 static void
-show_run_text(const struct run_info *r, const struct train_epoch *e,
-    size_t n)
+net_predicts(const struct model *m, int joint, int net, char *buf,
+    size_t size)
 {
 	static const char *const dims[] = { "w", "h1", "h2" };
+	size_t len = 0;
+
+	buf[0] = '\0';
+	if (m == NULL || net >= m->nnets) {
+		snprintf(buf, size, "%s", joint ? "w,h1,h2" : dims[net % 3]);
+		return;
+	}
+	for (int d = 0; d < VIS_DIMS && len < size; d++)
+		if (model_uses(m, net, d))
+			len += (size_t)snprintf(buf + len, size - len, "%s%s",
+			    len ? "," : "", dims[d]);
+}
+
+static void
+show_run_text(const struct run_info *r, const struct train_epoch *e,
+    size_t n, const struct model *m)
+{
 	static const char *const head[] = { ">NET", "PREDICTS", ">EPOCHS",
 	    ">BEST", ">FIRST_TRAIN", ">BEST_TRAIN", ">BEST_VALID",
 	    ">LAST_TRAIN" };
@@ -235,10 +255,12 @@ show_run_text(const struct run_info *r, const struct train_epoch *e,
 	table_init(&t, 8, head);
 	for (int net = 0; net < r->nets; net++) {
 		struct curve_summary c;
+		char predicts[16];
 
 		summarise(e, n, net, &c);
+		net_predicts(m, joint, net, predicts, sizeof predicts);
 		table_addf(&t, "%d\t%s\t%d\t%d\t%.5g\t%.5g\t%.5g\t%.5g",
-		    net + 1, joint ? "w,h1,h2" : dims[net % 3], c.epochs, c.best_epoch, c.first_train, c.best_train,
+		    net + 1, predicts, c.epochs, c.best_epoch, c.first_train, c.best_train,
 		    c.best_valid, c.last_train);
 	}
 	table_print(&t, stdout);
@@ -257,10 +279,18 @@ show_run(struct store *st, int64_t id, int as_json, struct averr *err)
 		store_run_free(&r);
 		return -1;
 	}
-	if (as_json)
+	if (as_json) {
 		show_run_json(&r, e, n);
-	else
-		show_run_text(&r, e, n);
+	} else {
+		struct model m;
+		struct averr merr;
+		int have = r.has_weights &&
+		    store_run_model(st, r.name, &m, &merr) == 0;
+
+		show_run_text(&r, e, n, have ? &m : NULL);
+		if (have)
+			model_free(&m);
+	}
 	free(e);
 	store_run_free(&r);
 	return 0;

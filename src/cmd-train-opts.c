@@ -494,6 +494,20 @@ algo_params(struct json *j, const struct train_opts *o)
 		json_kv_double(j, "lambda", o->lambda);
 }
 
+FILE *
+train_trace_open(void)
+{
+	const char *path = getenv("AVANIM_TRACE_TRAINER");
+	FILE *fp;
+
+	if (path == NULL || path[0] == '\0')
+		return NULL;
+	if ((fp = fopen(path, "a")) == NULL)
+		fprintf(stderr, "avanim: AVANIM_TRACE_TRAINER: %s: cannot be "
+		    "opened\n", path);
+	return fp;
+}
+
 void
 train_config_members(struct json *j, const struct train_opts *o)
 {

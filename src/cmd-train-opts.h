@@ -137,6 +137,11 @@ void train_opt_hidden_text(const struct train_opts *o, char *buf,
  * its training and validation sets, as a JSON object on one line, as
  * runs store it; by, when not NULL, adds a member "by" naming what made
  * the run. malloc'd, the caller frees; NULL when out of memory. */
+/* The file named by AVANIM_TRACE_TRAINER, opened to append, for
+ * o->trace (what the trainer receives, see avanim(1)); NULL when the
+ * variable is unset or the file cannot be opened (said on stderr). */
+FILE *train_trace_open(void);
+
 /* The members of a configuration object for o (algorithm, inputs,
  * committee, stopping, parameters), into the open JSON object j. */
 struct json;

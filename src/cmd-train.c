@@ -68,6 +68,7 @@ struct live {
 	struct train_epoch *buf;
 	size_t n, cap;
 	int epochs;		/* over all networks */
+	int net, last_epoch;	/* the network reporting, its last epoch */
 	double last_flush;
 	int nnets, max_epochs;
 	struct progress_bar bar;
@@ -112,8 +113,14 @@ on_epoch(void *ctx, const struct train_epoch *e)
 		lv->cap = ncap;
 	}
 	lv->buf[lv->n++] = *e;
-	if (e->epoch > 0)
-		lv->epochs++;
+	/* validation is checked every few epochs: count the epochs, not
+	 * the reports */
+	if (e->net != lv->net) {
+		lv->net = e->net;
+		lv->last_epoch = 0;
+	}
+	lv->epochs += e->epoch - lv->last_epoch;
+	lv->last_epoch = e->epoch;
 	if (progress_now() - lv->last_flush >= FLUSH_EVERY_S &&
 	    live_flush(lv, e->elapsed_s) != 0) {
 		lv->failed = 1;
@@ -333,7 +340,10 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	lv.max_epochs = a.o.max_epochs;
 	lv.last_flush = progress_now();
 	progress_bar_init(&lv.bar, stderr);
+	a.o.trace = train_trace_open();
 	trc = train_model(&model, &tr, &va, &a.o, on_epoch, &lv, &res, &err);
+	if (a.o.trace != NULL)
+		fclose(a.o.trace);
 	progress_bar_end(&lv.bar);
 	if (lv.failed) {
 		err = lv.err;

@@ -25,6 +25,8 @@ extern const struct cmd_entry cmd_split_entry;
 extern const struct cmd_entry cmd_eval_entry;
 extern const struct cmd_entry cmd_compare_entry;
 extern const struct cmd_entry cmd_cv_entry;
+extern const struct cmd_entry cmd_sweep_entry;
+extern const struct cmd_entry cmd_merge_entry;
 extern const struct cmd_entry cmd_demo_entry;
 extern const struct cmd_entry cmd_tui_entry;
 extern const struct cmd_entry cmd_render_entry;
@@ -45,6 +47,8 @@ const struct cmd_entry *const cmd_table[] = {
 	&cmd_eval_entry,
 	&cmd_compare_entry,
 	&cmd_cv_entry,
+	&cmd_sweep_entry,
+	&cmd_merge_entry,
 	&cmd_demo_entry,
 	&cmd_tui_entry,
 	&cmd_render_entry,

@@ -89,9 +89,9 @@ train_opts_default(struct train_opts *o)
 	o->hidden[0] = 20;
 	o->nhidden = 1;
 	o->committee = 3;
-	o->max_epochs = 3000;
+	o->max_epochs = 600;
 	o->goal = 0;
-	o->max_fail = 80;
+	o->max_fail = 20;
 	o->min_grad = 1e-7;
 	o->seed = 1;
 	o->smooth = 3;
@@ -103,7 +103,7 @@ train_opts_default(struct train_opts *o)
 	o->rp_inc = 1.2;
 	o->rp_dec = 0.5;
 	o->rp_max = 50;
-	o->lr = 3e-3;
+	o->lr = 0.01;
 	o->beta1 = 0.9;
 	o->beta2 = 0.999;
 	o->weight_decay = 0;

@@ -59,7 +59,7 @@ struct train_inputs {
 };
 
 /* The default patience of early stopping, epochs. */
-#define TRAIN_PATIENCE 400
+#define TRAIN_PATIENCE 100
 
 /* Every training option. train_opts_default fills the defaults. */
 struct train_opts {

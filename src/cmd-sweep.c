@@ -1,0 +1,652 @@
+/* cmd-sweep.c: avanim sweep --on SET --grid SPEC: cross-validate every
+ * configuration of a grid of training options, in parallel processes,
+ * or print one command a configuration for others to run. */
+#include "config.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <getopt.h>
+#include <math.h>
+#include <spawn.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "cmd.h"
+#include "cmd-train-opts.h"
+#include "evalreport.h"
+#include "fileio.h"
+#include "metrics.h"
+#include "table.h"
+
+extern char **environ;
+
+static int cmd_sweep_exec(struct cmd_ctx *, int, char **);
+
+const struct cmd_entry cmd_sweep_entry = {
+	.name = "sweep",
+	.usage = "--on SET --grid 'OPTION=V,V... ...' [--reps N] [--jobs N] "
+	    "[--emit [--shards DIR]]\n" TRAIN_OPTIONS_USAGE,
+	.summary = "Cross-validate every configuration of a grid of training "
+	    "options; a leaderboard with ridge and neutral beside them.",
+	.options =
+	    "  --on SET          the set to cross-validate on, by repetition\n"
+	    "  --grid SPEC       training options and their values, e.g. "
+	    "'context=0,10:2\n"
+	    "                    noise=0,1 hidden=20,40'; a '/' in a value "
+	    "stands for a comma\n"
+	    "  --reps N          the set's utterances are N repetitions "
+	    "(default 8)\n"
+	    "  --jobs N          configurations cross-validated at once, each "
+	    "its own process\n"
+	    "                    (default 1)\n"
+	    "  --emit            print one self-contained avanim command a "
+	    "configuration\n"
+	    "                    instead, each writing its own shard store "
+	    "(see merge)\n"
+	    "  --shards DIR      where the emitted commands write their shards "
+	    "(default shards)\n"
+	    "  other options     training options every configuration "
+	    "shares\n",
+	.exec = cmd_sweep_exec,
+};
+
+enum { OPT_ON = TRAIN_OPT_NEXT, OPT_GRID, OPT_REPS, OPT_JOBS, OPT_EMIT,
+    OPT_SHARDS };
+
+static const struct option sweep_longopts[] = {
+	{ "on", required_argument, NULL, OPT_ON },
+	{ "grid", required_argument, NULL, OPT_GRID },
+	{ "reps", required_argument, NULL, OPT_REPS },
+	{ "jobs", required_argument, NULL, OPT_JOBS },
+	{ "emit", no_argument, NULL, OPT_EMIT },
+	{ "shards", required_argument, NULL, OPT_SHARDS },
+	TRAIN_OPTIONS_LONG,
+	{ NULL, 0, NULL, 0 }
+};
+
+static const struct option train_only[] = { TRAIN_OPTIONS_LONG };
+
+#define SWEEP_MAX_KEYS 16
+#define SWEEP_MAX_VALUES 64
+#define SWEEP_MAX_CONFIGS 4096
+#define SWEEP_MAX_JOBS 64
+#define SWEEP_MAX_BASE 64
+
+/* One option of the grid and its values. */
+struct grid_key {
+	const struct option *opt;
+	char *values[SWEEP_MAX_VALUES];	/* pointers into the grid text */
+	int nvalues;
+};
+
+struct sweep_args {
+	const char *on, *shards, *reps_text;
+	char *grid_text;		/* owned copy, cut into values */
+	struct grid_key key[SWEEP_MAX_KEYS];
+	int nkeys;
+	long reps, jobs;
+	int emit;
+	const struct option *base[SWEEP_MAX_BASE];	/* shared options */
+	const char *base_arg[SWEEP_MAX_BASE];	/* their values or NULL */
+	int nbase;
+	int nconfigs;
+};
+
+/* A configuration's result. */
+struct sweep_row {
+	char label[256];
+	double rmse[METRIC_SLOTS];
+	double neutral[METRIC_SLOTS];
+	int ok;
+};
+
+static int
+usage_fail(const char *why)
+{
+	cmd_usage(&cmd_sweep_entry, why);
+	return -1;
+}
+
+/* The training option named name (with an argument), or NULL. */
+static const struct option *
+train_option(const char *name, size_t len)
+{
+	for (size_t k = 0; k < sizeof train_only / sizeof *train_only; k++)
+		if (strlen(train_only[k].name) == len &&
+		    strncmp(train_only[k].name, name, len) == 0 &&
+		    train_only[k].has_arg == required_argument)
+			return &train_only[k];
+	return NULL;
+}
+
+/* Whether value is a good argument of the training option opt. */
+static int
+value_ok(const struct option *opt, const char *value)
+{
+	struct train_opts o;
+	struct train_opt_state s;
+
+	memset(&s, 0, sizeof s);
+	train_opts_default(&o);
+	return train_opt_parse(&cmd_sweep_entry, opt->val, value, &o, &s) ==
+	    TRAIN_OPT_DONE;
+}
+
+/* Turn the '/' of a value into commas. */
+static void
+slashes(char *v)
+{
+	for (; *v != '\0'; v++)
+		if (*v == '/')
+			*v = ',';
+}
+
+/* "KEY=V,V KEY=V" into a->key; -1 after a usage error. */
+static int
+parse_grid(struct sweep_args *a)
+{
+	char *save = NULL, *item;
+	long n = 1;
+
+	for (item = strtok_r(a->grid_text, " \t\n", &save); item != NULL;
+	    item = strtok_r(NULL, " \t\n", &save)) {
+		char *eq = strchr(item, '='), *vsave = NULL, *v;
+		struct grid_key *k;
+
+		if (a->nkeys == SWEEP_MAX_KEYS)
+			return usage_fail("--grid: at most 16 options");
+		k = &a->key[a->nkeys];
+		if (eq == NULL || (k->opt = train_option(item,
+		    (size_t)(eq - item))) == NULL) {
+			fprintf(stderr, "avanim: sweep: --grid: '%.40s' is not "
+			    "OPTION=VALUES of a training option\n", item);
+			return usage_fail(NULL);
+		}
+		k->nvalues = 0;
+		for (v = strtok_r(eq + 1, ",", &vsave); v != NULL;
+		    v = strtok_r(NULL, ",", &vsave)) {
+			if (k->nvalues == SWEEP_MAX_VALUES)
+				return usage_fail("--grid: at most 64 values an "
+				    "option");
+			slashes(v);
+			if (!value_ok(k->opt, v))
+				return -1;
+			k->values[k->nvalues++] = v;
+		}
+		if (k->nvalues == 0)
+			return usage_fail("--grid: an option without values");
+		n *= k->nvalues;
+		if (n > SWEEP_MAX_CONFIGS)
+			return usage_fail("--grid: more than 4096 "
+			    "configurations");
+		a->nkeys++;
+	}
+	if (a->nkeys == 0)
+		return usage_fail("--grid needs at least one OPTION=VALUES");
+	a->nconfigs = (int)n;
+	return 0;
+}
+
+/* A training option given to sweep itself: checked, and kept for every
+ * configuration. */
+static int
+base_option(struct sweep_args *a, int c, const char *arg)
+{
+	struct train_opts o;
+	struct train_opt_state s;
+
+	memset(&s, 0, sizeof s);
+	train_opts_default(&o);
+	if (train_opt_parse(&cmd_sweep_entry, c, arg, &o, &s) !=
+	    TRAIN_OPT_DONE)
+		return -1;
+	if (a->nbase == SWEEP_MAX_BASE)
+		return usage_fail("too many training options");
+	for (size_t k = 0; k < sizeof train_only / sizeof *train_only; k++)
+		if (train_only[k].val == c)
+			a->base[a->nbase] = &train_only[k];
+	a->base_arg[a->nbase++] = arg;
+	return 0;
+}
+
+/* The command line into a; -1 after a usage error. */
+static int
+parse_args(int argc, char **argv, struct sweep_args *a)
+{
+	int c;
+
+	memset(a, 0, sizeof *a);
+	a->reps = 8;
+	a->jobs = 1;
+	a->shards = "shards";
+	optind = 1;
+	while ((c = cmd_getopt(&cmd_sweep_entry, argc, argv, "",
+	    sweep_longopts)) != -1) {
+		switch (c) {
+		case OPT_ON: a->on = optarg; break;
+		case OPT_EMIT: a->emit = 1; break;
+		case OPT_SHARDS: a->shards = optarg; break;
+		case OPT_GRID:
+			free(a->grid_text);
+			if ((a->grid_text = strdup(optarg)) == NULL)
+				return usage_fail("out of memory");
+			break;
+		case OPT_REPS:
+			if (cmd_parse_long(&cmd_sweep_entry, "--reps", optarg,
+			    3, 100, &a->reps) != 0)
+				return -1;
+			a->reps_text = optarg;
+			break;
+		case OPT_JOBS:
+			if (cmd_parse_long(&cmd_sweep_entry, "--jobs", optarg,
+			    1, SWEEP_MAX_JOBS, &a->jobs) != 0)
+				return -1;
+			break;
+		case '?':
+			return -1;
+		default:
+			if (base_option(a, c, optarg) != 0)
+				return -1;
+		}
+	}
+	if (optind != argc)
+		return usage_fail("sweep takes no operands");
+	if (a->on == NULL || a->grid_text == NULL)
+		return usage_fail("--on SET and --grid SPEC are required");
+	return parse_grid(a);
+}
+
+/* A growing argument vector of owned strings. */
+struct args {
+	char *v[2 * (SWEEP_MAX_BASE + SWEEP_MAX_KEYS) + 16];
+	int n;
+};
+
+static int
+args_add(struct args *l, const char *prefix, const char *s)
+{
+	size_t len = strlen(prefix) + strlen(s) + 1;
+
+	if ((size_t)l->n + 1 >= sizeof l->v / sizeof *l->v ||
+	    (l->v[l->n] = malloc(len)) == NULL)
+		return -1;
+	snprintf(l->v[l->n], len, "%s%s", prefix, s);
+	l->v[++l->n] = NULL;
+	return 0;
+}
+
+static void
+args_free(struct args *l)
+{
+	for (int k = 0; k < l->n; k++)
+		free(l->v[k]);
+	l->n = 0;
+}
+
+/* The value of key k in configuration i (mixed radix, the first key
+ * slowest). */
+static const char *
+config_value(const struct sweep_args *a, int i, int k)
+{
+	for (int j = a->nkeys - 1; j > k; j--)
+		i /= a->key[j].nvalues;
+	return a->key[k].values[i % a->key[k].nvalues];
+}
+
+/* "context=10:2 noise=1" of configuration i into buf; "ridge" for -1. */
+static void
+config_label(const struct sweep_args *a, int i, char *buf, size_t size)
+{
+	size_t len = 0;
+
+	buf[0] = '\0';
+	if (i < 0) {
+		snprintf(buf, size, "ridge");
+		return;
+	}
+	for (int k = 0; k < a->nkeys && len < size; k++)
+		len += (size_t)snprintf(buf + len, size - len, "%s%s=%s",
+		    k ? " " : "", a->key[k].opt->name, config_value(a, i, k));
+}
+
+/* The cv command line of configuration i (-1: plain ridge regression,
+ * the baseline), after "avanim -d DB". shard, when not NULL, is the
+ * shard store it writes. */
+static int
+config_args(const struct sweep_args *a, int i, const char *shard,
+    struct args *l)
+{
+	static const char *const ridge[] = { "--algo", "ridge", "--context",
+	    "0", "--deltas", "none", "--center-targets", "none" };
+	char reps[24];
+	int bad = 0;
+
+	snprintf(reps, sizeof reps, "%ld", a->reps);
+	bad |= args_add(l, "", "cv") | args_add(l, "", "--on") |
+	    args_add(l, "", a->on) | args_add(l, "", "--by") |
+	    args_add(l, "", "repetition") | args_add(l, "", "--reps") |
+	    args_add(l, "", reps);
+	for (int k = 0; k < a->nbase; k++) {
+		bad |= args_add(l, "--", a->base[k]->name);
+		if (a->base_arg[k] != NULL)
+			bad |= args_add(l, "", a->base_arg[k]);
+	}
+	if (i < 0) {
+		for (size_t k = 0; k < sizeof ridge / sizeof *ridge; k++)
+			bad |= args_add(l, "", ridge[k]);
+	} else {
+		for (int k = 0; k < a->nkeys; k++)
+			bad |= args_add(l, "--", a->key[k].opt->name) |
+			    args_add(l, "", config_value(a, i, k));
+	}
+	if (shard != NULL)
+		bad |= args_add(l, "", "--shard") | args_add(l, "", shard);
+	bad |= args_add(l, "", "--json");
+	return bad ? -1 : 0;
+}
+
+/* s quoted for a POSIX shell when it needs it. */
+static void
+put_quoted(FILE *fp, const char *s)
+{
+	if (s[0] != '\0' && strspn(s, "abcdefghijklmnopqrstuvwxyz"
+	    "ABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_./:=,+@%") == strlen(s)) {
+		fputs(s, fp);
+		return;
+	}
+	fputc('\'', fp);
+	for (; *s != '\0'; s++)
+		if (*s == '\'')
+			fputs("'\\''", fp);
+		else
+			fputc(*s, fp);
+	fputc('\'', fp);
+}
+
+/* --emit: one line a configuration (and the ridge baseline), each
+ * reading the store and writing its own shard under a->shards. */
+static int
+emit(const struct sweep_args *a, const char *db)
+{
+	for (int i = -1; i < a->nconfigs; i++) {
+		struct args l = { .n = 0 };
+		char shard[4096];
+
+		if (i < 0)
+			snprintf(shard, sizeof shard, "%s/ridge.db", a->shards);
+		else
+			snprintf(shard, sizeof shard, "%s/config-%04d.db",
+			    a->shards, i + 1);
+		if (config_args(a, i, shard, &l) != 0) {
+			args_free(&l);
+			return cmd_errorf(&cmd_sweep_entry, "out of memory");
+		}
+		fputs("mkdir -p ", stdout);
+		put_quoted(stdout, a->shards);
+		fputs(" && avanim -d ", stdout);
+		put_quoted(stdout, db);
+		for (int k = 0; k < l.n; k++) {
+			fputc(' ', stdout);
+			put_quoted(stdout, l.v[k]);
+		}
+		fputs(" >/dev/null\n", stdout);
+		args_free(&l);
+	}
+	return fflush(stdout) == 0 ? CMD_OK :
+	    cmd_errorf(&cmd_sweep_entry, "standard output: %s",
+	    strerror(errno));
+}
+
+/* One configuration's process. */
+struct job {
+	pid_t pid;
+	int config;		/* -1 for ridge */
+	char out[64], errf[64];	/* its standard output and error */
+};
+
+/* Start configuration i's cv as a process of this very program, its
+ * output into temporary files. */
+static int
+job_start(const struct sweep_args *a, const char *db, int i, struct job *j,
+    struct averr *err)
+{
+	posix_spawn_file_actions_t fa;
+	struct args l = { .n = 0 };
+	int fo, fe, rc;
+
+	j->config = i;
+	snprintf(j->out, sizeof j->out, "%s", "/tmp/avanim-sweep-XXXXXX");
+	snprintf(j->errf, sizeof j->errf, "%s", "/tmp/avanim-sweep-XXXXXX");
+	if ((fo = mkstemp(j->out)) < 0)
+		return averr_set(err, "a temporary file: %s", strerror(errno));
+	if ((fe = mkstemp(j->errf)) < 0) {
+		close(fo);
+		unlink(j->out);
+		return averr_set(err, "a temporary file: %s", strerror(errno));
+	}
+	if (args_add(&l, "", "avanim") != 0 || args_add(&l, "", "-d") != 0 ||
+	    args_add(&l, "", db) != 0 || config_args(a, i, NULL, &l) != 0) {
+		args_free(&l);
+		close(fo);
+		close(fe);
+		return averr_set(err, "out of memory");
+	}
+	posix_spawn_file_actions_init(&fa);
+	posix_spawn_file_actions_adddup2(&fa, fo, 1);
+	posix_spawn_file_actions_adddup2(&fa, fe, 2);
+	posix_spawn_file_actions_addclose(&fa, fo);
+	posix_spawn_file_actions_addclose(&fa, fe);
+	rc = posix_spawn(&j->pid, "/proc/self/exe", &fa, NULL, l.v, environ);
+	posix_spawn_file_actions_destroy(&fa);
+	args_free(&l);
+	close(fo);
+	close(fe);
+	if (rc != 0)
+		return averr_set(err, "starting a cross-validation: %s",
+		    strerror(rc));
+	return 0;
+}
+
+/* A finished job's figures into row (ok 0 and its error printed when
+ * it failed); its temporary files removed. */
+static void
+job_finish(const struct sweep_args *a, struct job *j, int status,
+    struct sweep_row *row)
+{
+	struct metrics_result r;
+	struct averr err;
+	struct filebuf out = { NULL, 0 }, ebuf = { NULL, 0 };
+
+	config_label(a, j->config, row->label, sizeof row->label);
+	row->ok = 0;
+	if (WIFEXITED(status) && WEXITSTATUS(status) == 0 &&
+	    filebuf_read(&out, j->out, FILE_MAX_BYTES, &err) == 0 &&
+	    evalreport_parse(out.data, j->out, &r, &err) == 0) {
+		memcpy(row->rmse, r.overall.rmse, sizeof row->rmse);
+		memcpy(row->neutral, r.overall.neutral_rmse,
+		    sizeof row->neutral);
+		row->ok = 1;
+		metrics_result_free(&r);
+	} else {
+		int got = filebuf_read(&ebuf, j->errf, FILE_MAX_BYTES,
+		    &err) == 0 && ebuf.size > 0;
+
+		fprintf(stderr, "avanim: sweep: %s: %s", row->label,
+		    got ? ebuf.data : "the cross-validation failed\n");
+	}
+	filebuf_free(&out);
+	filebuf_free(&ebuf);
+	unlink(j->out);
+	unlink(j->errf);
+}
+
+/* Run every configuration and the baseline, a->jobs at a time, into
+ * rows (nconfigs + 1, the baseline last); the number that failed, or
+ * -1 when a process could not be started. */
+static int
+run_all(const struct sweep_args *a, const char *db, struct sweep_row *rows,
+    struct averr *err)
+{
+	struct job jobs[SWEEP_MAX_JOBS];
+	int running = 0, next = 0, total = a->nconfigs + 1, failed = 0;
+	int started_ok = 1;
+
+	while (next < total || running > 0) {
+		int status;
+		pid_t pid;
+
+		while (started_ok && next < total && running < a->jobs) {
+			int cfg = next < a->nconfigs ? next : -1;
+
+			if (job_start(a, db, cfg, &jobs[running], err) != 0) {
+				started_ok = 0;
+				break;
+			}
+			running++;
+			next++;
+		}
+		if (running == 0)
+			break;
+		pid = waitpid(-1, &status, 0);
+		if (pid < 0) {
+			if (errno == EINTR)
+				continue;
+			return averr_set(err, "waiting: %s", strerror(errno));
+		}
+		for (int k = 0; k < running; k++) {
+			struct sweep_row *row;
+
+			if (jobs[k].pid != pid)
+				continue;
+			row = &rows[jobs[k].config < 0 ? a->nconfigs :
+			    jobs[k].config];
+			job_finish(a, &jobs[k], status, row);
+			failed += !row->ok;
+			jobs[k] = jobs[--running];
+			break;
+		}
+	}
+	return started_ok ? failed : -1;
+}
+
+/* Rows in order of the pooled RMSE of all three, failed ones last. */
+static int
+by_all(const void *pa, const void *pb)
+{
+	const struct sweep_row *x = pa, *y = pb;
+
+	if (x->ok != y->ok)
+		return y->ok - x->ok;
+	if (!x->ok)
+		return 0;
+	return (x->rmse[METRIC_ALL] > y->rmse[METRIC_ALL]) -
+	    (x->rmse[METRIC_ALL] < y->rmse[METRIC_ALL]);
+}
+
+/* The leaderboard: configurations by their pooled RMSE, with ridge
+ * and neutral beside them, and the best of each dimension. */
+static void
+leaderboard(const struct sweep_args *a, struct sweep_row *rows)
+{
+	static const char *const head[] = { ">RANK", "CONFIGURATION",
+	    ">W", ">H1", ">H2", ">ALL", ">VS RIDGE" };
+	static const char *const dim[VIS_DIMS] = { "w", "h1", "h2" };
+	struct sweep_row ridge = rows[a->nconfigs];
+	const double *neutral = NULL;
+	struct table t;
+	int n = a->nconfigs;
+
+	qsort(rows, (size_t)n, sizeof *rows, by_all);
+	printf("sweep on %s: %d configuration%s, %ld folds each\n\n", a->on,
+	    n, n == 1 ? "" : "s", a->reps);
+	table_init(&t, 7, head);
+	for (int i = 0; i < n; i++) {
+		if (!rows[i].ok) {
+			table_addf(&t, "-\t%s\t-\t-\t-\t-\t-", rows[i].label);
+			continue;
+		}
+		neutral = rows[i].neutral;
+		if (ridge.ok)
+			table_addf(&t, "%d\t%s\t%.3f\t%.3f\t%.3f\t%.3f\t%+.1f%%",
+			    i + 1, rows[i].label, rows[i].rmse[0],
+			    rows[i].rmse[1], rows[i].rmse[2],
+			    rows[i].rmse[METRIC_ALL],
+			    100 * (rows[i].rmse[METRIC_ALL] /
+			    ridge.rmse[METRIC_ALL] - 1));
+		else
+			table_addf(&t, "%d\t%s\t%.3f\t%.3f\t%.3f\t%.3f\t-",
+			    i + 1, rows[i].label, rows[i].rmse[0],
+			    rows[i].rmse[1], rows[i].rmse[2],
+			    rows[i].rmse[METRIC_ALL]);
+	}
+	if (ridge.ok) {
+		table_addf(&t, "\tridge regression\t%.3f\t%.3f\t%.3f\t%.3f\t",
+		    ridge.rmse[0], ridge.rmse[1], ridge.rmse[2],
+		    ridge.rmse[METRIC_ALL]);
+		neutral = neutral != NULL ? neutral : ridge.neutral;
+	}
+	if (neutral != NULL)
+		table_addf(&t, "\tneutral (always 0)\t%.3f\t%.3f\t%.3f\t%.3f\t",
+		    neutral[0], neutral[1], neutral[2], neutral[METRIC_ALL]);
+	table_print(&t, stdout);
+	for (int d = 0; d < VIS_DIMS; d++) {
+		int best = -1;
+
+		for (int i = 0; i < n; i++)
+			if (rows[i].ok && (best < 0 ||
+			    rows[i].rmse[d] < rows[best].rmse[d]))
+				best = i;
+		if (best < 0)
+			continue;
+		printf("\nbest %s: %s, %.3f", dim[d], rows[best].label,
+		    rows[best].rmse[d]);
+		if (ridge.ok)
+			printf(" (ridge %.3f, %+.1f%%)", ridge.rmse[d],
+			    100 * (rows[best].rmse[d] / ridge.rmse[d] - 1));
+	}
+	printf("\n");
+}
+
+static int
+cmd_sweep_exec(struct cmd_ctx *ctx, int argc, char **argv)
+{
+	struct sweep_args a;
+	struct sweep_row *rows;
+	struct averr err;
+	int failed, rc;
+
+	if (parse_args(argc, argv, &a) != 0) {
+		free(a.grid_text);
+		return CMD_USAGE;
+	}
+	if (a.emit) {
+		rc = emit(&a, ctx->db_path);
+		free(a.grid_text);
+		return rc;
+	}
+	if (access(ctx->db_path, F_OK) != 0) {
+		free(a.grid_text);
+		return cmd_errorf(&cmd_sweep_entry, "%s: no store here (run "
+		    "avanim init)", ctx->db_path);
+	}
+	rows = calloc((size_t)a.nconfigs + 1, sizeof *rows);
+	if (rows == NULL) {
+		free(a.grid_text);
+		return cmd_errorf(&cmd_sweep_entry, "out of memory");
+	}
+	failed = run_all(&a, ctx->db_path, rows, &err);
+	if (failed >= 0)
+		leaderboard(&a, rows);
+	free(rows);
+	free(a.grid_text);
+	if (failed < 0)
+		return cmd_error(&cmd_sweep_entry, &err);
+	if (failed > 0)
+		return cmd_errorf(&cmd_sweep_entry, "%d of %d "
+		    "cross-validations failed", failed, a.nconfigs + 1);
+	return CMD_OK;
+}

@@ -1,0 +1,88 @@
+#!/bin/sh
+# sweep, sweep --emit through GNU parallel, and merge, on the course-shaped
+# data the tests make: a small grid cross-validated in parallel processes
+# on one store; the emitted commands write shards that merge brings back;
+# a shard whose set is other data is refused with the store unchanged.
+. "$top_srcdir/tests/lib.sh"
+need_course
+
+av init
+av import mat "$MAT" --name c
+av segment c/train --labels 1234567890
+expect_rc 0 "the course data is imported and labelled"
+# small and quick: 2 configurations, ridge beside them
+small="--epochs 15 --committee 1 --check-every 1 --patience 5"
+
+cvs() { "$AVANIM" -d "$DB" list 2>/dev/null | grep -c '^eval-[0-9]* *cv'; }
+
+before=$(cvs)
+av sweep --on c/train --grid 'noise=0,0.5 hidden=3' $small --jobs 2
+expect_rc 0 "sweep --jobs 2"
+expect_out '^ *1  noise=(0|0\.5) hidden=3 ' "the leaderboard ranks the configurations"
+expect_out '^ *2  noise=(0|0\.5) hidden=3 ' "both configurations are on it"
+expect_out 'ridge regression +[0-9.]+ +[0-9.]+ +[0-9.]+' "ridge regression is beside them"
+expect_out 'neutral \(always 0\) +[0-9.]+' "and the neutral mouth"
+expect_out '^best h2: noise=' "the best of each dimension is named"
+after=$(cvs)
+if [ "$after" -eq $((before + 3)) ]; then
+	pass "each configuration and ridge are stored as a cv evaluation"
+else
+	fail "cv evaluations before $before, after $after (3 expected more)"
+fi
+# the leaderboard's figures are the stored evaluations'
+w1=$(awk '$1 == "1" { print $4 }' "$TMP/out")
+if "$AVANIM" -d "$DB" list | grep '^eval-[0-9]* *cv' | awk '{ print $6 }' |
+    grep -qx "$w1"; then
+	pass "the leader's w RMSE $w1 is a stored evaluation's"
+else
+	fail "the leader's w RMSE $w1 is no stored evaluation's"
+fi
+
+# bad grids are usage errors that run nothing
+av sweep --on c/train --grid 'colour=red'
+expect_rc 2 "an option that is not a training option"
+av sweep --on c/train --grid 'noise=-1'
+expect_rc 2 "a value the option refuses"
+
+# --emit: one line a configuration and one for ridge, run by GNU parallel
+command -v parallel >/dev/null || skip "GNU parallel is not installed"
+cd "$TMP" || exit 1
+av sweep --on c/train --grid 'noise=0,1' $small --emit --shards "$TMP/shards"
+expect_rc 0 "sweep --emit"
+cp "$TMP/out" "$TMP/commands"
+n=$(wc -l <"$TMP/commands")
+[ "$n" -eq 3 ] && pass "3 commands emitted" || fail "$n commands emitted, 3 expected"
+store_dump "$TMP/before-parallel"
+PATH="$(dirname "$AVANIM"):$PATH" parallel -j2 <"$TMP/commands" >"$TMP/par.out" 2>&1
+prc=$?
+[ "$prc" -eq 0 ] && pass "parallel ran every command" ||
+	fail "parallel: exit $prc: $(head -c 400 "$TMP/par.out")"
+store_dump "$TMP/after-parallel"
+cmp -s "$TMP/before-parallel" "$TMP/after-parallel" &&
+	pass "the emitted commands leave the store as it was" ||
+	fail "the emitted commands changed the store"
+ls "$TMP"/shards/*.db >/dev/null 2>&1 && pass "the shards are written" ||
+	fail "no shard in $TMP/shards"
+before=$(cvs)
+av merge "$TMP"/shards/*.db
+expect_rc 0 "merge the shards"
+expect_out '3 evaluations added' "merge says what it added"
+[ "$(cvs)" -eq $((before + 3)) ] && pass "the store has the shards' evaluations" ||
+	fail "cv evaluations $(cvs), expected $((before + 3))"
+av merge "$TMP"/shards/*.db
+expect_rc 0 "merge the same shards again"
+expect_out '0 evaluations added; 3 already here' "nothing is added twice"
+
+# a shard whose c/train is other data
+awk 'BEGIN { srand(5); for (t = 0; t < 200; t++) { s = "";
+	for (c = 0; c < 60; c++) s = s (c ? "," : "") sprintf("%.3f", rand());
+	print s } }' >"$TMP/a.csv"
+awk 'BEGIN { srand(6); for (t = 0; t < 200; t++)
+	printf "%.3f,%.3f,%.3f\n", rand(), rand(), rand() }' >"$TMP/v.csv"
+"$AVANIM" -d "$TMP/other.db" init >/dev/null &&
+"$AVANIM" -d "$TMP/other.db" import csv --audio "$TMP/a.csv" \
+    --visual "$TMP/v.csv" --name c/train >/dev/null ||
+	fail "a store of other data cannot be made"
+expect_refused "^avanim: merge: .*other\.db: set c/train differs from the store's" \
+    "a shard of other data" merge "$TMP"/shards/ridge.db "$TMP/other.db"
+finish
