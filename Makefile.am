@@ -208,7 +208,7 @@ EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp $(SH_TES
 EXTRA_DIST += bench/bench-demo.sh
 EXTRA_DIST += bench/bench-tui.sh tests/tui-lib.sh
 EXTRA_DIST += tests/honest-split.sh
-EXTRA_DIST += tests/mat5.py bench/bench-cv.sh
+EXTRA_DIST += tests/mat5.py bench/bench-cv.sh bench/bench-choose.sh
 EXTRA_DIST += bench/bench-warp.sh bench/bench-warp-peers.py
 
 # --- fuzzing ---

@@ -1,7 +1,9 @@
 #!/bin/sh
 # Cross-validation by repetition on mp5/train: the pooled RMSE per
-# dimension of the default network, of ridge regression and of the
-# always-neutral predictor under the same 8 folds, with wall time.
+# dimension of the default mapping, of ridge regression, of the course's
+# single network (RPROP and gradient descent as traingdx) and of the
+# always-neutral predictor under the same 8 folds, with wall time (the
+# goal: the default's 8 folds under 30 s on 2 cores).
 : "${AVANIM:?run through make bench}"
 PY=${PYTHON3_SYSTEM:-/usr/bin/python3}
 MAT="${ECE417_DIR:-}/ECE417_MP5_AV_Data.mat"
@@ -29,8 +31,16 @@ run() {
 	t1=$(date +%s.%N)
 	echo "$t0 $t1" | awk '{ printf "%.2f\n", $2 - $1 }' >"$TMP/$name.time"
 }
+# the course's way: one network per dimension on the 60 features, no
+# noise nor centring, stopping after 6 failed checks of the next
+# repetition
+COURSE="--committee 1 --per-dim --context 0 --deltas none --noise 0
+    --center-targets none --committee-by valid --check-every 1 --patience 6
+    --epochs 1000"
 run net
-run ridge --algo ridge
+run ridge --algo ridge --context 0 --deltas none --center-targets none
+run course --algo rprop $COURSE
+run gd --algo gd $COURSE
 
 "$PY" - "$TMP" <<'PYEOF'
 import json, os, sys
@@ -43,8 +53,8 @@ def load(name):
         return None, '-'
 net, tnet = load('net')
 ridge, tridge = load('ridge')
-print('cv on mp5/train by repetition, 8 folds (train on 6, stop early on 1, '
-      'test on 1);')
+print('cv on mp5/train by repetition, 8 folds (train on 7, the committee')
+print('stopping on 3 of them; the course\'s network stops on 1 and trains on 6);')
 print('pooled RMSE in pixels over the held-out non-silent frames')
 print()
 print('%-24s %8s %8s %8s %8s %8s' % ('PREDICTOR', 'W', 'H1', 'H2', 'ALL',
@@ -55,12 +65,15 @@ def row(label, rmse, t):
     else:
         print('%-24s %8.3f %8.3f %8.3f %8.3f %8s' % (label, rmse['w'],
               rmse['h1'], rmse['h2'], rmse['all'], t))
-desc = 'network (default)'
-if net:
-    c = net['config']
-    desc = 'network %s %s' % (c['algo'], ','.join(map(str, c['hidden'])))
-row(desc, net['overall']['rmse'] if net else None, tnet)
-row('ridge', ridge['overall']['rmse'] if ridge else None, tridge)
+row('default (%s)' % (net['config']['algo'] if net else '-'),
+    net['overall']['rmse'] if net else None, tnet)
+row('ridge (alpha %g)' % (ridge['config']['lambda'] if ridge else 0),
+    ridge['overall']['rmse'] if ridge else None, tridge)
+course, tcourse = load('course')
+row('course: rprop, 1 net', course['overall']['rmse'] if course else None,
+    tcourse)
+gd, tgd = load('gd')
+row('course: gd (traingdx)', gd['overall']['rmse'] if gd else None, tgd)
 ref = net or ridge
 row('always neutral', ref['neutral']['rmse'] if ref else None, '-')
 if net:

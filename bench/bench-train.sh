@@ -72,20 +72,27 @@ mean_of() {
 echo "honest split: $(sed -n 's/^train \([0-9]*\) \([0-9]*\)$/train frames \1-\2/p' "$TMP/split.log"),"\
 " $(sed -n 's/^valid \([0-9]*\) \([0-9]*\)$/valid \1-\2/p' "$TMP/split.log"),"\
 " $(sed -n 's/^test \([0-9]*\) \([0-9]*\)$/test \1-\2/p' "$TMP/split.log") of mp5/train"
-echo "20 hidden tanh units per network, per dimension, seed 1; a committee"
-echo "averages K networks per dimension; time is the wall time of avanim"
-echo "train (or fann-train), RMSE in pixels over every test frame"
+echo "seed 1; the default trains on 0-69, its committee stopping on 3 of"
+echo "the 7 repetitions, and so does ridge; the course's networks train on"
+echo "0-59 and stop on 60-69; time is the wall time of avanim train (or"
+echo "fann-train; goal: the default under 3 s), RMSE in pixels over every"
+echo "test frame"
 echo
 row MODEL TIME_S RMSE_W RMSE_H1 RMSE_H2
 : >"$TMP/rows"
-avanim_run "avanim rprop, committee 3 (default)" 1
-avanim_run "avanim rprop, 1 net" 1 --committee 1
-avanim_run "avanim lm, 1 net" 1 --algo lm --committee 1
-avanim_run "avanim adam, 1 net" 1 --algo adam --committee 1
-avanim_run "avanim lm, committee 3" 1 --algo lm
-avanim_run "avanim adam, committee 3" 1 --algo adam
-avanim_run "avanim rprop --joint, 1 net" 1 --joint --committee 1
-avanim_run "avanim ridge (lambda 0.001)" 1 --algo ridge
+COURSE="--committee 1 --per-dim --context 0 --deltas none --noise 0
+    --center-targets none --committee-by valid --check-every 1 --patience 6
+    --epochs 1000"
+avanim_run "avanim default" 1
+avanim_run "avanim ridge (alpha 10)" 1 --algo ridge --context 0 --deltas none --center-targets none
+avanim_run "avanim course: rprop, 1 net" 1 --algo rprop $COURSE
+avanim_run "avanim course: gd (traingdx)" 1 --algo gd $COURSE
+avanim_run "avanim course: lm, 1 net" 1 --algo lm $COURSE
+avanim_run "avanim default, no context" 1 --context 0
+avanim_run "avanim default, no noise" 1 --noise 0
+avanim_run "avanim default, no centring" 1 --center-targets none
+avanim_run "avanim default, committee 1" 1 --committee 1
+avanim_run "avanim default, committee by valid" 1 --committee-by valid
 fv=$(pkg-config --modversion fann 2>/dev/null || echo "")
 if [ -x "$top_builddir/bench/fann-train" ]; then
 	sil=$(cat "$TMP/silence.txt")
@@ -108,20 +115,17 @@ set -- $(rmse "$TMP/zero.csv")
 row "always 0" 0 "$1" "$2" "$3"
 
 echo
-echo "the same over seeds 1-8 (mean RMSE; seed-to-seed spread is large on"
-echo "this small split: 889 training and 154 validation speech frames)"
+echo "the same over seeds 1-4 (mean RMSE)"
 echo
 row MODEL "" RMSE_W RMSE_H1 RMSE_H2
-for s in 1 2 3 4 5 6 7 8; do
+for s in 1 2 3 4; do
 	avanim_run "seeds default" $s >/dev/null
 done
 set -- $(mean_of "seeds default")
-row "avanim rprop, committee 3 (default)" "" "$1" "$2" "$3"
-for algo in rprop adam lm; do
-	for s in 1 2 3 4 5 6 7 8; do
-		avanim_run "seeds $algo" $s --algo $algo --committee 1 >/dev/null
-	done
-	set -- $(mean_of "seeds $algo")
-	row "avanim $algo, 1 net" "" "$1" "$2" "$3"
+row "avanim default" "" "$1" "$2" "$3"
+for s in 1 2 3 4; do
+	avanim_run "seeds course" $s --algo rprop $COURSE >/dev/null
 done
+set -- $(mean_of "seeds course")
+row "avanim course: rprop, 1 net" "" "$1" "$2" "$3"
 exit 0

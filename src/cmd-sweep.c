@@ -29,7 +29,7 @@ static int cmd_sweep_exec(struct cmd_ctx *, int, char **);
 const struct cmd_entry cmd_sweep_entry = {
 	.name = "sweep",
 	.usage = "--on SET --grid 'OPTION=V,V... ...' [--reps N] [--jobs N] "
-	    "[--emit [--shards DIR]]\n" TRAIN_OPTIONS_USAGE,
+	    "[--emit [--shards DIR]] [TRAINING OPTIONS]",
 	.summary = "Cross-validate every configuration of a grid of training "
 	    "options; a leaderboard with ridge and neutral beside them.",
 	.options =
@@ -49,8 +49,8 @@ const struct cmd_entry cmd_sweep_entry = {
 	    "(see merge)\n"
 	    "  --shards DIR      where the emitted commands write their shards "
 	    "(default shards)\n"
-	    "  other options     training options every configuration "
-	    "shares\n",
+	    "  TRAINING OPTIONS  any of avanim train's, shared by every "
+	    "configuration\n",
 	.exec = cmd_sweep_exec,
 };
 

@@ -43,8 +43,9 @@ plan(const struct train_opts *o, int raw, struct group *g)
 		int k;
 
 		dim_inputs(o, d, raw, &in);
-		for (k = 0; o->joint && k < n; k++)
-			if (g[k].o.algo == a && inputs_equal(&g[k].in, &in))
+		for (k = 0; k < n; k++)
+			if (o->joint && g[k].o.algo == a &&
+			    inputs_equal(&g[k].in, &in))
 				break;
 		if (k == n) {
 			g[n].o = *o;

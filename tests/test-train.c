@@ -14,9 +14,11 @@
 #include <cmocka.h>
 
 #include "featureset.h"
+#include "inputs.h"
 #include "matrix.h"
 #include "mlp.h"
 #include "model.h"
+#include "predict.h"
 #include "rng.h"
 #include "train.h"
 
@@ -403,7 +405,9 @@ test_same_seed_same_weights(void **state)
 	(void)state;
 	make_set(&tr, "tr", 1);
 	make_set(&va, "va", 2);
-	for (int algo = TRAIN_LM; algo <= TRAIN_ADAM; algo++) {
+	for (int algo = TRAIN_LM; algo <= TRAIN_GD; algo++) {
+		if (algo == TRAIN_RIDGE)
+			continue;	/* no random start */
 		course_opts(&o, (enum train_algo)algo);
 		o.hidden[0] = 6;
 		o.max_epochs = 50;
@@ -467,6 +471,129 @@ test_silence_left_out(void **state)
 	featureset_free(&va);
 }
 
+/* Context and deltas against a direct computation on a ramp: frame t,
+ * column c holds 100 t + c. */
+static void
+test_inputs(void **state)
+{
+	struct inputs in;
+	struct matrix a, x;
+	struct averr err;
+
+	(void)state;
+	assert_int_equal(matrix_init(&a, 5, 60, &err), 0);
+	for (size_t t = 0; t < 5; t++)
+		for (size_t c = 0; c < 60; c++)
+			MATRIX_AT(&a, t, c) = 100.0 * (double)t + (double)c;
+	inputs_plain(&in, 60);
+	assert_int_equal(in.own_first, 24);
+	assert_int_equal(in.own_n, 12);
+	assert_true(inputs_is_plain(&in));
+	in.context = 4;
+	in.step = 2;
+	in.deltas = 1;
+	assert_int_equal(inputs_width(&in), 5 * 12 + 24);
+	assert_int_equal(inputs_apply(&in, &a, &x, &err), 0);
+	for (size_t t = 0; t < 5; t++) {
+		for (int j = 0; j < 5; j++) {
+			long src = (long)t - 4 + 2 * j;
+
+			src = src < 0 ? 0 : src > 4 ? 4 : src;
+			for (int i = 0; i < 12; i++)
+				assert_true(MATRIX_AT(&x, t, j * 12 + i) ==
+				    100.0 * (double)src + 24 + i);
+		}
+	}
+	/* regression deltas over +-2 frames, clamped: 50 80 100 80 50 */
+	assert_true(fabs(MATRIX_AT(&x, 0, 60) - 50) < 1e-12);
+	assert_true(fabs(MATRIX_AT(&x, 1, 61) - 80) < 1e-12);
+	assert_true(fabs(MATRIX_AT(&x, 2, 71) - 100) < 1e-12);
+	/* and their deltas: 0 in the middle, where the deltas are even */
+	assert_true(fabs(MATRIX_AT(&x, 2, 72)) < 1e-12);
+	matrix_free(&x);
+	in.context = 3;
+	assert_int_not_equal(inputs_apply(&in, &a, &x, &err), 0);
+	matrix_free(&a);
+}
+
+/* Give fs 20 utterances of 6 frames: 2 repetitions of 10. */
+static void
+add_utterances(struct featureset *fs)
+{
+	fs->nsegs = 20;
+	fs->segs = calloc(20, sizeof *fs->segs);
+	assert_non_null(fs->segs);
+	for (int k = 0; k < 20; k++) {
+		fs->segs[k].first = 6 * k;
+		fs->segs[k].last = 6 * k + 5;
+	}
+}
+
+/* The default recipe: a joint network of w and h2 on temporal context
+ * and ridge regression of h1 on the features and their deltas, in each
+ * member; with --per-dim a network per dimension. The networks' inputs
+ * and dimensions are kept in the model, and predict applies them. */
+static void
+test_recipe(void **state)
+{
+	struct featureset tr, va;
+	struct train_opts o;
+	struct train_result res;
+	struct model m;
+	struct matrix track;
+	struct averr err;
+
+	(void)state;
+	make_set(&tr, "tr", 1);
+	make_set(&va, "va", 2);
+	add_utterances(&tr);
+	train_opts_default(&o);
+	o.committee = 2;
+	o.max_epochs = 20;
+	if (train_model(&m, &tr, &va, &o, NULL, NULL, &res, &err) != 0)
+		fail_msg("%s", err.msg);
+	assert_int_equal(m.nnets, 4);
+	assert_int_equal(train_opts_nets(&o), 4);
+	for (int c = 0; c < 2; c++) {
+		const struct model *mm = &m;
+
+		assert_true(model_uses(mm, 2 * c, VIS_W));
+		assert_false(model_uses(mm, 2 * c, VIS_H1));
+		assert_true(model_uses(mm, 2 * c, VIS_H2));
+		assert_int_equal(mm->net[2 * c].size[0], 11 * 6);
+		assert_int_equal(mm->in[2 * c].context, 10);
+		assert_true(model_uses(mm, 2 * c + 1, VIS_H1));
+		assert_int_equal(mm->net[2 * c + 1].size[0], 6 + 12);
+		assert_int_equal(mm->net[2 * c + 1].nlayers, 1);
+	}
+	/* ridge gives every member the same model */
+	assert_memory_equal(m.net[1].w, m.net[3].w,
+	    m.net[1].nparams * sizeof(double));
+	assert_false(memcmp(m.net[0].w, m.net[2].w,
+	    m.net[0].nparams * sizeof(double)) == 0);
+	assert_int_equal(predict_track(&m, &va, &track, &err), 0);
+	assert_int_equal(track.rows, va.audio.rows);
+	matrix_free(&track);
+	model_free(&m);
+
+	o.joint = 0;
+	if (train_model(&m, &tr, &va, &o, NULL, NULL, &res, &err) != 0)
+		fail_msg("%s", err.msg);
+	assert_int_equal(m.nnets, 6);
+	for (int k = 0; k < 6; k++)
+		assert_true(model_uses(&m, k, k % 3));
+	model_free(&m);
+
+	/* stopping on repetitions needs two of them */
+	tr.nsegs = 10;
+	assert_int_not_equal(train_model(&m, &tr, NULL, &o, NULL, NULL, &res,
+	    &err), 0);
+	assert_non_null(strstr(err.msg, "at least 2 repetitions"));
+	model_free(&m);
+	featureset_free(&tr);
+	featureset_free(&va);
+}
+
 int
 main(void)
 {
@@ -479,6 +606,8 @@ main(void)
 		cmocka_unit_test(test_ridge),
 		cmocka_unit_test(test_same_seed_same_weights),
 		cmocka_unit_test(test_silence_left_out),
+		cmocka_unit_test(test_inputs),
+		cmocka_unit_test(test_recipe),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
