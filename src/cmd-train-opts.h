@@ -72,10 +72,10 @@ enum {
 	"  --committee K     K networks for each, their predictions " \
 	"averaged (default 3)\n" \
 	"  --committee-by B  repetition: member j stops early on the j-th " \
-	"repetition\n" \
-	"                    from the end of --train and --valid pooled " \
-	"(default);\n" \
-	"                    valid: every member stops on --valid\n" \
+	"training\n" \
+	"                    repetition from the end (default); valid: " \
+	"every member\n" \
+	"                    stops on the validation set\n" \
 	"  --smooth N        moving-average window of the predicted " \
 	"track, odd (default 3; 1 for none)\n" \
 	"  --lambda L        ridge: the penalty on z-scored inputs, as " \
