@@ -53,7 +53,9 @@ enum { F_TRAIN, F_VALID, F_ALGO, F_HIDDEN, F_EPOCHS, F_SEED, F_COUNT };
 /* The most body rows the list keeps track of for clicks. */
 #define RUNS_ROWS_MAX 512
 
-static const char *const algos[] = { "lm", "rprop", "adam", "ridge" };
+/* "w=adam,h1=ridge,h2=adam" is the default recipe of avanim train */
+static const char *const algos[] = { "w=adam,h1=ridge,h2=adam", "lm",
+    "rprop", "adam", "gd", "ridge" };
 #define NALGOS ((int)(sizeof algos / sizeof algos[0]))
 
 static struct {
@@ -458,7 +460,7 @@ open_form(struct tui *t)
 		if (strstr(r.sets[k], "valid") != NULL)
 			r.valid_set = k;
 	}
-	r.algo = 1;	/* rprop, the train command's default */
+	r.algo = 0;	/* the train command's default recipe */
 	snprintf(r.num[0], sizeof r.num[0], "%s", "5");
 	snprintf(r.num[1], sizeof r.num[1], "%s", "30");
 	snprintf(r.num[2], sizeof r.num[2], "%s", "1");
