@@ -403,13 +403,6 @@ check_sets(const struct featureset *train, const struct featureset *valid,
 		return averr_set(err, "%s has %zu audio dimensions, %s has %zu",
 		    train->name, train->audio.cols, valid->name,
 		    valid->audio.cols);
-	if (o->stop_on == TRAIN_STOP_ON_REP && train_opts_has_hidden(o) &&
-	    (train->nsegs + (valid != NULL ? valid->nsegs : 0)) <=
-	    o->rep_len)
-		return averr_set(err, "%s: a committee that stops on "
-		    "repetitions needs at least 2 repetitions of %d "
-		    "utterances", train->name != NULL ? train->name : "the set",
-		    o->rep_len);
 	return 0;
 }
 
@@ -438,6 +431,9 @@ train_model(struct model *model, const struct featureset *train,
 	res->nnets = model->nnets;
 	if (pool_init(&p, train, valid, g, ng, o, err) != 0)
 		goto done;
+	/* fewer than 2 repetitions: every member stops on the valid set */
+	for (int k = 0; k < ng && p.nreps < 2; k++)
+		g[k].o.stop_on = TRAIN_STOP_ON_VALID;
 	for (int k = 0; k < model->nnets; k++) {
 		int c = k / ng, gi = k % ng;
 		struct train_net_result *nr = &res->net[k];

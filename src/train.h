@@ -203,7 +203,8 @@ struct train_result {
  * its own random stream of o->seed. Members stop early on the valid
  * set (TRAIN_STOP_ON_VALID) or, with TRAIN_STOP_ON_REP, on repetitions
  * of train and valid pooled (member j on the j-th from the end, trained
- * on the others; a repetition is o->rep_len utterances); ridge
+ * on the others; a repetition is o->rep_len utterances; with fewer
+ * than 2 repetitions pooled, as TRAIN_STOP_ON_VALID); ridge
  * regression trains on all it is given but the early-stopping set of
  * TRAIN_STOP_ON_VALID. For the dimensions in o->center each
  * repetition's targets lose their mean over its speech frames and gain

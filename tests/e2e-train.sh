@@ -51,7 +51,13 @@ import_set valid syn/valid
 import_set big syn/big
 
 # --- a run, shown and predicted ---
-av train --train syn/train --valid syn/valid --name r1 --seed 5
+# the course's networks: the frames of these sets are independent of
+# each other, so temporal context, which the default uses for real
+# speech, has nothing to see
+COURSE="--algo rprop --per-dim --context 0 --deltas none --noise 0
+    --center-targets none --committee-by valid --check-every 1 --patience 6
+    --epochs 1000"
+av train --train syn/train --valid syn/valid --name r1 --seed 5 $COURSE
 expect_rc 0 "train r1"
 expect_out '^run r1: done \((validation|epochs|gradient)\)' "train prints the result"
 av show r1 --json
@@ -71,7 +77,7 @@ expect_rc 0 "predict to a file"
 av predict r1 --on syn/valid
 cmp -s "$TMP/out" "$TMP/p1.csv" && pass "stdout is the same track" || fail "stdout differs from -o"
 # --smooth 1: silent frames are exactly 0
-av train --train syn/train --valid syn/valid --name raw --smooth 1
+av train --train syn/train --valid syn/valid --name raw --smooth 1 $COURSE
 expect_rc 0 "train with --smooth 1"
 av predict raw --on syn/valid -o "$TMP/raw.csv"
 bad=$(awk -F, 'NR == FNR { s[FNR] = ($1 <= -0.98); next }
@@ -92,7 +98,7 @@ awk -v m="$mse" 'BEGIN { exit !(m < 0.1) }' && pass "w MSE $mse < 0.1 on speech 
 # --- weights round trip ---
 av weights export r1 -o "$TMP/w1.txt"
 expect_rc 0 "weights export"
-head -1 "$TMP/w1.txt" | grep -q '^avanim-weights 1$' && pass "weights text header" || fail "weights header"
+head -1 "$TMP/w1.txt" | grep -q '^avanim-weights 2$' && pass "weights text header" || fail "weights header"
 av weights import "$TMP/w1.txt" --name r1copy
 expect_rc 0 "weights import"
 av predict r1copy --on syn/valid -o "$TMP/p2.csv"
@@ -117,11 +123,22 @@ cmp -s "$TMP/same1.txt" "$TMP/same2.txt" && pass "same seed, same weights" || fa
 sqlite3 "$DB" "SELECT count(DISTINCT weights) FROM run WHERE name IN ('same1', 'same2')" >"$TMP/n"
 [ "$(cat "$TMP/n")" = 1 ] && pass "the stored weights are identical" || fail "stored weights differ"
 
+# --- the default recipe: a joint network of w and h2, ridge for h1 ---
+av train --train syn/train --valid syn/valid --name dflt
+expect_rc 0 "train the default recipe"
+av list runs
+expect_out '^dflt +done +w=adam,h1=ridge,h2=adam +20 +6 ' "list runs shows the recipe and its 6 networks"
+av show dflt
+expect_out '^ +1 +w,h2 ' "network 1 speaks for w and h2"
+expect_out '^ +2 +h1 ' "network 2 for h1"
+av predict dflt --on syn/valid -o "$TMP/pd.csv"
+expect_rc 0 "predict with the default recipe"
+
 # --- ridge, joint, lm ---
 av train --train syn/train --valid syn/valid --name ridge --algo ridge --json
 expect_rc 0 "train ridge"
 [ "$(field stop_reason)" = solved ] && pass "ridge is solved" || fail "ridge stop $(field stop_reason)"
-av train --train syn/train --valid syn/valid --name joint --joint --layers 8,4 --algo lm --committee 1
+av train --train syn/train --valid syn/valid --name joint --joint --layers 8,4 --algo lm --committee 1 --context 0 --deltas none
 expect_rc 0 "train a joint two-layer LM network"
 av show joint --json
 [ "$(field nets)" = 1 ] && [ "$(field hidden)" = "8,4" ] && pass "joint run has 1 network 8,4" || fail "joint: nets $(field nets) hidden $(field hidden)"

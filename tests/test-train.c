@@ -584,11 +584,11 @@ test_recipe(void **state)
 		assert_true(model_uses(&m, k, k % 3));
 	model_free(&m);
 
-	/* stopping on repetitions needs two of them */
+	/* with one repetition the members stop on the validation set */
 	tr.nsegs = 10;
-	assert_int_not_equal(train_model(&m, &tr, NULL, &o, NULL, NULL, &res,
-	    &err), 0);
-	assert_non_null(strstr(err.msg, "at least 2 repetitions"));
+	if (train_model(&m, &tr, &va, &o, NULL, NULL, &res, &err) != 0)
+		fail_msg("%s", err.msg);
+	assert_false(isnan(res.net[0].best_valid_mse));
 	model_free(&m);
 	featureset_free(&tr);
 	featureset_free(&va);
