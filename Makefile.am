@@ -190,7 +190,8 @@ TESTS = $(SH_TESTS) $(check_PROGRAMS)
 SH_TESTS += tests/e2e-train.sh tests/e2e-train-real.sh
 # --- evaluation e2e tests ---
 SH_TESTS += tests/e2e-segment.sh tests/e2e-eval.sh
-SH_TESTS += tests/e2e-sweep.sh tests/e2e-accuracy.sh tests/e2e-leak.sh
+SH_TESTS += tests/e2e-sweep.sh tests/e2e-accuracy.sh tests/e2e-leak.sh \
+	tests/e2e-ridge-scale.sh
 # --- rendering e2e tests ---
 SH_TESTS += tests/e2e-render.sh
 # The warp benchmark's program (make bench runs it, not make check).
