@@ -5,7 +5,6 @@
 
 #include <errno.h>
 #include <fcntl.h>
-#include <getopt.h>
 #include <math.h>
 #include <spawn.h>
 #include <stdio.h>
@@ -16,59 +15,46 @@
 #include <unistd.h>
 
 #include "cmd.h"
-#include "cmd-train-opts.h"
 #include "evalreport.h"
 #include "fileio.h"
 #include "metrics.h"
 #include "table.h"
+#include "train-opts.h"
 
 extern char **environ;
 
 static int cmd_sweep_exec(struct cmd_ctx *, int, char **);
 
-const struct cmd_entry cmd_sweep_entry = {
-	.name = "sweep",
-	.usage = "--on SET --grid 'OPTION=V,V... ...' [--reps N] [--jobs N] "
-	    "[--emit [--shards DIR]] [TRAINING OPTIONS]",
-	.summary = "Cross-validate every configuration of a grid of training "
-	    "options; a leaderboard with ridge and neutral beside them.",
-	.options =
-	    "  --on SET          the set to cross-validate on, by repetition\n"
-	    "  --grid SPEC       training options and their values, e.g. "
-	    "'context=0,10:2\n"
-	    "                    noise=0,1 hidden=20,40'; a '/' in a value "
-	    "stands for a comma\n"
-	    "  --reps N          the set's utterances are N repetitions "
-	    "(default 8)\n"
-	    "  --jobs N          configurations cross-validated at once, each "
-	    "its own process\n"
-	    "                    (default 1)\n"
-	    "  --emit            print one self-contained avanim command a "
-	    "configuration\n"
-	    "                    instead, each writing its own shard store "
-	    "(see merge)\n"
-	    "  --shards DIR      where the emitted commands write their shards "
-	    "(default shards)\n"
-	    "  TRAINING OPTIONS  any of avanim train's, shared by every "
-	    "configuration\n",
-	.exec = cmd_sweep_exec,
-};
-
 enum { OPT_ON = TRAIN_OPT_NEXT, OPT_GRID, OPT_REPS, OPT_JOBS, OPT_EMIT,
     OPT_SHARDS };
 
-static const struct option sweep_longopts[] = {
-	{ "on", required_argument, NULL, OPT_ON },
-	{ "grid", required_argument, NULL, OPT_GRID },
-	{ "reps", required_argument, NULL, OPT_REPS },
-	{ "jobs", required_argument, NULL, OPT_JOBS },
-	{ "emit", no_argument, NULL, OPT_EMIT },
-	{ "shards", required_argument, NULL, OPT_SHARDS },
-	TRAIN_OPTIONS_LONG,
-	{ NULL, 0, NULL, 0 }
+static const struct optdef sweep_options[] = {
+	{ "on", OPT_ON, "SET", "the set to cross-validate on, by repetition" },
+	{ "grid", OPT_GRID, "SPEC", "training options and their values, e.g. "
+	    "'context=0,10:2 noise=0,1 hidden=20,40'; a '/' in a value stands "
+	    "for a comma" },
+	{ "reps", OPT_REPS, "N", "the set's utterances are N repetitions "
+	    "(default 8)" },
+	{ "jobs", OPT_JOBS, "N", "configurations cross-validated at once, "
+	    "each its own process (default 1)" },
+	{ "emit", OPT_EMIT, NULL, "print one self-contained avanim command a "
+	    "configuration instead, each writing its own shard store (see "
+	    "merge)" },
+	{ "shards", OPT_SHARDS, "DIR", "where the emitted commands write "
+	    "their shards (default shards)" },
+	TRAIN_OPTIONS,
+	{ NULL, 0, NULL, NULL }
 };
 
-static const struct option train_only[] = { TRAIN_OPTIONS_LONG };
+const struct cmd_entry cmd_sweep_entry = {
+	.name = "sweep",
+	.usage = "--on SET --grid 'OPTION=V,V... ...' [--reps N] [--jobs N] "
+	    "[--emit [--shards DIR]]\n" TRAIN_OPTIONS_USAGE,
+	.summary = "Cross-validate every configuration of a grid of training "
+	    "options; a leaderboard with ridge and neutral beside them.",
+	.options = sweep_options,
+	.exec = cmd_sweep_exec,
+};
 
 #define SWEEP_MAX_KEYS 16
 #define SWEEP_MAX_VALUES 64
@@ -78,19 +64,19 @@ static const struct option train_only[] = { TRAIN_OPTIONS_LONG };
 
 /* One option of the grid and its values. */
 struct grid_key {
-	const struct option *opt;
+	const struct optdef *opt;
 	char *values[SWEEP_MAX_VALUES];	/* pointers into the grid text */
 	int nvalues;
 };
 
 struct sweep_args {
-	const char *on, *shards, *reps_text;
+	const char *on, *shards;
 	char *grid_text;		/* owned copy, cut into values */
 	struct grid_key key[SWEEP_MAX_KEYS];
 	int nkeys;
 	long reps, jobs;
 	int emit;
-	const struct option *base[SWEEP_MAX_BASE];	/* shared options */
+	const struct optdef *base[SWEEP_MAX_BASE];	/* shared options */
 	const char *base_arg[SWEEP_MAX_BASE];	/* their values or NULL */
 	int nbase;
 	int nconfigs;
@@ -111,29 +97,32 @@ usage_fail(const char *why)
 	return -1;
 }
 
-/* The training option named name (with an argument), or NULL. */
-static const struct option *
+/* The training option named name (with a value), or NULL. */
+static const struct optdef *
 train_option(const char *name, size_t len)
 {
-	for (size_t k = 0; k < sizeof train_only / sizeof *train_only; k++)
-		if (strlen(train_only[k].name) == len &&
-		    strncmp(train_only[k].name, name, len) == 0 &&
-		    train_only[k].has_arg == required_argument)
-			return &train_only[k];
+	for (const struct optdef *d = train_optdefs; d->name != NULL; d++)
+		if (strlen(d->name) == len && strncmp(d->name, name, len) == 0 &&
+		    d->arg != NULL)
+			return d;
 	return NULL;
 }
 
-/* Whether value is a good argument of the training option opt. */
+/* Whether value is a good value of the training option opt; a usage
+ * error when not. */
 static int
-value_ok(const struct option *opt, const char *value)
+value_ok(const struct optdef *opt, const char *value)
 {
 	struct train_opts o;
 	struct train_opt_state s;
+	struct averr err;
 
 	memset(&s, 0, sizeof s);
 	train_opts_default(&o);
-	return train_opt_parse(&cmd_sweep_entry, opt->val, value, &o, &s) ==
-	    TRAIN_OPT_DONE;
+	if (train_opt_parse(opt->key, value, &o, &s, &err) == TRAIN_OPT_DONE)
+		return 1;
+	cmd_usage(&cmd_sweep_entry, err.msg);
+	return 0;
 }
 
 /* Turn the '/' of a value into commas. */
@@ -198,17 +187,20 @@ base_option(struct sweep_args *a, int c, const char *arg)
 {
 	struct train_opts o;
 	struct train_opt_state s;
+	struct averr err;
 
 	memset(&s, 0, sizeof s);
 	train_opts_default(&o);
-	if (train_opt_parse(&cmd_sweep_entry, c, arg, &o, &s) !=
-	    TRAIN_OPT_DONE)
-		return -1;
+	if (train_opt_parse(c, arg, &o, &s, &err) != TRAIN_OPT_DONE)
+		return usage_fail(err.msg);
 	if (a->nbase == SWEEP_MAX_BASE)
 		return usage_fail("too many training options");
-	for (size_t k = 0; k < sizeof train_only / sizeof *train_only; k++)
-		if (train_only[k].val == c)
-			a->base[a->nbase] = &train_only[k];
+	a->base[a->nbase] = NULL;
+	for (const struct optdef *d = train_optdefs; d->name != NULL; d++)
+		if (d->key == c)
+			a->base[a->nbase] = d;
+	if (a->base[a->nbase] == NULL)
+		return usage_fail("not a training option");
 	a->base_arg[a->nbase++] = arg;
 	return 0;
 }
@@ -217,43 +209,42 @@ base_option(struct sweep_args *a, int c, const char *arg)
 static int
 parse_args(int argc, char **argv, struct sweep_args *a)
 {
+	struct cmd_parse p;
 	int c;
 
 	memset(a, 0, sizeof *a);
 	a->reps = 8;
 	a->jobs = 1;
 	a->shards = "shards";
-	optind = 1;
-	while ((c = cmd_getopt(&cmd_sweep_entry, argc, argv, "",
-	    sweep_longopts)) != -1) {
+	cmd_parse_init(&p, &cmd_sweep_entry, argc, argv);
+	while ((c = cmd_getopt(&p)) != -1) {
 		switch (c) {
-		case OPT_ON: a->on = optarg; break;
+		case OPT_ON: a->on = p.arg; break;
 		case OPT_EMIT: a->emit = 1; break;
-		case OPT_SHARDS: a->shards = optarg; break;
+		case OPT_SHARDS: a->shards = p.arg; break;
 		case OPT_GRID:
 			free(a->grid_text);
-			if ((a->grid_text = strdup(optarg)) == NULL)
+			if ((a->grid_text = strdup(p.arg)) == NULL)
 				return usage_fail("out of memory");
 			break;
 		case OPT_REPS:
-			if (cmd_parse_long(&cmd_sweep_entry, "--reps", optarg,
+			if (cmd_parse_long(&cmd_sweep_entry, "--reps", p.arg,
 			    3, 100, &a->reps) != 0)
 				return -1;
-			a->reps_text = optarg;
 			break;
 		case OPT_JOBS:
-			if (cmd_parse_long(&cmd_sweep_entry, "--jobs", optarg,
+			if (cmd_parse_long(&cmd_sweep_entry, "--jobs", p.arg,
 			    1, SWEEP_MAX_JOBS, &a->jobs) != 0)
 				return -1;
 			break;
 		case '?':
 			return -1;
 		default:
-			if (base_option(a, c, optarg) != 0)
+			if (base_option(a, c, p.arg) != 0)
 				return -1;
 		}
 	}
-	if (optind != argc)
+	if (p.nargs != 0)
 		return usage_fail("sweep takes no operands");
 	if (a->on == NULL || a->grid_text == NULL)
 		return usage_fail("--on SET and --grid SPEC are required");

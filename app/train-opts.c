@@ -1,7 +1,7 @@
-/* cmd-train-opts.c: the training options that train and cv share. */
+/* train-opts.c: the training options that train and cv share. */
 #include "config.h"
 
-#include "cmd-train-opts.h"
+#include "train-opts.h"
 
 #include <stddef.h>
 #include <stdint.h>
@@ -9,11 +9,15 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cmd.h"
 #include "json.h"
 #include "mlp.h"
 #include "model.h"
 #include "train.h"
+
+const struct optdef train_optdefs[] = {
+	TRAIN_OPTIONS,
+	{ NULL, 0, NULL, NULL }
+};
 
 /* "20,10": hidden layer sizes into o; -1 when arg is not such a list. */
 static int
@@ -36,30 +40,31 @@ parse_layers(const char *arg, struct train_opts *o)
 	return 0;
 }
 
-/* Print a usage error for cmd; return TRAIN_OPT_USAGE. */
+/* Say the usage error why in err; return TRAIN_OPT_USAGE. */
 static int
-usage_fail(const struct cmd_entry *cmd, const char *why)
+usage_fail(struct averr *err, const char *why)
 {
-	cmd_usage(cmd, why);
+	averr_set(err, "%s", why);
 	return TRAIN_OPT_USAGE;
 }
 
 /* --hidden N or --layers N,N..., once between them. */
 static int
-parse_shape(const struct cmd_entry *cmd, int c, const char *arg,
-    struct train_opts *o, struct train_opt_state *s)
+parse_shape(int c, const char *arg, struct train_opts *o,
+    struct train_opt_state *s, struct averr *err)
 {
 	long v;
 
 	if (s->shape++)
-		return usage_fail(cmd, "give --hidden or --layers once");
+		return usage_fail(err, "give --hidden or --layers once");
 	if (c == TRAIN_OPT_LAYERS) {
 		if (parse_layers(arg, o) != 0)
-			return usage_fail(cmd, "--layers takes sizes like "
+			return usage_fail(err, "--layers takes sizes like "
 			    "20,10 (at most 7 layers)");
 		return TRAIN_OPT_DONE;
 	}
-	if (cmd_parse_long(cmd, "--hidden", arg, 1, MLP_MAX_UNITS, &v) != 0)
+	if (optdef_parse_long("--hidden", arg, 1, MLP_MAX_UNITS, &v,
+	    err) != 0)
 		return TRAIN_OPT_USAGE;
 	o->hidden[0] = (int)v;
 	o->nhidden = 1;
@@ -68,17 +73,16 @@ parse_shape(const struct cmd_entry *cmd, int c, const char *arg,
 
 /* A number at least 0 into out, for --goal and --lambda. */
 static int
-parse_nonneg(const struct cmd_entry *cmd, const char *opt, const char *arg,
-    double *out)
+parse_nonneg(const char *opt, const char *arg, double *out,
+    struct averr *err)
 {
-	char why[64];
 	double d;
 
-	if (cmd_parse_double(cmd, opt, arg, &d) != 0)
+	if (optdef_parse_double(opt, arg, &d, err) != 0)
 		return TRAIN_OPT_USAGE;
 	if (d < 0) {
-		snprintf(why, sizeof why, "%s must be at least 0", opt);
-		return usage_fail(cmd, why);
+		averr_set(err, "%s must be at least 0", opt);
+		return TRAIN_OPT_USAGE;
 	}
 	*out = d;
 	return TRAIN_OPT_DONE;
@@ -86,12 +90,12 @@ parse_nonneg(const struct cmd_entry *cmd, const char *opt, const char *arg,
 
 /* An integer option in lo..hi into out. */
 static int
-parse_int(const struct cmd_entry *cmd, const char *opt, const char *arg,
-    long lo, long hi, int *out)
+parse_int(const char *opt, const char *arg, long lo, long hi, int *out,
+    struct averr *err)
 {
 	long v;
 
-	if (cmd_parse_long(cmd, opt, arg, lo, hi, &v) != 0)
+	if (optdef_parse_long(opt, arg, lo, hi, &v, err) != 0)
 		return TRAIN_OPT_USAGE;
 	*out = (int)v;
 	return TRAIN_OPT_DONE;
@@ -99,27 +103,25 @@ parse_int(const struct cmd_entry *cmd, const char *opt, const char *arg,
 
 /* --smooth N: an odd window. */
 static int
-parse_smooth(const struct cmd_entry *cmd, const char *arg,
-    struct train_opts *o)
+parse_smooth(const char *arg, struct train_opts *o, struct averr *err)
 {
 	int v;
 
-	if (parse_int(cmd, "--smooth", arg, 1, 1001, &v) != TRAIN_OPT_DONE)
+	if (parse_int("--smooth", arg, 1, 1001, &v, err) != TRAIN_OPT_DONE)
 		return TRAIN_OPT_USAGE;
 	if (v % 2 == 0)
-		return usage_fail(cmd, "--smooth must be odd (1, 3, 5, ...)");
+		return usage_fail(err, "--smooth must be odd (1, 3, 5, ...)");
 	o->smooth = v;
 	return TRAIN_OPT_DONE;
 }
 
 /* --seed N: 0 to 2^31-1. */
 static int
-parse_seed(const struct cmd_entry *cmd, const char *arg,
-    struct train_opts *o)
+parse_seed(const char *arg, struct train_opts *o, struct averr *err)
 {
 	long v;
 
-	if (cmd_parse_long(cmd, "--seed", arg, 0, 2147483647L, &v) != 0)
+	if (optdef_parse_long("--seed", arg, 0, 2147483647L, &v, err) != 0)
 		return TRAIN_OPT_USAGE;
 	o->seed = (uint64_t)v;
 	return TRAIN_OPT_DONE;
@@ -127,11 +129,11 @@ parse_seed(const struct cmd_entry *cmd, const char *arg,
 
 /* --per-dim or --joint, not both. */
 static int
-parse_mode(const struct cmd_entry *cmd, int c, struct train_opts *o,
-    struct train_opt_state *s)
+parse_mode(int c, struct train_opts *o, struct train_opt_state *s,
+    struct averr *err)
 {
 	if (s->mode != 0 && s->mode != c)
-		return usage_fail(cmd, "--per-dim and --joint exclude each "
+		return usage_fail(err, "--per-dim and --joint exclude each "
 		    "other");
 	s->mode = c;
 	o->joint = c == TRAIN_OPT_JOINT;
@@ -184,7 +186,7 @@ algo_item(int d, const char *v, void *ctx)
 
 /* --algo ALGO or --algo w=ALGO,h1=ALGO,h2=ALGO (all three). */
 static int
-parse_algo(const struct cmd_entry *cmd, const char *arg, struct train_opts *o)
+parse_algo(const char *arg, struct train_opts *o, struct averr *err)
 {
 	enum train_algo a;
 	struct train_opts t = *o;
@@ -198,7 +200,7 @@ parse_algo(const struct cmd_entry *cmd, const char *arg, struct train_opts *o)
 	if (strchr(arg, '=') == NULL || per_dim(arg, algo_item, &t) != 0 ||
 	    (int)t.dim_algo[0] < 0 || (int)t.dim_algo[1] < 0 ||
 	    (int)t.dim_algo[2] < 0)
-		return usage_fail(cmd, "--algo is lm, rprop, adam, gd or ridge, "
+		return usage_fail(err, "--algo is lm, rprop, adam, gd or ridge, "
 		    "or one for each of w, h1 and h2 (w=adam,h1=ridge,"
 		    "h2=adam)");
 	*o = t;
@@ -243,8 +245,7 @@ context_item(int d, const char *v, void *ctx)
 /* --context K[:STEP] for every dimension, or DIM=K[:STEP],... (the
  * dimensions not named get none). */
 static int
-parse_context(const struct cmd_entry *cmd, const char *arg,
-    struct train_opts *o)
+parse_context(const char *arg, struct train_opts *o, struct averr *err)
 {
 	struct train_opts t = *o;
 	int bad;
@@ -261,7 +262,7 @@ parse_context(const struct cmd_entry *cmd, const char *arg,
 		t.in[1].step = t.in[2].step = t.in[0].step;
 	}
 	if (bad)
-		return usage_fail(cmd, "--context takes K or K:STEP frames (K "
+		return usage_fail(err, "--context takes K or K:STEP frames (K "
 		    "a multiple of STEP, at most 50), or w=K:STEP,h2=K:STEP");
 	for (int d = 0; d < VIS_DIMS; d++)
 		o->in[d] = t.in[d];
@@ -298,13 +299,12 @@ parse_dims(const char *arg, const char *every, unsigned *dims)
 
 /* --deltas all, none, or dimensions "h1" or "w,h2". */
 static int
-parse_deltas(const struct cmd_entry *cmd, const char *arg,
-    struct train_opts *o)
+parse_deltas(const char *arg, struct train_opts *o, struct averr *err)
 {
 	unsigned dims;
 
 	if (parse_dims(arg, "all", &dims) != 0)
-		return usage_fail(cmd, "--deltas is all, none or dimensions "
+		return usage_fail(err, "--deltas is all, none or dimensions "
 		    "such as h1 or w,h2");
 	for (int d = 0; d < VIS_DIMS; d++)
 		o->in[d].deltas = (dims >> d) & 1u;
@@ -314,8 +314,8 @@ parse_deltas(const struct cmd_entry *cmd, const char *arg,
 /* An option that is one of two words; *out becomes 1 for yes, 0 for
  * no. */
 static int
-parse_choice(const struct cmd_entry *cmd, const char *opt, const char *arg,
-    const char *yes, const char *no, int *out)
+parse_choice(const char *opt, const char *arg, const char *yes,
+    const char *no, int *out, struct averr *err)
 {
 	char why[128];
 
@@ -324,95 +324,93 @@ parse_choice(const struct cmd_entry *cmd, const char *opt, const char *arg,
 		return TRAIN_OPT_DONE;
 	}
 	snprintf(why, sizeof why, "%s is %s or %s", opt, yes, no);
-	return usage_fail(cmd, why);
+	return usage_fail(err, why);
 }
 
 /* The options of the inputs and of early stopping. */
 static int
-parse_more(const struct cmd_entry *cmd, int c, const char *arg,
-    struct train_opts *o, struct train_opt_state *s)
+parse_more(int c, const char *arg, struct train_opts *o,
+    struct train_opt_state *s, struct averr *err)
 {
 	int v;
 
 	switch (c) {
 	case TRAIN_OPT_CONTEXT:
-		return parse_context(cmd, arg, o);
+		return parse_context(arg, o, err);
 	case TRAIN_OPT_DELTAS:
-		return parse_deltas(cmd, arg, o);
+		return parse_deltas(arg, o, err);
 	case TRAIN_OPT_NOISE:
-		return parse_nonneg(cmd, "--noise", arg, &o->noise);
+		return parse_nonneg("--noise", arg, &o->noise, err);
 	case TRAIN_OPT_LR:
-		if (parse_nonneg(cmd, "--lr", arg, &o->lr) != TRAIN_OPT_DONE)
+		if (parse_nonneg("--lr", arg, &o->lr, err) != TRAIN_OPT_DONE)
 			return TRAIN_OPT_USAGE;
 		return o->lr > 0 ? TRAIN_OPT_DONE :
-		    usage_fail(cmd, "--lr must be above 0");
+		    usage_fail(err, "--lr must be above 0");
 	case TRAIN_OPT_CENTER:
 		if (parse_dims(arg, "repetition", &o->center) != 0)
-			return usage_fail(cmd, "--center-targets is repetition "
+			return usage_fail(err, "--center-targets is repetition "
 			    "(every dimension), none, or dimensions such as "
 			    "w,h2");
 		return TRAIN_OPT_DONE;
 	case TRAIN_OPT_COMMITTEE_BY:
-		if (parse_choice(cmd, "--committee-by", arg, "repetition",
-		    "valid", &v) != TRAIN_OPT_DONE)
+		if (parse_choice("--committee-by", arg, "repetition",
+		    "valid", &v, err) != TRAIN_OPT_DONE)
 			return TRAIN_OPT_USAGE;
 		o->stop_on = v ? TRAIN_STOP_ON_REP : TRAIN_STOP_ON_VALID;
 		return TRAIN_OPT_DONE;
 	case TRAIN_OPT_PATIENCE:
-		if (cmd_parse_long(cmd, "--patience", arg, 1, 100000000,
-		    &s->patience) != 0)
+		if (optdef_parse_long("--patience", arg, 1, 100000000,
+		    &s->patience, err) != 0)
 			return TRAIN_OPT_USAGE;
 		return TRAIN_OPT_DONE;
 	case TRAIN_OPT_CHECK_EVERY:
-		return parse_int(cmd, "--check-every", arg, 1, 100000,
-		    &o->valid_every);
+		return parse_int("--check-every", arg, 1, 100000,
+		    &o->valid_every, err);
 	default:
 		return TRAIN_OPT_NOT_MINE;
 	}
 }
 
 int
-train_opt_parse(const struct cmd_entry *cmd, int c, const char *arg,
-    struct train_opts *o, struct train_opt_state *s)
+train_opt_parse(int c, const char *arg, struct train_opts *o,
+    struct train_opt_state *s, struct averr *err)
 {
 	switch (c) {
 	case TRAIN_OPT_ALGO:
-		return parse_algo(cmd, arg, o);
+		return parse_algo(arg, o, err);
 	case TRAIN_OPT_HIDDEN:
 	case TRAIN_OPT_LAYERS:
-		return parse_shape(cmd, c, arg, o, s);
+		return parse_shape(c, arg, o, s, err);
 	case TRAIN_OPT_EPOCHS:
-		return parse_int(cmd, "--epochs", arg, 1, 100000000,
-		    &o->max_epochs);
+		return parse_int("--epochs", arg, 1, 100000000,
+		    &o->max_epochs, err);
 	case TRAIN_OPT_GOAL:
-		return parse_nonneg(cmd, "--goal", arg, &o->goal);
+		return parse_nonneg("--goal", arg, &o->goal, err);
 	case TRAIN_OPT_SEED:
-		return parse_seed(cmd, arg, o);
+		return parse_seed(arg, o, err);
 	case TRAIN_OPT_PERDIM:
 	case TRAIN_OPT_JOINT:
-		return parse_mode(cmd, c, o, s);
+		return parse_mode(c, o, s, err);
 	case TRAIN_OPT_COMMITTEE:
-		return parse_int(cmd, "--committee", arg, 1,
-		    MODEL_MAX_COMMITTEE, &o->committee);
+		return parse_int("--committee", arg, 1, MODEL_MAX_COMMITTEE,
+		    &o->committee, err);
 	case TRAIN_OPT_SMOOTH:
-		return parse_smooth(cmd, arg, o);
+		return parse_smooth(arg, o, err);
 	case TRAIN_OPT_LAMBDA:
-		return parse_nonneg(cmd, "--lambda", arg, &o->lambda);
+		return parse_nonneg("--lambda", arg, &o->lambda, err);
 	default:
-		return parse_more(cmd, c, arg, o, s);
+		return parse_more(c, arg, o, s, err);
 	}
 }
 
 int
-train_opt_finish(const struct cmd_entry *cmd, struct train_opts *o,
-    const struct train_opt_state *s)
+train_opt_finish(struct train_opts *o, const struct train_opt_state *s,
+    struct averr *err)
 {
 	long patience = s->patience != 0 ? s->patience : TRAIN_PATIENCE;
 
-	if (!train_opts_has_hidden(o) && s->shape) {
-		cmd_usage(cmd, "ridge regression has no hidden layer");
-		return -1;
-	}
+	if (!train_opts_has_hidden(o) && s->shape)
+		return averr_set(err, "ridge regression has no hidden layer");
 	o->max_fail = (int)((patience + o->valid_every - 1) / o->valid_every);
 	return 0;
 }
