@@ -166,7 +166,9 @@ for d, k in enumerate(('w', 'h1', 'h2')):
                        / sum(f['frames'] for f in cv['folds']))
     assert abs(cv['overall']['rmse'][k] - pooled) < 1e-9, k
 assert [f['test_rep'] for f in cv['folds']] == list(range(1, 9))
-assert all(f['valid_rep'] != f['test_rep'] for f in cv['folds'])
+# the committee stops on training repetitions: no repetition is set
+# aside for validation
+assert all('valid_rep' not in f for f in cv['folds'])
 assert [g['label'] for g in cv['digits']] == list('1234567890')
 assert sum(g['frames'] for g in cv['digits']) == len(frames)
 print('ok')
@@ -181,8 +183,12 @@ expect_out '^folds +8, by repetition' "show $cvid names the folds"
 grep -qE '^overall +[0-9]+ ' "$TMP/out" && pass "show $cvid has the pooled table" ||
 	fail "show $cvid: $(head -c 300 "$TMP/out")"
 av cv --on mp5/train --algo ridge --seed 3
-folds=$(grep -cE '^ +[1-8] +[1-8] +[1-8] +[0-9]+ +[0-9]+ ' "$TMP/out")
+folds=$(grep -cE '^ +[1-8] +[1-8] +the rest +[0-9]+ +[0-9]+ ' "$TMP/out")
 [ "$folds" -eq 8 ] && pass "cv prints one line per fold" || fail "$folds fold lines: $(head -c 400 "$TMP/out")"
+av cv --on mp5/train --algo ridge --committee-by valid --seed 3
+folds=$(grep -cE '^ +[1-8] +[1-8] +[1-8] +[0-9]+ +[0-9]+ ' "$TMP/out")
+[ "$folds" -eq 8 ] && pass "by valid, each fold names its validation repetition" ||
+	fail "$folds fold lines: $(head -c 400 "$TMP/out")"
 av cv --on mp5/train --reps 7 --algo ridge
 expect_rc 1 "80 utterances in 7 repetitions"
 expect_err_line "80 utterances do not make 7 repetitions" "the message says why"
