@@ -3,6 +3,7 @@
 #define AVANIM_APP_TRAIN_OPTS_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "error.h"
 #include "optdef.h"
@@ -14,50 +15,80 @@ enum {
 	TRAIN_OPT_ALGO = OPTDEF_LONG_ONLY, TRAIN_OPT_HIDDEN, TRAIN_OPT_LAYERS,
 	TRAIN_OPT_EPOCHS, TRAIN_OPT_GOAL, TRAIN_OPT_SEED, TRAIN_OPT_PERDIM,
 	TRAIN_OPT_JOINT, TRAIN_OPT_COMMITTEE, TRAIN_OPT_SMOOTH,
-	TRAIN_OPT_LAMBDA,
+	TRAIN_OPT_LAMBDA, TRAIN_OPT_CONTEXT, TRAIN_OPT_DELTAS,
+	TRAIN_OPT_NOISE, TRAIN_OPT_CENTER, TRAIN_OPT_COMMITTEE_BY,
+	TRAIN_OPT_PATIENCE, TRAIN_OPT_CHECK_EVERY, TRAIN_OPT_LR,
 	TRAIN_OPT_NEXT
 };
 
 /* The training options, declared once: the entries of struct optdef
  * for a command's option table (train_optdefs holds them alone). */
 #define TRAIN_OPTIONS \
-	{ "algo", TRAIN_OPT_ALGO, "ALGO", "lm, rprop (default), adam or " \
-	    "ridge" }, \
+	{ "algo", TRAIN_OPT_ALGO, "ALGO", "lm, rprop, adam, gd or ridge for " \
+	    "every dimension, or one each: w=adam,h1=ridge,h2=adam (the " \
+	    "default)" }, \
 	{ "hidden", TRAIN_OPT_HIDDEN, "N", "one hidden layer of N tanh " \
 	    "units (default 20)" }, \
 	{ "layers", TRAIN_OPT_LAYERS, "N,N...", "several hidden layers, " \
 	    "e.g. 20,10" }, \
 	{ "epochs", TRAIN_OPT_EPOCHS, "N", "the most epochs per network " \
-	    "(default 1000)" }, \
+	    "(default 600)" }, \
 	{ "goal", TRAIN_OPT_GOAL, "MSE", "stop when the training MSE is " \
 	    "this low (pixels^2, default 0)" }, \
 	{ "seed", TRAIN_OPT_SEED, "N", "the random seed of the initial " \
-	    "weights (default 1)" }, \
+	    "weights and the noise (default 1)" }, \
 	{ "per-dim", TRAIN_OPT_PERDIM, NULL, "one network per visual " \
-	    "dimension (default)" }, \
-	{ "joint", TRAIN_OPT_JOINT, NULL, "one network with the 3 outputs" }, \
-	{ "committee", TRAIN_OPT_COMMITTEE, "K", "K networks for each, " \
-	    "their predictions averaged (default 3)" }, \
+	    "dimension" }, \
+	{ "joint", TRAIN_OPT_JOINT, NULL, "one network for the dimensions " \
+	    "that share an algorithm and inputs (default)" }, \
+	{ "committee", TRAIN_OPT_COMMITTEE, "K", "K members, their " \
+	    "predictions averaged (default 3)" }, \
+	{ "committee-by", TRAIN_OPT_COMMITTEE_BY, "B", "repetition: member " \
+	    "j stops early on the j-th training repetition from the end " \
+	    "(default); valid: every member on the validation set" }, \
 	{ "smooth", TRAIN_OPT_SMOOTH, "N", "moving-average window of the " \
 	    "predicted track, odd (default 3; 1 for none)" }, \
-	{ "lambda", TRAIN_OPT_LAMBDA, "L", "ridge: the penalty (default " \
-	    "0.001)" }
+	{ "lambda", TRAIN_OPT_LAMBDA, "L", "ridge: the penalty on z-scored " \
+	    "inputs, as Ridge(alpha) (default 10)" }, \
+	{ "context", TRAIN_OPT_CONTEXT, "K[:STEP]", "the frame's own " \
+	    "coefficients of frames t-K, t-K+STEP, ..., t+K instead of the " \
+	    "set's features; per dimension as w=10:2,h2=10:2 (the " \
+	    "default; 0 for none)" }, \
+	{ "deltas", TRAIN_OPT_DELTAS, "D", "add deltas and delta-deltas of " \
+	    "the own coefficients: all, none or dimensions such as h1 " \
+	    "(default h1)" }, \
+	{ "noise", TRAIN_OPT_NOISE, "SIGMA", "fresh Gaussian noise on the " \
+	    "z-scored inputs each epoch (default 1)" }, \
+	{ "center-targets", TRAIN_OPT_CENTER, "C", "each training " \
+	    "repetition's mean target becomes the training mean: " \
+	    "repetition (every dimension), none, or dimensions such as " \
+	    "w,h2 (the default)" }, \
+	{ "patience", TRAIN_OPT_PATIENCE, "EPOCHS", "stop after this many " \
+	    "epochs without a better validation error (default 100)" }, \
+	{ "check-every", TRAIN_OPT_CHECK_EVERY, "N", "epochs between " \
+	    "validation checks (default 5)" }, \
+	{ "lr", TRAIN_OPT_LR, "RATE", "adam's learning rate (default " \
+	    "0.01)" }
 
 /* The training options alone, ending with { NULL }. */
 extern const struct optdef train_optdefs[];
 
 /* The synopsis of the training options, for a command's .usage. */
 #define TRAIN_OPTIONS_USAGE \
-	"[--algo lm|rprop|adam|ridge]\n" \
+	"[--algo ALGO | --algo w=ALGO,h1=ALGO,h2=ALGO]\n" \
 	"[--hidden N | --layers N,N...] [--epochs N] [--goal MSE] " \
-	"[--seed N] [--per-dim | --joint] [--committee K] [--smooth N] " \
-	"[--lambda L]"
+	"[--seed N] [--per-dim | --joint] [--committee K] " \
+	"[--committee-by repetition|valid] [--smooth N] [--lambda L] " \
+	"[--context K[:STEP]] [--deltas all|none|DIMS] [--noise SIGMA] " \
+	"[--center-targets repetition|none|DIMS] [--patience EPOCHS] " \
+	"[--check-every N] [--lr RATE]"
 
 /* What the options seen so far were, for the checks across them;
  * zeroed before the first option. */
 struct train_opt_state {
 	int shape;		/* --hidden and --layers seen */
 	int mode;		/* TRAIN_OPT_PERDIM, _JOINT or 0 */
+	long patience;		/* --patience, epochs; 0 when not given */
 };
 
 /* What train_opt_parse did with an option. */
@@ -74,10 +105,11 @@ enum {
 int train_opt_parse(int c, const char *arg, struct train_opts *o,
     struct train_opt_state *s, struct averr *err);
 
-/* The checks once all options are parsed (ridge has no hidden layer);
- * 0, or -1 with the usage error in err. */
-int train_opt_finish(const struct train_opts *o,
-    const struct train_opt_state *s, struct averr *err);
+/* The checks once all options are parsed (ridge has no hidden layer),
+ * and --patience in validation checks; 0, or -1 with the usage error in
+ * err. */
+int train_opt_finish(struct train_opts *o, const struct train_opt_state *s,
+    struct averr *err);
 
 /*
  * The value of the training option key in o as its command line gives
@@ -98,6 +130,16 @@ void train_opt_hidden_text(const struct train_opts *o, char *buf,
  * its training and validation sets, as a JSON object on one line, as
  * runs store it; by, when not NULL, adds a member "by" naming what made
  * the run. malloc'd, the caller frees; NULL when out of memory. */
+/* The file named by AVANIM_TRACE_TRAINER, opened to append, for
+ * o->trace (what the trainer receives, see avanim(1)); NULL when the
+ * variable is unset or the file cannot be opened (said on stderr). */
+FILE *train_trace_open(void);
+
+/* The members of a configuration object for o (algorithm, inputs,
+ * committee, stopping, parameters), into the open JSON object j. */
+struct json;
+void train_config_members(struct json *j, const struct train_opts *o);
+
 char *train_config_json(const struct train_opts *o, const char *train,
     const char *valid, const char *by);
 
