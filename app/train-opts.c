@@ -421,7 +421,19 @@ train_opt_text(int key, const struct train_opts *o, char *buf, size_t size)
 	buf[0] = '\0';
 	switch (key) {
 	case TRAIN_OPT_ALGO:
-		snprintf(buf, size, "%s", train_algo_name(o->algo));
+		train_opts_algo_text(o, buf, size);
+		return 0;
+	case TRAIN_OPT_NOISE:
+	case TRAIN_OPT_LR:
+		snprintf(buf, size, "%g", key == TRAIN_OPT_NOISE ? o->noise :
+		    o->lr);
+		return 0;
+	case TRAIN_OPT_CHECK_EVERY:
+		snprintf(buf, size, "%d", o->valid_every);
+		return 0;
+	case TRAIN_OPT_COMMITTEE_BY:
+		snprintf(buf, size, "%s", o->stop_on == TRAIN_STOP_ON_REP ?
+		    "repetition" : "valid");
 		return 0;
 	case TRAIN_OPT_HIDDEN:
 	case TRAIN_OPT_LAYERS:

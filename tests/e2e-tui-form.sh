@@ -18,7 +18,7 @@ for s in s/train s/valid; do
 	expect_rc 0 "import $s"
 done
 # The command line's run, with train's defaults.
-av train --train s/train --valid s/valid --name cli --epochs 1000
+av train --train s/train --valid s/valid --name cli
 expect_rc 0 "train from the command line"
 
 . "$top_srcdir/tests/tui-lib.sh"
@@ -59,11 +59,12 @@ cmp -s "$TMP/cli.json" "$TMP/form.json" && pass "the form's defaults are train's
 # joint, a committee of 2.
 keys n
 wait_for 'New run' "the form again"
-keys Down Down f r m Down Right Down Down Down BSpace BSpace BSpace BSpace 4 0
-keys Down Down Down Down Right Down BSpace 2
+# (algo: train's recipe, then lm, rprop, adam; joint is train's default)
+keys Down Down f r m Down Right Right Right Down Down Down BSpace BSpace BSpace BSpace 4 0
+keys Down Down Down Down Down BSpace 2
 settle
 screen >"$TMP/form"
-grep -qE '^    algo +< adam ' "$TMP/form" && grep -qE '^    epochs +40 +default 1000' "$TMP/form" &&
+grep -qE '^    algo +< adam ' "$TMP/form" && grep -qE '^    epochs +40 +default [0-9]+' "$TMP/form" &&
 	grep -qE '^    joint +< yes ' "$TMP/form" && grep -qE '^    committee +2 +default 3' "$TMP/form" &&
 	pass "the form shows the changes beside train's defaults" || { fail "the form:"; sed 's/^/  | /' "$TMP/form"; }
 keys Enter

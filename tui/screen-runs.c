@@ -45,7 +45,8 @@ static const struct tui_key runs_keys[] = {
 	    "form: Left, Right or Space change a choice or a yes/no; typing "
 	    "edits a value, Backspace erases" },
 	{ { KEY_F(10) }, ACT_FORM_START,
-	    "form: Enter starts the run, Up, Down, Tab move, Esc closes" },
+	    "form: Enter starts the run, Up, Down, Tab, Home, End move, Esc "
+	    "closes" },
 	{ { 0 }, 0, NULL }
 };
 
@@ -690,13 +691,21 @@ form_change(int f, int dir)
 		snprintf(ff->value, sizeof ff->value, "%s",
 		    strcmp(ff->value, "yes") == 0 ? "no" : "yes");
 	else if (f >= F_OPTS && ff->opt->key == TRAIN_OPT_ALGO) {
-		enum train_algo a = TRAIN_RPROP;
-		int na = TRAIN_RIDGE + 1;
+		/* train's default recipe (per dimension), then each
+		 * algorithm alone */
+		const char *choice[TRAIN_RIDGE + 2];
+		int nc = 0, at = 0;
 
-		train_algo_parse(ff->value, &a);
+		choice[nc++] = ff->dflt;
+		for (int a = 0; a <= TRAIN_RIDGE; a++)
+			if (strcmp(train_algo_name((enum train_algo)a),
+			    ff->dflt) != 0)
+				choice[nc++] = train_algo_name((enum train_algo)a);
+		for (int k = 0; k < nc; k++)
+			if (strcmp(choice[k], ff->value) == 0)
+				at = k;
 		snprintf(ff->value, sizeof ff->value, "%s",
-		    train_algo_name((enum train_algo)(((int)a + dir + na) %
-		    na)));
+		    choice[(at + dir + nc) % nc]);
 	}
 }
 
@@ -741,6 +750,12 @@ form_key(struct tui *t, int ch)
 	case KEY_DOWN:
 	case '\t':
 		r.field = (r.field + 1) % r.nfields;
+		return 1;
+	case KEY_HOME:
+		r.field = 0;
+		return 1;
+	case KEY_END:
+		r.field = r.nfields - 1;
 		return 1;
 	case KEY_LEFT:
 		form_change(r.field, -1);
