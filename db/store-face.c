@@ -10,20 +10,22 @@
 
 #include "matrix.h"
 
-/* The mesh as two BLOBs: vertices as n x 2 little-endian doubles,
- * triangles as n x 3 little-endian int32. */
+/* The mesh as two BLOBs in the blob table: vertices as n x 2
+ * little-endian doubles, triangles as n x 3 little-endian int32. */
 static int
-bind_mesh(sqlite3_stmt *stmt, int xy_idx, int tri_idx, const struct mesh *m)
+put_mesh(struct store *st, const struct mesh *m, int64_t *xy_id,
+    int64_t *tri_id, struct averr *err)
 {
 	struct matrix xy = { (size_t)m->nverts, 2, m->xy };
 	size_t nxy = matrix_blob_size(&xy);
 	size_t ntri = (size_t)m->ntris * 12;
 	unsigned char *bxy = malloc(nxy), *btri = malloc(ntri);
+	int rc;
 
 	if (bxy == NULL || btri == NULL) {
 		free(bxy);
 		free(btri);
-		return SQLITE_NOMEM;
+		return averr_set(err, "out of memory");
 	}
 	matrix_to_blob(&xy, bxy);
 	for (size_t k = 0; k < (size_t)m->ntris * 3; k++) {
@@ -32,9 +34,11 @@ bind_mesh(sqlite3_stmt *stmt, int xy_idx, int tri_idx, const struct mesh *m)
 		for (int b = 0; b < 4; b++)
 			btri[k * 4 + (size_t)b] = (unsigned char)(v >> (8 * b));
 	}
-	sqlite3_bind_blob64(stmt, xy_idx, bxy, nxy, free);
-	sqlite3_bind_blob64(stmt, tri_idx, btri, ntri, free);
-	return SQLITE_OK;
+	rc = store_blob_put(st, bxy, nxy, xy_id, err) != 0 ||
+	    store_blob_put(st, btri, ntri, tri_id, err) != 0 ? -1 : 0;
+	free(bxy);
+	free(btri);
+	return rc;
 }
 
 int
@@ -44,26 +48,28 @@ store_face_put(struct store *st, struct face *f, int replace,
 	sqlite3_stmt *stmt;
 	size_t npx = (size_t)f->image.width * (size_t)f->image.height *
 	    (size_t)f->image.channels;
+	int64_t px_id, xy_id, tri_id;
 
 	if (store_check_existing(st, "face", f->name, f->sha256, replace,
 	    err) != 0)
 		return -1;
+	if (store_blob_put(st, f->image.px, npx, &px_id, err) != 0 ||
+	    put_mesh(st, &f->mesh, &xy_id, &tri_id, err) != 0)
+		return -1;
 	if (store_prepare(st, &stmt, "INSERT INTO face (name, width, height, "
-	    "channels, pixels, vertices, triangles, mesh_xy, mesh_tri, rig, "
-	    "source, sha256, mesh_source, mesh_sha256) VALUES (?, ?, ?, ?, ?, "
-	    "?, ?, ?, ?, ?, ?, ?, ?, ?)", err) != 0)
+	    "channels, pixels_blob, vertices, triangles, mesh_xy_blob, "
+	    "mesh_tri_blob, rig, source, sha256, mesh_source, mesh_sha256) "
+	    "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", err) != 0)
 		return -1;
 	store_bind_text(stmt, 1, f->name);
 	sqlite3_bind_int(stmt, 2, f->image.width);
 	sqlite3_bind_int(stmt, 3, f->image.height);
 	sqlite3_bind_int(stmt, 4, f->image.channels);
-	sqlite3_bind_blob64(stmt, 5, f->image.px, npx, SQLITE_TRANSIENT);
+	sqlite3_bind_int64(stmt, 5, px_id);
 	sqlite3_bind_int(stmt, 6, f->mesh.nverts);
 	sqlite3_bind_int(stmt, 7, f->mesh.ntris);
-	if (bind_mesh(stmt, 8, 9, &f->mesh) != SQLITE_OK) {
-		sqlite3_finalize(stmt);
-		return averr_set(err, "out of memory");
-	}
+	sqlite3_bind_int64(stmt, 8, xy_id);
+	sqlite3_bind_int64(stmt, 9, tri_id);
 	store_bind_text(stmt, 10, f->rig);
 	store_bind_text(stmt, 11, f->source);
 	store_bind_text(stmt, 12, f->sha256[0] ? f->sha256 : NULL);
@@ -75,22 +81,40 @@ store_face_put(struct store *st, struct face *f, int replace,
 	return 0;
 }
 
+/* Open the BLOB whose id is in column col, named "face 'NAME': WHAT". */
 static int
-load_mesh(sqlite3_stmt *stmt, struct mesh *m, const char *name,
+open_face_blob(struct store *st, sqlite3_stmt *stmt, int col,
+    const char *name, const char *what, struct store_blob *b,
     struct averr *err)
 {
+	char label[160];
+
+	snprintf(label, sizeof label, "face '%s': %s", name, what);
+	return store_blob_open(st, sqlite3_column_int64(stmt, col), label, b,
+	    err);
+}
+
+static int
+load_mesh(struct store *st, sqlite3_stmt *stmt, struct mesh *m,
+    const char *name, struct averr *err)
+{
 	int nv = sqlite3_column_int(stmt, 6), nt = sqlite3_column_int(stmt, 7);
-	const unsigned char *btri = sqlite3_column_blob(stmt, 9);
+	struct store_blob bxy, btri;
+	const unsigned char *tri;
 	struct matrix xy;
+	int rc = 0;
 
 	memset(m, 0, sizeof *m);
 	if (nv < 3 || nv > MESH_MAX_VERTICES || nt < 1 ||
-	    nt > MESH_MAX_TRIANGLES ||
-	    sqlite3_column_bytes(stmt, 9) != nt * 12)
+	    nt > MESH_MAX_TRIANGLES)
 		return averr_set(err, "face '%s': the stored mesh is damaged",
 		    name);
-	if (matrix_from_blob(&xy, (size_t)nv, 2, sqlite3_column_blob(stmt, 8),
-	    (size_t)sqlite3_column_bytes(stmt, 8), err) != 0)
+	if (open_face_blob(st, stmt, 8, name, "the mesh's vertices", &bxy,
+	    err) != 0)
+		return -1;
+	rc = matrix_from_blob(&xy, (size_t)nv, 2, bxy.data, bxy.n, err);
+	store_blob_close(&bxy);
+	if (rc != 0)
 		return averr_prefix(err, name);
 	m->nverts = nv;
 	m->xy = xy.data;
@@ -100,24 +124,55 @@ load_mesh(sqlite3_stmt *stmt, struct mesh *m, const char *name,
 		mesh_free(m);
 		return averr_set(err, "out of memory");
 	}
-	for (size_t k = 0; k < (size_t)nt * 3; k++) {
+	if (open_face_blob(st, stmt, 9, name, "the mesh's triangles", &btri,
+	    err) != 0) {
+		mesh_free(m);
+		return -1;
+	}
+	tri = btri.data;
+	if (btri.n != (size_t)nt * 12)
+		rc = averr_set(err, "face '%s': the stored mesh is damaged",
+		    name);
+	for (size_t k = 0; rc == 0 && k < (size_t)nt * 3; k++) {
 		uint32_t v = 0;
 
 		for (int b = 0; b < 4; b++)
-			v |= (uint32_t)btri[k * 4 + (size_t)b] << (8 * b);
-		if (v >= (uint32_t)nv) {
-			mesh_free(m);
-			return averr_set(err, "face '%s': the stored mesh is "
+			v |= (uint32_t)tri[k * 4 + (size_t)b] << (8 * b);
+		if (v >= (uint32_t)nv)
+			rc = averr_set(err, "face '%s': the stored mesh is "
 			    "damaged", name);
-		}
 		m->tri[k] = (int)v;
 	}
-	return 0;
+	store_blob_close(&btri);
+	if (rc != 0)
+		mesh_free(m);
+	return rc;
 }
 
-#define FACE_COLUMNS "SELECT id, name, width, height, channels, pixels, " \
-	"vertices, triangles, mesh_xy, mesh_tri, rig, source, sha256, " \
-	"mesh_source, mesh_sha256, created FROM face "
+#define FACE_COLUMNS "SELECT id, name, width, height, channels, " \
+	"pixels_blob, vertices, triangles, mesh_xy_blob, mesh_tri_blob, rig, " \
+	"source, sha256, mesh_source, mesh_sha256, created FROM face "
+
+/* The pixels of column 5 into f's image, whose size is set. */
+static int
+load_pixels(struct store *st, sqlite3_stmt *stmt, struct face *f,
+    const char *name, struct averr *err)
+{
+	struct store_blob b;
+	size_t n = (size_t)f->image.width * (size_t)f->image.height *
+	    (size_t)f->image.channels;
+
+	if (open_face_blob(st, stmt, 5, name, "the image", &b, err) != 0)
+		return -1;
+	if (b.n != n) {
+		store_blob_close(&b);
+		return averr_set(err, "face '%s': the stored image is damaged "
+		    "(%zu bytes for %zu pixels)", name, b.n, n);
+	}
+	memcpy(f->image.px, b.data, n);
+	store_blob_close(&b);
+	return 0;
+}
 
 /* The face of the prepared, bound query stmt (finalized here); name is
  * how it was asked for, for messages. */
@@ -126,6 +181,7 @@ load_face(struct store *st, sqlite3_stmt *stmt, const char *name,
     struct face *f, struct averr *err)
 {
 	const unsigned char *s;
+	char label[128];
 	int rc;
 
 	rc = sqlite3_step(stmt);
@@ -137,19 +193,22 @@ load_face(struct store *st, sqlite3_stmt *stmt, const char *name,
 	}
 	f->id = sqlite3_column_int64(stmt, 0);
 	f->name = store_column_strdup(stmt, 1);
+	snprintf(label, sizeof label, "%s", f->name != NULL ? f->name : name);
+	name = label;
 	if (image_init(&f->image, sqlite3_column_int(stmt, 2),
 	    sqlite3_column_int(stmt, 3), sqlite3_column_int(stmt, 4),
-	    err) != 0 ||
-	    (size_t)sqlite3_column_bytes(stmt, 5) != (size_t)f->image.width *
-	    (size_t)f->image.height * (size_t)f->image.channels ||
-	    load_mesh(stmt, &f->mesh, name, err) != 0) {
+	    err) != 0) {
 		sqlite3_finalize(stmt);
 		face_free(f);
 		return averr_set(err, "face '%s': the stored face is damaged",
 		    name);
 	}
-	memcpy(f->image.px, sqlite3_column_blob(stmt, 5),
-	    (size_t)sqlite3_column_bytes(stmt, 5));
+	if (load_pixels(st, stmt, f, name, err) != 0 ||
+	    load_mesh(st, stmt, &f->mesh, name, err) != 0) {
+		sqlite3_finalize(stmt);
+		face_free(f);
+		return -1;
+	}
 	f->rig = store_column_strdup(stmt, 10);
 	f->source = store_column_strdup(stmt, 11);
 	s = sqlite3_column_text(stmt, 12);

@@ -43,6 +43,30 @@ int store_query_int(struct store *st, const char *sql, const char *arg,
 void store_copy_created(sqlite3_stmt *stmt, int col, char out[32]);
 
 /*
+ * Matrices, images and meshes live in the blob table, each with the
+ * SHA-256 of its bytes beside it. store_blob_put stores n bytes (copied
+ * by SQLite) and gives the new row's id.
+ */
+int store_blob_put(struct store *st, const void *data, size_t n, int64_t *id,
+    struct averr *err);
+
+/* A stored BLOB being read: data and n are valid until store_blob_close. */
+struct store_blob {
+	sqlite3_stmt *stmt;
+	const void *data;
+	size_t n;
+};
+
+/*
+ * Read the BLOB of id and check its bytes against their checksum; what
+ * names it in messages ("set 'a': the audio matrix"). A missing or
+ * damaged BLOB is an error of one line. Close b with store_blob_close.
+ */
+int store_blob_open(struct store *st, int64_t id, const char *what,
+    struct store_blob *b, struct averr *err);
+void store_blob_close(struct store_blob *b);
+
+/*
  * Before storing an imported object named name in table ("featureset"
  * or "face"): refuse a second import of the same file (same sha256)
  * under the same name, and any other object of that name, unless

@@ -139,8 +139,10 @@ store_run_finish(struct store *st, int64_t id, const char *status,
 
 	if (store_prepare(st, &stmt, "UPDATE run SET status = ?, stop_reason "
 	    "= ?, best_epoch = ?, best_valid_mse = ?, epochs = ?, elapsed_s = "
-	    "?, weights = coalesce(?, weights), finished = datetime('now'), "
-	    "updated = datetime('now') WHERE id = ?", err) != 0)
+	    "?, weights = coalesce(?7, weights), weights_sha256 = CASE WHEN "
+	    "?7 IS NULL THEN weights_sha256 ELSE avanim_sha256(?7) END, "
+	    "finished = datetime('now'), updated = datetime('now') WHERE id = "
+	    "?8", err) != 0)
 		return -1;
 	store_bind_text(stmt, 1, status);
 	store_bind_text(stmt, 2, stop_reason);
@@ -342,16 +344,22 @@ store_run_weights(struct store *st, const char *name, char **text,
 	*text = NULL;
 	if (strncmp(name, "run:", 4) == 0)
 		name += 4;
-	if (store_prepare(st, &stmt, "SELECT weights, status FROM run WHERE "
-	    "name = ?", err) != 0)
+	if (store_prepare(st, &stmt, "SELECT weights, weights_sha256 = "
+	    "avanim_sha256(weights) FROM run WHERE name = ?", err) != 0)
 		return -1;
 	store_bind_text(stmt, 1, name);
 	rc = sqlite3_step(stmt);
 	if (rc == SQLITE_ROW) {
-		found = 1;
-		*text = store_column_strdup(stmt, 0);
+		found = sqlite3_column_type(stmt, 0) != SQLITE_NULL &&
+		    sqlite3_column_int(stmt, 1) != 1 ? -1 : 1;
+		if (found == 1)
+			*text = store_column_strdup(stmt, 0);
 	}
 	sqlite3_finalize(stmt);
+	if (found == -1)
+		return averr_set(err, "%s: run '%s': the weights are damaged "
+		    "(their bytes do not match the SHA-256 stored beside them)",
+		    st->path, name);
 	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
 		return store_fail(st, err, "cannot read the run's weights");
 	if (!found)

@@ -8,20 +8,30 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Bind a matrix as a BLOB (NULL for an empty matrix). */
+/* Store a matrix in the blob table and bind its id (NULL for an empty
+ * matrix). */
 static int
-bind_matrix(sqlite3_stmt *stmt, int idx, const struct matrix *m)
+bind_matrix(struct store *st, sqlite3_stmt *stmt, int idx,
+    const struct matrix *m, struct averr *err)
 {
 	size_t n = matrix_blob_size(m);
 	unsigned char *blob;
+	int64_t id;
+	int rc;
 
 	if (n == 0)
-		return sqlite3_bind_null(stmt, idx);
+		return sqlite3_bind_null(stmt, idx) == SQLITE_OK ? 0 :
+		    store_fail(st, err, "cannot store the set");
 	blob = malloc(n);
 	if (blob == NULL)
-		return SQLITE_NOMEM;
+		return averr_set(err, "out of memory");
 	matrix_to_blob(m, blob);
-	return sqlite3_bind_blob64(stmt, idx, blob, n, free);
+	rc = store_blob_put(st, blob, n, &id, err);
+	free(blob);
+	if (rc != 0)
+		return -1;
+	sqlite3_bind_int64(stmt, idx, id);
+	return 0;
 }
 
 int
@@ -72,7 +82,8 @@ store_set_put(struct store *st, struct featureset *fs, int replace,
 	    "featureset WHERE name = ?", fs->parent, &parent_id, err) != 0)
 		return -1;
 	if (store_prepare(st, &stmt, "INSERT INTO featureset (name, frames, "
-	    "audio_rows, audio_cols, audio, visual_rows, visual_cols, visual, "
+	    "audio_rows, audio_cols, audio_blob, visual_rows, visual_cols, "
+	    "visual_blob, "
 	    "fps, silence_t1, silence_t2, speech_frames, source, sha256, "
 	    "parent_id, provenance) VALUES (?1, ?2, ?2, ?3, ?4, ?5, ?6, ?7, "
 	    "?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15)", err) != 0)
@@ -80,10 +91,13 @@ store_set_put(struct store *st, struct featureset *fs, int replace,
 	store_bind_text(stmt, 1, fs->name);
 	sqlite3_bind_int64(stmt, 2, (sqlite3_int64)fs->audio.rows);
 	sqlite3_bind_int64(stmt, 3, (sqlite3_int64)fs->audio.cols);
-	bind_matrix(stmt, 4, &fs->audio);
 	sqlite3_bind_int64(stmt, 5, (sqlite3_int64)fs->visual.rows);
 	sqlite3_bind_int64(stmt, 6, (sqlite3_int64)fs->visual.cols);
-	bind_matrix(stmt, 7, &fs->visual);
+	if (bind_matrix(st, stmt, 4, &fs->audio, err) != 0 ||
+	    bind_matrix(st, stmt, 7, &fs->visual, err) != 0) {
+		sqlite3_finalize(stmt);
+		return -1;
+	}
 	sqlite3_bind_double(stmt, 8, fs->fps);
 	if (fs->has_silence) {
 		sqlite3_bind_double(stmt, 9, fs->silence[0]);
@@ -103,17 +117,29 @@ store_set_put(struct store *st, struct featureset *fs, int replace,
 }
 
 static int
-load_matrix(sqlite3_stmt *stmt, int rows_col, int cols_col, int blob_col,
-    struct matrix *m, const char *what, const char *name, struct averr *err)
+load_matrix(struct store *st, sqlite3_stmt *stmt, int rows_col, int cols_col,
+    int blob_col, struct matrix *m, const char *what, const char *name,
+    struct averr *err)
 {
 	size_t rows = (size_t)sqlite3_column_int64(stmt, rows_col);
 	size_t cols = (size_t)sqlite3_column_int64(stmt, cols_col);
-	const void *blob = sqlite3_column_blob(stmt, blob_col);
-	size_t n = (size_t)sqlite3_column_bytes(stmt, blob_col);
+	struct store_blob b;
+	char label[160];
+	int rc;
 
-	if (rows * cols == 0 && blob == NULL)
-		return matrix_init(m, 0, 0, err);
-	if (matrix_from_blob(m, rows, cols, blob, n, err) != 0) {
+	if (sqlite3_column_type(stmt, blob_col) == SQLITE_NULL) {
+		if (rows * cols == 0)
+			return matrix_init(m, 0, 0, err);
+		return averr_set(err, "%s: %s: the %s matrix is missing",
+		    st->path, name, what);
+	}
+	snprintf(label, sizeof label, "set '%s': the %s matrix", name, what);
+	if (store_blob_open(st, sqlite3_column_int64(stmt, blob_col), label,
+	    &b, err) != 0)
+		return -1;
+	rc = matrix_from_blob(m, rows, cols, b.data, b.n, err);
+	store_blob_close(&b);
+	if (rc != 0) {
 		averr_prefix(err, what);
 		return averr_prefix(err, name);
 	}
@@ -153,8 +179,8 @@ load_segments(struct store *st, struct featureset *fs, struct averr *err)
 	return 0;
 }
 
-#define SET_COLUMNS "s.id, s.name, s.audio_rows, s.audio_cols, s.audio, " \
-	"s.visual_rows, s.visual_cols, s.visual, s.fps, s.silence_t1, " \
+#define SET_COLUMNS "s.id, s.name, s.audio_rows, s.audio_cols, " \
+	"s.audio_blob, s.visual_rows, s.visual_cols, s.visual_blob, s.fps, s.silence_t1, " \
 	"s.silence_t2, s.source, s.sha256, p.name, s.provenance, s.created " \
 	"FROM featureset s LEFT JOIN featureset p ON p.id = s.parent_id "
 
@@ -174,8 +200,10 @@ load_set(struct store *st, sqlite3_stmt *stmt, const char *key,
 	}
 	fs->id = sqlite3_column_int64(stmt, 0);
 	fs->name = store_column_strdup(stmt, 1);
-	if (load_matrix(stmt, 2, 3, 4, &fs->audio, "audio", key, err) != 0 ||
-	    load_matrix(stmt, 5, 6, 7, &fs->visual, "visual", key, err) != 0) {
+	if (load_matrix(st, stmt, 2, 3, 4, &fs->audio, "audio", fs->name != NULL
+	    ? fs->name : key, err) != 0 ||
+	    load_matrix(st, stmt, 5, 6, 7, &fs->visual, "visual",
+	    fs->name != NULL ? fs->name : key, err) != 0) {
 		sqlite3_finalize(stmt);
 		featureset_free(fs);
 		return -1;

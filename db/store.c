@@ -4,6 +4,8 @@
 #include "store.h"
 #include "store-internal.h"
 
+#include "fileio.h"
+
 #include <errno.h>
 #include <signal.h>
 #include <stdio.h>
@@ -85,6 +87,77 @@ store_query_int(struct store *st, const char *sql, const char *arg,
 	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
 		return store_fail(st, err, "query failed");
 	return 0;
+}
+
+int
+store_blob_put(struct store *st, const void *data, size_t n, int64_t *id,
+    struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	char sha[65];
+
+	*id = 0;
+	sha256_hex(data != NULL ? data : "", n, sha);
+	if (store_prepare(st, &stmt, "INSERT INTO blob (bytes, sha256, data) "
+	    "VALUES (?, ?, ?)", err) != 0)
+		return -1;
+	sqlite3_bind_int64(stmt, 1, (sqlite3_int64)n);
+	sqlite3_bind_text(stmt, 2, sha, 64, SQLITE_TRANSIENT);
+	if (n == 0)
+		sqlite3_bind_zeroblob(stmt, 3, 0);
+	else
+		sqlite3_bind_blob64(stmt, 3, data, n, SQLITE_STATIC);
+	if (store_step_done(st, stmt, "cannot store a matrix", err) != 0)
+		return -1;
+	*id = sqlite3_last_insert_rowid(st->db);
+	return 0;
+}
+
+int
+store_blob_open(struct store *st, int64_t id, const char *what,
+    struct store_blob *b, struct averr *err)
+{
+	const unsigned char *sha;
+	char got[65];
+	int rc;
+
+	memset(b, 0, sizeof *b);
+	if (store_prepare(st, &b->stmt, "SELECT data, sha256, bytes FROM blob "
+	    "WHERE id = ?", err) != 0)
+		return -1;
+	sqlite3_bind_int64(b->stmt, 1, id);
+	rc = sqlite3_step(b->stmt);
+	if (rc != SQLITE_ROW) {
+		store_blob_close(b);
+		if (rc == SQLITE_DONE)
+			return averr_set(err, "%s: %s is missing from the "
+			    "store (damaged)", st->path, what);
+		return averr_set(err, "%s: cannot read %s: %s", st->path,
+		    what, sqlite3_errmsg(st->db));
+	}
+	b->data = sqlite3_column_blob(b->stmt, 0);
+	b->n = (size_t)sqlite3_column_bytes(b->stmt, 0);
+	if (b->data == NULL && sqlite3_errcode(st->db) == SQLITE_NOMEM) {
+		store_blob_close(b);
+		return averr_set(err, "%s: %s: out of memory", st->path, what);
+	}
+	sha256_hex(b->data != NULL ? b->data : "", b->n, got);
+	sha = sqlite3_column_text(b->stmt, 1);
+	if (sqlite3_column_type(b->stmt, 0) != SQLITE_BLOB || sha == NULL ||
+	    strcmp((const char *)sha, got) != 0 ||
+	    sqlite3_column_int64(b->stmt, 2) != (sqlite3_int64)b->n) {
+		store_blob_close(b);
+		return averr_set(err, "%s: %s is damaged (its bytes do not "
+		    "match the SHA-256 stored beside them)", st->path, what);
+	}
+	return 0;
+}
+
+void
+store_blob_close(struct store_blob *b)
+{
+	sqlite3_finalize(b->stmt);
+	memset(b, 0, sizeof *b);
 }
 
 /* Refuse a second import of the same file under the same name, and a
@@ -195,33 +268,43 @@ store_read_end(struct store *st)
 }
 
 static int
-migrate(struct store *st, struct averr *err)
+migrate(struct store *st, int64_t version, struct averr *err)
 {
-	int64_t version;
-
-	if (store_begin(st, err) != 0)
+	/* Table rebuilds need foreign keys off (a DROP TABLE would cascade);
+	 * they are checked before the commit instead. */
+	if (version >= store_migration_count)
+		return 0;
+	if (exec_sql(st, "PRAGMA foreign_keys = OFF", "cannot migrate the "
+	    "schema", err) != 0 || store_begin(st, err) != 0)
 		return -1;
-	if (store_query_int(st, "PRAGMA user_version", NULL, &version,
-	    err) != 0)
-		goto fail;
-	if (version > store_migration_count) {
-		averr_set(err, "%s: store has schema version %lld, newer than "
-		    "this avanim knows (%d): upgrade avanim", st->path,
-		    (long long)version, store_migration_count);
-		goto fail;
-	}
 	for (int v = (int)version; v < store_migration_count; v++) {
-		char pragma[64];
+		char pragma[96];
 
 		if (exec_sql(st, store_migrations[v], "cannot migrate the "
 		    "schema", err) != 0)
 			goto fail;
-		snprintf(pragma, sizeof pragma, "PRAGMA user_version = %d",
-		    v + 1);
+		snprintf(pragma, sizeof pragma, "PRAGMA user_version = %d; "
+		    "PRAGMA application_id = %d", v + 1, STORE_APPLICATION_ID);
 		if (exec_sql(st, pragma, "cannot migrate the schema", err) != 0)
 			goto fail;
 	}
-	return store_commit(st, err);
+	{
+		int64_t bad;
+
+		if (store_query_int(st, "SELECT count(*) FROM "
+		    "pragma_foreign_key_check", NULL, &bad, err) != 0)
+			goto fail;
+		if (bad != 0) {
+			averr_set(err, "%s: cannot migrate the schema: %lld "
+			    "rows refer to objects that do not exist",
+			    st->path, (long long)bad);
+			goto fail;
+		}
+	}
+	if (store_commit(st, err) != 0)
+		return -1;
+	return exec_sql(st, "PRAGMA foreign_keys = ON", "cannot migrate the "
+	    "schema", err);
 fail:
 	store_rollback(st);
 	return -1;
@@ -282,48 +365,197 @@ fail:
 	return -1;
 }
 
+/* SQL function avanim_sha256(X): the SHA-256 of a BLOB's or text's bytes
+ * as 64 hex digits, NULL for NULL; the migrations use it. */
+static void
+sql_sha256(sqlite3_context *ctx, int argc, sqlite3_value **argv)
+{
+	char hex[65];
+	const void *p;
+
+	(void)argc;
+	if (sqlite3_value_type(argv[0]) == SQLITE_NULL) {
+		sqlite3_result_null(ctx);
+		return;
+	}
+	p = sqlite3_value_blob(argv[0]);
+	sha256_hex(p != NULL ? p : "", (size_t)sqlite3_value_bytes(argv[0]),
+	    hex);
+	sqlite3_result_text(ctx, hex, 64, SQLITE_TRANSIENT);
+}
+
+/* Whether the folder holding path is not writable by us. */
+static int
+store_dir_readonly(const char *path)
+{
+	const char *slash = strrchr(path, '/');
+	char dir[4096];
+
+	if (slash == NULL)
+		return access(".", W_OK) != 0;
+	snprintf(dir, sizeof dir, "%.*s", (int)(slash - path) + 1, path);
+	return access(dir, W_OK) != 0;
+}
+
+/* What the file at the path is, read from its header without writing. */
+struct store_header {
+	int64_t app_id, version, objects, ours;
+};
+
+static int
+read_header(struct store *st, struct store_header *h, struct averr *err)
+{
+	if (store_query_int(st, "PRAGMA application_id", NULL, &h->app_id,
+	    err) != 0 ||
+	    store_query_int(st, "PRAGMA user_version", NULL, &h->version,
+	    err) != 0 ||
+	    store_query_int(st, "SELECT count(*) FROM sqlite_schema", NULL,
+	    &h->objects, err) != 0 ||
+	    store_query_int(st, "SELECT count(*) FROM sqlite_schema WHERE "
+	    "type = 'table' AND name IN ('featureset', 'face', 'run', "
+	    "'evaluation', 'export')", NULL, &h->ours, err) != 0) {
+		if (sqlite3_errcode(st->db) == SQLITE_NOTADB)
+			return averr_set(err, "%s: not an avanim store (not "
+			    "an SQLite file either); nothing was changed",
+			    st->path);
+		if (access(st->path, W_OK) != 0 || store_dir_readonly(st->path))
+			return averr_set(err, "%s: cannot read the store: its "
+			    "folder is not writable and SQLite needs to make "
+			    "its -shm file there", st->path);
+		return -1;
+	}
+	return 0;
+}
+
+/* Whether the header is avanim's: 0 when it is (or an empty database
+ * that may become one), else -1 with the reason. */
+static int
+check_header(struct store *st, const struct store_header *h, int may_take,
+    struct averr *err)
+{
+	int empty = h->app_id == 0 && h->version == 0 && h->objects == 0;
+	int legacy = h->app_id == 0 && h->version >= 1 && h->ours == 5;
+
+	if (h->app_id == STORE_APPLICATION_ID || legacy) {
+		if (h->version > store_migration_count)
+			return averr_set(err, "%s: store has schema version "
+			    "%lld, newer than this avanim knows (%d): upgrade "
+			    "avanim", st->path, (long long)h->version,
+			    store_migration_count);
+		if (h->version < 1)
+			return averr_set(err, "%s: damaged store: schema "
+			    "version %lld is not one avanim ever wrote",
+			    st->path, (long long)h->version);
+		return 0;
+	}
+	if (empty || may_take)
+		return 0;
+	return averr_set(err, "%s: not an avanim store (an SQLite database "
+	    "of another program: application_id %lld, user_version %lld); "
+	    "nothing was changed", st->path, (long long)h->app_id,
+	    (long long)h->version);
+}
+
+/* An empty database becomes a store only through init. */
+static int
+check_empty(struct store *st, const struct store_header *h,
+    enum store_open_mode mode, struct averr *err)
+{
+	if (h->version == 0 && mode == STORE_OPEN_EXISTING)
+		return averr_set(err, "%s: an empty database, not a store "
+		    "(make it one with 'avanim init')", st->path);
+	return 0;
+}
+
+/* Open the connection, with no write yet. */
+static int
+open_connection(struct store *st, int create, struct averr *err)
+{
+	int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX |
+	    (create ? SQLITE_OPEN_CREATE : 0);
+
+	if (sqlite3_open_v2(st->path, &st->db, flags, NULL) != SQLITE_OK)
+		return averr_set(err, "%s: cannot open the store: %s",
+		    st->path, st->db != NULL ? sqlite3_errmsg(st->db) :
+		    "out of memory");
+	sqlite3_busy_timeout(st->db, STORE_BUSY_TIMEOUT_MS);
+	sqlite3_extended_result_codes(st->db, 1);
+	if (sqlite3_create_function(st->db, "avanim_sha256", 1,
+	    SQLITE_UTF8 | SQLITE_DETERMINISTIC, NULL, sql_sha256, NULL,
+	    NULL) != SQLITE_OK)
+		return store_fail(st, err, "cannot open the store");
+	return 0;
+}
+
+/* WAL mode, set only when the file is not in it yet (a write). */
+static int
+set_wal(struct store *st, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	int wal = 0;
+
+	if (store_prepare(st, &stmt, "PRAGMA journal_mode", err) != 0)
+		return -1;
+	if (sqlite3_step(stmt) == SQLITE_ROW) {
+		const unsigned char *m = sqlite3_column_text(stmt, 0);
+
+		wal = m != NULL && strcmp((const char *)m, "wal") == 0;
+	}
+	sqlite3_finalize(stmt);
+	if (wal)
+		return 0;
+	return exec_sql(st, "PRAGMA journal_mode = WAL", "cannot switch the "
+	    "store to WAL mode", err);
+}
+
 int
 store_open(struct store **out, const char *path, enum store_open_mode mode,
     struct averr *err)
 {
 	struct store *st;
+	struct store_header h;
 	struct stat sb;
-	int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX;
+	int create = 0;
 
 	*out = NULL;
 	if (stat(path, &sb) != 0) {
-		if (mode != STORE_OPEN_CREATE)
+		if (mode == STORE_OPEN_EXISTING)
 			return averr_set(err, "%s: no store here (create one "
 			    "with 'avanim init', or choose another with -d)",
 			    path);
-		flags |= SQLITE_OPEN_CREATE;
+		create = 1;
 	} else if (!S_ISREG(sb.st_mode)) {
 		return averr_set(err, "%s: not a regular file", path);
+	} else if (sb.st_size == 0 && mode == STORE_OPEN_EXISTING) {
+		return averr_set(err, "%s: an empty file, not a store (make "
+		    "it one with 'avanim init')", path);
 	}
 	st = calloc(1, sizeof *st);
 	if (st == NULL || (st->path = strdup(path)) == NULL) {
 		free(st);
 		return averr_set(err, "%s: out of memory", path);
 	}
-	if (sqlite3_open_v2(path, &st->db, flags, NULL) != SQLITE_OK) {
-		averr_set(err, "%s: cannot open the store: %s", path,
-		    st->db != NULL ? sqlite3_errmsg(st->db) : "out of memory");
-		store_close(st);
-		return -1;
-	}
-	sqlite3_busy_timeout(st->db, STORE_BUSY_TIMEOUT_MS);
-	sqlite3_extended_result_codes(st->db, 1);
-	if (exec_sql(st, "PRAGMA foreign_keys = ON", "not a store", err) != 0 ||
-	    exec_sql(st, "PRAGMA journal_mode = WAL", "not a store (or not an "
-	    "SQLite file)", err) != 0 ||
-	    exec_sql(st, "PRAGMA synchronous = NORMAL", "not a store",
+	if (open_connection(st, create, err) != 0 ||
+	    read_header(st, &h, err) != 0 ||
+	    check_header(st, &h, mode == STORE_OPEN_TAKE, err) != 0 ||
+	    check_empty(st, &h, mode, err) != 0 ||
+	    exec_sql(st, "PRAGMA foreign_keys = ON", "cannot open the store",
 	    err) != 0 ||
-	    migrate(st, err) != 0 || reap_dead(st, err) != 0) {
+	    (h.version < store_migration_count && set_wal(st, err) != 0) ||
+	    exec_sql(st, "PRAGMA synchronous = NORMAL", "cannot open the "
+	    "store", err) != 0 ||
+	    migrate(st, h.version, err) != 0 || reap_dead(st, err) != 0) {
 		store_close(st);
 		return -1;
 	}
 	*out = st;
 	return 0;
+}
+
+int
+store_schema_version(void)
+{
+	return store_migration_count;
 }
 
 void
@@ -602,4 +834,125 @@ store_delete(struct store *st, enum store_kind kind, int64_t id,
 		return store_step_done(st, stmt, "cannot delete", err);
 	}
 	return averr_set(err, "cannot delete an object of unknown kind");
+}
+
+/* --- check ----------------------------------------------------------- */
+
+/* The types a declared column type allows (NULL is always allowed: NOT
+ * NULL is SQLite's own check). */
+static const char *
+allowed_types(const char *decl)
+{
+	if (strcmp(decl, "INTEGER") == 0)
+		return "'integer'";
+	if (strcmp(decl, "REAL") == 0)
+		return "'real', 'integer'";
+	if (strcmp(decl, "TEXT") == 0)
+		return "'text'";
+	if (strcmp(decl, "BLOB") == 0)
+		return "'blob'";
+	return NULL;
+}
+
+/* Report every value of table.column whose type its declaration does not
+ * allow. */
+static int
+check_column(struct store *st, const char *table, const char *column,
+    const char *decl, int has_name, store_report_fn report, void *arg,
+    struct averr *err)
+{
+	const char *types = allowed_types(decl);
+	sqlite3_stmt *stmt;
+	char sql[512];
+
+	if (types == NULL)
+		return 0;
+	snprintf(sql, sizeof sql, "SELECT rowid, %s, typeof(\"%s\") FROM "
+	    "\"%s\" WHERE typeof(\"%s\") NOT IN ('null', %s)",
+	    has_name ? "name" : "NULL", column, table, column, types);
+	if (store_prepare(st, &stmt, sql, err) != 0)
+		return -1;
+	while (sqlite3_step(stmt) == SQLITE_ROW) {
+		const unsigned char *name = sqlite3_column_text(stmt, 1);
+		char msg[512];
+
+		snprintf(msg, sizeof msg, "%s %s%s%s (row %lld): column %s "
+		    "holds %s where %s belongs", table, name ? "'" : "",
+		    name ? (const char *)name : "", name ? "'" : "",
+		    (long long)sqlite3_column_int64(stmt, 0), column,
+		    (const char *)sqlite3_column_text(stmt, 2), decl);
+		report(arg, msg);
+	}
+	sqlite3_finalize(stmt);
+	return 0;
+}
+
+static int
+check_table_types(struct store *st, const char *table,
+    store_report_fn report, void *arg, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	char sql[160];
+	char *cols[64], *decls[64];
+	int n = 0, has_name = 0, rc = 0;
+
+	snprintf(sql, sizeof sql, "SELECT name, upper(type) FROM "
+	    "pragma_table_info('%s')", table);
+	if (store_prepare(st, &stmt, sql, err) != 0)
+		return -1;
+	while (sqlite3_step(stmt) == SQLITE_ROW && n < 64) {
+		cols[n] = store_column_strdup(stmt, 0);
+		decls[n] = store_column_strdup(stmt, 1);
+		if (cols[n] != NULL && strcmp(cols[n], "name") == 0)
+			has_name = 1;
+		n++;
+	}
+	sqlite3_finalize(stmt);
+	for (int k = 0; k < n; k++) {
+		if (rc == 0 && cols[k] != NULL && decls[k] != NULL)
+			rc = check_column(st, table, cols[k], decls[k],
+			    has_name, report, arg, err);
+		free(cols[k]);
+		free(decls[k]);
+	}
+	return rc;
+}
+
+int
+store_check_storage(struct store *st, store_report_fn report, void *arg,
+    struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	char *names[64];
+	int n = 0, rc = 0;
+
+	if (store_prepare(st, &stmt, "SELECT name FROM sqlite_schema WHERE "
+	    "type = 'table' AND name NOT LIKE 'sqlite_%' ORDER BY name",
+	    err) != 0)
+		return -1;
+	while (sqlite3_step(stmt) == SQLITE_ROW && n < 64)
+		names[n++] = store_column_strdup(stmt, 0);
+	sqlite3_finalize(stmt);
+	for (int k = 0; k < n; k++) {
+		if (rc == 0 && names[k] != NULL)
+			rc = check_table_types(st, names[k], report, arg, err);
+		free(names[k]);
+	}
+	if (rc != 0)
+		return -1;
+	if (store_prepare(st, &stmt, "SELECT id FROM blob WHERE id NOT IN "
+	    "(SELECT audio_blob FROM featureset UNION SELECT visual_blob FROM "
+	    "featureset WHERE visual_blob IS NOT NULL UNION SELECT pixels_blob "
+	    "FROM face UNION SELECT mesh_xy_blob FROM face UNION SELECT "
+	    "mesh_tri_blob FROM face)", err) != 0)
+		return -1;
+	while (sqlite3_step(stmt) == SQLITE_ROW) {
+		char msg[128];
+
+		snprintf(msg, sizeof msg, "blob %lld belongs to no set or face",
+		    (long long)sqlite3_column_int64(stmt, 0));
+		report(arg, msg);
+	}
+	sqlite3_finalize(stmt);
+	return 0;
 }

@@ -9,21 +9,32 @@
 
 struct store;
 
-/* The schema version this build writes (PRAGMA user_version). */
-#define STORE_SCHEMA_VERSION 1
+/* The schema version this build writes (PRAGMA user_version): the
+ * number of migrations it knows. */
+int store_schema_version(void);
+
+/* PRAGMA application_id of every avanim store: "AvNm". */
+#define STORE_APPLICATION_ID 0x41764e6d
 
 /* How long a second process waits for a lock before failing, in ms. */
 #define STORE_BUSY_TIMEOUT_MS 30000
 
 enum store_open_mode {
 	STORE_OPEN_EXISTING,	/* fail with a hint to run init if missing */
-	STORE_OPEN_CREATE	/* create the file and schema when missing */
+	STORE_OPEN_CREATE,	/* create the file and schema when missing,
+				 * or in an empty file or empty database */
+	STORE_OPEN_TAKE		/* as CREATE, and add the schema to an SQLite
+				 * database of another program (init --force) */
 };
 
 /*
  * Open the store at path: WAL mode, foreign keys on, a busy timeout, and
- * the schema migrated forward to STORE_SCHEMA_VERSION in one
- * transaction. A store from a newer avanim is refused. Runs and exports
+ * the schema migrated forward to store_schema_version() in one
+ * transaction. Before anything is written the file's header is read: a
+ * file that is not SQLite, an SQLite database of another program (its
+ * application_id is not STORE_APPLICATION_ID), an empty file or database
+ * (unless mode creates), and a schema version avanim never wrote
+ * (negative, zero with tables, or newer) are refused and left untouched. Runs and exports
  * left "running" by a process on this host that no longer exists are
  * marked failed (exports incomplete). *out is owned by the caller (close
  * with store_close).
@@ -64,6 +75,19 @@ int store_counts(struct store *st, struct store_counts *c, struct averr *err);
 
 /* PRAGMA integrity_check: 0 when "ok", else -1 with the first problem. */
 int store_integrity_check(struct store *st, struct averr *err);
+
+/* A problem found by store_check_storage: one line, no newline. */
+typedef void (*store_report_fn)(void *arg, const char *msg);
+
+/*
+ * Storage checks beyond SQLite's: every value of every column has the
+ * type its declaration names (a text where a number belongs), and no
+ * matrix, image or mesh BLOB belongs to nothing (their checksums are
+ * checked as each object is read). Each problem is reported; -1 only when the
+ * checks themselves cannot run.
+ */
+int store_check_storage(struct store *st, store_report_fn report, void *arg,
+    struct averr *err);
 
 /*
  * A text dump of the store's content (every table's rows in primary key

@@ -145,6 +145,15 @@ check_export(const struct export_record *e, struct check_report *r)
 		    "deleted since)");
 }
 
+static void
+storage_problem(void *arg, const char *msg)
+{
+	struct check_report *r = arg;
+
+	printf("problem: %s\n", msg);
+	r->problems++;
+}
+
 /* What "check" checks beyond SQLite's own check, kind by kind. */
 static int
 check_objects(struct store *st, struct check_report *r, struct averr *err)
@@ -153,6 +162,8 @@ check_objects(struct store *st, struct check_report *r, struct averr *err)
 	struct face_summary *faces;
 	size_t n;
 
+	if (store_check_storage(st, storage_problem, r, err) != 0)
+		return -1;
 	if (store_set_list(st, &sets, &n, err) != 0)
 		return -1;
 	for (size_t k = 0; k < n; k++)

@@ -34,6 +34,6 @@ cmd_init_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	store_close(st);
 	printf("%s store %s (schema version %d)\n",
 	    existed ? "opened existing" : "created", ctx->db_path,
-	    STORE_SCHEMA_VERSION);
+	    store_schema_version());
 	return CMD_OK;
 }

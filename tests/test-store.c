@@ -92,7 +92,7 @@ test_schema_version(void **state)
 	assert_int_equal(sqlite3_open(fx->path, &db), SQLITE_OK);
 	sqlite3_prepare_v2(db, "PRAGMA user_version", -1, &stmt, NULL);
 	assert_int_equal(sqlite3_step(stmt), SQLITE_ROW);
-	assert_int_equal(sqlite3_column_int(stmt, 0), STORE_SCHEMA_VERSION);
+	assert_int_equal(sqlite3_column_int(stmt, 0), store_schema_version());
 	sqlite3_finalize(stmt);
 	sqlite3_prepare_v2(db, "PRAGMA journal_mode", -1, &stmt, NULL);
 	assert_int_equal(sqlite3_step(stmt), SQLITE_ROW);
