@@ -452,8 +452,8 @@ check_header(struct store *st, const struct store_header *h, int may_take,
 		return 0;
 	return averr_set(err, "%s: not an avanim store (an SQLite database "
 	    "of another program: application_id %lld, user_version %lld); "
-	    "nothing was changed", st->path, (long long)h->app_id,
-	    (long long)h->version);
+	    "nothing was changed ('avanim init --force' adds a store's tables "
+	    "to it)", st->path, (long long)h->app_id, (long long)h->version);
 }
 
 /* An empty database becomes a store only through init. */
