@@ -9,7 +9,7 @@ command -v sqlite3 >/dev/null || skip "the sqlite3 CLI is not installed"
 av init
 av import mat "$MAT" --name keep
 expect_rc 0 "import the sets to keep"
-sqlite3 "$DB" "SELECT name, frames, length(audio) FROM featureset ORDER BY name" >"$TMP/kept"
+sqlite3 "$DB" "SELECT name, frames, (SELECT length(data) FROM blob WHERE id = audio_blob) FROM featureset ORDER BY name" >"$TMP/kept"
 
 # delays N: N random delays in seconds, 0 to 0.07 (an import takes about 0.05), different each run.
 delays() {
@@ -20,7 +20,7 @@ delays() {
 after_kill() {
 	ic=$(sqlite3 "$DB" "PRAGMA integrity_check" 2>&1)
 	[ "$ic" = ok ] || fail "$1: integrity_check says $ic"
-	sqlite3 "$DB" "SELECT name, frames, length(audio) FROM featureset WHERE name LIKE 'keep/%' ORDER BY name" >"$TMP/now"
+	sqlite3 "$DB" "SELECT name, frames, (SELECT length(data) FROM blob WHERE id = audio_blob) FROM featureset WHERE name LIKE 'keep/%' ORDER BY name" >"$TMP/now"
 	cmp -s "$TMP/kept" "$TMP/now" || fail "$1: the earlier sets changed"
 	av check --quiet
 	[ "$rc" -eq 0 ] || fail "$1: avanim check: $(cat "$TMP/out")"

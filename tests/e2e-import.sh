@@ -64,8 +64,8 @@ av show face:mouth --json
 got=$(jq -r '"\(.width)x\(.height) \(.channels) \(.vertices) \(.triangles) \(.rig)"' "$TMP/out")
 [ "$got" = "130x79 1 33 42 ece417" ] && pass "mouth is 130x79 gray, 33 vertices, 42 triangles" ||
 	fail "mouth: $got"
-p1=$(sqlite3 "$DB" "SELECT hex(pixels) FROM face WHERE name = 'mouth'" | sha256sum)
-p2=$(sqlite3 "$DB" "SELECT hex(pixels) FROM face WHERE name = 'mouth-png'" | sha256sum)
+p1=$(sqlite3 "$DB" "SELECT hex(data) FROM blob, face WHERE blob.id = pixels_blob AND name = 'mouth'" | sha256sum)
+p2=$(sqlite3 "$DB" "SELECT hex(data) FROM blob, face WHERE blob.id = pixels_blob AND name = 'mouth-png'" | sha256sum)
 [ "$p1" = "$p2" ] && pass "JPEG and PNG give the same pixels" ||
 	fail "JPEG and PNG pixels differ"
 
