@@ -17,7 +17,7 @@ libavcore_a_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS) $(ZLIB_CFLAGS) $(PNG_CFLAGS) \
 libavcore_a_SOURCES = \
 	src/error.c src/error.h src/fault.c src/fault.h \
 	src/matrix.c src/matrix.h \
-	src/fileio.c src/fileio.h \
+	src/fileio.c src/fileio.h src/outfile.c src/outfile.h \
 	src/image.c src/image.h \
 	src/mesh.c src/mesh.h \
 	src/csv.c src/csv.h \

@@ -232,7 +232,33 @@ const char *const store_migrations[] = {
 	"END;"
 	"ALTER TABLE run ADD COLUMN weights_sha256 TEXT;"
 	"UPDATE run SET weights_sha256 = avanim_sha256(weights) "
-	"  WHERE weights IS NOT NULL;",
+	"  WHERE weights IS NOT NULL;"
+	/* An export whose files a later render into its folder removed is
+	 * 'replaced' (replaced_by names that export). */
+	"CREATE TABLE export2 ("
+	"  id INTEGER PRIMARY KEY,"
+	"  run_id INTEGER REFERENCES run(id) ON DELETE SET NULL,"
+	"  set_id INTEGER REFERENCES featureset(id) ON DELETE SET NULL,"
+	"  face_id INTEGER REFERENCES face(id) ON DELETE SET NULL,"
+	"  track TEXT NOT NULL,"
+	"  face_name TEXT,"
+	"  path TEXT NOT NULL,"
+	"  format TEXT NOT NULL,"
+	"  frames INTEGER NOT NULL DEFAULT 0,"
+	"  width INTEGER,"
+	"  height INTEGER,"
+	"  fps REAL,"
+	"  status TEXT NOT NULL"
+	"    CHECK (status IN ('running', 'done', 'incomplete', 'replaced')),"
+	"  pid INTEGER,"
+	"  host TEXT,"
+	"  created TEXT NOT NULL DEFAULT (datetime('now')),"
+	"  finished TEXT,"
+	"  replaced_by INTEGER"
+	");"
+	"INSERT INTO export2 SELECT *, NULL FROM export;"
+	"DROP TABLE export;"
+	"ALTER TABLE export2 RENAME TO export;",
 };
 
 const int store_migration_count =

@@ -196,3 +196,48 @@ store_export_list_free(struct export_record *list, size_t n)
 		store_export_free(&list[k]);
 	free(list);
 }
+
+int
+store_export_in_folder(struct store *st, const char *dir, int64_t *first,
+    char *what, size_t n, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	int count = 0;
+
+	*first = 0;
+	if (n > 0)
+		what[0] = '\0';
+	if (store_prepare(st, &stmt, "SELECT id, format, status, frames FROM "
+	    "export WHERE status <> 'replaced' AND (path = ?1 OR substr(path, "
+	    "1, length(?1) + 1) = ?1 || '/') ORDER BY id", err) != 0)
+		return -1;
+	store_bind_text(stmt, 1, dir);
+	while (sqlite3_step(stmt) == SQLITE_ROW) {
+		if (count++ == 0) {
+			*first = sqlite3_column_int64(stmt, 0);
+			snprintf(what, n, "%s, %s, %lld frames",
+			    (const char *)sqlite3_column_text(stmt, 1),
+			    (const char *)sqlite3_column_text(stmt, 2),
+			    (long long)sqlite3_column_int64(stmt, 3));
+		}
+	}
+	sqlite3_finalize(stmt);
+	return count;
+}
+
+int
+store_export_mark_replaced(struct store *st, const char *dir, int64_t by,
+    struct averr *err)
+{
+	sqlite3_stmt *stmt;
+
+	if (store_prepare(st, &stmt, "UPDATE export SET status = 'replaced', "
+	    "replaced_by = ?2 WHERE id <> ?2 AND status <> 'replaced' AND "
+	    "(path = ?1 OR substr(path, 1, length(?1) + 1) = ?1 || '/')",
+	    err) != 0)
+		return -1;
+	store_bind_text(stmt, 1, dir);
+	sqlite3_bind_int64(stmt, 2, by);
+	return store_step_done(st, stmt, "cannot mark the exports replaced",
+	    err);
+}

@@ -11,7 +11,9 @@
 /*
  * One export. Ids are 0 when there is none (or it was deleted since);
  * track says what was rendered ("RUN on SET" or the track file); status
- * is "running", "done" or "incomplete" (the process died or failed).
+ * is "running", "done", "incomplete" (the process died or failed) or
+ * "replaced" (a later render into its folder removed its files). Paths
+ * are absolute.
  * Strings owned (free with store_export_free).
  */
 struct export_record {
@@ -20,6 +22,8 @@ struct export_record {
 	char *track;
 	char *face_name;
 	char *path;		/* the video file, or the frames' folder */
+	const char *folder;	/* store_export_begin: the folder (not
+				 * stored, not owned) */
 	char format[8];		/* "png", "y4m", "mp4" */
 	int64_t frames;
 	int width, height;
@@ -51,6 +55,19 @@ int store_export_get(struct store *st, int64_t id, struct export_record *e,
 /* Every export, newest first; *out owned by the caller. */
 int store_export_list(struct store *st, struct export_record **out,
     size_t *n, struct averr *err);
+
+/*
+ * The exports (not replaced) whose files are in the folder dir (an
+ * absolute path): their count; the first one's id and "FORMAT, STATUS, N
+ * frames" in what (size n).
+ */
+int store_export_in_folder(struct store *st, const char *dir, int64_t *first,
+    char *what, size_t n, struct averr *err);
+
+/* Mark every export in the folder dir but export by as replaced by it
+ * (render --replace removed their files). Inside a transaction. */
+int store_export_mark_replaced(struct store *st, const char *dir, int64_t by,
+    struct averr *err);
 
 void store_export_free(struct export_record *e);
 void store_export_list_free(struct export_record *list, size_t n);

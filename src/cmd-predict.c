@@ -10,6 +10,7 @@
 #include "csv.h"
 #include "featureset.h"
 #include "model.h"
+#include "outfile.h"
 #include "predict.h"
 #include "store.h"
 #include "store-run.h"
@@ -29,21 +30,20 @@ const struct cmd_entry cmd_predict_entry = {
 	.exec = cmd_predict_exec,
 };
 
-/* Write the track to path (created or truncated). */
+/* Write the track to path: a temporary file renamed into place. */
 static int
 write_track(const char *path, const struct matrix *track, struct averr *err)
 {
-	FILE *fp = fopen(path, "w");
-	int rc;
+	struct outfile f;
 
-	if (fp == NULL)
-		return averr_set(err, "%s: cannot create: %s", path,
-		    strerror(errno));
-	rc = csv_write(fp, track, "w,h1,h2");
-	if (fclose(fp) != 0 || rc != 0)
+	if (outfile_open(&f, path, err) != 0)
+		return -1;
+	if (csv_write(f.fp, track, "w,h1,h2") != 0) {
+		outfile_abandon(&f);
 		return averr_set(err, "%s: cannot write: %s", path,
 		    strerror(errno));
-	return 0;
+	}
+	return outfile_commit(&f, 1, err);
 }
 
 static int

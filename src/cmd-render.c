@@ -33,7 +33,7 @@ const struct cmd_entry cmd_render_entry = {
 	.usage = "(RUN --on SET | --track TRACK.csv) --face FACE -o DIR "
 	    "[--format png|y4m|mp4]\n"
 	    "[--scale S] [--outside source|black] [--fps RATE] [--audio WAV] "
-	    "[--sheet] [--json]",
+	    "[--sheet] [--replace] [--json]",
 	.summary = "Animate a face with a visual track: numbered PNG frames, "
 	    "a Y4M or an MP4 video.",
 	.options =
@@ -52,12 +52,15 @@ const struct cmd_entry cmd_render_entry = {
 	    "  --audio WAV       mp4: the sound track\n"
 	    "  --sheet           also write sheet.png, a contact sheet of "
 	    "numbered frames\n"
+	    "  --replace         remove the output files already in the folder "
+	    "(an earlier\n"
+	    "                    export's, marked replaced)\n"
 	    "  --json            print the export as JSON\n",
 	.exec = cmd_render_exec,
 };
 
 enum { OPT_TRACK = 256, OPT_ON, OPT_FACE, OPT_FORMAT, OPT_SCALE,
-    OPT_OUTSIDE, OPT_FPS, OPT_AUDIO, OPT_SHEET, OPT_JSON };
+    OPT_OUTSIDE, OPT_FPS, OPT_AUDIO, OPT_SHEET, OPT_JSON, OPT_REPLACE };
 
 /* The most runs of bad frames the warning lists one by one. */
 #define RENDER_WARN_RUNS 12
@@ -76,6 +79,7 @@ struct render_args {
 	const char *audio;
 	int sheet;
 	int json;
+	int replace;
 };
 
 /* A number above 0 and at most max for option opt; -1 after a usage
@@ -111,6 +115,7 @@ parse_args(int argc, char **argv, struct render_args *a)
 		{ "audio", required_argument, NULL, OPT_AUDIO },
 		{ "sheet", no_argument, NULL, OPT_SHEET },
 		{ "json", no_argument, NULL, OPT_JSON },
+		{ "replace", no_argument, NULL, OPT_REPLACE },
 		{ NULL, 0, NULL, 0 }
 	};
 	const struct cmd_entry *cmd = &cmd_render_entry;
@@ -131,6 +136,7 @@ parse_args(int argc, char **argv, struct render_args *a)
 		case OPT_AUDIO: a->audio = optarg; break;
 		case OPT_SHEET: a->sheet = 1; break;
 		case OPT_JSON: a->json = 1; break;
+		case OPT_REPLACE: a->replace = 1; break;
 		case OPT_FORMAT:
 			if (render_format_parse(optarg, &a->format) != 0) {
 				cmd_usage(cmd, "--format is png, y4m or mp4");
@@ -254,6 +260,38 @@ load_run_track(struct store *st, const struct render_args *a,
 	return rc;
 }
 
+/*
+ * A folder that holds output files (an earlier export's, or of no export
+ * in this store) is refused, naming them, unless replace: then they are
+ * removed (and the exports marked replaced when this one begins).
+ */
+static int
+check_folder(struct store *st, struct outdir *out, int replace,
+    struct averr *err)
+{
+	char what[128], first[OUTFILE_NAME_MAX + 1];
+	int64_t id;
+	int nexp, nfiles;
+
+	nexp = store_export_in_folder(st, out->path, &id, what, sizeof what,
+	    err);
+	if (nexp < 0 || (nfiles = outdir_find_outputs(out, first, sizeof first,
+	    err)) < 0)
+		return -1;
+	if (replace)
+		return nfiles > 0 ? outdir_remove_outputs(out, err) : 0;
+	if (nexp > 0 && nfiles > 0)
+		return averr_set(err, "%s: holds the files of export-%lld (%s)"
+		    "%s; use --replace to remove them, or another folder",
+		    out->path, (long long)id, what, nexp > 1 ? " and others" :
+		    "");
+	if (nfiles > 0)
+		return averr_set(err, "%s: holds output files of no export "
+		    "(%s, %d in all); use --replace to remove them, or another "
+		    "folder", out->path, first, nfiles);
+	return 0;
+}
+
 /* The store's part: begin, then finish or abandon, each in its own
  * transaction. */
 static int
@@ -265,7 +303,9 @@ export_step(struct store *st, struct export_record *e, int step,
 	if (store_begin(st, err) != 0)
 		return -1;
 	if (step == 0)
-		rc = store_export_begin(st, e, err);
+		rc = store_export_begin(st, e, err) != 0 ||
+		    store_export_mark_replaced(st, e->folder, e->id,
+		    err) != 0 ? -1 : 0;
 	else if (step == 1)
 		rc = store_export_finish(st, e->id, e->frames, e->width,
 		    e->height, e->fps, err);
@@ -327,10 +367,11 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	struct render_result res;
 	struct export_record e;
 	struct progress_bar bar;
-	char path[4096], what[512];
+	char path[4096 + 16], what[512];
+	struct outdir out;
 	int *bad = NULL;
 	size_t nbad = 0;
-	int rc = -1;
+	int rc = -1, opened = 0;
 
 	face_init(&f);
 	memset(&rig, 0, sizeof rig);
@@ -354,9 +395,13 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 		print_frame_runs(stderr, bad, nbad);
 		fputc('\n', stderr);
 	}
-	if (render_make_dir(a->dir, err) != 0)
+	if (outdir_open(&out, a->dir, err) != 0)
 		goto out;
-	snprintf(path, sizeof path, "%s%s", a->dir, a->format == RENDER_PNG ?
+	opened = 1;
+	if (check_folder(st, &out, a->replace, err) != 0)
+		goto out;
+	e.folder = out.path;
+	snprintf(path, sizeof path, "%s%s", out.path, a->format == RENDER_PNG ?
 	    "" : a->format == RENDER_Y4M ? "/video.y4m" : "/video.mp4");
 	e.face_id = f.id;
 	e.face_name = f.name;
@@ -373,6 +418,7 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	memset(&o, 0, sizeof o);
 	o.format = a->format;
 	o.dir = a->dir;
+	o.out = &out;
 	o.fps = e.fps;
 	o.outside = a->outside;
 	o.audio = a->audio;
@@ -393,6 +439,8 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 		export_step(st, &e, 2, &ignored);
 	}
 out:
+	if (opened)
+		outdir_close(&out);
 	e.face_name = NULL;
 	e.track = NULL;
 	e.path = NULL;

@@ -11,6 +11,7 @@
 #include "cmd.h"
 #include "fileio.h"
 #include "model.h"
+#include "outfile.h"
 #include "store.h"
 #include "store-run.h"
 
@@ -35,7 +36,6 @@ weights_export(struct cmd_ctx *ctx, const char *run, const char *output,
 	struct store *st;
 	struct model model;
 	char *text;
-	FILE *fp;
 	int rc;
 
 	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, err) != 0)
@@ -50,18 +50,9 @@ weights_export(struct cmd_ctx *ctx, const char *run, const char *output,
 		return -1;
 	}
 	model_free(&model);
-	fp = fopen(output, "w");
-	if (fp == NULL) {
-		free(text);
-		return averr_set(err, "%s: cannot create: %s", output,
-		    strerror(errno));
-	}
-	rc = fputs(text, fp) < 0;
+	rc = outfile_write_all(output, text, strlen(text), err);
 	free(text);
-	if (fclose(fp) != 0 || rc != 0)
-		return averr_set(err, "%s: cannot write: %s", output,
-		    strerror(errno));
-	return 0;
+	return rc;
 }
 
 /* Whether s can go between JSON quotes as it is, and is short enough

@@ -2,6 +2,7 @@
 #include "config.h"
 
 #include "image.h"
+#include "outfile.h"
 
 #include <errno.h>
 #include <setjmp.h>
@@ -224,28 +225,22 @@ png_decode(struct image *img, const void *data, size_t size, const char *name,
 }
 
 int
-image_save_png(const struct image *img, const char *path, int compression,
-    struct averr *err)
+image_write_png(const struct image *img, FILE *fp, const char *path,
+    int compression, struct averr *err)
 {
 	struct png_failure fail = { "" };
 	png_structp png;
 	png_infop info;
-	FILE *volatile fp;
 
-	fp = fopen(path, "wb");
-	if (fp == NULL)
-		return averr_set(err, "%s: %s", path, strerror(errno));
 	png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &fail,
 	    png_on_error, png_on_warning);
 	info = png != NULL ? png_create_info_struct(png) : NULL;
 	if (info == NULL) {
 		png_destroy_write_struct(&png, NULL);
-		fclose(fp);
 		return averr_set(err, "%s: out of memory", path);
 	}
 	if (setjmp(png_jmpbuf(png))) {
 		png_destroy_write_struct(&png, &info);
-		fclose(fp);
 		return averr_set(err, "%s: cannot write PNG: %s", path,
 		    fail.msg);
 	}
@@ -265,9 +260,22 @@ image_save_png(const struct image *img, const char *path, int compression,
 		    (size_t)y * (size_t)img->width * (size_t)img->channels);
 	png_write_end(png, NULL);
 	png_destroy_write_struct(&png, &info);
-	if (fclose(fp) != 0)
-		return averr_set(err, "%s: %s", path, strerror(errno));
 	return 0;
+}
+
+int
+image_save_png(const struct image *img, const char *path, int compression,
+    struct averr *err)
+{
+	struct outfile f;
+
+	if (outfile_open(&f, path, err) != 0)
+		return -1;
+	if (image_write_png(img, f.fp, path, compression, err) != 0) {
+		outfile_abandon(&f);
+		return -1;
+	}
+	return outfile_commit(&f, 0, err);
 }
 
 /* --- JPEG ----------------------------------------------------------- */

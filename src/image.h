@@ -3,6 +3,7 @@
 #define AVANIM_IMAGE_H
 
 #include <stddef.h>
+#include <stdio.h>
 #include <stdint.h>
 
 #include "error.h"
@@ -45,8 +46,14 @@ int image_decode(struct image *img, const void *data, size_t size,
     const char *name, struct averr *err);
 
 /* Write img as an 8-bit PNG (gray or RGB) at path. compression is zlib's
- * level 0-9; avanim uses 1 for frame sequences (fast) and 6 otherwise. */
+ * level 0-9; avanim uses 1 for frame sequences (fast) and 6 otherwise.
+ * The file is written under a temporary name and renamed into place. */
 int image_save_png(const struct image *img, const char *path, int compression,
     struct averr *err);
+
+/* The same PNG written to fp (owned by the caller); path names it in
+ * messages. A failed write shows when fp is flushed or closed. */
+int image_write_png(const struct image *img, FILE *fp, const char *path,
+    int compression, struct averr *err);
 
 #endif

@@ -2,6 +2,7 @@
 #include "config.h"
 
 #include <locale.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -29,6 +30,9 @@ main(int argc, char **argv)
 	/* Numbers are always read and written with a '.', whatever the
 	 * user's locale says. */
 	setlocale(LC_NUMERIC, "C");
+	/* Past a file-size limit a write fails with EFBIG, which the
+	 * command reports and rolls back, instead of killing it midway. */
+	signal(SIGXFSZ, SIG_IGN);
 	ctx.db_path = env != NULL && env[0] != '\0' ? env : "avanim.db";
 	ctx.argv0 = "avanim";
 	while (i < argc && argv[i][0] == '-') {

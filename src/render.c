@@ -51,57 +51,71 @@ render_make_dir(const char *dir, struct averr *err)
 	return 0;
 }
 
-/* Where the frames go while they are made. */
+/* Where the frames go while they are made: every file under a temporary
+ * name in the output folder, renamed into place when whole. */
 struct sink {
 	const struct render_opts *o;
-	FILE *fp;			/* Y4M */
+	struct outdir *out;
+	struct outfile file;		/* the video being written */
+	int file_open;
 	struct y4m_writer y4m;
 	struct mp4_writer mp4;
-	char path[4096];
+	char path[4096 + 16];		/* the video's final path */
 };
 
 static int
-sink_open(struct sink *s, const struct render_opts *o, const struct image *img,
-    struct averr *err)
+sink_open(struct sink *s, const struct render_opts *o, struct outdir *out,
+    const struct image *img, struct averr *err)
 {
 	static const char *const file[] = { "frame_%04zu.png", "video.y4m",
 	    "video.mp4" };
-	char name[64];
 
 	memset(s, 0, sizeof *s);
 	s->o = o;
+	s->out = out;
 	s->mp4.pid = -1;
-	snprintf(name, sizeof name, "%s", file[o->format]);
-	if (snprintf(s->path, sizeof s->path, "%s/%s", o->dir, name) >=
-	    (int)sizeof s->path)
-		return averr_set(err, "%s: path too long", o->dir);
-	if (o->format == RENDER_Y4M) {
-		s->fp = fopen(s->path, "wb");
-		if (s->fp == NULL)
-			return averr_set(err, "%s: %s", s->path,
-			    strerror(errno));
-		if (y4m_open(&s->y4m, s->fp, s->path, img->width, img->height,
-		    img->channels, o->fps, err) != 0) {
-			fclose(s->fp);
-			return -1;
-		}
-	} else if (o->format == RENDER_MP4) {
-		return mp4_open(&s->mp4, s->path, img->width, img->height,
-		    img->channels, o->fps, o->audio, err);
+	snprintf(s->path, sizeof s->path, "%s/%s", out->path, file[o->format]);
+	if (o->format == RENDER_PNG)
+		return 0;
+	if (outdir_file(out, file[o->format], &s->file, err) != 0)
+		return -1;
+	s->file_open = 1;
+	if (o->format == RENDER_Y4M)
+		return y4m_open(&s->y4m, s->file.fp, s->path, img->width,
+		    img->height, img->channels, o->fps, err);
+	/* ffmpeg writes the temporary file itself. */
+	fclose(s->file.fp);
+	s->file.fp = NULL;
+	return mp4_open(&s->mp4, s->file.tmp_path, img->width, img->height,
+	    img->channels, o->fps, o->audio, err);
+}
+
+/* One PNG into the folder, whole or not at all. */
+static int
+put_png(struct outdir *out, const char *name, const struct image *img,
+    int level, struct averr *err)
+{
+	struct outfile f;
+
+	if (outdir_file(out, name, &f, err) != 0)
+		return -1;
+	if (image_write_png(img, f.fp, f.path, level, err) != 0) {
+		outfile_abandon(&f);
+		return -1;
 	}
-	return 0;
+	return outdir_commit(out, &f, err);
 }
 
 static int
 sink_put(struct sink *s, size_t f, const struct image *frame,
     struct averr *err)
 {
-	char path[4096 + 32];
+	char name[64];
 
 	switch (s->o->format) {
 	case RENDER_PNG:
-		snprintf(path, sizeof path, "%s/frame_%04zu.png", s->o->dir, f);
-		return image_save_png(frame, path, RENDER_PNG_LEVEL, err);
+		snprintf(name, sizeof name, "frame_%04zu.png", f);
+		return put_png(s->out, name, frame, RENDER_PNG_LEVEL, err);
 	case RENDER_Y4M:
 		return y4m_write_frame(&s->y4m, frame, err);
 	case RENDER_MP4:
@@ -111,7 +125,8 @@ sink_put(struct sink *s, size_t f, const struct image *frame,
 
 			if (mp4_close(&s->mp4, 0, &why) != 0)
 				*err = why;
-			unlink(s->path);
+			outfile_abandon(&s->file);
+			s->file_open = 0;
 			return -1;
 		}
 		return 0;
@@ -125,16 +140,19 @@ sink_close(struct sink *s, int ok, struct averr *err)
 {
 	int rc = 0;
 
-	if (s->o->format == RENDER_Y4M && s->fp != NULL) {
+	if (!s->file_open)
+		return 0;
+	s->file_open = 0;
+	if (s->o->format == RENDER_Y4M) {
 		y4m_close(&s->y4m);
-		if (fclose(s->fp) != 0 && ok)
-			rc = averr_set(err, "%s: %s", s->path, strerror(errno));
-		s->fp = NULL;
-		if (!ok || rc != 0)
-			unlink(s->path);
+		if (ok)
+			return outdir_commit(s->out, &s->file, err);
 	} else if (s->o->format == RENDER_MP4) {
 		rc = mp4_close(&s->mp4, !ok, err);
+		if (ok && rc == 0)
+			return outdir_commit_written(s->out, &s->file, err);
 	}
+	outfile_abandon(&s->file);
 	return rc;
 }
 
@@ -148,6 +166,7 @@ render_track(const struct image *img, const struct mesh *m,
 	struct image frame;
 	struct sheet sh;
 	struct sink sink;
+	struct outdir own, *out = o->out;
 	double *xy = NULL;
 	int rc = -1, opened = 0;
 
@@ -169,21 +188,24 @@ render_track(const struct image *img, const struct mesh *m,
 		averr_set(err, "out of memory for a mesh");
 		goto out;
 	}
-	if (render_make_dir(o->dir, err) != 0 ||
-	    (o->sheet && sheet_init(&sh, (int)track->rows, img->width,
-	    img->height, img->channels, err) != 0) ||
-	    sink_open(&sink, o, img, err) != 0)
+	if (out == NULL) {
+		if (outdir_open(&own, o->dir, err) != 0)
+			goto out;
+		out = &own;
+	}
+	if ((o->sheet && sheet_init(&sh, (int)track->rows, img->width,
+	    img->height, img->channels, err) != 0))
 		goto out;
 	opened = 1;
+	if (sink_open(&sink, o, out, img, err) != 0)
+		goto out;
 	for (size_t f = 0; f < track->rows; f++) {
 		int cell;
 
 		rig_deform(r, m->xy, m->nverts, &MATRIX_AT(track, f, 0), xy);
 		warp_frame(&w, xy, &frame);
-		if (sink_put(&sink, f, &frame, err) != 0) {
-			opened = o->format != RENDER_MP4;
+		if (sink_put(&sink, f, &frame, err) != 0)
 			goto out;
-		}
 		fault_point("render-frame");
 		if (o->sheet && (cell = sheet_cell(&sh, (int)f)) >= 0)
 			sheet_put(&sh, cell, &frame);
@@ -198,17 +220,38 @@ render_track(const struct image *img, const struct mesh *m,
 	opened = 0;
 	if (sink_close(&sink, 1, err) != 0)
 		goto out;
-	snprintf(res->path, sizeof res->path, "%s", o->format == RENDER_PNG ?
-	    o->dir : sink.path);
+	if (snprintf(res->path, sizeof res->path, "%s", o->format ==
+	    RENDER_PNG ? out->path : sink.path) >= (int)sizeof res->path) {
+		averr_set(err, "%s: path too long", out->path);
+		goto out;
+	}
 	if (o->sheet) {
-		snprintf(res->sheet, sizeof res->sheet, "%s/sheet.png", o->dir);
-		if (image_save_png(&sh.img, res->sheet, 6, err) != 0)
+		if (snprintf(res->sheet, sizeof res->sheet, "%s/sheet.png",
+		    out->path) >= (int)sizeof res->sheet) {
+			averr_set(err, "%s: path too long", out->path);
+			goto out;
+		}
+		if (put_png(out, "sheet.png", &sh.img, 6, err) != 0)
 			goto out;
 	}
 	rc = 0;
 out:
 	if (opened)
 		sink_close(&sink, 0, NULL);
+	if (rc != 0 && out != NULL) {
+		size_t n = outdir_undo(out);
+
+		if (n > 0) {
+			char what[64];
+
+			snprintf(what, sizeof what, "; the %zu file%s it wrote "
+			    "were removed", n, n == 1 ? "" : "s");
+			if (strlen(err->msg) + strlen(what) < sizeof err->msg)
+				strcat(err->msg, what);
+		}
+	}
+	if (out == &own)
+		outdir_close(&own);
 	sheet_free(&sh);
 	free(xy);
 	image_free(&frame);

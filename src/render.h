@@ -8,6 +8,7 @@
 #include "image.h"
 #include "matrix.h"
 #include "mesh.h"
+#include "outfile.h"
 #include "progress.h"
 #include "rig.h"
 #include "warp.h"
@@ -24,6 +25,8 @@ enum render_format {
 struct render_opts {
 	enum render_format format;
 	const char *dir;		/* made when missing (one level) */
+	struct outdir *out;		/* dir, opened and locked; or NULL
+					 * to open dir here */
 	double fps;
 	enum warp_outside outside;
 	const char *audio;		/* MP4 only: a WAV file, or NULL */
@@ -51,8 +54,10 @@ int render_make_dir(const char *dir, struct averr *err);
  * Render every frame of track (frames x 3: w, h1, h2) over the neutral
  * image img and mesh m, moved by rig r (rig_check_mesh must have
  * passed), into o->dir as o->format says, with progress reported per
- * frame (a nonzero return from it cancels: the partial video is
- * removed). Fails on the first error with a message naming the file.
+ * frame (a nonzero return from it cancels). Every file is written
+ * under a temporary name and renamed into place; on failure or cancel
+ * every file this render wrote is removed (the message says how many).
+ * Fails on the first error with a message naming the file.
  */
 int render_track(const struct image *img, const struct mesh *m,
     const struct rig *r, const struct matrix *track,

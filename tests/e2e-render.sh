@@ -216,11 +216,10 @@ av render --track "$TMP/one.csv" --face rigged -o "$TMP/rigged"
 expect_rc 0 "render with a rig file"
 
 # --- a killed render stays incomplete ---------------------------------
-# The video is a FIFO nobody reads, so the render waits at its first
-# write with its export recorded as running; then it is killed.
+# A long track, killed once its export is recorded as running.
+awk 'BEGIN { print "w,h1,h2"; for (t = 0; t < 2000000; t++) printf "%.3f,%.3f,%.3f\n", sin(t / 9), 0.5 * sin(t / 7), 0.2 }' >"$TMP/long.csv"
 mkdir "$TMP/killed"
-mkfifo "$TMP/killed/video.y4m"
-"$AVANIM" -d "$DB" render --track "$TMP/track.csv" --face mouth \
+"$AVANIM" -d "$DB" render --track "$TMP/long.csv" --face mouth \
 	-o "$TMP/killed" --format y4m >/dev/null 2>&1 &
 pid=$!
 i=0
@@ -239,5 +238,11 @@ if grep "killed/video.y4m" "$TMP/out" | grep -q incomplete; then
 else
 	fail "the killed render: $(grep killed "$TMP/out")"
 fi
+[ ! -e "$TMP/killed/video.y4m" ] && pass "the killed render left no video.y4m" ||
+	fail "the killed render left a partial video.y4m"
+av render --track "$TMP/track.csv" --face mouth -o "$TMP/killed" --format y4m
+expect_rc 0 "a render into the killed render's folder"
+ls -a "$TMP/killed" | grep -q avanim-tmp && fail "the killed render's temporary file is still there" ||
+	pass "its temporary file was removed"
 
 finish

@@ -1,0 +1,113 @@
+/* outfile.h: files avanim writes: a temporary name in their folder,
+ * renamed into place, never written through a symlink; output folders
+ * locked against a second writer, and emptied of what a failed command
+ * wrote. */
+#ifndef AVANIM_OUTFILE_H
+#define AVANIM_OUTFILE_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "error.h"
+
+/* The longest name of a file inside an output folder. */
+#define OUTFILE_NAME_MAX 255
+
+/*
+ * One file being written. It is created as a new file of a temporary
+ * name (".avanim-tmp-PID-N-NAME", so its extension is kept) in the
+ * folder, relative to the folder's descriptor with O_EXCL and
+ * O_NOFOLLOW, and renamed over NAME by outfile_commit: whatever NAME
+ * was before (a file, a symlink to a precious file) is replaced, never
+ * written into, and a reader sees the old file or the whole new one.
+ */
+struct outfile {
+	int dirfd;		/* the folder (not owned) */
+	int own_dirfd;		/* dirfd is ours to close */
+	FILE *fp;		/* write here */
+	char tmp[OUTFILE_NAME_MAX + 64];	/* the temporary name */
+	char name[OUTFILE_NAME_MAX + 1];	/* the final name */
+	char path[4096 + OUTFILE_NAME_MAX + 2];	/* for messages */
+	char tmp_path[4096 + OUTFILE_NAME_MAX + 66];	/* for a child */
+};
+
+/*
+ * Start writing path (a file name with or without folders; its folder
+ * must exist). Fails with a message naming path when the folder cannot
+ * be opened or the temporary file cannot be made.
+ */
+int outfile_open(struct outfile *f, const char *path, struct averr *err);
+
+/*
+ * Write: flush and close f->fp (with fsync when durable), then rename the
+ * temporary file to its name. On any failure (a full disk, EFBIG) the
+ * temporary file is removed, the old file is left as it was, and err
+ * names the file and the reason.
+ */
+int outfile_commit(struct outfile *f, int durable, struct averr *err);
+
+/* Give up: close and remove the temporary file. Safe after commit. */
+void outfile_abandon(struct outfile *f);
+
+/*
+ * Write size bytes to path through outfile (durable): the old file or
+ * the whole new one, nothing between.
+ */
+int outfile_write_all(const char *path, const void *data, size_t size,
+    struct averr *err);
+
+/* path made absolute (from the current folder) and tidied: no empty or
+ * "." parts, a ".." taken with the part before it. -1 when too long. */
+int path_absolute(const char *path, char *out, size_t n);
+
+/*
+ * An output folder: made when missing (one level; its parent must
+ * exist), known by its absolute path, and locked by a lock file
+ * (".avanim-lock", an fcntl lock) that stops a second writer at once with a
+ * message. Files made through it are remembered, so that a failed
+ * command removes them (and the folder, when it made it).
+ */
+struct outdir {
+	int fd;			/* the folder */
+	int lockfd;		/* the lock file, held */
+	int made;		/* the folder was made here */
+	char path[4096];	/* absolute */
+	char **written;		/* names renamed into place */
+	size_t nwritten, cap;
+};
+
+/* Open (or make) and lock the folder at path; *d is owned by the caller
+ * (outdir_close). */
+int outdir_open(struct outdir *d, const char *path, struct averr *err);
+
+/* Start writing NAME inside the folder (see outfile_open). */
+int outdir_file(struct outdir *d, const char *name, struct outfile *f,
+    struct averr *err);
+
+/* Commit f (see outfile_commit) and remember its name. */
+int outdir_commit(struct outdir *d, struct outfile *f, struct averr *err);
+
+/* Commit f's temporary file, written by another program, under its name
+ * (f->fp must be NULL). */
+int outdir_commit_written(struct outdir *d, struct outfile *f,
+    struct averr *err);
+
+/*
+ * Whether the folder holds output files that avanim writes (frame_N.png,
+ * video.y4m, video.mp4, sheet.png): the count, and the first name in
+ * first (size n). -1 on a read error.
+ */
+int outdir_find_outputs(struct outdir *d, char *first, size_t n,
+    struct averr *err);
+
+/* Remove every such output file from the folder (render --replace). */
+int outdir_remove_outputs(struct outdir *d, struct averr *err);
+
+/* Remove what was written through d, and the folder when d made it and
+ * it is empty; the number of files removed. */
+size_t outdir_undo(struct outdir *d);
+
+/* Release the lock, remove the lock file, close; safe twice. */
+void outdir_close(struct outdir *d);
+
+#endif
