@@ -94,6 +94,18 @@ store_export_abandon(struct store *st, int64_t id, int64_t frames,
 	return export_end(st, id, "incomplete", frames, err);
 }
 
+int
+store_export_forget(struct store *st, int64_t id, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+
+	if (store_prepare(st, &stmt, "DELETE FROM export WHERE id = ?",
+	    err) != 0)
+		return -1;
+	sqlite3_bind_int64(stmt, 1, id);
+	return store_step_done(st, stmt, "cannot forget the export", err);
+}
+
 #define EXPORT_COLUMNS "id, run_id, set_id, face_id, track, face_name, " \
 	"path, format, frames, width, height, fps, status, pid, host, " \
 	"created, finished"

@@ -48,6 +48,10 @@ int store_export_finish(struct store *st, int64_t id, int64_t frames,
 int store_export_abandon(struct store *st, int64_t id, int64_t frames,
     struct averr *err);
 
+/* Remove the record of export id: a failed render that removed every
+ * file it wrote leaves nothing to describe. Inside a transaction. */
+int store_export_forget(struct store *st, int64_t id, struct averr *err);
+
 /* One export by id. */
 int store_export_get(struct store *st, int64_t id, struct export_record *e,
     struct averr *err);

@@ -62,6 +62,26 @@ const struct cmd_entry cmd_render_entry = {
 enum { OPT_TRACK = 256, OPT_ON, OPT_FACE, OPT_FORMAT, OPT_SCALE,
     OPT_OUTSIDE, OPT_FPS, OPT_AUDIO, OPT_SHEET, OPT_JSON, OPT_REPLACE };
 
+/* Set by SIGINT and SIGTERM during a render: it stops after the frame
+ * it is on, removes what it wrote and forgets its export. */
+static volatile sig_atomic_t render_stop;
+
+static void
+on_stop_signal(int sig)
+{
+	(void)sig;
+	render_stop = 1;
+}
+
+/* The progress bar, and a stop when a signal came. */
+static int
+render_progress(void *bar, double done, double total, const char *what)
+{
+	if (render_stop)
+		return 1;
+	return progress_bar_update(bar, done, total, what);
+}
+
 /* The most runs of bad frames the warning lists one by one. */
 #define RENDER_WARN_RUNS 12
 
@@ -292,8 +312,9 @@ check_folder(struct store *st, struct outdir *out, int replace,
 	return 0;
 }
 
-/* The store's part: begin, then finish or abandon, each in its own
- * transaction. */
+/* The store's part: begin (marking the exports whose files --replace
+ * removed), then finish, or forget a render that failed and removed its
+ * files; each in its own transaction. */
 static int
 export_step(struct store *st, struct export_record *e, int step,
     struct averr *err)
@@ -310,7 +331,7 @@ export_step(struct store *st, struct export_record *e, int step,
 		rc = store_export_finish(st, e->id, e->frames, e->width,
 		    e->height, e->fps, err);
 	else
-		rc = store_export_abandon(st, e->id, e->frames, err);
+		rc = store_export_forget(st, e->id, err);
 	if (rc != 0) {
 		store_rollback(st);
 		return -1;
@@ -369,6 +390,7 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	struct progress_bar bar;
 	char path[4096 + 16], what[512];
 	struct outdir out;
+	struct sigaction sa, old_int, old_term;
 	int *bad = NULL;
 	size_t nbad = 0;
 	int rc = -1, opened = 0;
@@ -424,9 +446,17 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	o.audio = a->audio;
 	o.sheet = a->sheet;
 	progress_bar_init(&bar, stderr);
-	o.progress = progress_bar_update;
+	o.progress = render_progress;
 	o.progress_ctx = &bar;
+	render_stop = 0;
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = on_stop_signal;
+	sigemptyset(&sa.sa_mask);
+	sigaction(SIGINT, &sa, &old_int);
+	sigaction(SIGTERM, &sa, &old_term);
 	rc = render_track(&f.image, &f.mesh, &rig, track, &o, &res, err);
+	sigaction(SIGINT, &old_int, NULL);
+	sigaction(SIGTERM, &old_term, NULL);
 	progress_bar_end(&bar);
 	e.frames = (int64_t)res.frames;
 	if (rc == 0) {
