@@ -197,7 +197,8 @@ bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
 # --- audio and demo e2e tests ---
 SH_TESTS += tests/e2e-wav.sh tests/e2e-demo.sh
 # --- reliability e2e tests ---
-SH_TESTS += tests/e2e-store-safety.sh tests/e2e-output-safety.sh
+SH_TESTS += tests/e2e-store-safety.sh tests/e2e-output-safety.sh \
+	tests/e2e-limits.sh
 # --- workbench e2e tests ---
 SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh tests/e2e-tui-valgrind.sh \
 	tests/e2e-tui-rows.sh

@@ -13,6 +13,7 @@
 #include "cmd-train-opts.h"
 #include "featureset.h"
 #include "json.h"
+#include "mlp.h"
 #include "model.h"
 #include "progress.h"
 #include "store.h"
@@ -296,8 +297,9 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	sigaction(SIGINT, &sa, &old_int);
 	sigaction(SIGTERM, &sa, &old_term);
 	/* the run is recorded before training starts, in its own
-	 * transaction, so that others see it running */
-	if (store_begin(st, &err) != 0)
+	 * transaction, so that others see it running; not when training
+	 * cannot start for want of memory */
+	if (mlp_blas_headroom(&err) != 0 || store_begin(st, &err) != 0)
 		goto restore;
 	if (a.name != NULL)
 		snprintf(name, sizeof name, "%s", a.name);

@@ -197,11 +197,35 @@ mlp_init_weights(struct mlp *m, struct rng *r)
 	}
 }
 
+/*
+ * OpenBLAS takes a work buffer of 128 MiB at its first product and, when
+ * the allocation fails (an address-space limit), retries it forever. So
+ * before any product: the buffer and some room beside it must be
+ * available, or the command stops here with one line. The probe is not
+ * touched, so it costs a mapping, not memory.
+ */
+#define MLP_BLAS_HEADROOM ((size_t)136 << 20)
+
+int
+mlp_blas_headroom(struct averr *err)
+{
+	void *p = malloc(MLP_BLAS_HEADROOM);
+
+	if (p == NULL)
+		return averr_set(err, "out of memory: the BLAS library needs "
+		    "%zu MiB of address space for its work buffer, more than "
+		    "the limit leaves", MLP_BLAS_HEADROOM >> 20);
+	free(p);
+	return 0;
+}
+
 int
 mlp_work_init(struct mlp_work *wk, const struct mlp *m, size_t n,
     struct averr *err)
 {
 	memset(wk, 0, sizeof *wk);
+	if (mlp_blas_headroom(err) != 0)
+		return -1;
 	wk->n = n;
 	wk->nlayers = m->nlayers;
 	for (int l = 1; l <= m->nlayers; l++) {

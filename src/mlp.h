@@ -77,6 +77,11 @@ double mlp_output_gain(const struct mlp *m, int o);
  */
 void mlp_init_weights(struct mlp *m, struct rng *r);
 
+/* Whether the BLAS library can take its work buffer (OpenBLAS retries a
+ * failed one forever): 0, or -1 with one line. mlp_work_init checks it;
+ * a command may check it before it records anything. */
+int mlp_blas_headroom(struct averr *err);
+
 /*
  * Buffers for passes over n frames at once: the activations of every
  * layer (n x size[l], row-major) and the back-propagated deltas. act[0]
