@@ -19,6 +19,7 @@ libavcore_a_SOURCES = \
 	src/error.c src/error.h src/fault.c src/fault.h \
 	src/matrix.c src/matrix.h \
 	src/fileio.c src/fileio.h src/outfile.c src/outfile.h \
+	src/text.c src/text.h \
 	src/image.c src/image.h \
 	src/mesh.c src/mesh.h \
 	src/csv.c src/csv.h \
@@ -208,7 +209,7 @@ bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
 SH_TESTS += tests/e2e-wav.sh tests/e2e-demo.sh
 # --- reliability e2e tests ---
 SH_TESTS += tests/e2e-store-safety.sh tests/e2e-output-safety.sh \
-	tests/e2e-limits.sh
+	tests/e2e-limits.sh tests/e2e-refusals.sh
 # --- workbench e2e tests ---
 SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh tests/e2e-tui-valgrind.sh \
 	tests/e2e-tui-rows.sh

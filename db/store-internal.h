@@ -74,7 +74,7 @@ void store_blob_close(struct store_blob *b);
 
 /*
  * Before storing an imported object named name in table ("featureset"
- * or "face"): refuse a second import of the same file (same sha256)
+ * or "face"): refuse a name that breaks the name rule (text.h), refuse a second import of the same file (same sha256)
  * under the same name, and any other object of that name, unless
  * replace, in which case the old one is deleted.
  */

@@ -3,6 +3,7 @@
 
 #include "store-run.h"
 #include "store-internal.h"
+#include "text.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -61,6 +62,8 @@ store_run_begin(struct store *st, const struct run_new *r, int64_t *id,
 	char host[256] = "";
 	int64_t taken;
 
+	if (name_check(r->name, "run name", err) != 0)
+		return -1;
 	if (store_query_int(st, "SELECT count(*) FROM run WHERE name = ?",
 	    r->name, &taken, err) != 0)
 		return -1;

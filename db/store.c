@@ -6,6 +6,7 @@
 #include "fault.h"
 
 #include "fileio.h"
+#include "text.h"
 
 #include <errno.h>
 #include <signal.h>
@@ -176,6 +177,9 @@ store_check_existing(struct store *st, const char *table, const char *name,
 	int64_t id = 0;
 	char *old_sha = NULL;
 
+	if (name_check(name, strcmp(table, "face") == 0 ? "face name" :
+	    "set name", err) != 0)
+		return -1;
 	snprintf(sql, sizeof sql, "SELECT id, sha256 FROM %s WHERE name = ?",
 	    table);
 	if (store_prepare(st, &stmt, sql, err) != 0)
@@ -859,12 +863,34 @@ store_resolve(struct store *st, const char *name, enum store_kind *kind,
 	return 0;
 }
 
+/* A run that is training is not deleted under its trainer's feet. */
+static int
+refuse_running(struct store *st, int64_t id, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	int rc = 0;
+
+	if (store_prepare(st, &stmt, "SELECT name, pid FROM run WHERE id = ? "
+	    "AND status = 'running'", err) != 0)
+		return -1;
+	sqlite3_bind_int64(stmt, 1, id);
+	if (sqlite3_step(stmt) == SQLITE_ROW)
+		rc = averr_set(err, "run '%s' is training (pid %lld): stop it "
+		    "first, or use delete --force, which stops it",
+		    (const char *)sqlite3_column_text(stmt, 0),
+		    (long long)sqlite3_column_int64(stmt, 1));
+	sqlite3_finalize(stmt);
+	return rc;
+}
+
 int
 store_delete(struct store *st, enum store_kind kind, int64_t id,
     struct averr *err)
 {
 	sqlite3_stmt *stmt;
 
+	if (kind == STORE_RUN && refuse_running(st, id, err) != 0)
+		return -1;
 	for (int k = 0; k < NKINDS; k++) {
 		if (kinds[k].kind != kind)
 			continue;

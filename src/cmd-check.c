@@ -15,6 +15,7 @@
 #include "store-face.h"
 #include "store-run.h"
 #include "store-set.h"
+#include "text.h"
 
 static int cmd_check_exec(struct cmd_ctx *, int, char **);
 
@@ -45,14 +46,29 @@ problem(struct check_report *r, const char *what, const char *name,
     const char *msg)
 {
 	size_t wl = strlen(what), nl = strlen(name);
+	char *safe_name = text_escape(name), *safe_msg = text_escape(msg);
 
 	/* Messages from the store often name the object already. */
 	if (strncmp(msg, what, wl) == 0 && msg[wl] == ' ' &&
 	    strncmp(msg + wl + 1, name, nl) == 0)
-		printf("problem: %s\n", msg);
+		printf("problem: %s\n", safe_msg ? safe_msg : "out of memory");
 	else
-		printf("problem: %s %s: %s\n", what, name, msg);
+		printf("problem: %s %s: %s\n", what, safe_name ? safe_name :
+		    "?", safe_msg ? safe_msg : "out of memory");
+	free(safe_name);
+	free(safe_msg);
 	r->problems++;
+}
+
+/* A name that breaks the name rule (one stored by an older avanim or
+ * another client). */
+static void
+check_name(struct check_report *r, const char *what, const char *name)
+{
+	struct averr err;
+
+	if (name_check(name, "the name", &err) != 0)
+		problem(r, what, name, err.msg);
 }
 
 static void
@@ -63,6 +79,7 @@ check_set(struct store *st, const struct set_summary *s,
 	struct averr err;
 
 	r->checked++;
+	check_name(r, "set", s->name);
 	if (store_set_get_id(st, s->id, &fs, &err) != 0) {
 		problem(r, "set", s->name, err.msg);
 		return;
@@ -98,6 +115,7 @@ check_face(struct store *st, const struct face_summary *s,
 	struct averr err;
 
 	r->checked++;
+	check_name(r, "face", s->name);
 	if (store_face_get(st, s->name, &f, &err) != 0) {
 		problem(r, "face", s->name, err.msg);
 		return;
@@ -123,6 +141,7 @@ check_run(struct store *st, const struct run_info *ri,
 	struct averr err;
 
 	r->checked++;
+	check_name(r, "run", ri->name);
 	if (!ri->has_weights) {
 		if (strcmp(ri->status, "done") == 0)
 			problem(r, "run", ri->name, "done but has no weights");
@@ -155,8 +174,10 @@ static void
 storage_problem(void *arg, const char *msg)
 {
 	struct check_report *r = arg;
+	char *safe = text_escape(msg);
 
-	printf("problem: %s\n", msg);
+	printf("problem: %s\n", safe != NULL ? safe : "out of memory");
+	free(safe);
 	r->problems++;
 }
 

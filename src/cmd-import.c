@@ -16,6 +16,7 @@
 #include "store.h"
 #include "store-face.h"
 #include "store-set.h"
+#include "text.h"
 
 static int cmd_import_exec(struct cmd_ctx *, int, char **);
 
@@ -82,6 +83,7 @@ static int
 parse_import_opts(int argc, char **argv, struct import_opts *o)
 {
 	struct cmd_parse p;
+	struct averr nerr;
 	long n;
 	int c;
 
@@ -156,10 +158,8 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 		cmd_usage(&cmd_import_entry, "--name is required");
 		return -1;
 	}
-	if (o->name[0] == '\0' || strlen(o->name) > 200 ||
-	    strpbrk(o->name, " \t\n:") != NULL) {
-		cmd_usage(&cmd_import_entry, "--name must be 1 to 200 "
-		    "characters without spaces or ':'");
+	if (name_check(o->name, "--name", &nerr) != 0) {
+		cmd_usage(&cmd_import_entry, nerr.msg);
 		return -1;
 	}
 	return 0;

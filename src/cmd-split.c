@@ -13,6 +13,7 @@
 #include "store.h"
 #include "store-set.h"
 #include "utterance.h"
+#include "text.h"
 
 static int cmd_split_exec(struct cmd_ctx *, int, char **);
 
@@ -198,10 +199,8 @@ cmd_split_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	job.set = p.args[0];
 	if (job.prefix == NULL)
 		job.prefix = job.set;
-	if (job.prefix[0] == '\0' || strlen(job.prefix) > 200 ||
-	    strpbrk(job.prefix, " \t\n:") != NULL)
-		return cmd_usage(&cmd_split_entry, "--name must be 1 to 200 "
-		    "characters without spaces or ':'");
+	if (name_check(job.prefix, "--name", &err) != 0)
+		return cmd_usage(&cmd_split_entry, err.msg);
 	if (import_in_one_transaction(ctx->db_path, put_split, &job, &err) != 0) {
 		rc = cmd_error(&cmd_split_entry, &err);
 	} else {

@@ -20,6 +20,7 @@
 #include "table.h"
 #include "train.h"
 #include "train-opts.h"
+#include "text.h"
 
 static int cmd_train_exec(struct cmd_ctx *, int, char **);
 
@@ -123,10 +124,8 @@ parse_args(int argc, char **argv, struct train_args *a)
 		    "--train SET and --valid SET are missing");
 		return -1;
 	}
-	if (a->name != NULL && (a->name[0] == '\0' || strlen(a->name) > 200 ||
-	    strpbrk(a->name, " \t\n:") != NULL)) {
-		cmd_usage(cmd, "--name must be 1 to 200 characters without "
-		    "spaces or ':'");
+	if (a->name != NULL && name_check(a->name, "--name", &err) != 0) {
+		cmd_usage(cmd, err.msg);
 		return -1;
 	}
 	if (train_opt_finish(&a->o, &s, &err) != 0) {

@@ -13,6 +13,7 @@
 #include "outfile.h"
 #include "store.h"
 #include "store-run.h"
+#include "text.h"
 
 static int cmd_weights_exec(struct cmd_ctx *, int, char **);
 
@@ -163,10 +164,8 @@ cmd_weights_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		if (name == NULL || output != NULL)
 			return cmd_usage(cmd, "weights import takes FILE "
 			    "--name NAME");
-		if (name[0] == '\0' || strlen(name) > 200 ||
-		    strpbrk(name, " \t\n:") != NULL)
-			return cmd_usage(cmd, "--name must be 1 to 200 "
-			    "characters without spaces or ':'");
+		if (name_check(name, "--name", &err) != 0)
+			return cmd_usage(cmd, err.msg);
 		rc = weights_import(ctx, p.args[1], name, &err);
 	} else {
 		return cmd_usage(cmd, "weights export or weights import?");

@@ -2,9 +2,11 @@
 #include "config.h"
 
 #include "json.h"
+#include "text.h"
 
 #include <inttypes.h>
 #include <math.h>
+#include <string.h>
 
 void
 json_init(struct json *j, FILE *fp)
@@ -66,23 +68,37 @@ void json_object_end(struct json *j) { close_container(j, '}'); }
 void json_array_begin(struct json *j) { open_container(j, '['); }
 void json_array_end(struct json *j) { close_container(j, ']'); }
 
+/* A JSON string: always valid UTF-8, whatever s holds (a byte that is
+ * not UTF-8 becomes U+FFFD), with every control character escaped. */
 static void
 write_string(FILE *fp, const char *s)
 {
+	const unsigned char *p = (const unsigned char *)s;
+	size_t n = strlen(s), k = 0;
+
 	fputc('"', fp);
-	for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
-		switch (*p) {
+	while (k < n) {
+		uint32_t cp;
+		size_t len = utf8_decode(p + k, n - k, &cp);
+
+		if (len == 0) {
+			fputs("\\ufffd", fp);
+			k++;
+			continue;
+		}
+		switch (cp) {
 		case '"': fputs("\\\"", fp); break;
 		case '\\': fputs("\\\\", fp); break;
 		case '\n': fputs("\\n", fp); break;
 		case '\r': fputs("\\r", fp); break;
 		case '\t': fputs("\\t", fp); break;
 		default:
-			if (*p < 0x20)
-				fprintf(fp, "\\u%04x", *p);
+			if (text_is_control(cp))
+				fprintf(fp, "\\u%04x", (unsigned)cp);
 			else
-				fputc(*p, fp);
+				fwrite(p + k, 1, len, fp);
 		}
+		k += len;
 	}
 	fputc('"', fp);
 }

@@ -33,6 +33,40 @@ model_inputs(const struct model *m)
 	return m->nnets > 0 ? m->net[0].size[0] : 0;
 }
 
+/* Whether count values of one kind are finite, within
+ * +-MODEL_VALUE_MAX, and (for ranges) min <= max. */
+static int
+check_array(const double *v, const double *hi, int count, int net,
+    const char *what, struct averr *err)
+{
+	for (int i = 0; i < count; i++) {
+		if (!isfinite(v[i]) || fabs(v[i]) > MODEL_VALUE_MAX)
+			return averr_set(err, "network %d: %s %d is %g: values "
+			    "beyond +-%g cannot give finite outputs", net + 1,
+			    what, i + 1, v[i], MODEL_VALUE_MAX);
+		if (hi != NULL && (!isfinite(hi[i]) ||
+		    fabs(hi[i]) > MODEL_VALUE_MAX || hi[i] < v[i]))
+			return averr_set(err, "network %d: the range of %s %d "
+			    "is [%g, %g]: a range must be finite, within +-%g, "
+			    "and its max at least its min", net + 1, what,
+			    i + 1, v[i], hi[i], MODEL_VALUE_MAX);
+	}
+	return 0;
+}
+
+/* The weights and scaling ranges of network k are all usable. */
+static int
+check_values(const struct mlp *n, int k, struct averr *err)
+{
+	if (check_array(n->w, NULL, (int)n->nparams, k, "weight", err) != 0 ||
+	    check_array(n->in_min, n->in_max, n->size[0], k, "input",
+	    err) != 0 ||
+	    check_array(n->out_min, n->out_max, n->size[n->nlayers], k,
+	    "output", err) != 0)
+		return -1;
+	return 0;
+}
+
 int
 model_check(const struct model *m, struct averr *err)
 {
@@ -59,6 +93,9 @@ model_check(const struct model *m, struct averr *err)
 		for (int o = 0; o < nout; o++)
 			covered[m->first_dim[k] + o]++;
 	}
+	for (int k = 0; k < m->nnets; k++)
+		if (check_values(&m->net[k], k, err) != 0)
+			return -1;
 	for (int d = 1; d < VIS_DIMS; d++)
 		if (covered[d] != covered[0])
 			return averr_set(err, "visual dimension %d is predicted "

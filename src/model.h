@@ -11,6 +11,10 @@
 /* The most networks a model has: a committee of up to 16 for each of
  * the 3 visual dimensions. */
 #define MODEL_MAX_COMMITTEE 16
+/* The largest weight or scaling bound a model may hold: far beyond what
+ * the data (pixels, audio features) give, short of what overflows. */
+#define MODEL_VALUE_MAX 1e6
+
 #define MODEL_MAX_NETS (MODEL_MAX_COMMITTEE * VIS_DIMS)
 
 /* The largest weights text avanim reads, in bytes. */
@@ -42,8 +46,9 @@ void model_free(struct model *m);
 int model_inputs(const struct model *m);
 
 /* Check that the networks agree on the inputs, cover each visual
- * dimension the same number of times, and that smooth is odd and at
- * least 1. */
+ * dimension the same number of times, hold weights and scaling ranges
+ * that are finite and within +-MODEL_VALUE_MAX (ranges with max >= min),
+ * and that smooth is odd and at least 1. */
 int model_check(const struct model *m, struct averr *err);
 
 /* How many networks predict each visual dimension (after model_check). */

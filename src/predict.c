@@ -3,6 +3,7 @@
 
 #include "predict.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -87,6 +88,14 @@ predict_track(const struct model *m, const struct featureset *fs,
 			MATRIX_AT(track, t, d) = featureset_is_speech(fs, t) ?
 			    MATRIX_AT(track, t, d) / model_committee(m) : 0;
 	rc = predict_smooth(track, m->smooth, err);
+	for (size_t t = 0; rc == 0 && t < n; t++)
+		for (int d = 0; d < VIS_DIMS; d++)
+			if (!isfinite(MATRIX_AT(track, t, d))) {
+				rc = averr_set(err, "the predicted track is not "
+				    "finite at frame %zu (dimension %d): the "
+				    "weights do not fit this set", t, d);
+				break;
+			}
 done:
 	free(out);
 	if (rc != 0)

@@ -2,6 +2,7 @@
 #include "config.h"
 
 #include "table.h"
+#include "text.h"
 
 #include <stdarg.h>
 #include <stdlib.h>
@@ -10,6 +11,16 @@
 static int
 add_row(struct table *t, char **cells)
 {
+	/* Cells often hold names from the store: no control character
+	 * reaches the terminal. */
+	for (int c = 0; c < t->ncols; c++) {
+		char *safe = text_escape(cells[c]);
+
+		if (safe != NULL) {
+			free(cells[c]);
+			cells[c] = safe;
+		}
+	}
 	if (t->nrows == t->cap) {
 		int ncap = t->cap == 0 ? 16 : t->cap * 2;
 		char **grown = realloc(t->cells,

@@ -1,0 +1,39 @@
+/* text.h: the rule for object names, and text from the store made safe
+ * for a terminal and for JSON. */
+#ifndef AVANIM_TEXT_H
+#define AVANIM_TEXT_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "error.h"
+
+/* The longest name of a set, face, run or evaluation, in bytes. */
+#define NAME_MAX_BYTES 200
+
+/*
+ * The name rule, the same for every object: 1 to NAME_MAX_BYTES bytes of
+ * valid UTF-8 with no control character (U+0000-U+001F, U+007F-U+009F),
+ * no space and no ':' (which "show" reads as a kind: prefix). 0 when name keeps it; else -1 with a
+ * message naming what (e.g. "set name") and the first offence.
+ */
+int name_check(const char *name, const char *what, struct averr *err);
+
+/*
+ * The UTF-8 sequence at p (at most n bytes): its length (1-4) and code
+ * point, or 0 when it is not valid UTF-8 (overlong, a surrogate, beyond
+ * U+10FFFF, cut short).
+ */
+size_t utf8_decode(const unsigned char *p, size_t n, uint32_t *cp);
+
+/* Whether cp is a control character (C0, DEL or C1). */
+int text_is_control(uint32_t cp);
+
+/*
+ * s made safe for a terminal: control characters and bytes that are not
+ * UTF-8 written as \xNN. malloc'd (NULL on out of memory), owned by the
+ * caller; NULL for NULL.
+ */
+char *text_escape(const char *s);
+
+#endif
