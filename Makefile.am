@@ -230,6 +230,7 @@ FUZZ_SOURCES = tests/fuzz/fuzz.h tests/fuzz/fuzz-csv.c tests/fuzz/fuzz-mesh.c \
 	tests/fuzz/fuzz-image.c tests/fuzz/fuzz-matfile.c tests/fuzz/fuzz-rig.c \
 	tests/fuzz/fuzz-weights.c
 FUZZ_SOURCES += tests/fuzz/fuzz-wav.c
+FUZZ_SOURCES += tests/fuzz/fuzz-mat73.c
 noinst_PROGRAMS += tests/fuzz-replay
 tests_fuzz_replay_SOURCES = tests/fuzz/replay.c $(FUZZ_SOURCES)
 tests_fuzz_replay_LDADD = libavcore.a $(CORE_LIBS)
@@ -274,6 +275,11 @@ tests_fuzz_fuzz_wav_SOURCES = tests/fuzz/fuzz-wav.c tests/fuzz/fuzz.h
 tests_fuzz_fuzz_wav_CFLAGS = $(FUZZ_COMPILE_FLAGS)
 tests_fuzz_fuzz_wav_LDFLAGS = $(FUZZ_LINK_FLAGS)
 tests_fuzz_fuzz_wav_LDADD = $(FUZZ_LIBS)
+FUZZ_TARGETS += tests/fuzz/fuzz-mat73
+tests_fuzz_fuzz_mat73_SOURCES = tests/fuzz/fuzz-mat73.c tests/fuzz/fuzz.h
+tests_fuzz_fuzz_mat73_CFLAGS = $(FUZZ_COMPILE_FLAGS)
+tests_fuzz_fuzz_mat73_LDFLAGS = $(FUZZ_LINK_FLAGS)
+tests_fuzz_fuzz_mat73_LDADD = $(FUZZ_LIBS)
 endif
 
 # make fuzz-smoke: each target for FUZZ_SECONDS from its seeds; any crash,

@@ -278,8 +278,12 @@ mat5_check(const unsigned char *data, size_t size, const char *name,
 	if (size < 128)
 		return averr_set(err, "%s: not a readable MAT-file (%zu bytes, "
 		    "shorter than its header)", name, size);
-	if (data[124] == 0x00 && data[125] == 0x02)
-		return 0;	/* 7.3: an HDF5 file, left to libmatio */
+	if ((data[124] == 0x00 && data[125] == 0x02) ||
+	    (data[124] == 0x02 && data[125] == 0x00) ||
+	    (size >= 520 && memcmp(data + 512, "\211HDF\r\n\032\n", 8) == 0))
+		return averr_set(err, "%s: a MATLAB v7.3 (HDF5) MAT-file, which "
+		    "avanim does not read (its HDF5 reader crashes on damaged "
+		    "files); save it again with save(..., '-v7')", name);
 	if (data[126] == 'I' && data[127] == 'M')
 		w.swap = 0;
 	else if (data[126] == 'M' && data[127] == 'I')

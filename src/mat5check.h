@@ -14,7 +14,8 @@
  * structs and cells made of whole arrays. libmatio trusts these sizes
  * and allocates what they claim, so avanim checks them first. Sparse
  * matrices, objects and function handles are refused (avanim reads
- * none). name is for messages. A level-7.3 (HDF5) file is accepted as is.
+ * none). name is for messages. A level-7.3 (HDF5) file is refused with
+ * one line: libhdf5 (under libmatio) trusts what a damaged file says.
  */
 int mat5_check(const unsigned char *data, size_t size, const char *name,
     struct averr *err);

@@ -97,4 +97,30 @@ for f in t-ragged t-two t-nan t-empty; do
 	expect_refused "$f\.csv" "track $f" render --track "$TMP/$f.csv" --face f -o "$TMP/out-$f"
 	[ -e "$TMP/out-$f/frame_0000.png" ] && fail "track $f: frames were written"
 done
+
+# --- MATLAB v7.3 (HDF5) MAT-files, whole and damaged -----------------------
+# libmatio's own writer makes the file; 120 damaged copies (a byte changed
+# at a random place, with a fixed seed, or cut short) must each be refused
+# with one line of avanim's, no diagnostics of libhdf5's, no crash.
+"$MKDATA" mat v73 "$TMP/v73.mat" || fail "mkdata mat v73"
+expect_refused "v73\.mat: a MATLAB v7\.3 \(HDF5\) MAT-file.*-v7" "a v7.3 MAT-file" import mat "$TMP/v73.mat" --name v
+size=$(wc -c <"$TMP/v73.mat")
+awk -v n="$size" 'BEGIN { srand(7); for (i = 0; i < 120; i++) printf "%d %d %d\n", i % 4, int(rand() * n), int(rand() * 255) + 1 }' >"$TMP/v73.plan"
+bad=0
+while read -r how off val; do
+	f="$TMP/v73-damaged.mat"
+	if [ "$how" = 0 ]; then
+		head -c "$off" "$TMP/v73.mat" >"$f"
+	else
+		cp "$TMP/v73.mat" "$f"
+		printf "$(printf '\\%03o' "$val")" | dd of="$f" bs=1 seek="$off" conv=notrunc 2>/dev/null
+	fi
+	"$AVANIM" -d "$DB" import mat "$f" --name v >"$TMP/out" 2>"$TMP/err"
+	rc=$?
+	if [ "$rc" -ne 1 ] || [ "$(wc -l <"$TMP/err")" -ne 1 ] || ! grep -q "^avanim: import: .*v73-damaged.mat" "$TMP/err"; then
+		bad=$((bad + 1))
+		fail "v7.3 damaged ($how $off $val): exit $rc: $(head -c 300 "$TMP/err")"
+	fi
+done <"$TMP/v73.plan"
+[ "$bad" -eq 0 ] && pass "120 damaged v7.3 MAT-files refused with one line each"
 finish

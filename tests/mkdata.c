@@ -105,7 +105,10 @@ write_var(mat_t *mat, matvar_t *v)
 static int
 write_mat(const char *kind, const char *out)
 {
-	mat_t *mat = Mat_CreateVer(out, NULL, MAT_FT_MAT5);
+	/* Kind "v73" is the good file in MATLAB's -v7.3 format (HDF5), as
+	 * libmatio writes it. */
+	mat_t *mat = Mat_CreateVer(out, NULL, strcmp(kind, "v73") == 0 ?
+	    MAT_FT_MAT73 : MAT_FT_MAT5);
 	double *sil = malloc(3 * sizeof *sil);
 	int ok = 1;
 

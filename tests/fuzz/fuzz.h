@@ -17,6 +17,7 @@ int fuzz_matfile(const uint8_t *data, size_t size);
 int fuzz_rig(const uint8_t *data, size_t size);
 int fuzz_weights(const uint8_t *data, size_t size);
 int fuzz_wav(const uint8_t *data, size_t size);
+int fuzz_mat73(const uint8_t *data, size_t size);
 
 /* In a libFuzzer build, one target per program. */
 #ifdef AVANIM_FUZZER

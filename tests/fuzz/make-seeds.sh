@@ -40,6 +40,11 @@ for f in "$out"/image/*.png "$out"/image/*.jpg; do truncations "$f"; done
 truncations "$out/matfile/zlib.mat"
 truncations "$out/matfile/ok.mat"
 
+# MATLAB v7.3 (HDF5) files, written by libmatio itself, and truncations.
+mkdir -p "$out/mat73"
+"$mkdata" mat v73 "$out/mat73/ok.mat"
+truncations "$out/mat73/ok.mat"
+
 # WAV: 16 samples of 16-bit mono at 8000 Hz; the same claiming far more
 # data than it has; a 2-channel 32-bit float one; truncations.
 mkdir -p "$out/wav"

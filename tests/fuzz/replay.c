@@ -26,6 +26,7 @@ static const struct {
 	{ "rig", fuzz_rig },
 	{ "weights", fuzz_weights },
 	{ "wav", fuzz_wav },
+	{ "mat73", fuzz_mat73 },
 	/* --- more fuzz targets --- */
 };
 
