@@ -143,4 +143,28 @@ expect_out "run 'r': the weights are damaged" "check names the run"
 rc=$?
 expect_rc 1 "weights export of damaged weights"
 expect_err_line "run 'r': the weights are damaged" "one line"
+
+# --- a store in a folder we cannot write ------------------------------------
+# SQLite needs its -shm file beside a WAL store: the message says so
+# instead of "not a store". As root, the command runs as nobody.
+mkdir "$TMP/ro"
+cp "$DB" "$TMP/ro/store.db"
+chmod 755 "$TMP"
+chmod 644 "$TMP/ro/store.db"
+chmod 555 "$TMP/ro"
+as_user=""
+[ "$(id -u)" = 0 ] && command -v setpriv >/dev/null && as_user="setpriv --reuid=65534 --regid=65534 --clear-groups"
+if [ "$(id -u)" != 0 ] || [ -n "$as_user" ]; then
+	cp "$TMP/ro/store.db" "$TMP/ro.before"
+	$as_user "$AVANIM" -d "$TMP/ro/store.db" list >"$TMP/out" 2>"$TMP/err"
+	rc=$?
+	if [ "$rc" -eq 0 ]; then
+		pass "list in a read-only folder works"
+	else
+		expect_rc 1 "list in a read-only folder"
+		expect_err_line "store.db: cannot read the store: its folder is not writable" "the message says why"
+	fi
+	bytes_same "a store in a read-only folder" "$TMP/ro/store.db" "$TMP/ro.before"
+fi
+chmod 755 "$TMP/ro"
 finish
