@@ -104,13 +104,13 @@ expect_err '^avanim: import: import csv: --audio FILE is missing$' \
 av train --train hs/train
 expect_err '^avanim: train: --valid SET is missing$' "train without --valid"
 
-# --- delete takes no options ---
+# --- delete takes only --force ---
 store_dump "$TMP/before"
-av delete --force hs/test
-expect_rc 2 "delete --force is a usage error"
+av delete --all hs/test
+expect_rc 2 "delete --all is a usage error"
 store_dump "$TMP/after"
-cmp -s "$TMP/before" "$TMP/after" && pass "delete --force deletes nothing" ||
-	fail "delete --force changed the store"
+cmp -s "$TMP/before" "$TMP/after" && pass "delete --all deletes nothing" ||
+	fail "delete --all changed the store"
 av delete -- hs/test
 expect_rc 0 "delete -- hs/test"
 finish
