@@ -212,7 +212,12 @@ mlp_init_weights(struct mlp *m, struct rng *r)
 int
 mlp_blas_headroom(struct averr *err)
 {
-	void *p = malloc(MLP_BLAS_HEADROOM);
+	void *p;
+
+	/* The library itself first: loading it takes address space too. */
+	if (linalg_load(err) != 0)
+		return -1;
+	p = malloc(MLP_BLAS_HEADROOM);
 
 	if (p == NULL)
 		return averr_set(err, "out of memory: the BLAS library needs "
@@ -227,7 +232,7 @@ mlp_work_init(struct mlp_work *wk, const struct mlp *m, size_t n,
     struct averr *err)
 {
 	memset(wk, 0, sizeof *wk);
-	if (linalg_load(err) != 0 || mlp_blas_headroom(err) != 0)
+	if (mlp_blas_headroom(err) != 0)
 		return -1;
 	wk->n = n;
 	wk->nlayers = m->nlayers;

@@ -7,10 +7,8 @@
 need_course
 command -v sqlite3 >/dev/null || skip "the sqlite3 CLI is not installed"
 command -v timeout >/dev/null || skip "timeout (coreutils) is missing"
-# OpenBLAS's thread pool starts before main; until avanim sets its
-# threads itself, one thread is asked for here.
-OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1}
-export OPENBLAS_NUM_THREADS
+# avanim sets BLAS's threads itself: the environment has no say here.
+unset OPENBLAS_NUM_THREADS
 
 av init
 av import mat "$MAT" --name c
