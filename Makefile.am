@@ -29,7 +29,7 @@ libavcore_a_SOURCES = \
 	src/segment.c src/segment.h \
 	src/face.c src/face.h \
 	src/json.c src/json.h \
-	src/table.c src/table.h \
+	src/table.c src/table.h src/spark.c src/spark.h \
 	src/progress.c src/progress.h \
 	src/optdef.c src/optdef.h \
 	src/suggest.c src/suggest.h \
@@ -224,6 +224,9 @@ SH_TESTS += tests/e2e-store-safety.sh tests/e2e-output-safety.sh \
 # --- workbench e2e tests ---
 SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh tests/e2e-tui-valgrind.sh \
 	tests/e2e-tui-rows.sh
+# --- usability e2e tests ---
+SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \
+	tests/e2e-ux.sh tests/e2e-tui-eval.sh tests/e2e-tui-form.sh
 
 EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp $(SH_TESTS) bench/run
 # --- extra dist ---

@@ -12,18 +12,20 @@
 
 static int cmd_eval_exec(struct cmd_ctx *, int, char **);
 
-enum { OPT_ON = OPTDEF_LONG_ONLY, OPT_JSON };
+enum { OPT_ON = OPTDEF_LONG_ONLY, OPT_NEW, OPT_JSON };
 
 static const struct optdef eval_options[] = {
 	{ "on", OPT_ON, "SET", "the set to measure on (it needs a visual "
 	    "track)" },
+	{ "new", OPT_NEW, NULL, "keep the run's earlier evaluation on the set "
+	    "and add another (by default it is replaced)" },
 	{ "json", OPT_JSON, NULL, "print the result as JSON" },
 	{ NULL, 0, NULL, NULL }
 };
 
 const struct cmd_entry cmd_eval_entry = {
 	.name = "eval",
-	.usage = "RUN --on SET [--json]",
+	.usage = "RUN --on SET [--new] [--json]",
 	.summary = "Measure a run on a set, per dimension and per digit, and "
 	    "store the evaluation.",
 	.options = eval_options,
@@ -41,7 +43,7 @@ cmd_eval_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	const char *on = NULL, *run;
 	char *json = NULL;
 	int64_t id;
-	int c, as_json = 0, rc = -1;
+	int c, as_json = 0, add_new = 0, replaced = 0, rc = -1;
 
 	cmd_parse_init(&p, &cmd_eval_entry, argc, argv);
 	while ((c = cmd_getopt(&p)) != -1) {
@@ -49,6 +51,8 @@ cmd_eval_exec(struct cmd_ctx *ctx, int argc, char **argv)
 			on = p.arg;
 		else if (c == OPT_JSON)
 			as_json = 1;
+		else if (c == OPT_NEW)
+			add_new = 1;
 		else
 			return CMD_USAGE;
 	}
@@ -68,12 +72,14 @@ cmd_eval_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		averr_set(&err, "out of memory");
 		goto out;
 	}
-	if (eval_store(st, "eval", run, on, &r, json, &id, &err) != 0)
+	if (eval_store(st, "eval", run, on, &r, json, &id, add_new ? NULL :
+	    &replaced, &err) != 0)
 		goto out;
 	if (as_json) {
 		fputs(json, stdout);
 	} else {
-		printf("eval-%lld: %s on %s\n\n", (long long)id, run, on);
+		printf("eval-%lld: %s on %s%s\n\n", (long long)id, run, on,
+		    replaced ? " (replaces the earlier evaluation)" : "");
 		evalreport_print(stdout, &r);
 	}
 	rc = 0;

@@ -743,6 +743,14 @@ columns(const struct matrix *Y, int first, int count, struct matrix *out,
 	return 0;
 }
 
+void
+train_opts_settle(struct train_opts *o)
+{
+	/* Every member of a ridge committee would be the same model. */
+	if (o->algo == TRAIN_RIDGE)
+		o->committee = 1;
+}
+
 int
 train_model(struct model *model, const struct featureset *train,
     const struct featureset *valid, const struct train_opts *o,
@@ -750,9 +758,12 @@ train_model(struct model *model, const struct featureset *train,
     struct averr *err)
 {
 	struct matrix X = { 0 }, Y = { 0 }, Xv = { 0 }, Yv = { 0 };
+	struct train_opts settled = *o;
 	double t0 = progress_now(), vsum = 0;
 	int rc = -1, nh = o->algo == TRAIN_RIDGE ? 0 : o->nhidden;
 
+	train_opts_settle(&settled);
+	o = &settled;
 	model_init(model);
 	memset(res, 0, sizeof *res);
 	res->best_valid_mse = NAN;
@@ -815,4 +826,37 @@ done:
 	matrix_free(&Xv);
 	matrix_free(&Yv);
 	return rc;
+}
+
+double
+train_progress(const struct train_epoch *e, size_t n, int nets,
+    int max_epochs)
+{
+	int net = -1, epochs = 0, done = 0, done_epochs = 0;
+	double expect, cur;
+
+	if (nets < 1)
+		nets = 1;
+	for (size_t k = 0; k < n; k++) {
+		if (e[k].net != net) {
+			if (net >= 0)
+				done++, done_epochs += epochs;
+			net = e[k].net;
+			epochs = 0;
+		}
+		if (e[k].epoch > epochs)
+			epochs = e[k].epoch;
+	}
+	if (net < 0)
+		return 0;
+	/* The networks done show how long one takes under the stopping
+	 * rule; before the first is done, the epoch limit is all there is. */
+	expect = done > 0 ? (double)done_epochs / done : max_epochs;
+	if (max_epochs > 0 && expect > max_epochs)
+		expect = max_epochs;
+	cur = expect > 0 ? epochs / expect : 0;
+	if (cur > 0.99)
+		cur = 0.99;
+	cur = (net + cur) / nets;
+	return cur < 1 ? cur : 0.99;
 }
