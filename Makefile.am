@@ -25,7 +25,8 @@ libavcore_a_CFLAGS = $(BASE_CFLAGS) $(MATIO_CFLAGS) $(ZLIB_CFLAGS) $(PNG_CFLAGS)
 libavcore_a_SOURCES = \
 	src/error.c src/error.h src/fault.c src/fault.h \
 	src/matrix.c src/matrix.h \
-	src/fileio.c src/fileio.h \
+	src/fileio.c src/fileio.h src/outfile.c src/outfile.h \
+	src/text.c src/text.h \
 	src/image.c src/image.h \
 	src/mesh.c src/mesh.h \
 	src/csv.c src/csv.h \
@@ -200,6 +201,9 @@ tests_test_tui_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS)
 tests_test_tui_SOURCES = tests/test-tui.c tui/list.c tui/keys.c
 tests_test_tui_LDADD = $(CMOCKA_LIBS) $(CURSES_LIBS)
 endif
+# --- reliability tests ---
+SH_TESTS += tests/e2e-store-safety.sh tests/e2e-output-safety.sh \
+	tests/e2e-limits.sh tests/e2e-refusals.sh
 # --- usability tests ---
 SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \
 	tests/e2e-ux.sh tests/e2e-tui-eval.sh tests/e2e-tui-form.sh
@@ -212,6 +216,7 @@ FUZZ_SOURCES = tests/fuzz/fuzz.h tests/fuzz/fuzz-csv.c tests/fuzz/fuzz-mesh.c \
 	tests/fuzz/fuzz-image.c tests/fuzz/fuzz-matfile.c tests/fuzz/fuzz-rig.c \
 	tests/fuzz/fuzz-weights.c
 FUZZ_SOURCES += tests/fuzz/fuzz-wav.c
+FUZZ_SOURCES += tests/fuzz/fuzz-mat73.c
 noinst_PROGRAMS += tests/fuzz-replay
 tests_fuzz_replay_SOURCES = tests/fuzz/replay.c $(FUZZ_SOURCES)
 # its own objects' names, apart from the libFuzzer targets' in tests/fuzz/

@@ -16,7 +16,7 @@ command -v jq >/dev/null || skip "jq is not installed"
 av init
 av import mat "$MAT" --name keep
 expect_rc 0 "import the sets to keep"
-sqlite3 "$DB" "SELECT name, frames, length(audio) FROM featureset ORDER BY name" >"$TMP/kept"
+sqlite3 "$DB" "SELECT name, frames, (SELECT length(data) FROM blob WHERE id = audio_blob) FROM featureset ORDER BY name" >"$TMP/kept"
 av train --train keep/train --valid keep/validate --name earlier --committee 1
 expect_rc 0 "an earlier run to keep"
 earlier() {
@@ -31,7 +31,7 @@ expect_rc 0 "a face to render"
 after_crash() {
 	ic=$(sqlite3 "$DB" "PRAGMA integrity_check" 2>&1)
 	[ "$ic" = ok ] || fail "$1: integrity_check says $ic"
-	sqlite3 "$DB" "SELECT name, frames, length(audio) FROM featureset WHERE name LIKE 'keep/%' ORDER BY name" >"$TMP/now"
+	sqlite3 "$DB" "SELECT name, frames, (SELECT length(data) FROM blob WHERE id = audio_blob) FROM featureset WHERE name LIKE 'keep/%' ORDER BY name" >"$TMP/now"
 	cmp -s "$TMP/kept" "$TMP/now" || fail "$1: the earlier sets changed"
 	earlier >"$TMP/now"
 	cmp -s "$TMP/earlier" "$TMP/now" || fail "$1: the earlier run changed"
