@@ -64,10 +64,11 @@ for what in "list --json" "show r --json" "list sets --json"; do
 done
 
 # --- weights that cannot give finite outputs ------------------------------
-sed '0,/^out_max .*/s//out_max 1e308/' "$TMP/w.txt" >"$TMP/w308.txt"
-sed '0,/^out_min .*/s//out_min -1e300/' "$TMP/w.txt" >"$TMP/wmin.txt"
-sed '0,/^in_max .*/s//in_max 1e7 1 1 1 1 1/' "$TMP/w.txt" >"$TMP/win.txt"
-sed '0,/^out_max .*/s//out_max -5/' "$TMP/w.txt" >"$TMP/wrev.txt"
+# (the first value of the first network's line; a joint network has more)
+sed '0,/^out_max [^ ]*/s//out_max 1e308/' "$TMP/w.txt" >"$TMP/w308.txt"
+sed '0,/^out_min [^ ]*/s//out_min -1e300/' "$TMP/w.txt" >"$TMP/wmin.txt"
+sed '0,/^in_max [^ ]*/s//in_max 1e7/' "$TMP/w.txt" >"$TMP/win.txt"
+sed '0,/^out_max [^ ]*/s//out_max -5/' "$TMP/w.txt" >"$TMP/wrev.txt"
 awk '/^layer 1$/ && !done { print; getline; $1 = "1e200"; done = 1 } { print }' "$TMP/w.txt" >"$TMP/wbig.txt"
 for f in w308 wmin win wrev wbig; do
 	expect_refused "$f.txt: (line [0-9]+: output 1: minimum above maximum|network 1: .*(beyond|range))" "weights import of $f" weights import "$TMP/$f.txt" --name "$f"
@@ -83,7 +84,9 @@ db = sqlite3.connect(sys.argv[1])
 (w,) = db.execute("SELECT weights FROM run WHERE name = 'again'").fetchone()
 lines = w.split("\n")
 i = next(k for k, l in enumerate(lines) if l.startswith("out_max "))
-lines[i] = "out_max 9e307"
+parts = lines[i].split(" ")
+parts[1] = "9e307"
+lines[i] = " ".join(parts)
 w = "\n".join(lines)
 db.execute("UPDATE run SET weights = ?, weights_sha256 = ? WHERE name = 'again'",
            (w, hashlib.sha256(w.encode()).hexdigest()))
