@@ -139,6 +139,9 @@ const char *const store_migrations[] = {
 	");"
 	"CREATE INDEX run_status ON run(status);"
 	"CREATE INDEX evaluation_run ON evaluation(run_id);",
+	/* a face's own scale: its mouth width relative to the data's */
+	"ALTER TABLE face ADD COLUMN scale REAL NOT NULL DEFAULT 1"
+	"  CHECK (scale > 0);",
 };
 
 const int store_migration_count =

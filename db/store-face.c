@@ -50,8 +50,8 @@ store_face_put(struct store *st, struct face *f, int replace,
 		return -1;
 	if (store_prepare(st, &stmt, "INSERT INTO face (name, width, height, "
 	    "channels, pixels, vertices, triangles, mesh_xy, mesh_tri, rig, "
-	    "source, sha256, mesh_source, mesh_sha256) VALUES (?, ?, ?, ?, ?, "
-	    "?, ?, ?, ?, ?, ?, ?, ?, ?)", err) != 0)
+	    "source, sha256, mesh_source, mesh_sha256, scale) VALUES (?, ?, ?, "
+	    "?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", err) != 0)
 		return -1;
 	store_bind_text(stmt, 1, f->name);
 	sqlite3_bind_int(stmt, 2, f->image.width);
@@ -69,6 +69,7 @@ store_face_put(struct store *st, struct face *f, int replace,
 	store_bind_text(stmt, 12, f->sha256[0] ? f->sha256 : NULL);
 	store_bind_text(stmt, 13, f->mesh_source);
 	store_bind_text(stmt, 14, f->mesh_sha256[0] ? f->mesh_sha256 : NULL);
+	sqlite3_bind_double(stmt, 15, f->scale > 0 ? f->scale : 1);
 	if (store_step_done(st, stmt, "cannot store the face", err) != 0)
 		return -1;
 	f->id = sqlite3_last_insert_rowid(st->db);
@@ -117,7 +118,7 @@ load_mesh(sqlite3_stmt *stmt, struct mesh *m, const char *name,
 
 #define FACE_COLUMNS "SELECT id, name, width, height, channels, pixels, " \
 	"vertices, triangles, mesh_xy, mesh_tri, rig, source, sha256, " \
-	"mesh_source, mesh_sha256, created FROM face "
+	"mesh_source, mesh_sha256, created, scale FROM face "
 
 /* The face of the prepared, bound query stmt (finalized here); name is
  * how it was asked for, for messages. */
@@ -159,6 +160,7 @@ load_face(struct store *st, sqlite3_stmt *stmt, const char *name,
 	snprintf(f->mesh_sha256, sizeof f->mesh_sha256, "%s",
 	    s ? (const char *)s : "");
 	store_copy_created(stmt, 15, f->created);
+	f->scale = sqlite3_column_double(stmt, 16);
 	sqlite3_finalize(stmt);
 	return 0;
 }

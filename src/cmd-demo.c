@@ -371,13 +371,18 @@ render_one(struct demo_run *r, const struct rig *rig,
 	o.dir = dir;
 	o.fps = r->opts.fps;
 	/* The mesh covers all but the mouth opening, which is dark. */
-	o.outside = WARP_OUTSIDE_BLACK;
+	o.look.outside = WARP_OUTSIDE_BLACK;
+	o.look.interior = frame_default_interior(rig);
 	o.audio = audio;
 	o.sheet = sheet;
 	o.progress = progress_bar_update;
 	o.progress_ctx = &r->bar;
 	rc = render_track(&f->image, &f->mesh, rig, track, &o, res, err);
 	progress_bar_end(&r->bar);
+	if (rc == 0) {
+		e.width = res->width;
+		e.height = res->height;
+	}
 	/* A failed render keeps its own message; the record says so. */
 	if (rc != 0)
 		ferr = &ignored;

@@ -89,7 +89,7 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 	if (o->nfiles < 1)
 		return cmd_usage(&cmd_import_entry, "import wav takes one or "
 		    "more sound files");
-	if (o->audio || o->image || o->mesh || o->rig)
+	if (o->audio || o->image || o->mesh || o->rig || o->fit || o->lips)
 		return cmd_usage(&cmd_import_entry, "--audio, --image, --mesh "
 		    "and --rig are not for import wav");
 	if (o->labels != NULL && (o->labels[0] == '\0' ||

@@ -13,6 +13,8 @@
 #include "featureset.h"
 #include "fileio.h"
 #include "matfile.h"
+#include "meshfit.h"
+#include "mouth.h"
 #include "rig.h"
 #include "store.h"
 #include "store-face.h"
@@ -28,7 +30,8 @@ const struct cmd_entry cmd_import_entry = {
 	    "wav FILE... --name NAME [--visual V.csv] [--labels STRING] "
 	    "[--silence T1,T2] [--fps RATE] [--coeffs N] [--context N] "
 	    "[--window SECONDS] [--replace]\n"
-	    "face --image IMG --mesh MESH --name NAME [--rig FILE] "
+	    "face --image IMG (--mesh MESH | --fit X1,Y1,X2,Y2 [--mesh "
+	    "TEMPLATE]) [--lips TOP,BOTTOM] --name NAME [--rig FILE] "
 	    "[--replace]",
 	.summary = "Import feature sets from a MAT-file, CSV files or speech "
 	    "recordings, or a face from an image and a mesh.",
@@ -50,7 +53,12 @@ const struct cmd_entry cmd_import_entry = {
 	    "hop, 1/15 s at 30 fps)\n"
 	    "  --fps RATE        frames a second (default 30)\n"
 	    "  --image FILE      face: the neutral image, PNG or JPEG\n"
-	    "  --mesh FILE       face: the triangle mesh\n"
+	    "  --mesh FILE       face: the triangle mesh (with --fit: the "
+	    "template to place)\n"
+	    "  --fit X1,Y1,X2,Y2 face: place the template mesh (default the "
+	    "demo's drawn mouth) by the mouth corners, 0-based pixels\n"
+	    "  --lips TOP,BOTTOM face, with --fit: the y of the outer edge of "
+	    "the upper and lower lip at the middle\n"
 	    "  --rig FILE        face: a rig file (default: the ece417 rig for "
 	    "a 33-vertex mesh)\n"
 	    "  --replace         replace an object of the same name\n",
@@ -59,7 +67,7 @@ const struct cmd_entry cmd_import_entry = {
 
 enum { OPT_NAME = 256, OPT_AUDIO, OPT_VISUAL, OPT_SILENCE, OPT_FPS,
     OPT_IMAGE, OPT_MESH, OPT_RIG, OPT_REPLACE, OPT_LABELS, OPT_COEFFS,
-    OPT_CONTEXT, OPT_WINDOW };
+    OPT_CONTEXT, OPT_WINDOW, OPT_FIT, OPT_LIPS };
 
 static const struct option import_longopts[] = {
 	{ "name", required_argument, NULL, OPT_NAME },
@@ -75,6 +83,8 @@ static const struct option import_longopts[] = {
 	{ "coeffs", required_argument, NULL, OPT_COEFFS },
 	{ "context", required_argument, NULL, OPT_CONTEXT },
 	{ "window", required_argument, NULL, OPT_WINDOW },
+	{ "fit", required_argument, NULL, OPT_FIT },
+	{ "lips", required_argument, NULL, OPT_LIPS },
 	{ NULL, 0, NULL, 0 }
 };
 
@@ -155,6 +165,8 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 		case OPT_IMAGE: o->image = optarg; break;
 		case OPT_MESH: o->mesh = optarg; break;
 		case OPT_RIG: o->rig = optarg; break;
+		case OPT_FIT: o->fit = optarg; break;
+		case OPT_LIPS: o->lips = optarg; break;
 		case OPT_REPLACE: o->replace = 1; break;
 		case OPT_LABELS:
 			o->labels = optarg;
@@ -274,7 +286,7 @@ import_mat(struct cmd_ctx *ctx, const struct import_opts *o)
 	if (o->nfiles != 1)
 		return cmd_usage(&cmd_import_entry, "import mat takes one "
 		    "MAT-file");
-	if (o->audio || o->visual || o->image || o->mesh || o->rig ||
+	if (o->audio || o->visual || o->image || o->mesh || o->rig || o->fit || o->lips ||
 	    o->has_silence)
 		return cmd_usage(&cmd_import_entry, "import mat takes only "
 		    "--name, --fps and --replace");
@@ -337,7 +349,7 @@ import_csv(struct cmd_ctx *ctx, const struct import_opts *o)
 	if (o->nfiles != 0 || o->audio == NULL)
 		return cmd_usage(&cmd_import_entry, "import csv takes --audio "
 		    "FILE and no other file arguments");
-	if (o->image || o->mesh || o->rig)
+	if (o->image || o->mesh || o->rig || o->fit || o->lips)
 		return cmd_usage(&cmd_import_entry, "--image, --mesh and --rig "
 		    "are for import face");
 	memset(&set, 0, sizeof set);
@@ -401,76 +413,133 @@ put_face(struct store *st, void *arg, struct averr *err)
 	return store_face_put(st, &p->face, p->replace, err);
 }
 
+/* The mesh of the face: the file o->mesh, or with --fit and no --mesh
+ * the demo's drawn mouth as the template. */
+static int
+load_face_mesh(struct face *f, const struct import_opts *o, struct averr *err)
+{
+	struct filebuf buf;
+	int rc;
+
+	if (o->mesh == NULL) {
+		f->mesh_source = strdup("the demo's drawn mouth");
+		return f->mesh_source == NULL ? averr_set(err, "out of memory") :
+		    mouth_mesh(&f->mesh, err);
+	}
+	if (filebuf_read(&buf, o->mesh, FILE_MAX_BYTES, err) != 0)
+		return -1;
+	rc = mesh_parse(&f->mesh, buf.data, buf.size, o->mesh, err);
+	sha256_hex(buf.data, buf.size, f->mesh_sha256);
+	filebuf_free(&buf);
+	f->mesh_source = strdup(o->mesh);
+	if (rc == 0 && f->mesh_source == NULL)
+		return averr_set(err, "out of memory");
+	return rc;
+}
+
+/* The rig of the face: the file o->rig, or the ece417 rig for a mesh of
+ * its 33 vertices. */
+static int
+load_face_rig(struct face *f, const struct import_opts *o, struct rig *rig,
+    struct averr *err)
+{
+	struct filebuf buf;
+
+	if (o->rig != NULL) {
+		if (filebuf_read(&buf, o->rig, FILE_MAX_BYTES, err) != 0)
+			return -1;
+		f->rig = buf.data;
+		if (rig_parse(rig, buf.data, buf.size, o->rig, err) != 0)
+			return -1;
+		return rig_check_mesh(rig, &f->mesh, o->rig, err);
+	}
+	if (f->mesh.nverts != FACE_ECE417_VERTICES)
+		return averr_set(err, "%s: %d vertices, but the ece417 rig "
+		    "needs %d: give a rig file with --rig", f->mesh_source,
+		    f->mesh.nverts, FACE_ECE417_VERTICES);
+	f->rig = strdup("ece417");
+	rig_ece417(rig);
+	return f->rig == NULL ? averr_set(err, "out of memory") : 0;
+}
+
+/* --fit: the template mesh placed on the image by the corners (and the
+ * lips), its scale the ratio of the mouth widths. */
+static int
+fit_face_mesh(struct face *f, const struct import_opts *o,
+    const struct fit_target *t, const struct rig *rig, struct averr *err)
+{
+	struct mesh fitted;
+	double ratio;
+
+	if (meshfit_place(&f->mesh, rig, t, f->image.width, f->image.height,
+	    o->image, &fitted, &ratio, err) != 0)
+		return -1;
+	mesh_free(&f->mesh);
+	f->mesh = fitted;
+	f->scale = ratio;
+	return rig_check_mesh(rig, &f->mesh, o->image, err);
+}
+
 static int
 import_face(struct cmd_ctx *ctx, const struct import_opts *o)
 {
 	struct face_put p;
 	struct face *f = &p.face;
-	struct filebuf buf;
+	struct fit_target target;
+	struct rig rig;
 	struct averr err;
 	int rc = CMD_FAIL;
 
-	if (o->nfiles != 0 || o->image == NULL || o->mesh == NULL)
+	if (o->nfiles != 0 || o->image == NULL ||
+	    (o->mesh == NULL && o->fit == NULL))
 		return cmd_usage(&cmd_import_entry, "import face takes --image "
-		    "IMG and --mesh MESH");
+		    "IMG and --mesh MESH or --fit X1,Y1,X2,Y2");
 	if (o->audio || o->visual || o->has_silence)
 		return cmd_usage(&cmd_import_entry, "--audio, --visual and "
 		    "--silence are for import csv");
+	memset(&target, 0, sizeof target);
+	if (o->lips != NULL && o->fit == NULL)
+		return cmd_usage(&cmd_import_entry, "--lips needs --fit");
+	if (o->fit != NULL && meshfit_parse_numbers(o->fit, target.corner,
+	    4) != 0)
+		return cmd_usage(&cmd_import_entry, "--fit takes the mouth "
+		    "corners as X1,Y1,X2,Y2 (pixels)");
+	if (o->lips != NULL && meshfit_parse_numbers(o->lips, target.lips,
+	    2) != 0)
+		return cmd_usage(&cmd_import_entry, "--lips takes TOP,BOTTOM "
+		    "(pixels)");
+	target.has_lips = o->lips != NULL;
 	face_init(f);
+	memset(&rig, 0, sizeof rig);
 	p.replace = o->replace;
 	if (image_load(&f->image, o->image, &err) != 0 ||
-	    sha256_file(o->image, f->sha256, &err) != 0)
+	    sha256_file(o->image, f->sha256, &err) != 0 ||
+	    load_face_mesh(f, o, &err) != 0 ||
+	    load_face_rig(f, o, &rig, &err) != 0)
 		goto out;
-	if (filebuf_read(&buf, o->mesh, FILE_MAX_BYTES, &err) != 0)
-		goto out;
-	rc = mesh_parse(&f->mesh, buf.data, buf.size, o->mesh, &err);
-	sha256_hex(buf.data, buf.size, f->mesh_sha256);
-	filebuf_free(&buf);
-	if (rc != 0) {
-		rc = CMD_FAIL;
-		goto out;
-	}
-	rc = CMD_FAIL;
 	/* A vertex outside the image means the image is too small for the
 	 * mesh: the message names the image. */
-	if (mesh_check_fits(&f->mesh, f->image.width, f->image.height,
+	if (o->fit != NULL ? fit_face_mesh(f, o, &target, &rig, &err) != 0 :
+	    mesh_check_fits(&f->mesh, f->image.width, f->image.height,
 	    o->image, &err) != 0)
 		goto out;
-	if (o->rig != NULL) {
-		struct rig rig;
-
-		if (filebuf_read(&buf, o->rig, FILE_MAX_BYTES, &err) != 0)
-			goto out;
-		f->rig = buf.data;
-		if (rig_parse(&rig, buf.data, buf.size, o->rig, &err) != 0)
-			goto out;
-		rc = rig_check_mesh(&rig, &f->mesh, o->rig, &err);
-		rig_free(&rig);
-		if (rc != 0) {
-			rc = CMD_FAIL;
-			goto out;
-		}
-	} else if (f->mesh.nverts == FACE_ECE417_VERTICES) {
-		f->rig = strdup("ece417");
-	} else {
-		averr_set(&err, "%s: %d vertices, but the ece417 rig needs %d: "
-		    "give a rig file with --rig", o->mesh, f->mesh.nverts,
-		    FACE_ECE417_VERTICES);
-		goto out;
-	}
 	f->name = strdup(o->name);
 	f->source = strdup(o->image);
-	f->mesh_source = strdup(o->mesh);
+	if (f->name == NULL || f->source == NULL) {
+		averr_set(&err, "out of memory");
+		goto out;
+	}
 	if (import_in_one_transaction(ctx, put_face, &p, &err) != 0)
 		goto out;
-	printf("%-24s %d x %d %s  %d vertices  %d triangles  rig %s\n",
-	    f->name, f->image.width, f->image.height,
+	printf("%-24s %d x %d %s  %d vertices  %d triangles  rig %s  scale "
+	    "%.4g\n", f->name, f->image.width, f->image.height,
 	    f->image.channels == 1 ? "gray" : "RGB", f->mesh.nverts,
-	    f->mesh.ntris, face_rig_kind(f));
+	    f->mesh.ntris, face_rig_kind(f), f->scale);
 	rc = CMD_OK;
 out:
 	if (rc != CMD_OK)
 		cmd_error(&cmd_import_entry, &err);
+	rig_free(&rig);
 	face_free(f);
 	return rc;
 }

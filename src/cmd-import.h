@@ -15,6 +15,8 @@ struct import_opts {
 	const char *image;
 	const char *mesh;
 	const char *rig;
+	const char *fit;	/* face: "x1,y1,x2,y2", the mouth corners */
+	const char *lips;	/* face: "top,bottom" */
 	double fps;
 	int has_silence;
 	double silence[2];

@@ -1,7 +1,9 @@
 /* cmd-render.c: avanim render: a visual track made into frames or a video. */
 #include "config.h"
 
+#include <errno.h>
 #include <getopt.h>
+#include <math.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,6 +14,7 @@
 #include "face.h"
 #include "featureset.h"
 #include "fileio.h"
+#include "interior.h"
 #include "json.h"
 #include "matrix.h"
 #include "model.h"
@@ -32,8 +35,10 @@ const struct cmd_entry cmd_render_entry = {
 	.name = "render",
 	.usage = "(RUN --on SET | --track TRACK.csv) --face FACE -o DIR "
 	    "[--format png|y4m|mp4]\n"
-	    "[--scale S] [--outside source|black] [--fps RATE] [--audio WAV] "
-	    "[--sheet] [--json]",
+	    "[--scale S] [--outside source|black] "
+	    "[--interior drawn|black|source|IMG]\n"
+	    "[--size WxH | --zoom N] [--fps RATE] [--audio WAV] [--sheet] "
+	    "[--json]",
 	.summary = "Animate a face with a visual track: numbered PNG frames, "
 	    "a Y4M or an MP4 video.",
 	.options =
@@ -45,9 +50,16 @@ const struct cmd_entry cmd_render_entry = {
 	    "  -o, --output DIR  the folder to write (made when missing)\n"
 	    "  --format F        png (frame_0000.png, ...), y4m (video.y4m) or "
 	    "mp4 (video.mp4, needs ffmpeg); default png\n"
-	    "  --scale S         multiply the track by S (fScale; default 1)\n"
+	    "  --scale S         multiply the track by S (fScale; default the "
+	    "face's own scale)\n"
 	    "  --outside WHAT    pixels no triangle covers: source (the "
 	    "neutral image, default) or black\n"
+	    "  --interior WHAT   the open mouth's inside: drawn (a cavity with "
+	    "teeth, the default for rigs that name the inner-lip contour), "
+	    "black, source (the neutral image) or an image file\n"
+	    "  --size WxH        frames of W x H pixels (area when shrinking, "
+	    "bilinear when enlarging)\n"
+	    "  --zoom N          frames N times the face's size\n"
 	    "  --fps RATE        frames a second (default 30, or the set's)\n"
 	    "  --audio WAV       mp4: the sound track\n"
 	    "  --sheet           also write sheet.png, a contact sheet of "
@@ -57,7 +69,8 @@ const struct cmd_entry cmd_render_entry = {
 };
 
 enum { OPT_TRACK = 256, OPT_ON, OPT_FACE, OPT_FORMAT, OPT_SCALE,
-    OPT_OUTSIDE, OPT_FPS, OPT_AUDIO, OPT_SHEET, OPT_JSON };
+    OPT_OUTSIDE, OPT_FPS, OPT_AUDIO, OPT_SHEET, OPT_JSON, OPT_INTERIOR,
+    OPT_SIZE, OPT_ZOOM };
 
 /* The most runs of bad frames the warning lists one by one. */
 #define RENDER_WARN_RUNS 12
@@ -71,6 +84,11 @@ struct render_args {
 	enum render_format format;
 	double scale;
 	enum warp_outside outside;
+	int has_interior;
+	enum interior_kind interior;
+	const char *interior_file;
+	int width, height;		/* --size; 0 when not given */
+	double zoom;			/* --zoom; 0 when not given */
 	double fps;
 	int has_fps;
 	const char *audio;
@@ -96,6 +114,32 @@ parse_positive(const char *opt, const char *arg, double max, double *out)
 	return 0;
 }
 
+/* "WxH": each side 1 to IMAGE_MAX_SIDE pixels; -1 after a usage
+ * message. */
+static int
+parse_size(const char *arg, int *w, int *h)
+{
+	char *end;
+	long a, b;
+
+	errno = 0;
+	a = strtol(arg, &end, 10);
+	if (end != arg && (*end == 'x' || *end == 'X')) {
+		const char *p = end + 1;
+
+		b = strtol(p, &end, 10);
+		if (end != p && *end == '\0' && errno == 0 && a >= 1 &&
+		    b >= 1 && a <= IMAGE_MAX_SIDE && b <= IMAGE_MAX_SIDE) {
+			*w = (int)a;
+			*h = (int)b;
+			return 0;
+		}
+	}
+	cmd_usage(&cmd_render_entry, "--size takes WxH, each side 1 to 16384 "
+	    "pixels");
+	return -1;
+}
+
 static int
 parse_args(int argc, char **argv, struct render_args *a)
 {
@@ -111,6 +155,9 @@ parse_args(int argc, char **argv, struct render_args *a)
 		{ "audio", required_argument, NULL, OPT_AUDIO },
 		{ "sheet", no_argument, NULL, OPT_SHEET },
 		{ "json", no_argument, NULL, OPT_JSON },
+		{ "interior", required_argument, NULL, OPT_INTERIOR },
+		{ "size", required_argument, NULL, OPT_SIZE },
+		{ "zoom", required_argument, NULL, OPT_ZOOM },
 		{ NULL, 0, NULL, 0 }
 	};
 	const struct cmd_entry *cmd = &cmd_render_entry;
@@ -118,7 +165,6 @@ parse_args(int argc, char **argv, struct render_args *a)
 
 	memset(a, 0, sizeof *a);
 	a->format = RENDER_PNG;
-	a->scale = 1;
 	a->fps = 30;
 	a->outside = WARP_OUTSIDE_SOURCE;
 	optind = 1;
@@ -147,6 +193,21 @@ parse_args(int argc, char **argv, struct render_args *a)
 				return -1;
 			}
 			break;
+		case OPT_INTERIOR:
+			a->has_interior = 1;
+			if (interior_kind_parse(optarg, &a->interior) != 0) {
+				a->interior = INTERIOR_IMAGE;
+				a->interior_file = optarg;
+			}
+			break;
+		case OPT_SIZE:
+			if (parse_size(optarg, &a->width, &a->height) != 0)
+				return -1;
+			break;
+		case OPT_ZOOM:
+			if (parse_positive("--zoom", optarg, 64, &a->zoom) != 0)
+				return -1;
+			break;
 		case OPT_SCALE:
 			if (parse_positive("--scale", optarg, 100,
 			    &a->scale) != 0)
@@ -174,6 +235,10 @@ parse_args(int argc, char **argv, struct render_args *a)
 	}
 	if (a->face == NULL || a->dir == NULL) {
 		cmd_usage(cmd, "--face and -o are required");
+		return -1;
+	}
+	if (a->width > 0 && a->zoom > 0) {
+		cmd_usage(cmd, "give --size or --zoom, not both");
 		return -1;
 	}
 	if (a->audio != NULL && a->format != RENDER_MP4) {
@@ -316,6 +381,43 @@ print_result(const struct export_record *e, const struct render_result *res,
 	json_finish(&j);
 }
 
+/* How the frames look: --outside, --interior (the rig's default when
+ * not given), the output size from --size or --zoom (the face's when
+ * neither is given). */
+static int
+frame_look(const struct render_args *a, const struct face *f,
+    const struct rig *rig, struct frame_opts *look, struct averr *err)
+{
+	look->outside = a->outside;
+	look->interior = a->has_interior ? a->interior :
+	    frame_default_interior(rig);
+	look->interior_file = a->interior_file;
+	look->width = f->image.width;
+	look->height = f->image.height;
+	if (a->width > 0) {
+		look->width = a->width;
+		look->height = a->height;
+	} else if (a->zoom > 0) {
+		double w = round(f->image.width * a->zoom);
+		double h = round(f->image.height * a->zoom);
+
+		if (w < 1 || h < 1 || w > IMAGE_MAX_SIDE || h > IMAGE_MAX_SIDE)
+			return averr_set(err, "face '%s': --zoom %g makes %.0f "
+			    "x %.0f frames (each side 1 to %d pixels)", f->name,
+			    a->zoom, w, h, IMAGE_MAX_SIDE);
+		look->width = (int)w;
+		look->height = (int)h;
+	}
+	if (look->interior != INTERIOR_SOURCE && rig->ninner < 3)
+		return averr_set(err, "face '%s': its rig names no inner-lip "
+		    "contour, so the mouth has no inside to draw (--interior "
+		    "source)", f->name);
+	if (look->interior == INTERIOR_IMAGE &&
+	    file_check_regular(look->interior_file, err) != 0)
+		return -1;
+	return 0;
+}
+
 static int
 render_from(struct cmd_ctx *ctx, const struct render_args *a,
     struct matrix *track, struct averr *err)
@@ -344,7 +446,7 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	if (rig_from_text(&rig, f.rig, path, err) != 0 ||
 	    rig_check_mesh(&rig, &f.mesh, path, err) != 0)
 		goto out;
-	rig.scale = a->scale;
+	rig.scale = a->scale > 0 ? a->scale : f.scale;
 	if (rig_check_track(&rig, &f.mesh, track, &bad, &nbad, err) != 0)
 		goto out;
 	if (nbad > 0) {
@@ -366,15 +468,16 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	e.path = path;
 	snprintf(e.format, sizeof e.format, "%s",
 	    render_format_name(a->format));
-	e.width = f.image.width;
-	e.height = f.image.height;
+	memset(&o, 0, sizeof o);
+	if (frame_look(a, &f, &rig, &o.look, err) != 0)
+		goto out;
+	render_coded_size(a->format, o.look.width, o.look.height, &e.width,
+	    &e.height);
 	if (export_step(st, &e, 0, err) != 0)
 		goto out;
-	memset(&o, 0, sizeof o);
 	o.format = a->format;
 	o.dir = a->dir;
 	o.fps = e.fps;
-	o.outside = a->outside;
 	o.audio = a->audio;
 	o.sheet = a->sheet;
 	progress_bar_init(&bar, stderr);
@@ -384,6 +487,8 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	progress_bar_end(&bar);
 	e.frames = (int64_t)res.frames;
 	if (rc == 0) {
+		e.width = res.width;
+		e.height = res.height;
 		rc = export_step(st, &e, 1, err);
 		if (rc == 0)
 			print_result(&e, &res, bad, nbad, a->json);

@@ -10,6 +10,7 @@ void
 face_init(struct face *f)
 {
 	memset(f, 0, sizeof *f);
+	f->scale = 1;
 }
 
 void

@@ -21,6 +21,7 @@ struct face {
 	struct image image;	/* the neutral image */
 	struct mesh mesh;	/* vertices in 0-based pixels */
 	char *rig;
+	double scale;		/* mouth width relative to the data's (fScale) */
 	char *source;		/* the image file it came from */
 	char sha256[65];	/* of the image file */
 	char *mesh_source;	/* the mesh file it came from */
@@ -28,6 +29,7 @@ struct face {
 	char created[32];
 };
 
+/* An empty face with scale 1. */
 void face_init(struct face *f);
 void face_free(struct face *f);
 

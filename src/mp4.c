@@ -117,6 +117,13 @@ has_encoder(const char *ffmpeg, const char *name)
 	return found;
 }
 
+void
+mp4_coded_size(int width, int height, int *cw, int *ch)
+{
+	*cw = width + (width & 1);
+	*ch = height + (height & 1);
+}
+
 int
 mp4_open(struct mp4_writer *m, const char *path, int width, int height,
     int channels, double fps, const char *audio, struct averr *err)

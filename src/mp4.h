@@ -31,6 +31,10 @@ struct mp4_writer {
  * saying it is missing and what to do instead. */
 int mp4_find_ffmpeg(char *out, size_t outsz, struct averr *err);
 
+/* The size of the video for width x height frames: odd sides padded by
+ * one pixel (4:2:0 needs even ones). */
+void mp4_coded_size(int width, int height, int *cw, int *ch);
+
 /* Start ffmpeg writing path; audio is a WAV file or NULL. */
 int mp4_open(struct mp4_writer *m, const char *path, int width, int height,
     int channels, double fps, const char *audio, struct averr *err);

@@ -50,6 +50,16 @@ render_make_dir(const char *dir, struct averr *err)
 	return 0;
 }
 
+void
+render_coded_size(enum render_format f, int width, int height, int *cw,
+    int *ch)
+{
+	*cw = width;
+	*ch = height;
+	if (f == RENDER_MP4)
+		mp4_coded_size(width, height, cw, ch);
+}
+
 /* Where the frames go while they are made. */
 struct sink {
 	const struct render_opts *o;
@@ -60,8 +70,8 @@ struct sink {
 };
 
 static int
-sink_open(struct sink *s, const struct render_opts *o, const struct image *img,
-    struct averr *err)
+sink_open(struct sink *s, const struct render_opts *o, int width, int height,
+    int channels, struct averr *err)
 {
 	static const char *const file[] = { "frame_%04zu.png", "video.y4m",
 	    "video.mp4" };
@@ -79,14 +89,14 @@ sink_open(struct sink *s, const struct render_opts *o, const struct image *img,
 		if (s->fp == NULL)
 			return averr_set(err, "%s: %s", s->path,
 			    strerror(errno));
-		if (y4m_open(&s->y4m, s->fp, s->path, img->width, img->height,
-		    img->channels, o->fps, err) != 0) {
+		if (y4m_open(&s->y4m, s->fp, s->path, width, height,
+		    channels, o->fps, err) != 0) {
 			fclose(s->fp);
 			return -1;
 		}
 	} else if (o->format == RENDER_MP4) {
-		return mp4_open(&s->mp4, s->path, img->width, img->height,
-		    img->channels, o->fps, o->audio, err);
+		return mp4_open(&s->mp4, s->path, width, height, channels,
+		    o->fps, o->audio, err);
 	}
 	return 0;
 }
@@ -143,12 +153,11 @@ render_track(const struct image *img, const struct mesh *m,
     const struct render_opts *o, struct render_result *res,
     struct averr *err)
 {
-	struct warp w;
-	struct image frame;
+	struct frame_maker fm;
 	struct sheet sh;
 	struct sink sink;
-	double *xy = NULL;
-	int rc = -1, opened = 0;
+	const struct image *frame;
+	int rc = -1, opened = 0, w, h;
 
 	memset(res, 0, sizeof *res);
 	memset(&sh, 0, sizeof sh);
@@ -156,35 +165,27 @@ render_track(const struct image *img, const struct mesh *m,
 		return averr_set(err, "the track has %zu frames of %zu values; "
 		    "expected frames of %d (w, h1, h2)", track->rows,
 		    track->cols, RIG_PARAMS);
-	if (warp_init(&w, img, m, o->outside, err) != 0)
+	if (frame_init(&fm, img, m, r, &o->look, o->dir, err) != 0)
 		return -1;
-	if (image_init(&frame, img->width, img->height, img->channels,
-	    err) != 0) {
-		warp_free(&w);
-		return -1;
-	}
-	xy = malloc((size_t)m->nverts * 2 * sizeof *xy);
-	if (xy == NULL) {
-		averr_set(err, "out of memory for a mesh");
-		goto out;
-	}
+	w = fm.scaled ? fm.out.width : img->width;
+	h = fm.scaled ? fm.out.height : img->height;
 	if (render_make_dir(o->dir, err) != 0 ||
-	    (o->sheet && sheet_init(&sh, (int)track->rows, img->width,
-	    img->height, img->channels, err) != 0) ||
-	    sink_open(&sink, o, img, err) != 0)
+	    (o->sheet && sheet_init(&sh, (int)track->rows, w, h,
+	    img->channels, err) != 0) ||
+	    sink_open(&sink, o, w, h, img->channels, err) != 0)
 		goto out;
 	opened = 1;
+	render_coded_size(o->format, w, h, &res->width, &res->height);
 	for (size_t f = 0; f < track->rows; f++) {
 		int cell;
 
-		rig_deform(r, m->xy, m->nverts, &MATRIX_AT(track, f, 0), xy);
-		warp_frame(&w, xy, &frame);
-		if (sink_put(&sink, f, &frame, err) != 0) {
+		frame = frame_make(&fm, &MATRIX_AT(track, f, 0));
+		if (sink_put(&sink, f, frame, err) != 0) {
 			opened = o->format != RENDER_MP4;
 			goto out;
 		}
 		if (o->sheet && (cell = sheet_cell(&sh, (int)f)) >= 0)
-			sheet_put(&sh, cell, &frame);
+			sheet_put(&sh, cell, frame);
 		res->frames = f + 1;
 		if (o->progress != NULL && o->progress(o->progress_ctx,
 		    (double)(f + 1), (double)track->rows, "render") != 0) {
@@ -208,8 +209,6 @@ out:
 	if (opened)
 		sink_close(&sink, 0, NULL);
 	sheet_free(&sh);
-	free(xy);
-	image_free(&frame);
-	warp_free(&w);
+	frame_free(&fm);
 	return rc;
 }

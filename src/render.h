@@ -5,6 +5,7 @@
 #include <stddef.h>
 
 #include "error.h"
+#include "frame.h"
 #include "image.h"
 #include "matrix.h"
 #include "mesh.h"
@@ -25,7 +26,7 @@ struct render_opts {
 	enum render_format format;
 	const char *dir;		/* made when missing (one level) */
 	double fps;
-	enum warp_outside outside;
+	struct frame_opts look;		/* outside, interior, output size */
 	const char *audio;		/* MP4 only: a WAV file, or NULL */
 	int sheet;			/* also DIR/sheet.png */
 	progress_fn progress;		/* may be NULL */
@@ -35,6 +36,7 @@ struct render_opts {
 /* What render_track made. */
 struct render_result {
 	size_t frames;
+	int width, height;		/* of the video or frames written */
 	char path[4096];		/* the video, or the frames' folder */
 	char sheet[4096];		/* the contact sheet, or "" */
 };
@@ -43,6 +45,12 @@ struct render_result {
 int render_format_parse(const char *word, enum render_format *out);
 const char *render_format_name(enum render_format f);
 
+/* The size of what format f writes for width x height frames: the
+ * same, but for MP4 when the codec needs even sides (one pixel of
+ * padding, never a stretch). */
+void render_coded_size(enum render_format f, int width, int height, int *cw,
+    int *ch);
+
 /* Make the output folder dir when it is not there (its parent must be),
  * and refuse a path that is not a folder. */
 int render_make_dir(const char *dir, struct averr *err);
@@ -50,7 +58,8 @@ int render_make_dir(const char *dir, struct averr *err);
 /*
  * Render every frame of track (frames x 3: w, h1, h2) over the neutral
  * image img and mesh m, moved by rig r (rig_check_mesh must have
- * passed), into o->dir as o->format says, with progress reported per
+ * passed), made as o->look says (frame_make: warp, interior, resample),
+ * into o->dir as o->format says, with progress reported per
  * frame (a nonzero return from it cancels: the partial video is
  * removed). Fails on the first error with a message naming the file.
  */

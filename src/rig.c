@@ -45,12 +45,65 @@ rig_defaults(struct rig *r)
 	r->scale = 1.0;
 }
 
+/* The inner-lip contour of the ece417 mesh, 0-based: the left corner,
+ * the inner upper lip left to right, the right corner, the inner lower
+ * lip right to left. */
+static const int ece417_inner[] = { 0, 23, 24, 25, 26, 27, 6, 32, 31, 30,
+    29, 28 };
+
 void
 rig_ece417(struct rig *r)
 {
 	rig_defaults(r);
 	r->kind = RIG_ECE417;
 	r->nverts = FACE_ECE417_VERTICES;
+	r->ninner = (int)(sizeof ece417_inner / sizeof ece417_inner[0]);
+	memcpy(r->inner, ece417_inner, sizeof ece417_inner);
+}
+
+/* The role of vertex v (0-based) in the ece417 mesh (DATA.md). */
+static const char *
+ece417_role(int v)
+{
+	if (v == V_LCORNER)
+		return "left mouth corner";
+	if (v == V_RCORNER)
+		return "right mouth corner";
+	if (v == V_UMID)
+		return "outer upper lip, middle";
+	if (v < V_RCORNER)
+		return "outer upper lip";
+	if (v <= 10)
+		return "outer lower lip";
+	if (v <= 22)
+		return "fixed outer point";
+	if (v == V_UMID_IN)
+		return "inner upper lip, middle";
+	if (v <= V_UPPER_IN_LAST)
+		return "inner upper lip";
+	if (v == V_LMID_IN)
+		return "inner lower lip, middle";
+	return "inner lower lip";
+}
+
+const char *
+rig_vertex_role(const struct rig *r, int v)
+{
+	if (v < 0 || v >= r->nverts)
+		return "no such vertex";
+	if (r->kind == RIG_ECE417)
+		return ece417_role(v);
+	for (int k = 0; k < r->ninner; k++)
+		if (r->inner[k] == v)
+			return "inner lip";
+	for (int k = 0; k < RIG_PARAMS; k++) {
+		const double *d = r->disp + ((size_t)k * (size_t)r->nverts +
+		    (size_t)v) * 2;
+
+		if (d[0] != 0 || d[1] != 0)
+			return "moved by the rig";
+	}
+	return "fixed";
 }
 
 void
@@ -63,7 +116,7 @@ rig_free(struct rig *r)
 /* --- parsing -------------------------------------------------------- */
 
 struct rig_line {
-	char *tok[8];
+	char *tok[RIG_INNER_MAX + 1];
 	int ntok;
 	int num;		/* 1-based line number */
 };
@@ -82,7 +135,7 @@ split_line(char *s, struct rig_line *ln, const char *name, struct averr *err)
 			*s++ = '\0';
 		if (*s == '\0')
 			break;
-		if (ln->ntok == 8)
+		if (ln->ntok == RIG_INNER_MAX + 1)
 			return averr_set(err, "%s: line %d: too many fields",
 			    name, ln->num);
 		ln->tok[ln->ntok++] = s;
@@ -154,6 +207,37 @@ struct rig_parser {
 	unsigned char *listed;	/* RIG_PARAMS x nverts: vertex given */
 };
 
+/* "inner V V V ...": the inner-lip contour, 1-based, no vertex twice. */
+static int
+parse_inner(struct rig_parser *p, const struct rig_line *ln,
+    struct averr *err)
+{
+	struct rig *r = p->r;
+	long v;
+
+	if (r->nverts == 0)
+		return averr_set(err, "%s: line %d: 'inner' before the "
+		    "'vertices' line", p->name, ln->num);
+	if (r->ninner != 0)
+		return averr_set(err, "%s: line %d: a second 'inner' line",
+		    p->name, ln->num);
+	if (ln->ntok < 4)
+		return averr_set(err, "%s: line %d: 'inner' needs at least 3 "
+		    "vertices", p->name, ln->num);
+	for (int k = 1; k < ln->ntok; k++) {
+		if (parse_whole(ln, k, "the vertex number", 1, r->nverts, &v,
+		    p->name, err) != 0)
+			return -1;
+		for (int j = 0; j < r->ninner; j++)
+			if (r->inner[j] == (int)v - 1)
+				return averr_set(err, "%s: line %d: vertex %ld "
+				    "is twice on the inner contour", p->name,
+				    ln->num, v);
+		r->inner[r->ninner++] = (int)v - 1;
+	}
+	return 0;
+}
+
 static int
 parse_header_line(struct rig_parser *p, const struct rig_line *ln,
     struct averr *err)
@@ -192,6 +276,8 @@ parse_header_line(struct rig_parser *p, const struct rig_line *ln,
 				return -1;
 		return 0;
 	}
+	if (strcmp(w, "inner") == 0)
+		return parse_inner(p, ln, err);
 	if (strcmp(w, "clamp") == 0) {
 		if (expect_fields(ln, 4, "clamp NAME LO HI", p->name, err) != 0)
 			return -1;
@@ -213,7 +299,8 @@ parse_header_line(struct rig_parser *p, const struct rig_line *ln,
 		return 0;
 	}
 	return averr_set(err, "%s: line %d: unknown line '%s' (vertices, "
-	    "neutral, clamp, param or a vertex line)", p->name, ln->num, w);
+	    "neutral, clamp, inner, param or a vertex line)", p->name,
+	    ln->num, w);
 }
 
 static int

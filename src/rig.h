@@ -11,6 +11,9 @@
 /* The visual parameters a rig reads: w, h1, h2 (pixels). */
 #define RIG_PARAMS 3
 
+/* The most vertices an inner-lip contour may name. */
+#define RIG_INNER_MAX 64
+
 enum rig_kind {
 	RIG_ECE417,	/* the ECE417 course rule (DATA.md), 33 vertices */
 	RIG_LINEAR	/* a rig file: a displacement per vertex per parameter */
@@ -31,12 +34,16 @@ struct rig {
 	int has_clamp[RIG_PARAMS];
 	double clamp_lo[RIG_PARAMS], clamp_hi[RIG_PARAMS];
 	double *disp;			/* RIG_LINEAR: 3 x nverts x 2 */
+	int ninner;			/* vertices of the inner-lip contour */
+	int inner[RIG_INNER_MAX];	/* 0-based, in order round the
+					 * mouth opening; 0 when not named */
 };
 
 /* The parameter names, "w", "h1", "h2". */
 extern const char *const rig_param_names[RIG_PARAMS];
 
-/* The ece417 rig: 33 vertices, scale 1, neutral (0, 0, 0), no clamps. */
+/* The ece417 rig: 33 vertices, scale 1, neutral (0, 0, 0), no clamps,
+ * the inner-lip contour 1, 24-28, 7, 33-29 (1-based). */
 void rig_ece417(struct rig *r);
 
 /*
@@ -44,12 +51,23 @@ void rig_ece417(struct rig *r);
  * "vertices N", optional "neutral W H1 H2" and "clamp NAME LO HI"
  * lines, then for each parameter a "param NAME" line followed by
  * "VERTEX DX DY" lines (1-based vertex numbers, pixels per unit of the
- * parameter; vertices not listed do not move). '#' starts a comment.
+ * parameter; vertices not listed do not move). An optional "inner V
+ * V V ..." line names the inner-lip contour (at least 3 vertices, in
+ * order round the opening). '#' starts a comment.
  * Strict: unknown words, repeated vertices or parameters, numbers out of
  * range and missing lines are errors naming name and the line.
  */
 int rig_parse(struct rig *r, const char *text, size_t size, const char *name,
     struct averr *err);
+
+/*
+ * What vertex v (0-based) is for the rig, for people: for the ece417
+ * rig "left mouth corner", "outer upper lip", "outer lower lip", "fixed
+ * outer point", "inner upper lip", "inner lower lip" or "right mouth
+ * corner" (with "middle" for 4, 26 and 31); for a rig file "inner lip"
+ * (on its contour), "moved by the rig" or "fixed". A static string.
+ */
+const char *rig_vertex_role(const struct rig *r, int v);
 
 /* The rig a face stores: "ece417" or the text of a rig file (name is for
  * messages). */

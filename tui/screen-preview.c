@@ -181,6 +181,7 @@ setup_animation(struct tui *t)
 		tui_error(t, "%s: shown neutral", err.msg);
 		return;
 	}
+	p.rig.scale = p.fc.scale;
 	p.xy = malloc((size_t)p.fc.mesh.nverts * 2 * sizeof *p.xy);
 	if (p.xy == NULL) {
 		tui_error(t, "out of memory");
