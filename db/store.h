@@ -9,8 +9,10 @@
 
 struct store;
 
-/* The schema version this build writes (PRAGMA user_version). */
-#define STORE_SCHEMA_VERSION 1
+/* The schema version this build writes (PRAGMA user_version): the
+ * number of migrations in db/schema.c. */
+extern const int store_migration_count;
+#define STORE_SCHEMA_VERSION store_migration_count
 
 /* How long a second process waits for a lock before failing, in ms. */
 #define STORE_BUSY_TIMEOUT_MS 30000
