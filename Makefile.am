@@ -42,7 +42,8 @@ libavcore_a_SOURCES += src/rig.c src/rig.h src/warp.c src/warp.h \
 	src/y4m.c src/y4m.h src/mp4.c src/mp4.h src/font.c src/font.h \
 	src/sheet.c src/sheet.h src/render.c src/render.h \
 	src/meshfit.c src/meshfit.h src/resample.c src/resample.h \
-	src/interior.c src/interior.h src/frame.c src/frame.h
+	src/interior.c src/interior.h src/frame.c src/frame.h \
+	src/meshdraw.c src/meshdraw.h
 # --- audio and demo core ---
 libavcore_a_SOURCES += src/audio.c src/audio.h src/synth.c src/synth.h \
 	src/viseme.c src/viseme.h src/mouth.c src/mouth.h src/demo.c src/demo.h

@@ -11,6 +11,8 @@
 #include "face.h"
 #include "featureset.h"
 #include "json.h"
+#include "meshdraw.h"
+#include "rig.h"
 #include "store.h"
 #include "store-export.h"
 #include "store-face.h"
@@ -22,9 +24,12 @@ static int cmd_show_exec(struct cmd_ctx *, int, char **);
 
 const struct cmd_entry cmd_show_entry = {
 	.name = "show",
-	.usage = "NAME [--json]",
+	.usage = "NAME [--json] [--sheet FILE.png]",
 	.summary = "Show a set, face, run or evaluation in full.",
-	.options = "  --json            print JSON instead of text\n",
+	.options = "  --json            print JSON instead of text (a face: "
+	    "with its vertices, triangles and rig)\n"
+	    "  --sheet FILE      a face: draw its mesh, numbered, over its "
+	    "image into FILE (PNG)\n",
 	.exec = cmd_show_exec,
 };
 
@@ -152,6 +157,77 @@ show_set(struct store *st, int64_t id, int as_json, struct averr *err)
 	return 0;
 }
 
+/* The mesh and the rig in a face's JSON: "mesh" with "vertices" (number
+ * from 1, x and y in 0-based pixels, role) and "triangles" (three vertex
+ * numbers each), "rig_text" (the rig file's text or "ece417") and
+ * "inner_contour" (vertex numbers, or empty). */
+static void
+show_face_mesh_json(struct json *j, const struct face *f)
+{
+	struct rig rig;
+	struct averr err;
+	int has_rig = rig_from_text(&rig, f->rig, f->name, &err) == 0 &&
+	    rig.nverts == f->mesh.nverts;
+
+	json_key(j, "mesh");
+	json_object_begin(j);
+	json_key(j, "vertices");
+	json_array_begin(j);
+	for (int v = 0; v < f->mesh.nverts; v++) {
+		json_object_begin(j);
+		json_kv_int(j, "n", v + 1);
+		json_kv_double(j, "x", f->mesh.xy[2 * v]);
+		json_kv_double(j, "y", f->mesh.xy[2 * v + 1]);
+		json_kv_string(j, "role", has_rig ? rig_vertex_role(&rig, v) :
+		    NULL);
+		json_object_end(j);
+	}
+	json_array_end(j);
+	json_key(j, "triangles");
+	json_array_begin(j);
+	for (int t = 0; t < f->mesh.ntris; t++) {
+		json_array_begin(j);
+		for (int k = 0; k < 3; k++)
+			json_int(j, f->mesh.tri[3 * t + k] + 1);
+		json_array_end(j);
+	}
+	json_array_end(j);
+	json_object_end(j);
+	json_kv_string(j, "rig_text", f->rig);
+	json_key(j, "inner_contour");
+	json_array_begin(j);
+	for (int k = 0; has_rig && k < rig.ninner; k++)
+		json_int(j, rig.inner[k] + 1);
+	json_array_end(j);
+	if (has_rig)
+		rig_free(&rig);
+}
+
+/* show FACE --sheet FILE: the mesh drawn over the image. */
+static int
+show_face_sheet(struct store *st, int64_t id, const char *path,
+    struct averr *err)
+{
+	struct face f;
+	struct rig rig;
+	struct image pic;
+	int rc = -1;
+
+	memset(&rig, 0, sizeof rig);
+	memset(&pic, 0, sizeof pic);
+	if (store_face_get_id(st, id, &f, err) != 0)
+		return -1;
+	if (rig_from_text(&rig, f.rig, f.name, err) == 0 &&
+	    rig_check_mesh(&rig, &f.mesh, f.name, err) == 0 &&
+	    meshdraw_sheet(&f.image, &f.mesh, &rig, &pic, err) == 0 &&
+	    image_save_png(&pic, path, 6, err) == 0)
+		rc = 0;
+	image_free(&pic);
+	rig_free(&rig);
+	face_free(&f);
+	return rc;
+}
+
 static int
 show_face(struct store *st, int64_t id, int as_json, struct averr *err)
 {
@@ -171,11 +247,13 @@ show_face(struct store *st, int64_t id, int as_json, struct averr *err)
 		json_kv_int(&j, "vertices", f.mesh.nverts);
 		json_kv_int(&j, "triangles", f.mesh.ntris);
 		json_kv_string(&j, "rig", face_rig_kind(&f));
+		json_kv_double(&j, "scale", f.scale);
 		json_kv_string(&j, "source", f.source);
 		json_kv_string(&j, "sha256", f.sha256);
 		json_kv_string(&j, "mesh_source", f.mesh_source);
 		json_kv_string(&j, "mesh_sha256", f.mesh_sha256);
 		json_kv_string(&j, "created", f.created);
+		show_face_mesh_json(&j, &f);
 		json_object_end(&j);
 		json_finish(&j);
 	} else {
@@ -185,6 +263,7 @@ show_face(struct store *st, int64_t id, int as_json, struct averr *err)
 		printf("mesh         %d vertices, %d triangles\n",
 		    f.mesh.nverts, f.mesh.ntris);
 		printf("rig          %s\n", face_rig_kind(&f));
+		printf("scale        %g\n", f.scale);
 		printf("source       %s\n", f.source ? f.source : "-");
 		printf("sha256       %s\n", f.sha256);
 		printf("mesh source  %s\n", f.mesh_source ? f.mesh_source :
@@ -263,8 +342,10 @@ cmd_show_exec(struct cmd_ctx *ctx, int argc, char **argv)
 {
 	static const struct option longopts[] = {
 		{ "json", no_argument, NULL, 'j' },
+		{ "sheet", required_argument, NULL, 's' },
 		{ NULL, 0, NULL, 0 }
 	};
+	const char *sheet = NULL;
 	struct store *st;
 	struct averr err;
 	enum store_kind kind;
@@ -274,9 +355,12 @@ cmd_show_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	optind = 1;
 	while ((c = cmd_getopt(&cmd_show_entry, argc, argv, "", longopts)) !=
 	    -1) {
-		if (c != 'j')
+		if (c == 's')
+			sheet = optarg;
+		else if (c == 'j')
+			as_json = 1;
+		else
 			return CMD_USAGE;
-		as_json = 1;
 	}
 	if (argc - optind != 1)
 		return cmd_usage(&cmd_show_entry, "show takes one NAME");
@@ -291,6 +375,11 @@ cmd_show_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		    k++)
 			if (show_kinds[k].kind == kind)
 				rc = show_kinds[k].show(st, id, as_json, &err);
+		if (rc == 0 && sheet != NULL)
+			rc = kind != STORE_FACE ? averr_set(&err, "%s: --sheet "
+			    "draws a face's mesh, and this is a %s",
+			    argv[optind], store_kind_name(kind)) :
+			    show_face_sheet(st, id, sheet, &err);
 	}
 	store_read_end(st);
 	store_close(st);
