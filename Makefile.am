@@ -192,6 +192,8 @@ SH_TESTS += tests/e2e-train.sh tests/e2e-train-real.sh
 SH_TESTS += tests/e2e-segment.sh tests/e2e-eval.sh
 # --- rendering e2e tests ---
 SH_TESTS += tests/e2e-render.sh
+# --- face e2e tests ---
+SH_TESTS += tests/e2e-face.sh tests/e2e-face-ece417.sh
 # The warp benchmark's program (make bench runs it, not make check).
 noinst_PROGRAMS += bench/bench-warp
 bench_bench_warp_SOURCES = bench/bench-warp.c
@@ -207,6 +209,7 @@ EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp $(SH_TES
 EXTRA_DIST += bench/bench-demo.sh
 EXTRA_DIST += bench/bench-tui.sh tests/tui-lib.sh
 EXTRA_DIST += tests/honest-split.sh
+EXTRA_DIST += tests/face.py
 EXTRA_DIST += tests/mat5.py bench/bench-cv.sh
 EXTRA_DIST += bench/bench-warp.sh bench/bench-warp-peers.py
 

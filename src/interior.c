@@ -309,9 +309,13 @@ interior_draw(struct interior *in, const double *xy, const double *p,
 		double arch = 1 - u * u / 0.49;
 		double th = arch > 0 ? fmin(0.4 * (bottom - top), th0) *
 		    sqrt(arch) : 0;
+		/* A mouth barely open shows no teeth yet. */
+		double show = fmin(1, (bottom - top) / fmax(0.1 * in->width0,
+		    1));
 
 		if (top > bottom)
 			continue;
+		th *= show * show;
 		for (int y = (int)ceil(fmax(top, 0)); y <= bottom &&
 		    y < frame->height; y++) {
 			double col[3] = { 0, 0, 0 };

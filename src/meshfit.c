@@ -14,7 +14,7 @@
 /* The ece417 vertices the fit uses, 0-based: the corners, the outer
  * upper middle, the two outer lower vertices around the middle. */
 enum { FIT_LCORNER = 0, FIT_RCORNER = 6, FIT_UMID = 3, FIT_LMID_A = 8,
-    FIT_LMID_B = 9 };
+    FIT_LMID_B = 9, FIT_FIXED_FIRST = 11, FIT_FIXED_LAST = 22 };
 
 int
 meshfit_parse_numbers(const char *text, double *out, int n)
@@ -174,7 +174,9 @@ meshfit_place(const struct mesh *tmpl, const struct rig *r,
 		double u = (dx * a.ex + dy * a.ey) * *ratio;
 		double w = (dx * a.nx + dy * a.ny) * *ratio;
 
-		w *= w < 0 ? stretch[0] : stretch[1];
+		/* The stretch moves the lips; the frame around stays. */
+		if (v < FIT_FIXED_FIRST || v > FIT_FIXED_LAST)
+			w *= w < 0 ? stretch[0] : stretch[1];
 		out->xy[2 * v] = b.cx + u * b.ex + w * b.nx;
 		out->xy[2 * v + 1] = b.cy + u * b.ey + w * b.ny;
 	}

@@ -21,9 +21,10 @@ struct fit_target {
  * Place the template mesh tmpl (with the ece417 topology: rig r must be
  * the ece417 rig) on an image of width x height: the similarity
  * transform that takes the template's corners (vertices 1 and 7) to the
- * target's, then, with lips, a stretch across the mouth (above and below
- * the corners' line apart) that takes the outer upper middle (vertex 4)
- * and the outer lower middle (between 9 and 10) to the given heights.
+ * target's, then, with lips, a stretch of the lips across the mouth
+ * (above and below the corners' line apart; the fixed vertices 12-23
+ * stay) that takes the outer upper middle (vertex 4) and the outer
+ * lower middle (between 9 and 10) to the given heights.
  * out is a new mesh (owned by the caller) and *ratio the mouth width of
  * the fit over the template's. Refused, with the vertex or triangle
  * named (1-based) in a message that begins with name, when a vertex

@@ -4,6 +4,7 @@
  *   mkdata mat KIND OUT.mat    KIND is one of the names in mat_kinds
  *   mkdata png W H CHANNELS OUT.png
  *   mkdata jpg W H CHANNELS OUT.jpg
+ *   mkdata mouth OUT.png OUT-mesh.txt   the demo's drawn mouth and mesh
  */
 #include "config.h"
 
@@ -16,6 +17,7 @@
 #include <matio.h>
 
 #include "image.h"
+#include "mouth.h"
 
 #define FRAMES 40
 #define DIMS 60
@@ -164,11 +166,36 @@ write_jpeg(const struct image *img, const char *out)
 	return fclose(fp) == 0 ? 0 : 1;
 }
 
+/* The demo's drawn mouth as a PNG and its mesh as a mesh file. */
+static int
+write_mouth(const char *png, const char *meshfile)
+{
+	struct image img;
+	struct mesh m;
+	struct averr err;
+	FILE *fp;
+	int rc;
+
+	if (mouth_draw(&img, &err) != 0 || mouth_mesh(&m, &err) != 0 ||
+	    image_save_png(&img, png, 6, &err) != 0) {
+		fprintf(stderr, "mkdata: %s\n", err.msg);
+		return 1;
+	}
+	image_free(&img);
+	if ((fp = fopen(meshfile, "w")) == NULL)
+		return 1;
+	rc = mouth_mesh_write(&m, fp) != 0;
+	mesh_free(&m);
+	return fclose(fp) != 0 || rc;
+}
+
 int
 main(int argc, char **argv)
 {
 	if (argc == 4 && strcmp(argv[1], "mat") == 0)
 		return write_mat(argv[2], argv[3]);
+	if (argc == 4 && strcmp(argv[1], "mouth") == 0)
+		return write_mouth(argv[2], argv[3]);
 	if (argc == 6 && (strcmp(argv[1], "png") == 0 ||
 	    strcmp(argv[1], "jpg") == 0)) {
 		struct image img;
@@ -195,6 +222,7 @@ main(int argc, char **argv)
 		image_free(&img);
 		return 0;
 	}
-	fprintf(stderr, "usage: mkdata mat KIND OUT | mkdata png|jpg W H C OUT\n");
+	fprintf(stderr, "usage: mkdata mat KIND OUT | mkdata png|jpg W H C OUT | "
+	    "mkdata mouth OUT.png MESH\n");
 	return 2;
 }
