@@ -12,7 +12,9 @@ PY=${PYTHON3_SYSTEM:-/usr/bin/python3}
 	skip "no python3 with OpenCV and NumPy to read the frames"
 FACEPY="$top_srcdir/tests/face.py"
 
-"$MKDATA" mouth "$TMP/mouth.png" "$TMP/mesh.txt" || fail "mkdata mouth"
+# mkdata course writes the demo's drawn mouth and its mesh beside the
+# course-shaped corpus.
+"$MKDATA" course "$TMP" || fail "mkdata course"
 "$PY" "$FACEPY" enlarge "$TMP/mouth.png" "$TMP/big.png" 2 || fail "enlarge"
 av init
 av import face --image "$TMP/mouth.png" --mesh "$TMP/mesh.txt" --name drawn
