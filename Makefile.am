@@ -66,7 +66,8 @@ libavtui_a_SOURCES = tui/tui.h
 libavtui_a_SOURCES += tui/workbench.c tui/workbench.h tui/keys.c tui/keys.h \
 	tui/colour.c tui/colour.h tui/draw.c tui/draw.h tui/list.c tui/list.h \
 	tui/screen-data.c tui/screen-runs.c tui/screen-eval.c \
-	tui/screen-preview.c tui/screen-export.c tui/track.c tui/track.h
+	tui/screen-preview.c tui/screen-export.c tui/track.c tui/track.h \
+	tui/screen-face.c
 
 CORE_LIBS = $(MATIO_LIBS) $(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) \
 	$(LAPACKE_LIBS) $(BLAS_LIBS) $(FFTW_LIBS) $(SNDFILE_LIBS) \
@@ -194,7 +195,7 @@ SH_TESTS += tests/e2e-segment.sh tests/e2e-eval.sh
 # --- rendering e2e tests ---
 SH_TESTS += tests/e2e-render.sh
 # --- face e2e tests ---
-SH_TESTS += tests/e2e-face.sh tests/e2e-face-ece417.sh
+SH_TESTS += tests/e2e-face.sh tests/e2e-face-ece417.sh tests/e2e-tui-face.sh
 # The warp benchmark's program (make bench runs it, not make check).
 noinst_PROGRAMS += bench/bench-warp
 bench_bench_warp_SOURCES = bench/bench-warp.c

@@ -28,9 +28,9 @@ wait_for '^ +9 +453 +464 ' "the details list the last utterance"
 wait_for '^ w ' "the details plot the w track"
 keys q
 wait_for 'SET +FRAMES' "q goes back to the list"
-# The face with its mesh.
+# The face with its mesh, in the Face view.
 keys G Enter
-wait_for 'mouth +130x79 gray, 33 vertices, 42 triangles' "Enter opens the face"
+wait_for 'mouth +130x79 gray +scale 1 +rig ece417' "Enter opens the face in the Face view"
 [ "$(screen | grep -c '▀')" -ge 10 ] && pass "the face is drawn in half blocks" ||
 	fail "the face is not drawn"
 keys Escape
@@ -80,9 +80,11 @@ wait_for 'Preview' "4 shows Preview"
 keys 5
 wait_for 'Export' "5 shows Export"
 keys Tab
+wait_for 'vertex 1 of 33' "Tab goes on to the Face view"
+keys Tab
 wait_for 'SET +FRAMES' "Tab wraps to Data"
 keys BTab
-wait_for 'Export' "Shift-Tab goes back to Export"
+wait_for 'vertex 1 of 33' "Shift-Tab goes back to the Face view"
 keys 1
 wait_for 'SET +FRAMES' "1 shows Data"
 

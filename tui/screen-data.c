@@ -36,7 +36,7 @@ static const struct tui_key data_keys[] = {
 	{ { 0 }, 0, NULL }
 };
 
-enum detail { DETAIL_NONE, DETAIL_SET, DETAIL_FACE };
+enum detail { DETAIL_NONE, DETAIL_SET };
 
 static struct {
 	struct set_summary *sets;
@@ -46,7 +46,6 @@ static struct {
 	struct tui_list list;
 	enum detail detail;
 	struct featureset fs;
-	struct face face;
 	size_t view_first;	/* tracks: the first frame shown */
 	size_t view_count;	/* frames shown; 0 = all */
 	int list_rows;		/* rows of the list as last drawn */
@@ -103,7 +102,6 @@ static void
 close_detail(void)
 {
 	featureset_free(&d.fs);
-	face_free(&d.face);
 	list_free(&d.segs);
 	d.detail = DETAIL_NONE;
 }
@@ -160,14 +158,8 @@ open_detail(struct tui *t)
 		d.view_count = 0;
 		d.detail = DETAIL_SET;
 	} else {
-		face_init(&d.face);
-		if (store_face_get(t->st, d.faces[(size_t)i - d.nsets].name,
-		    &d.face, &err) != 0) {
-			tui_error(t, "%s", err.msg);
-			face_free(&d.face);
-			return;
-		}
-		d.detail = DETAIL_FACE;
+		/* A face opens in the Face view, where its mesh is edited. */
+		tui_switch(t, SCREEN_FACE);
 	}
 }
 
@@ -228,8 +220,8 @@ draw_list(struct tui *t, int top, int rows, int cols)
 		draw_text(top + rows - 2, 1, cols - 2, COLOR_DIM, "filter: %s "
 		    "(%d of %d)", d.list.filter, d.list.nvis, d.list.n);
 	draw_text(top + rows - 1, 1, cols - 2, COLOR_DIM, "%zu set%s, then "
-	    "%zu face%s; Enter shows the tracks and utterances of a set, the "
-	    "mesh of a face", d.nsets, d.nsets == 1 ? "" : "s", d.nfaces,
+	    "%zu face%s; Enter shows the tracks and utterances of a set, edits "
+	    "a face", d.nsets, d.nsets == 1 ? "" : "s", d.nfaces,
 	    d.nfaces == 1 ? "" : "s");
 	(void)t;
 }
@@ -330,23 +322,6 @@ draw_set_detail(int top, int rows, int cols)
 }
 
 static void
-draw_face_detail(int top, int rows, int cols)
-{
-	const struct face *f = &d.face;
-	int iw, ih;
-
-	draw_text(top, 1, cols - 2, COLOR_HEADING, "%s  %dx%d %s, %d vertices, "
-	    "%d triangles, rig %s", f->name, f->image.width, f->image.height,
-	    f->image.channels == 1 ? "gray" : "RGB", f->mesh.nverts,
-	    f->mesh.ntris, face_rig_kind(f));
-	draw_text(top + 1, 1, cols - 2, COLOR_DIM, "image %s  mesh %s",
-	    f->source ? f->source : "-", f->mesh_source ? f->mesh_source : "-");
-	draw_fit(f->image.width, f->image.height, cols - 2, rows - 3, &iw, &ih);
-	draw_image(top + 2, 1 + (cols - 2 - iw) / 2, iw, ih, &f->image,
-	    &f->mesh, NULL);
-}
-
-static void
 data_draw(struct tui *t, int top, int rows, int cols)
 {
 	if (!d.loaded)
@@ -354,9 +329,6 @@ data_draw(struct tui *t, int top, int rows, int cols)
 	switch (d.detail) {
 	case DETAIL_SET:
 		draw_set_detail(top, rows, cols);
-		break;
-	case DETAIL_FACE:
-		draw_face_detail(top, rows, cols);
 		break;
 	default:
 		draw_list(t, top, rows, cols);
@@ -453,8 +425,6 @@ data_key(struct tui *t, int action, int ch)
 	}
 	if (d.detail == DETAIL_SET)
 		return set_detail_key(t, action);
-	if (d.detail == DETAIL_FACE)
-		return action != TUI_ACT_NONE;
 	if (tui_list_filter_key(t, &d.list, action, ch, row_name, NULL))
 		return 1;
 	switch (action) {

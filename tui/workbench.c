@@ -38,8 +38,8 @@ static const struct tui_key global_keys[] = {
 	{ { 27 }, ACT_BACK, "go back, close a form or the help" },
 	{ { '\t' }, ACT_NEXT, "the next screen" },
 	{ { KEY_BTAB }, ACT_PREV, "the previous screen" },
-	{ { '1', '2', '3', '4', '5' }, ACT_SCREEN,
-	    "Data, Runs, Evaluate, Preview, Export" },
+	{ { '1', '2', '3', '4', '5', '6' }, ACT_SCREEN,
+	    "Data, Runs, Evaluate, Preview, Export, Face" },
 	{ { 'r', KEY_F(5) }, ACT_REFRESH, "reread the store and redraw" },
 	{ { 0 }, 0, NULL }
 };
@@ -50,6 +50,7 @@ static const struct screen_ops *const screens[SCREEN_COUNT] = {
 	[SCREEN_EVAL] = &screen_eval_ops,
 	[SCREEN_PREVIEW] = &screen_preview_ops,
 	[SCREEN_EXPORT] = &screen_export_ops,
+	[SCREEN_FACE] = &screen_face_ops,
 };
 
 /* Set by signal handlers, read by the loop. */

@@ -11,13 +11,14 @@
 #include "store.h"
 #include "tui.h"
 
-/* The screens, in tab order (keys 1-5). */
+/* The screens, in tab order (keys 1-6). */
 enum {
 	SCREEN_DATA,
 	SCREEN_RUNS,
 	SCREEN_EVAL,
 	SCREEN_PREVIEW,
 	SCREEN_EXPORT,
+	SCREEN_FACE,
 	SCREEN_COUNT
 };
 
@@ -101,6 +102,7 @@ extern const struct screen_ops screen_runs_ops;
 extern const struct screen_ops screen_eval_ops;
 extern const struct screen_ops screen_preview_ops;
 extern const struct screen_ops screen_export_ops;
+extern const struct screen_ops screen_face_ops;
 
 /* Put a message in the status line for a few seconds. */
 void tui_status(struct tui *t, const char *fmt, ...)
