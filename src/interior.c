@@ -319,18 +319,16 @@ interior_draw(struct interior *in, const double *xy, const double *p,
 		for (int y = (int)ceil(fmax(top, 0)); y <= bottom &&
 		    y < frame->height; y++) {
 			double col[3] = { 0, 0, 0 };
-			/* The edge rows are covered in part. */
-			double cover = fmin(y - top, bottom - y) + 0.5;
 
-			cover = cover > 1 ? 1 : cover;
+			/* A pixel centre inside the opening is one no lip
+			 * triangle covers: the layer replaces it whole. */
 			if (in->kind == INTERIOR_DRAWN)
 				drawn_colour(in, y, top, bottom, th, u, col);
 			else if (in->kind == INTERIOR_IMAGE)
 				picture_colour(in, (x - bx0) / fmax(bx1 - bx0,
 				    1), (y - by0) / fmax(by1 - by0, 1), col);
 			blend(frame->px + ((size_t)y * frame->width + x) *
-			    frame->channels, frame->channels, col,
-			    alpha * cover);
+			    frame->channels, frame->channels, col, alpha);
 		}
 	}
 }
