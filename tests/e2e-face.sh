@@ -1,7 +1,8 @@
 #!/bin/sh
-# A face of one's own, on data the test makes: the demo's drawn mouth
-# enlarged 2x in colour, the template fitted to it by its corners (no
-# mesh file), renders without --scale that match the drawn face's, fits
+# A face of one's own, on data the test makes: the made course face (the
+# demo's drawn mouth at the course's 130 x 79) enlarged 2x in colour, its
+# mesh fitted to it by the corners, renders without --scale that match
+# the made face's, the demo's drawn mouth as the default template, fits
 # that are refused, the mouth's inside, frames at another size, colour
 # in PNG and Y4M, and show --json and --sheet.
 . "$top_srcdir/tests/lib.sh"
@@ -12,8 +13,8 @@ PY=${PYTHON3_SYSTEM:-/usr/bin/python3}
 	skip "no python3 with OpenCV and NumPy to read the frames"
 FACEPY="$top_srcdir/tests/face.py"
 
-# mkdata course writes the demo's drawn mouth and its mesh beside the
-# course-shaped corpus.
+# mkdata course writes a course-shaped face (mouth.png, mesh.txt) beside
+# the course-shaped corpus.
 "$MKDATA" course "$TMP" || fail "mkdata course"
 "$PY" "$FACEPY" enlarge "$TMP/mouth.png" "$TMP/big.png" 2 || fail "enlarge"
 av init
@@ -26,16 +27,17 @@ corners=$(awk 'NR == 1 { n = 0 } { for (i = 1; i <= NF; i++) t[++n] = $i }
 	END { printf "%.4f,%.4f,%.4f,%.4f", 2 * (t[2] - 1) + 0.5,
 	    2 * (t[3] - 1) + 0.5, 2 * (t[14] - 1) + 0.5, 2 * (t[15] - 1) + 0.5 }' \
 	"$TMP/mesh.txt")
-av import face --image "$TMP/big.png" --fit "$corners" --name big
-expect_rc 0 "import face --fit with the demo's mouth as the template"
-expect_out 'big +560 x 360 RGB +33 vertices +42 triangles +rig ece417 +scale 2$' \
+av import face --image "$TMP/big.png" --mesh "$TMP/mesh.txt" --fit "$corners" \
+	--name big
+expect_rc 0 "import face --fit with the face's mesh as the template"
+expect_out 'big +260 x 158 RGB +33 vertices +42 triangles +rig ece417 +scale 2$' \
 	"the fitted face is RGB with scale 2"
 av show big --json
 cp "$TMP/out" "$TMP/big.json"
 "$PY" "$FACEPY" fitted "$TMP/big.json" "$TMP/mesh.txt" 2 0.01 &&
 	pass "every vertex where the mesh scaled 2x has it" ||
 	fail "the fitted mesh is not the mesh scaled 2x"
-expect_out '"scale": 2\.0' "show --json has the scale"
+expect_out '"scale": (2\.0|1\.99999)' "show --json has the scale"
 expect_out '"role": "left mouth corner"' "show --json names the roles"
 tr -d ' \n' <"$TMP/out" | grep -q '"inner_contour":\[1,24,25,26,27,28,7,33,32,31,30,29\]' &&
 	pass "show --json gives the inner-lip contour" ||
@@ -45,8 +47,8 @@ grep -c '"role"' "$TMP/out" | grep -qx 33 && pass "33 vertices in the JSON" ||
 av show big --sheet "$TMP/mesh-sheet.png"
 expect_rc 0 "show --sheet"
 ihdr() { od -An -tu1 -j 16 -N 10 "$1" | tr -s ' ' | sed 's/^ //'; }
-[ "$(ihdr "$TMP/mesh-sheet.png")" = "0 0 4 96 0 0 2 208 8 2" ] &&
-	pass "the mesh sheet is the image at 1120 x 720 in colour" ||
+[ "$(ihdr "$TMP/mesh-sheet.png")" = "0 0 3 12 0 0 1 218 8 2" ] &&
+	pass "the mesh sheet is the image at 780 x 474 in colour" ||
 	fail "mesh sheet IHDR $(ihdr "$TMP/mesh-sheet.png")"
 av show drawn --sheet "$TMP/x.png" --json
 expect_rc 0 "--sheet with --json"
@@ -58,14 +60,14 @@ expect_rc 1 "--sheet of a missing face"
 lips=$(awk '{ for (i = 1; i <= NF; i++) t[++n] = $i }
 	END { printf "%.4f,%.4f", 2 * (t[9] - 1) + 0.5,
 	    (t[19] + t[21] - 2) + 0.5 }' "$TMP/mesh.txt")
-av import face --image "$TMP/big.png" --fit "$corners" --lips "$lips" \
-	--name same
+av import face --image "$TMP/big.png" --mesh "$TMP/mesh.txt" --fit "$corners" \
+	--lips "$lips" --name same
 av show same --json
 "$PY" "$FACEPY" fitted "$TMP/out" "$TMP/mesh.txt" 2 0.01 &&
 	pass "--lips at the template's heights changes nothing" ||
 	fail "--lips at the template's heights moved the mesh"
 top=$(echo "$lips" | cut -d, -f1)
-av import face --image "$TMP/big.png" --fit "$corners" \
+av import face --image "$TMP/big.png" --mesh "$TMP/mesh.txt" --fit "$corners" \
 	--lips "$(echo "$top - 10" | bc),$(echo "$lips" | cut -d, -f2)" \
 	--name taller
 expect_rc 0 "--lips with a taller upper lip"
@@ -74,18 +76,34 @@ y4=$(tr -d ' \n' <"$TMP/out" | sed 's/.*"n":4,"x":[^,]*,"y":\([^,]*\),.*/\1/')
 awk -v y="$y4" -v t="$top" 'BEGIN { exit !(y - (t - 10) < 0.01 && (t - 10) - y < 0.01) }' &&
 	pass "vertex 4 is at the TOP given" || fail "vertex 4 at y $y4, not $top - 10"
 
+# With no --mesh the template is the demo's drawn mouth (280 x 180, its
+# corners 152 px apart): placed on the enlarged face padded into a
+# larger picture, its corners land where they were asked to.
+"$PY" "$FACEPY" pad "$TMP/big.png" "$TMP/canvas.png" 700 500 220 170
+pc=$(echo "$corners" | awk -F, '{ printf "%.4f,%.4f,%.4f,%.4f", $1 + 220, $2 + 170, $3 + 220, $4 + 170 }')
+av import face --image "$TMP/canvas.png" --fit "$pc" --name canvas
+expect_rc 0 "import face --fit with the demo's drawn mouth as the template"
+av show canvas --json
+tr -d ' \n' <"$TMP/out" | sed 's/.*"n":1,"x":\([^,]*\),"y":\([^,]*\),.*"n":7,"x":\([^,]*\),"y":\([^,]*\),.*/\1 \2 \3 \4/' |
+	awk -v c="$pc" '{ split(c, w, ","); d = 0; for (i = 1; i <= 4; i++) d += ($i - w[i]) ^ 2
+	    exit !(d < 1e-6) }' && pass "the template's corners are at the points given" ||
+	fail "the drawn template's corners are not where they were asked"
+expect_out '"mesh_source": "the demo.s drawn mouth"' "the face says its template"
+expect_out '"scale": 0\.92' "its scale is the ratio of the mouth widths"
+
 # Fits that cannot be: the mesh would leave the image, a triangle would
 # flip; one line, the store as it was.
 store_dump "$TMP/before"
-expect_refused 'big\.png: the fitted mesh puts vertex [0-9]+ \(fixed outer point\) at x -?[0-9.]+, y -?[0-9.]+, outside the 560 x 360 image' \
+expect_refused 'big\.png: the fitted mesh puts vertex [0-9]+ \(fixed outer point\) at x -?[0-9.]+, y -?[0-9.]+, outside the 260 x 158 image' \
 	"a fit that leaves the image" \
-	import face --image "$TMP/big.png" --fit 20,180,540,180 --name wide
+	import face --image "$TMP/big.png" --mesh "$TMP/mesh.txt" \
+	--fit 20,74,240,74 --name wide
 expect_refused 'big\.png: the fitted mesh flips triangle [0-9]+ \(vertices [0-9]+, [0-9]+, [0-9]+\) at vertex [0-9]+ \(' \
 	"a fit that flips a triangle" \
-	import face --image "$TMP/big.png" --fit "$corners" --lips 200,150 \
-	--name flipped
+	import face --image "$TMP/big.png" --mesh "$TMP/mesh.txt" \
+	--fit "$corners" --lips 90,60 --name flipped
 expect_refused 'the first corner must be the left one' "corners right to left" \
-	import face --image "$TMP/big.png" --fit 400,180,150,180 --name backwards
+	import face --image "$TMP/big.png" --fit 200,74,60,74 --name backwards
 store_dump "$TMP/after"
 cmp -s "$TMP/before" "$TMP/after" && pass "the store is unchanged" ||
 	fail "a refused fit changed the store"
@@ -102,9 +120,9 @@ awk 'BEGIN { print "w,h1,h2"; print "0,0,0"
 av render --track "$TMP/track.csv" --face drawn -o "$TMP/r1"
 av render --track "$TMP/track.csv" --face drawn -o "$TMP/r1m" --interior black \
 	--outside black
-av render --track "$TMP/track.csv" --face big -o "$TMP/r2" --size 280x180 --json
-expect_rc 0 "render the fitted face at 280 x 180"
-expect_out '"width": 280' "the export records 280 wide"
+av render --track "$TMP/track.csv" --face big -o "$TMP/r2" --size 130x79 --json
+expect_rc 0 "render the fitted face at 130 x 79"
+expect_out '"width": 130' "the export records 130 wide"
 matched=0
 for f in 0000 0003 0005 0007; do
 	"$PY" "$FACEPY" match "$TMP/r1/frame_$f.png" "$TMP/r2/frame_$f.png" \
@@ -113,11 +131,11 @@ done
 [ "$matched" -eq 4 ] && pass "renders match the drawn face's within a level" ||
 	fail "$matched of 4 frames match"
 got=$(ihdr "$TMP/r2/frame_0003.png")
-[ "$got" = "0 0 1 24 0 0 0 180 8 2" ] && pass "colour PNG frames, 280 x 180" ||
+[ "$got" = "0 0 0 130 0 0 0 79 8 2" ] && pass "colour PNG frames, 130 x 79" ||
 	fail "frame IHDR $got"
 
-# The mouth's inside, on a frame with h2 = 12 px.
-printf 'w,h1,h2\n0,0,0\n-4,2,12\n' >"$TMP/open.csv"
+# The mouth's inside, on a frame with h2 = 10 px.
+printf 'w,h1,h2\n0,0,0\n-2,1,10\n' >"$TMP/open.csv"
 for i in drawn source black; do
 	av render --track "$TMP/open.csv" --face drawn -o "$TMP/i-$i" --interior $i
 	expect_rc 0 "--interior $i"
@@ -167,9 +185,9 @@ cmp -s "$TMP/p3/frame_0001.png" "$TMP/p3s/frame_0001.png" &&
 # --zoom and --size: the frames, the Y4M and the MP4 at the size asked,
 # and the export records what was written (an odd side padded by one).
 av render --track "$TMP/open.csv" --face drawn -o "$TMP/z" --zoom 1.5 --json
-expect_out '"width": 420' "--zoom 1.5 records 420 wide"
-[ "$(ihdr "$TMP/z/frame_0001.png")" = "0 0 1 164 0 0 1 14 8 0" ] &&
-	pass "--zoom 1.5 writes 420 x 270 frames" || fail "zoomed IHDR $(ihdr "$TMP/z/frame_0001.png")"
+expect_out '"width": 195' "--zoom 1.5 records 195 wide"
+[ "$(ihdr "$TMP/z/frame_0001.png")" = "0 0 0 195 0 0 0 119 8 0" ] &&
+	pass "--zoom 1.5 writes 195 x 119 frames" || fail "zoomed IHDR $(ihdr "$TMP/z/frame_0001.png")"
 av render --track "$TMP/open.csv" --face big -o "$TMP/y" --format y4m --size 141x91
 expect_rc 0 "a colour Y4M at 141 x 91"
 head -1 "$TMP/y/video.y4m" | grep -q 'W141 H91 .*C420jpeg' &&

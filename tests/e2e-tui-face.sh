@@ -25,27 +25,27 @@ vertices "$TMP/before.json" >"$TMP/before.xy"
 
 . "$top_srcdir/tests/tui-lib.sh"
 tui_start "\"$AVANIM\" -d \"$DB\" tui"
-wait_for 'drawn +280x180' "Data lists the face"
+wait_for 'drawn +130x79' "Data lists the face"
 keys Enter
-wait_for 'vertex 1 of 33 \(left mouth corner\) at x 64\.0, y 84\.0' \
+wait_for 'vertex 1 of 33 \(left mouth corner\) at x 29\.6, y 36\.6' \
 	"Enter opens the Face view on vertex 1"
 keys n
-wait_for 'vertex 2 of 33 \(outer upper lip\) at x 86\.8' "n selects vertex 2"
+wait_for 'vertex 2 of 33 \(outer upper lip\) at x 40\.1' "n selects vertex 2"
 keys l l l
-wait_for 'vertex 2 of 33 \(outer upper lip\) at x 89\.8' "l l l moves it 3 px right"
+wait_for 'vertex 2 of 33 \(outer upper lip\) at x 43\.1' "l l l moves it 3 px right"
 wait_for 'drawn \(edited\)' "the heading says the face is edited"
-# Vertex 26, the inner upper middle, 1.3 px above the lip line: ten
-# pixels up is fine, ten more would take it over vertex 4 and flip its
-# triangles.
+# Vertex 26, the inner upper middle, 7.5 px under vertex 4 (the outer
+# upper middle): three pixels up is fine, ten more would take it over
+# vertex 4 and flip its triangles.
 keys p p p p p p p p p
-wait_for 'vertex 26 of 33 \(inner upper lip, middle\) at x 140\.0, y 82\.7' \
+wait_for 'vertex 26 of 33 \(inner upper lip, middle\) at x 64\.7, y 36\.0' \
 	"p goes back round to vertex 26"
-keys K
-wait_for 'vertex 26 of 33 .* at x 140\.0, y 72\.7' "K moves it 10 px up"
+keys k k k
+wait_for 'vertex 26 of 33 .* at x 64\.7, y 33\.0' "k k k move it 3 px up"
 keys K
 wait_for 'not moved: vertex 26 would flip triangle [0-9]+ \(vertices' \
 	"a move that would flip a triangle is refused, naming it"
-wait_for 'vertex 26 of 33 .* at x 140\.0, y 72\.7' "the vertex stays"
+wait_for 'vertex 26 of 33 .* at x 64\.7, y 33\.0' "the vertex stays"
 # The rig previewed on the edited mesh.
 keys v O O O O O O O O
 wait_for 'preview: w 0 +h1 0 +h2 8' "v and O preview the rig with h2 = 8"
@@ -57,9 +57,9 @@ wait_for 'save as face:' "s asks for a name"
 keys -l moved
 keys Enter
 wait_for 'saved as face moved' "the edited mesh is saved as a new face"
-wait_for 'moved +280x180 gray' "the Face view shows the new face"
+wait_for 'moved +130x79 gray' "the Face view shows the new face"
 keys q
-wait_for 'drawn +280x180' "q goes back to Data"
+wait_for 'drawn +130x79' "q goes back to Data"
 keys q
 wait_exit "q quits the workbench"
 
@@ -68,10 +68,10 @@ expect_rc 0 "show moved"
 vertices "$TMP/out" >"$TMP/after.xy"
 awk 'NR == FNR { x[$1] = $2; y[$1] = $3; next }
 	{ dx = $2 - x[$1]; dy = $3 - y[$1]
-	  want_dx = $1 == 2 ? 3 : 0; want_dy = $1 == 26 ? -10 : 0
+	  want_dx = $1 == 2 ? 3 : 0; want_dy = $1 == 26 ? -3 : 0
 	  if ((dx - want_dx) ^ 2 + (dy - want_dy) ^ 2 > 1e-12) bad++; n++ }
 	END { exit !(n == 33 && bad == 0) }' "$TMP/before.xy" "$TMP/after.xy" &&
-	pass "vertex 2 moved 3 px right, vertex 26 10 px up, no other" ||
+	pass "vertex 2 moved 3 px right, vertex 26 3 px up, no other" ||
 	fail "the saved mesh: $(paste "$TMP/before.xy" "$TMP/after.xy" | awk '$2 != $5 || $3 != $6' | head -3)"
 expect_out '"mesh_source": "the workbench, from face drawn"' \
 	"the new face says where its mesh came from"

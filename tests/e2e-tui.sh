@@ -52,7 +52,7 @@ keys 1
 wait_for 'SET +FRAMES' "back on Data"
 click_row '^ mouth '
 keys Enter
-wait_for 'mouth +130x79 gray, 33 vertices' "a click on a row selects it"
+wait_for 'mouth +130x79 gray +scale 1' "a click on a row selects it"
 keys q
 
 # Help opens and closes.

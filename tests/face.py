@@ -17,6 +17,8 @@
 #                                        copy of SOURCE there
 #   face.py tinted OPEN SOURCE BLACK     the opening of OPEN is blue
 #   face.py png W H R G B OUT.png        a solid colour image
+#   face.py pad IN OUT W H X Y           IN placed at X, Y in a W x H
+#                                        picture, its edges carried on
 import json
 import sys
 
@@ -107,6 +109,13 @@ def main(argv):
     cmd = argv[1]
     if cmd == "enlarge":
         enlarge(argv[2], argv[3], int(argv[4]))
+        return 0
+    if cmd == "pad":
+        img = cv2.imread(argv[2], cv2.IMREAD_UNCHANGED)
+        w, h, x, y = (int(v) for v in argv[4:8])
+        out = cv2.copyMakeBorder(img, y, h - y - img.shape[0], x,
+                                 w - x - img.shape[1], cv2.BORDER_REPLICATE)
+        cv2.imwrite(argv[3], out)
         return 0
     if cmd == "png":
         w, h = int(argv[2]), int(argv[3])
