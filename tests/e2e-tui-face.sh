@@ -23,6 +23,11 @@ vertices "$TMP/before.json" >"$TMP/before.xy"
 [ "$(wc -l <"$TMP/before.xy")" -eq 33 ] && pass "33 vertices before" ||
 	fail "show --json gave $(wc -l <"$TMP/before.xy") vertices"
 
+# A colour face: a picture of coloured noise, the demo's mouth fitted to it.
+"$MKDATA" png 300 200 3 "$TMP/noise.png" || fail "mkdata png"
+av import face --image "$TMP/noise.png" --fit 74,100,226,100 --name zcolour
+expect_rc 0 "import a colour face"
+
 . "$top_srcdir/tests/tui-lib.sh"
 tui_start "\"$AVANIM\" -d \"$DB\" tui"
 wait_for 'drawn +130x79' "Data lists the face"
@@ -58,6 +63,15 @@ keys -l moved
 keys Enter
 wait_for 'saved as face moved' "the edited mesh is saved as a new face"
 wait_for 'moved +130x79 gray' "the Face view shows the new face"
+# The colour face in colour: cells of the 256-colour cube that are not
+# grays.
+keys f
+wait_for 'zcolour +300x200 RGB +scale 1 ' "f shows the next face, in RGB"
+n=$($T capture-pane -pe | grep -Eo '[34]8;5;[0-9]+' | cut -d';' -f3 |
+	awk '$1 >= 16 && $1 <= 231 { k = $1 - 16; r = int(k / 36); g = int(k / 6) % 6
+	    b = k % 6; if (r != g || g != b) n++ } END { print n + 0 }')
+[ "$n" -gt 50 ] && pass "the colour face is drawn in colour ($n cells)" ||
+	fail "the colour face shows $n coloured cells"
 keys q
 wait_for 'drawn +130x79' "q goes back to Data"
 keys q

@@ -35,7 +35,13 @@ static const struct {
 	[COLOR_VALID] = { COLOR_MAGENTA, -1, A_BOLD, A_BOLD },
 };
 
+/* The colour cube: 6 levels a channel, as xterm's 256 colours have it. */
+#define CUBE 216
+static const int cube_level[6] = { 0, 95, 135, 175, 215, 255 };
+
 static int use_colour;
+static int rgb_base;			/* the first cube pair, or 0 */
+static unsigned char rgb_made[CUBE * CUBE / 8];
 static enum image_mode img_mode = IMAGE_ASCII;
 static int gray_levels;
 
@@ -97,6 +103,53 @@ colour_init(void)
 		img_mode = IMAGE_GRAY256;
 	if (img_mode != IMAGE_ASCII)
 		init_gray_pairs();
+	memset(rgb_made, 0, sizeof rgb_made);
+	rgb_base = 0;
+	if (img_mode != IMAGE_ASCII && COLOR_PAIRS >= GRAY_PAIR_BASE +
+	    gray_levels * gray_levels + CUBE * CUBE)
+		rgb_base = GRAY_PAIR_BASE + gray_levels * gray_levels;
+}
+
+int
+colour_rgb_enabled(void)
+{
+	return rgb_base > 0;
+}
+
+static int
+cube_step(int v)
+{
+	return v < 48 ? 0 : v < 115 ? 1 : (v - 35) / 40;
+}
+
+int
+colour_rgb_index(const unsigned char *rgb)
+{
+	return 36 * cube_step(rgb[0]) + 6 * cube_step(rgb[1]) +
+	    cube_step(rgb[2]);
+}
+
+/* The terminal's colour number of cube colour k. */
+static int
+cube_colour(int k)
+{
+	if (img_mode == IMAGE_TRUECOLOR)
+		return (cube_level[k / 36] << 16) |
+		    (cube_level[k / 6 % 6] << 8) | cube_level[k % 6];
+	return 16 + k;
+}
+
+int
+colour_rgb_pair(int top, int bottom)
+{
+	int k = top * CUBE + bottom;
+
+	if (!(rgb_made[k / 8] & (1 << (k % 8)))) {
+		init_extended_pair(rgb_base + k, cube_colour(top),
+		    cube_colour(bottom));
+		rgb_made[k / 8] |= (unsigned char)(1 << (k % 8));
+	}
+	return rgb_base + k;
 }
 
 attr_t

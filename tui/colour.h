@@ -56,4 +56,16 @@ int colour_gray_levels(void);
  * pixel bottom (0 .. colour_gray_levels() - 1). */
 int colour_gray_pair(int top, int bottom);
 
+/* Whether colour images can be drawn in colour (the 6 x 6 x 6 colour
+ * cube, one pair for each two colours of a cell, made when first used):
+ * colours in use and enough pairs. */
+int colour_rgb_enabled(void);
+
+/* The colour cube's index (0 .. 215) nearest the colour rgb[3]. */
+int colour_rgb_index(const unsigned char *rgb);
+
+/* The colour pair of a cell whose upper pixel has cube colour top and
+ * lower pixel bottom (colour_rgb_index), made when first asked for. */
+int colour_rgb_pair(int top, int bottom);
+
 #endif

@@ -256,50 +256,12 @@ draw_fit(int pw, int ph, int maxw, int maxh, int *cols, int *rows)
 		*rows = 1;
 }
 
-/* The luminance of img at pixel (px, py). */
-static int
-luma(const struct image *img, int px, int py)
-{
-	const uint8_t *p = img->px + ((size_t)py * (size_t)img->width +
-	    (size_t)px) * (size_t)img->channels;
-
-	if (img->channels == 1)
-		return p[0];
-	return (299 * p[0] + 587 * p[1] + 114 * p[2]) / 1000;
-}
-
-/* A line of value 255 from (x0, y0) to (x1, y1) in a w x h buffer. */
+/* Box-sample img down (or nearest up) to pw x ph samples of RGB. */
 static void
-plot_line(uint8_t *buf, int w, int h, double x0, double y0, double x1,
-    double y1)
+sample_rgb(const struct image *img, int pw, int ph, uint8_t *rgb)
 {
-	int steps = (int)ceil(fmax(fabs(x1 - x0), fabs(y1 - y0))) + 1;
+	int c = img->channels;
 
-	for (int t = 0; t <= steps; t++) {
-		int x = (int)lround(x0 + (x1 - x0) * t / steps);
-		int y = (int)lround(y0 + (y1 - y0) * t / steps);
-
-		if (x >= 0 && x < w && y >= 0 && y < h)
-			buf[(size_t)y * (size_t)w + (size_t)x] = 255;
-	}
-}
-
-void
-draw_image(int y, int x, int cols, int rows, const struct image *img,
-    const struct mesh *mesh, const double *xy)
-{
-	static const char shades[] = " .:-=+*#%@";
-	int pw = cols, ph = rows * 2;
-	uint8_t *buf;
-	enum image_mode mode = colour_image_mode();
-	int levels = colour_gray_levels();
-
-	if (cols <= 0 || rows <= 0 || img->px == NULL)
-		return;
-	buf = malloc((size_t)pw * (size_t)ph);
-	if (buf == NULL)
-		return;
-	/* Box-sample the image down (or nearest up) to pw x ph. */
 	for (int j = 0; j < ph; j++) {
 		int y0 = j * img->height / ph;
 		int y1 = (j + 1) * img->height / ph;
@@ -309,33 +271,113 @@ draw_image(int y, int x, int cols, int rows, const struct image *img,
 		for (int i = 0; i < pw; i++) {
 			int x0 = i * img->width / pw;
 			int x1 = (i + 1) * img->width / pw;
-			long sum = 0, n = 0;
+			long sum[3] = { 0, 0, 0 }, n = 0;
 
 			if (x1 <= x0)
 				x1 = x0 + 1;
 			for (int v = y0; v < y1; v++)
-				for (int u = x0; u < x1; u++, n++)
-					sum += luma(img, u, v);
-			buf[(size_t)j * (size_t)pw + (size_t)i] =
-			    (uint8_t)(sum / n);
+				for (int u = x0; u < x1; u++, n++) {
+					const uint8_t *p = img->px + ((size_t)v *
+					    (size_t)img->width + (size_t)u) *
+					    (size_t)c;
+
+					for (int k = 0; k < 3; k++)
+						sum[k] += p[c == 1 ? 0 : k];
+				}
+			for (int k = 0; k < 3; k++)
+				rgb[((size_t)j * (size_t)pw + (size_t)i) * 3 +
+				    (size_t)k] = (uint8_t)(sum[k] / n);
 		}
 	}
-	if (mesh != NULL) {
-		const double *p = xy != NULL ? xy : mesh->xy;
-		double sx = (double)pw / img->width;
-		double sy = (double)ph / img->height;
+}
 
-		for (int t = 0; t < mesh->ntris; t++)
-			for (int e = 0; e < 3; e++) {
-				int a = mesh->tri[3 * t + e];
-				int b = mesh->tri[3 * t + (e + 1) % 3];
+/* A white line from (x0, y0) to (x1, y1) in a w x h RGB buffer. */
+static void
+plot_line(uint8_t *rgb, int w, int h, double x0, double y0, double x1,
+    double y1)
+{
+	int steps = (int)ceil(fmax(fabs(x1 - x0), fabs(y1 - y0))) + 1;
 
-				plot_line(buf, pw, ph, (p[2 * a] + 0.5) * sx -
-				    0.5, (p[2 * a + 1] + 0.5) * sy - 0.5,
-				    (p[2 * b] + 0.5) * sx - 0.5,
-				    (p[2 * b + 1] + 0.5) * sy - 0.5);
-			}
+	for (int t = 0; t <= steps; t++) {
+		int x = (int)lround(x0 + (x1 - x0) * t / steps);
+		int y = (int)lround(y0 + (y1 - y0) * t / steps);
+
+		if (x >= 0 && x < w && y >= 0 && y < h)
+			memset(rgb + ((size_t)y * (size_t)w + (size_t)x) * 3,
+			    255, 3);
 	}
+}
+
+static void
+plot_mesh(uint8_t *rgb, int pw, int ph, const struct image *img,
+    const struct mesh *mesh, const double *xy)
+{
+	const double *p = xy != NULL ? xy : mesh->xy;
+	double sx = (double)pw / img->width;
+	double sy = (double)ph / img->height;
+
+	for (int t = 0; t < mesh->ntris; t++)
+		for (int e = 0; e < 3; e++) {
+			int a = mesh->tri[3 * t + e];
+			int b = mesh->tri[3 * t + (e + 1) % 3];
+
+			plot_line(rgb, pw, ph, (p[2 * a] + 0.5) * sx - 0.5,
+			    (p[2 * a + 1] + 0.5) * sy - 0.5,
+			    (p[2 * b] + 0.5) * sx - 0.5,
+			    (p[2 * b + 1] + 0.5) * sy - 0.5);
+		}
+}
+
+/* The cells of a colour image: the upper half block in the colour cube,
+ * its foreground the upper pixel, its background the lower. */
+static void
+draw_rgb_cells(int y, int x, int cols, int rows, const uint8_t *rgb)
+{
+	for (int r = 0; r < rows; r++)
+		for (int c = 0; c < cols; c++) {
+			const uint8_t *top = rgb + ((size_t)(2 * r) *
+			    (size_t)cols + (size_t)c) * 3;
+			const uint8_t *bot = top + (size_t)cols * 3;
+
+			put_wch(y + r, x + c, L'\u2580', A_NORMAL,
+			    colour_rgb_pair(colour_rgb_index(top),
+			    colour_rgb_index(bot)));
+		}
+}
+
+void
+draw_image(int y, int x, int cols, int rows, const struct image *img,
+    const struct mesh *mesh, const double *xy)
+{
+	static const char shades[] = " .:-=+*#%@";
+	int pw = cols, ph = rows * 2;
+	uint8_t *buf, *rgb;
+	enum image_mode mode = colour_image_mode();
+	int levels = colour_gray_levels();
+
+	if (cols <= 0 || rows <= 0 || img->px == NULL)
+		return;
+	buf = malloc((size_t)pw * (size_t)ph);
+	rgb = malloc((size_t)pw * (size_t)ph * 3);
+	if (buf == NULL || rgb == NULL) {
+		free(buf);
+		free(rgb);
+		return;
+	}
+	sample_rgb(img, pw, ph, rgb);
+	if (mesh != NULL)
+		plot_mesh(rgb, pw, ph, img, mesh, xy);
+	if (img->channels == 3 && mode != IMAGE_ASCII &&
+	    colour_rgb_enabled()) {
+		draw_rgb_cells(y, x, cols, rows, rgb);
+		free(rgb);
+		free(buf);
+		return;
+	}
+	for (size_t i = 0; i < (size_t)pw * (size_t)ph; i++)
+		buf[i] = (uint8_t)((299 * rgb[3 * i] + 587 * rgb[3 * i + 1] +
+		    114 * rgb[3 * i + 2]) / 1000);
+	free(rgb);
 	if (mode == IMAGE_ASCII || levels < 2) {
 		/* Ten shades are few: stretch the image's range over them. */
 		int lo = 255, hi = 0;

@@ -57,8 +57,9 @@ void draw_fit(int pw, int ph, int maxw, int maxh, int *cols, int *rows);
 
 /*
  * Draw img scaled to cols x rows cells at (y, x): two pixels a cell with
- * the upper half block in the gray ramp, or shading characters in ASCII
- * mode. RGB images are shown as their luminance. When mesh is not NULL
+ * the upper half block in the gray ramp (RGB images in the colour cube
+ * where the terminal has the pairs for it), or shading characters in
+ * ASCII mode (RGB images as their luminance). When mesh is not NULL
  * its edges are drawn over the image, at the vertex positions xy (in
  * img's pixels; mesh->xy when xy is NULL).
  */

@@ -192,6 +192,7 @@ shown_image(struct tui *t, const double **xy)
 {
 	struct frame_opts o;
 	struct averr err;
+	const struct image *img;
 
 	*xy = fv.mesh.xy;
 	if (!fv.preview)
@@ -207,12 +208,9 @@ shown_image(struct tui *t, const double **xy)
 		}
 		fv.fm_ready = 1;
 	}
-	{
-		const struct image *img = frame_make(&fv.fm, fv.vis);
-
-		*xy = frame_vertices(&fv.fm);
-		return img;
-	}
+	img = frame_make(&fv.fm, fv.vis);
+	*xy = frame_vertices(&fv.fm);
+	return img;
 }
 
 /* The cell where pixel (px, py) of the image shows. */

@@ -21,7 +21,7 @@
 #include "store-run.h"
 #include "store-set.h"
 #include "track.h"
-#include "warp.h"
+#include "frame.h"
 #include "workbench.h"
 
 enum {
@@ -72,9 +72,7 @@ static struct {
 	struct face fc;
 	int face_loaded;
 	struct rig rig;		/* the face's rig, */
-	struct warp warp;	/* its warper, */
-	double *xy;		/* the deformed vertices */
-	struct image out;	/* and the frame, when animate is set */
+	struct frame_maker fm;	/* and its frames, when animate is set */
 	int animate;
 	int mesh_shown;
 	struct matrix track;	/* frames x 3 */
@@ -109,13 +107,9 @@ unload(void)
 {
 	if (p.fs_loaded)
 		featureset_free(&p.fs);
-	if (p.animate) {
-		warp_free(&p.warp);
-		image_free(&p.out);
-	}
+	if (p.animate)
+		frame_free(&p.fm);
 	rig_free(&p.rig);
-	free(p.xy);
-	p.xy = NULL;
 	p.animate = 0;
 	if (p.face_loaded)
 		face_free(&p.fc);
@@ -173,6 +167,7 @@ fail:
 static void
 setup_animation(struct tui *t)
 {
+	struct frame_opts o;
 	struct averr err;
 
 	memset(&p.rig, 0, sizeof p.rig);
@@ -182,19 +177,10 @@ setup_animation(struct tui *t)
 		return;
 	}
 	p.rig.scale = p.fc.scale;
-	p.xy = malloc((size_t)p.fc.mesh.nverts * 2 * sizeof *p.xy);
-	if (p.xy == NULL) {
-		tui_error(t, "out of memory");
-		return;
-	}
-	if (warp_init(&p.warp, &p.fc.image, &p.fc.mesh, WARP_OUTSIDE_SOURCE,
+	memset(&o, 0, sizeof o);
+	o.interior = frame_default_interior(&p.rig);
+	if (frame_init(&p.fm, &p.fc.image, &p.fc.mesh, &p.rig, &o, p.fc.name,
 	    &err) != 0) {
-		tui_error(t, "%s", err.msg);
-		return;
-	}
-	if (image_init(&p.out, p.fc.image.width, p.fc.image.height,
-	    p.fc.image.channels, &err) != 0) {
-		warp_free(&p.warp);
 		tui_error(t, "%s", err.msg);
 		return;
 	}
@@ -289,14 +275,15 @@ preview_leave(struct tui *t)
 static const struct image *
 face_at(const double vis[VIS_DIMS], const double **xy)
 {
+	const struct image *img;
+
 	if (!p.animate) {
 		*xy = p.fc.mesh.xy;
 		return &p.fc.image;
 	}
-	rig_deform(&p.rig, p.fc.mesh.xy, p.fc.mesh.nverts, vis, p.xy);
-	warp_frame(&p.warp, p.xy, &p.out);
-	*xy = p.xy;
-	return &p.out;
+	img = frame_make(&p.fm, vis);
+	*xy = frame_vertices(&p.fm);
+	return img;
 }
 
 static void
