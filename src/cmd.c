@@ -3,12 +3,12 @@
 
 #include "cmd.h"
 
-#include <errno.h>
 #include <getopt.h>
-#include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "suggest.h"
 
 extern const struct cmd_entry cmd_init_entry;
 extern const struct cmd_entry cmd_import_entry;
@@ -109,55 +109,214 @@ cmd_usage(const struct cmd_entry *cmd, const char *why)
 	return CMD_USAGE;
 }
 
+/* The width of the option column of the help, less the space after it. */
+#define HELP_WORDS 19
+
+/* An option's left column in the help: "-o, --output FILE". */
+static void
+option_words(const struct optdef *o, char *buf, size_t size)
+{
+	char letter[8] = "";
+
+	if (o->key < OPTDEF_LONG_ONLY)
+		snprintf(letter, sizeof letter, "-%c, ", o->key);
+	snprintf(buf, size, "%s--%s%s%s", letter, o->name,
+	    o->arg != NULL ? " " : "", o->arg != NULL ? o->arg : "");
+}
+
 void
 cmd_print_help(const struct cmd_entry *cmd, FILE *fp)
 {
+	char words[128];
+
 	print_usage_lines(cmd, fp, "usage:");
 	fprintf(fp, "\n%s\n", cmd->summary);
-	if (cmd->options != NULL)
-		fprintf(fp, "\noptions:\n%s", cmd->options);
+	if (cmd->options != NULL && cmd->options[0].name != NULL) {
+		fprintf(fp, "\noptions:\n");
+		for (const struct optdef *o = cmd->options; o->name != NULL;
+		    o++) {
+			/* the words and the help are at least two spaces
+			 * apart, so that scripts can tell them apart */
+			option_words(o, words, sizeof words);
+			if (strlen(words) >= HELP_WORDS)
+				fprintf(fp, "  %s\n  %-*s %s\n", words,
+				    HELP_WORDS, "", o->help);
+			else
+				fprintf(fp, "  %-*s %s\n", HELP_WORDS, words,
+				    o->help);
+		}
+	}
 	fprintf(fp, "\nSee man avanim-%s for the whole story.\n", cmd->name);
 }
 
+/* Make the getopt_long tables of cmd's options into p, with -h and
+ * --help, which every command takes. */
+static void
+build_tables(struct cmd_parse *p)
+{
+	size_t n = 0, s = 0;
+
+	p->shortopts[s++] = ':';
+	p->shortopts[s++] = 'h';
+	p->longopts[n].name = "help";
+	p->longopts[n].has_arg = no_argument;
+	p->longopts[n].flag = NULL;
+	p->longopts[n++].val = 'h';
+	for (const struct optdef *o = p->cmd->options; o != NULL &&
+	    o->name != NULL && n < CMD_MAX_OPTIONS; o++, n++) {
+		if (o->key == 'h' || strcmp(o->name, "help") == 0)
+			continue;
+		p->longopts[n].name = o->name;
+		p->longopts[n].has_arg = o->arg != NULL ? required_argument :
+		    no_argument;
+		p->longopts[n].flag = NULL;
+		p->longopts[n].val = o->key;
+		if (o->key < OPTDEF_LONG_ONLY) {
+			p->shortopts[s++] = (char)o->key;
+			if (o->arg != NULL)
+				p->shortopts[s++] = ':';
+		}
+	}
+	memset(&p->longopts[n], 0, sizeof p->longopts[n]);
+	p->shortopts[s] = '\0';
+}
+
+void
+cmd_parse_init(struct cmd_parse *p, const struct cmd_entry *cmd, int argc,
+    char **argv)
+{
+	memset(p, 0, sizeof *p);
+	p->cmd = cmd;
+	p->argc = argc;
+	p->argv = argv;
+	build_tables(p);
+}
+
+/* The declared option whose key is key, or NULL. */
+static const struct optdef *
+option_by_key(const struct cmd_entry *cmd, int key)
+{
+	for (const struct optdef *o = cmd->options; o != NULL &&
+	    o->name != NULL; o++)
+		if (o->key == key)
+			return o;
+	return NULL;
+}
+
+/* "unknown option --WORD", and the nearest option when one is near. */
+static void
+unknown_long(struct cmd_parse *p, const char *text, char *why, size_t size)
+{
+	char word[SUGGEST_MAX + 1];
+	struct suggest s;
+
+	snprintf(word, sizeof word, "%.*s", (int)strcspn(text + 2, "="),
+	    text + 2);
+	suggest_init(&s, word);
+	suggest_offer(&s, "help");
+	for (const struct optdef *o = p->cmd->options; o != NULL &&
+	    o->name != NULL; o++)
+		suggest_offer(&s, o->name);
+	if (suggest_best(&s) != NULL)
+		snprintf(why, size, "unknown option --%s; did you mean --%s?",
+		    word, suggest_best(&s));
+	else
+		snprintf(why, size, "unknown option --%s", word);
+}
+
+/* The usage error of the option getopt_long refused. */
+static void
+option_error(struct cmd_parse *p, int c)
+{
+	const char *text = p->argv[optind - 1];
+	const struct optdef *o;
+	char why[SUGGEST_MAX * 2 + 64];
+
+	/* optopt is a short option's letter, or the key of a long
+	 * option missing its value (from OPTDEF_LONG_ONLY on); 0 for an
+	 * unknown long option */
+	if (c == ':' && (o = option_by_key(p->cmd, optopt)) != NULL &&
+	    strncmp(text, "--", 2) == 0)
+		snprintf(why, sizeof why, "option --%s needs a value",
+		    o->name);
+	else if (c == '?' && (o = option_by_key(p->cmd, optopt)) != NULL &&
+	    strncmp(text, "--", 2) == 0)
+		snprintf(why, sizeof why, "option --%s takes no value", o->name);
+	else if (c == ':' && optopt > 0 && optopt < OPTDEF_LONG_ONLY)
+		snprintf(why, sizeof why, "option -%c needs a value", optopt);
+	else if (optopt > 0 && optopt < OPTDEF_LONG_ONLY)
+		snprintf(why, sizeof why, "unknown option -%c", optopt);
+	else if (strncmp(text, "--", 2) == 0)
+		unknown_long(p, text, why, sizeof why);
+	else
+		snprintf(why, sizeof why, "unknown option %s", text);
+	cmd_usage(p->cmd, why);
+}
+
 int
-cmd_getopt(const struct cmd_entry *cmd, int argc, char **argv,
-    const char *shortopts, const struct option *longopts)
+cmd_getopt(struct cmd_parse *p)
 {
 	int c;
 
+	if (!p->started) {
+		/* 0, not 1: glibc then forgets a half-read "-abc" too */
+		optind = 0;
+		p->started = 1;
+	}
 	opterr = 0;
-	c = getopt_long(argc, argv, shortopts, longopts, NULL);
+	c = getopt_long(p->argc, p->argv, p->shortopts, p->longopts, NULL);
+	p->arg = optarg;
 	if (c == '?' || c == ':') {
-		char why[128];
-
-		/* optopt is a short option's letter, or the code of a
-		 * long option missing its value (from 256 on) */
-		if (optopt > 0 && optopt < 256 && c == ':')
-			snprintf(why, sizeof why, "option -%c needs a value",
-			    optopt);
-		else if (optopt > 0 && optopt < 256)
-			snprintf(why, sizeof why, "unknown option -%c", optopt);
-		else
-			snprintf(why, sizeof why, "unknown option or missing "
-			    "value: %s", argv[optind - 1]);
-		cmd_usage(cmd, why);
+		option_error(p, c);
+		p->status = CMD_USAGE;
 		return '?';
 	}
+	if (c == 'h' && option_by_key(p->cmd, 'h') == NULL) {
+		cmd_print_help(p->cmd, stdout);
+		p->status = CMD_OK;
+		return '?';
+	}
+	if (c == -1) {
+		p->nargs = p->argc - optind;
+		p->args = p->argv + optind;
+	}
 	return c;
+}
+
+int
+cmd_run(const struct cmd_entry *cmd, struct cmd_ctx *ctx, int argc,
+    char **argv)
+{
+	struct cmd_parse p;
+	char **copy;
+	int c;
+
+	/* A first pass over a copy (getopt_long reorders what it reads),
+	 * so that -h, --help and a wrong option are answered alike for
+	 * every command before it runs. */
+	copy = malloc(((size_t)argc + 1) * sizeof *copy);
+	if (copy == NULL) {
+		fprintf(stderr, "avanim: %s: out of memory\n", cmd->name);
+		return CMD_FAIL;
+	}
+	memcpy(copy, argv, ((size_t)argc + 1) * sizeof *copy);
+	cmd_parse_init(&p, cmd, argc, copy);
+	while ((c = cmd_getopt(&p)) != -1 && c != '?')
+		;
+	free(copy);
+	if (c == '?')
+		return p.status;
+	return cmd->exec(ctx, argc, argv);
 }
 
 int
 cmd_parse_double(const struct cmd_entry *cmd, const char *opt,
     const char *arg, double *out)
 {
-	char *end;
-	char why[160];
+	struct averr err;
 
-	errno = 0;
-	*out = strtod(arg, &end);
-	if (end == arg || *end != '\0' || errno == ERANGE || !isfinite(*out)) {
-		snprintf(why, sizeof why, "%s: '%s' is not a number", opt, arg);
-		cmd_usage(cmd, why);
+	if (optdef_parse_double(opt, arg, out, &err) != 0) {
+		cmd_usage(cmd, err.msg);
 		return -1;
 	}
 	return 0;
@@ -167,16 +326,10 @@ int
 cmd_parse_long(const struct cmd_entry *cmd, const char *opt, const char *arg,
     long lo, long hi, long *out)
 {
-	char *end;
-	char why[160];
+	struct averr err;
 
-	errno = 0;
-	*out = strtol(arg, &end, 10);
-	if (end == arg || *end != '\0' || errno == ERANGE || *out < lo ||
-	    *out > hi) {
-		snprintf(why, sizeof why, "%s: '%s' is not a whole number "
-		    "from %ld to %ld", opt, arg, lo, hi);
-		cmd_usage(cmd, why);
+	if (optdef_parse_long(opt, arg, lo, hi, out, &err) != 0) {
+		cmd_usage(cmd, err.msg);
 		return -1;
 	}
 	return 0;
