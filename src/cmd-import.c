@@ -260,8 +260,8 @@ import_mat(struct cmd_ctx *ctx, const struct import_opts *o)
 	if (o->nfiles != 1)
 		return cmd_usage(&cmd_import_entry, "import mat takes one "
 		    "MAT-file");
-	if (o->audio || o->visual || o->image || o->mesh || o->rig || o->fit || o->lips ||
-	    o->has_silence)
+	if (o->audio || o->visual || o->image || o->mesh || o->rig || o->fit ||
+	    o->lips || o->has_silence)
 		return cmd_usage(&cmd_import_entry, "import mat takes only "
 		    "--name, --fps and --replace");
 	if (matfile_read_av(o->files[0], &av, &err) != 0)
