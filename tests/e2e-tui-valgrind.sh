@@ -25,7 +25,9 @@ wait_for 'SET +FRAMES' "the workbench starts under valgrind"
 keys j Enter
 wait_for 'frames at 30 fps' "a set's details"
 keys q G Enter
-wait_for 'vertices, 42 triangles' "the face"
+wait_for 'vertex 1 of 33' "the face in the Face view"
+keys n l v O O O O O O O O
+wait_for 'preview: w 0 +h1 0 +h2 8' "the Face view previews the rig"
 keys q 2
 wait_for '^ RUN +STATUS|No runs yet' "Runs"
 keys Enter
