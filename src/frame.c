@@ -56,16 +56,25 @@ fail_xy:
 	return -1;
 }
 
+void
+frame_make_into(struct frame_maker *fm, const double *p, struct image *out)
+{
+	struct image *face = fm->scaled ? &fm->warped : out;
+
+	rig_deform(fm->rig, fm->mesh->xy, fm->mesh->nverts, p, fm->xy);
+	warp_frame(&fm->warp, fm->xy, face);
+	interior_draw(&fm->interior, fm->xy, p, face);
+	if (fm->scaled)
+		resample_run(&fm->rs, &fm->warped, out);
+}
+
 const struct image *
 frame_make(struct frame_maker *fm, const double *p)
 {
-	rig_deform(fm->rig, fm->mesh->xy, fm->mesh->nverts, p, fm->xy);
-	warp_frame(&fm->warp, fm->xy, &fm->warped);
-	interior_draw(&fm->interior, fm->xy, p, &fm->warped);
-	if (!fm->scaled)
-		return &fm->warped;
-	resample_run(&fm->rs, &fm->warped, &fm->out);
-	return &fm->out;
+	struct image *out = fm->scaled ? &fm->out : &fm->warped;
+
+	frame_make_into(fm, p, out);
+	return out;
 }
 
 const double *

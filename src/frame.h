@@ -54,6 +54,11 @@ int frame_init(struct frame_maker *fm, const struct image *img,
  * the next call. */
 const struct image *frame_make(struct frame_maker *fm, const double *p);
 
+/* The same into out (owned by the caller, already of the output size
+ * and the face's channels), for a writer that owns the buffers. */
+void frame_make_into(struct frame_maker *fm, const double *p,
+    struct image *out);
+
 /* The deformed vertices of the last frame made (nverts x 2). */
 const double *frame_vertices(const struct frame_maker *fm);
 
