@@ -37,10 +37,12 @@ int eval_run_on_set(struct store *st, const char *run,
 
 /*
  * Store an evaluation of kind ("eval" or "cv") in one transaction, with
- * result as its JSON text; *id is its id.
+ * result as its JSON text; *id is its id. With replaced not NULL, it
+ * replaces the evaluation of the same kind of the run on the set if
+ * there is one (keeping its id), and *replaced says whether it did.
  */
 int eval_store(struct store *st, const char *kind, const char *run,
     const char *set, const struct metrics_result *r, const char *result,
-    int64_t *id, struct averr *err);
+    int64_t *id, int *replaced, struct averr *err);
 
 #endif

@@ -12,6 +12,7 @@
 
 #include "progress.h"
 #include "train-opts.h"
+#include "vec.h"
 
 /* How often the run's progress is written, in seconds. */
 #define FLUSH_EVERY_S 0.25
@@ -55,10 +56,13 @@ int
 run_record_begin(struct run_record *r, struct store *st,
     const struct run_start *s, struct averr *err)
 {
-	const struct train_opts *o = s->opts;
+	struct train_opts settled = *s->opts;
+	const struct train_opts *o = &settled;
 	struct run_new rn;
 	char hidden[128], *config;
 
+	/* The run records what training will do (one ridge model). */
+	train_opts_settle(&settled);
 	memset(r, 0, sizeof *r);
 	r->st = st;
 	r->nnets = (o->joint ? 1 : VIS_DIMS) * o->committee;
@@ -115,16 +119,9 @@ flush(struct run_record *r, double elapsed_s)
 int
 run_record_epoch(struct run_record *r, const struct train_epoch *e)
 {
-	if (r->n == r->cap) {
-		size_t ncap = r->cap ? r->cap * 2 : 256;
-		struct train_epoch *g = realloc(r->buf, ncap * sizeof *g);
-
-		if (g == NULL)
-			return averr_set(&r->err, "out of memory for the "
-			    "training curves");
-		r->buf = g;
-		r->cap = ncap;
-	}
+	if (VEC_GROW_FROM(r->buf, r->n + 1, r->cap, 256) != 0)
+		return averr_set(&r->err, "out of memory for the training "
+		    "curves");
 	r->buf[r->n++] = *e;
 	if (e->epoch > 0)
 		r->epochs++;

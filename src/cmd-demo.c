@@ -254,7 +254,7 @@ eval_stage(struct demo_run *r, double rmse[3], double neutral[3],
 		averr_set(err, "out of memory");
 		goto out;
 	}
-	if (eval_store(r->st, "eval", r->run, test->name, &res, json, &id,
+	if (eval_store(r->st, "eval", r->run, test->name, &res, json, &id, NULL,
 	    err) != 0)
 		goto out;
 	for (int j = 0; j < 3; j++) {
@@ -327,6 +327,8 @@ render_one(struct demo_run *r, const struct rig *rig,
 	o.look.interior = frame_default_interior(rig);
 	o.audio = audio;
 	o.sheet = sheet;
+	o.segs = r->corpus.set[DEMO_TEST].fs.segs;
+	o.nsegs = r->corpus.set[DEMO_TEST].fs.nsegs;
 	o.progress = progress_bar_update;
 	o.progress_ctx = &r->bar;
 	rc = render_track(&f->image, &f->mesh, rig, track, &o, res, err);

@@ -280,6 +280,14 @@ relay_close(struct relay *q, struct averr *err)
 	return failed ? -1 : 0;
 }
 
+/* The sheet's neutral cell: the face at rest, made as every frame is. */
+static void
+put_neutral(struct sheet *sh, struct frame_maker *fm, const struct rig *r)
+{
+	sheet_put(sh, sheet_cell(sh, SHEET_NEUTRAL), frame_make(fm,
+	    r->neutral));
+}
+
 int
 render_track(const struct image *img, const struct mesh *m,
     const struct rig *r, const struct matrix *track,
@@ -303,7 +311,7 @@ render_track(const struct image *img, const struct mesh *m,
 	w = fm.scaled ? fm.out.width : img->width;
 	h = fm.scaled ? fm.out.height : img->height;
 	if (render_make_dir(o->dir, err) != 0 ||
-	    (o->sheet && sheet_init(&sh, (int)track->rows, w, h,
+	    (o->sheet && sheet_init(&sh, track, o->segs, o->nsegs, w, h,
 	    img->channels, err) != 0) ||
 	    sink_open(&sink, o, w, h, img->channels, err) != 0)
 		goto out;
@@ -312,6 +320,8 @@ render_track(const struct image *img, const struct mesh *m,
 	if (relay_open(&relay, &sink, fm.scaled ? &fm.out : img, err) != 0)
 		goto out;
 	relayed = 1;
+	if (o->sheet)
+		put_neutral(&sh, &fm, r);
 	for (size_t f = 0; f < track->rows; f++) {
 		struct image *frame = relay_buffer(&relay, f);
 		int cell;
@@ -347,6 +357,9 @@ render_track(const struct image *img, const struct mesh *m,
 		snprintf(res->sheet, sizeof res->sheet, "%s/sheet.png", o->dir);
 		if (image_save_png(&sh.img, res->sheet, 6, err) != 0)
 			goto out;
+		res->sheet_cells = sh.ncells;
+		memcpy(res->sheet_frame, sh.frame, sizeof sh.frame);
+		memcpy(res->sheet_label, sh.label, sizeof sh.label);
 	}
 	rc = 0;
 out:
