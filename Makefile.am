@@ -46,7 +46,8 @@ libavcore_a_SOURCES = \
 # --- training core ---
 libavcore_a_SOURCES += src/rng.c src/rng.h src/mlp.c src/mlp.h \
 	src/model.c src/model.h src/predict.c src/predict.h \
-	src/train.c src/train.h
+	src/train.c src/train.h src/train-model.c \
+	src/inputs.c src/inputs.h
 # --- evaluation core ---
 libavcore_a_SOURCES += src/utterance.c src/utterance.h \
 	src/metrics.c src/metrics.h src/evalreport.c src/evalreport.h \
@@ -109,6 +110,7 @@ avanim_SOURCES += src/cmd-render.c
 avanim_SOURCES += src/cmd-demo.c
 # --- workbench command ---
 avanim_SOURCES += src/cmd-tui.c
+avanim_SOURCES += src/cmd-sweep.c src/cmd-merge.c
 avanim_LDADD = libavtui.a libavapp.a libavstore.a libavcore.a $(CURSES_LIBS) \
 	$(SQLITE_LIBS) $(CORE_LIBS)
 
@@ -172,6 +174,8 @@ check_PROGRAMS += tests/test-mlp tests/test-train
 endif
 # --- evaluation tests ---
 SH_TESTS += tests/e2e-segment.sh tests/e2e-eval.sh
+SH_TESTS += tests/e2e-sweep.sh tests/e2e-accuracy.sh tests/e2e-leak.sh \
+	tests/e2e-ridge-scale.sh
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-metrics
 endif
@@ -244,7 +248,7 @@ bench: all
 .PHONY: bench
 EXTRA_DIST += bench/run bench/bench-demo.sh bench/bench-tui.sh \
 	bench/bench-cv.sh bench/bench-warp.sh bench/bench-warp-peers.py \
-	bench/bench-speed.sh
+	bench/bench-speed.sh bench/bench-choose.sh
 # The warp benchmark's program (make bench runs it, not make check).
 noinst_PROGRAMS += bench/bench-warp
 bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)

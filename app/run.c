@@ -59,13 +59,14 @@ run_record_begin(struct run_record *r, struct store *st,
 	struct train_opts settled = *s->opts;
 	const struct train_opts *o = &settled;
 	struct run_new rn;
-	char hidden[128], *config;
+	char hidden[128], algo[64], *config;
 
 	/* The run records what training will do (one ridge model). */
 	train_opts_settle(&settled);
 	memset(r, 0, sizeof *r);
 	r->st = st;
-	r->nnets = (o->joint ? 1 : VIS_DIMS) * o->committee;
+	r->nnets = train_opts_nets(o);
+	train_opts_algo_text(o, algo, sizeof algo);
 	config = train_config_json(o, s->train->name, s->valid->name, s->by);
 	if (config == NULL)
 		return averr_set(err, "out of memory");
@@ -76,8 +77,8 @@ run_record_begin(struct run_record *r, struct store *st,
 		goto rollback;
 	memset(&rn, 0, sizeof rn);
 	rn.name = r->name;
-	rn.algo = train_algo_name(o->algo);
-	rn.hidden = o->algo == TRAIN_RIDGE ? NULL : hidden;
+	rn.algo = algo;
+	rn.hidden = train_opts_has_hidden(o) ? hidden : NULL;
 	rn.nets = r->nnets;
 	rn.config = config;
 	rn.train_set = s->train->name;
@@ -123,8 +124,14 @@ run_record_epoch(struct run_record *r, const struct train_epoch *e)
 		return averr_set(&r->err, "out of memory for the training "
 		    "curves");
 	r->buf[r->n++] = *e;
-	if (e->epoch > 0)
-		r->epochs++;
+	/* validation is checked every few epochs: count the epochs, not
+	 * the reports */
+	if (e->net != r->net) {
+		r->net = e->net;
+		r->last_epoch = 0;
+	}
+	r->epochs += e->epoch - r->last_epoch;
+	r->last_epoch = e->epoch;
 	if (progress_now() - r->last_flush >= FLUSH_EVERY_S)
 		return flush(r, e->elapsed_s);
 	return 0;

@@ -14,9 +14,11 @@
 #include <cmocka.h>
 
 #include "featureset.h"
+#include "inputs.h"
 #include "matrix.h"
 #include "mlp.h"
 #include "model.h"
+#include "predict.h"
 #include "rng.h"
 #include "train.h"
 
@@ -64,6 +66,32 @@ xor_surface(struct matrix *X, struct matrix *Y, int side)
 		}
 }
 
+/* The course's settings, of the mechanics these tests look at: one
+ * algorithm, a network per dimension on the set's features as they
+ * are, no input noise nor centring, early stopping on the validation
+ * set checked every epoch, 6 failures. */
+static void
+course_opts(struct train_opts *o, enum train_algo a)
+{
+	train_opts_default(o);
+	train_opts_set_algo(o, a);
+	o->joint = 0;
+	for (int d = 0; d < VIS_DIMS; d++) {
+		o->in[d].context = 0;
+		o->in[d].step = 1;
+		o->in[d].deltas = 0;
+	}
+	o->noise = 0;
+	o->center = 0;
+	o->stop_on = TRAIN_STOP_ON_VALID;
+	o->valid_every = 1;
+	o->max_fail = 6;
+	o->max_epochs = 1000;
+	o->lr = 0.01;
+	o->weight_decay = 1e-4;
+	o->lambda = 1e-3;
+}
+
 /* A network of one hidden layer for X -> Y, its ranges from them and
  * Nguyen-Widrow weights from seed. */
 static void
@@ -91,8 +119,7 @@ fit(enum train_algo algo, const struct matrix *X, const struct matrix *Y,
 	struct averr err;
 	double *pred, mse = 0;
 
-	train_opts_default(&o);
-	o.algo = algo;
+	course_opts(&o, algo);
 	o.max_epochs = epochs;
 	new_net(&m, X, Y, hidden, 3);
 	if (train_net(&m, X, Y, NULL, NULL, &o, 0, NULL, NULL, 0, res,
@@ -181,8 +208,7 @@ test_lm_few_frames_two_outputs(void **state)
 		MATRIX_AT(&Y2, t, 0) = Y.data[t];
 		MATRIX_AT(&Y2, t, 1) = cos(X.data[t]);
 	}
-	train_opts_default(&o);
-	o.algo = TRAIN_LM;
+	course_opts(&o, TRAIN_LM);
 	o.max_epochs = 200;
 	new_net(&m, &X, &Y2, hidden, 3);
 	assert_int_equal(train_net(&m, &X, &Y2, NULL, NULL, &o, 0, NULL, NULL,
@@ -234,8 +260,7 @@ test_early_stopping(void **state)
 	for (size_t t = 0; t < 12; t++)
 		Y.data[t] += (t % 2 ? 0.3 : -0.3);	/* noise to overfit */
 	noisy_sine(&Xv, &Yv, 101, 3);
-	train_opts_default(&o);
-	o.algo = TRAIN_RPROP;
+	course_opts(&o, TRAIN_RPROP);
 	o.max_epochs = 20000;
 	new_net(&m, &X, &Y, hidden, 1);
 	assert_int_equal(train_net(&m, &X, &Y, &Xv, &Yv, &o, 0, record, s, 0,
@@ -277,7 +302,7 @@ test_cancel(void **state)
 
 	(void)state;
 	noisy_sine(&X, &Y, 50, 1);
-	train_opts_default(&o);
+	course_opts(&o, TRAIN_RPROP);
 	o.max_epochs = 1000;
 	s->cancel_at = 5;
 	new_net(&m, &X, &Y, hidden, 1);
@@ -314,8 +339,7 @@ test_ridge(void **state)
 		Y.data[t] = 2 * MATRIX_AT(&X, t, 0) - 3 * MATRIX_AT(&X, t, 1) +
 		    0.5 * MATRIX_AT(&X, t, 2) + 1;
 	}
-	train_opts_default(&o);
-	o.algo = TRAIN_RIDGE;
+	course_opts(&o, TRAIN_RIDGE);
 	o.lambda = 0;
 	assert_int_equal(mlp_init(&m, 3, NULL, 0, 1, &err), 0);
 	mlp_set_ranges(&m, &X, &Y);
@@ -381,9 +405,10 @@ test_same_seed_same_weights(void **state)
 	(void)state;
 	make_set(&tr, "tr", 1);
 	make_set(&va, "va", 2);
-	for (int algo = TRAIN_LM; algo <= TRAIN_ADAM; algo++) {
-		train_opts_default(&o);
-		o.algo = (enum train_algo)algo;
+	for (int algo = TRAIN_LM; algo <= TRAIN_GD; algo++) {
+		if (algo == TRAIN_RIDGE)
+			continue;	/* no random start */
+		course_opts(&o, (enum train_algo)algo);
 		o.hidden[0] = 6;
 		o.max_epochs = 50;
 		assert_int_equal(train_model(&m1, &tr, &va, &o, NULL, NULL,
@@ -424,7 +449,7 @@ test_silence_left_out(void **state)
 	(void)state;
 	make_set(&tr, "tr", 1);
 	make_set(&va, "va", 2);
-	train_opts_default(&o);
+	course_opts(&o, TRAIN_RPROP);
 	o.hidden[0] = 4;
 	o.max_epochs = 20;
 	assert_int_equal(train_model(&m1, &tr, &va, &o, NULL, NULL, &res,
@@ -446,6 +471,129 @@ test_silence_left_out(void **state)
 	featureset_free(&va);
 }
 
+/* Context and deltas against a direct computation on a ramp: frame t,
+ * column c holds 100 t + c. */
+static void
+test_inputs(void **state)
+{
+	struct inputs in;
+	struct matrix a, x;
+	struct averr err;
+
+	(void)state;
+	assert_int_equal(matrix_init(&a, 5, 60, &err), 0);
+	for (size_t t = 0; t < 5; t++)
+		for (size_t c = 0; c < 60; c++)
+			MATRIX_AT(&a, t, c) = 100.0 * (double)t + (double)c;
+	inputs_plain(&in, 60);
+	assert_int_equal(in.own_first, 24);
+	assert_int_equal(in.own_n, 12);
+	assert_true(inputs_is_plain(&in));
+	in.context = 4;
+	in.step = 2;
+	in.deltas = 1;
+	assert_int_equal(inputs_width(&in), 5 * 12 + 24);
+	assert_int_equal(inputs_apply(&in, &a, &x, &err), 0);
+	for (size_t t = 0; t < 5; t++) {
+		for (int j = 0; j < 5; j++) {
+			long src = (long)t - 4 + 2 * j;
+
+			src = src < 0 ? 0 : src > 4 ? 4 : src;
+			for (int i = 0; i < 12; i++)
+				assert_true(MATRIX_AT(&x, t, j * 12 + i) ==
+				    100.0 * (double)src + 24 + i);
+		}
+	}
+	/* regression deltas over +-2 frames, clamped: 50 80 100 80 50 */
+	assert_true(fabs(MATRIX_AT(&x, 0, 60) - 50) < 1e-12);
+	assert_true(fabs(MATRIX_AT(&x, 1, 61) - 80) < 1e-12);
+	assert_true(fabs(MATRIX_AT(&x, 2, 71) - 100) < 1e-12);
+	/* and their deltas: 0 in the middle, where the deltas are even */
+	assert_true(fabs(MATRIX_AT(&x, 2, 72)) < 1e-12);
+	matrix_free(&x);
+	in.context = 3;
+	assert_int_not_equal(inputs_apply(&in, &a, &x, &err), 0);
+	matrix_free(&a);
+}
+
+/* Give fs 20 utterances of 6 frames: 2 repetitions of 10. */
+static void
+add_utterances(struct featureset *fs)
+{
+	fs->nsegs = 20;
+	fs->segs = calloc(20, sizeof *fs->segs);
+	assert_non_null(fs->segs);
+	for (int k = 0; k < 20; k++) {
+		fs->segs[k].first = 6 * k;
+		fs->segs[k].last = 6 * k + 5;
+	}
+}
+
+/* The default recipe: a joint network of w and h2 on temporal context
+ * and ridge regression of h1 on the features and their deltas, in each
+ * member; with --per-dim a network per dimension. The networks' inputs
+ * and dimensions are kept in the model, and predict applies them. */
+static void
+test_recipe(void **state)
+{
+	struct featureset tr, va;
+	struct train_opts o;
+	struct train_result res;
+	struct model m;
+	struct matrix track;
+	struct averr err;
+
+	(void)state;
+	make_set(&tr, "tr", 1);
+	make_set(&va, "va", 2);
+	add_utterances(&tr);
+	train_opts_default(&o);
+	o.committee = 2;
+	o.max_epochs = 20;
+	if (train_model(&m, &tr, &va, &o, NULL, NULL, &res, &err) != 0)
+		fail_msg("%s", err.msg);
+	assert_int_equal(m.nnets, 4);
+	assert_int_equal(train_opts_nets(&o), 4);
+	for (int c = 0; c < 2; c++) {
+		const struct model *mm = &m;
+
+		assert_true(model_uses(mm, 2 * c, VIS_W));
+		assert_false(model_uses(mm, 2 * c, VIS_H1));
+		assert_true(model_uses(mm, 2 * c, VIS_H2));
+		assert_int_equal(mm->net[2 * c].size[0], 11 * 6);
+		assert_int_equal(mm->in[2 * c].context, 10);
+		assert_true(model_uses(mm, 2 * c + 1, VIS_H1));
+		assert_int_equal(mm->net[2 * c + 1].size[0], 6 + 12);
+		assert_int_equal(mm->net[2 * c + 1].nlayers, 1);
+	}
+	/* ridge gives every member the same model */
+	assert_memory_equal(m.net[1].w, m.net[3].w,
+	    m.net[1].nparams * sizeof(double));
+	assert_false(memcmp(m.net[0].w, m.net[2].w,
+	    m.net[0].nparams * sizeof(double)) == 0);
+	assert_int_equal(predict_track(&m, &va, &track, &err), 0);
+	assert_int_equal(track.rows, va.audio.rows);
+	matrix_free(&track);
+	model_free(&m);
+
+	o.joint = 0;
+	if (train_model(&m, &tr, &va, &o, NULL, NULL, &res, &err) != 0)
+		fail_msg("%s", err.msg);
+	assert_int_equal(m.nnets, 6);
+	for (int k = 0; k < 6; k++)
+		assert_true(model_uses(&m, k, k % 3));
+	model_free(&m);
+
+	/* with one repetition the members stop on the validation set */
+	tr.nsegs = 10;
+	if (train_model(&m, &tr, &va, &o, NULL, NULL, &res, &err) != 0)
+		fail_msg("%s", err.msg);
+	assert_false(isnan(res.net[0].best_valid_mse));
+	model_free(&m);
+	featureset_free(&tr);
+	featureset_free(&va);
+}
+
 int
 main(void)
 {
@@ -458,6 +606,8 @@ main(void)
 		cmocka_unit_test(test_ridge),
 		cmocka_unit_test(test_same_seed_same_weights),
 		cmocka_unit_test(test_silence_left_out),
+		cmocka_unit_test(test_inputs),
+		cmocka_unit_test(test_recipe),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
