@@ -56,7 +56,10 @@ libavcore_a_SOURCES += src/utterance.c src/utterance.h \
 # --- rendering core ---
 libavcore_a_SOURCES += src/rig.c src/rig.h src/warp.c src/warp.h \
 	src/y4m.c src/y4m.h src/mp4.c src/mp4.h src/font.c src/font.h \
-	src/sheet.c src/sheet.h src/render.c src/render.h
+	src/sheet.c src/sheet.h src/render.c src/render.h \
+	src/meshfit.c src/meshfit.h src/resample.c src/resample.h \
+	src/interior.c src/interior.h src/frame.c src/frame.h \
+	src/meshdraw.c src/meshdraw.h
 # --- audio and demo core ---
 libavcore_a_SOURCES += src/audio.c src/audio.h src/synth.c src/synth.h \
 	src/viseme.c src/viseme.h src/mouth.c src/mouth.h src/demo.c src/demo.h
@@ -87,7 +90,8 @@ libavtui_a_SOURCES = tui/tui.h
 libavtui_a_SOURCES += tui/workbench.c tui/workbench.h tui/keys.c tui/keys.h \
 	tui/colour.c tui/colour.h tui/draw.c tui/draw.h tui/list.c tui/list.h \
 	tui/screen-data.c tui/screen-runs.c tui/screen-eval.c \
-	tui/screen-preview.c tui/screen-export.c tui/track.c tui/track.h
+	tui/screen-preview.c tui/screen-export.c tui/track.c tui/track.h \
+	tui/screen-face.c
 
 # --- the program ---
 bin_PROGRAMS = avanim
@@ -178,6 +182,8 @@ check_PROGRAMS += tests/test-metrics
 endif
 # --- rendering tests ---
 SH_TESTS += tests/e2e-render.sh
+# --- face tests ---
+SH_TESTS += tests/e2e-face.sh tests/e2e-face-ece417.sh tests/e2e-tui-face.sh
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-rig tests/test-warp
 # The same tests on the plain C warp that machines without AVX2 use.
@@ -228,6 +234,7 @@ EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp \
 	$(SH_TESTS) tests/tui-lib.sh tests/honest-split.sh tests/mat5.py \
 	tests/fuzz/make-seeds.sh tests/fuzz/regress
 # --- extra test files ---
+EXTRA_DIST += tests/face.py
 
 # make fuzz-smoke: every libFuzzer target for FUZZ_SECONDS from its seeds
 # (tests/fuzz/Makefile.am says how).

@@ -259,6 +259,10 @@ const char *const store_migrations[] = {
 	"INSERT INTO export2 SELECT *, NULL FROM export;"
 	"DROP TABLE export;"
 	"ALTER TABLE export2 RENAME TO export;",
+
+	/* a face's own scale: its mouth width relative to the data's */
+	"ALTER TABLE face ADD COLUMN scale REAL NOT NULL DEFAULT 1"
+	"  CHECK (scale > 0);",
 };
 
 const int store_migration_count =

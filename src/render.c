@@ -52,6 +52,16 @@ render_make_dir(const char *dir, struct averr *err)
 	return 0;
 }
 
+void
+render_coded_size(enum render_format f, int width, int height, int *cw,
+    int *ch)
+{
+	*cw = width;
+	*ch = height;
+	if (f == RENDER_MP4)
+		mp4_coded_size(width, height, cw, ch);
+}
+
 /* Where the frames go while they are made: every file under a temporary
  * name in the output folder, renamed into place when whole. */
 struct sink {
@@ -66,7 +76,7 @@ struct sink {
 
 static int
 sink_open(struct sink *s, const struct render_opts *o, struct outdir *out,
-    const struct image *img, struct averr *err)
+    int width, int height, int channels, struct averr *err)
 {
 	static const char *const file[] = { "frame_%04zu.png", "video.y4m",
 	    "video.mp4" };
@@ -82,13 +92,13 @@ sink_open(struct sink *s, const struct render_opts *o, struct outdir *out,
 		return -1;
 	s->file_open = 1;
 	if (o->format == RENDER_Y4M)
-		return y4m_open(&s->y4m, s->file.fp, s->path, img->width,
-		    img->height, img->channels, o->fps, err);
+		return y4m_open(&s->y4m, s->file.fp, s->path, width,
+		    height, channels, o->fps, err);
 	/* ffmpeg writes the temporary file itself. */
 	fclose(s->file.fp);
 	s->file.fp = NULL;
-	return mp4_open(&s->mp4, s->file.tmp_path, img->width, img->height,
-	    img->channels, o->fps, o->audio, err);
+	return mp4_open(&s->mp4, s->file.tmp_path, width, height,
+	    channels, o->fps, o->audio, err);
 }
 
 /* One PNG into the folder, whole or not at all. */
@@ -288,23 +298,12 @@ relay_close(struct relay *q, struct averr *err)
 	return failed ? -1 : 0;
 }
 
-/* The sheet's neutral cell: the face at rest, warped as every frame is
- * (xy is room for the mesh's vertices). */
-static int
-put_neutral(struct sheet *sh, struct warp *w, const struct image *img,
-    const struct mesh *m, const struct rig *r, double *xy,
-    struct averr *err)
+/* The sheet's neutral cell: the face at rest, made as every frame is. */
+static void
+put_neutral(struct sheet *sh, struct frame_maker *fm, const struct rig *r)
 {
-	struct image at_rest;
-
-	if (image_init(&at_rest, img->width, img->height, img->channels,
-	    err) != 0)
-		return -1;
-	rig_deform(r, m->xy, m->nverts, r->neutral, xy);
-	warp_frame(w, xy, &at_rest);
-	sheet_put(sh, sheet_cell(sh, SHEET_NEUTRAL), &at_rest);
-	image_free(&at_rest);
-	return 0;
+	sheet_put(sh, sheet_cell(sh, SHEET_NEUTRAL), frame_make(fm,
+	    r->neutral));
 }
 
 int
@@ -313,13 +312,12 @@ render_track(const struct image *img, const struct mesh *m,
     const struct render_opts *o, struct render_result *res,
     struct averr *err)
 {
-	struct warp w;
+	struct frame_maker fm;
 	struct sheet sh;
 	struct sink sink;
 	struct outdir own, *out = o->out;
 	struct relay relay;
-	double *xy = NULL;
-	int rc = -1, opened = 0, relayed = 0;
+	int rc = -1, opened = 0, relayed = 0, w, h;
 
 	memset(res, 0, sizeof *res);
 	memset(&sh, 0, sizeof sh);
@@ -327,37 +325,34 @@ render_track(const struct image *img, const struct mesh *m,
 		return averr_set(err, "the track has %zu frames of %zu values; "
 		    "expected frames of %d (w, h1, h2)", track->rows,
 		    track->cols, RIG_PARAMS);
-	if (warp_init(&w, img, m, o->outside, err) != 0)
+	if (frame_init(&fm, img, m, r, &o->look, o->dir, err) != 0)
 		return -1;
-	xy = malloc((size_t)m->nverts * 2 * sizeof *xy);
-	if (xy == NULL) {
-		averr_set(err, "out of memory for a mesh");
-		goto out;
-	}
+	w = fm.scaled ? fm.out.width : img->width;
+	h = fm.scaled ? fm.out.height : img->height;
 	if (out == NULL) {
 		if (outdir_open(&own, o->dir, err) != 0)
 			goto out;
 		out = &own;
 	}
-	if ((o->sheet && sheet_init(&sh, track, o->segs, o->nsegs,
-	    img->width, img->height, img->channels, err) != 0))
+	if ((o->sheet && sheet_init(&sh, track, o->segs, o->nsegs, w, h,
+	    img->channels, err) != 0))
 		goto out;
 	opened = 1;
-	if (sink_open(&sink, o, out, img, err) != 0)
+	if (sink_open(&sink, o, out, w, h, img->channels, err) != 0)
 		goto out;
-	if (relay_open(&relay, &sink, img, err) != 0)
+	render_coded_size(o->format, w, h, &res->width, &res->height);
+	if (relay_open(&relay, &sink, fm.scaled ? &fm.out : img, err) != 0)
 		goto out;
 	relayed = 1;
-	if (o->sheet && put_neutral(&sh, &w, img, m, r, xy, err) != 0)
-		goto out;
+	if (o->sheet)
+		put_neutral(&sh, &fm, r);
 	for (size_t f = 0; f < track->rows; f++) {
 		struct image *frame = relay_buffer(&relay, f);
 		int cell;
 
 		if (frame == NULL)
 			break;	/* the writer failed: relay_close says why */
-		rig_deform(r, m->xy, m->nverts, &MATRIX_AT(track, f, 0), xy);
-		warp_frame(&w, xy, frame);
+		frame_make_into(&fm, &MATRIX_AT(track, f, 0), frame);
 		if (o->sheet && (cell = sheet_cell(&sh, (int)f)) >= 0)
 			sheet_put(&sh, cell, frame);
 		if (relay_put(&relay, f, err) != 0)
@@ -414,7 +409,6 @@ out:
 	if (out == &own)
 		outdir_close(&own);
 	sheet_free(&sh);
-	free(xy);
-	warp_free(&w);
+	frame_free(&fm);
 	return rc;
 }
