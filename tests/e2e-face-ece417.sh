@@ -68,7 +68,7 @@ expect_out '"height": 316' "the export records 316 high"
 if command -v ffmpeg >/dev/null 2>&1 && command -v ffprobe >/dev/null 2>&1; then
 	for what in "course --zoom 4" "course" "mine"; do
 		set -- $what
-		av render --track "$TMP/track.csv" --face "$@" -o "$TMP/v" \
+		av render --track "$TMP/track.csv" --face "$@" -o "$TMP/v" --replace \
 			--format mp4 --json
 		rec=$(grep -E '"(width|height)"' "$TMP/out" | tr -dc '0-9\n' |
 			paste -sd,)
@@ -81,7 +81,7 @@ if command -v ffmpeg >/dev/null 2>&1 && command -v ffprobe >/dev/null 2>&1; then
 	done
 	[ "$got" = "520,316" ] && pass "the fitted face's MP4 is 520 x 316" ||
 		fail "the fitted face's MP4 is $got"
-	av render --track "$TMP/track.csv" --face course -o "$TMP/v" \
+	av render --track "$TMP/track.csv" --face course -o "$TMP/v" --replace \
 		--format mp4 --json
 	expect_out '"height": 80' "the 130 x 79 face's MP4 is padded to 80 high"
 else
