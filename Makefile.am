@@ -13,7 +13,7 @@ AM_LDFLAGS = $(SAN_LDFLAGS)
 noinst_LIBRARIES = libavcore.a libavstore.a libavtui.a
 libavcore_a_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS) $(ZLIB_CFLAGS) $(PNG_CFLAGS) \
 	$(JPEG_CFLAGS) $(NETTLE_CFLAGS) $(LAPACKE_CFLAGS) $(FFTW_CFLAGS) \
-	$(SNDFILE_CFLAGS) $(ESPEAK_CFLAGS)
+	$(SNDFILE_CFLAGS) $(SAMPLERATE_CFLAGS) $(ESPEAK_CFLAGS)
 libavcore_a_SOURCES = \
 	src/error.c src/error.h \
 	src/matrix.c src/matrix.h \
@@ -42,7 +42,8 @@ libavcore_a_SOURCES += src/rig.c src/rig.h src/warp.c src/warp.h \
 	src/y4m.c src/y4m.h src/mp4.c src/mp4.h src/font.c src/font.h \
 	src/sheet.c src/sheet.h src/render.c src/render.h
 # --- audio and demo core ---
-libavcore_a_SOURCES += src/audio.c src/audio.h src/synth.c src/synth.h \
+libavcore_a_SOURCES += src/frontend.c src/frontend.h \
+	src/audio.c src/audio.h src/synth.c src/synth.h \
 	src/viseme.c src/viseme.h src/mouth.c src/mouth.h src/demo.c src/demo.h
 
 libavstore_a_CFLAGS = $(AM_CFLAGS) $(SQLITE_CFLAGS)
@@ -67,7 +68,7 @@ libavtui_a_SOURCES += tui/workbench.c tui/workbench.h tui/keys.c tui/keys.h \
 
 CORE_LIBS = $(MATIO_LIBS) $(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) \
 	$(LAPACKE_LIBS) $(BLAS_LIBS) $(FFTW_LIBS) $(SNDFILE_LIBS) \
-	$(ESPEAK_LIBS) $(LIBS)
+	$(SAMPLERATE_LIBS) $(ESPEAK_LIBS) $(LIBS)
 
 bin_PROGRAMS = avanim
 avanim_SOURCES = \
@@ -129,6 +130,9 @@ SH_TESTS = tests/layout.sh tests/e2e-import.sh tests/e2e-bad-input.sh \
 noinst_PROGRAMS = tests/mkdata
 tests_mkdata_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS)
 tests_mkdata_LDADD = libavcore.a $(CORE_LIBS)
+# features compares the front end's output across files and times it.
+noinst_PROGRAMS += tests/features
+tests_features_LDADD = libavcore.a $(CORE_LIBS)
 check_PROGRAMS =
 if HAVE_CMOCKA
 UNIT_CFLAGS = $(AM_CFLAGS) $(CMOCKA_CFLAGS) $(MATIO_CFLAGS) $(SQLITE_CFLAGS)

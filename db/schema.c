@@ -139,6 +139,24 @@ const char *const store_migrations[] = {
 	");"
 	"CREATE INDEX run_status ON run(status);"
 	"CREATE INDEX evaluation_run ON evaluation(run_id);",
+	/* the front end of a set's and a run's features (NULL: external),
+	 * each frame's energy in dBFS, and the sound a set was made from */
+	"ALTER TABLE featureset ADD COLUMN frontend TEXT;"
+	"ALTER TABLE featureset ADD COLUMN energy BLOB;"	/* frames doubles */
+	"ALTER TABLE featureset ADD COLUMN sound_set_id INTEGER"
+	"  REFERENCES featureset(id) ON DELETE SET NULL;"
+	"ALTER TABLE featureset ADD COLUMN sound_frame INTEGER NOT NULL"
+	"  DEFAULT 0;"
+	"ALTER TABLE run ADD COLUMN frontend TEXT;"
+	"CREATE TABLE sound ("
+	"  set_id INTEGER NOT NULL REFERENCES featureset(id) ON DELETE CASCADE,"
+	"  idx INTEGER NOT NULL,"
+	"  name TEXT NOT NULL,"		/* the file as it was given */
+	"  sha256 TEXT NOT NULL,"
+	"  frames INTEGER NOT NULL,"	/* the set's frames it makes */
+	"  data BLOB NOT NULL,"		/* the file's bytes */
+	"  PRIMARY KEY (set_id, idx)"
+	");",
 };
 
 const int store_migration_count =

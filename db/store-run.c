@@ -70,10 +70,10 @@ store_run_begin(struct store *st, const struct run_new *r, int64_t *id,
 	gethostname(host, sizeof host - 1);
 	if (store_prepare(st, &stmt, "INSERT INTO run (name, status, algo, "
 	    "hidden, nets, config, train_set_id, valid_set_id, train_set, "
-	    "valid_set, seed, pid, host, updated, max_epochs) VALUES (?1, "
-	    "'running', ?2, ?3, ?4, ?5, (SELECT id FROM featureset WHERE name "
-	    "= ?6), (SELECT id FROM featureset WHERE name = ?7), ?6, ?7, ?8, "
-	    "?9, ?10, datetime('now'), ?11)", err) != 0)
+	    "valid_set, seed, pid, host, updated, max_epochs, frontend) VALUES "
+	    "(?1, 'running', ?2, ?3, ?4, ?5, (SELECT id FROM featureset WHERE "
+	    "name = ?6), (SELECT id FROM featureset WHERE name = ?7), ?6, ?7, "
+	    "?8, ?9, ?10, datetime('now'), ?11, ?12)", err) != 0)
 		return -1;
 	store_bind_text(stmt, 1, r->name);
 	store_bind_text(stmt, 2, r->algo);
@@ -86,6 +86,7 @@ store_run_begin(struct store *st, const struct run_new *r, int64_t *id,
 	sqlite3_bind_int64(stmt, 9, (int64_t)getpid());
 	store_bind_text(stmt, 10, host);
 	sqlite3_bind_int(stmt, 11, r->max_epochs);
+	store_bind_text(stmt, 12, r->frontend);
 	if (store_step_done(st, stmt, "cannot record the run", err) != 0)
 		return -1;
 	*id = sqlite3_last_insert_rowid(st->db);
@@ -159,7 +160,7 @@ store_run_finish(struct store *st, int64_t id, const char *status,
 #define RUN_COLUMNS "id, name, status, algo, hidden, nets, config, " \
 	"train_set, valid_set, seed, pid, host, started, updated, finished, " \
 	"epochs, max_epochs, elapsed_s, best_epoch, best_valid_mse, " \
-	"stop_reason, weights IS NOT NULL"
+	"stop_reason, weights IS NOT NULL, frontend"
 
 static void
 read_run(sqlite3_stmt *stmt, struct run_info *r)
@@ -187,6 +188,7 @@ read_run(sqlite3_stmt *stmt, struct run_info *r)
 	r->best_valid_mse = column_double_or_nan(stmt, 19);
 	r->stop_reason = store_column_strdup(stmt, 20);
 	r->has_weights = sqlite3_column_int(stmt, 21);
+	r->frontend = store_column_strdup(stmt, 22);
 }
 
 void
@@ -201,6 +203,7 @@ store_run_free(struct run_info *r)
 	free(r->valid_set);
 	free(r->host);
 	free(r->stop_reason);
+	free(r->frontend);
 	memset(r, 0, sizeof *r);
 }
 

@@ -20,6 +20,7 @@ struct run_new {
 	const char *valid_set;
 	int64_t seed;
 	int max_epochs;
+	const char *frontend;	/* the training set's (frontend_text) */
 };
 
 /* One run as stored. Strings are owned (free with store_run_free);
@@ -47,6 +48,7 @@ struct run_info {
 	double best_valid_mse;
 	char *stop_reason;
 	int has_weights;
+	char *frontend;		/* its features' front end; NULL: unknown */
 };
 
 /* A name "run-N" that no run has yet (N the next id). */

@@ -4,6 +4,7 @@
 #include "store-set.h"
 #include "store-internal.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -65,17 +66,24 @@ store_set_put(struct store *st, struct featureset *fs, int replace,
 	sqlite3_stmt *stmt;
 	int64_t parent_id = 0;
 
+	if (fs->energy.rows != 0 && fs->energy.rows != fs->audio.rows)
+		return averr_set(err, "%s: %zu energies for %zu frames",
+		    fs->name, fs->energy.rows, fs->audio.rows);
 	if (store_check_existing(st, "featureset", fs->name, fs->sha256, replace,
 	    err) != 0)
 		return -1;
 	if (fs->parent != NULL && store_query_int(st, "SELECT id FROM "
 	    "featureset WHERE name = ?", fs->parent, &parent_id, err) != 0)
 		return -1;
+	char fe[FRONTEND_TEXT_MAX];
+
 	if (store_prepare(st, &stmt, "INSERT INTO featureset (name, frames, "
 	    "audio_rows, audio_cols, audio, visual_rows, visual_cols, visual, "
 	    "fps, silence_t1, silence_t2, speech_frames, source, sha256, "
-	    "parent_id, provenance) VALUES (?1, ?2, ?2, ?3, ?4, ?5, ?6, ?7, "
-	    "?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15)", err) != 0)
+	    "parent_id, provenance, frontend, energy, sound_set_id, "
+	    "sound_frame) VALUES (?1, ?2, ?2, ?3, ?4, ?5, ?6, ?7, "
+	    "?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19)",
+	    err) != 0)
 		return -1;
 	store_bind_text(stmt, 1, fs->name);
 	sqlite3_bind_int64(stmt, 2, (sqlite3_int64)fs->audio.rows);
@@ -96,6 +104,12 @@ store_set_put(struct store *st, struct featureset *fs, int replace,
 	if (parent_id != 0)
 		sqlite3_bind_int64(stmt, 14, parent_id);
 	store_bind_text(stmt, 15, fs->provenance);
+	if (fs->fe.dims > 0)
+		store_bind_text(stmt, 16, frontend_text(&fs->fe, fe));
+	bind_matrix(stmt, 17, &fs->energy);
+	if (fs->sound_set != 0)
+		sqlite3_bind_int64(stmt, 18, fs->sound_set);
+	sqlite3_bind_int64(stmt, 19, fs->sound_frame);
 	if (store_step_done(st, stmt, "cannot store the set", err) != 0)
 		return -1;
 	fs->id = sqlite3_last_insert_rowid(st->db);
@@ -155,8 +169,32 @@ load_segments(struct store *st, struct featureset *fs, struct averr *err)
 
 #define SET_COLUMNS "s.id, s.name, s.audio_rows, s.audio_cols, s.audio, " \
 	"s.visual_rows, s.visual_cols, s.visual, s.fps, s.silence_t1, " \
-	"s.silence_t2, s.source, s.sha256, p.name, s.provenance, s.created " \
+	"s.silence_t2, s.source, s.sha256, p.name, s.provenance, s.created, " \
+	"s.frontend, s.energy, s.sound_set_id, s.sound_frame " \
 	"FROM featureset s LEFT JOIN featureset p ON p.id = s.parent_id "
+
+/* The front end, the energies and the sound of the row at stmt (columns
+ * 16 to 19 of SET_COLUMNS). */
+static int
+load_extras(sqlite3_stmt *stmt, const char *key, struct featureset *fs,
+    struct averr *err)
+{
+	const unsigned char *fe = sqlite3_column_text(stmt, 16);
+	const void *blob = sqlite3_column_blob(stmt, 17);
+	size_t n = (size_t)sqlite3_column_bytes(stmt, 17);
+
+	if (fe != NULL && frontend_parse((const char *)fe, key, &fs->fe,
+	    err) != 0)
+		return -1;
+	if (fe == NULL)
+		frontend_external(&fs->fe, (int)fs->audio.cols);
+	if (blob != NULL && matrix_from_blob(&fs->energy, fs->audio.rows, 1,
+	    blob, n, err) != 0)
+		return averr_prefix(err, key);
+	fs->sound_set = sqlite3_column_int64(stmt, 18);
+	fs->sound_frame = sqlite3_column_int64(stmt, 19);
+	return 0;
+}
 
 static int
 load_set(struct store *st, sqlite3_stmt *stmt, const char *key,
@@ -191,6 +229,11 @@ load_set(struct store *st, sqlite3_stmt *stmt, const char *key,
 	fs->parent = store_column_strdup(stmt, 13);
 	fs->provenance = store_column_strdup(stmt, 14);
 	store_copy_created(stmt, 15, fs->created);
+	if (load_extras(stmt, key, fs, err) != 0) {
+		sqlite3_finalize(stmt);
+		featureset_free(fs);
+		return -1;
+	}
 	sqlite3_finalize(stmt);
 	if (load_segments(st, fs, err) != 0) {
 		featureset_free(fs);
@@ -295,4 +338,191 @@ store_set_summaries_free(struct set_summary *list, size_t n)
 		free(list[k].source);
 	}
 	free(list);
+}
+
+int
+store_set_put_sounds(struct store *st, int64_t set_id,
+    const struct set_sound *s, int n, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+
+	if (store_prepare(st, &stmt, "INSERT INTO sound (set_id, idx, name, "
+	    "sha256, frames, data) VALUES (?, ?, ?, ?, ?, ?)", err) != 0)
+		return -1;
+	for (int k = 0; k < n; k++) {
+		sqlite3_reset(stmt);
+		sqlite3_bind_int64(stmt, 1, set_id);
+		sqlite3_bind_int(stmt, 2, k);
+		store_bind_text(stmt, 3, s[k].name);
+		store_bind_text(stmt, 4, s[k].sha256);
+		sqlite3_bind_int64(stmt, 5, s[k].frames);
+		sqlite3_bind_blob64(stmt, 6, s[k].data, s[k].size,
+		    SQLITE_STATIC);
+		if (sqlite3_step(stmt) != SQLITE_DONE) {
+			store_fail(st, err, "cannot store the sound");
+			sqlite3_finalize(stmt);
+			return -1;
+		}
+	}
+	sqlite3_finalize(stmt);
+	if (store_prepare(st, &stmt, "UPDATE featureset SET sound_set_id = ?1, "
+	    "sound_frame = 0 WHERE id = ?1", err) != 0)
+		return -1;
+	sqlite3_bind_int64(stmt, 1, set_id);
+	return store_step_done(st, stmt, "cannot store the sound", err);
+}
+
+void
+store_set_sounds_free(struct set_sound *s, int n)
+{
+	for (int k = 0; s != NULL && k < n; k++) {
+		free(s[k].name);
+		free(s[k].data);
+	}
+	free(s);
+}
+
+int
+store_set_sounds(struct store *st, int64_t set_id, struct set_sound **out,
+    int *n, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	struct set_sound *list = NULL;
+	int count = 0, rc;
+
+	*out = NULL;
+	*n = 0;
+	if (store_prepare(st, &stmt, "SELECT name, sha256, frames, data FROM "
+	    "sound WHERE set_id = ? ORDER BY idx", err) != 0)
+		return -1;
+	sqlite3_bind_int64(stmt, 1, set_id);
+	while ((rc = sqlite3_step(stmt)) == SQLITE_ROW) {
+		struct set_sound *g = realloc(list, (size_t)(count + 1) *
+		    sizeof *g);
+		const unsigned char *sha = sqlite3_column_text(stmt, 1);
+		const void *blob = sqlite3_column_blob(stmt, 3);
+		size_t size = (size_t)sqlite3_column_bytes(stmt, 3);
+
+		if (g == NULL)
+			goto oom;
+		list = g;
+		memset(&list[count], 0, sizeof *list);
+		list[count].name = store_column_strdup(stmt, 0);
+		snprintf(list[count].sha256, sizeof list[count].sha256, "%s",
+		    sha != NULL ? (const char *)sha : "");
+		list[count].frames = sqlite3_column_int64(stmt, 2);
+		list[count].size = size;
+		list[count].data = malloc(size > 0 ? size : 1);
+		count++;
+		if (list[count - 1].name == NULL ||
+		    list[count - 1].data == NULL)
+			goto oom;
+		if (size > 0)
+			memcpy(list[count - 1].data, blob, size);
+	}
+	sqlite3_finalize(stmt);
+	if (rc != SQLITE_DONE) {
+		store_set_sounds_free(list, count);
+		return store_fail(st, err, "cannot read the sound");
+	}
+	*out = list;
+	*n = count;
+	return 0;
+oom:
+	sqlite3_finalize(stmt);
+	store_set_sounds_free(list, count);
+	return averr_set(err, "out of memory for the sound");
+}
+
+/* Append the decoded file f, at rate, made exactly frames / fps seconds
+ * long, to out (which has room). */
+static int
+append_sound(const struct set_sound *f, double rate, double fps,
+    struct audio_signal *out, size_t cap, struct averr *err)
+{
+	struct audio_signal raw, at;
+	size_t want = (size_t)llround((double)f->frames * rate / fps);
+
+	if (audio_decode(f->data, f->size, f->name, &raw, err) != 0)
+		return -1;
+	if (audio_resample(&raw, rate, &at, err) != 0) {
+		audio_signal_free(&raw);
+		return -1;
+	}
+	audio_signal_free(&raw);
+	if (out->n + want > cap)
+		want = cap - out->n;
+	for (size_t i = 0; i < want; i++)
+		out->x[out->n + i] = i < at.n ? at.x[i] : 0;
+	out->n += want;
+	audio_signal_free(&at);
+	return 0;
+}
+
+/* The highest rate of the files, read from their headers. */
+static int
+sounds_rate(const struct set_sound *s, int n, double *rate, struct averr *err)
+{
+	*rate = 0;
+	for (int k = 0; k < n; k++) {
+		struct audio_signal sig;
+
+		if (audio_decode(s[k].data, s[k].size, s[k].name, &sig,
+		    err) != 0)
+			return -1;
+		if (sig.rate > *rate)
+			*rate = sig.rate;
+		audio_signal_free(&sig);
+	}
+	return 0;
+}
+
+int
+store_set_sound_signal(struct store *st, const struct featureset *fs,
+    size_t frames, struct audio_signal *out, struct averr *err)
+{
+	struct set_sound *s = NULL;
+	struct audio_signal all = { 0, 0, NULL };
+	int n = 0, rc = -1;
+	int64_t total = 0;
+	size_t from, len;
+
+	memset(out, 0, sizeof *out);
+	if (fs->sound_set == 0)
+		return 0;
+	if (store_set_sounds(st, fs->sound_set, &s, &n, err) != 0)
+		return -1;
+	if (n == 0) {
+		store_set_sounds_free(s, n);
+		return 0;
+	}
+	for (int k = 0; k < n; k++)
+		total += s[k].frames;
+	if (sounds_rate(s, n, &all.rate, err) != 0)
+		goto out;
+	len = (size_t)llround((double)total * all.rate / fs->fps) + 1;
+	all.x = malloc(len * sizeof *all.x);
+	if (all.x == NULL) {
+		averr_set(err, "out of memory for the sound of %s", fs->name);
+		goto out;
+	}
+	for (int k = 0; k < n; k++)
+		if (append_sound(&s[k], all.rate, fs->fps, &all, len, err) != 0)
+			goto out;
+	from = (size_t)llround((double)fs->sound_frame * all.rate / fs->fps);
+	len = (size_t)llround((double)frames * all.rate / fs->fps);
+	out->x = calloc(len > 0 ? len : 1, sizeof *out->x);
+	if (out->x == NULL) {
+		averr_set(err, "out of memory for the sound of %s", fs->name);
+		goto out;
+	}
+	for (size_t i = 0; i < len && from + i < all.n; i++)
+		out->x[i] = all.x[from + i];
+	out->n = len;
+	out->rate = all.rate;
+	rc = 0;
+out:
+	audio_signal_free(&all);
+	store_set_sounds_free(s, n);
+	return rc;
 }

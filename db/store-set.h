@@ -2,6 +2,7 @@
 #ifndef AVANIM_STORE_SET_H
 #define AVANIM_STORE_SET_H
 
+#include "audio.h"
 #include "featureset.h"
 #include "store.h"
 
@@ -47,6 +48,38 @@ int store_set_put_segments(struct store *st, int64_t set_id,
 int store_set_list(struct store *st, struct set_summary **out, size_t *n,
     struct averr *err);
 void store_set_summaries_free(struct set_summary *list, size_t n);
+
+/* One sound file a set was made from, as stored: its bytes as given.
+ * Owned (free with store_set_sounds_free) when the store made it. */
+struct set_sound {
+	char *name;		/* the file as it was given */
+	char sha256[65];
+	int64_t frames;		/* the set's frames it makes */
+	void *data;
+	size_t size;
+};
+
+/*
+ * Store the n sound files set set_id was made from, in order, and make
+ * them the set's sound (from its frame 0). In a transaction.
+ */
+int store_set_put_sounds(struct store *st, int64_t set_id,
+    const struct set_sound *s, int n, struct averr *err);
+
+/* The sound files of set set_id in order (*n is 0 when it has none). */
+int store_set_sounds(struct store *st, int64_t set_id, struct set_sound **out,
+    int *n, struct averr *err);
+void store_set_sounds_free(struct set_sound *s, int n);
+
+/*
+ * The sound of fs's frames 0 .. frames-1, as one mono signal: the files
+ * of the set that holds it (fs->sound_set), decoded, brought to the
+ * highest of their rates, each padded or cut to the frames it made, one
+ * after the other, and cut from fs->sound_frame. *out is empty (n 0)
+ * when fs has no sound. Owned by the caller (audio_signal_free).
+ */
+int store_set_sound_signal(struct store *st, const struct featureset *fs,
+    size_t frames, struct audio_signal *out, struct averr *err);
 
 /* Whether a set of that name exists (1), not (0), or error (-1). */
 int store_set_exists(struct store *st, const char *name, struct averr *err);

@@ -10,7 +10,7 @@
 struct store;
 
 /* The schema version this build writes (PRAGMA user_version). */
-#define STORE_SCHEMA_VERSION 1
+#define STORE_SCHEMA_VERSION 2
 
 /* How long a second process waits for a lock before failing, in ms. */
 #define STORE_BUSY_TIMEOUT_MS 30000

@@ -1,4 +1,4 @@
-/* audio.c: speech signals (libsndfile) and their real cepstra (FFTW3). */
+/* audio.c: speech signals (libsndfile, libsamplerate) and their real cepstra (FFTW3). */
 #include "config.h"
 
 #include "audio.h"
@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include <fftw3.h>
+#include <samplerate.h>
 #include <sndfile.h>
 
 #include "fileio.h"
@@ -23,6 +24,15 @@ audio_opts_default(struct audio_opts *o)
 	o->window = 0;
 	o->coeffs = 12;
 	o->context = 2;
+	o->rate = FRONTEND_RATE;
+	o->cmn = FRONTEND_CMN_NONE;
+}
+
+void
+audio_frontend(const struct audio_opts *o, struct frontend *fe)
+{
+	frontend_avanim(fe, o->fps, o->window, o->coeffs, o->context, o->cmn);
+	fe->rate = o->rate;
 }
 
 size_t
@@ -66,6 +76,8 @@ audio_opts_check(const struct audio_opts *o, double rate, const char *name,
 	if (!(o->fps > 0 && o->fps <= 1000))
 		return averr_set(err, "%s: frame rate %g is not in (0, 1000]",
 		    name, o->fps);
+	if (o->rate > 0)
+		rate = o->rate;
 	if (rate / o->fps < 1)
 		return averr_set(err, "%s: %g Hz gives less than one sample a "
 		    "frame at %g frames a second", name, rate, o->fps);
@@ -302,84 +314,242 @@ audio_save_wav(const char *path, const struct audio_signal *s,
 	return 0;
 }
 
+/* The windows and FFT plans of one analysis, made once. */
+struct analysis {
+	size_t len, nbins;
+	double hop, wsum2;
+	double *win, *in, *cep;
+	fftw_complex *spec;
+	fftw_plan fwd, inv;
+};
+
+static void
+analysis_free(struct analysis *a)
+{
+	if (a->fwd != NULL)
+		fftw_destroy_plan(a->fwd);
+	if (a->inv != NULL)
+		fftw_destroy_plan(a->inv);
+	free(a->win);
+	fftw_free(a->in);
+	fftw_free(a->cep);
+	fftw_free(a->spec);
+	memset(a, 0, sizeof *a);
+}
+
+static int
+analysis_init(struct analysis *a, const struct audio_opts *o, double rate,
+    struct averr *err)
+{
+	memset(a, 0, sizeof *a);
+	a->hop = rate / o->fps;
+	a->len = audio_window_length(o, rate);
+	a->nbins = a->len / 2 + 1;
+	a->win = malloc(a->len * sizeof *a->win);
+	a->in = fftw_malloc(a->len * sizeof *a->in);
+	a->cep = fftw_malloc(a->len * sizeof *a->cep);
+	a->spec = fftw_malloc(a->nbins * sizeof *a->spec);
+	if (a->win == NULL || a->in == NULL || a->cep == NULL ||
+	    a->spec == NULL) {
+		analysis_free(a);
+		return averr_set(err, "out of memory for a window of %zu "
+		    "samples", a->len);
+	}
+	/* FFTW_ESTIMATE plans without timing runs: the same plan, and so
+	 * the same bits, on every run. */
+	a->fwd = fftw_plan_dft_r2c_1d((int)a->len, a->in, a->spec,
+	    FFTW_ESTIMATE);
+	a->inv = fftw_plan_dft_c2r_1d((int)a->len, a->spec, a->cep,
+	    FFTW_ESTIMATE);
+	if (a->fwd == NULL || a->inv == NULL) {
+		analysis_free(a);
+		return averr_set(err, "cannot plan an FFT of %zu samples",
+		    a->len);
+	}
+	for (size_t i = 0; i < a->len; i++) {
+		a->win[i] = 0.54 - 0.46 * cos(TWO_PI * (double)i /
+		    (double)(a->len - 1));
+		a->wsum2 += a->win[i] * a->win[i];
+	}
+	return 0;
+}
+
+/* Frame t of x (n samples) under a: its cepstrum into row t of out and,
+ * when energy is not NULL, its energy in dBFS into energy[t]. */
+static void
+analysis_frame(struct analysis *a, const double *x, size_t n, size_t t,
+    struct matrix *out, double *energy)
+{
+	long long centre = llround(((double)t + 0.5) * a->hop);
+	long long start = centre - (long long)(a->len / 2);
+	double sum2 = 0;
+
+	for (size_t i = 0; i < a->len; i++) {
+		long long k = start + (long long)i;
+
+		a->in[i] = k >= 0 && (size_t)k < n ? x[k] * a->win[i] : 0;
+		sum2 += a->in[i] * a->in[i];
+	}
+	if (energy != NULL)
+		energy[t] = sum2 > 1e-20 * a->wsum2 ?
+		    10 * log10(sum2 / a->wsum2) : -200;
+	fftw_execute(a->fwd);
+	for (size_t k = 0; k < a->nbins; k++) {
+		double mag = hypot(a->spec[k][0], a->spec[k][1]);
+
+		a->spec[k][0] = log(mag > AUDIO_LOG_FLOOR ? mag :
+		    AUDIO_LOG_FLOOR);
+		a->spec[k][1] = 0;
+	}
+	/* The c2r transform of the half spectrum is the unscaled inverse
+	 * DFT of the whole (even) log spectrum. */
+	fftw_execute(a->inv);
+	for (size_t c = 0; c < out->cols; c++)
+		MATRIX_AT(out, t, c) = a->cep[c] / (double)a->len;
+}
+
+/* frames frames of the cepstra of x (n samples at rate Hz). */
+static int
+cepstra_frames(const double *x, size_t n, double rate, size_t frames,
+    const struct audio_opts *o, struct matrix *out, double *energy,
+    struct averr *err)
+{
+	struct analysis a;
+
+	if (frames == 0)
+		return averr_set(err, "no samples");
+	if (matrix_init(out, frames, (size_t)o->coeffs, err) != 0)
+		return -1;
+	if (analysis_init(&a, o, rate, err) != 0) {
+		matrix_free(out);
+		return -1;
+	}
+	for (size_t t = 0; t < frames; t++)
+		analysis_frame(&a, x, n, t, out, energy);
+	analysis_free(&a);
+	return 0;
+}
+
 int
 audio_cepstra(const struct audio_signal *s, const struct audio_opts *o,
     struct matrix *out, struct averr *err)
 {
-	size_t frames, len, nbins;
-	double hop, *win = NULL, *in = NULL, *cep = NULL;
-	fftw_complex *spec = NULL;
-	fftw_plan fwd = NULL, inv = NULL;
-	int rc = -1;
+	struct audio_opts own = *o;
 
 	memset(out, 0, sizeof *out);
+	own.rate = 0;
+	if (audio_opts_check(&own, s->rate, "signal", err) != 0)
+		return -1;
+	return cepstra_frames(s->x, s->n, s->rate, audio_frame_count(s->n,
+	    s->rate, o->fps), &own, out, NULL, err);
+}
+
+int
+audio_resample(const struct audio_signal *s, double rate,
+    struct audio_signal *out, struct averr *err)
+{
+	SRC_DATA d;
+	float *in = NULL, *res = NULL;
+	double ratio = rate / s->rate;
+	size_t want = (size_t)llround((double)s->n * ratio);
+	int rc;
+
+	memset(out, 0, sizeof *out);
+	if (want == 0)
+		want = 1;
+	out->x = malloc(want * sizeof *out->x);
+	if (out->x == NULL)
+		return averr_set(err, "out of memory for %zu samples", want);
+	out->rate = rate;
+	out->n = want;
+	if (s->rate == rate) {
+		memcpy(out->x, s->x, s->n * sizeof *s->x);
+		return 0;
+	}
+	in = malloc(s->n * sizeof *in);
+	/* Room for the converter's rounding at the end. */
+	res = malloc((want + 16) * sizeof *res);
+	if (in == NULL || res == NULL) {
+		free(in);
+		free(res);
+		audio_signal_free(out);
+		return averr_set(err, "out of memory for %zu samples", want);
+	}
+	for (size_t i = 0; i < s->n; i++)
+		in[i] = (float)s->x[i];
+	memset(&d, 0, sizeof d);
+	d.data_in = in;
+	d.data_out = res;
+	d.input_frames = (long)s->n;
+	d.output_frames = (long)(want + 16);
+	d.src_ratio = ratio;
+	rc = src_simple(&d, SRC_SINC_BEST_QUALITY, 1);
+	if (rc != 0) {
+		free(in);
+		free(res);
+		audio_signal_free(out);
+		return averr_set(err, "cannot resample %g Hz to %g Hz: %s",
+		    s->rate, rate, src_strerror(rc));
+	}
+	for (size_t i = 0; i < want; i++)
+		out->x[i] = i < (size_t)d.output_frames_gen ? res[i] : 0;
+	free(in);
+	free(res);
+	return 0;
+}
+
+/* Subtract each column's mean over the rows from the column. */
+static void
+subtract_means(struct matrix *m)
+{
+	for (size_t c = 0; c < m->cols; c++) {
+		double sum = 0, mean;
+
+		for (size_t t = 0; t < m->rows; t++)
+			sum += MATRIX_AT(m, t, c);
+		mean = sum / (double)m->rows;
+		for (size_t t = 0; t < m->rows; t++)
+			MATRIX_AT(m, t, c) -= mean;
+	}
+}
+
+int
+audio_analyse(const struct audio_signal *s, const struct audio_opts *o,
+    struct matrix *ceps, struct matrix *energy, struct averr *err)
+{
+	struct audio_signal at = { 0, 0, NULL };
+	const struct audio_signal *x = s;
+	size_t frames;
+	int rc;
+
+	memset(ceps, 0, sizeof *ceps);
+	if (energy != NULL)
+		memset(energy, 0, sizeof *energy);
 	if (audio_opts_check(o, s->rate, "signal", err) != 0)
 		return -1;
 	frames = audio_frame_count(s->n, s->rate, o->fps);
 	if (frames == 0)
 		return averr_set(err, "no samples");
-	if (matrix_init(out, frames, (size_t)o->coeffs, err) != 0)
+	if (o->rate > 0 && o->rate != s->rate) {
+		if (audio_resample(s, o->rate, &at, err) != 0)
+			return -1;
+		x = &at;
+	}
+	if (energy != NULL && matrix_init(energy, frames, 1, err) != 0) {
+		audio_signal_free(&at);
 		return -1;
-	hop = s->rate / o->fps;
-	len = audio_window_length(o, s->rate);
-	nbins = len / 2 + 1;
-	win = malloc(len * sizeof *win);
-	in = fftw_malloc(len * sizeof *in);
-	cep = fftw_malloc(len * sizeof *cep);
-	spec = fftw_malloc(nbins * sizeof *spec);
-	if (win == NULL || in == NULL || cep == NULL || spec == NULL) {
-		averr_set(err, "out of memory for a window of %zu samples",
-		    len);
-		goto out;
 	}
-	/* FFTW_ESTIMATE plans without timing runs: the same plan, and so
-	 * the same bits, on every run. */
-	fwd = fftw_plan_dft_r2c_1d((int)len, in, spec, FFTW_ESTIMATE);
-	inv = fftw_plan_dft_c2r_1d((int)len, spec, cep, FFTW_ESTIMATE);
-	if (fwd == NULL || inv == NULL) {
-		averr_set(err, "cannot plan an FFT of %zu samples", len);
-		goto out;
+	rc = cepstra_frames(x->x, x->n, x->rate, frames, o, ceps,
+	    energy != NULL ? energy->data : NULL, err);
+	audio_signal_free(&at);
+	if (rc != 0) {
+		if (energy != NULL)
+			matrix_free(energy);
+		return -1;
 	}
-	for (size_t i = 0; i < len; i++)
-		win[i] = 0.54 - 0.46 * cos(TWO_PI * (double)i /
-		    (double)(len - 1));
-	for (size_t t = 0; t < frames; t++) {
-		long long centre = llround(((double)t + 0.5) * hop);
-		long long start = centre - (long long)(len / 2);
-
-		for (size_t i = 0; i < len; i++) {
-			long long k = start + (long long)i;
-
-			in[i] = k >= 0 && (size_t)k < s->n ?
-			    s->x[k] * win[i] : 0;
-		}
-		fftw_execute(fwd);
-		for (size_t k = 0; k < nbins; k++) {
-			double mag = hypot(spec[k][0], spec[k][1]);
-
-			spec[k][0] = log(mag > AUDIO_LOG_FLOOR ? mag :
-			    AUDIO_LOG_FLOOR);
-			spec[k][1] = 0;
-		}
-		/* The c2r transform of the half spectrum is the unscaled
-		 * inverse DFT of the whole (even) log spectrum. */
-		fftw_execute(inv);
-		for (int c = 0; c < o->coeffs; c++)
-			MATRIX_AT(out, t, c) = cep[c] / (double)len;
-	}
-	rc = 0;
-out:
-	if (fwd != NULL)
-		fftw_destroy_plan(fwd);
-	if (inv != NULL)
-		fftw_destroy_plan(inv);
-	free(win);
-	fftw_free(in);
-	fftw_free(cep);
-	fftw_free(spec);
-	if (rc != 0)
-		matrix_free(out);
-	return rc;
+	if (o->cmn == FRONTEND_CMN_RECORDING)
+		subtract_means(ceps);
+	return 0;
 }
 
 int
@@ -412,7 +582,7 @@ audio_features(const struct audio_signal *s, const struct audio_opts *o,
 	struct matrix ceps;
 	int rc;
 
-	if (audio_cepstra(s, o, &ceps, err) != 0)
+	if (audio_analyse(s, o, &ceps, NULL, err) != 0)
 		return -1;
 	rc = audio_stack_context(&ceps, o->context, out, err);
 	matrix_free(&ceps);
@@ -422,11 +592,13 @@ audio_features(const struct audio_signal *s, const struct audio_opts *o,
 int
 audio_features_concat(const struct audio_signal *s, size_t n,
     const struct audio_opts *o, struct matrix *out, size_t *counts,
-    struct averr *err)
+    struct matrix *energy, struct averr *err)
 {
 	size_t rows = 0, at = 0, dims = audio_feature_dims(o);
 
 	memset(out, 0, sizeof *out);
+	if (energy != NULL)
+		memset(energy, 0, sizeof *energy);
 	for (size_t k = 0; k < n; k++) {
 		if (audio_opts_check(o, s[k].rate, "signal", err) != 0)
 			return -1;
@@ -436,21 +608,38 @@ audio_features_concat(const struct audio_signal *s, size_t n,
 		return averr_set(err, "no samples");
 	if (matrix_init(out, rows, dims, err) != 0)
 		return -1;
+	if (energy != NULL && matrix_init(energy, rows, 1, err) != 0) {
+		matrix_free(out);
+		return -1;
+	}
 	for (size_t k = 0; k < n; k++) {
-		struct matrix f;
+		struct matrix c, e, f;
 
-		if (audio_features(&s[k], o, &f, err) != 0) {
-			matrix_free(out);
-			return -1;
+		if (audio_analyse(&s[k], o, &c, &e, err) != 0)
+			goto fail;
+		if (audio_stack_context(&c, o->context, &f, err) != 0) {
+			matrix_free(&c);
+			matrix_free(&e);
+			goto fail;
 		}
 		memcpy(&MATRIX_AT(out, at, 0), f.data,
 		    f.rows * dims * sizeof(double));
+		if (energy != NULL)
+			memcpy(&energy->data[at], e.data,
+			    e.rows * sizeof(double));
 		at += f.rows;
 		if (counts != NULL)
 			counts[k] = f.rows;
+		matrix_free(&c);
+		matrix_free(&e);
 		matrix_free(&f);
 	}
 	return 0;
+fail:
+	matrix_free(out);
+	if (energy != NULL)
+		matrix_free(energy);
+	return -1;
 }
 
 static int

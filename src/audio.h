@@ -5,6 +5,7 @@
 #include <stddef.h>
 
 #include "error.h"
+#include "frontend.h"
 #include "matrix.h"
 
 /* The longest signal avanim reads: samples per channel (about 25 minutes
@@ -55,16 +56,27 @@ struct audio_signal {
  *   frames t-context .. t+context (indices clamped to the signal), the
  *   earliest first, so column 0 is c(0) of frame t-context and a row has
  *   coeffs * (2 context + 1) values (60 with the defaults).
+ * rate: the analysis rate in Hz: audio_analyse and what calls it first
+ *   resample every signal to it (libsamplerate), so that the features of
+ *   a recording do not depend on the rate it was saved at; 0 analyses
+ *   each signal at its own rate (audio_cepstra always does).
+ * cmn: cepstral mean normalisation (see enum frontend_cmn).
  */
 struct audio_opts {
 	double fps;
 	double window;
 	int coeffs;
 	int context;
+	double rate;
+	enum frontend_cmn cmn;
 };
 
-/* The defaults: 30 fps, window 0 (twice the hop), 12 coeffs, context 2. */
+/* The defaults: 30 fps, window 0 (twice the hop), 12 coeffs, context 2,
+ * analysis at FRONTEND_RATE, no normalisation. */
 void audio_opts_default(struct audio_opts *o);
+
+/* The front-end settings these options make (the default floor). */
+void audio_frontend(const struct audio_opts *o, struct frontend *fe);
 
 /* Check the options for a signal of rate Hz; the message names name. */
 int audio_opts_check(const struct audio_opts *o, double rate,
@@ -108,12 +120,34 @@ void audio_signal_free(struct audio_signal *s);
 int audio_cepstra(const struct audio_signal *s, const struct audio_opts *o,
     struct matrix *out, struct averr *err);
 
+/*
+ * s resampled to rate Hz (libsamplerate's best sinc converter, so that
+ * nothing under the lower Nyquist frequency is lost or aliased): a new
+ * signal of round(n * rate / s->rate) samples in out, owned by the
+ * caller. A signal already at rate is copied.
+ */
+int audio_resample(const struct audio_signal *s, double rate,
+    struct audio_signal *out, struct averr *err);
+
+/*
+ * The analysis of s under o: resampled to o->rate (unless 0), cut into
+ * audio_frame_count(s->n, s->rate, o->fps) frames (counted at the
+ * signal's own rate, so every rate gives the same count), the cepstra in
+ * ceps (frames x coeffs, normalised as o->cmn says) and, when energy is
+ * not NULL, each frame's energy in dBFS in energy (frames x 1): 10
+ * log10 of the mean square of the Hamming-weighted window over the mean
+ * square of the window, -200 for digital silence. Both owned by the
+ * caller.
+ */
+int audio_analyse(const struct audio_signal *s, const struct audio_opts *o,
+    struct matrix *ceps, struct matrix *energy, struct averr *err);
+
 /* Stack context frames (see struct audio_opts) onto the cepstra: a new
  * matrix of ceps->rows x coeffs * (2 context + 1). */
 int audio_stack_context(const struct matrix *ceps, int context,
     struct matrix *out, struct averr *err);
 
-/* audio_cepstra then audio_stack_context: the feature matrix. */
+/* audio_analyse then audio_stack_context: the feature matrix. */
 int audio_features(const struct audio_signal *s, const struct audio_opts *o,
     struct matrix *out, struct averr *err);
 
@@ -121,11 +155,12 @@ int audio_features(const struct audio_signal *s, const struct audio_opts *o,
  * The features of several signals, one after the other (utterances in
  * order): each signal is framed on its own, so context is clamped at its
  * own ends, and the rows are concatenated. counts, when not NULL, gets
- * each signal's frame count (n of them).
+ * each signal's frame count (n of them); energy, when not NULL, gets
+ * every frame's energy in dBFS (rows x 1, see audio_analyse).
  */
 int audio_features_concat(const struct audio_signal *s, size_t n,
     const struct audio_opts *o, struct matrix *out, size_t *counts,
-    struct averr *err);
+    struct matrix *energy, struct averr *err);
 
 /*
  * Estimate a silence model from features (at least 2 columns). Column 0

@@ -225,6 +225,7 @@ train_stage(struct demo_run *r, struct averr *err)
 	struct train_opts o;
 	struct run_new rn;
 	char *config = NULL, *weights = NULL, hidden[128];
+	char fe[FRONTEND_TEXT_MAX];
 	int rc = -1;
 
 	train_opts_default(&o);
@@ -236,6 +237,7 @@ train_stage(struct demo_run *r, struct averr *err)
 		return -1;
 	if (r->failed)
 		return averr_set(err, "out of memory for the training curves");
+	r->model.fe = r->corpus.set[DEMO_TRAIN].fs.fe;
 	if (model_format(&r->model, &weights, err) != 0)
 		return -1;
 	config = train_config_json(&o, DEMO_PREFIX "/train",
@@ -259,6 +261,7 @@ train_stage(struct demo_run *r, struct averr *err)
 	rn.valid_set = r->corpus.set[DEMO_VALIDATE].fs.name;
 	rn.seed = (int64_t)o.seed;
 	rn.max_epochs = o.max_epochs;
+	rn.frontend = frontend_text(&r->model.fe, fe);
 	if (store_run_begin(r->st, &rn, &r->run_id, err) != 0 ||
 	    store_run_progress(r->st, r->run_id, r->epochs, r->nepochs,
 	    r->res.epochs, r->res.elapsed_s, err) != 0 ||

@@ -10,6 +10,7 @@
 #include "cmd-import.h"
 #include "featureset.h"
 #include "fileio.h"
+#include "store-set.h"
 
 /* Label utterance k with character k mod strlen(labels) of labels. */
 static void
@@ -41,11 +42,11 @@ wav_provenance(const struct import_opts *o, const struct audio_opts *ao,
 		at += (size_t)snprintf(s + at, cap - at, " %s (%g Hz, %zu "
 		    "samples, sha256 %s)%s", o->files[k], sig[k].rate,
 		    sig[k].n, sha[k], k + 1 < o->nfiles ? ";" : "");
-	at += (size_t)snprintf(s + at, cap - at, "; real cepstrum, %d "
-	    "coefficients, context %d, window %s%g s, %g fps; silence model "
-	    "%s", ao->coeffs, ao->context, ao->window > 0 ? "" : "2 hops = ",
-	    ao->window > 0 ? ao->window : 2.0 / ao->fps, ao->fps,
-	    estimated ? "estimated (Otsu)" : "given");
+	at += (size_t)snprintf(s + at, cap - at, "; real cepstrum at %g Hz, "
+	    "%d coefficients, context %d, window %s%g s, %g fps; silence "
+	    "model %s", ao->rate, ao->coeffs, ao->context, ao->window > 0 ?
+	    "" : "2 hops = ", ao->window > 0 ? ao->window : 2.0 / ao->fps,
+	    ao->fps, estimated ? "estimated (Otsu)" : "given");
 	if (o->visual != NULL)
 		snprintf(s + at, cap - at, "; visual %s (sha256 %s)", o->visual,
 		    vsha);
@@ -74,13 +75,55 @@ wav_identity(char (*sha)[65], int n, char out[65])
 	free(all);
 }
 
+/* A set with the sound files it was made from. */
+struct wav_set {
+	struct import_set p;
+	struct set_sound *sounds;
+	int nsounds;
+};
+
+/* The put_fn of a set and its sound. */
+static int
+put_wav_set(struct store *st, void *arg, struct averr *err)
+{
+	struct wav_set *w = arg;
+
+	if (import_put_set(st, &w->p, err) != 0)
+		return -1;
+	return store_set_put_sounds(st, w->p.fs.id, w->sounds, w->nsounds,
+	    err);
+}
+
+/* Read sound file f whole into snd (its bytes, for the store) and sig
+ * (decoded to mono). */
+static int
+load_sound(const char *f, struct set_sound *snd, struct audio_signal *sig,
+    struct averr *err)
+{
+	struct filebuf fb = { 0 };
+
+	if (filebuf_read(&fb, f, FILE_MAX_BYTES, err) != 0)
+		return -1;
+	if (audio_decode(fb.data, fb.size, f, sig, err) != 0) {
+		filebuf_free(&fb);
+		return -1;
+	}
+	sha256_hex(fb.data, fb.size, snd->sha256);
+	snd->name = (char *)f;
+	snd->data = fb.data;
+	snd->size = fb.size;
+	return 0;
+}
+
 int
 import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 {
-	struct import_set p;
-	struct featureset *fs = &p.fs;
+	struct wav_set w;
+	struct import_set *pp = &w.p;
+	struct featureset *fs = &w.p.fs;
 	struct audio_signal *sig = NULL;
 	struct audio_opts ao;
+	size_t *counts = NULL;
 	char (*sha)[65] = NULL;
 	char vsha[65] = "";
 	struct averr err;
@@ -96,25 +139,31 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 	    strlen(o->labels) > 1000))
 		return cmd_usage(&cmd_import_entry, "--labels takes 1 to 1000 "
 		    "characters");
+	memset(&w, 0, sizeof w);
 	featureset_init(fs);
-	p.replace = o->replace;
+	pp->replace = o->replace;
 	audio_opts_default(&ao);
 	ao.fps = o->fps;
 	ao.coeffs = o->coeffs;
 	ao.context = o->context;
 	ao.window = o->window;
+	ao.cmn = (enum frontend_cmn)o->cmn;
 	sig = calloc((size_t)o->nfiles, sizeof *sig);
 	sha = calloc((size_t)o->nfiles, sizeof *sha);
-	if (sig == NULL || sha == NULL) {
+	counts = calloc((size_t)o->nfiles, sizeof *counts);
+	w.sounds = calloc((size_t)o->nfiles, sizeof *w.sounds);
+	if (sig == NULL || sha == NULL || counts == NULL || w.sounds == NULL) {
 		averr_set(&err, "out of memory");
 		goto out;
 	}
 	for (int k = 0; k < o->nfiles; k++) {
 		const char *f = o->files[k];
 
-		if (audio_load(f, &sig[k], &err) != 0 ||
-		    sha256_file(f, sha[k], &err) != 0 ||
-		    audio_opts_check(&ao, sig[k].rate, f, &err) != 0)
+		if (load_sound(f, &w.sounds[k], &sig[k], &err) != 0)
+			goto out;
+		w.nsounds = k + 1;
+		memcpy(sha[k], w.sounds[k].sha256, 65);
+		if (audio_opts_check(&ao, sig[k].rate, f, &err) != 0)
 			goto out;
 		/* Shorter than one video frame is no recording to learn
 		 * from; it is most often a header with no data behind it. */
@@ -125,8 +174,13 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 		}
 	}
 	if (audio_features_concat(sig, (size_t)o->nfiles, &ao, &fs->audio,
-	    NULL, &err) != 0)
+	    counts, &fs->energy, &err) != 0)
 		goto out;
+	for (int k = 0; k < o->nfiles; k++)
+		w.sounds[k].frames = (int64_t)counts[k];
+	audio_frontend(&ao, &fs->fe);
+	if (o->has_floor)
+		fs->fe.floor_dbfs = o->floor;
 	if (o->visual != NULL) {
 		if (import_load_visual(o->visual, &fs->visual, vsha,
 		    &err) != 0)
@@ -161,12 +215,14 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 		goto out;
 	if (o->labels != NULL)
 		label_cycle(fs, o->labels);
-	if (import_in_one_transaction(ctx, import_put_set, &p, &err) != 0)
+	if (import_in_one_transaction(ctx, put_wav_set, &w, &err) != 0)
 		goto out;
 	printf("%-24s %6zu frames  audio %zu x %zu  visual %zu x %zu  "
-	    "%d utterances  silence %.6g,%.6g\n", fs->name, fs->audio.rows,
-	    fs->audio.rows, fs->audio.cols, fs->visual.rows, fs->visual.cols,
-	    fs->nsegs, fs->silence[0], fs->silence[1]);
+	    "%d utterances  silence %.6g,%.6g  %zu speech frames, %zu under "
+	    "%g dBFS\n", fs->name, fs->audio.rows, fs->audio.rows,
+	    fs->audio.cols, fs->visual.rows, fs->visual.cols, fs->nsegs,
+	    fs->silence[0], fs->silence[1], featureset_speech_frames(fs),
+	    featureset_quiet_frames(fs), fs->fe.floor_dbfs);
 	rc = CMD_OK;
 out:
 	if (rc != CMD_OK)
@@ -175,6 +231,10 @@ out:
 		audio_signal_free(&sig[k]);
 	free(sig);
 	free(sha);
+	free(counts);
+	for (int k = 0; k < w.nsounds; k++)
+		free(w.sounds[k].data);
+	free(w.sounds);
 	featureset_free(fs);
 	return rc;
 }

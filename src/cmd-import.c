@@ -11,6 +11,7 @@
 #include "csv.h"
 #include "face.h"
 #include "featureset.h"
+#include "frontend.h"
 #include "fileio.h"
 #include "matfile.h"
 #include "rig.h"
@@ -27,7 +28,8 @@ const struct cmd_entry cmd_import_entry = {
 	    "[--silence T1,T2] [--fps RATE] [--replace]\n"
 	    "wav FILE... --name NAME [--visual V.csv] [--labels STRING] "
 	    "[--silence T1,T2] [--fps RATE] [--coeffs N] [--context N] "
-	    "[--window SECONDS] [--replace]\n"
+	    "[--window SECONDS] [--cmn none|recording] [--floor DBFS] "
+	    "[--replace]\n"
 	    "face --image IMG --mesh MESH --name NAME [--rig FILE] "
 	    "[--replace]",
 	.summary = "Import feature sets from a MAT-file, CSV files or speech "
@@ -48,6 +50,10 @@ const struct cmd_entry cmd_import_entry = {
 	    "2)\n"
 	    "  --window SECONDS  wav: the analysis window (default twice the "
 	    "hop, 1/15 s at 30 fps)\n"
+	    "  --cmn HOW         wav: cepstral mean normalisation, none "
+	    "(default) or recording\n"
+	    "  --floor DBFS      wav: frames whose energy is at or under DBFS "
+	    "are silence (default -55)\n"
 	    "  --fps RATE        frames a second (default 30)\n"
 	    "  --image FILE      face: the neutral image, PNG or JPEG\n"
 	    "  --mesh FILE       face: the triangle mesh\n"
@@ -59,7 +65,7 @@ const struct cmd_entry cmd_import_entry = {
 
 enum { OPT_NAME = 256, OPT_AUDIO, OPT_VISUAL, OPT_SILENCE, OPT_FPS,
     OPT_IMAGE, OPT_MESH, OPT_RIG, OPT_REPLACE, OPT_LABELS, OPT_COEFFS,
-    OPT_CONTEXT, OPT_WINDOW };
+    OPT_CONTEXT, OPT_WINDOW, OPT_CMN, OPT_FLOOR };
 
 static const struct option import_longopts[] = {
 	{ "name", required_argument, NULL, OPT_NAME },
@@ -75,6 +81,8 @@ static const struct option import_longopts[] = {
 	{ "coeffs", required_argument, NULL, OPT_COEFFS },
 	{ "context", required_argument, NULL, OPT_CONTEXT },
 	{ "window", required_argument, NULL, OPT_WINDOW },
+	{ "cmn", required_argument, NULL, OPT_CMN },
+	{ "floor", required_argument, NULL, OPT_FLOOR },
 	{ NULL, 0, NULL, 0 }
 };
 
@@ -183,6 +191,27 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 				    "above 0 and at most 1 second");
 				return -1;
 			}
+			o->wav_opts = 1;
+			break;
+		case OPT_CMN:
+			o->cmn = frontend_cmn_parse(optarg);
+			if (o->cmn < 0) {
+				cmd_usage(&cmd_import_entry, "--cmn is none or "
+				    "recording");
+				return -1;
+			}
+			o->wav_opts = 1;
+			break;
+		case OPT_FLOOR:
+			if (cmd_parse_double(&cmd_import_entry, "--floor",
+			    optarg, &o->floor) != 0)
+				return -1;
+			if (o->floor < -200 || o->floor > 0) {
+				cmd_usage(&cmd_import_entry, "--floor is from -200 "
+				    "to 0 dBFS");
+				return -1;
+			}
+			o->has_floor = 1;
 			o->wav_opts = 1;
 			break;
 		case OPT_FPS:
@@ -503,7 +532,8 @@ cmd_import_exec(struct cmd_ctx *ctx, int argc, char **argv)
 			return CMD_USAGE;
 		if (o.wav_opts && import_kinds[k].run != import_wav)
 			return cmd_usage(&cmd_import_entry, "--labels, --coeffs, "
-			    "--context and --window are for import wav");
+			    "--context, --window, --cmn and --floor are for "
+			    "import wav");
 		return import_kinds[k].run(ctx, &o);
 	}
 	return cmd_usage(&cmd_import_entry, "unknown kind of import (mat, csv, "

@@ -24,7 +24,10 @@ struct import_opts {
 	int coeffs;
 	int context;
 	double window;
-	int wav_opts;		/* one of the four above was given */
+	int cmn;		/* enum frontend_cmn */
+	int has_floor;
+	double floor;		/* dBFS */
+	int wav_opts;		/* one of the wav options was given */
 	int nfiles;
 	char **files;
 };

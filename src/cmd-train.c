@@ -242,6 +242,12 @@ load_sets(struct store *st, const struct train_args *a,
 	} else if (tr->audio.cols != va->audio.cols) {
 		averr_set(err, "%s has %zu audio dimensions, %s has %zu",
 		    tr->name, tr->audio.cols, va->name, va->audio.cols);
+	} else if (!frontend_same(&tr->fe, &va->fe)) {
+		char a1[FRONTEND_TEXT_MAX], a2[FRONTEND_TEXT_MAX];
+
+		averr_set(err, "%s was made by '%s', %s by '%s'", tr->name,
+		    frontend_text(&tr->fe, a1), va->name,
+		    frontend_text(&va->fe, a2));
 	} else if (featureset_speech_frames(tr) == 0) {
 		averr_set(err, "%s has no speech frames to train on",
 		    tr->name);
@@ -268,6 +274,7 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	struct run_new rn;
 	struct sigaction sa, old_int, old_term;
 	char name[256], hidden[128], *config = NULL, *weights = NULL;
+	char fe[FRONTEND_TEXT_MAX];
 	const char *status;
 	int trc, rc = CMD_FAIL;
 
@@ -313,6 +320,7 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	rn.valid_set = va.name;
 	rn.seed = (int64_t)a.o.seed;
 	rn.max_epochs = a.o.max_epochs;
+	rn.frontend = frontend_text(&tr.fe, fe);
 	if (store_run_begin(st, &rn, &lv.run_id, &err) != 0)
 		goto rollback;
 	if (store_commit(st, &err) != 0)
@@ -329,6 +337,7 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		err = lv.err;
 		trc = -1;
 	}
+	model.fe = tr.fe;
 	if (trc == 0 && model_format(&model, &weights, &err) != 0)
 		trc = -1;
 	model_free(&model);

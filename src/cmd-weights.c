@@ -85,7 +85,7 @@ weights_import(struct cmd_ctx *ctx, const char *path, const char *name,
 	struct store *st;
 	struct model model;
 	struct run_new rn;
-	char hidden[128] = "", config[512];
+	char hidden[128] = "", config[512], fe[FRONTEND_TEXT_MAX];
 	char *text = NULL;
 	int64_t id;
 	int rc = -1;
@@ -117,6 +117,7 @@ weights_import(struct cmd_ctx *ctx, const char *path, const char *name,
 	rn.hidden = hidden[0] != '\0' ? hidden : NULL;
 	rn.nets = model.nnets;
 	rn.config = config;
+	rn.frontend = frontend_text(&model.fe, fe);
 	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, err) != 0)
 		goto done;
 	if (store_begin(st, err) == 0) {

@@ -225,7 +225,7 @@ build_set(struct demo_set *s, const struct demo_opts *o,
 	for (int r = 0; r < s->nreps; r++) {
 		const struct rep_plan *plan = &plans[r];
 		struct rep_build rb;
-		struct matrix feat, vis;
+		struct matrix feat, vis, en;
 		size_t frames;
 		int rc;
 
@@ -248,7 +248,8 @@ build_set(struct demo_set *s, const struct demo_opts *o,
 		s->reps[r].n = rb.n;
 		s->reps[r].x = rb.x;
 		rb.x = NULL;
-		rc = audio_features(&s->reps[r], &ao, &feat, err);
+		rc = audio_features_concat(&s->reps[r], 1, &ao, &feat, NULL,
+		    &en, err);
 		if (rc == 0)
 			rc = viseme_track(rb.spans, rb.nspans, frames, o->fps,
 			    MOUTH_SCALE, &vis, err);
@@ -256,9 +257,12 @@ build_set(struct demo_set *s, const struct demo_opts *o,
 			rc = append_rows(&s->fs.audio, &feat, err);
 			if (rc == 0)
 				rc = append_rows(&s->fs.visual, &vis, err);
+			if (rc == 0)
+				rc = append_rows(&s->fs.energy, &en, err);
 			matrix_free(&vis);
 		}
 		matrix_free(&feat);
+		matrix_free(&en);
 		if (rc != 0)
 			goto fail_rep;
 		for (int d = 0; d < 10; d++) {
@@ -323,6 +327,7 @@ demo_build(struct demo_corpus *c, const struct demo_opts *o,
 	struct synth_request *req = NULL;
 	struct synth_speech *speech = NULL;
 	double rate, done = 0, total = 0, silence[2];
+	struct audio_opts ao;
 	struct rng rng, noise;
 	char name[256], prov[512];
 	int rc = -1, nreps = 0;
@@ -394,6 +399,9 @@ demo_build(struct demo_corpus *c, const struct demo_opts *o,
 		fs->source = strdup("avanim demo");
 		fs->provenance = strdup(prov);
 		fs->fps = o->fps;
+		audio_opts_default(&ao);
+		ao.fps = o->fps;
+		audio_frontend(&ao, &fs->fe);
 		if (fs->name == NULL || fs->source == NULL ||
 		    fs->provenance == NULL) {
 			averr_set(err, "out of memory");

@@ -23,12 +23,43 @@ featureset_free(struct featureset *fs)
 	free(fs->source);
 	free(fs->parent);
 	free(fs->provenance);
+	matrix_free(&fs->energy);
 	featureset_init(fs);
+}
+
+void
+featureset_frontend(const struct featureset *fs, struct frontend *fe)
+{
+	if (fs->fe.dims > 0)
+		*fe = fs->fe;
+	else
+		frontend_external(fe, (int)fs->audio.cols);
+}
+
+/* Whether frame t is under the energy floor. */
+static int
+is_quiet(const struct featureset *fs, size_t t)
+{
+	return fs->energy.rows == fs->audio.rows && fs->energy.rows > t &&
+	    fs->fe.kind == FRONTEND_AVANIM &&
+	    fs->energy.data[t] <= fs->fe.floor_dbfs;
+}
+
+size_t
+featureset_quiet_frames(const struct featureset *fs)
+{
+	size_t n = 0;
+
+	for (size_t t = 0; t < fs->audio.rows; t++)
+		n += (size_t)is_quiet(fs, t);
+	return n;
 }
 
 int
 featureset_is_speech(const struct featureset *fs, size_t t)
 {
+	if (is_quiet(fs, t))
+		return 0;
 	if (!fs->has_silence || fs->audio.cols < 2)
 		return 1;
 	return MATRIX_AT(&fs->audio, t, 0) > fs->silence[0] &&
@@ -96,5 +127,12 @@ featureset_validate(const struct featureset *fs, const char *name,
 	if (fs->has_silence &&
 	    (!isfinite(fs->silence[0]) || !isfinite(fs->silence[1])))
 		return averr_set(err, "%s: silence model is not finite", name);
+	if (fs->fe.dims > 0 && (size_t)fs->fe.dims != fs->audio.cols)
+		return averr_set(err, "%s: %zu audio values a frame, but its "
+		    "front end makes %d", name, fs->audio.cols, fs->fe.dims);
+	if (fs->energy.rows != 0 && (fs->energy.rows != fs->audio.rows ||
+	    fs->energy.cols != 1))
+		return averr_set(err, "%s: %zu energies for %zu frames", name,
+		    fs->energy.rows, fs->audio.rows);
 	return 0;
 }

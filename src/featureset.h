@@ -4,6 +4,7 @@
 
 #include <stdint.h>
 
+#include "frontend.h"
 #include "matrix.h"
 #include "segment.h"
 
@@ -16,7 +17,8 @@ enum { VIS_W = 0, VIS_H1 = 1, VIS_H2 = 2, VIS_DIMS = 3 };
  * A feature set: audio (frames x audio dims) and optionally visual
  * (frames x 3, or 0 x 0 when there is none) at fps frames a second, a
  * silence model (frame t is speech when audio(t, 0) > silence[0] and
- * audio(t, 1) > silence[1]), its utterance segments and provenance.
+ * audio(t, 1) > silence[1], and its energy, when known, is above the
+ * front end's floor), its utterance segments and provenance.
  * Strings are owned (free with featureset_free); NULL when unknown.
  */
 struct featureset {
@@ -34,6 +36,10 @@ struct featureset {
 	char *parent;		/* the set it was split from, or NULL */
 	char *provenance;	/* free text: variable, ranges, ... */
 	char created[32];	/* UTC, "YYYY-MM-DD HH:MM:SS" */
+	struct frontend fe;	/* how the audio was made; dims 0: external */
+	struct matrix energy;	/* frames x 1, dBFS; 0 x 0 when unknown */
+	int64_t sound_set;	/* the set whose sound this is, 0 for none */
+	int64_t sound_frame;	/* where this set begins in that sound */
 };
 
 /* An empty set (all zero, NULL strings). */
@@ -42,8 +48,9 @@ void featureset_init(struct featureset *fs);
 /* Free everything fs owns and leave it empty. */
 void featureset_free(struct featureset *fs);
 
-/* Whether frame t is speech under the set's silence model; every frame
- * is speech when the set has no silence model. */
+/* Whether frame t is speech: its energy (when known) above the front
+ * end's floor, and the set's silence model; every frame is speech when
+ * the set has neither. */
 int featureset_is_speech(const struct featureset *fs, size_t t);
 
 /* The number of speech frames. */
@@ -52,6 +59,13 @@ size_t featureset_speech_frames(const struct featureset *fs);
 /* Find and store the set's utterances with the segment defaults, all
  * unlabelled (replaces any segments it had). */
 int featureset_segment_default(struct featureset *fs, struct averr *err);
+
+/* The set's front end, external of the audio's width when it has none
+ * recorded. */
+void featureset_frontend(const struct featureset *fs, struct frontend *fe);
+
+/* The frames whose energy is at or under the floor. */
+size_t featureset_quiet_frames(const struct featureset *fs);
 
 /* Check a set before it is stored: names, shapes, finite values. name is
  * the file it came from, for messages. */

@@ -10,7 +10,7 @@
 #include <string.h>
 
 #define WEIGHTS_MAGIC "avanim-weights"
-#define WEIGHTS_VERSION 1
+#define WEIGHTS_VERSION 2
 
 void
 model_init(struct model *m)
@@ -96,14 +96,19 @@ model_format(const struct model *m, char **text, struct averr *err)
 {
 	FILE *fp;
 	size_t len;
+	struct frontend fe = m->fe;
+	char fet[FRONTEND_TEXT_MAX];
 
 	*text = NULL;
 	if (model_check(m, err) != 0)
 		return -1;
+	if (fe.dims == 0)
+		frontend_external(&fe, model_inputs(m));
 	fp = open_memstream(text, &len);
 	if (fp == NULL)
 		return averr_set(err, "out of memory for the weights text");
 	fprintf(fp, "%s %d\n", WEIGHTS_MAGIC, WEIGHTS_VERSION);
+	fprintf(fp, "frontend %s\n", frontend_text(&fe, fet));
 	fprintf(fp, "nets %d\nsmooth %d\n", m->nnets, m->smooth);
 	for (int k = 0; k < m->nnets; k++) {
 		const struct mlp *n = &m->net[k];
@@ -387,6 +392,21 @@ rd_net(struct reader *r, struct model *m, int k)
 	return 0;
 }
 
+/* The line "frontend TEXT" (see frontend_text). */
+static int
+rd_frontend(struct reader *r, struct model *m)
+{
+	struct averr e;
+
+	if (rd_word(r, "frontend") != 0)
+		return -1;
+	while (*r->pos == ' ')
+		r->pos++;
+	if (frontend_parse(r->pos, "weights", &m->fe, &e) != 0)
+		return rd_fail(r, e.msg);
+	return 0;
+}
+
 static int
 parse_all(struct reader *r, struct model *m)
 {
@@ -399,9 +419,11 @@ parse_all(struct reader *r, struct model *m)
 	if (rd_int(r, "the version", 1, 1000, &version) != 0 ||
 	    rd_end_of_line(r) != 0)
 		return -1;
-	if (version != WEIGHTS_VERSION)
+	if (version > WEIGHTS_VERSION)
 		return rd_fail(r, "a weights file of a newer version: upgrade "
 		    "avanim");
+	if (version >= 2 && rd_frontend(r, m) != 0)
+		return -1;
 	if (rd_word(r, "nets") != 0 || rd_int(r, "the network count", 1,
 	    MODEL_MAX_NETS, &m->nnets) != 0 || rd_end_of_line(r) != 0)
 		return -1;
@@ -421,6 +443,12 @@ parse_all(struct reader *r, struct model *m)
 	}
 	if (model_check(m, r->err) != 0)
 		return averr_prefix(r->err, r->name);
+	if (m->fe.dims == 0)
+		frontend_external(&m->fe, model_inputs(m));
+	if (m->fe.dims != model_inputs(m))
+		return averr_set(r->err, "%s: the front end makes %d values a "
+		    "frame, the networks take %d", r->name, m->fe.dims,
+		    model_inputs(m));
 	return 0;
 }
 

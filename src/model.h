@@ -6,6 +6,7 @@
 
 #include "error.h"
 #include "featureset.h"
+#include "frontend.h"
 #include "mlp.h"
 
 /* The most networks a model has: a committee of up to 16 for each of
@@ -23,13 +24,16 @@
  * w, h1 and h2 the same number of times, the committee size: a
  * dimension's prediction is the mean of its networks'. smooth is the
  * window of the moving average that smooths the predicted track (odd, 1
- * for none). Owns its networks.
+ * for none). fe is the front end of the features it was trained on
+ * (dims 0 until known: model_check then takes it to be external of the
+ * networks' inputs). Owns its networks.
  */
 struct model {
 	int nnets;
 	struct mlp net[MODEL_MAX_NETS];
 	int first_dim[MODEL_MAX_NETS];
 	int smooth;
+	struct frontend fe;
 };
 
 /* An empty model. */
@@ -50,8 +54,8 @@ int model_check(const struct model *m, struct averr *err);
 int model_committee(const struct model *m);
 
 /*
- * The weights text of m (see avanim-weights(1)): architecture, scaling
- * and weights, every double with 17 significant digits so that parsing
+ * The weights text of m (see avanim-weights(1)): the front end,
+ * architecture, scaling and weights, every double with 17 significant digits so that parsing
  * it gives back the same bits. *text is malloc'd, owned by the caller.
  */
 int model_format(const struct model *m, char **text, struct averr *err);
@@ -60,7 +64,8 @@ int model_format(const struct model *m, char **text, struct averr *err);
  * Parse a weights text of size bytes into m (initialised here). Strict:
  * any unknown word, wrong count, non-finite or extra value fails with
  * "NAME: line N: problem"; sizes are checked against the limits before
- * anything is allocated. name is the file, for messages.
+ * anything is allocated. name is the file, for messages. A file of
+ * version 1, older than the front end, reads as external features.
  */
 int model_parse(const char *text, size_t size, const char *name,
     struct model *m, struct averr *err);

@@ -57,6 +57,17 @@ predict_track(const struct model *m, const struct featureset *fs,
 	if (model_check(m, err) != 0)
 		return -1;
 	nin = (size_t)model_inputs(m);
+	if (m->fe.dims > 0) {
+		struct frontend sfe;
+		char a[FRONTEND_TEXT_MAX], b[FRONTEND_TEXT_MAX];
+
+		featureset_frontend(fs, &sfe);
+		if (!frontend_same(&m->fe, &sfe))
+			return averr_set(err, "set '%s' was made by '%s', the "
+			    "run's features by '%s'", fs->name != NULL ?
+			    fs->name : "set", frontend_text(&sfe, b),
+			    frontend_text(&m->fe, a));
+	}
 	if (fs->audio.cols != nin)
 		return averr_set(err, "%s: %zu audio dimensions, the model "
 		    "takes %zu", fs->name != NULL ? fs->name : "set",

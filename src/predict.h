@@ -12,8 +12,10 @@
  * track becomes fs's frames x 3 (w, h1, h2, pixels, caller frees with
  * matrix_free). Each dimension is the mean of the networks that predict
  * it; frames the set's silence model calls silent are 0 (neutral); then
- * the track is smoothed with m->smooth (see predict_smooth). Fails when the set's audio dimensions differ from
- * the model's inputs.
+ * the track is smoothed with m->smooth (see predict_smooth). Fails,
+ * naming both settings, when the set's front end is not the one the
+ * model was trained on (frontend_same), and when the set's audio
+ * dimensions differ from the model's inputs.
  */
 int predict_track(const struct model *m, const struct featureset *fs,
     struct matrix *track, struct averr *err);

@@ -182,7 +182,8 @@ utterance_subset(const struct featureset *parent, const int *lo,
 	}
 	if (matrix_init(&out->audio, frames, a->cols, err) != 0 ||
 	    (v->rows > 0 && matrix_init(&out->visual, frames, v->cols,
-	    err) != 0)) {
+	    err) != 0) || (parent->energy.rows > 0 &&
+	    matrix_init(&out->energy, frames, 1, err) != 0)) {
 		featureset_free(out);
 		return -1;
 	}
@@ -199,6 +200,15 @@ utterance_subset(const struct featureset *parent, const int *lo,
 			memcpy(out->visual.data + at * v->cols,
 			    v->data + begin * v->cols,
 			    (end - begin) * v->cols * sizeof *v->data);
+		if (parent->energy.rows > 0)
+			memcpy(out->energy.data + at, parent->energy.data +
+			    begin, (end - begin) * sizeof *v->data);
+		/* One stretch of the parent's sound is this set's sound. */
+		if (r == 0 && nranges == 1 && parent->sound_set != 0) {
+			out->sound_set = parent->sound_set;
+			out->sound_frame = parent->sound_frame +
+			    (int64_t)begin;
+		}
 		for (int u = lo[r]; u <= hi[r]; u++, k++) {
 			out->segs[k] = parent->segs[u];
 			out->segs[k].first += (int)at - (int)begin;
@@ -211,6 +221,7 @@ utterance_subset(const struct featureset *parent, const int *lo,
 	out->has_silence = parent->has_silence;
 	memcpy(out->silence, parent->silence, sizeof out->silence);
 	memcpy(out->sha256, parent->sha256, sizeof out->sha256);
+	out->fe = parent->fe;
 	if (parent->source != NULL &&
 	    (out->source = strdup(parent->source)) == NULL)
 		goto oom;
