@@ -25,7 +25,8 @@ audio_opts_default(struct audio_opts *o)
 	o->coeffs = 12;
 	o->context = 2;
 	o->rate = FRONTEND_RATE;
-	o->cmn = FRONTEND_CMN_NONE;
+	o->cmn = FRONTEND_CMN_RECORDING;
+	o->floor = FRONTEND_FLOOR_DBFS;
 }
 
 void
@@ -33,6 +34,7 @@ audio_frontend(const struct audio_opts *o, struct frontend *fe)
 {
 	frontend_avanim(fe, o->fps, o->window, o->coeffs, o->context, o->cmn);
 	fe->rate = o->rate;
+	fe->floor_dbfs = o->floor;
 }
 
 size_t
@@ -498,16 +500,22 @@ audio_resample(const struct audio_signal *s, double rate,
 	return 0;
 }
 
-/* Subtract each column's mean over the rows from the column. */
+/* Subtract from each column its mean over the rows whose energy is
+ * above floor (over every row when none is). */
 static void
-subtract_means(struct matrix *m)
+subtract_means(struct matrix *m, const double *energy, double floor)
 {
+	size_t n = 0;
+
+	for (size_t t = 0; t < m->rows; t++)
+		n += energy[t] > floor;
 	for (size_t c = 0; c < m->cols; c++) {
 		double sum = 0, mean;
 
 		for (size_t t = 0; t < m->rows; t++)
-			sum += MATRIX_AT(m, t, c);
-		mean = sum / (double)m->rows;
+			if (n == 0 || energy[t] > floor)
+				sum += MATRIX_AT(m, t, c);
+		mean = sum / (double)(n > 0 ? n : m->rows);
 		for (size_t t = 0; t < m->rows; t++)
 			MATRIX_AT(m, t, c) -= mean;
 	}
@@ -519,12 +527,14 @@ audio_analyse(const struct audio_signal *s, const struct audio_opts *o,
 {
 	struct audio_signal at = { 0, 0, NULL };
 	const struct audio_signal *x = s;
+	struct matrix own = { 0, 0, NULL };
 	size_t frames;
 	int rc;
 
 	memset(ceps, 0, sizeof *ceps);
-	if (energy != NULL)
-		memset(energy, 0, sizeof *energy);
+	if (energy == NULL)
+		energy = &own;
+	memset(energy, 0, sizeof *energy);
 	if (audio_opts_check(o, s->rate, "signal", err) != 0)
 		return -1;
 	frames = audio_frame_count(s->n, s->rate, o->fps);
@@ -535,21 +545,18 @@ audio_analyse(const struct audio_signal *s, const struct audio_opts *o,
 			return -1;
 		x = &at;
 	}
-	if (energy != NULL && matrix_init(energy, frames, 1, err) != 0) {
+	if (matrix_init(energy, frames, 1, err) != 0) {
 		audio_signal_free(&at);
 		return -1;
 	}
 	rc = cepstra_frames(x->x, x->n, x->rate, frames, o, ceps,
-	    energy != NULL ? energy->data : NULL, err);
+	    energy->data, err);
 	audio_signal_free(&at);
-	if (rc != 0) {
-		if (energy != NULL)
-			matrix_free(energy);
-		return -1;
-	}
-	if (o->cmn == FRONTEND_CMN_RECORDING)
-		subtract_means(ceps);
-	return 0;
+	if (rc == 0 && o->cmn == FRONTEND_CMN_RECORDING)
+		subtract_means(ceps, energy->data, o->floor);
+	if (rc != 0 || energy == &own)
+		matrix_free(energy);
+	return rc;
 }
 
 int

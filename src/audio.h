@@ -60,7 +60,10 @@ struct audio_signal {
  *   resample every signal to it (libsamplerate), so that the features of
  *   a recording do not depend on the rate it was saved at; 0 analyses
  *   each signal at its own rate (audio_cepstra always does).
- * cmn: cepstral mean normalisation (see enum frontend_cmn).
+ * cmn: cepstral mean normalisation (see enum frontend_cmn): the mean is
+ *   taken over the frames whose energy is above floor (dBFS), so that
+ *   the noise of the pauses does not move it (over every frame when none
+ *   is above).
  */
 struct audio_opts {
 	double fps;
@@ -69,10 +72,12 @@ struct audio_opts {
 	int context;
 	double rate;
 	enum frontend_cmn cmn;
+	double floor;
 };
 
 /* The defaults: 30 fps, window 0 (twice the hop), 12 coeffs, context 2,
- * analysis at FRONTEND_RATE, no normalisation. */
+ * analysis at FRONTEND_RATE, floor FRONTEND_FLOOR_DBFS, the mean of each recording's cepstra
+ * taken away (FRONTEND_CMN_RECORDING). */
 void audio_opts_default(struct audio_opts *o);
 
 /* The front-end settings these options make (the default floor). */

@@ -147,7 +147,10 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 	ao.coeffs = o->coeffs;
 	ao.context = o->context;
 	ao.window = o->window;
-	ao.cmn = (enum frontend_cmn)o->cmn;
+	if (o->has_floor)
+		ao.floor = o->floor;
+	if (o->cmn >= 0)
+		ao.cmn = (enum frontend_cmn)o->cmn;
 	sig = calloc((size_t)o->nfiles, sizeof *sig);
 	sha = calloc((size_t)o->nfiles, sizeof *sha);
 	counts = calloc((size_t)o->nfiles, sizeof *counts);
@@ -179,8 +182,6 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 	for (int k = 0; k < o->nfiles; k++)
 		w.sounds[k].frames = (int64_t)counts[k];
 	audio_frontend(&ao, &fs->fe);
-	if (o->has_floor)
-		fs->fe.floor_dbfs = o->floor;
 	if (o->visual != NULL) {
 		if (import_load_visual(o->visual, &fs->visual, vsha,
 		    &err) != 0)

@@ -50,8 +50,8 @@ const struct cmd_entry cmd_import_entry = {
 	    "2)\n"
 	    "  --window SECONDS  wav: the analysis window (default twice the "
 	    "hop, 1/15 s at 30 fps)\n"
-	    "  --cmn HOW         wav: cepstral mean normalisation, none "
-	    "(default) or recording\n"
+	    "  --cmn HOW         wav: cepstral mean normalisation, recording "
+	    "(default) or none\n"
 	    "  --floor DBFS      wav: frames whose energy is at or under DBFS "
 	    "are silence (default -55)\n"
 	    "  --fps RATE        frames a second (default 30)\n"
@@ -153,6 +153,7 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 	o->fps = 30;
 	o->coeffs = 12;
 	o->context = 2;
+	o->cmn = -1;
 	optind = 1;
 	while ((c = cmd_getopt(&cmd_import_entry, argc, argv, "",
 	    import_longopts)) != -1) {

@@ -24,7 +24,7 @@ struct import_opts {
 	int coeffs;
 	int context;
 	double window;
-	int cmn;		/* enum frontend_cmn */
+	int cmn;		/* enum frontend_cmn; -1: the default */
 	int has_floor;
 	double floor;		/* dBFS */
 	int wav_opts;		/* one of the wav options was given */

@@ -233,5 +233,7 @@ frontend_same(const struct frontend *a, const struct frontend *b)
 	return a->version == b->version && close_enough(a->rate, b->rate) &&
 	    close_enough(a->window, b->window) &&
 	    close_enough(a->hop, b->hop) && a->coeffs == b->coeffs &&
-	    a->context == b->context && a->cmn == b->cmn;
+	    a->context == b->context && a->cmn == b->cmn &&
+	    (a->cmn == FRONTEND_CMN_NONE ||
+	    close_enough(a->floor_dbfs, b->floor_dbfs));
 }

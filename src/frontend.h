@@ -11,13 +11,14 @@
 enum frontend_kind { FRONTEND_EXTERNAL = 0, FRONTEND_AVANIM = 1 };
 
 /* Cepstral mean normalisation: none, or the mean of each coefficient
- * over a recording (one sound file) taken from its frames. */
+ * over a recording (one sound file), taken over its frames above the
+ * energy floor, subtracted from its frames. */
 enum frontend_cmn { FRONTEND_CMN_NONE = 0, FRONTEND_CMN_RECORDING = 1 };
 
 /* The version of avanim's front end this build makes. */
 #define FRONTEND_VERSION 1
 /* Every sound is resampled to this rate before framing, in Hz. */
-#define FRONTEND_RATE 16000
+#define FRONTEND_RATE 8000
 /* Frames whose energy is at or under this are silence, in dBFS (the RMS
  * of the Hamming-weighted window against a full-scale square wave). */
 #define FRONTEND_FLOOR_DBFS (-55.0)
@@ -82,8 +83,10 @@ int frontend_cmn_parse(const char *word);
 /*
  * Whether features made with a can be used where b's were: the same
  * kind, and for avanim the same version, rate, window, hop,
- * coefficients, context and normalisation (the floor only decides which
- * frames are silence); for external the same width.
+ * coefficients, context and normalisation, and with normalisation the
+ * same floor (it picks the frames the mean is taken over; without it
+ * the floor only decides which frames are silence); for external the
+ * same width.
  */
 int frontend_same(const struct frontend *a, const struct frontend *b);
 
