@@ -2,11 +2,14 @@
 #include "config.h"
 
 #include <getopt.h>
+#include <math.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
+#include "audio.h"
 #include "cmd.h"
 #include "csv.h"
 #include "face.h"
@@ -32,8 +35,8 @@ const struct cmd_entry cmd_render_entry = {
 	.name = "render",
 	.usage = "(RUN --on SET | --track TRACK.csv) --face FACE -o DIR "
 	    "[--format png|y4m|mp4]\n"
-	    "[--scale S] [--outside source|black] [--fps RATE] [--audio WAV] "
-	    "[--sheet] [--json]",
+	    "[--scale S] [--outside source|black] [--fps RATE]\n"
+	    "[--audio FILE | --no-audio] [--fit-audio] [--sheet] [--json]",
 	.summary = "Animate a face with a visual track: numbered PNG frames, "
 	    "a Y4M or an MP4 video.",
 	.options =
@@ -49,7 +52,11 @@ const struct cmd_entry cmd_render_entry = {
 	    "  --outside WHAT    pixels no triangle covers: source (the "
 	    "neutral image, default) or black\n"
 	    "  --fps RATE        frames a second (default 30, or the set's)\n"
-	    "  --audio WAV       mp4: the sound track\n"
+	    "  --audio FILE      mp4: the sound track (default: the sound the "
+	    "set was made from)\n"
+	    "  --no-audio        mp4: no sound track\n"
+	    "  --fit-audio       mp4: trim or pad a sound of another length "
+	    "to the video's\n"
 	    "  --sheet           also write sheet.png, a contact sheet of "
 	    "numbered frames\n"
 	    "  --json            print the export as JSON\n",
@@ -57,7 +64,8 @@ const struct cmd_entry cmd_render_entry = {
 };
 
 enum { OPT_TRACK = 256, OPT_ON, OPT_FACE, OPT_FORMAT, OPT_SCALE,
-    OPT_OUTSIDE, OPT_FPS, OPT_AUDIO, OPT_SHEET, OPT_JSON };
+    OPT_OUTSIDE, OPT_FPS, OPT_AUDIO, OPT_SHEET, OPT_JSON, OPT_NO_AUDIO,
+    OPT_FIT_AUDIO };
 
 /* The most runs of bad frames the warning lists one by one. */
 #define RENDER_WARN_RUNS 12
@@ -74,8 +82,18 @@ struct render_args {
 	double fps;
 	int has_fps;
 	const char *audio;
+	int no_audio;
+	int fit_audio;
 	int sheet;
 	int json;
+};
+
+/* The sound of a video: a file of the user's or the set's own, and the
+ * temporary WAV made of it for ffmpeg. */
+struct render_sound {
+	struct audio_signal sig;	/* n 0: none */
+	const char *what;		/* for messages */
+	char tmp[4096];			/* "" until written */
 };
 
 /* A number above 0 and at most max for option opt; -1 after a usage
@@ -109,6 +127,8 @@ parse_args(int argc, char **argv, struct render_args *a)
 		{ "outside", required_argument, NULL, OPT_OUTSIDE },
 		{ "fps", required_argument, NULL, OPT_FPS },
 		{ "audio", required_argument, NULL, OPT_AUDIO },
+		{ "no-audio", no_argument, NULL, OPT_NO_AUDIO },
+		{ "fit-audio", no_argument, NULL, OPT_FIT_AUDIO },
 		{ "sheet", no_argument, NULL, OPT_SHEET },
 		{ "json", no_argument, NULL, OPT_JSON },
 		{ NULL, 0, NULL, 0 }
@@ -129,6 +149,8 @@ parse_args(int argc, char **argv, struct render_args *a)
 		case OPT_FACE: a->face = optarg; break;
 		case 'o': a->dir = optarg; break;
 		case OPT_AUDIO: a->audio = optarg; break;
+		case OPT_NO_AUDIO: a->no_audio = 1; break;
+		case OPT_FIT_AUDIO: a->fit_audio = 1; break;
 		case OPT_SHEET: a->sheet = 1; break;
 		case OPT_JSON: a->json = 1; break;
 		case OPT_FORMAT:
@@ -176,8 +198,14 @@ parse_args(int argc, char **argv, struct render_args *a)
 		cmd_usage(cmd, "--face and -o are required");
 		return -1;
 	}
-	if (a->audio != NULL && a->format != RENDER_MP4) {
-		cmd_usage(cmd, "--audio needs --format mp4");
+	if ((a->audio != NULL || a->no_audio || a->fit_audio) &&
+	    a->format != RENDER_MP4) {
+		cmd_usage(cmd, "--audio, --no-audio and --fit-audio need "
+		    "--format mp4");
+		return -1;
+	}
+	if (a->audio != NULL && a->no_audio) {
+		cmd_usage(cmd, "--audio and --no-audio together");
 		return -1;
 	}
 	return 0;
@@ -228,7 +256,8 @@ print_frame_runs(FILE *fp, const int *frames, size_t n)
  */
 static int
 load_run_track(struct store *st, const struct render_args *a,
-    struct matrix *track, struct export_record *e, struct averr *err)
+    struct matrix *track, struct export_record *e, struct render_sound *snd,
+    struct averr *err)
 {
 	struct model model;
 	struct featureset fs;
@@ -247,11 +276,71 @@ load_run_track(struct store *st, const struct render_args *a,
 		if (!a->has_fps)
 			e->fps = fs.fps;
 		rc = 0;
+		if (a->format == RENDER_MP4 && !a->no_audio &&
+		    a->audio == NULL) {
+			rc = store_set_sound_signal(st, &fs, track->rows,
+			    &snd->sig, err);
+			snd->what = "the set's sound";
+		}
+		if (rc == 0 && a->has_fps && a->fps != fs.fps &&
+		    a->format == RENDER_MP4 && !a->no_audio &&
+		    (snd->sig.n > 0 || a->audio != NULL))
+			rc = averr_set(err, "--fps %g is not the %g fps of set "
+			    "'%s': its sound would run out of step with the "
+			    "mouth; leave --fps out, or give --no-audio", a->fps,
+			    fs.fps, fs.name);
 	}
 	store_run_free(&run);
 	featureset_free(&fs);
 	model_free(&model);
 	return rc;
+}
+
+/*
+ * Bring snd to frames / fps seconds: a sound more than one frame longer
+ * or shorter is refused, or with fit trimmed or padded with silence,
+ * said on stderr; then write it to a temporary WAV in dir.
+ */
+static int
+sound_prepare(struct render_sound *snd, size_t frames, double fps, int fit,
+    const char *dir, struct averr *err)
+{
+	double want_s = (double)frames / fps;
+	double have_s = (double)snd->sig.n / snd->sig.rate;
+	size_t want = (size_t)llround(want_s * snd->sig.rate);
+	int fd;
+
+	if (fabs(have_s - want_s) > 1 / fps) {
+		if (!fit)
+			return averr_set(err, "%s: %.2f s of sound for %zu frames "
+			    "(%.2f s at %g fps), more than a frame apart; "
+			    "--fit-audio trims or pads it", snd->what, have_s,
+			    frames, want_s, fps);
+		fprintf(stderr, "avanim: render: %s: %.2f s of sound %s to "
+		    "%.2f s (%zu frames at %g fps)\n", snd->what, have_s,
+		    have_s > want_s ? "trimmed" : "padded with silence",
+		    want_s, frames, fps);
+	}
+	if (want != snd->sig.n) {
+		double *x = realloc(snd->sig.x, (want > 0 ? want : 1) *
+		    sizeof *x);
+
+		if (x == NULL)
+			return averr_set(err, "out of memory for the sound");
+		for (size_t i = snd->sig.n; i < want; i++)
+			x[i] = 0;
+		snd->sig.x = x;
+		snd->sig.n = want;
+	}
+	snprintf(snd->tmp, sizeof snd->tmp, "%s/.sound-XXXXXX", dir);
+	fd = mkstemp(snd->tmp);
+	if (fd < 0) {
+		snd->tmp[0] = '\0';
+		return averr_set(err, "%s: cannot write a temporary sound file "
+		    "there", dir);
+	}
+	close(fd);
+	return audio_save_wav(snd->tmp, &snd->sig, err);
 }
 
 /* The store's part: begin, then finish or abandon, each in its own
@@ -318,7 +407,7 @@ print_result(const struct export_record *e, const struct render_result *res,
 
 static int
 render_from(struct cmd_ctx *ctx, const struct render_args *a,
-    struct matrix *track, struct averr *err)
+    struct matrix *track, struct render_sound *snd, struct averr *err)
 {
 	struct store *st = NULL;
 	struct face f;
@@ -337,7 +426,8 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	memset(&e, 0, sizeof e);
 	e.fps = a->fps;
 	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, err) != 0 ||
-	    (a->run != NULL && load_run_track(st, a, track, &e, err) != 0) ||
+	    (a->run != NULL && load_run_track(st, a, track, &e, snd,
+	    err) != 0) ||
 	    store_face_get(st, a->face, &f, err) != 0)
 		goto out;
 	snprintf(path, sizeof path, "face '%s'", f.name);
@@ -355,6 +445,9 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 		fputc('\n', stderr);
 	}
 	if (render_make_dir(a->dir, err) != 0)
+		goto out;
+	if (snd->sig.n > 0 && sound_prepare(snd, track->rows, e.fps,
+	    a->fit_audio, a->dir, err) != 0)
 		goto out;
 	snprintf(path, sizeof path, "%s%s", a->dir, a->format == RENDER_PNG ?
 	    "" : a->format == RENDER_Y4M ? "/video.y4m" : "/video.mp4");
@@ -375,7 +468,7 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	o.dir = a->dir;
 	o.fps = e.fps;
 	o.outside = a->outside;
-	o.audio = a->audio;
+	o.audio = snd->tmp[0] != '\0' ? snd->tmp : NULL;
 	o.sheet = a->sheet;
 	progress_bar_init(&bar, stderr);
 	o.progress = progress_bar_update;
@@ -408,6 +501,7 @@ cmd_render_exec(struct cmd_ctx *ctx, int argc, char **argv)
 {
 	struct render_args a;
 	struct matrix track = { 0, 0, NULL };
+	struct render_sound snd;
 	struct averr err;
 	char ffmpeg[4096];
 	int rc;
@@ -417,13 +511,20 @@ cmd_render_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	if (a.format == RENDER_MP4 &&
 	    mp4_find_ffmpeg(ffmpeg, sizeof ffmpeg, &err) != 0)
 		return cmd_error(&cmd_render_entry, &err);
-	if (a.audio != NULL && file_check_regular(a.audio, &err) != 0)
+	memset(&snd, 0, sizeof snd);
+	snd.what = a.audio;
+	if (a.audio != NULL && audio_load(a.audio, &snd.sig, &err) != 0)
 		return cmd_error(&cmd_render_entry, &err);
-	if (a.track != NULL && load_track(a.track, &track, &err) != 0)
+	if (a.track != NULL && load_track(a.track, &track, &err) != 0) {
+		audio_signal_free(&snd.sig);
 		return cmd_error(&cmd_render_entry, &err);
+	}
 	/* A dead ffmpeg must make a write fail, not kill avanim. */
 	signal(SIGPIPE, SIG_IGN);
-	rc = render_from(ctx, &a, &track, &err);
+	rc = render_from(ctx, &a, &track, &snd, &err);
+	if (snd.tmp[0] != '\0')
+		unlink(snd.tmp);
+	audio_signal_free(&snd.sig);
 	matrix_free(&track);
 	return rc == 0 ? CMD_OK : cmd_error(&cmd_render_entry, &err);
 }

@@ -142,6 +142,7 @@ show_run_json(const struct run_info *r, const struct train_epoch *e,
 		json_null(&j);
 	json_kv_string(&j, "train_set", r->train_set);
 	json_kv_string(&j, "valid_set", r->valid_set);
+	json_kv_string(&j, "frontend", r->frontend);
 	json_kv_int(&j, "seed", r->seed);
 	json_kv_int(&j, "pid", r->pid);
 	json_kv_string(&j, "host", r->host);
@@ -213,6 +214,8 @@ show_run_text(const struct run_info *r, const struct train_epoch *e,
 	printf("algorithm    %s, hidden %s, %d network%s\n", r->algo,
 	    r->hidden ? r->hidden : "none", r->nets, r->nets == 1 ? "" : "s");
 	printf("train        %s\n", r->train_set ? r->train_set : "-");
+	printf("front end    %s\n", r->frontend ? r->frontend :
+	    "unknown (recorded before avanim kept it)");
 	printf("valid        %s\n", r->valid_set ? r->valid_set : "-");
 	printf("seed         %lld\n", (long long)r->seed);
 	printf("epochs       %d", r->epochs);

@@ -46,6 +46,8 @@ static void
 show_set_json(const struct featureset *fs)
 {
 	struct json j;
+	struct frontend fe;
+	char fet[FRONTEND_TEXT_MAX];
 
 	json_init(&j, stdout);
 	json_object_begin(&j);
@@ -66,6 +68,23 @@ show_set_json(const struct featureset *fs)
 	}
 	json_kv_int(&j, "speech_frames",
 	    (int64_t)featureset_speech_frames(fs));
+	featureset_frontend(fs, &fe);
+	json_kv_string(&j, "frontend", frontend_text(&fe, fet));
+	json_key(&j, "energy_floor_dbfs");
+	if (fs->energy.rows > 0)
+		json_double(&j, fe.floor_dbfs);
+	else
+		json_null(&j);
+	json_kv_int(&j, "quiet_frames", (int64_t)featureset_quiet_frames(fs));
+	json_key(&j, "sound");
+	if (fs->sound_set != 0) {
+		json_object_begin(&j);
+		json_kv_int(&j, "set_id", fs->sound_set);
+		json_kv_int(&j, "first_frame", fs->sound_frame);
+		json_object_end(&j);
+	} else {
+		json_null(&j);
+	}
 	json_kv_string(&j, "source", fs->source);
 	json_kv_string(&j, "sha256", fs->sha256[0] ? fs->sha256 : NULL);
 	json_kv_string(&j, "parent", fs->parent);
@@ -93,6 +112,8 @@ show_set_json(const struct featureset *fs)
 static void
 show_set_text(const struct featureset *fs)
 {
+	struct frontend fe;
+	char fet[FRONTEND_TEXT_MAX];
 	struct table t;
 	static const char *const head[] = { ">UTT", ">FIRST", ">LAST",
 	    ">FRAMES", "LABEL" };
@@ -111,7 +132,17 @@ show_set_text(const struct featureset *fs)
 		    "%.8g\n", fs->silence[0], fs->silence[1]);
 	else
 		printf("silence      none (every frame is speech)\n");
+	featureset_frontend(fs, &fe);
+	printf("front end    %s\n", frontend_text(&fe, fet));
+	if (fs->energy.rows > 0)
+		printf("energy       %zu frames at or under the floor of %g "
+		    "dBFS (silence)\n", featureset_quiet_frames(fs),
+		    fe.floor_dbfs);
 	printf("speech       %zu frames\n", featureset_speech_frames(fs));
+	if (fs->sound_set != 0)
+		printf("sound        kept in the store (set:%lld from frame "
+		    "%lld); videos carry it\n", (long long)fs->sound_set,
+		    (long long)fs->sound_frame);
 	printf("source       %s\n", fs->source ? fs->source : "-");
 	if (fs->sha256[0])
 		printf("sha256       %s\n", fs->sha256);
