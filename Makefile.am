@@ -202,7 +202,7 @@ bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
 SH_TESTS += tests/e2e-wav.sh tests/e2e-demo.sh tests/e2e-frontend.sh
 # --- workbench e2e tests ---
 SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh tests/e2e-tui-valgrind.sh \
-	tests/e2e-tui-rows.sh
+	tests/e2e-tui-rows.sh tests/e2e-tui-sound.sh
 
 EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp $(SH_TESTS) bench/run
 # --- extra dist ---

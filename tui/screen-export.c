@@ -29,7 +29,8 @@ enum {
 	ACT_FORMAT_NEXT,
 	ACT_FORMAT_PREV,
 	ACT_OUTPUT,
-	ACT_SHEET
+	ACT_SHEET,
+	ACT_SOUND
 };
 
 static const struct tui_key export_keys[] = {
@@ -39,6 +40,8 @@ static const struct tui_key export_keys[] = {
 	{ { 'h', KEY_LEFT }, ACT_FORMAT_PREV, "the previous format" },
 	{ { 'o' }, ACT_OUTPUT, "type the folder to write" },
 	{ { 'c' }, ACT_SHEET, "a contact sheet too, or not" },
+	{ { 'a' }, ACT_SOUND,
+	    "mp4 sound: the set's, none, or a file (then type its path)" },
 	{ { 'j', KEY_DOWN }, TUI_ACT_DOWN, "select the next export" },
 	{ { 'k', KEY_UP }, TUI_ACT_UP, "select the previous export" },
 	{ { KEY_NPAGE }, TUI_ACT_PGDN, "one page of exports down" },
@@ -48,6 +51,10 @@ static const struct tui_key export_keys[] = {
 
 static const char *const formats[] = { "png", "y4m", "mp4" };
 #define NFORMATS ((int)(sizeof formats / sizeof formats[0]))
+#define FORMAT_MP4 2
+
+/* The sound of an MP4: the set's own, none, or a file typed in. */
+enum { SOUND_SET, SOUND_NONE, SOUND_FILE, NSOUNDS };
 
 static struct {
 	struct export_record *list;
@@ -55,6 +62,8 @@ static struct {
 	struct tui_list rows;
 	int format;
 	int sheet;
+	int sound;		/* SOUND_SET, ... */
+	char sound_file[512];
 	char out[512];
 	int out_typed;		/* out was typed, not made from the track */
 	char face[TUI_NAME_MAX];
@@ -223,6 +232,16 @@ start_render(struct tui *t)
 	argv[a++] = (char *)formats[x.format];
 	if (x.sheet)
 		argv[a++] = "--sheet";
+	if (x.format == FORMAT_MP4 && x.sound == SOUND_NONE)
+		argv[a++] = "--no-audio";
+	if (x.format == FORMAT_MP4 && x.sound == SOUND_FILE) {
+		if (x.sound_file[0] == '\0') {
+			tui_error(t, "type the sound file's path (a)");
+			return;
+		}
+		argv[a++] = "--audio";
+		argv[a++] = x.sound_file;
+	}
 	argv[a] = NULL;
 	pid = tui_spawn(t, argv);
 	if (pid > 0) {
@@ -276,6 +295,22 @@ mine(void)
 	return NULL;
 }
 
+/* The sound row: what an MP4 gets. */
+static void
+draw_sound(int y, int cols)
+{
+	int c = x.format == FORMAT_MP4 ? COLOR_NORMAL : COLOR_DIM;
+
+	if (x.sound == SOUND_SET)
+		draw_text(y, 3, cols - 4, c, "sound   the set's own (kept in "
+		    "the store)%s", x.format == FORMAT_MP4 ? "" : ", mp4 only");
+	else if (x.sound == SOUND_NONE)
+		draw_text(y, 3, cols - 4, c, "sound   none");
+	else
+		draw_text(y, 3, cols - 4, c, "sound   file %s", x.sound_file[0] ?
+		    x.sound_file : "(type it: a)");
+}
+
 static void
 export_draw(struct tui *t, int top, int rows, int cols)
 {
@@ -303,6 +338,7 @@ export_draw(struct tui *t, int top, int rows, int cols)
 	draw_text(y++, 31, cols - 32, COLOR_NORMAL, "contact sheet %s",
 	    x.sheet ? "yes" : "no");
 	draw_text(y++, 3, cols - 4, COLOR_NORMAL, "folder  %s", x.out);
+	draw_sound(y++, cols);
 	if (((m = mine()) != NULL && strcmp(m->status, "running") != 0) ||
 	    (x.running && !tui_job_alive(x.pid)))
 		x.running = 0;
@@ -367,6 +403,12 @@ export_key(struct tui *t, int action, int ch)
 	case ACT_SHEET:
 		x.sheet = !x.sheet;
 		return 1;
+	case ACT_SOUND:
+		x.sound = (x.sound + 1) % NSOUNDS;
+		if (x.sound == SOUND_FILE)
+			tui_edit_begin(t, "sound file: ", x.sound_file,
+			    sizeof x.sound_file);
+		return 1;
 	case TUI_ACT_CLICK:
 		list_click(&x.rows, t->click_row - x.rows_row, x.rows_shown);
 		return 1;
@@ -399,5 +441,5 @@ const struct screen_ops screen_export_ops = {
 	.key = export_key,
 	.tick = export_tick,
 	.leave = export_leave,
-	.hints = "Enter render  h/l format  o folder  c sheet",
+	.hints = "Enter render  h/l format  o folder  c sheet  a sound",
 };
