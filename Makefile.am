@@ -13,7 +13,7 @@ AM_LDFLAGS = $(SAN_LDFLAGS)
 noinst_LIBRARIES = libavcore.a libavstore.a libavtui.a
 libavcore_a_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS) $(ZLIB_CFLAGS) $(PNG_CFLAGS) \
 	$(JPEG_CFLAGS) $(NETTLE_CFLAGS) $(LAPACKE_CFLAGS) $(FFTW_CFLAGS) \
-	$(SNDFILE_CFLAGS) $(SAMPLERATE_CFLAGS) $(ESPEAK_CFLAGS)
+	$(SNDFILE_CFLAGS) $(SOXR_CFLAGS) $(ESPEAK_CFLAGS)
 libavcore_a_SOURCES = \
 	src/error.c src/error.h src/fault.c src/fault.h \
 	src/matrix.c src/matrix.h \
@@ -68,7 +68,7 @@ libavtui_a_SOURCES += tui/workbench.c tui/workbench.h tui/keys.c tui/keys.h \
 
 CORE_LIBS = $(MATIO_LIBS) $(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) \
 	$(LAPACKE_LIBS) $(BLAS_LIBS) $(FFTW_LIBS) $(SNDFILE_LIBS) \
-	$(SAMPLERATE_LIBS) $(ESPEAK_LIBS) $(LIBS)
+	$(SOXR_LIBS) $(ESPEAK_LIBS) $(LIBS)
 
 bin_PROGRAMS = avanim
 avanim_SOURCES = \
@@ -210,7 +210,7 @@ EXTRA_DIST += bench/bench-demo.sh
 EXTRA_DIST += bench/bench-tui.sh tests/tui-lib.sh
 EXTRA_DIST += tests/honest-split.sh
 EXTRA_DIST += tests/mat5.py bench/bench-cv.sh
-EXTRA_DIST += bench/bench-warp.sh bench/bench-warp-peers.py
+EXTRA_DIST += bench/bench-warp.sh bench/bench-warp-peers.py bench/bench-frontend.sh
 
 # --- fuzzing ---
 # The fuzz targets (tests/fuzz/) are replayed over their seeds and the kept

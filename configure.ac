@@ -35,7 +35,7 @@ AVANIM_DEP([LAPACKE], [lapacke], [liblapacke-dev])
 AVANIM_DEP([BLAS], [blas], [libopenblas-dev])
 AVANIM_DEP([FFTW], [fftw3], [libfftw3-dev])
 AVANIM_DEP([SNDFILE], [sndfile], [libsndfile1-dev])
-AVANIM_DEP([SAMPLERATE], [samplerate], [libsamplerate0-dev])
+AVANIM_DEP([SOXR], [soxr], [libsoxr-dev])
 AVANIM_DEP([ESPEAK], [espeak-ng], [libespeak-ng-dev])
 AVANIM_DEP([CURSES], [ncursesw], [libncurses-dev])
 AC_SEARCH_LIBS([pthread_create], [pthread], [],

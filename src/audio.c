@@ -1,4 +1,4 @@
-/* audio.c: speech signals (libsndfile, libsamplerate) and their real cepstra (FFTW3). */
+/* audio.c: speech signals (libsndfile, libsoxr) and their real cepstra (FFTW3). */
 #include "config.h"
 
 #include "audio.h"
@@ -10,7 +10,7 @@
 #include <string.h>
 
 #include <fftw3.h>
-#include <samplerate.h>
+#include <soxr.h>
 #include <sndfile.h>
 
 #include "fileio.h"
@@ -450,53 +450,33 @@ int
 audio_resample(const struct audio_signal *s, double rate,
     struct audio_signal *out, struct averr *err)
 {
-	SRC_DATA d;
-	float *in = NULL, *res = NULL;
-	double ratio = rate / s->rate;
-	size_t want = (size_t)llround((double)s->n * ratio);
-	int rc;
+	soxr_io_spec_t io = soxr_io_spec(SOXR_FLOAT64_I, SOXR_FLOAT64_I);
+	soxr_quality_spec_t q = soxr_quality_spec(SOXR_VHQ, 0);
+	/* One thread, so that the result never depends on the machine. */
+	soxr_runtime_spec_t rt = soxr_runtime_spec(1);
+	size_t want = (size_t)llround((double)s->n * rate / s->rate), done = 0;
+	soxr_error_t e;
 
 	memset(out, 0, sizeof *out);
 	if (want == 0)
 		want = 1;
-	out->x = malloc(want * sizeof *out->x);
+	out->x = calloc(want, sizeof *out->x);
 	if (out->x == NULL)
 		return averr_set(err, "out of memory for %zu samples", want);
 	out->rate = rate;
 	out->n = want;
 	if (s->rate == rate) {
-		memcpy(out->x, s->x, s->n * sizeof *s->x);
+		memcpy(out->x, s->x, (s->n < want ? s->n : want) *
+		    sizeof *s->x);
 		return 0;
 	}
-	in = malloc(s->n * sizeof *in);
-	/* Room for the converter's rounding at the end. */
-	res = malloc((want + 16) * sizeof *res);
-	if (in == NULL || res == NULL) {
-		free(in);
-		free(res);
-		audio_signal_free(out);
-		return averr_set(err, "out of memory for %zu samples", want);
-	}
-	for (size_t i = 0; i < s->n; i++)
-		in[i] = (float)s->x[i];
-	memset(&d, 0, sizeof d);
-	d.data_in = in;
-	d.data_out = res;
-	d.input_frames = (long)s->n;
-	d.output_frames = (long)(want + 16);
-	d.src_ratio = ratio;
-	rc = src_simple(&d, SRC_SINC_BEST_QUALITY, 1);
-	if (rc != 0) {
-		free(in);
-		free(res);
+	e = soxr_oneshot(s->rate, rate, 1, s->x, s->n, NULL, out->x, want,
+	    &done, &io, &q, &rt);
+	if (e != NULL) {
 		audio_signal_free(out);
 		return averr_set(err, "cannot resample %g Hz to %g Hz: %s",
-		    s->rate, rate, src_strerror(rc));
+		    s->rate, rate, soxr_strerror(e));
 	}
-	for (size_t i = 0; i < want; i++)
-		out->x[i] = i < (size_t)d.output_frames_gen ? res[i] : 0;
-	free(in);
-	free(res);
 	return 0;
 }
 

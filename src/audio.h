@@ -57,7 +57,7 @@ struct audio_signal {
  *   earliest first, so column 0 is c(0) of frame t-context and a row has
  *   coeffs * (2 context + 1) values (60 with the defaults).
  * rate: the analysis rate in Hz: audio_analyse and what calls it first
- *   resample every signal to it (libsamplerate), so that the features of
+ *   resample every signal to it (libsoxr), so that the features of
  *   a recording do not depend on the rate it was saved at; 0 analyses
  *   each signal at its own rate (audio_cepstra always does).
  * cmn: cepstral mean normalisation (see enum frontend_cmn): the mean is
@@ -126,8 +126,9 @@ int audio_cepstra(const struct audio_signal *s, const struct audio_opts *o,
     struct matrix *out, struct averr *err);
 
 /*
- * s resampled to rate Hz (libsamplerate's best sinc converter, so that
- * nothing under the lower Nyquist frequency is lost or aliased): a new
+ * s resampled to rate Hz (libsoxr's very high quality, linear phase, so
+ * that nothing under 95% of the lower Nyquist frequency is lost or
+ * aliased, and the output is in time with the input): a new
  * signal of round(n * rate / s->rate) samples in out, owned by the
  * caller. A signal already at rate is copied.
  */

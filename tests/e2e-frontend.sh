@@ -34,14 +34,16 @@ for b in espeak reader; do
 done
 
 # Features: the frame counts agree, and over the frames above the floor
-# the frame's own c(1)..c(11) differ by at most 0.02 RMS, its c(0) by
-# 0.1 and any value by 0.5. Speech's coefficients spread over about 1;
-# what is left is the resamplers' (sox's and ours) transition bands and
-# the quantisation noise of 16 bits in the quietest frames.
+# the frame's own c(1)..c(11) differ by at most 0.01 RMS, its c(0) by
+# 0.05 and any value by 0.5. Speech's coefficients spread over about 1,
+# so 0.01 is a hundredth of what the mapping tells apart; what is left
+# is the two resamplers' (sox's and ours) transition bands near 4 kHz
+# and, for "any value", the context columns of frames next to a pause,
+# where 16-bit dither against the log floor dominates.
 for b in espeak reader; do
 	"$FEATURES" compare "$TMP/$b-m16-16000.wav" "$TMP/$b"-*.wav \
 		>"$TMP/cmp" 2>&1 || fail "features compare $b: $(cat "$TMP/cmp")"
-	bad=$(awk '$3 != $5 || $7 > 0.5 || $9 > 0.02 || $11 > 0.1' "$TMP/cmp")
+	bad=$(awk '$3 != $5 || $7 > 0.5 || $9 > 0.01 || $11 > 0.05' "$TMP/cmp")
 	[ -z "$bad" ] && pass "$b: features agree at every rate and format" ||
 		fail "$b: features differ: $bad"
 done

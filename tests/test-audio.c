@@ -192,6 +192,10 @@ test_silence_and_tone_wavs(void **state)
 	assert_non_null(x);
 	assert_non_null(y);
 	audio_opts_default(&o);
+	/* The cepstra as they are, at the file's own rate (a resampler's
+	 * stop band would put bins at the floor); normalised further down. */
+	o.cmn = FRONTEND_CMN_NONE;
+	o.rate = 0;
 	/* Silence, as 16-bit PCM: every frame is the floor, exactly. */
 	tmp_path(path, sizeof path, "silence.wav");
 	write_wav(path, x, n, 22050, 1, SF_FORMAT_PCM_16);
@@ -241,6 +245,23 @@ test_silence_and_tone_wavs(void **state)
 			assert_true(fabs(MATRIX_AT(&f2, t, j) -
 			    MATRIX_AT(&f1, t, j)) < 1e-6);
 	}
+	matrix_free(&f1);
+	matrix_free(&f2);
+	/* With the mean of the recording taken away, the level is gone:
+	 * twice as loud gives the same features. */
+	o.cmn = FRONTEND_CMN_RECORDING;
+	write_wav(path, x, n, 22050, 1, SF_FORMAT_FLOAT);
+	assert_int_equal(audio_load(path, &s, &err), 0);
+	assert_int_equal(audio_features(&s, &o, &f1, &err), 0);
+	audio_signal_free(&s);
+	write_wav(path, y, n, 22050, 1, SF_FORMAT_FLOAT);
+	assert_int_equal(audio_load(path, &s, &err), 0);
+	assert_int_equal(audio_features(&s, &o, &f2, &err), 0);
+	audio_signal_free(&s);
+	for (size_t t = 0; t < f1.rows; t++)
+		for (size_t j = 0; j < f1.cols; j++)
+			assert_true(fabs(MATRIX_AT(&f2, t, j) -
+			    MATRIX_AT(&f1, t, j)) < 1e-6);
 	matrix_free(&f1);
 	matrix_free(&f2);
 	unlink(path);
