@@ -15,6 +15,7 @@
 #include "csv.h"
 #include "demo.h"
 #include "evalreport.h"
+#include "fileio.h"
 #include "metrics.h"
 #include "model.h"
 #include "mouth.h"
@@ -152,8 +153,33 @@ write_files(struct demo_run *r, struct averr *err)
 	return 0;
 }
 
-/* The corpus into the store, in one transaction: the three sets and the
- * face replace the demo's earlier ones. */
+/* Set k's sound, the WAV write_files wrote, as the set's sound. */
+static int
+store_sound(struct demo_run *r, int k, struct averr *err)
+{
+	struct filebuf fb = { 0 };
+	struct set_sound snd;
+	char name[64], path[4096];
+	int rc;
+
+	snprintf(name, sizeof name, "%s.wav", demo_set_suffix[k]);
+	out_path(r, name, path, sizeof path);
+	if (filebuf_read(&fb, path, FILE_MAX_BYTES, err) != 0)
+		return -1;
+	memset(&snd, 0, sizeof snd);
+	snd.name = path;
+	sha256_hex(fb.data, fb.size, snd.sha256);
+	snd.frames = (int64_t)r->corpus.set[k].fs.audio.rows;
+	snd.data = fb.data;
+	snd.size = fb.size;
+	rc = store_set_put_sounds(r->st, r->corpus.set[k].fs.id, &snd, 1,
+	    err);
+	filebuf_free(&fb);
+	return rc;
+}
+
+/* The corpus into the store, in one transaction: the three sets with
+ * their sound and the face replace the demo's earlier ones. */
 static int
 store_corpus(struct demo_run *r, struct averr *err)
 {
@@ -162,7 +188,8 @@ store_corpus(struct demo_run *r, struct averr *err)
 	if (store_begin(r->st, err) != 0)
 		return -1;
 	for (int k = 0; k < DEMO_SETS; k++)
-		if (store_set_put(r->st, &r->corpus.set[k].fs, 1, err) != 0)
+		if (store_set_put(r->st, &r->corpus.set[k].fs, 1, err) != 0 ||
+		    store_sound(r, k, err) != 0)
 			goto fail;
 	if (store_face_put(r->st, &r->corpus.face, 1, err) != 0)
 		goto fail;
