@@ -434,22 +434,17 @@ oom:
 	return averr_set(err, "out of memory for the sound");
 }
 
-/* Append the decoded file f, at rate, made exactly frames / fps seconds
- * long, to out (which has room). */
+/* Append sig, brought to rate and made exactly frames / fps seconds
+ * long, to out (which has room for cap samples). */
 static int
-append_sound(const struct set_sound *f, double rate, double fps,
-    struct audio_signal *out, size_t cap, struct averr *err)
+append_sound(const struct audio_signal *sig, int64_t frames, double rate,
+    double fps, struct audio_signal *out, size_t cap, struct averr *err)
 {
-	struct audio_signal raw, at;
-	size_t want = (size_t)llround((double)f->frames * rate / fps);
+	struct audio_signal at;
+	size_t want = (size_t)llround((double)frames * rate / fps);
 
-	if (audio_decode(f->data, f->size, f->name, &raw, err) != 0)
+	if (audio_resample(sig, rate, &at, err) != 0)
 		return -1;
-	if (audio_resample(&raw, rate, &at, err) != 0) {
-		audio_signal_free(&raw);
-		return -1;
-	}
-	audio_signal_free(&raw);
 	if (out->n + want > cap)
 		want = cap - out->n;
 	for (size_t i = 0; i < want; i++)
@@ -459,20 +454,19 @@ append_sound(const struct set_sound *f, double rate, double fps,
 	return 0;
 }
 
-/* The highest rate of the files, read from their headers. */
+/* The files of s decoded into sig (n of them, the caller's to free),
+ * and the highest of their rates. */
 static int
-sounds_rate(const struct set_sound *s, int n, double *rate, struct averr *err)
+decode_sounds(const struct set_sound *s, int n, struct audio_signal *sig,
+    double *rate, struct averr *err)
 {
 	*rate = 0;
 	for (int k = 0; k < n; k++) {
-		struct audio_signal sig;
-
-		if (audio_decode(s[k].data, s[k].size, s[k].name, &sig,
+		if (audio_decode(s[k].data, s[k].size, s[k].name, &sig[k],
 		    err) != 0)
 			return -1;
-		if (sig.rate > *rate)
-			*rate = sig.rate;
-		audio_signal_free(&sig);
+		if (sig[k].rate > *rate)
+			*rate = sig[k].rate;
 	}
 	return 0;
 }
@@ -482,7 +476,7 @@ store_set_sound_signal(struct store *st, const struct featureset *fs,
     size_t frames, struct audio_signal *out, struct averr *err)
 {
 	struct set_sound *s = NULL;
-	struct audio_signal all = { 0, 0, NULL };
+	struct audio_signal all = { 0, 0, NULL }, *sig = NULL;
 	int n = 0, rc = -1;
 	int64_t total = 0;
 	size_t from, len;
@@ -498,7 +492,12 @@ store_set_sound_signal(struct store *st, const struct featureset *fs,
 	}
 	for (int k = 0; k < n; k++)
 		total += s[k].frames;
-	if (sounds_rate(s, n, &all.rate, err) != 0)
+	sig = calloc((size_t)n, sizeof *sig);
+	if (sig == NULL) {
+		averr_set(err, "out of memory for the sound of %s", fs->name);
+		goto out;
+	}
+	if (decode_sounds(s, n, sig, &all.rate, err) != 0)
 		goto out;
 	len = (size_t)llround((double)total * all.rate / fs->fps) + 1;
 	all.x = malloc(len * sizeof *all.x);
@@ -507,7 +506,8 @@ store_set_sound_signal(struct store *st, const struct featureset *fs,
 		goto out;
 	}
 	for (int k = 0; k < n; k++)
-		if (append_sound(&s[k], all.rate, fs->fps, &all, len, err) != 0)
+		if (append_sound(&sig[k], s[k].frames, all.rate, fs->fps, &all,
+		    len, err) != 0)
 			goto out;
 	from = (size_t)llround((double)fs->sound_frame * all.rate / fs->fps);
 	len = (size_t)llround((double)frames * all.rate / fs->fps);
@@ -522,6 +522,9 @@ store_set_sound_signal(struct store *st, const struct featureset *fs,
 	out->rate = all.rate;
 	rc = 0;
 out:
+	for (int k = 0; sig != NULL && k < n; k++)
+		audio_signal_free(&sig[k]);
+	free(sig);
 	audio_signal_free(&all);
 	store_set_sounds_free(s, n);
 	return rc;

@@ -10,6 +10,7 @@
 #include "cmd.h"
 #include "face.h"
 #include "featureset.h"
+#include "fileio.h"
 #include "model.h"
 #include "store.h"
 #include "store-export.h"
@@ -49,6 +50,40 @@ problem(struct check_report *r, const char *what, const char *name,
 	r->problems++;
 }
 
+/* The set's own stored sound files: their bytes still have their sha256
+ * and make as many frames as the set has. */
+static void
+check_sound(struct store *st, const struct featureset *fs,
+    struct check_report *r)
+{
+	struct set_sound *snd;
+	struct averr err;
+	int64_t frames = 0;
+	int n;
+
+	if (fs->sound_set != fs->id)
+		return;
+	if (store_set_sounds(st, fs->id, &snd, &n, &err) != 0) {
+		problem(r, "set", fs->name, err.msg);
+		return;
+	}
+	for (int k = 0; k < n; k++) {
+		char sha[65], msg[160];
+
+		sha256_hex(snd[k].data, snd[k].size, sha);
+		frames += snd[k].frames;
+		if (strcmp(sha, snd[k].sha256) != 0) {
+			snprintf(msg, sizeof msg, "the stored sound %.100s "
+			    "does not have its sha256", snd[k].name);
+			problem(r, "set", fs->name, msg);
+		}
+	}
+	if (n > 0 && frames != (int64_t)fs->audio.rows)
+		problem(r, "set", fs->name, "its sound makes another number of "
+		    "frames than it has");
+	store_set_sounds_free(snd, n);
+}
+
 static void
 check_set(struct store *st, const struct set_summary *s,
     struct check_report *r)
@@ -81,6 +116,7 @@ check_set(struct store *st, const struct set_summary *s,
 			break;
 		}
 	}
+	check_sound(st, &fs, r);
 	featureset_free(&fs);
 }
 

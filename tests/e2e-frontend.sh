@@ -185,4 +185,14 @@ if [ "$rc" -eq 0 ]; then
 		pass "a split set's video has its sound" ||
 		fail "a split set's video is silent"
 fi
+
+# check finds a stored sound that is no longer what was imported.
+av check --quiet
+expect_rc 0 "check passes with the sounds as imported"
+sqlite3 "$DB" "UPDATE sound SET data = zeroblob(64) WHERE set_id =
+	(SELECT id FROM featureset WHERE name = 'digits')"
+av check --quiet
+expect_rc 1 "check fails on a changed sound"
+expect_out "problem: set digits: the stored sound .*digits.wav does not have its sha256" \
+	"check names the set and the sound"
 finish

@@ -92,7 +92,10 @@ awk -v m="$mse" 'BEGIN { exit !(m < 0.1) }' && pass "w MSE $mse < 0.1 on speech 
 # --- weights round trip ---
 av weights export r1 -o "$TMP/w1.txt"
 expect_rc 0 "weights export"
-head -1 "$TMP/w1.txt" | grep -q '^avanim-weights 1$' && pass "weights text header" || fail "weights header"
+head -1 "$TMP/w1.txt" | grep -q '^avanim-weights 2$' && pass "weights text header" || fail "weights header"
+sed -n 2p "$TMP/w1.txt" | grep -q '^frontend external dims=[0-9]* ' &&
+	pass "the weights of a run on CSV features name an external front end" ||
+	fail "weights line 2: $(sed -n 2p "$TMP/w1.txt")"
 av weights import "$TMP/w1.txt" --name r1copy
 expect_rc 0 "weights import"
 av predict r1copy --on syn/valid -o "$TMP/p2.csv"

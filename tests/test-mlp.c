@@ -302,13 +302,13 @@ test_weights_errors(void **state)
 	assert_int_equal(model_format(&a, &t, &err), 0);
 	expect_parse_error("hello\n", "not an avanim weights file");
 	bad = edit(t, "nets 3", "nets 99");
-	expect_parse_error(bad, "w.txt: line 2: the network count '99'");
+	expect_parse_error(bad, "w.txt: line 3: the network count '99'");
 	free(bad);
 	bad = edit(t, "layers 4 3 1", "layers 4 99999 1");
-	expect_parse_error(bad, "line 6: a layer size '99999'");
+	expect_parse_error(bad, "line 7: a layer size '99999'");
 	free(bad);
 	bad = edit(t, "in_min ", "in_min nan ");
-	expect_parse_error(bad, "line 7: in_min: value 1 'nan' is not a "
+	expect_parse_error(bad, "line 8: in_min: value 1 'nan' is not a "
 	    "finite number");
 	free(bad);
 	bad = edit(t, "\nlayer 2\n", " 1\nlayer 2\n");
@@ -325,6 +325,19 @@ test_weights_errors(void **state)
 	free(bad);
 	bad = edit(t, "smooth 3", "smooth 4");
 	expect_parse_error(bad, "must be odd");
+	free(bad);
+	/* The front end: known words only, and as wide as the inputs. */
+	bad = edit(t, "frontend external", "frontend someone");
+	expect_parse_error(bad, "line 2: weights: front end 'someone");
+	free(bad);
+	bad = edit(t, "frontend external dims=4 coeffs=4 context=0 own=0",
+	    "frontend external dims=60 coeffs=12 context=2 own=24");
+	expect_parse_error(bad, "the front end makes 60 values a frame, the "
+	    "networks take 4");
+	free(bad);
+	bad = edit(t, "frontend external dims=4 coeffs=4 context=0 own=0",
+	    "frontend avanim 99 rate=8000");
+	expect_parse_error(bad, "front end version 99 is newer");
 	free(bad);
 	free(t);
 	model_free(&a);
