@@ -761,11 +761,22 @@ train_model(struct model *model, const struct featureset *train,
 		return -1;
 	model->nnets = (o->joint ? 1 : VIS_DIMS) * o->committee;
 	model->smooth = o->smooth;
+	featureset_frontend(train, &model->fe);
 	res->nnets = model->nnets;
 	if (valid != NULL && valid->audio.cols != train->audio.cols)
 		return averr_set(err, "%s has %zu audio dimensions, %s has %zu",
 		    train->name, train->audio.cols, valid->name,
 		    valid->audio.cols);
+	if (valid != NULL) {
+		struct frontend vfe;
+		char a[FRONTEND_TEXT_MAX], b[FRONTEND_TEXT_MAX];
+
+		featureset_frontend(valid, &vfe);
+		if (!frontend_same(&model->fe, &vfe))
+			return averr_set(err, "%s was made by '%s', %s by '%s'",
+			    train->name, frontend_text(&model->fe, a),
+			    valid->name, frontend_text(&vfe, b));
+	}
 	if (speech_frames(train, &X, &Y, err) != 0)
 		return -1;
 	if (valid != NULL && speech_frames(valid, &Xv, &Yv, err) != 0)

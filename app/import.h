@@ -1,0 +1,85 @@
+/* import.h: what the kinds of "avanim import", segment and split share:
+ * one transaction, the visual track, a set made from speech recordings. */
+#ifndef AVANIM_APP_IMPORT_H
+#define AVANIM_APP_IMPORT_H
+
+#include "error.h"
+#include "featureset.h"
+#include "matrix.h"
+#include "store.h"
+#include "store-set.h"
+
+/* Options of every import kind; each kind checks what it needs. */
+struct import_opts {
+	const char *name;
+	const char *audio;
+	const char *visual;
+	const char *image;
+	const char *mesh;
+	const char *rig;
+	double fps;
+	int has_silence;
+	double silence[2];
+	int replace;
+	/* wav */
+	const char *labels;
+	int coeffs;
+	int context;
+	double window;
+	int cmn;		/* enum frontend_cmn; -1: the default */
+	int has_floor;
+	double floor;		/* dBFS */
+	int wav_opts;		/* one of the wav options was given */
+	int nfiles;
+	char **files;
+};
+
+/*
+ * The feature set of the speech recordings o->files (import wav): their
+ * features one after the other as avanim's front end makes them (with
+ * o's coefficients, context, window, normalisation and floor), o's
+ * visual track, the silence model given or estimated, the utterances
+ * found and labelled with o->labels. fs is initialised here and the
+ * caller's to free. When sounds is not NULL it gets the files' bytes,
+ * one struct set_sound a file (o->nfiles of them, for
+ * store_set_put_sounds; free with import_sounds_free).
+ */
+int import_wav_set(const struct import_opts *o, struct featureset *fs,
+    struct set_sound **sounds, struct averr *err);
+
+/* Free what import_wav_set gave in sounds (n of them). */
+void import_sounds_free(struct set_sound *sounds, int n);
+
+
+/* Open the store db_path, run put in one transaction (commit when it
+ * returns 0, roll back otherwise) and close it. */
+typedef int (*put_fn)(struct store *st, void *arg, struct averr *err);
+int import_in_one_transaction(const char *db_path, put_fn put, void *arg,
+    struct averr *err);
+
+/* One set to store; --replace lets it take the place of one so named. */
+struct import_set {
+	struct featureset fs;
+	int replace;
+};
+
+/* The put_fn that stores the struct import_set arg. */
+int import_put_set(struct store *st, void *arg, struct averr *err);
+
+/* A set made from sound, with the sound files it was made from. */
+struct import_wav {
+	struct import_set p;
+	struct set_sound *sounds;
+	int nsounds;
+};
+
+/* The put_fn that stores the struct import_wav arg: the set, then its
+ * sound. */
+int import_put_wav(struct store *st, void *arg, struct averr *err);
+
+/* Load the visual track CSV path into v (frames x 3: w, h1, h2, pixels)
+ * and its SHA-256 in hex into sha; v is the caller's to free. */
+int import_load_visual(const char *path, struct matrix *v, char sha[65],
+    struct averr *err);
+
+#endif
