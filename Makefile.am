@@ -6,7 +6,7 @@ ACLOCAL_AMFLAGS = -I m4
 AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L \
 	-I$(top_srcdir)/src -I$(top_srcdir)/db -I$(top_srcdir)/app
 AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(SAN_CFLAGS)
-AM_LDFLAGS = $(SAN_LDFLAGS)
+AM_LDFLAGS = -Wl,--as-needed $(SAN_LDFLAGS)
 
 # The core (src/, no store, no curses), the store (db/) and the operations
 # that join them (app/) are libraries that the unit tests link without
@@ -33,7 +33,9 @@ libavcore_a_SOURCES = \
 	src/optdef.c src/optdef.h \
 	src/suggest.c src/suggest.h \
 	src/vec.c src/vec.h \
-	src/strlist.c src/strlist.h
+	src/strlist.c src/strlist.h \
+	src/dynload.c src/dynload.h src/linalg.c src/linalg.h \
+	src/libload.h src/load-matio.c src/load-sndfile.c src/load-espeak.c
 # --- training core ---
 libavcore_a_SOURCES += src/rng.c src/rng.h src/mlp.c src/mlp.h \
 	src/model.c src/model.h src/predict.c src/predict.h \
@@ -79,9 +81,8 @@ libavtui_a_SOURCES += tui/workbench.c tui/workbench.h tui/keys.c tui/keys.h \
 	tui/screen-data.c tui/screen-runs.c tui/screen-eval.c \
 	tui/screen-preview.c tui/screen-export.c tui/track.c tui/track.h
 
-CORE_LIBS = $(MATIO_LIBS) $(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) \
-	$(LAPACKE_LIBS) $(BLAS_LIBS) $(FFTW_LIBS) $(SNDFILE_LIBS) \
-	$(SOXR_LIBS) $(ESPEAK_LIBS) $(LIBS)
+CORE_LIBS = $(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) \
+	$(FFTW_LIBS) $(SOXR_LIBS) $(LIBS)
 
 bin_PROGRAMS = avanim
 avanim_SOURCES = \
@@ -136,11 +137,11 @@ AM_TESTS_ENVIRONMENT = \
 SH_TESTS = tests/layout.sh tests/e2e-import.sh tests/e2e-bad-input.sh \
 	tests/e2e-concurrent.sh tests/man-help.sh tests/e2e-crash.sh \
 	tests/e2e-valgrind.sh tests/e2e-concurrent-train.sh \
-	tests/e2e-hostile.sh tests/e2e-cli.sh
+	tests/e2e-hostile.sh tests/e2e-cli.sh tests/e2e-startup.sh
 # mkdata writes MAT-files and PNGs for the shell tests (not a test).
 noinst_PROGRAMS = tests/mkdata
 tests_mkdata_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS)
-tests_mkdata_LDADD = libavcore.a $(CORE_LIBS)
+tests_mkdata_LDADD = libavcore.a $(CORE_LIBS) $(MATIO_LIBS)
 # features compares the front end's output across files and times it.
 noinst_PROGRAMS += tests/features
 tests_features_LDADD = libavcore.a $(CORE_LIBS)
@@ -187,7 +188,7 @@ tests_test_warp_scalar_LDADD = $(UNIT_LDADD)
 # --- audio and demo unit tests ---
 check_PROGRAMS += tests/test-audio tests/test-demo
 tests_test_audio_CFLAGS = $(UNIT_CFLAGS) $(SNDFILE_CFLAGS)
-tests_test_audio_LDADD = $(UNIT_LDADD)
+tests_test_audio_LDADD = $(UNIT_LDADD) $(SNDFILE_LIBS)
 tests_test_demo_CFLAGS = $(UNIT_CFLAGS)
 tests_test_demo_LDADD = $(UNIT_LDADD)
 # --- workbench unit tests ---
@@ -208,6 +209,16 @@ SH_TESTS += tests/e2e-render.sh
 noinst_PROGRAMS += bench/bench-warp
 bench_bench_warp_SOURCES = bench/bench-warp.c
 bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
+# A whole render's frames per second (bench/bench-speed.sh).
+noinst_PROGRAMS += bench/bench-render
+bench_bench_render_SOURCES = bench/bench-render.c
+bench_bench_render_LDADD = libavcore.a $(CORE_LIBS)
+# BLAS threads on avanim's products (bench/bench-speed.sh); linked with
+# BLAS itself, not through src/linalg.c.
+noinst_PROGRAMS += bench/bench-blas
+bench_bench_blas_SOURCES = bench/bench-blas.c
+bench_bench_blas_CFLAGS = $(AM_CFLAGS) $(BLAS_CFLAGS)
+bench_bench_blas_LDADD = $(BLAS_LIBS) $(LIBS)
 # --- audio and demo e2e tests ---
 SH_TESTS += tests/e2e-wav.sh tests/e2e-demo.sh tests/e2e-frontend.sh
 # --- workbench e2e tests ---
@@ -220,7 +231,8 @@ EXTRA_DIST += bench/bench-demo.sh
 EXTRA_DIST += bench/bench-tui.sh tests/tui-lib.sh
 EXTRA_DIST += tests/honest-split.sh
 EXTRA_DIST += tests/mat5.py bench/bench-cv.sh
-EXTRA_DIST += bench/bench-warp.sh bench/bench-warp-peers.py bench/bench-frontend.sh
+EXTRA_DIST += bench/bench-warp.sh bench/bench-warp-peers.py bench/bench-speed.sh \
+	bench/bench-frontend.sh
 
 # --- fuzzing ---
 # The fuzz targets (tests/fuzz/) are replayed over their seeds and the kept
