@@ -78,9 +78,10 @@ eval_run_on_set(struct store *st, const char *run,
 int
 eval_store(struct store *st, const char *kind, const char *run,
     const char *set, const struct metrics_result *r, const char *result,
-    int64_t *id, struct averr *err)
+    int64_t *id, int *replaced, struct averr *err)
 {
 	struct eval_record ev;
+	int rc;
 
 	memset(&ev, 0, sizeof ev);
 	snprintf(ev.kind, sizeof ev.kind, "%s", kind);
@@ -91,7 +92,11 @@ eval_store(struct store *st, const char *kind, const char *run,
 	ev.result = (char *)result;
 	if (store_begin(st, err) != 0)
 		return -1;
-	if (store_eval_put(st, &ev, err) != 0) {
+	if (replaced != NULL)
+		rc = store_eval_replace(st, &ev, replaced, err);
+	else
+		rc = store_eval_put(st, &ev, err);
+	if (rc != 0) {
 		store_rollback(st);
 		return -1;
 	}

@@ -270,6 +270,25 @@ relay_close(struct relay *q, struct averr *err)
 	return failed ? -1 : 0;
 }
 
+/* The sheet's neutral cell: the face at rest, warped as every frame is
+ * (xy is room for the mesh's vertices). */
+static int
+put_neutral(struct sheet *sh, struct warp *w, const struct image *img,
+    const struct mesh *m, const struct rig *r, double *xy,
+    struct averr *err)
+{
+	struct image at_rest;
+
+	if (image_init(&at_rest, img->width, img->height, img->channels,
+	    err) != 0)
+		return -1;
+	rig_deform(r, m->xy, m->nverts, r->neutral, xy);
+	warp_frame(w, xy, &at_rest);
+	sheet_put(sh, sheet_cell(sh, SHEET_NEUTRAL), &at_rest);
+	image_free(&at_rest);
+	return 0;
+}
+
 int
 render_track(const struct image *img, const struct mesh *m,
     const struct rig *r, const struct matrix *track,
@@ -297,14 +316,16 @@ render_track(const struct image *img, const struct mesh *m,
 		goto out;
 	}
 	if (render_make_dir(o->dir, err) != 0 ||
-	    (o->sheet && sheet_init(&sh, (int)track->rows, img->width,
-	    img->height, img->channels, err) != 0) ||
+	    (o->sheet && sheet_init(&sh, track, o->segs, o->nsegs,
+	    img->width, img->height, img->channels, err) != 0) ||
 	    sink_open(&sink, o, img, err) != 0)
 		goto out;
 	opened = 1;
 	if (relay_open(&relay, &sink, img, err) != 0)
 		goto out;
 	relayed = 1;
+	if (o->sheet && put_neutral(&sh, &w, img, m, r, xy, err) != 0)
+		goto out;
 	for (size_t f = 0; f < track->rows; f++) {
 		struct image *frame = relay_buffer(&relay, f);
 		int cell;
@@ -341,6 +362,9 @@ render_track(const struct image *img, const struct mesh *m,
 		snprintf(res->sheet, sizeof res->sheet, "%s/sheet.png", o->dir);
 		if (image_save_png(&sh.img, res->sheet, 6, err) != 0)
 			goto out;
+		res->sheet_cells = sh.ncells;
+		memcpy(res->sheet_frame, sh.frame, sizeof sh.frame);
+		memcpy(res->sheet_label, sh.label, sizeof sh.label);
 	}
 	rc = 0;
 out:

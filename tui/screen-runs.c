@@ -10,11 +10,13 @@
 
 #include "colour.h"
 #include "draw.h"
+#include "jsonread.h"
 #include "keys.h"
 #include "list.h"
 #include "run.h"
 #include "store-run.h"
 #include "store-set.h"
+#include "train-opts.h"
 #include "train.h"
 #include "workbench.h"
 
@@ -40,24 +42,37 @@ static const struct tui_key runs_keys[] = {
 	{ { 'e' }, ACT_EVAL, "evaluate the selected run" },
 	{ { 'p' }, ACT_PREVIEW, "preview the selected run's prediction" },
 	{ { KEY_F(2) }, ACT_FORM_CHANGE,
-	    "form: Left, Right or Space change a choice, digits edit" },
+	    "form: Left, Right or Space change a choice or a yes/no; typing "
+	    "edits a value, Backspace erases" },
 	{ { KEY_F(10) }, ACT_FORM_START,
 	    "form: Enter starts the run, Up, Down, Tab move, Esc closes" },
 	{ { 0 }, 0, NULL }
 };
 
-/* The fields of the new-run form. */
-enum { F_TRAIN, F_VALID, F_ALGO, F_HIDDEN, F_EPOCHS, F_SEED, F_COUNT };
+/* The new-run form: the sets, the name, then every training option of
+ * the table train takes them from (train_optdefs), each with train's
+ * default. */
+enum { F_TRAIN, F_VALID, F_NAME, F_OPTS };
+#define FORM_FIELDS_MAX 64
+#define FORM_VALUE_MAX 64
 
 /* The most body rows the list keeps track of for clicks. */
 #define RUNS_ROWS_MAX 512
 
-static const char *const algos[] = { "lm", "rprop", "adam", "ridge" };
-#define NALGOS ((int)(sizeof algos / sizeof algos[0]))
+/* One field of the form: a set (a choice), the name (text), or a
+ * training option (opt: a choice for the algorithm, yes/no for a flag,
+ * text for a value), with its default as train has it. */
+struct form_field {
+	const struct optdef *opt;	/* NULL for the sets and the name */
+	char value[FORM_VALUE_MAX];
+	char dflt[FORM_VALUE_MAX];
+	char flag[FORM_VALUE_MAX];	/* "--NAME", for the command line */
+};
 
 static struct {
 	struct run_info *runs;
 	size_t nruns;
+	double *progress;		/* of each running run, 0 .. 1 */
 	struct tui_list list;
 	int detail;			/* showing one run */
 	struct run_info run;		/* the one shown */
@@ -74,8 +89,9 @@ static struct {
 	char **sets;			/* sets with a visual track */
 	int nsets;
 	int train_set, valid_set;
-	int algo;
-	char num[3][16];		/* hidden, epochs, seed */
+	struct form_field fields[FORM_FIELDS_MAX];
+	int nfields;
+	int form_top;			/* the first field shown */
 	int loaded;
 	/* The list's row at each body row as last drawn (its index in
 	 * list.vis), -1 where there is none: what a click selects. */
@@ -96,6 +112,28 @@ free_runs(void)
 		store_run_list_free(r.runs, r.nruns);
 	r.runs = NULL;
 	r.nruns = 0;
+	free(r.progress);
+	r.progress = NULL;
+}
+
+/* How far running run u is, from its curves: what its algorithm will
+ * really do (the networks, their epochs, the stopping rule). */
+static double
+run_progress(struct tui *t, const struct run_info *u,
+    const struct train_epoch *c, size_t n)
+{
+	struct train_epoch *own = NULL;
+	struct averr err;
+	double p;
+
+	if (c == NULL) {
+		if (store_run_curves(t->st, u->id, &own, &n, &err) != 0)
+			return 0;
+		c = own;
+	}
+	p = train_progress(c, n, u->nets, u->max_epochs);
+	free(own);
+	return p;
 }
 
 static void
@@ -133,6 +171,10 @@ reload(struct tui *t)
 	free_runs();
 	r.runs = list;
 	r.nruns = n;
+	r.progress = calloc(n + 1, sizeof *r.progress);
+	for (size_t k = 0; r.progress != NULL && k < n; k++)
+		if (strcmp(list[k].status, "running") == 0)
+			r.progress[k] = run_progress(t, &list[k], NULL, 0);
 	list_update(&r.list, (int)n, run_name, NULL);
 	if (r.select_new > 0 && (int)n >= r.select_new) {
 		list_key(&r.list, TUI_ACT_END, 1);
@@ -264,7 +306,7 @@ draw_list(int top, int rows, int cols)
 		enum colour_role role = sel ? COLOR_SELECTED : COLOR_NORMAL;
 
 		fmt_mse(mse, sizeof mse, u->best_valid_mse);
-		if (u->max_epochs > 0)
+		if (u->max_epochs > 0 && strcmp(u->status, "running") == 0)
 			snprintf(ep, sizeof ep, "%d/%d", u->epochs,
 			    epoch_limit(u));
 		else
@@ -274,9 +316,9 @@ draw_list(int top, int rows, int cols)
 		draw_text(y, 1, 14, role, "%s", u->name);
 		draw_text(y, 16, 8, sel ? role : status_role(u->status), "%s",
 		    u->status);
-		/* The start without the year: "MM-DD HH:MM:SS". */
-		draw_text(y, 25, cols - 26, role, "%-5s %-6s %10s %11s %6.1f %s",
-		    u->algo, u->hidden ? u->hidden : "-", mse, ep,
+		/* The start without the year and seconds: "MM-DD HH:MM". */
+		draw_text(y, 25, cols - 26, role, "%-5s %-6s %10s %11s %6.1f "
+		    "%.11s", u->algo, u->hidden ? u->hidden : "-", mse, ep,
 		    isnan(u->elapsed_s) ? 0.0 : u->elapsed_s,
 		    strlen(u->started) > 5 ? u->started + 5 : u->started);
 		if (y - top < RUNS_ROWS_MAX)
@@ -284,8 +326,8 @@ draw_list(int top, int rows, int cols)
 		y++;
 		if (row_lines(k) == 2 && y < end) {
 			draw_text(y, 3, 12, COLOR_DIM, "training");
-			draw_bar(y, 16, cols - 30, (double)u->epochs /
-			    epoch_limit(u), COLOR_BUSY);
+			draw_bar(y, 16, cols - 30, r.progress != NULL ?
+			    r.progress[r.list.vis[k]] : 0, COLOR_BUSY);
 			/* A click on the progress selects its run. */
 			if (y - top < RUNS_ROWS_MAX)
 				r.at[y - top] = k;
@@ -301,14 +343,72 @@ draw_list(int top, int rows, int cols)
 		    "(%d of %d)", r.list.filter, r.list.nvis, r.list.n);
 }
 
+/* The most rows a run's configuration takes in its details. */
+#define CONFIG_ROWS 3
+
+/* One value of a run's configuration as text: arrays as [a,b]. */
+static size_t
+config_value(const struct jsonread *v, char *buf, size_t n)
+{
+	size_t len = 0;
+
+	switch (v->type) {
+	case JSON_STRING:
+		return (size_t)snprintf(buf, n, "%s", v->string);
+	case JSON_NUMBER:
+		return (size_t)snprintf(buf, n, "%.10g", v->number);
+	case JSON_TRUE:
+	case JSON_FALSE:
+		return (size_t)snprintf(buf, n, "%s", v->type == JSON_TRUE ?
+		    "yes" : "no");
+	case JSON_ARRAY:
+		len = (size_t)snprintf(buf, n, "[");
+		for (size_t k = 0; k < v->nkids && len < n; k++) {
+			if (k > 0)
+				len += (size_t)snprintf(buf + len, n - len, ",");
+			if (len < n)
+				len += config_value(&v->kids[k], buf + len,
+				    n - len);
+		}
+		if (len < n)
+			len += (size_t)snprintf(buf + len, n - len, "]");
+		return len;
+	default:
+		return (size_t)snprintf(buf, n, "-");
+	}
+}
+
+/* A run's configuration (a JSON object) as "config: key=value, ..." in
+ * buf (size n), which wraps at its spaces. */
 static void
-draw_detail(int top, int rows, int cols)
+config_text(const char *json, char *buf, size_t n)
+{
+	struct jsonread v;
+	struct averr err;
+	size_t len;
+
+	len = (size_t)snprintf(buf, n, "config:");
+	if (json == NULL || jsonread_parse(json, "config", &v, &err) != 0) {
+		snprintf(buf + len, n - len, " -");
+		return;
+	}
+	for (size_t k = 0; k < v.nkids && len + 1 < n; k++) {
+		len += (size_t)snprintf(buf + len, n - len, "%s %s=", k ? "," :
+		    "", v.kids[k].key);
+		if (len < n)
+			len += config_value(&v.kids[k], buf + len, n - len);
+	}
+	jsonread_free(&v);
+}
+
+static void
+draw_detail(struct tui *t, int top, int rows, int cols)
 {
 	const struct run_info *u = &r.run;
 	int y = top, x, nnets = u->nets > 0 ? u->nets : 1;
 	double *tr, *va, lo, hi;
 	size_t n = 0;
-	char mse[24];
+	char mse[24], conf[1024], best[24];
 	struct chart_series s[2];
 	int ch, cw;
 
@@ -322,20 +422,23 @@ draw_detail(int top, int rows, int cols)
 	draw_text(y++, 1, cols - 2, COLOR_NORMAL, "trained on %s, validated on "
 	    "%s", u->train_set ? u->train_set : "-", u->valid_set ?
 	    u->valid_set : "-");
+	if (u->best_epoch >= 0)
+		snprintf(best, sizeof best, "%d", u->best_epoch);
+	else
+		snprintf(best, sizeof best, "-");
 	draw_text(y++, 1, cols - 2, COLOR_NORMAL, "%d epochs (at most %d a "
-	    "network), %.1f s; best epoch %d, valid MSE %s", u->epochs,
-	    u->max_epochs, isnan(u->elapsed_s) ? 0.0 : u->elapsed_s,
-	    u->best_epoch, mse);
+	    "network), %.1f s; best epoch %s, valid MSE %s", u->epochs,
+	    u->max_epochs, isnan(u->elapsed_s) ? 0.0 : u->elapsed_s, best,
+	    mse);
 	draw_text(y++, 1, cols - 2, COLOR_NORMAL, "stopped: %s", u->stop_reason ?
 	    u->stop_reason : "-");
-	x = 12 + (u->stop_reason ? (int)strlen(u->stop_reason) : 1);
-	draw_text(y - 1, x, cols - x - 1, COLOR_DIM, "config %s", u->config ?
-	    u->config : "-");
+	config_text(u->config, conf, sizeof conf);
+	y += draw_wrap(y, 1, cols - 2, CONFIG_ROWS, COLOR_DIM, conf);
 	if (strcmp(u->status, "running") == 0 && epoch_limit(u) > 0) {
-		draw_bar(y, 1, cols - 14, (double)u->epochs / epoch_limit(u),
-		    COLOR_BUSY);
-		draw_text(y, cols - 12, 11, COLOR_BUSY, " %3.0f%%", 100.0 *
-		    u->epochs / epoch_limit(u));
+		double p = run_progress(t, u, r.curves, r.ncurves);
+
+		draw_bar(y, 1, cols - 14, p, COLOR_BUSY);
+		draw_text(y, cols - 12, 11, COLOR_BUSY, " %3.0f%%", 100.0 * p);
 	}
 	y++;
 	if (r.net >= nnets)
@@ -377,45 +480,81 @@ draw_detail(int top, int rows, int cols)
 	free(va);
 }
 
+/* The label of field f. */
+static const char *
+field_label(int f)
+{
+	static const char *const own[F_OPTS] = { "training set",
+	    "validation set", "name" };
+
+	return f < F_OPTS ? own[f] : r.fields[f].opt->name;
+}
+
+/* Whether field f is a choice (Left and Right change it). */
+static int
+field_is_choice(int f)
+{
+	return f == F_TRAIN || f == F_VALID || (f >= F_OPTS &&
+	    (r.fields[f].opt->arg == NULL ||
+	    r.fields[f].opt->key == TRAIN_OPT_ALGO));
+}
+
+/* What field f shows. */
+static const char *
+field_value(int f)
+{
+	if (f == F_TRAIN)
+		return r.nsets ? r.sets[r.train_set] : "(no set with a visual "
+		    "track)";
+	if (f == F_VALID)
+		return r.nsets ? r.sets[r.valid_set] : "";
+	if (f == F_NAME && r.fields[f].value[0] == '\0')
+		return "(run-N)";
+	return r.fields[f].value;
+}
+
 static void
 draw_form(int top, int rows, int cols)
 {
-	static const char *const labels[F_COUNT] = {
-		"training set", "validation set", "algorithm",
-		"hidden units", "epochs", "seed"
-	};
-	int y = top + 1;
+	int y = top + 1, shown = rows - 6, f;
+	char help[512];
 
-	(void)rows;
 	draw_text(y++, 2, cols - 4, COLOR_HEADING, "New run: trains in the "
-	    "background; Enter starts it, Esc closes the form");
+	    "background with train's options and defaults");
 	y++;
-	for (int f = 0; f < F_COUNT; f++, y += 2) {
-		const char *v = "";
+	if (r.field < r.form_top)
+		r.form_top = r.field;
+	if (r.field >= r.form_top + shown)
+		r.form_top = r.field - shown + 1;
+	for (f = r.form_top; f < r.nfields && f < r.form_top + shown;
+	    f++, y++) {
+		int sel = f == r.field, choice = field_is_choice(f);
+		const struct form_field *ff = &r.fields[f];
 
-		switch (f) {
-		case F_TRAIN:
-			v = r.nsets ? r.sets[r.train_set] : "(no set with a "
-			    "visual track)";
-			break;
-		case F_VALID:
-			v = r.nsets ? r.sets[r.valid_set] : "";
-			break;
-		case F_ALGO:
-			v = algos[r.algo];
-			break;
-		default:
-			v = r.num[f - F_HIDDEN];
-			break;
-		}
-		draw_text(y, 4, 18, COLOR_NORMAL, "%s", labels[f]);
-		draw_fill(y, 22, 30, f == r.field ? COLOR_SELECTED : COLOR_DIM);
-		draw_text(y, 23, 28, f == r.field ? COLOR_SELECTED :
-		    COLOR_NORMAL, "%s%s", f <= F_ALGO ? "< " : "", v);
-		if (f <= F_ALGO)
-			draw_text(y, 49, 2, f == r.field ? COLOR_SELECTED :
+		draw_text(y, 4, 17, COLOR_NORMAL, "%s", field_label(f));
+		draw_fill(y, 22, 30, sel ? COLOR_SELECTED : COLOR_DIM);
+		draw_text(y, 23, choice ? 26 : 28, sel ? COLOR_SELECTED :
+		    COLOR_NORMAL, "%s%s", choice ? "< " : "", field_value(f));
+		if (choice)
+			draw_text(y, 49, 2, sel ? COLOR_SELECTED :
 			    COLOR_NORMAL, " >");
+		if (f >= F_OPTS && strcmp(ff->value, ff->dflt) != 0)
+			draw_text(y, 53, cols - 54, COLOR_DIM, "default %s",
+			    ff->dflt[0] ? ff->dflt : "none");
 	}
+	if (r.form_top + shown < r.nfields)
+		draw_text(y, 4, cols - 6, COLOR_DIM, "(%d more below)",
+		    r.nfields - r.form_top - shown);
+	if (r.field >= F_OPTS)
+		snprintf(help, sizeof help, "--%s%s%s: %s",
+		    r.fields[r.field].opt->name, r.fields[r.field].opt->arg ?
+		    " " : "", r.fields[r.field].opt->arg ?
+		    r.fields[r.field].opt->arg : "", r.fields[r.field].opt->help);
+	else
+		snprintf(help, sizeof help, "%s", r.field == F_NAME ? "the run's "
+		    "name; empty for the next free run-N" : "the sets with a "
+		    "visual track");
+	draw_wrap(top + rows - 2, 2, cols - 4, 2, COLOR_DIM, help);
 }
 
 static void
@@ -426,9 +565,30 @@ runs_draw(struct tui *t, int top, int rows, int cols)
 	if (r.form)
 		draw_form(top, rows, cols);
 	else if (r.detail)
-		draw_detail(top, rows, cols);
+		draw_detail(t, top, rows, cols);
 	else
 		draw_list(top, rows, cols);
+}
+
+/* The form's fields: the sets, the name, and each training option with
+ * train's default, from train_opts_default and the options' table. */
+static void
+form_fields(void)
+{
+	struct train_opts o;
+
+	train_opts_default(&o);
+	memset(r.fields, 0, sizeof r.fields);
+	r.nfields = F_OPTS;
+	for (const struct optdef *d = train_optdefs; d->name != NULL &&
+	    r.nfields < FORM_FIELDS_MAX; d++) {
+		struct form_field *ff = &r.fields[r.nfields++];
+
+		ff->opt = d;
+		train_opt_text(d->key, &o, ff->dflt, sizeof ff->dflt);
+		memcpy(ff->value, ff->dflt, sizeof ff->value);
+		snprintf(ff->flag, sizeof ff->flag, "--%s", d->name);
+	}
 }
 
 static void
@@ -457,45 +617,55 @@ open_form(struct tui *t)
 		if (strstr(r.sets[k], "valid") != NULL)
 			r.valid_set = k;
 	}
-	r.algo = 1;	/* rprop, the train command's default */
-	snprintf(r.num[0], sizeof r.num[0], "%s", "5");
-	snprintf(r.num[1], sizeof r.num[1], "%s", "30");
-	snprintf(r.num[2], sizeof r.num[2], "%s", "1");
+	form_fields();
 	r.field = 0;
+	r.form_top = 0;
 	r.form = 1;
 }
 
+/* The command line of the form: train with the sets, the name when
+ * given and every option that differs from its default; n is argv's
+ * size. */
 static void
-start_run(struct tui *t)
+form_argv(char **argv, int n)
 {
-	char *argv[16];
 	int a = 0;
 
-	if (r.nsets == 0) {
-		tui_error(t, "no set with a visual track to train on");
-		return;
-	}
-	for (int k = 0; k < 3; k++)
-		if (r.num[k][0] == '\0') {
-			tui_error(t, "the form has an empty number");
-			return;
-		}
 	argv[a++] = "train";
 	argv[a++] = "--train";
 	argv[a++] = r.sets[r.train_set];
 	argv[a++] = "--valid";
 	argv[a++] = r.sets[r.valid_set];
-	argv[a++] = "--algo";
-	argv[a++] = (char *)algos[r.algo];
-	if (strcmp(algos[r.algo], "ridge") != 0) {
-		argv[a++] = "--hidden";
-		argv[a++] = r.num[0];
+	if (r.fields[F_NAME].value[0] != '\0') {
+		argv[a++] = "--name";
+		argv[a++] = r.fields[F_NAME].value;
 	}
-	argv[a++] = "--epochs";
-	argv[a++] = r.num[1];
-	argv[a++] = "--seed";
-	argv[a++] = r.num[2];
+	for (int f = F_OPTS; f < r.nfields && a + 3 < n; f++) {
+		struct form_field *ff = &r.fields[f];
+
+		if (strcmp(ff->value, ff->dflt) == 0)
+			continue;
+		if (ff->opt->arg == NULL) {
+			if (strcmp(ff->value, "yes") == 0)
+				argv[a++] = ff->flag;
+			continue;
+		}
+		argv[a++] = ff->flag;
+		argv[a++] = ff->value;
+	}
 	argv[a] = NULL;
+}
+
+static void
+start_run(struct tui *t)
+{
+	char *argv[2 * FORM_FIELDS_MAX + 8];
+
+	if (r.nsets == 0) {
+		tui_error(t, "no set with a visual track to train on");
+		return;
+	}
+	form_argv(argv, (int)(sizeof argv / sizeof argv[0]));
 	if (tui_spawn(t, argv) > 0) {
 		tui_status(t, "training %s in the background",
 		    r.sets[r.train_set]);
@@ -506,17 +676,55 @@ start_run(struct tui *t)
 	}
 }
 
+/* Change choice field f by dir: a set, the algorithm, a flag. */
+static void
+form_change(int f, int dir)
+{
+	struct form_field *ff = &r.fields[f];
+
+	if (f == F_TRAIN && r.nsets > 0)
+		r.train_set = (r.train_set + dir + r.nsets) % r.nsets;
+	else if (f == F_VALID && r.nsets > 0)
+		r.valid_set = (r.valid_set + dir + r.nsets) % r.nsets;
+	else if (f >= F_OPTS && ff->opt->arg == NULL)
+		snprintf(ff->value, sizeof ff->value, "%s",
+		    strcmp(ff->value, "yes") == 0 ? "no" : "yes");
+	else if (f >= F_OPTS && ff->opt->key == TRAIN_OPT_ALGO) {
+		enum train_algo a = TRAIN_RPROP;
+		int na = TRAIN_RIDGE + 1;
+
+		train_algo_parse(ff->value, &a);
+		snprintf(ff->value, sizeof ff->value, "%s",
+		    train_algo_name((enum train_algo)(((int)a + dir + na) %
+		    na)));
+	}
+}
+
+/* Typing into text field f: a printable character or Backspace. */
+static void
+form_type(int f, int ch)
+{
+	char *v = r.fields[f].value;
+	size_t n = strlen(v);
+
+	if (f < F_NAME || field_is_choice(f))
+		return;
+	if ((ch == KEY_BACKSPACE || ch == 127 || ch == 8) && n > 0)
+		v[n - 1] = '\0';
+	else if (ch > 32 && ch < 127 && n + 1 < FORM_VALUE_MAX) {
+		v[n] = (char)ch;
+		v[n + 1] = '\0';
+	}
+}
+
 static int
 form_key(struct tui *t, int ch)
 {
-	int dir = 0;
-
 	switch (ch) {
 	case '?':
 	case KEY_F(1):
 		return 0;	/* the help */
 	case 27:
-	case 'q':
 		r.form = 0;
 		free_form_sets();
 		return 1;
@@ -528,50 +736,24 @@ form_key(struct tui *t, int ch)
 		return 1;
 	case KEY_UP:
 	case KEY_BTAB:
-		r.field = (r.field + F_COUNT - 1) % F_COUNT;
+		r.field = (r.field + r.nfields - 1) % r.nfields;
 		return 1;
 	case KEY_DOWN:
 	case '\t':
-		r.field = (r.field + 1) % F_COUNT;
+		r.field = (r.field + 1) % r.nfields;
 		return 1;
 	case KEY_LEFT:
-		dir = -1;
-		break;
+		form_change(r.field, -1);
+		return 1;
 	case KEY_RIGHT:
 	case ' ':
 	case KEY_F(2):
-		dir = 1;
-		break;
-	case KEY_BACKSPACE:
-	case 127:
-	case 8:
-		if (r.field >= F_HIDDEN) {
-			char *v = r.num[r.field - F_HIDDEN];
-			size_t n = strlen(v);
-
-			if (n > 0)
-				v[n - 1] = '\0';
-		}
+		form_change(r.field, 1);
 		return 1;
 	default:
-		if (ch >= '0' && ch <= '9' && r.field >= F_HIDDEN) {
-			char *v = r.num[r.field - F_HIDDEN];
-			size_t n = strlen(v);
-
-			if (n < 9) {
-				v[n] = (char)ch;
-				v[n + 1] = '\0';
-			}
-		}
+		form_type(r.field, ch);
 		return 1;
 	}
-	if (r.field == F_TRAIN && r.nsets > 0)
-		r.train_set = (r.train_set + dir + r.nsets) % r.nsets;
-	else if (r.field == F_VALID && r.nsets > 0)
-		r.valid_set = (r.valid_set + dir + r.nsets) % r.nsets;
-	else if (r.field == F_ALGO)
-		r.algo = (r.algo + dir + NALGOS) % NALGOS;
-	return 1;
 }
 
 static void
@@ -699,6 +881,17 @@ runs_tick(struct tui *t)
 	return changed && !r.form;
 }
 
+static const char *
+runs_hints_now(struct tui *t)
+{
+	(void)t;
+	if (r.form)
+		return "Enter start  Up/Down field  Left/Right choice  Esc close";
+	if (r.detail)
+		return "h/l network  L log axis  e evaluate  p preview  q back";
+	return NULL;
+}
+
 const struct screen_ops screen_runs_ops = {
 	.name = "Runs",
 	.keys = runs_keys,
@@ -708,4 +901,5 @@ const struct screen_ops screen_runs_ops = {
 	.tick = runs_tick,
 	.leave = runs_leave,
 	.hints = "Enter curves  n new run  c cancel  e evaluate  p preview",
+	.hints_now = runs_hints_now,
 };
