@@ -21,7 +21,7 @@ AM_LDFLAGS = -Wl,--as-needed $(SAN_LDFLAGS)
 noinst_LIBRARIES = libavcore.a libavstore.a libavapp.a libavtui.a
 libavcore_a_CFLAGS = $(BASE_CFLAGS) $(MATIO_CFLAGS) $(ZLIB_CFLAGS) $(PNG_CFLAGS) \
 	$(JPEG_CFLAGS) $(NETTLE_CFLAGS) $(LAPACKE_CFLAGS) $(FFTW_CFLAGS) \
-	$(SNDFILE_CFLAGS) $(ESPEAK_CFLAGS)
+	$(SNDFILE_CFLAGS) $(SOXR_CFLAGS) $(ESPEAK_CFLAGS)
 libavcore_a_SOURCES = \
 	src/error.c src/error.h src/fault.c src/fault.h \
 	src/matrix.c src/matrix.h \
@@ -61,7 +61,8 @@ libavcore_a_SOURCES += src/rig.c src/rig.h src/warp.c src/warp.h \
 	src/interior.c src/interior.h src/frame.c src/frame.h \
 	src/meshdraw.c src/meshdraw.h
 # --- audio and demo core ---
-libavcore_a_SOURCES += src/audio.c src/audio.h src/synth.c src/synth.h \
+libavcore_a_SOURCES += src/frontend.c src/frontend.h \
+	src/audio.c src/audio.h src/synth.c src/synth.h \
 	src/viseme.c src/viseme.h src/mouth.c src/mouth.h src/demo.c src/demo.h
 
 libavstore_a_CFLAGS = $(BASE_CFLAGS) $(SQLITE_CFLAGS)
@@ -158,6 +159,9 @@ LDADD = libavapp.a libavstore.a libavcore.a $(CMOCKA_LIBS) $(SQLITE_LIBS) \
 # tests (it is not a test).
 noinst_PROGRAMS = tests/mkdata
 tests_mkdata_LDADD = libavcore.a $(CORE_LIBS) $(MATIO_LIBS)
+# features compares the front end's output across files and times it.
+noinst_PROGRAMS += tests/features
+tests_features_LDADD = libavcore.a $(CORE_LIBS)
 
 SH_TESTS = tests/layout.sh tests/e2e-import.sh tests/e2e-bad-input.sh \
 	tests/e2e-concurrent.sh tests/man-help.sh tests/e2e-crash.sh \
@@ -192,13 +196,13 @@ tests_test_warp_scalar_SOURCES = tests/test-warp.c src/warp.c
 tests_test_warp_scalar_CFLAGS = $(AM_CFLAGS) -DWARP_NO_SIMD
 endif
 # --- audio and demo tests ---
-SH_TESTS += tests/e2e-wav.sh tests/e2e-demo.sh
+SH_TESTS += tests/e2e-wav.sh tests/e2e-demo.sh tests/e2e-frontend.sh
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-audio tests/test-demo
 endif
 # --- workbench tests ---
 SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh tests/e2e-tui-valgrind.sh \
-	tests/e2e-tui-rows.sh
+	tests/e2e-tui-rows.sh tests/e2e-tui-sound.sh
 if HAVE_CMOCKA
 # The list and key code alone, with curses and without the store.
 check_PROGRAMS += tests/test-tui
@@ -253,7 +257,7 @@ bench: all
 .PHONY: bench
 EXTRA_DIST += bench/run bench/bench-demo.sh bench/bench-tui.sh \
 	bench/bench-cv.sh bench/bench-warp.sh bench/bench-warp-peers.py \
-	bench/bench-speed.sh bench/bench-choose.sh
+	bench/bench-speed.sh bench/bench-choose.sh bench/bench-frontend.sh
 # The warp benchmark's program (make bench runs it, not make check).
 noinst_PROGRAMS += bench/bench-warp
 bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)

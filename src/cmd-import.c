@@ -9,6 +9,7 @@
 #include "csv.h"
 #include "face.h"
 #include "featureset.h"
+#include "frontend.h"
 #include "fileio.h"
 #include "import.h"
 #include "matfile.h"
@@ -24,7 +25,7 @@ static int cmd_import_exec(struct cmd_ctx *, int, char **);
 
 enum { OPT_NAME = OPTDEF_LONG_ONLY, OPT_AUDIO, OPT_VISUAL, OPT_SILENCE,
     OPT_FPS, OPT_IMAGE, OPT_MESH, OPT_RIG, OPT_REPLACE, OPT_LABELS,
-    OPT_COEFFS, OPT_CONTEXT, OPT_WINDOW, OPT_FIT, OPT_LIPS };
+    OPT_COEFFS, OPT_CONTEXT, OPT_WINDOW, OPT_FIT, OPT_LIPS, OPT_CMN, OPT_FLOOR };
 
 static const struct optdef import_options[] = {
 	{ "name", OPT_NAME, "NAME", "the name (for mat, the prefix of "
@@ -43,6 +44,10 @@ static const struct optdef import_options[] = {
 	    "(default 2)" },
 	{ "window", OPT_WINDOW, "SECONDS", "wav: the analysis window (default "
 	    "twice the hop, 1/15 s at 30 fps)" },
+	{ "cmn", OPT_CMN, "HOW", "wav: cepstral mean normalisation, "
+	    "recording (default) or none" },
+	{ "floor", OPT_FLOOR, "DBFS", "wav: frames whose energy is at or "
+	    "under DBFS are silence (default -55)" },
 	{ "fps", OPT_FPS, "RATE", "frames a second (default 30)" },
 	{ "image", OPT_IMAGE, "FILE", "face: the neutral image, PNG or JPEG" },
 	{ "mesh", OPT_MESH, "FILE", "face: the triangle mesh (with --fit: the "
@@ -65,7 +70,8 @@ const struct cmd_entry cmd_import_entry = {
 	    "[--silence T1,T2] [--fps RATE] [--replace]\n"
 	    "wav FILE... --name NAME [--visual V.csv] [--labels STRING] "
 	    "[--silence T1,T2] [--fps RATE] [--coeffs N] [--context N] "
-	    "[--window SECONDS] [--replace]\n"
+	    "[--window SECONDS] [--cmn none|recording] [--floor DBFS] "
+	    "[--replace]\n"
 	    "face --image IMG (--mesh MESH | --fit X1,Y1,X2,Y2 [--mesh "
 	    "TEMPLATE]) [--lips TOP,BOTTOM] --name NAME [--rig FILE] "
 	    "[--replace]",
@@ -100,6 +106,7 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 	o->fps = 30;
 	o->coeffs = 12;
 	o->context = 2;
+	o->cmn = -1;
 	cmd_parse_init(&p, &cmd_import_entry, argc, argv);
 	while ((c = cmd_getopt(&p)) != -1) {
 		switch (c) {
@@ -141,6 +148,27 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 			}
 			o->wav_opts = 1;
 			break;
+		case OPT_CMN:
+			o->cmn = frontend_cmn_parse(p.arg);
+			if (o->cmn < 0) {
+				cmd_usage(&cmd_import_entry, "--cmn is none or "
+				    "recording");
+				return -1;
+			}
+			o->wav_opts = 1;
+			break;
+		case OPT_FLOOR:
+			if (cmd_parse_double(&cmd_import_entry, "--floor",
+			    p.arg, &o->floor) != 0)
+				return -1;
+			if (o->floor < -200 || o->floor > 0) {
+				cmd_usage(&cmd_import_entry, "--floor is from -200 "
+				    "to 0 dBFS");
+				return -1;
+			}
+			o->has_floor = 1;
+			o->wav_opts = 1;
+			break;
 		case OPT_FPS:
 			if (cmd_parse_double(&cmd_import_entry, "--fps", p.arg,
 			    &o->fps) != 0)
@@ -180,7 +208,8 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 static int
 import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 {
-	struct import_set p;
+	struct import_wav w;
+	struct featureset *fs = &w.p.fs;
 	struct averr err;
 	int rc;
 
@@ -194,17 +223,22 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 	    strlen(o->labels) > 1000))
 		return cmd_usage(&cmd_import_entry, "--labels takes 1 to 1000 "
 		    "characters");
-	p.replace = o->replace;
-	if (import_wav_set(o, &p.fs, &err) != 0)
+	memset(&w, 0, sizeof w);
+	w.p.replace = o->replace;
+	if (import_wav_set(o, fs, &w.sounds, &err) != 0)
 		return cmd_error(&cmd_import_entry, &err);
-	rc = import_in_one_transaction(ctx->db_path, import_put_set, &p, &err);
+	w.nsounds = o->nfiles;
+	rc = import_in_one_transaction(ctx->db_path, import_put_wav, &w, &err);
 	if (rc == 0)
 		printf("%-24s %6zu frames  audio %zu x %zu  visual %zu x %zu  "
-		    "%d utterances  silence %.6g,%.6g\n", p.fs.name,
-		    p.fs.audio.rows, p.fs.audio.rows, p.fs.audio.cols,
-		    p.fs.visual.rows, p.fs.visual.cols, p.fs.nsegs,
-		    p.fs.silence[0], p.fs.silence[1]);
-	featureset_free(&p.fs);
+		    "%d utterances  silence %.6g,%.6g  %zu speech frames, %zu "
+		    "under %g dBFS\n", fs->name, fs->audio.rows, fs->audio.rows,
+		    fs->audio.cols, fs->visual.rows, fs->visual.cols,
+		    fs->nsegs, fs->silence[0], fs->silence[1],
+		    featureset_speech_frames(fs), featureset_quiet_frames(fs),
+		    fs->fe.floor_dbfs);
+	featureset_free(fs);
+	import_sounds_free(w.sounds, w.nsounds);
 	return rc == 0 ? CMD_OK : cmd_error(&cmd_import_entry, &err);
 }
 
@@ -549,7 +583,8 @@ cmd_import_exec(struct cmd_ctx *ctx, int argc, char **argv)
 			return CMD_USAGE;
 		if (o.wav_opts && import_kinds[k].run != import_wav)
 			return cmd_usage(&cmd_import_entry, "--labels, --coeffs, "
-			    "--context and --window are for import wav");
+			    "--context, --window, --cmn and --floor are for "
+			    "import wav");
 		return import_kinds[k].run(ctx, &o);
 	}
 	return cmd_usage(&cmd_import_entry, "unknown kind of import (mat, csv, "

@@ -7,7 +7,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
+#include "audio.h"
 #include "cmd.h"
 #include "csv.h"
 #include "face.h"
@@ -32,7 +34,7 @@ static int cmd_render_exec(struct cmd_ctx *, int, char **);
 
 enum { OPT_TRACK = OPTDEF_LONG_ONLY, OPT_ON, OPT_FACE, OPT_FORMAT, OPT_SCALE,
     OPT_OUTSIDE, OPT_FPS, OPT_AUDIO, OPT_SHEET, OPT_JSON, OPT_REPLACE,
-    OPT_INTERIOR, OPT_SIZE, OPT_ZOOM };
+    OPT_INTERIOR, OPT_SIZE, OPT_ZOOM, OPT_NO_AUDIO, OPT_FIT_AUDIO };
 
 static const struct optdef render_options[] = {
 	{ "track", OPT_TRACK, "FILE", "the visual track, a CSV of w,h1,h2 a "
@@ -54,7 +56,11 @@ static const struct optdef render_options[] = {
 	    "shrinking, bilinear when enlarging)" },
 	{ "zoom", OPT_ZOOM, "N", "frames N times the face's size" },
 	{ "fps", OPT_FPS, "RATE", "frames a second (default 30, or the set's)" },
-	{ "audio", OPT_AUDIO, "WAV", "mp4: the sound track" },
+	{ "audio", OPT_AUDIO, "FILE", "mp4: the sound track (default: the "
+	    "sound the set was made from)" },
+	{ "no-audio", OPT_NO_AUDIO, NULL, "mp4: no sound track" },
+	{ "fit-audio", OPT_FIT_AUDIO, NULL, "mp4: trim or pad a sound of "
+	    "another length to the video's" },
 	{ "sheet", OPT_SHEET, NULL, "also write sheet.png, a contact sheet: "
 	    "the neutral face and the most open frame of each digit or "
 	    "utterance" },
@@ -70,8 +76,9 @@ const struct cmd_entry cmd_render_entry = {
 	    "[--format png|y4m|mp4]\n"
 	    "[--scale S] [--outside source|black] "
 	    "[--interior drawn|black|source|IMG]\n"
-	    "[--size WxH | --zoom N] [--fps RATE] [--audio WAV] [--sheet] "
-	    "[--replace] [--json]",
+	    "[--size WxH | --zoom N] [--fps RATE] [--audio FILE | --no-audio] "
+	    "[--fit-audio]\n"
+	    "[--sheet] [--replace] [--json]",
 	.summary = "Animate a face with a visual track: numbered PNG frames, "
 	    "a Y4M or an MP4 video.",
 	.options = render_options,
@@ -118,9 +125,19 @@ struct render_args {
 	double fps;
 	int has_fps;
 	const char *audio;
+	int no_audio;
+	int fit_audio;
 	int sheet;
 	int json;
 	int replace;
+};
+
+/* The sound of a video: a file of the user's or the set's own, and the
+ * temporary WAV made of it for ffmpeg. */
+struct render_sound {
+	struct audio_signal sig;	/* n 0: none */
+	const char *what;		/* for messages */
+	char tmp[4096];			/* "" until written */
 };
 
 /* A number above 0 and at most max for option opt; -1 after a usage
@@ -186,6 +203,8 @@ parse_args(int argc, char **argv, struct render_args *a)
 		case OPT_FACE: a->face = p.arg; break;
 		case 'o': a->dir = p.arg; break;
 		case OPT_AUDIO: a->audio = p.arg; break;
+		case OPT_NO_AUDIO: a->no_audio = 1; break;
+		case OPT_FIT_AUDIO: a->fit_audio = 1; break;
 		case OPT_SHEET: a->sheet = 1; break;
 		case OPT_JSON: a->json = 1; break;
 		case OPT_REPLACE: a->replace = 1; break;
@@ -255,8 +274,14 @@ parse_args(int argc, char **argv, struct render_args *a)
 		cmd_usage(cmd, "give --size or --zoom, not both");
 		return -1;
 	}
-	if (a->audio != NULL && a->format != RENDER_MP4) {
-		cmd_usage(cmd, "--audio needs --format mp4");
+	if ((a->audio != NULL || a->no_audio || a->fit_audio) &&
+	    a->format != RENDER_MP4) {
+		cmd_usage(cmd, "--audio, --no-audio and --fit-audio need "
+		    "--format mp4");
+		return -1;
+	}
+	if (a->audio != NULL && a->no_audio) {
+		cmd_usage(cmd, "--audio and --no-audio together");
 		return -1;
 	}
 	return 0;
@@ -309,7 +334,7 @@ print_frame_runs(FILE *fp, const int *frames, size_t n)
 static int
 load_run_track(struct store *st, const struct render_args *a,
     struct matrix *track, struct featureset *fs, struct export_record *e,
-    struct averr *err)
+    struct render_sound *snd, struct averr *err)
 {
 	struct model model;
 	struct run_info run;
@@ -326,6 +351,19 @@ load_run_track(struct store *st, const struct render_args *a,
 		if (!a->has_fps)
 			e->fps = fs->fps;
 		rc = 0;
+		if (a->format == RENDER_MP4 && !a->no_audio &&
+		    a->audio == NULL) {
+			rc = store_set_sound_signal(st, fs, track->rows,
+			    &snd->sig, err);
+			snd->what = "the set's sound";
+		}
+		if (rc == 0 && a->has_fps && a->fps != fs->fps &&
+		    a->format == RENDER_MP4 && !a->no_audio &&
+		    (snd->sig.n > 0 || a->audio != NULL))
+			rc = averr_set(err, "--fps %g is not the %g fps of set "
+			    "'%s': its sound would run out of step with the "
+			    "mouth; leave --fps out, or give --no-audio", a->fps,
+			    fs->fps, fs->name);
 	}
 	store_run_free(&run);
 	model_free(&model);
@@ -362,6 +400,53 @@ check_folder(struct store *st, struct outdir *out, int replace,
 		    "(%s, %d in all); use --replace to remove them, or another "
 		    "folder", out->path, first, nfiles);
 	return 0;
+}
+
+/*
+ * Bring snd to frames / fps seconds: a sound more than one frame longer
+ * or shorter is refused, or with fit trimmed or padded with silence,
+ * said on stderr; then write it to a temporary WAV in dir.
+ */
+static int
+sound_prepare(struct render_sound *snd, size_t frames, double fps, int fit,
+    const char *dir, struct averr *err)
+{
+	double want_s = (double)frames / fps;
+	double have_s = (double)snd->sig.n / snd->sig.rate;
+	size_t want = (size_t)llround(want_s * snd->sig.rate);
+	int fd;
+
+	if (fabs(have_s - want_s) > 1 / fps) {
+		if (!fit)
+			return averr_set(err, "%s: %.2f s of sound for %zu frames "
+			    "(%.2f s at %g fps), more than a frame apart; "
+			    "--fit-audio trims or pads it", snd->what, have_s,
+			    frames, want_s, fps);
+		fprintf(stderr, "avanim: render: %s: %.2f s of sound %s to "
+		    "%.2f s (%zu frames at %g fps)\n", snd->what, have_s,
+		    have_s > want_s ? "trimmed" : "padded with silence",
+		    want_s, frames, fps);
+	}
+	if (want != snd->sig.n) {
+		double *x = realloc(snd->sig.x, (want > 0 ? want : 1) *
+		    sizeof *x);
+
+		if (x == NULL)
+			return averr_set(err, "out of memory for the sound");
+		for (size_t i = snd->sig.n; i < want; i++)
+			x[i] = 0;
+		snd->sig.x = x;
+		snd->sig.n = want;
+	}
+	snprintf(snd->tmp, sizeof snd->tmp, "%s/.sound-XXXXXX", dir);
+	fd = mkstemp(snd->tmp);
+	if (fd < 0) {
+		snd->tmp[0] = '\0';
+		return averr_set(err, "%s: cannot write a temporary sound file "
+		    "there", dir);
+	}
+	close(fd);
+	return audio_save_wav(snd->tmp, &snd->sig, err);
 }
 
 /* The store's part: begin (marking the exports whose files --replace
@@ -481,7 +566,7 @@ frame_look(const struct render_args *a, const struct face *f,
 
 static int
 render_from(struct cmd_ctx *ctx, const struct render_args *a,
-    struct matrix *track, struct averr *err)
+    struct matrix *track, struct render_sound *snd, struct averr *err)
 {
 	struct store *st = NULL;
 	struct face f;
@@ -504,7 +589,7 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	memset(&e, 0, sizeof e);
 	e.fps = a->fps;
 	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, err) != 0 ||
-	    (a->run != NULL && load_run_track(st, a, track, &fs, &e,
+	    (a->run != NULL && load_run_track(st, a, track, &fs, &e, snd,
 	    err) != 0) ||
 	    store_face_get(st, a->face, &f, err) != 0)
 		goto out;
@@ -528,6 +613,9 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	if (check_folder(st, &out, a->replace, err) != 0)
 		goto out;
 	e.folder = out.path;
+	if (snd->sig.n > 0 && sound_prepare(snd, track->rows, e.fps,
+	    a->fit_audio, out.path, err) != 0)
+		goto out;
 	snprintf(path, sizeof path, "%s%s", out.path, a->format == RENDER_PNG ?
 	    "" : a->format == RENDER_Y4M ? "/video.y4m" : "/video.mp4");
 	e.face_id = f.id;
@@ -549,7 +637,7 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	o.dir = a->dir;
 	o.out = &out;
 	o.fps = e.fps;
-	o.audio = a->audio;
+	o.audio = snd->tmp[0] != '\0' ? snd->tmp : NULL;
 	o.sheet = a->sheet;
 	o.segs = fs.segs;
 	o.nsegs = fs.nsegs;
@@ -597,6 +685,7 @@ cmd_render_exec(struct cmd_ctx *ctx, int argc, char **argv)
 {
 	struct render_args a;
 	struct matrix track = { 0, 0, NULL };
+	struct render_sound snd;
 	struct averr err;
 	char ffmpeg[4096];
 	int rc;
@@ -606,13 +695,20 @@ cmd_render_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	if (a.format == RENDER_MP4 &&
 	    mp4_find_ffmpeg(ffmpeg, sizeof ffmpeg, &err) != 0)
 		return cmd_error(&cmd_render_entry, &err);
-	if (a.audio != NULL && file_check_regular(a.audio, &err) != 0)
+	memset(&snd, 0, sizeof snd);
+	snd.what = a.audio;
+	if (a.audio != NULL && audio_load(a.audio, &snd.sig, &err) != 0)
 		return cmd_error(&cmd_render_entry, &err);
-	if (a.track != NULL && load_track(a.track, &track, &err) != 0)
+	if (a.track != NULL && load_track(a.track, &track, &err) != 0) {
+		audio_signal_free(&snd.sig);
 		return cmd_error(&cmd_render_entry, &err);
+	}
 	/* A dead ffmpeg must make a write fail, not kill avanim. */
 	signal(SIGPIPE, SIG_IGN);
-	rc = render_from(ctx, &a, &track, &err);
+	rc = render_from(ctx, &a, &track, &snd, &err);
+	if (snd.tmp[0] != '\0')
+		unlink(snd.tmp);
+	audio_signal_free(&snd.sig);
 	matrix_free(&track);
 	return rc == 0 ? CMD_OK : cmd_error(&cmd_render_entry, &err);
 }

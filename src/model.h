@@ -7,6 +7,7 @@
 #include "error.h"
 #include "featureset.h"
 #include "inputs.h"
+#include "frontend.h"
 #include "mlp.h"
 
 /* The most networks a model has: a committee of up to 16 for each of
@@ -31,7 +32,9 @@
  * speaks only for the dimensions in use[k] (bit d for dimension d; a
  * joint network may learn a dimension another network predicts).
  * smooth is the window of the moving average that smooths the
- * predicted track (odd, 1 for none). Owns its networks.
+ * predicted track (odd, 1 for none). fe is the front end of the features
+ * it was trained on (dims 0 until known: model_check then takes it to be
+ * external of the networks' inputs). Owns its networks.
  */
 struct model {
 	int nnets;
@@ -40,6 +43,7 @@ struct model {
 	struct inputs in[MODEL_MAX_NETS];
 	unsigned use[MODEL_MAX_NETS];
 	int smooth;
+	struct frontend fe;
 };
 
 /* Network k (its mlp and first_dim set) takes a set's features as they
@@ -69,8 +73,8 @@ int model_check(const struct model *m, struct averr *err);
 int model_committee(const struct model *m);
 
 /*
- * The weights text of m (see avanim-weights(1)): architecture, scaling
- * and weights, every double with 17 significant digits so that parsing
+ * The weights text of m (see avanim-weights(1)): the front end,
+ * architecture, scaling and weights, every double with 17 significant digits so that parsing
  * it gives back the same bits. *text is malloc'd, owned by the caller.
  */
 int model_format(const struct model *m, char **text, struct averr *err);
@@ -79,7 +83,8 @@ int model_format(const struct model *m, char **text, struct averr *err);
  * Parse a weights text of size bytes into m (initialised here). Strict:
  * any unknown word, wrong count, non-finite or extra value fails with
  * "NAME: line N: problem"; sizes are checked against the limits before
- * anything is allocated. name is the file, for messages.
+ * anything is allocated. name is the file, for messages. A file of
+ * version 1, older than the front end, reads as external features.
  */
 int model_parse(const char *text, size_t size, const char *name,
     struct model *m, struct averr *err);

@@ -428,6 +428,17 @@ train_model(struct model *model, const struct featureset *train,
 	ng = plan(o, (int)train->audio.cols, g);
 	model->nnets = ng * o->committee;
 	model->smooth = o->smooth;
+	featureset_frontend(train, &model->fe);
+	if (valid != NULL) {
+		struct frontend vfe;
+		char a[FRONTEND_TEXT_MAX], b[FRONTEND_TEXT_MAX];
+
+		featureset_frontend(valid, &vfe);
+		if (!frontend_same(&model->fe, &vfe))
+			return averr_set(err, "%s was made by '%s', %s by '%s'",
+			    train->name, frontend_text(&model->fe, a),
+			    valid->name, frontend_text(&vfe, b));
+	}
 	res->nnets = model->nnets;
 	if (pool_init(&p, train, valid, g, ng, o, err) != 0)
 		goto done;
