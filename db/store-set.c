@@ -35,6 +35,27 @@ bind_matrix(struct store *st, sqlite3_stmt *stmt, int idx,
 	return 0;
 }
 
+/* Bind a small per-frame matrix (the energies) in the row itself, as
+ * little-endian doubles; NULL when empty. */
+static int
+bind_inline_matrix(sqlite3_stmt *stmt, int idx, const struct matrix *m,
+    struct averr *err)
+{
+	size_t n = matrix_blob_size(m);
+	unsigned char *blob;
+
+	if (n == 0)
+		return sqlite3_bind_null(stmt, idx) == SQLITE_OK ? 0 :
+		    averr_set(err, "cannot store the set");
+	blob = malloc(n);
+	if (blob == NULL)
+		return averr_set(err, "out of memory");
+	matrix_to_blob(m, blob);
+	if (sqlite3_bind_blob64(stmt, idx, blob, n, free) != SQLITE_OK)
+		return averr_set(err, "cannot store the set");
+	return 0;
+}
+
 int
 store_set_put_segments(struct store *st, int64_t set_id,
     const struct segment *segs, int nsegs, struct averr *err)
@@ -120,7 +141,10 @@ store_set_put(struct store *st, struct featureset *fs, int replace,
 	store_bind_text(stmt, 15, fs->provenance);
 	if (fs->fe.dims > 0)
 		store_bind_text(stmt, 16, frontend_text(&fs->fe, fe));
-	bind_matrix(stmt, 17, &fs->energy);
+	if (bind_inline_matrix(stmt, 17, &fs->energy, err) != 0) {
+		sqlite3_finalize(stmt);
+		return -1;
+	}
 	if (fs->sound_set != 0)
 		sqlite3_bind_int64(stmt, 18, fs->sound_set);
 	sqlite3_bind_int64(stmt, 19, fs->sound_frame);

@@ -137,7 +137,7 @@ struct render_args {
 struct render_sound {
 	struct audio_signal sig;	/* n 0: none */
 	const char *what;		/* for messages */
-	char tmp[4096];			/* "" until written */
+	char tmp[4096 + 32];		/* "" until written */
 };
 
 /* A number above 0 and at most max for option opt; -1 after a usage

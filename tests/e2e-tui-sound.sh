@@ -36,7 +36,7 @@ wait_for 'track +demo on digits' "x opens Export with the run's track"
 keys l l
 wait_for 'sound +the set.s own' "the sound is the set's by default"
 keys Enter
-wait_for 'done: [0-9]+ frames in export-demo-digits/video.mp4' \
+wait_for 'done: [0-9]+ frames in .*export-demo-digits/video.mp4' \
 	"the MP4 render finishes"
 # has_audio FILE: the file has an audio stream.
 has_audio() {
@@ -47,10 +47,12 @@ has_audio "$TMP/export-demo-digits/video.mp4" &&
 	pass "the workbench's MP4 carries the set's sound" ||
 	fail "the workbench's MP4 has no sound"
 
-# No sound: the same folder again, as the second export.
-first=$(screen | sed -n 's/^ export-\([0-9]*\) .*export-demo-digits.*/\1/p' | head -1)
+# No sound: the same folder again, as the next export (emptied first: a
+# render never writes over another export's files without --replace).
+first=$(screen | sed -n 's/^ export-\([0-9]*\) .*export.*/\1/p' | head -1)
 keys a
 wait_for 'sound +none' "a chooses no sound"
+rm -f "$TMP/export-demo-digits/video.mp4"
 keys Enter
 wait_for "^ export-$((first + 1)) +done +mp4 " "the silent render finishes"
 has_audio "$TMP/export-demo-digits/video.mp4" &&

@@ -357,7 +357,7 @@ test_weights_errors(void **state)
 	expect_parse_error(bad, "visual dimension 1 is predicted by 2");
 	free(bad);
 	bad = edit(t, "inputs 4 0 4 0 1 0", "inputs 4 0 4 3 2 0");
-	expect_parse_error(bad, "line 6: context 3:2");
+	expect_parse_error(bad, "line 7: context 3:2");
 	free(bad);
 	bad = edit(t, "inputs 4 0 4 0 1 0", "inputs 4 2 4 0 1 0");
 	expect_parse_error(bad, "outside the frame");
