@@ -38,7 +38,7 @@ list_runs(struct store *st, struct json *j, struct averr *err)
 			json_kv_string(j, "name", r[k].name);
 			json_kv_string(j, "status", r[k].status);
 			json_kv_string(j, "algo", r[k].algo);
-			json_kv_string(j, "hidden", r[k].hidden);
+			json_kv_int_list(j, "hidden", r[k].hidden);
 			json_kv_int(j, "nets", r[k].nets);
 			json_kv_int(j, "epochs", r[k].epochs);
 			json_kv_double(j, "best_valid_mse",
@@ -139,7 +139,7 @@ show_run_json(const struct run_info *r, const struct train_epoch *e,
 	json_kv_string(&j, "name", r->name);
 	json_kv_string(&j, "status", r->status);
 	json_kv_string(&j, "algo", r->algo);
-	json_kv_string(&j, "hidden", r->hidden);
+	json_kv_int_list(&j, "hidden", r->hidden);
 	json_kv_int(&j, "nets", r->nets);
 	json_key(&j, "config");
 	if (r->config != NULL)
@@ -177,7 +177,7 @@ show_run_json(const struct run_info *r, const struct train_epoch *e,
 
 		summarise(e, n, net, &c);
 		json_object_begin(&j);
-		json_kv_int(&j, "net", net);
+		json_kv_int(&j, "net", net + 1);
 		json_kv_int(&j, "epochs", c.epochs);
 		json_kv_int(&j, "best_epoch", c.best_epoch);
 		json_kv_double(&j, "best_train_mse", c.best_train);

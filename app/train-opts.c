@@ -279,6 +279,15 @@ algo_params(struct json *j, const struct train_opts *o)
 	}
 }
 
+void
+train_opt_hidden_json(struct json *j, const struct train_opts *o)
+{
+	char text[128];
+
+	train_opt_hidden_text(o, text, sizeof text);
+	json_kv_int_list(j, "hidden", text);
+}
+
 /* The configuration object, pretty-printed to fp. */
 static void
 write_config(FILE *fp, const struct train_opts *o, const char *train,
@@ -289,11 +298,7 @@ write_config(FILE *fp, const struct train_opts *o, const char *train,
 	json_init(&j, fp);
 	json_object_begin(&j);
 	json_kv_string(&j, "algo", train_algo_name(o->algo));
-	json_key(&j, "hidden");
-	json_array_begin(&j);
-	for (int l = 0; o->algo != TRAIN_RIDGE && l < o->nhidden; l++)
-		json_int(&j, o->hidden[l]);
-	json_array_end(&j);
+	train_opt_hidden_json(&j, o);
 	json_kv_string(&j, "mode", o->joint ? "joint" : "per-dim");
 	json_kv_int(&j, "committee", o->committee);
 	json_kv_string(&j, "train", train);

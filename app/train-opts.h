@@ -8,6 +8,8 @@
 #include "optdef.h"
 #include "train.h"
 
+struct json;
+
 /* The keys of the training options; a command's own keys start at
  * TRAIN_OPT_NEXT. */
 enum {
@@ -93,6 +95,10 @@ int train_opt_text(int key, const struct train_opts *o, char *buf,
  * bytes; "" for ridge, which has none. */
 void train_opt_hidden_text(const struct train_opts *o, char *buf,
     size_t size);
+
+/* "hidden": the hidden layer sizes as a JSON list of integers, null for
+ * ridge, which has none (avanim(5), JSON). */
+void train_opt_hidden_json(struct json *j, const struct train_opts *o);
 
 /* A run's configuration, every training option of o with the names of
  * its training and validation sets, as a JSON object on one line, as

@@ -212,11 +212,7 @@ write_cv(struct json *j, const void *arg)
 	json_key(j, "config");
 	json_object_begin(j);
 	json_kv_string(j, "algo", train_algo_name(o->algo));
-	json_key(j, "hidden");
-	json_array_begin(j);
-	for (int l = 0; o->algo != TRAIN_RIDGE && l < o->nhidden; l++)
-		json_int(j, o->hidden[l]);
-	json_array_end(j);
+	train_opt_hidden_json(j, o);
 	json_kv_string(j, "mode", o->joint ? "joint" : "per-dim");
 	json_kv_int(j, "committee", o->committee);
 	json_kv_int(j, "epochs", o->max_epochs);

@@ -160,7 +160,7 @@ print_result(const char *name, const char *status,
 		json_array_begin(&j);
 		for (int k = 0; k < r->nnets; k++) {
 			json_object_begin(&j);
-			json_kv_int(&j, "net", k);
+			json_kv_int(&j, "net", k + 1);
 			json_kv_int(&j, "epochs", r->net[k].epochs);
 			json_kv_int(&j, "best_epoch", r->net[k].best_epoch);
 			json_kv_double(&j, "best_train_mse",

@@ -5,6 +5,7 @@
 
 #include <inttypes.h>
 #include <math.h>
+#include <stdlib.h>
 
 void
 json_init(struct json *j, FILE *fp)
@@ -171,4 +172,26 @@ json_kv_double(struct json *j, const char *key, double v)
 {
 	json_key(j, key);
 	json_double(j, v);
+}
+
+void
+json_kv_int_list(struct json *j, const char *key, const char *text)
+{
+	char *end;
+
+	json_key(j, key);
+	if (text == NULL || *text == '\0') {
+		json_null(j);
+		return;
+	}
+	json_array_begin(j);
+	while (*text != '\0') {
+		long long v = strtoll(text, &end, 10);
+
+		if (end == text)
+			break;
+		json_int(j, v);
+		text = *end == ',' ? end + 1 : end;
+	}
+	json_array_end(j);
 }

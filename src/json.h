@@ -40,5 +40,8 @@ void json_finish(struct json *j);
 void json_kv_string(struct json *j, const char *key, const char *s);
 void json_kv_int(struct json *j, const char *key, int64_t v);
 void json_kv_double(struct json *j, const char *key, double v);
+/* "key": a list of integers made from text of comma-separated integers
+ * ("20,10" gives [20, 10]); NULL or "" gives null. */
+void json_kv_int_list(struct json *j, const char *key, const char *text);
 
 #endif
