@@ -198,7 +198,7 @@ tests_test_tui_LDADD = $(CMOCKA_LIBS) $(CURSES_LIBS)
 endif
 # --- usability tests ---
 SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \
-	tests/e2e-ux.sh tests/e2e-tui-eval.sh tests/e2e-tui-form.sh
+	tests/e2e-ux.sh tests/e2e-tui-eval.sh tests/e2e-tui-form.sh tests/e2e-json.sh
 # --- fuzz replay tests ---
 # make check replays every fuzz target (tests/fuzz/) over its seeds and
 # the kept regression inputs; ./configure --enable-fuzzing builds them as
@@ -217,7 +217,7 @@ tests_fuzz_replay_LDADD = libavcore.a $(CORE_LIBS)
 TESTS = $(SH_TESTS) $(check_PROGRAMS)
 EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp \
 	$(SH_TESTS) tests/tui-lib.sh tests/honest-split.sh tests/mat5.py \
-	tests/fuzz/make-seeds.sh tests/fuzz/regress
+	tests/fuzz/make-seeds.sh tests/fuzz/regress tests/json-schema.jq
 # --- extra test files ---
 
 # make fuzz-smoke: every libFuzzer target for FUZZ_SECONDS from its seeds
