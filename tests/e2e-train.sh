@@ -124,7 +124,8 @@ expect_rc 0 "train ridge"
 av train --train syn/train --valid syn/valid --name joint --joint --layers 8,4 --algo lm --committee 1
 expect_rc 0 "train a joint two-layer LM network"
 av show joint --json
-[ "$(field nets)" = 1 ] && [ "$(field hidden)" = "8,4" ] && pass "joint run has 1 network 8,4" || fail "joint: nets $(field nets) hidden $(field hidden)"
+hidden=$(tr -d ' \n' <"$TMP/out" | sed -n 's/^{[^[]*"hidden":\(\[[0-9,]*\]\).*/\1/p')
+[ "$(field nets)" = 1 ] && [ "$hidden" = "[8,4]" ] && pass "joint run has 1 network 8,4" || fail "joint: nets $(field nets) hidden $hidden"
 grep -q '"mu": \[' "$TMP/out" && ! grep -A2 '"mu": \[' "$TMP/out" | grep -q null &&
 	pass "LM records mu" || fail "LM mu missing"
 av predict joint --on syn/valid -o "$TMP/pj.csv"
