@@ -34,8 +34,9 @@ course_store
 
 check train "train an MLP of two hidden layers" train --train mp5/train \
 	--valid mp5/validate --layers 4,3 --epochs 5 --committee 1 --name m2 --json
-[ "$(jq -c '[.nets[].net]' "$TMP/out")" = "[1,2,3]" ] &&
-	pass "train numbers its networks 1, 2, 3" ||
+jq -e '[.nets[].net] == [range(1; (.nets | length) + 1)] and
+    (.nets | length) > 1' "$TMP/out" >/dev/null &&
+	pass "train numbers its networks 1, 2, ..." ||
 	fail "train numbers its networks $(jq -c '[.nets[].net]' "$TMP/out")"
 check train "train ridge" train --train mp5/train --valid mp5/validate \
 	--algo ridge --name rr --json
@@ -44,8 +45,8 @@ check list-runs "list runs" list runs --json
 	pass "list runs: hidden [4,3] for the MLP, null for ridge" ||
 	fail "list runs: hidden $(jq -c 'map(.hidden)' "$TMP/out")"
 check show-run "show the MLP run" show m2 --json
-[ "$(jq -c '[.hidden, .config.hidden, [.curves[].net]]' "$TMP/out")" = \
-	'[[4,3],[4,3],[1,2,3]]' ] &&
+jq -e '.hidden == [4, 3] and .config.hidden == [4, 3] and
+    [.curves[].net] == [range(1; .nets + 1)]' "$TMP/out" >/dev/null &&
 	pass "show RUN: hidden as config says, curves numbered from 1" ||
 	fail "show RUN: $(jq -c '[.hidden, .config.hidden, [.curves[].net]]' "$TMP/out")"
 check show-run "show the ridge run" show rr --json

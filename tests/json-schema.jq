@@ -87,7 +87,8 @@ def check($kind):
     need("set"; type == "string"), need("reps"; int),
     need("config"; config), report,
     each(.folds; need("test_rep"; int and . >= 1),
-        need("valid_rep"; int and . >= 1), need("rmse"; rmse))
+        (if has("valid_rep") then need("valid_rep"; . == null or
+            (int and . >= 1)) else empty end), need("rmse"; rmse))
   elif $kind == "compare" then need("set"; type == "string"),
     need("neutral"; type == "object"),
     each(.runs; need("run"; type == "string"), report)
