@@ -28,7 +28,7 @@
 static int cmd_render_exec(struct cmd_ctx *, int, char **);
 
 enum { OPT_TRACK = OPTDEF_LONG_ONLY, OPT_ON, OPT_FACE, OPT_FORMAT, OPT_SCALE,
-    OPT_OUTSIDE, OPT_FPS, OPT_AUDIO, OPT_SHEET, OPT_JSON };
+    OPT_OUTSIDE, OPT_FPS, OPT_AUDIO, OPT_SHEET, OPT_JSON, OPT_REPLACE };
 
 static const struct optdef render_options[] = {
 	{ "track", OPT_TRACK, "FILE", "the visual track, a CSV of w,h1,h2 a "
@@ -48,6 +48,8 @@ static const struct optdef render_options[] = {
 	{ "sheet", OPT_SHEET, NULL, "also write sheet.png, a contact sheet: "
 	    "the neutral face and the most open frame of each digit or "
 	    "utterance" },
+	{ "replace", OPT_REPLACE, NULL, "remove the output files already in "
+	    "the folder (an earlier export's, marked replaced)" },
 	{ "json", OPT_JSON, NULL, "print the export as JSON" },
 	{ NULL, 0, NULL, NULL }
 };
@@ -57,13 +59,32 @@ const struct cmd_entry cmd_render_entry = {
 	.usage = "(RUN --on SET | --track TRACK.csv) --face FACE -o DIR "
 	    "[--format png|y4m|mp4]\n"
 	    "[--scale S] [--outside source|black] [--fps RATE] [--audio WAV] "
-	    "[--sheet] [--json]",
+	    "[--sheet] [--replace] [--json]",
 	.summary = "Animate a face with a visual track: numbered PNG frames, "
 	    "a Y4M or an MP4 video.",
 	.options = render_options,
 	.exec = cmd_render_exec,
 };
 
+/* Set by SIGINT and SIGTERM during a render: it stops after the frame
+ * it is on, removes what it wrote and forgets its export. */
+static volatile sig_atomic_t render_stop;
+
+static void
+on_stop_signal(int sig)
+{
+	(void)sig;
+	render_stop = 1;
+}
+
+/* The progress bar, and a stop when a signal came. */
+static int
+render_progress(void *bar, double done, double total, const char *what)
+{
+	if (render_stop)
+		return 1;
+	return progress_bar_update(bar, done, total, what);
+}
 
 /* The most runs of bad frames the warning lists one by one. */
 #define RENDER_WARN_RUNS 12
@@ -82,6 +103,7 @@ struct render_args {
 	const char *audio;
 	int sheet;
 	int json;
+	int replace;
 };
 
 /* A number above 0 and at most max for option opt; -1 after a usage
@@ -124,6 +146,7 @@ parse_args(int argc, char **argv, struct render_args *a)
 		case OPT_AUDIO: a->audio = p.arg; break;
 		case OPT_SHEET: a->sheet = 1; break;
 		case OPT_JSON: a->json = 1; break;
+		case OPT_REPLACE: a->replace = 1; break;
 		case OPT_FORMAT:
 			if (render_format_parse(p.arg, &a->format) != 0) {
 				cmd_usage(cmd, "--format is png, y4m or mp4");
@@ -248,8 +271,41 @@ load_run_track(struct store *st, const struct render_args *a,
 	return rc;
 }
 
-/* The store's part: begin, then finish or abandon, each in its own
- * transaction. */
+/*
+ * A folder that holds output files (an earlier export's, or of no export
+ * in this store) is refused, naming them, unless replace: then they are
+ * removed (and the exports marked replaced when this one begins).
+ */
+static int
+check_folder(struct store *st, struct outdir *out, int replace,
+    struct averr *err)
+{
+	char what[128], first[OUTFILE_NAME_MAX + 1];
+	int64_t id;
+	int nexp, nfiles;
+
+	nexp = store_export_in_folder(st, out->path, &id, what, sizeof what,
+	    err);
+	if (nexp < 0 || (nfiles = outdir_find_outputs(out, first, sizeof first,
+	    err)) < 0)
+		return -1;
+	if (replace)
+		return nfiles > 0 ? outdir_remove_outputs(out, err) : 0;
+	if (nexp > 0 && nfiles > 0)
+		return averr_set(err, "%s: holds the files of export-%lld (%s)"
+		    "%s; use --replace to remove them, or another folder",
+		    out->path, (long long)id, what, nexp > 1 ? " and others" :
+		    "");
+	if (nfiles > 0)
+		return averr_set(err, "%s: holds output files of no export "
+		    "(%s, %d in all); use --replace to remove them, or another "
+		    "folder", out->path, first, nfiles);
+	return 0;
+}
+
+/* The store's part: begin (marking the exports whose files --replace
+ * removed), then finish, or forget a render that failed and removed its
+ * files; each in its own transaction. */
 static int
 export_step(struct store *st, struct export_record *e, int step,
     struct averr *err)
@@ -259,12 +315,14 @@ export_step(struct store *st, struct export_record *e, int step,
 	if (store_begin(st, err) != 0)
 		return -1;
 	if (step == 0)
-		rc = store_export_begin(st, e, err);
+		rc = store_export_begin(st, e, err) != 0 ||
+		    store_export_mark_replaced(st, e->folder, e->id,
+		    err) != 0 ? -1 : 0;
 	else if (step == 1)
 		rc = store_export_finish(st, e->id, e->frames, e->width,
 		    e->height, e->fps, err);
 	else
-		rc = store_export_abandon(st, e->id, e->frames, err);
+		rc = store_export_forget(st, e->id, err);
 	if (rc != 0) {
 		store_rollback(st);
 		return -1;
@@ -335,10 +393,12 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	struct render_result res;
 	struct export_record e;
 	struct progress_bar bar;
-	char path[4096], what[512];
+	char path[4096 + 16], what[512];
+	struct outdir out;
+	struct sigaction sa, old_int, old_term;
 	int *bad = NULL;
 	size_t nbad = 0;
-	int rc = -1;
+	int rc = -1, opened = 0;
 
 	face_init(&f);
 	featureset_init(&fs);
@@ -364,9 +424,13 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 		print_frame_runs(stderr, bad, nbad);
 		fputc('\n', stderr);
 	}
-	if (render_make_dir(a->dir, err) != 0)
+	if (outdir_open(&out, a->dir, err) != 0)
 		goto out;
-	snprintf(path, sizeof path, "%s%s", a->dir, a->format == RENDER_PNG ?
+	opened = 1;
+	if (check_folder(st, &out, a->replace, err) != 0)
+		goto out;
+	e.folder = out.path;
+	snprintf(path, sizeof path, "%s%s", out.path, a->format == RENDER_PNG ?
 	    "" : a->format == RENDER_Y4M ? "/video.y4m" : "/video.mp4");
 	e.face_id = f.id;
 	e.face_name = f.name;
@@ -383,6 +447,7 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	memset(&o, 0, sizeof o);
 	o.format = a->format;
 	o.dir = a->dir;
+	o.out = &out;
 	o.fps = e.fps;
 	o.outside = a->outside;
 	o.audio = a->audio;
@@ -390,9 +455,17 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	o.segs = fs.segs;
 	o.nsegs = fs.nsegs;
 	progress_bar_init(&bar, stderr);
-	o.progress = progress_bar_update;
+	o.progress = render_progress;
 	o.progress_ctx = &bar;
+	render_stop = 0;
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = on_stop_signal;
+	sigemptyset(&sa.sa_mask);
+	sigaction(SIGINT, &sa, &old_int);
+	sigaction(SIGTERM, &sa, &old_term);
 	rc = render_track(&f.image, &f.mesh, &rig, track, &o, &res, err);
+	sigaction(SIGINT, &old_int, NULL);
+	sigaction(SIGTERM, &old_term, NULL);
 	progress_bar_end(&bar);
 	e.frames = (int64_t)res.frames;
 	if (rc == 0) {
@@ -405,6 +478,8 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 		export_step(st, &e, 2, &ignored);
 	}
 out:
+	if (opened)
+		outdir_close(&out);
 	e.face_name = NULL;
 	e.track = NULL;
 	e.path = NULL;

@@ -10,6 +10,7 @@
 #include "cmd.h"
 #include "featureset.h"
 #include "json.h"
+#include "mlp.h"
 #include "model.h"
 #include "progress.h"
 #include "run.h"
@@ -19,6 +20,7 @@
 #include "table.h"
 #include "train.h"
 #include "train-opts.h"
+#include "text.h"
 
 static int cmd_train_exec(struct cmd_ctx *, int, char **);
 
@@ -122,10 +124,8 @@ parse_args(int argc, char **argv, struct train_args *a)
 		    "--train SET and --valid SET are missing");
 		return -1;
 	}
-	if (a->name != NULL && (a->name[0] == '\0' || strlen(a->name) > 200 ||
-	    strpbrk(a->name, " \t\n:") != NULL)) {
-		cmd_usage(cmd, "--name must be 1 to 200 characters without "
-		    "spaces or ':'");
+	if (a->name != NULL && name_check(a->name, "--name", &err) != 0) {
+		cmd_usage(cmd, err.msg);
 		return -1;
 	}
 	train_opts_settle(&a->o);
@@ -263,13 +263,15 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	sigaction(SIGINT, &sa, &old_int);
 	sigaction(SIGTERM, &sa, &old_term);
 	/* the run is recorded before training starts, in its own
-	 * transaction, so that others see it running */
+	 * transaction, so that others see it running; not when training
+	 * cannot start for want of memory */
 	memset(&rs, 0, sizeof rs);
 	rs.name = a.name;
 	rs.opts = &a.o;
 	rs.train = &tr;
 	rs.valid = &va;
-	if (run_record_begin(&lv.rec, st, &rs, &err) != 0)
+	if (mlp_blas_headroom(&err) != 0 ||
+	    run_record_begin(&lv.rec, st, &rs, &err) != 0)
 		goto restore;
 	lv.nnets = lv.rec.nnets;
 	lv.max_epochs = a.o.max_epochs;
