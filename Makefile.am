@@ -216,7 +216,7 @@ SH_TESTS += tests/e2e-store-safety.sh tests/e2e-output-safety.sh \
 	tests/e2e-limits.sh tests/e2e-refusals.sh
 # --- usability tests ---
 SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \
-	tests/e2e-ux.sh tests/e2e-tui-eval.sh tests/e2e-tui-form.sh
+	tests/e2e-ux.sh tests/e2e-tui-eval.sh tests/e2e-tui-form.sh tests/e2e-json.sh
 # --- fuzz replay tests ---
 # make check replays every fuzz target (tests/fuzz/) over its seeds and
 # the kept regression inputs; ./configure --enable-fuzzing builds them as
@@ -236,7 +236,7 @@ tests_fuzz_replay_LDADD = libavcore.a $(CORE_LIBS)
 TESTS = $(SH_TESTS) $(check_PROGRAMS)
 EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp \
 	$(SH_TESTS) tests/tui-lib.sh tests/honest-split.sh tests/mat5.py \
-	tests/fuzz/make-seeds.sh tests/fuzz/regress
+	tests/fuzz/make-seeds.sh tests/fuzz/regress tests/json-schema.jq
 # --- extra test files ---
 EXTRA_DIST += tests/face.py
 

@@ -564,11 +564,7 @@ train_config_members(struct json *j, const struct train_opts *o)
 
 	train_opts_algo_text(o, text, sizeof text);
 	json_kv_string(j, "algo", text);
-	json_key(j, "hidden");
-	json_array_begin(j);
-	for (int l = 0; train_opts_has_hidden(o) && l < o->nhidden; l++)
-		json_int(j, o->hidden[l]);
-	json_array_end(j);
+	train_opt_hidden_json(j, o);
 	json_kv_string(j, "mode", o->joint ? "joint" : "per-dim");
 	json_kv_int(j, "committee", o->committee);
 	json_kv_string(j, "committee_by", o->stop_on == TRAIN_STOP_ON_REP ?
@@ -595,6 +591,15 @@ train_config_members(struct json *j, const struct train_opts *o)
 	json_kv_int(j, "seed", (int64_t)o->seed);
 	json_kv_int(j, "smooth", o->smooth);
 	algo_params(j, o);
+}
+
+void
+train_opt_hidden_json(struct json *j, const struct train_opts *o)
+{
+	char text[128];
+
+	train_opt_hidden_text(o, text, sizeof text);
+	json_kv_int_list(j, "hidden", text);
 }
 
 /* The configuration object, pretty-printed to fp. */
