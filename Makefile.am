@@ -162,7 +162,8 @@ check_PROGRAMS += tests/test-matrix tests/test-csv tests/test-mesh \
 	tests/test-store tests/test-matfile tests/test-image
 endif
 # --- training tests ---
-SH_TESTS += tests/e2e-train.sh tests/e2e-train-real.sh
+SH_TESTS += tests/e2e-train.sh tests/e2e-train-real.sh \
+	tests/e2e-runs-stopped.sh
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-mlp tests/test-train
 endif

@@ -10,6 +10,7 @@
 #include "evalreport.h"
 #include "json.h"
 #include "predict.h"
+#include "run.h"
 #include "store-eval.h"
 #include "store-run.h"
 #include "utterance.h"
@@ -51,21 +52,18 @@ eval_model_on_set(const struct model *model, const struct featureset *fs,
 
 int
 eval_run_on_set(struct store *st, const char *run,
-    const struct featureset *fs, struct metrics_result *out,
-    struct averr *err)
+    const struct featureset *fs, struct metrics_result *out, char *note,
+    size_t size, struct averr *err)
 {
 	struct model model;
 	struct metrics m;
-	char *text;
 	int rc;
 
 	memset(out, 0, sizeof *out);
-	if (store_run_weights(st, run, &text, err) != 0)
+	if (run_load_model(st, run, &model, note, size, err) != 0) {
+		model_free(&model);
 		return -1;
-	rc = model_parse(text, strlen(text), run, &model, err);
-	free(text);
-	if (rc != 0)
-		return -1;
+	}
 	metrics_init(&m);
 	rc = eval_model_on_set(&model, fs, &m, NULL, err);
 	if (rc == 0)

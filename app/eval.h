@@ -30,10 +30,12 @@ int eval_check_set(const struct featureset *fs, struct averr *err);
 int eval_model_on_set(const struct model *model, const struct featureset *fs,
     struct metrics *m, struct metrics *also, struct averr *err);
 
-/* Measure the stored run named run on fs; *out as metrics_finish. */
+/* Measure the stored run named run on fs; *out as metrics_finish. A
+ * run without usable weights is refused, and note (size bytes, may be
+ * NULL) says what is used of a stopped one (run_load_model). */
 int eval_run_on_set(struct store *st, const char *run,
-    const struct featureset *fs, struct metrics_result *out,
-    struct averr *err);
+    const struct featureset *fs, struct metrics_result *out, char *note,
+    size_t size, struct averr *err);
 
 /*
  * Store an evaluation of kind ("eval" or "cv") in one transaction, with

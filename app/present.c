@@ -13,6 +13,7 @@
 #include "evalreport.h"
 #include "jsonread.h"
 #include "metrics.h"
+#include "run.h"
 #include "spark.h"
 #include "store-eval.h"
 #include "store-run.h"
@@ -132,6 +133,8 @@ show_run_json(const struct run_info *r, const struct train_epoch *e,
     size_t n)
 {
 	struct json j;
+	char why[RUN_WHY_MAX];
+	int usable;
 
 	json_init(&j, stdout);
 	json_object_begin(&j);
@@ -170,6 +173,14 @@ show_run_json(const struct run_info *r, const struct train_epoch *e,
 	json_kv_string(&j, "stop_reason", r->stop_reason);
 	json_key(&j, "has_weights");
 	json_bool(&j, r->has_weights);
+	usable = run_usable(r, e, n, why, sizeof why);
+	json_key(&j, "usable");
+	json_bool(&j, usable);
+	json_key(&j, "usable_why");
+	if (why[0] != '\0')
+		json_string(&j, why);
+	else
+		json_null(&j);
 	json_key(&j, "curves");
 	json_array_begin(&j);
 	for (int net = 0; net < r->nets; net++) {
@@ -249,6 +260,8 @@ show_run_text(const struct run_info *r, const struct train_epoch *e,
 	    ">BEST", ">FIRST_TRAIN", ">BEST_TRAIN", ">BEST_VALID",
 	    ">LAST_TRAIN" };
 	struct table t;
+	char why[RUN_WHY_MAX];
+	int usable;
 	int joint = r->config != NULL &&
 	    strstr(r->config, "\"mode\": \"joint\"") != NULL;
 
@@ -274,6 +287,9 @@ show_run_text(const struct run_info *r, const struct train_epoch *e,
 	if (r->finished[0])
 		printf("finished     %s UTC\n", r->finished);
 	printf("weights      %s\n", r->has_weights ? "yes" : "none yet");
+	usable = run_usable(r, e, n, why, sizeof why);
+	printf("usable       %s%s%s\n", usable ? "yes" : "no",
+	    why[0] != '\0' ? ": " : "", why);
 	printf("config       %s\n", r->config ? r->config : "-");
 	if (n == 0)
 		return;

@@ -183,3 +183,92 @@ run_cancel(const struct run_info *u, struct averr *err)
 		    (long long)u->pid, u->name);
 	return 0;
 }
+
+/* The first network of r that has no trained epoch in e[0..n), or -1. */
+static int
+untrained_net(const struct run_info *r, const struct train_epoch *e,
+    size_t n)
+{
+	for (int net = 0; net < r->nets; net++) {
+		int trained = 0;
+
+		for (size_t k = 0; k < n && !trained; k++)
+			trained = e[k].net == net && e[k].epoch > 0;
+		if (!trained)
+			return net;
+	}
+	return -1;
+}
+
+int
+run_usable(const struct run_info *r, const struct train_epoch *e,
+    size_t n, char *why, size_t size)
+{
+	int net;
+
+	if (strcmp(r->status, "running") == 0) {
+		snprintf(why, size, "is still training");
+		return 0;
+	}
+	if (strcmp(r->status, "failed") == 0) {
+		snprintf(why, size, "failed (%s) and has no usable weights",
+		    r->stop_reason != NULL ? r->stop_reason : "no reason");
+		return 0;
+	}
+	if (!r->has_weights) {
+		snprintf(why, size, "has no weights");
+		return 0;
+	}
+	if (strcmp(r->status, "done") == 0) {
+		snprintf(why, size, "%s", "");
+		return 1;
+	}
+	/* stopped: usable only when every network trained */
+	if ((net = untrained_net(r, e, n)) >= 0) {
+		snprintf(why, size, "was %s before network %d of %d trained; "
+		    "it has no usable weights", r->status, net + 1, r->nets);
+		return 0;
+	}
+	snprintf(why, size, "was %s at epoch %d; using its best weights",
+	    r->status, r->epochs);
+	return 1;
+}
+
+int
+run_load_model(struct store *st, const char *run, struct model *model,
+    char *note, size_t size, struct averr *err)
+{
+	struct run_info r;
+	struct train_epoch *e = NULL;
+	size_t n = 0;
+	char why[RUN_WHY_MAX];
+	int ok;
+
+	model_init(model);
+	if (note != NULL && size > 0)
+		note[0] = '\0';
+	if (store_run_get(st, run, &r, err) != 0)
+		return -1;
+	if (store_run_curves(st, r.id, &e, &n, err) != 0) {
+		store_run_free(&r);
+		return -1;
+	}
+	ok = run_usable(&r, e, n, why, sizeof why);
+	free(e);
+	if (!ok) {
+		averr_set(err, "run %s %s", r.name, why);
+		store_run_free(&r);
+		return -1;
+	}
+	if (why[0] != '\0' && note != NULL)
+		snprintf(note, size, "run %s %s", r.name, why);
+	store_run_free(&r);
+	return store_run_model(st, run, model, err);
+}
+
+void
+run_note_print(const char *cmd, const char *note)
+{
+	if (note != NULL && note[0] != '\0')
+		fprintf(stderr, "avanim: %s: warning: %s\n", cmd, note);
+}

@@ -8,6 +8,7 @@
 #include <stdint.h>
 
 #include "error.h"
+#include "model.h"
 #include "featureset.h"
 #include "store.h"
 #include "store-run.h"
@@ -68,5 +69,35 @@ void run_record_free(struct run_record *r);
  * (SIGTERM: it ends after the current epoch, keeping its best weights);
  * -1 saying why when u is not running here. */
 int run_cancel(const struct run_info *u, struct averr *err);
+
+/* The most run_usable writes, with the terminating NUL. */
+#define RUN_WHY_MAX 320
+
+/*
+ * Whether the stored run r, with its curves e[0..n) (store_run_curves),
+ * has weights that can be used: 1 when it has, 0 when it has not. why
+ * (size bytes) says, after the run's name, why not ("has no weights",
+ * "is still training", "failed: ...", "was stopped before network 2
+ * trained"), or for a usable run that did not finish, what is used
+ * ("was stopped at epoch 12; using its best weights"); "" for a run
+ * that is done.
+ */
+int run_usable(const struct run_info *r, const struct train_epoch *e,
+    size_t n, char *why, size_t size);
+
+/*
+ * Load the trained mapping of the stored run named run into model
+ * (initialised here; free with model_free), refusing (-1, err naming the
+ * run and why) a run without usable weights (run_usable). note (size
+ * bytes, may be NULL) is set to "" or, for a run that was stopped, the
+ * warning its users print ("run r4 was stopped at epoch 12; using its
+ * best weights").
+ */
+int run_load_model(struct store *st, const char *run, struct model *model,
+    char *note, size_t size, struct averr *err);
+
+/* Print note, when it is not "", as "avanim: CMD: warning: NOTE" on
+ * stderr: how the commands say they use a stopped run. */
+void run_note_print(const char *cmd, const char *note);
 
 #endif

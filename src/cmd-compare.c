@@ -11,6 +11,7 @@
 #include "evalreport.h"
 #include "json.h"
 #include "metrics.h"
+#include "run.h"
 #include "store.h"
 #include "store-set.h"
 #include "table.h"
@@ -260,8 +261,14 @@ cmd_compare_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		store_close(st);
 		return cmd_error(&cmd_compare_entry, &err);
 	}
-	for (int k = 0; k < n && rc == 0; k++)
-		rc = eval_run_on_set(st, runs[k], &fs, &r[k], &err);
+	for (int k = 0; k < n && rc == 0; k++) {
+		char note[RUN_WHY_MAX + 256];
+
+		rc = eval_run_on_set(st, runs[k], &fs, &r[k], note, sizeof note,
+		    &err);
+		if (rc == 0)
+			run_note_print(cmd_compare_entry.name, note);
+	}
 	if (rc == 0 && as_json)
 		print_json(runs, n, on, r);
 	else if (rc == 0)

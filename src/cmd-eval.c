@@ -8,6 +8,7 @@
 #include "cmd.h"
 #include "eval.h"
 #include "evalreport.h"
+#include "run.h"
 #include "store-set.h"
 
 static int cmd_eval_exec(struct cmd_ctx *, int, char **);
@@ -40,6 +41,7 @@ cmd_eval_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	struct featureset fs;
 	struct metrics_result r;
 	struct averr err;
+	char note[RUN_WHY_MAX + 256];
 	const char *on = NULL, *run;
 	char *json = NULL;
 	int64_t id;
@@ -66,8 +68,9 @@ cmd_eval_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	featureset_init(&fs);
 	memset(&r, 0, sizeof r);
 	if (store_set_get(st, on, &fs, &err) != 0 ||
-	    eval_run_on_set(st, run, &fs, &r, &err) != 0)
+	    eval_run_on_set(st, run, &fs, &r, note, sizeof note, &err) != 0)
 		goto out;
+	run_note_print(cmd_eval_entry.name, note);
 	if ((json = eval_doc_json(run, on, &r)) == NULL) {
 		averr_set(&err, "out of memory");
 		goto out;

@@ -10,6 +10,7 @@
 #include "featureset.h"
 #include "model.h"
 #include "predict.h"
+#include "run.h"
 #include "store.h"
 #include "store-run.h"
 #include "store-set.h"
@@ -61,8 +62,9 @@ cmd_predict_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	struct averr err;
 	struct featureset fs;
 	struct model model;
+	char note[RUN_WHY_MAX + 256];
 	struct matrix track = { 0 };
-	int c, rc = -1;
+	int c, loaded, rc = -1;
 
 	cmd_parse_init(&p, cmd, argc, argv);
 	while ((c = cmd_getopt(&p)) != -1) {
@@ -80,9 +82,11 @@ cmd_predict_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, &err) != 0)
 		return cmd_error(cmd, &err);
 	featureset_init(&fs);
-	model_init(&model);
-	if (store_run_model(st, p.args[0], &model, &err) == 0 &&
-	    store_set_get(st, on, &fs, &err) == 0 &&
+	loaded = run_load_model(st, p.args[0], &model, note, sizeof note,
+	    &err) == 0;
+	if (loaded)
+		run_note_print(cmd->name, note);
+	if (loaded && store_set_get(st, on, &fs, &err) == 0 &&
 	    predict_track(&model, &fs, &track, &err) == 0) {
 		if (output == NULL) {
 			rc = csv_write(stdout, &track, "w,h1,h2");

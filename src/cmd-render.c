@@ -19,6 +19,7 @@
 #include "progress.h"
 #include "render.h"
 #include "rig.h"
+#include "run.h"
 #include "store.h"
 #include "store-export.h"
 #include "store-face.h"
@@ -229,13 +230,19 @@ load_run_track(struct store *st, const struct render_args *a,
 {
 	struct model model;
 	struct run_info run;
+	char note[RUN_WHY_MAX + 256];
 	int rc = -1;
 
 	model_init(&model);
 	memset(&run, 0, sizeof run);
-	if (store_run_get(st, a->run, &run, err) == 0 &&
-	    store_run_model(st, a->run, &model, err) == 0 &&
-	    store_set_get(st, a->on, fs, err) == 0 &&
+	if (store_run_get(st, a->run, &run, err) != 0 ||
+	    run_load_model(st, a->run, &model, note, sizeof note, err) != 0) {
+		store_run_free(&run);
+		model_free(&model);
+		return -1;
+	}
+	run_note_print(cmd_render_entry.name, note);
+	if (store_set_get(st, a->on, fs, err) == 0 &&
 	    predict_track(&model, fs, track, err) == 0) {
 		e->run_id = run.id;
 		e->set_id = fs->id;

@@ -292,7 +292,7 @@ compute(struct tui *t)
 		if (names[k] == NULL)
 			continue;
 		if (eval_run_on_set(t->st, names[k], &e.fs, &e.res[k],
-		    &err) != 0) {
+		    NULL, 0, &err) != 0) {
 			tui_error(t, "%s", err.msg);
 			continue;
 		}
