@@ -182,8 +182,9 @@ if start_slow live; then
 		[ "$(field has_weights)" = true ] &&
 		pass "SIGINT leaves a stopped run with weights" ||
 		fail "after SIGINT: $(field status) $(field stop_reason) $(field has_weights)"
+	# stopped in its first of 9 networks: the others never trained
 	av predict live --on syn/valid -o "$TMP/pl.csv"
-	expect_rc 0 "the stopped run predicts"
+	expect_rc 1 "a run stopped before all its networks trained is refused"
 else
 	fail "the slow run never showed as running: $(cat "$TMP/slow.err")"
 	kill -9 $pid 2>/dev/null
