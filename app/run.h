@@ -32,6 +32,7 @@ struct run_record {
 	char name[256];
 	int nnets;		/* networks the run trains */
 	int epochs;		/* epochs so far, over all networks */
+	int net, last_epoch;	/* the network reporting, its last epoch */
 	struct train_epoch *buf;	/* epochs not yet written */
 	size_t n, cap;
 	double last_flush;	/* progress_now() of the last write */

@@ -22,7 +22,7 @@
 
 static int cmd_cv_exec(struct cmd_ctx *, int, char **);
 
-enum { OPT_ON = TRAIN_OPT_NEXT, OPT_BY, OPT_REPS, OPT_JSON };
+enum { OPT_ON = TRAIN_OPT_NEXT, OPT_BY, OPT_REPS, OPT_JSON, OPT_SHARD };
 
 static const struct optdef cv_options[] = {
 	{ "on", OPT_ON, "SET", "the set to cross-validate on (with a visual "
@@ -32,6 +32,9 @@ static const struct optdef cv_options[] = {
 	{ "reps", OPT_REPS, "N", "the set's utterances are N repetitions "
 	    "(default 8); one fold each" },
 	TRAIN_OPTIONS,
+	{ "shard", OPT_SHARD, "FILE", "store the set and the evaluation in "
+	    "the store FILE (made when missing) instead of this one, for "
+	    "merge" },
 	{ "json", OPT_JSON, NULL, "print the result as JSON" },
 	{ NULL, 0, NULL, NULL }
 };
@@ -39,7 +42,7 @@ static const struct optdef cv_options[] = {
 const struct cmd_entry cmd_cv_entry = {
 	.name = "cv",
 	.usage = "--on SET [--by repetition] [--reps N] "
-	    TRAIN_OPTIONS_USAGE " [--json]",
+	    TRAIN_OPTIONS_USAGE " [--shard FILE] [--json]",
 	.summary = "Cross-validate training by repetition: each repetition "
 	    "held out in turn; the pooled errors are stored.",
 	.options = cv_options,
@@ -51,7 +54,7 @@ const struct cmd_entry cmd_cv_entry = {
 #define CV_MAX_REPS 100
 
 struct cv_args {
-	const char *on;
+	const char *on, *shard;
 	long reps;
 	int as_json;
 	struct train_opts o;
@@ -78,7 +81,7 @@ usage_fail(const char *why)
 static int
 parse_args(int argc, char **argv, struct cv_args *a)
 {
-	struct train_opt_state s = { 0, 0 };
+	struct train_opt_state s = { 0 };
 	struct cmd_parse p;
 	struct averr err;
 	int c;
@@ -91,6 +94,7 @@ parse_args(int argc, char **argv, struct cv_args *a)
 		switch (c) {
 		case OPT_ON: a->on = p.arg; break;
 		case OPT_JSON: a->as_json = 1; break;
+		case OPT_SHARD: a->shard = p.arg; break;
 		case OPT_BY:
 			if (strcmp(p.arg, "repetition") != 0)
 				return usage_fail("--by: the folds are by "
@@ -134,7 +138,8 @@ run_fold(const struct featureset *fs, const struct cv_args *a, int per,
 	struct metrics_result r;
 
 	for (int k = 0; k < a->reps; k++)
-		if (k != f->test_rep && k != f->valid_rep) {
+		if (k != f->test_rep && (f->valid_rep < 0 ||
+		    k != f->valid_rep)) {
 			lo[n] = k * per;
 			hi[n++] = k * per + per - 1;
 		}
@@ -144,14 +149,19 @@ run_fold(const struct featureset *fs, const struct cv_args *a, int per,
 	model_init(&model);
 	metrics_init(&own);
 	if (utterance_subset(fs, lo, hi, n, &tr, err) != 0 ||
-	    utterance_subset(fs, &vl, &vh, 1, &va, err) != 0 ||
+	    (f->valid_rep >= 0 &&
+	    utterance_subset(fs, &vl, &vh, 1, &va, err) != 0) ||
 	    utterance_subset(fs, &tl, &th, 1, &te, err) != 0)
 		goto out;
 	tr.name = strdup("train");
 	va.name = strdup("valid");
 	te.name = strdup("test");
 	f->train_frames = featureset_speech_frames(&tr);
-	if (train_model(&model, &tr, &va, &a->o, NULL, NULL, &res, err) != 0 ||
+	if (a->o.trace != NULL)
+		fprintf(a->o.trace, "fold %d test repetition %d\n",
+		    f->test_rep + 1, f->test_rep + 1);
+	if (train_model(&model, &tr, f->valid_rep >= 0 ? &va : NULL, &a->o,
+	    NULL, NULL, &res, err) != 0 ||
 	    eval_model_on_set(&model, &te, pooled, &own, err) != 0 ||
 	    metrics_finish(&own, &r, err) != 0)
 		goto out;
@@ -211,20 +221,7 @@ write_cv(struct json *j, const void *arg)
 	json_kv_int(j, "reps", a->reps);
 	json_key(j, "config");
 	json_object_begin(j);
-	json_kv_string(j, "algo", train_algo_name(o->algo));
-	json_key(j, "hidden");
-	json_array_begin(j);
-	for (int l = 0; o->algo != TRAIN_RIDGE && l < o->nhidden; l++)
-		json_int(j, o->hidden[l]);
-	json_array_end(j);
-	json_kv_string(j, "mode", o->joint ? "joint" : "per-dim");
-	json_kv_int(j, "committee", o->committee);
-	json_kv_int(j, "epochs", o->max_epochs);
-	json_kv_double(j, "goal", o->goal);
-	json_kv_int(j, "seed", (int64_t)o->seed);
-	json_kv_int(j, "smooth", o->smooth);
-	if (o->algo == TRAIN_RIDGE)
-		json_kv_double(j, "lambda", o->lambda);
+	train_config_members(j, o);
 	json_object_end(j);
 	json_kv_double(j, "elapsed_s", doc->elapsed_s);
 	evalreport_json(j, doc->r);
@@ -233,7 +230,8 @@ write_cv(struct json *j, const void *arg)
 	for (int k = 0; k < a->reps; k++) {
 		json_object_begin(j);
 		json_kv_int(j, "test_rep", folds[k].test_rep + 1);
-		json_kv_int(j, "valid_rep", folds[k].valid_rep + 1);
+		if (folds[k].valid_rep >= 0)
+			json_kv_int(j, "valid_rep", folds[k].valid_rep + 1);
 		json_kv_int(j, "train_frames",
 		    (int64_t)folds[k].train_frames);
 		json_kv_int(j, "frames", (int64_t)folds[k].test.frames);
@@ -256,20 +254,63 @@ print_text(const struct cv_args *a, int64_t id,
 	    ">H2", ">ALL", ">EPOCHS" };
 	struct table t;
 
+	char algo[64], valid[16];
+
+	train_opts_algo_text(&a->o, algo, sizeof algo);
 	printf("eval-%lld: cv on %s by repetition, %ld folds, %s, %.1f s\n\n",
-	    (long long)id, a->on, a->reps, train_algo_name(a->o.algo),
-	    elapsed_s);
+	    (long long)id, a->on, a->reps, algo, elapsed_s);
 	table_init(&t, 10, head);
-	for (int k = 0; k < a->reps; k++)
-		table_addf(&t, "%d\t%d\t%d\t%zu\t%zu\t%.3f\t%.3f\t%.3f\t%.3f\t%d",
-		    k + 1, folds[k].test_rep + 1, folds[k].valid_rep + 1,
+	for (int k = 0; k < a->reps; k++) {
+		if (folds[k].valid_rep >= 0)
+			snprintf(valid, sizeof valid, "%d",
+			    folds[k].valid_rep + 1);
+		else
+			snprintf(valid, sizeof valid, "the rest");
+		table_addf(&t, "%d\t%d\t%s\t%zu\t%zu\t%.3f\t%.3f\t%.3f\t%.3f\t%d",
+		    k + 1, folds[k].test_rep + 1, valid,
 		    folds[k].train_frames, folds[k].test.frames,
 		    folds[k].test.rmse[VIS_W], folds[k].test.rmse[VIS_H1],
 		    folds[k].test.rmse[VIS_H2], folds[k].test.rmse[METRIC_ALL],
 		    folds[k].epochs);
+	}
 	table_print(&t, stdout);
 	printf("\npooled over the held-out frames:\n\n");
 	evalreport_print(stdout, r);
+}
+
+/* The set fs and the evaluation into the shard store at path (made
+ * when missing), in one transaction; a set of that name already there
+ * must be the same. */
+static int
+store_in_shard(const char *path, struct featureset *fs,
+    const struct metrics_result *r, const char *json, int64_t *id,
+    struct averr *err)
+{
+	struct store *sh;
+	int have, rc;
+
+	if (store_open(&sh, path, STORE_OPEN_CREATE, err) != 0)
+		return -1;
+	if ((have = store_set_exists(sh, fs->name, err)) < 0) {
+		store_close(sh);
+		return -1;
+	}
+	rc = 0;
+	if (!have) {
+		if (store_begin(sh, err) != 0) {
+			store_close(sh);
+			return -1;
+		}
+		rc = store_set_put(sh, fs, 0, err);
+		if (rc == 0)
+			rc = store_commit(sh, err);
+		else
+			store_rollback(sh);
+	}
+	if (rc == 0)
+		rc = eval_store(sh, "cv", NULL, fs->name, r, json, id, NULL, err);
+	store_close(sh);
+	return rc;
 }
 
 static int
@@ -307,12 +348,17 @@ cmd_cv_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		goto out;
 	}
 	per = fs.nsegs / (int)a.reps;
+	a.o.rep_len = per;
+	a.o.trace = train_trace_open();
 	t0 = progress_now();
 	progress_bar_init(&bar, stderr);
 	for (int k = 0; k < a.reps; k++) {
 		memset(&folds[k], 0, sizeof folds[k]);
 		folds[k].test_rep = k;
-		folds[k].valid_rep = (k + 1) % (int)a.reps;
+		/* a committee by repetition stops on training repetitions:
+		 * no repetition is set aside */
+		folds[k].valid_rep = a.o.stop_on == TRAIN_STOP_ON_REP ? -1 :
+		    (k + 1) % (int)a.reps;
 		progress_bar_update(&bar, k, (double)a.reps, "fold");
 		if (run_fold(&fs, &a, per, &folds[k], &pooled, &err) != 0) {
 			progress_bar_end(&bar);
@@ -330,7 +376,9 @@ cmd_cv_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		averr_set(&err, "out of memory");
 		goto out;
 	}
-	if (eval_store(st, "cv", NULL, a.on, &r, json, &id, NULL, &err) != 0)
+	if (a.shard != NULL ? store_in_shard(a.shard, &fs, &r, json, &id,
+	    &err) != 0 : eval_store(st, "cv", NULL, a.on, &r, json, &id,
+	    NULL, &err) != 0)
 		goto out;
 	if (a.as_json)
 		fputs(json, stdout);
@@ -338,6 +386,8 @@ cmd_cv_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		print_text(&a, id, &r, folds, progress_now() - t0);
 	rc = 0;
 out:
+	if (a.o.trace != NULL)
+		fclose(a.o.trace);
 	free(json);
 	metrics_result_free(&r);
 	metrics_free(&pooled);

@@ -89,7 +89,7 @@ static int
 parse_args(int argc, char **argv, struct train_args *a)
 {
 	const struct cmd_entry *cmd = &cmd_train_entry;
-	struct train_opt_state s = { 0, 0 };
+	struct train_opt_state s = { 0 };
 	struct cmd_parse p;
 	struct averr err;
 	int c;
@@ -138,7 +138,7 @@ parse_args(int argc, char **argv, struct train_args *a)
 
 static void
 print_result(const char *name, const char *status,
-    const struct train_result *r, int joint, int as_json)
+    const struct train_result *r, const unsigned *use, int as_json)
 {
 	static const char *const dims[] = { "w", "h1", "h2" };
 	static const char *const head[] = { ">NET", "PREDICTS", ">EPOCHS",
@@ -180,11 +180,19 @@ print_result(const char *name, const char *status,
 	    "%.6g\n", name, status, train_stop_word(r->stop), r->epochs,
 	    r->elapsed_s, r->best_valid_mse);
 	table_init(&t, 7, head);
-	for (int k = 0; k < r->nnets; k++)
+	for (int k = 0; k < r->nnets; k++) {
+		char predicts[16] = "";
+
+		for (int d = 0; d < VIS_DIMS; d++)
+			if ((use[k] >> d) & 1u)
+				snprintf(predicts + strlen(predicts),
+				    sizeof predicts - strlen(predicts), "%s%s",
+				    predicts[0] != '\0' ? "," : "", dims[d]);
 		table_addf(&t, "%d\t%s\t%d\t%d\t%.6g\t%.6g\t%s", k + 1,
-		    joint ? "w,h1,h2" : dims[k % VIS_DIMS], r->net[k].epochs,
+		    predicts, r->net[k].epochs,
 		    r->net[k].best_epoch, r->net[k].best_train_mse,
 		    r->net[k].best_valid_mse, train_stop_word(r->net[k].stop));
+	}
 	table_print(&t, stdout);
 }
 
@@ -233,6 +241,7 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	struct run_start rs;
 	struct sigaction sa, old_int, old_term;
 	char *weights = NULL;
+	unsigned use[MODEL_MAX_NETS] = { 0 };
 	int trc, rc = CMD_FAIL;
 
 	if (parse_args(argc, argv, &a) != 0)
@@ -265,7 +274,10 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	lv.nnets = lv.rec.nnets;
 	lv.max_epochs = a.o.max_epochs;
 	progress_bar_init(&lv.bar, stderr);
+	a.o.trace = train_trace_open();
 	trc = train_model(&model, &tr, &va, &a.o, on_epoch, &lv, &res, &err);
+	if (a.o.trace != NULL)
+		fclose(a.o.trace);
 	progress_bar_end(&lv.bar);
 	if (lv.failed) {
 		err = lv.rec.err;
@@ -273,6 +285,7 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	}
 	if (trc == 0 && model_format(&model, &weights, &err) != 0)
 		trc = -1;
+	memcpy(use, model.use, sizeof use);
 	model_free(&model);
 	/* the end of the run: the last epochs and the result together */
 	if (run_record_finish(&lv.rec, trc, &res, weights, err.msg,
@@ -283,7 +296,7 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	}
 	if (trc == 0) {
 		print_result(lv.rec.name, res.stop == TRAIN_STOP_CANCEL ?
-		    "stopped" : "done", &res, a.o.joint, a.as_json);
+		    "stopped" : "done", &res, use, a.as_json);
 		if (res.stop == TRAIN_STOP_CANCEL)
 			fprintf(stderr, "avanim: train: stopped by a signal; "
 			    "run %s keeps the best weights so far\n",
