@@ -40,7 +40,7 @@ stop_after_epochs() {
 }
 
 # --- a stopped run with one network: usable, with a warning ---
-if stop_after_epochs one --joint --committee 1; then
+if stop_after_epochs one --joint --committee 1 --context 0 --deltas none; then
 	av show one --json
 	[ "$(json status)" = stopped ] && [ "$(json usable)" = true ] &&
 		pass "the stopped one-network run is usable" ||
