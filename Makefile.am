@@ -21,11 +21,12 @@ AM_LDFLAGS = -Wl,--as-needed $(SAN_LDFLAGS)
 noinst_LIBRARIES = libavcore.a libavstore.a libavapp.a libavtui.a
 libavcore_a_CFLAGS = $(BASE_CFLAGS) $(MATIO_CFLAGS) $(ZLIB_CFLAGS) $(PNG_CFLAGS) \
 	$(JPEG_CFLAGS) $(NETTLE_CFLAGS) $(LAPACKE_CFLAGS) $(FFTW_CFLAGS) \
-	$(SNDFILE_CFLAGS) $(ESPEAK_CFLAGS)
+	$(SNDFILE_CFLAGS) $(SOXR_CFLAGS) $(ESPEAK_CFLAGS)
 libavcore_a_SOURCES = \
 	src/error.c src/error.h src/fault.c src/fault.h \
 	src/matrix.c src/matrix.h \
-	src/fileio.c src/fileio.h \
+	src/fileio.c src/fileio.h src/outfile.c src/outfile.h \
+	src/text.c src/text.h \
 	src/image.c src/image.h \
 	src/mesh.c src/mesh.h \
 	src/csv.c src/csv.h \
@@ -55,9 +56,13 @@ libavcore_a_SOURCES += src/utterance.c src/utterance.h \
 # --- rendering core ---
 libavcore_a_SOURCES += src/rig.c src/rig.h src/warp.c src/warp.h \
 	src/y4m.c src/y4m.h src/mp4.c src/mp4.h src/font.c src/font.h \
-	src/sheet.c src/sheet.h src/render.c src/render.h
+	src/sheet.c src/sheet.h src/render.c src/render.h \
+	src/meshfit.c src/meshfit.h src/resample.c src/resample.h \
+	src/interior.c src/interior.h src/frame.c src/frame.h \
+	src/meshdraw.c src/meshdraw.h
 # --- audio and demo core ---
-libavcore_a_SOURCES += src/audio.c src/audio.h src/synth.c src/synth.h \
+libavcore_a_SOURCES += src/frontend.c src/frontend.h \
+	src/audio.c src/audio.h src/synth.c src/synth.h \
 	src/viseme.c src/viseme.h src/mouth.c src/mouth.h src/demo.c src/demo.h
 
 libavstore_a_CFLAGS = $(BASE_CFLAGS) $(SQLITE_CFLAGS)
@@ -86,7 +91,8 @@ libavtui_a_SOURCES = tui/tui.h
 libavtui_a_SOURCES += tui/workbench.c tui/workbench.h tui/keys.c tui/keys.h \
 	tui/colour.c tui/colour.h tui/draw.c tui/draw.h tui/list.c tui/list.h \
 	tui/screen-data.c tui/screen-runs.c tui/screen-eval.c \
-	tui/screen-preview.c tui/screen-export.c tui/track.c tui/track.h
+	tui/screen-preview.c tui/screen-export.c tui/track.c tui/track.h \
+	tui/screen-face.c
 
 # --- the program ---
 bin_PROGRAMS = avanim
@@ -153,6 +159,9 @@ LDADD = libavapp.a libavstore.a libavcore.a $(CMOCKA_LIBS) $(SQLITE_LIBS) \
 # tests (it is not a test).
 noinst_PROGRAMS = tests/mkdata
 tests_mkdata_LDADD = libavcore.a $(CORE_LIBS) $(MATIO_LIBS)
+# features compares the front end's output across files and times it.
+noinst_PROGRAMS += tests/features
+tests_features_LDADD = libavcore.a $(CORE_LIBS)
 
 SH_TESTS = tests/layout.sh tests/e2e-import.sh tests/e2e-bad-input.sh \
 	tests/e2e-concurrent.sh tests/man-help.sh tests/e2e-crash.sh \
@@ -178,6 +187,8 @@ check_PROGRAMS += tests/test-metrics
 endif
 # --- rendering tests ---
 SH_TESTS += tests/e2e-render.sh
+# --- face tests ---
+SH_TESTS += tests/e2e-face.sh tests/e2e-face-ece417.sh tests/e2e-tui-face.sh
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-rig tests/test-warp
 # The same tests on the plain C warp that machines without AVX2 use.
@@ -186,13 +197,13 @@ tests_test_warp_scalar_SOURCES = tests/test-warp.c src/warp.c
 tests_test_warp_scalar_CFLAGS = $(AM_CFLAGS) -DWARP_NO_SIMD
 endif
 # --- audio and demo tests ---
-SH_TESTS += tests/e2e-wav.sh tests/e2e-demo.sh
+SH_TESTS += tests/e2e-wav.sh tests/e2e-demo.sh tests/e2e-frontend.sh
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-audio tests/test-demo
 endif
 # --- workbench tests ---
 SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh tests/e2e-tui-valgrind.sh \
-	tests/e2e-tui-rows.sh
+	tests/e2e-tui-rows.sh tests/e2e-tui-sound.sh
 if HAVE_CMOCKA
 # The list and key code alone, with curses and without the store.
 check_PROGRAMS += tests/test-tui
@@ -201,6 +212,9 @@ tests_test_tui_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS)
 tests_test_tui_SOURCES = tests/test-tui.c tui/list.c tui/keys.c
 tests_test_tui_LDADD = $(CMOCKA_LIBS) $(CURSES_LIBS)
 endif
+# --- reliability tests ---
+SH_TESTS += tests/e2e-store-safety.sh tests/e2e-output-safety.sh \
+	tests/e2e-limits.sh tests/e2e-refusals.sh
 # --- usability tests ---
 SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \
 	tests/e2e-ux.sh tests/e2e-tui-eval.sh tests/e2e-tui-form.sh
@@ -213,6 +227,7 @@ FUZZ_SOURCES = tests/fuzz/fuzz.h tests/fuzz/fuzz-csv.c tests/fuzz/fuzz-mesh.c \
 	tests/fuzz/fuzz-image.c tests/fuzz/fuzz-matfile.c tests/fuzz/fuzz-rig.c \
 	tests/fuzz/fuzz-weights.c
 FUZZ_SOURCES += tests/fuzz/fuzz-wav.c
+FUZZ_SOURCES += tests/fuzz/fuzz-mat73.c
 noinst_PROGRAMS += tests/fuzz-replay
 tests_fuzz_replay_SOURCES = tests/fuzz/replay.c $(FUZZ_SOURCES)
 # its own objects' names, apart from the libFuzzer targets' in tests/fuzz/
@@ -224,6 +239,7 @@ EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp \
 	$(SH_TESTS) tests/tui-lib.sh tests/honest-split.sh tests/mat5.py \
 	tests/fuzz/make-seeds.sh tests/fuzz/regress
 # --- extra test files ---
+EXTRA_DIST += tests/face.py
 
 # make fuzz-smoke: every libFuzzer target for FUZZ_SECONDS from its seeds
 # (tests/fuzz/Makefile.am says how).
@@ -242,7 +258,7 @@ bench: all
 .PHONY: bench
 EXTRA_DIST += bench/run bench/bench-demo.sh bench/bench-tui.sh \
 	bench/bench-cv.sh bench/bench-warp.sh bench/bench-warp-peers.py \
-	bench/bench-speed.sh bench/bench-choose.sh
+	bench/bench-speed.sh bench/bench-choose.sh bench/bench-frontend.sh
 # The warp benchmark's program (make bench runs it, not make check).
 noinst_PROGRAMS += bench/bench-warp
 bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)

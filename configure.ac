@@ -35,6 +35,7 @@ AVANIM_DEP([LAPACKE], [lapacke], [liblapacke-dev])
 AVANIM_DEP([BLAS], [blas], [libopenblas-dev])
 AVANIM_DEP([FFTW], [fftw3], [libfftw3-dev])
 AVANIM_DEP([SNDFILE], [sndfile], [libsndfile1-dev])
+AVANIM_DEP([SOXR], [soxr], [libsoxr-dev])
 AVANIM_DEP([ESPEAK], [espeak-ng], [libespeak-ng-dev])
 AVANIM_DEP([CURSES], [ncursesw], [libncurses-dev])
 
@@ -132,7 +133,7 @@ AC_PATH_PROG([PYTHON3_SYSTEM], [python3], [], [/usr/bin])
 
 # What the core library (libavcore.a) needs to link, for every program
 # that links it, in this folder and in tests/fuzz.
-CORE_LIBS='$(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) $(FFTW_LIBS) $(LIBS)'
+CORE_LIBS='$(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) $(FFTW_LIBS) $(SOXR_LIBS) $(LIBS)'
 AC_SUBST([CORE_LIBS])
 
 AC_CONFIG_FILES([Makefile tests/fuzz/Makefile])

@@ -88,11 +88,11 @@ wav_provenance(const struct import_opts *o, const struct audio_opts *ao,
 		at += (size_t)snprintf(s + at, cap - at, " %s (%g Hz, %zu "
 		    "samples, sha256 %s)%s", o->files[k], sig[k].rate,
 		    sig[k].n, sha[k], k + 1 < o->nfiles ? ";" : "");
-	at += (size_t)snprintf(s + at, cap - at, "; real cepstrum, %d "
-	    "coefficients, context %d, window %s%g s, %g fps; silence model "
-	    "%s", ao->coeffs, ao->context, ao->window > 0 ? "" : "2 hops = ",
-	    ao->window > 0 ? ao->window : 2.0 / ao->fps, ao->fps,
-	    estimated ? "estimated (Otsu)" : "given");
+	at += (size_t)snprintf(s + at, cap - at, "; real cepstrum at %g Hz, "
+	    "%d coefficients, context %d, window %s%g s, %g fps; silence "
+	    "model %s", ao->rate, ao->coeffs, ao->context, ao->window > 0 ?
+	    "" : "2 hops = ", ao->window > 0 ? ao->window : 2.0 / ao->fps,
+	    ao->fps, estimated ? "estimated (Otsu)" : "given");
 	if (o->visual != NULL)
 		snprintf(s + at, cap - at, "; visual %s (sha256 %s)", o->visual,
 		    vsha);
@@ -121,34 +121,92 @@ wav_identity(char (*sha)[65], int n, char out[65])
 	free(all);
 }
 
+void
+import_sounds_free(struct set_sound *sounds, int n)
+{
+	for (int k = 0; sounds != NULL && k < n; k++)
+		free(sounds[k].data);
+	free(sounds);
+}
+
+int
+import_put_wav(struct store *st, void *arg, struct averr *err)
+{
+	struct import_wav *w = arg;
+
+	if (import_put_set(st, &w->p, err) != 0)
+		return -1;
+	return store_set_put_sounds(st, w->p.fs.id, w->sounds, w->nsounds,
+	    err);
+}
+
+/* Read sound file f whole into snd (its bytes, for the store) and sig
+ * (decoded to mono). */
+static int
+load_sound(const char *f, struct set_sound *snd, struct audio_signal *sig,
+    struct averr *err)
+{
+	struct filebuf fb = { 0 };
+
+	if (filebuf_read(&fb, f, FILE_MAX_BYTES, err) != 0)
+		return -1;
+	if (audio_decode(fb.data, fb.size, f, sig, err) != 0) {
+		filebuf_free(&fb);
+		return -1;
+	}
+	sha256_hex(fb.data, fb.size, snd->sha256);
+	snd->name = (char *)f;
+	snd->data = fb.data;
+	snd->size = fb.size;
+	return 0;
+}
+
+/* The front-end options o asks for. */
+static void
+wav_audio_opts(const struct import_opts *o, struct audio_opts *ao)
+{
+	audio_opts_default(ao);
+	ao->fps = o->fps;
+	ao->coeffs = o->coeffs;
+	ao->context = o->context;
+	ao->window = o->window;
+	if (o->has_floor)
+		ao->floor = o->floor;
+	if (o->cmn >= 0)
+		ao->cmn = (enum frontend_cmn)o->cmn;
+}
+
 int
 import_wav_set(const struct import_opts *o, struct featureset *fs,
-    struct averr *err)
+    struct set_sound **sounds, struct averr *err)
 {
 	struct audio_signal *sig = NULL;
 	struct audio_opts ao;
+	struct set_sound *snd = NULL;
+	size_t *counts = NULL;
 	char (*sha)[65] = NULL;
 	char vsha[65] = "";
 	int rc = -1;
 
 	featureset_init(fs);
-	audio_opts_default(&ao);
-	ao.fps = o->fps;
-	ao.coeffs = o->coeffs;
-	ao.context = o->context;
-	ao.window = o->window;
+	if (sounds != NULL)
+		*sounds = NULL;
+	wav_audio_opts(o, &ao);
 	sig = calloc((size_t)o->nfiles, sizeof *sig);
 	sha = calloc((size_t)o->nfiles, sizeof *sha);
-	if (sig == NULL || sha == NULL) {
+	counts = calloc((size_t)o->nfiles, sizeof *counts);
+	snd = calloc((size_t)o->nfiles, sizeof *snd);
+	if (sig == NULL || sha == NULL || counts == NULL || snd == NULL) {
 		averr_set(err, "out of memory");
 		goto out;
 	}
 	for (int k = 0; k < o->nfiles; k++) {
 		const char *f = o->files[k];
 
-		if (audio_load(f, &sig[k], err) != 0 ||
-		    sha256_file(f, sha[k], err) != 0 ||
-		    audio_opts_check(&ao, sig[k].rate, f, err) != 0)
+		if (load_sound(f, &snd[k], &sig[k], err) != 0)
+			goto out;
+		memcpy(sha[k], snd[k].sha256, 65);
+		if (audio_opts_check(&ao, sig[k].rate, f, err) != 0)
 			goto out;
 		/* Shorter than one video frame is no recording to learn
 		 * from; it is most often a header with no data behind it. */
@@ -159,8 +217,11 @@ import_wav_set(const struct import_opts *o, struct featureset *fs,
 		}
 	}
 	if (audio_features_concat(sig, (size_t)o->nfiles, &ao, &fs->audio,
-	    NULL, err) != 0)
+	    counts, &fs->energy, err) != 0)
 		goto out;
+	for (int k = 0; k < o->nfiles; k++)
+		snd[k].frames = (int64_t)counts[k];
+	audio_frontend(&ao, &fs->fe);
 	if (o->visual != NULL) {
 		if (import_load_visual(o->visual, &fs->visual, vsha,
 		    err) != 0)
@@ -196,12 +257,18 @@ import_wav_set(const struct import_opts *o, struct featureset *fs,
 	if (o->labels != NULL)
 		label_cycle(fs, o->labels);
 	rc = 0;
+	if (sounds != NULL) {
+		*sounds = snd;
+		snd = NULL;
+	}
 out:
 	if (rc != 0)
 		featureset_free(fs);
 	for (int k = 0; sig != NULL && k < o->nfiles; k++)
 		audio_signal_free(&sig[k]);
+	import_sounds_free(snd, o->nfiles);
 	free(sig);
 	free(sha);
+	free(counts);
 	return rc;
 }

@@ -7,6 +7,7 @@
 #include "featureset.h"
 #include "matrix.h"
 #include "store.h"
+#include "store-set.h"
 
 /* Options of every import kind; each kind checks what it needs. */
 struct import_opts {
@@ -16,6 +17,8 @@ struct import_opts {
 	const char *image;
 	const char *mesh;
 	const char *rig;
+	const char *fit;	/* face: "x1,y1,x2,y2", the mouth corners */
+	const char *lips;	/* face: "top,bottom" */
 	double fps;
 	int has_silence;
 	double silence[2];
@@ -25,19 +28,30 @@ struct import_opts {
 	int coeffs;
 	int context;
 	double window;
-	int wav_opts;		/* one of the four above was given */
+	int cmn;		/* enum frontend_cmn; -1: the default */
+	int has_floor;
+	double floor;		/* dBFS */
+	int wav_opts;		/* one of the wav options was given */
 	int nfiles;
 	char **files;
 };
 
 /*
  * The feature set of the speech recordings o->files (import wav): their
- * cepstral features one after the other, o's visual track, the silence
- * model given or estimated, the utterances found and labelled with
- * o->labels. fs is initialised here and the caller's to free.
+ * features one after the other as avanim's front end makes them (with
+ * o's coefficients, context, window, normalisation and floor), o's
+ * visual track, the silence model given or estimated, the utterances
+ * found and labelled with o->labels. fs is initialised here and the
+ * caller's to free. When sounds is not NULL it gets the files' bytes,
+ * one struct set_sound a file (o->nfiles of them, for
+ * store_set_put_sounds; free with import_sounds_free).
  */
 int import_wav_set(const struct import_opts *o, struct featureset *fs,
-    struct averr *err);
+    struct set_sound **sounds, struct averr *err);
+
+/* Free what import_wav_set gave in sounds (n of them). */
+void import_sounds_free(struct set_sound *sounds, int n);
+
 
 /* Open the store db_path, run put in one transaction (commit when it
  * returns 0, roll back otherwise) and close it. */
@@ -53,6 +67,17 @@ struct import_set {
 
 /* The put_fn that stores the struct import_set arg. */
 int import_put_set(struct store *st, void *arg, struct averr *err);
+
+/* A set made from sound, with the sound files it was made from. */
+struct import_wav {
+	struct import_set p;
+	struct set_sound *sounds;
+	int nsounds;
+};
+
+/* The put_fn that stores the struct import_wav arg: the set, then its
+ * sound. */
+int import_put_wav(struct store *st, void *arg, struct averr *err);
 
 /* Load the visual track CSV path into v (frames x 3: w, h1, h2, pixels)
  * and its SHA-256 in hex into sha; v is the caller's to free. */

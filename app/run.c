@@ -10,6 +10,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "frontend.h"
 #include "progress.h"
 #include "train-opts.h"
 #include "vec.h"
@@ -59,7 +60,8 @@ run_record_begin(struct run_record *r, struct store *st,
 	struct train_opts settled = *s->opts;
 	const struct train_opts *o = &settled;
 	struct run_new rn;
-	char hidden[128], algo[64], *config;
+	struct frontend fe;
+	char hidden[128], algo[64], *config, fet[FRONTEND_TEXT_MAX];
 
 	/* The run records what training will do (one ridge model). */
 	train_opts_settle(&settled);
@@ -85,6 +87,8 @@ run_record_begin(struct run_record *r, struct store *st,
 	rn.valid_set = s->valid->name;
 	rn.seed = (int64_t)o->seed;
 	rn.max_epochs = o->max_epochs;
+	featureset_frontend(s->train, &fe);
+	rn.frontend = frontend_text(&fe, fet);
 	if (store_run_begin(st, &rn, &r->id, err) != 0)
 		goto rollback;
 	if (store_commit(st, err) != 0)

@@ -95,7 +95,8 @@ main(int argc, char **argv)
 		goto fail;
 	o.dir = argv[5];
 	o.fps = 29.97;
-	o.outside = WARP_OUTSIDE_SOURCE;
+	o.look.outside = WARP_OUTSIDE_SOURCE;
+	o.look.interior = frame_default_interior(&rig);
 	c0 = clock_s(CLOCK_PROCESS_CPUTIME_ID);
 	w0 = clock_s(CLOCK_MONOTONIC);
 	do {

@@ -139,6 +139,149 @@ const char *const store_migrations[] = {
 	");"
 	"CREATE INDEX run_status ON run(status);"
 	"CREATE INDEX evaluation_run ON evaluation(run_id);",
+
+	/*
+	 * 1 -> 2: matrices and images move out of the rows that describe
+	 * them into a table of their own, each with the SHA-256 of its bytes
+	 * beside it, so that listing sets and faces reads no BLOB and a
+	 * changed byte is found. Old BLOBs get ids 5 * owner id + slot
+	 * (sets 0-1, faces 2-4), which are unique; later ones follow the
+	 * largest. The tables are rebuilt with foreign keys off (migrate()
+	 * checks them before it commits). The weights text of a run gets its
+	 * checksum beside it. avanim_sha256() is registered by store_open().
+	 */
+	"CREATE TABLE blob ("
+	"  id INTEGER PRIMARY KEY,"
+	"  bytes INTEGER NOT NULL,"
+	"  sha256 TEXT NOT NULL CHECK (length(sha256) = 64),"
+	"  data BLOB NOT NULL"
+	");"
+	"INSERT INTO blob (id, bytes, sha256, data) "
+	"  SELECT 5 * id, length(audio), avanim_sha256(audio), audio "
+	"  FROM featureset;"
+	"INSERT INTO blob (id, bytes, sha256, data) "
+	"  SELECT 5 * id + 1, length(visual), avanim_sha256(visual), visual "
+	"  FROM featureset WHERE visual IS NOT NULL;"
+	"INSERT INTO blob (id, bytes, sha256, data) "
+	"  SELECT 5 * id + 2, length(pixels), avanim_sha256(pixels), pixels "
+	"  FROM face;"
+	"INSERT INTO blob (id, bytes, sha256, data) "
+	"  SELECT 5 * id + 3, length(mesh_xy), avanim_sha256(mesh_xy), mesh_xy "
+	"  FROM face;"
+	"INSERT INTO blob (id, bytes, sha256, data) "
+	"  SELECT 5 * id + 4, length(mesh_tri), avanim_sha256(mesh_tri), "
+	"  mesh_tri FROM face;"
+	"CREATE TABLE featureset2 ("
+	"  id INTEGER PRIMARY KEY,"
+	"  name TEXT NOT NULL UNIQUE,"
+	"  frames INTEGER NOT NULL,"
+	"  audio_rows INTEGER NOT NULL,"
+	"  audio_cols INTEGER NOT NULL,"
+	"  audio_blob INTEGER NOT NULL REFERENCES blob(id),"
+	"  visual_rows INTEGER NOT NULL DEFAULT 0,"
+	"  visual_cols INTEGER NOT NULL DEFAULT 0,"
+	"  visual_blob INTEGER REFERENCES blob(id),"
+	"  fps REAL NOT NULL,"
+	"  silence_t1 REAL,"
+	"  silence_t2 REAL,"
+	"  speech_frames INTEGER NOT NULL,"
+	"  source TEXT,"
+	"  sha256 TEXT,"
+	"  parent_id INTEGER REFERENCES featureset(id) ON DELETE SET NULL,"
+	"  provenance TEXT,"
+	"  created TEXT NOT NULL DEFAULT (datetime('now')),"
+	"  CHECK (frames = audio_rows),"
+	"  CHECK (visual_rows = 0 OR visual_rows = frames)"
+	");"
+	"INSERT INTO featureset2 SELECT id, name, frames, audio_rows, "
+	"  audio_cols, 5 * id, visual_rows, visual_cols, "
+	"  CASE WHEN visual IS NULL THEN NULL ELSE 5 * id + 1 END, fps, "
+	"  silence_t1, silence_t2, speech_frames, source, sha256, parent_id, "
+	"  provenance, created FROM featureset;"
+	"DROP TABLE featureset;"
+	"ALTER TABLE featureset2 RENAME TO featureset;"
+	"CREATE TABLE face2 ("
+	"  id INTEGER PRIMARY KEY,"
+	"  name TEXT NOT NULL UNIQUE,"
+	"  width INTEGER NOT NULL,"
+	"  height INTEGER NOT NULL,"
+	"  channels INTEGER NOT NULL CHECK (channels IN (1, 3)),"
+	"  pixels_blob INTEGER NOT NULL REFERENCES blob(id),"
+	"  vertices INTEGER NOT NULL,"
+	"  triangles INTEGER NOT NULL,"
+	"  mesh_xy_blob INTEGER NOT NULL REFERENCES blob(id),"
+	"  mesh_tri_blob INTEGER NOT NULL REFERENCES blob(id),"
+	"  rig TEXT NOT NULL,"
+	"  source TEXT,"
+	"  sha256 TEXT,"
+	"  mesh_source TEXT,"
+	"  mesh_sha256 TEXT,"
+	"  created TEXT NOT NULL DEFAULT (datetime('now'))"
+	");"
+	"INSERT INTO face2 SELECT id, name, width, height, channels, 5 * id + 2,"
+	"  vertices, triangles, 5 * id + 3, 5 * id + 4, rig, source, sha256, "
+	"  mesh_source, mesh_sha256, created FROM face;"
+	"DROP TABLE face;"
+	"ALTER TABLE face2 RENAME TO face;"
+	"CREATE TRIGGER featureset_blobs AFTER DELETE ON featureset BEGIN"
+	"  DELETE FROM blob WHERE id IN (old.audio_blob, old.visual_blob);"
+	"END;"
+	"CREATE TRIGGER face_blobs AFTER DELETE ON face BEGIN"
+	"  DELETE FROM blob WHERE id IN (old.pixels_blob, old.mesh_xy_blob, "
+	"  old.mesh_tri_blob);"
+	"END;"
+	"ALTER TABLE run ADD COLUMN weights_sha256 TEXT;"
+	"UPDATE run SET weights_sha256 = avanim_sha256(weights) "
+	"  WHERE weights IS NOT NULL;"
+	/* An export whose files a later render into its folder removed is
+	 * 'replaced' (replaced_by names that export). */
+	"CREATE TABLE export2 ("
+	"  id INTEGER PRIMARY KEY,"
+	"  run_id INTEGER REFERENCES run(id) ON DELETE SET NULL,"
+	"  set_id INTEGER REFERENCES featureset(id) ON DELETE SET NULL,"
+	"  face_id INTEGER REFERENCES face(id) ON DELETE SET NULL,"
+	"  track TEXT NOT NULL,"
+	"  face_name TEXT,"
+	"  path TEXT NOT NULL,"
+	"  format TEXT NOT NULL,"
+	"  frames INTEGER NOT NULL DEFAULT 0,"
+	"  width INTEGER,"
+	"  height INTEGER,"
+	"  fps REAL,"
+	"  status TEXT NOT NULL"
+	"    CHECK (status IN ('running', 'done', 'incomplete', 'replaced')),"
+	"  pid INTEGER,"
+	"  host TEXT,"
+	"  created TEXT NOT NULL DEFAULT (datetime('now')),"
+	"  finished TEXT,"
+	"  replaced_by INTEGER"
+	");"
+	"INSERT INTO export2 SELECT *, NULL FROM export;"
+	"DROP TABLE export;"
+	"ALTER TABLE export2 RENAME TO export;",
+
+	/* a face's own scale: its mouth width relative to the data's */
+	"ALTER TABLE face ADD COLUMN scale REAL NOT NULL DEFAULT 1"
+	"  CHECK (scale > 0);",
+
+	/* the front end of a set's and a run's features (NULL: external),
+	 * each frame's energy in dBFS, and the sound a set was made from */
+	"ALTER TABLE featureset ADD COLUMN frontend TEXT;"
+	"ALTER TABLE featureset ADD COLUMN energy BLOB;"	/* frames doubles */
+	"ALTER TABLE featureset ADD COLUMN sound_set_id INTEGER"
+	"  REFERENCES featureset(id) ON DELETE SET NULL;"
+	"ALTER TABLE featureset ADD COLUMN sound_frame INTEGER NOT NULL"
+	"  DEFAULT 0;"
+	"ALTER TABLE run ADD COLUMN frontend TEXT;"
+	"CREATE TABLE sound ("
+	"  set_id INTEGER NOT NULL REFERENCES featureset(id) ON DELETE CASCADE,"
+	"  idx INTEGER NOT NULL,"
+	"  name TEXT NOT NULL,"		/* the file as it was given */
+	"  sha256 TEXT NOT NULL,"
+	"  frames INTEGER NOT NULL,"	/* the set's frames it makes */
+	"  data BLOB NOT NULL,"		/* the file's bytes */
+	"  PRIMARY KEY (set_id, idx)"
+	");",
 };
 
 const int store_migration_count =

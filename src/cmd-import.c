@@ -9,19 +9,23 @@
 #include "csv.h"
 #include "face.h"
 #include "featureset.h"
+#include "frontend.h"
 #include "fileio.h"
 #include "import.h"
 #include "matfile.h"
+#include "meshfit.h"
+#include "mouth.h"
 #include "rig.h"
 #include "store.h"
 #include "store-face.h"
 #include "store-set.h"
+#include "text.h"
 
 static int cmd_import_exec(struct cmd_ctx *, int, char **);
 
 enum { OPT_NAME = OPTDEF_LONG_ONLY, OPT_AUDIO, OPT_VISUAL, OPT_SILENCE,
     OPT_FPS, OPT_IMAGE, OPT_MESH, OPT_RIG, OPT_REPLACE, OPT_LABELS,
-    OPT_COEFFS, OPT_CONTEXT, OPT_WINDOW };
+    OPT_COEFFS, OPT_CONTEXT, OPT_WINDOW, OPT_FIT, OPT_LIPS, OPT_CMN, OPT_FLOOR };
 
 static const struct optdef import_options[] = {
 	{ "name", OPT_NAME, "NAME", "the name (for mat, the prefix of "
@@ -40,9 +44,19 @@ static const struct optdef import_options[] = {
 	    "(default 2)" },
 	{ "window", OPT_WINDOW, "SECONDS", "wav: the analysis window (default "
 	    "twice the hop, 1/15 s at 30 fps)" },
+	{ "cmn", OPT_CMN, "HOW", "wav: cepstral mean normalisation, "
+	    "recording (default) or none" },
+	{ "floor", OPT_FLOOR, "DBFS", "wav: frames whose energy is at or "
+	    "under DBFS are silence (default -55)" },
 	{ "fps", OPT_FPS, "RATE", "frames a second (default 30)" },
 	{ "image", OPT_IMAGE, "FILE", "face: the neutral image, PNG or JPEG" },
-	{ "mesh", OPT_MESH, "FILE", "face: the triangle mesh" },
+	{ "mesh", OPT_MESH, "FILE", "face: the triangle mesh (with --fit: the "
+	    "template to place)" },
+	{ "fit", OPT_FIT, "X1,Y1,X2,Y2", "face: place the template mesh "
+	    "(default the demo's drawn mouth) by the mouth corners, 0-based "
+	    "pixels" },
+	{ "lips", OPT_LIPS, "TOP,BOTTOM", "face, with --fit: the y of the "
+	    "outer edge of the upper and lower lip at the middle" },
 	{ "rig", OPT_RIG, "FILE", "face: a rig file (default: the ece417 rig "
 	    "for a 33-vertex mesh)" },
 	{ "replace", OPT_REPLACE, NULL, "replace an object of the same name" },
@@ -56,8 +70,10 @@ const struct cmd_entry cmd_import_entry = {
 	    "[--silence T1,T2] [--fps RATE] [--replace]\n"
 	    "wav FILE... --name NAME [--visual V.csv] [--labels STRING] "
 	    "[--silence T1,T2] [--fps RATE] [--coeffs N] [--context N] "
-	    "[--window SECONDS] [--replace]\n"
-	    "face --image IMG --mesh MESH --name NAME [--rig FILE] "
+	    "[--window SECONDS] [--cmn none|recording] [--floor DBFS] "
+	    "[--replace]\n"
+	    "face --image IMG (--mesh MESH | --fit X1,Y1,X2,Y2 [--mesh "
+	    "TEMPLATE]) [--lips TOP,BOTTOM] --name NAME [--rig FILE] "
 	    "[--replace]",
 	.summary = "Import feature sets from a MAT-file, CSV files or speech "
 	    "recordings, or a face from an image and a mesh.",
@@ -82,6 +98,7 @@ static int
 parse_import_opts(int argc, char **argv, struct import_opts *o)
 {
 	struct cmd_parse p;
+	struct averr nerr;
 	long n;
 	int c;
 
@@ -89,6 +106,7 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 	o->fps = 30;
 	o->coeffs = 12;
 	o->context = 2;
+	o->cmn = -1;
 	cmd_parse_init(&p, &cmd_import_entry, argc, argv);
 	while ((c = cmd_getopt(&p)) != -1) {
 		switch (c) {
@@ -98,6 +116,8 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 		case OPT_IMAGE: o->image = p.arg; break;
 		case OPT_MESH: o->mesh = p.arg; break;
 		case OPT_RIG: o->rig = p.arg; break;
+		case OPT_FIT: o->fit = p.arg; break;
+		case OPT_LIPS: o->lips = p.arg; break;
 		case OPT_REPLACE: o->replace = 1; break;
 		case OPT_LABELS:
 			o->labels = p.arg;
@@ -128,6 +148,27 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 			}
 			o->wav_opts = 1;
 			break;
+		case OPT_CMN:
+			o->cmn = frontend_cmn_parse(p.arg);
+			if (o->cmn < 0) {
+				cmd_usage(&cmd_import_entry, "--cmn is none or "
+				    "recording");
+				return -1;
+			}
+			o->wav_opts = 1;
+			break;
+		case OPT_FLOOR:
+			if (cmd_parse_double(&cmd_import_entry, "--floor",
+			    p.arg, &o->floor) != 0)
+				return -1;
+			if (o->floor < -200 || o->floor > 0) {
+				cmd_usage(&cmd_import_entry, "--floor is from -200 "
+				    "to 0 dBFS");
+				return -1;
+			}
+			o->has_floor = 1;
+			o->wav_opts = 1;
+			break;
 		case OPT_FPS:
 			if (cmd_parse_double(&cmd_import_entry, "--fps", p.arg,
 			    &o->fps) != 0)
@@ -156,10 +197,8 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 		cmd_usage(&cmd_import_entry, "--name is required");
 		return -1;
 	}
-	if (o->name[0] == '\0' || strlen(o->name) > 200 ||
-	    strpbrk(o->name, " \t\n:") != NULL) {
-		cmd_usage(&cmd_import_entry, "--name must be 1 to 200 "
-		    "characters without spaces or ':'");
+	if (name_check(o->name, "--name", &nerr) != 0) {
+		cmd_usage(&cmd_import_entry, nerr.msg);
 		return -1;
 	}
 	return 0;
@@ -169,31 +208,37 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 static int
 import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 {
-	struct import_set p;
+	struct import_wav w;
+	struct featureset *fs = &w.p.fs;
 	struct averr err;
 	int rc;
 
 	if (o->nfiles < 1)
 		return cmd_usage(&cmd_import_entry, "import wav takes one or "
 		    "more sound files");
-	if (o->audio || o->image || o->mesh || o->rig)
+	if (o->audio || o->image || o->mesh || o->rig || o->fit || o->lips)
 		return cmd_usage(&cmd_import_entry, "--audio, --image, --mesh "
 		    "and --rig are not for import wav");
 	if (o->labels != NULL && (o->labels[0] == '\0' ||
 	    strlen(o->labels) > 1000))
 		return cmd_usage(&cmd_import_entry, "--labels takes 1 to 1000 "
 		    "characters");
-	p.replace = o->replace;
-	if (import_wav_set(o, &p.fs, &err) != 0)
+	memset(&w, 0, sizeof w);
+	w.p.replace = o->replace;
+	if (import_wav_set(o, fs, &w.sounds, &err) != 0)
 		return cmd_error(&cmd_import_entry, &err);
-	rc = import_in_one_transaction(ctx->db_path, import_put_set, &p, &err);
+	w.nsounds = o->nfiles;
+	rc = import_in_one_transaction(ctx->db_path, import_put_wav, &w, &err);
 	if (rc == 0)
 		printf("%-24s %6zu frames  audio %zu x %zu  visual %zu x %zu  "
-		    "%d utterances  silence %.6g,%.6g\n", p.fs.name,
-		    p.fs.audio.rows, p.fs.audio.rows, p.fs.audio.cols,
-		    p.fs.visual.rows, p.fs.visual.cols, p.fs.nsegs,
-		    p.fs.silence[0], p.fs.silence[1]);
-	featureset_free(&p.fs);
+		    "%d utterances  silence %.6g,%.6g  %zu speech frames, %zu "
+		    "under %g dBFS\n", fs->name, fs->audio.rows, fs->audio.rows,
+		    fs->audio.cols, fs->visual.rows, fs->visual.cols,
+		    fs->nsegs, fs->silence[0], fs->silence[1],
+		    featureset_speech_frames(fs), featureset_quiet_frames(fs),
+		    fs->fe.floor_dbfs);
+	featureset_free(fs);
+	import_sounds_free(w.sounds, w.nsounds);
 	return rc == 0 ? CMD_OK : cmd_error(&cmd_import_entry, &err);
 }
 
@@ -249,8 +294,8 @@ import_mat(struct cmd_ctx *ctx, const struct import_opts *o)
 	if (o->nfiles != 1)
 		return cmd_usage(&cmd_import_entry, "import mat takes one "
 		    "MAT-file");
-	if (o->audio || o->visual || o->image || o->mesh || o->rig ||
-	    o->has_silence)
+	if (o->audio || o->visual || o->image || o->mesh || o->rig || o->fit ||
+	    o->lips || o->has_silence)
 		return cmd_usage(&cmd_import_entry, "import mat takes only "
 		    "--name, --fps and --replace");
 	if (matfile_read_av(o->files[0], &av, &err) != 0)
@@ -315,7 +360,7 @@ import_csv(struct cmd_ctx *ctx, const struct import_opts *o)
 	if (o->nfiles != 0)
 		return cmd_usage(&cmd_import_entry, "import csv takes no file "
 		    "arguments: give the files with --audio and --visual");
-	if (o->image || o->mesh || o->rig)
+	if (o->image || o->mesh || o->rig || o->fit || o->lips)
 		return cmd_usage(&cmd_import_entry, "--image, --mesh and --rig "
 		    "are for import face");
 	memset(&set, 0, sizeof set);
@@ -379,76 +424,133 @@ put_face(struct store *st, void *arg, struct averr *err)
 	return store_face_put(st, &p->face, p->replace, err);
 }
 
+/* The mesh of the face: the file o->mesh, or with --fit and no --mesh
+ * the demo's drawn mouth as the template. */
+static int
+load_face_mesh(struct face *f, const struct import_opts *o, struct averr *err)
+{
+	struct filebuf buf;
+	int rc;
+
+	if (o->mesh == NULL) {
+		f->mesh_source = strdup("the demo's drawn mouth");
+		return f->mesh_source == NULL ? averr_set(err, "out of memory") :
+		    mouth_mesh(&f->mesh, err);
+	}
+	if (filebuf_read(&buf, o->mesh, FILE_MAX_BYTES, err) != 0)
+		return -1;
+	rc = mesh_parse(&f->mesh, buf.data, buf.size, o->mesh, err);
+	sha256_hex(buf.data, buf.size, f->mesh_sha256);
+	filebuf_free(&buf);
+	f->mesh_source = strdup(o->mesh);
+	if (rc == 0 && f->mesh_source == NULL)
+		return averr_set(err, "out of memory");
+	return rc;
+}
+
+/* The rig of the face: the file o->rig, or the ece417 rig for a mesh of
+ * its 33 vertices. */
+static int
+load_face_rig(struct face *f, const struct import_opts *o, struct rig *rig,
+    struct averr *err)
+{
+	struct filebuf buf;
+
+	if (o->rig != NULL) {
+		if (filebuf_read(&buf, o->rig, FILE_MAX_BYTES, err) != 0)
+			return -1;
+		f->rig = buf.data;
+		if (rig_parse(rig, buf.data, buf.size, o->rig, err) != 0)
+			return -1;
+		return rig_check_mesh(rig, &f->mesh, o->rig, err);
+	}
+	if (f->mesh.nverts != FACE_ECE417_VERTICES)
+		return averr_set(err, "%s: %d vertices, but the ece417 rig "
+		    "needs %d: give a rig file with --rig", f->mesh_source,
+		    f->mesh.nverts, FACE_ECE417_VERTICES);
+	f->rig = strdup("ece417");
+	rig_ece417(rig);
+	return f->rig == NULL ? averr_set(err, "out of memory") : 0;
+}
+
+/* --fit: the template mesh placed on the image by the corners (and the
+ * lips), its scale the ratio of the mouth widths. */
+static int
+fit_face_mesh(struct face *f, const struct import_opts *o,
+    const struct fit_target *t, const struct rig *rig, struct averr *err)
+{
+	struct mesh fitted;
+	double ratio;
+
+	if (meshfit_place(&f->mesh, rig, t, f->image.width, f->image.height,
+	    o->image, &fitted, &ratio, err) != 0)
+		return -1;
+	mesh_free(&f->mesh);
+	f->mesh = fitted;
+	f->scale = ratio;
+	return rig_check_mesh(rig, &f->mesh, o->image, err);
+}
+
 static int
 import_face(struct cmd_ctx *ctx, const struct import_opts *o)
 {
 	struct face_put p;
 	struct face *f = &p.face;
-	struct filebuf buf;
+	struct fit_target target;
+	struct rig rig;
 	struct averr err;
 	int rc = CMD_FAIL;
 
-	if (o->nfiles != 0 || o->image == NULL || o->mesh == NULL)
+	if (o->nfiles != 0 || o->image == NULL ||
+	    (o->mesh == NULL && o->fit == NULL))
 		return cmd_usage(&cmd_import_entry, "import face takes --image "
-		    "IMG and --mesh MESH");
+		    "IMG and --mesh MESH or --fit X1,Y1,X2,Y2");
 	if (o->audio || o->visual || o->has_silence)
 		return cmd_usage(&cmd_import_entry, "--audio, --visual and "
 		    "--silence are for import csv");
+	memset(&target, 0, sizeof target);
+	if (o->lips != NULL && o->fit == NULL)
+		return cmd_usage(&cmd_import_entry, "--lips needs --fit");
+	if (o->fit != NULL && meshfit_parse_numbers(o->fit, target.corner,
+	    4) != 0)
+		return cmd_usage(&cmd_import_entry, "--fit takes the mouth "
+		    "corners as X1,Y1,X2,Y2 (pixels)");
+	if (o->lips != NULL && meshfit_parse_numbers(o->lips, target.lips,
+	    2) != 0)
+		return cmd_usage(&cmd_import_entry, "--lips takes TOP,BOTTOM "
+		    "(pixels)");
+	target.has_lips = o->lips != NULL;
 	face_init(f);
+	memset(&rig, 0, sizeof rig);
 	p.replace = o->replace;
 	if (image_load(&f->image, o->image, &err) != 0 ||
-	    sha256_file(o->image, f->sha256, &err) != 0)
+	    sha256_file(o->image, f->sha256, &err) != 0 ||
+	    load_face_mesh(f, o, &err) != 0 ||
+	    load_face_rig(f, o, &rig, &err) != 0)
 		goto out;
-	if (filebuf_read(&buf, o->mesh, FILE_MAX_BYTES, &err) != 0)
-		goto out;
-	rc = mesh_parse(&f->mesh, buf.data, buf.size, o->mesh, &err);
-	sha256_hex(buf.data, buf.size, f->mesh_sha256);
-	filebuf_free(&buf);
-	if (rc != 0) {
-		rc = CMD_FAIL;
-		goto out;
-	}
-	rc = CMD_FAIL;
 	/* A vertex outside the image means the image is too small for the
 	 * mesh: the message names the image. */
-	if (mesh_check_fits(&f->mesh, f->image.width, f->image.height,
+	if (o->fit != NULL ? fit_face_mesh(f, o, &target, &rig, &err) != 0 :
+	    mesh_check_fits(&f->mesh, f->image.width, f->image.height,
 	    o->image, &err) != 0)
 		goto out;
-	if (o->rig != NULL) {
-		struct rig rig;
-
-		if (filebuf_read(&buf, o->rig, FILE_MAX_BYTES, &err) != 0)
-			goto out;
-		f->rig = buf.data;
-		if (rig_parse(&rig, buf.data, buf.size, o->rig, &err) != 0)
-			goto out;
-		rc = rig_check_mesh(&rig, &f->mesh, o->rig, &err);
-		rig_free(&rig);
-		if (rc != 0) {
-			rc = CMD_FAIL;
-			goto out;
-		}
-	} else if (f->mesh.nverts == FACE_ECE417_VERTICES) {
-		f->rig = strdup("ece417");
-	} else {
-		averr_set(&err, "%s: %d vertices, but the ece417 rig needs %d: "
-		    "give a rig file with --rig", o->mesh, f->mesh.nverts,
-		    FACE_ECE417_VERTICES);
-		goto out;
-	}
 	f->name = strdup(o->name);
 	f->source = strdup(o->image);
-	f->mesh_source = strdup(o->mesh);
+	if (f->name == NULL || f->source == NULL) {
+		averr_set(&err, "out of memory");
+		goto out;
+	}
 	if (import_in_one_transaction(ctx->db_path, put_face, &p, &err) != 0)
 		goto out;
-	printf("%-24s %d x %d %s  %d vertices  %d triangles  rig %s\n",
-	    f->name, f->image.width, f->image.height,
+	printf("%-24s %d x %d %s  %d vertices  %d triangles  rig %s  scale "
+	    "%.4g\n", f->name, f->image.width, f->image.height,
 	    f->image.channels == 1 ? "gray" : "RGB", f->mesh.nverts,
-	    f->mesh.ntris, face_rig_kind(f));
+	    f->mesh.ntris, face_rig_kind(f), f->scale);
 	rc = CMD_OK;
 out:
 	if (rc != CMD_OK)
 		cmd_error(&cmd_import_entry, &err);
+	rig_free(&rig);
 	face_free(f);
 	return rc;
 }
@@ -481,7 +583,8 @@ cmd_import_exec(struct cmd_ctx *ctx, int argc, char **argv)
 			return CMD_USAGE;
 		if (o.wav_opts && import_kinds[k].run != import_wav)
 			return cmd_usage(&cmd_import_entry, "--labels, --coeffs, "
-			    "--context and --window are for import wav");
+			    "--context, --window, --cmn and --floor are for "
+			    "import wav");
 		return import_kinds[k].run(ctx, &o);
 	}
 	return cmd_usage(&cmd_import_entry, "unknown kind of import (mat, csv, "

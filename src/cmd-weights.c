@@ -10,8 +10,10 @@
 #include "cmd.h"
 #include "fileio.h"
 #include "model.h"
+#include "outfile.h"
 #include "store.h"
 #include "store-run.h"
+#include "text.h"
 
 static int cmd_weights_exec(struct cmd_ctx *, int, char **);
 
@@ -40,7 +42,6 @@ weights_export(struct cmd_ctx *ctx, const char *run, const char *output,
 	struct store *st;
 	struct model model;
 	char *text;
-	FILE *fp;
 	int rc;
 
 	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, err) != 0)
@@ -55,18 +56,9 @@ weights_export(struct cmd_ctx *ctx, const char *run, const char *output,
 		return -1;
 	}
 	model_free(&model);
-	fp = fopen(output, "w");
-	if (fp == NULL) {
-		free(text);
-		return averr_set(err, "%s: cannot create: %s", output,
-		    strerror(errno));
-	}
-	rc = fputs(text, fp) < 0;
+	rc = outfile_write_all(output, text, strlen(text), err);
 	free(text);
-	if (fclose(fp) != 0 || rc != 0)
-		return averr_set(err, "%s: cannot write: %s", output,
-		    strerror(errno));
-	return 0;
+	return rc;
 }
 
 /* Whether s can go between JSON quotes as it is, and is short enough
@@ -90,7 +82,7 @@ weights_import(struct cmd_ctx *ctx, const char *path, const char *name,
 	struct store *st;
 	struct model model;
 	struct run_new rn;
-	char hidden[128] = "", config[512];
+	char hidden[128] = "", config[512], fe[FRONTEND_TEXT_MAX];
 	char *text = NULL;
 	int64_t id;
 	int rc = -1;
@@ -122,6 +114,7 @@ weights_import(struct cmd_ctx *ctx, const char *path, const char *name,
 	rn.hidden = hidden[0] != '\0' ? hidden : NULL;
 	rn.nets = model.nnets;
 	rn.config = config;
+	rn.frontend = frontend_text(&model.fe, fe);
 	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, err) != 0)
 		goto done;
 	if (store_begin(st, err) == 0) {
@@ -172,10 +165,8 @@ cmd_weights_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		if (name == NULL || output != NULL)
 			return cmd_usage(cmd, "weights import takes FILE "
 			    "--name NAME");
-		if (name[0] == '\0' || strlen(name) > 200 ||
-		    strpbrk(name, " \t\n:") != NULL)
-			return cmd_usage(cmd, "--name must be 1 to 200 "
-			    "characters without spaces or ':'");
+		if (name_check(name, "--name", &err) != 0)
+			return cmd_usage(cmd, err.msg);
 		rc = weights_import(ctx, p.args[1], name, &err);
 	} else {
 		return cmd_usage(cmd, "weights export or weights import?");

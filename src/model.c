@@ -48,6 +48,40 @@ model_uses(const struct model *m, int k, int d)
 	return (m->use[k] >> d) & 1u;
 }
 
+/* Whether count values of one kind are finite, within
+ * +-MODEL_VALUE_MAX, and (for ranges) min <= max. */
+static int
+check_array(const double *v, const double *hi, int count, int net,
+    const char *what, struct averr *err)
+{
+	for (int i = 0; i < count; i++) {
+		if (!isfinite(v[i]) || fabs(v[i]) > MODEL_VALUE_MAX)
+			return averr_set(err, "network %d: %s %d is %g: values "
+			    "beyond +-%g cannot give finite outputs", net + 1,
+			    what, i + 1, v[i], MODEL_VALUE_MAX);
+		if (hi != NULL && (!isfinite(hi[i]) ||
+		    fabs(hi[i]) > MODEL_VALUE_MAX || hi[i] < v[i]))
+			return averr_set(err, "network %d: the range of %s %d "
+			    "is [%g, %g]: a range must be finite, within +-%g, "
+			    "and its max at least its min", net + 1, what,
+			    i + 1, v[i], hi[i], MODEL_VALUE_MAX);
+	}
+	return 0;
+}
+
+/* The weights and scaling ranges of network k are all usable. */
+static int
+check_values(const struct mlp *n, int k, struct averr *err)
+{
+	if (check_array(n->w, NULL, (int)n->nparams, k, "weight", err) != 0 ||
+	    check_array(n->in_min, n->in_max, n->size[0], k, "input",
+	    err) != 0 ||
+	    check_array(n->out_min, n->out_max, n->size[n->nlayers], k,
+	    "output", err) != 0)
+		return -1;
+	return 0;
+}
+
 int
 model_check(const struct model *m, struct averr *err)
 {
@@ -86,6 +120,9 @@ model_check(const struct model *m, struct averr *err)
 			else if (model_uses(m, k, d))
 				covered[d]++;
 	}
+	for (int k = 0; k < m->nnets; k++)
+		if (check_values(&m->net[k], k, err) != 0)
+			return -1;
 	for (int d = 1; d < VIS_DIMS; d++)
 		if (covered[d] != covered[0])
 			return averr_set(err, "visual dimension %d is predicted "
@@ -123,14 +160,19 @@ model_format(const struct model *m, char **text, struct averr *err)
 {
 	FILE *fp;
 	size_t len;
+	struct frontend fe = m->fe;
+	char fet[FRONTEND_TEXT_MAX];
 
 	*text = NULL;
 	if (model_check(m, err) != 0)
 		return -1;
+	if (fe.dims == 0)
+		frontend_external(&fe, model_inputs(m));
 	fp = open_memstream(text, &len);
 	if (fp == NULL)
 		return averr_set(err, "out of memory for the weights text");
 	fprintf(fp, "%s %d\n", WEIGHTS_MAGIC, WEIGHTS_VERSION);
+	fprintf(fp, "frontend %s\n", frontend_text(&fe, fet));
 	fprintf(fp, "nets %d\nsmooth %d\n", m->nnets, m->smooth);
 	for (int k = 0; k < m->nnets; k++) {
 		const struct mlp *n = &m->net[k];
@@ -475,6 +517,21 @@ rd_net(struct reader *r, struct model *m, int k, int version)
 	return 0;
 }
 
+/* The line "frontend TEXT" (see frontend_text). */
+static int
+rd_frontend(struct reader *r, struct model *m)
+{
+	struct averr e;
+
+	if (rd_word(r, "frontend") != 0)
+		return -1;
+	while (*r->pos == ' ')
+		r->pos++;
+	if (frontend_parse(r->pos, "weights", &m->fe, &e) != 0)
+		return rd_fail(r, e.msg);
+	return 0;
+}
+
 static int
 parse_all(struct reader *r, struct model *m)
 {
@@ -490,6 +547,8 @@ parse_all(struct reader *r, struct model *m)
 	if (version > WEIGHTS_VERSION)
 		return rd_fail(r, "a weights file of a newer version: upgrade "
 		    "avanim");
+	if (version >= 2 && rd_frontend(r, m) != 0)
+		return -1;
 	if (rd_word(r, "nets") != 0 || rd_int(r, "the network count", 1,
 	    MODEL_MAX_NETS, &m->nnets) != 0 || rd_end_of_line(r) != 0)
 		return -1;
@@ -509,6 +568,12 @@ parse_all(struct reader *r, struct model *m)
 	}
 	if (model_check(m, r->err) != 0)
 		return averr_prefix(r->err, r->name);
+	if (m->fe.dims == 0)
+		frontend_external(&m->fe, model_inputs(m));
+	if (m->fe.dims != model_inputs(m))
+		return averr_set(r->err, "%s: the front end makes %d values a "
+		    "frame, the networks take %d", r->name, m->fe.dims,
+		    model_inputs(m));
 	return 0;
 }
 

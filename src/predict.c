@@ -3,6 +3,7 @@
 
 #include "predict.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -92,6 +93,17 @@ predict_track(const struct model *m, const struct featureset *fs,
 	if (model_check(m, err) != 0)
 		return -1;
 	nin = (size_t)model_inputs(m);
+	if (m->fe.dims > 0) {
+		struct frontend sfe;
+		char a[FRONTEND_TEXT_MAX], b[FRONTEND_TEXT_MAX];
+
+		featureset_frontend(fs, &sfe);
+		if (!frontend_same(&m->fe, &sfe))
+			return averr_set(err, "set '%s' was made by '%s', the "
+			    "run's features by '%s'", fs->name != NULL ?
+			    fs->name : "set", frontend_text(&sfe, b),
+			    frontend_text(&m->fe, a));
+	}
 	if (fs->audio.cols != nin)
 		return averr_set(err, "%s: %zu audio dimensions, the model "
 		    "takes %zu", fs->name != NULL ? fs->name : "set",
@@ -114,6 +126,14 @@ predict_track(const struct model *m, const struct featureset *fs,
 			MATRIX_AT(track, t, d) = featureset_is_speech(fs, t) ?
 			    MATRIX_AT(track, t, d) / model_committee(m) : 0;
 	rc = predict_smooth(track, m->smooth, err);
+	for (size_t t = 0; rc == 0 && t < n; t++)
+		for (int d = 0; d < VIS_DIMS; d++)
+			if (!isfinite(MATRIX_AT(track, t, d))) {
+				rc = averr_set(err, "the predicted track is not "
+				    "finite at frame %zu (dimension %d): the "
+				    "weights do not fit this set", t, d);
+				break;
+			}
 done:
 	free(out);
 	if (rc != 0)

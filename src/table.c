@@ -7,11 +7,22 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "text.h"
 #include "vec.h"
 
 static int
 add_row(struct table *t, char **cells)
 {
+	/* Cells often hold names from the store: no control character
+	 * reaches the terminal. */
+	for (int c = 0; c < t->ncols; c++) {
+		char *safe = text_escape(cells[c]);
+
+		if (safe != NULL) {
+			free(cells[c]);
+			cells[c] = safe;
+		}
+	}
 	if (VEC_GROW_FROM(t->cells, (size_t)(t->nrows + 1) *
 	    (size_t)t->ncols, t->cap, 16 * (size_t)t->ncols) != 0)
 		return -1;
