@@ -321,8 +321,12 @@ tanh_lanes(double *px)
 	memcpy(px, &x, sizeof x);
 }
 
-__attribute__((target_clones("avx2", "default"))) void
-mlp_tanh(double *x, size_t n)
+/* The lanes of mlp_tanh, built for AVX2 and for the baseline, chosen
+ * when the program loads. Static, and called through the plain function
+ * below: clang 14 gives a target_clones function no symbol of its own
+ * name for other files to link against. */
+__attribute__((target_clones("avx2", "default"))) static void
+tanh_all(double *x, size_t n)
 {
 	size_t k = 0;
 
@@ -335,6 +339,12 @@ mlp_tanh(double *x, size_t n)
 		tanh_lanes(tail);
 		memcpy(x + k, tail, (n - k) * sizeof *x);
 	}
+}
+
+void
+mlp_tanh(double *x, size_t n)
+{
+	tanh_all(x, n);
 }
 
 void

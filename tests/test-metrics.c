@@ -230,7 +230,7 @@ test_spans(void **state)
 {
 	size_t b, e;
 	char label[SEGMENT_LABEL_MAX];
-	struct segment s[12];
+	struct segment s[20];
 	struct averr err;
 	static const char text[] = "one\r\n  two \nthree\n\n\n";
 
@@ -244,7 +244,9 @@ test_spans(void **state)
 	memset(s, 0, sizeof s);
 	utterance_label(s, 11, label);
 	assert_string_equal(label, "#1");
-	assert_int_equal(utterance_label_cycle(s, 12, "1234567890", NULL), 0);
+	/* ten labels cycle over twenty utterances, not over twelve */
+	assert_int_equal(utterance_label_cycle(s, 12, "1234567890", &err), -1);
+	assert_int_equal(utterance_label_cycle(s, 20, "1234567890", NULL), 0);
 	assert_string_equal(s[9].label, "0");
 	assert_string_equal(s[10].label, "1");
 	assert_int_equal(utterance_label_cycle(s, 12, "oh,one", NULL), 0);

@@ -352,8 +352,12 @@ test_weights_errors(void **state)
 	expect_parse_error(bad, "speaks for dimension 2, which it does not "
 	    "predict");
 	free(bad);
-	bad = edit(t, "uses 2", "uses 1");
-	bad = edit(bad, "outputs 2 1", "outputs 1 1");
+	{
+		char *once = edit(t, "uses 2", "uses 1");
+
+		bad = edit(once, "outputs 2 1", "outputs 1 1");
+		free(once);
+	}
 	expect_parse_error(bad, "visual dimension 1 is predicted by 2");
 	free(bad);
 	bad = edit(t, "inputs 4 0 4 0 1 0", "inputs 4 0 4 3 2 0");
