@@ -7,6 +7,9 @@
 need_course
 command -v sqlite3 >/dev/null || skip "the sqlite3 CLI is not installed"
 command -v timeout >/dev/null || skip "timeout (coreutils) is missing"
+# AddressSanitizer maps terabytes of shadow memory at start: such a build
+# cannot run under an address-space limit at all.
+[ "${AVANIM_SANITIZED:-no}" = no ] || skip "this build uses the sanitizers, which cannot run under ulimit -v"
 # avanim sets BLAS's threads itself: the environment has no say here.
 unset OPENBLAS_NUM_THREADS
 
