@@ -163,7 +163,7 @@ if "$AVANIM" help train >/dev/null 2>&1; then
 	keys x
 	wait_for 'track +fin on mp5/validate' "x opens Export with the previewed track"
 	keys Enter
-	wait_for 'done: 480 frames in export-fin-mp5-validate' "the render finishes and says where it went"
+	wait_for 'done: 480 frames in .*export-fin-mp5-validate' "the render finishes and says where it went"
 	[ -f "$TMP/export-fin-mp5-validate/frame_0479.png" ] && pass "the frames are there" ||
 		fail "no frame_0479.png in the export folder"
 	wait_for '^ export-1 +done +png +480 ' "the export is listed"
@@ -173,7 +173,7 @@ if "$AVANIM" help train >/dev/null 2>&1; then
 	keys x l
 	wait_for 'track +the own track of mp5/validate' "Export takes the own track"
 	keys Enter
-	wait_for 'done: 480 frames in export-mp5-validate/video.y4m' "the Y4M render finishes"
+	wait_for 'done: 480 frames in .*export-mp5-validate/video.y4m' "the Y4M render finishes"
 	[ -f "$TMP/export-mp5-validate/track.csv" ] && [ -s "$TMP/export-mp5-validate/video.y4m" ] &&
 		pass "the track file and the video are there" || fail "no track.csv or video.y4m"
 	# A click selects an export (drawn black on cyan, the newest first).
