@@ -13,7 +13,8 @@ AM_LDFLAGS = $(SAN_LDFLAGS)
 noinst_LIBRARIES = libavcore.a libavstore.a libavtui.a
 libavcore_a_CFLAGS = $(AM_CFLAGS) $(MATIO_CFLAGS) $(ZLIB_CFLAGS) $(PNG_CFLAGS) \
 	$(JPEG_CFLAGS) $(NETTLE_CFLAGS) $(LAPACKE_CFLAGS) $(FFTW_CFLAGS) \
-	$(SNDFILE_CFLAGS) $(ESPEAK_CFLAGS)
+	$(SNDFILE_CFLAGS) $(ESPEAK_CFLAGS) $(POCKETSPHINX_CFLAGS) \
+	$(SPHINXBASE_CFLAGS) $(SAMPLERATE_CFLAGS)
 libavcore_a_SOURCES = \
 	src/error.c src/error.h \
 	src/matrix.c src/matrix.h \
@@ -44,6 +45,8 @@ libavcore_a_SOURCES += src/rig.c src/rig.h src/warp.c src/warp.h \
 # --- audio and demo core ---
 libavcore_a_SOURCES += src/audio.c src/audio.h src/synth.c src/synth.h \
 	src/viseme.c src/viseme.h src/mouth.c src/mouth.h src/demo.c src/demo.h
+# --- phonetic track and mouth cues core ---
+libavcore_a_SOURCES += src/phonetic.c src/phonetic.h src/cues.c src/cues.h
 
 libavstore_a_CFLAGS = $(AM_CFLAGS) $(SQLITE_CFLAGS)
 libavstore_a_SOURCES = \
@@ -67,7 +70,8 @@ libavtui_a_SOURCES += tui/workbench.c tui/workbench.h tui/keys.c tui/keys.h \
 
 CORE_LIBS = $(MATIO_LIBS) $(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) \
 	$(LAPACKE_LIBS) $(BLAS_LIBS) $(FFTW_LIBS) $(SNDFILE_LIBS) \
-	$(ESPEAK_LIBS) $(LIBS)
+	$(ESPEAK_LIBS) $(POCKETSPHINX_LIBS) $(SPHINXBASE_LIBS) \
+	$(SAMPLERATE_LIBS) $(LIBS)
 
 bin_PROGRAMS = avanim
 avanim_SOURCES = \

@@ -37,6 +37,17 @@ AVANIM_DEP([FFTW], [fftw3], [libfftw3-dev])
 AVANIM_DEP([SNDFILE], [sndfile], [libsndfile1-dev])
 AVANIM_DEP([ESPEAK], [espeak-ng], [libespeak-ng-dev])
 AVANIM_DEP([CURSES], [ncursesw], [libncurses-dev])
+# The phonetic track: PocketSphinx (with sphinxbase) and its en-us model,
+# and libsamplerate to bring sound to the model's 16 kHz.
+AVANIM_DEP([POCKETSPHINX], [pocketsphinx], [libpocketsphinx-dev])
+AVANIM_DEP([SPHINXBASE], [sphinxbase], [libsphinxbase-dev])
+AVANIM_DEP([SAMPLERATE], [samplerate], [libsamplerate0-dev])
+PS_MODELDIR=`$PKG_CONFIG --variable=modeldir pocketsphinx`/en-us
+AS_IF([test -f "$PS_MODELDIR/en-us/mdef" && test -f "$PS_MODELDIR/cmudict-en-us.dict" && test -f "$PS_MODELDIR/en-us-phone.lm.bin"], [],
+  [AC_MSG_ERROR([no PocketSphinx en-us model in $PS_MODELDIR: install the Debian package pocketsphinx-en-us (apt-get install pocketsphinx-en-us)])])
+AC_DEFINE_UNQUOTED([PHONETIC_MODEL_DIR], ["$PS_MODELDIR"],
+  [the PocketSphinx en-us model: en-us/, cmudict-en-us.dict, en-us-phone.lm.bin])
+AC_SUBST([PS_MODELDIR])
 AC_SEARCH_LIBS([pthread_create], [pthread], [],
   [AC_MSG_ERROR([POSIX threads are required (install libc6-dev)])])
 AC_SEARCH_LIBS([sqrt], [m])
@@ -114,4 +125,5 @@ AC_MSG_NOTICE([
     fuzzing:      $enable_fuzzing
     cmocka tests: $have_cmocka
     FANN (bench): $have_fann
+    PocketSphinx: $PS_MODELDIR
 ])

@@ -167,3 +167,40 @@ path_basename(const char *path)
 
 	return slash != NULL ? slash + 1 : path;
 }
+
+int
+file_write_atomic(const char *path, const void *data, size_t size,
+    struct averr *err)
+{
+	char tmp[4200];
+	const char *p = data;
+	size_t done = 0;
+	int fd;
+
+	if (snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long)getpid()) >=
+	    (int)sizeof tmp)
+		return averr_set(err, "%s: path too long", path);
+	fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC,
+	    0644);
+	if (fd < 0)
+		return averr_set(err, "%s: %s", tmp, strerror(errno));
+	while (done < size) {
+		ssize_t w = write(fd, p + done, size - done);
+
+		if (w < 0 && errno == EINTR)
+			continue;
+		if (w <= 0) {
+			averr_set(err, "%s: %s", path, strerror(errno));
+			close(fd);
+			unlink(tmp);
+			return -1;
+		}
+		done += (size_t)w;
+	}
+	if (close(fd) != 0 || rename(tmp, path) != 0) {
+		averr_set(err, "%s: %s", path, strerror(errno));
+		unlink(tmp);
+		return -1;
+	}
+	return 0;
+}

@@ -35,6 +35,14 @@ void sha256_hex(const void *data, size_t size, char out[65]);
 /* The sha256 of the file at path (streamed); fails like filebuf_read. */
 int sha256_file(const char *path, char out[65], struct averr *err);
 
+/*
+ * Write size bytes to path through a temporary file beside it (created
+ * exclusively, never through a symlink) renamed into place, so a reader
+ * sees the old file or the whole new one. Errors name path.
+ */
+int file_write_atomic(const char *path, const void *data, size_t size,
+    struct averr *err);
+
 /* The last component of path (a pointer into path). */
 const char *path_basename(const char *path);
 

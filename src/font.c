@@ -1,4 +1,4 @@
-/* font.c: a small bitmap font of the ten digits, for frame numbers. */
+/* font.c: a small bitmap font of the ten digits and the mouth-shape letters. */
 #include "config.h"
 
 #include "font.h"
@@ -18,6 +18,32 @@ static const uint8_t digits[10][FONT_H] = {
 	{ 0x0e, 0x11, 0x11, 0x0e, 0x11, 0x11, 0x0e },	/* 8 */
 	{ 0x0e, 0x11, 0x11, 0x0f, 0x01, 0x02, 0x0c },	/* 9 */
 };
+
+/* The letters of the mouth shapes, A to H, then X. */
+static const uint8_t letters[9][FONT_H] = {
+	{ 0x0e, 0x11, 0x11, 0x1f, 0x11, 0x11, 0x11 },	/* A */
+	{ 0x1e, 0x11, 0x11, 0x1e, 0x11, 0x11, 0x1e },	/* B */
+	{ 0x0e, 0x11, 0x10, 0x10, 0x10, 0x11, 0x0e },	/* C */
+	{ 0x1c, 0x12, 0x11, 0x11, 0x11, 0x12, 0x1c },	/* D */
+	{ 0x1f, 0x10, 0x10, 0x1e, 0x10, 0x10, 0x1f },	/* E */
+	{ 0x1f, 0x10, 0x10, 0x1e, 0x10, 0x10, 0x10 },	/* F */
+	{ 0x0e, 0x11, 0x10, 0x17, 0x11, 0x11, 0x0f },	/* G */
+	{ 0x11, 0x11, 0x11, 0x1f, 0x11, 0x11, 0x11 },	/* H */
+	{ 0x11, 0x11, 0x0a, 0x04, 0x0a, 0x11, 0x11 },	/* X */
+};
+
+/* The glyph of c, or NULL for a blank. */
+static const uint8_t *
+glyph(char c)
+{
+	if (c >= '0' && c <= '9')
+		return digits[c - '0'];
+	if (c >= 'A' && c <= 'H')
+		return letters[c - 'A'];
+	if (c == 'X')
+		return letters[8];
+	return NULL;
+}
 
 int
 font_text_width(const char *text, int scale)
@@ -47,11 +73,10 @@ font_draw(struct image *img, int x, int y, const char *text, int scale,
     uint8_t value)
 {
 	for (; *text != '\0'; text++, x += (FONT_W + FONT_GAP) * scale) {
-		const uint8_t *g;
+		const uint8_t *g = glyph(*text);
 
-		if (*text < '0' || *text > '9')
+		if (g == NULL)
 			continue;
-		g = digits[*text - '0'];
 		for (int row = 0; row < FONT_H; row++)
 			for (int col = 0; col < FONT_W; col++)
 				if (g[row] & (1 << (FONT_W - 1 - col)))

@@ -1,4 +1,4 @@
-/* font.h: a small bitmap font of the ten digits, for frame numbers. */
+/* font.h: a small bitmap font of the ten digits and the mouth-shape letters. */
 #ifndef AVANIM_FONT_H
 #define AVANIM_FONT_H
 
@@ -17,7 +17,8 @@ int font_text_width(const char *text, int scale);
 /*
  * Draw the digits of text with the top left corner at (x, y), each dot a
  * scale x scale square of value in every channel; characters other than
- * digits leave a blank of a digit's width. Clipped to the image.
+ * digits and the letters A to H and X leave a blank of a digit's width.
+ * Clipped to the image.
  */
 void font_draw(struct image *img, int x, int y, const char *text, int scale,
     uint8_t value);

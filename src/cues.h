@@ -1,0 +1,80 @@
+/* cues.h: a visual track as timed mouth shapes, in Rhubarb Lip Sync's layouts. */
+#ifndef AVANIM_CUES_H
+#define AVANIM_CUES_H
+
+#include <stddef.h>
+
+#include "error.h"
+#include "image.h"
+#include "matrix.h"
+#include "mesh.h"
+#include "rig.h"
+#include "warp.h"
+
+/* The ECE417 mouth's width in pixels: a track in pixels of a face w
+ * wide is divided by w / CUES_REF_WIDTH before it is classified. */
+#define CUES_REF_WIDTH 130.0
+
+/*
+ * One of Rhubarb's mouth shapes: its letter, what it is, and the lip
+ * shape (w, h1, h2, ECE417 pixels) the sheet draws for it. avanim
+ * writes A to G and X; H (the tongue raised for "L") is Rhubarb's
+ * optional shape that w, h1 and h2 cannot show, and is never written.
+ */
+struct cue_shape {
+	char letter;
+	const char *what;
+	double w, h1, h2;
+};
+
+/* The shapes avanim writes, A to G then X, and their count. */
+extern const struct cue_shape cue_shapes[];
+extern const size_t cue_shape_count;
+
+/* One cue: shape from start to end, seconds. */
+struct cue {
+	double start, end;
+	char shape;
+};
+
+/*
+ * The shape of one frame's (w, h1, h2), p in pixels of a mouth scale
+ * times the ECE417 mouth's. The rule, in ECE417 pixels: h2 <= -1.5 is
+ * A when h1 <= -1.5 (lips pressed) and G otherwise (lip under the
+ * teeth); else w <= -6.5 is F (puckered), w <= -3 is E (rounded);
+ * else h2 >= 15 is D (wide open), h2 >= 7 C (open), h2 >= 1.5 B
+ * (slightly open); anything closer to the neutral mouth is X.
+ */
+char cues_shape(const double *p, double scale);
+
+/*
+ * The cues of track (frames x 3) at fps: one per run of frames of the
+ * same shape, frame t covering [t / fps, (t + 1) / fps). *out is
+ * malloc'd, the caller's.
+ */
+int cues_from_track(const struct matrix *track, double fps, double scale,
+    struct cue **out, size_t *n, struct averr *err);
+
+/*
+ * Write the cues of track into dir: cues.tsv (Rhubarb's TSV: a line
+ * "start<TAB>shape" a cue, times in seconds with two decimals, and a
+ * last line at the end time with X), cues.json (Rhubarb's JSON:
+ * metadata.soundFile and metadata.duration, and mouthCues, each with
+ * start, end and value), and track.json (the continuous track: fps,
+ * scale, and frames with time t at the frame's middle, w, h1, h2).
+ * sound names the sound file in the metadata (may be NULL). Each file
+ * is written to a temporary name and renamed into place.
+ */
+int cues_write(const char *dir, const struct matrix *track, double fps,
+    double scale, const char *sound, struct averr *err);
+
+/*
+ * The sheet of the shapes: each shape of cue_shapes on the face (image
+ * img, mesh m, rig r), scaled by scale, with its letter under it, in one
+ * row. out is the caller's to free.
+ */
+int cues_sheet(const struct image *img, const struct mesh *m,
+    const struct rig *r, double scale, enum warp_outside outside,
+    struct image *out, struct averr *err);
+
+#endif

@@ -1,0 +1,544 @@
+/* phonetic.c: phones recognised in speech with PocketSphinx, and a lip track from them. */
+#include "config.h"
+
+#include "phonetic.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include <pocketsphinx.h>
+#include <samplerate.h>
+#include <sphinxbase/err.h>
+#include <sphinxbase/fsg_model.h>
+
+#include "viseme.h"
+
+/* The all-phone search's options, as PocketSphinx's documentation has
+ * them for phone recognition: context-independent phones, wide beams,
+ * language weight 2. */
+#define ALLPHONE_BEAM "1e-20"
+#define ALLPHONE_PBEAM "1e-20"
+#define ALLPHONE_LW "2.0"
+
+/* The model's files under the model directory. */
+static int
+model_paths(const char *dir, char *hmm, char *dict, char *lm, size_t size,
+    struct averr *err)
+{
+	char mdef[4200];
+	struct stat sb;
+
+	snprintf(hmm, size, "%s/en-us", dir);
+	snprintf(dict, size, "%s/cmudict-en-us.dict", dir);
+	snprintf(lm, size, "%s/en-us-phone.lm.bin", dir);
+	snprintf(mdef, sizeof mdef, "%s/mdef", hmm);
+	if (stat(mdef, &sb) != 0 || !S_ISREG(sb.st_mode) ||
+	    stat(dict, &sb) != 0 || !S_ISREG(sb.st_mode) ||
+	    stat(lm, &sb) != 0 || !S_ISREG(sb.st_mode))
+		return averr_set(err, "%s: not a PocketSphinx model (needs "
+		    "en-us/mdef, cmudict-en-us.dict and en-us-phone.lm.bin, "
+		    "as in the Debian package pocketsphinx-en-us)", dir);
+	return 0;
+}
+
+/* sig as 16-bit samples at PHONETIC_RATE (resampled when it is not). */
+static int
+to_pcm16(const struct audio_signal *sig, short **out, size_t *n,
+    struct averr *err)
+{
+	double ratio = PHONETIC_RATE / sig->rate;
+	size_t cap = (size_t)ceil((double)sig->n * ratio) + 16;
+	float *in = malloc((sig->n ? sig->n : 1) * sizeof *in);
+	float *rs = malloc(cap * sizeof *rs);
+	short *pcm = malloc(cap * sizeof *pcm);
+	SRC_DATA d;
+	size_t m = sig->n;
+	int rc;
+
+	if (in == NULL || rs == NULL || pcm == NULL) {
+		free(in);
+		free(rs);
+		free(pcm);
+		return averr_set(err, "out of memory for %zu samples", cap);
+	}
+	for (size_t i = 0; i < sig->n; i++)
+		in[i] = (float)sig->x[i];
+	if (sig->rate != PHONETIC_RATE) {
+		memset(&d, 0, sizeof d);
+		d.data_in = in;
+		d.input_frames = (long)sig->n;
+		d.data_out = rs;
+		d.output_frames = (long)cap;
+		d.src_ratio = ratio;
+		rc = src_simple(&d, SRC_SINC_BEST_QUALITY, 1);
+		if (rc != 0) {
+			free(in);
+			free(rs);
+			free(pcm);
+			return averr_set(err, "resampling to %d Hz: %s",
+			    PHONETIC_RATE, src_strerror(rc));
+		}
+		m = (size_t)d.output_frames_gen;
+	} else {
+		memcpy(rs, in, m * sizeof *rs);
+	}
+	for (size_t i = 0; i < m; i++) {
+		double v = rs[i] * 32767.0;
+
+		pcm[i] = (short)(v > 32767 ? 32767 : v < -32768 ? -32768 :
+		    lrint(v));
+	}
+	free(in);
+	free(rs);
+	*out = pcm;
+	*n = m;
+	return 0;
+}
+
+/* The transcript's words: lower case, letters, digits and apostrophes
+ * kept, everything else a separator. words[k] point into buf. */
+static size_t
+split_words(char *buf, char **words, size_t max)
+{
+	size_t n = 0;
+	char *p = buf;
+
+	for (char *q = buf; *q != '\0'; q++)
+		*q = isalnum((unsigned char)*q) || *q == '\'' ?
+		    (char)tolower((unsigned char)*q) : ' ';
+	while (*p != '\0' && n < max + 1) {
+		while (*p == ' ')
+			p++;
+		if (*p == '\0')
+			break;
+		words[n < max ? n : max - 1] = p;
+		n++;
+		while (*p != '\0' && *p != ' ')
+			p++;
+		if (*p == ' ')
+			*p++ = '\0';
+	}
+	return n;
+}
+
+/* A growing array of phones. */
+static int
+push_phone(struct phonetic_result *r, size_t *cap, double start, double end,
+    const char *name, int word, struct averr *err)
+{
+	struct phonetic_phone *p;
+
+	if (r->nphones == *cap) {
+		size_t ncap = *cap ? 2 * *cap : 64;
+
+		p = realloc(r->phones, ncap * sizeof *p);
+		if (p == NULL)
+			return averr_set(err, "out of memory");
+		r->phones = p;
+		*cap = ncap;
+	}
+	p = &r->phones[r->nphones++];
+	p->start = start;
+	p->end = end;
+	snprintf(p->name, sizeof p->name, "%s", name);
+	p->word = word;
+	return 0;
+}
+
+/* Whether a recogniser token is silence or noise: SIL, <sil>, <s>,
+ * </s>, or a filler such as +NSN+. */
+static int
+is_pause(const char *w)
+{
+	return strcmp(w, "SIL") == 0 || w[0] == '<' || w[0] == '+' ||
+	    w[0] == '[';
+}
+
+/*
+ * Build the alignment grammar: every phone of every word in order, each
+ * a dictionary word "ph_P" of its own, with optional silence and fillers
+ * between them. wordof[k] is the transcript word of the grammar's k-th
+ * phone.
+ */
+static int
+align_grammar(ps_decoder_t *ps, char **words, size_t nw, int **wordof,
+    size_t *nph, const char *dict, struct averr *err)
+{
+	char **prons = calloc(nw, sizeof *prons);
+	size_t total = 0, at = 0;
+	fsg_model_t *fsg = NULL;
+	int rc = -1;
+
+	*wordof = NULL;
+	if (prons == NULL)
+		return averr_set(err, "out of memory");
+	for (size_t k = 0; k < nw; k++) {
+		prons[k] = ps_lookup_word(ps, words[k]);
+		if (prons[k] == NULL) {
+			averr_set(err, "the word '%s' is not in the "
+			    "dictionary %s", words[k], dict);
+			goto out;
+		}
+		for (char *p = prons[k]; *p != '\0'; p++)
+			if (!isspace((unsigned char)*p) && (p == prons[k] ||
+			    isspace((unsigned char)p[-1])))
+				total++;
+	}
+	*wordof = malloc((total ? total : 1) * sizeof **wordof);
+	fsg = fsg_model_init("align", ps_get_logmath(ps), 1.0,
+	    (int32)total + 1);
+	if (*wordof == NULL || fsg == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	fsg->start_state = 0;
+	fsg->final_state = (int32)total;
+	for (size_t k = 0; k < nw; k++) {
+		char *save = NULL;
+
+		for (char *t = strtok_r(prons[k], " \t", &save); t != NULL;
+		    t = strtok_r(NULL, " \t", &save)) {
+			char w[32];
+			char *known;
+			int wid;
+
+			snprintf(w, sizeof w, "ph_%s", t);
+			known = ps_lookup_word(ps, w);
+			if (known == NULL && ps_add_word(ps, w, t, FALSE) < 0) {
+				averr_set(err, "the dictionary's phone '%s' "
+				    "is not in the acoustic model", t);
+				goto out;
+			}
+			ckd_free(known);
+			wid = fsg_model_word_add(fsg, w);
+			fsg_model_trans_add(fsg, (int32)at, (int32)at + 1, 0,
+			    wid);
+			(*wordof)[at++] = (int)k;
+		}
+	}
+	fsg_model_add_silence(fsg, "<sil>", -1, 1.0);
+	if (ps_set_fsg(ps, "align", fsg) < 0 || ps_set_search(ps,
+	    "align") < 0) {
+		averr_set(err, "PocketSphinx could not make the alignment "
+		    "grammar");
+		goto out;
+	}
+	*nph = total;
+	rc = 0;
+out:
+	if (fsg != NULL)
+		fsg_model_free(fsg);
+	for (size_t k = 0; k < nw; k++)
+		ckd_free(prons[k]);
+	free(prons);
+	if (rc != 0) {
+		free(*wordof);
+		*wordof = NULL;
+	}
+	return rc;
+}
+
+/* The decoder for the options: all-phone search, or none yet (the
+ * alignment grammar is set afterwards). */
+static ps_decoder_t *
+decoder_new(const char *hmm, const char *dict, const char *lm, int allphone)
+{
+	cmd_ln_t *c;
+	ps_decoder_t *ps;
+
+	err_set_logfp(NULL);
+	if (allphone)
+		c = cmd_ln_init(NULL, ps_args(), TRUE, "-hmm", hmm, "-dict",
+		    dict, "-allphone", lm, "-allphone_ci", "yes", "-beam",
+		    ALLPHONE_BEAM, "-pbeam", ALLPHONE_PBEAM, "-lw",
+		    ALLPHONE_LW, "-logfn", "/dev/null", NULL);
+	else
+		c = cmd_ln_init(NULL, ps_args(), TRUE, "-hmm", hmm, "-dict",
+		    dict, "-logfn", "/dev/null", NULL);
+	if (c == NULL)
+		return NULL;
+	ps = ps_init(c);
+	cmd_ln_free_r(c);
+	return ps;
+}
+
+/* Collect the segments of the best path into r, with the words. */
+static int
+collect(ps_decoder_t *ps, const int *wordof, size_t ngram,
+    struct phonetic_result *r, struct averr *err)
+{
+	size_t cap = 0, at = 0;
+
+	for (ps_seg_t *s = ps_seg_iter(ps); s != NULL; s = ps_seg_next(s)) {
+		const char *w = ps_seg_word(s);
+		int sf, ef, word = -1;
+		const char *name = w;
+
+		ps_seg_frames(s, &sf, &ef);
+		if (is_pause(w)) {
+			name = "SIL";
+		} else if (wordof != NULL) {
+			name = strncmp(w, "ph_", 3) == 0 ? w + 3 : w;
+			word = at < ngram ? wordof[at] : -1;
+			at++;
+		}
+		/* Two pauses in a row are one. */
+		if (word < 0 && strcmp(name, "SIL") == 0 && r->nphones > 0 &&
+		    strcmp(r->phones[r->nphones - 1].name, "SIL") == 0) {
+			r->phones[r->nphones - 1].end = (double)(ef + 1) /
+			    PHONETIC_FRATE;
+			continue;
+		}
+		if (push_phone(r, &cap, (double)sf / PHONETIC_FRATE,
+		    (double)(ef + 1) / PHONETIC_FRATE, name, word, err) != 0) {
+			ps_seg_free(s);
+			return -1;
+		}
+	}
+	if (wordof != NULL && at != ngram)
+		return averr_set(err, "the transcript could not be aligned "
+		    "to the sound (%zu of its %zu phones placed)", at, ngram);
+	return 0;
+}
+
+/* The words' spans from their phones. */
+static int
+collect_words(struct phonetic_result *r, char **words, size_t nw,
+    struct averr *err)
+{
+	r->words = calloc(nw ? nw : 1, sizeof *r->words);
+	if (r->words == NULL)
+		return averr_set(err, "out of memory");
+	r->nwords = nw;
+	for (size_t k = 0; k < nw; k++) {
+		r->words[k].text = strdup(words[k]);
+		if (r->words[k].text == NULL)
+			return averr_set(err, "out of memory");
+		r->words[k].start = -1;
+	}
+	for (size_t p = 0; p < r->nphones; p++) {
+		struct phonetic_word *w;
+
+		if (r->phones[p].word < 0)
+			continue;
+		w = &r->words[r->phones[p].word];
+		if (w->start < 0)
+			w->start = r->phones[p].start;
+		w->end = r->phones[p].end;
+	}
+	return 0;
+}
+
+static void
+put_settings(struct phonetic_result *r, const char *dir, int allphone,
+    size_t nwords)
+{
+	if (allphone)
+		snprintf(r->settings, sizeof r->settings, "{\"recogniser\": "
+		    "\"PocketSphinx\", \"search\": \"allphone\", \"model\": "
+		    "\"%s\", \"hmm\": \"en-us\", \"phone_lm\": "
+		    "\"en-us-phone.lm.bin\", \"allphone_ci\": true, \"beam\": "
+		    "%s, \"pbeam\": %s, \"lw\": %s, \"rate\": %d, \"frate\": "
+		    "%d}", dir, ALLPHONE_BEAM, ALLPHONE_PBEAM, ALLPHONE_LW,
+		    PHONETIC_RATE, PHONETIC_FRATE);
+	else
+		snprintf(r->settings, sizeof r->settings, "{\"recogniser\": "
+		    "\"PocketSphinx\", \"search\": \"align\", \"model\": "
+		    "\"%s\", \"hmm\": \"en-us\", \"dict\": "
+		    "\"cmudict-en-us.dict\", \"grammar\": \"the transcript's "
+		    "phones in order, optional silence and fillers between\", "
+		    "\"words\": %zu, \"rate\": %d, \"frate\": %d}", dir,
+		    nwords, PHONETIC_RATE, PHONETIC_FRATE);
+}
+
+int
+phonetic_recognise(const struct audio_signal *sig,
+    const struct phonetic_opts *o, const char *name,
+    struct phonetic_result *out, struct averr *err)
+{
+	const char *dir = o->model_dir ? o->model_dir : PHONETIC_MODEL_DIR;
+	char hmm[4096], dict[4096], lm[4096];
+	char *text = NULL, **words = NULL;
+	int *wordof = NULL;
+	size_t nw = 0, ngram = 0, npcm = 0;
+	short *pcm = NULL;
+	ps_decoder_t *ps = NULL;
+	int rc = -1, speech = 0;
+
+	memset(out, 0, sizeof *out);
+	if (model_paths(dir, hmm, dict, lm, sizeof hmm, err) != 0)
+		return -1;
+	if (o->text != NULL) {
+		if (strlen(o->text) > PHONETIC_MAX_TEXT)
+			return averr_set(err, "the transcript is longer than "
+			    "%d bytes", PHONETIC_MAX_TEXT);
+		text = strdup(o->text);
+		words = calloc(PHONETIC_MAX_WORDS, sizeof *words);
+		if (text == NULL || words == NULL) {
+			averr_set(err, "out of memory");
+			goto out;
+		}
+		nw = split_words(text, words, PHONETIC_MAX_WORDS);
+		if (nw == 0 || nw > PHONETIC_MAX_WORDS) {
+			averr_set(err, nw ? "the transcript has more than %d "
+			    "words" : "the transcript has no words",
+			    PHONETIC_MAX_WORDS);
+			goto out;
+		}
+	}
+	ps = decoder_new(hmm, dict, lm, o->text == NULL);
+	if (ps == NULL) {
+		averr_set(err, "%s: PocketSphinx could not load the model", dir);
+		goto out;
+	}
+	if (o->text != NULL && align_grammar(ps, words, nw, &wordof, &ngram,
+	    dict, err) != 0)
+		goto out;
+	if (to_pcm16(sig, &pcm, &npcm, err) != 0)
+		goto out;
+	if (ps_start_utt(ps) < 0 || ps_process_raw(ps, pcm, npcm, FALSE,
+	    TRUE) < 0 || ps_end_utt(ps) < 0) {
+		averr_set(err, "%s: PocketSphinx could not decode the sound",
+		    name);
+		goto out;
+	}
+	if (ps_get_hyp(ps, NULL) == NULL) {
+		averr_set(err, o->text ? "%s: the transcript could not be "
+		    "aligned to the sound" : "%s: no speech recognised", name);
+		goto out;
+	}
+	if (collect(ps, wordof, ngram, out, err) != 0) {
+		averr_prefix(err, name);
+		goto out;
+	}
+	for (size_t k = 0; k < out->nphones; k++)
+		speech |= strcmp(out->phones[k].name, "SIL") != 0;
+	if (!speech) {
+		averr_set(err, "%s: no speech recognised", name);
+		goto out;
+	}
+	if (o->text != NULL && collect_words(out, words, nw, err) != 0)
+		goto out;
+	put_settings(out, dir, o->text == NULL, nw);
+	rc = 0;
+out:
+	if (ps != NULL)
+		ps_free(ps);
+	free(pcm);
+	free(wordof);
+	free(words);
+	free(text);
+	if (rc != 0)
+		phonetic_result_free(out);
+	return rc;
+}
+
+void
+phonetic_result_free(struct phonetic_result *r)
+{
+	for (size_t k = 0; k < r->nwords; k++)
+		free(r->words[k].text);
+	free(r->words);
+	free(r->phones);
+	memset(r, 0, sizeof *r);
+}
+
+int
+phonetic_result_append(struct phonetic_result *dst,
+    const struct phonetic_result *src, double offset, struct averr *err)
+{
+	size_t np = dst->nphones + src->nphones, nw = dst->nwords + src->nwords;
+	struct phonetic_phone *p = realloc(dst->phones, (np ? np : 1) *
+	    sizeof *p);
+	struct phonetic_word *w;
+
+	if (p == NULL)
+		return averr_set(err, "out of memory");
+	dst->phones = p;
+	w = realloc(dst->words, (nw ? nw : 1) * sizeof *w);
+	if (w == NULL)
+		return averr_set(err, "out of memory");
+	dst->words = w;
+	for (size_t k = 0; k < src->nphones; k++) {
+		p[dst->nphones + k] = src->phones[k];
+		p[dst->nphones + k].start += offset;
+		p[dst->nphones + k].end += offset;
+		if (src->phones[k].word >= 0)
+			p[dst->nphones + k].word += (int)dst->nwords;
+	}
+	for (size_t k = 0; k < src->nwords; k++) {
+		w[dst->nwords + k] = src->words[k];
+		w[dst->nwords + k].start += offset;
+		w[dst->nwords + k].end += offset;
+		w[dst->nwords + k].text = strdup(src->words[k].text);
+		if (w[dst->nwords + k].text == NULL) {
+			dst->nphones = np;
+			dst->nwords += k;
+			return averr_set(err, "out of memory");
+		}
+	}
+	dst->nphones = np;
+	dst->nwords = nw;
+	if (dst->settings[0] == '\0')
+		memcpy(dst->settings, src->settings, sizeof dst->settings);
+	return 0;
+}
+
+int
+phonetic_track(const struct phonetic_result *r, size_t frames, double fps,
+    double scale, struct matrix *out, struct averr *err)
+{
+	struct viseme_span *spans = malloc((r->nphones ? r->nphones : 1) *
+	    sizeof *spans);
+	int rc;
+
+	if (spans == NULL)
+		return averr_set(err, "out of memory");
+	for (size_t k = 0; k < r->nphones; k++) {
+		const char *ph = viseme_arpabet(r->phones[k].name);
+
+		if (ph == NULL) {
+			free(spans);
+			return averr_set(err, "the phone '%s' at %.2f s is not "
+			    "in the viseme table", r->phones[k].name,
+			    r->phones[k].start);
+		}
+		spans[k] = (struct viseme_span){ r->phones[k].start,
+		    r->phones[k].end, ph };
+	}
+	rc = viseme_track(spans, r->nphones, frames, fps, scale, out, err);
+	free(spans);
+	return rc;
+}
+
+char *
+phonetic_phones_json(const struct phonetic_result *r)
+{
+	char *buf = NULL;
+	size_t size = 0;
+	FILE *fp = open_memstream(&buf, &size);
+
+	if (fp == NULL)
+		return NULL;
+	fputc('[', fp);
+	for (size_t k = 0; k < r->nphones; k++) {
+		const struct phonetic_phone *p = &r->phones[k];
+
+		fprintf(fp, "%s{\"phone\": \"%s\", \"start\": %.3f, \"end\": "
+		    "%.3f", k ? ", " : "", p->name, p->start, p->end);
+		if (p->word >= 0 && (size_t)p->word < r->nwords)
+			fprintf(fp, ", \"word\": \"%s\"",
+			    r->words[p->word].text);
+		fputc('}', fp);
+	}
+	fputc(']', fp);
+	if (fclose(fp) != 0) {
+		free(buf);
+		return NULL;
+	}
+	return buf;
+}
