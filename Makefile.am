@@ -59,6 +59,8 @@ libavstore_a_SOURCES += db/store-run.c db/store-run.h
 libavstore_a_SOURCES += db/store-eval.c db/store-eval.h
 # --- rendering store ---
 libavstore_a_SOURCES += db/store-export.c db/store-export.h
+# --- phonetic track store ---
+libavstore_a_SOURCES += db/store-track.c db/store-track.h
 
 libavtui_a_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS)
 libavtui_a_SOURCES = tui/tui.h

@@ -3,6 +3,7 @@
 
 #include "store-set.h"
 #include "store-internal.h"
+#include "store-track.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -99,6 +100,8 @@ store_set_put(struct store *st, struct featureset *fs, int replace,
 	if (store_step_done(st, stmt, "cannot store the set", err) != 0)
 		return -1;
 	fs->id = sqlite3_last_insert_rowid(st->db);
+	if (store_track_put(st, fs, err) != 0)
+		return -1;
 	return store_set_put_segments(st, fs->id, fs->segs, fs->nsegs, err);
 }
 
@@ -192,7 +195,8 @@ load_set(struct store *st, sqlite3_stmt *stmt, const char *key,
 	fs->provenance = store_column_strdup(stmt, 14);
 	store_copy_created(stmt, 15, fs->created);
 	sqlite3_finalize(stmt);
-	if (load_segments(st, fs, err) != 0) {
+	if (load_segments(st, fs, err) != 0 ||
+	    store_track_get(st, fs, err) != 0) {
 		featureset_free(fs);
 		return -1;
 	}
@@ -254,7 +258,8 @@ store_set_list(struct store *st, struct set_summary **out, size_t *n,
 	    "s.audio_cols, s.visual_cols, s.speech_frames, s.fps, s.source, "
 	    "s.created, (SELECT count(*) FROM segment g WHERE g.set_id = s.id),"
 	    " (SELECT count(*) FROM segment g WHERE g.set_id = s.id AND "
-	    "g.label IS NOT NULL) FROM featureset s ORDER BY s.name",
+	    "g.label IS NOT NULL), (SELECT kind FROM visual_derivation d "
+	    "WHERE d.set_id = s.id) FROM featureset s ORDER BY s.name",
 	    err) != 0)
 		return -1;
 	while (sqlite3_step(stmt) == SQLITE_ROW) {
@@ -280,6 +285,7 @@ store_set_list(struct store *st, struct set_summary **out, size_t *n,
 		store_copy_created(stmt, 8, s->created);
 		s->utterances = sqlite3_column_int(stmt, 9);
 		s->labelled = sqlite3_column_int(stmt, 10);
+		s->track_kind = store_column_strdup(stmt, 11);
 	}
 	sqlite3_finalize(stmt);
 	*out = list;
@@ -293,6 +299,7 @@ store_set_summaries_free(struct set_summary *list, size_t n)
 	for (size_t k = 0; k < n; k++) {
 		free(list[k].name);
 		free(list[k].source);
+		free(list[k].track_kind);
 	}
 	free(list);
 }

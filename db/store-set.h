@@ -19,6 +19,7 @@ struct set_summary {
 	double fps;
 	char *source;
 	char created[32];
+	char *track_kind;	/* "phonetic" for a derived track, or NULL */
 };
 
 /*

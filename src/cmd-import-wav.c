@@ -10,6 +10,8 @@
 #include "cmd-import.h"
 #include "featureset.h"
 #include "fileio.h"
+#include "mouth.h"
+#include "phonetic.h"
 
 /* Label utterance k with character k mod strlen(labels) of labels. */
 static void
@@ -49,6 +51,11 @@ wav_provenance(const struct import_opts *o, const struct audio_opts *ao,
 	if (o->visual != NULL)
 		snprintf(s + at, cap - at, "; visual %s (sha256 %s)", o->visual,
 		    vsha);
+	else if (o->track != NULL)
+		snprintf(s + at, cap - at, "; visual track phonetic: phones %s "
+		    "by PocketSphinx, through the viseme table of avanim-demo(1),"
+		    " in pixels of the face %s", o->text || o->text_file ?
+		    "of the transcript aligned" : "recognised", "demo-mouth");
 	return s;
 }
 
@@ -74,6 +81,76 @@ wav_identity(char (*sha)[65], int n, char out[65])
 	free(all);
 }
 
+/*
+ * The transcripts of --text or --text-file, one a file: texts[k] point
+ * into *buf (the caller frees both). A text file for several sound files
+ * has a line for each, in order; blank lines are skipped.
+ */
+static int
+load_texts(const struct import_opts *o, char ***texts, char **buf,
+    struct averr *err)
+{
+	struct filebuf fb;
+	int n = 0;
+
+	*texts = NULL;
+	*buf = NULL;
+	if (o->text == NULL && o->text_file == NULL)
+		return 0;
+	*texts = calloc((size_t)o->nfiles, sizeof **texts);
+	if (*texts == NULL)
+		return averr_set(err, "out of memory");
+	if (o->text != NULL) {
+		(*texts)[0] = (char *)o->text;
+		return 0;
+	}
+	if (filebuf_read(&fb, o->text_file, PHONETIC_MAX_TEXT, err) != 0)
+		return -1;
+	*buf = fb.data;
+	if (o->nfiles == 1) {
+		(*texts)[0] = fb.data;
+		return 0;
+	}
+	for (char *save = NULL, *line = strtok_r(fb.data, "\n", &save);
+	    line != NULL; line = strtok_r(NULL, "\n", &save)) {
+		if (strspn(line, " \t\r") == strlen(line))
+			continue;
+		if (n < o->nfiles)
+			(*texts)[n] = line;
+		n++;
+	}
+	if (n != o->nfiles)
+		return averr_set(err, "%s: %d lines of words, expected one for "
+		    "each of the %d sound files", o->text_file, n, o->nfiles);
+	return 0;
+}
+
+/* The phonetic track of the signals as fs's visual track, marked
+ * derived with the recogniser's settings and the phones. */
+static int
+phonetic_visual(const struct import_opts *o, const struct audio_signal *sig,
+    const size_t *counts, struct featureset *fs, struct averr *err)
+{
+	struct phonetic_result r;
+	char **texts = NULL, *buf = NULL;
+	int rc = -1;
+
+	if (load_texts(o, &texts, &buf, err) == 0 &&
+	    phonetic_signals(sig, (size_t)o->nfiles, counts,
+	    (const char *const *)o->files, (const char *const *)texts,
+	    o->ps_model, o->fps, MOUTH_SCALE, &r, &fs->visual, err) == 0) {
+		fs->track_kind = strdup("phonetic");
+		fs->track_settings = strdup(r.settings);
+		fs->track_phones = phonetic_phones_json(&r);
+		rc = fs->track_kind && fs->track_settings && fs->track_phones ?
+		    0 : averr_set(err, "out of memory");
+		phonetic_result_free(&r);
+	}
+	free(texts);
+	free(buf);
+	return rc;
+}
+
 int
 import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 {
@@ -82,6 +159,7 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 	struct audio_signal *sig = NULL;
 	struct audio_opts ao;
 	char (*sha)[65] = NULL;
+	size_t *counts = NULL;
 	char vsha[65] = "";
 	struct averr err;
 	int rc = CMD_FAIL;
@@ -96,6 +174,18 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 	    strlen(o->labels) > 1000))
 		return cmd_usage(&cmd_import_entry, "--labels takes 1 to 1000 "
 		    "characters");
+	if (o->track != NULL && o->visual != NULL)
+		return cmd_usage(&cmd_import_entry, "--visual and --track "
+		    "phonetic both give the visual track: choose one");
+	if (o->track == NULL && (o->text || o->text_file || o->ps_model))
+		return cmd_usage(&cmd_import_entry, "--text, --text-file and "
+		    "--ps-model go with --track phonetic");
+	if (o->text != NULL && o->text_file != NULL)
+		return cmd_usage(&cmd_import_entry, "--text or --text-file, "
+		    "not both");
+	if (o->text != NULL && o->nfiles > 1)
+		return cmd_usage(&cmd_import_entry, "--text is for one sound "
+		    "file; give several a --text-file with a line each");
 	featureset_init(fs);
 	p.replace = o->replace;
 	audio_opts_default(&ao);
@@ -105,7 +195,8 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 	ao.window = o->window;
 	sig = calloc((size_t)o->nfiles, sizeof *sig);
 	sha = calloc((size_t)o->nfiles, sizeof *sha);
-	if (sig == NULL || sha == NULL) {
+	counts = calloc((size_t)o->nfiles, sizeof *counts);
+	if (sig == NULL || sha == NULL || counts == NULL) {
 		averr_set(&err, "out of memory");
 		goto out;
 	}
@@ -125,7 +216,10 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 		}
 	}
 	if (audio_features_concat(sig, (size_t)o->nfiles, &ao, &fs->audio,
-	    NULL, &err) != 0)
+	    counts, &err) != 0)
+		goto out;
+	if (o->track != NULL && phonetic_visual(o, sig, counts, fs,
+	    &err) != 0)
 		goto out;
 	if (o->visual != NULL) {
 		if (import_load_visual(o->visual, &fs->visual, vsha,
@@ -175,6 +269,7 @@ out:
 		audio_signal_free(&sig[k]);
 	free(sig);
 	free(sha);
+	free(counts);
 	featureset_free(fs);
 	return rc;
 }

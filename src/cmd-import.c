@@ -27,7 +27,8 @@ const struct cmd_entry cmd_import_entry = {
 	    "[--silence T1,T2] [--fps RATE] [--replace]\n"
 	    "wav FILE... --name NAME [--visual V.csv] [--labels STRING] "
 	    "[--silence T1,T2] [--fps RATE] [--coeffs N] [--context N] "
-	    "[--window SECONDS] [--replace]\n"
+	    "[--window SECONDS] [--track phonetic [--text WORDS | --text-file F] "
+	    "[--ps-model DIR]] [--replace]\n"
 	    "face --image IMG --mesh MESH --name NAME [--rig FILE] "
 	    "[--replace]",
 	.summary = "Import feature sets from a MAT-file, CSV files or speech "
@@ -48,6 +49,14 @@ const struct cmd_entry cmd_import_entry = {
 	    "2)\n"
 	    "  --window SECONDS  wav: the analysis window (default twice the "
 	    "hop, 1/15 s at 30 fps)\n"
+	    "  --track phonetic  wav: make the visual track from the phones "
+	    "PocketSphinx recognises\n"
+	    "  --text WORDS      wav, with --track phonetic: the words said, "
+	    "aligned to the sound\n"
+	    "  --text-file F     the same from a file (several sound files: a "
+	    "line each)\n"
+	    "  --ps-model DIR    the PocketSphinx en-us model (default the "
+	    "Debian package's)\n"
 	    "  --fps RATE        frames a second (default 30)\n"
 	    "  --image FILE      face: the neutral image, PNG or JPEG\n"
 	    "  --mesh FILE       face: the triangle mesh\n"
@@ -59,7 +68,8 @@ const struct cmd_entry cmd_import_entry = {
 
 enum { OPT_NAME = 256, OPT_AUDIO, OPT_VISUAL, OPT_SILENCE, OPT_FPS,
     OPT_IMAGE, OPT_MESH, OPT_RIG, OPT_REPLACE, OPT_LABELS, OPT_COEFFS,
-    OPT_CONTEXT, OPT_WINDOW };
+    OPT_CONTEXT, OPT_WINDOW, OPT_TRACK, OPT_TEXT, OPT_TEXT_FILE,
+    OPT_PS_MODEL };
 
 static const struct option import_longopts[] = {
 	{ "name", required_argument, NULL, OPT_NAME },
@@ -75,6 +85,10 @@ static const struct option import_longopts[] = {
 	{ "coeffs", required_argument, NULL, OPT_COEFFS },
 	{ "context", required_argument, NULL, OPT_CONTEXT },
 	{ "window", required_argument, NULL, OPT_WINDOW },
+	{ "track", required_argument, NULL, OPT_TRACK },
+	{ "text", required_argument, NULL, OPT_TEXT },
+	{ "text-file", required_argument, NULL, OPT_TEXT_FILE },
+	{ "ps-model", required_argument, NULL, OPT_PS_MODEL },
 	{ NULL, 0, NULL, 0 }
 };
 
@@ -158,6 +172,24 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 		case OPT_REPLACE: o->replace = 1; break;
 		case OPT_LABELS:
 			o->labels = optarg;
+			o->wav_opts = 1;
+			break;
+		case OPT_TRACK:
+			if (strcmp(optarg, "phonetic") != 0) {
+				cmd_usage(&cmd_import_entry, "--track is "
+				    "phonetic");
+				return -1;
+			}
+			o->track = optarg;
+			o->wav_opts = 1;
+			break;
+		case OPT_TEXT: o->text = optarg; o->wav_opts = 1; break;
+		case OPT_TEXT_FILE:
+			o->text_file = optarg;
+			o->wav_opts = 1;
+			break;
+		case OPT_PS_MODEL:
+			o->ps_model = optarg;
 			o->wav_opts = 1;
 			break;
 		case OPT_COEFFS:
@@ -503,7 +535,8 @@ cmd_import_exec(struct cmd_ctx *ctx, int argc, char **argv)
 			return CMD_USAGE;
 		if (o.wav_opts && import_kinds[k].run != import_wav)
 			return cmd_usage(&cmd_import_entry, "--labels, --coeffs, "
-			    "--context and --window are for import wav");
+			    "--context, --window, --track, --text, --text-file "
+			    "and --ps-model are for import wav");
 		return import_kinds[k].run(ctx, &o);
 	}
 	return cmd_usage(&cmd_import_entry, "unknown kind of import (mat, csv, "

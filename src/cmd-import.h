@@ -24,7 +24,11 @@ struct import_opts {
 	int coeffs;
 	int context;
 	double window;
-	int wav_opts;		/* one of the four above was given */
+	const char *track;	/* "phonetic" or NULL */
+	const char *text;
+	const char *text_file;
+	const char *ps_model;
+	int wav_opts;		/* one of the wav options was given */
 	int nfiles;
 	char **files;
 };

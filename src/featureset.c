@@ -23,6 +23,9 @@ featureset_free(struct featureset *fs)
 	free(fs->source);
 	free(fs->parent);
 	free(fs->provenance);
+	free(fs->track_kind);
+	free(fs->track_settings);
+	free(fs->track_phones);
 	featureset_init(fs);
 }
 

@@ -34,6 +34,13 @@ struct featureset {
 	char *parent;		/* the set it was split from, or NULL */
 	char *provenance;	/* free text: variable, ranges, ... */
 	char created[32];	/* UTC, "YYYY-MM-DD HH:MM:SS" */
+	/* How the visual track was made when it was derived from the sound
+	 * rather than measured: NULL for a measured track, "phonetic" for
+	 * one made from recognised phones; then the recogniser's settings
+	 * (a JSON object) and the phones with their times (a JSON array). */
+	char *track_kind;
+	char *track_settings;
+	char *track_phones;
 };
 
 /* An empty set (all zero, NULL strings). */

@@ -333,10 +333,34 @@ collect_words(struct phonetic_result *r, char **words, size_t nw,
 	return 0;
 }
 
+/* dir as the inside of a JSON string: quotes, backslashes and control
+ * characters escaped, cut short to fit out. */
 static void
-put_settings(struct phonetic_result *r, const char *dir, int allphone,
+json_inner(const char *dir, char *out, size_t size)
+{
+	size_t at = 0;
+
+	for (; *dir != '\0' && at + 7 < size; dir++) {
+		unsigned char c = (unsigned char)*dir;
+
+		if (c == '"' || c == '\\')
+			at += (size_t)snprintf(out + at, size - at, "\\%c", c);
+		else if (c < 0x20)
+			at += (size_t)snprintf(out + at, size - at, "\\u%04x",
+			    c);
+		else
+			out[at++] = (char)c;
+	}
+	out[at] = '\0';
+}
+
+static void
+put_settings(struct phonetic_result *r, const char *path, int allphone,
     size_t nwords)
 {
+	char dir[512];
+
+	json_inner(path, dir, sizeof dir);
 	if (allphone)
 		snprintf(r->settings, sizeof r->settings, "{\"recogniser\": "
 		    "\"PocketSphinx\", \"search\": \"allphone\", \"model\": "
@@ -541,4 +565,43 @@ phonetic_phones_json(const struct phonetic_result *r)
 		return NULL;
 	}
 	return buf;
+}
+
+int
+phonetic_signals(const struct audio_signal *sig, size_t n,
+    const size_t *counts, const char *const *names, const char *const *texts,
+    const char *model_dir, double fps, double scale,
+    struct phonetic_result *all, struct matrix *track, struct averr *err)
+{
+	size_t frames = 0, len;
+
+	memset(all, 0, sizeof *all);
+	for (size_t k = 0; k < n; k++) {
+		struct phonetic_opts o = { model_dir, texts ? texts[k] : NULL };
+		struct phonetic_result r;
+		int rc;
+
+		if (phonetic_recognise(&sig[k], &o, names[k], &r, err) != 0) {
+			phonetic_result_free(all);
+			return -1;
+		}
+		rc = phonetic_result_append(all, &r, (double)frames / fps, err);
+		phonetic_result_free(&r);
+		if (rc != 0) {
+			phonetic_result_free(all);
+			return -1;
+		}
+		frames += counts[k];
+	}
+	if (phonetic_track(all, frames, fps, scale, track, err) != 0) {
+		phonetic_result_free(all);
+		return -1;
+	}
+	/* The track's own settings join the recogniser's. */
+	len = strlen(all->settings);
+	if (len > 0 && all->settings[len - 1] == '}')
+		snprintf(all->settings + len - 1, sizeof all->settings - len + 1,
+		    ", \"fps\": %g, \"scale\": %g, \"visemes\": "
+		    "\"avanim-demo(1)\"}", fps, scale);
+	return 0;
 }

@@ -88,6 +88,19 @@ int phonetic_result_append(struct phonetic_result *dst,
 int phonetic_track(const struct phonetic_result *r, size_t frames,
     double fps, double scale, struct matrix *out, struct averr *err);
 
+/*
+ * The phonetic track of n signals one after the other, as import wav
+ * frames them: signal k's frame count is counts[k] at fps, so its times
+ * start at the sum of the counts before it over fps. texts is NULL or
+ * one transcript (or NULL) a signal; names name the signals in
+ * messages. *all gets every phone, track the frames x 3 track (sum of
+ * counts rows) scaled by scale. progress may be NULL (stage "phones").
+ */
+int phonetic_signals(const struct audio_signal *sig, size_t n,
+    const size_t *counts, const char *const *names, const char *const *texts,
+    const char *model_dir, double fps, double scale,
+    struct phonetic_result *all, struct matrix *track, struct averr *err);
+
 /* r's phones and words as a JSON array text ("[{...},...]" of objects
  * with phone, start, end and word), malloc'ed; NULL when out of memory. */
 char *phonetic_phones_json(const struct phonetic_result *r);

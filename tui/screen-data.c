@@ -205,7 +205,8 @@ draw_list(struct tui *t, int top, int rows, int cols)
 
 			draw_text(y, 1, cols - 2, role, "%-24s %7zu %5zu %7s "
 			    "%7zu %5d %-6s %s", s->name, s->frames,
-			    s->audio_dims, s->visual_dims ? "w,h1,h2" : "-",
+			    s->audio_dims, s->visual_dims == 0 ? "-" :
+			    s->track_kind ? "derived" : "w,h1,h2",
 			    s->speech_frames, s->utterances, labels_word(s),
 			    s->source ? path_basename(s->source) : "-");
 		} else {
@@ -262,9 +263,11 @@ draw_set_detail(int top, int rows, int cols)
 	if (first + count > n)
 		first = n > count ? n - count : 0;
 	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%s  %zu frames at %g fps "
-	    "(%.2f s), %zu speech, %d utterances", fs->name, n, fs->fps,
+	    "(%.2f s), %zu speech, %d utterances%s%s%s", fs->name, n, fs->fps,
 	    fs->fps > 0 ? (double)n / fs->fps : 0.0,
-	    featureset_speech_frames(fs), fs->nsegs);
+	    featureset_speech_frames(fs), fs->nsegs,
+	    fs->track_kind ? ", track derived (" : "",
+	    fs->track_kind ? fs->track_kind : "", fs->track_kind ? ")" : "");
 	for (int k = 0; k < VIS_DIMS; k++) {
 		if (fs->visual.rows == 0) {
 			if (k == 0)
