@@ -9,6 +9,7 @@
 
 #include "cmd.h"
 #include "csv.h"
+#include "cues.h"
 #include "face.h"
 #include "featureset.h"
 #include "fileio.h"
@@ -31,7 +32,7 @@ static int cmd_render_exec(struct cmd_ctx *, int, char **);
 const struct cmd_entry cmd_render_entry = {
 	.name = "render",
 	.usage = "(RUN --on SET | --track TRACK.csv) --face FACE -o DIR "
-	    "[--format png|y4m|mp4]\n"
+	    "[--format png|y4m|mp4|cues]\n"
 	    "[--scale S] [--outside source|black] [--fps RATE] [--audio WAV] "
 	    "[--sheet] [--json]",
 	.summary = "Animate a face with a visual track: numbered PNG frames, "
@@ -44,14 +45,15 @@ const struct cmd_entry cmd_render_entry = {
 	    "  --face FACE       the face to animate\n"
 	    "  -o, --output DIR  the folder to write (made when missing)\n"
 	    "  --format F        png (frame_0000.png, ...), y4m (video.y4m) or "
-	    "mp4 (video.mp4, needs ffmpeg); default png\n"
+	    "mp4 (video.mp4, needs ffmpeg) or cues (cues.tsv, cues.json, "
+	    "track.json: mouth shapes A-G and X); default png\n"
 	    "  --scale S         multiply the track by S (fScale; default 1)\n"
 	    "  --outside WHAT    pixels no triangle covers: source (the "
 	    "neutral image, default) or black\n"
 	    "  --fps RATE        frames a second (default 30, or the set's)\n"
 	    "  --audio WAV       mp4: the sound track\n"
 	    "  --sheet           also write sheet.png, a contact sheet of "
-	    "numbered frames\n"
+	    "numbered frames (cues: of each mouth shape)\n"
 	    "  --json            print the export as JSON\n",
 	.exec = cmd_render_exec,
 };
@@ -69,6 +71,7 @@ struct render_args {
 	const char *face;
 	const char *dir;
 	enum render_format format;
+	int cues;
 	double scale;
 	enum warp_outside outside;
 	double fps;
@@ -132,8 +135,11 @@ parse_args(int argc, char **argv, struct render_args *a)
 		case OPT_SHEET: a->sheet = 1; break;
 		case OPT_JSON: a->json = 1; break;
 		case OPT_FORMAT:
-			if (render_format_parse(optarg, &a->format) != 0) {
-				cmd_usage(cmd, "--format is png, y4m or mp4");
+			a->cues = strcmp(optarg, "cues") == 0;
+			if (!a->cues && render_format_parse(optarg,
+			    &a->format) != 0) {
+				cmd_usage(cmd, "--format is png, y4m, mp4 or "
+				    "cues");
 				return -1;
 			}
 			break;
@@ -176,8 +182,8 @@ parse_args(int argc, char **argv, struct render_args *a)
 		cmd_usage(cmd, "--face and -o are required");
 		return -1;
 	}
-	if (a->audio != NULL && a->format != RENDER_MP4) {
-		cmd_usage(cmd, "--audio needs --format mp4");
+	if (a->audio != NULL && a->format != RENDER_MP4 && !a->cues) {
+		cmd_usage(cmd, "--audio needs --format mp4 or cues");
 		return -1;
 	}
 	return 0;
@@ -316,6 +322,31 @@ print_result(const struct export_record *e, const struct render_result *res,
 	json_finish(&j);
 }
 
+/* --format cues: the track as mouth shapes, with the shapes' sheet. */
+static int
+render_cues(const struct face *f, const struct rig *rig,
+    const struct matrix *track, const struct render_args *a, double fps,
+    struct render_result *res, struct averr *err)
+{
+	struct cues_export_opts co;
+
+	memset(res, 0, sizeof *res);
+	memset(&co, 0, sizeof co);
+	co.dir = a->dir;
+	co.fps = fps;
+	co.scale = cues_face_scale(&f->mesh) / a->scale;
+	co.sound = a->audio;
+	co.sheet = a->sheet;
+	co.img = &f->image;
+	co.mesh = &f->mesh;
+	co.rig = rig;
+	co.outside = a->outside;
+	if (cues_export(track, &co, res->path, res->sheet, err) != 0)
+		return -1;
+	res->frames = track->rows;
+	return 0;
+}
+
 static int
 render_from(struct cmd_ctx *ctx, const struct render_args *a,
     struct matrix *track, struct averr *err)
@@ -356,15 +387,16 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	}
 	if (render_make_dir(a->dir, err) != 0)
 		goto out;
-	snprintf(path, sizeof path, "%s%s", a->dir, a->format == RENDER_PNG ?
-	    "" : a->format == RENDER_Y4M ? "/video.y4m" : "/video.mp4");
+	snprintf(path, sizeof path, "%s%s", a->dir, a->cues ? "/cues.json" :
+	    a->format == RENDER_PNG ? "" : a->format == RENDER_Y4M ?
+	    "/video.y4m" : "/video.mp4");
 	e.face_id = f.id;
 	e.face_name = f.name;
 	if (a->run != NULL)
 		snprintf(what, sizeof what, "%s on %s", a->run, a->on);
 	e.track = a->run != NULL ? what : (char *)a->track;
 	e.path = path;
-	snprintf(e.format, sizeof e.format, "%s",
+	snprintf(e.format, sizeof e.format, "%s", a->cues ? "cues" :
 	    render_format_name(a->format));
 	e.width = f.image.width;
 	e.height = f.image.height;
@@ -380,7 +412,11 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	progress_bar_init(&bar, stderr);
 	o.progress = progress_bar_update;
 	o.progress_ctx = &bar;
-	rc = render_track(&f.image, &f.mesh, &rig, track, &o, &res, err);
+	if (a->cues)
+		rc = render_cues(&f, &rig, track, a, e.fps, &res, err);
+	else
+		rc = render_track(&f.image, &f.mesh, &rig, track, &o, &res,
+		    err);
 	progress_bar_end(&bar);
 	e.frames = (int64_t)res.frames;
 	if (rc == 0) {

@@ -9,6 +9,7 @@
 
 #include "fileio.h"
 #include "font.h"
+#include "mouth.h"
 
 /* The shapes' lips are the viseme table's targets for the sounds
  * Rhubarb names for them (src/viseme.c). */
@@ -23,6 +24,26 @@ const struct cue_shape cue_shapes[] = {
 	{ 'X', "rest, the neutral mouth (pauses)", 0.0, 0.0, 0.0 },
 };
 const size_t cue_shape_count = sizeof cue_shapes / sizeof cue_shapes[0];
+
+/* The mouth corners' distance in a 33-vertex mesh. */
+static double
+corner_distance(const struct mesh *m)
+{
+	return m->nverts == 33 ? m->xy[2 * 6] - m->xy[0] : 0;
+}
+
+double
+cues_face_scale(const struct mesh *m)
+{
+	struct mesh demo;
+	double ref, d = corner_distance(m);
+
+	if (!(d > 0) || mouth_mesh(&demo, NULL) != 0)
+		return 1;
+	ref = corner_distance(&demo) / MOUTH_SCALE;
+	mesh_free(&demo);
+	return ref > 0 ? d / ref : 1;
+}
 
 char
 cues_shape(const double *p, double scale)
@@ -238,5 +259,33 @@ out:
 	image_free(&frame);
 	warp_free(&w);
 	free(xy);
+	return rc;
+}
+
+int
+cues_export(const struct matrix *track, const struct cues_export_opts *o,
+    char path[4096], char sheet[4096], struct averr *err)
+{
+	struct image img;
+	char tmp[4200];
+	int rc;
+
+	sheet[0] = '\0';
+	snprintf(path, 4096, "%s/cues.json", o->dir);
+	if (cues_write(o->dir, track, o->fps, o->scale, o->sound, err) != 0)
+		return -1;
+	if (!o->sheet)
+		return 0;
+	if (cues_sheet(o->img, o->mesh, o->rig, o->scale, o->outside, &img,
+	    err) != 0)
+		return -1;
+	snprintf(sheet, 4096, "%s/sheet.png", o->dir);
+	snprintf(tmp, sizeof tmp, "%s/.sheet.png.tmp", o->dir);
+	rc = image_save_png(&img, tmp, 6, err);
+	image_free(&img);
+	if (rc == 0 && rename(tmp, sheet) != 0) {
+		remove(tmp);
+		return averr_set(err, "%s: cannot rename into place", sheet);
+	}
 	return rc;
 }

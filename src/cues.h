@@ -11,9 +11,6 @@
 #include "rig.h"
 #include "warp.h"
 
-/* The ECE417 mouth's width in pixels: a track in pixels of a face w
- * wide is divided by w / CUES_REF_WIDTH before it is classified. */
-#define CUES_REF_WIDTH 130.0
 
 /*
  * One of Rhubarb's mouth shapes: its letter, what it is, and the lip
@@ -30,6 +27,14 @@ struct cue_shape {
 /* The shapes avanim writes, A to G then X, and their count. */
 extern const struct cue_shape cue_shapes[];
 extern const size_t cue_shape_count;
+
+/*
+ * The size of the face's mouth against the ECE417 mouth the shapes'
+ * thresholds are in: for a 33-vertex mesh (the ECE417 topology) the
+ * distance between the mouth corners (vertices 1 and 7) over the ECE417
+ * mouth's (the demo mouth's over MOUTH_SCALE); 1 for another mesh.
+ */
+double cues_face_scale(const struct mesh *m);
 
 /* One cue: shape from start to end, seconds. */
 struct cue {
@@ -76,5 +81,25 @@ int cues_write(const char *dir, const struct matrix *track, double fps,
 int cues_sheet(const struct image *img, const struct mesh *m,
     const struct rig *r, double scale, enum warp_outside outside,
     struct image *out, struct averr *err);
+
+/* What cues_export writes and from what. */
+struct cues_export_opts {
+	const char *dir;		/* an existing folder */
+	double fps;
+	double scale;			/* the face's, cues_face_scale */
+	const char *sound;		/* named in cues.json, or NULL */
+	int sheet;			/* also dir/sheet.png of the shapes */
+	const struct image *img;	/* the face, for the sheet */
+	const struct mesh *mesh;
+	const struct rig *rig;
+	enum warp_outside outside;
+};
+
+/*
+ * cues_write, and with o->sheet the shapes' sheet as dir/sheet.png.
+ * path gets dir/cues.json, sheet the sheet's path or "".
+ */
+int cues_export(const struct matrix *track, const struct cues_export_opts *o,
+    char path[4096], char sheet[4096], struct averr *err);
 
 #endif
