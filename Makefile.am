@@ -4,7 +4,7 @@ ACLOCAL_AMFLAGS = -I m4
 # one area never touches another's lines.
 
 AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L \
-	-I$(top_srcdir)/src -I$(top_srcdir)/db
+	-I$(top_srcdir)/src -I$(top_srcdir)/db -I$(top_srcdir)/app
 AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(SAN_CFLAGS)
 AM_LDFLAGS = $(SAN_LDFLAGS)
 
@@ -94,6 +94,8 @@ avanim_SOURCES += src/cmd-render.c
 avanim_SOURCES += src/cmd-import-wav.c src/cmd-demo.c
 # --- workbench command ---
 avanim_SOURCES += src/cmd-tui.c
+# --- phonetic track and animate ---
+avanim_SOURCES += app/animate.c app/animate.h src/cmd-animate.c
 avanim_LDADD = libavtui.a libavstore.a libavcore.a $(CURSES_LIBS) \
 	$(SQLITE_LIBS) $(CORE_LIBS)
 
@@ -112,6 +114,8 @@ dist_man_MANS += man/avanim-render.1
 dist_man_MANS += man/avanim-demo.1
 # --- workbench man pages ---
 dist_man_MANS += man/avanim-tui.1
+# --- phonetic track and animate man pages ---
+dist_man_MANS += man/avanim-animate.1
 
 # --- tests ---
 # Unit tests are cmocka programs; end-to-end tests are shell scripts that

@@ -81,50 +81,6 @@ wav_identity(char (*sha)[65], int n, char out[65])
 	free(all);
 }
 
-/*
- * The transcripts of --text or --text-file, one a file: texts[k] point
- * into *buf (the caller frees both). A text file for several sound files
- * has a line for each, in order; blank lines are skipped.
- */
-static int
-load_texts(const struct import_opts *o, char ***texts, char **buf,
-    struct averr *err)
-{
-	struct filebuf fb;
-	int n = 0;
-
-	*texts = NULL;
-	*buf = NULL;
-	if (o->text == NULL && o->text_file == NULL)
-		return 0;
-	*texts = calloc((size_t)o->nfiles, sizeof **texts);
-	if (*texts == NULL)
-		return averr_set(err, "out of memory");
-	if (o->text != NULL) {
-		(*texts)[0] = (char *)o->text;
-		return 0;
-	}
-	if (filebuf_read(&fb, o->text_file, PHONETIC_MAX_TEXT, err) != 0)
-		return -1;
-	*buf = fb.data;
-	if (o->nfiles == 1) {
-		(*texts)[0] = fb.data;
-		return 0;
-	}
-	for (char *save = NULL, *line = strtok_r(fb.data, "\n", &save);
-	    line != NULL; line = strtok_r(NULL, "\n", &save)) {
-		if (strspn(line, " \t\r") == strlen(line))
-			continue;
-		if (n < o->nfiles)
-			(*texts)[n] = line;
-		n++;
-	}
-	if (n != o->nfiles)
-		return averr_set(err, "%s: %d lines of words, expected one for "
-		    "each of the %d sound files", o->text_file, n, o->nfiles);
-	return 0;
-}
-
 /* The phonetic track of the signals as fs's visual track, marked
  * derived with the recogniser's settings and the phones. */
 static int
@@ -135,7 +91,8 @@ phonetic_visual(const struct import_opts *o, const struct audio_signal *sig,
 	char **texts = NULL, *buf = NULL;
 	int rc = -1;
 
-	if (load_texts(o, &texts, &buf, err) == 0 &&
+	if (phonetic_load_texts(o->text, o->text_file, o->nfiles, &texts,
+	    &buf, err) == 0 &&
 	    phonetic_signals(sig, (size_t)o->nfiles, counts,
 	    (const char *const *)o->files, (const char *const *)texts,
 	    o->ps_model, o->fps, MOUTH_SCALE, &r, &fs->visual, err) == 0) {

@@ -28,6 +28,7 @@ extern const struct cmd_entry cmd_cv_entry;
 extern const struct cmd_entry cmd_demo_entry;
 extern const struct cmd_entry cmd_tui_entry;
 extern const struct cmd_entry cmd_render_entry;
+extern const struct cmd_entry cmd_animate_entry;
 
 const struct cmd_entry *const cmd_table[] = {
 	&cmd_init_entry,
@@ -48,6 +49,7 @@ const struct cmd_entry *const cmd_table[] = {
 	&cmd_demo_entry,
 	&cmd_tui_entry,
 	&cmd_render_entry,
+	&cmd_animate_entry,
 	NULL
 };
 

@@ -107,21 +107,22 @@ put_json_string(FILE *fp, const char *s)
 	fputc('"', fp);
 }
 
-/* Write the text that fill makes into dir/file, atomically. */
+/* Close the memory stream mem (over *buf, *size) and write what it
+ * holds into dir/file, atomically. */
 static int
-write_made(const char *dir, const char *file, FILE *mem, char *buf,
-    size_t size, struct averr *err)
+write_made(const char *dir, const char *file, FILE *mem, char **buf,
+    size_t *size, struct averr *err)
 {
 	char path[4200];
 	int rc;
 
 	if (fclose(mem) != 0) {
-		free(buf);
+		free(*buf);
 		return averr_set(err, "out of memory");
 	}
 	snprintf(path, sizeof path, "%s/%s", dir, file);
-	rc = file_write_atomic(path, buf, size, err);
-	free(buf);
+	rc = file_write_atomic(path, *buf, *size, err);
+	free(*buf);
 	return rc;
 }
 
@@ -138,7 +139,7 @@ write_tsv(const char *dir, const struct cue *c, size_t n, double duration,
 	for (size_t k = 0; k < n; k++)
 		fprintf(fp, "%.2f\t%c\n", c[k].start, c[k].shape);
 	fprintf(fp, "%.2f\tX\n", duration);
-	return write_made(dir, "cues.tsv", fp, buf, size, err);
+	return write_made(dir, "cues.tsv", fp, &buf, &size, err);
 }
 
 static int
@@ -163,7 +164,7 @@ write_json(const char *dir, const struct cue *c, size_t n, double duration,
 		    "\"%c\" }%s\n", c[k].start, c[k].end, c[k].shape,
 		    k + 1 < n ? "," : "");
 	fputs("  ]\n}\n", fp);
-	return write_made(dir, "cues.json", fp, buf, size, err);
+	return write_made(dir, "cues.json", fp, &buf, &size, err);
 }
 
 static int
@@ -186,7 +187,7 @@ write_track_json(const char *dir, const struct matrix *track, double fps,
 		    cues_shape(&MATRIX_AT(track, t, 0), scale),
 		    t + 1 < track->rows ? "," : "");
 	fputs("  ]\n}\n", fp);
-	return write_made(dir, "track.json", fp, buf, size, err);
+	return write_made(dir, "track.json", fp, &buf, &size, err);
 }
 
 int

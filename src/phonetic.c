@@ -15,6 +15,7 @@
 #include <sphinxbase/err.h>
 #include <sphinxbase/fsg_model.h>
 
+#include "fileio.h"
 #include "viseme.h"
 
 /* The all-phone search's options, as PocketSphinx's documentation has
@@ -605,3 +606,43 @@ phonetic_signals(const struct audio_signal *sig, size_t n,
 		    "\"avanim-demo(1)\"}", fps, scale);
 	return 0;
 }
+
+int
+phonetic_load_texts(const char *text, const char *text_file, int nfiles,
+    char ***texts, char **buf, struct averr *err)
+{
+	struct filebuf fb;
+	int n = 0;
+
+	*texts = NULL;
+	*buf = NULL;
+	if (text == NULL && text_file == NULL)
+		return 0;
+	*texts = calloc((size_t)nfiles, sizeof **texts);
+	if (*texts == NULL)
+		return averr_set(err, "out of memory");
+	if (text != NULL) {
+		(*texts)[0] = (char *)text;
+		return 0;
+	}
+	if (filebuf_read(&fb, text_file, PHONETIC_MAX_TEXT, err) != 0)
+		return -1;
+	*buf = fb.data;
+	if (nfiles == 1) {
+		(*texts)[0] = fb.data;
+		return 0;
+	}
+	for (char *save = NULL, *line = strtok_r(fb.data, "\n", &save);
+	    line != NULL; line = strtok_r(NULL, "\n", &save)) {
+		if (strspn(line, " \t\r") == strlen(line))
+			continue;
+		if (n < nfiles)
+			(*texts)[n] = line;
+		n++;
+	}
+	if (n != nfiles)
+		return averr_set(err, "%s: %d lines of words, expected one for "
+		    "each of the %d sound files", text_file, n, nfiles);
+	return 0;
+}
+

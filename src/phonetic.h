@@ -101,6 +101,16 @@ int phonetic_signals(const struct audio_signal *sig, size_t n,
     const char *model_dir, double fps, double scale,
     struct phonetic_result *all, struct matrix *track, struct averr *err);
 
+/*
+ * The transcripts for nfiles sound files from text (one file only) or
+ * the file text_file (for one sound file its whole text, for several a
+ * line each, in order, blank lines skipped); both NULL gives *texts
+ * NULL. (*texts)[k] point into text or *buf; the caller frees *texts
+ * and *buf.
+ */
+int phonetic_load_texts(const char *text, const char *text_file, int nfiles,
+    char ***texts, char **buf, struct averr *err);
+
 /* r's phones and words as a JSON array text ("[{...},...]" of objects
  * with phone, start, end and word), malloc'ed; NULL when out of memory. */
 char *phonetic_phones_json(const struct phonetic_result *r);

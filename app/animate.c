@@ -1,0 +1,424 @@
+/* animate.c: sound files straight to a video or mouth cues, recorded in the store. */
+#include "config.h"
+
+#include "animate.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "audio.h"
+#include "cues.h"
+#include "face.h"
+#include "featureset.h"
+#include "fileio.h"
+#include "model.h"
+#include "mouth.h"
+#include "phonetic.h"
+#include "predict.h"
+#include "rig.h"
+#include "store.h"
+#include "store-export.h"
+#include "store-face.h"
+#include "store-run.h"
+#include "store-set.h"
+
+/* The sound, its features and what is made from them. */
+struct animate_job {
+	struct audio_signal *sig;
+	size_t *counts;
+	struct featureset fs;
+	struct matrix track;
+	struct face face;
+	struct rig rig;
+	struct store *st;
+	int64_t run_id;
+	char sound[4200];	/* the sound file for the video, or "" */
+	int sound_tmp;		/* sound is ours to remove */
+};
+
+/* Load every file and make the set's features as import wav does with
+ * its defaults (30 fps, 12 coefficients, context 2). */
+static int
+load_sound(const struct animate_opts *o, struct animate_job *j,
+    struct averr *err)
+{
+	struct audio_opts ao;
+
+	audio_opts_default(&ao);
+	j->sig = calloc((size_t)o->nfiles, sizeof *j->sig);
+	j->counts = calloc((size_t)o->nfiles, sizeof *j->counts);
+	if (j->sig == NULL || j->counts == NULL)
+		return averr_set(err, "out of memory");
+	for (int k = 0; k < o->nfiles; k++) {
+		if (audio_load(o->files[k], &j->sig[k], err) != 0 ||
+		    audio_opts_check(&ao, j->sig[k].rate, o->files[k],
+		    err) != 0)
+			return -1;
+		if ((double)j->sig[k].n < j->sig[k].rate / ao.fps)
+			return averr_set(err, "%s: %zu samples, shorter than "
+			    "one frame (1/%g s)", o->files[k], j->sig[k].n,
+			    ao.fps);
+	}
+	if (audio_features_concat(j->sig, (size_t)o->nfiles, &ao,
+	    &j->fs.audio, j->counts, err) != 0)
+		return -1;
+	j->fs.fps = ao.fps;
+	j->fs.has_silence = 1;
+	if (audio_silence_estimate(&j->fs.audio, j->fs.silence, err) != 0)
+		return -1;
+	j->fs.name = strdup(o->set_name ? o->set_name : "animate");
+	j->fs.source = strdup(o->files[0]);
+	if (j->fs.name == NULL || j->fs.source == NULL)
+		return averr_set(err, "out of memory");
+	if (o->nfiles == 1 && sha256_file(o->files[0], j->fs.sha256,
+	    err) != 0)
+		return -1;
+	return featureset_segment_default(&j->fs, err);
+}
+
+/* The newest finished run trained on a set with a phonetic track, or
+ * "" when there is none. */
+static int
+default_run(struct store *st, char *out, size_t size, struct averr *err)
+{
+	struct run_info *runs;
+	struct set_summary *sets;
+	size_t nr, ns;
+
+	out[0] = '\0';
+	if (store_run_list(st, &runs, &nr, err) != 0)
+		return -1;
+	if (store_set_list(st, &sets, &ns, err) != 0) {
+		store_run_list_free(runs, nr);
+		return -1;
+	}
+	for (size_t k = nr; k-- > 0 && out[0] == '\0';) {
+		if (strcmp(runs[k].status, "done") != 0 ||
+		    runs[k].train_set == NULL || !runs[k].has_weights)
+			continue;
+		for (size_t s = 0; s < ns; s++)
+			if (strcmp(sets[s].name, runs[k].train_set) == 0 &&
+			    sets[s].track_kind != NULL &&
+			    strcmp(sets[s].track_kind, "phonetic") == 0)
+				snprintf(out, size, "%s", runs[k].name);
+	}
+	store_set_summaries_free(sets, ns);
+	store_run_list_free(runs, nr);
+	return 0;
+}
+
+/* The phonetic track of the sound, kept in the set as its derived
+ * visual track. */
+static int
+phonetic(const struct animate_opts *o, struct animate_job *j,
+    struct averr *err)
+{
+	struct phonetic_result r;
+	int rc = 0;
+
+	if (o->progress != NULL)
+		o->progress(o->progress_ctx, 0, 1, "phones");
+	if (phonetic_signals(j->sig, (size_t)o->nfiles, j->counts,
+	    o->files, o->texts, o->ps_model, j->fs.fps, MOUTH_SCALE, &r,
+	    &j->track, err) != 0)
+		return -1;
+	if (matrix_copy(&j->fs.visual, &j->track, err) != 0)
+		rc = -1;
+	j->fs.track_kind = strdup("phonetic");
+	j->fs.track_settings = strdup(r.settings);
+	j->fs.track_phones = phonetic_phones_json(&r);
+	if (rc == 0 && (j->fs.track_kind == NULL ||
+	    j->fs.track_settings == NULL || j->fs.track_phones == NULL))
+		rc = averr_set(err, "out of memory");
+	phonetic_result_free(&r);
+	return rc;
+}
+
+/* The track the named run predicts from the sound. */
+static int
+predicted(struct animate_job *j, const char *run, struct averr *err)
+{
+	struct model m;
+	struct run_info info;
+	int rc = -1;
+
+	model_init(&m);
+	memset(&info, 0, sizeof info);
+	if (store_run_get(j->st, run, &info, err) == 0 &&
+	    store_run_model(j->st, run, &m, err) == 0 &&
+	    predict_track(&m, &j->fs, &j->track, err) == 0) {
+		j->run_id = info.id;
+		rc = 0;
+	}
+	store_run_free(&info);
+	model_free(&m);
+	return rc;
+}
+
+/* The face: the store's, or the demo's drawn mouth. */
+static int
+load_face(const struct animate_opts *o, struct animate_job *j,
+    struct averr *err)
+{
+	char what[300];
+
+	if (o->face != NULL) {
+		if (store_face_get(j->st, o->face, &j->face, err) != 0)
+			return -1;
+	} else {
+		if (mouth_draw(&j->face.image, err) != 0 ||
+		    mouth_mesh(&j->face.mesh, err) != 0)
+			return -1;
+		j->face.name = strdup("demo-mouth (drawn)");
+		j->face.rig = strdup("ece417");
+		if (j->face.name == NULL || j->face.rig == NULL)
+			return averr_set(err, "out of memory");
+	}
+	snprintf(what, sizeof what, "face '%s'", j->face.name);
+	if (rig_from_text(&j->rig, j->face.rig, what, err) != 0 ||
+	    rig_check_mesh(&j->rig, &j->face.mesh, what, err) != 0)
+		return -1;
+	return 0;
+}
+
+/* The sound for the video: the file itself when there is one, else the
+ * files one after the other (each to its whole frames) in a WAV beside
+ * the output that is removed afterwards. */
+static int
+video_sound(const struct animate_opts *o, struct animate_job *j,
+    struct averr *err)
+{
+	struct audio_signal all;
+	size_t n = 0, at = 0;
+	int rc;
+
+	if (o->nfiles == 1) {
+		snprintf(j->sound, sizeof j->sound, "%s", o->files[0]);
+		return 0;
+	}
+	for (int k = 0; k < o->nfiles; k++) {
+		if (j->sig[k].rate != j->sig[0].rate)
+			return averr_set(err, "%s: %g Hz, but %s is %g Hz: one "
+			    "video needs its sounds at one rate", o->files[k],
+			    j->sig[k].rate, o->files[0], j->sig[0].rate);
+		n += (size_t)((double)j->counts[k] * j->sig[0].rate /
+		    j->fs.fps + 0.5);
+	}
+	all.rate = j->sig[0].rate;
+	all.n = n;
+	all.x = calloc(n ? n : 1, sizeof *all.x);
+	if (all.x == NULL)
+		return averr_set(err, "out of memory for %zu samples", n);
+	for (int k = 0; k < o->nfiles; k++) {
+		size_t len = (size_t)((double)j->counts[k] * all.rate /
+		    j->fs.fps + 0.5);
+
+		memcpy(all.x + at, j->sig[k].x, (j->sig[k].n < len ?
+		    j->sig[k].n : len) * sizeof *all.x);
+		at += len;
+	}
+	snprintf(j->sound, sizeof j->sound, "%s/.sound-%ld.wav", o->dir,
+	    (long)getpid());
+	rc = audio_save_wav(j->sound, &all, err);
+	free(all.x);
+	if (rc == 0)
+		j->sound_tmp = 1;
+	return rc;
+}
+
+/* One step of the export record, in its own transaction. */
+static int
+export_step(struct store *st, struct export_record *e, int step,
+    struct averr *err)
+{
+	int rc;
+
+	if (store_begin(st, err) != 0)
+		return -1;
+	if (step == 0)
+		rc = store_export_begin(st, e, err);
+	else if (step == 1)
+		rc = store_export_finish(st, e->id, e->frames, e->width,
+		    e->height, e->fps, err);
+	else
+		rc = store_export_abandon(st, e->id, e->frames, err);
+	if (rc != 0) {
+		store_rollback(st);
+		return -1;
+	}
+	return store_commit(st, err);
+}
+
+/* Keep the set in the store, in its own transaction. */
+static int
+store_the_set(struct animate_job *j, struct averr *err)
+{
+	if (store_begin(j->st, err) != 0)
+		return -1;
+	if (featureset_validate(&j->fs, j->fs.source, err) != 0 ||
+	    store_set_put(j->st, &j->fs, 0, err) != 0) {
+		store_rollback(j->st);
+		return -1;
+	}
+	return store_commit(j->st, err);
+}
+
+/* Frames or cues into o->dir. */
+static int
+make_output(const struct animate_opts *o, struct animate_job *j,
+    struct animate_result *res, struct averr *err)
+{
+	struct render_opts ro;
+	struct render_result rr;
+	struct cues_export_opts co;
+	int rc;
+
+	memset(&rr, 0, sizeof rr);
+	if (o->cues) {
+		memset(&co, 0, sizeof co);
+		co.dir = o->dir;
+		co.fps = j->fs.fps;
+		co.scale = cues_face_scale(&j->face.mesh);
+		co.sound = o->files[0];
+		co.sheet = o->sheet;
+		co.img = &j->face.image;
+		co.mesh = &j->face.mesh;
+		co.rig = &j->rig;
+		co.outside = o->outside;
+		rc = cues_export(&j->track, &co, rr.path, rr.sheet, err);
+		rr.frames = rc == 0 ? j->track.rows : 0;
+	} else {
+		memset(&ro, 0, sizeof ro);
+		ro.format = o->format;
+		ro.dir = o->dir;
+		ro.fps = j->fs.fps;
+		ro.outside = o->outside;
+		ro.audio = o->format == RENDER_MP4 ? j->sound : NULL;
+		ro.sheet = o->sheet;
+		ro.progress = o->progress;
+		ro.progress_ctx = o->progress_ctx;
+		rc = render_track(&j->face.image, &j->face.mesh, &j->rig,
+		    &j->track, &ro, &rr, err);
+	}
+	res->frames = rr.frames;
+	snprintf(res->path, sizeof res->path, "%s", rr.path);
+	snprintf(res->sheet, sizeof res->sheet, "%s", rr.sheet);
+	return rc;
+}
+
+static void
+job_free(struct animate_job *j, int nfiles)
+{
+	for (int k = 0; j->sig != NULL && k < nfiles; k++)
+		audio_signal_free(&j->sig[k]);
+	free(j->sig);
+	free(j->counts);
+	featureset_free(&j->fs);
+	matrix_free(&j->track);
+	face_free(&j->face);
+	rig_free(&j->rig);
+	if (j->sound_tmp)
+		unlink(j->sound);
+	store_close(j->st);
+}
+
+/* The track: phonetic, or predicted by the run named or chosen. */
+static int
+make_track(const struct animate_opts *o, struct animate_job *j,
+    struct animate_result *res, struct averr *err)
+{
+	if (o->model == NULL && j->st != NULL) {
+		if (default_run(j->st, res->model, sizeof res->model,
+		    err) != 0)
+			return -1;
+		if (res->model[0] == '\0')
+			snprintf(res->model, sizeof res->model, "%s",
+			    ANIMATE_PHONETIC);
+	} else {
+		snprintf(res->model, sizeof res->model, "%s", o->model ?
+		    o->model : ANIMATE_PHONETIC);
+	}
+	if (strcmp(res->model, ANIMATE_PHONETIC) == 0) {
+		if (phonetic(o, j, err) != 0)
+			return -1;
+		snprintf(res->track, sizeof res->track, "phonetic track of "
+		    "%s%s", o->files[0], o->nfiles > 1 ? " and the rest" : "");
+		return 0;
+	}
+	if (o->texts != NULL)
+		return averr_set(err, "a transcript is for --model phonetic; "
+		    "the run '%s' predicts from the sound alone", res->model);
+	if (predicted(j, res->model, err) != 0)
+		return -1;
+	snprintf(res->track, sizeof res->track, "%s on %s%s", res->model,
+	    o->files[0], o->nfiles > 1 ? " and the rest" : "");
+	return 0;
+}
+
+int
+app_animate(const char *db_path, const struct animate_opts *o,
+    struct animate_result *res, struct averr *err)
+{
+	struct animate_job j;
+	struct export_record e;
+	int rc = -1;
+
+	memset(&j, 0, sizeof j);
+	memset(res, 0, sizeof *res);
+	memset(&e, 0, sizeof e);
+	featureset_init(&j.fs);
+	face_init(&j.face);
+	/* A store that is not there yet is made only once the sound has
+	 * given a track: bad input leaves no store behind. A run or a face
+	 * from the store needs one that exists. */
+	if (load_sound(o, &j, err) != 0 ||
+	    ((access(db_path, F_OK) == 0 || o->face != NULL ||
+	    (o->model != NULL && strcmp(o->model, ANIMATE_PHONETIC) != 0)) &&
+	    store_open(&j.st, db_path, STORE_OPEN_EXISTING, err) != 0) ||
+	    make_track(o, &j, res, err) != 0 || load_face(o, &j, err) != 0 ||
+	    (j.st == NULL && store_open(&j.st, db_path, STORE_OPEN_CREATE,
+	    err) != 0))
+		goto out;
+	if (o->set_name != NULL && store_the_set(&j, err) != 0)
+		goto out;
+	if (render_make_dir(o->dir, err) != 0 || (!o->cues &&
+	    o->format == RENDER_MP4 && video_sound(o, &j, err) != 0))
+		goto out;
+	snprintf(res->face, sizeof res->face, "%s", j.face.name);
+	snprintf(res->format, sizeof res->format, "%s", o->cues ? "cues" :
+	    render_format_name(o->format));
+	snprintf(res->path, sizeof res->path, "%s%s", o->dir, o->cues ?
+	    "/cues.json" : o->format == RENDER_PNG ? "" :
+	    o->format == RENDER_Y4M ? "/video.y4m" : "/video.mp4");
+	res->fps = j.fs.fps;
+	res->width = j.face.image.width;
+	res->height = j.face.image.height;
+	res->seconds = (double)j.fs.audio.rows / j.fs.fps;
+	e.run_id = j.run_id;
+	e.set_id = j.fs.id;
+	e.face_id = j.face.id;
+	e.face_name = res->face;
+	e.track = res->track;
+	e.path = res->path;
+	snprintf(e.format, sizeof e.format, "%s", res->format);
+	e.width = res->width;
+	e.height = res->height;
+	e.fps = res->fps;
+	if (export_step(j.st, &e, 0, err) != 0)
+		goto out;
+	res->export_id = e.id;
+	rc = make_output(o, &j, res, err);
+	e.frames = (int64_t)res->frames;
+	if (rc == 0) {
+		rc = export_step(j.st, &e, 1, err);
+	} else {
+		struct averr ignored;
+
+		export_step(j.st, &e, 2, &ignored);
+	}
+out:
+	job_free(&j, o->nfiles);
+	return rc;
+}
