@@ -4,11 +4,14 @@
 #include "phonetic.h"
 
 #include <ctype.h>
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <pocketsphinx.h>
 #include <samplerate.h>
@@ -251,15 +254,14 @@ decoder_new(const char *hmm, const char *dict, const char *lm, int allphone)
 	cmd_ln_t *c;
 	ps_decoder_t *ps;
 
-	err_set_logfp(NULL);
 	if (allphone)
 		c = cmd_ln_init(NULL, ps_args(), TRUE, "-hmm", hmm, "-dict",
 		    dict, "-allphone", lm, "-allphone_ci", "yes", "-beam",
 		    ALLPHONE_BEAM, "-pbeam", ALLPHONE_PBEAM, "-lw",
-		    ALLPHONE_LW, "-logfn", "/dev/null", NULL);
+		    ALLPHONE_LW, NULL);
 	else
 		c = cmd_ln_init(NULL, ps_args(), TRUE, "-hmm", hmm, "-dict",
-		    dict, "-logfn", "/dev/null", NULL);
+		    dict, NULL);
 	if (c == NULL)
 		return NULL;
 	ps = ps_init(c);
@@ -380,8 +382,9 @@ put_settings(struct phonetic_result *r, const char *path, int allphone,
 		    nwords, PHONETIC_RATE, PHONETIC_FRATE);
 }
 
-int
-phonetic_recognise(const struct audio_signal *sig,
+/* Recognise in this process (the child of phonetic_recognise). */
+static int
+recognise_here(const struct audio_signal *sig,
     const struct phonetic_opts *o, const char *name,
     struct phonetic_result *out, struct averr *err)
 {
@@ -457,6 +460,209 @@ out:
 	free(wordof);
 	free(words);
 	free(text);
+	if (rc != 0)
+		phonetic_result_free(out);
+	return rc;
+}
+
+/* Write all of size bytes to fd; -1 on failure. */
+static int
+put_bytes(int fd, const void *data, size_t size)
+{
+	const char *p = data;
+
+	while (size > 0) {
+		ssize_t w = write(fd, p, size);
+
+		if (w < 0 && errno == EINTR)
+			continue;
+		if (w <= 0)
+			return -1;
+		p += w;
+		size -= (size_t)w;
+	}
+	return 0;
+}
+
+/* Read exactly size bytes from fd; -1 on an early end or failure. */
+static int
+get_bytes(int fd, void *data, size_t size)
+{
+	char *p = data;
+
+	while (size > 0) {
+		ssize_t r = read(fd, p, size);
+
+		if (r < 0 && errno == EINTR)
+			continue;
+		if (r <= 0)
+			return -1;
+		p += r;
+		size -= (size_t)r;
+	}
+	return 0;
+}
+
+/* The child's answer: a status (0 result, 1 message), then the result
+ * (settings, phones, words with their text) or the message. */
+static int
+send_answer(int fd, int rc, const struct phonetic_result *r,
+    const struct averr *err)
+{
+	int status = rc == 0 ? 0 : 1;
+
+	if (put_bytes(fd, &status, sizeof status) != 0)
+		return -1;
+	if (status != 0)
+		return put_bytes(fd, err->msg, sizeof err->msg);
+	if (put_bytes(fd, r->settings, sizeof r->settings) != 0 ||
+	    put_bytes(fd, &r->nphones, sizeof r->nphones) != 0 ||
+	    put_bytes(fd, r->phones, r->nphones * sizeof *r->phones) != 0 ||
+	    put_bytes(fd, &r->nwords, sizeof r->nwords) != 0)
+		return -1;
+	for (size_t k = 0; k < r->nwords; k++) {
+		size_t len = strlen(r->words[k].text);
+
+		if (put_bytes(fd, &r->words[k].start, sizeof(double)) != 0 ||
+		    put_bytes(fd, &r->words[k].end, sizeof(double)) != 0 ||
+		    put_bytes(fd, &len, sizeof len) != 0 ||
+		    put_bytes(fd, r->words[k].text, len) != 0)
+			return -1;
+	}
+	return 0;
+}
+
+/* Read the child's answer; 1 when it ended without one. */
+static int
+get_answer(int fd, struct phonetic_result *r, struct averr *err)
+{
+	int status;
+
+	if (get_bytes(fd, &status, sizeof status) != 0)
+		return 1;
+	if (status != 0) {
+		if (get_bytes(fd, err->msg, sizeof err->msg) != 0)
+			return 1;
+		err->msg[sizeof err->msg - 1] = '\0';
+		return -1;
+	}
+	if (get_bytes(fd, r->settings, sizeof r->settings) != 0 ||
+	    get_bytes(fd, &r->nphones, sizeof r->nphones) != 0 ||
+	    r->nphones > (size_t)1 << 26)
+		return 1;
+	r->phones = malloc((r->nphones ? r->nphones : 1) * sizeof *r->phones);
+	if (r->phones == NULL)
+		return averr_set(err, "out of memory");
+	if (get_bytes(fd, r->phones, r->nphones * sizeof *r->phones) != 0 ||
+	    get_bytes(fd, &r->nwords, sizeof r->nwords) != 0 ||
+	    r->nwords > PHONETIC_MAX_WORDS)
+		return 1;
+	r->words = calloc(r->nwords ? r->nwords : 1, sizeof *r->words);
+	if (r->words == NULL)
+		return averr_set(err, "out of memory");
+	for (size_t k = 0; k < r->nwords; k++) {
+		size_t len;
+
+		if (get_bytes(fd, &r->words[k].start, sizeof(double)) != 0 ||
+		    get_bytes(fd, &r->words[k].end, sizeof(double)) != 0 ||
+		    get_bytes(fd, &len, sizeof len) != 0 ||
+		    len > PHONETIC_MAX_TEXT)
+			return 1;
+		r->words[k].text = malloc(len + 1);
+		if (r->words[k].text == NULL)
+			return averr_set(err, "out of memory");
+		if (get_bytes(fd, r->words[k].text, len) != 0)
+			return 1;
+		r->words[k].text[len] = '\0';
+	}
+	return 0;
+}
+
+/* The last line of PocketSphinx's log that says what failed, from
+ * "FATAL" or "ERROR" on, without its source position. */
+static void
+log_reason(FILE *log, char *out, size_t size)
+{
+	char line[512];
+
+	out[0] = '\0';
+	rewind(log);
+	while (fgets(line, sizeof line, log) != NULL) {
+		char *p = line, *q;
+
+		if (strncmp(line, "FATAL", 5) != 0 &&
+		    strncmp(line, "ERROR", 5) != 0)
+			continue;
+		/* 'ERROR: "file.c", line 12: what' becomes 'what'. */
+		q = strstr(p, ": ");
+		if (q != NULL && (q = strstr(q + 2, ": ")) != NULL)
+			p = q + 2;
+		p[strcspn(p, "\n")] = '\0';
+		for (q = p; *q != '\0'; q++)
+			if ((unsigned char)*q < 0x20 || (unsigned char)*q >= 0x7f)
+				*q = '?';
+		snprintf(out, size, "%.80s", p);
+	}
+}
+
+int
+phonetic_recognise(const struct audio_signal *sig,
+    const struct phonetic_opts *o, const char *name,
+    struct phonetic_result *out, struct averr *err)
+{
+	const char *dir = o->model_dir ? o->model_dir : PHONETIC_MODEL_DIR;
+	char hmm[4096], dict[4096], lm[4096], why[256];
+	FILE *log;
+	int fd[2], rc, status;
+	pid_t pid;
+
+	/*
+	 * PocketSphinx ends the process on a model it cannot read (its
+	 * E_FATAL calls exit), so it runs in a child of its own that sends
+	 * the result back through a pipe; its log goes to a temporary file
+	 * that only a failure reads.
+	 */
+	memset(out, 0, sizeof *out);
+	if (model_paths(dir, hmm, dict, lm, sizeof hmm, err) != 0)
+		return -1;
+	log = tmpfile();
+	if (log == NULL || pipe(fd) != 0) {
+		if (log != NULL)
+			fclose(log);
+		return averr_set(err, "cannot start the recogniser: %s",
+		    strerror(errno));
+	}
+	fflush(NULL);
+	pid = fork();
+	if (pid < 0) {
+		close(fd[0]);
+		close(fd[1]);
+		fclose(log);
+		return averr_set(err, "cannot start the recogniser: %s",
+		    strerror(errno));
+	}
+	if (pid == 0) {
+		struct phonetic_result r;
+		struct averr e;
+
+		close(fd[0]);
+		err_set_logfp(log);
+		rc = recognise_here(sig, o, name, &r, &e);
+		rc = send_answer(fd[1], rc, &r, &e);
+		_exit(rc == 0 ? 0 : 1);
+	}
+	close(fd[1]);
+	rc = get_answer(fd[0], out, err);
+	close(fd[0]);
+	while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+		;
+	if (rc == 1) {
+		log_reason(log, why, sizeof why);
+		averr_set(err, "%s: PocketSphinx could not use the model%s%s",
+		    dir, why[0] ? ": " : "", why);
+		rc = -1;
+	}
+	fclose(log);
 	if (rc != 0)
 		phonetic_result_free(out);
 	return rc;
