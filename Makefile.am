@@ -206,6 +206,8 @@ bench_bench_warp_SOURCES = bench/bench-warp.c
 bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
 # --- audio and demo e2e tests ---
 SH_TESTS += tests/e2e-wav.sh tests/e2e-demo.sh
+# --- phonetic track tests ---
+SH_TESTS += tests/e2e-phonetic.sh
 # --- workbench e2e tests ---
 SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh tests/e2e-tui-valgrind.sh \
 	tests/e2e-tui-rows.sh
