@@ -48,7 +48,7 @@ list_sets(struct store *st, struct json *j, struct averr *err)
 			    (int64_t)s[k].visual_dims);
 			json_kv_string(j, "visual_track", s[k].visual_dims == 0 ?
 			    NULL : s[k].track_kind ? s[k].track_kind :
-			    "measured");
+			    "given");
 			json_kv_int(j, "speech_frames",
 			    (int64_t)s[k].speech_frames);
 			json_kv_int(j, "utterances", s[k].utterances);

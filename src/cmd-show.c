@@ -76,7 +76,7 @@ show_set_json(const struct featureset *fs)
 	} else {
 		json_object_begin(&j);
 		json_kv_string(&j, "kind", fs->track_kind ? fs->track_kind :
-		    "measured");
+		    "given");
 		json_key(&j, "derived");
 		json_bool(&j, fs->track_kind != NULL);
 		if (fs->track_kind != NULL) {
@@ -123,7 +123,7 @@ show_set_text(const struct featureset *fs)
 		    "track from the sound (show --json lists its phones)\n",
 		    fs->visual.rows, fs->visual.cols, fs->track_kind);
 	else if (fs->visual.rows)
-		printf("visual       %zu x %zu (w, h1, h2), measured\n",
+		printf("visual       %zu x %zu (w, h1, h2)\n",
 		    fs->visual.rows, fs->visual.cols);
 	else
 		printf("visual       none\n");

@@ -204,6 +204,9 @@ align_grammar(ps_decoder_t *ps, char **words, size_t nw, int **wordof,
 	for (size_t k = 0; k < nw; k++) {
 		char *save = NULL;
 
+		/* Silence may come before a word, never inside one. */
+		fsg_model_add_silence(fsg, "<sil>", (int32)at, 1.0);
+
 		for (char *t = strtok_r(prons[k], " \t", &save); t != NULL;
 		    t = strtok_r(NULL, " \t", &save)) {
 			char w[32];
@@ -224,7 +227,7 @@ align_grammar(ps_decoder_t *ps, char **words, size_t nw, int **wordof,
 			(*wordof)[at++] = (int)k;
 		}
 	}
-	fsg_model_add_silence(fsg, "<sil>", -1, 1.0);
+	fsg_model_add_silence(fsg, "<sil>", (int32)total, 1.0);
 	if (ps_set_fsg(ps, "align", fsg) < 0 || ps_set_search(ps,
 	    "align") < 0) {
 		averr_set(err, "PocketSphinx could not make the alignment "
@@ -254,14 +257,17 @@ decoder_new(const char *hmm, const char *dict, const char *lm, int allphone)
 	cmd_ln_t *c;
 	ps_decoder_t *ps;
 
+	/* -remove_silence no: PocketSphinx's voice activity detector would
+	 * drop the frames it calls silent, and the times of everything after
+	 * a pause would move earlier by its length. */
 	if (allphone)
 		c = cmd_ln_init(NULL, ps_args(), TRUE, "-hmm", hmm, "-dict",
-		    dict, "-allphone", lm, "-allphone_ci", "yes", "-beam",
-		    ALLPHONE_BEAM, "-pbeam", ALLPHONE_PBEAM, "-lw",
-		    ALLPHONE_LW, NULL);
+		    dict, "-remove_silence", "no", "-allphone", lm,
+		    "-allphone_ci", "yes", "-beam", ALLPHONE_BEAM, "-pbeam",
+		    ALLPHONE_PBEAM, "-lw", ALLPHONE_LW, NULL);
 	else
 		c = cmd_ln_init(NULL, ps_args(), TRUE, "-hmm", hmm, "-dict",
-		    dict, NULL);
+		    dict, "-remove_silence", "no", "-fsgusefiller", "no", NULL);
 	if (c == NULL)
 		return NULL;
 	ps = ps_init(c);
@@ -366,7 +372,7 @@ put_settings(struct phonetic_result *r, const char *path, int allphone,
 	json_inner(path, dir, sizeof dir);
 	if (allphone)
 		snprintf(r->settings, sizeof r->settings, "{\"recogniser\": "
-		    "\"PocketSphinx\", \"search\": \"allphone\", \"model\": "
+		    "\"PocketSphinx\", \"search\": \"allphone\", \"remove_silence\": false, \"model\": "
 		    "\"%s\", \"hmm\": \"en-us\", \"phone_lm\": "
 		    "\"en-us-phone.lm.bin\", \"allphone_ci\": true, \"beam\": "
 		    "%s, \"pbeam\": %s, \"lw\": %s, \"rate\": %d, \"frate\": "
@@ -374,10 +380,10 @@ put_settings(struct phonetic_result *r, const char *path, int allphone,
 		    PHONETIC_RATE, PHONETIC_FRATE);
 	else
 		snprintf(r->settings, sizeof r->settings, "{\"recogniser\": "
-		    "\"PocketSphinx\", \"search\": \"align\", \"model\": "
+		    "\"PocketSphinx\", \"search\": \"align\", \"remove_silence\": false, \"model\": "
 		    "\"%s\", \"hmm\": \"en-us\", \"dict\": "
 		    "\"cmudict-en-us.dict\", \"grammar\": \"the transcript's "
-		    "phones in order, optional silence and fillers between\", "
+		    "phones in order, optional silence between words\", "
 		    "\"words\": %zu, \"rate\": %d, \"frate\": %d}", dir,
 		    nwords, PHONETIC_RATE, PHONETIC_FRATE);
 }
@@ -719,6 +725,21 @@ phonetic_result_append(struct phonetic_result *dst,
 	return 0;
 }
 
+/* Whether phone k follows another vowel of the same transcript word. */
+static int
+later_vowel(const struct phonetic_result *r, size_t k)
+{
+	static const char *const vowels[] = { "AA", "AE", "AH", "AO", "AW",
+	    "AY", "EH", "ER", "EY", "IH", "IY", "OW", "OY", "UH", "UW" };
+	int w = r->phones[k].word;
+
+	for (size_t j = k; w >= 0 && j-- > 0 && r->phones[j].word == w;)
+		for (size_t v = 0; v < sizeof vowels / sizeof vowels[0]; v++)
+			if (strcmp(r->phones[j].name, vowels[v]) == 0)
+				return 1;
+	return 0;
+}
+
 int
 phonetic_track(const struct phonetic_result *r, size_t frames, double fps,
     double scale, struct matrix *out, struct averr *err)
@@ -731,6 +752,11 @@ phonetic_track(const struct phonetic_result *r, size_t frames, double fps,
 		return averr_set(err, "out of memory");
 	for (size_t k = 0; k < r->nphones; k++) {
 		const char *ph = viseme_arpabet(r->phones[k].name);
+
+		/* AH after another vowel of its word is a schwa ("seven"). */
+		if (strcmp(r->phones[k].name, "AH") == 0 &&
+		    later_vowel(r, k))
+			ph = "@";
 
 		if (ph == NULL) {
 			free(spans);
