@@ -95,7 +95,8 @@ avanim_SOURCES += src/cmd-import-wav.c src/cmd-demo.c
 # --- workbench command ---
 avanim_SOURCES += src/cmd-tui.c
 # --- phonetic track and animate ---
-avanim_SOURCES += app/animate.c app/animate.h src/cmd-animate.c
+avanim_SOURCES += app/animate.c app/animate.h app/export.c app/export.h \
+	src/cmd-animate.c
 avanim_LDADD = libavtui.a libavstore.a libavcore.a $(CURSES_LIBS) \
 	$(SQLITE_LIBS) $(CORE_LIBS)
 

@@ -10,6 +10,7 @@
 
 #include "audio.h"
 #include "cues.h"
+#include "export.h"
 #include "face.h"
 #include "featureset.h"
 #include "fileio.h"
@@ -228,29 +229,6 @@ video_sound(const struct animate_opts *o, struct animate_job *j,
 	return rc;
 }
 
-/* One step of the export record, in its own transaction. */
-static int
-export_step(struct store *st, struct export_record *e, int step,
-    struct averr *err)
-{
-	int rc;
-
-	if (store_begin(st, err) != 0)
-		return -1;
-	if (step == 0)
-		rc = store_export_begin(st, e, err);
-	else if (step == 1)
-		rc = store_export_finish(st, e->id, e->frames, e->width,
-		    e->height, e->fps, err);
-	else
-		rc = store_export_abandon(st, e->id, e->frames, err);
-	if (rc != 0) {
-		store_rollback(st);
-		return -1;
-	}
-	return store_commit(st, err);
-}
-
 /* Keep the set in the store, in its own transaction. */
 static int
 store_the_set(struct animate_job *j, struct averr *err)
@@ -406,17 +384,17 @@ app_animate(const char *db_path, const struct animate_opts *o,
 	e.width = res->width;
 	e.height = res->height;
 	e.fps = res->fps;
-	if (export_step(j.st, &e, 0, err) != 0)
+	if (app_export_step(j.st, &e, APP_EXPORT_BEGIN, err) != 0)
 		goto out;
 	res->export_id = e.id;
 	rc = make_output(o, &j, res, err);
 	e.frames = (int64_t)res->frames;
 	if (rc == 0) {
-		rc = export_step(j.st, &e, 1, err);
+		rc = app_export_step(j.st, &e, APP_EXPORT_FINISH, err);
 	} else {
 		struct averr ignored;
 
-		export_step(j.st, &e, 2, &ignored);
+		app_export_step(j.st, &e, APP_EXPORT_ABANDON, &ignored);
 	}
 out:
 	job_free(&j, o->nfiles);

@@ -10,6 +10,7 @@
 #include "cmd.h"
 #include "csv.h"
 #include "cues.h"
+#include "export.h"
 #include "face.h"
 #include "featureset.h"
 #include "fileio.h"
@@ -260,30 +261,6 @@ load_run_track(struct store *st, const struct render_args *a,
 	return rc;
 }
 
-/* The store's part: begin, then finish or abandon, each in its own
- * transaction. */
-static int
-export_step(struct store *st, struct export_record *e, int step,
-    struct averr *err)
-{
-	int rc;
-
-	if (store_begin(st, err) != 0)
-		return -1;
-	if (step == 0)
-		rc = store_export_begin(st, e, err);
-	else if (step == 1)
-		rc = store_export_finish(st, e->id, e->frames, e->width,
-		    e->height, e->fps, err);
-	else
-		rc = store_export_abandon(st, e->id, e->frames, err);
-	if (rc != 0) {
-		store_rollback(st);
-		return -1;
-	}
-	return store_commit(st, err);
-}
-
 static void
 print_result(const struct export_record *e, const struct render_result *res,
     const int *bad, size_t nbad, int as_json)
@@ -400,7 +377,7 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	    render_format_name(a->format));
 	e.width = f.image.width;
 	e.height = f.image.height;
-	if (export_step(st, &e, 0, err) != 0)
+	if (app_export_step(st, &e, APP_EXPORT_BEGIN, err) != 0)
 		goto out;
 	memset(&o, 0, sizeof o);
 	o.format = a->format;
@@ -420,13 +397,13 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	progress_bar_end(&bar);
 	e.frames = (int64_t)res.frames;
 	if (rc == 0) {
-		rc = export_step(st, &e, 1, err);
+		rc = app_export_step(st, &e, APP_EXPORT_FINISH, err);
 		if (rc == 0)
 			print_result(&e, &res, bad, nbad, a->json);
 	} else {
 		struct averr ignored;
 
-		export_step(st, &e, 2, &ignored);
+		app_export_step(st, &e, APP_EXPORT_ABANDON, &ignored);
 	}
 out:
 	e.face_name = NULL;

@@ -471,44 +471,6 @@ out:
 	return rc;
 }
 
-/* Write all of size bytes to fd; -1 on failure. */
-static int
-put_bytes(int fd, const void *data, size_t size)
-{
-	const char *p = data;
-
-	while (size > 0) {
-		ssize_t w = write(fd, p, size);
-
-		if (w < 0 && errno == EINTR)
-			continue;
-		if (w <= 0)
-			return -1;
-		p += w;
-		size -= (size_t)w;
-	}
-	return 0;
-}
-
-/* Read exactly size bytes from fd; -1 on an early end or failure. */
-static int
-get_bytes(int fd, void *data, size_t size)
-{
-	char *p = data;
-
-	while (size > 0) {
-		ssize_t r = read(fd, p, size);
-
-		if (r < 0 && errno == EINTR)
-			continue;
-		if (r <= 0)
-			return -1;
-		p += r;
-		size -= (size_t)r;
-	}
-	return 0;
-}
-
 /* The child's answer: a status (0 result, 1 message), then the result
  * (settings, phones, words with their text) or the message. */
 static int
@@ -517,22 +479,22 @@ send_answer(int fd, int rc, const struct phonetic_result *r,
 {
 	int status = rc == 0 ? 0 : 1;
 
-	if (put_bytes(fd, &status, sizeof status) != 0)
+	if (fd_write_all(fd, &status, sizeof status) != 0)
 		return -1;
 	if (status != 0)
-		return put_bytes(fd, err->msg, sizeof err->msg);
-	if (put_bytes(fd, r->settings, sizeof r->settings) != 0 ||
-	    put_bytes(fd, &r->nphones, sizeof r->nphones) != 0 ||
-	    put_bytes(fd, r->phones, r->nphones * sizeof *r->phones) != 0 ||
-	    put_bytes(fd, &r->nwords, sizeof r->nwords) != 0)
+		return fd_write_all(fd, err->msg, sizeof err->msg);
+	if (fd_write_all(fd, r->settings, sizeof r->settings) != 0 ||
+	    fd_write_all(fd, &r->nphones, sizeof r->nphones) != 0 ||
+	    fd_write_all(fd, r->phones, r->nphones * sizeof *r->phones) != 0 ||
+	    fd_write_all(fd, &r->nwords, sizeof r->nwords) != 0)
 		return -1;
 	for (size_t k = 0; k < r->nwords; k++) {
 		size_t len = strlen(r->words[k].text);
 
-		if (put_bytes(fd, &r->words[k].start, sizeof(double)) != 0 ||
-		    put_bytes(fd, &r->words[k].end, sizeof(double)) != 0 ||
-		    put_bytes(fd, &len, sizeof len) != 0 ||
-		    put_bytes(fd, r->words[k].text, len) != 0)
+		if (fd_write_all(fd, &r->words[k].start, sizeof(double)) != 0 ||
+		    fd_write_all(fd, &r->words[k].end, sizeof(double)) != 0 ||
+		    fd_write_all(fd, &len, sizeof len) != 0 ||
+		    fd_write_all(fd, r->words[k].text, len) != 0)
 			return -1;
 	}
 	return 0;
@@ -544,23 +506,23 @@ get_answer(int fd, struct phonetic_result *r, struct averr *err)
 {
 	int status;
 
-	if (get_bytes(fd, &status, sizeof status) != 0)
+	if (fd_read_all(fd, &status, sizeof status) != 0)
 		return 1;
 	if (status != 0) {
-		if (get_bytes(fd, err->msg, sizeof err->msg) != 0)
+		if (fd_read_all(fd, err->msg, sizeof err->msg) != 0)
 			return 1;
 		err->msg[sizeof err->msg - 1] = '\0';
 		return -1;
 	}
-	if (get_bytes(fd, r->settings, sizeof r->settings) != 0 ||
-	    get_bytes(fd, &r->nphones, sizeof r->nphones) != 0 ||
+	if (fd_read_all(fd, r->settings, sizeof r->settings) != 0 ||
+	    fd_read_all(fd, &r->nphones, sizeof r->nphones) != 0 ||
 	    r->nphones > (size_t)1 << 26)
 		return 1;
 	r->phones = malloc((r->nphones ? r->nphones : 1) * sizeof *r->phones);
 	if (r->phones == NULL)
 		return averr_set(err, "out of memory");
-	if (get_bytes(fd, r->phones, r->nphones * sizeof *r->phones) != 0 ||
-	    get_bytes(fd, &r->nwords, sizeof r->nwords) != 0 ||
+	if (fd_read_all(fd, r->phones, r->nphones * sizeof *r->phones) != 0 ||
+	    fd_read_all(fd, &r->nwords, sizeof r->nwords) != 0 ||
 	    r->nwords > PHONETIC_MAX_WORDS)
 		return 1;
 	r->words = calloc(r->nwords ? r->nwords : 1, sizeof *r->words);
@@ -569,15 +531,15 @@ get_answer(int fd, struct phonetic_result *r, struct averr *err)
 	for (size_t k = 0; k < r->nwords; k++) {
 		size_t len;
 
-		if (get_bytes(fd, &r->words[k].start, sizeof(double)) != 0 ||
-		    get_bytes(fd, &r->words[k].end, sizeof(double)) != 0 ||
-		    get_bytes(fd, &len, sizeof len) != 0 ||
+		if (fd_read_all(fd, &r->words[k].start, sizeof(double)) != 0 ||
+		    fd_read_all(fd, &r->words[k].end, sizeof(double)) != 0 ||
+		    fd_read_all(fd, &len, sizeof len) != 0 ||
 		    len > PHONETIC_MAX_TEXT)
 			return 1;
 		r->words[k].text = malloc(len + 1);
 		if (r->words[k].text == NULL)
 			return averr_set(err, "out of memory");
-		if (get_bytes(fd, r->words[k].text, len) != 0)
+		if (fd_read_all(fd, r->words[k].text, len) != 0)
 			return 1;
 		r->words[k].text[len] = '\0';
 	}
