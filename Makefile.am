@@ -170,6 +170,10 @@ tests_test_train_LDADD = $(UNIT_LDADD)
 check_PROGRAMS += tests/test-metrics
 tests_test_metrics_CFLAGS = $(UNIT_CFLAGS)
 tests_test_metrics_LDADD = $(UNIT_LDADD)
+# --- phonetic track and cues unit tests ---
+check_PROGRAMS += tests/test-cues
+tests_test_cues_CFLAGS = $(UNIT_CFLAGS)
+tests_test_cues_LDADD = $(UNIT_LDADD)
 # --- rendering unit tests ---
 check_PROGRAMS += tests/test-rig tests/test-warp
 tests_test_rig_CFLAGS = $(UNIT_CFLAGS)
