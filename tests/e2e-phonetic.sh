@@ -193,4 +193,19 @@ expect_refused "bad: PocketSphinx could not use the model" "animate: a corrupt m
 # Usage: a transcript without the phonetic track.
 av import wav "$S880" --name t --text "he was"
 expect_rc 2 "--text without --track phonetic"
+
+# --- the workbench marks the set derived ----------------------------
+if command -v tmux >/dev/null 2>&1; then
+	. "$top_srcdir/tests/tui-lib.sh"
+	tui_start "\"$AVANIM\" -d \"$DB\" tui"
+	wait_for '^ s0880 +90 .* derived ' "Data lists the phonetic set as derived"
+	keys / s0880 Enter
+	wait_for 'filter: s0880' "the filter finds the set"
+	keys Enter
+	wait_for 's0880 \(phonetic track\) +90 frames at 30 fps' \
+	    "the set's view says its track is derived"
+	keys q q
+else
+	echo "note: tmux is not installed; the workbench was not checked"
+fi
 finish

@@ -262,12 +262,14 @@ draw_set_detail(int top, int rows, int cols)
 		th = 6;
 	if (first + count > n)
 		first = n > count ? n - count : 0;
-	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%s  %zu frames at %g fps "
-	    "(%.2f s), %zu speech, %d utterances%s%s%s", fs->name, n, fs->fps,
+	/* A derived track says so first, where a long heading cannot cut
+	 * it off. */
+	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%s%s%s%s  %zu frames at "
+	    "%g fps (%.2f s), %zu speech, %d utterances", fs->name,
+	    fs->track_kind ? " (" : "", fs->track_kind ? fs->track_kind : "",
+	    fs->track_kind ? " track)" : "", n, fs->fps,
 	    fs->fps > 0 ? (double)n / fs->fps : 0.0,
-	    featureset_speech_frames(fs), fs->nsegs,
-	    fs->track_kind ? ", track derived (" : "",
-	    fs->track_kind ? fs->track_kind : "", fs->track_kind ? ")" : "");
+	    featureset_speech_frames(fs), fs->nsegs);
 	for (int k = 0; k < VIS_DIMS; k++) {
 		if (fs->visual.rows == 0) {
 			if (k == 0)
