@@ -146,6 +146,7 @@ push_phone(struct phonetic_result *r, size_t *cap, double start, double end,
 		*cap = ncap;
 	}
 	p = &r->phones[r->nphones++];
+	memset(p, 0, sizeof *p);
 	p->start = start;
 	p->end = end;
 	snprintf(p->name, sizeof p->name, "%s", name);
@@ -614,9 +615,11 @@ phonetic_recognise(const struct audio_signal *sig,
 		struct averr e;
 
 		close(fd[0]);
+		memset(&e, 0, sizeof e);
 		err_set_logfp(log);
 		rc = recognise_here(sig, o, name, &r, &e);
 		rc = send_answer(fd[1], rc, &r, &e);
+		phonetic_result_free(&r);
 		_exit(rc == 0 ? 0 : 1);
 	}
 	close(fd[1]);
