@@ -231,12 +231,12 @@ video_sound(const struct animate_opts *o, struct animate_job *j,
 
 /* Keep the set in the store, in its own transaction. */
 static int
-store_the_set(struct animate_job *j, struct averr *err)
+store_the_set(struct animate_job *j, int replace, struct averr *err)
 {
 	if (store_begin(j->st, err) != 0)
 		return -1;
 	if (featureset_validate(&j->fs, j->fs.source, err) != 0 ||
-	    store_set_put(j->st, &j->fs, 0, err) != 0) {
+	    store_set_put(j->st, &j->fs, replace, err) != 0) {
 		store_rollback(j->st);
 		return -1;
 	}
@@ -359,7 +359,7 @@ app_animate(const char *db_path, const struct animate_opts *o,
 	    (j.st == NULL && store_open(&j.st, db_path, STORE_OPEN_CREATE,
 	    err) != 0))
 		goto out;
-	if (o->set_name != NULL && store_the_set(&j, err) != 0)
+	if (o->set_name != NULL && store_the_set(&j, o->replace, err) != 0)
 		goto out;
 	if (render_make_dir(o->dir, err) != 0 || (!o->cues &&
 	    o->format == RENDER_MP4 && video_sound(o, &j, err) != 0))

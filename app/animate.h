@@ -29,6 +29,7 @@ struct animate_opts {
 	const char *model;
 	const char *face;
 	const char *set_name;
+	int replace;		/* set_name may replace a set so named */
 	const char *ps_model;
 	const char *dir;
 	enum render_format format;

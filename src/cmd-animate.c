@@ -20,7 +20,7 @@ const struct cmd_entry cmd_animate_entry = {
 	.name = "animate",
 	.usage = "SOUND... -o DIR [--face FACE] [--model RUN|phonetic] "
 	    "[--text WORDS | --text-file F]\n"
-	    "[--format mp4|png|y4m|cues] [--name SET] [--sheet] "
+	    "[--format mp4|png|y4m|cues] [--name SET [--replace]] [--sheet] "
 	    "[--outside source|black] [--ps-model DIR] [--json]",
 	.summary = "From sound files straight to a video with their sound, "
 	    "or to mouth cues.",
@@ -39,6 +39,7 @@ const struct cmd_entry cmd_animate_entry = {
 	    "png, y4m or cues (cues.tsv, cues.json, track.json)\n"
 	    "  --name SET        keep the set made from the sound under this "
 	    "name\n"
+	    "  --replace         --name may replace a set of that name\n"
 	    "  --sheet           also write sheet.png (cues: each mouth "
 	    "shape on the face)\n"
 	    "  --outside WHAT    pixels no triangle covers: source (default) "
@@ -50,7 +51,7 @@ const struct cmd_entry cmd_animate_entry = {
 };
 
 enum { OPT_FACE = 256, OPT_MODEL, OPT_TEXT, OPT_TEXT_FILE, OPT_FORMAT,
-    OPT_NAME, OPT_SHEET, OPT_OUTSIDE, OPT_PS_MODEL, OPT_JSON };
+    OPT_NAME, OPT_REPLACE, OPT_SHEET, OPT_OUTSIDE, OPT_PS_MODEL, OPT_JSON };
 
 struct animate_args {
 	struct animate_opts o;
@@ -100,6 +101,8 @@ check_args(const struct animate_args *a)
 	else if (a->text != NULL && a->o.nfiles > 1)
 		why = "--text is for one sound file; give several a "
 		    "--text-file with a line each";
+	else if (a->o.replace && a->o.set_name == NULL)
+		why = "--replace goes with --name";
 	else if (a->o.set_name != NULL && (a->o.set_name[0] == '\0' ||
 	    strlen(a->o.set_name) > 200 ||
 	    strpbrk(a->o.set_name, " \t\n:") != NULL))
@@ -122,6 +125,7 @@ parse_args(int argc, char **argv, struct animate_args *a)
 		{ "text-file", required_argument, NULL, OPT_TEXT_FILE },
 		{ "format", required_argument, NULL, OPT_FORMAT },
 		{ "name", required_argument, NULL, OPT_NAME },
+		{ "replace", no_argument, NULL, OPT_REPLACE },
 		{ "sheet", no_argument, NULL, OPT_SHEET },
 		{ "outside", required_argument, NULL, OPT_OUTSIDE },
 		{ "ps-model", required_argument, NULL, OPT_PS_MODEL },
@@ -142,6 +146,7 @@ parse_args(int argc, char **argv, struct animate_args *a)
 		case OPT_TEXT: a->text = optarg; break;
 		case OPT_TEXT_FILE: a->text_file = optarg; break;
 		case OPT_NAME: a->o.set_name = optarg; break;
+		case OPT_REPLACE: a->o.replace = 1; break;
 		case OPT_SHEET: a->o.sheet = 1; break;
 		case OPT_PS_MODEL: a->o.ps_model = optarg; break;
 		case OPT_JSON: a->json = 1; break;
