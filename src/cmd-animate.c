@@ -1,7 +1,6 @@
 /* cmd-animate.c: avanim animate: sound files straight to a video or mouth cues. */
 #include "config.h"
 
-#include <getopt.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -16,6 +15,37 @@
 
 static int cmd_animate_exec(struct cmd_ctx *, int, char **);
 
+enum { OPT_FACE = OPTDEF_LONG_ONLY, OPT_MODEL, OPT_TEXT, OPT_TEXT_FILE,
+    OPT_FORMAT, OPT_NAME, OPT_REPLACE, OPT_SHEET, OPT_OUTSIDE, OPT_PS_MODEL,
+    OPT_JSON };
+
+static const struct optdef animate_options[] = {
+	{ "output", 'o', "DIR", "the folder to write (made when missing)" },
+	{ "face", OPT_FACE, "FACE", "the face to animate (default the demo's "
+	    "drawn mouth)" },
+	{ "model", OPT_MODEL, "M", "phonetic (phones recognised by "
+	    "PocketSphinx) or a trained run; default the newest run trained on "
+	    "a phonetic set, else phonetic" },
+	{ "text", OPT_TEXT, "WORDS", "phonetic: the words said (one sound "
+	    "file), aligned to the sound" },
+	{ "text-file", OPT_TEXT_FILE, "F", "the same from a file (several "
+	    "sound files: a line each)" },
+	{ "format", OPT_FORMAT, "F", "mp4 (video.mp4 with the sound, the "
+	    "default), png, y4m or cues (cues.tsv, cues.json, track.json)" },
+	{ "name", OPT_NAME, "SET", "keep the set made from the sound under "
+	    "this name" },
+	{ "replace", OPT_REPLACE, NULL, "--name may replace a set of that "
+	    "name" },
+	{ "sheet", OPT_SHEET, NULL, "also write sheet.png (cues: each mouth "
+	    "shape on the face)" },
+	{ "outside", OPT_OUTSIDE, "WHAT", "pixels no triangle covers: source "
+	    "(default) or black" },
+	{ "ps-model", OPT_PS_MODEL, "DIR", "the PocketSphinx en-us model "
+	    "(default the Debian package's)" },
+	{ "json", OPT_JSON, NULL, "print what was made as JSON" },
+	{ NULL, 0, NULL, NULL }
+};
+
 const struct cmd_entry cmd_animate_entry = {
 	.name = "animate",
 	.usage = "SOUND... -o DIR [--face FACE] [--model RUN|phonetic] "
@@ -24,34 +54,9 @@ const struct cmd_entry cmd_animate_entry = {
 	    "[--outside source|black] [--ps-model DIR] [--json]",
 	.summary = "From sound files straight to a video with their sound, "
 	    "or to mouth cues.",
-	.options =
-	    "  -o, --output DIR  the folder to write (made when missing)\n"
-	    "  --face FACE       the face to animate (default the demo's "
-	    "drawn mouth)\n"
-	    "  --model M         phonetic (phones recognised by PocketSphinx) "
-	    "or a trained run; default the newest run trained on a phonetic "
-	    "set, else phonetic\n"
-	    "  --text WORDS      phonetic: the words said (one sound file), "
-	    "aligned to the sound\n"
-	    "  --text-file F     the same from a file (several sound files: "
-	    "a line each)\n"
-	    "  --format F        mp4 (video.mp4 with the sound, the default), "
-	    "png, y4m or cues (cues.tsv, cues.json, track.json)\n"
-	    "  --name SET        keep the set made from the sound under this "
-	    "name\n"
-	    "  --replace         --name may replace a set of that name\n"
-	    "  --sheet           also write sheet.png (cues: each mouth "
-	    "shape on the face)\n"
-	    "  --outside WHAT    pixels no triangle covers: source (default) "
-	    "or black\n"
-	    "  --ps-model DIR    the PocketSphinx en-us model (default the "
-	    "Debian package's)\n"
-	    "  --json            print what was made as JSON\n",
+	.options = animate_options,
 	.exec = cmd_animate_exec,
 };
-
-enum { OPT_FACE = 256, OPT_MODEL, OPT_TEXT, OPT_TEXT_FILE, OPT_FORMAT,
-    OPT_NAME, OPT_REPLACE, OPT_SHEET, OPT_OUTSIDE, OPT_PS_MODEL, OPT_JSON };
 
 struct animate_args {
 	struct animate_opts o;
@@ -117,48 +122,34 @@ check_args(const struct animate_args *a)
 static int
 parse_args(int argc, char **argv, struct animate_args *a)
 {
-	static const struct option longopts[] = {
-		{ "output", required_argument, NULL, 'o' },
-		{ "face", required_argument, NULL, OPT_FACE },
-		{ "model", required_argument, NULL, OPT_MODEL },
-		{ "text", required_argument, NULL, OPT_TEXT },
-		{ "text-file", required_argument, NULL, OPT_TEXT_FILE },
-		{ "format", required_argument, NULL, OPT_FORMAT },
-		{ "name", required_argument, NULL, OPT_NAME },
-		{ "replace", no_argument, NULL, OPT_REPLACE },
-		{ "sheet", no_argument, NULL, OPT_SHEET },
-		{ "outside", required_argument, NULL, OPT_OUTSIDE },
-		{ "ps-model", required_argument, NULL, OPT_PS_MODEL },
-		{ "json", no_argument, NULL, OPT_JSON },
-		{ NULL, 0, NULL, 0 }
-	};
+	struct cmd_parse p;
 	int c, rc = 0;
 
 	memset(a, 0, sizeof *a);
 	a->o.format = RENDER_MP4;
 	a->o.outside = WARP_OUTSIDE_SOURCE;
-	while (rc == 0 && (c = cmd_getopt(&cmd_animate_entry, argc, argv,
-	    "o:", longopts)) != -1) {
+	cmd_parse_init(&p, &cmd_animate_entry, argc, argv);
+	while (rc == 0 && (c = cmd_getopt(&p)) != -1) {
 		switch (c) {
-		case 'o': a->o.dir = optarg; break;
-		case OPT_FACE: a->o.face = optarg; break;
-		case OPT_MODEL: a->o.model = optarg; break;
-		case OPT_TEXT: a->text = optarg; break;
-		case OPT_TEXT_FILE: a->text_file = optarg; break;
-		case OPT_NAME: a->o.set_name = optarg; break;
+		case 'o': a->o.dir = p.arg; break;
+		case OPT_FACE: a->o.face = p.arg; break;
+		case OPT_MODEL: a->o.model = p.arg; break;
+		case OPT_TEXT: a->text = p.arg; break;
+		case OPT_TEXT_FILE: a->text_file = p.arg; break;
+		case OPT_NAME: a->o.set_name = p.arg; break;
 		case OPT_REPLACE: a->o.replace = 1; break;
 		case OPT_SHEET: a->o.sheet = 1; break;
-		case OPT_PS_MODEL: a->o.ps_model = optarg; break;
+		case OPT_PS_MODEL: a->o.ps_model = p.arg; break;
 		case OPT_JSON: a->json = 1; break;
-		case OPT_FORMAT: rc = parse_format(optarg, &a->o); break;
-		case OPT_OUTSIDE: rc = parse_outside(optarg, &a->o); break;
+		case OPT_FORMAT: rc = parse_format(p.arg, &a->o); break;
+		case OPT_OUTSIDE: rc = parse_outside(p.arg, &a->o); break;
 		default: return -1;
 		}
 	}
 	if (rc != 0)
 		return -1;
-	a->o.nfiles = argc - optind;
-	a->o.files = (const char *const *)argv + optind;
+	a->o.nfiles = p.nargs;
+	a->o.files = (const char *const *)p.args;
 	return check_args(a);
 }
 
