@@ -14,9 +14,9 @@
 #include "face.h"
 #include "featureset.h"
 #include "fileio.h"
+#include "import.h"
 #include "model.h"
 #include "mouth.h"
-#include "phonetic.h"
 #include "predict.h"
 #include "rig.h"
 #include "store.h"
@@ -27,8 +27,6 @@
 
 /* The sound, its features and what is made from them. */
 struct animate_job {
-	struct audio_signal *sig;
-	size_t *counts;
 	struct featureset fs;
 	struct matrix track;
 	struct face face;
@@ -38,46 +36,6 @@ struct animate_job {
 	char sound[4200];	/* the sound file for the video, or "" */
 	int sound_tmp;		/* sound is ours to remove */
 };
-
-/* Load every file and make the set's features as import wav does with
- * its defaults (30 fps, 12 coefficients, context 2). */
-static int
-load_sound(const struct animate_opts *o, struct animate_job *j,
-    struct averr *err)
-{
-	struct audio_opts ao;
-
-	audio_opts_default(&ao);
-	j->sig = calloc((size_t)o->nfiles, sizeof *j->sig);
-	j->counts = calloc((size_t)o->nfiles, sizeof *j->counts);
-	if (j->sig == NULL || j->counts == NULL)
-		return averr_set(err, "out of memory");
-	for (int k = 0; k < o->nfiles; k++) {
-		if (audio_load(o->files[k], &j->sig[k], err) != 0 ||
-		    audio_opts_check(&ao, j->sig[k].rate, o->files[k],
-		    err) != 0)
-			return -1;
-		if ((double)j->sig[k].n < j->sig[k].rate / ao.fps)
-			return averr_set(err, "%s: %zu samples, shorter than "
-			    "one frame (1/%g s)", o->files[k], j->sig[k].n,
-			    ao.fps);
-	}
-	if (audio_features_concat(j->sig, (size_t)o->nfiles, &ao,
-	    &j->fs.audio, j->counts, err) != 0)
-		return -1;
-	j->fs.fps = ao.fps;
-	j->fs.has_silence = 1;
-	if (audio_silence_estimate(&j->fs.audio, j->fs.silence, err) != 0)
-		return -1;
-	j->fs.name = strdup(o->set_name ? o->set_name : "animate");
-	j->fs.source = strdup(o->files[0]);
-	if (j->fs.name == NULL || j->fs.source == NULL)
-		return averr_set(err, "out of memory");
-	if (o->nfiles == 1 && sha256_file(o->files[0], j->fs.sha256,
-	    err) != 0)
-		return -1;
-	return featureset_segment_default(&j->fs, err);
-}
 
 /* The newest finished run trained on a set with a phonetic track, or
  * "" when there is none. */
@@ -110,31 +68,30 @@ default_run(struct store *st, char *out, size_t size, struct averr *err)
 	return 0;
 }
 
-/* The phonetic track of the sound, kept in the set as its derived
- * visual track. */
+/* The set made from the sound as import wav makes it with its defaults,
+ * with the phonetic track as its derived visual track when phonetic. */
 static int
-phonetic(const struct animate_opts *o, struct animate_job *j,
+sound_set(const struct animate_opts *o, struct animate_job *j, int phonetic,
     struct averr *err)
 {
-	struct phonetic_result r;
-	int rc = 0;
+	struct import_opts io;
 
-	if (o->progress != NULL)
+	memset(&io, 0, sizeof io);
+	io.name = o->set_name ? o->set_name : "animate";
+	io.fps = 30;
+	io.coeffs = 12;
+	io.context = 2;
+	io.nfiles = o->nfiles;
+	io.files = (char **)o->files;
+	if (phonetic) {
+		io.track = ANIMATE_PHONETIC;
+		io.text = o->text;
+		io.text_file = o->text_file;
+		io.ps_model = o->ps_model;
+	}
+	if (phonetic && o->progress != NULL)
 		o->progress(o->progress_ctx, 0, 1, "phones");
-	if (phonetic_signals(j->sig, (size_t)o->nfiles, j->counts,
-	    o->files, o->texts, o->ps_model, j->fs.fps, MOUTH_SCALE, &r,
-	    &j->track, err) != 0)
-		return -1;
-	if (matrix_copy(&j->fs.visual, &j->track, err) != 0)
-		rc = -1;
-	j->fs.track_kind = strdup("phonetic");
-	j->fs.track_settings = strdup(r.settings);
-	j->fs.track_phones = phonetic_phones_json(&r);
-	if (rc == 0 && (j->fs.track_kind == NULL ||
-	    j->fs.track_settings == NULL || j->fs.track_phones == NULL))
-		rc = averr_set(err, "out of memory");
-	phonetic_result_free(&r);
-	return rc;
+	return import_wav_set(&io, &j->fs, err);
 }
 
 /* The track the named run predicts from the sound. */
@@ -184,46 +141,69 @@ load_face(const struct animate_opts *o, struct animate_job *j,
 	return 0;
 }
 
+/* The files one after the other, each to its whole frames at fps, in
+ * out (one rate for all). */
+static int
+joined_sound(const struct animate_opts *o, double fps,
+    struct audio_signal *out, struct averr *err)
+{
+	struct audio_signal one;
+	size_t at = 0;
+	int rc = 0;
+
+	memset(out, 0, sizeof *out);
+	for (int k = 0; k < o->nfiles && rc == 0; k++) {
+		size_t len;
+		double *x = NULL;
+
+		if (audio_load(o->files[k], &one, err) != 0) {
+			rc = -1;
+			break;
+		}
+		len = (size_t)((double)audio_frame_count(one.n, one.rate, fps) *
+		    one.rate / fps + 0.5);
+		if (k > 0 && one.rate != out->rate)
+			rc = averr_set(err, "%s: %g Hz, but %s is %g Hz: one "
+			    "video needs its sounds at one rate", o->files[k],
+			    one.rate, o->files[0], out->rate);
+		else if ((x = realloc(out->x, (at + len) * sizeof *x)) == NULL)
+			rc = averr_set(err, "out of memory");
+		if (rc == 0) {
+			out->x = x;
+			out->rate = one.rate;
+			memset(x + at, 0, len * sizeof *x);
+			memcpy(x + at, one.x, (one.n < len ? one.n : len) *
+			    sizeof *x);
+			at += len;
+			out->n = at;
+		}
+		audio_signal_free(&one);
+	}
+	if (rc != 0)
+		audio_signal_free(out);
+	return rc;
+}
+
 /* The sound for the video: the file itself when there is one, else the
- * files one after the other (each to its whole frames) in a WAV beside
- * the output that is removed afterwards. */
+ * files one after the other in a WAV beside the output that is removed
+ * afterwards. */
 static int
 video_sound(const struct animate_opts *o, struct animate_job *j,
     struct averr *err)
 {
 	struct audio_signal all;
-	size_t n = 0, at = 0;
 	int rc;
 
 	if (o->nfiles == 1) {
 		snprintf(j->sound, sizeof j->sound, "%s", o->files[0]);
 		return 0;
 	}
-	for (int k = 0; k < o->nfiles; k++) {
-		if (j->sig[k].rate != j->sig[0].rate)
-			return averr_set(err, "%s: %g Hz, but %s is %g Hz: one "
-			    "video needs its sounds at one rate", o->files[k],
-			    j->sig[k].rate, o->files[0], j->sig[0].rate);
-		n += (size_t)((double)j->counts[k] * j->sig[0].rate /
-		    j->fs.fps + 0.5);
-	}
-	all.rate = j->sig[0].rate;
-	all.n = n;
-	all.x = calloc(n ? n : 1, sizeof *all.x);
-	if (all.x == NULL)
-		return averr_set(err, "out of memory for %zu samples", n);
-	for (int k = 0; k < o->nfiles; k++) {
-		size_t len = (size_t)((double)j->counts[k] * all.rate /
-		    j->fs.fps + 0.5);
-
-		memcpy(all.x + at, j->sig[k].x, (j->sig[k].n < len ?
-		    j->sig[k].n : len) * sizeof *all.x);
-		at += len;
-	}
+	if (joined_sound(o, j->fs.fps, &all, err) != 0)
+		return -1;
 	snprintf(j->sound, sizeof j->sound, "%s/.sound-%ld.wav", o->dir,
 	    (long)getpid());
 	rc = audio_save_wav(j->sound, &all, err);
-	free(all.x);
+	audio_signal_free(&all);
 	if (rc == 0)
 		j->sound_tmp = 1;
 	return rc;
@@ -287,12 +267,8 @@ make_output(const struct animate_opts *o, struct animate_job *j,
 }
 
 static void
-job_free(struct animate_job *j, int nfiles)
+job_free(struct animate_job *j)
 {
-	for (int k = 0; j->sig != NULL && k < nfiles; k++)
-		audio_signal_free(&j->sig[k]);
-	free(j->sig);
-	free(j->counts);
 	featureset_free(&j->fs);
 	matrix_free(&j->track);
 	face_free(&j->face);
@@ -319,16 +295,17 @@ make_track(const struct animate_opts *o, struct animate_job *j,
 		    o->model : ANIMATE_PHONETIC);
 	}
 	if (strcmp(res->model, ANIMATE_PHONETIC) == 0) {
-		if (phonetic(o, j, err) != 0)
+		if (sound_set(o, j, 1, err) != 0 ||
+		    matrix_copy(&j->track, &j->fs.visual, err) != 0)
 			return -1;
 		snprintf(res->track, sizeof res->track, "phonetic track of "
 		    "%s%s", o->files[0], o->nfiles > 1 ? " and the rest" : "");
 		return 0;
 	}
-	if (o->texts != NULL)
+	if (o->text != NULL || o->text_file != NULL)
 		return averr_set(err, "a transcript is for --model phonetic; "
 		    "the run '%s' predicts from the sound alone", res->model);
-	if (predicted(j, res->model, err) != 0)
+	if (sound_set(o, j, 0, err) != 0 || predicted(j, res->model, err) != 0)
 		return -1;
 	snprintf(res->track, sizeof res->track, "%s on %s%s", res->model,
 	    o->files[0], o->nfiles > 1 ? " and the rest" : "");
@@ -351,8 +328,7 @@ app_animate(const char *db_path, const struct animate_opts *o,
 	/* A store that is not there yet is made only once the sound has
 	 * given a track: bad input leaves no store behind. A run or a face
 	 * from the store needs one that exists. */
-	if (load_sound(o, &j, err) != 0 ||
-	    ((access(db_path, F_OK) == 0 || o->face != NULL ||
+	if (((access(db_path, F_OK) == 0 || o->face != NULL ||
 	    (o->model != NULL && strcmp(o->model, ANIMATE_PHONETIC) != 0)) &&
 	    store_open(&j.st, db_path, STORE_OPEN_EXISTING, err) != 0) ||
 	    make_track(o, &j, res, err) != 0 || load_face(o, &j, err) != 0 ||
@@ -397,6 +373,6 @@ app_animate(const char *db_path, const struct animate_opts *o,
 		app_export_step(j.st, &e, APP_EXPORT_ABANDON, &ignored);
 	}
 out:
-	job_free(&j, o->nfiles);
+	job_free(&j);
 	return rc;
 }

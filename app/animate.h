@@ -14,7 +14,8 @@
 
 /*
  * What to animate and how. files: the sound files, played one after
- * the other. texts: NULL, or a transcript (or NULL) for each file.
+ * the other. text or text_file: the transcript, as import wav takes it
+ * (NULL for none).
  * model: NULL for the default (the newest finished run trained on a set
  * with a phonetic track, else the phonetic track itself), "phonetic",
  * or a run's name. face: a face in the store, or NULL for the demo's
@@ -25,7 +26,8 @@
 struct animate_opts {
 	const char *const *files;
 	int nfiles;
-	const char *const *texts;
+	const char *text;
+	const char *text_file;
 	const char *model;
 	const char *face;
 	const char *set_name;

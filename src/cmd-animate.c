@@ -10,7 +10,6 @@
 #include "cmd.h"
 #include "json.h"
 #include "mp4.h"
-#include "phonetic.h"
 #include "progress.h"
 
 static int cmd_animate_exec(struct cmd_ctx *, int, char **);
@@ -194,7 +193,7 @@ cmd_animate_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	struct animate_result res;
 	struct progress_bar bar;
 	struct averr err;
-	char **texts = NULL, *buf = NULL, ffmpeg[4096];
+	char ffmpeg[4096];
 	int rc;
 
 	if (parse_args(argc, argv, &a) != 0)
@@ -202,13 +201,8 @@ cmd_animate_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	if (!a.o.cues && a.o.format == RENDER_MP4 &&
 	    mp4_find_ffmpeg(ffmpeg, sizeof ffmpeg, &err) != 0)
 		return cmd_error(&cmd_animate_entry, &err);
-	if (phonetic_load_texts(a.text, a.text_file, a.o.nfiles, &texts, &buf,
-	    &err) != 0) {
-		free(texts);
-		free(buf);
-		return cmd_error(&cmd_animate_entry, &err);
-	}
-	a.o.texts = (const char *const *)texts;
+	a.o.text = a.text;
+	a.o.text_file = a.text_file;
 	/* A dead ffmpeg must make a write fail, not kill avanim. */
 	signal(SIGPIPE, SIG_IGN);
 	progress_bar_init(&bar, stderr);
@@ -216,8 +210,6 @@ cmd_animate_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	a.o.progress_ctx = &bar;
 	rc = app_animate(ctx->db_path, &a.o, &res, &err);
 	progress_bar_end(&bar);
-	free(texts);
-	free(buf);
 	if (rc != 0)
 		return cmd_error(&cmd_animate_entry, &err);
 	print_result(&res, a.json);
