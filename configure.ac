@@ -48,6 +48,28 @@ AS_IF([test -f "$PS_MODELDIR/en-us/mdef" && test -f "$PS_MODELDIR/cmudict-en-us.
 AC_DEFINE_UNQUOTED([PHONETIC_MODEL_DIR], ["$PS_MODELDIR"],
   [the PocketSphinx en-us model: en-us/, cmudict-en-us.dict, en-us-phone.lm.bin])
 AC_SUBST([PS_MODELDIR])
+
+# Libraries loaded when a command first needs them (src/linalg.c,
+# src/load-*.c): headers from the packages above, the shared object by
+# the soname of the one the linker would pick.
+# avanim_soname(MACRO, LIBRARY NAME, DEBIAN PACKAGE)
+AC_DEFUN([AVANIM_SONAME], [
+  AC_MSG_CHECKING([the soname of lib$2])
+  _f=`$CC -print-file-name=lib$2.so`
+  _s=`objdump -p "$_f" 2>/dev/null | awk '$[1] == "SONAME" { print $[2] }'`
+  AS_IF([test -z "$_s"],
+    [AC_MSG_ERROR([lib$2.so not found: install the Debian package $3])])
+  AC_MSG_RESULT([$_s])
+  AC_DEFINE_UNQUOTED([$1], ["$_s"], [lib$2, loaded on first need])
+])
+AVANIM_SONAME([LINALG_BLAS_SONAME], [blas], [libopenblas-dev])
+AVANIM_SONAME([LINALG_LAPACKE_SONAME], [lapacke], [liblapacke-dev])
+AVANIM_SONAME([LIBLOAD_MATIO_SONAME], [matio], [libmatio-dev])
+AVANIM_SONAME([LIBLOAD_SNDFILE_SONAME], [sndfile], [libsndfile1-dev])
+AVANIM_SONAME([LIBLOAD_ESPEAK_SONAME], [espeak-ng], [libespeak-ng-dev])
+AVANIM_SONAME([LIBLOAD_POCKETSPHINX_SONAME], [pocketsphinx], [libpocketsphinx-dev])
+AVANIM_SONAME([LIBLOAD_SPHINXBASE_SONAME], [sphinxbase], [libsphinxbase-dev])
+AVANIM_SONAME([LIBLOAD_SAMPLERATE_SONAME], [samplerate], [libsamplerate0-dev])
 AC_SEARCH_LIBS([pthread_create], [pthread], [],
   [AC_MSG_ERROR([POSIX threads are required (install libc6-dev)])])
 AC_SEARCH_LIBS([sqrt], [m])

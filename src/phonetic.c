@@ -19,6 +19,7 @@
 #include <sphinxbase/fsg_model.h>
 
 #include "fileio.h"
+#include "libload.h"
 #include "viseme.h"
 
 /* The all-phone search's options, as PocketSphinx's documentation has
@@ -261,14 +262,16 @@ decoder_new(const char *hmm, const char *dict, const char *lm, int allphone)
 	/* -remove_silence no: PocketSphinx's voice activity detector would
 	 * drop the frames it calls silent, and the times of everything after
 	 * a pause would move earlier by its length. */
-	if (allphone)
-		c = cmd_ln_init(NULL, ps_args(), TRUE, "-hmm", hmm, "-dict",
-		    dict, "-remove_silence", "no", "-allphone", lm,
-		    "-allphone_ci", "yes", "-beam", ALLPHONE_BEAM, "-pbeam",
-		    ALLPHONE_PBEAM, "-lw", ALLPHONE_LW, NULL);
-	else
-		c = cmd_ln_init(NULL, ps_args(), TRUE, "-hmm", hmm, "-dict",
-		    dict, "-remove_silence", "no", "-fsgusefiller", "no", NULL);
+	{
+		char *av[] = { "-hmm", (char *)hmm, "-dict", (char *)dict,
+		    "-remove_silence", "no", "-fsgusefiller", "no",
+		    "-allphone", (char *)lm, "-allphone_ci", "yes", "-beam",
+		    ALLPHONE_BEAM, "-pbeam", ALLPHONE_PBEAM, "-lw", ALLPHONE_LW };
+
+		/* The aligner takes the first 8 arguments, the all-phone
+		 * search all of them. */
+		c = cmd_ln_parse_r(NULL, ps_args(), allphone ? 18 : 8, av, TRUE);
+	}
 	if (c == NULL)
 		return NULL;
 	ps = ps_init(c);
@@ -616,8 +619,12 @@ phonetic_recognise(const struct audio_signal *sig,
 
 		close(fd[0]);
 		memset(&e, 0, sizeof e);
-		err_set_logfp(log);
-		rc = recognise_here(sig, o, name, &r, &e);
+		memset(&r, 0, sizeof r);
+		rc = libload_pocketsphinx(&e);
+		if (rc == 0) {
+			err_set_logfp(log);
+			rc = recognise_here(sig, o, name, &r, &e);
+		}
 		rc = send_answer(fd[1], rc, &r, &e);
 		phonetic_result_free(&r);
 		_exit(rc == 0 ? 0 : 1);
