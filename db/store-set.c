@@ -259,7 +259,8 @@ store_set_list(struct store *st, struct set_summary **out, size_t *n,
 	    "s.audio_cols, s.visual_cols, s.speech_frames, s.fps, s.source, "
 	    "s.created, (SELECT count(*) FROM segment g WHERE g.set_id = s.id),"
 	    " (SELECT count(*) FROM segment g WHERE g.set_id = s.id AND "
-	    "g.label IS NOT NULL), (SELECT kind FROM visual_derivation d "
+	    "g.label IS NOT NULL), (SELECT p.name FROM featureset p WHERE "
+	    "p.id = s.parent_id), (SELECT kind FROM visual_derivation d "
 	    "WHERE d.set_id = s.id) FROM featureset s ORDER BY s.name",
 	    err) != 0)
 		return -1;
@@ -286,7 +287,8 @@ store_set_list(struct store *st, struct set_summary **out, size_t *n,
 		store_copy_created(stmt, 8, s->created);
 		s->utterances = sqlite3_column_int(stmt, 9);
 		s->labelled = sqlite3_column_int(stmt, 10);
-		s->track_kind = store_column_strdup(stmt, 11);
+		s->parent = store_column_strdup(stmt, 11);
+		s->track_kind = store_column_strdup(stmt, 12);
 	}
 	sqlite3_finalize(stmt);
 	*out = list;
@@ -300,6 +302,7 @@ store_set_summaries_free(struct set_summary *list, size_t n)
 	for (size_t k = 0; k < n; k++) {
 		free(list[k].name);
 		free(list[k].source);
+		free(list[k].parent);
 		free(list[k].track_kind);
 	}
 	free(list);

@@ -23,7 +23,8 @@ static const struct optdef segment_options[] = {
 	    "many silent frames (default 10)" },
 	{ "min", OPT_MIN, "FRAMES", "drop runs shorter than this (default 5)" },
 	{ "labels", OPT_LABELS, "STRING", "labels that cycle over the "
-	    "utterances: one character each (1234567890) or comma-separated" },
+	    "utterances: one character each (1234567890) or comma-separated; "
+	    "their number must divide the utterances'" },
 	{ "labels-file", OPT_LABELS_FILE, "FILE", "one label a line, one line "
 	    "per utterance" },
 	{ NULL, 0, NULL, NULL }

@@ -128,6 +128,7 @@ parse_args(int argc, char **argv, struct train_args *a)
 		    "spaces or ':'");
 		return -1;
 	}
+	train_opts_settle(&a->o);
 	if (train_opt_finish(&a->o, &s, &err) != 0) {
 		cmd_usage(cmd, err.msg);
 		return -1;

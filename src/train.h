@@ -62,6 +62,10 @@ struct train_opts {
 
 void train_opts_default(struct train_opts *o);
 
+/* Make o say what training will do: a deterministic algorithm (ridge)
+ * gives the same model whatever the seed, so its committee is one. */
+void train_opts_settle(struct train_opts *o);
+
 /*
  * One epoch of one network, as reported to the callback and stored.
  * Errors are mean squared errors in the visual units (pixels^2),
@@ -140,5 +144,16 @@ int train_model(struct model *model, const struct featureset *train,
     const struct featureset *valid, const struct train_opts *o,
     train_epoch_fn cb, void *ctx, struct train_result *res,
     struct averr *err);
+
+/*
+ * How far training has come, from its epochs so far (in network then
+ * epoch order, as a run's curves are), as a fraction 0 .. 1 of nets
+ * networks: the networks done, and of the current one its epochs over
+ * what a network takes under the stopping rule (the mean of those done;
+ * max_epochs before the first is done). Under 1 while training, and it
+ * grows as epochs come within a network.
+ */
+double train_progress(const struct train_epoch *e, size_t n, int nets,
+    int max_epochs);
 
 #endif
