@@ -124,7 +124,7 @@ dist_man_MANS = man/avanim.1 man/avanim.5 man/avanim-init.1 \
 dist_man_MANS += man/avanim-train.1 man/avanim-predict.1 man/avanim-weights.1
 # --- evaluation man pages ---
 dist_man_MANS += man/avanim-segment.1 man/avanim-split.1 man/avanim-eval.1 \
-	man/avanim-compare.1 man/avanim-cv.1
+	man/avanim-compare.1 man/avanim-cv.1 man/avanim-sweep.1 man/avanim-merge.1
 # --- rendering man pages ---
 dist_man_MANS += man/avanim-render.1
 # --- audio and demo man pages ---
