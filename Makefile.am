@@ -21,7 +21,8 @@ AM_LDFLAGS = -Wl,--as-needed $(SAN_LDFLAGS)
 noinst_LIBRARIES = libavcore.a libavstore.a libavapp.a libavtui.a
 libavcore_a_CFLAGS = $(BASE_CFLAGS) $(MATIO_CFLAGS) $(ZLIB_CFLAGS) $(PNG_CFLAGS) \
 	$(JPEG_CFLAGS) $(NETTLE_CFLAGS) $(LAPACKE_CFLAGS) $(FFTW_CFLAGS) \
-	$(SNDFILE_CFLAGS) $(SOXR_CFLAGS) $(ESPEAK_CFLAGS)
+	$(SNDFILE_CFLAGS) $(SOXR_CFLAGS) $(ESPEAK_CFLAGS) $(POCKETSPHINX_CFLAGS) \
+	$(SPHINXBASE_CFLAGS)
 libavcore_a_SOURCES = \
 	src/error.c src/error.h src/fault.c src/fault.h \
 	src/matrix.c src/matrix.h \
@@ -64,6 +65,9 @@ libavcore_a_SOURCES += src/rig.c src/rig.h src/warp.c src/warp.h \
 libavcore_a_SOURCES += src/frontend.c src/frontend.h \
 	src/audio.c src/audio.h src/synth.c src/synth.h \
 	src/viseme.c src/viseme.h src/mouth.c src/mouth.h src/demo.c src/demo.h
+# --- phonetic track and mouth cues core ---
+libavcore_a_SOURCES += src/phonetic.c src/phonetic.h src/cues.c src/cues.h \
+	src/load-pocketsphinx.c
 
 libavstore_a_CFLAGS = $(BASE_CFLAGS) $(SQLITE_CFLAGS)
 libavstore_a_SOURCES = \
@@ -76,6 +80,8 @@ libavstore_a_SOURCES += db/store-run.c db/store-run.h
 libavstore_a_SOURCES += db/store-eval.c db/store-eval.h
 # --- rendering store ---
 libavstore_a_SOURCES += db/store-export.c db/store-export.h
+# --- phonetic track store ---
+libavstore_a_SOURCES += db/store-track.c db/store-track.h
 
 libavapp_a_CFLAGS = $(BASE_CFLAGS)
 libavapp_a_SOURCES = \
@@ -83,7 +89,10 @@ libavapp_a_SOURCES = \
 	app/run.c app/run.h \
 	app/present.c app/present.h \
 	app/train-opts.c app/train-opts.h \
-	app/import.c app/import.h
+	app/import.c app/import.h \
+	app/export.c app/export.h app/look-opts.c app/look-opts.h
+# --- phonetic track and animate operations ---
+libavapp_a_SOURCES += app/animate.c app/animate.h
 
 libavtui_a_CFLAGS = $(BASE_CFLAGS) $(CURSES_CFLAGS)
 libavtui_a_SOURCES = tui/tui.h
@@ -113,6 +122,8 @@ avanim_SOURCES += src/cmd-demo.c
 # --- workbench command ---
 avanim_SOURCES += src/cmd-tui.c
 avanim_SOURCES += src/cmd-sweep.c src/cmd-merge.c
+# --- phonetic track and animate ---
+avanim_SOURCES += src/cmd-animate.c
 avanim_LDADD = libavtui.a libavapp.a libavstore.a libavcore.a $(CURSES_LIBS) \
 	$(SQLITE_LIBS) $(CORE_LIBS)
 
@@ -131,6 +142,8 @@ dist_man_MANS += man/avanim-render.1
 dist_man_MANS += man/avanim-demo.1
 # --- workbench man pages ---
 dist_man_MANS += man/avanim-tui.1
+# --- phonetic track and animate man pages ---
+dist_man_MANS += man/avanim-animate.1
 
 # --- tests ---
 # Unit tests are cmocka programs; end-to-end tests are shell scripts that
@@ -223,6 +236,11 @@ SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \
 # the kept regression inputs; ./configure --enable-fuzzing builds them as
 # libFuzzer programs too (tests/fuzz/Makefile.am, make fuzz-smoke).
 SH_TESTS += tests/fuzz-replay.sh
+# --- phonetic track tests ---
+SH_TESTS += tests/e2e-phonetic.sh
+if HAVE_CMOCKA
+check_PROGRAMS += tests/test-cues
+endif
 FUZZ_SOURCES = tests/fuzz/fuzz.h tests/fuzz/fuzz-csv.c tests/fuzz/fuzz-mesh.c \
 	tests/fuzz/fuzz-image.c tests/fuzz/fuzz-matfile.c tests/fuzz/fuzz-rig.c \
 	tests/fuzz/fuzz-weights.c
@@ -258,7 +276,8 @@ bench: all
 .PHONY: bench
 EXTRA_DIST += bench/run bench/bench-demo.sh bench/bench-tui.sh \
 	bench/bench-cv.sh bench/bench-warp.sh bench/bench-warp-peers.py \
-	bench/bench-speed.sh bench/bench-choose.sh bench/bench-frontend.sh
+	bench/bench-speed.sh bench/bench-choose.sh bench/bench-frontend.sh \
+	bench/bench-phonetic.sh
 # The warp benchmark's program (make bench runs it, not make check).
 noinst_PROGRAMS += bench/bench-warp
 bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)

@@ -38,6 +38,16 @@ AVANIM_DEP([SNDFILE], [sndfile], [libsndfile1-dev])
 AVANIM_DEP([SOXR], [soxr], [libsoxr-dev])
 AVANIM_DEP([ESPEAK], [espeak-ng], [libespeak-ng-dev])
 AVANIM_DEP([CURSES], [ncursesw], [libncurses-dev])
+# The phonetic track: PocketSphinx (with sphinxbase) and its en-us model
+# (sound is brought to its 16 kHz with libsoxr, as in the front end).
+AVANIM_DEP([POCKETSPHINX], [pocketsphinx], [libpocketsphinx-dev])
+AVANIM_DEP([SPHINXBASE], [sphinxbase], [libsphinxbase-dev])
+PS_MODELDIR=`$PKG_CONFIG --variable=modeldir pocketsphinx`/en-us
+AS_IF([test -f "$PS_MODELDIR/en-us/mdef" && test -f "$PS_MODELDIR/cmudict-en-us.dict" && test -f "$PS_MODELDIR/en-us-phone.lm.bin"], [],
+  [AC_MSG_ERROR([no PocketSphinx en-us model in $PS_MODELDIR: install the Debian package pocketsphinx-en-us (apt-get install pocketsphinx-en-us)])])
+AC_DEFINE_UNQUOTED([PHONETIC_MODEL_DIR], ["$PS_MODELDIR"],
+  [the PocketSphinx en-us model: en-us/, cmudict-en-us.dict, en-us-phone.lm.bin])
+AC_SUBST([PS_MODELDIR])
 
 # Libraries loaded when a command first needs them (src/linalg.c,
 # src/load-*.c): headers from the packages above, the shared object by
@@ -57,6 +67,8 @@ AVANIM_SONAME([LINALG_LAPACKE_SONAME], [lapacke], [liblapacke-dev])
 AVANIM_SONAME([LIBLOAD_MATIO_SONAME], [matio], [libmatio-dev])
 AVANIM_SONAME([LIBLOAD_SNDFILE_SONAME], [sndfile], [libsndfile1-dev])
 AVANIM_SONAME([LIBLOAD_ESPEAK_SONAME], [espeak-ng], [libespeak-ng-dev])
+AVANIM_SONAME([LIBLOAD_POCKETSPHINX_SONAME], [pocketsphinx], [libpocketsphinx-dev])
+AVANIM_SONAME([LIBLOAD_SPHINXBASE_SONAME], [sphinxbase], [libsphinxbase-dev])
 AC_SEARCH_LIBS([pthread_create], [pthread], [],
   [AC_MSG_ERROR([POSIX threads are required (install libc6-dev)])])
 AC_SEARCH_LIBS([sqrt], [m])
@@ -148,4 +160,5 @@ AC_MSG_NOTICE([
     fault points: $enable_fault_injection
     cmocka tests: $have_cmocka
     FANN (bench): $have_fann
+    PocketSphinx: $PS_MODELDIR
 ])

@@ -12,6 +12,8 @@
 #include "csv.h"
 #include "featureset.h"
 #include "fileio.h"
+#include "mouth.h"
+#include "phonetic.h"
 #include "store-set.h"
 
 int
@@ -34,6 +36,16 @@ import_in_one_transaction(const char *db_path, put_fn put, void *arg,
 		store_rollback(st);
 	store_close(st);
 	return rc;
+}
+
+void
+import_opts_default(struct import_opts *o)
+{
+	memset(o, 0, sizeof *o);
+	o->fps = 30;
+	o->coeffs = 12;
+	o->context = 2;
+	o->cmn = -1;
 }
 
 int
@@ -96,6 +108,11 @@ wav_provenance(const struct import_opts *o, const struct audio_opts *ao,
 	if (o->visual != NULL)
 		snprintf(s + at, cap - at, "; visual %s (sha256 %s)", o->visual,
 		    vsha);
+	else if (o->track != NULL)
+		snprintf(s + at, cap - at, "; visual track phonetic: phones %s "
+		    "by PocketSphinx, through the viseme table of avanim-demo(1),"
+		    " in pixels of the face %s", o->text || o->text_file ?
+		    "of the transcript aligned" : "recognised", "demo-mouth");
 	return s;
 }
 
@@ -127,6 +144,33 @@ import_sounds_free(struct set_sound *sounds, int n)
 	for (int k = 0; sounds != NULL && k < n; k++)
 		free(sounds[k].data);
 	free(sounds);
+}
+
+/* The phonetic track of the signals as fs's visual track, marked
+ * derived with the recogniser's settings and the phones. */
+static int
+phonetic_visual(const struct import_opts *o, const struct audio_signal *sig,
+    const size_t *counts, struct featureset *fs, struct averr *err)
+{
+	struct phonetic_result r;
+	char **texts = NULL, *buf = NULL;
+	int rc = -1;
+
+	if (phonetic_load_texts(o->text, o->text_file, o->nfiles, &texts,
+	    &buf, err) == 0 &&
+	    phonetic_signals(sig, (size_t)o->nfiles, counts,
+	    (const char *const *)o->files, (const char *const *)texts,
+	    o->ps_model, o->fps, MOUTH_SCALE, &r, &fs->visual, err) == 0) {
+		fs->track_kind = strdup("phonetic");
+		fs->track_settings = strdup(r.settings);
+		fs->track_phones = phonetic_phones_json(&r);
+		rc = fs->track_kind && fs->track_settings && fs->track_phones ?
+		    0 : averr_set(err, "out of memory");
+		phonetic_result_free(&r);
+	}
+	free(texts);
+	free(buf);
+	return rc;
 }
 
 int
@@ -218,6 +262,8 @@ import_wav_set(const struct import_opts *o, struct featureset *fs,
 	}
 	if (audio_features_concat(sig, (size_t)o->nfiles, &ao, &fs->audio,
 	    counts, &fs->energy, err) != 0)
+		goto out;
+	if (o->track != NULL && phonetic_visual(o, sig, counts, fs, err) != 0)
 		goto out;
 	for (int k = 0; k < o->nfiles; k++)
 		snd[k].frames = (int64_t)counts[k];

@@ -31,10 +31,18 @@ struct import_opts {
 	int cmn;		/* enum frontend_cmn; -1: the default */
 	int has_floor;
 	double floor;		/* dBFS */
+	const char *track;	/* "phonetic" or NULL */
+	const char *text;
+	const char *text_file;
+	const char *ps_model;
 	int wav_opts;		/* one of the wav options was given */
 	int nfiles;
 	char **files;
 };
+
+/* import's defaults: 30 fps, 12 coefficients, 2 frames of context, the
+ * front end's own normalisation and floor, nothing else given. */
+void import_opts_default(struct import_opts *o);
 
 /*
  * The feature set of the speech recordings o->files (import wav): their

@@ -282,6 +282,15 @@ const char *const store_migrations[] = {
 	"  data BLOB NOT NULL,"		/* the file's bytes */
 	"  PRIMARY KEY (set_id, idx)"
 	");",
+
+	/* A set's visual track derived from its sound (the phonetic track):
+	 * how, with what settings, from which phones. */
+	"CREATE TABLE visual_derivation ("
+	"  set_id INTEGER PRIMARY KEY REFERENCES featureset(id) ON DELETE CASCADE,"
+	"  kind TEXT NOT NULL CHECK (kind IN ('phonetic')),"
+	"  settings TEXT NOT NULL,"	/* JSON object: the recogniser's */
+	"  phones TEXT NOT NULL"	/* JSON array: phone, start, end, word */
+	");",
 };
 
 const int store_migration_count =

@@ -3,6 +3,7 @@
 
 #include "store-set.h"
 #include "store-internal.h"
+#include "store-track.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -151,6 +152,8 @@ store_set_put(struct store *st, struct featureset *fs, int replace,
 	if (store_step_done(st, stmt, "cannot store the set", err) != 0)
 		return -1;
 	fs->id = sqlite3_last_insert_rowid(st->db);
+	if (store_track_put(st, fs, err) != 0)
+		return -1;
 	return store_set_put_segments(st, fs->id, fs->segs, fs->nsegs, err);
 }
 
@@ -289,7 +292,8 @@ load_set(struct store *st, sqlite3_stmt *stmt, const char *key,
 		return -1;
 	}
 	sqlite3_finalize(stmt);
-	if (load_segments(st, fs, err) != 0) {
+	if (load_segments(st, fs, err) != 0 ||
+	    store_track_get(st, fs, err) != 0) {
 		featureset_free(fs);
 		return -1;
 	}
@@ -356,6 +360,7 @@ read_summary(sqlite3_stmt *stmt, void *row)
 	s->utterances = sqlite3_column_int(stmt, 9);
 	s->labelled = sqlite3_column_int(stmt, 10);
 	s->parent = store_column_strdup(stmt, 11);
+	s->track_kind = store_column_strdup(stmt, 12);
 }
 
 /* Free what the struct set_summary row holds (a store_list row freer). */
@@ -367,6 +372,7 @@ free_row(void *row)
 	free(s->name);
 	free(s->source);
 	free(s->parent);
+	free(s->track_kind);
 }
 
 int
@@ -378,7 +384,8 @@ store_set_list(struct store *st, struct set_summary **out, size_t *n,
 	    "s.created, (SELECT count(*) FROM segment g WHERE g.set_id = s.id),"
 	    " (SELECT count(*) FROM segment g WHERE g.set_id = s.id AND "
 	    "g.label IS NOT NULL), (SELECT p.name FROM featureset p WHERE "
-	    "p.id = s.parent_id) FROM featureset s ORDER BY s.name", out, n,
+	    "p.id = s.parent_id), (SELECT kind FROM visual_derivation d "
+	    "WHERE d.set_id = s.id) FROM featureset s ORDER BY s.name", out, n,
 	    sizeof **out, read_summary, free_row, err);
 }
 

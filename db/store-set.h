@@ -21,6 +21,7 @@ struct set_summary {
 	char *source;
 	char *parent;		/* the set it was split from, or NULL */
 	char created[32];
+	char *track_kind;	/* "phonetic" for a derived track, or NULL */
 };
 
 /*

@@ -25,7 +25,8 @@ static int cmd_import_exec(struct cmd_ctx *, int, char **);
 
 enum { OPT_NAME = OPTDEF_LONG_ONLY, OPT_AUDIO, OPT_VISUAL, OPT_SILENCE,
     OPT_FPS, OPT_IMAGE, OPT_MESH, OPT_RIG, OPT_REPLACE, OPT_LABELS,
-    OPT_COEFFS, OPT_CONTEXT, OPT_WINDOW, OPT_FIT, OPT_LIPS, OPT_CMN, OPT_FLOOR };
+    OPT_COEFFS, OPT_CONTEXT, OPT_WINDOW, OPT_FIT, OPT_LIPS, OPT_CMN, OPT_FLOOR,
+    OPT_TRACK, OPT_TEXT, OPT_TEXT_FILE, OPT_PS_MODEL };
 
 static const struct optdef import_options[] = {
 	{ "name", OPT_NAME, "NAME", "the name (for mat, the prefix of "
@@ -48,6 +49,14 @@ static const struct optdef import_options[] = {
 	    "recording (default) or none" },
 	{ "floor", OPT_FLOOR, "DBFS", "wav: frames whose energy is at or "
 	    "under DBFS are silence (default -55)" },
+	{ "track", OPT_TRACK, "phonetic", "wav: make the visual track from the "
+	    "phones PocketSphinx recognises" },
+	{ "text", OPT_TEXT, "WORDS", "wav, with --track phonetic: the words "
+	    "said, aligned to the sound" },
+	{ "text-file", OPT_TEXT_FILE, "F", "the same from a file (several "
+	    "sound files: a line each)" },
+	{ "ps-model", OPT_PS_MODEL, "DIR", "the PocketSphinx en-us model "
+	    "(default the Debian package's)" },
 	{ "fps", OPT_FPS, "RATE", "frames a second (default 30)" },
 	{ "image", OPT_IMAGE, "FILE", "face: the neutral image, PNG or JPEG" },
 	{ "mesh", OPT_MESH, "FILE", "face: the triangle mesh (with --fit: the "
@@ -71,7 +80,8 @@ const struct cmd_entry cmd_import_entry = {
 	    "wav FILE... --name NAME [--visual V.csv] [--labels STRING] "
 	    "[--silence T1,T2] [--fps RATE] [--coeffs N] [--context N] "
 	    "[--window SECONDS] [--cmn none|recording] [--floor DBFS] "
-	    "[--replace]\n"
+	    "[--track phonetic [--text WORDS | --text-file F] "
+	    "[--ps-model DIR]] [--replace]\n"
 	    "face --image IMG (--mesh MESH | --fit X1,Y1,X2,Y2 [--mesh "
 	    "TEMPLATE]) [--lips TOP,BOTTOM] --name NAME [--rig FILE] "
 	    "[--replace]",
@@ -102,11 +112,7 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 	long n;
 	int c;
 
-	memset(o, 0, sizeof *o);
-	o->fps = 30;
-	o->coeffs = 12;
-	o->context = 2;
-	o->cmn = -1;
+	import_opts_default(o);
 	cmd_parse_init(&p, &cmd_import_entry, argc, argv);
 	while ((c = cmd_getopt(&p)) != -1) {
 		switch (c) {
@@ -121,6 +127,24 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 		case OPT_REPLACE: o->replace = 1; break;
 		case OPT_LABELS:
 			o->labels = p.arg;
+			o->wav_opts = 1;
+			break;
+		case OPT_TRACK:
+			if (strcmp(p.arg, "phonetic") != 0) {
+				cmd_usage(&cmd_import_entry, "--track is "
+				    "phonetic");
+				return -1;
+			}
+			o->track = p.arg;
+			o->wav_opts = 1;
+			break;
+		case OPT_TEXT: o->text = p.arg; o->wav_opts = 1; break;
+		case OPT_TEXT_FILE:
+			o->text_file = p.arg;
+			o->wav_opts = 1;
+			break;
+		case OPT_PS_MODEL:
+			o->ps_model = p.arg;
 			o->wav_opts = 1;
 			break;
 		case OPT_COEFFS:
@@ -223,6 +247,18 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 	    strlen(o->labels) > 1000))
 		return cmd_usage(&cmd_import_entry, "--labels takes 1 to 1000 "
 		    "characters");
+	if (o->track != NULL && o->visual != NULL)
+		return cmd_usage(&cmd_import_entry, "--visual and --track "
+		    "phonetic both give the visual track: choose one");
+	if (o->track == NULL && (o->text || o->text_file || o->ps_model))
+		return cmd_usage(&cmd_import_entry, "--text, --text-file and "
+		    "--ps-model go with --track phonetic");
+	if (o->text != NULL && o->text_file != NULL)
+		return cmd_usage(&cmd_import_entry, "--text or --text-file, "
+		    "not both");
+	if (o->text != NULL && o->nfiles > 1)
+		return cmd_usage(&cmd_import_entry, "--text is for one sound "
+		    "file; give several a --text-file with a line each");
 	memset(&w, 0, sizeof w);
 	w.p.replace = o->replace;
 	if (import_wav_set(o, fs, &w.sounds, &err) != 0)
@@ -583,8 +619,9 @@ cmd_import_exec(struct cmd_ctx *ctx, int argc, char **argv)
 			return CMD_USAGE;
 		if (o.wav_opts && import_kinds[k].run != import_wav)
 			return cmd_usage(&cmd_import_entry, "--labels, --coeffs, "
-			    "--context, --window, --cmn and --floor are for "
-			    "import wav");
+			    "--context, --window, --cmn, --floor, --track, "
+			    "--text, --text-file and --ps-model are for import "
+			    "wav");
 		return import_kinds[k].run(ctx, &o);
 	}
 	return cmd_usage(&cmd_import_entry, "unknown kind of import (mat, csv, "

@@ -51,6 +51,9 @@ list_sets(struct store *st, struct json *j, struct averr *err)
 			json_kv_int(j, "audio_dims", (int64_t)s[k].audio_dims);
 			json_kv_int(j, "visual_dims",
 			    (int64_t)s[k].visual_dims);
+			json_kv_string(j, "visual_track", s[k].visual_dims == 0 ?
+			    NULL : s[k].track_kind ? s[k].track_kind :
+			    "given");
 			json_kv_int(j, "speech_frames",
 			    (int64_t)s[k].speech_frames);
 			json_kv_int(j, "utterances", s[k].utterances);
@@ -66,7 +69,8 @@ list_sets(struct store *st, struct json *j, struct averr *err)
 		for (size_t k = 0; k < n; k++)
 			table_addf(&t, "%s\t%zu\t%zu\t%s\t%zu\t%d\t%s\t%s",
 			    s[k].name, s[k].frames, s[k].audio_dims,
-			    s[k].visual_dims ? "3" : "-", s[k].speech_frames,
+			    s[k].visual_dims == 0 ? "-" : s[k].track_kind ?
+			    s[k].track_kind : "3", s[k].speech_frames,
 			    s[k].utterances, s[k].utterances == 0 ? "-" :
 			    s[k].labelled == s[k].utterances ? "yes" :
 			    s[k].labelled == 0 ? "no" : "some",

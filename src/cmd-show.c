@@ -99,6 +99,23 @@ show_set_json(const struct featureset *fs)
 	json_kv_string(&j, "sha256", fs->sha256[0] ? fs->sha256 : NULL);
 	json_kv_string(&j, "parent", fs->parent);
 	json_kv_string(&j, "provenance", fs->provenance);
+	json_key(&j, "visual_track");
+	if (fs->visual.rows == 0) {
+		json_null(&j);
+	} else {
+		json_object_begin(&j);
+		json_kv_string(&j, "kind", fs->track_kind ? fs->track_kind :
+		    "given");
+		json_key(&j, "derived");
+		json_bool(&j, fs->track_kind != NULL);
+		if (fs->track_kind != NULL) {
+			json_key(&j, "settings");
+			json_raw(&j, fs->track_settings);
+			json_key(&j, "phones");
+			json_raw(&j, fs->track_phones);
+		}
+		json_object_end(&j);
+	}
 	json_kv_string(&j, "created", fs->created);
 	json_kv_int(&j, "utterances", fs->nsegs);
 	json_key(&j, "segments");
@@ -132,7 +149,11 @@ show_set_text(const struct featureset *fs)
 	printf("frames       %zu at %g fps (%.2f s)\n", fs->audio.rows,
 	    fs->fps, (double)fs->audio.rows / fs->fps);
 	printf("audio        %zu x %zu\n", fs->audio.rows, fs->audio.cols);
-	if (fs->visual.rows)
+	if (fs->visual.rows && fs->track_kind != NULL)
+		printf("visual       %zu x %zu (w, h1, h2), derived: %s "
+		    "track from the sound (show --json lists its phones)\n",
+		    fs->visual.rows, fs->visual.cols, fs->track_kind);
+	else if (fs->visual.rows)
 		printf("visual       %zu x %zu (w, h1, h2)\n",
 		    fs->visual.rows, fs->visual.cols);
 	else

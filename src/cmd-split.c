@@ -113,6 +113,26 @@ check_ranges(const struct split_job *job, int nsegs, struct averr *err)
 	return 0;
 }
 
+/* A part of a set whose visual track was derived is derived too: its
+ * settings say which frames of the parent it holds, whose phones (in the
+ * parent's times) are the parent's. */
+static int
+derived_part(struct featureset *fs, const struct featureset *parent,
+    size_t begin, struct averr *err)
+{
+	size_t n = strlen(parent->track_settings) + 64;
+
+	fs->track_kind = strdup(parent->track_kind);
+	fs->track_settings = malloc(n);
+	fs->track_phones = strdup("[]");
+	if (fs->track_kind == NULL || fs->track_settings == NULL ||
+	    fs->track_phones == NULL)
+		return averr_set(err, "out of memory");
+	snprintf(fs->track_settings, n, "{\"from_frame\": %zu, \"of\": %s}",
+	    begin, parent->track_settings);
+	return 0;
+}
+
 /* Make part p of the split from the parent set. */
 static int
 make_part(struct split_job *job, int p, const struct featureset *parent,
@@ -140,7 +160,8 @@ make_part(struct split_job *job, int p, const struct featureset *parent,
 	fs->parent = strdup(parent->name);
 	if (fs->provenance == NULL || fs->parent == NULL)
 		return averr_set(err, "out of memory");
-	return 0;
+	return parent->track_kind != NULL ? derived_part(fs, parent, begin,
+	    err) : 0;
 }
 
 static int

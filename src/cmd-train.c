@@ -46,15 +46,6 @@ const struct cmd_entry cmd_train_entry = {
 	.exec = cmd_train_exec,
 };
 
-/* Set by SIGINT and SIGTERM; training stops after the current epoch. */
-static volatile sig_atomic_t stop_signal;
-
-static void
-on_signal(int sig)
-{
-	stop_signal = sig;
-}
-
 /* What the epoch callback needs. */
 struct live {
 	struct run_record rec;
@@ -77,7 +68,7 @@ on_epoch(void *ctx, const struct train_epoch *e)
 	snprintf(stage, sizeof stage, "net %d/%d", e->net + 1, lv->nnets);
 	progress_bar_update(&lv->bar, e->net + (double)e->epoch /
 	    lv->max_epochs, lv->nnets, stage);
-	return stop_signal != 0;
+	return cmd_stopped() != 0;
 }
 
 struct train_args {
@@ -239,7 +230,7 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	struct model model;
 	struct train_result res;
 	struct run_start rs;
-	struct sigaction sa, old_int, old_term;
+	struct cmd_stop stop;
 	char *weights = NULL;
 	unsigned use[MODEL_MAX_NETS] = { 0 };
 	int trc, rc = CMD_FAIL;
@@ -255,13 +246,8 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	memset(&lv, 0, sizeof lv);
 	err.msg[0] = '\0';
 	/* from here a signal stops the run instead of the process */
-	stop_signal = 0;
-	memset(&sa, 0, sizeof sa);
-	sa.sa_handler = on_signal;
-	sigemptyset(&sa.sa_mask);
-	sa.sa_flags = SA_RESTART;
-	sigaction(SIGINT, &sa, &old_int);
-	sigaction(SIGTERM, &sa, &old_term);
+	/* SIGINT or SIGTERM: training stops after the current epoch. */
+	cmd_stop_begin(&stop);
 	/* the run is recorded before training starts, in its own
 	 * transaction, so that others see it running; not when training
 	 * cannot start for want of memory */
@@ -306,8 +292,7 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		rc = res.stop == TRAIN_STOP_CANCEL ? CMD_FAIL : CMD_OK;
 	}
 restore:
-	sigaction(SIGINT, &old_int, NULL);
-	sigaction(SIGTERM, &old_term, NULL);
+	cmd_stop_end(&stop);
 	run_record_free(&lv.rec);
 	free(weights);
 	featureset_free(&tr);

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "progress.h"
 #include "suggest.h"
 
 extern const struct cmd_entry cmd_init_entry;
@@ -30,6 +31,7 @@ extern const struct cmd_entry cmd_merge_entry;
 extern const struct cmd_entry cmd_demo_entry;
 extern const struct cmd_entry cmd_tui_entry;
 extern const struct cmd_entry cmd_render_entry;
+extern const struct cmd_entry cmd_animate_entry;
 
 const struct cmd_entry *const cmd_table[] = {
 	&cmd_init_entry,
@@ -52,6 +54,7 @@ const struct cmd_entry *const cmd_table[] = {
 	&cmd_demo_entry,
 	&cmd_tui_entry,
 	&cmd_render_entry,
+	&cmd_animate_entry,
 	NULL
 };
 
@@ -337,4 +340,49 @@ cmd_parse_long(const struct cmd_entry *cmd, const char *opt, const char *arg,
 		return -1;
 	}
 	return 0;
+}
+
+/* The signal that asked the command to stop: the one piece of state of
+ * the process the signal handler may touch. */
+static volatile sig_atomic_t stop_signal;
+
+static void
+on_stop_signal(int sig)
+{
+	stop_signal = sig;
+}
+
+void
+cmd_stop_begin(struct cmd_stop *s)
+{
+	struct sigaction sa;
+
+	stop_signal = 0;
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = on_stop_signal;
+	sigemptyset(&sa.sa_mask);
+	sa.sa_flags = SA_RESTART;
+	sigaction(SIGINT, &sa, &s->old_int);
+	sigaction(SIGTERM, &sa, &s->old_term);
+}
+
+void
+cmd_stop_end(struct cmd_stop *s)
+{
+	sigaction(SIGINT, &s->old_int, NULL);
+	sigaction(SIGTERM, &s->old_term, NULL);
+}
+
+int
+cmd_stopped(void)
+{
+	return stop_signal;
+}
+
+int
+cmd_progress(void *bar, double done, double total, const char *what)
+{
+	if (stop_signal != 0)
+		return 1;
+	return progress_bar_update(bar, done, total, what);
 }

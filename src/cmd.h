@@ -3,6 +3,7 @@
 #define AVANIM_CMD_H
 
 #include <getopt.h>
+#include <signal.h>
 #include <stdio.h>
 
 #include "error.h"
@@ -101,6 +102,23 @@ int cmd_getopt(struct cmd_parse *p);
  */
 int cmd_run(const struct cmd_entry *cmd, struct cmd_ctx *ctx, int argc,
     char **argv);
+
+/*
+ * SIGINT and SIGTERM ask a long command (train, render, animate) to stop
+ * where it is and clean up, rather than killing it: between
+ * cmd_stop_begin and cmd_stop_end, cmd_stopped gives the signal that
+ * came (0 for none).
+ */
+struct cmd_stop {
+	struct sigaction old_int, old_term;
+};
+void cmd_stop_begin(struct cmd_stop *s);
+void cmd_stop_end(struct cmd_stop *s);
+int cmd_stopped(void);
+
+/* A progress_fn over a struct progress_bar that asks to stop once a
+ * signal came (cmd_stopped). */
+int cmd_progress(void *bar, double done, double total, const char *what);
 
 /* Parse a number option; on failure print a usage error and return -1. */
 int cmd_parse_double(const struct cmd_entry *cmd, const char *opt,

@@ -24,6 +24,9 @@ featureset_free(struct featureset *fs)
 	free(fs->parent);
 	free(fs->provenance);
 	matrix_free(&fs->energy);
+	free(fs->track_kind);
+	free(fs->track_settings);
+	free(fs->track_phones);
 	featureset_init(fs);
 }
 

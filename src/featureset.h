@@ -40,6 +40,13 @@ struct featureset {
 	struct matrix energy;	/* frames x 1, dBFS; 0 x 0 when unknown */
 	int64_t sound_set;	/* the set whose sound this is, 0 for none */
 	int64_t sound_frame;	/* where this set begins in that sound */
+	/* How the visual track was made when it was derived from the sound
+	 * rather than measured: NULL for a measured track, "phonetic" for
+	 * one made from recognised phones; then the recogniser's settings
+	 * (a JSON object) and the phones with their times (a JSON array). */
+	char *track_kind;
+	char *track_settings;
+	char *track_phones;
 };
 
 /* An empty set (all zero, NULL strings). */

@@ -41,6 +41,22 @@ void sha256_hex(const void *data, size_t size, char out[65]);
 /* The sha256 of the file at path (streamed); fails like filebuf_read. */
 int sha256_file(const char *path, char out[65], struct averr *err);
 
+/*
+ * Write size bytes to path through a temporary file beside it (created
+ * exclusively, never through a symlink) renamed into place, so a reader
+ * sees the old file or the whole new one. Errors name path.
+ */
+int file_write_atomic(const char *path, const void *data, size_t size,
+    struct averr *err);
+
+/* Write all n bytes of buf to fd, retrying after a signal; -1 when it
+ * fails or writes nothing. */
+int fd_write_all(int fd, const void *buf, size_t n);
+
+/* Read exactly n bytes from fd into buf, retrying after a signal; -1 on
+ * failure or an early end. */
+int fd_read_all(int fd, void *buf, size_t n);
+
 /* The last component of path (a pointer into path). */
 const char *path_basename(const char *path);
 

@@ -420,3 +420,18 @@ image_load(struct image *img, const char *path, struct averr *err)
 	filebuf_free(&buf);
 	return rc;
 }
+
+int
+image_put_png(struct outdir *out, const char *name, const struct image *img,
+    int level, struct averr *err)
+{
+	struct outfile f;
+
+	if (outdir_file(out, name, &f, err) != 0)
+		return -1;
+	if (image_write_png(img, f.fp, f.path, level, err) != 0) {
+		outfile_abandon(&f);
+		return -1;
+	}
+	return outdir_commit(out, &f, err);
+}

@@ -52,6 +52,12 @@ int image_decode(struct image *img, const void *data, size_t size,
 int image_save_png(const struct image *img, const char *path, int compression,
     struct averr *err);
 
+/* The same PNG as NAME inside the output folder out (see outdir_file),
+ * whole or not at all. */
+struct outdir;
+int image_put_png(struct outdir *out, const char *name,
+    const struct image *img, int compression, struct averr *err);
+
 /* The same PNG written to fp (owned by the caller); path names it in
  * messages. A failed write shows when fp is flushed or closed. */
 int image_write_png(const struct image *img, FILE *fp, const char *path,

@@ -17,5 +17,7 @@
 int libload_matio(struct averr *err);
 int libload_sndfile(struct averr *err);
 int libload_espeak(struct averr *err);
+/* PocketSphinx and sphinxbase (the phonetic track). */
+int libload_pocketsphinx(struct averr *err);
 
 #endif

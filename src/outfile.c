@@ -388,6 +388,24 @@ outdir_commit_written(struct outdir *d, struct outfile *f,
 	return outdir_commit(d, f, err);
 }
 
+int
+outdir_write_all(struct outdir *d, const char *name, const void *data,
+    size_t size, struct averr *err)
+{
+	struct outfile f;
+
+	if (outdir_file(d, name, &f, err) != 0)
+		return -1;
+	if (size > 0 && fwrite(data, 1, size, f.fp) != size) {
+		int e = errno;
+
+		outfile_abandon(&f);
+		return averr_set(err, "%s/%s: cannot write: %s", d->path, name,
+		    strerror(e));
+	}
+	return outdir_commit(d, &f, err);
+}
+
 /* Whether name is one avanim writes into an output folder. */
 static int
 is_output_name(const char *name)
@@ -395,7 +413,8 @@ is_output_name(const char *name)
 	size_t n = strlen(name), k = 6;
 
 	if (strcmp(name, "video.y4m") == 0 || strcmp(name, "video.mp4") == 0 ||
-	    strcmp(name, "sheet.png") == 0)
+	    strcmp(name, "sheet.png") == 0 || strcmp(name, "cues.tsv") == 0 ||
+	    strcmp(name, "cues.json") == 0 || strcmp(name, "track.json") == 0)
 		return 1;
 	if (strncmp(name, "frame_", 6) != 0 || n < 11 ||
 	    strcmp(name + n - 4, ".png") != 0)

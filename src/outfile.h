@@ -92,9 +92,14 @@ int outdir_commit(struct outdir *d, struct outfile *f, struct averr *err);
 int outdir_commit_written(struct outdir *d, struct outfile *f,
     struct averr *err);
 
+/* Write size bytes as NAME inside the folder, whole or not at all, and
+ * remember it. */
+int outdir_write_all(struct outdir *d, const char *name, const void *data,
+    size_t size, struct averr *err);
+
 /*
  * Whether the folder holds output files that avanim writes (frame_N.png,
- * video.y4m, video.mp4, sheet.png): the count, and the first name in
+ * video.y4m, video.mp4, sheet.png, cues.tsv, cues.json, track.json): the count, and the first name in
  * first (size n). -1 on a read error.
  */
 int outdir_find_outputs(struct outdir *d, char *first, size_t n,

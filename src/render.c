@@ -101,22 +101,6 @@ sink_open(struct sink *s, const struct render_opts *o, struct outdir *out,
 	    channels, o->fps, o->audio, err);
 }
 
-/* One PNG into the folder, whole or not at all. */
-static int
-put_png(struct outdir *out, const char *name, const struct image *img,
-    int level, struct averr *err)
-{
-	struct outfile f;
-
-	if (outdir_file(out, name, &f, err) != 0)
-		return -1;
-	if (image_write_png(img, f.fp, f.path, level, err) != 0) {
-		outfile_abandon(&f);
-		return -1;
-	}
-	return outdir_commit(out, &f, err);
-}
-
 static int
 sink_put(struct sink *s, size_t f, const struct image *frame,
     struct averr *err)
@@ -126,7 +110,7 @@ sink_put(struct sink *s, size_t f, const struct image *frame,
 	switch (s->o->format) {
 	case RENDER_PNG:
 		snprintf(name, sizeof name, "frame_%04zu.png", f);
-		return put_png(s->out, name, frame, RENDER_PNG_LEVEL, err);
+		return image_put_png(s->out, name, frame, RENDER_PNG_LEVEL, err);
 	case RENDER_Y4M:
 		return y4m_write_frame(&s->y4m, frame, err);
 	case RENDER_MP4:
@@ -382,7 +366,7 @@ render_track(const struct image *img, const struct mesh *m,
 			averr_set(err, "%s: path too long", out->path);
 			goto out;
 		}
-		if (put_png(out, "sheet.png", &sh.img, 6, err) != 0)
+		if (image_put_png(out, "sheet.png", &sh.img, 6, err) != 0)
 			goto out;
 		res->sheet_cells = sh.ncells;
 		memcpy(res->sheet_frame, sh.frame, sizeof sh.frame);

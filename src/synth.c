@@ -17,6 +17,7 @@
 #include <espeak-ng/speak_lib.h>
 
 #include "vec.h"
+#include "fileio.h"
 
 /* The most a child may send for one text: samples and phonemes. */
 #define SYNTH_MAX_SAMPLES ((uint64_t)16 * 1024 * 1024)
@@ -153,42 +154,6 @@ synth_speak(const struct synth_voice *voice, const char *text,
 
 /* --- the child that speaks, and the pipe back -------------------------- */
 
-static int
-write_all(int fd, const void *buf, size_t n)
-{
-	const char *p = buf;
-
-	while (n > 0) {
-		ssize_t w = write(fd, p, n);
-
-		if (w < 0 && errno == EINTR)
-			continue;
-		if (w <= 0)
-			return -1;
-		p += w;
-		n -= (size_t)w;
-	}
-	return 0;
-}
-
-static int
-read_all(int fd, void *buf, size_t n)
-{
-	char *p = buf;
-
-	while (n > 0) {
-		ssize_t r = read(fd, p, n);
-
-		if (r < 0 && errno == EINTR)
-			continue;
-		if (r <= 0)
-			return -1;
-		p += r;
-		n -= (size_t)r;
-	}
-	return 0;
-}
-
 /* In the child: speak every request and send each result as a status
  * (0, or -1 followed by a message length and text), the rate, the sample
  * and phoneme counts, the samples and the phonemes. */
@@ -208,18 +173,18 @@ child_speak(int fd, const struct synth_request *req, size_t n)
 			uint32_t len = (uint32_t)strlen(err.msg);
 
 			status = -1;
-			write_all(fd, &status, sizeof status);
-			write_all(fd, &len, sizeof len);
-			write_all(fd, err.msg, len);
+			fd_write_all(fd, &status, sizeof status);
+			fd_write_all(fd, &len, sizeof len);
+			fd_write_all(fd, err.msg, len);
 			return -1;
 		}
 		head[0] = sp.n;
 		head[1] = sp.nph;
-		if (write_all(fd, &status, sizeof status) != 0 ||
-		    write_all(fd, &rate, sizeof rate) != 0 ||
-		    write_all(fd, head, sizeof head) != 0 ||
-		    write_all(fd, sp.x, sp.n * sizeof *sp.x) != 0 ||
-		    write_all(fd, sp.ph, sp.nph * sizeof *sp.ph) != 0) {
+		if (fd_write_all(fd, &status, sizeof status) != 0 ||
+		    fd_write_all(fd, &rate, sizeof rate) != 0 ||
+		    fd_write_all(fd, head, sizeof head) != 0 ||
+		    fd_write_all(fd, sp.x, sp.n * sizeof *sp.x) != 0 ||
+		    fd_write_all(fd, sp.ph, sp.nph * sizeof *sp.ph) != 0) {
 			synth_speech_free(&sp);
 			return -1;
 		}
@@ -237,20 +202,20 @@ read_result(int fd, struct synth_speech *out, struct averr *err)
 	uint64_t head[2];
 
 	memset(out, 0, sizeof *out);
-	if (read_all(fd, &status, sizeof status) != 0)
+	if (fd_read_all(fd, &status, sizeof status) != 0)
 		return averr_set(err, "the speech synthesizer stopped");
 	if (status != 0) {
 		uint32_t len;
 		char msg[AVERR_MAX];
 
-		if (read_all(fd, &len, sizeof len) != 0 || len >= sizeof msg ||
-		    read_all(fd, msg, len) != 0)
+		if (fd_read_all(fd, &len, sizeof len) != 0 || len >= sizeof msg ||
+		    fd_read_all(fd, msg, len) != 0)
 			return averr_set(err, "the speech synthesizer failed");
 		msg[len] = '\0';
 		return averr_set(err, "%s", msg);
 	}
-	if (read_all(fd, &out->rate, sizeof out->rate) != 0 ||
-	    read_all(fd, head, sizeof head) != 0)
+	if (fd_read_all(fd, &out->rate, sizeof out->rate) != 0 ||
+	    fd_read_all(fd, head, sizeof head) != 0)
 		return averr_set(err, "the speech synthesizer stopped");
 	if (head[0] > SYNTH_MAX_SAMPLES || head[1] > SYNTH_MAX_PHONEMES)
 		return averr_set(err, "the speech synthesizer sent too much");
@@ -262,8 +227,8 @@ read_result(int fd, struct synth_speech *out, struct averr *err)
 		synth_speech_free(out);
 		return averr_set(err, "out of memory for synthesized speech");
 	}
-	if (read_all(fd, out->x, out->n * sizeof *out->x) != 0 ||
-	    read_all(fd, out->ph, out->nph * sizeof *out->ph) != 0) {
+	if (fd_read_all(fd, out->x, out->n * sizeof *out->x) != 0 ||
+	    fd_read_all(fd, out->ph, out->nph * sizeof *out->ph) != 0) {
 		synth_speech_free(out);
 		return averr_set(err, "the speech synthesizer stopped");
 	}

@@ -119,6 +119,45 @@ viseme_of(const char *phoneme, const struct viseme **second)
 	return &viseme_table[V_NEUTRAL_VOWEL];
 }
 
+/* CMU's ARPAbet (the 39 phones of cmudict) in eSpeak's names. AH is
+ * both the stressed vowel of "but" and the schwa; PocketSphinx's
+ * dictionary marks no stress, so it is the mid-open "V". */
+static const struct {
+	const char *arpa, *espeak;
+} arpabet_map[] = {
+	{ "SIL", "_" },
+	{ "AA", "A:" }, { "AE", "a" }, { "AH", "V" }, { "AO", "O:" },
+	{ "AW", "aU" }, { "AY", "aI" }, { "EH", "E" }, { "ER", "3:" },
+	{ "EY", "eI" }, { "IH", "I" }, { "IY", "i:" }, { "OW", "oU" },
+	{ "OY", "OI" }, { "UH", "U" }, { "UW", "u:" },
+	{ "B", "b" }, { "CH", "tS" }, { "D", "d" }, { "DH", "D" },
+	{ "F", "f" }, { "G", "g" }, { "HH", "h" }, { "JH", "dZ" },
+	{ "K", "k" }, { "L", "l" }, { "M", "m" }, { "N", "n" },
+	{ "NG", "N" }, { "P", "p" }, { "R", "r" }, { "S", "s" },
+	{ "SH", "S" }, { "T", "t" }, { "TH", "T" }, { "V", "v" },
+	{ "W", "w" }, { "Y", "j" }, { "Z", "z" }, { "ZH", "Z" },
+};
+
+const char *
+viseme_arpabet(const char *phone)
+{
+	char base[8];
+	size_t n = 0;
+
+	/* Stress marks ("AH0", "EY1") are dropped. */
+	while (phone[n] != '\0' && !(phone[n] >= '0' && phone[n] <= '9') &&
+	    n + 1 < sizeof base) {
+		base[n] = phone[n];
+		n++;
+	}
+	base[n] = '\0';
+	for (size_t k = 0; k < sizeof arpabet_map / sizeof arpabet_map[0];
+	    k++)
+		if (strcmp(base, arpabet_map[k].arpa) == 0)
+			return arpabet_map[k].espeak;
+	return NULL;
+}
+
 /* One target with its span and weight. */
 struct target {
 	double start, end;

@@ -33,6 +33,14 @@ extern const size_t viseme_count;
  */
 const struct viseme *viseme_of(const char *phoneme, const struct viseme **second);
 
+/*
+ * The eSpeak phoneme (a name viseme_of knows) for an ARPAbet phone as
+ * PocketSphinx's dictionary spells it ("AH", "CH"), without stress
+ * marks; silence "SIL" is the pause "_". NULL for a phone it does not
+ * know. The strings are static.
+ */
+const char *viseme_arpabet(const char *phone);
+
 /* A timed phoneme for the track: [start, end) in seconds. */
 struct viseme_span {
 	double start, end;

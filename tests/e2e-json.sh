@@ -60,6 +60,14 @@ check cv "cv of ridge" cv --on mp5/train --algo ridge --json
 check render "render with a contact sheet" render rr --on mp5/validate \
 	--face mouth -o "$TMP/frames" --sheet --json
 
+# A spoken sentence (eSpeak's) to mouth cues through the phonetic track.
+espeak-ng -w "$TMP/said.wav" "nine five one" 2>/dev/null ||
+	fail "espeak-ng could not speak a sentence"
+check animate "animate to mouth cues" animate "$TMP/said.wav" \
+	--format cues -o "$TMP/cues" --sheet --json
+check render "render cues" render rr --on mp5/validate --face mouth \
+	-o "$TMP/rcues" --format cues --json
+
 check list "list everything" list --json
 for kind in sets faces runs evals exports; do
 	check "list-$kind" "list $kind" list "$kind" --json

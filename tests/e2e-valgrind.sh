@@ -72,4 +72,18 @@ if command -v sox >/dev/null; then
 	vg "import wav" import wav "$TMP/tone.wav" --name tone --labels 1
 fi
 # --- more valgrind paths ---
+# The phonetic track (the recogniser runs in a child, which valgrind
+# follows) and the mouth cues.
+S880=/usr/share/pocketsphinx/test/data/librivox/sense_and_sensibility_01_austen_64kb-0880.wav
+if [ -f "$S880" ]; then
+	vg "import wav --track phonetic --text" import wav "$S880" --name ph \
+	    --track phonetic --text "he was not an ill disposed young man"
+	vg "show a phonetic set --json" show ph --json
+	vg "animate to cues with the shapes' sheet" animate "$S880" \
+	    --model phonetic --format cues --sheet -o "$TMP/cues"
+	vg "render cues from a track" render --track "$TMP/track.csv" \
+	    --face mouth -o "$TMP/rcues" --format cues
+	vg "refused: a word not in the dictionary" import wav "$S880" \
+	    --name ph2 --track phonetic --text "zzxqv"
+fi
 finish

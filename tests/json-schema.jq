@@ -4,7 +4,7 @@
 # It prints one line per violation and nothing when the document fits.
 # KIND names the command: list, list-sets, list-faces, list-runs,
 # list-evals, list-exports, show-set, show-face, show-run, show-eval,
-# show-cv, show-export, train, eval, cv, compare, render.
+# show-cv, show-export, train, eval, cv, compare, render, animate.
 
 def int: type == "number" and . == floor;
 def str_or_null: . == null or type == "string";
@@ -97,6 +97,11 @@ def check($kind):
     need("path"; type == "string"), need("sheet"; str_or_null),
     each(.sheet_cells; need("label"; str_or_null)),
     need("bad_frames"; type == "array")
+  elif $kind == "animate" then need("export"; type == "string"),
+    need("format"; type == "string"), need("frames"; int and . > 0),
+    need("seconds"; type == "number" and . > 0),
+    need("model"; type == "string"), need("track"; type == "string"),
+    need("path"; type == "string"), need("sheet"; str_or_null)
   else "unknown kind \($kind)" end;
 
 check($kind)

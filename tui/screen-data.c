@@ -217,7 +217,8 @@ draw_list(struct tui *t, int top, int rows, int cols)
 
 			draw_text(y, 1, cols - 2, role, "%-*s %7zu %5zu %7s "
 			    "%7zu %5d %-6s %s", nw, s->name, s->frames,
-			    s->audio_dims, s->visual_dims ? "w,h1,h2" : "-",
+			    s->audio_dims, s->visual_dims == 0 ? "-" :
+			    s->track_kind ? "derived" : "w,h1,h2",
 			    s->speech_frames, s->utterances, labels_word(s),
 			    s->source ? path_basename(s->source) : "-");
 		} else {
@@ -271,8 +272,12 @@ draw_set_detail(int top, int rows, int cols)
 		th = 6;
 	if (first + count > n)
 		first = n > count ? n - count : 0;
-	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%s  %zu frames at %g fps "
-	    "(%.2f s), %zu speech, %d utterances", fs->name, n, fs->fps,
+	/* A derived track says so first, where a long heading cannot cut
+	 * it off. */
+	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%s%s%s%s  %zu frames at "
+	    "%g fps (%.2f s), %zu speech, %d utterances", fs->name,
+	    fs->track_kind ? " (" : "", fs->track_kind ? fs->track_kind : "",
+	    fs->track_kind ? " track)" : "", n, fs->fps,
 	    fs->fps > 0 ? (double)n / fs->fps : 0.0,
 	    featureset_speech_frames(fs), fs->nsegs);
 	for (int k = 0; k < VIS_DIMS; k++) {

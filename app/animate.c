@@ -1,0 +1,350 @@
+/* animate.c: sound files straight to a video or mouth cues, recorded in the store. */
+#include "config.h"
+
+#include "animate.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "audio.h"
+#include "cues.h"
+#include "export.h"
+#include "face.h"
+#include "featureset.h"
+#include "import.h"
+#include "look-opts.h"
+#include "model.h"
+#include "mouth.h"
+#include "predict.h"
+#include "rig.h"
+#include "store.h"
+#include "store-export.h"
+#include "store-face.h"
+#include "store-run.h"
+#include "store-set.h"
+
+/* The sound, its features and what is made from them. */
+struct animate_job {
+	struct featureset fs;
+	struct matrix track;
+	struct face face;
+	struct rig rig;
+	struct store *st;
+	int64_t run_id;
+	struct audio_signal sound;	/* the video's, or n 0 */
+	struct set_sound *sounds;	/* the files' bytes, for --name */
+	int nsounds;
+	int stored_new;			/* the set was stored, not replacing
+					 * one */
+};
+
+/* The newest finished run trained on a set with a phonetic track, or
+ * "" when there is none. */
+static int
+default_run(struct store *st, char *out, size_t size, struct averr *err)
+{
+	struct run_info *runs;
+	struct set_summary *sets;
+	size_t nr, ns;
+
+	out[0] = '\0';
+	if (store_run_list(st, &runs, &nr, err) != 0)
+		return -1;
+	if (store_set_list(st, &sets, &ns, err) != 0) {
+		store_run_list_free(runs, nr);
+		return -1;
+	}
+	for (size_t k = nr; k-- > 0 && out[0] == '\0';) {
+		if (strcmp(runs[k].status, "done") != 0 ||
+		    runs[k].train_set == NULL || !runs[k].has_weights)
+			continue;
+		for (size_t s = 0; s < ns; s++)
+			if (strcmp(sets[s].name, runs[k].train_set) == 0 &&
+			    sets[s].track_kind != NULL &&
+			    strcmp(sets[s].track_kind, "phonetic") == 0)
+				snprintf(out, size, "%s", runs[k].name);
+	}
+	store_set_summaries_free(sets, ns);
+	store_run_list_free(runs, nr);
+	return 0;
+}
+
+/* The set made from the sound as import wav makes it with its defaults,
+ * with the phonetic track as its derived visual track when phonetic. */
+static int
+sound_set(const struct animate_opts *o, struct animate_job *j, int phonetic,
+    struct averr *err)
+{
+	struct import_opts io;
+
+	import_opts_default(&io);
+	io.name = o->set_name ? o->set_name : "animate";
+	io.nfiles = o->nfiles;
+	io.files = (char **)o->files;
+	if (phonetic) {
+		io.track = ANIMATE_PHONETIC;
+		io.text = o->text;
+		io.text_file = o->text_file;
+		io.ps_model = o->ps_model;
+	}
+	if (phonetic && o->progress != NULL)
+		o->progress(o->progress_ctx, 0, 1, "phones");
+	return import_wav_set(&io, &j->fs, o->set_name != NULL ? &j->sounds :
+	    NULL, err);
+}
+
+/* The track the named run predicts from the sound. */
+static int
+predicted(struct animate_job *j, const char *run, struct averr *err)
+{
+	struct model m;
+	struct run_info info;
+	int rc = -1;
+
+	model_init(&m);
+	memset(&info, 0, sizeof info);
+	if (store_run_get(j->st, run, &info, err) == 0 &&
+	    store_run_model(j->st, run, &m, err) == 0 &&
+	    predict_track(&m, &j->fs, &j->track, err) == 0) {
+		j->run_id = info.id;
+		rc = 0;
+	}
+	store_run_free(&info);
+	model_free(&m);
+	return rc;
+}
+
+/* The face: the store's, or the demo's drawn mouth. */
+static int
+load_face(const struct animate_opts *o, struct animate_job *j,
+    struct averr *err)
+{
+	char what[300];
+
+	if (o->face != NULL) {
+		if (store_face_get(j->st, o->face, &j->face, err) != 0)
+			return -1;
+	} else {
+		if (mouth_draw(&j->face.image, err) != 0 ||
+		    mouth_mesh(&j->face.mesh, err) != 0)
+			return -1;
+		j->face.name = strdup("demo-mouth (drawn)");
+		j->face.rig = strdup("ece417");
+		if (j->face.name == NULL || j->face.rig == NULL)
+			return averr_set(err, "out of memory");
+	}
+	snprintf(what, sizeof what, "face '%s'", j->face.name);
+	if (rig_from_text(&j->rig, j->face.rig, what, err) != 0 ||
+	    rig_check_mesh(&j->rig, &j->face.mesh, what, err) != 0)
+		return -1;
+	return 0;
+}
+
+/* The files one after the other, each to its whole frames at fps, in
+ * out (one rate for all). */
+static int
+joined_sound(const struct animate_opts *o, double fps,
+    struct audio_signal *out, struct averr *err)
+{
+	struct audio_signal one;
+	size_t at = 0;
+	int rc = 0;
+
+	memset(out, 0, sizeof *out);
+	for (int k = 0; k < o->nfiles && rc == 0; k++) {
+		size_t len;
+		double *x = NULL;
+
+		if (audio_load(o->files[k], &one, err) != 0) {
+			rc = -1;
+			break;
+		}
+		len = (size_t)((double)audio_frame_count(one.n, one.rate, fps) *
+		    one.rate / fps + 0.5);
+		if (k > 0 && one.rate != out->rate)
+			rc = averr_set(err, "%s: %g Hz, but %s is %g Hz: one "
+			    "video needs its sounds at one rate", o->files[k],
+			    one.rate, o->files[0], out->rate);
+		else if ((x = realloc(out->x, (at + len) * sizeof *x)) == NULL)
+			rc = averr_set(err, "out of memory");
+		if (rc == 0) {
+			out->x = x;
+			out->rate = one.rate;
+			memset(x + at, 0, len * sizeof *x);
+			memcpy(x + at, one.x, (one.n < len ? one.n : len) *
+			    sizeof *x);
+			at += len;
+			out->n = at;
+		}
+		audio_signal_free(&one);
+	}
+	if (rc != 0)
+		audio_signal_free(out);
+	return rc;
+}
+
+/* Keep the set and its sound in the store, in its own transaction. */
+static int
+store_the_set(const struct animate_opts *o, struct animate_job *j,
+    struct averr *err)
+{
+	int exists;
+
+	if (store_begin(j->st, err) != 0)
+		return -1;
+	exists = store_set_exists(j->st, o->set_name, err);
+	if (exists < 0 || featureset_validate(&j->fs, j->fs.source, err) != 0 ||
+	    store_set_put(j->st, &j->fs, o->replace, err) != 0 ||
+	    store_set_put_sounds(j->st, j->fs.id, j->sounds, o->nfiles,
+	    err) != 0) {
+		store_rollback(j->st);
+		return -1;
+	}
+	if (store_commit(j->st, err) != 0)
+		return -1;
+	j->stored_new = !exists;
+	return 0;
+}
+
+/* Take back the set stored for a render that failed (one it replaced
+ * is gone). */
+static void
+unstore_the_set(struct animate_job *j)
+{
+	struct averr ignored;
+
+	if (!j->stored_new || store_begin(j->st, &ignored) != 0)
+		return;
+	if (store_delete(j->st, STORE_SET, j->fs.id, &ignored) != 0 ||
+	    store_commit(j->st, &ignored) != 0)
+		store_rollback(j->st);
+}
+
+static void
+job_free(struct animate_job *j)
+{
+	featureset_free(&j->fs);
+	matrix_free(&j->track);
+	face_free(&j->face);
+	rig_free(&j->rig);
+	audio_signal_free(&j->sound);
+	import_sounds_free(j->sounds, j->nsounds);
+	store_close(j->st);
+}
+
+/* The track: phonetic, or predicted by the run named or chosen. */
+static int
+make_track(const struct animate_opts *o, struct animate_job *j,
+    struct animate_result *res, struct averr *err)
+{
+	if (o->model == NULL && j->st != NULL) {
+		if (default_run(j->st, res->model, sizeof res->model,
+		    err) != 0)
+			return -1;
+		if (res->model[0] == '\0')
+			snprintf(res->model, sizeof res->model, "%s",
+			    ANIMATE_PHONETIC);
+	} else {
+		snprintf(res->model, sizeof res->model, "%s", o->model ?
+		    o->model : ANIMATE_PHONETIC);
+	}
+	if (strcmp(res->model, ANIMATE_PHONETIC) == 0) {
+		if (sound_set(o, j, 1, err) != 0 ||
+		    matrix_copy(&j->track, &j->fs.visual, err) != 0)
+			return -1;
+		snprintf(res->track, sizeof res->track, "phonetic track of "
+		    "%s%s", o->files[0], o->nfiles > 1 ? " and the rest" : "");
+		return 0;
+	}
+	if (o->text != NULL || o->text_file != NULL)
+		return averr_set(err, "a transcript is for --model phonetic; "
+		    "the run '%s' predicts from the sound alone", res->model);
+	if (sound_set(o, j, 0, err) != 0 || predicted(j, res->model, err) != 0)
+		return -1;
+	snprintf(res->track, sizeof res->track, "%s on %s%s", res->model,
+	    o->files[0], o->nfiles > 1 ? " and the rest" : "");
+	return 0;
+}
+
+/* The frames or cues into o->dir and their export record. */
+static int
+make_output(const struct animate_opts *o, struct animate_job *j,
+    struct animate_result *res, struct averr *err)
+{
+	struct app_render r;
+	struct app_render_out made;
+
+	memset(&r, 0, sizeof r);
+	if (look_frame_opts(&o->look, &j->face, &j->rig, &r.look, err) != 0)
+		return -1;
+	if (!o->cues && o->format == RENDER_MP4 &&
+	    joined_sound(o, j->fs.fps, &j->sound, err) != 0)
+		return -1;
+	r.cmd = "animate";
+	r.face = &j->face;
+	r.rig = &j->rig;
+	r.track = &j->track;
+	r.format = o->format;
+	r.cues = o->cues;
+	r.dir = o->dir;
+	r.replace = o->replace;
+	r.sheet = o->sheet;
+	r.fps = j->fs.fps;
+	r.sound = &j->sound;
+	r.sound_what = o->files[0];
+	r.cues_sound = o->nfiles == 1 ? o->files[0] : NULL;
+	r.segs = j->fs.segs;
+	r.nsegs = j->fs.nsegs;
+	r.progress = o->progress;
+	r.progress_ctx = o->progress_ctx;
+	r.run_id = j->run_id;
+	r.set_id = j->fs.id;
+	r.track_what = res->track;
+	if (app_render_export(j->st, &r, &made, err) != 0)
+		return -1;
+	res->export_id = made.e.id;
+	res->frames = made.res.frames;
+	res->width = made.res.width;
+	res->height = made.res.height;
+	snprintf(res->format, sizeof res->format, "%s", made.e.format);
+	snprintf(res->path, sizeof res->path, "%s", made.res.path);
+	snprintf(res->sheet, sizeof res->sheet, "%s", made.res.sheet);
+	return 0;
+}
+
+int
+app_animate(const char *db_path, const struct animate_opts *o,
+    struct animate_result *res, struct averr *err)
+{
+	struct animate_job j;
+	int rc = -1;
+
+	memset(&j, 0, sizeof j);
+	memset(res, 0, sizeof *res);
+	featureset_init(&j.fs);
+	face_init(&j.face);
+	j.nsounds = o->nfiles;
+	/* A store that is not there yet is made only once the sound has
+	 * given a track: bad input leaves no store behind. A run or a face
+	 * from the store needs one that exists. */
+	if (((access(db_path, F_OK) == 0 || o->face != NULL ||
+	    (o->model != NULL && strcmp(o->model, ANIMATE_PHONETIC) != 0)) &&
+	    store_open(&j.st, db_path, STORE_OPEN_EXISTING, err) != 0) ||
+	    make_track(o, &j, res, err) != 0 || load_face(o, &j, err) != 0 ||
+	    (j.st == NULL && store_open(&j.st, db_path, STORE_OPEN_CREATE,
+	    err) != 0))
+		goto out;
+	if (o->set_name != NULL && store_the_set(o, &j, err) != 0)
+		goto out;
+	snprintf(res->face, sizeof res->face, "%s", j.face.name);
+	res->fps = j.fs.fps;
+	res->seconds = (double)j.fs.audio.rows / j.fs.fps;
+	rc = make_output(o, &j, res, err);
+	if (rc != 0)
+		unstore_the_set(&j);
+out:
+	job_free(&j);
+	return rc;
+}

@@ -1,0 +1,72 @@
+/* animate.h: sound files straight to a video or mouth cues, recorded in the store. */
+#ifndef AVANIM_ANIMATE_H
+#define AVANIM_ANIMATE_H
+
+#include <stddef.h>
+
+#include "error.h"
+#include "progress.h"
+#include "render.h"
+#include "look-opts.h"
+
+/* The model name that asks for the phonetic track itself. */
+#define ANIMATE_PHONETIC "phonetic"
+
+/*
+ * What to animate and how. files: the sound files, played one after
+ * the other. text or text_file: the transcript, as import wav takes it
+ * (NULL for none).
+ * model: NULL for the default (the newest finished run trained on a set
+ * with a phonetic track, else the phonetic track itself), "phonetic",
+ * or a run's name. face: a face in the store, or NULL for the demo's
+ * drawn mouth. set_name: keep the set made from the sound in the store
+ * under this name (NULL: a temporary set, not stored). cues writes
+ * mouth cues (cues.tsv, cues.json, track.json) instead of frames.
+ */
+struct animate_opts {
+	const char *const *files;
+	int nfiles;
+	const char *text;
+	const char *text_file;
+	const char *model;
+	const char *face;
+	const char *set_name;
+	int replace;		/* set_name may replace a set so named, and
+				 * the folder's output files are replaced */
+	const char *ps_model;
+	const char *dir;
+	enum render_format format;
+	int cues;
+	int sheet;
+	struct look_args look;
+	progress_fn progress;	/* may be NULL; stages "phones", "render" */
+	void *progress_ctx;
+};
+
+/* What was made. */
+struct animate_result {
+	char model[256];	/* "phonetic" or the run's name */
+	char track[512];	/* what the export record calls the track */
+	char face[256];
+	int64_t export_id;
+	size_t frames;
+	double fps;
+	int width, height;
+	double seconds;		/* of sound */
+	char path[4096];	/* the video, frames folder or cues.json */
+	char sheet[4096];	/* or "" */
+	char format[8];
+};
+
+/*
+ * Sound to pictures: the sound's features, the track (phonetic or
+ * predicted by a run), the frames or cues in o->dir, and an export
+ * record as render makes (running, then done or incomplete). The store
+ * at db_path is created when missing. With set_name the set is stored
+ * first, in its own transaction. Errors leave the store as it was but
+ * for an export marked incomplete.
+ */
+int app_animate(const char *db_path, const struct animate_opts *o,
+    struct animate_result *res, struct averr *err);
+
+#endif

@@ -1,0 +1,69 @@
+/* export.h: a track made into frames, a video or mouth cues in an output
+ * folder and recorded in the store as an export: what render and
+ * animate share. */
+#ifndef AVANIM_APP_EXPORT_H
+#define AVANIM_APP_EXPORT_H
+
+#include <stdint.h>
+
+#include "audio.h"
+#include "error.h"
+#include "face.h"
+#include "frame.h"
+#include "matrix.h"
+#include "progress.h"
+#include "render.h"
+#include "rig.h"
+#include "segment.h"
+#include "store.h"
+#include "store-export.h"
+
+/* What to make, from what, and where. */
+struct app_render {
+	const char *cmd;		/* the command, for messages on stderr */
+	const struct face *face;
+	const struct rig *rig;		/* checked against the face's mesh,
+					 * its scale set */
+	const struct matrix *track;	/* frames x 3, pixels of the data */
+	struct frame_opts look;		/* look_frame_opts */
+	enum render_format format;
+	int cues;			/* mouth cues instead of frames */
+	const char *dir;		/* the output folder */
+	int replace;			/* remove an earlier export's files */
+	int sheet;
+	double fps;
+	struct audio_signal *sound;	/* mp4: the sound track (NULL or n 0:
+					 * none); brought to the video's
+					 * length in place */
+	const char *sound_what;		/* names it in messages */
+	int fit_sound;			/* trim or pad a sound of another
+					 * length instead of refusing it */
+	const char *cues_sound;		/* cues: the file cues.json names */
+	const struct segment *segs;	/* label the contact sheet; may be
+					 * NULL */
+	int nsegs;
+	progress_fn progress;		/* may be NULL */
+	void *progress_ctx;
+	int64_t run_id, set_id;		/* the record's (0: none) */
+	const char *track_what;		/* the record's description */
+};
+
+/* What was made: the record (its strings point into this and into the
+ * request) and the render's result. */
+struct app_render_out {
+	struct export_record e;
+	struct render_result res;
+	char path[4096 + 16];
+};
+
+/*
+ * Make r into r->dir and record it. The folder is locked; one that holds
+ * output files is refused, naming them, unless r->replace (then they are
+ * removed and their exports marked replaced). The record is begun
+ * (running) in one transaction before the first file and finished in
+ * another; a render that fails removes what it wrote and its record.
+ */
+int app_render_export(struct store *st, const struct app_render *r,
+    struct app_render_out *out, struct averr *err);
+
+#endif

@@ -1,0 +1,121 @@
+/* look-opts.c: how frames look, the options render and animate share. */
+#include "config.h"
+
+#include "look-opts.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fileio.h"
+#include "image.h"
+
+void
+look_args_init(struct look_args *a)
+{
+	memset(a, 0, sizeof *a);
+	a->outside = WARP_OUTSIDE_SOURCE;
+}
+
+/* "WxH": each side 1 to IMAGE_MAX_SIDE pixels. */
+static int
+parse_size(const char *arg, int *w, int *h, struct averr *err)
+{
+	char *end;
+	long a, b;
+
+	errno = 0;
+	a = strtol(arg, &end, 10);
+	if (end != arg && (*end == 'x' || *end == 'X')) {
+		const char *p = end + 1;
+
+		b = strtol(p, &end, 10);
+		if (end != p && *end == '\0' && errno == 0 && a >= 1 &&
+		    b >= 1 && a <= IMAGE_MAX_SIDE && b <= IMAGE_MAX_SIDE) {
+			*w = (int)a;
+			*h = (int)b;
+			return 0;
+		}
+	}
+	return averr_set(err, "--size takes WxH, each side 1 to %d pixels",
+	    IMAGE_MAX_SIDE);
+}
+
+int
+look_args_parse(struct look_args *a, int key, const char *arg,
+    struct averr *err)
+{
+	switch (key) {
+	case LOOK_OPT_OUTSIDE:
+		if (strcmp(arg, "source") == 0)
+			a->outside = WARP_OUTSIDE_SOURCE;
+		else if (strcmp(arg, "black") == 0)
+			a->outside = WARP_OUTSIDE_BLACK;
+		else
+			return averr_set(err, "--outside is source or black");
+		return 0;
+	case LOOK_OPT_INTERIOR:
+		a->has_interior = 1;
+		a->interior_file = NULL;
+		if (interior_kind_parse(arg, &a->interior) != 0) {
+			a->interior = INTERIOR_IMAGE;
+			a->interior_file = arg;
+		}
+		return 0;
+	case LOOK_OPT_SIZE:
+		return parse_size(arg, &a->width, &a->height, err);
+	case LOOK_OPT_ZOOM:
+		if (optdef_parse_double("--zoom", arg, &a->zoom, err) != 0)
+			return -1;
+		if (a->zoom <= 0 || a->zoom > 64)
+			return averr_set(err, "--zoom must be above 0 and at "
+			    "most 64");
+		return 0;
+	default:
+		return 1;
+	}
+}
+
+int
+look_args_check(const struct look_args *a, struct averr *err)
+{
+	if (a->width > 0 && a->zoom > 0)
+		return averr_set(err, "give --size or --zoom, not both");
+	return 0;
+}
+
+int
+look_frame_opts(const struct look_args *a, const struct face *f,
+    const struct rig *r, struct frame_opts *look, struct averr *err)
+{
+	memset(look, 0, sizeof *look);
+	look->outside = a->outside;
+	look->interior = a->has_interior ? a->interior :
+	    frame_default_interior(r);
+	look->interior_file = a->interior_file;
+	look->width = f->image.width;
+	look->height = f->image.height;
+	if (a->width > 0) {
+		look->width = a->width;
+		look->height = a->height;
+	} else if (a->zoom > 0) {
+		double w = round(f->image.width * a->zoom);
+		double h = round(f->image.height * a->zoom);
+
+		if (w < 1 || h < 1 || w > IMAGE_MAX_SIDE || h > IMAGE_MAX_SIDE)
+			return averr_set(err, "face '%s': --zoom %g makes %.0f "
+			    "x %.0f frames (each side 1 to %d pixels)", f->name,
+			    a->zoom, w, h, IMAGE_MAX_SIDE);
+		look->width = (int)w;
+		look->height = (int)h;
+	}
+	if (look->interior != INTERIOR_SOURCE && r->ninner < 3)
+		return averr_set(err, "face '%s': its rig names no inner-lip "
+		    "contour, so the mouth has no inside to draw (--interior "
+		    "source)", f->name);
+	if (look->interior == INTERIOR_IMAGE &&
+	    file_check_regular(look->interior_file, err) != 0)
+		return -1;
+	return 0;
+}

@@ -1,0 +1,70 @@
+/* look-opts.h: how frames look (--outside, --interior, --size, --zoom),
+ * the options render and animate share. */
+#ifndef AVANIM_APP_LOOK_OPTS_H
+#define AVANIM_APP_LOOK_OPTS_H
+
+#include "error.h"
+#include "face.h"
+#include "frame.h"
+#include "optdef.h"
+#include "rig.h"
+
+/* The keys of the look options; a command's own keys start at
+ * LOOK_OPT_NEXT. */
+enum {
+	LOOK_OPT_OUTSIDE = OPTDEF_LONG_ONLY, LOOK_OPT_INTERIOR, LOOK_OPT_SIZE,
+	LOOK_OPT_ZOOM, LOOK_OPT_NEXT
+};
+
+/* The look options, declared once, for a command's option table. */
+#define LOOK_OPTIONS \
+	{ "outside", LOOK_OPT_OUTSIDE, "WHAT", "pixels no triangle covers: " \
+	    "source (the neutral image, default) or black" }, \
+	{ "interior", LOOK_OPT_INTERIOR, "WHAT", "the open mouth's inside: " \
+	    "drawn (a cavity with teeth, the default for rigs that name the " \
+	    "inner-lip contour), black, source (the neutral image) or an " \
+	    "image file" }, \
+	{ "size", LOOK_OPT_SIZE, "WxH", "frames of W x H pixels (area when " \
+	    "shrinking, bilinear when enlarging)" }, \
+	{ "zoom", LOOK_OPT_ZOOM, "N", "frames N times the face's size" }
+
+/* Their synopsis, for a command's .usage. */
+#define LOOK_OPTIONS_USAGE \
+	"[--outside source|black] [--interior drawn|black|source|IMG]\n" \
+	"[--size WxH | --zoom N]"
+
+/* What the look options said. */
+struct look_args {
+	enum warp_outside outside;
+	int has_interior;
+	enum interior_kind interior;
+	const char *interior_file;	/* INTERIOR_IMAGE */
+	int width, height;		/* --size; 0 when not given */
+	double zoom;			/* --zoom; 0 when not given */
+};
+
+/* The defaults: the neutral image outside, the rig's interior, the
+ * face's size. */
+void look_args_init(struct look_args *a);
+
+/*
+ * Take option key with its value arg into a: 0 when taken, 1 when key is
+ * not a look option, -1 with the reason in err (a usage error).
+ */
+int look_args_parse(struct look_args *a, int key, const char *arg,
+    struct averr *err);
+
+/* Whether the options go together (--size or --zoom); -1 with the reason
+ * in err. */
+int look_args_check(const struct look_args *a, struct averr *err);
+
+/*
+ * The frame options for face f under rig r: the interior the rig names
+ * when not given, the output size from --size or --zoom. Errors name the
+ * face: a zoom past the largest image, an interior for a rig with no
+ * inner-lip contour, an interior image that is not a file.
+ */
+int look_frame_opts(const struct look_args *a, const struct face *f,
+    const struct rig *r, struct frame_opts *look, struct averr *err);
+
+#endif

@@ -1,0 +1,108 @@
+/* cues.h: a visual track as timed mouth shapes, in Rhubarb Lip Sync's layouts. */
+#ifndef AVANIM_CUES_H
+#define AVANIM_CUES_H
+
+#include <stddef.h>
+
+#include "error.h"
+#include "image.h"
+#include "matrix.h"
+#include "mesh.h"
+#include "rig.h"
+#include "frame.h"
+#include "outfile.h"
+#include "warp.h"
+
+
+/*
+ * One of Rhubarb's mouth shapes: its letter, what it is, and the lip
+ * shape (w, h1, h2, ECE417 pixels) the sheet draws for it. avanim
+ * writes A to G and X; H (the tongue raised for "L") is Rhubarb's
+ * optional shape that w, h1 and h2 cannot show, and is never written.
+ */
+struct cue_shape {
+	char letter;
+	const char *what;
+	double w, h1, h2;
+};
+
+/* The shapes avanim writes, A to G then X, and their count. */
+extern const struct cue_shape cue_shapes[];
+extern const size_t cue_shape_count;
+
+/*
+ * The size of the face's mouth against the ECE417 mouth the shapes'
+ * thresholds are in: for a 33-vertex mesh (the ECE417 topology) the
+ * distance between the mouth corners (vertices 1 and 7) over the ECE417
+ * mouth's (the demo mouth's over MOUTH_SCALE); 1 for another mesh.
+ */
+double cues_face_scale(const struct mesh *m);
+
+/* One cue: shape from start to end, seconds. */
+struct cue {
+	double start, end;
+	char shape;
+};
+
+/*
+ * The shape of one frame's (w, h1, h2), p in pixels of a mouth scale
+ * times the ECE417 mouth's. The rule, in ECE417 pixels: h2 <= -1.5 is
+ * A when h1 <= -1.5 (lips pressed) and G otherwise (lip under the
+ * teeth); else w <= -6.5 is F (puckered), w <= -3 is E (rounded);
+ * else h2 >= 15 is D (wide open), h2 >= 7 C (open), h2 >= 1.5 B
+ * (slightly open); anything closer to the neutral mouth is X.
+ */
+char cues_shape(const double *p, double scale);
+
+/*
+ * The cues of track (frames x 3) at fps: one per run of frames of the
+ * same shape, frame t covering [t / fps, (t + 1) / fps). *out is
+ * malloc'd, the caller's.
+ */
+int cues_from_track(const struct matrix *track, double fps, double scale,
+    struct cue **out, size_t *n, struct averr *err);
+
+/*
+ * Write the cues of track into the output folder out: cues.tsv
+ * (Rhubarb's TSV: a line "start<TAB>shape" a cue, times in seconds with
+ * two decimals, and a last line at the end time with X), cues.json
+ * (Rhubarb's JSON: metadata.soundFile and metadata.duration, and
+ * mouthCues, each with start, end and value), and track.json (the
+ * continuous track: fps, scale, and frames with time t at the frame's
+ * middle, w, h1, h2). sound names the sound file in the metadata (may be
+ * NULL). Each file is whole or not there (outdir_write_all).
+ */
+int cues_write(struct outdir *out, const struct matrix *track, double fps,
+    double scale, const char *sound, struct averr *err);
+
+/*
+ * The sheet of the shapes: each shape of cue_shapes on the face (image
+ * img, mesh m, rig r, made as render makes frames, look), the shape
+ * scaled by scale, with its letter under it, in one row. out is the
+ * caller's to free.
+ */
+int cues_sheet(const struct image *img, const struct mesh *m,
+    const struct rig *r, double scale, const struct frame_opts *look,
+    struct image *out, struct averr *err);
+
+/* What cues_export writes and from what. */
+struct cues_export_opts {
+	struct outdir *out;		/* the output folder, open */
+	double fps;
+	double scale;			/* cues_face_scale / the rig's scale */
+	const char *sound;		/* named in cues.json, or NULL */
+	int sheet;			/* also sheet.png of the shapes */
+	const struct image *img;	/* the face, for the sheet */
+	const struct mesh *mesh;
+	const struct rig *rig;
+	const struct frame_opts *look;
+};
+
+/*
+ * cues_write, and with o->sheet the shapes' sheet as sheet.png. path
+ * gets the folder's cues.json, sheet the sheet's path or "".
+ */
+int cues_export(const struct matrix *track, const struct cues_export_opts *o,
+    char path[4096], char sheet[4096], struct averr *err);
+
+#endif

@@ -1,0 +1,825 @@
+/* phonetic.c: phones recognised in speech with PocketSphinx, and a lip track from them. */
+#include "config.h"
+
+#include "phonetic.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <pocketsphinx.h>
+#include <sphinxbase/err.h>
+#include <sphinxbase/fsg_model.h>
+
+#include "fileio.h"
+#include "libload.h"
+#include "viseme.h"
+
+/* The all-phone search's options, as PocketSphinx's documentation has
+ * them for phone recognition: context-independent phones, wide beams,
+ * language weight 2. */
+#define ALLPHONE_BEAM "1e-20"
+#define ALLPHONE_PBEAM "1e-20"
+#define ALLPHONE_LW "2.0"
+
+/* The model's files under the model directory. */
+static int
+model_paths(const char *dir, char *hmm, char *dict, char *lm, size_t size,
+    struct averr *err)
+{
+	char mdef[4200];
+	struct stat sb;
+
+	snprintf(hmm, size, "%s/en-us", dir);
+	snprintf(dict, size, "%s/cmudict-en-us.dict", dir);
+	snprintf(lm, size, "%s/en-us-phone.lm.bin", dir);
+	snprintf(mdef, sizeof mdef, "%s/mdef", hmm);
+	if (stat(mdef, &sb) != 0 || !S_ISREG(sb.st_mode) ||
+	    stat(dict, &sb) != 0 || !S_ISREG(sb.st_mode) ||
+	    stat(lm, &sb) != 0 || !S_ISREG(sb.st_mode))
+		return averr_set(err, "%s: not a PocketSphinx model (needs "
+		    "en-us/mdef, cmudict-en-us.dict and en-us-phone.lm.bin, "
+		    "as in the Debian package pocketsphinx-en-us)", dir);
+	return 0;
+}
+
+/* sig as 16-bit samples at PHONETIC_RATE (resampled when it is not,
+ * with the front end's resampler). *out is owned by the caller. */
+static int
+to_pcm16(const struct audio_signal *sig, short **out, size_t *n,
+    struct averr *err)
+{
+	struct audio_signal rs;
+	short *pcm;
+
+	if (audio_resample(sig, PHONETIC_RATE, &rs, err) != 0)
+		return -1;
+	pcm = malloc((rs.n ? rs.n : 1) * sizeof *pcm);
+	if (pcm == NULL) {
+		audio_signal_free(&rs);
+		return averr_set(err, "out of memory for %zu samples", rs.n);
+	}
+	for (size_t i = 0; i < rs.n; i++) {
+		double v = rs.x[i] * 32767.0;
+
+		pcm[i] = (short)(v > 32767 ? 32767 : v < -32768 ? -32768 :
+		    lrint(v));
+	}
+	*out = pcm;
+	*n = rs.n;
+	audio_signal_free(&rs);
+	return 0;
+}
+
+/* The transcript's words: lower case, letters, digits and apostrophes
+ * kept, everything else a separator. words[k] point into buf. */
+static size_t
+split_words(char *buf, char **words, size_t max)
+{
+	size_t n = 0;
+	char *p = buf;
+
+	for (char *q = buf; *q != '\0'; q++)
+		*q = isalnum((unsigned char)*q) || *q == '\'' ?
+		    (char)tolower((unsigned char)*q) : ' ';
+	while (*p != '\0' && n < max + 1) {
+		while (*p == ' ')
+			p++;
+		if (*p == '\0')
+			break;
+		words[n < max ? n : max - 1] = p;
+		n++;
+		while (*p != '\0' && *p != ' ')
+			p++;
+		if (*p == ' ')
+			*p++ = '\0';
+	}
+	return n;
+}
+
+/* A growing array of phones. */
+static int
+push_phone(struct phonetic_result *r, size_t *cap, double start, double end,
+    const char *name, int word, struct averr *err)
+{
+	struct phonetic_phone *p;
+
+	if (r->nphones == *cap) {
+		size_t ncap = *cap ? 2 * *cap : 64;
+
+		p = realloc(r->phones, ncap * sizeof *p);
+		if (p == NULL)
+			return averr_set(err, "out of memory");
+		r->phones = p;
+		*cap = ncap;
+	}
+	p = &r->phones[r->nphones++];
+	memset(p, 0, sizeof *p);
+	p->start = start;
+	p->end = end;
+	snprintf(p->name, sizeof p->name, "%s", name);
+	p->word = word;
+	return 0;
+}
+
+/* Whether a recogniser token is silence or noise: SIL, <sil>, <s>,
+ * </s>, or a filler such as +NSN+. */
+static int
+is_pause(const char *w)
+{
+	return strcmp(w, "SIL") == 0 || w[0] == '<' || w[0] == '+' ||
+	    w[0] == '[';
+}
+
+/*
+ * Build the alignment grammar: every phone of every word in order, each
+ * a dictionary word "ph_P" of its own, with optional silence and fillers
+ * between them. wordof[k] is the transcript word of the grammar's k-th
+ * phone.
+ */
+static int
+align_grammar(ps_decoder_t *ps, char **words, size_t nw, int **wordof,
+    size_t *nph, const char *dict, struct averr *err)
+{
+	char **prons = calloc(nw, sizeof *prons);
+	size_t total = 0, at = 0;
+	fsg_model_t *fsg = NULL;
+	int rc = -1;
+
+	*wordof = NULL;
+	if (prons == NULL)
+		return averr_set(err, "out of memory");
+	for (size_t k = 0; k < nw; k++) {
+		prons[k] = ps_lookup_word(ps, words[k]);
+		if (prons[k] == NULL) {
+			averr_set(err, "the word '%s' is not in the "
+			    "dictionary %s", words[k], dict);
+			goto out;
+		}
+		for (char *p = prons[k]; *p != '\0'; p++)
+			if (!isspace((unsigned char)*p) && (p == prons[k] ||
+			    isspace((unsigned char)p[-1])))
+				total++;
+	}
+	*wordof = malloc((total ? total : 1) * sizeof **wordof);
+	fsg = fsg_model_init("align", ps_get_logmath(ps), 1.0,
+	    (int32)total + 1);
+	if (*wordof == NULL || fsg == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	fsg->start_state = 0;
+	fsg->final_state = (int32)total;
+	for (size_t k = 0; k < nw; k++) {
+		char *save = NULL;
+
+		/* Silence may come before a word, never inside one. */
+		fsg_model_add_silence(fsg, "<sil>", (int32)at, 1.0);
+
+		for (char *t = strtok_r(prons[k], " \t", &save); t != NULL;
+		    t = strtok_r(NULL, " \t", &save)) {
+			char w[32];
+			char *known;
+			int wid;
+
+			snprintf(w, sizeof w, "ph_%s", t);
+			known = ps_lookup_word(ps, w);
+			if (known == NULL && ps_add_word(ps, w, t, FALSE) < 0) {
+				averr_set(err, "the dictionary's phone '%s' "
+				    "is not in the acoustic model", t);
+				goto out;
+			}
+			ckd_free(known);
+			wid = fsg_model_word_add(fsg, w);
+			fsg_model_trans_add(fsg, (int32)at, (int32)at + 1, 0,
+			    wid);
+			(*wordof)[at++] = (int)k;
+		}
+	}
+	fsg_model_add_silence(fsg, "<sil>", (int32)total, 1.0);
+	if (ps_set_fsg(ps, "align", fsg) < 0 || ps_set_search(ps,
+	    "align") < 0) {
+		averr_set(err, "PocketSphinx could not make the alignment "
+		    "grammar");
+		goto out;
+	}
+	*nph = total;
+	rc = 0;
+out:
+	if (fsg != NULL)
+		fsg_model_free(fsg);
+	for (size_t k = 0; k < nw; k++)
+		ckd_free(prons[k]);
+	free(prons);
+	if (rc != 0) {
+		free(*wordof);
+		*wordof = NULL;
+	}
+	return rc;
+}
+
+/* The decoder for the options: all-phone search, or none yet (the
+ * alignment grammar is set afterwards). */
+static ps_decoder_t *
+decoder_new(const char *hmm, const char *dict, const char *lm, int allphone)
+{
+	cmd_ln_t *c;
+	ps_decoder_t *ps;
+
+	/* -remove_silence no: PocketSphinx's voice activity detector would
+	 * drop the frames it calls silent, and the times of everything after
+	 * a pause would move earlier by its length. */
+	{
+		char *av[] = { "-hmm", (char *)hmm, "-dict", (char *)dict,
+		    "-remove_silence", "no", "-fsgusefiller", "no",
+		    "-allphone", (char *)lm, "-allphone_ci", "yes", "-beam",
+		    ALLPHONE_BEAM, "-pbeam", ALLPHONE_PBEAM, "-lw", ALLPHONE_LW };
+
+		/* The aligner takes the first 8 arguments, the all-phone
+		 * search all of them. */
+		c = cmd_ln_parse_r(NULL, ps_args(), allphone ? 18 : 8, av, TRUE);
+	}
+	if (c == NULL)
+		return NULL;
+	ps = ps_init(c);
+	cmd_ln_free_r(c);
+	return ps;
+}
+
+/* Collect the segments of the best path into r, with the words. */
+static int
+collect(ps_decoder_t *ps, const int *wordof, size_t ngram,
+    struct phonetic_result *r, struct averr *err)
+{
+	size_t cap = 0, at = 0;
+
+	for (ps_seg_t *s = ps_seg_iter(ps); s != NULL; s = ps_seg_next(s)) {
+		const char *w = ps_seg_word(s);
+		int sf, ef, word = -1;
+		const char *name = w;
+
+		ps_seg_frames(s, &sf, &ef);
+		if (is_pause(w)) {
+			name = "SIL";
+		} else if (wordof != NULL) {
+			name = strncmp(w, "ph_", 3) == 0 ? w + 3 : w;
+			word = at < ngram ? wordof[at] : -1;
+			at++;
+		}
+		/* Two pauses in a row are one. */
+		if (word < 0 && strcmp(name, "SIL") == 0 && r->nphones > 0 &&
+		    strcmp(r->phones[r->nphones - 1].name, "SIL") == 0) {
+			r->phones[r->nphones - 1].end = (double)(ef + 1) /
+			    PHONETIC_FRATE;
+			continue;
+		}
+		if (push_phone(r, &cap, (double)sf / PHONETIC_FRATE,
+		    (double)(ef + 1) / PHONETIC_FRATE, name, word, err) != 0) {
+			ps_seg_free(s);
+			return -1;
+		}
+	}
+	if (wordof != NULL && at != ngram)
+		return averr_set(err, "the transcript could not be aligned "
+		    "to the sound (%zu of its %zu phones placed)", at, ngram);
+	return 0;
+}
+
+/* The words' spans from their phones. */
+static int
+collect_words(struct phonetic_result *r, char **words, size_t nw,
+    struct averr *err)
+{
+	r->words = calloc(nw ? nw : 1, sizeof *r->words);
+	if (r->words == NULL)
+		return averr_set(err, "out of memory");
+	r->nwords = nw;
+	for (size_t k = 0; k < nw; k++) {
+		r->words[k].text = strdup(words[k]);
+		if (r->words[k].text == NULL)
+			return averr_set(err, "out of memory");
+		r->words[k].start = -1;
+	}
+	for (size_t p = 0; p < r->nphones; p++) {
+		struct phonetic_word *w;
+
+		if (r->phones[p].word < 0)
+			continue;
+		w = &r->words[r->phones[p].word];
+		if (w->start < 0)
+			w->start = r->phones[p].start;
+		w->end = r->phones[p].end;
+	}
+	return 0;
+}
+
+/* dir as the inside of a JSON string: quotes, backslashes and control
+ * characters escaped, cut short to fit out. */
+static void
+json_inner(const char *dir, char *out, size_t size)
+{
+	size_t at = 0;
+
+	for (; *dir != '\0' && at + 7 < size; dir++) {
+		unsigned char c = (unsigned char)*dir;
+
+		if (c == '"' || c == '\\')
+			at += (size_t)snprintf(out + at, size - at, "\\%c", c);
+		else if (c < 0x20)
+			at += (size_t)snprintf(out + at, size - at, "\\u%04x",
+			    c);
+		else
+			out[at++] = (char)c;
+	}
+	out[at] = '\0';
+}
+
+static void
+put_settings(struct phonetic_result *r, const char *path, int allphone,
+    size_t nwords)
+{
+	char dir[512];
+
+	json_inner(path, dir, sizeof dir);
+	if (allphone)
+		snprintf(r->settings, sizeof r->settings, "{\"recogniser\": "
+		    "\"PocketSphinx\", \"search\": \"allphone\", \"remove_silence\": false, \"model\": "
+		    "\"%s\", \"hmm\": \"en-us\", \"phone_lm\": "
+		    "\"en-us-phone.lm.bin\", \"allphone_ci\": true, \"beam\": "
+		    "%s, \"pbeam\": %s, \"lw\": %s, \"rate\": %d, \"frate\": "
+		    "%d}", dir, ALLPHONE_BEAM, ALLPHONE_PBEAM, ALLPHONE_LW,
+		    PHONETIC_RATE, PHONETIC_FRATE);
+	else
+		snprintf(r->settings, sizeof r->settings, "{\"recogniser\": "
+		    "\"PocketSphinx\", \"search\": \"align\", \"remove_silence\": false, \"model\": "
+		    "\"%s\", \"hmm\": \"en-us\", \"dict\": "
+		    "\"cmudict-en-us.dict\", \"grammar\": \"the transcript's "
+		    "phones in order, optional silence between words\", "
+		    "\"words\": %zu, \"rate\": %d, \"frate\": %d}", dir,
+		    nwords, PHONETIC_RATE, PHONETIC_FRATE);
+}
+
+/* Recognise in this process (the child of phonetic_recognise). */
+static int
+recognise_here(const struct audio_signal *sig,
+    const struct phonetic_opts *o, const char *name,
+    struct phonetic_result *out, struct averr *err)
+{
+	const char *dir = o->model_dir ? o->model_dir : PHONETIC_MODEL_DIR;
+	char hmm[4096], dict[4096], lm[4096];
+	char *text = NULL, **words = NULL;
+	int *wordof = NULL;
+	size_t nw = 0, ngram = 0, npcm = 0;
+	short *pcm = NULL;
+	ps_decoder_t *ps = NULL;
+	int rc = -1, speech = 0;
+
+	memset(out, 0, sizeof *out);
+	if (model_paths(dir, hmm, dict, lm, sizeof hmm, err) != 0)
+		return -1;
+	if (o->text != NULL) {
+		if (strlen(o->text) > PHONETIC_MAX_TEXT)
+			return averr_set(err, "the transcript is longer than "
+			    "%d bytes", PHONETIC_MAX_TEXT);
+		text = strdup(o->text);
+		words = calloc(PHONETIC_MAX_WORDS, sizeof *words);
+		if (text == NULL || words == NULL) {
+			averr_set(err, "out of memory");
+			goto out;
+		}
+		nw = split_words(text, words, PHONETIC_MAX_WORDS);
+		if (nw == 0 || nw > PHONETIC_MAX_WORDS) {
+			averr_set(err, nw ? "the transcript has more than %d "
+			    "words" : "the transcript has no words",
+			    PHONETIC_MAX_WORDS);
+			goto out;
+		}
+	}
+	ps = decoder_new(hmm, dict, lm, o->text == NULL);
+	if (ps == NULL) {
+		averr_set(err, "%s: PocketSphinx could not load the model", dir);
+		goto out;
+	}
+	if (o->text != NULL && align_grammar(ps, words, nw, &wordof, &ngram,
+	    dict, err) != 0)
+		goto out;
+	if (to_pcm16(sig, &pcm, &npcm, err) != 0)
+		goto out;
+	if (ps_start_utt(ps) < 0 || ps_process_raw(ps, pcm, npcm, FALSE,
+	    TRUE) < 0 || ps_end_utt(ps) < 0) {
+		averr_set(err, "%s: PocketSphinx could not decode the sound",
+		    name);
+		goto out;
+	}
+	if (ps_get_hyp(ps, NULL) == NULL) {
+		averr_set(err, o->text ? "%s: the transcript could not be "
+		    "aligned to the sound" : "%s: no speech recognised", name);
+		goto out;
+	}
+	if (collect(ps, wordof, ngram, out, err) != 0) {
+		averr_prefix(err, name);
+		goto out;
+	}
+	for (size_t k = 0; k < out->nphones; k++)
+		speech |= strcmp(out->phones[k].name, "SIL") != 0;
+	if (!speech) {
+		averr_set(err, "%s: no speech recognised", name);
+		goto out;
+	}
+	if (o->text != NULL && collect_words(out, words, nw, err) != 0)
+		goto out;
+	put_settings(out, dir, o->text == NULL, nw);
+	rc = 0;
+out:
+	if (ps != NULL)
+		ps_free(ps);
+	free(pcm);
+	free(wordof);
+	free(words);
+	free(text);
+	if (rc != 0)
+		phonetic_result_free(out);
+	return rc;
+}
+
+/* The child's answer: a status (0 result, 1 message), then the result
+ * (settings, phones, words with their text) or the message. */
+static int
+send_answer(int fd, int rc, const struct phonetic_result *r,
+    const struct averr *err)
+{
+	int status = rc == 0 ? 0 : 1;
+
+	if (fd_write_all(fd, &status, sizeof status) != 0)
+		return -1;
+	if (status != 0)
+		return fd_write_all(fd, err->msg, sizeof err->msg);
+	if (fd_write_all(fd, r->settings, sizeof r->settings) != 0 ||
+	    fd_write_all(fd, &r->nphones, sizeof r->nphones) != 0 ||
+	    fd_write_all(fd, r->phones, r->nphones * sizeof *r->phones) != 0 ||
+	    fd_write_all(fd, &r->nwords, sizeof r->nwords) != 0)
+		return -1;
+	for (size_t k = 0; k < r->nwords; k++) {
+		size_t len = strlen(r->words[k].text);
+
+		if (fd_write_all(fd, &r->words[k].start, sizeof(double)) != 0 ||
+		    fd_write_all(fd, &r->words[k].end, sizeof(double)) != 0 ||
+		    fd_write_all(fd, &len, sizeof len) != 0 ||
+		    fd_write_all(fd, r->words[k].text, len) != 0)
+			return -1;
+	}
+	return 0;
+}
+
+/* Read the child's answer; 1 when it ended without one. */
+static int
+get_answer(int fd, struct phonetic_result *r, struct averr *err)
+{
+	int status;
+
+	if (fd_read_all(fd, &status, sizeof status) != 0)
+		return 1;
+	if (status != 0) {
+		if (fd_read_all(fd, err->msg, sizeof err->msg) != 0)
+			return 1;
+		err->msg[sizeof err->msg - 1] = '\0';
+		return -1;
+	}
+	if (fd_read_all(fd, r->settings, sizeof r->settings) != 0 ||
+	    fd_read_all(fd, &r->nphones, sizeof r->nphones) != 0 ||
+	    r->nphones > (size_t)1 << 26)
+		return 1;
+	r->phones = malloc((r->nphones ? r->nphones : 1) * sizeof *r->phones);
+	if (r->phones == NULL)
+		return averr_set(err, "out of memory");
+	if (fd_read_all(fd, r->phones, r->nphones * sizeof *r->phones) != 0 ||
+	    fd_read_all(fd, &r->nwords, sizeof r->nwords) != 0 ||
+	    r->nwords > PHONETIC_MAX_WORDS)
+		return 1;
+	r->words = calloc(r->nwords ? r->nwords : 1, sizeof *r->words);
+	if (r->words == NULL)
+		return averr_set(err, "out of memory");
+	for (size_t k = 0; k < r->nwords; k++) {
+		size_t len;
+
+		if (fd_read_all(fd, &r->words[k].start, sizeof(double)) != 0 ||
+		    fd_read_all(fd, &r->words[k].end, sizeof(double)) != 0 ||
+		    fd_read_all(fd, &len, sizeof len) != 0 ||
+		    len > PHONETIC_MAX_TEXT)
+			return 1;
+		r->words[k].text = malloc(len + 1);
+		if (r->words[k].text == NULL)
+			return averr_set(err, "out of memory");
+		if (fd_read_all(fd, r->words[k].text, len) != 0)
+			return 1;
+		r->words[k].text[len] = '\0';
+	}
+	return 0;
+}
+
+/* The last line of PocketSphinx's log that says what failed, from
+ * "FATAL" or "ERROR" on, without its source position. */
+static void
+log_reason(FILE *log, char *out, size_t size)
+{
+	char line[512];
+
+	out[0] = '\0';
+	rewind(log);
+	while (fgets(line, sizeof line, log) != NULL) {
+		char *p = line, *q;
+
+		if (strncmp(line, "FATAL", 5) != 0 &&
+		    strncmp(line, "ERROR", 5) != 0)
+			continue;
+		/* 'ERROR: "file.c", line 12: what' becomes 'what'. */
+		q = strstr(p, ": ");
+		if (q != NULL && (q = strstr(q + 2, ": ")) != NULL)
+			p = q + 2;
+		p[strcspn(p, "\n")] = '\0';
+		for (q = p; *q != '\0'; q++)
+			if ((unsigned char)*q < 0x20 || (unsigned char)*q >= 0x7f)
+				*q = '?';
+		snprintf(out, size, "%.80s", p);
+	}
+}
+
+int
+phonetic_recognise(const struct audio_signal *sig,
+    const struct phonetic_opts *o, const char *name,
+    struct phonetic_result *out, struct averr *err)
+{
+	const char *dir = o->model_dir ? o->model_dir : PHONETIC_MODEL_DIR;
+	char hmm[4096], dict[4096], lm[4096], why[256];
+	FILE *log;
+	int fd[2], rc, status;
+	pid_t pid;
+
+	/*
+	 * PocketSphinx ends the process on a model it cannot read (its
+	 * E_FATAL calls exit), so it runs in a child of its own that sends
+	 * the result back through a pipe; its log goes to a temporary file
+	 * that only a failure reads.
+	 */
+	memset(out, 0, sizeof *out);
+	if (model_paths(dir, hmm, dict, lm, sizeof hmm, err) != 0)
+		return -1;
+	log = tmpfile();
+	if (log == NULL || pipe(fd) != 0) {
+		if (log != NULL)
+			fclose(log);
+		return averr_set(err, "cannot start the recogniser: %s",
+		    strerror(errno));
+	}
+	fflush(NULL);
+	pid = fork();
+	if (pid < 0) {
+		close(fd[0]);
+		close(fd[1]);
+		fclose(log);
+		return averr_set(err, "cannot start the recogniser: %s",
+		    strerror(errno));
+	}
+	if (pid == 0) {
+		struct phonetic_result r;
+		struct averr e;
+
+		close(fd[0]);
+		memset(&e, 0, sizeof e);
+		memset(&r, 0, sizeof r);
+		rc = libload_pocketsphinx(&e);
+		if (rc == 0) {
+			err_set_logfp(log);
+			rc = recognise_here(sig, o, name, &r, &e);
+		}
+		rc = send_answer(fd[1], rc, &r, &e);
+		phonetic_result_free(&r);
+		_exit(rc == 0 ? 0 : 1);
+	}
+	close(fd[1]);
+	rc = get_answer(fd[0], out, err);
+	close(fd[0]);
+	while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+		;
+	if (rc == 1) {
+		log_reason(log, why, sizeof why);
+		averr_set(err, "%s: PocketSphinx could not use the model%s%s",
+		    dir, why[0] ? ": " : "", why);
+		rc = -1;
+	}
+	fclose(log);
+	if (rc != 0)
+		phonetic_result_free(out);
+	return rc;
+}
+
+void
+phonetic_result_free(struct phonetic_result *r)
+{
+	for (size_t k = 0; k < r->nwords; k++)
+		free(r->words[k].text);
+	free(r->words);
+	free(r->phones);
+	memset(r, 0, sizeof *r);
+}
+
+int
+phonetic_result_append(struct phonetic_result *dst,
+    const struct phonetic_result *src, double offset, struct averr *err)
+{
+	size_t np = dst->nphones + src->nphones, nw = dst->nwords + src->nwords;
+	struct phonetic_phone *p = realloc(dst->phones, (np ? np : 1) *
+	    sizeof *p);
+	struct phonetic_word *w;
+
+	if (p == NULL)
+		return averr_set(err, "out of memory");
+	dst->phones = p;
+	w = realloc(dst->words, (nw ? nw : 1) * sizeof *w);
+	if (w == NULL)
+		return averr_set(err, "out of memory");
+	dst->words = w;
+	for (size_t k = 0; k < src->nphones; k++) {
+		p[dst->nphones + k] = src->phones[k];
+		p[dst->nphones + k].start += offset;
+		p[dst->nphones + k].end += offset;
+		if (src->phones[k].word >= 0)
+			p[dst->nphones + k].word += (int)dst->nwords;
+	}
+	for (size_t k = 0; k < src->nwords; k++) {
+		w[dst->nwords + k] = src->words[k];
+		w[dst->nwords + k].start += offset;
+		w[dst->nwords + k].end += offset;
+		w[dst->nwords + k].text = strdup(src->words[k].text);
+		if (w[dst->nwords + k].text == NULL) {
+			dst->nphones = np;
+			dst->nwords += k;
+			return averr_set(err, "out of memory");
+		}
+	}
+	dst->nphones = np;
+	dst->nwords = nw;
+	if (dst->settings[0] == '\0')
+		memcpy(dst->settings, src->settings, sizeof dst->settings);
+	return 0;
+}
+
+/* Whether phone k follows another vowel of the same transcript word. */
+static int
+later_vowel(const struct phonetic_result *r, size_t k)
+{
+	static const char *const vowels[] = { "AA", "AE", "AH", "AO", "AW",
+	    "AY", "EH", "ER", "EY", "IH", "IY", "OW", "OY", "UH", "UW" };
+	int w = r->phones[k].word;
+
+	for (size_t j = k; w >= 0 && j-- > 0 && r->phones[j].word == w;)
+		for (size_t v = 0; v < sizeof vowels / sizeof vowels[0]; v++)
+			if (strcmp(r->phones[j].name, vowels[v]) == 0)
+				return 1;
+	return 0;
+}
+
+int
+phonetic_track(const struct phonetic_result *r, size_t frames, double fps,
+    double scale, struct matrix *out, struct averr *err)
+{
+	struct viseme_span *spans = malloc((r->nphones ? r->nphones : 1) *
+	    sizeof *spans);
+	int rc;
+
+	if (spans == NULL)
+		return averr_set(err, "out of memory");
+	for (size_t k = 0; k < r->nphones; k++) {
+		const char *ph = viseme_arpabet(r->phones[k].name);
+
+		/* AH after another vowel of its word is a schwa ("seven"). */
+		if (strcmp(r->phones[k].name, "AH") == 0 &&
+		    later_vowel(r, k))
+			ph = "@";
+
+		if (ph == NULL) {
+			free(spans);
+			return averr_set(err, "the phone '%s' at %.2f s is not "
+			    "in the viseme table", r->phones[k].name,
+			    r->phones[k].start);
+		}
+		spans[k] = (struct viseme_span){ r->phones[k].start,
+		    r->phones[k].end, ph };
+	}
+	rc = viseme_track(spans, r->nphones, frames, fps, scale, out, err);
+	free(spans);
+	return rc;
+}
+
+char *
+phonetic_phones_json(const struct phonetic_result *r)
+{
+	char *buf = NULL;
+	size_t size = 0;
+	FILE *fp = open_memstream(&buf, &size);
+
+	if (fp == NULL)
+		return NULL;
+	fputc('[', fp);
+	for (size_t k = 0; k < r->nphones; k++) {
+		const struct phonetic_phone *p = &r->phones[k];
+
+		fprintf(fp, "%s{\"phone\": \"%s\", \"start\": %.3f, \"end\": "
+		    "%.3f", k ? ", " : "", p->name, p->start, p->end);
+		if (p->word >= 0 && (size_t)p->word < r->nwords)
+			fprintf(fp, ", \"word\": \"%s\"",
+			    r->words[p->word].text);
+		fputc('}', fp);
+	}
+	fputc(']', fp);
+	if (fclose(fp) != 0) {
+		free(buf);
+		return NULL;
+	}
+	return buf;
+}
+
+int
+phonetic_signals(const struct audio_signal *sig, size_t n,
+    const size_t *counts, const char *const *names, const char *const *texts,
+    const char *model_dir, double fps, double scale,
+    struct phonetic_result *all, struct matrix *track, struct averr *err)
+{
+	size_t frames = 0, len;
+
+	memset(all, 0, sizeof *all);
+	for (size_t k = 0; k < n; k++) {
+		struct phonetic_opts o = { model_dir, texts ? texts[k] : NULL };
+		struct phonetic_result r;
+		int rc;
+
+		if (phonetic_recognise(&sig[k], &o, names[k], &r, err) != 0) {
+			phonetic_result_free(all);
+			return -1;
+		}
+		rc = phonetic_result_append(all, &r, (double)frames / fps, err);
+		phonetic_result_free(&r);
+		if (rc != 0) {
+			phonetic_result_free(all);
+			return -1;
+		}
+		frames += counts[k];
+	}
+	if (phonetic_track(all, frames, fps, scale, track, err) != 0) {
+		phonetic_result_free(all);
+		return -1;
+	}
+	/* The track's own settings join the recogniser's. */
+	len = strlen(all->settings);
+	if (len > 0 && all->settings[len - 1] == '}')
+		snprintf(all->settings + len - 1, sizeof all->settings - len + 1,
+		    ", \"fps\": %g, \"scale\": %g, \"visemes\": "
+		    "\"avanim-demo(1)\"}", fps, scale);
+	return 0;
+}
+
+int
+phonetic_load_texts(const char *text, const char *text_file, int nfiles,
+    char ***texts, char **buf, struct averr *err)
+{
+	struct filebuf fb;
+	int n = 0;
+
+	*texts = NULL;
+	*buf = NULL;
+	if (text == NULL && text_file == NULL)
+		return 0;
+	*texts = calloc((size_t)nfiles, sizeof **texts);
+	if (*texts == NULL)
+		return averr_set(err, "out of memory");
+	if (text != NULL) {
+		(*texts)[0] = (char *)text;
+		return 0;
+	}
+	if (filebuf_read(&fb, text_file, PHONETIC_MAX_TEXT, err) != 0)
+		return -1;
+	*buf = fb.data;
+	if (nfiles == 1) {
+		(*texts)[0] = fb.data;
+		return 0;
+	}
+	for (char *save = NULL, *line = strtok_r(fb.data, "\n", &save);
+	    line != NULL; line = strtok_r(NULL, "\n", &save)) {
+		if (strspn(line, " \t\r") == strlen(line))
+			continue;
+		if (n < nfiles)
+			(*texts)[n] = line;
+		n++;
+	}
+	if (n != nfiles)
+		return averr_set(err, "%s: %d lines of words, expected one for "
+		    "each of the %d sound files", text_file, n, nfiles);
+	return 0;
+}
+

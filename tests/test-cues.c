@@ -1,0 +1,176 @@
+/* test-cues.c: mouth shapes from lip tracks, and phones to lip tracks. */
+#include "config.h"
+
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "cues.h"
+#include "font.h"
+#include "image.h"
+#include "phonetic.h"
+#include "viseme.h"
+
+/* Each shape's own lips, at any mouth size, are that shape. */
+static void
+test_shapes_are_their_own(void **state)
+{
+	(void)state;
+	for (size_t k = 0; k < cue_shape_count; k++)
+		for (double scale = 0.5; scale <= 4; scale *= 2) {
+			double p[3] = { scale * cue_shapes[k].w,
+			    scale * cue_shapes[k].h1, scale * cue_shapes[k].h2 };
+
+			assert_int_equal(cues_shape(p, scale),
+			    cue_shapes[k].letter);
+		}
+}
+
+/* The rule's edges, in ECE417 pixels at scale 1. */
+static void
+test_shape_thresholds(void **state)
+{
+	static const struct {
+		double p[3];
+		char want;
+	} cases[] = {
+		{ { 0, 0, 1.49 }, 'X' }, { { 0, 0, 1.5 }, 'B' },
+		{ { 0, 0, 6.99 }, 'B' }, { { 0, 0, 7 }, 'C' },
+		{ { 0, 0, 14.99 }, 'C' }, { { 0, 0, 15 }, 'D' },
+		{ { -3, 0, 20 }, 'E' }, { { -6.5, 0, 20 }, 'F' },
+		{ { 0, -1.5, -1.5 }, 'A' }, { { 0, -1.4, -1.5 }, 'G' },
+		{ { -9, -6, -1.5 }, 'A' }, { { 0, 0, -1.4 }, 'X' },
+	};
+
+	(void)state;
+	for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++)
+		assert_int_equal(cues_shape(cases[k].p, 1), cases[k].want);
+}
+
+/* Runs of one shape are one cue, end to end, covering the track. */
+static void
+test_cues_merge_runs(void **state)
+{
+	static const double h2[] = { 0, 0, 20, 20, 20, 3, 0, 0, 0, 12 };
+	const size_t n = sizeof h2 / sizeof h2[0];
+	struct matrix t;
+	struct cue *c;
+	size_t nc;
+
+	(void)state;
+	assert_int_equal(matrix_init(&t, n, 3, NULL), 0);
+	for (size_t i = 0; i < n; i++)
+		MATRIX_AT(&t, i, 2) = h2[i];
+	assert_int_equal(cues_from_track(&t, 10, 1, &c, &nc, NULL), 0);
+	assert_int_equal(nc, 5);
+	assert_int_equal(c[0].shape, 'X');
+	assert_int_equal(c[1].shape, 'D');
+	assert_int_equal(c[2].shape, 'B');
+	assert_int_equal(c[3].shape, 'X');
+	assert_int_equal(c[4].shape, 'C');
+	assert_true(fabs(c[0].start) < 1e-12);
+	assert_true(fabs(c[1].start - 0.2) < 1e-12);
+	assert_true(fabs(c[1].end - 0.5) < 1e-12);
+	for (size_t k = 1; k < nc; k++)
+		assert_true(fabs(c[k].start - c[k - 1].end) < 1e-12);
+	assert_true(fabs(c[nc - 1].end - 1.0) < 1e-12);
+	free(c);
+	matrix_free(&t);
+}
+
+/* Every ARPAbet phone of cmudict has a viseme; stress marks are dropped;
+ * a name that is not a phone has none. */
+static void
+test_arpabet(void **state)
+{
+	static const char *const phones[] = { "AA", "AE", "AH", "AO", "AW",
+	    "AY", "B", "CH", "D", "DH", "EH", "ER", "EY", "F", "G", "HH", "IH",
+	    "IY", "JH", "K", "L", "M", "N", "NG", "OW", "OY", "P", "R", "S",
+	    "SH", "T", "TH", "UH", "UW", "V", "W", "Y", "Z", "ZH", "SIL" };
+	const struct viseme *second;
+
+	(void)state;
+	for (size_t k = 0; k < sizeof phones / sizeof phones[0]; k++)
+		assert_non_null(viseme_arpabet(phones[k]));
+	assert_string_equal(viseme_arpabet("EY1"), "eI");
+	assert_null(viseme_arpabet("QQ"));
+	assert_null(viseme_arpabet("+NSN+"));
+	/* The lips close for M and open for AA. */
+	assert_true(viseme_of(viseme_arpabet("M"), &second)->h2 < 0);
+	assert_true(viseme_of(viseme_arpabet("AA"), &second)->h2 > 15);
+}
+
+/* A track from phones: open on the vowel, the rest in silence, and the
+ * schwa of a word's second vowel less open than a first AH. */
+static void
+test_phonetic_track(void **state)
+{
+	struct phonetic_phone ph[] = {
+		{ 0.0, 0.5, "SIL", -1 }, { 0.5, 0.6, "S", 0 },
+		{ 0.6, 0.8, "EH", 0 }, { 0.8, 0.9, "V", 0 },
+		{ 0.9, 1.1, "AH", 0 }, { 1.1, 1.2, "N", 0 },
+		{ 1.2, 2.0, "SIL", -1 },
+	};
+	struct phonetic_word w = { 0.5, 1.2, (char *)"seven" };
+	struct phonetic_result r;
+	struct matrix t;
+
+	(void)state;
+	memset(&r, 0, sizeof r);
+	r.phones = ph;
+	r.nphones = sizeof ph / sizeof ph[0];
+	r.words = &w;
+	r.nwords = 1;
+	assert_int_equal(phonetic_track(&r, 60, 30, 2, &t, NULL), 0);
+	assert_int_equal(t.rows, 60);
+	assert_true(fabs(MATRIX_AT(&t, 3, 2)) < 0.01);		/* 0.12 s */
+	assert_true(fabs(MATRIX_AT(&t, 57, 2)) < 0.01);		/* 1.92 s */
+	assert_true(MATRIX_AT(&t, 21, 2) > 10);			/* EH */
+	/* The AH at 1.0 s is the schwa (8 px at scale 1, 16 here). */
+	assert_true(MATRIX_AT(&t, 30, 2) < 20);
+	matrix_free(&t);
+	strcpy(ph[1].name, "QQ");
+	assert_int_not_equal(phonetic_track(&r, 60, 30, 2, &t, NULL), 0);
+}
+
+/* The font draws the shapes' letters and leaves other letters blank. */
+static void
+test_font_letters(void **state)
+{
+	struct image img;
+	size_t ink = 0;
+
+	(void)state;
+	assert_int_equal(image_init(&img, 60, 10, 1, NULL), 0);
+	font_draw(&img, 0, 0, "ABCDEFGHX", 1, 255);
+	for (size_t i = 0; i < 600; i++)
+		ink += img.px[i] != 0;
+	assert_true(ink > 9 * 8);
+	memset(img.px, 0, 600);
+	font_draw(&img, 0, 0, "QZ", 1, 255);
+	for (size_t i = 0; i < 600; i++)
+		assert_int_equal(img.px[i], 0);
+	image_free(&img);
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_shapes_are_their_own),
+		cmocka_unit_test(test_shape_thresholds),
+		cmocka_unit_test(test_cues_merge_runs),
+		cmocka_unit_test(test_arpabet),
+		cmocka_unit_test(test_phonetic_track),
+		cmocka_unit_test(test_font_letters),
+	};
+
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
