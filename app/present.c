@@ -216,43 +216,6 @@ show_run_json(const struct run_info *r, const struct train_epoch *e,
 /* The columns of a network's sparkline. */
 #define SPARK_WIDTH 40
 
-/* Each network's validation curve (its training curve when it has no
- * validation) as a sparkline, with its first and last values. */
-static void
-print_sparklines(const struct run_info *r, const struct train_epoch *e,
-    size_t n, int joint)
-{
-	static const char *const dims[] = { "w", "h1", "h2" };
-	int unicode = MB_CUR_MAX > 1;
-	double *v = malloc((n + 1) * sizeof *v);
-	char line[SPARK_WIDTH * 4 + 1];
-
-	if (v == NULL)
-		return;
-	printf("\ncurves       validation MSE by epoch, lowest %s to highest "
-	    "%s\n", unicode ? "\u2581" : "_", unicode ? "\u2588" : "#");
-	for (int net = 0; net < r->nets; net++) {
-		size_t m = 0, valid = 0;
-
-		for (size_t k = 0; k < n; k++)
-			if (e[k].net == net)
-				valid += !isnan(e[k].valid_mse);
-		for (size_t k = 0; k < n; k++)
-			if (e[k].net == net)
-				v[m++] = valid ? e[k].valid_mse :
-				    e[k].train_mse;
-		spark_line(v, m, SPARK_WIDTH, unicode, line, sizeof line);
-		if (m == 0)
-			printf("  %2d %-7s  not trained\n", net + 1, joint ?
-			    "w,h1,h2" : dims[net % 3]);
-		else
-			printf("  %2d %-7s  %s  %.4g to %.4g%s\n", net + 1,
-			    joint ? "w,h1,h2" : dims[net % 3], line, v[0],
-			    v[m - 1], valid ? "" : " (training MSE)");
-	}
-	free(v);
-}
-
 /* What network net of model m speaks for ("w,h2"), into buf; from
  * the configuration's mode when there are no weights (m NULL). */
 static void
@@ -271,6 +234,43 @@ net_predicts(const struct model *m, int joint, int net, char *buf,
 		if (model_uses(m, net, d))
 			len += (size_t)snprintf(buf + len, size - len, "%s%s",
 			    len ? "," : "", dims[d]);
+}
+
+/* Each network's validation curve (its training curve when it has no
+ * validation) as a sparkline, with its first and last values. */
+static void
+print_sparklines(const struct run_info *r, const struct train_epoch *e,
+    size_t n, const struct model *model, int joint)
+{
+	int unicode = MB_CUR_MAX > 1;
+	double *v = malloc((n + 1) * sizeof *v);
+	char line[SPARK_WIDTH * 4 + 1];
+
+	if (v == NULL)
+		return;
+	printf("\ncurves       validation MSE by epoch, lowest %s to highest "
+	    "%s\n", unicode ? "\u2581" : "_", unicode ? "\u2588" : "#");
+	for (int net = 0; net < r->nets; net++) {
+		size_t m = 0, valid = 0;
+		char predicts[16];
+
+		for (size_t k = 0; k < n; k++)
+			if (e[k].net == net)
+				valid += !isnan(e[k].valid_mse);
+		for (size_t k = 0; k < n; k++)
+			if (e[k].net == net)
+				v[m++] = valid ? e[k].valid_mse :
+				    e[k].train_mse;
+		spark_line(v, m, SPARK_WIDTH, unicode, line, sizeof line);
+		net_predicts(model, joint, net, predicts, sizeof predicts);
+		if (m == 0)
+			printf("  %2d %-7s  not trained\n", net + 1, predicts);
+		else
+			printf("  %2d %-7s  %s  %.4g to %.4g%s\n", net + 1,
+			    predicts, line, v[0], v[m - 1], valid ? "" :
+			    " (training MSE)");
+	}
+	free(v);
 }
 
 static void
@@ -329,7 +329,7 @@ show_run_text(const struct run_info *r, const struct train_epoch *e,
 		    c.best_valid, c.last_train);
 	}
 	table_print(&t, stdout);
-	print_sparklines(r, e, n, joint);
+	print_sparklines(r, e, n, m, joint);
 }
 
 int

@@ -73,6 +73,37 @@ av show frm --json
 [ "$(jq -r '.config | "\(.algo) \(.epochs) \(.mode) \(.committee)"' "$TMP/out")" = "adam 40 joint 2" ] &&
 	pass "the run has the form's algo, epochs, mode and committee" ||
 	fail "config: $(jq -c .config "$TMP/out")"
+
+# A run started here and cancelled: the training child's message ("stopped
+# by a signal") is the workbench's status line, not text written over
+# the screen, and the key bar comes back with the next key.
+keys n
+wait_for 'New run' "the form for a long run"
+# rprop (train's recipe, lm, rprop), 9999999 epochs, patience 9999999
+keys Down Down Down Right Right Down Down Down BSpace BSpace BSpace 9 9 9 9 9 9 9 \
+	End Up Up 9 9 9 9 9 9 9 Home
+settle
+screen >"$TMP/long"
+grep -qE '^    algo +< rprop ' "$TMP/long" && grep -qE '^    epochs +9999999 ' "$TMP/long" &&
+	pass "the form is set for a long rprop run" || { fail "the form:"; sed 's/^/  | /' "$TMP/long"; }
+keys Enter
+wait_for '^ run-[0-9]+ +running ' "the long run trains"
+keys G
+click_row '^ run-[0-9]+ +running '
+keys c
+wait_for 'cancel run run-[0-9]+\?' "c asks before cancelling it"
+keys y
+wait_for '^train: stopped by a signal; run run-[0-9]+ keeps the best weights' \
+	"the child's message is the status line"
+screen >"$TMP/cancelled"
+[ "$(grep -c 'stopped by a signal' "$TMP/cancelled")" -eq 1 ] &&
+	[ "$(tail -n 1 "$TMP/cancelled" | grep -c '^train: stopped by a signal')" -eq 1 ] &&
+	grep -qE '^ run-[0-9]+ +stopped ' "$TMP/cancelled" &&
+	pass "the message is on the last line alone; the list is intact" ||
+	{ fail "the screen after the cancel:"; sed 's/^/  | /' "$TMP/cancelled"; }
+settle
+wait_for '^Enter curves  n new run  c cancel' "the key bar is back after a key"
+
 keys q
 wait_exit "q quits"
 finish
