@@ -6,7 +6,8 @@
 # largest change of a predicted track, whole renders (Y4M, PNG) of a
 # 456-frame track on the course's mouth and on a 1950 x 1185 one beside
 # OpenCV's per-triangle warp, the workbench idle on Runs with 1,000
-# runs, and the CPU time of "avanim help". CPU times are of the process
+# runs, show and list of a 390,000-frame set (memory and CPU), and the
+# CPU time of "avanim help". CPU times are of the process
 # and its threads (the machine may be busy with other work: CPU time is
 # what does not depend on that); medians of 3. Never fails the build.
 : "${AVANIM:?run through make bench}"
@@ -262,6 +263,39 @@ echo
 row "other" new old "old/new" ""
 row "workbench idle on Runs, $nruns runs, ms/10 s" "$in" "$io" "$(ratio "$io" "$in")" ""
 
+# --- describing a long set --------------------------------------------------
+# A set of 390,000 frames (tests/mkdata mat big), imported by each binary
+# into a store of its own; show and list of it: the most memory (max RSS,
+# MB) and the CPU seconds, the worse of show, show --json and list.
+desc() {
+	_mb=0 _s=0
+	for _c in "show big/train" "show big/train --json" "list"; do
+		# shellcheck disable=SC2086
+		/usr/bin/time -f '%M %U %S' -o "$TMP/desc.t" "$1" -d "$2" $_c \
+		    >/dev/null 2>&1 || { echo "- -"; return; }
+		read -r _k _u _y <"$TMP/desc.t"
+		_mb=$(awk -v a="$_mb" -v k="$_k" 'BEGIN { m = k / 1024; print (m > a ? m : a) }')
+		_s=$(awk -v a="$_s" -v u="$_u" -v y="$_y" 'BEGIN { c = u + y; print (c > a ? c : a) }')
+	done
+	printf '%.1f %.2f\n' "$_mb" "$_s"
+}
+bn_mb=- bn_s=- bo_mb=- bo_s=-
+if [ -x /usr/bin/time ] && "$top_builddir/tests/mkdata" mat big "$TMP/big.mat" 2>/dev/null; then
+	for side in new old; do
+		eval "_bin=\$$(echo "$side" | tr a-z A-Z)"
+		"$_bin" -d "$TMP/big-$side.db" init >/dev/null 2>&1 &&
+		    "$_bin" -d "$TMP/big-$side.db" import mat "$TMP/big.mat" --name big >/dev/null 2>&1 ||
+		    continue
+		read -r _m _c <<EOF2
+$(desc "$_bin" "$TMP/big-$side.db")
+EOF2
+		if [ "$side" = new ]; then bn_mb=$_m bn_s=$_c; else bo_mb=$_m bo_s=$_c; fi
+	done
+	rm -f "$TMP/big.mat" "$TMP"/big-*.db
+fi
+row "show/list of a 390,000-frame set, MB" "$bn_mb" "$bo_mb" "$(ratio "$bo_mb" "$bn_mb")" ""
+row "show/list of a 390,000-frame set, CPU s" "$bn_s" "$bo_s" "$(ratio "$bo_s" "$bn_s")" ""
+
 # --- BLAS threads -------------------------------------------------------------
 if [ -x "$top_builddir/bench/bench-blas" ]; then
 	echo
@@ -290,4 +324,6 @@ goal "Y4M render >= 15000 frames/s (CPU)" "${yn:-0} + 0 >= 15000"
 goal "PNG render >= 2x $BASE's" "$(ratio "$pn" "$po" | tr -d x) + 0 >= 2"
 goal "workbench idle < 50 ms per 10 s" "${in:-999} + 0 < 50"
 goal "avanim help < 8 ms of CPU" "$hn + 0 < 8"
+goal "show/list of a 390,000-frame set under 50 MB and 0.1 s" \
+    "\"$bn_mb\" != \"-\" && $bn_mb + 0 < 50 && $bn_s + 0 < 0.1"
 exit 0

@@ -224,7 +224,7 @@ load_segments(struct store *st, struct featureset *fs, struct averr *err)
 #define SET_COLUMNS "s.id, s.name, s.audio_rows, s.audio_cols, " \
 	"s.audio_blob, s.visual_rows, s.visual_cols, s.visual_blob, s.fps, s.silence_t1, " \
 	"s.silence_t2, s.source, s.sha256, p.name, s.provenance, s.created, " \
-	"s.frontend, s.energy, s.sound_set_id, s.sound_frame " \
+	"s.frontend, s.energy, s.sound_set_id, s.sound_frame, s.speech_frames " \
 	"FROM featureset s LEFT JOIN featureset p ON p.id = s.parent_id "
 
 /* The front end, the energies and the sound of the row at stmt (columns
@@ -241,18 +241,31 @@ load_extras(sqlite3_stmt *stmt, const char *key, struct featureset *fs,
 	    err) != 0)
 		return -1;
 	if (fe == NULL)
-		frontend_external(&fs->fe, (int)fs->audio.cols);
-	if (blob != NULL && matrix_from_blob(&fs->energy, fs->audio.rows, 1,
-	    blob, n, err) != 0)
+		frontend_external(&fs->fe, sqlite3_column_int(stmt, 3));
+	if (blob != NULL && matrix_from_blob(&fs->energy,
+	    (size_t)sqlite3_column_int64(stmt, 2), 1, blob, n, err) != 0)
 		return averr_prefix(err, key);
 	fs->sound_set = sqlite3_column_int64(stmt, 18);
 	fs->sound_frame = sqlite3_column_int64(stmt, 19);
 	return 0;
 }
 
+/* The shapes of the row at stmt, whose matrices are not read. */
+static void
+load_shape(sqlite3_stmt *stmt, struct set_shape *shape)
+{
+	shape->frames = (size_t)sqlite3_column_int64(stmt, 2);
+	shape->audio_cols = (size_t)sqlite3_column_int64(stmt, 3);
+	shape->visual_rows = (size_t)sqlite3_column_int64(stmt, 5);
+	shape->visual_cols = (size_t)sqlite3_column_int64(stmt, 6);
+	shape->speech_frames = (size_t)sqlite3_column_int64(stmt, 20);
+}
+
+/* The set at stmt into fs: whole, or with shape not NULL all but its
+ * audio and visual matrices (their shapes go to shape). */
 static int
 load_set(struct store *st, sqlite3_stmt *stmt, const char *key,
-    struct featureset *fs, struct averr *err)
+    struct featureset *fs, struct set_shape *shape, struct averr *err)
 {
 	const unsigned char *sha;
 	int rc = sqlite3_step(stmt);
@@ -267,8 +280,10 @@ load_set(struct store *st, sqlite3_stmt *stmt, const char *key,
 	}
 	fs->id = sqlite3_column_int64(stmt, 0);
 	fs->name = store_column_strdup(stmt, 1);
-	if (load_matrix(st, stmt, 2, 3, 4, &fs->audio, "audio", fs->name != NULL
-	    ? fs->name : key, err) != 0 ||
+	if (shape != NULL)
+		load_shape(stmt, shape);
+	else if (load_matrix(st, stmt, 2, 3, 4, &fs->audio, "audio",
+	    fs->name != NULL ? fs->name : key, err) != 0 ||
 	    load_matrix(st, stmt, 5, 6, 7, &fs->visual, "visual",
 	    fs->name != NULL ? fs->name : key, err) != 0) {
 		sqlite3_finalize(stmt);
@@ -311,12 +326,13 @@ store_set_get(struct store *st, const char *name, struct featureset *fs,
 	    "WHERE s.name = ?", err) != 0)
 		return -1;
 	store_bind_text(stmt, 1, name);
-	return load_set(st, stmt, name, fs, err);
+	return load_set(st, stmt, name, fs, NULL, err);
 }
 
-int
-store_set_get_id(struct store *st, int64_t id, struct featureset *fs,
-    struct averr *err)
+/* The set of that id, whole or (shape not NULL) without its matrices. */
+static int
+get_by_id(struct store *st, int64_t id, struct featureset *fs,
+    struct set_shape *shape, struct averr *err)
 {
 	sqlite3_stmt *stmt;
 	char key[32];
@@ -327,7 +343,22 @@ store_set_get_id(struct store *st, int64_t id, struct featureset *fs,
 	    err) != 0)
 		return -1;
 	sqlite3_bind_int64(stmt, 1, id);
-	return load_set(st, stmt, key, fs, err);
+	return load_set(st, stmt, key, fs, shape, err);
+}
+
+int
+store_set_get_id(struct store *st, int64_t id, struct featureset *fs,
+    struct averr *err)
+{
+	return get_by_id(st, id, fs, NULL, err);
+}
+
+int
+store_set_get_id_head(struct store *st, int64_t id, struct featureset *fs,
+    struct set_shape *shape, struct averr *err)
+{
+	memset(shape, 0, sizeof *shape);
+	return get_by_id(st, id, fs, shape, err);
 }
 
 int

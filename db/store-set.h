@@ -42,6 +42,23 @@ int store_set_get(struct store *st, const char *name, struct featureset *fs,
 int store_set_get_id(struct store *st, int64_t id, struct featureset *fs,
     struct averr *err);
 
+/* The shapes of a set's matrices and its speech frames as stored. */
+struct set_shape {
+	size_t frames;
+	size_t audio_cols;
+	size_t visual_rows, visual_cols;
+	size_t speech_frames;
+};
+
+/*
+ * The set of that id without its audio and visual matrices (left 0 x 0
+ * in fs, their shapes in shape): its segments, front end, energies and
+ * derived track, read without the frames, so that describing a set of
+ * any length costs little memory and time. fs is the caller's to free.
+ */
+int store_set_get_id_head(struct store *st, int64_t id, struct featureset *fs,
+    struct set_shape *shape, struct averr *err);
+
 /* Replace the set's segments (labels included). In a transaction. */
 int store_set_put_segments(struct store *st, int64_t set_id,
     const struct segment *segs, int nsegs, struct averr *err);

@@ -39,21 +39,21 @@ const struct cmd_entry cmd_show_entry = {
 };
 
 static void
-json_shape(struct json *j, const char *key, const struct matrix *m)
+json_shape(struct json *j, const char *key, size_t rows, size_t cols)
 {
 	json_key(j, key);
-	if (m->rows == 0) {
+	if (rows == 0) {
 		json_null(j);
 		return;
 	}
 	json_object_begin(j);
-	json_kv_int(j, "rows", (int64_t)m->rows);
-	json_kv_int(j, "cols", (int64_t)m->cols);
+	json_kv_int(j, "rows", (int64_t)rows);
+	json_kv_int(j, "cols", (int64_t)cols);
 	json_object_end(j);
 }
 
 static void
-show_set_json(const struct featureset *fs)
+show_set_json(const struct featureset *fs, const struct set_shape *sh)
 {
 	struct json j;
 	struct frontend fe;
@@ -63,9 +63,9 @@ show_set_json(const struct featureset *fs)
 	json_object_begin(&j);
 	json_kv_string(&j, "kind", "set");
 	json_kv_string(&j, "name", fs->name);
-	json_kv_int(&j, "frames", (int64_t)fs->audio.rows);
-	json_shape(&j, "audio", &fs->audio);
-	json_shape(&j, "visual", &fs->visual);
+	json_kv_int(&j, "frames", (int64_t)sh->frames);
+	json_shape(&j, "audio", sh->frames, sh->audio_cols);
+	json_shape(&j, "visual", sh->visual_rows, sh->visual_cols);
 	json_kv_double(&j, "fps", fs->fps);
 	json_key(&j, "silence");
 	if (fs->has_silence) {
@@ -76,8 +76,7 @@ show_set_json(const struct featureset *fs)
 	} else {
 		json_null(&j);
 	}
-	json_kv_int(&j, "speech_frames",
-	    (int64_t)featureset_speech_frames(fs));
+	json_kv_int(&j, "speech_frames", (int64_t)sh->speech_frames);
 	featureset_frontend(fs, &fe);
 	json_kv_string(&j, "frontend", frontend_text(&fe, fet));
 	json_key(&j, "energy_floor_dbfs");
@@ -85,7 +84,8 @@ show_set_json(const struct featureset *fs)
 		json_double(&j, fe.floor_dbfs);
 	else
 		json_null(&j);
-	json_kv_int(&j, "quiet_frames", (int64_t)featureset_quiet_frames(fs));
+	json_kv_int(&j, "quiet_frames",
+	    (int64_t)featureset_energy_quiet(&fs->energy, &fe));
 	json_key(&j, "sound");
 	if (fs->sound_set != 0) {
 		json_object_begin(&j);
@@ -100,7 +100,7 @@ show_set_json(const struct featureset *fs)
 	json_kv_string(&j, "parent", fs->parent);
 	json_kv_string(&j, "provenance", fs->provenance);
 	json_key(&j, "visual_track");
-	if (fs->visual.rows == 0) {
+	if (sh->visual_rows == 0) {
 		json_null(&j);
 	} else {
 		json_object_begin(&j);
@@ -137,7 +137,7 @@ show_set_json(const struct featureset *fs)
 }
 
 static void
-show_set_text(const struct featureset *fs)
+show_set_text(const struct featureset *fs, const struct set_shape *sh)
 {
 	struct frontend fe;
 	char fet[FRONTEND_TEXT_MAX];
@@ -146,16 +146,16 @@ show_set_text(const struct featureset *fs)
 	    ">FRAMES", "LABEL" };
 
 	printf("set          %s\n", fs->name);
-	printf("frames       %zu at %g fps (%.2f s)\n", fs->audio.rows,
-	    fs->fps, (double)fs->audio.rows / fs->fps);
-	printf("audio        %zu x %zu\n", fs->audio.rows, fs->audio.cols);
-	if (fs->visual.rows && fs->track_kind != NULL)
+	printf("frames       %zu at %g fps (%.2f s)\n", sh->frames,
+	    fs->fps, (double)sh->frames / fs->fps);
+	printf("audio        %zu x %zu\n", sh->frames, sh->audio_cols);
+	if (sh->visual_rows && fs->track_kind != NULL)
 		printf("visual       %zu x %zu (w, h1, h2), derived: %s "
 		    "track from the sound (show --json lists its phones)\n",
-		    fs->visual.rows, fs->visual.cols, fs->track_kind);
-	else if (fs->visual.rows)
+		    sh->visual_rows, sh->visual_cols, fs->track_kind);
+	else if (sh->visual_rows)
 		printf("visual       %zu x %zu (w, h1, h2)\n",
-		    fs->visual.rows, fs->visual.cols);
+		    sh->visual_rows, sh->visual_cols);
 	else
 		printf("visual       none\n");
 	if (fs->has_silence)
@@ -167,9 +167,9 @@ show_set_text(const struct featureset *fs)
 	printf("front end    %s\n", frontend_text(&fe, fet));
 	if (fs->energy.rows > 0)
 		printf("energy       %zu frames at or under the floor of %g "
-		    "dBFS (silence)\n", featureset_quiet_frames(fs),
+		    "dBFS (silence)\n", featureset_energy_quiet(&fs->energy, &fe),
 		    fe.floor_dbfs);
-	printf("speech       %zu frames\n", featureset_speech_frames(fs));
+	printf("speech       %zu frames\n", sh->speech_frames);
 	if (fs->sound_set != 0)
 		printf("sound        kept in the store (set:%lld from frame "
 		    "%lld); videos carry it\n", (long long)fs->sound_set,
@@ -203,13 +203,15 @@ static int
 show_set(struct store *st, int64_t id, int as_json, struct averr *err)
 {
 	struct featureset fs;
+	struct set_shape shape;
 
-	if (store_set_get_id(st, id, &fs, err) != 0)
+	/* Without the frames: a set of any length is described at once. */
+	if (store_set_get_id_head(st, id, &fs, &shape, err) != 0)
 		return -1;
 	if (as_json)
-		show_set_json(&fs);
+		show_set_json(&fs, &shape);
 	else
-		show_set_text(&fs);
+		show_set_text(&fs, &shape);
 	featureset_free(&fs);
 	return 0;
 }

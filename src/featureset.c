@@ -51,10 +51,21 @@ is_quiet(const struct featureset *fs, size_t t)
 size_t
 featureset_quiet_frames(const struct featureset *fs)
 {
+	if (fs->energy.rows != fs->audio.rows)
+		return 0;
+	return featureset_energy_quiet(&fs->energy, &fs->fe);
+}
+
+size_t
+featureset_energy_quiet(const struct matrix *energy,
+    const struct frontend *fe)
+{
 	size_t n = 0;
 
-	for (size_t t = 0; t < fs->audio.rows; t++)
-		n += (size_t)is_quiet(fs, t);
+	if (fe->kind != FRONTEND_AVANIM)
+		return 0;
+	for (size_t t = 0; t < energy->rows; t++)
+		n += energy->data[t] <= fe->floor_dbfs;
 	return n;
 }
 

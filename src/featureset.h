@@ -74,6 +74,11 @@ void featureset_frontend(const struct featureset *fs, struct frontend *fe);
 /* The frames whose energy is at or under the floor. */
 size_t featureset_quiet_frames(const struct featureset *fs);
 
+/* The same from the energies alone (frames x 1, dBFS) under the front
+ * end fe: 0 unless fe is avanim's own. */
+size_t featureset_energy_quiet(const struct matrix *energy,
+    const struct frontend *fe);
+
 /* Check a set before it is stored: names, shapes, finite values. name is
  * the file it came from, for messages. */
 int featureset_validate(const struct featureset *fs, const char *name,

@@ -115,10 +115,16 @@ while read -r which off bit; do
 	else
 		fail "flip $i (byte $off of the $what matrix, bit $bit) not found: $(cat "$TMP/out")"
 	fi
-	"$AVANIM" -d "$TMP/flip.db" show s --json >"$TMP/out" 2>"$TMP/err"
+	# A command that uses the frames refuses them, in one line, and
+	# writes nothing (show describes a set without reading its frames).
+	sqlite3 "$TMP/flip.db" .dump >"$TMP/flip.before"
+	"$AVANIM" -d "$TMP/flip.db" split s --train 0-0 --name cut >"$TMP/out" 2>"$TMP/err"
 	rc=$?
-	[ "$rc" -eq 1 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] ||
-		fail "flip $i: show read the damaged matrix (exit $rc)"
+	sqlite3 "$TMP/flip.db" .dump >"$TMP/flip.after"
+	[ "$rc" -eq 1 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] &&
+	    grep -q "the $what matrix" "$TMP/err" &&
+	    cmp -s "$TMP/flip.before" "$TMP/flip.after" ||
+		fail "flip $i: split used the damaged matrix (exit $rc: $(cat "$TMP/err"))"
 done <"$TMP/flips"
 [ "$found" -eq 40 ] && pass "check found 40 of 40 byte flips" ||
 	fail "check found $found of 40 byte flips"

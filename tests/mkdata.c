@@ -118,10 +118,14 @@ write_mat(const char *kind, const char *out)
 	sil[0] = -2.0;
 	sil[1] = 0.5;
 	sil[2] = 0.0;
+	/* Kind "big": a training set of 390,000 frames (the benchmark of
+	 * describing a long set). */
+	size_t frames = strcmp(kind, "big") == 0 ? 390000 : FRAMES;
+
 	if (strcmp(kind, "no-train") != 0)
-		write_var(mat, av_struct("av_train", DIMS, FRAMES,
+		write_var(mat, av_struct("av_train", DIMS, frames,
 		    strcmp(kind, "visual-rows") == 0 ? 4 : 3,
-		    strcmp(kind, "frames-mismatch") == 0 ? FRAMES - 1 : FRAMES,
+		    strcmp(kind, "frames-mismatch") == 0 ? frames - 1 : frames,
 		    "visual"));
 	if (strcmp(kind, "no-validate") != 0)
 		write_var(mat, av_struct("av_validate",
