@@ -44,7 +44,8 @@ libavcore_a_SOURCES = \
 	src/vec.c src/vec.h \
 	src/strlist.c src/strlist.h \
 	src/dynload.c src/dynload.h src/linalg.c src/linalg.h \
-	src/libload.h src/load-matio.c src/load-sndfile.c src/load-espeak.c
+	src/libload.h src/load-matio.c src/load-sndfile.c src/load-espeak.c \
+	src/load-fftw.c src/load-soxr.c
 # --- training core ---
 libavcore_a_SOURCES += src/rng.c src/rng.h src/mlp.c src/mlp.h \
 	src/model.c src/model.h src/predict.c src/predict.h \

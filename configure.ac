@@ -67,6 +67,8 @@ AVANIM_SONAME([LINALG_LAPACKE_SONAME], [lapacke], [liblapacke-dev])
 AVANIM_SONAME([LIBLOAD_MATIO_SONAME], [matio], [libmatio-dev])
 AVANIM_SONAME([LIBLOAD_SNDFILE_SONAME], [sndfile], [libsndfile1-dev])
 AVANIM_SONAME([LIBLOAD_ESPEAK_SONAME], [espeak-ng], [libespeak-ng-dev])
+AVANIM_SONAME([LIBLOAD_FFTW_SONAME], [fftw3], [libfftw3-dev])
+AVANIM_SONAME([LIBLOAD_SOXR_SONAME], [soxr], [libsoxr-dev])
 AVANIM_SONAME([LIBLOAD_POCKETSPHINX_SONAME], [pocketsphinx], [libpocketsphinx-dev])
 AVANIM_SONAME([LIBLOAD_SPHINXBASE_SONAME], [sphinxbase], [libsphinxbase-dev])
 AC_SEARCH_LIBS([pthread_create], [pthread], [],
@@ -145,7 +147,7 @@ AC_PATH_PROG([PYTHON3_SYSTEM], [python3], [], [/usr/bin])
 
 # What the core library (libavcore.a) needs to link, for every program
 # that links it, in this folder and in tests/fuzz.
-CORE_LIBS='$(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) $(FFTW_LIBS) $(SOXR_LIBS) $(LIBS)'
+CORE_LIBS='$(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) $(LIBS)'
 AC_SUBST([CORE_LIBS])
 
 AC_CONFIG_FILES([Makefile tests/fuzz/Makefile])

@@ -345,6 +345,8 @@ analysis_init(struct analysis *a, const struct audio_opts *o, double rate,
     struct averr *err)
 {
 	memset(a, 0, sizeof *a);
+	if (libload_fftw(err) != 0)
+		return -1;
 	a->hop = rate / o->fps;
 	a->len = audio_window_length(o, rate);
 	a->nbins = a->len / 2 + 1;
@@ -451,10 +453,9 @@ int
 audio_resample(const struct audio_signal *s, double rate,
     struct audio_signal *out, struct averr *err)
 {
-	soxr_io_spec_t io = soxr_io_spec(SOXR_FLOAT64_I, SOXR_FLOAT64_I);
-	soxr_quality_spec_t q = soxr_quality_spec(SOXR_VHQ, 0);
-	/* One thread, so that the result never depends on the machine. */
-	soxr_runtime_spec_t rt = soxr_runtime_spec(1);
+	soxr_io_spec_t io;
+	soxr_quality_spec_t q;
+	soxr_runtime_spec_t rt;
 	size_t want = (size_t)llround((double)s->n * rate / s->rate), done = 0;
 	soxr_error_t e;
 
@@ -471,6 +472,14 @@ audio_resample(const struct audio_signal *s, double rate,
 		    sizeof *s->x);
 		return 0;
 	}
+	if (libload_soxr(err) != 0) {
+		audio_signal_free(out);
+		return -1;
+	}
+	io = soxr_io_spec(SOXR_FLOAT64_I, SOXR_FLOAT64_I);
+	q = soxr_quality_spec(SOXR_VHQ, 0);
+	/* One thread, so that the result never depends on the machine. */
+	rt = soxr_runtime_spec(1);
 	e = soxr_oneshot(s->rate, rate, 1, s->x, s->n, NULL, out->x, want,
 	    &done, &io, &q, &rt);
 	if (e != NULL) {

@@ -1,6 +1,6 @@
 #!/bin/sh
 # e2e-startup.sh: commands load only the libraries they use. help and
-# list load no BLAS, MAT-file, sound or speech library (so they start no
+# list load no BLAS, MAT-file, sound, FFT, resampling or speech library (so they start no
 # BLAS thread and work under a small memory limit); the commands that
 # need one load it and work.
 . "$top_srcdir/tests/lib.sh"
@@ -11,7 +11,7 @@ loaded() {
 		sed -n 's/.*calling init: \(.*\)$/\1/p' | sed 's,.*/,,' | sort -u
 }
 
-lazy='libopenblas|libblas|liblapack|libmatio|libhdf5|libsndfile|libespeak|libgfortran'
+lazy='libopenblas|libblas|liblapack|libmatio|libhdf5|libsndfile|libespeak|libgfortran|libfftw3|libsoxr|libgomp|libpocketsphinx|libsphinxbase'
 
 av init
 expect_rc 0 "init"
@@ -37,6 +37,21 @@ if grep -q Sanitizer "$TMP/err"; then
 	echo "sanitizer build: the memory-limit check is skipped"
 else
 	expect_rc 0 "list under ulimit -v 200000"
+fi
+
+# Sound analysis loads FFTW and libsoxr when it needs them, and works.
+if command -v sox >/dev/null 2>&1; then
+	sox -n -r 16000 -b 16 -c 1 "$TMP/tone.wav" synth 1 sine 300 2>/dev/null
+	libs=$(loaded -d "$DB" import wav "$TMP/tone.wav" --name tone)
+	if echo "$libs" | grep -q libfftw3 && echo "$libs" | grep -q libsoxr; then
+		pass "import wav loads FFTW and libsoxr"
+	else
+		fail "import wav did not load FFTW and libsoxr: $(echo "$libs" | tr '\n' ' ')"
+	fi
+	av show tone
+	expect_out "^frames +30 " "the sound was analysed: 30 frames"
+else
+	echo "note: sox is not installed; sound analysis was not checked"
 fi
 
 need_course
