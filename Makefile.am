@@ -218,12 +218,13 @@ endif
 SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh tests/e2e-tui-valgrind.sh \
 	tests/e2e-tui-rows.sh tests/e2e-tui-sound.sh
 if HAVE_CMOCKA
-# The list and key code alone, with curses and without the store.
+# The list and key code alone, with curses and without the store, and the
+# core's string list the screens keep their names in.
 check_PROGRAMS += tests/test-tui
 tests_test_tui_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/tui
 tests_test_tui_CFLAGS = $(AM_CFLAGS) $(CURSES_CFLAGS)
 tests_test_tui_SOURCES = tests/test-tui.c tui/list.c tui/keys.c
-tests_test_tui_LDADD = $(CMOCKA_LIBS) $(CURSES_LIBS)
+tests_test_tui_LDADD = libavcore.a $(CMOCKA_LIBS) $(CURSES_LIBS)
 endif
 # --- reliability tests ---
 SH_TESTS += tests/e2e-store-safety.sh tests/e2e-output-safety.sh \

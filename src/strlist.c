@@ -11,11 +11,11 @@
 int
 strlist_add(struct strlist *l, const char *s)
 {
-	char *copy;
+	char *copy = NULL;
 
 	if (VEC_GROW(l->v, l->n + 1, l->cap) != 0)
 		return -1;
-	if ((copy = strdup(s)) == NULL)
+	if (s != NULL && (copy = strdup(s)) == NULL)
 		return -1;
 	l->v[l->n++] = copy;
 	return 0;
@@ -25,7 +25,7 @@ int
 strlist_find(const struct strlist *l, const char *s)
 {
 	for (size_t k = 0; k < l->n; k++)
-		if (strcmp(l->v[k], s) == 0)
+		if (l->v[k] != NULL && strcmp(l->v[k], s) == 0)
 			return (int)k;
 	return -1;
 }

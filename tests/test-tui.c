@@ -1,5 +1,6 @@
-/* test-tui.c: the workbench's list selection and filter, and key names
- * (the key tables themselves: tests/tui-keys.sh). */
+/* test-tui.c: the workbench's list selection and filter, key names (the
+ * key tables themselves: tests/tui-keys.sh) and the string lists its
+ * screens keep their names in. */
 #include "config.h"
 
 #include <curses.h>
@@ -7,12 +8,14 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <string.h>
 
 #include <cmocka.h>
 
 #include "keys.h"
 #include "list.h"
+#include "strlist.h"
 
 static const char *const names[] = { "mp5/test", "mp5/train",
     "mp5/validate", "mouth", "demo/train" };
@@ -128,6 +131,62 @@ test_key_names(void **state)
 	    "j, Down, PgDn, Shift-Tab, F1, Esc");
 }
 
+static void
+test_strlist_holds_copies(void **state)
+{
+	struct strlist l = STRLIST_INIT;
+	char name[16];
+
+	(void)state;
+	assert_int_equal(strlist_find(&l, "mp5/test"), -1);
+	/* More names than the first allocation holds. */
+	for (int k = 0; k < 40; k++) {
+		snprintf(name, sizeof name, "run-%d", k);
+		assert_int_equal(strlist_add(&l, name), 0);
+	}
+	snprintf(name, sizeof name, "changed");
+	assert_int_equal(l.n, 40);
+	assert_string_equal(l.v[0], "run-0");
+	assert_string_equal(l.v[39], "run-39");
+	assert_int_equal(strlist_find(&l, "run-17"), 17);
+	assert_int_equal(strlist_find(&l, "run-40"), -1);
+	/* The first of two equal names. */
+	assert_int_equal(strlist_add(&l, "run-3"), 0);
+	assert_int_equal(strlist_find(&l, "run-3"), 3);
+	strlist_clear(&l);
+	assert_null(l.v);
+	assert_int_equal(l.n, 0);
+	assert_int_equal(strlist_find(&l, "run-0"), -1);
+	/* Empty again, it is used again. */
+	assert_int_equal(strlist_add(&l, "mouth"), 0);
+	assert_int_equal(strlist_find(&l, "mouth"), 0);
+	strlist_clear(&l);
+}
+
+/* A run whose training set is unknown: a NULL entry keeps the list beside
+ * the runs' list aligned, and no name finds it. */
+static void
+test_strlist_no_name(void **state)
+{
+	struct strlist runs = STRLIST_INIT, trained_on = STRLIST_INIT;
+
+	(void)state;
+	assert_int_equal(strlist_add(&runs, "run-1"), 0);
+	assert_int_equal(strlist_add(&trained_on, NULL), 0);
+	assert_int_equal(strlist_add(&runs, "run-2"), 0);
+	assert_int_equal(strlist_add(&trained_on, "mp5/train"), 0);
+	assert_int_equal(trained_on.n, runs.n);
+	assert_null(trained_on.v[0]);
+	assert_string_equal(trained_on.v[1], "mp5/train");
+	assert_int_equal(strlist_find(&trained_on, "mp5/train"), 1);
+	assert_int_equal(strlist_find(&trained_on, ""), -1);
+	assert_int_equal(strlist_find(&trained_on, "run-1"), -1);
+	strlist_clear(&runs);
+	strlist_clear(&trained_on);
+	assert_null(trained_on.v);
+	assert_int_equal(trained_on.n, 0);
+}
+
 int
 main(void)
 {
@@ -136,6 +195,8 @@ main(void)
 		cmocka_unit_test(test_list_scroll_and_click),
 		cmocka_unit_test(test_list_filter_keeps_selection),
 		cmocka_unit_test(test_key_names),
+		cmocka_unit_test(test_strlist_holds_copies),
+		cmocka_unit_test(test_strlist_no_name),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);

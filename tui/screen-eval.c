@@ -6,7 +6,6 @@
 #include <curses.h>
 #include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "eval.h"
@@ -17,6 +16,7 @@
 #include "metrics.h"
 #include "store-run.h"
 #include "store-set.h"
+#include "strlist.h"
 #include "workbench.h"
 
 enum {
@@ -44,17 +44,22 @@ enum { CH_RUN, CH_SET, CH_OTHER, CH_COUNT };
 #define EVAL_X0 15
 #define EVAL_DIM_W 16
 
+/* The names the choices offer, read from the store together. */
+struct eval_names {
+	struct strlist runs;		/* runs with weights */
+	struct strlist trained_on;	/* each run's training set, or NULL */
+	struct strlist validated_on;	/* and its validation set */
+	struct strlist sets;		/* sets with a visual track and
+					 * utterances */
+	struct strlist all_sets;	/* every set */
+	struct strlist parents;		/* the set each was split from, or
+					 * NULL: for what a run saw */
+};
+
 static struct {
-	char **runs;		/* runs with weights */
-	int nruns;
-	char **trained_on;	/* each run's training set, or NULL */
-	char **validated_on;	/* and its validation set */
-	char **sets;		/* sets with a visual track and utterances */
-	int nsets;
-	char **all_sets;	/* every set, and the set each was split */
-	char **parents;		/* from (or NULL), for what a run saw */
-	int nall;
-	int pick[CH_COUNT];	/* CH_OTHER == nruns: none */
+	struct eval_names nm;
+	int loaded;		/* nm holds the store's names */
+	int pick[CH_COUNT];	/* CH_OTHER == NRUNS: none */
 	int focus;
 	struct featureset fs;	/* the chosen set, loaded */
 	int fs_loaded;
@@ -63,12 +68,21 @@ static struct {
 	int stale;		/* recompute before drawing */
 } e;
 
+#define NRUNS ((int)e.nm.runs.n)
+#define NSETS ((int)e.nm.sets.n)
+#define NALL ((int)e.nm.all_sets.n)
+#define RUN(k) (e.nm.runs.v[k])
+#define SET(k) (e.nm.sets.v[k])
+
 static void
-free_names(char **v, int n)
+names_clear(struct eval_names *nm)
 {
-	for (int k = 0; k < n; k++)
-		free(v[k]);
-	free(v);
+	strlist_clear(&nm->runs);
+	strlist_clear(&nm->trained_on);
+	strlist_clear(&nm->validated_on);
+	strlist_clear(&nm->sets);
+	strlist_clear(&nm->all_sets);
+	strlist_clear(&nm->parents);
 }
 
 static void
@@ -80,79 +94,71 @@ free_results(void)
 	e.have[0] = e.have[1] = 0;
 }
 
+/* Fill the empty nm from the store's runs and sets: 0, or -1 with err
+ * set (nm then holds what was added; the caller clears it). */
 static int
-find_name(char **v, int n, const char *name)
+names_read(struct tui *t, struct eval_names *nm, struct averr *err)
 {
-	for (int k = 0; k < n; k++)
-		if (strcmp(v[k], name) == 0)
-			return k;
-	return -1;
-}
-
-static int
-load_lists(struct tui *t)
-{
-	struct averr err;
 	struct run_info *runs;
 	struct set_summary *sets;
 	size_t nr, ns;
+	int rc = 0;
 
-	if (store_run_list(t->st, &runs, &nr, &err) != 0)
-		goto fail;
-	if (store_set_list(t->st, &sets, &ns, &err) != 0) {
+	if (store_run_list(t->st, &runs, &nr, err) != 0)
+		return -1;
+	if (store_set_list(t->st, &sets, &ns, err) != 0) {
 		store_run_list_free(runs, nr);
-		goto fail;
+		return -1;
 	}
-	free_names(e.runs, e.nruns);
-	free_names(e.trained_on, e.nruns);
-	free_names(e.validated_on, e.nruns);
-	free_names(e.sets, e.nsets);
-	e.runs = calloc(nr + 1, sizeof *e.runs);
-	e.trained_on = calloc(nr + 1, sizeof *e.trained_on);
-	e.validated_on = calloc(nr + 1, sizeof *e.validated_on);
-	e.sets = calloc(ns + 1, sizeof *e.sets);
-	e.nruns = e.nsets = 0;
-	for (size_t k = 0; e.runs != NULL && e.trained_on != NULL &&
-	    e.validated_on != NULL && k < nr; k++)
-		if (runs[k].has_weights) {
-			e.trained_on[e.nruns] = runs[k].train_set ?
-			    strdup(runs[k].train_set) : NULL;
-			e.validated_on[e.nruns] = runs[k].valid_set ?
-			    strdup(runs[k].valid_set) : NULL;
-			e.runs[e.nruns++] = strdup(runs[k].name);
-		}
-	for (size_t k = 0; e.sets != NULL && k < ns; k++)
-		if (sets[k].visual_dims > 0 && sets[k].utterances > 0)
-			e.sets[e.nsets++] = strdup(sets[k].name);
-	free_names(e.all_sets, e.nall);
-	free_names(e.parents, e.nall);
-	e.all_sets = calloc(ns + 1, sizeof *e.all_sets);
-	e.parents = calloc(ns + 1, sizeof *e.parents);
-	e.nall = 0;
-	for (size_t k = 0; e.all_sets != NULL && e.parents != NULL && k < ns;
-	    k++, e.nall++) {
-		e.all_sets[k] = strdup(sets[k].name);
-		e.parents[k] = sets[k].parent ? strdup(sets[k].parent) : NULL;
-	}
+	for (size_t k = 0; rc == 0 && k < nr; k++)
+		if (runs[k].has_weights && (strlist_add(&nm->runs,
+		    runs[k].name) != 0 || strlist_add(&nm->trained_on,
+		    runs[k].train_set) != 0 || strlist_add(&nm->validated_on,
+		    runs[k].valid_set) != 0))
+			rc = -1;
+	for (size_t k = 0; rc == 0 && k < ns; k++)
+		if ((sets[k].visual_dims > 0 && sets[k].utterances > 0 &&
+		    strlist_add(&nm->sets, sets[k].name) != 0) ||
+		    strlist_add(&nm->all_sets, sets[k].name) != 0 ||
+		    strlist_add(&nm->parents, sets[k].parent) != 0)
+			rc = -1;
 	store_run_list_free(runs, nr);
 	store_set_summaries_free(sets, ns);
+	if (rc != 0)
+		averr_set(err, "out of memory");
+	return rc;
+}
+
+/* Read the names afresh; on an error the names held stay. */
+static int
+load_lists(struct tui *t)
+{
+	struct eval_names nm = { STRLIST_INIT, STRLIST_INIT, STRLIST_INIT,
+	    STRLIST_INIT, STRLIST_INIT, STRLIST_INIT };
+	struct averr err;
+
+	if (names_read(t, &nm, &err) != 0) {
+		names_clear(&nm);
+		tui_error(t, "%s", err.msg);
+		return -1;
+	}
+	names_clear(&e.nm);
+	e.nm = nm;
+	e.loaded = 1;
 	return 0;
-fail:
-	tui_error(t, "%s", err.msg);
-	return -1;
 }
 
 /* Whether set a is b or was split, at some remove, from b. */
 static int
 within(const char *a, const char *b)
 {
-	for (int hops = 0; a != NULL && hops <= e.nall; hops++) {
+	for (int hops = 0; a != NULL && hops <= NALL; hops++) {
 		int k;
 
 		if (strcmp(a, b) == 0)
 			return 1;
-		k = find_name(e.all_sets, e.nall, a);
-		a = k >= 0 ? e.parents[k] : NULL;
+		k = strlist_find(&e.nm.all_sets, a);
+		a = k >= 0 ? e.nm.parents.v[k] : NULL;
 	}
 	return 0;
 }
@@ -164,10 +170,10 @@ seen_by(int k, const char *set)
 {
 	const char *used[2];
 
-	if (k >= e.nruns)
+	if (k >= NRUNS)
 		return 0;
-	used[0] = e.trained_on[k];
-	used[1] = e.validated_on[k];
+	used[0] = e.nm.trained_on.v[k];
+	used[1] = e.nm.validated_on.v[k];
 	for (int u = 0; u < 2; u++)
 		if (used[u] != NULL && (within(set, used[u]) ||
 		    within(used[u], set)))
@@ -196,21 +202,22 @@ pick_unseen_set(struct tui *t)
 	int run = e.pick[CH_RUN], best = -1, score = -1, k;
 	const char *valid;
 
-	if (e.nruns == 0 || e.nsets == 0)
+	if (NRUNS == 0 || NSETS == 0)
 		return;
-	if ((k = find_name(e.sets, e.nsets, t->sel.set)) >= 0 &&
+	if ((k = strlist_find(&e.nm.sets, t->sel.set)) >= 0 &&
 	    !seen_by(run, t->sel.set)) {
 		e.pick[CH_SET] = k;
 		return;
 	}
-	valid = e.validated_on[run] != NULL ? e.validated_on[run] : "";
-	for (k = 0; k < e.nsets; k++) {
+	if ((valid = e.nm.validated_on.v[run]) == NULL)
+		valid = "";
+	for (k = 0; k < NSETS; k++) {
 		int sc;
 
-		if (seen_by(run, e.sets[k]))
+		if (seen_by(run, SET(k)))
 			continue;
-		sc = 2 * same_prefix(e.sets[k], valid) +
-		    (strstr(e.sets[k], "test") != NULL);
+		sc = 2 * same_prefix(SET(k), valid) +
+		    (strstr(SET(k), "test") != NULL);
 		if (sc > score)
 			best = k, score = sc;
 	}
@@ -218,10 +225,10 @@ pick_unseen_set(struct tui *t)
 		e.pick[CH_SET] = best;
 		return;
 	}
-	e.pick[CH_SET] = (k = find_name(e.sets, e.nsets, valid)) >= 0 ? k : 0;
+	e.pick[CH_SET] = (k = strlist_find(&e.nm.sets, valid)) >= 0 ? k : 0;
 	e.focus = CH_SET;
 	tui_ask(t, "%s saw every set with a visual track: choose one (h/l)",
-	    e.runs[run]);
+	    RUN(run));
 }
 
 static void
@@ -231,10 +238,10 @@ eval_enter(struct tui *t)
 
 	if (load_lists(t) != 0)
 		return;
-	e.pick[CH_RUN] = e.nruns > 0 ? e.nruns - 1 : 0;
+	e.pick[CH_RUN] = NRUNS > 0 ? NRUNS - 1 : 0;
 	e.pick[CH_SET] = 0;
-	e.pick[CH_OTHER] = e.nruns;
-	if ((k = find_name(e.runs, e.nruns, t->sel.run)) >= 0)
+	e.pick[CH_OTHER] = NRUNS;
+	if ((k = strlist_find(&e.nm.runs, t->sel.run)) >= 0)
 		e.pick[CH_RUN] = k;
 	pick_unseen_set(t);
 	if (e.fs_loaded)
@@ -248,16 +255,8 @@ eval_leave(struct tui *t)
 {
 	(void)t;
 	free_results();
-	free_names(e.runs, e.nruns);
-	free_names(e.trained_on, e.nruns);
-	free_names(e.validated_on, e.nruns);
-	free_names(e.sets, e.nsets);
-	free_names(e.all_sets, e.nall);
-	free_names(e.parents, e.nall);
-	e.runs = e.sets = e.trained_on = e.validated_on = NULL;
-	e.all_sets = e.parents = NULL;
-	e.nall = 0;
-	e.nruns = e.nsets = 0;
+	names_clear(&e.nm);
+	e.loaded = 0;
 	if (e.fs_loaded)
 		featureset_free(&e.fs);
 	e.fs_loaded = 0;
@@ -271,14 +270,14 @@ compute(struct tui *t)
 
 	e.stale = 0;
 	free_results();
-	if (e.nruns == 0 || e.nsets == 0)
+	if (NRUNS == 0 || NSETS == 0)
 		return;
-	if (!e.fs_loaded || strcmp(e.fs.name, e.sets[e.pick[CH_SET]]) != 0) {
+	if (!e.fs_loaded || strcmp(e.fs.name, SET(e.pick[CH_SET])) != 0) {
 		if (e.fs_loaded)
 			featureset_free(&e.fs);
 		featureset_init(&e.fs);
 		e.fs_loaded = 0;
-		if (store_set_get(t->st, e.sets[e.pick[CH_SET]], &e.fs,
+		if (store_set_get(t->st, SET(e.pick[CH_SET]), &e.fs,
 		    &err) != 0) {
 			featureset_free(&e.fs);
 			tui_error(t, "%s", err.msg);
@@ -286,8 +285,8 @@ compute(struct tui *t)
 		}
 		e.fs_loaded = 1;
 	}
-	names[0] = e.runs[e.pick[CH_RUN]];
-	names[1] = e.pick[CH_OTHER] < e.nruns ? e.runs[e.pick[CH_OTHER]] : NULL;
+	names[0] = RUN(e.pick[CH_RUN]);
+	names[1] = e.pick[CH_OTHER] < NRUNS ? RUN(e.pick[CH_OTHER]) : NULL;
 	for (int k = 0; k < 2; k++) {
 		if (names[k] == NULL)
 			continue;
@@ -411,19 +410,19 @@ eval_draw(struct tui *t, int top, int rows, int cols)
 	int y = top, two;
 	const struct metrics_result *a = &e.res[0];
 
-	if (e.runs == NULL)
+	if (!e.loaded)
 		eval_enter(t);
 	if (e.stale)
 		compute(t);
-	if (e.nruns == 0 || e.nsets == 0) {
-		draw_text(y + 1, 1, cols - 2, COLOR_DIM, e.nruns == 0 ?
+	if (NRUNS == 0 || NSETS == 0) {
+		draw_text(y + 1, 1, cols - 2, COLOR_DIM, NRUNS == 0 ?
 		    "No trained run yet: train one on the Runs screen (n)." :
 		    "No set with a visual track and utterances to measure on.");
 		return;
 	}
-	val[CH_RUN] = e.runs[e.pick[CH_RUN]];
-	val[CH_SET] = e.sets[e.pick[CH_SET]];
-	val[CH_OTHER] = e.pick[CH_OTHER] < e.nruns ? e.runs[e.pick[CH_OTHER]] :
+	val[CH_RUN] = RUN(e.pick[CH_RUN]);
+	val[CH_SET] = SET(e.pick[CH_SET]);
+	val[CH_OTHER] = e.pick[CH_OTHER] < NRUNS ? RUN(e.pick[CH_OTHER]) :
 	    "(none)";
 	for (int c = 0, x = 1; c < CH_COUNT; c++) {
 		draw_text(y, x, 8, COLOR_HEADING, "%s", what[c]);
@@ -469,8 +468,8 @@ static int
 eval_key(struct tui *t, int action, int ch)
 {
 	int *p = &e.pick[e.focus];
-	int n = e.focus == CH_SET ? e.nsets : e.focus == CH_OTHER ?
-	    e.nruns + 1 : e.nruns;
+	int n = e.focus == CH_SET ? NSETS : e.focus == CH_OTHER ?
+	    NRUNS + 1 : NRUNS;
 
 	(void)ch;
 	switch (action) {
@@ -488,19 +487,19 @@ eval_key(struct tui *t, int action, int ch)
 		if (e.focus == CH_OTHER && *p == e.pick[CH_RUN] && n > 0)
 			*p = (*p + (action == ACT_VALUE_NEXT ? 1 : n - 1)) % n;
 		if (e.focus == CH_RUN && e.pick[CH_OTHER] == *p)
-			e.pick[CH_OTHER] = e.nruns;
+			e.pick[CH_OTHER] = NRUNS;
 		e.stale = 1;
-		if (e.nruns > 0)
+		if (NRUNS > 0)
 			snprintf(t->sel.run, sizeof t->sel.run, "%s",
-			    e.runs[e.pick[CH_RUN]]);
-		if (e.nsets > 0)
+			    RUN(e.pick[CH_RUN]));
+		if (NSETS > 0)
 			snprintf(t->sel.set, sizeof t->sel.set, "%s",
-			    e.sets[e.pick[CH_SET]]);
+			    SET(e.pick[CH_SET]));
 		return 1;
 	case ACT_STORE:
 		if (e.have[0]) {
-			char *argv[] = { "eval", e.runs[e.pick[CH_RUN]], "--on",
-			    e.sets[e.pick[CH_SET]], NULL };
+			char *argv[] = { "eval", RUN(e.pick[CH_RUN]), "--on",
+			    SET(e.pick[CH_SET]), NULL };
 
 			if (tui_spawn(t, argv) > 0)
 				tui_status(t, "storing the evaluation of %s on "
@@ -517,25 +516,25 @@ eval_tick(struct tui *t)
 {
 	static int polls;
 	char run[TUI_NAME_MAX], other[TUI_NAME_MAX], set[TUI_NAME_MAX];
-	int before = e.nruns, k;
+	int before = NRUNS, k;
 
 	/* Every two seconds: a run that finished elsewhere becomes a
 	 * choice; the choices made stay. */
 	if (++polls % 8 != 0)
 		return 0;
-	snprintf(run, sizeof run, "%s", e.nruns ? e.runs[e.pick[CH_RUN]] : "");
-	snprintf(other, sizeof other, "%s", e.pick[CH_OTHER] < e.nruns ?
-	    e.runs[e.pick[CH_OTHER]] : "");
-	snprintf(set, sizeof set, "%s", e.nsets ? e.sets[e.pick[CH_SET]] : "");
-	if (load_lists(t) != 0 || e.nruns == before)
+	snprintf(run, sizeof run, "%s", NRUNS ? RUN(e.pick[CH_RUN]) : "");
+	snprintf(other, sizeof other, "%s", e.pick[CH_OTHER] < NRUNS ?
+	    RUN(e.pick[CH_OTHER]) : "");
+	snprintf(set, sizeof set, "%s", NSETS ? SET(e.pick[CH_SET]) : "");
+	if (load_lists(t) != 0 || NRUNS == before)
 		return 0;
-	e.pick[CH_RUN] = (k = find_name(e.runs, e.nruns, run)) >= 0 ? k :
-	    e.nruns - 1;
-	e.pick[CH_OTHER] = (k = find_name(e.runs, e.nruns, other)) >= 0 ? k :
-	    e.nruns;
-	e.pick[CH_SET] = (k = find_name(e.sets, e.nsets, set)) >= 0 ? k : 0;
+	e.pick[CH_RUN] = (k = strlist_find(&e.nm.runs, run)) >= 0 ? k :
+	    NRUNS - 1;
+	e.pick[CH_OTHER] = (k = strlist_find(&e.nm.runs, other)) >= 0 ? k :
+	    NRUNS;
+	e.pick[CH_SET] = (k = strlist_find(&e.nm.sets, set)) >= 0 ? k : 0;
 	if (e.pick[CH_OTHER] == e.pick[CH_RUN])
-		e.pick[CH_OTHER] = e.nruns;
+		e.pick[CH_OTHER] = NRUNS;
 	e.stale = 1;
 	return 1;
 }

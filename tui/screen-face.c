@@ -6,7 +6,6 @@
 #include <curses.h>
 #include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "colour.h"
@@ -18,6 +17,7 @@
 #include "meshfit.h"
 #include "rig.h"
 #include "store-face.h"
+#include "strlist.h"
 #include "workbench.h"
 
 enum {
@@ -70,8 +70,7 @@ static const struct tui_key face_keys[] = {
 };
 
 static struct {
-	char **faces;
-	int nfaces;
+	struct strlist faces;
 	int face;
 	struct face fc;		/* as stored */
 	int loaded;		/* fc and rig are set up */
@@ -89,15 +88,7 @@ static struct {
 	int img_y, img_x, img_cols, img_rows;	/* where the image is */
 } fv;
 
-static void
-free_faces(void)
-{
-	for (int k = 0; k < fv.nfaces; k++)
-		free(fv.faces[k]);
-	free(fv.faces);
-	fv.faces = NULL;
-	fv.nfaces = 0;
-}
+#define NFACES ((int)fv.faces.n)
 
 static void
 drop_preview(void)
@@ -132,7 +123,7 @@ load(struct tui *t, int k)
 	fv.edited = 0;
 	memset(fv.vis, 0, sizeof fv.vis);
 	memset(&fv.rig, 0, sizeof fv.rig);
-	if (store_face_get(t->st, fv.faces[k], &fv.fc, &err) != 0) {
+	if (store_face_get(t->st, fv.faces.v[k], &fv.fc, &err) != 0) {
 		tui_error(t, "%s", err.msg);
 		return;
 	}
@@ -155,26 +146,25 @@ face_enter(struct tui *t)
 	struct face_summary *list;
 	size_t n;
 	struct averr err;
-	int k = 0;
+	int k, rc = 0;
 
 	unload();
-	free_faces();
+	strlist_clear(&fv.faces);
 	if (store_face_list(t->st, &list, &n, &err) != 0) {
 		tui_error(t, "%s", err.msg);
 		return;
 	}
-	fv.faces = calloc(n + 1, sizeof *fv.faces);
-	for (size_t i = 0; fv.faces != NULL && i < n; i++) {
-		fv.faces[fv.nfaces] = strdup(list[i].name);
-		if (fv.faces[fv.nfaces] == NULL)
-			break;
-		if (strcmp(list[i].name, t->sel.face) == 0)
-			k = fv.nfaces;
-		fv.nfaces++;
-	}
+	for (size_t i = 0; rc == 0 && i < n; i++)
+		rc = strlist_add(&fv.faces, list[i].name);
 	store_face_summaries_free(list, n);
-	if (fv.nfaces > 0)
-		load(t, k);
+	if (rc != 0) {
+		strlist_clear(&fv.faces);
+		tui_error(t, "out of memory");
+		return;
+	}
+	k = strlist_find(&fv.faces, t->sel.face);
+	if (NFACES > 0)
+		load(t, k >= 0 ? k : 0);
 }
 
 static void
@@ -182,7 +172,7 @@ face_leave(struct tui *t)
 {
 	(void)t;
 	unload();
-	free_faces();
+	strlist_clear(&fv.faces);
 }
 
 /* The image shown: the neutral image, or the rig's frame at vis over the
@@ -242,7 +232,7 @@ face_draw(struct tui *t, int top, int rows, int cols)
 	int v = fv.vertex;
 
 	if (!fv.loaded) {
-		draw_text(top + 1, 1, cols - 2, COLOR_DIM, fv.nfaces == 0 ?
+		draw_text(top + 1, 1, cols - 2, COLOR_DIM, NFACES == 0 ?
 		    "No faces: import one with 'avanim import face'." :
 		    "The face cannot be shown.");
 		return;
@@ -444,8 +434,8 @@ face_key(struct tui *t, int action, int ch)
 		memset(fv.vis, 0, sizeof fv.vis);
 		return 1;
 	case ACT_NEXT_FACE:
-		if (fv.nfaces > 0)
-			load(t, (fv.face + 1) % fv.nfaces);
+		if (NFACES > 0)
+			load(t, (fv.face + 1) % NFACES);
 		return 1;
 	case ACT_SAVE:
 		fv.save_name[0] = '\0';

@@ -16,6 +16,7 @@
 #include "run.h"
 #include "store-run.h"
 #include "store-set.h"
+#include "strlist.h"
 #include "train-opts.h"
 #include "train.h"
 #include "workbench.h"
@@ -87,8 +88,7 @@ static struct {
 	/* The form. */
 	int form;
 	int field;
-	char **sets;			/* sets with a visual track */
-	int nsets;
+	struct strlist sets;		/* sets with a visual track */
 	int train_set, valid_set;
 	struct form_field fields[FORM_FIELDS_MAX];
 	int nfields;
@@ -148,15 +148,7 @@ free_detail(void)
 	r.detail = 0;
 }
 
-static void
-free_form_sets(void)
-{
-	for (int k = 0; k < r.nsets; k++)
-		free(r.sets[k]);
-	free(r.sets);
-	r.sets = NULL;
-	r.nsets = 0;
-}
+#define NSETS ((int)r.sets.n)
 
 static int
 reload(struct tui *t)
@@ -225,7 +217,7 @@ runs_leave(struct tui *t)
 	(void)t;
 	free_detail();
 	free_runs();
-	free_form_sets();
+	strlist_clear(&r.sets);
 	list_free(&r.list);
 	r.form = 0;
 	r.loaded = 0;
@@ -505,10 +497,10 @@ static const char *
 field_value(int f)
 {
 	if (f == F_TRAIN)
-		return r.nsets ? r.sets[r.train_set] : "(no set with a visual "
+		return NSETS ? r.sets.v[r.train_set] : "(no set with a visual "
 		    "track)";
 	if (f == F_VALID)
-		return r.nsets ? r.sets[r.valid_set] : "";
+		return NSETS ? r.sets.v[r.valid_set] : "";
 	if (f == F_NAME && r.fields[f].value[0] == '\0')
 		return "(run-N)";
 	return r.fields[f].value;
@@ -598,24 +590,29 @@ open_form(struct tui *t)
 	struct averr err;
 	struct set_summary *s;
 	size_t n;
+	int rc = 0;
 
-	free_form_sets();
+	strlist_clear(&r.sets);
 	if (store_set_list(t->st, &s, &n, &err) != 0) {
 		tui_error(t, "%s", err.msg);
 		return;
 	}
-	r.sets = calloc(n + 1, sizeof *r.sets);
-	for (size_t k = 0; r.sets != NULL && k < n; k++)
+	for (size_t k = 0; rc == 0 && k < n; k++)
 		if (s[k].visual_dims > 0)
-			r.sets[r.nsets++] = strdup(s[k].name);
+			rc = strlist_add(&r.sets, s[k].name);
 	store_set_summaries_free(s, n);
+	if (rc != 0) {
+		strlist_clear(&r.sets);
+		tui_error(t, "out of memory");
+		return;
+	}
 	/* Defaults: a set named like ".../train" and ".../validate". */
 	r.train_set = 0;
 	r.valid_set = 0;
-	for (int k = 0; k < r.nsets; k++) {
-		if (strstr(r.sets[k], "train") != NULL)
+	for (int k = 0; k < NSETS; k++) {
+		if (strstr(r.sets.v[k], "train") != NULL)
 			r.train_set = k;
-		if (strstr(r.sets[k], "valid") != NULL)
+		if (strstr(r.sets.v[k], "valid") != NULL)
 			r.valid_set = k;
 	}
 	form_fields();
@@ -634,9 +631,9 @@ form_argv(char **argv, int n)
 
 	argv[a++] = "train";
 	argv[a++] = "--train";
-	argv[a++] = r.sets[r.train_set];
+	argv[a++] = r.sets.v[r.train_set];
 	argv[a++] = "--valid";
-	argv[a++] = r.sets[r.valid_set];
+	argv[a++] = r.sets.v[r.valid_set];
 	if (r.fields[F_NAME].value[0] != '\0') {
 		argv[a++] = "--name";
 		argv[a++] = r.fields[F_NAME].value;
@@ -662,16 +659,16 @@ start_run(struct tui *t)
 {
 	char *argv[2 * FORM_FIELDS_MAX + 8];
 
-	if (r.nsets == 0) {
+	if (NSETS == 0) {
 		tui_error(t, "no set with a visual track to train on");
 		return;
 	}
 	form_argv(argv, (int)(sizeof argv / sizeof argv[0]));
 	if (tui_spawn(t, argv) > 0) {
 		tui_status(t, "training %s in the background",
-		    r.sets[r.train_set]);
+		    r.sets.v[r.train_set]);
 		r.form = 0;
-		free_form_sets();
+		strlist_clear(&r.sets);
 		/* The new run is the last: select it when it shows. */
 		r.select_new = (int)r.nruns + 1;
 	}
@@ -683,10 +680,10 @@ form_change(int f, int dir)
 {
 	struct form_field *ff = &r.fields[f];
 
-	if (f == F_TRAIN && r.nsets > 0)
-		r.train_set = (r.train_set + dir + r.nsets) % r.nsets;
-	else if (f == F_VALID && r.nsets > 0)
-		r.valid_set = (r.valid_set + dir + r.nsets) % r.nsets;
+	if (f == F_TRAIN && NSETS > 0)
+		r.train_set = (r.train_set + dir + NSETS) % NSETS;
+	else if (f == F_VALID && NSETS > 0)
+		r.valid_set = (r.valid_set + dir + NSETS) % NSETS;
 	else if (f >= F_OPTS && ff->opt->arg == NULL)
 		snprintf(ff->value, sizeof ff->value, "%s",
 		    strcmp(ff->value, "yes") == 0 ? "no" : "yes");
@@ -735,7 +732,7 @@ form_key(struct tui *t, int ch)
 		return 0;	/* the help */
 	case 27:
 		r.form = 0;
-		free_form_sets();
+		strlist_clear(&r.sets);
 		return 1;
 	case '\n':
 	case '\r':
