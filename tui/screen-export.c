@@ -17,7 +17,9 @@
 #include "featureset.h"
 #include "keys.h"
 #include "list.h"
+#include "outfile.h"
 #include "progress.h"
+#include "run.h"
 #include "store-export.h"
 #include "store-face.h"
 #include "store-set.h"
@@ -162,14 +164,16 @@ export_leave(struct tui *t)
 	x.loaded = 0;
 }
 
-/* Write the set's own track where render reads it: OUT/track.csv. */
+/* Write the track to render (the chosen run's prediction, or the set's
+ * own) where render reads it: OUT/track.csv, whole or not at all. */
 static int
 write_track(struct tui *t, char *path, size_t n)
 {
 	struct averr err;
 	struct featureset fs;
 	struct matrix track;
-	FILE *fp;
+	struct outfile f;
+	char note[RUN_WHY_MAX + 256];
 	int rc;
 
 	if (mkdir(x.out, 0777) != 0 && errno != EEXIST) {
@@ -179,19 +183,26 @@ write_track(struct tui *t, char *path, size_t n)
 	snprintf(path, n, "%s/track.csv", x.out);
 	featureset_init(&fs);
 	if (store_set_get(t->st, t->sel.set, &fs, &err) != 0 ||
-	    track_of(t->st, t->sel.run, &fs, &track, &err) != 0) {
+	    track_of(t->st, t->sel.run, &fs, &track, note, sizeof note,
+	    &err) != 0) {
 		featureset_free(&fs);
 		tui_error(t, "%s", err.msg);
 		return -1;
 	}
 	featureset_free(&fs);
-	fp = fopen(path, "w");
-	rc = fp != NULL ? csv_write(fp, &track, "w,h1,h2") : -1;
-	if (fp != NULL && fclose(fp) != 0)
-		rc = -1;
+	rc = outfile_open(&f, path, &err);
+	if (rc == 0 && csv_write(f.fp, &track, "w,h1,h2") != 0) {
+		outfile_abandon(&f);
+		rc = averr_set(&err, "%s: cannot write: %s", path,
+		    strerror(errno));
+	} else if (rc == 0) {
+		rc = outfile_commit(&f, 1, &err);
+	}
 	matrix_free(&track);
 	if (rc != 0)
-		tui_error(t, "%s: cannot write: %s", path, strerror(errno));
+		tui_error(t, "%s", err.msg);
+	else if (note[0] != '\0')
+		tui_status(t, "%s", note);
 	return rc;
 }
 

@@ -20,6 +20,7 @@
 #include "store-face.h"
 #include "store-run.h"
 #include "store-set.h"
+#include "run.h"
 #include "strlist.h"
 #include "track.h"
 #include "frame.h"
@@ -176,6 +177,7 @@ static void
 load(struct tui *t)
 {
 	struct averr err;
+	char note[RUN_WHY_MAX + 256];
 
 	unload();
 	p.loaded = 1;
@@ -200,8 +202,10 @@ load(struct tui *t)
 		}
 	}
 	if (track_of(t->st, p.run < 0 ? NULL : p.runs.v[p.run], &p.fs, &p.track,
-	    &err) != 0)
+	    note, sizeof note, &err) != 0)
 		tui_status(t, "%s", err.msg);
+	else if (note[0] != '\0')
+		tui_status(t, "%s", note);
 	if (p.frame >= (int)p.track.rows)
 		p.frame = 0;
 	snprintf(t->sel.set, sizeof t->sel.set, "%s", p.sets.v[p.set]);
