@@ -50,6 +50,7 @@ const struct cmd_entry cmd_train_entry = {
 struct live {
 	struct run_record rec;
 	int nnets, max_epochs;
+	struct train_pace pace;
 	struct progress_bar bar;
 	int failed;
 };
@@ -65,9 +66,12 @@ on_epoch(void *ctx, const struct train_epoch *e)
 		lv->failed = 1;
 		return 1;
 	}
+	/* How far by what the algorithm will really do (the stopping rule,
+	 * from the networks done), as the workbench shows it. */
+	train_pace_add(&lv->pace, e);
 	snprintf(stage, sizeof stage, "net %d/%d", e->net + 1, lv->nnets);
-	progress_bar_update(&lv->bar, e->net + (double)e->epoch /
-	    lv->max_epochs, lv->nnets, stage);
+	progress_bar_update(&lv->bar, lv->nnets * train_pace_fraction(
+	    &lv->pace, lv->nnets, lv->max_epochs), lv->nnets, stage);
 	return cmd_stopped() != 0;
 }
 
@@ -261,6 +265,7 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		goto restore;
 	lv.nnets = lv.rec.nnets;
 	lv.max_epochs = a.o.max_epochs;
+	train_pace_init(&lv.pace);
 	progress_bar_init(&lv.bar, stderr);
 	a.o.trace = train_trace_open();
 	trc = train_model(&model, &tr, &va, &a.o, on_epoch, &lv, &res, &err);

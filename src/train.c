@@ -962,31 +962,53 @@ double
 train_progress(const struct train_epoch *e, size_t n, int nets,
     int max_epochs)
 {
-	int net = -1, epochs = 0, done = 0, done_epochs = 0;
+	struct train_pace p;
+
+	train_pace_init(&p);
+	for (size_t k = 0; k < n; k++)
+		train_pace_add(&p, &e[k]);
+	return train_pace_fraction(&p, nets, max_epochs);
+}
+
+void
+train_pace_init(struct train_pace *p)
+{
+	p->net = -1;
+	p->epochs = p->done = p->done_epochs = 0;
+}
+
+void
+train_pace_add(struct train_pace *p, const struct train_epoch *e)
+{
+	if (e->net != p->net) {
+		if (p->net >= 0) {
+			p->done++;
+			p->done_epochs += p->epochs;
+		}
+		p->net = e->net;
+		p->epochs = 0;
+	}
+	if (e->epoch > p->epochs)
+		p->epochs = e->epoch;
+}
+
+double
+train_pace_fraction(const struct train_pace *p, int nets, int max_epochs)
+{
 	double expect, cur;
 
 	if (nets < 1)
 		nets = 1;
-	for (size_t k = 0; k < n; k++) {
-		if (e[k].net != net) {
-			if (net >= 0)
-				done++, done_epochs += epochs;
-			net = e[k].net;
-			epochs = 0;
-		}
-		if (e[k].epoch > epochs)
-			epochs = e[k].epoch;
-	}
-	if (net < 0)
+	if (p->net < 0)
 		return 0;
 	/* The networks done show how long one takes under the stopping
 	 * rule; before the first is done, the epoch limit is all there is. */
-	expect = done > 0 ? (double)done_epochs / done : max_epochs;
+	expect = p->done > 0 ? (double)p->done_epochs / p->done : max_epochs;
 	if (max_epochs > 0 && expect > max_epochs)
 		expect = max_epochs;
-	cur = expect > 0 ? epochs / expect : 0;
+	cur = expect > 0 ? p->epochs / expect : 0;
 	if (cur > 0.99)
 		cur = 0.99;
-	cur = (net + cur) / nets;
+	cur = (p->net + cur) / nets;
 	return cur < 1 ? cur : 0.99;
 }

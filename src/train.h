@@ -233,6 +233,18 @@ int train_model(struct model *model, const struct featureset *train,
  * max_epochs before the first is done). Under 1 while training, and it
  * grows as epochs come within a network.
  */
+/* The same, an epoch at a time: what train_progress keeps of the epochs
+ * (init, then add each epoch as it comes). */
+struct train_pace {
+	int net;		/* the current network, -1 before any */
+	int epochs;		/* its epochs so far */
+	int done, done_epochs;	/* the networks done and their epochs */
+};
+void train_pace_init(struct train_pace *p);
+void train_pace_add(struct train_pace *p, const struct train_epoch *e);
+double train_pace_fraction(const struct train_pace *p, int nets,
+    int max_epochs);
+
 double train_progress(const struct train_epoch *e, size_t n, int nets,
     int max_epochs);
 

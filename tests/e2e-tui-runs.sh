@@ -2,9 +2,8 @@
 # Runs in the workbench at 80x24 while they train: the best epoch is "-"
 # until there is one, and the progress counts what the algorithm really
 # does (LM with an epoch limit of 99999 stops each network early on its
-# validation error: after the first of 9 networks the run is at least
-# 1/9 done, not 0%); a cancelled run from the form: its message is in the
-# status line.
+# validation error: after the first network the run is more than a ninth
+# done, not 0%), in the workbench and in train's own progress bar.
 . "$top_srcdir/tests/lib.sh"
 need_course
 
@@ -29,6 +28,24 @@ pct=$(screen | grep -o ' [0-9]*%' | head -1 | tr -d ' %')
 ep=$(screen | sed -n 's/^ \([0-9]*\) epochs (at most 99999.*/\1/p')
 [ -n "$ep" ] && [ "$ep" -lt 5000 ] && pass "at $pct% after $ep epochs (of at most 899991)" ||
 	fail "epochs: '$ep'"
+# The command line's own bar (the trainer's terminal) counts the same way:
+# within network K (from the second) it moves on by that network's epochs
+# over what those done took, so it passes (K - 1)/N + 3% (counting
+# against the limit of 99999 epochs it would sit at (K - 1)/N).
+bar_ahead() {
+	$T capture-pane -p -t trainer | grep -o 'net [0-9]*/[0-9]* *\[.*\] *[0-9]*%' |
+		tail -1 | awk '{ split($2, k, "/"); p = $NF; sub(/%/, "", p)
+		    ok = k[1] >= 2 && p * k[2] > 100 * (k[1] - 1) + 3 * k[2] }
+		    END { exit !ok }'
+}
+n=0
+until bar_ahead || [ $n -gt "$TUI_WAIT" ]; do sleep 0.05; n=$((n + 1)); done
+if bar_ahead; then
+	pass "train's bar moves within a network by the pace of those done"
+else
+	fail "train's bar is not ahead of (K - 1)/N within network K:"
+	$T capture-pane -p -t trainer | sed 's/^/  | /'
+fi
 keys c
 wait_for 'cancel run slow\?' "c asks"
 keys y
