@@ -5,10 +5,8 @@
 
 #include "fuzz.h"
 
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "matfile.h"
 
@@ -18,24 +16,9 @@ fuzz_mat73(const uint8_t *data, size_t size)
 	static char path[64];
 	struct matfile_av av;
 	struct averr err;
-	FILE *fp;
 	int v73 = size >= 128 && data[124] == 0x00 && data[125] == 0x02;
 
-	if (path[0] == '\0') {
-		int fd;
-
-		snprintf(path, sizeof path, "/tmp/avanim-fuzz-mat73.XXXXXX");
-		fd = mkstemp(path);
-		if (fd < 0)
-			abort();
-		close(fd);
-	}
-	fp = fopen(path, "wb");
-	if (fp == NULL)
-		abort();
-	if (size > 0 && fwrite(data, 1, size, fp) != size)
-		abort();
-	fclose(fp);
+	fuzz_input_file(path, "mat73", data, size);
 	if (matfile_read_av(path, &av, &err) == 0) {
 		if (v73)
 			abort();	/* v7.3 reached libhdf5 */

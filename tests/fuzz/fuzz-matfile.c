@@ -4,10 +4,8 @@
 
 #include "fuzz.h"
 
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "matfile.h"
 
@@ -17,23 +15,8 @@ fuzz_matfile(const uint8_t *data, size_t size)
 	static char path[64];
 	struct matfile_av av;
 	struct averr err;
-	FILE *fp;
 
-	if (path[0] == '\0') {
-		int fd;
-
-		snprintf(path, sizeof path, "/tmp/avanim-fuzz-mat.XXXXXX");
-		fd = mkstemp(path);
-		if (fd < 0)
-			abort();
-		close(fd);
-	}
-	fp = fopen(path, "wb");
-	if (fp == NULL)
-		abort();
-	if (size > 0 && fwrite(data, 1, size, fp) != size)
-		abort();
-	fclose(fp);
+	fuzz_input_file(path, "mat", data, size);
 	if (matfile_read_av(path, &av, &err) == 0) {
 		if (av.train_visual.cols != 3 || av.train_audio.cols < 2 ||
 		    av.test_audio.cols != av.train_audio.cols)
