@@ -86,8 +86,9 @@ expect_demo 'video\.y4m \(no ffmpeg' "without ffmpeg the demo says so"
 [ -s "$TMP/out2/video/video.y4m" ] && head -c 9 "$TMP/out2/video/video.y4m" |
 	grep -q YUV4MPEG2 && pass "a Y4M video without ffmpeg" ||
 	fail "no Y4M video without ffmpeg"
-[ "$(sha demo/train)" = "$first" ] && pass "the same seed gives the same corpus" ||
-	fail "the corpus changed between runs with the same seed"
+second=$(sha demo/train)
+[ "$second" = "$first" ] && pass "the same seed gives the same corpus" ||
+	fail "the corpus changed between runs with the same seed: '$first', then '$second' (show said: $(head -c 300 "$TMP/err"))"
 cmp -s "$TMP/out1/test.wav" "$TMP/out2/test.wav" && pass "the same speech" ||
 	fail "test.wav differs between runs"
 cmp -s "$TMP/out1/mouth.png" "$TMP/out2/mouth.png" && pass "the same mouth" ||
