@@ -74,9 +74,9 @@ main(int argc, char **argv)
 	size_t done = 0;
 	long long bytes = -1;
 
-	if (argc != 6) {
+	if (argc != 6 && argc != 7) {
 		fprintf(stderr, "usage: bench-render MESH IMAGE TRACK.csv "
-		    "FORMAT OUTDIR\n");
+		    "FORMAT OUTDIR [drawn]\n");
 		return 2;
 	}
 	memset(&o, 0, sizeof o);
@@ -95,8 +95,16 @@ main(int argc, char **argv)
 		goto fail;
 	o.dir = argv[5];
 	o.fps = 29.97;
+#ifdef AVANIM_FRAME_H
+	/* The neutral image inside the mouth, as avanim rendered before it
+	 * drew the inside, unless "drawn" is asked for. */
 	o.look.outside = WARP_OUTSIDE_SOURCE;
-	o.look.interior = frame_default_interior(&rig);
+	o.look.interior = argc > 6 && strcmp(argv[6], "drawn") == 0 ?
+	    frame_default_interior(&rig) : INTERIOR_SOURCE;
+#else
+	/* An avanim from before the frame stages. */
+	o.outside = WARP_OUTSIDE_SOURCE;
+#endif
 	c0 = clock_s(CLOCK_PROCESS_CPUTIME_ID);
 	w0 = clock_s(CLOCK_MONOTONIC);
 	do {

@@ -88,30 +88,35 @@ goal() {
 }
 
 # --- data ---------------------------------------------------------------
+# Each binary makes its own store (an older avanim cannot read a newer
+# store's schema) from the same MAT-file, and trains in it.
 . "$top_srcdir/tests/honest-split.sh"
-DB="$TMP/s.db"
+for side in new old; do
+	if [ $side = new ]; then AVANIM=$NEW; else AVANIM=$OLD; fi
+	if ! honest_split "$TMP/$side.db" >"$TMP/split.log" 2>&1 ||
+	    ! "$AVANIM" -d "$TMP/$side.db" segment mp5/train --labels 1234567890 >/dev/null 2>&1 ||
+	    ! "$AVANIM" -d "$TMP/$side.db" import face --image "$ECE417_DIR/mouth.png" \
+		--mesh "$ECE417_DIR/mesh.txt" --name mouth >/dev/null; then
+		echo "skipped: could not set up the $side store: $(tail -3 "$TMP/split.log")"
+		exit 0
+	fi
+done
 AVANIM=$NEW
-if ! honest_split "$DB" >"$TMP/split.log" 2>&1 ||
-    ! "$NEW" -d "$DB" segment mp5/train --labels 1234567890 >/dev/null 2>&1 ||
-    ! "$NEW" -d "$DB" import face --image "$ECE417_DIR/mouth.png" \
-	--mesh "$ECE417_DIR/mesh.txt" --name mouth >/dev/null; then
-	echo "skipped: could not set up the store: $(tail -3 "$TMP/split.log")"
-	exit 0
-fi
-# Each binary trains in its own copy, so that neither sees the other's
-# runs.
-cp "$DB" "$TMP/old.db"
-cp "$DB" "$TMP/new.db"
 
 echo
 echo "side by side: this tree (new) and $BASE (old), one run, CPU seconds"
 echo
 row "" new old "old/new" peer
 # --- training -------------------------------------------------------------
-# A fresh run name each time.
-TRAIN='exec "$0" -d "$1" train --train hs/train --valid hs/valid --seed 1 --name "t$(date +%s%N)"'
-tn=$(cpu sh -c "$TRAIN" "$NEW" "$TMP/new.db")
-to=$(cpu sh -c "$TRAIN" "$OLD" "$TMP/old.db")
+# The same work on both sides: the older avanim's default (rprop, hidden
+# 20, one network per dimension, a committee of 3 stopped on the
+# validation set, at most 1000 epochs, 6 failed checks, no context), which
+# the newer one makes with these options; a fresh run name each time.
+OLDDEF="--algo rprop --per-dim --committee 3 --committee-by valid --epochs 1000 --context 0 --deltas none --noise 0 --center-targets none --patience 6 --check-every 1"
+TRAIN='exec "$0" -d "$1" train --train hs/train --valid hs/valid --seed 1 --name "t$(date +%s%N)" $2'
+tn=$(cpu sh -c "$TRAIN" "$NEW" "$TMP/new.db" "$OLDDEF")
+to=$(cpu sh -c "$TRAIN" "$OLD" "$TMP/old.db" "")
+td=$(cpu sh -c "$TRAIN" "$NEW" "$TMP/new.db" "")
 peer="-"
 if [ -x "$top_builddir/bench/fann-train" ] &&
     "$PY" "$top_srcdir/bench/split-csv.py" "$MAT" "$TMP/split.log" "$TMP" \
@@ -123,15 +128,20 @@ if [ -x "$top_builddir/bench/fann-train" ] &&
 	    "${sil#*,}" 1 "$TMP/fann.csv")
 	peer="$peer FANN*"
 fi
-row "train, default (rprop, committee 3), s" "$tn" "$to" "$(ratio "$to" "$tn")" "$peer"
-cn=$(cpu "$NEW" -d "$TMP/new.db" cv --on mp5/train --by repetition)
+row "train, the old default (rprop, committee 3), s" "$tn" "$to" "$(ratio "$to" "$tn")" "$peer"
+row "  train, today's default recipe, s" "$td" "" "" ""
+# shellcheck disable=SC2086
+cn=$(cpu "$NEW" -d "$TMP/new.db" cv --on mp5/train --by repetition $OLDDEF)
 co=$(cpu "$OLD" -d "$TMP/old.db" cv --on mp5/train --by repetition)
-row "cv, 8 folds by repetition, s" "$cn" "$co" "$(ratio "$co" "$cn")" "-"
+cd_=$(cpu "$NEW" -d "$TMP/new.db" cv --on mp5/train --by repetition)
+row "cv, 8 folds by repetition, the old default, s" "$cn" "$co" "$(ratio "$co" "$cn")" "-"
+row "  cv, today's default recipe, s" "$cd_" "" "" ""
 # The same seed's tracks.
 for side in new old; do
-	if [ $side = new ]; then b=$NEW; else b=$OLD; fi
+	if [ $side = new ]; then b=$NEW opts=$OLDDEF; else b=$OLD opts=; fi
+	# shellcheck disable=SC2086
 	"$b" -d "$TMP/$side.db" train --train hs/train --valid hs/valid \
-	    --seed 1 --name same >"$TMP/same.log" 2>&1 &&
+	    --seed 1 --name same $opts >"$TMP/same.log" 2>&1 &&
 	"$b" -d "$TMP/$side.db" predict same --on mp5/test \
 	    -o "$TMP/p-$side.csv" >>"$TMP/same.log" 2>&1 ||
 		echo "  ($side: $(tail -1 "$TMP/same.log"))"
@@ -144,11 +154,14 @@ echo "  largest change of the seed-1 track, new vs old: $diff px over the 456 fr
 echo "  (* FANN: one network, 1 RPROP net per dimension, as bench-train)"
 
 # --- rendering -------------------------------------------------------------
+# The same frames on both sides: the neutral image inside the mouth (the
+# older avanim drew no inside); the drawn inside, today's default for the
+# course's rig, on a row of its own.
 cp "$TMP/p-new.csv" "$TMP/run.csv" || exit 0
-render_fig() { # DRIVER MESH IMAGE TRACK FORMAT: "cpu_fps wall_fps bytes"
+render_fig() { # DRIVER MESH IMAGE TRACK FORMAT [drawn]: "cpu_fps wall_fps bytes"
 	[ -n "$1" ] && [ -x "$1" ] || { echo "- - -"; return; }
 	rm -rf "$TMP/out"
-	"$1" "$2" "$3" "$4" "$5" "$TMP/out" >"$TMP/r.out" 2>&1 ||
+	"$1" "$2" "$3" "$4" "$5" "$TMP/out" ${6:+"$6"} >"$TMP/r.out" 2>&1 ||
 		{ echo "- - -"; return; }
 	printf '%s %s %s\n' "$(sed -n 's/^render_cpu_fps //p' "$TMP/r.out")" \
 	    "$(sed -n 's/^render_wall_fps //p' "$TMP/r.out")" \
@@ -182,6 +195,8 @@ echo
 row "render, frames/s of CPU" new old "new/old" "OpenCV"
 row "Y4M, 456-frame track, 130 x 79" "$yn" "$yo" "$(ratio "$yn" "$yo")" "${cv_small:--}"
 row "  the same, frames/s of wall time" "$ynw" "$yow" "$(ratio "$ynw" "$yow")" ""
+set -- $(best_render "$NEW_RENDER" "$M" "$I" "$TMP/run.csv" y4m drawn)
+row "  the same with the mouth's inside drawn" "$1" "" "" ""
 set -- $(best_render "$NEW_RENDER" "$M" "$I" "$TMP/run.csv" png)
 pn=$1 pnw=$2 pnb=$3
 set -- $(best_render "$OLD_RENDER" "$M" "$I" "$TMP/run.csv" png)
@@ -238,27 +253,34 @@ idle_ms() { # BIN DB: CPU ms of the workbench in 10 s on Runs, once quiet
 	sleep 1
 	tmux -L "$SOCK" send-keys 2
 	sleep 20	# the first polls after a change reread; then quiet
-	_pid=$(tmux -L "$SOCK" list-panes -F '#{pane_pid}')
-	_a=$(awk '{ print $14 + $15 }' "/proc/$_pid/stat")
+	_pid=$(tmux -L "$SOCK" list-panes -F '#{pane_pid}' 2>/dev/null)
+	_a=$(awk '{ print $14 + $15 }' "/proc/$_pid/stat" 2>/dev/null)
 	sleep 10
-	_b=$(awk '{ print $14 + $15 }' "/proc/$_pid/stat")
-	tmux -L "$SOCK" kill-server
-	echo $(( (_b - _a) * 1000 / $(getconf CLK_TCK) ))
+	_b=$(awk '{ print $14 + $15 }' "/proc/$_pid/stat" 2>/dev/null)
+	tmux -L "$SOCK" kill-server 2>/dev/null
+	if [ -n "$_a" ] && [ -n "$_b" ]; then
+		echo $(( (_b - _a) * 1000 / $(getconf CLK_TCK) ))
+	else
+		echo "-"
+	fi
 }
-sqlite3 "$TMP/new.db" "WITH RECURSIVE k(v) AS (SELECT 1 UNION ALL
-    SELECT v + 1 FROM k WHERE v < 1000 - (SELECT count(*) FROM run))
-    INSERT INTO run (name, status, algo, hidden, nets, config, train_set_id,
-    valid_set_id, train_set, valid_set, seed, started, updated, finished,
-    epochs, max_epochs, elapsed_s, best_epoch, best_valid_mse, stop_reason,
-    weights) SELECT 'copy' || k.v, status, algo, hidden, nets, config,
-    train_set_id, valid_set_id, train_set, valid_set, seed, started,
-    updated, finished, epochs, max_epochs, elapsed_s, best_epoch,
-    best_valid_mse, stop_reason, weights FROM run, k
-    WHERE run.id = (SELECT min(id) FROM run)" 2>/dev/null
-cp "$TMP/new.db" "$TMP/idle.db"
-nruns=$(sqlite3 "$TMP/idle.db" "SELECT count(*) FROM run")
-in=$(idle_ms "$NEW" "$TMP/idle.db")
-io=$(idle_ms "$OLD" "$TMP/idle.db")
+# Each side's store gets copies of its first run up to 1,000 runs.
+for side in new old; do
+	cp "$TMP/$side.db" "$TMP/idle-$side.db"
+	sqlite3 "$TMP/idle-$side.db" "WITH RECURSIVE k(v) AS (SELECT 1 UNION ALL
+	    SELECT v + 1 FROM k WHERE v < 1000 - (SELECT count(*) FROM run))
+	    INSERT INTO run (name, status, algo, hidden, nets, config, train_set_id,
+	    valid_set_id, train_set, valid_set, seed, started, updated, finished,
+	    epochs, max_epochs, elapsed_s, best_epoch, best_valid_mse, stop_reason,
+	    weights) SELECT 'copy' || k.v, status, algo, hidden, nets, config,
+	    train_set_id, valid_set_id, train_set, valid_set, seed, started,
+	    updated, finished, epochs, max_epochs, elapsed_s, best_epoch,
+	    best_valid_mse, stop_reason, weights FROM run, k
+	    WHERE run.id = (SELECT min(id) FROM run)" 2>/dev/null
+done
+nruns=$(sqlite3 "$TMP/idle-new.db" "SELECT count(*) FROM run")
+in=$(idle_ms "$NEW" "$TMP/idle-new.db")
+io=$(idle_ms "$OLD" "$TMP/idle-old.db")
 echo
 row "other" new old "old/new" ""
 row "workbench idle on Runs, $nruns runs, ms/10 s" "$in" "$io" "$(ratio "$io" "$in")" ""

@@ -104,11 +104,12 @@ screen >"$TMP/cancelled"
 settle
 wait_for '^Enter curves  n new run  c cancel' "the key bar is back after a key"
 # Stopped inside its first network, the run has no usable weights: the
-# Preview refuses its track and says why, as predict does.
+# Preview refuses its track, says why, as predict does, and shows the
+# set's own track instead.
 keys 4
-wait_for 'run-[0-9]+ on s/' "Preview takes the run chosen in Runs"
 wait_for '^run run-[0-9]+ was stopped before network 2 of [0-9]+ trained; it has no usable weights' \
 	"Preview refuses the stopped run's track, saying why"
+wait_for '^ own track on s/' "and shows the set's own track"
 
 keys q
 wait_exit "q quits"

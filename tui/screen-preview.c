@@ -176,7 +176,7 @@ setup_animation(struct tui *t)
 static void
 load(struct tui *t)
 {
-	struct averr err;
+	struct averr err, err2;
 	char note[RUN_WHY_MAX + 256];
 
 	unload();
@@ -202,10 +202,21 @@ load(struct tui *t)
 		}
 	}
 	if (track_of(t->st, p.run < 0 ? NULL : p.runs.v[p.run], &p.fs, &p.track,
-	    note, sizeof note, &err) != 0)
-		tui_status(t, "%s", err.msg);
-	else if (note[0] != '\0')
+	    note, sizeof note, &err) != 0) {
+		/* A run without usable weights: the set's own track, if it
+		 * has one (the heading says so), and why on the status
+		 * line. */
+		if (p.run >= 0 && p.fs.visual.rows > 0 &&
+		    track_of(t->st, NULL, &p.fs, &p.track, note, sizeof note,
+		    &err2) == 0) {
+			p.run = -1;
+			tui_status(t, "%s", err.msg);
+		} else {
+			tui_status(t, "%s", err.msg);
+		}
+	} else if (note[0] != '\0') {
 		tui_status(t, "%s", note);
+	}
 	if (p.frame >= (int)p.track.rows)
 		p.frame = 0;
 	snprintf(t->sel.set, sizeof t->sel.set, "%s", p.sets.v[p.set]);
