@@ -44,7 +44,7 @@ enum {
 	{ "joint", TRAIN_OPT_JOINT, NULL, "one network for the dimensions " \
 	    "that share an algorithm and inputs (default)" }, \
 	{ "committee", TRAIN_OPT_COMMITTEE, "K", "K members, their " \
-	    "predictions averaged (default 3)" }, \
+	    "predictions averaged (default 5)" }, \
 	{ "committee-by", TRAIN_OPT_COMMITTEE_BY, "B", "repetition: member " \
 	    "j stops early on the j-th training repetition from the end " \
 	    "(default); valid: every member on the validation set" }, \

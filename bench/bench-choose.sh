@@ -1,9 +1,16 @@
 #!/bin/sh
 # bench-choose.sh: how the default was chosen, on the training
-# repetitions of the honest split only: a sweep cross-validates a grid of
-# recipes on utterances 0-69 of mp5/train (repetitions 1-7, 7 folds);
-# repetition 8, the honest split's test, is never seen. The leaderboard
-# has ridge regression and the neutral mouth beside the recipes.
+# repetitions of the honest split only: sweeps cross-validate recipes on
+# utterances 0-69 of mp5/train (repetitions 1-7, 7 folds); repetition 8,
+# the honest split's test, is never seen. The leaderboards have ridge
+# regression and the neutral mouth beside the recipes. One seed's figure
+# moves by 0.02-0.05 px from seed to seed, so each recipe runs on several
+# seeds and is judged by their mean: a committee of 5 beat 3 (7 gave no
+# more), and Adam's rate and patience made no difference. The joint
+# network's third output (h1, which it does not speak for) learns
+# centred targets since that choice: over seeds 1-8 with a committee of 5
+# it took w from 1.820 to 1.814 and h2 from 2.902 to 2.890 (measured with
+# a build without it).
 : "${AVANIM:?run through make bench}"
 MAT="${ECE417_DIR:-}/ECE417_MP5_AV_Data.mat"
 if [ ! -f "$MAT" ]; then
@@ -18,9 +25,47 @@ DB="$TMP/bench.db"
 "$AVANIM" -d "$DB" segment mp5/train --labels 1234567890 >/dev/null &&
 "$AVANIM" -d "$DB" split mp5/train --train 0-69 --name sel >/dev/null || {
 	echo "could not set up the store"; exit 0; }
-t0=$(date +%s)
-"$AVANIM" -d "$DB" sweep --on sel/train --reps 7 --jobs 2 \
-    --grid 'context=w=6:2/h2=6:2,w=10:2/h2=10:2 noise=0,1 lr=0.003,0.01' ||
-	echo "(the sweep failed)"
-echo "($(($(date +%s) - t0)) s)"
+
+# seed_means FILE: the mean over the seeds of each configuration of the
+# leaderboard in FILE.
+seed_means() {
+	echo "mean over the seeds:"
+	awk '/^ *[0-9]+  / {
+		n = NF; cfg = ""
+		for (i = 2; i <= n - 5; i++)
+			if ($i !~ /^seed=/)
+				cfg = cfg " " $i
+		if (!(cfg in k))
+			order[++m] = cfg
+		k[cfg]++; w[cfg] += $(n - 4); a[cfg] += $(n - 3)
+		b[cfg] += $(n - 2)
+	}
+	END {
+		printf "  %-40s %6s %6s %6s %6s\n", "CONFIGURATION", "SEEDS",
+		    "W", "H1", "H2"
+		for (j = 1; j <= m; j++) {
+			c = order[j]
+			printf "  %-40s %6d %6.3f %6.3f %6.3f\n", c, k[c],
+			    w[c] / k[c], a[c] / k[c], b[c] / k[c]
+		}
+	}' "$1"
+}
+
+# sweep NAME ARGS...: a sweep on sel/train, its leaderboard and the
+# means over its seeds.
+sweep() {
+	name=$1
+	shift
+	t0=$(date +%s)
+	"$AVANIM" -d "$DB" sweep --on sel/train --reps 7 --jobs 2 "$@" \
+	    >"$TMP/$name.txt" 2>&1 || echo "(the sweep failed)"
+	cat "$TMP/$name.txt"
+	echo
+	seed_means "$TMP/$name.txt"
+	echo "($(($(date +%s) - t0)) s)"
+	echo
+}
+
+sweep committee --grid 'committee=3,5,7 seed=1,2,3,4'
+sweep rate --epochs 3000 --grid 'lr=0.003,0.01 patience=100,400 seed=1,2,3'
 exit 0

@@ -54,7 +54,7 @@ def load(name):
 net, tnet = load('net')
 ridge, tridge = load('ridge')
 print('cv on mp5/train by repetition, 8 folds (train on 7, the committee')
-print('stopping on 3 of them; the course\'s network stops on 1 and trains on 6);')
+print('stopping on 5 of them; the course\'s network stops on 1 and trains on 6);')
 print('pooled RMSE in pixels over the held-out non-silent frames')
 print()
 print('%-24s %8s %8s %8s %8s %8s' % ('PREDICTOR', 'W', 'H1', 'H2', 'ALL',

@@ -99,6 +99,10 @@ struct pool {
 	size_t n;
 	struct matrix X[VIS_DIMS];	/* per group: n x its inputs */
 	struct matrix Y;		/* n x 3, centred when asked */
+	struct matrix Yaux;		/* n x 3, every dimension centred, for
+					 * the outputs a network learns but
+					 * does not speak for; empty when no
+					 * centring is asked */
 	int *rep;			/* n: repetition, pooled, 0-based */
 	unsigned char *of_valid;	/* n */
 	int nreps;
@@ -110,6 +114,7 @@ pool_free(struct pool *p)
 	for (int g = 0; g < VIS_DIMS; g++)
 		matrix_free(&p->X[g]);
 	matrix_free(&p->Y);
+	matrix_free(&p->Yaux);
 	free(p->rep);
 	free(p->of_valid);
 	memset(p, 0, sizeof *p);
@@ -216,8 +221,8 @@ trace_pool(const struct train_opts *o, const struct pool *p,
 	fflush(o->trace);
 }
 
-/* Centre p's targets per repetition (when o says so), tracing what
- * came. */
+/* Centre p's targets per repetition (when o says so), and every
+ * dimension of them into p->Yaux, tracing what came. */
 static int
 pool_centre(struct pool *p, const struct train_opts *o, struct averr *err)
 {
@@ -233,6 +238,15 @@ pool_centre(struct pool *p, const struct train_opts *o, struct averr *err)
 	}
 	rep_means(p, mean, count, all);
 	trace_pool(o, p, mean, count);
+	if (o->center != 0 && matrix_init(&p->Yaux, p->n, VIS_DIMS, err) != 0) {
+		free(mean);
+		free(count);
+		return -1;
+	}
+	for (size_t t = 0; o->center && t < p->n; t++)
+		for (int d = 0; d < VIS_DIMS; d++)
+			MATRIX_AT(&p->Yaux, t, d) = MATRIX_AT(&p->Y, t, d) +
+			    all[d] - mean[p->rep[t] * VIS_DIMS + d];
 	for (size_t t = 0; o->center && t < p->n; t++)
 		for (int d = 0; d < VIS_DIMS; d++)
 			if ((o->center >> d) & 1u)
@@ -288,6 +302,39 @@ select_rows(const struct matrix *X, const unsigned char *keep, size_t first,
 		if (keep[t])
 			memcpy(out->data + r++ * cols, X->data + t * X->cols +
 			    first, cols * sizeof(double));
+	return 0;
+}
+
+/*
+ * The targets of group g's network on the pooled frames whose keep[] is
+ * set: the dimensions it speaks for as centred (or not) as asked; the
+ * others a joint network learns beside them centred whenever centring
+ * is asked, since a repetition's offset there is nothing the inputs
+ * tell and would only disturb the shared hidden layer and the early
+ * stopping.
+ */
+static int
+select_targets(const struct pool *p, const unsigned char *keep,
+    const struct group *g, struct matrix *out, struct averr *err)
+{
+	size_t n = 0, r = 0;
+
+	for (size_t t = 0; t < p->n; t++)
+		n += keep[t];
+	if (matrix_init(out, n, (size_t)g->nout, err) != 0)
+		return -1;
+	for (size_t t = 0; t < p->n; t++) {
+		if (!keep[t])
+			continue;
+		for (int o = 0; o < g->nout; o++) {
+			int d = g->first + o;
+			const struct matrix *src = p->Yaux.data != NULL &&
+			    !((g->dims >> d) & 1u) ? &p->Yaux : &p->Y;
+
+			MATRIX_AT(out, r, o) = MATRIX_AT(src, t, d);
+		}
+		r++;
+	}
 	return 0;
 }
 
@@ -361,11 +408,9 @@ train_one(struct model *model, int k, const struct group *g, int c,
 
 	if (member_split(p, &g->o, c, ridge, &mb, err) != 0 ||
 	    select_rows(PX, mb.train, 0, PX->cols, &X, err) != 0 ||
-	    select_rows(&p->Y, mb.train, (size_t)g->first, (size_t)g->nout,
-	    &Y, err) != 0 ||
+	    select_targets(p, mb.train, g, &Y, err) != 0 ||
 	    select_rows(PX, mb.stop, 0, PX->cols, &Xv, err) != 0 ||
-	    select_rows(&p->Y, mb.stop, (size_t)g->first, (size_t)g->nout,
-	    &Yv, err) != 0)
+	    select_targets(p, mb.stop, g, &Yv, err) != 0)
 		goto out;
 	if (mlp_init(m, (int)PX->cols, g->o.hidden, ridge ? 0 :
 	    g->o.nhidden, g->nout, err) != 0)

@@ -81,7 +81,7 @@ struct train_opts {
 	int hidden[MLP_MAX_LAYERS - 1];	/* hidden layer sizes */
 	int nhidden;
 	int joint;		/* one network with 3 outputs, else 3 */
-	int committee;		/* networks per output, averaged: 3 */
+	int committee;		/* networks per output, averaged: 5 */
 	int max_epochs;		/* 1000 */
 	double goal;		/* training MSE to stop at, pixels^2; 0 */
 	int max_fail;		/* failed validation checks: 80 */
