@@ -6,9 +6,9 @@
 # is at least 5% below ridge's. On w it is not: repetition 8's mean w
 # during speech is -0.57 px against 0.14 over repetitions 1-7, and that
 # offset, which no mapping from the audio sees, is most of the error of
-# both (bias 1.2 px of the default's 1.93); the test holds w within 2% of
-# ridge's so that it cannot get worse unseen. The same seed gives the
-# same predictions; another seed other ones.
+# both (bias 1.2 px of the default's 1.89, ridge's 1.92); the test holds
+# w at or below ridge's so that it cannot get worse unseen. The same seed
+# gives the same predictions; another seed other ones.
 . "$top_srcdir/tests/lib.sh"
 . "$top_srcdir/tests/honest-split.sh"
 need_ece417
@@ -52,9 +52,9 @@ PYEOF
 [ $? -eq 0 ] || fail "scoring the CSVs: $(head -c 600 "$TMP/score")"
 set -- $(cat "$TMP/score")
 echo "held-out RMSE (w h1 h2): default $4 $5 $6, ridge $8 $9 ${10}"
-awk -v a="$4" -v b="$8" 'BEGIN { exit !(a <= 1.02 * b) }' &&
-	pass "w: the default's $4 is within 2% of ridge's $8" ||
-	fail "w: the default's $4 is more than 2% above ridge's $8"
+awk -v a="$4" -v b="$8" 'BEGIN { exit !(a <= b) }' &&
+	pass "w: the default's $4 is at or below ridge's $8" ||
+	fail "w: the default's $4 is above ridge's $8"
 awk -v a="$6" -v b="${10}" 'BEGIN { exit !(a <= 0.95 * b) }' &&
 	pass "h2: the default's $6 is at least 5% below ridge's ${10}" ||
 	fail "h2: the default's $6 is not 5% below ridge's ${10}"

@@ -66,9 +66,9 @@ expect_rc 0 "show r1"
 [ "$(field has_weights)" = true ] && pass "r1 has weights" || fail "r1 has no weights"
 [ "$(field epochs)" -gt 0 ] && pass "r1 recorded epochs" || fail "r1 epochs $(field epochs)"
 n=$(grep -c '"valid_mse"' "$TMP/out")
-[ "$n" -eq 9 ] && pass "show --json has a curve per network" || fail "$n curves"
+[ "$n" -eq 15 ] && pass "show --json has a curve per network" || fail "$n curves"
 av list runs
-expect_out '^r1 +done +rprop +20 +9 ' "list runs shows r1 (3 networks for each of 3 dims)"
+expect_out '^r1 +done +rprop +20 +15 ' "list runs shows r1 (5 networks for each of 3 dims)"
 
 av predict r1 --on syn/valid -o "$TMP/p1.csv"
 expect_rc 0 "predict to a file"
@@ -130,7 +130,7 @@ sqlite3 "$DB" "SELECT count(DISTINCT weights) FROM run WHERE name IN ('same1', '
 av train --train syn/train --valid syn/valid --name dflt
 expect_rc 0 "train the default recipe"
 av list runs
-expect_out '^dflt +done +w=adam,h1=ridge,h2=adam +20 +6 ' "list runs shows the recipe and its 6 networks"
+expect_out '^dflt +done +w=adam,h1=ridge,h2=adam +20 +10 ' "list runs shows the recipe and its 10 networks"
 av show dflt
 expect_out '^ +1 +w,h2 ' "network 1 speaks for w and h2"
 expect_out '^ +2 +h1 ' "network 2 for h1"
@@ -203,7 +203,7 @@ if start_slow live; then
 		[ "$(field has_weights)" = true ] &&
 		pass "SIGINT leaves a stopped run with weights" ||
 		fail "after SIGINT: $(field status) $(field stop_reason) $(field has_weights)"
-	# stopped in its first of 9 networks: the others never trained
+	# stopped in its first of 15 networks: the others never trained
 	av predict live --on syn/valid -o "$TMP/pl.csv"
 	expect_rc 1 "a run stopped before all its networks trained is refused"
 else

@@ -65,7 +65,7 @@ keys Down Down Down Down Down BSpace 2
 settle
 screen >"$TMP/form"
 grep -qE '^    algo +< adam ' "$TMP/form" && grep -qE '^    epochs +40 +default [0-9]+' "$TMP/form" &&
-	grep -qE '^    joint +< yes ' "$TMP/form" && grep -qE '^    committee +2 +default 3' "$TMP/form" &&
+	grep -qE '^    joint +< yes ' "$TMP/form" && grep -qE '^    committee +2 +default 5' "$TMP/form" &&
 	pass "the form shows the changes beside train's defaults" || { fail "the form:"; sed 's/^/  | /' "$TMP/form"; }
 keys Enter
 wait_for '^ frm +done ' "the named run finishes"
