@@ -6,7 +6,7 @@
 # regression and the neutral mouth beside the recipes. One seed's figure
 # moves by 0.02-0.05 px from seed to seed, so each recipe runs on several
 # seeds and is judged by their mean: a committee of 5 beat 3 (7 gave no
-# more), and Adam's rate and patience made no difference. The joint
+# better w), and Adam's rate and patience made no difference. The joint
 # network's third output (h1, which it does not speak for) learns
 # centred targets since that choice: over seeds 1-8 with a committee of 5
 # it took w from 1.820 to 1.814 and h2 from 2.902 to 2.890 (measured with

@@ -68,6 +68,7 @@ struct demo_run {
 	/* training */
 	struct model model;
 	struct train_result res;
+	int nets;		/* the networks training makes */
 	struct run_record rec;	/* the run, recorded as it trains */
 	int failed;
 	char run[256];		/* the run's name */
@@ -210,7 +211,7 @@ on_epoch(void *ctx, const struct train_epoch *e)
 		r->failed = 1;
 		return 1;
 	}
-	progress_bar_update(&r->bar, e->net, VIS_DIMS * 3, "train");
+	progress_bar_update(&r->bar, e->net, r->nets, "train");
 	return 0;
 }
 
@@ -228,6 +229,7 @@ train_stage(struct demo_run *r, struct averr *err)
 
 	train_opts_default(&o);
 	o.seed = r->opts.seed;
+	r->nets = train_opts_nets(&o);
 	model_init(&r->model);
 	memset(&rs, 0, sizeof rs);
 	rs.prefix = DEMO_PREFIX;
