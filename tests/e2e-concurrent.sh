@@ -9,14 +9,17 @@ MKDATA="${MKDATA:-$(dirname "$AVANIM")/tests/mkdata}"
 av init
 printf '1,2\n3,4\n' >"$TMP/a.csv"
 
-# Hold the write lock from another process for a while.
+# Hold the write lock from another process for a while. "released" is
+# made just before the COMMIT is sent: an import that waited finishes
+# after it, one that did not wait finishes long before.
 rm -f "$TMP/released"
 {
 	echo "BEGIN IMMEDIATE;"
 	echo "SELECT 'locked';"
 	sleep 3
+	touch "$TMP/released"
 	echo "COMMIT;"
-} | sqlite3 "$DB" >"$TMP/locker.out" 2>&1 && touch "$TMP/released" &
+} | sqlite3 "$DB" >"$TMP/locker.out" 2>&1 &
 locker=$!
 # Wait (bounded) until the lock is really held.
 n=0
