@@ -304,7 +304,7 @@ desc() {
 bn_mb=- bn_s=- bo_mb=- bo_s=-
 if [ -x /usr/bin/time ] && "$top_builddir/tests/mkdata" mat big "$TMP/big.mat" 2>/dev/null; then
 	for side in new old; do
-		eval "_bin=\$$(echo "$side" | tr a-z A-Z)"
+		if [ "$side" = new ]; then _bin=$NEW; else _bin=$OLD; fi
 		"$_bin" -d "$TMP/big-$side.db" init >/dev/null 2>&1 &&
 		    "$_bin" -d "$TMP/big-$side.db" import mat "$TMP/big.mat" --name big >/dev/null 2>&1 ||
 		    continue

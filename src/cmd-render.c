@@ -1,13 +1,10 @@
 /* cmd-render.c: avanim render: a visual track made into frames or a video. */
 #include "config.h"
 
-#include <errno.h>
-#include <math.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "audio.h"
 #include "cmd.h"
@@ -15,8 +12,6 @@
 #include "export.h"
 #include "face.h"
 #include "featureset.h"
-#include "fileio.h"
-#include "interior.h"
 #include "json.h"
 #include "look-opts.h"
 #include "matrix.h"
@@ -28,7 +23,6 @@
 #include "rig.h"
 #include "run.h"
 #include "store.h"
-#include "store-export.h"
 #include "store-face.h"
 #include "store-run.h"
 #include "store-set.h"
