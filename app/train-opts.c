@@ -332,6 +332,7 @@ static int
 parse_more(int c, const char *arg, struct train_opts *o,
     struct train_opt_state *s, struct averr *err)
 {
+	unsigned dims;
 	int v;
 
 	switch (c) {
@@ -351,6 +352,14 @@ parse_more(int c, const char *arg, struct train_opts *o,
 			return usage_fail(err, "--center-targets is repetition "
 			    "(every dimension), none, or dimensions such as "
 			    "w,h2");
+		return TRAIN_OPT_DONE;
+	case TRAIN_OPT_CENTER_INPUTS:
+		if (parse_dims(arg, "repetition", &dims) != 0)
+			return usage_fail(err, "--center-inputs is repetition "
+			    "(every dimension), none, or dimensions such as "
+			    "w,h2");
+		for (int d = 0; d < VIS_DIMS; d++)
+			o->in[d].center = (dims >> d) & 1u;
 		return TRAIN_OPT_DONE;
 	case TRAIN_OPT_COMMITTEE_BY:
 		if (parse_choice("--committee-by", arg, "repetition",
@@ -581,6 +590,12 @@ train_config_members(struct json *j, const struct train_opts *o)
 	json_array_begin(j);
 	for (int d = 0; d < VIS_DIMS; d++)
 		if ((o->center >> d) & 1u)
+			json_string(j, dim[d]);
+	json_array_end(j);
+	json_key(j, "center_inputs");
+	json_array_begin(j);
+	for (int d = 0; d < VIS_DIMS; d++)
+		if (o->in[d].center)
 			json_string(j, dim[d]);
 	json_array_end(j);
 	json_kv_int(j, "epochs", o->max_epochs);

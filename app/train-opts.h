@@ -20,7 +20,7 @@ enum {
 	TRAIN_OPT_LAMBDA, TRAIN_OPT_CONTEXT, TRAIN_OPT_DELTAS,
 	TRAIN_OPT_NOISE, TRAIN_OPT_CENTER, TRAIN_OPT_COMMITTEE_BY,
 	TRAIN_OPT_PATIENCE, TRAIN_OPT_CHECK_EVERY, TRAIN_OPT_LR,
-	TRAIN_OPT_NEXT
+	TRAIN_OPT_CENTER_INPUTS, TRAIN_OPT_NEXT
 };
 
 /* The training options, declared once: the entries of struct optdef
@@ -42,7 +42,8 @@ enum {
 	{ "per-dim", TRAIN_OPT_PERDIM, NULL, "one network per visual " \
 	    "dimension" }, \
 	{ "joint", TRAIN_OPT_JOINT, NULL, "one network for the dimensions " \
-	    "that share an algorithm and inputs (default)" }, \
+	    "that share an algorithm and inputs, learning all three " \
+	    "(default)" }, \
 	{ "committee", TRAIN_OPT_COMMITTEE, "K", "K members, their " \
 	    "predictions averaged (default 5)" }, \
 	{ "committee-by", TRAIN_OPT_COMMITTEE_BY, "B", "repetition: member " \
@@ -54,7 +55,7 @@ enum {
 	    "inputs, as Ridge(alpha) (default 10)" }, \
 	{ "context", TRAIN_OPT_CONTEXT, "K[:STEP]", "the frame's own " \
 	    "coefficients of frames t-K, t-K+STEP, ..., t+K instead of the " \
-	    "set's features; per dimension as w=10:2,h2=10:2 (the " \
+	    "set's features; per dimension as w=8:1,h2=12:2 (the " \
 	    "default; 0 for none)" }, \
 	{ "deltas", TRAIN_OPT_DELTAS, "D", "add deltas and delta-deltas of " \
 	    "the own coefficients: all, none or dimensions such as h1 " \
@@ -65,6 +66,11 @@ enum {
 	    "repetition's mean target becomes the training mean: " \
 	    "repetition (every dimension), none, or dimensions such as " \
 	    "w,h2 (the default)" }, \
+	{ "center-inputs", TRAIN_OPT_CENTER_INPUTS, "C", "each " \
+	    "repetition of a set loses its mean input over its speech " \
+	    "frames (cepstral mean normalisation), in training and " \
+	    "prediction: repetition (every dimension), none (the " \
+	    "default), or dimensions such as w" }, \
 	{ "patience", TRAIN_OPT_PATIENCE, "EPOCHS", "stop after this many " \
 	    "epochs without a better validation error (default 100)" }, \
 	{ "check-every", TRAIN_OPT_CHECK_EVERY, "N", "epochs between " \
@@ -82,7 +88,8 @@ extern const struct optdef train_optdefs[];
 	"[--seed N] [--per-dim | --joint] [--committee K] " \
 	"[--committee-by repetition|valid] [--smooth N] [--lambda L] " \
 	"[--context K[:STEP]] [--deltas all|none|DIMS] [--noise SIGMA] " \
-	"[--center-targets repetition|none|DIMS] [--patience EPOCHS] " \
+	"[--center-targets repetition|none|DIMS] " \
+	"[--center-inputs repetition|none|DIMS] [--patience EPOCHS] " \
 	"[--check-every N] [--lr RATE]"
 
 /* What the options seen so far were, for the checks across them;

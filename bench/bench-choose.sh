@@ -5,12 +5,14 @@
 # the honest split's test, is never seen. The leaderboards have ridge
 # regression and the neutral mouth beside the recipes. One seed's figure
 # moves by 0.02-0.05 px from seed to seed, so each recipe runs on several
-# seeds and is judged by their mean: a committee of 5 beat 3 (7 gave no
-# better w), and Adam's rate and patience made no difference. The joint
-# network's third output (h1, which it does not speak for) learns
-# centred targets since that choice: over seeds 1-8 with a committee of 5
-# it took w from 1.820 to 1.814 and h2 from 2.902 to 2.890 (measured with
-# a build without it).
+# seeds and is judged by their mean. The inputs: w from each frame of
+# t-8 .. t+8 and h2 from every second frame of t-12 .. t+12, each in a
+# network of its own that learns all three dimensions, beat the former
+# shared network on t-10 .. t+10 by 2 steps (w 1.754 against 1.817 over
+# seeds 1-4, h2 2.878 against 2.883); taking away each repetition's mean
+# input (--center-inputs) made w worse. A committee of 5 beat 3 (7 gave
+# no better w), and Adam's rate and patience made no difference (both
+# measured with the former inputs).
 : "${AVANIM:?run through make bench}"
 MAT="${ECE417_DIR:-}/ECE417_MP5_AV_Data.mat"
 if [ ! -f "$MAT" ]; then
@@ -66,6 +68,9 @@ sweep() {
 	echo
 }
 
+sweep context --grid 'context=w=10:2/h2=10:2,w=6:1/h2=10:2,w=8:1/h2=10:2,w=8:1/h2=12:2,w=8:1/h2=16:2 seed=1,2,3,4'
+sweep center-inputs --grid 'center-inputs=none,w,w/h2 seed=1,2,3,4'
 sweep committee --grid 'committee=3,5,7 seed=1,2,3,4'
-sweep rate --epochs 3000 --grid 'lr=0.003,0.01 patience=100,400 seed=1,2,3'
+sweep rate --epochs 3000 --context w=10:2,h2=10:2 \
+    --grid 'lr=0.003,0.01 patience=100,400 seed=1,2,3'
 exit 0

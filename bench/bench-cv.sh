@@ -38,7 +38,8 @@ COURSE="--committee 1 --per-dim --context 0 --deltas none --noise 0
     --center-targets none --committee-by valid --check-every 1 --patience 6
     --epochs 1000"
 run net
-run ridge --algo ridge --context 0 --deltas none --center-targets none
+run ridge --algo ridge --context 0 --deltas none --center-targets none \
+    --center-inputs none
 run course --algo rprop $COURSE
 run gd --algo gd $COURSE
 

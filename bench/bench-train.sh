@@ -84,7 +84,8 @@ COURSE="--committee 1 --per-dim --context 0 --deltas none --noise 0
     --center-targets none --committee-by valid --check-every 1 --patience 6
     --epochs 1000"
 avanim_run "avanim default" 1
-avanim_run "avanim ridge (alpha 10)" 1 --algo ridge --context 0 --deltas none --center-targets none
+avanim_run "avanim ridge (alpha 10)" 1 --algo ridge --context 0 --deltas none --center-targets none \
+    --center-inputs none
 avanim_run "avanim course: rprop, 1 net" 1 --algo rprop $COURSE
 avanim_run "avanim course: gd (traingdx)" 1 --algo gd $COURSE
 avanim_run "avanim course: lm, 1 net" 1 --algo lm $COURSE

@@ -312,7 +312,8 @@ config_args(const struct sweep_args *a, int i, const char *shard,
     struct args *l)
 {
 	static const char *const ridge[] = { "--algo", "ridge", "--context",
-	    "0", "--deltas", "none", "--center-targets", "none" };
+	    "0", "--deltas", "none", "--center-targets", "none",
+	    "--center-inputs", "none" };
 	char reps[24];
 	int bad = 0;
 

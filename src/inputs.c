@@ -1,10 +1,14 @@
-/* inputs.c: temporal context and regression deltas of audio frames. */
+/* inputs.c: temporal context, regression deltas and the centring of
+ * audio frames. */
 #include "config.h"
 
 #include "inputs.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+
+#include "utterance.h"
 
 /* The width of the course's features: 5 frames of 12 cepstra. */
 #define COURSE_COLS 60
@@ -47,7 +51,7 @@ inputs_width(const struct inputs *in)
 int
 inputs_is_plain(const struct inputs *in)
 {
-	return in->context == 0 && !in->deltas;
+	return in->context == 0 && !in->deltas && in->center == 0;
 }
 
 int
@@ -65,6 +69,9 @@ inputs_check(const struct inputs *in, struct averr *err)
 		    in->step, INPUTS_MAX_CONTEXT);
 	if (in->deltas != 0 && in->deltas != 1)
 		return averr_set(err, "deltas %d: 0 or 1", in->deltas);
+	if (in->center < 0 || in->center > INPUTS_MAX_CENTER)
+		return averr_set(err, "centring over %d utterances: 0 to %d",
+		    in->center, INPUTS_MAX_CENTER);
 	return 0;
 }
 
@@ -73,20 +80,23 @@ inputs_equal(const struct inputs *a, const struct inputs *b)
 {
 	return a->raw == b->raw && a->own_first == b->own_first &&
 	    a->own_n == b->own_n && a->context == b->context &&
-	    (a->context == 0 || a->step == b->step) && a->deltas == b->deltas;
+	    (a->context == 0 || a->step == b->step) &&
+	    a->deltas == b->deltas && a->center == b->center;
 }
 
 void
 inputs_text(const struct inputs *in, char *buf, size_t size)
 {
+	const char *d = in->deltas ? "+deltas" : "",
+	    *c = in->center ? "+cmn" : "";
+
 	if (in->context > 0 && in->step > 1)
-		snprintf(buf, size, "context %d:%d%s", in->context, in->step,
-		    in->deltas ? "+deltas" : "");
+		snprintf(buf, size, "context %d:%d%s%s", in->context, in->step,
+		    d, c);
 	else if (in->context > 0)
-		snprintf(buf, size, "context %d%s", in->context,
-		    in->deltas ? "+deltas" : "");
+		snprintf(buf, size, "context %d%s%s", in->context, d, c);
 	else
-		snprintf(buf, size, "raw%s", in->deltas ? "+deltas" : "");
+		snprintf(buf, size, "raw%s%s", d, c);
 }
 
 /* Frame t + off of n frames, clamped to the set. */
@@ -164,4 +174,67 @@ inputs_apply(const struct inputs *in, const struct matrix *audio,
 		    in->own_n, n);
 	}
 	return 0;
+}
+
+int
+inputs_center(const struct featureset *fs, int rep_len, struct matrix *audio,
+    struct averr *err)
+{
+	size_t nf = audio->rows, cols = audio->cols;
+	int *rep, nreps;
+	double *sum;
+	size_t *count;
+
+	if (nf == 0)
+		return 0;
+	rep = malloc(nf * sizeof *rep);
+	if (rep == NULL)
+		return averr_set(err, "out of memory for %zu frames", nf);
+	nreps = utterance_frame_reps(fs, rep_len, rep);
+	sum = calloc((size_t)nreps * cols, sizeof *sum);
+	count = calloc((size_t)nreps, sizeof *count);
+	if (sum == NULL || count == NULL) {
+		free(rep);
+		free(sum);
+		free(count);
+		return averr_set(err, "out of memory for %d repetitions",
+		    nreps);
+	}
+	for (size_t t = 0; t < nf; t++) {
+		if (!featureset_is_speech(fs, t))
+			continue;
+		count[rep[t]]++;
+		for (size_t c = 0; c < cols; c++)
+			sum[(size_t)rep[t] * cols + c] += MATRIX_AT(audio, t, c);
+	}
+	for (int r = 0; r < nreps; r++)
+		for (size_t c = 0; count[r] > 0 && c < cols; c++)
+			sum[(size_t)r * cols + c] /= (double)count[r];
+	for (size_t t = 0; t < nf; t++)
+		for (size_t c = 0; count[rep[t]] > 0 && c < cols; c++)
+			MATRIX_AT(audio, t, c) -= sum[(size_t)rep[t] * cols + c];
+	free(rep);
+	free(sum);
+	free(count);
+	return 0;
+}
+
+int
+inputs_apply_set(const struct inputs *in, const struct featureset *fs,
+    struct matrix *out, struct averr *err)
+{
+	struct matrix centred = { 0 };
+	int rc;
+
+	if (in->center == 0)
+		return inputs_apply(in, &fs->audio, out, err);
+	if (inputs_check(in, err) != 0 ||
+	    matrix_copy(&centred, &fs->audio, err) != 0)
+		return -1;
+	/* the speech mask is the set's own, from its uncentred frames */
+	rc = inputs_center(fs, in->center, &centred, err);
+	if (rc == 0)
+		rc = inputs_apply(in, &centred, out, err);
+	matrix_free(&centred);
+	return rc;
 }

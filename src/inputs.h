@@ -1,14 +1,19 @@
 /* inputs.h: what a network's inputs are made of: a frame's features as
  * they are, or the frame's own coefficients of neighbouring frames
- * (temporal context), and their regression deltas. */
+ * (temporal context), their regression deltas, and each repetition's
+ * mean taken away (cepstral mean normalisation). */
 #ifndef AVANIM_INPUTS_H
 #define AVANIM_INPUTS_H
 
 #include "error.h"
+#include "featureset.h"
 #include "matrix.h"
 
 /* The widest context, in frames on each side. */
 #define INPUTS_MAX_CONTEXT 50
+
+/* The most utterances whose mean input is taken away as one. */
+#define INPUTS_MAX_CENTER 1000
 
 /*
  * How a network's inputs are made from a set's audio frames of raw
@@ -21,12 +26,20 @@
  * step), clamped at the ends of the set, oldest first. deltas 1 adds the
  * regression deltas of the own coefficients over t-2 .. t+2 and the
  * same deltas of those (delta-deltas), clamped the same way.
+ *
+ * center N > 0: before any of that, every raw column of a set loses its
+ * mean over the speech frames of each repetition of N utterances (see
+ * utterance_frame_reps; a set of fewer utterances is one repetition),
+ * so that what a recording session or channel adds to every frame is
+ * gone. It is a property of the input alone: a set's own frames are
+ * centred by their own means, in training and in prediction alike.
  */
 struct inputs {
 	int raw;
 	int own_first, own_n;
 	int context, step;
 	int deltas;
+	int center;
 };
 
 /* Which columns of a set of cols audio columns are a frame's own: for
@@ -49,15 +62,31 @@ int inputs_check(const struct inputs *in, struct averr *err);
 int inputs_is_plain(const struct inputs *in);
 
 /* The inputs of the frames of audio (frames x in->raw) into out,
- * initialised here (frames x inputs_width), the caller frees. */
+ * initialised here (frames x inputs_width), the caller frees; centring
+ * needs the set, so in->center is not done here (inputs_apply_set). */
 int inputs_apply(const struct inputs *in, const struct matrix *audio,
     struct matrix *out, struct averr *err);
+
+/* The inputs of every frame of fs, as inputs_apply makes them from
+ * fs's audio after the centring of in->center, into out (initialised
+ * here, the caller frees). */
+int inputs_apply_set(const struct inputs *in, const struct featureset *fs,
+    struct matrix *out, struct averr *err);
+
+/* Take away from every raw column of audio (the audio of fs, or a copy
+ * of it) its mean over the speech frames of each repetition of
+ * rep_len utterances of fs, in place; a repetition without speech
+ * frames keeps its values. */
+int inputs_center(const struct featureset *fs, int rep_len,
+    struct matrix *audio, struct averr *err);
 
 /* Whether two input specifications are the same. */
 int inputs_equal(const struct inputs *a, const struct inputs *b);
 
 /* A short text of in, as runs and help show it: "raw", "context 10:2",
- * "raw+deltas", "context 10:2+deltas"; buf of size bytes. */
+ * "raw+deltas", "context 10:2+deltas", with "+cmn" when each
+ * repetition's mean is taken away ("context 10:2+cmn"); buf of size
+ * bytes. */
 void inputs_text(const struct inputs *in, char *buf, size_t size);
 
 #endif

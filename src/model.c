@@ -10,7 +10,7 @@
 #include <string.h>
 
 #define WEIGHTS_MAGIC "avanim-weights"
-#define WEIGHTS_VERSION 2
+#define WEIGHTS_VERSION 3
 
 void
 model_init(struct model *m)
@@ -182,9 +182,9 @@ model_format(const struct model *m, char **text, struct averr *err)
 
 		fprintf(fp, "net %d\noutputs %d %d\n", k + 1,
 		    m->first_dim[k], nout);
-		fprintf(fp, "inputs %d %d %d %d %d %d\nuses", in->raw,
+		fprintf(fp, "inputs %d %d %d %d %d %d %d\nuses", in->raw,
 		    in->own_first, in->own_n, in->context, in->step,
-		    in->deltas);
+		    in->deltas, in->center);
 		for (int d = 0; d < VIS_DIMS; d++)
 			if (model_uses(m, k, d))
 				fprintf(fp, " %d", d);
@@ -390,10 +390,10 @@ rd_range(struct reader *r, const char *what, const double *lo,
 	return 0;
 }
 
-/* Version 2's "inputs RAW OWN_FIRST OWN_N CONTEXT STEP DELTAS" and
- * "uses D..." lines of network k. */
+/* The "inputs RAW OWN_FIRST OWN_N CONTEXT STEP DELTAS CENTER" (version
+ * 3; version 2 has no CENTER) and "uses D..." lines of network k. */
 static int
-rd_inputs(struct reader *r, struct model *m, int k)
+rd_inputs(struct reader *r, struct model *m, int k, int version)
 {
 	struct inputs *in = &m->in[k];
 	int d, last = -1;
@@ -411,6 +411,8 @@ rd_inputs(struct reader *r, struct model *m, int k)
 	    rd_int(r, "the context step", 1, INPUTS_MAX_CONTEXT,
 	    &in->step) != 0 ||
 	    rd_int(r, "deltas", 0, 1, &in->deltas) != 0 ||
+	    (version >= 3 && rd_int(r, "the utterances centred as one", 0,
+	    INPUTS_MAX_CENTER, &in->center) != 0) ||
 	    rd_end_of_line(r) != 0)
 		return -1;
 	if (inputs_check(in, r->err) != 0) {
@@ -457,7 +459,7 @@ rd_net(struct reader *r, struct model *m, int k, int version)
 	    VIS_DIMS - 1, &first) != 0 || rd_int(r, "the output count", 1,
 	    VIS_DIMS, &nout) != 0 || rd_end_of_line(r) != 0)
 		return -1;
-	if (version >= 2 && rd_inputs(r, m, k) != 0)
+	if (version >= 2 && rd_inputs(r, m, k, version) != 0)
 		return -1;
 	if (rd_word(r, "layers") != 0)
 		return -1;

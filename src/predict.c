@@ -60,7 +60,7 @@ net_add(const struct model *m, int k, const struct featureset *fs,
 	const double *in = fs->audio.data;
 
 	if (!inputs_is_plain(&m->in[k])) {
-		if (inputs_apply(&m->in[k], &fs->audio, &x, err) != 0)
+		if (inputs_apply_set(&m->in[k], fs, &x, err) != 0)
 			return -1;
 		in = x.data;
 	}

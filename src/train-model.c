@@ -29,6 +29,7 @@ dim_inputs(const struct train_opts *o, int d, int raw, struct inputs *in)
 	in->context = o->in[d].context;
 	in->step = in->context > 0 ? o->in[d].step : 1;
 	in->deltas = o->in[d].deltas;
+	in->center = o->in[d].center ? o->rep_len : 0;
 }
 
 /* The groups of o for raw audio columns into g; their number. */
@@ -57,8 +58,10 @@ plan(const struct train_opts *o, int raw, struct group *g)
 			n++;
 		}
 		g[k].dims |= 1u << d;
-		if (g[k].dims != 1u << d) {
-			/* a joint network learns all three */
+		if (g[k].dims != 1u << d || (o->joint && a != TRAIN_RIDGE)) {
+			/* a joint network learns all three, also when it
+			 * speaks for one: the others shape its hidden
+			 * layer (ridge's outputs are independent) */
 			g[k].first = 0;
 			g[k].nout = VIS_DIMS;
 		}
@@ -120,26 +123,6 @@ pool_free(struct pool *p)
 	memset(p, 0, sizeof *p);
 }
 
-/* The repetition of every frame of fs (rep_len utterances each; frames
- * before the first utterance are of the first) into rep, fs's frames;
- * the number of repetitions. */
-static int
-frame_reps(const struct featureset *fs, int rep_len, int *rep)
-{
-	size_t nf = fs->audio.rows;
-
-	for (size_t t = 0; t < nf; t++)
-		rep[t] = 0;
-	for (int k = 0; k < fs->nsegs; k++) {
-		size_t b, e;
-
-		utterance_span(fs->segs, fs->nsegs, k, nf, &b, &e);
-		for (size_t t = b; t < e && t < nf; t++)
-			rep[t] = k / rep_len;
-	}
-	return fs->nsegs > 0 ? (fs->nsegs - 1) / rep_len + 1 : 1;
-}
-
 /* Add fs's speech frames to p at row *row, their repetitions from
  * rep0. */
 static int
@@ -153,9 +136,9 @@ pool_add(struct pool *p, const struct featureset *fs, const struct group *g,
 
 	if (rep == NULL)
 		return averr_set(err, "out of memory for %zu frames", nf);
-	nreps = frame_reps(fs, rep_len, rep);
+	nreps = utterance_frame_reps(fs, rep_len, rep);
 	for (int k = 0; k < ng; k++)
-		if (inputs_apply(&g[k].in, &fs->audio, &x[k], err) != 0)
+		if (inputs_apply_set(&g[k].in, fs, &x[k], err) != 0)
 			goto out;
 	for (size_t t = 0; t < nf; t++) {
 		if (!featureset_is_speech(fs, t))
@@ -393,6 +376,53 @@ member_split(const struct pool *p, const struct train_opts *o, int c,
 	return 0;
 }
 
+/* What network k learns, to o->trace: the dimensions of its outputs,
+ * those it speaks for, and its mean targets over the training frames
+ * of each repetition (after any centring). */
+static void
+trace_targets(const struct train_opts *o, const struct pool *p, int k,
+    const struct group *g, const unsigned char *keep,
+    const struct matrix *Y)
+{
+	static const char *const dim[VIS_DIMS] = { "w", "h1", "h2" };
+	size_t r = 0;
+
+	if (o->trace == NULL)
+		return;
+	fprintf(o->trace, "net %d learns", k + 1);
+	for (int j = 0; j < g->nout; j++)
+		fprintf(o->trace, " %s", dim[g->first + j]);
+	fputs(" speaks", o->trace);
+	for (int d = 0; d < VIS_DIMS; d++)
+		if ((g->dims >> d) & 1u)
+			fprintf(o->trace, " %s", dim[d]);
+	fputc('\n', o->trace);
+	for (int rep = 0; rep < p->nreps; rep++) {
+		double sum[VIS_DIMS] = { 0 };
+		size_t n = 0;
+
+		r = 0;
+		for (size_t t = 0; t < p->n; t++) {
+			if (!keep[t])
+				continue;
+			if (p->rep[t] == rep) {
+				for (int j = 0; j < g->nout; j++)
+					sum[j] += MATRIX_AT(Y, r, j);
+				n++;
+			}
+			r++;
+		}
+		if (n == 0)
+			continue;
+		fprintf(o->trace, "net %d repetition %d frames %zu targets",
+		    k + 1, rep + 1, n);
+		for (int j = 0; j < g->nout; j++)
+			fprintf(o->trace, " %.6f", sum[j] / (double)n);
+		fputc('\n', o->trace);
+	}
+	fflush(o->trace);
+}
+
 /* Train network k of model, of group g and member c, on p. */
 static int
 train_one(struct model *model, int k, const struct group *g, int c,
@@ -412,6 +442,7 @@ train_one(struct model *model, int k, const struct group *g, int c,
 	    select_rows(PX, mb.stop, 0, PX->cols, &Xv, err) != 0 ||
 	    select_targets(p, mb.stop, g, &Yv, err) != 0)
 		goto out;
+	trace_targets(&g->o, p, k, g, mb.train, &Y);
 	if (mlp_init(m, (int)PX->cols, g->o.hidden, ridge ? 0 :
 	    g->o.nhidden, g->nout, err) != 0)
 		goto out;

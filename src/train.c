@@ -76,11 +76,15 @@ train_opts_default(struct train_opts *o)
 	o->dim_algo[VIS_H1] = TRAIN_RIDGE;
 	o->dim_algo[VIS_H2] = TRAIN_ADAM;
 	o->joint = 1;
-	for (int d = 0; d < VIS_DIMS; d++) {
-		o->in[d].context = d == VIS_H1 ? 0 : 10;
-		o->in[d].step = d == VIS_H1 ? 1 : 2;
-		o->in[d].deltas = d == VIS_H1;
-	}
+	/* w from the closer context, each frame of t-8 .. t+8; h2 from
+	 * every second frame of t-12 .. t+12 */
+	o->in[VIS_W].context = 8;
+	o->in[VIS_W].step = 1;
+	o->in[VIS_H1].context = 0;
+	o->in[VIS_H1].step = 1;
+	o->in[VIS_H1].deltas = 1;
+	o->in[VIS_H2].context = 12;
+	o->in[VIS_H2].step = 2;
 	o->noise = 1.0;
 	o->center = 1u << VIS_W | 1u << VIS_H2;
 	o->stop_on = TRAIN_STOP_ON_REP;
@@ -159,7 +163,8 @@ train_opts_inputs_text(const struct train_opts *o, int d, char *buf,
     size_t size)
 {
 	struct inputs in = { .raw = 1, .own_n = 1, .context = o->in[d].context,
-	    .step = o->in[d].step, .deltas = o->in[d].deltas };
+	    .step = o->in[d].step, .deltas = o->in[d].deltas,
+	    .center = o->in[d].center ? o->rep_len : 0 };
 
 	inputs_text(&in, buf, size);
 }

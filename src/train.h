@@ -56,6 +56,8 @@ int train_algo_parse(const char *s, enum train_algo *out);
 struct train_inputs {
 	int context, step;	/* frames each side, every step frames */
 	int deltas;		/* 1: add deltas and delta-deltas */
+	int center;		/* 1: each repetition of the set loses its
+				 * mean input (inputs.h, center) */
 };
 
 /* The default patience of early stopping, epochs. */
@@ -203,8 +205,9 @@ struct train_result {
  * its silence model are left out) and valid (which may be NULL): a
  * committee of o->committee members, each of one network per visual
  * dimension, or with o->joint one network for the dimensions that
- * share an algorithm and inputs (a joint network of several
- * dimensions learns all 3 and speaks for its own), each network with
+ * share an algorithm and inputs (a joint network learns all 3, and
+ * speaks for its own; ridge's only when it is for several), each
+ * network with
  * its own random stream of o->seed. Members stop early on the valid
  * set (TRAIN_STOP_ON_VALID) or, with TRAIN_STOP_ON_REP, on repetitions
  * of train and valid pooled (member j on the j-th from the end, trained

@@ -47,6 +47,23 @@ utterance_span(const struct segment *segs, int nsegs, int k, size_t nframes,
 		*begin = *end;
 }
 
+int
+utterance_frame_reps(const struct featureset *fs, int rep_len, int *rep)
+{
+	size_t nf = fs->audio.rows;
+
+	for (size_t t = 0; t < nf; t++)
+		rep[t] = 0;
+	for (int k = 0; k < fs->nsegs; k++) {
+		size_t b, e;
+
+		utterance_span(fs->segs, fs->nsegs, k, nf, &b, &e);
+		for (size_t t = b; t < e && t < nf; t++)
+			rep[t] = k / rep_len;
+	}
+	return fs->nsegs > 0 ? (fs->nsegs - 1) / rep_len + 1 : 1;
+}
+
 void
 utterance_label(const struct segment *segs, int k, char out[SEGMENT_LABEL_MAX])
 {

@@ -37,6 +37,15 @@ void utterance_span(const struct segment *segs, int nsegs, int k,
     size_t nframes, size_t *begin, size_t *end);
 
 /*
+ * The repetition of every frame of fs into rep (fs->audio.rows ints,
+ * the caller's): repetition r is utterances r * rep_len to
+ * r * rep_len + rep_len - 1 with their spans; frames before the first
+ * utterance are of repetition 0, and so is every frame of a set without
+ * utterances. Returns the number of repetitions (at least 1).
+ */
+int utterance_frame_reps(const struct featureset *fs, int rep_len, int *rep);
+
+/*
  * The label utterance k goes by: its own label, or "#i" (i = k modulo
  * UTTERANCE_REPETITION) when it has none. out holds SEGMENT_LABEL_MAX
  * bytes.

@@ -103,12 +103,12 @@ av weights import "$TMP/demo.weights" --name back
 av show back
 expect_out '^front end +avanim [0-9]+ rate=8000' "weights import reads it"
 # Version 1 had no front end and plain networks on the set's own columns:
-# a plain run's weights without the lines version 2 added.
+# a plain run's weights without the lines versions 2 and 3 added.
 av train --train demo/train --valid demo/validate --algo ridge --per-dim \
 	--context 0 --deltas none --center-targets none --name plain
 expect_rc 0 "a plain ridge run"
 av weights export plain -o "$TMP/plain.weights"
-sed -e '1s/ 2$/ 1/' -e '/^frontend /d' -e '/^inputs /d' -e '/^uses/d' \
+sed -e '1s/ 3$/ 1/' -e '/^frontend /d' -e '/^inputs /d' -e '/^uses/d' \
 	"$TMP/plain.weights" >"$TMP/old.weights"
 av weights import "$TMP/old.weights" --name old
 expect_rc 0 "a weights file of version 1 imports"

@@ -98,7 +98,7 @@ awk -v m="$mse" 'BEGIN { exit !(m < 0.1) }' && pass "w MSE $mse < 0.1 on speech 
 # --- weights round trip ---
 av weights export r1 -o "$TMP/w1.txt"
 expect_rc 0 "weights export"
-head -1 "$TMP/w1.txt" | grep -q '^avanim-weights 2$' && pass "weights text header" || fail "weights header"
+head -1 "$TMP/w1.txt" | grep -q '^avanim-weights 3$' && pass "weights text header" || fail "weights header"
 sed -n 2p "$TMP/w1.txt" | grep -q '^frontend external dims=[0-9]* ' &&
 	pass "the weights of a run on CSV features name an external front end" ||
 	fail "weights line 2: $(sed -n 2p "$TMP/w1.txt")"
@@ -126,16 +126,51 @@ cmp -s "$TMP/same1.txt" "$TMP/same2.txt" && pass "same seed, same weights" || fa
 sqlite3 "$DB" "SELECT count(DISTINCT weights) FROM run WHERE name IN ('same1', 'same2')" >"$TMP/n"
 [ "$(cat "$TMP/n")" = 1 ] && pass "the stored weights are identical" || fail "stored weights differ"
 
-# --- the default recipe: a joint network of w and h2, ridge for h1 ---
+# --- the default recipe: networks for w and for h2, ridge for h1 ---
 av train --train syn/train --valid syn/valid --name dflt
 expect_rc 0 "train the default recipe"
 av list runs
-expect_out '^dflt +done +w=adam,h1=ridge,h2=adam +20 +10 ' "list runs shows the recipe and its 10 networks"
+expect_out '^dflt +done +w=adam,h1=ridge,h2=adam +20 +15 ' "list runs shows the recipe and its 15 networks"
 av show dflt
-expect_out '^ +1 +w,h2 ' "network 1 speaks for w and h2"
+expect_out '^ +1 +w ' "network 1 speaks for w"
 expect_out '^ +2 +h1 ' "network 2 for h1"
+expect_out '^ +3 +h2 ' "network 3 for h2"
 av predict dflt --on syn/valid -o "$TMP/pd.csv"
 expect_rc 0 "predict with the default recipe"
+
+# --- each repetition's mean input taken away, kept with the weights ---
+av train --train syn/train --valid syn/valid --name cmn --center-inputs w \
+    --committee 2 --epochs 30
+expect_rc 0 "train with --center-inputs w"
+av show cmn --json
+jq -e '.config.center_inputs == ["w"] and (.config.inputs.w | endswith("+cmn")) and (.config.inputs.h2 | endswith("+cmn") | not)' \
+    "$TMP/out" >/dev/null && pass "the run records which inputs are centred" ||
+	fail "centred inputs not recorded: $(jq -c .config.inputs "$TMP/out")"
+av weights export cmn -o "$TMP/cmn.txt"
+[ "$(grep -c '^inputs .* 10$' "$TMP/cmn.txt")" = 2 ] &&
+	[ "$(grep -c '^inputs .* 0$' "$TMP/cmn.txt")" = 4 ] &&
+	pass "the weights file says which networks centre over 10 utterances" ||
+	fail "weights inputs lines: $(grep '^inputs' "$TMP/cmn.txt" | tr '\n' ';')"
+av predict cmn --on syn/valid -o "$TMP/cmn1.csv"
+av weights import "$TMP/cmn.txt" --name cmncopy
+av predict cmncopy --on syn/valid -o "$TMP/cmn2.csv"
+cmp -s "$TMP/cmn1.csv" "$TMP/cmn2.csv" &&
+	pass "imported centring weights predict the same" ||
+	fail "imported centring weights predict otherwise"
+av train --train syn/train --valid syn/valid --name nocmn --committee 2 \
+    --epochs 30
+av predict nocmn --on syn/valid -o "$TMP/nocmn.csv"
+cmp -s "$TMP/cmn1.csv" "$TMP/nocmn.csv" &&
+	fail "centring the inputs changed nothing" ||
+	pass "centring the inputs changes the prediction"
+# a version 2 file (no CENTER) still reads, as not centred
+sed -e '1s/ 3$/ 2/' -e 's/^\(inputs .*\) 0$/\1/' "$TMP/w1.txt" >"$TMP/w1v2.txt"
+av weights import "$TMP/w1v2.txt" --name r1v2
+expect_rc 0 "a version 2 weights file imports"
+av predict r1v2 --on syn/valid -o "$TMP/p3.csv"
+cmp -s "$TMP/p1.csv" "$TMP/p3.csv" &&
+	pass "a version 2 file predicts as it did" ||
+	fail "a version 2 file predicts otherwise"
 
 # --- ridge, joint, lm ---
 av train --train syn/train --valid syn/valid --name ridge --algo ridge --json

@@ -98,6 +98,23 @@ def utterances(mask, gap=10, shortest=5):
     return [(a, b) for a, b in merged if b - a + 1 >= shortest]
 
 
+def repetitions(audio, visual, silence, reps=8, length=10):
+    """Each repetition of the set as (speech frames, [their mean w, h1,
+    h2]): repetition r is utterances length*r .. length*r+length-1, from
+    the first one's first speech frame to the frame before the next
+    repetition's first utterance (the last to the end of the set)."""
+    speech = speech_mask(audio, silence)
+    utts = utterances(speech)
+    out = []
+    for r in range(reps):
+        lo = utts[length * r][0]
+        hi = utts[length * r + length][0] if r < reps - 1 else len(audio)
+        frames = [t for t in range(lo, hi) if speech[t]]
+        out.append((len(frames), [sum(visual[t][d] for t in frames) /
+                                  len(frames) for d in range(3)]))
+    return out
+
+
 def sets(path):
     """The three ECE417 sets as {name: (audio columns, visual columns or
     None)} and the silence model."""

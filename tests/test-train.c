@@ -529,10 +529,12 @@ add_utterances(struct featureset *fs)
 	}
 }
 
-/* The default recipe: a joint network of w and h2 on temporal context
- * and ridge regression of h1 on the features and their deltas, in each
- * member; with --per-dim a network per dimension. The networks' inputs
- * and dimensions are kept in the model, and predict applies them. */
+/* The default recipe: in each member a network for w on close temporal
+ * context, ridge regression of h1 on the features and their deltas, and
+ * a network for h2 on wider context; each network learns all three
+ * dimensions and speaks for its own; with --per-dim a network per
+ * dimension of one output. The networks' inputs and dimensions are kept
+ * in the model, and predict applies them. */
 static void
 test_recipe(void **state)
 {
@@ -552,24 +554,34 @@ test_recipe(void **state)
 	o.max_epochs = 20;
 	if (train_model(&m, &tr, &va, &o, NULL, NULL, &res, &err) != 0)
 		fail_msg("%s", err.msg);
-	assert_int_equal(m.nnets, 4);
-	assert_int_equal(train_opts_nets(&o), 4);
+	assert_int_equal(m.nnets, 6);
+	assert_int_equal(train_opts_nets(&o), 6);
 	for (int c = 0; c < 2; c++) {
 		const struct model *mm = &m;
+		const struct mlp *w = &mm->net[3 * c], *h2 = &mm->net[3 * c + 2];
 
-		assert_true(model_uses(mm, 2 * c, VIS_W));
-		assert_false(model_uses(mm, 2 * c, VIS_H1));
-		assert_true(model_uses(mm, 2 * c, VIS_H2));
-		assert_int_equal(mm->net[2 * c].size[0], 11 * 6);
-		assert_int_equal(mm->in[2 * c].context, 10);
-		assert_true(model_uses(mm, 2 * c + 1, VIS_H1));
-		assert_int_equal(mm->net[2 * c + 1].size[0], 6 + 12);
-		assert_int_equal(mm->net[2 * c + 1].nlayers, 1);
+		for (int d = 0; d < VIS_DIMS; d++) {
+			assert_int_equal(model_uses(mm, 3 * c, d), d == VIS_W);
+			assert_int_equal(model_uses(mm, 3 * c + 1, d),
+			    d == VIS_H1);
+			assert_int_equal(model_uses(mm, 3 * c + 2, d),
+			    d == VIS_H2);
+		}
+		assert_int_equal(w->size[0], 17 * 6);
+		assert_int_equal(w->size[w->nlayers], 3);
+		assert_int_equal(mm->in[3 * c].context, 8);
+		assert_int_equal(mm->in[3 * c].step, 1);
+		assert_int_equal(mm->net[3 * c + 1].size[0], 6 + 12);
+		assert_int_equal(mm->net[3 * c + 1].nlayers, 1);
+		assert_int_equal(mm->net[3 * c + 1].size[1], 1);
+		assert_int_equal(h2->size[0], 13 * 6);
+		assert_int_equal(h2->size[h2->nlayers], 3);
+		assert_int_equal(mm->in[3 * c + 2].context, 12);
 	}
 	/* ridge gives every member the same model */
-	assert_memory_equal(m.net[1].w, m.net[3].w,
+	assert_memory_equal(m.net[1].w, m.net[4].w,
 	    m.net[1].nparams * sizeof(double));
-	assert_false(memcmp(m.net[0].w, m.net[2].w,
+	assert_false(memcmp(m.net[0].w, m.net[3].w,
 	    m.net[0].nparams * sizeof(double)) == 0);
 	assert_int_equal(predict_track(&m, &va, &track, &err), 0);
 	assert_int_equal(track.rows, va.audio.rows);
@@ -580,8 +592,10 @@ test_recipe(void **state)
 	if (train_model(&m, &tr, &va, &o, NULL, NULL, &res, &err) != 0)
 		fail_msg("%s", err.msg);
 	assert_int_equal(m.nnets, 6);
-	for (int k = 0; k < 6; k++)
+	for (int k = 0; k < 6; k++) {
 		assert_true(model_uses(&m, k, k % 3));
+		assert_int_equal(m.net[k].size[m.net[k].nlayers], 1);
+	}
 	model_free(&m);
 
 	/* with one repetition the members stop on the validation set */
@@ -590,6 +604,92 @@ test_recipe(void **state)
 		fail_msg("%s", err.msg);
 	assert_false(isnan(res.net[0].best_valid_mse));
 	model_free(&m);
+	featureset_free(&tr);
+	featureset_free(&va);
+}
+
+/* The sum of column c of a over the speech frames of utterances
+ * lo .. hi - 1 of fs, and their number into *n. */
+static double
+speech_sum(const struct featureset *fs, const struct matrix *a, int lo,
+    int hi, size_t c, size_t *n)
+{
+	double s = 0;
+
+	*n = 0;
+	for (size_t t = (size_t)fs->segs[lo].first;
+	    t < (hi < fs->nsegs ? (size_t)fs->segs[hi].first : a->rows); t++)
+		if (featureset_is_speech(fs, t)) {
+			s += MATRIX_AT(a, t, c);
+			(*n)++;
+		}
+	return s;
+}
+
+/* Centred inputs: each repetition's speech frames average 0 in every
+ * column, and a constant added to a repetition's frames (columns the
+ * silence model does not read) changes nothing a centred model
+ * predicts, while it changes what an uncentred one does. */
+static void
+test_center_inputs(void **state)
+{
+	struct featureset tr, va;
+	struct train_opts o;
+	struct train_result res;
+	struct model m;
+	struct matrix a, t1, t2;
+	struct averr err;
+	size_t n;
+	double most;
+
+	(void)state;
+	make_set(&tr, "tr", 1);
+	make_set(&va, "va", 2);
+	add_utterances(&tr);
+	add_utterances(&va);
+	assert_int_equal(matrix_copy(&a, &va.audio, &err), 0);
+	assert_int_equal(inputs_center(&va, 10, &a, &err), 0);
+	for (int r = 0; r < 2; r++)
+		for (size_t c = 0; c < 6; c++) {
+			double s = speech_sum(&va, &a, 10 * r, 10 * r + 10, c,
+			    &n);
+
+			assert_true(n > 20);
+			assert_true(fabs(s / (double)n) < 1e-12);
+		}
+	matrix_free(&a);
+	for (int centred = 1; centred >= 0; centred--) {
+		train_opts_default(&o);
+		o.committee = 2;
+		o.max_epochs = 20;
+		for (int d = 0; d < VIS_DIMS; d++)
+			o.in[d].center = centred;
+		if (train_model(&m, &tr, &va, &o, NULL, NULL, &res,
+		    &err) != 0)
+			fail_msg("%s", err.msg);
+		assert_int_equal(m.in[0].center, centred ? 10 : 0);
+		assert_int_equal(predict_track(&m, &va, &t1, &err), 0);
+		for (size_t t = 0; t < va.audio.rows; t++)
+			for (size_t c = 2; c < 6; c++)
+				MATRIX_AT(&va.audio, t, c) +=
+				    t < (size_t)va.segs[10].first ? 0.7 : -0.3;
+		assert_int_equal(predict_track(&m, &va, &t2, &err), 0);
+		for (size_t t = 0; t < va.audio.rows; t++)
+			for (size_t c = 2; c < 6; c++)
+				MATRIX_AT(&va.audio, t, c) -=
+				    t < (size_t)va.segs[10].first ? 0.7 : -0.3;
+		most = 0;
+		for (size_t i = 0; i < t1.rows * t1.cols; i++)
+			if (fabs(t1.data[i] - t2.data[i]) > most)
+				most = fabs(t1.data[i] - t2.data[i]);
+		if (centred)
+			assert_true(most < 1e-9);
+		else
+			assert_true(most > 1e-3);
+		matrix_free(&t1);
+		matrix_free(&t2);
+		model_free(&m);
+	}
 	featureset_free(&tr);
 	featureset_free(&va);
 }
@@ -608,6 +708,7 @@ main(void)
 		cmocka_unit_test(test_silence_left_out),
 		cmocka_unit_test(test_inputs),
 		cmocka_unit_test(test_recipe),
+		cmocka_unit_test(test_center_inputs),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
