@@ -144,10 +144,9 @@ parse_mode(int c, struct train_opts *o, struct train_opt_state *s,
 static int
 dim_index(const char *s, size_t len)
 {
-	static const char *const dim[VIS_DIMS] = { "w", "h1", "h2" };
-
 	for (int d = 0; d < VIS_DIMS; d++)
-		if (strlen(dim[d]) == len && strncmp(s, dim[d], len) == 0)
+		if (strlen(vis_dim_name(d)) == len &&
+		    strncmp(s, vis_dim_name(d), len) == 0)
 			return d;
 	return -1;
 }
@@ -424,6 +423,82 @@ train_opt_finish(struct train_opts *o, const struct train_opt_state *s,
 	return 0;
 }
 
+/* The dimensions of bits dims as an option gives them: every for all
+ * three, "none", or "w,h2"; into buf of size bytes. */
+static void
+dims_text(unsigned dims, const char *every, char *buf, size_t size)
+{
+	size_t len = 0;
+
+	buf[0] = '\0';
+	if (dims == 7 || dims == 0) {
+		snprintf(buf, size, "%s", dims ? every : "none");
+		return;
+	}
+	for (int d = 0; d < VIS_DIMS && len < size; d++)
+		if ((dims >> d) & 1u)
+			len += (size_t)snprintf(buf + len, size - len, "%s%s",
+			    len ? "," : "", vis_dim_name(d));
+}
+
+/* --context as it gives o's: "10:2" when every dimension has it, else
+ * per dimension ("w=8:1,h2=12:2", those without context left out). */
+static void
+context_text(const struct train_opts *o, char *buf, size_t size)
+{
+	const struct train_inputs *in = o->in;
+	size_t len = 0;
+
+	buf[0] = '\0';
+	if (in[1].context == in[0].context && in[2].context == in[0].context &&
+	    (in[0].context == 0 || (in[1].step == in[0].step &&
+	    in[2].step == in[0].step))) {
+		if (in[0].context == 0)
+			snprintf(buf, size, "0");
+		else
+			snprintf(buf, size, "%d:%d", in[0].context,
+			    in[0].step);
+		return;
+	}
+	for (int d = 0; d < VIS_DIMS && len < size; d++)
+		if (in[d].context > 0)
+			len += (size_t)snprintf(buf + len, size - len,
+			    "%s%s=%d:%d", len ? "," : "", vis_dim_name(d),
+			    in[d].context, in[d].step);
+}
+
+/* The values of the options of the inputs, as train_opt_text gives
+ * them; -1 for a key that is not one. */
+static int
+inputs_opt_text(int key, const struct train_opts *o, char *buf,
+    size_t size)
+{
+	unsigned dims = 0;
+
+	switch (key) {
+	case TRAIN_OPT_CONTEXT:
+		context_text(o, buf, size);
+		return 0;
+	case TRAIN_OPT_DELTAS:
+	case TRAIN_OPT_CENTER_INPUTS:
+		for (int d = 0; d < VIS_DIMS; d++)
+			if (key == TRAIN_OPT_DELTAS ? o->in[d].deltas :
+			    o->in[d].center)
+				dims |= 1u << d;
+		dims_text(dims, key == TRAIN_OPT_DELTAS ? "all" :
+		    "repetition", buf, size);
+		return 0;
+	case TRAIN_OPT_CENTER:
+		dims_text(o->center, "repetition", buf, size);
+		return 0;
+	case TRAIN_OPT_PATIENCE:
+		snprintf(buf, size, "%d", o->max_fail * o->valid_every);
+		return 0;
+	default:
+		return -1;
+	}
+}
+
 int
 train_opt_text(int key, const struct train_opts *o, char *buf, size_t size)
 {
@@ -470,7 +545,7 @@ train_opt_text(int key, const struct train_opts *o, char *buf, size_t size)
 		    !!o->joint ? "yes" : "no");
 		return 0;
 	default:
-		return -1;
+		return inputs_opt_text(key, o, buf, size);
 	}
 }
 
@@ -568,7 +643,6 @@ train_trace_open(void)
 void
 train_config_members(struct json *j, const struct train_opts *o)
 {
-	static const char *const dim[VIS_DIMS] = { "w", "h1", "h2" };
 	char text[64];
 
 	train_opts_algo_text(o, text, sizeof text);
@@ -582,7 +656,7 @@ train_config_members(struct json *j, const struct train_opts *o)
 	json_object_begin(j);
 	for (int d = 0; d < VIS_DIMS; d++) {
 		train_opts_inputs_text(o, d, text, sizeof text);
-		json_kv_string(j, dim[d], text);
+		json_kv_string(j, vis_dim_name(d), text);
 	}
 	json_object_end(j);
 	json_kv_double(j, "noise", o->noise);
@@ -590,13 +664,13 @@ train_config_members(struct json *j, const struct train_opts *o)
 	json_array_begin(j);
 	for (int d = 0; d < VIS_DIMS; d++)
 		if ((o->center >> d) & 1u)
-			json_string(j, dim[d]);
+			json_string(j, vis_dim_name(d));
 	json_array_end(j);
 	json_key(j, "center_inputs");
 	json_array_begin(j);
 	for (int d = 0; d < VIS_DIMS; d++)
 		if (o->in[d].center)
-			json_string(j, dim[d]);
+			json_string(j, vis_dim_name(d));
 	json_array_end(j);
 	json_kv_int(j, "epochs", o->max_epochs);
 	json_kv_double(j, "goal", o->goal);

@@ -546,7 +546,6 @@ leaderboard(const struct sweep_args *a, struct sweep_row *rows)
 {
 	static const char *const head[] = { ">RANK", "CONFIGURATION",
 	    ">W", ">H1", ">H2", ">ALL", ">VS RIDGE" };
-	static const char *const dim[VIS_DIMS] = { "w", "h1", "h2" };
 	struct sweep_row ridge = rows[a->nconfigs];
 	const double *neutral = NULL;
 	struct table t;
@@ -594,7 +593,7 @@ leaderboard(const struct sweep_args *a, struct sweep_row *rows)
 				best = i;
 		if (best < 0)
 			continue;
-		printf("\nbest %s: %s, %.3f", dim[d], rows[best].label,
+		printf("\nbest %s: %s, %.3f", vis_dim_name(d), rows[best].label,
 		    rows[best].rmse[d]);
 		if (ridge.ok)
 			printf(" (ridge %.3f, %+.1f%%)", ridge.rmse[d],

@@ -7,6 +7,14 @@
 #include <stdlib.h>
 #include <string.h>
 
+const char *
+vis_dim_name(int d)
+{
+	static const char *const name[VIS_DIMS] = { "w", "h1", "h2" };
+
+	return d >= 0 && d < VIS_DIMS ? name[d] : "?";
+}
+
 void
 featureset_init(struct featureset *fs)
 {

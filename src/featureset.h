@@ -13,6 +13,9 @@
  * in pixels of the face the data was measured on. */
 enum { VIS_W = 0, VIS_H1 = 1, VIS_H2 = 2, VIS_DIMS = 3 };
 
+/* The name of visual dimension d (0 .. VIS_DIMS - 1): "w", "h1", "h2". */
+const char *vis_dim_name(int d);
+
 /*
  * A feature set: audio (frames x audio dims) and optionally visual
  * (frames x 3, or 0 x 0 when there is none) at fps frames a second, a

@@ -384,18 +384,17 @@ trace_targets(const struct train_opts *o, const struct pool *p, int k,
     const struct group *g, const unsigned char *keep,
     const struct matrix *Y)
 {
-	static const char *const dim[VIS_DIMS] = { "w", "h1", "h2" };
 	size_t r = 0;
 
 	if (o->trace == NULL)
 		return;
 	fprintf(o->trace, "net %d learns", k + 1);
 	for (int j = 0; j < g->nout; j++)
-		fprintf(o->trace, " %s", dim[g->first + j]);
+		fprintf(o->trace, " %s", vis_dim_name(g->first + j));
 	fputs(" speaks", o->trace);
 	for (int d = 0; d < VIS_DIMS; d++)
 		if ((g->dims >> d) & 1u)
-			fprintf(o->trace, " %s", dim[d]);
+			fprintf(o->trace, " %s", vis_dim_name(d));
 	fputc('\n', o->trace);
 	for (int rep = 0; rep < p->nreps; rep++) {
 		double sum[VIS_DIMS] = { 0 };

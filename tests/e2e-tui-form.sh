@@ -37,6 +37,13 @@ while read -r o; do
 done <"$TMP/opts"
 [ -z "$missing" ] && pass "the form has a field for each of train's $(wc -l <"$TMP/opts") options" ||
 	fail "the form lacks:$missing"
+screen >"$TMP/form-end"
+grep -qE '^    context +w=8:1,h2=12:2 *$' "$TMP/form-end" &&
+	grep -qE '^    center-targets +w,h2 *$' "$TMP/form-end" &&
+	grep -qE '^    center-inputs +none *$' "$TMP/form-end" &&
+	grep -qE '^    patience +100 *$' "$TMP/form-end" &&
+	pass "the inputs' fields show train's defaults" ||
+	{ fail "the form's end:"; sed 's/^/  | /' "$TMP/form-end"; }
 grep -qE '^    training set +< s/train' "$TMP/form" && grep -qE '^    validation set +< s/valid' "$TMP/form" &&
 	grep -qE '^    name ' "$TMP/form" && pass "and the sets and the name" || fail "no sets or name field"
 
@@ -81,7 +88,7 @@ keys n
 wait_for 'New run' "the form for a long run"
 # rprop (train's recipe, lm, rprop), 9999999 epochs, patience 9999999
 keys Down Down Down Right Right Down Down Down BSpace BSpace BSpace 9 9 9 9 9 9 9 \
-	End Up Up 9 9 9 9 9 9 9 Home
+	End Up Up BSpace BSpace BSpace 9 9 9 9 9 9 9 Home
 settle
 screen >"$TMP/long"
 grep -qE '^    algo +< rprop ' "$TMP/long" && grep -qE '^    epochs +9999999 ' "$TMP/long" &&
