@@ -9,10 +9,11 @@
 # t-8 .. t+8 and h2 from every second frame of t-12 .. t+12, each in a
 # network of its own that learns all three dimensions, beat the former
 # shared network on t-10 .. t+10 by 2 steps (w 1.754 against 1.817 over
-# seeds 1-4, h2 2.878 against 2.883); taking away each repetition's mean
-# input (--center-inputs) made w worse. A committee of 5 beat 3 (7 gave
-# no better w), and Adam's rate and patience made no difference (both
-# measured with the former inputs).
+# seeds 1-4, h2 2.877 against 2.884); taking away each repetition's mean
+# input (--center-inputs) made w worse. A committee of 5 beat 3; 7 did a
+# little better (w 1.750, h2 2.867) but trains 40% longer, past the 3 s
+# the default may take on the honest split. Adam's rate and patience
+# made no difference (measured with the former inputs).
 : "${AVANIM:?run through make bench}"
 MAT="${ECE417_DIR:-}/ECE417_MP5_AV_Data.mat"
 if [ ! -f "$MAT" ]; then
