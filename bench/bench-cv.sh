@@ -1,9 +1,10 @@
 #!/bin/sh
 # Cross-validation by repetition on mp5/train: the pooled RMSE per
 # dimension of the default mapping, of ridge regression, of the course's
-# single network (RPROP and gradient descent as traingdx) and of the
-# always-neutral predictor under the same 8 folds, with wall time (the
-# goal: the default's 8 folds under 30 s on 2 cores).
+# single network (RPROP and gradient descent as traingdx), of FANN's
+# RPROP network and of the always-neutral predictor under the same 8
+# folds, with wall time (the goal: the default's 8 folds under 30 s on 2
+# cores).
 : "${AVANIM:?run through make bench}"
 PY=${PYTHON3_SYSTEM:-/usr/bin/python3}
 MAT="${ECE417_DIR:-}/ECE417_MP5_AV_Data.mat"
@@ -42,6 +43,18 @@ run ridge --algo ridge --context 0 --deltas none --center-targets none \
     --center-inputs none
 run course --algo rprop $COURSE
 run gd --algo gd $COURSE
+# FANN's RPROP network per dimension under the same folds (the course's
+# way: trained on 6 repetitions, stopping on the next one)
+if [ -x "$top_builddir/bench/fann-train" ]; then
+	mkdir "$TMP/fann"
+	t0=$(date +%s.%N)
+	"$PY" "$top_srcdir/bench/cv-fann.py" "$MAT" \
+	    "$top_builddir/bench/fann-train" "$TMP/fann" >"$TMP/fann.txt" \
+	    2>"$TMP/fann.err" || echo "FANN: failed: $(head -c 300 "$TMP/fann.err")"
+	t1=$(date +%s.%N)
+	echo "$t0 $t1" | awk '{ printf "%.2f\n", $2 - $1 }' >"$TMP/fann.time"
+	echo "$(pkg-config --modversion fann 2>/dev/null)" >"$TMP/fann.version"
+fi
 
 "$PY" - "$TMP" <<'PYEOF'
 import json, os, sys
@@ -58,13 +71,13 @@ print('cv on mp5/train by repetition, 8 folds (train on 7, the committee')
 print('stopping on 5 of them; the course\'s network stops on 1 and trains on 6);')
 print('pooled RMSE in pixels over the held-out non-silent frames')
 print()
-print('%-24s %8s %8s %8s %8s %8s' % ('PREDICTOR', 'W', 'H1', 'H2', 'ALL',
+print('%-34s %8s %8s %8s %8s %8s' % ('PREDICTOR', 'W', 'H1', 'H2', 'ALL',
                                       'WALL S'))
 def row(label, rmse, t):
     if rmse is None:
-        print('%-24s %8s %8s %8s %8s %8s' % (label, '-', '-', '-', '-', t))
+        print('%-34s %8s %8s %8s %8s %8s' % (label, '-', '-', '-', '-', t))
     else:
-        print('%-24s %8.3f %8.3f %8.3f %8.3f %8s' % (label, rmse['w'],
+        print('%-34s %8.3f %8.3f %8.3f %8.3f %8s' % (label, rmse['w'],
               rmse['h1'], rmse['h2'], rmse['all'], t))
 row('default (%s)' % (net['config']['algo'] if net else '-'),
     net['overall']['rmse'] if net else None, tnet)
@@ -75,6 +88,14 @@ row('course: rprop, 1 net', course['overall']['rmse'] if course else None,
     tcourse)
 gd, tgd = load('gd')
 row('course: gd (traingdx)', gd['overall']['rmse'] if gd else None, tgd)
+try:
+    f = open(os.path.join(tmp, 'fann.txt')).read().split()
+    fann = dict(zip(('w', 'h1', 'h2', 'all'), map(float, f[1:5])))
+    tfann = open(os.path.join(tmp, 'fann.time')).read().strip()
+    vfann = open(os.path.join(tmp, 'fann.version')).read().strip()
+except (OSError, ValueError, IndexError):
+    fann, tfann, vfann = None, 'not built', ''
+row(('FANN %s rprop, 1 net' % vfann).replace('  ', ' '), fann, tfann)
 ref = net or ridge
 row('always neutral', ref['neutral']['rmse'] if ref else None, '-')
 if net:
