@@ -136,10 +136,7 @@ load_face(const struct animate_opts *o, struct animate_job *j,
 			return averr_set(err, "out of memory");
 	}
 	snprintf(what, sizeof what, "face '%s'", j->face.name);
-	if (rig_from_text(&j->rig, j->face.rig, what, err) != 0 ||
-	    rig_check_mesh(&j->rig, &j->face.mesh, what, err) != 0)
-		return -1;
-	return 0;
+	return face_rig(&j->face, what, &j->rig, err);
 }
 
 /* The files one after the other, each to its whole frames at fps, in

@@ -398,9 +398,7 @@ render_stage(struct demo_run *r, struct render_result *frames,
 	if (predict_track(&r->model, &r->corpus.set[DEMO_TEST].fs, &track,
 	    err) != 0)
 		return -1;
-	if (rig_from_text(&rig, r->corpus.face.rig, DEMO_FACE_NAME, err) != 0 ||
-	    rig_check_mesh(&rig, &r->corpus.face.mesh, DEMO_FACE_NAME,
-	    err) != 0)
+	if (face_rig(&r->corpus.face, DEMO_FACE_NAME, &rig, err) != 0)
 		goto out;
 	if (render_one(r, &rig, &track, RENDER_PNG, "frames", NULL, 1, frames,
 	    err) != 0)

@@ -387,8 +387,7 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	    store_face_get(st, a->face, &f, err) != 0)
 		goto out;
 	snprintf(what, sizeof what, "face '%s'", f.name);
-	if (rig_from_text(&rig, f.rig, what, err) != 0 ||
-	    rig_check_mesh(&rig, &f.mesh, what, err) != 0)
+	if (face_rig(&f, what, &rig, err) != 0)
 		goto out;
 	rig.scale = a->scale > 0 ? a->scale : f.scale;
 	if (rig_check_track(&rig, &f.mesh, track, &bad, &nbad, err) != 0)

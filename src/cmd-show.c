@@ -276,8 +276,7 @@ show_face_sheet(struct store *st, int64_t id, const char *path,
 	memset(&pic, 0, sizeof pic);
 	if (store_face_get_id(st, id, &f, err) != 0)
 		return -1;
-	if (rig_from_text(&rig, f.rig, f.name, err) == 0 &&
-	    rig_check_mesh(&rig, &f.mesh, f.name, err) == 0 &&
+	if (face_rig(&f, f.name, &rig, err) == 0 &&
 	    meshdraw_sheet(&f.image, &f.mesh, &rig, &pic, err) == 0 &&
 	    image_save_png(&pic, path, 6, err) == 0)
 		rc = 0;

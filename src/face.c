@@ -25,6 +25,16 @@ face_free(struct face *f)
 	face_init(f);
 }
 
+int
+face_rig(const struct face *f, const char *what, struct rig *rig,
+    struct averr *err)
+{
+	if (rig_from_text(rig, f->rig, what, err) != 0 ||
+	    rig_check_mesh(rig, &f->mesh, what, err) != 0)
+		return -1;
+	return 0;
+}
+
 const char *
 face_rig_kind(const struct face *f)
 {

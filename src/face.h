@@ -4,8 +4,10 @@
 
 #include <stdint.h>
 
+#include "error.h"
 #include "image.h"
 #include "mesh.h"
+#include "rig.h"
 
 /* The vertex count of the ECE417 mouth mesh, which the "ece417" rig
  * animates. */
@@ -35,5 +37,11 @@ void face_free(struct face *f);
 
 /* The name of the rig for display: "ece417" or "file". */
 const char *face_rig_kind(const struct face *f);
+
+/* The rig of f parsed into rig and checked against f's mesh, the errors
+ * naming it what ("face 'mouth'"); rig's scale is 1. The caller frees
+ * rig with rig_free, also on failure. */
+int face_rig(const struct face *f, const char *what, struct rig *rig,
+    struct averr *err);
 
 #endif

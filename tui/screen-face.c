@@ -127,8 +127,7 @@ load(struct tui *t, int k)
 		tui_error(t, "%s", err.msg);
 		return;
 	}
-	if (rig_from_text(&fv.rig, fv.fc.rig, fv.fc.name, &err) != 0 ||
-	    rig_check_mesh(&fv.rig, &fv.fc.mesh, fv.fc.name, &err) != 0 ||
+	if (face_rig(&fv.fc, fv.fc.name, &fv.rig, &err) != 0 ||
 	    mesh_copy(&fv.mesh, &fv.fc.mesh, &err) != 0) {
 		rig_free(&fv.rig);
 		face_free(&fv.fc);

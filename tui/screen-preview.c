@@ -156,8 +156,7 @@ setup_animation(struct tui *t)
 	struct averr err;
 
 	memset(&p.rig, 0, sizeof p.rig);
-	if (rig_from_text(&p.rig, p.fc.rig, p.fc.name, &err) != 0 ||
-	    rig_check_mesh(&p.rig, &p.fc.mesh, p.fc.name, &err) != 0) {
+	if (face_rig(&p.fc, p.fc.name, &p.rig, &err) != 0) {
 		tui_error(t, "%s: shown neutral", err.msg);
 		return;
 	}
