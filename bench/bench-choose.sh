@@ -15,17 +15,11 @@
 # the default may take on the honest split. Adam's rate and patience
 # made no difference (measured with the former inputs).
 : "${AVANIM:?run through make bench}"
-MAT="${ECE417_DIR:-}/ECE417_MP5_AV_Data.mat"
-if [ ! -f "$MAT" ]; then
-	echo "skipped: the ECE417 data is not at ${ECE417_DIR:-(unset)}"
-	exit 0
-fi
-TMP=$(mktemp -d "${TMPDIR:-/tmp}/avanim-bench.XXXXXX")
-trap 'rm -rf "$TMP"' EXIT
+. "$(dirname "$0")/lib.sh"
+bench_need_ece417
+bench_tmp
 DB="$TMP/bench.db"
-"$AVANIM" -d "$DB" init >/dev/null &&
-"$AVANIM" -d "$DB" import mat "$MAT" --name mp5 >/dev/null &&
-"$AVANIM" -d "$DB" segment mp5/train --labels 1234567890 >/dev/null &&
+bench_course_store "$DB"
 "$AVANIM" -d "$DB" split mp5/train --train 0-69 --name sel >/dev/null || {
 	echo "could not set up the store"; exit 0; }
 

@@ -7,18 +7,11 @@
 # cores).
 : "${AVANIM:?run through make bench}"
 PY=${PYTHON3_SYSTEM:-/usr/bin/python3}
-MAT="${ECE417_DIR:-}/ECE417_MP5_AV_Data.mat"
-if [ ! -f "$MAT" ]; then
-	echo "skipped: the ECE417 data is not at ${ECE417_DIR:-(unset)}"
-	exit 0
-fi
-TMP=$(mktemp -d "${TMPDIR:-/tmp}/avanim-bench.XXXXXX")
-trap 'rm -rf "$TMP"' EXIT
+. "$(dirname "$0")/lib.sh"
+bench_need_ece417
+bench_tmp
 DB="$TMP/bench.db"
-"$AVANIM" -d "$DB" init >/dev/null &&
-"$AVANIM" -d "$DB" import mat "$MAT" --name mp5 >/dev/null &&
-"$AVANIM" -d "$DB" segment mp5/train --labels 1234567890 >/dev/null || {
-	echo "could not set up the store"; exit 0; }
+bench_course_store "$DB"
 
 # run NAME ARGS...: cv with ARGS, its JSON in $TMP/NAME.json, wall time
 # in $TMP/NAME.time.

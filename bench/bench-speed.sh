@@ -16,11 +16,8 @@ top_builddir=${top_builddir:-.}
 PY=${PYTHON3_SYSTEM:-/usr/bin/python3}
 [ -x "$PY" ] || PY=/usr/bin/python3
 BASE=${AVANIM_BENCH_BASE:-4c31f22}
-MAT="${ECE417_DIR:-}/ECE417_MP5_AV_Data.mat"
-if [ ! -f "$MAT" ]; then
-	echo "skipped: the ECE417 data is not at ${ECE417_DIR:-(unset)}"
-	exit 0
-fi
+. "$top_srcdir/bench/lib.sh"
+bench_need_ece417
 if ! git -C "$top_srcdir" rev-parse --verify -q "$BASE^{commit}" >/dev/null; then
 	echo "skipped: $top_srcdir is not a git checkout holding $BASE"
 	exit 0

@@ -7,18 +7,14 @@
 : "${AVANIM:?run through make bench}"
 : "${top_srcdir:?run through make bench}"
 top_builddir=${top_builddir:-.}
-MAT="${ECE417_DIR:-}/ECE417_MP5_AV_Data.mat"
-if [ ! -f "$MAT" ]; then
-	echo "skipped: the ECE417 data is not at ${ECE417_DIR:-(unset)}"
-	exit 0
-fi
+. "$top_srcdir/bench/lib.sh"
+bench_need_ece417
 . "$top_srcdir/tests/honest-split.sh"
 if ! command -v jq >/dev/null; then
 	echo "skipped: jq is not installed"
 	exit 0
 fi
-TMP=$(mktemp -d "${TMPDIR:-/tmp}/avanim-bench.XXXXXX")
-trap 'rm -rf "$TMP"' EXIT
+bench_tmp
 DB="$TMP/store.db"
 if ! honest_split "$DB" >"$TMP/split.log" 2>&1; then
 	echo "skipped: could not make the honest split:"
