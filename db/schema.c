@@ -291,6 +291,12 @@ const char *const store_migrations[] = {
 	"  settings TEXT NOT NULL,"	/* JSON object: the recogniser's */
 	"  phones TEXT NOT NULL"	/* JSON array: phone, start, end, word */
 	");",
+
+	/* the SHA-256 of a set's energies, kept inline, as the blob table
+	 * keeps one for the matrices */
+	"ALTER TABLE featureset ADD COLUMN energy_sha256 TEXT;"
+	"UPDATE featureset SET energy_sha256 = avanim_sha256(energy)"
+	"  WHERE energy IS NOT NULL;",
 };
 
 const int store_migration_count =

@@ -4,6 +4,7 @@
 #include "store-set.h"
 #include "store-internal.h"
 #include "store-track.h"
+#include "fileio.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -114,8 +115,9 @@ store_set_put(struct store *st, struct featureset *fs, int replace,
 	    "visual_blob, "
 	    "fps, silence_t1, silence_t2, speech_frames, source, sha256, "
 	    "parent_id, provenance, frontend, energy, sound_set_id, "
-	    "sound_frame) VALUES (?1, ?2, ?2, ?3, ?4, ?5, ?6, ?7, "
-	    "?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19)",
+	    "sound_frame, energy_sha256) VALUES (?1, ?2, ?2, ?3, ?4, ?5, ?6, "
+	    "?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, "
+	    "avanim_sha256(?17))",
 	    err) != 0)
 		return -1;
 	store_bind_text(stmt, 1, fs->name);
@@ -224,27 +226,46 @@ load_segments(struct store *st, struct featureset *fs, struct averr *err)
 #define SET_COLUMNS "s.id, s.name, s.audio_rows, s.audio_cols, " \
 	"s.audio_blob, s.visual_rows, s.visual_cols, s.visual_blob, s.fps, s.silence_t1, " \
 	"s.silence_t2, s.source, s.sha256, p.name, s.provenance, s.created, " \
-	"s.frontend, s.energy, s.sound_set_id, s.sound_frame, s.speech_frames " \
+	"s.frontend, s.energy, s.sound_set_id, s.sound_frame, s.speech_frames, " \
+	"s.energy_sha256 " \
 	"FROM featureset s LEFT JOIN featureset p ON p.id = s.parent_id "
 
-/* The front end, the energies and the sound of the row at stmt (columns
- * 16 to 19 of SET_COLUMNS). */
+/* Whether the energies' n bytes at blob, of the row at stmt, differ
+ * from the SHA-256 stored beside them (column 21 of SET_COLUMNS). */
 static int
-load_extras(sqlite3_stmt *stmt, const char *key, struct featureset *fs,
-    struct averr *err)
+energy_damaged(sqlite3_stmt *stmt, const void *blob, size_t n)
+{
+	const unsigned char *want = sqlite3_column_text(stmt, 21);
+	char got[65];
+
+	if (want == NULL)
+		return 1;
+	sha256_hex(blob, n, got);
+	return strcmp(got, (const char *)want) != 0;
+}
+
+/* The front end, the energies and the sound of the row at stmt (columns
+ * 16 to 19 of SET_COLUMNS) of the set named name. */
+static int
+load_extras(struct store *st, sqlite3_stmt *stmt, const char *name,
+    struct featureset *fs, struct averr *err)
 {
 	const unsigned char *fe = sqlite3_column_text(stmt, 16);
 	const void *blob = sqlite3_column_blob(stmt, 17);
 	size_t n = (size_t)sqlite3_column_bytes(stmt, 17);
 
-	if (fe != NULL && frontend_parse((const char *)fe, key, &fs->fe,
+	if (fe != NULL && frontend_parse((const char *)fe, name, &fs->fe,
 	    err) != 0)
 		return -1;
 	if (fe == NULL)
 		frontend_external(&fs->fe, sqlite3_column_int(stmt, 3));
+	if (blob != NULL && energy_damaged(stmt, blob, n))
+		return averr_set(err, "%s: set '%s': its energies are damaged "
+		    "(their bytes do not match the SHA-256 stored beside them)",
+		    st->path, name);
 	if (blob != NULL && matrix_from_blob(&fs->energy,
 	    (size_t)sqlite3_column_int64(stmt, 2), 1, blob, n, err) != 0)
-		return averr_prefix(err, key);
+		return averr_prefix(err, name);
 	fs->sound_set = sqlite3_column_int64(stmt, 18);
 	fs->sound_frame = sqlite3_column_int64(stmt, 19);
 	return 0;
@@ -301,7 +322,8 @@ load_set(struct store *st, sqlite3_stmt *stmt, const char *key,
 	fs->parent = store_column_strdup(stmt, 13);
 	fs->provenance = store_column_strdup(stmt, 14);
 	store_copy_created(stmt, 15, fs->created);
-	if (load_extras(stmt, key, fs, err) != 0) {
+	if (load_extras(st, stmt, fs->name != NULL ? fs->name : key, fs,
+	    err) != 0) {
 		sqlite3_finalize(stmt);
 		featureset_free(fs);
 		return -1;

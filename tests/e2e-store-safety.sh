@@ -87,6 +87,18 @@ for v in -1 -4 -20 -37 -57 -100 -2147483648 0 9999 2147483647; do
 done
 
 # --- check finds 40 of 40 byte flips inside the matrices -------------------
+# split_refuses SET TEXT: split of SET in $TMP/flip.db exits 1 with one
+# line holding TEXT and leaves the store as it was (rc holds the exit).
+split_refuses() {
+	sqlite3 "$TMP/flip.db" .dump >"$TMP/flip.before"
+	"$AVANIM" -d "$TMP/flip.db" split "$1" --train 0-0 --name cut \
+	    >"$TMP/out" 2>"$TMP/err"
+	rc=$?
+	sqlite3 "$TMP/flip.db" .dump >"$TMP/flip.after"
+	[ "$rc" -eq 1 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] &&
+	    grep -q "$2" "$TMP/err" &&
+	    cmp -s "$TMP/flip.before" "$TMP/flip.after"
+}
 av check
 expect_rc 0 "check passes on the sound store"
 audio=$(sqlite3 "$DB" "SELECT audio_blob FROM featureset WHERE name = 's'")
@@ -117,17 +129,32 @@ while read -r which off bit; do
 	fi
 	# A command that uses the frames refuses them, in one line, and
 	# writes nothing (show describes a set without reading its frames).
-	sqlite3 "$TMP/flip.db" .dump >"$TMP/flip.before"
-	"$AVANIM" -d "$TMP/flip.db" split s --train 0-0 --name cut >"$TMP/out" 2>"$TMP/err"
-	rc=$?
-	sqlite3 "$TMP/flip.db" .dump >"$TMP/flip.after"
-	[ "$rc" -eq 1 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] &&
-	    grep -q "the $what matrix" "$TMP/err" &&
-	    cmp -s "$TMP/flip.before" "$TMP/flip.after" ||
+	split_refuses s "the $what matrix" ||
 		fail "flip $i: split used the damaged matrix (exit $rc: $(cat "$TMP/err"))"
 done <"$TMP/flips"
 [ "$found" -eq 40 ] && pass "check found 40 of 40 byte flips" ||
 	fail "check found $found of 40 byte flips"
+
+# The energies, kept in the set's row, have their own SHA-256: a byte
+# flipped there is found, and split refuses the set in one line.
+test_wav "$TMP/e.wav" 32000 16000
+av import wav "$TMP/e.wav" --name snd
+expect_rc 0 "import a recording made here"
+elen=$(sqlite3 "$DB" "SELECT length(energy) FROM featureset WHERE name = 'snd'")
+[ "${elen:-0}" -gt 0 ] && pass "the sound's set has its energies ($elen bytes)" ||
+	fail "the sound's set has no energies"
+cp "$DB" "$TMP/flip.db"
+sqlite3 "$TMP/flip.db" "UPDATE featureset SET energy = CAST(substr(energy, 1, 9) ||
+    (CASE hex(substr(energy, 10, 1)) WHEN '00' THEN x'01' ELSE x'00' END) ||
+    substr(energy, 11) AS BLOB) WHERE name = 'snd'"
+"$AVANIM" -d "$TMP/flip.db" check --quiet >"$TMP/out" 2>"$TMP/err"
+rc=$?
+[ "$rc" -eq 1 ] && grep -q "set 'snd'.*energies are damaged" "$TMP/out" &&
+	pass "check finds a flipped byte of the energies" ||
+	fail "a flipped energy byte (exit $rc): $(cat "$TMP/out" "$TMP/err")"
+split_refuses snd "energies are damaged" &&
+	pass "split refuses the damaged energies in one line, the store as it was" ||
+	fail "split with damaged energies (exit $rc): $(cat "$TMP/err")"
 
 # A text where a silence threshold belongs, a shape that lies.
 cp "$DB" "$TMP/typed.db"

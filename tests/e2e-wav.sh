@@ -8,25 +8,6 @@ PY=${PYTHON3_SYSTEM:-python3}
 command -v "$PY" >/dev/null 2>&1 || skip "python3 is needed to write the test WAVs"
 command -v sqlite3 >/dev/null 2>&1 || skip "sqlite3 is needed to compare store dumps"
 
-# wav PATH SAMPLES RATE: a buzz in every other half second over quiet
-# noise, 16-bit mono.
-wav() {
-	"$PY" - "$1" "$2" "$3" <<'EOF'
-import random, struct, sys, wave
-path, n, rate = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
-random.seed(1)
-w = wave.open(path, 'wb')
-w.setnchannels(1); w.setsampwidth(2); w.setframerate(rate)
-buzz, out, half = 0.0, bytearray(), rate // 2
-for i in range(n):
-    burst = (i // half) % 2 == 1
-    buzz = (0.3 if burst and i % (rate // 100) == 0 else 0) + 0.9 * buzz
-    v = buzz + 0.001 * (random.random() * 2 - 1)
-    out += struct.pack('<h', max(-32768, min(32767, int(round(v * 32767)))))
-w.writeframes(bytes(out)); w.close()
-EOF
-}
-
 # visual PATH ROWS: a visual track of ROWS frames.
 visual() {
 	awk -v n="$2" 'BEGIN { print "w,h1,h2"; for (i = 0; i < n; i++) printf "%g,%g,%g\n", i % 5, -(i % 3), i % 7 }' >"$1"
@@ -42,11 +23,11 @@ av init
 expect_rc 0 "init"
 
 # 4 s at 16 kHz: 120 frames at 30 fps (hop 533.33, not a whole number).
-wav "$TMP/a.wav" 64000 16000
+test_wav "$TMP/a.wav" 64000 16000
 # 16001 samples at 16 kHz: ceil(16001 * 30 / 16000) = 31 frames.
-wav "$TMP/b.wav" 16001 16000
+test_wav "$TMP/b.wav" 16001 16000
 # 22050 Hz, 1 s plus one hop: 31 frames; at 25 fps 26 frames.
-wav "$TMP/c.wav" 22785 22050
+test_wav "$TMP/c.wav" 22785 22050
 
 av import wav "$TMP/a.wav" --name a
 expect_rc 0 "import wav of one file"

@@ -117,3 +117,22 @@ expect_refused() {
 		fail "$_what: the store changed"
 	fi
 }
+
+# test_wav PATH SAMPLES RATE: a recording made here, a buzz in every
+# other half second over quiet noise, 16-bit mono.
+test_wav() {
+	"${PYTHON3_SYSTEM:-python3}" - "$1" "$2" "$3" <<'EOF'
+import random, struct, sys, wave
+path, n, rate = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+random.seed(1)
+w = wave.open(path, 'wb')
+w.setnchannels(1); w.setsampwidth(2); w.setframerate(rate)
+buzz, out, half = 0.0, bytearray(), rate // 2
+for i in range(n):
+    burst = (i // half) % 2 == 1
+    buzz = (0.3 if burst and i % (rate // 100) == 0 else 0) + 0.9 * buzz
+    v = buzz + 0.001 * (random.random() * 2 - 1)
+    out += struct.pack('<h', max(-32768, min(32767, int(round(v * 32767)))))
+w.writeframes(bytes(out)); w.close()
+EOF
+}
