@@ -297,6 +297,11 @@ migrate(struct store *st, int64_t version, struct averr *err)
 	if (exec_sql(st, "PRAGMA foreign_keys = OFF", "cannot migrate the "
 	    "schema", err) != 0 || store_begin(st, err) != 0)
 		return -1;
+	/* Another process may have migrated the store between our reading
+	 * of its version and our write lock: read it again under the lock. */
+	if (store_query_int(st, "PRAGMA user_version", NULL, &version,
+	    err) != 0)
+		goto fail;
 	for (int v = (int)version; v < store_migration_count; v++) {
 		char pragma[96];
 
