@@ -245,7 +245,7 @@ energy_damaged(sqlite3_stmt *stmt, const void *blob, size_t n)
 }
 
 /* The front end, the energies and the sound of the row at stmt (columns
- * 16 to 19 of SET_COLUMNS) of the set named name. */
+ * 16 to 19 and 21 of SET_COLUMNS) of the set named name. */
 static int
 load_extras(struct store *st, sqlite3_stmt *stmt, const char *name,
     struct featureset *fs, struct averr *err)

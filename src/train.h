@@ -84,9 +84,9 @@ struct train_opts {
 	int nhidden;
 	int joint;		/* one network with 3 outputs, else 3 */
 	int committee;		/* networks per output, averaged: 5 */
-	int max_epochs;		/* 1000 */
+	int max_epochs;		/* 600 */
 	double goal;		/* training MSE to stop at, pixels^2; 0 */
-	int max_fail;		/* failed validation checks: 80 */
+	int max_fail;		/* failed validation checks: 20 */
 	double min_grad;	/* 1e-7, on the scaled MSE's gradient */
 	uint64_t seed;		/* 1 */
 	int smooth;		/* moving-average window of the track: 3 */
@@ -207,8 +207,7 @@ struct train_result {
  * dimension, or with o->joint one network for the dimensions that
  * share an algorithm and inputs (a joint network learns all 3, and
  * speaks for its own; ridge's only when it is for several), each
- * network with
- * its own random stream of o->seed. Members stop early on the valid
+ * network with its own random stream of o->seed. Members stop early on the valid
  * set (TRAIN_STOP_ON_VALID) or, with TRAIN_STOP_ON_REP, on repetitions
  * of train and valid pooled (member j on the j-th from the end, trained
  * on the others; a repetition is o->rep_len utterances; with fewer
@@ -236,8 +235,11 @@ int train_model(struct model *model, const struct featureset *train,
  * max_epochs before the first is done). Under 1 while training, and it
  * grows as epochs come within a network.
  */
+double train_progress(const struct train_epoch *e, size_t n, int nets,
+    int max_epochs);
+
 /* The same, an epoch at a time: what train_progress keeps of the epochs
- * (init, then add each epoch as it comes). */
+ * (init, then add each epoch as it comes, then ask for the fraction). */
 struct train_pace {
 	int net;		/* the current network, -1 before any */
 	int epochs;		/* its epochs so far */
@@ -246,9 +248,6 @@ struct train_pace {
 void train_pace_init(struct train_pace *p);
 void train_pace_add(struct train_pace *p, const struct train_epoch *e);
 double train_pace_fraction(const struct train_pace *p, int nets,
-    int max_epochs);
-
-double train_progress(const struct train_epoch *e, size_t n, int nets,
     int max_epochs);
 
 #endif

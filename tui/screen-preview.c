@@ -207,12 +207,9 @@ load(struct tui *t)
 		 * line. */
 		if (p.run >= 0 && p.fs.visual.rows > 0 &&
 		    track_of(t->st, NULL, &p.fs, &p.track, note, sizeof note,
-		    &err2) == 0) {
+		    &err2) == 0)
 			p.run = -1;
-			tui_status(t, "%s", err.msg);
-		} else {
-			tui_status(t, "%s", err.msg);
-		}
+		tui_status(t, "%s", err.msg);
 	} else if (note[0] != '\0') {
 		tui_status(t, "%s", note);
 	}
