@@ -43,11 +43,21 @@ open_parent(const char *path, char *name, size_t n, struct averr *err)
 	return fd;
 }
 
+/* The separator between folder dir (as shown, "" for the current one)
+ * and a name in it. */
+static const char *
+dir_sep(const char *dir)
+{
+	size_t n = strlen(dir);
+
+	return n > 0 && dir[n - 1] != '/' ? "/" : "";
+}
+
 /* Make the temporary file of f in f->dirfd and open f->fp on it. */
 static int
 make_temp(struct outfile *f, const char *shown_dir, struct averr *err)
 {
-	const char *sep = shown_dir[0] != '\0' ? "/" : "";
+	const char *sep = dir_sep(shown_dir);
 	int fd = -1;
 
 	snprintf(f->path, sizeof f->path, "%s%s%s", shown_dir, sep, f->name);
@@ -76,11 +86,54 @@ make_temp(struct outfile *f, const char *shown_dir, struct averr *err)
 	return 0;
 }
 
+static void
+release_dirfd(struct outfile *f)
+{
+	if (f->own_dirfd && f->dirfd >= 0)
+		close(f->dirfd);
+	f->own_dirfd = 0;
+	f->dirfd = -1;
+}
+
+/* When f's name is a character device or a FIFO (/dev/null, a pipe),
+ * open f->fp on it to write straight into it: renaming a file over it
+ * would replace the device. Anything else that is not a regular file
+ * or a symlink (a folder, a block device, a socket) is refused. 1 when
+ * f is such a stream, 0 when its name is a file to replace or make, -1
+ * with err set. */
+static int
+open_stream(struct outfile *f, struct averr *err)
+{
+	struct stat st;
+	int fd;
+
+	if (fstatat(f->dirfd, f->name, &st, AT_SYMLINK_NOFOLLOW) != 0 ||
+	    S_ISREG(st.st_mode) || S_ISLNK(st.st_mode))
+		return 0;
+	if (!S_ISCHR(st.st_mode) && !S_ISFIFO(st.st_mode))
+		return averr_set(err, "%s: not a file avanim can write: %s",
+		    f->path, S_ISDIR(st.st_mode) ? "a folder" :
+		    S_ISBLK(st.st_mode) ? "a block device" : "a socket");
+	fd = openat(f->dirfd, f->name, O_WRONLY | O_NOFOLLOW | O_NOCTTY |
+	    O_CLOEXEC);
+	if (fd < 0)
+		return averr_set(err, "%s: cannot open: %s", f->path,
+		    strerror(errno));
+	if ((f->fp = fdopen(fd, "wb")) == NULL) {
+		close(fd);
+		return averr_set(err, "%s: out of memory", f->path);
+	}
+	f->stream = 1;
+	snprintf(f->tmp_path, sizeof f->tmp_path, "%s", f->path);
+	return 1;
+}
+
 int
 outfile_open(struct outfile *f, const char *path, struct averr *err)
 {
 	char dir[4096];
 	const char *slash = strrchr(path, '/');
+	int rc;
 
 	memset(f, 0, sizeof *f);
 	f->dirfd = open_parent(path, f->name, sizeof f->name, err);
@@ -91,6 +144,14 @@ outfile_open(struct outfile *f, const char *path, struct averr *err)
 	    (int)(slash - path) : 0, path);
 	if (slash == path)
 		snprintf(dir, sizeof dir, "/");
+	/* make_temp names it again the same way */
+	snprintf(f->path, sizeof f->path, "%s%s%s", dir, dir_sep(dir), f->name);
+	rc = open_stream(f, err);
+	if (rc != 0) {
+		if (rc < 0)
+			release_dirfd(f);
+		return rc < 0 ? -1 : 0;
+	}
 	if (make_temp(f, dir, err) != 0) {
 		close(f->dirfd);
 		f->dirfd = -1;
@@ -116,15 +177,6 @@ rename_into_place(struct outfile *f, struct averr *err)
 	return 0;
 }
 
-static void
-release_dirfd(struct outfile *f)
-{
-	if (f->own_dirfd && f->dirfd >= 0)
-		close(f->dirfd);
-	f->own_dirfd = 0;
-	f->dirfd = -1;
-}
-
 int
 outfile_commit(struct outfile *f, int durable, struct averr *err)
 {
@@ -133,7 +185,8 @@ outfile_commit(struct outfile *f, int durable, struct averr *err)
 	if (f->fp != NULL) {
 		if (fflush(f->fp) != 0 || ferror(f->fp))
 			bad = 1, e = errno;
-		if (!bad && durable && fsync(fileno(f->fp)) != 0)
+		if (!bad && durable && !f->stream &&
+		    fsync(fileno(f->fp)) != 0)
 			bad = 1, e = errno;
 		if (fclose(f->fp) != 0 && !bad)
 			bad = 1, e = errno;
@@ -145,7 +198,7 @@ outfile_commit(struct outfile *f, int durable, struct averr *err)
 		    "written in its place)", f->path, strerror(e != 0 ? e :
 		    EIO));
 	}
-	if (rename_into_place(f, err) != 0) {
+	if (!f->stream && rename_into_place(f, err) != 0) {
 		release_dirfd(f);
 		return -1;
 	}

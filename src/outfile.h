@@ -20,8 +20,12 @@
  * O_NOFOLLOW, and renamed over NAME by outfile_commit: whatever NAME
  * was before (a file, a symlink to a precious file) is replaced, never
  * written into, and a reader sees the old file or the whole new one.
+ * A NAME that is a character device or a FIFO (/dev/null, a pipe) is
+ * written into instead, since renaming over it would replace the
+ * device; a folder, block device or socket is refused.
  */
 struct outfile {
+	int stream;		/* written straight into a device or FIFO */
 	int dirfd;		/* the folder (not owned) */
 	int own_dirfd;		/* dirfd is ours to close */
 	FILE *fp;		/* write here */

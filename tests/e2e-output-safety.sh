@@ -57,6 +57,30 @@ av predict r --on s -o "$TMP/plink.csv"
 expect_rc 0 "predict -o over a symlink"
 precious_kept "predict -o"
 
+# --- a FIFO or a device is written into, never replaced; a folder refused
+# (the reader gives up after 120 s, should avanim replace the FIFO)
+av predict r --on s -o "$TMP/p.csv"
+mkfifo "$TMP/fifo"
+timeout 120 cat "$TMP/fifo" >"$TMP/fifo.out" &
+reader=$!
+av predict r --on s -o "$TMP/fifo"
+expect_rc 0 "predict -o into a FIFO"
+wait $reader
+[ -p "$TMP/fifo" ] && cmp -s "$TMP/fifo.out" "$TMP/p.csv" &&
+	pass "the FIFO is still one, and its reader got the whole track" ||
+	fail "predict -o FIFO: $(ls -l "$TMP/fifo"), $(wc -c <"$TMP/fifo.out") bytes read"
+timeout 120 cat "$TMP/fifo" >"$TMP/fifo.out" &
+reader=$!
+av weights export r -o "$TMP/fifo"
+expect_rc 0 "weights export into a FIFO"
+wait $reader
+[ -p "$TMP/fifo" ] && head -1 "$TMP/fifo.out" | grep -q '^avanim-weights ' &&
+	pass "the weights reached the FIFO's reader" ||
+	fail "weights export -o FIFO: $(head -c 100 "$TMP/fifo.out")"
+mkdir "$TMP/afolder"
+expect_refused "afolder: not a file avanim can write: a folder" \
+	"predict -o a folder" predict r --on s -o "$TMP/afolder"
+
 # --- a folder with an earlier, longer render ------------------------------
 av render --track "$TMP/t10.csv" --face mouth -o "$TMP/again"
 expect_rc 0 "a render of 10 frames"
