@@ -466,9 +466,13 @@ job_finish(const struct sweep_args *a, struct job *j, int status,
 	} else {
 		int got = filebuf_read(&ebuf, j->errf, FILE_MAX_BYTES,
 		    &err) == 0 && ebuf.size > 0;
+		const char *msg = got ? ebuf.data :
+		    "the cross-validation failed\n";
 
-		fprintf(stderr, "avanim: sweep: %s: %s", row->label,
-		    got ? ebuf.data : "the cross-validation failed\n");
+		/* the child's "avanim: cv: ..." reads as "cv: ..." here */
+		if (strncmp(msg, "avanim: ", 8) == 0)
+			msg += 8;
+		fprintf(stderr, "avanim: sweep: %s: %s", row->label, msg);
 	}
 	filebuf_free(&out);
 	filebuf_free(&ebuf);

@@ -44,6 +44,18 @@ expect_rc 2 "an option that is not a training option"
 av sweep --on c/train --grid 'noise=-1'
 expect_rc 2 "a value the option refuses"
 
+# cross-validations that fail say why once, in the sweep's words
+av sweep --on c/train --grid 'hidden=3' $small --reps 7
+expect_rc 1 "a sweep whose cross-validations all fail"
+grep -Eq '^avanim: sweep: hidden=3: cv: c/train: 80 utterances do not make 7 repetitions' "$TMP/err" &&
+	pass "each failure names its configuration and the cross-validation's reason" ||
+	fail "no failure names its configuration: $(head -c 400 "$TMP/err")"
+if grep -q 'avanim: .*avanim: ' "$TMP/err"; then
+	fail "a message says avanim twice: $(grep 'avanim: .*avanim: ' "$TMP/err" | head -1)"
+else
+	pass "no message says avanim twice"
+fi
+
 # --emit: one line a configuration and one for ridge, run by GNU parallel
 command -v parallel >/dev/null || skip "GNU parallel is not installed"
 cd "$TMP" || exit 1
