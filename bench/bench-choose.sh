@@ -10,10 +10,12 @@
 # network of its own that learns all three dimensions, beat the former
 # shared network on t-10 .. t+10 by 2 steps (w 1.754 against 1.817 over
 # seeds 1-4, h2 2.877 against 2.884); taking away each repetition's mean
-# input (--center-inputs) made w worse. A committee of 5 beat 3; 7 did a
-# little better (w 1.750, h2 2.867) but trains 40% longer, past the 3 s
-# the default may take on the honest split. Adam's rate and patience
-# made no difference (measured with the former inputs).
+# input (--center-inputs) made w worse. A committee of 5 beat 3, and 7
+# beat 5 (w 1.750, h2 2.867 against 1.754, 2.877; overall lower on each
+# seed): the default, now that a committee's networks train at once on
+# the 2 cores within the 3 s the default may take on the honest split.
+# Adam's rate and patience made no difference (measured with the former
+# inputs).
 : "${AVANIM:?run through make bench}"
 . "$(dirname "$0")/lib.sh"
 bench_need_ece417

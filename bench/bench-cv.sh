@@ -60,8 +60,9 @@ def load(name):
         return None, '-'
 net, tnet = load('net')
 ridge, tridge = load('ridge')
-print('cv on mp5/train by repetition, 8 folds (train on 7, the committee')
-print('stopping on 5 of them; the course\'s network stops on 1 and trains on 6);')
+print('cv on mp5/train by repetition, 8 folds (train on 7, each member of')
+print('the committee stopping on one; the course\'s network stops on 1 and')
+print('trains on 6);')
 print('pooled RMSE in pixels over the held-out non-silent frames')
 print()
 print('%-34s %8s %8s %8s %8s %8s' % ('PREDICTOR', 'W', 'H1', 'H2', 'ALL',

@@ -68,8 +68,8 @@ mean_of() {
 echo "honest split: $(sed -n 's/^train \([0-9]*\) \([0-9]*\)$/train frames \1-\2/p' "$TMP/split.log"),"\
 " $(sed -n 's/^valid \([0-9]*\) \([0-9]*\)$/valid \1-\2/p' "$TMP/split.log"),"\
 " $(sed -n 's/^test \([0-9]*\) \([0-9]*\)$/test \1-\2/p' "$TMP/split.log") of mp5/train"
-echo "seed 1; the default trains on 0-69, its committee stopping on 5 of"
-echo "the 7 repetitions, and so does ridge; the course's networks train on"
+echo "seed 1; the default trains on 0-69, each member of its committee"
+echo "stopping on one of the 7 repetitions, and ridge on all of them; the course's networks train on"
 echo "0-59 and stop on 60-69; time is the wall time of avanim train (or"
 echo "fann-train; goal: the default under 3 s), RMSE in pixels over every"
 echo "test frame"

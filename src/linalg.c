@@ -9,8 +9,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
+#include "cpus.h"
 #include "dynload.h"
 
 /* The loaded functions: written once under pthread_once, then only
@@ -49,7 +49,6 @@ la_open(void)
 	};
 	const char *old = getenv("OPENBLAS_NUM_THREADS");
 	char *keep = old != NULL ? strdup(old) : NULL;
-	long cpus = sysconf(_SC_NPROCESSORS_ONLN);
 
 	if (old != NULL && keep == NULL) {
 		la.rc = averr_set(&la.err, "out of memory loading BLAS");
@@ -69,7 +68,7 @@ la_open(void)
 	else
 		unsetenv("OPENBLAS_NUM_THREADS");
 	free(keep);
-	la.cpus = cpus > 1 ? (int)cpus : 1;
+	la.cpus = cpus_usable();
 }
 
 int

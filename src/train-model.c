@@ -5,13 +5,17 @@
 #include "train.h"
 
 #include <math.h>
+#include <pthread.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "cpus.h"
 #include "inputs.h"
 #include "progress.h"
 #include "rng.h"
 #include "utterance.h"
+#include "vec.h"
 
 /* The dimensions one network of each member predicts. */
 struct group {
@@ -462,6 +466,235 @@ out:
 	return rc;
 }
 
+/* --- networks trained at once --------------------------------------- */
+
+/* What one network's training gave: its epochs, kept for the caller's
+ * callback, and its trace and error. */
+struct net_log {
+	struct train_epoch *e;
+	size_t n, cap, given;	/* epochs kept, room, passed on */
+	int done, rc, no_room;
+	struct averr err;
+	char *trace;		/* its trace lines, or NULL */
+	size_t trace_len;
+};
+
+/*
+ * The networks of a model trained on up to a processor each. A network
+ * depends only on the pool, its group, its member and its seed, so the
+ * model is the same bits however many threads train it. The callback
+ * is called from the calling thread alone, network after network and
+ * epoch after epoch, as if they trained one after the other: the
+ * epochs of a network that trained ahead wait for their turn.
+ */
+struct crew {
+	pthread_mutex_t lock;
+	pthread_cond_t changed;
+	struct model *model;
+	const struct group *g;
+	const struct pool *p;
+	int ng, next, cancel, direct;
+	double t0;
+	train_epoch_fn cb;
+	void *ctx;
+	struct train_result *res;
+	struct net_log *log;	/* model->nnets */
+};
+
+/* The most threads a model trains on. */
+#define CREW_MAX_THREADS 8
+
+struct crew_hand {
+	struct crew *c;
+	int k;
+};
+
+/* A network's epoch: kept for the calling thread (or, without worker
+ * threads, passed on at once); nonzero once the caller has cancelled. */
+static int
+crew_epoch(void *ctx, const struct train_epoch *e)
+{
+	struct crew_hand *h = ctx;
+	struct crew *c = h->c;
+	struct net_log *l = &c->log[h->k];
+	int stop;
+
+	if (c->direct) {
+		if (c->cb != NULL && c->cb(c->ctx, e) != 0)
+			c->cancel = 1;
+		return c->cancel;
+	}
+	pthread_mutex_lock(&c->lock);
+	if (VEC_GROW(l->e, l->n + 1, l->cap) == 0)
+		l->e[l->n++] = *e;
+	else
+		l->no_room = c->cancel = 1;	/* every network stops */
+	stop = c->cancel;
+	pthread_cond_broadcast(&c->changed);
+	pthread_mutex_unlock(&c->lock);
+	return stop;
+}
+
+/* Network k, trained, or after a cancel given its initial weights. */
+static int
+crew_net(struct crew *c, int k, int cancelled)
+{
+	struct net_log *l = &c->log[k];
+	int gi = k % c->ng;
+	struct group g = c->g[gi];
+	struct crew_hand h = { c, k };
+	FILE *trace = NULL;
+	int rc;
+
+	if (cancelled) {
+		struct rng r;
+
+		if (mlp_init(&c->model->net[k], inputs_width(&g.in),
+		    g.o.hidden, g.o.algo == TRAIN_RIDGE ? 0 : g.o.nhidden,
+		    g.nout, &l->err) != 0)
+			return -1;
+		rng_seed(&r, g.o.seed, (uint64_t)k);
+		mlp_init_weights(&c->model->net[k], &r);
+		return 0;
+	}
+	/* each network's trace apart, written out in network order */
+	if (g.o.trace != NULL) {
+		trace = open_memstream(&l->trace, &l->trace_len);
+		if (trace == NULL)
+			return averr_set(&l->err, "out of memory for the "
+			    "trace");
+	}
+	g.o.trace = trace;
+	rc = train_one(c->model, k, &g, k / c->ng, c->p, gi, crew_epoch, &h,
+	    c->t0, &c->res->net[k], &l->err);
+	if (trace != NULL && fclose(trace) != 0 && rc == 0)
+		rc = averr_set(&l->err, "out of memory for the trace");
+	return rc;
+}
+
+/* The networks left to train, taken in order, until none is. */
+static void *
+crew_work(void *arg)
+{
+	struct crew *c = arg;
+
+	for (;;) {
+		int k, cancelled, rc;
+
+		pthread_mutex_lock(&c->lock);
+		/* ridge's later members are copies, made after */
+		while (c->next < c->model->nnets && c->next >= c->ng &&
+		    c->g[c->next % c->ng].o.algo == TRAIN_RIDGE)
+			c->log[c->next++].done = 1;
+		k = c->next < c->model->nnets ? c->next++ : -1;
+		cancelled = c->cancel;
+		pthread_mutex_unlock(&c->lock);
+		if (k < 0)
+			return NULL;
+		rc = crew_net(c, k, cancelled);
+		pthread_mutex_lock(&c->lock);
+		c->log[k].rc = rc;
+		c->log[k].done = 1;
+		if (rc != 0)
+			c->cancel = 1;	/* the others stop: it failed */
+		pthread_cond_broadcast(&c->changed);
+		pthread_mutex_unlock(&c->lock);
+	}
+}
+
+/* Pass network k's epochs on to the callback as they come, until it
+ * is done; a nonzero return cancels every network. */
+static void
+crew_relay(struct crew *c, int k)
+{
+	struct net_log *l = &c->log[k];
+
+	pthread_mutex_lock(&c->lock);
+	for (;;) {
+		struct train_epoch e;
+
+		while (l->given == l->n && !l->done)
+			pthread_cond_wait(&c->changed, &c->lock);
+		if (l->given == l->n)
+			break;
+		e = l->e[l->given++];
+		pthread_mutex_unlock(&c->lock);
+		if (c->cb != NULL && c->cb(c->ctx, &e) != 0) {
+			pthread_mutex_lock(&c->lock);
+			c->cancel = 1;
+			continue;
+		}
+		pthread_mutex_lock(&c->lock);
+	}
+	pthread_mutex_unlock(&c->lock);
+}
+
+/* The number of threads to train n networks on. */
+static int
+crew_threads(int n)
+{
+	int t = cpus_usable();
+
+	if (t > CREW_MAX_THREADS)
+		t = CREW_MAX_THREADS;
+	return t < n ? t : n;
+}
+
+/* Train every network of model (its nnets set) of the groups g on p,
+ * as struct crew says; the first failing network's error into err. */
+static int
+crew_train(struct model *model, const struct group *g, int ng,
+    const struct pool *p, const struct train_opts *o, train_epoch_fn cb,
+    void *ctx, double t0, struct train_result *res, struct averr *err)
+{
+	struct crew c = { .model = model, .g = g, .p = p, .ng = ng,
+	    .t0 = t0, .cb = cb, .ctx = ctx, .res = res };
+	pthread_t tid[CREW_MAX_THREADS];
+	int nt = 0, want = crew_threads(model->nnets), rc = 0;
+
+	c.log = calloc((size_t)model->nnets, sizeof *c.log);
+	if (c.log == NULL)
+		return averr_set(err, "out of memory for %d networks",
+		    model->nnets);
+	pthread_mutex_init(&c.lock, NULL);
+	pthread_cond_init(&c.changed, NULL);
+	for (; want > 1 && nt < want; nt++)
+		if (pthread_create(&tid[nt], NULL, crew_work, &c) != 0)
+			break;
+	if (nt == 0) {
+		/* one processor, or no thread would start (a memory
+		 * limit): one after the other, epochs passed on at once */
+		c.direct = 1;
+		crew_work(&c);
+	} else {
+		for (int k = 0; k < model->nnets; k++)
+			crew_relay(&c, k);
+		for (int t = 0; t < nt; t++)
+			pthread_join(tid[t], NULL);
+	}
+	for (int k = 0; k < model->nnets; k++) {
+		struct net_log *l = &c.log[k];
+
+		if (l->trace != NULL && o->trace != NULL)
+			fwrite(l->trace, 1, l->trace_len, o->trace);
+		if (l->rc != 0 && rc == 0) {
+			*err = l->err;
+			rc = -1;
+		}
+		if (l->no_room && rc == 0)
+			rc = averr_set(err, "out of memory for the curves of "
+			    "network %d", k + 1);
+		free(l->e);
+		free(l->trace);
+	}
+	if (o->trace != NULL)
+		fflush(o->trace);
+	pthread_cond_destroy(&c.changed);
+	pthread_mutex_destroy(&c.lock);
+	free(c.log);
+	return rc;
+}
+
 /* Check that train and valid can be trained on together as o says. */
 static int
 check_sets(const struct featureset *train, const struct featureset *valid,
@@ -521,36 +754,29 @@ train_model(struct model *model, const struct featureset *train,
 	for (int k = 0; k < ng && p.nreps < 2; k++)
 		g[k].o.stop_on = TRAIN_STOP_ON_VALID;
 	for (int k = 0; k < model->nnets; k++) {
-		int c = k / ng, gi = k % ng;
+		model->first_dim[k] = g[k % ng].first;
+		model->in[k] = g[k % ng].in;
+		model->use[k] = g[k % ng].dims;
+	}
+	if (crew_train(model, g, ng, &p, o, cb, ctx, t0, res, err) != 0)
+		goto done;
+	for (int k = 0; k < model->nnets; k++) {
+		int gi = k % ng;
 		struct train_net_result *nr = &res->net[k];
 
-		model->first_dim[k] = g[gi].first;
-		model->in[k] = g[gi].in;
-		model->use[k] = g[gi].dims;
-		if (c > 0 && g[gi].o.algo == TRAIN_RIDGE) {
+		if (k >= ng && g[gi].o.algo == TRAIN_RIDGE) {
 			/* ridge gives the same model to every member */
 			if (mlp_copy(&model->net[k], &model->net[gi], err) != 0)
 				goto done;
 			*nr = res->net[gi];
 			continue;
 		}
-		if (res->stop == TRAIN_STOP_CANCEL) {
-			struct rng r;
-
-			if (mlp_init(&model->net[k],
-			    inputs_width(&g[gi].in), g[gi].o.hidden,
-			    g[gi].o.algo == TRAIN_RIDGE ? 0 : g[gi].o.nhidden,
-			    g[gi].nout, err) != 0)
-				goto done;
-			rng_seed(&r, o->seed, (uint64_t)k);
-			mlp_init_weights(&model->net[k], &r);
-			continue;
-		}
-		if (train_one(model, k, &g[gi], c, &p, gi, cb, ctx, t0, nr,
-		    err) != 0)
-			goto done;
-		/* the stop reason of a network that learned, not ridge's */
-		if (g[gi].o.algo != TRAIN_RIDGE || res->stop == TRAIN_STOP_NONE)
+		if (nr->stop == TRAIN_STOP_NONE)
+			continue;	/* never started: cancelled before */
+		/* the stop reason of a network that learned, not ridge's;
+		 * a cancel stays */
+		if (res->stop != TRAIN_STOP_CANCEL &&
+		    (g[gi].o.algo != TRAIN_RIDGE || res->stop == TRAIN_STOP_NONE))
 			res->stop = nr->stop;
 		res->epochs += nr->epochs;
 		if (nr->best_epoch > res->best_epoch)

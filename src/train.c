@@ -92,7 +92,7 @@ train_opts_default(struct train_opts *o)
 	o->rep_len = 10;
 	o->hidden[0] = 20;
 	o->nhidden = 1;
-	o->committee = 5;
+	o->committee = 7;
 	o->max_epochs = 600;
 	o->goal = 0;
 	o->max_fail = 20;

@@ -191,7 +191,7 @@ int train_check(const struct train_opts *o, int nin, size_t frames,
 struct train_result {
 	int nnets;
 	struct train_net_result net[MODEL_MAX_NETS];
-	enum train_stop stop;	/* the first net's that was cancelled, else
+	enum train_stop stop;	/* cancel when a net was cancelled, else
 				 * the last net's */
 	int epochs;		/* epochs over all networks */
 	int best_epoch;		/* the largest of the networks' best epochs */
@@ -218,9 +218,13 @@ struct train_result {
  * the pool's. Networks are
  * in committee order: member c's are c * per .. c * per + per - 1. Both
  * sets need a visual track and the same audio dims. The model is
- * initialised here; the caller frees it, also on failure. When the
- * callback cancels, networks not yet trained keep their initial
- * weights.
+ * initialised here; the caller frees it, also on failure. The networks
+ * train at once on up to a processor each (one after the other when no
+ * thread starts); the model is the same bits either way. cb is called
+ * from the calling thread only, with every network's epochs in network
+ * then epoch order, as if they trained one after the other. When the
+ * callback cancels, the networks training stop and those not yet
+ * started keep their initial weights.
  */
 int train_model(struct model *model, const struct featureset *train,
     const struct featureset *valid, const struct train_opts *o,

@@ -8,7 +8,7 @@
 # its w is 16% below ridge's, but repetition 8's mean w during speech is
 # 0.7 px below the others', an offset no mapping from the audio sees,
 # and on that repetition ridge follows w more closely (correlation 0.80
-# against 0.71). The test holds the default's w below the neutral
+# against 0.72). The test holds the default's w below the neutral
 # mouth's, and prints both. The same seed gives the same predictions;
 # another seed other ones.
 . "$top_srcdir/tests/lib.sh"

@@ -13,12 +13,13 @@ course_store
 # json KEY: a top-level field of the JSON in $TMP/out.
 json() { jq -r ".$1" "$TMP/out"; }
 
-# stop_after_epochs NAME ARGS...: train NAME with ARGS, wait (20 s at
-# most) until show --json has some of its epochs, then SIGTERM it.
+# stop_after_epochs NAME ARGS...: train NAME with ARGS (run through
+# $ON when set), wait (20 s at most) until show --json has some of its
+# epochs, then SIGTERM it.
 stop_after_epochs() {
 	_name=$1
 	shift
-	"$AVANIM" -d "$DB" train --train mp5/train --valid mp5/validate \
+	${ON:-} "$AVANIM" -d "$DB" train --train mp5/train --valid mp5/validate \
 	    --name "$_name" --algo lm --epochs 100000 --goal 0 "$@" \
 	    >"$TMP/train.out" 2>"$TMP/train.err" &
 	_pid=$!
@@ -69,7 +70,10 @@ else
 fi
 
 # --- a run stopped while its first network trains: refused ---
-if stop_after_epochs part --per-dim --committee 1; then
+# On one processor the networks train one after the other (on more they
+# train at once, and a stop leaves each with its best weights so far).
+command -v taskset >/dev/null || skip "taskset is not installed"
+if ON="taskset -c 0" stop_after_epochs part --per-dim --committee 1; then
 	av show part --json
 	[ "$(json status)" = stopped ] && [ "$(json usable)" = false ] &&
 		pass "a run stopped in its first network is not usable" ||

@@ -57,7 +57,7 @@ import_set big syn/big
 COURSE="--algo rprop --per-dim --context 0 --deltas none --noise 0
     --center-targets none --committee-by valid --check-every 1 --patience 6
     --epochs 1000"
-av train --train syn/train --valid syn/valid --name r1 --seed 5 $COURSE
+av train --train syn/train --valid syn/valid --name r1 --seed 5 $COURSE --committee 5
 expect_rc 0 "train r1"
 expect_out '^run r1: done \((validation|epochs|gradient)\)' "train prints the result"
 av show r1 --json
@@ -126,11 +126,35 @@ cmp -s "$TMP/same1.txt" "$TMP/same2.txt" && pass "same seed, same weights" || fa
 sqlite3 "$DB" "SELECT count(DISTINCT weights) FROM run WHERE name IN ('same1', 'same2')" >"$TMP/n"
 [ "$(cat "$TMP/n")" = 1 ] && pass "the stored weights are identical" || fail "stored weights differ"
 
+# The networks of a model train at once, a processor each; on one
+# processor (taskset) one after the other: the same bits, and the same
+# curves in the same order.
+if command -v taskset >/dev/null; then
+	av train --train syn/train --valid syn/valid --name atonce --seed 9
+	expect_rc 0 "train the default recipe on $(nproc) processors"
+	ON1="taskset -c 0"
+	$ON1 "$AVANIM" -d "$DB" train --train syn/train --valid syn/valid \
+	    --name oneby --seed 9 >/dev/null 2>"$TMP/err" ||
+		fail "train on one processor: $(cat "$TMP/err")"
+	for r in atonce oneby; do
+		av weights export $r -o "$TMP/$r.txt"
+		sqlite3 "$DB" "SELECT e.net, e.epoch, e.train_mse, e.valid_mse
+		    FROM run_epoch e JOIN run r ON r.id = e.run_id
+		    WHERE r.name = '$r' ORDER BY e.rowid" >"$TMP/$r.curves"
+	done
+	cmp -s "$TMP/atonce.txt" "$TMP/oneby.txt" &&
+		pass "on $(nproc) processors and on one: the same weights" ||
+		fail "the weights trained on one processor differ"
+	[ -s "$TMP/oneby.curves" ] && cmp -s "$TMP/atonce.curves" "$TMP/oneby.curves" &&
+		pass "and the same curves, network after network" ||
+		fail "the curves differ between $(nproc) processors and one"
+fi
+
 # --- the default recipe: networks for w and for h2, ridge for h1 ---
 av train --train syn/train --valid syn/valid --name dflt
 expect_rc 0 "train the default recipe"
 av list runs
-expect_out '^dflt +done +w=adam,h1=ridge,h2=adam +20 +15 ' "list runs shows the recipe and its 15 networks"
+expect_out '^dflt +done +w=adam,h1=ridge,h2=adam +20 +21 ' "list runs shows the recipe and its 21 networks"
 av show dflt
 expect_out '^ +1 +w ' "network 1 speaks for w"
 expect_out '^ +2 +h1 ' "network 2 for h1"
@@ -238,7 +262,7 @@ if start_slow live; then
 		[ "$(field has_weights)" = true ] &&
 		pass "SIGINT leaves a stopped run with weights" ||
 		fail "after SIGINT: $(field status) $(field stop_reason) $(field has_weights)"
-	# stopped in its first of 15 networks: the others never trained
+	# stopped in its first networks of 21: the others never trained
 	av predict live --on syn/valid -o "$TMP/pl.csv"
 	expect_rc 1 "a run stopped before all its networks trained is refused"
 else

@@ -72,7 +72,7 @@ keys Down Down Down Down Down BSpace 2
 settle
 screen >"$TMP/form"
 grep -qE '^    algo +< adam ' "$TMP/form" && grep -qE '^    epochs +40 +default [0-9]+' "$TMP/form" &&
-	grep -qE '^    joint +< yes ' "$TMP/form" && grep -qE '^    committee +2 +default 5' "$TMP/form" &&
+	grep -qE '^    joint +< yes ' "$TMP/form" && grep -qE '^    committee +2 +default 7' "$TMP/form" &&
 	pass "the form shows the changes beside train's defaults" || { fail "the form:"; sed 's/^/  | /' "$TMP/form"; }
 keys Enter
 wait_for '^ frm +done ' "the named run finishes"
@@ -114,7 +114,7 @@ wait_for '^Enter curves  n new run  c cancel' "the key bar is back after a key"
 # Preview refuses its track, says why, as predict does, and shows the
 # set's own track instead.
 keys 4
-wait_for '^run run-[0-9]+ was stopped before network 2 of [0-9]+ trained; it has no usable weights' \
+wait_for '^run run-[0-9]+ was stopped before network [0-9]+ of [0-9]+ trained; it has no usable weights' \
 	"Preview refuses the stopped run's track, saying why"
 wait_for '^ own track on s/' "and shows the set's own track"
 
