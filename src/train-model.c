@@ -493,7 +493,10 @@ struct crew {
 	struct model *model;
 	const struct group *g;
 	const struct pool *p;
-	int ng, next, cancel, direct;
+	int ng;
+	int next;		/* the next network a worker takes */
+	int cancel;		/* the caller stopped, or a network failed */
+	int direct;		/* no worker thread: callbacks at once */
 	double t0;
 	train_epoch_fn cb;
 	void *ctx;
@@ -504,6 +507,7 @@ struct crew {
 /* The most threads a model trains on. */
 #define CREW_MAX_THREADS 8
 
+/* What a network's epoch callback is given: its crew and its index. */
 struct crew_hand {
 	struct crew *c;
 	int k;
