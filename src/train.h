@@ -222,9 +222,10 @@ struct train_result {
  * train at once on up to a processor each (one after the other when no
  * thread starts); the model is the same bits either way. cb is called
  * from the calling thread only, with every network's epochs in network
- * then epoch order, as if they trained one after the other. When the
- * callback cancels, the networks training stop and those not yet
- * started keep their initial weights.
+ * then epoch order, as if they trained one after the other; after it
+ * cancels it still gets the epochs the networks made before they saw
+ * the cancel. When the callback cancels, the networks training stop and
+ * those not yet started keep their initial weights.
  */
 int train_model(struct model *model, const struct featureset *train,
     const struct featureset *valid, const struct train_opts *o,

@@ -8,6 +8,7 @@
 need_course
 command -v sqlite3 >/dev/null || skip "the sqlite3 CLI is not installed"
 command -v jq >/dev/null || skip "jq is not installed"
+command -v taskset >/dev/null || skip "taskset (util-linux) is not installed"
 course_store
 
 # json KEY: a top-level field of the JSON in $TMP/out.
@@ -72,7 +73,6 @@ fi
 # --- a run stopped while its first network trains: refused ---
 # On one processor the networks train one after the other (on more they
 # train at once, and a stop leaves each with its best weights so far).
-command -v taskset >/dev/null || skip "taskset is not installed"
 if ON="taskset -c 0" stop_after_epochs part --per-dim --committee 1; then
 	av show part --json
 	[ "$(json status)" = stopped ] && [ "$(json usable)" = false ] &&

@@ -148,6 +148,8 @@ if command -v taskset >/dev/null; then
 	[ -s "$TMP/oneby.curves" ] && cmp -s "$TMP/atonce.curves" "$TMP/oneby.curves" &&
 		pass "and the same curves, network after network" ||
 		fail "the curves differ between $(nproc) processors and one"
+else
+	echo "skip: taskset is not installed: training on one processor not compared"
 fi
 
 # --- the default recipe: networks for w and for h2, ridge for h1 ---
