@@ -45,7 +45,7 @@ enum {
 	    "that share an algorithm and inputs, learning all three " \
 	    "(default)" }, \
 	{ "committee", TRAIN_OPT_COMMITTEE, "K", "K members, their " \
-	    "predictions averaged (default 5)" }, \
+	    "predictions averaged (default 7)" }, \
 	{ "committee-by", TRAIN_OPT_COMMITTEE_BY, "B", "repetition: member " \
 	    "j stops early on the j-th training repetition from the end " \
 	    "(default); valid: every member on the validation set" }, \

@@ -164,6 +164,23 @@ expect_out '^ +3 +h2 ' "network 3 for h2"
 av predict dflt --on syn/valid -o "$TMP/pd.csv"
 expect_rc 0 "predict with the default recipe"
 
+# --- what train --help calls a default is what a run given no option
+# records (patience in epochs: its checks times the epochs between) ---
+av show dflt --json
+cp "$TMP/out" "$TMP/dflt.json"
+av train --help
+for pair in committee:committee hidden:hidden epochs:epochs seed:seed \
+    smooth:smooth lambda:lambda noise:noise check-every:check_every lr:lr \
+    patience:max_fail*.check_every; do
+	opt=${pair%%:*} key=${pair#*:}
+	said=$(sed -n "s/^  --$opt .*(default \([0-9.][0-9.]*\)[;)].*/\1/p" "$TMP/out")
+	got=$(jq -r ".config | [.$key] | map(if type == \"array\" then .[0] else . end) | .[0]" \
+	    "$TMP/dflt.json" 2>/dev/null)
+	[ -n "$said" ] && awk -v a="$said" -v b="$got" 'BEGIN { exit !(a + 0 == b + 0) }' &&
+		pass "--$opt: help's default $said is the run's" ||
+		fail "--$opt: help says default '$said', a run given none records '$got'"
+done
+
 # --- each repetition's mean input taken away, kept with the weights ---
 av train --train syn/train --valid syn/valid --name cmn --center-inputs w \
     --committee 2 --epochs 30
