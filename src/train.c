@@ -414,14 +414,17 @@ noise_fill(struct state *s)
 {
 	size_t n = s->tr->n, k = (size_t)s->m->size[0], all = n * k;
 	const double *q = s->quantile;
+	size_t col = 0;		/* j % k, kept without a division */
 
 	for (size_t i = 0; i < all; i += 5) {
 		uint64_t bits = rng_next(&s->noise);
 
 		for (size_t j = i; j < i + 5 && j < all; j++) {
 			s->tr->xs[j] = s->xclean[j] +
-			    s->xsd[j % k] * q[bits & (NOISE_LEVELS - 1)];
+			    s->xsd[col] * q[bits & (NOISE_LEVELS - 1)];
 			bits >>= 12;
+			if (++col == k)
+				col = 0;
 		}
 	}
 }
