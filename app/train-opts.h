@@ -59,7 +59,7 @@ enum {
 	    "default; 0 for none)" }, \
 	{ "deltas", TRAIN_OPT_DELTAS, "D", "add deltas and delta-deltas of " \
 	    "the own coefficients: all, none or dimensions such as h1 " \
-	    "(default h1)" }, \
+	    "(default all)" }, \
 	{ "noise", TRAIN_OPT_NOISE, "SIGMA", "fresh Gaussian noise on the " \
 	    "z-scored inputs each epoch (default 1)" }, \
 	{ "center-targets", TRAIN_OPT_CENTER, "C", "each training " \

@@ -15,7 +15,11 @@
 # seed): the default, now that a committee's networks train at once on
 # the 2 cores within the 3 s the default may take on the honest split.
 # Adam's rate and patience made no difference (measured with the former
-# inputs).
+# inputs). The deltas and delta-deltas of the frame's own cepstra, first
+# chosen for h1 alone, help w and h2 too (w 1.746, h2 2.848 against
+# 1.750, 2.867 over seeds 1-4; overall lower on three of the four):
+# the default gives them to every dimension. The figures above were
+# measured without them; the sweeps below run with them.
 : "${AVANIM:?run through make bench}"
 . "$(dirname "$0")/lib.sh"
 bench_need_ece417
@@ -65,6 +69,7 @@ sweep() {
 	echo
 }
 
+sweep deltas --grid 'deltas=h1,w/h1,all seed=1,2,3,4'
 sweep context --grid 'context=w=10:2/h2=10:2,w=6:1/h2=10:2,w=8:1/h2=10:2,w=8:1/h2=12:2,w=8:1/h2=16:2 seed=1,2,3,4'
 sweep center-inputs --grid 'center-inputs=none,w,w/h2 seed=1,2,3,4'
 sweep committee --grid 'committee=3,5,7 seed=1,2,3,4'

@@ -82,9 +82,12 @@ train_opts_default(struct train_opts *o)
 	o->in[VIS_W].step = 1;
 	o->in[VIS_H1].context = 0;
 	o->in[VIS_H1].step = 1;
-	o->in[VIS_H1].deltas = 1;
 	o->in[VIS_H2].context = 12;
 	o->in[VIS_H2].step = 2;
+	/* and every dimension the deltas and delta-deltas of the frame's
+	 * own coefficients */
+	for (int d = 0; d < VIS_DIMS; d++)
+		o->in[d].deltas = 1;
 	o->noise = 1.0;
 	o->center = 1u << VIS_W | 1u << VIS_H2;
 	o->stop_on = TRAIN_STOP_ON_REP;

@@ -3,14 +3,13 @@
 # ECE417 data (train on repetitions 1-6 with 7 to stop on, test on 8),
 # scored here from predict's CSV and the MAT-file by the test's own
 # reader and segmentation, not by avanim's eval: its held-out RMSE of h2
-# is at least 5% below ridge's. On w it is not, and this test does not
-# pretend it is: the default was chosen on repetitions 1-7 alone, where
-# its w is 16% below ridge's, but repetition 8's mean w during speech is
-# 0.7 px below the others', an offset no mapping from the audio sees,
-# and on that repetition ridge follows w more closely (correlation 0.80
-# against 0.72). The test holds the default's w below the neutral
-# mouth's, and prints both. The same seed gives the same predictions;
-# another seed other ones.
+# is at least 5% below ridge's. On w it is below ridge's, but not by
+# 5%, and this test does not pretend it is: the default was chosen on
+# repetitions 1-7 alone, where its w is 16% below ridge's, but
+# repetition 8's mean w during speech is 0.7 px below the others', an
+# offset no mapping from the audio sees. The test holds the default's w
+# below the neutral mouth's, and prints both. The same seed gives the
+# same predictions; another seed other ones.
 . "$top_srcdir/tests/lib.sh"
 . "$top_srcdir/tests/honest-split.sh"
 need_ece417
@@ -70,12 +69,12 @@ awk -v a="$w" -v b="$4" 'BEGIN { d = a - b; exit !(d < 0.0005 && d > -0.0005) }'
 
 # the run records its recipe; the weights file its inputs
 av show default --json
-jq -e '.config.inputs.w == "context 8" and .config.inputs.h2 == "context 12:2" and .config.inputs.h1 == "raw+deltas"' "$TMP/out" >/dev/null 2>&1 &&
+jq -e '.config.inputs.w == "context 8+deltas" and .config.inputs.h2 == "context 12:2+deltas" and .config.inputs.h1 == "raw+deltas"' "$TMP/out" >/dev/null 2>&1 &&
 	pass "the run records the inputs" || fail "no inputs in the run: $(head -c 300 "$TMP/out")"
 av weights export default -o "$TMP/default.weights"
-grep -q '^inputs 60 24 12 8 1 0 0$' "$TMP/default.weights" &&
+grep -q '^inputs 60 24 12 8 1 1 0$' "$TMP/default.weights" &&
 	grep -q '^inputs 60 24 12 0 1 1 0$' "$TMP/default.weights" &&
-	grep -q '^inputs 60 24 12 12 2 0 0$' "$TMP/default.weights" &&
+	grep -q '^inputs 60 24 12 12 2 1 0$' "$TMP/default.weights" &&
 	pass "the weights file records each network's inputs" ||
 	fail "the weights file lacks the inputs lines"
 # a weights file imported elsewhere predicts the same

@@ -567,14 +567,15 @@ test_recipe(void **state)
 			assert_int_equal(model_uses(mm, 3 * c + 2, d),
 			    d == VIS_H2);
 		}
-		assert_int_equal(w->size[0], 17 * 6);
+		/* the context, then the deltas and delta-deltas */
+		assert_int_equal(w->size[0], 17 * 6 + 12);
 		assert_int_equal(w->size[w->nlayers], 3);
 		assert_int_equal(mm->in[3 * c].context, 8);
 		assert_int_equal(mm->in[3 * c].step, 1);
 		assert_int_equal(mm->net[3 * c + 1].size[0], 6 + 12);
 		assert_int_equal(mm->net[3 * c + 1].nlayers, 1);
 		assert_int_equal(mm->net[3 * c + 1].size[1], 1);
-		assert_int_equal(h2->size[0], 13 * 6);
+		assert_int_equal(h2->size[0], 13 * 6 + 12);
 		assert_int_equal(h2->size[h2->nlayers], 3);
 		assert_int_equal(mm->in[3 * c + 2].context, 12);
 	}
