@@ -2,11 +2,18 @@
  * the writer, as avanim render runs them) of a track.
  *
  *   bench-render MESH IMAGE TRACK.csv FORMAT OUTDIR
- *       render the track with render_track into OUTDIR as FORMAT (png,
- *       y4m or mp4), again and again for at least a second of CPU time,
- *       and print "render_cpu_fps N" (frames per CPU second of the
- *       process, every thread counted), "render_wall_fps N" and
- *       "render_bytes N" (the output's size after one render)
+ *       render the track with render_track into a new folder under
+ *       OUTDIR as FORMAT (png, y4m or mp4), again and again for at least
+ *       a second of CPU time, and print "render_cpu_fps N" (frames per
+ *       CPU second of the process, every thread counted),
+ *       "render_wall_fps N" and "render_bytes N" (the output's size
+ *       after one render)
+ *
+ * Each render goes to a folder of its own, as avanim render's do (it
+ * refuses a used one unless told to replace it): renaming a frame over
+ * the last render's makes the file system write that frame out at once
+ * (ext4's auto_da_alloc), a cost no first render has. Emptying the
+ * folder after a render is not timed.
  *
  * Built by make bench for this tree and, from the same source, against
  * an older tree's libraries, so that both renders are measured by one
@@ -15,11 +22,13 @@
 #include "config.h"
 
 #include <dirent.h>
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "csv.h"
 #include "fileio.h"
@@ -38,9 +47,10 @@ clock_s(clockid_t c)
 	return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
-/* The bytes of the regular files in dir. */
+/* The bytes of the regular files in dir; with clear, they are removed
+ * and dir with them. */
 static long long
-dir_bytes(const char *dir)
+dir_bytes(const char *dir, int clear)
 {
 	DIR *d = opendir(dir);
 	struct dirent *e;
@@ -52,10 +62,15 @@ dir_bytes(const char *dir)
 		return -1;
 	while ((e = readdir(d)) != NULL) {
 		snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
-		if (stat(path, &sb) == 0 && S_ISREG(sb.st_mode))
+		if (stat(path, &sb) == 0 && S_ISREG(sb.st_mode)) {
 			n += (long long)sb.st_size;
+			if (clear)
+				unlink(path);
+		}
 	}
 	closedir(d);
+	if (clear)
+		rmdir(dir);
 	return n;
 }
 
@@ -70,9 +85,10 @@ main(int argc, char **argv)
 	struct averr err;
 	struct render_opts o;
 	struct render_result res;
-	double c0, w0, c1, w1;
-	size_t done = 0;
-	long long bytes = -1;
+	double c0, w0, cpu = 0, wall = 0;
+	size_t done = 0, renders = 0;
+	long long bytes = -1, n;
+	char dir[4096];
 
 	if (argc != 6 && argc != 7) {
 		fprintf(stderr, "usage: bench-render MESH IMAGE TRACK.csv "
@@ -93,7 +109,6 @@ main(int argc, char **argv)
 	rig_ece417(&rig);
 	if (rig_check_mesh(&rig, &m, argv[1], &err) != 0)
 		goto fail;
-	o.dir = argv[5];
 	o.fps = 29.97;
 #ifdef AVANIM_FRAME_H
 	/* The neutral image inside the mouth, as avanim rendered before it
@@ -105,20 +120,33 @@ main(int argc, char **argv)
 	/* An avanim from before the frame stages. */
 	o.outside = WARP_OUTSIDE_SOURCE;
 #endif
-	c0 = clock_s(CLOCK_PROCESS_CPUTIME_ID);
-	w0 = clock_s(CLOCK_MONOTONIC);
+	if (mkdir(argv[5], 0777) != 0 && errno != EEXIST) {
+		fprintf(stderr, "bench-render: %s: %s\n", argv[5],
+		    strerror(errno));
+		return 1;
+	}
 	do {
+		snprintf(dir, sizeof dir, "%s/r%zu", argv[5], renders++);
+		if (mkdir(dir, 0777) != 0) {
+			fprintf(stderr, "bench-render: %s: %s\n", dir,
+			    strerror(errno));
+			return 1;
+		}
+		o.dir = dir;
+		c0 = clock_s(CLOCK_PROCESS_CPUTIME_ID);
+		w0 = clock_s(CLOCK_MONOTONIC);
 		if (render_track(&img, &m, &rig, &track, &o, &res, &err) != 0)
 			goto fail;
+		cpu += clock_s(CLOCK_PROCESS_CPUTIME_ID) - c0;
+		wall += clock_s(CLOCK_MONOTONIC) - w0;
 		done += res.frames;
+		n = dir_bytes(dir, 1);
 		if (bytes < 0)
-			bytes = dir_bytes(argv[5]);
-		c1 = clock_s(CLOCK_PROCESS_CPUTIME_ID);
-		w1 = clock_s(CLOCK_MONOTONIC);
-	} while (c1 - c0 < 1.0);
+			bytes = n;
+	} while (cpu < 1.0);
 	printf("render_frames %zu\n", done);
-	printf("render_cpu_fps %.0f\n", (double)done / (c1 - c0));
-	printf("render_wall_fps %.0f\n", (double)done / (w1 - w0));
+	printf("render_cpu_fps %.0f\n", (double)done / cpu);
+	printf("render_wall_fps %.0f\n", (double)done / wall);
 	printf("render_bytes %lld\n", bytes);
 	return 0;
 fail:
