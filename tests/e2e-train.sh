@@ -165,7 +165,8 @@ av predict dflt --on syn/valid -o "$TMP/pd.csv"
 expect_rc 0 "predict with the default recipe"
 
 # --- what train --help calls a default is what a run given no option
-# records (patience in epochs: its checks times the epochs between) ---
+# records: the numbers (patience in epochs: its checks times the epochs
+# between), and the dimensions given deltas ---
 av show dflt --json
 cp "$TMP/out" "$TMP/dflt.json"
 av train --help
@@ -180,6 +181,12 @@ for pair in committee:committee hidden:hidden epochs:epochs seed:seed \
 		pass "--$opt: help's default $said is the run's" ||
 		fail "--$opt: help says default '$said', a run given none records '$got'"
 done
+said=$(sed -n 's/^  --deltas .*(default \([a-z0-9,]*\))$/\1/p' "$TMP/out")
+got=$(jq -r '[.config.inputs | to_entries[] | select(.value | endswith("deltas")) | .key] | join(",")' \
+    "$TMP/dflt.json" 2>/dev/null)
+[ "$got" = "$(echo "$said" | sed 's/^all$/w,h1,h2/')" ] &&
+	pass "--deltas: help's default $said is the run's ($got)" ||
+	fail "--deltas: help says default '$said', a run given none has deltas for '$got'"
 
 # --- each repetition's mean input taken away, kept with the weights ---
 av train --train syn/train --valid syn/valid --name cmn --center-inputs w \
