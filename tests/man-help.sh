@@ -25,6 +25,36 @@ man_options() {
 		sort -u
 }
 
+# man_entry PAGE OPTION: the text of OPTION's entry in the page's
+# OPTIONS list (".It Fl \-OPTION ..." to the next .It), on one line.
+man_entry() {
+	awk -v o="$2" '/^\.Sh / { s = $2 } s != "OPTIONS" { next }
+		/^\.It / { on = 0
+			for (i = 2; i <= NF; i++) if ($i == "\\-" o) on = 1
+			next }
+		/^\.El/ { on = 0 } on' "$1" | tr '\n' ' '
+}
+
+# check_defaults COMMAND PAGE HELP: every number help calls an option's
+# default is in the page's entry for the option, when the entry speaks of
+# a default at all.
+check_defaults() {
+	n=0
+	bad=""
+	sed -n '/^options:$/,/^$/p' "$3" | grep '^  -' >"$TMP/lines"
+	while IFS= read -r line; do
+		def=$(echo "$line" | sed -n 's/.*(default \([0-9][0-9.]*\)[;,)].*/\1/p')
+		[ -n "$def" ] || continue
+		o=$(echo "$line" | grep -o -- '--[a-z][a-z0-9-]*' | head -1)
+		man_entry "$2" "${o#--}" >"$TMP/entry"
+		grep -qi default "$TMP/entry" || continue
+		n=$((n + 1))
+		grep -qw -- "$def" "$TMP/entry" || bad="$bad $o (help: $def)"
+	done <"$TMP/lines"
+	[ -z "$bad" ] && pass "$1: the page and help agree on the defaults ($n compared)" ||
+		fail "$1: the page's default differs from help's:$bad"
+}
+
 "$AVANIM" help >"$TMP/help" || fail "avanim help exits non-zero"
 cmds=$(sed -n 's/^  \([a-z][a-z-]*\) .*/\1/p' "$TMP/help")
 [ -n "$cmds" ] || fail "avanim help lists no commands"
@@ -55,6 +85,7 @@ for c in $cmds; do
 	else
 		fail "$c: option table (<) and OPTIONS (>) differ: $(diff "$TMP/hopts" "$TMP/mopts" | grep '^[<>]' | tr '\n' ' ')"
 	fi
+	check_defaults "$c" "$page" "$TMP/h.$c"
 	grep -q "^\.Nm avanim-$c\$\|^\.Nm avanim $c\|^\.Dt AVANIM-$(echo "$c" | tr a-z A-Z) 1" "$page" ||
 		fail "$c: the page does not name avanim-$c"
 	# The page's synopsis names the command.
