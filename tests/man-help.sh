@@ -3,12 +3,16 @@
 # name the same long options.
 . "$top_srcdir/tests/lib.sh"
 
+# help_lines HELP: the lines of a command's help that describe options.
+help_lines() {
+	sed -n '/^options:$/,/^$/p' "$1" | grep '^  -'
+}
+
 # help_options HELP: the options of a command's help, one a line: "-o V",
 # "--output V" (V: it takes a value) or "--json". The option words end
 # at the first two spaces.
 help_options() {
-	sed -n '/^options:$/,/^$/p' "$1" | grep '^  -' |
-		sed 's/^  //; s/  .*//' |
+	help_lines "$1" | sed 's/^  //; s/  .*//' |
 		awk '{ v = $NF !~ /^-/ ? " V" : ""
 		       for (i = 1; i <= NF; i++) if ($i ~ /^-/) { sub(/,$/, "", $i); print $i v } }' |
 		sort -u
@@ -41,7 +45,7 @@ man_entry() {
 check_defaults() {
 	n=0
 	bad=""
-	sed -n '/^options:$/,/^$/p' "$3" | grep '^  -' >"$TMP/lines"
+	help_lines "$3" >"$TMP/lines"
 	while IFS= read -r line; do
 		def=$(echo "$line" | sed -n 's/.*(default \([0-9][0-9.]*\)[;,)].*/\1/p')
 		[ -n "$def" ] || continue
