@@ -47,10 +47,10 @@ clock_s(clockid_t c)
 	return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
-/* The bytes of the regular files in dir; with clear, they are removed
- * and dir with them. */
+/* Remove the regular files of dir and dir itself; their bytes, or -1
+ * when dir cannot be read. */
 static long long
-dir_bytes(const char *dir, int clear)
+dir_remove(const char *dir)
 {
 	DIR *d = opendir(dir);
 	struct dirent *e;
@@ -64,13 +64,11 @@ dir_bytes(const char *dir, int clear)
 		snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
 		if (stat(path, &sb) == 0 && S_ISREG(sb.st_mode)) {
 			n += (long long)sb.st_size;
-			if (clear)
-				unlink(path);
+			unlink(path);
 		}
 	}
 	closedir(d);
-	if (clear)
-		rmdir(dir);
+	rmdir(dir);
 	return n;
 }
 
@@ -140,7 +138,7 @@ main(int argc, char **argv)
 		cpu += clock_s(CLOCK_PROCESS_CPUTIME_ID) - c0;
 		wall += clock_s(CLOCK_MONOTONIC) - w0;
 		done += res.frames;
-		n = dir_bytes(dir, 1);
+		n = dir_remove(dir);
 		if (bytes < 0)
 			bytes = n;
 	} while (cpu < 1.0);
