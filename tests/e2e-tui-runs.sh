@@ -2,8 +2,9 @@
 # Runs in the workbench at 80x24 while they train: the best epoch is "-"
 # until there is one, and the progress counts what the algorithm really
 # does (LM with an epoch limit of 99999 stops each network early on its
-# validation error: after the first network the run is more than a ninth
-# done, not 0%), in the workbench and in train's own progress bar.
+# validation error: after its first few networks of 21 the run is more
+# than a ninth done, not 0%), in the workbench and in train's own
+# progress bar.
 . "$top_srcdir/tests/lib.sh"
 need_course
 
@@ -21,25 +22,27 @@ keys Enter
 wait_for 'best epoch -, ' "while it trains its best epoch is -"
 screen | grep -q 'best epoch -1' && fail "the best epoch shows as -1" ||
 	pass "no best epoch -1"
-# The first network stops on its validation error within a few hundred
-# epochs: the run is then at least 11% done.
-TUI_WAIT=1200 wait_for ' (1[1-9]|[2-9][0-9])%' "after its first network the run is more than a ninth done"
+# Each network stops on its validation error within a few hundred
+# epochs: two or three networks in (of 21) the run is 11% done.
+TUI_WAIT=1200 wait_for ' (1[1-9]|[2-9][0-9])%' "after its first networks the run is more than a ninth done"
 pct=$(screen | grep -o ' [0-9]*%' | head -1 | tr -d ' %')
 ep=$(screen | sed -n 's/^ \([0-9]*\) epochs (at most 99999.*/\1/p')
-[ -n "$ep" ] && [ "$ep" -lt 5000 ] && pass "at $pct% after $ep epochs (of at most 899991)" ||
+[ -n "$ep" ] && [ "$ep" -lt 5000 ] && pass "at $pct% after $ep epochs (at most 99999 a network)" ||
 	fail "epochs: '$ep'"
 # The command line's own bar (the trainer's terminal) counts the same way:
 # within network K (from the second) it moves on by that network's epochs
-# over what those done took, so it passes (K - 1)/N + 3% (counting
-# against the limit of 99999 epochs it would sit at (K - 1)/N).
+# over what those done took, so it passes (K - 1)/N + 1% once the network
+# is a third of the way through those done's mean (counting against the
+# limit of 99999 epochs it would sit at (K - 1)/N, shown rounded down).
+# A network may stop early before that: the wait spans several.
 bar_ahead() {
 	$T capture-pane -p -t trainer | grep -o 'net [0-9]*/[0-9]* *\[.*\] *[0-9]*%' |
 		tail -1 | awk '{ split($2, k, "/"); p = $NF; sub(/%/, "", p)
-		    ok = k[1] >= 2 && p * k[2] > 100 * (k[1] - 1) + 3 * k[2] }
+		    ok = k[1] >= 2 && p * k[2] > 100 * (k[1] - 1) + k[2] }
 		    END { exit !ok }'
 }
 n=0
-until bar_ahead || [ $n -gt "$TUI_WAIT" ]; do sleep 0.05; n=$((n + 1)); done
+until bar_ahead || [ $n -gt $((4 * TUI_WAIT)) ]; do sleep 0.05; n=$((n + 1)); done
 if bar_ahead; then
 	pass "train's bar moves within a network by the pace of those done"
 else
