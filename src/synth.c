@@ -163,6 +163,9 @@ child_speak(int fd, const struct synth_request *req, size_t n)
 	struct averr err;
 	double rate;
 
+	/* eSpeak NG 1.51 draws its noise sources from rand(): start it where
+	 * a fresh process does, whatever the parent did before the fork. */
+	srand(1);
 	for (size_t k = 0; k < n; k++) {
 		struct synth_speech sp;
 		int32_t status = 0;
