@@ -44,7 +44,8 @@ struct synth_request {
  * the next (the phase of the voice source, and so on), and cannot be
  * started twice in a process, so each batch is spoken by a child
  * process of its own that starts the synthesizer afresh (synchronous
- * output, phoneme events on) and sends the samples back through a pipe:
+ * output, phoneme events on, rand() for its breath noise seeded as a new
+ * process has it) and sends the samples back through a pipe:
  * the same requests give the same samples and phonemes, bit for bit,
  * however often and in whatever order batches are made. Fails with a
  * message when the eSpeak NG data or a voice is missing.
