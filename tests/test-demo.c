@@ -18,6 +18,7 @@
 #include "mouth.h"
 #include "predict.h"
 #include "rig.h"
+#include "synth.h"
 #include "train.h"
 #include "viseme.h"
 #include "warp.h"
@@ -89,6 +90,27 @@ test_same_seed_same_corpus(void **state)
 	}
 	demo_free(&again);
 	demo_free(&other);
+}
+
+/* A breathy voice's speech does not depend on the caller's rand(): eSpeak
+ * NG 1.51 draws that breath noise from it, in the child that speaks. */
+static void
+test_speech_ignores_the_callers_rand(void **state)
+{
+	struct synth_request req = { { "en+f2", 160, 50 }, "five" };
+	struct synth_speech a, b;
+	struct averr err;
+
+	(void)state;
+	assert_int_equal(synth_batch(&req, 1, &a, &err), 0);
+	for (int i = 0; i < 1000; i++)
+		(void)rand();
+	assert_int_equal(synth_batch(&req, 1, &b, &err), 0);
+	assert_true(a.n > 0);
+	assert_int_equal(a.n, b.n);
+	assert_memory_equal(a.x, b.x, a.n * sizeof *a.x);
+	synth_speech_free(&a);
+	synth_speech_free(&b);
 }
 
 static void
@@ -399,6 +421,7 @@ main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_same_seed_same_corpus),
+		cmocka_unit_test(test_speech_ignores_the_callers_rand),
 		cmocka_unit_test(test_every_utterance_has_its_digit),
 		cmocka_unit_test(test_lip_tracks),
 		cmocka_unit_test(test_viseme_table_and_track),
