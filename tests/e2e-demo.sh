@@ -88,7 +88,7 @@ expect_demo 'video\.y4m \(no ffmpeg' "without ffmpeg the demo says so"
 	fail "no Y4M video without ffmpeg"
 second=$(sha demo/train)
 [ "$second" = "$first" ] && pass "the same seed gives the same corpus" ||
-	fail "the corpus changed between runs with the same seed: '$first', then '$second' (show said: $(head -c 300 "$TMP/err"); train.wav $(cmp "$TMP/out1/train.wav" "$TMP/out2/train.wav" 2>&1 || true))"
+	fail "the corpus changed between runs with the same seed: '$first', then '$second' (show said: $(head -c 300 "$TMP/err"); train.wav $(cmp -s "$TMP/out1/train.wav" "$TMP/out2/train.wav" && echo the same || echo differs))"
 cmp -s "$TMP/out1/test.wav" "$TMP/out2/test.wav" && pass "the same speech" ||
 	fail "test.wav differs between runs"
 cmp -s "$TMP/out1/mouth.png" "$TMP/out2/mouth.png" && pass "the same mouth" ||
