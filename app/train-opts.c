@@ -310,6 +310,52 @@ parse_deltas(const char *arg, struct train_opts *o, struct averr *err)
 	return TRAIN_OPT_DONE;
 }
 
+static int
+center_item(int d, const char *v, void *ctx)
+{
+	struct train_opts *o = ctx;
+
+	if (strcmp(v, "cmn") == 0)
+		o->in[d].center = TRAIN_CENTER_CMN;
+	else if (strcmp(v, "both") == 0)
+		o->in[d].center = TRAIN_CENTER_BOTH;
+	else if (strcmp(v, "none") == 0)
+		o->in[d].center = TRAIN_CENTER_NONE;
+	else
+		return -1;
+	return 0;
+}
+
+/* --center-inputs repetition, none or dimensions "w,h2" (those
+ * centred), or per dimension w=both,h2=cmn (cmn, both or none; the
+ * dimensions not named none). */
+static int
+parse_center_inputs(const char *arg, struct train_opts *o,
+    struct averr *err)
+{
+	struct train_opts t = *o;
+	unsigned dims;
+	int bad;
+
+	for (int d = 0; d < VIS_DIMS; d++)
+		t.in[d].center = TRAIN_CENTER_NONE;
+	if (strchr(arg, '=') != NULL) {
+		bad = per_dim(arg, center_item, &t) != 0;
+	} else {
+		bad = parse_dims(arg, "repetition", &dims) != 0;
+		for (int d = 0; !bad && d < VIS_DIMS; d++)
+			t.in[d].center = (dims >> d) & 1u ?
+			    TRAIN_CENTER_CMN : TRAIN_CENTER_NONE;
+	}
+	if (bad)
+		return usage_fail(err, "--center-inputs is repetition (every "
+		    "dimension), none, dimensions such as w,h2, or per "
+		    "dimension cmn, both or none, as w=both,h2=cmn");
+	for (int d = 0; d < VIS_DIMS; d++)
+		o->in[d].center = t.in[d].center;
+	return TRAIN_OPT_DONE;
+}
+
 /* An option that is one of two words; *out becomes 1 for yes, 0 for
  * no. */
 static int
@@ -331,7 +377,6 @@ static int
 parse_more(int c, const char *arg, struct train_opts *o,
     struct train_opt_state *s, struct averr *err)
 {
-	unsigned dims;
 	int v;
 
 	switch (c) {
@@ -353,13 +398,7 @@ parse_more(int c, const char *arg, struct train_opts *o,
 			    "w,h2");
 		return TRAIN_OPT_DONE;
 	case TRAIN_OPT_CENTER_INPUTS:
-		if (parse_dims(arg, "repetition", &dims) != 0)
-			return usage_fail(err, "--center-inputs is repetition "
-			    "(every dimension), none, or dimensions such as "
-			    "w,h2");
-		for (int d = 0; d < VIS_DIMS; d++)
-			o->in[d].center = (dims >> d) & 1u;
-		return TRAIN_OPT_DONE;
+		return parse_center_inputs(arg, o, err);
 	case TRAIN_OPT_COMMITTEE_BY:
 		if (parse_choice("--committee-by", arg, "repetition",
 		    "valid", &v, err) != TRAIN_OPT_DONE)
@@ -441,6 +480,33 @@ dims_text(unsigned dims, const char *every, char *buf, size_t size)
 			    len ? "," : "", vis_dim_name(d));
 }
 
+/* --center-inputs as it gives o's: "repetition", "none" or "w,h2" when
+ * no dimension is centred both ways, else per dimension ("w=both",
+ * "w=both,h2=cmn"). */
+static void
+center_inputs_text(const struct train_opts *o, char *buf, size_t size)
+{
+	static const char *const word[] = { "none", "cmn", "both" };
+	unsigned dims = 0;
+	int both = 0;
+	size_t len = 0;
+
+	for (int d = 0; d < VIS_DIMS; d++) {
+		dims |= (unsigned)(o->in[d].center != TRAIN_CENTER_NONE) << d;
+		both |= o->in[d].center == TRAIN_CENTER_BOTH;
+	}
+	if (!both) {
+		dims_text(dims, "repetition", buf, size);
+		return;
+	}
+	buf[0] = '\0';
+	for (int d = 0; d < VIS_DIMS && len < size; d++)
+		if (o->in[d].center != TRAIN_CENTER_NONE)
+			len += (size_t)snprintf(buf + len, size - len,
+			    "%s%s=%s", len ? "," : "", vis_dim_name(d),
+			    word[o->in[d].center]);
+}
+
 /* --context as it gives o's: "10:2" when every dimension has it, else
  * per dimension ("w=8:1,h2=12:2", those without context left out). */
 static void
@@ -480,13 +546,13 @@ inputs_opt_text(int key, const struct train_opts *o, char *buf,
 		context_text(o, buf, size);
 		return 0;
 	case TRAIN_OPT_DELTAS:
-	case TRAIN_OPT_CENTER_INPUTS:
 		for (int d = 0; d < VIS_DIMS; d++)
-			if (key == TRAIN_OPT_DELTAS ? o->in[d].deltas :
-			    o->in[d].center)
+			if (o->in[d].deltas)
 				dims |= 1u << d;
-		dims_text(dims, key == TRAIN_OPT_DELTAS ? "all" :
-		    "repetition", buf, size);
+		dims_text(dims, "all", buf, size);
+		return 0;
+	case TRAIN_OPT_CENTER_INPUTS:
+		center_inputs_text(o, buf, size);
 		return 0;
 	case TRAIN_OPT_CENTER:
 		dims_text(o->center, "repetition", buf, size);
@@ -640,6 +706,20 @@ train_trace_open(void)
 	return fp;
 }
 
+/* key: the names of the dimensions whose inputs are centred as kind
+ * says (TRAIN_CENTER_CMN or _BOTH). */
+static void
+center_json(struct json *j, const char *key, const struct train_opts *o,
+    int kind)
+{
+	json_key(j, key);
+	json_array_begin(j);
+	for (int d = 0; d < VIS_DIMS; d++)
+		if (o->in[d].center == kind)
+			json_string(j, vis_dim_name(d));
+	json_array_end(j);
+}
+
 void
 train_config_members(struct json *j, const struct train_opts *o)
 {
@@ -666,12 +746,8 @@ train_config_members(struct json *j, const struct train_opts *o)
 		if ((o->center >> d) & 1u)
 			json_string(j, vis_dim_name(d));
 	json_array_end(j);
-	json_key(j, "center_inputs");
-	json_array_begin(j);
-	for (int d = 0; d < VIS_DIMS; d++)
-		if (o->in[d].center)
-			json_string(j, vis_dim_name(d));
-	json_array_end(j);
+	center_json(j, "center_inputs", o, TRAIN_CENTER_CMN);
+	center_json(j, "center_inputs_both", o, TRAIN_CENTER_BOTH);
 	json_kv_int(j, "epochs", o->max_epochs);
 	json_kv_double(j, "goal", o->goal);
 	json_kv_int(j, "max_fail", o->max_fail);

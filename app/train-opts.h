@@ -69,8 +69,10 @@ enum {
 	{ "center-inputs", TRAIN_OPT_CENTER_INPUTS, "C", "each " \
 	    "repetition of a set loses its mean input over its speech " \
 	    "frames (cepstral mean normalisation), in training and " \
-	    "prediction: repetition (every dimension), none (the " \
-	    "default), or dimensions such as w" }, \
+	    "prediction: repetition (every dimension), none, dimensions " \
+	    "such as w, or per dimension cmn, both (a committee on the " \
+	    "inputs as they are and one on them centred, averaged) or " \
+	    "none, as w=both (the default)" }, \
 	{ "patience", TRAIN_OPT_PATIENCE, "EPOCHS", "stop after this many " \
 	    "epochs without a better validation error (default 100)" }, \
 	{ "check-every", TRAIN_OPT_CHECK_EVERY, "N", "epochs between " \
@@ -89,8 +91,8 @@ extern const struct optdef train_optdefs[];
 	"[--committee-by repetition|valid] [--smooth N] [--lambda L] " \
 	"[--context K[:STEP]] [--deltas all|none|DIMS] [--noise SIGMA] " \
 	"[--center-targets repetition|none|DIMS] " \
-	"[--center-inputs repetition|none|DIMS] [--patience EPOCHS] " \
-	"[--check-every N] [--lr RATE]"
+	"[--center-inputs repetition|none|DIMS|w=both,...] " \
+	"[--patience EPOCHS] [--check-every N] [--lr RATE]"
 
 /* What the options seen so far were, for the checks across them;
  * zeroed before the first option. */

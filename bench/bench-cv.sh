@@ -29,8 +29,8 @@ run() {
 # noise nor centring, stopping after 6 failed checks of the next
 # repetition
 COURSE="--committee 1 --per-dim --context 0 --deltas none --noise 0
-    --center-targets none --committee-by valid --check-every 1 --patience 6
-    --epochs 1000"
+    --center-targets none --center-inputs none --committee-by valid
+    --check-every 1 --patience 6 --epochs 1000"
 run net
 run ridge --algo ridge --context 0 --deltas none --center-targets none \
     --center-inputs none

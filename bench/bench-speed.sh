@@ -109,7 +109,7 @@ row "" new old "old/new" peer
 # 20, one network per dimension, a committee of 3 stopped on the
 # validation set, at most 1000 epochs, 6 failed checks, no context), which
 # the newer one makes with these options; a fresh run name each time.
-OLDDEF="--algo rprop --per-dim --committee 3 --committee-by valid --epochs 1000 --context 0 --deltas none --noise 0 --center-targets none --patience 6 --check-every 1"
+OLDDEF="--algo rprop --per-dim --committee 3 --committee-by valid --epochs 1000 --context 0 --deltas none --noise 0 --center-targets none --center-inputs none --patience 6 --check-every 1"
 TRAIN='exec "$0" -d "$1" train --train hs/train --valid hs/valid --seed 1 --name "t$(date +%s%N)" $2'
 tn=$(cpu sh -c "$TRAIN" "$NEW" "$TMP/new.db" "$OLDDEF")
 to=$(cpu sh -c "$TRAIN" "$OLD" "$TMP/old.db" "")

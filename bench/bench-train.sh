@@ -77,8 +77,8 @@ echo
 row MODEL TIME_S RMSE_W RMSE_H1 RMSE_H2
 : >"$TMP/rows"
 COURSE="--committee 1 --per-dim --context 0 --deltas none --noise 0
-    --center-targets none --committee-by valid --check-every 1 --patience 6
-    --epochs 1000"
+    --center-targets none --center-inputs none --committee-by valid
+    --check-every 1 --patience 6 --epochs 1000"
 avanim_run "avanim default" 1
 avanim_run "avanim ridge (alpha 10)" 1 --algo ridge --context 0 --deltas none --center-targets none \
     --center-inputs none
@@ -88,6 +88,7 @@ avanim_run "avanim course: lm, 1 net" 1 --algo lm $COURSE
 avanim_run "avanim default, no context" 1 --context 0
 avanim_run "avanim default, no noise" 1 --noise 0
 avanim_run "avanim default, no centring" 1 --center-targets none
+avanim_run "avanim default, w on inputs as they are" 1 --center-inputs none
 avanim_run "avanim default, committee 1" 1 --committee 1
 avanim_run "avanim default, committee by valid" 1 --committee-by valid
 fv=$(pkg-config --modversion fann 2>/dev/null || echo "")

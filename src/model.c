@@ -123,24 +123,20 @@ model_check(const struct model *m, struct averr *err)
 	for (int k = 0; k < m->nnets; k++)
 		if (check_values(&m->net[k], k, err) != 0)
 			return -1;
-	for (int d = 1; d < VIS_DIMS; d++)
-		if (covered[d] != covered[0])
-			return averr_set(err, "visual dimension %d is predicted "
-			    "by %d networks, dimension 0 by %d", d, covered[d],
-			    covered[0]);
-	if (covered[0] == 0)
-		return averr_set(err, "no network predicts the visual "
-		    "dimensions");
+	for (int d = 0; d < VIS_DIMS; d++)
+		if (covered[d] == 0)
+			return averr_set(err, "no network predicts visual "
+			    "dimension %d", d);
 	return 0;
 }
 
 int
-model_committee(const struct model *m)
+model_dim_nets(const struct model *m, int d)
 {
 	int n = 0;
 
 	for (int k = 0; k < m->nnets; k++)
-		n += model_uses(m, k, 0);
+		n += model_uses(m, k, d);
 	return n;
 }
 

@@ -10,14 +10,15 @@
 #include "frontend.h"
 #include "mlp.h"
 
-/* The most networks a model has: a committee of up to 16 for each of
- * the 3 visual dimensions. */
+/* The largest committee, and the most networks a model has: a
+ * committee of up to 16 for each of the 3 visual dimensions, twice
+ * over when each is centred both ways (train.h). */
 #define MODEL_MAX_COMMITTEE 16
 /* The largest weight or scaling bound a model may hold: far beyond what
  * the data (pixels, audio features) give, short of what overflows. */
 #define MODEL_VALUE_MAX 1e6
 
-#define MODEL_MAX_NETS (MODEL_MAX_COMMITTEE * VIS_DIMS)
+#define MODEL_MAX_NETS (MODEL_MAX_COMMITTEE * VIS_DIMS * 2)
 
 /* The largest weights text avanim reads, in bytes. */
 #define MODEL_MAX_TEXT ((size_t)256 * 1024 * 1024)
@@ -62,15 +63,15 @@ void model_free(struct model *m);
 /* Number of audio dimensions the model takes from a set (0 when empty). */
 int model_inputs(const struct model *m);
 
-/* Check that the networks agree on the inputs, cover each visual
- * dimension the same number of times, hold weights and scaling ranges
+/* Check that the networks agree on the inputs, cover every visual
+ * dimension (not always the same number of times), hold weights and scaling ranges
  * that are finite and within +-MODEL_VALUE_MAX (ranges with max >= min),
  * and that smooth is odd and at least 1. */
 int model_check(const struct model *m, struct averr *err);
 
-/* How many networks speak for each visual dimension (after
- * model_check). */
-int model_committee(const struct model *m);
+/* How many networks speak for visual dimension d: its prediction is
+ * their mean. */
+int model_dim_nets(const struct model *m, int d);
 
 /*
  * The weights text of m (see avanim-weights(1)): the front end,

@@ -86,7 +86,7 @@ predict_track(const struct model *m, const struct featureset *fs,
 {
 	size_t n = fs->audio.rows, nin;
 	double *out = NULL;
-	int rc = -1;
+	int nets[VIS_DIMS], rc = -1;
 
 	track->rows = track->cols = 0;
 	track->data = NULL;
@@ -121,10 +121,12 @@ predict_track(const struct model *m, const struct featureset *fs,
 	for (int k = 0; k < m->nnets; k++)
 		if (net_add(m, k, fs, out, track, err) != 0)
 			goto done;
+	for (int d = 0; d < VIS_DIMS; d++)
+		nets[d] = model_dim_nets(m, d);
 	for (size_t t = 0; t < n; t++)
 		for (int d = 0; d < VIS_DIMS; d++)
 			MATRIX_AT(track, t, d) = featureset_is_speech(fs, t) ?
-			    MATRIX_AT(track, t, d) / model_committee(m) : 0;
+			    MATRIX_AT(track, t, d) / nets[d] : 0;
 	rc = predict_smooth(track, m->smooth, err);
 	for (size_t t = 0; rc == 0 && t < n; t++)
 		for (int d = 0; d < VIS_DIMS; d++)

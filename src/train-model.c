@@ -23,61 +23,95 @@ struct group {
 	unsigned dims;		/* bit d: speaks for dimension d */
 	int first, nout;	/* the outputs it learns */
 	struct inputs in;
+	int extra;		/* the centred one of a dimension centred
+				 * both ways: after every other group */
 };
 
-/* The inputs of dimension d of sets of raw audio columns. */
+/* The inputs of dimension d of sets of raw audio columns, centred per
+ * repetition when center says so. */
 static void
-dim_inputs(const struct train_opts *o, int d, int raw, struct inputs *in)
+dim_inputs(const struct train_opts *o, int d, int raw, int center,
+    struct inputs *in)
 {
 	inputs_plain(in, raw);
 	in->context = o->in[d].context;
 	in->step = in->context > 0 ? o->in[d].step : 1;
 	in->deltas = o->in[d].deltas;
-	in->center = o->in[d].center ? o->rep_len : 0;
+	in->center = center ? o->rep_len : 0;
 }
 
-/* The groups of o for raw audio columns into g; their number. */
+/* Add dimension d of inputs in to the groups g (n of them so far); the
+ * new number. */
+static int
+plan_add(const struct train_opts *o, int d, const struct inputs *in,
+    int extra, struct group *g, int n)
+{
+	enum train_algo a = train_opts_dim_algo(o, d);
+	int k;
+
+	for (k = 0; k < n; k++)
+		if (o->joint && g[k].o.algo == a && inputs_equal(&g[k].in, in))
+			break;
+	if (k == n) {
+		g[n].o = *o;
+		g[n].o.algo = a;
+		g[n].dims = 0;
+		g[n].first = d;
+		g[n].nout = 1;
+		g[n].in = *in;
+		g[n].extra = extra;
+		n++;
+	}
+	g[k].dims |= 1u << d;
+	if (g[k].dims != 1u << d || (o->joint && a != TRAIN_RIDGE)) {
+		/* a joint network learns all three, also when it speaks
+		 * for one: the others shape its hidden layer (ridge's
+		 * outputs are independent) */
+		g[k].first = 0;
+		g[k].nout = VIS_DIMS;
+	}
+	return n;
+}
+
+/* The groups of o for raw audio columns into g (TRAIN_MAX_GROUPS);
+ * their number. A dimension centred both ways is in two groups: with
+ * the others on its inputs as they are, and after every other group on
+ * them centred. */
 static int
 plan(const struct train_opts *o, int raw, struct group *g)
 {
 	int n = 0;
 
 	for (int d = 0; d < VIS_DIMS; d++) {
-		enum train_algo a = train_opts_dim_algo(o, d);
 		struct inputs in;
-		int k;
 
-		dim_inputs(o, d, raw, &in);
-		for (k = 0; k < n; k++)
-			if (o->joint && g[k].o.algo == a &&
-			    inputs_equal(&g[k].in, &in))
-				break;
-		if (k == n) {
-			g[n].o = *o;
-			g[n].o.algo = a;
-			g[n].dims = 0;
-			g[n].first = d;
-			g[n].nout = 1;
-			g[n].in = in;
-			n++;
-		}
-		g[k].dims |= 1u << d;
-		if (g[k].dims != 1u << d || (o->joint && a != TRAIN_RIDGE)) {
-			/* a joint network learns all three, also when it
-			 * speaks for one: the others shape its hidden
-			 * layer (ridge's outputs are independent) */
-			g[k].first = 0;
-			g[k].nout = VIS_DIMS;
-		}
+		dim_inputs(o, d, raw, o->in[d].center == TRAIN_CENTER_CMN, &in);
+		n = plan_add(o, d, &in, 0, g, n);
+	}
+	for (int d = 0; d < VIS_DIMS; d++) {
+		struct inputs in;
+
+		if (o->in[d].center != TRAIN_CENTER_BOTH)
+			continue;
+		dim_inputs(o, d, raw, 1, &in);
+		n = plan_add(o, d, &in, 1, g, n);
 	}
 	return n;
+}
+
+int
+train_opts_nets(const struct train_opts *o)
+{
+	struct group g[TRAIN_MAX_GROUPS];
+
+	return plan(o, 1, g) * o->committee;
 }
 
 int
 train_check(const struct train_opts *o, int nin, size_t frames,
     struct averr *err)
 {
-	struct group g[VIS_DIMS];
+	struct group g[TRAIN_MAX_GROUPS];
 	int n;
 
 	if (o->committee < 1 || o->committee > MODEL_MAX_COMMITTEE)
@@ -104,7 +138,7 @@ train_check(const struct train_opts *o, int nin, size_t frames,
  * each group, targets, repetitions, and whether each is of valid. */
 struct pool {
 	size_t n;
-	struct matrix X[VIS_DIMS];	/* per group: n x its inputs */
+	struct matrix X[TRAIN_MAX_GROUPS];	/* per group: n x its inputs */
 	struct matrix Y;		/* n x 3, centred when asked */
 	struct matrix Yaux;		/* n x 3, every dimension centred, for
 					 * the outputs a network learns but
@@ -118,7 +152,7 @@ struct pool {
 static void
 pool_free(struct pool *p)
 {
-	for (int g = 0; g < VIS_DIMS; g++)
+	for (int g = 0; g < TRAIN_MAX_GROUPS; g++)
 		matrix_free(&p->X[g]);
 	matrix_free(&p->Y);
 	matrix_free(&p->Yaux);
@@ -135,7 +169,7 @@ pool_add(struct pool *p, const struct featureset *fs, const struct group *g,
     struct averr *err)
 {
 	size_t nf = fs->audio.rows, r = *row;
-	struct matrix x[VIS_DIMS] = { { 0 } };
+	struct matrix x[TRAIN_MAX_GROUPS] = { { 0 } };
 	int *rep = malloc((nf ? nf : 1) * sizeof *rep), nreps, rc = -1;
 
 	if (rep == NULL)
@@ -426,6 +460,24 @@ trace_targets(const struct train_opts *o, const struct pool *p, int k,
 	fflush(o->trace);
 }
 
+/*
+ * The random stream of network k of ng groups a member, of which the
+ * last ng - np are the centred ones of dimensions centred both ways:
+ * the first np have the streams they have without those (k itself when
+ * there are none), so that centring a dimension both ways adds networks
+ * to the model it had and leaves the others as they were.
+ */
+static uint64_t
+net_stream(int k, int ng, int np, int committee)
+{
+	int c = k / ng, gi = k % ng;
+
+	if (gi < np)
+		return (uint64_t)c * (uint64_t)np + (uint64_t)gi;
+	return (uint64_t)committee * (uint64_t)np +
+	    (uint64_t)c * (uint64_t)(ng - np) + (uint64_t)(gi - np);
+}
+
 /* Train network k of model, of group g and member c, on p. */
 static int
 train_one(struct model *model, int k, const struct group *g, int c,
@@ -453,7 +505,7 @@ train_one(struct model *model, int k, const struct group *g, int c,
 		zscore_ranges(m, &X, &Y);
 	else
 		mlp_set_ranges(m, &X, &Y);
-	rng_seed(&r, g->o.seed, (uint64_t)k);
+	rng_seed(&r, g->o.seed, g->o.stream);
 	mlp_init_weights(m, &r);
 	rc = train_net(m, &X, &Y, &Xv, &Yv, &g->o, k, cb, ctx, t0, nr, err);
 out:
@@ -493,7 +545,7 @@ struct crew {
 	struct model *model;
 	const struct group *g;
 	const struct pool *p;
-	int ng;
+	int ng, np;		/* groups a member, those not extra */
 	int next;		/* the next network a worker takes */
 	int cancel;		/* the caller stopped, or a network failed */
 	int direct;		/* no worker thread: callbacks at once */
@@ -550,6 +602,7 @@ crew_net(struct crew *c, int k, int cancelled)
 	FILE *trace = NULL;
 	int rc;
 
+	g.o.stream = net_stream(k, c->ng, c->np, g.o.committee);
 	if (cancelled) {
 		struct rng r;
 
@@ -557,7 +610,7 @@ crew_net(struct crew *c, int k, int cancelled)
 		    g.o.hidden, g.o.algo == TRAIN_RIDGE ? 0 : g.o.nhidden,
 		    g.nout, &l->err) != 0)
 			return -1;
-		rng_seed(&r, g.o.seed, (uint64_t)k);
+		rng_seed(&r, g.o.seed, g.o.stream);
 		mlp_init_weights(&c->model->net[k], &r);
 		return 0;
 	}
@@ -656,6 +709,8 @@ crew_train(struct model *model, const struct group *g, int ng,
 	pthread_t tid[CREW_MAX_THREADS];
 	int nt = 0, want = crew_threads(model->nnets), rc = 0;
 
+	while (c.np < ng && !g[c.np].extra)
+		c.np++;
 	c.log = calloc((size_t)model->nnets, sizeof *c.log);
 	if (c.log == NULL)
 		return averr_set(err, "out of memory for %d networks",
@@ -724,7 +779,7 @@ train_model(struct model *model, const struct featureset *train,
     train_epoch_fn cb, void *ctx, struct train_result *res,
     struct averr *err)
 {
-	struct group g[VIS_DIMS];
+	struct group g[TRAIN_MAX_GROUPS];
 	struct pool p;
 	double t0 = progress_now(), vsum = 0;
 	int ng, rc = -1, outs = 0;

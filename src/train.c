@@ -88,6 +88,9 @@ train_opts_default(struct train_opts *o)
 	 * own coefficients */
 	for (int d = 0; d < VIS_DIMS; d++)
 		o->in[d].deltas = 1;
+	/* w from a committee on the inputs as they are and one on each
+	 * repetition's inputs centred, averaged */
+	o->in[VIS_W].center = TRAIN_CENTER_BOTH;
 	o->noise = 1.0;
 	o->center = 1u << VIS_W | 1u << VIS_H2;
 	o->stop_on = TRAIN_STOP_ON_REP;
@@ -167,27 +170,13 @@ train_opts_inputs_text(const struct train_opts *o, int d, char *buf,
 {
 	struct inputs in = { .raw = 1, .own_n = 1, .context = o->in[d].context,
 	    .step = o->in[d].step, .deltas = o->in[d].deltas,
-	    .center = o->in[d].center ? o->rep_len : 0 };
+	    .center = o->in[d].center == TRAIN_CENTER_CMN ? o->rep_len : 0 };
+	size_t len;
 
 	inputs_text(&in, buf, size);
-}
-
-int
-train_opts_nets(const struct train_opts *o)
-{
-	int groups = 0;
-
-	for (int d = 0; d < VIS_DIMS; d++) {
-		int first = 1;
-
-		for (int e = 0; o->joint && e < d; e++)
-			if (train_opts_dim_algo(o, e) ==
-			    train_opts_dim_algo(o, d) &&
-			    memcmp(&o->in[e], &o->in[d], sizeof o->in[d]) == 0)
-				first = 0;
-		groups += first;
-	}
-	return groups * o->committee;
+	len = strlen(buf);
+	if (o->in[d].center == TRAIN_CENTER_BOTH && len < size)
+		snprintf(buf + len, size - len, " and +cmn");
 }
 
 /* --- one network ------------------------------------------------------ */
@@ -392,7 +381,7 @@ column_noise(const double *x, size_t n, int k, double sigma, double *sd)
 /* Keep the clean inputs of s's batch and the noise of its columns, for
  * fresh noise at every evaluation. */
 static int
-noise_init(struct state *s, int net)
+noise_init(struct state *s)
 {
 	size_t n = s->tr->n, k = (size_t)s->m->size[0];
 
@@ -405,7 +394,7 @@ noise_init(struct state *s, int net)
 		s->quantile[q] = normal_quantile((q + 0.5) / NOISE_LEVELS);
 	memcpy(s->xclean, s->tr->xs, n * k * sizeof *s->xclean);
 	column_noise(s->xclean, n, (int)k, s->o->noise, s->xsd);
-	rng_seed(&s->noise, s->o->seed ^ 0x6e6f697365ULL, (uint64_t)net);
+	rng_seed(&s->noise, s->o->seed ^ 0x6e6f697365ULL, s->o->stream);
 	return 0;
 }
 
@@ -434,7 +423,7 @@ noise_fill(struct state *s)
 
 static int
 state_init(struct state *s, const struct train_opts *o, struct mlp *m,
-    struct batch *tr, int net, struct averr *err)
+    struct batch *tr, struct averr *err)
 {
 	size_t np = m->nparams, rows = tr->n * (size_t)m->size[m->nlayers];
 	int bad = 0;
@@ -507,7 +496,7 @@ state_init(struct state *s, const struct train_opts *o, struct mlp *m,
 	}
 	if (!bad && o->noise > 0 && o->algo != TRAIN_RIDGE &&
 	    o->algo != TRAIN_LM)
-		bad |= noise_init(s, net) != 0;
+		bad |= noise_init(s) != 0;
 	if (bad) {
 		state_free(s);
 		return averr_set(err, "out of memory for training");
@@ -860,7 +849,7 @@ train_net(struct mlp *m, const struct matrix *X, const struct matrix *Y,
 		batch_free(&tr);
 		return -1;
 	}
-	if (state_init(&s, o, m, &tr, net, err) != 0)
+	if (state_init(&s, o, m, &tr, err) != 0)
 		goto done;
 	best = malloc(m->nparams * sizeof *best);
 	if (best == NULL) {

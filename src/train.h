@@ -56,9 +56,19 @@ int train_algo_parse(const char *s, enum train_algo *out);
 struct train_inputs {
 	int context, step;	/* frames each side, every step frames */
 	int deltas;		/* 1: add deltas and delta-deltas */
-	int center;		/* 1: each repetition of the set loses its
-				 * mean input (inputs.h, center) */
+	int center;		/* TRAIN_CENTER_*: whether each repetition
+				 * of a set loses its mean input (inputs.h,
+				 * center) */
 };
+
+/* Whether a dimension's networks see their inputs centred per
+ * repetition: none, all of them, or both ways (a committee on the
+ * inputs as they are and one on them centred, all averaged). */
+enum { TRAIN_CENTER_NONE = 0, TRAIN_CENTER_CMN = 1, TRAIN_CENTER_BOTH = 2 };
+
+/* The most groups of networks of a member: a network per dimension,
+ * twice over when every dimension is centred both ways. */
+#define TRAIN_MAX_GROUPS (2 * VIS_DIMS)
 
 /* The default patience of early stopping, epochs. */
 #define TRAIN_PATIENCE 100
@@ -83,12 +93,16 @@ struct train_opts {
 	int hidden[MLP_MAX_LAYERS - 1];	/* hidden layer sizes */
 	int nhidden;
 	int joint;		/* one network with 3 outputs, else 3 */
-	int committee;		/* networks per output, averaged: 5 */
+	int committee;		/* members, averaged: 7 */
 	int max_epochs;		/* 600 */
 	double goal;		/* training MSE to stop at, pixels^2; 0 */
 	int max_fail;		/* failed validation checks: 20 */
 	double min_grad;	/* 1e-7, on the scaled MSE's gradient */
 	uint64_t seed;		/* 1 */
+	uint64_t stream;	/* one network's random stream of seed, for
+				 * its initial weights (made by the caller)
+				 * and its noise: train_model sets it for
+				 * each network; 0 */
 	int smooth;		/* moving-average window of the track: 3 */
 	/* LM */
 	double mu, mu_dec, mu_inc, mu_max;	/* 1e-3, 0.1, 10, 1e10 */
@@ -125,7 +139,8 @@ int train_opts_has_hidden(const struct train_opts *o);
 void train_opts_algo_text(const struct train_opts *o, char *buf,
     size_t size);
 
-/* The inputs of dimension d as text ("context 10:2", "raw+deltas"). */
+/* The inputs of dimension d as text ("context 10:2", "raw+deltas";
+ * centred both ways "context 8+deltas and +cmn"). */
 void train_opts_inputs_text(const struct train_opts *o, int d, char *buf,
     size_t size);
 
@@ -168,7 +183,8 @@ struct train_net_result {
  * the caller) on the n x size[0] inputs X and targets Y in original
  * units, stopping early on Xv, Yv (NULL or 0 rows for none: then the
  * last weights are kept). Full batch. On return m holds the weights of
- * the epoch with the best validation MSE. net is passed to the callback.
+ * the epoch with the best validation MSE. net is passed to the callback;
+ * the noise is of o->seed's stream o->stream.
  */
 int train_net(struct mlp *m, const struct matrix *X, const struct matrix *Y,
     const struct matrix *Xv, const struct matrix *Yv,
@@ -206,17 +222,21 @@ struct train_result {
  * committee of o->committee members, each of one network per visual
  * dimension, or with o->joint one network for the dimensions that
  * share an algorithm and inputs (a joint network learns all 3, and
- * speaks for its own; ridge's only when it is for several), each
- * network with its own random stream of o->seed. Members stop early on the valid
- * set (TRAIN_STOP_ON_VALID) or, with TRAIN_STOP_ON_REP, on repetitions
- * of train and valid pooled (member j on the j-th from the end, trained
- * on the others; a repetition is o->rep_len utterances; with fewer
- * than 2 repetitions pooled, as TRAIN_STOP_ON_VALID); ridge
- * regression trains on all it is given but the early-stopping set of
- * TRAIN_STOP_ON_VALID. For the dimensions in o->center each
- * repetition's targets lose their mean over its speech frames and gain
- * the pool's. Networks are
- * in committee order: member c's are c * per .. c * per + per - 1. Both
+ * speaks for its own; ridge's only when it is for several). A
+ * dimension centred both ways (TRAIN_CENTER_BOTH) has its networks on
+ * the inputs as they are and, in each member after all the others, a
+ * second one on them centred; its prediction is the mean of both kinds.
+ * Each network has its own random stream of o->seed, the one it has
+ * without those second networks: they add to the model it was.
+ * Members stop early on the valid set (TRAIN_STOP_ON_VALID) or, with
+ * TRAIN_STOP_ON_REP, on repetitions of train and valid pooled (member j
+ * on the j-th from the end, trained on the others; a repetition is
+ * o->rep_len utterances; with fewer than 2 repetitions pooled, as
+ * TRAIN_STOP_ON_VALID); ridge regression trains on all it is given but
+ * the early-stopping set of TRAIN_STOP_ON_VALID. For the dimensions in
+ * o->center each repetition's targets lose their mean over its speech
+ * frames and gain the pool's. Networks are in committee order: member
+ * c's are c * per .. c * per + per - 1. Both
  * sets need a visual track and the same audio dims. The model is
  * initialised here; the caller frees it, also on failure. The networks
  * train at once on up to a processor each (one after the other when no

@@ -2,14 +2,12 @@
 # The default mapping against ridge regression on the honest split of the
 # ECE417 data (train on repetitions 1-6 with 7 to stop on, test on 8),
 # scored here from predict's CSV and the MAT-file by the test's own
-# reader and segmentation, not by avanim's eval: its held-out RMSE of h2
-# is at least 5% below ridge's. On w it is below ridge's, but not by
-# 5%, and this test does not pretend it is: the default was chosen on
-# repetitions 1-7 alone, where its w is 16% below ridge's, but
-# repetition 8's mean w during speech is 0.7 px below the others', an
-# offset no mapping from the audio sees. The test holds the default's w
-# below the neutral mouth's, and prints both. The same seed gives the
-# same predictions; another seed other ones.
+# reader and segmentation, not by avanim's eval: its held-out RMSE of w
+# and of h2 is at least 5% below ridge's (the default was chosen on
+# repetitions 1-7 alone, bench/bench-choose.sh). Its w averages a
+# committee on the inputs as they are and one on each repetition's
+# inputs centred; each alone is printed beside it. The same seed gives
+# the same predictions; another seed other ones.
 . "$top_srcdir/tests/lib.sh"
 . "$top_srcdir/tests/honest-split.sh"
 need_ece417
@@ -26,12 +24,16 @@ expect_rc 0 "train the default mapping"
 av train --train hs/train --valid hs/valid --name ridge --algo ridge \
     --context 0 --deltas none --center-targets none --center-inputs none
 expect_rc 0 "train ridge regression on the set's features"
-for r in default ridge; do
+av train --train hs/train --valid hs/valid --name raw --center-inputs none
+expect_rc 0 "train the default with w on the inputs as they are only"
+av train --train hs/train --valid hs/valid --name cmn --center-inputs w
+expect_rc 0 "train the default with w on centred inputs only"
+for r in default ridge raw cmn; do
 	av predict $r --on hs/test -o "$TMP/$r.csv"
 	expect_rc 0 "predict $r on the held-out repetition"
 done
 
-"$PY" - "$MAT" "$TMP/default.csv" "$TMP/ridge.csv" >"$TMP/score" 2>&1 <<'PYEOF'
+"$PY" - "$MAT" "$TMP/default.csv" "$TMP/ridge.csv" "$TMP/raw.csv" "$TMP/cmn.csv" >"$TMP/score" 2>&1 <<'PYEOF'
 import math, sys, mat5
 sets, silence = mat5.sets(sys.argv[1])
 audio, visual = sets['train']
@@ -49,15 +51,17 @@ def score(path):
                           for t in frames) / len(frames)) for d in range(3)]
 d, r = score(sys.argv[2]), score(sys.argv[3])
 n = [math.sqrt(sum(visual[t][k] ** 2 for t in frames) / len(frames)) for k in range(3)]
-print('%d frames: default %.3f %.3f %.3f ridge %.3f %.3f %.3f neutral %.3f %.3f %.3f'
-      % ((len(frames),) + tuple(d) + tuple(r) + tuple(n)))
+a, c = score(sys.argv[4]), score(sys.argv[5])
+print('%d frames: default %.3f %.3f %.3f ridge %.3f %.3f %.3f neutral %.3f %.3f %.3f w-halves %.3f %.3f'
+      % ((len(frames),) + tuple(d) + tuple(r) + tuple(n) + (a[0], c[0])))
 PYEOF
 [ $? -eq 0 ] || fail "scoring the CSVs: $(head -c 600 "$TMP/score")"
 set -- $(cat "$TMP/score")
 echo "held-out RMSE (w h1 h2): default $4 $5 $6, ridge $8 $9 ${10}, neutral ${12} ${13} ${14}"
-awk -v a="$4" -v b="${12}" 'BEGIN { exit !(a < b) }' &&
-	pass "w: the default's $4 is below the neutral mouth's ${12} (ridge's: $8)" ||
-	fail "w: the default's $4 is not below the neutral mouth's ${12}"
+echo "w of the default's halves alone: on the inputs as they are ${16}, centred ${17}"
+awk -v a="$4" -v b="$8" 'BEGIN { exit !(a <= 0.95 * b) }' &&
+	pass "w: the default's $4 is at least 5% below ridge's $8" ||
+	fail "w: the default's $4 is not 5% below ridge's $8"
 awk -v a="$6" -v b="${10}" 'BEGIN { exit !(a <= 0.95 * b) }' &&
 	pass "h2: the default's $6 is at least 5% below ridge's ${10}" ||
 	fail "h2: the default's $6 is not 5% below ridge's ${10}"
@@ -69,10 +73,11 @@ awk -v a="$w" -v b="$4" 'BEGIN { d = a - b; exit !(d < 0.0005 && d > -0.0005) }'
 
 # the run records its recipe; the weights file its inputs
 av show default --json
-jq -e '.config.inputs.w == "context 8+deltas" and .config.inputs.h2 == "context 12:2+deltas" and .config.inputs.h1 == "raw+deltas"' "$TMP/out" >/dev/null 2>&1 &&
+jq -e '.config.inputs.w == "context 8+deltas and +cmn" and .config.inputs.h2 == "context 12:2+deltas" and .config.inputs.h1 == "raw+deltas" and .config.center_inputs_both == ["w"]' "$TMP/out" >/dev/null 2>&1 &&
 	pass "the run records the inputs" || fail "no inputs in the run: $(head -c 300 "$TMP/out")"
 av weights export default -o "$TMP/default.weights"
 grep -q '^inputs 60 24 12 8 1 1 0$' "$TMP/default.weights" &&
+	grep -q '^inputs 60 24 12 8 1 1 10$' "$TMP/default.weights" &&
 	grep -q '^inputs 60 24 12 0 1 1 0$' "$TMP/default.weights" &&
 	grep -q '^inputs 60 24 12 12 2 1 0$' "$TMP/default.weights" &&
 	pass "the weights file records each network's inputs" ||

@@ -105,7 +105,8 @@ expect_out '^front end +avanim [0-9]+ rate=8000' "weights import reads it"
 # Version 1 had no front end and plain networks on the set's own columns:
 # a plain run's weights without the lines versions 2 and 3 added.
 av train --train demo/train --valid demo/validate --algo ridge --per-dim \
-	--context 0 --deltas none --center-targets none --name plain
+	--context 0 --deltas none --center-targets none --center-inputs none \
+	--name plain
 expect_rc 0 "a plain ridge run"
 av weights export plain -o "$TMP/plain.weights"
 sed -e '1s/ 3$/ 1/' -e '/^frontend /d' -e '/^inputs /d' -e '/^uses/d' \

@@ -16,6 +16,7 @@ expect_rc 0 "the course data is imported"
 for alpha in 0.1 10 1000; do
 	av train --train c/train --valid c/validate --name "r$alpha" \
 	    --algo ridge --context 0 --deltas none --center-targets none \
+	    --center-inputs none \
 	    --committee 1 --committee-by valid --smooth 1 --lambda "$alpha"
 	expect_rc 0 "ridge with --lambda $alpha"
 	av predict "r$alpha" --on c/validate -o "$TMP/r.csv"

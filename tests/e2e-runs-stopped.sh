@@ -42,7 +42,8 @@ stop_after_epochs() {
 }
 
 # --- a stopped run with one network: usable, with a warning ---
-if stop_after_epochs one --joint --committee 1 --context 0 --deltas none; then
+if stop_after_epochs one --joint --committee 1 --context 0 --deltas none \
+    --center-inputs none; then
 	av show one --json
 	[ "$(json status)" = stopped ] && [ "$(json usable)" = true ] &&
 		pass "the stopped one-network run is usable" ||
@@ -79,8 +80,8 @@ if ON="taskset -c 0" stop_after_epochs part --per-dim --committee 1; then
 		pass "a run stopped in its first network is not usable" ||
 		fail "part: status $(json status), usable $(json usable)"
 	av show part
-	expect_out "^usable +no: was stopped before network 2 of 3 trained" "show says why part is not usable"
-	why="^avanim: %s: run part was stopped before network 2 of 3 trained; it has no usable weights$"
+	expect_out "^usable +no: was stopped before network 2 of 4 trained" "show says why part is not usable"
+	why="^avanim: %s: run part was stopped before network 2 of 4 trained; it has no usable weights$"
 	expect_refused "$(printf "$why" predict)" "predict refuses part" predict part --on mp5/test -o "$TMP/part.csv"
 	[ -e "$TMP/part.csv" ] && fail "predict wrote a track of part" || pass "no track of part"
 	expect_refused "$(printf "$why" eval)" "eval refuses part" eval part --on mp5/validate

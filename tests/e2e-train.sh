@@ -55,8 +55,8 @@ import_set big syn/big
 # each other, so temporal context, which the default uses for real
 # speech, has nothing to see
 COURSE="--algo rprop --per-dim --context 0 --deltas none --noise 0
-    --center-targets none --committee-by valid --check-every 1 --patience 6
-    --epochs 1000"
+    --center-targets none --center-inputs none --committee-by valid
+    --check-every 1 --patience 6 --epochs 1000"
 av train --train syn/train --valid syn/valid --name r1 --seed 5 $COURSE --committee 5
 expect_rc 0 "train r1"
 expect_out '^run r1: done \((validation|epochs|gradient)\)' "train prints the result"
@@ -156,7 +156,7 @@ fi
 av train --train syn/train --valid syn/valid --name dflt
 expect_rc 0 "train the default recipe"
 av list runs
-expect_out '^dflt +done +w=adam,h1=ridge,h2=adam +20 +21 ' "list runs shows the recipe and its 21 networks"
+expect_out '^dflt +done +w=adam,h1=ridge,h2=adam +20 +28 ' "list runs shows the recipe and its 28 networks"
 av show dflt
 expect_out '^ +1 +w ' "network 1 speaks for w"
 expect_out '^ +2 +h1 ' "network 2 for h1"
@@ -182,11 +182,17 @@ for pair in committee:committee hidden:hidden epochs:epochs seed:seed \
 		fail "--$opt: help says default '$said', a run given none records '$got'"
 done
 said=$(sed -n 's/^  --deltas .*(default \([a-z0-9,]*\))$/\1/p' "$TMP/out")
-got=$(jq -r '[.config.inputs | to_entries[] | select(.value | endswith("deltas")) | .key] | join(",")' \
+got=$(jq -r '[.config.inputs | to_entries[] | select(.value | contains("+deltas")) | .key] | join(",")' \
     "$TMP/dflt.json" 2>/dev/null)
 [ "$got" = "$(echo "$said" | sed 's/^all$/w,h1,h2/')" ] &&
 	pass "--deltas: help's default $said is the run's ($got)" ||
 	fail "--deltas: help says default '$said', a run given none has deltas for '$got'"
+said=$(tr '\n' ' ' <"$TMP/out" | sed -n 's/.*--center-inputs .* as \([a-z0-9=,]*\) (the default).*/\1/p')
+got=$(jq -r '[(.config.center_inputs[] | . + "=cmn"), (.config.center_inputs_both[] | . + "=both")] | join(",")' \
+    "$TMP/dflt.json" 2>/dev/null)
+[ -n "$said" ] && [ "$got" = "$said" ] &&
+	pass "--center-inputs: help's default $said is the run's" ||
+	fail "--center-inputs: help says default '$said', a run given none centres '$got'"
 
 # --- each repetition's mean input taken away, kept with the weights ---
 av train --train syn/train --valid syn/valid --name cmn --center-inputs w \
@@ -196,11 +202,17 @@ av show cmn --json
 jq -e '.config.center_inputs == ["w"] and (.config.inputs.w | endswith("+cmn")) and (.config.inputs.h2 | endswith("+cmn") | not)' \
     "$TMP/out" >/dev/null && pass "the run records which inputs are centred" ||
 	fail "centred inputs not recorded: $(jq -c .config.inputs "$TMP/out")"
+# inputs_lines FILE: the weights file's inputs lines, each kind once with
+# its count ("2 inputs 8 0 8 0 1 1 0;...")
+inputs_lines() {
+	grep '^inputs' "$1" | sort | uniq -c | awk '{ $1 = $1; print }' |
+	    tr '\n' ';'
+}
 av weights export cmn -o "$TMP/cmn.txt"
-[ "$(grep -c '^inputs .* 10$' "$TMP/cmn.txt")" = 2 ] &&
-	[ "$(grep -c '^inputs .* 0$' "$TMP/cmn.txt")" = 4 ] &&
+got=$(inputs_lines "$TMP/cmn.txt")
+[ "$got" = "2 inputs 8 0 8 0 1 1 0;2 inputs 8 0 8 12 2 1 0;2 inputs 8 0 8 8 1 1 10;" ] &&
 	pass "the weights file says which networks centre over 10 utterances" ||
-	fail "weights inputs lines: $(grep '^inputs' "$TMP/cmn.txt" | tr '\n' ';')"
+	fail "weights inputs lines: $got"
 av predict cmn --on syn/valid -o "$TMP/cmn1.csv"
 av weights import "$TMP/cmn.txt" --name cmncopy
 av predict cmncopy --on syn/valid -o "$TMP/cmn2.csv"
@@ -208,11 +220,68 @@ cmp -s "$TMP/cmn1.csv" "$TMP/cmn2.csv" &&
 	pass "imported centring weights predict the same" ||
 	fail "imported centring weights predict otherwise"
 av train --train syn/train --valid syn/valid --name nocmn --committee 2 \
-    --epochs 30
+    --epochs 30 --center-inputs none
 av predict nocmn --on syn/valid -o "$TMP/nocmn.csv"
 cmp -s "$TMP/cmn1.csv" "$TMP/nocmn.csv" &&
 	fail "centring the inputs changed nothing" ||
 	pass "centring the inputs changes the prediction"
+# both ways (the default for w): a committee on the inputs as they are
+# and one on them centred, for w alone; predict averages all of them
+av train --train syn/train --valid syn/valid --name both --committee 2 \
+    --epochs 30 --center-inputs w=both,h2=cmn --json
+expect_rc 0 "train with --center-inputs w=both,h2=cmn"
+[ "$(jq -r '.nets | length' "$TMP/out")" = 8 ] &&
+	pass "w centred both ways adds a network to each member (8)" ||
+	fail "nets: $(jq -c '.nets | length' "$TMP/out")"
+av show both --json
+jq -e '.config.center_inputs == ["h2"] and .config.center_inputs_both == ["w"] and .config.inputs.w == "context 8+deltas and +cmn" and (.config.inputs.h2 | endswith("+deltas+cmn"))' \
+    "$TMP/out" >/dev/null && pass "the run records w both ways and h2 centred" ||
+	fail "both ways not recorded: $(jq -c '[.config.inputs, .config.center_inputs, .config.center_inputs_both]' "$TMP/out")"
+av weights export both -o "$TMP/both.txt"
+# per member: w as it is, h1 ridge, h2 centred, and w centred
+got=$(inputs_lines "$TMP/both.txt")
+[ "$got" = "2 inputs 8 0 8 0 1 1 0;2 inputs 8 0 8 12 2 1 10;2 inputs 8 0 8 8 1 1 0;2 inputs 8 0 8 8 1 1 10;" ] &&
+	pass "the weights file holds w's networks both ways" ||
+	fail "weights inputs lines: $got"
+# the w of the whole is the mean of its halves' w: split the file into
+# the networks on centred inputs and those on the inputs as they are
+# (each half keeps h1's and h2's networks), predict each unsmoothed
+av train --train syn/train --valid syn/valid --name both1 --committee 2 \
+    --epochs 30 --center-inputs w=both,h2=cmn --smooth 1
+av weights export both1 -o "$TMP/both1.txt"
+for half in 10 0; do
+	awk -v keep=$half '
+	# the networks of w (context 8) on the other kind of inputs go
+	function flush() {
+		if (buf != "" && !drop) { n++; body[n] = buf }
+		buf = ""; drop = 0
+	}
+	/^net [0-9]+$/ { flush(); buf = "\n"; next }
+	/^end$/ { flush(); next }
+	buf != "" { buf = buf $0 "\n"
+		if ($1 == "inputs" && $5 == 8 && $NF != keep) drop = 1
+		next }
+	{ head[++h] = $0 }
+	END { for (i = 1; i <= h; i++)
+			print (head[i] ~ /^nets / ? "nets " n : head[i])
+		for (i = 1; i <= n; i++) printf "net %d%s", i, body[i]
+		print "end" }' "$TMP/both1.txt" >"$TMP/half$half.txt"
+	av weights import "$TMP/half$half.txt" --name half$half
+	expect_rc 0 "import the half of w's networks with CENTER $half"
+	av predict half$half --on syn/valid -o "$TMP/half$half.csv"
+done
+av predict both1 --on syn/valid -o "$TMP/both1.csv"
+bad=$(paste -d, "$TMP/both1.csv" "$TMP/half10.csv" "$TMP/half0.csv" |
+    awk -F, 'NR > 1 { d = $1 - ($4 + $7) / 2; if (d < 0) d = -d
+	if (d > 1e-9 || $2 != $5 || $2 != $8) n++ } END { print n + 0 }')
+[ "$bad" = 0 ] && [ "$(wc -l <"$TMP/both1.csv")" = 151 ] &&
+	! cmp -s "$TMP/half10.csv" "$TMP/half0.csv" &&
+	pass "w is the mean of its centred and uncentred networks" ||
+	fail "$bad frames where w is not the mean of its halves"
+av train --train syn/train --valid syn/valid --name bad --center-inputs w=half
+expect_rc 2 "--center-inputs w=half is a usage error"
+head -1 "$TMP/err" | grep -q 'center-inputs is repetition.*cmn, both or none' &&
+	pass "and says what it takes" || fail "stderr: $(head -c 300 "$TMP/err")"
 # a version 2 file (no CENTER) still reads, as not centred
 sed -e '1s/ 3$/ 2/' -e 's/^\(inputs .*\) 0$/\1/' "$TMP/w1.txt" >"$TMP/w1v2.txt"
 av weights import "$TMP/w1v2.txt" --name r1v2
@@ -226,7 +295,7 @@ cmp -s "$TMP/p1.csv" "$TMP/p3.csv" &&
 av train --train syn/train --valid syn/valid --name ridge --algo ridge --json
 expect_rc 0 "train ridge"
 [ "$(field stop_reason)" = solved ] && pass "ridge is solved" || fail "ridge stop $(field stop_reason)"
-av train --train syn/train --valid syn/valid --name joint --joint --layers 8,4 --algo lm --committee 1 --context 0 --deltas none
+av train --train syn/train --valid syn/valid --name joint --joint --layers 8,4 --algo lm --committee 1 --context 0 --deltas none --center-inputs none
 expect_rc 0 "train a joint two-layer LM network"
 av show joint --json
 hidden=$(tr -d ' \n' <"$TMP/out" | sed -n 's/^{[^[]*"hidden":\(\[[0-9,]*\]\).*/\1/p')

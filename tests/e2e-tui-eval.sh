@@ -15,7 +15,7 @@ av train --train hs/train --valid hs/valid --algo ridge --name good
 expect_rc 0 "train a ridge run on the split"
 # (the inputs of the former default, whose two epochs leave rows worse
 # than neutral; training is deterministic for its seed)
-av train --train hs/train --valid hs/valid --hidden 3 --epochs 2 --committee 1 --deltas h1 --name weak
+av train --train hs/train --valid hs/valid --hidden 3 --epochs 2 --committee 1 --deltas h1 --center-inputs none --name weak
 expect_rc 0 "train a barely trained run on the split"
 av train --train mp5/train --valid mp5/validate --algo ridge --name whole
 expect_rc 0 "train a run on the whole training set"

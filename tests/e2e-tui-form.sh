@@ -40,7 +40,7 @@ done <"$TMP/opts"
 screen >"$TMP/form-end"
 grep -qE '^    context +w=8:1,h2=12:2 *$' "$TMP/form-end" &&
 	grep -qE '^    center-targets +w,h2 *$' "$TMP/form-end" &&
-	grep -qE '^    center-inputs +none *$' "$TMP/form-end" &&
+	grep -qE '^    center-inputs +w=both *$' "$TMP/form-end" &&
 	grep -qE '^    patience +100 *$' "$TMP/form-end" &&
 	pass "the inputs' fields show train's defaults" ||
 	{ fail "the form's end:"; sed 's/^/  | /' "$TMP/form-end"; }

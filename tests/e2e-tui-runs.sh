@@ -15,7 +15,7 @@ expect_rc 0 "import the course-shaped sets"
 . "$top_srcdir/tests/tui-lib.sh"
 tui_start "\"$AVANIM\" -d \"$DB\" tui"
 wait_for 'mp5/train' "the workbench is up"
-$T new-window -d -n trainer "$AVANIM -d $DB train --train mp5/train --valid mp5/validate --algo lm --hidden 5 --epochs 99999 --name slow; sleep 600"
+$T new-window -d -n trainer "$AVANIM -d $DB train --train mp5/train --valid mp5/validate --algo lm --hidden 5 --epochs 99999 --center-inputs none --name slow; sleep 600"
 keys 2
 wait_for '^ slow +running ' "the run shows as running"
 keys Enter

@@ -193,7 +193,7 @@ if "$AVANIM" help train >/dev/null 2>&1; then
 
 	# A run from another window shows up and advances by itself; then
 	# it is cancelled from the workbench.
-	$T new-window -d -n trainer "$AVANIM -d $DB train --train mp5/train --valid mp5/train --algo rprop --context 0 --deltas none --hidden 20 --epochs 100000 --name ext; sleep 600"
+	$T new-window -d -n trainer "$AVANIM -d $DB train --train mp5/train --valid mp5/train --algo rprop --context 0 --deltas none --center-inputs none --hidden 20 --epochs 100000 --name ext; sleep 600"
 	wait_for '^ ext +running ' "a run from another process appears in Runs"
 	e1=$(screen | sed -n 's/^ ext .* \([0-9][0-9]*\)\/[0-9][0-9]* .*/\1/p')
 	n=0

@@ -10,7 +10,7 @@ command -v jq >/dev/null 2>&1 || skip "jq is not installed"
 course_store
 
 # --- ridge with the default committee: one model, 3 networks ---------
-av train --train mp5/train --valid mp5/validate --algo ridge --per-dim --name rr --json
+av train --train mp5/train --valid mp5/validate --algo ridge --per-dim --center-inputs none --name rr --json
 expect_rc 0 "train ridge with the default committee"
 [ "$(jq '.nets | length' "$TMP/out")" -eq 3 ] && pass "ridge trains 3 networks, one per dimension" ||
 	fail "ridge trains $(jq '.nets | length' "$TMP/out") networks"
@@ -19,7 +19,7 @@ av show rr --json
 [ "$(jq '.nets' "$TMP/out")" -eq 3 ] && [ "$(jq '.config.committee' "$TMP/out")" -eq 1 ] &&
 	pass "the run records 3 networks and a committee of 1" ||
 	fail "nets $(jq '.nets' "$TMP/out"), committee $(jq '.config.committee' "$TMP/out")"
-av train --train mp5/train --valid mp5/validate --algo ridge --per-dim --committee 1 --name r1 --json
+av train --train mp5/train --valid mp5/validate --algo ridge --per-dim --center-inputs none --committee 1 --name r1 --json
 a=$(jq '.best_valid_mse' "$TMP/out")
 av show rr --json
 b=$(jq '.best_valid_mse' "$TMP/out")
@@ -57,7 +57,7 @@ av compare rr --on mp5/validate --new
 expect_rc 2 "--new is eval's alone"
 
 # --- show RUN: a sparkline of each network's validation curve --------
-av train --train mp5/train --valid mp5/validate --algo rprop --per-dim --hidden 5 --epochs 30 --committee 1 --name sp
+av train --train mp5/train --valid mp5/validate --algo rprop --per-dim --center-inputs none --hidden 5 --epochs 30 --committee 1 --name sp
 expect_rc 0 "train 30 epochs"
 av show sp --json
 jq -r '.curves[] | [.valid_mse[]] | @tsv' "$TMP/out" >"$TMP/curves"

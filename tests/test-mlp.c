@@ -283,7 +283,8 @@ test_weights_version1(void **state)
 	(void)state;
 	assert_int_equal(model_parse(v1, strlen(v1), "v1.txt", &m, &err), 0);
 	assert_int_equal(model_inputs(&m), 2);
-	assert_int_equal(model_committee(&m), 1);
+	for (int d = 0; d < 3; d++)
+		assert_int_equal(model_dim_nets(&m, d), 1);
 	for (int k = 0; k < 3; k++) {
 		assert_true(inputs_is_plain(&m.in[k]));
 		assert_true(model_uses(&m, k, k));
@@ -358,7 +359,7 @@ test_weights_errors(void **state)
 		bad = edit(once, "outputs 2 1", "outputs 1 1");
 		free(once);
 	}
-	expect_parse_error(bad, "visual dimension 1 is predicted by 2");
+	expect_parse_error(bad, "no network predicts visual dimension 2");
 	free(bad);
 	bad = edit(t, "inputs 4 0 4 0 1 0", "inputs 4 0 4 3 2 0");
 	expect_parse_error(bad, "line 7: context 3:2");
@@ -428,9 +429,10 @@ test_smooth(void **state)
 	matrix_free(&m);
 }
 
-/* A committee: each dimension is the mean of its networks; silent frames
- * are 0. Linear networks with known weights make the expected values
- * plain arithmetic. */
+/* A committee: each dimension is the mean of its networks, also when w
+ * has more of them (3) than h1 and h2 (2), as a committee centred both
+ * ways has; silent frames are 0. Linear networks with known weights
+ * make the expected values plain arithmetic. */
 static void
 test_committee_mean(void **state)
 {
@@ -441,8 +443,8 @@ test_committee_mean(void **state)
 
 	(void)state;
 	model_init(&md);
-	md.nnets = 6;
-	for (int k = 0; k < 6; k++) {
+	md.nnets = 7;
+	for (int k = 0; k < 7; k++) {
 		struct mlp *m = &md.net[k];
 
 		assert_int_equal(mlp_init(m, 2, NULL, 0, 1, &err), 0);
@@ -461,13 +463,17 @@ test_committee_mean(void **state)
 	MATRIX_AT(&fs.audio, 0, 0) = 0.5;
 	MATRIX_AT(&fs.audio, 1, 0) = -1;	/* silent */
 	MATRIX_AT(&fs.audio, 2, 0) = 0.25;
-	assert_int_equal(model_committee(&md), 2);
+	assert_int_equal(model_dim_nets(&md, 0), 3);
+	assert_int_equal(model_dim_nets(&md, 1), 2);
+	assert_int_equal(model_dim_nets(&md, 2), 2);
 	assert_int_equal(predict_track(&md, &fs, &track, &err), 0);
 	for (int t = 0; t < 3; t++)
 		for (int d = 0; d < 3; d++) {
 			double x = MATRIX_AT(&fs.audio, t, 0);
 			double a = (d + 1) * x + d, b = (d + 4) * x + d + 3;
-			double want = t == 1 ? 0 : (a + b) / 2;
+			double c = 7 * x + 6;	/* w's third network */
+			double want = t == 1 ? 0 : d == 0 ? (a + b + c) / 3 :
+			    (a + b) / 2;
 
 			assert_true(fabs(MATRIX_AT(&track, t, d) - want) <
 			    1e-12);

@@ -530,11 +530,13 @@ add_utterances(struct featureset *fs)
 }
 
 /* The default recipe: in each member a network for w on close temporal
- * context, ridge regression of h1 on the features and their deltas, and
- * a network for h2 on wider context; each network learns all three
- * dimensions and speaks for its own; with --per-dim a network per
- * dimension of one output. The networks' inputs and dimensions are kept
- * in the model, and predict applies them. */
+ * context, ridge regression of h1 on the features and their deltas, a
+ * network for h2 on wider context, and a second network for w on the
+ * same context centred per repetition; each network learns all three
+ * dimensions and speaks for its own, and w is the mean of both kinds;
+ * with --per-dim a network per dimension of one output. The networks'
+ * inputs and dimensions are kept in the model, and predict applies
+ * them. Without w's centred networks the others are the same bits. */
 static void
 test_recipe(void **state)
 {
@@ -554,50 +556,96 @@ test_recipe(void **state)
 	o.max_epochs = 20;
 	if (train_model(&m, &tr, &va, &o, NULL, NULL, &res, &err) != 0)
 		fail_msg("%s", err.msg);
-	assert_int_equal(m.nnets, 6);
-	assert_int_equal(train_opts_nets(&o), 6);
+	assert_int_equal(m.nnets, 8);
+	assert_int_equal(train_opts_nets(&o), 8);
+	assert_int_equal(model_dim_nets(&m, VIS_W), 4);
+	assert_int_equal(model_dim_nets(&m, VIS_H1), 2);
+	assert_int_equal(model_dim_nets(&m, VIS_H2), 2);
 	for (int c = 0; c < 2; c++) {
 		const struct model *mm = &m;
-		const struct mlp *w = &mm->net[3 * c], *h2 = &mm->net[3 * c + 2];
+		const struct mlp *w = &mm->net[4 * c], *h2 = &mm->net[4 * c + 2];
+		const struct mlp *wr = &mm->net[4 * c + 3];
 
 		for (int d = 0; d < VIS_DIMS; d++) {
-			assert_int_equal(model_uses(mm, 3 * c, d), d == VIS_W);
-			assert_int_equal(model_uses(mm, 3 * c + 1, d),
+			assert_int_equal(model_uses(mm, 4 * c, d), d == VIS_W);
+			assert_int_equal(model_uses(mm, 4 * c + 1, d),
 			    d == VIS_H1);
-			assert_int_equal(model_uses(mm, 3 * c + 2, d),
+			assert_int_equal(model_uses(mm, 4 * c + 2, d),
 			    d == VIS_H2);
+			assert_int_equal(model_uses(mm, 4 * c + 3, d),
+			    d == VIS_W);
 		}
 		/* the context, then the deltas and delta-deltas */
 		assert_int_equal(w->size[0], 17 * 6 + 12);
 		assert_int_equal(w->size[w->nlayers], 3);
-		assert_int_equal(mm->in[3 * c].context, 8);
-		assert_int_equal(mm->in[3 * c].step, 1);
-		assert_int_equal(mm->net[3 * c + 1].size[0], 6 + 12);
-		assert_int_equal(mm->net[3 * c + 1].nlayers, 1);
-		assert_int_equal(mm->net[3 * c + 1].size[1], 1);
+		assert_int_equal(mm->in[4 * c].context, 8);
+		assert_int_equal(mm->in[4 * c].step, 1);
+		assert_int_equal(mm->in[4 * c].center, 0);
+		assert_int_equal(wr->size[0], 17 * 6 + 12);
+		assert_int_equal(mm->in[4 * c + 3].context, 8);
+		assert_int_equal(mm->in[4 * c + 3].center, 10);
+		assert_int_equal(mm->net[4 * c + 1].size[0], 6 + 12);
+		assert_int_equal(mm->net[4 * c + 1].nlayers, 1);
+		assert_int_equal(mm->net[4 * c + 1].size[1], 1);
+		assert_int_equal(mm->in[4 * c + 1].center, 0);
 		assert_int_equal(h2->size[0], 13 * 6 + 12);
 		assert_int_equal(h2->size[h2->nlayers], 3);
-		assert_int_equal(mm->in[3 * c + 2].context, 12);
+		assert_int_equal(mm->in[4 * c + 2].context, 12);
+		assert_int_equal(mm->in[4 * c + 2].center, 0);
 	}
 	/* ridge gives every member the same model */
-	assert_memory_equal(m.net[1].w, m.net[4].w,
+	assert_memory_equal(m.net[1].w, m.net[5].w,
 	    m.net[1].nparams * sizeof(double));
+	assert_false(memcmp(m.net[0].w, m.net[4].w,
+	    m.net[0].nparams * sizeof(double)) == 0);
 	assert_false(memcmp(m.net[0].w, m.net[3].w,
 	    m.net[0].nparams * sizeof(double)) == 0);
 	assert_int_equal(predict_track(&m, &va, &track, &err), 0);
 	assert_int_equal(track.rows, va.audio.rows);
 	matrix_free(&track);
+	{
+		struct model plain;
+
+		o.in[VIS_W].center = TRAIN_CENTER_NONE;
+		if (train_model(&plain, &tr, &va, &o, NULL, NULL, &res,
+		    &err) != 0)
+			fail_msg("%s", err.msg);
+		assert_int_equal(plain.nnets, 6);
+		for (int k = 0; k < 6; k++) {
+			const struct mlp *a = &plain.net[k];
+			const struct mlp *b = &m.net[k / 3 * 4 + k % 3];
+
+			assert_int_equal(a->nparams, b->nparams);
+			assert_memory_equal(a->w, b->w,
+			    a->nparams * sizeof(double));
+		}
+		model_free(&plain);
+		o.in[VIS_W].center = TRAIN_CENTER_BOTH;
+	}
 	model_free(&m);
 
 	o.joint = 0;
 	if (train_model(&m, &tr, &va, &o, NULL, NULL, &res, &err) != 0)
 		fail_msg("%s", err.msg);
-	assert_int_equal(m.nnets, 6);
-	for (int k = 0; k < 6; k++) {
-		assert_true(model_uses(&m, k, k % 3));
+	assert_int_equal(m.nnets, 8);
+	for (int k = 0; k < 8; k++) {
+		assert_true(model_uses(&m, k, k % 4 == 3 ? VIS_W : k % 4));
 		assert_int_equal(m.net[k].size[m.net[k].nlayers], 1);
 	}
 	model_free(&m);
+
+	/* without centring both ways, three networks a member */
+	o.joint = 1;
+	o.in[VIS_W].center = TRAIN_CENTER_NONE;
+	assert_int_equal(train_opts_nets(&o), 6);
+	o.in[VIS_H2].center = TRAIN_CENTER_BOTH;
+	o.in[VIS_H1].center = TRAIN_CENTER_BOTH;
+	assert_int_equal(train_opts_nets(&o), 10);
+	o.in[VIS_W].center = TRAIN_CENTER_BOTH;
+	assert_int_equal(train_opts_nets(&o), 12);
+	o.in[VIS_W].center = TRAIN_CENTER_NONE;
+	o.in[VIS_H1].center = TRAIN_CENTER_NONE;
+	o.in[VIS_H2].center = TRAIN_CENTER_NONE;
 
 	/* with one repetition the members stop on the validation set */
 	tr.nsegs = 10;
@@ -664,7 +712,8 @@ test_center_inputs(void **state)
 		o.committee = 2;
 		o.max_epochs = 20;
 		for (int d = 0; d < VIS_DIMS; d++)
-			o.in[d].center = centred;
+			o.in[d].center = centred ? TRAIN_CENTER_CMN :
+			    TRAIN_CENTER_NONE;
 		if (train_model(&m, &tr, &va, &o, NULL, NULL, &res,
 		    &err) != 0)
 			fail_msg("%s", err.msg);
