@@ -14,12 +14,21 @@
 # beat 5 (w 1.750, h2 2.867 against 1.754, 2.877; overall lower on each
 # seed): the default, now that a committee's networks train at once on
 # the 2 cores within the 3 s the default may take on the honest split.
-# Adam's rate and patience made no difference (measured with the former
-# inputs). The deltas and delta-deltas of the frame's own cepstra, first
+# Adam's rate and patience made no difference with the former inputs;
+# with w both ways a patience of 400 is a little lower (w 1.801, h2
+# 2.871 against 1.813, 2.874, the rate sweep below), but the default
+# trained so takes 5.3 s on the honest split, past its 3 s. The deltas and delta-deltas of the frame's own cepstra, first
 # chosen for h1 alone, help w and h2 too (w 1.746, h2 2.848 against
 # 1.750, 2.867 over seeds 1-4; overall lower on three of the four):
 # the default gives them to every dimension. The figures above were
-# measured without them; the sweeps below run with them.
+# measured without them; the sweeps below run with them. Last, w from
+# both a committee on the inputs as they are and one on each
+# repetition's inputs centred, all averaged (--center-inputs w=both):
+# w 1.740 against 1.746 on the inputs as they are alone and 1.748 for a
+# committee of 14 of those (as many networks), lower than either on
+# three of the four seeds, h2 the same: the default. Its other networks
+# are those of --center-inputs none, bit for bit, so the comparison is
+# paired. The other sweeps run with it.
 : "${AVANIM:?run through make bench}"
 . "$(dirname "$0")/lib.sh"
 bench_need_ece417
@@ -71,7 +80,8 @@ sweep() {
 
 sweep deltas --grid 'deltas=h1,w/h1,all seed=1,2,3,4'
 sweep context --grid 'context=w=10:2/h2=10:2,w=6:1/h2=10:2,w=8:1/h2=10:2,w=8:1/h2=12:2,w=8:1/h2=16:2 seed=1,2,3,4'
-sweep center-inputs --grid 'center-inputs=none,w,w/h2 seed=1,2,3,4'
+sweep center-inputs --grid 'center-inputs=none,w,w/h2,w=both seed=1,2,3,4'
+sweep same-size --center-inputs none --grid 'committee=14 seed=1,2,3,4'
 sweep committee --grid 'committee=3,5,7 seed=1,2,3,4'
 sweep rate --epochs 3000 --context w=10:2,h2=10:2 \
     --grid 'lr=0.003,0.01 patience=100,400 seed=1,2,3'
