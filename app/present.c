@@ -216,24 +216,19 @@ show_run_json(const struct run_info *r, const struct train_epoch *e,
 /* The columns of a network's sparkline. */
 #define SPARK_WIDTH 40
 
-/* What network net of model m speaks for ("w,h2"), into buf; from
- * the configuration's mode when there are no weights (m NULL). */
+/* What network net of model m speaks for ("w,h2", "w+cmn"), into buf;
+ * from the configuration's mode when there are no weights (m NULL). */
 static void
 net_predicts(const struct model *m, int joint, int net, char *buf,
     size_t size)
 {
 	static const char *const dims[] = { "w", "h1", "h2" };
-	size_t len = 0;
 
-	buf[0] = '\0';
 	if (m == NULL || net >= m->nnets) {
 		snprintf(buf, size, "%s", joint ? "w,h1,h2" : dims[net % 3]);
 		return;
 	}
-	for (int d = 0; d < VIS_DIMS && len < size; d++)
-		if (model_uses(m, net, d))
-			len += (size_t)snprintf(buf + len, size - len, "%s%s",
-			    len ? "," : "", dims[d]);
+	model_net_text(m, net, buf, size);
 }
 
 /* Each network's validation curve (its training curve when it has no

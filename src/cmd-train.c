@@ -133,9 +133,8 @@ parse_args(int argc, char **argv, struct train_args *a)
 
 static void
 print_result(const char *name, const char *status,
-    const struct train_result *r, const unsigned *use, int as_json)
+    const struct train_result *r, const struct model *m, int as_json)
 {
-	static const char *const dims[] = { "w", "h1", "h2" };
 	static const char *const head[] = { ">NET", "PREDICTS", ">EPOCHS",
 	    ">BEST", ">TRAIN_MSE", ">VALID_MSE", "STOP" };
 	struct json j;
@@ -176,13 +175,9 @@ print_result(const char *name, const char *status,
 	    r->elapsed_s, r->best_valid_mse);
 	table_init(&t, 7, head);
 	for (int k = 0; k < r->nnets; k++) {
-		char predicts[16] = "";
+		char predicts[16];
 
-		for (int d = 0; d < VIS_DIMS; d++)
-			if ((use[k] >> d) & 1u)
-				snprintf(predicts + strlen(predicts),
-				    sizeof predicts - strlen(predicts), "%s%s",
-				    predicts[0] != '\0' ? "," : "", dims[d]);
+		model_net_text(m, k, predicts, sizeof predicts);
 		table_addf(&t, "%d\t%s\t%d\t%d\t%.6g\t%.6g\t%s", k + 1,
 		    predicts, r->net[k].epochs,
 		    r->net[k].best_epoch, r->net[k].best_train_mse,
@@ -236,7 +231,6 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	struct run_start rs;
 	struct cmd_stop stop;
 	char *weights = NULL;
-	unsigned use[MODEL_MAX_NETS] = { 0 };
 	int trc, rc = CMD_FAIL;
 
 	if (parse_args(argc, argv, &a) != 0)
@@ -248,6 +242,7 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		return cmd_error(cmd, &err);
 	}
 	memset(&lv, 0, sizeof lv);
+	model_init(&model);
 	err.msg[0] = '\0';
 	/* from here a signal stops the run instead of the process */
 	/* SIGINT or SIGTERM: training stops after the current epoch. */
@@ -278,8 +273,6 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	}
 	if (trc == 0 && model_format(&model, &weights, &err) != 0)
 		trc = -1;
-	memcpy(use, model.use, sizeof use);
-	model_free(&model);
 	/* the end of the run: the last epochs and the result together */
 	if (run_record_finish(&lv.rec, trc, &res, weights, err.msg,
 	    &ferr) != 0) {
@@ -289,7 +282,7 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	}
 	if (trc == 0) {
 		print_result(lv.rec.name, res.stop == TRAIN_STOP_CANCEL ?
-		    "stopped" : "done", &res, use, a.as_json);
+		    "stopped" : "done", &res, &model, a.as_json);
 		if (res.stop == TRAIN_STOP_CANCEL)
 			fprintf(stderr, "avanim: train: stopped by a signal; "
 			    "run %s keeps the best weights so far\n",
@@ -297,6 +290,7 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		rc = res.stop == TRAIN_STOP_CANCEL ? CMD_FAIL : CMD_OK;
 	}
 restore:
+	model_free(&model);
 	cmd_stop_end(&stop);
 	run_record_free(&lv.rec);
 	free(weights);

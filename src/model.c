@@ -130,6 +130,20 @@ model_check(const struct model *m, struct averr *err)
 	return 0;
 }
 
+void
+model_net_text(const struct model *m, int k, char *buf, size_t size)
+{
+	size_t len = 0;
+
+	buf[0] = '\0';
+	for (int d = 0; d < VIS_DIMS && len < size; d++)
+		if (model_uses(m, k, d))
+			len += (size_t)snprintf(buf + len, size - len, "%s%s",
+			    len ? "," : "", vis_dim_name(d));
+	if (m->in[k].center > 0 && len < size)
+		snprintf(buf + len, size - len, "+cmn");
+}
+
 int
 model_dim_nets(const struct model *m, int d)
 {

@@ -73,6 +73,11 @@ int model_check(const struct model *m, struct averr *err);
  * their mean. */
 int model_dim_nets(const struct model *m, int d);
 
+/* What network k of m speaks for, as runs show it: "w", "w,h1,h2", with
+ * "+cmn" when its inputs are centred per repetition ("w+cmn"); buf of
+ * size bytes. */
+void model_net_text(const struct model *m, int k, char *buf, size_t size);
+
 /*
  * The weights text of m (see avanim-weights(1)): the front end,
  * architecture, scaling and weights, every double with 17 significant digits so that parsing

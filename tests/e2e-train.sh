@@ -237,6 +237,10 @@ av show both --json
 jq -e '.config.center_inputs == ["h2"] and .config.center_inputs_both == ["w"] and .config.inputs.w == "context 8+deltas and +cmn" and (.config.inputs.h2 | endswith("+deltas+cmn"))' \
     "$TMP/out" >/dev/null && pass "the run records w both ways and h2 centred" ||
 	fail "both ways not recorded: $(jq -c '[.config.inputs, .config.center_inputs, .config.center_inputs_both]' "$TMP/out")"
+av show both
+expect_out '^ +3 +h2\+cmn ' "show marks the networks on centred inputs (h2+cmn)"
+expect_out '^ +4 +w\+cmn ' "and w's second network of each member (w+cmn)"
+expect_out '^ +1 +w ' "and not w's first"
 av weights export both -o "$TMP/both.txt"
 # per member: w as it is, h1 ridge, h2 centred, and w centred
 got=$(inputs_lines "$TMP/both.txt")
