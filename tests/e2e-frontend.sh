@@ -12,6 +12,10 @@ PSX=/usr/share/pocketsphinx/test/data
 for t in sox espeak-ng ffprobe ffmpeg sqlite3; do
 	command -v "$t" >/dev/null 2>&1 || skip "$t is needed"
 done
+# sox dithers with fresh random numbers at every run unless -R: the
+# same file converted twice differs, and the features' differences
+# below with it (c(0) of the reader at 8 kHz came out 0.0515 once)
+sox() { command sox -R "$@"; }
 FEATURES="$(dirname "$AVANIM")/tests/features"
 [ -x "$FEATURES" ] || skip "tests/features is not built"
 
