@@ -13,7 +13,7 @@
 int
 fuzz_mat73(const uint8_t *data, size_t size)
 {
-	static char path[64];
+	static char path[FUZZ_PATH_MAX];
 	struct matfile_av av;
 	struct averr err;
 	int v73 = size >= 128 && data[124] == 0x00 && data[125] == 0x02;

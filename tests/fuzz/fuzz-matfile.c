@@ -12,7 +12,7 @@
 int
 fuzz_matfile(const uint8_t *data, size_t size)
 {
-	static char path[64];
+	static char path[FUZZ_PATH_MAX];
 	struct matfile_av av;
 	struct averr err;
 

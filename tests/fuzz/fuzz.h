@@ -22,25 +22,57 @@ int fuzz_weights(const uint8_t *data, size_t size);
 int fuzz_wav(const uint8_t *data, size_t size);
 int fuzz_mat73(const uint8_t *data, size_t size);
 
+/* Where the file fuzz_input_file made is named, for its removal. */
+static inline const char **
+fuzz_input_made(void)
+{
+	static const char *made;
+
+	return &made;
+}
+
+/* At exit: the file fuzz_input_file made goes. */
+static inline void
+fuzz_input_remove(void)
+{
+	const char *made = *fuzz_input_made();
+
+	if (made != NULL && made[0] != '\0')
+		unlink(made);
+}
+
+/* The room for the path of a fuzz input's file. */
+#define FUZZ_PATH_MAX 4096
+
 /*
  * For the parsers that read a path: the input written to a file of the
- * process's own under /tmp (path, made once, named after stem). An
- * input that cannot be written is the machine's fault: abort.
+ * process's own in $TMPDIR or /tmp (path, made once, named after stem,
+ * removed when the process exits). An input that cannot be written is
+ * the machine's fault: abort.
  */
 static inline const char *
-fuzz_input_file(char path[64], const char *stem, const uint8_t *data,
-    size_t size)
+fuzz_input_file(char path[FUZZ_PATH_MAX], const char *stem,
+    const uint8_t *data, size_t size)
 {
 	FILE *fp;
 
 	if (path[0] == '\0') {
-		int fd;
+		const char *dir = getenv("TMPDIR");
+		int fd, n;
 
-		snprintf(path, 64, "/tmp/avanim-fuzz-%s.XXXXXX", stem);
+		if (dir == NULL || dir[0] == '\0')
+			dir = "/tmp";
+		n = snprintf(path, FUZZ_PATH_MAX, "%s/avanim-fuzz-%s.XXXXXX",
+		    dir, stem);
+		if (n < 0 || n >= FUZZ_PATH_MAX)
+			abort();
 		fd = mkstemp(path);
 		if (fd < 0)
 			abort();
 		close(fd);
+		*fuzz_input_made() = path;
+		if (atexit(fuzz_input_remove) != 0)
+			abort();
 	}
 	fp = fopen(path, "wb");
 	if (fp == NULL)
