@@ -6,6 +6,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
+#include <signal.h>
 #include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -393,12 +394,37 @@ emit(const struct sweep_args *a, const char *db)
 	    strerror(errno));
 }
 
+/* The room for a temporary file's path. */
+#define SWEEP_PATH_MAX 1024
+
 /* One configuration's process. */
 struct job {
 	pid_t pid;
 	int config;		/* -1 for ridge */
-	char out[64], errf[64];	/* its standard output and error */
+	char out[SWEEP_PATH_MAX], errf[SWEEP_PATH_MAX];	/* its standard
+							 * output and
+							 * error */
 };
+
+/* A temporary file of this process's in $TMPDIR or /tmp, its path into
+ * path; its descriptor, or -1 with err set. */
+static int
+temp_file(char path[SWEEP_PATH_MAX], struct averr *err)
+{
+	const char *dir = getenv("TMPDIR");
+	int n, fd;
+
+	if (dir == NULL || dir[0] == '\0')
+		dir = "/tmp";
+	n = snprintf(path, SWEEP_PATH_MAX, "%s/avanim-sweep-XXXXXX", dir);
+	if (n < 0 || n >= SWEEP_PATH_MAX)
+		return averr_set(err, "TMPDIR %s: the path is too long", dir);
+	fd = mkstemp(path);
+	if (fd < 0)
+		return averr_set(err, "a temporary file in %s: %s", dir,
+		    strerror(errno));
+	return fd;
+}
 
 /* Start configuration i's cv as a process of this very program, its
  * output into temporary files. */
@@ -411,14 +437,12 @@ job_start(const struct sweep_args *a, const char *db, int i, struct job *j,
 	int fo, fe, rc;
 
 	j->config = i;
-	snprintf(j->out, sizeof j->out, "%s", "/tmp/avanim-sweep-XXXXXX");
-	snprintf(j->errf, sizeof j->errf, "%s", "/tmp/avanim-sweep-XXXXXX");
-	if ((fo = mkstemp(j->out)) < 0)
-		return averr_set(err, "a temporary file: %s", strerror(errno));
-	if ((fe = mkstemp(j->errf)) < 0) {
+	if ((fo = temp_file(j->out, err)) < 0)
+		return -1;
+	if ((fe = temp_file(j->errf, err)) < 0) {
 		close(fo);
 		unlink(j->out);
-		return averr_set(err, "a temporary file: %s", strerror(errno));
+		return -1;
 	}
 	if (args_add(&l, "", "avanim") != 0 || args_add(&l, "", "-d") != 0 ||
 	    args_add(&l, "", db) != 0 || config_args(a, i, NULL, &l) != 0) {
@@ -480,22 +504,39 @@ job_finish(const struct sweep_args *a, struct job *j, int status,
 	unlink(j->errf);
 }
 
+/* Stop every running job: SIGTERM, once. */
+static void
+jobs_stop(const struct job *jobs, int running)
+{
+	for (int k = 0; k < running; k++)
+		kill(jobs[k].pid, SIGTERM);
+}
+
 /* Run every configuration and the baseline, a->jobs at a time, into
  * rows (nconfigs + 1, the baseline last); the number that failed, or
- * -1 when a process could not be started. */
+ * -1 when a process could not be started or a signal (SIGINT,
+ * SIGTERM) stopped the sweep: then the running cross-validations are
+ * stopped and waited for, and their temporary files removed. */
 static int
 run_all(const struct sweep_args *a, const char *db, struct sweep_row *rows,
     struct averr *err)
 {
 	struct job jobs[SWEEP_MAX_JOBS];
+	struct cmd_stop stop;
 	int running = 0, next = 0, total = a->nconfigs + 1, failed = 0;
-	int started_ok = 1;
+	int started_ok = 1, done = 0, stopping = 0;
 
+	cmd_stop_begin_waiting(&stop);
 	while (next < total || running > 0) {
 		int status;
 		pid_t pid;
 
-		while (started_ok && next < total && running < a->jobs) {
+		if (cmd_stopped() && !stopping) {
+			stopping = 1;
+			jobs_stop(jobs, running);
+		}
+		while (!stopping && started_ok && next < total &&
+		    running < a->jobs) {
 			int cfg = next < a->nconfigs ? next : -1;
 
 			if (job_start(a, db, cfg, &jobs[running], err) != 0) {
@@ -511,6 +552,8 @@ run_all(const struct sweep_args *a, const char *db, struct sweep_row *rows,
 		if (pid < 0) {
 			if (errno == EINTR)
 				continue;
+			jobs_stop(jobs, running);
+			cmd_stop_end(&stop);
 			return averr_set(err, "waiting: %s", strerror(errno));
 		}
 		for (int k = 0; k < running; k++) {
@@ -520,12 +563,23 @@ run_all(const struct sweep_args *a, const char *db, struct sweep_row *rows,
 				continue;
 			row = &rows[jobs[k].config < 0 ? a->nconfigs :
 			    jobs[k].config];
-			job_finish(a, &jobs[k], status, row);
-			failed += !row->ok;
+			if (stopping && !(WIFEXITED(status) &&
+			    WEXITSTATUS(status) == 0)) {
+				unlink(jobs[k].out);
+				unlink(jobs[k].errf);
+			} else {
+				job_finish(a, &jobs[k], status, row);
+				failed += !row->ok;
+				done += row->ok;
+			}
 			jobs[k] = jobs[--running];
 			break;
 		}
 	}
+	cmd_stop_end(&stop);
+	if (stopping)
+		return averr_set(err, "stopped by a signal: %d of %d "
+		    "cross-validations done (stored)", done, total);
 	return started_ok ? failed : -1;
 }
 

@@ -352,8 +352,8 @@ on_stop_signal(int sig)
 	stop_signal = sig;
 }
 
-void
-cmd_stop_begin(struct cmd_stop *s)
+static void
+stop_begin(struct cmd_stop *s, int flags)
 {
 	struct sigaction sa;
 
@@ -361,9 +361,21 @@ cmd_stop_begin(struct cmd_stop *s)
 	memset(&sa, 0, sizeof sa);
 	sa.sa_handler = on_stop_signal;
 	sigemptyset(&sa.sa_mask);
-	sa.sa_flags = SA_RESTART;
+	sa.sa_flags = flags;
 	sigaction(SIGINT, &sa, &s->old_int);
 	sigaction(SIGTERM, &sa, &s->old_term);
+}
+
+void
+cmd_stop_begin(struct cmd_stop *s)
+{
+	stop_begin(s, SA_RESTART);
+}
+
+void
+cmd_stop_begin_waiting(struct cmd_stop *s)
+{
+	stop_begin(s, 0);
 }
 
 void

@@ -113,6 +113,9 @@ struct cmd_stop {
 	struct sigaction old_int, old_term;
 };
 void cmd_stop_begin(struct cmd_stop *s);
+/* The same, for a command that waits on its child processes: a signal
+ * also breaks a blocking wait (EINTR), so that it can stop them. */
+void cmd_stop_begin_waiting(struct cmd_stop *s);
 void cmd_stop_end(struct cmd_stop *s);
 int cmd_stopped(void);
 

@@ -56,6 +56,45 @@ else
 	pass "no message says avanim twice"
 fi
 
+# a signal stops a sweep: its running cross-validations stop with it,
+# their temporary files (in TMPDIR) go, nothing is stored, and it says
+# so in one line, exit 1
+if command -v pgrep >/dev/null; then
+	mkdir "$TMP/sweeptmp"
+	before=$(cvs)
+	TMPDIR="$TMP/sweeptmp" "$AVANIM" -d "$DB" sweep --on c/train \
+	    --grid 'hidden=3,4,5,6' --epochs 100000 --patience 100000 \
+	    --committee 1 --jobs 2 >"$TMP/out" 2>"$TMP/err" &
+	spid=$!
+	i=0
+	while [ "$(pgrep -P $spid | wc -l)" -lt 2 ] && [ $i -lt 600 ]; do
+		sleep 0.1
+		i=$((i + 1))
+	done
+	kids=$(pgrep -P $spid | tr '\n' ' ')
+	[ -n "$kids" ] && [ "$(ls -A "$TMP/sweeptmp" | wc -l)" -eq 4 ] &&
+		pass "the sweep runs two cross-validations, their output in TMPDIR" ||
+		fail "children '$kids', TMPDIR holds: $(ls -A "$TMP/sweeptmp" | tr '\n' ' ')"
+	kill -TERM $spid
+	wait $spid
+	rc=$?
+	expect_rc 1 "a sweep stopped by SIGTERM"
+	expect_err_line '^avanim: sweep: stopped by a signal: 0 of 5 cross-validations done \(stored\)$' \
+	    "it says it was stopped, and how far it came"
+	alive=""
+	for k in $kids; do
+		kill -0 "$k" 2>/dev/null && alive="$alive $k"
+	done
+	[ -z "$alive" ] && pass "its cross-validations are gone with it" ||
+		{ fail "still running:$alive"; kill -9 $alive 2>/dev/null; }
+	[ -z "$(ls -A "$TMP/sweeptmp")" ] && pass "and their temporary files" ||
+		fail "left in TMPDIR: $(ls -A "$TMP/sweeptmp" | tr '\n' ' ')"
+	[ "$(cvs)" -eq "$before" ] && pass "nothing is stored" ||
+		fail "cv evaluations before $before, after $(cvs)"
+else
+	echo "pgrep (procps) is not installed: not checking a stopped sweep"
+fi
+
 # --emit: one line a configuration and one for ridge, run by GNU parallel
 command -v parallel >/dev/null || skip "GNU parallel is not installed"
 cd "$TMP" || exit 1
