@@ -15,7 +15,7 @@ expect_rc 0 "import the course-shaped sets"
 . "$top_srcdir/tests/tui-lib.sh"
 tui_start "\"$AVANIM\" -d \"$DB\" tui"
 wait_for 'mp5/train' "the workbench is up"
-$T new-window -d -n trainer "$AVANIM -d $DB train --train mp5/train --valid mp5/validate --algo lm --hidden 5 --epochs 99999 --center-inputs none --name slow; sleep 600"
+$T new-window -d -n trainer "$AVANIM -d $DB train --train mp5/train --valid mp5/validate --algo lm --hidden 2 --epochs 99999 --center-inputs none --name slow; sleep 600"
 keys 2
 wait_for '^ slow +running ' "the run shows as running"
 keys Enter
@@ -23,8 +23,10 @@ wait_for 'best epoch -, ' "while it trains its best epoch is -"
 screen | grep -q 'best epoch -1' && fail "the best epoch shows as -1" ||
 	pass "no best epoch -1"
 # Each network stops on its validation error within a few hundred
-# epochs: two or three networks in (of 21) the run is 11% done.
-TUI_WAIT=1200 wait_for ' (1[1-9]|[2-9][0-9])%' "after its first networks the run is more than a ninth done"
+# epochs: three networks in (of 21) the run is 14% done. Two hidden units
+# keep a network near a second here (16 s the run) and a few seconds
+# under the sanitizers; the deadline is for a slow, busy machine.
+TUI_WAIT=6000 wait_for ' (1[1-9]|[2-9][0-9])%' "after its first networks the run is more than a ninth done"
 pct=$(screen | grep -o ' [0-9]*%' | head -1 | tr -d ' %')
 ep=$(screen | sed -n 's/^ \([0-9]*\) epochs (at most 99999.*/\1/p')
 [ -n "$ep" ] && [ "$ep" -lt 5000 ] && pass "at $pct% after $ep epochs (at most 99999 a network)" ||
