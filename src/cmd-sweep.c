@@ -427,12 +427,13 @@ temp_file(char path[SWEEP_PATH_MAX], struct averr *err)
 }
 
 /* Start configuration i's cv as a process of this very program, its
- * output into temporary files. */
+ * output into temporary files, its signal mask mask. */
 static int
-job_start(const struct sweep_args *a, const char *db, int i, struct job *j,
-    struct averr *err)
+job_start(const struct sweep_args *a, const char *db, int i,
+    const sigset_t *mask, struct job *j, struct averr *err)
 {
 	posix_spawn_file_actions_t fa;
+	posix_spawnattr_t attr;
 	struct args l = { .n = 0 };
 	int fo, fe, rc;
 
@@ -456,7 +457,11 @@ job_start(const struct sweep_args *a, const char *db, int i, struct job *j,
 	posix_spawn_file_actions_adddup2(&fa, fe, 2);
 	posix_spawn_file_actions_addclose(&fa, fo);
 	posix_spawn_file_actions_addclose(&fa, fe);
-	rc = posix_spawn(&j->pid, "/proc/self/exe", &fa, NULL, l.v, environ);
+	posix_spawnattr_init(&attr);
+	posix_spawnattr_setsigmask(&attr, mask);
+	posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
+	rc = posix_spawn(&j->pid, "/proc/self/exe", &fa, &attr, l.v, environ);
+	posix_spawnattr_destroy(&attr);
 	posix_spawn_file_actions_destroy(&fa);
 	args_free(&l);
 	close(fo);
@@ -539,7 +544,8 @@ run_all(const struct sweep_args *a, const char *db, struct sweep_row *rows,
 		    running < a->jobs) {
 			int cfg = next < a->nconfigs ? next : -1;
 
-			if (job_start(a, db, cfg, &jobs[running], err) != 0) {
+			if (job_start(a, db, cfg, &stop.old_mask,
+			    &jobs[running], err) != 0) {
 				started_ok = 0;
 				break;
 			}
@@ -548,10 +554,10 @@ run_all(const struct sweep_args *a, const char *db, struct sweep_row *rows,
 		}
 		if (running == 0)
 			break;
-		pid = waitpid(-1, &status, 0);
+		pid = cmd_wait_child(&stop, &status, !stopping);
+		if (pid == 0)
+			continue;
 		if (pid < 0) {
-			if (errno == EINTR)
-				continue;
 			jobs_stop(jobs, running);
 			cmd_stop_end(&stop);
 			return averr_set(err, "waiting: %s", strerror(errno));

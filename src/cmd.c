@@ -7,6 +7,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
 
 #include "progress.h"
 #include "suggest.h"
@@ -369,20 +370,71 @@ stop_begin(struct cmd_stop *s, int flags)
 void
 cmd_stop_begin(struct cmd_stop *s)
 {
+	s->waiting = 0;
 	stop_begin(s, SA_RESTART);
+}
+
+/* SIGCHLD needs a handler of its own: with none, its default action
+ * (ignore) would not end a sigsuspend. */
+static void
+on_child_signal(int sig)
+{
+	(void)sig;
 }
 
 void
 cmd_stop_begin_waiting(struct cmd_stop *s)
 {
+	struct sigaction sa;
+	sigset_t block;
+
 	stop_begin(s, 0);
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = on_child_signal;
+	sigemptyset(&sa.sa_mask);
+	sa.sa_flags = SA_NOCLDSTOP;
+	sigaction(SIGCHLD, &sa, &s->old_chld);
+	sigemptyset(&block);
+	sigaddset(&block, SIGINT);
+	sigaddset(&block, SIGTERM);
+	sigaddset(&block, SIGCHLD);
+	sigprocmask(SIG_BLOCK, &block, &s->old_mask);
+	s->waiting = 1;
 }
 
 void
 cmd_stop_end(struct cmd_stop *s)
 {
+	/* Unblocked first: a signal still pending reaches the handler
+	 * here, not the action restored after. */
+	if (s->waiting) {
+		sigprocmask(SIG_SETMASK, &s->old_mask, NULL);
+		sigaction(SIGCHLD, &s->old_chld, NULL);
+		s->waiting = 0;
+	}
 	sigaction(SIGINT, &s->old_int, NULL);
 	sigaction(SIGTERM, &s->old_term, NULL);
+}
+
+pid_t
+cmd_wait_child(const struct cmd_stop *s, int *status, int stop_wakes)
+{
+	sigset_t open = s->old_mask;
+
+	sigdelset(&open, SIGINT);
+	sigdelset(&open, SIGTERM);
+	sigdelset(&open, SIGCHLD);
+	for (;;) {
+		pid_t pid = waitpid(-1, status, WNOHANG);
+
+		if (pid != 0)
+			return pid;
+		if (stop_wakes && stop_signal != 0)
+			return 0;
+		/* Atomically unblocks and sleeps: whatever comes after
+		 * the two checks above ends it. */
+		sigsuspend(&open);
+	}
 }
 
 int

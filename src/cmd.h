@@ -5,6 +5,7 @@
 #include <getopt.h>
 #include <signal.h>
 #include <stdio.h>
+#include <sys/types.h>
 
 #include "error.h"
 #include "optdef.h"
@@ -110,14 +111,23 @@ int cmd_run(const struct cmd_entry *cmd, struct cmd_ctx *ctx, int argc,
  * came (0 for none).
  */
 struct cmd_stop {
-	struct sigaction old_int, old_term;
+	struct sigaction old_int, old_term, old_chld;
+	sigset_t old_mask;	/* the mask before; a child's to start with */
+	int waiting;		/* begun by cmd_stop_begin_waiting */
 };
 void cmd_stop_begin(struct cmd_stop *s);
-/* The same, for a command that waits on its child processes: a signal
- * also breaks a blocking wait (EINTR), so that it can stop them. */
+/* The same, for a command that waits on its child processes with
+ * cmd_wait_child: SIGINT, SIGTERM and SIGCHLD stay blocked but while it
+ * waits, so a signal can never come between the check and the wait.
+ * Children are to start with s->old_mask (posix_spawnattr_setsigmask). */
 void cmd_stop_begin_waiting(struct cmd_stop *s);
 void cmd_stop_end(struct cmd_stop *s);
 int cmd_stopped(void);
+/* Wait for any child to end, its status into *status: its pid; 0 when
+ * stop_wakes is set and a stop signal came (at once if one already had);
+ * -1 with errno set (ECHILD: no child). Between cmd_stop_begin_waiting
+ * and cmd_stop_end only. */
+pid_t cmd_wait_child(const struct cmd_stop *s, int *status, int stop_wakes);
 
 /* A progress_fn over a struct progress_bar that asks to stop once a
  * signal came (cmd_stopped). */

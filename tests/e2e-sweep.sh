@@ -76,6 +76,16 @@ if command -v pgrep >/dev/null; then
 		pass "the sweep runs two cross-validations, their output in TMPDIR" ||
 		fail "children '$kids', TMPDIR holds: $(ls -A "$TMP/sweeptmp" | tr '\n' ' ')"
 	kill -TERM $spid
+	# A sweep that does not stop is a failure, not a hang: 2 minutes.
+	i=0
+	while kill -0 $spid 2>/dev/null && [ $i -lt 1200 ]; do
+		sleep 0.1
+		i=$((i + 1))
+	done
+	if kill -0 $spid 2>/dev/null; then
+		fail "the sweep still runs 2 minutes after SIGTERM"
+		kill -9 $kids $spid 2>/dev/null
+	fi
 	wait $spid
 	rc=$?
 	expect_rc 1 "a sweep stopped by SIGTERM"
