@@ -419,11 +419,11 @@ cmd_stop_end(struct cmd_stop *s)
 pid_t
 cmd_wait_child(const struct cmd_stop *s, int *status, int stop_wakes)
 {
-	sigset_t open = s->old_mask;
+	sigset_t unblocked = s->old_mask;
 
-	sigdelset(&open, SIGINT);
-	sigdelset(&open, SIGTERM);
-	sigdelset(&open, SIGCHLD);
+	sigdelset(&unblocked, SIGINT);
+	sigdelset(&unblocked, SIGTERM);
+	sigdelset(&unblocked, SIGCHLD);
 	for (;;) {
 		pid_t pid = waitpid(-1, status, WNOHANG);
 
@@ -433,7 +433,7 @@ cmd_wait_child(const struct cmd_stop *s, int *status, int stop_wakes)
 			return 0;
 		/* Atomically unblocks and sleeps: whatever comes after
 		 * the two checks above ends it. */
-		sigsuspend(&open);
+		sigsuspend(&unblocked);
 	}
 }
 
