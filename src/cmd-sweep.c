@@ -401,9 +401,8 @@ emit(const struct sweep_args *a, const char *db)
 struct job {
 	pid_t pid;
 	int config;		/* -1 for ridge */
-	char out[SWEEP_PATH_MAX], errf[SWEEP_PATH_MAX];	/* its standard
-							 * output and
-							 * error */
+	/* its standard output and error */
+	char out[SWEEP_PATH_MAX], errf[SWEEP_PATH_MAX];
 };
 
 /* A temporary file of this process's in $TMPDIR or /tmp, its path into

@@ -353,25 +353,19 @@ on_stop_signal(int sig)
 	stop_signal = sig;
 }
 
-static void
-stop_begin(struct cmd_stop *s, int flags)
+void
+cmd_stop_begin(struct cmd_stop *s)
 {
 	struct sigaction sa;
 
 	stop_signal = 0;
+	s->waiting = 0;
 	memset(&sa, 0, sizeof sa);
 	sa.sa_handler = on_stop_signal;
 	sigemptyset(&sa.sa_mask);
-	sa.sa_flags = flags;
+	sa.sa_flags = SA_RESTART;
 	sigaction(SIGINT, &sa, &s->old_int);
 	sigaction(SIGTERM, &sa, &s->old_term);
-}
-
-void
-cmd_stop_begin(struct cmd_stop *s)
-{
-	s->waiting = 0;
-	stop_begin(s, SA_RESTART);
 }
 
 /* SIGCHLD needs a handler of its own: with none, its default action
@@ -388,7 +382,8 @@ cmd_stop_begin_waiting(struct cmd_stop *s)
 	struct sigaction sa;
 	sigset_t block;
 
-	stop_begin(s, 0);
+	/* sigsuspend is never restarted: SA_RESTART does not matter here */
+	cmd_stop_begin(s);
 	memset(&sa, 0, sizeof sa);
 	sa.sa_handler = on_child_signal;
 	sigemptyset(&sa.sa_mask);
