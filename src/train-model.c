@@ -830,8 +830,13 @@ train_model(struct model *model, const struct featureset *train,
 			*nr = res->net[gi];
 			continue;
 		}
-		if (nr->stop == TRAIN_STOP_NONE)
-			continue;	/* never started: cancelled before */
+		if (nr->stop == TRAIN_STOP_NONE) {
+			/* never started: a cancel came between networks,
+			 * and the run is cancelled even when the network
+			 * before ended on its own */
+			res->stop = TRAIN_STOP_CANCEL;
+			continue;
+		}
 		/* the stop reason of a network that learned, not ridge's;
 		 * a cancel stays */
 		if (res->stop != TRAIN_STOP_CANCEL &&

@@ -1,8 +1,10 @@
 /* test-train.c: the training algorithms on small known functions, early
  * stopping, ridge regression, cancelling, and determinism. */
+#define _GNU_SOURCE	/* sched_setaffinity, for one processor */
 #include "config.h"
 
 #include <math.h>
+#include <sched.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -434,6 +436,57 @@ test_same_seed_same_weights(void **state)
 	featureset_free(&va);
 }
 
+/* Cancels once network 0 has had its last epoch. */
+static int
+cancel_after_net0(void *ctx, const struct train_epoch *e)
+{
+	const int *last = ctx;
+
+	return e->net == 0 && e->epoch >= *last;
+}
+
+/* A cancel that comes with the last epoch of a network (which stops on
+ * its own then) leaves the networks after it untrained: the run is
+ * cancelled, not done. On one processor, so that no other network is
+ * training at that moment to take the cancel itself. */
+static void
+test_cancel_between_networks(void **state)
+{
+	struct featureset tr, va;
+	struct train_opts o;
+	struct train_result res;
+	struct model m;
+	struct averr err;
+	cpu_set_t all, one;
+	int last = 5;
+
+	(void)state;
+	assert_int_equal(sched_getaffinity(0, sizeof all, &all), 0);
+	CPU_ZERO(&one);
+	for (int c = 0; c < CPU_SETSIZE; c++)
+		if (CPU_ISSET(c, &all)) {
+			CPU_SET(c, &one);
+			break;
+		}
+	assert_int_equal(sched_setaffinity(0, sizeof one, &one), 0);
+	make_set(&tr, "tr", 1);
+	make_set(&va, "va", 2);
+	course_opts(&o, TRAIN_RPROP);
+	o.hidden[0] = 4;
+	o.max_epochs = last;
+	assert_int_equal(train_model(&m, &tr, &va, &o, cancel_after_net0,
+	    &last, &res, &err), 0);
+	assert_int_equal(sched_setaffinity(0, sizeof all, &all), 0);
+	assert_true(res.nnets > 1);
+	assert_int_equal(res.net[0].stop, TRAIN_STOP_EPOCHS);
+	assert_int_equal(res.net[1].stop, TRAIN_STOP_NONE);
+	assert_int_equal(res.stop, TRAIN_STOP_CANCEL);
+	assert_int_equal(res.epochs, last);
+	model_free(&m);
+	featureset_free(&tr);
+	featureset_free(&va);
+}
+
 /* Silent frames are left out: changing the visual track on them changes
  * nothing. */
 static void
@@ -753,6 +806,7 @@ main(void)
 		cmocka_unit_test(test_lm_few_frames_two_outputs),
 		cmocka_unit_test(test_early_stopping),
 		cmocka_unit_test(test_cancel),
+		cmocka_unit_test(test_cancel_between_networks),
 		cmocka_unit_test(test_ridge),
 		cmocka_unit_test(test_same_seed_same_weights),
 		cmocka_unit_test(test_silence_left_out),
