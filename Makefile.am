@@ -108,23 +108,23 @@ libavtui_a_SOURCES += tui/workbench.c tui/workbench.h tui/keys.c tui/keys.h \
 bin_PROGRAMS = avanim
 avanim_CFLAGS = $(BASE_CFLAGS)
 avanim_SOURCES = \
-	src/main.c src/cmd.c src/cmd.h \
-	src/cmd-init.c src/cmd-import.c src/cmd-list.c src/cmd-show.c \
-	src/cmd-delete.c src/cmd-help.c src/cmd-check.c
+	cli/main.c cli/cmd.c cli/cmd.h \
+	cli/cmd-init.c cli/cmd-import.c cli/cmd-list.c cli/cmd-show.c \
+	cli/cmd-delete.c cli/cmd-help.c cli/cmd-check.c
 # --- training commands ---
-avanim_SOURCES += src/cmd-train.c src/cmd-predict.c src/cmd-weights.c
+avanim_SOURCES += cli/cmd-train.c cli/cmd-predict.c cli/cmd-weights.c
 # --- evaluation commands ---
-avanim_SOURCES += src/cmd-segment.c src/cmd-split.c src/cmd-eval.c \
-	src/cmd-compare.c src/cmd-cv.c
+avanim_SOURCES += cli/cmd-segment.c cli/cmd-split.c cli/cmd-eval.c \
+	cli/cmd-compare.c cli/cmd-cv.c
 # --- rendering commands ---
-avanim_SOURCES += src/cmd-render.c
+avanim_SOURCES += cli/cmd-render.c
 # --- audio and demo commands ---
-avanim_SOURCES += src/cmd-demo.c
+avanim_SOURCES += cli/cmd-demo.c
 # --- workbench command ---
-avanim_SOURCES += src/cmd-tui.c
-avanim_SOURCES += src/cmd-sweep.c src/cmd-merge.c
+avanim_SOURCES += cli/cmd-tui.c
+avanim_SOURCES += cli/cmd-sweep.c cli/cmd-merge.c
 # --- phonetic track and animate ---
-avanim_SOURCES += src/cmd-animate.c
+avanim_SOURCES += cli/cmd-animate.c
 avanim_LDADD = libavtui.a libavapp.a libavstore.a libavcore.a $(CURSES_LIBS) \
 	$(SQLITE_LIBS) $(CORE_LIBS)
 
