@@ -204,7 +204,7 @@ SH_TESTS += tests/e2e-render.sh
 # --- face tests ---
 SH_TESTS += tests/e2e-face.sh tests/e2e-face-ece417.sh tests/e2e-tui-face.sh
 if HAVE_CMOCKA
-check_PROGRAMS += tests/test-rig tests/test-warp
+check_PROGRAMS += tests/test-rig tests/test-warp tests/test-interior
 # The same tests on the plain C warp that machines without AVX2 use.
 check_PROGRAMS += tests/test-warp-scalar
 tests_test_warp_scalar_SOURCES = tests/test-warp.c src/warp.c

@@ -7,11 +7,15 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const double PI = 3.14159265358979323846;
-
 /* The mean opening, in pixels across the mouth's width, over which the
  * interior fades in. */
 #define INTERIOR_FADE_PX 1.0
+
+/* The teeth: no band thinner than TEETH_MIN_PX, and none at all unless
+ * it spans TEETH_MIN_COLUMNS pixel columns, so a small opening never
+ * shows specks of white. */
+#define TEETH_MIN_PX 2.0
+#define TEETH_MIN_COLUMNS 4
 
 int
 interior_kind_parse(const char *word, enum interior_kind *out)
@@ -157,8 +161,7 @@ interior_init(struct interior *in, enum interior_kind kind,
 		    "so the mouth has no inside to draw (--interior source)",
 		    name);
 	in->poly = malloc((size_t)r->ninner * 2 * sizeof *in->poly);
-	in->span = malloc((size_t)img->width * 2 * sizeof *in->span);
-	if (in->poly == NULL || in->span == NULL) {
+	if (in->poly == NULL) {
 		interior_free(in);
 		return averr_set(err, "out of memory");
 	}
@@ -179,39 +182,134 @@ interior_init(struct interior *in, enum interior_kind kind,
 	return 0;
 }
 
-/* For each column from x0 to x1, the top and bottom of the polygon
- * there (span[2x] > span[2x+1] when the column misses it). */
-static void
-column_spans(struct interior *in, int n, int x0, int x1)
+/* Columns are sampled this many times across each pixel, so the
+ * opening's left and right ends and its sloping edges are antialiased
+ * as well as its top and bottom (which are exact per sample). */
+#define INTERIOR_SUBCOLUMNS 4
+
+/* The top and bottom of the contour poly (n points) at column x, in
+ * *top and *bottom; 0 when the column misses it. */
+static int
+contour_span(const double *poly, int n, double x, double *top, double *bottom)
 {
-	const double *p = in->poly;
+	double t0 = 1e30, b0 = -1e30;
 
-	for (int x = x0; x <= x1; x++) {
-		double top = 1e30, bottom = -1e30;
+	for (int k = 0; k < n; k++) {
+		const double *a = poly + 2 * k, *b = poly + 2 * ((k + 1) % n);
+		double y;
 
-		for (int k = 0; k < n; k++) {
-			const double *a = p + 2 * k, *b = p + 2 * ((k + 1) % n);
-			double t, y;
-
-			if ((a[0] > x) == (b[0] > x))
-				continue;
-			t = (x - a[0]) / (b[0] - a[0]);
-			y = a[1] + t * (b[1] - a[1]);
-			top = fmin(top, y);
-			bottom = fmax(bottom, y);
-		}
-		in->span[2 * x] = top;
-		in->span[2 * x + 1] = bottom;
+		if ((a[0] > x) == (b[0] > x))
+			continue;
+		y = a[1] + (x - a[0]) / (b[0] - a[0]) * (b[1] - a[1]);
+		t0 = fmin(t0, y);
+		b0 = fmax(b0, y);
 	}
+	*top = t0;
+	*bottom = b0;
+	return t0 <= b0;
 }
 
-/* The drawn cavity at pixel row y of a column spanning top..bottom:
- * dark at the back, lighter toward the lips, the upper teeth a band of
- * height th under the upper lip, their gaps at the positions u across
- * the mouth. */
+/* The length of [a0, a1] inside [b0, b1] (0 when they miss). */
+static double
+overlap(double a0, double a1, double b0, double b1)
+{
+	double d = fmin(a1, b1) - fmax(a0, b0);
+
+	return d > 0 ? d : 0;
+}
+
+/* What the drawn cavity needs across the opening: its box, the height
+ * of the teeth under the upper lip where the mouth opens most, and
+ * whether teeth show at all. */
+struct cavity {
+	double bx0, bx1, by0, by1;	/* the opening's box, px */
+	double th0;			/* the teeth's full height, px */
+	double gap;			/* the gap lines' half width, px */
+	double tx0, tx1;		/* the columns with teeth, px */
+	int teeth;			/* 0: too small an opening for teeth */
+};
+
+/* The teeth band's height at sample column x whose opening spans
+ * top..bottom: an arch across the mouth, growing as the mouth opens
+ * (none while it is barely open). */
+static double
+teeth_height(const struct interior *in, const struct cavity *cv, double x,
+    double top, double bottom)
+{
+	double u = (x - (cv->bx0 + cv->bx1) / 2) /
+	    fmax((cv->bx1 - cv->bx0) / 2, 1);
+	double arch = 1 - u * u / 0.49;
+	double show = fmin(1, (bottom - top) / fmax(0.1 * in->width0, 1));
+	double th;
+
+	if (arch <= 0)
+		return 0;
+	th = fmin(0.4 * (bottom - top), cv->th0) * sqrt(arch) * show * show;
+	/* A band thinner than this would be flecks of white, not teeth. */
+	return th < TEETH_MIN_PX ? 0 : th;
+}
+
+/* Where the gaps between the teeth are, as shares of the opening's half
+ * width from its middle: the incisors wide, the teeth beside them
+ * narrower, as teeth are. */
+static const double teeth_gaps[] = { 0, 0.22, 0.40, 0.55 };
+
+/* The shade of the teeth at (x, v): v from 0 under the upper lip to 1
+ * at their edge; the lip's shadow at their root, a darker edge, thin
+ * gaps between the teeth, and less light toward the corners. A gap
+ * closer than TEETH_MIN_COLUMNS to the end of the band is left out, so
+ * the last tooth is never a sliver. */
+static double
+teeth_shade(const struct cavity *cv, double x, double v)
+{
+	double mid = (cv->bx0 + cv->bx1) / 2;
+	double half = fmax((cv->bx1 - cv->bx0) / 2, 1);
+	double u = (x - mid) / half;
+	double shade = 0.85 + 0.15 * fmin(1, v * 2.5), d = 1e9;
+
+	if (v > 0.8)
+		shade *= 0.9 + 0.1 * (1 - v) / 0.2;
+	for (size_t k = 0; k < sizeof teeth_gaps / sizeof teeth_gaps[0]; k++)
+		for (int side = -1; side <= 1; side += 2) {
+			double g = mid + side * teeth_gaps[k] * half;
+
+			if (g - cv->tx0 < TEETH_MIN_COLUMNS ||
+			    cv->tx1 - g < TEETH_MIN_COLUMNS)
+				continue;
+			d = fmin(d, fabs(x - g));
+		}
+	shade *= 1 - 0.3 * exp(-d * d / (2 * cv->gap * cv->gap));
+	return shade * (0.8 + 0.2 * (1 - u * u));
+}
+
+/* The pixel columns from x0 to x1 that show teeth: their first and
+ * last in cv->tx0 and cv->tx1; whether there are at least
+ * TEETH_MIN_COLUMNS of them (fewer would be an isolated speck). */
+static int
+teeth_extent(const struct interior *in, struct cavity *cv, int x0, int x1)
+{
+	int n = 0;
+
+	cv->tx0 = 1e30;
+	cv->tx1 = -1e30;
+	for (int x = x0; x <= x1; x++) {
+		double top, bottom;
+
+		if (!contour_span(in->poly, in->rig->ninner, x, &top, &bottom) ||
+		    teeth_height(in, cv, x, top, bottom) <= 0)
+			continue;
+		cv->tx0 = fmin(cv->tx0, x);
+		cv->tx1 = fmax(cv->tx1, x);
+		n++;
+	}
+	return n >= TEETH_MIN_COLUMNS;
+}
+
+/* The colour of the cavity (not the teeth) at row y of a sample column
+ * spanning top..bottom: dark at the back, lighter toward the lips. */
 static void
-drawn_colour(const struct interior *in, double y, double top, double bottom,
-    double th, double u, double out[3])
+cavity_colour(const struct interior *in, double y, double top, double bottom,
+    double out[3])
 {
 	double half = fmax((bottom - top) / 2, 0.5);
 	double d = fmin(y - top, bottom - y) / half, s;
@@ -220,18 +318,6 @@ drawn_colour(const struct interior *in, double y, double top, double bottom,
 	s = d * d * (3 - 2 * d);
 	for (int k = 0; k < 3; k++)
 		out[k] = in->edge[k] + (in->back[k] - in->edge[k]) * s;
-	if (th > 0 && y - top < th) {
-		double v = (y - top) / th;
-		double shade = 0.72 + 0.28 * fmin(1, v * 2.5);
-
-		if (v > 0.8)
-			shade *= 0.9;
-		if (fabs(sin(PI * u * 4.0)) < 0.1)
-			shade *= 0.8;
-		shade *= 0.8 + 0.2 * (1 - u * u);
-		for (int k = 0; k < 3; k++)
-			out[k] = in->teeth[k] * shade;
-	}
 }
 
 /* The picture's colour at (fx, fy) in [0, 1] x [0, 1], bilinear, in the
@@ -274,12 +360,50 @@ blend(uint8_t *px, int channels, const double col[3], double alpha)
 	}
 }
 
+/* Add to sum the colour of the layer over [y - 0.5, y + 0.5] of one
+ * sample column at x spanning top..bottom, weighted by how much of the
+ * pixel it covers; return that coverage (0 to 1). */
+static double
+sample_colour(const struct interior *in, const struct cavity *cv, double x,
+    int y, double top, double bottom, double sum[3])
+{
+	double cover = overlap(top, bottom, y - 0.5, y + 0.5), col[3];
+	double th, tcover;
+
+	if (cover <= 0)
+		return 0;
+	if (in->kind == INTERIOR_BLACK) {
+		return cover;
+	} else if (in->kind == INTERIOR_IMAGE) {
+		picture_colour(in, (x - cv->bx0) / fmax(cv->bx1 - cv->bx0, 1),
+		    (y - cv->by0) / fmax(cv->by1 - cv->by0, 1), col);
+		for (int k = 0; k < 3; k++)
+			sum[k] += col[k] * cover;
+		return cover;
+	}
+	th = cv->teeth ? teeth_height(in, cv, x, top, bottom) : 0;
+	tcover = th > 0 ? overlap(top, top + th, y - 0.5, y + 0.5) : 0;
+	cavity_colour(in, y, top, bottom, col);
+	for (int k = 0; k < 3; k++)
+		sum[k] += col[k] * (cover - tcover);
+	if (tcover > 0) {
+		double v = fmin(fmax((y - top) / th, 0), 1);
+		double shade = teeth_shade(cv, x, v);
+
+		for (int k = 0; k < 3; k++)
+			sum[k] += in->teeth[k] * shade * tcover;
+	}
+	return cover;
+}
+
 void
 interior_draw(struct interior *in, const double *xy, const double *p,
     struct image *frame)
 {
 	const struct rig *r = in->rig;
-	double alpha, bx0 = 1e30, bx1 = -1e30, by0 = 1e30, by1 = -1e30, th0;
+	const int S = INTERIOR_SUBCOLUMNS;
+	struct cavity cv = { 1e30, -1e30, 1e30, -1e30, 0, 0, 0, 0, 0 };
+	double alpha;
 	int n = r->ninner, x0, x1;
 
 	if (in->kind == INTERIOR_SOURCE)
@@ -291,44 +415,57 @@ interior_draw(struct interior *in, const double *xy, const double *p,
 		return;
 	alpha = alpha > 1 ? 1 : alpha;
 	for (int k = 0; k < n; k++) {
-		bx0 = fmin(bx0, in->poly[2 * k]);
-		bx1 = fmax(bx1, in->poly[2 * k]);
-		by0 = fmin(by0, in->poly[2 * k + 1]);
-		by1 = fmax(by1, in->poly[2 * k + 1]);
+		cv.bx0 = fmin(cv.bx0, in->poly[2 * k]);
+		cv.bx1 = fmax(cv.bx1, in->poly[2 * k]);
+		cv.by0 = fmin(cv.by0, in->poly[2 * k + 1]);
+		cv.by1 = fmax(cv.by1, in->poly[2 * k + 1]);
 	}
-	x0 = (int)ceil(fmax(bx0, 0));
-	x1 = (int)floor(fmin(bx1, frame->width - 1));
+	/* Every pixel the opening touches, not only those whose centre it
+	 * holds: the edge pixels take the share it covers. */
+	x0 = (int)fmax(floor(cv.bx0 + 0.5), 0);
+	x1 = (int)fmin(ceil(cv.bx1 - 0.5), frame->width - 1);
 	if (x0 > x1)
 		return;
-	column_spans(in, n, x0, x1);
 	/* The teeth show more as the upper lip rises. */
-	th0 = 0.06 * in->width0 + 0.6 * (p[1] - r->neutral[1]) * r->scale;
+	cv.th0 = 0.06 * in->width0 + 0.6 * (p[1] - r->neutral[1]) * r->scale;
+	cv.gap = fmax(0.004 * in->width0, 0.35);
+	cv.teeth = in->kind == INTERIOR_DRAWN &&
+	    teeth_extent(in, &cv, x0, x1);
 	for (int x = x0; x <= x1; x++) {
-		double top = in->span[2 * x], bottom = in->span[2 * x + 1];
-		double u = (x - (bx0 + bx1) / 2) / fmax((bx1 - bx0) / 2, 1);
-		double arch = 1 - u * u / 0.49;
-		double th = arch > 0 ? fmin(0.4 * (bottom - top), th0) *
-		    sqrt(arch) : 0;
-		/* A mouth barely open shows no teeth yet. */
-		double show = fmin(1, (bottom - top) / fmax(0.1 * in->width0,
-		    1));
+		double top[INTERIOR_SUBCOLUMNS], bottom[INTERIOR_SUBCOLUMNS];
+		double ymin = 1e30, ymax = -1e30;
+		int hit = 0;
 
-		if (top > bottom)
+		for (int s = 0; s < S; s++) {
+			double xs = x - 0.5 + (s + 0.5) / S;
+
+			if (!contour_span(in->poly, n, xs, &top[s], &bottom[s])) {
+				top[s] = 1;
+				bottom[s] = 0;
+				continue;
+			}
+			ymin = fmin(ymin, top[s]);
+			ymax = fmax(ymax, bottom[s]);
+			hit = 1;
+		}
+		if (!hit)
 			continue;
-		th *= show * show;
-		for (int y = (int)ceil(fmax(top, 0)); y <= bottom &&
-		    y < frame->height; y++) {
-			double col[3] = { 0, 0, 0 };
+		for (int y = (int)fmax(floor(ymin + 0.5), 0);
+		    y <= (int)ceil(ymax - 0.5) && y < frame->height; y++) {
+			double sum[3] = { 0, 0, 0 }, cover = 0;
 
-			/* A pixel centre inside the opening is one no lip
-			 * triangle covers: the layer replaces it whole. */
-			if (in->kind == INTERIOR_DRAWN)
-				drawn_colour(in, y, top, bottom, th, u, col);
-			else if (in->kind == INTERIOR_IMAGE)
-				picture_colour(in, (x - bx0) / fmax(bx1 - bx0,
-				    1), (y - by0) / fmax(by1 - by0, 1), col);
+			for (int s = 0; s < S; s++)
+				if (top[s] <= bottom[s])
+					cover += sample_colour(in, &cv,
+					    x - 0.5 + (s + 0.5) / S, y, top[s],
+					    bottom[s], sum);
+			if (cover <= 0)
+				continue;
+			for (int k = 0; k < 3; k++)
+				sum[k] /= cover;
 			blend(frame->px + ((size_t)y * frame->width + x) *
-			    frame->channels, frame->channels, col, alpha);
+			    frame->channels, frame->channels, sum,
+			    alpha * cover / S);
 		}
 	}
 }
@@ -338,6 +475,5 @@ interior_free(struct interior *in)
 {
 	image_free(&in->picture);
 	free(in->poly);
-	free(in->span);
-	in->poly = in->span = NULL;
+	in->poly = NULL;
 }

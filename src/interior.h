@@ -31,7 +31,6 @@ struct interior {
 	double back[3], edge[3], teeth[3];
 	struct image picture;
 	double *poly;			/* 2 x rig->ninner, scratch */
-	double *span;			/* 2 x image width: top, bottom */
 	int width;
 };
 
