@@ -62,6 +62,12 @@ libavcore_a_SOURCES += src/rig.c src/rig.h src/warp.c src/warp.h \
 	src/meshfit.c src/meshfit.h src/resample.c src/resample.h \
 	src/interior.c src/interior.h src/frame.c src/frame.h \
 	src/meshdraw.c src/meshdraw.h
+# --- finding the mouth in a photo ---
+libavcore_a_SOURCES += src/mouthfind.c src/mouthfind.h src/facedetect.h
+if HAVE_OPENCV
+libavcore_a_SOURCES += src/facedetect.cpp
+libavcore_a_CXXFLAGS = $(OPENCV_CFLAGS)
+endif
 # --- audio and demo core ---
 libavcore_a_SOURCES += src/frontend.c src/frontend.h \
 	src/audio.c src/audio.h src/synth.c src/synth.h \
@@ -202,7 +208,8 @@ endif
 # --- rendering tests ---
 SH_TESTS += tests/e2e-render.sh
 # --- face tests ---
-SH_TESTS += tests/e2e-face.sh tests/e2e-face-ece417.sh tests/e2e-tui-face.sh
+SH_TESTS += tests/e2e-face.sh tests/e2e-face-ece417.sh tests/e2e-tui-face.sh \
+	tests/e2e-fit-auto.sh
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-rig tests/test-warp tests/test-interior
 # The same tests on the plain C warp that machines without AVX2 use.
@@ -259,7 +266,7 @@ EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp \
 	$(SH_TESTS) tests/tui-lib.sh tests/honest-split.sh tests/mat5.py \
 	tests/fuzz/make-seeds.sh tests/fuzz/regress tests/json-schema.jq
 # --- extra test files ---
-EXTRA_DIST += tests/face.py
+EXTRA_DIST += tests/face.py tests/portrait.py
 
 # make fuzz-smoke: every libFuzzer target for FUZZ_SECONDS from its seeds
 # (tests/fuzz/Makefile.am says how).

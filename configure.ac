@@ -85,6 +85,32 @@ AM_CONDITIONAL([HAVE_CMOCKA], [test "x$have_cmocka" = xyes])
 PKG_CHECK_MODULES([FANN], [fann], [have_fann=yes], [have_fann=no])
 AM_CONDITIONAL([HAVE_FANN], [test "x$have_fann" = xyes])
 
+# import face --fit auto finds the face with OpenCV's cascade detector
+# (a small C++ file behind a C interface) when OpenCV is there; without
+# it --fit auto says which packages to install.
+AC_PROG_CXX
+AC_ARG_WITH([opencv],
+  [AS_HELP_STRING([--without-opencv],
+    [build without face detection (import face --fit auto)])],
+  [], [with_opencv=check])
+have_opencv=no
+AS_IF([test "x$with_opencv" != xno], [
+  PKG_CHECK_MODULES([OPENCV], [opencv4], [have_opencv=yes],
+    [AC_MSG_WARN([opencv4 not found: import face --fit auto needs the Debian packages libopencv-dev and opencv-data])])
+])
+AS_IF([test "x$have_opencv" = xyes], [
+  AC_MSG_CHECKING([for OpenCV's frontal-face cascade])
+  FACEDETECT_CASCADE=`$PKG_CONFIG --variable=prefix opencv4`/share/opencv4/haarcascades/haarcascade_frontalface_alt2.xml
+  AS_IF([test -f "$FACEDETECT_CASCADE"], [AC_MSG_RESULT([$FACEDETECT_CASCADE])],
+    [AC_MSG_RESULT([no])
+     AC_MSG_ERROR([no $FACEDETECT_CASCADE: install the Debian package opencv-data (apt-get install opencv-data), or configure --without-opencv])])
+  AC_DEFINE([HAVE_OPENCV], [1], [face detection with OpenCV])
+  AC_DEFINE_UNQUOTED([FACEDETECT_CASCADE], ["$FACEDETECT_CASCADE"],
+    [OpenCV's frontal-face cascade, for --fit auto])
+  OPENCV_LIBS="$OPENCV_LIBS -lstdc++"
+])
+AM_CONDITIONAL([HAVE_OPENCV], [test "x$have_opencv" = xyes])
+
 # Warnings: keep those the compiler understands.
 WARN_CFLAGS=""
 for flag in -Wall -Wextra -Wshadow -Wpointer-arith -Wmissing-prototypes \
@@ -147,7 +173,7 @@ AC_PATH_PROG([PYTHON3_SYSTEM], [python3], [], [/usr/bin])
 
 # What the core library (libavcore.a) needs to link, for every program
 # that links it, in this folder and in tests/fuzz.
-CORE_LIBS='$(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) $(LIBS)'
+CORE_LIBS='$(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) $(OPENCV_LIBS) $(LIBS)'
 AC_SUBST([CORE_LIBS])
 
 AC_CONFIG_FILES([Makefile tests/fuzz/Makefile])
@@ -162,5 +188,6 @@ AC_MSG_NOTICE([
     fault points: $enable_fault_injection
     cmocka tests: $have_cmocka
     FANN (bench): $have_fann
+    OpenCV (--fit auto): $have_opencv
     PocketSphinx: $PS_MODELDIR
 ])

@@ -14,6 +14,7 @@
 #include "import.h"
 #include "matfile.h"
 #include "meshfit.h"
+#include "mouthfind.h"
 #include "mouth.h"
 #include "rig.h"
 #include "store.h"
@@ -61,9 +62,9 @@ static const struct optdef import_options[] = {
 	{ "image", OPT_IMAGE, "FILE", "face: the neutral image, PNG or JPEG" },
 	{ "mesh", OPT_MESH, "FILE", "face: the triangle mesh (with --fit: the "
 	    "template to place)" },
-	{ "fit", OPT_FIT, "X1,Y1,X2,Y2", "face: place the template mesh "
-	    "(default the demo's drawn mouth) by the mouth corners, 0-based "
-	    "pixels" },
+	{ "fit", OPT_FIT, "X1,Y1,X2,Y2|auto", "face: place the template "
+	    "mesh (default the demo's drawn mouth) by the mouth corners, "
+	    "0-based pixels, or by the mouth found in the image (auto)" },
 	{ "lips", OPT_LIPS, "TOP,BOTTOM", "face, with --fit: the y of the "
 	    "outer edge of the upper and lower lip at the middle" },
 	{ "rig", OPT_RIG, "FILE", "face: a rig file (default: the ece417 rig "
@@ -527,6 +528,37 @@ fit_face_mesh(struct face *f, const struct import_opts *o,
 	return rig_check_mesh(rig, &f->mesh, o->image, err);
 }
 
+/* --fit auto: the corners and lips found in the image (--lips, when
+ * given, wins over the lips found), said on standard output with how to
+ * correct them. */
+static int
+fit_face_auto(const struct face *f, const struct import_opts *o,
+    struct fit_target *t, struct averr *err)
+{
+	struct mouth_found m;
+	int thickened;
+
+	if (mouthfind(&f->image, o->image, &m, err) != 0)
+		return -1;
+	mouthfind_target(&m, &f->mesh, t->has_lips, t, &thickened);
+	printf("found: face %d,%d %dx%d  corners %.0f,%.0f %.0f,%.0f  lips "
+	    "%.0f,%.0f", m.face[0], m.face[1], m.face[2], m.face[3],
+	    m.corner[0], m.corner[1], m.corner[2], m.corner[3], m.lips[0],
+	    m.lips[1]);
+	if (m.has_inner)
+		printf("  open %.0f,%.0f", m.inner[0], m.inner[1]);
+	printf("  confidence %.2f\n", m.confidence);
+	if (thickened)
+		printf("(the %s lip%s, thinner than the template's lips can "
+		    "take, placed at %.0f,%.0f)\n", thickened == 3 ? "upper and "
+		    "lower" : thickened == 1 ? "upper" : "lower",
+		    thickened == 3 ? "s" : "", t->lips[0], t->lips[1]);
+	printf("(if it is off: --fit %.0f,%.0f,%.0f,%.0f "
+	    "--lips %.0f,%.0f with the right pixels)\n", m.corner[0], m.corner[1], m.corner[2], m.corner[3], t->lips[0],
+	    t->lips[1]);
+	return 0;
+}
+
 static int
 import_face(struct cmd_ctx *ctx, const struct import_opts *o)
 {
@@ -547,10 +579,10 @@ import_face(struct cmd_ctx *ctx, const struct import_opts *o)
 	memset(&target, 0, sizeof target);
 	if (o->lips != NULL && o->fit == NULL)
 		return cmd_usage(&cmd_import_entry, "--lips needs --fit");
-	if (o->fit != NULL && meshfit_parse_numbers(o->fit, target.corner,
-	    4) != 0)
+	if (o->fit != NULL && strcmp(o->fit, "auto") != 0 &&
+	    meshfit_parse_numbers(o->fit, target.corner, 4) != 0)
 		return cmd_usage(&cmd_import_entry, "--fit takes the mouth "
-		    "corners as X1,Y1,X2,Y2 (pixels)");
+		    "corners as X1,Y1,X2,Y2 (pixels), or auto");
 	if (o->lips != NULL && meshfit_parse_numbers(o->lips, target.lips,
 	    2) != 0)
 		return cmd_usage(&cmd_import_entry, "--lips takes TOP,BOTTOM "
@@ -563,6 +595,9 @@ import_face(struct cmd_ctx *ctx, const struct import_opts *o)
 	    sha256_file(o->image, f->sha256, &err) != 0 ||
 	    load_face_mesh(f, o, &err) != 0 ||
 	    load_face_rig(f, o, &rig, &err) != 0)
+		goto out;
+	if (o->fit != NULL && strcmp(o->fit, "auto") == 0 &&
+	    fit_face_auto(f, o, &target, &err) != 0)
 		goto out;
 	/* A vertex outside the image means the image is too small for the
 	 * mesh: the message names the image. */
