@@ -211,7 +211,8 @@ SH_TESTS += tests/e2e-render.sh
 SH_TESTS += tests/e2e-face.sh tests/e2e-face-ece417.sh tests/e2e-tui-face.sh \
 	tests/e2e-fit-auto.sh
 if HAVE_CMOCKA
-check_PROGRAMS += tests/test-rig tests/test-warp tests/test-interior
+check_PROGRAMS += tests/test-rig tests/test-warp tests/test-interior \
+	tests/test-meshdraw
 # The same tests on the plain C warp that machines without AVX2 use.
 check_PROGRAMS += tests/test-warp-scalar
 tests_test_warp_scalar_SOURCES = tests/test-warp.c src/warp.c

@@ -20,19 +20,21 @@
 
 static int cmd_show_exec(struct cmd_ctx *, int, char **);
 
-enum { OPT_JSON = OPTDEF_LONG_ONLY, OPT_SHEET };
+enum { OPT_JSON = OPTDEF_LONG_ONLY, OPT_SHEET, OPT_CROP };
 
 static const struct optdef show_options[] = {
 	{ "json", OPT_JSON, NULL, "print JSON instead of text (a face: with "
 	    "its vertices, triangles and rig)" },
 	{ "sheet", OPT_SHEET, "FILE", "a face: draw its mesh, numbered, over "
 	    "its image into FILE (PNG)" },
+	{ "crop", OPT_CROP, "mouth|X,Y,W,H", "with --sheet: draw only the "
+	    "mouth (or the box given, 0-based pixels), enlarged" },
 	{ NULL, 0, NULL, NULL }
 };
 
 const struct cmd_entry cmd_show_entry = {
 	.name = "show",
-	.usage = "NAME [--json] [--sheet FILE.png]",
+	.usage = "NAME [--json] [--sheet FILE.png [--crop mouth|X,Y,W,H]]",
 	.summary = "Show a set, face, run or evaluation in full.",
 	.options = show_options,
 	.exec = cmd_show_exec,
@@ -265,21 +267,29 @@ show_face_mesh_json(struct json *j, const struct face *f)
 /* show FACE --sheet FILE: the mesh drawn over the image. */
 static int
 show_face_sheet(struct store *st, int64_t id, const char *path,
-    struct averr *err)
+    const char *crop, struct averr *err)
 {
 	struct face f;
 	struct rig rig;
 	struct image pic;
-	int rc = -1;
+	int rc = -1, box[4], is_mouth = 0;
 
 	memset(&rig, 0, sizeof rig);
 	memset(&pic, 0, sizeof pic);
 	if (store_face_get_id(st, id, &f, err) != 0)
 		return -1;
-	if (face_rig(&f, f.name, &rig, err) == 0 &&
-	    meshdraw_sheet(&f.image, &f.mesh, &rig, &pic, err) == 0 &&
-	    image_save_png(&pic, path, 6, err) == 0)
-		rc = 0;
+	if (crop != NULL && meshdraw_parse_crop(crop, box, &is_mouth) != 0)
+		averr_set(err, "--crop takes mouth or X,Y,W,H, not '%s'", crop);
+	else if (face_rig(&f, f.name, &rig, err) == 0) {
+		if (is_mouth)
+			meshdraw_mouth_box(&f.mesh, &rig, f.image.width,
+			    f.image.height, box);
+		if ((crop != NULL ? meshdraw_sheet_crop(&f.image, &f.mesh, &rig,
+		    box, &pic, NULL, err) : meshdraw_sheet(&f.image, &f.mesh,
+		    &rig, &pic, err)) == 0 &&
+		    image_save_png(&pic, path, 6, err) == 0)
+			rc = 0;
+	}
 	image_free(&pic);
 	rig_free(&rig);
 	face_free(&f);
@@ -403,13 +413,15 @@ cmd_show_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	struct averr err;
 	enum store_kind kind;
 	int64_t id;
-	const char *sheet = NULL;
-	int c, as_json = 0, rc = -1;
+	const char *sheet = NULL, *crop = NULL;
+	int c, as_json = 0, rc = -1, box[4], is_mouth;
 
 	cmd_parse_init(&p, &cmd_show_entry, argc, argv);
 	while ((c = cmd_getopt(&p)) != -1) {
 		if (c == OPT_SHEET)
 			sheet = p.arg;
+		else if (c == OPT_CROP)
+			crop = p.arg;
 		else if (c == OPT_JSON)
 			as_json = 1;
 		else
@@ -417,6 +429,11 @@ cmd_show_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	}
 	if (p.nargs != 1)
 		return cmd_usage(&cmd_show_entry, "show takes one NAME");
+	if (crop != NULL && sheet == NULL)
+		return cmd_usage(&cmd_show_entry, "--crop goes with --sheet");
+	if (crop != NULL && meshdraw_parse_crop(crop, box, &is_mouth) != 0)
+		return cmd_usage(&cmd_show_entry, "--crop takes mouth or "
+		    "X,Y,W,H (whole pixels, W and H at least 1)");
 	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, &err) != 0)
 		return cmd_error(&cmd_show_entry, &err);
 	/* One snapshot: a run that is training is shown as it was at one
@@ -432,7 +449,7 @@ cmd_show_exec(struct cmd_ctx *ctx, int argc, char **argv)
 			rc = kind != STORE_FACE ? averr_set(&err, "%s: --sheet "
 			    "draws a face's mesh, and this is a %s", p.args[0],
 			    store_kind_name(kind)) :
-			    show_face_sheet(st, id, sheet, &err);
+			    show_face_sheet(st, id, sheet, crop, &err);
 	}
 	store_read_end(st);
 	store_close(st);

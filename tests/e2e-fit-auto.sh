@@ -72,6 +72,27 @@ else
 	fail "show --json has no mesh vertices"
 fi
 
+# The mouth of the 1024 x 768 photo, drawn enlarged with its numbers
+# (test-meshdraw checks that they keep apart): a picture of the mouth's
+# box, many times larger than the mouth.
+av show p1024 --sheet "$TMP/mouth.png" --crop mouth
+expect_rc 0 "show --sheet --crop mouth"
+size=$("$PY" -c 'import cv2, sys; i = cv2.imread(sys.argv[1]); print(i.shape[1], i.shape[0])' "$TMP/mouth.png" 2>/dev/null)
+set -- $size $(cat "$TMP/p1024.txt")
+[ "${1:-0}" -ge 600 ] && [ "${1:-0}" -le 1100 ] &&
+    awk -v w="$1" -v m="$5" -v a="$3" 'BEGIN { exit !(w > 4 * (m - a)) }' &&
+	pass "the mouth's sheet is ${1:-?} px wide, the mouth $(($5 - $3)) px" ||
+	fail "the mouth's sheet is ${size:-not there}"
+av show p1024 --sheet "$TMP/box.png" --crop 400,400,100,50
+expect_rc 0 "show --sheet --crop X,Y,W,H"
+size=$("$PY" -c 'import cv2, sys; i = cv2.imread(sys.argv[1]); print(i.shape[1], i.shape[0])' "$TMP/box.png" 2>/dev/null)
+[ "$size" = "800 400" ] && pass "a 100 x 50 box is drawn 8 times larger" ||
+	fail "a 100 x 50 box gave ${size:-nothing}"
+av show p1024 --crop mouth
+expect_rc 2 "--crop without --sheet is a usage error"
+av show p1024 --sheet "$TMP/bad.png" --crop 1,2,0,4
+expect_rc 2 "--crop with a side of 0 is a usage error"
+
 # A smaller mouth, nearer the 40 px in a 512 x 512 photo.
 "$PY" "$PORTRAIT" "$TMP/small.png" 512 512 256 256 1.0 >"$TMP/small.txt" ||
 	fail "draw the small portrait"
