@@ -54,8 +54,8 @@ wait_for 'vertex 26 of 33 .* at x 64\.7, y 33\.0' "the vertex stays"
 # The rig previewed on the edited mesh.
 keys v O O O O O O O O
 wait_for 'preview: w 0 +h1 0 +h2 8' "v and O preview the rig with h2 = 8"
-keys 0 v
-wait_for 'neutral mesh' "0 and v go back to the neutral mesh"
+keys z v
+wait_for 'neutral mesh' "z and v go back to the neutral mesh"
 # Saved as a new face.
 keys s
 wait_for 'save as face:' "s asks for a name"

@@ -6,6 +6,7 @@
 #include <curses.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "colour.h"
@@ -14,6 +15,7 @@
 #include "frame.h"
 #include "keys.h"
 #include "mesh.h"
+#include "meshdraw.h"
 #include "meshfit.h"
 #include "rig.h"
 #include "store-face.h"
@@ -40,7 +42,12 @@ enum {
 	ACT_H2_UP,
 	ACT_NEUTRAL,
 	ACT_NEXT_FACE,
-	ACT_SAVE
+	ACT_SAVE,
+	ACT_ZOOM_IN,
+	ACT_ZOOM_OUT,
+	ACT_ZOOM_FIT,
+	ACT_ZOOM_MOUTH,
+	ACT_PAN
 };
 
 static const struct tui_key face_keys[] = {
@@ -62,7 +69,15 @@ static const struct tui_key face_keys[] = {
 	{ { 'U' }, ACT_H1_UP, "preview: h1 one pixel more" },
 	{ { 'o' }, ACT_H2_DOWN, "preview: h2 one pixel less" },
 	{ { 'O' }, ACT_H2_UP, "preview: h2 one pixel more (open)" },
-	{ { '0' }, ACT_NEUTRAL, "preview: back to (0, 0, 0)" },
+	{ { 'z' }, ACT_NEUTRAL, "preview: back to (0, 0, 0)" },
+	{ { '+', '=' }, ACT_ZOOM_IN, "zoom in, twice as large, about the "
+	    "selected vertex" },
+	{ { '-' }, ACT_ZOOM_OUT, "zoom out, half as large" },
+	{ { '0' }, ACT_ZOOM_FIT, "the whole image (zoom to fit)" },
+	{ { 'm' }, ACT_ZOOM_MOUTH, "zoom to the mouth (as the view opens on a "
+	    "large photo)" },
+	{ { 'g' }, ACT_PAN, "pan mode: hjkl and the arrows move the view, not "
+	    "the vertex, until g again" },
 	{ { 'f' }, ACT_NEXT_FACE, "the next face" },
 	{ { 's' }, ACT_SAVE, "save the edited mesh as a new face (the "
 	    "original stays)" },
@@ -86,6 +101,10 @@ static struct {
 	char save_name[TUI_NAME_MAX];
 	int saving;		/* the name is being typed */
 	int img_y, img_x, img_cols, img_rows;	/* where the image is */
+	double zoom;		/* 1: the whole image in the view */
+	double cx, cy;		/* the view's middle, image pixels */
+	int view[4];		/* the part shown: x, y, width, height */
+	int panning;		/* hjkl move the view */
 } fv;
 
 #define NFACES ((int)fv.faces.n)
@@ -108,6 +127,93 @@ unload(void)
 		face_free(&fv.fc);
 	}
 	fv.loaded = 0;
+}
+
+/* The most the view enlarges: a pixel of the image over this many
+ * cells' worth of pixels. */
+#define FACE_ZOOM_MAX 64
+
+/* The part of the image the view shows, from zoom and its middle:
+ * whole pixels, inside the image. */
+static void
+view_box(void)
+{
+	int w = fv.fc.image.width, h = fv.fc.image.height;
+	int vw = (int)ceil(w / fv.zoom), vh = (int)ceil(h / fv.zoom);
+
+	vw = vw < 2 ? 2 : vw > w ? w : vw;
+	vh = vh < 2 ? 2 : vh > h ? h : vh;
+	fv.view[0] = (int)lround(fv.cx - vw / 2.0);
+	fv.view[1] = (int)lround(fv.cy - vh / 2.0);
+	fv.view[0] = fv.view[0] < 0 ? 0 : fv.view[0] + vw > w ? w - vw :
+	    fv.view[0];
+	fv.view[1] = fv.view[1] < 0 ? 0 : fv.view[1] + vh > h ? h - vh :
+	    fv.view[1];
+	fv.view[2] = vw;
+	fv.view[3] = vh;
+}
+
+static void
+zoom_fit(void)
+{
+	fv.zoom = 1;
+	fv.cx = fv.fc.image.width / 2.0;
+	fv.cy = fv.fc.image.height / 2.0;
+	view_box();
+}
+
+/* Zoom to the mouth: the box around the vertices the rig moves, with a
+ * margin, fills the view. */
+static void
+zoom_mouth(void)
+{
+	int box[4];
+
+	meshdraw_mouth_box(&fv.mesh, &fv.rig, fv.fc.image.width,
+	    fv.fc.image.height, box);
+	fv.zoom = fmin((double)fv.fc.image.width / box[2],
+	    (double)fv.fc.image.height / box[3]);
+	fv.zoom = fv.zoom < 1 ? 1 : fv.zoom > FACE_ZOOM_MAX ? FACE_ZOOM_MAX :
+	    fv.zoom;
+	fv.cx = box[0] + box[2] / 2.0;
+	fv.cy = box[1] + box[3] / 2.0;
+	view_box();
+}
+
+/* Zoom by factor about the selected vertex. */
+static void
+zoom_by(double factor)
+{
+	fv.zoom *= factor;
+	fv.zoom = fv.zoom < 1 ? 1 : fv.zoom > FACE_ZOOM_MAX ? FACE_ZOOM_MAX :
+	    fv.zoom;
+	fv.cx = fv.mesh.xy[2 * fv.vertex];
+	fv.cy = fv.mesh.xy[2 * fv.vertex + 1];
+	view_box();
+}
+
+/* Move the view by a share of its size. */
+static void
+pan(double fx, double fy)
+{
+	fv.cx = fv.view[0] + fv.view[2] / 2.0 + fx * fv.view[2];
+	fv.cy = fv.view[1] + fv.view[3] / 2.0 + fy * fv.view[3];
+	view_box();
+}
+
+/* Keep the selected vertex in the view: the view follows it when it
+ * goes out. */
+static void
+follow_vertex(void)
+{
+	double x = fv.mesh.xy[2 * fv.vertex], y = fv.mesh.xy[2 * fv.vertex + 1];
+
+	if (x >= fv.view[0] && x < fv.view[0] + fv.view[2] &&
+	    y >= fv.view[1] && y < fv.view[1] + fv.view[3])
+		return;
+	fv.cx = x;
+	fv.cy = y;
+	view_box();
 }
 
 /* Load face k and a copy of its mesh to edit. */
@@ -136,6 +242,12 @@ load(struct tui *t, int k)
 	}
 	fv.rig.scale = fv.fc.scale;
 	fv.loaded = 1;
+	fv.panning = 0;
+	/* A large photo opens on its mouth, which would be a few cells
+	 * of the whole. */
+	zoom_mouth();
+	if (fv.zoom < 3)
+		zoom_fit();
 	snprintf(t->sel.face, sizeof t->sel.face, "%s", fv.fc.name);
 }
 
@@ -206,10 +318,10 @@ shown_image(struct tui *t, const double **xy)
 static void
 cell_of(double px, double py, int *row, int *col)
 {
-	*col = fv.img_x + (int)floor((px + 0.5) * fv.img_cols /
-	    fv.fc.image.width);
-	*row = fv.img_y + (int)floor((py + 0.5) * fv.img_rows /
-	    fv.fc.image.height);
+	*col = fv.img_x + (int)floor((px - fv.view[0] + 0.5) * fv.img_cols /
+	    fv.view[2]);
+	*row = fv.img_y + (int)floor((py - fv.view[1] + 0.5) * fv.img_rows /
+	    fv.view[3]);
 }
 
 static void
@@ -221,6 +333,42 @@ mark(double px, double py, enum colour_role role, const char *glyph)
 	if (r >= fv.img_y && r < fv.img_y + fv.img_rows && c >= fv.img_x &&
 	    c < fv.img_x + fv.img_cols)
 		draw_text(r, c, 1, role, "%s", glyph);
+}
+
+/* Draw the part fv.view of img with the mesh at xy into the image's
+ * cells. */
+static void
+draw_view(struct tui *t, const struct image *img, const double *xy)
+{
+	struct image part;
+	struct averr err;
+	double *shifted;
+	int c = img->channels, *v = fv.view;
+
+	if (v[0] == 0 && v[1] == 0 && v[2] == img->width &&
+	    v[3] == img->height) {
+		draw_image(fv.img_y, fv.img_x, fv.img_cols, fv.img_rows, img,
+		    &fv.mesh, xy);
+		return;
+	}
+	shifted = malloc(sizeof *shifted * 2 * (size_t)fv.mesh.nverts);
+	if (shifted == NULL || image_init(&part, v[2], v[3], c, &err) != 0) {
+		free(shifted);
+		tui_error(t, "out of memory");
+		return;
+	}
+	for (int y = 0; y < v[3]; y++)
+		memcpy(part.px + (size_t)y * v[2] * c, img->px +
+		    ((size_t)(y + v[1]) * img->width + v[0]) * c,
+		    (size_t)v[2] * c);
+	for (int k = 0; k < fv.mesh.nverts; k++) {
+		shifted[2 * k] = xy[2 * k] - v[0];
+		shifted[2 * k + 1] = xy[2 * k + 1] - v[1];
+	}
+	draw_image(fv.img_y, fv.img_x, fv.img_cols, fv.img_rows, &part,
+	    &fv.mesh, shifted);
+	image_free(&part);
+	free(shifted);
 }
 
 static void
@@ -245,19 +393,31 @@ face_draw(struct tui *t, int top, int rows, int cols)
 	    "at x %.1f, y %.1f", v + 1, fv.mesh.nverts,
 	    rig_vertex_role(&fv.rig, v), fv.mesh.xy[2 * v],
 	    fv.mesh.xy[2 * v + 1]);
-	if (fv.preview)
-		draw_text(top + 2, 1, cols - 2, COLOR_BUSY, "preview: w %g  h1 "
-		    "%g  h2 %g  (w/W u/U o/O, 0 neutral, v back)", fv.vis[0],
-		    fv.vis[1], fv.vis[2]);
-	else
-		draw_text(top + 2, 1, cols - 2, COLOR_DIM, "neutral mesh  (v "
-		    "previews the rig)");
-	draw_fit(img->width, img->height, cols - 2, rows - 3, &fv.img_cols,
+	{
+		char mode[96], view[64] = "";
+
+		if (fv.preview)
+			snprintf(mode, sizeof mode, "preview: w %g  h1 %g  h2 %g"
+			    "  (v back)", fv.vis[0], fv.vis[1], fv.vis[2]);
+		else
+			snprintf(mode, sizeof mode, "neutral mesh  (v previews "
+			    "the rig)");
+		if (fv.zoom > 1 || fv.panning)
+			snprintf(view, sizeof view, "%s%dx%d at %d,%d  x%.3g",
+			    fv.panning ? "PAN " : "", fv.view[2], fv.view[3],
+			    fv.view[0], fv.view[1], fv.zoom);
+		draw_text(top + 2, 1, cols - 2, fv.preview ? COLOR_BUSY :
+		    COLOR_DIM, "%s", mode);
+		if (view[0] != '\0')
+			draw_text(top + 2, (int)strlen(mode) + 3,
+			    cols - 4 - (int)strlen(mode), fv.panning ?
+			    COLOR_BUSY : COLOR_NORMAL, "%s", view);
+	}
+	draw_fit(fv.view[2], fv.view[3], cols - 2, rows - 3, &fv.img_cols,
 	    &fv.img_rows);
 	fv.img_y = top + 3;
 	fv.img_x = (cols - fv.img_cols) / 2;
-	draw_image(fv.img_y, fv.img_x, fv.img_cols, fv.img_rows, img,
-	    &fv.mesh, xy);
+	draw_view(t, img, xy);
 	/* The half-block rows are two pixels: cell_of works in cells. */
 	if (fv.bad_tri >= 0)
 		for (int k = 0; k < 3; k++) {
@@ -306,6 +466,7 @@ move_vertex(struct tui *t, double dx, double dy)
 	fv.bad_tri = -1;
 	fv.edited = 1;
 	drop_preview();
+	follow_vertex();
 }
 
 /* Select the vertex nearest the clicked cell. */
@@ -326,7 +487,10 @@ click_vertex(struct tui *t)
 			best = v;
 		}
 	}
-	if (best >= 0 && far <= 9)
+	/* At a high zoom a vertex spans many cells: within three cells of
+	 * its own, or of its pixel's area. */
+	if (best >= 0 && far <= 9 + (double)fv.img_cols / fv.view[2] *
+	    fv.img_cols / fv.view[2])
 		fv.vertex = best;
 }
 
@@ -405,12 +569,35 @@ face_key(struct tui *t, int action, int ch)
 	}
 	if (!fv.loaded)
 		return action == ACT_NEXT_FACE;
+	if (fv.panning)
+		switch (action) {
+		case ACT_LEFT: pan(-0.125, 0); return 1;
+		case ACT_RIGHT: pan(0.125, 0); return 1;
+		case ACT_UP: pan(0, -0.125); return 1;
+		case ACT_DOWN: pan(0, 0.125); return 1;
+		case ACT_LEFT10: pan(-0.5, 0); return 1;
+		case ACT_RIGHT10: pan(0.5, 0); return 1;
+		case ACT_UP10: pan(0, -0.5); return 1;
+		case ACT_DOWN10: pan(0, 0.5); return 1;
+		default: break;
+		}
 	switch (action) {
 	case ACT_NEXT_VERTEX:
 		fv.vertex = (fv.vertex + 1) % fv.mesh.nverts;
+		follow_vertex();
 		return 1;
 	case ACT_PREV_VERTEX:
 		fv.vertex = (fv.vertex + fv.mesh.nverts - 1) % fv.mesh.nverts;
+		follow_vertex();
+		return 1;
+	case ACT_ZOOM_IN: zoom_by(2); return 1;
+	case ACT_ZOOM_OUT: zoom_by(0.5); return 1;
+	case ACT_ZOOM_FIT: zoom_fit(); return 1;
+	case ACT_ZOOM_MOUTH: zoom_mouth(); return 1;
+	case ACT_PAN:
+		fv.panning = !fv.panning;
+		tui_status(t, fv.panning ? "pan: hjkl move the view; g to move "
+		    "vertices again" : "hjkl move the vertex");
 		return 1;
 	case ACT_LEFT: move_vertex(t, -1, 0); return 1;
 	case ACT_RIGHT: move_vertex(t, 1, 0); return 1;
@@ -457,5 +644,6 @@ const struct screen_ops screen_face_ops = {
 	.draw = face_draw,
 	.key = face_key,
 	.leave = face_leave,
-	.hints = "n/p vertex  hjkl move  HJKL by 10  v preview  s save",
+	.hints = "n/p vertex  hjkl move  +/- zoom  0 fit  g pan  v preview  "
+	    "s save",
 };
