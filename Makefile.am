@@ -108,7 +108,7 @@ libavtui_a_SOURCES += tui/workbench.c tui/workbench.h tui/keys.c tui/keys.h \
 	tui/colour.c tui/colour.h tui/draw.c tui/draw.h tui/list.c tui/list.h \
 	tui/screen-data.c tui/screen-runs.c tui/screen-eval.c \
 	tui/screen-preview.c tui/screen-export.c tui/track.c tui/track.h \
-	tui/screen-face.c
+	tui/screen-face.c tui/view.c tui/view.h
 
 # --- the program ---
 bin_PROGRAMS = avanim

@@ -1,8 +1,9 @@
 #!/bin/sh
 # The Face view on a small mouth in a big photo, in tmux at 80x24: a
 # 1024 x 768 portrait whose mouth is 60 px wide opens zoomed to the
-# mouth; + - 0 m zoom, g pans; a vertex is selected (by key and by a
-# click), moved and saved at that zoom, and "show --json" has it moved.
+# mouth; + - 0 m zoom, g pans; a vertex is selected (by key), moved and
+# saved at that zoom, and "show --json" has it moved;
+# the Preview opens zoomed to the same mouth, 0 z p zoom and pan it.
 . "$top_srcdir/tests/lib.sh"
 PY=${PYTHON3_SYSTEM:-/usr/bin/python3}
 [ -x "$PY" ] && "$PY" -c 'import cv2, numpy' 2>/dev/null ||
@@ -15,6 +16,14 @@ av init
 av import face --image "$TMP/big.png" --fit "$1,$2,$3,$4" --lips "$5,$6" \
 	--name big
 expect_rc 0 "import the portrait by its mouth corners and lips"
+# A set with a track of its own (30 frames opening to h2 = 20), for the
+# Preview screen.
+awk 'BEGIN { for (f = 0; f < 30; f++) { s = ""; for (k = 0; k < 60; k++)
+	s = s (k ? "," : "") sprintf("%.3f", sin(f + k)); print s } }' >"$TMP/audio.csv"
+awk 'BEGIN { print "w,h1,h2"; for (f = 0; f < 30; f++) printf "0,0,%g\n", f * 20 / 29 }' \
+	>"$TMP/visual.csv"
+av import csv --audio "$TMP/audio.csv" --visual "$TMP/visual.csv" --name opening
+expect_rc 0 "import a set with a track of its own"
 av show big --json
 cp "$TMP/out" "$TMP/before.json"
 jq -r '.mesh.vertices[] | "\(.n) \(.x) \(.y)"' "$TMP/before.json" >"$TMP/before.xy" ||
@@ -23,7 +32,7 @@ jq -r '.mesh.vertices[] | "\(.n) \(.x) \(.y)"' "$TMP/before.json" >"$TMP/before.
 . "$top_srcdir/tests/tui-lib.sh"
 tui_start "\"$AVANIM\" -d \"$DB\" tui"
 wait_for 'big +1024x768' "Data lists the face"
-keys Enter
+keys 6
 # The view's heading: "WxH at X,Y  xZOOM", the part of the image shown.
 wait_for '[0-9]+x[0-9]+ at [0-9]+,[0-9]+ +x[0-9.]+' "the Face view opens zoomed"
 line=$(screen | grep -Eo '[0-9]+x[0-9]+ at [0-9]+,[0-9]+ +x[0-9.]+' | head -1)
@@ -65,9 +74,21 @@ wait_for 'save as face:' "s asks for a name"
 keys -l zoomed
 keys Enter
 wait_for 'saved as face zoomed' "the mesh edited at this zoom is saved"
+# The Preview on the same face opens zoomed to the mouth too.
 keys q
+wait_for 'big +1024x768' "q goes back to Data"
+keys 4
+wait_for 'own track on opening, face (big|zoomed)' "the Preview shows the set on a face"
+wait_for 'frame 0 of 30 .*[0-9]+x[0-9]+ at [0-9]+,[0-9]+ +x[0-9.]+' "the Preview opens zoomed to the mouth"
+keys 0
+wait_gone 'frame 0 of 30 .*[0-9]+x[0-9]+ at [0-9]+,[0-9]+ +x[0-9.]+' "0 shows the whole face"
+keys z p l
+wait_for 'PAN [0-9]+x[0-9]+ at' "z zooms to the mouth, p is pan mode"
+wait_for 'frame 0 of 30' "l in pan mode pans, the frame stays"
+keys p l
+wait_for 'frame 1 of 30' "p again: l steps a frame"
 keys q
-wait_exit "q q quits the workbench"
+wait_exit "q quits the workbench"
 
 av show zoomed --json
 expect_rc 0 "show zoomed"

@@ -15,11 +15,11 @@
 #include "frame.h"
 #include "keys.h"
 #include "mesh.h"
-#include "meshdraw.h"
 #include "meshfit.h"
 #include "rig.h"
 #include "store-face.h"
 #include "strlist.h"
+#include "view.h"
 #include "workbench.h"
 
 enum {
@@ -101,10 +101,7 @@ static struct {
 	char save_name[TUI_NAME_MAX];
 	int saving;		/* the name is being typed */
 	int img_y, img_x, img_cols, img_rows;	/* where the image is */
-	double zoom;		/* 1: the whole image in the view */
-	double cx, cy;		/* the view's middle, image pixels */
-	int view[4];		/* the part shown: x, y, width, height */
-	int panning;		/* hjkl move the view */
+	struct tui_view view;	/* the part of the image shown */
 } fv;
 
 #define NFACES ((int)fv.faces.n)
@@ -127,93 +124,6 @@ unload(void)
 		face_free(&fv.fc);
 	}
 	fv.loaded = 0;
-}
-
-/* The most the view enlarges: a pixel of the image over this many
- * cells' worth of pixels. */
-#define FACE_ZOOM_MAX 64
-
-/* The part of the image the view shows, from zoom and its middle:
- * whole pixels, inside the image. */
-static void
-view_box(void)
-{
-	int w = fv.fc.image.width, h = fv.fc.image.height;
-	int vw = (int)ceil(w / fv.zoom), vh = (int)ceil(h / fv.zoom);
-
-	vw = vw < 2 ? 2 : vw > w ? w : vw;
-	vh = vh < 2 ? 2 : vh > h ? h : vh;
-	fv.view[0] = (int)lround(fv.cx - vw / 2.0);
-	fv.view[1] = (int)lround(fv.cy - vh / 2.0);
-	fv.view[0] = fv.view[0] < 0 ? 0 : fv.view[0] + vw > w ? w - vw :
-	    fv.view[0];
-	fv.view[1] = fv.view[1] < 0 ? 0 : fv.view[1] + vh > h ? h - vh :
-	    fv.view[1];
-	fv.view[2] = vw;
-	fv.view[3] = vh;
-}
-
-static void
-zoom_fit(void)
-{
-	fv.zoom = 1;
-	fv.cx = fv.fc.image.width / 2.0;
-	fv.cy = fv.fc.image.height / 2.0;
-	view_box();
-}
-
-/* Zoom to the mouth: the box around the vertices the rig moves, with a
- * margin, fills the view. */
-static void
-zoom_mouth(void)
-{
-	int box[4];
-
-	meshdraw_mouth_box(&fv.mesh, &fv.rig, fv.fc.image.width,
-	    fv.fc.image.height, box);
-	fv.zoom = fmin((double)fv.fc.image.width / box[2],
-	    (double)fv.fc.image.height / box[3]);
-	fv.zoom = fv.zoom < 1 ? 1 : fv.zoom > FACE_ZOOM_MAX ? FACE_ZOOM_MAX :
-	    fv.zoom;
-	fv.cx = box[0] + box[2] / 2.0;
-	fv.cy = box[1] + box[3] / 2.0;
-	view_box();
-}
-
-/* Zoom by factor about the selected vertex. */
-static void
-zoom_by(double factor)
-{
-	fv.zoom *= factor;
-	fv.zoom = fv.zoom < 1 ? 1 : fv.zoom > FACE_ZOOM_MAX ? FACE_ZOOM_MAX :
-	    fv.zoom;
-	fv.cx = fv.mesh.xy[2 * fv.vertex];
-	fv.cy = fv.mesh.xy[2 * fv.vertex + 1];
-	view_box();
-}
-
-/* Move the view by a share of its size. */
-static void
-pan(double fx, double fy)
-{
-	fv.cx = fv.view[0] + fv.view[2] / 2.0 + fx * fv.view[2];
-	fv.cy = fv.view[1] + fv.view[3] / 2.0 + fy * fv.view[3];
-	view_box();
-}
-
-/* Keep the selected vertex in the view: the view follows it when it
- * goes out. */
-static void
-follow_vertex(void)
-{
-	double x = fv.mesh.xy[2 * fv.vertex], y = fv.mesh.xy[2 * fv.vertex + 1];
-
-	if (x >= fv.view[0] && x < fv.view[0] + fv.view[2] &&
-	    y >= fv.view[1] && y < fv.view[1] + fv.view[3])
-		return;
-	fv.cx = x;
-	fv.cy = y;
-	view_box();
 }
 
 /* Load face k and a copy of its mesh to edit. */
@@ -242,12 +152,11 @@ load(struct tui *t, int k)
 	}
 	fv.rig.scale = fv.fc.scale;
 	fv.loaded = 1;
-	fv.panning = 0;
 	/* A large photo opens on its mouth, which would be a few cells
 	 * of the whole. */
-	zoom_mouth();
-	if (fv.zoom < 3)
-		zoom_fit();
+	view_mouth(&fv.view, &fv.mesh, &fv.rig, fv.fc.image.width,
+	    fv.fc.image.height, 3);
+	fv.view.panning = 0;
 	snprintf(t->sel.face, sizeof t->sel.face, "%s", fv.fc.name);
 }
 
@@ -318,10 +227,8 @@ shown_image(struct tui *t, const double **xy)
 static void
 cell_of(double px, double py, int *row, int *col)
 {
-	*col = fv.img_x + (int)floor((px - fv.view[0] + 0.5) * fv.img_cols /
-	    fv.view[2]);
-	*row = fv.img_y + (int)floor((py - fv.view[1] + 0.5) * fv.img_rows /
-	    fv.view[3]);
+	view_cell(&fv.view, fv.img_y, fv.img_x, fv.img_cols, fv.img_rows, px,
+	    py, row, col);
 }
 
 static void
@@ -333,42 +240,6 @@ mark(double px, double py, enum colour_role role, const char *glyph)
 	if (r >= fv.img_y && r < fv.img_y + fv.img_rows && c >= fv.img_x &&
 	    c < fv.img_x + fv.img_cols)
 		draw_text(r, c, 1, role, "%s", glyph);
-}
-
-/* Draw the part fv.view of img with the mesh at xy into the image's
- * cells. */
-static void
-draw_view(struct tui *t, const struct image *img, const double *xy)
-{
-	struct image part;
-	struct averr err;
-	double *shifted;
-	int c = img->channels, *v = fv.view;
-
-	if (v[0] == 0 && v[1] == 0 && v[2] == img->width &&
-	    v[3] == img->height) {
-		draw_image(fv.img_y, fv.img_x, fv.img_cols, fv.img_rows, img,
-		    &fv.mesh, xy);
-		return;
-	}
-	shifted = malloc(sizeof *shifted * 2 * (size_t)fv.mesh.nverts);
-	if (shifted == NULL || image_init(&part, v[2], v[3], c, &err) != 0) {
-		free(shifted);
-		tui_error(t, "out of memory");
-		return;
-	}
-	for (int y = 0; y < v[3]; y++)
-		memcpy(part.px + (size_t)y * v[2] * c, img->px +
-		    ((size_t)(y + v[1]) * img->width + v[0]) * c,
-		    (size_t)v[2] * c);
-	for (int k = 0; k < fv.mesh.nverts; k++) {
-		shifted[2 * k] = xy[2 * k] - v[0];
-		shifted[2 * k + 1] = xy[2 * k + 1] - v[1];
-	}
-	draw_image(fv.img_y, fv.img_x, fv.img_cols, fv.img_rows, &part,
-	    &fv.mesh, shifted);
-	image_free(&part);
-	free(shifted);
 }
 
 static void
@@ -402,22 +273,22 @@ face_draw(struct tui *t, int top, int rows, int cols)
 		else
 			snprintf(mode, sizeof mode, "neutral mesh  (v previews "
 			    "the rig)");
-		if (fv.zoom > 1 || fv.panning)
-			snprintf(view, sizeof view, "%s%dx%d at %d,%d  x%.3g",
-			    fv.panning ? "PAN " : "", fv.view[2], fv.view[3],
-			    fv.view[0], fv.view[1], fv.zoom);
+		if (view_zoomed(&fv.view) || fv.view.panning)
+			view_describe(&fv.view, view, sizeof view);
 		draw_text(top + 2, 1, cols - 2, fv.preview ? COLOR_BUSY :
 		    COLOR_DIM, "%s", mode);
 		if (view[0] != '\0')
 			draw_text(top + 2, (int)strlen(mode) + 3,
-			    cols - 4 - (int)strlen(mode), fv.panning ?
+			    cols - 4 - (int)strlen(mode), fv.view.panning ?
 			    COLOR_BUSY : COLOR_NORMAL, "%s", view);
 	}
-	draw_fit(fv.view[2], fv.view[3], cols - 2, rows - 3, &fv.img_cols,
-	    &fv.img_rows);
+	draw_fit(fv.view.box[2], fv.view.box[3], cols - 2, rows - 3,
+	    &fv.img_cols, &fv.img_rows);
 	fv.img_y = top + 3;
 	fv.img_x = (cols - fv.img_cols) / 2;
-	draw_view(t, img, xy);
+	if (view_draw(&fv.view, fv.img_y, fv.img_x, fv.img_cols, fv.img_rows,
+	    img, &fv.mesh, xy) != 0)
+		tui_error(t, "out of memory");
 	/* The half-block rows are two pixels: cell_of works in cells. */
 	if (fv.bad_tri >= 0)
 		for (int k = 0; k < 3; k++) {
@@ -426,6 +297,14 @@ face_draw(struct tui *t, int top, int rows, int cols)
 			mark(xy[2 * u], xy[2 * u + 1], COLOR_BAD, "x");
 		}
 	mark(xy[2 * v], xy[2 * v + 1], COLOR_SELECTED, "+");
+}
+
+/* Keep the selected vertex in the view. */
+static void
+follow_vertex(void)
+{
+	view_follow(&fv.view, fv.mesh.xy[2 * fv.vertex],
+	    fv.mesh.xy[2 * fv.vertex + 1]);
 }
 
 /* Move the selected vertex by (dx, dy) pixels, unless that leaves the
@@ -469,6 +348,7 @@ move_vertex(struct tui *t, double dx, double dy)
 	follow_vertex();
 }
 
+
 /* Select the vertex nearest the clicked cell. */
 static void
 click_vertex(struct tui *t)
@@ -489,8 +369,8 @@ click_vertex(struct tui *t)
 	}
 	/* At a high zoom a vertex spans many cells: within three cells of
 	 * its own, or of its pixel's area. */
-	if (best >= 0 && far <= 9 + (double)fv.img_cols / fv.view[2] *
-	    fv.img_cols / fv.view[2])
+	if (best >= 0 && far <= 9 + (double)fv.img_cols / fv.view.box[2] *
+	    fv.img_cols / fv.view.box[2])
 		fv.vertex = best;
 }
 
@@ -569,16 +449,16 @@ face_key(struct tui *t, int action, int ch)
 	}
 	if (!fv.loaded)
 		return action == ACT_NEXT_FACE;
-	if (fv.panning)
+	if (fv.view.panning)
 		switch (action) {
-		case ACT_LEFT: pan(-0.125, 0); return 1;
-		case ACT_RIGHT: pan(0.125, 0); return 1;
-		case ACT_UP: pan(0, -0.125); return 1;
-		case ACT_DOWN: pan(0, 0.125); return 1;
-		case ACT_LEFT10: pan(-0.5, 0); return 1;
-		case ACT_RIGHT10: pan(0.5, 0); return 1;
-		case ACT_UP10: pan(0, -0.5); return 1;
-		case ACT_DOWN10: pan(0, 0.5); return 1;
+		case ACT_LEFT: view_pan(&fv.view, -0.125, 0); return 1;
+		case ACT_RIGHT: view_pan(&fv.view, 0.125, 0); return 1;
+		case ACT_UP: view_pan(&fv.view, 0, -0.125); return 1;
+		case ACT_DOWN: view_pan(&fv.view, 0, 0.125); return 1;
+		case ACT_LEFT10: view_pan(&fv.view, -0.5, 0); return 1;
+		case ACT_RIGHT10: view_pan(&fv.view, 0.5, 0); return 1;
+		case ACT_UP10: view_pan(&fv.view, 0, -0.5); return 1;
+		case ACT_DOWN10: view_pan(&fv.view, 0, 0.5); return 1;
 		default: break;
 		}
 	switch (action) {
@@ -590,13 +470,21 @@ face_key(struct tui *t, int action, int ch)
 		fv.vertex = (fv.vertex + fv.mesh.nverts - 1) % fv.mesh.nverts;
 		follow_vertex();
 		return 1;
-	case ACT_ZOOM_IN: zoom_by(2); return 1;
-	case ACT_ZOOM_OUT: zoom_by(0.5); return 1;
-	case ACT_ZOOM_FIT: zoom_fit(); return 1;
-	case ACT_ZOOM_MOUTH: zoom_mouth(); return 1;
+	case ACT_ZOOM_IN:
+	case ACT_ZOOM_OUT:
+		view_zoom(&fv.view, action == ACT_ZOOM_IN ? 2 : 0.5,
+		    fv.mesh.xy[2 * fv.vertex], fv.mesh.xy[2 * fv.vertex + 1]);
+		return 1;
+	case ACT_ZOOM_FIT:
+		view_fit(&fv.view, fv.fc.image.width, fv.fc.image.height);
+		return 1;
+	case ACT_ZOOM_MOUTH:
+		view_mouth(&fv.view, &fv.mesh, &fv.rig, fv.fc.image.width,
+		    fv.fc.image.height, 1);
+		return 1;
 	case ACT_PAN:
-		fv.panning = !fv.panning;
-		tui_status(t, fv.panning ? "pan: hjkl move the view; g to move "
+		fv.view.panning = !fv.view.panning;
+		tui_status(t, fv.view.panning ? "pan: hjkl move the view; g to move "
 		    "vertices again" : "hjkl move the vertex");
 		return 1;
 	case ACT_LEFT: move_vertex(t, -1, 0); return 1;

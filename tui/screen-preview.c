@@ -22,6 +22,7 @@
 #include "store-set.h"
 #include "run.h"
 #include "strlist.h"
+#include "view.h"
 #include "track.h"
 #include "frame.h"
 #include "workbench.h"
@@ -38,7 +39,12 @@ enum {
 	ACT_SET,
 	ACT_FACE,
 	ACT_MESH,
-	ACT_EXPORT
+	ACT_EXPORT,
+	ACT_ZOOM_IN,
+	ACT_ZOOM_OUT,
+	ACT_ZOOM_FIT,
+	ACT_ZOOM_MOUTH,
+	ACT_PAN
 };
 
 static const struct tui_key preview_keys[] = {
@@ -57,6 +63,13 @@ static const struct tui_key preview_keys[] = {
 	{ { 'f' }, ACT_FACE, "the next face" },
 	{ { 'm' }, ACT_MESH, "show or hide the mesh over the face" },
 	{ { 'x' }, ACT_EXPORT, "export this track (the Export screen)" },
+	{ { '+', '=' }, ACT_ZOOM_IN, "zoom in, twice as large" },
+	{ { '-' }, ACT_ZOOM_OUT, "zoom out, half as large" },
+	{ { '0' }, ACT_ZOOM_FIT, "the whole face (zoom to fit)" },
+	{ { 'z' }, ACT_ZOOM_MOUTH, "zoom to the mouth (as a large photo "
+	    "opens)" },
+	{ { 'p' }, ACT_PAN, "pan mode: hjkl and the arrows move the view, "
+	    "not the frame, until p again" },
 	{ { 0 }, 0, NULL }
 };
 
@@ -80,7 +93,9 @@ static struct {
 	double play_t0;		/* monotonic s when frame play_f0 showed */
 	int play_f0;
 	int loaded;
-} p;
+	struct tui_view view;	/* the part of the face shown, */
+	int view_face;		/* of this face (-1 none yet) */
+} p = { .view_face = -1 };
 
 /* How many sets, runs and faces there are to choose from. */
 #define NSETS ((int)p.sets.n)
@@ -156,11 +171,20 @@ setup_animation(struct tui *t)
 	struct averr err;
 
 	memset(&p.rig, 0, sizeof p.rig);
+	/* Another track or set on the same face keeps the view. */
+	if (p.view_face != p.face || p.view.w != p.fc.image.width ||
+	    p.view.h != p.fc.image.height)
+		view_fit(&p.view, p.fc.image.width, p.fc.image.height);
 	if (face_rig(&p.fc, p.fc.name, &p.rig, &err) != 0) {
 		tui_error(t, "%s: shown neutral", err.msg);
 		return;
 	}
 	p.rig.scale = p.fc.scale;
+	/* A large photo opens on its mouth. */
+	if (p.view_face != p.face)
+		view_mouth(&p.view, &p.fc.mesh, &p.rig, p.fc.image.width,
+		    p.fc.image.height, 3);
+	p.view_face = p.face;
 	memset(&o, 0, sizeof o);
 	o.interior = frame_default_interior(&p.rig);
 	if (frame_init(&p.fm, &p.fc.image, &p.fc.mesh, &p.rig, &o, p.fc.name,
@@ -364,10 +388,19 @@ preview_draw(struct tui *t, int top, int rows, int cols)
 		const struct image *img = face_at(p.track.rows > 0 ?
 		    &MATRIX_AT(&p.track, p.frame, 0) : neutral, &xy);
 
-		draw_fit(img->width, img->height, cols - 2, rows - tl - 3, &iw,
-		    &ih);
-		draw_image(y, (cols - iw) / 2, iw, ih, img, p.mesh_shown ?
-		    &p.fc.mesh : NULL, xy);
+		if (view_zoomed(&p.view) || p.view.panning) {
+			char view[64];
+
+			view_describe(&p.view, view, sizeof view);
+			draw_text(top + 1, cols - 1 - (int)strlen(view) > 45 ?
+			    cols - 1 - (int)strlen(view) : 45, cols - 46,
+			    p.view.panning ? COLOR_BUSY : COLOR_DIM, "%s", view);
+		}
+		draw_fit(p.view.box[2], p.view.box[3], cols - 2, rows - tl - 3,
+		    &iw, &ih);
+		if (view_draw(&p.view, y, (cols - iw) / 2, iw, ih, img,
+		    p.mesh_shown ? &p.fc.mesh : NULL, xy) != 0)
+			tui_error(t, "out of memory");
 	} else if (!p.face_loaded) {
 		draw_text(y + 1, 1, cols - 2, COLOR_DIM, "No face: import one "
 		    "with 'avanim import face'.");
@@ -409,7 +442,36 @@ static int
 preview_key(struct tui *t, int action, int ch)
 {
 	(void)ch;
+	if (p.view.panning && p.face_loaded)
+		switch (action) {
+		case ACT_STEP_BACK: view_pan(&p.view, -0.125, 0); return 1;
+		case ACT_STEP: view_pan(&p.view, 0.125, 0); return 1;
+		case ACT_UTT_PREV: view_pan(&p.view, 0, -0.125); return 1;
+		case ACT_UTT_NEXT: view_pan(&p.view, 0, 0.125); return 1;
+		default: break;
+		}
 	switch (action) {
+	case ACT_ZOOM_IN:
+	case ACT_ZOOM_OUT:
+		if (p.face_loaded)
+			view_zoom(&p.view, action == ACT_ZOOM_IN ? 2 : 0.5,
+			    p.view.box[0] + p.view.box[2] / 2.0,
+			    p.view.box[1] + p.view.box[3] / 2.0);
+		return 1;
+	case ACT_ZOOM_FIT:
+		if (p.face_loaded)
+			view_fit(&p.view, p.fc.image.width, p.fc.image.height);
+		return 1;
+	case ACT_ZOOM_MOUTH:
+		if (p.face_loaded && p.rig.nverts > 0)
+			view_mouth(&p.view, &p.fc.mesh, &p.rig,
+			    p.fc.image.width, p.fc.image.height, 1);
+		return 1;
+	case ACT_PAN:
+		p.view.panning = !p.view.panning;
+		tui_status(t, p.view.panning ? "pan: hjkl move the view; p to "
+		    "step frames again" : "hjkl step frames");
+		return 1;
 	case ACT_PLAY:
 		p.playing = !p.playing && p.track.rows > 0;
 		if (p.playing && p.frame >= (int)p.track.rows - 1)
