@@ -209,7 +209,8 @@ endif
 SH_TESTS += tests/e2e-render.sh
 # --- face tests ---
 SH_TESTS += tests/e2e-face.sh tests/e2e-face-ece417.sh tests/e2e-tui-face.sh \
-	tests/e2e-fit-auto.sh tests/e2e-tui-face-zoom.sh
+	tests/e2e-fit-auto.sh tests/e2e-tui-face-zoom.sh \
+	tests/e2e-face-open.sh
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-rig tests/test-warp tests/test-interior \
 	tests/test-meshdraw

@@ -19,6 +19,7 @@ struct import_opts {
 	const char *rig;
 	const char *fit;	/* face: "x1,y1,x2,y2", the mouth corners */
 	const char *lips;	/* face: "top,bottom" */
+	const char *inner;	/* face: "top,bottom", the inner lips */
 	double fps;
 	int has_silence;
 	double silence[2];

@@ -27,7 +27,7 @@ static int cmd_import_exec(struct cmd_ctx *, int, char **);
 enum { OPT_NAME = OPTDEF_LONG_ONLY, OPT_AUDIO, OPT_VISUAL, OPT_SILENCE,
     OPT_FPS, OPT_IMAGE, OPT_MESH, OPT_RIG, OPT_REPLACE, OPT_LABELS,
     OPT_COEFFS, OPT_CONTEXT, OPT_WINDOW, OPT_FIT, OPT_LIPS, OPT_CMN, OPT_FLOOR,
-    OPT_TRACK, OPT_TEXT, OPT_TEXT_FILE, OPT_PS_MODEL };
+    OPT_TRACK, OPT_TEXT, OPT_TEXT_FILE, OPT_PS_MODEL, OPT_INNER };
 
 static const struct optdef import_options[] = {
 	{ "name", OPT_NAME, "NAME", "the name (for mat, the prefix of "
@@ -65,6 +65,8 @@ static const struct optdef import_options[] = {
 	{ "fit", OPT_FIT, "X1,Y1,X2,Y2|auto", "face: place the template "
 	    "mesh (default the demo's drawn mouth) by the mouth corners, "
 	    "0-based pixels, or by the mouth found in the image (auto)" },
+	{ "inner", OPT_INNER, "TOP,BOTTOM", "face, with --fit: the y of the "
+	    "inner edges of the lips at the middle, for a mouth open at rest" },
 	{ "lips", OPT_LIPS, "TOP,BOTTOM", "face, with --fit: the y of the "
 	    "outer edge of the upper and lower lip at the middle" },
 	{ "rig", OPT_RIG, "FILE", "face: a rig file (default: the ece417 rig "
@@ -83,8 +85,9 @@ const struct cmd_entry cmd_import_entry = {
 	    "[--window SECONDS] [--cmn none|recording] [--floor DBFS] "
 	    "[--track phonetic [--text WORDS | --text-file F] "
 	    "[--ps-model DIR]] [--replace]\n"
-	    "face --image IMG (--mesh MESH | --fit X1,Y1,X2,Y2 [--mesh "
-	    "TEMPLATE]) [--lips TOP,BOTTOM] --name NAME [--rig FILE] "
+	    "face --image IMG (--mesh MESH | --fit X1,Y1,X2,Y2|auto [--mesh "
+	    "TEMPLATE]) [--lips TOP,BOTTOM] [--inner TOP,BOTTOM] --name NAME "
+	    "[--rig FILE] "
 	    "[--replace]",
 	.summary = "Import feature sets from a MAT-file, CSV files or speech "
 	    "recordings, or a face from an image and a mesh.",
@@ -125,6 +128,7 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 		case OPT_RIG: o->rig = p.arg; break;
 		case OPT_FIT: o->fit = p.arg; break;
 		case OPT_LIPS: o->lips = p.arg; break;
+		case OPT_INNER: o->inner = p.arg; break;
 		case OPT_REPLACE: o->replace = 1; break;
 		case OPT_LABELS:
 			o->labels = p.arg;
@@ -241,7 +245,8 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 	if (o->nfiles < 1)
 		return cmd_usage(&cmd_import_entry, "import wav takes one or "
 		    "more sound files");
-	if (o->audio || o->image || o->mesh || o->rig || o->fit || o->lips)
+	if (o->audio || o->image || o->mesh || o->rig || o->fit || o->lips ||
+	    o->inner)
 		return cmd_usage(&cmd_import_entry, "--audio, --image, --mesh "
 		    "and --rig are not for import wav");
 	if (o->labels != NULL && (o->labels[0] == '\0' ||
@@ -332,7 +337,7 @@ import_mat(struct cmd_ctx *ctx, const struct import_opts *o)
 		return cmd_usage(&cmd_import_entry, "import mat takes one "
 		    "MAT-file");
 	if (o->audio || o->visual || o->image || o->mesh || o->rig || o->fit ||
-	    o->lips || o->has_silence)
+	    o->lips || o->inner || o->has_silence)
 		return cmd_usage(&cmd_import_entry, "import mat takes only "
 		    "--name, --fps and --replace");
 	if (matfile_read_av(o->files[0], &av, &err) != 0)
@@ -397,7 +402,7 @@ import_csv(struct cmd_ctx *ctx, const struct import_opts *o)
 	if (o->nfiles != 0)
 		return cmd_usage(&cmd_import_entry, "import csv takes no file "
 		    "arguments: give the files with --audio and --visual");
-	if (o->image || o->mesh || o->rig || o->fit || o->lips)
+	if (o->image || o->mesh || o->rig || o->fit || o->lips || o->inner)
 		return cmd_usage(&cmd_import_entry, "--image, --mesh and --rig "
 		    "are for import face");
 	memset(&set, 0, sizeof set);
@@ -541,6 +546,10 @@ fit_face_auto(const struct face *f, const struct import_opts *o,
 	if (mouthfind(&f->image, o->image, &m, err) != 0)
 		return -1;
 	mouthfind_target(&m, &f->mesh, t->has_lips, t, &thickened);
+	if (m.has_inner && !t->has_inner) {
+		t->has_inner = 1;
+		memcpy(t->inner, m.inner, sizeof t->inner);
+	}
 	printf("found: face %d,%d %dx%d  corners %.0f,%.0f %.0f,%.0f  lips "
 	    "%.0f,%.0f", m.face[0], m.face[1], m.face[2], m.face[3],
 	    m.corner[0], m.corner[1], m.corner[2], m.corner[3], m.lips[0],
@@ -553,9 +562,12 @@ fit_face_auto(const struct face *f, const struct import_opts *o,
 		    "take, placed at %.0f,%.0f)\n", thickened == 3 ? "upper and "
 		    "lower" : thickened == 1 ? "upper" : "lower",
 		    thickened == 3 ? "s" : "", t->lips[0], t->lips[1]);
-	printf("(if it is off: --fit %.0f,%.0f,%.0f,%.0f "
-	    "--lips %.0f,%.0f with the right pixels)\n", m.corner[0], m.corner[1], m.corner[2], m.corner[3], t->lips[0],
+	printf("(if it is off: --fit %.0f,%.0f,%.0f,%.0f --lips %.0f,%.0f",
+	    m.corner[0], m.corner[1], m.corner[2], m.corner[3], t->lips[0],
 	    t->lips[1]);
+	if (t->has_inner)
+		printf(" --inner %.0f,%.0f", t->inner[0], t->inner[1]);
+	printf(" with the right pixels)\n");
 	return 0;
 }
 
@@ -588,6 +600,13 @@ import_face(struct cmd_ctx *ctx, const struct import_opts *o)
 		return cmd_usage(&cmd_import_entry, "--lips takes TOP,BOTTOM "
 		    "(pixels)");
 	target.has_lips = o->lips != NULL;
+	if (o->inner != NULL && o->fit == NULL)
+		return cmd_usage(&cmd_import_entry, "--inner needs --fit");
+	if (o->inner != NULL && meshfit_parse_numbers(o->inner, target.inner,
+	    2) != 0)
+		return cmd_usage(&cmd_import_entry, "--inner takes TOP,BOTTOM "
+		    "(pixels)");
+	target.has_inner = o->inner != NULL;
 	face_init(f);
 	memset(&rig, 0, sizeof rig);
 	p.replace = o->replace;

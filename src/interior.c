@@ -11,6 +11,10 @@
  * interior fades in. */
 #define INTERIOR_FADE_PX 1.0
 
+/* A neutral opening whose area is more than this share of the square of
+ * the mouth's width is the photo's own (a mouth open at rest). */
+#define INTERIOR_OPEN_AT_REST 0.04
+
 /* The teeth: no band thinner than TEETH_MIN_PX, and none at all unless
  * it spans TEETH_MIN_COLUMNS pixel columns, so a small opening never
  * shows specks of white. */
@@ -51,6 +55,28 @@ contour_of(const struct rig *r, const double *xy, double *poly)
 		poly[2 * k] = xy[2 * r->inner[k]];
 		poly[2 * k + 1] = xy[2 * r->inner[k] + 1];
 	}
+}
+
+/* The top and bottom of the contour poly (n points) at column x, in
+ * *top and *bottom; 0 when the column misses it. */
+static int
+contour_span(const double *poly, int n, double x, double *top, double *bottom)
+{
+	double t0 = 1e30, b0 = -1e30;
+
+	for (int k = 0; k < n; k++) {
+		const double *a = poly + 2 * k, *b = poly + 2 * ((k + 1) % n);
+		double y;
+
+		if ((a[0] > x) == (b[0] > x))
+			continue;
+		y = a[1] + (x - a[0]) / (b[0] - a[0]) * (b[1] - a[1]);
+		t0 = fmin(t0, y);
+		b0 = fmax(b0, y);
+	}
+	*top = t0;
+	*bottom = b0;
+	return t0 <= b0;
 }
 
 static int
@@ -142,6 +168,77 @@ cavity_colours(struct interior *in, const double lip[3])
 	}
 }
 
+/* Over the pixels inside the neutral opening poly0 of img: with hist,
+ * count their brightness into it; else add the colours of those whose
+ * brightness is from lo to hi into sum. The pixels counted. */
+static int
+opening_pixels(const struct interior *in, const struct image *img,
+    int *hist, int lo, int hi, double sum[3])
+{
+	int n = in->rig->ninner, c = img->channels, count = 0;
+	double x0 = 1e30, x1 = -1e30;
+
+	for (int k = 0; k < n; k++) {
+		x0 = fmin(x0, in->poly0[2 * k]);
+		x1 = fmax(x1, in->poly0[2 * k]);
+	}
+	for (int x = (int)ceil(fmax(x0, 0)); x <= x1 && x < img->width; x++) {
+		double top, bottom;
+
+		if (!contour_span(in->poly0, n, x, &top, &bottom))
+			continue;
+		for (int y = (int)ceil(fmax(top, 0)); y <= bottom &&
+		    y < img->height; y++) {
+			const uint8_t *p = img->px + ((size_t)y * img->width +
+			    x) * c;
+			int luma = c == 1 ? p[0] : (299 * p[0] + 587 * p[1] +
+			    114 * p[2]) / 1000;
+
+			if (hist != NULL) {
+				hist[luma]++;
+			} else if (luma >= lo && luma <= hi) {
+				for (int k = 0; k < 3; k++)
+					sum[k] += p[c == 1 ? 0 : k];
+			} else {
+				continue;
+			}
+			count++;
+		}
+	}
+	return count;
+}
+
+/* For a photo open at rest: the cavity's back the mean of the darkest
+ * quarter of the pixels inside its own opening, its edge halfway to the
+ * drawn edge, and the teeth the mean of the brightest quarter, so what
+ * the animation opens matches the mouth's own inside. */
+static void
+own_cavity_colours(struct interior *in, const struct image *img)
+{
+	int hist[256] = { 0 }, count, cut, seen = 0, taken;
+	double sum[3] = { 0, 0, 0 };
+
+	count = opening_pixels(in, img, hist, 0, 0, NULL);
+	if (count < 4)
+		return;
+	for (cut = 0; cut < 255 && (seen += hist[cut]) < count / 4; cut++)
+		;
+	taken = opening_pixels(in, img, NULL, 0, cut, sum);
+	if (taken > 0)
+		for (int k = 0; k < 3; k++) {
+			in->back[k] = sum[k] / taken;
+			in->edge[k] = 0.5 * in->back[k] + 0.5 * in->edge[k];
+		}
+	seen = 0;
+	for (cut = 255; cut > 0 && (seen += hist[cut]) < count / 4; cut--)
+		;
+	memset(sum, 0, sizeof sum);
+	taken = opening_pixels(in, img, NULL, cut, 255, sum);
+	if (taken > 0)
+		for (int k = 0; k < 3; k++)
+			in->teeth[k] = sum[k] / taken;
+}
+
 int
 interior_init(struct interior *in, enum interior_kind kind,
     const char *picture, const struct image *img, const struct mesh *m,
@@ -172,8 +269,19 @@ interior_init(struct interior *in, enum interior_kind kind,
 		x1 = fmax(x1, in->poly[2 * k]);
 	}
 	in->width0 = x1 - x0;
+	if (in->area0 > INTERIOR_OPEN_AT_REST * in->width0 * in->width0) {
+		in->poly0 = malloc((size_t)r->ninner * 2 * sizeof *in->poly0);
+		if (in->poly0 == NULL) {
+			interior_free(in);
+			return averr_set(err, "out of memory");
+		}
+		memcpy(in->poly0, in->poly, (size_t)r->ninner * 2 *
+		    sizeof *in->poly0);
+	}
 	lip_colour(img, m, r, lip);
 	cavity_colours(in, lip);
+	if (in->poly0 != NULL)
+		own_cavity_colours(in, img);
 	if (kind == INTERIOR_IMAGE && image_load(&in->picture, picture,
 	    err) != 0) {
 		interior_free(in);
@@ -186,28 +294,6 @@ interior_init(struct interior *in, enum interior_kind kind,
  * opening's left and right ends and its sloping edges are antialiased
  * as well as its top and bottom (which are exact per sample). */
 #define INTERIOR_SUBCOLUMNS 4
-
-/* The top and bottom of the contour poly (n points) at column x, in
- * *top and *bottom; 0 when the column misses it. */
-static int
-contour_span(const double *poly, int n, double x, double *top, double *bottom)
-{
-	double t0 = 1e30, b0 = -1e30;
-
-	for (int k = 0; k < n; k++) {
-		const double *a = poly + 2 * k, *b = poly + 2 * ((k + 1) % n);
-		double y;
-
-		if ((a[0] > x) == (b[0] > x))
-			continue;
-		y = a[1] + (x - a[0]) / (b[0] - a[0]) * (b[1] - a[1]);
-		t0 = fmin(t0, y);
-		b0 = fmax(b0, y);
-	}
-	*top = t0;
-	*bottom = b0;
-	return t0 <= b0;
-}
 
 /* The length of [a0, a1] inside [b0, b1] (0 when they miss). */
 static double
@@ -368,9 +454,26 @@ sample_colour(const struct interior *in, const struct cavity *cv, double x,
     int y, double top, double bottom, double sum[3])
 {
 	double cover = overlap(top, bottom, y - 0.5, y + 0.5), col[3];
-	double th, tcover;
+	double th, tcover, t0, b0;
 
-	if (cover <= 0)
+	/* A photo open at rest keeps its own opening: only the part of the
+	 * pixel outside it is the layer's, the teeth where the upper lip
+	 * rose above it, the cavity where the jaw dropped below. */
+	if (in->poly0 != NULL && in->kind == INTERIOR_DRAWN &&
+	    contour_span(in->poly0, in->rig->ninner, x, &t0, &b0)) {
+		double above = overlap(top, fmin(bottom, t0), y - 0.5, y + 0.5);
+		double below = overlap(fmax(top, b0), bottom, y - 0.5, y + 0.5);
+
+		cavity_colour(in, y, top, bottom, col);
+		for (int k = 0; k < 3; k++)
+			sum[k] += in->teeth[k] * above + col[k] * below;
+		return above + below;
+	}
+	if (in->poly0 != NULL && contour_span(in->poly0, in->rig->ninner, x,
+	    &t0, &b0))
+		cover -= overlap(fmax(top, t0), fmin(bottom, b0), y - 0.5,
+		    y + 0.5);
+	if (cover <= 1e-12)
 		return 0;
 	if (in->kind == INTERIOR_BLACK) {
 		return cover;
@@ -429,7 +532,9 @@ interior_draw(struct interior *in, const double *xy, const double *p,
 	/* The teeth show more as the upper lip rises. */
 	cv.th0 = 0.06 * in->width0 + 0.6 * (p[1] - r->neutral[1]) * r->scale;
 	cv.gap = fmax(0.004 * in->width0, 0.35);
-	cv.teeth = in->kind == INTERIOR_DRAWN &&
+	/* A photo open at rest shows its own teeth; what opens beyond them
+	 * is the cavity. */
+	cv.teeth = in->kind == INTERIOR_DRAWN && in->poly0 == NULL &&
 	    teeth_extent(in, &cv, x0, x1);
 	for (int x = x0; x <= x1; x++) {
 		double top[INTERIOR_SUBCOLUMNS], bottom[INTERIOR_SUBCOLUMNS];
@@ -475,5 +580,6 @@ interior_free(struct interior *in)
 {
 	image_free(&in->picture);
 	free(in->poly);
-	in->poly = NULL;
+	free(in->poly0);
+	in->poly = in->poly0 = NULL;
 }

@@ -21,12 +21,18 @@ enum interior_kind {
  * inside of the lips, the teeth), and the picture for INTERIOR_IMAGE
  * (owned). The layer shows in proportion to how far the opening's area
  * has grown past the neutral one, so a neutral frame is untouched.
+ * A face whose mouth is open at rest (its neutral inner lips apart by
+ * more than INTERIOR_OPEN_AT_REST of the width) keeps its own teeth and
+ * cavity there: the layer covers only what the animation opens beyond
+ * the neutral opening.
  */
 struct interior {
 	enum interior_kind kind;
 	const struct rig *rig;		/* borrowed: inner, scale, neutral */
 	int channels;
 	double area0;			/* the neutral opening's area, px^2 */
+	double *poly0;			/* the neutral opening, when the photo
+					 * shows one (open at rest): kept */
 	double width0;			/* the neutral mouth width, px */
 	double back[3], edge[3], teeth[3];
 	struct image picture;

@@ -14,7 +14,10 @@
 /* The ece417 vertices the fit uses, 0-based: the corners, the outer
  * upper middle, the two outer lower vertices around the middle. */
 enum { FIT_LCORNER = 0, FIT_RCORNER = 6, FIT_UMID = 3, FIT_LMID_A = 8,
-    FIT_LMID_B = 9, FIT_FIXED_FIRST = 11, FIT_FIXED_LAST = 22 };
+    FIT_LMID_B = 9, FIT_FIXED_FIRST = 11, FIT_FIXED_LAST = 22,
+    FIT_INNER_UP_FIRST = 23, FIT_INNER_UP_MID = 25, FIT_INNER_UP_LAST = 27,
+    FIT_INNER_LOW_FIRST = 28, FIT_INNER_LOW_MID = 30,
+    FIT_INNER_LOW_LAST = 32 };
 
 int
 meshfit_parse_numbers(const char *text, double *out, int n)
@@ -88,6 +91,38 @@ lip_stretch(const double *xy, const struct frame *a, const struct frame *b,
 	 * the point of it at height y is t = (y - cy) / ny along it. */
 	stretch[0] = (t->lips[0] - b->cy) / b->ny / (ratio * vu);
 	stretch[1] = (t->lips[1] - b->cy) / b->ny / (ratio * vl);
+}
+
+/* Open the inner lips of the fitted xy (on the frame b) so that their
+ * middles are at the target's inner heights; each inner vertex moves
+ * along the normal by its middle's move times a share that is 1 at the
+ * middle of the mouth and 0 at the corners. */
+static void
+open_inner(double *xy, const struct frame *b, const struct fit_target *t)
+{
+	static const int first[2] = { FIT_INNER_UP_FIRST, FIT_INNER_LOW_FIRST };
+	static const int mid[2] = { FIT_INNER_UP_MID, FIT_INNER_LOW_MID };
+	static const int last[2] = { FIT_INNER_UP_LAST, FIT_INNER_LOW_LAST };
+
+	for (int side = 0; side < 2; side++) {
+		const double *m = xy + 2 * mid[side];
+		double w_now = (m[0] - b->cx) * b->nx + (m[1] - b->cy) * b->ny;
+		double u_mid = (m[0] - b->cx) * b->ex + (m[1] - b->cy) * b->ey;
+		/* The point of the normal through the middle vertex at
+		 * height y. */
+		double w_want = (t->inner[side] - m[1]) / b->ny + w_now;
+		double move = w_want - w_now;
+
+		for (int v = first[side]; v <= last[side]; v++) {
+			double u = (xy[2 * v] - b->cx) * b->ex +
+			    (xy[2 * v + 1] - b->cy) * b->ey - u_mid;
+			double share = 1 - 4 * u * u / (b->len * b->len);
+
+			share = share < 0 ? 0 : share;
+			xy[2 * v] += move * share * b->nx;
+			xy[2 * v + 1] += move * share * b->ny;
+		}
+	}
 }
 
 /* Of triangle tri's vertices, the one farthest from the corners' line
@@ -179,6 +214,15 @@ meshfit_place(const struct mesh *tmpl, const struct rig *r,
 			w *= w < 0 ? stretch[0] : stretch[1];
 		out->xy[2 * v] = b.cx + u * b.ex + w * b.nx;
 		out->xy[2 * v + 1] = b.cy + u * b.ey + w * b.ny;
+	}
+	if (t->has_inner) {
+		if (!(t->inner[0] < t->inner[1])) {
+			mesh_free(out);
+			return averr_set(err, "%s: the inner upper lip (%g) "
+			    "must be above the inner lower lip (%g)", name,
+			    t->inner[0], t->inner[1]);
+		}
+		open_inner(out->xy, &b, t);
 	}
 	if (check_fit(tmpl, r, out, &b, width, height, name, err) != 0) {
 		mesh_free(out);

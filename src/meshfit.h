@@ -15,6 +15,9 @@ struct fit_target {
 	double corner[4];	/* x1, y1, x2, y2 */
 	int has_lips;
 	double lips[2];		/* top, bottom */
+	int has_inner;
+	double inner[2];	/* the inner-lip edges at the middle (a mouth
+				 * open at rest): top, bottom */
 };
 
 /*

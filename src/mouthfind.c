@@ -16,6 +16,7 @@
  * robust spread (mostly the skin's). */
 struct lip_hue {
 	const float *hue;
+	const float *luma;		/* the brightness, blurred */
 	int w, h;
 	double median, spread;
 };
@@ -110,7 +111,7 @@ blur3(const float *v, float *out, int w, int h)
  */
 static float *
 mouth_score(const struct image *img, const struct region *r, float *scratch,
-    float **hue, double *hue_median, double *hue_spread)
+    float **hue, float **luma_out, double *hue_median, double *hue_spread)
 {
 	int w = region_width(r), h = r->y1 - r->y0;
 	size_t n = (size_t)w * h;
@@ -146,7 +147,7 @@ mouth_score(const struct image *img, const struct region *r, float *scratch,
 
 		out[i] = (float)sqrt(zp * zp + 0.25 * zl * zl);
 	}
-	free(luma);
+	*luma_out = luma;
 	*hue = ph;
 	*hue_median = mp;
 	*hue_spread = sp;
@@ -467,6 +468,60 @@ refine_edge(const struct lip_hue *lh, int x, double edge, int step, int reach)
 	return edge;
 }
 
+/* The brightness of row y, averaged over columns x - 1 .. x + 1. */
+static double
+luma_at(const struct lip_hue *lh, int x, int y)
+{
+	double s = 0;
+	int n = 0;
+
+	for (int xx = x - 1; xx <= x + 1; xx++)
+		if (xx >= 0 && xx < lh->w) {
+			s += lh->luma[y * lh->w + xx];
+			n++;
+		}
+	return s / n;
+}
+
+/*
+ * The opening of a mouth open at rest, at column x between the lips'
+ * outer edges out->lips (region rows): the longest run of rows that are
+ * not lip, neither as red as the upper lip (the teeth are paler) nor
+ * half as bright (the cavity is darker), at least 2 rows and inside
+ * both lips. Sets out->has_inner and out->inner.
+ */
+static void
+find_opening(const struct lip_hue *lh, int x, struct mouth_found *out)
+{
+	int y0 = (int)ceil(out->lips[0]), y1 = (int)floor(out->lips[1]);
+	int third = y0 + (y1 - y0) / 3, peak = y0, run = 0, best = 0, end = 0;
+	double red, dark;
+
+	out->has_inner = 0;
+	if (y1 - y0 < 5 || y0 < 0 || y1 > lh->h)
+		return;
+	for (int y = y0; y <= third; y++)
+		if (hue_at(lh, x, y) > hue_at(lh, x, peak))
+			peak = y;
+	red = (lh->median + hue_at(lh, x, peak)) / 2;
+	dark = luma_at(lh, x, peak) / 2;
+	for (int y = peak + 1; y < y1; y++) {
+		int lip = hue_at(lh, x, y) >= red && luma_at(lh, x, y) >= dark;
+
+		run = lip ? 0 : run + 1;
+		if (run > best) {
+			best = run;
+			end = y;
+		}
+	}
+	/* The run must leave lip below it, as above. */
+	if (best < 2 || end >= y1 - 1)
+		return;
+	out->has_inner = 1;
+	out->inner[0] = end - best + 0.5;
+	out->inner[1] = end + 0.5;
+}
+
 /* The mouth in the labelled region: the corners at the extreme columns
  * of label l, the lips at the middle column, in image pixels. */
 static int
@@ -504,6 +559,7 @@ measure_mouth(const int *lab, const float *ph, const struct lip_hue *lh,
 		out->lips[1] = refine_edge(lh, (xl + xr) / 2, out->lips[1], 1,
 		    reach);
 	}
+	find_opening(lh, (xl + xr) / 2, out);
 	out->lips[0] += r->y0;
 	out->lips[1] += r->y0;
 	if (out->has_inner) {
@@ -534,7 +590,7 @@ mouthfind_in_face(const struct image *img, const int face[4],
     const char *name, struct mouth_found *out, struct averr *err)
 {
 	struct region r;
-	float *ph = NULL, *vals = NULL, *hue = NULL;
+	float *ph = NULL, *vals = NULL, *hue = NULL, *luma = NULL;
 	struct lip_hue lh;
 	uint8_t *mask = NULL, *tmp = NULL;
 	int *lab = NULL, *stack = NULL, w, h, l, rc = -1, rad;
@@ -556,9 +612,10 @@ mouthfind_in_face(const struct image *img, const int face[4],
 		return averr_set(err, "%s: the face is too small to find its "
 		    "mouth", name);
 	vals = malloc(sizeof *vals * (size_t)w * h);
-	ph = vals != NULL ? mouth_score(img, &r, vals, &hue, &lh.median,
-	    &lh.spread) : NULL;
+	ph = vals != NULL ? mouth_score(img, &r, vals, &hue, &luma,
+	    &lh.median, &lh.spread) : NULL;
 	lh.hue = hue;
+	lh.luma = luma;
 	lh.w = w;
 	lh.h = h;
 	mask = malloc((size_t)w * h);
@@ -613,6 +670,7 @@ mouthfind_in_face(const struct image *img, const int face[4],
 done:
 	free(ph);
 	free(hue);
+	free(luma);
 	free(mask);
 	free(tmp);
 	free(lab);

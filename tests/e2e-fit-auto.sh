@@ -100,6 +100,23 @@ av import face --image "$TMP/small.png" --fit auto --name small
 expect_rc 0 "import face --fit auto with a 60 px mouth"
 check_found "60 px mouth" "$(cat "$TMP/small.txt")"
 
+# A mouth open at rest: the opening between the lips is found and the
+# inner lips placed on it.
+"$PY" "$PORTRAIT" "$TMP/open.png" 512 512 256 256 2.0 open >"$TMP/open.txt" ||
+	fail "draw the open portrait"
+av import face --image "$TMP/open.png" --fit auto --name open
+expect_rc 0 "import face --fit auto on a mouth open at rest"
+set -- $(cat "$TMP/open.txt")
+check_found "open mouth" "$1 $2 $3 $4 $5 $6"
+found=$(sed -n 's/.*  open \([0-9.]*\),\([0-9.]*\) .*/\1 \2/p' "$TMP/out")
+set -- $found $7 $8
+if [ -n "$found" ] && near "$1" "$3" 3 && near "$2" "$4" 3; then
+	pass "the opening found ($1, $2) is within 3 px of the drawn one ($3, $4)"
+else
+	fail "the opening found: '${found}', drawn at $3, $4"
+fi
+expect_out '--inner [0-9]+,[0-9]+ with the right pixels' "it says how to correct the inner lips"
+
 # No face: one line, exit 1, nothing imported.
 "$PY" "$PORTRAIT" "$TMP/none.png" 512 512 none || fail "draw the empty picture"
 expect_refused "none\.png: no face found" "no face" import face --image "$TMP/none.png" --fit auto --name none

@@ -21,7 +21,7 @@ def background(w, h):
     return img
 
 
-def draw_face(img, cx, cy, s):
+def draw_face(img, cx, cy, s, open_mouth=False):
     aa = cv2.LINE_AA
 
     def p(v):
@@ -50,8 +50,26 @@ def draw_face(img, cx, cy, s):
     lower = [[cx + hw, my], [cx + hw // 2, my + p(10)], [cx, bottom],
              [cx - hw // 2, my + p(10)], [cx - hw, my]]
     cv2.fillPoly(img, [np.array(upper + lower, np.int32)], (80, 70, 170), aa)
-    cv2.line(img, (cx - hw, my), (cx + hw, my), (50, 40, 110),
-             max(1, int(1.5 * s)), aa)
+    inner = None
+    if open_mouth:
+        # The opening: a lens from corner to corner, its upper teeth a
+        # band under the upper lip.
+        itop, ibottom = my - p(2), my + p(6)
+        lens = [[cx - hw + p(4), my]] + \
+            [[cx + k * p(4), itop + abs(k) * p(0.25)] for k in range(-5, 6)] + \
+            [[cx + hw - p(4), my]] + \
+            [[cx - k * p(4), ibottom - abs(k) * p(0.7)] for k in range(-5, 6)]
+        mask = np.zeros(img.shape[:2], np.uint8)
+        cv2.fillPoly(mask, [np.array(lens, np.int32)], 255, aa)
+        dark = np.zeros_like(img)
+        dark[:] = (35, 30, 55)
+        dark[itop:itop + p(3), :] = (225, 230, 235)
+        a = mask.astype(np.float32)[..., None] / 255
+        img[:] = (img * (1 - a) + dark * a).astype(np.uint8)
+        inner = (itop, ibottom)
+    else:
+        cv2.line(img, (cx - hw, my), (cx + hw, my), (50, 40, 110),
+                 max(1, int(1.5 * s)), aa)
     # The shadows of the eye sockets and under the nose, as light makes
     # them on a face.
     shade = np.zeros(img.shape[:2], np.float32)
@@ -62,7 +80,7 @@ def draw_face(img, cx, cy, s):
     shade = cv2.GaussianBlur(shade, (0, 0), 8 * s)
     img[:] = (img.astype(np.float32) * (1 - 0.35 * shade[..., None])).clip(
         0, 255).astype(np.uint8)
-    return (cx - hw, my, cx + hw, my, top, bottom)
+    return (cx - hw, my, cx + hw, my, top, bottom) + (inner or ())
 
 
 def main():
@@ -71,7 +89,8 @@ def main():
     mouth = None
     if sys.argv[4] != "none":
         cx, cy, s = int(sys.argv[4]), int(sys.argv[5]), float(sys.argv[6])
-        mouth = draw_face(img, cx, cy, s)
+        mouth = draw_face(img, cx, cy, s, len(sys.argv) > 7 and
+                          sys.argv[7] == "open")
         img = cv2.GaussianBlur(img, (0, 0), 1.2 * s)
     cv2.imwrite(out, img)
     if mouth:
