@@ -73,6 +73,7 @@ libavcore_a_SOURCES += src/phonetic.c src/phonetic.h src/cues.c src/cues.h \
 libavstore_a_CFLAGS = $(BASE_CFLAGS) $(SQLITE_CFLAGS)
 libavstore_a_SOURCES = \
 	db/store.c db/store.h db/store-internal.h \
+	db/store-tx.c db/store-dump.c db/store-check.c db/store-names.c \
 	db/schema.c \
 	db/store-set.c db/store-set.h db/store-face.c db/store-face.h
 # --- training store ---

@@ -25,6 +25,11 @@ int store_fail(struct store *st, struct averr *err, const char *what);
 int store_prepare(struct store *st, sqlite3_stmt **stmt, const char *sql,
     struct averr *err);
 
+/* Run sql (one or more statements, no rows wanted); on failure fill err
+ * with "PATH: WHAT: sqlite's message". */
+int store_exec(struct store *st, const char *sql, const char *what,
+    struct averr *err);
+
 /* Step a statement that returns no rows, then finalize it. */
 int store_step_done(struct store *st, sqlite3_stmt *stmt, const char *what,
     struct averr *err);

@@ -1,0 +1,262 @@
+/* store-names.c: names (resolving, suggesting, deleting, refusing a
+ * second import) and reading rows into lists. */
+#include "config.h"
+
+#include "store.h"
+#include "store-internal.h"
+
+#include "text.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "suggest.h"
+#include "vec.h"
+
+/* Refuse a second import of the same file under the same name, and a
+ * different one without replace; delete the old one with replace. */
+int
+store_check_existing(struct store *st, const char *table, const char *name,
+    const char *sha256, int replace, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	char sql[128];
+	int64_t id = 0;
+	char *old_sha = NULL;
+
+	if (name_check(name, strcmp(table, "face") == 0 ? "face name" :
+	    "set name", err) != 0)
+		return -1;
+	snprintf(sql, sizeof sql, "SELECT id, sha256 FROM %s WHERE name = ?",
+	    table);
+	if (store_prepare(st, &stmt, sql, err) != 0)
+		return -1;
+	store_bind_text(stmt, 1, name);
+	if (sqlite3_step(stmt) == SQLITE_ROW) {
+		id = sqlite3_column_int64(stmt, 0);
+		old_sha = store_column_strdup(stmt, 1);
+	}
+	sqlite3_finalize(stmt);
+	if (id == 0)
+		return 0;
+	if (!replace) {
+		int same = old_sha != NULL && sha256 != NULL &&
+		    sha256[0] != '\0' && strcmp(old_sha, sha256) == 0;
+
+		free(old_sha);
+		if (same)
+			return averr_set(err, "'%s' is already imported from "
+			    "this file (same sha256); use --replace to import "
+			    "it again", name);
+		return averr_set(err, "a %s named '%s' exists already; choose "
+		    "another name or use --replace", strcmp(table, "face") == 0
+		    ? "face" : "set", name);
+	}
+	free(old_sha);
+	snprintf(sql, sizeof sql, "DELETE FROM %s WHERE id = ?", table);
+	if (store_prepare(st, &stmt, sql, err) != 0)
+		return -1;
+	sqlite3_bind_int64(stmt, 1, id);
+	return store_step_done(st, stmt, "cannot replace", err);
+}
+
+static const struct {
+	enum store_kind kind;
+	const char *word;
+	const char *lookup;	/* id by name */
+	const char *remove;
+} kinds[] = {
+	{ STORE_SET, "set", "SELECT id FROM featureset WHERE name = ?",
+	  "DELETE FROM featureset WHERE id = ?" },
+	{ STORE_FACE, "face", "SELECT id FROM face WHERE name = ?",
+	  "DELETE FROM face WHERE id = ?" },
+	{ STORE_RUN, "run", "SELECT id FROM run WHERE name = ?",
+	  "DELETE FROM run WHERE id = ?" },
+	{ STORE_EVAL, "eval", "SELECT id FROM evaluation WHERE name = ? OR "
+	  "('eval-' || id) = ?1", "DELETE FROM evaluation WHERE id = ?" },
+	{ STORE_EXPORT, "export", "SELECT id FROM export WHERE "
+	  "('export-' || id) = ? OR path = ?1",
+	  "DELETE FROM export WHERE id = ?" },
+};
+#define NKINDS ((int)(sizeof kinds / sizeof kinds[0]))
+
+const char *
+store_kind_name(enum store_kind kind)
+{
+	for (int k = 0; k < NKINDS; k++)
+		if (kinds[k].kind == kind)
+			return kinds[k].word;
+	return "object";
+}
+
+/* The kind a "kind:" prefix of name names, or -1; *bare is the rest. */
+static int
+prefix_kind(const char *name, const char **bare)
+{
+	const char *colon = strchr(name, ':');
+
+	*bare = name;
+	if (colon == NULL)
+		return -1;
+	for (int k = 0; k < NKINDS; k++) {
+		size_t wl = strlen(kinds[k].word);
+
+		if ((size_t)(colon - name) == wl &&
+		    strncmp(name, kinds[k].word, wl) == 0) {
+			*bare = colon + 1;
+			return k;
+		}
+	}
+	return -1;	/* a name that merely has a colon */
+}
+
+int
+store_rows(sqlite3_stmt *stmt, void *list, size_t *n, size_t elem,
+    void (*read)(sqlite3_stmt *stmt, void *row), struct averr *err)
+{
+	size_t cap = 0;
+	char *rows;
+
+	*n = 0;
+	memcpy(&rows, list, sizeof rows);
+	while (sqlite3_step(stmt) == SQLITE_ROW) {
+		if (vec_grow(&rows, &cap, *n + 1, elem, 16) != 0) {
+			sqlite3_finalize(stmt);
+			memcpy(list, &rows, sizeof rows);
+			return averr_set(err, "out of memory");
+		}
+		read(stmt, rows + *n * elem);
+		(*n)++;
+	}
+	sqlite3_finalize(stmt);
+	memcpy(list, &rows, sizeof rows);
+	return 0;
+}
+
+int
+store_list(struct store *st, const char *sql, void *list, size_t *n,
+    size_t elem, void (*read)(sqlite3_stmt *stmt, void *row),
+    void (*free_row)(void *row), struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	char *rows = NULL;
+
+	memcpy(list, &rows, sizeof rows);
+	*n = 0;
+	if (store_prepare(st, &stmt, sql, err) != 0)
+		return -1;
+	if (store_rows(stmt, list, n, elem, read, err) == 0)
+		return 0;
+	memcpy(&rows, list, sizeof rows);
+	store_rows_free(rows, *n, elem, free_row);
+	rows = NULL;
+	memcpy(list, &rows, sizeof rows);
+	*n = 0;
+	return -1;
+}
+
+void
+store_rows_free(void *rows, size_t n, size_t elem, void (*free_row)(void *row))
+{
+	for (size_t k = 0; rows != NULL && k < n; k++)
+		free_row((char *)rows + k * elem);
+	free(rows);
+}
+
+int
+store_no_such(struct store *st, const char *what, const char *sql,
+    const char *name, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	struct suggest s;
+	struct averr ignored;
+
+	suggest_init(&s, name);
+	if (store_prepare(st, &stmt, sql, &ignored) == 0) {
+		while (sqlite3_step(stmt) == SQLITE_ROW) {
+			const unsigned char *t = sqlite3_column_text(stmt, 0);
+
+			if (t != NULL)
+				suggest_offer(&s, (const char *)t);
+		}
+		sqlite3_finalize(stmt);
+	}
+	if (suggest_best(&s) != NULL)
+		return averr_set(err, "no %s named '%s'; did you mean %s?",
+		    what, name, suggest_best(&s));
+	return averr_set(err, "no %s named '%s'", what, name);
+}
+
+int
+store_resolve(struct store *st, const char *name, enum store_kind *kind,
+    int64_t *id, struct averr *err)
+{
+	const char *bare;
+	int only = prefix_kind(name, &bare), found = 0;
+
+	*kind = STORE_NONE;
+	*id = 0;
+	for (int k = 0; k < NKINDS; k++) {
+		int64_t got;
+
+		if (only >= 0 && k != only)
+			continue;
+		if (store_query_int(st, kinds[k].lookup, bare, &got, err) != 0)
+			return -1;
+		if (got == 0)
+			continue;
+		if (found)
+			return averr_set(err, "'%s' names both a %s and a %s: "
+			    "say %s:%s or %s:%s", name, store_kind_name(*kind),
+			    kinds[k].word, store_kind_name(*kind), name,
+			    kinds[k].word, name);
+		found = 1;
+		*kind = kinds[k].kind;
+		*id = got;
+	}
+	if (!found)
+		return store_no_such(st, "set, face, run or evaluation",
+		    "SELECT name FROM featureset UNION ALL SELECT name FROM "
+		    "face UNION ALL SELECT name FROM run", name, err);
+	return 0;
+}
+
+/* A run that is training is not deleted under its trainer's feet. */
+static int
+refuse_running(struct store *st, int64_t id, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	int rc = 0;
+
+	if (store_prepare(st, &stmt, "SELECT name, pid FROM run WHERE id = ? "
+	    "AND status = 'running'", err) != 0)
+		return -1;
+	sqlite3_bind_int64(stmt, 1, id);
+	if (sqlite3_step(stmt) == SQLITE_ROW)
+		rc = averr_set(err, "run '%s' is training (pid %lld): stop it "
+		    "first, or use delete --force, which stops it",
+		    (const char *)sqlite3_column_text(stmt, 0),
+		    (long long)sqlite3_column_int64(stmt, 1));
+	sqlite3_finalize(stmt);
+	return rc;
+}
+
+int
+store_delete(struct store *st, enum store_kind kind, int64_t id,
+    struct averr *err)
+{
+	sqlite3_stmt *stmt;
+
+	if (kind == STORE_RUN && refuse_running(st, id, err) != 0)
+		return -1;
+	for (int k = 0; k < NKINDS; k++) {
+		if (kinds[k].kind != kind)
+			continue;
+		if (store_prepare(st, &stmt, kinds[k].remove, err) != 0)
+			return -1;
+		sqlite3_bind_int64(stmt, 1, id);
+		return store_step_done(st, stmt, "cannot delete", err);
+	}
+	return averr_set(err, "cannot delete an object of unknown kind");
+}
