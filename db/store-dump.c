@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "strlist.h"
 #include "vec.h"
 
 struct strbuf {
@@ -40,75 +41,81 @@ fnv1a(const unsigned char *p, int n)
 	return h;
 }
 
+/* Add one row of a table to the dump (a store_each row function). */
+static int
+dump_row(sqlite3_stmt *stmt, void *arg, struct averr *err)
+{
+	struct strbuf *b = arg;
+	int ncol = sqlite3_column_count(stmt);
+	char cell[128];
+
+	for (int c = 0; c < ncol; c++) {
+		const char *txt;
+
+		switch (sqlite3_column_type(stmt, c)) {
+		case SQLITE_NULL:
+			snprintf(cell, sizeof cell, "NULL");
+			txt = cell;
+			break;
+		case SQLITE_BLOB:
+			snprintf(cell, sizeof cell, "blob:%d:%016llx",
+			    sqlite3_column_bytes(stmt, c),
+			    fnv1a(sqlite3_column_blob(stmt, c),
+			    sqlite3_column_bytes(stmt, c)));
+			txt = cell;
+			break;
+		default:
+			txt = (const char *)sqlite3_column_text(stmt, c);
+			if (txt == NULL)
+				return averr_set(err, "out of memory");
+		}
+		if ((c > 0 && sb_add(b, "|", 1) != 0) ||
+		    sb_add(b, txt, strlen(txt)) != 0)
+			return averr_set(err, "out of memory");
+	}
+	if (sb_add(b, "\n", 1) != 0)
+		return averr_set(err, "out of memory");
+	return 0;
+}
+
 static int
 dump_table(struct store *st, const char *table, struct strbuf *b,
     struct averr *err)
 {
 	sqlite3_stmt *stmt;
-	char sql[128], cell[128];
+	char sql[128];
 
 	snprintf(sql, sizeof sql, "SELECT * FROM \"%s\" ORDER BY 1, 2", table);
 	if (store_prepare(st, &stmt, sql, err) != 0)
 		return -1;
-	sb_add(b, "table ", 6);
-	sb_add(b, table, strlen(table));
-	sb_add(b, "\n", 1);
-	while (sqlite3_step(stmt) == SQLITE_ROW) {
-		int ncol = sqlite3_column_count(stmt);
-
-		for (int c = 0; c < ncol; c++) {
-			const char *txt;
-
-			switch (sqlite3_column_type(stmt, c)) {
-			case SQLITE_NULL:
-				snprintf(cell, sizeof cell, "NULL");
-				txt = cell;
-				break;
-			case SQLITE_BLOB:
-				snprintf(cell, sizeof cell, "blob:%d:%016llx",
-				    sqlite3_column_bytes(stmt, c),
-				    fnv1a(sqlite3_column_blob(stmt, c),
-				    sqlite3_column_bytes(stmt, c)));
-				txt = cell;
-				break;
-			default:
-				txt = (const char *)sqlite3_column_text(stmt,
-				    c);
-			}
-			if (c > 0)
-				sb_add(b, "|", 1);
-			sb_add(b, txt, strlen(txt));
-		}
-		sb_add(b, "\n", 1);
+	if (sb_add(b, "table ", 6) != 0 || sb_add(b, table,
+	    strlen(table)) != 0 || sb_add(b, "\n", 1) != 0) {
+		sqlite3_finalize(stmt);
+		return averr_set(err, "out of memory");
 	}
-	sqlite3_finalize(stmt);
-	return 0;
+	return store_each(st, stmt, "cannot dump the store", dump_row, b, err);
 }
 
 int
 store_dump(struct store *st, char **out, struct averr *err)
 {
 	struct strbuf b = { NULL, 0, 0 };
-	sqlite3_stmt *stmt;
-	char *names[64];
-	int n = 0, rc = 0;
+	struct strlist tables = STRLIST_INIT;
+	int rc;
 
 	*out = NULL;
-	if (store_prepare(st, &stmt, "SELECT name FROM sqlite_schema WHERE "
-	    "type = 'table' ORDER BY name", err) != 0)
-		return -1;
-	while (sqlite3_step(stmt) == SQLITE_ROW && n < 64)
-		names[n++] = store_column_strdup(stmt, 0);
-	sqlite3_finalize(stmt);
-	for (int k = 0; k < n; k++) {
-		if (rc == 0 && dump_table(st, names[k], &b, err) != 0)
-			rc = -1;
-		free(names[k]);
-	}
+	rc = store_strings(st, "SELECT name FROM sqlite_schema WHERE type = "
+	    "'table' ORDER BY name", &tables, err);
+	for (size_t k = 0; rc == 0 && k < tables.n; k++)
+		if (tables.v[k] != NULL)
+			rc = dump_table(st, tables.v[k], &b, err);
+	strlist_clear(&tables);
+	if (rc == 0 && b.s == NULL && (b.s = strdup("")) == NULL)
+		rc = averr_set(err, "out of memory");
 	if (rc != 0) {
 		free(b.s);
 		return -1;
 	}
-	*out = b.s != NULL ? b.s : strdup("");
+	*out = b.s;
 	return 0;
 }

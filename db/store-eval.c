@@ -91,24 +91,35 @@ store_eval_replace(struct store *st, struct eval_record *ev, int *replaced,
 #define EVAL_COLUMNS "id, kind, run_name, set_name, frames, rmse_w, " \
 	"rmse_h1, rmse_h2, rmse, created"
 
-/* Fill ev from a row of EVAL_COLUMNS (and result as column 10, if any). */
-static void
+/* The columns of EVAL_COLUMNS, in order (and the result after them). */
+enum eval_column {
+	EVAL_ID, EVAL_KIND, EVAL_RUN_NAME, EVAL_SET_NAME, EVAL_FRAMES,
+	EVAL_RMSE_W, EVAL_RMSE_H1, EVAL_RMSE_H2, EVAL_RMSE, EVAL_CREATED,
+	EVAL_RESULT
+};
+
+/* Fill ev from a row of EVAL_COLUMNS (and the result, if with_result);
+ * -1 when out of memory. */
+static int
 read_row(sqlite3_stmt *stmt, struct eval_record *ev, int with_result)
 {
-	const unsigned char *kind = sqlite3_column_text(stmt, 1);
+	const unsigned char *kind = sqlite3_column_text(stmt, EVAL_KIND);
 
 	memset(ev, 0, sizeof *ev);
-	ev->id = sqlite3_column_int64(stmt, 0);
+	ev->id = sqlite3_column_int64(stmt, EVAL_ID);
 	snprintf(ev->kind, sizeof ev->kind, "%s",
 	    kind != NULL ? (const char *)kind : "");
-	ev->run_name = store_column_strdup(stmt, 2);
-	ev->set_name = store_column_strdup(stmt, 3);
-	ev->frames = sqlite3_column_int64(stmt, 4);
+	ev->frames = sqlite3_column_int64(stmt, EVAL_FRAMES);
 	for (int d = 0; d < 4; d++)
-		ev->rmse[d] = sqlite3_column_double(stmt, 5 + d);
-	store_copy_created(stmt, 9, ev->created);
-	if (with_result)
-		ev->result = store_column_strdup(stmt, 10);
+		ev->rmse[d] = sqlite3_column_double(stmt, EVAL_RMSE_W + d);
+	store_copy_created(stmt, EVAL_CREATED, ev->created);
+	if (store_column_dup(stmt, EVAL_RUN_NAME, &ev->run_name) != 0 ||
+	    store_column_dup(stmt, EVAL_SET_NAME, &ev->set_name) != 0)
+		return -1;
+	if (with_result && (ev->result = store_column_strdup(stmt,
+	    EVAL_RESULT)) == NULL)
+		return -1;
+	return 0;
 }
 
 int
@@ -124,25 +135,24 @@ store_eval_get(struct store *st, int64_t id, struct eval_record *ev,
 		return -1;
 	sqlite3_bind_int64(stmt, 1, id);
 	rc = sqlite3_step(stmt);
-	if (rc == SQLITE_ROW)
-		read_row(stmt, ev, 1);
-	sqlite3_finalize(stmt);
-	if (rc == SQLITE_DONE)
-		return averr_set(err, "no evaluation eval-%lld", (long long)id);
-	if (rc != SQLITE_ROW)
-		return store_fail(st, err, "cannot read an evaluation");
-	if (ev->result == NULL) {
+	if (rc == SQLITE_ROW && read_row(stmt, ev, 1) != 0) {
+		sqlite3_finalize(stmt);
 		store_eval_free(ev);
 		return averr_set(err, "out of memory");
 	}
-	return 0;
+	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
+		store_fail(st, err, "cannot read an evaluation");
+	sqlite3_finalize(stmt);
+	if (rc == SQLITE_DONE)
+		return averr_set(err, "no evaluation eval-%lld", (long long)id);
+	return rc == SQLITE_ROW ? 0 : -1;
 }
 
 /* A row of the list, without the result (a store_rows reader). */
-static void
+static int
 read_list_row(sqlite3_stmt *stmt, void *row)
 {
-	read_row(stmt, row, 0);
+	return read_row(stmt, row, 0);
 }
 
 /* Free what the struct eval_record row holds (a store_list row freer). */

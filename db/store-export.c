@@ -110,33 +110,44 @@ store_export_forget(struct store *st, int64_t id, struct averr *err)
 	"path, format, frames, width, height, fps, status, pid, host, " \
 	"created, finished"
 
-/* Fill the struct export_record row from a row of EXPORT_COLUMNS. */
-static void
+/* The columns of EXPORT_COLUMNS, in order. */
+enum export_column {
+	EXPORT_ID, EXPORT_RUN_ID, EXPORT_SET_ID, EXPORT_FACE_ID, EXPORT_TRACK,
+	EXPORT_FACE_NAME, EXPORT_PATH, EXPORT_FORMAT, EXPORT_FRAMES,
+	EXPORT_WIDTH, EXPORT_HEIGHT, EXPORT_FPS, EXPORT_STATUS, EXPORT_PID,
+	EXPORT_HOST, EXPORT_CREATED, EXPORT_FINISHED
+};
+
+/* Fill the struct export_record row from a row of EXPORT_COLUMNS; -1
+ * when out of memory. */
+static int
 read_row(sqlite3_stmt *stmt, void *row)
 {
 	struct export_record *e = row;
 	const unsigned char *s;
 
 	memset(e, 0, sizeof *e);
-	e->id = sqlite3_column_int64(stmt, 0);
-	e->run_id = sqlite3_column_int64(stmt, 1);
-	e->set_id = sqlite3_column_int64(stmt, 2);
-	e->face_id = sqlite3_column_int64(stmt, 3);
-	e->track = store_column_strdup(stmt, 4);
-	e->face_name = store_column_strdup(stmt, 5);
-	e->path = store_column_strdup(stmt, 6);
-	s = sqlite3_column_text(stmt, 7);
+	e->id = sqlite3_column_int64(stmt, EXPORT_ID);
+	e->run_id = sqlite3_column_int64(stmt, EXPORT_RUN_ID);
+	e->set_id = sqlite3_column_int64(stmt, EXPORT_SET_ID);
+	e->face_id = sqlite3_column_int64(stmt, EXPORT_FACE_ID);
+	s = sqlite3_column_text(stmt, EXPORT_FORMAT);
 	snprintf(e->format, sizeof e->format, "%s", s ? (const char *)s : "");
-	e->frames = sqlite3_column_int64(stmt, 8);
-	e->width = sqlite3_column_int(stmt, 9);
-	e->height = sqlite3_column_int(stmt, 10);
-	e->fps = sqlite3_column_double(stmt, 11);
-	s = sqlite3_column_text(stmt, 12);
+	e->frames = sqlite3_column_int64(stmt, EXPORT_FRAMES);
+	e->width = sqlite3_column_int(stmt, EXPORT_WIDTH);
+	e->height = sqlite3_column_int(stmt, EXPORT_HEIGHT);
+	e->fps = sqlite3_column_double(stmt, EXPORT_FPS);
+	s = sqlite3_column_text(stmt, EXPORT_STATUS);
 	snprintf(e->status, sizeof e->status, "%s", s ? (const char *)s : "");
-	e->pid = sqlite3_column_int64(stmt, 13);
-	e->host = store_column_strdup(stmt, 14);
-	store_copy_created(stmt, 15, e->created);
-	store_copy_created(stmt, 16, e->finished);
+	e->pid = sqlite3_column_int64(stmt, EXPORT_PID);
+	store_copy_created(stmt, EXPORT_CREATED, e->created);
+	store_copy_created(stmt, EXPORT_FINISHED, e->finished);
+	if (store_column_dup(stmt, EXPORT_TRACK, &e->track) != 0 ||
+	    store_column_dup(stmt, EXPORT_FACE_NAME, &e->face_name) != 0 ||
+	    store_column_dup(stmt, EXPORT_PATH, &e->path) != 0 ||
+	    store_column_dup(stmt, EXPORT_HOST, &e->host) != 0)
+		return -1;
+	return 0;
 }
 
 int
@@ -152,14 +163,17 @@ store_export_get(struct store *st, int64_t id, struct export_record *e,
 		return -1;
 	sqlite3_bind_int64(stmt, 1, id);
 	rc = sqlite3_step(stmt);
-	if (rc == SQLITE_ROW)
-		read_row(stmt, e);
+	if (rc == SQLITE_ROW && read_row(stmt, e) != 0) {
+		sqlite3_finalize(stmt);
+		store_export_free(e);
+		return averr_set(err, "out of memory");
+	}
+	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
+		store_fail(st, err, "cannot read an export");
 	sqlite3_finalize(stmt);
 	if (rc == SQLITE_DONE)
 		return averr_set(err, "no export-%lld", (long long)id);
-	if (rc != SQLITE_ROW)
-		return store_fail(st, err, "cannot read an export");
-	return 0;
+	return rc == SQLITE_ROW ? 0 : -1;
 }
 
 /* Free what the struct export_record row holds (a store_list row freer). */
@@ -197,28 +211,34 @@ int
 store_export_in_folder(struct store *st, const char *dir, int64_t *first,
     char *what, size_t n, struct averr *err)
 {
+	enum { FOLDER_ID, FOLDER_FORMAT, FOLDER_STATUS, FOLDER_FRAMES,
+		FOLDER_COUNT };
 	sqlite3_stmt *stmt;
-	int count = 0;
+	int count = 0, rc;
 
 	*first = 0;
 	if (n > 0)
 		what[0] = '\0';
-	if (store_prepare(st, &stmt, "SELECT id, format, status, frames FROM "
-	    "export WHERE status <> 'replaced' AND (path = ?1 OR substr(path, "
-	    "1, length(?1) + 1) = ?1 || '/') ORDER BY id", err) != 0)
+	/* the first export (by id) in the folder, and how many there are */
+	if (store_prepare(st, &stmt, "SELECT id, format, status, frames, "
+	    "count(*) OVER () FROM export WHERE status <> 'replaced' AND "
+	    "(path = ?1 OR substr(path, 1, length(?1) + 1) = ?1 || '/') "
+	    "ORDER BY id LIMIT 1", err) != 0)
 		return -1;
 	store_bind_text(stmt, 1, dir);
-	while (sqlite3_step(stmt) == SQLITE_ROW) {
-		if (count++ == 0) {
-			*first = sqlite3_column_int64(stmt, 0);
-			snprintf(what, n, "%s, %s, %lld frames",
-			    (const char *)sqlite3_column_text(stmt, 1),
-			    (const char *)sqlite3_column_text(stmt, 2),
-			    (long long)sqlite3_column_int64(stmt, 3));
-		}
+	rc = sqlite3_step(stmt);
+	if (rc == SQLITE_ROW) {
+		*first = sqlite3_column_int64(stmt, FOLDER_ID);
+		snprintf(what, n, "%s, %s, %lld frames",
+		    (const char *)sqlite3_column_text(stmt, FOLDER_FORMAT),
+		    (const char *)sqlite3_column_text(stmt, FOLDER_STATUS),
+		    (long long)sqlite3_column_int64(stmt, FOLDER_FRAMES));
+		count = (int)sqlite3_column_int64(stmt, FOLDER_COUNT);
 	}
+	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
+		store_fail(st, err, "cannot read the exports");
 	sqlite3_finalize(stmt);
-	return count;
+	return rc == SQLITE_ROW || rc == SQLITE_DONE ? count : -1;
 }
 
 int

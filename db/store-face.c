@@ -96,11 +96,24 @@ open_face_blob(struct store *st, sqlite3_stmt *stmt, int col,
 	    err);
 }
 
+#define FACE_COLUMNS "SELECT id, name, width, height, channels, " \
+	"pixels_blob, vertices, triangles, mesh_xy_blob, mesh_tri_blob, rig, " \
+	"source, sha256, mesh_source, mesh_sha256, created, scale FROM face "
+
+/* The columns of FACE_COLUMNS, in order. */
+enum face_column {
+	FACE_ID, FACE_NAME, FACE_WIDTH, FACE_HEIGHT, FACE_CHANNELS,
+	FACE_PIXELS_BLOB, FACE_VERTICES, FACE_TRIANGLES, FACE_MESH_XY_BLOB,
+	FACE_MESH_TRI_BLOB, FACE_RIG, FACE_SOURCE, FACE_SHA256,
+	FACE_MESH_SOURCE, FACE_MESH_SHA256, FACE_CREATED, FACE_SCALE
+};
+
 static int
 load_mesh(struct store *st, sqlite3_stmt *stmt, struct mesh *m,
     const char *name, struct averr *err)
 {
-	int nv = sqlite3_column_int(stmt, 6), nt = sqlite3_column_int(stmt, 7);
+	int nv = sqlite3_column_int(stmt, FACE_VERTICES),
+	    nt = sqlite3_column_int(stmt, FACE_TRIANGLES);
 	struct store_blob bxy, btri;
 	const unsigned char *tri;
 	struct matrix xy;
@@ -111,7 +124,7 @@ load_mesh(struct store *st, sqlite3_stmt *stmt, struct mesh *m,
 	    nt > MESH_MAX_TRIANGLES)
 		return averr_set(err, "face '%s': the stored mesh is damaged",
 		    name);
-	if (open_face_blob(st, stmt, 8, name, "the mesh's vertices", &bxy,
+	if (open_face_blob(st, stmt, FACE_MESH_XY_BLOB, name, "the mesh's vertices", &bxy,
 	    err) != 0)
 		return -1;
 	rc = matrix_from_blob(&xy, (size_t)nv, 2, bxy.data, bxy.n, err);
@@ -126,7 +139,7 @@ load_mesh(struct store *st, sqlite3_stmt *stmt, struct mesh *m,
 		mesh_free(m);
 		return averr_set(err, "out of memory");
 	}
-	if (open_face_blob(st, stmt, 9, name, "the mesh's triangles", &btri,
+	if (open_face_blob(st, stmt, FACE_MESH_TRI_BLOB, name, "the mesh's triangles", &btri,
 	    err) != 0) {
 		mesh_free(m);
 		return -1;
@@ -151,11 +164,7 @@ load_mesh(struct store *st, sqlite3_stmt *stmt, struct mesh *m,
 	return rc;
 }
 
-#define FACE_COLUMNS "SELECT id, name, width, height, channels, " \
-	"pixels_blob, vertices, triangles, mesh_xy_blob, mesh_tri_blob, rig, " \
-	"source, sha256, mesh_source, mesh_sha256, created, scale FROM face "
-
-/* The pixels of column 5 into f's image, whose size is set. */
+/* The pixels of column FACE_PIXELS_BLOB into f's image, whose size is set. */
 static int
 load_pixels(struct store *st, sqlite3_stmt *stmt, struct face *f,
     const char *name, struct averr *err)
@@ -164,7 +173,7 @@ load_pixels(struct store *st, sqlite3_stmt *stmt, struct face *f,
 	size_t n = (size_t)f->image.width * (size_t)f->image.height *
 	    (size_t)f->image.channels;
 
-	if (open_face_blob(st, stmt, 5, name, "the image", &b, err) != 0)
+	if (open_face_blob(st, stmt, FACE_PIXELS_BLOB, name, "the image", &b, err) != 0)
 		return -1;
 	if (b.n != n) {
 		store_blob_close(&b);
@@ -194,13 +203,16 @@ load_face(struct store *st, sqlite3_stmt *stmt, const char *name,
 			    "face", name, err);
 		return store_fail(st, err, "cannot read a face");
 	}
-	f->id = sqlite3_column_int64(stmt, 0);
-	f->name = store_column_strdup(stmt, 1);
+	f->id = sqlite3_column_int64(stmt, FACE_ID);
+	if (store_column_dup(stmt, FACE_NAME, &f->name) != 0) {
+		sqlite3_finalize(stmt);
+		return averr_set(err, "out of memory");
+	}
 	snprintf(label, sizeof label, "%s", f->name != NULL ? f->name : name);
 	name = label;
-	if (image_init(&f->image, sqlite3_column_int(stmt, 2),
-	    sqlite3_column_int(stmt, 3), sqlite3_column_int(stmt, 4),
-	    err) != 0) {
+	if (image_init(&f->image, sqlite3_column_int(stmt, FACE_WIDTH),
+	    sqlite3_column_int(stmt, FACE_HEIGHT),
+	    sqlite3_column_int(stmt, FACE_CHANNELS), err) != 0) {
 		sqlite3_finalize(stmt);
 		face_free(f);
 		return averr_set(err, "face '%s': the stored face is damaged",
@@ -212,17 +224,21 @@ load_face(struct store *st, sqlite3_stmt *stmt, const char *name,
 		face_free(f);
 		return -1;
 	}
-	f->rig = store_column_strdup(stmt, 10);
-	f->source = store_column_strdup(stmt, 11);
-	s = sqlite3_column_text(stmt, 12);
+	s = sqlite3_column_text(stmt, FACE_SHA256);
 	snprintf(f->sha256, sizeof f->sha256, "%s", s ? (const char *)s : "");
-	f->mesh_source = store_column_strdup(stmt, 13);
-	s = sqlite3_column_text(stmt, 14);
+	s = sqlite3_column_text(stmt, FACE_MESH_SHA256);
 	snprintf(f->mesh_sha256, sizeof f->mesh_sha256, "%s",
 	    s ? (const char *)s : "");
-	store_copy_created(stmt, 15, f->created);
-	f->scale = sqlite3_column_double(stmt, 16);
+	store_copy_created(stmt, FACE_CREATED, f->created);
+	f->scale = sqlite3_column_double(stmt, FACE_SCALE);
+	rc = store_column_dup(stmt, FACE_RIG, &f->rig) != 0 ||
+	    store_column_dup(stmt, FACE_SOURCE, &f->source) != 0 ||
+	    store_column_dup(stmt, FACE_MESH_SOURCE, &f->mesh_source) != 0;
 	sqlite3_finalize(stmt);
+	if (rc != 0) {
+		face_free(f);
+		return averr_set(err, "out of memory");
+	}
 	return 0;
 }
 
@@ -254,24 +270,36 @@ store_face_get_id(struct store *st, int64_t id, struct face *f,
 	return load_face(st, stmt, key, f, err);
 }
 
-/* Fill the struct face_summary row from a row of the list. */
-static void
+/* The face list's query, and its columns in order. */
+#define FACE_LIST_SQL "SELECT id, name, width, height, channels, " \
+	"vertices, triangles, rig = 'ece417', source, created FROM face " \
+	"ORDER BY name"
+enum face_list_column {
+	FACE_LIST_ID, FACE_LIST_NAME, FACE_LIST_WIDTH, FACE_LIST_HEIGHT,
+	FACE_LIST_CHANNELS, FACE_LIST_VERTICES, FACE_LIST_TRIANGLES,
+	FACE_LIST_ECE417, FACE_LIST_SOURCE, FACE_LIST_CREATED
+};
+
+/* Fill the struct face_summary row from a row of the list; -1 when out
+ * of memory. */
+static int
 read_summary(sqlite3_stmt *stmt, void *row)
 {
 	struct face_summary *s = row;
 
-	memset(s, 0, sizeof *s);
-	s->id = sqlite3_column_int64(stmt, 0);
-	s->name = store_column_strdup(stmt, 1);
-	s->width = sqlite3_column_int(stmt, 2);
-	s->height = sqlite3_column_int(stmt, 3);
-	s->channels = sqlite3_column_int(stmt, 4);
-	s->vertices = sqlite3_column_int(stmt, 5);
-	s->triangles = sqlite3_column_int(stmt, 6);
+	s->id = sqlite3_column_int64(stmt, FACE_LIST_ID);
+	s->width = sqlite3_column_int(stmt, FACE_LIST_WIDTH);
+	s->height = sqlite3_column_int(stmt, FACE_LIST_HEIGHT);
+	s->channels = sqlite3_column_int(stmt, FACE_LIST_CHANNELS);
+	s->vertices = sqlite3_column_int(stmt, FACE_LIST_VERTICES);
+	s->triangles = sqlite3_column_int(stmt, FACE_LIST_TRIANGLES);
 	snprintf(s->rig, sizeof s->rig, "%s",
-	    sqlite3_column_int(stmt, 7) ? "ece417" : "file");
-	s->source = store_column_strdup(stmt, 8);
-	store_copy_created(stmt, 9, s->created);
+	    sqlite3_column_int(stmt, FACE_LIST_ECE417) ? "ece417" : "file");
+	store_copy_created(stmt, FACE_LIST_CREATED, s->created);
+	if (store_column_dup(stmt, FACE_LIST_NAME, &s->name) != 0 ||
+	    store_column_dup(stmt, FACE_LIST_SOURCE, &s->source) != 0)
+		return -1;
+	return 0;
 }
 
 /* Free what the struct face_summary row holds (a store_list row freer). */
@@ -288,10 +316,8 @@ int
 store_face_list(struct store *st, struct face_summary **out, size_t *n,
     struct averr *err)
 {
-	return store_list(st, "SELECT id, name, width, height, "
-	    "channels, vertices, triangles, rig = 'ece417', source, created "
-	    "FROM face ORDER BY name", out, n, sizeof **out, read_summary,
-	    free_row, err);
+	return store_list(st, FACE_LIST_SQL, out, n, sizeof **out,
+	    read_summary, free_row, err);
 }
 
 void

@@ -37,6 +37,9 @@ int store_step_done(struct store *st, sqlite3_stmt *stmt, const char *what,
 /* Copy a text column (NULL stays NULL); NULL on out of memory too. */
 char *store_column_strdup(sqlite3_stmt *stmt, int col);
 
+/* Copy a text column into *out (NULL for NULL); -1 when out of memory. */
+int store_column_dup(sqlite3_stmt *stmt, int col, char **out);
+
 /* Bind a text that may be NULL. */
 int store_bind_text(sqlite3_stmt *stmt, int idx, const char *text);
 
@@ -51,13 +54,33 @@ int store_no_such(struct store *st, const char *what, const char *sql,
     const char *name, struct averr *err);
 
 /*
- * Step stmt through its rows into the array *list (a T **, NULL at
- * first) of *n elements of elem bytes: one element a row, filled by
- * read(stmt, element). Finalizes stmt. -1 with "out of memory" in err,
- * leaving the rows read so far in *list and *n for the caller to free.
+ * The row loop of every listing: step stmt, calling row(stmt, arg, err)
+ * on each row, until SQLITE_DONE. Any other result (busy, an I/O error,
+ * a damaged page) is an error "PATH: WHAT: SQLite's message", never a
+ * shorter list; row returns -1 to stop with its own error in err.
+ * Finalizes stmt.
  */
-int store_rows(sqlite3_stmt *stmt, void *list, size_t *n, size_t elem,
-    void (*read)(sqlite3_stmt *stmt, void *row), struct averr *err);
+int store_each(struct store *st, sqlite3_stmt *stmt, const char *what,
+    int (*row)(sqlite3_stmt *stmt, void *arg, struct averr *err), void *arg,
+    struct averr *err);
+
+/*
+ * Step stmt through its rows (store_each) into the array *list (a T **)
+ * of *n elements of elem bytes: one element a row, zeroed, then filled
+ * by read(stmt, element), which returns -1 when out of memory. *list is
+ * set whatever happens; on failure the rows read so far (the last
+ * perhaps half) are left in *list and *n for the caller to free.
+ * Finalizes stmt.
+ */
+int store_rows(struct store *st, sqlite3_stmt *stmt, void *list, size_t *n,
+    size_t elem, int (*read)(sqlite3_stmt *stmt, void *row),
+    struct averr *err);
+
+/* The text of the first column of every row of sql, appended to out (a
+ * NULL entry for NULL); on failure out is cleared. */
+struct strlist;
+int store_strings(struct store *st, const char *sql, struct strlist *out,
+    struct averr *err);
 
 /*
  * A whole list: prepare sql, step it through store_rows into *list and
@@ -65,7 +88,7 @@ int store_rows(sqlite3_stmt *stmt, void *list, size_t *n, size_t elem,
  * and *list is NULL and *n 0.
  */
 int store_list(struct store *st, const char *sql, void *list, size_t *n,
-    size_t elem, void (*read)(sqlite3_stmt *stmt, void *row),
+    size_t elem, int (*read)(sqlite3_stmt *stmt, void *row),
     void (*free_row)(void *row), struct averr *err);
 
 /* Free the n rows of elem bytes of the array rows, each with free_row

@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "strlist.h"
 #include "suggest.h"
 #include "vec.h"
 
@@ -24,6 +25,7 @@ store_check_existing(struct store *st, const char *table, const char *name,
 	char sql[128];
 	int64_t id = 0;
 	char *old_sha = NULL;
+	int rc;
 
 	if (name_check(name, strcmp(table, "face") == 0 ? "face name" :
 	    "set name", err) != 0)
@@ -33,11 +35,19 @@ store_check_existing(struct store *st, const char *table, const char *name,
 	if (store_prepare(st, &stmt, sql, err) != 0)
 		return -1;
 	store_bind_text(stmt, 1, name);
-	if (sqlite3_step(stmt) == SQLITE_ROW) {
+	rc = sqlite3_step(stmt);
+	if (rc == SQLITE_ROW) {
 		id = sqlite3_column_int64(stmt, 0);
-		old_sha = store_column_strdup(stmt, 1);
+		if (store_column_dup(stmt, 1, &old_sha) != 0) {
+			sqlite3_finalize(stmt);
+			return averr_set(err, "out of memory");
+		}
+	} else if (rc != SQLITE_DONE) {
+		store_fail(st, err, "cannot look for the name");
 	}
 	sqlite3_finalize(stmt);
+	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
+		return -1;
 	if (id == 0)
 		return 0;
 	if (!replace) {
@@ -112,31 +122,71 @@ prefix_kind(const char *name, const char **bare)
 }
 
 int
-store_rows(sqlite3_stmt *stmt, void *list, size_t *n, size_t elem,
-    void (*read)(sqlite3_stmt *stmt, void *row), struct averr *err)
+store_each(struct store *st, sqlite3_stmt *stmt, const char *what,
+    int (*row)(sqlite3_stmt *stmt, void *arg, struct averr *err), void *arg,
+    struct averr *err)
 {
-	size_t cap = 0;
-	char *rows;
+	int rc;
 
-	*n = 0;
-	memcpy(&rows, list, sizeof rows);
-	while (sqlite3_step(stmt) == SQLITE_ROW) {
-		if (vec_grow(&rows, &cap, *n + 1, elem, 16) != 0) {
+	while ((rc = sqlite3_step(stmt)) == SQLITE_ROW) {
+		if (row(stmt, arg, err) != 0) {
 			sqlite3_finalize(stmt);
-			memcpy(list, &rows, sizeof rows);
-			return averr_set(err, "out of memory");
+			return -1;
 		}
-		read(stmt, rows + *n * elem);
-		(*n)++;
+	}
+	/* A busy or damaged store ends the steps early with an error,
+	 * never with a shorter list. */
+	if (rc != SQLITE_DONE) {
+		store_fail(st, err, what);
+		sqlite3_finalize(stmt);
+		return -1;
 	}
 	sqlite3_finalize(stmt);
-	memcpy(list, &rows, sizeof rows);
+	return 0;
+}
+
+/* The array store_rows fills, as store_each's argument. */
+struct rows_into {
+	char *rows;
+	size_t n, cap, elem;
+	int (*read)(sqlite3_stmt *stmt, void *row);
+};
+
+/* One more row at the end of the array (a store_each row function). */
+static int
+add_row(sqlite3_stmt *stmt, void *arg, struct averr *err)
+{
+	struct rows_into *r = arg;
+	char *row;
+
+	if (vec_grow(&r->rows, &r->cap, r->n + 1, r->elem, 16) != 0)
+		return averr_set(err, "out of memory");
+	row = r->rows + r->n * r->elem;
+	memset(row, 0, r->elem);
+	/* counted before it is read, so that a half-read row is freed */
+	r->n++;
+	if (r->read(stmt, row) != 0)
+		return averr_set(err, "out of memory");
 	return 0;
 }
 
 int
+store_rows(struct store *st, sqlite3_stmt *stmt, void *list, size_t *n,
+    size_t elem, int (*read)(sqlite3_stmt *stmt, void *row),
+    struct averr *err)
+{
+	struct rows_into r = { NULL, 0, 0, elem, read };
+	int rc;
+
+	rc = store_each(st, stmt, "cannot read a list", add_row, &r, err);
+	memcpy(list, &r.rows, sizeof r.rows);
+	*n = r.n;
+	return rc;
+}
+
+int
 store_list(struct store *st, const char *sql, void *list, size_t *n,
-    size_t elem, void (*read)(sqlite3_stmt *stmt, void *row),
+    size_t elem, int (*read)(sqlite3_stmt *stmt, void *row),
     void (*free_row)(void *row), struct averr *err)
 {
 	sqlite3_stmt *stmt;
@@ -146,13 +196,37 @@ store_list(struct store *st, const char *sql, void *list, size_t *n,
 	*n = 0;
 	if (store_prepare(st, &stmt, sql, err) != 0)
 		return -1;
-	if (store_rows(stmt, list, n, elem, read, err) == 0)
+	if (store_rows(st, stmt, list, n, elem, read, err) == 0)
 		return 0;
 	memcpy(&rows, list, sizeof rows);
 	store_rows_free(rows, *n, elem, free_row);
 	rows = NULL;
 	memcpy(list, &rows, sizeof rows);
 	*n = 0;
+	return -1;
+}
+
+/* One more string, the row's first column (a store_each row function). */
+static int
+add_string(sqlite3_stmt *stmt, void *arg, struct averr *err)
+{
+	if (strlist_add(arg, (const char *)sqlite3_column_text(stmt, 0)) != 0)
+		return averr_set(err, "out of memory");
+	return 0;
+}
+
+int
+store_strings(struct store *st, const char *sql, struct strlist *out,
+    struct averr *err)
+{
+	sqlite3_stmt *stmt;
+
+	if (store_prepare(st, &stmt, sql, err) != 0)
+		return -1;
+	if (store_each(st, stmt, "cannot read a list", add_string, out,
+	    err) == 0)
+		return 0;
+	strlist_clear(out);
 	return -1;
 }
 
@@ -164,24 +238,30 @@ store_rows_free(void *rows, size_t n, size_t elem, void (*free_row)(void *row))
 	free(rows);
 }
 
+/* Offer the row's name as a suggestion (a store_each row function). */
+static int
+offer_name(sqlite3_stmt *stmt, void *arg, struct averr *err)
+{
+	const unsigned char *t = sqlite3_column_text(stmt, 0);
+
+	(void)err;
+	if (t != NULL)
+		suggest_offer(arg, (const char *)t);
+	return 0;
+}
+
 int
 store_no_such(struct store *st, const char *what, const char *sql,
     const char *name, struct averr *err)
 {
 	sqlite3_stmt *stmt;
 	struct suggest s;
-	struct averr ignored;
 
 	suggest_init(&s, name);
-	if (store_prepare(st, &stmt, sql, &ignored) == 0) {
-		while (sqlite3_step(stmt) == SQLITE_ROW) {
-			const unsigned char *t = sqlite3_column_text(stmt, 0);
-
-			if (t != NULL)
-				suggest_offer(&s, (const char *)t);
-		}
-		sqlite3_finalize(stmt);
-	}
+	if (store_prepare(st, &stmt, sql, err) != 0 ||
+	    store_each(st, stmt, "cannot read the names", offer_name, &s,
+	    err) != 0)
+		return -1;
 	if (suggest_best(&s) != NULL)
 		return averr_set(err, "no %s named '%s'; did you mean %s?",
 		    what, name, suggest_best(&s));
@@ -227,17 +307,20 @@ static int
 refuse_running(struct store *st, int64_t id, struct averr *err)
 {
 	sqlite3_stmt *stmt;
-	int rc = 0;
+	int rc = 0, step;
 
 	if (store_prepare(st, &stmt, "SELECT name, pid FROM run WHERE id = ? "
 	    "AND status = 'running'", err) != 0)
 		return -1;
 	sqlite3_bind_int64(stmt, 1, id);
-	if (sqlite3_step(stmt) == SQLITE_ROW)
+	step = sqlite3_step(stmt);
+	if (step == SQLITE_ROW)
 		rc = averr_set(err, "run '%s' is training (pid %lld): stop it "
 		    "first, or use delete --force, which stops it",
 		    (const char *)sqlite3_column_text(stmt, 0),
 		    (long long)sqlite3_column_int64(stmt, 1));
+	else if (step != SQLITE_DONE)
+		rc = store_fail(st, err, "cannot read the run");
 	sqlite3_finalize(stmt);
 	return rc;
 }

@@ -167,35 +167,48 @@ store_run_finish(struct store *st, int64_t id, const char *status,
 	"epochs, max_epochs, elapsed_s, best_epoch, best_valid_mse, " \
 	"stop_reason, weights IS NOT NULL, frontend"
 
-static void
+/* The columns of RUN_COLUMNS, in order. */
+enum run_column {
+	RUN_ID, RUN_NAME, RUN_STATUS, RUN_ALGO, RUN_HIDDEN, RUN_NETS,
+	RUN_CONFIG, RUN_TRAIN_SET, RUN_VALID_SET, RUN_SEED, RUN_PID, RUN_HOST,
+	RUN_STARTED, RUN_UPDATED, RUN_FINISHED, RUN_EPOCHS, RUN_MAX_EPOCHS,
+	RUN_ELAPSED_S, RUN_BEST_EPOCH, RUN_BEST_VALID_MSE, RUN_STOP_REASON,
+	RUN_HAS_WEIGHTS, RUN_FRONTEND
+};
+
+/* Fill the struct run_info row from a row of RUN_COLUMNS; -1 when out
+ * of memory. */
+static int
 read_run(sqlite3_stmt *stmt, void *row)
 {
 	struct run_info *r = row;
 
 	memset(r, 0, sizeof *r);
-	r->id = sqlite3_column_int64(stmt, 0);
-	r->name = store_column_strdup(stmt, 1);
-	r->status = store_column_strdup(stmt, 2);
-	r->algo = store_column_strdup(stmt, 3);
-	r->hidden = store_column_strdup(stmt, 4);
-	r->nets = sqlite3_column_int(stmt, 5);
-	r->config = store_column_strdup(stmt, 6);
-	r->train_set = store_column_strdup(stmt, 7);
-	r->valid_set = store_column_strdup(stmt, 8);
-	r->seed = sqlite3_column_int64(stmt, 9);
-	r->pid = sqlite3_column_int64(stmt, 10);
-	r->host = store_column_strdup(stmt, 11);
-	store_copy_created(stmt, 12, r->started);
-	store_copy_created(stmt, 13, r->updated);
-	store_copy_created(stmt, 14, r->finished);
-	r->epochs = sqlite3_column_int(stmt, 15);
-	r->max_epochs = column_int_or(stmt, 16, -1);
-	r->elapsed_s = column_double_or_nan(stmt, 17);
-	r->best_epoch = column_int_or(stmt, 18, -1);
-	r->best_valid_mse = column_double_or_nan(stmt, 19);
-	r->stop_reason = store_column_strdup(stmt, 20);
-	r->has_weights = sqlite3_column_int(stmt, 21);
-	r->frontend = store_column_strdup(stmt, 22);
+	r->id = sqlite3_column_int64(stmt, RUN_ID);
+	r->nets = sqlite3_column_int(stmt, RUN_NETS);
+	r->seed = sqlite3_column_int64(stmt, RUN_SEED);
+	r->pid = sqlite3_column_int64(stmt, RUN_PID);
+	store_copy_created(stmt, RUN_STARTED, r->started);
+	store_copy_created(stmt, RUN_UPDATED, r->updated);
+	store_copy_created(stmt, RUN_FINISHED, r->finished);
+	r->epochs = sqlite3_column_int(stmt, RUN_EPOCHS);
+	r->max_epochs = column_int_or(stmt, RUN_MAX_EPOCHS, -1);
+	r->elapsed_s = column_double_or_nan(stmt, RUN_ELAPSED_S);
+	r->best_epoch = column_int_or(stmt, RUN_BEST_EPOCH, -1);
+	r->best_valid_mse = column_double_or_nan(stmt, RUN_BEST_VALID_MSE);
+	r->has_weights = sqlite3_column_int(stmt, RUN_HAS_WEIGHTS);
+	if (store_column_dup(stmt, RUN_NAME, &r->name) != 0 ||
+	    store_column_dup(stmt, RUN_STATUS, &r->status) != 0 ||
+	    store_column_dup(stmt, RUN_ALGO, &r->algo) != 0 ||
+	    store_column_dup(stmt, RUN_HIDDEN, &r->hidden) != 0 ||
+	    store_column_dup(stmt, RUN_CONFIG, &r->config) != 0 ||
+	    store_column_dup(stmt, RUN_TRAIN_SET, &r->train_set) != 0 ||
+	    store_column_dup(stmt, RUN_VALID_SET, &r->valid_set) != 0 ||
+	    store_column_dup(stmt, RUN_HOST, &r->host) != 0 ||
+	    store_column_dup(stmt, RUN_STOP_REASON, &r->stop_reason) != 0 ||
+	    store_column_dup(stmt, RUN_FRONTEND, &r->frontend) != 0)
+		return -1;
+	return 0;
 }
 
 void
@@ -229,13 +242,18 @@ get_one(struct store *st, const char *sql, const char *name, int64_t id,
 	else
 		sqlite3_bind_int64(stmt, 1, id);
 	rc = sqlite3_step(stmt);
-	if (rc == SQLITE_ROW)
-		read_run(stmt, r);
+	if (rc == SQLITE_ROW && read_run(stmt, r) != 0) {
+		sqlite3_finalize(stmt);
+		store_run_free(r);
+		return averr_set(err, "out of memory");
+	}
+	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
+		store_fail(st, err, "cannot read the run");
 	sqlite3_finalize(stmt);
 	if (rc == SQLITE_ROW)
 		return 0;
 	if (rc != SQLITE_DONE)
-		return store_fail(st, err, "cannot read the run");
+		return -1;
 	if (name != NULL)
 		return store_no_such(st, "run", "SELECT name FROM run", name,
 		    err);
@@ -281,19 +299,29 @@ store_run_list_free(struct run_info *list, size_t n)
 	store_rows_free(list, n, sizeof *list, free_row);
 }
 
+/* A run's curves, and their columns in order. */
+#define CURVES_SQL "SELECT net, epoch, train_mse, valid_mse, mu, " \
+	"grad_norm, elapsed_s FROM run_epoch WHERE run_id = ? ORDER BY net, " \
+	"epoch"
+enum curve_column {
+	CURVE_NET, CURVE_EPOCH, CURVE_TRAIN_MSE, CURVE_VALID_MSE, CURVE_MU,
+	CURVE_GRAD_NORM, CURVE_ELAPSED_S
+};
+
 /* Fill the struct train_epoch row from a row of the curves. */
-static void
+static int
 read_epoch(sqlite3_stmt *stmt, void *row)
 {
 	struct train_epoch *e = row;
 
-	e->net = sqlite3_column_int(stmt, 0);
-	e->epoch = sqlite3_column_int(stmt, 1);
-	e->train_mse = column_double_or_nan(stmt, 2);
-	e->valid_mse = column_double_or_nan(stmt, 3);
-	e->mu = column_double_or_nan(stmt, 4);
-	e->grad_norm = column_double_or_nan(stmt, 5);
-	e->elapsed_s = column_double_or_nan(stmt, 6);
+	e->net = sqlite3_column_int(stmt, CURVE_NET);
+	e->epoch = sqlite3_column_int(stmt, CURVE_EPOCH);
+	e->train_mse = column_double_or_nan(stmt, CURVE_TRAIN_MSE);
+	e->valid_mse = column_double_or_nan(stmt, CURVE_VALID_MSE);
+	e->mu = column_double_or_nan(stmt, CURVE_MU);
+	e->grad_norm = column_double_or_nan(stmt, CURVE_GRAD_NORM);
+	e->elapsed_s = column_double_or_nan(stmt, CURVE_ELAPSED_S);
+	return 0;
 }
 
 int
@@ -304,12 +332,11 @@ store_run_curves(struct store *st, int64_t id, struct train_epoch **out,
 
 	*out = NULL;
 	*n = 0;
-	if (store_prepare(st, &stmt, "SELECT net, epoch, train_mse, "
-	    "valid_mse, mu, grad_norm, elapsed_s FROM run_epoch WHERE run_id "
-	    "= ? ORDER BY net, epoch", err) != 0)
+	if (store_prepare(st, &stmt, CURVES_SQL, err) != 0)
 		return -1;
 	sqlite3_bind_int64(stmt, 1, id);
-	if (store_rows(stmt, out, n, sizeof **out, read_epoch, err) != 0) {
+	if (store_rows(st, stmt, out, n, sizeof **out, read_epoch,
+	    err) != 0) {
 		free(*out);
 		*out = NULL;
 		*n = 0;
@@ -336,16 +363,20 @@ store_run_weights(struct store *st, const char *name, char **text,
 	if (rc == SQLITE_ROW) {
 		found = sqlite3_column_type(stmt, 0) != SQLITE_NULL &&
 		    sqlite3_column_int(stmt, 1) != 1 ? -1 : 1;
-		if (found == 1)
-			*text = store_column_strdup(stmt, 0);
+		if (found == 1 && store_column_dup(stmt, 0, text) != 0) {
+			sqlite3_finalize(stmt);
+			return averr_set(err, "out of memory");
+		}
 	}
+	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
+		store_fail(st, err, "cannot read the run's weights");
 	sqlite3_finalize(stmt);
 	if (found == -1)
 		return averr_set(err, "%s: run '%s': the weights are damaged "
 		    "(their bytes do not match the SHA-256 stored beside them)",
 		    st->path, name);
 	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
-		return store_fail(st, err, "cannot read the run's weights");
+		return -1;
 	if (!found)
 		return store_no_such(st, "run", "SELECT name FROM run", name,
 		    err);

@@ -11,6 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "vec.h"
+
 /* Store a matrix in the blob table and bind its id (NULL for an empty
  * matrix). */
 static int
@@ -189,19 +191,24 @@ load_matrix(struct store *st, sqlite3_stmt *stmt, int rows_col, int cols_col,
 	return 0;
 }
 
+/* A set's segments, and their columns in order. */
+#define SEGMENTS_SQL "SELECT first_frame, last_frame, label FROM segment " \
+	"WHERE set_id = ? ORDER BY idx"
+enum segment_column { SEGMENT_FIRST, SEGMENT_LAST, SEGMENT_LABEL };
+
 /* Fill the struct segment row from a row of a set's segments. */
-static void
+static int
 read_segment(sqlite3_stmt *stmt, void *row)
 {
 	struct segment *g = row;
-	const unsigned char *label = sqlite3_column_text(stmt, 2);
+	const unsigned char *label = sqlite3_column_text(stmt, SEGMENT_LABEL);
 
-	memset(g, 0, sizeof *g);
-	g->first = sqlite3_column_int(stmt, 0);
-	g->last = sqlite3_column_int(stmt, 1);
+	g->first = sqlite3_column_int(stmt, SEGMENT_FIRST);
+	g->last = sqlite3_column_int(stmt, SEGMENT_LAST);
 	if (label != NULL)
 		snprintf(g->label, SEGMENT_LABEL_MAX, "%s",
 		    (const char *)label);
+	return 0;
 }
 
 static int
@@ -211,31 +218,40 @@ load_segments(struct store *st, struct featureset *fs, struct averr *err)
 	size_t n;
 	int rc;
 
-	if (store_prepare(st, &stmt, "SELECT first_frame, last_frame, label "
-	    "FROM segment WHERE set_id = ? ORDER BY idx", err) != 0)
+	if (store_prepare(st, &stmt, SEGMENTS_SQL, err) != 0)
 		return -1;
 	sqlite3_bind_int64(stmt, 1, fs->id);
 	free(fs->segs);
 	fs->segs = NULL;
-	rc = store_rows(stmt, &fs->segs, &n, sizeof *fs->segs, read_segment,
-	    err);
+	rc = store_rows(st, stmt, &fs->segs, &n, sizeof *fs->segs,
+	    read_segment, err);
 	fs->nsegs = (int)n;
 	return rc;
 }
 
 #define SET_COLUMNS "s.id, s.name, s.audio_rows, s.audio_cols, " \
-	"s.audio_blob, s.visual_rows, s.visual_cols, s.visual_blob, s.fps, s.silence_t1, " \
-	"s.silence_t2, s.source, s.sha256, p.name, s.provenance, s.created, " \
-	"s.frontend, s.energy, s.sound_set_id, s.sound_frame, s.speech_frames, " \
-	"s.energy_sha256 " \
+	"s.audio_blob, s.visual_rows, s.visual_cols, s.visual_blob, s.fps, " \
+	"s.silence_t1, s.silence_t2, s.source, s.sha256, p.name, " \
+	"s.provenance, s.created, s.frontend, s.energy, s.sound_set_id, " \
+	"s.sound_frame, s.speech_frames, s.energy_sha256 " \
 	"FROM featureset s LEFT JOIN featureset p ON p.id = s.parent_id "
 
+/* The columns of SET_COLUMNS, in order. */
+enum set_column {
+	SET_ID, SET_NAME, SET_AUDIO_ROWS, SET_AUDIO_COLS, SET_AUDIO_BLOB,
+	SET_VISUAL_ROWS, SET_VISUAL_COLS, SET_VISUAL_BLOB, SET_FPS,
+	SET_SILENCE_T1, SET_SILENCE_T2, SET_SOURCE, SET_SHA256, SET_PARENT,
+	SET_PROVENANCE, SET_CREATED, SET_FRONTEND, SET_ENERGY, SET_SOUND_SET_ID,
+	SET_SOUND_FRAME, SET_SPEECH_FRAMES, SET_ENERGY_SHA256
+};
+
 /* Whether the energies' n bytes at blob, of the row at stmt, differ
- * from the SHA-256 stored beside them (column 21 of SET_COLUMNS). */
+ * from the SHA-256 stored beside them. */
 static int
 energy_damaged(sqlite3_stmt *stmt, const void *blob, size_t n)
 {
-	const unsigned char *want = sqlite3_column_text(stmt, 21);
+	const unsigned char *want = sqlite3_column_text(stmt,
+	    SET_ENERGY_SHA256);
 	char got[65];
 
 	if (want == NULL)
@@ -244,30 +260,32 @@ energy_damaged(sqlite3_stmt *stmt, const void *blob, size_t n)
 	return strcmp(got, (const char *)want) != 0;
 }
 
-/* The front end, the energies and the sound of the row at stmt (columns
- * 16 to 19 and 21 of SET_COLUMNS) of the set named name. */
+/* The front end, the energies and the sound of the row at stmt of the
+ * set named name. */
 static int
 load_extras(struct store *st, sqlite3_stmt *stmt, const char *name,
     struct featureset *fs, struct averr *err)
 {
-	const unsigned char *fe = sqlite3_column_text(stmt, 16);
-	const void *blob = sqlite3_column_blob(stmt, 17);
-	size_t n = (size_t)sqlite3_column_bytes(stmt, 17);
+	const unsigned char *fe = sqlite3_column_text(stmt, SET_FRONTEND);
+	const void *blob = sqlite3_column_blob(stmt, SET_ENERGY);
+	size_t n = (size_t)sqlite3_column_bytes(stmt, SET_ENERGY);
 
 	if (fe != NULL && frontend_parse((const char *)fe, name, &fs->fe,
 	    err) != 0)
 		return -1;
 	if (fe == NULL)
-		frontend_external(&fs->fe, sqlite3_column_int(stmt, 3));
+		frontend_external(&fs->fe, sqlite3_column_int(stmt,
+		    SET_AUDIO_COLS));
 	if (blob != NULL && energy_damaged(stmt, blob, n))
 		return averr_set(err, "%s: set '%s': its energies are damaged "
 		    "(their bytes do not match the SHA-256 stored beside them)",
 		    st->path, name);
 	if (blob != NULL && matrix_from_blob(&fs->energy,
-	    (size_t)sqlite3_column_int64(stmt, 2), 1, blob, n, err) != 0)
+	    (size_t)sqlite3_column_int64(stmt, SET_AUDIO_ROWS), 1, blob, n,
+	    err) != 0)
 		return averr_prefix(err, name);
-	fs->sound_set = sqlite3_column_int64(stmt, 18);
-	fs->sound_frame = sqlite3_column_int64(stmt, 19);
+	fs->sound_set = sqlite3_column_int64(stmt, SET_SOUND_SET_ID);
+	fs->sound_frame = sqlite3_column_int64(stmt, SET_SOUND_FRAME);
 	return 0;
 }
 
@@ -275,11 +293,14 @@ load_extras(struct store *st, sqlite3_stmt *stmt, const char *name,
 static void
 load_shape(sqlite3_stmt *stmt, struct set_shape *shape)
 {
-	shape->frames = (size_t)sqlite3_column_int64(stmt, 2);
-	shape->audio_cols = (size_t)sqlite3_column_int64(stmt, 3);
-	shape->visual_rows = (size_t)sqlite3_column_int64(stmt, 5);
-	shape->visual_cols = (size_t)sqlite3_column_int64(stmt, 6);
-	shape->speech_frames = (size_t)sqlite3_column_int64(stmt, 20);
+	shape->frames = (size_t)sqlite3_column_int64(stmt, SET_AUDIO_ROWS);
+	shape->audio_cols = (size_t)sqlite3_column_int64(stmt, SET_AUDIO_COLS);
+	shape->visual_rows = (size_t)sqlite3_column_int64(stmt,
+	    SET_VISUAL_ROWS);
+	shape->visual_cols = (size_t)sqlite3_column_int64(stmt,
+	    SET_VISUAL_COLS);
+	shape->speech_frames = (size_t)sqlite3_column_int64(stmt,
+	    SET_SPEECH_FRAMES);
 }
 
 /* The set at stmt into fs: whole, or with shape not NULL all but its
@@ -299,29 +320,36 @@ load_set(struct store *st, sqlite3_stmt *stmt, const char *key,
 			    "featureset", key, err);
 		return store_fail(st, err, "cannot read a set");
 	}
-	fs->id = sqlite3_column_int64(stmt, 0);
-	fs->name = store_column_strdup(stmt, 1);
+	fs->id = sqlite3_column_int64(stmt, SET_ID);
+	if (store_column_dup(stmt, SET_NAME, &fs->name) != 0 ||
+	    store_column_dup(stmt, SET_SOURCE, &fs->source) != 0 ||
+	    store_column_dup(stmt, SET_PARENT, &fs->parent) != 0 ||
+	    store_column_dup(stmt, SET_PROVENANCE, &fs->provenance) != 0) {
+		sqlite3_finalize(stmt);
+		featureset_free(fs);
+		return averr_set(err, "out of memory");
+	}
 	if (shape != NULL)
 		load_shape(stmt, shape);
-	else if (load_matrix(st, stmt, 2, 3, 4, &fs->audio, "audio",
-	    fs->name != NULL ? fs->name : key, err) != 0 ||
-	    load_matrix(st, stmt, 5, 6, 7, &fs->visual, "visual",
-	    fs->name != NULL ? fs->name : key, err) != 0) {
+	else if (load_matrix(st, stmt, SET_AUDIO_ROWS, SET_AUDIO_COLS,
+	    SET_AUDIO_BLOB, &fs->audio, "audio", fs->name != NULL ? fs->name :
+	    key, err) != 0 ||
+	    load_matrix(st, stmt, SET_VISUAL_ROWS, SET_VISUAL_COLS,
+	    SET_VISUAL_BLOB, &fs->visual, "visual", fs->name != NULL ?
+	    fs->name : key, err) != 0) {
 		sqlite3_finalize(stmt);
 		featureset_free(fs);
 		return -1;
 	}
-	fs->fps = sqlite3_column_double(stmt, 8);
-	fs->has_silence = sqlite3_column_type(stmt, 9) != SQLITE_NULL;
-	fs->silence[0] = sqlite3_column_double(stmt, 9);
-	fs->silence[1] = sqlite3_column_double(stmt, 10);
-	fs->source = store_column_strdup(stmt, 11);
-	sha = sqlite3_column_text(stmt, 12);
+	fs->fps = sqlite3_column_double(stmt, SET_FPS);
+	fs->has_silence = sqlite3_column_type(stmt, SET_SILENCE_T1) !=
+	    SQLITE_NULL;
+	fs->silence[0] = sqlite3_column_double(stmt, SET_SILENCE_T1);
+	fs->silence[1] = sqlite3_column_double(stmt, SET_SILENCE_T2);
+	sha = sqlite3_column_text(stmt, SET_SHA256);
 	snprintf(fs->sha256, sizeof fs->sha256, "%s",
 	    sha != NULL ? (const char *)sha : "");
-	fs->parent = store_column_strdup(stmt, 13);
-	fs->provenance = store_column_strdup(stmt, 14);
-	store_copy_created(stmt, 15, fs->created);
+	store_copy_created(stmt, SET_CREATED, fs->created);
 	if (load_extras(st, stmt, fs->name != NULL ? fs->name : key, fs,
 	    err) != 0) {
 		sqlite3_finalize(stmt);
@@ -394,26 +422,46 @@ store_set_exists(struct store *st, const char *name, struct averr *err)
 	return n > 0;
 }
 
-/* Fill the struct set_summary row from a row of the list. */
-static void
+/* The set list's query, and its columns in order. */
+#define SET_LIST_SQL "SELECT s.id, s.name, s.frames, s.audio_cols, " \
+	"s.visual_cols, s.speech_frames, s.fps, s.source, s.created, " \
+	"(SELECT count(*) FROM segment g WHERE g.set_id = s.id), " \
+	"(SELECT count(*) FROM segment g WHERE g.set_id = s.id AND " \
+	"g.label IS NOT NULL), (SELECT p.name FROM featureset p WHERE " \
+	"p.id = s.parent_id), (SELECT kind FROM visual_derivation d " \
+	"WHERE d.set_id = s.id) FROM featureset s ORDER BY s.name"
+enum set_list_column {
+	SET_LIST_ID, SET_LIST_NAME, SET_LIST_FRAMES, SET_LIST_AUDIO_DIMS,
+	SET_LIST_VISUAL_DIMS, SET_LIST_SPEECH_FRAMES, SET_LIST_FPS,
+	SET_LIST_SOURCE, SET_LIST_CREATED, SET_LIST_UTTERANCES,
+	SET_LIST_LABELLED, SET_LIST_PARENT, SET_LIST_TRACK_KIND
+};
+
+/* Fill the struct set_summary row from a row of the list; -1 when out
+ * of memory. */
+static int
 read_summary(sqlite3_stmt *stmt, void *row)
 {
 	struct set_summary *s = row;
 
-	memset(s, 0, sizeof *s);
-	s->id = sqlite3_column_int64(stmt, 0);
-	s->name = store_column_strdup(stmt, 1);
-	s->frames = (size_t)sqlite3_column_int64(stmt, 2);
-	s->audio_dims = (size_t)sqlite3_column_int64(stmt, 3);
-	s->visual_dims = (size_t)sqlite3_column_int64(stmt, 4);
-	s->speech_frames = (size_t)sqlite3_column_int64(stmt, 5);
-	s->fps = sqlite3_column_double(stmt, 6);
-	s->source = store_column_strdup(stmt, 7);
-	store_copy_created(stmt, 8, s->created);
-	s->utterances = sqlite3_column_int(stmt, 9);
-	s->labelled = sqlite3_column_int(stmt, 10);
-	s->parent = store_column_strdup(stmt, 11);
-	s->track_kind = store_column_strdup(stmt, 12);
+	s->id = sqlite3_column_int64(stmt, SET_LIST_ID);
+	s->frames = (size_t)sqlite3_column_int64(stmt, SET_LIST_FRAMES);
+	s->audio_dims = (size_t)sqlite3_column_int64(stmt,
+	    SET_LIST_AUDIO_DIMS);
+	s->visual_dims = (size_t)sqlite3_column_int64(stmt,
+	    SET_LIST_VISUAL_DIMS);
+	s->speech_frames = (size_t)sqlite3_column_int64(stmt,
+	    SET_LIST_SPEECH_FRAMES);
+	s->fps = sqlite3_column_double(stmt, SET_LIST_FPS);
+	store_copy_created(stmt, SET_LIST_CREATED, s->created);
+	s->utterances = sqlite3_column_int(stmt, SET_LIST_UTTERANCES);
+	s->labelled = sqlite3_column_int(stmt, SET_LIST_LABELLED);
+	if (store_column_dup(stmt, SET_LIST_NAME, &s->name) != 0 ||
+	    store_column_dup(stmt, SET_LIST_SOURCE, &s->source) != 0 ||
+	    store_column_dup(stmt, SET_LIST_PARENT, &s->parent) != 0 ||
+	    store_column_dup(stmt, SET_LIST_TRACK_KIND, &s->track_kind) != 0)
+		return -1;
+	return 0;
 }
 
 /* Free what the struct set_summary row holds (a store_list row freer). */
@@ -432,14 +480,8 @@ int
 store_set_list(struct store *st, struct set_summary **out, size_t *n,
     struct averr *err)
 {
-	return store_list(st, "SELECT s.id, s.name, s.frames, "
-	    "s.audio_cols, s.visual_cols, s.speech_frames, s.fps, s.source, "
-	    "s.created, (SELECT count(*) FROM segment g WHERE g.set_id = s.id),"
-	    " (SELECT count(*) FROM segment g WHERE g.set_id = s.id AND "
-	    "g.label IS NOT NULL), (SELECT p.name FROM featureset p WHERE "
-	    "p.id = s.parent_id), (SELECT kind FROM visual_derivation d "
-	    "WHERE d.set_id = s.id) FROM featureset s ORDER BY s.name", out, n,
-	    sizeof **out, read_summary, free_row, err);
+	return store_list(st, SET_LIST_SQL, out, n, sizeof **out,
+	    read_summary, free_row, err);
 }
 
 void
@@ -490,56 +532,63 @@ store_set_sounds_free(struct set_sound *s, int n)
 	free(s);
 }
 
+/* A set's sound files, and their columns in order. */
+#define SOUNDS_SQL "SELECT name, sha256, frames, data FROM sound WHERE " \
+	"set_id = ? ORDER BY idx"
+enum sound_column { SOUND_NAME, SOUND_SHA256, SOUND_FRAMES, SOUND_DATA };
+
+/* The sound files store_each gathers. */
+struct sounds {
+	struct set_sound *v;
+	size_t n, cap;
+};
+
+/* One more sound file (a store_each row function). */
+static int
+add_sound(sqlite3_stmt *stmt, void *arg, struct averr *err)
+{
+	struct sounds *l = arg;
+	const unsigned char *sha = sqlite3_column_text(stmt, SOUND_SHA256);
+	const void *blob = sqlite3_column_blob(stmt, SOUND_DATA);
+	size_t size = (size_t)sqlite3_column_bytes(stmt, SOUND_DATA);
+	struct set_sound *g;
+
+	if (VEC_GROW(l->v, l->n + 1, l->cap) != 0)
+		return averr_set(err, "out of memory for the sound");
+	g = &l->v[l->n++];
+	memset(g, 0, sizeof *g);
+	snprintf(g->sha256, sizeof g->sha256, "%s",
+	    sha != NULL ? (const char *)sha : "");
+	g->frames = sqlite3_column_int64(stmt, SOUND_FRAMES);
+	g->size = size;
+	if ((g->name = store_column_strdup(stmt, SOUND_NAME)) == NULL ||
+	    (g->data = malloc(size > 0 ? size : 1)) == NULL)
+		return averr_set(err, "out of memory for the sound");
+	if (size > 0)
+		memcpy(g->data, blob, size);
+	return 0;
+}
+
 int
 store_set_sounds(struct store *st, int64_t set_id, struct set_sound **out,
     int *n, struct averr *err)
 {
+	struct sounds l = { NULL, 0, 0 };
 	sqlite3_stmt *stmt;
-	struct set_sound *list = NULL;
-	int count = 0, rc;
 
 	*out = NULL;
 	*n = 0;
-	if (store_prepare(st, &stmt, "SELECT name, sha256, frames, data FROM "
-	    "sound WHERE set_id = ? ORDER BY idx", err) != 0)
+	if (store_prepare(st, &stmt, SOUNDS_SQL, err) != 0)
 		return -1;
 	sqlite3_bind_int64(stmt, 1, set_id);
-	while ((rc = sqlite3_step(stmt)) == SQLITE_ROW) {
-		struct set_sound *g = realloc(list, (size_t)(count + 1) *
-		    sizeof *g);
-		const unsigned char *sha = sqlite3_column_text(stmt, 1);
-		const void *blob = sqlite3_column_blob(stmt, 3);
-		size_t size = (size_t)sqlite3_column_bytes(stmt, 3);
-
-		if (g == NULL)
-			goto oom;
-		list = g;
-		memset(&list[count], 0, sizeof *list);
-		list[count].name = store_column_strdup(stmt, 0);
-		snprintf(list[count].sha256, sizeof list[count].sha256, "%s",
-		    sha != NULL ? (const char *)sha : "");
-		list[count].frames = sqlite3_column_int64(stmt, 2);
-		list[count].size = size;
-		list[count].data = malloc(size > 0 ? size : 1);
-		count++;
-		if (list[count - 1].name == NULL ||
-		    list[count - 1].data == NULL)
-			goto oom;
-		if (size > 0)
-			memcpy(list[count - 1].data, blob, size);
+	if (store_each(st, stmt, "cannot read the sound", add_sound, &l,
+	    err) != 0) {
+		store_set_sounds_free(l.v, (int)l.n);
+		return -1;
 	}
-	sqlite3_finalize(stmt);
-	if (rc != SQLITE_DONE) {
-		store_set_sounds_free(list, count);
-		return store_fail(st, err, "cannot read the sound");
-	}
-	*out = list;
-	*n = count;
+	*out = l.v;
+	*n = (int)l.n;
 	return 0;
-oom:
-	sqlite3_finalize(stmt);
-	store_set_sounds_free(list, count);
-	return averr_set(err, "out of memory for the sound");
 }
 
 /* Append sig, brought to rate and made exactly frames / fps seconds

@@ -51,6 +51,14 @@ store_column_strdup(sqlite3_stmt *stmt, int col)
 }
 
 int
+store_column_dup(sqlite3_stmt *stmt, int col, char **out)
+{
+	*out = store_column_strdup(stmt, col);
+	return *out == NULL && sqlite3_column_type(stmt, col) != SQLITE_NULL ?
+	    -1 : 0;
+}
+
+int
 store_bind_text(sqlite3_stmt *stmt, int idx, const char *text)
 {
 	if (text == NULL)

@@ -14,6 +14,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "vec.h"
+
 static int
 migrate(struct store *st, int64_t version, struct averr *err)
 {
@@ -63,57 +65,99 @@ fail:
 	return -1;
 }
 
+/* The pids of the rows still running on this host, gathered by
+ * store_each. */
+struct pids {
+	int64_t *v;
+	size_t n, cap;
+};
+
+/* Keep the row's pid when its process is gone (a store_each row
+ * function). */
+static int
+add_dead_pid(sqlite3_stmt *stmt, void *arg, struct averr *err)
+{
+	struct pids *p = arg;
+	int64_t pid = sqlite3_column_int64(stmt, 0);
+
+	if (pid <= 0 || kill((pid_t)pid, 0) == 0 || errno != ESRCH)
+		return 0;
+	if (VEC_GROW(p->v, p->n + 1, p->cap) != 0)
+		return averr_set(err, "out of memory");
+	p->v[p->n++] = pid;
+	return 0;
+}
+
+/* The pids of table's rows running on host whose process is gone. */
+static int
+dead_pids(struct store *st, const char *table, const char *host,
+    struct pids *out, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	char sql[160];
+
+	out->n = 0;
+	snprintf(sql, sizeof sql, "SELECT DISTINCT pid FROM %s WHERE status = "
+	    "'running' AND host = ?", table);
+	if (store_prepare(st, &stmt, sql, err) != 0)
+		return -1;
+	store_bind_text(stmt, 1, host);
+	return store_each(st, stmt, "cannot look for dead runs", add_dead_pid,
+	    out, err);
+}
+
+/* Mark the rows of the dead pids so, in the open transaction. */
+static int
+mark_dead(struct store *st, const char *sql, const char *host,
+    const struct pids *dead, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+
+	for (size_t k = 0; k < dead->n; k++) {
+		if (store_prepare(st, &stmt, sql, err) != 0)
+			return -1;
+		store_bind_text(stmt, 1, host);
+		sqlite3_bind_int64(stmt, 2, dead->v[k]);
+		if (store_step_done(st, stmt, "cannot mark a dead run",
+		    err) != 0)
+			return -1;
+	}
+	return 0;
+}
+
 /* Runs and exports whose process on this host is gone are not running:
  * mark them so, the first time anybody opens the store after. */
 static int
 reap_dead(struct store *st, struct averr *err)
 {
 	static const char *const tables[] = { "run", "export" };
+	static const char *const marks[] = {
+		"UPDATE run SET status = 'failed', stop_reason = 'process "
+		"died', finished = datetime('now') WHERE status = 'running' AND "
+		"host = ? AND pid = ?",
+		"UPDATE export SET status = 'incomplete', finished = "
+		"datetime('now') WHERE status = 'running' AND host = ? AND pid = ?"
+	};
+	struct pids dead = { NULL, 0, 0 };
 	char host[256] = "";
-	int64_t pids[64];
 	int found = 0;
 
 	gethostname(host, sizeof host - 1);
 	for (int t = 0; t < 2; t++) {
-		sqlite3_stmt *stmt;
-		char sql[160];
-		int n = 0;
-
-		snprintf(sql, sizeof sql, "SELECT DISTINCT pid FROM %s WHERE "
-		    "status = 'running' AND host = ?", tables[t]);
-		if (store_prepare(st, &stmt, sql, err) != 0)
-			return -1;
-		store_bind_text(stmt, 1, host);
-		while (sqlite3_step(stmt) == SQLITE_ROW && n < 64) {
-			int64_t pid = sqlite3_column_int64(stmt, 0);
-
-			if (pid > 0 && kill((pid_t)pid, 0) != 0 &&
-			    errno == ESRCH)
-				pids[n++] = pid;
-		}
-		sqlite3_finalize(stmt);
-		for (int k = 0; k < n; k++) {
-			if (!found && store_begin(st, err) != 0)
-				return -1;
-			found = 1;
-			snprintf(sql, sizeof sql, t == 0 ?
-			    "UPDATE run SET status = 'failed', stop_reason = "
-			    "'process died', finished = datetime('now') "
-			    "WHERE status = 'running' AND host = ? AND pid = ?" :
-			    "UPDATE export SET status = 'incomplete', "
-			    "finished = datetime('now') WHERE status = "
-			    "'running' AND host = ? AND pid = ?");
-			if (store_prepare(st, &stmt, sql, err) != 0)
-				goto fail;
-			store_bind_text(stmt, 1, host);
-			sqlite3_bind_int64(stmt, 2, pids[k]);
-			if (store_step_done(st, stmt, "cannot mark a dead run",
-			    err) != 0)
-				goto fail;
-		}
+		if (dead_pids(st, tables[t], host, &dead, err) != 0)
+			goto fail;
+		if (dead.n == 0)
+			continue;
+		if (!found && store_begin(st, err) != 0)
+			goto fail;
+		found = 1;
+		if (mark_dead(st, marks[t], host, &dead, err) != 0)
+			goto fail;
 	}
+	free(dead.v);
 	return found ? store_commit(st, err) : 0;
 fail:
+	free(dead.v);
 	store_rollback(st);
 	return -1;
 }
@@ -245,16 +289,21 @@ static int
 set_wal(struct store *st, struct averr *err)
 {
 	sqlite3_stmt *stmt;
-	int wal = 0;
+	int wal = 0, rc;
 
 	if (store_prepare(st, &stmt, "PRAGMA journal_mode", err) != 0)
 		return -1;
-	if (sqlite3_step(stmt) == SQLITE_ROW) {
+	rc = sqlite3_step(stmt);
+	if (rc == SQLITE_ROW) {
 		const unsigned char *m = sqlite3_column_text(stmt, 0);
 
 		wal = m != NULL && strcmp((const char *)m, "wal") == 0;
+	} else {
+		store_fail(st, err, "cannot read the journal mode");
 	}
 	sqlite3_finalize(stmt);
+	if (rc != SQLITE_ROW)
+		return -1;
 	if (wal)
 		return 0;
 	return store_exec(st, "PRAGMA journal_mode = WAL", "cannot switch the "
