@@ -42,7 +42,7 @@ libavcore_a_SOURCES = \
 	src/optdef.c src/optdef.h \
 	src/suggest.c src/suggest.h \
 	src/vec.c src/vec.h \
-	src/strlist.c src/strlist.h \
+	src/strlist.c src/strlist.h src/strbuf.c src/strbuf.h \
 	src/cpus.c src/cpus.h src/dynload.c src/dynload.h src/linalg.c src/linalg.h \
 	src/libload.h src/load-matio.c src/load-sndfile.c src/load-espeak.c \
 	src/load-fftw.c src/load-soxr.c

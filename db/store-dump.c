@@ -8,24 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "strbuf.h"
 #include "strlist.h"
-#include "vec.h"
-
-struct strbuf {
-	char *s;
-	size_t n, cap;
-};
-
-static int
-sb_add(struct strbuf *b, const char *s, size_t len)
-{
-	if (VEC_GROW_FROM(b->s, b->n + len + 1, b->cap, 4096) != 0)
-		return -1;
-	memcpy(b->s + b->n, s, len);
-	b->n += len;
-	b->s[b->n] = '\0';
-	return 0;
-}
 
 /* A short digest of a BLOB for the dump (FNV-1a, 64 bits): a change of
  * any byte changes it, which is all the dump is for. */
@@ -69,11 +53,11 @@ dump_row(sqlite3_stmt *stmt, void *arg, struct averr *err)
 			if (txt == NULL)
 				return averr_set(err, "out of memory");
 		}
-		if ((c > 0 && sb_add(b, "|", 1) != 0) ||
-		    sb_add(b, txt, strlen(txt)) != 0)
+		if ((c > 0 && strbuf_add(b, "|", 1) != 0) ||
+		    strbuf_adds(b, txt) != 0)
 			return averr_set(err, "out of memory");
 	}
-	if (sb_add(b, "\n", 1) != 0)
+	if (strbuf_add(b, "\n", 1) != 0)
 		return averr_set(err, "out of memory");
 	return 0;
 }
@@ -84,12 +68,19 @@ dump_table(struct store *st, const char *table, struct strbuf *b,
 {
 	sqlite3_stmt *stmt;
 	char sql[128];
+	int ncol;
 
-	snprintf(sql, sizeof sql, "SELECT * FROM \"%s\" ORDER BY 1, 2", table);
+	/* rows in the order of their first two columns, or of the only one */
+	snprintf(sql, sizeof sql, "SELECT * FROM \"%s\"", table);
 	if (store_prepare(st, &stmt, sql, err) != 0)
 		return -1;
-	if (sb_add(b, "table ", 6) != 0 || sb_add(b, table,
-	    strlen(table)) != 0 || sb_add(b, "\n", 1) != 0) {
+	ncol = sqlite3_column_count(stmt);
+	sqlite3_finalize(stmt);
+	snprintf(sql, sizeof sql, "SELECT * FROM \"%s\" ORDER BY %s", table,
+	    ncol > 1 ? "1, 2" : "1");
+	if (store_prepare(st, &stmt, sql, err) != 0)
+		return -1;
+	if (strbuf_addf(b, "table %s\n", table) != 0) {
 		sqlite3_finalize(stmt);
 		return averr_set(err, "out of memory");
 	}
@@ -99,7 +90,7 @@ dump_table(struct store *st, const char *table, struct strbuf *b,
 int
 store_dump(struct store *st, char **out, struct averr *err)
 {
-	struct strbuf b = { NULL, 0, 0 };
+	struct strbuf b = STRBUF_INIT;
 	struct strlist tables = STRLIST_INIT;
 	int rc;
 
@@ -110,12 +101,11 @@ store_dump(struct store *st, char **out, struct averr *err)
 		if (tables.v[k] != NULL)
 			rc = dump_table(st, tables.v[k], &b, err);
 	strlist_clear(&tables);
-	if (rc == 0 && b.s == NULL && (b.s = strdup("")) == NULL)
-		rc = averr_set(err, "out of memory");
 	if (rc != 0) {
-		free(b.s);
+		strbuf_release(&b);
 		return -1;
 	}
-	*out = b.s;
+	if ((*out = strbuf_detach(&b)) == NULL)
+		return averr_set(err, "out of memory");
 	return 0;
 }

@@ -13,6 +13,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "vec.h"
+
 #define LOCK_NAME ".avanim-lock"
 
 /* Open the folder of path (without following a symlink in its last
@@ -399,15 +401,8 @@ remember(struct outdir *d, const char *name, struct averr *err)
 {
 	char *copy;
 
-	if (d->nwritten == d->cap) {
-		size_t cap = d->cap == 0 ? 64 : d->cap * 2;
-		char **g = realloc(d->written, cap * sizeof *g);
-
-		if (g == NULL)
-			return averr_set(err, "out of memory");
-		d->written = g;
-		d->cap = cap;
-	}
+	if (VEC_GROW_FROM(d->written, d->nwritten + 1, d->cap, 64) != 0)
+		return averr_set(err, "out of memory");
 	copy = strdup(name);
 	if (copy == NULL)
 		return averr_set(err, "out of memory");

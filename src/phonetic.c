@@ -19,6 +19,7 @@
 
 #include "fileio.h"
 #include "libload.h"
+#include "vec.h"
 #include "viseme.h"
 
 /* The all-phone search's options, as PocketSphinx's documentation has
@@ -110,15 +111,8 @@ push_phone(struct phonetic_result *r, size_t *cap, double start, double end,
 {
 	struct phonetic_phone *p;
 
-	if (r->nphones == *cap) {
-		size_t ncap = *cap ? 2 * *cap : 64;
-
-		p = realloc(r->phones, ncap * sizeof *p);
-		if (p == NULL)
-			return averr_set(err, "out of memory");
-		r->phones = p;
-		*cap = ncap;
-	}
+	if (VEC_GROW_FROM(r->phones, r->nphones + 1, *cap, 64) != 0)
+		return averr_set(err, "out of memory");
 	p = &r->phones[r->nphones++];
 	memset(p, 0, sizeof *p);
 	p->start = start;
@@ -634,17 +628,16 @@ phonetic_result_append(struct phonetic_result *dst,
     const struct phonetic_result *src, double offset, struct averr *err)
 {
 	size_t np = dst->nphones + src->nphones, nw = dst->nwords + src->nwords;
-	struct phonetic_phone *p = realloc(dst->phones, (np ? np : 1) *
-	    sizeof *p);
+	/* the arrays hold exactly their elements: that is their capacity */
+	size_t pcap = dst->nphones, wcap = dst->nwords;
+	struct phonetic_phone *p;
 	struct phonetic_word *w;
 
-	if (p == NULL)
+	if (VEC_GROW(dst->phones, np, pcap) != 0 ||
+	    VEC_GROW(dst->words, nw, wcap) != 0)
 		return averr_set(err, "out of memory");
-	dst->phones = p;
-	w = realloc(dst->words, (nw ? nw : 1) * sizeof *w);
-	if (w == NULL)
-		return averr_set(err, "out of memory");
-	dst->words = w;
+	p = dst->phones;
+	w = dst->words;
 	for (size_t k = 0; k < src->nphones; k++) {
 		p[dst->nphones + k] = src->phones[k];
 		p[dst->nphones + k].start += offset;

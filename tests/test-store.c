@@ -17,6 +17,7 @@
 #include "store.h"
 #include "store-face.h"
 #include "store-set.h"
+#include "strbuf.h"
 
 struct fixture {
 	char dir[64];
@@ -295,6 +296,71 @@ test_change_mark(void **state)
 	assert_true(d != c);
 }
 
+/* Count the problems store_check_storage reports (its report function). */
+static void
+count_report(void *arg, const char *msg)
+{
+	(void)msg;
+	(*(int *)arg)++;
+}
+
+/* The dump and the storage check reach every table, however many there
+ * are (no cap cuts them short): 70 tables beside the store's own, each
+ * with a text where its integer belongs. */
+static void
+test_dump_and_check_every_table(void **state)
+{
+	struct fixture *fx = *state;
+	struct averr err;
+	sqlite3 *db;
+	char sql[160], *dump, *at;
+	int problems = 0;
+
+	assert_int_equal(sqlite3_open(fx->path, &db), SQLITE_OK);
+	for (int k = 0; k < 70; k++) {
+		snprintf(sql, sizeof sql, "CREATE TABLE extra%02d (n INTEGER); "
+		    "INSERT INTO extra%02d VALUES ('text %d')", k, k, k);
+		assert_int_equal(sqlite3_exec(db, sql, NULL, NULL, NULL),
+		    SQLITE_OK);
+	}
+	sqlite3_close(db);
+	assert_int_equal(store_dump(fx->st, &dump, &err), 0);
+	at = strstr(dump, "table extra69\ntext 69\n");
+	assert_non_null(at);
+	assert_non_null(strstr(dump, "table run\n"));
+	free(dump);
+	assert_int_equal(store_check_storage(fx->st, count_report, &problems,
+	    &err), 0);
+	assert_int_equal(problems, 70);
+}
+
+/* The string builder appends bytes, strings and formats, and hands over
+ * a string even when nothing was added. */
+static void
+test_strbuf(void **state)
+{
+	struct strbuf b = STRBUF_INIT;
+	char *s;
+
+	(void)state;
+	s = strbuf_detach(&b);
+	assert_string_equal(s, "");
+	free(s);
+	for (int k = 0; k < 1000; k++)
+		assert_int_equal(strbuf_addf(&b, "%d,", k), 0);
+	assert_int_equal(strbuf_add(&b, "xyz", 2), 0);
+	assert_int_equal(strbuf_adds(&b, "!"), 0);
+	assert_int_equal(b.n, strlen(b.s));
+	assert_non_null(strstr(b.s, ",998,999,xy!"));
+	assert_int_equal(strncmp(b.s, "0,1,2,", 6), 0);
+	s = strbuf_detach(&b);
+	assert_null(b.s);
+	free(s);
+	assert_int_equal(strbuf_adds(&b, "again"), 0);
+	strbuf_release(&b);
+	assert_null(b.s);
+}
+
 int
 main(void)
 {
@@ -316,6 +382,9 @@ main(void)
 		cmocka_unit_test(test_missing_store),
 		cmocka_unit_test_setup_teardown(test_change_mark, setup,
 		    teardown),
+		cmocka_unit_test_setup_teardown(test_dump_and_check_every_table,
+		    setup, teardown),
+		cmocka_unit_test(test_strbuf),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
