@@ -24,7 +24,7 @@ libavcore_a_CFLAGS = $(BASE_CFLAGS) $(MATIO_CFLAGS) $(ZLIB_CFLAGS) $(PNG_CFLAGS)
 	$(SNDFILE_CFLAGS) $(SOXR_CFLAGS) $(ESPEAK_CFLAGS) $(POCKETSPHINX_CFLAGS) \
 	$(SPHINXBASE_CFLAGS)
 libavcore_a_SOURCES = \
-	src/error.c src/error.h src/fault.c src/fault.h \
+	src/error.c src/error.h src/fault.c src/fault.h src/fault-alloc.c \
 	src/matrix.c src/matrix.h \
 	src/fileio.c src/fileio.h src/outfile.c src/outfile.h \
 	src/text.c src/text.h \
@@ -74,6 +74,7 @@ libavstore_a_CFLAGS = $(BASE_CFLAGS) $(SQLITE_CFLAGS)
 libavstore_a_SOURCES = \
 	db/store.c db/store.h db/store-internal.h \
 	db/store-tx.c db/store-dump.c db/store-check.c db/store-names.c \
+	db/store-fault.c \
 	db/schema.c \
 	db/store-set.c db/store-set.h db/store-face.c db/store-face.h
 # --- training store ---
@@ -108,6 +109,8 @@ libavtui_a_SOURCES += tui/workbench.c tui/workbench.h tui/keys.c tui/keys.h \
 # --- the program ---
 bin_PROGRAMS = avanim
 avanim_CFLAGS = $(BASE_CFLAGS)
+# The counted fault points wrap avanim's allocations and store calls.
+avanim_LDFLAGS = $(FAULT_LDFLAGS)
 avanim_SOURCES = \
 	cli/main.c cli/cmd.c cli/cmd.h \
 	cli/cmd-init.c cli/cmd-import.c cli/cmd-list.c cli/cmd-show.c \
@@ -231,6 +234,8 @@ endif
 # --- reliability tests ---
 SH_TESTS += tests/e2e-store-safety.sh tests/e2e-output-safety.sh \
 	tests/e2e-limits.sh tests/e2e-refusals.sh
+# --- store fault tests ---
+SH_TESTS += tests/e2e-faults.sh
 # --- usability tests ---
 SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \
 	tests/e2e-ux.sh tests/e2e-tui-eval.sh tests/e2e-tui-form.sh tests/e2e-json.sh

@@ -121,10 +121,17 @@ AC_SUBST([SAN_CFLAGS])
 AC_SUBST([SAN_LDFLAGS])
 
 AC_ARG_ENABLE([fault-injection],
-  [AS_HELP_STRING([--enable-fault-injection], [compile in the named fault points (AVANIM_FAULT) that the crash tests use])],
+  [AS_HELP_STRING([--enable-fault-injection], [compile in the fault points (AVANIM_FAULT) that the crash and failure tests use])],
   [], [enable_fault_injection=no])
+FAULT_LDFLAGS=""
 AS_IF([test "x$enable_fault_injection" = xyes],
-  [AC_DEFINE([AVANIM_FAULT_INJECTION], [1], [Define to compile in the named fault points.])])
+  [AC_DEFINE([AVANIM_FAULT_INJECTION], [1], [Define to compile in the named fault points.])
+   # avanim's own allocations and store calls go through src/fault-alloc.c
+   # and db/store-fault.c (AVANIM_FAULT=malloc:N, sqlite:N, busy:N).
+   FAULT_LDFLAGS="-Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=strdup,--wrap=strndup"
+   FAULT_LDFLAGS="$FAULT_LDFLAGS,--wrap=sqlite3_prepare_v2,--wrap=sqlite3_step,--wrap=sqlite3_exec"
+   FAULT_LDFLAGS="$FAULT_LDFLAGS,--wrap=sqlite3_errmsg,--wrap=sqlite3_errcode,--wrap=sqlite3_extended_errcode"])
+AC_SUBST([FAULT_LDFLAGS])
 AVANIM_FAULTS=$enable_fault_injection
 AC_SUBST([AVANIM_FAULTS])
 

@@ -348,6 +348,14 @@ show_run(struct store *st, int64_t id, int as_json, struct averr *err)
 		int have = r.has_weights &&
 		    store_run_model(st, r.name, &m, &merr) == 0;
 
+		/* weights that do not decode are shown as such; a store
+		 * that fails to give them is an error */
+		if (!have && r.has_weights && store_failure(st) != NULL) {
+			averr_set(err, "%s", merr.msg);
+			free(e);
+			store_run_free(&r);
+			return -1;
+		}
 		show_run_text(&r, e, n, have ? &m : NULL);
 		if (have)
 			model_free(&m);

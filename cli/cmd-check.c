@@ -284,6 +284,13 @@ cmd_check_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		printf("problem: %s\n", err.msg);
 		r.problems++;
 	}
+	/* a store that failed under the checks is an error, not a problem
+	 * of what it holds */
+	if (store_failure(st) != NULL) {
+		averr_set(&err, "%s", store_failure(st));
+		store_close(st);
+		return cmd_error(&cmd_check_entry, &err);
+	}
 	store_close(st);
 	if (!quiet || r.problems > 0)
 		printf("%d objects checked, %d problem%s\n", r.checked,

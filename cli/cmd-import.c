@@ -361,6 +361,11 @@ import_mat(struct cmd_ctx *ctx, const struct import_opts *o)
 		fs->has_silence = 1;
 		fs->silence[0] = av.silence[0];
 		fs->silence[1] = av.silence[1];
+		if (fs->name == NULL || fs->source == NULL ||
+		    fs->provenance == NULL) {
+			averr_set(&err, "out of memory");
+			goto out;
+		}
 		if (featureset_validate(fs, o->files[0], &err) != 0 ||
 		    featureset_segment_default(fs, &err) != 0)
 			goto out;

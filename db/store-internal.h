@@ -11,6 +11,8 @@ struct store {
 	char *path;
 	int in_tx;
 	sqlite3_int64 changes_at_begin;	/* total_changes at store_begin */
+	struct averr failure;		/* the first failed call to SQLite,
+					 * or "" */
 };
 
 /* The migrations: migration[k] takes the schema from version k to k+1.
@@ -18,12 +20,16 @@ struct store {
 extern const char *const store_migrations[];
 extern const int store_migration_count;
 
-/* Fill err with "PATH: store: WHAT: sqlite's message"; returns -1. */
+/* Fill err with "PATH: store: WHAT: sqlite's message" and keep it as
+ * the store's failure (store_failure), if the first; returns -1. */
 int store_fail(struct store *st, struct averr *err, const char *what);
 
 /* Prepare sql; on failure fill err. */
 int store_prepare(struct store *st, sqlite3_stmt **stmt, const char *sql,
     struct averr *err);
+
+/* Keep the message in err as the store's failure, if the first. */
+void store_note_failure(struct store *st, const struct averr *err);
 
 /* Run sql (one or more statements, no rows wanted); on failure fill err
  * with "PATH: WHAT: sqlite's message". */

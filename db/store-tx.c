@@ -15,8 +15,17 @@
 int
 store_fail(struct store *st, struct averr *err, const char *what)
 {
-	return averr_set(err, "%s: %s: %s", st->path, what,
-	    sqlite3_errmsg(st->db));
+	averr_set(err, "%s: %s: %s", st->path, what, sqlite3_errmsg(st->db));
+	store_note_failure(st, err);
+	return -1;
+}
+
+void
+store_note_failure(struct store *st, const struct averr *err)
+{
+	if (st->failure.msg[0] == '\0' && err != NULL)
+		snprintf(st->failure.msg, sizeof st->failure.msg, "%s",
+		    err->msg[0] != '\0' ? err->msg : "the store failed");
 }
 
 int
@@ -140,8 +149,10 @@ store_blob_open(struct store *st, int64_t id, const char *what,
 		if (rc == SQLITE_DONE)
 			return averr_set(err, "%s: %s is missing from the "
 			    "store (damaged)", st->path, what);
-		return averr_set(err, "%s: cannot read %s: %s", st->path,
-		    what, sqlite3_errmsg(st->db));
+		averr_set(err, "%s: cannot read %s: %s", st->path, what,
+		    sqlite3_errmsg(st->db));
+		store_note_failure(st, err);
+		return -1;
 	}
 	b->data = sqlite3_column_blob(b->stmt, 0);
 	b->n = (size_t)sqlite3_column_bytes(b->stmt, 0);
@@ -177,6 +188,7 @@ store_exec(struct store *st, const char *sql, const char *what,
 	if (sqlite3_exec(st->db, sql, NULL, NULL, &msg) != SQLITE_OK) {
 		averr_set(err, "%s: %s: %s", st->path, what,
 		    msg != NULL ? msg : sqlite3_errmsg(st->db));
+		store_note_failure(st, err);
 		sqlite3_free(msg);
 		return -1;
 	}

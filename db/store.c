@@ -377,6 +377,12 @@ store_path(const struct store *st)
 	return st->path;
 }
 
+const char *
+store_failure(const struct store *st)
+{
+	return st->failure.msg[0] != '\0' ? st->failure.msg : NULL;
+}
+
 int
 store_counts(struct store *st, struct store_counts *c, struct averr *err)
 {

@@ -49,6 +49,16 @@ void store_close(struct store *st);
 const char *store_path(const struct store *st);
 
 /*
+ * The message of the first call to SQLite that failed since the store
+ * was opened (a store busy past the timeout, an I/O error), or NULL: an
+ * error of the store itself, not of what it holds. A caller that reads
+ * on past an object it could not read (check, show) asks, so that a
+ * failing store is never taken for a damaged object, nor an answer
+ * without the object for the whole answer. Owned by the store.
+ */
+const char *store_failure(const struct store *st);
+
+/*
  * Transactions. Every command's change to the store is one transaction:
  * store_begin takes the write lock at once (BEGIN IMMEDIATE, waiting up
  * to the busy timeout), store_commit makes the change durable,

@@ -1,0 +1,140 @@
+#!/bin/sh
+# Failures at every counted fault point (--enable-fault-injection,
+# src/fault.h): import, train, merge, render and animate, each run with
+# its N-th allocation failing (AVANIM_FAULT=malloc:N), its N-th store
+# call failing with an I/O error (sqlite:N) or a busy store (busy:N), N
+# walked over the points the command reaches (spread over them when
+# there are more than a few dozen). Every run that meets its failure
+# ends with exit 1 and one line on stderr, and leaves the store as it
+# was (train, render and animate may keep the record of the attempt:
+# a run or export that is not done); a run that does not reach it
+# succeeds. Then list, show and check meet a busy or failing store in
+# the middle of their reading: each fails with one line, none reports
+# success. Under the sanitizers a leak on any of these paths fails it.
+. "$top_srcdir/tests/lib.sh"
+
+[ "${AVANIM_FAULTS:-no}" = yes ] ||
+	skip "built without --enable-fault-injection (./configure --enable-fault-injection)"
+need_course
+command -v sqlite3 >/dev/null 2>&1 || skip "sqlite3 is needed to compare store dumps"
+
+# The points walked for each kind of failure: all of them up to SPREAD,
+# else SPREAD of them spread evenly from the first to the last.
+SPREAD=${AVANIM_FAULT_SPREAD:-24}
+tiny="--committee 1 --epochs 2 --hidden 2 --check-every 1"
+
+av init
+course_store
+av train --train mp5/train --valid mp5/validate --name base $tiny
+expect_rc 0 "a run to render"
+test_wav "$TMP/a.wav" 32000 16000
+awk 'BEGIN { print "w,h1,h2"; for (i = 0; i < 60; i++) printf "%g,%g,%g\n", i % 5, -(i % 3), i % 7 }' >"$TMP/v.csv"
+av import wav "$TMP/a.wav" --name snd --visual "$TMP/v.csv"
+expect_rc 0 "a set with its sound"
+av train --train snd --valid snd --name sndrun $tiny
+expect_rc 0 "a run that animates a sound"
+# A shard to merge: the store with one run more.
+cp "$DB" "$TMP/shard.db"
+"$AVANIM" -d "$TMP/shard.db" train --train mp5/train --valid mp5/validate \
+	--name shardrun $tiny >/dev/null 2>&1 || fail "a run in the shard"
+cp "$DB" "$TMP/base.db"
+[ -e "$DB-wal" ] && fail "the store's WAL outlived its last connection"
+store_dump "$TMP/base.dump"
+
+# compare WHAT ALLOW: the store is as base.dump, once the rows ALLOW
+# (SQL run on a copy) deletes are gone: the record of a failed attempt.
+compare() {
+	cp "$DB" "$TMP/cmp.db"
+	sqlite3 "$TMP/cmp.db" "PRAGMA foreign_keys = ON; $2" ||
+		fail "$1: cannot read the store after the failure"
+	DB="$TMP/cmp.db" store_dump "$TMP/after.dump"
+	cmp -s "$TMP/base.dump" "$TMP/after.dump" ||
+		fail "$1: the store changed: $(diff "$TMP/base.dump" "$TMP/after.dump" | head -5 | tr '\n' ' ')"
+}
+
+# points KIND COUNT: the N to walk for COUNT points.
+points() {
+	awk -v n="$2" -v k="$SPREAD" 'BEGIN {
+		if (n <= k) { for (i = 1; i <= n; i++) print i; exit }
+		for (i = 0; i < k; i++) print 1 + int(i * (n - 1) / (k - 1))
+	}' | uniq
+}
+
+# counted KIND: how many points of KIND the last report counted.
+counted() {
+	case $1 in
+	malloc) sed -n 's/^malloc \([0-9]*\) .*/\1/p' "$TMP/report" | head -1 ;;
+	*) sed -n 's/.* sqlite \([0-9]*\) .*/\1/p' "$TMP/report" | head -1 ;;
+	esac
+}
+
+# run_at FAULT CMD...: the command on a fresh copy of the store, with
+# AVANIM_FAULT=FAULT; status in $rc, whether the failure came in $fired.
+run_at() {
+	_fault=$1
+	shift
+	cp "$TMP/base.db" "$DB"
+	rm -rf "$TMP/o" "$TMP/report"
+	AVANIM_FAULT=$_fault AVANIM_FAULT_REPORT="$TMP/report" \
+		"$AVANIM" -d "$DB" "$@" >"$TMP/out" 2>"$TMP/err"
+	rc=$?
+	fired=$(sed -n 's/.* fired \([01]\)$/\1/p' "$TMP/report" | head -1)
+}
+
+# walk KIND ALLOW CMD...: CMD failing at each point of KIND in turn.
+walk() {
+	_kind=$1 _allow=$2
+	shift 2
+	run_at none "$@"
+	[ "$rc" -eq 0 ] || { fail "$* without a failure: exit $rc: $(head -c 300 "$TMP/err")"; return; }
+	_n=$(counted "$_kind")
+	_bad=$failures _met=0
+	for _at in $(points "$_kind" "${_n:-0}"); do
+		run_at "$_kind:$_at" "$@"
+		_what="$* with $_kind:$_at"
+		if [ "$fired" != 1 ]; then
+			[ "$rc" -eq 0 ] || fail "$_what (not reached): exit $rc: $(head -c 300 "$TMP/err")"
+			continue
+		fi
+		_met=$((_met + 1))
+		if [ "$rc" -ne 1 ]; then
+			fail "$_what: exit $rc, not 1: $(head -c 300 "$TMP/err")"
+		elif [ "$(wc -l <"$TMP/err")" -ne 1 ] || ! grep -q '^avanim: ' "$TMP/err"; then
+			fail "$_what: stderr is not one line: $(head -c 300 "$TMP/err")"
+		fi
+		compare "$_what" "$_allow"
+		[ $failures -gt $((_bad + 5)) ] && { fail "$* with $_kind: too many failures, stopping"; return; }
+	done
+	[ "$_met" -gt 0 ] || fail "$* with $_kind: no failure met in $_n points"
+	[ $failures -eq "$_bad" ] && pass "$* fails cleanly at $_met of its $_n $_kind points"
+}
+
+# every ALLOW CMD...: the three kinds of failure.
+every() {
+	walk malloc "$@"
+	walk sqlite "$@"
+	_spread=$SPREAD
+	SPREAD=6
+	walk busy "$@"
+	SPREAD=$_spread
+}
+
+every "" import mat "$MAT" --name imp
+every "" import face --image "$FACE_IMG" --mesh "$FACE_MESH" --name face2
+every "DELETE FROM run WHERE name = 'fx' AND status <> 'done'" \
+	train --train mp5/train --valid mp5/validate --name fx $tiny
+every "" merge "$TMP/shard.db"
+every "DELETE FROM export WHERE status <> 'done'" \
+	render base --on mp5/test --face mouth -o "$TMP/o" --format y4m
+every "DELETE FROM export WHERE status <> 'done'" \
+	animate "$TMP/a.wav" -o "$TMP/o" --format cues --model sndrun
+
+# Reading: a busy or failing store in the middle of a listing, a show
+# or a check is an error, never a shorter answer reported as success.
+for c in list "show base" "show mp5/train" check; do
+	SPREAD=48
+	walk sqlite "" $c
+	walk busy "" $c
+	walk malloc "" $c
+done
+finish
