@@ -128,11 +128,14 @@ make_cues(const struct app_render *r, struct outdir *dir,
     struct render_result *res, struct averr *err)
 {
 	struct cues_export_opts co;
+	double scale;
 
+	if (cues_face_scale(&r->face->mesh, &scale, err) != 0)
+		return -1;
 	memset(&co, 0, sizeof co);
 	co.out = dir;
 	co.fps = r->fps;
-	co.scale = cues_face_scale(&r->face->mesh) / r->rig->scale;
+	co.scale = scale / r->rig->scale;
 	co.sound = r->cues_sound;
 	co.sheet = r->sheet;
 	co.img = &r->face->image;

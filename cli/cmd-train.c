@@ -131,7 +131,7 @@ parse_args(int argc, char **argv, struct train_args *a)
 	return 0;
 }
 
-static void
+static int
 print_result(const char *name, const char *status,
     const struct train_result *r, const struct model *m, int as_json)
 {
@@ -168,7 +168,7 @@ print_result(const char *name, const char *status,
 		json_array_end(&j);
 		json_object_end(&j);
 		json_finish(&j);
-		return;
+		return 0;
 	}
 	printf("run %s: %s (%s) after %d epochs in %.2f s, best valid MSE "
 	    "%.6g\n", name, status, train_stop_word(r->stop), r->epochs,
@@ -183,7 +183,7 @@ print_result(const char *name, const char *status,
 		    r->net[k].best_epoch, r->net[k].best_train_mse,
 		    r->net[k].best_valid_mse, train_stop_word(r->net[k].stop));
 	}
-	table_print(&t, stdout);
+	return table_print(&t, stdout);
 }
 
 /* Load both sets; the store is open. */
@@ -281,8 +281,12 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		goto restore;
 	}
 	if (trc == 0) {
-		print_result(lv.rec.name, res.stop == TRAIN_STOP_CANCEL ?
-		    "stopped" : "done", &res, &model, a.as_json);
+		if (print_result(lv.rec.name, res.stop == TRAIN_STOP_CANCEL ?
+		    "stopped" : "done", &res, &model, a.as_json) != 0) {
+			averr_set(&err, "run %s is recorded, but its table: out "
+			    "of memory", lv.rec.name);
+			goto restore;
+		}
 		if (res.stop == TRAIN_STOP_CANCEL)
 			fprintf(stderr, "avanim: train: stopped by a signal; "
 			    "run %s keeps the best weights so far\n",

@@ -33,17 +33,22 @@ corner_distance(const struct mesh *m)
 	return m->nverts == 33 ? m->xy[2 * 6] - m->xy[0] : 0;
 }
 
-double
-cues_face_scale(const struct mesh *m)
+int
+cues_face_scale(const struct mesh *m, double *scale, struct averr *err)
 {
 	struct mesh demo;
 	double ref, d = corner_distance(m);
 
-	if (!(d > 0) || mouth_mesh(&demo, NULL) != 0)
-		return 1;
+	*scale = 1;
+	if (!(d > 0))
+		return 0;
+	if (mouth_mesh(&demo, err) != 0)
+		return -1;
 	ref = corner_distance(&demo) / MOUTH_SCALE;
 	mesh_free(&demo);
-	return ref > 0 ? d / ref : 1;
+	if (ref > 0)
+		*scale = d / ref;
+	return 0;
 }
 
 char

@@ -35,8 +35,9 @@ extern const size_t cue_shape_count;
  * thresholds are in: for a 33-vertex mesh (the ECE417 topology) the
  * distance between the mouth corners (vertices 1 and 7) over the ECE417
  * mouth's (the demo mouth's over MOUTH_SCALE); 1 for another mesh.
+ * Into *scale; -1 when out of memory.
  */
-double cues_face_scale(const struct mesh *m);
+int cues_face_scale(const struct mesh *m, double *scale, struct averr *err);
 
 /* One cue: shape from start to end, seconds. */
 struct cue {

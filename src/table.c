@@ -10,22 +10,29 @@
 #include "text.h"
 #include "vec.h"
 
+/* Add the row of cells (malloc'd, NULL where one could not be made),
+ * which the table owns from now: freed here when it cannot be added. */
 static int
 add_row(struct table *t, char **cells)
 {
+	int missing = 0;
+
 	/* Cells often hold names from the store: no control character
 	 * reaches the terminal. */
 	for (int c = 0; c < t->ncols; c++) {
-		char *safe = text_escape(cells[c]);
+		char *safe = cells[c] != NULL ? text_escape(cells[c]) : NULL;
 
-		if (safe != NULL) {
-			free(cells[c]);
-			cells[c] = safe;
-		}
+		free(cells[c]);
+		cells[c] = safe;
+		missing |= safe == NULL;
 	}
-	if (VEC_GROW_FROM(t->cells, (size_t)(t->nrows + 1) *
-	    (size_t)t->ncols, t->cap, 16 * (size_t)t->ncols) != 0)
+	if (missing || VEC_GROW_FROM(t->cells, (size_t)(t->nrows + 1) *
+	    (size_t)t->ncols, t->cap, 16 * (size_t)t->ncols) != 0) {
+		for (int c = 0; c < t->ncols; c++)
+			free(cells[c]);
+		t->failed = 1;
 		return -1;
+	}
 	memcpy(&t->cells[(size_t)t->nrows * (size_t)t->ncols], cells,
 	    (size_t)t->ncols * sizeof *cells);
 	t->nrows++;
@@ -61,8 +68,10 @@ table_addf(struct table *t, const char *fmt, ...)
 	va_start(ap, fmt);
 	n = vsnprintf(NULL, 0, fmt, ap);
 	va_end(ap);
-	if (n < 0 || (line = malloc((size_t)n + 1)) == NULL)
+	if (n < 0 || (line = malloc((size_t)n + 1)) == NULL) {
+		t->failed = 1;
 		return -1;
+	}
 	va_start(ap, fmt);
 	vsnprintf(line, (size_t)n + 1, fmt, ap);
 	va_end(ap);
@@ -92,10 +101,15 @@ display_width(const char *s)
 	return w;
 }
 
-void
+int
 table_print(struct table *t, FILE *fp)
 {
 	size_t width[TABLE_MAX_COLS] = { 0 };
+
+	if (t->failed || t->ncols == 0) {
+		table_free(t);
+		return -1;
+	}
 
 	for (int r = 0; r < t->nrows; r++)
 		for (int c = 0; c < t->ncols; c++) {
@@ -124,6 +138,7 @@ table_print(struct table *t, FILE *fp)
 		fputc('\n', fp);
 	}
 	table_free(t);
+	return 0;
 }
 
 void

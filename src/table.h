@@ -17,10 +17,13 @@ struct table {
 	char **cells;		/* nrows x ncols, row 0 is the header */
 	int nrows;
 	size_t cap;		/* cells */
+	int failed;		/* a row could not be added (out of memory) */
 };
 
 /* Start a table with the header cells (ncols of them); a header that
- * begins with '>' is right-aligned (the '>' is not printed). */
+ * begins with '>' is right-aligned (the '>' is not printed). A row that
+ * cannot be added (out of memory) marks the table failed: table_init and
+ * table_addf return -1, and table_print prints nothing and returns -1. */
 int table_init(struct table *t, int ncols, const char *const *header);
 
 /* Add a row of printf-formatted cells: fmt has one "%s"-like directive
@@ -28,8 +31,8 @@ int table_init(struct table *t, int ncols, const char *const *header);
 int table_addf(struct table *t, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
 
-/* Print and free. */
-void table_print(struct table *t, FILE *fp);
+/* Print and free; -1 (nothing printed) when a row was lost. */
+int table_print(struct table *t, FILE *fp);
 void table_free(struct table *t);
 
 #endif

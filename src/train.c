@@ -337,6 +337,8 @@ state_free(struct state *s)
 	free(s->xclean);
 	free(s->xsd);
 	free(s->quantile);
+	/* state_init frees a state it could not fill, and its caller again */
+	memset(s, 0, sizeof *s);
 }
 
 /* The standard normal's p-quantile, 0 < p < 1, by Newton's method on

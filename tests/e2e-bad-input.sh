@@ -101,6 +101,8 @@ refused "$M" "4 vertices, but the ece417 rig needs 33" "mesh of 4 vertices witho
 if [ -f "$ECE417_DIR/mouth.jpg" ]; then
 	head -c 2000 "$ECE417_DIR/mouth.jpg" >"$TMP/cut.jpg"
 	refused "$TMP/cut.jpg" "not a readable JPEG" "truncated JPEG" face --image "$TMP/cut.jpg" --mesh "$ECE417_DIR/mesh.txt" --name y
+else
+	skip_part "the truncated JPEG (the ECE417 data is not at $ECE417_DIR)"
 fi
 
 # --- files that are not files, and awkward paths ---

@@ -84,5 +84,7 @@ if [ -x "$MKDATA" ]; then
 	av list sets
 	[ "$(grep -c '^big/' "$TMP/out")" -eq 3 ] && pass "all three sets afterwards" ||
 		fail "the import is incomplete"
+else
+	skip_part "readers during an import (tests/mkdata is not built)"
 fi
 finish

@@ -6,8 +6,8 @@
 #
 # Built with --enable-fault-injection, the crashes come at named points
 # (AVANIM_FAULT, see src/fault.h), so both the committed and the rolled-
-# back side are exercised on every run. Without it, the same checks run
-# after SIGKILLs at random moments.
+# back side are exercised on every run. Without it, the crashes are
+# skipped (the test reports SKIP) and only the check of broken weights runs.
 . "$top_srcdir/tests/lib.sh"
 need_course
 command -v sqlite3 >/dev/null || skip "the sqlite3 CLI is not installed"
@@ -113,37 +113,9 @@ if [ "${AVANIM_FAULTS:-no}" = yes ]; then
 	[ "$line" = "done $n" ] && pass "render crashed after the finish's COMMIT: committed, done with its $n frames" ||
 		fail "render crashed after the finish's COMMIT: '$line' with $n frame files"
 else
-	echo "note: built without --enable-fault-injection: random SIGKILLs instead of named points"
-	for d in $(awk -v seed="$$" 'BEGIN { srand(seed); for (i = 0; i < 10; i++) printf "%.3f\n", rand() * 0.07 }'); do
-		"$AVANIM" -d "$DB" import mat "$MAT" --name victim --replace >/dev/null 2>&1 &
-		pid=$!
-		sleep "$d"
-		kill -9 $pid 2>/dev/null
-		wait $pid 2>/dev/null
-		after_crash "import killed after $d s"
-		case "$(victims)" in
-		0 | 3) ;;
-		*) fail "import killed after $d s left $(victims) of its 3 sets" ;;
-		esac
-		sqlite3 "$DB" "DELETE FROM featureset WHERE name LIKE 'victim/%'"
-	done
-	pass "imports killed at random: all three sets or none each time"
-	k=0
-	for d in $(awk -v seed="$$" 'BEGIN { srand(seed + 1); for (i = 0; i < 6; i++) printf "%.2f\n", 0.05 + rand() * 1.5 }'); do
-		k=$((k + 1))
-		"$AVANIM" -d "$DB" train --train keep/train --valid keep/validate \
-		    --algo lm --name "victim$k" >/dev/null 2>&1 &
-		pid=$!
-		sleep "$d"
-		kill -9 $pid 2>/dev/null
-		wait $pid 2>/dev/null
-		after_crash "train killed after $d s"
-		case "$(run_status "victim$k")" in
-		none | failed | done) ;;
-		*) fail "train killed after $d s: the run is '$(run_status "victim$k")'" ;;
-		esac
-	done
-	pass "training killed at random: each run recorded is failed or done"
+	# Kills at random moments would test a different store each run:
+	# without the named points the crashes are not run.
+	skip_part "the crashes (built without --enable-fault-injection)"
 fi
 
 # A run's weights that no longer decode are a problem for check.

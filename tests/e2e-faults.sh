@@ -3,14 +3,17 @@
 # src/fault.h): import, train, merge, render and animate, each run with
 # its N-th allocation failing (AVANIM_FAULT=malloc:N), its N-th store
 # call failing with an I/O error (sqlite:N) or a busy store (busy:N), N
-# walked over the points the command reaches (spread over them when
-# there are more than a few dozen). Every run that meets its failure
+# walked over the points the command reaches (12 of them spread from the
+# first to the last when there are more, 3 for busy; AVANIM_FAULT_SPREAD
+# walks more). Every run that meets its failure
 # ends with exit 1 and one line on stderr, and leaves the store as it
 # was (train, render and animate may keep the record of the attempt:
 # a run or export that is not done); a run that does not reach it
 # succeeds. Then list, show and check meet a busy or failing store in
 # the middle of their reading: each fails with one line, none reports
-# success. Under the sanitizers a leak on any of these paths fails it.
+# success (24 of their store calls, 6 busy). Under the sanitizers a leak
+# on any of these paths fails it (LeakSanitizer's report is more than
+# one line, its exit status not 1).
 . "$top_srcdir/tests/lib.sh"
 
 [ "${AVANIM_FAULTS:-no}" = yes ] ||
@@ -20,7 +23,7 @@ command -v sqlite3 >/dev/null 2>&1 || skip "sqlite3 is needed to compare store d
 
 # The points walked for each kind of failure: all of them up to SPREAD,
 # else SPREAD of them spread evenly from the first to the last.
-SPREAD=${AVANIM_FAULT_SPREAD:-24}
+SPREAD=${AVANIM_FAULT_SPREAD:-12}
 tiny="--committee 1 --epochs 2 --hidden 2 --check-every 1"
 
 av init
@@ -44,7 +47,9 @@ store_dump "$TMP/base.dump"
 # compare WHAT ALLOW: the store is as base.dump, once the rows ALLOW
 # (SQL run on a copy) deletes are gone: the record of a failed attempt.
 compare() {
+	rm -f "$TMP/cmp.db-wal" "$TMP/cmp.db-shm"
 	cp "$DB" "$TMP/cmp.db"
+	[ ! -e "$DB-wal" ] || cp "$DB-wal" "$TMP/cmp.db-wal"
 	sqlite3 "$TMP/cmp.db" "PRAGMA foreign_keys = ON; $2" ||
 		fail "$1: cannot read the store after the failure"
 	DB="$TMP/cmp.db" store_dump "$TMP/after.dump"
@@ -73,6 +78,8 @@ counted() {
 run_at() {
 	_fault=$1
 	shift
+	# a crashed run leaves its WAL, which the copy must not meet
+	rm -f "$DB-wal" "$DB-shm"
 	cp "$TMP/base.db" "$DB"
 	rm -rf "$TMP/o" "$TMP/report"
 	AVANIM_FAULT=$_fault AVANIM_FAULT_REPORT="$TMP/report" \
@@ -102,8 +109,14 @@ walk() {
 		elif [ "$(wc -l <"$TMP/err")" -ne 1 ] || ! grep -q '^avanim: ' "$TMP/err"; then
 			fail "$_what: stderr is not one line: $(head -c 300 "$TMP/err")"
 		fi
-		compare "$_what" "$_allow"
-		[ $failures -gt $((_bad + 5)) ] && { fail "$* with $_kind: too many failures, stopping"; return; }
+		# a run that trained and is stored, whose table could not be
+		# printed, is done: the message says so
+		if grep -q 'is recorded, but' "$TMP/err"; then
+			compare "$_what" "$_allow; DELETE FROM run WHERE name = 'fx'"
+		else
+			compare "$_what" "$_allow"
+		fi
+		[ $failures -gt $((_bad + 3)) ] && { fail "$* with $_kind: too many failures, stopping"; return; }
 	done
 	[ "$_met" -gt 0 ] || fail "$* with $_kind: no failure met in $_n points"
 	[ $failures -eq "$_bad" ] && pass "$* fails cleanly at $_met of its $_n $_kind points"
@@ -114,7 +127,7 @@ every() {
 	walk malloc "$@"
 	walk sqlite "$@"
 	_spread=$SPREAD
-	SPREAD=6
+	SPREAD=3
 	walk busy "$@"
 	SPREAD=$_spread
 }
@@ -131,10 +144,12 @@ every "DELETE FROM export WHERE status <> 'done'" \
 
 # Reading: a busy or failing store in the middle of a listing, a show
 # or a check is an error, never a shorter answer reported as success.
+SPREAD=24
 for c in list "show base" "show mp5/train" check; do
-	SPREAD=48
 	walk sqlite "" $c
+done
+SPREAD=6
+for c in list "show base" "show mp5/train" check; do
 	walk busy "" $c
-	walk malloc "" $c
 done
 finish

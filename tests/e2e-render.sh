@@ -52,7 +52,7 @@ sys.exit(0 if a.shape == b.shape and (a == b).all() else 1)' \
 		fail "frame_0000.png differs from mouth.png"
 	fi
 else
-	echo "no python3 with cv2: not decoding the frames"
+	skip_part "decoding the frames (no python3 with cv2)"
 fi
 sig=$(od -An -tx1 -N 8 "$TMP/png/sheet.png" | tr -d ' ')
 [ "$sig" = 89504e470d0a1a0a ] && pass "the sheet is a PNG" || fail "sheet.png: signature $sig"
@@ -82,7 +82,7 @@ if command -v ffprobe >/dev/null 2>&1; then
 	[ "$got" = "130,79,456" ] && pass "ffprobe reads 456 frames of 130 x 79" ||
 		fail "ffprobe says '$got', expected 130,79,456"
 else
-	echo "ffprobe is not installed: not checking the Y4M with it"
+	skip_part "reading the Y4M with ffprobe (not installed)"
 fi
 
 # --outside black: pixels no triangle covers (the opening between the
@@ -131,10 +131,10 @@ if command -v ffmpeg >/dev/null 2>&1 && command -v ffprobe >/dev/null 2>&1; then
 		[ ! -e "$TMP/mp4/video.mp4.log" ] && pass "ffmpeg's log removed" ||
 			fail "video.mp4.log left behind"
 	else
-		echo "neither sox nor espeak-ng: not checking MP4 with sound"
+		skip_part "the MP4 with sound (neither sox nor espeak-ng is installed)"
 	fi
 else
-	echo "ffmpeg or ffprobe is not installed: not checking MP4"
+	skip_part "the MP4 (ffmpeg or ffprobe is not installed)"
 fi
 
 # ffmpeg missing: one clear line, nothing stored.

@@ -149,7 +149,7 @@ if command -v taskset >/dev/null; then
 		pass "and the same curves, network after network" ||
 		fail "the curves differ between $(nproc) processors and one"
 else
-	echo "skip: taskset is not installed: training on one processor not compared"
+	skip_part "training on one processor (taskset is not installed)"
 fi
 
 # --- the default recipe: networks for w and for h2, ridge for h1 ---

@@ -44,6 +44,8 @@ if [ -x "$MKDATA" ]; then
 	vg "refused: MAT with NaN" import mat "$TMP/nan.mat" --name x
 	"$MKDATA" mat zlib "$TMP/z.mat"
 	vg "import compressed mat" import mat "$TMP/z.mat" --name z
+else
+	skip_part "the MAT-files of tests/mkdata (not built)"
 fi
 head -c 3000 "$FACE_JPG" >"$TMP/cut.jpg"
 vg "refused: truncated JPEG" import face --image "$TMP/cut.jpg" --mesh "$FACE_MESH" --name x
@@ -70,6 +72,8 @@ vg "refused: render of a missing run" render nothing --on v/test --face mouth -o
 if command -v sox >/dev/null; then
 	sox -n -r 16000 -c 1 -b 16 "$TMP/tone.wav" synth 0.3 sine 440 pad 0.2 0.2 2>/dev/null
 	vg "import wav" import wav "$TMP/tone.wav" --name tone --labels 1
+else
+	skip_part "import wav (sox is not installed)"
 fi
 # --- more valgrind paths ---
 # The phonetic track (the recogniser runs in a child, which valgrind
@@ -85,5 +89,7 @@ if [ -f "$S880" ]; then
 	    --face mouth -o "$TMP/rcues" --format cues
 	vg "refused: a word not in the dictionary" import wav "$S880" \
 	    --name ph2 --track phonetic --text "zzxqv"
+else
+	skip_part "the phonetic track (pocketsphinx-testdata is not installed)"
 fi
 finish

@@ -88,15 +88,52 @@ expect_out() {
 }
 
 # store_dump FILE: the store's content as text, for before/after checks.
+# A store that is not there, or a file that is not SQLite, is dumped as
+# what it is (its bytes' checksum), so that comparing still says whether
+# it changed; a dump that cannot be made (no sqlite3 program, an error)
+# fails the test and leaves FILE empty, so that two failed dumps never
+# compare equal as "unchanged".
 store_dump() {
-	sqlite3 "$DB" .dump >"$1" 2>&1
+	: >"$1"
+	if ! command -v sqlite3 >/dev/null 2>&1; then
+		fail "cannot dump the store: the sqlite3 program is not installed"
+		return 1
+	fi
+	if [ ! -e "$DB" ]; then
+		echo "no store at $DB" >"$1"
+		return 0
+	fi
+	if [ "$(head -c 15 "$DB")" != "SQLite format 3" ]; then
+		echo "not SQLite: $(cksum <"$DB")" >"$1"
+		return 0
+	fi
+	if ! sqlite3 "$DB" .dump >"$1" 2>"$TMP/dump.err" ||
+	    [ -s "$TMP/dump.err" ]; then
+		fail "cannot dump the store $DB: $(head -c 300 "$TMP/dump.err")"
+		: >"$1"
+		return 1
+	fi
 }
 
-# Finish: exit 1 when anything failed.
+# skip_part REASON: a part of the test cannot run here (a program or
+# data it needs is missing). The rest runs; finish then ends the test as
+# SKIP naming every part skipped, or as FAIL if a check failed, so that
+# the harness never counts a partial run as a whole pass.
+skipped_parts=""
+skip_part() {
+	echo "skip (part): $*"
+	skipped_parts="${skipped_parts:+$skipped_parts; }$*"
+}
+
+# Finish: exit 1 when anything failed, 77 (SKIP) when a part was skipped.
 finish() {
 	if [ "$failures" -ne 0 ]; then
 		echo "$failures check(s) failed"
 		exit 1
+	fi
+	if [ -n "$skipped_parts" ]; then
+		echo "SKIP: parts not run: $skipped_parts"
+		exit 77
 	fi
 	exit 0
 }
