@@ -183,7 +183,7 @@ tests_features_LDADD = libavcore.a $(CORE_LIBS)
 
 SH_TESTS = tests/layout.sh tests/e2e-import.sh tests/e2e-bad-input.sh \
 	tests/e2e-concurrent.sh tests/man-help.sh tests/e2e-crash.sh \
-	tests/e2e-valgrind.sh tests/e2e-concurrent-train.sh \
+	tests/e2e-concurrent-train.sh \
 	tests/e2e-hostile.sh tests/e2e-cli.sh tests/e2e-startup.sh
 check_PROGRAMS =
 if HAVE_CMOCKA
@@ -220,7 +220,7 @@ if HAVE_CMOCKA
 check_PROGRAMS += tests/test-audio tests/test-demo
 endif
 # --- workbench tests ---
-SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh tests/e2e-tui-valgrind.sh \
+SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh \
 	tests/e2e-tui-rows.sh tests/e2e-tui-sound.sh
 if HAVE_CMOCKA
 # The list and key code alone, with curses and without the store, and the
@@ -236,6 +236,15 @@ SH_TESTS += tests/e2e-store-safety.sh tests/e2e-output-safety.sh \
 	tests/e2e-limits.sh tests/e2e-refusals.sh
 # --- store fault tests ---
 SH_TESTS += tests/e2e-faults.sh
+# --- valgrind tests ---
+# The tests under valgrind take most of the suite's time: they run in
+# make check-valgrind (.ci/run's own step), not in make check, with their
+# own log (test-suite-valgrind.log).
+VALGRIND_TESTS = tests/e2e-valgrind.sh tests/e2e-tui-valgrind.sh
+check-valgrind: all
+	@$(MAKE) $(AM_MAKEFLAGS) check TESTS="$(VALGRIND_TESTS)" \
+	    TEST_SUITE_LOG=test-suite-valgrind.log
+.PHONY: check-valgrind
 # --- usability tests ---
 SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \
 	tests/e2e-ux.sh tests/e2e-tui-eval.sh tests/e2e-tui-form.sh tests/e2e-json.sh
@@ -262,7 +271,7 @@ tests_fuzz_replay_LDADD = libavcore.a $(CORE_LIBS)
 
 TESTS = $(SH_TESTS) $(check_PROGRAMS)
 EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp \
-	$(SH_TESTS) tests/tui-lib.sh tests/honest-split.sh tests/mat5.py \
+	$(SH_TESTS) $(VALGRIND_TESTS) tests/tui-lib.sh tests/honest-split.sh tests/mat5.py \
 	tests/fuzz/make-seeds.sh tests/fuzz/regress tests/json-schema.jq
 # --- extra test files ---
 EXTRA_DIST += tests/face.py

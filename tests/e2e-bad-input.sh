@@ -98,12 +98,10 @@ refused "$TMP/text.png" "not a PNG or JPEG image" "image that is text" face --im
 refused "$TMP/cut.png" "not a readable PNG" "truncated PNG" face --image "$TMP/cut.png" --mesh "$M" --name y --rig "$R"
 refused "$TMP/small.png" "vertex 2 at \(20, 1\) lies outside the 12 x 30 image" "image smaller than the mesh needs" face --image "$TMP/small.png" --mesh "$M" --name y --rig "$R"
 refused "$M" "4 vertices, but the ece417 rig needs 33" "mesh of 4 vertices without a rig" face --image "$TMP/ok.png" --mesh "$M" --name y
-if [ -f "$ECE417_DIR/mouth.jpg" ]; then
-	head -c 2000 "$ECE417_DIR/mouth.jpg" >"$TMP/cut.jpg"
-	refused "$TMP/cut.jpg" "not a readable JPEG" "truncated JPEG" face --image "$TMP/cut.jpg" --mesh "$ECE417_DIR/mesh.txt" --name y
-else
-	skip_part "the truncated JPEG (the ECE417 data is not at $ECE417_DIR)"
-fi
+# A JPEG cut short: the drawn mouth of tests/mkdata as a JPEG.
+need_course
+head -c 2000 "$FACE_JPG" >"$TMP/cut.jpg"
+refused "$TMP/cut.jpg" "not a readable JPEG" "truncated JPEG" face --image "$TMP/cut.jpg" --mesh "$FACE_MESH" --name y
 
 # --- files that are not files, and awkward paths ---
 mkfifo "$TMP/fifo"
