@@ -100,7 +100,7 @@ refused "$TMP/small.png" "vertex 2 at \(20, 1\) lies outside the 12 x 30 image" 
 refused "$M" "4 vertices, but the ece417 rig needs 33" "mesh of 4 vertices without a rig" face --image "$TMP/ok.png" --mesh "$M" --name y
 # A JPEG cut short: the drawn mouth of tests/mkdata as a JPEG.
 need_course
-head -c 2000 "$FACE_JPG" >"$TMP/cut.jpg"
+head -c $(($(wc -c <"$FACE_JPG") / 2)) "$FACE_JPG" >"$TMP/cut.jpg"
 refused "$TMP/cut.jpg" "not a readable JPEG" "truncated JPEG" face --image "$TMP/cut.jpg" --mesh "$FACE_MESH" --name y
 
 # --- files that are not files, and awkward paths ---

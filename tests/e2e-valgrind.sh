@@ -47,7 +47,7 @@ if [ -x "$MKDATA" ]; then
 else
 	skip_part "the MAT-files of tests/mkdata (not built)"
 fi
-head -c 3000 "$FACE_JPG" >"$TMP/cut.jpg"
+head -c $(($(wc -c <"$FACE_JPG") / 2)) "$FACE_JPG" >"$TMP/cut.jpg"
 vg "refused: truncated JPEG" import face --image "$TMP/cut.jpg" --mesh "$FACE_MESH" --name x
 # Training, prediction, evaluation, rendering, on a small split so that
 # valgrind's slowness stays bearable.
