@@ -24,7 +24,7 @@ libavcore_a_CFLAGS = $(BASE_CFLAGS) $(MATIO_CFLAGS) $(ZLIB_CFLAGS) $(PNG_CFLAGS)
 	$(SNDFILE_CFLAGS) $(SOXR_CFLAGS) $(ESPEAK_CFLAGS) $(POCKETSPHINX_CFLAGS) \
 	$(SPHINXBASE_CFLAGS)
 libavcore_a_SOURCES = \
-	src/error.c src/error.h src/fault.c src/fault.h \
+	src/error.c src/error.h src/fault.c src/fault.h src/fault-alloc.c \
 	src/matrix.c src/matrix.h \
 	src/fileio.c src/fileio.h src/outfile.c src/outfile.h \
 	src/text.c src/text.h \
@@ -42,7 +42,7 @@ libavcore_a_SOURCES = \
 	src/optdef.c src/optdef.h \
 	src/suggest.c src/suggest.h \
 	src/vec.c src/vec.h \
-	src/strlist.c src/strlist.h \
+	src/strlist.c src/strlist.h src/strbuf.c src/strbuf.h \
 	src/cpus.c src/cpus.h src/dynload.c src/dynload.h src/linalg.c src/linalg.h \
 	src/libload.h src/load-matio.c src/load-sndfile.c src/load-espeak.c \
 	src/load-fftw.c src/load-soxr.c
@@ -79,6 +79,8 @@ libavcore_a_SOURCES += src/phonetic.c src/phonetic.h src/cues.c src/cues.h \
 libavstore_a_CFLAGS = $(BASE_CFLAGS) $(SQLITE_CFLAGS)
 libavstore_a_SOURCES = \
 	db/store.c db/store.h db/store-internal.h \
+	db/store-tx.c db/store-dump.c db/store-check.c db/store-names.c \
+	db/store-fault.c \
 	db/schema.c \
 	db/store-set.c db/store-set.h db/store-face.c db/store-face.h
 # --- training store ---
@@ -113,6 +115,8 @@ libavtui_a_SOURCES += tui/workbench.c tui/workbench.h tui/keys.c tui/keys.h \
 # --- the program ---
 bin_PROGRAMS = avanim
 avanim_CFLAGS = $(BASE_CFLAGS)
+# The counted fault points wrap avanim's allocations and store calls.
+avanim_LDFLAGS = $(FAULT_LDFLAGS)
 avanim_SOURCES = \
 	cli/main.c cli/cmd.c cli/cmd.h \
 	cli/cmd-init.c cli/cmd-import.c cli/cmd-list.c cli/cmd-show.c \
@@ -185,7 +189,7 @@ tests_features_LDADD = libavcore.a $(CORE_LIBS)
 
 SH_TESTS = tests/layout.sh tests/e2e-import.sh tests/e2e-bad-input.sh \
 	tests/e2e-concurrent.sh tests/man-help.sh tests/e2e-crash.sh \
-	tests/e2e-valgrind.sh tests/e2e-concurrent-train.sh \
+	tests/e2e-concurrent-train.sh \
 	tests/e2e-hostile.sh tests/e2e-cli.sh tests/e2e-startup.sh
 check_PROGRAMS =
 if HAVE_CMOCKA
@@ -225,7 +229,7 @@ if HAVE_CMOCKA
 check_PROGRAMS += tests/test-audio tests/test-demo
 endif
 # --- workbench tests ---
-SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh tests/e2e-tui-valgrind.sh \
+SH_TESTS += tests/e2e-tui.sh tests/tui-keys.sh \
 	tests/e2e-tui-rows.sh tests/e2e-tui-sound.sh
 if HAVE_CMOCKA
 # The list and key code alone, with curses and without the store, and the
@@ -239,6 +243,17 @@ endif
 # --- reliability tests ---
 SH_TESTS += tests/e2e-store-safety.sh tests/e2e-output-safety.sh \
 	tests/e2e-limits.sh tests/e2e-refusals.sh
+# --- store fault tests ---
+SH_TESTS += tests/e2e-faults.sh
+# --- valgrind tests ---
+# The tests under valgrind take most of the suite's time: they run in
+# make check-valgrind (.ci/run's own step), not in make check, with their
+# own log (test-suite-valgrind.log).
+VALGRIND_TESTS = tests/e2e-valgrind.sh tests/e2e-tui-valgrind.sh
+check-valgrind: all
+	@$(MAKE) $(AM_MAKEFLAGS) check TESTS="$(VALGRIND_TESTS)" \
+	    TEST_SUITE_LOG=test-suite-valgrind.log
+.PHONY: check-valgrind
 # --- usability tests ---
 SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \
 	tests/e2e-ux.sh tests/e2e-tui-eval.sh tests/e2e-tui-form.sh tests/e2e-json.sh
@@ -265,7 +280,7 @@ tests_fuzz_replay_LDADD = libavcore.a $(CORE_LIBS)
 
 TESTS = $(SH_TESTS) $(check_PROGRAMS)
 EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp \
-	$(SH_TESTS) tests/tui-lib.sh tests/honest-split.sh tests/mat5.py \
+	$(SH_TESTS) $(VALGRIND_TESTS) tests/tui-lib.sh tests/honest-split.sh tests/mat5.py \
 	tests/fuzz/make-seeds.sh tests/fuzz/regress tests/json-schema.jq
 # --- extra test files ---
 EXTRA_DIST += tests/face.py tests/portrait.py
