@@ -36,8 +36,7 @@ struct animate_job {
 	struct audio_signal sound;	/* the video's, or n 0 */
 	struct set_sound *sounds;	/* the files' bytes, for --name */
 	int nsounds;
-	int stored_new;			/* the set was stored, not replacing
-					 * one */
+	const struct animate_opts *o;
 };
 
 /* The newest finished run trained on a set with a phonetic track, or
@@ -182,41 +181,37 @@ joined_sound(const struct animate_opts *o, double fps,
 	return rc;
 }
 
-/* Keep the set and its sound in the store, in its own transaction. */
+/* Refuse, before anything is made, a set that could not be kept: a name
+ * taken without --replace, or features that do not hold together. */
 static int
-store_the_set(const struct animate_opts *o, struct animate_job *j,
+check_the_set(const struct animate_opts *o, struct animate_job *j,
     struct averr *err)
 {
-	int exists;
+	int exists = store_set_exists(j->st, o->set_name, err);
 
-	if (store_begin(j->st, err) != 0)
+	if (exists < 0)
 		return -1;
-	exists = store_set_exists(j->st, o->set_name, err);
-	if (exists < 0 || featureset_validate(&j->fs, j->fs.source, err) != 0 ||
-	    store_set_put(j->st, &j->fs, o->replace, err) != 0 ||
-	    store_set_put_sounds(j->st, j->fs.id, j->sounds, o->nfiles,
-	    err) != 0) {
-		store_rollback(j->st);
-		return -1;
-	}
-	if (store_commit(j->st, err) != 0)
-		return -1;
-	j->stored_new = !exists;
-	return 0;
+	if (exists && !o->replace)
+		return averr_set(err, "a set named '%s' exists already; choose "
+		    "another name or use --replace", o->set_name);
+	return featureset_validate(&j->fs, j->fs.source, err);
 }
 
-/* Take back the set stored for a render that failed (one it replaced
- * is gone). */
-static void
-unstore_the_set(struct animate_job *j)
+/* In the transaction that finishes the export: keep the set and its
+ * sound (replacing one so named with --replace) and name it as the
+ * export's source, so that a render that fails keeps neither. */
+static int
+store_the_set(void *ctx, struct store *st, struct export_record *e,
+    struct averr *err)
 {
-	struct averr ignored;
+	struct animate_job *j = ctx;
 
-	if (!j->stored_new || store_begin(j->st, &ignored) != 0)
-		return;
-	if (store_delete(j->st, STORE_SET, j->fs.id, &ignored) != 0 ||
-	    store_commit(j->st, &ignored) != 0)
-		store_rollback(j->st);
+	if (store_set_put(st, &j->fs, j->o->replace, err) != 0 ||
+	    store_set_put_sounds(st, j->fs.id, j->sounds, j->o->nfiles,
+	    err) != 0)
+		return -1;
+	e->set_id = j->fs.id;
+	return store_export_set_source(st, e->id, j->fs.id, err);
 }
 
 static void
@@ -299,6 +294,10 @@ make_output(const struct animate_opts *o, struct animate_job *j,
 	r.run_id = j->run_id;
 	r.set_id = j->fs.id;
 	r.track_what = res->track;
+	if (o->set_name != NULL) {
+		r.finishing = store_the_set;
+		r.finishing_ctx = j;
+	}
 	if (app_render_export(j->st, &r, &made, err) != 0)
 		return -1;
 	res->export_id = made.e.id;
@@ -333,14 +332,13 @@ app_animate(const char *db_path, const struct animate_opts *o,
 	    (j.st == NULL && store_open(&j.st, db_path, STORE_OPEN_CREATE,
 	    err) != 0))
 		goto out;
-	if (o->set_name != NULL && store_the_set(o, &j, err) != 0)
+	j.o = o;
+	if (o->set_name != NULL && check_the_set(o, &j, err) != 0)
 		goto out;
 	snprintf(res->face, sizeof res->face, "%s", j.face.name);
 	res->fps = j.fs.fps;
 	res->seconds = (double)j.fs.audio.rows / j.fs.fps;
 	rc = make_output(o, &j, res, err);
-	if (rc != 0)
-		unstore_the_set(&j);
 out:
 	job_free(&j);
 	return rc;

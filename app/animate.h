@@ -62,9 +62,9 @@ struct animate_result {
  * Sound to pictures: the sound's features, the track (phonetic or
  * predicted by a run), the frames or cues in o->dir, and an export
  * record as render makes (running, then done or incomplete). The store
- * at db_path is created when missing. With set_name the set is stored
- * first, in its own transaction. Errors leave the store as it was but
- * for an export marked incomplete.
+ * at db_path is created when missing. With set_name the set is stored in
+ * the transaction that finishes the export, once the files are whole;
+ * errors leave the store as it was (a set of that name as it was).
  */
 int app_animate(const char *db_path, const struct animate_opts *o,
     struct animate_result *res, struct averr *err);

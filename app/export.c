@@ -12,11 +12,13 @@
 
 #include "cues.h"
 #include "outfile.h"
+#include "y4m.h"
 
 /*
  * A folder that holds output files (an earlier export's, or of no export
  * in this store) is refused, naming them, unless replace: then they are
- * removed (and the exports marked replaced when this one begins).
+ * replaced once the new ones are whole (outdir_publish). One that is
+ * the store or one of its files is refused either way.
  */
 static int
 check_folder(struct store *st, struct outdir *out, int replace,
@@ -32,7 +34,7 @@ check_folder(struct store *st, struct outdir *out, int replace,
 	    err)) < 0)
 		return -1;
 	if (replace)
-		return nfiles > 0 ? outdir_remove_outputs(out, err) : 0;
+		return 0;
 	if (nexp > 0 && nfiles > 0)
 		return averr_set(err, "%s: holds the files of export-%lld (%s)"
 		    "%s; use --replace to remove them, or another folder",
@@ -82,7 +84,10 @@ sound_prepare(const struct app_render *r, size_t frames, const char *dir,
 		s->x = x;
 		s->n = want;
 	}
-	snprintf(tmp, n, "%s/.sound-XXXXXX", dir);
+	/* named as the folder's temporary files, so that one a killed
+	 * avanim left is removed by the next that opens the folder */
+	snprintf(tmp, n, "%s/.avanim-tmp-%ld-sound-XXXXXX", dir,
+	    (long)getpid());
 	fd = mkstemp(tmp);
 	if (fd < 0) {
 		tmp[0] = '\0';
@@ -93,11 +98,10 @@ sound_prepare(const struct app_render *r, size_t frames, const char *dir,
 	return audio_save_wav(tmp, s, err);
 }
 
-enum export_step { EXPORT_BEGIN, EXPORT_FINISH, EXPORT_FORGET };
+enum export_step { EXPORT_BEGIN, EXPORT_FORGET };
 
-/* The store's part: begin (marking the exports whose files --replace
- * removed), then finish, or forget a render that failed and removed its
- * files; each in its own transaction. */
+/* The store's part: begin, or forget a render that failed and removed
+ * its files; each in its own transaction. */
 static int
 export_step(struct store *st, struct export_record *e, enum export_step step,
     struct averr *err)
@@ -107,15 +111,34 @@ export_step(struct store *st, struct export_record *e, enum export_step step,
 	if (store_begin(st, err) != 0)
 		return -1;
 	if (step == EXPORT_BEGIN)
-		rc = store_export_begin(st, e, err) != 0 ||
-		    store_export_mark_replaced(st, e->folder, e->id,
-		    err) != 0 ? -1 : 0;
-	else if (step == EXPORT_FINISH)
-		rc = store_export_finish(st, e->id, e->frames, e->width,
-		    e->height, e->fps, err);
+		rc = store_export_begin(st, e, err);
 	else
 		rc = store_export_forget(st, e->id, err);
 	if (rc != 0) {
+		store_rollback(st);
+		return -1;
+	}
+	return store_commit(st, err);
+}
+
+/*
+ * The files are whole: in one transaction the exports whose files these
+ * replace are marked so, the request's own part is done (r->finishing),
+ * the export is finished, and the files are put in place over the old
+ * ones (which go only now), before the commit.
+ */
+static int
+export_finish(struct store *st, const struct app_render *r,
+    struct export_record *e, struct outdir *dir, struct averr *err)
+{
+	if (store_begin(st, err) != 0)
+		return -1;
+	if (store_export_mark_replaced(st, e->folder, e->id, err) != 0 ||
+	    (r->finishing != NULL && r->finishing(r->finishing_ctx, st, e,
+	    err) != 0) ||
+	    store_export_finish(st, e->id, e->frames, e->width, e->height,
+	    e->fps, err) != 0 ||
+	    outdir_publish(dir, r->replace, err) != 0) {
 		store_rollback(st);
 		return -1;
 	}
@@ -173,17 +196,29 @@ make_files(const struct app_render *r, struct outdir *dir, const char *sound,
 	    &o, res, err);
 }
 
+/* What can be refused before anything is touched. */
+static int
+check_request(const struct app_render *r, struct averr *err)
+{
+	if (y4m_rate_check(r->fps, err) != 0)
+		return averr_prefix(err, "--fps");
+	return 0;
+}
+
 int
 app_render_export(struct store *st, const struct app_render *r,
     struct app_render_out *out, struct averr *err)
 {
 	struct export_record *e = &out->e;
+	struct outguard guard;
 	struct outdir dir;
-	char sound[4096 + 32] = "";
-	int rc = -1;
+	char sound[4096 + 64] = "";
+	int rc = -1, begun = 0;
 
 	memset(out, 0, sizeof *out);
-	if (outdir_open(&dir, r->dir, err) != 0)
+	if (check_request(r, err) != 0 ||
+	    store_output_guard(st, &guard, err) != 0 ||
+	    outdir_open(&dir, r->dir, &guard, err) != 0)
 		return -1;
 	if (check_folder(st, &dir, r->replace, err) != 0)
 		goto out;
@@ -213,21 +248,25 @@ app_render_export(struct store *st, const struct app_render *r,
 	}
 	if (export_step(st, e, EXPORT_BEGIN, err) != 0)
 		goto out;
-	rc = make_files(r, &dir, sound, &out->res, err);
+	begun = 1;
+	if (make_files(r, &dir, sound, &out->res, err) != 0)
+		goto out;
 	e->frames = (int64_t)out->res.frames;
-	if (rc == 0) {
-		e->width = out->res.width;
-		e->height = out->res.height;
-		rc = export_step(st, e, EXPORT_FINISH, err);
-	} else {
-		struct averr ignored;
-
-		outdir_undo(&dir);
-		export_step(st, e, EXPORT_FORGET, &ignored);
-	}
+	e->width = out->res.width;
+	e->height = out->res.height;
+	rc = export_finish(st, r, e, &dir, err);
 out:
 	if (sound[0] != '\0')
 		unlink(sound);
+	if (rc != 0) {
+		struct averr ignored;
+
+		/* the new files go, the old ones were never touched; and
+		 * the folder, when it was made here */
+		outdir_undo(&dir);
+		if (begun)
+			export_step(st, e, EXPORT_FORGET, &ignored);
+	}
 	e->folder = NULL;
 	outdir_close(&dir);
 	return rc;

@@ -46,6 +46,12 @@ struct app_render {
 	void *progress_ctx;
 	int64_t run_id, set_id;		/* the record's (0: none) */
 	const char *track_what;		/* the record's description */
+	/* When the files are whole, in the transaction that finishes the
+	 * record (e: its id; may change e->set_id): what else the request
+	 * stores with it; NULL for nothing. */
+	int (*finishing)(void *ctx, struct store *st,
+	    struct export_record *e, struct averr *err);
+	void *finishing_ctx;
 };
 
 /* What was made: the record (its strings point into this and into the
@@ -57,11 +63,17 @@ struct app_render_out {
 };
 
 /*
- * Make r into r->dir and record it. The folder is locked; one that holds
- * output files is refused, naming them, unless r->replace (then they are
- * removed and their exports marked replaced). The record is begun
- * (running) in one transaction before the first file and finished in
- * another; a render that fails removes what it wrote and its record.
+ * Make r into r->dir and record it. Everything that can be refused (the
+ * rate, a folder or output name that is the store or one of its files)
+ * is refused before the folder is touched. The folder is locked; one
+ * that holds output files is refused, naming them, unless r->replace.
+ * The record is begun (running) in one transaction before the first
+ * file; the files are written under temporary names and, once all are
+ * whole, put in place in the transaction that finishes the record, and
+ * only then do an earlier export's files go (r->replace) and its record
+ * become replaced. A render that fails removes what it wrote, its record
+ * and the folder it made, and leaves the old files and records as they
+ * were.
  */
 int app_render_export(struct store *st, const struct app_render *r,
     struct app_render_out *out, struct averr *err);

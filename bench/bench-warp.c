@@ -154,7 +154,7 @@ run(char **argv)
 	for (size_t f = 0; f < nf; f++) {
 		warp_frame(&w, xy + f * (size_t)m.nverts * 2, &out);
 		snprintf(path, sizeof path, "%s/frame_%04zu.png", argv[3], f);
-		if (image_save_png(&out, path, 1, &err) != 0) {
+		if (image_save_png(&out, path, 1, NULL, &err) != 0) {
 			fprintf(stderr, "bench-warp: %s\n", err.msg);
 			return 1;
 		}

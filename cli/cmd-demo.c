@@ -118,7 +118,7 @@ write_files(struct demo_run *r, struct averr *err)
 	int bad;
 
 	out_path(r, "mouth.png", path, sizeof path);
-	if (image_save_png(&r->corpus.face.image, path, 6, err) != 0)
+	if (image_save_png(&r->corpus.face.image, path, 6, NULL, err) != 0)
 		return -1;
 	out_path(r, "mouth-mesh.txt", path, sizeof path);
 	fp = fopen(path, "w");

@@ -38,11 +38,14 @@ const struct cmd_entry cmd_predict_entry = {
 
 /* Write the track to path: a temporary file renamed into place. */
 static int
-write_track(const char *path, const struct matrix *track, struct averr *err)
+write_track(struct store *st, const char *path, const struct matrix *track,
+    struct averr *err)
 {
+	struct outguard guard;
 	struct outfile f;
 
-	if (outfile_open(&f, path, err) != 0)
+	if (store_output_guard(st, &guard, err) != 0 ||
+	    outfile_open(&f, path, &guard, err) != 0)
 		return -1;
 	if (csv_write(f.fp, track, "w,h1,h2") != 0) {
 		outfile_abandon(&f);
@@ -94,7 +97,7 @@ cmd_predict_exec(struct cmd_ctx *ctx, int argc, char **argv)
 				rc = averr_set(&err, "cannot write the track to "
 				    "standard output");
 		} else {
-			rc = write_track(output, &track, &err);
+			rc = write_track(st, output, &track, &err);
 		}
 	}
 	matrix_free(&track);

@@ -9,6 +9,7 @@
 #include "featureset.h"
 #include "json.h"
 #include "meshdraw.h"
+#include "outfile.h"
 #include "present.h"
 #include "rig.h"
 #include "store.h"
@@ -270,15 +271,17 @@ show_face_sheet(struct store *st, int64_t id, const char *path,
 	struct face f;
 	struct rig rig;
 	struct image pic;
+	struct outguard guard;
 	int rc = -1;
 
 	memset(&rig, 0, sizeof rig);
 	memset(&pic, 0, sizeof pic);
-	if (store_face_get_id(st, id, &f, err) != 0)
+	if (store_output_guard(st, &guard, err) != 0 ||
+	    store_face_get_id(st, id, &f, err) != 0)
 		return -1;
 	if (face_rig(&f, f.name, &rig, err) == 0 &&
 	    meshdraw_sheet(&f.image, &f.mesh, &rig, &pic, err) == 0 &&
-	    image_save_png(&pic, path, 6, err) == 0)
+	    image_save_png(&pic, path, 6, &guard, err) == 0)
 		rc = 0;
 	image_free(&pic);
 	rig_free(&rig);

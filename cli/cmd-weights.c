@@ -41,12 +41,14 @@ weights_export(struct cmd_ctx *ctx, const char *run, const char *output,
 {
 	struct store *st;
 	struct model model;
+	struct outguard guard;
 	char *text;
 	int rc;
 
 	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, err) != 0)
 		return -1;
-	rc = store_run_weights(st, run, &text, err);
+	rc = store_output_guard(st, &guard, err) != 0 ? -1 :
+	    store_run_weights(st, run, &text, err);
 	store_close(st);
 	if (rc != 0)
 		return -1;
@@ -56,7 +58,7 @@ weights_export(struct cmd_ctx *ctx, const char *run, const char *output,
 		return -1;
 	}
 	model_free(&model);
-	rc = outfile_write_all(output, text, strlen(text), err);
+	rc = outfile_write_all(output, text, strlen(text), &guard, err);
 	free(text);
 	return rc;
 }

@@ -88,6 +88,20 @@ store_export_finish(struct store *st, int64_t id, int64_t frames, int width,
 }
 
 int
+store_export_set_source(struct store *st, int64_t id, int64_t set_id,
+    struct averr *err)
+{
+	sqlite3_stmt *stmt;
+
+	if (store_prepare(st, &stmt, "UPDATE export SET set_id = ? WHERE id = "
+	    "?", err) != 0)
+		return -1;
+	bind_id(stmt, 1, set_id);
+	sqlite3_bind_int64(stmt, 2, id);
+	return store_step_done(st, stmt, "cannot update the export", err);
+}
+
+int
 store_export_abandon(struct store *st, int64_t id, int64_t frames,
     struct averr *err)
 {

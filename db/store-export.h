@@ -40,6 +40,11 @@ struct export_record {
 int store_export_begin(struct store *st, struct export_record *e,
     struct averr *err);
 
+/* Name the set an export was made from (set_id 0: none); inside the
+ * caller's transaction. */
+int store_export_set_source(struct store *st, int64_t id, int64_t set_id,
+    struct averr *err);
+
 /* Mark export id done with what was made. Inside a transaction. */
 int store_export_finish(struct store *st, int64_t id, int64_t frames,
     int width, int height, double fps, struct averr *err);

@@ -6,6 +6,7 @@
 #include "fault.h"
 
 #include "fileio.h"
+#include "outfile.h"
 #include "text.h"
 
 #include <errno.h>
@@ -598,6 +599,23 @@ const char *
 store_path(const struct store *st)
 {
 	return st->path;
+}
+
+int
+store_output_guard(struct store *st, struct outguard *g, struct averr *err)
+{
+	static const char *const suffix[] = { "", "-wal", "-shm", "-journal" };
+	const char *real = sqlite3_db_filename(st->db, "main");
+	char path[4096 + 16];
+
+	outguard_init(g, "the store");
+	if (outguard_add(g, st->path) != 0)
+		return averr_set(err, "%s: path too long", st->path);
+	for (int k = 0; real != NULL && real[0] != '\0' && k < 4; k++)
+		if (snprintf(path, sizeof path, "%s%s", real, suffix[k]) >=
+		    (int)sizeof path || outguard_add(g, path) != 0)
+			return averr_set(err, "%s: path too long", real);
+	return 0;
 }
 
 int

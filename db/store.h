@@ -48,6 +48,17 @@ void store_close(struct store *st);
 /* The path the store was opened with. */
 const char *store_path(const struct store *st);
 
+struct outguard;
+
+/*
+ * The store's files as no output may be (outguard, src/outfile.h): the
+ * database file (by the path it was opened with and by SQLite's own
+ * name for it) and its -wal, -shm and -journal. -1 with a message when
+ * a name is too long.
+ */
+int store_output_guard(struct store *st, struct outguard *g,
+    struct averr *err);
+
 /*
  * Transactions. Every command's change to the store is one transaction:
  * store_begin takes the write lock at once (BEGIN IMMEDIATE, waiting up

@@ -278,11 +278,11 @@ image_write_png(const struct image *img, FILE *fp, const char *path,
 
 int
 image_save_png(const struct image *img, const char *path, int compression,
-    struct averr *err)
+    const struct outguard *guard, struct averr *err)
 {
 	struct outfile f;
 
-	if (outfile_open(&f, path, err) != 0)
+	if (outfile_open(&f, path, guard, err) != 0)
 		return -1;
 	if (image_write_png(img, f.fp, path, compression, err) != 0) {
 		outfile_abandon(&f);

@@ -48,9 +48,11 @@ int image_decode(struct image *img, const void *data, size_t size,
 /* Write img as an 8-bit PNG (gray or RGB) at path. compression is zlib's
  * level 0-9; avanim uses 1 for frame sequences (fast: the sub filter and
  * Huffman codes alone) and 6 otherwise (every filter, full deflate).
- * The file is written under a temporary name and renamed into place. */
+ * The file is written under a temporary name and renamed into place;
+ * a path that is one of guard's files (may be NULL) is refused. */
+struct outguard;
 int image_save_png(const struct image *img, const char *path, int compression,
-    struct averr *err);
+    const struct outguard *guard, struct averr *err);
 
 /* The same PNG as NAME inside the output folder out (see outdir_file),
  * whole or not at all. */

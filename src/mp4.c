@@ -7,6 +7,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -238,10 +239,73 @@ last_log_line(const char *log, char *out, size_t outsz)
 	fclose(fp);
 }
 
+/* The big-endian number of n bytes at p. */
+static uint64_t
+be_number(const unsigned char *p, int n)
+{
+	uint64_t v = 0;
+
+	for (int k = 0; k < n; k++)
+		v = v << 8 | p[k];
+	return v;
+}
+
+int
+mp4_verify(const char *path, const char *shown, struct averr *err)
+{
+	unsigned char head[16];
+	uint64_t at = 0, size;
+	int fd, moov = 0;
+	struct stat sb;
+
+	if (shown == NULL)
+		shown = path;
+	fd = open(path, O_RDONLY | O_CLOEXEC);
+	if (fd < 0)
+		return averr_set(err, "%s: cannot open: %s", shown,
+		    strerror(errno));
+	if (fstat(fd, &sb) != 0 || !S_ISREG(sb.st_mode)) {
+		close(fd);
+		return averr_set(err, "%s: not a file", shown);
+	}
+	size = (uint64_t)sb.st_size;
+	while (at < size) {
+		uint64_t box;
+		unsigned hlen = 8;
+
+		if (size - at < 8 || pread(fd, head, 16, (off_t)at) < 8)
+			break;
+		box = be_number(head, 4);
+		if (box == 1) {
+			if (size - at < 16)
+				break;
+			box = be_number(head + 8, 8);
+			hlen = 16;
+		} else if (box == 0) {
+			box = size - at;	/* to the end of the file */
+		}
+		if (box < hlen || box > size - at)
+			break;
+		if (memcmp(head + 4, "moov", 4) == 0)
+			moov = 1;
+		at += box;
+	}
+	close(fd);
+	if (at != size)
+		return averr_set(err, "%s: not a whole MP4: its boxes stop at "
+		    "byte %llu of %llu (cut short: a full disk?)", shown,
+		    (unsigned long long)at, (unsigned long long)size);
+	if (!moov)
+		return averr_set(err, "%s: not a whole MP4: it has no movie "
+		    "box (moov), so no player can read it", shown);
+	return 0;
+}
+
 int
 mp4_close(struct mp4_writer *m, int abandon, struct averr *err)
 {
 	char why[512];
+	struct averr bad;
 	int closed = 0, status;
 
 	if (m->pid <= 0)
@@ -263,6 +327,19 @@ mp4_close(struct mp4_writer *m, int abandon, struct averr *err)
 		last_log_line(m->log, why, sizeof why);
 		return averr_set(err, "%s: ffmpeg failed (exit %d): %s (see "
 		    "%s)", m->path, status, why, m->log);
+	}
+	if (mp4_verify(m->path, NULL, &bad) != 0) {
+		/* ffmpeg said all went well: its last message may say not */
+		size_t len = strlen(bad.msg);
+
+		last_log_line(m->log, why, sizeof why);
+		if (strcmp(why, "no message") != 0)
+			snprintf(bad.msg + len, sizeof bad.msg - len,
+			    "; ffmpeg exited 0 but said: %s", why);
+		unlink(m->log);
+		if (err != NULL)
+			*err = bad;
+		return -1;
 	}
 	unlink(m->log);
 	return 0;

@@ -42,9 +42,19 @@ int mp4_open(struct mp4_writer *m, const char *path, int width, int height,
 int mp4_write_frame(struct mp4_writer *m, const struct image *img,
     struct averr *err);
 
-/* Finish: close the pipe and wait for ffmpeg; fails with ffmpeg's last
- * message when it did. With abandon, ffmpeg is stopped and the partial
- * file removed. */
+/*
+ * Whether the file at path is a whole MP4: its top-level boxes (32-bit
+ * or 64-bit sizes, the last one possibly "to the end") account for every
+ * byte of the file, and one of them is the movie box (moov), without
+ * which no player can read it. 0, or -1 with a message naming shown
+ * (path when NULL) and what is wrong.
+ */
+int mp4_verify(const char *path, const char *shown, struct averr *err);
+
+/* Finish: close the pipe and wait for ffmpeg, then verify what it wrote
+ * (mp4_verify): fails with ffmpeg's last message when it failed, or when
+ * its file is not a whole MP4 although it exited 0 (a full disk). With
+ * abandon, ffmpeg is stopped and the partial file removed. */
 int mp4_close(struct mp4_writer *m, int abandon, struct averr *err);
 
 #endif

@@ -15,6 +15,76 @@
 
 #define LOCK_NAME ".avanim-lock"
 
+/* --- files no output may be ----------------------------------------- */
+
+void
+outguard_init(struct outguard *g, const char *what)
+{
+	memset(g, 0, sizeof *g);
+	snprintf(g->what, sizeof g->what, "%s", what);
+}
+
+int
+outguard_add(struct outguard *g, const char *path)
+{
+	struct outguard_file *f;
+	const char *slash = strrchr(path, '/');
+	char dir[4096];
+	struct stat sd, sf;
+
+	if (g->n == OUTGUARD_MAX)
+		return -1;
+	f = &g->file[g->n];
+	memset(f, 0, sizeof *f);
+	if (slash == NULL)
+		snprintf(dir, sizeof dir, ".");
+	else if (slash == path)
+		snprintf(dir, sizeof dir, "/");
+	else if (snprintf(dir, sizeof dir, "%.*s", (int)(slash - path),
+	    path) >= (int)sizeof dir)
+		return -1;
+	if (snprintf(f->name, sizeof f->name, "%s", slash != NULL ? slash + 1 :
+	    path) >= (int)sizeof f->name)
+		return -1;
+	if (stat(dir, &sd) != 0)
+		return 0;
+	f->dir_dev = sd.st_dev;
+	f->dir_ino = sd.st_ino;
+	if (stat(path, &sf) == 0) {
+		f->exists = 1;
+		f->dev = sf.st_dev;
+		f->ino = sf.st_ino;
+	}
+	g->n++;
+	return 0;
+}
+
+int
+outguard_check(const struct outguard *g, int dirfd, const char *name,
+    const char *shown, struct averr *err)
+{
+	struct stat sd, sf;
+	int have_dir, have_file;
+
+	if (g == NULL || g->n == 0)
+		return 0;
+	have_dir = fstat(dirfd, &sd) == 0;
+	/* followed: a symlink to the store is the store */
+	have_file = fstatat(dirfd, name, &sf, 0) == 0;
+	for (int k = 0; k < g->n; k++) {
+		const struct outguard_file *f = &g->file[k];
+
+		if ((have_dir && sd.st_dev == f->dir_dev &&
+		    sd.st_ino == f->dir_ino && strcmp(name, f->name) == 0) ||
+		    (have_file && f->exists && sf.st_dev == f->dev &&
+		    sf.st_ino == f->ino))
+			return averr_set(err, "%s: is %s (%s), which no output "
+			    "may replace; choose another name", shown, g->what,
+			    f->name);
+	}
+	return 0;
+}
+
 /* Open the folder of path (without following a symlink in its last
  * part) and split off the file name. */
 static int
@@ -129,7 +199,8 @@ open_stream(struct outfile *f, struct averr *err)
 }
 
 int
-outfile_open(struct outfile *f, const char *path, struct averr *err)
+outfile_open(struct outfile *f, const char *path,
+    const struct outguard *guard, struct averr *err)
 {
 	char dir[4096];
 	const char *slash = strrchr(path, '/');
@@ -146,6 +217,11 @@ outfile_open(struct outfile *f, const char *path, struct averr *err)
 		snprintf(dir, sizeof dir, "/");
 	/* make_temp names it again the same way */
 	snprintf(f->path, sizeof f->path, "%s%s%s", dir, dir_sep(dir), f->name);
+	f->guard = guard;
+	if (outguard_check(guard, f->dirfd, f->name, f->path, err) != 0) {
+		release_dirfd(f);
+		return -1;
+	}
 	rc = open_stream(f, err);
 	if (rc != 0) {
 		if (rc < 0)
@@ -161,10 +237,16 @@ outfile_open(struct outfile *f, const char *path, struct averr *err)
 	return 0;
 }
 
-/* Rename the temporary file into place. */
+/* Rename the temporary file into place, unless its name has become a
+ * guarded file meanwhile. */
 static int
 rename_into_place(struct outfile *f, struct averr *err)
 {
+	if (outguard_check(f->guard, f->dirfd, f->name, f->path, err) != 0) {
+		unlinkat(f->dirfd, f->tmp, 0);
+		f->tmp[0] = '\0';
+		return -1;
+	}
 	if (renameat(f->dirfd, f->tmp, f->dirfd, f->name) != 0) {
 		int e = errno;
 
@@ -177,8 +259,10 @@ rename_into_place(struct outfile *f, struct averr *err)
 	return 0;
 }
 
-int
-outfile_commit(struct outfile *f, int durable, struct averr *err)
+/* Flush and close f->fp (with fsync when durable); on failure the
+ * temporary file is removed and err says why. */
+static int
+finish_writing(struct outfile *f, int durable, struct averr *err)
 {
 	int bad = 0, e = 0;
 
@@ -198,6 +282,14 @@ outfile_commit(struct outfile *f, int durable, struct averr *err)
 		    "written in its place)", f->path, strerror(e != 0 ? e :
 		    EIO));
 	}
+	return 0;
+}
+
+int
+outfile_commit(struct outfile *f, int durable, struct averr *err)
+{
+	if (finish_writing(f, durable, err) != 0)
+		return -1;
 	if (!f->stream && rename_into_place(f, err) != 0) {
 		release_dirfd(f);
 		return -1;
@@ -220,11 +312,11 @@ outfile_abandon(struct outfile *f)
 
 int
 outfile_write_all(const char *path, const void *data, size_t size,
-    struct averr *err)
+    const struct outguard *guard, struct averr *err)
 {
 	struct outfile f;
 
-	if (outfile_open(&f, path, err) != 0)
+	if (outfile_open(&f, path, guard, err) != 0)
 		return -1;
 	if (size > 0 && fwrite(data, 1, size, f.fp) != size) {
 		int e = errno;
@@ -354,10 +446,12 @@ remove_stale_temps(struct outdir *d)
 }
 
 int
-outdir_open(struct outdir *d, const char *path, struct averr *err)
+outdir_open(struct outdir *d, const char *path, const struct outguard *guard,
+    struct averr *err)
 {
 	memset(d, 0, sizeof *d);
 	d->fd = d->lockfd = -1;
+	d->guard = guard;
 	if (mkdir(path, 0777) == 0)
 		d->made = 1;
 	else if (errno != EEXIST)
@@ -381,14 +475,27 @@ outdir_open(struct outdir *d, const char *path, struct averr *err)
 	return 0;
 }
 
+/* "DIR/NAME" for a message. */
+static void
+shown_name(const struct outdir *d, const char *name, char *out, size_t n)
+{
+	snprintf(out, n, "%s%s%s", d->path, dir_sep(d->path), name);
+}
+
 int
 outdir_file(struct outdir *d, const char *name, struct outfile *f,
     struct averr *err)
 {
+	char shown[sizeof f->path];
+
 	memset(f, 0, sizeof *f);
 	if (strlen(name) > OUTFILE_NAME_MAX || strchr(name, '/') != NULL)
 		return averr_set(err, "%s: not a file name", name);
+	shown_name(d, name, shown, sizeof shown);
+	if (outguard_check(d->guard, d->fd, name, shown, err) != 0)
+		return -1;
 	f->dirfd = d->fd;
+	f->guard = d->guard;
 	snprintf(f->name, sizeof f->name, "%s", name);
 	return make_temp(f, d->path, err);
 }
@@ -415,18 +522,45 @@ remember(struct outdir *d, const char *name, struct averr *err)
 	return 0;
 }
 
+/* Keep f's temporary file to be put in place by outdir_publish. */
+static int
+keep_pending(struct outdir *d, struct outfile *f, struct averr *err)
+{
+	struct outdir_pending *p;
+
+	if (d->npending == d->pcap) {
+		size_t cap = d->pcap == 0 ? 64 : d->pcap * 2;
+
+		p = realloc(d->pending, cap * sizeof *p);
+		if (p == NULL)
+			return averr_set(err, "out of memory");
+		d->pending = p;
+		d->pcap = cap;
+	}
+	p = &d->pending[d->npending];
+	p->tmp = strdup(f->tmp);
+	p->name = strdup(f->name);
+	if (p->tmp == NULL || p->name == NULL) {
+		free(p->tmp);
+		free(p->name);
+		return averr_set(err, "out of memory");
+	}
+	d->npending++;
+	return 0;
+}
+
 int
 outdir_commit(struct outdir *d, struct outfile *f, struct averr *err)
 {
-	char name[sizeof f->name];
-
-	snprintf(name, sizeof name, "%s", f->name);
-	if (outfile_commit(f, 0, err) != 0)
+	if (finish_writing(f, 0, err) != 0)
 		return -1;
-	if (remember(d, name, err) != 0) {
-		unlinkat(d->fd, name, 0);
+	if (keep_pending(d, f, err) != 0) {
+		outfile_abandon(f);
 		return -1;
 	}
+	/* the folder's descriptor is d's: only forget the name */
+	f->tmp[0] = '\0';
+	release_dirfd(f);
 	return 0;
 }
 
@@ -478,10 +612,20 @@ is_output_name(const char *name)
 	return 1;
 }
 
-/* Call fn for every output name in the folder; stops at fn's -1. */
+/* Whether name is a temporary sound file of an older avanim
+ * (".sound-XXXXXX", made by mkstemp in a locked output folder). */
 static int
-each_output(struct outdir *d, int (*fn)(struct outdir *, const char *,
-    void *), void *arg, struct averr *err)
+is_old_sound_temp(const char *name)
+{
+	return strncmp(name, ".sound-", 7) == 0 && strlen(name) == 13;
+}
+
+/* Call fn for every name in the folder that want accepts; stops at fn's
+ * -1. The count of names accepted, or -1. */
+static int
+each_name(struct outdir *d, int (*want)(const char *),
+    int (*fn)(struct outdir *, const char *, void *), void *arg,
+    struct averr *err)
 {
 	int fd = dup(d->fd), count = 0;
 	DIR *dir;
@@ -495,7 +639,7 @@ each_output(struct outdir *d, int (*fn)(struct outdir *, const char *,
 	}
 	rewinddir(dir);
 	while ((de = readdir(dir)) != NULL) {
-		if (!is_output_name(de->d_name))
+		if (!want(de->d_name))
 			continue;
 		count++;
 		if (fn(d, de->d_name, arg) != 0) {
@@ -511,14 +655,19 @@ struct first_name {
 	char *buf;
 	size_t n;
 	int found;
+	struct averr *err;
 };
 
+/* Keep the first output name in order; a guarded one stops the walk. */
 static int
 keep_first(struct outdir *d, const char *name, void *arg)
 {
 	struct first_name *f = arg;
+	char shown[4096 + OUTFILE_NAME_MAX + 2];
 
-	(void)d;
+	shown_name(d, name, shown, sizeof shown);
+	if (outguard_check(d->guard, d->fd, name, shown, f->err) != 0)
+		return -1;
 	if (!f->found || strcmp(name, f->buf) < 0)
 		snprintf(f->buf, f->n, "%s", name);
 	f->found = 1;
@@ -529,34 +678,147 @@ int
 outdir_find_outputs(struct outdir *d, char *first, size_t n,
     struct averr *err)
 {
-	struct first_name f = { first, n, 0 };
+	struct first_name f = { first, n, 0, err };
 
 	if (n > 0)
 		first[0] = '\0';
-	return each_output(d, keep_first, &f, err);
+	return each_name(d, is_output_name, keep_first, &f, err);
 }
 
 static int
-remove_one(struct outdir *d, const char *name, void *arg)
+cmp_names(const void *a, const void *b)
 {
-	struct averr *err = arg;
+	return strcmp(*(char *const *)a, *(char *const *)b);
+}
 
-	if (unlinkat(d->fd, name, 0) != 0 && errno != ENOENT)
-		return averr_set(err, "%s/%s: cannot remove: %s", d->path,
-		    name, strerror(errno));
+/* An earlier output: arg is the walk, with the names written through d
+ * sorted; each one that is none of them is checked against the guard
+ * (err set) or removed (err NULL). */
+struct old_walk {
+	char **ours;
+	size_t n;
+	struct averr *err;
+};
+
+static int
+old_output(struct outdir *d, const char *name, void *arg)
+{
+	struct old_walk *w = arg;
+	char shown[4096 + OUTFILE_NAME_MAX + 2];
+
+	if (w->n > 0 && bsearch(&name, w->ours, w->n, sizeof *w->ours,
+	    cmp_names) != NULL)
+		return 0;
+	shown_name(d, name, shown, sizeof shown);
+	if (w->err != NULL)
+		return outguard_check(d->guard, d->fd, name, shown, w->err);
+	unlinkat(d->fd, name, 0);
 	return 0;
 }
 
-int
-outdir_remove_outputs(struct outdir *d, struct averr *err)
+static int
+remove_old_sound(struct outdir *d, const char *name, void *arg)
 {
-	return each_output(d, remove_one, err, err) < 0 ? -1 : 0;
+	(void)arg;
+	unlinkat(d->fd, name, 0);
+	return 0;
+}
+
+/* The files put in place are remembered by their names (outdir_undo
+ * removes them so); the others wait still. */
+static void
+settle_pending(struct outdir *d)
+{
+	size_t keep = 0;
+
+	for (size_t k = 0; k < d->npending; k++) {
+		struct outdir_pending *p = &d->pending[k];
+		struct averr ignored;
+
+		if (p->tmp[0] != '\0') {
+			d->pending[keep++] = *p;
+			continue;
+		}
+		remember(d, p->name, &ignored);	/* else it stays */
+		free(p->tmp);
+		free(p->name);
+	}
+	d->npending = keep;
+}
+
+int
+outdir_publish(struct outdir *d, int replace, struct averr *err)
+{
+	char shown[4096 + OUTFILE_NAME_MAX + 2];
+	struct old_walk w = { NULL, 0, err };
+	int rc = -1;
+
+	for (size_t k = 0; k < d->npending; k++) {
+		shown_name(d, d->pending[k].name, shown, sizeof shown);
+		if (outguard_check(d->guard, d->fd, d->pending[k].name, shown,
+		    err) != 0)
+			return -1;
+	}
+	if (replace) {
+		w.ours = malloc((d->npending + d->nwritten + 1) *
+		    sizeof *w.ours);
+		if (w.ours == NULL)
+			return averr_set(err, "out of memory");
+		for (size_t k = 0; k < d->npending; k++)
+			w.ours[w.n++] = d->pending[k].name;
+		for (size_t k = 0; k < d->nwritten; k++)
+			w.ours[w.n++] = d->written[k];
+		qsort(w.ours, w.n, sizeof *w.ours, cmp_names);
+		if (each_name(d, is_output_name, old_output, &w, err) < 0)
+			goto out;
+	}
+	for (size_t k = 0; k < d->npending; k++) {
+		struct outdir_pending *p = &d->pending[k];
+
+		if (renameat(d->fd, p->tmp, d->fd, p->name) != 0) {
+			shown_name(d, p->name, shown, sizeof shown);
+			averr_set(err, "%s: cannot put the file in place: %s",
+			    shown, strerror(errno));
+			goto out;
+		}
+		/* in place: outdir_undo removes it by its name now */
+		p->tmp[0] = '\0';
+	}
+	if (replace) {
+		struct averr ignored;
+
+		w.err = NULL;
+		each_name(d, is_output_name, old_output, &w, &ignored);
+		each_name(d, is_old_sound_temp, remove_old_sound, NULL,
+		    &ignored);
+	}
+	rc = 0;
+out:
+	free(w.ours);
+	settle_pending(d);
+	return rc;
+}
+
+/* Remove the files still under their temporary names. */
+static size_t
+drop_pending(struct outdir *d)
+{
+	size_t removed = 0;
+
+	for (size_t k = 0; k < d->npending; k++) {
+		if (d->fd >= 0 && unlinkat(d->fd, d->pending[k].tmp, 0) == 0)
+			removed++;
+		free(d->pending[k].tmp);
+		free(d->pending[k].name);
+	}
+	d->npending = 0;
+	return removed;
 }
 
 size_t
 outdir_undo(struct outdir *d)
 {
-	size_t removed = 0;
+	size_t removed = drop_pending(d);
 
 	for (size_t k = 0; k < d->nwritten; k++) {
 		if (d->fd >= 0 && unlinkat(d->fd, d->written[k], 0) == 0)
@@ -579,6 +841,10 @@ outdir_undo(struct outdir *d)
 void
 outdir_close(struct outdir *d)
 {
+	drop_pending(d);
+	free(d->pending);
+	d->pending = NULL;
+	d->pcap = 0;
 	if (d->lockfd >= 0) {
 		unlinkat(d->fd, LOCK_NAME, 0);
 		close(d->lockfd);

@@ -7,11 +7,51 @@
 
 #include <stddef.h>
 #include <stdio.h>
+#include <sys/types.h>
 
 #include "error.h"
 
 /* The longest name of a file inside an output folder. */
 #define OUTFILE_NAME_MAX 255
+
+/* The most files a guard keeps from being written. */
+#define OUTGUARD_MAX 8
+
+/*
+ * Files no output may ever be: the open store and its -wal, -shm and
+ * -journal. Each is known by its folder (device and inode) and name, and
+ * when it is there by its own device and inode, so that a path through
+ * another folder, a hard link or a symlink is known as well as its own
+ * name, and a -wal that is not there yet keeps its name.
+ */
+struct outguard {
+	int n;
+	struct outguard_file {
+		int exists;		/* dev and ino are the file's */
+		dev_t dev;
+		ino_t ino;
+		dev_t dir_dev;		/* its folder */
+		ino_t dir_ino;
+		char name[OUTFILE_NAME_MAX + 1];
+	} file[OUTGUARD_MAX];
+	char what[64];			/* "the store", for messages */
+};
+
+/* An empty guard: what names the files in messages ("the store"). */
+void outguard_init(struct outguard *g, const char *what);
+
+/* Keep path from being written (followed through symlinks; a path whose
+ * folder is not there is left out, as nothing can be written there).
+ * -1 when the guard is full or the path too long. */
+int outguard_add(struct outguard *g, const char *path);
+
+/*
+ * 0 when NAME in the folder dirfd is none of g's files (g may be NULL);
+ * else -1 with "SHOWN: is the store (or one of its files); choose
+ * another file".
+ */
+int outguard_check(const struct outguard *g, int dirfd, const char *name,
+    const char *shown, struct averr *err);
 
 /*
  * One file being written. It is created as a new file of a temporary
@@ -25,6 +65,7 @@
  * device; a folder, block device or socket is refused.
  */
 struct outfile {
+	const struct outguard *guard;	/* never to be written; may be NULL */
 	int stream;		/* written straight into a device or FIFO */
 	int dirfd;		/* the folder (not owned) */
 	int own_dirfd;		/* dirfd is ours to close */
@@ -38,15 +79,17 @@ struct outfile {
 /*
  * Start writing path (a file name with or without folders; its folder
  * must exist). Fails with a message naming path when the folder cannot
- * be opened or the temporary file cannot be made.
+ * be opened, the temporary file cannot be made, or path is one of the
+ * files of guard (NULL: none; checked again before the rename).
  */
-int outfile_open(struct outfile *f, const char *path, struct averr *err);
+int outfile_open(struct outfile *f, const char *path,
+    const struct outguard *guard, struct averr *err);
 
 /*
  * Write: flush and close f->fp (with fsync when durable), then rename the
- * temporary file to its name. On any failure (a full disk, EFBIG) the
- * temporary file is removed, the old file is left as it was, and err
- * names the file and the reason.
+ * temporary file to its name. On any failure (a full disk, EFBIG, a name
+ * that has become a guarded file) the temporary file is removed, the old
+ * file is left as it was, and err names the file and the reason.
  */
 int outfile_commit(struct outfile *f, int durable, struct averr *err);
 
@@ -58,7 +101,7 @@ void outfile_abandon(struct outfile *f);
  * the whole new one, nothing between.
  */
 int outfile_write_all(const char *path, const void *data, size_t size,
-    struct averr *err);
+    const struct outguard *guard, struct averr *err);
 
 /* path made absolute (from the current folder) and tidied: no empty or
  * "." parts, a ".." taken with the part before it. -1 when too long. */
@@ -68,27 +111,36 @@ int path_absolute(const char *path, char *out, size_t n);
  * An output folder: made when missing (one level; its parent must
  * exist), known by its absolute path, and locked by a lock file
  * (".avanim-lock", an fcntl lock) that stops a second writer at once with a
- * message. Files made through it are remembered, so that a failed
- * command removes them (and the folder, when it made it).
+ * message. Files made through it stay under their temporary names until
+ * outdir_publish puts them all in place, so a command that fails leaves
+ * the folder's old files as they were; outdir_undo removes what it
+ * wrote (and the folder, when it made it).
  */
 struct outdir {
 	int fd;			/* the folder */
 	int lockfd;		/* the lock file, held */
 	int made;		/* the folder was made here */
+	const struct outguard *guard;	/* never written; may be NULL */
 	char path[4096];	/* absolute */
 	char **written;		/* names renamed into place */
 	size_t nwritten, cap;
+	struct outdir_pending {	/* written, not yet in place */
+		char *tmp, *name;
+	} *pending;
+	size_t npending, pcap;
 };
 
-/* Open (or make) and lock the folder at path; *d is owned by the caller
- * (outdir_close). */
-int outdir_open(struct outdir *d, const char *path, struct averr *err);
+/* Open (or make) and lock the folder at path; guard (may be NULL) names
+ * the files no output may be. *d is owned by the caller (outdir_close). */
+int outdir_open(struct outdir *d, const char *path,
+    const struct outguard *guard, struct averr *err);
 
 /* Start writing NAME inside the folder (see outfile_open). */
 int outdir_file(struct outdir *d, const char *name, struct outfile *f,
     struct averr *err);
 
-/* Commit f (see outfile_commit) and remember its name. */
+/* Finish f (flushed and closed; see outfile_commit) and keep it under its
+ * temporary name until outdir_publish. */
 int outdir_commit(struct outdir *d, struct outfile *f, struct averr *err);
 
 /* Commit f's temporary file, written by another program, under its name
@@ -109,11 +161,17 @@ int outdir_write_all(struct outdir *d, const char *name, const void *data,
 int outdir_find_outputs(struct outdir *d, char *first, size_t n,
     struct averr *err);
 
-/* Remove every such output file from the folder (render --replace). */
-int outdir_remove_outputs(struct outdir *d, struct averr *err);
+/*
+ * Put every file written through d in place, each renamed over its name;
+ * with replace, then remove the folder's other output files (an earlier
+ * export's, render --replace) and the temporary sound files an older
+ * avanim left. Every name is checked against the guard first: nothing
+ * is renamed or removed when one is a guarded file.
+ */
+int outdir_publish(struct outdir *d, int replace, struct averr *err);
 
-/* Remove what was written through d, and the folder when d made it and
- * it is empty; the number of files removed. */
+/* Remove what was written through d (in place or not), and the folder
+ * when d made it and it is empty; the number of files removed. */
 size_t outdir_undo(struct outdir *d);
 
 /* Release the lock, remove the lock file, close; safe twice. */

@@ -314,7 +314,7 @@ render_track(const struct image *img, const struct mesh *m,
 	w = fm.scaled ? fm.out.width : img->width;
 	h = fm.scaled ? fm.out.height : img->height;
 	if (out == NULL) {
-		if (outdir_open(&own, o->dir, err) != 0)
+		if (outdir_open(&own, o->dir, o->guard, err) != 0)
 			goto out;
 		out = &own;
 	}
@@ -372,6 +372,8 @@ render_track(const struct image *img, const struct mesh *m,
 		memcpy(res->sheet_frame, sh.frame, sizeof sh.frame);
 		memcpy(res->sheet_label, sh.label, sizeof sh.label);
 	}
+	if (out == &own && outdir_publish(&own, 0, err) != 0)
+		goto out;
 	rc = 0;
 out:
 	if (relayed)

@@ -28,8 +28,13 @@ enum render_format {
 struct render_opts {
 	enum render_format format;
 	const char *dir;		/* made when missing (one level) */
-	struct outdir *out;		/* dir, opened and locked; or NULL
-					 * to open dir here */
+	struct outdir *out;		/* dir, opened and locked; its
+					 * files are put in place by the
+					 * caller (outdir_publish); or NULL
+					 * to open dir here and publish */
+	const struct outguard *guard;	/* with out NULL: files no output
+					 * may be (the store's); may be
+					 * NULL */
 	double fps;
 	struct frame_opts look;		/* outside, interior, output size */
 	const char *audio;		/* MP4 only: a WAV file, or NULL */

@@ -39,6 +39,22 @@ y4m_rate(double fps, int *num, int *den)
 	}
 }
 
+int
+y4m_rate_check(double fps, struct averr *err)
+{
+	int num, den;
+
+	if (!(fps >= Y4M_FPS_MIN && fps <= Y4M_FPS_MAX))
+		return averr_set(err, "%g fps is outside the rates a video is "
+		    "made at (%g to %g frames a second)", fps, Y4M_FPS_MIN,
+		    (double)Y4M_FPS_MAX);
+	y4m_rate(fps, &num, &den);
+	if (fabs((double)num / den - fps) > 1e-3 * fps)
+		return averr_set(err, "%g fps cannot be written as a video's "
+		    "rate (to 1/1000 of a frame a second)", fps);
+	return 0;
+}
+
 /* BT.601 in studio range, in the usual 8-bit integer form. */
 static inline int
 luma(int r, int g, int b)
@@ -66,6 +82,8 @@ y4m_open(struct y4m_writer *y, FILE *fp, const char *name, int width,
 	int num, den;
 
 	memset(y, 0, sizeof *y);
+	if (y4m_rate_check(fps, err) != 0)
+		return averr_prefix(err, name);
 	if (channels != 1 && channels != 3)
 		return averr_set(err, "%s: %d channels (1 or 3)", name,
 		    channels);

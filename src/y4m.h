@@ -31,6 +31,14 @@ struct y4m_writer {
  * as N:1, NTSC-like rates (29.97...) as N*1000:1001, others to 1/1000. */
 void y4m_rate(double fps, int *num, int *den);
 
+/* The slowest and fastest rates a video is made at, frames a second. */
+#define Y4M_FPS_MIN 0.01
+#define Y4M_FPS_MAX 1000
+
+/* 0 when fps is a rate y4m_rate writes within 0.1% (Y4M_FPS_MIN to
+ * Y4M_FPS_MAX); else -1 with a message naming it. */
+int y4m_rate_check(double fps, struct averr *err);
+
 /* Write the stream header for width x height frames of channels (1 or 3)
  * at fps frames a second. */
 int y4m_open(struct y4m_writer *y, FILE *fp, const char *name, int width,

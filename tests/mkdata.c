@@ -356,7 +356,7 @@ write_course(const char *dir)
 		return 1;
 	}
 	snprintf(path, sizeof path, "%s/mouth.png", dir);
-	if (image_save_png(&small, path, 6, &err) != 0) {
+	if (image_save_png(&small, path, 6, NULL, &err) != 0) {
 		fprintf(stderr, "mkdata: %s\n", err.msg);
 		return 1;
 	}
@@ -429,7 +429,7 @@ main(int argc, char **argv)
 			image_free(&img);
 			return rc;
 		}
-		if (image_save_png(&img, argv[5], 6, &err) != 0) {
+		if (image_save_png(&img, argv[5], 6, NULL, &err) != 0) {
 			fprintf(stderr, "mkdata: %s\n", err.msg);
 			return 1;
 		}

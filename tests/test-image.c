@@ -28,7 +28,7 @@ png_bytes(const struct image *img, struct filebuf *out)
 
 	assert_true(fd >= 0);
 	close(fd);
-	assert_int_equal(image_save_png(img, path, 6, &err), 0);
+	assert_int_equal(image_save_png(img, path, 6, NULL, &err), 0);
 	assert_int_equal(filebuf_read(out, path, 1 << 20, &err), 0);
 	unlink(path);
 }

@@ -173,6 +173,7 @@ write_track(struct tui *t, char *path, size_t n)
 	struct featureset fs;
 	struct matrix track;
 	struct outfile f;
+	struct outguard guard;
 	char note[RUN_WHY_MAX + 256];
 	int rc;
 
@@ -190,7 +191,9 @@ write_track(struct tui *t, char *path, size_t n)
 		return -1;
 	}
 	featureset_free(&fs);
-	rc = outfile_open(&f, path, &err);
+	rc = store_output_guard(t->st, &guard, &err);
+	if (rc == 0)
+		rc = outfile_open(&f, path, &guard, &err);
 	if (rc == 0 && csv_write(f.fp, &track, "w,h1,h2") != 0) {
 		outfile_abandon(&f);
 		rc = averr_set(&err, "%s: cannot write: %s", path,
