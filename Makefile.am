@@ -230,7 +230,7 @@ endif
 # --- reliability tests ---
 SH_TESTS += tests/e2e-store-safety.sh tests/e2e-output-safety.sh \
 	tests/e2e-limits.sh tests/e2e-refusals.sh
-SH_TESTS += tests/e2e-safety-outputs.sh
+SH_TESTS += tests/e2e-safety-outputs.sh tests/e2e-safety-replace.sh
 # --- usability tests ---
 SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \
 	tests/e2e-ux.sh tests/e2e-tui-eval.sh tests/e2e-tui-form.sh tests/e2e-json.sh

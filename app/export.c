@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "cues.h"
+#include "mp4.h"
 #include "outfile.h"
 #include "y4m.h"
 
@@ -194,6 +195,19 @@ make_files(const struct app_render *r, struct outdir *dir, const char *sound,
 	o.progress_ctx = r->progress_ctx;
 	return render_track(&r->face->image, &r->face->mesh, r->rig, r->track,
 	    &o, res, err);
+}
+
+int
+app_export_verify(const struct export_record *e, struct averr *err)
+{
+	if (strcmp(e->status, "done") != 0 || e->path == NULL)
+		return 0;
+	if (access(e->path, F_OK) != 0)
+		return averr_set(err, "its files are gone (moved or deleted "
+		    "since)");
+	if (strcmp(e->format, "mp4") == 0)
+		return mp4_verify(e->path, NULL, err);
+	return 0;
 }
 
 /* What can be refused before anything is touched. */

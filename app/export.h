@@ -78,4 +78,12 @@ struct app_render_out {
 int app_render_export(struct store *st, const struct app_render *r,
     struct app_render_out *out, struct averr *err);
 
+/*
+ * Whether a finished export's files are still what was made: its path is
+ * there, and an MP4 (written by ffmpeg) is a whole one (mp4_verify).
+ * 0, or -1 with what is wrong ("its files are gone ..."). Other
+ * exports (running, replaced, incomplete) are not checked.
+ */
+int app_export_verify(const struct export_record *e, struct averr *err);
+
 #endif

@@ -18,7 +18,8 @@ look_args_init(struct look_args *a)
 	a->outside = WARP_OUTSIDE_SOURCE;
 }
 
-/* "WxH": each side 1 to IMAGE_MAX_SIDE pixels. */
+/* "WxH": each side 1 to IMAGE_MAX_SIDE pixels, IMAGE_MAX_PIXELS in
+ * all. */
 static int
 parse_size(const char *arg, int *w, int *h, struct averr *err)
 {
@@ -32,14 +33,15 @@ parse_size(const char *arg, int *w, int *h, struct averr *err)
 
 		b = strtol(p, &end, 10);
 		if (end != p && *end == '\0' && errno == 0 && a >= 1 &&
-		    b >= 1 && a <= IMAGE_MAX_SIDE && b <= IMAGE_MAX_SIDE) {
+		    b >= 1 && a <= IMAGE_MAX_SIDE && b <= IMAGE_MAX_SIDE &&
+		    (size_t)a * (size_t)b <= IMAGE_MAX_PIXELS) {
 			*w = (int)a;
 			*h = (int)b;
 			return 0;
 		}
 	}
-	return averr_set(err, "--size takes WxH, each side 1 to %d pixels",
-	    IMAGE_MAX_SIDE);
+	return averr_set(err, "--size %s: takes WxH, each side 1 to %d pixels "
+	    "and %zu pixels in all", arg, IMAGE_MAX_SIDE, IMAGE_MAX_PIXELS);
 }
 
 int
@@ -103,10 +105,12 @@ look_frame_opts(const struct look_args *a, const struct face *f,
 		double w = round(f->image.width * a->zoom);
 		double h = round(f->image.height * a->zoom);
 
-		if (w < 1 || h < 1 || w > IMAGE_MAX_SIDE || h > IMAGE_MAX_SIDE)
+		if (w < 1 || h < 1 || w > IMAGE_MAX_SIDE ||
+		    h > IMAGE_MAX_SIDE || w * h > (double)IMAGE_MAX_PIXELS)
 			return averr_set(err, "face '%s': --zoom %g makes %.0f "
-			    "x %.0f frames (each side 1 to %d pixels)", f->name,
-			    a->zoom, w, h, IMAGE_MAX_SIDE);
+			    "x %.0f frames (each side 1 to %d pixels, %zu "
+			    "pixels in all)", f->name, a->zoom, w, h,
+			    IMAGE_MAX_SIDE, IMAGE_MAX_PIXELS);
 		look->width = (int)w;
 		look->height = (int)h;
 	}

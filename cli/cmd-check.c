@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "cmd.h"
+#include "export.h"
 #include "face.h"
 #include "featureset.h"
 #include "fileio.h"
@@ -192,18 +193,18 @@ check_run(struct store *st, const struct run_info *ri,
 	model_free(&m);
 }
 
-/* A finished export names its files; they should still be there. */
+/* A finished export names its files; they should still be there, and
+ * whole. */
 static void
 check_export(const struct export_record *e, struct check_report *r)
 {
 	char name[32];
+	struct averr why;
 
 	r->checked++;
 	snprintf(name, sizeof name, "export-%lld", (long long)e->id);
-	if (strcmp(e->status, "done") == 0 && e->path != NULL &&
-	    access(e->path, F_OK) != 0)
-		problem(r, "export", name, "its files are gone (moved or "
-		    "deleted since)");
+	if (app_export_verify(e, &why) != 0)
+		problem(r, "export", name, why.msg);
 }
 
 static void

@@ -240,8 +240,15 @@ image_write_png(const struct image *img, FILE *fp, const char *path,
 		png_destroy_write_struct(&png, NULL);
 		return averr_set(err, "%s: out of memory", path);
 	}
+	errno = 0;
 	if (setjmp(png_jmpbuf(png))) {
+		/* a failed write says only "Write Error": errno says why */
+		int e = errno;
+
 		png_destroy_write_struct(&png, &info);
+		if (ferror(fp) && e != 0)
+			return averr_set(err, "%s: cannot write PNG: %s", path,
+			    strerror(e));
 		return averr_set(err, "%s: cannot write PNG: %s", path,
 		    fail.msg);
 	}

@@ -138,7 +138,8 @@ mp4_open(struct mp4_writer *m, const char *path, int width, int height,
 	if (mp4_find_ffmpeg(ffmpeg, sizeof ffmpeg, err) != 0)
 		return -1;
 	if (snprintf(m->path, sizeof m->path, "%s", path) >=
-	    (int)sizeof m->path || snprintf(m->log, sizeof m->log, "%s.log",
+	    (int)sizeof m->path || snprintf(m->shown, sizeof m->shown, "%s",
+	    path) >= (int)sizeof m->shown || snprintf(m->log, sizeof m->log, "%s.log",
 	    path) >= (int)sizeof m->log)
 		return averr_set(err, "%s: path too long", path);
 	m->h264 = has_encoder(ffmpeg, "libx264");
@@ -326,9 +327,9 @@ mp4_close(struct mp4_writer *m, int abandon, struct averr *err)
 	if (status != 0 || closed != 0) {
 		last_log_line(m->log, why, sizeof why);
 		return averr_set(err, "%s: ffmpeg failed (exit %d): %s (see "
-		    "%s)", m->path, status, why, m->log);
+		    "%s)", m->shown, status, why, m->log);
 	}
-	if (mp4_verify(m->path, NULL, &bad) != 0) {
+	if (mp4_verify(m->path, m->shown, &bad) != 0) {
 		/* ffmpeg said all went well: its last message may say not */
 		size_t len = strlen(bad.msg);
 

@@ -23,6 +23,8 @@ struct mp4_writer {
 	FILE *pipe;
 	struct y4m_writer y4m;
 	char path[4096];
+	char shown[4096 + 32];	/* the name messages give: path, unless
+				 * the caller names the file it becomes */
 	char log[4096];
 	int h264;		/* 1 when libx264 is used */
 };

@@ -832,8 +832,10 @@ outdir_undo(struct outdir *d)
 			close(d->lockfd);
 			d->lockfd = -1;
 		}
-		rmdir(d->path);	/* only when empty */
-		d->made = 0;
+		/* only when empty; else a later call tries again (the
+		 * caller may still hold a file there) */
+		if (rmdir(d->path) == 0)
+			d->made = 0;
 	}
 	return removed;
 }

@@ -97,8 +97,11 @@ sink_open(struct sink *s, const struct render_opts *o, struct outdir *out,
 	/* ffmpeg writes the temporary file itself. */
 	fclose(s->file.fp);
 	s->file.fp = NULL;
-	return mp4_open(&s->mp4, s->file.tmp_path, width, height,
-	    channels, o->fps, o->audio, err);
+	if (mp4_open(&s->mp4, s->file.tmp_path, width, height, channels,
+	    o->fps, o->audio, err) != 0)
+		return -1;
+	snprintf(s->mp4.shown, sizeof s->mp4.shown, "%s", s->path);
+	return 0;
 }
 
 static int

@@ -118,7 +118,8 @@ resample_init(struct resampler *r, int sw, int sh, int dw, int dh,
 	    sh > IMAGE_MAX_SIDE || dw > IMAGE_MAX_SIDE ||
 	    dh > IMAGE_MAX_SIDE || (size_t)dw * (size_t)dh > IMAGE_MAX_PIXELS)
 		return averr_set(err, "cannot scale %d x %d to %d x %d (each "
-		    "side 1 to %d pixels)", sw, sh, dw, dh, IMAGE_MAX_SIDE);
+		    "side 1 to %d pixels, %zu pixels in all)", sw, sh, dw, dh,
+		    IMAGE_MAX_SIDE, IMAGE_MAX_PIXELS);
 	r->sw = sw;
 	r->sh = sh;
 	r->dw = dw;
