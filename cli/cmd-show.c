@@ -2,6 +2,7 @@
 #include "config.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cmd.h"
@@ -17,6 +18,7 @@
 #include "store-face.h"
 #include "store-set.h"
 #include "table.h"
+#include "text.h"
 #include "utterance.h"
 
 static int cmd_show_exec(struct cmd_ctx *, int, char **);
@@ -38,6 +40,18 @@ const struct cmd_entry cmd_show_entry = {
 	.options = show_options,
 	.exec = cmd_show_exec,
 };
+
+/* "LABEL        VALUE" with the value's control characters escaped, as
+ * list shows them (a file name may hold any byte); "-" for NULL. */
+static void
+print_escaped(const char *label, const char *value)
+{
+	char *safe = text_escape(value);
+
+	printf("%-12s %s\n", label, value == NULL ? "-" : safe != NULL ? safe :
+	    "(out of memory)");
+	free(safe);
+}
 
 static void
 json_shape(struct json *j, const char *key, size_t rows, size_t cols)
@@ -175,13 +189,13 @@ show_set_text(const struct featureset *fs, const struct set_shape *sh)
 		printf("sound        kept in the store (set:%lld from frame "
 		    "%lld); videos carry it\n", (long long)fs->sound_set,
 		    (long long)fs->sound_frame);
-	printf("source       %s\n", fs->source ? fs->source : "-");
+	print_escaped("source", fs->source);
 	if (fs->sha256[0])
 		printf("sha256       %s\n", fs->sha256);
 	if (fs->parent)
 		printf("parent       %s\n", fs->parent);
 	if (fs->provenance)
-		printf("provenance   %s\n", fs->provenance);
+		print_escaped("provenance", fs->provenance);
 	printf("created      %s UTC\n", fs->created);
 	printf("utterances   %d\n", fs->nsegs);
 	if (fs->nsegs == 0)
@@ -325,10 +339,9 @@ show_face(struct store *st, int64_t id, int as_json, struct averr *err)
 		    f.mesh.nverts, f.mesh.ntris);
 		printf("rig          %s\n", face_rig_kind(&f));
 		printf("scale        %g\n", f.scale);
-		printf("source       %s\n", f.source ? f.source : "-");
+		print_escaped("source", f.source);
 		printf("sha256       %s\n", f.sha256);
-		printf("mesh source  %s\n", f.mesh_source ? f.mesh_source :
-		    "-");
+		print_escaped("mesh source", f.mesh_source);
 		printf("created      %s UTC\n", f.created);
 	}
 	face_free(&f);
@@ -373,8 +386,8 @@ show_export(struct store *st, int64_t id, int as_json, struct averr *err)
 		printf("frames       %lld, %d x %d at %g fps\n",
 		    (long long)e.frames, e.width, e.height, e.fps);
 		printf("face         %s\n", e.face_name ? e.face_name : "-");
-		printf("track        %s\n", e.track ? e.track : "-");
-		printf("path         %s\n", e.path);
+		print_escaped("track", e.track);
+		print_escaped("path", e.path);
 		printf("process      %lld on %s\n", (long long)e.pid,
 		    e.host ? e.host : "-");
 		printf("created      %s UTC\n", e.created);

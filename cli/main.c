@@ -1,6 +1,7 @@
 /* main.c: the avanim command: global options, then one command. */
 #include "config.h"
 
+#include <errno.h>
 #include <locale.h>
 #include <signal.h>
 #include <stdio.h>
@@ -18,6 +19,28 @@ usage(FILE *fp)
 	    "       avanim --version\n");
 }
 
+/*
+ * What the command wrote to standard output reached it: a write that
+ * failed (a full disk, /dev/full) makes a command that succeeded fail
+ * with one line; a reader that went away (EPIPE) ends it quietly.
+ */
+static int
+finish_stdout(const char *name, int rc)
+{
+	int e;
+
+	errno = 0;
+	if (fflush(stdout) == 0 && !ferror(stdout))
+		return rc;
+	e = errno != 0 ? errno : EIO;
+	if (rc != CMD_OK)
+		return rc;	/* the command said what went wrong */
+	if (e != EPIPE)
+		fprintf(stderr, "avanim: %s: standard output: %s\n", name,
+		    strerror(e));
+	return CMD_FAIL;
+}
+
 int
 main(int argc, char **argv)
 {
@@ -33,6 +56,9 @@ main(int argc, char **argv)
 	/* Past a file-size limit a write fails with EFBIG, which the
 	 * command reports and rolls back, instead of killing it midway. */
 	signal(SIGXFSZ, SIG_IGN);
+	/* A reader that goes away ends avanim quietly, as it does cat,
+	 * even when the shell that started it ignored SIGPIPE. */
+	signal(SIGPIPE, SIG_DFL);
 	ctx.db_path = env != NULL && env[0] != '\0' ? env : "avanim.db";
 	ctx.argv0 = "avanim";
 	while (i < argc && argv[i][0] == '-') {
@@ -50,12 +76,13 @@ main(int argc, char **argv)
 		} else if (strcmp(argv[i], "--version") == 0 ||
 		    strcmp(argv[i], "-V") == 0) {
 			printf("avanim %s\n", PACKAGE_VERSION);
-			return CMD_OK;
+			return finish_stdout("--version", CMD_OK);
 		} else if (strcmp(argv[i], "-h") == 0 ||
 		    strcmp(argv[i], "--help") == 0) {
 			i = argc;
 			cmd = cmd_find("help");
-			return cmd->exec(&ctx, 1, (char *[]){ "help", NULL });
+			return finish_stdout("help", cmd->exec(&ctx, 1,
+			    (char *[]){ "help", NULL }));
 		} else {
 			fprintf(stderr, "avanim: unknown option %s\n", argv[i]);
 			usage(stderr);
@@ -77,5 +104,6 @@ main(int argc, char **argv)
 		    "lists them)\n", argv[i]);
 		return CMD_USAGE;
 	}
-	return cmd_run(cmd, &ctx, argc - i, argv + i);
+	return finish_stdout(cmd->name, cmd_run(cmd, &ctx, argc - i,
+	    argv + i));
 }

@@ -193,6 +193,67 @@ fail:
 	return -1;
 }
 
+/* The little-endian number of 4 bytes at p. */
+static uint32_t
+le32(const unsigned char *p)
+{
+	return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 |
+	    (uint32_t)p[3] << 24;
+}
+
+/*
+ * A WAV file (RIFF WAVE) whose data chunk says it holds more bytes than
+ * the file has after it is refused: libsndfile reads what is there
+ * without a word, so a file cut short (or a header of a stream, size
+ * 0xffffffff) would pass as a shorter sound. head holds the file's
+ * first bytes (n of them), size is the whole file's. Other formats
+ * pass.
+ */
+static int
+wav_check_length(const unsigned char *head, size_t n, uint64_t size,
+    const char *name, struct averr *err)
+{
+	size_t at = 12;
+
+	if (n < 12 || memcmp(head, "RIFF", 4) != 0 ||
+	    memcmp(head + 8, "WAVE", 4) != 0)
+		return 0;
+	while (at + 8 <= n) {
+		uint32_t len = le32(head + at + 4);
+		uint64_t have = size - (at + 8);
+
+		if (memcmp(head + at, "data", 4) == 0) {
+			if (len > have)
+				return averr_set(err, "%s: cut short: its header "
+				    "says %lu bytes of sound, and the file holds "
+				    "%llu", name, (unsigned long)len,
+				    (unsigned long long)have);
+			return 0;
+		}
+		at += 8 + (size_t)len + (len & 1);
+	}
+	return 0;
+}
+
+/* wav_check_length on the file at path. */
+static int
+wav_check_file(const char *path, struct averr *err)
+{
+	unsigned char head[65536];
+	FILE *fp = fopen(path, "rb");
+	size_t n;
+	long size;
+
+	if (fp == NULL)
+		return 0;	/* sf_open says why */
+	n = fread(head, 1, sizeof head, fp);
+	size = fseek(fp, 0, SEEK_END) == 0 ? ftell(fp) : -1;
+	fclose(fp);
+	if (size < 0)
+		return 0;
+	return wav_check_length(head, n, (uint64_t)size, path, err);
+}
+
 int
 audio_load(const char *path, struct audio_signal *out, struct averr *err)
 {
@@ -200,7 +261,8 @@ audio_load(const char *path, struct audio_signal *out, struct averr *err)
 	SNDFILE *sf;
 
 	memset(out, 0, sizeof *out);
-	if (file_check_regular(path, err) != 0)
+	if (file_check_regular(path, err) != 0 ||
+	    wav_check_file(path, err) != 0)
 		return -1;
 	memset(&info, 0, sizeof info);
 	if (libload_sndfile(err) != 0)
@@ -278,7 +340,8 @@ audio_decode(const void *data, size_t size, const char *name,
 
 	memset(out, 0, sizeof *out);
 	memset(&info, 0, sizeof info);
-	if (libload_sndfile(err) != 0)
+	if (wav_check_length(data, size, size, name, err) != 0 ||
+	    libload_sndfile(err) != 0)
 		return -1;
 	sf = sf_open_virtual(&io, SFM_READ, &info, &m);
 	if (sf == NULL)

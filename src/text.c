@@ -75,6 +75,38 @@ name_check(const char *name, const char *what, struct averr *err)
 	return 0;
 }
 
+size_t
+text_escape_into(const char *s, char *out, size_t n)
+{
+	const unsigned char *p = (const unsigned char *)s;
+	size_t len = strlen(s), k = 0, o = 0;
+
+	while (k < len) {
+		uint32_t cp;
+		size_t c = utf8_decode(p + k, len - k, &cp);
+
+		if (c == 0 || text_is_control(cp)) {
+			/* a C1 control is two bytes: escape each */
+			size_t bytes = c == 0 ? 1 : c;
+
+			if (o + 4 * bytes >= n)
+				break;
+			for (size_t b = 0; b < bytes; b++)
+				o += (size_t)snprintf(out + o, 5, "\\x%02X",
+				    p[k + b]);
+			k += bytes;
+			continue;
+		}
+		if (o + c >= n)
+			break;
+		memcpy(out + o, p + k, c);
+		o += c;
+		k += c;
+	}
+	out[o] = '\0';
+	return o;
+}
+
 char *
 text_escape(const char *s)
 {

@@ -36,4 +36,8 @@ int text_is_control(uint32_t cp);
  */
 char *text_escape(const char *s);
 
+/* The same into out (size n, n > 0), cut short (at a whole escape) when
+ * it does not fit; the length written. */
+size_t text_escape_into(const char *s, char *out, size_t n);
+
 #endif

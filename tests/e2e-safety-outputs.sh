@@ -4,6 +4,8 @@
 # written at the store's path, at a hard link and a symlink to it, and at
 # its -wal, is refused with one line and exit 1, the store unchanged; a
 # store named as an output in the output folder survives --replace.
+# Every write to standard output is checked; a WAV cut short of what its
+# header says is refused; file names in messages and in show are escaped.
 . "$top_srcdir/tests/lib.sh"
 need_course
 command -v sqlite3 >/dev/null || skip "the sqlite3 CLI is not installed"
@@ -105,4 +107,52 @@ expect_err_line "video.y4m: is the store" "-o .: one line"
 	pass "-o .: the store is still a store" || fail "-o .: the store was replaced"
 ls -A "$TMP/here" | grep -q 'avanim-tmp\|avanim-lock' && fail "-o .: left $(ls -A "$TMP/here" | tr '\n' ' ')" ||
 	pass "-o .: nothing left beside the store"
+# --- standard output: a write that fails is an error; a reader gone, quiet
+for args in "list" "list exports --json" "show r --json" "show s" "show mouth --json" "predict r --on s"; do
+	# shellcheck disable=SC2086
+	"$AVANIM" -d "$DB" $args >/dev/full 2>"$TMP/err"
+	rc=$?
+	expect_rc 1 "$args > /dev/full"
+	expect_err_line "standard output" "$args > /dev/full: one line"
+done
+awk 'BEGIN { for (t = 0; t < 30000; t++) printf "%.6f,%.6f,%.6f\n", sin(t / 5), cos(t / 7), (t % 9) / 9 }' >"$TMP/a.big"
+awk 'BEGIN { for (t = 0; t < 30000; t++) printf "%.6f,%.6f,%.6f\n", sin(t / 3), cos(t / 4), (t % 5) / 5 }' >"$TMP/v.big"
+av import csv --audio "$TMP/a.big" --visual "$TMP/v.big" --name big
+expect_rc 0 "a set of 30000 frames"
+# a shell that ignores SIGPIPE passes that on: avanim ends quietly still
+(trap '' PIPE; "$AVANIM" -d "$DB" predict r --on big 2>"$TMP/err" | head -c 10 >/dev/null)
+[ ! -s "$TMP/err" ] && pass "predict | head, SIGPIPE ignored: nothing on stderr" ||
+	fail "predict | head: $(head -c 300 "$TMP/err")"
+"$AVANIM" -d "$DB" predict r --on big 2>"$TMP/err" | head -c 10 >/dev/null
+[ ! -s "$TMP/err" ] && pass "predict | head: nothing on stderr" || fail "predict | head: $(head -c 300 "$TMP/err")"
+
+# --- a WAV cut short of its header, or with a stream's sizes -------------
+test_wav "$TMP/w.wav" 16000 16000
+av import wav "$TMP/w.wav" --name whole
+expect_rc 0 "a whole WAV"
+size=$(wc -c <"$TMP/w.wav")
+head -c $((size - 1000)) "$TMP/w.wav" >"$TMP/short.wav"
+expect_refused "short.wav: cut short: its header says 32000 bytes of sound, and the file holds 31000" \
+	"a WAV cut 1000 bytes short" import wav "$TMP/short.wav" --name short
+# the data chunk's size (bytes 40-43 of this 44-byte header) set to a stream's
+for hex in '\360\377\377\177' '\377\377\377\377'; do
+	cp "$TMP/w.wav" "$TMP/big.wav"
+	printf "$hex" | dd of="$TMP/big.wav" bs=1 seek=40 conv=notrunc 2>/dev/null
+	expect_refused "big.wav: cut short: its header says (2147483632|4294967295) bytes" \
+		"a WAV whose header claims $(printf "$hex" | od -An -tx4 | tr -d ' ') bytes" import wav "$TMP/big.wav" --name big2
+done
+
+# --- names with control characters: escaped in show and in messages -----
+bad=$(printf 'bad\033[2Jname')
+cp "$TMP/t.csv" "$TMP/$bad.csv"
+av render --track "$TMP/$bad.csv" --face mouth -o "$TMP/esc" --format y4m
+expect_rc 0 "a render of a track whose file name holds an escape"
+id=$(sqlite3 "$DB" "SELECT max(id) FROM export")
+av show "export-$id"
+grep -q "$(printf '\033')" "$TMP/out" && fail "show prints the escape raw" || pass "show prints no raw escape"
+expect_out 'bad\\x1B\[2Jname\.csv' "show escapes the track's file name"
+printf 'w,h1,h2\n1,2,\033[31mred\n' >"$TMP/$bad-2.csv"
+expect_refused 'bad\\x1B\[2Jname-2\.csv: .*\\x1B\[31mred' "a bad CSV with escapes in its name and bytes" \
+	render --track "$TMP/$bad-2.csv" --face mouth -o "$TMP/esc2"
+grep -q "$(printf '\033')" "$TMP/err" && fail "the message holds a raw escape" || pass "the message holds no raw escape"
 finish
