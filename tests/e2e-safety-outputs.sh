@@ -155,4 +155,13 @@ printf 'w,h1,h2\n1,2,\033[31mred\n' >"$TMP/$bad-2.csv"
 expect_refused 'bad\\x1B\[2Jname-2\.csv: .*\\x1B\[31mred' "a bad CSV with escapes in its name and bytes" \
 	render --track "$TMP/$bad-2.csv" --face mouth -o "$TMP/esc2"
 grep -q "$(printf '\033')" "$TMP/err" && fail "the message holds a raw escape" || pass "the message holds no raw escape"
+{ echo 33; sed -n 2p "$FACE_MESH"; printf '1.0\t\033[31mred\n'; } >"$TMP/$bad.mesh"
+expect_refused 'bad\\x1B\[2Jname\.mesh' "a bad mesh with escapes in its name and bytes" \
+	import face --image "$FACE_IMG" --mesh "$TMP/$bad.mesh" --name m2
+grep -q "$(printf '\033')" "$TMP/err" && fail "the mesh message holds a raw escape" || pass "the mesh message holds no raw escape"
+av weights export r -o "$TMP/w.txt"
+{ head -1 "$TMP/w.txt"; printf '\033[31mred\n'; } >"$TMP/$bad.txt"
+expect_refused 'bad\\x1B\[2Jname\.txt' "bad weights with escapes in their name and bytes" \
+	weights import "$TMP/$bad.txt" --name w2
+grep -q "$(printf '\033')" "$TMP/err" && fail "the weights message holds a raw escape" || pass "the weights message holds no raw escape"
 finish
