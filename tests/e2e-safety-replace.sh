@@ -105,6 +105,11 @@ exit 0
 EOF
 	chmod +x "$TMP/bin/ffmpeg"
 	test_wav "$TMP/w.wav" 5333 16000	# 10 frames at 30 fps
+	test_wav "$TMP/w3.wav" 48000 16000
+	# a sound refused for its length, before any frame: no folder left
+	expect_refused "more than a frame apart" "an MP4 whose sound is 3 s for 4 frames" \
+		render --track "$TMP/t4.csv" --face mouth -o "$TMP/m3" --format mp4 --audio "$TMP/w3.wav"
+	[ ! -e "$TMP/m3" ] && pass "the refused sound left no folder" || fail "the refused sound left the folder $TMP/m3"
 	store_dump "$TMP/before"
 	av_cut render --track "$TMP/t10.csv" --face mouth -o "$TMP/m" --format mp4 --audio "$TMP/w.wav"
 	expect_rc 1 "an MP4 that ffmpeg cut short, exiting 0"
