@@ -317,12 +317,14 @@ render_one(struct demo_run *r, const struct rig *rig,
 	const struct face *f = &r->corpus.face;
 	struct export_record e;
 	struct render_opts o;
+	struct outguard guard;
 	char dir[4000], path[4096], what[600];
 	struct averr ignored, *ferr = err;
 	int rc;
 
 	snprintf(dir, sizeof dir, "%s/%s", r->dir, sub);
-	if (render_make_dir(dir, err) != 0)
+	if (store_output_guard(r->st, &guard, err) != 0 ||
+	    render_make_dir(dir, err) != 0)
 		return -1;
 	snprintf(path, sizeof path, "%s%s", dir, format == RENDER_PNG ? "" :
 	    format == RENDER_Y4M ? "/video.y4m" : "/video.mp4");
@@ -350,6 +352,7 @@ render_one(struct demo_run *r, const struct rig *rig,
 	memset(&o, 0, sizeof o);
 	o.format = format;
 	o.dir = dir;
+	o.guard = &guard;
 	o.fps = r->opts.fps;
 	/* The mesh covers all but the mouth opening, which is dark. */
 	o.look.outside = WARP_OUTSIDE_BLACK;
