@@ -254,6 +254,7 @@ check-valgrind: all
 	@$(MAKE) $(AM_MAKEFLAGS) check TESTS="$(VALGRIND_TESTS)" \
 	    TEST_SUITE_LOG=test-suite-valgrind.log
 .PHONY: check-valgrind
+SH_TESTS += tests/e2e-safety-outputs.sh tests/e2e-safety-replace.sh
 # --- usability tests ---
 SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \
 	tests/e2e-ux.sh tests/e2e-tui-eval.sh tests/e2e-tui-form.sh tests/e2e-json.sh

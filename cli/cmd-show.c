@@ -2,6 +2,7 @@
 #include "config.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cmd.h"
@@ -9,6 +10,7 @@
 #include "featureset.h"
 #include "json.h"
 #include "meshdraw.h"
+#include "outfile.h"
 #include "present.h"
 #include "rig.h"
 #include "store.h"
@@ -16,6 +18,7 @@
 #include "store-face.h"
 #include "store-set.h"
 #include "table.h"
+#include "text.h"
 #include "utterance.h"
 
 static int cmd_show_exec(struct cmd_ctx *, int, char **);
@@ -39,6 +42,18 @@ const struct cmd_entry cmd_show_entry = {
 	.options = show_options,
 	.exec = cmd_show_exec,
 };
+
+/* "LABEL        VALUE" with the value's control characters escaped, as
+ * list shows them (a file name may hold any byte); "-" for NULL. */
+static void
+print_escaped(const char *label, const char *value)
+{
+	char *safe = text_escape(value);
+
+	printf("%-12s %s\n", label, value == NULL ? "-" : safe != NULL ? safe :
+	    "(out of memory)");
+	free(safe);
+}
 
 static void
 json_shape(struct json *j, const char *key, size_t rows, size_t cols)
@@ -176,13 +191,13 @@ show_set_text(const struct featureset *fs, const struct set_shape *sh)
 		printf("sound        kept in the store (set:%lld from frame "
 		    "%lld); videos carry it\n", (long long)fs->sound_set,
 		    (long long)fs->sound_frame);
-	printf("source       %s\n", fs->source ? fs->source : "-");
+	print_escaped("source", fs->source);
 	if (fs->sha256[0])
 		printf("sha256       %s\n", fs->sha256);
 	if (fs->parent)
 		printf("parent       %s\n", fs->parent);
 	if (fs->provenance)
-		printf("provenance   %s\n", fs->provenance);
+		print_escaped("provenance", fs->provenance);
 	printf("created      %s UTC\n", fs->created);
 	printf("utterances   %d\n", fs->nsegs);
 	if (fs->nsegs == 0)
@@ -272,11 +287,13 @@ show_face_sheet(struct store *st, int64_t id, const char *path,
 	struct face f;
 	struct rig rig;
 	struct image pic;
+	struct outguard guard;
 	int rc = -1, box[4], is_mouth = 0;
 
 	memset(&rig, 0, sizeof rig);
 	memset(&pic, 0, sizeof pic);
-	if (store_face_get_id(st, id, &f, err) != 0)
+	if (store_output_guard(st, &guard, err) != 0 ||
+	    store_face_get_id(st, id, &f, err) != 0)
 		return -1;
 	if (crop != NULL && meshdraw_parse_crop(crop, box, &is_mouth) != 0)
 		averr_set(err, "--crop takes mouth or X,Y,W,H, not '%s'", crop);
@@ -287,7 +304,7 @@ show_face_sheet(struct store *st, int64_t id, const char *path,
 		if ((crop != NULL ? meshdraw_sheet_crop(&f.image, &f.mesh, &rig,
 		    box, &pic, NULL, err) : meshdraw_sheet(&f.image, &f.mesh,
 		    &rig, &pic, err)) == 0 &&
-		    image_save_png(&pic, path, 6, err) == 0)
+		    image_save_png(&pic, path, 6, &guard, err) == 0)
 			rc = 0;
 	}
 	image_free(&pic);
@@ -332,10 +349,9 @@ show_face(struct store *st, int64_t id, int as_json, struct averr *err)
 		    f.mesh.nverts, f.mesh.ntris);
 		printf("rig          %s\n", face_rig_kind(&f));
 		printf("scale        %g\n", f.scale);
-		printf("source       %s\n", f.source ? f.source : "-");
+		print_escaped("source", f.source);
 		printf("sha256       %s\n", f.sha256);
-		printf("mesh source  %s\n", f.mesh_source ? f.mesh_source :
-		    "-");
+		print_escaped("mesh source", f.mesh_source);
 		printf("created      %s UTC\n", f.created);
 	}
 	face_free(&f);
@@ -380,8 +396,8 @@ show_export(struct store *st, int64_t id, int as_json, struct averr *err)
 		printf("frames       %lld, %d x %d at %g fps\n",
 		    (long long)e.frames, e.width, e.height, e.fps);
 		printf("face         %s\n", e.face_name ? e.face_name : "-");
-		printf("track        %s\n", e.track ? e.track : "-");
-		printf("path         %s\n", e.path);
+		print_escaped("track", e.track);
+		print_escaped("path", e.path);
 		printf("process      %lld on %s\n", (long long)e.pid,
 		    e.host ? e.host : "-");
 		printf("created      %s UTC\n", e.created);

@@ -97,8 +97,11 @@ sink_open(struct sink *s, const struct render_opts *o, struct outdir *out,
 	/* ffmpeg writes the temporary file itself. */
 	fclose(s->file.fp);
 	s->file.fp = NULL;
-	return mp4_open(&s->mp4, s->file.tmp_path, width, height,
-	    channels, o->fps, o->audio, err);
+	if (mp4_open(&s->mp4, s->file.tmp_path, width, height, channels,
+	    o->fps, o->audio, err) != 0)
+		return -1;
+	snprintf(s->mp4.shown, sizeof s->mp4.shown, "%s", s->path);
+	return 0;
 }
 
 static int
@@ -314,7 +317,7 @@ render_track(const struct image *img, const struct mesh *m,
 	w = fm.scaled ? fm.out.width : img->width;
 	h = fm.scaled ? fm.out.height : img->height;
 	if (out == NULL) {
-		if (outdir_open(&own, o->dir, err) != 0)
+		if (outdir_open(&own, o->dir, o->guard, err) != 0)
 			goto out;
 		out = &own;
 	}
@@ -372,6 +375,8 @@ render_track(const struct image *img, const struct mesh *m,
 		memcpy(res->sheet_frame, sh.frame, sizeof sh.frame);
 		memcpy(res->sheet_label, sh.label, sizeof sh.label);
 	}
+	if (out == &own && outdir_publish(&own, 0, err) != 0)
+		goto out;
 	rc = 0;
 out:
 	if (relayed)
