@@ -243,6 +243,11 @@ SH_TESTS += tests/e2e-phonetic.sh
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-cues
 endif
+# --- sync score tests ---
+libavcore_a_SOURCES += src/sync.c src/sync.h
+if HAVE_CMOCKA
+check_PROGRAMS += tests/test-sync
+endif
 FUZZ_SOURCES = tests/fuzz/fuzz.h tests/fuzz/fuzz-csv.c tests/fuzz/fuzz-mesh.c \
 	tests/fuzz/fuzz-image.c tests/fuzz/fuzz-matfile.c tests/fuzz/fuzz-rig.c \
 	tests/fuzz/fuzz-weights.c

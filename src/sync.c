@@ -1,0 +1,649 @@
+/* sync.c: coherence of the mouth opening with the sound's envelope, the
+ * lag of their cross-correlation, and a null model from shifted and
+ * re-paired sound. */
+#include "config.h"
+
+#include "sync.h"
+
+#include <fftw3.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "libload.h"
+
+static const double TWO_PI = 6.283185307179586476925;
+
+void
+sync_opts_default(struct sync_opts *o, double fps)
+{
+	o->fps = fps;
+	o->segment_s = 2.0;
+	o->band_lo_hz = 2.0;
+	o->band_hi_hz = 7.0;
+	o->max_lag_ms = 500.0;
+	o->min_shift_s = 1.0;
+	o->shifts = 200;
+	o->pairings = 40;
+}
+
+void
+sync_result_free(struct sync_result *r)
+{
+	free(r->utt);
+	r->utt = NULL;
+	r->nutt = 0;
+}
+
+/* Welch's machinery: a Hann window of nseg frames, one real FFT, and the
+ * bins klo .. khi of the band. */
+struct welch {
+	size_t nseg, klo, nb;
+	double *win, *in;
+	fftw_complex *out;
+	fftw_plan plan;
+	double *xre, *xim;	/* the mouth segment's band bins */
+};
+
+/* Cross- and auto-spectra summed over segments, band bins only. */
+struct spectra {
+	double *sxx, *syy, *sre, *sim;
+	size_t segments;
+};
+
+static void
+welch_free(struct welch *w)
+{
+	if (w->plan != NULL)
+		fftw_destroy_plan(w->plan);
+	if (w->in != NULL)
+		fftw_free(w->in);
+	if (w->out != NULL)
+		fftw_free(w->out);
+	free(w->win);
+	free(w->xre);
+	free(w->xim);
+	memset(w, 0, sizeof *w);
+}
+
+static int
+welch_init(struct welch *w, size_t nseg, const struct sync_opts *o,
+    struct averr *err)
+{
+	size_t khi;
+
+	memset(w, 0, sizeof *w);
+	if (libload_fftw(err) != 0)
+		return -1;
+	w->nseg = nseg;
+	w->klo = (size_t)ceil(o->band_lo_hz * (double)nseg / o->fps);
+	khi = (size_t)floor(o->band_hi_hz * (double)nseg / o->fps);
+	if (khi > nseg / 2)
+		khi = nseg / 2;
+	if (w->klo < 1)
+		w->klo = 1;
+	if (khi < w->klo)
+		return averr_set(err, "the band %g-%g Hz holds no frequency of "
+		    "a %zu-frame segment at %g frames a second", o->band_lo_hz,
+		    o->band_hi_hz, nseg, o->fps);
+	w->nb = khi - w->klo + 1;
+	w->win = malloc(nseg * sizeof *w->win);
+	w->in = fftw_malloc(nseg * sizeof *w->in);
+	w->out = fftw_malloc((nseg / 2 + 1) * sizeof *w->out);
+	w->xre = malloc(w->nb * sizeof *w->xre);
+	w->xim = malloc(w->nb * sizeof *w->xim);
+	if (w->win == NULL || w->in == NULL || w->out == NULL ||
+	    w->xre == NULL || w->xim == NULL) {
+		welch_free(w);
+		return averr_set(err, "out of memory");
+	}
+	w->plan = fftw_plan_dft_r2c_1d((int)nseg, w->in, w->out,
+	    FFTW_ESTIMATE);
+	if (w->plan == NULL) {
+		welch_free(w);
+		return averr_set(err, "cannot plan a %zu-point FFT", nseg);
+	}
+	for (size_t i = 0; i < nseg; i++)
+		w->win[i] = 0.5 - 0.5 * cos(TWO_PI * ((double)i + 0.5) /
+		    (double)nseg);
+	return 0;
+}
+
+static int
+spectra_init(struct spectra *s, size_t nb)
+{
+	s->sxx = calloc(nb, sizeof *s->sxx);
+	s->syy = calloc(nb, sizeof *s->syy);
+	s->sre = calloc(nb, sizeof *s->sre);
+	s->sim = calloc(nb, sizeof *s->sim);
+	s->segments = 0;
+	return s->sxx && s->syy && s->sre && s->sim ? 0 : -1;
+}
+
+static void
+spectra_zero(struct spectra *s, size_t nb)
+{
+	memset(s->sxx, 0, nb * sizeof *s->sxx);
+	memset(s->syy, 0, nb * sizeof *s->syy);
+	memset(s->sre, 0, nb * sizeof *s->sre);
+	memset(s->sim, 0, nb * sizeof *s->sim);
+	s->segments = 0;
+}
+
+static void
+spectra_free(struct spectra *s)
+{
+	free(s->sxx);
+	free(s->syy);
+	free(s->sre);
+	free(s->sim);
+	memset(s, 0, sizeof *s);
+}
+
+static void
+spectra_add(struct spectra *to, const struct spectra *from, size_t nb)
+{
+	for (size_t k = 0; k < nb; k++) {
+		to->sxx[k] += from->sxx[k];
+		to->syy[k] += from->syy[k];
+		to->sre[k] += from->sre[k];
+		to->sim[k] += from->sim[k];
+	}
+	to->segments += from->segments;
+}
+
+/* The windowed, mean-removed segment v[0 .. len) (len <= nseg, the rest
+ * zero) through the FFT. */
+static void
+welch_transform(struct welch *w, const double *v, size_t len)
+{
+	double mean = 0;
+
+	for (size_t i = 0; i < len; i++)
+		mean += v[i];
+	mean /= (double)len;
+	for (size_t i = 0; i < w->nseg; i++)
+		w->in[i] = i < len ? (v[i] - mean) * w->win[i] : 0;
+	fftw_execute(w->plan);
+}
+
+/* Add the segment of len frames of the mouth at x and the sound at y. */
+static void
+welch_segment(struct welch *w, const double *x, const double *y, size_t len,
+    struct spectra *s)
+{
+	welch_transform(w, x, len);
+	for (size_t k = 0; k < w->nb; k++) {
+		w->xre[k] = w->out[w->klo + k][0];
+		w->xim[k] = w->out[w->klo + k][1];
+	}
+	welch_transform(w, y, len);
+	for (size_t k = 0; k < w->nb; k++) {
+		double yr = w->out[w->klo + k][0], yi = w->out[w->klo + k][1];
+		double xr = w->xre[k], xi = w->xim[k];
+
+		s->sxx[k] += xr * xr + xi * xi;
+		s->syy[k] += yr * yr + yi * yi;
+		/* conj(X) Y */
+		s->sre[k] += xr * yr + xi * yi;
+		s->sim[k] += xr * yi - xi * yr;
+	}
+	s->segments++;
+}
+
+/* Add the half-overlapping segments of len frames of x and y (the last
+ * one flush with the end, so every frame is in one). */
+static void
+welch_span(struct welch *w, const double *x, const double *y, size_t len,
+    struct spectra *s)
+{
+	size_t nseg = w->nseg, hop = nseg / 2 > 0 ? nseg / 2 : 1, count;
+
+	if (len <= nseg) {
+		welch_segment(w, x, y, len, s);
+		return;
+	}
+	count = (len - nseg + hop - 1) / hop + 1;
+	for (size_t i = 0; i < count; i++) {
+		size_t off = (size_t)floor((double)i * (double)(len - nseg) /
+		    (double)(count - 1) + 0.5);
+
+		welch_segment(w, x + off, y + off, nseg, s);
+	}
+}
+
+/* The coherence averaged over the band bins; 0 where a signal has no
+ * power (a track that does not move is in no sync). */
+static double
+spectra_coherence(const struct spectra *s, size_t nb)
+{
+	double sum = 0;
+
+	for (size_t k = 0; k < nb; k++) {
+		double d = s->sxx[k] * s->syy[k];
+
+		if (d > 0)
+			sum += (s->sre[k] * s->sre[k] + s->sim[k] * s->sim[k]) /
+			    d;
+	}
+	return sum / (double)nb;
+}
+
+/* Whether v[0 .. len) moves at all. */
+static int
+moves(const double *v, size_t len)
+{
+	for (size_t i = 1; i < len; i++)
+		if (v[i] != v[0])
+			return 1;
+	return 0;
+}
+
+/* Cross-correlation sums over lags -maxlag .. maxlag: num[l] the sum of
+ * co-deviations, cnt[l] the pairs, and the sums of squares. */
+struct xcorr {
+	double *num, *cnt;
+	double sxx, syy, nx;
+	int maxlag;
+};
+
+/* Add the window of len frames of x and y to c (means removed within
+ * the window, so that slow drifts between windows do not count). */
+static void
+xcorr_add(struct xcorr *c, const double *x, const double *y, size_t len)
+{
+	double mx = 0, my = 0;
+
+	for (size_t t = 0; t < len; t++) {
+		mx += x[t];
+		my += y[t];
+	}
+	mx /= (double)len;
+	my /= (double)len;
+	for (size_t t = 0; t < len; t++) {
+		c->sxx += (x[t] - mx) * (x[t] - mx);
+		c->syy += (y[t] - my) * (y[t] - my);
+	}
+	c->nx += (double)len;
+	for (int l = -c->maxlag; l <= c->maxlag; l++) {
+		double sum = 0;
+		size_t pairs = 0;
+
+		for (size_t t = 0; t < len; t++) {
+			long u = (long)t + l;
+
+			if (u < 0 || u >= (long)len)
+				continue;
+			sum += (x[t] - mx) * (y[u] - my);
+			pairs++;
+		}
+		c->num[l + c->maxlag] += sum;
+		c->cnt[l + c->maxlag] += (double)pairs;
+	}
+}
+
+/* The lag of the peak (frames, refined by a parabola through it and its
+ * neighbours) and the correlation there. */
+static void
+xcorr_peak(const struct xcorr *c, double *lag, double *peak)
+{
+	int nl = 2 * c->maxlag + 1, best = -1;
+	double norm = c->nx > 0 ? sqrt(c->sxx / c->nx * c->syy / c->nx) : 0;
+
+	*lag = NAN;
+	*peak = NAN;
+	if (!(norm > 0))
+		return;
+	for (int i = 0; i < nl; i++)
+		if (c->cnt[i] > 0 && (best < 0 || c->num[i] / c->cnt[i] >
+		    c->num[best] / c->cnt[best]))
+			best = i;
+	if (best < 0)
+		return;
+	*lag = best - c->maxlag;
+	*peak = c->num[best] / c->cnt[best] / norm;
+	if (best > 0 && best < nl - 1 && c->cnt[best - 1] > 0 &&
+	    c->cnt[best + 1] > 0) {
+		double a = c->num[best - 1] / c->cnt[best - 1];
+		double b = c->num[best] / c->cnt[best];
+		double d = c->num[best + 1] / c->cnt[best + 1];
+		double den = a - 2 * b + d;
+
+		if (den < 0)
+			*lag += 0.5 * (a - d) / den;
+	}
+}
+
+/* Fill the null's figures of sc from its nnull values. */
+static void
+null_stats(struct sync_score *sc, const double *null, size_t nnull)
+{
+	double sum = 0, ss = 0, below = 0, ties = 0, above = 0;
+
+	sc->nnull = nnull;
+	for (size_t i = 0; i < nnull; i++)
+		sum += null[i];
+	sc->null_mean = sum / (double)nnull;
+	for (size_t i = 0; i < nnull; i++) {
+		ss += (null[i] - sc->null_mean) * (null[i] - sc->null_mean);
+		if (null[i] < sc->coherence)
+			below++;
+		else if (null[i] == sc->coherence)
+			ties++;
+		if (null[i] >= sc->coherence)
+			above++;
+	}
+	sc->null_sd = nnull > 1 ? sqrt(ss / (double)(nnull - 1)) : 0;
+	if (sc->null_sd > 0)
+		sc->z = (sc->coherence - sc->null_mean) / sc->null_sd;
+	else
+		sc->z = sc->coherence == sc->null_mean ? 0 :
+		    sc->coherence > sc->null_mean ? INFINITY : -INFINITY;
+	sc->percentile = 100.0 * (below + 0.5 * ties) / (double)nnull;
+	sc->p = (1 + above) / (1 + (double)nnull);
+}
+
+/* Everything one measurement works with. */
+struct job {
+	const double *mouth, *sound;
+	size_t n, nspan;
+	struct sync_span *win;	/* the widened windows */
+	const struct sync_opts *o;
+	struct welch w;
+	struct spectra one, all;
+	double *shifted;	/* the sound circularly shifted */
+	double *null;		/* (nspan + 1) x cap null values */
+	size_t *nnull;		/* per span, then overall */
+	size_t cap;
+	int *still;		/* the mouth does not move in the window */
+	double *coh;		/* nspan + 1 coherences of one pass */
+};
+
+static void
+job_free(struct job *j)
+{
+	welch_free(&j->w);
+	spectra_free(&j->one);
+	spectra_free(&j->all);
+	free(j->win);
+	free(j->shifted);
+	free(j->null);
+	free(j->nnull);
+	free(j->still);
+	free(j->coh);
+}
+
+/* Utterance windows: each span widened about its middle to at least
+ * minlen frames, inside the track. */
+static int
+make_windows(struct job *j, const struct sync_span *spans, size_t nspans,
+    size_t minlen, struct averr *err)
+{
+	j->nspan = nspans > 0 ? nspans : 1;
+	j->win = calloc(j->nspan, sizeof *j->win);
+	if (j->win == NULL)
+		return averr_set(err, "out of memory");
+	for (size_t i = 0; i < j->nspan; i++) {
+		size_t start = nspans > 0 ? spans[i].start : 0;
+		size_t len = nspans > 0 ? spans[i].len : j->n;
+		double mid = (double)start + (double)len / 2;
+
+		if (start >= j->n || len == 0 || len > j->n - start)
+			return averr_set(err, "utterance %zu (frames %zu+%zu) is "
+			    "outside the %zu frames", i, start, len, j->n);
+		if (len < minlen) {
+			len = minlen < j->n ? minlen : j->n;
+			mid -= (double)len / 2;
+			start = mid < 0 ? 0 : (size_t)mid;
+			if (start + len > j->n)
+				start = j->n - len;
+		}
+		j->win[i].start = start;
+		j->win[i].len = len;
+	}
+	return 0;
+}
+
+/* The coherence of every window of the mouth with sound (read at the
+ * same frames) into coh[0 .. nspan), and of all pooled into coh[nspan]. */
+static void
+score_windows(struct job *j, const double *sound, double *coh)
+{
+	spectra_zero(&j->all, j->w.nb);
+	for (size_t i = 0; i < j->nspan; i++) {
+		size_t a = j->win[i].start;
+
+		spectra_zero(&j->one, j->w.nb);
+		welch_span(&j->w, j->mouth + a, sound + a, j->win[i].len,
+		    &j->one);
+		coh[i] = j->still[i] ? 0 : spectra_coherence(&j->one, j->w.nb);
+		spectra_add(&j->all, &j->one, j->w.nb);
+	}
+	coh[j->nspan] = spectra_coherence(&j->all, j->w.nb);
+}
+
+static void
+null_push(struct job *j, size_t row, double v)
+{
+	j->null[row * j->cap + j->nnull[row]++] = v;
+}
+
+/* The null from circular shifts of the whole sound by at least
+ * min_shift_s either way, evenly spread. */
+static void
+null_shifts(struct job *j, size_t minshift)
+{
+	size_t span = j->n - 2 * minshift, last = (size_t)-1;
+	double *coh = j->coh;
+
+	for (int k = 0; k < j->o->shifts; k++) {
+		size_t s = minshift + (j->o->shifts > 1 ? (size_t)floor(
+		    (double)k * (double)span / (double)(j->o->shifts - 1) +
+		    0.5) : span / 2);
+
+		if (s == last)
+			continue;
+		last = s;
+		for (size_t t = 0; t < j->n; t++)
+			j->shifted[t] = j->sound[(t + j->n - s) % j->n];
+		score_windows(j, j->shifted, coh);
+		for (size_t i = 0; i <= j->nspan; i++)
+			null_push(j, i, coh[i]);
+	}
+}
+
+/* The null from pairing each utterance's mouth with the sound of the
+ * k-th next utterance (k = 1 .. pairings), read from that utterance's
+ * start; pairs closer than minshift frames are left out. The overall
+ * null gets one value per k, every utterance paired. */
+static void
+null_pairings(struct job *j, size_t minshift)
+{
+	size_t m = j->nspan, kmax = m - 1;
+
+	if ((size_t)j->o->pairings < kmax)
+		kmax = (size_t)j->o->pairings;
+	for (size_t k = 1; k <= kmax; k++) {
+		spectra_zero(&j->all, j->w.nb);
+		for (size_t i = 0; i < m; i++) {
+			size_t a = j->win[i].start, len = j->win[i].len;
+			size_t b = j->win[(i + k) % m].start;
+
+			if (b + len > j->n)
+				b = j->n - len;
+			if ((a > b ? a - b : b - a) < minshift)
+				continue;
+			spectra_zero(&j->one, j->w.nb);
+			welch_span(&j->w, j->mouth + a, j->sound + b, len,
+			    &j->one);
+			null_push(j, i, j->still[i] ? 0 :
+			    spectra_coherence(&j->one, j->w.nb));
+			spectra_add(&j->all, &j->one, j->w.nb);
+		}
+		if (j->all.segments > 0)
+			null_push(j, m, spectra_coherence(&j->all, j->w.nb));
+	}
+}
+
+/* The lag and peak of window i (or, with i == nspan, of all pooled). */
+static int
+window_lag(struct job *j, size_t i, struct sync_score *sc, struct averr *err)
+{
+	struct xcorr c;
+	int maxlag = (int)floor(j->o->max_lag_ms * j->o->fps / 1000 + 0.5);
+	size_t from = i < j->nspan ? i : 0, to = i < j->nspan ? i + 1 : j->nspan;
+	double lag;
+
+	memset(&c, 0, sizeof c);
+	c.maxlag = maxlag;
+	c.num = calloc((size_t)(2 * maxlag + 1), sizeof *c.num);
+	c.cnt = calloc((size_t)(2 * maxlag + 1), sizeof *c.cnt);
+	if (c.num == NULL || c.cnt == NULL) {
+		free(c.num);
+		free(c.cnt);
+		return averr_set(err, "out of memory");
+	}
+	for (size_t k = from; k < to; k++)
+		xcorr_add(&c, j->mouth + j->win[k].start,
+		    j->sound + j->win[k].start, j->win[k].len);
+	xcorr_peak(&c, &lag, &sc->peak_corr);
+	sc->lag_ms = lag * 1000 / j->o->fps;
+	free(c.num);
+	free(c.cnt);
+	return 0;
+}
+
+static int
+check_input(const double *mouth, const double *sound, size_t n,
+    const struct sync_opts *o, size_t nseg, size_t minshift,
+    struct averr *err)
+{
+	if (!(o->fps > 0) || !(o->segment_s > 0) || o->shifts < 1 ||
+	    o->pairings < 0 || !(o->max_lag_ms >= 0) ||
+	    !(o->min_shift_s >= 0))
+		return averr_set(err, "bad sync settings");
+	if (n < nseg || n <= 2 * minshift)
+		return averr_set(err, "%zu frames (%.2f s) are too few: the "
+		    "score needs one %g s segment and room for the null's "
+		    "shifts of at least %g s either way", n, (double)n / o->fps,
+		    o->segment_s, o->min_shift_s);
+	for (size_t t = 0; t < n; t++)
+		if (!isfinite(mouth[t]) || !isfinite(sound[t]))
+			return averr_set(err, "frame %zu is not a finite number",
+			    t);
+	return 0;
+}
+
+int
+sync_measure(const double *mouth, const double *sound, size_t n,
+    const struct sync_span *spans, size_t nspans, const struct sync_opts *o,
+    struct sync_result *r, struct averr *err)
+{
+	struct job j;
+	size_t nseg = (size_t)floor(o->segment_s * o->fps + 0.5);
+	size_t minshift = (size_t)ceil(o->min_shift_s * o->fps);
+	int rc = -1;
+
+	memset(r, 0, sizeof *r);
+	memset(&j, 0, sizeof j);
+	if (nseg < 4)
+		nseg = 4;
+	if (check_input(mouth, sound, n, o, nseg, minshift, err) != 0)
+		return -1;
+	j.mouth = mouth;
+	j.sound = sound;
+	j.n = n;
+	j.o = o;
+	if (make_windows(&j, spans, nspans, 2 * nseg, err) != 0 ||
+	    welch_init(&j.w, nseg, o, err) != 0)
+		goto out;
+	j.cap = (size_t)o->shifts + (size_t)o->pairings;
+	if (spectra_init(&j.one, j.w.nb) != 0 ||
+	    spectra_init(&j.all, j.w.nb) != 0 ||
+	    (j.shifted = malloc(n * sizeof *j.shifted)) == NULL ||
+	    (j.null = malloc((j.nspan + 1) * j.cap * sizeof *j.null)) == NULL ||
+	    (j.nnull = calloc(j.nspan + 1, sizeof *j.nnull)) == NULL ||
+	    (j.still = calloc(j.nspan, sizeof *j.still)) == NULL ||
+	    (j.coh = calloc(j.nspan + 1, sizeof *j.coh)) == NULL ||
+	    (r->utt = calloc(j.nspan, sizeof *r->utt)) == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	r->nutt = j.nspan;
+	for (size_t i = 0; i < j.nspan; i++)
+		j.still[i] = !moves(mouth + j.win[i].start, j.win[i].len);
+	score_windows(&j, sound, j.coh);
+	for (size_t i = 0; i <= j.nspan; i++) {
+		struct sync_score *sc = i < j.nspan ? &r->utt[i] : &r->overall;
+
+		sc->coherence = j.coh[i];
+		sc->frames = i < j.nspan ? j.win[i].len : 0;
+		if (window_lag(&j, i, sc, err) != 0)
+			goto out;
+	}
+	for (size_t i = 0; i < j.nspan; i++)
+		r->overall.frames += j.win[i].len;
+	null_shifts(&j, minshift);
+	null_pairings(&j, minshift);
+	for (size_t i = 0; i <= j.nspan; i++)
+		null_stats(i < j.nspan ? &r->utt[i] : &r->overall,
+		    j.null + i * j.cap, j.nnull[i]);
+	rc = 0;
+out:
+	if (rc != 0)
+		sync_result_free(r);
+	job_free(&j);
+	return rc;
+}
+
+void
+sync_shift(const double *sound, size_t n, double shift, double *out)
+{
+	for (size_t t = 0; t < n; t++) {
+		double u = (double)t - shift, f;
+		long i;
+
+		if (u <= 0) {
+			out[t] = sound[0];
+			continue;
+		}
+		if (u >= (double)(n - 1)) {
+			out[t] = sound[n - 1];
+			continue;
+		}
+		i = (long)floor(u);
+		f = u - (double)i;
+		out[t] = sound[i] * (1 - f) + sound[i + 1] * f;
+	}
+}
+
+int
+sync_envelope(const struct featureset *fs, double *out, const char **what,
+    struct averr *err)
+{
+	size_t n = fs->audio.rows;
+	struct frontend fe;
+
+	if (fs->energy.rows == n && n > 0 && fs->energy.cols == 1) {
+		double top = -INFINITY;
+
+		for (size_t t = 0; t < n; t++)
+			if (MATRIX_AT(&fs->energy, t, 0) > top)
+				top = MATRIX_AT(&fs->energy, t, 0);
+		for (size_t t = 0; t < n; t++) {
+			double e = MATRIX_AT(&fs->energy, t, 0);
+
+			out[t] = e > top - 60 ? e : top - 60;
+		}
+		*what = "energy";
+		return 0;
+	}
+	featureset_frontend(fs, &fe);
+	if (fe.own < 0 || (size_t)fe.own >= fs->audio.cols)
+		return averr_set(err, "%s: no energy and no cepstral column to "
+		    "take the sound's envelope from", fs->name);
+	for (size_t t = 0; t < n; t++)
+		out[t] = MATRIX_AT(&fs->audio, t, (size_t)fe.own);
+	*what = "c0";
+	return 0;
+}

@@ -1,0 +1,92 @@
+/* sync.h: how well a mouth track fits its sound: coherence of the mouth
+ * opening with the sound's envelope, their lag, and a null model. */
+#ifndef AVANIM_SYNC_H
+#define AVANIM_SYNC_H
+
+#include <stddef.h>
+
+#include "error.h"
+#include "featureset.h"
+
+/* The settings of a measurement; sync_opts_default fills them. */
+struct sync_opts {
+	double fps;		/* frames a second of both signals */
+	double segment_s;	/* Welch segment, seconds (2) */
+	double band_lo_hz;	/* the band coherence is averaged over (2) */
+	double band_hi_hz;	/* (7) */
+	double max_lag_ms;	/* the lag is searched within +- this (500) */
+	double min_shift_s;	/* the null's circular shifts are at least
+				 * this far from the true alignment (1) */
+	int shifts;		/* circular shifts in the null (200) */
+	int pairings;		/* at most this many other-utterance
+				 * pairings per utterance (40) */
+};
+
+/* The defaults above at fps frames a second. */
+void sync_opts_default(struct sync_opts *o, double fps);
+
+/* A stretch of frames [start, start + len). */
+struct sync_span {
+	size_t start, len;
+};
+
+/*
+ * One score. coherence is the magnitude-squared coherence of mouth and
+ * sound averaged over the band (0 .. 1; 0 when either does not move).
+ * lag_ms is where their cross-correlation peaks within +- max_lag_ms,
+ * in ms: positive when the mouth leads the sound (the sound at t + lag
+ * matches the mouth at t); peak_corr is the correlation there. The null
+ * is the coherence of the same mouth with the sound circularly shifted
+ * and with other utterances' sound: its mean and standard deviation,
+ * z = (coherence - mean) / sd (0 when sd is 0 and the two are equal),
+ * percentile (0 .. 100, ties counted half) and the one-sided p-value
+ * (1 + null at or above) / (1 + nnull).
+ */
+struct sync_score {
+	size_t frames;		/* frames of the window measured */
+	double coherence;
+	double lag_ms;
+	double peak_corr;
+	size_t nnull;
+	double null_mean, null_sd;
+	double z, percentile, p;
+};
+
+/* The whole measurement: overall and one score per utterance. */
+struct sync_result {
+	struct sync_score overall;
+	struct sync_score *utt;	/* nutt scores, malloc'd */
+	size_t nutt;
+};
+
+void sync_result_free(struct sync_result *r);
+
+/*
+ * Measure mouth against sound (n frames each, at o->fps) on the
+ * utterances spans (nspans; none: the whole track is one). Each
+ * utterance is measured on a window of it widened to at least two
+ * segments around its middle (so that the coherence averages at least
+ * three half-overlapping segments); the overall figures on the union of
+ * those windows. *r is filled (free with sync_result_free). Refuses a
+ * track too short for a segment and a null.
+ */
+int sync_measure(const double *mouth, const double *sound, size_t n,
+    const struct sync_span *spans, size_t nspans, const struct sync_opts *o,
+    struct sync_result *r, struct averr *err);
+
+/* The sound delayed by shift frames (negative: advanced), linearly
+ * interpolated, the edges held: out[t] = sound[t - shift]. */
+void sync_shift(const double *sound, size_t n, double shift, double *out);
+
+/*
+ * The amplitude envelope of fs's sound at its frame rate into out
+ * (fs->audio.rows values): the frame's energy in dBFS when the set has
+ * it (the RMS of its windowed samples), held at or above 60 dB under its
+ * loudest frame so that digital silence does not dominate; otherwise the
+ * frame's own first cepstral coefficient (log energy), column fe.own.
+ * *what names the source ("energy", "c0").
+ */
+int sync_envelope(const struct featureset *fs, double *out,
+    const char **what, struct averr *err);
+
+#endif

@@ -1,0 +1,231 @@
+/* test-sync.c: the sync score on signals made here: a mouth that is a
+ * known delayed, filtered copy of an envelope, and one that is not. */
+#include "config.h"
+
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "rng.h"
+#include "sync.h"
+
+#define FPS 30.0
+#define N 1800		/* a minute */
+#define NUTT 20
+
+/* A speech-like envelope: noise smoothed to a few hertz, syllables. */
+static void
+make_envelope(double *e, size_t n, uint64_t seed)
+{
+	struct rng r;
+	double a = 0, b = 0;
+
+	rng_seed(&r, seed, 0);
+	for (size_t t = 0; t < n; t++) {
+		/* two one-pole low-passes: most power under 8 Hz */
+		a += 0.5 * (rng_normal(&r) - a);
+		b += 0.5 * (a - b);
+		e[t] = b;
+	}
+}
+
+/* The utterances: NUTT even stretches of 2 s, 1 s apart. */
+static void
+make_spans(struct sync_span *s)
+{
+	for (int i = 0; i < NUTT; i++) {
+		s[i].start = (size_t)i * 90;
+		s[i].len = 60;
+	}
+}
+
+/* The mouth leading the envelope by lead frames, through a symmetric
+ * (zero-phase) smoothing, plus a little noise of its own. */
+static void
+make_mouth(const double *e, double *m, size_t n, int lead, double noise)
+{
+	struct rng r;
+
+	rng_seed(&r, 99, 1);
+	for (size_t t = 0; t < n; t++) {
+		double v = 0, w[3] = { 0.25, 0.5, 0.25 };
+
+		for (int k = -1; k <= 1; k++) {
+			long u = (long)t + lead + k;
+
+			if (u < 0)
+				u = 0;
+			if (u >= (long)n)
+				u = (long)n - 1;
+			v += w[k + 1] * e[u];
+		}
+		m[t] = 3 * v + noise * rng_normal(&r);
+	}
+}
+
+static void
+test_copy_is_coherent_and_lag_found(void **state)
+{
+	static double e[N], m[N];
+	struct sync_span s[NUTT];
+	struct sync_opts o;
+	struct sync_result r;
+	struct averr err;
+
+	(void)state;
+	make_envelope(e, N, 1);
+	make_spans(s);
+	sync_opts_default(&o, FPS);
+	for (int lead = -6; lead <= 6; lead += 3) {
+		make_mouth(e, m, N, lead, 0.01);
+		assert_int_equal(sync_measure(m, e, N, s, NUTT, &o, &r, &err),
+		    0);
+		/* a delay within the 2 s segments costs some coherence */
+		assert_true(r.overall.coherence > (abs(lead) <= 3 ? 0.95 :
+		    0.8));
+		/* mouth leading by lead frames: lag +lead / FPS s */
+		assert_true(fabs(r.overall.lag_ms - lead * 1000 / FPS) < 5);
+		assert_true(r.overall.percentile > 99);
+		assert_true(r.overall.p < 0.01);
+		assert_true(r.overall.z > 5);
+		assert_int_equal(r.nutt, NUTT);
+		for (size_t i = 0; i < r.nutt; i++) {
+			assert_true(r.utt[i].coherence > 0.7);
+			assert_true(fabs(r.utt[i].lag_ms - lead * 1000 / FPS) <
+			    1000 / FPS);
+		}
+		sync_result_free(&r);
+	}
+}
+
+static void
+test_independent_is_at_null(void **state)
+{
+	static double e[N], m[N];
+	struct sync_span s[NUTT];
+	struct sync_opts o;
+	struct sync_result r;
+	struct averr err;
+	int low = 0;
+
+	(void)state;
+	make_spans(s);
+	sync_opts_default(&o, FPS);
+	for (uint64_t seed = 10; seed < 15; seed++) {
+		make_envelope(e, N, seed);
+		make_envelope(m, N, seed + 100);
+		assert_int_equal(sync_measure(m, e, N, s, NUTT, &o, &r, &err),
+		    0);
+		assert_true(r.overall.nnull >= 200);
+		assert_true(fabs(r.overall.z) < 3);
+		assert_true(r.overall.p > 0.01);
+		assert_true(r.overall.coherence < 0.3);
+		low += r.overall.percentile < 50;
+		sync_result_free(&r);
+	}
+	/* not always on one side of the null */
+	assert_true(low > 0 && low < 5);
+}
+
+static void
+test_still_mouth_is_at_null(void **state)
+{
+	static double e[N], m[N];
+	struct sync_span s[NUTT];
+	struct sync_opts o;
+	struct sync_result r;
+	struct averr err;
+
+	(void)state;
+	make_envelope(e, N, 3);
+	make_spans(s);
+	memset(m, 0, sizeof m);
+	sync_opts_default(&o, FPS);
+	assert_int_equal(sync_measure(m, e, N, s, NUTT, &o, &r, &err), 0);
+	assert_true(r.overall.coherence == 0);
+	assert_true(r.overall.percentile == 50);
+	assert_true(r.overall.p == 1);
+	assert_true(r.overall.z == 0);
+	sync_result_free(&r);
+}
+
+/* Delaying the sound by 100, 200 and 300 ms moves the lag by as much,
+ * within one frame. */
+static void
+test_shift_reported_back(void **state)
+{
+	static double e[N], m[N], sh[N];
+	struct sync_span s[NUTT];
+	struct sync_opts o;
+	struct sync_result r;
+	struct averr err;
+	double base;
+
+	(void)state;
+	make_envelope(e, N, 5);
+	make_spans(s);
+	make_mouth(e, m, N, 2, 0.3);
+	sync_opts_default(&o, FPS);
+	o.shifts = 20;
+	assert_int_equal(sync_measure(m, e, N, s, NUTT, &o, &r, &err), 0);
+	base = r.overall.lag_ms;
+	sync_result_free(&r);
+	for (int ms = 100; ms <= 300; ms += 100) {
+		sync_shift(e, N, ms * FPS / 1000, sh);
+		assert_int_equal(sync_measure(m, sh, N, s, NUTT, &o, &r, &err),
+		    0);
+		assert_true(fabs(r.overall.lag_ms - base - ms) < 1000 / FPS);
+		sync_result_free(&r);
+	}
+}
+
+static void
+test_refuses_short(void **state)
+{
+	double e[40] = { 0 }, m[40] = { 0 };
+	struct sync_opts o;
+	struct sync_result r;
+	struct averr err;
+
+	(void)state;
+	sync_opts_default(&o, FPS);
+	assert_int_equal(sync_measure(m, e, 40, NULL, 0, &o, &r, &err), -1);
+	assert_non_null(strstr(err.msg, "too few"));
+	assert_null(r.utt);
+}
+
+static void
+test_shift_interpolates(void **state)
+{
+	double v[5] = { 0, 1, 2, 3, 4 }, out[5];
+
+	(void)state;
+	sync_shift(v, 5, 1.5, out);
+	assert_true(out[0] == 0 && out[1] == 0);
+	assert_true(fabs(out[2] - 0.5) < 1e-12);
+	assert_true(fabs(out[4] - 2.5) < 1e-12);
+	sync_shift(v, 5, -1, out);
+	assert_true(out[0] == 1 && out[3] == 4 && out[4] == 4);
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_copy_is_coherent_and_lag_found),
+		cmocka_unit_test(test_independent_is_at_null),
+		cmocka_unit_test(test_still_mouth_is_at_null),
+		cmocka_unit_test(test_shift_reported_back),
+		cmocka_unit_test(test_refuses_short),
+		cmocka_unit_test(test_shift_interpolates),
+	};
+
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
