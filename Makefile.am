@@ -245,6 +245,7 @@ check_PROGRAMS += tests/test-cues
 endif
 # --- sync score tests ---
 libavcore_a_SOURCES += src/sync.c src/sync.h
+libavapp_a_SOURCES += app/synceval.c app/synceval.h
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-sync
 endif

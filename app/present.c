@@ -17,6 +17,7 @@
 #include "spark.h"
 #include "model.h"
 #include "store-eval.h"
+#include "synceval.h"
 #include "store-run.h"
 #include "table.h"
 #include "train.h"
@@ -396,12 +397,22 @@ list_evals(struct store *st, struct json *j, struct averr *err)
 	} else {
 		table_init(&t, 10, head);
 		for (size_t k = 0; k < n; k++)
-			table_addf(&t, "eval-%lld\t%s\t%s\t%s\t%lld\t%.3f\t"
-			    "%.3f\t%.3f\t%.3f\t%s", (long long)e[k].id,
-			    e[k].kind, e[k].run_name ? e[k].run_name : "-",
-			    e[k].set_name ? e[k].set_name : "-",
-			    (long long)e[k].frames, e[k].rmse[0], e[k].rmse[1],
-			    e[k].rmse[2], e[k].rmse[3], e[k].created);
+			if (strcmp(e[k].kind, "sync") == 0)
+				/* a sync score has no error in pixels */
+				table_addf(&t, "eval-%lld\t%s\t%s\t%s\t%lld\t-\t"
+				    "-\t-\t-\t%s", (long long)e[k].id,
+				    e[k].kind, e[k].run_name ? e[k].run_name :
+				    "-", e[k].set_name ? e[k].set_name : "-",
+				    (long long)e[k].frames, e[k].created);
+			else
+				table_addf(&t, "eval-%lld\t%s\t%s\t%s\t%lld\t"
+				    "%.3f\t%.3f\t%.3f\t%.3f\t%s",
+				    (long long)e[k].id, e[k].kind,
+				    e[k].run_name ? e[k].run_name : "-",
+				    e[k].set_name ? e[k].set_name : "-",
+				    (long long)e[k].frames, e[k].rmse[0],
+				    e[k].rmse[1], e[k].rmse[2], e[k].rmse[3],
+				    e[k].created);
 		table_print(&t, stdout);
 	}
 	store_eval_list_free(e, n);
@@ -430,6 +441,27 @@ show_cv_lines(const char *result, const char *name)
 	jsonread_free(&doc);
 }
 
+/* A sync score in full (eval --sync); frees ev. */
+static int
+show_sync(struct eval_record *ev, const char *name, struct averr *err)
+{
+	struct sync_eval e;
+
+	if (sync_eval_parse(ev->result, name, &e, err) != 0) {
+		store_eval_free(ev);
+		return -1;
+	}
+	printf("evaluation   %s (sync)\n", name);
+	if (ev->run_name != NULL)
+		printf("run          %s\n", ev->run_name);
+	printf("set          %s\n", ev->set_name ? ev->set_name : "-");
+	printf("created      %s UTC\n", ev->created);
+	sync_eval_print(stdout, &e);
+	sync_eval_free(&e);
+	store_eval_free(ev);
+	return 0;
+}
+
 int
 show_eval(struct store *st, int64_t id, int as_json, struct averr *err)
 {
@@ -449,6 +481,8 @@ show_eval(struct store *st, int64_t id, int as_json, struct averr *err)
 		store_eval_free(&ev);
 		return 0;
 	}
+	if (strcmp(ev.kind, "sync") == 0)
+		return show_sync(&ev, name, err);
 	if (evalreport_parse(ev.result, name, &r, err) != 0) {
 		store_eval_free(&ev);
 		return -1;

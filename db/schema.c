@@ -297,6 +297,31 @@ const char *const store_migrations[] = {
 	"ALTER TABLE featureset ADD COLUMN energy_sha256 TEXT;"
 	"UPDATE featureset SET energy_sha256 = avanim_sha256(energy)"
 	"  WHERE energy IS NOT NULL;",
+
+	/* An evaluation may be a sync score ("eval --sync"): the table is
+	 * rebuilt with the wider check, rows and ids kept. */
+	"CREATE TABLE evaluation2 ("
+	"  id INTEGER PRIMARY KEY,"
+	"  name TEXT UNIQUE,"
+	"  kind TEXT NOT NULL CHECK (kind IN ('eval', 'cv', 'sync')),"
+	"  run_id INTEGER REFERENCES run(id) ON DELETE CASCADE,"
+	"  set_id INTEGER REFERENCES featureset(id) ON DELETE CASCADE,"
+	"  run_name TEXT,"
+	"  set_name TEXT,"
+	"  frames INTEGER,"
+	"  rmse_w REAL,"
+	"  rmse_h1 REAL,"
+	"  rmse_h2 REAL,"
+	"  rmse REAL,"
+	"  result TEXT NOT NULL,"
+	"  created TEXT NOT NULL DEFAULT (datetime('now'))"
+	");"
+	"INSERT INTO evaluation2 SELECT id, name, kind, run_id, set_id, "
+	"  run_name, set_name, frames, rmse_w, rmse_h1, rmse_h2, rmse, result, "
+	"  created FROM evaluation;"
+	"DROP TABLE evaluation;"
+	"ALTER TABLE evaluation2 RENAME TO evaluation;"
+	"CREATE INDEX evaluation_run ON evaluation(run_id);",
 };
 
 const int store_migration_count =

@@ -16,7 +16,7 @@
  */
 struct eval_record {
 	int64_t id;
-	char kind[8];		/* "eval" or "cv" */
+	char kind[8];		/* "eval", "cv" or "sync" */
 	char *run_name;		/* the run, NULL for cv */
 	char *set_name;
 	int64_t frames;		/* frames measured */

@@ -581,8 +581,15 @@ sync_measure(const double *mouth, const double *sound, size_t n,
 		if (window_lag(&j, i, sc, err) != 0)
 			goto out;
 	}
-	for (size_t i = 0; i < j.nspan; i++)
-		r->overall.frames += j.win[i].len;
+	/* the overall frames: those in any window, once */
+	for (size_t t = 0, i = 0, end = 0; i < j.nspan; i++) {
+		t = j.win[i].start > end ? j.win[i].start : end;
+		end = j.win[i].start + j.win[i].len;
+		if (end > t)
+			r->overall.frames += end - t;
+		else
+			end = t;
+	}
 	null_shifts(&j, minshift);
 	null_pairings(&j, minshift);
 	for (size_t i = 0; i <= j.nspan; i++)

@@ -43,7 +43,7 @@ struct sync_span {
  * (1 + null at or above) / (1 + nnull).
  */
 struct sync_score {
-	size_t frames;		/* frames of the window measured */
+	size_t frames;		/* frames measured (overall: in any window) */
 	double coherence;
 	double lag_ms;
 	double peak_corr;

@@ -37,8 +37,9 @@ wait $locker
 av show waited --json
 expect_rc 0 "the waiting import is in the store"
 
-# A store one schema version old (the newest migration, the energies'
-# SHA-256 column, undone), opened by 8 processes at once, 5
+# A store two schema versions old (the energies' SHA-256 column undone,
+# and the evaluations' table, which the newest rebuilds as it is), opened
+# by 8 processes at once, 5
 # times: one of them brings it up to date, the others wait for it and
 # find it done (they read its version again under the write lock).
 "$AVANIM" -d "$TMP/base.db" init >/dev/null
@@ -47,7 +48,7 @@ failed=0
 for round in 1 2 3 4 5; do
 	cp "$TMP/base.db" "$TMP/old.db"
 	sqlite3 "$TMP/old.db" "ALTER TABLE featureset DROP COLUMN energy_sha256;
-	    PRAGMA user_version = $((v - 1))"
+	    PRAGMA user_version = $((v - 2))"
 	pids=""
 	for i in 1 2 3 4 5 6 7 8; do
 		"$AVANIM" -d "$TMP/old.db" list sets >/dev/null 2>"$TMP/old.err$i" &
@@ -60,7 +61,7 @@ for round in 1 2 3 4 5; do
 		failed=$((failed + 1))
 done
 [ "$failed" -eq 0 ] &&
-	pass "40 processes opening a store one version old: all succeed, it is migrated" ||
+	pass "40 processes opening a store two versions old: all succeed, it is migrated" ||
 	fail "$failed of 40 opens of an old store failed: $(cat "$TMP"/old.err* | sort -u | head -2)"
 
 # Readers during an import see 0 or 3 sets of it, never part.

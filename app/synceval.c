@@ -1,0 +1,479 @@
+/* synceval.c: the sync score of a mouth track on a set's sound, joined with
+ * the store. */
+#include "config.h"
+
+#include "synceval.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "csv.h"
+#include "eval.h"
+#include "jsonread.h"
+#include "model.h"
+#include "predict.h"
+#include "run.h"
+#include "store-eval.h"
+#include "store-set.h"
+#include "table.h"
+
+/* A set's own visual track (or another set's over the same frames). */
+static int
+set_track(struct store *st, const char *name, const struct featureset *fs,
+    struct matrix *track, struct averr *err)
+{
+	struct featureset other;
+	const struct featureset *from = fs;
+	int rc = -1;
+
+	featureset_init(&other);
+	if (name != NULL && strcmp(name, fs->name) != 0) {
+		if (store_set_get(st, name, &other, err) != 0)
+			goto out;
+		from = &other;
+	}
+	if (from->visual.rows == 0) {
+		averr_set(err, "%s has no visual track to score", from->name);
+		goto out;
+	}
+	if (from->visual.rows != fs->audio.rows) {
+		averr_set(err, "%s: its track has %zu frames, %s has %zu: not "
+		    "the same sound", from->name, from->visual.rows, fs->name,
+		    fs->audio.rows);
+		goto out;
+	}
+	rc = matrix_init(track, from->visual.rows, from->visual.cols, err);
+	if (rc == 0)
+		memcpy(track->data, from->visual.data, from->visual.rows *
+		    from->visual.cols * sizeof *track->data);
+out:
+	featureset_free(&other);
+	return rc;
+}
+
+static int
+file_track(const char *path, const struct featureset *fs,
+    struct matrix *track, struct averr *err)
+{
+	if (csv_load(path, track, NULL, err) != 0)
+		return -1;
+	if (track->cols != VIS_DIMS || track->rows != fs->audio.rows) {
+		averr_set(err, "%s: %zu x %zu values, expected %zu frames of "
+		    "w,h1,h2 (those of %s)", path, track->rows, track->cols,
+		    fs->audio.rows, fs->name);
+		matrix_free(track);
+		return -1;
+	}
+	return 0;
+}
+
+static int
+run_track(struct store *st, const char *run, const struct featureset *fs,
+    struct matrix *track, char *note, size_t size, struct averr *err)
+{
+	struct model model;
+	int rc;
+
+	if (run_load_model(st, run, &model, note, size, err) != 0) {
+		model_free(&model);
+		return -1;
+	}
+	rc = predict_track(&model, fs, track, err);
+	model_free(&model);
+	return rc;
+}
+
+int
+sync_source_track(struct store *st, const struct sync_source *src,
+    const struct featureset *fs, struct matrix *track, char *desc,
+    const char **run, char *note, size_t size, struct averr *err)
+{
+	enum store_kind kind;
+	int64_t id;
+
+	*run = NULL;
+	if (note != NULL && size > 0)
+		note[0] = '\0';
+	if (src->neutral) {
+		snprintf(desc, SYNC_TRACK_MAX, "neutral");
+		return matrix_init(track, fs->audio.rows, VIS_DIMS, err);
+	}
+	if (src->file != NULL) {
+		snprintf(desc, SYNC_TRACK_MAX, "file %s", src->file);
+		return file_track(src->file, fs, track, err);
+	}
+	if (src->name == NULL) {
+		snprintf(desc, SYNC_TRACK_MAX, "set %s", fs->name);
+		return set_track(st, NULL, fs, track, err);
+	}
+	if (store_resolve(st, src->name, &kind, &id, err) != 0)
+		return -1;
+	/* the bare name as given, less a "run:" or "set:" */
+	{
+		const char *bare = strchr(src->name, ':') != NULL &&
+		    (strncmp(src->name, "run:", 4) == 0 ||
+		    strncmp(src->name, "set:", 4) == 0) ? src->name + 4 :
+		    src->name;
+
+		if (kind == STORE_RUN) {
+			*run = bare;
+			snprintf(desc, SYNC_TRACK_MAX, "run %s", bare);
+			return run_track(st, bare, fs, track, note, size, err);
+		}
+		if (kind == STORE_SET) {
+			snprintf(desc, SYNC_TRACK_MAX, "set %s", bare);
+			return set_track(st, bare, fs, track, err);
+		}
+	}
+	return averr_set(err, "%s is a %s, not a run or a set", src->name,
+	    store_kind_name(kind));
+}
+
+void
+sync_eval_free(struct sync_eval *e)
+{
+	sync_result_free(&e->r);
+	free(e->labels);
+	free(e->first);
+	free(e->last);
+	e->labels = NULL;
+	e->first = e->last = NULL;
+}
+
+static int
+alloc_utts(struct sync_eval *e, size_t n)
+{
+	e->labels = calloc(n > 0 ? n : 1, sizeof *e->labels);
+	e->first = calloc(n > 0 ? n : 1, sizeof *e->first);
+	e->last = calloc(n > 0 ? n : 1, sizeof *e->last);
+	return e->labels && e->first && e->last ? 0 : -1;
+}
+
+int
+sync_eval_track(const struct featureset *fs, const struct matrix *track,
+    const char *track_desc, double shift_ms, struct sync_eval *e,
+    struct averr *err)
+{
+	size_t n = fs->audio.rows, nspans = fs->nsegs > 0 ? (size_t)fs->nsegs :
+	    0;
+	double *mouth = NULL, *env = NULL, *shifted = NULL;
+	struct sync_span *spans = NULL;
+	int rc = -1;
+
+	memset(e, 0, sizeof *e);
+	snprintf(e->track, sizeof e->track, "%s", track_desc);
+	snprintf(e->set, sizeof e->set, "%s", fs->name);
+	e->mouth = "h2";
+	e->fps = fs->fps;
+	e->shift_ms = shift_ms;
+	sync_opts_default(&e->opts, fs->fps);
+	if (track->rows != n || track->cols != VIS_DIMS)
+		return averr_set(err, "%s: the track has %zu frames, the set "
+		    "%zu", fs->name, track->rows, n);
+	if (!isfinite(shift_ms) || fabs(shift_ms) > 10000)
+		return averr_set(err, "--shift: %g ms: give at most 10000 ms "
+		    "either way", shift_ms);
+	mouth = malloc((n > 0 ? n : 1) * sizeof *mouth);
+	env = malloc((n > 0 ? n : 1) * sizeof *env);
+	shifted = malloc((n > 0 ? n : 1) * sizeof *shifted);
+	spans = calloc(nspans > 0 ? nspans : 1, sizeof *spans);
+	if (mouth == NULL || env == NULL || shifted == NULL || spans == NULL ||
+	    alloc_utts(e, nspans > 0 ? nspans : 1) != 0) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	for (size_t t = 0; t < n; t++)
+		mouth[t] = MATRIX_AT(track, t, VIS_H2);
+	if (sync_envelope(fs, env, &e->envelope, err) != 0)
+		goto out;
+	sync_shift(env, n, shift_ms * fs->fps / 1000, shifted);
+	for (size_t i = 0; i < nspans; i++) {
+		spans[i].start = (size_t)fs->segs[i].first;
+		spans[i].len = (size_t)(fs->segs[i].last - fs->segs[i].first +
+		    1);
+	}
+	if (sync_measure(mouth, shifted, n, spans, nspans, &e->opts, &e->r,
+	    err) != 0) {
+		averr_prefix(err, fs->name);
+		goto out;
+	}
+	for (size_t i = 0; i < e->r.nutt; i++) {
+		if (nspans > 0) {
+			snprintf(e->labels[i], sizeof e->labels[i], "%s",
+			    fs->segs[i].label);
+			e->first[i] = fs->segs[i].first;
+			e->last[i] = fs->segs[i].last;
+		} else {
+			e->first[i] = 0;
+			e->last[i] = (int)n - 1;
+		}
+	}
+	rc = 0;
+out:
+	if (rc != 0)
+		sync_eval_free(e);
+	free(mouth);
+	free(env);
+	free(shifted);
+	free(spans);
+	return rc;
+}
+
+static void
+score_json(struct json *j, const struct sync_score *s)
+{
+	json_kv_int(j, "frames", (int64_t)s->frames);
+	json_kv_double(j, "coherence", s->coherence);
+	json_kv_double(j, "lag_ms", s->lag_ms);
+	json_kv_double(j, "peak_corr", s->peak_corr);
+	json_key(j, "null");
+	json_object_begin(j);
+	json_kv_int(j, "n", (int64_t)s->nnull);
+	json_kv_double(j, "mean", s->null_mean);
+	json_kv_double(j, "sd", s->null_sd);
+	json_object_end(j);
+	json_kv_double(j, "z", s->z);
+	json_kv_double(j, "percentile", s->percentile);
+	json_kv_double(j, "p", s->p);
+}
+
+void
+sync_eval_json_fields(struct json *j, const struct sync_eval *e)
+{
+	json_kv_string(j, "track", e->track);
+	json_kv_string(j, "set", e->set);
+	json_kv_string(j, "mouth", e->mouth);
+	json_kv_string(j, "envelope", e->envelope);
+	json_kv_double(j, "fps", e->fps);
+	json_kv_double(j, "shift_ms", e->shift_ms);
+	json_kv_double(j, "band_lo_hz", e->opts.band_lo_hz);
+	json_kv_double(j, "band_hi_hz", e->opts.band_hi_hz);
+	json_kv_double(j, "segment_s", e->opts.segment_s);
+	json_kv_string(j, "lag_sign", "positive: the mouth leads the sound");
+	json_key(j, "overall");
+	json_object_begin(j);
+	score_json(j, &e->r.overall);
+	json_object_end(j);
+	json_key(j, "utterances");
+	json_array_begin(j);
+	for (size_t i = 0; i < e->r.nutt; i++) {
+		json_object_begin(j);
+		json_kv_string(j, "label", e->labels[i]);
+		json_kv_int(j, "first", e->first[i]);
+		json_kv_int(j, "last", e->last[i]);
+		score_json(j, &e->r.utt[i]);
+		json_object_end(j);
+	}
+	json_array_end(j);
+}
+
+static void
+write_doc(struct json *j, const void *arg)
+{
+	json_object_begin(j);
+	json_kv_string(j, "kind", "sync");
+	sync_eval_json_fields(j, arg);
+	json_object_end(j);
+}
+
+char *
+sync_eval_json(const struct sync_eval *e)
+{
+	return eval_json_text(write_doc, e);
+}
+
+/* A number that JSON keeps as null when it is not finite. */
+static double
+number_or_nan(const struct jsonread *v, const char *key)
+{
+	return jsonread_number(v, key);
+}
+
+static void
+score_parse(const struct jsonread *v, struct sync_score *s)
+{
+	const struct jsonread *null = jsonread_get(v, "null");
+
+	s->frames = (size_t)fmax(0, number_or_nan(v, "frames"));
+	s->coherence = number_or_nan(v, "coherence");
+	s->lag_ms = number_or_nan(v, "lag_ms");
+	s->peak_corr = number_or_nan(v, "peak_corr");
+	s->nnull = null ? (size_t)fmax(0, jsonread_number(null, "n")) : 0;
+	s->null_mean = null ? jsonread_number(null, "mean") : NAN;
+	s->null_sd = null ? jsonread_number(null, "sd") : NAN;
+	s->z = number_or_nan(v, "z");
+	s->percentile = number_or_nan(v, "percentile");
+	s->p = number_or_nan(v, "p");
+}
+
+/* The string at key, "" when there is none. */
+static const char *
+text_of(const struct jsonread *v, const char *key)
+{
+	const struct jsonread *s = jsonread_get(v, key);
+
+	return s != NULL && s->type == JSON_STRING ? s->string : "";
+}
+
+int
+sync_eval_parse(const char *text, const char *name, struct sync_eval *e,
+    struct averr *err)
+{
+	struct jsonread doc;
+	const struct jsonread *o, *u;
+	int rc = -1;
+
+	memset(e, 0, sizeof *e);
+	if (jsonread_parse(text, name, &doc, err) != 0)
+		return -1;
+	o = jsonread_get(&doc, "overall");
+	u = jsonread_get(&doc, "utterances");
+	if (o == NULL || u == NULL || u->type != JSON_ARRAY) {
+		averr_set(err, "%s: not a sync score", name);
+		goto out;
+	}
+	snprintf(e->track, sizeof e->track, "%s", text_of(&doc, "track"));
+	snprintf(e->set, sizeof e->set, "%s", text_of(&doc, "set"));
+	/* the names the figures were made with are static strings */
+	e->mouth = "h2";
+	e->envelope = strcmp(text_of(&doc, "envelope"), "energy") == 0 ?
+	    "energy" : "c0";
+	e->fps = jsonread_number(&doc, "fps");
+	e->shift_ms = jsonread_number(&doc, "shift_ms");
+	sync_opts_default(&e->opts, e->fps);
+	e->opts.band_lo_hz = jsonread_number(&doc, "band_lo_hz");
+	e->opts.band_hi_hz = jsonread_number(&doc, "band_hi_hz");
+	e->opts.segment_s = jsonread_number(&doc, "segment_s");
+	score_parse(o, &e->r.overall);
+	if ((e->r.utt = calloc(u->nkids > 0 ? u->nkids : 1,
+	    sizeof *e->r.utt)) == NULL || alloc_utts(e, u->nkids) != 0) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	e->r.nutt = u->nkids;
+	for (size_t i = 0; i < u->nkids; i++) {
+		snprintf(e->labels[i], sizeof e->labels[i], "%s",
+		    text_of(&u->kids[i], "label"));
+		e->first[i] = (int)jsonread_number(&u->kids[i], "first");
+		e->last[i] = (int)jsonread_number(&u->kids[i], "last");
+		score_parse(&u->kids[i], &e->r.utt[i]);
+	}
+	rc = 0;
+out:
+	if (rc != 0)
+		sync_eval_free(e);
+	jsonread_free(&doc);
+	return rc;
+}
+
+void
+sync_eval_print(FILE *fp, const struct sync_eval *e)
+{
+	const struct sync_score *o = &e->r.overall;
+	struct table t;
+	static const char *const head[] = { ">UTT", "LABEL", ">FRAMES",
+	    ">COHERENCE", ">NULL", ">Z", ">PCT", ">P", ">LAG MS" };
+
+	fprintf(fp, "track        %s\n", e->track);
+	fprintf(fp, "sound        %s's %s envelope at %g frames a second%s",
+	    e->set, e->envelope, e->fps, e->shift_ms != 0 ? "" : "\n");
+	if (e->shift_ms != 0)
+		fprintf(fp, ", delayed %+g ms (a self-test)\n", e->shift_ms);
+	fprintf(fp, "coherence    %.3f  (%s with the envelope, %g-%g Hz)\n",
+	    o->coherence, e->mouth, e->opts.band_lo_hz, e->opts.band_hi_hz);
+	fprintf(fp, "null         %.3f +- %.3f over %zu shifted or re-paired "
+	    "sounds\n", o->null_mean, o->null_sd, o->nnull);
+	fprintf(fp, "score        z %.2f, percentile %.1f, p %.4f\n", o->z,
+	    o->percentile, o->p);
+	if (isfinite(o->lag_ms))
+		fprintf(fp, "lag          %+.0f ms (%s), correlation %.2f\n",
+		    o->lag_ms, o->lag_ms > 0 ? "the mouth leads the sound" :
+		    o->lag_ms < 0 ? "the mouth follows the sound" : "together",
+		    o->peak_corr);
+	else
+		fprintf(fp, "lag          - (the track does not move)\n");
+	fputc('\n', fp);
+	table_init(&t, 9, head);
+	for (size_t i = 0; i < e->r.nutt; i++) {
+		const struct sync_score *s = &e->r.utt[i];
+
+		table_addf(&t, "%zu\t%s\t%zu\t%.3f\t%.3f\t%.2f\t%.1f\t%.3f\t"
+		    "%+.0f", i, e->labels[i][0] ? e->labels[i] : "-",
+		    s->frames, s->coherence, s->null_mean, s->z,
+		    s->percentile, s->p, s->lag_ms);
+	}
+	table_print(&t, fp);
+}
+
+int
+sync_eval_store(struct store *st, const char *run,
+    const struct sync_eval *e, const char *json, int64_t *id, int *replaced,
+    struct averr *err)
+{
+	struct eval_record ev;
+	int rc;
+
+	memset(&ev, 0, sizeof ev);
+	snprintf(ev.kind, sizeof ev.kind, "sync");
+	ev.run_name = (char *)run;
+	ev.set_name = (char *)e->set;
+	ev.frames = (int64_t)e->r.overall.frames;
+	/* no error in pixels: the columns stay empty */
+	for (int d = 0; d < 4; d++)
+		ev.rmse[d] = NAN;
+	ev.result = (char *)json;
+	if (replaced != NULL)
+		*replaced = 0;
+	if (store_begin(st, err) != 0)
+		return -1;
+	if (replaced != NULL && run != NULL)
+		rc = store_eval_replace(st, &ev, replaced, err);
+	else
+		rc = store_eval_put(st, &ev, err);
+	if (rc != 0) {
+		store_rollback(st);
+		return -1;
+	}
+	*id = ev.id;
+	return store_commit(st, err);
+}
+
+int
+sync_eval_on_set(struct store *st, const struct sync_source *src,
+    const char *set, double shift_ms, int add_new, struct sync_eval *e,
+    char **json, int64_t *id, int *replaced, char *note, size_t size,
+    struct averr *err)
+{
+	struct featureset fs;
+	struct matrix track;
+	char desc[SYNC_TRACK_MAX];
+	const char *run;
+	int rc = -1;
+
+	memset(e, 0, sizeof *e);
+	memset(&track, 0, sizeof track);
+	*json = NULL;
+	*replaced = 0;
+	featureset_init(&fs);
+	if (store_set_get(st, set, &fs, err) != 0 ||
+	    sync_source_track(st, src, &fs, &track, desc, &run, note, size,
+	    err) != 0 ||
+	    sync_eval_track(&fs, &track, desc, shift_ms, e, err) != 0)
+		goto out;
+	if ((*json = sync_eval_json(e)) == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	rc = sync_eval_store(st, run, e, *json, id, add_new ? NULL : replaced,
+	    err);
+out:
+	if (rc != 0) {
+		sync_eval_free(e);
+		free(*json);
+		*json = NULL;
+	}
+	matrix_free(&track);
+	featureset_free(&fs);
+	return rc;
+}

@@ -1,0 +1,101 @@
+/* synceval.h: the sync score of a mouth track on a set's sound ("eval
+ * --sync", "compare --sync", "show"): the track, the score, its JSON and
+ * its report, and storing it as an evaluation. */
+#ifndef AVANIM_APP_SYNCEVAL_H
+#define AVANIM_APP_SYNCEVAL_H
+
+#include <stdint.h>
+#include <stdio.h>
+
+#include "featureset.h"
+#include "json.h"
+#include "store.h"
+#include "sync.h"
+
+/* Room for a track's description, with its NUL. */
+#define SYNC_TRACK_MAX 320
+
+/*
+ * Which track to score on a set. Exactly one of: name, a stored run
+ * (its prediction on the set) or set (its visual track, which must have
+ * the set's frames: the set itself, or another import of the same
+ * sound such as its phonetic track); file, a CSV of w,h1,h2 a frame;
+ * neutral, the always-neutral track; none of them: the set's own track.
+ */
+struct sync_source {
+	const char *name;
+	const char *file;
+	int neutral;
+};
+
+/* The track of src for fs: frames x 3 into *track (initialised here;
+ * free with matrix_free); desc (SYNC_TRACK_MAX bytes) says what it is
+ * ("run demo", "set me/text", "file t.csv", "neutral"), *run is the run's
+ * name or NULL (pointing into src), note (size bytes, may be NULL) a
+ * stopped run's warning as run_load_model gives it. */
+int sync_source_track(struct store *st, const struct sync_source *src,
+    const struct featureset *fs, struct matrix *track, char *desc,
+    const char **run, char *note, size_t size, struct averr *err);
+
+/* A scored track: what was measured and the score. */
+struct sync_eval {
+	char track[SYNC_TRACK_MAX];
+	char set[256];
+	const char *mouth;	/* "h2" */
+	const char *envelope;	/* "energy" or "c0" */
+	double fps;
+	double shift_ms;
+	struct sync_opts opts;
+	struct sync_result r;
+	char (*labels)[SEGMENT_LABEL_MAX];	/* r.nutt labels */
+	int *first, *last;	/* each utterance's frames, inclusive */
+};
+
+void sync_eval_free(struct sync_eval *e);
+
+/*
+ * Score track (frames x 3, frames of fs) on fs's sound delayed by
+ * shift_ms (0 for none; a self-test: the lag moves by as much) per
+ * utterance and overall into *e (free with sync_eval_free); track_desc
+ * goes into e->track.
+ */
+int sync_eval_track(const struct featureset *fs, const struct matrix *track,
+    const char *track_desc, double shift_ms, struct sync_eval *e,
+    struct averr *err);
+
+/* The JSON of e as "eval --sync --json" prints and the store keeps it
+ * (malloc'd, NULL when out of memory). */
+char *sync_eval_json(const struct sync_eval *e);
+
+/* Write e's figures into the open object j (what sync_eval_json holds
+ * besides "kind"). */
+void sync_eval_json_fields(struct json *j, const struct sync_eval *e);
+
+/* Read e back from that JSON (name for messages). */
+int sync_eval_parse(const char *text, const char *name, struct sync_eval *e,
+    struct averr *err);
+
+/* The report on fp: the overall line, what it means, one row an
+ * utterance. */
+void sync_eval_print(FILE *fp, const struct sync_eval *e);
+
+/* Store e as an evaluation of kind "sync" in one transaction; with run
+ * not NULL and replaced not NULL it replaces the run's earlier sync
+ * score on the set (*replaced says whether). *id is its id. */
+int sync_eval_store(struct store *st, const char *run,
+    const struct sync_eval *e, const char *json, int64_t *id, int *replaced,
+    struct averr *err);
+
+/*
+ * What "eval --sync" does: load set, make src's track on it, score it
+ * with the sound delayed by shift_ms, and store the score (a run's
+ * earlier one on the set replaced unless add_new). *e, *json (malloc'd)
+ * and *id are the caller's (sync_eval_free, free); note as
+ * sync_source_track.
+ */
+int sync_eval_on_set(struct store *st, const struct sync_source *src,
+    const char *set, double shift_ms, int add_new, struct sync_eval *e,
+    char **json, int64_t *id, int *replaced, char *note, size_t size,
+    struct averr *err);
+
+#endif
