@@ -397,11 +397,14 @@ sync_eval_print(FILE *fp, const struct sync_eval *e)
 	table_init(&t, 9, head);
 	for (size_t i = 0; i < e->r.nutt; i++) {
 		const struct sync_score *s = &e->r.utt[i];
+		char lag[32] = "-";
 
+		if (isfinite(s->lag_ms))
+			snprintf(lag, sizeof lag, "%+.0f", s->lag_ms);
 		table_addf(&t, "%zu\t%s\t%zu\t%.3f\t%.3f\t%.2f\t%.1f\t%.3f\t"
-		    "%+.0f", i, e->labels[i][0] ? e->labels[i] : "-",
+		    "%s", i, e->labels[i][0] ? e->labels[i] : "-",
 		    s->frames, s->coherence, s->null_mean, s->z,
-		    s->percentile, s->p, s->lag_ms);
+		    s->percentile, s->p, lag);
 	}
 	table_print(&t, fp);
 }
@@ -439,6 +442,80 @@ sync_eval_store(struct store *st, const char *run,
 	return store_commit(st, err);
 }
 
+/* Whether a scores above b. */
+static int
+better(const struct sync_eval *a, const struct sync_eval *b)
+{
+	const struct sync_score *x = &a->r.overall, *y = &b->r.overall;
+
+	if (x->coherence != y->coherence)
+		return x->coherence > y->coherence;
+	return x->z > y->z;
+}
+
+/* src's track on fs, scored into *e; *run as sync_source_track. */
+static int
+score_source(struct store *st, const struct sync_source *src,
+    const struct featureset *fs, double shift_ms, struct sync_eval *e,
+    const char **run, char *note, size_t size, struct averr *err)
+{
+	struct matrix track;
+	char desc[SYNC_TRACK_MAX];
+	int rc;
+
+	memset(e, 0, sizeof *e);
+	memset(&track, 0, sizeof track);
+	if (sync_source_track(st, src, fs, &track, desc, run, note, size,
+	    err) != 0) {
+		matrix_free(&track);
+		return -1;
+	}
+	rc = sync_eval_track(fs, &track, desc, shift_ms, e, err);
+	matrix_free(&track);
+	return rc;
+}
+
+int
+sync_compare(struct store *st, const struct sync_source *src, int n,
+    const char *set, struct sync_eval *out, int *rank, struct averr *err)
+{
+	struct featureset fs;
+	int rc = 0;
+
+	memset(out, 0, (size_t)n * sizeof *out);
+	featureset_init(&fs);
+	if (store_set_get(st, set, &fs, err) != 0)
+		return -1;
+	for (int k = 0; k < n && rc == 0; k++) {
+		char note[RUN_WHY_MAX + 256];
+		const char *run;
+
+		rc = score_source(st, &src[k], &fs, 0, &out[k], &run, note,
+		    sizeof note, err);
+		if (rc == 0)
+			run_note_print("compare", note);
+	}
+	featureset_free(&fs);
+	if (rc != 0) {
+		for (int k = 0; k < n; k++)
+			sync_eval_free(&out[k]);
+		return -1;
+	}
+	/* by coherence, the highest first; ties by z (insertion: n is
+	 * small) */
+	for (int k = 0; k < n; k++)
+		rank[k] = k;
+	for (int k = 1; k < n; k++)
+		for (int i = k; i > 0 && better(&out[rank[i]],
+		    &out[rank[i - 1]]); i--) {
+			int t = rank[i];
+
+			rank[i] = rank[i - 1];
+			rank[i - 1] = t;
+		}
+	return 0;
+}
+
 int
 sync_eval_on_set(struct store *st, const struct sync_source *src,
     const char *set, double shift_ms, int add_new, struct sync_eval *e,
@@ -446,20 +523,16 @@ sync_eval_on_set(struct store *st, const struct sync_source *src,
     struct averr *err)
 {
 	struct featureset fs;
-	struct matrix track;
-	char desc[SYNC_TRACK_MAX];
 	const char *run;
 	int rc = -1;
 
 	memset(e, 0, sizeof *e);
-	memset(&track, 0, sizeof track);
 	*json = NULL;
 	*replaced = 0;
 	featureset_init(&fs);
 	if (store_set_get(st, set, &fs, err) != 0 ||
-	    sync_source_track(st, src, &fs, &track, desc, &run, note, size,
-	    err) != 0 ||
-	    sync_eval_track(&fs, &track, desc, shift_ms, e, err) != 0)
+	    score_source(st, src, &fs, shift_ms, e, &run, note, size,
+	    err) != 0)
 		goto out;
 	if ((*json = sync_eval_json(e)) == NULL) {
 		averr_set(err, "out of memory");
@@ -473,7 +546,6 @@ out:
 		free(*json);
 		*json = NULL;
 	}
-	matrix_free(&track);
 	featureset_free(&fs);
 	return rc;
 }

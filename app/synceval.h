@@ -98,4 +98,13 @@ int sync_eval_on_set(struct store *st, const struct sync_source *src,
     char **json, int64_t *id, int *replaced, char *note, size_t size,
     struct averr *err);
 
+/*
+ * What "compare --sync" does: score the n tracks src[] on set (nothing
+ * stored) into out[] (each freed with sync_eval_free by the caller), and
+ * rank[] (n) their indexes, the best first: by overall coherence, ties
+ * by z. A stopped run's warning is printed as compare's.
+ */
+int sync_compare(struct store *st, const struct sync_source *src, int n,
+    const char *set, struct sync_eval *out, int *rank, struct averr *err);
+
 #endif

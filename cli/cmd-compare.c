@@ -1,4 +1,5 @@
-/* cmd-compare.c: avanim compare RUN... --on SET: runs side by side. */
+/* cmd-compare.c: avanim compare RUN... --on SET: runs side by side;
+ * with --sync, tracks ranked by how well they fit the set's sound. */
 #include "config.h"
 
 #include <math.h>
@@ -14,22 +15,32 @@
 #include "run.h"
 #include "store.h"
 #include "store-set.h"
+#include "synceval.h"
 #include "table.h"
 
 static int cmd_compare_exec(struct cmd_ctx *, int, char **);
 
-enum { OPT_ON = OPTDEF_LONG_ONLY, OPT_JSON };
+enum { OPT_ON = OPTDEF_LONG_ONLY, OPT_JSON, OPT_SYNC, OPT_TRACK,
+	OPT_NEUTRAL };
 
 static const struct optdef compare_options[] = {
 	{ "on", OPT_ON, "SET", "the set to measure on (it needs a visual "
 	    "track)" },
 	{ "json", OPT_JSON, NULL, "print JSON instead of a table" },
+	{ "sync", OPT_SYNC, NULL, "rank tracks by how well the mouth fits the "
+	    "set's sound (RUNs, SETs over the same sound)" },
+	{ "track", OPT_TRACK, "FILE", "with --sync: a CSV of w,h1,h2 a frame "
+	    "to rank too (again for more)" },
+	{ "neutral", OPT_NEUTRAL, NULL, "with --sync: rank the always-neutral "
+	    "track too" },
 	{ NULL, 0, NULL, NULL }
 };
 
 const struct cmd_entry cmd_compare_entry = {
 	.name = "compare",
-	.usage = "RUN... --on SET [--json]",
+	.usage = "RUN... --on SET [--json]\n"
+	    "--sync [RUN | SET]... [--track FILE]... [--neutral] --on SET "
+	    "[--json]",
 	.summary = "Compare runs on a set, per dimension and per digit, "
 	    "against always-neutral, the best of each row marked.",
 	.options = compare_options,
@@ -223,6 +234,75 @@ print_json(char **runs, int n, const char *set,
 	json_finish(&j);
 }
 
+/* compare --sync: the tracks ranked, as a table or JSON. */
+static void
+print_sync(const char *set, const struct sync_eval *e, const int *rank,
+    int n, int as_json)
+{
+	struct table t;
+	struct json j;
+	static const char *const head[] = { ">RANK", "TRACK", ">COHERENCE",
+	    ">NULL", ">Z", ">PCT", ">P", ">LAG MS" };
+
+	if (as_json) {
+		json_init(&j, stdout);
+		json_object_begin(&j);
+		json_kv_string(&j, "set", set);
+		json_key(&j, "sync");
+		json_array_begin(&j);
+		for (int k = 0; k < n; k++) {
+			json_object_begin(&j);
+			json_kv_int(&j, "rank", k + 1);
+			sync_eval_json_fields(&j, &e[rank[k]]);
+			json_object_end(&j);
+		}
+		json_array_end(&j);
+		json_object_end(&j);
+		json_finish(&j);
+		return;
+	}
+	table_init(&t, 8, head);
+	for (int k = 0; k < n; k++) {
+		const struct sync_score *o = &e[rank[k]].r.overall;
+
+		char lag[32] = "-";
+
+		if (isfinite(o->lag_ms))
+			snprintf(lag, sizeof lag, "%+.0f", o->lag_ms);
+		table_addf(&t, "%d\t%s\t%.3f%s\t%.3f\t%.2f\t%.1f\t%.4f\t%s",
+		    k + 1, e[rank[k]].track, o->coherence,
+		    o->percentile < 95 ? " ~" : "  ", o->null_mean, o->z,
+		    o->percentile, o->p, lag);
+	}
+	table_print(&t, stdout);
+	printf("\nRanked by the coherence of h2 with %s's %s envelope over "
+	    "%g-%g Hz; ~ marks a track at its null (under its 95th "
+	    "percentile). Lag: positive when the mouth leads the sound.\n",
+	    set, e[0].envelope, e[0].opts.band_lo_hz, e[0].opts.band_hi_hz);
+}
+
+static int
+cmd_compare_sync(struct cmd_ctx *ctx, struct sync_source *src, int n,
+    const char *on, int as_json)
+{
+	struct store *st;
+	struct sync_eval e[COMPARE_MAX_RUNS];
+	struct averr err;
+	int rank[COMPARE_MAX_RUNS];
+
+	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, &err) != 0)
+		return cmd_error(&cmd_compare_entry, &err);
+	if (sync_compare(st, src, n, on, e, rank, &err) != 0) {
+		store_close(st);
+		return cmd_error(&cmd_compare_entry, &err);
+	}
+	store_close(st);
+	print_sync(on, e, rank, n, as_json);
+	for (int k = 0; k < n; k++)
+		sync_eval_free(&e[k]);
+	return CMD_OK;
+}
+
 static int
 cmd_compare_exec(struct cmd_ctx *ctx, int argc, char **argv)
 {
@@ -233,14 +313,26 @@ cmd_compare_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	struct averr err;
 	const char *on = NULL;
 	char **runs;
-	int c, n, as_json = 0, rc = 0;
+	int c, n, as_json = 0, rc = 0, sync = 0, nsrc = 0;
+	struct sync_source src[COMPARE_MAX_RUNS];
 
+	memset(src, 0, sizeof src);
 	cmd_parse_init(&p, &cmd_compare_entry, argc, argv);
 	while ((c = cmd_getopt(&p)) != -1) {
 		if (c == OPT_ON)
 			on = p.arg;
 		else if (c == OPT_JSON)
 			as_json = 1;
+		else if (c == OPT_SYNC)
+			sync = 1;
+		else if ((c == OPT_TRACK || c == OPT_NEUTRAL) &&
+		    nsrc == COMPARE_MAX_RUNS)
+			return cmd_usage(&cmd_compare_entry, "compare takes at "
+			    "most 14 tracks");
+		else if (c == OPT_TRACK)
+			src[nsrc++].file = p.arg;
+		else if (c == OPT_NEUTRAL)
+			src[nsrc++].neutral = 1;
 		else
 			return CMD_USAGE;
 	}
@@ -248,6 +340,17 @@ cmd_compare_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		return cmd_usage(&cmd_compare_entry, "--on SET is required");
 	n = p.nargs;
 	runs = p.args;
+	if (!sync && nsrc > 0)
+		return cmd_usage(&cmd_compare_entry, "--track and --neutral go "
+		    "with --sync");
+	if (sync) {
+		if (n + nsrc < 1 || n + nsrc > COMPARE_MAX_RUNS)
+			return cmd_usage(&cmd_compare_entry, "compare --sync "
+			    "takes 1 to 14 tracks");
+		for (int k = 0; k < n; k++)
+			src[nsrc++].name = runs[k];
+		return cmd_compare_sync(ctx, src, nsrc, on, as_json);
+	}
 	if (n < 1)
 		return cmd_usage(&cmd_compare_entry, "compare takes one or more "
 		    "RUNs");

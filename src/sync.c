@@ -640,7 +640,8 @@ sync_envelope(const struct featureset *fs, double *out, const char **what,
 		for (size_t t = 0; t < n; t++) {
 			double e = MATRIX_AT(&fs->energy, t, 0);
 
-			out[t] = e > top - 60 ? e : top - 60;
+			/* dBFS back to the RMS amplitude */
+			out[t] = pow(10, (e > top - 60 ? e : top - 60) / 20);
 		}
 		*what = "energy";
 		return 0;
