@@ -1,0 +1,130 @@
+#!/bin/sh
+# bench-sync.sh: the sync score (eval --sync, compare --sync) on real
+# speech, with the figures avanim-eval(1) quotes.
+#
+# 1. mp5/train (the ECE417 data): the recorded lip track, the
+#    always-neutral track, and the sound delayed by 100, 200, 300 ms
+#    (the lag must move by as much).
+# 2. The LibriVox sentences of pocketsphinx-testdata, as one set: the
+#    phonetic track with the transcript (--text), without it, the demo's
+#    trained network, and that network's track shuffled in time.
+# 3. Each LibriVox sentence as a 16 kHz WAV and as an 8 kHz MP3 copy: the
+#    WAV's phonetic track scored on both sounds.
+#
+# Environment (set by make bench): AVANIM, ECE417_DIR. Prints tables;
+# never fails.
+
+: "${AVANIM:?run through make bench}"
+. "$(dirname "$0")/lib.sh"
+PY=${PYTHON3_SYSTEM:-python3}
+bench_tmp
+DB="$TMP/s.db"
+"$AVANIM" -d "$DB" init >/dev/null || { echo "cannot make a store"; exit 0; }
+
+# overall FIELD...: the overall figures of the last JSON in $TMP/out.
+overall() {
+	"$PY" -c 'import json, sys
+d = json.load(open(sys.argv[1]))
+o = d["overall"]
+print("%-28s %6.3f %6.3f %6.3f %7.2f %6.1f %7.4f %+6.0f" % (sys.argv[2],
+    o["coherence"], o["null"]["mean"], o["null"]["sd"], o["z"],
+    o["percentile"], o["p"], o["lag_ms"] if o["lag_ms"] is not None
+    else float("nan")))' "$TMP/out" "$1"
+}
+header() {
+	printf '%-28s %6s %6s %6s %7s %6s %7s %6s\n' "$1" COH NULL SD Z PCT P LAG
+}
+
+# --- 1. the course data -----------------------------------------------
+MAT="${ECE417_DIR:-}/ECE417_MP5_AV_Data.mat"
+if [ -f "$MAT" ] && "$AVANIM" -d "$DB" import mat "$MAT" --name mp5 >/dev/null; then
+	header "mp5/train (c0 envelope)"
+	s=$(date +%s.%N)
+	"$AVANIM" -d "$DB" eval --sync --on mp5/train --json >"$TMP/out" &&
+		overall "recorded lips"
+	e=$(date +%s.%N)
+	"$AVANIM" -d "$DB" eval --sync --neutral --on mp5/train --json >"$TMP/out" &&
+		overall "always neutral"
+	for ms in 100 200 300; do
+		"$AVANIM" -d "$DB" eval --sync --on mp5/train --shift $ms --json \
+		    >"$TMP/out" && overall "recorded, sound +$ms ms"
+	done
+	"$AVANIM" -d "$DB" eval --sync --on mp5/validate --json >"$TMP/out" &&
+		overall "mp5/validate recorded"
+	awk -v s="$s" -v e="$e" 'BEGIN { printf "one eval --sync on mp5/train: %.2f s\n", e - s }'
+else
+	echo "1. skipped: the ECE417 data is not at ${ECE417_DIR:-(unset)}"
+fi
+echo
+
+# --- 2. LibriVox sentences --------------------------------------------
+LV=/usr/share/pocketsphinx/test/data/librivox
+if [ ! -f "$LV/transcription" ]; then
+	echo "2, 3. skipped: pocketsphinx-testdata is not installed"
+	exit 0
+fi
+sed 's/^<s> //; s/ <\/s>.*//' "$LV/transcription" >"$TMP/text"
+wavs=""
+while read -r id; do wavs="$wavs $LV/$id.wav"; done <"$LV/fileids"
+# shellcheck disable=SC2086
+if ! "$AVANIM" -d "$DB" import wav $wavs --name lv/text --track phonetic \
+    --text-file "$TMP/text" >/dev/null 2>"$TMP/err" ||
+    ! "$AVANIM" -d "$DB" import wav $wavs --name lv/sound --track phonetic \
+    >/dev/null 2>>"$TMP/err"; then
+	echo "2. skipped: cannot import the LibriVox sentences: $(head -1 "$TMP/err")"
+	exit 0
+fi
+have_demo=0
+if "$AVANIM" -d "$DB" demo -o "$TMP/demo" >"$TMP/demo.log" 2>&1 &&
+    "$AVANIM" -d "$DB" predict demo --on lv/text -o "$TMP/demo.csv" >/dev/null; then
+	have_demo=1
+	# the network's track, its frames in a shuffled order (seeded)
+	"$PY" -c 'import random, sys
+rows = open(sys.argv[1]).read().splitlines()
+body = rows[1:]
+random.Random(1).shuffle(body)
+open(sys.argv[2], "w").write("\n".join(rows[:1] + body) + "\n")' \
+	    "$TMP/demo.csv" "$TMP/shuffled.csv"
+else
+	echo "(the demo could not train: $(tail -1 "$TMP/demo.log"))"
+fi
+header "LibriVox, 5 sentences (RMS)"
+"$AVANIM" -d "$DB" eval --sync lv/text --on lv/text --json >"$TMP/out" &&
+	overall "phonetic with --text"
+"$AVANIM" -d "$DB" eval --sync lv/sound --on lv/text --json >"$TMP/out" &&
+	overall "phonetic, sound alone"
+if [ $have_demo -eq 1 ]; then
+	"$AVANIM" -d "$DB" eval --sync demo --on lv/text --json >"$TMP/out" &&
+		overall "demo network"
+	"$AVANIM" -d "$DB" eval --sync --track "$TMP/shuffled.csv" --on lv/text \
+	    --json >"$TMP/out" && overall "demo network, shuffled"
+fi
+"$AVANIM" -d "$DB" eval --sync --neutral --on lv/text --json >"$TMP/out" &&
+	overall "always neutral"
+echo
+
+# --- 3. 16 kHz WAV against an 8 kHz MP3 copy --------------------------
+if ! command -v ffmpeg >/dev/null; then
+	echo "3. skipped: no ffmpeg to make the MP3 copies"
+	exit 0
+fi
+printf '%-44s %8s %8s %8s %8s\n' "sentence (WAV's phonetic track)" WAV MP3 DIFF "NULL SD"
+k=0
+while read -r id; do
+	k=$((k + 1))
+	ffmpeg -loglevel error -y -i "$LV/$id.wav" -ar 8000 -ac 1 -b:a 32k \
+	    "$TMP/$k.mp3" </dev/null || continue
+	"$AVANIM" -d "$DB" import wav "$LV/$id.wav" --name "w$k" --track phonetic \
+	    >/dev/null 2>&1 || continue
+	"$AVANIM" -d "$DB" import wav "$TMP/$k.mp3" --name "m$k" >/dev/null 2>&1 ||
+		{ echo "$id: cannot import the MP3 copy"; continue; }
+	"$AVANIM" -d "$DB" eval --sync "w$k" --on "w$k" --json >"$TMP/w.json" &&
+	"$AVANIM" -d "$DB" eval --sync "w$k" --on "m$k" --json >"$TMP/m.json" &&
+	"$PY" -c 'import json, sys
+w = json.load(open(sys.argv[1]))["overall"]
+m = json.load(open(sys.argv[2]))["overall"]
+print("%-44s %8.3f %8.3f %8.3f %8.3f" % (sys.argv[3], w["coherence"],
+    m["coherence"], m["coherence"] - w["coherence"], w["null"]["sd"]))' \
+	    "$TMP/w.json" "$TMP/m.json" "$id"
+done <"$LV/fileids"
+exit 0
