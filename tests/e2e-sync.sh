@@ -1,0 +1,161 @@
+#!/bin/sh
+# eval --sync and compare --sync on a recording made here: bursts of
+# buzz of random lengths over quiet noise, and lip tracks made from the
+# same schedule (open while it buzzes), from another schedule, and
+# never open. The score, its null, the lag and its self-test (--shift),
+# storing and showing it, and refusals.
+. "$top_srcdir/tests/lib.sh"
+PY=${PYTHON3_SYSTEM:-/usr/bin/python3}
+[ -x "$PY" ] || skip "no python3 at $PY"
+
+# make.py WAV FRAMES_CSV OTHER_CSV LEAD_CSV: the recording (40 s, 16 kHz)
+# and three tracks at 30 fps: in time with it, from another schedule, and
+# in time but opening 5 frames early (the mouth leading by 167 ms).
+cat >"$TMP/make.py" <<'EOF'
+import random, struct, sys, wave
+rate, secs, fps = 16000, 40, 30
+def schedule(seed):
+    r, t, on, out = random.Random(seed), 0.0, False, []
+    while t < secs:
+        d = r.uniform(0.12, 0.45)
+        out.append((t, t + d, on))
+        t += d
+        on = not on
+    return out
+def is_on(s, t):
+    return any(a <= t < b and o for a, b, o in s)
+mine, other = schedule(1), schedule(2)
+r = random.Random(3)
+w = wave.open(sys.argv[1], 'wb')
+w.setnchannels(1); w.setsampwidth(2); w.setframerate(rate)
+buzz, out = 0.0, bytearray()
+k = 0
+for a, b, o in mine:
+    for i in range(int(a * rate), min(int(b * rate), secs * rate)):
+        buzz = (0.3 if o and i % 160 == 0 else 0) + 0.9 * buzz
+        v = buzz + 0.001 * (r.random() * 2 - 1)
+        out += struct.pack('<h', max(-32768, min(32767, int(v * 32767))))
+w.writeframes(bytes(out)); w.close()
+n = secs * fps
+def track(path, s, lead):
+    with open(path, 'w') as f:
+        f.write('w,h1,h2\n')
+        for t in range(n):
+            f.write('0,0,%g\n' % (8.0 if is_on(s, (t + lead + 0.5) / fps) else 0.0))
+track(sys.argv[2], mine, 0)
+track(sys.argv[3], other, 0)
+track(sys.argv[4], mine, 5)
+EOF
+"$PY" "$TMP/make.py" "$TMP/take.wav" "$TMP/same.csv" "$TMP/other.csv" \
+    "$TMP/lead.csv" || skip "cannot make the recording"
+
+av init
+av import wav "$TMP/take.wav" --name take
+expect_rc 0 "import the recording"
+av show take
+frames=$(sed -n 's/^frames *\([0-9]*\) at.*/\1/p' "$TMP/out")
+# the tracks have 1200 frames: cut or pad to the set's
+for f in same other lead; do
+	"$PY" -c 'import sys
+rows = open(sys.argv[1]).read().splitlines()
+n = int(sys.argv[2])
+body = (rows[1:] + ["0,0,0"] * n)[:n]
+open(sys.argv[1], "w").write("\n".join(rows[:1] + body) + "\n")' "$TMP/$f.csv" "$frames"
+done
+
+# json FIELD: a field of the overall score of the JSON in $TMP/out.
+overall() {
+	"$PY" -c 'import json, sys
+v = json.load(open(sys.argv[1]))["overall"]
+for k in sys.argv[2].split("."):
+    v = v[k]
+print(v)' "$TMP/out" "$1"
+}
+
+av eval --sync --track "$TMP/same.csv" --on take --json
+expect_rc 0 "eval --sync a track in time with the sound"
+pct=$(overall percentile) p=$(overall p) coh=$(overall coherence)
+lag_same=$(overall lag_ms)
+awk -v x="$pct" 'BEGIN { exit !(x > 99) }' &&
+	pass "in time: percentile $pct of its null" ||
+	fail "in time: percentile $pct, expected above 99"
+awk -v x="$p" 'BEGIN { exit !(x < 0.01) }' && pass "in time: p $p" ||
+	fail "in time: p $p"
+awk -v x="$lag_same" 'BEGIN { exit !(x > -34 && x < 34) }' &&
+	pass "in time: lag $lag_same ms, within a frame of 0" ||
+	fail "in time: lag $lag_same ms"
+
+av eval --sync --track "$TMP/other.csv" --on take --json
+expect_rc 0 "eval --sync a track of another schedule"
+pct=$(overall percentile) coh2=$(overall coherence)
+awk -v x="$pct" 'BEGIN { exit !(x > 5 && x < 95) }' &&
+	pass "another schedule: at the null (percentile $pct)" ||
+	fail "another schedule: percentile $pct, expected at the null"
+awk -v a="$coh" -v b="$coh2" 'BEGIN { exit !(a > b + 0.2) }' &&
+	pass "in time scores above another schedule ($coh > $coh2)" ||
+	fail "coherence in time $coh, another schedule $coh2"
+
+av eval --sync --track "$TMP/lead.csv" --on take --json
+lag=$(overall lag_ms)
+awk -v x="$lag" -v b="$lag_same" 'BEGIN { d = x - b - 166.7; exit !(d > -33.4 && d < 33.4) }' &&
+	pass "a mouth 5 frames early: lag $lag ms (positive: the mouth leads)" ||
+	fail "a mouth 5 frames early: lag $lag ms, expected about +167"
+
+# The self-test: the sound delayed by 100, 200, 300 ms moves the lag by
+# as much, within one frame.
+for ms in 100 200 300; do
+	av eval --sync --track "$TMP/same.csv" --on take --shift $ms --json
+	expect_rc 0 "eval --sync --shift $ms"
+	lag=$(overall lag_ms)
+	awk -v x="$lag" -v b="$lag_same" -v ms="$ms" 'BEGIN { d = x - b - ms; exit !(d > -33.4 && d < 33.4) }' &&
+		pass "--shift $ms: the lag moves from $lag_same to $lag ms" ||
+		fail "--shift $ms: the lag moved from $lag_same to $lag ms"
+done
+
+av eval --sync --neutral --on take --json
+expect_rc 0 "eval --sync --neutral"
+[ "$(overall percentile)" = 50.0 ] && [ "$(overall p)" = 1.0 ] &&
+	pass "always-neutral: at the null (percentile 50, p 1)" ||
+	fail "always-neutral: percentile $(overall percentile), p $(overall p)"
+
+# Stored, listed and shown.
+av list evals
+expect_out '^eval-[0-9]+ +sync +- +take ' "list shows the sync scores"
+av eval --sync --track "$TMP/same.csv" --on take
+expect_rc 0 "eval --sync, as a table"
+id=$(sed -n 's/^eval-\([0-9]*\): sync of .*/\1/p' "$TMP/out")
+expect_out '^coherence +0\.[0-9]+' "the table gives the coherence"
+expect_out '^lag +[-+][0-9]+ ms' "and the lag"
+av show "eval-$id"
+expect_rc 0 "show the sync score"
+expect_out '^evaluation +eval-[0-9]+ \(sync\)' "show names its kind"
+expect_out "^track +file .*same.csv" "show names the track"
+expect_out '^score +z [0-9.]+, percentile 100\.0' "show gives its score against the null"
+av show "eval-$id" --json
+"$PY" -c 'import json, sys; d = json.load(open(sys.argv[1])); sys.exit(d["kind"] != "sync")' "$TMP/out" &&
+	pass "show --json gives the stored JSON" || fail "show --json: $(head -c 200 "$TMP/out")"
+
+# compare --sync ranks the tracks.
+av compare --sync --track "$TMP/other.csv" --track "$TMP/same.csv" --neutral --on take
+expect_rc 0 "compare --sync"
+first=$(awk '$1 == 1 { print $3 }' "$TMP/out")
+last=$(awk '$1 == 3 { print $2 }' "$TMP/out")
+case $first in *same.csv) pass "compare --sync ranks the track in time first";;
+*) fail "compare --sync ranked first: $first: $(cat "$TMP/out")";; esac
+[ "$last" = neutral ] && pass "and neutral last" || fail "ranked last: $last"
+
+# Refusals: one line, the store unchanged.
+head -n 100 "$TMP/same.csv" >"$TMP/short.csv"
+expect_refused "avanim: eval: .*short.csv: 99 x 3 values, expected $frames frames" \
+    "a track of the wrong length" eval --sync --track "$TMP/short.csv" --on take
+expect_refused "avanim: eval: .*take has no visual track to score" \
+    "a set without a track of its own" eval --sync --on take
+expect_refused "avanim: eval: .*" "a track that is no run or set" \
+    eval --sync nosuch --on take
+av eval --sync --shift abc --track "$TMP/same.csv" --on take
+expect_rc 2 "--shift abc is a usage error"
+av eval --shift 100 run --on take
+expect_rc 2 "--shift without --sync is a usage error"
+av compare --track "$TMP/same.csv" --on take
+expect_rc 2 "compare --track without --sync is a usage error"
+finish
