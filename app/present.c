@@ -387,8 +387,10 @@ list_evals(struct store *st, struct json *j, struct averr *err)
 			json_kv_int(j, "frames", e[k].frames);
 			json_key(j, "rmse");
 			json_object_begin(j);
+			/* a sync score has no error in pixels: null */
 			for (int d = 0; d < 4; d++)
-				json_kv_double(j, dim[d], e[k].rmse[d]);
+				json_kv_double(j, dim[d], strcmp(e[k].kind,
+				    "sync") == 0 ? NAN : e[k].rmse[d]);
 			json_object_end(j);
 			json_kv_string(j, "created", e[k].created);
 			json_object_end(j);

@@ -121,6 +121,17 @@ expect_rc 0 "eval --sync --neutral"
 # Stored, listed and shown.
 av list evals
 expect_out '^eval-[0-9]+ +sync +- +take ' "list shows the sync scores"
+av list evals --json
+if command -v jq >/dev/null; then
+	jq -r --arg kind list-evals -f "$top_srcdir/tests/json-schema.jq" \
+	    "$TMP/out" >"$TMP/bad" 2>&1 && [ ! -s "$TMP/bad" ] &&
+		pass "list evals --json with sync scores fits the schema" ||
+		fail "list evals --json: $(head -3 "$TMP/bad")"
+fi
+"$PY" -c 'import json, sys
+rows = [r for r in json.load(open(sys.argv[1])) if r["kind"] == "sync"]
+sys.exit(not rows or any(v is not None for r in rows for v in r["rmse"].values()))' "$TMP/out" &&
+	pass "a sync score lists no RMSE" || fail "sync rows: $(head -c 300 "$TMP/out")"
 av eval --sync --track "$TMP/same.csv" --on take
 expect_rc 0 "eval --sync, as a table"
 id=$(sed -n 's/^eval-\([0-9]*\): sync of .*/\1/p' "$TMP/out")

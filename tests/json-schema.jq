@@ -44,7 +44,8 @@ def run_row: need("name"; type == "string"), need("status"; type == "string"),
     (if (.algo == "ridge") == (.hidden == null) then empty
      else "hidden \(.hidden | tojson) with algo \(.algo)" end);
 def eval_row: need("name"; type == "string" and startswith("eval-")),
-    need("kind"; . == "eval" or . == "cv"), need("run"; str_or_null),
+    need("kind"; . == "eval" or . == "cv" or . == "sync"),
+    need("run"; str_or_null),
     need("set"; str_or_null), need("frames"; int), need("rmse"; rmse);
 def export_row: need("name"; type == "string" and startswith("export-")),
     need("status"; type == "string"), need("format"; type == "string"),
