@@ -246,7 +246,7 @@ endif
 # --- sync score tests ---
 libavcore_a_SOURCES += src/sync.c src/sync.h
 libavapp_a_SOURCES += app/synceval.c app/synceval.h
-SH_TESTS += tests/e2e-sync.sh tests/e2e-sync-ece417.sh
+SH_TESTS += tests/e2e-sync.sh tests/e2e-sync-ece417.sh tests/e2e-tui-sync.sh
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-sync
 endif

@@ -17,6 +17,7 @@
 #include "store-run.h"
 #include "store-set.h"
 #include "strlist.h"
+#include "synceval.h"
 #include "workbench.h"
 
 enum {
@@ -65,6 +66,9 @@ static struct {
 	int fs_loaded;
 	struct metrics_result res[2];
 	int have[2];
+	struct sync_eval sync[2];	/* each run's sync score on the set */
+	int have_sync[2];
+	char sync_why[AVERR_MAX];	/* why there is none for the run */
 	int stale;		/* recompute before drawing */
 } e;
 
@@ -88,10 +92,36 @@ names_clear(struct eval_names *nm)
 static void
 free_results(void)
 {
-	for (int k = 0; k < 2; k++)
+	for (int k = 0; k < 2; k++) {
 		if (e.have[k])
 			metrics_result_free(&e.res[k]);
+		if (e.have_sync[k])
+			sync_eval_free(&e.sync[k]);
+	}
 	e.have[0] = e.have[1] = 0;
+	e.have_sync[0] = e.have_sync[1] = 0;
+	e.sync_why[0] = '\0';
+}
+
+/* Run k's sync score on the loaded set (as eval --sync gives it); when
+ * there is none, sync_why says why for the first run. */
+static void
+compute_sync(struct tui *t, int k, const char *run)
+{
+	struct sync_source src = { run, NULL, 0 };
+	struct matrix track;
+	struct averr err;
+	char desc[SYNC_TRACK_MAX];
+	const char *name;
+
+	memset(&track, 0, sizeof track);
+	if (sync_source_track(t->st, &src, &e.fs, &track, desc, &name, NULL,
+	    0, &err) == 0 &&
+	    sync_eval_track(&e.fs, &track, desc, 0, &e.sync[k], &err) == 0)
+		e.have_sync[k] = 1;
+	else if (k == 0)
+		snprintf(e.sync_why, sizeof e.sync_why, "%s", err.msg);
+	matrix_free(&track);
 }
 
 /* Fill the empty nm from the store's runs and sets: 0, or -1 with err
@@ -296,7 +326,34 @@ compute(struct tui *t)
 			continue;
 		}
 		e.have[k] = 1;
+		compute_sync(t, k, names[k]);
 	}
+}
+
+/* The sync line: each run's coherence of h2 with the sound's envelope
+ * against its null, and the lag. */
+static void
+draw_sync(int y, int cols, const char *const *names)
+{
+	char part[2][128];
+
+	if (!e.have_sync[0]) {
+		draw_text(y, 1, cols - 2, COLOR_DIM, "sync: %s", e.sync_why);
+		return;
+	}
+	for (int k = 0; k < 2; k++) {
+		const struct sync_score *o = &e.sync[k].r.overall;
+
+		part[k][0] = '\0';
+		if (e.have_sync[k])
+			snprintf(part[k], sizeof part[k], "%s%s %.2f (null %.2f, "
+			    "pct %.0f) lag %+.0f ms", k ? "   " : "", names[k],
+			    o->coherence, o->null_mean, o->percentile,
+			    isfinite(o->lag_ms) ? o->lag_ms : 0.0);
+	}
+	draw_text(y, 1, cols - 2, e.sync[0].r.overall.percentile < 95 ?
+	    COLOR_BAD : COLOR_NORMAL, "sync of h2 with the sound: %s%s", part[0],
+	    part[1]);
 }
 
 /* The largest RMSE the table shows in slot d, for the bars' scale. */
@@ -447,7 +504,7 @@ eval_draw(struct tui *t, int top, int rows, int cols)
 		draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-7s%6s %-*s%-*s%-*s"
 		    "%5s %7s", "DIGIT", "FRAMES", EVAL_DIM_W, "RMSE w (px)",
 		    EVAL_DIM_W, "h1", EVAL_DIM_W, "h2", "ALL", "NEUTRAL");
-	for (int i = 0; i < a->ndigits && y < top + rows - 3; i++, y++) {
+	for (int i = 0; i < a->ndigits && y < top + rows - 4; i++, y++) {
 		if (two)
 			draw_two(y, cols, &a->digits[i], same_label(&e.res[1],
 			    a->digits[i].label), a->digits[i].label);
@@ -460,8 +517,13 @@ eval_draw(struct tui *t, int top, int rows, int cols)
 		draw_one(y++, cols, &a->overall, "all", 0);
 		draw_one(y++, cols, &a->overall, "neutral", 1);
 	}
-	draw_text(y, 1, cols - 2, COLOR_DIM, "RMSE over speech frames, pixels; "
+	draw_text(y++, 1, cols - 2, COLOR_DIM, "RMSE over speech frames, pixels; "
 	    "\u2502 marks neutral; worse than neutral in red");
+	if (y < top + rows) {
+		const char *names[2] = { val[CH_RUN], val[CH_OTHER] };
+
+		draw_sync(y, cols, names);
+	}
 }
 
 static int
