@@ -24,6 +24,7 @@
 #include "store-face.h"
 #include "store-run.h"
 #include "store-set.h"
+#include "synceval.h"
 
 /* The sound, its features and what is made from them. */
 struct animate_job {
@@ -231,11 +232,114 @@ job_free(struct animate_job *j)
 	store_close(j->st);
 }
 
+/* Append to res->why. */
+static void
+why_add(struct animate_result *res, const char *sep, const char *name,
+    const struct sync_eval *e)
+{
+	size_t used = strlen(res->why);
+
+	snprintf(res->why + used, sizeof res->why - used, "%s%.200s %.3f, "
+	    "%.1f", sep, name, e->r.overall.coherence, e->r.overall.z);
+}
+
+/* Whether a scores above b (as compare --sync ranks). */
+static int
+auto_better(const struct sync_eval *a, const struct sync_eval *b)
+{
+	if (a->r.overall.coherence != b->r.overall.coherence)
+		return a->r.overall.coherence > b->r.overall.coherence;
+	return a->r.overall.z > b->r.overall.z;
+}
+
+/* --model auto: the phonetic track of the take, then each finished run
+ * whose front end is the sound's, scored by its sync with the take's
+ * own sound; the best is kept, and res->why says what each scored. A
+ * take too short to score keeps the phonetic track and says so. */
+static int
+auto_track(const struct animate_opts *o, struct animate_job *j,
+    struct animate_result *res, struct averr *err)
+{
+	struct sync_eval best, e;
+	struct run_info *runs = NULL;
+	struct averr why;
+	size_t nr = 0;
+
+	if (sound_set(o, j, 1, err) != 0 ||
+	    matrix_copy(&j->track, &j->fs.visual, err) != 0)
+		return -1;
+	snprintf(res->model, sizeof res->model, "%s", ANIMATE_PHONETIC);
+	if (sync_eval_track(&j->fs, &j->fs.visual, "phonetic", 0, &best,
+	    &why) != 0) {
+		snprintf(res->why, sizeof res->why, "auto: phonetic, as the "
+		    "take cannot be scored (%.900s)", why.msg);
+		return 0;
+	}
+	snprintf(res->why, sizeof res->why, "auto: by sync with the take "
+	    "(coherence, z): ");
+	why_add(res, "", ANIMATE_PHONETIC, &best);
+	if (j->st != NULL && store_run_list(j->st, &runs, &nr, err) != 0)
+		goto fail;
+	for (size_t k = 0; k < nr; k++) {
+		struct matrix t;
+		struct model m;
+
+		if (strcmp(runs[k].status, "done") != 0 || !runs[k].has_weights)
+			continue;
+		model_init(&m);
+		memset(&t, 0, sizeof t);
+		/* a run of another front end cannot hear this sound */
+		if (store_run_model(j->st, runs[k].name, &m, &why) != 0 ||
+		    predict_track(&m, &j->fs, &t, &why) != 0 ||
+		    sync_eval_track(&j->fs, &t, runs[k].name, 0, &e,
+		    &why) != 0) {
+			model_free(&m);
+			matrix_free(&t);
+			continue;
+		}
+		model_free(&m);
+		why_add(res, "; ", runs[k].name, &e);
+		if (auto_better(&e, &best)) {
+			sync_eval_free(&best);
+			best = e;
+			matrix_free(&j->track);
+			j->track = t;
+			j->run_id = runs[k].id;
+			snprintf(res->model, sizeof res->model, "%s",
+			    runs[k].name);
+		} else {
+			sync_eval_free(&e);
+			matrix_free(&t);
+		}
+	}
+	store_run_list_free(runs, nr);
+	sync_eval_free(&best);
+	{
+		size_t used = strlen(res->why);
+
+		snprintf(res->why + used, sizeof res->why - used, "; %.200s "
+		    "scores best", res->model);
+	}
+	if (strcmp(res->model, ANIMATE_PHONETIC) == 0)
+		snprintf(res->track, sizeof res->track, "phonetic track of "
+		    "%s%s", o->files[0], o->nfiles > 1 ? " and the rest" : "");
+	else
+		snprintf(res->track, sizeof res->track, "%s on %s%s",
+		    res->model, o->files[0], o->nfiles > 1 ? " and the rest" :
+		    "");
+	return 0;
+fail:
+	sync_eval_free(&best);
+	return -1;
+}
+
 /* The track: phonetic, or predicted by the run named or chosen. */
 static int
 make_track(const struct animate_opts *o, struct animate_job *j,
     struct animate_result *res, struct averr *err)
 {
+	if (o->model != NULL && strcmp(o->model, ANIMATE_AUTO) == 0)
+		return auto_track(o, j, res, err);
 	if (o->model == NULL && j->st != NULL) {
 		if (default_run(j->st, res->model, sizeof res->model,
 		    err) != 0)
@@ -327,7 +431,8 @@ app_animate(const char *db_path, const struct animate_opts *o,
 	 * given a track: bad input leaves no store behind. A run or a face
 	 * from the store needs one that exists. */
 	if (((access(db_path, F_OK) == 0 || o->face != NULL ||
-	    (o->model != NULL && strcmp(o->model, ANIMATE_PHONETIC) != 0)) &&
+	    (o->model != NULL && strcmp(o->model, ANIMATE_PHONETIC) != 0 &&
+	    strcmp(o->model, ANIMATE_AUTO) != 0)) &&
 	    store_open(&j.st, db_path, STORE_OPEN_EXISTING, err) != 0) ||
 	    make_track(o, &j, res, err) != 0 || load_face(o, &j, err) != 0 ||
 	    (j.st == NULL && store_open(&j.st, db_path, STORE_OPEN_CREATE,

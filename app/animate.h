@@ -11,6 +11,10 @@
 
 /* The model name that asks for the phonetic track itself. */
 #define ANIMATE_PHONETIC "phonetic"
+/* The model name that asks for the better of the phonetic track and the
+ * finished runs of the sound's front end, by their sync score on the
+ * take itself. */
+#define ANIMATE_AUTO "auto"
 
 /*
  * What to animate and how. files: the sound files, played one after
@@ -18,7 +22,7 @@
  * (NULL for none).
  * model: NULL for the default (the newest finished run trained on a set
  * with a phonetic track, else the phonetic track itself), "phonetic",
- * or a run's name. face: a face in the store, or NULL for the demo's
+ * "auto" (see ANIMATE_AUTO) or a run's name. face: a face in the store, or NULL for the demo's
  * drawn mouth. set_name: keep the set made from the sound in the store
  * under this name (NULL: a temporary set, not stored). cues writes
  * mouth cues (cues.tsv, cues.json, track.json) instead of frames.
@@ -46,6 +50,8 @@ struct animate_opts {
 /* What was made. */
 struct animate_result {
 	char model[256];	/* "phonetic" or the run's name */
+	char why[1024];		/* auto: what each scored, and the pick;
+				 * else "" */
 	char track[512];	/* what the export record calls the track */
 	char face[256];
 	int64_t export_id;

@@ -23,8 +23,9 @@ static const struct optdef animate_options[] = {
 	{ "face", OPT_FACE, "FACE", "the face to animate (default the demo's "
 	    "drawn mouth)" },
 	{ "model", OPT_MODEL, "M", "phonetic (phones recognised by "
-	    "PocketSphinx) or a trained run; default the newest run trained on "
-	    "a phonetic set, else phonetic" },
+	    "PocketSphinx), a trained run, or auto (the one of them that best "
+	    "fits the take's sound); default the newest run trained on a "
+	    "phonetic set, else phonetic" },
 	{ "text", OPT_TEXT, "WORDS", "phonetic: the words said (one sound "
 	    "file), aligned to the sound" },
 	{ "text-file", OPT_TEXT_FILE, "F", "the same from a file (several "
@@ -47,7 +48,7 @@ static const struct optdef animate_options[] = {
 
 const struct cmd_entry cmd_animate_entry = {
 	.name = "animate",
-	.usage = "SOUND... -o DIR [--face FACE] [--model RUN|phonetic] "
+	.usage = "SOUND... -o DIR [--face FACE] [--model RUN|phonetic|auto] "
 	    "[--text WORDS | --text-file F]\n"
 	    "[--format mp4|png|y4m|cues] [--name SET] [--replace] [--sheet]\n"
 	    LOOK_OPTIONS_USAGE " [--ps-model DIR] [--json]",
@@ -161,6 +162,8 @@ print_result(const struct animate_result *r, int as_json)
 		    r->format, r->fps, r->seconds, r->model, r->path);
 		if (r->sheet[0] != '\0')
 			printf("%-12s %s\n", "sheet", r->sheet);
+		if (r->why[0] != '\0')
+			printf("%-12s %s\n", "model", r->why);
 		return;
 	}
 	json_init(&j, stdout);
@@ -174,6 +177,7 @@ print_result(const struct animate_result *r, int as_json)
 	json_kv_double(&j, "fps", r->fps);
 	json_kv_double(&j, "seconds", r->seconds);
 	json_kv_string(&j, "model", r->model);
+	json_kv_string(&j, "model_why", r->why[0] ? r->why : NULL);
 	json_kv_string(&j, "track", r->track);
 	json_kv_string(&j, "face", r->face);
 	json_kv_string(&j, "path", r->path);

@@ -169,4 +169,28 @@ av eval --shift 100 run --on take
 expect_rc 2 "--shift without --sync is a usage error"
 av compare --track "$TMP/same.csv" --on take
 expect_rc 2 "compare --track without --sync is a usage error"
+
+# animate --model auto: the phonetic track of the take against the
+# finished runs of its front end, by their sync on the take itself. A
+# ridge run trained on the take with the track in time with it (so its
+# prediction follows the bursts) must beat the phonetic track of a buzz.
+av animate "$TMP/take.wav" -o "$TMP/auto0" --model auto --format cues
+if grep -q "PocketSphinx\|pocketsphinx" "$TMP/err"; then
+	echo "animate --model auto: skipped: $(head -1 "$TMP/err")"
+	finish
+fi
+expect_rc 0 "animate --model auto without runs"
+expect_out '^model +auto: by sync with the take \(coherence, z\): phonetic [0-9.]+, [-0-9.]+; phonetic scores best$' \
+    "without runs it takes the phonetic track and says so"
+av import wav "$TMP/take.wav" --name takev --visual "$TMP/same.csv"
+expect_rc 0 "import the take with the track in time with it"
+av train --train takev --valid takev --algo ridge --name intime
+expect_rc 0 "train a ridge run on it"
+av animate "$TMP/take.wav" -o "$TMP/auto1" --model auto --format cues --json
+expect_rc 0 "animate --model auto with a run"
+"$PY" -c 'import json, sys
+d = json.load(open(sys.argv[1]))
+sys.exit(d["model"] != "intime" or "intime scores best" not in d["model_why"])' "$TMP/out" &&
+	pass "it takes the run that fits the take better, and says why" ||
+	fail "animate --model auto: $(head -c 400 "$TMP/out")"
 finish
