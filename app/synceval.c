@@ -198,6 +198,16 @@ sync_eval_track(const struct featureset *fs, const struct matrix *track,
 		averr_prefix(err, fs->name);
 		goto out;
 	}
+	{
+		struct sync_result ra;
+
+		if (sync_inner_area(track, mouth, err) != 0 ||
+		    sync_measure(mouth, shifted, n, spans, nspans, &e->opts,
+		    &ra, err) != 0)
+			goto out;
+		e->area = ra.overall;
+		sync_result_free(&ra);
+	}
 	for (size_t i = 0; i < e->r.nutt; i++) {
 		if (nspans > 0) {
 			snprintf(e->labels[i], sizeof e->labels[i], "%s",
@@ -254,6 +264,10 @@ sync_eval_json_fields(struct json *j, const struct sync_eval *e)
 	json_key(j, "overall");
 	json_object_begin(j);
 	score_json(j, &e->r.overall);
+	json_object_end(j);
+	json_key(j, "inner_area");
+	json_object_begin(j);
+	score_json(j, &e->area);
 	json_object_end(j);
 	json_key(j, "utterances");
 	json_array_begin(j);
@@ -346,6 +360,10 @@ sync_eval_parse(const char *text, const char *name, struct sync_eval *e,
 	e->opts.band_hi_hz = jsonread_number(&doc, "band_hi_hz");
 	e->opts.segment_s = jsonread_number(&doc, "segment_s");
 	score_parse(o, &e->r.overall);
+	if (jsonread_get(&doc, "inner_area") != NULL)
+		score_parse(jsonread_get(&doc, "inner_area"), &e->area);
+	else
+		e->area.coherence = NAN;
 	if ((e->r.utt = calloc(u->nkids > 0 ? u->nkids : 1,
 	    sizeof *e->r.utt)) == NULL || alloc_utts(e, u->nkids) != 0) {
 		averr_set(err, "out of memory");
@@ -393,6 +411,16 @@ sync_eval_print(FILE *fp, const struct sync_eval *e)
 		    o->peak_corr);
 	else
 		fprintf(fp, "lag          - (the track does not move)\n");
+	if (isfinite(e->area.coherence)) {
+		char lag[32] = "-";
+
+		if (isfinite(e->area.lag_ms))
+			snprintf(lag, sizeof lag, "%+.0f ms", e->area.lag_ms);
+		fprintf(fp, "inner area   coherence %.3f, null %.3f +- %.3f, z "
+		    "%.2f, percentile %.1f, lag %s (the lips' opening on the "
+		    "drawn mouth)\n", e->area.coherence, e->area.null_mean,
+		    e->area.null_sd, e->area.z, e->area.percentile, lag);
+	}
 	fputc('\n', fp);
 	table_init(&t, 9, head);
 	for (size_t i = 0; i < e->r.nutt; i++) {

@@ -47,6 +47,8 @@ struct sync_eval {
 	double shift_ms;
 	struct sync_opts opts;
 	struct sync_result r;
+	struct sync_score area;	/* overall, of the inner-lip area instead
+				 * of h2 (sync_inner_area) */
 	char (*labels)[SEGMENT_LABEL_MAX];	/* r.nutt labels */
 	int *first, *last;	/* each utterance's frames, inclusive */
 };

@@ -21,15 +21,16 @@ bench_tmp
 DB="$TMP/s.db"
 "$AVANIM" -d "$DB" init >/dev/null || { echo "cannot make a store"; exit 0; }
 
-# overall FIELD...: the overall figures of the last JSON in $TMP/out.
+# overall WHAT [KEY]: the overall figures (or those of KEY, inner_area)
+# of the JSON in $TMP/out.
 overall() {
 	"$PY" -c 'import json, sys
 d = json.load(open(sys.argv[1]))
-o = d["overall"]
+o = d[sys.argv[3] if len(sys.argv) > 3 else "overall"]
 print("%-28s %6.3f %6.3f %6.3f %7.2f %6.1f %7.4f %+6.0f" % (sys.argv[2],
     o["coherence"], o["null"]["mean"], o["null"]["sd"], o["z"],
     o["percentile"], o["p"], o["lag_ms"] if o["lag_ms"] is not None
-    else float("nan")))' "$TMP/out" "$1"
+    else float("nan")))' "$TMP/out" "$@"
 }
 header() {
 	printf '%-28s %6s %6s %6s %7s %6s %7s %6s\n' "$1" COH NULL SD Z PCT P LAG
@@ -41,7 +42,7 @@ if [ -f "$MAT" ] && "$AVANIM" -d "$DB" import mat "$MAT" --name mp5 >/dev/null; 
 	header "mp5/train (c0 envelope)"
 	s=$(date +%s.%N)
 	"$AVANIM" -d "$DB" eval --sync --on mp5/train --json >"$TMP/out" &&
-		overall "recorded lips"
+		overall "recorded lips" && overall "recorded, inner-lip area" inner_area
 	e=$(date +%s.%N)
 	"$AVANIM" -d "$DB" eval --sync --neutral --on mp5/train --json >"$TMP/out" &&
 		overall "always neutral"
@@ -90,12 +91,14 @@ else
 fi
 header "LibriVox, 5 sentences (RMS)"
 "$AVANIM" -d "$DB" eval --sync lv/text --on lv/text --json >"$TMP/out" &&
-	overall "phonetic with --text"
+	overall "phonetic with --text" &&
+	overall "  inner-lip area" inner_area
 "$AVANIM" -d "$DB" eval --sync lv/sound --on lv/text --json >"$TMP/out" &&
-	overall "phonetic, sound alone"
+	overall "phonetic, sound alone" &&
+	overall "  inner-lip area" inner_area
 if [ $have_demo -eq 1 ]; then
 	"$AVANIM" -d "$DB" eval --sync demo --on lv/text --json >"$TMP/out" &&
-		overall "demo network"
+		overall "demo network" && overall "  inner-lip area" inner_area
 	"$AVANIM" -d "$DB" eval --sync --track "$TMP/shuffled.csv" --on lv/text \
 	    --json >"$TMP/out" && overall "demo network, shuffled"
 fi

@@ -11,6 +11,9 @@
 #include <string.h>
 
 #include "libload.h"
+#include "mesh.h"
+#include "mouth.h"
+#include "rig.h"
 
 static const double TWO_PI = 6.283185307179586476925;
 
@@ -152,6 +155,16 @@ spectra_add(struct spectra *to, const struct spectra *from, size_t nb)
 	to->segments += from->segments;
 }
 
+/* Whether v[0 .. len) moves at all. */
+static int
+moves(const double *v, size_t len)
+{
+	for (size_t i = 1; i < len; i++)
+		if (v[i] != v[0])
+			return 1;
+	return 0;
+}
+
 /* The windowed, mean-removed segment v[0 .. len) (len <= nseg, the rest
  * zero) through the FFT. */
 static void
@@ -162,6 +175,9 @@ welch_transform(struct welch *w, const double *v, size_t len)
 	for (size_t i = 0; i < len; i++)
 		mean += v[i];
 	mean /= (double)len;
+	/* a constant is exactly its mean: no rounding left to cohere */
+	if (!moves(v, len))
+		mean = v[0];
 	for (size_t i = 0; i < w->nseg; i++)
 		w->in[i] = i < len ? (v[i] - mean) * w->win[i] : 0;
 	fftw_execute(w->plan);
@@ -229,16 +245,6 @@ spectra_coherence(const struct spectra *s, size_t nb)
 	return sum / (double)nb;
 }
 
-/* Whether v[0 .. len) moves at all. */
-static int
-moves(const double *v, size_t len)
-{
-	for (size_t i = 1; i < len; i++)
-		if (v[i] != v[0])
-			return 1;
-	return 0;
-}
-
 /* Cross-correlation sums over lags -maxlag .. maxlag: num[l] the sum of
  * co-deviations, cnt[l] the pairs, and the sums of squares. */
 struct xcorr {
@@ -260,6 +266,10 @@ xcorr_add(struct xcorr *c, const double *x, const double *y, size_t len)
 	}
 	mx /= (double)len;
 	my /= (double)len;
+	if (!moves(x, len))
+		mx = x[0];
+	if (!moves(y, len))
+		my = y[0];
 	for (size_t t = 0; t < len; t++) {
 		c->sxx += (x[t] - mx) * (x[t] - mx);
 		c->syy += (y[t] - my) * (y[t] - my);
@@ -654,4 +664,63 @@ sync_envelope(const struct featureset *fs, double *out, const char **what,
 		out[t] = MATRIX_AT(&fs->audio, t, (size_t)fe.own);
 	*what = "c0";
 	return 0;
+}
+
+int
+sync_inner_area(const struct matrix *track, double *out, struct averr *err)
+{
+	struct mesh m;
+	struct rig rig;
+	double *xy;
+	int rc = -1;
+
+	memset(&m, 0, sizeof m);
+	rig_ece417(&rig);
+	rig.scale = MOUTH_SCALE;
+	if (track->cols != RIG_PARAMS)
+		return averr_set(err, "a track has %d values a frame, not %d",
+		    (int)track->cols, RIG_PARAMS);
+	if (mouth_mesh(&m, err) != 0)
+		goto out;
+	if (rig_check_mesh(&rig, &m, "the drawn mouth", err) != 0)
+		goto out;
+	if ((xy = malloc((size_t)m.nverts * 2 * sizeof *xy)) == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	for (size_t t = 0; t < track->rows; t++) {
+		double a = 0;
+
+		rig_deform(&rig, m.xy, m.nverts, &track->data[t * RIG_PARAMS],
+		    xy);
+		/* the shoelace formula round the contour; its sign is the
+		 * contour's direction in image coordinates (y down) */
+		for (int k = 0; k < rig.ninner; k++) {
+			int u = rig.inner[k], v = rig.inner[(k + 1) % rig.ninner];
+
+			a += xy[2 * u] * xy[2 * v + 1] - xy[2 * v] * xy[2 * u + 1];
+		}
+		out[t] = a;
+	}
+	/* orient so that opening is positive: the sign of a mouth open by
+	 * 5 px (the neutral one may be closed, of no area) */
+	{
+		double open[RIG_PARAMS] = { 0, 0, 5 }, a0 = 0, sign;
+
+		rig_deform(&rig, m.xy, m.nverts, open, xy);
+		for (int k = 0; k < rig.ninner; k++) {
+			int u = rig.inner[k], v = rig.inner[(k + 1) % rig.ninner];
+
+			a0 += xy[2 * u] * xy[2 * v + 1] - xy[2 * v] * xy[2 * u + 1];
+		}
+		sign = a0 < 0 ? -1 : 1;
+		for (size_t t = 0; t < track->rows; t++)
+			out[t] = fmax(0, sign * out[t] / 2);
+	}
+	free(xy);
+	rc = 0;
+out:
+	mesh_free(&m);
+	rig_free(&rig);
+	return rc;
 }

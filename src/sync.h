@@ -89,4 +89,14 @@ void sync_shift(const double *sound, size_t n, double shift, double *out);
 int sync_envelope(const struct featureset *fs, double *out,
     const char **what, struct averr *err);
 
+/*
+ * The area of the mouth opening for each frame of track (frames x 3,
+ * w, h1, h2 in pixels of the data's face) into out (track->rows values,
+ * square pixels): the track moves the demo's drawn mouth (its mesh, the
+ * course's rig at the drawn mouth's scale), and the area is that of the
+ * polygon of its inner-lip contour, 0 where the lips close or cross.
+ */
+int sync_inner_area(const struct matrix *track, double *out,
+    struct averr *err);
+
 #endif

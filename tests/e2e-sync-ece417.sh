@@ -23,6 +23,11 @@ pct=$(overall percentile) lag=$(overall lag_ms)
 awk -v x="$pct" 'BEGIN { exit !(x > 99) }' &&
 	pass "recorded h2: percentile $pct of its null" ||
 	fail "recorded h2: percentile $pct, expected above 99"
+apct=$("$PY" -c 'import json, sys
+print(json.load(open(sys.argv[1]))["inner_area"]["percentile"])' "$TMP/out")
+awk -v x="$apct" 'BEGIN { exit !(x > 99) }' &&
+	pass "recorded inner-lip area: percentile $apct of its null" ||
+	fail "recorded inner-lip area: percentile $apct, expected above 99"
 # The man page quotes the lag, rounded to 10 ms, with its sign.
 quoted=$(sed -n 's/.*the recorded lips of mp5\/train: a lag of \([-+][0-9]*\) ms.*/\1/p' \
     "$top_srcdir/man/avanim-eval.1")

@@ -146,14 +146,21 @@ test_still_mouth_is_at_null(void **state)
 	(void)state;
 	make_envelope(e, N, 3);
 	make_spans(s);
-	memset(m, 0, sizeof m);
 	sync_opts_default(&o, FPS);
-	assert_int_equal(sync_measure(m, e, N, s, NUTT, &o, &r, &err), 0);
-	assert_true(r.overall.coherence == 0);
-	assert_true(r.overall.percentile == 50);
-	assert_true(r.overall.p == 1);
-	assert_true(r.overall.z == 0);
-	sync_result_free(&r);
+	/* still at 0, and still at a value whose mean does not round to
+	 * itself */
+	for (int k = 0; k < 2; k++) {
+		for (size_t t = 0; t < N; t++)
+			m[t] = k == 0 ? 0 : 1234.5678;
+		assert_int_equal(sync_measure(m, e, N, s, NUTT, &o, &r, &err),
+		    0);
+		assert_true(r.overall.coherence == 0);
+		assert_true(r.overall.percentile == 50);
+		assert_true(r.overall.p == 1);
+		assert_true(r.overall.z == 0);
+		assert_true(isnan(r.overall.lag_ms));
+		sync_result_free(&r);
+	}
 }
 
 /* Delaying the sound by 100, 200 and 300 ms moves the lag by as much,
@@ -215,6 +222,28 @@ test_shift_interpolates(void **state)
 	assert_true(out[0] == 1 && out[3] == 4 && out[4] == 4);
 }
 
+/* The inner-lip area grows with the jaw's opening and is never
+ * negative. */
+static void
+test_inner_area(void **state)
+{
+	struct matrix t;
+	struct averr err;
+	double a[5];
+
+	(void)state;
+	assert_int_equal(matrix_init(&t, 5, 3, &err), 0);
+	for (int i = 0; i < 5; i++)
+		MATRIX_AT(&t, i, 2) = -4 + 4.0 * i;	/* h2 -4 .. 12 */
+	assert_int_equal(sync_inner_area(&t, a, &err), 0);
+	for (int i = 0; i < 5; i++)
+		assert_true(a[i] >= 0);
+	for (int i = 2; i < 5; i++)
+		assert_true(a[i] > a[i - 1]);
+	assert_true(a[4] > 100);	/* square pixels of the drawn mouth */
+	matrix_free(&t);
+}
+
 int
 main(void)
 {
@@ -225,6 +254,7 @@ main(void)
 		cmocka_unit_test(test_shift_reported_back),
 		cmocka_unit_test(test_refuses_short),
 		cmocka_unit_test(test_shift_interpolates),
+		cmocka_unit_test(test_inner_area),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
