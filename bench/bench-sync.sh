@@ -27,10 +27,10 @@ overall() {
 	"$PY" -c 'import json, sys
 d = json.load(open(sys.argv[1]))
 o = d[sys.argv[3] if len(sys.argv) > 3 else "overall"]
-print("%-28s %6.3f %6.3f %6.3f %7.2f %6.1f %7.4f %+6.0f" % (sys.argv[2],
+lag = "%+6.0f" % o["lag_ms"] if o["lag_ms"] is not None else "     -"
+print("%-28s %6.3f %6.3f %6.3f %7.2f %6.1f %7.4f %s" % (sys.argv[2],
     o["coherence"], o["null"]["mean"], o["null"]["sd"], o["z"],
-    o["percentile"], o["p"], o["lag_ms"] if o["lag_ms"] is not None
-    else float("nan")))' "$TMP/out" "$@"
+    o["percentile"], o["p"], lag))' "$TMP/out" "$@"
 }
 header() {
 	printf '%-28s %6s %6s %6s %7s %6s %7s %6s\n' "$1" COH NULL SD Z PCT P LAG
