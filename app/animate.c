@@ -232,6 +232,14 @@ job_free(struct animate_job *j)
 	store_close(j->st);
 }
 
+/* Whether a score is no better than chance: under the 95th percentile
+ * of its null. */
+static int
+at_null(const struct sync_eval *e)
+{
+	return !(e->r.overall.percentile >= 95);
+}
+
 /* Append to res->why. */
 static void
 why_add(struct animate_result *res, const char *sep, const char *name,
@@ -240,7 +248,8 @@ why_add(struct animate_result *res, const char *sep, const char *name,
 	size_t used = strlen(res->why);
 
 	snprintf(res->why + used, sizeof res->why - used, "%s%.200s %.3f, "
-	    "%.1f", sep, name, e->r.overall.coherence, e->r.overall.z);
+	    "%.1f%s", sep, name, e->r.overall.coherence, e->r.overall.z,
+	    at_null(e) ? " (at its null)" : "");
 }
 
 /* Whether a scores above b (as compare --sync ranks). */
@@ -255,6 +264,7 @@ auto_better(const struct sync_eval *a, const struct sync_eval *b)
 /* --model auto: the phonetic track of the take, then each finished run
  * whose front end is the sound's, scored by its sync with the take's
  * own sound; the best is kept, and res->why says what each scored. A
+ * run must score above the 95th percentile of its null to be taken. A
  * take too short to score keeps the phonetic track and says so. */
 static int
 auto_track(const struct animate_opts *o, struct animate_job *j,
@@ -299,7 +309,9 @@ auto_track(const struct animate_opts *o, struct animate_job *j,
 		}
 		model_free(&m);
 		why_add(res, "; ", runs[k].name, &e);
-		if (auto_better(&e, &best)) {
+		/* a run in no better sync than chance is not taken over the
+		 * phonetic track, whatever its coherence */
+		if (!at_null(&e) && auto_better(&e, &best)) {
 			sync_eval_free(&best);
 			best = e;
 			matrix_free(&j->track);
@@ -313,13 +325,14 @@ auto_track(const struct animate_opts *o, struct animate_job *j,
 		}
 	}
 	store_run_list_free(runs, nr);
-	sync_eval_free(&best);
 	{
 		size_t used = strlen(res->why);
 
-		snprintf(res->why + used, sizeof res->why - used, "; %.200s "
-		    "scores best", res->model);
+		snprintf(res->why + used, sizeof res->why - used, at_null(&best) ?
+		    "; %.200s kept: nothing scores above its null" :
+		    "; %.200s scores best", res->model);
 	}
+	sync_eval_free(&best);
 	if (strcmp(res->model, ANIMATE_PHONETIC) == 0)
 		snprintf(res->track, sizeof res->track, "phonetic track of "
 		    "%s%s", o->files[0], o->nfiles > 1 ? " and the rest" : "");

@@ -180,7 +180,7 @@ if grep -q "PocketSphinx\|pocketsphinx" "$TMP/err"; then
 	finish
 fi
 expect_rc 0 "animate --model auto without runs"
-expect_out '^model +auto: by sync with the take \(coherence, z\): phonetic [0-9.]+, [-0-9.]+; phonetic scores best$' \
+expect_out '^model +auto: by sync with the take \(coherence, z\): phonetic [0-9.]+, [-0-9.]+( \(at its null\))?; phonetic (scores best|kept: nothing scores above its null)$' \
     "without runs it takes the phonetic track and says so"
 av import wav "$TMP/take.wav" --name takev --visual "$TMP/same.csv"
 expect_rc 0 "import the take with the track in time with it"
