@@ -42,7 +42,8 @@ const struct cmd_entry cmd_eval_entry = {
 	    "--sync [RUN | SET | --track FILE | --neutral] --on SET "
 	    "[--shift MS] [--new] [--json]",
 	.summary = "Measure a run on a set, per dimension and per digit, and "
-	    "store the evaluation.",
+	    "store the evaluation; with --sync, how well any mouth track fits "
+	    "the set's sound.",
 	.options = eval_options,
 	.exec = cmd_eval_exec,
 };
