@@ -268,6 +268,13 @@ SH_TESTS += tests/e2e-phonetic.sh
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-cues
 endif
+# --- sync score tests ---
+libavcore_a_SOURCES += src/sync.c src/sync.h
+libavapp_a_SOURCES += app/synceval.c app/synceval.h
+SH_TESTS += tests/e2e-sync.sh tests/e2e-sync-ece417.sh tests/e2e-tui-sync.sh
+if HAVE_CMOCKA
+check_PROGRAMS += tests/test-sync
+endif
 FUZZ_SOURCES = tests/fuzz/fuzz.h tests/fuzz/fuzz-csv.c tests/fuzz/fuzz-mesh.c \
 	tests/fuzz/fuzz-image.c tests/fuzz/fuzz-matfile.c tests/fuzz/fuzz-rig.c \
 	tests/fuzz/fuzz-weights.c
@@ -304,7 +311,7 @@ bench: all
 EXTRA_DIST += bench/run bench/bench-demo.sh bench/bench-tui.sh \
 	bench/bench-cv.sh bench/bench-warp.sh bench/bench-warp-peers.py \
 	bench/bench-speed.sh bench/bench-choose.sh bench/bench-frontend.sh \
-	bench/bench-phonetic.sh
+	bench/bench-phonetic.sh bench/bench-sync.sh
 # The warp benchmark's program (make bench runs it, not make check).
 noinst_PROGRAMS += bench/bench-warp
 bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)
