@@ -94,6 +94,9 @@ libavapp_a_SOURCES = \
 	app/export.c app/export.h app/look-opts.c app/look-opts.h
 # --- phonetic track and animate operations ---
 libavapp_a_SOURCES += app/animate.c app/animate.h
+# --- faces, run tracks and renders for the commands and the workbench ---
+libavapp_a_SOURCES += app/face-load.c app/face-load.h \
+	app/render-job.c app/render-job.h
 
 libavtui_a_CFLAGS = $(BASE_CFLAGS) $(CURSES_CFLAGS)
 libavtui_a_SOURCES = tui/tui.h
@@ -101,7 +104,7 @@ libavtui_a_SOURCES = tui/tui.h
 libavtui_a_SOURCES += tui/workbench.c tui/workbench.h tui/keys.c tui/keys.h \
 	tui/colour.c tui/colour.h tui/draw.c tui/draw.h tui/list.c tui/list.h \
 	tui/screen-data.c tui/screen-runs.c tui/screen-eval.c \
-	tui/screen-preview.c tui/screen-export.c tui/track.c tui/track.h \
+	tui/screen-preview.c tui/screen-export.c \
 	tui/screen-face.c
 
 # --- the program ---
@@ -203,6 +206,7 @@ endif
 SH_TESTS += tests/e2e-render.sh
 # --- face tests ---
 SH_TESTS += tests/e2e-face.sh tests/e2e-face-ece417.sh tests/e2e-tui-face.sh
+SH_TESTS += tests/e2e-face-scale.sh
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-rig tests/test-warp
 # The same tests on the plain C warp that machines without AVX2 use.

@@ -12,17 +12,14 @@
 #include "cues.h"
 #include "export.h"
 #include "face.h"
+#include "face-load.h"
 #include "featureset.h"
 #include "import.h"
 #include "look-opts.h"
-#include "model.h"
-#include "mouth.h"
-#include "predict.h"
 #include "rig.h"
+#include "run.h"
 #include "store.h"
 #include "store-export.h"
-#include "store-face.h"
-#include "store-run.h"
 #include "store-set.h"
 
 /* The sound, its features and what is made from them. */
@@ -95,48 +92,13 @@ sound_set(const struct animate_opts *o, struct animate_job *j, int phonetic,
 	    NULL, err);
 }
 
-/* The track the named run predicts from the sound. */
-static int
-predicted(struct animate_job *j, const char *run, struct averr *err)
-{
-	struct model m;
-	struct run_info info;
-	int rc = -1;
-
-	model_init(&m);
-	memset(&info, 0, sizeof info);
-	if (store_run_get(j->st, run, &info, err) == 0 &&
-	    store_run_model(j->st, run, &m, err) == 0 &&
-	    predict_track(&m, &j->fs, &j->track, err) == 0) {
-		j->run_id = info.id;
-		rc = 0;
-	}
-	store_run_free(&info);
-	model_free(&m);
-	return rc;
-}
-
-/* The face: the store's, or the demo's drawn mouth. */
+/* The face named, or the demo's drawn mouth, with its rig and scale. */
 static int
 load_face(const struct animate_opts *o, struct animate_job *j,
     struct averr *err)
 {
-	char what[300];
-
-	if (o->face != NULL) {
-		if (store_face_get(j->st, o->face, &j->face, err) != 0)
-			return -1;
-	} else {
-		if (mouth_draw(&j->face.image, err) != 0 ||
-		    mouth_mesh(&j->face.mesh, err) != 0)
-			return -1;
-		j->face.name = strdup("demo-mouth (drawn)");
-		j->face.rig = strdup("ece417");
-		if (j->face.name == NULL || j->face.rig == NULL)
-			return averr_set(err, "out of memory");
-	}
-	snprintf(what, sizeof what, "face '%s'", j->face.name);
-	return face_rig(&j->face, what, &j->rig, err);
+	return app_face_load(j->st, o->face, o->scale, &j->face, &j->rig,
+	    err);
 }
 
 /* The files one after the other, each to its whole frames at fps, in
@@ -258,7 +220,9 @@ make_track(const struct animate_opts *o, struct animate_job *j,
 	if (o->text != NULL || o->text_file != NULL)
 		return averr_set(err, "a transcript is for --model phonetic; "
 		    "the run '%s' predicts from the sound alone", res->model);
-	if (sound_set(o, j, 0, err) != 0 || predicted(j, res->model, err) != 0)
+	if (sound_set(o, j, 0, err) != 0 || app_run_track(j->st, res->model,
+	    &j->fs, &j->track, &j->run_id, res->note, sizeof res->note,
+	    err) != 0)
 		return -1;
 	snprintf(res->track, sizeof res->track, "%s on %s%s", res->model,
 	    o->files[0], o->nfiles > 1 ? " and the rest" : "");
@@ -299,8 +263,10 @@ make_output(const struct animate_opts *o, struct animate_job *j,
 	r.run_id = j->run_id;
 	r.set_id = j->fs.id;
 	r.track_what = res->track;
-	if (app_render_export(j->st, &r, &made, err) != 0)
+	if (app_render_export(j->st, &r, &made, err) != 0) {
+		free(made.bad);
 		return -1;
+	}
 	res->export_id = made.e.id;
 	res->frames = made.res.frames;
 	res->width = made.res.width;
@@ -308,6 +274,8 @@ make_output(const struct animate_opts *o, struct animate_job *j,
 	snprintf(res->format, sizeof res->format, "%s", made.e.format);
 	snprintf(res->path, sizeof res->path, "%s", made.res.path);
 	snprintf(res->sheet, sizeof res->sheet, "%s", made.res.sheet);
+	res->bad = made.bad;
+	res->nbad = made.nbad;
 	return 0;
 }
 

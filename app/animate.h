@@ -8,6 +8,7 @@
 #include "progress.h"
 #include "render.h"
 #include "look-opts.h"
+#include "run.h"
 
 /* The model name that asks for the phonetic track itself. */
 #define ANIMATE_PHONETIC "phonetic"
@@ -38,6 +39,7 @@ struct animate_opts {
 	enum render_format format;
 	int cues;
 	int sheet;
+	double scale;		/* the rig's scale (fScale); 0: the face's */
 	struct look_args look;
 	progress_fn progress;	/* may be NULL; stages "phones", "render" */
 	void *progress_ctx;
@@ -56,6 +58,12 @@ struct animate_result {
 	char path[4096];	/* the video, frames folder or cues.json */
 	char sheet[4096];	/* or "" */
 	char format[8];
+	char note[RUN_WHY_MAX + 256];	/* what a stopped run's users say
+					 * (run_load_model), or "" */
+	int *bad;		/* the frames that flip or collapse a
+				 * triangle, malloc'd (free it, also on
+				 * failure), NULL when none */
+	size_t nbad;
 };
 
 /*

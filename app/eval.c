@@ -11,6 +11,7 @@
 #include "json.h"
 #include "predict.h"
 #include "run.h"
+#include "store-set.h"
 #include "store-eval.h"
 #include "store-run.h"
 #include "utterance.h"
@@ -24,28 +25,38 @@ eval_check_set(const struct featureset *fs, struct averr *err)
 	return 0;
 }
 
+/* The metrics of track against fs's own on fs's non-silent frames,
+ * added to m and also (when not NULL). */
+static int
+eval_track_on_set(const struct matrix *track, const struct featureset *fs,
+    struct metrics *m, struct metrics *also, struct averr *err)
+{
+	unsigned char *speech;
+	int rc;
+
+	if (utterance_speech_mask(fs, &speech, err) != 0)
+		return -1;
+	rc = metrics_add(m, &fs->visual, track, speech, fs->segs, fs->nsegs,
+	    err);
+	if (rc == 0 && also != NULL)
+		rc = metrics_add(also, &fs->visual, track, speech, fs->segs,
+		    fs->nsegs, err);
+	free(speech);
+	return rc;
+}
+
 int
 eval_model_on_set(const struct model *model, const struct featureset *fs,
     struct metrics *m, struct metrics *also, struct averr *err)
 {
 	struct matrix track;
-	unsigned char *speech;
 	int rc;
 
 	if (eval_check_set(fs, err) != 0)
 		return -1;
 	if (predict_track(model, fs, &track, err) != 0)
 		return -1;
-	if (utterance_speech_mask(fs, &speech, err) != 0) {
-		matrix_free(&track);
-		return -1;
-	}
-	rc = metrics_add(m, &fs->visual, &track, speech, fs->segs, fs->nsegs,
-	    err);
-	if (rc == 0 && also != NULL)
-		rc = metrics_add(also, &fs->visual, &track, speech, fs->segs,
-		    fs->nsegs, err);
-	free(speech);
+	rc = eval_track_on_set(&track, fs, m, also, err);
 	matrix_free(&track);
 	return rc;
 }
@@ -55,21 +66,20 @@ eval_run_on_set(struct store *st, const char *run,
     const struct featureset *fs, struct metrics_result *out, char *note,
     size_t size, struct averr *err)
 {
-	struct model model;
+	struct matrix track;
 	struct metrics m;
 	int rc;
 
 	memset(out, 0, sizeof *out);
-	if (run_load_model(st, run, &model, note, size, err) != 0) {
-		model_free(&model);
+	if (eval_check_set(fs, err) != 0 ||
+	    app_run_track(st, run, fs, &track, NULL, note, size, err) != 0)
 		return -1;
-	}
 	metrics_init(&m);
-	rc = eval_model_on_set(&model, fs, &m, NULL, err);
+	rc = eval_track_on_set(&track, fs, &m, NULL, err);
 	if (rc == 0)
 		rc = metrics_finish(&m, out, err);
 	metrics_free(&m);
-	model_free(&model);
+	matrix_free(&track);
 	return rc;
 }
 
@@ -149,4 +159,40 @@ eval_doc_json(const char *run, const char *set,
 	struct eval_doc doc = { run, set, r };
 
 	return eval_json_text(write_eval, &doc);
+}
+
+int
+app_eval(const char *db_path, const struct eval_request *q,
+    struct eval_made *made, struct averr *err)
+{
+	struct store *st;
+	struct featureset fs;
+	int rc = -1;
+
+	memset(made, 0, sizeof *made);
+	if (store_open(&st, db_path, STORE_OPEN_EXISTING, err) != 0)
+		return -1;
+	featureset_init(&fs);
+	if (store_set_get(st, q->on, &fs, err) != 0 ||
+	    eval_run_on_set(st, q->run, &fs, &made->r, made->note,
+	    sizeof made->note, err) != 0)
+		goto out;
+	if ((made->json = eval_doc_json(q->run, q->on, &made->r)) == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	rc = eval_store(st, "eval", q->run, q->on, &made->r, made->json,
+	    &made->id, q->add_new ? NULL : &made->replaced, err);
+out:
+	featureset_free(&fs);
+	store_close(st);
+	return rc;
+}
+
+void
+eval_made_free(struct eval_made *made)
+{
+	free(made->json);
+	metrics_result_free(&made->r);
+	made->json = NULL;
 }

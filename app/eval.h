@@ -7,6 +7,7 @@
 #include "json.h"
 #include "metrics.h"
 #include "model.h"
+#include "run.h"
 #include "store.h"
 
 /* A JSON document made by write(j, arg) as malloc'd text (NULL when out
@@ -46,5 +47,30 @@ int eval_run_on_set(struct store *st, const char *run,
 int eval_store(struct store *st, const char *kind, const char *run,
     const char *set, const struct metrics_result *r, const char *result,
     int64_t *id, int *replaced, struct averr *err);
+
+/* What avanim eval measures. Strings are borrowed. */
+struct eval_request {
+	const char *run;	/* the run's name */
+	const char *on;		/* the set's */
+	int add_new;		/* add an evaluation rather than replace the
+				 * run's on the set */
+	int json;		/* print the JSON (the command's) */
+};
+
+/* What it measured and stored. */
+struct eval_made {
+	struct metrics_result r;
+	char *json;		/* the stored document, malloc'd */
+	int64_t id;
+	int replaced;		/* it replaced an earlier evaluation */
+	char note[RUN_WHY_MAX + 256];	/* a stopped run's warning, or "" */
+};
+
+/* Measure q->run on q->on in the store at db_path and store the
+ * evaluation (eval_run_on_set, eval_store). Free made with
+ * eval_made_free, also on failure. */
+int app_eval(const char *db_path, const struct eval_request *q,
+    struct eval_made *made, struct averr *err);
+void eval_made_free(struct eval_made *made);
 
 #endif

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "cues.h"
+#include "face-load.h"
 #include "outfile.h"
 
 /*
@@ -133,6 +134,7 @@ make_cues(const struct app_render *r, struct outdir *dir,
 	co.out = dir;
 	co.fps = r->fps;
 	co.scale = cues_face_scale(&r->face->mesh) / r->rig->scale;
+	co.to_face = r->rig->scale;
 	co.sound = r->cues_sound;
 	co.sheet = r->sheet;
 	co.img = &r->face->image;
@@ -183,6 +185,9 @@ app_render_export(struct store *st, const struct app_render *r,
 	int rc = -1;
 
 	memset(out, 0, sizeof *out);
+	if (app_face_bad_frames(r->face, r->rig, r->track, &out->bad,
+	    &out->nbad, err) != 0)
+		return -1;
 	if (outdir_open(&dir, r->dir, err) != 0)
 		return -1;
 	if (check_folder(st, &dir, r->replace, err) != 0)

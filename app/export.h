@@ -49,11 +49,15 @@ struct app_render {
 };
 
 /* What was made: the record (its strings point into this and into the
- * request) and the render's result. */
+ * request), the render's result, and the frames that flip or collapse
+ * a triangle (app_face_bad_frames; bad is malloc'd, the caller's, NULL
+ * when none). */
 struct app_render_out {
 	struct export_record e;
 	struct render_result res;
 	char path[4096 + 16];
+	int *bad;
+	size_t nbad;
 };
 
 /*
@@ -62,6 +66,9 @@ struct app_render_out {
  * removed and their exports marked replaced). The record is begun
  * (running) in one transaction before the first file and finished in
  * another; a render that fails removes what it wrote and its record.
+ * The frames that flip or collapse a triangle are listed in out (free
+ * out->bad, also on failure); mouth cues' track.json holds the track in
+ * pixels of the face (times the rig's scale).
  */
 int app_render_export(struct store *st, const struct app_render *r,
     struct app_render_out *out, struct averr *err);

@@ -11,7 +11,9 @@
 #include <unistd.h>
 
 #include "frontend.h"
+#include "predict.h"
 #include "progress.h"
+#include "store-set.h"
 #include "train-opts.h"
 #include "vec.h"
 
@@ -245,9 +247,10 @@ run_usable(const struct run_info *r, const struct train_epoch *e,
 	return 1;
 }
 
-int
-run_load_model(struct store *st, const char *run, struct model *model,
-    char *note, size_t size, struct averr *err)
+/* run_load_model, with the run's id into *id. */
+static int
+load_model(struct store *st, const char *run, struct model *model,
+    int64_t *id, char *note, size_t size, struct averr *err)
 {
 	struct run_info r;
 	struct train_epoch *e = NULL;
@@ -273,8 +276,72 @@ run_load_model(struct store *st, const char *run, struct model *model,
 	}
 	if (why[0] != '\0' && note != NULL)
 		snprintf(note, size, "run %s %s", r.name, why);
+	*id = r.id;
 	store_run_free(&r);
 	return store_run_model(st, run, model, err);
+}
+
+int
+run_load_model(struct store *st, const char *run, struct model *model,
+    char *note, size_t size, struct averr *err)
+{
+	int64_t id;
+
+	return load_model(st, run, model, &id, note, size, err);
+}
+
+int
+app_run_track(struct store *st, const char *run,
+    const struct featureset *fs, struct matrix *track, int64_t *run_id,
+    char *note, size_t size, struct averr *err)
+{
+	struct model m;
+	int64_t id = 0;
+	int rc;
+
+	memset(track, 0, sizeof *track);
+	if (run_id != NULL)
+		*run_id = 0;
+	if (note != NULL && size > 0)
+		note[0] = '\0';
+	if (run == NULL || run[0] == '\0') {
+		if (fs->visual.rows == 0)
+			return averr_set(err, "%s has no visual track of its "
+			    "own: choose a run's prediction", fs->name);
+		return matrix_copy(track, &fs->visual, err);
+	}
+	/* A run that failed or was stopped before its networks trained is
+	 * refused; one that was stopped later says so in note. */
+	if (load_model(st, run, &m, &id, note, size, err) != 0) {
+		model_free(&m);
+		return -1;
+	}
+	rc = predict_track(&m, fs, track, err);
+	model_free(&m);
+	if (rc == 0 && run_id != NULL)
+		*run_id = id;
+	return rc;
+}
+
+int
+app_predict(const char *db_path, const char *run, const char *on,
+    struct matrix *track, char *note, size_t size, struct averr *err)
+{
+	struct store *st;
+	struct featureset fs;
+	int rc = -1;
+
+	memset(track, 0, sizeof *track);
+	if (note != NULL && size > 0)
+		note[0] = '\0';
+	if (store_open(&st, db_path, STORE_OPEN_EXISTING, err) != 0)
+		return -1;
+	featureset_init(&fs);
+	if (store_set_get(st, on, &fs, err) == 0)
+		rc = app_run_track(st, run, &fs, track, NULL, note, size, err);
+	featureset_free(&fs);
+	store_close(st);
+	return rc;
 }
 
 void

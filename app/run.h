@@ -10,6 +10,7 @@
 #include "error.h"
 #include "model.h"
 #include "featureset.h"
+#include "matrix.h"
 #include "store.h"
 #include "store-run.h"
 #include "train.h"
@@ -96,6 +97,26 @@ int run_usable(const struct run_info *r, const struct train_epoch *e,
  */
 int run_load_model(struct store *st, const char *run, struct model *model,
     char *note, size_t size, struct averr *err);
+
+/*
+ * The track (frames x 3: w, h1, h2, pixels of the data) of fs: the
+ * prediction of the stored run named run, refused as run_load_model
+ * refuses a run without usable weights, or fs's own visual track when
+ * run is NULL or "" (refused when fs has none). track is new, the
+ * caller's (matrix_free). run_id (may be NULL) gets the run's id, 0 for
+ * none; note (size bytes) "" or what a stopped run's users say
+ * (run_load_model). What predict, render, eval, animate and the
+ * workbench all use.
+ */
+int app_run_track(struct store *st, const char *run,
+    const struct featureset *fs, struct matrix *track, int64_t *run_id,
+    char *note, size_t size, struct averr *err);
+
+/* The track the stored run named run predicts for the stored set on
+ * (app_run_track), from the store at db_path: what avanim predict
+ * writes. track is new, the caller's; note as app_run_track's. */
+int app_predict(const char *db_path, const char *run, const char *on,
+    struct matrix *track, char *note, size_t size, struct averr *err);
 
 /* Print note, when it is not "", as "avanim: CMD: warning: NOTE" on
  * stderr: how the commands say they use a stopped run. */

@@ -16,7 +16,7 @@
 static int cmd_animate_exec(struct cmd_ctx *, int, char **);
 
 enum { OPT_FACE = LOOK_OPT_NEXT, OPT_MODEL, OPT_TEXT, OPT_TEXT_FILE,
-    OPT_FORMAT, OPT_NAME, OPT_REPLACE, OPT_SHEET, OPT_PS_MODEL, OPT_JSON };
+    OPT_FORMAT, OPT_NAME, OPT_REPLACE, OPT_SHEET, OPT_PS_MODEL, OPT_JSON, OPT_SCALE };
 
 static const struct optdef animate_options[] = {
 	{ "output", 'o', "DIR", "the folder to write (made when missing)" },
@@ -38,6 +38,8 @@ static const struct optdef animate_options[] = {
 	    "that name" },
 	{ "sheet", OPT_SHEET, NULL, "also write sheet.png (cues: each mouth "
 	    "shape on the face)" },
+	{ "scale", OPT_SCALE, "S", "multiply the track by S (fScale; default "
+	    "the face's own scale)" },
 	LOOK_OPTIONS,
 	{ "ps-model", OPT_PS_MODEL, "DIR", "the PocketSphinx en-us model "
 	    "(default the Debian package's)" },
@@ -50,6 +52,7 @@ const struct cmd_entry cmd_animate_entry = {
 	.usage = "SOUND... -o DIR [--face FACE] [--model RUN|phonetic] "
 	    "[--text WORDS | --text-file F]\n"
 	    "[--format mp4|png|y4m|cues] [--name SET] [--replace] [--sheet]\n"
+	    "[--scale S] "
 	    LOOK_OPTIONS_USAGE " [--ps-model DIR] [--json]",
 	.summary = "From sound files straight to a video with their sound, "
 	    "or to mouth cues.",
@@ -71,6 +74,21 @@ parse_format(const char *arg, struct animate_opts *o)
 	if (!o->cues && render_format_parse(arg, &o->format) != 0) {
 		cmd_usage(&cmd_animate_entry, "--format is mp4, png, y4m or "
 		    "cues");
+		return -1;
+	}
+	return 0;
+}
+
+/* --scale: above 0 and at most 100, as render takes it; -1 after a usage
+ * error. */
+static int
+parse_scale(const char *arg, double *out)
+{
+	if (cmd_parse_double(&cmd_animate_entry, "--scale", arg, out) != 0)
+		return -1;
+	if (*out <= 0 || *out > 100) {
+		cmd_usage(&cmd_animate_entry, "--scale must be above 0 and at "
+		    "most 100");
 		return -1;
 	}
 	return 0;
@@ -134,6 +152,7 @@ parse_args(int argc, char **argv, struct animate_args *a)
 		case OPT_PS_MODEL: a->o.ps_model = p.arg; break;
 		case OPT_JSON: a->json = 1; break;
 		case OPT_FORMAT: rc = parse_format(p.arg, &a->o); break;
+		case OPT_SCALE: rc = parse_scale(p.arg, &a->o.scale); break;
 		default: return -1;
 		}
 	}
@@ -211,6 +230,9 @@ cmd_animate_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	rc = app_animate(ctx->db_path, &a.o, &res, &err);
 	cmd_stop_end(&stop);
 	progress_bar_end(&bar);
+	run_note_print(cmd_animate_entry.name, res.note);
+	cmd_warn_bad_frames(&cmd_animate_entry, res.bad, res.nbad);
+	free(res.bad);
 	if (rc != 0)
 		return cmd_error(&cmd_animate_entry, &err);
 	print_result(&res, a.json);

@@ -7,14 +7,8 @@
 
 #include "cmd.h"
 #include "csv.h"
-#include "featureset.h"
-#include "model.h"
 #include "outfile.h"
-#include "predict.h"
 #include "run.h"
-#include "store.h"
-#include "store-run.h"
-#include "store-set.h"
 
 static int cmd_predict_exec(struct cmd_ctx *, int, char **);
 
@@ -58,13 +52,10 @@ cmd_predict_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	const struct cmd_entry *cmd = &cmd_predict_entry;
 	struct cmd_parse p;
 	const char *on = NULL, *output = NULL;
-	struct store *st;
 	struct averr err;
-	struct featureset fs;
-	struct model model;
 	char note[RUN_WHY_MAX + 256];
 	struct matrix track = { 0 };
-	int c, loaded, rc = -1;
+	int c, rc;
 
 	cmd_parse_init(&p, cmd, argc, argv);
 	while ((c = cmd_getopt(&p)) != -1) {
@@ -79,27 +70,17 @@ cmd_predict_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		return cmd_usage(cmd, "predict takes one RUN");
 	if (on == NULL)
 		return cmd_usage(cmd, "--on SET is required");
-	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, &err) != 0)
-		return cmd_error(cmd, &err);
-	featureset_init(&fs);
-	loaded = run_load_model(st, p.args[0], &model, note, sizeof note,
-	    &err) == 0;
-	if (loaded)
-		run_note_print(cmd->name, note);
-	if (loaded && store_set_get(st, on, &fs, &err) == 0 &&
-	    predict_track(&model, &fs, &track, &err) == 0) {
-		if (output == NULL) {
-			rc = csv_write(stdout, &track, "w,h1,h2");
-			if (rc != 0 || fflush(stdout) != 0)
-				rc = averr_set(&err, "cannot write the track to "
-				    "standard output");
-		} else {
-			rc = write_track(output, &track, &err);
-		}
+	rc = app_predict(ctx->db_path, p.args[0], on, &track, note,
+	    sizeof note, &err);
+	run_note_print(cmd->name, note);
+	if (rc == 0 && output == NULL) {
+		rc = csv_write(stdout, &track, "w,h1,h2");
+		if (rc != 0 || fflush(stdout) != 0)
+			rc = averr_set(&err, "cannot write the track to "
+			    "standard output");
+	} else if (rc == 0) {
+		rc = write_track(output, &track, &err);
 	}
 	matrix_free(&track);
-	model_free(&model);
-	featureset_free(&fs);
-	store_close(st);
 	return rc == 0 ? CMD_OK : cmd_error(cmd, &err);
 }

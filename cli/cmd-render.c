@@ -6,26 +6,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "audio.h"
 #include "cmd.h"
-#include "csv.h"
-#include "export.h"
-#include "face.h"
-#include "featureset.h"
 #include "json.h"
 #include "look-opts.h"
-#include "matrix.h"
-#include "model.h"
 #include "mp4.h"
-#include "predict.h"
 #include "progress.h"
-#include "render.h"
-#include "rig.h"
-#include "run.h"
-#include "store.h"
-#include "store-face.h"
-#include "store-run.h"
-#include "store-set.h"
+#include "render-job.h"
 
 static int cmd_render_exec(struct cmd_ctx *, int, char **);
 
@@ -75,35 +61,6 @@ const struct cmd_entry cmd_render_entry = {
 	.exec = cmd_render_exec,
 };
 
-/* The most runs of bad frames the warning lists one by one. */
-#define RENDER_WARN_RUNS 12
-
-struct render_args {
-	const char *run;
-	const char *on;
-	const char *track;
-	const char *face;
-	const char *dir;
-	enum render_format format;
-	int cues;			/* --format cues */
-	double scale;
-	struct look_args look;
-	double fps;
-	int has_fps;
-	const char *audio;
-	int no_audio;
-	int fit_audio;
-	int sheet;
-	int json;
-	int replace;
-};
-
-/* The sound of a video: a file of the user's or the set's own. */
-struct render_sound {
-	struct audio_signal sig;	/* n 0: none */
-	const char *what;		/* for messages */
-};
-
 /* A number above 0 and at most max for option opt; -1 after a usage
  * message. */
 static int
@@ -123,7 +80,7 @@ parse_positive(const char *opt, const char *arg, double max, double *out)
 }
 
 static int
-parse_args(int argc, char **argv, struct render_args *a)
+parse_args(int argc, char **argv, struct render_request *a)
 {
 	struct cmd_parse p;
 	const struct cmd_entry *cmd = &cmd_render_entry;
@@ -217,95 +174,6 @@ parse_args(int argc, char **argv, struct render_args *a)
 	return 0;
 }
 
-/* Read the track file: frames x 3, every value finite. */
-static int
-load_track(const char *path, struct matrix *track, struct averr *err)
-{
-	if (csv_load(path, track, NULL, err) != 0)
-		return -1;
-	if (track->cols != RIG_PARAMS) {
-		averr_set(err, "%s: %zu values a row, expected %d (w, h1, h2)",
-		    path, track->cols, RIG_PARAMS);
-		matrix_free(track);
-		return -1;
-	}
-	return 0;
-}
-
-/* "12-14, 40, 52-60" for the sorted frames, at most RENDER_WARN_RUNS
- * runs and then "...". */
-static void
-print_frame_runs(FILE *fp, const int *frames, size_t n)
-{
-	int runs = 0;
-
-	for (size_t k = 0; k < n;) {
-		size_t e = k;
-
-		while (e + 1 < n && frames[e + 1] == frames[e] + 1)
-			e++;
-		if (runs == RENDER_WARN_RUNS) {
-			fputs(", ...", fp);
-			return;
-		}
-		fprintf(fp, "%s%d", runs ? ", " : "", frames[k]);
-		if (e > k)
-			fprintf(fp, "-%d", frames[e]);
-		runs++;
-		k = e + 1;
-	}
-}
-
-/*
- * The track RUN predicts for SET, as "avanim predict" writes it, and the
- * set into fs (its utterances label the contact sheet); the run's and
- * set's ids and the set's frame rate go to the record.
- */
-static int
-load_run_track(struct store *st, const struct render_args *a,
-    struct matrix *track, struct featureset *fs, struct export_record *e,
-    struct render_sound *snd, struct averr *err)
-{
-	struct model model;
-	struct run_info run;
-	char note[RUN_WHY_MAX + 256];
-	int rc = -1;
-
-	model_init(&model);
-	memset(&run, 0, sizeof run);
-	if (store_run_get(st, a->run, &run, err) != 0 ||
-	    run_load_model(st, a->run, &model, note, sizeof note, err) != 0) {
-		store_run_free(&run);
-		model_free(&model);
-		return -1;
-	}
-	run_note_print(cmd_render_entry.name, note);
-	if (store_set_get(st, a->on, fs, err) == 0 &&
-	    predict_track(&model, fs, track, err) == 0) {
-		e->run_id = run.id;
-		e->set_id = fs->id;
-		if (!a->has_fps)
-			e->fps = fs->fps;
-		rc = 0;
-		if (a->format == RENDER_MP4 && !a->no_audio &&
-		    a->audio == NULL) {
-			rc = store_set_sound_signal(st, fs, track->rows,
-			    &snd->sig, err);
-			snd->what = "the set's sound";
-		}
-		if (rc == 0 && a->has_fps && a->fps != fs->fps &&
-		    a->format == RENDER_MP4 && !a->no_audio &&
-		    (snd->sig.n > 0 || a->audio != NULL))
-			rc = averr_set(err, "--fps %g is not the %g fps of set "
-			    "'%s': its sound would run out of step with the "
-			    "mouth; leave --fps out, or give --no-audio", a->fps,
-			    fs->fps, fs->name);
-	}
-	store_run_free(&run);
-	model_free(&model);
-	return rc;
-}
-
 static void
 print_result(const struct export_record *e, const struct render_result *res,
     const int *bad, size_t nbad, int as_json)
@@ -358,94 +226,12 @@ print_result(const struct export_record *e, const struct render_result *res,
 }
 
 static int
-render_from(struct cmd_ctx *ctx, const struct render_args *a,
-    struct matrix *track, struct render_sound *snd, struct averr *err)
-{
-	struct store *st = NULL;
-	struct face f;
-	struct featureset fs;
-	struct rig rig;
-	struct app_render r;
-	struct app_render_out made;
-	struct export_record ids;
-	struct progress_bar bar;
-	char what[512];
-	struct cmd_stop stop;
-	int *bad = NULL;
-	size_t nbad = 0;
-	int rc = -1;
-
-	face_init(&f);
-	featureset_init(&fs);
-	memset(&rig, 0, sizeof rig);
-	memset(&ids, 0, sizeof ids);
-	memset(&r, 0, sizeof r);
-	ids.fps = a->fps;
-	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, err) != 0 ||
-	    (a->run != NULL && load_run_track(st, a, track, &fs, &ids, snd,
-	    err) != 0) ||
-	    store_face_get(st, a->face, &f, err) != 0)
-		goto out;
-	snprintf(what, sizeof what, "face '%s'", f.name);
-	if (face_rig(&f, what, &rig, err) != 0)
-		goto out;
-	rig.scale = a->scale > 0 ? a->scale : f.scale;
-	if (rig_check_track(&rig, &f.mesh, track, &bad, &nbad, err) != 0)
-		goto out;
-	if (nbad > 0) {
-		fprintf(stderr, "avanim: render: warning: flipped or "
-		    "degenerate triangles in %zu frame%s: ", nbad,
-		    nbad == 1 ? "" : "s");
-		print_frame_runs(stderr, bad, nbad);
-		fputc('\n', stderr);
-	}
-	if (look_frame_opts(&a->look, &f, &rig, &r.look, err) != 0)
-		goto out;
-	if (a->run != NULL)
-		snprintf(what, sizeof what, "%s on %s", a->run, a->on);
-	r.cmd = cmd_render_entry.name;
-	r.face = &f;
-	r.rig = &rig;
-	r.track = track;
-	r.format = a->format;
-	r.cues = a->cues;
-	r.dir = a->dir;
-	r.replace = a->replace;
-	r.sheet = a->sheet;
-	r.fps = ids.fps;
-	r.sound = &snd->sig;
-	r.sound_what = snd->what;
-	r.fit_sound = a->fit_audio;
-	r.cues_sound = a->audio;
-	r.segs = fs.segs;
-	r.nsegs = fs.nsegs;
-	r.run_id = ids.run_id;
-	r.set_id = ids.set_id;
-	r.track_what = a->run != NULL ? what : a->track;
-	progress_bar_init(&bar, stderr);
-	r.progress = cmd_progress;
-	r.progress_ctx = &bar;
-	cmd_stop_begin(&stop);
-	rc = app_render_export(st, &r, &made, err);
-	cmd_stop_end(&stop);
-	progress_bar_end(&bar);
-	if (rc == 0)
-		print_result(&made.e, &made.res, bad, nbad, a->json);
-out:
-	free(bad);
-	rig_free(&rig);
-	featureset_free(&fs);
-	face_free(&f);
-	store_close(st);
-	return rc;
-}
-
-static int
 cmd_render_exec(struct cmd_ctx *ctx, int argc, char **argv)
 {
-	struct render_args a;
-	struct matrix track = { 0, 0, NULL };
-	struct render_sound snd;
+	struct render_request a;
+	struct render_made made;
+	struct progress_bar bar;
+	struct cmd_stop stop;
 	struct averr err;
 	char ffmpeg[4096];
 	int rc;
@@ -455,18 +241,20 @@ cmd_render_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	if (a.format == RENDER_MP4 &&
 	    mp4_find_ffmpeg(ffmpeg, sizeof ffmpeg, &err) != 0)
 		return cmd_error(&cmd_render_entry, &err);
-	memset(&snd, 0, sizeof snd);
-	snd.what = a.audio;
-	if (a.audio != NULL && audio_load(a.audio, &snd.sig, &err) != 0)
-		return cmd_error(&cmd_render_entry, &err);
-	if (a.track != NULL && load_track(a.track, &track, &err) != 0) {
-		audio_signal_free(&snd.sig);
-		return cmd_error(&cmd_render_entry, &err);
-	}
 	/* A dead ffmpeg must make a write fail, not kill avanim. */
 	signal(SIGPIPE, SIG_IGN);
-	rc = render_from(ctx, &a, &track, &snd, &err);
-	audio_signal_free(&snd.sig);
-	matrix_free(&track);
+	progress_bar_init(&bar, stderr);
+	a.progress = cmd_progress;
+	a.progress_ctx = &bar;
+	cmd_stop_begin(&stop);
+	rc = app_render(ctx->db_path, &a, &made, &err);
+	cmd_stop_end(&stop);
+	progress_bar_end(&bar);
+	run_note_print(cmd_render_entry.name, made.note);
+	cmd_warn_bad_frames(&cmd_render_entry, made.out.bad, made.out.nbad);
+	if (rc == 0)
+		print_result(&made.out.e, &made.out.res, made.out.bad,
+		    made.out.nbad, a.json);
+	free(made.out.bad);
 	return rc == 0 ? CMD_OK : cmd_error(&cmd_render_entry, &err);
 }

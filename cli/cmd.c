@@ -343,6 +343,36 @@ cmd_parse_long(const struct cmd_entry *cmd, const char *opt, const char *arg,
 	return 0;
 }
 
+/* The most runs of bad frames the warning lists one by one. */
+#define BAD_FRAME_RUNS 12
+
+void
+cmd_warn_bad_frames(const struct cmd_entry *cmd, const int *frames, size_t n)
+{
+	int runs = 0;
+
+	if (n == 0)
+		return;
+	fprintf(stderr, "avanim: %s: warning: flipped or degenerate "
+	    "triangles in %zu frame%s: ", cmd->name, n, n == 1 ? "" : "s");
+	for (size_t k = 0; k < n;) {
+		size_t e = k;
+
+		while (e + 1 < n && frames[e + 1] == frames[e] + 1)
+			e++;
+		if (runs == BAD_FRAME_RUNS) {
+			fputs(", ...", stderr);
+			break;
+		}
+		fprintf(stderr, "%s%d", runs ? ", " : "", frames[k]);
+		if (e > k)
+			fprintf(stderr, "-%d", frames[e]);
+		runs++;
+		k = e + 1;
+	}
+	fputc('\n', stderr);
+}
+
 /* The signal that asked the command to stop: the one piece of state of
  * the process the signal handler may touch. */
 static volatile sig_atomic_t stop_signal;

@@ -133,6 +133,12 @@ pid_t cmd_wait_child(const struct cmd_stop *s, int *status, int stop_wakes);
  * signal came (cmd_stopped). */
 int cmd_progress(void *bar, double done, double total, const char *what);
 
+/* When n > 0, one line on stderr: "avanim: CMD: warning: flipped or
+ * degenerate triangles in N frames: 12-14, 40, ..." (frames 0-based,
+ * sorted; the first 12 runs). */
+void cmd_warn_bad_frames(const struct cmd_entry *cmd, const int *frames,
+    size_t n);
+
 /* Parse a number option; on failure print a usage error and return -1. */
 int cmd_parse_double(const struct cmd_entry *cmd, const char *opt,
     const char *arg, double *out);

@@ -168,7 +168,7 @@ write_json(struct outdir *out, const struct cue *c, size_t n, double duration,
 
 static int
 write_track_json(struct outdir *out, const struct matrix *track, double fps,
-    double scale, struct averr *err)
+    double scale, double to_face, struct averr *err)
 {
 	char *buf = NULL;
 	size_t size = 0;
@@ -176,13 +176,17 @@ write_track_json(struct outdir *out, const struct matrix *track, double fps,
 
 	if (fp == NULL)
 		return averr_set(err, "out of memory");
+	/* face_scale tells a reader how to go back to the data's pixels,
+	 * which render --track takes: divide by it. */
 	fprintf(fp, "{\n  \"fps\": %.17g,\n  \"scale\": %.17g,\n  \"units\": "
-	    "\"pixels of the face\",\n  \"frames\": [\n", fps, scale);
+	    "\"pixels of the face\",\n  \"face_scale\": %.17g,\n  "
+	    "\"frames\": [\n", fps, scale * to_face, to_face);
 	for (size_t t = 0; t < track->rows; t++)
 		fprintf(fp, "    { \"t\": %.4f, \"w\": %.4f, \"h1\": %.4f, "
 		    "\"h2\": %.4f, \"shape\": \"%c\" }%s\n",
-		    ((double)t + 0.5) / fps, MATRIX_AT(track, t, 0),
-		    MATRIX_AT(track, t, 1), MATRIX_AT(track, t, 2),
+		    ((double)t + 0.5) / fps, to_face * MATRIX_AT(track, t, 0),
+		    to_face * MATRIX_AT(track, t, 1),
+		    to_face * MATRIX_AT(track, t, 2),
 		    cues_shape(&MATRIX_AT(track, t, 0), scale),
 		    t + 1 < track->rows ? "," : "");
 	fputs("  ]\n}\n", fp);
@@ -191,7 +195,7 @@ write_track_json(struct outdir *out, const struct matrix *track, double fps,
 
 int
 cues_write(struct outdir *out, const struct matrix *track, double fps,
-    double scale, const char *sound, struct averr *err)
+    double scale, double to_face, const char *sound, struct averr *err)
 {
 	struct cue *c;
 	size_t n;
@@ -204,7 +208,7 @@ cues_write(struct outdir *out, const struct matrix *track, double fps,
 	if (rc == 0)
 		rc = write_json(out, c, n, duration, sound, err);
 	if (rc == 0)
-		rc = write_track_json(out, track, fps, scale, err);
+		rc = write_track_json(out, track, fps, scale, to_face, err);
 	free(c);
 	return rc;
 }
@@ -259,7 +263,8 @@ cues_export(const struct matrix *track, const struct cues_export_opts *o,
 	sheet[0] = '\0';
 	if (snprintf(path, 4096, "%s/cues.json", o->out->path) >= 4096)
 		return averr_set(err, "%s: path too long", o->out->path);
-	if (cues_write(o->out, track, o->fps, o->scale, o->sound, err) != 0)
+	if (cues_write(o->out, track, o->fps, o->scale, o->to_face > 0 ?
+	    o->to_face : 1, o->sound, err) != 0)
 		return -1;
 	if (!o->sheet)
 		return 0;

@@ -69,11 +69,12 @@ int cues_from_track(const struct matrix *track, double fps, double scale,
  * (Rhubarb's JSON: metadata.soundFile and metadata.duration, and
  * mouthCues, each with start, end and value), and track.json (the
  * continuous track: fps, scale, and frames with time t at the frame's
- * middle, w, h1, h2). sound names the sound file in the metadata (may be
- * NULL). Each file is whole or not there (outdir_write_all).
+ * middle, w, h1, h2, in pixels of the face: the track's times to_face,
+ * the scale to match). sound names the sound file in the metadata (may
+ * be NULL). Each file is whole or not there (outdir_write_all).
  */
 int cues_write(struct outdir *out, const struct matrix *track, double fps,
-    double scale, const char *sound, struct averr *err);
+    double scale, double to_face, const char *sound, struct averr *err);
 
 /*
  * The sheet of the shapes: each shape of cue_shapes on the face (image
@@ -90,6 +91,9 @@ struct cues_export_opts {
 	struct outdir *out;		/* the output folder, open */
 	double fps;
 	double scale;			/* cues_face_scale / the rig's scale */
+	double to_face;			/* track.json: the track times this
+					 * is in pixels of the face (the
+					 * rig's scale; 0 for 1) */
 	const char *sound;		/* named in cues.json, or NULL */
 	int sheet;			/* also sheet.png of the shapes */
 	const struct image *img;	/* the face, for the sheet */

@@ -23,7 +23,6 @@
 #include "store-export.h"
 #include "store-face.h"
 #include "store-set.h"
-#include "track.h"
 #include "workbench.h"
 
 enum {
@@ -183,7 +182,7 @@ write_track(struct tui *t, char *path, size_t n)
 	snprintf(path, n, "%s/track.csv", x.out);
 	featureset_init(&fs);
 	if (store_set_get(t->st, t->sel.set, &fs, &err) != 0 ||
-	    track_of(t->st, t->sel.run, &fs, &track, note, sizeof note,
+	    app_run_track(t->st, t->sel.run, &fs, &track, NULL, note, sizeof note,
 	    &err) != 0) {
 		featureset_free(&fs);
 		tui_error(t, "%s", err.msg);

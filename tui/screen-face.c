@@ -10,6 +10,7 @@
 
 #include "colour.h"
 #include "draw.h"
+#include "face-load.h"
 #include "face.h"
 #include "frame.h"
 #include "keys.h"
@@ -122,19 +123,13 @@ load(struct tui *t, int k)
 	fv.bad_tri = -1;
 	fv.edited = 0;
 	memset(fv.vis, 0, sizeof fv.vis);
-	memset(&fv.rig, 0, sizeof fv.rig);
-	if (store_face_get(t->st, fv.faces.v[k], &fv.fc, &err) != 0) {
-		tui_error(t, "%s", err.msg);
-		return;
-	}
-	if (face_rig(&fv.fc, fv.fc.name, &fv.rig, &err) != 0 ||
-	    mesh_copy(&fv.mesh, &fv.fc.mesh, &err) != 0) {
+	if (app_face_load(t->st, fv.faces.v[k], 0, &fv.fc, &fv.rig,
+	    &err) != 0 || mesh_copy(&fv.mesh, &fv.fc.mesh, &err) != 0) {
 		rig_free(&fv.rig);
 		face_free(&fv.fc);
 		tui_error(t, "%s", err.msg);
 		return;
 	}
-	fv.rig.scale = fv.fc.scale;
 	fv.loaded = 1;
 	snprintf(t->sel.face, sizeof t->sel.face, "%s", fv.fc.name);
 }

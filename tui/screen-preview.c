@@ -11,6 +11,7 @@
 
 #include "colour.h"
 #include "draw.h"
+#include "face-load.h"
 #include "face.h"
 #include "featureset.h"
 #include "keys.h"
@@ -22,7 +23,6 @@
 #include "store-set.h"
 #include "run.h"
 #include "strlist.h"
-#include "track.h"
 #include "frame.h"
 #include "workbench.h"
 
@@ -155,12 +155,6 @@ setup_animation(struct tui *t)
 	struct frame_opts o;
 	struct averr err;
 
-	memset(&p.rig, 0, sizeof p.rig);
-	if (face_rig(&p.fc, p.fc.name, &p.rig, &err) != 0) {
-		tui_error(t, "%s: shown neutral", err.msg);
-		return;
-	}
-	p.rig.scale = p.fc.scale;
 	memset(&o, 0, sizeof o);
 	o.interior = frame_default_interior(&p.rig);
 	if (frame_init(&p.fm, &p.fc.image, &p.fc.mesh, &p.rig, &o, p.fc.name,
@@ -190,24 +184,22 @@ load(struct tui *t)
 	}
 	p.fs_loaded = 1;
 	if (NFACES > 0) {
-		face_init(&p.fc);
-		if (store_face_get(t->st, p.faces.v[p.face], &p.fc,
+		if (app_face_load(t->st, p.faces.v[p.face], 0, &p.fc, &p.rig,
 		    &err) != 0) {
-			face_free(&p.fc);
 			tui_error(t, "%s", err.msg);
 		} else {
 			p.face_loaded = 1;
 			setup_animation(t);
 		}
 	}
-	if (track_of(t->st, p.run < 0 ? NULL : p.runs.v[p.run], &p.fs, &p.track,
-	    note, sizeof note, &err) != 0) {
+	if (app_run_track(t->st, p.run < 0 ? NULL : p.runs.v[p.run], &p.fs,
+	    &p.track, NULL, note, sizeof note, &err) != 0) {
 		/* A run without usable weights: the set's own track, if it
 		 * has one (the heading says so), and why on the status
 		 * line. */
 		if (p.run >= 0 && p.fs.visual.rows > 0 &&
-		    track_of(t->st, NULL, &p.fs, &p.track, note, sizeof note,
-		    &err2) == 0)
+		    app_run_track(t->st, NULL, &p.fs, &p.track, NULL, note,
+		    sizeof note, &err2) == 0)
 			p.run = -1;
 		tui_status(t, "%s", err.msg);
 	} else if (note[0] != '\0') {
