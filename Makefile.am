@@ -95,7 +95,11 @@ libavapp_a_SOURCES = \
 # --- phonetic track and animate operations ---
 libavapp_a_SOURCES += app/animate.c app/animate.h
 # --- faces, run tracks and renders for the commands and the workbench ---
-libavapp_a_SOURCES += app/face-load.c app/face-load.h \
+libavapp_a_SOURCES += app/face-load.c app/face-load.h app/admin.c app/admin.h \
+	app/listing.c app/listing.h app/showing.c app/showing.h \
+	app/checking.c app/checking.h app/sets.c app/sets.h \
+	app/train-job.c app/train-job.h app/cv.c app/cv.h \
+	app/merge.c app/merge.h app/demo-run.c app/demo-run.h \
 	app/render-job.c app/render-job.h
 
 libavtui_a_CFLAGS = $(BASE_CFLAGS) $(CURSES_CFLAGS)
@@ -264,6 +268,7 @@ EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp \
 	tests/fuzz/make-seeds.sh tests/fuzz/regress tests/json-schema.jq
 # --- extra test files ---
 EXTRA_DIST += tests/face.py
+EXTRA_DIST += HACKING.md
 
 # make fuzz-smoke: every libFuzzer target for FUZZ_SECONDS from its seeds
 # (tests/fuzz/Makefile.am says how).

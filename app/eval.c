@@ -196,3 +196,28 @@ eval_made_free(struct eval_made *made)
 	metrics_result_free(&made->r);
 	made->json = NULL;
 }
+
+int
+app_compare(const char *db_path, const char *on, char *const *runs,
+    int n, struct metrics_result *r, eval_note *notes, struct averr *err)
+{
+	struct store *st;
+	struct featureset fs;
+	int rc = 0;
+
+	memset(r, 0, (size_t)n * sizeof *r);
+	for (int k = 0; k < n; k++)
+		notes[k][0] = '\0';
+	if (store_open(&st, db_path, STORE_OPEN_EXISTING, err) != 0)
+		return -1;
+	if (store_set_get(st, on, &fs, err) != 0) {
+		store_close(st);
+		return -1;
+	}
+	for (int k = 0; k < n && rc == 0; k++)
+		rc = eval_run_on_set(st, runs[k], &fs, &r[k], notes[k],
+		    sizeof notes[k], err);
+	featureset_free(&fs);
+	store_close(st);
+	return rc;
+}

@@ -73,4 +73,14 @@ int app_eval(const char *db_path, const struct eval_request *q,
     struct eval_made *made, struct averr *err);
 void eval_made_free(struct eval_made *made);
 
+/* The note of each run app_compare measures. */
+typedef char eval_note[RUN_WHY_MAX + 256];
+
+/* Measure each of runs[0..n) on the set named on in the store at
+ * db_path (eval_run_on_set) into r[k] (zeroed first; the caller frees
+ * each with metrics_result_free, also on failure), notes[k] getting
+ * what a stopped run's users say; stops at the first that fails. */
+int app_compare(const char *db_path, const char *on, char *const *runs,
+    int n, struct metrics_result *r, eval_note *notes, struct averr *err);
+
 #endif

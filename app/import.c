@@ -10,10 +10,17 @@
 
 #include "audio.h"
 #include "csv.h"
+#include "face.h"
 #include "featureset.h"
 #include "fileio.h"
+#include "image.h"
+#include "matfile.h"
+#include "mesh.h"
+#include "meshfit.h"
 #include "mouth.h"
 #include "phonetic.h"
+#include "rig.h"
+#include "store-face.h"
 #include "store-set.h"
 
 int
@@ -316,5 +323,287 @@ out:
 	free(sig);
 	free(sha);
 	free(counts);
+	return rc;
+}
+
+/* --- the kinds of import, each storing in one transaction ---------- */
+
+int
+app_import_wav(const char *db_path, const struct import_opts *o,
+    struct featureset *fs, struct averr *err)
+{
+	struct import_wav w;
+	int rc;
+
+	memset(&w, 0, sizeof w);
+	w.p.replace = o->replace;
+	if (import_wav_set(o, &w.p.fs, &w.sounds, err) != 0)
+		return -1;
+	w.nsounds = o->nfiles;
+	rc = import_in_one_transaction(db_path, import_put_wav, &w, err);
+	import_sounds_free(w.sounds, w.nsounds);
+	*fs = w.p.fs;
+	if (rc != 0)
+		featureset_free(fs);
+	return rc;
+}
+
+struct mat_sets {
+	struct featureset fs[3];
+	int replace;
+};
+
+static int
+put_sets(struct store *st, void *arg, struct averr *err)
+{
+	struct mat_sets *m = arg;
+
+	for (int k = 0; k < 3; k++)
+		if (store_set_put(st, &m->fs[k], m->replace, err) != 0)
+			return -1;
+	return 0;
+}
+
+static char *
+join_name(const char *prefix, const char *suffix)
+{
+	size_t n = strlen(prefix) + strlen(suffix) + 2;
+	char *s = malloc(n);
+
+	if (s != NULL)
+		snprintf(s, n, "%s/%s", prefix, suffix);
+	return s;
+}
+
+int
+app_import_mat(const char *db_path, const struct import_opts *o,
+    struct featureset out[3], struct averr *err)
+{
+	static const char *const suffix[3] = { "train", "validate", "test" };
+	static const char *const var[3] = { "av_train", "av_validate",
+	    "testAudio" };
+	struct matfile_av av;
+	struct mat_sets sets;
+	char sha[65];
+	int rc = -1;
+
+	memset(out, 0, 3 * sizeof *out);
+	if (matfile_read_av(o->files[0], &av, err) != 0)
+		return -1;
+	if (sha256_file(o->files[0], sha, err) != 0) {
+		matfile_free(&av);
+		return -1;
+	}
+	memset(&sets, 0, sizeof sets);
+	sets.replace = o->replace;
+	/* The matrices move into the sets, which free them. */
+	sets.fs[0].audio = av.train_audio;
+	sets.fs[0].visual = av.train_visual;
+	sets.fs[1].audio = av.valid_audio;
+	sets.fs[1].visual = av.valid_visual;
+	sets.fs[2].audio = av.test_audio;
+	for (int k = 0; k < 3; k++) {
+		struct featureset *fs = &sets.fs[k];
+		char prov[64];
+
+		fs->name = join_name(o->name, suffix[k]);
+		fs->source = strdup(o->files[0]);
+		memcpy(fs->sha256, sha, sizeof sha);
+		snprintf(prov, sizeof prov, "MAT-file variable %s", var[k]);
+		fs->provenance = strdup(prov);
+		fs->fps = o->fps;
+		fs->has_silence = 1;
+		fs->silence[0] = av.silence[0];
+		fs->silence[1] = av.silence[1];
+		if (featureset_validate(fs, o->files[0], err) != 0 ||
+		    featureset_segment_default(fs, err) != 0)
+			goto out;
+	}
+	if (import_in_one_transaction(db_path, put_sets, &sets, err) != 0)
+		goto out;
+	rc = 0;
+out:
+	for (int k = 0; k < 3; k++) {
+		if (rc == 0)
+			out[k] = sets.fs[k];
+		else
+			featureset_free(&sets.fs[k]);
+	}
+	return rc;
+}
+
+int
+app_import_csv(const char *db_path, const struct import_opts *o,
+    struct featureset *out, struct averr *err)
+{
+	struct import_set set;
+	struct featureset *fs = &set.fs;
+	char vsha[65] = "";
+	char prov[512];
+	int rc = -1;
+
+	memset(&set, 0, sizeof set);
+	set.replace = o->replace;
+	if (csv_load(o->audio, &fs->audio, NULL, err) != 0 ||
+	    sha256_file(o->audio, fs->sha256, err) != 0)
+		goto out;
+	if (o->visual != NULL) {
+		if (import_load_visual(o->visual, &fs->visual, vsha, err) != 0)
+			goto out;
+		if (fs->visual.rows != fs->audio.rows) {
+			averr_set(err, "%s: %zu frames, but %s has %zu",
+			    o->visual, fs->visual.rows, o->audio,
+			    fs->audio.rows);
+			goto out;
+		}
+	}
+	if (o->has_silence && fs->audio.cols < 2) {
+		averr_set(err, "%s: a silence model needs at least 2 values "
+		    "a row, the file has %zu", o->audio, fs->audio.cols);
+		goto out;
+	}
+	fs->name = strdup(o->name);
+	fs->source = strdup(o->audio);
+	fs->fps = o->fps;
+	fs->has_silence = o->has_silence;
+	fs->silence[0] = o->silence[0];
+	fs->silence[1] = o->silence[1];
+	if (o->visual != NULL)
+		snprintf(prov, sizeof prov, "CSV files: audio %s, visual %s "
+		    "(sha256 %s)", o->audio, o->visual, vsha);
+	else
+		snprintf(prov, sizeof prov, "CSV file: audio %s", o->audio);
+	fs->provenance = strdup(prov);
+	if (featureset_validate(fs, o->audio, err) != 0 ||
+	    featureset_segment_default(fs, err) != 0 ||
+	    import_in_one_transaction(db_path, import_put_set, &set, err) != 0)
+		goto out;
+	rc = 0;
+out:
+	if (rc == 0)
+		*out = *fs;
+	else
+		featureset_free(fs);
+	return rc;
+}
+
+struct face_put {
+	struct face face;
+	int replace;
+};
+
+static int
+put_face(struct store *st, void *arg, struct averr *err)
+{
+	struct face_put *p = arg;
+
+	return store_face_put(st, &p->face, p->replace, err);
+}
+
+/* The mesh of the face: the file o->mesh, or with --fit and no --mesh
+ * the demo's drawn mouth as the template. */
+static int
+load_face_mesh(struct face *f, const struct import_opts *o, struct averr *err)
+{
+	struct filebuf buf;
+	int rc;
+
+	if (o->mesh == NULL) {
+		f->mesh_source = strdup("the demo's drawn mouth");
+		return f->mesh_source == NULL ? averr_set(err, "out of memory") :
+		    mouth_mesh(&f->mesh, err);
+	}
+	if (filebuf_read(&buf, o->mesh, FILE_MAX_BYTES, err) != 0)
+		return -1;
+	rc = mesh_parse(&f->mesh, buf.data, buf.size, o->mesh, err);
+	sha256_hex(buf.data, buf.size, f->mesh_sha256);
+	filebuf_free(&buf);
+	f->mesh_source = strdup(o->mesh);
+	if (rc == 0 && f->mesh_source == NULL)
+		return averr_set(err, "out of memory");
+	return rc;
+}
+
+/* The rig of the face: the file o->rig, or the ece417 rig for a mesh of
+ * its 33 vertices. */
+static int
+load_face_rig(struct face *f, const struct import_opts *o, struct rig *rig,
+    struct averr *err)
+{
+	struct filebuf buf;
+
+	if (o->rig != NULL) {
+		if (filebuf_read(&buf, o->rig, FILE_MAX_BYTES, err) != 0)
+			return -1;
+		f->rig = buf.data;
+		if (rig_parse(rig, buf.data, buf.size, o->rig, err) != 0)
+			return -1;
+		return rig_check_mesh(rig, &f->mesh, o->rig, err);
+	}
+	if (f->mesh.nverts != FACE_ECE417_VERTICES)
+		return averr_set(err, "%s: %d vertices, but the ece417 rig "
+		    "needs %d: give a rig file with --rig", f->mesh_source,
+		    f->mesh.nverts, FACE_ECE417_VERTICES);
+	f->rig = strdup("ece417");
+	rig_ece417(rig);
+	return f->rig == NULL ? averr_set(err, "out of memory") : 0;
+}
+
+/* --fit: the template mesh placed on the image by the corners (and the
+ * lips), its scale the ratio of the mouth widths. */
+static int
+fit_face_mesh(struct face *f, const struct import_opts *o,
+    const struct fit_target *t, const struct rig *rig, struct averr *err)
+{
+	struct mesh fitted;
+	double ratio;
+
+	if (meshfit_place(&f->mesh, rig, t, f->image.width, f->image.height,
+	    o->image, &fitted, &ratio, err) != 0)
+		return -1;
+	mesh_free(&f->mesh);
+	f->mesh = fitted;
+	f->scale = ratio;
+	return rig_check_mesh(rig, &f->mesh, o->image, err);
+}
+
+int
+app_import_face(const char *db_path, const struct import_opts *o,
+    const struct fit_target *target, struct face *out, struct averr *err)
+{
+	struct face_put p;
+	struct face *f = &p.face;
+	struct rig rig;
+	int rc = -1;
+
+	face_init(f);
+	memset(&rig, 0, sizeof rig);
+	p.replace = o->replace;
+	if (image_load(&f->image, o->image, err) != 0 ||
+	    sha256_file(o->image, f->sha256, err) != 0 ||
+	    load_face_mesh(f, o, err) != 0 ||
+	    load_face_rig(f, o, &rig, err) != 0)
+		goto out;
+	/* A vertex outside the image means the image is too small for the
+	 * mesh: the message names the image. */
+	if (o->fit != NULL ? fit_face_mesh(f, o, target, &rig, err) != 0 :
+	    mesh_check_fits(&f->mesh, f->image.width, f->image.height,
+	    o->image, err) != 0)
+		goto out;
+	f->name = strdup(o->name);
+	f->source = strdup(o->image);
+	if (f->name == NULL || f->source == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	if (import_in_one_transaction(db_path, put_face, &p, err) != 0)
+		goto out;
+	rc = 0;
+out:
+	rig_free(&rig);
+	if (rc == 0)
+		*out = *f;
+	else
+		face_free(f);
 	return rc;
 }

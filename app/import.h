@@ -92,4 +92,29 @@ int import_put_wav(struct store *st, void *arg, struct averr *err);
 int import_load_visual(const char *path, struct matrix *v, char sha[65],
     struct averr *err);
 
+struct face;
+struct fit_target;
+
+/* import wav: the set of o->files (import_wav_set) and their sound,
+ * stored in one transaction; *fs the caller's to free. */
+int app_import_wav(const char *db_path, const struct import_opts *o,
+    struct featureset *fs, struct averr *err);
+
+/* import mat: the course MAT-file o->files[0] as the three sets
+ * NAME/train, NAME/validate and NAME/test, in one transaction; out[3]
+ * the caller's to free. */
+int app_import_mat(const char *db_path, const struct import_opts *o,
+    struct featureset out[3], struct averr *err);
+
+/* import csv: the set of o->audio (and o->visual), in one transaction;
+ * *out the caller's to free. */
+int app_import_csv(const char *db_path, const struct import_opts *o,
+    struct featureset *out, struct averr *err);
+
+/* import face: the image o->image with its mesh (o->mesh, or placed by
+ * target with --fit, the demo's drawn mouth as the default template)
+ * and rig, in one transaction; *out the caller's to free. */
+int app_import_face(const char *db_path, const struct import_opts *o,
+    const struct fit_target *target, struct face *out, struct averr *err);
+
 #endif

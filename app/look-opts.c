@@ -78,6 +78,17 @@ look_args_parse(struct look_args *a, int key, const char *arg,
 }
 
 int
+look_option(void *dest, const struct optdef *o, const char *arg,
+    struct averr *err)
+{
+	int rc = look_args_parse(dest, o->id, arg, err);
+
+	if (rc > 0)
+		return averr_set(err, "--%s is not a look option", o->name);
+	return rc;
+}
+
+int
 look_args_check(const struct look_args *a, struct averr *err)
 {
 	if (a->width > 0 && a->zoom > 0)

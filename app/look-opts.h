@@ -9,29 +9,26 @@
 #include "optdef.h"
 #include "rig.h"
 
-/* The keys of the look options; a command's own keys start at
- * LOOK_OPT_NEXT. */
+/* Which look option a row of LOOK_OPTIONS is (its id). */
 enum {
-	LOOK_OPT_OUTSIDE = OPTDEF_LONG_ONLY, LOOK_OPT_INTERIOR, LOOK_OPT_SIZE,
-	LOOK_OPT_ZOOM, LOOK_OPT_NEXT
+	LOOK_OPT_OUTSIDE = 1, LOOK_OPT_INTERIOR, LOOK_OPT_SIZE, LOOK_OPT_ZOOM
 };
 
-/* The look options, declared once, for a command's option table. */
-#define LOOK_OPTIONS \
-	{ "outside", LOOK_OPT_OUTSIDE, "WHAT", "pixels no triangle covers: " \
-	    "source (the neutral image, default) or black" }, \
-	{ "interior", LOOK_OPT_INTERIOR, "WHAT", "the open mouth's inside: " \
-	    "drawn (a cavity with teeth, the default for rigs that name the " \
-	    "inner-lip contour), black, source (the neutral image) or an " \
-	    "image file" }, \
-	{ "size", LOOK_OPT_SIZE, "WxH", "frames of W x H pixels (area when " \
-	    "shrinking, bilinear when enlarging)" }, \
-	{ "zoom", LOOK_OPT_ZOOM, "N", "frames N times the face's size" }
-
-/* Their synopsis, for a command's .usage. */
-#define LOOK_OPTIONS_USAGE \
-	"[--outside source|black] [--interior drawn|black|source|IMG]\n" \
-	"[--size WxH | --zoom N]"
+/* The look options, declared once, for the option table of a command
+ * whose request T holds a struct look_args as member M. */
+#define LOOK_OPTIONS(T, M) \
+	OPT_CALLBACK(0, "outside", "WHAT", T, M, look_option, \
+	    LOOK_OPT_OUTSIDE, "pixels no triangle covers: source (the " \
+	    "neutral image, default) or black"), \
+	OPT_CALLBACK(0, "interior", "WHAT", T, M, look_option, \
+	    LOOK_OPT_INTERIOR, "the open mouth's inside: drawn (a cavity " \
+	    "with teeth, the default for rigs that name the inner-lip " \
+	    "contour), black, source (the neutral image) or an image file"), \
+	OPT_CALLBACK(0, "size", "WxH", T, M, look_option, LOOK_OPT_SIZE, \
+	    "frames of W x H pixels (area when shrinking, bilinear when " \
+	    "enlarging)"), \
+	OPT_CALLBACK(0, "zoom", "N", T, M, look_option, LOOK_OPT_ZOOM, \
+	    "frames N times the face's size")
 
 /* What the look options said. */
 struct look_args {
@@ -66,5 +63,9 @@ int look_args_check(const struct look_args *a, struct averr *err);
  */
 int look_frame_opts(const struct look_args *a, const struct face *f,
     const struct rig *r, struct frame_opts *look, struct averr *err);
+
+/* The parser of a LOOK_OPTIONS row: dest is the struct look_args. */
+int look_option(void *dest, const struct optdef *o, const char *arg,
+    struct averr *err);
 
 #endif

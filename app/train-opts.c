@@ -14,10 +14,28 @@
 #include "model.h"
 #include "train.h"
 
-const struct optdef train_optdefs[] = {
-	TRAIN_OPTIONS,
-	{ NULL, 0, NULL, NULL }
+/* train_optdefs' rows point into one of these (nothing parses them). */
+struct train_rows {
+	struct train_args args;
 };
+
+const struct optdef train_optdefs[] = {
+	TRAIN_OPTIONS(struct train_rows, args),
+	OPT_END
+};
+
+int
+train_option(void *dest, const struct optdef *o, const char *arg,
+    struct averr *err)
+{
+	struct train_args *a = dest;
+	int rc = train_opt_parse(o->id, arg, &a->o, &a->s, err);
+
+	if (rc == TRAIN_OPT_NOT_MINE)
+		return averr_set(err, "--%s is not a training option",
+		    o->name);
+	return rc == TRAIN_OPT_DONE ? 0 : -1;
+}
 
 /* "20,10": hidden layer sizes into o; -1 when arg is not such a list. */
 static int

@@ -23,76 +23,96 @@ enum {
 	TRAIN_OPT_CENTER_INPUTS, TRAIN_OPT_NEXT
 };
 
-/* The training options, declared once: the entries of struct optdef
- * for a command's option table (train_optdefs holds them alone). */
-#define TRAIN_OPTIONS \
-	{ "algo", TRAIN_OPT_ALGO, "ALGO", "lm, rprop, adam, gd or ridge for " \
-	    "every dimension, or one each: w=adam,h1=ridge,h2=adam (the " \
-	    "default)" }, \
-	{ "hidden", TRAIN_OPT_HIDDEN, "N", "one hidden layer of N tanh " \
-	    "units (default 20)" }, \
-	{ "layers", TRAIN_OPT_LAYERS, "N,N...", "several hidden layers, " \
-	    "e.g. 20,10" }, \
-	{ "epochs", TRAIN_OPT_EPOCHS, "N", "the most epochs per network " \
-	    "(default 600)" }, \
-	{ "goal", TRAIN_OPT_GOAL, "MSE", "stop when the training MSE is " \
-	    "this low (pixels^2, default 0)" }, \
-	{ "seed", TRAIN_OPT_SEED, "N", "the random seed of the initial " \
-	    "weights and the noise (default 1)" }, \
-	{ "per-dim", TRAIN_OPT_PERDIM, NULL, "one network per visual " \
-	    "dimension" }, \
-	{ "joint", TRAIN_OPT_JOINT, NULL, "one network for the dimensions " \
-	    "that share an algorithm and inputs, learning all three " \
-	    "(default)" }, \
-	{ "committee", TRAIN_OPT_COMMITTEE, "K", "K members, their " \
-	    "predictions averaged (default 7)" }, \
-	{ "committee-by", TRAIN_OPT_COMMITTEE_BY, "B", "repetition: member " \
-	    "j stops early on the j-th training repetition from the end " \
-	    "(default); valid: every member on the validation set" }, \
-	{ "smooth", TRAIN_OPT_SMOOTH, "N", "moving-average window of the " \
-	    "predicted track, odd (default 3; 1 for none)" }, \
-	{ "lambda", TRAIN_OPT_LAMBDA, "L", "ridge: the penalty on z-scored " \
-	    "inputs, as Ridge(alpha) (default 10)" }, \
-	{ "context", TRAIN_OPT_CONTEXT, "K[:STEP]", "the frame's own " \
-	    "coefficients of frames t-K, t-K+STEP, ..., t+K instead of the " \
-	    "set's features; per dimension as w=8:1,h2=12:2 (the " \
-	    "default; 0 for none)" }, \
-	{ "deltas", TRAIN_OPT_DELTAS, "D", "add deltas and delta-deltas of " \
-	    "the own coefficients: all, none or dimensions such as h1 " \
-	    "(default all)" }, \
-	{ "noise", TRAIN_OPT_NOISE, "SIGMA", "fresh Gaussian noise on the " \
-	    "z-scored inputs each epoch (default 1)" }, \
-	{ "center-targets", TRAIN_OPT_CENTER, "C", "each training " \
-	    "repetition's mean target becomes the training mean: " \
-	    "repetition (every dimension), none, or dimensions such as " \
-	    "w,h2 (the default)" }, \
-	{ "center-inputs", TRAIN_OPT_CENTER_INPUTS, "C", "each " \
-	    "repetition of a set loses its mean input over its speech " \
+/* The training options, declared once, for the option table of a
+ * command whose request T holds a struct train_args as member M (the
+ * rows keep their TRAIN_OPT_* keys, which train_opt_text and the
+ * workbench read). */
+#define TRAIN_OPTIONS(T, M) TRAIN_OPTIONS_PARSED_BY(T, M, train_option)
+
+/* The same rows, each parsed by F (an optdef_callback) instead. */
+#define TRAIN_OPTIONS_PARSED_BY(T, M, F) \
+	OPT_CALLBACK(TRAIN_OPT_ALGO, "algo", "ALGO", T, M, \
+	    F, TRAIN_OPT_ALGO, \
+	    "lm, rprop, adam, gd or ridge for every dimension, or one " \
+	    "each: w=adam,h1=ridge,h2=adam (the default)"), \
+	OPT_CALLBACK(TRAIN_OPT_HIDDEN, "hidden", "N", T, M, \
+	    F, TRAIN_OPT_HIDDEN, \
+	    "one hidden layer of N tanh units (default 20)"), \
+	OPT_CALLBACK(TRAIN_OPT_LAYERS, "layers", "N,N...", T, M, \
+	    F, TRAIN_OPT_LAYERS, \
+	    "several hidden layers, e.g. 20,10"), \
+	OPT_CALLBACK(TRAIN_OPT_EPOCHS, "epochs", "N", T, M, \
+	    F, TRAIN_OPT_EPOCHS, \
+	    "the most epochs per network (default 600)"), \
+	OPT_CALLBACK(TRAIN_OPT_GOAL, "goal", "MSE", T, M, \
+	    F, TRAIN_OPT_GOAL, \
+	    "stop when the training MSE is this low (pixels^2, default 0)"), \
+	OPT_CALLBACK(TRAIN_OPT_SEED, "seed", "N", T, M, \
+	    F, TRAIN_OPT_SEED, \
+	    "the random seed of the initial weights and the noise (default " \
+	    "1)"), \
+	OPT_CALLBACK(TRAIN_OPT_PERDIM, "per-dim", NULL, T, M, \
+	    F, TRAIN_OPT_PERDIM, \
+	    "one network per visual dimension"), \
+	OPT_CALLBACK(TRAIN_OPT_JOINT, "joint", NULL, T, M, \
+	    F, TRAIN_OPT_JOINT, \
+	    "one network for the dimensions that share an algorithm and " \
+	    "inputs, learning all three (default)"), \
+	OPT_CALLBACK(TRAIN_OPT_COMMITTEE, "committee", "K", T, M, \
+	    F, TRAIN_OPT_COMMITTEE, \
+	    "K members, their predictions averaged (default 7)"), \
+	OPT_CALLBACK(TRAIN_OPT_COMMITTEE_BY, "committee-by", "B", T, M, \
+	    F, TRAIN_OPT_COMMITTEE_BY, \
+	    "repetition: member j stops early on the j-th training " \
+	    "repetition from the end (default); valid: every member on the " \
+	    "validation set"), \
+	OPT_CALLBACK(TRAIN_OPT_SMOOTH, "smooth", "N", T, M, \
+	    F, TRAIN_OPT_SMOOTH, \
+	    "moving-average window of the predicted track, odd (default 3; " \
+	    "1 for none)"), \
+	OPT_CALLBACK(TRAIN_OPT_LAMBDA, "lambda", "L", T, M, \
+	    F, TRAIN_OPT_LAMBDA, \
+	    "ridge: the penalty on z-scored inputs, as Ridge(alpha) " \
+	    "(default 10)"), \
+	OPT_CALLBACK(TRAIN_OPT_CONTEXT, "context", "K[:STEP]", T, M, \
+	    F, TRAIN_OPT_CONTEXT, \
+	    "the frame's own coefficients of frames t-K, t-K+STEP, ..., " \
+	    "t+K instead of the set's features; per dimension as " \
+	    "w=8:1,h2=12:2 (the default; 0 for none)"), \
+	OPT_CALLBACK(TRAIN_OPT_DELTAS, "deltas", "D", T, M, \
+	    F, TRAIN_OPT_DELTAS, \
+	    "add deltas and delta-deltas of the own coefficients: all, " \
+	    "none or dimensions such as h1 (default all)"), \
+	OPT_CALLBACK(TRAIN_OPT_NOISE, "noise", "SIGMA", T, M, \
+	    F, TRAIN_OPT_NOISE, \
+	    "fresh Gaussian noise on the z-scored inputs each epoch " \
+	    "(default 1)"), \
+	OPT_CALLBACK(TRAIN_OPT_CENTER, "center-targets", "C", T, M, \
+	    F, TRAIN_OPT_CENTER, \
+	    "each training repetition's mean target becomes the training " \
+	    "mean: repetition (every dimension), none, or dimensions such " \
+	    "as w,h2 (the default)"), \
+	OPT_CALLBACK(TRAIN_OPT_CENTER_INPUTS, "center-inputs", "C", T, M, \
+	    F, TRAIN_OPT_CENTER_INPUTS, \
+	    "each repetition of a set loses its mean input over its speech " \
 	    "frames (cepstral mean normalisation), in training and " \
 	    "prediction: repetition (every dimension), none, dimensions " \
 	    "such as w, or per dimension cmn, both (a committee on the " \
 	    "inputs as they are and one on them centred, averaged) or " \
-	    "none, as w=both (the default)" }, \
-	{ "patience", TRAIN_OPT_PATIENCE, "EPOCHS", "stop after this many " \
-	    "epochs without a better validation error (default 100)" }, \
-	{ "check-every", TRAIN_OPT_CHECK_EVERY, "N", "epochs between " \
-	    "validation checks (default 5)" }, \
-	{ "lr", TRAIN_OPT_LR, "RATE", "adam's learning rate (default " \
-	    "0.01)" }
+	    "none, as w=both (the default)"), \
+	OPT_CALLBACK(TRAIN_OPT_PATIENCE, "patience", "EPOCHS", T, M, \
+	    F, TRAIN_OPT_PATIENCE, \
+	    "stop after this many epochs without a better validation error " \
+	    "(default 100)"), \
+	OPT_CALLBACK(TRAIN_OPT_CHECK_EVERY, "check-every", "N", T, M, \
+	    F, TRAIN_OPT_CHECK_EVERY, \
+	    "epochs between validation checks (default 5)"), \
+	OPT_CALLBACK(TRAIN_OPT_LR, "lr", "RATE", T, M, \
+	    F, TRAIN_OPT_LR, \
+	    "adam's learning rate (default 0.01)")
 
 /* The training options alone, ending with { NULL }. */
 extern const struct optdef train_optdefs[];
-
-/* The synopsis of the training options, for a command's .usage. */
-#define TRAIN_OPTIONS_USAGE \
-	"[--algo ALGO | --algo w=ALGO,h1=ALGO,h2=ALGO]\n" \
-	"[--hidden N | --layers N,N...] [--epochs N] [--goal MSE] " \
-	"[--seed N] [--per-dim | --joint] [--committee K] " \
-	"[--committee-by repetition|valid] [--smooth N] [--lambda L] " \
-	"[--context K[:STEP]] [--deltas all|none|DIMS] [--noise SIGMA] " \
-	"[--center-targets repetition|none|DIMS] " \
-	"[--center-inputs repetition|none|DIMS|w=both,...] " \
-	"[--patience EPOCHS] [--check-every N] [--lr RATE]"
 
 /* What the options seen so far were, for the checks across them;
  * zeroed before the first option. */
@@ -101,6 +121,18 @@ struct train_opt_state {
 	int mode;		/* TRAIN_OPT_PERDIM, _JOINT or 0 */
 	long patience;		/* --patience, epochs; 0 when not given */
 };
+
+/* The destination of the TRAIN_OPTIONS rows: the options and what was
+ * seen of them; o set up with train_opts_default, s zeroed, and
+ * train_opt_finish once all are parsed. */
+struct train_args {
+	struct train_opts o;
+	struct train_opt_state s;
+};
+
+/* The parser of a TRAIN_OPTIONS row: dest is the struct train_args. */
+int train_option(void *dest, const struct optdef *o, const char *arg,
+    struct averr *err);
 
 /* What train_opt_parse did with an option. */
 enum {

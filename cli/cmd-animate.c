@@ -13,158 +13,98 @@
 #include "mp4.h"
 #include "progress.h"
 
-static int cmd_animate_exec(struct cmd_ctx *, int, char **);
+static int cmd_animate_run(struct cmd_ctx *, void *, int, char **);
 
-enum { OPT_FACE = LOOK_OPT_NEXT, OPT_MODEL, OPT_TEXT, OPT_TEXT_FILE,
-    OPT_FORMAT, OPT_NAME, OPT_REPLACE, OPT_SHEET, OPT_PS_MODEL, OPT_JSON, OPT_SCALE };
-
-static const struct optdef animate_options[] = {
-	{ "output", 'o', "DIR", "the folder to write (made when missing)" },
-	{ "face", OPT_FACE, "FACE", "the face to animate (default the demo's "
-	    "drawn mouth)" },
-	{ "model", OPT_MODEL, "M", "phonetic (phones recognised by "
-	    "PocketSphinx) or a trained run; default the newest run trained on "
-	    "a phonetic set, else phonetic" },
-	{ "text", OPT_TEXT, "WORDS", "phonetic: the words said (one sound "
-	    "file), aligned to the sound" },
-	{ "text-file", OPT_TEXT_FILE, "F", "the same from a file (several "
-	    "sound files: a line each)" },
-	{ "format", OPT_FORMAT, "F", "mp4 (video.mp4 with the sound, the "
-	    "default), png, y4m or cues (cues.tsv, cues.json, track.json)" },
-	{ "name", OPT_NAME, "SET", "keep the set made from the sound under "
-	    "this name" },
-	{ "replace", OPT_REPLACE, NULL, "remove the output files already in "
-	    "the folder (an earlier export's), and let --name replace a set of "
-	    "that name" },
-	{ "sheet", OPT_SHEET, NULL, "also write sheet.png (cues: each mouth "
-	    "shape on the face)" },
-	{ "scale", OPT_SCALE, "S", "multiply the track by S (fScale; default "
-	    "the face's own scale)" },
-	LOOK_OPTIONS,
-	{ "ps-model", OPT_PS_MODEL, "DIR", "the PocketSphinx en-us model "
-	    "(default the Debian package's)" },
-	{ "json", OPT_JSON, NULL, "print what was made as JSON" },
-	{ NULL, 0, NULL, NULL }
-};
-
-const struct cmd_entry cmd_animate_entry = {
-	.name = "animate",
-	.usage = "SOUND... -o DIR [--face FACE] [--model RUN|phonetic] "
-	    "[--text WORDS | --text-file F]\n"
-	    "[--format mp4|png|y4m|cues] [--name SET] [--replace] [--sheet]\n"
-	    "[--scale S] "
-	    LOOK_OPTIONS_USAGE " [--ps-model DIR] [--json]",
-	.summary = "From sound files straight to a video with their sound, "
-	    "or to mouth cues.",
-	.options = animate_options,
-	.exec = cmd_animate_exec,
-};
-
-struct animate_args {
+/* What animate is asked: the app's request, and the format's word. */
+struct animate_cmd {
 	struct animate_opts o;
-	const char *text, *text_file;
+	int format;		/* index in formats */
 	int json;
 };
 
-/* The option's word as one of the formats; -1 after a usage error. */
-static int
-parse_format(const char *arg, struct animate_opts *o)
+static const char *const formats[] = { "mp4", "png", "y4m", "cues", NULL };
+
+static const struct optdef animate_options[] = {
+	OPT_STRING('o', "output", "DIR", struct animate_cmd, o.dir, "the "
+	    "folder to write (made when missing)", .flags = OPTDEF_REQUIRED),
+	OPT_STRING(0, "face", "FACE", struct animate_cmd, o.face, "the face "
+	    "to animate (default the demo's drawn mouth)"),
+	OPT_STRING(0, "model", "M", struct animate_cmd, o.model, "phonetic "
+	    "(phones recognised by PocketSphinx) or a trained run; default "
+	    "the newest run trained on a phonetic set, else phonetic"),
+	OPT_STRING(0, "text", "WORDS", struct animate_cmd, o.text,
+	    "phonetic: the words said (one sound file), aligned to the sound"),
+	OPT_STRING(0, "text-file", "F", struct animate_cmd, o.text_file,
+	    "the same from a file (several sound files: a line each)"),
+	OPT_WORDS(0, "format", "F", struct animate_cmd, format, formats, "mp4 "
+	    "(video.mp4 with the sound, the default), png, y4m or cues "
+	    "(cues.tsv, cues.json, track.json)"),
+	OPT_NAME(0, "name", "SET", struct animate_cmd, o.set_name, "keep the "
+	    "set made from the sound under this name"),
+	OPT_FLAG(0, "replace", struct animate_cmd, o.replace, "remove the "
+	    "output files already in the folder (an earlier export's), and "
+	    "let --name replace a set of that name"),
+	OPT_FLAG(0, "sheet", struct animate_cmd, o.sheet, "also write "
+	    "sheet.png (cues: each mouth shape on the face)"),
+	OPT_NUMBER(0, "scale", "S", struct animate_cmd, o.scale, 0, 100,
+	    "multiply the track by S (fScale; default the face's own scale)"),
+	LOOK_OPTIONS(struct animate_cmd, o.look),
+	OPT_STRING(0, "ps-model", "DIR", struct animate_cmd, o.ps_model, "the "
+	    "PocketSphinx en-us model (default the Debian package's)"),
+	OPT_FLAG(0, "json", struct animate_cmd, json, "print what was made as "
+	    "JSON"),
+	OPT_END
+};
+
+static void
+animate_init(void *request)
 {
-	o->cues = strcmp(arg, "cues") == 0;
-	if (!o->cues && render_format_parse(arg, &o->format) != 0) {
-		cmd_usage(&cmd_animate_entry, "--format is mp4, png, y4m or "
-		    "cues");
-		return -1;
-	}
-	return 0;
+	struct animate_cmd *c = request;
+
+	look_args_init(&c->o.look);
 }
 
-/* --scale: above 0 and at most 100, as render takes it; -1 after a usage
- * error. */
-static int
-parse_scale(const char *arg, double *out)
-{
-	if (cmd_parse_double(&cmd_animate_entry, "--scale", arg, out) != 0)
-		return -1;
-	if (*out <= 0 || *out > 100) {
-		cmd_usage(&cmd_animate_entry, "--scale must be above 0 and at "
-		    "most 100");
-		return -1;
-	}
-	return 0;
-}
+const struct cmd_entry cmd_animate_entry = {
+	.name = "animate",
+	.operands = "SOUND...",
+	.summary = "From sound files straight to a video with their sound, "
+	    "or to mouth cues.",
+	.options = animate_options,
+	.request_size = sizeof(struct animate_cmd),
+	.request_init = animate_init,
+	.run = cmd_animate_run,
+};
 
-/* Whether the arguments go together; -1 after a usage error. */
+/* Whether the request goes together, the format and the sound files
+ * into it; -1 after a usage error. */
 static int
-check_args(const struct animate_args *a)
+check_request(struct animate_cmd *c, int nargs, char **args)
 {
+	static const enum render_format as[] = { RENDER_MP4, RENDER_PNG,
+	    RENDER_Y4M, RENDER_MP4 };
+	struct animate_opts *o = &c->o;
+	struct averr err;
 	const char *why = NULL;
 
-	if (a->o.nfiles < 1)
+	o->format = as[c->format];
+	o->cues = strcmp(formats[c->format], "cues") == 0;
+	o->nfiles = nargs;
+	o->files = (const char *const *)args;
+	if (look_args_check(&o->look, &err) != 0)
+		why = err.msg;
+	else if (o->nfiles < 1)
 		why = "animate takes one or more sound files";
-	else if (a->o.dir == NULL)
+	else if (o->dir == NULL)
 		why = "-o DIR is required";
-	else if (a->text != NULL && a->text_file != NULL)
+	else if (o->text != NULL && o->text_file != NULL)
 		why = "--text or --text-file, not both";
-	else if (a->text != NULL && a->o.nfiles > 1)
+	else if (o->text != NULL && o->nfiles > 1)
 		why = "--text is for one sound file; give several a "
 		    "--text-file with a line each";
-	else if (a->o.set_name != NULL && (a->o.set_name[0] == '\0' ||
-	    strlen(a->o.set_name) > 200 ||
-	    strpbrk(a->o.set_name, " \t\n:") != NULL))
-		why = "--name must be 1 to 200 characters without spaces or "
-		    "':'";
 	if (why == NULL)
 		return 0;
 	cmd_usage(&cmd_animate_entry, why);
 	return -1;
-}
-
-static int
-parse_args(int argc, char **argv, struct animate_args *a)
-{
-	struct cmd_parse p;
-	struct averr err;
-	int c, rc = 0;
-
-	memset(a, 0, sizeof *a);
-	a->o.format = RENDER_MP4;
-	look_args_init(&a->o.look);
-	cmd_parse_init(&p, &cmd_animate_entry, argc, argv);
-	while (rc == 0 && (c = cmd_getopt(&p)) != -1) {
-		int taken = look_args_parse(&a->o.look, c, p.arg, &err);
-
-		if (taken < 0) {
-			cmd_usage(&cmd_animate_entry, err.msg);
-			return -1;
-		}
-		if (taken == 0)
-			continue;
-		switch (c) {
-		case 'o': a->o.dir = p.arg; break;
-		case OPT_FACE: a->o.face = p.arg; break;
-		case OPT_MODEL: a->o.model = p.arg; break;
-		case OPT_TEXT: a->text = p.arg; break;
-		case OPT_TEXT_FILE: a->text_file = p.arg; break;
-		case OPT_NAME: a->o.set_name = p.arg; break;
-		case OPT_REPLACE: a->o.replace = 1; break;
-		case OPT_SHEET: a->o.sheet = 1; break;
-		case OPT_PS_MODEL: a->o.ps_model = p.arg; break;
-		case OPT_JSON: a->json = 1; break;
-		case OPT_FORMAT: rc = parse_format(p.arg, &a->o); break;
-		case OPT_SCALE: rc = parse_scale(p.arg, &a->o.scale); break;
-		default: return -1;
-		}
-	}
-	if (rc != 0)
-		return -1;
-	if (look_args_check(&a->o.look, &err) != 0) {
-		cmd_usage(&cmd_animate_entry, err.msg);
-		return -1;
-	}
-	a->o.nfiles = p.nargs;
-	a->o.files = (const char *const *)p.args;
-	return check_args(a);
 }
 
 static void
@@ -202,9 +142,9 @@ print_result(const struct animate_result *r, int as_json)
 }
 
 static int
-cmd_animate_exec(struct cmd_ctx *ctx, int argc, char **argv)
+cmd_animate_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 {
-	struct animate_args a;
+	struct animate_cmd *c = request;
 	struct animate_result res;
 	struct progress_bar bar;
 	struct cmd_stop stop;
@@ -212,22 +152,20 @@ cmd_animate_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	char ffmpeg[4096];
 	int rc;
 
-	if (parse_args(argc, argv, &a) != 0)
+	if (check_request(c, nargs, args) != 0)
 		return CMD_USAGE;
-	if (!a.o.cues && a.o.format == RENDER_MP4 &&
+	if (!c->o.cues && c->o.format == RENDER_MP4 &&
 	    mp4_find_ffmpeg(ffmpeg, sizeof ffmpeg, &err) != 0)
 		return cmd_error(&cmd_animate_entry, &err);
-	a.o.text = a.text;
-	a.o.text_file = a.text_file;
 	/* A dead ffmpeg must make a write fail, not kill avanim. */
 	signal(SIGPIPE, SIG_IGN);
 	progress_bar_init(&bar, stderr);
 	/* SIGINT or SIGTERM stop the render after the frame it is on; what
 	 * it wrote is removed and its export forgotten. */
-	a.o.progress = cmd_progress;
-	a.o.progress_ctx = &bar;
+	c->o.progress = cmd_progress;
+	c->o.progress_ctx = &bar;
 	cmd_stop_begin(&stop);
-	rc = app_animate(ctx->db_path, &a.o, &res, &err);
+	rc = app_animate(ctx->db_path, &c->o, &res, &err);
 	cmd_stop_end(&stop);
 	progress_bar_end(&bar);
 	run_note_print(cmd_animate_entry.name, res.note);
@@ -235,6 +173,6 @@ cmd_animate_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	free(res.bad);
 	if (rc != 0)
 		return cmd_error(&cmd_animate_entry, &err);
-	print_result(&res, a.json);
+	print_result(&res, c->json);
 	return CMD_OK;
 }

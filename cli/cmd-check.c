@@ -1,292 +1,42 @@
 /* cmd-check.c: avanim check: is the store sound? */
 #include "config.h"
 
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-#include <unistd.h>
-
+#include "checking.h"
 #include "cmd.h"
-#include "face.h"
-#include "featureset.h"
-#include "fileio.h"
-#include "model.h"
-#include "store.h"
-#include "store-export.h"
-#include "store-face.h"
-#include "store-run.h"
-#include "store-set.h"
-#include "text.h"
 
-static int cmd_check_exec(struct cmd_ctx *, int, char **);
+static int cmd_check_run(struct cmd_ctx *, void *, int, char **);
 
-enum { OPT_QUIET = OPTDEF_LONG_ONLY };
+/* What check is asked. */
+struct check_request {
+	int quiet;
+};
 
 static const struct optdef check_options[] = {
-	{ "quiet", OPT_QUIET, NULL, "print only the problems" },
-	{ NULL, 0, NULL, NULL }
+	OPT_FLAG(0, "quiet", struct check_request, quiet, "print only the "
+	    "problems"),
+	OPT_END
 };
 
 const struct cmd_entry cmd_check_entry = {
 	.name = "check",
-	.usage = "[--quiet]",
 	.summary = "Check the store: SQLite's integrity check and avanim's own "
 	    "consistency checks.",
 	.options = check_options,
-	.exec = cmd_check_exec,
+	.request_size = sizeof(struct check_request),
+	.run = cmd_check_run,
 };
 
-/* One problem found: printed at once, counted. */
-struct check_report {
+static int
+cmd_check_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
+{
+	const struct check_request *q = request;
+	struct averr err;
 	int problems;
-	int checked;
-};
 
-static void
-problem(struct check_report *r, const char *what, const char *name,
-    const char *msg)
-{
-	size_t wl = strlen(what), nl = strlen(name);
-	char *safe_name = text_escape(name), *safe_msg = text_escape(msg);
-
-	/* Messages from the store often name the object already. */
-	if (strncmp(msg, what, wl) == 0 && msg[wl] == ' ' &&
-	    strncmp(msg + wl + 1, name, nl) == 0)
-		printf("problem: %s\n", safe_msg ? safe_msg : "out of memory");
-	else
-		printf("problem: %s %s: %s\n", what, safe_name ? safe_name :
-		    "?", safe_msg ? safe_msg : "out of memory");
-	free(safe_name);
-	free(safe_msg);
-	r->problems++;
-}
-
-/* A name that breaks the name rule (one stored by an older avanim or
- * another client). */
-static void
-check_name(struct check_report *r, const char *what, const char *name)
-{
-	struct averr err;
-
-	if (name_check(name, "the name", &err) != 0)
-		problem(r, what, name, err.msg);
-}
-
-/* The set's own stored sound files: their bytes still have their sha256
- * and make as many frames as the set has. */
-static void
-check_sound(struct store *st, const struct featureset *fs,
-    struct check_report *r)
-{
-	struct set_sound *snd;
-	struct averr err;
-	int64_t frames = 0;
-	int n;
-
-	if (fs->sound_set != fs->id)
-		return;
-	if (store_set_sounds(st, fs->id, &snd, &n, &err) != 0) {
-		problem(r, "set", fs->name, err.msg);
-		return;
-	}
-	for (int k = 0; k < n; k++) {
-		char sha[65], msg[160];
-
-		sha256_hex(snd[k].data, snd[k].size, sha);
-		frames += snd[k].frames;
-		if (strcmp(sha, snd[k].sha256) != 0) {
-			snprintf(msg, sizeof msg, "the stored sound %.100s "
-			    "does not have its sha256", snd[k].name);
-			problem(r, "set", fs->name, msg);
-		}
-	}
-	if (n > 0 && frames != (int64_t)fs->audio.rows)
-		problem(r, "set", fs->name, "its sound makes another number of "
-		    "frames than it has");
-	store_set_sounds_free(snd, n);
-}
-
-static void
-check_set(struct store *st, const struct set_summary *s,
-    struct check_report *r)
-{
-	struct featureset fs;
-	struct averr err;
-
-	r->checked++;
-	check_name(r, "set", s->name);
-	if (store_set_get_id(st, s->id, &fs, &err) != 0) {
-		problem(r, "set", s->name, err.msg);
-		return;
-	}
-	if (featureset_validate(&fs, fs.name, &err) != 0)
-		problem(r, "set", s->name, err.msg);
-	if (fs.audio.rows != s->frames)
-		problem(r, "set", s->name, "frame count differs from its "
-		    "matrix");
-	for (int k = 0; k < fs.nsegs; k++) {
-		const struct segment *g = &fs.segs[k];
-
-		if (g->first < 0 || g->last < g->first ||
-		    (size_t)g->last >= fs.audio.rows ||
-		    (k > 0 && g->first <= fs.segs[k - 1].last)) {
-			char msg[96];
-
-			snprintf(msg, sizeof msg, "utterance %d (%d-%d) is "
-			    "outside the set or overlaps the one before", k,
-			    g->first, g->last);
-			problem(r, "set", s->name, msg);
-			break;
-		}
-	}
-	check_sound(st, &fs, r);
-	featureset_free(&fs);
-}
-
-static void
-check_face(struct store *st, const struct face_summary *s,
-    struct check_report *r)
-{
-	struct face f;
-	struct averr err;
-
-	r->checked++;
-	check_name(r, "face", s->name);
-	if (store_face_get(st, s->name, &f, &err) != 0) {
-		problem(r, "face", s->name, err.msg);
-		return;
-	}
-	if (mesh_check_fits(&f.mesh, f.image.width, f.image.height, f.name,
-	    &err) != 0)
-		problem(r, "face", s->name, err.msg);
-	for (int t = 0; t < f.mesh.ntris; t++)
-		if (mesh_triangle_area2(&f.mesh, f.mesh.xy, t) == 0) {
-			problem(r, "face", s->name, "a degenerate triangle");
-			break;
-		}
-	face_free(&f);
-}
-
-/* A run that has weights must decode to a sound model; a finished run
- * (done or stopped) must have them. */
-static void
-check_run(struct store *st, const struct run_info *ri,
-    struct check_report *r)
-{
-	struct model m;
-	struct averr err;
-
-	r->checked++;
-	check_name(r, "run", ri->name);
-	if (!ri->has_weights) {
-		if (strcmp(ri->status, "done") == 0)
-			problem(r, "run", ri->name, "done but has no weights");
-		return;
-	}
-	if (store_run_model(st, ri->name, &m, &err) != 0) {
-		problem(r, "run", ri->name, err.msg);
-		return;
-	}
-	if (model_check(&m, &err) != 0)
-		problem(r, "run", ri->name, err.msg);
-	model_free(&m);
-}
-
-/* A finished export names its files; they should still be there. */
-static void
-check_export(const struct export_record *e, struct check_report *r)
-{
-	char name[32];
-
-	r->checked++;
-	snprintf(name, sizeof name, "export-%lld", (long long)e->id);
-	if (strcmp(e->status, "done") == 0 && e->path != NULL &&
-	    access(e->path, F_OK) != 0)
-		problem(r, "export", name, "its files are gone (moved or "
-		    "deleted since)");
-}
-
-static void
-storage_problem(void *arg, const char *msg)
-{
-	struct check_report *r = arg;
-	char *safe = text_escape(msg);
-
-	printf("problem: %s\n", safe != NULL ? safe : "out of memory");
-	free(safe);
-	r->problems++;
-}
-
-/* What "check" checks beyond SQLite's own check, kind by kind. */
-static int
-check_objects(struct store *st, struct check_report *r, struct averr *err)
-{
-	struct set_summary *sets;
-	struct face_summary *faces;
-	size_t n;
-
-	if (store_check_storage(st, storage_problem, r, err) != 0)
-		return -1;
-	if (store_set_list(st, &sets, &n, err) != 0)
-		return -1;
-	for (size_t k = 0; k < n; k++)
-		check_set(st, &sets[k], r);
-	store_set_summaries_free(sets, n);
-	if (store_face_list(st, &faces, &n, err) != 0)
-		return -1;
-	for (size_t k = 0; k < n; k++)
-		check_face(st, &faces[k], r);
-	store_face_summaries_free(faces, n);
-	{
-		struct run_info *runs;
-		struct export_record *exports;
-
-		if (store_run_list(st, &runs, &n, err) != 0)
-			return -1;
-		for (size_t k = 0; k < n; k++)
-			check_run(st, &runs[k], r);
-		store_run_list_free(runs, n);
-		if (store_export_list(st, &exports, &n, err) != 0)
-			return -1;
-		for (size_t k = 0; k < n; k++)
-			check_export(&exports[k], r);
-		store_export_list_free(exports, n);
-	}
-	return 0;
-}
-
-static int
-cmd_check_exec(struct cmd_ctx *ctx, int argc, char **argv)
-{
-	struct cmd_parse p;
-	struct check_report r = { 0, 0 };
-	struct store *st;
-	struct averr err;
-	int c, quiet = 0;
-
-	cmd_parse_init(&p, &cmd_check_entry, argc, argv);
-	while ((c = cmd_getopt(&p)) != -1) {
-		if (c == '?')
-			return CMD_USAGE;
-		quiet = 1;
-	}
-	if (p.nargs != 0)
+	(void)args;
+	if (nargs != 0)
 		return cmd_usage(&cmd_check_entry, "check takes no arguments");
-	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, &err) != 0)
+	if (app_check(ctx->db_path, q->quiet, &problems, &err) != 0)
 		return cmd_error(&cmd_check_entry, &err);
-	if (store_integrity_check(st, &err) != 0) {
-		printf("problem: %s\n", err.msg);
-		r.problems++;
-	} else if (!quiet) {
-		printf("integrity_check: ok\n");
-	}
-	if (check_objects(st, &r, &err) != 0) {
-		printf("problem: %s\n", err.msg);
-		r.problems++;
-	}
-	store_close(st);
-	if (!quiet || r.problems > 0)
-		printf("%d objects checked, %d problem%s\n", r.checked,
-		    r.problems, r.problems == 1 ? "" : "s");
-	return r.problems == 0 ? CMD_OK : CMD_FAIL;
+	return problems == 0 ? CMD_OK : CMD_FAIL;
 }

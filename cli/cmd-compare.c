@@ -12,28 +12,32 @@
 #include "json.h"
 #include "metrics.h"
 #include "run.h"
-#include "store.h"
-#include "store-set.h"
 #include "table.h"
 
-static int cmd_compare_exec(struct cmd_ctx *, int, char **);
+static int cmd_compare_run(struct cmd_ctx *, void *, int, char **);
 
-enum { OPT_ON = OPTDEF_LONG_ONLY, OPT_JSON };
+/* What compare is asked. */
+struct compare_request {
+	const char *on;		/* the set */
+	int json;
+};
 
 static const struct optdef compare_options[] = {
-	{ "on", OPT_ON, "SET", "the set to measure on (it needs a visual "
-	    "track)" },
-	{ "json", OPT_JSON, NULL, "print JSON instead of a table" },
-	{ NULL, 0, NULL, NULL }
+	OPT_STRING(0, "on", "SET", struct compare_request, on, "the set to "
+	    "measure on (it needs a visual track)", .flags = OPTDEF_REQUIRED),
+	OPT_FLAG(0, "json", struct compare_request, json, "print JSON instead "
+	    "of a table"),
+	OPT_END
 };
 
 const struct cmd_entry cmd_compare_entry = {
 	.name = "compare",
-	.usage = "RUN... --on SET [--json]",
+	.operands = "RUN...",
 	.summary = "Compare runs on a set, per dimension and per digit, "
 	    "against always-neutral, the best of each row marked.",
 	.options = compare_options,
-	.exec = cmd_compare_exec,
+	.request_size = sizeof(struct compare_request),
+	.run = cmd_compare_run,
 };
 
 /* The most runs one table takes (it has TABLE_MAX_COLS columns). */
@@ -224,58 +228,30 @@ print_json(char **runs, int n, const char *set,
 }
 
 static int
-cmd_compare_exec(struct cmd_ctx *ctx, int argc, char **argv)
+cmd_compare_run(struct cmd_ctx *ctx, void *request, int nargs, char **runs)
 {
-	struct cmd_parse p;
-	struct store *st;
-	struct featureset fs;
+	const struct compare_request *q = request;
 	struct metrics_result r[COMPARE_MAX_RUNS];
+	eval_note notes[COMPARE_MAX_RUNS];
 	struct averr err;
-	const char *on = NULL;
-	char **runs;
-	int c, n, as_json = 0, rc = 0;
+	int n = nargs, rc;
 
-	cmd_parse_init(&p, &cmd_compare_entry, argc, argv);
-	while ((c = cmd_getopt(&p)) != -1) {
-		if (c == OPT_ON)
-			on = p.arg;
-		else if (c == OPT_JSON)
-			as_json = 1;
-		else
-			return CMD_USAGE;
-	}
-	if (on == NULL)
+	if (q->on == NULL)
 		return cmd_usage(&cmd_compare_entry, "--on SET is required");
-	n = p.nargs;
-	runs = p.args;
 	if (n < 1)
 		return cmd_usage(&cmd_compare_entry, "compare takes one or more "
 		    "RUNs");
 	if (n > COMPARE_MAX_RUNS)
 		return cmd_usage(&cmd_compare_entry, "compare takes at most 14 "
 		    "RUNs");
-	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, &err) != 0)
-		return cmd_error(&cmd_compare_entry, &err);
-	memset(r, 0, sizeof r);
-	if (store_set_get(st, on, &fs, &err) != 0) {
-		store_close(st);
-		return cmd_error(&cmd_compare_entry, &err);
-	}
-	for (int k = 0; k < n && rc == 0; k++) {
-		char note[RUN_WHY_MAX + 256];
-
-		rc = eval_run_on_set(st, runs[k], &fs, &r[k], note, sizeof note,
-		    &err);
-		if (rc == 0)
-			run_note_print(cmd_compare_entry.name, note);
-	}
-	if (rc == 0 && as_json)
-		print_json(runs, n, on, r);
+	rc = app_compare(ctx->db_path, q->on, runs, n, r, notes, &err);
+	for (int k = 0; k < n; k++)
+		run_note_print(cmd_compare_entry.name, notes[k]);
+	if (rc == 0 && q->json)
+		print_json(runs, n, q->on, r);
 	else if (rc == 0)
 		print_table(runs, n, r);
 	for (int k = 0; k < n; k++)
 		metrics_result_free(&r[k]);
-	featureset_free(&fs);
-	store_close(st);
 	return rc == 0 ? CMD_OK : cmd_error(&cmd_compare_entry, &err);
 }

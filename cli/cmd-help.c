@@ -5,33 +5,30 @@
 
 #include "cmd.h"
 
-static int cmd_help_exec(struct cmd_ctx *, int, char **);
+static int cmd_help_run(struct cmd_ctx *, void *, int, char **);
 
 const struct cmd_entry cmd_help_entry = {
 	.name = "help",
-	.usage = "[COMMAND]",
+	.operands = "[COMMAND]",
 	.summary = "List the commands, or explain one.",
 	.options = NULL,
-	.exec = cmd_help_exec,
+	.run = cmd_help_run,
 };
 
 static int
-cmd_help_exec(struct cmd_ctx *ctx, int argc, char **argv)
+cmd_help_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 {
 	const struct cmd_entry *cmd;
-	struct cmd_parse p;
 
 	(void)ctx;
-	cmd_parse_init(&p, &cmd_help_entry, argc, argv);
-	if (cmd_getopt(&p) != -1)
-		return CMD_USAGE;
-	if (p.nargs > 1)
+	(void)request;
+	if (nargs > 1)
 		return cmd_usage(&cmd_help_entry, "too many arguments");
-	if (p.nargs == 1) {
-		cmd = cmd_find(p.args[0]);
+	if (nargs == 1) {
+		cmd = cmd_find(args[0]);
 		if (cmd == NULL) {
 			fprintf(stderr, "avanim: help: no command '%s'\n",
-			    p.args[0]);
+			    args[0]);
 			return CMD_USAGE;
 		}
 		cmd_print_help(cmd, stdout);

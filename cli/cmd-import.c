@@ -6,236 +6,177 @@
 #include <string.h>
 
 #include "cmd.h"
-#include "csv.h"
 #include "face.h"
 #include "featureset.h"
 #include "frontend.h"
-#include "fileio.h"
 #include "import.h"
-#include "matfile.h"
 #include "meshfit.h"
-#include "mouth.h"
-#include "rig.h"
-#include "store.h"
-#include "store-face.h"
-#include "store-set.h"
 #include "text.h"
 
-static int cmd_import_exec(struct cmd_ctx *, int, char **);
+static int cmd_import_run(struct cmd_ctx *, void *, int, char **);
 
-enum { OPT_NAME = OPTDEF_LONG_ONLY, OPT_AUDIO, OPT_VISUAL, OPT_SILENCE,
-    OPT_FPS, OPT_IMAGE, OPT_MESH, OPT_RIG, OPT_REPLACE, OPT_LABELS,
-    OPT_COEFFS, OPT_CONTEXT, OPT_WINDOW, OPT_FIT, OPT_LIPS, OPT_CMN, OPT_FLOOR,
-    OPT_TRACK, OPT_TEXT, OPT_TEXT_FILE, OPT_PS_MODEL };
+/* A wav option: given, it says so in wav_opts. */
+#define WAV_OPT .seen = 1 + offsetof(struct import_opts, wav_opts)
+
+/* --silence T1,T2. */
+static int
+silence_option(void *dest, const struct optdef *o, const char *arg,
+    struct averr *err)
+{
+	double *out = dest;
+	char *end;
+
+	(void)o;
+	out[0] = strtod(arg, &end);
+	if (end != arg && *end == ',') {
+		const char *b = end + 1;
+
+		out[1] = strtod(b, &end);
+		if (end != b && *end == '\0')
+			return 0;
+	}
+	return averr_set(err, "--silence takes two numbers, T1,T2");
+}
+
+/* --track phonetic, the only kind. */
+static int
+track_option(void *dest, const struct optdef *o, const char *arg,
+    struct averr *err)
+{
+	(void)o;
+	if (strcmp(arg, "phonetic") != 0)
+		return averr_set(err, "--track is phonetic");
+	*(const char **)dest = arg;
+	return 0;
+}
+
+/* --window SECONDS: above 0, at most 1. */
+static int
+window_option(void *dest, const struct optdef *o, const char *arg,
+    struct averr *err)
+{
+	double *w = dest;
+
+	if (optdef_parse_double("--window", arg, w, err) != 0)
+		return -1;
+	if (*w <= 0 || *w > 1)
+		return averr_set(err, "--window must be above 0 and at most 1 "
+		    "second");
+	(void)o;
+	return 0;
+}
+
+/* --cmn none|recording. */
+static int
+cmn_option(void *dest, const struct optdef *o, const char *arg,
+    struct averr *err)
+{
+	int *cmn = dest;
+
+	(void)o;
+	*cmn = frontend_cmn_parse(arg);
+	if (*cmn < 0)
+		return averr_set(err, "--cmn is none or recording");
+	return 0;
+}
+
+/* --floor DBFS, from -200 to 0; the request's has_floor set too. */
+static int
+floor_option(void *dest, const struct optdef *o, const char *arg,
+    struct averr *err)
+{
+	struct import_opts *io = dest;
+
+	(void)o;
+	if (optdef_parse_double("--floor", arg, &io->floor, err) != 0)
+		return -1;
+	if (io->floor < -200 || io->floor > 0)
+		return averr_set(err, "--floor is from -200 to 0 dBFS");
+	io->has_floor = 1;
+	return 0;
+}
 
 static const struct optdef import_options[] = {
-	{ "name", OPT_NAME, "NAME", "the name (for mat, the prefix of "
-	    "NAME/train, NAME/validate, NAME/test)" },
-	{ "audio", OPT_AUDIO, "FILE", "csv: audio features, one row per "
-	    "frame" },
-	{ "visual", OPT_VISUAL, "FILE", "csv, wav: visual features (w,h1,h2), "
-	    "one row per frame" },
-	{ "silence", OPT_SILENCE, "T1,T2", "csv, wav: the silence model "
-	    "thresholds (wav: estimated when not given)" },
-	{ "labels", OPT_LABELS, "STRING", "wav: utterance labels, one "
-	    "character each, cycling (1234567890)" },
-	{ "coeffs", OPT_COEFFS, "N", "wav: cepstral coefficients a frame "
-	    "(default 12)" },
-	{ "context", OPT_CONTEXT, "N", "wav: frames of context on each side "
-	    "(default 2)" },
-	{ "window", OPT_WINDOW, "SECONDS", "wav: the analysis window (default "
-	    "twice the hop, 1/15 s at 30 fps)" },
-	{ "cmn", OPT_CMN, "HOW", "wav: cepstral mean normalisation, "
-	    "recording (default) or none" },
-	{ "floor", OPT_FLOOR, "DBFS", "wav: frames whose energy is at or "
-	    "under DBFS are silence (default -55)" },
-	{ "track", OPT_TRACK, "phonetic", "wav: make the visual track from the "
-	    "phones PocketSphinx recognises" },
-	{ "text", OPT_TEXT, "WORDS", "wav, with --track phonetic: the words "
-	    "said, aligned to the sound" },
-	{ "text-file", OPT_TEXT_FILE, "F", "the same from a file (several "
-	    "sound files: a line each)" },
-	{ "ps-model", OPT_PS_MODEL, "DIR", "the PocketSphinx en-us model "
-	    "(default the Debian package's)" },
-	{ "fps", OPT_FPS, "RATE", "frames a second (default 30)" },
-	{ "image", OPT_IMAGE, "FILE", "face: the neutral image, PNG or JPEG" },
-	{ "mesh", OPT_MESH, "FILE", "face: the triangle mesh (with --fit: the "
-	    "template to place)" },
-	{ "fit", OPT_FIT, "X1,Y1,X2,Y2", "face: place the template mesh "
-	    "(default the demo's drawn mouth) by the mouth corners, 0-based "
-	    "pixels" },
-	{ "lips", OPT_LIPS, "TOP,BOTTOM", "face, with --fit: the y of the "
-	    "outer edge of the upper and lower lip at the middle" },
-	{ "rig", OPT_RIG, "FILE", "face: a rig file (default: the ece417 rig "
-	    "for a 33-vertex mesh)" },
-	{ "replace", OPT_REPLACE, NULL, "replace an object of the same name" },
-	{ NULL, 0, NULL, NULL }
+	OPT_STRING(0, "name", "NAME", struct import_opts, name, "the name (for "
+	    "mat, the prefix of NAME/train, NAME/validate, NAME/test)",
+	    .flags = OPTDEF_REQUIRED),
+	OPT_STRING(0, "audio", "FILE", struct import_opts, audio, "csv: audio "
+	    "features, one row per frame"),
+	OPT_STRING(0, "visual", "FILE", struct import_opts, visual, "csv, wav: "
+	    "visual features (w,h1,h2), one row per frame"),
+	OPT_CALLBACK(0, "silence", "T1,T2", struct import_opts, silence,
+	    silence_option, 0, "csv, wav: the silence model thresholds (wav: "
+	    "estimated when not given)",
+	    .seen = 1 + offsetof(struct import_opts, has_silence)),
+	OPT_STRING(0, "labels", "STRING", struct import_opts, labels, "wav: "
+	    "utterance labels, one character each, cycling (1234567890)",
+	    WAV_OPT),
+	OPT_INT(0, "coeffs", "N", struct import_opts, coeffs, 2, 64, "wav: "
+	    "cepstral coefficients a frame (default 12)", WAV_OPT),
+	OPT_INT(0, "context", "N", struct import_opts, context, 0, 10, "wav: "
+	    "frames of context on each side (default 2)", WAV_OPT),
+	OPT_CALLBACK(0, "window", "SECONDS", struct import_opts, window,
+	    window_option, 0, "wav: the analysis window (default twice the "
+	    "hop, 1/15 s at 30 fps)", WAV_OPT),
+	OPT_CALLBACK(0, "cmn", "HOW", struct import_opts, cmn, cmn_option, 0,
+	    "wav: cepstral mean normalisation, recording (default) or none",
+	    WAV_OPT),
+	/* name is the first member: floor_option gets the whole request */
+	OPT_CALLBACK(0, "floor", "DBFS", struct import_opts, name,
+	    floor_option, 0, "wav: frames whose energy is at or under DBFS "
+	    "are silence (default -55)", WAV_OPT),
+	OPT_CALLBACK(0, "track", "phonetic", struct import_opts, track,
+	    track_option, 0, "wav: make the visual track from the phones "
+	    "PocketSphinx recognises", WAV_OPT),
+	OPT_STRING(0, "text", "WORDS", struct import_opts, text, "wav, with "
+	    "--track phonetic: the words said, aligned to the sound", WAV_OPT),
+	OPT_STRING(0, "text-file", "F", struct import_opts, text_file, "the "
+	    "same from a file (several sound files: a line each)", WAV_OPT),
+	OPT_STRING(0, "ps-model", "DIR", struct import_opts, ps_model, "the "
+	    "PocketSphinx en-us model (default the Debian package's)",
+	    WAV_OPT),
+	OPT_NUMBER(0, "fps", "RATE", struct import_opts, fps, 0, 1000,
+	    "frames a second (default 30)"),
+	OPT_STRING(0, "image", "FILE", struct import_opts, image, "face: the "
+	    "neutral image, PNG or JPEG"),
+	OPT_STRING(0, "mesh", "FILE", struct import_opts, mesh, "face: the "
+	    "triangle mesh (with --fit: the template to place)"),
+	OPT_STRING(0, "fit", "X1,Y1,X2,Y2", struct import_opts, fit, "face: "
+	    "place the template mesh (default the demo's drawn mouth) by the "
+	    "mouth corners, 0-based pixels"),
+	OPT_STRING(0, "lips", "TOP,BOTTOM", struct import_opts, lips, "face, "
+	    "with --fit: the y of the outer edge of the upper and lower lip "
+	    "at the middle"),
+	OPT_STRING(0, "rig", "FILE", struct import_opts, rig, "face: a rig "
+	    "file (default: the ece417 rig for a 33-vertex mesh)"),
+	OPT_FLAG(0, "replace", struct import_opts, replace, "replace an "
+	    "object of the same name"),
+	OPT_END
 };
+
+static void
+import_init(void *request)
+{
+	import_opts_default(request);
+}
 
 const struct cmd_entry cmd_import_entry = {
 	.name = "import",
-	.usage = "mat FILE --name PREFIX [--fps RATE] [--replace]\n"
-	    "csv --audio A.csv [--visual V.csv] --name NAME "
-	    "[--silence T1,T2] [--fps RATE] [--replace]\n"
-	    "wav FILE... --name NAME [--visual V.csv] [--labels STRING] "
-	    "[--silence T1,T2] [--fps RATE] [--coeffs N] [--context N] "
-	    "[--window SECONDS] [--cmn none|recording] [--floor DBFS] "
-	    "[--track phonetic [--text WORDS | --text-file F] "
-	    "[--ps-model DIR]] [--replace]\n"
-	    "face --image IMG (--mesh MESH | --fit X1,Y1,X2,Y2 [--mesh "
-	    "TEMPLATE]) [--lips TOP,BOTTOM] --name NAME [--rig FILE] "
-	    "[--replace]",
+	.operands = "mat FILE | csv | wav FILE... | face",
 	.summary = "Import feature sets from a MAT-file, CSV files or speech "
 	    "recordings, or a face from an image and a mesh.",
 	.options = import_options,
-	.exec = cmd_import_exec,
+	.request_size = sizeof(struct import_opts),
+	.request_init = import_init,
+	.run = cmd_import_run,
 };
-
-static int
-parse_silence(const char *arg, double out[2])
-{
-	char *end;
-
-	out[0] = strtod(arg, &end);
-	if (end == arg || *end != ',')
-		return -1;
-	arg = end + 1;
-	out[1] = strtod(arg, &end);
-	return end == arg || *end != '\0' ? -1 : 0;
-}
-
-static int
-parse_import_opts(int argc, char **argv, struct import_opts *o)
-{
-	struct cmd_parse p;
-	struct averr nerr;
-	long n;
-	int c;
-
-	import_opts_default(o);
-	cmd_parse_init(&p, &cmd_import_entry, argc, argv);
-	while ((c = cmd_getopt(&p)) != -1) {
-		switch (c) {
-		case OPT_NAME: o->name = p.arg; break;
-		case OPT_AUDIO: o->audio = p.arg; break;
-		case OPT_VISUAL: o->visual = p.arg; break;
-		case OPT_IMAGE: o->image = p.arg; break;
-		case OPT_MESH: o->mesh = p.arg; break;
-		case OPT_RIG: o->rig = p.arg; break;
-		case OPT_FIT: o->fit = p.arg; break;
-		case OPT_LIPS: o->lips = p.arg; break;
-		case OPT_REPLACE: o->replace = 1; break;
-		case OPT_LABELS:
-			o->labels = p.arg;
-			o->wav_opts = 1;
-			break;
-		case OPT_TRACK:
-			if (strcmp(p.arg, "phonetic") != 0) {
-				cmd_usage(&cmd_import_entry, "--track is "
-				    "phonetic");
-				return -1;
-			}
-			o->track = p.arg;
-			o->wav_opts = 1;
-			break;
-		case OPT_TEXT: o->text = p.arg; o->wav_opts = 1; break;
-		case OPT_TEXT_FILE:
-			o->text_file = p.arg;
-			o->wav_opts = 1;
-			break;
-		case OPT_PS_MODEL:
-			o->ps_model = p.arg;
-			o->wav_opts = 1;
-			break;
-		case OPT_COEFFS:
-			if (cmd_parse_long(&cmd_import_entry, "--coeffs", p.arg,
-			    2, 64, &n) != 0)
-				return -1;
-			o->coeffs = (int)n;
-			o->wav_opts = 1;
-			break;
-		case OPT_CONTEXT:
-			if (cmd_parse_long(&cmd_import_entry, "--context",
-			    p.arg, 0, 10, &n) != 0)
-				return -1;
-			o->context = (int)n;
-			o->wav_opts = 1;
-			break;
-		case OPT_WINDOW:
-			if (cmd_parse_double(&cmd_import_entry, "--window",
-			    p.arg, &o->window) != 0)
-				return -1;
-			if (o->window <= 0 || o->window > 1) {
-				cmd_usage(&cmd_import_entry, "--window must be "
-				    "above 0 and at most 1 second");
-				return -1;
-			}
-			o->wav_opts = 1;
-			break;
-		case OPT_CMN:
-			o->cmn = frontend_cmn_parse(p.arg);
-			if (o->cmn < 0) {
-				cmd_usage(&cmd_import_entry, "--cmn is none or "
-				    "recording");
-				return -1;
-			}
-			o->wav_opts = 1;
-			break;
-		case OPT_FLOOR:
-			if (cmd_parse_double(&cmd_import_entry, "--floor",
-			    p.arg, &o->floor) != 0)
-				return -1;
-			if (o->floor < -200 || o->floor > 0) {
-				cmd_usage(&cmd_import_entry, "--floor is from -200 "
-				    "to 0 dBFS");
-				return -1;
-			}
-			o->has_floor = 1;
-			o->wav_opts = 1;
-			break;
-		case OPT_FPS:
-			if (cmd_parse_double(&cmd_import_entry, "--fps", p.arg,
-			    &o->fps) != 0)
-				return -1;
-			if (o->fps <= 0 || o->fps > 1000) {
-				cmd_usage(&cmd_import_entry, "--fps must be "
-				    "above 0 and at most 1000");
-				return -1;
-			}
-			break;
-		case OPT_SILENCE:
-			if (parse_silence(p.arg, o->silence) != 0) {
-				cmd_usage(&cmd_import_entry, "--silence takes "
-				    "two numbers, T1,T2");
-				return -1;
-			}
-			o->has_silence = 1;
-			break;
-		default:
-			return -1;
-		}
-	}
-	o->nfiles = p.nargs;
-	o->files = p.args;
-	if (o->name == NULL) {
-		cmd_usage(&cmd_import_entry, "--name is required");
-		return -1;
-	}
-	if (name_check(o->name, "--name", &nerr) != 0) {
-		cmd_usage(&cmd_import_entry, nerr.msg);
-		return -1;
-	}
-	return 0;
-}
 
 /* avanim import wav: audio features from speech recordings. */
 static int
 import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 {
-	struct import_wav w;
-	struct featureset *fs = &w.p.fs;
+	struct featureset fs;
 	struct averr err;
-	int rc;
 
 	if (o->nfiles < 1)
 		return cmd_usage(&cmd_import_entry, "import wav takes one or "
@@ -259,23 +200,17 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 	if (o->text != NULL && o->nfiles > 1)
 		return cmd_usage(&cmd_import_entry, "--text is for one sound "
 		    "file; give several a --text-file with a line each");
-	memset(&w, 0, sizeof w);
-	w.p.replace = o->replace;
-	if (import_wav_set(o, fs, &w.sounds, &err) != 0)
+	if (app_import_wav(ctx->db_path, o, &fs, &err) != 0)
 		return cmd_error(&cmd_import_entry, &err);
-	w.nsounds = o->nfiles;
-	rc = import_in_one_transaction(ctx->db_path, import_put_wav, &w, &err);
-	if (rc == 0)
-		printf("%-24s %6zu frames  audio %zu x %zu  visual %zu x %zu  "
-		    "%d utterances  silence %.6g,%.6g  %zu speech frames, %zu "
-		    "under %g dBFS\n", fs->name, fs->audio.rows, fs->audio.rows,
-		    fs->audio.cols, fs->visual.rows, fs->visual.cols,
-		    fs->nsegs, fs->silence[0], fs->silence[1],
-		    featureset_speech_frames(fs), featureset_quiet_frames(fs),
-		    fs->fe.floor_dbfs);
-	featureset_free(fs);
-	import_sounds_free(w.sounds, w.nsounds);
-	return rc == 0 ? CMD_OK : cmd_error(&cmd_import_entry, &err);
+	printf("%-24s %6zu frames  audio %zu x %zu  visual %zu x %zu  "
+	    "%d utterances  silence %.6g,%.6g  %zu speech frames, %zu "
+	    "under %g dBFS\n", fs.name, fs.audio.rows, fs.audio.rows,
+	    fs.audio.cols, fs.visual.rows, fs.visual.cols,
+	    fs.nsegs, fs.silence[0], fs.silence[1],
+	    featureset_speech_frames(&fs), featureset_quiet_frames(&fs),
+	    fs.fe.floor_dbfs);
+	featureset_free(&fs);
+	return CMD_OK;
 }
 
 static void
@@ -286,46 +221,11 @@ print_set_line(const struct featureset *fs)
 	    fs->audio.cols, "", fs->visual.rows, fs->visual.cols, fs->nsegs);
 }
 
-/* --- mat ------------------------------------------------------------ */
-
-struct mat_sets {
-	struct featureset fs[3];
-	int replace;
-};
-
-static int
-put_sets(struct store *st, void *arg, struct averr *err)
-{
-	struct mat_sets *m = arg;
-
-	for (int k = 0; k < 3; k++)
-		if (store_set_put(st, &m->fs[k], m->replace, err) != 0)
-			return -1;
-	return 0;
-}
-
-static char *
-join_name(const char *prefix, const char *suffix)
-{
-	size_t n = strlen(prefix) + strlen(suffix) + 2;
-	char *s = malloc(n);
-
-	if (s != NULL)
-		snprintf(s, n, "%s/%s", prefix, suffix);
-	return s;
-}
-
 static int
 import_mat(struct cmd_ctx *ctx, const struct import_opts *o)
 {
-	static const char *const suffix[3] = { "train", "validate", "test" };
-	static const char *const var[3] = { "av_train", "av_validate",
-	    "testAudio" };
-	struct matfile_av av;
-	struct mat_sets sets;
+	struct featureset fs[3];
 	struct averr err;
-	char sha[65];
-	int rc = CMD_FAIL;
 
 	if (o->nfiles != 1)
 		return cmd_usage(&cmd_import_entry, "import mat takes one "
@@ -334,61 +234,20 @@ import_mat(struct cmd_ctx *ctx, const struct import_opts *o)
 	    o->lips || o->has_silence)
 		return cmd_usage(&cmd_import_entry, "import mat takes only "
 		    "--name, --fps and --replace");
-	if (matfile_read_av(o->files[0], &av, &err) != 0)
+	if (app_import_mat(ctx->db_path, o, fs, &err) != 0)
 		return cmd_error(&cmd_import_entry, &err);
-	if (sha256_file(o->files[0], sha, &err) != 0) {
-		matfile_free(&av);
-		return cmd_error(&cmd_import_entry, &err);
-	}
-	memset(&sets, 0, sizeof sets);
-	sets.replace = o->replace;
-	/* The matrices move into the sets, which free them. */
-	sets.fs[0].audio = av.train_audio;
-	sets.fs[0].visual = av.train_visual;
-	sets.fs[1].audio = av.valid_audio;
-	sets.fs[1].visual = av.valid_visual;
-	sets.fs[2].audio = av.test_audio;
 	for (int k = 0; k < 3; k++) {
-		struct featureset *fs = &sets.fs[k];
-		char prov[64];
-
-		fs->name = join_name(o->name, suffix[k]);
-		fs->source = strdup(o->files[0]);
-		memcpy(fs->sha256, sha, sizeof sha);
-		snprintf(prov, sizeof prov, "MAT-file variable %s", var[k]);
-		fs->provenance = strdup(prov);
-		fs->fps = o->fps;
-		fs->has_silence = 1;
-		fs->silence[0] = av.silence[0];
-		fs->silence[1] = av.silence[1];
-		if (featureset_validate(fs, o->files[0], &err) != 0 ||
-		    featureset_segment_default(fs, &err) != 0)
-			goto out;
+		print_set_line(&fs[k]);
+		featureset_free(&fs[k]);
 	}
-	if (import_in_one_transaction(ctx->db_path, put_sets, &sets, &err) != 0)
-		goto out;
-	for (int k = 0; k < 3; k++)
-		print_set_line(&sets.fs[k]);
-	rc = CMD_OK;
-out:
-	if (rc != CMD_OK)
-		cmd_error(&cmd_import_entry, &err);
-	for (int k = 0; k < 3; k++)
-		featureset_free(&sets.fs[k]);
-	return rc;
+	return CMD_OK;
 }
-
-/* --- csv ------------------------------------------------------------ */
 
 static int
 import_csv(struct cmd_ctx *ctx, const struct import_opts *o)
 {
-	struct import_set set;
-	struct featureset *fs = &set.fs;
+	struct featureset fs;
 	struct averr err;
-	char vsha[65] = "";
-	char prov[512];
-	int rc = CMD_FAIL;
 
 	if (o->audio == NULL)
 		return cmd_usage(&cmd_import_entry, "import csv: --audio FILE "
@@ -399,143 +258,19 @@ import_csv(struct cmd_ctx *ctx, const struct import_opts *o)
 	if (o->image || o->mesh || o->rig || o->fit || o->lips)
 		return cmd_usage(&cmd_import_entry, "--image, --mesh and --rig "
 		    "are for import face");
-	memset(&set, 0, sizeof set);
-	set.replace = o->replace;
-	if (csv_load(o->audio, &fs->audio, NULL, &err) != 0 ||
-	    sha256_file(o->audio, fs->sha256, &err) != 0)
-		goto out;
-	if (o->visual != NULL) {
-		if (import_load_visual(o->visual, &fs->visual, vsha,
-		    &err) != 0)
-			goto out;
-		if (fs->visual.rows != fs->audio.rows) {
-			averr_set(&err, "%s: %zu frames, but %s has %zu",
-			    o->visual, fs->visual.rows, o->audio,
-			    fs->audio.rows);
-			goto out;
-		}
-	}
-	if (o->has_silence && fs->audio.cols < 2) {
-		averr_set(&err, "%s: a silence model needs at least 2 values "
-		    "a row, the file has %zu", o->audio, fs->audio.cols);
-		goto out;
-	}
-	fs->name = strdup(o->name);
-	fs->source = strdup(o->audio);
-	fs->fps = o->fps;
-	fs->has_silence = o->has_silence;
-	fs->silence[0] = o->silence[0];
-	fs->silence[1] = o->silence[1];
-	if (o->visual != NULL)
-		snprintf(prov, sizeof prov, "CSV files: audio %s, visual %s "
-		    "(sha256 %s)", o->audio, o->visual, vsha);
-	else
-		snprintf(prov, sizeof prov, "CSV file: audio %s", o->audio);
-	fs->provenance = strdup(prov);
-	if (featureset_validate(fs, o->audio, &err) != 0 ||
-	    featureset_segment_default(fs, &err) != 0 ||
-	    import_in_one_transaction(ctx->db_path, import_put_set, &set, &err) != 0)
-		goto out;
-	print_set_line(fs);
-	rc = CMD_OK;
-out:
-	if (rc != CMD_OK)
-		cmd_error(&cmd_import_entry, &err);
-	featureset_free(fs);
-	return rc;
-}
-
-/* --- face ----------------------------------------------------------- */
-
-struct face_put {
-	struct face face;
-	int replace;
-};
-
-static int
-put_face(struct store *st, void *arg, struct averr *err)
-{
-	struct face_put *p = arg;
-
-	return store_face_put(st, &p->face, p->replace, err);
-}
-
-/* The mesh of the face: the file o->mesh, or with --fit and no --mesh
- * the demo's drawn mouth as the template. */
-static int
-load_face_mesh(struct face *f, const struct import_opts *o, struct averr *err)
-{
-	struct filebuf buf;
-	int rc;
-
-	if (o->mesh == NULL) {
-		f->mesh_source = strdup("the demo's drawn mouth");
-		return f->mesh_source == NULL ? averr_set(err, "out of memory") :
-		    mouth_mesh(&f->mesh, err);
-	}
-	if (filebuf_read(&buf, o->mesh, FILE_MAX_BYTES, err) != 0)
-		return -1;
-	rc = mesh_parse(&f->mesh, buf.data, buf.size, o->mesh, err);
-	sha256_hex(buf.data, buf.size, f->mesh_sha256);
-	filebuf_free(&buf);
-	f->mesh_source = strdup(o->mesh);
-	if (rc == 0 && f->mesh_source == NULL)
-		return averr_set(err, "out of memory");
-	return rc;
-}
-
-/* The rig of the face: the file o->rig, or the ece417 rig for a mesh of
- * its 33 vertices. */
-static int
-load_face_rig(struct face *f, const struct import_opts *o, struct rig *rig,
-    struct averr *err)
-{
-	struct filebuf buf;
-
-	if (o->rig != NULL) {
-		if (filebuf_read(&buf, o->rig, FILE_MAX_BYTES, err) != 0)
-			return -1;
-		f->rig = buf.data;
-		if (rig_parse(rig, buf.data, buf.size, o->rig, err) != 0)
-			return -1;
-		return rig_check_mesh(rig, &f->mesh, o->rig, err);
-	}
-	if (f->mesh.nverts != FACE_ECE417_VERTICES)
-		return averr_set(err, "%s: %d vertices, but the ece417 rig "
-		    "needs %d: give a rig file with --rig", f->mesh_source,
-		    f->mesh.nverts, FACE_ECE417_VERTICES);
-	f->rig = strdup("ece417");
-	rig_ece417(rig);
-	return f->rig == NULL ? averr_set(err, "out of memory") : 0;
-}
-
-/* --fit: the template mesh placed on the image by the corners (and the
- * lips), its scale the ratio of the mouth widths. */
-static int
-fit_face_mesh(struct face *f, const struct import_opts *o,
-    const struct fit_target *t, const struct rig *rig, struct averr *err)
-{
-	struct mesh fitted;
-	double ratio;
-
-	if (meshfit_place(&f->mesh, rig, t, f->image.width, f->image.height,
-	    o->image, &fitted, &ratio, err) != 0)
-		return -1;
-	mesh_free(&f->mesh);
-	f->mesh = fitted;
-	f->scale = ratio;
-	return rig_check_mesh(rig, &f->mesh, o->image, err);
+	if (app_import_csv(ctx->db_path, o, &fs, &err) != 0)
+		return cmd_error(&cmd_import_entry, &err);
+	print_set_line(&fs);
+	featureset_free(&fs);
+	return CMD_OK;
 }
 
 static int
 import_face(struct cmd_ctx *ctx, const struct import_opts *o)
 {
-	struct face_put p;
-	struct face *f = &p.face;
 	struct fit_target target;
-	struct rig rig;
+	struct face f;
 	struct averr err;
-	int rc = CMD_FAIL;
 
 	if (o->nfiles != 0 || o->image == NULL ||
 	    (o->mesh == NULL && o->fit == NULL))
@@ -556,39 +291,14 @@ import_face(struct cmd_ctx *ctx, const struct import_opts *o)
 		return cmd_usage(&cmd_import_entry, "--lips takes TOP,BOTTOM "
 		    "(pixels)");
 	target.has_lips = o->lips != NULL;
-	face_init(f);
-	memset(&rig, 0, sizeof rig);
-	p.replace = o->replace;
-	if (image_load(&f->image, o->image, &err) != 0 ||
-	    sha256_file(o->image, f->sha256, &err) != 0 ||
-	    load_face_mesh(f, o, &err) != 0 ||
-	    load_face_rig(f, o, &rig, &err) != 0)
-		goto out;
-	/* A vertex outside the image means the image is too small for the
-	 * mesh: the message names the image. */
-	if (o->fit != NULL ? fit_face_mesh(f, o, &target, &rig, &err) != 0 :
-	    mesh_check_fits(&f->mesh, f->image.width, f->image.height,
-	    o->image, &err) != 0)
-		goto out;
-	f->name = strdup(o->name);
-	f->source = strdup(o->image);
-	if (f->name == NULL || f->source == NULL) {
-		averr_set(&err, "out of memory");
-		goto out;
-	}
-	if (import_in_one_transaction(ctx->db_path, put_face, &p, &err) != 0)
-		goto out;
+	if (app_import_face(ctx->db_path, o, &target, &f, &err) != 0)
+		return cmd_error(&cmd_import_entry, &err);
 	printf("%-24s %d x %d %s  %d vertices  %d triangles  rig %s  scale "
-	    "%.4g\n", f->name, f->image.width, f->image.height,
-	    f->image.channels == 1 ? "gray" : "RGB", f->mesh.nverts,
-	    f->mesh.ntris, face_rig_kind(f), f->scale);
-	rc = CMD_OK;
-out:
-	if (rc != CMD_OK)
-		cmd_error(&cmd_import_entry, &err);
-	rig_free(&rig);
-	face_free(f);
-	return rc;
+	    "%.4g\n", f.name, f.image.width, f.image.height,
+	    f.image.channels == 1 ? "gray" : "RGB", f.mesh.nverts,
+	    f.mesh.ntris, face_rig_kind(&f), f.scale);
+	face_free(&f);
+	return CMD_OK;
 }
 
 /* --- dispatch ------------------------------------------------------- */
@@ -604,25 +314,31 @@ static const struct {
 };
 
 static int
-cmd_import_exec(struct cmd_ctx *ctx, int argc, char **argv)
+cmd_import_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 {
-	struct import_opts o;
+	struct import_opts *o = request;
+	struct averr nerr;
 
-	if (argc < 2)
+	if (nargs < 1)
 		return cmd_usage(&cmd_import_entry, "what to import? mat, csv, "
 		    "wav or face");
 	for (size_t k = 0; k < sizeof import_kinds / sizeof import_kinds[0];
 	    k++) {
-		if (strcmp(argv[1], import_kinds[k].kind) != 0)
+		if (strcmp(args[0], import_kinds[k].kind) != 0)
 			continue;
-		if (parse_import_opts(argc - 1, argv + 1, &o) != 0)
-			return CMD_USAGE;
-		if (o.wav_opts && import_kinds[k].run != import_wav)
+		o->nfiles = nargs - 1;
+		o->files = args + 1;
+		if (o->name == NULL)
+			return cmd_usage(&cmd_import_entry, "--name is "
+			    "required");
+		if (name_check(o->name, "--name", &nerr) != 0)
+			return cmd_usage(&cmd_import_entry, nerr.msg);
+		if (o->wav_opts && import_kinds[k].run != import_wav)
 			return cmd_usage(&cmd_import_entry, "--labels, --coeffs, "
 			    "--context, --window, --cmn, --floor, --track, "
 			    "--text, --text-file and --ps-model are for import "
 			    "wav");
-		return import_kinds[k].run(ctx, &o);
+		return import_kinds[k].run(ctx, o);
 	}
 	return cmd_usage(&cmd_import_entry, "unknown kind of import (mat, csv, "
 	    "wav or face)");

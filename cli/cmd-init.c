@@ -2,53 +2,45 @@
 #include "config.h"
 
 #include <stdio.h>
-#include <sys/stat.h>
 
+#include "admin.h"
 #include "cmd.h"
-#include "store.h"
 
-static int cmd_init_exec(struct cmd_ctx *, int, char **);
+static int cmd_init_run(struct cmd_ctx *, void *, int, char **);
 
-enum { OPT_FORCE = OPTDEF_LONG_ONLY };
+/* What init is asked. */
+struct init_request {
+	int force;	/* take an SQLite database of another program */
+};
 
 static const struct optdef init_options[] = {
-	{ "force", OPT_FORCE, NULL, "add the store's tables to an SQLite "
-	  "database of another program (never to a file that is not SQLite)" },
-	{ NULL, 0, NULL, NULL }
+	OPT_FLAG(0, "force", struct init_request, force, "add the store's "
+	    "tables to an SQLite database of another program (never to a "
+	    "file that is not SQLite)"),
+	OPT_END
 };
 
 const struct cmd_entry cmd_init_entry = {
 	.name = "init",
-	.usage = "[--force]",
 	.summary = "Create the store (or bring an existing one up to date).",
 	.options = init_options,
-	.exec = cmd_init_exec,
+	.request_size = sizeof(struct init_request),
+	.run = cmd_init_run,
 };
 
 static int
-cmd_init_exec(struct cmd_ctx *ctx, int argc, char **argv)
+cmd_init_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 {
-	struct store *st;
+	const struct init_request *q = request;
 	struct averr err;
-	struct stat sb;
-	struct cmd_parse p;
-	int existed, c, force = 0;
+	int existed, version;
 
-	cmd_parse_init(&p, &cmd_init_entry, argc, argv);
-	while ((c = cmd_getopt(&p)) != -1) {
-		if (c != OPT_FORCE)
-			return CMD_USAGE;
-		force = 1;
-	}
-	if (p.nargs != 0)
+	(void)args;
+	if (nargs != 0)
 		return cmd_usage(&cmd_init_entry, "init takes no arguments");
-	existed = stat(ctx->db_path, &sb) == 0 && sb.st_size > 0;
-	if (store_open(&st, ctx->db_path, force ? STORE_OPEN_TAKE :
-	    STORE_OPEN_CREATE, &err) != 0)
+	if (app_init(ctx->db_path, q->force, &existed, &version, &err) != 0)
 		return cmd_error(&cmd_init_entry, &err);
-	store_close(st);
 	printf("%s store %s (schema version %d)\n",
-	    existed ? "opened existing" : "created", ctx->db_path,
-	    store_schema_version());
+	    existed ? "opened existing" : "created", ctx->db_path, version);
 	return CMD_OK;
 }

@@ -1,242 +1,43 @@
 /* cmd-list.c: avanim list [sets|faces|runs|evals|exports] [--json]. */
 #include "config.h"
 
-#include <stdio.h>
-#include <string.h>
-
 #include "cmd.h"
-#include "fileio.h"
-#include "json.h"
-#include "present.h"
-#include "store.h"
-#include "store-export.h"
-#include "store-face.h"
-#include "store-set.h"
-#include "table.h"
+#include "listing.h"
 
-static int cmd_list_exec(struct cmd_ctx *, int, char **);
+static int cmd_list_run(struct cmd_ctx *, void *, int, char **);
 
-enum { OPT_JSON = OPTDEF_LONG_ONLY };
+/* What list is asked. */
+struct list_request {
+	int json;
+};
 
 static const struct optdef list_options[] = {
-	{ "json", OPT_JSON, NULL, "print JSON instead of tables" },
-	{ NULL, 0, NULL, NULL }
+	OPT_FLAG(0, "json", struct list_request, json, "print JSON instead of "
+	    "tables"),
+	OPT_END
 };
 
 const struct cmd_entry cmd_list_entry = {
 	.name = "list",
-	.usage = "[sets|faces|runs|evals|exports] [--json]",
+	.operands = "[sets|faces|runs|evals|exports]",
 	.summary = "List the objects in the store (all kinds by default).",
 	.options = list_options,
-	.exec = cmd_list_exec,
+	.request_size = sizeof(struct list_request),
+	.run = cmd_list_run,
 };
 
 static int
-list_sets(struct store *st, struct json *j, struct averr *err)
+cmd_list_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 {
-	struct set_summary *s;
-	size_t n;
-	struct table t;
-	static const char *const head[] = { "SET", ">FRAMES", ">AUDIO",
-	    ">VISUAL", ">SPEECH", ">UTTS", "LABELS", "SOURCE" };
-
-	if (store_set_list(st, &s, &n, err) != 0)
-		return -1;
-	if (j != NULL) {
-		json_array_begin(j);
-		for (size_t k = 0; k < n; k++) {
-			json_object_begin(j);
-			json_kv_string(j, "name", s[k].name);
-			json_kv_int(j, "frames", (int64_t)s[k].frames);
-			json_kv_int(j, "audio_dims", (int64_t)s[k].audio_dims);
-			json_kv_int(j, "visual_dims",
-			    (int64_t)s[k].visual_dims);
-			json_kv_string(j, "visual_track", s[k].visual_dims == 0 ?
-			    NULL : s[k].track_kind ? s[k].track_kind :
-			    "given");
-			json_kv_int(j, "speech_frames",
-			    (int64_t)s[k].speech_frames);
-			json_kv_int(j, "utterances", s[k].utterances);
-			json_kv_int(j, "labelled", s[k].labelled);
-			json_kv_double(j, "fps", s[k].fps);
-			json_kv_string(j, "source", s[k].source);
-			json_kv_string(j, "created", s[k].created);
-			json_object_end(j);
-		}
-		json_array_end(j);
-	} else {
-		table_init(&t, 8, head);
-		for (size_t k = 0; k < n; k++)
-			table_addf(&t, "%s\t%zu\t%zu\t%s\t%zu\t%d\t%s\t%s",
-			    s[k].name, s[k].frames, s[k].audio_dims,
-			    s[k].visual_dims == 0 ? "-" : s[k].track_kind ?
-			    s[k].track_kind : "3", s[k].speech_frames,
-			    s[k].utterances, s[k].utterances == 0 ? "-" :
-			    s[k].labelled == s[k].utterances ? "yes" :
-			    s[k].labelled == 0 ? "no" : "some",
-			    s[k].source ? path_basename(s[k].source) : "-");
-		table_print(&t, stdout);
-	}
-	store_set_summaries_free(s, n);
-	return 0;
-}
-
-static int
-list_faces(struct store *st, struct json *j, struct averr *err)
-{
-	struct face_summary *f;
-	size_t n;
-	struct table t;
-	static const char *const head[] = { "FACE", ">WIDTH", ">HEIGHT",
-	    "COLOUR", ">VERTICES", ">TRIANGLES", "RIG", "SOURCE" };
-
-	if (store_face_list(st, &f, &n, err) != 0)
-		return -1;
-	if (j != NULL) {
-		json_array_begin(j);
-		for (size_t k = 0; k < n; k++) {
-			json_object_begin(j);
-			json_kv_string(j, "name", f[k].name);
-			json_kv_int(j, "width", f[k].width);
-			json_kv_int(j, "height", f[k].height);
-			json_kv_int(j, "channels", f[k].channels);
-			json_kv_int(j, "vertices", f[k].vertices);
-			json_kv_int(j, "triangles", f[k].triangles);
-			json_kv_string(j, "rig", f[k].rig);
-			json_kv_string(j, "source", f[k].source);
-			json_kv_string(j, "created", f[k].created);
-			json_object_end(j);
-		}
-		json_array_end(j);
-	} else {
-		table_init(&t, 8, head);
-		for (size_t k = 0; k < n; k++)
-			table_addf(&t, "%s\t%d\t%d\t%s\t%d\t%d\t%s\t%s",
-			    f[k].name, f[k].width, f[k].height,
-			    f[k].channels == 1 ? "gray" : "RGB", f[k].vertices,
-			    f[k].triangles, f[k].rig,
-			    f[k].source ? path_basename(f[k].source) : "-");
-		table_print(&t, stdout);
-	}
-	store_face_summaries_free(f, n);
-	return 0;
-}
-
-static int
-list_exports(struct store *st, struct json *j, struct averr *err)
-{
-	struct export_record *e;
-	size_t n;
-	struct table t;
-	static const char *const head[] = { "EXPORT", "STATUS", "FORMAT",
-	    ">FRAMES", ">SIZE", ">FPS", "FACE", "TRACK", "PATH" };
-
-	if (store_export_list(st, &e, &n, err) != 0)
-		return -1;
-	if (j != NULL) {
-		json_array_begin(j);
-		for (size_t k = 0; k < n; k++) {
-			char name[40];
-
-			snprintf(name, sizeof name, "export-%lld",
-			    (long long)e[k].id);
-			json_object_begin(j);
-			json_kv_string(j, "name", name);
-			json_kv_string(j, "status", e[k].status);
-			json_kv_string(j, "format", e[k].format);
-			json_kv_int(j, "frames", e[k].frames);
-			json_kv_int(j, "width", e[k].width);
-			json_kv_int(j, "height", e[k].height);
-			json_kv_double(j, "fps", e[k].fps);
-			json_kv_string(j, "face", e[k].face_name);
-			json_kv_string(j, "track", e[k].track);
-			json_kv_string(j, "path", e[k].path);
-			json_kv_string(j, "created", e[k].created);
-			json_object_end(j);
-		}
-		json_array_end(j);
-	} else {
-		/* The track whole: "RUN on SET", or the track file as
-		 * given. */
-		table_init(&t, 9, head);
-		for (size_t k = 0; k < n; k++)
-			table_addf(&t, "export-%lld\t%s\t%s\t%lld\t%dx%d\t%g\t"
-			    "%s\t%s\t%s", (long long)e[k].id, e[k].status,
-			    e[k].format, (long long)e[k].frames, e[k].width,
-			    e[k].height, e[k].fps, e[k].face_name ?
-			    e[k].face_name : "-", e[k].track ? e[k].track :
-			    "-", e[k].path);
-		table_print(&t, stdout);
-	}
-	store_export_list_free(e, n);
-	return 0;
-}
-
-/* Each kind of object "list" knows: its word and its lister. */
-static const struct {
-	const char *word;
-	int (*list)(struct store *, struct json *, struct averr *);
-} list_kinds[] = {
-	{ "sets", list_sets },
-	{ "faces", list_faces },
-	{ "runs", list_runs },
-	{ "evals", list_evals },
-	/* --- list kinds: runs, evals, exports --- */
-	{ "exports", list_exports },
-};
-#define NLIST ((int)(sizeof list_kinds / sizeof list_kinds[0]))
-
-static int
-cmd_list_exec(struct cmd_ctx *ctx, int argc, char **argv)
-{
-	struct cmd_parse p;
-	struct store *st;
+	const struct list_request *q = request;
 	struct averr err;
-	struct json j;
-	const char *only = NULL;
-	int c, as_json = 0, rc = 0, shown = 0;
 
-	cmd_parse_init(&p, &cmd_list_entry, argc, argv);
-	while ((c = cmd_getopt(&p)) != -1) {
-		if (c == '?')
-			return CMD_USAGE;
-		as_json = 1;
-	}
-	if (p.nargs > 1)
+	if (nargs > 1)
 		return cmd_usage(&cmd_list_entry, "one kind at a time");
-	if (p.nargs == 1) {
-		only = p.args[0];
-		for (c = 0; c < NLIST; c++)
-			if (strcmp(list_kinds[c].word, only) == 0)
-				break;
-		if (c == NLIST)
-			return cmd_usage(&cmd_list_entry, "unknown kind");
-	}
-	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, &err) != 0)
+	if (nargs == 1 && !app_list_known(args[0]))
+		return cmd_usage(&cmd_list_entry, "unknown kind");
+	if (app_list(ctx->db_path, nargs == 1 ? args[0] : NULL, q->json,
+	    &err) != 0)
 		return cmd_error(&cmd_list_entry, &err);
-	json_init(&j, stdout);
-	/* Every kind from one snapshot of the store. */
-	if (store_read_begin(st, &err) != 0) {
-		store_close(st);
-		return cmd_error(&cmd_list_entry, &err);
-	}
-	if (as_json && only == NULL)
-		json_object_begin(&j);
-	for (c = 0; c < NLIST && rc == 0; c++) {
-		if (only != NULL && strcmp(list_kinds[c].word, only) != 0)
-			continue;
-		if (as_json && only == NULL)
-			json_key(&j, list_kinds[c].word);
-		else if (!as_json && only == NULL)
-			printf("%s%s:\n", shown++ ? "\n" : "",
-			    list_kinds[c].word);
-		rc = list_kinds[c].list(st, as_json ? &j : NULL, &err);
-	}
-	if (as_json && only == NULL)
-		json_object_end(&j);
-	if (as_json && rc == 0)
-		json_finish(&j);
-	store_read_end(st);
-	store_close(st);
-	return rc == 0 ? CMD_OK : cmd_error(&cmd_list_entry, &err);
+	return CMD_OK;
 }

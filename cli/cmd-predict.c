@@ -10,24 +10,30 @@
 #include "outfile.h"
 #include "run.h"
 
-static int cmd_predict_exec(struct cmd_ctx *, int, char **);
+static int cmd_predict_run(struct cmd_ctx *, void *, int, char **);
 
-enum { OPT_ON = OPTDEF_LONG_ONLY };
+/* What predict is asked. */
+struct predict_request {
+	const char *on;		/* the set */
+	const char *output;	/* the CSV file, or NULL for stdout */
+};
 
 static const struct optdef predict_options[] = {
-	{ "on", OPT_ON, "SET", "the set whose audio to map" },
-	{ "output", 'o', "FILE", "write the CSV there (default: standard "
-	    "output)" },
-	{ NULL, 0, NULL, NULL }
+	OPT_STRING(0, "on", "SET", struct predict_request, on, "the set whose "
+	    "audio to map", .flags = OPTDEF_REQUIRED),
+	OPT_STRING('o', "output", "FILE", struct predict_request, output,
+	    "write the CSV there (default: standard output)"),
+	OPT_END
 };
 
 const struct cmd_entry cmd_predict_entry = {
 	.name = "predict",
-	.usage = "RUN --on SET [-o FILE]",
+	.operands = "RUN",
 	.summary = "Write the visual track (w, h1, h2 per frame) that a run "
 	    "predicts for a set, as CSV.",
 	.options = predict_options,
-	.exec = cmd_predict_exec,
+	.request_size = sizeof(struct predict_request),
+	.run = cmd_predict_run,
 };
 
 /* Write the track to path: a temporary file renamed into place. */
@@ -47,39 +53,29 @@ write_track(const char *path, const struct matrix *track, struct averr *err)
 }
 
 static int
-cmd_predict_exec(struct cmd_ctx *ctx, int argc, char **argv)
+cmd_predict_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 {
 	const struct cmd_entry *cmd = &cmd_predict_entry;
-	struct cmd_parse p;
-	const char *on = NULL, *output = NULL;
+	const struct predict_request *q = request;
 	struct averr err;
 	char note[RUN_WHY_MAX + 256];
 	struct matrix track = { 0 };
-	int c, rc;
+	int rc;
 
-	cmd_parse_init(&p, cmd, argc, argv);
-	while ((c = cmd_getopt(&p)) != -1) {
-		if (c == OPT_ON)
-			on = p.arg;
-		else if (c == 'o')
-			output = p.arg;
-		else
-			return CMD_USAGE;
-	}
-	if (p.nargs != 1)
+	if (nargs != 1)
 		return cmd_usage(cmd, "predict takes one RUN");
-	if (on == NULL)
+	if (q->on == NULL)
 		return cmd_usage(cmd, "--on SET is required");
-	rc = app_predict(ctx->db_path, p.args[0], on, &track, note,
+	rc = app_predict(ctx->db_path, args[0], q->on, &track, note,
 	    sizeof note, &err);
 	run_note_print(cmd->name, note);
-	if (rc == 0 && output == NULL) {
+	if (rc == 0 && q->output == NULL) {
 		rc = csv_write(stdout, &track, "w,h1,h2");
 		if (rc != 0 || fflush(stdout) != 0)
 			rc = averr_set(&err, "cannot write the track to "
 			    "standard output");
 	} else if (rc == 0) {
-		rc = write_track(output, &track, &err);
+		rc = write_track(q->output, &track, &err);
 	}
 	matrix_free(&track);
 	return rc == 0 ? CMD_OK : cmd_error(cmd, &err);

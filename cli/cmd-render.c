@@ -13,134 +13,92 @@
 #include "progress.h"
 #include "render-job.h"
 
-static int cmd_render_exec(struct cmd_ctx *, int, char **);
+static int cmd_render_run(struct cmd_ctx *, void *, int, char **);
 
-enum { OPT_TRACK = LOOK_OPT_NEXT, OPT_ON, OPT_FACE, OPT_FORMAT, OPT_SCALE,
-    OPT_FPS, OPT_AUDIO, OPT_SHEET, OPT_JSON, OPT_REPLACE, OPT_NO_AUDIO,
-    OPT_FIT_AUDIO };
+/* What render is asked: the app's request, and the format's word. */
+struct render_cmd {
+	struct render_request q;
+	int format;		/* index in formats */
+};
+
+static const char *const formats[] = { "png", "y4m", "mp4", "cues", NULL };
 
 static const struct optdef render_options[] = {
-	{ "track", OPT_TRACK, "FILE", "the visual track, a CSV of w,h1,h2 a "
-	    "frame (as predict writes)" },
-	{ "on", OPT_ON, "SET", "with RUN: the set whose track the run "
-	    "predicts" },
-	{ "face", OPT_FACE, "FACE", "the face to animate" },
-	{ "output", 'o', "DIR", "the folder to write (made when missing)" },
-	{ "format", OPT_FORMAT, "F", "png (frame_0000.png, ...), y4m "
-	    "(video.y4m), mp4 (video.mp4, needs ffmpeg) or cues (cues.tsv, "
-	    "cues.json, track.json: mouth shapes A-G and X); default png" },
-	{ "scale", OPT_SCALE, "S", "multiply the track by S (fScale; default "
-	    "the face's own scale)" },
-	LOOK_OPTIONS,
-	{ "fps", OPT_FPS, "RATE", "frames a second (default 30, or the set's)" },
-	{ "audio", OPT_AUDIO, "FILE", "mp4: the sound track (default: the "
-	    "sound the set was made from); cues: the sound file named" },
-	{ "no-audio", OPT_NO_AUDIO, NULL, "mp4: no sound track" },
-	{ "fit-audio", OPT_FIT_AUDIO, NULL, "mp4: trim or pad a sound of "
-	    "another length to the video's" },
-	{ "sheet", OPT_SHEET, NULL, "also write sheet.png, a contact sheet: "
-	    "the neutral face and the most open frame of each digit or "
-	    "utterance (cues: each mouth shape on the face)" },
-	{ "replace", OPT_REPLACE, NULL, "remove the output files already in "
-	    "the folder (an earlier export's, marked replaced)" },
-	{ "json", OPT_JSON, NULL, "print the export as JSON" },
-	{ NULL, 0, NULL, NULL }
+	OPT_STRING(0, "track", "FILE", struct render_cmd, q.track, "the "
+	    "visual track, a CSV of w,h1,h2 a frame (as predict writes)"),
+	OPT_STRING(0, "on", "SET", struct render_cmd, q.on, "with RUN: the "
+	    "set whose track the run predicts"),
+	OPT_STRING(0, "face", "FACE", struct render_cmd, q.face, "the face to "
+	    "animate", .flags = OPTDEF_REQUIRED),
+	OPT_STRING('o', "output", "DIR", struct render_cmd, q.dir, "the "
+	    "folder to write (made when missing)", .flags = OPTDEF_REQUIRED),
+	OPT_WORDS(0, "format", "F", struct render_cmd, format, formats, "png "
+	    "(frame_0000.png, ...), y4m (video.y4m), mp4 (video.mp4, needs "
+	    "ffmpeg) or cues (cues.tsv, cues.json, track.json: mouth shapes "
+	    "A-G and X); default png"),
+	OPT_NUMBER(0, "scale", "S", struct render_cmd, q.scale, 0, 100,
+	    "multiply the track by S (fScale; default the face's own scale)"),
+	LOOK_OPTIONS(struct render_cmd, q.look),
+	OPT_NUMBER_SEEN(0, "fps", "RATE", struct render_cmd, q.fps, q.has_fps,
+	    0, 1000, "frames a second (default 30, or the set's)"),
+	OPT_STRING(0, "audio", "FILE", struct render_cmd, q.audio, "mp4: the "
+	    "sound track (default: the sound the set was made from); cues: "
+	    "the sound file named"),
+	OPT_FLAG(0, "no-audio", struct render_cmd, q.no_audio, "mp4: no sound "
+	    "track"),
+	OPT_FLAG(0, "fit-audio", struct render_cmd, q.fit_audio, "mp4: trim "
+	    "or pad a sound of another length to the video's"),
+	OPT_FLAG(0, "sheet", struct render_cmd, q.sheet, "also write "
+	    "sheet.png, a contact sheet: the neutral face and the most open "
+	    "frame of each digit or utterance (cues: each mouth shape on the "
+	    "face)"),
+	OPT_FLAG(0, "replace", struct render_cmd, q.replace, "remove the "
+	    "output files already in the folder (an earlier export's, marked "
+	    "replaced)"),
+	OPT_FLAG(0, "json", struct render_cmd, q.json, "print the export as "
+	    "JSON"),
+	OPT_END
 };
+
+static void
+render_init(void *request)
+{
+	struct render_cmd *c = request;
+
+	c->q.fps = 30;
+	look_args_init(&c->q.look);
+}
 
 const struct cmd_entry cmd_render_entry = {
 	.name = "render",
-	.usage = "(RUN --on SET | --track TRACK.csv) --face FACE -o DIR "
-	    "[--format png|y4m|mp4|cues]\n"
-	    "[--scale S] " LOOK_OPTIONS_USAGE "\n"
-	    "[--fps RATE] [--audio FILE | --no-audio] "
-	    "[--fit-audio]\n"
-	    "[--sheet] [--replace] [--json]",
+	.operands = "[RUN]",
 	.summary = "Animate a face with a visual track: numbered PNG frames, "
 	    "a Y4M or an MP4 video, or mouth cues.",
 	.options = render_options,
-	.exec = cmd_render_exec,
+	.request_size = sizeof(struct render_cmd),
+	.request_init = render_init,
+	.run = cmd_render_run,
 };
 
-/* A number above 0 and at most max for option opt; -1 after a usage
- * message. */
+/* Whether the request goes together, the format and the operand into
+ * it; -1 after a usage error. */
 static int
-parse_positive(const char *opt, const char *arg, double max, double *out)
+check_request(struct render_cmd *c, int nargs, char **args)
 {
-	char why[96];
-
-	if (cmd_parse_double(&cmd_render_entry, opt, arg, out) != 0)
-		return -1;
-	if (*out <= 0 || *out > max) {
-		snprintf(why, sizeof why, "%s must be above 0 and at most %g",
-		    opt, max);
-		cmd_usage(&cmd_render_entry, why);
-		return -1;
-	}
-	return 0;
-}
-
-static int
-parse_args(int argc, char **argv, struct render_request *a)
-{
-	struct cmd_parse p;
 	const struct cmd_entry *cmd = &cmd_render_entry;
+	static const enum render_format as[] = { RENDER_PNG, RENDER_Y4M,
+	    RENDER_MP4, RENDER_PNG };
+	struct render_request *a = &c->q;
 	struct averr err;
-	int c;
 
-	memset(a, 0, sizeof *a);
-	a->format = RENDER_PNG;
-	a->fps = 30;
-	look_args_init(&a->look);
-	cmd_parse_init(&p, cmd, argc, argv);
-	while ((c = cmd_getopt(&p)) != -1) {
-		int taken = look_args_parse(&a->look, c, p.arg, &err);
-
-		if (taken < 0) {
-			cmd_usage(cmd, err.msg);
-			return -1;
-		}
-		if (taken == 0)
-			continue;
-		switch (c) {
-		case OPT_TRACK: a->track = p.arg; break;
-		case OPT_ON: a->on = p.arg; break;
-		case OPT_FACE: a->face = p.arg; break;
-		case 'o': a->dir = p.arg; break;
-		case OPT_AUDIO: a->audio = p.arg; break;
-		case OPT_NO_AUDIO: a->no_audio = 1; break;
-		case OPT_FIT_AUDIO: a->fit_audio = 1; break;
-		case OPT_SHEET: a->sheet = 1; break;
-		case OPT_JSON: a->json = 1; break;
-		case OPT_REPLACE: a->replace = 1; break;
-		case OPT_FORMAT:
-			a->cues = strcmp(p.arg, "cues") == 0;
-			if (!a->cues && render_format_parse(p.arg,
-			    &a->format) != 0) {
-				cmd_usage(cmd, "--format is png, y4m, mp4 or "
-				    "cues");
-				return -1;
-			}
-			break;
-		case OPT_SCALE:
-			if (parse_positive("--scale", p.arg, 100,
-			    &a->scale) != 0)
-				return -1;
-			break;
-		case OPT_FPS:
-			if (parse_positive("--fps", p.arg, 1000, &a->fps) != 0)
-				return -1;
-			a->has_fps = 1;
-			break;
-		default:
-			return -1;
-		}
-	}
-	if (p.nargs > 1) {
+	a->format = as[c->format];
+	a->cues = strcmp(formats[c->format], "cues") == 0;
+	if (nargs > 1) {
 		cmd_usage(cmd, "one RUN at most");
 		return -1;
 	}
-	if (p.nargs == 1)
-		a->run = p.args[0];
+	if (nargs == 1)
+		a->run = args[0];
 	if ((a->run != NULL) == (a->track != NULL) ||
 	    (a->run != NULL) != (a->on != NULL)) {
 		cmd_usage(cmd, "give either RUN --on SET or --track FILE");
@@ -226,9 +184,10 @@ print_result(const struct export_record *e, const struct render_result *res,
 }
 
 static int
-cmd_render_exec(struct cmd_ctx *ctx, int argc, char **argv)
+cmd_render_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 {
-	struct render_request a;
+	struct render_cmd *c = request;
+	struct render_request *a = &c->q;
 	struct render_made made;
 	struct progress_bar bar;
 	struct cmd_stop stop;
@@ -236,25 +195,25 @@ cmd_render_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	char ffmpeg[4096];
 	int rc;
 
-	if (parse_args(argc, argv, &a) != 0)
+	if (check_request(c, nargs, args) != 0)
 		return CMD_USAGE;
-	if (a.format == RENDER_MP4 &&
+	if (a->format == RENDER_MP4 &&
 	    mp4_find_ffmpeg(ffmpeg, sizeof ffmpeg, &err) != 0)
 		return cmd_error(&cmd_render_entry, &err);
 	/* A dead ffmpeg must make a write fail, not kill avanim. */
 	signal(SIGPIPE, SIG_IGN);
 	progress_bar_init(&bar, stderr);
-	a.progress = cmd_progress;
-	a.progress_ctx = &bar;
+	a->progress = cmd_progress;
+	a->progress_ctx = &bar;
 	cmd_stop_begin(&stop);
-	rc = app_render(ctx->db_path, &a, &made, &err);
+	rc = app_render(ctx->db_path, a, &made, &err);
 	cmd_stop_end(&stop);
 	progress_bar_end(&bar);
 	run_note_print(cmd_render_entry.name, made.note);
 	cmd_warn_bad_frames(&cmd_render_entry, made.out.bad, made.out.nbad);
 	if (rc == 0)
 		print_result(&made.out.e, &made.out.res, made.out.bad,
-		    made.out.nbad, a.json);
+		    made.out.nbad, a->json);
 	free(made.out.bad);
 	return rc == 0 ? CMD_OK : cmd_error(&cmd_render_entry, &err);
 }

@@ -24,38 +24,9 @@
 
 extern char **environ;
 
-static int cmd_sweep_exec(struct cmd_ctx *, int, char **);
-
-enum { OPT_ON = TRAIN_OPT_NEXT, OPT_GRID, OPT_REPS, OPT_JOBS, OPT_EMIT,
-    OPT_SHARDS };
-
-static const struct optdef sweep_options[] = {
-	{ "on", OPT_ON, "SET", "the set to cross-validate on, by repetition" },
-	{ "grid", OPT_GRID, "SPEC", "training options and their values, e.g. "
-	    "'context=0,10:2 noise=0,1 hidden=20,40'; a '/' in a value stands "
-	    "for a comma" },
-	{ "reps", OPT_REPS, "N", "the set's utterances are N repetitions "
-	    "(default 8)" },
-	{ "jobs", OPT_JOBS, "N", "configurations cross-validated at once, "
-	    "each its own process (default 1)" },
-	{ "emit", OPT_EMIT, NULL, "print one self-contained avanim command a "
-	    "configuration instead, each writing its own shard store (see "
-	    "merge)" },
-	{ "shards", OPT_SHARDS, "DIR", "where the emitted commands write "
-	    "their shards (default shards)" },
-	TRAIN_OPTIONS,
-	{ NULL, 0, NULL, NULL }
-};
-
-const struct cmd_entry cmd_sweep_entry = {
-	.name = "sweep",
-	.usage = "--on SET --grid 'OPTION=V,V... ...' [--reps N] [--jobs N] "
-	    "[--emit [--shards DIR]]\n" TRAIN_OPTIONS_USAGE,
-	.summary = "Cross-validate every configuration of a grid of training "
-	    "options; a leaderboard with ridge and neutral beside them.",
-	.options = sweep_options,
-	.exec = cmd_sweep_exec,
-};
+static int cmd_sweep_run(struct cmd_ctx *, void *, int, char **);
+static int base_option(void *, const struct optdef *, const char *,
+    struct averr *);
 
 #define SWEEP_MAX_KEYS 16
 #define SWEEP_MAX_VALUES 64
@@ -72,10 +43,11 @@ struct grid_key {
 
 struct sweep_args {
 	const char *on, *shards;
+	const char *grid;		/* --grid as given */
 	char *grid_text;		/* owned copy, cut into values */
 	struct grid_key key[SWEEP_MAX_KEYS];
 	int nkeys;
-	long reps, jobs;
+	int reps, jobs;
 	int emit;
 	const struct optdef *base[SWEEP_MAX_BASE];	/* shared options */
 	const char *base_arg[SWEEP_MAX_BASE];	/* their values or NULL */
@@ -91,6 +63,48 @@ struct sweep_row {
 	int ok;
 };
 
+static const struct optdef sweep_options[] = {
+	OPT_STRING(0, "on", "SET", struct sweep_args, on, "the set to "
+	    "cross-validate on, by repetition", .flags = OPTDEF_REQUIRED),
+	OPT_STRING(0, "grid", "SPEC", struct sweep_args, grid, "training "
+	    "options and their values, e.g. 'context=0,10:2 noise=0,1 "
+	    "hidden=20,40'; a '/' in a value stands for a comma",
+	    .flags = OPTDEF_REQUIRED),
+	OPT_INT(0, "reps", "N", struct sweep_args, reps, 3, 100, "the set's "
+	    "utterances are N repetitions (default 8)"),
+	OPT_INT(0, "jobs", "N", struct sweep_args, jobs, 1, SWEEP_MAX_JOBS,
+	    "configurations cross-validated at once, each its own process "
+	    "(default 1)"),
+	OPT_FLAG(0, "emit", struct sweep_args, emit, "print one "
+	    "self-contained avanim command a configuration instead, each "
+	    "writing its own shard store (see merge)"),
+	OPT_STRING(0, "shards", "DIR", struct sweep_args, shards, "where the "
+	    "emitted commands write their shards (default shards)"),
+	/* on is the request's first member: base_option gets the whole */
+	TRAIN_OPTIONS_PARSED_BY(struct sweep_args, on, base_option),
+	OPT_END
+};
+
+static void
+sweep_init(void *request)
+{
+	struct sweep_args *a = request;
+
+	a->reps = 8;
+	a->jobs = 1;
+	a->shards = "shards";
+}
+
+const struct cmd_entry cmd_sweep_entry = {
+	.name = "sweep",
+	.summary = "Cross-validate every configuration of a grid of training "
+	    "options; a leaderboard with ridge and neutral beside them.",
+	.options = sweep_options,
+	.request_size = sizeof(struct sweep_args),
+	.request_init = sweep_init,
+	.run = cmd_sweep_run,
+};
+
 static int
 usage_fail(const char *why)
 {
@@ -100,7 +114,7 @@ usage_fail(const char *why)
 
 /* The training option named name (with a value), or NULL. */
 static const struct optdef *
-train_option(const char *name, size_t len)
+train_option_named(const char *name, size_t len)
 {
 	for (const struct optdef *d = train_optdefs; d->name != NULL; d++)
 		if (strlen(d->name) == len && strncmp(d->name, name, len) == 0 &&
@@ -150,7 +164,7 @@ parse_grid(struct sweep_args *a)
 		if (a->nkeys == SWEEP_MAX_KEYS)
 			return usage_fail("--grid: at most 16 options");
 		k = &a->key[a->nkeys];
-		if (eq == NULL || (k->opt = train_option(item,
+		if (eq == NULL || (k->opt = train_option_named(item,
 		    (size_t)(eq - item))) == NULL) {
 			fprintf(stderr, "avanim: sweep: --grid: '%.40s' is not "
 			    "OPTION=VALUES of a training option\n", item);
@@ -181,74 +195,38 @@ parse_grid(struct sweep_args *a)
 	return 0;
 }
 
-/* A training option given to sweep itself: checked, and kept for every
- * configuration. */
+/* A training option given to sweep itself (dest is the request): checked,
+ * and kept for every configuration. */
 static int
-base_option(struct sweep_args *a, int c, const char *arg)
+base_option(void *dest, const struct optdef *row, const char *arg,
+    struct averr *err)
 {
+	struct sweep_args *a = dest;
 	struct train_opts o;
 	struct train_opt_state s;
-	struct averr err;
 
 	memset(&s, 0, sizeof s);
 	train_opts_default(&o);
-	if (train_opt_parse(c, arg, &o, &s, &err) != TRAIN_OPT_DONE)
-		return usage_fail(err.msg);
+	if (train_opt_parse(row->id, arg, &o, &s, err) != TRAIN_OPT_DONE)
+		return -1;
 	if (a->nbase == SWEEP_MAX_BASE)
-		return usage_fail("too many training options");
-	a->base[a->nbase] = NULL;
-	for (const struct optdef *d = train_optdefs; d->name != NULL; d++)
-		if (d->key == c)
-			a->base[a->nbase] = d;
-	if (a->base[a->nbase] == NULL)
-		return usage_fail("not a training option");
+		return averr_set(err, "too many training options");
+	a->base[a->nbase] = row;
 	a->base_arg[a->nbase++] = arg;
 	return 0;
 }
 
-/* The command line into a; -1 after a usage error. */
+/* The operands and what must be given; the grid cut up. -1 after a
+ * usage error. */
 static int
-parse_args(int argc, char **argv, struct sweep_args *a)
+check_args(struct sweep_args *a, int nargs)
 {
-	struct cmd_parse p;
-	int c;
-
-	memset(a, 0, sizeof *a);
-	a->reps = 8;
-	a->jobs = 1;
-	a->shards = "shards";
-	cmd_parse_init(&p, &cmd_sweep_entry, argc, argv);
-	while ((c = cmd_getopt(&p)) != -1) {
-		switch (c) {
-		case OPT_ON: a->on = p.arg; break;
-		case OPT_EMIT: a->emit = 1; break;
-		case OPT_SHARDS: a->shards = p.arg; break;
-		case OPT_GRID:
-			free(a->grid_text);
-			if ((a->grid_text = strdup(p.arg)) == NULL)
-				return usage_fail("out of memory");
-			break;
-		case OPT_REPS:
-			if (cmd_parse_long(&cmd_sweep_entry, "--reps", p.arg,
-			    3, 100, &a->reps) != 0)
-				return -1;
-			break;
-		case OPT_JOBS:
-			if (cmd_parse_long(&cmd_sweep_entry, "--jobs", p.arg,
-			    1, SWEEP_MAX_JOBS, &a->jobs) != 0)
-				return -1;
-			break;
-		case '?':
-			return -1;
-		default:
-			if (base_option(a, c, p.arg) != 0)
-				return -1;
-		}
-	}
-	if (p.nargs != 0)
+	if (nargs != 0)
 		return usage_fail("sweep takes no operands");
-	if (a->on == NULL || a->grid_text == NULL)
+	if (a->on == NULL || a->grid == NULL)
 		return usage_fail("--on SET and --grid SPEC are required");
+	if ((a->grid_text = strdup(a->grid)) == NULL)
+		return usage_fail("out of memory");
 	return parse_grid(a);
 }
 
@@ -318,7 +296,7 @@ config_args(const struct sweep_args *a, int i, const char *shard,
 	char reps[24];
 	int bad = 0;
 
-	snprintf(reps, sizeof reps, "%ld", a->reps);
+	snprintf(reps, sizeof reps, "%d", a->reps);
 	bad |= args_add(l, "", "cv") | args_add(l, "", "--on") |
 	    args_add(l, "", a->on) | args_add(l, "", "--by") |
 	    args_add(l, "", "repetition") | args_add(l, "", "--reps") |
@@ -615,7 +593,7 @@ leaderboard(const struct sweep_args *a, struct sweep_row *rows)
 	int n = a->nconfigs;
 
 	qsort(rows, (size_t)n, sizeof *rows, by_all);
-	printf("sweep on %s: %d configuration%s, %ld folds each\n\n", a->on,
+	printf("sweep on %s: %d configuration%s, %d folds each\n\n", a->on,
 	    n, n == 1 ? "" : "s", a->reps);
 	table_init(&t, 7, head);
 	for (int i = 0; i < n; i++) {
@@ -666,41 +644,42 @@ leaderboard(const struct sweep_args *a, struct sweep_row *rows)
 }
 
 static int
-cmd_sweep_exec(struct cmd_ctx *ctx, int argc, char **argv)
+cmd_sweep_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 {
-	struct sweep_args a;
+	struct sweep_args *req = request;
 	struct sweep_row *rows;
 	struct averr err;
 	int failed, rc;
 
-	if (parse_args(argc, argv, &a) != 0) {
-		free(a.grid_text);
+	(void)args;
+	if (check_args(req, nargs) != 0) {
+		free(req->grid_text);
 		return CMD_USAGE;
 	}
-	if (a.emit) {
-		rc = emit(&a, ctx->db_path);
-		free(a.grid_text);
+	if (req->emit) {
+		rc = emit(req, ctx->db_path);
+		free(req->grid_text);
 		return rc;
 	}
 	if (access(ctx->db_path, F_OK) != 0) {
-		free(a.grid_text);
+		free(req->grid_text);
 		return cmd_errorf(&cmd_sweep_entry, "%s: no store here (run "
 		    "avanim init)", ctx->db_path);
 	}
-	rows = calloc((size_t)a.nconfigs + 1, sizeof *rows);
+	rows = calloc((size_t)req->nconfigs + 1, sizeof *rows);
 	if (rows == NULL) {
-		free(a.grid_text);
+		free(req->grid_text);
 		return cmd_errorf(&cmd_sweep_entry, "out of memory");
 	}
-	failed = run_all(&a, ctx->db_path, rows, &err);
+	failed = run_all(req, ctx->db_path, rows, &err);
 	if (failed >= 0)
-		leaderboard(&a, rows);
+		leaderboard(req, rows);
 	free(rows);
-	free(a.grid_text);
+	free(req->grid_text);
 	if (failed < 0)
 		return cmd_error(&cmd_sweep_entry, &err);
 	if (failed > 0)
 		return cmd_errorf(&cmd_sweep_entry, "%d of %d "
-		    "cross-validations failed", failed, a.nconfigs + 1);
+		    "cross-validations failed", failed, req->nconfigs + 1);
 	return CMD_OK;
 }

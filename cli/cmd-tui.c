@@ -6,21 +6,25 @@
 #include "cmd.h"
 #include "tui/tui.h"
 
-static int cmd_tui_exec(struct cmd_ctx *, int, char **);
+static int cmd_tui_run(struct cmd_ctx *, void *, int, char **);
 
-enum { OPT_KEYS = OPTDEF_LONG_ONLY };
+/* What tui is asked. */
+struct tui_request {
+	int keys;	/* print the keys and exit */
+};
 
 static const struct optdef tui_options[] = {
-	{ "keys", OPT_KEYS, NULL, "print every screen's keys and exit" },
-	{ NULL, 0, NULL, NULL }
+	OPT_FLAG(0, "keys", struct tui_request, keys, "print every screen's "
+	    "keys and exit"),
+	OPT_END
 };
 
 const struct cmd_entry cmd_tui_entry = {
 	.name = "tui",
-	.usage = "[--keys]",
 	.summary = "Open the workbench: the store full screen, in the terminal.",
 	.options = tui_options,
-	.exec = cmd_tui_exec,
+	.request_size = sizeof(struct tui_request),
+	.run = cmd_tui_run,
 };
 
 /* What background work runs with: the workbench's own context. */
@@ -37,21 +41,15 @@ run_subcommand(int argc, char **argv)
 }
 
 static int
-cmd_tui_exec(struct cmd_ctx *ctx, int argc, char **argv)
+cmd_tui_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 {
-	struct cmd_parse p;
+	const struct tui_request *q = request;
 	struct averr err;
-	int c, keys = 0;
 
-	cmd_parse_init(&p, &cmd_tui_entry, argc, argv);
-	while ((c = cmd_getopt(&p)) != -1) {
-		if (c == '?')
-			return CMD_USAGE;
-		keys = 1;
-	}
-	if (p.nargs != 0)
+	(void)args;
+	if (nargs != 0)
 		return cmd_usage(&cmd_tui_entry, "no arguments expected");
-	if (keys) {
+	if (q->keys) {
 		tui_print_keys(stdout);
 		return CMD_OK;
 	}

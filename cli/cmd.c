@@ -88,24 +88,74 @@ cmd_errorf(const struct cmd_entry *cmd, const char *fmt, ...)
 	return CMD_FAIL;
 }
 
+/* The usage's width: a line ends before this column. */
+#define USAGE_WIDTH 79
+
+/* One option of the usage into buf: "[-o DIR]", "[--format png|y4m]",
+ * "[--json]"; without brackets when required. */
+static void
+usage_word(const struct optdef *o, char *buf, size_t size)
+{
+	char name[80], value[256] = "";
+	int required = (o->flags & OPTDEF_REQUIRED) != 0;
+
+	if (o->key > 0 && o->key < OPTDEF_LONG_ONLY)
+		snprintf(name, sizeof name, "-%c", o->key);
+	else
+		snprintf(name, sizeof name, "--%s", o->name);
+	if (o->parser == OPTDEF_WORDS && o->words != NULL) {
+		size_t len = 0;
+
+		value[len++] = ' ';
+		for (int k = 0; o->words[k] != NULL && len < sizeof value; k++)
+			len += (size_t)snprintf(value + len, sizeof value - len,
+			    "%s%s", k ? "|" : "", o->words[k]);
+	} else if (o->arg != NULL) {
+		snprintf(value, sizeof value, " %s", o->arg);
+	}
+	snprintf(buf, size, "%s%s%s%s", required ? "" : "[", name, value,
+	    required ? "" : "]");
+}
+
+/* The usage made from the rows: the operands' lines, the options after
+ * the last, wrapped under it. */
+static void
+print_made_usage(const struct cmd_entry *cmd, FILE *fp, const char *first)
+{
+	const char *p = cmd->operands != NULL ? cmd->operands : "";
+	char lead[64], word[400];
+	int col, indent;
+
+	snprintf(lead, sizeof lead, "%s avanim %s", first, cmd->name);
+	indent = (int)strlen(lead) + 1;
+	/* every line of the operands but the last: other forms */
+	while (strchr(p, '\n') != NULL) {
+		size_t n = strcspn(p, "\n");
+
+		fprintf(fp, "%s %.*s\n", lead, (int)n, p);
+		p += n + 1;
+		memset(lead, ' ', strlen(first));
+	}
+	col = fprintf(fp, "%s%s%s", lead, *p ? " " : "", p);
+	for (const struct optdef *o = cmd->options; o != NULL &&
+	    o->name != NULL; o++) {
+		int len;
+
+		usage_word(o, word, sizeof word);
+		len = (int)strlen(word);
+		if (col + 1 + len > USAGE_WIDTH && col > indent) {
+			fprintf(fp, "\n%*s", indent - 1, "");
+			col = indent - 1;
+		}
+		col += fprintf(fp, " %s", word);
+	}
+	fputc('\n', fp);
+}
+
 static void
 print_usage_lines(const struct cmd_entry *cmd, FILE *fp, const char *first)
 {
-	const char *p = cmd->usage;
-	int line = 0;
-
-	while (*p != '\0') {
-		size_t n = strcspn(p, "\n");
-
-		fprintf(fp, "%s avanim %s %.*s\n", line == 0 ? first :
-		    "      ", cmd->name, (int)n, p);
-		p += n;
-		if (*p == '\n')
-			p++;
-		line++;
-	}
-	if (line == 0)
-		fprintf(fp, "%s avanim %s\n", first, cmd->name);
+	print_made_usage(cmd, fp, first);
 }
 
 int
@@ -126,7 +176,7 @@ option_words(const struct optdef *o, char *buf, size_t size)
 {
 	char letter[8] = "";
 
-	if (o->key < OPTDEF_LONG_ONLY)
+	if (o->key > 0 && o->key < OPTDEF_LONG_ONLY)
 		snprintf(letter, sizeof letter, "-%c, ", o->key);
 	snprintf(buf, size, "%s--%s%s%s", letter, o->name,
 	    o->arg != NULL ? " " : "", o->arg != NULL ? o->arg : "");
@@ -157,13 +207,59 @@ cmd_print_help(const struct cmd_entry *cmd, FILE *fp)
 	fprintf(fp, "\nSee man avanim-%s for the whole story.\n", cmd->name);
 }
 
+/*
+ * The state of parsing one command line: the getopt_long tables made
+ * from the command's rows, the value of the option just read, and the
+ * operands once the options are done.
+ */
+struct cmd_parse {
+	const struct cmd_entry *cmd;
+	int argc;
+	char **argv;
+	const char *arg;	/* the value of the option just returned */
+	int nargs;		/* the operands, once parsing is done */
+	char **args;
+	int started;
+	int status;		/* after '?': CMD_OK for help, else CMD_USAGE
+				 * or CMD_FAIL */
+	struct option *longopts;
+	char *shortopts;
+};
+
+/* The value getopt_long returns for row k of a table: its letter, or
+ * CMD_ROW_BASE + k. */
+#define CMD_ROW_BASE 0x10000
+
+static int
+row_value(const struct cmd_entry *cmd, const struct optdef *o)
+{
+	if (o->key > 0 && o->key < OPTDEF_LONG_ONLY)
+		return o->key;
+	return CMD_ROW_BASE + (int)(o - cmd->options);
+}
+
+/* The rows of cmd's table. */
+static size_t
+count_rows(const struct cmd_entry *cmd)
+{
+	size_t n = 0;
+
+	while (cmd->options != NULL && cmd->options[n].name != NULL)
+		n++;
+	return n;
+}
+
 /* Make the getopt_long tables of cmd's options into p, with -h and
- * --help, which every command takes. */
-static void
+ * --help, which every command takes; -1 when memory runs out. */
+static int
 build_tables(struct cmd_parse *p)
 {
-	size_t n = 0, s = 0;
+	size_t rows = count_rows(p->cmd), n = 0, s = 0;
 
+	p->longopts = calloc(rows + 2, sizeof *p->longopts);
+	p->shortopts = calloc(3 * rows + 4, 1);
+	if (p->longopts == NULL || p->shortopts == NULL)
+		return -1;
 	p->shortopts[s++] = ':';
 	p->shortopts[s++] = 'h';
 	p->longopts[n].name = "help";
@@ -171,25 +267,32 @@ build_tables(struct cmd_parse *p)
 	p->longopts[n].flag = NULL;
 	p->longopts[n++].val = 'h';
 	for (const struct optdef *o = p->cmd->options; o != NULL &&
-	    o->name != NULL && n < CMD_MAX_OPTIONS; o++, n++) {
+	    o->name != NULL; o++) {
+		/* a row without a parser is a table made by hand, not with
+		 * the OPT_* macros: no command runs with one */
+		if (o->parser < OPTDEF_FLAG || o->parser > OPTDEF_CALLBACK) {
+			fprintf(stderr, "avanim: %s: option --%s has no "
+			    "parser\n", p->cmd->name, o->name);
+			return -1;
+		}
 		if (o->key == 'h' || strcmp(o->name, "help") == 0)
 			continue;
 		p->longopts[n].name = o->name;
 		p->longopts[n].has_arg = o->arg != NULL ? required_argument :
 		    no_argument;
 		p->longopts[n].flag = NULL;
-		p->longopts[n].val = o->key;
-		if (o->key < OPTDEF_LONG_ONLY) {
+		p->longopts[n++].val = row_value(p->cmd, o);
+		if (o->key > 0 && o->key < OPTDEF_LONG_ONLY) {
 			p->shortopts[s++] = (char)o->key;
 			if (o->arg != NULL)
 				p->shortopts[s++] = ':';
 		}
 	}
-	memset(&p->longopts[n], 0, sizeof p->longopts[n]);
 	p->shortopts[s] = '\0';
+	return 0;
 }
 
-void
+static void
 cmd_parse_init(struct cmd_parse *p, const struct cmd_entry *cmd, int argc,
     char **argv)
 {
@@ -197,16 +300,33 @@ cmd_parse_init(struct cmd_parse *p, const struct cmd_entry *cmd, int argc,
 	p->cmd = cmd;
 	p->argc = argc;
 	p->argv = argv;
-	build_tables(p);
+	if (build_tables(p) != 0) {
+		p->status = CMD_FAIL;
+		if (p->longopts == NULL || p->shortopts == NULL) {
+			free(p->longopts);
+			free(p->shortopts);
+			p->longopts = NULL;
+			p->shortopts = NULL;
+		}
+	}
 }
 
-/* The declared option whose key is key, or NULL. */
+static void
+cmd_parse_free(struct cmd_parse *p)
+{
+	free(p->longopts);
+	free(p->shortopts);
+	p->longopts = NULL;
+	p->shortopts = NULL;
+}
+
+/* The declared option getopt_long returned as c, or NULL. */
 static const struct optdef *
-option_by_key(const struct cmd_entry *cmd, int key)
+option_by_key(const struct cmd_entry *cmd, int c)
 {
 	for (const struct optdef *o = cmd->options; o != NULL &&
 	    o->name != NULL; o++)
-		if (o->key == key)
+		if (row_value(cmd, o) == c)
 			return o;
 	return NULL;
 }
@@ -261,11 +381,25 @@ option_error(struct cmd_parse *p, int c)
 	cmd_usage(p->cmd, why);
 }
 
-int
+/*
+ * The next option of p as the value of its row (row_value), with its
+ * value in p->arg; -1 when the options are done (operands in p->args);
+ * '?' after printing a usage error for an unknown option (with the
+ * nearest one, "did you mean --valid?") or a missing value, or after
+ * printing the help for -h or --help, which every command takes.
+ */
+static int
 cmd_getopt(struct cmd_parse *p)
 {
 	int c;
 
+	if (p->longopts == NULL || p->status == CMD_FAIL) {
+		if (p->longopts == NULL)
+			fprintf(stderr, "avanim: %s: out of memory\n",
+			    p->cmd->name);
+		p->status = CMD_FAIL;
+		return '?';
+	}
 	if (!p->started) {
 		/* 0, not 1: glibc then forgets a half-read "-abc" too */
 		optind = 0;
@@ -296,51 +430,39 @@ cmd_run(const struct cmd_entry *cmd, struct cmd_ctx *ctx, int argc,
     char **argv)
 {
 	struct cmd_parse p;
-	char **copy;
-	int c;
+	struct averr err;
+	void *req;
+	int c, rc;
 
-	/* A first pass over a copy (getopt_long reorders what it reads),
-	 * so that -h, --help and a wrong option are answered alike for
-	 * every command before it runs. */
-	copy = malloc(((size_t)argc + 1) * sizeof *copy);
-	if (copy == NULL) {
+	req = calloc(1, cmd->request_size > 0 ? cmd->request_size : 1);
+	if (req == NULL) {
 		fprintf(stderr, "avanim: %s: out of memory\n", cmd->name);
 		return CMD_FAIL;
 	}
-	memcpy(copy, argv, ((size_t)argc + 1) * sizeof *copy);
-	cmd_parse_init(&p, cmd, argc, copy);
-	while ((c = cmd_getopt(&p)) != -1 && c != '?')
-		;
-	free(copy);
-	if (c == '?')
-		return p.status;
-	return cmd->exec(ctx, argc, argv);
-}
+	if (cmd->request_init != NULL)
+		cmd->request_init(req);
+	cmd_parse_init(&p, cmd, argc, argv);
+	while ((c = cmd_getopt(&p)) != -1) {
+		const struct optdef *o;
 
-int
-cmd_parse_double(const struct cmd_entry *cmd, const char *opt,
-    const char *arg, double *out)
-{
-	struct averr err;
-
-	if (optdef_parse_double(opt, arg, out, &err) != 0) {
-		cmd_usage(cmd, err.msg);
-		return -1;
+		if (c == '?') {
+			rc = p.status;
+			goto out;
+		}
+		/* every row has its parser and destination: the table is
+		 * the only place an option is handled */
+		o = option_by_key(cmd, c);
+		if (o == NULL || optdef_apply(o, req, p.arg, &err) != 0) {
+			rc = cmd_usage(cmd, o == NULL ? "unknown option" :
+			    err.msg);
+			goto out;
+		}
 	}
-	return 0;
-}
-
-int
-cmd_parse_long(const struct cmd_entry *cmd, const char *opt, const char *arg,
-    long lo, long hi, long *out)
-{
-	struct averr err;
-
-	if (optdef_parse_long(opt, arg, lo, hi, out, &err) != 0) {
-		cmd_usage(cmd, err.msg);
-		return -1;
-	}
-	return 0;
+	rc = cmd->run(ctx, req, p.nargs, p.args);
+out:
+	cmd_parse_free(&p);
+	free(req);
+	return rc;
 }
 
 /* The most runs of bad frames the warning lists one by one. */

@@ -2,7 +2,6 @@
 #ifndef AVANIM_CMD_H
 #define AVANIM_CMD_H
 
-#include <getopt.h>
 #include <signal.h>
 #include <stdio.h>
 #include <sys/types.h>
@@ -24,19 +23,30 @@ struct cmd_ctx {
 };
 
 /*
- * One command. A new command is one file src/cmd-NAME.c exporting a
+ * One command. A new command is one file cli/cmd-NAME.c exporting a
  * const struct cmd_entry, and one line in the table in cmd.c.
+ *
+ * Its options are rows of a table (struct optdef), each naming its
+ * destination in the command's request struct and its parser: cmd_run
+ * makes the request (zeroed, then request_init), fills it from the
+ * options, and hands it with the operands to run, which checks what
+ * goes together, makes one app/ call and prints the result. The usage
+ * and the help are made from the rows.
  */
 struct cmd_entry {
 	const char *name;	/* "import" */
-	const char *usage;	/* synopsis after the name; lines split by \n */
+	const char *operands;	/* what the usage shows after the options
+				 * ("SOUND..."; lines split by \n for other
+				 * forms); never an option */
 	const char *summary;	/* one line for "avanim help" */
-	/* Its options, ending with { NULL }; NULL for none. The parser,
-	 * the help and the man-page check are made from this table. */
+	/* Its options, ending with OPT_END; NULL for none. */
 	const struct optdef *options;
-	/* Run with argv[0] == name; returns a CMD_* status. Errors are
-	 * printed by the command with cmd_error. */
-	int (*exec)(struct cmd_ctx *ctx, int argc, char **argv);
+	size_t request_size;	/* sizeof the request */
+	void (*request_init)(void *request);	/* defaults; may be NULL */
+	/* Run with the filled request and the operands; returns a CMD_*
+	 * status. Errors are printed with cmd_error. */
+	int (*run)(struct cmd_ctx *ctx, void *request, int nargs,
+	    char **args);
 };
 
 /* The table, NULL-terminated. */
@@ -59,47 +69,13 @@ int cmd_usage(const struct cmd_entry *cmd, const char *why);
 /* Print the full help of cmd (usage, summary, options) to fp. */
 void cmd_print_help(const struct cmd_entry *cmd, FILE *fp);
 
-/* The most options a command declares. */
-#define CMD_MAX_OPTIONS 48
-
-/*
- * The state of parsing one command line with cmd_getopt: a command fills
- * it with cmd_parse_init and reads arg after each option, and args and
- * nargs (the operands) once cmd_getopt has returned -1.
- */
-struct cmd_parse {
-	const struct cmd_entry *cmd;
-	int argc;
-	char **argv;
-	const char *arg;	/* the value of the option just returned */
-	int nargs;		/* the operands, once parsing is done */
-	char **args;
-	/* private: the getopt_long tables made from cmd->options */
-	int started;
-	int status;		/* after '?': CMD_OK for help, else CMD_USAGE */
-	struct option longopts[CMD_MAX_OPTIONS + 2];
-	char shortopts[3 * CMD_MAX_OPTIONS + 4];
-};
-
-/* Start parsing argv (argv[0] is the command's name) for cmd. */
-void cmd_parse_init(struct cmd_parse *p, const struct cmd_entry *cmd,
-    int argc, char **argv);
-
-/*
- * The next option of p as its key (struct optdef), with its value in
- * p->arg; -1 when the options are done (operands in p->args); '?' after
- * printing a usage error for an unknown option (with the nearest one,
- * "did you mean --valid?") or a missing value, or after printing the
- * help for -h or --help, which every command takes.
- * getopt's own state is reset on the first call; commands never touch
- * optind or optarg.
- */
-int cmd_getopt(struct cmd_parse *p);
 
 /*
  * Run cmd on argv (argv[0] is its name): answer -h and --help with the
- * help (CMD_OK) and an unknown option or a missing value with a usage
- * error (CMD_USAGE), the same for every command, or else call its exec.
+ * help (CMD_OK); an unknown option, a missing value or a value its row's
+ * parser refuses with a usage error naming it (CMD_USAGE, with "did you
+ * mean --x?" for a near miss), the same for every command; or else fill
+ * cmd's request from the rows and call its run with the operands.
  */
 int cmd_run(const struct cmd_entry *cmd, struct cmd_ctx *ctx, int argc,
     char **argv);
@@ -138,11 +114,5 @@ int cmd_progress(void *bar, double done, double total, const char *what);
  * sorted; the first 12 runs). */
 void cmd_warn_bad_frames(const struct cmd_entry *cmd, const int *frames,
     size_t n);
-
-/* Parse a number option; on failure print a usage error and return -1. */
-int cmd_parse_double(const struct cmd_entry *cmd, const char *opt,
-    const char *arg, double *out);
-int cmd_parse_long(const struct cmd_entry *cmd, const char *opt,
-    const char *arg, long lo, long hi, long *out);
 
 #endif

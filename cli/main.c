@@ -55,7 +55,7 @@ main(int argc, char **argv)
 		    strcmp(argv[i], "--help") == 0) {
 			i = argc;
 			cmd = cmd_find("help");
-			return cmd->exec(&ctx, 1, (char *[]){ "help", NULL });
+			return cmd_run(cmd, &ctx, 1, (char *[]){ "help", NULL });
 		} else {
 			fprintf(stderr, "avanim: unknown option %s\n", argv[i]);
 			usage(stderr);
@@ -67,7 +67,7 @@ main(int argc, char **argv)
 		cmd = cmd_find("tui");
 		if (cmd != NULL && isatty(STDIN_FILENO) &&
 		    isatty(STDOUT_FILENO))
-			return cmd->exec(&ctx, 1, (char *[]){ "tui", NULL });
+			return cmd_run(cmd, &ctx, 1, (char *[]){ "tui", NULL });
 		usage(stderr);
 		return CMD_USAGE;
 	}

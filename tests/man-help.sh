@@ -90,11 +90,33 @@ for c in $cmds; do
 		fail "$c: option table (<) and OPTIONS (>) differ: $(diff "$TMP/hopts" "$TMP/mopts" | grep '^[<>]' | tr '\n' ' ')"
 	fi
 	check_defaults "$c" "$page" "$TMP/h.$c"
+	# The usage is made from the option table: the options it names
+	# are the help's, in the table's order.
+	sed -n '1,/^$/p' "$TMP/h.$c" | grep -o -- '\[\?--\?[a-z][a-z0-9-]*' |
+		sed 's/^\[//' >"$TMP/uo"
+	help_lines "$TMP/h.$c" | sed 's/^  //; s/  .*//' |
+		awk '{ for (i = 1; i <= NF; i++) if ($i ~ /^-/) { sub(/,$/, "", $i); print $i; next } }' >"$TMP/ro"
+	if cmp -s "$TMP/uo" "$TMP/ro"; then
+		pass "$c: the usage names the table's options in order"
+	else
+		fail "$c: usage (<) and option table (>) differ: $(diff "$TMP/uo" "$TMP/ro" | grep '^[<>]' | tr '\n' ' ')"
+	fi
 	grep -q "^\.Nm avanim-$c\$\|^\.Nm avanim $c\|^\.Dt AVANIM-$(echo "$c" | tr a-z A-Z) 1" "$page" ||
 		fail "$c: the page does not name avanim-$c"
 	# The page's synopsis names the command.
 	grep -q "$c" "$page" || fail "$c: page does not mention the command"
 done
+# No command writes its usage by hand: the entries name their operands
+# only, never an option.
+bad=$(grep -n '^[[:space:]]*\.usage *=' "$top_srcdir"/cli/cmd-*.c; grep -n '\.operands *= *"[^"]*--' "$top_srcdir"/cli/cmd-*.c)
+[ -z "$bad" ] && pass "every command's usage is made from its option table" ||
+	fail "a hand-written usage: $bad"
+# Every option row names its parser and destination (the OPT_* macros).
+bad=$(awk '/struct optdef [a-z_]*\[\] = \{/ { on = 1; next } on && /^};/ { on = 0 }
+	on && /^[[:space:]]*\{ *"/ { print FILENAME ":" FNR ": " $0 }' \
+	"$top_srcdir"/cli/cmd-*.c "$top_srcdir"/app/*.c)
+[ -z "$bad" ] && pass "every option row is made with an OPT_* macro" ||
+	fail "an option row without a parser: $bad"
 # The man pages are well-formed mdoc when mandoc or man is there.
 if command -v mandoc >/dev/null 2>&1; then
 	for p in "$top_srcdir"/man/*.[15]; do
