@@ -100,6 +100,7 @@ libavapp_a_SOURCES += app/face-load.c app/face-load.h app/admin.c app/admin.h \
 	app/checking.c app/checking.h app/sets.c app/sets.h \
 	app/train-job.c app/train-job.h app/cv.c app/cv.h \
 	app/merge.c app/merge.h app/demo-run.c app/demo-run.h \
+	app/catalog.c app/catalog.h \
 	app/render-job.c app/render-job.h
 
 libavtui_a_CFLAGS = $(BASE_CFLAGS) $(CURSES_CFLAGS)
@@ -192,6 +193,10 @@ check_PROGRAMS =
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-matrix tests/test-csv tests/test-mesh \
 	tests/test-store tests/test-matfile tests/test-image
+endif
+# --- option rows ---
+if HAVE_CMOCKA
+check_PROGRAMS += tests/test-optdef
 endif
 # --- training tests ---
 SH_TESTS += tests/e2e-train.sh tests/e2e-train-real.sh \

@@ -120,7 +120,7 @@ usage_word(const struct optdef *o, char *buf, size_t size)
 /* The usage made from the rows: the operands' lines, the options after
  * the last, wrapped under it. */
 static void
-print_made_usage(const struct cmd_entry *cmd, FILE *fp, const char *first)
+print_usage_lines(const struct cmd_entry *cmd, FILE *fp, const char *first)
 {
 	const char *p = cmd->operands != NULL ? cmd->operands : "";
 	char lead[64], word[400];
@@ -150,12 +150,6 @@ print_made_usage(const struct cmd_entry *cmd, FILE *fp, const char *first)
 		col += fprintf(fp, " %s", word);
 	}
 	fputc('\n', fp);
-}
-
-static void
-print_usage_lines(const struct cmd_entry *cmd, FILE *fp, const char *first)
-{
-	print_made_usage(cmd, fp, first);
 }
 
 int

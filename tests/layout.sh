@@ -39,6 +39,7 @@ app_h=$(headers app)
 
 rule "the core includes no store header" "$(including "$db_h" $core)"
 rule "cli/ includes no store header" "$(including "$db_h" cli/*.[ch])"
+rule "tui/ includes no store header" "$(including "$db_h" tui/*.[ch])"
 rule "the core includes no app/ header" "$(including "$app_h" $core)"
 rule "no curses outside tui/" "$(grep -nE "$CURSES" src/*.[ch] db/*.[ch] app/*.[ch] cli/*.[ch] 2>/dev/null)"
 rule "db/ includes no app/ header" "$(including "$app_h" db/*.[ch])"

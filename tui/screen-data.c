@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "catalog.h"
 #include "colour.h"
 #include "draw.h"
 #include "face.h"
@@ -14,8 +15,6 @@
 #include "fileio.h"
 #include "keys.h"
 #include "list.h"
-#include "store-face.h"
-#include "store-set.h"
 #include "workbench.h"
 
 enum {
@@ -75,9 +74,9 @@ static void
 free_lists(void)
 {
 	if (d.sets != NULL)
-		store_set_summaries_free(d.sets, d.nsets);
+		app_sets_free(d.sets, d.nsets);
 	if (d.faces != NULL)
-		store_face_summaries_free(d.faces, d.nfaces);
+		app_faces_free(d.faces, d.nfaces);
 	d.sets = NULL;
 	d.faces = NULL;
 	d.nsets = d.nfaces = 0;
@@ -89,8 +88,8 @@ reload(struct tui *t)
 	struct averr err;
 
 	free_lists();
-	if (store_set_list(t->st, &d.sets, &d.nsets, &err) != 0 ||
-	    store_face_list(t->st, &d.faces, &d.nfaces, &err) != 0) {
+	if (app_sets(t->st, &d.sets, &d.nsets, &err) != 0 ||
+	    app_faces(t->st, &d.faces, &d.nfaces, &err) != 0) {
 		tui_error(t, "%s", err.msg);
 		free_lists();
 	}
@@ -147,7 +146,7 @@ open_detail(struct tui *t)
 	close_detail();
 	if ((size_t)i < d.nsets) {
 		featureset_init(&d.fs);
-		if (store_set_get_id(t->st, d.sets[i].id, &d.fs, &err) != 0) {
+		if (app_set_by_id(t->st, d.sets[i].id, &d.fs, &err) != 0) {
 			tui_error(t, "%s", err.msg);
 			featureset_free(&d.fs);
 			return;

@@ -8,14 +8,13 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "eval.h"
+#include "catalog.h"
 #include "colour.h"
 #include "draw.h"
+#include "eval.h"
 #include "featureset.h"
 #include "keys.h"
 #include "metrics.h"
-#include "store-run.h"
-#include "store-set.h"
 #include "strlist.h"
 #include "workbench.h"
 
@@ -104,10 +103,10 @@ names_read(struct tui *t, struct eval_names *nm, struct averr *err)
 	size_t nr, ns;
 	int rc = 0;
 
-	if (store_run_list(t->st, &runs, &nr, err) != 0)
+	if (app_runs(t->st, &runs, &nr, err) != 0)
 		return -1;
-	if (store_set_list(t->st, &sets, &ns, err) != 0) {
-		store_run_list_free(runs, nr);
+	if (app_sets(t->st, &sets, &ns, err) != 0) {
+		app_runs_free(runs, nr);
 		return -1;
 	}
 	for (size_t k = 0; rc == 0 && k < nr; k++)
@@ -122,8 +121,8 @@ names_read(struct tui *t, struct eval_names *nm, struct averr *err)
 		    strlist_add(&nm->all_sets, sets[k].name) != 0 ||
 		    strlist_add(&nm->parents, sets[k].parent) != 0)
 			rc = -1;
-	store_run_list_free(runs, nr);
-	store_set_summaries_free(sets, ns);
+	app_runs_free(runs, nr);
+	app_sets_free(sets, ns);
 	if (rc != 0)
 		averr_set(err, "out of memory");
 	return rc;
@@ -277,7 +276,7 @@ compute(struct tui *t)
 			featureset_free(&e.fs);
 		featureset_init(&e.fs);
 		e.fs_loaded = 0;
-		if (store_set_get(t->st, SET(e.pick[CH_SET]), &e.fs,
+		if (app_set(t->st, SET(e.pick[CH_SET]), &e.fs,
 		    &err) != 0) {
 			featureset_free(&e.fs);
 			tui_error(t, "%s", err.msg);

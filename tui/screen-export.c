@@ -11,6 +11,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "catalog.h"
 #include "colour.h"
 #include "csv.h"
 #include "draw.h"
@@ -20,9 +21,6 @@
 #include "outfile.h"
 #include "progress.h"
 #include "run.h"
-#include "store-export.h"
-#include "store-face.h"
-#include "store-set.h"
 #include "workbench.h"
 
 enum {
@@ -92,12 +90,12 @@ reload(struct tui *t)
 	struct export_record *list;
 	size_t n;
 
-	if (store_export_list(t->st, &list, &n, &err) != 0) {
+	if (app_exports(t->st, &list, &n, &err) != 0) {
 		tui_error(t, "%s", err.msg);
 		return 0;
 	}
 	if (x.list != NULL)
-		store_export_list_free(x.list, x.n);
+		app_exports_free(x.list, x.n);
 	x.list = list;
 	x.n = n;
 	list_update(&x.rows, (int)n, export_name, NULL);
@@ -115,13 +113,13 @@ pick(struct tui *t)
 
 	x.frames = 0;
 	x.face[0] = '\0';
-	if (store_set_list(t->st, &s, &ns, &err) == 0) {
+	if (app_sets(t->st, &s, &ns, &err) == 0) {
 		for (size_t k = 0; k < ns; k++)
 			if (strcmp(s[k].name, t->sel.set) == 0)
 				x.frames = s[k].frames;
-		store_set_summaries_free(s, ns);
+		app_sets_free(s, ns);
 	}
-	if (store_face_list(t->st, &f, &nf, &err) == 0) {
+	if (app_faces(t->st, &f, &nf, &err) == 0) {
 		for (size_t k = 0; k < nf; k++)
 			if (k == 0 || strcmp(f[k].name, t->sel.face) == 0) {
 				snprintf(x.face, sizeof x.face, "%s",
@@ -129,7 +127,7 @@ pick(struct tui *t)
 				x.width = f[k].width;
 				x.height = f[k].height;
 			}
-		store_face_summaries_free(f, nf);
+		app_faces_free(f, nf);
 	}
 	if (x.out[0] == '\0')
 		x.out_typed = 0;	/* emptied (Esc): made from the track */
@@ -156,7 +154,7 @@ export_leave(struct tui *t)
 {
 	(void)t;
 	if (x.list != NULL)
-		store_export_list_free(x.list, x.n);
+		app_exports_free(x.list, x.n);
 	x.list = NULL;
 	x.n = 0;
 	list_free(&x.rows);
@@ -181,7 +179,7 @@ write_track(struct tui *t, char *path, size_t n)
 	}
 	snprintf(path, n, "%s/track.csv", x.out);
 	featureset_init(&fs);
-	if (store_set_get(t->st, t->sel.set, &fs, &err) != 0 ||
+	if (app_set(t->st, t->sel.set, &fs, &err) != 0 ||
 	    app_run_track(t->st, t->sel.run, &fs, &track, NULL, note, sizeof note,
 	    &err) != 0) {
 		featureset_free(&fs);

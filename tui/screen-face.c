@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "catalog.h"
 #include "colour.h"
 #include "draw.h"
 #include "face-load.h"
@@ -17,7 +18,6 @@
 #include "mesh.h"
 #include "meshfit.h"
 #include "rig.h"
-#include "store-face.h"
 #include "strlist.h"
 #include "workbench.h"
 
@@ -144,13 +144,13 @@ face_enter(struct tui *t)
 
 	unload();
 	strlist_clear(&fv.faces);
-	if (store_face_list(t->st, &list, &n, &err) != 0) {
+	if (app_faces(t->st, &list, &n, &err) != 0) {
 		tui_error(t, "%s", err.msg);
 		return;
 	}
 	for (size_t i = 0; rc == 0 && i < n; i++)
 		rc = strlist_add(&fv.faces, list[i].name);
-	store_face_summaries_free(list, n);
+	app_faces_free(list, n);
 	if (rc != 0) {
 		strlist_clear(&fv.faces);
 		tui_error(t, "out of memory");
@@ -346,15 +346,9 @@ save_face(struct tui *t)
 	nf.mesh = fv.mesh;
 	if (nf.name == NULL || nf.rig == NULL || nf.mesh_source == NULL)
 		averr_set(&err, "out of memory");
-	else if (store_begin(t->st, &err) == 0) {
-		if (store_face_put(t->st, &nf, 0, &err) == 0 &&
-		    store_commit(t->st, &err) == 0) {
-			tui_status(t, "saved as face %s", nf.name);
-			snprintf(t->sel.face, sizeof t->sel.face, "%s",
-			    nf.name);
-		} else {
-			store_rollback(t->st);
-		}
+	else if (app_face_save(t->st, &nf, &err) == 0) {
+		tui_status(t, "saved as face %s", nf.name);
+		snprintf(t->sel.face, sizeof t->sel.face, "%s", nf.name);
 	}
 	memset(&nf.image, 0, sizeof nf.image);
 	memset(&nf.mesh, 0, sizeof nf.mesh);

@@ -9,21 +9,19 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "catalog.h"
 #include "colour.h"
 #include "draw.h"
 #include "face-load.h"
 #include "face.h"
 #include "featureset.h"
+#include "frame.h"
 #include "keys.h"
 #include "matrix.h"
 #include "progress.h"
 #include "rig.h"
-#include "store-face.h"
-#include "store-run.h"
-#include "store-set.h"
 #include "run.h"
 #include "strlist.h"
-#include "frame.h"
 #include "workbench.h"
 
 enum {
@@ -113,15 +111,15 @@ load_names(struct tui *t)
 	size_t ns, nr, nf;
 	int rc;
 
-	if (store_set_list(t->st, &s, &ns, &err) != 0)
+	if (app_sets(t->st, &s, &ns, &err) != 0)
 		goto fail;
-	if (store_run_list(t->st, &r, &nr, &err) != 0) {
-		store_set_summaries_free(s, ns);
+	if (app_runs(t->st, &r, &nr, &err) != 0) {
+		app_sets_free(s, ns);
 		goto fail;
 	}
-	if (store_face_list(t->st, &f, &nf, &err) != 0) {
-		store_set_summaries_free(s, ns);
-		store_run_list_free(r, nr);
+	if (app_faces(t->st, &f, &nf, &err) != 0) {
+		app_sets_free(s, ns);
+		app_runs_free(r, nr);
 		goto fail;
 	}
 	free(p.set_visual);
@@ -137,9 +135,9 @@ load_names(struct tui *t)
 			rc = strlist_add(&p.runs, r[k].name);
 	for (size_t k = 0; rc == 0 && k < nf; k++)
 		rc = strlist_add(&p.faces, f[k].name);
-	store_set_summaries_free(s, ns);
-	store_run_list_free(r, nr);
-	store_face_summaries_free(f, nf);
+	app_sets_free(s, ns);
+	app_runs_free(r, nr);
+	app_faces_free(f, nf);
 	if (rc == 0)
 		return 0;
 fail:
@@ -177,7 +175,7 @@ load(struct tui *t)
 	if (NSETS == 0)
 		return;
 	featureset_init(&p.fs);
-	if (store_set_get(t->st, p.sets.v[p.set], &p.fs, &err) != 0) {
+	if (app_set(t->st, p.sets.v[p.set], &p.fs, &err) != 0) {
 		featureset_free(&p.fs);
 		tui_error(t, "%s", err.msg);
 		return;

@@ -8,14 +8,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "catalog.h"
 #include "colour.h"
 #include "draw.h"
 #include "jsonread.h"
 #include "keys.h"
 #include "list.h"
 #include "run.h"
-#include "store-run.h"
-#include "store-set.h"
 #include "strlist.h"
 #include "train-opts.h"
 #include "train.h"
@@ -110,7 +109,7 @@ static void
 free_runs(void)
 {
 	if (r.runs != NULL)
-		store_run_list_free(r.runs, r.nruns);
+		app_runs_free(r.runs, r.nruns);
 	r.runs = NULL;
 	r.nruns = 0;
 	free(r.progress);
@@ -128,7 +127,7 @@ run_progress(struct tui *t, const struct run_info *u,
 	double p;
 
 	if (c == NULL) {
-		if (store_run_curves(t->st, u->id, &own, &n, &err) != 0)
+		if (app_run_curves(t->st, u->id, &own, &n, &err) != 0)
 			return 0;
 		c = own;
 	}
@@ -141,7 +140,7 @@ static void
 free_detail(void)
 {
 	if (r.detail)
-		store_run_free(&r.run);
+		app_run_free(&r.run);
 	free(r.curves);
 	r.curves = NULL;
 	r.ncurves = 0;
@@ -157,7 +156,7 @@ reload(struct tui *t)
 	struct run_info *list;
 	size_t n;
 
-	if (store_run_list(t->st, &list, &n, &err) != 0) {
+	if (app_runs(t->st, &list, &n, &err) != 0) {
 		tui_error(t, "%s", err.msg);
 		return 0;
 	}
@@ -185,17 +184,17 @@ reload_detail(struct tui *t)
 	struct train_epoch *c;
 	size_t n;
 
-	if (store_run_get_id(t->st, r.run.id, &info, &err) != 0) {
+	if (app_run_by_id(t->st, r.run.id, &info, &err) != 0) {
 		tui_error(t, "%s", err.msg);
 		free_detail();
 		return 1;
 	}
-	if (store_run_curves(t->st, info.id, &c, &n, &err) != 0) {
+	if (app_run_curves(t->st, info.id, &c, &n, &err) != 0) {
 		tui_error(t, "%s", err.msg);
-		store_run_free(&info);
+		app_run_free(&info);
 		return 1;
 	}
-	store_run_free(&r.run);
+	app_run_free(&r.run);
 	free(r.curves);
 	r.run = info;
 	r.curves = c;
@@ -593,14 +592,14 @@ open_form(struct tui *t)
 	int rc = 0;
 
 	strlist_clear(&r.sets);
-	if (store_set_list(t->st, &s, &n, &err) != 0) {
+	if (app_sets(t->st, &s, &n, &err) != 0) {
 		tui_error(t, "%s", err.msg);
 		return;
 	}
 	for (size_t k = 0; rc == 0 && k < n; k++)
 		if (s[k].visual_dims > 0)
 			rc = strlist_add(&r.sets, s[k].name);
-	store_set_summaries_free(s, n);
+	app_sets_free(s, n);
 	if (rc != 0) {
 		strlist_clear(&r.sets);
 		tui_error(t, "out of memory");
@@ -855,7 +854,7 @@ runs_key(struct tui *t, int action, int ch)
 			int64_t id = u->id;
 
 			select_run(t, u);
-			if (store_run_get_id(t->st, id, &r.run, &err) != 0) {
+			if (app_run_by_id(t->st, id, &r.run, &err) != 0) {
 				tui_error(t, "%s", err.msg);
 				return 1;
 			}

@@ -14,12 +14,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "catalog.h"
 #include "colour.h"
 #include "draw.h"
 #include "keys.h"
 #include "list.h"
 #include "progress.h"
-#include "store.h"
 #include "workbench.h"
 
 enum {
@@ -356,14 +356,14 @@ poll_store(struct tui *t)
 	struct store_counts c;
 	int64_t mark = 0;
 
-	if (store_change_mark(t->st, &mark, &err) != 0 ||
+	if (app_store_mark(t->st, &mark, &err) != 0 ||
 	    mark != t->store_mark)
 		t->quiet_polls = 0;
 	else if (t->quiet_polls <= TUI_QUIET_POLLS)
 		t->quiet_polls++;
 	t->store_mark = mark;
 	if (t->quiet_polls <= TUI_QUIET_POLLS &&
-	    store_counts(t->st, &c, &err) == 0)
+	    app_store_counts(t->st, &c, &err) == 0)
 		t->counts = c;
 	if (screens[t->cur]->tick != NULL && (screens[t->cur]->tick_always ||
 	    t->quiet_polls <= TUI_QUIET_POLLS) && screens[t->cur]->tick(t))
@@ -674,15 +674,15 @@ tui_run(const char *db_path, tui_cmd_fn run_cmd, struct averr *err)
 	t.db_path = db_path;
 	t.wake_ms = TUI_POLL_MS;
 	t.run_cmd = run_cmd;
-	if (store_open(&t.st, db_path, STORE_OPEN_EXISTING, err) != 0)
+	if (app_store_open(&t.st, db_path, err) != 0)
 		return -1;
-	if (store_counts(t.st, &t.counts, err) != 0) {
-		store_close(t.st);
+	if (app_store_counts(t.st, &t.counts, err) != 0) {
+		app_store_close(t.st);
 		return -1;
 	}
 	scr = newterm(NULL, stdout, stdin);
 	if (scr == NULL) {
-		store_close(t.st);
+		app_store_close(t.st);
 		return averr_set(err, "cannot set up the terminal (TERM=%s)",
 		    getenv("TERM") ? getenv("TERM") : "");
 	}
@@ -717,7 +717,7 @@ tui_run(const char *db_path, tui_cmd_fn run_cmd, struct averr *err)
 	endwin();
 	delscreen(scr);
 	drop_jobs();
-	store_close(t.st);
+	app_store_close(t.st);
 	return 0;
 }
 

@@ -8,7 +8,7 @@
 
 #include "keys.h"
 #include "list.h"
-#include "store.h"
+#include "catalog.h"
 #include "tui.h"
 
 /* The screens, in tab order (keys 1-6). */
