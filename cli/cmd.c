@@ -354,9 +354,9 @@ option_error(struct cmd_parse *p, int c)
 	const struct optdef *o;
 	char why[SUGGEST_MAX * 2 + 64];
 
-	/* optopt is a short option's letter, or the key of a long
-	 * option missing its value (from OPTDEF_LONG_ONLY on); 0 for an
-	 * unknown long option */
+	/* optopt is a short option's letter, or the row_value of a long
+	 * option missing its value (CMD_ROW_BASE on); 0 for an unknown
+	 * long option */
 	if (c == ':' && (o = option_by_key(p->cmd, optopt)) != NULL &&
 	    strncmp(text, "--", 2) == 0)
 		snprintf(why, sizeof why, "option --%s needs a value",
