@@ -102,6 +102,14 @@ libavapp_a_SOURCES = \
 	app/export.c app/export.h app/look-opts.c app/look-opts.h
 # --- phonetic track and animate operations ---
 libavapp_a_SOURCES += app/animate.c app/animate.h
+# --- faces, run tracks and renders for the commands and the workbench ---
+libavapp_a_SOURCES += app/face-load.c app/face-load.h app/admin.c app/admin.h \
+	app/listing.c app/listing.h app/showing.c app/showing.h \
+	app/checking.c app/checking.h app/sets.c app/sets.h \
+	app/train-job.c app/train-job.h app/cv.c app/cv.h \
+	app/merge.c app/merge.h app/demo-run.c app/demo-run.h \
+	app/catalog.c app/catalog.h \
+	app/render-job.c app/render-job.h
 
 libavtui_a_CFLAGS = $(BASE_CFLAGS) $(CURSES_CFLAGS)
 libavtui_a_SOURCES = tui/tui.h
@@ -109,7 +117,7 @@ libavtui_a_SOURCES = tui/tui.h
 libavtui_a_SOURCES += tui/workbench.c tui/workbench.h tui/keys.c tui/keys.h \
 	tui/colour.c tui/colour.h tui/draw.c tui/draw.h tui/list.c tui/list.h \
 	tui/screen-data.c tui/screen-runs.c tui/screen-eval.c \
-	tui/screen-preview.c tui/screen-export.c tui/track.c tui/track.h \
+	tui/screen-preview.c tui/screen-export.c \
 	tui/screen-face.c tui/view.c tui/view.h
 
 # --- the program ---
@@ -196,6 +204,10 @@ if HAVE_CMOCKA
 check_PROGRAMS += tests/test-matrix tests/test-csv tests/test-mesh \
 	tests/test-store tests/test-matfile tests/test-image
 endif
+# --- option rows ---
+if HAVE_CMOCKA
+check_PROGRAMS += tests/test-optdef
+endif
 # --- training tests ---
 SH_TESTS += tests/e2e-train.sh tests/e2e-train-real.sh \
 	tests/e2e-runs-stopped.sh
@@ -215,6 +227,7 @@ SH_TESTS += tests/e2e-render.sh
 SH_TESTS += tests/e2e-face.sh tests/e2e-face-ece417.sh tests/e2e-tui-face.sh \
 	tests/e2e-fit-auto.sh tests/e2e-tui-face-zoom.sh \
 	tests/e2e-face-open.sh
+SH_TESTS += tests/e2e-face-scale.sh
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-rig tests/test-warp tests/test-interior \
 	tests/test-meshdraw
@@ -292,6 +305,7 @@ EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp \
 	tests/fuzz/make-seeds.sh tests/fuzz/regress tests/json-schema.jq
 # --- extra test files ---
 EXTRA_DIST += tests/face.py tests/portrait.py
+EXTRA_DIST += HACKING.md
 
 # make fuzz-smoke: every libFuzzer target for FUZZ_SECONDS from its seeds
 # (tests/fuzz/Makefile.am says how).

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "cues.h"
+#include "face-load.h"
 #include "mp4.h"
 #include "outfile.h"
 #include "y4m.h"
@@ -160,6 +161,7 @@ make_cues(const struct app_render *r, struct outdir *dir,
 	co.out = dir;
 	co.fps = r->fps;
 	co.scale = scale / r->rig->scale;
+	co.to_face = r->rig->scale;
 	co.sound = r->cues_sound;
 	co.sheet = r->sheet;
 	co.img = &r->face->image;
@@ -234,7 +236,10 @@ app_render_export(struct store *st, const struct app_render *r,
 
 	memset(out, 0, sizeof *out);
 	if (check_request(r, err) != 0 ||
-	    store_output_guard(st, &guard, err) != 0 ||
+	    app_face_bad_frames(r->face, r->rig, r->track, &out->bad,
+	    &out->nbad, err) != 0)
+		return -1;
+	if (store_output_guard(st, &guard, err) != 0 ||
 	    outdir_open(&dir, r->dir, &guard, err) != 0)
 		return -1;
 	if (check_folder(st, &dir, r->replace, err) != 0)

@@ -6,6 +6,7 @@
 #include "error.h"
 #include "featureset.h"
 #include "matrix.h"
+#include "mouthfind.h"
 #include "store.h"
 #include "store-set.h"
 
@@ -91,6 +92,42 @@ int import_put_wav(struct store *st, void *arg, struct averr *err);
 /* Load the visual track CSV path into v (frames x 3: w, h1, h2, pixels)
  * and its SHA-256 in hex into sha; v is the caller's to free. */
 int import_load_visual(const char *path, struct matrix *v, char sha[65],
+    struct averr *err);
+
+struct face;
+struct fit_target;
+
+/* import wav: the set of o->files (import_wav_set) and their sound,
+ * stored in one transaction; *fs the caller's to free. */
+int app_import_wav(const char *db_path, const struct import_opts *o,
+    struct featureset *fs, struct averr *err);
+
+/* import mat: the course MAT-file o->files[0] as the three sets
+ * NAME/train, NAME/validate and NAME/test, in one transaction; out[3]
+ * the caller's to free. */
+int app_import_mat(const char *db_path, const struct import_opts *o,
+    struct featureset out[3], struct averr *err);
+
+/* import csv: the set of o->audio (and o->visual), in one transaction;
+ * *out the caller's to free. */
+int app_import_csv(const char *db_path, const struct import_opts *o,
+    struct featureset *out, struct averr *err);
+
+/* What --fit auto found in the image, for the command to say. */
+struct import_found {
+	int found;		/* the rest is set */
+	struct mouth_found m;
+	int thickened;		/* mouthfind_target's: 1 upper, 2 lower, 3 */
+	struct fit_target target;	/* where the mesh was placed */
+};
+
+/* import face: the image o->image with its mesh (o->mesh, or placed by
+ * target with --fit, the demo's drawn mouth as the default template;
+ * o->fit "auto": by the mouth found in the image, into target and
+ * found, which may be NULL, and is set also when a later step fails)
+ * and rig, in one transaction; *out the caller's to free. */
+int app_import_face(const char *db_path, const struct import_opts *o,
+    struct fit_target *target, struct import_found *found, struct face *out,
     struct averr *err);
 
 #endif

@@ -577,3 +577,44 @@ out:
 	featureset_free(&fs);
 	return rc;
 }
+
+int
+app_eval_sync(const char *db_path, const struct sync_source *src,
+    const char *set, double shift_ms, int add_new, struct sync_made *made,
+    struct averr *err)
+{
+	struct store *st;
+	int rc;
+
+	memset(made, 0, sizeof *made);
+	if (store_open(&st, db_path, STORE_OPEN_EXISTING, err) != 0)
+		return -1;
+	rc = sync_eval_on_set(st, src, set, shift_ms, add_new, &made->e,
+	    &made->json, &made->id, &made->replaced, made->note,
+	    sizeof made->note, err);
+	store_close(st);
+	return rc;
+}
+
+void
+sync_made_free(struct sync_made *made)
+{
+	sync_eval_free(&made->e);
+	free(made->json);
+	made->json = NULL;
+}
+
+int
+app_compare_sync(const char *db_path, const struct sync_source *src,
+    int n, const char *set, struct sync_eval *out, int *rank,
+    struct averr *err)
+{
+	struct store *st;
+	int rc;
+
+	if (store_open(&st, db_path, STORE_OPEN_EXISTING, err) != 0)
+		return -1;
+	rc = sync_compare(st, src, n, set, out, rank, err);
+	store_close(st);
+	return rc;
+}

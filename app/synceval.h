@@ -9,6 +9,7 @@
 
 #include "featureset.h"
 #include "json.h"
+#include "run.h"
 #include "store.h"
 #include "sync.h"
 
@@ -108,5 +109,26 @@ int sync_eval_on_set(struct store *st, const struct sync_source *src,
  */
 int sync_compare(struct store *st, const struct sync_source *src, int n,
     const char *set, struct sync_eval *out, int *rank, struct averr *err);
+
+/* What app_eval_sync stored. */
+struct sync_made {
+	struct sync_eval e;
+	char *json;		/* the stored document, malloc'd */
+	int64_t id;
+	int replaced;		/* it replaced the run's earlier score */
+	char note[RUN_WHY_MAX + 256];	/* a stopped run's warning, or "" */
+};
+
+/* sync_eval_on_set on the store at db_path, which must exist. Free made
+ * with sync_made_free, also on failure. */
+int app_eval_sync(const char *db_path, const struct sync_source *src,
+    const char *set, double shift_ms, int add_new, struct sync_made *made,
+    struct averr *err);
+void sync_made_free(struct sync_made *made);
+
+/* sync_compare on the store at db_path, which must exist. */
+int app_compare_sync(const char *db_path, const struct sync_source *src,
+    int n, const char *set, struct sync_eval *out, int *rank,
+    struct averr *err);
 
 #endif

@@ -13,42 +13,76 @@
 #include "json.h"
 #include "metrics.h"
 #include "run.h"
-#include "store.h"
-#include "store-set.h"
 #include "synceval.h"
 #include "table.h"
 
-static int cmd_compare_exec(struct cmd_ctx *, int, char **);
+static int cmd_compare_run(struct cmd_ctx *, void *, int, char **);
 
-enum { OPT_ON = OPTDEF_LONG_ONLY, OPT_JSON, OPT_SYNC, OPT_TRACK,
-	OPT_NEUTRAL };
+/* The most runs one table takes (it has TABLE_MAX_COLS columns). */
+#define COMPARE_MAX_RUNS (TABLE_MAX_COLS - 2)
+
+/* --sync's tracks given as options (--track FILE, --neutral), in their
+ * order; the RUNs and SETs are added after them. */
+struct compare_tracks {
+	int n;
+	struct sync_source src[COMPARE_MAX_RUNS];
+};
+
+/* What compare is asked. */
+struct compare_request {
+	const char *on;		/* the set */
+	int json;
+	int sync;
+	struct compare_tracks tracks;
+};
+
+enum { TRACK_FILE, TRACK_NEUTRAL };
+
+/* --track FILE and --neutral: one more track to rank. */
+static int
+track_option(void *dest, const struct optdef *o, const char *arg,
+    struct averr *err)
+{
+	struct compare_tracks *t = dest;
+
+	if (t->n == COMPARE_MAX_RUNS)
+		return averr_set(err, "compare takes at most %d tracks",
+		    COMPARE_MAX_RUNS);
+	memset(&t->src[t->n], 0, sizeof t->src[t->n]);
+	if (o->id == TRACK_FILE)
+		t->src[t->n].file = arg;
+	else
+		t->src[t->n].neutral = 1;
+	t->n++;
+	return 0;
+}
 
 static const struct optdef compare_options[] = {
-	{ "on", OPT_ON, "SET", "the set to measure on (it needs a visual "
-	    "track)" },
-	{ "json", OPT_JSON, NULL, "print JSON instead of a table" },
-	{ "sync", OPT_SYNC, NULL, "rank tracks by how well the mouth fits the "
-	    "set's sound (RUNs, SETs over the same sound)" },
-	{ "track", OPT_TRACK, "FILE", "with --sync: a CSV of w,h1,h2 a frame "
-	    "to rank too (again for more)" },
-	{ "neutral", OPT_NEUTRAL, NULL, "with --sync: rank the always-neutral "
-	    "track too" },
-	{ NULL, 0, NULL, NULL }
+	OPT_STRING(0, "on", "SET", struct compare_request, on, "the set to "
+	    "measure on (it needs a visual track)", .flags = OPTDEF_REQUIRED),
+	OPT_FLAG(0, "json", struct compare_request, json, "print JSON instead "
+	    "of a table"),
+	OPT_FLAG(0, "sync", struct compare_request, sync, "rank tracks by how "
+	    "well the mouth fits the set's sound (RUNs, SETs over the same "
+	    "sound)"),
+	OPT_CALLBACK(0, "track", "FILE", struct compare_request, tracks,
+	    track_option, TRACK_FILE, "with --sync: a CSV of w,h1,h2 a frame "
+	    "to rank too (again for more)"),
+	OPT_CALLBACK(0, "neutral", NULL, struct compare_request, tracks,
+	    track_option, TRACK_NEUTRAL, "with --sync: rank the always-neutral "
+	    "track too"),
+	OPT_END
 };
 
 const struct cmd_entry cmd_compare_entry = {
 	.name = "compare",
-	.usage = "RUN... --on SET [--json]\n"
-	    "--sync [RUN | SET]... [--track FILE]... [--neutral] --on SET "
-	    "[--json]",
+	.operands = "RUN...",
 	.summary = "Compare runs on a set, per dimension and per digit, "
 	    "against always-neutral, the best of each row marked.",
 	.options = compare_options,
-	.exec = cmd_compare_exec,
+	.request_size = sizeof(struct compare_request),
+	.run = cmd_compare_run,
 };
-
-/* The most runs one table takes (it has TABLE_MAX_COLS columns). */
-#define COMPARE_MAX_RUNS (TABLE_MAX_COLS - 2)
 
 static const char *const dim_key[METRIC_SLOTS] = { "w", "h1", "h2", "all" };
 
@@ -264,7 +298,6 @@ print_sync(const char *set, const struct sync_eval *e, const int *rank,
 	table_init(&t, 8, head);
 	for (int k = 0; k < n; k++) {
 		const struct sync_score *o = &e[rank[k]].r.overall;
-
 		char lag[32] = "-";
 
 		if (isfinite(o->lag_ms))
@@ -281,104 +314,62 @@ print_sync(const char *set, const struct sync_eval *e, const int *rank,
 	    set, e[0].envelope, e[0].opts.band_lo_hz, e[0].opts.band_hi_hz);
 }
 
+/* compare --sync: the tracks given as options, then the operands. */
 static int
-cmd_compare_sync(struct cmd_ctx *ctx, struct sync_source *src, int n,
-    const char *on, int as_json)
+compare_sync(struct cmd_ctx *ctx, struct compare_request *q, int nargs,
+    char **names)
 {
-	struct store *st;
+	struct compare_tracks *t = &q->tracks;
 	struct sync_eval e[COMPARE_MAX_RUNS];
 	struct averr err;
 	int rank[COMPARE_MAX_RUNS];
 
-	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, &err) != 0)
-		return cmd_error(&cmd_compare_entry, &err);
-	if (sync_compare(st, src, n, on, e, rank, &err) != 0) {
-		store_close(st);
-		return cmd_error(&cmd_compare_entry, &err);
+	if (t->n + nargs < 1 || t->n + nargs > COMPARE_MAX_RUNS)
+		return cmd_usage(&cmd_compare_entry, "compare --sync takes 1 to "
+		    "14 tracks");
+	for (int k = 0; k < nargs; k++) {
+		memset(&t->src[t->n], 0, sizeof t->src[t->n]);
+		t->src[t->n++].name = names[k];
 	}
-	store_close(st);
-	print_sync(on, e, rank, n, as_json);
-	for (int k = 0; k < n; k++)
+	if (app_compare_sync(ctx->db_path, t->src, t->n, q->on, e, rank,
+	    &err) != 0)
+		return cmd_error(&cmd_compare_entry, &err);
+	print_sync(q->on, e, rank, t->n, q->json);
+	for (int k = 0; k < t->n; k++)
 		sync_eval_free(&e[k]);
 	return CMD_OK;
 }
 
 static int
-cmd_compare_exec(struct cmd_ctx *ctx, int argc, char **argv)
+cmd_compare_run(struct cmd_ctx *ctx, void *request, int nargs, char **runs)
 {
-	struct cmd_parse p;
-	struct store *st;
-	struct featureset fs;
+	struct compare_request *q = request;
 	struct metrics_result r[COMPARE_MAX_RUNS];
+	eval_note notes[COMPARE_MAX_RUNS];
 	struct averr err;
-	const char *on = NULL;
-	char **runs;
-	int c, n, as_json = 0, rc = 0, sync = 0, nsrc = 0;
-	struct sync_source src[COMPARE_MAX_RUNS];
+	int n = nargs, rc;
 
-	memset(src, 0, sizeof src);
-	cmd_parse_init(&p, &cmd_compare_entry, argc, argv);
-	while ((c = cmd_getopt(&p)) != -1) {
-		if (c == OPT_ON)
-			on = p.arg;
-		else if (c == OPT_JSON)
-			as_json = 1;
-		else if (c == OPT_SYNC)
-			sync = 1;
-		else if ((c == OPT_TRACK || c == OPT_NEUTRAL) &&
-		    nsrc == COMPARE_MAX_RUNS)
-			return cmd_usage(&cmd_compare_entry, "compare takes at "
-			    "most 14 tracks");
-		else if (c == OPT_TRACK)
-			src[nsrc++].file = p.arg;
-		else if (c == OPT_NEUTRAL)
-			src[nsrc++].neutral = 1;
-		else
-			return CMD_USAGE;
-	}
-	if (on == NULL)
+	if (q->on == NULL)
 		return cmd_usage(&cmd_compare_entry, "--on SET is required");
-	n = p.nargs;
-	runs = p.args;
-	if (!sync && nsrc > 0)
+	if (!q->sync && q->tracks.n > 0)
 		return cmd_usage(&cmd_compare_entry, "--track and --neutral go "
 		    "with --sync");
-	if (sync) {
-		if (n + nsrc < 1 || n + nsrc > COMPARE_MAX_RUNS)
-			return cmd_usage(&cmd_compare_entry, "compare --sync "
-			    "takes 1 to 14 tracks");
-		for (int k = 0; k < n; k++)
-			src[nsrc++].name = runs[k];
-		return cmd_compare_sync(ctx, src, nsrc, on, as_json);
-	}
+	if (q->sync)
+		return compare_sync(ctx, q, nargs, runs);
 	if (n < 1)
 		return cmd_usage(&cmd_compare_entry, "compare takes one or more "
 		    "RUNs");
 	if (n > COMPARE_MAX_RUNS)
 		return cmd_usage(&cmd_compare_entry, "compare takes at most 14 "
 		    "RUNs");
-	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, &err) != 0)
-		return cmd_error(&cmd_compare_entry, &err);
-	memset(r, 0, sizeof r);
-	if (store_set_get(st, on, &fs, &err) != 0) {
-		store_close(st);
-		return cmd_error(&cmd_compare_entry, &err);
-	}
-	for (int k = 0; k < n && rc == 0; k++) {
-		char note[RUN_WHY_MAX + 256];
-
-		rc = eval_run_on_set(st, runs[k], &fs, &r[k], note, sizeof note,
-		    &err);
-		if (rc == 0)
-			run_note_print(cmd_compare_entry.name, note);
-	}
-	if (rc == 0 && as_json)
-		print_json(runs, n, on, r);
+	rc = app_compare(ctx->db_path, q->on, runs, n, r, notes, &err);
+	for (int k = 0; k < n; k++)
+		run_note_print(cmd_compare_entry.name, notes[k]);
+	if (rc == 0 && q->json)
+		print_json(runs, n, q->on, r);
 	else if (rc == 0)
 		print_table(runs, n, r);
 	for (int k = 0; k < n; k++)
 		metrics_result_free(&r[k]);
-	featureset_free(&fs);
-	store_close(st);
 	return rc == 0 ? CMD_OK : cmd_error(&cmd_compare_entry, &err);
 }

@@ -7,45 +7,43 @@
 
 #include "cmd.h"
 #include "csv.h"
-#include "featureset.h"
-#include "model.h"
 #include "outfile.h"
-#include "predict.h"
 #include "run.h"
-#include "store.h"
-#include "store-run.h"
-#include "store-set.h"
 
-static int cmd_predict_exec(struct cmd_ctx *, int, char **);
+static int cmd_predict_run(struct cmd_ctx *, void *, int, char **);
 
-enum { OPT_ON = OPTDEF_LONG_ONLY };
+/* What predict is asked. */
+struct predict_request {
+	const char *on;		/* the set */
+	const char *output;	/* the CSV file, or NULL for stdout */
+};
 
 static const struct optdef predict_options[] = {
-	{ "on", OPT_ON, "SET", "the set whose audio to map" },
-	{ "output", 'o', "FILE", "write the CSV there (default: standard "
-	    "output)" },
-	{ NULL, 0, NULL, NULL }
+	OPT_STRING(0, "on", "SET", struct predict_request, on, "the set whose "
+	    "audio to map", .flags = OPTDEF_REQUIRED),
+	OPT_STRING('o', "output", "FILE", struct predict_request, output,
+	    "write the CSV there (default: standard output)"),
+	OPT_END
 };
 
 const struct cmd_entry cmd_predict_entry = {
 	.name = "predict",
-	.usage = "RUN --on SET [-o FILE]",
+	.operands = "RUN",
 	.summary = "Write the visual track (w, h1, h2 per frame) that a run "
 	    "predicts for a set, as CSV.",
 	.options = predict_options,
-	.exec = cmd_predict_exec,
+	.request_size = sizeof(struct predict_request),
+	.run = cmd_predict_run,
 };
 
 /* Write the track to path: a temporary file renamed into place. */
 static int
-write_track(struct store *st, const char *path, const struct matrix *track,
-    struct averr *err)
+write_track(const char *path, const struct matrix *track,
+    const struct outguard *guard, struct averr *err)
 {
-	struct outguard guard;
 	struct outfile f;
 
-	if (store_output_guard(st, &guard, err) != 0 ||
-	    outfile_open(&f, path, &guard, err) != 0)
+	if (outfile_open(&f, path, guard, err) != 0)
 		return -1;
 	if (csv_write(f.fp, track, "w,h1,h2") != 0) {
 		outfile_abandon(&f);
@@ -56,53 +54,31 @@ write_track(struct store *st, const char *path, const struct matrix *track,
 }
 
 static int
-cmd_predict_exec(struct cmd_ctx *ctx, int argc, char **argv)
+cmd_predict_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 {
 	const struct cmd_entry *cmd = &cmd_predict_entry;
-	struct cmd_parse p;
-	const char *on = NULL, *output = NULL;
-	struct store *st;
+	const struct predict_request *q = request;
 	struct averr err;
-	struct featureset fs;
-	struct model model;
 	char note[RUN_WHY_MAX + 256];
 	struct matrix track = { 0 };
-	int c, loaded, rc = -1;
+	struct outguard guard;
+	int rc;
 
-	cmd_parse_init(&p, cmd, argc, argv);
-	while ((c = cmd_getopt(&p)) != -1) {
-		if (c == OPT_ON)
-			on = p.arg;
-		else if (c == 'o')
-			output = p.arg;
-		else
-			return CMD_USAGE;
-	}
-	if (p.nargs != 1)
+	if (nargs != 1)
 		return cmd_usage(cmd, "predict takes one RUN");
-	if (on == NULL)
+	if (q->on == NULL)
 		return cmd_usage(cmd, "--on SET is required");
-	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, &err) != 0)
-		return cmd_error(cmd, &err);
-	featureset_init(&fs);
-	loaded = run_load_model(st, p.args[0], &model, note, sizeof note,
-	    &err) == 0;
-	if (loaded)
-		run_note_print(cmd->name, note);
-	if (loaded && store_set_get(st, on, &fs, &err) == 0 &&
-	    predict_track(&model, &fs, &track, &err) == 0) {
-		if (output == NULL) {
-			rc = csv_write(stdout, &track, "w,h1,h2");
-			if (rc != 0 || fflush(stdout) != 0)
-				rc = averr_set(&err, "cannot write the track to "
-				    "standard output");
-		} else {
-			rc = write_track(st, output, &track, &err);
-		}
+	rc = app_predict(ctx->db_path, args[0], q->on, &track, &guard, note,
+	    sizeof note, &err);
+	run_note_print(cmd->name, note);
+	if (rc == 0 && q->output == NULL) {
+		rc = csv_write(stdout, &track, "w,h1,h2");
+		if (rc != 0 || fflush(stdout) != 0)
+			rc = averr_set(&err, "cannot write the track to "
+			    "standard output");
+	} else if (rc == 0) {
+		rc = write_track(q->output, &track, &guard, &err);
 	}
 	matrix_free(&track);
-	model_free(&model);
-	featureset_free(&fs);
-	store_close(st);
 	return rc == 0 ? CMD_OK : cmd_error(cmd, &err);
 }

@@ -81,7 +81,7 @@ main(int argc, char **argv)
 		    strcmp(argv[i], "--help") == 0) {
 			i = argc;
 			cmd = cmd_find("help");
-			return finish_stdout("help", cmd->exec(&ctx, 1,
+			return finish_stdout("help", cmd_run(cmd, &ctx, 1,
 			    (char *[]){ "help", NULL }));
 		} else {
 			fprintf(stderr, "avanim: unknown option %s\n", argv[i]);
@@ -94,7 +94,7 @@ main(int argc, char **argv)
 		cmd = cmd_find("tui");
 		if (cmd != NULL && isatty(STDIN_FILENO) &&
 		    isatty(STDOUT_FILENO))
-			return cmd->exec(&ctx, 1, (char *[]){ "tui", NULL });
+			return cmd_run(cmd, &ctx, 1, (char *[]){ "tui", NULL });
 		usage(stderr);
 		return CMD_USAGE;
 	}

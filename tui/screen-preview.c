@@ -9,22 +9,20 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "catalog.h"
 #include "colour.h"
 #include "draw.h"
+#include "face-load.h"
 #include "face.h"
 #include "featureset.h"
+#include "frame.h"
 #include "keys.h"
 #include "matrix.h"
 #include "progress.h"
 #include "rig.h"
-#include "store-face.h"
-#include "store-run.h"
-#include "store-set.h"
 #include "run.h"
 #include "strlist.h"
 #include "view.h"
-#include "track.h"
-#include "frame.h"
 #include "workbench.h"
 
 enum {
@@ -128,15 +126,15 @@ load_names(struct tui *t)
 	size_t ns, nr, nf;
 	int rc;
 
-	if (store_set_list(t->st, &s, &ns, &err) != 0)
+	if (app_sets(t->st, &s, &ns, &err) != 0)
 		goto fail;
-	if (store_run_list(t->st, &r, &nr, &err) != 0) {
-		store_set_summaries_free(s, ns);
+	if (app_runs(t->st, &r, &nr, &err) != 0) {
+		app_sets_free(s, ns);
 		goto fail;
 	}
-	if (store_face_list(t->st, &f, &nf, &err) != 0) {
-		store_set_summaries_free(s, ns);
-		store_run_list_free(r, nr);
+	if (app_faces(t->st, &f, &nf, &err) != 0) {
+		app_sets_free(s, ns);
+		app_runs_free(r, nr);
 		goto fail;
 	}
 	free(p.set_visual);
@@ -152,9 +150,9 @@ load_names(struct tui *t)
 			rc = strlist_add(&p.runs, r[k].name);
 	for (size_t k = 0; rc == 0 && k < nf; k++)
 		rc = strlist_add(&p.faces, f[k].name);
-	store_set_summaries_free(s, ns);
-	store_run_list_free(r, nr);
-	store_face_summaries_free(f, nf);
+	app_sets_free(s, ns);
+	app_runs_free(r, nr);
+	app_faces_free(f, nf);
 	if (rc == 0)
 		return 0;
 fail:
@@ -170,16 +168,10 @@ setup_animation(struct tui *t)
 	struct frame_opts o;
 	struct averr err;
 
-	memset(&p.rig, 0, sizeof p.rig);
 	/* Another track or set on the same face keeps the view. */
 	if (p.view_face != p.face || p.view.w != p.fc.image.width ||
 	    p.view.h != p.fc.image.height)
 		view_fit(&p.view, p.fc.image.width, p.fc.image.height);
-	if (face_rig(&p.fc, p.fc.name, &p.rig, &err) != 0) {
-		tui_error(t, "%s: shown neutral", err.msg);
-		return;
-	}
-	p.rig.scale = p.fc.scale;
 	/* A large photo opens on its mouth. */
 	if (p.view_face != p.face)
 		view_mouth(&p.view, &p.fc.mesh, &p.rig, p.fc.image.width,
@@ -207,31 +199,29 @@ load(struct tui *t)
 	if (NSETS == 0)
 		return;
 	featureset_init(&p.fs);
-	if (store_set_get(t->st, p.sets.v[p.set], &p.fs, &err) != 0) {
+	if (app_set(t->st, p.sets.v[p.set], &p.fs, &err) != 0) {
 		featureset_free(&p.fs);
 		tui_error(t, "%s", err.msg);
 		return;
 	}
 	p.fs_loaded = 1;
 	if (NFACES > 0) {
-		face_init(&p.fc);
-		if (store_face_get(t->st, p.faces.v[p.face], &p.fc,
+		if (app_face_load(t->st, p.faces.v[p.face], 0, &p.fc, &p.rig,
 		    &err) != 0) {
-			face_free(&p.fc);
 			tui_error(t, "%s", err.msg);
 		} else {
 			p.face_loaded = 1;
 			setup_animation(t);
 		}
 	}
-	if (track_of(t->st, p.run < 0 ? NULL : p.runs.v[p.run], &p.fs, &p.track,
-	    note, sizeof note, &err) != 0) {
+	if (app_run_track(t->st, p.run < 0 ? NULL : p.runs.v[p.run], &p.fs,
+	    &p.track, NULL, note, sizeof note, &err) != 0) {
 		/* A run without usable weights: the set's own track, if it
 		 * has one (the heading says so), and why on the status
 		 * line. */
 		if (p.run >= 0 && p.fs.visual.rows > 0 &&
-		    track_of(t->st, NULL, &p.fs, &p.track, note, sizeof note,
-		    &err2) == 0)
+		    app_run_track(t->st, NULL, &p.fs, &p.track, NULL, note,
+		    sizeof note, &err2) == 0)
 			p.run = -1;
 		tui_status(t, "%s", err.msg);
 	} else if (note[0] != '\0') {
