@@ -69,6 +69,7 @@ libavcore_a_SOURCES += src/frontend.c src/frontend.h \
 # --- phonetic track and mouth cues core ---
 libavcore_a_SOURCES += src/phonetic.c src/phonetic.h src/cues.c src/cues.h \
 	src/load-pocketsphinx.c
+libavcore_a_SOURCES += src/child.c src/child.h
 
 libavstore_a_CFLAGS = $(BASE_CFLAGS) $(SQLITE_CFLAGS)
 libavstore_a_SOURCES = \
@@ -230,6 +231,8 @@ endif
 # --- reliability tests ---
 SH_TESTS += tests/e2e-store-safety.sh tests/e2e-output-safety.sh \
 	tests/e2e-limits.sh tests/e2e-refusals.sh
+# --- process and merge reliability tests ---
+SH_TESTS += tests/e2e-child-stop.sh
 # --- usability tests ---
 SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \
 	tests/e2e-ux.sh tests/e2e-tui-eval.sh tests/e2e-tui-form.sh tests/e2e-json.sh

@@ -160,7 +160,8 @@ phonetic_visual(const struct import_opts *o, const struct audio_signal *sig,
 	    &buf, err) == 0 &&
 	    phonetic_signals(sig, (size_t)o->nfiles, counts,
 	    (const char *const *)o->files, (const char *const *)texts,
-	    o->ps_model, o->fps, MOUTH_SCALE, &r, &fs->visual, err) == 0) {
+	    o->ps_model, o->fps, MOUTH_SCALE, o->progress, o->progress_ctx,
+	    &r, &fs->visual, err) == 0) {
 		fs->track_kind = strdup("phonetic");
 		fs->track_settings = strdup(r.settings);
 		fs->track_phones = phonetic_phones_json(&r);

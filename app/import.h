@@ -6,6 +6,7 @@
 #include "error.h"
 #include "featureset.h"
 #include "matrix.h"
+#include "progress.h"
 #include "store.h"
 #include "store-set.h"
 
@@ -38,6 +39,10 @@ struct import_opts {
 	int wav_opts;		/* one of the wav options was given */
 	int nfiles;
 	char **files;
+	/* asked while the recogniser listens; non-zero stops it (NULL:
+	 * never) */
+	progress_fn progress;
+	void *progress_ctx;
 };
 
 /* import's defaults: 30 fps, 12 coefficients, 2 frames of context, the

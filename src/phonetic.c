@@ -6,6 +6,8 @@
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
+#include <poll.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,6 +19,7 @@
 #include <sphinxbase/err.h>
 #include <sphinxbase/fsg_model.h>
 
+#include "child.h"
 #include "fileio.h"
 #include "libload.h"
 #include "viseme.h"
@@ -550,6 +553,26 @@ log_reason(FILE *log, char *out, size_t size)
 	}
 }
 
+/* Wait until the child's answer begins (or it ended), asking o's progress
+ * function a few times a second whether to stop: 1 when it says so. */
+static int
+await_answer(int fd, const struct phonetic_opts *o)
+{
+	struct pollfd p = { .fd = fd, .events = POLLIN };
+
+	for (;;) {
+		/* poll is never restarted after a signal handler, so a stop
+		 * signal ends the wait at once, whatever SA_RESTART says */
+		int n = poll(&p, 1, 200);
+
+		if (o->progress != NULL && o->progress(o->progress_ctx, 0, 1,
+		    "phones") != 0)
+			return 1;
+		if (n > 0 || (n < 0 && errno != EINTR))
+			return 0;
+	}
+}
+
 int
 phonetic_recognise(const struct audio_signal *sig,
     const struct phonetic_opts *o, const char *name,
@@ -577,8 +600,7 @@ phonetic_recognise(const struct audio_signal *sig,
 		return averr_set(err, "cannot start the recogniser: %s",
 		    strerror(errno));
 	}
-	fflush(NULL);
-	pid = fork();
+	pid = child_fork(SIGKILL, NULL);
 	if (pid < 0) {
 		close(fd[0]);
 		close(fd[1]);
@@ -603,6 +625,13 @@ phonetic_recognise(const struct audio_signal *sig,
 		_exit(rc == 0 ? 0 : 1);
 	}
 	close(fd[1]);
+	if (await_answer(fd[0], o) != 0) {
+		close(fd[0]);
+		child_kill_wait(pid, NULL);
+		fclose(log);
+		return averr_set(err, "%s: stopped by a signal while the "
+		    "recogniser listened; nothing was stored", name);
+	}
 	rc = get_answer(fd[0], out, err);
 	close(fd[0]);
 	while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
@@ -748,14 +777,16 @@ phonetic_phones_json(const struct phonetic_result *r)
 int
 phonetic_signals(const struct audio_signal *sig, size_t n,
     const size_t *counts, const char *const *names, const char *const *texts,
-    const char *model_dir, double fps, double scale,
-    struct phonetic_result *all, struct matrix *track, struct averr *err)
+    const char *model_dir, double fps, double scale, progress_fn progress,
+    void *progress_ctx, struct phonetic_result *all, struct matrix *track,
+    struct averr *err)
 {
 	size_t frames = 0, len;
 
 	memset(all, 0, sizeof *all);
 	for (size_t k = 0; k < n; k++) {
-		struct phonetic_opts o = { model_dir, texts ? texts[k] : NULL };
+		struct phonetic_opts o = { model_dir, texts ? texts[k] : NULL,
+		    progress, progress_ctx };
 		struct phonetic_result r;
 		int rc;
 

@@ -7,6 +7,7 @@
 #include "audio.h"
 #include "error.h"
 #include "matrix.h"
+#include "progress.h"
 
 /* The rate PocketSphinx's en-us model listens at; other rates are
  * resampled to it (libsamplerate, best sinc) before recognition. */
@@ -23,11 +24,15 @@
  * language model en-us-phone.lm.bin; NULL means PHONETIC_MODEL_DIR, the
  * Debian package's. text, when not NULL, is the transcript: its words'
  * pronunciations from the dictionary are aligned to the sound instead
- * of recognising phones freely.
+ * of recognising phones freely. progress, when not NULL, is asked a few
+ * times a second while the recogniser listens (stage "phones"); when it
+ * returns non-zero the recogniser is killed at once and the call fails.
  */
 struct phonetic_opts {
 	const char *model_dir;
 	const char *text;
+	progress_fn progress;
+	void *progress_ctx;
 };
 
 /* One recognised phone: ARPAbet as the dictionary spells it ("AH",
@@ -62,8 +67,10 @@ struct phonetic_result {
  * Recognise the phones of sig. name is the file it came from, for
  * messages. Fails with a one-line message when the model cannot be
  * loaded, a transcript word is not in the dictionary, the transcript
- * cannot be aligned, or no speech is recognised at all. PocketSphinx's
- * own log goes to /dev/null. out is the caller's to free.
+ * cannot be aligned, no speech is recognised at all, or o->progress asked
+ * to stop. PocketSphinx runs in a child process (child_fork: its own
+ * process group, killed when avanim dies). Its log goes to a temporary
+ * file. out is the caller's to free.
  */
 int phonetic_recognise(const struct audio_signal *sig,
     const struct phonetic_opts *o, const char *name,
@@ -94,12 +101,14 @@ int phonetic_track(const struct phonetic_result *r, size_t frames,
  * start at the sum of the counts before it over fps. texts is NULL or
  * one transcript (or NULL) a signal; names name the signals in
  * messages. *all gets every phone, track the frames x 3 track (sum of
- * counts rows) scaled by scale. progress may be NULL (stage "phones").
+ * counts rows) scaled by scale. progress may be NULL (stage "phones"); it
+ * can stop the recogniser, as in struct phonetic_opts.
  */
 int phonetic_signals(const struct audio_signal *sig, size_t n,
     const size_t *counts, const char *const *names, const char *const *texts,
-    const char *model_dir, double fps, double scale,
-    struct phonetic_result *all, struct matrix *track, struct averr *err);
+    const char *model_dir, double fps, double scale, progress_fn progress,
+    void *progress_ctx, struct phonetic_result *all, struct matrix *track,
+    struct averr *err);
 
 /*
  * The transcripts for nfiles sound files from text (one file only) or

@@ -1,0 +1,35 @@
+/* child.h: child processes that stay in avanim's control: each in its
+ * own process group, dying with avanim, stopped at once on request. */
+#ifndef AVANIM_CHILD_H
+#define AVANIM_CHILD_H
+
+#include <signal.h>
+#include <sys/types.h>
+
+#include "error.h"
+
+/*
+ * fork(), with the child made ours before it returns there: its own
+ * process group (a terminal's ^C reaches avanim, which stops it), the
+ * signal death_sig when avanim dies (PR_SET_PDEATHSIG; at once if avanim
+ * died during the fork), SIGINT, SIGTERM and SIGPIPE back to their
+ * default actions and mask as its signal mask (NULL: none blocked).
+ * Returns the pid in the parent, 0 in the child, -1 with errno.
+ */
+pid_t child_fork(int death_sig, const sigset_t *mask);
+
+/*
+ * Run argv[0] (a path) as child_fork makes it, with its standard input
+ * from in_fd, standard output to out_fd (-1: /dev/null each) and standard
+ * error to the file errpath (created, truncated; NULL: /dev/null). *pid
+ * is the child. 0, or -1 with err naming what failed.
+ */
+int child_spawn(pid_t *pid, char *const argv[], int in_fd, int out_fd,
+    const char *errpath, int death_sig, const sigset_t *mask,
+    struct averr *err);
+
+/* SIGKILL to the child's whole process group, then wait for it; its
+ * wait status into *status when not NULL. */
+void child_kill_wait(pid_t pid, int *status);
+
+#endif
