@@ -10,6 +10,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "child.h"
 #include "frontend.h"
 #include "progress.h"
 #include "train-opts.h"
@@ -178,7 +179,7 @@ run_record_free(struct run_record *r)
 }
 
 int
-run_cancel(const struct run_info *u, struct averr *err)
+run_cancel(struct store *st, const struct run_info *u, struct averr *err)
 {
 	char host[256] = "";
 
@@ -189,6 +190,17 @@ run_cancel(const struct run_info *u, struct averr *err)
 	if (u->pid <= 0 || u->host == NULL || strcmp(u->host, host) != 0)
 		return averr_set(err, "%s runs on %s: cancel it there", u->name,
 		    u->host ? u->host : "another host");
+	/* Only the trainer that wrote the pid is signalled: the pid may
+	 * have been reused, or the store copied from a host of that name. */
+	if (!process_is((pid_t)u->pid, u->pid_start)) {
+		if (store_run_reap_dead(st, err) != 0)
+			return -1;
+		return 1;
+	}
+	if (u->pid_start <= 0)
+		return averr_set(err, "cannot tell whether process %lld is the "
+		    "trainer of %s (an older avanim recorded it): stop it "
+		    "yourself", (long long)u->pid, u->name);
 	if (kill((pid_t)u->pid, SIGTERM) != 0)
 		return averr_set(err, "cannot stop process %lld of %s",
 		    (long long)u->pid, u->name);

@@ -67,9 +67,14 @@ int run_record_finish(struct run_record *r, int train_rc,
 void run_record_free(struct run_record *r);
 
 /* Ask the process that trains the running run u, on this host, to stop
- * (SIGTERM: it ends after the current epoch, keeping its best weights);
- * -1 saying why when u is not running here. */
-int run_cancel(const struct run_info *u, struct averr *err);
+ * (SIGTERM: it ends after the current epoch, keeping its best weights):
+ * 0 when asked; 1 when its trainer is gone (no process has the pid it
+ * recorded, or another one that started later has): nothing is
+ * signalled and the run is failed in st ("process died"); -1 saying
+ * why when u is not running here or its process cannot be told apart
+ * (no start time recorded). */
+int run_cancel(struct store *st, const struct run_info *u,
+    struct averr *err);
 
 /* The most run_usable writes, with the terminating NUL. */
 #define RUN_WHY_MAX 320

@@ -37,7 +37,7 @@ static int
 stop_if_training(struct store *st, const char *name, struct averr *err)
 {
 	struct run_info u;
-	int waited = 0;
+	int waited = 0, asked;
 
 	memset(&u, 0, sizeof u);
 	if (store_run_get(st, name, &u, NULL) != 0)
@@ -46,9 +46,9 @@ stop_if_training(struct store *st, const char *name, struct averr *err)
 		store_run_free(&u);
 		return 0;
 	}
-	if (run_cancel(&u, err) != 0) {
+	if ((asked = run_cancel(st, &u, err)) != 0) {
 		store_run_free(&u);
-		return -1;
+		return asked < 0 ? -1 : 0;	/* 1: it was failed, not running */
 	}
 	fprintf(stderr, "avanim: delete: stopping run %s (pid %lld) first\n",
 	    u.name, (long long)u.pid);

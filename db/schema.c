@@ -297,6 +297,11 @@ const char *const store_migrations[] = {
 	"ALTER TABLE featureset ADD COLUMN energy_sha256 TEXT;"
 	"UPDATE featureset SET energy_sha256 = avanim_sha256(energy)"
 	"  WHERE energy IS NOT NULL;",
+
+	/* when the trainer that wrote a run's pid started (clock ticks after
+	 * boot, /proc/PID/stat field 22): a pid alone may name another
+	 * process by the time somebody reads it */
+	"ALTER TABLE run ADD COLUMN pid_start INTEGER;",
 };
 
 const int store_migration_count =

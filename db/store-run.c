@@ -4,6 +4,8 @@
 #include "store-run.h"
 #include "store-internal.h"
 #include "text.h"
+#include "child.h"
+#include "vec.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -61,6 +63,7 @@ store_run_begin(struct store *st, const struct run_new *r, int64_t *id,
 	sqlite3_stmt *stmt;
 	char host[256] = "";
 	int64_t taken;
+	long long started;
 
 	if (name_check(r->name, "run name", err) != 0)
 		return -1;
@@ -73,10 +76,11 @@ store_run_begin(struct store *st, const struct run_new *r, int64_t *id,
 	gethostname(host, sizeof host - 1);
 	if (store_prepare(st, &stmt, "INSERT INTO run (name, status, algo, "
 	    "hidden, nets, config, train_set_id, valid_set_id, train_set, "
-	    "valid_set, seed, pid, host, updated, max_epochs, frontend) VALUES "
+	    "valid_set, seed, pid, host, updated, max_epochs, frontend, "
+	    "pid_start) VALUES "
 	    "(?1, 'running', ?2, ?3, ?4, ?5, (SELECT id FROM featureset WHERE "
 	    "name = ?6), (SELECT id FROM featureset WHERE name = ?7), ?6, ?7, "
-	    "?8, ?9, ?10, datetime('now'), ?11, ?12)", err) != 0)
+	    "?8, ?9, ?10, datetime('now'), ?11, ?12, ?13)", err) != 0)
 		return -1;
 	store_bind_text(stmt, 1, r->name);
 	store_bind_text(stmt, 2, r->algo);
@@ -90,6 +94,8 @@ store_run_begin(struct store *st, const struct run_new *r, int64_t *id,
 	store_bind_text(stmt, 10, host);
 	sqlite3_bind_int(stmt, 11, r->max_epochs);
 	store_bind_text(stmt, 12, r->frontend);
+	if (process_start_ticks(getpid(), &started) == 0)
+		sqlite3_bind_int64(stmt, 13, started);
 	if (store_step_done(st, stmt, "cannot record the run", err) != 0)
 		return -1;
 	*id = sqlite3_last_insert_rowid(st->db);
@@ -165,7 +171,7 @@ store_run_finish(struct store *st, int64_t id, const char *status,
 #define RUN_COLUMNS "id, name, status, algo, hidden, nets, config, " \
 	"train_set, valid_set, seed, pid, host, started, updated, finished, " \
 	"epochs, max_epochs, elapsed_s, best_epoch, best_valid_mse, " \
-	"stop_reason, weights IS NOT NULL, frontend"
+	"stop_reason, weights IS NOT NULL, frontend, pid_start"
 
 static void
 read_run(sqlite3_stmt *stmt, void *row)
@@ -196,6 +202,8 @@ read_run(sqlite3_stmt *stmt, void *row)
 	r->stop_reason = store_column_strdup(stmt, 20);
 	r->has_weights = sqlite3_column_int(stmt, 21);
 	r->frontend = store_column_strdup(stmt, 22);
+	r->pid_start = sqlite3_column_type(stmt, 23) == SQLITE_NULL ? -1 :
+	    sqlite3_column_int64(stmt, 23);
 }
 
 void
@@ -368,4 +376,56 @@ store_run_model(struct store *st, const char *name, struct model *model,
 	rc = model_parse(text, strlen(text), label, model, err);
 	free(text);
 	return rc;
+}
+
+int
+store_run_reap_dead(struct store *st, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	char host[256] = "";
+	int64_t *gone = NULL;
+	size_t n = 0, cap = 0;
+	int rc = 0;
+
+	gethostname(host, sizeof host - 1);
+	if (store_prepare(st, &stmt, "SELECT id, pid, pid_start FROM run "
+	    "WHERE status = 'running' AND host = ?", err) != 0)
+		return -1;
+	store_bind_text(stmt, 1, host);
+	while (sqlite3_step(stmt) == SQLITE_ROW) {
+		int64_t pid = sqlite3_column_int64(stmt, 1);
+		long long start = sqlite3_column_type(stmt, 2) == SQLITE_NULL ?
+		    0 : sqlite3_column_int64(stmt, 2);
+
+		if (pid > 0 && process_is((pid_t)pid, start))
+			continue;
+		if (VEC_GROW(gone, n + 1, cap) != 0) {
+			sqlite3_finalize(stmt);
+			free(gone);
+			return averr_set(err, "out of memory");
+		}
+		gone[n++] = sqlite3_column_int64(stmt, 0);
+	}
+	sqlite3_finalize(stmt);
+	if (n == 0)
+		return 0;
+	if (store_begin(st, err) != 0) {
+		free(gone);
+		return -1;
+	}
+	for (size_t k = 0; k < n && rc == 0; k++) {
+		if ((rc = store_prepare(st, &stmt, "UPDATE run SET status = "
+		    "'failed', stop_reason = 'process died', finished = "
+		    "datetime('now') WHERE id = ? AND status = 'running'",
+		    err)) != 0)
+			break;
+		sqlite3_bind_int64(stmt, 1, gone[k]);
+		rc = store_step_done(st, stmt, "cannot mark a dead run", err);
+	}
+	free(gone);
+	if (rc != 0) {
+		store_rollback(st);
+		return -1;
+	}
+	return store_commit(st, err);
 }

@@ -37,6 +37,7 @@ struct run_info {
 	char *valid_set;
 	int64_t seed;
 	int64_t pid;
+	int64_t pid_start;	/* process_start_ticks of pid; -1: unknown */
 	char *host;
 	char started[32];
 	char updated[32];
@@ -104,5 +105,13 @@ int store_run_weights(struct store *st, const char *name, char **text,
  * initialised here; free with model_free). */
 int store_run_model(struct store *st, const char *name, struct model *model,
     struct averr *err);
+
+/*
+ * Runs left "running" on this host by a trainer that is gone are
+ * failed ("process died"), in one transaction of their own. Gone: no
+ * process has the recorded pid, or the one that has it did not start
+ * when the trainer did (pid_start), so a reused pid keeps no run alive.
+ */
+int store_run_reap_dead(struct store *st, struct averr *err);
 
 #endif

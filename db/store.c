@@ -3,6 +3,7 @@
 
 #include "store.h"
 #include "store-internal.h"
+#include "store-run.h"
 #include "fault.h"
 
 #include "fileio.h"
@@ -336,7 +337,8 @@ fail:
 }
 
 /* Runs and exports whose process on this host is gone are not running:
- * mark them so, the first time anybody opens the store after. */
+ * mark them so, the first time anybody opens the store after (runs by
+ * store_run_reap_dead, which tells a reused pid from the trainer). */
 static int
 reap_dead(struct store *st, struct averr *err)
 {
@@ -345,8 +347,10 @@ reap_dead(struct store *st, struct averr *err)
 	int64_t pids[64];
 	int found = 0;
 
+	if (store_run_reap_dead(st, err) != 0)
+		return -1;
 	gethostname(host, sizeof host - 1);
-	for (int t = 0; t < 2; t++) {
+	for (int t = 1; t < 2; t++) {
 		sqlite3_stmt *stmt;
 		char sql[160];
 		int n = 0;

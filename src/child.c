@@ -4,6 +4,8 @@
 #include "child.h"
 
 #include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <fcntl.h>
 #include <signal.h>
 #include <string.h>
@@ -123,4 +125,46 @@ child_kill_wait(pid_t pid, int *status)
 		;
 	if (status != NULL)
 		*status = st;
+}
+
+int
+process_start_ticks(pid_t pid, long long *ticks)
+{
+	char path[64], buf[1024], *p, *end;
+	FILE *f;
+	size_t n;
+	int field;
+
+	*ticks = 0;
+	snprintf(path, sizeof path, "/proc/%lld/stat", (long long)pid);
+	if ((f = fopen(path, "r")) == NULL)
+		return -1;
+	n = fread(buf, 1, sizeof buf - 1, f);
+	fclose(f);
+	buf[n] = '\0';
+	/* The name (field 2) is in parentheses and may hold anything, ')'
+	 * and spaces too: count from the last ')', which ends field 2. */
+	if ((p = strrchr(buf, ')')) == NULL)
+		return -1;
+	for (field = 2; field < 22 && p != NULL; field++)
+		p = strchr(p + 1, ' ');
+	if (p == NULL)
+		return -1;
+	errno = 0;
+	*ticks = strtoll(p + 1, &end, 10);
+	if (errno != 0 || end == p + 1 || *ticks <= 0)
+		return -1;
+	return 0;
+}
+
+int
+process_is(pid_t pid, long long start)
+{
+	long long now;
+
+	if (pid <= 0)
+		return 0;
+	if (start <= 0)
+		return kill(pid, 0) == 0 || errno != ESRCH;
+	return process_start_ticks(pid, &now) == 0 && now == start;
 }

@@ -32,4 +32,20 @@ int child_spawn(pid_t *pid, char *const argv[], int in_fd, int out_fd,
  * wait status into *status when not NULL. */
 void child_kill_wait(pid_t pid, int *status);
 
+/*
+ * When process pid started, in clock ticks after boot (field 22 of
+ * /proc/PID/stat): with the pid it names one process for as long as the
+ * host runs, where a pid alone is reused. 0 with *ticks, -1 when there is
+ * no such process (or /proc cannot say).
+ */
+int process_start_ticks(pid_t pid, long long *ticks);
+
+/*
+ * Whether pid is still the process that started at start ticks
+ * (process_start_ticks): 1 it is, 0 it is gone (no such process, or
+ * another that has its pid). A start of 0 or less is unknown: then 1
+ * while any process has the pid, 0 when none has.
+ */
+int process_is(pid_t pid, long long start);
+
 #endif

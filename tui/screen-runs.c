@@ -773,8 +773,13 @@ cancel_run(struct tui *t, const struct run_info *u)
 {
 	struct averr err;
 
-	if (run_cancel(u, &err) != 0)
+	int rc = run_cancel(t->st, u, &err);
+
+	if (rc < 0)
 		tui_error(t, "%s", err.msg);
+	else if (rc > 0)
+		tui_status(t, "%s: its trainer is gone; marked failed",
+		    u->name);
 	else
 		tui_status(t, "asked %s to stop", u->name);
 }
