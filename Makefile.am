@@ -95,6 +95,8 @@ libavapp_a_SOURCES = \
 	app/export.c app/export.h app/look-opts.c app/look-opts.h
 # --- phonetic track and animate operations ---
 libavapp_a_SOURCES += app/animate.c app/animate.h
+# --- merge ---
+libavapp_a_SOURCES += app/merge.c app/merge.h
 
 libavtui_a_CFLAGS = $(BASE_CFLAGS) $(CURSES_CFLAGS)
 libavtui_a_SOURCES = tui/tui.h
@@ -232,7 +234,7 @@ endif
 SH_TESTS += tests/e2e-store-safety.sh tests/e2e-output-safety.sh \
 	tests/e2e-limits.sh tests/e2e-refusals.sh
 # --- process and merge reliability tests ---
-SH_TESTS += tests/e2e-child-stop.sh tests/e2e-pid-owner.sh
+SH_TESTS += tests/e2e-child-stop.sh tests/e2e-pid-owner.sh tests/e2e-merge.sh
 # --- usability tests ---
 SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \
 	tests/e2e-ux.sh tests/e2e-tui-eval.sh tests/e2e-tui-form.sh tests/e2e-json.sh

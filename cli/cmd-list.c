@@ -214,6 +214,10 @@ cmd_list_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	}
 	if (store_open(&st, ctx->db_path, STORE_OPEN_EXISTING, &err) != 0)
 		return cmd_error(&cmd_list_entry, &err);
+	if (store_migrated_from(st) > 0)
+		fprintf(stderr, "avanim: list: %s: upgraded the store from "
+		    "schema version %d to %d\n", ctx->db_path,
+		    store_migrated_from(st), store_schema_version());
 	json_init(&j, stdout);
 	/* Every kind from one snapshot of the store. */
 	if (store_read_begin(st, &err) != 0) {

@@ -237,3 +237,54 @@ store_export_mark_replaced(struct store *st, const char *dir, int64_t by,
 	return store_step_done(st, stmt, "cannot mark the exports replaced",
 	    err);
 }
+
+int
+store_export_copy(struct store *st, const struct export_record *e,
+    int *added, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	int64_t have;
+
+	*added = 0;
+	if (store_prepare(st, &stmt, "SELECT count(*) FROM export WHERE path "
+	    "= ? AND format = ? AND track = ? AND created = ?", err) != 0)
+		return -1;
+	store_bind_text(stmt, 1, e->path);
+	store_bind_text(stmt, 2, e->format);
+	store_bind_text(stmt, 3, e->track);
+	store_bind_text(stmt, 4, e->created);
+	have = sqlite3_step(stmt) == SQLITE_ROW ?
+	    sqlite3_column_int64(stmt, 0) : -1;
+	sqlite3_finalize(stmt);
+	if (have < 0)
+		return store_fail(st, err, "cannot read the exports");
+	if (have > 0)
+		return 0;
+	if (store_prepare(st, &stmt, "INSERT INTO export (run_id, set_id, "
+	    "face_id, track, face_name, path, format, frames, width, height, "
+	    "fps, status, pid, host, created, finished) VALUES (?, ?, ?, ?, "
+	    "?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, NULLIF(?, ''))", err) != 0)
+		return -1;
+	bind_id(stmt, 1, e->run_id);
+	bind_id(stmt, 2, e->set_id);
+	bind_id(stmt, 3, e->face_id);
+	store_bind_text(stmt, 4, e->track);
+	store_bind_text(stmt, 5, e->face_name);
+	store_bind_text(stmt, 6, e->path);
+	store_bind_text(stmt, 7, e->format);
+	sqlite3_bind_int64(stmt, 8, e->frames);
+	sqlite3_bind_int(stmt, 9, e->width);
+	sqlite3_bind_int(stmt, 10, e->height);
+	sqlite3_bind_double(stmt, 11, e->fps);
+	/* a copy is nobody's work in progress */
+	store_bind_text(stmt, 12, strcmp(e->status, "running") == 0 ?
+	    "incomplete" : e->status);
+	sqlite3_bind_int64(stmt, 13, e->pid);
+	store_bind_text(stmt, 14, e->host);
+	store_bind_text(stmt, 15, e->created);
+	store_bind_text(stmt, 16, e->finished);
+	if (store_step_done(st, stmt, "cannot record the export", err) != 0)
+		return -1;
+	*added = 1;
+	return 0;
+}

@@ -73,6 +73,16 @@ int store_export_in_folder(struct store *st, const char *dir, int64_t *first,
 int store_export_mark_replaced(struct store *st, const char *dir, int64_t by,
     struct averr *err);
 
+/*
+ * Add a copy of e, an export of another store, with its ids as given
+ * (the caller translates them to this store's; 0 for none) and a
+ * "running" one as incomplete; *added is 0 when an export of the same
+ * path, format, track and creation time is here already. Inside a
+ * transaction.
+ */
+int store_export_copy(struct store *st, const struct export_record *e,
+    int *added, struct averr *err);
+
 void store_export_free(struct export_record *e);
 void store_export_list_free(struct export_record *list, size_t n);
 

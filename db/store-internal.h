@@ -11,6 +11,7 @@ struct store {
 	char *path;
 	int in_tx;
 	sqlite3_int64 changes_at_begin;	/* total_changes at store_begin */
+	int migrated_from;	/* the schema version store_open upgraded, or 0 */
 };
 
 /* The migrations: migration[k] takes the schema from version k to k+1.

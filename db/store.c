@@ -485,6 +485,20 @@ check_header(struct store *st, const struct store_header *h, int may_take,
 	    "to it)", st->path, (long long)h->app_id, (long long)h->version);
 }
 
+/* A store opened read-only is read as this build's schema: an older one
+ * is refused rather than upgraded, which would write it. */
+static int
+check_current(struct store *st, const struct store_header *h,
+    struct averr *err)
+{
+	if (h->version < store_migration_count)
+		return averr_set(err, "%s: store has schema version %lld, "
+		    "older than this avanim's (%d), and is only read here: "
+		    "upgrade a copy (avanim -d COPY check) and use that",
+		    st->path, (long long)h->version, store_migration_count);
+	return 0;
+}
+
 /* An empty database becomes a store only through init. */
 static int
 check_empty(struct store *st, const struct store_header *h,
@@ -498,10 +512,11 @@ check_empty(struct store *st, const struct store_header *h,
 
 /* Open the connection, with no write yet. */
 static int
-open_connection(struct store *st, int create, struct averr *err)
+open_connection(struct store *st, int create, int readonly,
+    struct averr *err)
 {
-	int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX |
-	    (create ? SQLITE_OPEN_CREATE : 0);
+	int flags = (readonly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE) |
+	    SQLITE_OPEN_NOMUTEX | (create ? SQLITE_OPEN_CREATE : 0);
 
 	if (sqlite3_open_v2(st->path, &st->db, flags, NULL) != SQLITE_OK)
 		return averr_set(err, "%s: cannot open the store: %s",
@@ -548,14 +563,15 @@ store_open(struct store **out, const char *path, enum store_open_mode mode,
 
 	*out = NULL;
 	if (stat(path, &sb) != 0) {
-		if (mode == STORE_OPEN_EXISTING)
+		if (mode == STORE_OPEN_EXISTING || mode == STORE_OPEN_READONLY)
 			return averr_set(err, "%s: no store here (create one "
 			    "with 'avanim init', or choose another with -d)",
 			    path);
 		create = 1;
 	} else if (!S_ISREG(sb.st_mode)) {
 		return averr_set(err, "%s: not a regular file", path);
-	} else if (sb.st_size == 0 && mode == STORE_OPEN_EXISTING) {
+	} else if (sb.st_size == 0 && (mode == STORE_OPEN_EXISTING ||
+	    mode == STORE_OPEN_READONLY)) {
 		return averr_set(err, "%s: an empty file, not a store (make "
 		    "it one with 'avanim init')", path);
 	}
@@ -564,7 +580,19 @@ store_open(struct store **out, const char *path, enum store_open_mode mode,
 		free(st);
 		return averr_set(err, "%s: out of memory", path);
 	}
-	if (open_connection(st, create, err) != 0 ||
+	if (mode == STORE_OPEN_READONLY) {
+		if (open_connection(st, 0, 1, err) != 0 ||
+		    read_header(st, &h, err) != 0 ||
+		    check_header(st, &h, 0, err) != 0 ||
+		    check_empty(st, &h, STORE_OPEN_EXISTING, err) != 0 ||
+		    check_current(st, &h, err) != 0) {
+			store_close(st);
+			return -1;
+		}
+		*out = st;
+		return 0;
+	}
+	if (open_connection(st, create, 0, err) != 0 ||
 	    read_header(st, &h, err) != 0 ||
 	    check_header(st, &h, mode == STORE_OPEN_TAKE, err) != 0 ||
 	    check_empty(st, &h, mode, err) != 0 ||
@@ -577,8 +605,16 @@ store_open(struct store **out, const char *path, enum store_open_mode mode,
 		store_close(st);
 		return -1;
 	}
+	if (h.version >= 1 && h.version < store_migration_count)
+		st->migrated_from = (int)h.version;
 	*out = st;
 	return 0;
+}
+
+int
+store_migrated_from(const struct store *st)
+{
+	return st->migrated_from;
 }
 
 int

@@ -23,8 +23,11 @@ enum store_open_mode {
 	STORE_OPEN_EXISTING,	/* fail with a hint to run init if missing */
 	STORE_OPEN_CREATE,	/* create the file and schema when missing,
 				 * or in an empty file or empty database */
-	STORE_OPEN_TAKE		/* as CREATE, and add the schema to an SQLite
+	STORE_OPEN_TAKE,	/* as CREATE, and add the schema to an SQLite
 				 * database of another program (init --force) */
+	STORE_OPEN_READONLY	/* as EXISTING, but never written (no WAL
+				 * switch, no migration, no reaping): a store
+				 * of an older schema is refused */
 };
 
 /*
@@ -41,6 +44,10 @@ enum store_open_mode {
  */
 int store_open(struct store **out, const char *path, enum store_open_mode mode,
     struct averr *err);
+
+/* The schema version store_open upgraded the store from (0: none); a
+ * command may say so. */
+int store_migrated_from(const struct store *st);
 
 /* Close the store; NULL is allowed. */
 void store_close(struct store *st);

@@ -1,0 +1,118 @@
+#!/bin/sh
+# merge moves a set with everything it refers to: a shard with sound
+# sets, a set whose sound is another's (split), phonetic tracks, a run,
+# an evaluation and videos goes into a store whose ids mean other sets;
+# every video rendered after has the very samples of sound it had
+# before, check passes, and the shard's bytes are unchanged (it is only
+# read). A shard of an older schema is refused, not upgraded; one whose
+# evaluation is not a report is refused; list says when it upgrades.
+. "$top_srcdir/tests/lib.sh"
+need_course
+L=/usr/share/pocketsphinx/test/data/librivox
+S880="$L/sense_and_sensibility_01_austen_64kb-0880.wav"
+S930="$L/sense_and_sensibility_01_austen_64kb-0930.wav"
+[ -f "$S880" ] && [ -f "$S930" ] ||
+	skip "pocketsphinx-testdata is not installed ($L)"
+[ -d /usr/share/pocketsphinx/model/en-us/en-us ] ||
+	skip "the PocketSphinx model is not installed"
+for c in sqlite3 ffmpeg sox sha256sum; do
+	command -v $c >/dev/null 2>&1 || skip "$c is needed"
+done
+
+SH="$TMP/shard.db"
+avs() {
+	"$AVANIM" -d "$SH" "$@" >"$TMP/out" 2>"$TMP/err"
+	rc=$?
+}
+# pcm FILE.mp4 OUT: the video's sound decoded to 16-bit mono samples.
+pcm() {
+	ffmpeg -v error -i "$1" -map 0:a -f s16le -ac 1 -y "$2" </dev/null
+}
+SETS="s880 w930 p/train"
+
+# The shard: sets 1 and 2 with their sound and phonetic track, set 3
+# cut from set 2 (its sound is set 2's), a run, an evaluation, videos.
+avs init
+avs import face --image "$FACE_IMG" --mesh "$FACE_MESH" --name mouth
+expect_rc 0 "shard: import the face"
+avs import wav "$S880" --name s880 --track phonetic
+expect_rc 0 "shard: import s880 with its phonetic track"
+avs import wav "$S930" --name w930 --track phonetic
+expect_rc 0 "shard: import w930 with its phonetic track"
+avs split w930 --train 0-0 --name p
+expect_rc 0 "shard: split w930"
+avs train --train w930 --valid s880 --algo ridge --name r1
+expect_rc 0 "shard: train r1"
+avs eval r1 --on s880
+expect_rc 0 "shard: evaluate r1"
+n=0
+for s in $SETS; do
+	n=$((n + 1))
+	avs render r1 --on "$s" --face mouth -o "$TMP/before$n" --format mp4
+	expect_rc 0 "shard: render r1 on $s"
+	pcm "$TMP/before$n/video.mp4" "$TMP/before$n.pcm" ||
+		fail "cannot decode the sound of $s before"
+done
+
+# The store: its sets 1 to 3 are other recordings.
+sox -R -n -r 16000 -b 16 -c 1 "$TMP/tone.wav" synth 3 sine 440 vol 0.3
+sox -R -n -r 16000 -b 16 -c 1 "$TMP/noise.wav" synth 3 pinknoise vol 0.1
+av init
+av import face --image "$FACE_IMG" --mesh "$FACE_MESH" --name mouth
+av import wav "$TMP/tone.wav" --name tone
+av import wav "$S880" --name other880
+av import wav "$TMP/noise.wav" --name noise
+expect_rc 0 "the store has sets of its own"
+
+sha_before=$(sha256sum <"$SH")
+av merge "$SH"
+expect_rc 0 "merge"
+expect_out "3 sets, 1 run, 1 evaluation, 3 exports added" "merge says what it added"
+[ "$(sha256sum <"$SH")" = "$sha_before" ] && pass "the shard's bytes are unchanged" ||
+	fail "merge changed the shard"
+av check
+expect_rc 0 "check passes after the merge"
+
+n=0
+for s in $SETS; do
+	n=$((n + 1))
+	av render r1 --on "$s" --face mouth -o "$TMP/after$n" --format mp4
+	expect_rc 0 "render r1 on $s after the merge"
+	pcm "$TMP/after$n/video.mp4" "$TMP/after$n.pcm" ||
+		fail "cannot decode the sound of $s after"
+	if [ -s "$TMP/after$n.pcm" ] && cmp -s "$TMP/before$n.pcm" "$TMP/after$n.pcm"; then
+		pass "$s has the same samples of sound after the merge"
+	else
+		fail "$s: the sound differs after the merge ($(wc -c <"$TMP/before$n.pcm") and $(wc -c <"$TMP/after$n.pcm") bytes)"
+	fi
+done
+track() { sqlite3 "$1" "SELECT d.phones FROM visual_derivation d JOIN featureset s ON s.id = d.set_id WHERE s.name = '$2'"; }
+[ -n "$(track "$DB" w930)" ] && [ "$(track "$DB" w930)" = "$(track "$SH" w930)" ] &&
+	pass "the phonetic track came along" || fail "the phonetic track differs"
+av list exports
+[ "$(grep -c 'before[0-9]/video.mp4' "$TMP/out")" -eq 3 ] &&
+	pass "the shard's exports are listed" || fail "exports: $(cat "$TMP/out")"
+
+av merge "$SH"
+expect_rc 0 "merge again"
+expect_out "0 sets, 0 runs, 0 evaluations, 0 exports added" "merging again adds nothing"
+
+# An evaluation whose result is not a report is refused.
+cp "$SH" "$TMP/bad.db"
+sqlite3 "$TMP/bad.db" "UPDATE evaluation SET result = 'not json'"
+expect_refused "bad.db: eval-1: its result is not an evaluation report" \
+	"merge refuses an evaluation that is not JSON" merge "$TMP/bad.db"
+
+# A shard of an older schema is refused, not upgraded.
+cp "$SH" "$TMP/old.db"
+sqlite3 "$TMP/old.db" "ALTER TABLE run DROP COLUMN pid_start; PRAGMA user_version = 6"
+sha_old=$(sha256sum <"$TMP/old.db")
+expect_refused "old.db: store has schema version 6, older" \
+	"merge refuses an older shard" merge "$TMP/old.db"
+[ "$(sha256sum <"$TMP/old.db")" = "$sha_old" ] &&
+	pass "the older shard is unchanged" || fail "merge changed the older shard"
+"$AVANIM" -d "$TMP/old.db" list >"$TMP/out" 2>"$TMP/err"
+rc=$?
+expect_rc 0 "list on an older store"
+expect_err_line "upgraded .*from schema version 6" "list says it upgraded the store"
+finish
