@@ -69,7 +69,7 @@ libavcore_a_SOURCES += src/frontend.c src/frontend.h \
 # --- phonetic track and mouth cues core ---
 libavcore_a_SOURCES += src/phonetic.c src/phonetic.h src/cues.c src/cues.h \
 	src/load-pocketsphinx.c
-libavcore_a_SOURCES += src/child.c src/child.h
+libavcore_a_SOURCES += src/child.c src/child.h src/diskspace.c src/diskspace.h
 
 libavstore_a_CFLAGS = $(BASE_CFLAGS) $(SQLITE_CFLAGS)
 libavstore_a_SOURCES = \

@@ -93,8 +93,8 @@ same_set(struct merge_job *j, const struct featureset *a, struct averr *err)
 		    src ? b.sha256 : db, src ? "its source" : "its frames");
 		goto out;
 	}
+	/* the shards of one sweep share their sets: not counted */
 	rc = map_add(&j->sets, a->id, b.id, err);
-	j->cnt->same += rc == 0;
 out:
 	featureset_free(&b);
 	return rc;

@@ -127,12 +127,12 @@ ls "$TMP"/shards/*.db >/dev/null 2>&1 && pass "the shards are written" ||
 before=$(cvs)
 av merge "$TMP"/shards/*.db
 expect_rc 0 "merge the shards"
-expect_out '3 evaluations added' "merge says what it added"
+expect_out '3 evaluations, 0 exports added' "merge says what it added"
 [ "$(cvs)" -eq $((before + 3)) ] && pass "the store has the shards' evaluations" ||
 	fail "cv evaluations $(cvs), expected $((before + 3))"
 av merge "$TMP"/shards/*.db
 expect_rc 0 "merge the same shards again"
-expect_out '0 evaluations added; 3 already here' "nothing is added twice"
+expect_out '0 evaluations, 0 exports added; 3 already here' "nothing is added twice"
 
 # a shard whose c/train is other data
 awk 'BEGIN { srand(5); for (t = 0; t < 200; t++) { s = "";
