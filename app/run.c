@@ -3,6 +3,7 @@
 
 #include "run.h"
 
+#include <fcntl.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -54,6 +55,47 @@ choose_name(struct run_record *r, const struct run_start *s,
 	return store_run_default_name(r->st, r->name, sizeof r->name, err);
 }
 
+/* The room a failed run needs to say why on a full disk: a few pages of
+ * the store's write-ahead log. */
+#define RUN_RESERVE_BYTES (256 * 1024)
+
+/*
+ * Disk space held beside the store at path: a file of RUN_RESERVE_BYTES
+ * allocated in its folder and unlinked at once, so that nothing is left
+ * behind however the trainer ends; closing it frees the space. -1 when
+ * it cannot be had (the run goes on without).
+ */
+static int
+reserve_space(const char *path)
+{
+	const char *slash = strrchr(path, '/');
+	char tmpl[4096];
+	int fd, n;
+
+	if (slash == NULL)
+		n = snprintf(tmpl, sizeof tmpl, ".avanim-reserve-XXXXXX");
+	else
+		n = snprintf(tmpl, sizeof tmpl, "%.*s/.avanim-reserve-XXXXXX",
+		    (int)(slash - path), path);
+	if (n < 0 || (size_t)n >= sizeof tmpl || (fd = mkstemp(tmpl)) < 0)
+		return -1;
+	unlink(tmpl);
+	if (posix_fallocate(fd, 0, RUN_RESERVE_BYTES) != 0) {
+		close(fd);
+		return -1;
+	}
+	return fd;
+}
+
+/* Give the reserved space back (for the last word of a failed run). */
+static void
+release_space(struct run_record *r)
+{
+	if (r->reserve > 0)
+		close(r->reserve - 1);
+	r->reserve = 0;
+}
+
 int
 run_record_begin(struct run_record *r, struct store *st,
     const struct run_start *s, struct averr *err)
@@ -96,6 +138,7 @@ run_record_begin(struct run_record *r, struct store *st,
 		goto fail;
 	free(config);
 	r->last_flush = progress_now();
+	r->reserve = reserve_space(store_path(st)) + 1;
 	return 0;
 rollback:
 	store_rollback(st);
@@ -142,6 +185,23 @@ run_record_epoch(struct run_record *r, const struct train_epoch *e)
 	return 0;
 }
 
+/* The run failed and even its last epochs could not be written (a full
+ * disk): with the reserved space given back, only its status and reason
+ * in the smallest transaction there is. */
+static int
+record_failure(struct run_record *r, const char *reason, struct averr *err)
+{
+	release_space(r);
+	if (store_begin(r->st, err) != 0)
+		return -1;
+	if (store_run_finish(r->st, r->id, "failed", reason, -1, NAN,
+	    r->epochs, NAN, NULL, err) != 0) {
+		store_rollback(r->st);
+		return -1;
+	}
+	return store_commit(r->st, err);
+}
+
 int
 run_record_finish(struct run_record *r, int train_rc,
     const struct train_result *res, const char *weights, const char *why,
@@ -162,10 +222,10 @@ run_record_finish(struct run_record *r, int train_rc,
 	    train_rc != 0 ? NAN : res->best_valid_mse, r->epochs,
 	    res->elapsed_s, weights, err) != 0) {
 		store_rollback(r->st);
-		return -1;
+		return train_rc != 0 ? record_failure(r, reason, err) : -1;
 	}
 	if (store_commit(r->st, err) != 0)
-		return -1;
+		return train_rc != 0 ? record_failure(r, reason, err) : -1;
 	r->n = 0;
 	return 0;
 }
@@ -176,6 +236,7 @@ run_record_free(struct run_record *r)
 	free(r->buf);
 	r->buf = NULL;
 	r->n = r->cap = 0;
+	release_space(r);
 }
 
 int

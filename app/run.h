@@ -37,6 +37,9 @@ struct run_record {
 	size_t n, cap;
 	double last_flush;	/* progress_now() of the last write */
 	struct averr err;	/* why run_record_epoch failed */
+	int reserve;		/* disk space held beside the store, so that
+				 * a failure can still be recorded on a full
+				 * disk: its descriptor + 1; 0 for none */
 };
 
 /*
@@ -63,7 +66,7 @@ int run_record_finish(struct run_record *r, int train_rc,
     const struct train_result *res, const char *weights, const char *why,
     struct averr *err);
 
-/* Free what r holds (not the store). */
+/* Free what r holds (not the store), its reserve of disk space too. */
 void run_record_free(struct run_record *r);
 
 /* Ask the process that trains the running run u, on this host, to stop

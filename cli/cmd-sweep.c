@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "cmd.h"
+#include "diskspace.h"
 #include "evalreport.h"
 #include "fileio.h"
 #include "metrics.h"
@@ -394,6 +395,9 @@ emit(const struct sweep_args *a, const char *db)
 	    strerror(errno));
 }
 
+/* The disk held for each of a cross-validation's outputs, in bytes. */
+#define SWEEP_OUTPUT_ROOM (256 * 1024)
+
 /* The room for a temporary file's path. */
 #define SWEEP_PATH_MAX 1024
 
@@ -422,6 +426,15 @@ temp_file(char path[SWEEP_PATH_MAX], struct averr *err)
 	if (fd < 0)
 		return averr_set(err, "a temporary file in %s: %s", dir,
 		    strerror(errno));
+	/* the cross-validation's output must not be lost to a full disk:
+	 * its room is taken now, and a full TMPDIR is said at once */
+	if (disk_reserve(fd, SWEEP_OUTPUT_ROOM) != 0) {
+		int e = errno;
+
+		close(fd);
+		unlink(path);
+		return averr_set(err, "TMPDIR %s: %s", dir, strerror(e));
+	}
 	return fd;
 }
 
