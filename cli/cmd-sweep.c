@@ -136,6 +136,17 @@ slashes(char *v)
 			*v = ',';
 }
 
+/* Whether two training options set the same thing: the same option, or
+ * --hidden and --layers (the network's shape, given once). */
+static int
+same_slot(const struct optdef *x, const struct optdef *y)
+{
+	int xs = strcmp(x->name, "hidden") == 0 || strcmp(x->name, "layers") == 0;
+	int ys = strcmp(y->name, "hidden") == 0 || strcmp(y->name, "layers") == 0;
+
+	return x == y || (xs && ys);
+}
+
 /* "KEY=V,V KEY=V" into a->key; -1 after a usage error. */
 static int
 parse_grid(struct sweep_args *a)
@@ -157,6 +168,13 @@ parse_grid(struct sweep_args *a)
 			    "OPTION=VALUES of a training option\n", item);
 			return usage_fail(NULL);
 		}
+		for (int o = 0; o < a->nkeys; o++)
+			if (same_slot(a->key[o].opt, k->opt)) {
+				fprintf(stderr, "avanim: sweep: --grid: %s is "
+				    "given twice (give its values once, "
+				    "comma-separated)\n", k->opt->name);
+				return usage_fail(NULL);
+			}
 		k->nvalues = 0;
 		for (v = strtok_r(eq + 1, ",", &vsave); v != NULL;
 		    v = strtok_r(NULL, ",", &vsave)) {
@@ -306,6 +324,58 @@ config_label(const struct sweep_args *a, int i, char *buf, size_t size)
 		    k ? " " : "", a->key[k].opt->name, config_value(a, i, k));
 }
 
+/* The options of the ridge row, as option and value. */
+static const char *const ridge_row[] = { "--algo", "ridge", "--context",
+    "0", "--deltas", "none", "--center-targets", "none",
+    "--center-inputs", "none" };
+#define RIDGE_ROW_N (sizeof ridge_row / sizeof *ridge_row)
+
+/* The training option named name ("--algo"), or NULL. */
+static const struct optdef *
+train_option_named(const char *name)
+{
+	return train_option(name + 2, strlen(name + 2));
+}
+
+/*
+ * Whether sweep's own training option d (value arg) goes to the ridge
+ * row too: not when the row sets it itself, nor when ridge regression
+ * refuses it (a network's --hidden, --lr, ...).
+ */
+static int
+ridge_takes(const struct optdef *d, const char *arg)
+{
+	struct train_opts o;
+	struct train_opt_state s;
+	struct averr err;
+
+	memset(&s, 0, sizeof s);
+	train_opts_default(&o);
+	for (size_t k = 0; k < RIDGE_ROW_N; k += 2) {
+		const struct optdef *r = train_option_named(ridge_row[k]);
+
+		if (r == NULL || r == d || train_opt_parse(r->key,
+		    ridge_row[k + 1], &o, &s, &err) != TRAIN_OPT_DONE)
+			return 0;
+	}
+	return train_opt_parse(d->key, arg, &o, &s, &err) == TRAIN_OPT_DONE &&
+	    train_opt_finish(&o, &s, &err) == 0;
+}
+
+/* Whether sweep's own training option k goes to configuration i: the
+ * grid's value of the same option wins; the ridge row (-1) takes what
+ * ridge regression uses. */
+static int
+base_applies(const struct sweep_args *a, int i, int k)
+{
+	if (i < 0)
+		return ridge_takes(a->base[k], a->base_arg[k]);
+	for (int g = 0; g < a->nkeys; g++)
+		if (same_slot(a->key[g].opt, a->base[k]))
+			return 0;
+	return 1;
+}
+
 /* The cv command line of configuration i (-1: plain ridge regression,
  * the baseline), after "avanim -d DB". shard, when not NULL, is the
  * shard store it writes. */
@@ -313,9 +383,6 @@ static int
 config_args(const struct sweep_args *a, int i, const char *shard,
     struct args *l)
 {
-	static const char *const ridge[] = { "--algo", "ridge", "--context",
-	    "0", "--deltas", "none", "--center-targets", "none",
-	    "--center-inputs", "none" };
 	char reps[24];
 	int bad = 0;
 
@@ -325,13 +392,15 @@ config_args(const struct sweep_args *a, int i, const char *shard,
 	    args_add(l, "", "repetition") | args_add(l, "", "--reps") |
 	    args_add(l, "", reps);
 	for (int k = 0; k < a->nbase; k++) {
+		if (!base_applies(a, i, k))
+			continue;
 		bad |= args_add(l, "--", a->base[k]->name);
 		if (a->base_arg[k] != NULL)
 			bad |= args_add(l, "", a->base_arg[k]);
 	}
 	if (i < 0) {
-		for (size_t k = 0; k < sizeof ridge / sizeof *ridge; k++)
-			bad |= args_add(l, "", ridge[k]);
+		for (size_t k = 0; k < RIDGE_ROW_N; k++)
+			bad |= args_add(l, "", ridge_row[k]);
 	} else {
 		for (int k = 0; k < a->nkeys; k++)
 			bad |= args_add(l, "--", a->key[k].opt->name) |
