@@ -80,17 +80,24 @@ to_pcm16(const struct audio_signal *sig, short **out, size_t *n,
 	return 0;
 }
 
-/* The transcript's words: lower case, letters, digits and apostrophes
- * kept, everything else a separator. words[k] point into buf. */
+/* The transcript's words: letters, digits, apostrophes and every byte
+ * of a non-ASCII character (UTF-8) kept, everything else a separator;
+ * ASCII letters in lower case when lower is set (for the dictionary),
+ * else as typed (for messages). words[k] point into buf. */
 static size_t
-split_words(char *buf, char **words, size_t max)
+split_words(char *buf, char **words, size_t max, int lower)
 {
 	size_t n = 0;
 	char *p = buf;
 
-	for (char *q = buf; *q != '\0'; q++)
-		*q = isalnum((unsigned char)*q) || *q == '\'' ?
-		    (char)tolower((unsigned char)*q) : ' ';
+	for (char *q = buf; *q != '\0'; q++) {
+		unsigned char c = (unsigned char)*q;
+
+		if (c >= 0x80 || isalnum(c) || c == '\'')
+			*q = lower && c < 0x80 ? (char)tolower(c) : (char)c;
+		else
+			*q = ' ';
+	}
 	while (*p != '\0' && n < max + 1) {
 		while (*p == ' ')
 			p++;
@@ -144,11 +151,11 @@ is_pause(const char *w)
  * Build the alignment grammar: every phone of every word in order, each
  * a dictionary word "ph_P" of its own, with optional silence and fillers
  * between them. wordof[k] is the transcript word of the grammar's k-th
- * phone.
+ * phone; typed[k] is words[k] as typed, for messages.
  */
 static int
-align_grammar(ps_decoder_t *ps, char **words, size_t nw, int **wordof,
-    size_t *nph, const char *dict, struct averr *err)
+align_grammar(ps_decoder_t *ps, char **words, char **typed, size_t nw,
+    int **wordof, size_t *nph, const char *dict, struct averr *err)
 {
 	char **prons = calloc(nw, sizeof *prons);
 	size_t total = 0, at = 0;
@@ -162,7 +169,7 @@ align_grammar(ps_decoder_t *ps, char **words, size_t nw, int **wordof,
 		prons[k] = ps_lookup_word(ps, words[k]);
 		if (prons[k] == NULL) {
 			averr_set(err, "the word '%s' is not in the "
-			    "dictionary %s", words[k], dict);
+			    "dictionary %s", typed[k], dict);
 			goto out;
 		}
 		for (char *p = prons[k]; *p != '\0'; p++)
@@ -368,6 +375,51 @@ put_settings(struct phonetic_result *r, const char *path, int allphone,
 		    nwords, PHONETIC_RATE, PHONETIC_FRATE);
 }
 
+/* Whether every sample of sig is a digital zero: no sound at all, which
+ * the recogniser would still fill with guessed phones. */
+static int
+all_zero(const struct audio_signal *sig)
+{
+	for (size_t k = 0; k < sig->n; k++)
+		if (sig->x[k] != 0)
+			return 0;
+	return 1;
+}
+
+/* The phones of a sound with none: one silence over all of it. */
+static int
+silent_result(const struct audio_signal *sig, struct phonetic_result *out,
+    struct averr *err)
+{
+	out->phones = calloc(1, sizeof *out->phones);
+	if (out->phones == NULL)
+		return averr_set(err, "out of memory");
+	out->nphones = 1;
+	out->phones[0].start = 0;
+	out->phones[0].end = sig->rate > 0 ? (double)sig->n / sig->rate : 0;
+	snprintf(out->phones[0].name, sizeof out->phones[0].name, "SIL");
+	out->phones[0].word = -1;
+	return 0;
+}
+
+/* A phone whose samples are all digital zeros is silence, whatever the
+ * recogniser made of it. */
+static void
+zeros_are_silence(struct phonetic_result *r, const short *pcm, size_t n)
+{
+	for (size_t k = 0; k < r->nphones; k++) {
+		struct phonetic_phone *p = &r->phones[k];
+		size_t a = (size_t)(p->start * PHONETIC_RATE);
+		size_t b = (size_t)(p->end * PHONETIC_RATE);
+		int zero = a < b && b <= n;
+
+		for (size_t i = a; zero && i < b; i++)
+			zero = pcm[i] == 0;
+		if (zero)
+			snprintf(p->name, sizeof p->name, "SIL");
+	}
+}
+
 /* Recognise in this process (the child of phonetic_recognise). */
 static int
 recognise_here(const struct audio_signal *sig,
@@ -376,7 +428,7 @@ recognise_here(const struct audio_signal *sig,
 {
 	const char *dir = o->model_dir ? o->model_dir : PHONETIC_MODEL_DIR;
 	char hmm[4096], dict[4096], lm[4096];
-	char *text = NULL, **words = NULL;
+	char *text = NULL, **words = NULL, *typed_text = NULL, **typed = NULL;
 	int *wordof = NULL;
 	size_t nw = 0, ngram = 0, npcm = 0;
 	short *pcm = NULL;
@@ -386,17 +438,29 @@ recognise_here(const struct audio_signal *sig,
 	memset(out, 0, sizeof *out);
 	if (model_paths(dir, hmm, dict, lm, sizeof hmm, err) != 0)
 		return -1;
+	/* digital silence has no phones to find (a transcript is still
+	 * aligned, and fails) */
+	if (o->text == NULL && all_zero(sig)) {
+		if (silent_result(sig, out, err) != 0)
+			return -1;
+		put_settings(out, dir, 1, 0);
+		return 0;
+	}
 	if (o->text != NULL) {
 		if (strlen(o->text) > PHONETIC_MAX_TEXT)
 			return averr_set(err, "the transcript is longer than "
 			    "%d bytes", PHONETIC_MAX_TEXT);
 		text = strdup(o->text);
+		typed_text = strdup(o->text);
 		words = calloc(PHONETIC_MAX_WORDS, sizeof *words);
-		if (text == NULL || words == NULL) {
+		typed = calloc(PHONETIC_MAX_WORDS, sizeof *typed);
+		if (text == NULL || words == NULL || typed_text == NULL ||
+		    typed == NULL) {
 			averr_set(err, "out of memory");
 			goto out;
 		}
-		nw = split_words(text, words, PHONETIC_MAX_WORDS);
+		nw = split_words(text, words, PHONETIC_MAX_WORDS, 1);
+		split_words(typed_text, typed, PHONETIC_MAX_WORDS, 0);
 		if (nw == 0 || nw > PHONETIC_MAX_WORDS) {
 			averr_set(err, nw ? "the transcript has more than %d "
 			    "words" : "the transcript has no words",
@@ -409,8 +473,8 @@ recognise_here(const struct audio_signal *sig,
 		averr_set(err, "%s: PocketSphinx could not load the model", dir);
 		goto out;
 	}
-	if (o->text != NULL && align_grammar(ps, words, nw, &wordof, &ngram,
-	    dict, err) != 0)
+	if (o->text != NULL && align_grammar(ps, words, typed, nw, &wordof,
+	    &ngram, dict, err) != 0)
 		goto out;
 	if (to_pcm16(sig, &pcm, &npcm, err) != 0)
 		goto out;
@@ -429,6 +493,7 @@ recognise_here(const struct audio_signal *sig,
 		averr_prefix(err, name);
 		goto out;
 	}
+	zeros_are_silence(out, pcm, npcm);
 	for (size_t k = 0; k < out->nphones; k++)
 		speech |= strcmp(out->phones[k].name, "SIL") != 0;
 	if (!speech) {
@@ -446,6 +511,8 @@ out:
 	free(wordof);
 	free(words);
 	free(text);
+	free(typed);
+	free(typed_text);
 	if (rc != 0)
 		phonetic_result_free(out);
 	return rc;
