@@ -234,7 +234,8 @@ endif
 SH_TESTS += tests/e2e-store-safety.sh tests/e2e-output-safety.sh \
 	tests/e2e-limits.sh tests/e2e-refusals.sh
 # --- process and merge reliability tests ---
-SH_TESTS += tests/e2e-child-stop.sh tests/e2e-pid-owner.sh tests/e2e-merge.sh \
+SH_TESTS += tests/e2e-child-stop.sh tests/e2e-child-death.sh tests/e2e-pid-owner.sh \
+	tests/e2e-merge.sh \
 	tests/e2e-full-disk.sh tests/e2e-sweep-opts.sh tests/e2e-phonetic-edge.sh
 # --- usability tests ---
 SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \

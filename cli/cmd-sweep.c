@@ -15,6 +15,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "child.h"
 #include "cmd.h"
 #include "diskspace.h"
 #include "evalreport.h"
@@ -513,8 +514,6 @@ static int
 job_start(const struct sweep_args *a, const char *db, int i,
     const sigset_t *mask, struct job *j, struct averr *err)
 {
-	posix_spawn_file_actions_t fa;
-	posix_spawnattr_t attr;
 	struct args l = { .n = 0 };
 	int fo, fe, rc;
 
@@ -533,23 +532,17 @@ job_start(const struct sweep_args *a, const char *db, int i,
 		close(fe);
 		return averr_set(err, "out of memory");
 	}
-	posix_spawn_file_actions_init(&fa);
-	posix_spawn_file_actions_adddup2(&fa, fo, 1);
-	posix_spawn_file_actions_adddup2(&fa, fe, 2);
-	posix_spawn_file_actions_addclose(&fa, fo);
-	posix_spawn_file_actions_addclose(&fa, fe);
-	posix_spawnattr_init(&attr);
-	posix_spawnattr_setsigmask(&attr, mask);
-	posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
-	rc = posix_spawn(&j->pid, "/proc/self/exe", &fa, &attr, l.v, environ);
-	posix_spawnattr_destroy(&attr);
-	posix_spawn_file_actions_destroy(&fa);
+	/* its own process group, SIGTERM when sweep dies: it stops and
+	 * removes what it wrote, as on sweep's own SIGTERM */
+	fcntl(fo, F_SETFD, FD_CLOEXEC);
+	fcntl(fe, F_SETFD, FD_CLOEXEC);
+	rc = child_spawn(&j->pid, "/proc/self/exe", l.v, -1, fo, fe, NULL,
+	    SIGTERM, mask, err);
 	args_free(&l);
 	close(fo);
 	close(fe);
 	if (rc != 0)
-		return averr_set(err, "starting a cross-validation: %s",
-		    strerror(rc));
+		return averr_prefix(err, "starting a cross-validation");
 	return 0;
 }
 

@@ -60,39 +60,39 @@ child_redirect(int fd, int target, int flags)
 }
 
 int
-child_spawn(pid_t *pid, char *const argv[], int in_fd, int out_fd,
-    const char *errpath, int death_sig, const sigset_t *mask,
-    struct averr *err)
+child_spawn(pid_t *pid, const char *path, char *const argv[], int in_fd,
+    int out_fd, int errfd, const char *errpath, int death_sig,
+    const sigset_t *mask, struct averr *err)
 {
 	int report[2], code = 0, status;
 	ssize_t got;
 
 	/* The child tells through a pipe closed by a successful exec why
 	 * it could not run the program. */
-	if (pipe(report) != 0 || fcntl(report[0], F_SETFD, FD_CLOEXEC) != 0 ||
-	    fcntl(report[1], F_SETFD, FD_CLOEXEC) != 0)
-		return averr_set(err, "cannot start %s: %s", argv[0],
+	if (pipe(report) != 0)
+		return averr_set(err, "cannot start %s: %s", path,
 		    strerror(errno));
+	fcntl(report[0], F_SETFD, FD_CLOEXEC);
+	fcntl(report[1], F_SETFD, FD_CLOEXEC);
 	*pid = child_fork(death_sig, mask);
 	if (*pid < 0) {
 		code = errno;
 		close(report[0]);
 		close(report[1]);
-		return averr_set(err, "cannot start %s: %s", argv[0],
+		errno = code;
+		return averr_set(err, "cannot start %s: %s", path,
 		    strerror(code));
 	}
 	if (*pid == 0) {
-		int efd = -1;
-
 		close(report[0]);
-		if (errpath != NULL)
-			efd = open(errpath, O_WRONLY | O_CREAT | O_TRUNC |
+		if (errfd < 0 && errpath != NULL)
+			errfd = open(errpath, O_WRONLY | O_CREAT | O_TRUNC |
 			    O_NOFOLLOW, 0644);
 		if (child_redirect(in_fd, 0, O_RDONLY) == 0 &&
 		    child_redirect(out_fd, 1, O_WRONLY) == 0 &&
-		    (errpath == NULL || efd >= 0) &&
-		    child_redirect(efd, 2, O_WRONLY) == 0)
-			execv(argv[0], argv);
+		    (errpath == NULL || errfd >= 0) &&
+		    child_redirect(errfd, 2, O_WRONLY) == 0)
+			execv(path, argv);
 		code = errno;
 		fd_write_all(report[1], &code, sizeof code);
 		_exit(127);
@@ -106,7 +106,8 @@ child_spawn(pid_t *pid, char *const argv[], int in_fd, int out_fd,
 		while (waitpid(*pid, &status, 0) < 0 && errno == EINTR)
 			;
 		*pid = -1;
-		return averr_set(err, "cannot start %s: %s", argv[0],
+		errno = code;
+		return averr_set(err, "cannot start %s: %s", path,
 		    strerror(code));
 	}
 	return 0;

@@ -19,14 +19,15 @@
 pid_t child_fork(int death_sig, const sigset_t *mask);
 
 /*
- * Run argv[0] (a path) as child_fork makes it, with its standard input
- * from in_fd, standard output to out_fd (-1: /dev/null each) and standard
- * error to the file errpath (created, truncated; NULL: /dev/null). *pid
- * is the child. 0, or -1 with err naming what failed.
+ * Run the program at path with argv as child_fork makes it, with its
+ * standard input from in_fd, standard output to out_fd (-1: /dev/null
+ * each) and standard error to errfd or else the file errpath (created,
+ * truncated; both -1/NULL: /dev/null). *pid is the child. 0, or -1 with
+ * errno and err naming what failed.
  */
-int child_spawn(pid_t *pid, char *const argv[], int in_fd, int out_fd,
-    const char *errpath, int death_sig, const sigset_t *mask,
-    struct averr *err);
+int child_spawn(pid_t *pid, const char *path, char *const argv[], int in_fd,
+    int out_fd, int errfd, const char *errpath, int death_sig,
+    const sigset_t *mask, struct averr *err);
 
 /* SIGKILL to the child's whole process group, then wait for it; its
  * wait status into *status when not NULL. */

@@ -6,12 +6,13 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include "child.h"
 
 extern char **environ;
 
@@ -39,32 +40,16 @@ mp4_find_ffmpeg(char *out, size_t outsz, struct averr *err)
 
 /* Start argv[0] with its standard input from in_fd (or /dev/null when
  * -1), standard output to out_fd (or /dev/null) and standard error to
- * the file errpath (or /dev/null). */
+ * the file errpath (or /dev/null): in a process group of its own, killed
+ * when avanim dies (child_spawn). */
 static int
 spawn(pid_t *pid, char *const argv[], int in_fd, int out_fd,
     const char *errpath)
 {
-	posix_spawn_file_actions_t fa;
-	int rc;
+	struct averr err;
 
-	if (posix_spawn_file_actions_init(&fa) != 0)
-		return -1;
-	if (in_fd >= 0)
-		posix_spawn_file_actions_adddup2(&fa, in_fd, 0);
-	else
-		posix_spawn_file_actions_addopen(&fa, 0, "/dev/null",
-		    O_RDONLY, 0);
-	if (out_fd >= 0)
-		posix_spawn_file_actions_adddup2(&fa, out_fd, 1);
-	else
-		posix_spawn_file_actions_addopen(&fa, 1, "/dev/null",
-		    O_WRONLY, 0);
-	posix_spawn_file_actions_addopen(&fa, 2, errpath != NULL ? errpath :
-	    "/dev/null", O_WRONLY | O_CREAT | O_TRUNC, 0644);
-	rc = posix_spawn(pid, argv[0], &fa, NULL, argv, environ);
-	posix_spawn_file_actions_destroy(&fa);
-	errno = rc;
-	return rc == 0 ? 0 : -1;
+	return child_spawn(pid, argv[0], argv, in_fd, out_fd, -1, errpath,
+	    SIGKILL, NULL, &err);
 }
 
 static int
