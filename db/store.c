@@ -426,6 +426,18 @@ store_dir_readonly(const char *path)
 	return access(dir, W_OK) != 0;
 }
 
+/* Whether path has a write-ahead log with changes in it beside it. */
+static int
+wal_pending(const char *path)
+{
+	char wal[4096];
+	struct stat sb;
+
+	if ((size_t)snprintf(wal, sizeof wal, "%s-wal", path) >= sizeof wal)
+		return 1;
+	return stat(wal, &sb) == 0 && sb.st_size > 0;
+}
+
 /* What the file at the path is, read from its header without writing. */
 struct store_header {
 	int64_t app_id, version, objects, ours;
@@ -510,15 +522,43 @@ check_empty(struct store *st, const struct store_header *h,
 	return 0;
 }
 
-/* Open the connection, with no write yet. */
+/* path as an SQLite URI that opens it immutable (read-only media: no
+ * -shm file can be made, and nobody can change the file); 0, or -1 when
+ * it does not fit in size bytes. */
+static int
+immutable_uri(const char *path, char *out, size_t size)
+{
+	size_t at = (size_t)snprintf(out, size, "file:");
+
+	for (const unsigned char *p = (const unsigned char *)path; *p; p++) {
+		if (at + 4 >= size)
+			return -1;
+		if (*p == '?' || *p == '#' || *p == '%' || *p < 0x21 ||
+		    *p >= 0x7f)
+			at += (size_t)snprintf(out + at, size - at, "%%%02X", *p);
+		else
+			out[at++] = (char)*p;
+	}
+	if ((size_t)snprintf(out + at, size - at, "?immutable=1") >= size - at)
+		return -1;
+	return 0;
+}
+
+/* Open the connection, with no write yet: read-write (readonly 0),
+ * read-only (1), or immutable (2, for read-only media). */
 static int
 open_connection(struct store *st, int create, int readonly,
     struct averr *err)
 {
 	int flags = (readonly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE) |
-	    SQLITE_OPEN_NOMUTEX | (create ? SQLITE_OPEN_CREATE : 0);
+	    SQLITE_OPEN_NOMUTEX | (create ? SQLITE_OPEN_CREATE : 0) |
+	    (readonly == 2 ? SQLITE_OPEN_URI : 0);
+	char uri[8192];
 
-	if (sqlite3_open_v2(st->path, &st->db, flags, NULL) != SQLITE_OK)
+	if (readonly == 2 && immutable_uri(st->path, uri, sizeof uri) != 0)
+		return averr_set(err, "%s: path too long", st->path);
+	if (sqlite3_open_v2(readonly == 2 ? uri : st->path, &st->db, flags,
+	    NULL) != SQLITE_OK)
 		return averr_set(err, "%s: cannot open the store: %s",
 		    st->path, st->db != NULL ? sqlite3_errmsg(st->db) :
 		    "out of memory");
@@ -582,15 +622,27 @@ store_open(struct store **out, const char *path, enum store_open_mode mode,
 	}
 	if (mode == STORE_OPEN_READONLY) {
 		if (open_connection(st, 0, 1, err) != 0 ||
-		    read_header(st, &h, err) != 0 ||
-		    check_header(st, &h, 0, err) != 0 ||
-		    check_empty(st, &h, STORE_OPEN_EXISTING, err) != 0 ||
-		    check_current(st, &h, err) != 0) {
-			store_close(st);
-			return -1;
+		    read_header(st, &h, err) != 0) {
+			/* read-only media: SQLite cannot make the -shm file,
+			 * and nobody can write the file; with no log of
+			 * changes beside it, it is read as it is */
+			if (!store_dir_readonly(path) || wal_pending(path))
+				goto fail_ro;
+			sqlite3_close_v2(st->db);
+			st->db = NULL;
+			if (open_connection(st, 0, 2, err) != 0 ||
+			    read_header(st, &h, err) != 0)
+				goto fail_ro;
 		}
+		if (check_header(st, &h, 0, err) != 0 ||
+		    check_empty(st, &h, STORE_OPEN_EXISTING, err) != 0 ||
+		    check_current(st, &h, err) != 0)
+			goto fail_ro;
 		*out = st;
 		return 0;
+fail_ro:
+		store_close(st);
+		return -1;
 	}
 	if (open_connection(st, create, 0, err) != 0 ||
 	    read_header(st, &h, err) != 0 ||

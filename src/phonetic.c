@@ -58,24 +58,30 @@ static int
 to_pcm16(const struct audio_signal *sig, short **out, size_t *n,
     struct averr *err)
 {
-	struct audio_signal rs;
+	struct audio_signal rs = { 0, 0, NULL };
+	const struct audio_signal *src = sig;
 	short *pcm;
 
-	if (audio_resample(sig, PHONETIC_RATE, &rs, err) != 0)
-		return -1;
-	pcm = malloc((rs.n ? rs.n : 1) * sizeof *pcm);
+	/* At the recogniser's rate already: no copy of the signal in
+	 * doubles (8 bytes a sample, 77 MB for 10 minutes) */
+	if (sig->rate != PHONETIC_RATE) {
+		if (audio_resample(sig, PHONETIC_RATE, &rs, err) != 0)
+			return -1;
+		src = &rs;
+	}
+	pcm = malloc((src->n ? src->n : 1) * sizeof *pcm);
 	if (pcm == NULL) {
 		audio_signal_free(&rs);
-		return averr_set(err, "out of memory for %zu samples", rs.n);
+		return averr_set(err, "out of memory for %zu samples", src->n);
 	}
-	for (size_t i = 0; i < rs.n; i++) {
-		double v = rs.x[i] * 32767.0;
+	for (size_t i = 0; i < src->n; i++) {
+		double v = src->x[i] * 32767.0;
 
 		pcm[i] = (short)(v > 32767 ? 32767 : v < -32768 ? -32768 :
 		    lrint(v));
 	}
 	*out = pcm;
-	*n = rs.n;
+	*n = src->n;
 	audio_signal_free(&rs);
 	return 0;
 }

@@ -97,6 +97,25 @@ av merge "$SH"
 expect_rc 0 "merge again"
 expect_out "0 sets, 0 runs, 0 evaluations, 0 exports added" "merging again adds nothing"
 
+# A shard on read-only media (a read-only bind mount in a user namespace
+# of the test's own) is merged as it is.
+mkdir -p "$TMP/ro"
+cp "$SH" "$TMP/ro/shard.db"
+"$AVANIM" -d "$TMP/fresh.db" init >/dev/null
+if unshare -rm sh -c "mount --bind '$TMP/ro' '$TMP/ro' &&
+    mount -o remount,ro,bind '$TMP/ro'" 2>/dev/null; then
+	unshare -rm sh -c "mount --bind '$TMP/ro' '$TMP/ro' &&
+	    mount -o remount,ro,bind '$TMP/ro' &&
+	    '$AVANIM' -d '$TMP/fresh.db' merge '$TMP/ro/shard.db'" \
+	    >"$TMP/out" 2>"$TMP/err"
+	rc=$?
+	expect_rc 0 "merge a shard on read-only media"
+	expect_out "3 sets, 1 run, 1 evaluation, 3 exports added" \
+		"all of the read-only shard is merged"
+else
+	echo "(no read-only bind mount here: that part is left out)"
+fi
+
 # An evaluation whose result is not a report is refused.
 cp "$SH" "$TMP/bad.db"
 sqlite3 "$TMP/bad.db" "UPDATE evaluation SET result = 'not json'"
