@@ -165,7 +165,9 @@ process_is(pid_t pid, long long start)
 
 	if (pid <= 0)
 		return 0;
-	if (start <= 0)
-		return kill(pid, 0) == 0 || errno != ESRCH;
-	return process_start_ticks(pid, &now) == 0 && now == start;
+	if (start > 0 && process_start_ticks(pid, &now) == 0)
+		return now == start;
+	/* no start time to compare, or /proc hides the process (another
+	 * user's, under hidepid): only whether some process has the pid */
+	return kill(pid, 0) == 0 || errno != ESRCH;
 }

@@ -44,8 +44,9 @@ int process_start_ticks(pid_t pid, long long *ticks);
 /*
  * Whether pid is still the process that started at start ticks
  * (process_start_ticks): 1 it is, 0 it is gone (no such process, or
- * another that has its pid). A start of 0 or less is unknown: then 1
- * while any process has the pid, 0 when none has.
+ * another that has its pid). A start of 0 or less is unknown, and so is
+ * a process /proc does not show: then 1 while any process has the pid, 0
+ * when none has.
  */
 int process_is(pid_t pid, long long start);
 
