@@ -72,8 +72,8 @@ check_name(struct check_report *r, const char *what, const char *name)
 		problem(r, what, name, err.msg);
 }
 
-/* The set's own stored sound files: their bytes still have their sha256
- * and make as many frames as the set has. */
+/* The set's sound: its own stored files still have their sha256 and
+ * make as many frames as the set has; another set's cover its frames. */
 static void
 check_sound(struct store *st, const struct featureset *fs,
     struct check_report *r)
@@ -83,12 +83,27 @@ check_sound(struct store *st, const struct featureset *fs,
 	int64_t frames = 0;
 	int n;
 
-	if (fs->sound_set != fs->id)
+	if (fs->sound_set == 0)
 		return;
-	if (store_set_sounds(st, fs->id, &snd, &n, &err) != 0) {
+	if (store_set_sounds(st, fs->sound_set, &snd, &n, &err) != 0) {
 		problem(r, "set", fs->name, err.msg);
 		return;
 	}
+	/* a set cut from another plays a stretch of that one's sound,
+	 * which must be there and long enough */
+	if (fs->sound_set != fs->id) {
+		for (int k = 0; k < n; k++)
+			frames += snd[k].frames;
+		if (frames < fs->sound_frame + (int64_t)fs->audio.rows)
+			problem(r, "set", fs->name, n == 0 ? "the set that "
+			    "holds its sound has no sound stored" : "the "
+			    "sound it plays is shorter than its frames");
+		store_set_sounds_free(snd, n);
+		return;
+	}
+	if (n == 0)
+		problem(r, "set", fs->name, "its sound is its own, but none is "
+		    "stored");
 	for (int k = 0; k < n; k++) {
 		char sha[65], msg[160];
 

@@ -116,6 +116,17 @@ else
 	echo "(no read-only bind mount here: that part is left out)"
 fi
 
+# check finds a set whose sound points at a set with none (what merge
+# once left), and one that claims its own sound with none stored.
+cp "$DB" "$TMP/broken.db"
+sqlite3 "$TMP/broken.db" "UPDATE featureset SET sound_set_id = (SELECT id FROM featureset WHERE name = 'noise') WHERE name = 'p/train'; DELETE FROM sound WHERE set_id = (SELECT id FROM featureset WHERE name = 'noise')"
+"$AVANIM" -d "$TMP/broken.db" check >"$TMP/out" 2>"$TMP/err"
+rc=$?
+[ "$rc" -ne 0 ] && grep -q "p/train" "$TMP/out" "$TMP/err" &&
+	grep -q "noise" "$TMP/out" "$TMP/err" &&
+	pass "check finds sound that is not there" ||
+	fail "check (exit $rc): $(cat "$TMP/out" "$TMP/err")"
+
 # An evaluation whose result is not a report is refused.
 cp "$SH" "$TMP/bad.db"
 sqlite3 "$TMP/bad.db" "UPDATE evaluation SET result = 'not json'"
