@@ -228,25 +228,12 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 	return 0;
 }
 
-/* A progress_fn that only asks to stop once SIGINT or SIGTERM came. */
-static int
-stop_asked(void *ctx, double done, double total, const char *stage)
-{
-	(void)ctx;
-	(void)done;
-	(void)total;
-	(void)stage;
-	return cmd_stopped() != 0;
-}
-
 /* avanim import wav: audio features from speech recordings. */
 static int
-import_wav(struct cmd_ctx *ctx, const struct import_opts *opts)
+import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 {
-	struct import_opts wo = *opts, *o = &wo;
 	struct import_wav w;
 	struct featureset *fs = &w.p.fs;
-	struct cmd_stop stop;
 	struct averr err;
 	int rc;
 
@@ -274,17 +261,7 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *opts)
 		    "file; give several a --text-file with a line each");
 	memset(&w, 0, sizeof w);
 	w.p.replace = o->replace;
-	/* SIGINT and SIGTERM stop the recogniser at once */
-	o->progress = stop_asked;
-	cmd_stop_begin(&stop);
-	rc = import_wav_set(o, fs, &w.sounds, &err);
-	if (rc == 0 && cmd_stopped() != 0) {
-		featureset_free(fs);
-		import_sounds_free(w.sounds, o->nfiles);
-		rc = averr_set(&err, "stopped by a signal; nothing was stored");
-	}
-	cmd_stop_end(&stop);
-	if (rc != 0)
+	if (import_wav_set(o, fs, &w.sounds, &err) != 0)
 		return cmd_error(&cmd_import_entry, &err);
 	w.nsounds = o->nfiles;
 	rc = import_in_one_transaction(ctx->db_path, import_put_wav, &w, &err);

@@ -12,6 +12,8 @@ MODEL=/usr/share/pocketsphinx/model/en-us
 command -v sox >/dev/null 2>&1 || skip "sox is needed to make an hour of sound"
 command -v sqlite3 >/dev/null 2>&1 || skip "sqlite3 is needed to compare store dumps"
 command -v pgrep >/dev/null 2>&1 || skip "pgrep (procps) is needed to find the recogniser"
+env --default-signal=INT true 2>/dev/null ||
+	skip "env --default-signal (coreutils 8.31) is needed to start a job as a terminal does"
 
 HOUR="$TMP/hour.wav"
 sox -R -n -r 2000 -b 16 -c 1 "$HOUR" synth 3600 pinknoise vol 0.01 ||
@@ -60,13 +62,17 @@ ended() {
 	return 1
 }
 
-# stop_run SIG WHAT ARGS...: start "avanim ARGS" on the hour, send SIG
-# once its recogniser listens, and check it ended within 2 s, with one
-# line, exit 1, the store unchanged and no recogniser left.
+# stop_run SIG WHAT WANT ARGS...: start "avanim ARGS" on the hour (with
+# SIGINT and SIGTERM at their defaults, as from a terminal: a shell
+# starts a background job with SIGINT ignored), send SIG once its
+# recogniser listens, and check it ended within 2 s with exit WANT, the
+# store unchanged and no recogniser left. animate stops, says so and
+# exits 1; import, which has written nothing yet, dies of the signal.
 stop_run() {
-	_sig=$1 _what=$2
-	shift 2
-	"$AVANIM" -d "$DB" "$@" >"$TMP/out" 2>"$TMP/err" &
+	_sig=$1 _what=$2 _want=$3
+	shift 3
+	env --default-signal=INT,TERM "$AVANIM" -d "$DB" "$@" \
+		>"$TMP/out" 2>"$TMP/err" &
 	_pid=$!
 	_child=$(recogniser_of "$_pid")
 	if [ -z "$_child" ]; then
@@ -85,8 +91,9 @@ stop_run() {
 	# 2 s is the promise; the figure is printed above
 	if [ "$_ms" -le 2000 ]; then pass "$_what: stopped in ${_ms} ms"
 	else fail "$_what: took ${_ms} ms to stop"; fi
-	expect_rc 1 "$_what: exit status"
-	expect_err_line "stopped by a signal" "$_what: says it was stopped"
+	expect_rc "$_want" "$_what: exit status"
+	[ "$_want" -ne 1 ] ||
+		expect_err_line "stopped by a signal" "$_what: says it was stopped"
 	if gone "$TMP/"; then pass "$_what: no recogniser left"
 	else fail "$_what: left $(pgrep -af -- "$TMP/")"; fi
 	store_dump "$TMP/after"
@@ -95,10 +102,10 @@ stop_run() {
 }
 
 # import at 5 fps: fewer frames to make before the recogniser starts
-stop_run TERM "animate, SIGTERM" animate "$HOUR" -o "$TMP/a1" --format cues
-stop_run INT "import wav --track phonetic, SIGINT" \
+stop_run TERM "animate, SIGTERM" 1 animate "$HOUR" -o "$TMP/a1" --format cues
+stop_run INT "import wav --track phonetic, SIGINT" 130 \
 	import wav "$HOUR" --name hour --track phonetic --fps 5
-stop_run TERM "import wav --track phonetic, SIGTERM" \
+stop_run TERM "import wav --track phonetic, SIGTERM" 143 \
 	import wav "$HOUR" --name hour --track phonetic --fps 5
 
 # kill -9 of avanim: the recogniser dies with it (PR_SET_PDEATHSIG);
