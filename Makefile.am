@@ -75,6 +75,7 @@ libavcore_a_SOURCES += src/frontend.c src/frontend.h \
 # --- phonetic track and mouth cues core ---
 libavcore_a_SOURCES += src/phonetic.c src/phonetic.h src/cues.c src/cues.h \
 	src/load-pocketsphinx.c
+libavcore_a_SOURCES += src/child.c src/child.h src/diskspace.c src/diskspace.h
 
 libavstore_a_CFLAGS = $(BASE_CFLAGS) $(SQLITE_CFLAGS)
 libavstore_a_SOURCES = \
@@ -102,6 +103,8 @@ libavapp_a_SOURCES = \
 	app/export.c app/export.h app/look-opts.c app/look-opts.h
 # --- phonetic track and animate operations ---
 libavapp_a_SOURCES += app/animate.c app/animate.h
+# --- merge ---
+libavapp_a_SOURCES += app/merge.c app/merge.h
 
 libavtui_a_CFLAGS = $(BASE_CFLAGS) $(CURSES_CFLAGS)
 libavtui_a_SOURCES = tui/tui.h
@@ -255,6 +258,10 @@ check-valgrind: all
 	    TEST_SUITE_LOG=test-suite-valgrind.log
 .PHONY: check-valgrind
 SH_TESTS += tests/e2e-safety-outputs.sh tests/e2e-safety-replace.sh
+# --- process and merge reliability tests ---
+SH_TESTS += tests/e2e-child-stop.sh tests/e2e-child-death.sh tests/e2e-pid-owner.sh \
+	tests/e2e-merge.sh \
+	tests/e2e-full-disk.sh tests/e2e-sweep-opts.sh tests/e2e-phonetic-edge.sh
 # --- usability tests ---
 SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \
 	tests/e2e-ux.sh tests/e2e-tui-eval.sh tests/e2e-tui-form.sh tests/e2e-json.sh

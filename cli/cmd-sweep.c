@@ -15,7 +15,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "child.h"
 #include "cmd.h"
+#include "diskspace.h"
 #include "evalreport.h"
 #include "fileio.h"
 #include "metrics.h"
@@ -135,6 +137,17 @@ slashes(char *v)
 			*v = ',';
 }
 
+/* Whether two training options set the same thing: the same option, or
+ * --hidden and --layers (the network's shape, given once). */
+static int
+same_slot(const struct optdef *x, const struct optdef *y)
+{
+	int xs = strcmp(x->name, "hidden") == 0 || strcmp(x->name, "layers") == 0;
+	int ys = strcmp(y->name, "hidden") == 0 || strcmp(y->name, "layers") == 0;
+
+	return x == y || (xs && ys);
+}
+
 /* "KEY=V,V KEY=V" into a->key; -1 after a usage error. */
 static int
 parse_grid(struct sweep_args *a)
@@ -156,6 +169,13 @@ parse_grid(struct sweep_args *a)
 			    "OPTION=VALUES of a training option\n", item);
 			return usage_fail(NULL);
 		}
+		for (int o = 0; o < a->nkeys; o++)
+			if (same_slot(a->key[o].opt, k->opt)) {
+				fprintf(stderr, "avanim: sweep: --grid: %s is "
+				    "given twice (give its values once, "
+				    "comma-separated)\n", k->opt->name);
+				return usage_fail(NULL);
+			}
 		k->nvalues = 0;
 		for (v = strtok_r(eq + 1, ",", &vsave); v != NULL;
 		    v = strtok_r(NULL, ",", &vsave)) {
@@ -305,6 +325,58 @@ config_label(const struct sweep_args *a, int i, char *buf, size_t size)
 		    k ? " " : "", a->key[k].opt->name, config_value(a, i, k));
 }
 
+/* The options of the ridge row, as option and value. */
+static const char *const ridge_row[] = { "--algo", "ridge", "--context",
+    "0", "--deltas", "none", "--center-targets", "none",
+    "--center-inputs", "none" };
+#define RIDGE_ROW_N (sizeof ridge_row / sizeof *ridge_row)
+
+/* The training option named name ("--algo"), or NULL. */
+static const struct optdef *
+train_option_named(const char *name)
+{
+	return train_option(name + 2, strlen(name + 2));
+}
+
+/*
+ * Whether sweep's own training option d (value arg) goes to the ridge
+ * row too: not when the row sets it itself, nor when ridge regression
+ * refuses it (a network's --hidden, --lr, ...).
+ */
+static int
+ridge_takes(const struct optdef *d, const char *arg)
+{
+	struct train_opts o;
+	struct train_opt_state s;
+	struct averr err;
+
+	memset(&s, 0, sizeof s);
+	train_opts_default(&o);
+	for (size_t k = 0; k < RIDGE_ROW_N; k += 2) {
+		const struct optdef *r = train_option_named(ridge_row[k]);
+
+		if (r == NULL || r == d || train_opt_parse(r->key,
+		    ridge_row[k + 1], &o, &s, &err) != TRAIN_OPT_DONE)
+			return 0;
+	}
+	return train_opt_parse(d->key, arg, &o, &s, &err) == TRAIN_OPT_DONE &&
+	    train_opt_finish(&o, &s, &err) == 0;
+}
+
+/* Whether sweep's own training option k goes to configuration i: the
+ * grid's value of the same option wins; the ridge row (-1) takes what
+ * ridge regression uses. */
+static int
+base_applies(const struct sweep_args *a, int i, int k)
+{
+	if (i < 0)
+		return ridge_takes(a->base[k], a->base_arg[k]);
+	for (int g = 0; g < a->nkeys; g++)
+		if (same_slot(a->key[g].opt, a->base[k]))
+			return 0;
+	return 1;
+}
+
 /* The cv command line of configuration i (-1: plain ridge regression,
  * the baseline), after "avanim -d DB". shard, when not NULL, is the
  * shard store it writes. */
@@ -312,9 +384,6 @@ static int
 config_args(const struct sweep_args *a, int i, const char *shard,
     struct args *l)
 {
-	static const char *const ridge[] = { "--algo", "ridge", "--context",
-	    "0", "--deltas", "none", "--center-targets", "none",
-	    "--center-inputs", "none" };
 	char reps[24];
 	int bad = 0;
 
@@ -324,13 +393,15 @@ config_args(const struct sweep_args *a, int i, const char *shard,
 	    args_add(l, "", "repetition") | args_add(l, "", "--reps") |
 	    args_add(l, "", reps);
 	for (int k = 0; k < a->nbase; k++) {
+		if (!base_applies(a, i, k))
+			continue;
 		bad |= args_add(l, "--", a->base[k]->name);
 		if (a->base_arg[k] != NULL)
 			bad |= args_add(l, "", a->base_arg[k]);
 	}
 	if (i < 0) {
-		for (size_t k = 0; k < sizeof ridge / sizeof *ridge; k++)
-			bad |= args_add(l, "", ridge[k]);
+		for (size_t k = 0; k < RIDGE_ROW_N; k++)
+			bad |= args_add(l, "", ridge_row[k]);
 	} else {
 		for (int k = 0; k < a->nkeys; k++)
 			bad |= args_add(l, "--", a->key[k].opt->name) |
@@ -394,6 +465,9 @@ emit(const struct sweep_args *a, const char *db)
 	    strerror(errno));
 }
 
+/* The disk held for each of a cross-validation's outputs, in bytes. */
+#define SWEEP_OUTPUT_ROOM (256 * 1024)
+
 /* The room for a temporary file's path. */
 #define SWEEP_PATH_MAX 1024
 
@@ -422,6 +496,15 @@ temp_file(char path[SWEEP_PATH_MAX], struct averr *err)
 	if (fd < 0)
 		return averr_set(err, "a temporary file in %s: %s", dir,
 		    strerror(errno));
+	/* the cross-validation's output must not be lost to a full disk:
+	 * its room is taken now, and a full TMPDIR is said at once */
+	if (disk_reserve(fd, SWEEP_OUTPUT_ROOM) != 0) {
+		int e = errno;
+
+		close(fd);
+		unlink(path);
+		return averr_set(err, "TMPDIR %s: %s", dir, strerror(e));
+	}
 	return fd;
 }
 
@@ -431,8 +514,6 @@ static int
 job_start(const struct sweep_args *a, const char *db, int i,
     const sigset_t *mask, struct job *j, struct averr *err)
 {
-	posix_spawn_file_actions_t fa;
-	posix_spawnattr_t attr;
 	struct args l = { .n = 0 };
 	int fo, fe, rc;
 
@@ -451,23 +532,17 @@ job_start(const struct sweep_args *a, const char *db, int i,
 		close(fe);
 		return averr_set(err, "out of memory");
 	}
-	posix_spawn_file_actions_init(&fa);
-	posix_spawn_file_actions_adddup2(&fa, fo, 1);
-	posix_spawn_file_actions_adddup2(&fa, fe, 2);
-	posix_spawn_file_actions_addclose(&fa, fo);
-	posix_spawn_file_actions_addclose(&fa, fe);
-	posix_spawnattr_init(&attr);
-	posix_spawnattr_setsigmask(&attr, mask);
-	posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
-	rc = posix_spawn(&j->pid, "/proc/self/exe", &fa, &attr, l.v, environ);
-	posix_spawnattr_destroy(&attr);
-	posix_spawn_file_actions_destroy(&fa);
+	/* its own process group, SIGTERM when sweep dies: it stops and
+	 * removes what it wrote, as on sweep's own SIGTERM */
+	fcntl(fo, F_SETFD, FD_CLOEXEC);
+	fcntl(fe, F_SETFD, FD_CLOEXEC);
+	rc = child_spawn(&j->pid, "/proc/self/exe", l.v, -1, fo, fe, NULL,
+	    SIGTERM, mask, err);
 	args_free(&l);
 	close(fo);
 	close(fe);
 	if (rc != 0)
-		return averr_set(err, "starting a cross-validation: %s",
-		    strerror(rc));
+		return averr_prefix(err, "starting a cross-validation");
 	return 0;
 }
 

@@ -6,6 +6,8 @@
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
+#include <poll.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,6 +19,7 @@
 #include <sphinxbase/err.h>
 #include <sphinxbase/fsg_model.h>
 
+#include "child.h"
 #include "fileio.h"
 #include "libload.h"
 #include "vec.h"
@@ -56,39 +59,52 @@ static int
 to_pcm16(const struct audio_signal *sig, short **out, size_t *n,
     struct averr *err)
 {
-	struct audio_signal rs;
+	struct audio_signal rs = { 0, 0, NULL };
+	const struct audio_signal *src = sig;
 	short *pcm;
 
-	if (audio_resample(sig, PHONETIC_RATE, &rs, err) != 0)
-		return -1;
-	pcm = malloc((rs.n ? rs.n : 1) * sizeof *pcm);
+	/* At the recogniser's rate already: no copy of the signal in
+	 * doubles (8 bytes a sample, 77 MB for 10 minutes) */
+	if (sig->rate != PHONETIC_RATE) {
+		if (audio_resample(sig, PHONETIC_RATE, &rs, err) != 0)
+			return -1;
+		src = &rs;
+	}
+	pcm = malloc((src->n ? src->n : 1) * sizeof *pcm);
 	if (pcm == NULL) {
 		audio_signal_free(&rs);
-		return averr_set(err, "out of memory for %zu samples", rs.n);
+		return averr_set(err, "out of memory for %zu samples", src->n);
 	}
-	for (size_t i = 0; i < rs.n; i++) {
-		double v = rs.x[i] * 32767.0;
+	for (size_t i = 0; i < src->n; i++) {
+		double v = src->x[i] * 32767.0;
 
 		pcm[i] = (short)(v > 32767 ? 32767 : v < -32768 ? -32768 :
 		    lrint(v));
 	}
 	*out = pcm;
-	*n = rs.n;
+	*n = src->n;
 	audio_signal_free(&rs);
 	return 0;
 }
 
-/* The transcript's words: lower case, letters, digits and apostrophes
- * kept, everything else a separator. words[k] point into buf. */
+/* The transcript's words: letters, digits, apostrophes and every byte
+ * of a non-ASCII character (UTF-8) kept, everything else a separator;
+ * ASCII letters in lower case when lower is set (for the dictionary),
+ * else as typed (for messages). words[k] point into buf. */
 static size_t
-split_words(char *buf, char **words, size_t max)
+split_words(char *buf, char **words, size_t max, int lower)
 {
 	size_t n = 0;
 	char *p = buf;
 
-	for (char *q = buf; *q != '\0'; q++)
-		*q = isalnum((unsigned char)*q) || *q == '\'' ?
-		    (char)tolower((unsigned char)*q) : ' ';
+	for (char *q = buf; *q != '\0'; q++) {
+		unsigned char c = (unsigned char)*q;
+
+		if (c >= 0x80 || isalnum(c) || c == '\'')
+			*q = lower && c < 0x80 ? (char)tolower(c) : (char)c;
+		else
+			*q = ' ';
+	}
 	while (*p != '\0' && n < max + 1) {
 		while (*p == ' ')
 			p++;
@@ -135,11 +151,11 @@ is_pause(const char *w)
  * Build the alignment grammar: every phone of every word in order, each
  * a dictionary word "ph_P" of its own, with optional silence and fillers
  * between them. wordof[k] is the transcript word of the grammar's k-th
- * phone.
+ * phone; typed[k] is words[k] as typed, for messages.
  */
 static int
-align_grammar(ps_decoder_t *ps, char **words, size_t nw, int **wordof,
-    size_t *nph, const char *dict, struct averr *err)
+align_grammar(ps_decoder_t *ps, char **words, char **typed, size_t nw,
+    int **wordof, size_t *nph, const char *dict, struct averr *err)
 {
 	char **prons = calloc(nw, sizeof *prons);
 	size_t total = 0, at = 0;
@@ -153,7 +169,7 @@ align_grammar(ps_decoder_t *ps, char **words, size_t nw, int **wordof,
 		prons[k] = ps_lookup_word(ps, words[k]);
 		if (prons[k] == NULL) {
 			averr_set(err, "the word '%s' is not in the "
-			    "dictionary %s", words[k], dict);
+			    "dictionary %s", typed[k], dict);
 			goto out;
 		}
 		for (char *p = prons[k]; *p != '\0'; p++)
@@ -359,6 +375,51 @@ put_settings(struct phonetic_result *r, const char *path, int allphone,
 		    nwords, PHONETIC_RATE, PHONETIC_FRATE);
 }
 
+/* Whether every sample of sig is a digital zero: no sound at all, which
+ * the recogniser would still fill with guessed phones. */
+static int
+all_zero(const struct audio_signal *sig)
+{
+	for (size_t k = 0; k < sig->n; k++)
+		if (sig->x[k] != 0)
+			return 0;
+	return 1;
+}
+
+/* The phones of a sound with none: one silence over all of it. */
+static int
+silent_result(const struct audio_signal *sig, struct phonetic_result *out,
+    struct averr *err)
+{
+	out->phones = calloc(1, sizeof *out->phones);
+	if (out->phones == NULL)
+		return averr_set(err, "out of memory");
+	out->nphones = 1;
+	out->phones[0].start = 0;
+	out->phones[0].end = sig->rate > 0 ? (double)sig->n / sig->rate : 0;
+	snprintf(out->phones[0].name, sizeof out->phones[0].name, "SIL");
+	out->phones[0].word = -1;
+	return 0;
+}
+
+/* A phone whose samples are all digital zeros is silence, whatever the
+ * recogniser made of it. */
+static void
+zeros_are_silence(struct phonetic_result *r, const short *pcm, size_t n)
+{
+	for (size_t k = 0; k < r->nphones; k++) {
+		struct phonetic_phone *p = &r->phones[k];
+		size_t a = (size_t)(p->start * PHONETIC_RATE);
+		size_t b = (size_t)(p->end * PHONETIC_RATE);
+		int zero = a < b && b <= n;
+
+		for (size_t i = a; zero && i < b; i++)
+			zero = pcm[i] == 0;
+		if (zero)
+			snprintf(p->name, sizeof p->name, "SIL");
+	}
+}
+
 /* Recognise in this process (the child of phonetic_recognise). */
 static int
 recognise_here(const struct audio_signal *sig,
@@ -367,7 +428,7 @@ recognise_here(const struct audio_signal *sig,
 {
 	const char *dir = o->model_dir ? o->model_dir : PHONETIC_MODEL_DIR;
 	char hmm[4096], dict[4096], lm[4096];
-	char *text = NULL, **words = NULL;
+	char *text = NULL, **words = NULL, *typed_text = NULL, **typed = NULL;
 	int *wordof = NULL;
 	size_t nw = 0, ngram = 0, npcm = 0;
 	short *pcm = NULL;
@@ -377,17 +438,29 @@ recognise_here(const struct audio_signal *sig,
 	memset(out, 0, sizeof *out);
 	if (model_paths(dir, hmm, dict, lm, sizeof hmm, err) != 0)
 		return -1;
+	/* digital silence has no phones to find (a transcript is still
+	 * aligned, and fails) */
+	if (o->text == NULL && all_zero(sig)) {
+		if (silent_result(sig, out, err) != 0)
+			return -1;
+		put_settings(out, dir, 1, 0);
+		return 0;
+	}
 	if (o->text != NULL) {
 		if (strlen(o->text) > PHONETIC_MAX_TEXT)
 			return averr_set(err, "the transcript is longer than "
 			    "%d bytes", PHONETIC_MAX_TEXT);
 		text = strdup(o->text);
+		typed_text = strdup(o->text);
 		words = calloc(PHONETIC_MAX_WORDS, sizeof *words);
-		if (text == NULL || words == NULL) {
+		typed = calloc(PHONETIC_MAX_WORDS, sizeof *typed);
+		if (text == NULL || words == NULL || typed_text == NULL ||
+		    typed == NULL) {
 			averr_set(err, "out of memory");
 			goto out;
 		}
-		nw = split_words(text, words, PHONETIC_MAX_WORDS);
+		nw = split_words(text, words, PHONETIC_MAX_WORDS, 1);
+		split_words(typed_text, typed, PHONETIC_MAX_WORDS, 0);
 		if (nw == 0 || nw > PHONETIC_MAX_WORDS) {
 			averr_set(err, nw ? "the transcript has more than %d "
 			    "words" : "the transcript has no words",
@@ -400,8 +473,8 @@ recognise_here(const struct audio_signal *sig,
 		averr_set(err, "%s: PocketSphinx could not load the model", dir);
 		goto out;
 	}
-	if (o->text != NULL && align_grammar(ps, words, nw, &wordof, &ngram,
-	    dict, err) != 0)
+	if (o->text != NULL && align_grammar(ps, words, typed, nw, &wordof,
+	    &ngram, dict, err) != 0)
 		goto out;
 	if (to_pcm16(sig, &pcm, &npcm, err) != 0)
 		goto out;
@@ -420,6 +493,7 @@ recognise_here(const struct audio_signal *sig,
 		averr_prefix(err, name);
 		goto out;
 	}
+	zeros_are_silence(out, pcm, npcm);
 	for (size_t k = 0; k < out->nphones; k++)
 		speech |= strcmp(out->phones[k].name, "SIL") != 0;
 	if (!speech) {
@@ -437,6 +511,8 @@ out:
 	free(wordof);
 	free(words);
 	free(text);
+	free(typed);
+	free(typed_text);
 	if (rc != 0)
 		phonetic_result_free(out);
 	return rc;
@@ -544,6 +620,26 @@ log_reason(FILE *log, char *out, size_t size)
 	}
 }
 
+/* Wait until the child's answer begins (or it ended), asking o's progress
+ * function a few times a second whether to stop: 1 when it says so. */
+static int
+await_answer(int fd, const struct phonetic_opts *o)
+{
+	struct pollfd p = { .fd = fd, .events = POLLIN };
+
+	for (;;) {
+		/* poll is never restarted after a signal handler, so a stop
+		 * signal ends the wait at once, whatever SA_RESTART says */
+		int n = poll(&p, 1, 200);
+
+		if (o->progress != NULL && o->progress(o->progress_ctx, 0, 1,
+		    "phones") != 0)
+			return 1;
+		if (n > 0 || (n < 0 && errno != EINTR))
+			return 0;
+	}
+}
+
 int
 phonetic_recognise(const struct audio_signal *sig,
     const struct phonetic_opts *o, const char *name,
@@ -571,8 +667,7 @@ phonetic_recognise(const struct audio_signal *sig,
 		return averr_set(err, "cannot start the recogniser: %s",
 		    strerror(errno));
 	}
-	fflush(NULL);
-	pid = fork();
+	pid = child_fork(SIGKILL, NULL);
 	if (pid < 0) {
 		close(fd[0]);
 		close(fd[1]);
@@ -597,6 +692,13 @@ phonetic_recognise(const struct audio_signal *sig,
 		_exit(rc == 0 ? 0 : 1);
 	}
 	close(fd[1]);
+	if (await_answer(fd[0], o) != 0) {
+		close(fd[0]);
+		child_kill_wait(pid, NULL);
+		fclose(log);
+		return averr_set(err, "%s: stopped by a signal while the "
+		    "recogniser listened; nothing was stored", name);
+	}
 	rc = get_answer(fd[0], out, err);
 	close(fd[0]);
 	while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
@@ -741,14 +843,16 @@ phonetic_phones_json(const struct phonetic_result *r)
 int
 phonetic_signals(const struct audio_signal *sig, size_t n,
     const size_t *counts, const char *const *names, const char *const *texts,
-    const char *model_dir, double fps, double scale,
-    struct phonetic_result *all, struct matrix *track, struct averr *err)
+    const char *model_dir, double fps, double scale, progress_fn progress,
+    void *progress_ctx, struct phonetic_result *all, struct matrix *track,
+    struct averr *err)
 {
 	size_t frames = 0, len;
 
 	memset(all, 0, sizeof *all);
 	for (size_t k = 0; k < n; k++) {
-		struct phonetic_opts o = { model_dir, texts ? texts[k] : NULL };
+		struct phonetic_opts o = { model_dir, texts ? texts[k] : NULL,
+		    progress, progress_ctx };
 		struct phonetic_result r;
 		int rc;
 
