@@ -305,3 +305,8 @@ EXTRA_DIST += bench/bench-train.sh bench/split-csv.py bench/cv-fann.py \
 CLEANFILES = tests/*.db tests/*.db-wal tests/*.db-shm
 clean-local:
 	-rm -rf tests/tmp.* fuzz-work
+# --- live core and tests ---
+libavcore_a_SOURCES += src/stream.c src/stream.h
+if HAVE_CMOCKA
+check_PROGRAMS += tests/test-stream
+endif

@@ -104,7 +104,8 @@ wav_provenance(const struct import_opts *o, const struct audio_opts *ao,
 	    "%d coefficients, context %d, window %s%g s, %g fps; silence "
 	    "model %s", ao->rate, ao->coeffs, ao->context, ao->window > 0 ?
 	    "" : "2 hops = ", ao->window > 0 ? ao->window : 2.0 / ao->fps,
-	    ao->fps, estimated ? "estimated (Otsu)" : "given");
+	    ao->fps, !estimated ? "given" : ao->cmn == FRONTEND_CMN_CAUSAL ?
+	    "none (causal: the energy floor alone)" : "estimated (Otsu)");
 	if (o->visual != NULL)
 		snprintf(s + at, cap - at, "; visual %s (sha256 %s)", o->visual,
 		    vsha);
@@ -284,6 +285,10 @@ import_wav_set(const struct import_opts *o, struct featureset *fs,
 	if (o->has_silence) {
 		fs->silence[0] = o->silence[0];
 		fs->silence[1] = o->silence[1];
+	} else if (ao.cmn == FRONTEND_CMN_CAUSAL) {
+		/* the estimate looks at the whole recording, which a live
+		 * stream cannot: the energy floor alone tells silence */
+		fs->has_silence = 0;
 	} else if (audio_silence_estimate(&fs->audio, fs->silence, err) != 0) {
 		goto out;
 	}

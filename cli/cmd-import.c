@@ -46,7 +46,8 @@ static const struct optdef import_options[] = {
 	{ "window", OPT_WINDOW, "SECONDS", "wav: the analysis window (default "
 	    "twice the hop, 1/15 s at 30 fps)" },
 	{ "cmn", OPT_CMN, "HOW", "wav: cepstral mean normalisation, "
-	    "recording (default) or none" },
+	    "recording (default), none, or causal (a running mean over 3 s, "
+	    "as live makes it)" },
 	{ "floor", OPT_FLOOR, "DBFS", "wav: frames whose energy is at or "
 	    "under DBFS are silence (default -55)" },
 	{ "track", OPT_TRACK, "phonetic", "wav: make the visual track from the "
@@ -79,7 +80,7 @@ const struct cmd_entry cmd_import_entry = {
 	    "[--silence T1,T2] [--fps RATE] [--replace]\n"
 	    "wav FILE... --name NAME [--visual V.csv] [--labels STRING] "
 	    "[--silence T1,T2] [--fps RATE] [--coeffs N] [--context N] "
-	    "[--window SECONDS] [--cmn none|recording] [--floor DBFS] "
+	    "[--window SECONDS] [--cmn none|recording|causal] [--floor DBFS] "
 	    "[--track phonetic [--text WORDS | --text-file F] "
 	    "[--ps-model DIR]] [--replace]\n"
 	    "face --image IMG (--mesh MESH | --fit X1,Y1,X2,Y2 [--mesh "
@@ -175,8 +176,8 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 		case OPT_CMN:
 			o->cmn = frontend_cmn_parse(p.arg);
 			if (o->cmn < 0) {
-				cmd_usage(&cmd_import_entry, "--cmn is none or "
-				    "recording");
+				cmd_usage(&cmd_import_entry, "--cmn is none, "
+				    "recording or causal");
 				return -1;
 			}
 			o->wav_opts = 1;

@@ -29,6 +29,7 @@ audio_opts_default(struct audio_opts *o)
 	o->rate = FRONTEND_RATE;
 	o->cmn = FRONTEND_CMN_RECORDING;
 	o->floor = FRONTEND_FLOOR_DBFS;
+	o->cmn_tau = FRONTEND_CMN_TAU;
 }
 
 void
@@ -37,6 +38,8 @@ audio_frontend(const struct audio_opts *o, struct frontend *fe)
 	frontend_avanim(fe, o->fps, o->window, o->coeffs, o->context, o->cmn);
 	fe->rate = o->rate;
 	fe->floor_dbfs = o->floor;
+	if (o->cmn == FRONTEND_CMN_CAUSAL)
+		fe->cmn_tau = o->cmn_tau;
 }
 
 size_t
@@ -94,6 +97,10 @@ audio_opts_check(const struct audio_opts *o, double rate, const char *name,
 	if (o->window < 0 || o->window > 1)
 		return averr_set(err, "%s: window of %g s, expected 0 (twice "
 		    "the hop) to 1 s", name, o->window);
+	if (o->cmn == FRONTEND_CMN_CAUSAL && !(o->cmn_tau >= 0.1 &&
+	    o->cmn_tau <= 1000))
+		return averr_set(err, "%s: a causal mean over %g s, expected "
+		    "0.1 to 1000 s", name, o->cmn_tau);
 	if ((size_t)o->coeffs > audio_window_length(o, rate) / 2 + 1)
 		return averr_set(err, "%s: %d coefficients need a window of at "
 		    "least %d samples, it has %zu", name, o->coeffs,
@@ -317,17 +324,8 @@ audio_save_wav(const char *path, const struct audio_signal *s,
 	return 0;
 }
 
-/* The windows and FFT plans of one analysis, made once. */
-struct analysis {
-	size_t len, nbins;
-	double hop, wsum2;
-	double *win, *in, *cep;
-	fftw_complex *spec;
-	fftw_plan fwd, inv;
-};
-
-static void
-analysis_free(struct analysis *a)
+void
+audio_analysis_free(struct audio_analysis *a)
 {
 	if (a->fwd != NULL)
 		fftw_destroy_plan(a->fwd);
@@ -340,14 +338,15 @@ analysis_free(struct analysis *a)
 	memset(a, 0, sizeof *a);
 }
 
-static int
-analysis_init(struct analysis *a, const struct audio_opts *o, double rate,
-    struct averr *err)
+int
+audio_analysis_init(struct audio_analysis *a, const struct audio_opts *o,
+    double rate, struct averr *err)
 {
 	memset(a, 0, sizeof *a);
 	if (libload_fftw(err) != 0)
 		return -1;
 	a->hop = rate / o->fps;
+	a->ncoeffs = (size_t)o->coeffs;
 	a->len = audio_window_length(o, rate);
 	a->nbins = a->len / 2 + 1;
 	a->win = malloc(a->len * sizeof *a->win);
@@ -356,7 +355,7 @@ analysis_init(struct analysis *a, const struct audio_opts *o, double rate,
 	a->spec = fftw_malloc(a->nbins * sizeof *a->spec);
 	if (a->win == NULL || a->in == NULL || a->cep == NULL ||
 	    a->spec == NULL) {
-		analysis_free(a);
+		audio_analysis_free(a);
 		return averr_set(err, "out of memory for a window of %zu "
 		    "samples", a->len);
 	}
@@ -367,7 +366,7 @@ analysis_init(struct analysis *a, const struct audio_opts *o, double rate,
 	a->inv = fftw_plan_dft_c2r_1d((int)a->len, a->spec, a->cep,
 	    FFTW_ESTIMATE);
 	if (a->fwd == NULL || a->inv == NULL) {
-		analysis_free(a);
+		audio_analysis_free(a);
 		return averr_set(err, "cannot plan an FFT of %zu samples",
 		    a->len);
 	}
@@ -379,24 +378,28 @@ analysis_init(struct analysis *a, const struct audio_opts *o, double rate,
 	return 0;
 }
 
-/* Frame t of x (n samples) under a: its cepstrum into row t of out and,
- * when energy is not NULL, its energy in dBFS into energy[t]. */
-static void
-analysis_frame(struct analysis *a, const double *x, size_t n, size_t t,
-    struct matrix *out, double *energy)
+long long
+audio_analysis_start(const struct audio_analysis *a, size_t t)
 {
-	long long centre = llround(((double)t + 0.5) * a->hop);
-	long long start = centre - (long long)(a->len / 2);
+	return llround(((double)t + 0.5) * a->hop) - (long long)(a->len / 2);
+}
+
+void
+audio_analysis_frame(struct audio_analysis *a, const double *x,
+    size_t first, size_t n, size_t t, double *cep, double *energy)
+{
+	long long start = audio_analysis_start(a, t);
 	double sum2 = 0;
 
 	for (size_t i = 0; i < a->len; i++) {
 		long long k = start + (long long)i;
 
-		a->in[i] = k >= 0 && (size_t)k < n ? x[k] * a->win[i] : 0;
+		a->in[i] = k >= (long long)first && (size_t)k < n ?
+		    x[(size_t)k - first] * a->win[i] : 0;
 		sum2 += a->in[i] * a->in[i];
 	}
 	if (energy != NULL)
-		energy[t] = sum2 > 1e-20 * a->wsum2 ?
+		*energy = sum2 > 1e-20 * a->wsum2 ?
 		    10 * log10(sum2 / a->wsum2) : -200;
 	fftw_execute(a->fwd);
 	for (size_t k = 0; k < a->nbins; k++) {
@@ -409,8 +412,8 @@ analysis_frame(struct analysis *a, const double *x, size_t n, size_t t,
 	/* The c2r transform of the half spectrum is the unscaled inverse
 	 * DFT of the whole (even) log spectrum. */
 	fftw_execute(a->inv);
-	for (size_t c = 0; c < out->cols; c++)
-		MATRIX_AT(out, t, c) = a->cep[c] / (double)a->len;
+	for (size_t c = 0; c < a->ncoeffs; c++)
+		cep[c] = a->cep[c] / (double)a->len;
 }
 
 /* frames frames of the cepstra of x (n samples at rate Hz). */
@@ -419,19 +422,20 @@ cepstra_frames(const double *x, size_t n, double rate, size_t frames,
     const struct audio_opts *o, struct matrix *out, double *energy,
     struct averr *err)
 {
-	struct analysis a;
+	struct audio_analysis a;
 
 	if (frames == 0)
 		return averr_set(err, "no samples");
 	if (matrix_init(out, frames, (size_t)o->coeffs, err) != 0)
 		return -1;
-	if (analysis_init(&a, o, rate, err) != 0) {
+	if (audio_analysis_init(&a, o, rate, err) != 0) {
 		matrix_free(out);
 		return -1;
 	}
 	for (size_t t = 0; t < frames; t++)
-		analysis_frame(&a, x, n, t, out, energy);
-	analysis_free(&a);
+		audio_analysis_frame(&a, x, 0, n, t, &MATRIX_AT(out, t, 0),
+		    energy != NULL ? &energy[t] : NULL);
+	audio_analysis_free(&a);
 	return 0;
 }
 
@@ -511,6 +515,48 @@ subtract_means(struct matrix *m, const double *energy, double floor)
 	}
 }
 
+void
+audio_cmn_init(struct audio_cmn *c, const struct audio_opts *o)
+{
+	memset(c, 0, sizeof *c);
+	c->coeffs = (size_t)o->coeffs;
+	c->decay = exp(-1 / (o->fps * o->cmn_tau));
+	c->floor = o->floor;
+}
+
+void
+audio_cmn_frame(struct audio_cmn *c, double *cep, double energy)
+{
+	int speech = energy > c->floor;
+
+	c->all_w = c->decay * c->all_w + 1;
+	if (speech)
+		c->speech_w = c->decay * c->speech_w + 1;
+	else
+		c->speech_w *= c->decay;
+	for (size_t k = 0; k < c->coeffs; k++) {
+		c->all[k] = c->decay * c->all[k] + cep[k];
+		c->speech[k] = c->decay * c->speech[k] + (speech ? cep[k] : 0);
+	}
+	/* Once a frame was above the floor the mean is over such frames
+	 * alone; its weight decays but never reaches 0. */
+	for (size_t k = 0; k < c->coeffs; k++)
+		cep[k] -= c->speech_w > 0 ? c->speech[k] / c->speech_w :
+		    c->all[k] / c->all_w;
+}
+
+/* Causal normalisation of the frames of m in order. */
+static void
+subtract_running_means(struct matrix *m, const double *energy,
+    const struct audio_opts *o)
+{
+	struct audio_cmn c;
+
+	audio_cmn_init(&c, o);
+	for (size_t t = 0; t < m->rows; t++)
+		audio_cmn_frame(&c, &MATRIX_AT(m, t, 0), energy[t]);
+}
+
 int
 audio_analyse(const struct audio_signal *s, const struct audio_opts *o,
     struct matrix *ceps, struct matrix *energy, struct averr *err)
@@ -544,6 +590,8 @@ audio_analyse(const struct audio_signal *s, const struct audio_opts *o,
 	audio_signal_free(&at);
 	if (rc == 0 && o->cmn == FRONTEND_CMN_RECORDING)
 		subtract_means(ceps, energy->data, o->floor);
+	if (rc == 0 && o->cmn == FRONTEND_CMN_CAUSAL)
+		subtract_running_means(ceps, energy->data, o);
 	if (rc != 0 || energy == &own)
 		matrix_free(energy);
 	return rc;

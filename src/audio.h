@@ -4,6 +4,8 @@
 
 #include <stddef.h>
 
+#include <fftw3.h>
+
 #include "error.h"
 #include "frontend.h"
 #include "matrix.h"
@@ -73,6 +75,7 @@ struct audio_opts {
 	double rate;
 	enum frontend_cmn cmn;
 	double floor;
+	double cmn_tau;		/* causal cmn: the time constant, s */
 };
 
 /* The defaults: 30 fps, window 0 (twice the hop), 12 coeffs, context 2,
@@ -147,6 +150,61 @@ int audio_resample(const struct audio_signal *s, double rate,
  */
 int audio_analyse(const struct audio_signal *s, const struct audio_opts *o,
     struct matrix *ceps, struct matrix *energy, struct averr *err);
+
+/*
+ * One analysis of frames of a signal at one rate: the window and the FFT
+ * plans, made once (audio_analysis_init) and used for frame after frame.
+ */
+struct audio_analysis {
+	size_t len, nbins, ncoeffs;
+	double hop, wsum2;
+	double *win, *in, *cep;
+	fftw_complex *spec;
+	fftw_plan fwd, inv;
+};
+
+/* Make the analysis of o's frames at rate Hz (o checked by the caller). */
+int audio_analysis_init(struct audio_analysis *a, const struct audio_opts *o,
+    double rate, struct averr *err);
+
+/* Free what a holds. */
+void audio_analysis_free(struct audio_analysis *a);
+
+/* The first sample (it may be negative) of frame t's window; the window
+ * is a->len samples. */
+long long audio_analysis_start(const struct audio_analysis *a, size_t t);
+
+/*
+ * Frame t of a signal of n samples, of which x holds those from index
+ * first on (every sample of the window at or after first that is under
+ * n; those under first must lie before 0): its coeffs cepstral
+ * coefficients into cep and, when energy is not NULL, its energy in dBFS
+ * into *energy (see audio_analyse). Samples at or after n count as 0.
+ */
+void audio_analysis_frame(struct audio_analysis *a, const double *x,
+    size_t first, size_t n, size_t t, double *cep, double *energy);
+
+/*
+ * Causal cepstral mean normalisation (FRONTEND_CMN_CAUSAL): each frame
+ * loses a running mean of the frames up to and including it, each
+ * weighted by exp(-age / tau), age in seconds; the mean is over the
+ * frames whose energy is above the floor once there is one, over every
+ * frame before that. Frames come in order through audio_cmn_frame.
+ */
+struct audio_cmn {
+	size_t coeffs;
+	double decay, floor;
+	double speech_w, all_w;
+	double speech[AUDIO_MAX_COEFFS], all[AUDIO_MAX_COEFFS];
+};
+
+/* A fresh running mean for o's coefficients, frame rate, tau and
+ * floor. */
+void audio_cmn_init(struct audio_cmn *c, const struct audio_opts *o);
+
+/* Take the running mean away from the next frame's cepstrum cep, in
+ * place, energy its energy in dBFS. */
+void audio_cmn_frame(struct audio_cmn *c, double *cep, double energy);
 
 /* Stack context frames (see struct audio_opts) onto the cepstra: a new
  * matrix of ceps->rows x coeffs * (2 context + 1). */

@@ -46,6 +46,8 @@ frontend_avanim(struct frontend *fe, double fps, double window, int coeffs,
 const char *
 frontend_cmn_name(enum frontend_cmn cmn)
 {
+	if (cmn == FRONTEND_CMN_CAUSAL)
+		return "causal";
 	return cmn == FRONTEND_CMN_RECORDING ? "recording" : "none";
 }
 
@@ -56,6 +58,8 @@ frontend_cmn_parse(const char *word)
 		return FRONTEND_CMN_NONE;
 	if (strcmp(word, "recording") == 0)
 		return FRONTEND_CMN_RECORDING;
+	if (strcmp(word, "causal") == 0)
+		return FRONTEND_CMN_CAUSAL;
 	return -1;
 }
 
@@ -66,6 +70,13 @@ frontend_text(const struct frontend *fe, char *out)
 		snprintf(out, FRONTEND_TEXT_MAX, "external dims=%d coeffs=%d "
 		    "context=%d own=%d", fe->dims, fe->coeffs, fe->context,
 		    fe->own);
+	else if (fe->cmn == FRONTEND_CMN_CAUSAL)
+		snprintf(out, FRONTEND_TEXT_MAX, "avanim %d rate=%.6g "
+		    "window=%.6g hop=%.6g coeffs=%d context=%d dims=%d own=%d "
+		    "cmn=%s floor=%.6g tau=%.6g", fe->version, fe->rate,
+		    fe->window, fe->hop, fe->coeffs, fe->context, fe->dims,
+		    fe->own, frontend_cmn_name(fe->cmn), fe->floor_dbfs,
+		    fe->cmn_tau);
 	else
 		snprintf(out, FRONTEND_TEXT_MAX, "avanim %d rate=%.6g "
 		    "window=%.6g hop=%.6g coeffs=%d context=%d dims=%d own=%d "
@@ -94,6 +105,10 @@ static const struct field avanim_fields[] = {
 	{ "cmn", F_CMN, offsetof(struct frontend, cmn) },
 	{ "floor", F_DOUBLE, offsetof(struct frontend, floor_dbfs) },
 };
+
+/* The field that follows the others when cmn is causal. */
+static const struct field tau_field =
+	{ "tau", F_DOUBLE, offsetof(struct frontend, cmn_tau) };
 
 static const struct field external_fields[] = {
 	{ "dims", F_INT, offsetof(struct frontend, dims) },
@@ -166,6 +181,9 @@ check_parsed(const struct frontend *fe, const char *name, struct averr *err)
 	    fe->window > 0))
 		return averr_set(err, "%s: front end: rate, window and hop "
 		    "must be above 0", name);
+	if (fe->cmn == FRONTEND_CMN_CAUSAL && !(fe->cmn_tau > 0))
+		return averr_set(err, "%s: front end: tau must be above 0",
+		    name);
 	return 0;
 }
 
@@ -208,6 +226,9 @@ frontend_parse(const char *text, const char *name, struct frontend *fe,
 	for (size_t k = 0; k < n; k++)
 		if (parse_field(&p, &fields[k], name, fe, err) != 0)
 			return -1;
+	if (fe->kind == FRONTEND_AVANIM && fe->cmn == FRONTEND_CMN_CAUSAL &&
+	    parse_field(&p, &tau_field, name, fe, err) != 0)
+		return -1;
 	while (*p == ' ')
 		p++;
 	if (*p != '\0')
@@ -235,5 +256,7 @@ frontend_same(const struct frontend *a, const struct frontend *b)
 	    close_enough(a->hop, b->hop) && a->coeffs == b->coeffs &&
 	    a->context == b->context && a->cmn == b->cmn &&
 	    (a->cmn == FRONTEND_CMN_NONE ||
-	    close_enough(a->floor_dbfs, b->floor_dbfs));
+	    close_enough(a->floor_dbfs, b->floor_dbfs)) &&
+	    (a->cmn != FRONTEND_CMN_CAUSAL ||
+	    close_enough(a->cmn_tau, b->cmn_tau));
 }

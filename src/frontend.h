@@ -12,8 +12,16 @@ enum frontend_kind { FRONTEND_EXTERNAL = 0, FRONTEND_AVANIM = 1 };
 
 /* Cepstral mean normalisation: none, or the mean of each coefficient
  * over a recording (one sound file), taken over its frames above the
- * energy floor, subtracted from its frames. */
-enum frontend_cmn { FRONTEND_CMN_NONE = 0, FRONTEND_CMN_RECORDING = 1 };
+ * energy floor, subtracted from its frames; or causal: a running mean of
+ * the frames so far, those above the floor, each weighted by
+ * exp(-age / tau) (tau seconds, cmn_tau), which a live stream can make
+ * as its frames come (audio_cmn_frame). */
+enum frontend_cmn { FRONTEND_CMN_NONE = 0, FRONTEND_CMN_RECORDING = 1,
+	FRONTEND_CMN_CAUSAL = 2 };
+
+/* The time constant of the causal mean, in seconds: long against a
+ * phone (tens of ms), short against a change of room or microphone. */
+#define FRONTEND_CMN_TAU 3.0
 
 /* The version of avanim's front end this build makes. */
 #define FRONTEND_VERSION 1
@@ -50,6 +58,7 @@ struct frontend {
 	int own;
 	enum frontend_cmn cmn;
 	double floor_dbfs;
+	double cmn_tau;		/* causal cmn: seconds; 0 otherwise */
 };
 
 /* The external settings of features dims wide (see above). */
@@ -65,6 +74,7 @@ void frontend_avanim(struct frontend *fe, double fps, double window,
  * as messages, JSON, the store and weights files carry it:
  *   "avanim 1 rate=16000 window=0.0666667 hop=0.0333333 coeffs=12
  *    context=2 dims=60 own=24 cmn=none floor=-55"
+ *   (with causal cmn "... cmn=causal floor=-55 tau=3")
  *   "external dims=60 coeffs=12 context=2 own=24"
  * Returns out.
  */
@@ -75,7 +85,7 @@ const char *frontend_text(const struct frontend *fe, char *out);
 int frontend_parse(const char *text, const char *name, struct frontend *fe,
     struct averr *err);
 
-/* The word for a cmn setting ("none", "recording"), and back (-1 when
+/* The word for a cmn setting ("none", "recording", "causal"), and back (-1 when
  * the word is unknown). */
 const char *frontend_cmn_name(enum frontend_cmn cmn);
 int frontend_cmn_parse(const char *word);
