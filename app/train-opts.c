@@ -398,7 +398,14 @@ parse_more(int c, const char *arg, struct train_opts *o,
 			    "w,h2");
 		return TRAIN_OPT_DONE;
 	case TRAIN_OPT_CENTER_INPUTS:
+		s->center_inputs = 1;
 		return parse_center_inputs(arg, o, err);
+	case TRAIN_OPT_LOOKAHEAD:
+		if (parse_nonneg("--lookahead", arg, &o->lookahead_ms,
+		    err) != TRAIN_OPT_DONE)
+			return TRAIN_OPT_USAGE;
+		return o->lookahead_ms <= 10000 ? TRAIN_OPT_DONE :
+		    usage_fail(err, "--lookahead is 0 to 10000 ms");
 	case TRAIN_OPT_COMMITTEE_BY:
 		if (parse_choice("--committee-by", arg, "repetition",
 		    "valid", &v, err) != TRAIN_OPT_DONE)
@@ -442,6 +449,7 @@ train_opt_parse(int c, const char *arg, struct train_opts *o,
 		return parse_int("--committee", arg, 1, MODEL_MAX_COMMITTEE,
 		    &o->committee, err);
 	case TRAIN_OPT_SMOOTH:
+		s->smooth = 1;
 		return parse_smooth(arg, o, err);
 	case TRAIN_OPT_LAMBDA:
 		return parse_nonneg("--lambda", arg, &o->lambda, err);
@@ -458,6 +466,19 @@ train_opt_finish(struct train_opts *o, const struct train_opt_state *s,
 
 	if (!train_opts_has_hidden(o) && s->shape)
 		return averr_set(err, "ridge regression has no hidden layer");
+	if (o->lookahead_ms >= 0) {
+		/* a repetition's mean is not known until it ends: the
+		 * causal front end's running mean (import --cmn causal)
+		 * takes its place */
+		if (s->center_inputs)
+			return averr_set(err, "--center-inputs uses the whole "
+			    "repetition, which --lookahead cannot wait for: "
+			    "import the set with --cmn causal instead");
+		for (int d = 0; d < VIS_DIMS; d++)
+			o->in[d].center = TRAIN_CENTER_NONE;
+		if (!s->smooth)
+			o->smooth = 1;
+	}
 	o->max_fail = (int)((patience + o->valid_every - 1) / o->valid_every);
 	return 0;
 }
@@ -580,6 +601,10 @@ train_opt_text(int key, const struct train_opts *o, char *buf, size_t size)
 		return 0;
 	case TRAIN_OPT_CHECK_EVERY:
 		snprintf(buf, size, "%d", o->valid_every);
+		return 0;
+	case TRAIN_OPT_LOOKAHEAD:
+		if (o->lookahead_ms >= 0)
+			snprintf(buf, size, "%g", o->lookahead_ms);
 		return 0;
 	case TRAIN_OPT_COMMITTEE_BY:
 		snprintf(buf, size, "%s", o->stop_on == TRAIN_STOP_ON_REP ?
@@ -755,6 +780,8 @@ train_config_members(struct json *j, const struct train_opts *o)
 	json_kv_double(j, "min_grad", o->min_grad);
 	json_kv_int(j, "seed", (int64_t)o->seed);
 	json_kv_int(j, "smooth", o->smooth);
+	if (o->lookahead_ms >= 0)
+		json_kv_double(j, "lookahead_ms", o->lookahead_ms);
 	algo_params(j, o);
 }
 

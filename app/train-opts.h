@@ -20,7 +20,7 @@ enum {
 	TRAIN_OPT_LAMBDA, TRAIN_OPT_CONTEXT, TRAIN_OPT_DELTAS,
 	TRAIN_OPT_NOISE, TRAIN_OPT_CENTER, TRAIN_OPT_COMMITTEE_BY,
 	TRAIN_OPT_PATIENCE, TRAIN_OPT_CHECK_EVERY, TRAIN_OPT_LR,
-	TRAIN_OPT_CENTER_INPUTS, TRAIN_OPT_NEXT
+	TRAIN_OPT_CENTER_INPUTS, TRAIN_OPT_LOOKAHEAD, TRAIN_OPT_NEXT
 };
 
 /* The training options, declared once: the entries of struct optdef
@@ -78,7 +78,11 @@ enum {
 	{ "check-every", TRAIN_OPT_CHECK_EVERY, "N", "epochs between " \
 	    "validation checks (default 5)" }, \
 	{ "lr", TRAIN_OPT_LR, "RATE", "adam's learning rate (default " \
-	    "0.01)" }
+	    "0.01)" }, \
+	{ "lookahead", TRAIN_OPT_LOOKAHEAD, "MS", "for live use: the " \
+	    "inputs, deltas and smoothing of a frame use at most MS of the " \
+	    "future (to the nearest frame), no input centring (default " \
+	    "smoothing 1)" }
 
 /* The training options alone, ending with { NULL }. */
 extern const struct optdef train_optdefs[];
@@ -92,7 +96,7 @@ extern const struct optdef train_optdefs[];
 	"[--context K[:STEP]] [--deltas all|none|DIMS] [--noise SIGMA] " \
 	"[--center-targets repetition|none|DIMS] " \
 	"[--center-inputs repetition|none|DIMS|w=both,...] " \
-	"[--patience EPOCHS] [--check-every N] [--lr RATE]"
+	"[--patience EPOCHS] [--check-every N] [--lr RATE] [--lookahead MS]"
 
 /* What the options seen so far were, for the checks across them;
  * zeroed before the first option. */
@@ -100,6 +104,8 @@ struct train_opt_state {
 	int shape;		/* --hidden and --layers seen */
 	int mode;		/* TRAIN_OPT_PERDIM, _JOINT or 0 */
 	long patience;		/* --patience, epochs; 0 when not given */
+	int smooth;		/* --smooth seen */
+	int center_inputs;	/* --center-inputs seen */
 };
 
 /* What train_opt_parse did with an option. */

@@ -36,16 +36,53 @@ inputs_plain(struct inputs *in, int cols)
 	memset(in, 0, sizeof *in);
 	in->raw = cols;
 	in->step = 1;
+	in->ahead = -1;
 	inputs_own(cols, &in->own_first, &in->own_n);
+}
+
+/* The last offset of the context: +context, or the last one at or
+ * under ahead. */
+static int
+last_offset(const struct inputs *in)
+{
+	int last = in->context;
+
+	if (in->ahead >= 0 && in->ahead < in->context)
+		for (last = -in->context; last + in->step <= in->ahead;
+		    last += in->step)
+			;
+	return last;
 }
 
 int
 inputs_width(const struct inputs *in)
 {
-	int w = in->context > 0 ?
-	    (2 * in->context / in->step + 1) * in->own_n : in->raw;
+	int w = in->context > 0 ? ((last_offset(in) + in->context) / in->step +
+	    1) * in->own_n : in->raw;
 
 	return w + (in->deltas ? 2 * in->own_n : 0);
+}
+
+/* The frames ahead the deltas (pass 1) and the delta-deltas (pass 2)
+ * look. */
+static int
+delta_ahead(const struct inputs *in, int pass)
+{
+	int a = in->ahead < 0 ? DELTA_N : pass == 1 ? (in->ahead + 1) / 2 :
+	    in->ahead / 2;
+
+	return a < DELTA_N ? a : DELTA_N;
+}
+
+int
+inputs_future(const struct inputs *in)
+{
+	int f = in->context > 0 ? last_offset(in) : 0;
+	int d = in->deltas ? delta_ahead(in, 1) + delta_ahead(in, 2) : 0;
+
+	if (f < 0)
+		f = 0;
+	return f > d ? f : d;
 }
 
 int
@@ -67,6 +104,9 @@ inputs_check(const struct inputs *in, struct averr *err)
 		return averr_set(err, "context %d:%d: the context must be 0 "
 		    "to %d frames, a multiple of the step", in->context,
 		    in->step, INPUTS_MAX_CONTEXT);
+	if (in->ahead < -1 || in->ahead > INPUTS_MAX_CONTEXT)
+		return averr_set(err, "ahead %d: -1 (no bound) to %d frames",
+		    in->ahead, INPUTS_MAX_CONTEXT);
 	if (in->deltas != 0 && in->deltas != 1)
 		return averr_set(err, "deltas %d: 0 or 1", in->deltas);
 	if (in->center < 0 || in->center > INPUTS_MAX_CENTER)
@@ -81,7 +121,8 @@ inputs_equal(const struct inputs *a, const struct inputs *b)
 	return a->raw == b->raw && a->own_first == b->own_first &&
 	    a->own_n == b->own_n && a->context == b->context &&
 	    (a->context == 0 || a->step == b->step) &&
-	    a->deltas == b->deltas && a->center == b->center;
+	    a->deltas == b->deltas && a->center == b->center &&
+	    a->ahead == b->ahead;
 }
 
 void
@@ -90,13 +131,17 @@ inputs_text(const struct inputs *in, char *buf, size_t size)
 	const char *d = in->deltas ? "+deltas" : "",
 	    *c = in->center ? "+cmn" : "";
 
+	char a[24] = "";
+
+	if (in->ahead >= 0)
+		snprintf(a, sizeof a, " ahead %d", in->ahead);
 	if (in->context > 0 && in->step > 1)
-		snprintf(buf, size, "context %d:%d%s%s", in->context, in->step,
-		    d, c);
+		snprintf(buf, size, "context %d:%d%s%s%s", in->context,
+		    in->step, a, d, c);
 	else if (in->context > 0)
-		snprintf(buf, size, "context %d%s%s", in->context, d, c);
+		snprintf(buf, size, "context %d%s%s%s", in->context, a, d, c);
 	else
-		snprintf(buf, size, "raw%s%s", d, c);
+		snprintf(buf, size, "raw%s%s%s", a, d, c);
 }
 
 /* Frame t + off of n frames, clamped to the set. */
@@ -114,10 +159,11 @@ clamp(size_t t, long off, size_t n)
 
 /* Regression deltas over +-DELTA_N frames of the k columns of src
  * (n rows, stride ss, starting at column s0) into dst (stride ds, from
- * column d0). */
+ * column d0), looking at most ahead frames ahead (a later frame is taken
+ * to be frame t + ahead, as the end of the set is taken to go on). */
 static void
 deltas(const double *src, size_t ss, int s0, double *dst, size_t ds,
-    int d0, int k, size_t n)
+    int d0, int k, size_t n, int ahead)
 {
 	double norm = 0;
 
@@ -128,7 +174,8 @@ deltas(const double *src, size_t ss, int s0, double *dst, size_t ds,
 			double s = 0;
 
 			for (int j = 1; j <= DELTA_N; j++)
-				s += j * (src[clamp(t, j, n) * ss +
+				s += j * (src[clamp(t, j < ahead ? j : ahead,
+				    n) * ss +
 				    (size_t)(s0 + c)] - src[clamp(t, -j, n) *
 				    ss + (size_t)(s0 + c)]);
 			dst[t * ds + (size_t)(d0 + c)] = s / norm;
@@ -157,7 +204,7 @@ inputs_apply(const struct inputs *in, const struct matrix *audio,
 			    raw * sizeof(double));
 		col = in->raw;
 	} else {
-		for (long off = -in->context; off <= in->context;
+		for (long off = -in->context; off <= last_offset(in);
 		    off += in->step) {
 			for (size_t t = 0; t < n; t++)
 				memcpy(out->data + t * w + col, audio->data +
@@ -169,9 +216,9 @@ inputs_apply(const struct inputs *in, const struct matrix *audio,
 	}
 	if (in->deltas) {
 		deltas(audio->data, raw, in->own_first, out->data, w, col,
-		    in->own_n, n);
+		    in->own_n, n, delta_ahead(in, 1));
 		deltas(out->data, w, col, out->data, w, col + in->own_n,
-		    in->own_n, n);
+		    in->own_n, n, delta_ahead(in, 2));
 	}
 	return 0;
 }

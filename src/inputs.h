@@ -27,6 +27,12 @@
  * regression deltas of the own coefficients over t-2 .. t+2 and the
  * same deltas of those (delta-deltas), clamped the same way.
  *
+ * ahead A >= 0 bounds the future: the context keeps only the frames
+ * t+off with off <= A (so it has fewer of them), and the deltas look at
+ * most (A + 1) / 2 frames ahead and the delta-deltas A / 2 frames more,
+ * so that no input of frame t rests on a frame after t + A; -1 sets no
+ * bound (the future as the context says).
+ *
  * center N > 0: before any of that, every raw column of a set loses its
  * mean over the speech frames of each repetition of N utterances (see
  * utterance_frame_reps; a set of fewer utterances is one repetition),
@@ -40,6 +46,7 @@ struct inputs {
 	int context, step;
 	int deltas;
 	int center;
+	int ahead;
 };
 
 /* Which columns of a set of cols audio columns are a frame's own: for
@@ -80,12 +87,17 @@ int inputs_apply_set(const struct inputs *in, const struct featureset *fs,
 int inputs_center(const struct featureset *fs, int rep_len,
     struct matrix *audio, struct averr *err);
 
+/* The frames after t the inputs of frame t rest on (beyond what the
+ * raw columns of frame t themselves hold). */
+int inputs_future(const struct inputs *in);
+
 /* Whether two input specifications are the same. */
 int inputs_equal(const struct inputs *a, const struct inputs *b);
 
 /* A short text of in, as runs and help show it: "raw", "context 10:2",
  * "raw+deltas", "context 10:2+deltas", with "+cmn" when each
- * repetition's mean is taken away ("context 10:2+cmn"); buf of size
+ * repetition's mean is taken away ("context 10:2+cmn") and " ahead A"
+ * when the future is bounded ("context 8 ahead 1+deltas"); buf of size
  * bytes. */
 void inputs_text(const struct inputs *in, char *buf, size_t size);
 

@@ -10,13 +10,49 @@
 #include <string.h>
 
 #define WEIGHTS_MAGIC "avanim-weights"
-#define WEIGHTS_VERSION 3
+#define WEIGHTS_VERSION 4
+/* The version a model without a bounded future is written in: the same
+ * text older avanims read. */
+#define WEIGHTS_VERSION_OPEN 3
 
 void
 model_init(struct model *m)
 {
 	memset(m, 0, sizeof *m);
 	m->smooth = 1;
+	m->lookahead = -1;
+}
+
+/* Whether any network's future is bounded, or the model's. */
+static int
+bounded(const struct model *m)
+{
+	if (m->lookahead >= 0)
+		return 1;
+	for (int k = 0; k < m->nnets; k++)
+		if (m->in[k].ahead >= 0)
+			return 1;
+	return 0;
+}
+
+int
+model_future(const struct model *m)
+{
+	int most = 0;
+
+	for (int k = 0; k < m->nnets; k++) {
+		const struct inputs *in = &m->in[k];
+		int f = inputs_future(in);
+
+		/* raw columns, or own columns that are not the frame's
+		 * alone, bring the front end's context with them */
+		if (in->context == 0 || in->own_first != m->fe.own ||
+		    in->own_n != m->fe.coeffs)
+			f += m->fe.context;
+		if (f > most)
+			most = f;
+	}
+	return most + (m->smooth - 1) / 2;
 }
 
 void
@@ -181,9 +217,12 @@ model_format(const struct model *m, char **text, struct averr *err)
 	fp = open_memstream(text, &len);
 	if (fp == NULL)
 		return averr_set(err, "out of memory for the weights text");
-	fprintf(fp, "%s %d\n", WEIGHTS_MAGIC, WEIGHTS_VERSION);
+	fprintf(fp, "%s %d\n", WEIGHTS_MAGIC, bounded(m) ? WEIGHTS_VERSION :
+	    WEIGHTS_VERSION_OPEN);
 	fprintf(fp, "frontend %s\n", frontend_text(&fe, fet));
 	fprintf(fp, "nets %d\nsmooth %d\n", m->nnets, m->smooth);
+	if (bounded(m))
+		fprintf(fp, "lookahead %d\n", m->lookahead);
 	for (int k = 0; k < m->nnets; k++) {
 		const struct mlp *n = &m->net[k];
 		int nout = n->size[n->nlayers];
@@ -192,9 +231,12 @@ model_format(const struct model *m, char **text, struct averr *err)
 
 		fprintf(fp, "net %d\noutputs %d %d\n", k + 1,
 		    m->first_dim[k], nout);
-		fprintf(fp, "inputs %d %d %d %d %d %d %d\nuses", in->raw,
+		fprintf(fp, "inputs %d %d %d %d %d %d %d", in->raw,
 		    in->own_first, in->own_n, in->context, in->step,
 		    in->deltas, in->center);
+		if (bounded(m))
+			fprintf(fp, " %d", in->ahead);
+		fputs("\nuses", fp);
 		for (int d = 0; d < VIS_DIMS; d++)
 			if (model_uses(m, k, d))
 				fprintf(fp, " %d", d);
@@ -400,14 +442,16 @@ rd_range(struct reader *r, const char *what, const double *lo,
 	return 0;
 }
 
-/* The "inputs RAW OWN_FIRST OWN_N CONTEXT STEP DELTAS CENTER" (version
- * 3; version 2 has no CENTER) and "uses D..." lines of network k. */
+/* The "inputs RAW OWN_FIRST OWN_N CONTEXT STEP DELTAS CENTER AHEAD"
+ * (version 4; version 3 has no AHEAD, version 2 no CENTER) and "uses D..." lines of network k. */
 static int
 rd_inputs(struct reader *r, struct model *m, int k, int version)
 {
 	struct inputs *in = &m->in[k];
 	int d, last = -1;
 	char *t;
+
+	in->ahead = -1;
 
 	if (rd_word(r, "inputs") != 0 ||
 	    rd_int(r, "the audio dimensions", 1, MLP_MAX_UNITS,
@@ -423,6 +467,8 @@ rd_inputs(struct reader *r, struct model *m, int k, int version)
 	    rd_int(r, "deltas", 0, 1, &in->deltas) != 0 ||
 	    (version >= 3 && rd_int(r, "the utterances centred as one", 0,
 	    INPUTS_MAX_CENTER, &in->center) != 0) ||
+	    (version >= 4 && rd_int(r, "the frames ahead", -1,
+	    INPUTS_MAX_CONTEXT, &in->ahead) != 0) ||
 	    rd_end_of_line(r) != 0)
 		return -1;
 	if (inputs_check(in, r->err) != 0) {
@@ -566,6 +612,10 @@ parse_all(struct reader *r, struct model *m)
 		return -1;
 	if (rd_word(r, "smooth") != 0 || rd_int(r, "the smoothing window", 1,
 	    1001, &m->smooth) != 0 || rd_end_of_line(r) != 0)
+		return -1;
+	if (version >= 4 && (rd_word(r, "lookahead") != 0 || rd_int(r,
+	    "the lookahead", -1, 1000, &m->lookahead) != 0 ||
+	    rd_end_of_line(r) != 0))
 		return -1;
 	for (int k = 0; k < m->nnets; k++)
 		if (rd_net(r, m, k, version) != 0)

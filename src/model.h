@@ -45,7 +45,17 @@ struct model {
 	unsigned use[MODEL_MAX_NETS];
 	int smooth;
 	struct frontend fe;
+	int lookahead;		/* frames of the future it was trained to
+				 * use at most (--lookahead), -1 unbounded */
 };
+
+/*
+ * The frames after t the prediction of frame t rests on: the most any
+ * network's inputs look ahead, with the front end's context when a
+ * network reads the raw stacked columns, plus the smoothing's half
+ * window.
+ */
+int model_future(const struct model *m);
 
 /* Network k (its mlp and first_dim set) takes a set's features as they
  * are and speaks for every dimension it predicts. */

@@ -38,6 +38,17 @@ dim_inputs(const struct train_opts *o, int d, int raw, int center,
 	in->step = in->context > 0 ? o->in[d].step : 1;
 	in->deltas = o->in[d].deltas;
 	in->center = center ? o->rep_len : 0;
+	if (o->lookahead < 0)
+		return;
+	/* the raw columns of stacked frames hold the front end's context
+	 * on both sides: the same frames as context, so that the future
+	 * can be cut */
+	if (in->context == 0 && in->own_first > 0 &&
+	    in->own_first % in->own_n == 0) {
+		in->context = in->own_first / in->own_n;
+		in->step = 1;
+	}
+	in->ahead = o->lookahead - (o->smooth - 1) / 2;
 }
 
 /* Add dimension d of inputs in to the groups g (n of them so far); the
@@ -97,6 +108,30 @@ plan(const struct train_opts *o, int raw, struct group *g)
 		n = plan_add(o, d, &in, 1, g, n);
 	}
 	return n;
+}
+
+int
+train_opts_bound(struct train_opts *o, double fps, struct averr *err)
+{
+	int h = (o->smooth - 1) / 2;
+
+	o->lookahead = o->lookahead_ms < 0 ? -1 :
+	    (int)lround(o->lookahead_ms * fps / 1000);
+	if (o->lookahead < 0)
+		return 0;
+	if (o->lookahead > INPUTS_MAX_CONTEXT)
+		return averr_set(err, "a lookahead of %d frames: at most %d",
+		    o->lookahead, INPUTS_MAX_CONTEXT);
+	if (h > o->lookahead)
+		return averr_set(err, "smoothing over %d frames looks %d "
+		    "frames ahead, more than the lookahead of %g ms (%d "
+		    "frames at %g fps)", o->smooth, h, o->lookahead_ms,
+		    o->lookahead, fps);
+	for (int d = 0; d < VIS_DIMS; d++)
+		if (o->in[d].center != TRAIN_CENTER_NONE)
+			return averr_set(err, "input centring uses the whole "
+			    "repetition, which a lookahead cannot wait for");
+	return 0;
 }
 
 int
@@ -781,6 +816,7 @@ train_model(struct model *model, const struct featureset *train,
 {
 	struct group g[TRAIN_MAX_GROUPS];
 	struct pool p;
+	struct train_opts lo;
 	double t0 = progress_now(), vsum = 0;
 	int ng, rc = -1, outs = 0;
 
@@ -788,6 +824,12 @@ train_model(struct model *model, const struct featureset *train,
 	memset(res, 0, sizeof *res);
 	memset(&p, 0, sizeof p);
 	res->best_valid_mse = NAN;
+	if (o->lookahead_ms >= 0) {
+		lo = *o;
+		if (train_opts_bound(&lo, train->fps, err) != 0)
+			return -1;
+		o = &lo;
+	}
 	if (train_check(o, (int)train->audio.cols,
 	    featureset_speech_frames(train), err) != 0 ||
 	    check_sets(train, valid, o, err) != 0)
@@ -795,6 +837,7 @@ train_model(struct model *model, const struct featureset *train,
 	ng = plan(o, (int)train->audio.cols, g);
 	model->nnets = ng * o->committee;
 	model->smooth = o->smooth;
+	model->lookahead = o->lookahead;
 	featureset_frontend(train, &model->fe);
 	if (valid != NULL) {
 		struct frontend vfe;

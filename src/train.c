@@ -105,6 +105,8 @@ train_opts_default(struct train_opts *o)
 	o->min_grad = 1e-7;
 	o->seed = 1;
 	o->smooth = 3;
+	o->lookahead_ms = -1;
+	o->lookahead = -1;
 	o->mu = 1e-3;
 	o->mu_dec = 0.1;
 	o->mu_inc = 10;
@@ -170,13 +172,18 @@ train_opts_inputs_text(const struct train_opts *o, int d, char *buf,
 {
 	struct inputs in = { .raw = 1, .own_n = 1, .context = o->in[d].context,
 	    .step = o->in[d].step, .deltas = o->in[d].deltas,
-	    .center = o->in[d].center == TRAIN_CENTER_CMN ? o->rep_len : 0 };
+	    .center = o->in[d].center == TRAIN_CENTER_CMN ? o->rep_len : 0,
+	    .ahead = -1 };
 	size_t len;
 
 	inputs_text(&in, buf, size);
 	len = strlen(buf);
 	if (o->in[d].center == TRAIN_CENTER_BOTH && len < size)
 		snprintf(buf + len, size - len, " and +cmn");
+	len = strlen(buf);
+	if (o->lookahead_ms >= 0 && len < size)
+		snprintf(buf + len, size - len, " ahead %g ms",
+		    o->lookahead_ms);
 }
 
 /* --- one network ------------------------------------------------------ */

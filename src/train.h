@@ -104,6 +104,10 @@ struct train_opts {
 				 * and its noise: train_model sets it for
 				 * each network; 0 */
 	int smooth;		/* moving-average window of the track: 3 */
+	double lookahead_ms;	/* the most future a frame's inputs and
+				 * smoothing use, ms; -1 unbounded */
+	int lookahead;		/* the same in frames, as train_model
+				 * finds it from the set's frame rate; -1 */
 	/* LM */
 	double mu, mu_dec, mu_inc, mu_max;	/* 1e-3, 0.1, 10, 1e10 */
 	/* RPROP */
@@ -196,6 +200,11 @@ int train_net(struct mlp *m, const struct matrix *X, const struct matrix *Y,
  * and normal equations'. */
 int train_net_check(const struct train_opts *o, int nin, int nout,
     size_t frames, struct averr *err);
+
+/* o->lookahead from o->lookahead_ms at fps frames a second (to the
+ * nearest frame; -1 when unbounded), checked against the smoothing and
+ * the input centring. */
+int train_opts_bound(struct train_opts *o, double fps, struct averr *err);
 
 /* Check, before any work, that networks of nin audio dimensions can be
  * trained as o says on frames speech frames: the committee, the
