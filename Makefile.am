@@ -22,7 +22,7 @@ noinst_LIBRARIES = libavcore.a libavstore.a libavapp.a libavtui.a
 libavcore_a_CFLAGS = $(BASE_CFLAGS) $(MATIO_CFLAGS) $(ZLIB_CFLAGS) $(PNG_CFLAGS) \
 	$(JPEG_CFLAGS) $(NETTLE_CFLAGS) $(LAPACKE_CFLAGS) $(FFTW_CFLAGS) \
 	$(SNDFILE_CFLAGS) $(SOXR_CFLAGS) $(ESPEAK_CFLAGS) $(POCKETSPHINX_CFLAGS) \
-	$(SPHINXBASE_CFLAGS)
+	$(SPHINXBASE_CFLAGS) $(ALSA_CFLAGS)
 libavcore_a_SOURCES = \
 	src/error.c src/error.h src/fault.c src/fault.h \
 	src/matrix.c src/matrix.h \
@@ -310,3 +310,5 @@ libavcore_a_SOURCES += src/stream.c src/stream.h
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-stream
 endif
+libavcore_a_SOURCES += src/live.c src/live.h src/livein.c src/livein.h \
+	src/load-alsa.c

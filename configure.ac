@@ -71,6 +71,12 @@ AVANIM_SONAME([LIBLOAD_FFTW_SONAME], [fftw3], [libfftw3-dev])
 AVANIM_SONAME([LIBLOAD_SOXR_SONAME], [soxr], [libsoxr-dev])
 AVANIM_SONAME([LIBLOAD_POCKETSPHINX_SONAME], [pocketsphinx], [libpocketsphinx-dev])
 AVANIM_SONAME([LIBLOAD_SPHINXBASE_SONAME], [sphinxbase], [libsphinxbase-dev])
+# ALSA capture for avanim live (optional: without it --input alsa names
+# the package to install).
+PKG_CHECK_MODULES([ALSA], [alsa], [have_alsa=yes], [have_alsa=no])
+AS_IF([test "$have_alsa" = yes], [
+  AVANIM_SONAME([LIBLOAD_ALSA_SONAME], [asound], [libasound2-dev])
+  AC_DEFINE([HAVE_ALSA], [1], [ALSA's headers, for live capture])])
 AC_SEARCH_LIBS([pthread_create], [pthread], [],
   [AC_MSG_ERROR([POSIX threads are required (install libc6-dev)])])
 AC_SEARCH_LIBS([sqrt], [m])
@@ -163,4 +169,5 @@ AC_MSG_NOTICE([
     cmocka tests: $have_cmocka
     FANN (bench): $have_fann
     PocketSphinx: $PS_MODELDIR
+    ALSA (live):  $have_alsa
 ])

@@ -24,5 +24,8 @@ int libload_fftw(struct averr *err);
 int libload_soxr(struct averr *err);
 /* PocketSphinx and sphinxbase (the phonetic track). */
 int libload_pocketsphinx(struct averr *err);
+/* libasound, ALSA capture (live); without it the message names the
+ * Debian package to install. */
+int libload_alsa(struct averr *err);
 
 #endif

@@ -1,0 +1,447 @@
+/* livein.c: where live sound comes from. */
+#include "config.h"
+
+#include "livein.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#ifdef HAVE_ALSA
+#include <alsa/asoundlib.h>
+#endif
+
+#include "libload.h"
+#include "progress.h"
+
+/* Bytes a sample of f takes. */
+static size_t
+format_bytes(enum livein_format f)
+{
+	static const size_t bytes[] = { 1, 2, 3, 4, 4, 8 };
+
+	return bytes[f];
+}
+
+int
+livein_raw_parse(const char *text, struct livein_raw *out, struct averr *err)
+{
+	static const char *const names[] = { "u8", "s16", "s24", "s32", "f32",
+	    "f64" };
+	char fmt[16], extra;
+	double rate;
+	int ch;
+
+	if (sscanf(text, "%lf,%15[a-z0-9],%d%c", &rate, fmt, &ch,
+	    &extra) != 3)
+		return averr_set(err, "--raw '%s': RATE,FORMAT,CHANNELS "
+		    "expected, as 16000,s16,1", text);
+	if (!(rate >= AUDIO_MIN_RATE && rate <= AUDIO_MAX_RATE))
+		return averr_set(err, "--raw: a rate of %g Hz, expected %d to %d",
+		    rate, AUDIO_MIN_RATE, AUDIO_MAX_RATE);
+	if (ch < 1 || ch > 64)
+		return averr_set(err, "--raw: %d channels, expected 1 to 64",
+		    ch);
+	{
+		size_t n = strlen(fmt);
+
+		/* s16le and the like: little-endian is what there is */
+		if (n > 2 && strcmp(fmt + n - 2, "le") == 0)
+			fmt[n - 2] = '\0';
+	}
+	for (size_t k = 0; k < sizeof names / sizeof names[0]; k++)
+		if (strcmp(fmt, names[k]) == 0) {
+			out->rate = rate;
+			out->format = (enum livein_format)k;
+			out->channels = ch;
+			return 0;
+		}
+	return averr_set(err, "--raw: format '%s' is u8, s16, s24, s32, f32 "
+	    "or f64", fmt);
+}
+
+/* Read exactly n bytes (a header's), across short reads and signals;
+ * 1 at the end before any byte, -1 on an error or a cut. */
+static int
+read_exact(int fd, void *buf, size_t n, const char *name, struct averr *err)
+{
+	size_t got = 0;
+
+	while (got < n) {
+		ssize_t r = read(fd, (char *)buf + got, n - got);
+
+		if (r < 0 && errno == EINTR)
+			return averr_set(err, "%s: interrupted before the "
+			    "header", name);
+		if (r < 0)
+			return averr_set(err, "%s: cannot read: %s", name,
+			    strerror(errno));
+		if (r == 0)
+			return got == 0 ? 1 : averr_set(err, "%s: the stream "
+			    "ends inside its WAV header", name);
+		got += (size_t)r;
+	}
+	return 0;
+}
+
+static uint32_t
+le32(const unsigned char *p)
+{
+	return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 |
+	    (uint32_t)p[3] << 24;
+}
+
+static unsigned
+le16(const unsigned char *p)
+{
+	return (unsigned)p[0] | (unsigned)p[1] << 8;
+}
+
+/* The "fmt " chunk of size bytes in c, into f. */
+static int
+wav_format(const unsigned char *c, uint32_t size, const char *name,
+    struct livein_raw *f, struct averr *err)
+{
+	unsigned tag, bits;
+
+	if (size < 16)
+		return averr_set(err, "%s: a WAV format chunk of %u bytes",
+		    name, (unsigned)size);
+	tag = le16(c);
+	f->channels = (int)le16(c + 2);
+	f->rate = le32(c + 4);
+	bits = le16(c + 14);
+	if (tag == 0xFFFE && size >= 26)
+		tag = le16(c + 24);	/* WAVE_FORMAT_EXTENSIBLE's sub-format */
+	if (f->channels < 1 || f->channels > 64)
+		return averr_set(err, "%s: %d channels, expected 1 to 64", name,
+		    f->channels);
+	if (!(f->rate >= AUDIO_MIN_RATE && f->rate <= AUDIO_MAX_RATE))
+		return averr_set(err, "%s: sample rate %g Hz, expected %d to %d",
+		    name, f->rate, AUDIO_MIN_RATE, AUDIO_MAX_RATE);
+	if (tag == 1 && (bits == 8 || bits == 16 || bits == 24 || bits == 32))
+		f->format = bits == 8 ? LIVEIN_U8 : bits == 16 ? LIVEIN_S16 :
+		    bits == 24 ? LIVEIN_S24 : LIVEIN_S32;
+	else if (tag == 3 && (bits == 32 || bits == 64))
+		f->format = bits == 32 ? LIVEIN_F32 : LIVEIN_F64;
+	else
+		return averr_set(err, "%s: WAV format %u of %u bits: live reads "
+		    "PCM of 8 to 32 bits and float", name, tag, bits);
+	return 0;
+}
+
+/* Read the WAV header from in->fd up to the first byte of the data. */
+static int
+wav_header(struct livein *in, struct averr *err)
+{
+	unsigned char h[12], c[8], body[64];
+	int have_fmt = 0, r;
+
+	if ((r = read_exact(in->fd, h, 12, in->name, err)) != 0)
+		return r > 0 ? averr_set(err, "%s: no samples", in->name) : -1;
+	if (memcmp(h, "RIFF", 4) != 0 || memcmp(h + 8, "WAVE", 4) != 0)
+		return averr_set(err, "%s: not a WAV stream (for raw PCM give "
+		    "--raw RATE,FORMAT,CHANNELS)", in->name);
+	for (;;) {
+		uint32_t size;
+
+		if ((r = read_exact(in->fd, c, 8, in->name, err)) != 0)
+			return r > 0 ? averr_set(err, "%s: no data chunk",
+			    in->name) : -1;
+		size = le32(c + 4);
+		if (memcmp(c, "data", 4) == 0) {
+			if (!have_fmt)
+				return averr_set(err, "%s: data before the WAV "
+				    "format", in->name);
+			return 0;
+		}
+		if (memcmp(c, "fmt ", 4) == 0) {
+			if (size > sizeof body)
+				return averr_set(err, "%s: a WAV format chunk "
+				    "of %u bytes", in->name, (unsigned)size);
+			if (read_exact(in->fd, body, size + (size & 1), in->name,
+			    err) != 0)
+				return -1;
+			if (wav_format(body, size, in->name, &in->fmt, err) != 0)
+				return -1;
+			have_fmt = 1;
+			continue;
+		}
+		/* any other chunk is skipped, a byte at a time in blocks */
+		for (uint64_t left = (uint64_t)size + (size & 1); left > 0;) {
+			size_t n = left > sizeof body ? sizeof body :
+			    (size_t)left;
+
+			if (read_exact(in->fd, body, n, in->name, err) != 0)
+				return -1;
+			left -= n;
+		}
+	}
+}
+
+int
+livein_open_fd(struct livein *in, int fd, const char *name,
+    const struct livein_raw *raw, struct averr *err)
+{
+	memset(in, 0, sizeof *in);
+	in->kind = LIVEIN_FD;
+	in->fd = fd;
+	in->name = name;
+	if (raw != NULL)
+		in->fmt = *raw;
+	else if (wav_header(in, err) != 0)
+		return -1;
+	in->rate = in->fmt.rate;
+	return 0;
+}
+
+int
+livein_open_paced(struct livein *in, const char *path, struct averr *err)
+{
+	memset(in, 0, sizeof *in);
+	in->kind = LIVEIN_PACED;
+	in->name = path;
+	if (audio_load(path, &in->sig, err) != 0)
+		return -1;
+	in->rate = in->sig.rate;
+	in->start = progress_now();
+	return 0;
+}
+
+/* One sample of f at p, in [-1, 1]. */
+static double
+sample_at(const unsigned char *p, enum livein_format f)
+{
+	switch (f) {
+	case LIVEIN_U8:
+		return ((double)p[0] - 128) / 128;
+	case LIVEIN_S16:
+		return (double)(int16_t)le16(p) / 32768;
+	case LIVEIN_S24: {
+		uint32_t v = (uint32_t)p[0] | (uint32_t)p[1] << 8 |
+		    (uint32_t)p[2] << 16;
+
+		if (v & 0x800000u)
+			v |= 0xFF000000u;
+		return (double)(int32_t)v / 8388608;
+	}
+	case LIVEIN_S32:
+		return (double)(int32_t)le32(p) / 2147483648.0;
+	case LIVEIN_F32: {
+		uint32_t v = le32(p);
+		float x;
+
+		memcpy(&x, &v, sizeof x);
+		return x;
+	}
+	default: {
+		uint64_t v = (uint64_t)le32(p) | (uint64_t)le32(p + 4) << 32;
+		double x;
+
+		memcpy(&x, &v, sizeof x);
+		return x;
+	}
+	}
+}
+
+/* Samples from the descriptor: whole sample frames, the rest kept. */
+static int
+read_fd(struct livein *in, double *x, size_t max, size_t *n,
+    struct averr *err)
+{
+	size_t bs = format_bytes(in->fmt.format), fb = bs *
+	    (size_t)in->fmt.channels, frames;
+	unsigned char buf[LIVEIN_CHUNK * 8 * 4];
+	size_t want = max < LIVEIN_CHUNK ? max : LIVEIN_CHUNK, have;
+	ssize_t r;
+
+	if (want * fb > sizeof buf)
+		want = sizeof buf / fb;
+	memcpy(buf, in->carry, in->carry_n);
+	r = read(in->fd, buf + in->carry_n, want * fb - in->carry_n);
+	if (r < 0 && errno == EINTR)
+		return LIVEIN_AGAIN;
+	if (r < 0)
+		return averr_set(err, "%s: cannot read: %s", in->name,
+		    strerror(errno));
+	if (r == 0)
+		return LIVEIN_END;
+	have = in->carry_n + (size_t)r;
+	frames = have / fb;
+	for (size_t i = 0; i < frames; i++) {
+		double sum = 0;
+
+		for (int c = 0; c < in->fmt.channels; c++)
+			sum += sample_at(buf + i * fb + (size_t)c * bs,
+			    in->fmt.format);
+		sum /= in->fmt.channels;
+		if (!isfinite(sum))
+			return averr_set(err, "%s: a sample is not finite",
+			    in->name);
+		x[i] = sum;
+	}
+	in->carry_n = have - frames * fb;
+	memcpy(in->carry, buf + frames * fb, in->carry_n);
+	*n = frames;
+	return frames > 0 ? LIVEIN_DATA : LIVEIN_AGAIN;
+}
+
+double
+livein_due(const struct livein *in)
+{
+	size_t chunk = (size_t)(in->rate / 100);
+
+	if (in->kind != LIVEIN_PACED)
+		return 0;
+	if (chunk < 1)
+		chunk = 1;
+	return in->start + (double)(in->pos + chunk) / in->rate;
+}
+
+/* A paced file: the next 10 ms once their last sample is due. */
+static int
+read_paced(struct livein *in, double *x, size_t max, size_t *n)
+{
+	size_t chunk = (size_t)(in->rate / 100), left = in->sig.n - in->pos;
+	double due = livein_due(in), now = progress_now();
+
+	if (left == 0)
+		return LIVEIN_END;
+	if (due > now) {
+		struct timespec ts;
+		double d = due - now;
+
+		ts.tv_sec = (time_t)d;
+		ts.tv_nsec = (long)((d - (double)ts.tv_sec) * 1e9);
+		if (nanosleep(&ts, NULL) != 0)
+			return LIVEIN_AGAIN;
+	}
+	if (chunk < 1)
+		chunk = 1;
+	if (chunk > max)
+		chunk = max;
+	if (chunk > left)
+		chunk = left;
+	memcpy(x, in->sig.x + in->pos, chunk * sizeof *x);
+	in->pos += chunk;
+	*n = chunk;
+	return LIVEIN_DATA;
+}
+
+#ifdef HAVE_ALSA
+int
+livein_open_alsa(struct livein *in, const char *device, double rate,
+    struct averr *err)
+{
+	snd_pcm_t *pcm;
+	int e;
+
+	memset(in, 0, sizeof *in);
+	in->kind = LIVEIN_ALSA;
+	in->name = device != NULL ? device : "default";
+	in->rate = rate;
+	if (libload_alsa(err) != 0)
+		return -1;
+	if ((e = snd_pcm_open(&pcm, in->name, SND_PCM_STREAM_CAPTURE, 0)) < 0)
+		return averr_set(err, "alsa:%s: cannot open it for capture: %s",
+		    in->name, snd_strerror(e));
+	/* 30 ms of buffer: a period of about 10 ms reaches us at a time */
+	if ((e = snd_pcm_set_params(pcm, SND_PCM_FORMAT_S16_LE,
+	    SND_PCM_ACCESS_RW_INTERLEAVED, 1, (unsigned)rate, 1, 30000)) < 0) {
+		snd_pcm_close(pcm);
+		return averr_set(err, "alsa:%s: cannot capture mono 16-bit at "
+		    "%g Hz: %s", in->name, rate, snd_strerror(e));
+	}
+	in->pcm_buf = malloc(LIVEIN_CHUNK * sizeof *in->pcm_buf);
+	if (in->pcm_buf == NULL) {
+		snd_pcm_close(pcm);
+		return averr_set(err, "out of memory");
+	}
+	in->pcm = pcm;
+	return 0;
+}
+
+static int
+read_alsa(struct livein *in, double *x, size_t max, size_t *n,
+    struct averr *err)
+{
+	size_t want = (size_t)(in->rate / 100);
+	snd_pcm_sframes_t r;
+
+	if (want > max)
+		want = max;
+	if (want > LIVEIN_CHUNK)
+		want = LIVEIN_CHUNK;
+	r = snd_pcm_readi(in->pcm, in->pcm_buf, (snd_pcm_uframes_t)want);
+	if (r == -EINTR)
+		return LIVEIN_AGAIN;
+	if (r < 0) {
+		/* an overrun: the samples lost are lost, capture goes on */
+		int e = snd_pcm_recover(in->pcm, (int)r, 1);
+
+		if (e < 0)
+			return averr_set(err, "alsa:%s: %s", in->name,
+			    snd_strerror(e));
+		return LIVEIN_AGAIN;
+	}
+	if (r == 0)
+		return LIVEIN_AGAIN;
+	for (snd_pcm_sframes_t i = 0; i < r; i++)
+		x[i] = (double)in->pcm_buf[i] / 32768;
+	*n = (size_t)r;
+	return LIVEIN_DATA;
+}
+#else
+int
+livein_open_alsa(struct livein *in, const char *device, double rate,
+    struct averr *err)
+{
+	memset(in, 0, sizeof *in);
+	(void)device;
+	(void)rate;
+	return libload_alsa(err);
+}
+
+static int
+read_alsa(struct livein *in, double *x, size_t max, size_t *n,
+    struct averr *err)
+{
+	(void)in;
+	(void)x;
+	(void)max;
+	(void)n;
+	return averr_set(err, "no ALSA");
+}
+#endif
+
+int
+livein_read(struct livein *in, double *x, size_t max, size_t *n,
+    struct averr *err)
+{
+	*n = 0;
+	switch (in->kind) {
+	case LIVEIN_FD:
+		return read_fd(in, x, max, n, err);
+	case LIVEIN_PACED:
+		return read_paced(in, x, max, n);
+	default:
+		return read_alsa(in, x, max, n, err);
+	}
+}
+
+void
+livein_close(struct livein *in)
+{
+#ifdef HAVE_ALSA
+	if (in->pcm != NULL)
+		snd_pcm_close(in->pcm);
+#endif
+	free(in->pcm_buf);
+	audio_signal_free(&in->sig);
+	memset(in, 0, sizeof *in);
+}

@@ -1,0 +1,91 @@
+/* livein.h: where live sound comes from: a stream on a file descriptor
+ * (WAV or raw PCM), a sound file fed at its own pace, or ALSA capture. */
+#ifndef AVANIM_LIVEIN_H
+#define AVANIM_LIVEIN_H
+
+#include <stddef.h>
+
+#include "audio.h"
+#include "error.h"
+
+/* How raw PCM samples are laid out: little-endian, interleaved. */
+enum livein_format {
+	LIVEIN_U8, LIVEIN_S16, LIVEIN_S24, LIVEIN_S32, LIVEIN_F32, LIVEIN_F64
+};
+
+/* What a stream without a header is (--raw RATE,FORMAT,CHANNELS). */
+struct livein_raw {
+	double rate;
+	enum livein_format format;
+	int channels;
+};
+
+/* Parse "RATE,FORMAT,CHANNELS" (FORMAT u8, s16, s24, s32, f32 or f64,
+ * little-endian: s16le and the like also do); -1 saying why. */
+int livein_raw_parse(const char *text, struct livein_raw *out,
+    struct averr *err);
+
+enum livein_kind { LIVEIN_FD, LIVEIN_PACED, LIVEIN_ALSA };
+
+/* An open source of sound: its rate, and what is left of a sample frame
+ * read in part. */
+struct livein {
+	enum livein_kind kind;
+	double rate;		/* Hz */
+	const char *name;	/* for messages (borrowed) */
+	/* LIVEIN_FD */
+	int fd;
+	struct livein_raw fmt;
+	unsigned char carry[8 * 64];
+	size_t carry_n;
+	/* LIVEIN_PACED */
+	struct audio_signal sig;
+	size_t pos;
+	double start;		/* progress_now() of sample 0 */
+	/* LIVEIN_ALSA */
+	void *pcm;
+	short *pcm_buf;
+};
+
+/* Samples a read gives at most, and what a paced file or the sound card
+ * gives at a time: 10 ms at 48 kHz. */
+#define LIVEIN_CHUNK 480
+
+/* Read a stream from fd: a WAV header first (PCM 8 to 32 bits or float,
+ * the data's size not needed: a stream goes on until its end) unless raw
+ * says what it is. Blocks until the header has come. */
+int livein_open_fd(struct livein *in, int fd, const char *name,
+    const struct livein_raw *raw, struct averr *err);
+
+/* A sound file (anything libsndfile reads), to be given out at the pace
+ * it would be spoken, from now. */
+int livein_open_paced(struct livein *in, const char *path,
+    struct averr *err);
+
+/* ALSA capture from device ("default" when NULL), mono 16-bit at rate
+ * Hz; the message names the device when it cannot be opened. */
+int livein_open_alsa(struct livein *in, const char *device, double rate,
+    struct averr *err);
+
+/* What livein_read did. */
+enum {
+	LIVEIN_ERROR = -1,
+	LIVEIN_DATA = 0,	/* *n samples (n >= 1) */
+	LIVEIN_END = 1,		/* the stream ended */
+	LIVEIN_AGAIN = 2	/* nothing yet (a signal came): ask again */
+};
+
+/* The next samples, mono (the channels' mean), at most max (max >=
+ * LIVEIN_CHUNK); blocks until some come (a paced file until their time),
+ * or a signal. */
+int livein_read(struct livein *in, double *x, size_t max, size_t *n,
+    struct averr *err);
+
+/* For a paced file: the time (progress_now()) the next samples are due;
+ * 0 for the other kinds. */
+double livein_due(const struct livein *in);
+
+/* Close what in opened (not a descriptor it was given). */
+void livein_close(struct livein *in);
+
+#endif
