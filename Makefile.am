@@ -310,5 +310,9 @@ libavcore_a_SOURCES += src/stream.c src/stream.h
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-stream
 endif
-libavcore_a_SOURCES += src/live.c src/live.h src/livein.c src/livein.h \
+libavcore_a_SOURCES += src/livetrack.c src/livetrack.h src/livein.c src/livein.h \
 	src/load-alsa.c
+libavcore_a_SOURCES += src/termview.c src/termview.h
+libavapp_a_SOURCES += app/live.c app/live.h
+avanim_SOURCES += cli/cmd-live.c
+dist_man_MANS += man/avanim-live.1

@@ -33,6 +33,7 @@ extern const struct cmd_entry cmd_demo_entry;
 extern const struct cmd_entry cmd_tui_entry;
 extern const struct cmd_entry cmd_render_entry;
 extern const struct cmd_entry cmd_animate_entry;
+extern const struct cmd_entry cmd_live_entry;
 
 const struct cmd_entry *const cmd_table[] = {
 	&cmd_init_entry,
@@ -56,6 +57,7 @@ const struct cmd_entry *const cmd_table[] = {
 	&cmd_tui_entry,
 	&cmd_render_entry,
 	&cmd_animate_entry,
+	&cmd_live_entry,
 	NULL
 };
 

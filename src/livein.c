@@ -5,6 +5,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <poll.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -172,7 +173,7 @@ wav_header(struct livein *in, struct averr *err)
 			have_fmt = 1;
 			continue;
 		}
-		/* any other chunk is skipped, a byte at a time in blocks */
+		/* any other chunk is skipped */
 		for (uint64_t left = (uint64_t)size + (size & 1); left > 0;) {
 			size_t n = left > sizeof body ? sizeof body :
 			    (size_t)left;
@@ -260,8 +261,14 @@ read_fd(struct livein *in, double *x, size_t max, size_t *n,
 	size_t want = max < LIVEIN_CHUNK ? max : LIVEIN_CHUNK, have;
 	ssize_t r;
 
+	struct pollfd pfd = { in->fd, POLLIN, 0 };
+
 	if (want * fb > sizeof buf)
 		want = sizeof buf / fb;
+	/* a signal handler with SA_RESTART would restart a read: poll,
+	 * which never is, lets a stop be seen within 100 ms */
+	if (poll(&pfd, 1, 100) <= 0)
+		return LIVEIN_AGAIN;
 	memcpy(buf, in->carry, in->carry_n);
 	r = read(in->fd, buf + in->carry_n, want * fb - in->carry_n);
 	if (r < 0 && errno == EINTR)

@@ -1,7 +1,7 @@
-/* live.h: the visual track of a stream of feature rows, frame by frame,
+/* livetrack.h: the visual track of a stream of feature rows, frame by frame,
  * as predict_track gives it for the whole set. */
-#ifndef AVANIM_LIVE_H
-#define AVANIM_LIVE_H
+#ifndef AVANIM_LIVETRACK_H
+#define AVANIM_LIVETRACK_H
 
 #include <stddef.h>
 

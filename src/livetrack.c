@@ -1,7 +1,7 @@
-/* live.c: the visual track of a stream of feature rows, frame by frame. */
+/* livetrack.c: the visual track of a stream of feature rows, frame by frame. */
 #include "config.h"
 
-#include "live.h"
+#include "livetrack.h"
 
 #include <math.h>
 #include <stdlib.h>

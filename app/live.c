@@ -1,0 +1,872 @@
+/* live.c: a run's mouth from sound as it comes. */
+#include "config.h"
+
+#include "live.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <poll.h>
+#include <signal.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/ioctl.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include "audio.h"
+#include "cues.h"
+#include "face.h"
+#include "featureset.h"
+#include "frame.h"
+#include "fileio.h"
+#include "livetrack.h"
+#include "model.h"
+#include "mouth.h"
+#include "progress.h"
+#include "rig.h"
+#include "run.h"
+#include "store.h"
+#include "store-face.h"
+#include "store-set.h"
+#include "stream.h"
+#include "termview.h"
+#include "vec.h"
+#include "y4m.h"
+
+/* Latency histogram: bins of 0.1 ms up to 2 s (the rest in the last). */
+#define LAT_BINS 20000
+
+/* The store is written at most this often during a take, s. */
+#define RECORD_EVERY 1.0
+
+/* Bytes waiting for standard output: one frame at most. A frame that
+ * comes while the last is still waiting is dropped, so a slow reader
+ * costs frames, never memory. */
+struct outq {
+	int fd;
+	char *buf;
+	size_t len, off, cap;
+	int nonblock, old_flags;
+};
+
+/* A take being kept in the store. */
+struct recorder {
+	struct store *st;
+	const char *name;
+	double rate;		/* of the samples */
+	double *x;		/* every sample so far */
+	size_t n, cap;
+	double *rows, *energy, *track;
+	size_t frames, rows_cap, energy_cap, track_cap;
+	size_t rows_n;
+	double last;		/* progress_now() of the last write */
+	size_t stored;		/* frames in the store */
+};
+
+/* Everything a take holds. */
+struct take {
+	const struct live_opts *o;
+	struct store *st;
+	struct model model;
+	struct audio_opts ao;
+	struct livein in;
+	int in_open;
+	struct stream_fe fe;
+	int fe_open;
+	struct live_track lt;
+	int lt_open;
+	struct outq q;
+	/* drawing: Y4M and the terminal */
+	struct face face;
+	struct rig rig;
+	struct frame_maker fm;
+	int fm_open;
+	struct y4m_writer y4m;
+	FILE *y4m_fp;
+	char *y4m_mem;
+	size_t y4m_cap;
+	char *term;
+	int cols, rows;
+	int tty;		/* /dev/tty for keys, or -1 */
+	struct termios tty_old;
+	int tty_raw;
+	/* measures */
+	size_t *lat;
+	double lookahead_ms;
+	double fps;
+	double *row;
+	struct recorder rec;
+	int recording;
+	size_t samples;
+	size_t frames;
+	char cue;
+	double level;
+};
+
+/* --- standard output ------------------------------------------------- */
+
+/* Write what waits; 0 (all or some written), 1 the reader is gone
+ * (EPIPE), -1 an error. */
+static int
+outq_flush(struct outq *q, struct averr *err)
+{
+	while (q->off < q->len) {
+		ssize_t w = write(q->fd, q->buf + q->off, q->len - q->off);
+
+		if (w < 0 && (errno == EAGAIN || errno == EWOULDBLOCK))
+			return 0;
+		if (w < 0 && errno == EINTR)
+			continue;
+		if (w < 0 && errno == EPIPE)
+			return 1;
+		if (w < 0)
+			return averr_set(err, "standard output: %s",
+			    strerror(errno));
+		q->off += (size_t)w;
+	}
+	q->off = q->len = 0;
+	return 0;
+}
+
+/* Queue one frame's bytes unless the last still waits (then *dropped
+ * grows); 0, 1 for EPIPE, -1. */
+static int
+outq_put(struct outq *q, const char *b, size_t n, size_t *dropped,
+    struct averr *err)
+{
+	int r;
+
+	if (q->off < q->len && (r = outq_flush(q, err)) != 0)
+		return r;
+	if (q->off < q->len) {
+		(*dropped)++;
+		return 0;
+	}
+	if (VEC_GROW(q->buf, n, q->cap) != 0)
+		return averr_set(err, "out of memory");
+	memcpy(q->buf, b, n);
+	q->len = n;
+	q->off = 0;
+	return outq_flush(q, err);
+}
+
+/* Wait until everything queued is written (or stop says so). */
+static int
+outq_drain(struct outq *q, int (*stopped)(void), struct averr *err)
+{
+	while (q->off < q->len) {
+		struct pollfd p = { q->fd, POLLOUT, 0 };
+		int r;
+
+		if (stopped != NULL && stopped())
+			return 0;
+		if (poll(&p, 1, 100) < 0 && errno != EINTR)
+			return averr_set(err, "standard output: %s",
+			    strerror(errno));
+		if ((r = outq_flush(q, err)) != 0)
+			return r;
+	}
+	return 0;
+}
+
+/* --- the terminal ----------------------------------------------------- */
+
+static void
+term_size(struct take *t)
+{
+	struct winsize ws;
+
+	t->cols = 80;
+	t->rows = 24;
+	if (ioctl(STDOUT_FILENO, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 0 &&
+	    ws.ws_row > 0) {
+		t->cols = ws.ws_col;
+		t->rows = ws.ws_row;
+	}
+}
+
+/* Keys from /dev/tty, without echo or waiting for a line. */
+static void
+term_keys_begin(struct take *t)
+{
+	struct termios raw;
+
+	t->tty = open("/dev/tty", O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+	if (t->tty < 0 || tcgetattr(t->tty, &t->tty_old) != 0)
+		return;
+	raw = t->tty_old;
+	raw.c_lflag &= ~(tcflag_t)(ICANON | ECHO);
+	raw.c_cc[VMIN] = 0;
+	raw.c_cc[VTIME] = 0;
+	if (tcsetattr(t->tty, TCSANOW, &raw) == 0)
+		t->tty_raw = 1;
+}
+
+static void
+term_keys_end(struct take *t)
+{
+	if (t->tty_raw)
+		tcsetattr(t->tty, TCSANOW, &t->tty_old);
+	if (t->tty >= 0)
+		close(t->tty);
+	t->tty = -1;
+	t->tty_raw = 0;
+}
+
+/* Whether q was pressed. */
+static int
+term_quit(struct take *t)
+{
+	char c;
+
+	while (t->tty >= 0 && read(t->tty, &c, 1) == 1)
+		if (c == 'q' || c == 'Q')
+			return 1;
+	return 0;
+}
+
+/* --- the take in the store ------------------------------------------- */
+
+/* 16-bit mono WAV bytes of x (n samples at rate Hz), malloc'd. */
+static unsigned char *
+wav_bytes(const double *x, size_t n, double rate, size_t *size)
+{
+	size_t bytes = 44 + 2 * n;
+	unsigned char *b = malloc(bytes), *p;
+	uint32_t r = (uint32_t)rate;
+
+	if (b == NULL)
+		return NULL;
+#define PUT32(at, v) do { uint32_t v_ = (v); (at)[0] = (unsigned char)v_; \
+	(at)[1] = (unsigned char)(v_ >> 8); (at)[2] = (unsigned char)(v_ >> 16); \
+	(at)[3] = (unsigned char)(v_ >> 24); } while (0)
+#define PUT16(at, v) do { unsigned v_ = (v); (at)[0] = (unsigned char)v_; \
+	(at)[1] = (unsigned char)(v_ >> 8); } while (0)
+	memcpy(b, "RIFF", 4);
+	PUT32(b + 4, (uint32_t)(bytes - 8));
+	memcpy(b + 8, "WAVEfmt ", 8);
+	PUT32(b + 16, 16);
+	PUT16(b + 20, 1);
+	PUT16(b + 22, 1);
+	PUT32(b + 24, r);
+	PUT32(b + 28, r * 2);
+	PUT16(b + 32, 2);
+	PUT16(b + 34, 16);
+	memcpy(b + 36, "data", 4);
+	PUT32(b + 40, (uint32_t)(2 * n));
+	p = b + 44;
+	for (size_t i = 0; i < n; i++) {
+		double v = x[i] * 32767;
+		long s = lround(v > 32767 ? 32767 : v < -32768 ? -32768 : v);
+
+		PUT16(p + 2 * i, (unsigned)(s & 0xFFFF));
+	}
+#undef PUT32
+#undef PUT16
+	*size = bytes;
+	return b;
+}
+
+/* Keep the take as far as it has come: its frames with their rows,
+ * energies and track, and the sound of those frames, in one
+ * transaction. */
+static int
+record_store(struct take *t, struct averr *err)
+{
+	struct recorder *r = &t->rec;
+	struct featureset fs;
+	struct set_sound snd;
+	size_t dims = (size_t)model_inputs(&t->model), n, frames = r->frames;
+	char prov[512];
+	int rc = -1;
+
+	if (frames == 0 || frames == r->stored)
+		return 0;
+	featureset_init(&fs);
+	memset(&snd, 0, sizeof snd);
+	/* the sound of whole frames only, so that it makes as many */
+	n = (size_t)llround((double)frames * r->rate / t->fps);
+	if (n > r->n)
+		n = r->n;
+	if (audio_frame_count(n, r->rate, t->fps) != frames)
+		frames = audio_frame_count(n, r->rate, t->fps);
+	if (frames == 0 || frames > r->frames)
+		return 0;
+	fs.name = (char *)r->name;
+	fs.fps = t->fps;
+	fs.fe = t->model.fe;
+	fs.audio.rows = frames;
+	fs.audio.cols = dims;
+	fs.audio.data = r->rows;
+	fs.energy.rows = frames;
+	fs.energy.cols = 1;
+	fs.energy.data = r->energy;
+	fs.visual.rows = frames;
+	fs.visual.cols = 3;
+	fs.visual.data = r->track;
+	snprintf(prov, sizeof prov, "live take: %s at %g Hz; visual track "
+	    "predicted live by run %s", t->in.name, r->rate, t->o->run);
+	fs.provenance = prov;
+	fs.source = (char *)t->in.name;
+	snd.name = (char *)"live.wav";
+	snd.frames = (int64_t)frames;
+	snd.data = wav_bytes(r->x, n, r->rate, &snd.size);
+	if (snd.data == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	sha256_hex(snd.data, snd.size, snd.sha256);
+	memcpy(fs.sha256, snd.sha256, sizeof fs.sha256);
+	if (featureset_segment_default(&fs, err) != 0 ||
+	    featureset_validate(&fs, r->name, err) != 0)
+		goto out;
+	if (store_begin(r->st, err) != 0)
+		goto out;
+	if (store_set_put(r->st, &fs, 1, err) != 0 ||
+	    store_set_put_sounds(r->st, fs.id, &snd, 1, err) != 0) {
+		store_rollback(r->st);
+		goto out;
+	}
+	if (store_commit(r->st, err) != 0)
+		goto out;
+	r->stored = frames;
+	rc = 0;
+out:
+	free(snd.data);
+	free(fs.segs);
+	return rc;
+}
+
+/* Keep the samples x (n) of the take. */
+static int
+record_samples(struct recorder *r, const double *x, size_t n,
+    struct averr *err)
+{
+	if (VEC_GROW(r->x, r->n + n, r->cap) != 0)
+		return averr_set(err, "out of memory for the take");
+	memcpy(r->x + r->n, x, n * sizeof *x);
+	r->n += n;
+	return 0;
+}
+
+/* Keep frame f: its row, energy and track. */
+static int
+record_frame(struct take *t, const double *row, double energy,
+    const double p[3], struct averr *err)
+{
+	struct recorder *r = &t->rec;
+	size_t dims = (size_t)model_inputs(&t->model);
+
+	if (VEC_GROW(r->rows, (r->frames + 1) * dims, r->rows_cap) != 0 ||
+	    VEC_GROW(r->energy, r->frames + 1, r->energy_cap) != 0 ||
+	    VEC_GROW(r->track, (r->frames + 1) * 3, r->track_cap) != 0)
+		return averr_set(err, "out of memory for the take");
+	memcpy(r->rows + r->frames * dims, row, dims * sizeof *row);
+	r->energy[r->frames] = energy;
+	memcpy(r->track + r->frames * 3, p, 3 * sizeof *p);
+	r->frames++;
+	if (progress_now() - r->last >= RECORD_EVERY) {
+		r->last = progress_now();
+		return record_store(t, err);
+	}
+	return 0;
+}
+
+static void
+record_free(struct recorder *r)
+{
+	free(r->x);
+	free(r->rows);
+	free(r->energy);
+	free(r->track);
+}
+
+/* --- frames out ------------------------------------------------------- */
+
+/* The rows the stream made, kept until their frames come out: the track
+ * gives frame t after row t + wait, so the rows wait in a ring. */
+struct rowring {
+	double *rows, *energy;
+	size_t n, dims;
+};
+
+/* The face drawn for Y4M and the terminal. */
+static int
+load_face(struct take *t, struct averr *err)
+{
+	struct frame_opts fo;
+
+	face_init(&t->face);
+	if (t->o->face != NULL) {
+		if (store_face_get(t->st, t->o->face, &t->face, err) != 0)
+			return -1;
+	} else {
+		if (mouth_draw(&t->face.image, err) != 0 ||
+		    mouth_mesh(&t->face.mesh, err) != 0)
+			return -1;
+		t->face.name = strdup("demo-mouth (drawn)");
+		t->face.rig = strdup("ece417");
+		if (t->face.name == NULL || t->face.rig == NULL)
+			return averr_set(err, "out of memory");
+	}
+	if (face_rig(&t->face, "face", &t->rig, err) != 0)
+		return -1;
+	memset(&fo, 0, sizeof fo);
+	fo.outside = WARP_OUTSIDE_SOURCE;
+	fo.interior = frame_default_interior(&t->rig);
+	if (frame_init(&t->fm, &t->face.image, &t->face.mesh, &t->rig, &fo,
+	    "face", err) != 0)
+		return -1;
+	t->fm_open = 1;
+	return 0;
+}
+
+/* Write frame f (track p, energy e) as the output says; latency in ms.
+ * 0, 1 for EPIPE, -1. */
+static int
+emit(struct take *t, size_t f, const double p[3], double e, double latency,
+    struct live_result *res, struct averr *err)
+{
+	char line[320];
+	const struct image *img;
+	size_t n;
+
+	t->cue = cues_shape(p, 1.0);
+	t->level = e;
+	if (t->o->out == LIVE_OUT_JSON) {
+		n = (size_t)snprintf(line, sizeof line, "{\"frame\": %zu, "
+		    "\"time\": %.6f, \"w\": %.9g, \"h1\": %.9g, \"h2\": %.9g, "
+		    "\"cue\": \"%c\", \"latency_ms\": %.3f}\n", f,
+		    (double)f / t->fps, p[0], p[1], p[2], t->cue, latency);
+		return outq_put(&t->q, line, n, &res->dropped, err);
+	}
+	if (t->o->out == LIVE_OUT_NONE)
+		return 0;
+	if (t->q.off < t->q.len) {
+		/* a frame still waits: drop this one before drawing it */
+		int r = outq_flush(&t->q, err);
+
+		if (r != 0)
+			return r;
+		if (t->q.off < t->q.len) {
+			res->dropped++;
+			return 0;
+		}
+	}
+	img = frame_make(&t->fm, p);
+	if (t->o->out == LIVE_OUT_Y4M) {
+		long at;
+
+		rewind(t->y4m_fp);
+		if (y4m_write_frame(&t->y4m, img, err) != 0)
+			return -1;
+		fflush(t->y4m_fp);
+		at = ftell(t->y4m_fp);
+		return outq_put(&t->q, t->y4m_mem, (size_t)at, &res->dropped,
+		    err);
+	} else {
+		struct termview_status st = { (double)f / t->fps, e, t->cue,
+		    latency, res->dropped, t->in.name };
+
+		n = termview_draw(img, t->cols, t->rows, &st, t->term);
+		return outq_put(&t->q, t->term, n, &res->dropped, err);
+	}
+}
+
+/* Open the output: the Y4M header, the terminal's screen. */
+static int
+open_output(struct take *t, struct averr *err)
+{
+	int w, h;
+
+	t->q.fd = STDOUT_FILENO;
+	if (t->o->out == LIVE_OUT_JSON || t->o->out == LIVE_OUT_NONE)
+		goto nonblock;
+	if (load_face(t, err) != 0)
+		return -1;
+	w = t->fm.scaled ? t->fm.out.width : t->face.image.width;
+	h = t->fm.scaled ? t->fm.out.height : t->face.image.height;
+	if (t->o->out == LIVE_OUT_Y4M) {
+		/* a frame's bytes: Y, Cb and Cr, with its header line */
+		t->y4m_cap = (size_t)w * (size_t)h * 3 + 4096;
+		t->y4m_mem = malloc(t->y4m_cap);
+		if (t->y4m_mem == NULL)
+			return averr_set(err, "out of memory");
+		t->y4m_fp = fmemopen(t->y4m_mem, t->y4m_cap, "w");
+		if (t->y4m_fp == NULL)
+			return averr_set(err, "out of memory");
+		if (y4m_open(&t->y4m, t->y4m_fp, "standard output", w, h,
+		    t->face.image.channels, t->fps, err) != 0)
+			return -1;
+		fflush(t->y4m_fp);
+		/* the header goes out whole, whatever the reader's pace */
+		{
+			long at = ftell(t->y4m_fp);
+			size_t none = 0;
+			int r;
+
+			if ((r = outq_put(&t->q, t->y4m_mem, (size_t)at, &none,
+			    err)) < 0)
+				return -1;
+			if (r == 0 && outq_drain(&t->q, NULL, err) < 0)
+				return -1;
+		}
+	} else {
+		term_size(t);
+		t->term = malloc(termview_max(t->cols, t->rows));
+		if (t->term == NULL)
+			return averr_set(err, "out of memory");
+		term_keys_begin(t);
+		/* the alternate screen, the cursor hidden */
+		if (write(STDOUT_FILENO, "\033[?1049h\033[?25l\033[2J", 18) < 0)
+			return averr_set(err, "standard output: %s",
+			    strerror(errno));
+	}
+nonblock:
+	/* a pipe or a file: never wait for the reader (a terminal is left
+	 * as it is, shared as it is with the shell) */
+	if (!isatty(STDOUT_FILENO)) {
+		t->q.old_flags = fcntl(STDOUT_FILENO, F_GETFL);
+		if (t->q.old_flags >= 0 && fcntl(STDOUT_FILENO, F_SETFL,
+		    t->q.old_flags | O_NONBLOCK) == 0)
+			t->q.nonblock = 1;
+	}
+	return 0;
+}
+
+static void
+close_output(struct take *t)
+{
+	if (t->o->out == LIVE_OUT_TERM && t->term != NULL) {
+		if (write(STDOUT_FILENO, "\033[0m\033[?25h\033[?1049l", 19) < 0)
+			(void)0;	/* the terminal is gone: nothing to undo */
+		term_keys_end(t);
+	}
+	if (t->q.nonblock)
+		fcntl(STDOUT_FILENO, F_SETFL, t->q.old_flags);
+	free(t->q.buf);
+	free(t->term);
+	if (t->y4m_fp != NULL) {
+		y4m_close(&t->y4m);
+		fclose(t->y4m_fp);
+	}
+	free(t->y4m_mem);
+	if (t->fm_open)
+		frame_free(&t->fm);
+	face_free(&t->face);
+	rig_free(&t->rig);
+}
+
+/* --- the take ---------------------------------------------------------- */
+
+/* The frames' latency, into the histogram. */
+static void
+lat_add(struct take *t, double ms)
+{
+	long b = lround(ms * 10);
+
+	if (b < 0)
+		b = 0;
+	if (b >= LAT_BINS)
+		b = LAT_BINS - 1;
+	t->lat[b]++;
+}
+
+/* The q-quantile of the histogram, ms. */
+static double
+lat_quantile(const struct take *t, size_t n, double q)
+{
+	size_t want = (size_t)ceil(q * (double)n), seen = 0;
+
+	if (n == 0)
+		return 0;
+	if (want < 1)
+		want = 1;
+	for (size_t b = 0; b < LAT_BINS; b++) {
+		seen += t->lat[b];
+		if (seen >= want)
+			return (double)b / 10;
+	}
+	return (double)(LAT_BINS - 1) / 10;
+}
+
+/* The track's frames that are ready, out; arrived is when the samples
+ * that completed them came. 0, 1 for EPIPE, -1. */
+static int
+drain_track(struct take *t, struct rowring *rr, double arrived,
+    struct live_result *res, struct averr *err)
+{
+	double p[3];
+	size_t f;
+	int r;
+
+	while (live_track_next(&t->lt, p, &f)) {
+		const double *row = rr->rows + (f % rr->n) * rr->dims;
+		double e = rr->energy[f % rr->n];
+		double lat = (progress_now() - arrived) * 1000 +
+		    t->lookahead_ms;
+
+		lat_add(t, lat);
+		res->frames++;
+		if (t->recording && record_frame(t, row, e, p, err) != 0)
+			return -1;
+		if ((r = emit(t, f, p, e, lat, res, err)) != 0)
+			return r;
+	}
+	return 0;
+}
+
+/* The rows the stream made, into the track, and the frames they make
+ * ready, out (before the next row, so that the ring still holds their
+ * rows); arrived as for drain_track. 0, 1 for EPIPE, -1. */
+static int
+drain_rows(struct take *t, struct rowring *rr, double arrived,
+    struct live_result *res, struct averr *err)
+{
+	double e;
+	size_t f;
+	int r;
+
+	while (stream_fe_next(&t->fe, t->row, &e, &f)) {
+		memcpy(rr->rows + (f % rr->n) * rr->dims, t->row, rr->dims *
+		    sizeof *t->row);
+		rr->energy[f % rr->n] = e;
+		if (live_track_push(&t->lt, t->row, e, err) != 0)
+			return -1;
+		if ((r = drain_track(t, rr, arrived, res, err)) != 0)
+			return r;
+	}
+	return 0;
+}
+
+/* The time one frame of the track takes to make, ms: the median of a
+ * few frames of a throwaway track on silence at full scale noise. */
+static double
+computation_ms(const struct model *m, int dims, struct averr *err)
+{
+	struct live_track lt;
+	double *row = calloc((size_t)dims, sizeof *row), best = 1e9, p[3];
+	size_t f;
+
+	if (row == NULL || live_track_init(&lt, m, err) != 0) {
+		free(row);
+		return -1;
+	}
+	for (int k = 0; k < 16 + live_track_wait(&lt); k++) {
+		double t0 = progress_now();
+
+		for (int j = 0; j < dims; j++)
+			row[j] = (double)((k * 7 + j * 3) % 11) / 11 - 0.5;
+		if (live_track_push(&lt, row, 0, err) != 0)
+			break;
+		while (live_track_next(&lt, p, &f))
+			;
+		if (k >= live_track_wait(&lt) && progress_now() - t0 < best)
+			best = progress_now() - t0;
+	}
+	live_track_free(&lt);
+	free(row);
+	return best * 1000;
+}
+
+static int
+open_input(struct take *t, struct averr *err)
+{
+	const struct live_opts *o = t->o;
+	int rc;
+
+	if (o->source == LIVE_FILE)
+		rc = livein_open_paced(&t->in, o->file, err);
+	else if (o->source == LIVE_ALSA)
+		/* the analysis rate: no resampling between card and model */
+		rc = livein_open_alsa(&t->in, o->device, t->ao.rate > 0 ?
+		    t->ao.rate : 16000, err);
+	else
+		rc = livein_open_fd(&t->in, STDIN_FILENO, "standard input",
+		    o->raw, err);
+	t->in_open = rc == 0;
+	return rc;
+}
+
+/* Check the run against the bound of latency. */
+static int
+check_latency(struct take *t, struct averr *err)
+{
+	double frame_ms = (t->ao.window > 0 ? t->ao.window : 2 / t->fps) *
+	    1000 / 2 - 500 / t->fps, comp;
+	int wait = stream_fe_ahead(&t->fe) + live_track_wait(&t->lt);
+
+	t->lookahead_ms = wait * 1000 / t->fps;
+	comp = computation_ms(&t->model, model_inputs(&t->model), err);
+	if (comp < 0)
+		return -1;
+	if (frame_ms < 0)
+		frame_ms = 0;
+	if (t->lookahead_ms + frame_ms + comp > t->o->max_latency_ms)
+		return averr_set(err, "run %s looks %.0f ms ahead (%d frames), "
+		    "its window %.0f ms more and a frame takes %.1f ms to "
+		    "compute: %.0f ms, over --max-latency %g ms", t->o->run,
+		    t->lookahead_ms, wait, frame_ms, comp, t->lookahead_ms +
+		    frame_ms + comp, t->o->max_latency_ms);
+	return 0;
+}
+
+/* Read, analyse and give out until the sound ends or live is stopped. */
+static int
+run_take(struct take *t, struct rowring *rr, struct live_result *res,
+    struct averr *err)
+{
+	double buf[LIVEIN_CHUNK], arrived = progress_now();
+	size_t limit = t->o->seconds > 0 ? (size_t)llround(t->o->seconds *
+	    t->in.rate) : SIZE_MAX;
+	int r;
+
+	for (;;) {
+		size_t n;
+		int sig;
+
+		if (t->o->stopped != NULL && (sig = t->o->stopped()) != 0) {
+			res->end = LIVE_END_SIGNAL;
+			res->signal = sig;
+			return 0;
+		}
+		if (t->o->out == LIVE_OUT_TERM && term_quit(t)) {
+			res->end = LIVE_END_QUIT;
+			return 0;
+		}
+		if (t->samples >= limit)
+			break;
+		r = livein_read(&t->in, buf, LIVEIN_CHUNK, &n, err);
+		arrived = progress_now();
+		if (r == LIVEIN_ERROR)
+			return -1;
+		if (r == LIVEIN_AGAIN) {
+			if ((r = outq_flush(&t->q, err)) != 0)
+				goto out;
+			continue;
+		}
+		if (r == LIVEIN_END)
+			break;
+		if (n > limit - t->samples)
+			n = limit - t->samples;
+		t->samples += n;
+		if (t->recording && record_samples(&t->rec, buf, n, err) != 0)
+			return -1;
+		if (stream_fe_push(&t->fe, buf, n, err) != 0)
+			return -1;
+		if ((r = drain_rows(t, rr, arrived, res, err)) != 0)
+			goto out;
+	}
+	res->end = LIVE_END_STREAM;
+	if (t->samples == 0)
+		return averr_set(err, "%s: no samples", t->in.name);
+	arrived = progress_now();
+	if (stream_fe_end(&t->fe, err) != 0)
+		return -1;
+	if ((r = drain_rows(t, rr, arrived, res, err)) != 0)
+		goto out;
+	if (live_track_end(&t->lt, err) != 0)
+		return -1;
+	if ((r = drain_track(t, rr, arrived, res, err)) != 0)
+		goto out;
+	r = outq_drain(&t->q, t->o->stopped, err);
+out:
+	if (r == 1) {
+		res->end = LIVE_END_PIPE;
+		return 0;
+	}
+	return r;
+}
+
+static void
+take_free(struct take *t)
+{
+	close_output(t);
+	if (t->lt_open)
+		live_track_free(&t->lt);
+	if (t->fe_open)
+		stream_fe_free(&t->fe);
+	if (t->in_open)
+		livein_close(&t->in);
+	record_free(&t->rec);
+	model_free(&t->model);
+	free(t->lat);
+	free(t->row);
+	if (t->st != NULL)
+		store_close(t->st);
+}
+
+int
+app_live(const char *db_path, const struct live_opts *o,
+    struct live_result *res, struct averr *err)
+{
+	struct take t;
+	struct rowring rr = { NULL, NULL, 0, 0 };
+	int rc = -1;
+
+	memset(res, 0, sizeof *res);
+	memset(&t, 0, sizeof t);
+	t.o = o;
+	t.tty = -1;
+	model_init(&t.model);
+	if (store_open(&t.st, db_path, STORE_OPEN_EXISTING, err) != 0)
+		return -1;
+	if (run_load_model(t.st, o->run, &t.model, res->note,
+	    sizeof res->note, err) != 0)
+		goto out;
+	if (live_model_opts(&t.model, &t.ao, err) != 0) {
+		averr_prefix(err, o->run);
+		goto out;
+	}
+	t.fps = t.ao.fps;
+	t.lat = calloc(LAT_BINS, sizeof *t.lat);
+	t.row = malloc((size_t)model_inputs(&t.model) * sizeof *t.row);
+	if (t.lat == NULL || t.row == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	if (live_track_init(&t.lt, &t.model, err) != 0)
+		goto out;
+	t.lt_open = 1;
+	if (open_input(&t, err) != 0)
+		goto out;
+	if (stream_fe_init(&t.fe, &t.ao, t.in.rate, err) != 0) {
+		averr_prefix(err, t.in.name);
+		goto out;
+	}
+	t.fe_open = 1;
+	if (check_latency(&t, err) != 0)
+		goto out;
+	res->lookahead_ms = t.lookahead_ms;
+	rr.dims = (size_t)model_inputs(&t.model);
+	rr.n = (size_t)(stream_fe_ahead(&t.fe) + live_track_wait(&t.lt)) + 2;
+	rr.rows = malloc(rr.n * rr.dims * sizeof *rr.rows);
+	rr.energy = malloc(rr.n * sizeof *rr.energy);
+	if (rr.rows == NULL || rr.energy == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	if (o->record != NULL) {
+		t.recording = 1;
+		t.rec.st = t.st;
+		t.rec.name = o->record;
+		t.rec.rate = t.in.rate;
+		t.rec.last = progress_now();
+	}
+	if (open_output(&t, err) != 0)
+		goto out;
+	rc = run_take(&t, &rr, res, err);
+	if (t.recording && record_store(&t, rc == 0 ? err : NULL) != 0)
+		rc = -1;
+	res->median_ms = lat_quantile(&t, res->frames, 0.5);
+	res->p95_ms = lat_quantile(&t, res->frames, 0.95);
+	res->seconds = (double)t.samples / t.in.rate;
+out:
+	free(rr.rows);
+	free(rr.energy);
+	take_free(&t);
+	return rc;
+}

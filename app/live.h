@@ -1,0 +1,76 @@
+/* live.h: a run's mouth from sound as it comes: a microphone, a stream
+ * or a file at its pace, to JSON lines, Y4M video or the terminal. */
+#ifndef AVANIM_APP_LIVE_H
+#define AVANIM_APP_LIVE_H
+
+#include <stddef.h>
+
+#include "error.h"
+#include "livein.h"
+
+/* Where the sound comes from. */
+enum live_source { LIVE_STDIN, LIVE_FILE, LIVE_ALSA };
+
+/* What goes to standard output. */
+enum live_out { LIVE_OUT_JSON, LIVE_OUT_Y4M, LIVE_OUT_TERM, LIVE_OUT_NONE };
+
+/* The default bound of a run's latency, ms. */
+#define LIVE_MAX_LATENCY_MS 100.0
+
+/*
+ * What to do. run: the stored run to apply (trained for live use). file:
+ * with LIVE_FILE, the sound file, fed at its pace. device: with
+ * LIVE_ALSA, the ALSA device (NULL for "default"). raw: with LIVE_STDIN,
+ * what a stream without a header is (NULL: a WAV stream). face: the
+ * face Y4M and the terminal draw (NULL: the drawn mouth). record: keep
+ * the take in the store as a set of this name (NULL: none). seconds:
+ * stop after this much sound (0: at the end). stopped: asked between
+ * pieces of sound, the signal that asks live to stop or 0.
+ */
+struct live_opts {
+	const char *run;
+	enum live_source source;
+	const char *file;
+	const char *device;
+	const struct livein_raw *raw;
+	enum live_out out;
+	const char *face;
+	const char *record;
+	double max_latency_ms;
+	double seconds;
+	int (*stopped)(void);
+};
+
+/* How a take ended. */
+enum live_end {
+	LIVE_END_STREAM,	/* the sound ended (or --seconds) */
+	LIVE_END_QUIT,		/* q in the terminal view */
+	LIVE_END_SIGNAL,	/* SIGINT or SIGTERM */
+	LIVE_END_PIPE		/* standard output was closed */
+};
+
+/* What a take did. */
+struct live_result {
+	enum live_end end;
+	int signal;		/* with LIVE_END_SIGNAL */
+	size_t frames;		/* frames made */
+	size_t dropped;		/* frames not written: the reader was slow */
+	double lookahead_ms;	/* of the run, front end's context included */
+	double median_ms, p95_ms;	/* latency over the frames */
+	double seconds;		/* of sound */
+	char note[400];		/* a stopped run's warning, or "" */
+};
+
+/*
+ * Apply the run in db_path to the sound o says, frame by frame, writing
+ * each frame of the track to standard output as it is made. Refuses, in
+ * err, a run whose lookahead with the frame's reach and the
+ * computation is above o->max_latency_ms, or whose features live cannot
+ * make (see live_model_opts). With o->record the take is stored, and
+ * kept as far as it has come once a second, so that a take cut short
+ * keeps its frames.
+ */
+int app_live(const char *db_path, const struct live_opts *o,
+    struct live_result *res, struct averr *err);
+
+#endif
