@@ -1,4 +1,5 @@
 /* live.c: a run's mouth from sound as it comes. */
+#define _GNU_SOURCE	/* F_SETPIPE_SZ */
 #include "config.h"
 
 #include "live.h"
@@ -42,9 +43,10 @@
 /* The store is written at most this often during a take, s. */
 #define RECORD_EVERY 1.0
 
-/* Bytes waiting for standard output: one frame at most. A frame that
- * comes while the last is still waiting is dropped, so a slow reader
- * costs frames, never memory. */
+/* Bytes waiting for standard output: up to OUTQ_MAX (with at least one
+ * frame). A frame that does not fit is dropped, so a slow reader costs
+ * frames, never more memory. */
+#define OUTQ_MAX ((size_t)2 << 20)
 struct outq {
 	int fd;
 	char *buf;
@@ -89,6 +91,7 @@ struct take {
 	char *y4m_mem;
 	size_t y4m_cap;
 	char *term;
+	size_t frame_bytes;	/* a frame's bytes out, at most */
 	int cols, rows;
 	int tty;		/* /dev/tty for keys, or -1 */
 	struct termios tty_old;
@@ -131,8 +134,15 @@ outq_flush(struct outq *q, struct averr *err)
 	return 0;
 }
 
-/* Queue one frame's bytes unless the last still waits (then *dropped
- * grows); 0, 1 for EPIPE, -1. */
+/* Whether a frame of n bytes fits behind what waits. */
+static int
+outq_fits(const struct outq *q, size_t n)
+{
+	return q->off == q->len || q->len - q->off + n <= OUTQ_MAX;
+}
+
+/* Queue one frame's bytes unless they do not fit (then *dropped grows);
+ * 0, 1 for EPIPE, -1. */
 static int
 outq_put(struct outq *q, const char *b, size_t n, size_t *dropped,
     struct averr *err)
@@ -141,15 +151,19 @@ outq_put(struct outq *q, const char *b, size_t n, size_t *dropped,
 
 	if (q->off < q->len && (r = outq_flush(q, err)) != 0)
 		return r;
-	if (q->off < q->len) {
+	if (!outq_fits(q, n)) {
 		(*dropped)++;
 		return 0;
 	}
-	if (VEC_GROW(q->buf, n, q->cap) != 0)
+	if (q->off > 0) {
+		memmove(q->buf, q->buf + q->off, q->len - q->off);
+		q->len -= q->off;
+		q->off = 0;
+	}
+	if (VEC_GROW(q->buf, q->len + n, q->cap) != 0)
 		return averr_set(err, "out of memory");
-	memcpy(q->buf, b, n);
-	q->len = n;
-	q->off = 0;
+	memcpy(q->buf + q->len, b, n);
+	q->len += n;
 	return outq_flush(q, err);
 }
 
@@ -446,12 +460,12 @@ emit(struct take *t, size_t f, const double p[3], double e, double latency,
 	if (t->o->out == LIVE_OUT_NONE)
 		return 0;
 	if (t->q.off < t->q.len) {
-		/* a frame still waits: drop this one before drawing it */
+		/* no room for a frame: drop it before drawing it */
 		int r = outq_flush(&t->q, err);
 
 		if (r != 0)
 			return r;
-		if (t->q.off < t->q.len) {
+		if (!outq_fits(&t->q, t->frame_bytes)) {
 			res->dropped++;
 			return 0;
 		}
@@ -495,6 +509,7 @@ open_output(struct take *t, struct averr *err)
 		t->y4m_mem = malloc(t->y4m_cap);
 		if (t->y4m_mem == NULL)
 			return averr_set(err, "out of memory");
+		t->frame_bytes = t->y4m_cap;
 		t->y4m_fp = fmemopen(t->y4m_mem, t->y4m_cap, "w");
 		if (t->y4m_fp == NULL)
 			return averr_set(err, "out of memory");
@@ -516,7 +531,8 @@ open_output(struct take *t, struct averr *err)
 		}
 	} else {
 		term_size(t);
-		t->term = malloc(termview_max(t->cols, t->rows));
+		t->frame_bytes = termview_max(t->cols, t->rows);
+		t->term = malloc(t->frame_bytes);
 		if (t->term == NULL)
 			return averr_set(err, "out of memory");
 		term_keys_begin(t);
@@ -529,6 +545,12 @@ nonblock:
 	/* a pipe or a file: never wait for the reader (a terminal is left
 	 * as it is, shared as it is with the shell) */
 	if (!isatty(STDOUT_FILENO)) {
+#ifdef F_SETPIPE_SZ
+		/* room for a few video frames in a pipe, so that a reader's
+		 * hiccup costs none (the kernel's memory, bounded) */
+		if (t->o->out == LIVE_OUT_Y4M)
+			(void)fcntl(STDOUT_FILENO, F_SETPIPE_SZ, 1 << 20);
+#endif
 		t->q.old_flags = fcntl(STDOUT_FILENO, F_GETFL);
 		if (t->q.old_flags >= 0 && fcntl(STDOUT_FILENO, F_SETFL,
 		    t->q.old_flags | O_NONBLOCK) == 0)

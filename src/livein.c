@@ -341,6 +341,18 @@ read_paced(struct livein *in, double *x, size_t max, size_t *n)
 }
 
 #ifdef HAVE_ALSA
+/* ALSA's own messages would make a second line after avanim's. */
+static void
+alsa_quiet(const char *file, int line, const char *function, int err,
+    const char *fmt, ...)
+{
+	(void)file;
+	(void)line;
+	(void)function;
+	(void)err;
+	(void)fmt;
+}
+
 int
 livein_open_alsa(struct livein *in, const char *device, double rate,
     struct averr *err)
@@ -354,6 +366,7 @@ livein_open_alsa(struct livein *in, const char *device, double rate,
 	in->rate = rate;
 	if (libload_alsa(err) != 0)
 		return -1;
+	snd_lib_error_set_handler(alsa_quiet);
 	if ((e = snd_pcm_open(&pcm, in->name, SND_PCM_STREAM_CAPTURE, 0)) < 0)
 		return averr_set(err, "alsa:%s: cannot open it for capture: %s",
 		    in->name, snd_strerror(e));

@@ -75,6 +75,19 @@ live_track_init(struct live_track *lt, const struct model *m,
 	}
 	for (int d = 0; d < 3; d++)
 		lt->nets[d] = model_dim_nets(m, d);
+	/* the networks' buffers once: a frame at a time they are small,
+	 * and making them is not (mlp_work_init checks the BLAS's room) */
+	lt->work = calloc((size_t)m->nnets, sizeof *lt->work);
+	lt->xs = malloc((size_t)MLP_MAX_UNITS * sizeof *lt->xs);
+	if (lt->work == NULL || lt->xs == NULL) {
+		live_track_free(lt);
+		return averr_set(err, "out of memory");
+	}
+	for (int k = 0; k < m->nnets; k++)
+		if (mlp_work_init(&lt->work[k], &m->net[k], 1, err) != 0) {
+			live_track_free(lt);
+			return -1;
+		}
 	return 0;
 }
 
@@ -84,7 +97,10 @@ live_track_free(struct live_track *lt)
 	free(lt->rows);
 	free(lt->energy);
 	free(lt->raw);
-	free(lt->scratch);
+	for (int k = 0; lt->work != NULL && k < lt->m->nnets; k++)
+		mlp_work_free(&lt->work[k]);
+	free(lt->work);
+	free(lt->xs);
 	memset(lt, 0, sizeof *lt);
 }
 
@@ -133,10 +149,10 @@ net_add(struct live_track *lt, int k, size_t t, size_t n, double *sum,
 			return -1;
 		row = x.data + (t - lo) * x.cols;
 	}
-	if (mlp_predict(net, row, 1, out, err) != 0) {
-		matrix_free(&x);
-		return -1;
-	}
+	/* mlp_predict's steps on the network's own buffers */
+	mlp_scale_inputs(net, row, 1, lt->xs);
+	mlp_forward(net, &lt->work[k], lt->xs);
+	mlp_unscale_outputs(net, mlp_work_output(&lt->work[k]), 1, out);
 	matrix_free(&x);
 	for (int o = 0; o < nout; o++) {
 		int d = m->first_dim[k] + o;

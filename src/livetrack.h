@@ -7,6 +7,7 @@
 
 #include "audio.h"
 #include "error.h"
+#include "mlp.h"
 #include "model.h"
 
 /*
@@ -36,8 +37,8 @@ struct live_track {
 	size_t made;		/* unsmoothed frames made */
 	size_t given;		/* frames given out */
 	int ended;
-	double *scratch;	/* a window of rows */
-	size_t scratch_cap;
+	struct mlp_work *work;	/* each network's, for one frame */
+	double *xs;		/* a frame's inputs, scaled */
 };
 
 /*

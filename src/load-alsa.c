@@ -17,6 +17,7 @@ static struct {
 	__typeof__(snd_pcm_recover) *recover;
 	__typeof__(snd_pcm_close) *close;
 	__typeof__(snd_strerror) *strerror;
+	__typeof__(snd_lib_error_set_handler) *set_handler;
 } fn;
 
 static const struct dynload_sym syms[] = {
@@ -26,6 +27,7 @@ static const struct dynload_sym syms[] = {
 	DYNLOAD_SYM("snd_pcm_recover", fn.recover),
 	DYNLOAD_SYM("snd_pcm_close", fn.close),
 	DYNLOAD_SYM("snd_strerror", fn.strerror),
+	DYNLOAD_SYM("snd_lib_error_set_handler", fn.set_handler),
 };
 static struct dynload_lib lib = DYNLOAD_LIB(LIBLOAD_ALSA_SONAME, syms);
 
@@ -95,4 +97,13 @@ libload_alsa(struct averr *err)
 	    "the Debian package libasound2-dev and build it again");
 }
 
+#endif
+
+#ifdef HAVE_ALSA
+int
+snd_lib_error_set_handler(snd_lib_error_handler_t handler)
+{
+	dynload_require(&lib);
+	return fn.set_handler(handler);
+}
 #endif
