@@ -40,6 +40,9 @@
 /* Latency histogram: bins of 0.1 ms up to 2 s (the rest in the last). */
 #define LAT_BINS 20000
 
+/* How long the end of a take waits for a reader that stalls, s. */
+#define LIVE_DRAIN_S 3.0
+
 /* The store is written at most this often during a take, s. */
 #define RECORD_EVERY 1.0
 
@@ -52,6 +55,8 @@ struct outq {
 	char *buf;
 	size_t len, off, cap;
 	int nonblock, old_flags;
+	size_t last;		/* the last frame's bytes */
+	int lines;		/* a frame is a line */
 };
 
 /* A take being kept in the store. */
@@ -92,6 +97,7 @@ struct take {
 	size_t y4m_cap;
 	char *term;
 	size_t frame_bytes;	/* a frame's bytes out, at most */
+	size_t missed;		/* Y4M frames dropped, not yet made up for */
 	int cols, rows;
 	int tty;		/* /dev/tty for keys, or -1 */
 	struct termios tty_old;
@@ -164,19 +170,44 @@ outq_put(struct outq *q, const char *b, size_t n, size_t *dropped,
 		return averr_set(err, "out of memory");
 	memcpy(q->buf + q->len, b, n);
 	q->len += n;
+	q->last = n;
 	return outq_flush(q, err);
 }
 
-/* Wait until everything queued is written (or stop says so). */
-static int
-outq_drain(struct outq *q, int (*stopped)(void), struct averr *err)
+/* The frames still queued: lines of JSON, else whole frames of the
+ * last frame's size. */
+static size_t
+outq_frames(const struct outq *q)
 {
+	size_t n = 0;
+
+	if (q->off == q->len)
+		return 0;
+	if (q->lines || q->last == 0) {
+		for (size_t i = q->off; i < q->len; i++)
+			n += q->buf[i] == '\n';
+		return n;
+	}
+	return (q->len - q->off + q->last - 1) / q->last;
+}
+
+/* Wait until everything queued is written, stop says so, or wait
+ * seconds have passed: then what is left counts as dropped. */
+static int
+outq_drain(struct outq *q, int (*stopped)(void), double wait,
+    size_t *dropped, struct averr *err)
+{
+	double until = progress_now() + wait;
+
 	while (q->off < q->len) {
 		struct pollfd p = { q->fd, POLLOUT, 0 };
 		int r;
 
-		if (stopped != NULL && stopped())
+		if ((stopped != NULL && stopped()) || progress_now() > until) {
+			*dropped += outq_frames(q);
+			q->off = q->len = 0;
 			return 0;
+		}
 		if (poll(&p, 1, 100) < 0 && errno != EINTR)
 			return averr_set(err, "standard output: %s",
 			    strerror(errno));
@@ -467,20 +498,34 @@ emit(struct take *t, size_t f, const double p[3], double e, double latency,
 			return r;
 		if (!outq_fits(&t->q, t->frame_bytes)) {
 			res->dropped++;
+			t->missed++;
 			return 0;
 		}
 	}
 	img = frame_make(&t->fm, p);
 	if (t->o->out == LIVE_OUT_Y4M) {
 		long at;
+		int r;
 
 		rewind(t->y4m_fp);
 		if (y4m_write_frame(&t->y4m, img, err) != 0)
 			return -1;
 		fflush(t->y4m_fp);
 		at = ftell(t->y4m_fp);
-		return outq_put(&t->q, t->y4m_mem, (size_t)at, &res->dropped,
-		    err);
+		if ((r = outq_put(&t->q, t->y4m_mem, (size_t)at, &res->dropped,
+		    err)) != 0)
+			return r;
+		/* the video keeps its time: the frames dropped become this
+		 * one again, as far as there is room */
+		while (t->missed > 0 && outq_fits(&t->q, (size_t)at)) {
+			size_t none = 0;
+
+			if ((r = outq_put(&t->q, t->y4m_mem, (size_t)at, &none,
+			    err)) != 0)
+				return r;
+			t->missed--;
+		}
+		return 0;
 	} else {
 		struct termview_status st = { (double)f / t->fps, e, t->cue,
 		    latency, res->dropped, t->in.name };
@@ -497,6 +542,7 @@ open_output(struct take *t, struct averr *err)
 	int w, h;
 
 	t->q.fd = STDOUT_FILENO;
+	t->q.lines = t->o->out == LIVE_OUT_JSON;
 	if (t->o->out == LIVE_OUT_JSON || t->o->out == LIVE_OUT_NONE)
 		goto nonblock;
 	if (load_face(t, err) != 0)
@@ -526,8 +572,10 @@ open_output(struct take *t, struct averr *err)
 			if ((r = outq_put(&t->q, t->y4m_mem, (size_t)at, &none,
 			    err)) < 0)
 				return -1;
-			if (r == 0 && outq_drain(&t->q, NULL, err) < 0)
+			if (r == 0 && outq_drain(&t->q, t->o->stopped, 1e9,
+			    &none, err) < 0)
 				return -1;
+			t->q.last = 0;
 		}
 	} else {
 		term_size(t);
@@ -736,12 +784,46 @@ check_latency(struct take *t, struct averr *err)
 	return 0;
 }
 
+/* At the end of a Y4M take, the frames dropped made up for by the last
+ * one, as the reader makes room within wait seconds. 0, 1, -1. */
+static int
+make_up(struct take *t, double wait, struct averr *err)
+{
+	double until = progress_now() + wait;
+	long at;
+	int r;
+
+	if (t->o->out != LIVE_OUT_Y4M || t->missed == 0 || t->y4m_fp == NULL)
+		return 0;
+	at = ftell(t->y4m_fp);
+	while (t->missed > 0 && progress_now() < until) {
+		struct pollfd p = { t->q.fd, POLLOUT, 0 };
+		size_t none = 0;
+
+		if (t->o->stopped != NULL && t->o->stopped())
+			return 0;
+		if ((r = outq_flush(&t->q, err)) != 0)
+			return r;
+		if (!outq_fits(&t->q, (size_t)at)) {
+			if (poll(&p, 1, 50) < 0 && errno != EINTR)
+				return averr_set(err, "standard output: %s",
+				    strerror(errno));
+			continue;
+		}
+		if ((r = outq_put(&t->q, t->y4m_mem, (size_t)at, &none,
+		    err)) != 0)
+			return r;
+		t->missed--;
+	}
+	return 0;
+}
+
 /* Read, analyse and give out until the sound ends or live is stopped. */
 static int
 run_take(struct take *t, struct rowring *rr, struct live_result *res,
     struct averr *err)
 {
-	double buf[LIVEIN_CHUNK], arrived = progress_now();
+	double buf[LIVEIN_CHUNK], arrived = progress_now(), until;
 	size_t limit = t->o->seconds > 0 ? (size_t)llround(t->o->seconds *
 	    t->in.rate) : SIZE_MAX;
 	int r;
@@ -794,7 +876,12 @@ run_take(struct take *t, struct rowring *rr, struct live_result *res,
 		return -1;
 	if ((r = drain_track(t, rr, arrived, res, err)) != 0)
 		goto out;
-	r = outq_drain(&t->q, t->o->stopped, err);
+	/* a reader that stalls keeps live no longer than the slack it had */
+	until = progress_now() + LIVE_DRAIN_S;
+	r = make_up(t, LIVE_DRAIN_S, err);
+	if (r == 0)
+		r = outq_drain(&t->q, t->o->stopped, until - progress_now(),
+		    &res->dropped, err);
 out:
 	if (r == 1) {
 		res->end = LIVE_END_PIPE;

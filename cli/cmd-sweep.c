@@ -206,11 +206,29 @@ base_option(struct sweep_args *a, int c, const char *arg)
 	return 0;
 }
 
+/* The grid gains lookahead=LIST (after what --grid gave, if any). */
+static int
+add_lookaheads(struct sweep_args *a, const char *list)
+{
+	size_t n = (a->grid_text ? strlen(a->grid_text) : 0) + strlen(list) +
+	    16;
+	char *g = malloc(n);
+
+	if (g == NULL)
+		return usage_fail("out of memory");
+	snprintf(g, n, "%s%slookahead=%s", a->grid_text ? a->grid_text : "",
+	    a->grid_text ? " " : "", list);
+	free(a->grid_text);
+	a->grid_text = g;
+	return 0;
+}
+
 /* The command line into a; -1 after a usage error. */
 static int
 parse_args(int argc, char **argv, struct sweep_args *a)
 {
 	struct cmd_parse p;
+	const char *lookaheads = NULL;
 	int c;
 
 	memset(a, 0, sizeof *a);
@@ -241,10 +259,18 @@ parse_args(int argc, char **argv, struct sweep_args *a)
 		case '?':
 			return -1;
 		default:
+			/* --lookahead 0,33,67: the latency-accuracy curve, as
+			 * the grid's lookahead=0,33,67 */
+			if (c == TRAIN_OPT_LOOKAHEAD && strchr(p.arg, ',')) {
+				lookaheads = p.arg;
+				break;
+			}
 			if (base_option(a, c, p.arg) != 0)
 				return -1;
 		}
 	}
+	if (lookaheads != NULL && add_lookaheads(a, lookaheads) != 0)
+		return -1;
 	if (p.nargs != 0)
 		return usage_fail("sweep takes no operands");
 	if (a->on == NULL || a->grid_text == NULL)

@@ -1,0 +1,115 @@
+#!/bin/sh
+# bench-live.sh: avanim live on real speech. A run for live use (causal
+# features, --lookahead 67) is trained on four LibriVox sentences of
+# pocketsphinx-testdata with their phonetic tracks; the fifth is fed
+# through a pipe at the pace it was spoken, as raw 16 kHz PCM, into live
+# with each output (JSON, Y4M into ffmpeg, the terminal view). For each:
+# the median and 95th percentile of the frames' latency (written less the
+# arrival of their last sample, plus the lookahead), the frames dropped,
+# the CPU time as a share of one core, and the RMSE of the live track
+# against predict on the same sentence imported causally. Goal: median
+# at most the lookahead + 15 ms, 95th percentile at most + 30 ms. Then
+# memory: 10 minutes of sound piped unpaced into Y4M for a reader that
+# never reads; the resident size at 1 minute and at the end.
+#
+# Environment (set by make bench): AVANIM. Prints a table; never fails.
+
+: "${AVANIM:?run through make bench}"
+. "$(dirname "$0")/lib.sh"
+PY=${PYTHON3_SYSTEM:-python3}
+LV=/usr/share/pocketsphinx/test/data/librivox
+[ -f "$LV/sense_and_sensibility_01_austen_64kb-0870.wav" ] || {
+	echo "skipped: pocketsphinx-testdata is not installed"; exit 0; }
+for t in sox ffmpeg; do
+	command -v "$t" >/dev/null 2>&1 || { echo "skipped: $t is needed"; exit 0; }
+done
+bench_tmp
+DB="$TMP/s.db"
+av() { "$AVANIM" -d "$DB" "$@"; }
+av init >/dev/null
+f() { echo "$LV/sense_and_sensibility_01_austen_64kb-$1.wav"; }
+av import wav "$(f 0880)" "$(f 0890)" "$(f 0920)" --name tr --track phonetic \
+	--cmn causal --context 0 >/dev/null &&
+av import wav "$(f 0930)" --name va --track phonetic --cmn causal \
+	--context 0 >/dev/null &&
+av import wav "$(f 0870)" --name te --cmn causal --context 0 >/dev/null &&
+av train --train tr --valid va --lookahead 67 --name live >/dev/null &&
+av predict live --on te -o "$TMP/offline.csv" || {
+	echo "could not train the live run"; exit 0; }
+sox -R "$(f 0870)" -t raw -e signed -b 16 -c 1 -r 16000 "$TMP/te.raw"
+secs=$(soxi -D "$(f 0870)")
+
+# pace: raw 16-bit mono at 16 kHz from the file to standard output at
+# the pace it would be spoken, 10 ms at a time.
+cat >"$TMP/pace.py" <<'EOF'
+import os, sys, time
+data = open(sys.argv[1], 'rb').read()
+step, t0, out = 320, time.monotonic(), sys.stdout.buffer
+for k in range(0, len(data), step):
+    due = t0 + (k + step) / 32000
+    d = due - time.monotonic()
+    if d > 0:
+        time.sleep(d)
+    out.write(data[k:k + step]); out.flush()
+EOF
+
+# run KIND: live with that output, its JSON (or none) in $TMP/KIND.json,
+# its stderr in $TMP/KIND.err, its CPU seconds in $TMP/KIND.cpu.
+run() {
+	case $1 in
+	json) sink() { cat >"$TMP/json.json"; } ;;
+	y4m) sink() { ffmpeg -v error -y -f yuv4mpegpipe -i - "$TMP/out.mp4"; } ;;
+	term) sink() { cat >/dev/null; } ;;
+	esac
+	"$PY" "$TMP/pace.py" "$TMP/te.raw" | /usr/bin/env time -f "%U %S" \
+		-o "$TMP/$1.cpu" "$AVANIM" -d "$DB" live --model live --input - \
+		--raw 16000,s16,1 --out "$1" 2>"$TMP/$1.err" | sink
+}
+printf "%-6s %10s %10s %9s %8s %12s\n" output "median ms" "p95 ms" dropped \
+	"CPU %" "RMSE px"
+for kind in json y4m term; do
+	run $kind
+	line=$(grep "the sound ended" "$TMP/$kind.err")
+	med=$(echo "$line" | sed -n 's/.*median \([0-9.]*\) ms.*/\1/p')
+	p95=$(echo "$line" | sed -n 's/.*95% \([0-9.]*\) ms.*/\1/p')
+	drop=$(echo "$line" | sed -n 's/.* \([0-9]*\) dropped.*/\1/p')
+	cpu=$(awk -v s="$secs" '{ printf "%.1f", 100 * ($1 + $2) / s }' "$TMP/$kind.cpu")
+	rmse=-
+	[ $kind = json ] && rmse=$("$PY" - "$TMP/json.json" "$TMP/offline.csv" <<'EOF'
+import json, math, sys
+a = [[json.loads(l)[k] for k in ('w', 'h1', 'h2')] for l in open(sys.argv[1])]
+b = [[float(v) for v in l.split(',')] for l in open(sys.argv[2]).read().split('\n')[1:] if l]
+if len(a) != len(b):
+    print('frames %d/%d' % (len(a), len(b)))
+else:
+    print('%.2g' % math.sqrt(sum((x - y) ** 2 for r, s in zip(a, b) for x, y in zip(r, s)) / (3 * len(a))))
+EOF
+)
+	printf "%-6s %10s %10s %9s %8s %12s\n" $kind "${med:-?}" "${p95:-?}" \
+		"${drop:-?}" "$cpu" "$rmse"
+done
+la=$(sed -n 's/.*lookahead \([0-9]*\) ms.*/\1/p' "$TMP/json.err")
+echo "lookahead ${la:-?} ms: goal median <= $((${la:-0} + 15)) ms, p95 <= $((${la:-0} + 30)) ms"
+
+# Memory: 10 minutes of sound (the sentence over and over), unpaced,
+# into Y4M for a reader that never reads.
+sox -R "$(f 0870)" -t raw -e signed -b 16 -c 1 -r 16000 "$TMP/long.raw" \
+	repeat $((600 / ${secs%.*} + 1)) trim 0 600
+mkfifo "$TMP/fifo"
+exec 3<>"$TMP/fifo"
+"$AVANIM" -d "$DB" live --model live --input - --raw 16000,s16,1 \
+	--out y4m <"$TMP/long.raw" >"$TMP/fifo" 2>"$TMP/mem.err" &
+pid=$!
+rss1= rss= n=0
+while kill -0 $pid 2>/dev/null; do
+	r=$(awk '/^VmRSS/ { print $2 }' /proc/$pid/status 2>/dev/null)
+	[ -n "$r" ] && rss=$r
+	# after 2 s: the run loaded, the queue and the pipe full
+	n=$((n + 1))
+	[ $n -eq 10 ] && rss1=$r
+	sleep 0.2
+done
+wait $pid
+exec 3>&-
+echo "memory: 600 s of sound, a reader that never reads: RSS ${rss1:-?} KiB after 2 s, ${rss:-?} KiB at the end (goal: grows < 5 MB)"
+grep "the sound ended" "$TMP/mem.err"

@@ -1,0 +1,322 @@
+#!/bin/sh
+# avanim live on eSpeak NG speech: JSON a line per video frame from a file
+# at its pace, the same track from a WAV stream, from raw PCM and from
+# ALSA capture (a file PCM of the test's own, no sound card), and the
+# same as predict gives offline on the same sound imported causally;
+# Y4M through ffmpeg as long as the sound; the terminal view in tmux at
+# 80x24 and 120x40; and the faults: a take killed mid-way keeps its
+# frames, a closed standard output ends quietly, a stalled reader costs
+# frames, SIGINT, an unknown device, a cut stream and a refused run each
+# end with one line.
+. "$top_srcdir/tests/lib.sh"
+
+for t in espeak-ng sox; do
+	command -v "$t" >/dev/null 2>&1 || skip "$t is needed"
+done
+PY=${PYTHON3_SYSTEM:-python3}
+# sox dithers with fresh random numbers unless -R: the same conversion
+# twice would differ
+sox() { command sox -R "$@"; }
+
+# A run for live use: causal features without context, a lookahead of
+# 67 ms (2 frames), trained small on the phonetic tracks of two sentences.
+av init
+espeak-ng -w "$TMP/tr.wav" "she sells sea shells by the sea shore, and the \
+shells she sells are surely sea shells. peter piper picked a peck of \
+pickled peppers."
+espeak-ng -w "$TMP/va.wav" "how much wood would a woodchuck chuck if a \
+woodchuck could chuck wood"
+espeak-ng -w "$TMP/te.wav" "the quick brown fox jumps over the lazy dog"
+for s in tr va; do
+	av import wav "$TMP/$s.wav" --name $s --track phonetic --cmn causal \
+		--context 0
+	expect_rc 0 "import $s, causal"
+done
+av train --train tr --valid va --lookahead 67 --committee 2 --hidden 5 \
+	--epochs 60 --name r67
+expect_rc 0 "train --lookahead 67"
+av show r67
+expect_out '"lookahead_ms": 67' "the run records its lookahead"
+av import wav "$TMP/te.wav" --name te --cmn causal --context 0
+expect_rc 0 "import the test sentence, causal"
+av predict r67 --on te -o "$TMP/offline.csv"
+expect_rc 0 "predict offline"
+frames=$(($(wc -l <"$TMP/offline.csv") - 1))
+
+# tracks A B: the largest difference of w, h1 and h2 between two JSON
+# track files, or a JSON file and a CSV; "n A B" when the counts differ.
+tracks() {
+	"$PY" - "$1" "$2" <<'EOF'
+import json, sys
+def load(p):
+    if p.endswith('.csv'):
+        return [[float(v) for v in l.split(',')] for l in open(p).read().split('\n')[1:] if l]
+    return [[json.loads(l)[k] for k in ('w', 'h1', 'h2')] for l in open(p)]
+a, b = load(sys.argv[1]), load(sys.argv[2])
+if len(a) != len(b):
+    print('n', len(a), len(b))
+else:
+    print(max(abs(x - y) for r, s in zip(a, b) for x, y in zip(r, s)))
+EOF
+}
+# within A B LIMIT: the tracks agree to LIMIT pixels.
+within() {
+	d=$(tracks "$1" "$2")
+	case $d in n*) return 1 ;; esac
+	awk -v d="$d" -v l="$3" 'BEGIN { exit !(d <= l) }'
+}
+
+# A file at its pace: a line per video frame, each a JSON object with the
+# fields, frame numbers in order, and the live track is the offline one.
+"$AVANIM" -d "$DB" live --model r67 --input "$TMP/te.wav" --pace \
+	--out json >"$TMP/paced.json" 2>"$TMP/err"
+expect_rc 0 "live --pace --out json"
+[ "$(wc -l <"$TMP/paced.json")" -eq "$frames" ] &&
+	pass "one line per video frame ($frames)" ||
+	fail "$(wc -l <"$TMP/paced.json") lines, $frames frames"
+"$PY" - "$TMP/paced.json" <<'EOF' && pass "every line has frame, time, w, h1, h2, cue and latency_ms" || fail "a line lacks a field"
+import json, sys
+for n, l in enumerate(open(sys.argv[1])):
+    o = json.loads(l)
+    assert o['frame'] == n and abs(o['time'] - n / 30) < 1e-6
+    assert o['cue'] in 'ABCDEFGX' and o['latency_ms'] >= 66
+    assert all(isinstance(o[k], (int, float)) for k in ('w', 'h1', 'h2'))
+EOF
+grep -Eq 'the sound ended after [0-9]+ frames.*latency median' "$TMP/err" &&
+	[ "$(wc -l <"$TMP/err")" -eq 1 ] &&
+	pass "the end of the sound: one line with the latency" ||
+	fail "stderr: $(cat "$TMP/err")"
+within "$TMP/paced.json" "$TMP/offline.csv" 1e-6 &&
+	pass "the live track is predict's on the causal set to 1e-6 px" ||
+	fail "live and offline differ: $(tracks "$TMP/paced.json" "$TMP/offline.csv")"
+"$PY" - "$TMP/paced.json" <<'EOF' && pass "the mouth moves" || fail "a still mouth"
+import json, sys
+assert len({json.loads(l)['h2'] for l in open(sys.argv[1])}) > 10
+EOF
+
+# A WAV stream through a pipe, and raw PCM: the same track.
+cat "$TMP/te.wav" | "$AVANIM" -d "$DB" live --model r67 --input - \
+	>"$TMP/pipe.json" 2>"$TMP/err"
+expect_rc 0 "live --input - (a WAV stream)"
+within "$TMP/pipe.json" "$TMP/paced.json" 0 &&
+	pass "the stream gives the paced file's track" ||
+	fail "stream and paced differ: $(tracks "$TMP/pipe.json" "$TMP/paced.json")"
+sox "$TMP/te.wav" -r 8000 -b 16 -e signed -c 1 -t raw "$TMP/te.raw"
+sox "$TMP/te.wav" -r 8000 -b 16 -e signed -c 1 "$TMP/te8.wav"
+"$AVANIM" -d "$DB" live --model r67 --input - --raw 8000,s16,1 \
+	<"$TMP/te.raw" >"$TMP/raw.json" 2>"$TMP/err"
+expect_rc 0 "live --raw 8000,s16,1"
+"$AVANIM" -d "$DB" live --model r67 --input - <"$TMP/te8.wav" \
+	>"$TMP/wav8.json" 2>/dev/null
+within "$TMP/raw.json" "$TMP/wav8.json" 0 &&
+	pass "raw PCM gives its WAV's track" || fail "raw and WAV differ"
+
+# ALSA without a sound card: a file PCM whose capture reads the raw
+# speech (its output goes to the null PCM).
+if [ -f /usr/share/alsa/alsa.conf ]; then
+	cat >"$TMP/asound.conf" <<EOF
+pcm.avanimtest {
+	type file
+	slave.pcm "null"
+	file "/dev/null"
+	infile "$TMP/te.raw"
+	format "raw"
+}
+EOF
+	secs=$(awk -v b="$(wc -c <"$TMP/te.raw")" 'BEGIN { printf "%.6f", b / 2 / 8000 }')
+	ALSA_CONFIG_PATH="/usr/share/alsa/alsa.conf:$TMP/asound.conf" \
+		"$AVANIM" -d "$DB" live --model r67 --input alsa:avanimtest \
+		--seconds "$secs" --out json >"$TMP/alsa.json" 2>"$TMP/err"
+	rc=$?
+	if grep -q "built without ALSA\|libasound2" "$TMP/err"; then
+		grep -q "libasound2" "$TMP/err" &&
+			pass "without libasound, alsa names the package" ||
+			fail "no package named: $(cat "$TMP/err")"
+	else
+		expect_rc 0 "live --input alsa:avanimtest"
+		within "$TMP/alsa.json" "$TMP/raw.json" 0 &&
+			pass "ALSA capture gives the pipe's track" ||
+			fail "ALSA and pipe differ: $(tracks "$TMP/alsa.json" "$TMP/raw.json")"
+		ALSA_CONFIG_PATH="/usr/share/alsa/alsa.conf:$TMP/asound.conf" \
+			av live --model r67 --input alsa:nosuchdevice --out json
+		expect_rc 1 "an unknown ALSA device"
+		expect_err_line "alsa:nosuchdevice: cannot open it" \
+			"an unknown device: one line naming it"
+	fi
+fi
+
+# Y4M at pace through ffmpeg: a playable video as long as the sound.
+if command -v ffmpeg >/dev/null 2>&1 && command -v ffprobe >/dev/null 2>&1; then
+	"$AVANIM" -d "$DB" live --model r67 --input "$TMP/te.wav" --pace \
+		--out y4m 2>"$TMP/err" | ffmpeg -v error -y -f yuv4mpegpipe \
+		-i - "$TMP/out.mp4"
+	n=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries \
+		stream=nb_read_frames -of csv=p=0 "$TMP/out.mp4")
+	[ "$n" = "$frames" ] &&
+		pass "live | ffmpeg: a video as long as the sound ($n frames)" ||
+		fail "the video has ${n:-no} frames of $frames: $(cat "$TMP/err")"
+fi
+
+# A reader that stalls: frames are dropped and counted, and live still
+# ends (it waits for the reader no longer than its slack).
+mkfifo "$TMP/fifo"
+exec 3<>"$TMP/fifo"
+"$AVANIM" -d "$DB" live --model r67 --input - <"$TMP/te.wav" \
+	--out y4m >"$TMP/fifo" 2>"$TMP/err"
+rc=$?
+exec 3>&-
+expect_rc 0 "a stalled Y4M reader"
+grep -Eq " [1-9][0-9]* dropped" "$TMP/err" &&
+	pass "a stalled reader: frames dropped and counted" ||
+	fail "nothing dropped: $(cat "$TMP/err")"
+
+# A closed standard output ends live quietly.
+"$AVANIM" -d "$DB" live --model r67 --input "$TMP/te.wav" --pace \
+	--out json 2>"$TMP/err" | head -1 >/dev/null
+[ ! -s "$TMP/err" ] && pass "a closed standard output: quiet" ||
+	fail "stderr: $(cat "$TMP/err")"
+
+# A stream cut inside its header, a run live cannot use, a bound too low.
+head -c 30 "$TMP/te.wav" >"$TMP/cut.wav"
+av live --model r67 --input - <"$TMP/cut.wav"
+expect_rc 1 "a stream cut in its header"
+expect_err_line "standard input: the stream ends inside its WAV header" \
+	"a cut stream: one line"
+av live --model r67 --input - --max-latency 50 <"$TMP/te.wav"
+expect_rc 1 "a run over --max-latency"
+expect_err_line "run r67 looks 67 ms ahead.*over --max-latency 50" \
+	"the latency bound: one line"
+av import wav "$TMP/tr.wav" --name trrec --track phonetic --context 0
+av train --train trrec --valid trrec --committee 1 --hidden 3 --epochs 5 \
+	--name offline
+av live --model offline --input - <"$TMP/te.wav"
+expect_rc 1 "a run on a mean of the whole recording"
+expect_err_line "--cmn causal" "an offline run: one line saying how"
+
+# A take killed mid-way keeps its frames; SIGINT ends live with a line.
+sox "$TMP/tr.wav" "$TMP/long.wav" repeat 3
+"$AVANIM" -d "$DB" live --model r67 --input "$TMP/long.wav" --pace \
+	--record take --out json >"$TMP/take.json" 2>"$TMP/err" &
+pid=$!
+n=0
+while [ $n -lt 400 ] && [ "$(wc -l <"$TMP/take.json")" -lt 60 ]; do
+	sleep 0.05
+	n=$((n + 1))
+done
+wait_stored() {
+	n=0
+	while [ $n -lt 400 ]; do
+		"$AVANIM" -d "$DB" show take >"$TMP/show" 2>/dev/null && return 0
+		sleep 0.05
+		n=$((n + 1))
+	done
+}
+wait_stored
+kill -INT $pid
+wait $pid
+rc=$?
+expect_rc 1 "SIGINT mid-take"
+grep -q "stopped by SIGINT after [0-9]* frames.*the take is kept" "$TMP/err" &&
+	[ "$(wc -l <"$TMP/err")" -eq 1 ] && pass "SIGINT: one line" ||
+	fail "stderr: $(cat "$TMP/err")"
+av show take
+shown=$(sed -n 's/^frames *\([0-9]*\) at.*/\1/p' "$TMP/out")
+given=$(wc -l <"$TMP/take.json")
+[ -n "$shown" ] && [ "$shown" -ge 60 ] && [ "$shown" -le "$given" ] &&
+	pass "show has the take's frames ($shown of $given given)" ||
+	fail "show: ${shown:-no} frames, $given given"
+expect_out "sound +kept in the store" "the take keeps its sound"
+# its track is the live one, frame for frame
+av predict r67 --on take -o "$TMP/take-off.csv"
+"$PY" - "$TMP/take.json" "$TMP/take-off.csv" "$shown" <<'EOF' && pass "the kept track is the live one (but the last frames' smoothing)" || fail "the kept track differs"
+import json, sys
+a = [[json.loads(l)[k] for k in ('w', 'h1', 'h2')] for l in open(sys.argv[1])]
+b = [[float(v) for v in l.split(',')] for l in open(sys.argv[2]).read().split('\n')[1:] if l]
+n = int(sys.argv[3])
+assert len(b) == n
+assert max(abs(x - y) for r, s in zip(a[:n - 3], b[:n - 3]) for x, y in zip(r, s)) < 1e-6
+EOF
+
+# SIGKILL, which nothing can catch: the frames written so far are kept.
+"$AVANIM" -d "$DB" live --model r67 --input "$TMP/long.wav" --pace \
+	--record take2 --out none 2>/dev/null &
+pid=$!
+n=0
+while [ $n -lt 400 ]; do
+	"$AVANIM" -d "$DB" show take2 >"$TMP/show" 2>/dev/null && break
+	sleep 0.05
+	n=$((n + 1))
+done
+kill -KILL $pid
+wait $pid 2>/dev/null
+av show take2
+expect_out "^frames +[1-9][0-9]* at 30 fps" "SIGKILL mid-take: show has its frames"
+av check
+expect_rc 0 "the store is sound after the kill"
+
+# The terminal view in tmux: the mouth moves while the speech plays and
+# is the neutral one again once it has ended (1 s of silence each side).
+if command -v tmux >/dev/null 2>&1; then
+	sox "$TMP/te.wav" "$TMP/padded.wav" pad 1 2
+	# a server for each size, so that they do not wait on each other
+	T="tmux -f /dev/null -L"
+	trap 'for s in 80x24 120x40; do $T avanim-live-$$-$s kill-server 2>/dev/null; done; rm -rf "$TMP"' EXIT
+	# capture SIZE: the status line's time ($now) and the mouth rows
+	# ($TMP/mouth) of the session SIZE, captured together (the pane's
+	# last two lines are the status)
+	capture() {
+		$T avanim-live-$$-"$1" capture-pane -p -e >"$TMP/cap" 2>&1
+		rows=$(wc -l <"$TMP/cap")
+		now=$(grep -Eo '^ *[0-9]+\.[0-9]+ s  latency' "$TMP/cap" |
+			grep -Eo '[0-9]+\.[0-9]+' | head -1)
+		head -n $((rows - 2)) "$TMP/cap" >"$TMP/mouth"
+	}
+	# wait_time SIZE LO HI NAME: capture until the view's time is in
+	# [LO, HI), kept as $TMP/SIZE-NAME.
+	wait_time() {
+		n=0
+		while [ $n -lt 1000 ]; do
+			capture "$1"
+			if [ -n "$now" ] && awk -v t="$now" -v lo="$2" -v hi="$3" \
+			    'BEGIN { exit !(t >= lo && t < hi) }'; then
+				cp "$TMP/mouth" "$TMP/$1-$4"
+				return 0
+			fi
+			# past the span: it will not come back
+			[ -n "$now" ] && awk -v t="$now" -v hi="$3" \
+			    'BEGIN { exit !(t >= hi) }' && break
+			sleep 0.02
+			n=$((n + 1))
+		done
+		fail "$1: the view never showed a time in [$2, $3): $(tail -2 "$TMP/cap")"
+		return 1
+	}
+	for size in 80x24 120x40; do
+		$T avanim-live-$$-$size new-session -d -x "${size%x*}" -y "${size#*x}" \
+			"env TERM=tmux-256color $AVANIM -d $DB live --model r67 --input $TMP/padded.wav --pace; exec sleep 600" ||
+			skip "tmux cannot start a session here"
+		ok=1
+		for phase in "0.2 0.95 neutral" "1.2 2.4 speech1" \
+		    "2.5 3.6 speech2" "4.3 5.8 after"; do
+			# shellcheck disable=SC2086
+			wait_time $size $phase || ok=0
+		done
+		$T avanim-live-$$-$size kill-server
+		# a capture missed has failed already: nothing to compare
+		[ $ok -eq 1 ] || continue
+		cmp -s "$TMP/$size-speech1" "$TMP/$size-speech2" &&
+			fail "$size: the mouth is the same twice in the speech" ||
+			pass "$size: the mouth moves while the speech plays"
+		cmp -s "$TMP/$size-neutral" "$TMP/$size-speech1" &&
+			fail "$size: the speech shows the neutral mouth" ||
+			pass "$size: the speech is not the neutral mouth"
+		cmp -s "$TMP/$size-neutral" "$TMP/$size-after" &&
+			pass "$size: neutral again after the speech" ||
+			fail "$size: not neutral after the speech"
+		[ "$(grep -c . "$TMP/$size-after")" -eq $((${size#*x} - 2)) ] &&
+			pass "$size: the mouth fills the pane above the status" ||
+			fail "$size: $(grep -c . "$TMP/$size-after") mouth rows"
+	done
+fi
+
+finish
