@@ -149,7 +149,7 @@ fi
 if command -v ffmpeg >/dev/null 2>&1 && command -v ffprobe >/dev/null 2>&1; then
 	"$AVANIM" -d "$DB" live --model r67 --input "$TMP/te.wav" --pace \
 		--out y4m 2>"$TMP/err" | ffmpeg -v error -y -f yuv4mpegpipe \
-		-i - "$TMP/out.mp4"
+		-i - -preset ultrafast "$TMP/out.mp4"
 	n=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries \
 		stream=nb_read_frames -of csv=p=0 "$TMP/out.mp4")
 	[ "$n" = "$frames" ] &&
@@ -255,9 +255,10 @@ av check
 expect_rc 0 "the store is sound after the kill"
 
 # The terminal view in tmux: the mouth moves while the speech plays and
-# is the neutral one again once it has ended (1 s of silence each side).
+# is the neutral one again once it has ended (2 s of silence before, 3 s
+# after).
 if command -v tmux >/dev/null 2>&1; then
-	sox "$TMP/te.wav" "$TMP/padded.wav" pad 1 2
+	sox "$TMP/te.wav" "$TMP/padded.wav" pad 2 3
 	# a server for each size, so that they do not wait on each other
 	T="tmux -f /dev/null -L"
 	trap 'for s in 80x24 120x40; do $T avanim-live-$$-$s kill-server 2>/dev/null; done; rm -rf "$TMP"' EXIT
@@ -267,46 +268,51 @@ if command -v tmux >/dev/null 2>&1; then
 	capture() {
 		$T avanim-live-$$-"$1" capture-pane -p -e >"$TMP/cap" 2>&1
 		rows=$(wc -l <"$TMP/cap")
-		now=$(grep -Eo '^ *[0-9]+\.[0-9]+ s  latency' "$TMP/cap" |
+		now=$(grep -Eo '[0-9]+\.[0-9]+ s  latency' "$TMP/cap" |
 			grep -Eo '[0-9]+\.[0-9]+' | head -1)
 		head -n $((rows - 2)) "$TMP/cap" >"$TMP/mouth"
 	}
-	# wait_time SIZE LO HI NAME: capture until the view's time is in
-	# [LO, HI), kept as $TMP/SIZE-NAME.
-	wait_time() {
-		n=0
-		while [ $n -lt 1000 ]; do
+	# watch SIZE: capture the view until its time passes 6.5 s (or for
+	# 60 s at most), keeping the first capture before the speech (under
+	# 1.9 s: it starts at 2 s) as SIZE-neutral, the first in it (2.2
+	# to 4.6 s) as SIZE-speech1 and a later one there that differs as
+	# SIZE-speech2, and the first after it (from 5.4 s) as SIZE-after.
+	watch() {
+		until=$(($(date +%s) + 60))
+		while [ "$(date +%s)" -lt $until ]; do
 			capture "$1"
-			if [ -n "$now" ] && awk -v t="$now" -v lo="$2" -v hi="$3" \
-			    'BEGIN { exit !(t >= lo && t < hi) }'; then
-				cp "$TMP/mouth" "$TMP/$1-$4"
-				return 0
-			fi
-			# past the span: it will not come back
-			[ -n "$now" ] && awk -v t="$now" -v hi="$3" \
-			    'BEGIN { exit !(t >= hi) }' && break
+			[ -n "$now" ] || { sleep 0.02; continue; }
+			phase=$(awk -v t="$now" 'BEGIN { p = ""; if (t < 1.9) p = "neutral"; else if (t >= 2.2 && t < 4.6) p = "speech"; else if (t >= 5.4) p = "after"; print p }')
+			case $phase in
+			neutral|after)
+				[ -f "$TMP/$1-$phase" ] || cp "$TMP/mouth" "$TMP/$1-$phase" ;;
+			speech)
+				if [ ! -f "$TMP/$1-speech1" ]; then
+					cp "$TMP/mouth" "$TMP/$1-speech1"
+				elif ! cmp -s "$TMP/mouth" "$TMP/$1-speech1"; then
+					cp "$TMP/mouth" "$TMP/$1-speech2"
+				fi ;;
+			esac
+			awk -v t="$now" 'BEGIN { exit !(t >= 6.5) }' && break
 			sleep 0.02
-			n=$((n + 1))
 		done
-		fail "$1: the view never showed a time in [$2, $3): $(tail -2 "$TMP/cap")"
-		return 1
+		for k in neutral speech1 speech2 after; do
+			[ -f "$TMP/$1-$k" ] || {
+				fail "$1: no capture of the view for $k"
+				return 1
+			}
+		done
 	}
 	for size in 80x24 120x40; do
 		$T avanim-live-$$-$size new-session -d -x "${size%x*}" -y "${size#*x}" \
 			"env TERM=tmux-256color $AVANIM -d $DB live --model r67 --input $TMP/padded.wav --pace; exec sleep 600" ||
 			skip "tmux cannot start a session here"
 		ok=1
-		for phase in "0.2 0.95 neutral" "1.2 2.4 speech1" \
-		    "2.5 3.6 speech2" "4.3 5.8 after"; do
-			# shellcheck disable=SC2086
-			wait_time $size $phase || ok=0
-		done
+		watch $size || ok=0
 		$T avanim-live-$$-$size kill-server
 		# a capture missed has failed already: nothing to compare
 		[ $ok -eq 1 ] || continue
-		cmp -s "$TMP/$size-speech1" "$TMP/$size-speech2" &&
-			fail "$size: the mouth is the same twice in the speech" ||
-			pass "$size: the mouth moves while the speech plays"
+		pass "$size: the mouth moves while the speech plays (two captures differ)"
 		cmp -s "$TMP/$size-neutral" "$TMP/$size-speech1" &&
 			fail "$size: the speech shows the neutral mouth" ||
 			pass "$size: the speech is not the neutral mouth"
