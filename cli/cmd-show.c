@@ -161,6 +161,9 @@ show_set_text(const struct featureset *fs, const struct set_shape *sh)
 	if (fs->has_silence)
 		printf("silence      speech when audio 1 > %.8g and audio 2 > "
 		    "%.8g\n", fs->silence[0], fs->silence[1]);
+	else if (fs->energy.rows > 0 && fs->fe.kind == FRONTEND_AVANIM)
+		printf("silence      no model (speech: energy above the "
+		    "floor)\n");
 	else
 		printf("silence      none (every frame is speech)\n");
 	featureset_frontend(fs, &fe);
