@@ -22,7 +22,7 @@ noinst_LIBRARIES = libavcore.a libavstore.a libavapp.a libavtui.a
 libavcore_a_CFLAGS = $(BASE_CFLAGS) $(MATIO_CFLAGS) $(ZLIB_CFLAGS) $(PNG_CFLAGS) \
 	$(JPEG_CFLAGS) $(NETTLE_CFLAGS) $(LAPACKE_CFLAGS) $(FFTW_CFLAGS) \
 	$(SNDFILE_CFLAGS) $(SOXR_CFLAGS) $(ESPEAK_CFLAGS) $(POCKETSPHINX_CFLAGS) \
-	$(SPHINXBASE_CFLAGS)
+	$(SPHINXBASE_CFLAGS) $(ALSA_CFLAGS)
 libavcore_a_SOURCES = \
 	src/error.c src/error.h src/fault.c src/fault.h src/fault-alloc.c \
 	src/matrix.c src/matrix.h \
@@ -344,3 +344,16 @@ EXTRA_DIST += bench/bench-train.sh bench/split-csv.py bench/cv-fann.py \
 CLEANFILES = tests/*.db tests/*.db-wal tests/*.db-shm
 clean-local:
 	-rm -rf tests/tmp.* fuzz-work
+# --- live core and tests ---
+libavcore_a_SOURCES += src/stream.c src/stream.h
+SH_TESTS += tests/e2e-live.sh
+EXTRA_DIST += bench/bench-live.sh
+if HAVE_CMOCKA
+check_PROGRAMS += tests/test-stream
+endif
+libavcore_a_SOURCES += src/livetrack.c src/livetrack.h src/livein.c src/livein.h \
+	src/load-alsa.c
+libavcore_a_SOURCES += src/termview.c src/termview.h
+libavapp_a_SOURCES += app/live.c app/live.h
+avanim_SOURCES += cli/cmd-live.c
+dist_man_MANS += man/avanim-live.1
