@@ -22,7 +22,7 @@ noinst_LIBRARIES = libavcore.a libavstore.a libavapp.a libavtui.a
 libavcore_a_CFLAGS = $(BASE_CFLAGS) $(MATIO_CFLAGS) $(ZLIB_CFLAGS) $(PNG_CFLAGS) \
 	$(JPEG_CFLAGS) $(NETTLE_CFLAGS) $(LAPACKE_CFLAGS) $(FFTW_CFLAGS) \
 	$(SNDFILE_CFLAGS) $(SOXR_CFLAGS) $(ESPEAK_CFLAGS) $(POCKETSPHINX_CFLAGS) \
-	$(SPHINXBASE_CFLAGS)
+	$(SPHINXBASE_CFLAGS) $(ALSA_CFLAGS)
 libavcore_a_SOURCES = \
 	src/error.c src/error.h src/fault.c src/fault.h src/fault-alloc.c \
 	src/matrix.c src/matrix.h \
@@ -75,6 +75,7 @@ libavcore_a_SOURCES += src/frontend.c src/frontend.h \
 # --- phonetic track and mouth cues core ---
 libavcore_a_SOURCES += src/phonetic.c src/phonetic.h src/cues.c src/cues.h \
 	src/load-pocketsphinx.c
+libavcore_a_SOURCES += src/child.c src/child.h src/diskspace.c src/diskspace.h
 
 libavstore_a_CFLAGS = $(BASE_CFLAGS) $(SQLITE_CFLAGS)
 libavstore_a_SOURCES = \
@@ -268,6 +269,10 @@ check-valgrind: all
 	    TEST_SUITE_LOG=test-suite-valgrind.log
 .PHONY: check-valgrind
 SH_TESTS += tests/e2e-safety-outputs.sh tests/e2e-safety-replace.sh
+# --- process and merge reliability tests ---
+SH_TESTS += tests/e2e-child-stop.sh tests/e2e-child-death.sh tests/e2e-pid-owner.sh \
+	tests/e2e-merge.sh \
+	tests/e2e-full-disk.sh tests/e2e-sweep-opts.sh tests/e2e-phonetic-edge.sh
 # --- usability tests ---
 SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \
 	tests/e2e-ux.sh tests/e2e-tui-eval.sh tests/e2e-tui-form.sh tests/e2e-json.sh
@@ -351,3 +356,16 @@ EXTRA_DIST += bench/bench-train.sh bench/split-csv.py bench/cv-fann.py \
 CLEANFILES = tests/*.db tests/*.db-wal tests/*.db-shm
 clean-local:
 	-rm -rf tests/tmp.* fuzz-work
+# --- live core and tests ---
+libavcore_a_SOURCES += src/stream.c src/stream.h
+SH_TESTS += tests/e2e-live.sh
+EXTRA_DIST += bench/bench-live.sh
+if HAVE_CMOCKA
+check_PROGRAMS += tests/test-stream
+endif
+libavcore_a_SOURCES += src/livetrack.c src/livetrack.h src/livein.c src/livein.h \
+	src/load-alsa.c
+libavcore_a_SOURCES += src/termview.c src/termview.h
+libavapp_a_SOURCES += app/live.c app/live.h
+avanim_SOURCES += cli/cmd-live.c
+dist_man_MANS += man/avanim-live.1

@@ -7,6 +7,7 @@
 #include "featureset.h"
 #include "matrix.h"
 #include "mouthfind.h"
+#include "progress.h"
 #include "store.h"
 #include "store-set.h"
 
@@ -40,6 +41,10 @@ struct import_opts {
 	int wav_opts;		/* one of the wav options was given */
 	int nfiles;
 	char **files;
+	/* asked while the recogniser listens; non-zero stops it (NULL:
+	 * never) */
+	progress_fn progress;
+	void *progress_ctx;
 };
 
 /* import's defaults: 30 fps, 12 coefficients, 2 frames of context, the

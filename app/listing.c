@@ -189,6 +189,10 @@ app_list(const char *db_path, const char *only, int as_json,
 
 	if (store_open(&st, db_path, STORE_OPEN_EXISTING, err) != 0)
 		return -1;
+	if (store_migrated_from(st) > 0)
+		fprintf(stderr, "avanim: list: %s: upgraded the store from "
+		    "schema version %d to %d\n", db_path,
+		    store_migrated_from(st), store_schema_version());
 	json_init(&j, stdout);
 	/* Every kind from one snapshot of the store. */
 	if (store_read_begin(st, err) != 0) {

@@ -12,7 +12,8 @@ int app_list_known(const char *word);
  * Print the objects of the store at db_path on stdout, from one
  * snapshot: every kind under its heading, or only the kind named only
  * (NULL for all); as JSON (an object of arrays, or one array) when
- * as_json, else as tables.
+ * as_json, else as tables. A store upgraded on opening says so on
+ * stderr.
  */
 int app_list(const char *db_path, const char *only, int as_json,
     struct averr *err);

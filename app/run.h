@@ -38,6 +38,9 @@ struct run_record {
 	size_t n, cap;
 	double last_flush;	/* progress_now() of the last write */
 	struct averr err;	/* why run_record_epoch failed */
+	int reserve;		/* disk space held beside the store, so that
+				 * a failure can still be recorded on a full
+				 * disk: its descriptor + 1; 0 for none */
 };
 
 /*
@@ -64,13 +67,18 @@ int run_record_finish(struct run_record *r, int train_rc,
     const struct train_result *res, const char *weights, const char *why,
     struct averr *err);
 
-/* Free what r holds (not the store). */
+/* Free what r holds (not the store), its reserve of disk space too. */
 void run_record_free(struct run_record *r);
 
 /* Ask the process that trains the running run u, on this host, to stop
- * (SIGTERM: it ends after the current epoch, keeping its best weights);
- * -1 saying why when u is not running here. */
-int run_cancel(const struct run_info *u, struct averr *err);
+ * (SIGTERM: it ends after the current epoch, keeping its best weights):
+ * 0 when asked; 1 when its trainer is gone (no process has the pid it
+ * recorded, or another one that started later has): nothing is
+ * signalled and the run is failed in st ("process died"); -1 saying
+ * why when u is not running here or its process cannot be told apart
+ * (no start time recorded). */
+int run_cancel(struct store *st, const struct run_info *u,
+    struct averr *err);
 
 /* The most run_usable writes, with the terminating NUL. */
 #define RUN_WHY_MAX 320

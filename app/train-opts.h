@@ -20,7 +20,7 @@ enum {
 	TRAIN_OPT_LAMBDA, TRAIN_OPT_CONTEXT, TRAIN_OPT_DELTAS,
 	TRAIN_OPT_NOISE, TRAIN_OPT_CENTER, TRAIN_OPT_COMMITTEE_BY,
 	TRAIN_OPT_PATIENCE, TRAIN_OPT_CHECK_EVERY, TRAIN_OPT_LR,
-	TRAIN_OPT_CENTER_INPUTS, TRAIN_OPT_NEXT
+	TRAIN_OPT_CENTER_INPUTS, TRAIN_OPT_LOOKAHEAD, TRAIN_OPT_NEXT
 };
 
 /* The training options, declared once, for the option table of a
@@ -109,7 +109,12 @@ enum {
 	    "epochs between validation checks (default 5)"), \
 	OPT_CALLBACK(TRAIN_OPT_LR, "lr", "RATE", T, M, \
 	    F, TRAIN_OPT_LR, \
-	    "adam's learning rate (default 0.01)")
+	    "adam's learning rate (default 0.01)"), \
+	OPT_CALLBACK(TRAIN_OPT_LOOKAHEAD, "lookahead", "MS", T, M, \
+	    F, TRAIN_OPT_LOOKAHEAD, \
+	    "for live use: the inputs, deltas and smoothing of a frame use " \
+	    "at most MS of the future (to the nearest frame), no input " \
+	    "centring (default smoothing 1)")
 
 /* The training options alone, ending with { NULL }. */
 extern const struct optdef train_optdefs[];
@@ -120,6 +125,8 @@ struct train_opt_state {
 	int shape;		/* --hidden and --layers seen */
 	int mode;		/* TRAIN_OPT_PERDIM, _JOINT or 0 */
 	long patience;		/* --patience, epochs; 0 when not given */
+	int smooth;		/* --smooth seen */
+	int center_inputs;	/* --center-inputs seen */
 };
 
 /* The destination of the TRAIN_OPTIONS rows: the options and what was

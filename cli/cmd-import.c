@@ -67,7 +67,7 @@ window_option(void *dest, const struct optdef *o, const char *arg,
 	return 0;
 }
 
-/* --cmn none|recording. */
+/* --cmn none|recording|causal. */
 static int
 cmn_option(void *dest, const struct optdef *o, const char *arg,
     struct averr *err)
@@ -77,7 +77,7 @@ cmn_option(void *dest, const struct optdef *o, const char *arg,
 	(void)o;
 	*cmn = frontend_cmn_parse(arg);
 	if (*cmn < 0)
-		return averr_set(err, "--cmn is none or recording");
+		return averr_set(err, "--cmn is none, recording or causal");
 	return 0;
 }
 
@@ -120,7 +120,8 @@ static const struct optdef import_options[] = {
 	    window_option, 0, "wav: the analysis window (default twice the "
 	    "hop, 1/15 s at 30 fps)", WAV_OPT),
 	OPT_CALLBACK(0, "cmn", "HOW", struct import_opts, cmn, cmn_option, 0,
-	    "wav: cepstral mean normalisation, recording (default) or none",
+	    "wav: cepstral mean normalisation, recording (default), none, or "
+	    "causal (a running mean over 3 s, as live makes it)",
 	    WAV_OPT),
 	/* name is the first member: floor_option gets the whole request */
 	OPT_CALLBACK(0, "floor", "DBFS", struct import_opts, name,

@@ -1,5 +1,6 @@
-/* cmd-merge.c: avanim merge SHARD.db...: the runs and evaluations of
- * shard stores (from sweep --emit) into this store, in one transaction. */
+/* cmd-merge.c: avanim merge SHARD.db...: the sets, runs, evaluations and
+ * exports of shard stores (from sweep --emit) into this store, in one
+ * transaction. */
 #include "config.h"
 
 #include <stdio.h>
@@ -30,9 +31,10 @@ cmd_merge_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 		    "stores");
 	if (app_merge(ctx->db_path, args, nargs, &cnt, &err) != 0)
 		return cmd_error(&cmd_merge_entry, &err);
-	printf("merged %d shard%s: %d set%s, %d run%s, %d evaluation%s added; "
-	    "%d already here\n", nargs, nargs == 1 ? "" : "s", cnt.sets,
-	    cnt.sets == 1 ? "" : "s", cnt.runs, cnt.runs == 1 ? "" : "s",
-	    cnt.evals, cnt.evals == 1 ? "" : "s", cnt.same);
+	printf("merged %d shard%s: %d set%s, %d run%s, %d evaluation%s, "
+	    "%d export%s added; %d already here\n", nargs, nargs == 1 ? "" :
+	    "s", cnt.sets, cnt.sets == 1 ? "" : "s", cnt.runs, cnt.runs == 1 ?
+	    "" : "s", cnt.evals, cnt.evals == 1 ? "" : "s", cnt.exports,
+	    cnt.exports == 1 ? "" : "s", cnt.same);
 	return CMD_OK;
 }

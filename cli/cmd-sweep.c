@@ -15,7 +15,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "child.h"
 #include "cmd.h"
+#include "diskspace.h"
 #include "evalreport.h"
 #include "fileio.h"
 #include "metrics.h"
@@ -44,6 +46,7 @@ struct grid_key {
 struct sweep_args {
 	const char *on, *shards;
 	const char *grid;		/* --grid as given */
+	const char *lookaheads;		/* --lookahead LIST: a grid key */
 	char *grid_text;		/* owned copy, cut into values */
 	struct grid_key key[SWEEP_MAX_KEYS];
 	int nkeys;
@@ -149,6 +152,18 @@ slashes(char *v)
 			*v = ',';
 }
 
+/* Whether two training options set the same thing: the same option, or
+ * --hidden and --layers (the network's shape, given once). */
+static int
+same_slot(const struct optdef *x, const struct optdef *y)
+{
+	int xs = strcmp(x->name, "hidden") == 0 || strcmp(x->name, "layers") == 0;
+	int ys = strcmp(y->name, "hidden") == 0 || strcmp(y->name, "layers") == 0;
+
+	/* the grid's rows are train_optdefs', sweep's own its table's */
+	return strcmp(x->name, y->name) == 0 || (xs && ys);
+}
+
 /* "KEY=V,V KEY=V" into a->key; -1 after a usage error. */
 static int
 parse_grid(struct sweep_args *a)
@@ -170,6 +185,13 @@ parse_grid(struct sweep_args *a)
 			    "OPTION=VALUES of a training option\n", item);
 			return usage_fail(NULL);
 		}
+		for (int o = 0; o < a->nkeys; o++)
+			if (same_slot(a->key[o].opt, k->opt)) {
+				fprintf(stderr, "avanim: sweep: --grid: %s is "
+				    "given twice (give its values once, "
+				    "comma-separated)\n", k->opt->name);
+				return usage_fail(NULL);
+			}
 		k->nvalues = 0;
 		for (v = strtok_r(eq + 1, ",", &vsave); v != NULL;
 		    v = strtok_r(NULL, ",", &vsave)) {
@@ -205,6 +227,12 @@ base_option(void *dest, const struct optdef *row, const char *arg,
 	struct train_opts o;
 	struct train_opt_state s;
 
+	/* --lookahead 0,33,67: the latency-accuracy curve, as the grid's
+	 * lookahead=0,33,67 */
+	if (row->id == TRAIN_OPT_LOOKAHEAD && strchr(arg, ',') != NULL) {
+		a->lookaheads = arg;
+		return 0;
+	}
 	memset(&s, 0, sizeof s);
 	train_opts_default(&o);
 	if (train_opt_parse(row->id, arg, &o, &s, err) != TRAIN_OPT_DONE)
@@ -216,6 +244,23 @@ base_option(void *dest, const struct optdef *row, const char *arg,
 	return 0;
 }
 
+/* The grid gains lookahead=LIST (after what --grid gave, if any). */
+static int
+add_lookaheads(struct sweep_args *a, const char *list)
+{
+	size_t n = (a->grid_text ? strlen(a->grid_text) : 0) + strlen(list) +
+	    16;
+	char *g = malloc(n);
+
+	if (g == NULL)
+		return usage_fail("out of memory");
+	snprintf(g, n, "%s%slookahead=%s", a->grid_text ? a->grid_text : "",
+	    a->grid_text ? " " : "", list);
+	free(a->grid_text);
+	a->grid_text = g;
+	return 0;
+}
+
 /* The operands and what must be given; the grid cut up. -1 after a
  * usage error. */
 static int
@@ -223,10 +268,12 @@ check_args(struct sweep_args *a, int nargs)
 {
 	if (nargs != 0)
 		return usage_fail("sweep takes no operands");
-	if (a->on == NULL || a->grid == NULL)
+	if (a->on == NULL || (a->grid == NULL && a->lookaheads == NULL))
 		return usage_fail("--on SET and --grid SPEC are required");
-	if ((a->grid_text = strdup(a->grid)) == NULL)
+	if (a->grid != NULL && (a->grid_text = strdup(a->grid)) == NULL)
 		return usage_fail("out of memory");
+	if (a->lookaheads != NULL && add_lookaheads(a, a->lookaheads) != 0)
+		return -1;
 	return parse_grid(a);
 }
 
@@ -283,6 +330,59 @@ config_label(const struct sweep_args *a, int i, char *buf, size_t size)
 		    k ? " " : "", a->key[k].opt->name, config_value(a, i, k));
 }
 
+/* The options of the ridge row, as option and value. */
+static const char *const ridge_row[] = { "--algo", "ridge", "--context",
+    "0", "--deltas", "none", "--center-targets", "none",
+    "--center-inputs", "none" };
+#define RIDGE_ROW_N (sizeof ridge_row / sizeof *ridge_row)
+
+/* The training option named name ("--algo"), or NULL. */
+static const struct optdef *
+ridge_option_named(const char *name)
+{
+	return train_option_named(name + 2, strlen(name + 2));
+}
+
+/*
+ * Whether sweep's own training option d (value arg) goes to the ridge
+ * row too: not when the row sets it itself, nor when ridge regression
+ * refuses it (a network's --hidden, --lr, ...).
+ */
+static int
+ridge_takes(const struct optdef *d, const char *arg)
+{
+	struct train_opts o;
+	struct train_opt_state s;
+	struct averr err;
+
+	memset(&s, 0, sizeof s);
+	train_opts_default(&o);
+	for (size_t k = 0; k < RIDGE_ROW_N; k += 2) {
+		const struct optdef *r = ridge_option_named(ridge_row[k]);
+
+		if (r == NULL || strcmp(r->name, d->name) == 0 ||
+		    train_opt_parse(r->key, ridge_row[k + 1], &o, &s,
+		    &err) != TRAIN_OPT_DONE)
+			return 0;
+	}
+	return train_opt_parse(d->key, arg, &o, &s, &err) == TRAIN_OPT_DONE &&
+	    train_opt_finish(&o, &s, &err) == 0;
+}
+
+/* Whether sweep's own training option k goes to configuration i: the
+ * grid's value of the same option wins; the ridge row (-1) takes what
+ * ridge regression uses. */
+static int
+base_applies(const struct sweep_args *a, int i, int k)
+{
+	if (i < 0)
+		return ridge_takes(a->base[k], a->base_arg[k]);
+	for (int g = 0; g < a->nkeys; g++)
+		if (same_slot(a->key[g].opt, a->base[k]))
+			return 0;
+	return 1;
+}
+
 /* The cv command line of configuration i (-1: plain ridge regression,
  * the baseline), after "avanim -d DB". shard, when not NULL, is the
  * shard store it writes. */
@@ -290,9 +390,6 @@ static int
 config_args(const struct sweep_args *a, int i, const char *shard,
     struct args *l)
 {
-	static const char *const ridge[] = { "--algo", "ridge", "--context",
-	    "0", "--deltas", "none", "--center-targets", "none",
-	    "--center-inputs", "none" };
 	char reps[24];
 	int bad = 0;
 
@@ -302,13 +399,15 @@ config_args(const struct sweep_args *a, int i, const char *shard,
 	    args_add(l, "", "repetition") | args_add(l, "", "--reps") |
 	    args_add(l, "", reps);
 	for (int k = 0; k < a->nbase; k++) {
+		if (!base_applies(a, i, k))
+			continue;
 		bad |= args_add(l, "--", a->base[k]->name);
 		if (a->base_arg[k] != NULL)
 			bad |= args_add(l, "", a->base_arg[k]);
 	}
 	if (i < 0) {
-		for (size_t k = 0; k < sizeof ridge / sizeof *ridge; k++)
-			bad |= args_add(l, "", ridge[k]);
+		for (size_t k = 0; k < RIDGE_ROW_N; k++)
+			bad |= args_add(l, "", ridge_row[k]);
 	} else {
 		for (int k = 0; k < a->nkeys; k++)
 			bad |= args_add(l, "--", a->key[k].opt->name) |
@@ -372,6 +471,9 @@ emit(const struct sweep_args *a, const char *db)
 	    strerror(errno));
 }
 
+/* The disk held for each of a cross-validation's outputs, in bytes. */
+#define SWEEP_OUTPUT_ROOM (256 * 1024)
+
 /* The room for a temporary file's path. */
 #define SWEEP_PATH_MAX 1024
 
@@ -400,6 +502,15 @@ temp_file(char path[SWEEP_PATH_MAX], struct averr *err)
 	if (fd < 0)
 		return averr_set(err, "a temporary file in %s: %s", dir,
 		    strerror(errno));
+	/* the cross-validation's output must not be lost to a full disk:
+	 * its room is taken now, and a full TMPDIR is said at once */
+	if (disk_reserve(fd, SWEEP_OUTPUT_ROOM) != 0) {
+		int e = errno;
+
+		close(fd);
+		unlink(path);
+		return averr_set(err, "TMPDIR %s: %s", dir, strerror(e));
+	}
 	return fd;
 }
 
@@ -409,8 +520,6 @@ static int
 job_start(const struct sweep_args *a, const char *db, int i,
     const sigset_t *mask, struct job *j, struct averr *err)
 {
-	posix_spawn_file_actions_t fa;
-	posix_spawnattr_t attr;
 	struct args l = { .n = 0 };
 	int fo, fe, rc;
 
@@ -429,23 +538,17 @@ job_start(const struct sweep_args *a, const char *db, int i,
 		close(fe);
 		return averr_set(err, "out of memory");
 	}
-	posix_spawn_file_actions_init(&fa);
-	posix_spawn_file_actions_adddup2(&fa, fo, 1);
-	posix_spawn_file_actions_adddup2(&fa, fe, 2);
-	posix_spawn_file_actions_addclose(&fa, fo);
-	posix_spawn_file_actions_addclose(&fa, fe);
-	posix_spawnattr_init(&attr);
-	posix_spawnattr_setsigmask(&attr, mask);
-	posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
-	rc = posix_spawn(&j->pid, "/proc/self/exe", &fa, &attr, l.v, environ);
-	posix_spawnattr_destroy(&attr);
-	posix_spawn_file_actions_destroy(&fa);
+	/* its own process group, SIGTERM when sweep dies: it stops and
+	 * removes what it wrote, as on sweep's own SIGTERM */
+	fcntl(fo, F_SETFD, FD_CLOEXEC);
+	fcntl(fe, F_SETFD, FD_CLOEXEC);
+	rc = child_spawn(&j->pid, "/proc/self/exe", l.v, -1, fo, fe, NULL,
+	    SIGTERM, mask, err);
 	args_free(&l);
 	close(fo);
 	close(fe);
 	if (rc != 0)
-		return averr_set(err, "starting a cross-validation: %s",
-		    strerror(rc));
+		return averr_prefix(err, "starting a cross-validation");
 	return 0;
 }
 

@@ -322,6 +322,11 @@ const char *const store_migrations[] = {
 	"DROP TABLE evaluation;"
 	"ALTER TABLE evaluation2 RENAME TO evaluation;"
 	"CREATE INDEX evaluation_run ON evaluation(run_id);",
+
+	/* when the trainer that wrote a run's pid started (clock ticks after
+	 * boot, /proc/PID/stat field 22): a pid alone may name another
+	 * process by the time somebody reads it */
+	"ALTER TABLE run ADD COLUMN pid_start INTEGER;",
 };
 
 const int store_migration_count =

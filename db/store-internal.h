@@ -13,6 +13,7 @@ struct store {
 	sqlite3_int64 changes_at_begin;	/* total_changes at store_begin */
 	struct averr failure;		/* the first failed call to SQLite,
 					 * or "" */
+	int migrated_from;	/* the schema version store_open upgraded, or 0 */
 };
 
 /* The migrations: migration[k] takes the schema from version k to k+1.

@@ -3,6 +3,7 @@
 
 #include "store.h"
 #include "store-internal.h"
+#include "store-run.h"
 
 #include "fileio.h"
 #include "outfile.h"
@@ -127,7 +128,8 @@ mark_dead(struct store *st, const char *sql, const char *host,
 }
 
 /* Runs and exports whose process on this host is gone are not running:
- * mark them so, the first time anybody opens the store after. */
+ * mark them so, the first time anybody opens the store after (runs by
+ * store_run_reap_dead, which tells a reused pid from the trainer). */
 static int
 reap_dead(struct store *st, struct averr *err)
 {
@@ -143,8 +145,11 @@ reap_dead(struct store *st, struct averr *err)
 	char host[256] = "";
 	int found = 0;
 
+	if (store_run_reap_dead(st, err) != 0)
+		return -1;
 	gethostname(host, sizeof host - 1);
-	for (int t = 0; t < 2; t++) {
+	/* Runs were reaped above, by their trainers. */
+	for (int t = 1; t < 2; t++) {
 		if (dead_pids(st, tables[t], host, &dead, err) != 0)
 			goto fail;
 		if (dead.n == 0)
@@ -193,6 +198,18 @@ store_dir_readonly(const char *path)
 		return access(".", W_OK) != 0;
 	snprintf(dir, sizeof dir, "%.*s", (int)(slash - path) + 1, path);
 	return access(dir, W_OK) != 0;
+}
+
+/* Whether path has a write-ahead log with changes in it beside it. */
+static int
+wal_pending(const char *path)
+{
+	char wal[4096];
+	struct stat sb;
+
+	if ((size_t)snprintf(wal, sizeof wal, "%s-wal", path) >= sizeof wal)
+		return 1;
+	return stat(wal, &sb) == 0 && sb.st_size > 0;
 }
 
 /* What the file at the path is, read from its header without writing. */
@@ -254,6 +271,20 @@ check_header(struct store *st, const struct store_header *h, int may_take,
 	    "to it)", st->path, (long long)h->app_id, (long long)h->version);
 }
 
+/* A store opened read-only is read as this build's schema: an older one
+ * is refused rather than upgraded, which would write it. */
+static int
+check_current(struct store *st, const struct store_header *h,
+    struct averr *err)
+{
+	if (h->version < store_migration_count)
+		return averr_set(err, "%s: store has schema version %lld, "
+		    "older than this avanim's (%d), and is only read here: "
+		    "upgrade a copy (avanim -d COPY check) and use that",
+		    st->path, (long long)h->version, store_migration_count);
+	return 0;
+}
+
 /* An empty database becomes a store only through init. */
 static int
 check_empty(struct store *st, const struct store_header *h,
@@ -265,14 +296,43 @@ check_empty(struct store *st, const struct store_header *h,
 	return 0;
 }
 
-/* Open the connection, with no write yet. */
+/* path as an SQLite URI that opens it immutable (read-only media: no
+ * -shm file can be made, and nobody can change the file); 0, or -1 when
+ * it does not fit in size bytes. */
 static int
-open_connection(struct store *st, int create, struct averr *err)
+immutable_uri(const char *path, char *out, size_t size)
 {
-	int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX |
-	    (create ? SQLITE_OPEN_CREATE : 0);
+	size_t at = (size_t)snprintf(out, size, "file:");
 
-	if (sqlite3_open_v2(st->path, &st->db, flags, NULL) != SQLITE_OK)
+	for (const unsigned char *p = (const unsigned char *)path; *p; p++) {
+		if (at + 4 >= size)
+			return -1;
+		if (*p == '?' || *p == '#' || *p == '%' || *p < 0x21 ||
+		    *p >= 0x7f)
+			at += (size_t)snprintf(out + at, size - at, "%%%02X", *p);
+		else
+			out[at++] = (char)*p;
+	}
+	if ((size_t)snprintf(out + at, size - at, "?immutable=1") >= size - at)
+		return -1;
+	return 0;
+}
+
+/* Open the connection, with no write yet: read-write (readonly 0),
+ * read-only (1), or immutable (2, for read-only media). */
+static int
+open_connection(struct store *st, int create, int readonly,
+    struct averr *err)
+{
+	int flags = (readonly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE) |
+	    SQLITE_OPEN_NOMUTEX | (create ? SQLITE_OPEN_CREATE : 0) |
+	    (readonly == 2 ? SQLITE_OPEN_URI : 0);
+	char uri[8192];
+
+	if (readonly == 2 && immutable_uri(st->path, uri, sizeof uri) != 0)
+		return averr_set(err, "%s: path too long", st->path);
+	if (sqlite3_open_v2(readonly == 2 ? uri : st->path, &st->db, flags,
+	    NULL) != SQLITE_OK)
 		return averr_set(err, "%s: cannot open the store: %s",
 		    st->path, st->db != NULL ? sqlite3_errmsg(st->db) :
 		    "out of memory");
@@ -322,14 +382,15 @@ store_open(struct store **out, const char *path, enum store_open_mode mode,
 
 	*out = NULL;
 	if (stat(path, &sb) != 0) {
-		if (mode == STORE_OPEN_EXISTING)
+		if (mode == STORE_OPEN_EXISTING || mode == STORE_OPEN_READONLY)
 			return averr_set(err, "%s: no store here (create one "
 			    "with 'avanim init', or choose another with -d)",
 			    path);
 		create = 1;
 	} else if (!S_ISREG(sb.st_mode)) {
 		return averr_set(err, "%s: not a regular file", path);
-	} else if (sb.st_size == 0 && mode == STORE_OPEN_EXISTING) {
+	} else if (sb.st_size == 0 && (mode == STORE_OPEN_EXISTING ||
+	    mode == STORE_OPEN_READONLY)) {
 		return averr_set(err, "%s: an empty file, not a store (make "
 		    "it one with 'avanim init')", path);
 	}
@@ -338,7 +399,31 @@ store_open(struct store **out, const char *path, enum store_open_mode mode,
 		free(st);
 		return averr_set(err, "%s: out of memory", path);
 	}
-	if (open_connection(st, create, err) != 0 ||
+	if (mode == STORE_OPEN_READONLY) {
+		if (open_connection(st, 0, 1, err) != 0 ||
+		    read_header(st, &h, err) != 0) {
+			/* read-only media: SQLite cannot make the -shm file,
+			 * and nobody can write the file; with no log of
+			 * changes beside it, it is read as it is */
+			if (!store_dir_readonly(path) || wal_pending(path))
+				goto fail_ro;
+			sqlite3_close_v2(st->db);
+			st->db = NULL;
+			if (open_connection(st, 0, 2, err) != 0 ||
+			    read_header(st, &h, err) != 0)
+				goto fail_ro;
+		}
+		if (check_header(st, &h, 0, err) != 0 ||
+		    check_empty(st, &h, STORE_OPEN_EXISTING, err) != 0 ||
+		    check_current(st, &h, err) != 0)
+			goto fail_ro;
+		*out = st;
+		return 0;
+fail_ro:
+		store_close(st);
+		return -1;
+	}
+	if (open_connection(st, create, 0, err) != 0 ||
 	    read_header(st, &h, err) != 0 ||
 	    check_header(st, &h, mode == STORE_OPEN_TAKE, err) != 0 ||
 	    check_empty(st, &h, mode, err) != 0 ||
@@ -351,8 +436,16 @@ store_open(struct store **out, const char *path, enum store_open_mode mode,
 		store_close(st);
 		return -1;
 	}
+	if (h.version >= 1 && h.version < store_migration_count)
+		st->migrated_from = (int)h.version;
 	*out = st;
 	return 0;
+}
+
+int
+store_migrated_from(const struct store *st)
+{
+	return st->migrated_from;
 }
 
 int
