@@ -280,6 +280,8 @@ EXTRA_DIST += bench/run bench/bench-demo.sh bench/bench-tui.sh \
 	bench/bench-cv.sh bench/bench-warp.sh bench/bench-warp-peers.py \
 	bench/bench-speed.sh bench/bench-choose.sh bench/bench-frontend.sh \
 	bench/bench-phonetic.sh
+# Training, evaluation, listing and MP4 on more data (bench-scale.sh).
+EXTRA_DIST += bench/bench-scale.sh
 # The warp benchmark's program (make bench runs it, not make check).
 noinst_PROGRAMS += bench/bench-warp
 bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)

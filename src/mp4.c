@@ -79,44 +79,6 @@ wait_exit(pid_t pid)
 	    (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
-/* Whether ffmpeg lists the encoder name. */
-static int
-has_encoder(const char *ffmpeg, const char *name)
-{
-	char *argv[] = { (char *)ffmpeg, "-hide_banner", "-encoders", NULL };
-	char buf[65536];
-	size_t n = 0;
-	ssize_t got;
-	pid_t pid;
-	int fds[2], found;
-	char want[64];
-
-	if (pipe(fds) != 0)
-		return 0;
-	fcntl(fds[0], F_SETFD, FD_CLOEXEC);
-	fcntl(fds[1], F_SETFD, FD_CLOEXEC);
-	if (spawn(&pid, argv, -1, fds[1], NULL) != 0) {
-		close(fds[0]);
-		close(fds[1]);
-		return 0;
-	}
-	close(fds[1]);
-	while (n + 1 < sizeof buf && ((got = read(fds[0], buf + n,
-	    sizeof buf - 1 - n)) > 0 || (got < 0 && errno == EINTR)))
-		if (got > 0)
-			n += (size_t)got;
-	/* Drain the rest so that ffmpeg never blocks on a full pipe. */
-	while ((got = read(fds[0], want, sizeof want)) > 0 ||
-	    (got < 0 && errno == EINTR))
-		;
-	close(fds[0]);
-	wait_exit(pid);
-	buf[n] = '\0';
-	snprintf(want, sizeof want, " %s ", name);
-	found = strstr(buf, want) != NULL;
-	return found;
-}
-
 void
 mp4_coded_size(int width, int height, int *cw, int *ch)
 {
@@ -140,7 +102,6 @@ mp4_open(struct mp4_writer *m, const char *path, int width, int height,
 	    (int)sizeof m->path || snprintf(m->log, sizeof m->log, "%s.log",
 	    path) >= (int)sizeof m->log)
 		return averr_set(err, "%s: path too long", path);
-	m->h264 = has_encoder(ffmpeg, "libx264");
 	argv[k++] = ffmpeg;
 	argv[k++] = "-hide_banner";
 	argv[k++] = "-loglevel";
@@ -167,18 +128,21 @@ mp4_open(struct mp4_writer *m, const char *path, int width, int height,
 	/* H.264 in 4:2:0 needs even sides. */
 	argv[k++] = "-vf";
 	argv[k++] = "pad=ceil(iw/2)*2:ceil(ih/2)*2";
-	argv[k++] = "-c:v";
-	if (m->h264) {
-		argv[k++] = "libx264";
-		argv[k++] = "-preset";
-		argv[k++] = "veryfast";
-		argv[k++] = "-crf";
-		argv[k++] = "18";
-	} else {
-		argv[k++] = "mpeg4";
-		argv[k++] = "-q:v";
-		argv[k++] = "3";
-	}
+	/*
+	 * No -c:v: ffmpeg's MP4 muxer takes H.264 (libx264) when ffmpeg
+	 * was built with it and MPEG-4 part 2 otherwise, which is the choice
+	 * wanted, made without starting ffmpeg a second time to list its
+	 * encoders (that costs as much as a short video). Each encoder
+	 * takes the options it knows: -preset and -crf are libx264's,
+	 * -q:v is MPEG-4's (libx264 ignores it when -crf is given); ffmpeg
+	 * warns of the unused ones below the log level asked for.
+	 */
+	argv[k++] = "-preset";
+	argv[k++] = "veryfast";
+	argv[k++] = "-crf";
+	argv[k++] = "18";
+	argv[k++] = "-q:v";
+	argv[k++] = "3";
 	argv[k++] = "-pix_fmt";
 	argv[k++] = "yuv420p";
 	argv[k++] = "-movflags";

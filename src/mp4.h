@@ -12,7 +12,8 @@
 /*
  * An ffmpeg process turning the frames written to it into an MP4 file:
  * avanim writes YUV4MPEG2 into its standard input. The video is H.264
- * (libx264) when ffmpeg has that encoder, MPEG-4 part 2 otherwise;
+ * (libx264) when ffmpeg has that encoder, MPEG-4 part 2 otherwise (the
+ * MP4 muxer's own choice: ffmpeg is started once per video);
  * odd sizes are padded to even ones. With a WAV file, its sound becomes
  * the audio track (AAC). ffmpeg's messages go to PATH.log, which is
  * removed when all went well. A SIGPIPE from a dead ffmpeg must be
@@ -24,7 +25,6 @@ struct mp4_writer {
 	struct y4m_writer y4m;
 	char path[4096];
 	char log[4096];
-	int h264;		/* 1 when libx264 is used */
 };
 
 /* The ffmpeg on the PATH (a full path in out), or -1 with a message

@@ -128,6 +128,15 @@ if command -v ffmpeg >/dev/null 2>&1 && command -v ffprobe >/dev/null 2>&1; then
 			"$TMP/mp4/video.mp4")
 		[ "$frames" = 456 ] && pass "MP4 has 456 frames" ||
 			fail "MP4 has $frames frames"
+		# The muxer's own choice of encoder: H.264 when ffmpeg has
+		# libx264, MPEG-4 part 2 otherwise.
+		want=mpeg4
+		ffmpeg -hide_banner -encoders 2>/dev/null | grep -q ' libx264 ' &&
+			want=h264
+		codec=$(ffprobe -v error -select_streams v:0 -show_entries \
+			stream=codec_name -of csv=p=0 "$TMP/mp4/video.mp4")
+		[ "$codec" = "$want" ] && pass "MP4 video is $want" ||
+			fail "MP4 video is '$codec', not $want"
 		[ ! -e "$TMP/mp4/video.mp4.log" ] && pass "ffmpeg's log removed" ||
 			fail "video.mp4.log left behind"
 	else
