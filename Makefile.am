@@ -282,6 +282,9 @@ EXTRA_DIST += bench/run bench/bench-demo.sh bench/bench-tui.sh \
 	bench/bench-phonetic.sh
 # Training, evaluation, listing and MP4 on more data (bench-scale.sh).
 EXTRA_DIST += bench/bench-scale.sh
+noinst_PROGRAMS += bench/bench-forward
+bench_bench_forward_LDADD = libavcore.a $(CORE_LIBS)
+EXTRA_DIST += bench/tile-mat.py
 # The warp benchmark's program (make bench runs it, not make check).
 noinst_PROGRAMS += bench/bench-warp
 bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)

@@ -238,3 +238,178 @@ inputs_apply_set(const struct inputs *in, const struct featureset *fs,
 	matrix_free(&centred);
 	return rc;
 }
+
+/* The per-repetition means of fs's speech frames, as inputs_center takes
+ * them away (the same sums in the same order, so the same bits). */
+static int
+maker_means(struct inputs_maker *mk, struct averr *err)
+{
+	const struct matrix *a = &mk->fs->audio;
+	size_t nf = mk->n, cols = a->cols, *count;
+	int nreps;
+
+	mk->rep = malloc((nf ? nf : 1) * sizeof *mk->rep);
+	if (mk->rep == NULL)
+		return averr_set(err, "out of memory for %zu frames", nf);
+	nreps = nf ? utterance_frame_reps(mk->fs, mk->in.center, mk->rep) : 0;
+	mk->mean = calloc((size_t)nreps * cols + 1, sizeof *mk->mean);
+	mk->has = calloc((size_t)nreps + 1, 1);
+	count = calloc((size_t)nreps + 1, sizeof *count);
+	if (mk->mean == NULL || mk->has == NULL || count == NULL) {
+		free(count);
+		return averr_set(err, "out of memory for %d repetitions",
+		    nreps);
+	}
+	for (size_t t = 0; t < nf; t++) {
+		if (!featureset_is_speech(mk->fs, t))
+			continue;
+		count[mk->rep[t]]++;
+		for (size_t c = 0; c < cols; c++)
+			mk->mean[(size_t)mk->rep[t] * cols + c] +=
+			    MATRIX_AT(a, t, c);
+	}
+	for (int r = 0; r < nreps; r++) {
+		mk->has[r] = count[r] > 0;
+		for (size_t c = 0; count[r] > 0 && c < cols; c++)
+			mk->mean[(size_t)r * cols + c] /= (double)count[r];
+	}
+	free(count);
+	return 0;
+}
+
+int
+inputs_maker_init(struct inputs_maker *mk, const struct inputs *in,
+    const struct featureset *fs, size_t max_rows, struct averr *err)
+{
+	size_t rows;
+
+	memset(mk, 0, sizeof *mk);
+	if (inputs_check(in, err) != 0)
+		return -1;
+	if (fs->audio.cols != (size_t)in->raw)
+		return averr_set(err, "%zu audio dimensions, the inputs are "
+		    "made from %d", fs->audio.cols, in->raw);
+	mk->in = *in;
+	mk->fs = fs;
+	mk->n = fs->audio.rows;
+	mk->max_rows = max_rows ? max_rows : 1;
+	mk->width = inputs_width(in);
+	/* delta-deltas reach 2 DELTA_N frames away, context in->context */
+	mk->margin = in->deltas && 2 * DELTA_N > in->context ? 2 * DELTA_N :
+	    in->context;
+	rows = mk->max_rows + 2 * (size_t)mk->margin;
+	mk->win = malloc(rows * (size_t)in->raw * sizeof *mk->win);
+	mk->dwin = malloc((mk->max_rows + 2 * DELTA_N) * (size_t)in->own_n *
+	    sizeof *mk->dwin);
+	if (mk->win == NULL || mk->dwin == NULL ||
+	    (in->center > 0 && maker_means(mk, err) != 0)) {
+		inputs_maker_free(mk);
+		return averr_set(err, "out of memory for the inputs of %zu "
+		    "frames", mk->max_rows);
+	}
+	return 0;
+}
+
+void
+inputs_maker_free(struct inputs_maker *mk)
+{
+	free(mk->rep);
+	free(mk->mean);
+	free(mk->has);
+	free(mk->win);
+	free(mk->dwin);
+	memset(mk, 0, sizeof *mk);
+}
+
+/* The deltas of the own coefficients of frame t (k values into d) from
+ * the rows of win (frame lo first), as deltas() makes them. */
+static void
+delta_row(const struct inputs_maker *mk, const double *win, size_t lo,
+    size_t t, double *d)
+{
+	size_t raw = (size_t)mk->in.raw;
+	double norm = 0;
+
+	for (int j = 1; j <= DELTA_N; j++)
+		norm += 2.0 * j * j;
+	for (int c = 0; c < mk->in.own_n; c++) {
+		double s = 0;
+		size_t col = (size_t)(mk->in.own_first + c);
+
+		for (int j = 1; j <= DELTA_N; j++)
+			s += j * (win[(clamp(t, j, mk->n) - lo) * raw + col] -
+			    win[(clamp(t, -j, mk->n) - lo) * raw + col]);
+		d[c] = s / norm;
+	}
+}
+
+void
+inputs_maker_rows(struct inputs_maker *mk, size_t t0, size_t t1,
+    double *out)
+{
+	const struct inputs *in = &mk->in;
+	size_t n = mk->n, raw = (size_t)in->raw, w = (size_t)mk->width,
+	    own = (size_t)in->own_n, m = (size_t)mk->margin;
+	size_t lo = t0 > m ? t0 - m : 0, hi = t1 + m < n ? t1 + m : n;
+	const double *win;
+	int col = 0;
+
+	if (t0 >= t1)
+		return;
+	/* The frames the block reaches, centred when asked. */
+	if (in->center > 0) {
+		for (size_t t = lo; t < hi; t++) {
+			const double *a = mk->fs->audio.data + t * raw;
+			double *o = mk->win + (t - lo) * raw;
+			int r = mk->rep[t];
+
+			for (size_t c = 0; c < raw; c++)
+				o[c] = mk->has[r] ? a[c] - mk->mean[(size_t)r *
+				    raw + c] : a[c];
+		}
+		win = mk->win;
+	} else {
+		win = mk->fs->audio.data + lo * raw;
+	}
+	if (in->context == 0) {
+		for (size_t t = t0; t < t1; t++)
+			memcpy(out + (t - t0) * w, win + (t - lo) * raw,
+			    raw * sizeof(double));
+		col = in->raw;
+	} else {
+		for (long off = -in->context; off <= in->context;
+		    off += in->step) {
+			for (size_t t = t0; t < t1; t++)
+				memcpy(out + (t - t0) * w + col, win +
+				    (clamp(t, off, n) - lo) * raw +
+				    (size_t)in->own_first, own *
+				    sizeof(double));
+			col += in->own_n;
+		}
+	}
+	if (in->deltas) {
+		size_t dlo = t0 > DELTA_N ? t0 - DELTA_N : 0,
+		    dhi = t1 + DELTA_N < n ? t1 + DELTA_N : n;
+		double norm = 0;
+
+		for (int j = 1; j <= DELTA_N; j++)
+			norm += 2.0 * j * j;
+		for (size_t t = dlo; t < dhi; t++)
+			delta_row(mk, win, lo, t, mk->dwin + (t - dlo) * own);
+		for (size_t t = t0; t < t1; t++) {
+			double *o = out + (t - t0) * w + (size_t)col;
+
+			memcpy(o, mk->dwin + (t - dlo) * own,
+			    own * sizeof(double));
+			for (size_t c = 0; c < own; c++) {
+				double s = 0;
+
+				for (int j = 1; j <= DELTA_N; j++)
+					s += j * (mk->dwin[(clamp(t, j, n) -
+					    dlo) * own + c] - mk->dwin[(clamp(t,
+					    -j, n) - dlo) * own + c]);
+				o[own + c] = s / norm;
+			}
+		}
+	}
+}

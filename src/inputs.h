@@ -89,4 +89,36 @@ int inputs_equal(const struct inputs *a, const struct inputs *b);
  * bytes. */
 void inputs_text(const struct inputs *in, char *buf, size_t size);
 
+/*
+ * The inputs of a set made a block of frames at a time, the same values
+ * inputs_apply_set gives for those rows (bit for bit), without a matrix
+ * of all frames x all inputs: the centring means (a table of
+ * repetitions x raw columns) are taken once, and a block needs only its
+ * own frames and the context around them. Holds fs by reference (it
+ * must outlive the maker); owns its scratch.
+ */
+struct inputs_maker {
+	struct inputs in;
+	const struct featureset *fs;
+	size_t n, max_rows;
+	int width, margin;
+	int *rep;		/* n: each frame's repetition (centring) */
+	double *mean;		/* nreps x raw, NULL when not centring */
+	unsigned char *has;	/* nreps: whether the repetition has speech */
+	double *win;		/* (max_rows + 2 margin) x raw, centred rows */
+	double *dwin;		/* (max_rows + 2 DELTA_N) x own_n, deltas */
+};
+
+/* Ready mk to make the inputs of fs as in says, blocks of at most
+ * max_rows frames (at least 1). */
+int inputs_maker_init(struct inputs_maker *mk, const struct inputs *in,
+    const struct featureset *fs, size_t max_rows, struct averr *err);
+
+/* The inputs of frames t0 .. t1 - 1 (t1 - t0 <= max_rows) into out,
+ * (t1 - t0) x inputs_width rows, caller-owned. */
+void inputs_maker_rows(struct inputs_maker *mk, size_t t0, size_t t1,
+    double *out);
+
+void inputs_maker_free(struct inputs_maker *mk);
+
 #endif

@@ -364,11 +364,10 @@ test_ridge(void **state)
 /* A small feature set: 6 audio dims, a visual track that depends on
  * them, every 5th frame silent. */
 static void
-make_set(struct featureset *fs, const char *name, uint64_t seed)
+make_set_n(struct featureset *fs, const char *name, uint64_t seed, size_t n)
 {
 	struct averr err;
 	struct rng r;
-	size_t n = 120;
 
 	featureset_init(fs);
 	fs->name = strdup(name);
@@ -390,6 +389,13 @@ make_set(struct featureset *fs, const char *name, uint64_t seed)
 		MATRIX_AT(&fs->visual, t, 1) = a[4] * a[5];
 		MATRIX_AT(&fs->visual, t, 2) = 5 * tanh(a[1] + a[2]);
 	}
+}
+
+/* The same, 120 frames. */
+static void
+make_set(struct featureset *fs, const char *name, uint64_t seed)
+{
+	make_set_n(fs, name, seed, 120);
 }
 
 /* Two trainings with the same seed give the same weights text; another
@@ -797,6 +803,137 @@ test_center_inputs(void **state)
 	featureset_free(&va);
 }
 
+/* The inputs made a block at a time are those of the whole set, bit for
+ * bit, whatever the block, with context, deltas and centring. */
+static void
+test_inputs_maker(void **state)
+{
+	static const int recipe[][4] = {	/* context, step, deltas, center */
+		{ 0, 1, 0, 0 }, { 0, 1, 1, 0 }, { 0, 1, 1, 10 }, { 1, 1, 0, 5 },
+		{ 4, 2, 1, 10 }, { 6, 3, 1, 0 }, { 2, 1, 1, 3 },
+	};
+	static const size_t block[] = { 1, 3, 7, 50, 200 };
+	struct featureset fs;
+	struct averr err;
+
+	(void)state;
+	make_set(&fs, "fs", 3);
+	add_utterances(&fs);
+	for (size_t r = 0; r < sizeof recipe / sizeof recipe[0]; r++) {
+		struct inputs in;
+		struct matrix whole;
+
+		inputs_plain(&in, 6);
+		in.context = recipe[r][0];
+		in.step = recipe[r][1];
+		in.deltas = recipe[r][2];
+		in.center = recipe[r][3];
+		assert_int_equal(inputs_apply_set(&in, &fs, &whole, &err), 0);
+		for (size_t b = 0; b < sizeof block / sizeof block[0]; b++) {
+			struct inputs_maker mk;
+			double *rows = malloc(block[b] * whole.cols *
+			    sizeof *rows);
+
+			assert_non_null(rows);
+			assert_int_equal(inputs_maker_init(&mk, &in, &fs,
+			    block[b], &err), 0);
+			for (size_t t0 = 0; t0 < whole.rows; t0 += block[b]) {
+				size_t t1 = t0 + block[b] < whole.rows ?
+				    t0 + block[b] : whole.rows;
+
+				inputs_maker_rows(&mk, t0, t1, rows);
+				assert_memory_equal(rows, whole.data + t0 *
+				    whole.cols, (t1 - t0) * whole.cols *
+				    sizeof *rows);
+			}
+			inputs_maker_free(&mk);
+			free(rows);
+		}
+		matrix_free(&whole);
+	}
+	featureset_free(&fs);
+}
+
+/* The track of a committee as it was made before blocks and shared
+ * inputs: each network on its own copy of the whole set's inputs,
+ * scaled by mlp_predict, the mean of them, silence neutral, smoothed. */
+static void
+old_track(const struct model *m, const struct featureset *fs,
+    struct matrix *track)
+{
+	struct averr err;
+	size_t n = fs->audio.rows;
+	double *out = malloc(n * VIS_DIMS * sizeof *out);
+
+	assert_non_null(out);
+	assert_int_equal(matrix_init(track, n, VIS_DIMS, &err), 0);
+	for (int k = 0; k < m->nnets; k++) {
+		struct matrix x;
+		int nout = m->net[k].size[m->net[k].nlayers];
+
+		assert_int_equal(inputs_apply_set(&m->in[k], fs, &x, &err), 0);
+		assert_int_equal(mlp_predict(&m->net[k], x.data, n, out, &err),
+		    0);
+		for (int o = 0; o < nout; o++)
+			if (model_uses(m, k, m->first_dim[k] + o))
+				for (size_t t = 0; t < n; t++)
+					MATRIX_AT(track, t, m->first_dim[k] +
+					    o) += out[t * (size_t)nout +
+					    (size_t)o];
+		matrix_free(&x);
+	}
+	for (size_t t = 0; t < n; t++)
+		for (int d = 0; d < VIS_DIMS; d++)
+			MATRIX_AT(track, t, d) = featureset_is_speech(fs, t) ?
+			    MATRIX_AT(track, t, d) / model_dim_nets(m, d) : 0;
+	assert_int_equal(predict_smooth(track, m->smooth, &err), 0);
+	free(out);
+}
+
+/* predict_track (inputs shared by the networks that take them, the
+ * scaling folded into the first layers, blocks of frames) gives the
+ * track of the old way to 1e-9 px, on a set of several blocks. */
+static void
+test_predict_blocks(void **state)
+{
+	struct featureset tr, va, lng;
+	struct train_opts o;
+	struct train_result res;
+	struct model m;
+	struct matrix t1, t2;
+	struct averr err;
+	double most = 0, size = 0;
+
+	(void)state;
+	make_set(&tr, "tr", 1);
+	make_set(&va, "va", 2);
+	make_set_n(&lng, "long", 4, 1500);
+	add_utterances(&tr);
+	add_utterances(&va);
+	train_opts_default(&o);
+	o.committee = 2;
+	o.max_epochs = 20;
+	o.in[0].center = TRAIN_CENTER_BOTH;
+	if (train_model(&m, &tr, &va, &o, NULL, NULL, &res, &err) != 0)
+		fail_msg("%s", err.msg);
+	assert_true(m.nnets >= 4);
+	assert_int_equal(predict_track(&m, &lng, &t1, &err), 0);
+	old_track(&m, &lng, &t2);
+	for (size_t i = 0; i < t1.rows * t1.cols; i++) {
+		if (fabs(t1.data[i] - t2.data[i]) > most)
+			most = fabs(t1.data[i] - t2.data[i]);
+		size += fabs(t2.data[i]);
+	}
+	assert_true(size > 1);	/* a track, not all neutral */
+	assert_true(most < 1e-9);
+	matrix_free(&t1);
+	matrix_free(&t2);
+	model_free(&m);
+	featureset_free(&tr);
+	featureset_free(&va);
+	featureset_free(&lng);
+}
+
 int
 main(void)
 {
@@ -813,6 +950,8 @@ main(void)
 		cmocka_unit_test(test_inputs),
 		cmocka_unit_test(test_recipe),
 		cmocka_unit_test(test_center_inputs),
+		cmocka_unit_test(test_inputs_maker),
+		cmocka_unit_test(test_predict_blocks),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
