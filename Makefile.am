@@ -51,6 +51,8 @@ libavcore_a_SOURCES += src/rng.c src/rng.h src/mlp.c src/mlp.h \
 	src/model.c src/model.h src/predict.c src/predict.h \
 	src/train.c src/train.h src/train-model.c \
 	src/inputs.c src/inputs.h
+# How much memory a command may take (training's refusal).
+libavcore_a_SOURCES += src/memory.c src/memory.h
 # --- evaluation core ---
 libavcore_a_SOURCES += src/utterance.c src/utterance.h \
 	src/metrics.c src/metrics.h src/evalreport.c src/evalreport.h \

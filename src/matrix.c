@@ -4,6 +4,7 @@
 #include "matrix.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -24,6 +25,27 @@ matrix_init(struct matrix *m, size_t rows, size_t cols, struct averr *err)
 	if (m->data == NULL)
 		return averr_set(err, "out of memory for a %zu x %zu matrix",
 		    rows, cols);
+	m->rows = rows;
+	m->cols = cols;
+	return 0;
+}
+
+int
+matrix_init_work(struct matrix *m, size_t rows, size_t cols,
+    struct averr *err)
+{
+	m->rows = m->cols = 0;
+	m->data = NULL;
+	if (rows != 0 && cols > SIZE_MAX / sizeof(double) / rows)
+		return averr_set(err, "matrix of %zu x %zu: too many elements",
+		    rows, cols);
+	if (rows * cols != 0) {
+		m->data = calloc(rows * cols, sizeof *m->data);
+		if (m->data == NULL)
+			return averr_set(err, "out of memory for a %zu x %zu "
+			    "matrix (%.1f GB)", rows, cols, (double)(rows *
+			    cols * sizeof(double)) / 1e9);
+	}
 	m->rows = rows;
 	m->cols = cols;
 	return 0;

@@ -31,6 +31,12 @@ struct matrix {
  * size is over MATRIX_MAX_ELEMS or memory runs out. */
 int matrix_init(struct matrix *m, size_t rows, size_t cols, struct averr *err);
 
+/* The same for a matrix avanim makes itself (training's pooled inputs),
+ * bounded by memory alone, not by MATRIX_MAX_ELEMS: fails with a message
+ * naming the bytes when they cannot be had. */
+int matrix_init_work(struct matrix *m, size_t rows, size_t cols,
+    struct averr *err);
+
 /* Free the data and leave m empty; safe on an empty matrix. */
 void matrix_free(struct matrix *m);
 

@@ -402,25 +402,34 @@ double
 mlp_gradient(const struct mlp *m, struct mlp_work *wk, const double *ys,
     double *grad)
 {
+	size_t total = wk->n * (size_t)m->size[m->nlayers];
+
+	if (grad != NULL)
+		memset(grad, 0, m->nparams * sizeof *grad);
+	return mlp_gradient_add(m, wk, ys, total, grad) /
+	    (double)(total ? total : 1);
+}
+
+double
+mlp_gradient_add(const struct mlp *m, struct mlp_work *wk, const double *ys,
+    size_t total, double *grad)
+{
 	size_t n = wk->n;
 	int nout = m->size[m->nlayers];
 	const double *y = wk->act[m->nlayers];
 	double *d = wk->delta[m->nlayers], sse = 0;
-	size_t total = n * (size_t)nout;
+	size_t part = n * (size_t)nout;
 
-	if (total == 0) {
-		if (grad != NULL)
-			memset(grad, 0, m->nparams * sizeof *grad);
+	if (part == 0)
 		return 0;
-	}
-	for (size_t k = 0; k < total; k++) {
+	for (size_t k = 0; k < part; k++) {
 		double e = y[k] - ys[k];
 
 		sse += e * e;
 		d[k] = 2 * e / (double)total;
 	}
 	if (grad == NULL)
-		return sse / (double)total;
+		return sse;
 	backprop(m, wk);
 	for (int l = 1; l <= m->nlayers; l++) {
 		int nu = m->size[l], ni = m->size[l - 1];
@@ -429,15 +438,14 @@ mlp_gradient(const struct mlp *m, struct mlp_work *wk, const double *ys,
 		const double *a = l == 1 ? wk->in : wk->act[l - 1];
 		const double *dl = wk->delta[l];
 
-		/* G (nu x ni) = D' (nu x n) A (n x ni) */
+		/* G (nu x ni) += D' (nu x n) A (n x ni) */
 		cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, nu, ni,
-		    (int)n, 1.0, dl, nu, a, ni, 0.0, gw, ni);
-		memset(gb, 0, (size_t)nu * sizeof *gb);
+		    (int)n, 1.0, dl, nu, a, ni, 1.0, gw, ni);
 		for (size_t t = 0; t < n; t++)
 			for (int j = 0; j < nu; j++)
 				gb[j] += dl[t * (size_t)nu + (size_t)j];
 	}
-	return sse / (double)total;
+	return sse;
 }
 
 void

@@ -117,6 +117,15 @@ double mlp_gradient(const struct mlp *m, struct mlp_work *wk,
     const double *ys, double *grad);
 
 /*
+ * The same for a part of the frames (the n of the last mlp_forward) of a
+ * pass over more: adds the gradient of the whole pass's MSE (total =
+ * the pass's frames x outputs) to grad; returns the part's sum of
+ * squared errors (scaled units). With grad NULL, the sum alone.
+ */
+double mlp_gradient_add(const struct mlp *m, struct mlp_work *wk,
+    const double *ys, size_t total, double *grad);
+
+/*
  * After mlp_forward: the Jacobian of the outputs with respect to the
  * parameters into J, (n * outputs) x nparams row-major (caller-owned):
  * row t * outputs + o holds d output_o(frame t) / d w.

@@ -12,6 +12,7 @@
 
 #include "cpus.h"
 #include "inputs.h"
+#include "memory.h"
 #include "progress.h"
 #include "rng.h"
 #include "utterance.h"
@@ -99,6 +100,9 @@ plan(const struct train_opts *o, int raw, struct group *g)
 	return n;
 }
 
+static int check_memory(const struct group *g, int ng, size_t n, int nnets,
+    struct averr *err);
+
 int
 train_opts_nets(const struct train_opts *o)
 {
@@ -131,7 +135,7 @@ train_check(const struct train_opts *o, int nin, size_t frames,
 		    g[k].nout, frames, err) != 0)
 			return -1;
 	}
-	return 0;
+	return check_memory(g, n, frames, n * o->committee, err);
 }
 
 /* The speech frames of train and valid, pooled, with their inputs for
@@ -161,43 +165,68 @@ pool_free(struct pool *p)
 	memset(p, 0, sizeof *p);
 }
 
+/* Frames a block when the pool's inputs are made. */
+#define POOL_BLOCK 512
+
 /* Add fs's speech frames to p at row *row, their repetitions from
- * rep0. */
+ * rep0; each group's inputs made a block of frames at a time, only the
+ * speech frames' rows kept. */
 static int
 pool_add(struct pool *p, const struct featureset *fs, const struct group *g,
     int ng, int rep_len, int rep0, int of_valid, size_t *row,
     struct averr *err)
 {
-	size_t nf = fs->audio.rows, r = *row;
-	struct matrix x[TRAIN_MAX_GROUPS] = { { 0 } };
-	int *rep = malloc((nf ? nf : 1) * sizeof *rep), nreps, rc = -1;
+	size_t nf = fs->audio.rows, r = *row, maxw = 1;
+	struct inputs_maker mk[TRAIN_MAX_GROUPS];
+	int *rep = malloc((nf ? nf : 1) * sizeof *rep), nreps, made = 0,
+	    rc = -1;
+	double *x = NULL;
 
 	if (rep == NULL)
 		return averr_set(err, "out of memory for %zu frames", nf);
 	nreps = utterance_frame_reps(fs, rep_len, rep);
-	for (int k = 0; k < ng; k++)
-		if (inputs_apply_set(&g[k].in, fs, &x[k], err) != 0)
+	for (; made < ng; made++) {
+		if (inputs_maker_init(&mk[made], &g[made].in, fs, POOL_BLOCK,
+		    err) != 0)
 			goto out;
-	for (size_t t = 0; t < nf; t++) {
-		if (!featureset_is_speech(fs, t))
-			continue;
-		for (int k = 0; k < ng; k++)
-			memcpy(p->X[k].data + r * p->X[k].cols,
-			    x[k].data + t * x[k].cols,
-			    x[k].cols * sizeof(double));
-		memcpy(p->Y.data + r * VIS_DIMS, fs->visual.data +
-		    t * VIS_DIMS, VIS_DIMS * sizeof(double));
-		p->rep[r] = rep0 + rep[t];
-		p->of_valid[r] = (unsigned char)of_valid;
-		r++;
+		if ((size_t)mk[made].width > maxw)
+			maxw = (size_t)mk[made].width;
+	}
+	x = malloc(POOL_BLOCK * maxw * sizeof *x);
+	if (x == NULL) {
+		averr_set(err, "out of memory for a block of frames");
+		goto out;
+	}
+	for (size_t t0 = 0; t0 < nf; t0 += POOL_BLOCK) {
+		size_t t1 = nf - t0 < POOL_BLOCK ? nf : t0 + POOL_BLOCK;
+
+		for (int k = 0; k < ng; k++) {
+			size_t w = (size_t)mk[k].width, rk = r;
+
+			inputs_maker_rows(&mk[k], t0, t1, x);
+			for (size_t t = t0; t < t1; t++)
+				if (featureset_is_speech(fs, t))
+					memcpy(p->X[k].data + rk++ * w, x +
+					    (t - t0) * w, w * sizeof *x);
+		}
+		for (size_t t = t0; t < t1; t++) {
+			if (!featureset_is_speech(fs, t))
+				continue;
+			memcpy(p->Y.data + r * VIS_DIMS, fs->visual.data +
+			    t * VIS_DIMS, VIS_DIMS * sizeof(double));
+			p->rep[r] = rep0 + rep[t];
+			p->of_valid[r] = (unsigned char)of_valid;
+			r++;
+		}
 	}
 	*row = r;
 	if (rep0 + nreps > p->nreps)
 		p->nreps = rep0 + nreps;
 	rc = 0;
 out:
-	for (int k = 0; k < ng; k++)
-		matrix_free(&x[k]);
+	for (int k = 0; k < made; k++)
+		inputs_maker_free(&mk[k]);
+	free(x);
 	free(rep);
 	return rc;
 }
@@ -259,7 +288,8 @@ pool_centre(struct pool *p, const struct train_opts *o, struct averr *err)
 	}
 	rep_means(p, mean, count, all);
 	trace_pool(o, p, mean, count);
-	if (o->center != 0 && matrix_init(&p->Yaux, p->n, VIS_DIMS, err) != 0) {
+	if (o->center != 0 && matrix_init_work(&p->Yaux, p->n, VIS_DIMS,
+	    err) != 0) {
 		free(mean);
 		free(count);
 		return -1;
@@ -291,10 +321,10 @@ pool_init(struct pool *p, const struct featureset *train,
 		n += featureset_speech_frames(valid);
 	p->n = n;
 	for (int k = 0; k < ng; k++)
-		if (matrix_init(&p->X[k], n, (size_t)inputs_width(&g[k].in),
-		    err) != 0)
+		if (matrix_init_work(&p->X[k], n,
+		    (size_t)inputs_width(&g[k].in), err) != 0)
 			return -1;
-	if (matrix_init(&p->Y, n, VIS_DIMS, err) != 0)
+	if (matrix_init_work(&p->Y, n, VIS_DIMS, err) != 0)
 		return -1;
 	p->rep = malloc((n ? n : 1) * sizeof *p->rep);
 	p->of_valid = malloc(n ? n : 1);
@@ -317,7 +347,7 @@ select_rows(const struct matrix *X, const unsigned char *keep, size_t first,
 
 	for (size_t t = 0; t < X->rows; t++)
 		n += keep[t];
-	if (matrix_init(out, n, cols, err) != 0)
+	if (matrix_init_work(out, n, cols, err) != 0)
 		return -1;
 	for (size_t t = 0; t < X->rows; t++)
 		if (keep[t])
@@ -342,7 +372,7 @@ select_targets(const struct pool *p, const unsigned char *keep,
 
 	for (size_t t = 0; t < p->n; t++)
 		n += keep[t];
-	if (matrix_init(out, n, (size_t)g->nout, err) != 0)
+	if (matrix_init_work(out, n, (size_t)g->nout, err) != 0)
 		return -1;
 	for (size_t t = 0; t < p->n; t++) {
 		if (!keep[t])
@@ -754,6 +784,57 @@ crew_train(struct model *model, const struct group *g, int ng,
 	return rc;
 }
 
+/*
+ * The bytes training the groups g on n pooled frames takes at most: the
+ * pool (each group's inputs, the targets), and on each of threads
+ * networks trained at once its copies of the inputs (selected, scaled,
+ * clean beside the noisy ones), its activations and deltas, and LM's
+ * Jacobian. *pool gets the pool's share.
+ */
+static double
+train_bytes(const struct group *g, int ng, size_t n, int threads,
+    double *pool)
+{
+	double most = 0, d = (double)n * sizeof(double);
+
+	*pool = d * (2 * VIS_DIMS) + (double)n * (sizeof(int) + 1);
+	for (int k = 0; k < ng; k++) {
+		double w = inputs_width(&g[k].in), units = g[k].nout, net;
+		double np = (w + 1) * g[k].nout;
+
+		*pool += d * w;
+		for (int l = 0; g[k].o.algo != TRAIN_RIDGE &&
+		    l < g[k].o.nhidden; l++) {
+			units += g[k].o.hidden[l];
+			np += (double)(g[k].o.hidden[l] + 1) * (l == 0 ? w :
+			    g[k].o.hidden[l - 1]);
+		}
+		net = d * (3 * w + 2 * units + 2 * g[k].nout);
+		if (g[k].o.algo == TRAIN_LM)
+			net += d * g[k].nout * np;
+		if (net > most)
+			most = net;
+	}
+	return *pool + threads * most;
+}
+
+/* Refuse, in one line naming the memory, training that would not fit. */
+static int
+check_memory(const struct group *g, int ng, size_t n, int nnets,
+    struct averr *err)
+{
+	int threads = crew_threads(nnets);
+	double pool, need = train_bytes(g, ng, n, threads, &pool),
+	    avail = memory_available();
+
+	if (avail <= 0 || need <= avail)
+		return 0;
+	return averr_set(err, "training on %zu frames needs about %.1f GB of "
+	    "memory (%.1f GB of pooled inputs, %.1f GB for %d networks at "
+	    "once), and %.1f GB are available", n, need / 1e9, pool / 1e9,
+	    (need - pool) / 1e9, threads, avail / 1e9);
+}
+
 /* Check that train and valid can be trained on together as o says. */
 static int
 check_sets(const struct featureset *train, const struct featureset *valid,
@@ -807,6 +888,10 @@ train_model(struct model *model, const struct featureset *train,
 			    valid->name, frontend_text(&vfe, b));
 	}
 	res->nnets = model->nnets;
+	if (check_memory(g, ng, featureset_speech_frames(train) +
+	    (valid != NULL ? featureset_speech_frames(valid) : 0),
+	    model->nnets, err) != 0)
+		return -1;
 	if (pool_init(&p, train, valid, g, ng, o, err) != 0)
 		goto done;
 	/* fewer than 2 repetitions: every member stops on the valid set */

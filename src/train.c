@@ -181,11 +181,22 @@ train_opts_inputs_text(const struct train_opts *o, int d, char *buf,
 
 /* --- one network ------------------------------------------------------ */
 
-/* The data of one network, scaled, with the buffers of its passes. */
+/*
+ * Frames a block in a pass over a network's data (a multiple of 5, so
+ * that the input noise, five values to a random word, draws the same
+ * words however the pass is cut): a block's activations, deltas and
+ * noisy inputs stay in the caches, so a pass costs the same per frame
+ * on a long set as on a short one. LM and ridge take the whole set at
+ * once (a Jacobian, a closed form).
+ */
+#define TRAIN_BLOCK 640
+
+/* The data of one network, scaled, with the buffers of its passes over
+ * blocks of block frames. */
 struct batch {
-	size_t n;
+	size_t n, block;
 	double *xs, *ys;	/* n x inputs, n x outputs */
-	struct mlp_work wk;
+	struct mlp_work wk;	/* block frames */
 };
 
 static void
@@ -199,7 +210,7 @@ batch_free(struct batch *b)
 
 static int
 batch_init(struct batch *b, const struct mlp *m, const struct matrix *X,
-    const struct matrix *Y, struct averr *err)
+    const struct matrix *Y, int whole, struct averr *err)
 {
 	int nin = m->size[0], nout = m->size[m->nlayers];
 
@@ -212,6 +223,7 @@ batch_init(struct batch *b, const struct mlp *m, const struct matrix *X,
 		    "for a network of %d inputs and %d outputs", X->rows,
 		    X->cols, Y->rows, Y->cols, nin, nout);
 	b->n = X->rows;
+	b->block = whole || b->n < TRAIN_BLOCK ? b->n : TRAIN_BLOCK;
 	b->xs = malloc(b->n * (size_t)nin * sizeof *b->xs);
 	b->ys = malloc(b->n * (size_t)nout * sizeof *b->ys);
 	if (b->xs == NULL || b->ys == NULL) {
@@ -220,41 +232,78 @@ batch_init(struct batch *b, const struct mlp *m, const struct matrix *X,
 	}
 	mlp_scale_inputs(m, X->data, b->n, b->xs);
 	mlp_scale_outputs(m, Y->data, b->n, b->ys);
-	if (mlp_work_init(&b->wk, m, b->n, err) != 0) {
+	if (mlp_work_init(&b->wk, m, b->block, err) != 0) {
 		batch_free(b);
 		return -1;
 	}
 	return 0;
 }
 
-/* After a forward pass: the MSE in original units, averaged over the
- * outputs. */
+/* After a forward pass of the bn frames of b from r0: sum adds their
+ * squared errors in original units (in frame order, so the sum is the
+ * same however the pass is cut). */
 static double
-batch_mse_orig(const struct mlp *m, const struct batch *b)
+block_sse_orig(const struct mlp *m, const struct batch *b, size_t r0,
+    size_t bn, double sum)
 {
 	int nout = m->size[m->nlayers];
-	const double *y = mlp_work_output(&b->wk);
-	double s = 0;
+	const double *y = mlp_work_output(&b->wk),
+	    *ys = b->ys + r0 * (size_t)nout;
 
-	if (b->n == 0)
-		return NAN;
-	for (size_t t = 0; t < b->n; t++)
+	for (size_t t = 0; t < bn; t++)
 		for (int o = 0; o < nout; o++) {
 			size_t k = t * (size_t)nout + (size_t)o;
-			double e = (y[k] - b->ys[k]) * mlp_output_gain(m, o);
+			double e = (y[k] - ys[k]) * mlp_output_gain(m, o);
 
-			s += e * e;
+			sum += e * e;
 		}
-	return s / ((double)b->n * nout);
+	return sum;
+}
+
+struct state;
+static const double *noise_rows(struct state *s, size_t r0, size_t bn);
+
+/*
+ * A pass over b a block at a time: the forward pass of its inputs
+ * (noisy ones made for each block when noise is not NULL), the MSE in
+ * original units into *orig (NAN for no frames) and, with grad, the
+ * gradient of the scaled MSE into grad. Returns the scaled MSE. With
+ * one block, the work holds the pass (LM reads it).
+ */
+static double
+batch_pass(const struct mlp *m, struct batch *b, struct state *noise,
+    double *grad, double *orig)
+{
+	size_t nin = (size_t)m->size[0], nout = (size_t)m->size[m->nlayers];
+	size_t total = b->n * nout;
+	double sse = 0, so = 0;
+
+	if (grad != NULL)
+		memset(grad, 0, m->nparams * sizeof *grad);
+	for (size_t r0 = 0; r0 < b->n; r0 += b->block) {
+		size_t bn = b->n - r0 < b->block ? b->n - r0 : b->block;
+		const double *in = noise != NULL ? noise_rows(noise, r0, bn) :
+		    b->xs + r0 * nin;
+
+		b->wk.n = bn;
+		mlp_forward(m, &b->wk, in);
+		so = block_sse_orig(m, b, r0, bn, so);
+		sse += mlp_gradient_add(m, &b->wk, b->ys + r0 * nout, total,
+		    grad);
+	}
+	*orig = b->n ? so / (double)total : NAN;
+	return total ? sse / (double)total : 0;
 }
 
 static double
 batch_valid_mse(const struct mlp *m, struct batch *v)
 {
+	double orig;
+
 	if (v->n == 0)
 		return NAN;
-	mlp_forward(m, &v->wk, v->xs);
-	return batch_mse_orig(m, v);
+	batch_pass(m, v, NULL, NULL, &orig);
+	return orig;
 }
 
 static double
@@ -306,10 +355,12 @@ struct state {
 	int t;
 	/* gradient descent: the last change, the learning rate */
 	double *dw, gd_lr;
-	/* input noise: the clean scaled inputs, each column's noise, the
-	 * normal quantiles it draws from */
-	double *xclean, *xsd, *quantile;
+	/* input noise: each column's noise, the normal quantiles it
+	 * draws from, a block's noisy inputs; the clean ones are tr's */
+	double *xsd, *quantile, *xnoisy;
 	struct rng noise;
+	/* the MSE in original units of the last pass over tr */
+	double last_orig;
 };
 
 /* Input noise draws from this many equally likely quantiles of the
@@ -334,7 +385,7 @@ state_free(struct state *s)
 	free(s->am);
 	free(s->av);
 	free(s->dw);
-	free(s->xclean);
+	free(s->xnoisy);
 	free(s->xsd);
 	free(s->quantile);
 }
@@ -378,47 +429,49 @@ column_noise(const double *x, size_t n, int k, double sigma, double *sd)
 	}
 }
 
-/* Keep the clean inputs of s's batch and the noise of its columns, for
- * fresh noise at every evaluation. */
+/* Ready the noise of s's batch: each clean column's noise and a
+ * block's room, for fresh noise at every pass. */
 static int
 noise_init(struct state *s)
 {
-	size_t n = s->tr->n, k = (size_t)s->m->size[0];
+	size_t k = (size_t)s->m->size[0];
 
-	s->xclean = malloc(n * k * sizeof *s->xclean);
+	s->xnoisy = malloc(s->tr->block * k * sizeof *s->xnoisy);
 	s->xsd = malloc(k * sizeof *s->xsd);
 	s->quantile = malloc(NOISE_LEVELS * sizeof *s->quantile);
-	if (s->xclean == NULL || s->xsd == NULL || s->quantile == NULL)
+	if (s->xnoisy == NULL || s->xsd == NULL || s->quantile == NULL)
 		return -1;
 	for (int q = 0; q < NOISE_LEVELS; q++)
 		s->quantile[q] = normal_quantile((q + 0.5) / NOISE_LEVELS);
-	memcpy(s->xclean, s->tr->xs, n * k * sizeof *s->xclean);
-	column_noise(s->xclean, n, (int)k, s->o->noise, s->xsd);
+	column_noise(s->tr->xs, s->tr->n, (int)k, s->o->noise, s->xsd);
 	rng_seed(&s->noise, s->o->seed ^ 0x6e6f697365ULL, s->o->stream);
 	return 0;
 }
 
-/* The batch's inputs become the clean ones plus fresh Gaussian noise:
- * each value draws one of NOISE_LEVELS normal quantiles, five draws to
- * a random word. */
-static void
-noise_fill(struct state *s)
+/* Rows r0 .. r0 + bn - 1 of the batch's inputs plus fresh Gaussian
+ * noise, in s->xnoisy: each value draws one of NOISE_LEVELS normal
+ * quantiles, five draws to a random word, the words taken in the order
+ * of the whole batch's values (blocks come in order, each starting at
+ * a multiple of 5 values). */
+static const double *
+noise_rows(struct state *s, size_t r0, size_t bn)
 {
-	size_t n = s->tr->n, k = (size_t)s->m->size[0], all = n * k;
-	const double *q = s->quantile;
+	size_t k = (size_t)s->m->size[0], first = r0 * k, all = first + bn * k;
+	const double *q = s->quantile, *x = s->tr->xs;
 	size_t col = 0;		/* j % k, kept without a division */
 
-	for (size_t i = 0; i < all; i += 5) {
+	for (size_t i = first; i < all; i += 5) {
 		uint64_t bits = rng_next(&s->noise);
 
 		for (size_t j = i; j < i + 5 && j < all; j++) {
-			s->tr->xs[j] = s->xclean[j] +
+			s->xnoisy[j - first] = x[j] +
 			    s->xsd[col] * q[bits & (NOISE_LEVELS - 1)];
 			bits >>= 12;
 			if (++col == k)
 				col = 0;
 		}
 	}
+	return s->xnoisy;
 }
 
 static int
@@ -509,14 +562,11 @@ state_init(struct state *s, const struct train_opts *o, struct mlp *m,
 static double
 clean_mse(struct state *s)
 {
-	double *noisy = s->tr->xs, mse;
+	double mse;
 
-	if (s->xclean == NULL)
-		return batch_mse_orig(s->m, s->tr);
-	s->tr->xs = s->xclean;
-	mlp_forward(s->m, &s->tr->wk, s->tr->xs);
-	mse = batch_mse_orig(s->m, s->tr);
-	s->tr->xs = noisy;
+	if (s->xnoisy == NULL)
+		return s->last_orig;
+	batch_pass(s->m, s->tr, NULL, NULL, &mse);
 	return mse;
 }
 
@@ -525,10 +575,8 @@ clean_mse(struct state *s)
 static void
 evaluate(struct state *s)
 {
-	if (s->xclean != NULL)
-		noise_fill(s);
-	mlp_forward(s->m, &s->tr->wk, s->tr->xs);
-	s->perf = mlp_gradient(s->m, &s->tr->wk, s->tr->ys, s->grad);
+	s->perf = batch_pass(s->m, s->tr, s->xnoisy != NULL ? s : NULL,
+	    s->grad, &s->last_orig);
 }
 
 /* J J' into JtJ (upper triangle) from the structure (lm_structured),
@@ -833,19 +881,21 @@ train_net(struct mlp *m, const struct matrix *X, const struct matrix *Y,
 	struct state s;
 	double *best = NULL;
 	double best_v = INFINITY;
-	int fails = 0, rc = -1;
+	int fails = 0, rc = -1, whole;
 	enum train_stop stop = TRAIN_STOP_NONE;
 
 	memset(res, 0, sizeof *res);
 	res->best_valid_mse = NAN;
 	res->best_train_mse = NAN;
-	if (batch_init(&tr, m, X, Y, err) != 0)
+	/* LM and ridge take the whole set as one block */
+	whole = o->algo == TRAIN_LM || o->algo == TRAIN_RIDGE;
+	if (batch_init(&tr, m, X, Y, whole, err) != 0)
 		return -1;
 	if (tr.n == 0) {
 		batch_free(&tr);
 		return averr_set(err, "no speech frames to train on");
 	}
-	if (batch_init(&va, m, Xv, Yv, err) != 0) {
+	if (batch_init(&va, m, Xv, Yv, 0, err) != 0) {
 		batch_free(&tr);
 		return -1;
 	}
@@ -876,7 +926,7 @@ train_net(struct mlp *m, const struct matrix *X, const struct matrix *Y,
 			else
 				adam_epoch(&s);
 		}
-		train_mse = check ? clean_mse(&s) : batch_mse_orig(m, &tr);
+		train_mse = check ? clean_mse(&s) : s.last_orig;
 		valid_mse = check ? batch_valid_mse(m, &va) : NAN;
 		if (va.n == 0 || (check && valid_mse < best_v) || epoch == 0 ||
 		    o->algo == TRAIN_RIDGE) {

@@ -934,6 +934,25 @@ test_predict_blocks(void **state)
 	featureset_free(&lng);
 }
 
+/* Training that would not fit in memory is refused before it starts,
+ * in one line naming the memory; a set that fits is not. */
+static void
+test_memory_refusal(void **state)
+{
+	struct train_opts o;
+	struct averr err;
+
+	(void)state;
+	train_opts_default(&o);
+	train_opts_settle(&o);
+	assert_int_equal(train_check(&o, 60, 4000, &err), 0);
+	/* a billion speech frames: terabytes of inputs */
+	assert_int_not_equal(train_check(&o, 60, 1000000000, &err), 0);
+	assert_non_null(strstr(err.msg, "needs about"));
+	assert_non_null(strstr(err.msg, "GB of memory"));
+	assert_null(strchr(err.msg, '\n'));
+}
+
 int
 main(void)
 {
@@ -952,6 +971,7 @@ main(void)
 		cmocka_unit_test(test_center_inputs),
 		cmocka_unit_test(test_inputs_maker),
 		cmocka_unit_test(test_predict_blocks),
+		cmocka_unit_test(test_memory_refusal),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
