@@ -297,6 +297,54 @@ const char *const store_migrations[] = {
 	"ALTER TABLE featureset ADD COLUMN energy_sha256 TEXT;"
 	"UPDATE featureset SET energy_sha256 = avanim_sha256(energy)"
 	"  WHERE energy IS NOT NULL;",
+
+	/*
+	 * A run's weights text becomes the last column of its row, after
+	 * every column a listing reads: a row's values are stored in column
+	 * order and the weights (megabytes) overflow into pages of their
+	 * own, so a column after them could only be reached by reading
+	 * through them. Listing runs then reads the runs' first pages
+	 * alone, and whether a run has weights is in the row's header. The
+	 * table is rebuilt with foreign keys off (migrate() checks them
+	 * before it commits).
+	 */
+	"CREATE TABLE run2 ("
+	"  id INTEGER PRIMARY KEY,"
+	"  name TEXT NOT NULL UNIQUE,"
+	"  status TEXT NOT NULL"
+	"    CHECK (status IN ('running', 'done', 'stopped', 'failed')),"
+	"  algo TEXT NOT NULL,"
+	"  hidden TEXT,"
+	"  nets INTEGER NOT NULL DEFAULT 1,"
+	"  config TEXT NOT NULL,"
+	"  train_set_id INTEGER REFERENCES featureset(id) ON DELETE SET NULL,"
+	"  valid_set_id INTEGER REFERENCES featureset(id) ON DELETE SET NULL,"
+	"  train_set TEXT,"
+	"  valid_set TEXT,"
+	"  seed INTEGER,"
+	"  pid INTEGER,"
+	"  host TEXT,"
+	"  started TEXT NOT NULL DEFAULT (datetime('now')),"
+	"  updated TEXT,"
+	"  finished TEXT,"
+	"  epochs INTEGER NOT NULL DEFAULT 0,"
+	"  max_epochs INTEGER,"
+	"  elapsed_s REAL,"
+	"  best_epoch INTEGER,"
+	"  best_valid_mse REAL,"
+	"  stop_reason TEXT,"
+	"  weights_sha256 TEXT,"
+	"  frontend TEXT,"
+	"  weights TEXT"		/* the weights file text; NULL until set */
+	");"
+	"INSERT INTO run2 SELECT id, name, status, algo, hidden, nets, config, "
+	"  train_set_id, valid_set_id, train_set, valid_set, seed, pid, host, "
+	"  started, updated, finished, epochs, max_epochs, elapsed_s, "
+	"  best_epoch, best_valid_mse, stop_reason, weights_sha256, frontend, "
+	"  weights FROM run;"
+	"DROP TABLE run;"
+	"ALTER TABLE run2 RENAME TO run;"
+	"CREATE INDEX run_status ON run(status);",
 };
 
 const int store_migration_count =

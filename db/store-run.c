@@ -162,10 +162,14 @@ store_run_finish(struct store *st, int64_t id, const char *status,
 	return store_step_done(st, stmt, "cannot finish the run", err);
 }
 
+/* What a run's row says, without its weights: typeof() reads the type
+ * in the row's header (weights IS NOT NULL would read the megabytes of
+ * text), and the weights are the row's last column (schema.c), so no
+ * column here lies behind them. */
 #define RUN_COLUMNS "id, name, status, algo, hidden, nets, config, " \
 	"train_set, valid_set, seed, pid, host, started, updated, finished, " \
 	"epochs, max_epochs, elapsed_s, best_epoch, best_valid_mse, " \
-	"stop_reason, weights IS NOT NULL, frontend"
+	"stop_reason, typeof(weights) <> 'null', frontend"
 
 static void
 read_run(sqlite3_stmt *stmt, void *row)
