@@ -286,7 +286,7 @@ EXTRA_DIST += bench/run bench/bench-demo.sh bench/bench-tui.sh \
 EXTRA_DIST += bench/bench-scale.sh
 noinst_PROGRAMS += bench/bench-forward
 bench_bench_forward_LDADD = libavcore.a $(CORE_LIBS)
-EXTRA_DIST += bench/tile-mat.py
+EXTRA_DIST += bench/tile-mat.py bench/warp-opencv.cpp
 # The warp benchmark's program (make bench runs it, not make check).
 noinst_PROGRAMS += bench/bench-warp
 bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)

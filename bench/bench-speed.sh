@@ -5,7 +5,8 @@
 # and with the peers: training and cv CPU time on the ECE417 data, the
 # largest change of a predicted track, whole renders (Y4M, PNG) of a
 # 456-frame track on the course's mouth and on a 1950 x 1185 one beside
-# OpenCV's per-triangle warp, the workbench idle on Runs with 1,000
+# OpenCV's per-triangle warp (through Python, and in C++ when
+# libopencv-dev is installed: bench/warp-opencv.cpp), the workbench idle on Runs with 1,000
 # runs, show and list of a 390,000-frame set (memory and CPU), and the
 # CPU time of "avanim help". CPU times are of the process
 # and its threads (the machine may be busy with other work: CPU time is
@@ -182,8 +183,26 @@ opencv_fps() { # MESH IMAGE TRACK
 	    "$TMP/verts.csv" 3 2>/dev/null | sed -n 's/^peer opencv \([0-9.]*\)$/\1/p'
 	rm -rf "$TMP/bw"
 }
+# The same warp in C++ (bench/warp-opencv.cpp), built here when
+# OpenCV's development files are there (Debian's libopencv-dev): the
+# honest peer, without Python between the two (frames a second).
+CVPP=""
+if command -v c++ >/dev/null 2>&1 && pkg-config --exists opencv4 2>/dev/null &&
+    c++ -O2 -std=c++17 -o "$TMP/warp-opencv" "$top_srcdir/bench/warp-opencv.cpp" \
+	$(pkg-config --cflags --libs opencv4) 2>"$TMP/cvpp.log"; then
+	CVPP="$TMP/warp-opencv"
+fi
+opencv_cpp_fps() { # MESH IMAGE TRACK
+	[ -n "$CVPP" ] || return 0
+	mkdir -p "$TMP/bw"
+	"$NEW_WARP" run "$1" "$2" "$3" "$TMP/bw" "$TMP/verts.csv" >/dev/null 2>&1 &&
+	"$CVPP" "$2" "$1" "$TMP/verts.csv" 3 2>/dev/null |
+	    sed -n 's/^peer opencv-c++ \([0-9.]*\)$/\1/p'
+	rm -rf "$TMP/bw"
+}
 M="$ECE417_DIR/mesh.txt" I="$ECE417_DIR/mouth.png"
 cv_small=$(opencv_fps "$M" "$I" "$TMP/run.csv")
+cpp_small=$(opencv_cpp_fps "$M" "$I" "$TMP/run.csv")
 set -- $(best_render "$NEW_RENDER" "$M" "$I" "$TMP/run.csv" y4m)
 yn=$1 ynw=$2
 set -- $(best_render "$OLD_RENDER" "$M" "$I" "$TMP/run.csv" y4m)
@@ -192,6 +211,8 @@ echo
 row "render, frames/s of CPU" new old "new/old" "OpenCV"
 row "Y4M, 456-frame track, 130 x 79" "$yn" "$yo" "$(ratio "$yn" "$yo")" "${cv_small:--}"
 row "  the same, frames/s of wall time" "$ynw" "$yow" "$(ratio "$ynw" "$yow")" ""
+row "  OpenCV in C++ (peer), warp alone" "" "" "" "${cpp_small:-no OpenCV}"
+row "  Y4M render / the C++ peer's warp" "$(ratio "$yn" "$cpp_small")" "" "" ""
 set -- $(best_render "$NEW_RENDER" "$M" "$I" "$TMP/run.csv" y4m drawn)
 row "  the same with the mouth's inside drawn" "$1" "" "" ""
 set -- $(best_render "$NEW_RENDER" "$M" "$I" "$TMP/run.csv" png)
@@ -232,12 +253,15 @@ PYEOF
 then
 	BM="$TMP/big-mesh.txt" BI="$TMP/big.png"
 	cv_big=$(opencv_fps "$BM" "$BI" "$TMP/big.csv")
+	cpp_big=$(opencv_cpp_fps "$BM" "$BI" "$TMP/big.csv")
 	set -- $(best_render "$NEW_RENDER" "$BM" "$BI" "$TMP/big.csv" y4m)
 	bn=$1 bnw=$2
 	set -- $(best_render "$OLD_RENDER" "$BM" "$BI" "$TMP/big.csv" y4m)
 	bo=$1 bow=$2
 	row "Y4M, 120 frames, 1950 x 1185" "$bn" "$bo" "$(ratio "$bn" "$bo")" "${cv_big:--}"
 	row "  the same, frames/s of wall time" "$bnw" "$bow" "$(ratio "$bnw" "$bow")" ""
+	row "  OpenCV in C++ (peer), warp alone" "" "" "" "${cpp_big:-no OpenCV}"
+	row "  Y4M render / the C++ peer's warp" "$(ratio "$bn" "$cpp_big")" "" "" ""
 else
 	echo "  (no 1950 x 1185 face: OpenCV is not in $PY)"
 fi
@@ -340,6 +364,7 @@ goal "the seed-1 track within 1e-9 px of $BASE's" "$diff + 0 <= 1e-9"
 goal "Y4M render >= 15000 frames/s (CPU)" "${yn:-0} + 0 >= 15000"
 [ -n "${cv_big:-}" ] && goal "Y4M render of the large face >= 3x OpenCV's warp" \
     "${bn:-0} + 0 >= 3 * $cv_big"
+[ -n "${cpp_small:-}" ] && echo "  the Y4M render against OpenCV in C++: $(ratio "$yn" "$cpp_small") on the course's face, $(ratio "${bn:-}" "${cpp_big:-}") on the 1950 x 1185 one"
 goal "PNG render >= 2x $BASE's" "$(ratio "$pn" "$po" | tr -d x) + 0 >= 2"
 goal "workbench idle < 50 ms per 10 s" "${in:-999} + 0 < 50"
 goal "avanim help < 8 ms of CPU" "$hn + 0 < 8"
