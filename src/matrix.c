@@ -8,6 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "memory.h"
+
 int
 matrix_init(struct matrix *m, size_t rows, size_t cols, struct averr *err)
 {
@@ -45,6 +47,8 @@ matrix_init_work(struct matrix *m, size_t rows, size_t cols,
 			return averr_set(err, "out of memory for a %zu x %zu "
 			    "matrix (%.1f GB)", rows, cols, (double)(rows *
 			    cols * sizeof(double)) / 1e9);
+		/* a large calloc is fresh pages, not yet touched */
+		memory_advise_huge(m->data, rows * cols * sizeof *m->data);
 	}
 	m->rows = rows;
 	m->cols = cols;

@@ -1,10 +1,13 @@
 /* memory.c: how much memory this process may still take. */
+#define _DEFAULT_SOURCE	/* madvise, MADV_HUGEPAGE */
 #include "config.h"
 
 #include "memory.h"
 
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <sys/resource.h>
 
 /* MemAvailable of /proc/meminfo in bytes, or 0. */
@@ -50,4 +53,22 @@ memory_available(void)
 			avail = lim;
 	}
 	return avail;
+}
+
+/* The huge page size of x86-64 and arm64 kernels, and the least block
+ * worth the advice. */
+#define HUGE_PAGE ((uintptr_t)2 << 20)
+#define HUGE_LEAST ((size_t)32 << 20)
+
+void
+memory_advise_huge(void *p, size_t bytes)
+{
+	uintptr_t a = (uintptr_t)p, lo, hi;
+
+	if (p == NULL || bytes < HUGE_LEAST)
+		return;
+	lo = (a + HUGE_PAGE - 1) & ~(HUGE_PAGE - 1);
+	hi = (a + bytes) & ~(HUGE_PAGE - 1);
+	if (hi > lo)
+		(void)madvise((void *)lo, hi - lo, MADV_HUGEPAGE);
 }

@@ -389,31 +389,49 @@ select_targets(const struct pool *p, const unsigned char *keep,
 	return 0;
 }
 
-/* Ranges that make the network's scaling a z-score: mean -+ one
- * standard deviation (a constant column scales to 0). */
+/* Ranges that make the network's scaling a z-score of each column of
+ * X into lo and hi: mean -+ one standard deviation (a constant column
+ * scales to 0). Row by row, each column's sums in frame order (one pass
+ * over the rows, not one a column); sum is scratch of X->cols. */
 static void
-zscore_column(const struct matrix *X, size_t c, double *lo, double *hi)
+zscore_columns(const struct matrix *X, double *lo, double *hi, double *sum)
 {
-	double mean = 0, ss = 0, sd;
-	size_t n = X->rows;
+	size_t n = X->rows, k = X->cols;
+	double nn = (double)(n ? n : 1);
 
+	for (size_t c = 0; c < k; c++)
+		sum[c] = hi[c] = 0;
 	for (size_t t = 0; t < n; t++)
-		mean += MATRIX_AT(X, t, c);
-	mean /= (double)(n ? n : 1);
+		for (size_t c = 0; c < k; c++)
+			sum[c] += MATRIX_AT(X, t, c);
+	for (size_t c = 0; c < k; c++)
+		sum[c] /= nn;
 	for (size_t t = 0; t < n; t++)
-		ss += (MATRIX_AT(X, t, c) - mean) * (MATRIX_AT(X, t, c) - mean);
-	sd = sqrt(ss / (double)(n ? n : 1));
-	*lo = mean - sd;
-	*hi = mean + sd;
+		for (size_t c = 0; c < k; c++) {
+			double d = MATRIX_AT(X, t, c) - sum[c];
+
+			hi[c] += d * d;
+		}
+	for (size_t c = 0; c < k; c++) {
+		double sd = sqrt(hi[c] / nn);
+
+		lo[c] = sum[c] - sd;
+		hi[c] = sum[c] + sd;
+	}
 }
 
-static void
-zscore_ranges(struct mlp *m, const struct matrix *X, const struct matrix *Y)
+static int
+zscore_ranges(struct mlp *m, const struct matrix *X, const struct matrix *Y,
+    struct averr *err)
 {
-	for (size_t c = 0; c < X->cols; c++)
-		zscore_column(X, c, &m->in_min[c], &m->in_max[c]);
-	for (size_t c = 0; c < Y->cols; c++)
-		zscore_column(Y, c, &m->out_min[c], &m->out_max[c]);
+	double *sum = malloc((X->cols + Y->cols + 1) * sizeof *sum);
+
+	if (sum == NULL)
+		return averr_set(err, "out of memory for the scaling");
+	zscore_columns(X, m->in_min, m->in_max, sum);
+	zscore_columns(Y, m->out_min, m->out_max, sum);
+	free(sum);
+	return 0;
 }
 
 /* One member's data: which pooled frames it trains on and which it
@@ -531,9 +549,10 @@ train_one(struct model *model, int k, const struct group *g, int c,
 	if (mlp_init(m, (int)PX->cols, g->o.hidden, ridge ? 0 :
 	    g->o.nhidden, g->nout, err) != 0)
 		goto out;
-	if (train_algo_zscores(g->o.algo))
-		zscore_ranges(m, &X, &Y);
-	else
+	if (train_algo_zscores(g->o.algo)) {
+		if (zscore_ranges(m, &X, &Y, err) != 0)
+			goto out;
+	} else
 		mlp_set_ranges(m, &X, &Y);
 	rng_seed(&r, g->o.seed, g->o.stream);
 	mlp_init_weights(m, &r);

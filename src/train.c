@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "memory.h"
 #include "progress.h"
 #include "rng.h"
 
@@ -230,6 +231,7 @@ batch_init(struct batch *b, const struct mlp *m, const struct matrix *X,
 		batch_free(b);
 		return averr_set(err, "out of memory for %zu frames", X->rows);
 	}
+	memory_advise_huge(b->xs, b->n * (size_t)nin * sizeof *b->xs);
 	mlp_scale_inputs(m, X->data, b->n, b->xs);
 	mlp_scale_outputs(m, Y->data, b->n, b->ys);
 	if (mlp_work_init(&b->wk, m, b->block, err) != 0) {
@@ -411,22 +413,34 @@ normal_quantile(double p)
 
 /* The standard deviation of each column of the n x k rows x, times
  * sigma, into sd. */
-static void
+static int
 column_noise(const double *x, size_t n, int k, double sigma, double *sd)
 {
-	for (int c = 0; c < k; c++) {
-		double mean = 0, ss = 0;
+	double *mean = calloc((size_t)k, sizeof *mean);
+	double nn = (double)(n ? n : 1);
 
-		for (size_t t = 0; t < n; t++)
-			mean += x[t * (size_t)k + (size_t)c];
-		mean /= (double)(n ? n : 1);
-		for (size_t t = 0; t < n; t++) {
-			double d = x[t * (size_t)k + (size_t)c] - mean;
+	/* Row by row, each column's sums in frame order: one pass over
+	 * the rows each, not one a column (the same sums, in the caches
+	 * whatever the set's length). */
+	if (mean == NULL)
+		return -1;
+	for (int c = 0; c < k; c++)
+		sd[c] = 0;
+	for (size_t t = 0; t < n; t++)
+		for (int c = 0; c < k; c++)
+			mean[c] += x[t * (size_t)k + (size_t)c];
+	for (int c = 0; c < k; c++)
+		mean[c] /= nn;
+	for (size_t t = 0; t < n; t++)
+		for (int c = 0; c < k; c++) {
+			double d = x[t * (size_t)k + (size_t)c] - mean[c];
 
-			ss += d * d;
+			sd[c] += d * d;
 		}
-		sd[c] = sigma * sqrt(ss / (double)(n ? n : 1));
-	}
+	for (int c = 0; c < k; c++)
+		sd[c] = sigma * sqrt(sd[c] / nn);
+	free(mean);
+	return 0;
 }
 
 /* Ready the noise of s's batch: each clean column's noise and a
@@ -443,7 +457,9 @@ noise_init(struct state *s)
 		return -1;
 	for (int q = 0; q < NOISE_LEVELS; q++)
 		s->quantile[q] = normal_quantile((q + 0.5) / NOISE_LEVELS);
-	column_noise(s->tr->xs, s->tr->n, (int)k, s->o->noise, s->xsd);
+	if (column_noise(s->tr->xs, s->tr->n, (int)k, s->o->noise,
+	    s->xsd) != 0)
+		return -1;
 	rng_seed(&s->noise, s->o->seed ^ 0x6e6f697365ULL, s->o->stream);
 	return 0;
 }
