@@ -8,7 +8,8 @@
 # 100x as an exponent, and the forward pass alone at 100x (bench-forward);
 # CPU times are of the process and its children (the machine may be busy
 # with other work: CPU time is what does not depend on that), medians of
-# 3. AVANIM_SCALE_OLD names an older avanim already built, instead.
+# 3. AVANIM_SCALE_OLD names an older avanim already built, instead;
+# SCALE_SIZES the tilings (default "1 10 100").
 # Never fails the build.
 : "${AVANIM:?run through make bench}"
 : "${top_srcdir:?run through make bench}"
@@ -195,26 +196,34 @@ printf '  %-8s %10s %10s %10s %10s\n' size frames train eval "old eval"
     --epochs "$SCALE_EPOCHS" --name e >/dev/null &&
 "$NEW" -d "$TMP/c.db" weights export e -o "$TMP/e.txt" ||
 	{ echo "could not train at 1x"; exit 0; }
-for x in 1 10 100; do
+for x in ${SCALE_SIZES:-1 10 100}; do
 	"$PY" "$top_srcdir/bench/tile-mat.py" "$MAT" "$TMP/t.mat" "$x" &&
 	"$NEW" -d "$TMP/t$x.db" init >/dev/null &&
 	"$NEW" -d "$TMP/t$x.db" import mat "$TMP/t.mat" --name t >/dev/null &&
 	"$NEW" -d "$TMP/t$x.db" segment t/train --labels 1234567890 >/dev/null &&
 	"$NEW" -d "$TMP/t$x.db" weights import "$TMP/e.txt" --name e >/dev/null ||
 		{ echo "could not make the ${x}x store"; exit 0; }
+	# the older avanim cannot open a store of the newer schema: its own
+	if [ -n "$OLD" ] && ! { "$OLD" -d "$TMP/o$x.db" init >/dev/null &&
+	    "$OLD" -d "$TMP/o$x.db" import mat "$TMP/t.mat" --name t >/dev/null &&
+	    "$OLD" -d "$TMP/o$x.db" segment t/train --labels 1234567890 >/dev/null &&
+	    "$OLD" -d "$TMP/o$x.db" weights import "$TMP/e.txt" --name e >/dev/null; }; then
+		rm -f "$TMP/o$x.db"
+	fi
 	rm -f "$TMP/t.mat"
 	frames=$(sqlite3 "$TMP/t$x.db" "SELECT frames FROM featureset WHERE name = 't/train'" 2>/dev/null)
 	tr=$(cpu1 "$NEW" -d "$TMP/t$x.db" train --train t/train --valid t/validate \
 	    --epochs "$SCALE_EPOCHS" --name s)
 	ev=$(cpu "$NEW" -d "$TMP/t$x.db" eval e --on t/train)
 	eo=-
-	[ -n "$OLD" ] && eo=$(cpu "$OLD" -d "$TMP/t$x.db" eval e --on t/train)
+	[ -f "$TMP/o$x.db" ] && eo=$(cpu "$OLD" -d "$TMP/o$x.db" eval e --on t/train)
+	rm -f "$TMP/o$x.db"
 	printf '  %-8s %10s %10s %10s %10s\n' "${x}x" "${frames:--}" "$tr" "$ev" "$eo"
 	eval "tr$x=\$tr ev$x=\$ev fr$x=\${frames:-0}"
 	[ "$x" = 100 ] || rm -f "$TMP/t$x.db"
 done
 fw=-
-if [ -x "$top_builddir/bench/bench-forward" ] && [ "$fr100" -gt 0 ]; then
+if [ -x "$top_builddir/bench/bench-forward" ] && [ "${fr100:-0}" -gt 0 ]; then
 	fw=$("$top_builddir/bench/bench-forward" "$TMP/e.txt" "$fr100" |
 	    sed -n 's/^forward_cpu_s //p')
 fi
@@ -222,9 +231,11 @@ xt=$(exponent "$tr10" "$tr100")
 xe=$(exponent "$ev10" "$ev100")
 echo "  growth from 10x to 100x: train exponent $xt, eval exponent $xe"
 echo "  eval at 100x: $ev100 s; its forward pass alone (28 networks, $fr100 frames): $fw s ($(ratio "$ev100" "$fw"))"
-goal "the 100x default training runs to the end" "\"$tr100\" != \"failed\""
+goal "the 100x default training runs to the end" \
+    "\"${tr100:-failed}\" != \"failed\""
 goal "training grows with an exponent <= 1.1" "\"$xt\" != \"-\" && $xt + 0 <= 1.1"
 goal "evaluation grows with an exponent <= 1.1" "\"$xe\" != \"-\" && $xe + 0 <= 1.1"
-goal "eval at 100x within 3x of its forward pass" "\"$fw\" != \"-\" && $ev100 + 0 <= 3 * $fw"
+goal "eval at 100x within 3x of its forward pass" \
+    "\"$fw\" != \"-\" && ${ev100:-0} + 0 > 0 && ${ev100:-0} + 0 <= 3 * $fw"
 rm -f "$TMP/t100.db"
 exit 0
