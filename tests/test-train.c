@@ -953,6 +953,66 @@ test_memory_refusal(void **state)
 	assert_null(strchr(err.msg, '\n'));
 }
 
+/* The Euclidean norm of n values. */
+static double
+vec_norm(const double *v, size_t n)
+{
+	double s = 0;
+
+	for (size_t k = 0; k < n; k++)
+		s += v[k] * v[k];
+	return sqrt(s);
+}
+
+/* The gradient of a pass taken in parts (mlp_gradient_add, as training
+ * passes go a block at a time) is the whole pass's, and so is its sum
+ * of squared errors. */
+static void
+test_gradient_parts(void **state)
+{
+	struct matrix X, Y;
+	struct mlp m;
+	struct mlp_work wk;
+	struct averr err;
+	double *xs, *ys, *whole, *parts, sse = 0, mse, most = 0;
+	size_t n = 1000, part = 300;
+
+	(void)state;
+	xor_surface(&X, &Y, 32);
+	X.rows = Y.rows = n;
+	new_net(&m, &X, &Y, 7, 5);
+	xs = malloc(n * 2 * sizeof *xs);
+	ys = malloc(n * sizeof *ys);
+	whole = malloc(m.nparams * sizeof *whole);
+	parts = calloc(m.nparams, sizeof *parts);
+	assert_true(xs && ys && whole && parts);
+	mlp_scale_inputs(&m, X.data, n, xs);
+	mlp_scale_outputs(&m, Y.data, n, ys);
+	assert_int_equal(mlp_work_init(&wk, &m, n, &err), 0);
+	mlp_forward(&m, &wk, xs);
+	mse = mlp_gradient(&m, &wk, ys, whole);
+	for (size_t r0 = 0; r0 < n; r0 += part) {
+		wk.n = n - r0 < part ? n - r0 : part;
+		mlp_forward(&m, &wk, xs + r0 * 2);
+		sse += mlp_gradient_add(&m, &wk, ys + r0, n, parts);
+	}
+	for (size_t k = 0; k < m.nparams; k++)
+		if (fabs(whole[k] - parts[k]) > most)
+			most = fabs(whole[k] - parts[k]);
+	assert_true(vec_norm(whole, m.nparams) > 1e-3);
+	assert_true(most < 1e-14);
+	assert_true(fabs(sse / (double)n - mse) < 1e-14);
+	wk.n = n;
+	mlp_work_free(&wk);
+	mlp_free(&m);
+	free(xs);
+	free(ys);
+	free(whole);
+	free(parts);
+	matrix_free(&X);
+	matrix_free(&Y);
+}
+
 int
 main(void)
 {
@@ -972,6 +1032,7 @@ main(void)
 		cmocka_unit_test(test_inputs_maker),
 		cmocka_unit_test(test_predict_blocks),
 		cmocka_unit_test(test_memory_refusal),
+		cmocka_unit_test(test_gradient_parts),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
