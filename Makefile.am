@@ -210,7 +210,7 @@ if HAVE_CMOCKA
 check_PROGRAMS += tests/test-metrics
 endif
 # --- rendering tests ---
-SH_TESTS += tests/e2e-render.sh
+SH_TESTS += tests/e2e-render.sh tests/e2e-crop.sh
 # --- face tests ---
 SH_TESTS += tests/e2e-face.sh tests/e2e-face-ece417.sh tests/e2e-tui-face.sh \
 	tests/e2e-fit-auto.sh tests/e2e-tui-face-zoom.sh \

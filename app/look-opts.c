@@ -10,6 +10,7 @@
 
 #include "fileio.h"
 #include "image.h"
+#include "meshdraw.h"
 
 void
 look_args_init(struct look_args *a)
@@ -74,9 +75,55 @@ look_args_parse(struct look_args *a, int key, const char *arg,
 			return averr_set(err, "--zoom must be above 0 and at "
 			    "most 64");
 		return 0;
+	case LOOK_OPT_CROP:
+		if (meshdraw_parse_crop(arg, a->crop, &a->crop_mouth) != 0)
+			return averr_set(err, "--crop takes mouth or X,Y,W,H "
+			    "(whole pixels, W and H at least 1), not '%s'",
+			    arg);
+		if (a->crop_mouth)
+			memset(a->crop, 0, sizeof a->crop);
+		return 0;
 	default:
 		return 1;
 	}
+}
+
+/* Grow side (*at, *len) by a pixel to an even length: at the far end
+ * when the image (size pixels) leaves room, else at the near end; left
+ * odd when the side is the whole image's odd one. */
+static void
+even_side(int *at, int *len, int size)
+{
+	if (*len % 2 == 0)
+		return;
+	if (*at + *len < size)
+		(*len)++;
+	else if (*at > 0) {
+		(*at)--;
+		(*len)++;
+	}
+}
+
+/* The crop of face f under rig r into box (width 0: none). */
+static int
+look_crop(const struct look_args *a, const struct face *f,
+    const struct rig *r, int box[4], struct averr *err)
+{
+	int iw = f->image.width, ih = f->image.height;
+
+	memcpy(box, a->crop, 4 * sizeof *box);
+	if (a->crop_mouth)
+		meshdraw_mouth_box(&f->mesh, r, iw, ih, box);
+	else if (box[2] == 0)
+		return 0;
+	if (box[0] < 0 || box[1] < 0 || box[2] < 1 || box[3] < 1 ||
+	    box[2] > iw - box[0] || box[3] > ih - box[1])
+		return averr_set(err, "face '%s': --crop %d,%d,%d,%d is not "
+		    "inside its %d x %d image", f->name, box[0], box[1],
+		    box[2], box[3], iw, ih);
+	even_side(&box[0], &box[2], iw);
+	even_side(&box[1], &box[3], ih);
+	return 0;
 }
 
 int
@@ -96,14 +143,16 @@ look_frame_opts(const struct look_args *a, const struct face *f,
 	look->interior = a->has_interior ? a->interior :
 	    frame_default_interior(r);
 	look->interior_file = a->interior_file;
-	look->width = f->image.width;
-	look->height = f->image.height;
+	if (look_crop(a, f, r, look->crop, err) != 0)
+		return -1;
+	look->width = look->crop[2] > 0 ? look->crop[2] : f->image.width;
+	look->height = look->crop[2] > 0 ? look->crop[3] : f->image.height;
 	if (a->width > 0) {
 		look->width = a->width;
 		look->height = a->height;
 	} else if (a->zoom > 0) {
-		double w = round(f->image.width * a->zoom);
-		double h = round(f->image.height * a->zoom);
+		double w = round(look->width * a->zoom);
+		double h = round(look->height * a->zoom);
 
 		if (w < 1 || h < 1 || w > IMAGE_MAX_SIDE ||
 		    h > IMAGE_MAX_SIDE || w * h > (double)IMAGE_MAX_PIXELS)

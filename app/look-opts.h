@@ -13,7 +13,7 @@
  * LOOK_OPT_NEXT. */
 enum {
 	LOOK_OPT_OUTSIDE = OPTDEF_LONG_ONLY, LOOK_OPT_INTERIOR, LOOK_OPT_SIZE,
-	LOOK_OPT_ZOOM, LOOK_OPT_NEXT
+	LOOK_OPT_ZOOM, LOOK_OPT_CROP, LOOK_OPT_NEXT
 };
 
 /* The look options, declared once, for a command's option table. */
@@ -41,6 +41,9 @@ struct look_args {
 	const char *interior_file;	/* INTERIOR_IMAGE */
 	int width, height;		/* --size; 0 when not given */
 	double zoom;			/* --zoom; 0 when not given */
+	int crop_mouth;			/* --crop mouth */
+	int crop[4];			/* --crop X,Y,W,H; W 0 when not
+					 * given */
 };
 
 /* The defaults: the neutral image outside, the rig's interior, the
@@ -60,9 +63,13 @@ int look_args_check(const struct look_args *a, struct averr *err);
 
 /*
  * The frame options for face f under rig r: the interior the rig names
- * when not given, the output size from --size or --zoom. Errors name the
- * face: a zoom past the largest image, an interior for a rig with no
- * inner-lip contour, an interior image that is not a file.
+ * when not given, the crop (--crop mouth: the box around the neutral
+ * mesh's mouth, meshdraw_mouth_box), its width and height rounded up to
+ * even numbers of pixels where the image leaves room, the output size
+ * from --size or --zoom (of the crop when there is one). Errors name the
+ * face: a crop not inside its image, a zoom past the largest image, an
+ * interior for a rig with no inner-lip contour, an interior image that
+ * is not a file.
  */
 int look_frame_opts(const struct look_args *a, const struct face *f,
     const struct rig *r, struct frame_opts *look, struct averr *err);

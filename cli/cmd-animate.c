@@ -40,6 +40,10 @@ static const struct optdef animate_options[] = {
 	{ "sheet", OPT_SHEET, NULL, "also write sheet.png (cues: each mouth "
 	    "shape on the face)" },
 	LOOK_OPTIONS,
+	{ "crop", LOOK_OPT_CROP, "mouth|X,Y,W,H", "frames of only that part "
+	    "of the face: the mouth with a margin, or the box given (0-based "
+	    "pixels of the face, before --zoom or --size); sides rounded up to "
+	    "even" },
 	{ "ps-model", OPT_PS_MODEL, "DIR", "the PocketSphinx en-us model "
 	    "(default the Debian package's)" },
 	{ "json", OPT_JSON, NULL, "print what was made as JSON" },
@@ -51,7 +55,8 @@ const struct cmd_entry cmd_animate_entry = {
 	.usage = "SOUND... -o DIR [--face FACE] [--model RUN|phonetic|auto] "
 	    "[--text WORDS | --text-file F]\n"
 	    "[--format mp4|png|y4m|cues] [--name SET] [--replace] [--sheet]\n"
-	    LOOK_OPTIONS_USAGE " [--ps-model DIR] [--json]",
+	    LOOK_OPTIONS_USAGE " [--crop mouth|X,Y,W,H]\n"
+	    "[--ps-model DIR] [--json]",
 	.summary = "From sound files straight to a video with their sound, "
 	    "or to mouth cues.",
 	.options = animate_options,

@@ -46,6 +46,10 @@ static const struct optdef render_options[] = {
 	{ "scale", OPT_SCALE, "S", "multiply the track by S (fScale; default "
 	    "the face's own scale)" },
 	LOOK_OPTIONS,
+	{ "crop", LOOK_OPT_CROP, "mouth|X,Y,W,H", "frames of only that part "
+	    "of the face: the mouth with a margin, or the box given (0-based "
+	    "pixels of the face, before --zoom or --size); sides rounded up to "
+	    "even" },
 	{ "fps", OPT_FPS, "RATE", "frames a second (default 30, or the set's)" },
 	{ "audio", OPT_AUDIO, "FILE", "mp4: the sound track (default: the "
 	    "sound the set was made from); cues: the sound file named" },
@@ -65,7 +69,7 @@ const struct cmd_entry cmd_render_entry = {
 	.name = "render",
 	.usage = "(RUN --on SET | --track TRACK.csv) --face FACE -o DIR "
 	    "[--format png|y4m|mp4|cues]\n"
-	    "[--scale S] " LOOK_OPTIONS_USAGE "\n"
+	    "[--scale S] " LOOK_OPTIONS_USAGE " [--crop mouth|X,Y,W,H]\n"
 	    "[--fps RATE] [--audio FILE | --no-audio] "
 	    "[--fit-audio]\n"
 	    "[--sheet] [--replace] [--json]",

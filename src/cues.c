@@ -225,8 +225,8 @@ cues_sheet(const struct image *img, const struct mesh *m,
 	memset(out, 0, sizeof *out);
 	if (frame_init(&fm, img, m, r, look, "the cue sheet", err) != 0)
 		return -1;
-	cw = fm.scaled ? fm.out.width : img->width;
-	ch = fm.scaled ? fm.out.height : img->height;
+	cw = fm.width;
+	ch = fm.height;
 	fs = cw / 120 < 2 ? 2 : cw / 120 > 8 ? 8 : cw / 120;
 	label = FONT_H * fs + 2 * pad;
 	if (image_init(out, n * (cw + pad) + pad, ch + label + pad,

@@ -16,7 +16,12 @@ struct frame_opts {
 	enum warp_outside outside;
 	enum interior_kind interior;
 	const char *interior_file;	/* INTERIOR_IMAGE: the picture */
-	int width, height;		/* the output size; 0: the face's */
+	int width, height;		/* the output size; 0: the face's (or
+					 * the crop's) */
+	int crop[4];			/* the part of the face each frame
+					 * shows: x, y, width, height in the
+					 * face's pixels, inside its image;
+					 * width 0: the whole face */
 };
 
 /*
@@ -34,10 +39,15 @@ struct frame_maker {
 	struct warp warp;
 	struct interior interior;
 	struct resampler rs;
-	int scaled;			/* the output size is not the face's */
+	int scaled;			/* the output size is not the face's
+					 * (or the crop's) */
+	int cropped;			/* o->crop was given */
+	int crop[4];
+	int width, height;		/* of the frames made */
 	double *xy;			/* the deformed vertices */
 	struct image warped;
-	struct image out;		/* when scaled */
+	struct image part;		/* the crop, when cropped and scaled */
+	struct image out;		/* when scaled or cropped */
 };
 
 /* The default interior for a rig: drawn when it names the inner-lip

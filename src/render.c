@@ -314,8 +314,8 @@ render_track(const struct image *img, const struct mesh *m,
 		    track->cols, RIG_PARAMS);
 	if (frame_init(&fm, img, m, r, &o->look, o->dir, err) != 0)
 		return -1;
-	w = fm.scaled ? fm.out.width : img->width;
-	h = fm.scaled ? fm.out.height : img->height;
+	w = fm.width;
+	h = fm.height;
 	if (out == NULL) {
 		if (outdir_open(&own, o->dir, o->guard, err) != 0)
 			goto out;
@@ -328,7 +328,8 @@ render_track(const struct image *img, const struct mesh *m,
 	if (sink_open(&sink, o, out, w, h, img->channels, err) != 0)
 		goto out;
 	render_coded_size(o->format, w, h, &res->width, &res->height);
-	if (relay_open(&relay, &sink, fm.scaled ? &fm.out : img, err) != 0)
+	if (relay_open(&relay, &sink, fm.scaled || fm.cropped ?
+	    &fm.out : img, err) != 0)
 		goto out;
 	relayed = 1;
 	if (o->sheet)
