@@ -146,6 +146,9 @@ print(len(files), "frames of", shapes)
 sys.exit(0 if len(files) > 10 and shapes == {(h, w, 3)} else 1)
 PYEOF
 		fail "animate's frames are not the box's size"
+	expect_refused "^avanim: animate: face 'big': --crop 2000,0,10,10 is not inside its 1024 x 768 image$" \
+		"animate with a box outside the face" \
+		animate "$TMP/say.wav" -o "$TMP/anim2" --face big --crop 2000,0,10,10
 else
 	skip_part "espeak-ng cannot make a sound for animate"
 fi
