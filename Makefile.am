@@ -51,6 +51,8 @@ libavcore_a_SOURCES += src/rng.c src/rng.h src/mlp.c src/mlp.h \
 	src/model.c src/model.h src/predict.c src/predict.h \
 	src/train.c src/train.h src/train-model.c \
 	src/inputs.c src/inputs.h
+# How much memory a command may take (training's refusal).
+libavcore_a_SOURCES += src/memory.c src/memory.h
 # --- evaluation core ---
 libavcore_a_SOURCES += src/utterance.c src/utterance.h \
 	src/metrics.c src/metrics.h src/evalreport.c src/evalreport.h \
@@ -223,7 +225,7 @@ if HAVE_CMOCKA
 check_PROGRAMS += tests/test-metrics
 endif
 # --- rendering tests ---
-SH_TESTS += tests/e2e-render.sh
+SH_TESTS += tests/e2e-render.sh tests/e2e-crop.sh
 # --- face tests ---
 SH_TESTS += tests/e2e-face.sh tests/e2e-face-ece417.sh tests/e2e-tui-face.sh \
 	tests/e2e-fit-auto.sh tests/e2e-tui-face-zoom.sh \
@@ -331,6 +333,11 @@ EXTRA_DIST += bench/run bench/bench-demo.sh bench/bench-tui.sh \
 	bench/bench-cv.sh bench/bench-warp.sh bench/bench-warp-peers.py \
 	bench/bench-speed.sh bench/bench-choose.sh bench/bench-frontend.sh \
 	bench/bench-phonetic.sh bench/bench-sync.sh
+# Training, evaluation, listing and MP4 on more data (bench-scale.sh).
+EXTRA_DIST += bench/bench-scale.sh
+noinst_PROGRAMS += bench/bench-forward
+bench_bench_forward_LDADD = libavcore.a $(CORE_LIBS)
+EXTRA_DIST += bench/tile-mat.py bench/warp-opencv.cpp
 # The warp benchmark's program (make bench runs it, not make check).
 noinst_PROGRAMS += bench/bench-warp
 bench_bench_warp_LDADD = libavcore.a $(CORE_LIBS)

@@ -11,7 +11,8 @@
 
 /* Which look option a row of LOOK_OPTIONS is (its id). */
 enum {
-	LOOK_OPT_OUTSIDE = 1, LOOK_OPT_INTERIOR, LOOK_OPT_SIZE, LOOK_OPT_ZOOM
+	LOOK_OPT_OUTSIDE = 1, LOOK_OPT_INTERIOR, LOOK_OPT_SIZE, LOOK_OPT_ZOOM,
+	LOOK_OPT_CROP
 };
 
 /* The look options, declared once, for the option table of a command
@@ -28,7 +29,11 @@ enum {
 	    "frames of W x H pixels (area when shrinking, bilinear when " \
 	    "enlarging)"), \
 	OPT_CALLBACK(0, "zoom", "N", T, M, look_option, LOOK_OPT_ZOOM, \
-	    "frames N times the face's size")
+	    "frames N times the face's size"), \
+	OPT_CALLBACK(0, "crop", "mouth|X,Y,W,H", T, M, look_option, \
+	    LOOK_OPT_CROP, "frames of only that part of the face: the mouth " \
+	    "with a margin, or the box given (0-based pixels of the face, " \
+	    "before --zoom or --size); sides rounded up to even")
 
 /* What the look options said. */
 struct look_args {
@@ -38,6 +43,9 @@ struct look_args {
 	const char *interior_file;	/* INTERIOR_IMAGE */
 	int width, height;		/* --size; 0 when not given */
 	double zoom;			/* --zoom; 0 when not given */
+	int crop_mouth;			/* --crop mouth */
+	int crop[4];			/* --crop X,Y,W,H; W 0 when not
+					 * given */
 };
 
 /* The defaults: the neutral image outside, the rig's interior, the
@@ -57,9 +65,13 @@ int look_args_check(const struct look_args *a, struct averr *err);
 
 /*
  * The frame options for face f under rig r: the interior the rig names
- * when not given, the output size from --size or --zoom. Errors name the
- * face: a zoom past the largest image, an interior for a rig with no
- * inner-lip contour, an interior image that is not a file.
+ * when not given, the crop (--crop mouth: the box around the neutral
+ * mesh's mouth, meshdraw_mouth_box), its width and height rounded up to
+ * even numbers of pixels where the image leaves room, the output size
+ * from --size or --zoom (of the crop when there is one). Errors name the
+ * face: a crop not inside its image, a zoom past the largest image, an
+ * interior for a rig with no inner-lip contour, an interior image that
+ * is not a file.
  */
 int look_frame_opts(const struct look_args *a, const struct face *f,
     const struct rig *r, struct frame_opts *look, struct averr *err);
