@@ -113,8 +113,9 @@ merge_set_named(struct merge_job *j, const char *name, int depth,
 	int rc;
 
 	featureset_init(&fs);
-	if (store_set_get(j->sh, name, &fs, NULL) != 0)
-		return 0;
+	if (store_set_get(j->sh, name, &fs, err) != 0)
+		/* none so named, unless the shard failed to say */
+		return store_failure(j->sh) != NULL ? -1 : 0;
 	rc = merge_set_id(j, fs.id, depth, err);
 	featureset_free(&fs);
 	return rc;
@@ -226,6 +227,12 @@ merge_run(struct merge_job *j, const struct run_info *r, struct averr *err)
 		}
 		j->cnt->same++;
 		rc = map_add(&j->runs, r->id, id, err);
+		goto out;
+	}
+	/* Not found is a new run; a store that failed to answer is an
+	 * error, never taken for "not there". */
+	if (store_failure(j->st) != NULL) {
+		averr_set(err, "%s", store_failure(j->st));
 		goto out;
 	}
 	if (store_run_curves(j->sh, r->id, &curves, &nc, err) != 0)

@@ -413,13 +413,38 @@ store_run_model(struct store *st, const char *name, struct model *model,
 	return rc;
 }
 
+/* The runs of store_run_reap_dead whose trainer is gone. */
+struct gone_runs {
+	int64_t *v;
+	size_t n, cap;
+};
+
+/* A row of (id, pid, pid_start): its id kept when its process is not
+ * the trainer that wrote it. */
+static int
+gone_run(sqlite3_stmt *stmt, void *arg, struct averr *err)
+{
+	struct gone_runs *g = arg;
+	int64_t pid = sqlite3_column_int64(stmt, 1);
+	long long start = sqlite3_column_type(stmt, 2) == SQLITE_NULL ? 0 :
+	    sqlite3_column_int64(stmt, 2);
+
+	if (pid > 0 && process_is((pid_t)pid, start))
+		return 0;
+	if (VEC_GROW(g->v, g->n + 1, g->cap) != 0)
+		return averr_set(err, "out of memory");
+	g->v[g->n++] = sqlite3_column_int64(stmt, 0);
+	return 0;
+}
+
 int
 store_run_reap_dead(struct store *st, struct averr *err)
 {
 	sqlite3_stmt *stmt;
 	char host[256] = "";
-	int64_t *gone = NULL;
-	size_t n = 0, cap = 0;
+	struct gone_runs g = { NULL, 0, 0 };
+	int64_t *gone;
+	size_t n;
 	int rc = 0;
 
 	gethostname(host, sizeof host - 1);
@@ -427,21 +452,13 @@ store_run_reap_dead(struct store *st, struct averr *err)
 	    "WHERE status = 'running' AND host = ?", err) != 0)
 		return -1;
 	store_bind_text(stmt, 1, host);
-	while (sqlite3_step(stmt) == SQLITE_ROW) {
-		int64_t pid = sqlite3_column_int64(stmt, 1);
-		long long start = sqlite3_column_type(stmt, 2) == SQLITE_NULL ?
-		    0 : sqlite3_column_int64(stmt, 2);
-
-		if (pid > 0 && process_is((pid_t)pid, start))
-			continue;
-		if (VEC_GROW(gone, n + 1, cap) != 0) {
-			sqlite3_finalize(stmt);
-			free(gone);
-			return averr_set(err, "out of memory");
-		}
-		gone[n++] = sqlite3_column_int64(stmt, 0);
+	if (store_each(st, stmt, "cannot read the running runs", gone_run, &g,
+	    err) != 0) {
+		free(g.v);
+		return -1;
 	}
-	sqlite3_finalize(stmt);
+	gone = g.v;
+	n = g.n;
 	if (n == 0)
 		return 0;
 	if (store_begin(st, err) != 0) {
