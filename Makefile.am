@@ -68,6 +68,7 @@ libavcore_a_SOURCES += src/frontend.c src/frontend.h \
 	src/viseme.c src/viseme.h src/mouth.c src/mouth.h src/demo.c src/demo.h
 # --- phonetic track and mouth cues core ---
 libavcore_a_SOURCES += src/phonetic.c src/phonetic.h src/cues.c src/cues.h \
+	src/cueread.c src/cueread.h \
 	src/load-pocketsphinx.c
 
 libavstore_a_CFLAGS = $(BASE_CFLAGS) $(SQLITE_CFLAGS)
@@ -91,7 +92,8 @@ libavapp_a_SOURCES = \
 	app/present.c app/present.h \
 	app/train-opts.c app/train-opts.h \
 	app/import.c app/import.h \
-	app/export.c app/export.h app/look-opts.c app/look-opts.h
+	app/export.c app/export.h app/look-opts.c app/look-opts.h \
+	app/cue-opts.c app/cue-opts.h
 # --- phonetic track and animate operations ---
 libavapp_a_SOURCES += app/animate.c app/animate.h
 
@@ -240,6 +242,7 @@ SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \
 SH_TESTS += tests/fuzz-replay.sh
 # --- phonetic track tests ---
 SH_TESTS += tests/e2e-phonetic.sh
+SH_TESTS += tests/e2e-cue-formats.sh
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-cues
 endif
@@ -260,6 +263,7 @@ EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp \
 	tests/fuzz/make-seeds.sh tests/fuzz/regress tests/json-schema.jq
 # --- extra test files ---
 EXTRA_DIST += tests/face.py
+EXTRA_DIST += contrib/blender/avanim_shapekeys.py
 
 # make fuzz-smoke: every libFuzzer target for FUZZ_SECONDS from its seeds
 # (tests/fuzz/Makefile.am says how).

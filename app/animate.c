@@ -182,6 +182,27 @@ joined_sound(const struct animate_opts *o, double fps,
 	return rc;
 }
 
+/* The length in seconds of the files one after the other, as the
+ * track frames them: each but the last to its whole frames at fps, the
+ * last to its own end, where its cues end. */
+static int
+cue_duration(const struct animate_opts *o, double fps, double *seconds,
+    struct averr *err)
+{
+	*seconds = 0;
+	for (int k = 0; k < o->nfiles; k++) {
+		struct audio_signal one;
+
+		if (audio_load(o->files[k], &one, err) != 0)
+			return -1;
+		*seconds += k + 1 < o->nfiles ?
+		    (double)audio_frame_count(one.n, one.rate, fps) / fps :
+		    (double)one.n / one.rate;
+		audio_signal_free(&one);
+	}
+	return 0;
+}
+
 /* Keep the set and its sound in the store, in its own transaction. */
 static int
 store_the_set(const struct animate_opts *o, struct animate_job *j,
@@ -285,6 +306,10 @@ make_output(const struct animate_opts *o, struct animate_job *j,
 	r.track = &j->track;
 	r.format = o->format;
 	r.cues = o->cues;
+	r.cue_timing = o->cue_timing;
+	if (o->cues && cue_duration(o, j->fs.fps, &r.cue_timing.duration,
+	    err) != 0)
+		return -1;
 	r.dir = o->dir;
 	r.replace = o->replace;
 	r.sheet = o->sheet;

@@ -4,6 +4,7 @@
 
 #include <stddef.h>
 
+#include "cues.h"
 #include "error.h"
 #include "progress.h"
 #include "render.h"
@@ -21,7 +22,7 @@
  * or a run's name. face: a face in the store, or NULL for the demo's
  * drawn mouth. set_name: keep the set made from the sound in the store
  * under this name (NULL: a temporary set, not stored). cues writes
- * mouth cues (cues.tsv, cues.json, track.json) instead of frames.
+ * mouth cues in that format instead of frames.
  */
 struct animate_opts {
 	const char *const *files;
@@ -36,7 +37,8 @@ struct animate_opts {
 	const char *ps_model;
 	const char *dir;
 	enum render_format format;
-	int cues;
+	enum cue_format cues;	/* CUE_NONE: frames */
+	struct cue_timing cue_timing;	/* its duration is set here */
 	int sheet;
 	struct look_args look;
 	progress_fn progress;	/* may be NULL; stages "phones", "render" */

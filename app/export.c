@@ -131,6 +131,8 @@ make_cues(const struct app_render *r, struct outdir *dir,
 
 	memset(&co, 0, sizeof co);
 	co.out = dir;
+	co.format = r->cues;
+	co.timing = r->cue_timing;
 	co.fps = r->fps;
 	co.scale = cues_face_scale(&r->face->mesh) / r->rig->scale;
 	co.sound = r->cues_sound;
@@ -191,8 +193,9 @@ app_render_export(struct store *st, const struct app_render *r,
 	    r->sound->n > 0 && sound_prepare(r, r->track->rows, dir.path,
 	    sound, sizeof sound, err) != 0)
 		goto out;
-	snprintf(out->path, sizeof out->path, "%s%s", dir.path, r->cues ?
-	    "/cues.json" : r->format == RENDER_PNG ? "" :
+	snprintf(out->path, sizeof out->path, "%s%s%s", dir.path, r->cues ?
+	    "/" : "", r->cues ? cue_format_file(r->cues) :
+	    r->format == RENDER_PNG ? "" :
 	    r->format == RENDER_Y4M ? "/video.y4m" : "/video.mp4");
 	e->run_id = r->run_id;
 	e->set_id = r->set_id;
@@ -202,7 +205,8 @@ app_render_export(struct store *st, const struct app_render *r,
 	e->path = out->path;
 	e->folder = dir.path;
 	e->fps = r->fps;
-	snprintf(e->format, sizeof e->format, "%s", r->cues ? "cues" :
+	snprintf(e->format, sizeof e->format, "%s", r->cues ?
+	    cue_format_name(r->cues) :
 	    render_format_name(r->format));
 	if (r->cues) {
 		e->width = r->look.width;

@@ -7,6 +7,7 @@
 #include <stdint.h>
 
 #include "audio.h"
+#include "cues.h"
 #include "error.h"
 #include "face.h"
 #include "frame.h"
@@ -27,7 +28,9 @@ struct app_render {
 	const struct matrix *track;	/* frames x 3, pixels of the data */
 	struct frame_opts look;		/* look_frame_opts */
 	enum render_format format;
-	int cues;			/* mouth cues instead of frames */
+	enum cue_format cues;		/* mouth cues instead of frames
+					 * (CUE_NONE: frames) */
+	struct cue_timing cue_timing;	/* their frames and holds */
 	const char *dir;		/* the output folder */
 	int replace;			/* remove an earlier export's files */
 	int sheet;

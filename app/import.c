@@ -4,14 +4,17 @@
 
 #include "import.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "audio.h"
 #include "csv.h"
+#include "cueread.h"
 #include "featureset.h"
 #include "fileio.h"
+#include "json.h"
 #include "mouth.h"
 #include "phonetic.h"
 #include "store-set.h"
@@ -316,5 +319,114 @@ out:
 	free(sig);
 	free(sha);
 	free(counts);
+	return rc;
+}
+
+/* Where the set's track came from, for its provenance: "mouth cues
+ * FILE (tsv, 30 fps, 12 cues)" and what came before (may be NULL). */
+static char *
+cues_provenance(const char *file, enum cueread_kind kind, double fps,
+    size_t ncues, const char *before)
+{
+	char *s = NULL;
+	size_t size = 0;
+	FILE *fp = open_memstream(&s, &size);
+
+	if (fp == NULL)
+		return NULL;
+	fprintf(fp, "visual track from the mouth cues %s (%s, %g fps, %zu "
+	    "cues)%s%s", file, cueread_kind_name(kind), fps, ncues,
+	    before != NULL ? "; " : "; no sound", before != NULL ? before : "");
+	if (fclose(fp) != 0) {
+		free(s);
+		return NULL;
+	}
+	return s;
+}
+
+/* The audio of a set without sound: a column of zeros a frame. */
+static int
+silent_audio(struct featureset *fs, size_t frames, const char *file,
+    struct averr *err)
+{
+	if (matrix_init(&fs->audio, frames, 1, err) != 0)
+		return -1;
+	fs->name = NULL;
+	fs->source = strdup(file);
+	if (fs->source == NULL || sha256_file(file, fs->sha256, err) != 0)
+		return fs->source == NULL ? averr_set(err, "out of memory") : -1;
+	return 0;
+}
+
+int
+import_cues_set(const struct import_opts *o, struct featureset *fs,
+    struct set_sound **sounds, struct averr *err)
+{
+	struct filebuf buf = { NULL, 0 };
+	struct cue *c = NULL;
+	size_t n = 0, frames;
+	double end;
+	enum cueread_kind kind;
+	const char *file = o->files[0];
+	char *prov;
+	int rc = -1;
+
+	featureset_init(fs);
+	if (sounds != NULL)
+		*sounds = NULL;
+	if (filebuf_read(&buf, file, 64 * 1024 * 1024, err) != 0)
+		return -1;
+	if (cueread_parse(buf.data, file, o->fps, &c, &n, &end, &kind,
+	    err) != 0)
+		goto out;
+	if (o->audio != NULL) {
+		struct import_opts wo = *o;
+		char *files[1] = { (char *)o->audio };
+
+		wo.files = files;
+		wo.nfiles = 1;
+		wo.visual = NULL;
+		wo.track = NULL;
+		if (import_wav_set(&wo, fs, sounds, err) != 0)
+			goto out;
+		frames = fs->audio.rows;
+	} else {
+		frames = (size_t)ceil(end * o->fps - 1e-6);
+		if (frames == 0)
+			frames = 1;
+		if (silent_audio(fs, frames, file, err) != 0)
+			goto out;
+		fs->fps = o->fps;
+		fs->name = strdup(o->name);
+		if (fs->name == NULL) {
+			averr_set(err, "out of memory");
+			goto out;
+		}
+	}
+	matrix_free(&fs->visual);
+	if (cueread_track(c, n, o->fps, frames, &fs->visual, err) != 0)
+		goto out;
+	prov = cues_provenance(file, kind, o->fps, n, fs->provenance);
+	if (prov == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	free(fs->provenance);
+	fs->provenance = prov;
+	if (featureset_validate(fs, file, err) != 0)
+		goto out;
+	if (o->audio == NULL && featureset_segment_default(fs, err) != 0)
+		goto out;
+	rc = 0;
+out:
+	if (rc != 0) {
+		featureset_free(fs);
+		if (sounds != NULL && *sounds != NULL) {
+			import_sounds_free(*sounds, 1);
+			*sounds = NULL;
+		}
+	}
+	free(c);
+	filebuf_free(&buf);
 	return rc;
 }

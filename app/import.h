@@ -57,6 +57,18 @@ void import_opts_default(struct import_opts *o);
 int import_wav_set(const struct import_opts *o, struct featureset *fs,
     struct set_sound **sounds, struct averr *err);
 
+/*
+ * The feature set of another tool's mouth cues o->files[0] (import
+ * cues: Rhubarb TSV or JSON, Moho/Papagayo switch data counted at
+ * o->fps): the visual track of the cues at o->fps (cueread_track),
+ * the cue file named in the provenance. With o->audio its audio is that sound's, as
+ * import wav makes it (sounds as import_wav_set gives them), and the
+ * track is cut or padded with X to the sound's frames; without, the
+ * audio is a column of zeros (no sound) as long as the cues.
+ */
+int import_cues_set(const struct import_opts *o, struct featureset *fs,
+    struct set_sound **sounds, struct averr *err);
+
 /* Free what import_wav_set gave in sounds (n of them). */
 void import_sounds_free(struct set_sound *sounds, int n);
 

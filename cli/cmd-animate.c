@@ -8,6 +8,7 @@
 
 #include "animate.h"
 #include "cmd.h"
+#include "cue-opts.h"
 #include "json.h"
 #include "look-opts.h"
 #include "mp4.h"
@@ -15,7 +16,7 @@
 
 static int cmd_animate_exec(struct cmd_ctx *, int, char **);
 
-enum { OPT_FACE = LOOK_OPT_NEXT, OPT_MODEL, OPT_TEXT, OPT_TEXT_FILE,
+enum { OPT_FACE = CUE_OPT_NEXT, OPT_MODEL, OPT_TEXT, OPT_TEXT_FILE,
     OPT_FORMAT, OPT_NAME, OPT_REPLACE, OPT_SHEET, OPT_PS_MODEL, OPT_JSON };
 
 static const struct optdef animate_options[] = {
@@ -30,7 +31,10 @@ static const struct optdef animate_options[] = {
 	{ "text-file", OPT_TEXT_FILE, "F", "the same from a file (several "
 	    "sound files: a line each)" },
 	{ "format", OPT_FORMAT, "F", "mp4 (video.mp4 with the sound, the "
-	    "default), png, y4m or cues (cues.tsv, cues.json, track.json)" },
+	    "default), png, y4m, or mouth cues: cues (Rhubarb's cues.tsv, "
+	    "cues.json, and track.json), moho (cues.dat), visemes "
+	    "(visemes.csv, visemes.json), live2d (mouth.motion3.json) or "
+	    "blender (shapekeys.json)" },
 	{ "name", OPT_NAME, "SET", "keep the set made from the sound under "
 	    "this name" },
 	{ "replace", OPT_REPLACE, NULL, "remove the output files already in "
@@ -39,6 +43,9 @@ static const struct optdef animate_options[] = {
 	{ "sheet", OPT_SHEET, NULL, "also write sheet.png (cues: each mouth "
 	    "shape on the face)" },
 	LOOK_OPTIONS,
+	CUE_OPTIONS,
+	{ "fps", CUE_OPT_FPS, "RATE", "cues: their frames a second (default "
+	    "the track's, 30)" },
 	{ "ps-model", OPT_PS_MODEL, "DIR", "the PocketSphinx en-us model "
 	    "(default the Debian package's)" },
 	{ "json", OPT_JSON, NULL, "print what was made as JSON" },
@@ -49,8 +56,9 @@ const struct cmd_entry cmd_animate_entry = {
 	.name = "animate",
 	.usage = "SOUND... -o DIR [--face FACE] [--model RUN|phonetic] "
 	    "[--text WORDS | --text-file F]\n"
-	    "[--format mp4|png|y4m|cues] [--name SET] [--replace] [--sheet]\n"
-	    LOOK_OPTIONS_USAGE " [--ps-model DIR] [--json]",
+	    "[--format mp4|png|y4m|cues|moho|visemes|live2d|blender] "
+	    "[--name SET]\n[--replace] [--sheet] " LOOK_OPTIONS_USAGE "\n"
+	    CUE_OPTIONS_USAGE " [--fps RATE] [--ps-model DIR] [--json]",
 	.summary = "From sound files straight to a video with their sound, "
 	    "or to mouth cues.",
 	.options = animate_options,
@@ -67,10 +75,10 @@ struct animate_args {
 static int
 parse_format(const char *arg, struct animate_opts *o)
 {
-	o->cues = strcmp(arg, "cues") == 0;
-	if (!o->cues && render_format_parse(arg, &o->format) != 0) {
-		cmd_usage(&cmd_animate_entry, "--format is mp4, png, y4m or "
-		    "cues");
+	struct averr err;
+
+	if (cue_format_arg(arg, &o->cues, &o->format, &err) != 0) {
+		cmd_usage(&cmd_animate_entry, err.msg);
 		return -1;
 	}
 	return 0;
@@ -115,6 +123,10 @@ parse_args(int argc, char **argv, struct animate_args *a)
 	cmd_parse_init(&p, &cmd_animate_entry, argc, argv);
 	while (rc == 0 && (c = cmd_getopt(&p)) != -1) {
 		int taken = look_args_parse(&a->o.look, c, p.arg, &err);
+
+		if (taken > 0)
+			taken = cue_args_parse(&a->o.cue_timing, c, p.arg,
+			    &err);
 
 		if (taken < 0) {
 			cmd_usage(&cmd_animate_entry, err.msg);

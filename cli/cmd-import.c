@@ -1,4 +1,4 @@
-/* cmd-import.c: avanim import mat|csv|wav|face: bring data into the store. */
+/* cmd-import.c: avanim import mat|csv|wav|cues|face: bring data into the store. */
 #include "config.h"
 
 #include <stdio.h>
@@ -32,7 +32,7 @@ static const struct optdef import_options[] = {
 	{ "name", OPT_NAME, "NAME", "the name (for mat, the prefix of "
 	    "NAME/train, NAME/validate, NAME/test)" },
 	{ "audio", OPT_AUDIO, "FILE", "csv: audio features, one row per "
-	    "frame" },
+	    "frame; cues: the sound the cues are for" },
 	{ "visual", OPT_VISUAL, "FILE", "csv, wav: visual features (w,h1,h2), "
 	    "one row per frame" },
 	{ "silence", OPT_SILENCE, "T1,T2", "csv, wav: the silence model "
@@ -57,7 +57,8 @@ static const struct optdef import_options[] = {
 	    "sound files: a line each)" },
 	{ "ps-model", OPT_PS_MODEL, "DIR", "the PocketSphinx en-us model "
 	    "(default the Debian package's)" },
-	{ "fps", OPT_FPS, "RATE", "frames a second (default 30)" },
+	{ "fps", OPT_FPS, "RATE", "frames a second (default 30; cues: also "
+	    "the rate a .dat counts in)" },
 	{ "image", OPT_IMAGE, "FILE", "face: the neutral image, PNG or JPEG" },
 	{ "mesh", OPT_MESH, "FILE", "face: the triangle mesh (with --fit: the "
 	    "template to place)" },
@@ -82,11 +83,13 @@ const struct cmd_entry cmd_import_entry = {
 	    "[--window SECONDS] [--cmn none|recording] [--floor DBFS] "
 	    "[--track phonetic [--text WORDS | --text-file F] "
 	    "[--ps-model DIR]] [--replace]\n"
+	    "cues FILE --name NAME [--audio SOUND] [--fps RATE] [--replace]\n"
 	    "face --image IMG (--mesh MESH | --fit X1,Y1,X2,Y2 [--mesh "
 	    "TEMPLATE]) [--lips TOP,BOTTOM] --name NAME [--rig FILE] "
 	    "[--replace]",
-	.summary = "Import feature sets from a MAT-file, CSV files or speech "
-	    "recordings, or a face from an image and a mesh.",
+	.summary = "Import feature sets from a MAT-file, CSV files, speech "
+	    "recordings or another tool's mouth cues, or a face from an image "
+	    "and a mesh.",
 	.options = import_options,
 	.exec = cmd_import_exec,
 };
@@ -273,6 +276,38 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 		    fs->nsegs, fs->silence[0], fs->silence[1],
 		    featureset_speech_frames(fs), featureset_quiet_frames(fs),
 		    fs->fe.floor_dbfs);
+	featureset_free(fs);
+	import_sounds_free(w.sounds, w.nsounds);
+	return rc == 0 ? CMD_OK : cmd_error(&cmd_import_entry, &err);
+}
+
+/* avanim import cues: another tool's mouth cues as a visual track. */
+static int
+import_cues(struct cmd_ctx *ctx, const struct import_opts *o)
+{
+	struct import_wav w;
+	struct featureset *fs = &w.p.fs;
+	struct averr err;
+	int rc;
+
+	if (o->nfiles != 1)
+		return cmd_usage(&cmd_import_entry, "import cues takes one cue "
+		    "file");
+	if (o->visual || o->image || o->mesh || o->rig || o->fit || o->lips ||
+	    o->has_silence)
+		return cmd_usage(&cmd_import_entry, "import cues takes --name, "
+		    "--audio, --fps and --replace");
+	memset(&w, 0, sizeof w);
+	w.p.replace = o->replace;
+	if (import_cues_set(o, fs, &w.sounds, &err) != 0)
+		return cmd_error(&cmd_import_entry, &err);
+	w.nsounds = w.sounds != NULL ? 1 : 0;
+	rc = import_in_one_transaction(ctx->db_path, import_put_wav, &w, &err);
+	if (rc == 0)
+		printf("%-24s %6zu frames  visual %zu x %zu  %s  %g fps\n",
+		    fs->name, fs->visual.rows, fs->visual.rows,
+		    fs->visual.cols, o->audio != NULL ? "with its sound" :
+		    "no sound", fs->fps);
 	featureset_free(fs);
 	import_sounds_free(w.sounds, w.nsounds);
 	return rc == 0 ? CMD_OK : cmd_error(&cmd_import_entry, &err);
@@ -600,6 +635,7 @@ static const struct {
 	{ "mat", import_mat },
 	{ "csv", import_csv },
 	{ "wav", import_wav },
+	{ "cues", import_cues },
 	{ "face", import_face },
 };
 
@@ -610,7 +646,7 @@ cmd_import_exec(struct cmd_ctx *ctx, int argc, char **argv)
 
 	if (argc < 2)
 		return cmd_usage(&cmd_import_entry, "what to import? mat, csv, "
-		    "wav or face");
+		    "wav, cues or face");
 	for (size_t k = 0; k < sizeof import_kinds / sizeof import_kinds[0];
 	    k++) {
 		if (strcmp(argv[1], import_kinds[k].kind) != 0)
@@ -625,5 +661,5 @@ cmd_import_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		return import_kinds[k].run(ctx, &o);
 	}
 	return cmd_usage(&cmd_import_entry, "unknown kind of import (mat, csv, "
-	    "wav or face)");
+	    "wav, cues or face)");
 }

@@ -9,6 +9,7 @@
 #include "audio.h"
 #include "cmd.h"
 #include "csv.h"
+#include "cue-opts.h"
 #include "export.h"
 #include "face.h"
 #include "featureset.h"
@@ -29,7 +30,7 @@
 
 static int cmd_render_exec(struct cmd_ctx *, int, char **);
 
-enum { OPT_TRACK = LOOK_OPT_NEXT, OPT_ON, OPT_FACE, OPT_FORMAT, OPT_SCALE,
+enum { OPT_TRACK = CUE_OPT_NEXT, OPT_ON, OPT_FACE, OPT_FORMAT, OPT_SCALE,
     OPT_FPS, OPT_AUDIO, OPT_SHEET, OPT_JSON, OPT_REPLACE, OPT_NO_AUDIO,
     OPT_FIT_AUDIO };
 
@@ -41,11 +42,13 @@ static const struct optdef render_options[] = {
 	{ "face", OPT_FACE, "FACE", "the face to animate" },
 	{ "output", 'o', "DIR", "the folder to write (made when missing)" },
 	{ "format", OPT_FORMAT, "F", "png (frame_0000.png, ...), y4m "
-	    "(video.y4m), mp4 (video.mp4, needs ffmpeg) or cues (cues.tsv, "
-	    "cues.json, track.json: mouth shapes A-G and X); default png" },
+	    "(video.y4m), mp4 (video.mp4, needs ffmpeg), or mouth cues as "
+	    "animate writes them: cues, moho, visemes, live2d or blender; "
+	    "default png" },
 	{ "scale", OPT_SCALE, "S", "multiply the track by S (fScale; default "
 	    "the face's own scale)" },
 	LOOK_OPTIONS,
+	CUE_OPTIONS,
 	{ "fps", OPT_FPS, "RATE", "frames a second (default 30, or the set's)" },
 	{ "audio", OPT_AUDIO, "FILE", "mp4: the sound track (default: the "
 	    "sound the set was made from); cues: the sound file named" },
@@ -64,8 +67,8 @@ static const struct optdef render_options[] = {
 const struct cmd_entry cmd_render_entry = {
 	.name = "render",
 	.usage = "(RUN --on SET | --track TRACK.csv) --face FACE -o DIR "
-	    "[--format png|y4m|mp4|cues]\n"
-	    "[--scale S] " LOOK_OPTIONS_USAGE "\n"
+	    "[--format png|y4m|mp4|cues|moho|visemes|live2d|blender]\n"
+	    "[--scale S] " LOOK_OPTIONS_USAGE "\n" CUE_OPTIONS_USAGE "\n"
 	    "[--fps RATE] [--audio FILE | --no-audio] "
 	    "[--fit-audio]\n"
 	    "[--sheet] [--replace] [--json]",
@@ -85,7 +88,8 @@ struct render_args {
 	const char *face;
 	const char *dir;
 	enum render_format format;
-	int cues;			/* --format cues */
+	enum cue_format cues;		/* --format cues, moho, ... */
+	struct cue_timing cue_timing;
 	double scale;
 	struct look_args look;
 	double fps;
@@ -138,6 +142,8 @@ parse_args(int argc, char **argv, struct render_args *a)
 	while ((c = cmd_getopt(&p)) != -1) {
 		int taken = look_args_parse(&a->look, c, p.arg, &err);
 
+		if (taken > 0)
+			taken = cue_args_parse(&a->cue_timing, c, p.arg, &err);
 		if (taken < 0) {
 			cmd_usage(cmd, err.msg);
 			return -1;
@@ -156,11 +162,9 @@ parse_args(int argc, char **argv, struct render_args *a)
 		case OPT_JSON: a->json = 1; break;
 		case OPT_REPLACE: a->replace = 1; break;
 		case OPT_FORMAT:
-			a->cues = strcmp(p.arg, "cues") == 0;
-			if (!a->cues && render_format_parse(p.arg,
-			    &a->format) != 0) {
-				cmd_usage(cmd, "--format is png, y4m, mp4 or "
-				    "cues");
+			if (cue_format_arg(p.arg, &a->cues, &a->format,
+			    &err) != 0) {
+				cmd_usage(cmd, err.msg);
 				return -1;
 			}
 			break;
@@ -409,6 +413,9 @@ render_from(struct cmd_ctx *ctx, const struct render_args *a,
 	r.track = track;
 	r.format = a->format;
 	r.cues = a->cues;
+	r.cue_timing = a->cue_timing;
+	if (snd->sig.n > 0 && snd->sig.rate > 0)
+		r.cue_timing.duration = (double)snd->sig.n / snd->sig.rate;
 	r.dir = a->dir;
 	r.replace = a->replace;
 	r.sheet = a->sheet;

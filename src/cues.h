@@ -1,4 +1,4 @@
-/* cues.h: a visual track as timed mouth shapes, in Rhubarb Lip Sync's layouts. */
+/* cues.h: a visual track as timed mouth shapes, in the layouts animation tools read. */
 #ifndef AVANIM_CUES_H
 #define AVANIM_CUES_H
 
@@ -62,18 +62,82 @@ char cues_shape(const double *p, double scale);
 int cues_from_track(const struct matrix *track, double fps, double scale,
     struct cue **out, size_t *n, struct averr *err);
 
+/* What a cue export writes. */
+enum cue_format {
+	CUE_NONE = 0,
+	CUE_RHUBARB,		/* cues.tsv, cues.json, track.json */
+	CUE_MOHO,		/* cues.dat: Moho/Papagayo-NG switch data */
+	CUE_VISEMES,		/* visemes.csv, visemes.json: the 15
+				 * OVRLipSync/OpenXR visemes' weights */
+	CUE_LIVE2D,		/* mouth.motion3.json: ParamMouthOpenY and
+				 * ParamMouthForm */
+	CUE_BLENDER		/* shapekeys.json: a shape key a shape */
+};
+
+/* The format named word ("cues", "moho", "visemes", "live2d",
+ * "blender") in *out; -1 for another word. */
+int cue_format_parse(const char *word, enum cue_format *out);
+
+/* The word of f ("cues" for CUE_RHUBARB). */
+const char *cue_format_name(enum cue_format f);
+
+/* The main file f writes in its folder ("cues.json", "cues.dat"). */
+const char *cue_format_file(enum cue_format f);
+
+/* The words cue_format_parse takes, for messages ("cues, moho, ..."). */
+#define CUE_FORMAT_WORDS "cues, moho, visemes, live2d or blender"
+
+/* The most frames --min-hold takes, and the highest --fps. */
+#define CUE_MAX_HOLD 1000
+#define CUE_MAX_FPS 1000
+
 /*
- * Write the cues of track into the output folder out: cues.tsv
- * (Rhubarb's TSV: a line "start<TAB>shape" a cue, times in seconds with
- * two decimals, and a last line at the end time with X), cues.json
- * (Rhubarb's JSON: metadata.soundFile and metadata.duration, and
- * mouthCues, each with start, end and value), and track.json (the
- * continuous track: fps, scale, and frames with time t at the frame's
- * middle, w, h1, h2). sound names the sound file in the metadata (may be
- * NULL). Each file is whole or not there (outdir_write_all).
+ * How cues are timed. fps: the cues' frames a second (0: the track's);
+ * every format counts in these frames, and the seconds of TSV and JSON
+ * are frame boundaries at this rate. min_hold: no shape but X lasts
+ * fewer frames than this (0 or 1: no rule); a short shape takes frames
+ * from a neighbour that can spare them, else goes into its longer
+ * neighbour. no_inbetweens: G is written as A (the lips closed on the
+ * teeth), H never being written. duration: the sound's length in
+ * seconds, where the last cue ends (0, or more than the track's
+ * frames: the track's end).
+ */
+struct cue_timing {
+	double fps;
+	int min_hold;
+	int no_inbetweens;
+	double duration;
+};
+
+/* The Preston Blair name Moho and Papagayo-NG give shape ("MBP" for A,
+ * "rest" for X); static. */
+const char *cues_preston_blair(char shape);
+
+/*
+ * The shape of each frame of the cues (at t->fps, or fps when it is 0)
+ * of track, made at fps, after t's rules. *shapes (n of them, a letter
+ * a frame) is malloc'd, the caller's; *out_fps and *duration get the
+ * cues' rate and length (seconds).
+ */
+int cues_frames(const struct matrix *track, double fps, double scale,
+    const struct cue_timing *t, char **shapes, size_t *n, double *out_fps,
+    double *duration, struct averr *err);
+
+/*
+ * Write the cues of track in format into the output folder out (each
+ * file whole or not there, outdir_write_all). CUE_RHUBARB: cues.tsv
+ * (Rhubarb's TSV: a line "start<TAB>shape" a cue, seconds with two
+ * decimals, and a last line at the end time with X), cues.json
+ * (Rhubarb's JSON: metadata.soundFile and metadata.duration, the
+ * sound's length, and mouthCues, each with start, end and value) and
+ * track.json (the continuous track: fps, scale, and frames with time t
+ * at the frame's middle, w, h1, h2). The other formats are described
+ * in avanim-animate(1). sound names the sound file in the metadata
+ * (may be NULL). *main_file gets the name of the format's main file.
  */
 int cues_write(struct outdir *out, const struct matrix *track, double fps,
-    double scale, const char *sound, struct averr *err);
+    double scale, const char *sound, enum cue_format format,
+    const struct cue_timing *t, const char **main_file, struct averr *err);
 
 /*
  * The sheet of the shapes: each shape of cue_shapes on the face (image
@@ -88,7 +152,9 @@ int cues_sheet(const struct image *img, const struct mesh *m,
 /* What cues_export writes and from what. */
 struct cues_export_opts {
 	struct outdir *out;		/* the output folder, open */
-	double fps;
+	enum cue_format format;		/* CUE_NONE is CUE_RHUBARB */
+	struct cue_timing timing;
+	double fps;			/* the track's */
 	double scale;			/* cues_face_scale / the rig's scale */
 	const char *sound;		/* named in cues.json, or NULL */
 	int sheet;			/* also sheet.png of the shapes */
@@ -100,7 +166,8 @@ struct cues_export_opts {
 
 /*
  * cues_write, and with o->sheet the shapes' sheet as sheet.png. path
- * gets the folder's cues.json, sheet the sheet's path or "".
+ * gets the format's main file (cues.json for Rhubarb's), sheet the
+ * sheet's path or "".
  */
 int cues_export(const struct matrix *track, const struct cues_export_opts *o,
     char path[4096], char sheet[4096], struct averr *err);

@@ -1,0 +1,46 @@
+/* cue-opts.c: how mouth cues are timed, the options render and animate share. */
+#include "config.h"
+
+#include "cue-opts.h"
+
+#include "render.h"
+
+int
+cue_args_parse(struct cue_timing *t, int key, const char *arg,
+    struct averr *err)
+{
+	long v;
+
+	switch (key) {
+	case CUE_OPT_MIN_HOLD:
+		if (optdef_parse_long("--min-hold", arg, 1, CUE_MAX_HOLD, &v,
+		    err) != 0)
+			return -1;
+		t->min_hold = (int)v;
+		return 0;
+	case CUE_OPT_NO_INBETWEENS:
+		t->no_inbetweens = 1;
+		return 0;
+	case CUE_OPT_FPS:
+		if (optdef_parse_double("--fps", arg, &t->fps, err) != 0)
+			return -1;
+		if (!(t->fps > 0) || t->fps > CUE_MAX_FPS)
+			return averr_set(err, "--fps must be above 0 and at "
+			    "most %d", CUE_MAX_FPS);
+		return 0;
+	default:
+		return 1;
+	}
+}
+
+int
+cue_format_arg(const char *arg, enum cue_format *cues,
+    enum render_format *format, struct averr *err)
+{
+	*cues = CUE_NONE;
+	if (cue_format_parse(arg, cues) == 0)
+		return 0;
+	if (render_format_parse(arg, format) == 0)
+		return 0;
+	return averr_set(err, "--format is mp4, png, y4m, " CUE_FORMAT_WORDS);
+}

@@ -1,0 +1,293 @@
+/* cueread.c: other tools' mouth cues read back into cues and a visual track. */
+#include "config.h"
+
+#include "cueread.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "jsonread.h"
+#include "vec.h"
+
+/* A growing list of cues. */
+struct cue_list {
+	struct cue *c;
+	size_t n, cap;
+};
+
+static int
+push(struct cue_list *l, double start, char shape, const char *name,
+    struct averr *err)
+{
+	if (l->n >= CUEREAD_MAX_CUES)
+		return averr_set(err, "%s: more than %d cues", name,
+		    CUEREAD_MAX_CUES);
+	if (VEC_GROW(l->c, l->n + 1, l->cap) != 0)
+		return averr_set(err, "out of memory");
+	l->c[l->n].start = start;
+	l->c[l->n].end = start;
+	l->c[l->n].shape = shape;
+	l->n++;
+	return 0;
+}
+
+static const char letters[] = "ABCDEFGHX";
+
+/* A shape's letter from Rhubarb's letter; 0 for another word. */
+static char
+shape_of(const char *word)
+{
+	if (word[0] != '\0' && word[1] == '\0' &&
+	    strchr(letters, word[0]) != NULL)
+		return word[0];
+	return 0;
+}
+
+/* A shape's letter from Preston Blair's name (switch data), or else
+ * Rhubarb's letter ("E" is Preston Blair's, C); 0 for neither. */
+static char
+shape_of_blair(const char *word)
+{
+	for (const char *p = letters; *p != '\0'; p++)
+		if (strcmp(word, cues_preston_blair(*p)) == 0)
+			return *p;
+	/* Papagayo's W and Q sounds pucker the lips as U does. */
+	if (strcmp(word, "WQ") == 0)
+		return 'F';
+	return shape_of(word);
+}
+
+/* Each cue ends where the next starts, the last at end; starts must
+ * increase. */
+static int
+close_cues(struct cue_list *l, double end, const char *name,
+    struct averr *err)
+{
+	for (size_t k = 0; k < l->n; k++) {
+		double next = k + 1 < l->n ? l->c[k + 1].start : end;
+
+		if (!(next > l->c[k].start))
+			return averr_set(err, "%s: cue %zu (at %g s) does not "
+			    "start before the next (%g s)", name, k + 1,
+			    l->c[k].start, next);
+		l->c[k].end = next;
+	}
+	return 0;
+}
+
+/* The next line of *p into line (without its end), advancing *p; -1 at
+ * the end of the text. */
+static int
+next_line(const char **p, char *line, size_t size)
+{
+	size_t n = 0;
+
+	if (**p == '\0')
+		return -1;
+	while (**p != '\0' && **p != '\n') {
+		if (n + 1 < size)
+			line[n++] = **p;
+		(*p)++;
+	}
+	if (**p == '\n')
+		(*p)++;
+	if (n > 0 && line[n - 1] == '\r')
+		n--;
+	line[n] = '\0';
+	return 0;
+}
+
+static int
+parse_tsv(const char *text, const char *name, struct cue_list *l,
+    double *end, struct averr *err)
+{
+	char line[256], word[64];
+	const char *p = text;
+	int lineno = 0;
+	double t = 0;
+	char s = 0;
+
+	while (next_line(&p, line, sizeof line) == 0) {
+		char *e;
+
+		lineno++;
+		if (line[0] == '\0')
+			continue;
+		t = strtod(line, &e);
+		if (e == line || !isfinite(t) || t < 0 || (*e != '\t' &&
+		    *e != ' ') || sscanf(e, "%63s", word) != 1 ||
+		    (s = shape_of(word)) == 0)
+			return averr_set(err, "%s: line %d: not START<TAB>SHAPE "
+			    "with a shape A to H or X", name, lineno);
+		if (push(l, t, s, name, err) != 0)
+			return -1;
+	}
+	if (l->n < 2)
+		return averr_set(err, "%s: no cues (a TSV needs a cue and its "
+		    "end line)", name);
+	/* The last line is where the cues end. */
+	l->n--;
+	*end = t;
+	return close_cues(l, *end, name, err);
+}
+
+static int
+parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
+    double *end, struct averr *err)
+{
+	char line[256], word[64];
+	const char *p = text;
+	int lineno = 1;
+	long last = 0;
+
+	next_line(&p, line, sizeof line);
+	while (next_line(&p, line, sizeof line) == 0) {
+		long f;
+		char s;
+
+		lineno++;
+		if (line[0] == '\0')
+			continue;
+		if (sscanf(line, "%ld %63s", &f, word) != 2 || f < 1 ||
+		    f > 100000000L || (s = shape_of_blair(word)) == 0)
+			return averr_set(err, "%s: line %d: not FRAME NAME with "
+			    "a Preston Blair name (AI, E, etc, FV, L, MBP, O, "
+			    "rest, U, WQ) or a shape A to H or X", name, lineno);
+		if (f <= last)
+			return averr_set(err, "%s: line %d: frame %ld is not "
+			    "after frame %ld", name, lineno, f, last);
+		last = f;
+		if (push(l, (double)(f - 1) / fps, s, name, err) != 0)
+			return -1;
+	}
+	if (l->n == 0)
+		return averr_set(err, "%s: no switches after MohoSwitch1", name);
+	/* A last rest marks the end (as avanim writes it); another last
+	 * shape is held for its frame. */
+	if (l->n > 1 && l->c[l->n - 1].shape == 'X') {
+		l->n--;
+		*end = (double)(last - 1) / fps;
+	} else {
+		*end = (double)last / fps;
+	}
+	return close_cues(l, *end, name, err);
+}
+
+static int
+parse_json(const char *text, const char *name, struct cue_list *l,
+    double *end, struct averr *err)
+{
+	struct jsonread root;
+	const struct jsonread *cues;
+	int rc = -1;
+
+	if (jsonread_parse(text, name, &root, err) != 0)
+		return -1;
+	cues = jsonread_get(&root, "mouthCues");
+	if (cues == NULL || cues->type != JSON_ARRAY || cues->nkids == 0) {
+		averr_set(err, "%s: no mouthCues array of cues", name);
+		goto out;
+	}
+	for (size_t k = 0; k < cues->nkids; k++) {
+		const struct jsonread *c = &cues->kids[k];
+		const struct jsonread *v = jsonread_get(c, "value");
+		double s = jsonread_number(c, "start");
+		double e = jsonread_number(c, "end");
+		char shape = v != NULL && v->type == JSON_STRING ?
+		    shape_of(v->string) : 0;
+
+		if (!isfinite(s) || !isfinite(e) || s < 0 || !(e > s) ||
+		    shape == 0) {
+			averr_set(err, "%s: mouth cue %zu: not a start, a later "
+			    "end and a value A to H or X", name, k + 1);
+			goto out;
+		}
+		if (k > 0 && fabs(s - l->c[l->n - 1].end) > 1e-6) {
+			averr_set(err, "%s: mouth cue %zu starts at %g s, not "
+			    "where cue %zu ends (%g s)", name, k + 1, s, k,
+			    l->c[l->n - 1].end);
+			goto out;
+		}
+		if (push(l, s, shape, name, err) != 0)
+			goto out;
+		l->c[l->n - 1].end = e;
+	}
+	*end = l->c[l->n - 1].end;
+	rc = 0;
+out:
+	jsonread_free(&root);
+	return rc;
+}
+
+int
+cueread_parse(const char *text, const char *name, double dat_fps,
+    struct cue **out, size_t *n, double *end, enum cueread_kind *kind,
+    struct averr *err)
+{
+	struct cue_list l = { NULL, 0, 0 };
+	const char *p = text;
+	int rc;
+
+	while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r')
+		p++;
+	if (strncmp(p, "MohoSwitch1", 11) == 0) {
+		*kind = CUEREAD_DAT;
+		rc = parse_dat(p, name, dat_fps, &l, end, err);
+	} else if (*p == '{') {
+		*kind = CUEREAD_JSON;
+		rc = parse_json(text, name, &l, end, err);
+	} else {
+		*kind = CUEREAD_TSV;
+		rc = parse_tsv(text, name, &l, end, err);
+	}
+	if (rc != 0) {
+		free(l.c);
+		return -1;
+	}
+	*out = l.c;
+	*n = l.n;
+	return 0;
+}
+
+const char *
+cueread_kind_name(enum cueread_kind kind)
+{
+	return kind == CUEREAD_DAT ? "dat" : kind == CUEREAD_JSON ? "json" :
+	    "tsv";
+}
+
+/* The lips of a shape letter (H as B). */
+static const struct cue_shape *
+lips_of(char shape)
+{
+	if (shape == 'H')
+		shape = 'B';
+	for (size_t k = 0; k < cue_shape_count; k++)
+		if (cue_shapes[k].letter == shape)
+			return &cue_shapes[k];
+	return &cue_shapes[cue_shape_count - 1];
+}
+
+int
+cueread_track(const struct cue *c, size_t n, double fps, size_t frames,
+    struct matrix *out, struct averr *err)
+{
+	size_t k = 0;
+
+	if (matrix_init(out, frames, 3, err) != 0)
+		return -1;
+	for (size_t t = 0; t < frames; t++) {
+		double mid = ((double)t + 0.5) / fps;
+		const struct cue_shape *s;
+
+		while (k < n && c[k].end <= mid)
+			k++;
+		s = lips_of(k < n && c[k].start <= mid ? c[k].shape : 'X');
+		MATRIX_AT(out, t, 0) = s->w;
+		MATRIX_AT(out, t, 1) = s->h1;
+		MATRIX_AT(out, t, 2) = s->h2;
+	}
+	return 0;
+}

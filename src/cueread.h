@@ -1,0 +1,45 @@
+/* cueread.h: other tools' mouth cues (Rhubarb TSV and JSON, Moho/Papagayo
+ * switch data) read back into cues and a visual track. */
+#ifndef AVANIM_CUEREAD_H
+#define AVANIM_CUEREAD_H
+
+#include <stddef.h>
+
+#include "cues.h"
+#include "error.h"
+#include "matrix.h"
+
+/* The most cues a file may hold. */
+#define CUEREAD_MAX_CUES 1000000
+
+/* What a cue file was. */
+enum cueread_kind { CUEREAD_TSV, CUEREAD_JSON, CUEREAD_DAT };
+
+/*
+ * The cues of the file text (NUL-terminated; name for messages), of a
+ * kind told by its content: "MohoSwitch1" first is switch data (frames
+ * counted from 1 at dat_fps, Preston Blair's names or Rhubarb's
+ * letters; a last rest is the end), "{" first Rhubarb's JSON
+ * (mouthCues), else Rhubarb's TSV (a "START<TAB>SHAPE" line a cue, the
+ * last one the end). Shapes are A to
+ * H and X. *end gets where the last cue ends (seconds; for switch data
+ * the last switch's frame end). Errors name the file and the line or
+ * cue. *out is malloc'd, the caller's.
+ */
+int cueread_parse(const char *text, const char *name, double dat_fps,
+    struct cue **out, size_t *n, double *end, enum cueread_kind *kind,
+    struct averr *err);
+
+/* The word of kind: "tsv", "json", "dat". */
+const char *cueread_kind_name(enum cueread_kind kind);
+
+/*
+ * The visual track (frames x 3: w, h1, h2, ECE417 pixels) of the cues
+ * at fps: each frame the lips (cue_shapes) of the cue its middle falls
+ * in, H as B (its lips are those of an alveolar), X after the last
+ * cue. out is the caller's.
+ */
+int cueread_track(const struct cue *c, size_t n, double fps, size_t frames,
+    struct matrix *out, struct averr *err);
+
+#endif

@@ -1,0 +1,289 @@
+#!/bin/sh
+# Every cue format avanim writes, read back by a parser written here from
+# the format's description in avanim-animate(1): Rhubarb's TSV and JSON,
+# Moho switch data, the 15 visemes' weights (CSV, JSON), Live2D's motion
+# and Blender shape keys (through contrib/blender's script, on a stand-in
+# for Blender's bpy). They agree frame by frame; --min-hold and
+# --no-inbetweens hold in each; the cues end at the sound's length.
+. "$top_srcdir/tests/lib.sh"
+
+PY=${PYTHON3_SYSTEM:-python3}
+command -v "$PY" >/dev/null 2>&1 || skip "python3 is needed to read the cues"
+need_course
+course_store
+
+# A track of known shapes at 30 fps: (shape, frames) runs, each frame the
+# shape's own lips (the table of avanim-animate(1), CUES).
+"$PY" - "$TMP/track.csv" <<'EOF'
+import sys
+lips = {'A': (-1, -3, -4), 'B': (2, .5, 3), 'C': (3, 2, 12), 'D': (1, 2.5, 20),
+        'E': (-5, -2, 13), 'F': (-9, -6, 1), 'G': (.5, 1.5, -4), 'X': (0, 0, 0)}
+runs = [('X', 5), ('B', 2), ('D', 6), ('A', 1), ('C', 4), ('G', 3), ('X', 2),
+        ('F', 5), ('E', 1), ('B', 3), ('X', 4), ('D', 2), ('G', 1), ('X', 6)]
+with open(sys.argv[1], 'w') as f:
+    for s, n in runs:
+        for _ in range(n):
+            f.write('%g,%g,%g\n' % lips[s])
+EOF
+# 1.49 s of sound: the track is 45 frames (1.5 s).
+test_wav "$TMP/s.wav" 23840 16000
+
+for fmt in cues moho visemes live2d blender; do
+	av render --track "$TMP/track.csv" --face mouth -o "$TMP/$fmt" \
+		--format "$fmt" --audio "$TMP/s.wav"
+	expect_rc 0 "render --format $fmt"
+	av render --track "$TMP/track.csv" --face mouth -o "$TMP/$fmt-hold" \
+		--format "$fmt" --min-hold 3 --no-inbetweens
+	expect_rc 0 "render --format $fmt --min-hold 3 --no-inbetweens"
+done
+
+# The parser: each format to one shape (or weights) a frame.
+cat >"$TMP/read.py" <<'EOF'
+import csv, json, os, sys
+
+PB = {'MBP': 'A', 'etc': 'B', 'E': 'C', 'AI': 'D', 'O': 'E', 'U': 'F',
+      'FV': 'G', 'L': 'H', 'rest': 'X'}
+VIS = ['sil', 'PP', 'FF', 'TH', 'DD', 'kk', 'CH', 'SS', 'nn', 'RR', 'aa',
+       'E', 'ih', 'oh', 'ou']
+
+def frames_of_cues(cues, fps, n):
+    # cues: (start seconds, shape); frame i holds the cue its middle is in
+    out = []
+    for i in range(n):
+        t = (i + 0.5) / fps
+        out.append([s for (start, s) in cues if start <= t + 1e-9][-1])
+    return out
+
+def read_tsv(path):
+    rows = [l.rstrip('\n').split('\t') for l in open(path)]
+    assert all(len(r) == 2 for r in rows), rows
+    times = [float(r[0]) for r in rows]
+    assert times == sorted(times) and times[0] == 0, times
+    assert rows[-1][1] == 'X'
+    return [(float(t), s) for t, s in rows[:-1]], times[-1]
+
+def read_rhubarb_json(path):
+    j = json.load(open(path))
+    cues = j['mouthCues']
+    for a, b in zip(cues, cues[1:]):
+        assert abs(a['end'] - b['start']) < 1e-9, (a, b)
+    assert cues[0]['start'] == 0
+    assert abs(cues[-1]['end'] - j['metadata']['duration']) < 1e-9
+    return [(c['start'], c['value']) for c in cues], j['metadata']['duration']
+
+def read_dat(path, n):
+    lines = open(path).read().split('\n')
+    assert lines[0] == 'MohoSwitch1', lines[0]
+    sw = [(int(l.split()[0]), PB[l.split()[1]]) for l in lines[1:] if l]
+    assert sw[-1] == (n + 1, 'X'), ('the end', sw[-1], n)
+    assert sw[0][0] == 1 and [f for f, _ in sw] == sorted(f for f, _ in sw)
+    return [[s for (f, s) in sw if f <= i + 1][-1] for i in range(n)]
+
+def read_visemes(dirn):
+    rows = list(csv.reader(open(os.path.join(dirn, 'visemes.csv'))))
+    assert rows[0] == ['frame', 'time'] + VIS, rows[0]
+    j = json.load(open(os.path.join(dirn, 'visemes.json')))
+    assert j['visemes'] == VIS
+    assert len(j['frames']) == len(rows) - 1
+    out = []
+    for r, f in zip(rows[1:], j['frames']):
+        w = [float(x) for x in r[2:]]
+        assert int(r[0]) == f['frame'] and abs(sum(w) - 1) < 2e-3, r
+        assert all(abs(a - b) < 1e-9 for a, b in zip(w, f['weights']))
+        assert abs(float(r[1]) - f['frame'] / j['fps']) < 1e-3
+        out.append(VIS[max(range(15), key=lambda k: w[k])])
+    return out
+
+def read_live2d(path):
+    j = json.load(open(path))
+    assert j['Version'] == 3
+    m, curves = j['Meta'], j['Curves']
+    assert m['CurveCount'] == len(curves) == 2
+    assert [c['Id'] for c in curves] == ['ParamMouthOpenY', 'ParamMouthForm']
+    segs = pts = 0
+    vals = []
+    for c in curves:
+        s = c['Segments']
+        pts += 1
+        v, i = [(s[0], s[1])], 2
+        while i < len(s):
+            assert s[i] == 0, 'linear segments only'
+            v.append((s[i + 1], s[i + 2]))
+            i += 3
+            segs += 1
+            pts += 1
+        vals.append(v)
+    assert segs == m['TotalSegmentCount'] and pts == m['TotalPointCount']
+    return [(o[1], f[1]) for o, f in zip(*vals)], m
+
+def read_blender(path, script):
+    # Blender's bpy, as far as the script uses it
+    class Block:
+        def __init__(self, name):
+            self.name, self.value, self.keys = name, 0.0, {}
+        def keyframe_insert(self, path, frame):
+            assert path == 'value'
+            self.keys[frame] = self.value
+    class Blocks(dict):
+        pass
+    blocks = Blocks((n, Block(n)) for n in 'ABCDEFGX')
+    class NS:
+        def __init__(self, **kw):
+            self.__dict__.update(kw)
+    obj = NS(data=NS(shape_keys=NS(key_blocks=blocks)))
+    bpy = NS(data=NS(objects={'Mouth': obj}),
+             context=NS(scene=NS(render=NS(fps=30, fps_base=1.0))))
+    sys.path.insert(0, os.path.dirname(script))
+    import avanim_shapekeys
+    avanim_shapekeys.load(path, 'Mouth', bpy_module=bpy)
+    j = json.load(open(path))
+    n = len(j['frames'])
+    out = []
+    for i in range(n):
+        on = [k for k in j['keys'] if blocks[k].keys[1 + i] == 1]
+        assert len(on) == 1, (i, on)
+        out.append(on[0])
+    return out, j['keys']
+EOF
+
+# Without rules: every format says the same shape each frame as the
+# track does.
+"$PY" - "$TMP" "$top_srcdir/contrib/blender/avanim_shapekeys.py" <<'EOF' >"$TMP/check" 2>&1 &&
+import json, sys
+d, script = sys.argv[1], sys.argv[2]
+exec(open(d + '/read.py').read())
+track = [f['shape'] for f in json.load(open(d + '/cues/track.json'))['frames']]
+assert len(set(track)) >= 7, 'the designed track shows its shapes: %s' % track
+n = 45
+cues, dur = read_tsv(d + '/cues/cues.tsv')
+assert abs(dur - 1.49) < 1e-9, 'TSV ends at the sound: %g' % dur
+tsv = frames_of_cues(cues, 30, n)
+jc, jdur = read_rhubarb_json(d + '/cues/cues.json')
+assert abs(jdur - 1.49) < 1e-9, 'duration is the sound\'s: %g' % jdur
+assert frames_of_cues(jc, 30, n) == tsv
+assert tsv == track, (tsv, track)
+assert read_dat(d + '/moho/cues.dat', n) == track
+vis = read_visemes(d + '/visemes')
+assert len(vis) == n
+want = {'A': 'PP', 'D': 'aa', 'X': 'sil', 'F': 'ou', 'G': 'FF'}
+assert all(v == want[s] for v, s in zip(vis, track) if s in want), vis
+l2, meta = read_live2d(d + '/live2d/mouth.motion3.json')
+assert len(l2) == n and meta['Fps'] == 30 and abs(meta['Duration'] - 1.49) < 1e-3
+for (op, form), s in zip(l2, track):
+    assert 0 <= op <= 1 and -1 <= form <= 1
+    if s in 'AX': assert op == 0, (s, op)
+    if s == 'D': assert op == 1, (s, op)
+    if s == 'F': assert form == -1, (s, form)
+bl, keys = read_blender(d + '/blender/shapekeys.json', script)
+assert bl == track and keys == list('ABCDEFGX'), bl
+print('ok')
+EOF
+pass "TSV, JSON, .dat, visemes, Live2D and shape keys agree with the track frame by frame" ||
+	fail "formats: $(head -c 800 "$TMP/check")"
+
+# With --min-hold 3 --no-inbetweens: no shape but X under 3 frames, no G
+# or H, in every format.
+"$PY" - "$TMP" "$top_srcdir/contrib/blender/avanim_shapekeys.py" <<'EOF' >"$TMP/check" 2>&1 &&
+import itertools, sys
+d, script = sys.argv[1], sys.argv[2]
+exec(open(d + '/read.py').read())
+n = 45
+def check(name, fr):
+    assert len(fr) == n, (name, len(fr))
+    runs = [(s, len(list(g))) for s, g in itertools.groupby(fr)]
+    short = [r for r in runs if r[0] != 'X' and r[1] < 3]
+    assert not short, (name, short, runs)
+    assert 'G' not in fr and 'H' not in fr, (name, fr)
+cues, _ = read_tsv(d + '/cues-hold/cues.tsv')
+tsv = frames_of_cues(cues, 30, n)
+check('tsv', tsv)
+jc, _ = read_rhubarb_json(d + '/cues-hold/cues.json')
+check('json', frames_of_cues(jc, 30, n))
+dat = read_dat(d + '/moho-hold/cues.dat', n)
+check('dat', dat)
+bl, keys = read_blender(d + '/blender-hold/shapekeys.json', script)
+check('blender', bl)
+assert 'G' not in keys and dat == tsv == bl
+# The 1-frame A (a closure) is kept, lengthened, not dropped.
+assert 'A' in tsv, tsv
+print('ok')
+EOF
+pass "--min-hold 3 --no-inbetweens: no shape but X shorter than 3 frames, no G or H" ||
+	fail "rules: $(head -c 800 "$TMP/check")"
+
+# animate: --fps counts the frames of the cues; the cues end at the
+# sound's own length (1.538 s), not the frames'.
+if [ -d /usr/share/pocketsphinx/model/en-us ] && command -v espeak-ng >/dev/null; then
+	# Speech cut or padded to 1.538 s (33917 samples at 22050 Hz).
+	espeak-ng -w "$TMP/e.wav" "my baby fine violins" &&
+	"$PY" - "$TMP/e.wav" "$TMP/a.wav" <<'EOF'
+import sys, wave
+r = wave.open(sys.argv[1]); p = r.getparams(); x = r.readframes(p.nframes)
+n = 33917 * p.sampwidth
+x = (x + bytes(n))[:n]
+w = wave.open(sys.argv[2], 'wb'); w.setparams(p); w.writeframes(x); w.close()
+EOF
+	av animate "$TMP/a.wav" -o "$TMP/a24" --format moho --fps 24
+	expect_rc 0 "animate --format moho --fps 24"
+	av animate "$TMP/a.wav" -o "$TMP/a30" --format cues
+	expect_rc 0 "animate --format cues"
+	"$PY" - "$TMP" <<'EOF' >"$TMP/check" 2>&1 &&
+import sys
+d = sys.argv[1]
+exec(open(d + '/read.py').read())
+fr = read_dat(d + '/a24/cues.dat', 37)
+last = max(int(l.split()[0]) for l in open(d + '/a24/cues.dat').read().split('\n')[1:] if l)
+assert last == 38, last      # 1.538 s at 24 fps is 37 frames; the end
+_, dur = read_rhubarb_json(d + '/a30/cues.json')
+assert dur == 1.54, dur
+_, tdur = read_tsv(d + '/a30/cues.tsv')
+assert tdur == 1.54, tdur
+print('ok')
+EOF
+	pass "animate: --fps 24 frames, duration 1.54 s for a 1.538 s sound" ||
+		fail "animate cues: $(head -c 600 "$TMP/check")"
+else
+	echo "note: pocketsphinx-en-us or espeak-ng is missing; animate's cues not checked"
+fi
+
+# --- import cues: TSV, JSON and .dat come back as the same track, the
+# one they were written from ---------------------------------------------
+visual_sha() {
+	sqlite3 "$DB" "SELECT b.sha256 FROM featureset f JOIN blob b ON b.id = f.visual_blob WHERE f.name = '$1'"
+}
+av import cues "$TMP/cues/cues.tsv" --name c-tsv
+expect_rc 0 "import cues TSV"
+expect_out "c-tsv +45 frames +visual 45 x 3" "the TSV gives 45 frames"
+av import cues "$TMP/cues/cues.json" --name c-json
+expect_rc 0 "import cues JSON"
+av import cues "$TMP/moho/cues.dat" --name c-dat
+expect_rc 0 "import cues .dat"
+av import cues "$TMP/cues/cues.tsv" --name c-snd --audio "$TMP/s.wav"
+expect_rc 0 "import cues with its sound"
+yes 0 | head -45 >"$TMP/zeros.csv"
+av import csv --audio "$TMP/zeros.csv" --visual "$TMP/track.csv" --name orig
+expect_rc 0 "import the designed track as it is"
+o=$(visual_sha orig)
+if [ -n "$o" ] && [ "$(visual_sha c-tsv)" = "$o" ] && [ "$(visual_sha c-json)" = "$o" ] &&
+	[ "$(visual_sha c-dat)" = "$o" ] && [ "$(visual_sha c-snd)" = "$o" ]; then
+	pass "TSV, JSON and .dat round-trip to the very track they were written from"
+else
+	fail "round trip: orig $o tsv $(visual_sha c-tsv) json $(visual_sha c-json) dat $(visual_sha c-dat) snd $(visual_sha c-snd)"
+fi
+av show c-snd
+expect_out "sound +kept in the store" "with --audio the set keeps its sound"
+expect_out "mouth cues .*cues.tsv \\(tsv, 30 fps" "the provenance names the cue file"
+printf '0.00\tX\n0.20\tQ\n0.50\tX\n' >"$TMP/bad.tsv"
+expect_refused "import: .*bad.tsv: line 2: " "a TSV with an unknown shape" \
+	import cues "$TMP/bad.tsv" --name bad
+printf 'MohoSwitch1\n1 rest\n5 MBP\n3 AI\n' >"$TMP/bad.dat"
+expect_refused "import: .*bad.dat: line 4: frame 3 is not after frame 5" \
+	"a .dat going back in time" import cues "$TMP/bad.dat" --name bad
+
+# Bad words are usage errors naming what is taken.
+av render --track "$TMP/track.csv" --face mouth -o "$TMP/bad" --format dat
+expect_rc 2 "--format dat is refused"
+grep -q "moho" "$TMP/err" && pass "the refusal lists the formats" || fail "refusal: $(cat "$TMP/err")"
+av render --track "$TMP/track.csv" --face mouth -o "$TMP/bad" --format cues --min-hold 0
+expect_rc 2 "--min-hold 0 is refused"
+finish
