@@ -68,7 +68,7 @@ libavcore_a_SOURCES += src/frontend.c src/frontend.h \
 	src/viseme.c src/viseme.h src/mouth.c src/mouth.h src/demo.c src/demo.h
 # --- phonetic track and mouth cues core ---
 libavcore_a_SOURCES += src/phonetic.c src/phonetic.h src/cues.c src/cues.h \
-	src/cueread.c src/cueread.h \
+	src/cueread.c src/cueread.h src/align.c src/align.h \
 	src/load-pocketsphinx.c
 
 libavstore_a_CFLAGS = $(BASE_CFLAGS) $(SQLITE_CFLAGS)
@@ -242,7 +242,7 @@ SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \
 SH_TESTS += tests/fuzz-replay.sh
 # --- phonetic track tests ---
 SH_TESTS += tests/e2e-phonetic.sh
-SH_TESTS += tests/e2e-cue-formats.sh
+SH_TESTS += tests/e2e-cue-formats.sh tests/e2e-lang.sh tests/e2e-lang-librivox.sh
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-cues
 endif
@@ -263,7 +263,7 @@ EXTRA_DIST = README.md tests/lib.sh tests/lsan.supp tests/valgrind.supp \
 	tests/fuzz/make-seeds.sh tests/fuzz/regress tests/json-schema.jq
 # --- extra test files ---
 EXTRA_DIST += tests/face.py
-EXTRA_DIST += contrib/blender/avanim_shapekeys.py
+EXTRA_DIST += contrib/blender/avanim_shapekeys.py tests/espeak-say.py
 
 # make fuzz-smoke: every libFuzzer target for FUZZ_SECONDS from its seeds
 # (tests/fuzz/Makefile.am says how).

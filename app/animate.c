@@ -88,6 +88,8 @@ sound_set(const struct animate_opts *o, struct animate_job *j, int phonetic,
 		io.text = o->text;
 		io.text_file = o->text_file;
 		io.ps_model = o->ps_model;
+		io.lang = o->lang;
+		io.align = o->align;
 	}
 	if (phonetic && o->progress != NULL)
 		o->progress(o->progress_ctx, 0, 1, "phones");

@@ -35,6 +35,8 @@ struct animate_opts {
 	int replace;		/* set_name may replace a set so named, and
 				 * the folder's output files are replaced */
 	const char *ps_model;
+	const char *lang;	/* import_opts' lang and align */
+	const char *align;
 	const char *dir;
 	enum render_format format;
 	enum cue_format cues;	/* CUE_NONE: frames */

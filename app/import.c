@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "align.h"
 #include "audio.h"
 #include "csv.h"
 #include "cueread.h"
@@ -159,11 +160,18 @@ phonetic_visual(const struct import_opts *o, const struct audio_signal *sig,
 	char **texts = NULL, *buf = NULL;
 	int rc = -1;
 
+	const char *lang;
+	int dtw = import_aligns_dtw(o, &lang);
+	struct align_opts ao = { lang, 0, 0 };
+
 	if (phonetic_load_texts(o->text, o->text_file, o->nfiles, &texts,
 	    &buf, err) == 0 &&
+	    (dtw ? align_signals(sig, (size_t)o->nfiles, counts,
+	    (const char *const *)o->files, (const char *const *)texts, &ao,
+	    o->fps, MOUTH_SCALE, &r, &fs->visual, err) :
 	    phonetic_signals(sig, (size_t)o->nfiles, counts,
 	    (const char *const *)o->files, (const char *const *)texts,
-	    o->ps_model, o->fps, MOUTH_SCALE, &r, &fs->visual, err) == 0) {
+	    o->ps_model, o->fps, MOUTH_SCALE, &r, &fs->visual, err)) == 0) {
 		fs->track_kind = strdup("phonetic");
 		fs->track_settings = strdup(r.settings);
 		fs->track_phones = phonetic_phones_json(&r);
@@ -174,6 +182,40 @@ phonetic_visual(const struct import_opts *o, const struct audio_signal *sig,
 	free(texts);
 	free(buf);
 	return rc;
+}
+
+/* Whether lang is English, which PocketSphinx's model speaks. */
+static int
+is_english(const char *lang)
+{
+	return strcmp(lang, "en") == 0 || strncmp(lang, "en-", 3) == 0 ||
+	    strncmp(lang, "en+", 3) == 0;
+}
+
+int
+import_aligns_dtw(const struct import_opts *o, const char **lang)
+{
+	*lang = o->lang != NULL ? o->lang : "en-us";
+	if (o->align != NULL)
+		return strcmp(o->align, "dtw") == 0;
+	return o->lang != NULL && !is_english(o->lang);
+}
+
+int
+import_check_align(const char *lang, const char *align, struct averr *err)
+{
+	if (align != NULL && strcmp(align, "dtw") != 0 &&
+	    strcmp(align, "pocketsphinx") != 0)
+		return averr_set(err, "--align is pocketsphinx or dtw");
+	if (lang != NULL && (lang[0] == '\0' || strlen(lang) > 40 ||
+	    strpbrk(lang, " \t\n/") != NULL))
+		return averr_set(err, "--lang is an eSpeak NG voice such as de, "
+		    "fi or en-us");
+	if (lang != NULL && align != NULL && strcmp(align, "pocketsphinx") ==
+	    0 && !is_english(lang))
+		return averr_set(err, "PocketSphinx aligns English only; "
+		    "--lang %s aligns with --align dtw", lang);
+	return 0;
 }
 
 int

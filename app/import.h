@@ -35,6 +35,10 @@ struct import_opts {
 	const char *text;
 	const char *text_file;
 	const char *ps_model;
+	const char *lang;	/* an eSpeak NG voice: align the text by DTW
+				 * (English: only with align "dtw") */
+	const char *align;	/* "pocketsphinx" (English's default) or
+				 * "dtw"; NULL: by the language */
 	int wav_opts;		/* one of the wav options was given */
 	int nfiles;
 	char **files;
@@ -68,6 +72,15 @@ int import_wav_set(const struct import_opts *o, struct featureset *fs,
  */
 int import_cues_set(const struct import_opts *o, struct featureset *fs,
     struct set_sound **sounds, struct averr *err);
+
+/* Whether o's transcript is aligned by eSpeak NG and DTW (a language
+ * other than English, or align "dtw"), and the voice it is spoken with
+ * in *lang. */
+int import_aligns_dtw(const struct import_opts *o, const char **lang);
+
+/* Whether lang and align go together; -1 with the reason in err. */
+int import_check_align(const char *lang, const char *align,
+    struct averr *err);
 
 /* Free what import_wav_set gave in sounds (n of them). */
 void import_sounds_free(struct set_sound *sounds, int n);

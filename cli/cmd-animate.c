@@ -9,6 +9,7 @@
 #include "animate.h"
 #include "cmd.h"
 #include "cue-opts.h"
+#include "import.h"
 #include "json.h"
 #include "look-opts.h"
 #include "mp4.h"
@@ -17,7 +18,8 @@
 static int cmd_animate_exec(struct cmd_ctx *, int, char **);
 
 enum { OPT_FACE = CUE_OPT_NEXT, OPT_MODEL, OPT_TEXT, OPT_TEXT_FILE,
-    OPT_FORMAT, OPT_NAME, OPT_REPLACE, OPT_SHEET, OPT_PS_MODEL, OPT_JSON };
+    OPT_FORMAT, OPT_NAME, OPT_REPLACE, OPT_SHEET, OPT_PS_MODEL, OPT_JSON,
+    OPT_LANG, OPT_ALIGN };
 
 static const struct optdef animate_options[] = {
 	{ "output", 'o', "DIR", "the folder to write (made when missing)" },
@@ -30,6 +32,10 @@ static const struct optdef animate_options[] = {
 	    "file), aligned to the sound" },
 	{ "text-file", OPT_TEXT_FILE, "F", "the same from a file (several "
 	    "sound files: a line each)" },
+	{ "lang", OPT_LANG, "CODE", "with --text: the language (an eSpeak NG "
+	    "voice: de, fi, ...), aligned by eSpeak NG and DTW" },
+	{ "align", OPT_ALIGN, "HOW", "with --text: pocketsphinx (English's "
+	    "default) or dtw" },
 	{ "format", OPT_FORMAT, "F", "mp4 (video.mp4 with the sound, the "
 	    "default), png, y4m, or mouth cues: cues (Rhubarb's cues.tsv, "
 	    "cues.json, and track.json), moho (cues.dat), visemes "
@@ -56,6 +62,7 @@ const struct cmd_entry cmd_animate_entry = {
 	.name = "animate",
 	.usage = "SOUND... -o DIR [--face FACE] [--model RUN|phonetic] "
 	    "[--text WORDS | --text-file F]\n"
+	    "[--lang CODE] [--align pocketsphinx|dtw] "
 	    "[--format mp4|png|y4m|cues|moho|visemes|live2d|blender] "
 	    "[--name SET]\n[--replace] [--sheet] " LOOK_OPTIONS_USAGE "\n"
 	    CUE_OPTIONS_USAGE " [--fps RATE] [--ps-model DIR] [--json]",
@@ -89,6 +96,7 @@ static int
 check_args(const struct animate_args *a)
 {
 	const char *why = NULL;
+	struct averr err;
 
 	if (a->o.nfiles < 1)
 		why = "animate takes one or more sound files";
@@ -96,6 +104,11 @@ check_args(const struct animate_args *a)
 		why = "-o DIR is required";
 	else if (a->text != NULL && a->text_file != NULL)
 		why = "--text or --text-file, not both";
+	else if ((a->o.lang || a->o.align) && !a->text && !a->text_file)
+		why = "--lang and --align align the words said: give --text "
+		    "or --text-file";
+	else if (import_check_align(a->o.lang, a->o.align, &err) != 0)
+		why = err.msg;
 	else if (a->text != NULL && a->o.nfiles > 1)
 		why = "--text is for one sound file; give several a "
 		    "--text-file with a line each";
@@ -144,6 +157,8 @@ parse_args(int argc, char **argv, struct animate_args *a)
 		case OPT_REPLACE: a->o.replace = 1; break;
 		case OPT_SHEET: a->o.sheet = 1; break;
 		case OPT_PS_MODEL: a->o.ps_model = p.arg; break;
+		case OPT_LANG: a->o.lang = p.arg; break;
+		case OPT_ALIGN: a->o.align = p.arg; break;
 		case OPT_JSON: a->json = 1; break;
 		case OPT_FORMAT: rc = parse_format(p.arg, &a->o); break;
 		default: return -1;

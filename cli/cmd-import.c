@@ -26,7 +26,7 @@ static int cmd_import_exec(struct cmd_ctx *, int, char **);
 enum { OPT_NAME = OPTDEF_LONG_ONLY, OPT_AUDIO, OPT_VISUAL, OPT_SILENCE,
     OPT_FPS, OPT_IMAGE, OPT_MESH, OPT_RIG, OPT_REPLACE, OPT_LABELS,
     OPT_COEFFS, OPT_CONTEXT, OPT_WINDOW, OPT_FIT, OPT_LIPS, OPT_CMN, OPT_FLOOR,
-    OPT_TRACK, OPT_TEXT, OPT_TEXT_FILE, OPT_PS_MODEL };
+    OPT_TRACK, OPT_TEXT, OPT_TEXT_FILE, OPT_PS_MODEL, OPT_LANG, OPT_ALIGN };
 
 static const struct optdef import_options[] = {
 	{ "name", OPT_NAME, "NAME", "the name (for mat, the prefix of "
@@ -57,6 +57,10 @@ static const struct optdef import_options[] = {
 	    "sound files: a line each)" },
 	{ "ps-model", OPT_PS_MODEL, "DIR", "the PocketSphinx en-us model "
 	    "(default the Debian package's)" },
+	{ "lang", OPT_LANG, "CODE", "wav, with --text: the language (an "
+	    "eSpeak NG voice: de, fi, ...), aligned by eSpeak NG and DTW" },
+	{ "align", OPT_ALIGN, "HOW", "wav, with --text: pocketsphinx "
+	    "(English's default) or dtw" },
 	{ "fps", OPT_FPS, "RATE", "frames a second (default 30; cues: also "
 	    "the rate a .dat counts in)" },
 	{ "image", OPT_IMAGE, "FILE", "face: the neutral image, PNG or JPEG" },
@@ -82,7 +86,8 @@ const struct cmd_entry cmd_import_entry = {
 	    "[--silence T1,T2] [--fps RATE] [--coeffs N] [--context N] "
 	    "[--window SECONDS] [--cmn none|recording] [--floor DBFS] "
 	    "[--track phonetic [--text WORDS | --text-file F] "
-	    "[--ps-model DIR]] [--replace]\n"
+	    "[--lang CODE] [--align pocketsphinx|dtw] [--ps-model DIR]] "
+	    "[--replace]\n"
 	    "cues FILE --name NAME [--audio SOUND] [--fps RATE] [--replace]\n"
 	    "face --image IMG (--mesh MESH | --fit X1,Y1,X2,Y2 [--mesh "
 	    "TEMPLATE]) [--lips TOP,BOTTOM] --name NAME [--rig FILE] "
@@ -142,6 +147,8 @@ parse_import_opts(int argc, char **argv, struct import_opts *o)
 			o->wav_opts = 1;
 			break;
 		case OPT_TEXT: o->text = p.arg; o->wav_opts = 1; break;
+		case OPT_LANG: o->lang = p.arg; o->wav_opts = 1; break;
+		case OPT_ALIGN: o->align = p.arg; o->wav_opts = 1; break;
 		case OPT_TEXT_FILE:
 			o->text_file = p.arg;
 			o->wav_opts = 1;
@@ -253,9 +260,15 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 	if (o->track != NULL && o->visual != NULL)
 		return cmd_usage(&cmd_import_entry, "--visual and --track "
 		    "phonetic both give the visual track: choose one");
-	if (o->track == NULL && (o->text || o->text_file || o->ps_model))
-		return cmd_usage(&cmd_import_entry, "--text, --text-file and "
-		    "--ps-model go with --track phonetic");
+	if (o->track == NULL && (o->text || o->text_file || o->ps_model ||
+	    o->lang || o->align))
+		return cmd_usage(&cmd_import_entry, "--text, --text-file, "
+		    "--ps-model, --lang and --align go with --track phonetic");
+	if (import_check_align(o->lang, o->align, &err) != 0)
+		return cmd_usage(&cmd_import_entry, err.msg);
+	if ((o->lang || o->align) && !o->text && !o->text_file)
+		return cmd_usage(&cmd_import_entry, "--lang and --align align "
+		    "the words said: give --text or --text-file");
 	if (o->text != NULL && o->text_file != NULL)
 		return cmd_usage(&cmd_import_entry, "--text or --text-file, "
 		    "not both");
@@ -656,8 +669,8 @@ cmd_import_exec(struct cmd_ctx *ctx, int argc, char **argv)
 		if (o.wav_opts && import_kinds[k].run != import_wav)
 			return cmd_usage(&cmd_import_entry, "--labels, --coeffs, "
 			    "--context, --window, --cmn, --floor, --track, "
-			    "--text, --text-file and --ps-model are for import "
-			    "wav");
+			    "--text, --text-file, --lang, --align and "
+			    "--ps-model are for import wav");
 		return import_kinds[k].run(ctx, &o);
 	}
 	return cmd_usage(&cmd_import_entry, "unknown kind of import (mat, csv, "

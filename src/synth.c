@@ -29,7 +29,7 @@ static double synth_rate;
 /* What the callback collects for one synth_speak call. */
 struct collect {
 	struct synth_speech *out;
-	size_t cap, phcap;
+	size_t cap, phcap, wcap;
 	int failed;
 };
 
@@ -46,6 +46,22 @@ collect_samples(short *wav, int n, espeak_EVENT *ev)
 		return 0;
 	for (espeak_EVENT *e = ev; e != NULL && e->type !=
 	    espeakEVENT_LIST_TERMINATED; e++) {
+		if (e->type == espeakEVENT_WORD) {
+			struct synth_word *w;
+
+			if (VEC_GROW_FROM(c->out->words, c->out->nwords + 1,
+			    c->wcap, 16) != 0) {
+				c->failed = 1;
+				continue;
+			}
+			w = &c->out->words[c->out->nwords++];
+			w->text_pos = e->text_position > 0 ?
+			    (size_t)e->text_position : 0;
+			w->length = e->length > 0 ? (size_t)e->length : 0;
+			w->start = (size_t)((double)e->audio_position *
+			    synth_rate / 1000.0 + 0.5);
+			continue;
+		}
 		if (e->type != espeakEVENT_PHONEME)
 			continue;
 		if (VEC_GROW_FROM(c->out->ph, c->out->nph + 1, c->phcap,
@@ -112,6 +128,7 @@ synth_speech_free(struct synth_speech *s)
 {
 	free(s->x);
 	free(s->ph);
+	free(s->words);
 	memset(s, 0, sizeof *s);
 }
 
@@ -149,6 +166,9 @@ synth_speak(const struct synth_voice *voice, const char *text,
 	for (size_t k = 0; k < out->nph; k++)
 		if (out->ph[k].start > out->n)
 			out->ph[k].start = out->n;
+	for (size_t k = 0; k < out->nwords; k++)
+		if (out->words[k].start > out->n)
+			out->words[k].start = out->n;
 	return 0;
 }
 
@@ -169,7 +189,7 @@ child_speak(int fd, const struct synth_request *req, size_t n)
 	for (size_t k = 0; k < n; k++) {
 		struct synth_speech sp;
 		int32_t status = 0;
-		uint64_t head[2];
+		uint64_t head[3];
 
 		if ((k == 0 && synth_open(&rate, &err) != 0) ||
 		    synth_speak(&req[k].voice, req[k].text, &sp, &err) != 0) {
@@ -183,11 +203,14 @@ child_speak(int fd, const struct synth_request *req, size_t n)
 		}
 		head[0] = sp.n;
 		head[1] = sp.nph;
+		head[2] = sp.nwords;
 		if (fd_write_all(fd, &status, sizeof status) != 0 ||
 		    fd_write_all(fd, &rate, sizeof rate) != 0 ||
 		    fd_write_all(fd, head, sizeof head) != 0 ||
 		    fd_write_all(fd, sp.x, sp.n * sizeof *sp.x) != 0 ||
-		    fd_write_all(fd, sp.ph, sp.nph * sizeof *sp.ph) != 0) {
+		    fd_write_all(fd, sp.ph, sp.nph * sizeof *sp.ph) != 0 ||
+		    fd_write_all(fd, sp.words, sp.nwords *
+		    sizeof *sp.words) != 0) {
 			synth_speech_free(&sp);
 			return -1;
 		}
@@ -202,7 +225,7 @@ static int
 read_result(int fd, struct synth_speech *out, struct averr *err)
 {
 	int32_t status;
-	uint64_t head[2];
+	uint64_t head[3];
 
 	memset(out, 0, sizeof *out);
 	if (fd_read_all(fd, &status, sizeof status) != 0)
@@ -220,18 +243,24 @@ read_result(int fd, struct synth_speech *out, struct averr *err)
 	if (fd_read_all(fd, &out->rate, sizeof out->rate) != 0 ||
 	    fd_read_all(fd, head, sizeof head) != 0)
 		return averr_set(err, "the speech synthesizer stopped");
-	if (head[0] > SYNTH_MAX_SAMPLES || head[1] > SYNTH_MAX_PHONEMES)
+	if (head[0] > SYNTH_MAX_SAMPLES || head[1] > SYNTH_MAX_PHONEMES ||
+	    head[2] > SYNTH_MAX_PHONEMES)
 		return averr_set(err, "the speech synthesizer sent too much");
 	out->n = (size_t)head[0];
 	out->nph = (size_t)head[1];
+	out->nwords = (size_t)head[2];
 	out->x = malloc((out->n ? out->n : 1) * sizeof *out->x);
 	out->ph = malloc((out->nph ? out->nph : 1) * sizeof *out->ph);
-	if (out->x == NULL || out->ph == NULL) {
+	out->words = malloc((out->nwords ? out->nwords : 1) *
+	    sizeof *out->words);
+	if (out->x == NULL || out->ph == NULL || out->words == NULL) {
 		synth_speech_free(out);
 		return averr_set(err, "out of memory for synthesized speech");
 	}
 	if (fd_read_all(fd, out->x, out->n * sizeof *out->x) != 0 ||
-	    fd_read_all(fd, out->ph, out->nph * sizeof *out->ph) != 0) {
+	    fd_read_all(fd, out->ph, out->nph * sizeof *out->ph) != 0 ||
+	    fd_read_all(fd, out->words, out->nwords *
+	    sizeof *out->words) != 0) {
 		synth_speech_free(out);
 		return averr_set(err, "the speech synthesizer stopped");
 	}

@@ -13,14 +13,24 @@ struct synth_phoneme {
 	size_t start;		/* sample index from the start of the text */
 };
 
-/* A spoken text: its samples at rate Hz (full scale +-1) and the
- * phonemes in order. The struct owns both arrays. */
+/* A word as eSpeak reports it: where it is in the text (characters
+ * from 1, as eSpeak counts them), how many characters, and where it
+ * starts in the samples. */
+struct synth_word {
+	size_t text_pos, length;
+	size_t start;
+};
+
+/* A spoken text: its samples at rate Hz (full scale +-1), the phonemes
+ * and the words in order. The struct owns the arrays. */
 struct synth_speech {
 	double rate;
 	size_t n;
 	double *x;
 	size_t nph;
 	struct synth_phoneme *ph;
+	size_t nwords;
+	struct synth_word *words;
 };
 
 /* How to speak: an eSpeak voice name with an optional variant

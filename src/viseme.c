@@ -40,9 +40,11 @@ enum { V_REST, V_BILABIAL, V_LABIODENTAL, V_DENTAL, V_ALVEOLAR,
     V_OPEN_MID_BACK, V_CLOSE_FRONT, V_CLOSE_BACK, V_NEUTRAL_VOWEL,
     V_NONE = -1 };
 
-/* eSpeak NG's English phoneme names; a name matches when the phoneme
- * equals it or equals it followed by eSpeak's variant marks (a digit,
- * '[', '#', ';'), so "aI2" is "aI" and "t[" is "t". */
+/* eSpeak NG's phoneme names, English's and those other languages add
+ * (German, Finnish, Hungarian, French, Spanish, ...; avanim(5) lists them
+ * with their IPA); a name matches when the phoneme equals it or equals
+ * it followed by eSpeak's variant and length marks (a digit, '[', '#',
+ * ';', ':'), so "aI2" is "aI", "t[" is "t" and "y:" is "y". */
 static const struct {
 	const char *ph;
 	int first, second;
@@ -62,6 +64,15 @@ static const struct {
 	{ "h", V_GLOTTAL, V_NONE }, { "?", V_GLOTTAL, V_NONE },
 	{ "r", V_RHOTIC, V_NONE }, { "w", V_LABIAL_GLIDE, V_NONE },
 	{ "j", V_PALATAL_GLIDE, V_NONE },
+	/* Other languages' consonants. */
+	{ "pf", V_BILABIAL, V_NONE }, { "ts", V_ALVEOLAR, V_NONE },
+	{ "dz", V_ALVEOLAR, V_NONE }, { "tC", V_POSTALVEOLAR, V_NONE },
+	{ "ts.", V_POSTALVEOLAR, V_NONE }, { "s.", V_POSTALVEOLAR, V_NONE },
+	{ "C", V_VELAR, V_NONE }, { "c", V_VELAR, V_NONE },
+	{ "J", V_PALATAL_GLIDE, V_NONE }, { "n^", V_ALVEOLAR, V_NONE },
+	{ "l^", V_ALVEOLAR, V_NONE }, { "R", V_VELAR, V_NONE },
+	{ "Q", V_VELAR, V_NONE }, { "X", V_VELAR, V_NONE },
+	{ "B", V_BILABIAL, V_NONE }, { "F", V_LABIODENTAL, V_NONE },
 	/* Diphthongs glide from the first viseme to the second. */
 	{ "aI@", V_OPEN, V_MID_CENTRAL }, { "aU@", V_OPEN, V_MID_CENTRAL },
 	{ "aI", V_OPEN, V_CLOSE_FRONT }, { "aU", V_OPEN, V_CLOSE_BACK },
@@ -73,6 +84,16 @@ static const struct {
 	{ "O@", V_OPEN_MID_BACK, V_MID_CENTRAL },
 	{ "i@", V_CLOSE_FRONT, V_MID_CENTRAL },
 	{ "U@", V_CLOSE_BACK, V_MID_CENTRAL },
+	{ "ai", V_OPEN, V_CLOSE_FRONT }, { "au", V_OPEN, V_CLOSE_BACK },
+	{ "ei", V_OPEN_MID_FRONT, V_CLOSE_FRONT },
+	{ "&i", V_OPEN_MID_FRONT, V_CLOSE_FRONT },
+	{ "oi", V_OPEN_MID_BACK, V_CLOSE_FRONT },
+	{ "ou", V_OPEN_MID_BACK, V_CLOSE_BACK },
+	{ "ui", V_CLOSE_BACK, V_CLOSE_FRONT },
+	{ "uo", V_CLOSE_BACK, V_OPEN_MID_BACK },
+	{ "ie", V_CLOSE_FRONT, V_OPEN_MID_FRONT },
+	{ "yi", V_CLOSE_BACK, V_CLOSE_FRONT },
+	{ "y2", V_CLOSE_BACK, V_OPEN_MID_BACK },
 	/* Monophthongs. */
 	{ "a", V_OPEN, V_NONE }, { "A:", V_OPEN, V_NONE },
 	{ "A@", V_OPEN, V_NONE }, { "0", V_OPEN, V_NONE },
@@ -85,6 +106,13 @@ static const struct {
 	{ "i:", V_CLOSE_FRONT, V_NONE }, { "i", V_CLOSE_FRONT, V_NONE },
 	{ "I", V_CLOSE_FRONT, V_NONE },
 	{ "u:", V_CLOSE_BACK, V_NONE }, { "U", V_CLOSE_BACK, V_NONE },
+	{ "u", V_CLOSE_BACK, V_NONE },
+	/* Other languages' vowels: the front rounded ones round the lips
+	 * as their back partners do. */
+	{ "&", V_OPEN_MID_FRONT, V_NONE }, { "A", V_OPEN, V_NONE },
+	{ "y", V_CLOSE_BACK, V_NONE }, { "Y", V_CLOSE_BACK, V_NONE },
+	{ "2", V_OPEN_MID_BACK, V_NONE }, { "9", V_OPEN_MID_BACK, V_NONE },
+	{ "W", V_OPEN_MID_BACK, V_NONE }, { "1", V_MID_CENTRAL, V_NONE },
 };
 
 /* Whether name is ph followed only by variant marks. */
@@ -97,7 +125,7 @@ phoneme_matches(const char *name, const char *ph)
 		return 0;
 	for (const char *p = name + n; *p != '\0'; p++)
 		if (!((*p >= '0' && *p <= '9') || *p == '[' || *p == '#' ||
-		    *p == ';' || *p == '\''))
+		    *p == ';' || *p == '\'' || *p == ':'))
 			return 0;
 	return 1;
 }

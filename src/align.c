@@ -1,0 +1,524 @@
+/* align.c: a transcript aligned to a recording by dynamic time warping of cepstra. */
+#include "config.h"
+
+#include "align.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "frontend.h"
+#include "synth.h"
+#include "viseme.h"
+
+/* One word of the transcript: where it is in characters (from 1, as
+ * eSpeak counts them) and its bytes. */
+struct text_word {
+	size_t first, last;	/* characters, inclusive */
+	const char *at;
+	size_t bytes;
+};
+
+/* Whether byte c separates words: ASCII space and punctuation but the
+ * apostrophe and the hyphen. */
+static int
+is_separator(unsigned char c)
+{
+	if (c >= 0x80)
+		return 0;
+	if (c == '\'' || c == '-')
+		return 0;
+	return !((c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') ||
+	    (c >= 'A' && c <= 'Z'));
+}
+
+/* The words of text; *out is malloc'd. */
+static int
+split_words(const char *text, struct text_word **out, size_t *n,
+    struct averr *err)
+{
+	size_t cap = 16, k = 0, ch = 0;
+	struct text_word *w = malloc(cap * sizeof *w);
+	const unsigned char *p = (const unsigned char *)text;
+
+	if (w == NULL)
+		return averr_set(err, "out of memory");
+	while (*p != '\0') {
+		if (is_separator(*p)) {
+			p++;
+			ch++;
+			continue;
+		}
+		if (k == cap) {
+			struct text_word *m = realloc(w, 2 * cap * sizeof *w);
+
+			if (m == NULL) {
+				free(w);
+				return averr_set(err, "out of memory");
+			}
+			w = m;
+			cap *= 2;
+		}
+		w[k].first = ch + 1;
+		w[k].at = (const char *)p;
+		while (*p != '\0' && !is_separator(*p)) {
+			/* Continuation bytes of UTF-8 are no characters of
+			 * their own. */
+			if ((*p & 0xc0) != 0x80)
+				ch++;
+			p++;
+		}
+		w[k].last = ch;
+		w[k].bytes = (size_t)((const char *)p - w[k].at);
+		k++;
+	}
+	*out = w;
+	*n = k;
+	return 0;
+}
+
+/* The cepstra of s at ALIGN_FPS, each column at unit variance (the
+ * front end takes each recording's mean away). */
+static int
+align_cepstra(const struct audio_signal *s, const char *name,
+    struct matrix *out, struct averr *err)
+{
+	struct audio_opts ao;
+
+	audio_opts_default(&ao);
+	ao.fps = ALIGN_FPS;
+	ao.window = 0.025;
+	ao.coeffs = 13;
+	ao.context = 0;
+	if (audio_opts_check(&ao, s->rate, name, err) != 0 ||
+	    audio_analyse(s, &ao, out, NULL, err) != 0)
+		return -1;
+	for (size_t j = 0; j < out->cols; j++) {
+		double m = 0, v = 0;
+
+		for (size_t i = 0; i < out->rows; i++)
+			m += MATRIX_AT(out, i, j);
+		m /= (double)out->rows;
+		for (size_t i = 0; i < out->rows; i++) {
+			double d = MATRIX_AT(out, i, j) - m;
+
+			v += d * d;
+		}
+		v = sqrt(v / (double)out->rows);
+		for (size_t i = 0; i < out->rows; i++)
+			MATRIX_AT(out, i, j) = v > 0 ? (MATRIX_AT(out, i, j) -
+			    m) / v : 0;
+	}
+	return 0;
+}
+
+static double
+frame_distance(const struct matrix *a, size_t i, const struct matrix *b,
+    size_t j)
+{
+	double s = 0;
+
+	for (size_t k = 0; k < a->cols; k++) {
+		double d = MATRIX_AT(a, i, k) - MATRIX_AT(b, j, k);
+
+		s += d * d;
+	}
+	return sqrt(s);
+}
+
+/*
+ * Warp the synthetic frames syn (n of them) onto the recording's rec (m):
+ * map[i] gets the mean recording frame the path pairs with synthetic
+ * frame i, *cost the mean distance of the frames the path pairs.
+ */
+static int
+warp_path(const struct matrix *syn, const struct matrix *rec, double *map,
+    double *cost, struct averr *err)
+{
+	size_t n = syn->rows, m = rec->rows, i, j, steps = 0;
+	float *acc;
+	double total = 0;
+	double *sum;
+	size_t *cnt;
+
+	acc = malloc(n * m * sizeof *acc);
+	sum = calloc(n, sizeof *sum);
+	cnt = calloc(n, sizeof *cnt);
+	if (acc == NULL || sum == NULL || cnt == NULL) {
+		free(acc);
+		free(sum);
+		free(cnt);
+		return averr_set(err, "out of memory");
+	}
+	for (i = 0; i < n; i++)
+		for (j = 0; j < m; j++) {
+			double d = frame_distance(syn, i, rec, j), best;
+
+			if (i == 0 && j == 0)
+				best = 0;
+			else {
+				best = DBL_MAX;
+				if (i > 0 && acc[(i - 1) * m + j] < best)
+					best = acc[(i - 1) * m + j];
+				if (j > 0 && acc[i * m + j - 1] < best)
+					best = acc[i * m + j - 1];
+				if (i > 0 && j > 0 &&
+				    acc[(i - 1) * m + j - 1] < best)
+					best = acc[(i - 1) * m + j - 1];
+			}
+			acc[i * m + j] = (float)(best + d);
+		}
+	/* Back from the end along the cheapest steps. */
+	i = n - 1;
+	j = m - 1;
+	for (;;) {
+		float a, b, c;
+
+		sum[i] += (double)j;
+		cnt[i]++;
+		total += frame_distance(syn, i, rec, j);
+		steps++;
+		if (i == 0 && j == 0)
+			break;
+		a = i > 0 && j > 0 ? acc[(i - 1) * m + j - 1] : FLT_MAX;
+		b = i > 0 ? acc[(i - 1) * m + j] : FLT_MAX;
+		c = j > 0 ? acc[i * m + j - 1] : FLT_MAX;
+		if (a <= b && a <= c) {
+			i--;
+			j--;
+		} else if (b <= c) {
+			i--;
+		} else {
+			j--;
+		}
+	}
+	for (i = 0; i < n; i++)
+		map[i] = sum[i] / (double)cnt[i];
+	*cost = total / (double)steps;
+	free(acc);
+	free(sum);
+	free(cnt);
+	return 0;
+}
+
+/*
+ * The cost of the path over that of a null: the same synthetic frames
+ * in reverse order warped onto the recording, which match its sounds as
+ * well but not their order. Near 1 for a text that is not what was
+ * said. scratch is n doubles.
+ */
+static int
+null_cost(const struct matrix *syn, const struct matrix *rec, double *scratch,
+    double *cost, struct averr *err)
+{
+	struct matrix r;
+	double *keep, null;
+
+	if (matrix_init(&r, syn->rows, syn->cols, err) != 0)
+		return -1;
+	keep = malloc(syn->rows * sizeof *keep);
+	if (keep == NULL) {
+		matrix_free(&r);
+		return averr_set(err, "out of memory");
+	}
+	for (size_t i = 0; i < syn->rows; i++)
+		for (size_t j = 0; j < syn->cols; j++)
+			MATRIX_AT(&r, i, j) = MATRIX_AT(syn, syn->rows - 1 - i, j);
+	/* The path's map is kept; the null's is thrown away. */
+	memcpy(keep, scratch, syn->rows * sizeof *keep);
+	if (warp_path(&r, rec, scratch, &null, err) != 0) {
+		free(keep);
+		matrix_free(&r);
+		return -1;
+	}
+	memcpy(scratch, keep, syn->rows * sizeof *keep);
+	free(keep);
+	matrix_free(&r);
+	*cost = null > 0 ? *cost / null : 1;
+	return 0;
+}
+
+/* Synthetic time t (seconds) on the recording, through map (n frames). */
+static double
+carry(const double *map, size_t n, double t)
+{
+	double x = t * ALIGN_FPS;
+	size_t i;
+
+	if (x <= 0)
+		return map[0] / ALIGN_FPS;
+	i = (size_t)x;
+	if (i + 1 >= n)
+		return map[n - 1] / ALIGN_FPS;
+	return (map[i] + (x - (double)i) * (map[i + 1] - map[i])) / ALIGN_FPS;
+}
+
+static int
+is_pause(const char *ph)
+{
+	return ph[0] == '_';
+}
+
+/* The sounds of sp that are not pauses. */
+static size_t
+sounds_of(const struct synth_speech *sp)
+{
+	size_t n = 0;
+
+	for (size_t p = 0; p < sp->nph; p++)
+		n += !is_pause(sp->ph[p].name);
+	return n;
+}
+
+/*
+ * Every transcript word eSpeak says on its own (each[k], the word spoken
+ * alone, has a sound that is not a pause), and where each starts in the
+ * text's speech sp (samples, in wstart): eSpeak reports a word event for
+ * a word or a group of words it says as one ("to be"); the words of a
+ * group share its time in proportion to their sounds spoken alone.
+ */
+static int
+word_starts(const struct text_word *w, size_t nw,
+    const struct synth_speech *sp, const struct synth_speech *each,
+    const char *name, size_t *wstart, struct averr *err)
+{
+	size_t k = 0;
+
+	for (k = 0; k < nw; k++)
+		if (sounds_of(&each[k]) == 0)
+			return averr_set(err, "%s: eSpeak NG does not say the "
+			    "word '%.*s'", name, (int)(w[k].bytes > 60 ? 60 :
+			    w[k].bytes), w[k].at);
+	k = 0;
+	while (k < nw) {
+		size_t e = sp->nwords, g, end, from, to, total = 0, before = 0;
+
+		/* The last event at or before the word's last character. */
+		for (size_t x = 0; x < sp->nwords; x++)
+			if (sp->words[x].text_pos <= w[k].last)
+				e = x;
+		from = e < sp->nwords ? sp->words[e].start : 0;
+		to = e + 1 < sp->nwords ? sp->words[e + 1].start : sp->n;
+		/* The group: the words up to the next event's text. */
+		for (g = k + 1; g < nw; g++)
+			if (e + 1 < sp->nwords &&
+			    w[g].last >= sp->words[e + 1].text_pos)
+				break;
+		end = g;
+		for (g = k; g < end; g++)
+			total += sounds_of(&each[g]);
+		for (g = k; g < end; g++) {
+			wstart[g] = from + (size_t)((double)(to - from) *
+			    (double)before / (double)total);
+			before += sounds_of(&each[g]);
+		}
+		k = end;
+	}
+	return 0;
+}
+
+/* The result: phones and words carried onto the recording. */
+static int
+make_result(const struct synth_speech *sp, const double *map, size_t nmap,
+    const struct text_word *w, size_t nw, const size_t *wstart,
+    double rec_end, struct phonetic_result *out, struct averr *err)
+{
+	out->phones = calloc(sp->nph ? sp->nph : 1, sizeof *out->phones);
+	out->words = calloc(nw ? nw : 1, sizeof *out->words);
+	if (out->phones == NULL || out->words == NULL)
+		return averr_set(err, "out of memory");
+	for (size_t k = 0; k < nw; k++) {
+		out->words[k].start = carry(map, nmap, (double)wstart[k] /
+		    sp->rate);
+		out->words[k].text = strndup(w[k].at, w[k].bytes);
+		if (out->words[k].text == NULL)
+			return averr_set(err, "out of memory");
+		out->nwords++;
+	}
+	for (size_t p = 0; p < sp->nph; p++) {
+		struct phonetic_phone *ph = &out->phones[out->nphones];
+		double t = carry(map, nmap, (double)sp->ph[p].start / sp->rate);
+
+		snprintf(ph->name, sizeof ph->name, "%s", sp->ph[p].name);
+		ph->start = t;
+		ph->word = -1;
+		if (!is_pause(ph->name))
+			for (size_t k = nw; k-- > 0;)
+				if (sp->ph[p].start >= wstart[k]) {
+					ph->word = (int)k;
+					break;
+				}
+		if (out->nphones > 0)
+			out->phones[out->nphones - 1].end = t;
+		out->nphones++;
+	}
+	if (out->nphones > 0)
+		out->phones[out->nphones - 1].end = rec_end;
+	/* A word ends with its last phone. */
+	for (size_t p = 0; p < out->nphones; p++)
+		if (out->phones[p].word >= 0)
+			out->words[out->phones[p].word].end =
+			    out->phones[p].end;
+	return 0;
+}
+
+int
+align_dtw(const struct audio_signal *sig, const char *text,
+    const struct align_opts *o, const char *name,
+    struct phonetic_result *out, struct averr *err)
+{
+	struct synth_request *req = NULL;
+	struct synth_speech *said = NULL, sp;
+	char *words = NULL;
+	struct audio_signal syn;
+	struct matrix a = { 0, 0, NULL }, b = { 0, 0, NULL };
+	struct text_word *w = NULL;
+	size_t nw = 0, *wstart = NULL;
+	double *map = NULL, cost = 0;
+	double max_cost = o->max_cost > 0 ? o->max_cost : ALIGN_MAX_COST;
+	int rc = -1;
+
+	memset(out, 0, sizeof *out);
+	if (split_words(text, &w, &nw, err) != 0)
+		return -1;
+	if (nw == 0) {
+		free(w);
+		return averr_set(err, "%s: the transcript has no words", name);
+	}
+	/* The text, then each word alone, in one synthesizer. */
+	req = calloc(nw + 1, sizeof *req);
+	said = calloc(nw + 1, sizeof *said);
+	words = malloc(strlen(text) + nw + 1);
+	wstart = calloc(nw, sizeof *wstart);
+	if (req == NULL || said == NULL || words == NULL || wstart == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	for (size_t k = 0, at = 0; k <= nw; k++) {
+		req[k].voice.name = o->lang;
+		req[k].voice.rate_wpm = o->rate_wpm > 0 ? o->rate_wpm :
+		    ALIGN_RATE_WPM;
+		req[k].voice.pitch = 50;
+		if (k == 0) {
+			req[k].text = text;
+			continue;
+		}
+		memcpy(words + at, w[k - 1].at, w[k - 1].bytes);
+		words[at + w[k - 1].bytes] = '\0';
+		req[k].text = words + at;
+		at += w[k - 1].bytes + 1;
+	}
+	if (synth_batch(req, nw + 1, said, err) != 0)
+		goto out;
+	sp = said[0];
+	if (word_starts(w, nw, &sp, said + 1, name, wstart, err) != 0)
+		goto out;
+	syn.rate = sp.rate;
+	syn.n = sp.n;
+	syn.x = sp.x;
+	if (align_cepstra(&syn, "the synthetic speech", &a, err) != 0 ||
+	    align_cepstra(sig, name, &b, err) != 0)
+		goto out;
+	if (a.rows * b.rows > ALIGN_MAX_CELLS) {
+		averr_set(err, "%s: too long to align at once (%.0f s of "
+		    "sound): give a sound file a sentence", name,
+		    (double)b.rows / ALIGN_FPS);
+		goto out;
+	}
+	map = malloc(a.rows * sizeof *map);
+	if (map == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	if (warp_path(&a, &b, map, &cost, err) != 0)
+		goto out;
+	if (null_cost(&a, &b, map, &cost, err) != 0)
+		goto out;
+	if (cost > max_cost) {
+		averr_set(err, "%s: the transcript does not fit the sound "
+		    "(warping cost %.2f, more than %.2f)", name, cost,
+		    max_cost);
+		goto out;
+	}
+	if (make_result(&sp, map, a.rows, w, nw, wstart,
+	    (double)sig->n / sig->rate, out, err) != 0)
+		goto out;
+	snprintf(out->settings, sizeof out->settings, "{\"aligner\": \"dtw\", "
+	    "\"synthesizer\": \"eSpeak NG\", \"lang\": \"%s\", \"rate_wpm\": "
+	    "%d, \"warp_fps\": %d, \"coeffs\": 13, \"cost\": %.4f, \"max_cost\": "
+	    "%.4g}", o->lang, req[0].voice.rate_wpm, ALIGN_FPS, cost, max_cost);
+	rc = 0;
+out:
+	if (rc != 0)
+		phonetic_result_free(out);
+	free(map);
+	free(wstart);
+	free(w);
+	matrix_free(&a);
+	matrix_free(&b);
+	if (said != NULL)
+		for (size_t k = 0; k <= nw; k++)
+			synth_speech_free(&said[k]);
+	free(said);
+	free(req);
+	free(words);
+	return rc;
+}
+
+int
+align_signals(const struct audio_signal *sig, size_t n,
+    const size_t *counts, const char *const *names, const char *const *texts,
+    const struct align_opts *o, double fps, double scale,
+    struct phonetic_result *all, struct matrix *track, struct averr *err)
+{
+	struct viseme_span *spans = NULL;
+	size_t frames = 0, len;
+	int rc;
+
+	memset(all, 0, sizeof *all);
+	for (size_t k = 0; k < n; k++) {
+		struct phonetic_result r;
+
+		if (texts == NULL || texts[k] == NULL) {
+			phonetic_result_free(all);
+			return averr_set(err, "%s: --lang needs the words said "
+			    "(--text or --text-file)", names[k]);
+		}
+		if (align_dtw(&sig[k], texts[k], o, names[k], &r, err) != 0) {
+			phonetic_result_free(all);
+			return -1;
+		}
+		rc = phonetic_result_append(all, &r, (double)frames / fps, err);
+		if (rc == 0 && k == 0)
+			memcpy(all->settings, r.settings, sizeof all->settings);
+		phonetic_result_free(&r);
+		if (rc != 0) {
+			phonetic_result_free(all);
+			return -1;
+		}
+		frames += counts[k];
+	}
+	spans = malloc((all->nphones ? all->nphones : 1) * sizeof *spans);
+	if (spans == NULL) {
+		phonetic_result_free(all);
+		return averr_set(err, "out of memory");
+	}
+	for (size_t k = 0; k < all->nphones; k++)
+		spans[k] = (struct viseme_span){ all->phones[k].start,
+		    all->phones[k].end, all->phones[k].name };
+	rc = viseme_track(spans, all->nphones, frames, fps, scale, track, err);
+	free(spans);
+	if (rc != 0) {
+		phonetic_result_free(all);
+		return -1;
+	}
+	len = strlen(all->settings);
+	if (len > 0 && all->settings[len - 1] == '}')
+		snprintf(all->settings + len - 1, sizeof all->settings - len + 1,
+		    ", \"fps\": %g, \"scale\": %g, \"visemes\": \"avanim(5)\"}",
+		    fps, scale);
+	return 0;
+}

@@ -1,0 +1,63 @@
+/* align.h: a transcript in any language eSpeak NG speaks, aligned to a
+ * recording by dynamic time warping of cepstra. */
+#ifndef AVANIM_ALIGN_H
+#define AVANIM_ALIGN_H
+
+#include <stddef.h>
+
+#include "audio.h"
+#include "error.h"
+#include "matrix.h"
+#include "phonetic.h"
+
+/* Frames a second of the cepstra that are warped. */
+#define ALIGN_FPS 100
+/* The most cells (recording frames x synthetic frames) warped at once. */
+#define ALIGN_MAX_CELLS ((size_t)16 * 1024 * 1024)
+/* The highest warping cost a transcript may have: the mean distance of
+ * the frames the path pairs over that of the path of a null, the same
+ * synthetic speech reversed (which has the sounds but not their order):
+ * 0.83 to 0.91 for five LibriVox sentences with their own transcripts,
+ * 0.96 to 1.03 for 19 of the 20 pairs with another's (0.90 for one). */
+#define ALIGN_MAX_COST 0.94
+/* The rate eSpeak NG speaks the transcript at, words a minute. */
+#define ALIGN_RATE_WPM 175
+
+/*
+ * How to align. lang: an eSpeak NG voice ("de", "fi", "en-us"); the
+ * transcript is spoken with it at rate_wpm (0: ALIGN_RATE_WPM).
+ * max_cost: refuse a path costlier than this (0: ALIGN_MAX_COST).
+ */
+struct align_opts {
+	const char *lang;
+	int rate_wpm;
+	double max_cost;
+};
+
+/*
+ * The phonemes (eSpeak NG's names, pauses "_") and words of text on the
+ * recording sig: eSpeak NG speaks the text, the cepstra of its speech
+ * and of sig (the front end's, at ALIGN_FPS, each recording's mean
+ * taken away, each coefficient scaled to unit variance) are warped onto
+ * each other, and each phoneme's and word's start is carried along the
+ * path. name names sig in messages. Fails with one line naming a word
+ * eSpeak NG does not say, or the cost when the text does not fit the
+ * sound. settings gets the aligner's JSON settings. out is the
+ * caller's (phonetic_result_free).
+ */
+int align_dtw(const struct audio_signal *sig, const char *text,
+    const struct align_opts *o, const char *name,
+    struct phonetic_result *out, struct averr *err);
+
+/*
+ * align_dtw for n signals one after the other, as import wav frames
+ * them (signal k has counts[k] frames at fps), texts one a signal; all
+ * gets every phone, track the frames x 3 track through the viseme
+ * table (viseme_track) scaled by scale.
+ */
+int align_signals(const struct audio_signal *sig, size_t n,
+    const size_t *counts, const char *const *names, const char *const *texts,
+    const struct align_opts *o, double fps, double scale,
+    struct phonetic_result *all, struct matrix *track, struct averr *err);
+
+#endif
