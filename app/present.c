@@ -213,6 +213,17 @@ show_run_json(const struct run_info *r, const struct train_epoch *e,
 	json_finish(&j);
 }
 
+/* An MSE for a table, in buf: five digits, or "-" when there is none
+ * (ridge has no validation curve). */
+static const char *
+mse_text(double v, char buf[24])
+{
+	if (!isfinite(v))
+		return "-";
+	snprintf(buf, 24, "%.5g", v);
+	return buf;
+}
+
 /* The columns of a network's sparkline. */
 #define SPARK_WIDTH 40
 
@@ -315,13 +326,14 @@ show_run_text(const struct run_info *r, const struct train_epoch *e,
 	table_init(&t, 8, head);
 	for (int net = 0; net < r->nets; net++) {
 		struct curve_summary c;
-		char predicts[16];
+		char predicts[16], f[4][24];
 
 		summarise(e, n, net, &c);
 		net_predicts(m, joint, net, predicts, sizeof predicts);
-		table_addf(&t, "%d\t%s\t%d\t%d\t%.5g\t%.5g\t%.5g\t%.5g",
-		    net + 1, predicts, c.epochs, c.best_epoch, c.first_train, c.best_train,
-		    c.best_valid, c.last_train);
+		table_addf(&t, "%d\t%s\t%d\t%d\t%s\t%s\t%s\t%s",
+		    net + 1, predicts, c.epochs, c.best_epoch,
+		    mse_text(c.first_train, f[0]), mse_text(c.best_train, f[1]),
+		    mse_text(c.best_valid, f[2]), mse_text(c.last_train, f[3]));
 	}
 	table_print(&t, stdout);
 	print_sparklines(r, e, n, m, joint);

@@ -246,6 +246,27 @@ run_usable(const struct run_info *r, const struct train_epoch *e,
 }
 
 int
+run_usable_named(struct store *st, const char *run, char *why, size_t size,
+    struct averr *err)
+{
+	struct run_info r;
+	struct train_epoch *e = NULL;
+	size_t n = 0;
+	int ok;
+
+	if (store_run_get(st, run, &r, err) != 0)
+		return -1;
+	if (store_run_curves(st, r.id, &e, &n, err) != 0) {
+		store_run_free(&r);
+		return -1;
+	}
+	ok = run_usable(&r, e, n, why, size);
+	free(e);
+	store_run_free(&r);
+	return ok;
+}
+
+int
 run_load_model(struct store *st, const char *run, struct model *model,
     char *note, size_t size, struct averr *err)
 {

@@ -87,6 +87,13 @@ int run_usable(const struct run_info *r, const struct train_epoch *e,
     size_t n, char *why, size_t size);
 
 /*
+ * run_usable for the stored run named run: 1 or 0 and why, as show says
+ * it, or -1 with err.
+ */
+int run_usable_named(struct store *st, const char *run, char *why,
+    size_t size, struct averr *err);
+
+/*
  * Load the trained mapping of the stored run named run into model
  * (initialised here; free with model_free), refusing (-1, err naming the
  * run and why) a run without usable weights (run_usable). note (size

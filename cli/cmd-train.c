@@ -283,10 +283,17 @@ cmd_train_exec(struct cmd_ctx *ctx, int argc, char **argv)
 	if (trc == 0) {
 		print_result(lv.rec.name, res.stop == TRAIN_STOP_CANCEL ?
 		    "stopped" : "done", &res, &model, a.as_json);
-		if (res.stop == TRAIN_STOP_CANCEL)
+		if (res.stop == TRAIN_STOP_CANCEL) {
+			char why[RUN_WHY_MAX];
+			struct averr uerr;
+
+			/* The same words as show's "usable" line. */
+			if (run_usable_named(st, lv.rec.name, why, sizeof why,
+			    &uerr) < 0)
+				snprintf(why, sizeof why, "was stopped");
 			fprintf(stderr, "avanim: train: stopped by a signal; "
-			    "run %s keeps the best weights so far\n",
-			    lv.rec.name);
+			    "run %s %s\n", lv.rec.name, why);
+		}
 		rc = res.stop == TRAIN_STOP_CANCEL ? CMD_FAIL : CMD_OK;
 	}
 restore:

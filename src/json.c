@@ -130,6 +130,21 @@ json_int(struct json *j, int64_t v)
 	fprintf(j->fp, "%" PRId64, v);
 }
 
+/* v in the fewest digits (15 to 17) that read back as v: 1e-07, not
+ * 9.9999999999999995e-08. */
+static void
+put_shortest(FILE *fp, double v)
+{
+	char buf[40];
+
+	for (int p = 15; p <= 17; p++) {
+		snprintf(buf, sizeof buf, "%.*g", p, v);
+		if (strtod(buf, NULL) == v)
+			break;
+	}
+	fputs(buf, fp);
+}
+
 void
 json_double(struct json *j, double v)
 {
@@ -139,7 +154,7 @@ json_double(struct json *j, double v)
 	else if (v == floor(v) && fabs(v) < 1e15)
 		fprintf(j->fp, "%.1f", v);
 	else
-		fprintf(j->fp, "%.17g", v);
+		put_shortest(j->fp, v);
 }
 
 void

@@ -19,6 +19,12 @@ for alpha in 0.1 10 1000; do
 	    --center-inputs none \
 	    --committee 1 --committee-by valid --smooth 1 --lambda "$alpha"
 	expect_rc 0 "ridge with --lambda $alpha"
+	av show "r$alpha"
+	if grep -qiw nan "$TMP/out" || grep -Eq '[0-9]\.[0-9]{15,}' "$TMP/out"; then
+		fail "show r$alpha prints nan or a 17-digit float: $(grep -iE 'nan|[0-9]\.[0-9]{15,}' "$TMP/out" | head -c 300)"
+	else
+		pass "show r$alpha: no nan, no 17-digit floats"
+	fi
 	av predict "r$alpha" --on c/validate -o "$TMP/r.csv"
 	"$PY" - "$MAT" "$TMP/r.csv" "$alpha" >"$TMP/check" 2>&1 <<'PYEOF'
 import sys, mat5

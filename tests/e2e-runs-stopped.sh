@@ -54,6 +54,9 @@ if stop_after_epochs one --joint --committee 1 --context 0 --deltas none \
 		fail "show --json usable_why: $(json usable_why)"
 	av show one
 	expect_out "^usable +yes: was stopped at epoch $epochs; using its best weights" "show says the stopped run is usable"
+	grep -Eq "^avanim: train: stopped by a signal; run one was stopped at epoch $epochs; using its best weights$" "$TMP/train.err" &&
+		pass "train's message on the stop of a usable run is show's" ||
+		fail "train said: $(cat "$TMP/train.err")"
 	warn="^avanim: %s: warning: run one was stopped at epoch $epochs; using its best weights$"
 	av predict one --on mp5/test -o "$TMP/one.csv"
 	expect_rc 0 "predict with the stopped run"
@@ -81,6 +84,9 @@ if ON="taskset -c 0" stop_after_epochs part --per-dim --committee 1; then
 		fail "part: status $(json status), usable $(json usable)"
 	av show part
 	expect_out "^usable +no: was stopped before network 2 of 4 trained" "show says why part is not usable"
+	grep -Eq "^avanim: train: stopped by a signal; run part was stopped before network 2 of 4 trained; it has no usable weights$" "$TMP/train.err" &&
+		pass "train's message on the stop is show's" ||
+		fail "train said: $(cat "$TMP/train.err")"
 	why="^avanim: %s: run part was stopped before network 2 of 4 trained; it has no usable weights$"
 	expect_refused "$(printf "$why" predict)" "predict refuses part" predict part --on mp5/test -o "$TMP/part.csv"
 	[ -e "$TMP/part.csv" ] && fail "predict wrote a track of part" || pass "no track of part"

@@ -100,7 +100,7 @@ click_row '^ run-[0-9]+ +running '
 keys c
 wait_for 'cancel run run-[0-9]+\?' "c asks before cancelling it"
 keys y
-wait_for '^train: stopped by a signal; run run-[0-9]+ keeps the best weights' \
+wait_for '^train: stopped by a signal; run run-[0-9]+ was stopped ' \
 	"the child's message is the status line"
 screen >"$TMP/cancelled"
 [ "$(grep -c 'stopped by a signal' "$TMP/cancelled")" -eq 1 ] &&
