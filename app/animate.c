@@ -132,7 +132,7 @@ load_face(const struct animate_opts *o, struct animate_job *j,
 		if (mouth_draw(&j->face.image, err) != 0 ||
 		    mouth_mesh(&j->face.mesh, err) != 0)
 			return -1;
-		j->face.name = strdup("demo-mouth (drawn)");
+		j->face.name = strdup("demo-mouth");
 		j->face.rig = strdup("ece417");
 		if (j->face.name == NULL || j->face.rig == NULL)
 			return averr_set(err, "out of memory");

@@ -24,6 +24,7 @@
 #include "rig.h"
 #include "run.h"
 #include "store.h"
+#include "outfile.h"
 #include "store-export.h"
 #include "store-face.h"
 #include "store-run.h"
@@ -321,7 +322,10 @@ render_one(struct demo_run *r, const struct rig *rig,
 	struct averr ignored, *ferr = err;
 	int rc;
 
-	snprintf(dir, sizeof dir, "%s/%s", r->dir, sub);
+	/* The record keeps the absolute path, as avanim(5) says. */
+	snprintf(path, sizeof path, "%s/%s", r->dir, sub);
+	if (path_absolute(path, dir, sizeof dir) != 0)
+		return averr_set(err, "%s: path too long", path);
 	if (render_make_dir(dir, err) != 0)
 		return -1;
 	snprintf(path, sizeof path, "%s%s", dir, format == RENDER_PNG ? "" :

@@ -225,8 +225,26 @@ w = wave.open(sys.argv[2], 'wb'); w.setparams(p); w.writeframes(x); w.close()
 EOF
 	av animate "$TMP/a.wav" -o "$TMP/a24" --format moho --fps 24
 	expect_rc 0 "animate --format moho --fps 24"
-	av animate "$TMP/a.wav" -o "$TMP/a30" --format cues
+	av animate "$TMP/a.wav" -o "$TMP/a30" --format cues --json --sheet
 	expect_rc 0 "animate --format cues"
+	"$PY" -c 'import json, sys; sys.exit(json.load(open(sys.argv[1]))["face"] != "demo-mouth")' "$TMP/out" &&
+		pass "--json names the drawn face demo-mouth" || fail "--json: $(head -c 300 "$TMP/out")"
+	# The sheet's G (lower lip under the teeth) is not the rest mouth X.
+	"$PY" - "$TMP/a30/sheet.png" <<'EOF' >"$TMP/check" 2>&1 &&
+import sys
+import cv2
+import numpy as np
+im = cv2.imread(sys.argv[1], cv2.IMREAD_GRAYSCALE).astype(float)
+pad, n = 8, 8
+cw = (im.shape[1] - pad) // n - pad
+cell = lambda k: im[pad:pad + 180, pad + k * (cw + pad):pad + k * (cw + pad) + cw]
+g_x = np.abs(cell(6) - cell(7)).mean()
+a_x = np.abs(cell(0) - cell(7)).mean()
+print(g_x, a_x)
+assert g_x > 0.5 * a_x, (g_x, a_x)
+EOF
+		pass "the sheet's G differs from X as much as half A does ($(cat "$TMP/check"))" ||
+		fail "G on the sheet: $(head -c 300 "$TMP/check")"
 	"$PY" - "$TMP" <<'EOF' >"$TMP/check" 2>&1 &&
 import sys
 d = sys.argv[1]

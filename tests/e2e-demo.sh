@@ -15,9 +15,16 @@ expect_demo() {
 	else fail "$2: the demo printed: $(head -c 600 "$TMP/demo")"; fi
 }
 
-av demo -o "$TMP/out1"
+# From the folder above, with a relative output folder: the exports are
+# recorded with absolute paths all the same.
+cd "$TMP" && av demo -o out1
 expect_rc 0 "demo"
+cd - >/dev/null
 cp "$TMP/out" "$TMP/demo"
+av list exports
+grep -q " $TMP/out1/frames" "$TMP/out" && ! grep -q " out1/" "$TMP/out" &&
+	pass "the demo's exports are recorded with absolute paths" ||
+	fail "exports: $(head -c 600 "$TMP/out")"
 expect_demo '^demo: corpus .* 160 utterances' "the corpus stage reports 160 utterances"
 expect_demo '^demo: store ' "the store stage ran"
 for f in mouth.png mouth-mesh.txt train.wav validate.wav test.wav train.csv \
