@@ -81,6 +81,7 @@ sound_set(const struct animate_opts *o, struct animate_job *j, int phonetic,
 
 	import_opts_default(&io);
 	io.name = o->set_name ? o->set_name : "animate";
+	io.cmd = "animate";
 	io.nfiles = o->nfiles;
 	io.files = (char **)o->files;
 	if (phonetic) {

@@ -15,6 +15,7 @@
 #include "cueread.h"
 #include "featureset.h"
 #include "fileio.h"
+#include "frontend.h"
 #include "json.h"
 #include "mouth.h"
 #include "phonetic.h"
@@ -50,6 +51,7 @@ import_opts_default(struct import_opts *o)
 	o->coeffs = 12;
 	o->context = 2;
 	o->cmn = -1;
+	o->cmd = "import";
 }
 
 int
@@ -294,6 +296,13 @@ import_wav_set(const struct import_opts *o, struct featureset *fs,
 
 		if (load_sound(f, &snd[k], &sig[k], err) != 0)
 			goto out;
+		/* Accepted, but the front end hears nothing above half
+		 * the rate: say so, once, as the manual does. */
+		if (sig[k].rate < FRONTEND_RATE)
+			fprintf(stderr, "avanim: %s: warning: %s: %g Hz, under "
+			    "the %d Hz avanim analyses at: nothing above %g Hz "
+			    "is heard; a transcript (--text) helps\n", o->cmd,
+			    f, sig[k].rate, FRONTEND_RATE, sig[k].rate / 2);
 		memcpy(sha[k], snd[k].sha256, 65);
 		if (audio_opts_check(&ao, sig[k].rate, f, err) != 0)
 			goto out;

@@ -40,6 +40,7 @@ struct import_opts {
 	const char *align;	/* "pocketsphinx" (English's default) or
 				 * "dtw"; NULL: by the language */
 	int wav_opts;		/* one of the wav options was given */
+	const char *cmd;	/* names the command in warnings ("import") */
 	int nfiles;
 	char **files;
 };

@@ -41,6 +41,13 @@ av import wav "$TMP/b.wav" --name b
 av import wav "$TMP/c.wav" --name c
 [ "$(frames c)" = 31 ] && pass "22785 samples at 22050 Hz is 31 frames" ||
 	fail "c: $(frames c) frames, expected 31"
+[ ! -s "$TMP/err" ] && pass "22050 Hz: no warning" || fail "c warned: $(cat "$TMP/err")"
+# Under the 8 kHz analysis rate: accepted, with one line of warning.
+test_wav "$TMP/low.wav" 4000 1000
+av import wav "$TMP/low.wav" --name low
+expect_rc 0 "a 1000 Hz recording is accepted"
+expect_err_line '^avanim: import: warning: .*low.wav: 1000 Hz, under the 8000 Hz avanim analyses at' \
+	"a 1000 Hz recording is warned about"
 av import wav "$TMP/c.wav" --name c25 --fps 25
 [ "$(frames c25)" = 26 ] && pass "the same at 25 fps is 26 frames" ||
 	fail "c25: $(frames c25) frames, expected 26"
