@@ -281,6 +281,28 @@ scroll_list(int body)
 	}
 }
 
+/* Where the list's columns go in a window cols wide: ALGO, whose
+ * words ("w=adam,h1=ridge,h2=adam") are the longest, takes what the
+ * others leave (cut with an ellipsis in its own column, whole from 100
+ * columns), so that every other column is whole. */
+struct run_cols {
+	int algo;		/* ALGO's width, from x 25 */
+	int x_rest;		/* where HIDDEN begins */
+};
+
+/* HIDDEN, BEST VALID, EPOCHS, TIME s and STARTED with the spaces
+ * between them: 6 + 10 + 10 + 6 + 11 and 4. */
+#define RUN_REST_COLS 47
+
+static void
+run_cols(int cols, struct run_cols *c)
+{
+	int room = cols - 2 - 25 - 1 - RUN_REST_COLS;
+
+	c->algo = room < 4 ? 4 : room > 24 ? 24 : room;
+	c->x_rest = 25 + c->algo + 1;
+}
+
 static void
 draw_list(int top, int rows, int cols)
 {
@@ -288,9 +310,16 @@ draw_list(int top, int rows, int cols)
 
 	for (int k = 0; k < RUNS_ROWS_MAX; k++)
 		r.at[k] = -1;
-	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-14s %-8s %-5s %-6s %10s "
-	    "%11s %6s %s", "RUN", "STATUS", "ALGO", "HIDDEN", "BEST VALID",
-	    "EPOCHS", "TIME s", "STARTED UTC");
+	struct run_cols c;
+
+	run_cols(cols, &c);
+	draw_text(y, 1, 14, COLOR_HEADING, "RUN");
+	draw_text(y, 16, 8, COLOR_HEADING, "STATUS");
+	draw_text(y, 25, c.algo, COLOR_HEADING, "ALGO");
+	draw_text(y, c.x_rest, cols - 1 - c.x_rest, COLOR_HEADING,
+	    "%-6s %10s %10s %6s %s", "HIDDEN", "BEST VALID", "EPOCHS",
+	    "TIME s", "STARTED UTC");
+	y++;
 	scroll_list(rows - 2);
 	for (int k = r.list.top; k < r.list.nvis && y < end; k++) {
 		const struct run_info *u = &r.runs[r.list.vis[k]];
@@ -309,10 +338,11 @@ draw_list(int top, int rows, int cols)
 		draw_text(y, 1, 14, role, "%s", u->name);
 		draw_text(y, 16, 8, sel ? role : status_role(u->status), "%s",
 		    u->status);
+		draw_text(y, 25, c.algo, role, "%s", u->algo);
 		/* The start without the year and seconds: "MM-DD HH:MM". */
-		draw_text(y, 25, cols - 26, role, "%-5s %-6s %10s %11s %6.1f "
-		    "%.11s", u->algo, u->hidden ? u->hidden : "-", mse, ep,
-		    isnan(u->elapsed_s) ? 0.0 : u->elapsed_s,
+		draw_text(y, c.x_rest, cols - 1 - c.x_rest, role, "%-6.6s %10s "
+		    "%10.10s %6.1f %.11s", u->hidden ? u->hidden : "-", mse,
+		    ep, isnan(u->elapsed_s) ? 0.0 : u->elapsed_s,
 		    strlen(u->started) > 5 ? u->started + 5 : u->started);
 		if (y - top < RUNS_ROWS_MAX)
 			r.at[y - top] = k;

@@ -1,0 +1,66 @@
+#!/bin/sh
+# The Runs list at 80 and at 120 columns: every column under its heading,
+# ALGO never running into HIDDEN (cut in its own column at 80, whole at
+# 120), and EPOCHS, TIME and STARTED whole.
+. "$top_srcdir/tests/lib.sh"
+need_course
+PY=${PYTHON3_SYSTEM:-python3}
+command -v "$PY" >/dev/null 2>&1 || skip "python3 is needed to read the screen"
+
+course_store
+av train --train mp5/train --valid mp5/validate --name mixed --epochs 5
+expect_rc 0 "a run of the default's mixed algorithms"
+av train --train mp5/train --valid mp5/validate --name ridge --algo ridge
+expect_rc 0 "a ridge run"
+
+. "$top_srcdir/tests/tui-lib.sh"
+tui_start "\"$AVANIM\" -d \"$DB\" tui"
+wait_for 'mp5/train' "the workbench is up"
+keys 2
+wait_for '^ mixed ' "the Runs list shows the runs"
+
+# check_cols WIDTH: the list's rows against its heading.
+check_cols() {
+	screen >"$TMP/screen.$1"
+	"$PY" - "$TMP/screen.$1" "$1" <<'EOF' >"$TMP/check" 2>&1 &&
+import re, sys
+lines = open(sys.argv[1]).read().split('\n')
+width = int(sys.argv[2])
+head = [l for l in lines if re.match(r'^ RUN +STATUS +ALGO +HIDDEN', l)]
+assert head, 'no heading'
+h = head[0]
+rows = [l for l in lines if re.match(r'^ (mixed|ridge) ', l)]
+assert len(rows) == 2, rows
+x_hidden = h.index('HIDDEN')
+x_epochs_end = h.index('EPOCHS') + len('EPOCHS')
+x_time_end = h.index('TIME s') + len('TIME s')
+start = 'STARTED UTC'
+x_start = h.index(start)
+for r in rows:
+    assert len(r) <= width
+    assert r[x_hidden - 1] == ' ', ('ALGO runs into HIDDEN', r)
+    hidden = r[x_hidden:].split()[0]
+    assert hidden in ('20', '-'), ('HIDDEN', hidden, r)
+    epochs = r[:x_epochs_end].split()[-1]
+    assert re.fullmatch(r'\d+', epochs), ('EPOCHS', epochs, r)
+    t = r[:x_time_end].split()[-1]
+    assert re.fullmatch(r'\d+\.\d', t), ('TIME', t, r)
+    st = r[x_start:].strip()
+    want = r'\d\d-\d\d \d\d:\d\d'
+    assert re.fullmatch(want, st), ('STARTED', st, r)
+    assert '\u2026' not in r[x_hidden:] and '~' not in r[x_hidden:], ('cut', r)
+mixed = [r for r in rows if r.startswith(' mixed')][0]
+algo = mixed[h.index('ALGO'):x_hidden].strip()
+if width >= 120:
+    assert algo == 'w=adam,h1=ridge,h2=adam', algo
+print('ok')
+EOF
+	pass "$1 columns: every column under its heading, the numbers and the start whole" ||
+		{ fail "$1 columns: $(cat "$TMP/check")"; sed 's/^/  | /' "$TMP/screen.$1"; }
+}
+check_cols 80
+$T resize-window -x 120 -y 40
+wait_for 'w=adam,h1=ridge,h2=adam' "the list is redrawn at 120 columns"
+check_cols 120
+keys q
+finish
