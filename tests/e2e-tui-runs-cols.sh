@@ -1,14 +1,16 @@
 #!/bin/sh
 # The Runs list at 80 and at 120 columns: every column under its heading,
 # ALGO never running into HIDDEN (cut in its own column at 80, whole at
-# 120), and EPOCHS, TIME and STARTED whole.
+# 120), and EPOCHS, TIME and STARTED whole. A run's training curve has
+# its x axis in epochs; a ridge network, solved in one step, says so
+# instead of drawing a dot.
 . "$top_srcdir/tests/lib.sh"
 need_course
 PY=${PYTHON3_SYSTEM:-python3}
 command -v "$PY" >/dev/null 2>&1 || skip "python3 is needed to read the screen"
 
 course_store
-av train --train mp5/train --valid mp5/validate --name mixed --epochs 5
+av train --train mp5/train --valid mp5/validate --name mixed --epochs 40
 expect_rc 0 "a run of the default's mixed algorithms"
 av train --train mp5/train --valid mp5/validate --name ridge --algo ridge
 expect_rc 0 "a ridge run"
@@ -62,5 +64,22 @@ check_cols 80
 $T resize-window -x 120 -y 40
 wait_for 'w=adam,h1=ridge,h2=adam' "the list is redrawn at 120 columns"
 check_cols 120
+
+# The first network's curve: its axis ends at its last checked epoch.
+av show mixed --json
+last=$("$PY" -c 'import json, sys; print(json.load(open(sys.argv[1]))["curves"][0]["epoch"][-1])' "$TMP/out")
+click_row '^ mixed '
+keys Enter
+wait_for 'network 1 of [0-9]+: MSE' "the mixed run's details show its first network's curve"
+if screen | grep -Eq "^ +[0-9]+ +$last epoch *\$"; then
+	pass "the curve's axis counts epochs, to $last"
+else
+	fail "the axis does not end at epoch $last:"; screen | sed 's/^/  | /'
+fi
+keys q
+click_row '^ ridge '
+keys Enter
+wait_for 'solved in one step \(epoch [0-9]+\): train MSE [0-9.e-]+, valid MSE -; no curve' \
+	"a ridge network says it was solved in one step"
 keys q
 finish

@@ -433,7 +433,7 @@ draw_detail(struct tui *t, int top, int rows, int cols)
 	size_t n = 0;
 	char mse[24], conf[1024], best[24];
 	struct chart_series s[2];
-	int ch, cw;
+	int ch, cw, first_epoch = 0, last_epoch = 0;
 
 	fmt_mse(mse, sizeof mse, u->best_valid_mse);
 	draw_text(y, 1, cols - 2, COLOR_HEADING, "%s", u->name);
@@ -477,6 +477,11 @@ draw_detail(struct tui *t, int top, int rows, int cols)
 		if (r.curves[k].net == r.net) {
 			tr[n] = r.curves[k].train_mse;
 			va[n] = r.curves[k].valid_mse;
+			/* The curve is checked every few epochs: the axis
+			 * counts epochs, from the first check to the last. */
+			if (n == 0)
+				first_epoch = r.curves[k].epoch;
+			last_epoch = r.curves[k].epoch;
 			n++;
 		}
 	/* The legend follows the heading, however long its numbers. */
@@ -491,11 +496,22 @@ draw_detail(struct tui *t, int top, int rows, int cols)
 	s[1] = (struct chart_series){ va, n, COLOR_VALID };
 	ch = top + rows - y - 1;
 	cw = cols - 12;
-	draw_chart(y, 11, cw, ch, s, 2, r.logscale, &lo, &hi);
-	if (n > 0) {
+	if (n == 1 && strcmp(u->status, "running") != 0) {
+		/* A network solved at once (ridge) has no curve to draw. */
+		char v[24];
+
+		fmt_mse(v, sizeof v, va[0]);
+		draw_text(y, 11, cw, COLOR_DIM, "solved in one step (epoch %d): "
+		    "train MSE %.4g, valid MSE %s; no curve", first_epoch,
+		    tr[0], v);
+	} else if (n > 0) {
+		draw_chart(y, 11, cw, ch, s, 2, r.logscale, &lo, &hi);
 		draw_text(y, 1, 9, COLOR_DIM, "%9.3g", hi);
 		draw_text(y + ch - 1, 1, 9, COLOR_DIM, "%9.3g", lo);
-		draw_text(y + ch, 11, cw, COLOR_DIM, "0%*zu", cw - 1, n - 1);
+		draw_text(y + ch, 11, cw, COLOR_DIM, "%-*d%d", cw - 6 -
+		    (int)snprintf(NULL, 0, "%d", last_epoch), first_epoch,
+		    last_epoch);
+		draw_text(y + ch, 11 + cw - 6, 6, COLOR_DIM, " epoch");
 	} else {
 		draw_text(y, 11, cw, COLOR_DIM, "no epochs yet");
 	}
