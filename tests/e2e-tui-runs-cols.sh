@@ -82,4 +82,31 @@ keys Enter
 wait_for 'solved in one step \(epoch [0-9]+\): train MSE [0-9.e-]+, valid MSE -; no curve' \
 	"a ridge network says it was solved in one step"
 keys q
+
+# The Data list: the faces under a heading of their own.
+keys 1
+wait_for '^ mouth ' "the Data list shows the face"
+screen >"$TMP/data"
+"$PY" - "$TMP/data" <<'EOF' >"$TMP/check" 2>&1 &&
+import re, sys
+lines = open(sys.argv[1]).read().split('\n')
+k = [i for i, l in enumerate(lines) if l.startswith(' mouth ')][0]
+h = lines[k - 1]
+assert re.match(r'^ FACE +SIZE +COLOUR +VERTICES +TRIANGLES +RIG +SOURCE', h), h
+r = lines[k]
+end = h.index('VERTICES') + len('VERTICES')
+assert r[:end].split()[-1] == '33', r
+end = h.index('TRIANGLES') + len('TRIANGLES')
+assert re.fullmatch(r'\d+', r[:end].split()[-1]), r
+assert r[h.index('RIG'):].split()[0] == 'ece417', r
+assert r[h.index('COLOUR'):].split()[0] in ('gray', 'RGB'), r
+print('ok')
+EOF
+	pass "the face's row is under a FACE heading, its numbers under theirs" ||
+	{ fail "Data list: $(cat "$TMP/check")"; sed 's/^/  | /' "$TMP/data"; }
+click_row '^ FACE '
+click_row '^ mouth '
+keys Enter
+wait_for 'n/p vertex  hjkl move' "a click on the face row, past the heading, opens the face"
+keys q
 finish

@@ -49,6 +49,8 @@ static struct {
 	size_t view_first;	/* tracks: the first frame shown */
 	size_t view_count;	/* frames shown; 0 = all */
 	int list_rows;		/* rows of the list as last drawn */
+	int face_head;		/* the list row of the faces' heading as
+				 * last drawn, -1 when it is not shown */
 	struct tui_list segs;
 	int segs_row;		/* body row of the first utterance drawn */
 	int segs_rows;		/* and how many rows of them there are */
@@ -202,7 +204,12 @@ draw_list(struct tui *t, int top, int rows, int cols)
 	    "LABELS", "SOURCE");
 	body = rows - 3 - draw_wrap_rows(cols - 2, foot) -
 	    (d.list.filter[0] != '\0');
+	/* The faces have a heading of their own, which takes a row when
+	 * both kinds are listed. */
+	if (d.nsets > 0 && d.nfaces > 0)
+		body--;
 	d.list_rows = body;
+	d.face_head = -1;
 	list_scroll(&d.list, body);
 	for (int r = 0; r < body && d.list.top + r < d.list.nvis; r++) {
 		int i = d.list.vis[d.list.top + r];
@@ -210,6 +217,17 @@ draw_list(struct tui *t, int top, int rows, int cols)
 		enum colour_role role = selected ? COLOR_SELECTED :
 		    COLOR_NORMAL;
 
+		if ((size_t)i >= d.nsets && d.face_head < 0) {
+			if (r > 0 || d.nsets > 0) {
+				d.face_head = r;
+				draw_text(y++, 1, cols - 2, COLOR_HEADING,
+				    "%-*s %-9s %-6s %8s %9s %-6s %s", nw,
+				    "FACE", "SIZE", "COLOUR", "VERTICES",
+				    "TRIANGLES", "RIG", "SOURCE");
+			} else {
+				d.face_head = -2;
+			}
+		}
 		if (selected)
 			draw_fill(y, 0, cols, COLOR_SELECTED);
 		if ((size_t)i < d.nsets) {
@@ -225,11 +243,14 @@ draw_list(struct tui *t, int top, int rows, int cols)
 			const struct face_summary *f =
 			    &d.faces[(size_t)i - d.nsets];
 
-			draw_text(y, 1, cols - 2, role, "%-*s %4dx%-4d %s  "
-			    "%d vertices  %d triangles  rig %s  %s", nw,
-			    f->name, f->width, f->height, f->channels == 1 ?
-			    "gray" : "RGB", f->vertices, f->triangles, f->rig,
-			    f->source ? path_basename(f->source) : "-");
+			char size[24];
+
+			snprintf(size, sizeof size, "%dx%d", f->width,
+			    f->height);
+			draw_text(y, 1, cols - 2, role, "%-*s %-9s %-6s %8d "
+			    "%9d %-6s %s", nw, f->name, size, f->channels ==
+			    1 ? "gray" : "RGB", f->vertices, f->triangles,
+			    f->rig, f->source ? path_basename(f->source) : "-");
 		}
 		y++;
 	}
@@ -455,10 +476,18 @@ data_key(struct tui *t, int action, int ch)
 		remember_selection(t);
 		open_detail(t);
 		return 1;
-	case TUI_ACT_CLICK:
-		if (list_click(&d.list, t->click_row - 1, d.list_rows))
+	case TUI_ACT_CLICK: {
+		int row = t->click_row - 1;
+
+		/* The faces' heading is no row of the list. */
+		if (d.face_head >= 0 && row == d.face_head)
+			return 1;
+		if (d.face_head >= 0 && row > d.face_head)
+			row--;
+		if (list_click(&d.list, row, d.list_rows))
 			remember_selection(t);
 		return 1;
+	}
 	default:
 		if (list_key(&d.list, action, t->rows - 4)) {
 			remember_selection(t);
