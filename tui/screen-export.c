@@ -1,6 +1,6 @@
 /* screen-export.c: the Export screen: render the previewed track to PNG
- * frames, a Y4M or an MP4 in the background with a progress bar, then
- * say where it went; the exports in the store. */
+ * frames, a Y4M, an MP4 or mouth cues in the background with a progress
+ * bar, then say where it went; the exports in the store. */
 #include "config.h"
 
 #include <curses.h>
@@ -32,18 +32,28 @@ enum {
 	ACT_FORMAT_PREV,
 	ACT_OUTPUT,
 	ACT_SHEET,
-	ACT_SOUND
+	ACT_SOUND,
+	ACT_ZOOM,
+	ACT_INTERIOR,
+	ACT_HOLD,
+	ACT_INBETWEENS
 };
 
 static const struct tui_key export_keys[] = {
 	{ { '\n', '\r', KEY_ENTER }, ACT_RENDER,
 	    "render the track in the background" },
-	{ { 'l', KEY_RIGHT }, ACT_FORMAT_NEXT, "the next format: png, y4m, mp4" },
+	{ { 'l', KEY_RIGHT }, ACT_FORMAT_NEXT, "the next format: png, y4m, mp4, "
+	    "or mouth cues: cues, moho, visemes, live2d, blender" },
 	{ { 'h', KEY_LEFT }, ACT_FORMAT_PREV, "the previous format" },
 	{ { 'o' }, ACT_OUTPUT, "type the folder to write" },
 	{ { 'c' }, ACT_SHEET, "a contact sheet too, or not" },
 	{ { 'a' }, ACT_SOUND,
 	    "mp4 sound: the set's, none, or a file (then type its path)" },
+	{ { 'z' }, ACT_ZOOM, "frames 1, 2, 3 or 4 times the face's size" },
+	{ { 'i' }, ACT_INTERIOR,
+	    "the open mouth's inside: the rig's, drawn, black or source" },
+	{ { 'm' }, ACT_HOLD, "cues: the shortest hold, none or 2 to 4 frames" },
+	{ { 'b' }, ACT_INBETWEENS, "cues: the in-betweens G and H, or not" },
 	{ { 'j', KEY_DOWN }, TUI_ACT_DOWN, "select the next export" },
 	{ { 'k', KEY_UP }, TUI_ACT_UP, "select the previous export" },
 	{ { KEY_NPAGE }, TUI_ACT_PGDN, "one page of exports down" },
@@ -51,9 +61,18 @@ static const struct tui_key export_keys[] = {
 	{ { 0 }, 0, NULL }
 };
 
-static const char *const formats[] = { "png", "y4m", "mp4" };
+/* Frames first, then the cue formats (as render's --format names
+ * them). */
+static const char *const formats[] = { "png", "y4m", "mp4", "cues", "moho",
+    "visemes", "live2d", "blender" };
 #define NFORMATS ((int)(sizeof formats / sizeof formats[0]))
 #define FORMAT_MP4 2
+#define FORMAT_FIRST_CUES 3
+
+/* The insides --interior takes; 0 is the rig's own (no option). */
+static const char *const interiors[] = { "the rig's", "drawn", "black",
+    "source" };
+#define NINTERIORS ((int)(sizeof interiors / sizeof interiors[0]))
 
 /* The sound of an MP4: the set's own, none, or a file typed in. */
 enum { SOUND_SET, SOUND_NONE, SOUND_FILE, NSOUNDS };
@@ -64,6 +83,10 @@ static struct {
 	struct tui_list rows;
 	int format;
 	int sheet;
+	int zoom;		/* 1 to 4 */
+	int interior;		/* an index in interiors */
+	int hold;		/* cues: --min-hold, 0 for none */
+	int no_inbetweens;	/* cues: --no-inbetweens */
 	int sound;		/* SOUND_SET, ... */
 	char sound_file[512];
 	char out[512];
@@ -147,6 +170,8 @@ pick(struct tui *t)
 static void
 export_enter(struct tui *t)
 {
+	if (x.zoom < 1)
+		x.zoom = 1;
 	pick(t);
 	reload(t);
 	x.loaded = 1;
@@ -209,9 +234,9 @@ write_track(struct tui *t, char *path, size_t n)
 static void
 start_render(struct tui *t)
 {
-	char track[600];
-	char *argv[16];
-	int a = 0;
+	char track[600], zoom[16], hold[16];
+	char *argv[28];
+	int a = 0, cues = x.format >= FORMAT_FIRST_CUES;
 	pid_t pid;
 
 	if (x.running) {
@@ -243,6 +268,22 @@ start_render(struct tui *t)
 	argv[a++] = (char *)formats[x.format];
 	if (x.sheet)
 		argv[a++] = "--sheet";
+	if (x.zoom > 1) {
+		snprintf(zoom, sizeof zoom, "%d", x.zoom);
+		argv[a++] = "--zoom";
+		argv[a++] = zoom;
+	}
+	if (x.interior > 0) {
+		argv[a++] = "--interior";
+		argv[a++] = (char *)interiors[x.interior];
+	}
+	if (cues && x.hold > 0) {
+		snprintf(hold, sizeof hold, "%d", x.hold);
+		argv[a++] = "--min-hold";
+		argv[a++] = hold;
+	}
+	if (cues && x.no_inbetweens)
+		argv[a++] = "--no-inbetweens";
 	if (x.format == FORMAT_MP4 && x.sound == SOUND_NONE)
 		argv[a++] = "--no-audio";
 	if (x.format == FORMAT_MP4 && x.sound == SOUND_FILE) {
@@ -343,11 +384,21 @@ export_draw(struct tui *t, int top, int rows, int cols)
 	draw_text(y++, 3, cols - 4, COLOR_NORMAL, "face    %s", x.face[0] ?
 	    x.face : "(none)");
 	draw_text(y, 3, 8, COLOR_NORMAL, "format");
-	for (int k = 0, cx = 11; k < NFORMATS; k++, cx += 6)
-		draw_text(y, cx, 5, k == x.format ? COLOR_SELECTED :
+	for (int k = 0, cx = 11; k < NFORMATS && cx < cols - 2; k++) {
+		int w = (int)strlen(formats[k]) + 2;
+
+		draw_text(y, cx, w, k == x.format ? COLOR_SELECTED :
 		    COLOR_NORMAL, " %s ", formats[k]);
-	draw_text(y++, 31, cols - 32, COLOR_NORMAL, "contact sheet %s",
-	    x.sheet ? "yes" : "no");
+		cx += w + 1;
+	}
+	y++;
+	draw_text(y++, 3, cols - 4, COLOR_NORMAL, "look    %s sheet, zoom %d, "
+	    "inside %s", x.sheet ? "a" : "no", x.zoom, interiors[x.interior]);
+	draw_text(y++, 3, cols - 4, x.format >= FORMAT_FIRST_CUES ?
+	    COLOR_NORMAL : COLOR_DIM, "cues    shortest hold %s, in-betweens "
+	    "%s%s", x.hold > 0 ? (x.hold == 2 ? "2 frames" : x.hold == 3 ?
+	    "3 frames" : "4 frames") : "none", x.no_inbetweens ? "no" : "yes",
+	    x.format >= FORMAT_FIRST_CUES ? "" : " (cue formats only)");
 	draw_text(y++, 3, cols - 4, COLOR_NORMAL, "folder  %s", x.out);
 	draw_sound(y++, cols);
 	if (((m = mine()) != NULL && strcmp(m->status, "running") != 0) ||
@@ -417,6 +468,18 @@ export_key(struct tui *t, int action, int ch)
 	case ACT_SHEET:
 		x.sheet = !x.sheet;
 		return 1;
+	case ACT_ZOOM:
+		x.zoom = x.zoom % 4 + 1;
+		return 1;
+	case ACT_INTERIOR:
+		x.interior = (x.interior + 1) % NINTERIORS;
+		return 1;
+	case ACT_HOLD:
+		x.hold = x.hold == 0 ? 2 : x.hold == 4 ? 0 : x.hold + 1;
+		return 1;
+	case ACT_INBETWEENS:
+		x.no_inbetweens = !x.no_inbetweens;
+		return 1;
 	case ACT_SOUND:
 		x.sound = (x.sound + 1) % NSOUNDS;
 		if (x.sound == SOUND_FILE)
@@ -456,5 +519,5 @@ const struct screen_ops screen_export_ops = {
 	.tick = export_tick,
 	.tick_always = 1,	/* the elapsed time of a render */
 	.leave = export_leave,
-	.hints = "Enter render  h/l format  o folder  c sheet  a sound",
+	.hints = "Enter render  h/l format  o folder  c sheet  a sound  z/i look",
 };

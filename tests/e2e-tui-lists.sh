@@ -1,9 +1,12 @@
 #!/bin/sh
+# The workbench's lists and forms as a new user meets them.
 # The Runs list at 80 and at 120 columns: every column under its heading,
 # ALGO never running into HIDDEN (cut in its own column at 80, whole at
 # 120), and EPOCHS, TIME and STARTED whole. A run's training curve has
 # its x axis in epochs; a ridge network, solved in one step, says so
-# instead of drawing a dot.
+# instead of drawing a dot. The Data list puts the faces under a heading
+# of their own. The Export screen writes mouth cues with a shortest hold
+# and no in-betweens, zoomed.
 . "$top_srcdir/tests/lib.sh"
 need_course
 PY=${PYTHON3_SYSTEM:-python3}
@@ -109,4 +112,31 @@ click_row '^ mouth '
 keys Enter
 wait_for 'n/p vertex  hjkl move' "a click on the face row, past the heading, opens the face"
 keys q
+
+# Export: mouth cues with a shortest hold and no in-betweens, zoomed.
+keys 4
+wait_for 'frame 0 of [0-9]+' "Preview shows a track"
+keys x
+wait_for 'format +png' "x opens Export"
+keys l l l m m b z
+wait_for 'cues +shortest hold 3 frames, in-betweens no$' "m and b set the cues' hold and in-betweens"
+wait_for 'zoom 2' "z zooms"
+keys Enter
+wait_for 'done: [0-9]+ frames in .*/cues.json' "the cues are rendered"
+dir=$(screen | sed -n 's/^ *folder  *//p' | head -1)
+"$PY" - "$TMP/$dir/cues.tsv" <<'EOF' >"$TMP/check" 2>&1 &&
+import sys
+rows = [l.split('\t') for l in open(sys.argv[1]).read().split('\n') if l]
+cues = [(float(a), s) for a, s in rows]
+for (t0, s), (t1, _) in zip(cues, cues[1:-1] + [cues[-1]]):
+    assert s not in 'GH', s
+for k in range(len(cues) - 2):
+    t0, s = cues[k]
+    t1 = cues[k + 1][0]
+    assert s == 'X' or t1 - t0 >= 3 / 30 - 0.006, (k, cues[k], t1)
+print('ok')
+EOF
+	pass "the Export screen's cues hold 3 frames and have no G or H" ||
+	fail "cues from Export: $(head -c 300 "$TMP/check")"
+wait_for '^ export-[0-9]+ +done +cues ' "the cue export is listed as cues"
 finish
