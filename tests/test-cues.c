@@ -13,6 +13,7 @@
 #include <cmocka.h>
 
 #include "cues.h"
+#include "cueread.h"
 #include "font.h"
 #include "image.h"
 #include "phonetic.h"
@@ -160,6 +161,168 @@ test_font_letters(void **state)
 	image_free(&img);
 }
 
+/* A track (at 10 fps) whose frames are the shapes of the letters. */
+static void
+track_of_letters(const char *letters, struct matrix *t)
+{
+	size_t n = strlen(letters);
+
+	assert_int_equal(matrix_init(t, n, 3, NULL), 0);
+	for (size_t i = 0; i < n; i++)
+		for (size_t k = 0; k < cue_shape_count; k++)
+			if (cue_shapes[k].letter == letters[i]) {
+				MATRIX_AT(t, i, 0) = cue_shapes[k].w;
+				MATRIX_AT(t, i, 1) = cue_shapes[k].h1;
+				MATRIX_AT(t, i, 2) = cue_shapes[k].h2;
+			}
+}
+
+/* The shapes of letters after timing t, as a string. */
+static void
+timed(const char *letters, const struct cue_timing *t, char *out)
+{
+	struct matrix m;
+	char *s;
+	size_t n;
+	double fps, len;
+
+	track_of_letters(letters, &m);
+	assert_int_equal(cues_frames(&m, 10, 1, t, &s, &n, &fps, &len, NULL),
+	    0);
+	memcpy(out, s, n);
+	out[n] = '\0';
+	free(s);
+	matrix_free(&m);
+}
+
+/* --min-hold: a short shape borrows from a neighbour that can spare the
+ * frames, else becomes its longer neighbour; X may stay short. */
+static void
+test_min_hold(void **state)
+{
+	struct cue_timing t = { 0, 3, 0, 0 };
+	char out[64];
+
+	(void)state;
+	/* One frame of A between long D and C runs: it takes two from C. */
+	timed("DDDDDACCCCCX", &t, out);
+	assert_string_equal(out, "DDDDDAAACCCX");
+	/* Neither neighbour can spare a frame for B (two frames): it joins
+	 * one (A, the later of two as long), and A is then long enough. */
+	timed("XBBADDDDX", &t, out);
+	assert_string_equal(out, "XAAADDDDX");
+	/* X of one frame stays. */
+	timed("DDDXCCC", &t, out);
+	assert_string_equal(out, "DDDXCCC");
+	/* No rule: as it was. */
+	t.min_hold = 0;
+	timed("DAC", &t, out);
+	assert_string_equal(out, "DAC");
+}
+
+/* --no-inbetweens writes G as A; --fps counts in other frames. */
+static void
+test_no_inbetweens_and_fps(void **state)
+{
+	struct cue_timing t = { 0, 0, 1, 0 };
+	char out[64];
+
+	(void)state;
+	timed("XGGDD", &t, out);
+	assert_string_equal(out, "XAADD");
+	t.no_inbetweens = 0;
+	t.fps = 20;
+	/* Twice the frames, each the track between its two nearest rows:
+	 * going from G to D the lips pass B and C. */
+	timed("XGGDD", &t, out);
+	assert_string_equal(out, "XXGGGBCDDD");
+	/* The sound's length ends the cues, not the last whole frame. */
+	t.fps = 0;
+	t.duration = 0.43;
+	timed("XGGDD", &t, out);
+	assert_string_equal(out, "XGGDD");
+}
+
+/* The three layouts read back to the same cues and track. */
+static void
+test_cueread_layouts(void **state)
+{
+	static const char tsv[] = "0.00\tX\n0.20\tD\n0.50\tA\n0.60\tX\n0.80\tX\n";
+	static const char json[] = "{ \"metadata\": { \"duration\": 0.8 }, "
+	    "\"mouthCues\": [ { \"start\": 0, \"end\": 0.2, \"value\": \"X\" }, "
+	    "{ \"start\": 0.2, \"end\": 0.5, \"value\": \"D\" }, "
+	    "{ \"start\": 0.5, \"end\": 0.6, \"value\": \"A\" }, "
+	    "{ \"start\": 0.6, \"end\": 0.8, \"value\": \"X\" } ] }";
+	static const char dat[] = "MohoSwitch1\n1 rest\n3 AI\n6 MBP\n7 rest\n"
+	    "9 rest\n";
+	const char *texts[3] = { tsv, json, dat };
+	const enum cueread_kind kinds[3] = { CUEREAD_TSV, CUEREAD_JSON,
+	    CUEREAD_DAT };
+	struct matrix first = { 0, 0, NULL };
+
+	(void)state;
+	for (int k = 0; k < 3; k++) {
+		struct cue *c;
+		size_t n;
+		double end;
+		enum cueread_kind kind;
+		struct matrix m;
+
+		assert_int_equal(cueread_parse(texts[k], "t", 10, &c, &n, &end,
+		    &kind, NULL), 0);
+		assert_int_equal(kind, kinds[k]);
+		assert_true(fabs(end - 0.8) < 1e-9);
+		assert_int_equal(c[1].shape, 'D');
+		assert_int_equal(c[2].shape, 'A');
+		assert_int_equal(cueread_track(c, n, 10, 8, &m, NULL), 0);
+		/* Frames 2-4 are D's lips, frame 5 A's. */
+		assert_true(fabs(MATRIX_AT(&m, 3, 2) - 20) < 1e-12);
+		assert_true(fabs(MATRIX_AT(&m, 5, 1) + 3) < 1e-12);
+		if (k == 0) {
+			first = m;
+		} else {
+			for (size_t i = 0; i < 8 * 3; i++)
+				assert_true(m.data[i] == first.data[i]);
+			matrix_free(&m);
+		}
+		free(c);
+	}
+	matrix_free(&first);
+}
+
+/* Bad cue files are refused, naming the line or cue. */
+static void
+test_cueread_refuses(void **state)
+{
+	static const struct {
+		const char *text, *want;
+	} bad[] = {
+		{ "0.00\tX\n0.20\tQ\n0.50\tX\n", "line 2" },
+		{ "0.00\tX\n", "no cues" },
+		{ "0.00\tX\n0.50\tB\n0.40\tX\n", "does not start before" },
+		{ "MohoSwitch1\n1 rest\n5 MBP\n3 AI\n", "line 4" },
+		{ "MohoSwitch1\n0 rest\n", "line 2" },
+		{ "{ \"mouthCues\": [ { \"start\": 0, \"end\": 0.1, \"value\": "
+		    "\"X\" }, { \"start\": 0.2, \"end\": 0.3, \"value\": \"B\" } "
+		    "] }", "not where cue 1 ends" },
+		{ "{ \"cues\": [] }", "no mouthCues" },
+	};
+
+	(void)state;
+	for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+		struct averr err;
+		struct cue *c = NULL;
+		size_t n;
+		double end;
+		enum cueread_kind kind;
+
+		assert_int_equal(cueread_parse(bad[k].text, "f", 30, &c, &n,
+		    &end, &kind, &err), -1);
+		assert_non_null(strstr(err.msg, bad[k].want));
+		assert_non_null(strstr(err.msg, "f: "));
+	}
+}
+
 int
 main(void)
 {
@@ -170,6 +333,10 @@ main(void)
 		cmocka_unit_test(test_arpabet),
 		cmocka_unit_test(test_phonetic_track),
 		cmocka_unit_test(test_font_letters),
+		cmocka_unit_test(test_min_hold),
+		cmocka_unit_test(test_no_inbetweens_and_fps),
+		cmocka_unit_test(test_cueread_layouts),
+		cmocka_unit_test(test_cueread_refuses),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
