@@ -4,6 +4,7 @@
 
 #include <stddef.h>
 
+#include "cues.h"
 #include "error.h"
 #include "progress.h"
 #include "render.h"
@@ -25,7 +26,7 @@
  * "auto" (see ANIMATE_AUTO) or a run's name. face: a face in the store, or NULL for the demo's
  * drawn mouth. set_name: keep the set made from the sound in the store
  * under this name (NULL: a temporary set, not stored). cues writes
- * mouth cues (cues.tsv, cues.json, track.json) instead of frames.
+ * mouth cues in that format instead of frames.
  */
 struct animate_opts {
 	const char *const *files;
@@ -38,9 +39,12 @@ struct animate_opts {
 	int replace;		/* set_name may replace a set so named, and
 				 * the folder's output files are replaced */
 	const char *ps_model;
+	const char *lang;	/* import_opts' lang and align */
+	const char *align;
 	const char *dir;
 	enum render_format format;
-	int cues;
+	enum cue_format cues;	/* CUE_NONE: frames */
+	struct cue_timing cue_timing;	/* its duration is set here */
 	int sheet;
 	struct look_args look;
 	progress_fn progress;	/* may be NULL; stages "phones", "render" */

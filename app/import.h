@@ -37,7 +37,12 @@ struct import_opts {
 	const char *text;
 	const char *text_file;
 	const char *ps_model;
+	const char *lang;	/* an eSpeak NG voice: align the text by DTW
+				 * (English: only with align "dtw") */
+	const char *align;	/* "pocketsphinx" (English's default) or
+				 * "dtw"; NULL: by the language */
 	int wav_opts;		/* one of the wav options was given */
+	const char *cmd;	/* names the command in warnings ("import") */
 	int nfiles;
 	char **files;
 	/* asked while the recogniser listens; non-zero stops it (NULL:
@@ -62,6 +67,27 @@ void import_opts_default(struct import_opts *o);
  */
 int import_wav_set(const struct import_opts *o, struct featureset *fs,
     struct set_sound **sounds, struct averr *err);
+
+/*
+ * The feature set of another tool's mouth cues o->files[0] (import
+ * cues: Rhubarb TSV or JSON, Moho/Papagayo switch data counted at
+ * o->fps): the visual track of the cues at o->fps (cueread_track),
+ * the cue file named in the provenance. With o->audio its audio is that sound's, as
+ * import wav makes it (sounds as import_wav_set gives them), and the
+ * track is cut or padded with X to the sound's frames; without, the
+ * audio is a column of zeros (no sound) as long as the cues.
+ */
+int import_cues_set(const struct import_opts *o, struct featureset *fs,
+    struct set_sound **sounds, struct averr *err);
+
+/* Whether o's transcript is aligned by eSpeak NG and DTW (a language
+ * other than English, or align "dtw"), and the voice it is spoken with
+ * in *lang. */
+int import_aligns_dtw(const struct import_opts *o, const char **lang);
+
+/* Whether lang and align go together; -1 with the reason in err. */
+int import_check_align(const char *lang, const char *align,
+    struct averr *err);
 
 /* Free what import_wav_set gave in sounds (n of them). */
 void import_sounds_free(struct set_sound *sounds, int n);

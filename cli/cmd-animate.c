@@ -8,6 +8,8 @@
 
 #include "animate.h"
 #include "cmd.h"
+#include "cue-opts.h"
+#include "import.h"
 #include "json.h"
 #include "look-opts.h"
 #include "mp4.h"
@@ -15,8 +17,9 @@
 
 static int cmd_animate_exec(struct cmd_ctx *, int, char **);
 
-enum { OPT_FACE = LOOK_OPT_NEXT, OPT_MODEL, OPT_TEXT, OPT_TEXT_FILE,
-    OPT_FORMAT, OPT_NAME, OPT_REPLACE, OPT_SHEET, OPT_PS_MODEL, OPT_JSON };
+enum { OPT_FACE = CUE_OPT_NEXT, OPT_MODEL, OPT_TEXT, OPT_TEXT_FILE,
+    OPT_FORMAT, OPT_NAME, OPT_REPLACE, OPT_SHEET, OPT_PS_MODEL, OPT_JSON,
+    OPT_LANG, OPT_ALIGN };
 
 static const struct optdef animate_options[] = {
 	{ "output", 'o', "DIR", "the folder to write (made when missing)" },
@@ -30,8 +33,15 @@ static const struct optdef animate_options[] = {
 	    "file), aligned to the sound" },
 	{ "text-file", OPT_TEXT_FILE, "F", "the same from a file (several "
 	    "sound files: a line each)" },
+	{ "lang", OPT_LANG, "CODE", "with --text: the language (an eSpeak NG "
+	    "voice: de, fi, ...), aligned by eSpeak NG and DTW" },
+	{ "align", OPT_ALIGN, "HOW", "with --text: pocketsphinx (English's "
+	    "default) or dtw" },
 	{ "format", OPT_FORMAT, "F", "mp4 (video.mp4 with the sound, the "
-	    "default), png, y4m or cues (cues.tsv, cues.json, track.json)" },
+	    "default), png, y4m, or mouth cues: cues (Rhubarb's cues.tsv, "
+	    "cues.json, and track.json), moho (cues.dat), visemes "
+	    "(visemes.csv, visemes.json), live2d (mouth.motion3.json) or "
+	    "blender (shapekeys.json)" },
 	{ "name", OPT_NAME, "SET", "keep the set made from the sound under "
 	    "this name" },
 	{ "replace", OPT_REPLACE, NULL, "remove the output files already in "
@@ -44,6 +54,9 @@ static const struct optdef animate_options[] = {
 	    "of the face: the mouth with a margin, or the box given (0-based "
 	    "pixels of the face, before --zoom or --size); sides rounded up to "
 	    "even" },
+	CUE_OPTIONS,
+	{ "fps", CUE_OPT_FPS, "RATE", "cues: their frames a second (default "
+	    "the track's, 30)" },
 	{ "ps-model", OPT_PS_MODEL, "DIR", "the PocketSphinx en-us model "
 	    "(default the Debian package's)" },
 	{ "json", OPT_JSON, NULL, "print what was made as JSON" },
@@ -54,9 +67,11 @@ const struct cmd_entry cmd_animate_entry = {
 	.name = "animate",
 	.usage = "SOUND... -o DIR [--face FACE] [--model RUN|phonetic|auto] "
 	    "[--text WORDS | --text-file F]\n"
-	    "[--format mp4|png|y4m|cues] [--name SET] [--replace] [--sheet]\n"
-	    LOOK_OPTIONS_USAGE " [--crop mouth|X,Y,W,H]\n"
-	    "[--ps-model DIR] [--json]",
+	    "[--lang CODE] [--align pocketsphinx|dtw] "
+	    "[--format mp4|png|y4m|cues|moho|visemes|live2d|blender] "
+	    "[--name SET]\n[--replace] [--sheet] " LOOK_OPTIONS_USAGE
+	    " [--crop mouth|X,Y,W,H]\n"
+	    CUE_OPTIONS_USAGE " [--fps RATE] [--ps-model DIR] [--json]",
 	.summary = "From sound files straight to a video with their sound, "
 	    "or to mouth cues.",
 	.options = animate_options,
@@ -73,10 +88,10 @@ struct animate_args {
 static int
 parse_format(const char *arg, struct animate_opts *o)
 {
-	o->cues = strcmp(arg, "cues") == 0;
-	if (!o->cues && render_format_parse(arg, &o->format) != 0) {
-		cmd_usage(&cmd_animate_entry, "--format is mp4, png, y4m or "
-		    "cues");
+	struct averr err;
+
+	if (cue_format_arg(arg, &o->cues, &o->format, &err) != 0) {
+		cmd_usage(&cmd_animate_entry, err.msg);
 		return -1;
 	}
 	return 0;
@@ -87,6 +102,7 @@ static int
 check_args(const struct animate_args *a)
 {
 	const char *why = NULL;
+	struct averr err;
 
 	if (a->o.nfiles < 1)
 		why = "animate takes one or more sound files";
@@ -94,6 +110,11 @@ check_args(const struct animate_args *a)
 		why = "-o DIR is required";
 	else if (a->text != NULL && a->text_file != NULL)
 		why = "--text or --text-file, not both";
+	else if ((a->o.lang || a->o.align) && !a->text && !a->text_file)
+		why = "--lang and --align align the words said: give --text "
+		    "or --text-file";
+	else if (import_check_align(a->o.lang, a->o.align, &err) != 0)
+		why = err.msg;
 	else if (a->text != NULL && a->o.nfiles > 1)
 		why = "--text is for one sound file; give several a "
 		    "--text-file with a line each";
@@ -122,6 +143,10 @@ parse_args(int argc, char **argv, struct animate_args *a)
 	while (rc == 0 && (c = cmd_getopt(&p)) != -1) {
 		int taken = look_args_parse(&a->o.look, c, p.arg, &err);
 
+		if (taken > 0)
+			taken = cue_args_parse(&a->o.cue_timing, c, p.arg,
+			    &err);
+
 		if (taken < 0) {
 			cmd_usage(&cmd_animate_entry, err.msg);
 			return -1;
@@ -138,6 +163,8 @@ parse_args(int argc, char **argv, struct animate_args *a)
 		case OPT_REPLACE: a->o.replace = 1; break;
 		case OPT_SHEET: a->o.sheet = 1; break;
 		case OPT_PS_MODEL: a->o.ps_model = p.arg; break;
+		case OPT_LANG: a->o.lang = p.arg; break;
+		case OPT_ALIGN: a->o.align = p.arg; break;
 		case OPT_JSON: a->json = 1; break;
 		case OPT_FORMAT: rc = parse_format(p.arg, &a->o); break;
 		default: return -1;

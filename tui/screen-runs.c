@@ -281,6 +281,28 @@ scroll_list(int body)
 	}
 }
 
+/* Where the list's columns go in a window cols wide: ALGO, whose
+ * words ("w=adam,h1=ridge,h2=adam") are the longest, takes what the
+ * others leave (cut with an ellipsis in its own column, whole from 100
+ * columns), so that every other column is whole. */
+struct run_cols {
+	int algo;		/* ALGO's width, from x 25 */
+	int x_rest;		/* where HIDDEN begins */
+};
+
+/* HIDDEN, BEST VALID, EPOCHS, TIME s and STARTED with the spaces
+ * between them: 6 + 10 + 10 + 6 + 11 and 4. */
+#define RUN_REST_COLS 47
+
+static void
+run_cols(int cols, struct run_cols *c)
+{
+	int room = cols - 2 - 25 - 1 - RUN_REST_COLS;
+
+	c->algo = room < 4 ? 4 : room > 24 ? 24 : room;
+	c->x_rest = 25 + c->algo + 1;
+}
+
 static void
 draw_list(int top, int rows, int cols)
 {
@@ -288,9 +310,16 @@ draw_list(int top, int rows, int cols)
 
 	for (int k = 0; k < RUNS_ROWS_MAX; k++)
 		r.at[k] = -1;
-	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-14s %-8s %-5s %-6s %10s "
-	    "%11s %6s %s", "RUN", "STATUS", "ALGO", "HIDDEN", "BEST VALID",
-	    "EPOCHS", "TIME s", "STARTED UTC");
+	struct run_cols c;
+
+	run_cols(cols, &c);
+	draw_text(y, 1, 14, COLOR_HEADING, "RUN");
+	draw_text(y, 16, 8, COLOR_HEADING, "STATUS");
+	draw_text(y, 25, c.algo, COLOR_HEADING, "ALGO");
+	draw_text(y, c.x_rest, cols - 1 - c.x_rest, COLOR_HEADING,
+	    "%-6s %10s %10s %6s %s", "HIDDEN", "BEST VALID", "EPOCHS",
+	    "TIME s", "STARTED UTC");
+	y++;
 	scroll_list(rows - 2);
 	for (int k = r.list.top; k < r.list.nvis && y < end; k++) {
 		const struct run_info *u = &r.runs[r.list.vis[k]];
@@ -309,10 +338,11 @@ draw_list(int top, int rows, int cols)
 		draw_text(y, 1, 14, role, "%s", u->name);
 		draw_text(y, 16, 8, sel ? role : status_role(u->status), "%s",
 		    u->status);
+		draw_text(y, 25, c.algo, role, "%s", u->algo);
 		/* The start without the year and seconds: "MM-DD HH:MM". */
-		draw_text(y, 25, cols - 26, role, "%-5s %-6s %10s %11s %6.1f "
-		    "%.11s", u->algo, u->hidden ? u->hidden : "-", mse, ep,
-		    isnan(u->elapsed_s) ? 0.0 : u->elapsed_s,
+		draw_text(y, c.x_rest, cols - 1 - c.x_rest, role, "%-6.6s %10s "
+		    "%10.10s %6.1f %.11s", u->hidden ? u->hidden : "-", mse,
+		    ep, isnan(u->elapsed_s) ? 0.0 : u->elapsed_s,
 		    strlen(u->started) > 5 ? u->started + 5 : u->started);
 		if (y - top < RUNS_ROWS_MAX)
 			r.at[y - top] = k;
@@ -403,7 +433,7 @@ draw_detail(struct tui *t, int top, int rows, int cols)
 	size_t n = 0;
 	char mse[24], conf[1024], best[24];
 	struct chart_series s[2];
-	int ch, cw;
+	int ch, cw, first_epoch = 0, last_epoch = 0;
 
 	fmt_mse(mse, sizeof mse, u->best_valid_mse);
 	draw_text(y, 1, cols - 2, COLOR_HEADING, "%s", u->name);
@@ -447,6 +477,11 @@ draw_detail(struct tui *t, int top, int rows, int cols)
 		if (r.curves[k].net == r.net) {
 			tr[n] = r.curves[k].train_mse;
 			va[n] = r.curves[k].valid_mse;
+			/* The curve is checked every few epochs: the axis
+			 * counts epochs, from the first check to the last. */
+			if (n == 0)
+				first_epoch = r.curves[k].epoch;
+			last_epoch = r.curves[k].epoch;
 			n++;
 		}
 	/* The legend follows the heading, however long its numbers. */
@@ -461,11 +496,22 @@ draw_detail(struct tui *t, int top, int rows, int cols)
 	s[1] = (struct chart_series){ va, n, COLOR_VALID };
 	ch = top + rows - y - 1;
 	cw = cols - 12;
-	draw_chart(y, 11, cw, ch, s, 2, r.logscale, &lo, &hi);
-	if (n > 0) {
+	if (n == 1 && strcmp(u->status, "running") != 0) {
+		/* A network solved at once (ridge) has no curve to draw. */
+		char v[24];
+
+		fmt_mse(v, sizeof v, va[0]);
+		draw_text(y, 11, cw, COLOR_DIM, "solved in one step (epoch %d): "
+		    "train MSE %.4g, valid MSE %s; no curve", first_epoch,
+		    tr[0], v);
+	} else if (n > 0) {
+		draw_chart(y, 11, cw, ch, s, 2, r.logscale, &lo, &hi);
 		draw_text(y, 1, 9, COLOR_DIM, "%9.3g", hi);
 		draw_text(y + ch - 1, 1, 9, COLOR_DIM, "%9.3g", lo);
-		draw_text(y + ch, 11, cw, COLOR_DIM, "0%*zu", cw - 1, n - 1);
+		draw_text(y + ch, 11, cw, COLOR_DIM, "%-*d%d", cw - 6 -
+		    (int)snprintf(NULL, 0, "%d", last_epoch), first_epoch,
+		    last_epoch);
+		draw_text(y + ch, 11 + cw - 6, 6, COLOR_DIM, " epoch");
 	} else {
 		draw_text(y, 11, cw, COLOR_DIM, "no epochs yet");
 	}

@@ -1,0 +1,142 @@
+#!/bin/sh
+# The workbench's lists and forms as a new user meets them.
+# The Runs list at 80 and at 120 columns: every column under its heading,
+# ALGO never running into HIDDEN (cut in its own column at 80, whole at
+# 120), and EPOCHS, TIME and STARTED whole. A run's training curve has
+# its x axis in epochs; a ridge network, solved in one step, says so
+# instead of drawing a dot. The Data list puts the faces under a heading
+# of their own. The Export screen writes mouth cues with a shortest hold
+# and no in-betweens, zoomed.
+. "$top_srcdir/tests/lib.sh"
+need_course
+PY=${PYTHON3_SYSTEM:-python3}
+command -v "$PY" >/dev/null 2>&1 || skip "python3 is needed to read the screen"
+
+course_store
+av train --train mp5/train --valid mp5/validate --name mixed --epochs 40
+expect_rc 0 "a run of the default's mixed algorithms"
+av train --train mp5/train --valid mp5/validate --name ridge --algo ridge
+expect_rc 0 "a ridge run"
+
+. "$top_srcdir/tests/tui-lib.sh"
+tui_start "\"$AVANIM\" -d \"$DB\" tui"
+wait_for 'mp5/train' "the workbench is up"
+keys 2
+wait_for '^ mixed ' "the Runs list shows the runs"
+
+# check_cols WIDTH: the list's rows against its heading.
+check_cols() {
+	screen >"$TMP/screen.$1"
+	"$PY" - "$TMP/screen.$1" "$1" <<'EOF' >"$TMP/check" 2>&1 &&
+import re, sys
+lines = open(sys.argv[1]).read().split('\n')
+width = int(sys.argv[2])
+head = [l for l in lines if re.match(r'^ RUN +STATUS +ALGO +HIDDEN', l)]
+assert head, 'no heading'
+h = head[0]
+rows = [l for l in lines if re.match(r'^ (mixed|ridge) ', l)]
+assert len(rows) == 2, rows
+x_hidden = h.index('HIDDEN')
+x_epochs_end = h.index('EPOCHS') + len('EPOCHS')
+x_time_end = h.index('TIME s') + len('TIME s')
+start = 'STARTED UTC'
+x_start = h.index(start)
+for r in rows:
+    assert len(r) <= width
+    assert r[x_hidden - 1] == ' ', ('ALGO runs into HIDDEN', r)
+    hidden = r[x_hidden:].split()[0]
+    assert hidden in ('20', '-'), ('HIDDEN', hidden, r)
+    epochs = r[:x_epochs_end].split()[-1]
+    assert re.fullmatch(r'\d+', epochs), ('EPOCHS', epochs, r)
+    t = r[:x_time_end].split()[-1]
+    assert re.fullmatch(r'\d+\.\d', t), ('TIME', t, r)
+    st = r[x_start:].strip()
+    want = r'\d\d-\d\d \d\d:\d\d'
+    assert re.fullmatch(want, st), ('STARTED', st, r)
+    assert '\u2026' not in r[x_hidden:] and '~' not in r[x_hidden:], ('cut', r)
+mixed = [r for r in rows if r.startswith(' mixed')][0]
+algo = mixed[h.index('ALGO'):x_hidden].strip()
+if width >= 120:
+    assert algo == 'w=adam,h1=ridge,h2=adam', algo
+print('ok')
+EOF
+	pass "$1 columns: every column under its heading, the numbers and the start whole" ||
+		{ fail "$1 columns: $(cat "$TMP/check")"; sed 's/^/  | /' "$TMP/screen.$1"; }
+}
+check_cols 80
+$T resize-window -x 120 -y 40
+wait_for 'w=adam,h1=ridge,h2=adam' "the list is redrawn at 120 columns"
+check_cols 120
+
+# The first network's curve: its axis ends at its last checked epoch.
+av show mixed --json
+last=$("$PY" -c 'import json, sys; print(json.load(open(sys.argv[1]))["curves"][0]["epoch"][-1])' "$TMP/out")
+click_row '^ mixed '
+keys Enter
+wait_for 'network 1 of [0-9]+: MSE' "the mixed run's details show its first network's curve"
+if screen | grep -Eq "^ +[0-9]+ +$last epoch *\$"; then
+	pass "the curve's axis counts epochs, to $last"
+else
+	fail "the axis does not end at epoch $last:"; screen | sed 's/^/  | /'
+fi
+keys q
+click_row '^ ridge '
+keys Enter
+wait_for 'solved in one step \(epoch [0-9]+\): train MSE [0-9.e-]+, valid MSE -; no curve' \
+	"a ridge network says it was solved in one step"
+keys q
+
+# The Data list: the faces under a heading of their own.
+keys 1
+wait_for '^ mouth ' "the Data list shows the face"
+screen >"$TMP/data"
+"$PY" - "$TMP/data" <<'EOF' >"$TMP/check" 2>&1 &&
+import re, sys
+lines = open(sys.argv[1]).read().split('\n')
+k = [i for i, l in enumerate(lines) if l.startswith(' mouth ')][0]
+h = lines[k - 1]
+assert re.match(r'^ FACE +SIZE +COLOUR +VERTICES +TRIANGLES +RIG +SOURCE', h), h
+r = lines[k]
+end = h.index('VERTICES') + len('VERTICES')
+assert r[:end].split()[-1] == '33', r
+end = h.index('TRIANGLES') + len('TRIANGLES')
+assert re.fullmatch(r'\d+', r[:end].split()[-1]), r
+assert r[h.index('RIG'):].split()[0] == 'ece417', r
+assert r[h.index('COLOUR'):].split()[0] in ('gray', 'RGB'), r
+print('ok')
+EOF
+	pass "the face's row is under a FACE heading, its numbers under theirs" ||
+	{ fail "Data list: $(cat "$TMP/check")"; sed 's/^/  | /' "$TMP/data"; }
+click_row '^ FACE '
+click_row '^ mouth '
+keys Enter
+wait_for 'n/p vertex  hjkl move' "a click on the face row, past the heading, opens the face"
+keys q
+
+# Export: mouth cues with a shortest hold and no in-betweens, zoomed.
+keys 4
+wait_for 'frame 0 of [0-9]+' "Preview shows a track"
+keys x
+wait_for 'format +png' "x opens Export"
+keys l l l m m b z
+wait_for 'cues +shortest hold 3 frames, in-betweens no$' "m and b set the cues' hold and in-betweens"
+wait_for 'zoom 2' "z zooms"
+keys Enter
+wait_for 'done: [0-9]+ frames in .*/cues.json' "the cues are rendered"
+dir=$(screen | sed -n 's/^ *folder  *//p' | head -1)
+"$PY" - "$TMP/$dir/cues.tsv" <<'EOF' >"$TMP/check" 2>&1 &&
+import sys
+rows = [l.split('\t') for l in open(sys.argv[1]).read().split('\n') if l]
+cues = [(float(a), s) for a, s in rows]
+for (t0, s), (t1, _) in zip(cues, cues[1:-1] + [cues[-1]]):
+    assert s not in 'GH', s
+for k in range(len(cues) - 2):
+    t0, s = cues[k]
+    t1 = cues[k + 1][0]
+    assert s == 'X' or t1 - t0 >= 3 / 30 - 0.006, (k, cues[k], t1)
+print('ok')
+EOF
+	pass "the Export screen's cues hold 3 frames and have no G or H" ||
+	fail "cues from Export: $(head -c 300 "$TMP/check")"
+wait_for '^ export-[0-9]+ +done +cues ' "the cue export is listed as cues"
+finish
