@@ -502,21 +502,6 @@ outdir_file(struct outdir *d, const char *name, struct outfile *f,
 	return make_temp(f, d->path, err);
 }
 
-/* Remember name among the files written. */
-static int
-remember(struct outdir *d, const char *name, struct averr *err)
-{
-	char *copy;
-
-	if (VEC_GROW_FROM(d->written, d->nwritten + 1, d->cap, 64) != 0)
-		return averr_set(err, "out of memory");
-	copy = strdup(name);
-	if (copy == NULL)
-		return averr_set(err, "out of memory");
-	d->written[d->nwritten++] = copy;
-	return 0;
-}
-
 /* Keep f's temporary file to be put in place by outdir_publish. */
 static int
 keep_pending(struct outdir *d, struct outfile *f, struct averr *err)
@@ -728,15 +713,15 @@ settle_pending(struct outdir *d)
 
 	for (size_t k = 0; k < d->npending; k++) {
 		struct outdir_pending *p = &d->pending[k];
-		struct averr ignored;
 
 		if (p->tmp[0] != '\0') {
 			d->pending[keep++] = *p;
 			continue;
 		}
-		remember(d, p->name, &ignored);	/* else it stays */
+		/* the room was made before anything was renamed: the name
+		 * moves to the files written, with no allocation to fail */
+		d->written[d->nwritten++] = p->name;
 		free(p->tmp);
-		free(p->name);
 	}
 	d->npending = keep;
 }
@@ -754,6 +739,11 @@ outdir_publish(struct outdir *d, int replace, struct averr *err)
 		    err) != 0)
 			return -1;
 	}
+	/* Room for every name among the files written, before any file is
+	 * put in place: settle_pending then cannot fail. */
+	if (VEC_GROW_FROM(d->written, d->nwritten + d->npending, d->cap,
+	    64) != 0)
+		return averr_set(err, "out of memory");
 	if (replace) {
 		w.ours = malloc((d->npending + d->nwritten + 1) *
 		    sizeof *w.ours);
