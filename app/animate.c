@@ -81,6 +81,7 @@ sound_set(const struct animate_opts *o, struct animate_job *j, int phonetic,
 
 	import_opts_default(&io);
 	io.name = o->set_name ? o->set_name : "animate";
+	io.cmd = "animate";
 	io.nfiles = o->nfiles;
 	io.files = (char **)o->files;
 	if (phonetic) {
@@ -90,6 +91,8 @@ sound_set(const struct animate_opts *o, struct animate_job *j, int phonetic,
 		io.ps_model = o->ps_model;
 		io.progress = o->progress;
 		io.progress_ctx = o->progress_ctx;
+		io.lang = o->lang;
+		io.align = o->align;
 	}
 	if (phonetic && o->progress != NULL)
 		o->progress(o->progress_ctx, 0, 1, "phones");
@@ -147,6 +150,27 @@ joined_sound(const struct animate_opts *o, double fps,
 	if (rc != 0)
 		audio_signal_free(out);
 	return rc;
+}
+
+/* The length in seconds of the files one after the other, as the
+ * track frames them: each but the last to its whole frames at fps, the
+ * last to its own end, where its cues end. */
+static int
+cue_duration(const struct animate_opts *o, double fps, double *seconds,
+    struct averr *err)
+{
+	*seconds = 0;
+	for (int k = 0; k < o->nfiles; k++) {
+		struct audio_signal one;
+
+		if (audio_load(o->files[k], &one, err) != 0)
+			return -1;
+		*seconds += k + 1 < o->nfiles ?
+		    (double)audio_frame_count(one.n, one.rate, fps) / fps :
+		    (double)one.n / one.rate;
+		audio_signal_free(&one);
+	}
+	return 0;
 }
 
 /* Refuse, before anything is made, a set that could not be kept: a name
@@ -366,6 +390,10 @@ make_output(const struct animate_opts *o, struct animate_job *j,
 	r.track = &j->track;
 	r.format = o->format;
 	r.cues = o->cues;
+	r.cue_timing = o->cue_timing;
+	if (o->cues && cue_duration(o, j->fs.fps, &r.cue_timing.duration,
+	    err) != 0)
+		return -1;
 	r.dir = o->dir;
 	r.replace = o->replace;
 	r.sheet = o->sheet;

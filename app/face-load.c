@@ -16,7 +16,7 @@ drawn_mouth(struct face *f, struct averr *err)
 {
 	if (mouth_draw(&f->image, err) != 0 || mouth_mesh(&f->mesh, err) != 0)
 		return -1;
-	f->name = strdup("demo-mouth (drawn)");
+	f->name = strdup("demo-mouth");
 	f->rig = strdup("ece417");
 	if (f->name == NULL || f->rig == NULL)
 		return averr_set(err, "out of memory");

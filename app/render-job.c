@@ -101,6 +101,9 @@ export_request(const struct render_request *q, struct render_from *f,
 	r->track = &f->track;
 	r->format = q->format;
 	r->cues = q->cues;
+	r->cue_timing = q->cue_timing;
+	if (f->sound.n > 0 && f->sound.rate > 0)
+		r->cue_timing.duration = (double)f->sound.n / f->sound.rate;
 	r->dir = q->dir;
 	r->replace = q->replace;
 	r->sheet = q->sheet;

@@ -20,7 +20,10 @@ struct render_request {
 	const char *face;	/* the face in the store */
 	const char *dir;	/* the output folder */
 	enum render_format format;
-	int cues;		/* mouth cues instead of frames */
+	enum cue_format cues;	/* mouth cues instead of frames (CUE_NONE:
+				 * frames) */
+	struct cue_timing cue_timing;	/* their holds; duration set from
+					 * the sound */
 	double scale;		/* the rig's scale; 0: the face's */
 	struct look_args look;
 	double fps;		/* frames a second */

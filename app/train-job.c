@@ -135,6 +135,15 @@ app_train(const char *db_path, struct train_request *q,
 	}
 	snprintf(made->name, sizeof made->name, "%s", lv.rec.name);
 	made->stopped = made->res.stop == TRAIN_STOP_CANCEL;
+	/* the same words as show's "usable" line */
+	if (trc == 0 && made->stopped) {
+		struct averr uerr;
+
+		if (run_usable_named(st, made->name, made->stop_why,
+		    sizeof made->stop_why, &uerr) < 0)
+			snprintf(made->stop_why, sizeof made->stop_why,
+			    "was stopped");
+	}
 	rc = trc;
 out:
 	run_record_free(&lv.rec);

@@ -6,6 +6,7 @@
 #include "error.h"
 #include "model.h"
 #include "progress.h"
+#include "run.h"
 #include "train.h"
 #include "train-opts.h"
 
@@ -29,6 +30,7 @@ struct train_made {
 	struct train_result res;
 	struct model model;	/* free with model_free */
 	int stopped;		/* by progress: the run is stopped */
+	char stop_why[RUN_WHY_MAX];	/* then what show says of it */
 };
 
 /*

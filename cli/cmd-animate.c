@@ -8,6 +8,8 @@
 
 #include "animate.h"
 #include "cmd.h"
+#include "cue-opts.h"
+#include "import.h"
 #include "json.h"
 #include "look-opts.h"
 #include "mp4.h"
@@ -18,11 +20,9 @@ static int cmd_animate_run(struct cmd_ctx *, void *, int, char **);
 /* What animate is asked: the app's request, and the format's word. */
 struct animate_cmd {
 	struct animate_opts o;
-	int format;		/* index in formats */
+	struct cue_format_choice format;
 	int json;
 };
-
-static const char *const formats[] = { "mp4", "png", "y4m", "cues", NULL };
 
 static const struct optdef animate_options[] = {
 	OPT_STRING('o', "output", "DIR", struct animate_cmd, o.dir, "the "
@@ -37,9 +37,17 @@ static const struct optdef animate_options[] = {
 	    "phonetic: the words said (one sound file), aligned to the sound"),
 	OPT_STRING(0, "text-file", "F", struct animate_cmd, o.text_file,
 	    "the same from a file (several sound files: a line each)"),
-	OPT_WORDS(0, "format", "F", struct animate_cmd, format, formats, "mp4 "
-	    "(video.mp4 with the sound, the default), png, y4m or cues "
-	    "(cues.tsv, cues.json, track.json)"),
+	OPT_STRING(0, "lang", "CODE", struct animate_cmd, o.lang, "with "
+	    "--text: the language (an eSpeak NG voice: de, fi, ...), aligned "
+	    "by eSpeak NG and DTW"),
+	OPT_STRING(0, "align", "HOW", struct animate_cmd, o.align, "with "
+	    "--text: pocketsphinx (English's default) or dtw"),
+	OPT_CALLBACK(0, "format", "F", struct animate_cmd, format,
+	    cue_format_option, 0, "mp4 (video.mp4 with the sound, the "
+	    "default), png, y4m, or mouth cues: cues (Rhubarb's cues.tsv, "
+	    "cues.json, and track.json), moho (cues.dat), visemes "
+	    "(visemes.csv, visemes.json), live2d (mouth.motion3.json) or "
+	    "blender (shapekeys.json)"),
 	OPT_NAME(0, "name", "SET", struct animate_cmd, o.set_name, "keep the "
 	    "set made from the sound under this name"),
 	OPT_FLAG(0, "replace", struct animate_cmd, o.replace, "remove the "
@@ -50,6 +58,8 @@ static const struct optdef animate_options[] = {
 	OPT_NUMBER(0, "scale", "S", struct animate_cmd, o.scale, 0, 100,
 	    "multiply the track by S (fScale; default the face's own scale)"),
 	LOOK_OPTIONS(struct animate_cmd, o.look),
+	CUE_OPTIONS(struct animate_cmd, o.cue_timing),
+	CUE_FPS_OPTION(struct animate_cmd, o.cue_timing),
 	OPT_STRING(0, "ps-model", "DIR", struct animate_cmd, o.ps_model, "the "
 	    "PocketSphinx en-us model (default the Debian package's)"),
 	OPT_FLAG(0, "json", struct animate_cmd, json, "print what was made as "
@@ -63,6 +73,7 @@ animate_init(void *request)
 	struct animate_cmd *c = request;
 
 	look_args_init(&c->o.look);
+	c->format.format = RENDER_MP4;
 }
 
 const struct cmd_entry cmd_animate_entry = {
@@ -81,14 +92,13 @@ const struct cmd_entry cmd_animate_entry = {
 static int
 check_request(struct animate_cmd *c, int nargs, char **args)
 {
-	static const enum render_format as[] = { RENDER_MP4, RENDER_PNG,
-	    RENDER_Y4M, RENDER_MP4 };
 	struct animate_opts *o = &c->o;
 	struct averr err;
 	const char *why = NULL;
 
-	o->format = as[c->format];
-	o->cues = strcmp(formats[c->format], "cues") == 0;
+	o->format = c->format.cues != CUE_NONE ? RENDER_MP4 :
+	    c->format.format;
+	o->cues = c->format.cues;
 	o->nfiles = nargs;
 	o->files = (const char *const *)args;
 	if (look_args_check(&o->look, &err) != 0)
@@ -99,6 +109,11 @@ check_request(struct animate_cmd *c, int nargs, char **args)
 		why = "-o DIR is required";
 	else if (o->text != NULL && o->text_file != NULL)
 		why = "--text or --text-file, not both";
+	else if ((o->lang || o->align) && !o->text && !o->text_file)
+		why = "--lang and --align align the words said: give --text "
+		    "or --text-file";
+	else if (import_check_align(o->lang, o->align, &err) != 0)
+		why = err.msg;
 	else if (o->text != NULL && o->nfiles > 1)
 		why = "--text is for one sound file; give several a "
 		    "--text-file with a line each";

@@ -1,4 +1,4 @@
-/* cmd-import.c: avanim import mat|csv|wav|face: bring data into the store. */
+/* cmd-import.c: avanim import mat|csv|wav|cues|face: bring data into the store. */
 #include "config.h"
 
 #include <stdio.h>
@@ -102,7 +102,7 @@ static const struct optdef import_options[] = {
 	    "mat, the prefix of NAME/train, NAME/validate, NAME/test)",
 	    .flags = OPTDEF_REQUIRED),
 	OPT_STRING(0, "audio", "FILE", struct import_opts, audio, "csv: audio "
-	    "features, one row per frame"),
+	    "features, one row per frame; cues: the sound the cues are for"),
 	OPT_STRING(0, "visual", "FILE", struct import_opts, visual, "csv, wav: "
 	    "visual features (w,h1,h2), one row per frame"),
 	OPT_CALLBACK(0, "silence", "T1,T2", struct import_opts, silence,
@@ -137,8 +137,14 @@ static const struct optdef import_options[] = {
 	OPT_STRING(0, "ps-model", "DIR", struct import_opts, ps_model, "the "
 	    "PocketSphinx en-us model (default the Debian package's)",
 	    WAV_OPT),
+	OPT_STRING(0, "lang", "CODE", struct import_opts, lang, "wav, with "
+	    "--text: the language (an eSpeak NG voice: de, fi, ...), aligned "
+	    "by eSpeak NG and DTW", WAV_OPT),
+	OPT_STRING(0, "align", "HOW", struct import_opts, align, "wav, with "
+	    "--text: pocketsphinx (English's default) or dtw", WAV_OPT),
 	OPT_NUMBER(0, "fps", "RATE", struct import_opts, fps, 0, 1000,
-	    "frames a second (default 30)"),
+	    "frames a second (default 30; cues: also the rate a .dat counts "
+	    "in)"),
 	OPT_STRING(0, "image", "FILE", struct import_opts, image, "face: the "
 	    "neutral image, PNG or JPEG"),
 	OPT_STRING(0, "mesh", "FILE", struct import_opts, mesh, "face: the "
@@ -168,9 +174,10 @@ import_init(void *request)
 
 const struct cmd_entry cmd_import_entry = {
 	.name = "import",
-	.operands = "mat FILE | csv | wav FILE... | face",
-	.summary = "Import feature sets from a MAT-file, CSV files or speech "
-	    "recordings, or a face from an image and a mesh.",
+	.operands = "mat FILE | csv | wav FILE... | cues FILE | face",
+	.summary = "Import feature sets from a MAT-file, CSV files, speech "
+	    "recordings or another tool's mouth cues, or a face from an image "
+	    "and a mesh.",
 	.options = import_options,
 	.request_size = sizeof(struct import_opts),
 	.request_init = import_init,
@@ -198,9 +205,15 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 	if (o->track != NULL && o->visual != NULL)
 		return cmd_usage(&cmd_import_entry, "--visual and --track "
 		    "phonetic both give the visual track: choose one");
-	if (o->track == NULL && (o->text || o->text_file || o->ps_model))
-		return cmd_usage(&cmd_import_entry, "--text, --text-file and "
-		    "--ps-model go with --track phonetic");
+	if (o->track == NULL && (o->text || o->text_file || o->ps_model ||
+	    o->lang || o->align))
+		return cmd_usage(&cmd_import_entry, "--text, --text-file, "
+		    "--ps-model, --lang and --align go with --track phonetic");
+	if (import_check_align(o->lang, o->align, &err) != 0)
+		return cmd_usage(&cmd_import_entry, err.msg);
+	if ((o->lang || o->align) && !o->text && !o->text_file)
+		return cmd_usage(&cmd_import_entry, "--lang and --align align "
+		    "the words said: give --text or --text-file");
 	if (o->text != NULL && o->text_file != NULL)
 		return cmd_usage(&cmd_import_entry, "--text or --text-file, "
 		    "not both");
@@ -216,6 +229,29 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 	    fs.nsegs, fs.silence[0], fs.silence[1],
 	    featureset_speech_frames(&fs), featureset_quiet_frames(&fs),
 	    fs.fe.floor_dbfs);
+	featureset_free(&fs);
+	return CMD_OK;
+}
+
+/* avanim import cues: another tool's mouth cues as a visual track. */
+static int
+import_cues(struct cmd_ctx *ctx, const struct import_opts *o)
+{
+	struct featureset fs;
+	struct averr err;
+
+	if (o->nfiles != 1)
+		return cmd_usage(&cmd_import_entry, "import cues takes one cue "
+		    "file");
+	if (o->visual || o->image || o->mesh || o->rig || o->fit || o->lips ||
+	    o->has_silence)
+		return cmd_usage(&cmd_import_entry, "import cues takes --name, "
+		    "--audio, --fps and --replace");
+	if (app_import_cues(ctx->db_path, o, &fs, &err) != 0)
+		return cmd_error(&cmd_import_entry, &err);
+	printf("%-24s %6zu frames  visual %zu x %zu  %s  %g fps\n", fs.name,
+	    fs.visual.rows, fs.visual.rows, fs.visual.cols, o->audio != NULL ?
+	    "with its sound" : "no sound", fs.fps);
 	featureset_free(&fs);
 	return CMD_OK;
 }
@@ -357,6 +393,7 @@ static const struct {
 	{ "mat", import_mat },
 	{ "csv", import_csv },
 	{ "wav", import_wav },
+	{ "cues", import_cues },
 	{ "face", import_face },
 };
 
@@ -368,7 +405,7 @@ cmd_import_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 
 	if (nargs < 1)
 		return cmd_usage(&cmd_import_entry, "what to import? mat, csv, "
-		    "wav or face");
+		    "wav, cues or face");
 	for (size_t k = 0; k < sizeof import_kinds / sizeof import_kinds[0];
 	    k++) {
 		if (strcmp(args[0], import_kinds[k].kind) != 0)
@@ -383,10 +420,10 @@ cmd_import_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 		if (o->wav_opts && import_kinds[k].run != import_wav)
 			return cmd_usage(&cmd_import_entry, "--labels, --coeffs, "
 			    "--context, --window, --cmn, --floor, --track, "
-			    "--text, --text-file and --ps-model are for import "
-			    "wav");
+			    "--text, --text-file, --lang, --align and "
+			    "--ps-model are for import wav");
 		return import_kinds[k].run(ctx, o);
 	}
 	return cmd_usage(&cmd_import_entry, "unknown kind of import (mat, csv, "
-	    "wav or face)");
+	    "wav, cues or face)");
 }

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cmd.h"
+#include "cue-opts.h"
 #include "json.h"
 #include "look-opts.h"
 #include "mp4.h"
@@ -18,10 +19,8 @@ static int cmd_render_run(struct cmd_ctx *, void *, int, char **);
 /* What render is asked: the app's request, and the format's word. */
 struct render_cmd {
 	struct render_request q;
-	int format;		/* index in formats */
+	struct cue_format_choice format;
 };
-
-static const char *const formats[] = { "png", "y4m", "mp4", "cues", NULL };
 
 static const struct optdef render_options[] = {
 	OPT_STRING(0, "track", "FILE", struct render_cmd, q.track, "the "
@@ -32,13 +31,15 @@ static const struct optdef render_options[] = {
 	    "animate", .flags = OPTDEF_REQUIRED),
 	OPT_STRING('o', "output", "DIR", struct render_cmd, q.dir, "the "
 	    "folder to write (made when missing)", .flags = OPTDEF_REQUIRED),
-	OPT_WORDS(0, "format", "F", struct render_cmd, format, formats, "png "
-	    "(frame_0000.png, ...), y4m (video.y4m), mp4 (video.mp4, needs "
-	    "ffmpeg) or cues (cues.tsv, cues.json, track.json: mouth shapes "
-	    "A-G and X); default png"),
+	OPT_CALLBACK(0, "format", "F", struct render_cmd, format,
+	    cue_format_option, 0, "png (frame_0000.png, ...), y4m "
+	    "(video.y4m), mp4 (video.mp4, needs ffmpeg), or mouth cues as "
+	    "animate writes them: cues, moho, visemes, live2d or blender; "
+	    "default png"),
 	OPT_NUMBER(0, "scale", "S", struct render_cmd, q.scale, 0, 100,
 	    "multiply the track by S (fScale; default the face's own scale)"),
 	LOOK_OPTIONS(struct render_cmd, q.look),
+	CUE_OPTIONS(struct render_cmd, q.cue_timing),
 	OPT_NUMBER_SEEN(0, "fps", "RATE", struct render_cmd, q.fps, q.has_fps,
 	    0, 1000, "frames a second (default 30, or the set's)"),
 	OPT_STRING(0, "audio", "FILE", struct render_cmd, q.audio, "mp4: the "
@@ -66,6 +67,7 @@ render_init(void *request)
 	struct render_cmd *c = request;
 
 	c->q.fps = 30;
+	c->format.format = RENDER_PNG;
 	look_args_init(&c->q.look);
 }
 
@@ -86,13 +88,11 @@ static int
 check_request(struct render_cmd *c, int nargs, char **args)
 {
 	const struct cmd_entry *cmd = &cmd_render_entry;
-	static const enum render_format as[] = { RENDER_PNG, RENDER_Y4M,
-	    RENDER_MP4, RENDER_PNG };
 	struct render_request *a = &c->q;
 	struct averr err;
 
-	a->format = as[c->format];
-	a->cues = strcmp(formats[c->format], "cues") == 0;
+	a->format = c->format.cues != CUE_NONE ? RENDER_PNG : c->format.format;
+	a->cues = c->format.cues;
 	if (nargs > 1) {
 		cmd_usage(cmd, "one RUN at most");
 		return -1;

@@ -160,7 +160,7 @@ cmd_train_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 	if (rc == 0) {
 		if (made.stopped)
 			fprintf(stderr, "avanim: train: stopped by a signal; "
-			    "run %s keeps the best weights so far\n", made.name);
+			    "run %s %s\n", made.name, made.stop_why);
 	}
 	model_free(&made.model);
 	if (rc != 0)

@@ -718,8 +718,8 @@ settle_pending(struct outdir *d)
 			d->pending[keep++] = *p;
 			continue;
 		}
-		/* the room was made before the first rename: nothing here
-		 * can fail once the files are in place */
+		/* the room was made before anything was renamed: the name
+		 * moves to the files written, with no allocation to fail */
 		d->written[d->nwritten++] = p->name;
 		free(p->tmp);
 	}
@@ -739,10 +739,10 @@ outdir_publish(struct outdir *d, int replace, struct averr *err)
 		    err) != 0)
 			return -1;
 	}
-	/* the names of the files put in place are kept (settle_pending)
-	 * in room made now, while a failure still leaves the old files */
-	if (d->npending > 0 && VEC_GROW_FROM(d->written, d->nwritten +
-	    d->npending, d->cap, 64) != 0)
+	/* Room for every name among the files written, before any file is
+	 * put in place: settle_pending then cannot fail. */
+	if (VEC_GROW_FROM(d->written, d->nwritten + d->npending, d->cap,
+	    64) != 0)
 		return averr_set(err, "out of memory");
 	if (replace) {
 		w.ours = malloc((d->npending + d->nwritten + 1) *
