@@ -19,6 +19,8 @@ AM_LDFLAGS = -Wl,--as-needed $(SAN_LDFLAGS)
 # that join them (app/) are libraries that the unit tests link without
 # curses.
 noinst_LIBRARIES = libavcore.a libavstore.a libavapp.a libavtui.a
+# Where avanim-facedetect is installed (src/mouthfind.c).
+libavcore_a_CPPFLAGS = $(AM_CPPFLAGS) -DAVANIM_LIBEXECDIR='"$(libexecdir)"'
 libavcore_a_CFLAGS = $(BASE_CFLAGS) $(MATIO_CFLAGS) $(ZLIB_CFLAGS) $(PNG_CFLAGS) \
 	$(JPEG_CFLAGS) $(NETTLE_CFLAGS) $(LAPACKE_CFLAGS) $(FFTW_CFLAGS) \
 	$(SNDFILE_CFLAGS) $(SOXR_CFLAGS) $(ESPEAK_CFLAGS) $(POCKETSPHINX_CFLAGS) \
@@ -65,11 +67,7 @@ libavcore_a_SOURCES += src/rig.c src/rig.h src/warp.c src/warp.h \
 	src/interior.c src/interior.h src/frame.c src/frame.h \
 	src/meshdraw.c src/meshdraw.h
 # --- finding the mouth in a photo ---
-libavcore_a_SOURCES += src/mouthfind.c src/mouthfind.h src/facedetect.h
-if HAVE_OPENCV
-libavcore_a_SOURCES += src/facedetect.cpp
-libavcore_a_CXXFLAGS = $(OPENCV_CFLAGS)
-endif
+libavcore_a_SOURCES += src/mouthfind.c src/mouthfind.h
 # --- audio and demo core ---
 libavcore_a_SOURCES += src/frontend.c src/frontend.h \
 	src/audio.c src/audio.h src/synth.c src/synth.h \
@@ -144,6 +142,17 @@ avanim_SOURCES += cli/cmd-sweep.c cli/cmd-merge.c
 avanim_SOURCES += cli/cmd-animate.c
 avanim_LDADD = libavtui.a libavapp.a libavstore.a libavcore.a $(CURSES_LIBS) \
 	$(SQLITE_LIBS) $(CORE_LIBS)
+
+# --- the face detector ---
+# OpenCV's cascade detector runs as a program of its own, so that avanim
+# never loads OpenCV (nor the BLAS and threads it brings) but to find a
+# face (import face --fit auto).
+if HAVE_OPENCV
+libexec_PROGRAMS = avanim-facedetect
+avanim_facedetect_SOURCES = src/facedetect.cpp
+avanim_facedetect_CXXFLAGS = $(OPENCV_CFLAGS)
+avanim_facedetect_LDADD = $(OPENCV_LIBS)
+endif
 
 # --- man pages ---
 dist_man_MANS = man/avanim.1 man/avanim.5 man/avanim-init.1 \

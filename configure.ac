@@ -113,7 +113,6 @@ AS_IF([test "x$have_opencv" = xyes], [
   AC_DEFINE([HAVE_OPENCV], [1], [face detection with OpenCV])
   AC_DEFINE_UNQUOTED([FACEDETECT_CASCADE], ["$FACEDETECT_CASCADE"],
     [OpenCV's frontal-face cascade, for --fit auto])
-  OPENCV_LIBS="$OPENCV_LIBS -lstdc++"
 ])
 AM_CONDITIONAL([HAVE_OPENCV], [test "x$have_opencv" = xyes])
 
@@ -186,7 +185,7 @@ AC_PATH_PROG([PYTHON3_SYSTEM], [python3], [], [/usr/bin])
 
 # What the core library (libavcore.a) needs to link, for every program
 # that links it, in this folder and in tests/fuzz.
-CORE_LIBS='$(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) $(OPENCV_LIBS) $(LIBS)'
+CORE_LIBS='$(ZLIB_LIBS) $(PNG_LIBS) $(JPEG_LIBS) $(NETTLE_LIBS) $(LIBS)'
 AC_SUBST([CORE_LIBS])
 
 AC_CONFIG_FILES([Makefile tests/fuzz/Makefile])

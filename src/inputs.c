@@ -375,6 +375,7 @@ delta_row(const struct inputs_maker *mk, const double *win, size_t lo,
     size_t t, double *d)
 {
 	size_t raw = (size_t)mk->in.raw;
+	int ahead = delta_ahead(&mk->in, 1);
 	double norm = 0;
 
 	for (int j = 1; j <= DELTA_N; j++)
@@ -383,8 +384,10 @@ delta_row(const struct inputs_maker *mk, const double *win, size_t lo,
 		double s = 0;
 		size_t col = (size_t)(mk->in.own_first + c);
 
+		/* no further ahead than the run may look, as deltas() */
 		for (int j = 1; j <= DELTA_N; j++)
-			s += j * (win[(clamp(t, j, mk->n) - lo) * raw + col] -
+			s += j * (win[(clamp(t, j < ahead ? j : ahead, mk->n) -
+			    lo) * raw + col] -
 			    win[(clamp(t, -j, mk->n) - lo) * raw + col]);
 		d[c] = s / norm;
 	}
@@ -424,7 +427,7 @@ inputs_maker_rows(struct inputs_maker *mk, size_t t0, size_t t1,
 			    raw * sizeof(double));
 		col = in->raw;
 	} else {
-		for (long off = -in->context; off <= in->context;
+		for (long off = -in->context; off <= last_offset(in);
 		    off += in->step) {
 			for (size_t t = t0; t < t1; t++)
 				memcpy(out + (t - t0) * w + col, win +
@@ -438,6 +441,7 @@ inputs_maker_rows(struct inputs_maker *mk, size_t t0, size_t t1,
 		size_t dlo = t0 > DELTA_N ? t0 - DELTA_N : 0,
 		    dhi = t1 + DELTA_N < n ? t1 + DELTA_N : n;
 		double norm = 0;
+		int ahead = delta_ahead(in, 2);
 
 		for (int j = 1; j <= DELTA_N; j++)
 			norm += 2.0 * j * j;
@@ -452,8 +456,9 @@ inputs_maker_rows(struct inputs_maker *mk, size_t t0, size_t t1,
 				double s = 0;
 
 				for (int j = 1; j <= DELTA_N; j++)
-					s += j * (mk->dwin[(clamp(t, j, n) -
-					    dlo) * own + c] - mk->dwin[(clamp(t,
+					s += j * (mk->dwin[(clamp(t, j < ahead ?
+					    j : ahead, n) - dlo) * own + c] -
+					    mk->dwin[(clamp(t,
 					    -j, n) - dlo) * own + c]);
 				o[own + c] = s / norm;
 			}

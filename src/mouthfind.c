@@ -5,12 +5,17 @@
 
 #include "mouthfind.h"
 
+#include <errno.h>
 #include <math.h>
+#include <signal.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
-#include "facedetect.h"
+#include "child.h"
 
 /* The pseudo-hue of the searched region, blurred, with its median and
  * robust spread (mostly the skin's). */
@@ -680,16 +685,108 @@ done:
 }
 
 #ifdef HAVE_OPENCV
-/* The face's box by the cascade detector, on the image's luma. */
+/* Where avanim-facedetect is: beside the running avanim (a build tree,
+ * or both in one folder), else where it is installed. */
+static int
+detector_path(char *out, size_t size)
+{
+	char self[4096];
+	ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+
+	if (n > 0) {
+		char *slash;
+
+		self[n] = '\0';
+		slash = strrchr(self, '/');
+		if (slash != NULL) {
+			*slash = '\0';
+			if ((size_t)snprintf(out, size, "%s/avanim-facedetect",
+			    self) < size && access(out, X_OK) == 0)
+				return 0;
+		}
+	}
+	if ((size_t)snprintf(out, size, "%s/avanim-facedetect",
+	    AVANIM_LIBEXECDIR) >= size)
+		return -1;
+	return access(out, X_OK) == 0 ? 0 : -1;
+}
+
+/* Write n bytes of p to fd, through short writes; -1 on failure. */
+static int
+write_all(int fd, const unsigned char *p, size_t n)
+{
+	while (n > 0) {
+		ssize_t w = write(fd, p, n);
+
+		if (w < 0 && errno == EINTR)
+			continue;
+		if (w <= 0)
+			return -1;
+		p += w;
+		n -= (size_t)w;
+	}
+	return 0;
+}
+
+/* Read what fd gives into buf (size bytes, NUL-terminated), up to its
+ * end; the bytes read. */
+static size_t
+read_all(int fd, char *buf, size_t size)
+{
+	size_t got = 0;
+
+	while (got + 1 < size) {
+		ssize_t r = read(fd, buf + got, size - 1 - got);
+
+		if (r < 0 && errno == EINTR)
+			continue;
+		if (r <= 0)
+			break;
+		got += (size_t)r;
+	}
+	buf[got] = '\0';
+	return got;
+}
+
+/*
+ * Parse the detector's answer, checked rather than trusted: "none", or
+ * "face X Y W H" with the box inside the width x height image. 1 for a
+ * face, 0 for none, -1 for anything else.
+ */
+static int
+parse_answer(const char *line, int width, int height, int box[4])
+{
+	char tail;
+
+	if (strcmp(line, "none\n") == 0)
+		return 0;
+	if (sscanf(line, "face %d %d %d %d%c", &box[0], &box[1], &box[2],
+	    &box[3], &tail) != 5 || tail != '\n' || line[strlen(line) - 1] !=
+	    '\n' || strchr(line, '\n') != line + strlen(line) - 1)
+		return -1;
+	if (box[0] < 0 || box[1] < 0 || box[2] < 1 || box[3] < 1 ||
+	    box[0] + box[2] > width || box[1] + box[3] > height)
+		return -1;
+	return 1;
+}
+
+/* The face's box by the cascade detector (avanim-facedetect, a child
+ * in avanim's control), on the image's luma. */
 static int
 find_face(const struct image *img, const char *name, int box[4],
     struct averr *err)
 {
 	size_t n = (size_t)img->width * img->height;
-	unsigned char *gray = malloc(n);
-	char msg[AVERR_MAX];
-	int found;
+	unsigned char *gray;
+	char path[4096 + 32], w[16], h[16], answer[256], why[512];
+	char *argv[5];
+	int in[2], out[2], errp[2], status = 0, found, sent;
+	pid_t pid;
 
+	if (detector_path(path, sizeof path) != 0)
+		return averr_set(err, "%s: the face detector avanim-facedetect "
+		    "is not installed (it is built with libopencv-dev)", name);
+	gray = malloc(n);
 	if (gray == NULL)
 		return averr_set(err, "out of memory");
 	for (size_t i = 0; i < n; i++) {
@@ -699,11 +796,60 @@ find_face(const struct image *img, const char *name, int box[4],
 		    (unsigned char)lround(0.299 * p[0] + 0.587 * p[1] +
 		    0.114 * p[2]);
 	}
-	found = facedetect_gray(gray, img->width, img->height,
-	    FACEDETECT_CASCADE, box, msg, sizeof msg);
+	snprintf(w, sizeof w, "%d", img->width);
+	snprintf(h, sizeof h, "%d", img->height);
+	argv[0] = path;
+	argv[1] = (char *)FACEDETECT_CASCADE;
+	argv[2] = w;
+	argv[3] = h;
+	argv[4] = NULL;
+	if (pipe(in) != 0 || pipe(out) != 0 || pipe(errp) != 0) {
+		free(gray);
+		return averr_set(err, "cannot start the face detector: %s",
+		    strerror(errno));
+	}
+	if (child_spawn(&pid, path, argv, in[0], out[1], errp[1], NULL,
+	    SIGKILL, NULL, err) != 0) {
+		close(in[0]);
+		close(in[1]);
+		close(out[0]);
+		close(out[1]);
+		close(errp[0]);
+		close(errp[1]);
+		free(gray);
+		return -1;
+	}
+	close(in[0]);
+	close(out[1]);
+	close(errp[1]);
+	/* The picture is read whole before anything is written back, so
+	 * writing it all first cannot block on a full answer pipe; a
+	 * detector that died early is an error, not a SIGPIPE. */
+	{
+		struct sigaction ign, old;
+
+		memset(&ign, 0, sizeof ign);
+		ign.sa_handler = SIG_IGN;
+		sigaction(SIGPIPE, &ign, &old);
+		sent = write_all(in[1], gray, n);
+		close(in[1]);
+		sigaction(SIGPIPE, &old, NULL);
+	}
 	free(gray);
+	read_all(out[0], answer, sizeof answer);
+	read_all(errp[0], why, sizeof why);
+	close(out[0]);
+	close(errp[0]);
+	while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+		;
+	why[strcspn(why, "\n")] = '\0';
+	if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || sent != 0)
+		return averr_set(err, "%s: the face detector failed: %s", name,
+		    why[0] != '\0' ? why : "it ended without an answer");
+	found = parse_answer(answer, img->width, img->height, box);
 	if (found < 0)
-		return averr_set(err, "%s: %s", name, msg);
+		return averr_set(err, "%s: the face detector's answer is not "
+		    "understood", name);
 	if (found == 0)
 		return averr_set(err, "%s: no face found (give the mouth "
 		    "corners: --fit X1,Y1,X2,Y2)", name);

@@ -117,6 +117,21 @@ else
 fi
 expect_out '--inner [0-9]+,[0-9]+ with the right pixels' "it says how to correct the inner lips"
 
+# The detector is a program of its own (avanim never loads OpenCV): its
+# answer is checked, not trusted. A copy of avanim beside a detector that
+# answers a box outside the picture, and one that fails.
+mkdir -p "$TMP/bin"
+cp "$AVANIM" "$TMP/bin/avanim"
+printf '#!/bin/sh\ncat >/dev/null\necho "face 10 10 99999 5"\n' >"$TMP/bin/avanim-facedetect"
+chmod +x "$TMP/bin/avanim-facedetect"
+AVANIM="$TMP/bin/avanim" expect_refused "p512\\.png: the face detector's answer is not understood" \
+	"a detector's box outside the picture" import face --image "$TMP/p512.png" --fit auto --name liar
+printf '#!/bin/sh\ncat >/dev/null\necho "cascade broken" >&2\nexit 1\n' >"$TMP/bin/avanim-facedetect"
+AVANIM="$TMP/bin/avanim" expect_refused "p512\\.png: the face detector failed: cascade broken" \
+	"a detector that fails" import face --image "$TMP/p512.png" --fit auto --name broken
+ldd "$AVANIM" 2>/dev/null | grep -q opencv && fail "avanim itself links OpenCV" ||
+	pass "avanim itself does not link OpenCV"
+
 # No face: one line, exit 1, nothing imported.
 "$PY" "$PORTRAIT" "$TMP/none.png" 512 512 none || fail "draw the empty picture"
 expect_refused "none\.png: no face found" "no face" import face --image "$TMP/none.png" --fit auto --name none

@@ -195,11 +195,13 @@ expect_err_line "--cmn causal" "an offline run: one line saying how"
 
 # A take killed mid-way keeps its frames; SIGINT ends live with a line.
 sox "$TMP/tr.wav" "$TMP/long.wav" repeat 3
+# The file is there before live starts, so the wait below reads it.
+: >"$TMP/take.json"
 "$AVANIM" -d "$DB" live --model r67 --input "$TMP/long.wav" --pace \
-	--record take --out json >"$TMP/take.json" 2>"$TMP/err" &
+	--record take --out json >>"$TMP/take.json" 2>"$TMP/err" &
 pid=$!
 n=0
-while [ $n -lt 400 ] && [ "$(wc -l <"$TMP/take.json")" -lt 60 ]; do
+while [ $n -lt 1200 ] && [ "$(wc -l <"$TMP/take.json")" -lt 60 ]; do
 	sleep 0.05
 	n=$((n + 1))
 done

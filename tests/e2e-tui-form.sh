@@ -88,7 +88,7 @@ keys n
 wait_for 'New run' "the form for a long run"
 # rprop (train's recipe, lm, rprop), 9999999 epochs, patience 9999999
 keys Down Down Down Right Right Down Down Down BSpace BSpace BSpace 9 9 9 9 9 9 9 \
-	End Up Up BSpace BSpace BSpace 9 9 9 9 9 9 9 Home
+	End Up Up Up BSpace BSpace BSpace 9 9 9 9 9 9 9 Home
 settle
 screen >"$TMP/long"
 grep -qE '^    algo +< rprop ' "$TMP/long" && grep -qE '^    epochs +9999999 ' "$TMP/long" &&
