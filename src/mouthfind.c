@@ -6,6 +6,7 @@
 #include "mouthfind.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <signal.h>
 #include <stdint.h>
@@ -808,6 +809,14 @@ find_face(const struct image *img, const char *name, int box[4],
 		return averr_set(err, "cannot start the face detector: %s",
 		    strerror(errno));
 	}
+	/* None of the pipes' ends leaks into the child but those it is
+	 * given: a write end it held would keep its input from ending. */
+	fcntl(in[0], F_SETFD, FD_CLOEXEC);
+	fcntl(in[1], F_SETFD, FD_CLOEXEC);
+	fcntl(out[0], F_SETFD, FD_CLOEXEC);
+	fcntl(out[1], F_SETFD, FD_CLOEXEC);
+	fcntl(errp[0], F_SETFD, FD_CLOEXEC);
+	fcntl(errp[1], F_SETFD, FD_CLOEXEC);
 	if (child_spawn(&pid, path, argv, in[0], out[1], errp[1], NULL,
 	    SIGKILL, NULL, err) != 0) {
 		close(in[0]);
