@@ -92,8 +92,17 @@ stop_run() {
 	if [ "$_ms" -le 2000 ]; then pass "$_what: stopped in ${_ms} ms"
 	else fail "$_what: took ${_ms} ms to stop"; fi
 	expect_rc "$_want" "$_what: exit status"
-	[ "$_want" -ne 1 ] ||
-		expect_err_line "stopped by a signal" "$_what: says it was stopped"
+	# The hour is made at 2 kHz: animate warns of the low rate first,
+	# then says, in one line, that it was stopped.
+	if [ "$_want" -eq 1 ]; then
+		grep -v 'warning: .* Hz, under the 8000 Hz' "$TMP/err" >"$TMP/err.stop"
+		if [ "$(wc -l <"$TMP/err.stop")" -eq 1 ] &&
+		    grep -q 'stopped by a signal' "$TMP/err.stop"; then
+			pass "$_what: says it was stopped"
+		else
+			fail "$_what: says it was stopped: stderr was: $(head -c 400 "$TMP/err")"
+		fi
+	fi
 	if gone "$TMP/"; then pass "$_what: no recogniser left"
 	else fail "$_what: left $(pgrep -af -- "$TMP/")"; fi
 	store_dump "$TMP/after"
