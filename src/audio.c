@@ -516,6 +516,12 @@ audio_cepstra(const struct audio_signal *s, const struct audio_opts *o,
 	    s->rate, o->fps), &own, out, NULL, err);
 }
 
+/* Input samples handed to the resampler at a time: soxr's buffers then
+ * stay the size of a block, where one call on a whole recording grows
+ * them by reallocation to the recording's length (quadratic under a
+ * memory checker, an hour taking many minutes). */
+#define RESAMPLE_BLOCK 65536
+
 int
 audio_resample(const struct audio_signal *s, double rate,
     struct audio_signal *out, struct averr *err)
@@ -523,8 +529,10 @@ audio_resample(const struct audio_signal *s, double rate,
 	soxr_io_spec_t io;
 	soxr_quality_spec_t q;
 	soxr_runtime_spec_t rt;
-	size_t want = (size_t)llround((double)s->n * rate / s->rate), done = 0;
-	soxr_error_t e;
+	soxr_t rs;
+	size_t want = (size_t)llround((double)s->n * rate / s->rate);
+	size_t used = 0, made = 0;
+	soxr_error_t e = NULL;
 
 	memset(out, 0, sizeof *out);
 	if (want == 0)
@@ -547,8 +555,23 @@ audio_resample(const struct audio_signal *s, double rate,
 	q = soxr_quality_spec(SOXR_VHQ, 0);
 	/* One thread, so that the result never depends on the machine. */
 	rt = soxr_runtime_spec(1);
-	e = soxr_oneshot(s->rate, rate, 1, s->x, s->n, NULL, out->x, want,
-	    &done, &io, &q, &rt);
+	rs = soxr_create(s->rate, rate, 1, &e, &io, &q, &rt);
+	/* Blocks in, then no input (the flush) until the last sample is out
+	 * or the resampler has no more; the rest stays zero, as the
+	 * one-shot call left it. */
+	while (e == NULL && made < want) {
+		size_t n = s->n - used < RESAMPLE_BLOCK ? s->n - used :
+		    RESAMPLE_BLOCK, in_done = 0, out_done = 0;
+
+		e = soxr_process(rs, used < s->n ? s->x + used : NULL, n,
+		    &in_done, out->x + made, want - made, &out_done);
+		used += in_done;
+		made += out_done;
+		if (used >= s->n && out_done == 0)
+			break;
+	}
+	if (rs != NULL)
+		soxr_delete(rs);
 	if (e != NULL) {
 		audio_signal_free(out);
 		return averr_set(err, "cannot resample %g Hz to %g Hz: %s",
