@@ -84,13 +84,15 @@ sound_set(const struct animate_opts *o, struct animate_job *j, int phonetic,
 	io.cmd = "animate";
 	io.nfiles = o->nfiles;
 	io.files = (char **)o->files;
+	/* a stop is heard while the features are made, as while the
+	 * recogniser listens and while frames are drawn */
+	io.progress = o->progress;
+	io.progress_ctx = o->progress_ctx;
 	if (phonetic) {
 		io.track = ANIMATE_PHONETIC;
 		io.text = o->text;
 		io.text_file = o->text_file;
 		io.ps_model = o->ps_model;
-		io.progress = o->progress;
-		io.progress_ctx = o->progress_ctx;
 		io.lang = o->lang;
 		io.align = o->align;
 	}

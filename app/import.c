@@ -282,6 +282,7 @@ import_wav_set(const struct import_opts *o, struct featureset *fs,
 {
 	struct audio_signal *sig = NULL;
 	struct audio_opts ao;
+	struct audio_stop stop;
 	struct set_sound *snd = NULL;
 	size_t *counts = NULL;
 	char (*sha)[65] = NULL;
@@ -323,8 +324,10 @@ import_wav_set(const struct import_opts *o, struct featureset *fs,
 			goto out;
 		}
 	}
-	if (audio_features_concat(sig, (size_t)o->nfiles, &ao, &fs->audio,
-	    counts, &fs->energy, err) != 0)
+	stop.fn = o->progress;
+	stop.ctx = o->progress_ctx;
+	if (audio_features_until(sig, (size_t)o->nfiles, &ao, &stop,
+	    &fs->audio, counts, &fs->energy, err) != 0)
 		goto out;
 	if (o->track != NULL && phonetic_visual(o, sig, counts, fs, err) != 0)
 		goto out;

@@ -479,11 +479,15 @@ audio_analysis_frame(struct audio_analysis *a, const double *x,
 		cep[c] = a->cep[c] / (double)a->len;
 }
 
-/* frames frames of the cepstra of x (n samples at rate Hz). */
+/* Frames between two questions to a stop callback. */
+#define STOP_EVERY 4096
+
+/* frames frames of the cepstra of x (n samples at rate Hz); stop, when
+ * not NULL, is asked now and then whether to give up. */
 static int
 cepstra_frames(const double *x, size_t n, double rate, size_t frames,
-    const struct audio_opts *o, struct matrix *out, double *energy,
-    struct averr *err)
+    const struct audio_opts *o, const struct audio_stop *stop,
+    struct matrix *out, double *energy, struct averr *err)
 {
 	struct audio_analysis a;
 
@@ -495,9 +499,20 @@ cepstra_frames(const double *x, size_t n, double rate, size_t frames,
 		matrix_free(out);
 		return -1;
 	}
-	for (size_t t = 0; t < frames; t++)
+	for (size_t t = 0; t < frames; t++) {
+		/* an hour is some 100,000 frames and a few seconds' work:
+		 * a stop is asked for every few hundred milliseconds */
+		if (stop != NULL && stop->fn != NULL && t % STOP_EVERY == 0 &&
+		    stop->fn(stop->ctx, (double)t, (double)frames,
+		    "features") != 0) {
+			audio_analysis_free(&a);
+			matrix_free(out);
+			return averr_set(err, "stopped by a signal while its "
+			    "features were made; nothing was stored");
+		}
 		audio_analysis_frame(&a, x, 0, n, t, &MATRIX_AT(out, t, 0),
 		    energy != NULL ? &energy[t] : NULL);
+	}
 	audio_analysis_free(&a);
 	return 0;
 }
@@ -513,7 +528,7 @@ audio_cepstra(const struct audio_signal *s, const struct audio_opts *o,
 	if (audio_opts_check(&own, s->rate, "signal", err) != 0)
 		return -1;
 	return cepstra_frames(s->x, s->n, s->rate, audio_frame_count(s->n,
-	    s->rate, o->fps), &own, out, NULL, err);
+	    s->rate, o->fps), &own, NULL, out, NULL, err);
 }
 
 /* Input samples handed to the resampler at a time: soxr's buffers then
@@ -643,9 +658,10 @@ subtract_running_means(struct matrix *m, const double *energy,
 		audio_cmn_frame(&c, &MATRIX_AT(m, t, 0), energy[t]);
 }
 
-int
-audio_analyse(const struct audio_signal *s, const struct audio_opts *o,
-    struct matrix *ceps, struct matrix *energy, struct averr *err)
+static int
+analyse_until(const struct audio_signal *s, const struct audio_opts *o,
+    const struct audio_stop *stop, struct matrix *ceps,
+    struct matrix *energy, struct averr *err)
 {
 	struct audio_signal at = { 0, 0, NULL };
 	const struct audio_signal *x = s;
@@ -671,7 +687,7 @@ audio_analyse(const struct audio_signal *s, const struct audio_opts *o,
 		audio_signal_free(&at);
 		return -1;
 	}
-	rc = cepstra_frames(x->x, x->n, x->rate, frames, o, ceps,
+	rc = cepstra_frames(x->x, x->n, x->rate, frames, o, stop, ceps,
 	    energy->data, err);
 	audio_signal_free(&at);
 	if (rc == 0 && o->cmn == FRONTEND_CMN_RECORDING)
@@ -681,6 +697,13 @@ audio_analyse(const struct audio_signal *s, const struct audio_opts *o,
 	if (rc != 0 || energy == &own)
 		matrix_free(energy);
 	return rc;
+}
+
+int
+audio_analyse(const struct audio_signal *s, const struct audio_opts *o,
+    struct matrix *ceps, struct matrix *energy, struct averr *err)
+{
+	return analyse_until(s, o, NULL, ceps, energy, err);
 }
 
 int
@@ -725,6 +748,15 @@ audio_features_concat(const struct audio_signal *s, size_t n,
     const struct audio_opts *o, struct matrix *out, size_t *counts,
     struct matrix *energy, struct averr *err)
 {
+	return audio_features_until(s, n, o, NULL, out, counts, energy, err);
+}
+
+int
+audio_features_until(const struct audio_signal *s, size_t n,
+    const struct audio_opts *o, const struct audio_stop *stop,
+    struct matrix *out, size_t *counts, struct matrix *energy,
+    struct averr *err)
+{
 	size_t rows = 0, at = 0, dims = audio_feature_dims(o);
 
 	memset(out, 0, sizeof *out);
@@ -746,7 +778,7 @@ audio_features_concat(const struct audio_signal *s, size_t n,
 	for (size_t k = 0; k < n; k++) {
 		struct matrix c, e, f;
 
-		if (audio_analyse(&s[k], o, &c, &e, err) != 0)
+		if (analyse_until(&s[k], o, stop, &c, &e, err) != 0)
 			goto fail;
 		if (audio_stack_context(&c, o->context, &f, err) != 0) {
 			matrix_free(&c);

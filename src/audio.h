@@ -9,6 +9,7 @@
 #include "error.h"
 #include "frontend.h"
 #include "matrix.h"
+#include "progress.h"
 
 /* The longest signal avanim reads: samples per channel (about 25 minutes
  * at 44.1 kHz; 512 MiB as doubles). Checked before anything is allocated. */
@@ -225,6 +226,21 @@ int audio_features(const struct audio_signal *s, const struct audio_opts *o,
 int audio_features_concat(const struct audio_signal *s, size_t n,
     const struct audio_opts *o, struct matrix *out, size_t *counts,
     struct matrix *energy, struct averr *err);
+
+/* Asked now and then during long analysis (done and total in frames,
+ * stage "features"): a nonzero answer stops it. */
+struct audio_stop {
+	progress_fn fn;
+	void *ctx;
+};
+
+/* audio_features_concat that asks stop (may be NULL) every few thousand
+ * frames and, when it says to, frees what it made and fails with
+ * "stopped by a signal while its features were made". */
+int audio_features_until(const struct audio_signal *s, size_t n,
+    const struct audio_opts *o, const struct audio_stop *stop,
+    struct matrix *out, size_t *counts, struct matrix *energy,
+    struct averr *err);
 
 /*
  * Estimate a silence model from features (at least 2 columns). Column 0

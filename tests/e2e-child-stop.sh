@@ -38,6 +38,20 @@ recogniser_of() {
 	return 1
 }
 
+# reading_done PID: PID's sound is read and its features are being
+# made (it has warned of the hour's low rate, which it does just before),
+# waited for up to 5 minutes; prints PID, or nothing when that never came.
+reading_done() {
+	_end=$(($(date +%s) + 300))
+	while [ "$(date +%s)" -lt "$_end" ]; do
+		grep -q 'under the 8000 Hz' "$TMP/err" 2>/dev/null &&
+			{ echo "$1"; return 0; }
+		kill -0 "$1" 2>/dev/null || return 1
+		sleep 0.05
+	done
+	return 1
+}
+
 # gone MARKER: no process whose command line holds MARKER, waited for up
 # to 10 s.
 gone() {
@@ -71,10 +85,15 @@ ended() {
 stop_run() {
 	_sig=$1 _what=$2 _want=$3
 	shift 3
+	: >"$TMP/err"
 	env --default-signal=INT,TERM "$AVANIM" -d "$DB" "$@" \
 		>"$TMP/out" 2>"$TMP/err" &
 	_pid=$!
-	_child=$(recogniser_of "$_pid")
+	if [ "$_what" = "${_what#*features}" ]; then
+		_child=$(recogniser_of "$_pid")
+	else
+		_child=$(reading_done "$_pid")
+	fi
 	if [ -z "$_child" ]; then
 		fail "$_what: the recogniser never started: $(head -c 300 "$TMP/err")"
 		kill -9 "$_pid" 2>/dev/null
@@ -112,6 +131,10 @@ stop_run() {
 
 # import at 5 fps: fewer frames to make before the recogniser starts
 stop_run TERM "animate, SIGTERM" 1 animate "$HOUR" -o "$TMP/a1" --format cues
+# a stop while the hour's features are made (a few seconds' work before
+# the recogniser starts) is heard as well
+stop_run TERM "animate, SIGTERM while its features are made" 1 \
+	animate "$HOUR" -o "$TMP/a2" --format cues
 stop_run INT "import wav --track phonetic, SIGINT" 130 \
 	import wav "$HOUR" --name hour --track phonetic --fps 5
 stop_run TERM "import wav --track phonetic, SIGTERM" 143 \
