@@ -481,6 +481,20 @@ audio_analysis_frame(struct audio_analysis *a, const double *x,
 
 /* Frames between two questions to a stop callback. */
 #define STOP_EVERY 4096
+#define STOPPED_MSG "stopped by a signal while its features were made; " \
+	"nothing was stored"
+
+/* Whether stop (may be NULL) says to give up, done of total made. */
+static int
+stop_asked(const struct audio_stop *stop, double done, double total)
+{
+	return stop != NULL && stop->fn != NULL &&
+	    stop->fn(stop->ctx, done, total, "features") != 0;
+}
+
+static int resample_until(const struct audio_signal *s, double rate,
+    const struct audio_stop *stop, struct audio_signal *out,
+    struct averr *err);
 
 /* frames frames of the cepstra of x (n samples at rate Hz); stop, when
  * not NULL, is asked now and then whether to give up. */
@@ -502,13 +516,11 @@ cepstra_frames(const double *x, size_t n, double rate, size_t frames,
 	for (size_t t = 0; t < frames; t++) {
 		/* an hour is some 100,000 frames and a few seconds' work:
 		 * a stop is asked for every few hundred milliseconds */
-		if (stop != NULL && stop->fn != NULL && t % STOP_EVERY == 0 &&
-		    stop->fn(stop->ctx, (double)t, (double)frames,
-		    "features") != 0) {
+		if (t % STOP_EVERY == 0 && stop_asked(stop, (double)t,
+		    (double)frames)) {
 			audio_analysis_free(&a);
 			matrix_free(out);
-			return averr_set(err, "stopped by a signal while its "
-			    "features were made; nothing was stored");
+			return averr_set(err, STOPPED_MSG);
 		}
 		audio_analysis_frame(&a, x, 0, n, t, &MATRIX_AT(out, t, 0),
 		    energy != NULL ? &energy[t] : NULL);
@@ -540,6 +552,15 @@ audio_cepstra(const struct audio_signal *s, const struct audio_opts *o,
 int
 audio_resample(const struct audio_signal *s, double rate,
     struct audio_signal *out, struct averr *err)
+{
+	return resample_until(s, rate, NULL, out, err);
+}
+
+/* audio_resample, asking stop (may be NULL) between blocks. */
+static int
+resample_until(const struct audio_signal *s, double rate,
+    const struct audio_stop *stop, struct audio_signal *out,
+    struct averr *err)
 {
 	soxr_io_spec_t io;
 	soxr_quality_spec_t q;
@@ -577,6 +598,12 @@ audio_resample(const struct audio_signal *s, double rate,
 	while (e == NULL && made < want) {
 		size_t n = s->n - used < RESAMPLE_BLOCK ? s->n - used :
 		    RESAMPLE_BLOCK, in_done = 0, out_done = 0;
+
+		if (stop_asked(stop, (double)used, (double)s->n)) {
+			soxr_delete(rs);
+			audio_signal_free(out);
+			return averr_set(err, STOPPED_MSG);
+		}
 
 		e = soxr_process(rs, used < s->n ? s->x + used : NULL, n,
 		    &in_done, out->x + made, want - made, &out_done);
@@ -679,7 +706,7 @@ analyse_until(const struct audio_signal *s, const struct audio_opts *o,
 	if (frames == 0)
 		return averr_set(err, "no samples");
 	if (o->rate > 0 && o->rate != s->rate) {
-		if (audio_resample(s, o->rate, &at, err) != 0)
+		if (resample_until(s, o->rate, stop, &at, err) != 0)
 			return -1;
 		x = &at;
 	}
