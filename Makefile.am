@@ -295,7 +295,7 @@ SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \
 # libFuzzer programs too (tests/fuzz/Makefile.am, make fuzz-smoke).
 SH_TESTS += tests/fuzz-replay.sh
 # --- phonetic track tests ---
-SH_TESTS += tests/e2e-phonetic.sh
+SH_TESTS += tests/e2e-phonetic.sh tests/e2e-phonetic-prons.sh
 SH_TESTS += tests/e2e-cue-formats.sh tests/e2e-lang.sh tests/e2e-lang-librivox.sh
 SH_TESTS += tests/e2e-tui-lists.sh tests/man-lint.sh
 if HAVE_CMOCKA

@@ -22,6 +22,7 @@
 #include "child.h"
 #include "fileio.h"
 #include "libload.h"
+#include "strlist.h"
 #include "vec.h"
 #include "viseme.h"
 
@@ -147,90 +148,151 @@ is_pause(const char *w)
 	    w[0] == '[';
 }
 
+/* The most pronunciations of one word the aligner considers (the
+ * dictionary's "word", "word(2)", ...). */
+#define ALIGN_MAX_PRONS 8
+
+/* Whether a phone of the pronunciation pron starts at p. */
+static int
+token_start(const char *pron, const char *p)
+{
+	return !isspace((unsigned char)*p) && (p == pron ||
+	    isspace((unsigned char)p[-1]));
+}
+
+/* The number of phones of the pronunciation pron. */
+static size_t
+pron_phones(const char *pron)
+{
+	size_t n = 0;
+
+	for (const char *p = pron; *p != '\0'; p++)
+		n += (size_t)token_start(pron, p);
+	return n;
+}
+
 /*
- * Build the alignment grammar: every phone of every word in order, each
- * a dictionary word "ph_P" of its own, with optional silence and fillers
- * between them. wordof[k] is the transcript word of the grammar's k-th
- * phone; typed[k] is words[k] as typed, for messages.
+ * Every pronunciation the dictionary has for word, in its order ("an",
+ * then "an(2)", ...), without repeats, appended to prons. A word that
+ * is not in the dictionary adds none.
+ */
+static int
+word_prons(ps_decoder_t *ps, const char *word, struct strlist *prons)
+{
+	size_t first = prons->n;
+
+	for (int v = 1; v <= ALIGN_MAX_PRONS; v++) {
+		char name[PHONETIC_MAX_TEXT / 64];
+		char *pron;
+		int dup = 0;
+
+		if (v == 1)
+			snprintf(name, sizeof name, "%s", word);
+		else if ((size_t)snprintf(name, sizeof name, "%s(%d)", word,
+		    v) >= sizeof name)
+			break;
+		pron = ps_lookup_word(ps, name);
+		if (pron == NULL)
+			break;
+		for (size_t k = first; k < prons->n; k++)
+			dup |= strcmp(prons->v[k], pron) == 0;
+		if (!dup && strlist_add(prons, pron) != 0) {
+			ckd_free(pron);
+			return -1;
+		}
+		ckd_free(pron);
+	}
+	return 0;
+}
+
+/* The dictionary word that stands for phone ph of transcript word k in
+ * the grammar, "ph_P_k", added to the dictionary when new. */
+static int
+phone_word(ps_decoder_t *ps, const char *ph, size_t k, char *w, size_t size,
+    struct averr *err)
+{
+	char *known;
+
+	snprintf(w, size, "ph_%s_%zu", ph, k);
+	known = ps_lookup_word(ps, w);
+	if (known == NULL && ps_add_word(ps, w, ph, FALSE) < 0)
+		return averr_set(err, "the dictionary's phone '%s' is not in "
+		    "the acoustic model", ph);
+	ckd_free(known);
+	return 0;
+}
+
+/*
+ * Build the alignment grammar: the transcript's words in order, each by
+ * any of the dictionary's pronunciations for it (the sound chooses; the
+ * transcript says which words were spoken, not how), every phone a
+ * dictionary word "ph_P_k" of its own (k the transcript word), with
+ * optional silence between words. State k is the boundary before word
+ * k; the phones inside a pronunciation get states of their own.
+ * prons[k] gets word k's pronunciations; typed[k] is words[k] as typed,
+ * for messages.
  */
 static int
 align_grammar(ps_decoder_t *ps, char **words, char **typed, size_t nw,
-    int **wordof, size_t *nph, const char *dict, struct averr *err)
+    struct strlist *prons, const char *dict, struct averr *err)
 {
-	char **prons = calloc(nw, sizeof *prons);
-	size_t total = 0, at = 0;
+	size_t nstates = nw + 1, inner = nw + 1;
 	fsg_model_t *fsg = NULL;
 	int rc = -1;
 
-	*wordof = NULL;
-	if (prons == NULL)
-		return averr_set(err, "out of memory");
 	for (size_t k = 0; k < nw; k++) {
-		prons[k] = ps_lookup_word(ps, words[k]);
-		if (prons[k] == NULL) {
-			averr_set(err, "the word '%s' is not in the "
+		if (word_prons(ps, words[k], &prons[k]) != 0)
+			return averr_set(err, "out of memory");
+		if (prons[k].n == 0)
+			return averr_set(err, "the word '%s' is not in the "
 			    "dictionary %s", typed[k], dict);
-			goto out;
-		}
-		for (char *p = prons[k]; *p != '\0'; p++)
-			if (!isspace((unsigned char)*p) && (p == prons[k] ||
-			    isspace((unsigned char)p[-1])))
-				total++;
+		for (size_t v = 0; v < prons[k].n; v++)
+			nstates += pron_phones(prons[k].v[v]) - 1;
 	}
-	*wordof = malloc((total ? total : 1) * sizeof **wordof);
 	fsg = fsg_model_init("align", ps_get_logmath(ps), 1.0,
-	    (int32)total + 1);
-	if (*wordof == NULL || fsg == NULL) {
-		averr_set(err, "out of memory");
-		goto out;
-	}
+	    (int32)nstates);
+	if (fsg == NULL)
+		return averr_set(err, "out of memory");
 	fsg->start_state = 0;
-	fsg->final_state = (int32)total;
+	fsg->final_state = (int32)nw;
 	for (size_t k = 0; k < nw; k++) {
-		char *save = NULL;
-
 		/* Silence may come before a word, never inside one. */
-		fsg_model_add_silence(fsg, "<sil>", (int32)at, 1.0);
+		fsg_model_add_silence(fsg, "<sil>", (int32)k, 1.0);
 
-		for (char *t = strtok_r(prons[k], " \t", &save); t != NULL;
-		    t = strtok_r(NULL, " \t", &save)) {
-			char w[32];
-			char *known;
-			int wid;
+		for (size_t v = 0; v < prons[k].n; v++) {
+			char *pron = strdup(prons[k].v[v]), *save = NULL;
+			size_t from = k, left = pron_phones(prons[k].v[v]);
 
-			snprintf(w, sizeof w, "ph_%s", t);
-			known = ps_lookup_word(ps, w);
-			if (known == NULL && ps_add_word(ps, w, t, FALSE) < 0) {
-				averr_set(err, "the dictionary's phone '%s' "
-				    "is not in the acoustic model", t);
+			if (pron == NULL) {
+				averr_set(err, "out of memory");
 				goto out;
 			}
-			ckd_free(known);
-			wid = fsg_model_word_add(fsg, w);
-			fsg_model_trans_add(fsg, (int32)at, (int32)at + 1, 0,
-			    wid);
-			(*wordof)[at++] = (int)k;
+			for (char *t = strtok_r(pron, " \t", &save); t != NULL;
+			    t = strtok_r(NULL, " \t", &save)) {
+				char w[64];
+				size_t to = --left == 0 ? k + 1 : inner++;
+
+				if (phone_word(ps, t, k, w, sizeof w, err) != 0) {
+					free(pron);
+					goto out;
+				}
+				fsg_model_trans_add(fsg, (int32)from, (int32)to,
+				    0, fsg_model_word_add(fsg, w));
+				from = to;
+			}
+			free(pron);
 		}
 	}
-	fsg_model_add_silence(fsg, "<sil>", (int32)total, 1.0);
+	fsg_model_add_silence(fsg, "<sil>", (int32)nw, 1.0);
 	if (ps_set_fsg(ps, "align", fsg) < 0 || ps_set_search(ps,
 	    "align") < 0) {
 		averr_set(err, "PocketSphinx could not make the alignment "
 		    "grammar");
 		goto out;
 	}
-	*nph = total;
 	rc = 0;
 out:
-	if (fsg != NULL)
-		fsg_model_free(fsg);
-	for (size_t k = 0; k < nw; k++)
-		ckd_free(prons[k]);
-	free(prons);
-	if (rc != 0) {
-		free(*wordof);
-		*wordof = NULL;
-	}
+	fsg_model_free(fsg);
 	return rc;
 }
 
@@ -262,25 +324,47 @@ decoder_new(const char *hmm, const char *dict, const char *lm, int allphone)
 	return ps;
 }
 
-/* Collect the segments of the best path into r, with the words. */
+/* The phone and the transcript word of a grammar word "ph_P_k": P into
+ * ph, k as the return value; -1 when w is not one. */
 static int
-collect(ps_decoder_t *ps, const int *wordof, size_t ngram,
-    struct phonetic_result *r, struct averr *err)
+grammar_phone(const char *w, char *ph, size_t size)
 {
-	size_t cap = 0, at = 0;
+	const char *us;
+	char *end;
+	unsigned long k;
+
+	if (strncmp(w, "ph_", 3) != 0 || (us = strrchr(w + 3, '_')) == NULL ||
+	    us == w + 3)
+		return -1;
+	errno = 0;
+	k = strtoul(us + 1, &end, 10);
+	if (*end != '\0' || end == us + 1 || errno != 0 ||
+	    k >= PHONETIC_MAX_WORDS)
+		return -1;
+	snprintf(ph, size, "%.*s", (int)(us - (w + 3)), w + 3);
+	return (int)k;
+}
+
+/* Collect the segments of the best path into r; with a transcript
+ * (aligning set), each phone with its word. */
+static int
+collect(ps_decoder_t *ps, int aligning, struct phonetic_result *r,
+    struct averr *err)
+{
+	size_t cap = 0;
 
 	for (ps_seg_t *s = ps_seg_iter(ps); s != NULL; s = ps_seg_next(s)) {
 		const char *w = ps_seg_word(s);
 		int sf, ef, word = -1;
-		const char *name = w;
+		char name[sizeof r->phones->name];
 
 		ps_seg_frames(s, &sf, &ef);
-		if (is_pause(w)) {
-			name = "SIL";
-		} else if (wordof != NULL) {
-			name = strncmp(w, "ph_", 3) == 0 ? w + 3 : w;
-			word = at < ngram ? wordof[at] : -1;
-			at++;
+		snprintf(name, sizeof name, "%s", is_pause(w) ? "SIL" : w);
+		if (!is_pause(w) && aligning &&
+		    (word = grammar_phone(w, name, sizeof name)) < 0) {
+			ps_seg_free(s);
+			return averr_set(err, "the aligner gave '%s', not a "
+			    "phone of the transcript", w);
 		}
 		/* Two pauses in a row are one. */
 		if (word < 0 && strcmp(name, "SIL") == 0 && r->nphones > 0 &&
@@ -295,10 +379,48 @@ collect(ps_decoder_t *ps, const int *wordof, size_t ngram,
 			return -1;
 		}
 	}
-	if (wordof != NULL && at != ngram)
-		return averr_set(err, "the transcript could not be aligned "
-		    "to the sound (%zu of its %zu phones placed)", at, ngram);
 	return 0;
+}
+
+/* Whether the phones r gives word k, from *at on, are one of prons;
+ * *at moves past them. */
+static int
+word_placed(const struct phonetic_result *r, size_t k,
+    const struct strlist *prons, size_t *at)
+{
+	char got[512];
+	size_t len = 0;
+
+	got[0] = '\0';
+	while (*at < r->nphones && (r->phones[*at].word < 0 ||
+	    (size_t)r->phones[*at].word == k)) {
+		if (r->phones[*at].word >= 0)
+			len += (size_t)snprintf(got + len, len < sizeof got ?
+			    sizeof got - len : 0, "%s%s", len ? " " : "",
+			    r->phones[*at].name);
+		(*at)++;
+		if (len >= sizeof got)
+			return 0;
+	}
+	return strlist_find(prons, got) >= 0;
+}
+
+/*
+ * Whether the path in r spells the transcript: its words in order, each
+ * by one whole pronunciation of prons (the decoder gives its best
+ * partial path when the grammar's end was not reached). *placed gets
+ * the number of words placed before the first that was not.
+ */
+static int
+path_complete(const struct phonetic_result *r, const struct strlist *prons,
+    size_t nw, size_t *placed)
+{
+	size_t at = 0;
+
+	for (*placed = 0; *placed < nw; (*placed)++)
+		if (!word_placed(r, *placed, &prons[*placed], &at))
+			return 0;
+	return at == r->nphones;
 }
 
 /* The words' spans from their phones. */
@@ -370,7 +492,8 @@ put_settings(struct phonetic_result *r, const char *path, int allphone,
 		    "\"PocketSphinx\", \"search\": \"align\", \"remove_silence\": false, \"model\": "
 		    "\"%s\", \"hmm\": \"en-us\", \"dict\": "
 		    "\"cmudict-en-us.dict\", \"grammar\": \"the transcript's "
-		    "phones in order, optional silence between words\", "
+		    "words in order, each by any of the dictionary's "
+		    "pronunciations, optional silence between words\", "
 		    "\"words\": %zu, \"rate\": %d, \"frate\": %d}", dir,
 		    nwords, PHONETIC_RATE, PHONETIC_FRATE);
 }
@@ -429,8 +552,8 @@ recognise_here(const struct audio_signal *sig,
 	const char *dir = o->model_dir ? o->model_dir : PHONETIC_MODEL_DIR;
 	char hmm[4096], dict[4096], lm[4096];
 	char *text = NULL, **words = NULL, *typed_text = NULL, **typed = NULL;
-	int *wordof = NULL;
-	size_t nw = 0, ngram = 0, npcm = 0;
+	struct strlist *prons = NULL;
+	size_t nw = 0, npcm = 0, placed;
 	short *pcm = NULL;
 	ps_decoder_t *ps = NULL;
 	int rc = -1, speech = 0;
@@ -473,8 +596,12 @@ recognise_here(const struct audio_signal *sig,
 		averr_set(err, "%s: PocketSphinx could not load the model", dir);
 		goto out;
 	}
-	if (o->text != NULL && align_grammar(ps, words, typed, nw, &wordof,
-	    &ngram, dict, err) != 0)
+	if (o->text != NULL && (prons = calloc(nw, sizeof *prons)) == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	if (o->text != NULL && align_grammar(ps, words, typed, nw, prons,
+	    dict, err) != 0)
 		goto out;
 	if (to_pcm16(sig, &pcm, &npcm, err) != 0)
 		goto out;
@@ -489,8 +616,13 @@ recognise_here(const struct audio_signal *sig,
 		    "aligned to the sound" : "%s: no speech recognised", name);
 		goto out;
 	}
-	if (collect(ps, wordof, ngram, out, err) != 0) {
+	if (collect(ps, o->text != NULL, out, err) != 0) {
 		averr_prefix(err, name);
+		goto out;
+	}
+	if (o->text != NULL && !path_complete(out, prons, nw, &placed)) {
+		averr_set(err, "%s: the transcript could not be aligned to the "
+		    "sound (%zu of its %zu words placed)", name, placed, nw);
 		goto out;
 	}
 	zeros_are_silence(out, pcm, npcm);
@@ -508,7 +640,9 @@ out:
 	if (ps != NULL)
 		ps_free(ps);
 	free(pcm);
-	free(wordof);
+	for (size_t k = 0; prons != NULL && k < nw; k++)
+		strlist_clear(&prons[k]);
+	free(prons);
 	free(words);
 	free(text);
 	free(typed);
