@@ -7,7 +7,9 @@
 #    (the lag must move by as much).
 # 2. The LibriVox sentences of pocketsphinx-testdata, as one set: the
 #    phonetic track with the transcript (--text), without it, the demo's
-#    trained network, and that network's track shuffled in time.
+#    trained network, and that network's track shuffled in time; then
+#    the demo's validation digits (eSpeak NG), whose true track is known:
+#    it against the phonetic tracks with and without the transcript.
 # 3. Each LibriVox sentence as a 16 kHz WAV and as an 8 kHz MP3 copy: the
 #    WAV's phonetic track scored on both sounds.
 #
@@ -105,6 +107,29 @@ fi
 "$AVANIM" -d "$DB" eval --sync --neutral --on lv/text --json >"$TMP/out" &&
 	overall "always neutral"
 echo
+
+# --- 2b. the demo's validation digits, whose true track is known -------
+# eSpeak NG's speech, its visual track from the phonemes it reports: the
+# true track against the phonetic tracks with and without the transcript.
+if [ $have_demo -eq 1 ]; then
+	digits=$(for r in 1 2; do printf '%s ' one two three four five six \
+	    seven eight nine zero; done)
+	if "$AVANIM" -d "$DB" import wav "$TMP/demo/validate.wav" --name dv/true \
+	    --visual "$TMP/demo/validate.csv" >/dev/null &&
+	    "$AVANIM" -d "$DB" import wav "$TMP/demo/validate.wav" --name dv/text \
+	    --track phonetic --text "$digits" >/dev/null &&
+	    "$AVANIM" -d "$DB" import wav "$TMP/demo/validate.wav" --name dv/sound \
+	    --track phonetic >/dev/null; then
+		header "demo/validate digits (eSpeak)"
+		for s in true text sound; do
+			"$AVANIM" -d "$DB" eval --sync dv/$s --on dv/true --json \
+			    >"$TMP/out" && overall "dv/$s"
+		done
+	else
+		echo "2b. skipped: cannot import the demo's validation speech"
+	fi
+	echo
+fi
 
 # --- 3. 16 kHz WAV against an 8 kHz MP3 copy --------------------------
 if ! command -v ffmpeg >/dev/null; then
