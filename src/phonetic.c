@@ -186,12 +186,10 @@ word_prons(ps_decoder_t *ps, const char *word, struct strlist *prons)
 		char *pron;
 		int dup = 0;
 
-		if (v == 1)
-			snprintf(name, sizeof name, "%s", word);
-		else if ((size_t)snprintf(name, sizeof name, "%s(%d)", word,
-		    v) >= sizeof name)
+		if (v > 1 && (size_t)snprintf(name, sizeof name, "%s(%d)",
+		    word, v) >= sizeof name)
 			break;
-		pron = ps_lookup_word(ps, name);
+		pron = ps_lookup_word(ps, v == 1 ? word : name);
 		if (pron == NULL)
 			break;
 		for (size_t k = first; k < prons->n; k++)
