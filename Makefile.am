@@ -349,6 +349,8 @@ EXTRA_DIST += bench/run bench/bench-demo.sh bench/bench-tui.sh \
 	bench/bench-phonetic.sh bench/bench-sync.sh
 # Training, evaluation, listing and MP4 on more data (bench-scale.sh).
 EXTRA_DIST += bench/bench-scale.sh
+# The default recipe's train and cv times (bench-train-speed.sh).
+EXTRA_DIST += bench/bench-train-speed.sh
 noinst_PROGRAMS += bench/bench-forward
 bench_bench_forward_LDADD = libavcore.a $(CORE_LIBS)
 EXTRA_DIST += bench/tile-mat.py bench/warp-opencv.cpp

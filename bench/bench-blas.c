@@ -38,6 +38,13 @@ static const struct shape {
 	{ 456, 456, 1241, 2, "LM J J', 456 x 1241" },
 	{ 1241, 1241, 3000, 2, "LM J'J, 3000 x 1241" },
 	{ 1000, 1000, 1000, 0, "square 1000" },
+	/* the default recipe's first layer (228 inputs, 20 units, blocks of
+	 * 640 frames): one network, and a committee of 7 stacked, as one
+	 * product would take them were their inputs the same */
+	{ 640, 20, 228, 0, "1st layer fwd, 1 net" },
+	{ 640, 140, 228, 0, "1st layer fwd, 7 stacked" },
+	{ 20, 228, 640, 1, "1st layer grad, 1 net" },
+	{ 140, 228, 640, 1, "1st layer grad, 7 stacked" },
 };
 
 static void
