@@ -390,3 +390,6 @@ libavcore_a_SOURCES += src/termview.c src/termview.h
 libavapp_a_SOURCES += app/live.c app/live.h
 avanim_SOURCES += cli/cmd-live.c
 dist_man_MANS += man/avanim-live.1
+# --- the workbench's Live screen ---
+libavtui_a_SOURCES += tui/screen-live.c
+SH_TESTS += tests/e2e-tui-live.sh

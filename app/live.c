@@ -470,7 +470,7 @@ load_face(struct take *t, struct averr *err)
 }
 
 /* Write frame f (track p, energy e) as the output says; latency in ms.
- * 0, 1 for EPIPE, -1. */
+ * 0, 1 for EPIPE, 2 when the view hook ends the take, -1. */
 static int
 emit(struct take *t, size_t f, const double p[3], double e, double latency,
     struct live_result *res, struct averr *err)
@@ -503,6 +503,13 @@ emit(struct take *t, size_t f, const double p[3], double e, double latency,
 		}
 	}
 	img = frame_make(&t->fm, p);
+	if (t->o->out == LIVE_OUT_VIEW) {
+		struct termview_status st = { (double)f / t->fps, e, t->cue,
+		    latency, res->dropped, t->in.name, NULL };
+
+		/* 2: the view ends the take */
+		return t->o->view(t->o->view_ctx, img, &st) != 0 ? 2 : 0;
+	}
 	if (t->o->out == LIVE_OUT_Y4M) {
 		long at;
 		int r;
@@ -528,7 +535,7 @@ emit(struct take *t, size_t f, const double p[3], double e, double latency,
 		return 0;
 	} else {
 		struct termview_status st = { (double)f / t->fps, e, t->cue,
-		    latency, res->dropped, t->in.name };
+		    latency, res->dropped, t->in.name, NULL };
 
 		n = termview_draw(img, t->cols, t->rows, &st, t->term);
 		return outq_put(&t->q, t->term, n, &res->dropped, err);
@@ -547,6 +554,8 @@ open_output(struct take *t, struct averr *err)
 		goto nonblock;
 	if (load_face(t, err) != 0)
 		return -1;
+	if (t->o->out == LIVE_OUT_VIEW)
+		return 0;
 	w = t->fm.scaled ? t->fm.out.width : t->face.image.width;
 	h = t->fm.scaled ? t->fm.out.height : t->face.image.height;
 	if (t->o->out == LIVE_OUT_Y4M) {
@@ -664,7 +673,7 @@ lat_quantile(const struct take *t, size_t n, double q)
 }
 
 /* The track's frames that are ready, out; arrived is when the samples
- * that completed them came. 0, 1 for EPIPE, -1. */
+ * that completed them came. 0, 1 for EPIPE, 2 (emit), -1. */
 static int
 drain_track(struct take *t, struct rowring *rr, double arrived,
     struct live_result *res, struct averr *err)
@@ -691,7 +700,7 @@ drain_track(struct take *t, struct rowring *rr, double arrived,
 
 /* The rows the stream made, into the track, and the frames they make
  * ready, out (before the next row, so that the ring still holds their
- * rows); arrived as for drain_track. 0, 1 for EPIPE, -1. */
+ * rows); arrived as for drain_track. 0, 1, 2, -1. */
 static int
 drain_rows(struct take *t, struct rowring *rr, double arrived,
     struct live_result *res, struct averr *err)
@@ -837,7 +846,9 @@ run_take(struct take *t, struct rowring *rr, struct live_result *res,
 			res->signal = sig;
 			return 0;
 		}
-		if (t->o->out == LIVE_OUT_TERM && term_quit(t)) {
+		if ((t->o->out == LIVE_OUT_TERM && term_quit(t)) ||
+		    (t->o->out == LIVE_OUT_VIEW &&
+		    t->o->view(t->o->view_ctx, NULL, NULL) != 0)) {
 			res->end = LIVE_END_QUIT;
 			return 0;
 		}
@@ -885,6 +896,10 @@ run_take(struct take *t, struct rowring *rr, struct live_result *res,
 out:
 	if (r == 1) {
 		res->end = LIVE_END_PIPE;
+		return 0;
+	}
+	if (r == 2) {
+		res->end = LIVE_END_QUIT;
 		return 0;
 	}
 	return r;

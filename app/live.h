@@ -6,13 +6,29 @@
 #include <stddef.h>
 
 #include "error.h"
+#include "image.h"
 #include "livein.h"
+#include "termview.h"
 
 /* Where the sound comes from. */
 enum live_source { LIVE_STDIN, LIVE_FILE, LIVE_ALSA };
 
-/* What goes to standard output. */
-enum live_out { LIVE_OUT_JSON, LIVE_OUT_Y4M, LIVE_OUT_TERM, LIVE_OUT_NONE };
+/* What goes to standard output (LIVE_OUT_VIEW: nothing; each frame
+ * goes to the caller's view hook instead). */
+enum live_out { LIVE_OUT_JSON, LIVE_OUT_Y4M, LIVE_OUT_TERM, LIVE_OUT_NONE,
+	LIVE_OUT_VIEW };
+
+/*
+ * With LIVE_OUT_VIEW, called with each frame as it is made: the picture
+ * (the face drawn with the frame's mouth) and what the terminal view's
+ * status lines say, both app_live's, valid during the call. Also called
+ * with img and st NULL before each piece of sound is read (10 ms of it,
+ * or what a stream gives at a time), so that the caller can read its
+ * keys. Returns 0 to go on, 1 to end the
+ * take (LIVE_END_QUIT).
+ */
+typedef int (*live_view_fn)(void *ctx, const struct image *img,
+    const struct termview_status *st);
 
 /* The default bound of a run's latency, ms. */
 #define LIVE_MAX_LATENCY_MS 100.0
@@ -25,7 +41,8 @@ enum live_out { LIVE_OUT_JSON, LIVE_OUT_Y4M, LIVE_OUT_TERM, LIVE_OUT_NONE };
  * face Y4M and the terminal draw (NULL: the drawn mouth). record: keep
  * the take in the store as a set of this name (NULL: none). seconds:
  * stop after this much sound (0: at the end). stopped: asked between
- * pieces of sound, the signal that asks live to stop or 0.
+ * pieces of sound, the signal that asks live to stop or 0. view and
+ * view_ctx: with LIVE_OUT_VIEW, the hook each frame goes to.
  */
 struct live_opts {
 	const char *run;
@@ -39,12 +56,14 @@ struct live_opts {
 	double max_latency_ms;
 	double seconds;
 	int (*stopped)(void);
+	live_view_fn view;
+	void *view_ctx;
 };
 
 /* How a take ended. */
 enum live_end {
 	LIVE_END_STREAM,	/* the sound ended (or --seconds) */
-	LIVE_END_QUIT,		/* q in the terminal view */
+	LIVE_END_QUIT,		/* q in the terminal view, or the view hook */
 	LIVE_END_SIGNAL,	/* SIGINT or SIGTERM */
 	LIVE_END_PIPE		/* standard output was closed */
 };

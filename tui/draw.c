@@ -481,53 +481,40 @@ draw_rgb_cells(int y, int x, int cols, int rows, const uint8_t *rgb)
 }
 
 void
-draw_image(int y, int x, int cols, int rows, const struct image *img,
-    const struct mesh *mesh, const double *xy)
+draw_cells(int y, int x, int cols, int rows, const uint8_t *rgb, int colour)
 {
 	static const char shades[] = " .:-=+*#%@";
-	int pw = cols, ph = rows * 2;
-	uint8_t *buf, *rgb;
+	size_t n = (size_t)cols * (size_t)rows * 2;
 	enum image_mode mode = colour_image_mode();
 	int levels = colour_gray_levels();
+	uint8_t *buf;
 
-	if (cols <= 0 || rows <= 0 || img->px == NULL)
+	if (cols <= 0 || rows <= 0)
 		return;
-	buf = malloc((size_t)pw * (size_t)ph);
-	rgb = malloc((size_t)pw * (size_t)ph * 3);
-	if (buf == NULL || rgb == NULL) {
-		free(buf);
-		free(rgb);
-		return;
-	}
-	sample_rgb(img, pw, ph, rgb);
-	if (mesh != NULL)
-		plot_mesh(rgb, pw, ph, img, mesh, xy);
-	if (img->channels == 3 && mode != IMAGE_ASCII &&
-	    colour_rgb_enabled()) {
+	if (colour && mode != IMAGE_ASCII && colour_rgb_enabled()) {
 		draw_rgb_cells(y, x, cols, rows, rgb);
-		free(rgb);
-		free(buf);
 		return;
 	}
-	for (size_t i = 0; i < (size_t)pw * (size_t)ph; i++)
+	if ((buf = malloc(n)) == NULL)
+		return;
+	for (size_t i = 0; i < n; i++)
 		buf[i] = (uint8_t)((299 * rgb[3 * i] + 587 * rgb[3 * i + 1] +
 		    114 * rgb[3 * i + 2]) / 1000);
-	free(rgb);
 	if (mode == IMAGE_ASCII || levels < 2) {
 		/* Ten shades are few: stretch the image's range over them. */
 		int lo = 255, hi = 0;
 
-		for (size_t i = 0; i < (size_t)pw * (size_t)ph; i++) {
+		for (size_t i = 0; i < n; i++) {
 			lo = buf[i] < lo ? buf[i] : lo;
 			hi = buf[i] > hi ? buf[i] : hi;
 		}
-		for (size_t i = 0; hi > lo && i < (size_t)pw * (size_t)ph; i++)
+		for (size_t i = 0; hi > lo && i < n; i++)
 			buf[i] = (uint8_t)((buf[i] - lo) * 255 / (hi - lo));
 	}
 	for (int r = 0; r < rows; r++)
 		for (int c = 0; c < cols; c++) {
-			int top = buf[(size_t)(2 * r) * (size_t)pw + (size_t)c];
-			int bot = buf[(size_t)(2 * r + 1) * (size_t)pw +
+			int top = buf[(size_t)(2 * r) * (size_t)cols + (size_t)c];
+			int bot = buf[(size_t)(2 * r + 1) * (size_t)cols +
 			    (size_t)c];
 
 			if (mode == IMAGE_ASCII || levels < 2) {
@@ -542,4 +529,23 @@ draw_image(int y, int x, int cols, int rows, const struct image *img,
 			    bot * (levels - 1) / 255));
 		}
 	free(buf);
+}
+
+void
+draw_image(int y, int x, int cols, int rows, const struct image *img,
+    const struct mesh *mesh, const double *xy)
+{
+	int pw = cols, ph = rows * 2;
+	uint8_t *rgb;
+
+	if (cols <= 0 || rows <= 0 || img->px == NULL)
+		return;
+	rgb = malloc((size_t)pw * (size_t)ph * 3);
+	if (rgb == NULL)
+		return;
+	sample_rgb(img, pw, ph, rgb);
+	if (mesh != NULL)
+		plot_mesh(rgb, pw, ph, img, mesh, xy);
+	draw_cells(y, x, cols, rows, rgb, img->channels == 3);
+	free(rgb);
 }

@@ -71,6 +71,15 @@ void draw_chart(int y, int x, int w, int h, const struct chart_series *s,
 void draw_fit(int pw, int ph, int maxw, int maxh, int *cols, int *rows);
 
 /*
+ * Draw cols x rows cells at (y, x) from rgb, cols x 2 rows pixels of RGB
+ * (row by row; a cell is its upper and lower pixel): in the colour cube
+ * when colour and the terminal has the pairs for it, else in the gray
+ * ramp, or shading characters in ASCII mode.
+ */
+void draw_cells(int y, int x, int cols, int rows, const uint8_t *rgb,
+    int colour);
+
+/*
  * Draw img scaled to cols x rows cells at (y, x): two pixels a cell with
  * the upper half block in the gray ramp (RGB images in the colour cube
  * where the terminal has the pairs for it), or shading characters in

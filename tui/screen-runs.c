@@ -29,7 +29,8 @@ enum {
 	ACT_FORM_CHANGE,
 	ACT_FORM_START,
 	ACT_EVAL,
-	ACT_PREVIEW
+	ACT_PREVIEW,
+	ACT_LIVE
 };
 
 static const struct tui_key runs_keys[] = {
@@ -41,6 +42,7 @@ static const struct tui_key runs_keys[] = {
 	{ { 'l', KEY_RIGHT }, ACT_NET_NEXT, "details: the next network" },
 	{ { 'e' }, ACT_EVAL, "evaluate the selected run" },
 	{ { 'p' }, ACT_PREVIEW, "preview the selected run's prediction" },
+	{ { 'v' }, ACT_LIVE, "the selected run live (the Live screen)" },
 	{ { KEY_F(2) }, ACT_FORM_CHANGE,
 	    "form: Left, Right or Space change a choice or a yes/no; typing "
 	    "edits a value, Backspace erases" },
@@ -899,6 +901,12 @@ runs_key(struct tui *t, int action, int ch)
 			    SCREEN_PREVIEW);
 		}
 		return 1;
+	case ACT_LIVE:
+		if (u != NULL) {
+			select_run(t, u);
+			tui_switch(t, SCREEN_LIVE);
+		}
+		return 1;
 	case TUI_ACT_OPEN:
 		if (!r.detail && u != NULL) {
 			struct averr err;
@@ -962,6 +970,6 @@ const struct screen_ops screen_runs_ops = {
 	.key = runs_key,
 	.tick = runs_tick,
 	.leave = runs_leave,
-	.hints = "Enter curves  n new run  c cancel  e evaluate  p preview",
+	.hints = "Enter curves  n new run  c cancel  e evaluate  p preview  v live",
 	.hints_now = runs_hints_now,
 };

@@ -40,6 +40,7 @@ static const struct tui_key global_keys[] = {
 	{ { KEY_BTAB }, ACT_PREV, "the previous screen" },
 	{ { '1', '2', '3', '4', '5', '6' }, ACT_SCREEN,
 	    "Data, Runs, Evaluate, Preview, Export, Face" },
+	{ { '7' }, ACT_SCREEN, "Live" },
 	{ { 'r', KEY_F(5) }, ACT_REFRESH, "reread the store and redraw" },
 	{ { 0 }, 0, NULL }
 };
@@ -51,6 +52,7 @@ static const struct screen_ops *const screens[SCREEN_COUNT] = {
 	[SCREEN_PREVIEW] = &screen_preview_ops,
 	[SCREEN_EXPORT] = &screen_export_ops,
 	[SCREEN_FACE] = &screen_face_ops,
+	[SCREEN_LIVE] = &screen_live_ops,
 };
 
 /* Set by signal handlers, read by the loop. */
@@ -658,6 +660,19 @@ loop(struct tui *t)
 			last_poll = now;
 		}
 	}
+}
+
+void
+tui_draw_now(struct tui *t)
+{
+	layout(t);
+	draw_all(t);
+}
+
+int
+tui_signalled(void)
+{
+	return got_quit;
 }
 
 int

@@ -11,7 +11,7 @@
 #include "catalog.h"
 #include "tui.h"
 
-/* The screens, in tab order (keys 1-6). */
+/* The screens, in tab order (keys 1-7). */
 enum {
 	SCREEN_DATA,
 	SCREEN_RUNS,
@@ -19,6 +19,7 @@ enum {
 	SCREEN_PREVIEW,
 	SCREEN_EXPORT,
 	SCREEN_FACE,
+	SCREEN_LIVE,
 	SCREEN_COUNT
 };
 
@@ -115,6 +116,7 @@ extern const struct screen_ops screen_eval_ops;
 extern const struct screen_ops screen_preview_ops;
 extern const struct screen_ops screen_export_ops;
 extern const struct screen_ops screen_face_ops;
+extern const struct screen_ops screen_live_ops;
 
 /* Put a message in the status line for a few seconds. */
 void tui_status(struct tui *t, const char *fmt, ...)
@@ -155,5 +157,13 @@ int tui_list_filter_key(struct tui *t, struct tui_list *l, int action,
 
 /* Switch to screen k (SCREEN_*). */
 void tui_switch(struct tui *t, int k);
+
+/* Draw the whole screen now, at the terminal's size now: for a screen
+ * busy in a loop of its own (a live take), whose keys it reads itself. */
+void tui_draw_now(struct tui *t);
+
+/* 1 once a signal (SIGINT, SIGTERM, SIGHUP) has asked the workbench to
+ * quit, else 0: for a loop of a screen's own to end on. */
+int tui_signalled(void);
 
 #endif
