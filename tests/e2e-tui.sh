@@ -82,7 +82,11 @@ wait_for 'Export' "5 shows Export"
 keys Tab
 wait_for 'vertex 1 of 33' "Tab goes on to the Face view"
 keys Tab
+wait_for '^Run .*input alsa' "Tab goes on to Live"
+keys Tab
 wait_for 'SET +FRAMES' "Tab wraps to Data"
+keys BTab
+wait_for '^Run .*input alsa' "Shift-Tab goes back to Live"
 keys BTab
 wait_for 'vertex 1 of 33' "Shift-Tab goes back to the Face view"
 keys 1

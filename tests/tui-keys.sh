@@ -8,7 +8,7 @@ page="$top_srcdir/man/avanim-tui.1"
 rc=$?
 [ "$rc" -eq 0 ] && pass "tui --keys exits 0" || fail "tui --keys exit $rc"
 # Each screen has keys, and the global keys are listed.
-for s in All Data Runs Evaluate Preview Export Face; do
+for s in All Data Runs Evaluate Preview Export Face Live; do
 	grep -q "^$s	" "$TMP/keys" && pass "--keys lists $s" ||
 		fail "--keys lists no keys for $s"
 done
