@@ -5,7 +5,8 @@
 # differ from each other and from the silence before it; after the
 # sound ends the mouth is the one of that silence again, and the end
 # says the latency. x stops a take; a run that looks too far ahead is
-# refused in one line.
+# refused in one line; the sound card's path plays from ALSA capture of
+# a file PCM of the test's own (no sound card needed).
 . "$top_srcdir/tests/lib.sh"
 
 for t in espeak-ng sox; do
@@ -36,8 +37,24 @@ espeak-ng -w "$TMP/te.wav" "the quick brown fox jumps over the lazy dog"
 sox "$TMP/te.wav" "$TMP/take.wav" pad 1 1.5
 len=$(soxi -D "$TMP/take.wav" 2>/dev/null || echo 0)
 
+# ALSA without a sound card: a file PCM whose capture reads the raw
+# speech (its output goes to the null PCM), as e2e-live uses it.
+sox "$TMP/take.wav" -r 16000 -b 16 -e signed -c 1 -t raw "$TMP/take.raw"
+cat >"$TMP/asound.conf" <<EOF
+pcm.avanimtest {
+	type file
+	slave.pcm "null"
+	file "/dev/null"
+	infile "$TMP/take.raw"
+	format "raw"
+}
+EOF
+alsa=""
+[ -f /usr/share/alsa/alsa.conf ] &&
+	alsa="ALSA_CONFIG_PATH=/usr/share/alsa/alsa.conf:$TMP/asound.conf"
+
 . "$top_srcdir/tests/tui-lib.sh"
-tui_start "\"$AVANIM\" -d \"$DB\" tui"
+tui_start "$alsa \"$AVANIM\" -d \"$DB\" tui"
 wait_for 'tr ' "the workbench is up"
 
 # capture: the pane now: the mouth rows into $TMP/mouth (the picture,
@@ -138,7 +155,7 @@ grep -Eq 'latency +[0-9.]+ ms  dropped [0-9]+' "$TMP/cap" &&
 # x stops a take mid-way.
 keys s
 wait_for 'playing: x stops' "s starts again"
-wait_for ' (0\.[5-9][0-9]|[1-9]\.[0-9]+) s  latency' "half a second plays"
+wait_for ' (0\.[5-9][0-9]|[1-9]\.[0-9]+) s  latency.*  x stops$' "half a second plays"
 keys x
 wait_for 'stopped after [0-9]+ frames' "x stops the take"
 frames=$(screen | grep -Eo 'stopped after [0-9]+ frames' | grep -Eo '[0-9]+' | head -1)
@@ -146,6 +163,26 @@ all=$(awk -v l="$len" 'BEGIN { printf "%d", l * 30 }')
 [ -n "$frames" ] && [ "$frames" -lt "$all" ] &&
 	pass "stopped before the end ($frames of $all frames)" ||
 	fail "stopped after '$frames' of $all frames"
+
+# The sound card's path: ALSA capture from the file PCM, stopped with x.
+if [ -n "$alsa" ]; then
+	keys i Escape i alsa:avanimtest Enter
+	wait_for '^Run r67 +input alsa:avanimtest ' "the input is the ALSA device"
+	keys s
+	wait_for ' (0\.[5-9][0-9]|[1-9]\.[0-9]+) s  latency.*  x stops$|built without ALSA|libasound2' \
+		"ALSA capture plays"
+	if screen | grep -q 'built without ALSA\|libasound2'; then
+		screen | grep -q 'libasound2' &&
+			pass "without libasound, the input names the package" ||
+			fail "no package named"
+	else
+		screen | grep -q 'avanimtest.*x stops' &&
+			pass "the status names the device" ||
+			fail "the device is not named: $(screen | sed -n 23p)"
+		keys x
+		wait_for 'stopped after [0-9]+ frames' "x stops the ALSA take"
+	fi
+fi
 keys q
 keys q
 wait_exit "the workbench quits"

@@ -191,6 +191,8 @@ start_take(struct tui *t)
 	o.view = take_view;
 	o.view_ctx = t;
 	lv.running = 1;
+	/* the last take's status goes; its picture stays until a frame */
+	lv.have_status = 0;
 	lv.ended[0] = '\0';
 	lv.refused = 0;
 	tui_status(t, "%s live from %s: x stops", o.run, o.source == LIVE_FILE ?
