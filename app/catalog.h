@@ -44,6 +44,23 @@ void app_faces_free(struct face_summary *list, size_t n);
 int app_runs(struct store *st, struct run_info **out, size_t *n,
     struct averr *err);
 void app_runs_free(struct run_info *list, size_t n);
+
+/*
+ * Bring the runs *list (*n of them, by id, read by app_runs or this) up
+ * to date, rereading only the rows changed since the run change count
+ * *seen (store_run_change_count): nothing is read but the count when no
+ * run changed, and the whole list when *seen is -1 (never read; *list
+ * NULL) or runs were deleted. *changed is 1 when the list changed. On failure the list is
+ * as it was.
+ */
+int app_runs_refresh(struct store *st, struct run_info **list, size_t *n,
+    int64_t *seen, int *changed, struct averr *err);
+
+/* Each network's last epoch of run id, by network (store_run_last_epochs):
+ * enough for train_progress. *out malloc'd, the caller's. */
+int app_run_last_epochs(struct store *st, int64_t id,
+    struct train_epoch **out, size_t *n, struct averr *err);
+
 int app_exports(struct store *st, struct export_record **out, size_t *n,
     struct averr *err);
 void app_exports_free(struct export_record *list, size_t n);

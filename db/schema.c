@@ -376,6 +376,102 @@ const char *const store_migrations[] = {
 	"DROP TABLE run;"
 	"ALTER TABLE run2 RENAME TO run;"
 	"CREATE INDEX run_status ON run(status);",
+
+	/*
+	 * A run's weights move out of its row into the blob table, as the
+	 * matrices and images did: the row keeps the BLOB's id
+	 * (weights_blob), the BLOB the text's bytes and their SHA-256 (the
+	 * one the row kept, so that weights damaged before stay found
+	 * damaged). Listing runs then reads rows of a few hundred bytes.
+	 * The new BLOBs' ids follow the largest (the largest + the run's
+	 * id). Every insert and update of a run stamps its row's changed
+	 * column with the next value of the counter in change_counter, and
+	 * a delete moves the counter too: a reader that saw the counter at
+	 * n rereads only the rows changed after n (index run_changed), and
+	 * knows from the counter alone whether any run changed. The table
+	 * is rebuilt with foreign keys off (migrate() checks them before
+	 * it commits).
+	 */
+	"CREATE TEMP TABLE run_weights_blob ("
+	"  run_id INTEGER PRIMARY KEY,"
+	"  blob_id INTEGER NOT NULL"
+	");"
+	"INSERT INTO temp.run_weights_blob SELECT id, "
+	"  (SELECT coalesce(max(id), 0) FROM blob) + id FROM run "
+	"  WHERE weights IS NOT NULL;"
+	"INSERT INTO blob (id, bytes, sha256, data) "
+	"  SELECT w.blob_id, length(CAST(r.weights AS BLOB)), "
+	"  CASE WHEN length(r.weights_sha256) = 64 THEN r.weights_sha256 "
+	"  ELSE avanim_sha256(r.weights) END, CAST(r.weights AS BLOB) "
+	"  FROM run r JOIN temp.run_weights_blob w ON w.run_id = r.id;"
+	"CREATE TABLE run2 ("
+	"  id INTEGER PRIMARY KEY,"
+	"  name TEXT NOT NULL UNIQUE,"
+	"  status TEXT NOT NULL"
+	"    CHECK (status IN ('running', 'done', 'stopped', 'failed')),"
+	"  algo TEXT NOT NULL,"
+	"  hidden TEXT,"
+	"  nets INTEGER NOT NULL DEFAULT 1,"
+	"  config TEXT NOT NULL,"
+	"  train_set_id INTEGER REFERENCES featureset(id) ON DELETE SET NULL,"
+	"  valid_set_id INTEGER REFERENCES featureset(id) ON DELETE SET NULL,"
+	"  train_set TEXT,"
+	"  valid_set TEXT,"
+	"  seed INTEGER,"
+	"  pid INTEGER,"
+	"  host TEXT,"
+	"  started TEXT NOT NULL DEFAULT (datetime('now')),"
+	"  updated TEXT,"
+	"  finished TEXT,"
+	"  epochs INTEGER NOT NULL DEFAULT 0,"
+	"  max_epochs INTEGER,"
+	"  elapsed_s REAL,"
+	"  best_epoch INTEGER,"
+	"  best_valid_mse REAL,"
+	"  stop_reason TEXT,"
+	"  frontend TEXT,"
+	"  pid_start INTEGER,"
+	"  weights_blob INTEGER REFERENCES blob(id),"	/* NULL until set */
+	"  changed INTEGER NOT NULL DEFAULT 0"
+	");"
+	"INSERT INTO run2 SELECT id, name, status, algo, hidden, nets, config, "
+	"  train_set_id, valid_set_id, train_set, valid_set, seed, pid, host, "
+	"  started, updated, finished, epochs, max_epochs, elapsed_s, "
+	"  best_epoch, best_valid_mse, stop_reason, frontend, pid_start, "
+	"  (SELECT blob_id FROM temp.run_weights_blob WHERE run_id = run.id), "
+	"  id FROM run;"
+	"DROP TABLE temp.run_weights_blob;"
+	"DROP TABLE run;"
+	"ALTER TABLE run2 RENAME TO run;"
+	"CREATE INDEX run_status ON run(status);"
+	"CREATE INDEX run_changed ON run(changed);"
+	"CREATE TABLE change_counter ("
+	"  name TEXT PRIMARY KEY,"
+	"  n INTEGER NOT NULL"
+	");"
+	"INSERT INTO change_counter VALUES ('run', "
+	"  (SELECT coalesce(max(id), 0) FROM run));"
+	"CREATE TRIGGER run_insert_changed AFTER INSERT ON run BEGIN"
+	"  UPDATE change_counter SET n = n + 1 WHERE name = 'run';"
+	"  UPDATE run SET changed = (SELECT n FROM change_counter WHERE "
+	"  name = 'run') WHERE id = new.id;"
+	"END;"
+	/* the stamp's own update passes (recursive triggers are off, and
+	 * it changes changed) */
+	"CREATE TRIGGER run_update_changed AFTER UPDATE ON run "
+	"  WHEN new.changed IS old.changed BEGIN"
+	"  UPDATE change_counter SET n = n + 1 WHERE name = 'run';"
+	"  UPDATE run SET changed = (SELECT n FROM change_counter WHERE "
+	"  name = 'run') WHERE id = new.id;"
+	"END;"
+	"CREATE TRIGGER run_weights_replaced AFTER UPDATE OF weights_blob ON "
+	"  run WHEN old.weights_blob IS NOT new.weights_blob BEGIN"
+	"  DELETE FROM blob WHERE id = old.weights_blob;"
+	"END;"
+	"CREATE TRIGGER run_deleted AFTER DELETE ON run BEGIN"
+	"  DELETE FROM blob WHERE id = old.weights_blob;"
+	"  UPDATE change_counter SET n = n + 1 WHERE name = 'run';"
+	"END;",
 };
 
 const int store_migration_count =

@@ -157,7 +157,7 @@ report_orphan(sqlite3_stmt *stmt, void *arg, struct averr *err)
 	char msg[128];
 
 	(void)err;
-	snprintf(msg, sizeof msg, "blob %lld belongs to no set or face",
+	snprintf(msg, sizeof msg, "blob %lld belongs to no set, face or run",
 	    (long long)sqlite3_column_int64(stmt, 0));
 	o->report(o->arg, msg);
 	return 0;
@@ -185,7 +185,8 @@ store_check_storage(struct store *st, store_report_fn report, void *arg,
 	    "(SELECT audio_blob FROM featureset UNION SELECT visual_blob FROM "
 	    "featureset WHERE visual_blob IS NOT NULL UNION SELECT pixels_blob "
 	    "FROM face UNION SELECT mesh_xy_blob FROM face UNION SELECT "
-	    "mesh_tri_blob FROM face)", err) != 0)
+	    "mesh_tri_blob FROM face UNION SELECT weights_blob FROM run WHERE "
+	    "weights_blob IS NOT NULL)", err) != 0)
 		return -1;
 	return store_each(st, stmt, "cannot check the store", report_orphan,
 	    &o, err);

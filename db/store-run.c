@@ -146,11 +146,16 @@ store_run_finish(struct store *st, int64_t id, const char *status,
     int epochs, double elapsed_s, const char *weights, struct averr *err)
 {
 	sqlite3_stmt *stmt;
+	int64_t blob = 0;
 
+	/* the text's bytes go to the blob table; the row names them (the
+	 * weights it named before go with a trigger, schema.c) */
+	if (weights != NULL && store_blob_put(st, weights, strlen(weights),
+	    &blob, err) != 0)
+		return -1;
 	if (store_prepare(st, &stmt, "UPDATE run SET status = ?, stop_reason "
 	    "= ?, best_epoch = ?, best_valid_mse = ?, epochs = ?, elapsed_s = "
-	    "?, weights = coalesce(?7, weights), weights_sha256 = CASE WHEN "
-	    "?7 IS NULL THEN weights_sha256 ELSE avanim_sha256(?7) END, "
+	    "?, weights_blob = coalesce(?7, weights_blob), "
 	    "finished = datetime('now'), updated = datetime('now') WHERE id = "
 	    "?8", err) != 0)
 		return -1;
@@ -163,19 +168,20 @@ store_run_finish(struct store *st, int64_t id, const char *status,
 	bind_double_or_null(stmt, 4, best_valid_mse);
 	sqlite3_bind_int(stmt, 5, epochs);
 	bind_double_or_null(stmt, 6, elapsed_s);
-	store_bind_text(stmt, 7, weights);
+	if (weights != NULL)
+		sqlite3_bind_int64(stmt, 7, blob);
+	else
+		sqlite3_bind_null(stmt, 7);
 	sqlite3_bind_int64(stmt, 8, id);
 	return store_step_done(st, stmt, "cannot finish the run", err);
 }
 
-/* What a run's row says, without its weights: typeof() reads the type
- * in the row's header (weights IS NOT NULL would read the megabytes of
- * text), and the weights are the row's last column (schema.c), so no
- * column here lies behind them. */
+/* What a run's row says; its weights are in the blob table (schema.c),
+ * so a listing reads rows of a few hundred bytes. */
 #define RUN_COLUMNS "id, name, status, algo, hidden, nets, config, " \
 	"train_set, valid_set, seed, pid, host, started, updated, finished, " \
 	"epochs, max_epochs, elapsed_s, best_epoch, best_valid_mse, " \
-	"stop_reason, typeof(weights) <> 'null', frontend, pid_start"
+	"stop_reason, weights_blob IS NOT NULL, frontend, pid_start, changed"
 
 /* The columns of RUN_COLUMNS, in order. */
 enum run_column {
@@ -183,7 +189,7 @@ enum run_column {
 	RUN_CONFIG, RUN_TRAIN_SET, RUN_VALID_SET, RUN_SEED, RUN_PID, RUN_HOST,
 	RUN_STARTED, RUN_UPDATED, RUN_FINISHED, RUN_EPOCHS, RUN_MAX_EPOCHS,
 	RUN_ELAPSED_S, RUN_BEST_EPOCH, RUN_BEST_VALID_MSE, RUN_STOP_REASON,
-	RUN_HAS_WEIGHTS, RUN_FRONTEND, RUN_PID_START
+	RUN_HAS_WEIGHTS, RUN_FRONTEND, RUN_PID_START, RUN_CHANGED
 };
 
 /* Fill the struct run_info row from a row of RUN_COLUMNS; -1 when out
@@ -209,6 +215,7 @@ read_run(sqlite3_stmt *stmt, void *row)
 	r->has_weights = sqlite3_column_int(stmt, RUN_HAS_WEIGHTS);
 	r->pid_start = sqlite3_column_type(stmt, RUN_PID_START) == SQLITE_NULL ?
 	    -1 : sqlite3_column_int64(stmt, RUN_PID_START);
+	r->changed = sqlite3_column_int64(stmt, RUN_CHANGED);
 	if (store_column_dup(stmt, RUN_NAME, &r->name) != 0 ||
 	    store_column_dup(stmt, RUN_STATUS, &r->status) != 0 ||
 	    store_column_dup(stmt, RUN_ALGO, &r->algo) != 0 ||
@@ -305,6 +312,33 @@ store_run_list(struct store *st, struct run_info **out, size_t *n,
 	    out, n, sizeof **out, read_run, free_row, err);
 }
 
+int
+store_run_change_count(struct store *st, int64_t *count, struct averr *err)
+{
+	return store_query_int(st, "SELECT n FROM change_counter WHERE name "
+	    "= 'run'", NULL, count, err);
+}
+
+int
+store_run_list_changed(struct store *st, int64_t since,
+    struct run_info **out, size_t *n, struct averr *err)
+{
+	char sql[sizeof RUN_COLUMNS + 96];
+
+	/* since is a number: the statement is built with it rather than
+	 * bound, as store_list takes no bindings */
+	snprintf(sql, sizeof sql, "SELECT " RUN_COLUMNS " FROM run WHERE "
+	    "changed > %lld ORDER BY id", (long long)since);
+	return store_list(st, sql, out, n, sizeof **out, read_run, free_row,
+	    err);
+}
+
+int
+store_run_count(struct store *st, int64_t *n, struct averr *err)
+{
+	return store_query_int(st, "SELECT count(*) FROM run", NULL, n, err);
+}
+
 void
 store_run_list_free(struct run_info *list, size_t n)
 {
@@ -357,6 +391,55 @@ store_run_curves(struct store *st, int64_t id, struct train_epoch **out,
 	return 0;
 }
 
+/* A row of (net, last epoch) as a struct train_epoch. */
+static int
+read_last_epoch(sqlite3_stmt *stmt, void *row)
+{
+	struct train_epoch *e = row;
+
+	e->net = sqlite3_column_int(stmt, 0);
+	e->epoch = sqlite3_column_int(stmt, 1);
+	e->train_mse = e->valid_mse = e->mu = e->grad_norm = e->elapsed_s =
+	    NAN;
+	return 0;
+}
+
+int
+store_run_last_epochs(struct store *st, int64_t id, struct train_epoch **out,
+    size_t *n, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+
+	*out = NULL;
+	*n = 0;
+	/* the primary key's index covers the query: no curve row is read */
+	if (store_prepare(st, &stmt, "SELECT net, max(epoch) FROM run_epoch "
+	    "WHERE run_id = ? GROUP BY net ORDER BY net", err) != 0)
+		return -1;
+	sqlite3_bind_int64(stmt, 1, id);
+	if (store_rows(st, stmt, out, n, sizeof **out, read_last_epoch,
+	    err) != 0) {
+		free(*out);
+		*out = NULL;
+		*n = 0;
+		return -1;
+	}
+	return 0;
+}
+
+/* Copy the n bytes at data into a new string (*text, NUL-terminated). */
+static int
+copy_text(const void *data, size_t n, char **text, struct averr *err)
+{
+	*text = malloc(n + 1);
+	if (*text == NULL)
+		return averr_set(err, "out of memory");
+	if (n > 0)
+		memcpy(*text, data, n);
+	(*text)[n] = '\0';
+	return 0;
+}
+
 int
 store_run_weights(struct store *st, const char *name, char **text,
     struct averr *err)
@@ -367,17 +450,21 @@ store_run_weights(struct store *st, const char *name, char **text,
 	*text = NULL;
 	if (strncmp(name, "run:", 4) == 0)
 		name += 4;
-	if (store_prepare(st, &stmt, "SELECT weights, weights_sha256 = "
-	    "avanim_sha256(weights) FROM run WHERE name = ?", err) != 0)
+	/* found: 0 no run, 1 no weights, 2 sound, -1 missing or damaged */
+	if (store_prepare(st, &stmt, "SELECT CASE WHEN r.weights_blob IS NULL "
+	    "THEN 1 WHEN b.sha256 = avanim_sha256(b.data) AND b.bytes = "
+	    "length(b.data) AND typeof(b.data) = 'blob' THEN 2 ELSE -1 END, "
+	    "b.data FROM run r LEFT JOIN blob b ON b.id = r.weights_blob "
+	    "WHERE r.name = ?", err) != 0)
 		return -1;
 	store_bind_text(stmt, 1, name);
 	rc = sqlite3_step(stmt);
 	if (rc == SQLITE_ROW) {
-		found = sqlite3_column_type(stmt, 0) != SQLITE_NULL &&
-		    sqlite3_column_int(stmt, 1) != 1 ? -1 : 1;
-		if (found == 1 && store_column_dup(stmt, 0, text) != 0) {
+		found = sqlite3_column_int(stmt, 0);
+		if (found == 2 && copy_text(sqlite3_column_blob(stmt, 1),
+		    (size_t)sqlite3_column_bytes(stmt, 1), text, err) != 0) {
 			sqlite3_finalize(stmt);
-			return averr_set(err, "out of memory");
+			return -1;
 		}
 	}
 	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
@@ -392,7 +479,7 @@ store_run_weights(struct store *st, const char *name, char **text,
 	if (!found)
 		return store_no_such(st, "run", "SELECT name FROM run", name,
 		    err);
-	if (*text == NULL)
+	if (found == 1)
 		return averr_set(err, "run '%s' has no weights yet", name);
 	return 0;
 }

@@ -50,6 +50,7 @@ struct run_info {
 	char *stop_reason;
 	int has_weights;
 	char *frontend;		/* its features' front end; NULL: unknown */
+	int64_t changed;	/* the run change count when it last changed */
 };
 
 /* A name "run-N" that no run has yet (N the next id). */
@@ -95,6 +96,29 @@ void store_run_list_free(struct run_info *list, size_t n);
  * owned by the caller (NULL when there are none). */
 int store_run_curves(struct store *st, int64_t id, struct train_epoch **out,
     size_t *n, struct averr *err);
+
+/*
+ * The run change count: it moves on every insert, update and delete of
+ * a run (triggers, schema.c), and a run's changed field holds its value
+ * as of the run's last change. Reading it reads one row.
+ */
+int store_run_change_count(struct store *st, int64_t *count,
+    struct averr *err);
+
+/* The runs whose changed field is above since, in id order (an array
+ * of *n, owned by the caller: store_run_list_free). */
+int store_run_list_changed(struct store *st, int64_t since,
+    struct run_info **out, size_t *n, struct averr *err);
+
+/* The number of runs, read from an index. */
+int store_run_count(struct store *st, int64_t *n, struct averr *err);
+
+/* Each network's last epoch of the run, one row per network in net
+ * order (only net and epoch are set; the other fields are NaN): what
+ * train_progress needs, without reading the curves. *out is owned by
+ * the caller. */
+int store_run_last_epochs(struct store *st, int64_t id,
+    struct train_epoch **out, size_t *n, struct averr *err);
 
 /* The run's weights text (malloc'd, owned by the caller); fails saying
  * so when the run has none yet. */

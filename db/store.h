@@ -118,7 +118,7 @@ typedef void (*store_report_fn)(void *arg, const char *msg);
 /*
  * Storage checks beyond SQLite's: every value of every column has the
  * type its declaration names (a text where a number belongs), and no
- * matrix, image or mesh BLOB belongs to nothing (their checksums are
+ * matrix, image, mesh or weights BLOB belongs to nothing (their checksums are
  * checked as each object is read). Each problem is reported; -1 only when the
  * checks themselves cannot run.
  */

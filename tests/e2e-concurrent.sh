@@ -3,6 +3,7 @@
 # for the lock and then succeeds; readers during an import see all of it or
 # none of it.
 . "$top_srcdir/tests/lib.sh"
+. "$top_srcdir/tests/old-store.sh"
 command -v sqlite3 >/dev/null || skip "the sqlite3 CLI is not installed"
 MKDATA="${MKDATA:-$(dirname "$AVANIM")/tests/mkdata}"
 
@@ -37,9 +38,10 @@ wait $locker
 av show waited --json
 expect_rc 0 "the waiting import is in the store"
 
-# A store four schema versions old (the energies' SHA-256 column and
-# the runs' pid_start undone, and the evaluations' and runs' tables,
-# which later ones rebuild as they are), opened
+# A store five schema versions old (the weights back in the runs' rows
+# (old-store.sh), the energies' SHA-256 column and the runs' pid_start
+# undone, and the evaluations' and runs' tables, which later ones
+# rebuild as they are), opened
 # by 8 processes at once, 5
 # times: one of them brings it up to date, the others wait for it and
 # find it done (they read its version again under the write lock).
@@ -48,9 +50,10 @@ v=$(sqlite3 "$TMP/base.db" "PRAGMA user_version")
 failed=0
 for round in 1 2 3 4 5; do
 	cp "$TMP/base.db" "$TMP/old.db"
+	store_to_v9 "$TMP/old.db"
 	sqlite3 "$TMP/old.db" "ALTER TABLE featureset DROP COLUMN energy_sha256;
 	    ALTER TABLE run DROP COLUMN pid_start;
-	    PRAGMA user_version = $((v - 4))"
+	    PRAGMA user_version = $((v - 5))"
 	pids=""
 	for i in 1 2 3 4 5 6 7 8; do
 		"$AVANIM" -d "$TMP/old.db" list sets >/dev/null 2>"$TMP/old.err$i" &
@@ -63,7 +66,7 @@ for round in 1 2 3 4 5; do
 		failed=$((failed + 1))
 done
 [ "$failed" -eq 0 ] &&
-	pass "40 processes opening a store four versions old: all succeed, it is migrated" ||
+	pass "40 processes opening a store five versions old: all succeed, it is migrated" ||
 	fail "$failed of 40 opens of an old store failed: $(cat "$TMP"/old.err* | sort -u | head -2)"
 
 # Readers during an import see 0 or 3 sets of it, never part.

@@ -20,7 +20,7 @@ sqlite3 "$DB" "SELECT name, frames, (SELECT length(data) FROM blob WHERE id = au
 av train --train keep/train --valid keep/validate --name earlier --committee 1
 expect_rc 0 "an earlier run to keep"
 earlier() {
-	sqlite3 "$DB" "SELECT name, status, epochs, weights FROM run WHERE name = 'earlier'"
+	sqlite3 "$DB" "SELECT name, status, epochs, b.data FROM run r LEFT JOIN blob b ON b.id = r.weights_blob WHERE name = 'earlier'"
 	sqlite3 "$DB" "SELECT count(*) FROM run_epoch WHERE run_id = (SELECT id FROM run WHERE name = 'earlier')"
 }
 earlier >"$TMP/earlier"
@@ -120,7 +120,7 @@ fi
 
 # A run's weights that no longer decode are a problem for check.
 cp "$DB" "$TMP/bad.db"
-sqlite3 "$TMP/bad.db" "UPDATE run SET weights = 'not weights' WHERE name = 'earlier'"
+sqlite3 "$TMP/bad.db" "UPDATE blob SET data = CAST('not weights' AS BLOB) WHERE id = (SELECT weights_blob FROM run WHERE name = 'earlier')"
 "$AVANIM" -d "$TMP/bad.db" check --quiet >"$TMP/out" 2>&1
 rc=$?
 expect_rc 1 "check on a store with broken weights"

@@ -7,6 +7,7 @@
 # read). A shard of an older schema is refused, not upgraded; one whose
 # evaluation is not a report is refused; list says when it upgrades.
 . "$top_srcdir/tests/lib.sh"
+. "$top_srcdir/tests/old-store.sh"
 need_course
 L=/usr/share/pocketsphinx/test/data/librivox
 S880="$L/sense_and_sensibility_01_austen_64kb-0880.wav"
@@ -135,6 +136,7 @@ expect_refused "bad.db: eval-1: its result is not an evaluation report" \
 
 # A shard of an older schema is refused, not upgraded.
 cp "$SH" "$TMP/old.db"
+store_to_v9 "$TMP/old.db"
 sqlite3 "$TMP/old.db" "ALTER TABLE run DROP COLUMN pid_start; PRAGMA user_version = 6"
 sha_old=$(sha256sum <"$TMP/old.db")
 expect_refused "old.db: store has schema version 6, older" \

@@ -81,15 +81,16 @@ expect_rc 0 "the sound weights still import"
 python3 - "$DB" <<'PY'
 import hashlib, sqlite3, sys
 db = sqlite3.connect(sys.argv[1])
-(w,) = db.execute("SELECT weights FROM run WHERE name = 'again'").fetchone()
+(b, w) = db.execute("SELECT b.id, CAST(b.data AS TEXT) FROM run r JOIN blob b "
+                    "ON b.id = r.weights_blob WHERE r.name = 'again'").fetchone()
 lines = w.split("\n")
 i = next(k for k, l in enumerate(lines) if l.startswith("out_max "))
 parts = lines[i].split(" ")
 parts[1] = "9e307"
 lines[i] = " ".join(parts)
 w = "\n".join(lines)
-db.execute("UPDATE run SET weights = ?, weights_sha256 = ? WHERE name = 'again'",
-           (w, hashlib.sha256(w.encode()).hexdigest()))
+db.execute("UPDATE blob SET data = ?, bytes = ?, sha256 = ? WHERE id = ?",
+           (w.encode(), len(w.encode()), hashlib.sha256(w.encode()).hexdigest(), b))
 db.commit()
 PY
 ok="$(printf 'caf\303\251\342\200\224ok')"

@@ -99,7 +99,7 @@ fi
 # --- a stopped run whose weights are gone (in a copy of the store) ---
 cp "$DB" "$TMP/copy.db"
 DB="$TMP/copy.db"
-sqlite3 "$DB" "UPDATE run SET weights = NULL WHERE name = 'one'"
+sqlite3 "$DB" "UPDATE run SET weights_blob = NULL WHERE name = 'one'"
 av show one --json
 [ "$(json usable)" = false ] && [ "$(json usable_why)" = "has no weights" ] &&
 	pass "a run without weights is not usable" ||

@@ -167,7 +167,8 @@ expect_out "featureset 's'.*silence_t1 holds text where REAL belongs" "check nam
 av train --train s --valid s --hidden 3 --epochs 5 --name r
 expect_rc 0 "a small run"
 cp "$DB" "$TMP/w.db"
-sqlite3 "$TMP/w.db" "UPDATE run SET weights = replace(weights, '0', '1') WHERE name = 'r'"
+sqlite3 "$TMP/w.db" "UPDATE blob SET data = CAST(replace(CAST(data AS TEXT), '0', '1') AS BLOB)
+    WHERE id = (SELECT weights_blob FROM run WHERE name = 'r')"
 "$AVANIM" -d "$TMP/w.db" check --quiet >"$TMP/out" 2>"$TMP/err"
 rc=$?
 expect_rc 1 "check on changed weights"

@@ -123,7 +123,7 @@ for k in 1 2; do
 	av weights export same$k -o "$TMP/same$k.txt"
 done
 cmp -s "$TMP/same1.txt" "$TMP/same2.txt" && pass "same seed, same weights" || fail "same seed gave other weights"
-sqlite3 "$DB" "SELECT count(DISTINCT weights) FROM run WHERE name IN ('same1', 'same2')" >"$TMP/n"
+sqlite3 "$DB" "SELECT count(DISTINCT b.data) FROM run r JOIN blob b ON b.id = r.weights_blob WHERE r.name IN ('same1', 'same2')" >"$TMP/n"
 [ "$(cat "$TMP/n")" = 1 ] && pass "the stored weights are identical" || fail "stored weights differ"
 
 # The networks of a model train at once, a processor each; on one

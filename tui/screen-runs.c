@@ -71,8 +71,10 @@ struct form_field {
 };
 
 static struct {
-	struct run_info *runs;
+	struct run_info *runs;		/* by id */
 	size_t nruns;
+	int64_t seen;			/* the run change count runs is
+					 * as of; -1: not read */
 	double *progress;		/* of each running run, 0 .. 1 */
 	struct tui_list list;
 	int detail;			/* showing one run */
@@ -112,27 +114,26 @@ free_runs(void)
 		app_runs_free(r.runs, r.nruns);
 	r.runs = NULL;
 	r.nruns = 0;
+	r.seen = -1;
 	free(r.progress);
 	r.progress = NULL;
 }
 
-/* How far running run u is, from its curves: what its algorithm will
- * really do (the networks, their epochs, the stopping rule). */
+/* How far running run u is, from each network's last epoch: what its
+ * algorithm will really do (the networks, their epochs, the stopping
+ * rule). */
 static double
-run_progress(struct tui *t, const struct run_info *u,
-    const struct train_epoch *c, size_t n)
+run_progress(struct tui *t, const struct run_info *u)
 {
-	struct train_epoch *own = NULL;
+	struct train_epoch *last = NULL;
 	struct averr err;
+	size_t n;
 	double p;
 
-	if (c == NULL) {
-		if (app_run_curves(t->st, u->id, &own, &n, &err) != 0)
-			return 0;
-		c = own;
-	}
-	p = train_progress(c, n, u->nets, u->max_epochs);
-	free(own);
+	if (app_run_last_epochs(t->st, u->id, &last, &n, &err) != 0)
+		return 0;
+	p = train_progress(last, n, u->nets, u->max_epochs);
+	free(last);
 	return p;
 }
 
@@ -149,30 +150,36 @@ free_detail(void)
 
 #define NSETS ((int)r.sets.n)
 
+/* Bring the runs up to date, rereading the rows that changed alone
+ * (app_runs_refresh); 1 when they changed. */
 static int
 reload(struct tui *t)
 {
 	struct averr err;
-	struct run_info *list;
-	size_t n;
+	double *progress;
+	int changed;
 
-	if (app_runs(t->st, &list, &n, &err) != 0) {
+	if (!r.loaded)
+		free_runs();
+	if (app_runs_refresh(t->st, &r.runs, &r.nruns, &r.seen, &changed,
+	    &err) != 0) {
 		tui_error(t, "%s", err.msg);
 		return 0;
 	}
-	free_runs();
-	r.runs = list;
-	r.nruns = n;
-	r.progress = calloc(n + 1, sizeof *r.progress);
-	for (size_t k = 0; r.progress != NULL && k < n; k++)
-		if (strcmp(list[k].status, "running") == 0)
-			r.progress[k] = run_progress(t, &list[k], NULL, 0);
-	list_update(&r.list, (int)n, run_name, NULL);
-	if (r.select_new > 0 && (int)n >= r.select_new) {
+	r.loaded = 1;
+	if (!changed)
+		return 0;
+	progress = calloc(r.nruns + 1, sizeof *progress);
+	free(r.progress);
+	r.progress = progress;
+	for (size_t k = 0; r.progress != NULL && k < r.nruns; k++)
+		if (strcmp(r.runs[k].status, "running") == 0)
+			r.progress[k] = run_progress(t, &r.runs[k]);
+	list_update(&r.list, (int)r.nruns, run_name, NULL);
+	if (r.select_new > 0 && (int)r.nruns >= r.select_new) {
 		list_key(&r.list, TUI_ACT_END, 1);
 		r.select_new = 0;
 	}
-	r.loaded = 1;
 	return 1;
 }
 
@@ -457,7 +464,8 @@ draw_detail(struct tui *t, int top, int rows, int cols)
 	config_text(u->config, conf, sizeof conf);
 	y += draw_wrap(y, 1, cols - 2, CONFIG_ROWS, COLOR_DIM, conf);
 	if (strcmp(u->status, "running") == 0 && epoch_limit(u) > 0) {
-		double p = run_progress(t, u, r.curves, r.ncurves);
+		double p = train_progress(r.curves, r.ncurves, u->nets,
+		    u->max_epochs);
 
 		draw_bar(y, 1, cols - 14, p, COLOR_BUSY);
 		draw_text(y, cols - 12, 11, COLOR_BUSY, " %3.0f%%", 100.0 * p);
