@@ -117,16 +117,25 @@ fi
 echo
 "$NEW" -d "$TMP/c.db" train --train mp5/train --valid mp5/validate \
     --name d >/dev/null 2>&1 || { echo "could not train the default"; exit 0; }
-sqlite3 "$TMP/c.db" "WITH RECURSIVE k(v) AS (SELECT 1 UNION ALL
-    SELECT v + 1 FROM k WHERE v < 200 - (SELECT count(*) FROM run))
-    INSERT INTO run (name, status, algo, hidden, nets, config, train_set_id,
-    valid_set_id, train_set, valid_set, seed, started, updated, finished,
-    epochs, max_epochs, elapsed_s, best_epoch, best_valid_mse, stop_reason,
-    weights, weights_sha256, frontend) SELECT 'copy' || k.v, status, algo,
-    hidden, nets, config, train_set_id, valid_set_id, train_set, valid_set,
-    seed, started, updated, finished, epochs, max_epochs, elapsed_s,
-    best_epoch, best_valid_mse, stop_reason, weights, weights_sha256,
-    frontend FROM run, k WHERE run.name = 'd'" ||
+# each copy with weights of its own (a BLOB of its own), as a trained run
+ncopy=$(( 200 - $(sqlite3 "$TMP/c.db" "SELECT count(*) FROM run") ))
+{ echo "BEGIN;"
+  k=1
+  while [ "$k" -le "$ncopy" ]; do
+	echo "INSERT INTO blob (bytes, sha256, data) SELECT bytes, sha256, data
+	    FROM blob WHERE id = (SELECT weights_blob FROM run WHERE name = 'd');
+	INSERT INTO run (name, status, algo, hidden, nets, config,
+	    train_set_id, valid_set_id, train_set, valid_set, seed, started,
+	    updated, finished, epochs, max_epochs, elapsed_s, best_epoch,
+	    best_valid_mse, stop_reason, frontend, weights_blob)
+	    SELECT 'copy$k', status, algo, hidden, nets, config, train_set_id,
+	    valid_set_id, train_set, valid_set, seed, started, updated,
+	    finished, epochs, max_epochs, elapsed_s, best_epoch,
+	    best_valid_mse, stop_reason, frontend, last_insert_rowid()
+	    FROM run WHERE name = 'd';"
+	k=$((k + 1))
+  done
+  echo "COMMIT;"; } | sqlite3 "$TMP/c.db" ||
 	{ echo "could not copy the runs"; exit 0; }
 nruns=$(sqlite3 "$TMP/c.db" "SELECT count(*) FROM run")
 L10='for i in 1 2 3 4 5 6 7 8 9 10; do "$0" -d "$1" $2 >/dev/null; done'
@@ -143,14 +152,17 @@ tui_ms() { # BIN DB: CPU ms of the workbench in 10 s on Runs while a run trains
 	    "env TERM=tmux-256color $1 -d $2 tui"
 	sleep 1
 	tmux -L "$_s" send-keys 2
+	# validating on the training set with no patience limit: it trains
+	# through the 10 s
 	"$1" -d "$2" train --train mp5/train --valid mp5/train \
-	    --epochs 100000 --name "busy$$" >/dev/null 2>&1 &
+	    --epochs 100000 --patience 100000 --name "busy$$" >/dev/null 2>&1 &
 	_tp=$!
 	sleep 5		# the run is listed and trains
 	_pid=$(tmux -L "$_s" list-panes -F '#{pane_pid}' 2>/dev/null)
 	_a=$(awk '{ print $14 + $15 }' "/proc/$_pid/stat" 2>/dev/null)
 	sleep 10
 	_b=$(awk '{ print $14 + $15 }' "/proc/$_pid/stat" 2>/dev/null)
+	kill -0 "$_tp" 2>/dev/null || _a=	# it stopped: no figure
 	kill "$_tp" 2>/dev/null
 	wait "$_tp" 2>/dev/null
 	tmux -L "$_s" kill-server 2>/dev/null
