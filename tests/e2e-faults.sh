@@ -44,13 +44,20 @@ cp "$DB" "$TMP/base.db"
 [ -e "$DB-wal" ] && fail "the store's WAL outlived its last connection"
 store_dump "$TMP/base.dump"
 
+# The run change count of the store before: a failed attempt's record
+# moved it, and deleting the record moves it again.
+base_count=$(sqlite3 "$TMP/base.db" "SELECT n FROM change_counter WHERE name = 'run'")
+
 # compare WHAT ALLOW: the store is as base.dump, once the rows ALLOW
 # (SQL run on a copy) deletes are gone: the record of a failed attempt.
+# The run change count is set back (every other change of a run shows
+# in its row, and a run deleted is missing).
 compare() {
 	rm -f "$TMP/cmp.db-wal" "$TMP/cmp.db-shm"
 	cp "$DB" "$TMP/cmp.db"
 	[ ! -e "$DB-wal" ] || cp "$DB-wal" "$TMP/cmp.db-wal"
-	sqlite3 "$TMP/cmp.db" "PRAGMA foreign_keys = ON; $2" ||
+	sqlite3 "$TMP/cmp.db" "PRAGMA foreign_keys = ON; $2;
+	    UPDATE change_counter SET n = $base_count WHERE name = 'run'" ||
 		fail "$1: cannot read the store after the failure"
 	DB="$TMP/cmp.db" store_dump "$TMP/after.dump"
 	cmp -s "$TMP/base.dump" "$TMP/after.dump" ||
