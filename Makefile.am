@@ -328,7 +328,7 @@ EXTRA_DIST += tests/face.py tests/portrait.py
 EXTRA_DIST += contrib/blender/avanim_shapekeys.py tests/espeak-say.py
 EXTRA_DIST += HACKING.md
 # --- runs' weights in the blob table ---
-SH_TESTS += tests/e2e-migrate-weights.sh
+SH_TESTS += tests/e2e-migrate-weights.sh tests/e2e-tui-runs-refresh.sh
 EXTRA_DIST += tests/old-store.sh
 
 # make fuzz-smoke: every libFuzzer target for FUZZ_SECONDS from its seeds

@@ -1,0 +1,48 @@
+#!/bin/sh
+# The Runs screen follows the store while other processes change it,
+# rereading the runs changed since it last looked: a run trained
+# elsewhere appears, one whose row changes shows the change, a deleted
+# one goes, and a delete with a new run in its place (as many runs as
+# before) shows both.
+. "$top_srcdir/tests/lib.sh"
+need_course
+command -v sqlite3 >/dev/null 2>&1 || skip "the sqlite3 program is missing"
+
+av init
+av import mat "$MAT" --name mp5
+expect_rc 0 "import the course-shaped sets"
+for k in rone rtwo; do
+	av train --train mp5/train --valid mp5/validate --algo ridge --name $k
+	expect_rc 0 "train $k"
+done
+
+. "$top_srcdir/tests/tui-lib.sh"
+tui_start "\"$AVANIM\" -d \"$DB\" tui"
+wait_for 'mp5/train' "the workbench is up"
+keys 2
+wait_for '^ rtwo +done ' "Runs lists the runs"
+
+av train --train mp5/train --valid mp5/validate --algo ridge --name rthree
+expect_rc 0 "train rthree in another process"
+wait_for '^ rthree +done ' "a run trained elsewhere appears"
+
+sqlite3 "$DB" "UPDATE run SET epochs = 4242 WHERE name = 'rone'"
+wait_for '^ rone +done .* 4242 ' "a changed row shows its change"
+screen | grep -Eq '^ rtwo +done ' && screen | grep -Eq '^ rthree +done ' &&
+	pass "the other rows stay" || fail "rows went: $(screen)"
+
+av delete rone
+expect_rc 0 "delete rone in another process"
+wait_gone '^ rone ' "a deleted run goes"
+
+av delete rthree
+av train --train mp5/train --valid mp5/validate --algo ridge --name rfour
+expect_rc 0 "a delete and a new run"
+wait_for '^ rfour +done ' "the new run appears"
+wait_gone '^ rthree ' "the run deleted with it goes"
+[ "$(screen | grep -Ec '^ r(two|four) +done ')" = 2 ] &&
+	pass "the screen lists the two runs the store holds" ||
+	fail "the screen: $(screen)"
+keys q
+wait_exit "the workbench quits"
+finish
