@@ -286,17 +286,24 @@ idle_ms() { # BIN DB: CPU ms of the workbench in 10 s on Runs, once quiet
 	fi
 }
 # Each side's store gets copies of its first run up to 1,000 runs.
+# Where the store keeps a run's weights: the row (weights) or, from
+# schema version 10, the blob table, named by weights_blob (the copies
+# name their first run's: listing reads none of it).
 for side in new old; do
 	cp "$TMP/$side.db" "$TMP/idle-$side.db"
+	w=weights
+	[ "$(sqlite3 "$TMP/idle-$side.db" "SELECT count(*) FROM
+	    pragma_table_info('run') WHERE name = 'weights_blob'")" = 1 ] &&
+		w=weights_blob
 	sqlite3 "$TMP/idle-$side.db" "WITH RECURSIVE k(v) AS (SELECT 1 UNION ALL
 	    SELECT v + 1 FROM k WHERE v < 1000 - (SELECT count(*) FROM run))
 	    INSERT INTO run (name, status, algo, hidden, nets, config, train_set_id,
 	    valid_set_id, train_set, valid_set, seed, started, updated, finished,
 	    epochs, max_epochs, elapsed_s, best_epoch, best_valid_mse, stop_reason,
-	    weights) SELECT 'copy' || k.v, status, algo, hidden, nets, config,
+	    $w) SELECT 'copy' || k.v, status, algo, hidden, nets, config,
 	    train_set_id, valid_set_id, train_set, valid_set, seed, started,
 	    updated, finished, epochs, max_epochs, elapsed_s, best_epoch,
-	    best_valid_mse, stop_reason, weights FROM run, k
+	    best_valid_mse, stop_reason, $w FROM run, k
 	    WHERE run.id = (SELECT min(id) FROM run)" 2>/dev/null
 done
 nruns=$(sqlite3 "$TMP/idle-new.db" "SELECT count(*) FROM run")
