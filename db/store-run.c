@@ -326,9 +326,11 @@ store_run_list_changed(struct store *st, int64_t since,
 	char sql[sizeof RUN_COLUMNS + 96];
 
 	/* since is a number: the statement is built with it rather than
-	 * bound, as store_list takes no bindings */
-	snprintf(sql, sizeof sql, "SELECT " RUN_COLUMNS " FROM run WHERE "
-	    "changed > %lld ORDER BY id", (long long)since);
+	 * bound, as store_list takes no bindings; the index finds the
+	 * changed rows (without it, the order by id makes SQLite read
+	 * every row) */
+	snprintf(sql, sizeof sql, "SELECT " RUN_COLUMNS " FROM run INDEXED BY "
+	    "run_changed WHERE changed > %lld ORDER BY id", (long long)since);
 	return store_list(st, sql, out, n, sizeof **out, read_run, free_row,
 	    err);
 }
