@@ -121,10 +121,10 @@ store_blob_put(struct store *st, const void *data, size_t n, int64_t *id,
 	if ((n == 0 ? sqlite3_bind_zeroblob(stmt, 3, 0) :
 	    sqlite3_bind_blob64(stmt, 3, data, n, SQLITE_STATIC)) != SQLITE_OK) {
 		sqlite3_finalize(stmt);
-		return averr_set(err, "%s: cannot store a matrix of %zu bytes: "
+		return averr_set(err, "%s: cannot store %zu bytes: "
 		    "out of memory", st->path, n);
 	}
-	if (store_step_done(st, stmt, "cannot store a matrix", err) != 0)
+	if (store_step_done(st, stmt, "cannot store the data", err) != 0)
 		return -1;
 	*id = sqlite3_last_insert_rowid(st->db);
 	return 0;
