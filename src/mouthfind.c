@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "child.h"
+#include "fileio.h"
 
 /* The pseudo-hue of the searched region, blurred, with its median and
  * robust spread (mostly the skin's). */
@@ -712,23 +713,6 @@ detector_path(char *out, size_t size)
 	return access(out, X_OK) == 0 ? 0 : -1;
 }
 
-/* Write n bytes of p to fd, through short writes; -1 on failure. */
-static int
-write_all(int fd, const unsigned char *p, size_t n)
-{
-	while (n > 0) {
-		ssize_t w = write(fd, p, n);
-
-		if (w < 0 && errno == EINTR)
-			continue;
-		if (w <= 0)
-			return -1;
-		p += w;
-		n -= (size_t)w;
-	}
-	return 0;
-}
-
 /* Read what fd gives into buf (size bytes, NUL-terminated), up to its
  * end; the bytes read. */
 static size_t
@@ -840,7 +824,7 @@ find_face(const struct image *img, const char *name, int box[4],
 		memset(&ign, 0, sizeof ign);
 		ign.sa_handler = SIG_IGN;
 		sigaction(SIGPIPE, &ign, &old);
-		sent = write_all(in[1], gray, n);
+		sent = fd_write_all(in[1], gray, n);
 		close(in[1]);
 		sigaction(SIGPIPE, &old, NULL);
 	}
