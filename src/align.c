@@ -12,6 +12,7 @@
 
 #include "frontend.h"
 #include "synth.h"
+#include "vec.h"
 #include "viseme.h"
 
 /* One word of the transcript: where it is in characters (from 1, as
@@ -475,7 +476,7 @@ align_signals(const struct audio_signal *sig, size_t n,
     struct phonetic_result *all, struct matrix *track, struct averr *err)
 {
 	struct viseme_span *spans = NULL;
-	size_t frames = 0, len;
+	size_t frames = 0, len, scap = 0;
 	int rc;
 
 	memset(all, 0, sizeof *all);
@@ -483,32 +484,45 @@ align_signals(const struct audio_signal *sig, size_t n,
 		struct phonetic_result r;
 
 		if (texts == NULL || texts[k] == NULL) {
+			free(spans);
 			phonetic_result_free(all);
 			return averr_set(err, "%s: --lang needs the words said "
 			    "(--text or --text-file)", names[k]);
 		}
 		if (align_dtw(&sig[k], texts[k], o, names[k], &r, err) != 0) {
+			free(spans);
 			phonetic_result_free(all);
 			return -1;
 		}
-		rc = phonetic_result_append(all, &r, (double)frames / fps, err);
+		/* Each recording's vowels open by their loudness in it. */
+		rc = VEC_GROW(spans, all->nphones + r.nphones, scap) != 0 ?
+		    averr_set(err, "out of memory") : 0;
+		for (size_t p = 0; rc == 0 && p < r.nphones; p++)
+			spans[all->nphones + p] = (struct viseme_span){
+			    r.phones[p].start, r.phones[p].end,
+			    r.phones[p].name, 1.0 };
+		if (rc == 0 && r.nphones > 0)
+			rc = viseme_loudness(spans + all->nphones, r.nphones,
+			    &sig[k], err);
+		if (rc == 0)
+			rc = phonetic_result_append(all, &r,
+			    (double)frames / fps, err);
 		if (rc == 0 && k == 0)
 			memcpy(all->settings, r.settings, sizeof all->settings);
 		phonetic_result_free(&r);
 		if (rc != 0) {
+			free(spans);
 			phonetic_result_free(all);
 			return -1;
 		}
 		frames += counts[k];
 	}
-	spans = malloc((all->nphones ? all->nphones : 1) * sizeof *spans);
-	if (spans == NULL) {
-		phonetic_result_free(all);
-		return averr_set(err, "out of memory");
+	/* The same phones on the whole take's clock, names from all. */
+	for (size_t k = 0; k < all->nphones; k++) {
+		spans[k].start = all->phones[k].start;
+		spans[k].end = all->phones[k].end;
+		spans[k].phoneme = all->phones[k].name;
 	}
-	for (size_t k = 0; k < all->nphones; k++)
-		spans[k] = (struct viseme_span){ all->phones[k].start,
-		    all->phones[k].end, all->phones[k].name };
 	rc = viseme_track(spans, all->nphones, frames, fps, scale, track, err);
 	free(spans);
 	if (rc != 0) {
@@ -518,7 +532,7 @@ align_signals(const struct audio_signal *sig, size_t n,
 	len = strlen(all->settings);
 	if (len > 0 && all->settings[len - 1] == '}')
 		snprintf(all->settings + len - 1, sizeof all->settings - len + 1,
-		    ", \"fps\": %g, \"scale\": %g, \"visemes\": \"avanim(5)\"}",
-		    fps, scale);
+		    ", \"fps\": %g, \"scale\": %g, \"visemes\": \"avanim(5)\", "
+		    "\"effort\": \"loudness\"}", fps, scale);
 	return 0;
 }

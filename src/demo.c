@@ -66,7 +66,7 @@ rep_span(struct rep_build *r, double start, double end, const char *ph,
 {
 	if (VEC_GROW_FROM(r->spans, r->nspans + 1, r->spcap, 128) != 0)
 		return averr_set(err, "out of memory");
-	r->spans[r->nspans++] = (struct viseme_span){ start, end, ph };
+	r->spans[r->nspans++] = (struct viseme_span){ start, end, ph, 1.0 };
 	return 0;
 }
 

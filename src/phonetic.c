@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -897,29 +898,79 @@ phonetic_result_append(struct phonetic_result *dst,
 	return 0;
 }
 
+/* Whether an ARPAbet phone is a vowel. */
+static int
+is_vowel(const char *name)
+{
+	static const char *const vowels[] = { "AA", "AE", "AH", "AO", "AW",
+	    "AY", "EH", "ER", "EY", "IH", "IY", "OW", "OY", "UH", "UW" };
+
+	for (size_t v = 0; v < sizeof vowels / sizeof vowels[0]; v++)
+		if (strcmp(name, vowels[v]) == 0)
+			return 1;
+	return 0;
+}
+
 /* Whether phone k follows another vowel of the same transcript word. */
 static int
 later_vowel(const struct phonetic_result *r, size_t k)
 {
-	static const char *const vowels[] = { "AA", "AE", "AH", "AO", "AW",
-	    "AY", "EH", "ER", "EY", "IH", "IY", "OW", "OY", "UH", "UW" };
 	int w = r->phones[k].word;
 
 	for (size_t j = k; w >= 0 && j-- > 0 && r->phones[j].word == w;)
-		for (size_t v = 0; v < sizeof vowels / sizeof vowels[0]; v++)
-			if (strcmp(r->phones[j].name, vowels[v]) == 0)
-				return 1;
+		if (is_vowel(r->phones[j].name))
+			return 1;
 	return 0;
 }
 
-int
-phonetic_track(const struct phonetic_result *r, size_t frames, double fps,
-    double scale, struct matrix *out, struct averr *err)
+/*
+ * English words said in their weak form when unstressed, as they mostly
+ * are in running speech: the function words of Roach's list (English
+ * Phonetics and Phonology, ch. 12, with the few Gimson adds).
+ */
+static const char *const weak_words[] = {
+	"a", "am", "an", "and", "are", "as", "at", "but", "can", "could",
+	"do", "does", "for", "from", "had", "has", "have", "her", "his",
+	"just", "must", "of", "or", "nor", "shall", "should", "sir", "some",
+	"than", "that", "the", "them", "there", "to", "us", "was", "were",
+	"would", "your",
+};
+
+/* Whether phone k is an open vowel (one opening wider than the schwa)
+ * of a transcript word of the weak-form list: its weak form has the
+ * schwa ("was" W AA Z is w@z, "and" AE N D @nd); close vowels stay
+ * ("his" is Iz, "to" before a vowel tu). */
+static int
+weak_vowel(const struct phonetic_result *r, size_t k)
+{
+	static const char *const open_vowels[] = { "AA", "AE", "AH", "AO",
+	    "EH", "ER" };
+	int w = r->phones[k].word;
+	int open = 0;
+
+	if (w < 0 || (size_t)w >= r->nwords || r->words[w].text == NULL)
+		return 0;
+	for (size_t v = 0; v < sizeof open_vowels / sizeof open_vowels[0]; v++)
+		if (strcmp(r->phones[k].name, open_vowels[v]) == 0)
+			open = 1;
+	if (!open)
+		return 0;
+	for (size_t j = 0; j < sizeof weak_words / sizeof weak_words[0]; j++)
+		if (strcasecmp(r->words[w].text, weak_words[j]) == 0)
+			return 1;
+	return 0;
+}
+
+/* r's phones as viseme spans in eSpeak's names, at full effort; *out
+ * is malloc'd. */
+static int
+phone_spans(const struct phonetic_result *r, struct viseme_span **out,
+    struct averr *err)
 {
 	struct viseme_span *spans = malloc((r->nphones ? r->nphones : 1) *
 	    sizeof *spans);
-	int rc;
 
+	*out = spans;
 	if (spans == NULL)
 		return averr_set(err, "out of memory");
 	for (size_t k = 0; k < r->nphones; k++) {
@@ -929,19 +980,59 @@ phonetic_track(const struct phonetic_result *r, size_t frames, double fps,
 		if (strcmp(r->phones[k].name, "AH") == 0 &&
 		    later_vowel(r, k))
 			ph = "@";
+		/* A function word of the transcript is weak, its vowel
+		 * the schwa. */
+		if (weak_vowel(r, k))
+			ph = "@";
 
 		if (ph == NULL) {
 			free(spans);
+			*out = NULL;
 			return averr_set(err, "the phone '%s' at %.2f s is not "
 			    "in the viseme table", r->phones[k].name,
 			    r->phones[k].start);
 		}
 		spans[k] = (struct viseme_span){ r->phones[k].start,
-		    r->phones[k].end, ph };
+		    r->phones[k].end, ph, 1.0 };
 	}
+	return 0;
+}
+
+int
+phonetic_track(const struct phonetic_result *r, const double *effort,
+    size_t frames, double fps, double scale, struct matrix *out,
+    struct averr *err)
+{
+	struct viseme_span *spans;
+	int rc;
+
+	if (phone_spans(r, &spans, err) != 0)
+		return -1;
+	for (size_t k = 0; effort != NULL && k < r->nphones; k++)
+		spans[k].effort = effort[k];
 	rc = viseme_track(spans, r->nphones, frames, fps, scale, out, err);
 	free(spans);
 	return rc;
+}
+
+/* The efforts of r's phones (one a phone into eff) from sig's loudness
+ * (viseme_loudness). */
+static int
+phone_efforts(const struct phonetic_result *r, const struct audio_signal *sig,
+    double *eff, struct averr *err)
+{
+	struct viseme_span *spans;
+
+	if (phone_spans(r, &spans, err) != 0)
+		return -1;
+	if (viseme_loudness(spans, r->nphones, sig, err) != 0) {
+		free(spans);
+		return -1;
+	}
+	for (size_t k = 0; k < r->nphones; k++)
+		eff[k] = spans[k].effort;
+	free(spans);
+	return 0;
 }
 
 char *
@@ -979,28 +1070,41 @@ phonetic_signals(const struct audio_signal *sig, size_t n,
     void *progress_ctx, struct phonetic_result *all, struct matrix *track,
     struct averr *err)
 {
-	size_t frames = 0, len;
+	size_t frames = 0, len, ecap = 0;
+	double *eff = NULL;
+	int rc;
 
 	memset(all, 0, sizeof *all);
 	for (size_t k = 0; k < n; k++) {
 		struct phonetic_opts o = { model_dir, texts ? texts[k] : NULL,
 		    progress, progress_ctx };
 		struct phonetic_result r;
-		int rc;
 
 		if (phonetic_recognise(&sig[k], &o, names[k], &r, err) != 0) {
 			phonetic_result_free(all);
 			return -1;
 		}
-		rc = phonetic_result_append(all, &r, (double)frames / fps, err);
+		if (VEC_GROW(eff, all->nphones + r.nphones, ecap) != 0)
+			rc = averr_set(err, "out of memory");
+		else if (r.nphones == 0)
+			rc = 0;
+		else
+			rc = phone_efforts(&r, &sig[k], eff + all->nphones,
+			    err);
+		if (rc == 0)
+			rc = phonetic_result_append(all, &r,
+			    (double)frames / fps, err);
 		phonetic_result_free(&r);
 		if (rc != 0) {
+			free(eff);
 			phonetic_result_free(all);
 			return -1;
 		}
 		frames += counts[k];
 	}
-	if (phonetic_track(all, frames, fps, scale, track, err) != 0) {
+	rc = phonetic_track(all, eff, frames, fps, scale, track, err);
+	free(eff);
+	if (rc != 0) {
 		phonetic_result_free(all);
 		return -1;
 	}
@@ -1009,7 +1113,8 @@ phonetic_signals(const struct audio_signal *sig, size_t n,
 	if (len > 0 && all->settings[len - 1] == '}')
 		snprintf(all->settings + len - 1, sizeof all->settings - len + 1,
 		    ", \"fps\": %g, \"scale\": %g, \"visemes\": "
-		    "\"avanim-demo(1)\"}", fps, scale);
+		    "\"avanim-demo(1)\", \"effort\": \"loudness\"}", fps,
+		    scale);
 	return 0;
 }
 

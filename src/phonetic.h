@@ -89,11 +89,16 @@ int phonetic_result_append(struct phonetic_result *dst,
 /*
  * The visual track (frames x 3: w, h1, h2) of r at fps, through the
  * viseme table and the coarticulation of viseme_track, scaled by scale
- * (pixels of the target mouth per ECE417 pixel). Fails naming a phone
- * the viseme table does not know. out is the caller's.
+ * (pixels of the target mouth per ECE417 pixel). effort is NULL (every
+ * vowel as the table has it) or one factor a phone (viseme_loudness).
+ * A vowel of a transcript word of English's weak forms ("and", "was",
+ * "of", ...) that opens wider than the schwa is drawn as the schwa.
+ * Fails naming a phone the viseme table does not know. out is the
+ * caller's.
  */
-int phonetic_track(const struct phonetic_result *r, size_t frames,
-    double fps, double scale, struct matrix *out, struct averr *err);
+int phonetic_track(const struct phonetic_result *r, const double *effort,
+    size_t frames, double fps, double scale, struct matrix *out,
+    struct averr *err);
 
 /*
  * The phonetic track of n signals one after the other, as import wav

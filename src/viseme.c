@@ -4,6 +4,7 @@
 #include "viseme.h"
 
 #include <math.h>
+#include "audio.h"
 #include <stdlib.h>
 #include <string.h>
 
@@ -186,10 +187,84 @@ viseme_arpabet(const char *phone)
 	return NULL;
 }
 
+/* Whether v is one of the table's vowels (its entries from "open" on). */
+static int
+viseme_is_vowel(const struct viseme *v)
+{
+	return v >= &viseme_table[V_OPEN];
+}
+
+static int
+cmp_double(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+
+	return (x > y) - (x < y);
+}
+
+/* The RMS amplitude of sig over [start, end) seconds, 0 outside it. */
+static double
+span_rms(const struct audio_signal *sig, double start, double end)
+{
+	double a = start * sig->rate, b = end * sig->rate, ss = 0;
+	size_t i0, i1;
+
+	if (a < 0)
+		a = 0;
+	if (b > (double)sig->n)
+		b = (double)sig->n;
+	if (!(b > a))
+		return 0;
+	i0 = (size_t)a;
+	i1 = (size_t)b;
+	for (size_t i = i0; i < i1; i++)
+		ss += sig->x[i] * sig->x[i];
+	return i1 > i0 ? sqrt(ss / (double)(i1 - i0)) : 0;
+}
+
+int
+viseme_loudness(struct viseme_span *spans, size_t n,
+    const struct audio_signal *sig, struct averr *err)
+{
+	double *amp = malloc((n ? n : 1) * sizeof *amp), loud;
+	size_t nv = 0;
+
+	if (amp == NULL)
+		return averr_set(err, "out of memory");
+	for (size_t k = 0; k < n; k++) {
+		const struct viseme *second;
+
+		spans[k].effort = 1;
+		if (viseme_is_vowel(viseme_of(spans[k].phoneme, &second)))
+			amp[nv++] = span_rms(sig, spans[k].start, spans[k].end);
+	}
+	if (nv == 0) {
+		free(amp);
+		return 0;
+	}
+	qsort(amp, nv, sizeof *amp, cmp_double);
+	/* the 90th percentile by nearest rank */
+	loud = amp[(size_t)ceil(0.9 * (double)nv) - 1];
+	free(amp);
+	if (!(loud > 0))
+		return 0;
+	for (size_t k = 0; k < n; k++) {
+		const struct viseme *second;
+		double e;
+
+		if (!viseme_is_vowel(viseme_of(spans[k].phoneme, &second)))
+			continue;
+		e = sqrt(span_rms(sig, spans[k].start, spans[k].end) / loud);
+		spans[k].effort = e < 0.5 ? 0.5 : e > 1 ? 1 : e;
+	}
+	return 0;
+}
+
 /* One target with its span and weight. */
 struct target {
 	double start, end;
 	const struct viseme *v;
+	double effort;
 };
 
 int
@@ -214,12 +289,15 @@ viseme_track(const struct viseme_span *spans, size_t n, size_t frames,
 		double mid = spans[k].start + 0.55 * (spans[k].end -
 		    spans[k].start);
 
+		double e = spans[k].effort;
+
 		if (second == NULL) {
 			tg[nt++] = (struct target){ spans[k].start,
-			    spans[k].end, v };
+			    spans[k].end, v, e };
 		} else {
-			tg[nt++] = (struct target){ spans[k].start, mid, v };
-			tg[nt++] = (struct target){ mid, spans[k].end, second };
+			tg[nt++] = (struct target){ spans[k].start, mid, v, e };
+			tg[nt++] = (struct target){ mid, spans[k].end, second,
+			    e };
 		}
 	}
 	for (size_t t = 0; t < frames; t++) {
@@ -241,9 +319,9 @@ viseme_track(const struct viseme_span *spans, size_t n, size_t frames,
 			wgt = tg[k].v->dominance * (d > 0 ? exp(-d / decay) :
 			    1.0);
 			sw += wgt;
-			sx[0] += wgt * tg[k].v->w;
-			sx[1] += wgt * tg[k].v->h1;
-			sx[2] += wgt * tg[k].v->h2;
+			sx[0] += wgt * tg[k].effort * tg[k].v->w;
+			sx[1] += wgt * tg[k].effort * tg[k].v->h1;
+			sx[2] += wgt * tg[k].effort * tg[k].v->h2;
 		}
 		for (int j = 0; j < 3; j++)
 			MATRIX_AT(out, t, j) = scale * sx[j] / sw;

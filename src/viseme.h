@@ -45,6 +45,7 @@ const char *viseme_arpabet(const char *phone);
 struct viseme_span {
 	double start, end;
 	const char *phoneme;
+	double effort;	/* a vowel's opening against the table's (1) */
 };
 
 /*
@@ -61,5 +62,20 @@ struct viseme_span {
  */
 int viseme_track(const struct viseme_span *spans, size_t n, size_t frames,
     double fps, double scale, struct matrix *out, struct averr *err);
+
+struct audio_signal;
+
+/*
+ * How far each vowel opens by how loud it is said (effort; the table's
+ * targets are full effort): a vowel span's effort is the square root of
+ * its RMS amplitude over that of the recording's loud vowels (the 90th
+ * percentile of its vowel spans' RMS), within 0.5 and 1, so that a vowel
+ * 12 dB under the loud ones opens half as far as the table has it and
+ * none opens further. Other spans get 1. The spans' times are seconds
+ * from sig's first sample; a recording without a vowel keeps 1 for all.
+ * Fails only when out of memory.
+ */
+int viseme_loudness(struct viseme_span *spans, size_t n,
+    const struct audio_signal *sig, struct averr *err);
 
 #endif

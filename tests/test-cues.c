@@ -129,7 +129,7 @@ test_phonetic_track(void **state)
 	r.nphones = sizeof ph / sizeof ph[0];
 	r.words = &w;
 	r.nwords = 1;
-	assert_int_equal(phonetic_track(&r, 60, 30, 2, &t, NULL), 0);
+	assert_int_equal(phonetic_track(&r, NULL, 60, 30, 2, &t, NULL), 0);
 	assert_int_equal(t.rows, 60);
 	assert_true(fabs(MATRIX_AT(&t, 3, 2)) < 0.01);		/* 0.12 s */
 	assert_true(fabs(MATRIX_AT(&t, 57, 2)) < 0.01);		/* 1.92 s */
@@ -138,7 +138,49 @@ test_phonetic_track(void **state)
 	assert_true(MATRIX_AT(&t, 30, 2) < 20);
 	matrix_free(&t);
 	strcpy(ph[1].name, "QQ");
-	assert_int_not_equal(phonetic_track(&r, 60, 30, 2, &t, NULL), 0);
+	assert_int_not_equal(phonetic_track(&r, NULL, 60, 30, 2, &t, NULL), 0);
+}
+
+/* A function word's open vowel is its weak form's schwa: "was" W AA Z
+ * opens as @, the same phones in a word that is not weak ("woz") as AA;
+ * a close vowel of a weak word ("his" IH) stays. */
+static void
+test_phonetic_weak_forms(void **state)
+{
+	struct phonetic_phone ph[] = {
+		{ 0.0, 0.5, "SIL", -1 }, { 0.5, 0.6, "W", 0 },
+		{ 0.6, 1.0, "AA", 0 }, { 1.0, 1.1, "Z", 0 },
+		{ 1.1, 1.6, "SIL", -1 }, { 1.6, 1.7, "HH", 1 },
+		{ 1.7, 2.1, "IH", 1 }, { 2.1, 2.2, "Z", 1 },
+		{ 2.2, 3.0, "SIL", -1 },
+	};
+	struct phonetic_word w[] = { { 0.5, 1.1, (char *)"Was" },
+	    { 1.6, 2.2, (char *)"his" } };
+	struct phonetic_result r;
+	struct matrix weak, strong;
+	const struct viseme *second;
+	double schwa = 2 * viseme_of("@", &second)->h2;
+	double open = 2 * viseme_of("A:", &second)->h2;
+	double close = 2 * viseme_of("I", &second)->h2;
+
+	(void)state;
+	memset(&r, 0, sizeof r);
+	r.phones = ph;
+	r.nphones = sizeof ph / sizeof ph[0];
+	r.words = w;
+	r.nwords = 2;
+	assert_int_equal(phonetic_track(&r, NULL, 90, 30, 2, &weak, NULL), 0);
+	w[0].text = (char *)"woz";
+	w[1].text = (char *)"hiz";
+	assert_int_equal(phonetic_track(&r, NULL, 90, 30, 2, &strong, NULL), 0);
+	/* 0.8 s (frame 24): the vowel's middle; 1.9 s (frame 57) IH's. */
+	assert_true(fabs(MATRIX_AT(&weak, 24, 2) - schwa) < 0.1 * schwa);
+	assert_true(fabs(MATRIX_AT(&strong, 24, 2) - open) < 0.1 * open);
+	assert_true(fabs(MATRIX_AT(&weak, 57, 2) - MATRIX_AT(&strong, 57, 2)) <
+	    1e-9);
+	assert_true(fabs(MATRIX_AT(&weak, 57, 2) - close) < 0.2 * close);
+	matrix_free(&weak);
+	matrix_free(&strong);
 }
 
 /* The font draws the shapes' letters and leaves other letters blank. */
@@ -332,6 +374,7 @@ main(void)
 		cmocka_unit_test(test_cues_merge_runs),
 		cmocka_unit_test(test_arpabet),
 		cmocka_unit_test(test_phonetic_track),
+		cmocka_unit_test(test_phonetic_weak_forms),
 		cmocka_unit_test(test_font_letters),
 		cmocka_unit_test(test_min_hold),
 		cmocka_unit_test(test_no_inbetweens_and_fps),

@@ -12,6 +12,7 @@
 
 #include <cmocka.h>
 
+#include "audio.h"
 #include "demo.h"
 #include "fileio.h"
 #include "model.h"
@@ -215,7 +216,8 @@ test_viseme_table_and_track(void **state)
 {
 	const struct viseme *v, *second;
 	struct viseme_span spans[3] = {
-		{ 0.0, 1.0, "_" }, { 1.0, 1.6, "a" }, { 1.6, 3.0, "_:" },
+		{ 0.0, 1.0, "_", 1.0 }, { 1.0, 1.6, "a", 1.0 },
+		{ 1.6, 3.0, "_:", 1.0 },
 	};
 	struct matrix m;
 	struct averr err;
@@ -244,6 +246,60 @@ test_viseme_table_and_track(void **state)
 		assert_true(fabs(MATRIX_AT(&m, t, 2) - MATRIX_AT(&m, t - 1, 2)) <
 		    0.5 * 2 * v->h2);
 	matrix_free(&m);
+}
+
+/* Vowels open by their loudness: a tone at full amplitude, at a quarter
+ * (-12 dB) and at a half (-6 dB) under three vowels, with a consonant on
+ * the quiet part and a pause in silence. */
+static void
+test_viseme_loudness(void **state)
+{
+	struct viseme_span spans[] = {
+		{ 0.0, 0.4, "_", 1.0 }, { 0.4, 0.8, "a", 1.0 },
+		{ 0.8, 1.0, "t", 1.0 }, { 1.0, 1.4, "a", 1.0 },
+		{ 1.4, 1.8, "E", 1.0 }, { 1.8, 2.2, "_:", 1.0 },
+	};
+	const size_t n = sizeof spans / sizeof spans[0];
+	struct audio_signal sig = { 8000, 17600, NULL };
+	struct matrix full, weak;
+	const struct viseme *second;
+	struct averr err;
+
+	(void)state;
+	sig.x = calloc(sig.n, sizeof *sig.x);
+	assert_non_null(sig.x);
+	for (size_t i = 0; i < sig.n; i++) {
+		double t = (double)i / sig.rate;
+		double a = t < 0.4 ? 0 : t < 0.8 ? 1 : t < 1.4 ? 0.25 :
+		    t < 1.8 ? 0.5 : 0;
+
+		sig.x[i] = a * sin(2 * 3.14159265358979 * 200 * t);
+	}
+	assert_int_equal(viseme_track(spans, n, 66, 30, 1, &full, &err), 0);
+	assert_int_equal(viseme_loudness(spans, n, &sig, &err), 0);
+	assert_true(fabs(spans[1].effort - 1) < 1e-9);
+	assert_true(fabs(spans[3].effort - 0.5) < 0.01);
+	assert_true(fabs(spans[4].effort - sqrt(0.5)) < 0.01);
+	assert_true(spans[0].effort == 1 && spans[2].effort == 1 &&
+	    spans[5].effort == 1);
+	/* The quiet vowel's opening at its middle (1.2 s, frame 35) is half
+	 * the loud one's, the loud one (0.6 s, frame 17) as it was (but for
+	 * the little its quieter neighbours pull). */
+	assert_int_equal(viseme_track(spans, n, 66, 30, 1, &weak, &err), 0);
+	assert_true(fabs(MATRIX_AT(&weak, 17, 2) - MATRIX_AT(&full, 17, 2)) <
+	    0.01 * MATRIX_AT(&full, 17, 2));
+	assert_true(fabs(MATRIX_AT(&weak, 35, 2) / MATRIX_AT(&full, 35, 2) -
+	    0.5) < 0.05);
+	assert_true(MATRIX_AT(&full, 35, 2) > 0.9 * viseme_of("a",
+	    &second)->h2);
+	matrix_free(&full);
+	matrix_free(&weak);
+	/* No vowel, or silence under all: every effort stays 1. */
+	memset(sig.x, 0, sig.n * sizeof *sig.x);
+	assert_int_equal(viseme_loudness(spans, n, &sig, &err), 0);
+	for (size_t k = 0; k < n; k++)
+		assert_true(spans[k].effort == 1);
+	free(sig.x);
 }
 
 static void
@@ -425,6 +481,7 @@ main(void)
 		cmocka_unit_test(test_every_utterance_has_its_digit),
 		cmocka_unit_test(test_lip_tracks),
 		cmocka_unit_test(test_viseme_table_and_track),
+		cmocka_unit_test(test_viseme_loudness),
 		cmocka_unit_test(test_mouth_image_and_mesh),
 		cmocka_unit_test(test_mouth_opens_on_vowels),
 	};
