@@ -75,7 +75,8 @@ libavcore_a_SOURCES += src/frontend.c src/frontend.h \
 # --- phonetic track and mouth cues core ---
 libavcore_a_SOURCES += src/phonetic.c src/phonetic.h src/cues.c src/cues.h \
 	src/cueread.c src/cueread.h src/align.c src/align.h \
-	src/load-pocketsphinx.c
+	src/load-pocketsphinx.c src/phonetic-ps.h src/livephones.c \
+	src/livephones.h
 libavcore_a_SOURCES += src/child.c src/child.h src/diskspace.c src/diskspace.h
 
 libavstore_a_CFLAGS = $(BASE_CFLAGS) $(SQLITE_CFLAGS)
@@ -296,6 +297,7 @@ SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \
 SH_TESTS += tests/fuzz-replay.sh
 # --- phonetic track tests ---
 SH_TESTS += tests/e2e-phonetic.sh tests/e2e-phonetic-prons.sh
+SH_TESTS += tests/e2e-live-phones.sh
 SH_TESTS += tests/e2e-cue-formats.sh tests/e2e-lang.sh tests/e2e-lang-librivox.sh
 SH_TESTS += tests/e2e-tui-lists.sh tests/man-lint.sh
 if HAVE_CMOCKA

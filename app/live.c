@@ -23,9 +23,11 @@
 #include "featureset.h"
 #include "frame.h"
 #include "fileio.h"
+#include "livephones.h"
 #include "livetrack.h"
 #include "model.h"
 #include "mouth.h"
+#include "phonetic.h"
 #include "progress.h"
 #include "rig.h"
 #include "run.h"
@@ -85,6 +87,14 @@ struct take {
 	int fe_open;
 	struct live_track lt;
 	int lt_open;
+	/* with o->phones, the recogniser instead of lt */
+	struct live_phones lp;
+	int lp_open;
+	size_t rows_made;	/* rows the stream made */
+	size_t next_frame;	/* the next frame to give out */
+	double input_s;		/* seconds of sound read */
+	int dims;		/* values a row */
+	struct frontend fe_desc;	/* how the rows are made */
 	struct outq q;
 	/* drawing: Y4M and the terminal */
 	struct face face;
@@ -324,7 +334,7 @@ record_store(struct take *t, struct averr *err)
 	struct recorder *r = &t->rec;
 	struct featureset fs;
 	struct set_sound snd;
-	size_t dims = (size_t)model_inputs(&t->model), n, frames = r->frames;
+	size_t dims = (size_t)t->dims, n, frames = r->frames;
 	char prov[512];
 	int rc = -1;
 
@@ -342,7 +352,7 @@ record_store(struct take *t, struct averr *err)
 		return 0;
 	fs.name = (char *)r->name;
 	fs.fps = t->fps;
-	fs.fe = t->model.fe;
+	fs.fe = t->fe_desc;
 	fs.audio.rows = frames;
 	fs.audio.cols = dims;
 	fs.audio.data = r->rows;
@@ -352,8 +362,15 @@ record_store(struct take *t, struct averr *err)
 	fs.visual.rows = frames;
 	fs.visual.cols = 3;
 	fs.visual.data = r->track;
-	snprintf(prov, sizeof prov, "live take: %s at %g Hz; visual track "
-	    "predicted live by run %s", t->in.name, r->rate, t->o->run);
+	if (t->o->phones)
+		snprintf(prov, sizeof prov, "live take: %s at %g Hz; visual "
+		    "track from the phones PocketSphinx recognised live, "
+		    "%.0f ms of sound past each frame", t->in.name, r->rate,
+		    t->lookahead_ms);
+	else
+		snprintf(prov, sizeof prov, "live take: %s at %g Hz; visual "
+		    "track predicted live by run %s", t->in.name, r->rate,
+		    t->o->run);
 	fs.provenance = prov;
 	fs.source = (char *)t->in.name;
 	snd.name = (char *)"live.wav";
@@ -403,7 +420,7 @@ record_frame(struct take *t, const double *row, double energy,
     const double p[3], struct averr *err)
 {
 	struct recorder *r = &t->rec;
-	size_t dims = (size_t)model_inputs(&t->model);
+	size_t dims = (size_t)t->dims;
 
 	if (VEC_GROW(r->rows, (r->frames + 1) * dims, r->rows_cap) != 0 ||
 	    VEC_GROW(r->energy, r->frames + 1, r->energy_cap) != 0 ||
@@ -436,6 +453,8 @@ record_free(struct recorder *r)
 struct rowring {
 	double *rows, *energy;
 	size_t n, dims;
+	double *track;		/* with phones: frames given out before
+				 * their rows came, 3 each */
 };
 
 /* The face drawn for Y4M and the terminal. */
@@ -713,9 +732,62 @@ drain_rows(struct take *t, struct rowring *rr, double arrived,
 		memcpy(rr->rows + (f % rr->n) * rr->dims, t->row, rr->dims *
 		    sizeof *t->row);
 		rr->energy[f % rr->n] = e;
+		if (t->o->phones) {
+			/* a frame given out before its row: kept now */
+			t->rows_made = f + 1;
+			if (f < t->next_frame && t->recording &&
+			    record_frame(t, t->row, e, rr->track + (f % rr->n) *
+			    3, err) != 0)
+				return -1;
+			continue;
+		}
 		if (live_track_push(&t->lt, t->row, e, err) != 0)
 			return -1;
 		if ((r = drain_track(t, rr, arrived, res, err)) != 0)
+			return r;
+	}
+	return 0;
+}
+
+/* With phones: the frames whose time the recogniser has heard lookahead
+ * past (all: every frame of the take, at its end), out; arrived as for
+ * drain_track. A frame's row (needed only to keep the take) may come
+ * before or after it; its level is its own energy when the row has
+ * come, else the newest there is. 0, 1, 2, -1. */
+static int
+drain_phones(struct take *t, struct rowring *rr, double arrived, int all,
+    struct live_result *res, struct averr *err)
+{
+	double heard = live_phones_heard(&t->lp), p[3];
+	size_t frames = all ? t->rows_made : audio_frame_count(t->samples,
+	    t->in.rate, t->fps);
+	int r;
+
+	while (t->next_frame < frames) {
+		size_t f = t->next_frame;
+		double at = ((double)f + 0.5) / t->fps, lat, e;
+		int has_row = f < t->rows_made;
+
+		if (!all && heard < at + t->lookahead_ms / 1000)
+			break;
+		if (t->rows_made > f + rr->n || f >= t->rows_made + rr->n)
+			return averr_set(err, "frame %zu: its row is gone", f);
+		if (live_phones_lips(&t->lp, at, MOUTH_SCALE, p, err) != 0)
+			return -1;
+		t->next_frame++;
+		e = has_row ? rr->energy[f % rr->n] : t->rows_made > 0 ?
+		    rr->energy[(t->rows_made - 1) % rr->n] : -120;
+		/* behind the sound read by the wait since it came and by
+		 * how far that sound is past the frame */
+		lat = (progress_now() - arrived) * 1000 + (t->input_s - at) *
+		    1000;
+		lat_add(t, lat);
+		res->frames++;
+		memcpy(rr->track + (f % rr->n) * 3, p, sizeof p);
+		if (has_row && t->recording && record_frame(t, rr->rows +
+		    (f % rr->n) * rr->dims, e, p, err) != 0)
+			return -1;
+		if ((r = emit(t, f, p, e, lat, res, err)) != 0)
 			return r;
 	}
 	return 0;
@@ -760,14 +832,33 @@ open_input(struct take *t, struct averr *err)
 	if (o->source == LIVE_FILE)
 		rc = livein_open_paced(&t->in, o->file, err);
 	else if (o->source == LIVE_ALSA)
-		/* the analysis rate: no resampling between card and model */
-		rc = livein_open_alsa(&t->in, o->device, t->ao.rate > 0 ?
-		    t->ao.rate : 16000, err);
+		/* the analysis rate: no resampling between card and model
+		 * (with phones the recogniser's, the one that matters) */
+		rc = livein_open_alsa(&t->in, o->device, o->phones ?
+		    PHONETIC_RATE : t->ao.rate > 0 ? t->ao.rate : 16000, err);
 	else
 		rc = livein_open_fd(&t->in, STDIN_FILENO, "standard input",
 		    o->raw, err);
 	t->in_open = rc == 0;
 	return rc;
+}
+
+/* With phones: the lookahead asked for, or the default, against the
+ * bound of latency. */
+#define PHONES_SLACK_MS 20.0
+static int
+check_phones_latency(struct take *t, struct averr *err)
+{
+	double bound = t->o->max_latency_ms;
+
+	t->lookahead_ms = t->o->lookahead_ms >= 0 ? t->o->lookahead_ms :
+	    floor((bound - PHONES_SLACK_MS) / 10) * 10;
+	if (t->lookahead_ms < 0 || t->lookahead_ms + PHONES_SLACK_MS > bound)
+		return averr_set(err, "--phones: %.0f ms of sound past each "
+		    "frame and %.0f ms for the recogniser and the pieces of "
+		    "sound are over --max-latency %g ms", t->lookahead_ms < 0 ?
+		    0 : t->lookahead_ms, PHONES_SLACK_MS, bound);
+	return 0;
 }
 
 /* Check the run against the bound of latency. */
@@ -870,10 +961,17 @@ run_take(struct take *t, struct rowring *rr, struct live_result *res,
 		t->samples += n;
 		if (t->recording && record_samples(&t->rec, buf, n, err) != 0)
 			return -1;
+		t->input_s = (double)t->samples / t->in.rate;
 		if (stream_fe_push(&t->fe, buf, n, err) != 0)
 			return -1;
 		if ((r = drain_rows(t, rr, arrived, res, err)) != 0)
 			goto out;
+		if (t->o->phones && (live_phones_push(&t->lp, buf, n, err) != 0 ||
+		    (r = drain_phones(t, rr, arrived, 0, res, err)) != 0)) {
+			if (r == 0)
+				return -1;
+			goto out;
+		}
 	}
 	res->end = LIVE_END_STREAM;
 	if (t->samples == 0)
@@ -883,10 +981,17 @@ run_take(struct take *t, struct rowring *rr, struct live_result *res,
 		return -1;
 	if ((r = drain_rows(t, rr, arrived, res, err)) != 0)
 		goto out;
-	if (live_track_end(&t->lt, err) != 0)
-		return -1;
-	if ((r = drain_track(t, rr, arrived, res, err)) != 0)
-		goto out;
+	if (t->o->phones) {
+		if (live_phones_end(&t->lp, err) != 0)
+			return -1;
+		if ((r = drain_phones(t, rr, arrived, 1, res, err)) != 0)
+			goto out;
+	} else {
+		if (live_track_end(&t->lt, err) != 0)
+			return -1;
+		if ((r = drain_track(t, rr, arrived, res, err)) != 0)
+			goto out;
+	}
 	/* a reader that stalls keeps live no longer than the slack it had */
 	until = progress_now() + LIVE_DRAIN_S;
 	r = make_up(t, LIVE_DRAIN_S, err);
@@ -911,6 +1016,8 @@ take_free(struct take *t)
 	close_output(t);
 	if (t->lt_open)
 		live_track_free(&t->lt);
+	if (t->lp_open)
+		live_phones_close(&t->lp);
 	if (t->fe_open)
 		stream_fe_free(&t->fe);
 	if (t->in_open)
@@ -928,7 +1035,7 @@ app_live(const char *db_path, const struct live_opts *o,
     struct live_result *res, struct averr *err)
 {
 	struct take t;
-	struct rowring rr = { NULL, NULL, 0, 0 };
+	struct rowring rr = { NULL, NULL, 0, 0, NULL };
 	int rc = -1;
 
 	memset(res, 0, sizeof *res);
@@ -938,23 +1045,37 @@ app_live(const char *db_path, const struct live_opts *o,
 	model_init(&t.model);
 	if (store_open(&t.st, db_path, STORE_OPEN_EXISTING, err) != 0)
 		return -1;
-	if (run_load_model(t.st, o->run, &t.model, res->note,
-	    sizeof res->note, err) != 0)
-		goto out;
-	if (live_model_opts(&t.model, &t.ao, err) != 0) {
-		averr_prefix(err, o->run);
-		goto out;
+	if (o->phones) {
+		/* the rows a live set keeps: the default front end, causal */
+		audio_opts_default(&t.ao);
+		t.ao.cmn = FRONTEND_CMN_CAUSAL;
+		audio_frontend(&t.ao, &t.fe_desc);
+		t.dims = (int)audio_feature_dims(&t.ao);
+	} else {
+		if (run_load_model(t.st, o->run, &t.model, res->note,
+		    sizeof res->note, err) != 0)
+			goto out;
+		if (live_model_opts(&t.model, &t.ao, err) != 0) {
+			averr_prefix(err, o->run);
+			goto out;
+		}
+		t.dims = model_inputs(&t.model);
+		t.fe_desc = t.model.fe;
 	}
 	t.fps = t.ao.fps;
 	t.lat = calloc(LAT_BINS, sizeof *t.lat);
-	t.row = malloc((size_t)model_inputs(&t.model) * sizeof *t.row);
+	t.row = malloc((size_t)t.dims * sizeof *t.row);
 	if (t.lat == NULL || t.row == NULL) {
 		averr_set(err, "out of memory");
 		goto out;
 	}
-	if (live_track_init(&t.lt, &t.model, err) != 0)
+	if (!o->phones) {
+		if (live_track_init(&t.lt, &t.model, err) != 0)
+			goto out;
+		t.lt_open = 1;
+	} else if (check_phones_latency(&t, err) != 0) {
 		goto out;
-	t.lt_open = 1;
+	}
 	if (open_input(&t, err) != 0)
 		goto out;
 	if (stream_fe_init(&t.fe, &t.ao, t.in.rate, err) != 0) {
@@ -962,14 +1083,22 @@ app_live(const char *db_path, const struct live_opts *o,
 		goto out;
 	}
 	t.fe_open = 1;
-	if (check_latency(&t, err) != 0)
+	if (o->phones) {
+		if (live_phones_open(&t.lp, o->ps_model, t.in.rate, err) != 0)
+			goto out;
+		t.lp_open = 1;
+	} else if (check_latency(&t, err) != 0) {
 		goto out;
+	}
 	res->lookahead_ms = t.lookahead_ms;
-	rr.dims = (size_t)model_inputs(&t.model);
-	rr.n = (size_t)(stream_fe_ahead(&t.fe) + live_track_wait(&t.lt)) + 2;
+	rr.dims = (size_t)t.dims;
+	rr.n = (size_t)(stream_fe_ahead(&t.fe) + (o->phones ?
+	    (int)ceil(t.lookahead_ms * t.fps / 1000) + 16 :
+	    live_track_wait(&t.lt))) + 2;
 	rr.rows = malloc(rr.n * rr.dims * sizeof *rr.rows);
 	rr.energy = malloc(rr.n * sizeof *rr.energy);
-	if (rr.rows == NULL || rr.energy == NULL) {
+	rr.track = malloc(rr.n * 3 * sizeof *rr.track);
+	if (rr.rows == NULL || rr.energy == NULL || rr.track == NULL) {
 		averr_set(err, "out of memory");
 		goto out;
 	}
@@ -991,6 +1120,7 @@ app_live(const char *db_path, const struct live_opts *o,
 out:
 	free(rr.rows);
 	free(rr.energy);
+	free(rr.track);
 	take_free(&t);
 	return rc;
 }

@@ -43,9 +43,16 @@ typedef int (*live_view_fn)(void *ctx, const struct image *img,
  * stop after this much sound (0: at the end). stopped: asked between
  * pieces of sound, the signal that asks live to stop or 0. view and
  * view_ctx: with LIVE_OUT_VIEW, the hook each frame goes to.
+ * phones: instead of a run, the phones PocketSphinx recognises as the
+ * sound comes (ps_model its model, NULL the Debian package's), a frame
+ * made once the recogniser has heard lookahead_ms past it (below 0:
+ * as far as max_latency_ms leaves room for, less the recogniser's time).
  */
 struct live_opts {
 	const char *run;
+	int phones;
+	const char *ps_model;
+	double lookahead_ms;
 	enum live_source source;
 	const char *file;
 	const char *device;
@@ -74,14 +81,17 @@ struct live_result {
 	int signal;		/* with LIVE_END_SIGNAL */
 	size_t frames;		/* frames made */
 	size_t dropped;		/* frames not written: the reader was slow */
-	double lookahead_ms;	/* of the run, front end's context included */
+	double lookahead_ms;	/* of the run, front end's context included;
+				 * with phones, what the recogniser hears
+				 * past a frame before it is made */
 	double median_ms, p95_ms;	/* latency over the frames */
 	double seconds;		/* of sound */
 	char note[400];		/* a stopped run's warning, or "" */
 };
 
 /*
- * Apply the run in db_path to the sound o says, frame by frame, writing
+ * Apply the run in db_path (or, with o->phones, the phones recognised)
+ * to the sound o says, frame by frame, writing
  * each frame of the track to standard output as it is made. Refuses, in
  * err, a run whose lookahead with the frame's reach and the
  * computation is above o->max_latency_ms, or whose features live cannot

@@ -11,6 +11,11 @@
 # at most the lookahead + 15 ms, 95th percentile at most + 30 ms. Then
 # memory: 10 minutes of sound piped unpaced into Y4M for a reader that
 # never reads; the resident size at 1 minute and at the end.
+# Then live --phones (no run: the phones PocketSphinx recognises as the
+# sound comes) on the same sentence at its pace, at lookaheads from 0 to
+# 240 ms: latency, CPU, and how far the track is from the one the
+# recogniser settles on (a lookahead of 1500 ms, past its firm horizon);
+# and its memory over 10 minutes of sound, the recogniser's too.
 #
 # Environment (set by make bench): AVANIM. Prints a table; never fails.
 
@@ -113,3 +118,56 @@ wait $pid
 exec 3>&-
 echo "memory: 600 s of sound, a reader that never reads: RSS ${rss1:-?} KiB after 2 s, ${rss:-?} KiB at the end (goal: grows < 5 MB)"
 grep "the sound ended" "$TMP/mem.err"
+echo
+
+# --- live --phones -----------------------------------------------------
+"$AVANIM" -d "$DB" live --phones --lookahead 1500 --max-latency 1600 \
+	--input - --raw 16000,s16,1 --out json <"$TMP/te.raw" >"$TMP/firm.json" \
+	2>/dev/null || { echo "live --phones: cannot run"; exit 0; }
+printf "%-18s %10s %10s %8s %10s %10s\n" "--phones lookahead" "median ms" \
+	"p95 ms" "CPU %" "RMSE px" "same cue"
+for la in 0 40 80 120 160 240; do
+	"$PY" "$TMP/pace.py" "$TMP/te.raw" | /usr/bin/env time -f "%U %S" \
+		-o "$TMP/ph.cpu" "$AVANIM" -d "$DB" live --phones --lookahead $la \
+		--max-latency $((la + 20)) --input - --raw 16000,s16,1 --out json \
+		>"$TMP/ph.json" 2>"$TMP/ph.err"
+	line=$(grep "the sound ended" "$TMP/ph.err")
+	med=$(echo "$line" | sed -n 's/.*median \([0-9.]*\) ms.*/\1/p')
+	p95=$(echo "$line" | sed -n 's/.*95% \([0-9.]*\) ms.*/\1/p')
+	cpu=$(awk -v s="$secs" '{ printf "%.1f", 100 * ($1 + $2) / s }' "$TMP/ph.cpu")
+	cmp=$("$PY" - "$TMP/ph.json" "$TMP/firm.json" <<'EOF'
+import json, math, sys
+a = [json.loads(l) for l in open(sys.argv[1])]
+b = [json.loads(l) for l in open(sys.argv[2])]
+if len(a) != len(b):
+    print('frames %d/%d -' % (len(a), len(b)))
+else:
+    se = sum((x[k] - y[k]) ** 2 for x, y in zip(a, b) for k in ('w', 'h1', 'h2'))
+    same = sum(x['cue'] == y['cue'] for x, y in zip(a, b))
+    print('%.2f %.0f%%' % (math.sqrt(se / (3 * len(a))), 100 * same / len(a)))
+EOF
+)
+	# shellcheck disable=SC2086
+	printf "%-18s %10s %10s %8s %10s %10s\n" "$la ms" "${med:-?}" \
+		"${p95:-?}" "$cpu" $cmp
+done
+echo "goal as for a run: median <= lookahead + 15 ms, p95 <= lookahead + 30 ms"
+"$AVANIM" -d "$DB" live --phones --input - --raw 16000,s16,1 --out json \
+	<"$TMP/long.raw" >/dev/null 2>"$TMP/phmem.err" &
+pid=$!
+rss1= rss= crss1= crss= n=0
+while kill -0 $pid 2>/dev/null; do
+	r=$(awk '/^VmRSS/ { print $2 }' /proc/$pid/status 2>/dev/null)
+	c=$(pgrep -P $pid 2>/dev/null | head -1)
+	cr=
+	[ -n "$c" ] && cr=$(awk '/^VmRSS/ { print $2 }' /proc/$c/status 2>/dev/null)
+	[ -n "$r" ] && rss=$r
+	[ -n "$cr" ] && crss=$cr
+	n=$((n + 1))
+	[ $n -eq 10 ] && rss1=$r && crss1=$cr
+	sleep 0.2
+done
+wait $pid
+echo "--phones memory, 600 s of sound unpaced: avanim ${rss1:-?} -> ${rss:-?} KiB, the recogniser ${crss1:-?} -> ${crss:-?} KiB (after 2 s -> at the end)"
+grep "the sound ended" "$TMP/phmem.err"
+exit 0

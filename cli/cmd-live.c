@@ -1,4 +1,5 @@
-/* cmd-live.c: avanim live --model RUN: the mouth while someone speaks. */
+/* cmd-live.c: avanim live --model RUN | --phones: the mouth while someone
+ * speaks. */
 #include "config.h"
 
 #include <signal.h>
@@ -71,8 +72,16 @@ static const struct optdef live_options[] = {
 	OPT_FLAG(0, "pace", struct live_cmd, pace, "feed FILE at the pace it "
 	    "would be spoken"),
 	OPT_STRING(0, "model", "RUN", struct live_cmd, o.run, "the run to "
-	    "apply, trained for live use (required)",
-	    .flags = OPTDEF_REQUIRED),
+	    "apply, trained for live use (this or --phones)"),
+	OPT_FLAG(0, "phones", struct live_cmd, o.phones, "the phones "
+	    "PocketSphinx recognises as the sound comes, through the viseme "
+	    "table (no run needed)"),
+	OPT_NUMBER(0, "lookahead", "MS", struct live_cmd, o.lookahead_ms, 0,
+	    10000, "with --phones: the sound heard past a frame before it is "
+	    "made (default --max-latency less 20)", .flags = OPTDEF_FROM_LO),
+	OPT_STRING(0, "ps-model", "DIR", struct live_cmd, o.ps_model, "with "
+	    "--phones: the PocketSphinx en-us model (default the Debian "
+	    "package's)"),
 	OPT_WORDS(0, "out", "KIND", struct live_cmd, out, outs, "json (a line "
 	    "per video frame), y4m (raw video), term (the mouth in the "
 	    "terminal) or none (default term when standard output is a "
@@ -98,6 +107,7 @@ live_init(void *request)
 
 	c->o.source = LIVE_ALSA;
 	c->o.max_latency_ms = LIVE_MAX_LATENCY_MS;
+	c->o.lookahead_ms = -1;
 }
 
 const struct cmd_entry cmd_live_entry = {
@@ -121,8 +131,11 @@ check_request(struct live_cmd *c, int nargs)
 
 	if (nargs != 0)
 		return cmd_usage(cmd, "live takes no operands");
-	if (o->run == NULL)
-		return cmd_usage(cmd, "--model RUN is required");
+	if ((o->run == NULL) == !o->phones)
+		return cmd_usage(cmd, "give --model RUN or --phones");
+	if (!o->phones && (o->lookahead_ms >= 0 || o->ps_model != NULL))
+		return cmd_usage(cmd, "--lookahead and --ps-model go with "
+		    "--phones");
 	if (o->source == LIVE_FILE && !c->pace)
 		return cmd_usage(cmd, "a file is fed with --pace (for a stream "
 		    "on standard input give --input -)");

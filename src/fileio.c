@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -219,13 +220,16 @@ file_write_atomic(const char *path, const void *data, size_t size,
 	return 0;
 }
 
-int
-fd_write_all(int fd, const void *buf, size_t n)
+/* Write all of buf: with write, or to a socket with send and no
+ * SIGPIPE. */
+static int
+write_loop(int fd, const void *buf, size_t n, int socket)
 {
 	const char *p = buf;
 
 	while (n > 0) {
-		ssize_t w = write(fd, p, n);
+		ssize_t w = socket ? send(fd, p, n, MSG_NOSIGNAL) :
+		    write(fd, p, n);
 
 		if (w < 0 && errno == EINTR)
 			continue;
@@ -235,6 +239,18 @@ fd_write_all(int fd, const void *buf, size_t n)
 		n -= (size_t)w;
 	}
 	return 0;
+}
+
+int
+fd_write_all(int fd, const void *buf, size_t n)
+{
+	return write_loop(fd, buf, n, 0);
+}
+
+int
+sock_send_all(int fd, const void *buf, size_t n)
+{
+	return write_loop(fd, buf, n, 1);
 }
 
 int

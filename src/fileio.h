@@ -53,6 +53,10 @@ int file_write_atomic(const char *path, const void *data, size_t size,
  * fails or writes nothing. */
 int fd_write_all(int fd, const void *buf, size_t n);
 
+/* The same to a socket, never raising SIGPIPE: a reader gone is -1
+ * (EPIPE), not a signal. */
+int sock_send_all(int fd, const void *buf, size_t n);
+
 /* Read exactly n bytes from fd into buf, retrying after a signal; -1 on
  * failure or an early end. */
 int fd_read_all(int fd, void *buf, size_t n);

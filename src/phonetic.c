@@ -21,23 +21,18 @@
 #include <sphinxbase/fsg_model.h>
 
 #include "child.h"
+#include "phonetic-ps.h"
 #include "fileio.h"
 #include "libload.h"
 #include "strlist.h"
 #include "vec.h"
 #include "viseme.h"
 
-/* The all-phone search's options, as PocketSphinx's documentation has
- * them for phone recognition: context-independent phones, wide beams,
- * language weight 2. */
-#define ALLPHONE_BEAM "1e-20"
-#define ALLPHONE_PBEAM "1e-20"
-#define ALLPHONE_LW "2.0"
 
 /* The model's files under the model directory. */
-static int
-model_paths(const char *dir, char *hmm, char *dict, char *lm, size_t size,
-    struct averr *err)
+int
+phonetic_model_paths(const char *dir, char *hmm, char *dict, char *lm,
+    size_t size, struct averr *err)
 {
 	char mdef[4200];
 	struct stat sb;
@@ -142,8 +137,8 @@ push_phone(struct phonetic_result *r, size_t *cap, double start, double end,
 
 /* Whether a recogniser token is silence or noise: SIL, <sil>, <s>,
  * </s>, or a filler such as +NSN+. */
-static int
-is_pause(const char *w)
+int
+phonetic_is_pause(const char *w)
 {
 	return strcmp(w, "SIL") == 0 || w[0] == '<' || w[0] == '+' ||
 	    w[0] == '[';
@@ -297,8 +292,9 @@ out:
 
 /* The decoder for the options: all-phone search, or none yet (the
  * alignment grammar is set afterwards). */
-static ps_decoder_t *
-decoder_new(const char *hmm, const char *dict, const char *lm, int allphone)
+ps_decoder_t *
+phonetic_decoder_new(const char *hmm, const char *dict, const char *lm,
+    int allphone)
 {
 	cmd_ln_t *c;
 	ps_decoder_t *ps;
@@ -358,8 +354,8 @@ collect(ps_decoder_t *ps, int aligning, struct phonetic_result *r,
 		char name[sizeof r->phones->name];
 
 		ps_seg_frames(s, &sf, &ef);
-		snprintf(name, sizeof name, "%s", is_pause(w) ? "SIL" : w);
-		if (!is_pause(w) && aligning &&
+		snprintf(name, sizeof name, "%s", phonetic_is_pause(w) ? "SIL" : w);
+		if (!phonetic_is_pause(w) && aligning &&
 		    (word = grammar_phone(w, name, sizeof name)) < 0) {
 			ps_seg_free(s);
 			return averr_set(err, "the aligner gave '%s', not a "
@@ -558,7 +554,7 @@ recognise_here(const struct audio_signal *sig,
 	int rc = -1, speech = 0;
 
 	memset(out, 0, sizeof *out);
-	if (model_paths(dir, hmm, dict, lm, sizeof hmm, err) != 0)
+	if (phonetic_model_paths(dir, hmm, dict, lm, sizeof hmm, err) != 0)
 		return -1;
 	/* digital silence has no phones to find (a transcript is still
 	 * aligned, and fails) */
@@ -590,7 +586,7 @@ recognise_here(const struct audio_signal *sig,
 			goto out;
 		}
 	}
-	ps = decoder_new(hmm, dict, lm, o->text == NULL);
+	ps = phonetic_decoder_new(hmm, dict, lm, o->text == NULL);
 	if (ps == NULL) {
 		averr_set(err, "%s: PocketSphinx could not load the model", dir);
 		goto out;
@@ -728,8 +724,8 @@ get_answer(int fd, struct phonetic_result *r, struct averr *err)
 
 /* The last line of PocketSphinx's log that says what failed, from
  * "FATAL" or "ERROR" on, without its source position. */
-static void
-log_reason(FILE *log, char *out, size_t size)
+void
+phonetic_log_reason(FILE *log, char *out, size_t size)
 {
 	char line[512];
 
@@ -791,7 +787,7 @@ phonetic_recognise(const struct audio_signal *sig,
 	 * that only a failure reads.
 	 */
 	memset(out, 0, sizeof *out);
-	if (model_paths(dir, hmm, dict, lm, sizeof hmm, err) != 0)
+	if (phonetic_model_paths(dir, hmm, dict, lm, sizeof hmm, err) != 0)
 		return -1;
 	log = tmpfile();
 	if (log == NULL || pipe(fd) != 0) {
@@ -837,7 +833,7 @@ phonetic_recognise(const struct audio_signal *sig,
 	while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
 		;
 	if (rc == 1) {
-		log_reason(log, why, sizeof why);
+		phonetic_log_reason(log, why, sizeof why);
 		averr_set(err, "%s: PocketSphinx could not use the model%s%s",
 		    dir, why[0] ? ": " : "", why);
 		rc = -1;

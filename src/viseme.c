@@ -267,28 +267,22 @@ struct target {
 	double effort;
 };
 
-int
-viseme_track(const struct viseme_span *spans, size_t n, size_t frames,
-    double fps, double scale, struct matrix *out, struct averr *err)
-{
-	const double decay = 0.035;	/* seconds */
-	const double rest_weight = 0.02;
-	struct target *tg;
-	size_t nt = 0, first = 0;
+/* The coarticulation's decay length, s, and the neutral mouth's weight. */
+#define DECAY_S 0.035
+#define REST_WEIGHT 0.02
 
-	if (matrix_init(out, frames, 3, err) != 0)
-		return -1;
-	tg = malloc((2 * n + 1) * sizeof *tg);
-	if (tg == NULL) {
-		matrix_free(out);
-		return averr_set(err, "out of memory");
-	}
+/* The targets of spans[0..n-1] into tg (room for 2 n): a diphthong is
+ * two, 55 % and 45 % of its span. Returns how many. */
+static size_t
+span_targets(const struct viseme_span *spans, size_t n, struct target *tg)
+{
+	size_t nt = 0;
+
 	for (size_t k = 0; k < n; k++) {
 		const struct viseme *second, *v = viseme_of(spans[k].phoneme,
 		    &second);
 		double mid = spans[k].start + 0.55 * (spans[k].end -
 		    spans[k].start);
-
 		double e = spans[k].effort;
 
 		if (second == NULL) {
@@ -300,32 +294,86 @@ viseme_track(const struct viseme_span *spans, size_t n, size_t frames,
 			    e };
 		}
 	}
-	for (size_t t = 0; t < frames; t++) {
-		double time = ((double)t + 0.5) / fps;
-		double sw = rest_weight, sx[3] = { 0, 0, 0 };
+	return nt;
+}
 
-		/* Targets more than 12 decay lengths away weigh < 1e-5 of
-		 * their dominance: skip them (spans are in time order). */
-		while (first < nt && tg[first].end < time - 12 * decay)
-			first++;
-		for (size_t k = first; k < nt; k++) {
-			double len = tg[k].end - tg[k].start;
-			double c = 0.5 * (tg[k].start + tg[k].end);
-			double d = fabs(time - c) - 0.25 * len;
-			double wgt;
+/* The lips at time (s) from the targets tg[*first..nt-1], in time
+ * order, into p (scaled); *first moves past the targets too early to
+ * matter at this time or later ones. */
+static void
+targets_at(const struct target *tg, size_t nt, size_t *first, double time,
+    double scale, double p[3])
+{
+	double sw = REST_WEIGHT, sx[3] = { 0, 0, 0 };
 
-			if (tg[k].start > time + 12 * decay)
-				break;
-			wgt = tg[k].v->dominance * (d > 0 ? exp(-d / decay) :
-			    1.0);
-			sw += wgt;
-			sx[0] += wgt * tg[k].effort * tg[k].v->w;
-			sx[1] += wgt * tg[k].effort * tg[k].v->h1;
-			sx[2] += wgt * tg[k].effort * tg[k].v->h2;
-		}
-		for (int j = 0; j < 3; j++)
-			MATRIX_AT(out, t, j) = scale * sx[j] / sw;
+	/* Targets more than 12 decay lengths away weigh < 1e-5 of their
+	 * dominance: skip them (spans are in time order). */
+	while (*first < nt && tg[*first].end < time - 12 * DECAY_S)
+		(*first)++;
+	for (size_t k = *first; k < nt; k++) {
+		double len = tg[k].end - tg[k].start;
+		double c = 0.5 * (tg[k].start + tg[k].end);
+		double d = fabs(time - c) - 0.25 * len;
+		double wgt;
+
+		if (tg[k].start > time + 12 * DECAY_S)
+			break;
+		wgt = tg[k].v->dominance * (d > 0 ? exp(-d / DECAY_S) : 1.0);
+		sw += wgt;
+		sx[0] += wgt * tg[k].effort * tg[k].v->w;
+		sx[1] += wgt * tg[k].effort * tg[k].v->h1;
+		sx[2] += wgt * tg[k].effort * tg[k].v->h2;
 	}
+	for (int j = 0; j < 3; j++)
+		p[j] = scale * sx[j] / sw;
+}
+
+int
+viseme_track(const struct viseme_span *spans, size_t n, size_t frames,
+    double fps, double scale, struct matrix *out, struct averr *err)
+{
+	struct target *tg;
+	size_t nt, first = 0;
+
+	if (matrix_init(out, frames, 3, err) != 0)
+		return -1;
+	tg = malloc((2 * n + 1) * sizeof *tg);
+	if (tg == NULL) {
+		matrix_free(out);
+		return averr_set(err, "out of memory");
+	}
+	nt = span_targets(spans, n, tg);
+	for (size_t t = 0; t < frames; t++)
+		targets_at(tg, nt, &first, ((double)t + 0.5) / fps, scale,
+		    &MATRIX_AT(out, t, 0));
+	free(tg);
+	return 0;
+}
+
+int
+viseme_at(const struct viseme_span *spans, size_t n, double time,
+    double scale, double p[3], struct averr *err)
+{
+	size_t lo = 0, hi = n, nt, first = 0;
+	struct target *tg;
+
+	/* the first span that can reach time: ends are in time order */
+	while (lo < hi) {
+		size_t mid = lo + (hi - lo) / 2;
+
+		if (spans[mid].end < time - 12 * DECAY_S)
+			lo = mid + 1;
+		else
+			hi = mid;
+	}
+	hi = lo;
+	while (hi < n && spans[hi].start <= time + 12 * DECAY_S)
+		hi++;
+	tg = malloc((2 * (hi - lo) + 1) * sizeof *tg);
+	if (tg == NULL)
+		return averr_set(err, "out of memory");
+	nt = span_targets(spans + lo, hi - lo, tg);
+	targets_at(tg, nt, &first, time, scale, p);
 	free(tg);
 	return 0;
 }

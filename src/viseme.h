@@ -63,6 +63,15 @@ struct viseme_span {
 int viseme_track(const struct viseme_span *spans, size_t n, size_t frames,
     double fps, double scale, struct matrix *out, struct averr *err);
 
+/*
+ * The lips (w, h1, h2, scaled) at one time, seconds, from spans in time
+ * order, as viseme_track gives them for a frame at that time: the same
+ * arithmetic on the same spans, so that a track made a frame at a time
+ * as phones come equals the whole one. Fails only when out of memory.
+ */
+int viseme_at(const struct viseme_span *spans, size_t n, double time,
+    double scale, double p[3], struct averr *err);
+
 struct audio_signal;
 
 /*

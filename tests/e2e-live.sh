@@ -43,28 +43,6 @@ av predict r67 --on te -o "$TMP/offline.csv"
 expect_rc 0 "predict offline"
 frames=$(($(wc -l <"$TMP/offline.csv") - 1))
 
-# tracks A B: the largest difference of w, h1 and h2 between two JSON
-# track files, or a JSON file and a CSV; "n A B" when the counts differ.
-tracks() {
-	"$PY" - "$1" "$2" <<'EOF'
-import json, sys
-def load(p):
-    if p.endswith('.csv'):
-        return [[float(v) for v in l.split(',')] for l in open(p).read().split('\n')[1:] if l]
-    return [[json.loads(l)[k] for k in ('w', 'h1', 'h2')] for l in open(p)]
-a, b = load(sys.argv[1]), load(sys.argv[2])
-if len(a) != len(b):
-    print('n', len(a), len(b))
-else:
-    print(max(abs(x - y) for r, s in zip(a, b) for x, y in zip(r, s)))
-EOF
-}
-# within A B LIMIT: the tracks agree to LIMIT pixels.
-within() {
-	d=$(tracks "$1" "$2")
-	case $d in n*) return 1 ;; esac
-	awk -v d="$d" -v l="$3" 'BEGIN { exit !(d <= l) }'
-}
 
 # A file at its pace: a line per video frame, each a JSON object with the
 # fields, frame numbers in order, and the live track is the offline one.

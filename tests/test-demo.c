@@ -248,6 +248,36 @@ test_viseme_table_and_track(void **state)
 	matrix_free(&m);
 }
 
+/* One time at a time gives the whole track's frames to the bit, on
+ * spans long and short, diphthongs among them. */
+static void
+test_viseme_at(void **state)
+{
+	static const char *const ph[] = { "_", "h", "aI", "t", "@", "m",
+	    "oU", "s", "_:", "w", "E", "n" };
+	struct viseme_span spans[40];
+	struct matrix m;
+	struct averr err;
+	double at = 0, p[3];
+
+	(void)state;
+	for (size_t k = 0; k < 40; k++) {
+		double len = 0.03 + 0.02 * (double)((k * 7) % 11);
+
+		spans[k] = (struct viseme_span){ at, at + len, ph[k % 12],
+		    k % 3 ? 1.0 : 0.7 };
+		at += len;
+	}
+	assert_int_equal(viseme_track(spans, 40, 120, 30, 2, &m, &err), 0);
+	for (size_t t = 0; t < 120; t++) {
+		assert_int_equal(viseme_at(spans, 40, ((double)t + 0.5) / 30, 2,
+		    p, &err), 0);
+		for (int j = 0; j < 3; j++)
+			assert_true(p[j] == MATRIX_AT(&m, t, j));
+	}
+	matrix_free(&m);
+}
+
 /* Vowels open by their loudness: a tone at full amplitude, at a quarter
  * (-12 dB) and at a half (-6 dB) under three vowels, with a consonant on
  * the quiet part and a pause in silence. */
@@ -482,6 +512,7 @@ main(void)
 		cmocka_unit_test(test_lip_tracks),
 		cmocka_unit_test(test_viseme_table_and_track),
 		cmocka_unit_test(test_viseme_loudness),
+		cmocka_unit_test(test_viseme_at),
 		cmocka_unit_test(test_mouth_image_and_mesh),
 		cmocka_unit_test(test_mouth_opens_on_vowels),
 	};
