@@ -357,6 +357,12 @@ viseme_at(const struct viseme_span *spans, size_t n, double time,
 	size_t lo = 0, hi = n, nt, first = 0;
 	struct target *tg;
 
+	if (n == 0) {
+		/* nothing heard yet: the neutral mouth */
+		p[0] = p[1] = p[2] = 0;
+		return 0;
+	}
+
 	/* the first span that can reach time: ends are in time order */
 	while (lo < hi) {
 		size_t mid = lo + (hi - lo) / 2;
