@@ -60,9 +60,11 @@ struct listener {
 static int
 reply_error(int fd, const char *msg)
 {
-	struct reply_head h = { 1, 0, 0, 0 };
-	char m[REPLY_MSG];
+	struct reply_head h;
+	char m[REPLY_MSG] = "";
 
+	memset(&h, 0, sizeof h);
+	h.status = 1;
 	snprintf(m, sizeof m, "%s", msg);
 	return fd_write_all(fd, &h, sizeof h) != 0 ||
 	    fd_write_all(fd, m, sizeof m) != 0 ? -1 : 0;
@@ -92,6 +94,8 @@ listener_segments(struct listener *l, int64_t cutoff, int final,
 			return -1;
 		}
 		r = &l->recs[n++];
+		/* every byte set: the record goes through a pipe whole */
+		memset(r, 0, sizeof *r);
 		r->sf = l->utt_first + sf;
 		r->ef = l->utt_first + ef;
 		snprintf(r->name, sizeof r->name, "%s", phonetic_is_pause(w) ?
@@ -118,6 +122,7 @@ listener_reply(struct listener *l, int final)
 	size_t nfirm, ntent;
 	struct reply_head h;
 
+	memset(&h, 0, sizeof h);
 	if (listener_segments(l, cutoff, final, &nfirm, &ntent) != 0)
 		return reply_error(l->out_fd, "out of memory");
 	h.status = 0;

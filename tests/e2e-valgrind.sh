@@ -89,6 +89,8 @@ if [ -f "$S880" ]; then
 	    --face mouth -o "$TMP/rcues" --format cues
 	vg "refused: a word not in the dictionary" import wav "$S880" \
 	    --name ph2 --track phonetic --text "zzxqv"
+	vg "live --phones from a WAV stream, the take kept" live --phones \
+	    --input - --out json --record take <"$S880"
 else
 	skip_part "the phonetic track (pocketsphinx-testdata is not installed)"
 fi
