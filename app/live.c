@@ -704,8 +704,10 @@ drain_track(struct take *t, struct rowring *rr, double arrived,
 	while (live_track_next(&t->lt, p, &f)) {
 		const double *row = rr->rows + (f % rr->n) * rr->dims;
 		double e = rr->energy[f % rr->n];
+		/* the resampler held the samples back by its delay: they
+		 * came that much before the piece that released them */
 		double lat = (progress_now() - arrived) * 1000 +
-		    t->lookahead_ms;
+		    t->lookahead_ms + stream_fe_delay_s(&t->fe) * 1000;
 
 		lat_add(t, lat);
 		res->frames++;

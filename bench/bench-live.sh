@@ -2,8 +2,11 @@
 # bench-live.sh: avanim live on real speech. A run for live use (causal
 # features, --lookahead 67) is trained on four LibriVox sentences of
 # pocketsphinx-testdata with their phonetic tracks; the fifth is fed
-# through a pipe at the pace it was spoken, as raw 16 kHz PCM, into live
-# with each output (JSON, Y4M into ffmpeg, the terminal view). For each:
+# through a pipe at the pace it was spoken, as raw PCM at the run's
+# analysis rate (8 kHz, as the sound card gives it), into live with each
+# output (JSON, Y4M into ffmpeg, the terminal view), and once at 16 kHz
+# (json16), which live resamples: the resampler's delay is latency too.
+# For each:
 # the median and 95th percentile of the frames' latency (written less the
 # arrival of their last sample, plus the lookahead), the frames dropped,
 # the CPU time as a share of one core, and the RMSE of the live track
@@ -37,42 +40,50 @@ av import wav "$(f 0880)" "$(f 0890)" "$(f 0920)" --name tr --track phonetic \
 	--cmn causal --context 0 >/dev/null &&
 av import wav "$(f 0930)" --name va --track phonetic --cmn causal \
 	--context 0 >/dev/null &&
-av import wav "$(f 0870)" --name te --cmn causal --context 0 >/dev/null &&
+# the test sentence at the run's analysis rate (8 kHz), as the sound
+# card gives it: no resampler between the sound and the run
+sox -R "$(f 0870)" -r 8000 "$TMP/te8.wav"
+av import wav "$TMP/te8.wav" --name te --cmn causal --context 0 >/dev/null &&
 av train --train tr --valid va --lookahead 67 --name live >/dev/null &&
 av predict live --on te -o "$TMP/offline.csv" || {
 	echo "could not train the live run"; exit 0; }
 sox -R "$(f 0870)" -t raw -e signed -b 16 -c 1 -r 16000 "$TMP/te.raw"
+sox -R "$TMP/te8.wav" -t raw -e signed -b 16 -c 1 "$TMP/te8.raw"
 secs=$(soxi -D "$(f 0870)")
 
-# pace: raw 16-bit mono at 16 kHz from the file to standard output at
-# the pace it would be spoken, 10 ms at a time.
+# pace FILE RATE: raw 16-bit mono at RATE Hz from the file to standard
+# output at the pace it would be spoken, 10 ms at a time.
 cat >"$TMP/pace.py" <<'EOF'
 import os, sys, time
 data = open(sys.argv[1], 'rb').read()
-step, t0, out = 320, time.monotonic(), sys.stdout.buffer
+rate = int(sys.argv[2]) if len(sys.argv) > 2 else 16000
+step, t0, out = rate // 50, time.monotonic(), sys.stdout.buffer
 for k in range(0, len(data), step):
-    due = t0 + (k + step) / 32000
+    due = t0 + (k + step) / (2 * rate)
     d = due - time.monotonic()
     if d > 0:
         time.sleep(d)
     out.write(data[k:k + step]); out.flush()
 EOF
 
-# run KIND: live with that output, its JSON (or none) in $TMP/KIND.json,
+# run KIND [RAW RATE]: live with that output (json16: JSON from the
+# 16 kHz sound, resampled live), its JSON (or none) in $TMP/KIND.json,
 # its stderr in $TMP/KIND.err, its CPU seconds in $TMP/KIND.cpu.
 run() {
 	case $1 in
-	json) sink() { cat >"$TMP/json.json"; } ;;
+	json*) sink() { cat >"$TMP/$kind.json"; } ;;
 	y4m) sink() { ffmpeg -v error -y -f yuv4mpegpipe -i - "$TMP/out.mp4"; } ;;
 	term) sink() { cat >/dev/null; } ;;
 	esac
-	"$PY" "$TMP/pace.py" "$TMP/te.raw" | /usr/bin/env time -f "%U %S" \
+	raw=$TMP/te8.raw rate=8000
+	[ "$1" = json16 ] && raw=$TMP/te.raw rate=16000
+	"$PY" "$TMP/pace.py" "$raw" $rate | /usr/bin/env time -f "%U %S" \
 		-o "$TMP/$1.cpu" "$AVANIM" -d "$DB" live --model live --input - \
-		--raw 16000,s16,1 --out "$1" 2>"$TMP/$1.err" | sink
+		--raw $rate,s16,1 --out "${1%16}" 2>"$TMP/$1.err" | sink
 }
 printf "%-6s %10s %10s %9s %8s %12s\n" output "median ms" "p95 ms" dropped \
 	"CPU %" "RMSE px"
-for kind in json y4m term; do
+for kind in json y4m term json16; do
 	run $kind
 	line=$(grep "the sound ended" "$TMP/$kind.err")
 	med=$(echo "$line" | sed -n 's/.*median \([0-9.]*\) ms.*/\1/p')
@@ -95,6 +106,7 @@ EOF
 done
 la=$(sed -n 's/.*lookahead \([0-9]*\) ms.*/\1/p' "$TMP/json.err")
 echo "lookahead ${la:-?} ms: goal median <= $((${la:-0} + 15)) ms, p95 <= $((${la:-0} + 30)) ms"
+echo "(json16: 16 kHz sound, resampled to the run's 8 kHz as it comes; the filter's delay is in its latency)"
 
 # Memory: 10 minutes of sound (the sentence over and over), unpaced,
 # into Y4M for a reader that never reads.

@@ -313,7 +313,11 @@ live_phones_open(struct live_phones *lp, const char *model_dir,
 		if (libload_soxr(err) != 0)
 			return -1;
 		io = soxr_io_spec(SOXR_FLOAT64_I, SOXR_FLOAT64_I);
-		q = soxr_quality_spec(SOXR_VHQ, 0);
+		/* the filter's delay is latency here: minimum phase, and
+		 * 16-bit quality, as much as the recogniser's 16-bit samples
+		 * hold (17 ms less than very high quality's linear phase
+		 * from 44.1 kHz, measured) */
+		q = soxr_quality_spec(SOXR_LQ | SOXR_MINIMUM_PHASE, 0);
 		rt = soxr_runtime_spec(1);
 		lp->rs = soxr_create(in_rate, PHONETIC_RATE, 1, &e, &io, &q,
 		    &rt);

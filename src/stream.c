@@ -79,6 +79,12 @@ stream_fe_free(struct stream_fe *s)
 	memset(s, 0, sizeof *s);
 }
 
+double
+stream_fe_delay_s(const struct stream_fe *s)
+{
+	return s->rs != NULL ? soxr_delay(s->rs) / s->rate : 0;
+}
+
 int
 stream_fe_ahead(const struct stream_fe *s)
 {

@@ -63,6 +63,11 @@ int stream_fe_push(struct stream_fe *s, const double *x, size_t n,
  * with silence after the end, as the offline front end makes them. */
 int stream_fe_end(struct stream_fe *s, struct averr *err);
 
+/* Seconds of sound the resampler holds now, in or on its way out (its
+ * filter's delay): how much later than the samples came the rows resting
+ * on them can be made. 0 at one rate. */
+double stream_fe_delay_s(const struct stream_fe *s);
+
 /* The next row, when one is ready: its dims values into row, its
  * frame's energy in dBFS into *energy (may be NULL), its index into *t
  * (may be NULL); 1, or 0 when no row is ready. */

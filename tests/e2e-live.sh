@@ -88,6 +88,14 @@ expect_rc 0 "live --raw 8000,s16,1"
 	>"$TMP/wav8.json" 2>/dev/null
 within "$TMP/raw.json" "$TMP/wav8.json" 0 &&
 	pass "raw PCM gives its WAV's track" || fail "raw and WAV differ"
+# eSpeak NG's 22.05 kHz is resampled to the run's 8 kHz as it comes: the
+# samples the resampler holds (about 20 ms) count in each frame's latency.
+"$PY" - "$TMP/paced.json" <<'EOF' && pass "the resampler's delay is in the latency" || fail "the resampler's delay is not counted"
+import json, sys
+lat = sorted(json.loads(l)['latency_ms'] for l in open(sys.argv[1]))
+print('22.05 kHz: least latency %.1f ms, median %.1f ms' % (lat[0], lat[len(lat) // 2]))
+assert lat[len(lat) // 2] >= 67 + 10
+EOF
 
 # ALSA without a sound card: a file PCM whose capture reads the raw
 # speech (its output goes to the null PCM).

@@ -6,7 +6,8 @@
 # sound ends the mouth is the one of that silence again, and the end
 # says the latency. x stops a take; a run that looks too far ahead is
 # refused in one line; the sound card's path plays from ALSA capture of
-# a file PCM of the test's own (no sound card needed).
+# a file PCM of the test's own (no sound card needed); p plays the take
+# on the phones recognised, with no run.
 . "$top_srcdir/tests/lib.sh"
 
 for t in espeak-ng sox; do
@@ -183,6 +184,25 @@ if [ -n "$alsa" ]; then
 		wait_for 'stopped after [0-9]+ frames' "x stops the ALSA take"
 	fi
 fi
+# No run: p switches to the phones PocketSphinx recognises.
+keys i Escape i
+keys -l "$TMP/take.wav"
+keys Enter
+keys p
+wait_for '^Phones \(PocketSphinx\) +input ' "p switches Live to the phones"
+keys s
+wait_for 'the sound ended after [0-9]+ frames' \
+	"a take on the phones plays to its end"
+screen | sed -n '4,5p' | tr -d '\n' | grep -q 'lookahead 80 ms' &&
+	pass "at the default lookahead, 80 ms" ||
+	fail "the end line: $(screen | sed -n '4,5p')"
+frames=$(screen | grep -Eo 'the sound ended after [0-9]+ frames' | grep -Eo '[0-9]+' | head -1)
+all=$(awk -v l="$len" 'BEGIN { printf "%d", l * 30 }')
+[ -n "$frames" ] && [ $((frames - all)) -le 1 ] && [ $((all - frames)) -le 1 ] &&
+	pass "the phones take made a frame a video frame ($frames)" ||
+	fail "the phones take made '$frames' frames of $all"
+keys p
+wait_for '^Run r67 ' "p goes back to the run"
 keys q
 keys q
 wait_exit "the workbench quits"

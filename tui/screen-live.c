@@ -1,6 +1,6 @@
-/* screen-live.c: the Live screen: the mouth of the run chosen on Runs
- * while sound comes from the sound card or a file at its pace, drawn as
- * live's terminal view draws it. */
+/* screen-live.c: the Live screen: the mouth of the run chosen on Runs, or
+ * of the phones recognised, while sound comes from the sound card or a
+ * file at its pace, drawn as live's terminal view draws it. */
 #include "config.h"
 
 #include <curses.h>
@@ -23,7 +23,8 @@ enum {
 	ACT_START = TUI_ACT_OWN,
 	ACT_STOP,
 	ACT_INPUT,
-	ACT_SOUND_CARD
+	ACT_SOUND_CARD,
+	ACT_PHONES
 };
 
 static const struct tui_key live_keys[] = {
@@ -34,6 +35,8 @@ static const struct tui_key live_keys[] = {
 	    "or alsa[:DEVICE]" },
 	{ { 'a' }, ACT_SOUND_CARD, "the input: the sound card (ALSA's default "
 	    "device)" },
+	{ { 'p' }, ACT_PHONES, "switch between the run chosen on Runs and the "
+	    "phones PocketSphinx recognises as the sound comes (no run)" },
 	{ { 0 }, 0, NULL }
 };
 
@@ -52,6 +55,7 @@ static struct {
 	char face_for[TUI_NAME_MAX];	/* the face pic is at rest of */
 	char ended[AVERR_MAX];		/* how the last take ended, or "" */
 	int refused;			/* ended is why it could not start */
+	int phones;			/* the phones instead of a run */
 } lv = { .input = "alsa" };
 
 static const char *const running_keys = "x stops";
@@ -158,6 +162,15 @@ take_view(void *ctx, const struct image *img, const struct termview_status *st)
 	return take_keys(t);
 }
 
+/* What moves the mouth, for the header and the status line. */
+static const char *
+mapping_name(const struct tui *t)
+{
+	if (lv.phones)
+		return "phones";
+	return t->sel.run[0] != '\0' ? t->sel.run : "(none: v on Runs)";
+}
+
 /* Run a take from the input until it ends or is stopped, drawing as it
  * goes; its end in the status line. */
 static void
@@ -169,12 +182,15 @@ start_take(struct tui *t)
 	const char *in = lv.input;
 	int rc;
 
-	if (t->sel.run[0] == '\0') {
-		tui_error(t, "no run chosen: choose one on Runs (v on a run)");
+	if (!lv.phones && t->sel.run[0] == '\0') {
+		tui_error(t, "no run chosen: choose one on Runs (v on a run), "
+		    "or p for the phones");
 		return;
 	}
 	memset(&o, 0, sizeof o);
-	o.run = t->sel.run;
+	o.run = lv.phones ? NULL : t->sel.run;
+	o.phones = lv.phones;
+	o.lookahead_ms = -1;
 	if (in[0] == '\0' || strcmp(in, "alsa") == 0) {
 		o.source = LIVE_ALSA;
 	} else if (strncmp(in, "alsa:", 5) == 0) {
@@ -195,8 +211,8 @@ start_take(struct tui *t)
 	lv.have_status = 0;
 	lv.ended[0] = '\0';
 	lv.refused = 0;
-	tui_status(t, "%s live from %s: x stops", o.run, o.source == LIVE_FILE ?
-	    o.file : "the sound card");
+	tui_status(t, "%s live from %s: x stops", mapping_name(t),
+	    o.source == LIVE_FILE ? o.file : "the sound card");
 	tui_draw_now(t);
 	timeout(0);
 	rc = app_live(t->db_path, &o, &res, &err);
@@ -215,7 +231,7 @@ start_take(struct tui *t)
 	    "dropped", res.end == LIVE_END_STREAM ? "the sound ended" :
 	    "stopped", res.frames, res.seconds, res.median_ms, res.p95_ms,
 	    res.lookahead_ms, res.dropped);
-	tui_status(t, "%s: %s", o.run, lv.ended);
+	tui_status(t, "%s: %s", mapping_name(t), lv.ended);
 }
 
 static void
@@ -226,10 +242,10 @@ live_draw(struct tui *t, int top, int rows, int cols)
 	int prow = rows - 5;
 	unsigned char *rgb;
 
-	draw_text(top, 0, cols, COLOR_HEADING, "Run %s   input %s   face %s",
-	    t->sel.run[0] != '\0' ? t->sel.run : "(none: v on Runs)",
-	    lv.input[0] != '\0' ? lv.input : "alsa", t->sel.face[0] != '\0' ?
-	    t->sel.face : "the drawn mouth");
+	draw_text(top, 0, cols, COLOR_HEADING, "%s %s   input %s   face %s",
+	    lv.phones ? "Phones" : "Run", lv.phones ? "(PocketSphinx)" :
+	    mapping_name(t), lv.input[0] != '\0' ? lv.input : "alsa",
+	    t->sel.face[0] != '\0' ? t->sel.face : "the drawn mouth");
 	draw_wrap(top + 1, 0, cols, 2, lv.running ? COLOR_BUSY :
 	    lv.refused ? COLOR_BAD : COLOR_DIM, lv.running ? "playing: x "
 	    "stops" : lv.ended[0] != '\0' ? lv.ended : "s starts a take, i "
@@ -268,6 +284,12 @@ live_key(struct tui *t, int action, int ch)
 	case ACT_SOUND_CARD:
 		snprintf(lv.input, sizeof lv.input, "alsa");
 		return 1;
+	case ACT_PHONES:
+		lv.phones = !lv.phones;
+		tui_status(t, lv.phones ? "takes use the phones PocketSphinx "
+		    "recognises: p for the run again" : "takes use the run "
+		    "chosen on Runs");
+		return 1;
 	case TUI_ACT_FILTER:
 		/* the input as it is typed */
 		return 1;
@@ -283,5 +305,5 @@ const struct screen_ops screen_live_ops = {
 	.draw = live_draw,
 	.key = live_key,
 	.leave = live_leave,
-	.hints = "s start  x stop  i input  a sound card",
+	.hints = "s start  x stop  i input  a sound card  p phones/run",
 };
