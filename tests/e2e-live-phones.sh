@@ -7,7 +7,8 @@
 # pace, from a raw stream read in other pieces, from a 44.1 kHz copy
 # within resampling's reach, and from ALSA capture (a file PCM of the
 # test's own); a smaller lookahead refines toward it; --record keeps the
-# take; and the refusals each in one line.
+# take, also when the recogniser is killed mid-way; and the refusals each
+# in one line.
 . "$top_srcdir/tests/lib.sh"
 
 LV=/usr/share/pocketsphinx/test/data/librivox
@@ -144,6 +145,39 @@ assert d['frames'] == 90, d['frames']
 assert 'cmn=causal' in d['frontend'], d['frontend']
 assert 'phones PocketSphinx recognised live' in d['provenance'], d['provenance']
 EOF
+
+# The recogniser killed mid-take: one line, exit 1, and the take kept as
+# far as it had come.
+if command -v pgrep >/dev/null 2>&1; then
+	"$AVANIM" -d "$DB" live --phones --input "$LV/sense_and_sensibility_01_austen_64kb-0870.wav" \
+		--pace --out none --record cut 2>"$TMP/cut.err" &
+	pid=$!
+	child=
+	until=$(($(date +%s) + 60))
+	# the take is written once a second: wait for its first write
+	while [ "$(date +%s)" -lt $until ]; do
+		child=$(pgrep -P $pid | head -1)
+		"$AVANIM" -d "$DB" show cut >/dev/null 2>&1 && [ -n "$child" ] && break
+		sleep 0.1
+	done
+	[ -n "$child" ] && kill -9 "$child"
+	wait $pid
+	rc=$?
+	[ $rc -eq 1 ] && pass "a recogniser killed ends the take (exit 1)" ||
+		fail "exit $rc after the recogniser was killed"
+	[ "$(wc -l <"$TMP/cut.err")" -eq 1 ] &&
+		grep -q "the recogniser stopped" "$TMP/cut.err" &&
+		pass "one line says the recogniser stopped" ||
+		fail "stderr: $(cat "$TMP/cut.err")"
+	av show cut --json
+	"$PY" - "$TMP/out" <<'EOF' && pass "the take is kept as far as it had come" || fail "the cut take: $(head -c 200 "$TMP/out")"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert 0 < d['frames'] < 213, d['frames']
+EOF
+else
+	skip_part "the recogniser killed mid-take (no pgrep: install procps)"
+fi
 
 # Refusals, one line each.
 av live --phones --model take --input - --out json </dev/null
