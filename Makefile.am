@@ -298,6 +298,9 @@ SH_TESTS += tests/fuzz-replay.sh
 # --- phonetic track tests ---
 SH_TESTS += tests/e2e-phonetic.sh tests/e2e-phonetic-prons.sh
 SH_TESTS += tests/e2e-live-phones.sh
+if HAVE_CMOCKA
+check_PROGRAMS += tests/test-livephones
+endif
 SH_TESTS += tests/e2e-cue-formats.sh tests/e2e-lang.sh tests/e2e-lang-librivox.sh
 SH_TESTS += tests/e2e-tui-lists.sh tests/man-lint.sh
 if HAVE_CMOCKA

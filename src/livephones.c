@@ -247,6 +247,28 @@ add_span(struct live_phones *lp, const struct seg_rec *r, struct averr *err)
 	return 0;
 }
 
+/* The RMS amplitude of the spans from first on, from the frames' sums
+ * of squares (frames not yet pushed count as silence). */
+static int
+span_amps(struct live_phones *lp, size_t first, struct averr *err)
+{
+	size_t frames = lp->pushed / FRAME_SAMPLES;
+
+	if (VEC_GROW(lp->amp, lp->nspans, lp->amp_cap) != 0)
+		return averr_set(err, "out of memory");
+	for (size_t k = first; k < lp->nspans; k++) {
+		size_t a = (size_t)llround(lp->spans[k].start * PHONETIC_FRATE);
+		size_t b = (size_t)llround(lp->spans[k].end * PHONETIC_FRATE);
+		double ss = 0;
+
+		for (size_t f = a; f < b && f < frames; f++)
+			ss += lp->frame_ss[f];
+		lp->amp[k] = b > a ? sqrt(ss / (double)((b - a) *
+		    FRAME_SAMPLES)) : 0;
+	}
+	return 0;
+}
+
 /* Read the child's reply and bring the spans up to date. */
 static int
 take_reply(struct live_phones *lp, struct averr *err)
@@ -254,6 +276,7 @@ take_reply(struct live_phones *lp, struct averr *err)
 	struct reply_head h;
 	struct seg_rec r;
 	char why[REPLY_MSG];
+	size_t first_new;
 
 	if (fd_read_all(lp->from_fd, &h, sizeof h) != 0) {
 		phonetic_log_reason(lp->log, why, sizeof why);
@@ -268,7 +291,8 @@ take_reply(struct live_phones *lp, struct averr *err)
 	}
 	if (h.nfirm < 0 || h.ntent < 0 || h.heard < 0)
 		return averr_set(err, "the recogniser's reply is damaged");
-	/* back to the firm spans, as they were */
+	/* back to the firm spans, as they were; the last of them may grow */
+	first_new = lp->nfirm > 0 ? lp->nfirm - 1 : 0;
 	lp->nspans = lp->nfirm;
 	if (lp->nfirm > 0)
 		lp->spans[lp->nfirm - 1].end = lp->firm_end;
@@ -286,7 +310,7 @@ take_reply(struct live_phones *lp, struct averr *err)
 		}
 	}
 	lp->sent = (size_t)h.heard;
-	return 0;
+	return span_amps(lp, first_new, err);
 }
 
 int
@@ -373,8 +397,18 @@ send_piece(struct live_phones *lp, const double *x, size_t n,
 {
 	int32_t len = (int32_t)n;
 
-	if (VEC_GROW(lp->pcm, n + 1, lp->pcm_cap) != 0)
+	if (VEC_GROW(lp->pcm, n + 1, lp->pcm_cap) != 0 ||
+	    VEC_GROW(lp->frame_ss, (lp->pushed + n) / FRAME_SAMPLES + 1,
+	    lp->frame_ss_cap) != 0)
 		return averr_set(err, "out of memory");
+	for (size_t i = 0; i < n; i++) {
+		size_t f = (lp->pushed + i) / FRAME_SAMPLES;
+
+		if ((lp->pushed + i) % FRAME_SAMPLES == 0)
+			lp->frame_ss[f] = 0;
+		lp->frame_ss[f] += x[i] * x[i];
+	}
+	lp->pushed += n;
 	for (size_t i = 0; i < n; i++) {
 		double v = x[i] * 32767;
 
@@ -459,11 +493,44 @@ live_phones_heard(const struct live_phones *lp)
 	return (double)lp->sent / PHONETIC_RATE;
 }
 
+static int
+cmp_amp(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+
+	return (x > y) - (x < y);
+}
+
 int
-live_phones_lips(const struct live_phones *lp, double time, double scale,
+live_phones_lips(struct live_phones *lp, double time, double scale,
     double p[3], struct averr *err)
 {
-	return viseme_at(lp->spans, lp->nspans, time, scale, p, err);
+	size_t lo, hi, nl = 0;
+	double loud = 0;
+
+	viseme_window(lp->spans, lp->nspans, time, &lo, &hi);
+	if (hi == lo) {
+		p[0] = p[1] = p[2] = 0;
+		return 0;
+	}
+	if (VEC_GROW(lp->loud, LIVE_PHONES_LOUD_VOWELS, lp->loud_cap) != 0 ||
+	    VEC_GROW(lp->win, hi - lo, lp->win_cap) != 0)
+		return averr_set(err, "out of memory");
+	/* the loud vowels of the take up to time */
+	for (size_t k = hi; k-- > 0 && nl < LIVE_PHONES_LOUD_VOWELS;)
+		if (lp->spans[k].end <= time &&
+		    viseme_phoneme_is_vowel(lp->spans[k].phoneme))
+			lp->loud[nl++] = lp->amp[k];
+	if (nl > 0) {
+		qsort(lp->loud, nl, sizeof *lp->loud, cmp_amp);
+		loud = lp->loud[(size_t)ceil(0.9 * (double)nl) - 1];
+	}
+	for (size_t k = lo; k < hi; k++) {
+		lp->win[k - lo] = lp->spans[k];
+		if (viseme_phoneme_is_vowel(lp->spans[k].phoneme))
+			lp->win[k - lo].effort = viseme_effort(lp->amp[k], loud);
+	}
+	return viseme_at(lp->win, hi - lo, time, scale, p, err);
 }
 
 void
@@ -482,6 +549,10 @@ live_phones_close(struct live_phones *lp)
 	free(lp->tmp);
 	free(lp->pcm);
 	free(lp->spans);
+	free(lp->frame_ss);
+	free(lp->amp);
+	free(lp->win);
+	free(lp->loud);
 	memset(lp, 0, sizeof *lp);
 	lp->to_fd = lp->from_fd = -1;
 	lp->pid = -1;

@@ -20,6 +20,9 @@
  * recogniser's memory stays bounded however long a take. */
 #define LIVE_PHONES_UTT_S 30.0
 
+/* The vowels, the latest, whose loudness sets a take's loud vowels. */
+#define LIVE_PHONES_LOUD_VOWELS 200
+
 /*
  * A recogniser listening to one take. The samples go to a child process
  * running PocketSphinx (its own process group, dying with avanim; its
@@ -46,6 +49,16 @@ struct live_phones {
 	double firm_end;	/* the last firm span's own end, s */
 	size_t sent;		/* samples at 16 kHz the recogniser has had */
 	int ended;
+	/* loudness: each 10 ms frame's sum of squares, each span's RMS */
+	double *frame_ss;
+	size_t frame_ss_cap, pushed;
+	double *amp;
+	size_t amp_cap;
+	/* lips' working copies */
+	struct viseme_span *win;
+	size_t win_cap;
+	double *loud;
+	size_t loud_cap;
 };
 
 /*
@@ -71,10 +84,13 @@ double live_phones_heard(const struct live_phones *lp);
 /*
  * The lips at time (seconds from the take's start) from the phones as
  * they are now, scaled by scale, into p: the viseme table and the
- * coarticulation of the phonetic track (viseme_at), every vowel at the
- * table's opening (a take has no loud vowels to measure against yet).
+ * coarticulation of the phonetic track (viseme_at), each vowel opening by
+ * its loudness as the phonetic track's do (viseme_effort), against the
+ * loud vowels of the take so far: the 90th percentile of the RMS of the
+ * last LIVE_PHONES_LOUD_VOWELS vowels that ended by time (none yet: as
+ * the table has it).
  */
-int live_phones_lips(const struct live_phones *lp, double time, double scale,
+int live_phones_lips(struct live_phones *lp, double time, double scale,
     double p[3], struct averr *err);
 
 /* Stop the recogniser and free what lp holds. */

@@ -194,6 +194,25 @@ viseme_is_vowel(const struct viseme *v)
 	return v >= &viseme_table[V_OPEN];
 }
 
+int
+viseme_phoneme_is_vowel(const char *phoneme)
+{
+	const struct viseme *second;
+
+	return viseme_is_vowel(viseme_of(phoneme, &second));
+}
+
+double
+viseme_effort(double rms, double loud)
+{
+	double e;
+
+	if (!(loud > 0))
+		return 1;
+	e = sqrt(rms / loud);
+	return e < 0.5 ? 0.5 : e > 1 ? 1 : e;
+}
+
 static int
 cmp_double(const void *a, const void *b)
 {
@@ -250,12 +269,11 @@ viseme_loudness(struct viseme_span *spans, size_t n,
 		return 0;
 	for (size_t k = 0; k < n; k++) {
 		const struct viseme *second;
-		double e;
 
 		if (!viseme_is_vowel(viseme_of(spans[k].phoneme, &second)))
 			continue;
-		e = sqrt(span_rms(sig, spans[k].start, spans[k].end) / loud);
-		spans[k].effort = e < 0.5 ? 0.5 : e > 1 ? 1 : e;
+		spans[k].effort = viseme_effort(span_rms(sig, spans[k].start,
+		    spans[k].end), loud);
 	}
 	return 0;
 }
@@ -350,18 +368,11 @@ viseme_track(const struct viseme_span *spans, size_t n, size_t frames,
 	return 0;
 }
 
-int
-viseme_at(const struct viseme_span *spans, size_t n, double time,
-    double scale, double p[3], struct averr *err)
+void
+viseme_window(const struct viseme_span *spans, size_t n, double time,
+    size_t *first, size_t *last)
 {
-	size_t lo = 0, hi = n, nt, first = 0;
-	struct target *tg;
-
-	if (n == 0) {
-		/* nothing heard yet: the neutral mouth */
-		p[0] = p[1] = p[2] = 0;
-		return 0;
-	}
+	size_t lo = 0, hi = n;
 
 	/* the first span that can reach time: ends are in time order */
 	while (lo < hi) {
@@ -375,6 +386,23 @@ viseme_at(const struct viseme_span *spans, size_t n, double time,
 	hi = lo;
 	while (hi < n && spans[hi].start <= time + 12 * DECAY_S)
 		hi++;
+	*first = lo;
+	*last = hi;
+}
+
+int
+viseme_at(const struct viseme_span *spans, size_t n, double time,
+    double scale, double p[3], struct averr *err)
+{
+	size_t lo, hi, nt, first = 0;
+	struct target *tg;
+
+	if (n == 0) {
+		/* nothing heard yet: the neutral mouth */
+		p[0] = p[1] = p[2] = 0;
+		return 0;
+	}
+	viseme_window(spans, n, time, &lo, &hi);
 	tg = malloc((2 * (hi - lo) + 1) * sizeof *tg);
 	if (tg == NULL)
 		return averr_set(err, "out of memory");

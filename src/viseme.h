@@ -72,6 +72,20 @@ int viseme_track(const struct viseme_span *spans, size_t n, size_t frames,
 int viseme_at(const struct viseme_span *spans, size_t n, double time,
     double scale, double p[3], struct averr *err);
 
+/* The spans [*first, *last) of spans (in time order) that can move the
+ * lips at time, seconds: the rest weigh less than 1e-5 of their
+ * dominance there. */
+void viseme_window(const struct viseme_span *spans, size_t n, double time,
+    size_t *first, size_t *last);
+
+/* Whether the phoneme (eSpeak's name) is a vowel of the table. */
+int viseme_phoneme_is_vowel(const char *phoneme);
+
+/* A vowel's effort from its RMS amplitude against the loud vowels'
+ * (viseme_loudness): the square root of the ratio, within 0.5 and 1; 1
+ * when loud is not above 0. */
+double viseme_effort(double rms, double loud);
+
 struct audio_signal;
 
 /*
