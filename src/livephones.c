@@ -339,8 +339,8 @@ live_phones_open(struct live_phones *lp, const char *model_dir,
 		io = soxr_io_spec(SOXR_FLOAT64_I, SOXR_FLOAT64_I);
 		/* the filter's delay is latency here: minimum phase, and
 		 * 16-bit quality, as much as the recogniser's 16-bit samples
-		 * hold (17 ms less than very high quality's linear phase
-		 * from 44.1 kHz, measured) */
+		 * hold (measured from 44.1 kHz: 14 ms of delay, where very
+		 * high quality's linear phase holds 59) */
 		q = soxr_quality_spec(SOXR_LQ | SOXR_MINIMUM_PHASE, 0);
 		rt = soxr_runtime_spec(1);
 		lp->rs = soxr_create(in_rate, PHONETIC_RATE, 1, &e, &io, &q,
