@@ -832,14 +832,6 @@ fail:
 	return -1;
 }
 
-static int
-cmp_double(const void *a, const void *b)
-{
-	double x = *(const double *)a, y = *(const double *)b;
-
-	return (x > y) - (x < y);
-}
-
 /* Otsu's threshold on the values v[0..n-1] (n > 0, lo < hi). */
 static double
 otsu_threshold(const double *v, size_t n, double lo, double hi)
@@ -907,7 +899,7 @@ audio_silence_estimate(const struct matrix *f, double out[2],
 	 * group's, close to the silence, which is narrow, so that the quiet
 	 * edges of speech count as speech. */
 	otsu = otsu_threshold(v, f->rows, lo, hi);
-	qsort(v, f->rows, sizeof *v, cmp_double);
+	qsort(v, f->rows, sizeof *v, vec_cmp_double);
 	while (m < f->rows && v[m] < otsu)
 		m++;
 	if (m == 0 || m == f->rows) {
@@ -921,7 +913,7 @@ audio_silence_estimate(const struct matrix *f, double out[2],
 	for (size_t t = 0; t < f->rows; t++)
 		if (MATRIX_AT(f, t, 0) > out[0])
 			v[m++] = MATRIX_AT(f, t, 1);
-	qsort(v, m, sizeof *v, cmp_double);
+	qsort(v, m, sizeof *v, vec_cmp_double);
 	/* Just under the 1st percentile, so that frame itself is speech. */
 	out[1] = m > 0 ? v[(size_t)(0.01 * (double)(m - 1))] : 0;
 	out[1] -= 1e-9 * (fabs(out[1]) > 1 ? fabs(out[1]) : 1);

@@ -493,14 +493,6 @@ live_phones_heard(const struct live_phones *lp)
 	return (double)lp->sent / PHONETIC_RATE;
 }
 
-static int
-cmp_amp(const void *a, const void *b)
-{
-	double x = *(const double *)a, y = *(const double *)b;
-
-	return (x > y) - (x < y);
-}
-
 int
 live_phones_lips(struct live_phones *lp, double time, double scale,
     double p[3], struct averr *err)
@@ -522,7 +514,7 @@ live_phones_lips(struct live_phones *lp, double time, double scale,
 		    viseme_phoneme_is_vowel(lp->spans[k].phoneme))
 			lp->loud[nl++] = lp->amp[k];
 	if (nl > 0) {
-		qsort(lp->loud, nl, sizeof *lp->loud, cmp_amp);
+		qsort(lp->loud, nl, sizeof *lp->loud, vec_cmp_double);
 		loud = lp->loud[(size_t)ceil(0.9 * (double)nl) - 1];
 	}
 	for (size_t k = lo; k < hi; k++) {

@@ -14,6 +14,10 @@
 int vec_grow(void *pp, size_t *cap, size_t need, size_t elem,
     size_t first);
 
+/* qsort's comparison of two doubles, ascending (a and b point to
+ * doubles; NaNs compare equal to everything, so keep them out). */
+int vec_cmp_double(const void *a, const void *b);
+
 /* VEC_GROW(p, need, cap): room for need elements in the array p of cap
  * elements (a size_t), doubling from 16; 0, or -1 when out of memory. */
 #define VEC_GROW(p, need, cap) \

@@ -4,9 +4,11 @@
 #include "viseme.h"
 
 #include <math.h>
-#include "audio.h"
 #include <stdlib.h>
 #include <string.h>
+
+#include "audio.h"
+#include "vec.h"
 
 /*
  * Targets in pixels of the ECE417 mouth, chosen from the shapes its data
@@ -213,14 +215,6 @@ viseme_effort(double rms, double loud)
 	return e < 0.5 ? 0.5 : e > 1 ? 1 : e;
 }
 
-static int
-cmp_double(const void *a, const void *b)
-{
-	double x = *(const double *)a, y = *(const double *)b;
-
-	return (x > y) - (x < y);
-}
-
 /* The RMS amplitude of sig over [start, end) seconds, 0 outside it. */
 static double
 span_rms(const struct audio_signal *sig, double start, double end)
@@ -261,7 +255,7 @@ viseme_loudness(struct viseme_span *spans, size_t n,
 		free(amp);
 		return 0;
 	}
-	qsort(amp, nv, sizeof *amp, cmp_double);
+	qsort(amp, nv, sizeof *amp, vec_cmp_double);
 	/* the 90th percentile by nearest rank */
 	loud = amp[(size_t)ceil(0.9 * (double)nv) - 1];
 	free(amp);
