@@ -957,6 +957,16 @@ weak_vowel(const struct phonetic_result *r, size_t k)
 	return 0;
 }
 
+/* Whether phone k is an R that follows a vowel and comes before none
+ * (a pause, a consonant or the end). */
+static int
+rhotic_glide(const struct phonetic_result *r, size_t k)
+{
+	return strcmp(r->phones[k].name, "R") == 0 && k > 0 &&
+	    is_vowel(r->phones[k - 1].name) && (k + 1 == r->nphones ||
+	    !is_vowel(r->phones[k + 1].name));
+}
+
 /* r's phones as viseme spans in eSpeak's names, at full effort; *out
  * is malloc'd. */
 static int
@@ -979,6 +989,12 @@ phone_spans(const struct phonetic_result *r, struct viseme_span **out,
 		/* A function word of the transcript is weak, its vowel
 		 * the schwa. */
 		if (weak_vowel(r, k))
+			ph = "@";
+		/* An R after a vowel and before none colours that vowel:
+		 * a centring glide, as eSpeak writes it ("four" fo@, "rear"
+		 * ri@), the jaw still open; before a vowel it is the
+		 * consonant ("four of" linking, "right"). */
+		if (rhotic_glide(r, k))
 			ph = "@";
 
 		if (ph == NULL) {

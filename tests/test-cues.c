@@ -183,6 +183,39 @@ test_phonetic_weak_forms(void **state)
 	matrix_free(&strong);
 }
 
+/* An R after a vowel and before a pause is the vowel's centring glide
+ * (the mouth stays open); before a vowel it is the consonant. */
+static void
+test_phonetic_rhotic_glide(void **state)
+{
+	struct phonetic_phone ph[] = {
+		{ 0.0, 0.5, "SIL", -1 }, { 0.5, 0.6, "F", -1 },
+		{ 0.6, 0.9, "AO", -1 }, { 0.9, 1.3, "R", -1 },
+		{ 1.3, 1.8, "SIL", -1 }, { 1.8, 1.9, "F", -1 },
+		{ 1.9, 2.2, "AO", -1 }, { 2.2, 2.6, "R", -1 },
+		{ 2.6, 2.9, "AH", -1 }, { 2.9, 3.0, "V", -1 },
+		{ 3.0, 4.0, "SIL", -1 },
+	};
+	struct phonetic_result r;
+	struct matrix t;
+	const struct viseme *second;
+	double glide = 2 * viseme_of("@", &second)->h2;
+	double rhotic = 2 * viseme_of("r", &second)->h2;
+
+	(void)state;
+	memset(&r, 0, sizeof r);
+	r.phones = ph;
+	r.nphones = sizeof ph / sizeof ph[0];
+	assert_int_equal(phonetic_track(&r, NULL, 120, 30, 2, &t, NULL), 0);
+	/* 1.1 s (frame 33): the middle of "four"'s R before the pause;
+	 * 2.4 s (frame 72): the R of "four of", between vowels. */
+	assert_true(fabs(MATRIX_AT(&t, 33, 2) - glide) < 0.15 * glide);
+	assert_true(MATRIX_AT(&t, 72, 2) < 0.5 * (glide + rhotic));
+	assert_true(MATRIX_AT(&t, 72, 2) < MATRIX_AT(&t, 33, 2) - 0.25 *
+	    (glide - rhotic));
+	matrix_free(&t);
+}
+
 /* The font draws the shapes' letters and leaves other letters blank. */
 static void
 test_font_letters(void **state)
@@ -375,6 +408,7 @@ main(void)
 		cmocka_unit_test(test_arpabet),
 		cmocka_unit_test(test_phonetic_track),
 		cmocka_unit_test(test_phonetic_weak_forms),
+		cmocka_unit_test(test_phonetic_rhotic_glide),
 		cmocka_unit_test(test_font_letters),
 		cmocka_unit_test(test_min_hold),
 		cmocka_unit_test(test_no_inbetweens_and_fps),
