@@ -76,6 +76,15 @@ struct recorder {
 };
 
 /* Everything a take holds. */
+/* When a piece of sound came: the samples read up to its end, and the
+ * time. The ring reaches back past any frame still to be made: the
+ * resampler holds tens of milliseconds, a piece is about ten. */
+#define PIECE_RING 1024
+struct piece_time {
+	size_t end;
+	double at;
+};
+
 struct take {
 	const struct live_opts *o;
 	struct store *st;
@@ -113,6 +122,8 @@ struct take {
 	struct termios tty_old;
 	int tty_raw;
 	/* measures */
+	struct piece_time pieces[PIECE_RING];	/* the newest pieces read */
+	size_t npieces;		/* pieces read */
 	size_t *lat;
 	double lookahead_ms;
 	double fps;
@@ -342,8 +353,10 @@ record_store(struct take *t, struct averr *err)
 		return 0;
 	featureset_init(&fs);
 	memset(&snd, 0, sizeof snd);
-	/* the sound of whole frames only, so that it makes as many */
-	n = (size_t)llround((double)frames * r->rate / t->fps);
+	/* the sound of whole frames only, so that it makes as many: the
+	 * fewest samples that do (rounded up, a third of a hop at 8 kHz and
+	 * 30 fps would make one frame more) */
+	n = (size_t)floor((double)frames * r->rate / t->fps + 1e-9);
 	if (n > r->n)
 		n = r->n;
 	if (audio_frame_count(n, r->rate, t->fps) != frames)
@@ -673,6 +686,32 @@ lat_add(struct take *t, double ms)
 	t->lat[b]++;
 }
 
+/* A piece of sound read: when it came. */
+static void
+piece_came(struct take *t, double at)
+{
+	t->pieces[t->npieces % PIECE_RING] = (struct piece_time){ t->samples,
+	    at };
+	t->npieces++;
+}
+
+/* When the piece that brought the input sound up to time (s) came: the
+ * newest piece if none is known to (the end of a stream), the oldest kept
+ * if the ring has let it go. */
+static double
+sound_came(const struct take *t, double time, double newest)
+{
+	size_t need = (size_t)ceil(time * t->in.rate - 1e-9), k = t->npieces;
+	size_t first = t->npieces > PIECE_RING ? t->npieces - PIECE_RING : 0;
+	double at = newest;
+
+	while (k > first && t->pieces[(k - 1) % PIECE_RING].end >= need) {
+		at = t->pieces[(k - 1) % PIECE_RING].at;
+		k--;
+	}
+	return at;
+}
+
 /* The q-quantile of the histogram, ms. */
 static double
 lat_quantile(const struct take *t, size_t n, double q)
@@ -704,10 +743,13 @@ drain_track(struct take *t, struct rowring *rr, double arrived,
 	while (live_track_next(&t->lt, p, &f)) {
 		const double *row = rr->rows + (f % rr->n) * rr->dims;
 		double e = rr->energy[f % rr->n];
-		/* the resampler held the samples back by its delay: they
-		 * came that much before the piece that released them */
-		double lat = (progress_now() - arrived) * 1000 +
-		    t->lookahead_ms + stream_fe_delay_s(&t->fe) * 1000;
+		/* the last sample the frame rests on ends the window of the
+		 * frame lookahead past it; through the resampler it may have
+		 * come pieces before the one that let the frame be made */
+		double end = stream_fe_frame_end_s(&t->fe, f + (size_t)(
+		    stream_fe_ahead(&t->fe) + live_track_wait(&t->lt)));
+		double lat = (progress_now() - sound_came(t, end, arrived)) *
+		    1000 + t->lookahead_ms;
 
 		lat_add(t, lat);
 		res->frames++;
@@ -829,15 +871,17 @@ static int
 open_input(struct take *t, struct averr *err)
 {
 	const struct live_opts *o = t->o;
+	/* the analysis rate: no resampling between card and model (with
+	 * phones the recogniser's, the one that matters); a file at its
+	 * pace comes as the card would give it */
+	double rate = o->phones ? PHONETIC_RATE : t->ao.rate > 0 ? t->ao.rate :
+	    16000;
 	int rc;
 
 	if (o->source == LIVE_FILE)
-		rc = livein_open_paced(&t->in, o->file, err);
+		rc = livein_open_paced(&t->in, o->file, rate, err);
 	else if (o->source == LIVE_ALSA)
-		/* the analysis rate: no resampling between card and model
-		 * (with phones the recogniser's, the one that matters) */
-		rc = livein_open_alsa(&t->in, o->device, o->phones ?
-		    PHONETIC_RATE : t->ao.rate > 0 ? t->ao.rate : 16000, err);
+		rc = livein_open_alsa(&t->in, o->device, rate, err);
 	else
 		rc = livein_open_fd(&t->in, STDIN_FILENO, "standard input",
 		    o->raw, err);
@@ -871,18 +915,33 @@ check_latency(struct take *t, struct averr *err)
 	    1000 / 2 - 500 / t->fps, comp;
 	int wait = stream_fe_ahead(&t->fe) + live_track_wait(&t->lt);
 
+	double held_s, sum;
+	char resampled[96] = "";
+
 	t->lookahead_ms = wait * 1000 / t->fps;
 	comp = computation_ms(&t->model, model_inputs(&t->model), err);
 	if (comp < 0)
 		return -1;
 	if (frame_ms < 0)
 		frame_ms = 0;
-	if (t->lookahead_ms + frame_ms + comp > t->o->max_latency_ms)
+	/* sound at another rate waits in the resampler: as long as it
+	 * does for pieces of 10 ms, as a sound card's periods and a paced
+	 * file's come */
+	if (stream_fe_resample_wait(&t->fe, (size_t)ceil(t->in.rate / 100),
+	    &held_s, err) != 0)
+		return -1;
+	if (held_s > 0)
+		snprintf(resampled, sizeof resampled, ", the resampler from "
+		    "%g Hz holds %.0f ms", t->in.rate, held_s * 1000);
+	sum = t->lookahead_ms + frame_ms + comp + held_s * 1000;
+	if (sum > t->o->max_latency_ms)
 		return averr_set(err, "run %s looks %.0f ms ahead (%d frames), "
-		    "its window %.0f ms more and a frame takes %.1f ms to "
-		    "compute: %.0f ms, over --max-latency %g ms", t->o->run,
-		    t->lookahead_ms, wait, frame_ms, comp, t->lookahead_ms +
-		    frame_ms + comp, t->o->max_latency_ms);
+		    "its window %.0f ms more%s and a frame takes %.1f ms to "
+		    "compute: %.0f ms, over --max-latency %g ms%s", t->o->run,
+		    t->lookahead_ms, wait, frame_ms, resampled, comp, sum,
+		    t->o->max_latency_ms, sum - held_s * 1000 <=
+		    t->o->max_latency_ms ? " (sound at the run's rate would "
+		    "be within it)" : "");
 	return 0;
 }
 
@@ -961,6 +1020,7 @@ run_take(struct take *t, struct rowring *rr, struct live_result *res,
 		if (n > limit - t->samples)
 			n = limit - t->samples;
 		t->samples += n;
+		piece_came(t, arrived);
 		if (t->recording && record_samples(&t->rec, buf, n, err) != 0)
 			return -1;
 		t->input_s = (double)t->samples / t->in.rate;

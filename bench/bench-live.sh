@@ -5,7 +5,8 @@
 # through a pipe at the pace it was spoken, as raw PCM at the run's
 # analysis rate (8 kHz, as the sound card gives it), into live with each
 # output (JSON, Y4M into ffmpeg, the terminal view), and once at 16 kHz
-# (json16), which live resamples: the resampler's delay is latency too.
+# (json16), which live resamples: the time the resampler holds the sound
+# is latency too (over the default --max-latency, so it is raised).
 # For each:
 # the median and 95th percentile of the frames' latency (written less the
 # arrival of their last sample, plus the lookahead), the frames dropped,
@@ -75,11 +76,13 @@ run() {
 	y4m) sink() { ffmpeg -v error -y -f yuv4mpegpipe -i - "$TMP/out.mp4"; } ;;
 	term) sink() { cat >/dev/null; } ;;
 	esac
-	raw=$TMP/te8.raw rate=8000
-	[ "$1" = json16 ] && raw=$TMP/te.raw rate=16000
+	raw=$TMP/te8.raw rate=8000 bound=
+	# the resampler's wait is past the default bound: allow it
+	[ "$1" = json16 ] && raw=$TMP/te.raw rate=16000 bound="--max-latency 250"
+	# shellcheck disable=SC2086
 	"$PY" "$TMP/pace.py" "$raw" $rate | /usr/bin/env time -f "%U %S" \
 		-o "$TMP/$1.cpu" "$AVANIM" -d "$DB" live --model live --input - \
-		--raw $rate,s16,1 --out "${1%16}" 2>"$TMP/$1.err" | sink
+		--raw $rate,s16,1 $bound --out "${1%16}" 2>"$TMP/$1.err" | sink
 }
 printf "%-6s %10s %10s %9s %8s %12s\n" output "median ms" "p95 ms" dropped \
 	"CPU %" "RMSE px"
@@ -106,7 +109,7 @@ EOF
 done
 la=$(sed -n 's/.*lookahead \([0-9]*\) ms.*/\1/p' "$TMP/json.err")
 echo "lookahead ${la:-?} ms: goal median <= $((${la:-0} + 15)) ms, p95 <= $((${la:-0} + 30)) ms"
-echo "(json16: 16 kHz sound, resampled to the run's 8 kHz as it comes; the filter's delay is in its latency)"
+echo "(json16: 16 kHz sound, resampled to the run's 8 kHz as it comes; the time the resampler holds it is in its latency)"
 
 # Memory: 10 minutes of sound (the sentence over and over), unpaced,
 # into Y4M for a reader that never reads.
@@ -115,7 +118,8 @@ sox -R "$(f 0870)" -t raw -e signed -b 16 -c 1 -r 16000 "$TMP/long.raw" \
 mkfifo "$TMP/fifo"
 exec 3<>"$TMP/fifo"
 "$AVANIM" -d "$DB" live --model live --input - --raw 16000,s16,1 \
-	--out y4m <"$TMP/long.raw" >"$TMP/fifo" 2>"$TMP/mem.err" &
+	--max-latency 250 --out y4m <"$TMP/long.raw" >"$TMP/fifo" \
+	2>"$TMP/mem.err" &
 pid=$!
 rss1= rss= n=0
 while kill -0 $pid 2>/dev/null; do

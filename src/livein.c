@@ -202,13 +202,25 @@ livein_open_fd(struct livein *in, int fd, const char *name,
 }
 
 int
-livein_open_paced(struct livein *in, const char *path, struct averr *err)
+livein_open_paced(struct livein *in, const char *path, double rate,
+    struct averr *err)
 {
 	memset(in, 0, sizeof *in);
 	in->kind = LIVEIN_PACED;
 	in->name = path;
 	if (audio_load(path, &in->sig, err) != 0)
 		return -1;
+	if (rate > 0 && rate != in->sig.rate) {
+		struct audio_signal at;
+
+		if (audio_resample(&in->sig, rate, &at, err) != 0) {
+			averr_prefix(err, path);
+			audio_signal_free(&in->sig);
+			return -1;
+		}
+		audio_signal_free(&in->sig);
+		in->sig = at;
+	}
 	in->rate = in->sig.rate;
 	in->start = progress_now();
 	return 0;

@@ -58,8 +58,10 @@ int livein_open_fd(struct livein *in, int fd, const char *name,
     const struct livein_raw *raw, struct averr *err);
 
 /* A sound file (anything libsndfile reads), to be given out at the pace
- * it would be spoken, from now. */
-int livein_open_paced(struct livein *in, const char *path,
+ * it would be spoken, from now; rate (Hz, 0: the file's) is the rate it
+ * is given out at, the whole file resampled to it first as import does,
+ * as a sound card opened at that rate would give the same speech. */
+int livein_open_paced(struct livein *in, const char *path, double rate,
     struct averr *err);
 
 /* ALSA capture from device ("default" when NULL), mono 16-bit at rate

@@ -16,7 +16,6 @@ static struct {
 	__typeof__(soxr_create) *create;
 	__typeof__(soxr_process) *process;
 	__typeof__(soxr_delete) *del;
-	__typeof__(soxr_delay) *delay;
 } fn;
 
 static const struct dynload_sym syms[] = {
@@ -27,7 +26,6 @@ static const struct dynload_sym syms[] = {
 	DYNLOAD_SYM("soxr_create", fn.create),
 	DYNLOAD_SYM("soxr_process", fn.process),
 	DYNLOAD_SYM("soxr_delete", fn.del),
-	DYNLOAD_SYM("soxr_delay", fn.delay),
 };
 static struct dynload_lib lib = DYNLOAD_LIB(LIBLOAD_SOXR_SONAME, syms);
 
@@ -91,11 +89,4 @@ soxr_delete(soxr_t resampler)
 {
 	dynload_require(&lib);
 	fn.del(resampler);
-}
-
-double
-soxr_delay(soxr_t resampler)
-{
-	dynload_require(&lib);
-	return fn.delay(resampler);
 }

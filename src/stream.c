@@ -12,6 +12,18 @@
 #include "libload.h"
 #include "vec.h"
 
+/* The resampler's runtime: one thread and the smallest DFTs, so that it
+ * gives out its samples every few milliseconds of sound, not in blocks
+ * of a hundred (the filter is the offline one, its output the same to
+ * rounding). */
+static void
+live_runtime(soxr_runtime_spec_t *rt)
+{
+	*rt = soxr_runtime_spec(1);
+	rt->log2_min_dft_size = 8;
+	rt->log2_large_dft_size = 8;
+}
+
 int
 stream_fe_init(struct stream_fe *s, const struct audio_opts *o,
     double in_rate, struct averr *err)
@@ -54,7 +66,7 @@ stream_fe_init(struct stream_fe *s, const struct audio_opts *o,
 		/* the specification audio_resample gives soxr_oneshot */
 		io = soxr_io_spec(SOXR_FLOAT64_I, SOXR_FLOAT64_I);
 		q = soxr_quality_spec(SOXR_VHQ, 0);
-		rt = soxr_runtime_spec(1);
+		live_runtime(&rt);
 		s->rs = soxr_create(in_rate, s->rate, 1, &e, &io, &q, &rt);
 		if (s->rs == NULL || e != NULL) {
 			stream_fe_free(s);
@@ -80,9 +92,72 @@ stream_fe_free(struct stream_fe *s)
 }
 
 double
-stream_fe_delay_s(const struct stream_fe *s)
+stream_fe_frame_end_s(const struct stream_fe *s, size_t t)
 {
-	return s->rs != NULL ? soxr_delay(s->rs) / s->rate : 0;
+	return (double)(audio_analysis_start(&s->a, t) + (long long)s->a.len) /
+	    s->rate;
+}
+
+/* Seconds of silence the wait is measured on: the first half fills the
+ * filter. */
+#define WAIT_SECONDS 2
+
+int
+stream_fe_resample_wait(const struct stream_fe *s, size_t piece,
+    double *median_s, struct averr *err)
+{
+	soxr_io_spec_t io = soxr_io_spec(SOXR_FLOAT64_I, SOXR_FLOAT64_I);
+	soxr_quality_spec_t q = soxr_quality_spec(SOXR_VHQ, 0);
+	soxr_runtime_spec_t rt;
+	soxr_error_t e = NULL;
+	soxr_t rs;
+	size_t pieces, cap, nw = 0, out = 0, od;
+	double *in, *buf, *wait;
+
+	*median_s = 0;
+	if (s->rs == NULL)
+		return 0;
+	if (piece < 1)
+		piece = 1;
+	pieces = (size_t)ceil(WAIT_SECONDS * s->in_rate / (double)piece);
+	cap = (size_t)ceil((double)piece * s->rate / s->in_rate) + 4096;
+	live_runtime(&rt);
+	rs = soxr_create(s->in_rate, s->rate, 1, &e, &io, &q, &rt);
+	if (rs == NULL || e != NULL)
+		return averr_set(err, "cannot resample %g Hz to %g Hz: %s",
+		    s->in_rate, s->rate, soxr_strerror(e));
+	in = calloc(piece, sizeof *in);
+	buf = malloc(cap * sizeof *buf);
+	wait = malloc((size_t)ceil(WAIT_SECONDS * s->rate + (double)cap) *
+	    sizeof *wait);
+	if (in == NULL || buf == NULL || wait == NULL) {
+		soxr_delete(rs);
+		free(in);
+		free(buf);
+		free(wait);
+		return averr_set(err, "out of memory");
+	}
+	/* silence in pieces as they would come; each analysis sample waits
+	 * from the time its own sound came until the piece that let it out
+	 * (soxr gives sample j at the time j / rate of the input) */
+	for (size_t i = 0; i < pieces; i++) {
+		double now = (double)((i + 1) * piece) / s->in_rate;
+
+		if (soxr_process(rs, in, piece, NULL, buf, cap, &od) != NULL)
+			break;
+		for (size_t k = 0; k < od; k++, out++)
+			if (i >= pieces / 2)
+				wait[nw++] = now - (double)(out + 1) / s->rate;
+	}
+	soxr_delete(rs);
+	if (nw > 0) {
+		qsort(wait, nw, sizeof *wait, vec_cmp_double);
+		*median_s = wait[nw / 2] > 0 ? wait[nw / 2] : 0;
+	}
+	free(in);
+	free(buf);
+	free(wait);
+	return 0;
 }
 
 int

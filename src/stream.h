@@ -63,10 +63,20 @@ int stream_fe_push(struct stream_fe *s, const double *x, size_t n,
  * with silence after the end, as the offline front end makes them. */
 int stream_fe_end(struct stream_fe *s, struct averr *err);
 
-/* Seconds of sound the resampler holds now, in or on its way out (its
- * filter's delay): how much later than the samples came the rows resting
- * on them can be made. 0 at one rate. */
-double stream_fe_delay_s(const struct stream_fe *s);
+/* The time (s from the stream's start, at the analysis rate) of the end
+ * of frame t's window: row t rests on the samples up to that of frame
+ * t + context (stream_fe_ahead), and, through the resampler, on more. */
+double stream_fe_frame_end_s(const struct stream_fe *s, size_t t);
+
+/*
+ * How long the resampler keeps the sound when it comes in pieces of
+ * piece input samples: the median over a throwaway copy fed silence of
+ * the seconds from the time an analysis sample's own sound came to the
+ * piece that let it out (its filter's reach and its blocks). *median_s
+ * is 0 at one rate.
+ */
+int stream_fe_resample_wait(const struct stream_fe *s, size_t piece,
+    double *median_s, struct averr *err);
 
 /* The next row, when one is ready: its dims values into row, its
  * frame's energy in dBFS into *energy (may be NULL), its index into *t

@@ -42,6 +42,12 @@ expect_rc 0 "import the test sentence, causal"
 av predict r67 --on te -o "$TMP/offline.csv"
 expect_rc 0 "predict offline"
 frames=$(($(wc -l <"$TMP/offline.csv") - 1))
+# eSpeak NG speaks at 22.05 kHz. A file at its pace comes at the run's
+# 8 kHz, as the sound card would give it; a stream is resampled as it
+# comes, and the resampler holds the sound some 50 ms more than the
+# default bound of 100 ms leaves, so the streams not about the bound
+# allow more.
+ML="--max-latency 250"
 
 
 # A file at its pace: a line per video frame, each a JSON object with the
@@ -73,10 +79,10 @@ assert len({json.loads(l)['h2'] for l in open(sys.argv[1])}) > 10
 EOF
 
 # A WAV stream through a pipe, and raw PCM: the same track.
-cat "$TMP/te.wav" | "$AVANIM" -d "$DB" live --model r67 --input - \
+cat "$TMP/te.wav" | "$AVANIM" -d "$DB" live --model r67 $ML --input - \
 	>"$TMP/pipe.json" 2>"$TMP/err"
 expect_rc 0 "live --input - (a WAV stream)"
-within "$TMP/pipe.json" "$TMP/paced.json" 0 &&
+within "$TMP/pipe.json" "$TMP/paced.json" 1e-6 &&
 	pass "the stream gives the paced file's track" ||
 	fail "stream and paced differ: $(tracks "$TMP/pipe.json" "$TMP/paced.json")"
 sox "$TMP/te.wav" -r 8000 -b 16 -e signed -c 1 -t raw "$TMP/te.raw"
@@ -88,14 +94,52 @@ expect_rc 0 "live --raw 8000,s16,1"
 	>"$TMP/wav8.json" 2>/dev/null
 within "$TMP/raw.json" "$TMP/wav8.json" 0 &&
 	pass "raw PCM gives its WAV's track" || fail "raw and WAV differ"
-# eSpeak NG's 22.05 kHz is resampled to the run's 8 kHz as it comes: the
-# samples the resampler holds (about 20 ms) count in each frame's latency.
-"$PY" - "$TMP/paced.json" <<'EOF' && pass "the resampler's delay is in the latency" || fail "the resampler's delay is not counted"
-import json, sys
-lat = sorted(json.loads(l)['latency_ms'] for l in open(sys.argv[1]))
-print('22.05 kHz: least latency %.1f ms, median %.1f ms' % (lat[0], lat[len(lat) // 2]))
-assert lat[len(lat) // 2] >= 67 + 10
+# A take under a second, never stored on the way, is kept whole at its
+# end: 22 frames at 8 kHz (5800 samples, 21.75 hops).
+sox "$TMP/te8.wav" "$TMP/short8.wav" trim 0 5800s
+av live --model r67 --input "$TMP/short8.wav" --pace --record short --out none
+expect_rc 0 "live --record, a take under a second"
+av show short
+expect_out "^frames +22 at 30 fps" "the short take is kept, all its 22 frames"
+# A 22.05 kHz stream at its pace (10 ms pieces) is resampled to the
+# run's 8 kHz as it comes: the time the resampler holds the sound (its
+# filter's reach and its blocks, some 50 ms) counts in each frame's
+# latency, and in the bound; the file at its pace has none of it.
+"$PY" - "$TMP/te.wav" <<'EOF' | "$AVANIM" -d "$DB" live --model r67 $ML \
+	--input - --out json >"$TMP/stream.json" 2>"$TMP/err"
+import sys, time
+b = open(sys.argv[1], 'rb').read()
+at = b.index(b'data') + 8
+rate = int.from_bytes(b[24:28], 'little')
+step = rate // 100 * 2
+out = sys.stdout.buffer
+out.write(b[:at])
+out.flush()
+t0 = time.monotonic()
+for k, i in enumerate(range(at, len(b), step)):
+    time.sleep(max(0, t0 + k * 0.01 - time.monotonic()))
+    out.write(b[i:i + step])
+    out.flush()
 EOF
+expect_rc 0 "a 22.05 kHz stream at its pace"
+"$PY" - "$TMP/stream.json" "$TMP/paced.json" <<'EOF' && pass "the resampler's wait is in the latency" || fail "the resampler's wait is not counted"
+import json, sys
+def median(f):
+    lat = sorted(json.loads(l)['latency_ms'] for l in open(f))
+    return lat[len(lat) // 2]
+s, p = median(sys.argv[1]), median(sys.argv[2])
+print('22.05 kHz: median latency %.1f ms as a stream, %.1f ms as a file at its pace' % (s, p))
+assert s >= 67 + 30 and s >= p + 20
+EOF
+within "$TMP/stream.json" "$TMP/paced.json" 1e-6 &&
+	pass "the stream resampled as it comes: the file's track" ||
+	fail "stream and file differ: $(tracks "$TMP/stream.json" "$TMP/paced.json")"
+av live --model r67 --input - --out none <"$TMP/te.wav"
+expect_rc 1 "22.05 kHz into an 8 kHz run at the default bound"
+expect_err_line "the resampler from 22050 Hz holds [0-9]+ ms.*over --max-latency 100 ms" \
+	"the bound counts the resampler: one line"
+av live --model r67 --input - --out none <"$TMP/te8.wav"
+expect_rc 0 "the same sound at 8 kHz within the default bound"
 
 # ALSA without a sound card: a file PCM whose capture reads the raw
 # speech (its output goes to the null PCM).
@@ -147,7 +191,7 @@ fi
 # ends (it waits for the reader no longer than its slack).
 mkfifo "$TMP/fifo"
 exec 3<>"$TMP/fifo"
-"$AVANIM" -d "$DB" live --model r67 --input - <"$TMP/te.wav" \
+"$AVANIM" -d "$DB" live --model r67 $ML --input - <"$TMP/te.wav" \
 	--out y4m >"$TMP/fifo" 2>"$TMP/err"
 rc=$?
 exec 3>&-
@@ -179,7 +223,10 @@ av live --model offline --input - <"$TMP/te.wav"
 expect_rc 1 "a run on a mean of the whole recording"
 expect_err_line "--cmn causal" "an offline run: one line saying how"
 
-# A take killed mid-way keeps its frames; SIGINT ends live with a line.
+# A take killed mid-way keeps its frames, all it gave (at 8 kHz, as the
+# file at its pace comes, a third of the counts once made the sound one
+# frame too long and the last store was left out); SIGINT ends live with
+# a line.
 sox "$TMP/tr.wav" "$TMP/long.wav" repeat 3
 # The file is there before live starts, so the wait below reads it.
 : >"$TMP/take.json"
@@ -211,6 +258,7 @@ av show take
 shown=$(sed -n 's/^frames *\([0-9]*\) at.*/\1/p' "$TMP/out")
 given=$(wc -l <"$TMP/take.json")
 [ -n "$shown" ] && [ "$shown" -ge 60 ] && [ "$shown" -le "$given" ] &&
+	[ "$shown" -ge $((given - 2)) ] &&
 	pass "show has the take's frames ($shown of $given given)" ||
 	fail "show: ${shown:-no} frames, $given given"
 expect_out "sound +kept in the store" "the take keeps its sound"

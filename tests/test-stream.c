@@ -138,8 +138,8 @@ check_rate(double rate, enum frontend_cmn cmn, int context)
 	}
 	for (size_t c = 0; c < sizeof cuts / sizeof cuts[0]; c++) {
 		stream_rows(&o, sig.x, n, rate, cuts[c], 3, &on, &one);
-		assert_true(max_diff(&off, &on) <= 1e-9);
-		assert_true(max_diff(&offe, &one) <= 1e-9);
+		assert_true(max_diff(&off, &on) <= 1e-8);
+		assert_true(max_diff(&offe, &one) <= 1e-8);
 		matrix_free(&on);
 		matrix_free(&one);
 	}
