@@ -75,7 +75,6 @@ struct recorder {
 	size_t stored;		/* frames in the store */
 };
 
-/* Everything a take holds. */
 /* When a piece of sound came: the samples read up to its end, and the
  * time. The ring reaches back past any frame still to be made: the
  * resampler holds tens of milliseconds, a piece is about ten. */
@@ -85,6 +84,7 @@ struct piece_time {
 	double at;
 };
 
+/* Everything a take holds. */
 struct take {
 	const struct live_opts *o;
 	struct store *st;
@@ -914,7 +914,6 @@ check_latency(struct take *t, struct averr *err)
 	double frame_ms = (t->ao.window > 0 ? t->ao.window : 2 / t->fps) *
 	    1000 / 2 - 500 / t->fps, comp;
 	int wait = stream_fe_ahead(&t->fe) + live_track_wait(&t->lt);
-
 	double held_s, sum;
 	char resampled[96] = "";
 
