@@ -12,16 +12,31 @@
 #include "libload.h"
 #include "vec.h"
 
-/* The resampler's runtime: one thread and the smallest DFTs, so that it
- * gives out its samples every few milliseconds of sound, not in blocks
- * of a hundred (the filter is the offline one, its output the same to
- * rounding). */
-static void
-live_runtime(soxr_runtime_spec_t *rt)
+/*
+ * A resampler from in_rate to rate Hz into *rs: the specification
+ * audio_resample gives soxr_oneshot (double samples, very high quality),
+ * run on one thread in the smallest DFTs, so that it gives out its
+ * samples every few milliseconds of sound, not in blocks of a hundred
+ * (the filter is the offline one, its output the same to rounding).
+ */
+static int
+live_resampler(double in_rate, double rate, soxr_t *rs, struct averr *err)
 {
-	*rt = soxr_runtime_spec(1);
-	rt->log2_min_dft_size = 8;
-	rt->log2_large_dft_size = 8;
+	soxr_io_spec_t io = soxr_io_spec(SOXR_FLOAT64_I, SOXR_FLOAT64_I);
+	soxr_quality_spec_t q = soxr_quality_spec(SOXR_VHQ, 0);
+	soxr_runtime_spec_t rt = soxr_runtime_spec(1);
+	soxr_error_t e = NULL;
+
+	rt.log2_min_dft_size = 8;
+	rt.log2_large_dft_size = 8;
+	*rs = soxr_create(in_rate, rate, 1, &e, &io, &q, &rt);
+	if (*rs != NULL && e == NULL)
+		return 0;
+	if (*rs != NULL)
+		soxr_delete(*rs);
+	*rs = NULL;
+	return averr_set(err, "cannot resample %g Hz to %g Hz: %s", in_rate,
+	    rate, soxr_strerror(e));
 }
 
 int
@@ -54,25 +69,14 @@ stream_fe_init(struct stream_fe *s, const struct audio_opts *o,
 		return -1;
 	}
 	if (s->rate != in_rate) {
-		soxr_io_spec_t io;
-		soxr_quality_spec_t q;
-		soxr_runtime_spec_t rt;
-		soxr_error_t e = NULL;
+		soxr_t rs;
 
-		if (libload_soxr(err) != 0) {
+		if (libload_soxr(err) != 0 || live_resampler(in_rate, s->rate,
+		    &rs, err) != 0) {
 			stream_fe_free(s);
 			return -1;
 		}
-		/* the specification audio_resample gives soxr_oneshot */
-		io = soxr_io_spec(SOXR_FLOAT64_I, SOXR_FLOAT64_I);
-		q = soxr_quality_spec(SOXR_VHQ, 0);
-		live_runtime(&rt);
-		s->rs = soxr_create(in_rate, s->rate, 1, &e, &io, &q, &rt);
-		if (s->rs == NULL || e != NULL) {
-			stream_fe_free(s);
-			return averr_set(err, "cannot resample %g Hz to %g Hz: "
-			    "%s", in_rate, s->rate, soxr_strerror(e));
-		}
+		s->rs = rs;
 	}
 	return 0;
 }
@@ -106,10 +110,6 @@ int
 stream_fe_resample_wait(const struct stream_fe *s, size_t piece,
     double *median_s, struct averr *err)
 {
-	soxr_io_spec_t io = soxr_io_spec(SOXR_FLOAT64_I, SOXR_FLOAT64_I);
-	soxr_quality_spec_t q = soxr_quality_spec(SOXR_VHQ, 0);
-	soxr_runtime_spec_t rt;
-	soxr_error_t e = NULL;
 	soxr_t rs;
 	size_t pieces, cap, nw = 0, out = 0, od;
 	double *in, *buf, *wait;
@@ -121,11 +121,8 @@ stream_fe_resample_wait(const struct stream_fe *s, size_t piece,
 		piece = 1;
 	pieces = (size_t)ceil(WAIT_SECONDS * s->in_rate / (double)piece);
 	cap = (size_t)ceil((double)piece * s->rate / s->in_rate) + 4096;
-	live_runtime(&rt);
-	rs = soxr_create(s->in_rate, s->rate, 1, &e, &io, &q, &rt);
-	if (rs == NULL || e != NULL)
-		return averr_set(err, "cannot resample %g Hz to %g Hz: %s",
-		    s->in_rate, s->rate, soxr_strerror(e));
+	if (live_resampler(s->in_rate, s->rate, &rs, err) != 0)
+		return -1;
 	in = calloc(piece, sizeof *in);
 	buf = malloc(cap * sizeof *buf);
 	wait = malloc((size_t)ceil(WAIT_SECONDS * s->rate + (double)cap) *
