@@ -3,6 +3,7 @@
 
 #include "animate.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -249,19 +250,73 @@ auto_better(const struct sync_eval *a, const struct sync_eval *b)
 	return a->r.overall.z > b->r.overall.z;
 }
 
+/* The runner-up of --model auto: the track that scored best of those
+ * that could be taken but were not. */
+struct runner_up {
+	struct matrix track;
+	char name[256];		/* as animate_result's model */
+	double coherence;
+	int have;
+};
+
+/* Offer t (named name, scored e) as the runner-up; it is kept (and t
+ * taken over) when it scores above the one held, freed otherwise. */
+static void
+runner_up_offer(struct runner_up *ru, struct matrix *t, const char *name,
+    const struct sync_eval *e)
+{
+	if (ru->have && !(e->r.overall.coherence > ru->coherence)) {
+		matrix_free(t);
+		return;
+	}
+	if (ru->have)
+		matrix_free(&ru->track);
+	ru->track = *t;
+	memset(t, 0, sizeof *t);
+	snprintf(ru->name, sizeof ru->name, "%s", name);
+	ru->coherence = e->r.overall.coherence;
+	ru->have = 1;
+}
+
+/* Append to res->why how the pick stands against the runner-up: the
+ * difference and its interval (sync_eval_diff). */
+static void
+why_margin(struct animate_result *res, const struct featureset *fs,
+    const struct matrix *picked, const struct runner_up *ru)
+{
+	struct sync_diff d;
+	struct averr why;
+	size_t used = strlen(res->why);
+
+	if (!ru->have || sync_eval_diff(fs, picked, &ru->track, &d, &why) != 0)
+		return;
+	if (!isfinite(d.lo))
+		snprintf(res->why + used, sizeof res->why - used, ", %+.3f over "
+		    "%.100s (one utterance: no interval)", d.diff, ru->name);
+	else
+		snprintf(res->why + used, sizeof res->why - used, ", %+.3f over "
+		    "%.100s (95%% interval %+.3f to %+.3f over %zu utterances: "
+		    "%s)", d.diff, ru->name, d.lo, d.hi, d.units,
+		    sync_diff_apart(&d) ? "apart" : "not told apart");
+}
+
 /* --model auto: the phonetic track of the take, then each finished run
  * whose front end is the sound's, scored by its sync with the take's
- * own sound; the best is kept, and res->why says what each scored. A
- * run must score above the 95th percentile of its null to be taken. A
- * take too short to score keeps the phonetic track and says so. */
+ * own sound; the best is kept, and res->why says what each scored and
+ * how far the pick is ahead of the runner-up. A run must score above
+ * the 95th percentile of its null to be taken. A take too short to
+ * score keeps the phonetic track and says so. */
 static int
 auto_track(const struct animate_opts *o, struct animate_job *j,
     struct animate_result *res, struct averr *err)
 {
 	struct sync_eval best, e;
 	struct run_info *runs = NULL;
+	struct runner_up ru;
 	struct averr why;
 	size_t nr = 0;
+
+	memset(&ru, 0, sizeof ru);
 
 	if (sound_set(o, j, 1, err) != 0 ||
 	    matrix_copy(&j->track, &j->fs.visual, err) != 0)
@@ -300,14 +355,17 @@ auto_track(const struct animate_opts *o, struct animate_job *j,
 		/* a run in no better sync than chance is not taken over the
 		 * phonetic track, whatever its coherence */
 		if (!at_null(&e) && auto_better(&e, &best)) {
+			runner_up_offer(&ru, &j->track, res->model, &best);
 			sync_eval_free(&best);
 			best = e;
-			matrix_free(&j->track);
 			j->track = t;
 			j->run_id = runs[k].id;
 			snprintf(res->model, sizeof res->model, "%s",
 			    runs[k].name);
 		} else {
+			/* a run at its null could not have been taken */
+			if (!at_null(&e))
+				runner_up_offer(&ru, &t, runs[k].name, &e);
 			sync_eval_free(&e);
 			matrix_free(&t);
 		}
@@ -320,6 +378,10 @@ auto_track(const struct animate_opts *o, struct animate_job *j,
 		    "; %.200s kept: nothing scores above its null" :
 		    "; %.200s scores best", res->model);
 	}
+	if (!at_null(&best))
+		why_margin(res, &j->fs, &j->track, &ru);
+	if (ru.have)
+		matrix_free(&ru.track);
 	sync_eval_free(&best);
 	if (strcmp(res->model, ANIMATE_PHONETIC) == 0)
 		snprintf(res->track, sizeof res->track, "phonetic track of "

@@ -150,14 +150,91 @@ alloc_utts(struct sync_eval *e, size_t n)
 	return e->labels && e->first && e->last ? 0 : -1;
 }
 
+/* What the score reads of fs: its envelope delayed by shift_ms into
+ * *sound (malloc'd, fs->audio.rows values; *what names it) and its
+ * utterances into *spans (malloc'd, *nspans; none: the whole set). */
+static int
+sync_inputs(const struct featureset *fs, double shift_ms, double **sound,
+    struct sync_span **spans, size_t *nspans, const char **what,
+    struct averr *err)
+{
+	size_t n = fs->audio.rows;
+	double *env = malloc((n > 0 ? n : 1) * sizeof *env);
+
+	*nspans = fs->nsegs > 0 ? (size_t)fs->nsegs : 0;
+	*sound = malloc((n > 0 ? n : 1) * sizeof **sound);
+	*spans = calloc(*nspans > 0 ? *nspans : 1, sizeof **spans);
+	if (env == NULL || *sound == NULL || *spans == NULL) {
+		averr_set(err, "out of memory");
+		goto fail;
+	}
+	if (sync_envelope(fs, env, what, err) != 0)
+		goto fail;
+	sync_shift(env, n, shift_ms * fs->fps / 1000, *sound);
+	for (size_t i = 0; i < *nspans; i++) {
+		(*spans)[i].start = (size_t)fs->segs[i].first;
+		(*spans)[i].len = (size_t)(fs->segs[i].last -
+		    fs->segs[i].first + 1);
+	}
+	free(env);
+	return 0;
+fail:
+	free(env);
+	free(*sound);
+	free(*spans);
+	*sound = NULL;
+	*spans = NULL;
+	return -1;
+}
+
+int
+sync_eval_diff(const struct featureset *fs, const struct matrix *a,
+    const struct matrix *b, struct sync_diff *d, struct averr *err)
+{
+	size_t n = fs->audio.rows, nspans;
+	double *ma = NULL, *mb = NULL, *sound = NULL;
+	struct sync_span *spans = NULL;
+	struct sync_opts o;
+	const char *what;
+	int rc = -1;
+
+	if (a->rows != n || b->rows != n || a->cols != VIS_DIMS ||
+	    b->cols != VIS_DIMS)
+		return averr_set(err, "%s: a track has other frames than the "
+		    "set's %zu", fs->name, n);
+	sync_opts_default(&o, fs->fps);
+	ma = malloc((n > 0 ? n : 1) * sizeof *ma);
+	mb = malloc((n > 0 ? n : 1) * sizeof *mb);
+	if (ma == NULL || mb == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	for (size_t t = 0; t < n; t++) {
+		ma[t] = MATRIX_AT(a, t, VIS_H2);
+		mb[t] = MATRIX_AT(b, t, VIS_H2);
+	}
+	if (sync_inputs(fs, 0, &sound, &spans, &nspans, &what, err) != 0)
+		goto out;
+	if (sync_diff(ma, mb, sound, n, spans, nspans, &o, d, err) != 0) {
+		averr_prefix(err, fs->name);
+		goto out;
+	}
+	rc = 0;
+out:
+	free(ma);
+	free(mb);
+	free(sound);
+	free(spans);
+	return rc;
+}
+
 int
 sync_eval_track(const struct featureset *fs, const struct matrix *track,
     const char *track_desc, double shift_ms, struct sync_eval *e,
     struct averr *err)
 {
-	size_t n = fs->audio.rows, nspans = fs->nsegs > 0 ? (size_t)fs->nsegs :
-	    0;
-	double *mouth = NULL, *env = NULL, *shifted = NULL;
+	size_t n = fs->audio.rows, nspans;
+	double *mouth = NULL, *shifted = NULL;
 	struct sync_span *spans = NULL;
 	int rc = -1;
 
@@ -174,25 +251,16 @@ sync_eval_track(const struct featureset *fs, const struct matrix *track,
 	if (!isfinite(shift_ms) || fabs(shift_ms) > 10000)
 		return averr_set(err, "--shift: %g ms: give at most 10000 ms "
 		    "either way", shift_ms);
+	if (sync_inputs(fs, shift_ms, &shifted, &spans, &nspans, &e->envelope,
+	    err) != 0)
+		goto out;
 	mouth = malloc((n > 0 ? n : 1) * sizeof *mouth);
-	env = malloc((n > 0 ? n : 1) * sizeof *env);
-	shifted = malloc((n > 0 ? n : 1) * sizeof *shifted);
-	spans = calloc(nspans > 0 ? nspans : 1, sizeof *spans);
-	if (mouth == NULL || env == NULL || shifted == NULL || spans == NULL ||
-	    alloc_utts(e, nspans > 0 ? nspans : 1) != 0) {
+	if (mouth == NULL || alloc_utts(e, nspans > 0 ? nspans : 1) != 0) {
 		averr_set(err, "out of memory");
 		goto out;
 	}
 	for (size_t t = 0; t < n; t++)
 		mouth[t] = MATRIX_AT(track, t, VIS_H2);
-	if (sync_envelope(fs, env, &e->envelope, err) != 0)
-		goto out;
-	sync_shift(env, n, shift_ms * fs->fps / 1000, shifted);
-	for (size_t i = 0; i < nspans; i++) {
-		spans[i].start = (size_t)fs->segs[i].first;
-		spans[i].len = (size_t)(fs->segs[i].last - fs->segs[i].first +
-		    1);
-	}
 	if (sync_measure(mouth, shifted, n, spans, nspans, &e->opts, &e->r,
 	    err) != 0) {
 		averr_prefix(err, fs->name);
@@ -224,7 +292,6 @@ out:
 	if (rc != 0)
 		sync_eval_free(e);
 	free(mouth);
-	free(env);
 	free(shifted);
 	free(spans);
 	return rc;
@@ -481,11 +548,13 @@ better(const struct sync_eval *a, const struct sync_eval *b)
 	return x->z > y->z;
 }
 
-/* src's track on fs, scored into *e; *run as sync_source_track. */
+/* src's track on fs, scored into *e; *run as sync_source_track. With
+ * keep not NULL the track is kept there (free with matrix_free). */
 static int
 score_source(struct store *st, const struct sync_source *src,
     const struct featureset *fs, double shift_ms, struct sync_eval *e,
-    const char **run, char *note, size_t size, struct averr *err)
+    const char **run, char *note, size_t size, struct matrix *keep,
+    struct averr *err)
 {
 	struct matrix track;
 	char desc[SYNC_TRACK_MAX];
@@ -499,38 +568,18 @@ score_source(struct store *st, const struct sync_source *src,
 		return -1;
 	}
 	rc = sync_eval_track(fs, &track, desc, shift_ms, e, err);
-	matrix_free(&track);
+	if (rc == 0 && keep != NULL)
+		*keep = track;
+	else
+		matrix_free(&track);
 	return rc;
 }
 
-int
-sync_compare(struct store *st, const struct sync_source *src, int n,
-    const char *set, struct sync_eval *out, int *rank, struct averr *err)
+/* The n scores' order into rank[], the best first (insertion: n is
+ * small). */
+static void
+rank_scores(const struct sync_eval *out, int n, int *rank)
 {
-	struct featureset fs;
-	int rc = 0;
-
-	memset(out, 0, (size_t)n * sizeof *out);
-	featureset_init(&fs);
-	if (store_set_get(st, set, &fs, err) != 0)
-		return -1;
-	for (int k = 0; k < n && rc == 0; k++) {
-		char note[RUN_WHY_MAX + 256];
-		const char *run;
-
-		rc = score_source(st, &src[k], &fs, 0, &out[k], &run, note,
-		    sizeof note, err);
-		if (rc == 0)
-			run_note_print("compare", note);
-	}
-	featureset_free(&fs);
-	if (rc != 0) {
-		for (int k = 0; k < n; k++)
-			sync_eval_free(&out[k]);
-		return -1;
-	}
-	/* by coherence, the highest first; ties by z (insertion: n is
-	 * small) */
 	for (int k = 0; k < n; k++)
 		rank[k] = k;
 	for (int k = 1; k < n; k++)
@@ -541,6 +590,49 @@ sync_compare(struct store *st, const struct sync_source *src, int n,
 			rank[i] = rank[i - 1];
 			rank[i - 1] = t;
 		}
+}
+
+int
+sync_compare(struct store *st, const struct sync_source *src, int n,
+    const char *set, struct sync_eval *out, int *rank,
+    struct sync_diff *next, struct averr *err)
+{
+	struct featureset fs;
+	struct matrix *tracks = calloc(n > 0 ? (size_t)n : 1, sizeof *tracks);
+	int rc = 0;
+
+	memset(out, 0, (size_t)n * sizeof *out);
+	featureset_init(&fs);
+	if (tracks == NULL)
+		return averr_set(err, "out of memory");
+	if (store_set_get(st, set, &fs, err) != 0) {
+		free(tracks);
+		return -1;
+	}
+	for (int k = 0; k < n && rc == 0; k++) {
+		char note[RUN_WHY_MAX + 256];
+		const char *run;
+
+		rc = score_source(st, &src[k], &fs, 0, &out[k], &run, note,
+		    sizeof note, &tracks[k], err);
+		if (rc == 0)
+			run_note_print("compare", note);
+	}
+	if (rc == 0) {
+		rank_scores(out, n, rank);
+		for (int k = 0; k + 1 < n && rc == 0; k++)
+			rc = sync_eval_diff(&fs, &tracks[rank[k]],
+			    &tracks[rank[k + 1]], &next[k], err);
+	}
+	for (int k = 0; k < n; k++)
+		matrix_free(&tracks[k]);
+	free(tracks);
+	featureset_free(&fs);
+	if (rc != 0) {
+		for (int k = 0; k < n; k++)
+			sync_eval_free(&out[k]);
+		return -1;
+	}
 	return 0;
 }
 
@@ -559,7 +651,7 @@ sync_eval_on_set(struct store *st, const struct sync_source *src,
 	*replaced = 0;
 	featureset_init(&fs);
 	if (store_set_get(st, set, &fs, err) != 0 ||
-	    score_source(st, src, &fs, shift_ms, e, &run, note, size,
+	    score_source(st, src, &fs, shift_ms, e, &run, note, size, NULL,
 	    err) != 0)
 		goto out;
 	if ((*json = sync_eval_json(e)) == NULL) {
@@ -607,14 +699,14 @@ sync_made_free(struct sync_made *made)
 int
 app_compare_sync(const char *db_path, const struct sync_source *src,
     int n, const char *set, struct sync_eval *out, int *rank,
-    struct averr *err)
+    struct sync_diff *next, struct averr *err)
 {
 	struct store *st;
 	int rc;
 
 	if (store_open(&st, db_path, STORE_OPEN_EXISTING, err) != 0)
 		return -1;
-	rc = sync_compare(st, src, n, set, out, rank, err);
+	rc = sync_compare(st, src, n, set, out, rank, next, err);
 	store_close(st);
 	return rc;
 }

@@ -66,6 +66,12 @@ int sync_eval_track(const struct featureset *fs, const struct matrix *track,
     const char *track_desc, double shift_ms, struct sync_eval *e,
     struct averr *err);
 
+/* Tracks a and b (frames x 3, frames of fs) told apart by their h2's
+ * coherence with fs's sound (sync_diff: a's minus b's and its 95 %
+ * interval over fs's utterances) into *d. */
+int sync_eval_diff(const struct featureset *fs, const struct matrix *a,
+    const struct matrix *b, struct sync_diff *d, struct averr *err);
+
 /* The JSON of e as "eval --sync --json" prints and the store keeps it
  * (malloc'd, NULL when out of memory). */
 char *sync_eval_json(const struct sync_eval *e);
@@ -105,10 +111,12 @@ int sync_eval_on_set(struct store *st, const struct sync_source *src,
  * What "compare --sync" does: score the n tracks src[] on set (nothing
  * stored) into out[] (each freed with sync_eval_free by the caller), and
  * rank[] (n) their indexes, the best first: by overall coherence, ties
- * by z. A stopped run's warning is printed as compare's.
+ * by z; next[k] (n - 1 of them) tells rank k from rank k + 1
+ * (sync_eval_diff). A stopped run's warning is printed as compare's.
  */
 int sync_compare(struct store *st, const struct sync_source *src, int n,
-    const char *set, struct sync_eval *out, int *rank, struct averr *err);
+    const char *set, struct sync_eval *out, int *rank,
+    struct sync_diff *next, struct averr *err);
 
 /* What app_eval_sync stored. */
 struct sync_made {
@@ -129,6 +137,6 @@ void sync_made_free(struct sync_made *made);
 /* sync_compare on the store at db_path, which must exist. */
 int app_compare_sync(const char *db_path, const struct sync_source *src,
     int n, const char *set, struct sync_eval *out, int *rank,
-    struct averr *err);
+    struct sync_diff *next, struct averr *err);
 
 #endif

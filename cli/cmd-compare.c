@@ -268,10 +268,52 @@ print_json(char **runs, int n, const char *set,
 	json_finish(&j);
 }
 
+/* "vs_next": how rank k stands against rank k + 1. */
+static void
+diff_json(struct json *j, const struct sync_diff *d)
+{
+	json_key(j, "vs_next");
+	json_object_begin(j);
+	json_kv_double(j, "difference", d->diff);
+	json_key(j, "interval95");
+	json_array_begin(j);
+	json_double(j, d->lo);
+	json_double(j, d->hi);
+	json_array_end(j);
+	json_kv_double(j, "se", d->se);
+	json_kv_int(j, "utterances", (int64_t)d->units);
+	json_key(j, "apart");
+	json_bool(j, sync_diff_apart(d));
+	json_object_end(j);
+}
+
+/* The lines under the table: each rank against the next. */
+static void
+print_diffs(int n, const struct sync_diff *next)
+{
+	if (n < 2)
+		return;
+	printf("\nEach against the next: the difference in coherence and its "
+	    "95%% interval (the jackknife over the %zu utterances):\n",
+	    next[0].units);
+	for (int k = 0; k + 1 < n; k++) {
+		const struct sync_diff *d = &next[k];
+
+		if (!isfinite(d->lo))
+			printf("  %d over %d: %+.3f (one utterance: no interval)"
+			    "\n", k + 1, k + 2, d->diff);
+		else
+			printf("  %d over %d: %+.3f, %+.3f to %+.3f: %s\n",
+			    k + 1, k + 2, d->diff, d->lo, d->hi,
+			    sync_diff_apart(d) ? "apart" :
+			    "not told apart on this sound");
+	}
+}
+
 /* compare --sync: the tracks ranked, as a table or JSON. */
 static void
 print_sync(const char *set, const struct sync_eval *e, const int *rank,
-    int n, int as_json)
+    const struct sync_diff *next, int n, int as_json)
 {
 	struct table t;
 	struct json j;
@@ -288,6 +330,8 @@ print_sync(const char *set, const struct sync_eval *e, const int *rank,
 			json_object_begin(&j);
 			json_kv_int(&j, "rank", k + 1);
 			sync_eval_json_fields(&j, &e[rank[k]]);
+			if (k + 1 < n)
+				diff_json(&j, &next[k]);
 			json_object_end(&j);
 		}
 		json_array_end(&j);
@@ -312,6 +356,7 @@ print_sync(const char *set, const struct sync_eval *e, const int *rank,
 	    "%g-%g Hz; ~ marks a track at its null (under its 95th "
 	    "percentile). Lag: positive when the mouth leads the sound.\n",
 	    set, e[0].envelope, e[0].opts.band_lo_hz, e[0].opts.band_hi_hz);
+	print_diffs(n, next);
 }
 
 /* compare --sync: the tracks given as options, then the operands. */
@@ -321,6 +366,7 @@ compare_sync(struct cmd_ctx *ctx, struct compare_request *q, int nargs,
 {
 	struct compare_tracks *t = &q->tracks;
 	struct sync_eval e[COMPARE_MAX_RUNS];
+	struct sync_diff next[COMPARE_MAX_RUNS];
 	struct averr err;
 	int rank[COMPARE_MAX_RUNS];
 
@@ -331,10 +377,10 @@ compare_sync(struct cmd_ctx *ctx, struct compare_request *q, int nargs,
 		memset(&t->src[t->n], 0, sizeof t->src[t->n]);
 		t->src[t->n++].name = names[k];
 	}
-	if (app_compare_sync(ctx->db_path, t->src, t->n, q->on, e, rank,
+	if (app_compare_sync(ctx->db_path, t->src, t->n, q->on, e, rank, next,
 	    &err) != 0)
 		return cmd_error(&cmd_compare_entry, &err);
-	print_sync(q->on, e, rank, t->n, q->json);
+	print_sync(q->on, e, rank, next, t->n, q->json);
 	for (int k = 0; k < t->n; k++)
 		sync_eval_free(&e[k]);
 	return CMD_OK;

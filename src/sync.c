@@ -544,33 +544,50 @@ check_input(const double *mouth, const double *sound, size_t n,
 	return 0;
 }
 
+/* Check the input and set up j for mouth against sound: the windows,
+ * the FFT, the two spectra sums (free j with job_free, also on
+ * failure). *minshift gets the null's least shift in frames. */
+static int
+job_start(struct job *j, const double *mouth, const double *sound,
+    size_t n, const struct sync_span *spans, size_t nspans,
+    const struct sync_opts *o, size_t *minshift, struct averr *err)
+{
+	size_t nseg = (size_t)floor(o->segment_s * o->fps + 0.5);
+
+	memset(j, 0, sizeof *j);
+	*minshift = (size_t)ceil(o->min_shift_s * o->fps);
+	if (nseg < 4)
+		nseg = 4;
+	if (check_input(mouth, sound, n, o, nseg, *minshift, err) != 0)
+		return -1;
+	j->mouth = mouth;
+	j->sound = sound;
+	j->n = n;
+	j->o = o;
+	if (make_windows(j, spans, nspans, 2 * nseg, err) != 0 ||
+	    welch_init(&j->w, nseg, o, err) != 0)
+		return -1;
+	if (spectra_init(&j->one, j->w.nb) != 0 ||
+	    spectra_init(&j->all, j->w.nb) != 0)
+		return averr_set(err, "out of memory");
+	return 0;
+}
+
 int
 sync_measure(const double *mouth, const double *sound, size_t n,
     const struct sync_span *spans, size_t nspans, const struct sync_opts *o,
     struct sync_result *r, struct averr *err)
 {
 	struct job j;
-	size_t nseg = (size_t)floor(o->segment_s * o->fps + 0.5);
-	size_t minshift = (size_t)ceil(o->min_shift_s * o->fps);
+	size_t minshift;
 	int rc = -1;
 
 	memset(r, 0, sizeof *r);
-	memset(&j, 0, sizeof j);
-	if (nseg < 4)
-		nseg = 4;
-	if (check_input(mouth, sound, n, o, nseg, minshift, err) != 0)
-		return -1;
-	j.mouth = mouth;
-	j.sound = sound;
-	j.n = n;
-	j.o = o;
-	if (make_windows(&j, spans, nspans, 2 * nseg, err) != 0 ||
-	    welch_init(&j.w, nseg, o, err) != 0)
+	if (job_start(&j, mouth, sound, n, spans, nspans, o, &minshift,
+	    err) != 0)
 		goto out;
 	j.cap = (size_t)o->shifts + (size_t)o->pairings;
-	if (spectra_init(&j.one, j.w.nb) != 0 ||
-	    spectra_init(&j.all, j.w.nb) != 0 ||
-	    (j.shifted = malloc(n * sizeof *j.shifted)) == NULL ||
+	if ((j.shifted = malloc(n * sizeof *j.shifted)) == NULL ||
 	    (j.null = malloc((j.nspan + 1) * j.cap * sizeof *j.null)) == NULL ||
 	    (j.nnull = calloc(j.nspan + 1, sizeof *j.nnull)) == NULL ||
 	    (j.still = calloc(j.nspan, sizeof *j.still)) == NULL ||
@@ -611,6 +628,161 @@ out:
 		sync_result_free(r);
 	job_free(&j);
 	return rc;
+}
+
+/* One track's band spectra, window by window: nspan x nb each. */
+struct window_spectra {
+	double *sxx, *syy, *sre, *sim;
+};
+
+static void
+window_spectra_free(struct window_spectra *ws)
+{
+	free(ws->sxx);
+	free(ws->syy);
+	free(ws->sre);
+	free(ws->sim);
+}
+
+/* The spectra of every window of mouth against j's sound into *ws. */
+static int
+window_spectra(struct job *j, const double *mouth, struct window_spectra *ws)
+{
+	size_t nb = j->w.nb, len = j->nspan * nb, bytes = nb * sizeof(double);
+
+	ws->sxx = malloc(len * sizeof *ws->sxx);
+	ws->syy = malloc(len * sizeof *ws->syy);
+	ws->sre = malloc(len * sizeof *ws->sre);
+	ws->sim = malloc(len * sizeof *ws->sim);
+	if (ws->sxx == NULL || ws->syy == NULL || ws->sre == NULL ||
+	    ws->sim == NULL)
+		return -1;
+	for (size_t i = 0; i < j->nspan; i++) {
+		size_t a = j->win[i].start;
+
+		spectra_zero(&j->one, nb);
+		welch_span(&j->w, mouth + a, j->sound + a, j->win[i].len,
+		    &j->one);
+		memcpy(ws->sxx + i * nb, j->one.sxx, bytes);
+		memcpy(ws->syy + i * nb, j->one.syy, bytes);
+		memcpy(ws->sre + i * nb, j->one.sre, bytes);
+		memcpy(ws->sim + i * nb, j->one.sim, bytes);
+	}
+	return 0;
+}
+
+/* The pooled coherence of the windows of ws but window skip (none when
+ * skip >= m), summed in window order into sum: with none left out, the
+ * overall coherence of sync_measure to the last bit. */
+static double
+pooled_without(const struct window_spectra *ws, size_t m, size_t skip,
+    size_t nb, struct spectra *sum)
+{
+	spectra_zero(sum, nb);
+	for (size_t i = 0; i < m; i++) {
+		size_t at = i * nb;
+
+		if (i == skip)
+			continue;
+		for (size_t k = 0; k < nb; k++) {
+			sum->sxx[k] += ws->sxx[at + k];
+			sum->syy[k] += ws->syy[at + k];
+			sum->sre[k] += ws->sre[at + k];
+			sum->sim[k] += ws->sim[at + k];
+		}
+	}
+	return spectra_coherence(sum, nb);
+}
+
+/* Student's t distribution's 97.5th percentile with df degrees of
+ * freedom: the table's values to 30, then the Cornish-Fisher expansion
+ * about the normal's (within 1e-4 there). */
+static double
+student_t975(size_t df)
+{
+	static const double table[] = { 0, 12.7062, 4.3027, 3.1824, 2.7764,
+	    2.5706, 2.4469, 2.3646, 2.3060, 2.2622, 2.2281, 2.2010, 2.1788,
+	    2.1604, 2.1448, 2.1314, 2.1199, 2.1098, 2.1009, 2.0930, 2.0860,
+	    2.0796, 2.0739, 2.0687, 2.0639, 2.0595, 2.0555, 2.0518, 2.0484,
+	    2.0452, 2.0423 };
+	double z = 1.959964, v = (double)df, z2 = z * z;
+
+	if (df < sizeof table / sizeof table[0])
+		return table[df];
+	return z + z * (z2 + 1) / (4 * v) + z * (5 * z2 * z2 + 16 * z2 + 3) /
+	    (96 * v * v) + z * (3 * z2 * z2 * z2 + 19 * z2 * z2 + 17 * z2 -
+	    15) / (384 * v * v * v);
+}
+
+/*
+ * The interval of sync_diff: the jackknife over the m windows, as
+ * Thomson and Chave do for coherence: the difference with each window
+ * left out in turn, its standard error sqrt((m - 1) / m sum (d_i -
+ * mean)^2), and the difference plus and minus Student's t (m - 1
+ * degrees of freedom) times it.
+ */
+static void
+diff_interval(struct job *j, const struct window_spectra *wa,
+    const struct window_spectra *wb, struct sync_diff *d)
+{
+	size_t m = j->nspan, nb = j->w.nb;
+	double mean = 0, ss = 0, se;
+
+	for (size_t i = 0; i < m; i++)
+		mean += pooled_without(wa, m, i, nb, &j->all) -
+		    pooled_without(wb, m, i, nb, &j->all);
+	mean /= (double)m;
+	for (size_t i = 0; i < m; i++) {
+		double di = pooled_without(wa, m, i, nb, &j->all) -
+		    pooled_without(wb, m, i, nb, &j->all);
+
+		ss += (di - mean) * (di - mean);
+	}
+	se = sqrt((double)(m - 1) / (double)m * ss);
+	d->se = se;
+	d->lo = d->diff - student_t975(m - 1) * se;
+	d->hi = d->diff + student_t975(m - 1) * se;
+}
+
+int
+sync_diff(const double *a, const double *b, const double *sound,
+    size_t n, const struct sync_span *spans, size_t nspans,
+    const struct sync_opts *o, struct sync_diff *d, struct averr *err)
+{
+	struct job j;
+	struct window_spectra wa, wb;
+	size_t minshift;
+	int rc = -1;
+
+	memset(d, 0, sizeof *d);
+	d->lo = d->hi = d->se = NAN;
+	memset(&wa, 0, sizeof wa);
+	memset(&wb, 0, sizeof wb);
+	if (job_start(&j, a, sound, n, spans, nspans, o, &minshift, err) != 0 ||
+	    check_input(b, sound, n, o, j.w.nseg, minshift, err) != 0)
+		goto out;
+	if (window_spectra(&j, a, &wa) != 0 ||
+	    window_spectra(&j, b, &wb) != 0) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	d->diff = pooled_without(&wa, j.nspan, j.nspan, j.w.nb, &j.all) -
+	    pooled_without(&wb, j.nspan, j.nspan, j.w.nb, &j.all);
+	d->units = j.nspan;
+	if (j.nspan >= 2)
+		diff_interval(&j, &wa, &wb, d);
+	rc = 0;
+out:
+	window_spectra_free(&wa);
+	window_spectra_free(&wb);
+	job_free(&j);
+	return rc;
+}
+
+int
+sync_diff_apart(const struct sync_diff *d)
+{
+	return isfinite(d->lo) && isfinite(d->hi) && (d->lo > 0 || d->hi < 0);
 }
 
 void

@@ -74,6 +74,29 @@ int sync_measure(const double *mouth, const double *sound, size_t n,
     const struct sync_span *spans, size_t nspans, const struct sync_opts *o,
     struct sync_result *r, struct averr *err);
 
+/*
+ * Two tracks told apart on one sound: diff is the overall coherence of
+ * mouth a minus that of mouth b (each as sync_measure gives it), se its
+ * standard error by the jackknife over the utterance windows (each left
+ * out in turn, as Thomson and Chave do for coherence) and lo .. hi the
+ * 95 % interval diff -+ t se, t Student's with units - 1 degrees of
+ * freedom. units is the number of windows; with fewer than two, se, lo
+ * and hi are NaN (nothing to leave out).
+ */
+struct sync_diff {
+	double diff, se, lo, hi;
+	size_t units;
+};
+
+/* Tell a from b (n frames each, against sound, on spans as
+ * sync_measure) into *d. */
+int sync_diff(const double *a, const double *b, const double *sound,
+    size_t n, const struct sync_span *spans, size_t nspans,
+    const struct sync_opts *o, struct sync_diff *d, struct averr *err);
+
+/* Whether d tells its tracks apart: its interval excludes 0. */
+int sync_diff_apart(const struct sync_diff *d);
+
 /* The sound delayed by shift frames (negative: advanced), linearly
  * interpolated, the edges held: out[t] = sound[t - shift]. */
 void sync_shift(const double *sound, size_t n, double shift, double *out);

@@ -149,11 +149,26 @@ av show "eval-$id" --json
 # compare --sync ranks the tracks.
 av compare --sync --track "$TMP/other.csv" --track "$TMP/same.csv" --neutral --on take
 expect_rc 0 "compare --sync"
-first=$(awk '$1 == 1 { print $3 }' "$TMP/out")
+first=$(awk '$1 == 1 && $2 != "over" { print $3 }' "$TMP/out")
 last=$(awk '$1 == 3 { print $2 }' "$TMP/out")
 case $first in *same.csv) pass "compare --sync ranks the track in time first";;
 *) fail "compare --sync ranked first: $first: $(cat "$TMP/out")";; esac
 [ "$last" = neutral ] && pass "and neutral last" || fail "ranked last: $last"
+# each against the next: the track in time far ahead of the one out of
+# it, over the take's utterances
+expect_out '^Each against the next: .* jackknife over the [0-9]+ utterances'     "compare --sync says how the differences are measured"
+expect_out '^  1 over 2: \+0\.[0-9]+, \+0\.[0-9]+ to \+[01]\.[0-9]+: apart$'     "the track in time is told apart from the one out of it"
+av compare --sync --track "$TMP/same.csv" --track "$TMP/same.csv" --on take
+expect_out '^  1 over 2: \+0\.000, \+0\.000 to \+0\.000: not told apart on this sound$'     "a track is not told apart from itself"
+av compare --sync --track "$TMP/same.csv" --track "$TMP/other.csv" --on take --json
+"$PY" -c 'import json, sys
+d = json.load(open(sys.argv[1]))["sync"]
+v = d[0]["vs_next"]
+lo, hi = v["interval95"]
+sys.exit(not (v["apart"] and 0 < lo <= v["difference"] <= hi and v["se"] > 0
+    and v["utterances"] > 1 and "vs_next" not in d[1]))' "$TMP/out" &&
+	pass "compare --sync --json gives each against the next" ||
+	fail "compare --sync --json: $(head -c 600 "$TMP/out")"
 
 # Refusals: one line, the store unchanged.
 head -n 100 "$TMP/same.csv" >"$TMP/short.csv"
@@ -188,9 +203,11 @@ av train --train takev --valid takev --algo ridge --name intime
 expect_rc 0 "train a ridge run on it"
 av animate "$TMP/take.wav" -o "$TMP/auto1" --model auto --format cues --json
 expect_rc 0 "animate --model auto with a run"
-"$PY" -c 'import json, sys
+"$PY" -c 'import json, re, sys
 d = json.load(open(sys.argv[1]))
-sys.exit(d["model"] != "intime" or "intime scores best" not in d["model_why"])' "$TMP/out" &&
-	pass "it takes the run that fits the take better, and says why" ||
-	fail "animate --model auto: $(head -c 400 "$TMP/out")"
+sys.exit(d["model"] != "intime" or not re.search(r"; intime scores best, "
+    r"\+0\.\d+ over phonetic \(95% interval \+0\.\d+ to \+[01]\.\d+ over "
+    r"\d+ utterances: apart\)$", d["model_why"]))' "$TMP/out" &&
+	pass "it takes the run that fits the take better, and says by how much" ||
+	fail "animate --model auto: $(head -c 600 "$TMP/out")"
 finish

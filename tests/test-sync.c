@@ -244,6 +244,101 @@ test_inner_area(void **state)
 	matrix_free(&t);
 }
 
+/* A track that follows the sound and one that does not: told apart,
+ * the difference the two overall coherences', its interval the
+ * jackknife's (each utterance left out through sync_measure itself),
+ * and mirrored when the two are swapped. */
+static void
+test_diff_tells_better_apart(void **state)
+{
+	static double e[N], good[N], bad[N];
+	struct sync_span s[NUTT], rest[NUTT];
+	struct sync_opts o;
+	struct sync_result rg, rb;
+	struct sync_diff d, back;
+	struct averr err;
+	double left[NUTT], mean = 0, ss = 0, se;
+
+	(void)state;
+	make_envelope(e, N, 3);
+	make_envelope(bad, N, 103);
+	make_mouth(e, good, N, 0, 0.5);
+	make_spans(s);
+	sync_opts_default(&o, FPS);
+	o.shifts = 1;
+	o.pairings = 0;
+	assert_int_equal(sync_measure(good, e, N, s, NUTT, &o, &rg, &err), 0);
+	assert_int_equal(sync_measure(bad, e, N, s, NUTT, &o, &rb, &err), 0);
+	assert_int_equal(sync_diff(good, bad, e, N, s, NUTT, &o, &d, &err), 0);
+	assert_true(d.diff == rg.overall.coherence - rb.overall.coherence);
+	sync_result_free(&rg);
+	sync_result_free(&rb);
+	for (int i = 0; i < NUTT; i++) {
+		for (int k = 0, at = 0; k < NUTT; k++)
+			if (k != i)
+				rest[at++] = s[k];
+		assert_int_equal(sync_measure(good, e, N, rest, NUTT - 1, &o,
+		    &rg, &err), 0);
+		assert_int_equal(sync_measure(bad, e, N, rest, NUTT - 1, &o,
+		    &rb, &err), 0);
+		left[i] = rg.overall.coherence - rb.overall.coherence;
+		mean += left[i] / NUTT;
+		sync_result_free(&rg);
+		sync_result_free(&rb);
+	}
+	for (int i = 0; i < NUTT; i++)
+		ss += (left[i] - mean) * (left[i] - mean);
+	se = sqrt((NUTT - 1.0) / NUTT * ss);
+	assert_int_equal(d.units, NUTT);
+	assert_true(fabs(d.se - se) < 1e-12);
+	/* Student's t with 19 degrees of freedom */
+	assert_true(fabs(d.lo - (d.diff - 2.0930 * se)) < 1e-12);
+	assert_true(fabs(d.hi - (d.diff + 2.0930 * se)) < 1e-12);
+	assert_true(d.lo > 0.1);
+	assert_true(sync_diff_apart(&d));
+	assert_int_equal(sync_diff(bad, good, e, N, s, NUTT, &o, &back, &err),
+	    0);
+	assert_true(back.diff == -d.diff);
+	assert_true(fabs(back.lo + d.hi) < 1e-12 &&
+	    fabs(back.hi + d.lo) < 1e-12);
+}
+
+/* Two tracks each right on half the utterances, and a track against
+ * itself: not told apart. One window: no interval. */
+static void
+test_diff_ties_not_apart(void **state)
+{
+	static double e[N], m[N], noise[N], a[N], b[N];
+	struct sync_span s[NUTT];
+	struct sync_opts o;
+	struct sync_diff d;
+	struct averr err;
+
+	(void)state;
+	make_envelope(e, N, 4);
+	make_envelope(noise, N, 104);
+	make_mouth(e, m, N, 0, 0.01);
+	for (size_t t = 0; t < N; t++) {
+		int even = (t / 90) % 2 == 0;
+
+		a[t] = even ? m[t] : noise[t];
+		b[t] = even ? noise[t] : m[t];
+	}
+	make_spans(s);
+	sync_opts_default(&o, FPS);
+	assert_int_equal(sync_diff(a, b, e, N, s, NUTT, &o, &d, &err), 0);
+	assert_true(fabs(d.diff) < d.hi - d.lo);
+	assert_true(d.lo < 0 && d.hi > 0);
+	assert_false(sync_diff_apart(&d));
+	assert_int_equal(sync_diff(m, m, e, N, s, NUTT, &o, &d, &err), 0);
+	assert_true(d.diff == 0 && d.lo == 0 && d.hi == 0);
+	assert_false(sync_diff_apart(&d));
+	assert_int_equal(sync_diff(m, noise, e, N, NULL, 0, &o, &d, &err), 0);
+	assert_int_equal(d.units, 1);
+	assert_true(d.diff > 0.5 && isnan(d.lo) && isnan(d.hi));
+	assert_false(sync_diff_apart(&d));
+}
+
 int
 main(void)
 {
@@ -255,6 +350,8 @@ main(void)
 		cmocka_unit_test(test_refuses_short),
 		cmocka_unit_test(test_shift_interpolates),
 		cmocka_unit_test(test_inner_area),
+		cmocka_unit_test(test_diff_tells_better_apart),
+		cmocka_unit_test(test_diff_ties_not_apart),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
