@@ -292,10 +292,10 @@ why_margin(struct animate_result *res, const struct featureset *fs,
 		return;
 	if (!isfinite(d.lo))
 		snprintf(res->why + used, sizeof res->why - used, ", %+.3f over "
-		    "%.100s (one utterance: no interval)", d.diff, ru->name);
+		    "%.100s (one segment: no interval)", d.diff, ru->name);
 	else
 		snprintf(res->why + used, sizeof res->why - used, ", %+.3f over "
-		    "%.100s (95%% interval %+.3f to %+.3f over %zu utterances: "
+		    "%.100s (95%% interval %+.3f to %+.3f over %zu segments: "
 		    "%s)", d.diff, ru->name, d.lo, d.hi, d.units,
 		    sync_diff_apart(&d) ? "apart" : "not told apart");
 }

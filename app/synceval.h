@@ -68,7 +68,7 @@ int sync_eval_track(const struct featureset *fs, const struct matrix *track,
 
 /* Tracks a and b (frames x 3, frames of fs) told apart by their h2's
  * coherence with fs's sound (sync_diff: a's minus b's and its 95 %
- * interval over fs's utterances) into *d. */
+ * interval over the segments of fs's utterances) into *d. */
 int sync_eval_diff(const struct featureset *fs, const struct matrix *a,
     const struct matrix *b, struct sync_diff *d, struct averr *err);
 

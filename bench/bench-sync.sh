@@ -7,7 +7,8 @@
 #    (the lag must move by as much).
 # 2. The LibriVox sentences of pocketsphinx-testdata, as one set: the
 #    phonetic track with the transcript (--text), without it, the demo's
-#    trained network, and that network's track shuffled in time; then
+#    trained network, and that network's track shuffled in time, and the
+#    same ranked by compare --sync, each told from the next; then
 #    the demo's validation digits (eSpeak NG), whose true track is known:
 #    it against the phonetic tracks with and without the transcript.
 # 3. Each LibriVox sentence as a 16 kHz WAV and as an 8 kHz MP3 copy: the
@@ -107,6 +108,12 @@ fi
 "$AVANIM" -d "$DB" eval --sync --neutral --on lv/text --json >"$TMP/out" &&
 	overall "always neutral"
 echo
+# the same tracks ranked, each told from the next by the jackknife
+if [ $have_demo -eq 1 ]; then
+	"$AVANIM" -d "$DB" compare --sync lv/text lv/sound demo \
+	    --track "$TMP/shuffled.csv" --on lv/text
+	echo
+fi
 
 # --- 2b. the demo's validation digits, whose true track is known -------
 # eSpeak NG's speech, its visual track from the phonemes it reports: the

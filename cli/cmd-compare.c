@@ -281,7 +281,7 @@ diff_json(struct json *j, const struct sync_diff *d)
 	json_double(j, d->hi);
 	json_array_end(j);
 	json_kv_double(j, "se", d->se);
-	json_kv_int(j, "utterances", (int64_t)d->units);
+	json_kv_int(j, "segments", (int64_t)d->units);
 	json_key(j, "apart");
 	json_bool(j, sync_diff_apart(d));
 	json_object_end(j);
@@ -294,13 +294,13 @@ print_diffs(int n, const struct sync_diff *next)
 	if (n < 2)
 		return;
 	printf("\nEach against the next: the difference in coherence and its "
-	    "95%% interval (the jackknife over the %zu utterances):\n",
+	    "95%% interval (the jackknife over the %zu segments of 2 s):\n",
 	    next[0].units);
 	for (int k = 0; k + 1 < n; k++) {
 		const struct sync_diff *d = &next[k];
 
 		if (!isfinite(d->lo))
-			printf("  %d over %d: %+.3f (one utterance: no interval)"
+			printf("  %d over %d: %+.3f (one segment: no interval)"
 			    "\n", k + 1, k + 2, d->diff);
 		else
 			printf("  %d over %d: %+.3f, %+.3f to %+.3f: %s\n",

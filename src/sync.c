@@ -207,22 +207,40 @@ welch_segment(struct welch *w, const double *x, const double *y, size_t len,
 	s->segments++;
 }
 
+/* How many segments welch_span cuts len frames into. */
+static size_t
+span_segments(const struct welch *w, size_t len)
+{
+	size_t nseg = w->nseg, hop = nseg / 2 > 0 ? nseg / 2 : 1;
+
+	return len <= nseg ? 1 : (len - nseg + hop - 1) / hop + 1;
+}
+
+/* Where segment i of the count of len frames starts: spread evenly, the
+ * last flush with the end. */
+static size_t
+segment_offset(const struct welch *w, size_t len, size_t count, size_t i)
+{
+	if (count < 2 || len <= w->nseg)
+		return 0;
+	return (size_t)floor((double)i * (double)(len - w->nseg) /
+	    (double)(count - 1) + 0.5);
+}
+
 /* Add the half-overlapping segments of len frames of x and y (the last
  * one flush with the end, so every frame is in one). */
 static void
 welch_span(struct welch *w, const double *x, const double *y, size_t len,
     struct spectra *s)
 {
-	size_t nseg = w->nseg, hop = nseg / 2 > 0 ? nseg / 2 : 1, count;
+	size_t nseg = w->nseg, count = span_segments(w, len);
 
 	if (len <= nseg) {
 		welch_segment(w, x, y, len, s);
 		return;
 	}
-	count = (len - nseg + hop - 1) / hop + 1;
 	for (size_t i = 0; i < count; i++) {
-		size_t off = (size_t)floor((double)i * (double)(len - nseg) /
-		    (double)(count - 1) + 0.5);
+		size_t off = segment_offset(w, len, count, i);
 
 		welch_segment(w, x + off, y + off, nseg, s);
 	}
@@ -630,65 +648,87 @@ out:
 	return rc;
 }
 
-/* One track's band spectra, window by window: nspan x nb each. */
-struct window_spectra {
+/* One track's band spectra, segment by segment (the segments of each
+ * window in turn): units x nb each. */
+struct segment_spectra {
 	double *sxx, *syy, *sre, *sim;
+	size_t units;
 };
 
 static void
-window_spectra_free(struct window_spectra *ws)
+segment_spectra_free(struct segment_spectra *ss)
 {
-	free(ws->sxx);
-	free(ws->syy);
-	free(ws->sre);
-	free(ws->sim);
+	free(ss->sxx);
+	free(ss->syy);
+	free(ss->sre);
+	free(ss->sim);
 }
 
-/* The spectra of every window of mouth against j's sound into *ws. */
-static int
-window_spectra(struct job *j, const double *mouth, struct window_spectra *ws)
+/* Keep the spectra of one segment, in j->one, as unit u of ss. */
+static void
+segment_keep(const struct job *j, struct segment_spectra *ss, size_t u)
 {
-	size_t nb = j->w.nb, len = j->nspan * nb, bytes = nb * sizeof(double);
+	size_t nb = j->w.nb, bytes = nb * sizeof(double);
 
-	ws->sxx = malloc(len * sizeof *ws->sxx);
-	ws->syy = malloc(len * sizeof *ws->syy);
-	ws->sre = malloc(len * sizeof *ws->sre);
-	ws->sim = malloc(len * sizeof *ws->sim);
-	if (ws->sxx == NULL || ws->syy == NULL || ws->sre == NULL ||
-	    ws->sim == NULL)
+	memcpy(ss->sxx + u * nb, j->one.sxx, bytes);
+	memcpy(ss->syy + u * nb, j->one.syy, bytes);
+	memcpy(ss->sre + u * nb, j->one.sre, bytes);
+	memcpy(ss->sim + u * nb, j->one.sim, bytes);
+}
+
+/* The spectra of every segment of every window of mouth against j's
+ * sound into *ss. */
+static int
+segment_spectra(struct job *j, const double *mouth,
+    struct segment_spectra *ss)
+{
+	size_t nb = j->w.nb, units = 0, u = 0, nseg = j->w.nseg;
+
+	for (size_t i = 0; i < j->nspan; i++)
+		units += span_segments(&j->w, j->win[i].len);
+	ss->units = units;
+	ss->sxx = malloc(units * nb * sizeof *ss->sxx);
+	ss->syy = malloc(units * nb * sizeof *ss->syy);
+	ss->sre = malloc(units * nb * sizeof *ss->sre);
+	ss->sim = malloc(units * nb * sizeof *ss->sim);
+	if (ss->sxx == NULL || ss->syy == NULL || ss->sre == NULL ||
+	    ss->sim == NULL)
 		return -1;
 	for (size_t i = 0; i < j->nspan; i++) {
-		size_t a = j->win[i].start;
+		const double *x = mouth + j->win[i].start;
+		const double *y = j->sound + j->win[i].start;
+		size_t len = j->win[i].len, count = span_segments(&j->w, len);
 
-		spectra_zero(&j->one, nb);
-		welch_span(&j->w, mouth + a, j->sound + a, j->win[i].len,
-		    &j->one);
-		memcpy(ws->sxx + i * nb, j->one.sxx, bytes);
-		memcpy(ws->syy + i * nb, j->one.syy, bytes);
-		memcpy(ws->sre + i * nb, j->one.sre, bytes);
-		memcpy(ws->sim + i * nb, j->one.sim, bytes);
+		/* welch_span's segments, one at a time */
+		for (size_t k = 0; k < count; k++) {
+			size_t off = segment_offset(&j->w, len, count, k);
+
+			spectra_zero(&j->one, nb);
+			welch_segment(&j->w, x + off, y + off, len <= nseg ?
+			    len : nseg, &j->one);
+			segment_keep(j, ss, u++);
+		}
 	}
 	return 0;
 }
 
-/* The pooled coherence of the windows of ws but window skip (none when
- * skip >= m), summed in window order into sum: with none left out, the
- * overall coherence of sync_measure to the last bit. */
+/* The pooled coherence of the segments of ss but segment skip (none
+ * when skip >= ss->units), summed in order into sum. */
 static double
-pooled_without(const struct window_spectra *ws, size_t m, size_t skip,
-    size_t nb, struct spectra *sum)
+pooled_without(const struct segment_spectra *ss, size_t skip, size_t nb,
+    struct spectra *sum)
 {
 	spectra_zero(sum, nb);
-	for (size_t i = 0; i < m; i++) {
+	for (size_t i = 0; i < ss->units; i++) {
 		size_t at = i * nb;
 
 		if (i == skip)
 			continue;
 		for (size_t k = 0; k < nb; k++) {
-			sum->sxx[k] += ws->sxx[at + k];
-			sum->syy[k] += ws->syy[at + k];
-			sum->sre[k] += ws->sre[at + k];
-			sum->sim[k] += ws->sim[at + k];
+			sum->sxx[k] += ss->sxx[at + k];
+			sum->syy[k] += ss->syy[at + k];
+			sum->sre[k] += ss->sre[at + k];
+			sum->sim[k] += ss->sim[at + k];
 		}
 	}
 	return spectra_coherence(sum, nb);
@@ -715,29 +755,30 @@ student_t975(size_t df)
 }
 
 /*
- * The interval of sync_diff: the jackknife over the m windows, as
- * Thomson and Chave do for coherence: the difference with each window
- * left out in turn, its standard error sqrt((m - 1) / m sum (d_i -
- * mean)^2), and the difference plus and minus Student's t (m - 1
- * degrees of freedom) times it.
+ * The interval of sync_diff: the jackknife over the m segments, as
+ * Thomson and Chave (1991) give coherence its error: the difference with
+ * each segment left out in turn, its standard error sqrt((m - 1) / m
+ * sum (d_i - mean)^2), and the difference plus and minus Student's t
+ * (m - 1 degrees of freedom) times it.
  */
 static void
-diff_interval(struct job *j, const struct window_spectra *wa,
-    const struct window_spectra *wb, struct sync_diff *d)
+diff_interval(struct job *j, const struct segment_spectra *sa,
+    const struct segment_spectra *sb, struct sync_diff *d)
 {
-	size_t m = j->nspan, nb = j->w.nb;
-	double mean = 0, ss = 0, se;
+	size_t m = sa->units, nb = j->w.nb;
+	double mean = 0, ss = 0, se, *left = malloc(m * sizeof *left);
 
-	for (size_t i = 0; i < m; i++)
-		mean += pooled_without(wa, m, i, nb, &j->all) -
-		    pooled_without(wb, m, i, nb, &j->all);
-	mean /= (double)m;
+	if (left == NULL)
+		return;
 	for (size_t i = 0; i < m; i++) {
-		double di = pooled_without(wa, m, i, nb, &j->all) -
-		    pooled_without(wb, m, i, nb, &j->all);
-
-		ss += (di - mean) * (di - mean);
+		left[i] = pooled_without(sa, i, nb, &j->all) -
+		    pooled_without(sb, i, nb, &j->all);
+		mean += left[i];
 	}
+	mean /= (double)m;
+	for (size_t i = 0; i < m; i++)
+		ss += (left[i] - mean) * (left[i] - mean);
+	free(left);
 	se = sqrt((double)(m - 1) / (double)m * ss);
 	d->se = se;
 	d->lo = d->diff - student_t975(m - 1) * se;
@@ -750,31 +791,36 @@ sync_diff(const double *a, const double *b, const double *sound,
     const struct sync_opts *o, struct sync_diff *d, struct averr *err)
 {
 	struct job j;
-	struct window_spectra wa, wb;
+	struct segment_spectra sa, sb;
 	size_t minshift;
 	int rc = -1;
 
 	memset(d, 0, sizeof *d);
 	d->lo = d->hi = d->se = NAN;
-	memset(&wa, 0, sizeof wa);
-	memset(&wb, 0, sizeof wb);
+	memset(&sa, 0, sizeof sa);
+	memset(&sb, 0, sizeof sb);
 	if (job_start(&j, a, sound, n, spans, nspans, o, &minshift, err) != 0 ||
 	    check_input(b, sound, n, o, j.w.nseg, minshift, err) != 0)
 		goto out;
-	if (window_spectra(&j, a, &wa) != 0 ||
-	    window_spectra(&j, b, &wb) != 0) {
+	if (segment_spectra(&j, a, &sa) != 0 ||
+	    segment_spectra(&j, b, &sb) != 0) {
 		averr_set(err, "out of memory");
 		goto out;
 	}
-	d->diff = pooled_without(&wa, j.nspan, j.nspan, j.w.nb, &j.all) -
-	    pooled_without(&wb, j.nspan, j.nspan, j.w.nb, &j.all);
-	d->units = j.nspan;
-	if (j.nspan >= 2)
-		diff_interval(&j, &wa, &wb, d);
+	d->diff = pooled_without(&sa, sa.units, j.w.nb, &j.all) -
+	    pooled_without(&sb, sb.units, j.w.nb, &j.all);
+	d->units = sa.units;
+	if (d->units >= 2) {
+		diff_interval(&j, &sa, &sb, d);
+		if (isnan(d->se)) {
+			averr_set(err, "out of memory");
+			goto out;
+		}
+	}
 	rc = 0;
 out:
-	window_spectra_free(&wa);
-	window_spectra_free(&wb);
+	segment_spectra_free(&sa);
+	segment_spectra_free(&sb);
 	job_free(&j);
 	return rc;
 }

@@ -77,11 +77,11 @@ int sync_measure(const double *mouth, const double *sound, size_t n,
 /*
  * Two tracks told apart on one sound: diff is the overall coherence of
  * mouth a minus that of mouth b (each as sync_measure gives it), se its
- * standard error by the jackknife over the utterance windows (each left
- * out in turn, as Thomson and Chave do for coherence) and lo .. hi the
- * 95 % interval diff -+ t se, t Student's with units - 1 degrees of
- * freedom. units is the number of windows; with fewer than two, se, lo
- * and hi are NaN (nothing to leave out).
+ * standard error by the jackknife over the 2 s segments the coherence
+ * pools (each left out in turn, as Thomson and Chave give coherence its
+ * error) and lo .. hi the 95 % interval diff -+ t se, t Student's with
+ * units - 1 degrees of freedom. units is the number of segments; with
+ * fewer than two, se, lo and hi are NaN (nothing to leave out).
  */
 struct sync_diff {
 	double diff, se, lo, hi;

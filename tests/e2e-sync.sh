@@ -156,7 +156,7 @@ case $first in *same.csv) pass "compare --sync ranks the track in time first";;
 [ "$last" = neutral ] && pass "and neutral last" || fail "ranked last: $last"
 # each against the next: the track in time far ahead of the one out of
 # it, over the take's utterances
-expect_out '^Each against the next: .* jackknife over the [0-9]+ utterances'     "compare --sync says how the differences are measured"
+expect_out '^Each against the next: .* jackknife over the [0-9]+ segments of 2 s'     "compare --sync says how the differences are measured"
 expect_out '^  1 over 2: \+0\.[0-9]+, \+0\.[0-9]+ to \+[01]\.[0-9]+: apart$'     "the track in time is told apart from the one out of it"
 av compare --sync --track "$TMP/same.csv" --track "$TMP/same.csv" --on take
 expect_out '^  1 over 2: \+0\.000, \+0\.000 to \+0\.000: not told apart on this sound$'     "a track is not told apart from itself"
@@ -166,7 +166,7 @@ d = json.load(open(sys.argv[1]))["sync"]
 v = d[0]["vs_next"]
 lo, hi = v["interval95"]
 sys.exit(not (v["apart"] and 0 < lo <= v["difference"] <= hi and v["se"] > 0
-    and v["utterances"] > 1 and "vs_next" not in d[1]))' "$TMP/out" &&
+    and v["segments"] > 1 and "vs_next" not in d[1]))' "$TMP/out" &&
 	pass "compare --sync --json gives each against the next" ||
 	fail "compare --sync --json: $(head -c 600 "$TMP/out")"
 
@@ -207,7 +207,7 @@ expect_rc 0 "animate --model auto with a run"
 d = json.load(open(sys.argv[1]))
 sys.exit(d["model"] != "intime" or not re.search(r"; intime scores best, "
     r"\+0\.\d+ over phonetic \(95% interval \+0\.\d+ to \+[01]\.\d+ over "
-    r"\d+ utterances: apart\)$", d["model_why"]))' "$TMP/out" &&
+    r"\d+ segments: apart\)$", d["model_why"]))' "$TMP/out" &&
 	pass "it takes the run that fits the take better, and says by how much" ||
 	fail "animate --model auto: $(head -c 600 "$TMP/out")"
 finish

@@ -245,9 +245,10 @@ test_inner_area(void **state)
 }
 
 /* A track that follows the sound and one that does not: told apart,
- * the difference the two overall coherences', its interval the
- * jackknife's (each utterance left out through sync_measure itself),
- * and mirrored when the two are swapped. */
+ * the difference the two overall coherences', mirrored when the two are
+ * swapped, and its standard error (the jackknife over the 2 s segments)
+ * of the size the utterances' own spread gives (each utterance left out
+ * through sync_measure itself). */
 static void
 test_diff_tells_better_apart(void **state)
 {
@@ -257,7 +258,7 @@ test_diff_tells_better_apart(void **state)
 	struct sync_result rg, rb;
 	struct sync_diff d, back;
 	struct averr err;
-	double left[NUTT], mean = 0, ss = 0, se;
+	double left[NUTT], mean = 0, ss = 0, se_utt;
 
 	(void)state;
 	make_envelope(e, N, 3);
@@ -270,9 +271,14 @@ test_diff_tells_better_apart(void **state)
 	assert_int_equal(sync_measure(good, e, N, s, NUTT, &o, &rg, &err), 0);
 	assert_int_equal(sync_measure(bad, e, N, s, NUTT, &o, &rb, &err), 0);
 	assert_int_equal(sync_diff(good, bad, e, N, s, NUTT, &o, &d, &err), 0);
-	assert_true(d.diff == rg.overall.coherence - rb.overall.coherence);
+	assert_true(fabs(d.diff - (rg.overall.coherence -
+	    rb.overall.coherence)) < 1e-12);
 	sync_result_free(&rg);
 	sync_result_free(&rb);
+	/* 2 s utterances widened to 4 s: three half-overlapping segments */
+	assert_int_equal(d.units, 3 * NUTT);
+	assert_true(d.lo > 0.1 && d.lo < d.diff && d.diff < d.hi);
+	assert_true(sync_diff_apart(&d));
 	for (int i = 0; i < NUTT; i++) {
 		for (int k = 0, at = 0; k < NUTT; k++)
 			if (k != i)
@@ -288,14 +294,8 @@ test_diff_tells_better_apart(void **state)
 	}
 	for (int i = 0; i < NUTT; i++)
 		ss += (left[i] - mean) * (left[i] - mean);
-	se = sqrt((NUTT - 1.0) / NUTT * ss);
-	assert_int_equal(d.units, NUTT);
-	assert_true(fabs(d.se - se) < 1e-12);
-	/* Student's t with 19 degrees of freedom */
-	assert_true(fabs(d.lo - (d.diff - 2.0930 * se)) < 1e-12);
-	assert_true(fabs(d.hi - (d.diff + 2.0930 * se)) < 1e-12);
-	assert_true(d.lo > 0.1);
-	assert_true(sync_diff_apart(&d));
+	se_utt = sqrt((NUTT - 1.0) / NUTT * ss);
+	assert_true(d.se > se_utt / 3 && d.se < se_utt * 3);
 	assert_int_equal(sync_diff(bad, good, e, N, s, NUTT, &o, &back, &err),
 	    0);
 	assert_true(back.diff == -d.diff);
@@ -303,8 +303,41 @@ test_diff_tells_better_apart(void **state)
 	    fabs(back.hi + d.lo) < 1e-12);
 }
 
+/* Two tracks equally in sync (the same mouth, each with noise of its
+ * own): told apart only by chance, seldom. */
+static void
+test_diff_equal_tracks_seldom_apart(void **state)
+{
+	static double e[N], a[N], b[N], na[N], nb[N];
+	struct sync_span s[NUTT];
+	struct sync_opts o;
+	struct sync_diff d;
+	struct averr err;
+	int apart = 0;
+
+	(void)state;
+	make_spans(s);
+	sync_opts_default(&o, FPS);
+	for (uint64_t seed = 20; seed < 30; seed++) {
+		make_envelope(e, N, seed);
+		make_envelope(na, N, seed + 200);
+		make_envelope(nb, N, seed + 300);
+		make_mouth(e, a, N, 0, 0);
+		make_mouth(e, b, N, 0, 0);
+		for (size_t t = 0; t < N; t++) {
+			a[t] += 2 * na[t];
+			b[t] += 2 * nb[t];
+		}
+		assert_int_equal(sync_diff(a, b, e, N, s, NUTT, &o, &d, &err),
+		    0);
+		assert_true(isfinite(d.lo) && d.lo < d.hi);
+		apart += sync_diff_apart(&d);
+	}
+	assert_true(apart <= 2);
+}
+
 /* Two tracks each right on half the utterances, and a track against
- * itself: not told apart. One window: no interval. */
+ * itself: not told apart. One segment: no interval. */
 static void
 test_diff_ties_not_apart(void **state)
 {
@@ -333,9 +366,12 @@ test_diff_ties_not_apart(void **state)
 	assert_int_equal(sync_diff(m, m, e, N, s, NUTT, &o, &d, &err), 0);
 	assert_true(d.diff == 0 && d.lo == 0 && d.hi == 0);
 	assert_false(sync_diff_apart(&d));
-	assert_int_equal(sync_diff(m, noise, e, N, NULL, 0, &o, &d, &err), 0);
+	/* the whole of 2 s, one segment: nothing to leave out */
+	o.min_shift_s = 0.5;
+	assert_int_equal(sync_diff(m, noise, e, 60, NULL, 0, &o, &d, &err), 0);
 	assert_int_equal(d.units, 1);
-	assert_true(d.diff > 0.5 && isnan(d.lo) && isnan(d.hi));
+	assert_true(isfinite(d.diff) && isnan(d.se) && isnan(d.lo) &&
+	    isnan(d.hi));
 	assert_false(sync_diff_apart(&d));
 }
 
@@ -351,6 +387,7 @@ main(void)
 		cmocka_unit_test(test_shift_interpolates),
 		cmocka_unit_test(test_inner_area),
 		cmocka_unit_test(test_diff_tells_better_apart),
+		cmocka_unit_test(test_diff_equal_tracks_seldom_apart),
 		cmocka_unit_test(test_diff_ties_not_apart),
 	};
 
