@@ -292,7 +292,8 @@ why_margin(struct animate_result *res, const struct featureset *fs,
 		return;
 	if (!isfinite(d.lo))
 		snprintf(res->why + used, sizeof res->why - used, ", %+.3f over "
-		    "%.100s (one segment: no interval)", d.diff, ru->name);
+		    "%.100s (%zu segments: too few for an interval)", d.diff,
+		    ru->name, d.units);
 	else
 		snprintf(res->why + used, sizeof res->why - used, ", %+.3f over "
 		    "%.100s (95%% interval %+.3f to %+.3f over %zu segments: "

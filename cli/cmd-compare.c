@@ -300,8 +300,9 @@ print_diffs(int n, const struct sync_diff *next)
 		const struct sync_diff *d = &next[k];
 
 		if (!isfinite(d->lo))
-			printf("  %d over %d: %+.3f (one segment: no interval)"
-			    "\n", k + 1, k + 2, d->diff);
+			printf("  %d over %d: %+.3f (too few segments for an "
+			    "interval: %d needed)\n", k + 1, k + 2, d->diff,
+			    SYNC_DIFF_MIN_SEGMENTS);
 		else
 			printf("  %d over %d: %+.3f, %+.3f to %+.3f: %s\n",
 			    k + 1, k + 2, d->diff, d->lo, d->hi,

@@ -810,7 +810,7 @@ sync_diff(const double *a, const double *b, const double *sound,
 	d->diff = pooled_without(&sa, sa.units, j.w.nb, &j.all) -
 	    pooled_without(&sb, sb.units, j.w.nb, &j.all);
 	d->units = sa.units;
-	if (d->units >= 2) {
+	if (d->units >= SYNC_DIFF_MIN_SEGMENTS) {
 		diff_interval(&j, &sa, &sb, d);
 		if (isnan(d->se)) {
 			averr_set(err, "out of memory");

@@ -81,8 +81,12 @@ int sync_measure(const double *mouth, const double *sound, size_t n,
  * pools (each left out in turn, as Thomson and Chave give coherence its
  * error) and lo .. hi the 95 % interval diff -+ t se, t Student's with
  * units - 1 degrees of freedom. units is the number of segments; with
- * fewer than two, se, lo and hi are NaN (nothing to leave out).
+ * fewer than SYNC_DIFF_MIN_SEGMENTS, se, lo and hi are NaN: a coherence
+ * of one segment is 1 whatever the signals, and of a few hardly less,
+ * so leaving one of a few out says nothing of the spread.
  */
+#define SYNC_DIFF_MIN_SEGMENTS 6
+
 struct sync_diff {
 	double diff, se, lo, hi;
 	size_t units;

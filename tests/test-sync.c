@@ -337,7 +337,7 @@ test_diff_equal_tracks_seldom_apart(void **state)
 }
 
 /* Two tracks each right on half the utterances, and a track against
- * itself: not told apart. One segment: no interval. */
+ * itself: not told apart. Too few segments: no interval. */
 static void
 test_diff_ties_not_apart(void **state)
 {
@@ -366,13 +366,19 @@ test_diff_ties_not_apart(void **state)
 	assert_int_equal(sync_diff(m, m, e, N, s, NUTT, &o, &d, &err), 0);
 	assert_true(d.diff == 0 && d.lo == 0 && d.hi == 0);
 	assert_false(sync_diff_apart(&d));
-	/* the whole of 2 s, one segment: nothing to leave out */
-	o.min_shift_s = 0.5;
-	assert_int_equal(sync_diff(m, noise, e, 60, NULL, 0, &o, &d, &err), 0);
-	assert_int_equal(d.units, 1);
-	assert_true(isfinite(d.diff) && isnan(d.se) && isnan(d.lo) &&
+	/* 6 s, five segments: too few for an interval (one segment's
+	 * coherence is 1 whatever the signals) */
+	assert_int_equal(sync_diff(m, noise, e, 180, NULL, 0, &o, &d, &err),
+	    0);
+	assert_int_equal(d.units, 5);
+	assert_true(d.diff > 0.3 && isnan(d.se) && isnan(d.lo) &&
 	    isnan(d.hi));
 	assert_false(sync_diff_apart(&d));
+	/* 7 s, six: one */
+	assert_int_equal(sync_diff(m, noise, e, 210, NULL, 0, &o, &d, &err),
+	    0);
+	assert_int_equal(d.units, SYNC_DIFF_MIN_SEGMENTS);
+	assert_true(isfinite(d.lo) && d.lo < d.diff && d.diff < d.hi);
 }
 
 int
