@@ -1,6 +1,7 @@
 #!/bin/sh
 # The workbench's Evaluate screen gives the run's sync score on the set's
-# sound, the figures eval --sync gives.
+# sound, the figures eval --sync gives; with a second run beside it, the
+# first told from the second as compare --sync tells them.
 . "$top_srcdir/tests/lib.sh"
 need_course
 PY=${PYTHON3_SYSTEM:-/usr/bin/python3}
@@ -9,6 +10,20 @@ PY=${PYTHON3_SYSTEM:-/usr/bin/python3}
 course_store
 av train --train mp5/train --valid mp5/validate --algo ridge --name good
 expect_rc 0 "train a ridge run"
+av train --train mp5/train --valid mp5/validate --algo ridge --lambda 100000 \
+    --name stiff
+expect_rc 0 "train a second, stiffer one"
+av compare --sync good stiff --on mp5/validate --json
+expect_rc 0 "compare --sync the two"
+# good less stiff, from whichever compare ranked first
+want_diff=$("$PY" -c 'import json, sys
+d = json.load(open(sys.argv[1]))["sync"]
+v = d[0]["vs_next"]
+s = 1 if d[0]["track"] == "run good" else -1
+lo, hi = sorted((s * v["interval95"][0], s * v["interval95"][1]))
+print("sync, good less stiff: %+.3f, %+.3f to %+.3f: %s" % (s * v["difference"],
+    lo, hi, "apart" if v["apart"] else "not told apart"))' "$TMP/out" |
+    sed 's/[+.]/\\&/g')
 av eval --sync good --on mp5/validate --json
 expect_rc 0 "eval --sync the run"
 want=$("$PY" -c 'import json, sys
@@ -25,5 +40,8 @@ keys e
 wait_for 'run <good> +on set <mp5/validate>' "e measures good"
 wait_for "^ sync of h2 with the sound: $want lag [-+][0-9]+ ms" \
     "the sync line gives what eval --sync gives ($want)"
+keys j l
+wait_for 'beside <stiff>' "stiff beside it"
+wait_for "^ $want_diff\$" "the line under it tells them apart as compare --sync does"
 keys q
 finish

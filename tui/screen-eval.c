@@ -68,6 +68,9 @@ static struct {
 	struct sync_eval sync[2];	/* each run's sync score on the set */
 	int have_sync[2];
 	char sync_why[AVERR_MAX];	/* why there is none for the run */
+	struct matrix track[2];	/* the tracks scored, while both are */
+	struct sync_diff diff;	/* the first run's sync less the second's */
+	int have_diff;
 	int stale;		/* recompute before drawing */
 } e;
 
@@ -96,31 +99,48 @@ free_results(void)
 			metrics_result_free(&e.res[k]);
 		if (e.have_sync[k])
 			sync_eval_free(&e.sync[k]);
+		matrix_free(&e.track[k]);
 	}
 	e.have[0] = e.have[1] = 0;
 	e.have_sync[0] = e.have_sync[1] = 0;
+	e.have_diff = 0;
 	e.sync_why[0] = '\0';
 }
 
-/* Run k's sync score on the loaded set (as eval --sync gives it); when
- * there is none, sync_why says why for the first run. */
+/* Run k's sync score on the loaded set (as eval --sync gives it), its
+ * track kept in e.track[k]; when there is none, sync_why says why for
+ * the first run. */
 static void
 compute_sync(struct tui *t, int k, const char *run)
 {
 	struct sync_source src = { run, NULL, 0 };
-	struct matrix track;
 	struct averr err;
 	char desc[SYNC_TRACK_MAX];
 	const char *name;
 
-	memset(&track, 0, sizeof track);
-	if (sync_source_track(t->st, &src, &e.fs, &track, desc, &name, NULL,
-	    0, &err) == 0 &&
-	    sync_eval_track(&e.fs, &track, desc, 0, &e.sync[k], &err) == 0)
+	memset(&e.track[k], 0, sizeof e.track[k]);
+	if (sync_source_track(t->st, &src, &e.fs, &e.track[k], desc, &name,
+	    NULL, 0, &err) == 0 &&
+	    sync_eval_track(&e.fs, &e.track[k], desc, 0, &e.sync[k],
+	    &err) == 0) {
 		e.have_sync[k] = 1;
-	else if (k == 0)
+		return;
+	}
+	if (k == 0)
 		snprintf(e.sync_why, sizeof e.sync_why, "%s", err.msg);
-	matrix_free(&track);
+	matrix_free(&e.track[k]);
+}
+
+/* With both runs scored: the first told from the second, as compare
+ * --sync tells them. */
+static void
+compute_diff(void)
+{
+	struct averr err;
+
+	if (e.have_sync[0] && e.have_sync[1])
+		e.have_diff = sync_eval_diff(&e.fs, &e.track[0], &e.track[1],
+		    &e.diff, &err) == 0;
 }
 
 /* Fill the empty nm from the store's runs and sets: 0, or -1 with err
@@ -327,6 +347,7 @@ compute(struct tui *t)
 		e.have[k] = 1;
 		compute_sync(t, k, names[k]);
 	}
+	compute_diff();
 }
 
 /* The sync line: each run's coherence of h2 with the sound's envelope
@@ -353,6 +374,26 @@ draw_sync(int y, int cols, const char *const *names)
 	draw_text(y, 1, cols - 2, e.sync[0].r.overall.percentile < 95 ?
 	    COLOR_BAD : COLOR_NORMAL, "sync of h2 with the sound: %s%s", part[0],
 	    part[1]);
+}
+
+/* The line under it with two runs: the first's coherence less the
+ * second's and its 95 % interval (the jackknife, as compare --sync). */
+static void
+draw_diff(int y, int cols, const char *const *names)
+{
+	const struct sync_diff *d = &e.diff;
+
+	if (!e.have_diff)
+		return;
+	if (!isfinite(d->lo))
+		draw_text(y, 1, cols - 2, COLOR_DIM, "sync, %s less %s: %+.3f "
+		    "(too few segments for an interval)", names[0], names[1],
+		    d->diff);
+	else
+		draw_text(y, 1, cols - 2, COLOR_NORMAL, "sync, %s less %s: "
+		    "%+.3f, %+.3f to %+.3f: %s", names[0], names[1], d->diff,
+		    d->lo, d->hi, sync_diff_apart(d) ? "apart" :
+		    "not told apart");
 }
 
 /* The largest RMSE the table shows in slot d, for the bars' scale. */
@@ -503,7 +544,9 @@ eval_draw(struct tui *t, int top, int rows, int cols)
 		draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-7s%6s %-*s%-*s%-*s"
 		    "%5s %7s", "DIGIT", "FRAMES", EVAL_DIM_W, "RMSE w (px)",
 		    EVAL_DIM_W, "h1", EVAL_DIM_W, "h2", "ALL", "NEUTRAL");
-	for (int i = 0; i < a->ndigits && y < top + rows - 4; i++, y++) {
+	/* under the table: all, (neutral,) the legend, sync (and with two
+	 * runs the difference) */
+	for (int i = 0; i < a->ndigits && y < top + rows - 4 - two; i++, y++) {
 		if (two)
 			draw_two(y, cols, &a->digits[i], same_label(&e.res[1],
 			    a->digits[i].label), a->digits[i].label);
@@ -521,7 +564,9 @@ eval_draw(struct tui *t, int top, int rows, int cols)
 	if (y < top + rows) {
 		const char *names[2] = { val[CH_RUN], val[CH_OTHER] };
 
-		draw_sync(y, cols, names);
+		draw_sync(y++, cols, names);
+		if (two && y < top + rows)
+			draw_diff(y, cols, names);
 	}
 }
 
