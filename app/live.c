@@ -890,20 +890,32 @@ open_input(struct take *t, struct averr *err)
 }
 
 /* With phones: the lookahead asked for, or the default, against the
- * bound of latency. */
+ * bound of latency; with the input open (opened set), with what the
+ * recogniser's resampler holds of sound at another rate too (in pieces
+ * of 10 ms, as in check_latency). Before, a lookahead over the bound
+ * is refused before any sound is opened. */
 #define PHONES_SLACK_MS 20.0
 static int
-check_phones_latency(struct take *t, struct averr *err)
+check_phones_latency(struct take *t, int opened, struct averr *err)
 {
-	double bound = t->o->max_latency_ms;
+	double bound = t->o->max_latency_ms, held_s = 0, held_ms;
+	char resampled[96] = "";
 
+	if (opened && live_phones_resample_wait(t->in.rate,
+	    (size_t)ceil(t->in.rate / 100), &held_s, err) != 0)
+		return -1;
+	held_ms = held_s * 1000;
+	if (held_s > 0)
+		snprintf(resampled, sizeof resampled, ", %.0f ms in the "
+		    "resampler from %g Hz", held_ms, t->in.rate);
 	t->lookahead_ms = t->o->lookahead_ms >= 0 ? t->o->lookahead_ms :
-	    floor((bound - PHONES_SLACK_MS) / 10) * 10;
-	if (t->lookahead_ms < 0 || t->lookahead_ms + PHONES_SLACK_MS > bound)
+	    floor((bound - PHONES_SLACK_MS - held_ms) / 10) * 10;
+	if (t->lookahead_ms < 0 ||
+	    t->lookahead_ms + PHONES_SLACK_MS + held_ms > bound)
 		return averr_set(err, "--phones: %.0f ms of sound past each "
-		    "frame and %.0f ms for the recogniser and the pieces of "
-		    "sound are over --max-latency %g ms", t->lookahead_ms < 0 ?
-		    0 : t->lookahead_ms, PHONES_SLACK_MS, bound);
+		    "frame, %.0f ms for the recogniser and the pieces of "
+		    "sound%s are over --max-latency %g ms", t->lookahead_ms < 0 ?
+		    0 : t->lookahead_ms, PHONES_SLACK_MS, resampled, bound);
 	return 0;
 }
 
@@ -1134,10 +1146,12 @@ app_live(const char *db_path, const struct live_opts *o,
 		if (live_track_init(&t.lt, &t.model, err) != 0)
 			goto out;
 		t.lt_open = 1;
-	} else if (check_phones_latency(&t, err) != 0) {
+	} else if (check_phones_latency(&t, 0, err) != 0) {
 		goto out;
 	}
 	if (open_input(&t, err) != 0)
+		goto out;
+	if (o->phones && check_phones_latency(&t, 1, err) != 0)
 		goto out;
 	if (stream_fe_init(&t.fe, &t.ao, t.in.rate, err) != 0) {
 		averr_prefix(err, t.in.name);

@@ -21,6 +21,7 @@
 #include "libload.h"
 #include "phonetic.h"
 #include "phonetic-ps.h"
+#include "stream.h"
 #include "vec.h"
 
 /* PocketSphinx's samples a frame (10 ms at 16 kHz). */
@@ -313,6 +314,33 @@ take_reply(struct live_phones *lp, struct averr *err)
 	return span_amps(lp, first_new, err);
 }
 
+/*
+ * The recogniser's resampler from in_rate to rate Hz into *made. The
+ * filter's delay is latency here: minimum phase, and 16-bit quality, as
+ * much as the recogniser's 16-bit samples hold (measured from 44.1 kHz:
+ * 14 ms of delay, where very high quality's linear phase holds 59).
+ */
+static int
+phones_resampler(double in_rate, double rate, void **made,
+    struct averr *err)
+{
+	return resampler_new(in_rate, rate, SOXR_LQ | SOXR_MINIMUM_PHASE, 0,
+	    made, err);
+}
+
+int
+live_phones_resample_wait(double in_rate, size_t piece, double *median_s,
+    struct averr *err)
+{
+	*median_s = 0;
+	if (in_rate == PHONETIC_RATE)
+		return 0;
+	if (libload_soxr(err) != 0)
+		return -1;
+	return resampler_piece_wait(phones_resampler, in_rate, PHONETIC_RATE,
+	    piece, median_s, err);
+}
+
 int
 live_phones_open(struct live_phones *lp, const char *model_dir,
     double in_rate, struct averr *err)
@@ -328,29 +356,9 @@ live_phones_open(struct live_phones *lp, const char *model_dir,
 	    model_dir : PHONETIC_MODEL_DIR);
 	if (phonetic_model_paths(lp->dir, hmm, dict, lm, sizeof hmm, err) != 0)
 		return -1;
-	if (in_rate != PHONETIC_RATE) {
-		soxr_io_spec_t io;
-		soxr_quality_spec_t q;
-		soxr_runtime_spec_t rt;
-		soxr_error_t e = NULL;
-
-		if (libload_soxr(err) != 0)
-			return -1;
-		io = soxr_io_spec(SOXR_FLOAT64_I, SOXR_FLOAT64_I);
-		/* the filter's delay is latency here: minimum phase, and
-		 * 16-bit quality, as much as the recogniser's 16-bit samples
-		 * hold (measured from 44.1 kHz: 14 ms of delay, where very
-		 * high quality's linear phase holds 59) */
-		q = soxr_quality_spec(SOXR_LQ | SOXR_MINIMUM_PHASE, 0);
-		rt = soxr_runtime_spec(1);
-		lp->rs = soxr_create(in_rate, PHONETIC_RATE, 1, &e, &io, &q,
-		    &rt);
-		if (lp->rs == NULL || e != NULL) {
-			lp->rs = NULL;
-			return averr_set(err, "cannot resample %g Hz to %d Hz: "
-			    "%s", in_rate, PHONETIC_RATE, soxr_strerror(e));
-		}
-	}
+	if (in_rate != PHONETIC_RATE && (libload_soxr(err) != 0 ||
+	    phones_resampler(in_rate, PHONETIC_RATE, &lp->rs, err) != 0))
+		return -1;
 	lp->log = tmpfile();
 	/* a socket down, so that a recogniser gone is an error to write to,
 	 * not a SIGPIPE */

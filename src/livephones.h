@@ -61,6 +61,12 @@ struct live_phones {
 	size_t loud_cap;
 };
 
+/* How long the recogniser's resampler keeps sound at in_rate Hz that
+ * comes in pieces of piece samples (resampler_piece_wait), into
+ * *median_s: 0 at the recogniser's own rate. */
+int live_phones_resample_wait(double in_rate, size_t piece, double *median_s,
+    struct averr *err);
+
 /*
  * Start the recogniser with the model in model_dir (NULL: the Debian
  * package's, as phonetic_recognise) for samples at in_rate Hz; returns

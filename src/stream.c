@@ -20,21 +20,32 @@
  * (the filter is the offline one, its output the same to rounding).
  */
 static int
-live_resampler(double in_rate, double rate, soxr_t *rs, struct averr *err)
+live_resampler(double in_rate, double rate, void **made, struct averr *err)
+{
+	return resampler_new(in_rate, rate, SOXR_VHQ, 1, made, err);
+}
+
+int
+resampler_new(double in_rate, double rate, unsigned long recipe,
+    int small_dfts, void **made, struct averr *err)
 {
 	soxr_io_spec_t io = soxr_io_spec(SOXR_FLOAT64_I, SOXR_FLOAT64_I);
-	soxr_quality_spec_t q = soxr_quality_spec(SOXR_VHQ, 0);
+	soxr_quality_spec_t q = soxr_quality_spec(recipe, 0);
 	soxr_runtime_spec_t rt = soxr_runtime_spec(1);
 	soxr_error_t e = NULL;
+	soxr_t rs;
 
-	rt.log2_min_dft_size = 8;
-	rt.log2_large_dft_size = 8;
-	*rs = soxr_create(in_rate, rate, 1, &e, &io, &q, &rt);
-	if (*rs != NULL && e == NULL)
+	if (small_dfts) {
+		rt.log2_min_dft_size = 8;
+		rt.log2_large_dft_size = 8;
+	}
+	rs = soxr_create(in_rate, rate, 1, &e, &io, &q, &rt);
+	*made = rs;
+	if (rs != NULL && e == NULL)
 		return 0;
-	if (*rs != NULL)
-		soxr_delete(*rs);
-	*rs = NULL;
+	if (rs != NULL)
+		soxr_delete(rs);
+	*made = NULL;
 	return averr_set(err, "cannot resample %g Hz to %g Hz: %s", in_rate,
 	    rate, soxr_strerror(e));
 }
@@ -68,15 +79,10 @@ stream_fe_init(struct stream_fe *s, const struct audio_opts *o,
 		stream_fe_free(s);
 		return -1;
 	}
-	if (s->rate != in_rate) {
-		soxr_t rs;
-
-		if (libload_soxr(err) != 0 || live_resampler(in_rate, s->rate,
-		    &rs, err) != 0) {
-			stream_fe_free(s);
-			return -1;
-		}
-		s->rs = rs;
+	if (s->rate != in_rate && (libload_soxr(err) != 0 ||
+	    live_resampler(in_rate, s->rate, &s->rs, err) != 0)) {
+		stream_fe_free(s);
+		return -1;
 	}
 	return 0;
 }
@@ -107,25 +113,25 @@ stream_fe_frame_end_s(const struct stream_fe *s, size_t t)
 #define WAIT_SECONDS 2
 
 int
-stream_fe_resample_wait(const struct stream_fe *s, size_t piece,
-    double *median_s, struct averr *err)
+resampler_piece_wait(resampler_make_fn make, double in_rate, double rate,
+    size_t piece, double *median_s, struct averr *err)
 {
+	void *made;
 	soxr_t rs;
 	size_t pieces, cap, nw = 0, out = 0, od;
 	double *in, *buf, *wait;
 
 	*median_s = 0;
-	if (s->rs == NULL)
-		return 0;
 	if (piece < 1)
 		piece = 1;
-	pieces = (size_t)ceil(WAIT_SECONDS * s->in_rate / (double)piece);
-	cap = (size_t)ceil((double)piece * s->rate / s->in_rate) + 4096;
-	if (live_resampler(s->in_rate, s->rate, &rs, err) != 0)
+	pieces = (size_t)ceil(WAIT_SECONDS * in_rate / (double)piece);
+	cap = (size_t)ceil((double)piece * rate / in_rate) + 4096;
+	if (make(in_rate, rate, &made, err) != 0)
 		return -1;
+	rs = made;
 	in = calloc(piece, sizeof *in);
 	buf = malloc(cap * sizeof *buf);
-	wait = malloc((size_t)ceil(WAIT_SECONDS * s->rate + (double)cap) *
+	wait = malloc((size_t)ceil(WAIT_SECONDS * rate + (double)cap) *
 	    sizeof *wait);
 	if (in == NULL || buf == NULL || wait == NULL) {
 		soxr_delete(rs);
@@ -134,17 +140,17 @@ stream_fe_resample_wait(const struct stream_fe *s, size_t piece,
 		free(wait);
 		return averr_set(err, "out of memory");
 	}
-	/* silence in pieces as they would come; each analysis sample waits
+	/* silence in pieces as they would come; each output sample waits
 	 * from the time its own sound came until the piece that let it out
 	 * (soxr gives sample j at the time j / rate of the input) */
 	for (size_t i = 0; i < pieces; i++) {
-		double now = (double)((i + 1) * piece) / s->in_rate;
+		double now = (double)((i + 1) * piece) / in_rate;
 
 		if (soxr_process(rs, in, piece, NULL, buf, cap, &od) != NULL)
 			break;
 		for (size_t k = 0; k < od; k++, out++)
 			if (i >= pieces / 2)
-				wait[nw++] = now - (double)(out + 1) / s->rate;
+				wait[nw++] = now - (double)(out + 1) / rate;
 	}
 	soxr_delete(rs);
 	if (nw > 0) {
@@ -155,6 +161,17 @@ stream_fe_resample_wait(const struct stream_fe *s, size_t piece,
 	free(buf);
 	free(wait);
 	return 0;
+}
+
+int
+stream_fe_resample_wait(const struct stream_fe *s, size_t piece,
+    double *median_s, struct averr *err)
+{
+	*median_s = 0;
+	if (s->rs == NULL)
+		return 0;
+	return resampler_piece_wait(live_resampler, s->in_rate, s->rate, piece,
+	    median_s, err);
 }
 
 int

@@ -68,13 +68,31 @@ int stream_fe_end(struct stream_fe *s, struct averr *err);
  * t + context (stream_fe_ahead), and, through the resampler, on more. */
 double stream_fe_frame_end_s(const struct stream_fe *s, size_t t);
 
+/* A resampler from in_rate to rate Hz into *made (a soxr_t, libsoxr
+ * loaded): double samples, one thread, soxr's quality recipe (SOXR_VHQ,
+ * SOXR_LQ | SOXR_MINIMUM_PHASE, ...), in its smallest DFTs when
+ * small_dfts (samples out every few ms, not in blocks of a hundred).
+ * -1 saying why. */
+int resampler_new(double in_rate, double rate, unsigned long recipe,
+    int small_dfts, void **made, struct averr *err);
+
+/* How a resampler is made: from in_rate to rate Hz into *rs (a soxr_t,
+ * libsoxr loaded), or -1 saying why. */
+typedef int (*resampler_make_fn)(double in_rate, double rate, void **rs,
+    struct averr *err);
+
 /*
- * How long the resampler keeps the sound when it comes in pieces of
- * piece input samples: the median over a throwaway copy fed silence of
- * the seconds from the time an analysis sample's own sound came to the
- * piece that let it out (its filter's reach and its blocks). *median_s
- * is 0 at one rate.
+ * How long a resampler that make makes keeps the sound when it comes in
+ * pieces of piece input samples: the median over a throwaway one fed
+ * silence of the seconds from the time an output sample's own sound
+ * came to the piece that let it out (its filter's reach and its
+ * blocks), into *median_s.
  */
+int resampler_piece_wait(resampler_make_fn make, double in_rate, double rate,
+    size_t piece, double *median_s, struct averr *err);
+
+/* resampler_piece_wait for the stream's resampler; *median_s is 0 at one
+ * rate. */
 int stream_fe_resample_wait(const struct stream_fe *s, size_t piece,
     double *median_s, struct averr *err);
 

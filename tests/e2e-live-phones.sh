@@ -101,6 +101,25 @@ same = sum(json.loads(x)['cue'] == json.loads(y)['cue'] for x, y in zip(open(sys
 print('same cue in %d of %d frames' % (same, len(a)))
 assert same >= 0.8 * len(a)
 EOF
+# the bound counts what the recogniser's resampler holds: the default
+# lookahead from 44.1 kHz is shorter than from 16 kHz, and a bound that
+# 16 kHz sound meets is refused for it, in one line that says why
+"$AVANIM" -d "$DB" live --phones --input - --out json <"$TMP/s44.wav" \
+	>/dev/null 2>"$TMP/err"
+la=$(sed -n 's/.*(lookahead \([0-9]*\) ms).*/\1/p' "$TMP/err")
+[ -n "$la" ] && [ "$la" -lt 80 ] &&
+	pass "from 44.1 kHz the default lookahead leaves room for the resampler ($la ms)" ||
+	fail "the default lookahead from 44.1 kHz: $(tail -1 "$TMP/err")"
+av live --phones --input - --raw 44100,s16,1 --max-latency 30 --out json \
+	</dev/null
+expect_rc 1 "a bound the resampler's wait does not fit"
+expect_err_line "--phones: 0 ms of sound past each frame, 20 ms for the recogniser and the pieces of sound, [0-9]+ ms in the resampler from 44100 Hz are over --max-latency 30 ms" \
+	"it says what the resampler holds"
+av live --phones --input - --raw 16000,s16,1 --max-latency 30 --out json \
+	<"$TMP/s.raw"
+expect_rc 0 "the same bound at 16 kHz is taken"
+grep -q "(lookahead 10 ms)" "$TMP/err" &&
+	pass "with 10 ms of lookahead" || fail "at 16 kHz: $(tail -1 "$TMP/err")"
 
 # ALSA without a sound card: a file PCM whose capture reads the raw
 # speech, at the recogniser's 16 kHz.
