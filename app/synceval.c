@@ -302,6 +302,11 @@ score_json(struct json *j, const struct sync_score *s)
 {
 	json_kv_int(j, "frames", (int64_t)s->frames);
 	json_kv_double(j, "coherence", s->coherence);
+	json_key(j, "interval95");
+	json_array_begin(j);
+	json_double(j, s->lo);
+	json_double(j, s->hi);
+	json_array_end(j);
 	json_kv_double(j, "lag_ms", s->lag_ms);
 	json_kv_double(j, "peak_corr", s->peak_corr);
 	json_key(j, "null");
@@ -375,9 +380,17 @@ static void
 score_parse(const struct jsonread *v, struct sync_score *s)
 {
 	const struct jsonread *null = jsonread_get(v, "null");
+	const struct jsonread *iv = jsonread_get(v, "interval95");
 
 	s->frames = (size_t)fmax(0, number_or_nan(v, "frames"));
 	s->coherence = number_or_nan(v, "coherence");
+	/* scores stored before intervals were given have none */
+	s->lo = s->hi = NAN;
+	if (iv != NULL && iv->type == JSON_ARRAY && iv->nkids == 2 &&
+	    iv->kids[0].type == JSON_NUMBER && iv->kids[1].type == JSON_NUMBER) {
+		s->lo = iv->kids[0].number;
+		s->hi = iv->kids[1].number;
+	}
 	s->lag_ms = number_or_nan(v, "lag_ms");
 	s->peak_corr = number_or_nan(v, "peak_corr");
 	s->nnull = null ? (size_t)fmax(0, jsonread_number(null, "n")) : 0;
@@ -467,6 +480,9 @@ sync_eval_print(FILE *fp, const struct sync_eval *e)
 		fprintf(fp, ", delayed %+g ms (a self-test)\n", e->shift_ms);
 	fprintf(fp, "coherence    %.3f  (%s with the envelope, %g-%g Hz)\n",
 	    o->coherence, e->mouth, e->opts.band_lo_hz, e->opts.band_hi_hz);
+	if (isfinite(o->lo))
+		fprintf(fp, "interval     %.3f to %.3f  (95%%, the jackknife over "
+		    "the 2 s segments)\n", o->lo, o->hi);
 	fprintf(fp, "null         %.3f +- %.3f over %zu shifted or re-paired "
 	    "sounds\n", o->null_mean, o->null_sd, o->nnull);
 	fprintf(fp, "score        z %.2f, percentile %.1f, p %.4f\n", o->z,

@@ -31,12 +31,15 @@ overall() {
 d = json.load(open(sys.argv[1]))
 o = d[sys.argv[3] if len(sys.argv) > 3 else "overall"]
 lag = "%+6.0f" % o["lag_ms"] if o["lag_ms"] is not None else "     -"
-print("%-28s %6.3f %6.3f %6.3f %7.2f %6.1f %7.4f %s" % (sys.argv[2],
-    o["coherence"], o["null"]["mean"], o["null"]["sd"], o["z"],
+iv = o.get("interval95") or [None, None]
+span = "%5.3f-%5.3f" % tuple(iv) if None not in iv else "          -"
+print("%-28s %6.3f %s %6.3f %6.3f %7.2f %6.1f %7.4f %s" % (sys.argv[2],
+    o["coherence"], span, o["null"]["mean"], o["null"]["sd"], o["z"],
     o["percentile"], o["p"], lag))' "$TMP/out" "$@"
 }
 header() {
-	printf '%-28s %6s %6s %6s %7s %6s %7s %6s\n' "$1" COH NULL SD Z PCT P LAG
+	printf '%-28s %6s %11s %6s %6s %7s %6s %7s %6s\n' "$1" COH "95% INTERVAL" \
+	    NULL SD Z PCT P LAG
 }
 
 # --- 1. the course data -----------------------------------------------

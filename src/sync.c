@@ -562,92 +562,6 @@ check_input(const double *mouth, const double *sound, size_t n,
 	return 0;
 }
 
-/* Check the input and set up j for mouth against sound: the windows,
- * the FFT, the two spectra sums (free j with job_free, also on
- * failure). *minshift gets the null's least shift in frames. */
-static int
-job_start(struct job *j, const double *mouth, const double *sound,
-    size_t n, const struct sync_span *spans, size_t nspans,
-    const struct sync_opts *o, size_t *minshift, struct averr *err)
-{
-	size_t nseg = (size_t)floor(o->segment_s * o->fps + 0.5);
-
-	memset(j, 0, sizeof *j);
-	*minshift = (size_t)ceil(o->min_shift_s * o->fps);
-	if (nseg < 4)
-		nseg = 4;
-	if (check_input(mouth, sound, n, o, nseg, *minshift, err) != 0)
-		return -1;
-	j->mouth = mouth;
-	j->sound = sound;
-	j->n = n;
-	j->o = o;
-	if (make_windows(j, spans, nspans, 2 * nseg, err) != 0 ||
-	    welch_init(&j->w, nseg, o, err) != 0)
-		return -1;
-	if (spectra_init(&j->one, j->w.nb) != 0 ||
-	    spectra_init(&j->all, j->w.nb) != 0)
-		return averr_set(err, "out of memory");
-	return 0;
-}
-
-int
-sync_measure(const double *mouth, const double *sound, size_t n,
-    const struct sync_span *spans, size_t nspans, const struct sync_opts *o,
-    struct sync_result *r, struct averr *err)
-{
-	struct job j;
-	size_t minshift;
-	int rc = -1;
-
-	memset(r, 0, sizeof *r);
-	if (job_start(&j, mouth, sound, n, spans, nspans, o, &minshift,
-	    err) != 0)
-		goto out;
-	j.cap = (size_t)o->shifts + (size_t)o->pairings;
-	if ((j.shifted = malloc(n * sizeof *j.shifted)) == NULL ||
-	    (j.null = malloc((j.nspan + 1) * j.cap * sizeof *j.null)) == NULL ||
-	    (j.nnull = calloc(j.nspan + 1, sizeof *j.nnull)) == NULL ||
-	    (j.still = calloc(j.nspan, sizeof *j.still)) == NULL ||
-	    (j.coh = calloc(j.nspan + 1, sizeof *j.coh)) == NULL ||
-	    (r->utt = calloc(j.nspan, sizeof *r->utt)) == NULL) {
-		averr_set(err, "out of memory");
-		goto out;
-	}
-	r->nutt = j.nspan;
-	for (size_t i = 0; i < j.nspan; i++)
-		j.still[i] = !moves(mouth + j.win[i].start, j.win[i].len);
-	score_windows(&j, sound, j.coh);
-	for (size_t i = 0; i <= j.nspan; i++) {
-		struct sync_score *sc = i < j.nspan ? &r->utt[i] : &r->overall;
-
-		sc->coherence = j.coh[i];
-		sc->frames = i < j.nspan ? j.win[i].len : 0;
-		if (window_lag(&j, i, sc, err) != 0)
-			goto out;
-	}
-	/* the overall frames: those in any window, once */
-	for (size_t t = 0, i = 0, end = 0; i < j.nspan; i++) {
-		t = j.win[i].start > end ? j.win[i].start : end;
-		end = j.win[i].start + j.win[i].len;
-		if (end > t)
-			r->overall.frames += end - t;
-		else
-			end = t;
-	}
-	null_shifts(&j, minshift);
-	null_pairings(&j, minshift);
-	for (size_t i = 0; i <= j.nspan; i++)
-		null_stats(i < j.nspan ? &r->utt[i] : &r->overall,
-		    j.null + i * j.cap, j.nnull[i]);
-	rc = 0;
-out:
-	if (rc != 0)
-		sync_result_free(r);
-	job_free(&j);
-	return rc;
-}
-
 /* One track's band spectra, segment by segment (the segments of each
  * window in turn): units x nb each. */
 struct segment_spectra {
@@ -712,18 +626,15 @@ segment_spectra(struct job *j, const double *mouth,
 	return 0;
 }
 
-/* The pooled coherence of the segments of ss but segment skip (none
- * when skip >= ss->units), summed in order into sum. */
+/* The pooled coherence of all the segments of ss, summed in order into
+ * sum. */
 static double
-pooled_without(const struct segment_spectra *ss, size_t skip, size_t nb,
-    struct spectra *sum)
+pooled(const struct segment_spectra *ss, size_t nb, struct spectra *sum)
 {
 	spectra_zero(sum, nb);
 	for (size_t i = 0; i < ss->units; i++) {
 		size_t at = i * nb;
 
-		if (i == skip)
-			continue;
 		for (size_t k = 0; k < nb; k++) {
 			sum->sxx[k] += ss->sxx[at + k];
 			sum->syy[k] += ss->syy[at + k];
@@ -754,35 +665,206 @@ student_t975(size_t df)
 	    15) / (384 * v * v * v);
 }
 
+/* The pooled coherence of ss with each segment left out in turn into
+ * left[0 .. ss->units): the sums of all less the segment's, so that a
+ * long set costs a pass, not a pass a segment. */
+static void
+leave_one_out(struct job *j, const struct segment_spectra *ss,
+    double *left)
+{
+	size_t nb = j->w.nb;
+	struct spectra *all = &j->all, *rest = &j->one;
+
+	(void)pooled(ss, nb, all);
+	for (size_t i = 0; i < ss->units; i++) {
+		size_t at = i * nb;
+
+		for (size_t k = 0; k < nb; k++) {
+			rest->sxx[k] = all->sxx[k] - ss->sxx[at + k];
+			rest->syy[k] = all->syy[k] - ss->syy[at + k];
+			rest->sre[k] = all->sre[k] - ss->sre[at + k];
+			rest->sim[k] = all->sim[k] - ss->sim[at + k];
+		}
+		left[i] = spectra_coherence(rest, nb);
+	}
+}
+
+/* The jackknife's standard error from the m values of a statistic with
+ * one segment left out in turn: sqrt((m - 1) / m sum (v_i - mean)^2). */
+static double
+jackknife_se(const double *left, size_t m)
+{
+	double mean = 0, ss = 0;
+
+	for (size_t i = 0; i < m; i++)
+		mean += left[i];
+	mean /= (double)m;
+	for (size_t i = 0; i < m; i++)
+		ss += (left[i] - mean) * (left[i] - mean);
+	return sqrt((double)(m - 1) / (double)m * ss);
+}
+
+/* Fisher's transform of a coherence, atanh of its magnitude, on which
+ * the jackknife of one score works (the scale Thomson and Chave use:
+ * near normal, and back inside 0 .. 1). */
+static double
+coherence_z(double c)
+{
+	double r = sqrt(c > 0 ? c : 0);
+
+	return atanh(r < 1 - 1e-12 ? r : 1 - 1e-12);
+}
+
+/*
+ * The interval of one score's coherence c: the jackknife over the
+ * segments of ss on the transformed scale, Student's t times its
+ * standard error either way, and back (tanh squared); NaN under
+ * SYNC_DIFF_MIN_SEGMENTS segments or when out of memory.
+ */
+static void
+score_interval(struct job *j, const struct segment_spectra *ss,
+    struct sync_score *sc)
+{
+	size_t m = ss->units;
+	double *left, se, z = coherence_z(sc->coherence), t;
+
+	sc->lo = sc->hi = NAN;
+	if (m < SYNC_DIFF_MIN_SEGMENTS || (left = malloc(m * sizeof *left)) ==
+	    NULL)
+		return;
+	leave_one_out(j, ss, left);
+	for (size_t i = 0; i < m; i++)
+		left[i] = coherence_z(left[i]);
+	se = jackknife_se(left, m);
+	free(left);
+	t = student_t975(m - 1);
+	sc->lo = z - t * se > 0 ? pow(tanh(z - t * se), 2) : 0;
+	sc->hi = pow(tanh(z + t * se), 2);
+}
+
 /*
  * The interval of sync_diff: the jackknife over the m segments, as
  * Thomson and Chave (1991) give coherence its error: the difference with
- * each segment left out in turn, its standard error sqrt((m - 1) / m
- * sum (d_i - mean)^2), and the difference plus and minus Student's t
- * (m - 1 degrees of freedom) times it.
+ * each segment left out in turn, its standard error, and the difference
+ * plus and minus Student's t (m - 1 degrees of freedom) times it.
  */
 static void
 diff_interval(struct job *j, const struct segment_spectra *sa,
     const struct segment_spectra *sb, struct sync_diff *d)
 {
-	size_t m = sa->units, nb = j->w.nb;
-	double mean = 0, ss = 0, se, *left = malloc(m * sizeof *left);
+	size_t m = sa->units;
+	double *left = malloc(m * sizeof *left);
+	double *other = malloc(m * sizeof *other);
 
-	if (left == NULL)
+	if (left == NULL || other == NULL) {
+		free(left);
+		free(other);
 		return;
-	for (size_t i = 0; i < m; i++) {
-		left[i] = pooled_without(sa, i, nb, &j->all) -
-		    pooled_without(sb, i, nb, &j->all);
-		mean += left[i];
 	}
-	mean /= (double)m;
+	leave_one_out(j, sa, left);
+	leave_one_out(j, sb, other);
 	for (size_t i = 0; i < m; i++)
-		ss += (left[i] - mean) * (left[i] - mean);
+		left[i] -= other[i];
+	d->se = jackknife_se(left, m);
 	free(left);
-	se = sqrt((double)(m - 1) / (double)m * ss);
-	d->se = se;
-	d->lo = d->diff - student_t975(m - 1) * se;
-	d->hi = d->diff + student_t975(m - 1) * se;
+	free(other);
+	d->lo = d->diff - student_t975(m - 1) * d->se;
+	d->hi = d->diff + student_t975(m - 1) * d->se;
+}
+
+/* Check the input and set up j for mouth against sound: the windows,
+ * the FFT, the two spectra sums (free j with job_free, also on
+ * failure). *minshift gets the null's least shift in frames. */
+static int
+job_start(struct job *j, const double *mouth, const double *sound,
+    size_t n, const struct sync_span *spans, size_t nspans,
+    const struct sync_opts *o, size_t *minshift, struct averr *err)
+{
+	size_t nseg = (size_t)floor(o->segment_s * o->fps + 0.5);
+
+	memset(j, 0, sizeof *j);
+	*minshift = (size_t)ceil(o->min_shift_s * o->fps);
+	if (nseg < 4)
+		nseg = 4;
+	if (check_input(mouth, sound, n, o, nseg, *minshift, err) != 0)
+		return -1;
+	j->mouth = mouth;
+	j->sound = sound;
+	j->n = n;
+	j->o = o;
+	if (make_windows(j, spans, nspans, 2 * nseg, err) != 0 ||
+	    welch_init(&j->w, nseg, o, err) != 0)
+		return -1;
+	if (spectra_init(&j->one, j->w.nb) != 0 ||
+	    spectra_init(&j->all, j->w.nb) != 0)
+		return averr_set(err, "out of memory");
+	return 0;
+}
+
+int
+sync_measure(const double *mouth, const double *sound, size_t n,
+    const struct sync_span *spans, size_t nspans, const struct sync_opts *o,
+    struct sync_result *r, struct averr *err)
+{
+	struct job j;
+	struct segment_spectra ss;
+	size_t minshift;
+	int rc = -1;
+
+	memset(r, 0, sizeof *r);
+	memset(&ss, 0, sizeof ss);
+	if (job_start(&j, mouth, sound, n, spans, nspans, o, &minshift,
+	    err) != 0)
+		goto out;
+	j.cap = (size_t)o->shifts + (size_t)o->pairings;
+	if ((j.shifted = malloc(n * sizeof *j.shifted)) == NULL ||
+	    (j.null = malloc((j.nspan + 1) * j.cap * sizeof *j.null)) == NULL ||
+	    (j.nnull = calloc(j.nspan + 1, sizeof *j.nnull)) == NULL ||
+	    (j.still = calloc(j.nspan, sizeof *j.still)) == NULL ||
+	    (j.coh = calloc(j.nspan + 1, sizeof *j.coh)) == NULL ||
+	    (r->utt = calloc(j.nspan, sizeof *r->utt)) == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	r->nutt = j.nspan;
+	for (size_t i = 0; i < j.nspan; i++)
+		j.still[i] = !moves(mouth + j.win[i].start, j.win[i].len);
+	score_windows(&j, sound, j.coh);
+	for (size_t i = 0; i <= j.nspan; i++) {
+		struct sync_score *sc = i < j.nspan ? &r->utt[i] : &r->overall;
+
+		sc->coherence = j.coh[i];
+		sc->lo = sc->hi = NAN;
+		sc->frames = i < j.nspan ? j.win[i].len : 0;
+		if (window_lag(&j, i, sc, err) != 0)
+			goto out;
+	}
+	if (segment_spectra(&j, mouth, &ss) != 0) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	score_interval(&j, &ss, &r->overall);
+	/* the overall frames: those in any window, once */
+	for (size_t t = 0, i = 0, end = 0; i < j.nspan; i++) {
+		t = j.win[i].start > end ? j.win[i].start : end;
+		end = j.win[i].start + j.win[i].len;
+		if (end > t)
+			r->overall.frames += end - t;
+		else
+			end = t;
+	}
+	null_shifts(&j, minshift);
+	null_pairings(&j, minshift);
+	for (size_t i = 0; i <= j.nspan; i++)
+		null_stats(i < j.nspan ? &r->utt[i] : &r->overall,
+		    j.null + i * j.cap, j.nnull[i]);
+	rc = 0;
+out:
+	if (rc != 0)
+		sync_result_free(r);
+	segment_spectra_free(&ss);
+	job_free(&j);
+	return rc;
 }
 
 int
@@ -807,8 +889,7 @@ sync_diff(const double *a, const double *b, const double *sound,
 		averr_set(err, "out of memory");
 		goto out;
 	}
-	d->diff = pooled_without(&sa, sa.units, j.w.nb, &j.all) -
-	    pooled_without(&sb, sb.units, j.w.nb, &j.all);
+	d->diff = pooled(&sa, j.w.nb, &j.all) - pooled(&sb, j.w.nb, &j.all);
 	d->units = sa.units;
 	if (d->units >= SYNC_DIFF_MIN_SEGMENTS) {
 		diff_interval(&j, &sa, &sb, d);

@@ -8,6 +8,11 @@
 #include "error.h"
 #include "featureset.h"
 
+/* The fewest segments an interval is given for: a coherence of one
+ * segment is 1 whatever the signals, and of a few hardly less, so
+ * leaving one of a few out says nothing of the spread. */
+#define SYNC_DIFF_MIN_SEGMENTS 6
+
 /* The settings of a measurement; sync_opts_default fills them. */
 struct sync_opts {
 	double fps;		/* frames a second of both signals */
@@ -45,6 +50,10 @@ struct sync_span {
 struct sync_score {
 	size_t frames;		/* frames measured (overall: in any window) */
 	double coherence;
+	double lo, hi;		/* overall: the coherence's 95 % interval by
+				 * the jackknife over the segments (on
+				 * Fisher's atanh scale); NaN per utterance
+				 * and under SYNC_DIFF_MIN_SEGMENTS */
 	double lag_ms;
 	double peak_corr;
 	size_t nnull;
@@ -81,11 +90,8 @@ int sync_measure(const double *mouth, const double *sound, size_t n,
  * pools (each left out in turn, as Thomson and Chave give coherence its
  * error) and lo .. hi the 95 % interval diff -+ t se, t Student's with
  * units - 1 degrees of freedom. units is the number of segments; with
- * fewer than SYNC_DIFF_MIN_SEGMENTS, se, lo and hi are NaN: a coherence
- * of one segment is 1 whatever the signals, and of a few hardly less,
- * so leaving one of a few out says nothing of the spread.
+ * fewer than SYNC_DIFF_MIN_SEGMENTS, se, lo and hi are NaN.
  */
-#define SYNC_DIFF_MIN_SEGMENTS 6
 
 struct sync_diff {
 	double diff, se, lo, hi;

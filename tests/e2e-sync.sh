@@ -84,6 +84,14 @@ awk -v x="$p" 'BEGIN { exit !(x < 0.01) }' && pass "in time: p $p" ||
 awk -v x="$lag_same" 'BEGIN { exit !(x > -34 && x < 34) }' &&
 	pass "in time: lag $lag_same ms, within a frame of 0" ||
 	fail "in time: lag $lag_same ms"
+"$PY" -c 'import json, sys
+d = json.load(open(sys.argv[1]))
+o = d["overall"]
+lo, hi = o["interval95"]
+sys.exit(not (0 <= lo < o["coherence"] < hi <= 1 and
+    all(u["interval95"] == [None, None] for u in d["utterances"])))' "$TMP/out" &&
+	pass "the overall coherence has its interval, the utterances none" ||
+	fail "interval95: $(head -c 400 "$TMP/out")"
 
 av eval --sync --track "$TMP/other.csv" --on take --json
 expect_rc 0 "eval --sync a track of another schedule"
@@ -136,12 +144,15 @@ av eval --sync --track "$TMP/same.csv" --on take
 expect_rc 0 "eval --sync, as a table"
 id=$(sed -n 's/^eval-\([0-9]*\): sync of .*/\1/p' "$TMP/out")
 expect_out '^coherence +0\.[0-9]+' "the table gives the coherence"
+expect_out '^interval +0\.[0-9]+ to [01]\.[0-9]+  \(95%, the jackknife over the 2 s segments\)$' \
+    "and its interval"
 expect_out '^lag +[-+][0-9]+ ms' "and the lag"
 av show "eval-$id"
 expect_rc 0 "show the sync score"
 expect_out '^evaluation +eval-[0-9]+ \(sync\)' "show names its kind"
 expect_out "^track +file .*same.csv" "show names the track"
 expect_out '^score +z [0-9.]+, percentile 100\.0' "show gives its score against the null"
+expect_out '^interval +0\.[0-9]+ to [01]\.[0-9]+ ' "and the interval it was stored with"
 av show "eval-$id" --json
 "$PY" -c 'import json, sys; d = json.load(open(sys.argv[1])); sys.exit(d["kind"] != "sync")' "$TMP/out" &&
 	pass "show --json gives the stored JSON" || fail "show --json: $(head -c 200 "$TMP/out")"

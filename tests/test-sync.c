@@ -273,6 +273,14 @@ test_diff_tells_better_apart(void **state)
 	assert_int_equal(sync_diff(good, bad, e, N, s, NUTT, &o, &d, &err), 0);
 	assert_true(fabs(d.diff - (rg.overall.coherence -
 	    rb.overall.coherence)) < 1e-12);
+	/* each score's own interval: about it, inside 0 .. 1, the two
+	 * apart; none per utterance */
+	assert_true(0 <= rb.overall.lo && rb.overall.lo < rb.overall.coherence &&
+	    rb.overall.coherence < rb.overall.hi &&
+	    rb.overall.hi < rg.overall.lo &&
+	    rg.overall.lo < rg.overall.coherence &&
+	    rg.overall.coherence < rg.overall.hi && rg.overall.hi < 1);
+	assert_true(isnan(rg.utt[0].lo) && isnan(rg.utt[0].hi));
 	sync_result_free(&rg);
 	sync_result_free(&rb);
 	/* 2 s utterances widened to 4 s: three half-overlapping segments */
@@ -374,6 +382,21 @@ test_diff_ties_not_apart(void **state)
 	assert_true(d.diff > 0.3 && isnan(d.se) && isnan(d.lo) &&
 	    isnan(d.hi));
 	assert_false(sync_diff_apart(&d));
+	o.shifts = 1;
+	o.pairings = 0;
+	{
+		struct sync_result r;
+
+		assert_int_equal(sync_measure(m, e, 180, NULL, 0, &o, &r, &err),
+		    0);
+		assert_true(isnan(r.overall.lo) && isnan(r.overall.hi));
+		sync_result_free(&r);
+		assert_int_equal(sync_measure(m, e, 210, NULL, 0, &o, &r, &err),
+		    0);
+		assert_true(r.overall.lo < r.overall.coherence &&
+		    r.overall.coherence <= r.overall.hi);
+		sync_result_free(&r);
+	}
 	/* 7 s, six: one */
 	assert_int_equal(sync_diff(m, noise, e, 210, NULL, 0, &o, &d, &err),
 	    0);
