@@ -468,18 +468,26 @@ static int
 show_sync(struct eval_record *ev, const char *name, struct averr *err)
 {
 	struct sync_eval e;
+	char *report;
 
 	if (sync_eval_parse(ev->result, name, &e, err) != 0) {
 		store_eval_free(ev);
 		return -1;
+	}
+	/* the whole report or, out of memory, none of it */
+	report = sync_eval_report(&e);
+	sync_eval_free(&e);
+	if (report == NULL) {
+		store_eval_free(ev);
+		return averr_set(err, "out of memory");
 	}
 	printf("evaluation   %s (sync)\n", name);
 	if (ev->run_name != NULL)
 		printf("run          %s\n", ev->run_name);
 	printf("set          %s\n", ev->set_name ? ev->set_name : "-");
 	printf("created      %s UTC\n", ev->created);
-	sync_eval_print(stdout, &e);
-	sync_eval_free(&e);
+	fputs(report, stdout);
+	free(report);
 	store_eval_free(ev);
 	return 0;
 }

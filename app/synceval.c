@@ -465,7 +465,7 @@ out:
 	return rc;
 }
 
-void
+int
 sync_eval_print(FILE *fp, const struct sync_eval *e)
 {
 	const struct sync_score *o = &e->r.overall;
@@ -517,7 +517,25 @@ sync_eval_print(FILE *fp, const struct sync_eval *e)
 		    s->frames, s->coherence, s->null_mean, s->z,
 		    s->percentile, s->p, lag);
 	}
-	table_print(&t, fp);
+	return table_print(&t, fp);
+}
+
+char *
+sync_eval_report(const struct sync_eval *e)
+{
+	char *text = NULL;
+	size_t len = 0;
+	FILE *fp = open_memstream(&text, &len);
+	int rc;
+
+	if (fp == NULL)
+		return NULL;
+	rc = sync_eval_print(fp, e);
+	if (fclose(fp) != 0 || rc != 0) {
+		free(text);
+		return NULL;
+	}
+	return text;
 }
 
 int
@@ -655,8 +673,8 @@ sync_compare(struct store *st, const struct sync_source *src, int n,
 int
 sync_eval_on_set(struct store *st, const struct sync_source *src,
     const char *set, double shift_ms, int add_new, struct sync_eval *e,
-    char **json, int64_t *id, int *replaced, char *note, size_t size,
-    struct averr *err)
+    char **json, char **report, int64_t *id, int *replaced, char *note,
+    size_t size, struct averr *err)
 {
 	struct featureset fs;
 	const char *run;
@@ -664,13 +682,18 @@ sync_eval_on_set(struct store *st, const struct sync_source *src,
 
 	memset(e, 0, sizeof *e);
 	*json = NULL;
+	if (report != NULL)
+		*report = NULL;
 	*replaced = 0;
 	featureset_init(&fs);
 	if (store_set_get(st, set, &fs, err) != 0 ||
 	    score_source(st, src, &fs, shift_ms, e, &run, note, size, NULL,
 	    err) != 0)
 		goto out;
-	if ((*json = sync_eval_json(e)) == NULL) {
+	/* the report is made before the score is stored: a score that
+	 * could not be shown is not kept */
+	if ((*json = sync_eval_json(e)) == NULL || (report != NULL &&
+	    (*report = sync_eval_report(e)) == NULL)) {
 		averr_set(err, "out of memory");
 		goto out;
 	}
@@ -681,6 +704,10 @@ out:
 		sync_eval_free(e);
 		free(*json);
 		*json = NULL;
+		if (report != NULL) {
+			free(*report);
+			*report = NULL;
+		}
 	}
 	featureset_free(&fs);
 	return rc;
@@ -698,8 +725,8 @@ app_eval_sync(const char *db_path, const struct sync_source *src,
 	if (store_open(&st, db_path, STORE_OPEN_EXISTING, err) != 0)
 		return -1;
 	rc = sync_eval_on_set(st, src, set, shift_ms, add_new, &made->e,
-	    &made->json, &made->id, &made->replaced, made->note,
-	    sizeof made->note, err);
+	    &made->json, &made->report, &made->id, &made->replaced,
+	    made->note, sizeof made->note, err);
 	store_close(st);
 	return rc;
 }
@@ -709,7 +736,9 @@ sync_made_free(struct sync_made *made)
 {
 	sync_eval_free(&made->e);
 	free(made->json);
+	free(made->report);
 	made->json = NULL;
+	made->report = NULL;
 }
 
 int

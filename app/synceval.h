@@ -85,8 +85,11 @@ int sync_eval_parse(const char *text, const char *name, struct sync_eval *e,
     struct averr *err);
 
 /* The report on fp: the overall line, what it means, one row an
- * utterance. */
-void sync_eval_print(FILE *fp, const struct sync_eval *e);
+ * utterance; -1 when its table could not be made (out of memory). */
+int sync_eval_print(FILE *fp, const struct sync_eval *e);
+
+/* sync_eval_print's text, malloc'd; NULL when out of memory. */
+char *sync_eval_report(const struct sync_eval *e);
 
 /* Store e as an evaluation of kind "sync" in one transaction; with run
  * not NULL and replaced not NULL it replaces the run's earlier sync
@@ -98,14 +101,15 @@ int sync_eval_store(struct store *st, const char *run,
 /*
  * What "eval --sync" does: load set, make src's track on it, score it
  * with the sound delayed by shift_ms, and store the score (a run's
- * earlier one on the set replaced unless add_new). *e, *json (malloc'd)
- * and *id are the caller's (sync_eval_free, free); note as
+ * earlier one on the set replaced unless add_new). *e, *json (malloc'd),
+ * *report (sync_eval_report's, made before the score is stored; NULL
+ * for none) and *id are the caller's (sync_eval_free, free); note as
  * sync_source_track.
  */
 int sync_eval_on_set(struct store *st, const struct sync_source *src,
     const char *set, double shift_ms, int add_new, struct sync_eval *e,
-    char **json, int64_t *id, int *replaced, char *note, size_t size,
-    struct averr *err);
+    char **json, char **report, int64_t *id, int *replaced, char *note,
+    size_t size, struct averr *err);
 
 /*
  * What "compare --sync" does: score the n tracks src[] on set (nothing
@@ -122,6 +126,7 @@ int sync_compare(struct store *st, const struct sync_source *src, int n,
 struct sync_made {
 	struct sync_eval e;
 	char *json;		/* the stored document, malloc'd */
+	char *report;		/* sync_eval_report's text, malloc'd */
 	int64_t id;
 	int replaced;		/* it replaced the run's earlier score */
 	char note[RUN_WHY_MAX + 256];	/* a stopped run's warning, or "" */

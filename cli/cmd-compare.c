@@ -311,8 +311,9 @@ print_diffs(int n, const struct sync_diff *next)
 	}
 }
 
-/* compare --sync: the tracks ranked, as a table or JSON. */
-static void
+/* compare --sync: the tracks ranked, as a table or JSON; -1 when the
+ * table could not be made (out of memory), nothing printed. */
+static int
 print_sync(const char *set, const struct sync_eval *e, const int *rank,
     const struct sync_diff *next, int n, int as_json)
 {
@@ -338,7 +339,7 @@ print_sync(const char *set, const struct sync_eval *e, const int *rank,
 		json_array_end(&j);
 		json_object_end(&j);
 		json_finish(&j);
-		return;
+		return 0;
 	}
 	table_init(&t, 8, head);
 	for (int k = 0; k < n; k++) {
@@ -352,12 +353,14 @@ print_sync(const char *set, const struct sync_eval *e, const int *rank,
 		    o->percentile < 95 ? " ~" : "  ", o->null_mean, o->z,
 		    o->percentile, o->p, lag);
 	}
-	table_print(&t, stdout);
+	if (table_print(&t, stdout) != 0)
+		return -1;
 	printf("\nRanked by the coherence of h2 with %s's %s envelope over "
 	    "%g-%g Hz; ~ marks a track at its null (under its 95th "
 	    "percentile). Lag: positive when the mouth leads the sound.\n",
 	    set, e[0].envelope, e[0].opts.band_lo_hz, e[0].opts.band_hi_hz);
 	print_diffs(n, next);
+	return 0;
 }
 
 /* compare --sync: the tracks given as options, then the operands. */
@@ -369,7 +372,7 @@ compare_sync(struct cmd_ctx *ctx, struct compare_request *q, int nargs,
 	struct sync_eval e[COMPARE_MAX_RUNS];
 	struct sync_diff next[COMPARE_MAX_RUNS];
 	struct averr err;
-	int rank[COMPARE_MAX_RUNS];
+	int rank[COMPARE_MAX_RUNS], rc;
 
 	if (t->n + nargs < 1 || t->n + nargs > COMPARE_MAX_RUNS)
 		return cmd_usage(&cmd_compare_entry, "compare --sync takes 1 to "
@@ -381,9 +384,13 @@ compare_sync(struct cmd_ctx *ctx, struct compare_request *q, int nargs,
 	if (app_compare_sync(ctx->db_path, t->src, t->n, q->on, e, rank, next,
 	    &err) != 0)
 		return cmd_error(&cmd_compare_entry, &err);
-	print_sync(q->on, e, rank, next, t->n, q->json);
+	rc = print_sync(q->on, e, rank, next, t->n, q->json);
 	for (int k = 0; k < t->n; k++)
 		sync_eval_free(&e[k]);
+	if (rc != 0) {
+		averr_set(&err, "out of memory");
+		return cmd_error(&cmd_compare_entry, &err);
+	}
 	return CMD_OK;
 }
 

@@ -73,7 +73,7 @@ eval_sync(struct cmd_ctx *ctx, const struct eval_cmd *c)
 			    (long long)made.id, made.e.track, c->q.on,
 			    made.replaced ? " (replaces the earlier score)" :
 			    "");
-			sync_eval_print(stdout, &made.e);
+			fputs(made.report, stdout);
 		}
 	}
 	sync_made_free(&made);

@@ -719,9 +719,9 @@ coherence_z(double c)
  * The interval of one score's coherence c: the jackknife over the
  * segments of ss on the transformed scale, Student's t times its
  * standard error either way, and back (tanh squared); NaN under
- * SYNC_DIFF_MIN_SEGMENTS segments or when out of memory.
+ * SYNC_DIFF_MIN_SEGMENTS segments. -1 when out of memory.
  */
-static void
+static int
 score_interval(struct job *j, const struct segment_spectra *ss,
     struct sync_score *sc)
 {
@@ -729,9 +729,10 @@ score_interval(struct job *j, const struct segment_spectra *ss,
 	double *left, se, z = coherence_z(sc->coherence), t;
 
 	sc->lo = sc->hi = NAN;
-	if (m < SYNC_DIFF_MIN_SEGMENTS || (left = malloc(m * sizeof *left)) ==
-	    NULL)
-		return;
+	if (m < SYNC_DIFF_MIN_SEGMENTS)
+		return 0;
+	if ((left = malloc(m * sizeof *left)) == NULL)
+		return -1;
 	leave_one_out(j, ss, left);
 	for (size_t i = 0; i < m; i++)
 		left[i] = coherence_z(left[i]);
@@ -740,6 +741,7 @@ score_interval(struct job *j, const struct segment_spectra *ss,
 	t = student_t975(m - 1);
 	sc->lo = z - t * se > 0 ? pow(tanh(z - t * se), 2) : 0;
 	sc->hi = pow(tanh(z + t * se), 2);
+	return 0;
 }
 
 /*
@@ -748,7 +750,7 @@ score_interval(struct job *j, const struct segment_spectra *ss,
  * each segment left out in turn, its standard error, and the difference
  * plus and minus Student's t (m - 1 degrees of freedom) times it.
  */
-static void
+static int
 diff_interval(struct job *j, const struct segment_spectra *sa,
     const struct segment_spectra *sb, struct sync_diff *d)
 {
@@ -759,7 +761,7 @@ diff_interval(struct job *j, const struct segment_spectra *sa,
 	if (left == NULL || other == NULL) {
 		free(left);
 		free(other);
-		return;
+		return -1;
 	}
 	leave_one_out(j, sa, left);
 	leave_one_out(j, sb, other);
@@ -770,6 +772,7 @@ diff_interval(struct job *j, const struct segment_spectra *sa,
 	free(other);
 	d->lo = d->diff - student_t975(m - 1) * d->se;
 	d->hi = d->diff + student_t975(m - 1) * d->se;
+	return 0;
 }
 
 /* Check the input and set up j for mouth against sound: the windows,
@@ -839,11 +842,11 @@ sync_measure(const double *mouth, const double *sound, size_t n,
 		if (window_lag(&j, i, sc, err) != 0)
 			goto out;
 	}
-	if (segment_spectra(&j, mouth, &ss) != 0) {
+	if (segment_spectra(&j, mouth, &ss) != 0 ||
+	    score_interval(&j, &ss, &r->overall) != 0) {
 		averr_set(err, "out of memory");
 		goto out;
 	}
-	score_interval(&j, &ss, &r->overall);
 	/* the overall frames: those in any window, once */
 	for (size_t t = 0, i = 0, end = 0; i < j.nspan; i++) {
 		t = j.win[i].start > end ? j.win[i].start : end;
@@ -891,12 +894,10 @@ sync_diff(const double *a, const double *b, const double *sound,
 	}
 	d->diff = pooled(&sa, j.w.nb, &j.all) - pooled(&sb, j.w.nb, &j.all);
 	d->units = sa.units;
-	if (d->units >= SYNC_DIFF_MIN_SEGMENTS) {
-		diff_interval(&j, &sa, &sb, d);
-		if (isnan(d->se)) {
-			averr_set(err, "out of memory");
-			goto out;
-		}
+	if (d->units >= SYNC_DIFF_MIN_SEGMENTS &&
+	    diff_interval(&j, &sa, &sb, d) != 0) {
+		averr_set(err, "out of memory");
+		goto out;
 	}
 	rc = 0;
 out:

@@ -1,6 +1,7 @@
 #!/bin/sh
 # Failures at every counted fault point (--enable-fault-injection,
-# src/fault.h): import, train, merge, render and animate, each run with
+# src/fault.h): import, train, merge, render, animate and the sync score
+# (eval --sync, compare --sync), each run with
 # its N-th allocation failing (AVANIM_FAULT=malloc:N), its N-th store
 # call failing with an I/O error (sqlite:N) or a busy store (busy:N), N
 # walked over the points the command reaches (12 of them spread from the
@@ -36,6 +37,12 @@ av import wav "$TMP/a.wav" --name snd --visual "$TMP/v.csv"
 expect_rc 0 "a set with its sound"
 av train --train snd --valid snd --name sndrun $tiny
 expect_rc 0 "a run that animates a sound"
+# 10 s of sound and a track for it: long enough for the sync score and
+# its intervals
+test_wav "$TMP/long.wav" 160000 16000
+awk 'BEGIN { print "w,h1,h2"; for (i = 0; i < 300; i++) printf "%g,%g,%g\n", 0, 0, (i % 15 < 7) * 6 }' >"$TMP/long.csv"
+av import wav "$TMP/long.wav" --name long --visual "$TMP/long.csv"
+expect_rc 0 "a longer set with its sound"
 # A shard to merge: the store with one run more.
 cp "$DB" "$TMP/shard.db"
 "$AVANIM" -d "$TMP/shard.db" train --train mp5/train --valid mp5/validate \
@@ -148,6 +155,8 @@ every "DELETE FROM export WHERE status <> 'done'" \
 	render base --on mp5/test --face mouth -o "$TMP/o" --format y4m
 every "DELETE FROM export WHERE status <> 'done'" \
 	animate "$TMP/a.wav" -o "$TMP/o" --format cues --model sndrun
+every "" eval --sync --on long
+walk malloc "" compare --sync long --neutral --on long
 
 # Reading: a busy or failing store in the middle of a listing, a show
 # or a check is an error, never a shorter answer reported as success.
