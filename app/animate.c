@@ -318,7 +318,6 @@ auto_track(const struct animate_opts *o, struct animate_job *j,
 	size_t nr = 0;
 
 	memset(&ru, 0, sizeof ru);
-
 	if (sound_set(o, j, 1, err) != 0 ||
 	    matrix_copy(&j->track, &j->fs.visual, err) != 0)
 		return -1;

@@ -297,16 +297,36 @@ out:
 	return rc;
 }
 
+/* "interval95": [lo, hi] (null for NaN). */
+static void
+interval_json(struct json *j, double lo, double hi)
+{
+	json_key(j, "interval95");
+	json_array_begin(j);
+	json_double(j, lo);
+	json_double(j, hi);
+	json_array_end(j);
+}
+
+void
+sync_diff_json(struct json *j, const struct sync_diff *d)
+{
+	json_object_begin(j);
+	json_kv_double(j, "difference", d->diff);
+	interval_json(j, d->lo, d->hi);
+	json_kv_double(j, "se", d->se);
+	json_kv_int(j, "segments", (int64_t)d->units);
+	json_key(j, "apart");
+	json_bool(j, sync_diff_apart(d));
+	json_object_end(j);
+}
+
 static void
 score_json(struct json *j, const struct sync_score *s)
 {
 	json_kv_int(j, "frames", (int64_t)s->frames);
 	json_kv_double(j, "coherence", s->coherence);
-	json_key(j, "interval95");
-	json_array_begin(j);
-	json_double(j, s->lo);
-	json_double(j, s->hi);
-	json_array_end(j);
+	interval_json(j, s->lo, s->hi);
 	json_kv_double(j, "lag_ms", s->lag_ms);
 	json_kv_double(j, "peak_corr", s->peak_corr);
 	json_key(j, "null");

@@ -72,6 +72,10 @@ int sync_eval_track(const struct featureset *fs, const struct matrix *track,
 int sync_eval_diff(const struct featureset *fs, const struct matrix *a,
     const struct matrix *b, struct sync_diff *d, struct averr *err);
 
+/* d as a JSON object into j: {difference, interval95: [lo, hi], se,
+ * segments, apart}. */
+void sync_diff_json(struct json *j, const struct sync_diff *d);
+
 /* The JSON of e as "eval --sync --json" prints and the store keeps it
  * (malloc'd, NULL when out of memory). */
 char *sync_eval_json(const struct sync_eval *e);

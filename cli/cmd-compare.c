@@ -268,25 +268,6 @@ print_json(char **runs, int n, const char *set,
 	json_finish(&j);
 }
 
-/* "vs_next": how rank k stands against rank k + 1. */
-static void
-diff_json(struct json *j, const struct sync_diff *d)
-{
-	json_key(j, "vs_next");
-	json_object_begin(j);
-	json_kv_double(j, "difference", d->diff);
-	json_key(j, "interval95");
-	json_array_begin(j);
-	json_double(j, d->lo);
-	json_double(j, d->hi);
-	json_array_end(j);
-	json_kv_double(j, "se", d->se);
-	json_kv_int(j, "segments", (int64_t)d->units);
-	json_key(j, "apart");
-	json_bool(j, sync_diff_apart(d));
-	json_object_end(j);
-}
-
 /* The lines under the table: each rank against the next. */
 static void
 print_diffs(int n, const struct sync_diff *next)
@@ -332,8 +313,10 @@ print_sync(const char *set, const struct sync_eval *e, const int *rank,
 			json_object_begin(&j);
 			json_kv_int(&j, "rank", k + 1);
 			sync_eval_json_fields(&j, &e[rank[k]]);
-			if (k + 1 < n)
-				diff_json(&j, &next[k]);
+			if (k + 1 < n) {
+				json_key(&j, "vs_next");
+				sync_diff_json(&j, &next[k]);
+			}
 			json_object_end(&j);
 		}
 		json_array_end(&j);

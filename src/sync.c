@@ -183,11 +183,21 @@ welch_transform(struct welch *w, const double *v, size_t len)
 	fftw_execute(w->plan);
 }
 
-/* Add the segment of len frames of the mouth at x and the sound at y. */
+/* Each segment's own band spectra, one after another (the segments of
+ * each window in turn): units x nb each, next the one to fill. */
+struct segment_spectra {
+	double *sxx, *syy, *sre, *sim;
+	size_t units, next;
+};
+
+/* Add the segment of len frames of the mouth at x and the sound at y;
+ * with keep, keep its own spectra there too. */
 static void
 welch_segment(struct welch *w, const double *x, const double *y, size_t len,
-    struct spectra *s)
+    struct spectra *s, struct segment_spectra *keep)
 {
+	size_t at = keep != NULL ? keep->next++ * w->nb : 0;
+
 	welch_transform(w, x, len);
 	for (size_t k = 0; k < w->nb; k++) {
 		w->xre[k] = w->out[w->klo + k][0];
@@ -197,12 +207,20 @@ welch_segment(struct welch *w, const double *x, const double *y, size_t len,
 	for (size_t k = 0; k < w->nb; k++) {
 		double yr = w->out[w->klo + k][0], yi = w->out[w->klo + k][1];
 		double xr = w->xre[k], xi = w->xim[k];
-
-		s->sxx[k] += xr * xr + xi * xi;
-		s->syy[k] += yr * yr + yi * yi;
+		double xx = xr * xr + xi * xi, yy = yr * yr + yi * yi;
 		/* conj(X) Y */
-		s->sre[k] += xr * yr + xi * yi;
-		s->sim[k] += xr * yi - xi * yr;
+		double re = xr * yr + xi * yi, im = xr * yi - xi * yr;
+
+		s->sxx[k] += xx;
+		s->syy[k] += yy;
+		s->sre[k] += re;
+		s->sim[k] += im;
+		if (keep != NULL) {
+			keep->sxx[at + k] = xx;
+			keep->syy[at + k] = yy;
+			keep->sre[at + k] = re;
+			keep->sim[at + k] = im;
+		}
 	}
 	s->segments++;
 }
@@ -216,33 +234,24 @@ span_segments(const struct welch *w, size_t len)
 	return len <= nseg ? 1 : (len - nseg + hop - 1) / hop + 1;
 }
 
-/* Where segment i of the count of len frames starts: spread evenly, the
- * last flush with the end. */
-static size_t
-segment_offset(const struct welch *w, size_t len, size_t count, size_t i)
-{
-	if (count < 2 || len <= w->nseg)
-		return 0;
-	return (size_t)floor((double)i * (double)(len - w->nseg) /
-	    (double)(count - 1) + 0.5);
-}
-
 /* Add the half-overlapping segments of len frames of x and y (the last
- * one flush with the end, so every frame is in one). */
+ * one flush with the end, so every frame is in one); with keep, keep
+ * each one's spectra there. */
 static void
 welch_span(struct welch *w, const double *x, const double *y, size_t len,
-    struct spectra *s)
+    struct spectra *s, struct segment_spectra *keep)
 {
 	size_t nseg = w->nseg, count = span_segments(w, len);
 
 	if (len <= nseg) {
-		welch_segment(w, x, y, len, s);
+		welch_segment(w, x, y, len, s, keep);
 		return;
 	}
 	for (size_t i = 0; i < count; i++) {
-		size_t off = segment_offset(w, len, count, i);
+		size_t off = (size_t)floor((double)i * (double)(len - nseg) /
+		    (double)(count - 1) + 0.5);
 
-		welch_segment(w, x + off, y + off, nseg, s);
+		welch_segment(w, x + off, y + off, nseg, s, keep);
 	}
 }
 
@@ -433,9 +442,11 @@ make_windows(struct job *j, const struct sync_span *spans, size_t nspans,
 }
 
 /* The coherence of every window of the mouth with sound (read at the
- * same frames) into coh[0 .. nspan), and of all pooled into coh[nspan]. */
+ * same frames) into coh[0 .. nspan), and of all pooled into coh[nspan];
+ * with keep, each segment's spectra kept there. */
 static void
-score_windows(struct job *j, const double *sound, double *coh)
+score_windows(struct job *j, const double *sound, double *coh,
+    struct segment_spectra *keep)
 {
 	spectra_zero(&j->all, j->w.nb);
 	for (size_t i = 0; i < j->nspan; i++) {
@@ -443,7 +454,7 @@ score_windows(struct job *j, const double *sound, double *coh)
 
 		spectra_zero(&j->one, j->w.nb);
 		welch_span(&j->w, j->mouth + a, sound + a, j->win[i].len,
-		    &j->one);
+		    &j->one, keep);
 		coh[i] = j->still[i] ? 0 : spectra_coherence(&j->one, j->w.nb);
 		spectra_add(&j->all, &j->one, j->w.nb);
 	}
@@ -474,7 +485,7 @@ null_shifts(struct job *j, size_t minshift)
 		last = s;
 		for (size_t t = 0; t < j->n; t++)
 			j->shifted[t] = j->sound[(t + j->n - s) % j->n];
-		score_windows(j, j->shifted, coh);
+		score_windows(j, j->shifted, coh, NULL);
 		for (size_t i = 0; i <= j->nspan; i++)
 			null_push(j, i, coh[i]);
 	}
@@ -503,7 +514,7 @@ null_pairings(struct job *j, size_t minshift)
 				continue;
 			spectra_zero(&j->one, j->w.nb);
 			welch_span(&j->w, j->mouth + a, j->sound + b, len,
-			    &j->one);
+			    &j->one, NULL);
 			null_push(j, i, j->still[i] ? 0 :
 			    spectra_coherence(&j->one, j->w.nb));
 			spectra_add(&j->all, &j->one, j->w.nb);
@@ -562,13 +573,6 @@ check_input(const double *mouth, const double *sound, size_t n,
 	return 0;
 }
 
-/* One track's band spectra, segment by segment (the segments of each
- * window in turn): units x nb each. */
-struct segment_spectra {
-	double *sxx, *syy, *sre, *sim;
-	size_t units;
-};
-
 static void
 segment_spectra_free(struct segment_spectra *ss)
 {
@@ -578,16 +582,21 @@ segment_spectra_free(struct segment_spectra *ss)
 	free(ss->sim);
 }
 
-/* Keep the spectra of one segment, in j->one, as unit u of ss. */
-static void
-segment_keep(const struct job *j, struct segment_spectra *ss, size_t u)
+/* Room in ss for the segments of all of j's windows. */
+static int
+segment_spectra_init(const struct job *j, struct segment_spectra *ss)
 {
-	size_t nb = j->w.nb, bytes = nb * sizeof(double);
+	size_t nb = j->w.nb, units = 0;
 
-	memcpy(ss->sxx + u * nb, j->one.sxx, bytes);
-	memcpy(ss->syy + u * nb, j->one.syy, bytes);
-	memcpy(ss->sre + u * nb, j->one.sre, bytes);
-	memcpy(ss->sim + u * nb, j->one.sim, bytes);
+	for (size_t i = 0; i < j->nspan; i++)
+		units += span_segments(&j->w, j->win[i].len);
+	ss->units = units;
+	ss->next = 0;
+	ss->sxx = malloc(units * nb * sizeof *ss->sxx);
+	ss->syy = malloc(units * nb * sizeof *ss->syy);
+	ss->sre = malloc(units * nb * sizeof *ss->sre);
+	ss->sim = malloc(units * nb * sizeof *ss->sim);
+	return ss->sxx && ss->syy && ss->sre && ss->sim ? 0 : -1;
 }
 
 /* The spectra of every segment of every window of mouth against j's
@@ -596,32 +605,14 @@ static int
 segment_spectra(struct job *j, const double *mouth,
     struct segment_spectra *ss)
 {
-	size_t nb = j->w.nb, units = 0, u = 0, nseg = j->w.nseg;
-
-	for (size_t i = 0; i < j->nspan; i++)
-		units += span_segments(&j->w, j->win[i].len);
-	ss->units = units;
-	ss->sxx = malloc(units * nb * sizeof *ss->sxx);
-	ss->syy = malloc(units * nb * sizeof *ss->syy);
-	ss->sre = malloc(units * nb * sizeof *ss->sre);
-	ss->sim = malloc(units * nb * sizeof *ss->sim);
-	if (ss->sxx == NULL || ss->syy == NULL || ss->sre == NULL ||
-	    ss->sim == NULL)
+	if (segment_spectra_init(j, ss) != 0)
 		return -1;
 	for (size_t i = 0; i < j->nspan; i++) {
-		const double *x = mouth + j->win[i].start;
-		const double *y = j->sound + j->win[i].start;
-		size_t len = j->win[i].len, count = span_segments(&j->w, len);
+		size_t a = j->win[i].start;
 
-		/* welch_span's segments, one at a time */
-		for (size_t k = 0; k < count; k++) {
-			size_t off = segment_offset(&j->w, len, count, k);
-
-			spectra_zero(&j->one, nb);
-			welch_segment(&j->w, x + off, y + off, len <= nseg ?
-			    len : nseg, &j->one);
-			segment_keep(j, ss, u++);
-		}
+		spectra_zero(&j->one, j->w.nb);
+		welch_span(&j->w, mouth + a, j->sound + a, j->win[i].len,
+		    &j->one, ss);
 	}
 	return 0;
 }
@@ -832,7 +823,11 @@ sync_measure(const double *mouth, const double *sound, size_t n,
 	r->nutt = j.nspan;
 	for (size_t i = 0; i < j.nspan; i++)
 		j.still[i] = !moves(mouth + j.win[i].start, j.win[i].len);
-	score_windows(&j, sound, j.coh);
+	if (segment_spectra_init(&j, &ss) != 0) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	score_windows(&j, sound, j.coh, &ss);
 	for (size_t i = 0; i <= j.nspan; i++) {
 		struct sync_score *sc = i < j.nspan ? &r->utt[i] : &r->overall;
 
@@ -842,8 +837,7 @@ sync_measure(const double *mouth, const double *sound, size_t n,
 		if (window_lag(&j, i, sc, err) != 0)
 			goto out;
 	}
-	if (segment_spectra(&j, mouth, &ss) != 0 ||
-	    score_interval(&j, &ss, &r->overall) != 0) {
+	if (score_interval(&j, &ss, &r->overall) != 0) {
 		averr_set(err, "out of memory");
 		goto out;
 	}
