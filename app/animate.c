@@ -279,17 +279,20 @@ runner_up_offer(struct runner_up *ru, struct matrix *t, const char *name,
 }
 
 /* Append to res->why how the pick stands against the runner-up: the
- * difference and its interval (sync_eval_diff). */
-static void
+ * difference and its interval (sync_eval_diff). Fails only when that
+ * cannot be computed (out of memory). */
+static int
 why_margin(struct animate_result *res, const struct featureset *fs,
-    const struct matrix *picked, const struct runner_up *ru)
+    const struct matrix *picked, const struct runner_up *ru,
+    struct averr *err)
 {
 	struct sync_diff d;
-	struct averr why;
 	size_t used = strlen(res->why);
 
-	if (!ru->have || sync_eval_diff(fs, picked, &ru->track, &d, &why) != 0)
-		return;
+	if (!ru->have)
+		return 0;
+	if (sync_eval_diff(fs, picked, &ru->track, &d, err) != 0)
+		return -1;
 	if (!isfinite(d.lo))
 		snprintf(res->why + used, sizeof res->why - used, ", %+.3f over "
 		    "%.100s (%zu segments: too few for an interval)", d.diff,
@@ -299,6 +302,7 @@ why_margin(struct animate_result *res, const struct featureset *fs,
 		    "%.100s (95%% interval %+.3f to %+.3f over %zu segments: "
 		    "%s)", d.diff, ru->name, d.lo, d.hi, d.units,
 		    sync_diff_apart(&d) ? "apart" : "not told apart");
+	return 0;
 }
 
 /* --model auto: the phonetic track of the take, then each finished run
@@ -306,7 +310,8 @@ why_margin(struct animate_result *res, const struct featureset *fs,
  * own sound; the best is kept, and res->why says what each scored and
  * how far the pick is ahead of the runner-up. A run must score above
  * the 95th percentile of its null to be taken. A take too short to
- * score keeps the phonetic track and says so. */
+ * score keeps the phonetic track and says so; any other failure (a
+ * run that cannot be read, out of memory) is an error. */
 static int
 auto_track(const struct animate_opts *o, struct animate_job *j,
     struct animate_result *res, struct averr *err)
@@ -314,6 +319,7 @@ auto_track(const struct animate_opts *o, struct animate_job *j,
 	struct sync_eval best, e;
 	struct run_info *runs = NULL;
 	struct runner_up ru;
+	struct sync_opts so;
 	struct averr why;
 	size_t nr = 0;
 
@@ -322,12 +328,19 @@ auto_track(const struct animate_opts *o, struct animate_job *j,
 	    matrix_copy(&j->track, &j->fs.visual, err) != 0)
 		return -1;
 	snprintf(res->model, sizeof res->model, "%s", ANIMATE_PHONETIC);
-	if (sync_eval_track(&j->fs, &j->fs.visual, "phonetic", 0, &best,
-	    &why) != 0) {
+	sync_opts_default(&so, j->fs.fps);
+	if (j->fs.audio.rows < sync_min_frames(&so)) {
 		snprintf(res->why, sizeof res->why, "auto: phonetic, as the "
-		    "take cannot be scored (%.900s)", why.msg);
+		    "take is too short to score (%.2f s; %.2f s needed)",
+		    (double)j->fs.audio.rows / j->fs.fps,
+		    (double)sync_min_frames(&so) / j->fs.fps);
 		return 0;
 	}
+	/* past that, a failure (out of memory) would change the pick
+	 * unseen: it is one */
+	if (sync_eval_track(&j->fs, &j->fs.visual, "phonetic", 0, &best,
+	    err) != 0)
+		return -1;
 	snprintf(res->why, sizeof res->why, "auto: by sync with the take "
 	    "(coherence, z): ");
 	why_add(res, "", ANIMATE_PHONETIC, &best);
@@ -341,14 +354,22 @@ auto_track(const struct animate_opts *o, struct animate_job *j,
 			continue;
 		model_init(&m);
 		memset(&t, 0, sizeof t);
-		/* a run of another front end cannot hear this sound */
-		if (store_run_model(j->st, runs[k].name, &m, &why) != 0 ||
-		    predict_track(&m, &j->fs, &t, &why) != 0 ||
+		if (store_run_model(j->st, runs[k].name, &m, err) != 0) {
+			averr_prefix(err, runs[k].name);
+			goto fail_runs;
+		}
+		/* a run of another front end cannot hear this sound; any
+		 * other failure would change the pick unseen, so it is one */
+		if (predict_accepts(&m, &j->fs, &why) != 1) {
+			model_free(&m);
+			continue;
+		}
+		if (predict_track(&m, &j->fs, &t, err) != 0 ||
 		    sync_eval_track(&j->fs, &t, runs[k].name, 0, &e,
-		    &why) != 0) {
+		    err) != 0) {
 			model_free(&m);
 			matrix_free(&t);
-			continue;
+			goto fail_runs;
 		}
 		model_free(&m);
 		why_add(res, "; ", runs[k].name, &e);
@@ -378,8 +399,9 @@ auto_track(const struct animate_opts *o, struct animate_job *j,
 		    "; %.200s kept: nothing scores above its null" :
 		    "; %.200s scores best", res->model);
 	}
-	if (!at_null(&best))
-		why_margin(res, &j->fs, &j->track, &ru);
+	if (!at_null(&best) && why_margin(res, &j->fs, &j->track, &ru,
+	    err) != 0)
+		goto fail;
 	if (ru.have)
 		matrix_free(&ru.track);
 	sync_eval_free(&best);
@@ -391,7 +413,11 @@ auto_track(const struct animate_opts *o, struct animate_job *j,
 		    res->model, o->files[0], o->nfiles > 1 ? " and the rest" :
 		    "");
 	return 0;
+fail_runs:
+	store_run_list_free(runs, nr);
 fail:
+	if (ru.have)
+		matrix_free(&ru.track);
 	sync_eval_free(&best);
 	return -1;
 }

@@ -298,32 +298,43 @@ done:
 }
 
 int
-predict_track(const struct model *m, const struct featureset *fs,
-    struct matrix *track, struct averr *err)
+predict_accepts(const struct model *m, const struct featureset *fs,
+    struct averr *err)
 {
-	size_t n = fs->audio.rows, nin;
-	int nets[VIS_DIMS], rc = -1;
+	size_t nin = (size_t)model_inputs(m);
 
-	track->rows = track->cols = 0;
-	track->data = NULL;
-	if (model_check(m, err) != 0)
-		return -1;
-	nin = (size_t)model_inputs(m);
 	if (m->fe.dims > 0) {
 		struct frontend sfe;
 		char a[FRONTEND_TEXT_MAX], b[FRONTEND_TEXT_MAX];
 
 		featureset_frontend(fs, &sfe);
-		if (!frontend_same(&m->fe, &sfe))
-			return averr_set(err, "set '%s' was made by '%s', the "
-			    "run's features by '%s'", fs->name != NULL ?
-			    fs->name : "set", frontend_text(&sfe, b),
+		if (!frontend_same(&m->fe, &sfe)) {
+			averr_set(err, "set '%s' was made by '%s', the run's "
+			    "features by '%s'", fs->name != NULL ? fs->name :
+			    "set", frontend_text(&sfe, b),
 			    frontend_text(&m->fe, a));
+			return 0;
+		}
 	}
-	if (fs->audio.cols != nin)
-		return averr_set(err, "%s: %zu audio dimensions, the model "
-		    "takes %zu", fs->name != NULL ? fs->name : "set",
-		    fs->audio.cols, nin);
+	if (fs->audio.cols != nin) {
+		averr_set(err, "%s: %zu audio dimensions, the model takes %zu",
+		    fs->name != NULL ? fs->name : "set", fs->audio.cols, nin);
+		return 0;
+	}
+	return 1;
+}
+
+int
+predict_track(const struct model *m, const struct featureset *fs,
+    struct matrix *track, struct averr *err)
+{
+	size_t n = fs->audio.rows;
+	int nets[VIS_DIMS], rc = -1;
+
+	track->rows = track->cols = 0;
+	track->data = NULL;
+	if (model_check(m, err) != 0 || predict_accepts(m, fs, err) != 1)
+		return -1;
 	if (matrix_init(track, n, VIS_DIMS, err) != 0)
 		return -1;
 	if (n == 0)

@@ -21,6 +21,14 @@ int predict_track(const struct model *m, const struct featureset *fs,
     struct matrix *track, struct averr *err);
 
 /*
+ * Whether m can be applied to fs: 1 when fs's front end is the one m
+ * was trained on (frontend_same) and its audio dimensions are m's
+ * inputs, else 0 with err saying why, naming both settings.
+ */
+int predict_accepts(const struct model *m, const struct featureset *fs,
+    struct averr *err);
+
+/*
  * Smooth each column of track in place with a centred moving average of
  * window frames (odd; 1 leaves it as it is): frame t becomes the mean of
  * frames t-h .. t+h, h = (window - 1) / 2, and frames nearer an end than

@@ -552,6 +552,24 @@ window_lag(struct job *j, size_t i, struct sync_score *sc, struct averr *err)
 	return 0;
 }
 
+/* The Welch segment of o in frames, at least 4. */
+static size_t
+segment_frames(const struct sync_opts *o)
+{
+	size_t nseg = (size_t)floor(o->segment_s * o->fps + 0.5);
+
+	return nseg < 4 ? 4 : nseg;
+}
+
+size_t
+sync_min_frames(const struct sync_opts *o)
+{
+	size_t nseg = segment_frames(o);
+	size_t two = 2 * (size_t)ceil(o->min_shift_s * o->fps) + 1;
+
+	return nseg > two ? nseg : two;
+}
+
 static int
 check_input(const double *mouth, const double *sound, size_t n,
     const struct sync_opts *o, size_t nseg, size_t minshift,
@@ -774,12 +792,10 @@ job_start(struct job *j, const double *mouth, const double *sound,
     size_t n, const struct sync_span *spans, size_t nspans,
     const struct sync_opts *o, size_t *minshift, struct averr *err)
 {
-	size_t nseg = (size_t)floor(o->segment_s * o->fps + 0.5);
+	size_t nseg = segment_frames(o);
 
 	memset(j, 0, sizeof *j);
 	*minshift = (size_t)ceil(o->min_shift_s * o->fps);
-	if (nseg < 4)
-		nseg = 4;
 	if (check_input(mouth, sound, n, o, nseg, *minshift, err) != 0)
 		return -1;
 	j->mouth = mouth;

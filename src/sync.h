@@ -30,6 +30,11 @@ struct sync_opts {
 /* The defaults above at fps frames a second. */
 void sync_opts_default(struct sync_opts *o, double fps);
 
+/* The fewest frames a measurement under o takes: one Welch segment,
+ * and room for the null's least shift either way. Fewer are refused
+ * (sync_measure's "too few"). */
+size_t sync_min_frames(const struct sync_opts *o);
+
 /* A stretch of frames [start, start + len). */
 struct sync_span {
 	size_t start, len;

@@ -1,7 +1,8 @@
 #!/bin/sh
 # Failures at every counted fault point (--enable-fault-injection,
-# src/fault.h): import, train, merge, render, animate and the sync score
-# (eval --sync, compare --sync), each run with
+# src/fault.h): import, train, merge, render, animate (a run named and
+# --model auto) and the sync score (eval --sync, compare --sync), each
+# run with
 # its N-th allocation failing (AVANIM_FAULT=malloc:N), its N-th store
 # call failing with an I/O error (sqlite:N) or a busy store (busy:N), N
 # walked over the points the command reaches (12 of them spread from the
@@ -43,6 +44,9 @@ test_wav "$TMP/long.wav" 160000 16000
 awk 'BEGIN { print "w,h1,h2"; for (i = 0; i < 300; i++) printf "%g,%g,%g\n", 0, 0, (i % 15 < 7) * 6 }' >"$TMP/long.csv"
 av import wav "$TMP/long.wav" --name long --visual "$TMP/long.csv"
 expect_rc 0 "a longer set with its sound"
+# for animate --model auto: a take of bursts of random lengths, in
+# which the recogniser hears phones
+burst_take "$TMP/bursts.wav" 10 || fail "a take of bursts"
 # A shard to merge: the store with one run more.
 cp "$DB" "$TMP/shard.db"
 "$AVANIM" -d "$TMP/shard.db" train --train mp5/train --valid mp5/validate \
@@ -156,6 +160,19 @@ every "DELETE FROM export WHERE status <> 'done'" \
 every "DELETE FROM export WHERE status <> 'done'" \
 	animate "$TMP/a.wav" -o "$TMP/o" --format cues --model sndrun
 every "" eval --sync --on long
+# --model auto scores the phonetic track and each run on the take, and
+# the pick against the runner-up: a failure there is an error, never a
+# pick made without it. sndrun, trained on bursts of buzz, follows
+# these above its null and so is picked with its margin.
+run_at none animate "$TMP/bursts.wav" -o "$TMP/o" --format cues --model auto
+if grep -q "PocketSphinx\|pocketsphinx" "$TMP/err"; then
+	skip_part "animate --model auto: $(head -1 "$TMP/err")"
+else
+	grep -q "; sndrun scores best, +0\.[0-9]* over phonetic (95% interval" \
+	    "$TMP/out" || fail "animate --model auto: not the run with its margin: $(cat "$TMP/out" "$TMP/err")"
+	every "DELETE FROM export WHERE status <> 'done'" \
+		animate "$TMP/bursts.wav" -o "$TMP/o" --format cues --model auto
+fi
 walk malloc "" compare --sync long --neutral --on long
 
 # Reading: a busy or failing store in the middle of a listing, a show

@@ -8,46 +8,11 @@
 PY=${PYTHON3_SYSTEM:-/usr/bin/python3}
 [ -x "$PY" ] || skip "no python3 at $PY"
 
-# make.py WAV FRAMES_CSV OTHER_CSV LEAD_CSV: the recording (40 s, 16 kHz)
-# and three tracks at 30 fps: in time with it, from another schedule, and
-# in time but opening 5 frames early (the mouth leading by 167 ms).
-cat >"$TMP/make.py" <<'EOF'
-import random, struct, sys, wave
-rate, secs, fps = 16000, 40, 30
-def schedule(seed):
-    r, t, on, out = random.Random(seed), 0.0, False, []
-    while t < secs:
-        d = r.uniform(0.12, 0.45)
-        out.append((t, t + d, on))
-        t += d
-        on = not on
-    return out
-def is_on(s, t):
-    return any(a <= t < b and o for a, b, o in s)
-mine, other = schedule(1), schedule(2)
-r = random.Random(3)
-w = wave.open(sys.argv[1], 'wb')
-w.setnchannels(1); w.setsampwidth(2); w.setframerate(rate)
-buzz, out = 0.0, bytearray()
-k = 0
-for a, b, o in mine:
-    for i in range(int(a * rate), min(int(b * rate), secs * rate)):
-        buzz = (0.3 if o and i % 160 == 0 else 0) + 0.9 * buzz
-        v = buzz + 0.001 * (r.random() * 2 - 1)
-        out += struct.pack('<h', max(-32768, min(32767, int(v * 32767))))
-w.writeframes(bytes(out)); w.close()
-n = secs * fps
-def track(path, s, lead):
-    with open(path, 'w') as f:
-        f.write('w,h1,h2\n')
-        for t in range(n):
-            f.write('0,0,%g\n' % (8.0 if is_on(s, (t + lead + 0.5) / fps) else 0.0))
-track(sys.argv[2], mine, 0)
-track(sys.argv[3], other, 0)
-track(sys.argv[4], mine, 5)
-EOF
-"$PY" "$TMP/make.py" "$TMP/take.wav" "$TMP/same.csv" "$TMP/other.csv" \
-    "$TMP/lead.csv" || skip "cannot make the recording"
+# The recording (40 s, 16 kHz, burst_take) and three tracks at 30 fps:
+# in time with it, from another schedule, and in time but opening 5
+# frames early (the mouth leading by 167 ms).
+burst_take "$TMP/take.wav" 40 "$TMP/same.csv" 1 0 "$TMP/other.csv" 2 0 \
+    "$TMP/lead.csv" 1 5 || skip "cannot make the recording"
 
 av init
 av import wav "$TMP/take.wav" --name take

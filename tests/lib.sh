@@ -174,6 +174,45 @@ w.writeframes(bytes(out)); w.close()
 EOF
 }
 
+# burst_take WAV SECS [CSV SEED LEAD]...: a recording made here (SECS s,
+# 16 kHz): bursts of buzz of random lengths (0.12 to 0.45 s, the
+# schedule of seed 1) over quiet noise; then for each CSV SEED LEAD a
+# lip track at 30 fps, open (h2 8 px) while the schedule of seed SEED
+# buzzes, LEAD frames early.
+burst_take() {
+	"${PYTHON3_SYSTEM:-python3}" - "$@" <<'EOF'
+import random, struct, sys, wave
+rate, secs, fps = 16000, int(sys.argv[2]), 30
+def schedule(seed):
+    r, t, on, out = random.Random(seed), 0.0, False, []
+    while t < secs:
+        d = r.uniform(0.12, 0.45)
+        out.append((t, t + d, on))
+        t += d
+        on = not on
+    return out
+def is_on(s, t):
+    return any(a <= t < b and o for a, b, o in s)
+r = random.Random(3)
+w = wave.open(sys.argv[1], 'wb')
+w.setnchannels(1); w.setsampwidth(2); w.setframerate(rate)
+buzz, out = 0.0, bytearray()
+for a, b, o in schedule(1):
+    for i in range(int(a * rate), min(int(b * rate), secs * rate)):
+        buzz = (0.3 if o and i % 160 == 0 else 0) + 0.9 * buzz
+        v = buzz + 0.001 * (r.random() * 2 - 1)
+        out += struct.pack('<h', max(-32768, min(32767, int(v * 32767))))
+w.writeframes(bytes(out)); w.close()
+args = sys.argv[3:]
+for k in range(0, len(args) - 2, 3):
+    s, lead = schedule(int(args[k + 1])), int(args[k + 2])
+    with open(args[k], 'w') as f:
+        f.write('w,h1,h2\n')
+        for t in range(secs * fps):
+            f.write('0,0,%g\n' % (8.0 if is_on(s, (t + lead + 0.5) / fps) else 0.0))
+EOF
+}
+
 # tracks A B: the largest difference of w, h1 and h2 between two JSON
 # track files, or a JSON file and a CSV; "n A B" when the counts differ.
 tracks() {
