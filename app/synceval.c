@@ -512,6 +512,10 @@ sync_eval_print(FILE *fp, const struct sync_eval *e)
 		    o->lag_ms, o->lag_ms > 0 ? "the mouth leads the sound" :
 		    o->lag_ms < 0 ? "the mouth follows the sound" : "together",
 		    o->peak_corr);
+	else if (isfinite(o->peak_corr))
+		fprintf(fp, "lag          - (no peak within +-%g ms; the "
+		    "correlation is largest at the edge, %.2f)\n",
+		    e->opts.max_lag_ms, o->peak_corr);
 	else
 		fprintf(fp, "lag          - (the track does not move)\n");
 	if (isfinite(e->area.coherence)) {

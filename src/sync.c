@@ -320,7 +320,9 @@ xcorr_add(struct xcorr *c, const double *x, const double *y, size_t len)
 }
 
 /* The lag of the peak (frames, refined by a parabola through it and its
- * neighbours) and the correlation there. */
+ * neighbours) and the correlation there; the lag is NaN when the
+ * largest correlation is at either end of the search (a rise that goes
+ * on past it is no peak). */
 static void
 xcorr_peak(const struct xcorr *c, double *lag, double *peak)
 {
@@ -337,8 +339,10 @@ xcorr_peak(const struct xcorr *c, double *lag, double *peak)
 			best = i;
 	if (best < 0)
 		return;
-	*lag = best - c->maxlag;
 	*peak = c->num[best] / c->cnt[best] / norm;
+	if (c->maxlag > 0 && (best == 0 || best == nl - 1))
+		return;
+	*lag = best - c->maxlag;
 	if (best > 0 && best < nl - 1 && c->cnt[best - 1] > 0 &&
 	    c->cnt[best + 1] > 0) {
 		double a = c->num[best - 1] / c->cnt[best - 1];

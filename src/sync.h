@@ -45,7 +45,10 @@ struct sync_span {
  * sound averaged over the band (0 .. 1; 0 when either does not move).
  * lag_ms is where their cross-correlation peaks within +- max_lag_ms,
  * in ms: positive when the mouth leads the sound (the sound at t + lag
- * matches the mouth at t); peak_corr is the correlation there. The null
+ * matches the mouth at t); peak_corr is the correlation there. lag_ms
+ * is NaN when either does not move (peak_corr NaN too) and when the
+ * largest correlation lies at the edge of the search, so that no peak
+ * lies within it (peak_corr is that edge's correlation). The null
  * is the coherence of the same mouth with the sound circularly shifted
  * and with other utterances' sound: its mean and standard deviation,
  * z = (coherence - mean) / sd (0 when sd is 0 and the two are equal),

@@ -105,6 +105,47 @@ test_copy_is_coherent_and_lag_found(void **state)
 	}
 }
 
+/* A mouth leading a slow envelope by more than the lag is searched
+ * for: the correlation rises to the edge of the search, and that is no
+ * peak, so no lag; within the search the lag is found. */
+static void
+test_lag_beyond_search_is_none(void **state)
+{
+	static double e[N], m[N];
+	struct sync_span s[NUTT];
+	struct sync_opts o;
+	struct sync_result r;
+	struct averr err;
+	struct rng g;
+	double a = 0, b = 0;
+
+	(void)state;
+	/* correlated over about a second, so the correlation at a lag of
+	 * 0.5 s still grows towards the true one of 1 s */
+	rng_seed(&g, 7, 0);
+	for (size_t t = 0; t < N; t++) {
+		a += 0.08 * (rng_normal(&g) - a);
+		b += 0.08 * (a - b);
+		e[t] = b;
+	}
+	make_spans(s);
+	sync_opts_default(&o, FPS);
+	for (int lead = 9; lead <= 30; lead += 21) {
+		make_mouth(e, m, N, lead, 0.01);
+		assert_int_equal(sync_measure(m, e, N, s, NUTT, &o, &r, &err),
+		    0);
+		if (lead * 1000 / FPS <= o.max_lag_ms) {
+			assert_true(fabs(r.overall.lag_ms - lead * 1000 / FPS) <
+			    1000 / FPS);
+		} else {
+			assert_true(isnan(r.overall.lag_ms));
+			/* the edge's correlation is still given */
+			assert_true(r.overall.peak_corr > 0.3);
+		}
+		sync_result_free(&r);
+	}
+}
+
 static void
 test_independent_is_at_null(void **state)
 {
@@ -409,6 +450,7 @@ main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_copy_is_coherent_and_lag_found),
+		cmocka_unit_test(test_lag_beyond_search_is_none),
 		cmocka_unit_test(test_independent_is_at_null),
 		cmocka_unit_test(test_still_mouth_is_at_null),
 		cmocka_unit_test(test_shift_reported_back),

@@ -363,13 +363,15 @@ draw_sync(int y, int cols, const char *const *names)
 	}
 	for (int k = 0; k < 2; k++) {
 		const struct sync_score *o = &e.sync[k].r.overall;
+		char lag[24] = "-";
 
 		part[k][0] = '\0';
+		if (isfinite(o->lag_ms))
+			snprintf(lag, sizeof lag, "%+.0f ms", o->lag_ms);
 		if (e.have_sync[k])
 			snprintf(part[k], sizeof part[k], "%s%s %.2f (null %.2f, "
-			    "pct %.0f) lag %+.0f ms", k ? "   " : "", names[k],
-			    o->coherence, o->null_mean, o->percentile,
-			    isfinite(o->lag_ms) ? o->lag_ms : 0.0);
+			    "pct %.0f) lag %s", k ? "   " : "", names[k],
+			    o->coherence, o->null_mean, o->percentile, lag);
 	}
 	draw_text(y, 1, cols - 2, e.sync[0].r.overall.percentile < 95 ?
 	    COLOR_BAD : COLOR_NORMAL, "sync of h2 with the sound: %s%s", part[0],
