@@ -33,9 +33,9 @@ static const struct optdef eval_options[] = {
 	OPT_FLAG(0, "sync", struct eval_cmd, sync, "score how well the mouth "
 	    "fits the set's sound instead (RUN, another SET over the same "
 	    "sound, or none: the set's own track)"),
-	OPT_NUMBER(0, "shift", "MS", struct eval_cmd, shift_ms, -3600000,
-	    3600000, "with --sync: delay the sound by MS ms first (a "
-	    "self-test: the lag moves by as much)"),
+	OPT_NUMBER(0, "shift", "MS", struct eval_cmd, shift_ms, -10000,
+	    10000, "with --sync: delay the sound by MS ms first (a "
+	    "self-test: the lag moves by as much)", .flags = OPTDEF_FROM_LO),
 	OPT_STRING(0, "track", "FILE", struct eval_cmd, src.file, "with "
 	    "--sync: score a CSV of w,h1,h2 a frame"),
 	OPT_FLAG(0, "neutral", struct eval_cmd, src.neutral, "with --sync: "

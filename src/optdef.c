@@ -17,7 +17,9 @@ optdef_parse_double(const char *opt, const char *arg, double *out,
 
 	errno = 0;
 	*out = strtod(arg, &end);
-	if (end == arg || *end != '\0' || errno == ERANGE || !isfinite(*out))
+	/* decimal only: strtod also reads hexadecimal ("0x10" as 16) */
+	if (end == arg || *end != '\0' || errno == ERANGE ||
+	    !isfinite(*out) || strpbrk(arg, "xX") != NULL)
 		return averr_set(err, "%s: '%s' is not a number", opt, arg);
 	return 0;
 }

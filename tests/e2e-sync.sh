@@ -156,6 +156,8 @@ expect_refused "avanim: eval: .*" "a track that is no run or set" \
     eval --sync nosuch --on take
 av eval --sync --shift abc --track "$TMP/same.csv" --on take
 expect_rc 2 "--shift abc is a usage error"
+av eval --sync --shift 10001 --track "$TMP/same.csv" --on take
+expect_rc 2 "--shift past 10000 ms is a usage error"
 av eval --shift 100 run --on take
 expect_rc 2 "--shift without --sync is a usage error"
 av compare --track "$TMP/same.csv" --on take

@@ -128,6 +128,8 @@ test_bad_values_are_refused(void **state)
 	refused("rate", "0", "--rate must be above 0 and at most 100");
 	refused("rate", "100.5", "--rate must be above 0 and at most 100");
 	refused("rate", "nan", "--rate: 'nan' is not a number");
+	/* strtod would read it as 16 */
+	refused("rate", "0x10", "--rate: '0x10' is not a number");
 	refused("level", "0.5", "--level must be from -200 to 0");
 	refused("format", "gif", "--format is png, y4m or mp4");
 	refused("reps", "3-1", "--reps: '3-1' is not a list");
