@@ -354,10 +354,8 @@ auto_track(const struct animate_opts *o, struct animate_job *j,
 			continue;
 		model_init(&m);
 		memset(&t, 0, sizeof t);
-		if (store_run_model(j->st, runs[k].name, &m, err) != 0) {
-			averr_prefix(err, runs[k].name);
+		if (store_run_model(j->st, runs[k].name, &m, err) != 0)
 			goto fail_runs;
-		}
 		/* a run of another front end cannot hear this sound; any
 		 * other failure would change the pick unseen, so it is one */
 		if (predict_accepts(&m, &j->fs, &why) != 1) {

@@ -188,4 +188,16 @@ sys.exit(d["model"] != "intime" or not re.search(r"; intime scores best, "
     r"\d+ segments: apart\)$", d["model_why"]))' "$TMP/out" &&
 	pass "it takes the run that fits the take better, and says by how much" ||
 	fail "animate --model auto: $(head -c 600 "$TMP/out")"
+# A run whose weights are damaged stops the pick, naming it: a pick
+# made without it could be another.
+if command -v sqlite3 >/dev/null 2>&1; then
+	sqlite3 "$DB" "UPDATE blob SET data = CAST(zeroblob(length(data)) AS
+	    BLOB) WHERE id = (SELECT weights_blob FROM run WHERE name = 'intime')" ||
+		fail "cannot damage the run's weights"
+	expect_refused "avanim: animate: .*run 'intime': the weights are damaged" \
+	    "a damaged run" animate "$TMP/take.wav" -o "$TMP/auto2" --model auto \
+	    --format cues
+else
+	skip_part "a damaged run: the sqlite3 program is missing"
+fi
 finish
