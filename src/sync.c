@@ -576,14 +576,13 @@ sync_min_frames(const struct sync_opts *o)
 
 static int
 check_input(const double *mouth, const double *sound, size_t n,
-    const struct sync_opts *o, size_t nseg, size_t minshift,
-    struct averr *err)
+    const struct sync_opts *o, struct averr *err)
 {
 	if (!(o->fps > 0) || !(o->segment_s > 0) || o->shifts < 1 ||
 	    o->pairings < 0 || !(o->max_lag_ms >= 0) ||
 	    !(o->min_shift_s >= 0))
 		return averr_set(err, "bad sync settings");
-	if (n < nseg || n <= 2 * minshift)
+	if (n < sync_min_frames(o))
 		return averr_set(err, "%zu frames (%.2f s) are too few: the "
 		    "score needs one %g s segment and room for the null's "
 		    "shifts of at least %g s either way", n, (double)n / o->fps,
@@ -800,7 +799,7 @@ job_start(struct job *j, const double *mouth, const double *sound,
 
 	memset(j, 0, sizeof *j);
 	*minshift = (size_t)ceil(o->min_shift_s * o->fps);
-	if (check_input(mouth, sound, n, o, nseg, *minshift, err) != 0)
+	if (check_input(mouth, sound, n, o, err) != 0)
 		return -1;
 	j->mouth = mouth;
 	j->sound = sound;
@@ -899,7 +898,7 @@ sync_diff(const double *a, const double *b, const double *sound,
 	memset(&sa, 0, sizeof sa);
 	memset(&sb, 0, sizeof sb);
 	if (job_start(&j, a, sound, n, spans, nspans, o, &minshift, err) != 0 ||
-	    check_input(b, sound, n, o, j.w.nseg, minshift, err) != 0)
+	    check_input(b, sound, n, o, err) != 0)
 		goto out;
 	if (segment_spectra(&j, a, &sa) != 0 ||
 	    segment_spectra(&j, b, &sb) != 0) {
