@@ -253,6 +253,7 @@ tests_test_warp_scalar_CFLAGS = $(AM_CFLAGS) -DWARP_NO_SIMD
 endif
 # --- audio and demo tests ---
 SH_TESTS += tests/e2e-wav.sh tests/e2e-demo.sh tests/e2e-frontend.sh
+SH_TESTS += tests/e2e-raw.sh
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-audio tests/test-demo
 endif

@@ -85,6 +85,10 @@ sound_set(const struct animate_opts *o, struct animate_job *j, int phonetic,
 	io.cmd = "animate";
 	io.nfiles = o->nfiles;
 	io.files = (char **)o->files;
+	if (o->raw != NULL) {
+		io.has_raw = 1;
+		io.raw = *o->raw;
+	}
 	/* a stop is heard while the features are made, as while the
 	 * recogniser listens and while frames are drawn */
 	io.progress = o->progress;
@@ -127,7 +131,7 @@ joined_sound(const struct animate_opts *o, double fps,
 		size_t len;
 		double *x = NULL;
 
-		if (audio_load(o->files[k], &one, err) != 0) {
+		if (audio_load_as(o->files[k], o->raw, &one, err) != 0) {
 			rc = -1;
 			break;
 		}
@@ -166,7 +170,7 @@ cue_duration(const struct animate_opts *o, double fps, double *seconds,
 	for (int k = 0; k < o->nfiles; k++) {
 		struct audio_signal one;
 
-		if (audio_load(o->files[k], &one, err) != 0)
+		if (audio_load_as(o->files[k], o->raw, &one, err) != 0)
 			return -1;
 		*seconds += k + 1 < o->nfiles ?
 		    (double)audio_frame_count(one.n, one.rate, fps) / fps :

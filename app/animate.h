@@ -4,6 +4,7 @@
 
 #include <stddef.h>
 
+#include "audio.h"
 #include "cues.h"
 #include "error.h"
 #include "progress.h"
@@ -32,6 +33,8 @@
 struct animate_opts {
 	const char *const *files;
 	int nfiles;
+	const struct audio_raw *raw;	/* the files' samples without a
+					 * header; NULL: sound files */
 	const char *text;
 	const char *text_file;
 	const char *model;

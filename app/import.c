@@ -241,15 +241,27 @@ import_put_wav(struct store *st, void *arg, struct averr *err)
 }
 
 /* Read sound file f whole into snd (its bytes, for the store) and sig
- * (decoded to mono). */
+ * (decoded to mono); headerless samples laid out as raw says (NULL: a
+ * sound file) are kept as a WAV of the same samples. */
 static int
-load_sound(const char *f, struct set_sound *snd, struct audio_signal *sig,
-    struct averr *err)
+load_sound(const char *f, const struct audio_raw *raw, struct set_sound *snd,
+    struct audio_signal *sig, struct averr *err)
 {
 	struct filebuf fb = { 0 };
 
 	if (filebuf_read(&fb, f, FILE_MAX_BYTES, err) != 0)
 		return -1;
+	if (raw != NULL) {
+		unsigned char *wav;
+		size_t n;
+		int rc = audio_raw_wav(fb.data, fb.size, raw, f, &wav, &n, err);
+
+		filebuf_free(&fb);
+		if (rc != 0)
+			return -1;
+		fb.data = (char *)wav;
+		fb.size = n;
+	}
 	if (audio_decode(fb.data, fb.size, f, sig, err) != 0) {
 		filebuf_free(&fb);
 		return -1;
@@ -304,7 +316,8 @@ import_wav_set(const struct import_opts *o, struct featureset *fs,
 	for (int k = 0; k < o->nfiles; k++) {
 		const char *f = o->files[k];
 
-		if (load_sound(f, &snd[k], &sig[k], err) != 0)
+		if (load_sound(f, o->has_raw ? &o->raw : NULL, &snd[k], &sig[k],
+		    err) != 0)
 			goto out;
 		/* Accepted, but the front end hears nothing above half
 		 * the rate: say so, once, as the manual does. */

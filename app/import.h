@@ -3,6 +3,7 @@
 #ifndef AVANIM_APP_IMPORT_H
 #define AVANIM_APP_IMPORT_H
 
+#include "audio.h"
 #include "error.h"
 #include "featureset.h"
 #include "matrix.h"
@@ -42,6 +43,8 @@ struct import_opts {
 				 * (English: only with align "dtw") */
 	const char *align;	/* "pocketsphinx" (English's default) or
 				 * "dtw"; NULL: by the language */
+	int has_raw;		/* wav: the files are headerless samples */
+	struct audio_raw raw;	/* laid out so, when has_raw */
 	int wav_opts;		/* one of the wav options was given */
 	const char *cmd;	/* names the command in warnings ("import") */
 	int nfiles;

@@ -56,7 +56,7 @@ struct live_opts {
 	enum live_source source;
 	const char *file;
 	const char *device;
-	const struct livein_raw *raw;
+	const struct audio_raw *raw;
 	enum live_out out;
 	const char *face;
 	const char *record;

@@ -21,8 +21,19 @@ static int cmd_animate_run(struct cmd_ctx *, void *, int, char **);
 struct animate_cmd {
 	struct animate_opts o;
 	struct cue_format_choice format;
+	struct audio_raw raw;
+	int raw_given;
 	int json;
 };
+
+/* --raw RATE,FORMAT,CHANNELS into the struct audio_raw. */
+static int
+raw_option(void *dest, const struct optdef *row, const char *arg,
+    struct averr *err)
+{
+	(void)row;
+	return audio_raw_parse(arg, dest, err);
+}
 
 static const struct optdef animate_options[] = {
 	OPT_STRING('o', "output", "DIR", struct animate_cmd, o.dir, "the "
@@ -48,6 +59,10 @@ static const struct optdef animate_options[] = {
 	    "cues.json, and track.json), moho (cues.dat), visemes "
 	    "(visemes.csv, visemes.json), live2d (mouth.motion3.json) or "
 	    "blender (shapekeys.json)"),
+	OPT_CALLBACK(0, "raw", "RATE,FORMAT,CHANNELS", struct animate_cmd, raw,
+	    raw_option, 0, "the sound files are raw PCM without a header, "
+	    "little-endian: FORMAT u8, s16, s24, s32, f32 or f64",
+	    .seen = 1 + offsetof(struct animate_cmd, raw_given)),
 	OPT_NAME(0, "name", "SET", struct animate_cmd, o.set_name, "keep the "
 	    "set made from the sound under this name"),
 	OPT_FLAG(0, "replace", struct animate_cmd, o.replace, "remove the "
@@ -101,6 +116,7 @@ check_request(struct animate_cmd *c, int nargs, char **args)
 	o->cues = c->format.cues;
 	o->nfiles = nargs;
 	o->files = (const char *const *)args;
+	o->raw = c->raw_given ? &c->raw : NULL;
 	if (look_args_check(&o->look, &err) != 0)
 		why = err.msg;
 	else if (o->nfiles < 1)

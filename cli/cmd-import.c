@@ -97,6 +97,20 @@ floor_option(void *dest, const struct optdef *o, const char *arg,
 	return 0;
 }
 
+/* --raw RATE,FORMAT,CHANNELS; the request's has_raw set too. */
+static int
+raw_option(void *dest, const struct optdef *o, const char *arg,
+    struct averr *err)
+{
+	struct import_opts *io = dest;
+
+	(void)o;
+	if (audio_raw_parse(arg, &io->raw, err) != 0)
+		return -1;
+	io->has_raw = 1;
+	return 0;
+}
+
 static const struct optdef import_options[] = {
 	OPT_STRING(0, "name", "NAME", struct import_opts, name, "the name (for "
 	    "mat, the prefix of NAME/train, NAME/validate, NAME/test)",
@@ -127,6 +141,9 @@ static const struct optdef import_options[] = {
 	OPT_CALLBACK(0, "floor", "DBFS", struct import_opts, name,
 	    floor_option, 0, "wav: frames whose energy is at or under DBFS "
 	    "are silence (default -55)", WAV_OPT),
+	OPT_CALLBACK(0, "raw", "RATE,FORMAT,CHANNELS", struct import_opts, name,
+	    raw_option, 0, "wav: the files are raw PCM without a header, "
+	    "little-endian: FORMAT u8, s16, s24, s32, f32 or f64", WAV_OPT),
 	OPT_CALLBACK(0, "track", "phonetic", struct import_opts, track,
 	    track_option, 0, "wav: make the visual track from the phones "
 	    "PocketSphinx recognises", WAV_OPT),

@@ -17,7 +17,7 @@ static int cmd_live_run(struct cmd_ctx *, void *, int, char **);
 /* What live is asked: the app's request, and what goes into it. */
 struct live_cmd {
 	struct live_opts o;
-	struct livein_raw raw;
+	struct audio_raw raw;
 	int raw_given;
 	int pace;
 	int out;		/* index in outs, an enum live_out */
@@ -52,13 +52,13 @@ input_option(void *dest, const struct optdef *row, const char *arg,
 	return 0;
 }
 
-/* --raw RATE,FORMAT,CHANNELS into the struct livein_raw. */
+/* --raw RATE,FORMAT,CHANNELS into the struct audio_raw. */
 static int
 raw_option(void *dest, const struct optdef *row, const char *arg,
     struct averr *err)
 {
 	(void)row;
-	return livein_raw_parse(arg, dest, err);
+	return audio_raw_parse(arg, dest, err);
 }
 
 static const struct optdef live_options[] = {

@@ -357,6 +357,128 @@ audio_decode(const void *data, size_t size, const char *name,
 	return decode(sf, &info, name, out, err);
 }
 
+size_t
+audio_pcm_bytes(enum audio_pcm f)
+{
+	static const size_t bytes[] = { 1, 2, 3, 4, 4, 8 };
+
+	return bytes[f];
+}
+
+int
+audio_raw_parse(const char *text, struct audio_raw *out, struct averr *err)
+{
+	static const char *const names[] = { "u8", "s16", "s24", "s32", "f32",
+	    "f64" };
+	char fmt[16], extra;
+	double rate;
+	int ch;
+
+	if (sscanf(text, "%lf,%15[a-z0-9],%d%c", &rate, fmt, &ch,
+	    &extra) != 3)
+		return averr_set(err, "--raw '%s': RATE,FORMAT,CHANNELS "
+		    "expected, as 16000,s16,1", text);
+	if (!(rate >= AUDIO_MIN_RATE && rate <= AUDIO_MAX_RATE) ||
+	    rate != floor(rate))
+		return averr_set(err, "--raw: a rate of %g Hz, expected a whole "
+		    "number from %d to %d", rate, AUDIO_MIN_RATE,
+		    AUDIO_MAX_RATE);
+	if (ch < 1 || ch > AUDIO_MAX_CHANNELS)
+		return averr_set(err, "--raw: %d channels, expected 1 to %d",
+		    ch, AUDIO_MAX_CHANNELS);
+	{
+		size_t n = strlen(fmt);
+
+		/* s16le and the like: little-endian is what there is */
+		if (n > 2 && strcmp(fmt + n - 2, "le") == 0)
+			fmt[n - 2] = '\0';
+	}
+	for (size_t k = 0; k < sizeof names / sizeof names[0]; k++)
+		if (strcmp(fmt, names[k]) == 0) {
+			out->rate = rate;
+			out->format = (enum audio_pcm)k;
+			out->channels = ch;
+			return 0;
+		}
+	return averr_set(err, "--raw: format '%s' is u8, s16, s24, s32, f32 "
+	    "or f64", fmt);
+}
+
+/* v as 2 or 4 little-endian bytes at p. */
+static void
+put_le(unsigned char *p, uint32_t v, int bytes)
+{
+	for (int k = 0; k < bytes; k++)
+		p[k] = (unsigned char)(v >> (8 * k));
+}
+
+int
+audio_raw_wav(const void *data, size_t size, const struct audio_raw *raw,
+    const char *name, unsigned char **wav, size_t *wav_size,
+    struct averr *err)
+{
+	enum { HEAD = 44 };
+	size_t bs = audio_pcm_bytes(raw->format);
+	size_t block = bs * (size_t)raw->channels;
+	int is_float = raw->format == AUDIO_PCM_F32 ||
+	    raw->format == AUDIO_PCM_F64;
+	unsigned char *w;
+
+	*wav = NULL;
+	*wav_size = 0;
+	if (size == 0)
+		return averr_set(err, "%s: no samples", name);
+	if (size % block != 0)
+		return averr_set(err, "%s: %zu bytes, not a whole number of "
+		    "sample frames of %d channel%s of %zu bytes (--raw)", name,
+		    size, raw->channels, raw->channels == 1 ? "" : "s", bs);
+	/* a WAV's sizes are 32 bits */
+	if (size > UINT32_MAX - HEAD)
+		return averr_set(err, "%s: %zu bytes, more than a WAV holds",
+		    name, size);
+	if ((w = malloc(HEAD + size)) == NULL)
+		return averr_set(err, "%s: out of memory", name);
+	memcpy(w, "RIFF", 4);
+	put_le(w + 4, (uint32_t)(HEAD - 8 + size), 4);
+	memcpy(w + 8, "WAVEfmt ", 8);
+	put_le(w + 16, 16, 4);
+	put_le(w + 20, is_float ? 3 : 1, 2);	/* IEEE float or PCM */
+	put_le(w + 22, (uint32_t)raw->channels, 2);
+	put_le(w + 24, (uint32_t)raw->rate, 4);
+	put_le(w + 28, (uint32_t)(raw->rate * (double)block), 4);
+	put_le(w + 32, (uint32_t)block, 2);
+	put_le(w + 34, (uint32_t)(8 * bs), 2);
+	memcpy(w + 36, "data", 4);
+	put_le(w + 40, (uint32_t)size, 4);
+	memcpy(w + HEAD, data, size);
+	*wav = w;
+	*wav_size = HEAD + size;
+	return 0;
+}
+
+int
+audio_load_as(const char *path, const struct audio_raw *raw,
+    struct audio_signal *out, struct averr *err)
+{
+	struct filebuf fb = { 0 };
+	unsigned char *wav;
+	size_t n;
+	int rc;
+
+	if (raw == NULL)
+		return audio_load(path, out, err);
+	memset(out, 0, sizeof *out);
+	if (filebuf_read(&fb, path, FILE_MAX_BYTES, err) != 0)
+		return -1;
+	rc = audio_raw_wav(fb.data, fb.size, raw, path, &wav, &n, err);
+	filebuf_free(&fb);
+	if (rc != 0)
+		return -1;
+	rc = audio_decode(wav, n, path, out, err);
+	free(wav);
+	return rc;
+}
+
 int
 audio_save_wav(const char *path, const struct audio_signal *s,
     struct averr *err)

@@ -109,6 +109,44 @@ size_t audio_window_length(const struct audio_opts *o, double rate);
  */
 int audio_load(const char *path, struct audio_signal *out, struct averr *err);
 
+/* How the samples of a sound without a header are laid out: little-endian,
+ * interleaved channels; u8 is offset binary, f32 and f64 full scale 1. */
+enum audio_pcm {
+	AUDIO_PCM_U8, AUDIO_PCM_S16, AUDIO_PCM_S24, AUDIO_PCM_S32, AUDIO_PCM_F32,
+	AUDIO_PCM_F64
+};
+
+/* What a sound without a header is (--raw RATE,FORMAT,CHANNELS). */
+struct audio_raw {
+	double rate;		/* Hz, a whole number */
+	enum audio_pcm format;
+	int channels;
+};
+
+/* Parse "RATE,FORMAT,CHANNELS" (FORMAT u8, s16, s24, s32, f32 or f64,
+ * little-endian: s16le and the like also do; RATE whole Hz within the
+ * limits above); -1 saying why. */
+int audio_raw_parse(const char *text, struct audio_raw *out,
+    struct averr *err);
+
+/* Bytes one sample of f takes. */
+size_t audio_pcm_bytes(enum audio_pcm f);
+
+/*
+ * size bytes of headerless samples laid out as raw says, as a WAV file
+ * of the same samples in *wav (malloc'd, *wav_size bytes, owned by the
+ * caller), so that it reads back as any sound file does. Refused, naming
+ * name: a size that is not whole sample frames, or none.
+ */
+int audio_raw_wav(const void *data, size_t size, const struct audio_raw *raw,
+    const char *name, unsigned char **wav, size_t *wav_size,
+    struct averr *err);
+
+/* audio_load, or with raw set the file at path read as raw says
+ * (audio_raw_wav). */
+int audio_load_as(const char *path, const struct audio_raw *raw,
+    struct audio_signal *out, struct averr *err);
+
 /* The same for a sound file held in memory (size bytes); name is used
  * only in messages. */
 int audio_decode(const void *data, size_t size, const char *name,

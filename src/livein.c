@@ -20,52 +20,6 @@
 #include "libload.h"
 #include "progress.h"
 
-/* Bytes a sample of f takes. */
-static size_t
-format_bytes(enum livein_format f)
-{
-	static const size_t bytes[] = { 1, 2, 3, 4, 4, 8 };
-
-	return bytes[f];
-}
-
-int
-livein_raw_parse(const char *text, struct livein_raw *out, struct averr *err)
-{
-	static const char *const names[] = { "u8", "s16", "s24", "s32", "f32",
-	    "f64" };
-	char fmt[16], extra;
-	double rate;
-	int ch;
-
-	if (sscanf(text, "%lf,%15[a-z0-9],%d%c", &rate, fmt, &ch,
-	    &extra) != 3)
-		return averr_set(err, "--raw '%s': RATE,FORMAT,CHANNELS "
-		    "expected, as 16000,s16,1", text);
-	if (!(rate >= AUDIO_MIN_RATE && rate <= AUDIO_MAX_RATE))
-		return averr_set(err, "--raw: a rate of %g Hz, expected %d to %d",
-		    rate, AUDIO_MIN_RATE, AUDIO_MAX_RATE);
-	if (ch < 1 || ch > 64)
-		return averr_set(err, "--raw: %d channels, expected 1 to 64",
-		    ch);
-	{
-		size_t n = strlen(fmt);
-
-		/* s16le and the like: little-endian is what there is */
-		if (n > 2 && strcmp(fmt + n - 2, "le") == 0)
-			fmt[n - 2] = '\0';
-	}
-	for (size_t k = 0; k < sizeof names / sizeof names[0]; k++)
-		if (strcmp(fmt, names[k]) == 0) {
-			out->rate = rate;
-			out->format = (enum livein_format)k;
-			out->channels = ch;
-			return 0;
-		}
-	return averr_set(err, "--raw: format '%s' is u8, s16, s24, s32, f32 "
-	    "or f64", fmt);
-}
-
 /* Read exactly n bytes (a header's), across short reads and signals;
  * 1 at the end before any byte, -1 on an error or a cut. */
 static int
@@ -106,7 +60,7 @@ le16(const unsigned char *p)
 /* The "fmt " chunk of size bytes in c, into f. */
 static int
 wav_format(const unsigned char *c, uint32_t size, const char *name,
-    struct livein_raw *f, struct averr *err)
+    struct audio_raw *f, struct averr *err)
 {
 	unsigned tag, bits;
 
@@ -126,10 +80,10 @@ wav_format(const unsigned char *c, uint32_t size, const char *name,
 		return averr_set(err, "%s: sample rate %g Hz, expected %d to %d",
 		    name, f->rate, AUDIO_MIN_RATE, AUDIO_MAX_RATE);
 	if (tag == 1 && (bits == 8 || bits == 16 || bits == 24 || bits == 32))
-		f->format = bits == 8 ? LIVEIN_U8 : bits == 16 ? LIVEIN_S16 :
-		    bits == 24 ? LIVEIN_S24 : LIVEIN_S32;
+		f->format = bits == 8 ? AUDIO_PCM_U8 : bits == 16 ? AUDIO_PCM_S16 :
+		    bits == 24 ? AUDIO_PCM_S24 : AUDIO_PCM_S32;
 	else if (tag == 3 && (bits == 32 || bits == 64))
-		f->format = bits == 32 ? LIVEIN_F32 : LIVEIN_F64;
+		f->format = bits == 32 ? AUDIO_PCM_F32 : AUDIO_PCM_F64;
 	else
 		return averr_set(err, "%s: WAV format %u of %u bits: live reads "
 		    "PCM of 8 to 32 bits and float", name, tag, bits);
@@ -187,7 +141,7 @@ wav_header(struct livein *in, struct averr *err)
 
 int
 livein_open_fd(struct livein *in, int fd, const char *name,
-    const struct livein_raw *raw, struct averr *err)
+    const struct audio_raw *raw, struct averr *err)
 {
 	memset(in, 0, sizeof *in);
 	in->kind = LIVEIN_FD;
@@ -228,14 +182,14 @@ livein_open_paced(struct livein *in, const char *path, double rate,
 
 /* One sample of f at p, in [-1, 1]. */
 static double
-sample_at(const unsigned char *p, enum livein_format f)
+sample_at(const unsigned char *p, enum audio_pcm f)
 {
 	switch (f) {
-	case LIVEIN_U8:
+	case AUDIO_PCM_U8:
 		return ((double)p[0] - 128) / 128;
-	case LIVEIN_S16:
+	case AUDIO_PCM_S16:
 		return (double)(int16_t)le16(p) / 32768;
-	case LIVEIN_S24: {
+	case AUDIO_PCM_S24: {
 		uint32_t v = (uint32_t)p[0] | (uint32_t)p[1] << 8 |
 		    (uint32_t)p[2] << 16;
 
@@ -243,9 +197,9 @@ sample_at(const unsigned char *p, enum livein_format f)
 			v |= 0xFF000000u;
 		return (double)(int32_t)v / 8388608;
 	}
-	case LIVEIN_S32:
+	case AUDIO_PCM_S32:
 		return (double)(int32_t)le32(p) / 2147483648.0;
-	case LIVEIN_F32: {
+	case AUDIO_PCM_F32: {
 		uint32_t v = le32(p);
 		float x;
 
@@ -267,7 +221,7 @@ static int
 read_fd(struct livein *in, double *x, size_t max, size_t *n,
     struct averr *err)
 {
-	size_t bs = format_bytes(in->fmt.format), fb = bs *
+	size_t bs = audio_pcm_bytes(in->fmt.format), fb = bs *
 	    (size_t)in->fmt.channels, frames;
 	unsigned char buf[LIVEIN_CHUNK * 8 * 4];
 	size_t want = max < LIVEIN_CHUNK ? max : LIVEIN_CHUNK, have;

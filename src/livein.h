@@ -8,23 +8,6 @@
 #include "audio.h"
 #include "error.h"
 
-/* How raw PCM samples are laid out: little-endian, interleaved. */
-enum livein_format {
-	LIVEIN_U8, LIVEIN_S16, LIVEIN_S24, LIVEIN_S32, LIVEIN_F32, LIVEIN_F64
-};
-
-/* What a stream without a header is (--raw RATE,FORMAT,CHANNELS). */
-struct livein_raw {
-	double rate;
-	enum livein_format format;
-	int channels;
-};
-
-/* Parse "RATE,FORMAT,CHANNELS" (FORMAT u8, s16, s24, s32, f32 or f64,
- * little-endian: s16le and the like also do); -1 saying why. */
-int livein_raw_parse(const char *text, struct livein_raw *out,
-    struct averr *err);
-
 enum livein_kind { LIVEIN_FD, LIVEIN_PACED, LIVEIN_ALSA };
 
 /* An open source of sound: its rate, and what is left of a sample frame
@@ -35,7 +18,7 @@ struct livein {
 	const char *name;	/* for messages (borrowed) */
 	/* LIVEIN_FD */
 	int fd;
-	struct livein_raw fmt;
+	struct audio_raw fmt;
 	unsigned char carry[8 * 64];
 	size_t carry_n;
 	/* LIVEIN_PACED */
@@ -55,7 +38,7 @@ struct livein {
  * the data's size not needed: a stream goes on until its end) unless raw
  * says what it is. Blocks until the header has come. */
 int livein_open_fd(struct livein *in, int fd, const char *name,
-    const struct livein_raw *raw, struct averr *err);
+    const struct audio_raw *raw, struct averr *err);
 
 /* A sound file (anything libsndfile reads), to be given out at the pace
  * it would be spoken, from now; rate (Hz, 0: the file's) is the rate it
