@@ -89,26 +89,55 @@ out_path(const struct demo_run *r, const char *name, char *out, size_t n)
 	snprintf(out, n, "%s/%s", r->dir, name);
 }
 
+/* The mesh or a set's true visual track, by what, to path through
+ * outfile (see write_files). */
+static int
+write_text(const char *path, const struct outguard *guard,
+    int (*what)(const void *, FILE *), const void *arg, struct averr *err)
+{
+	struct outfile f;
+
+	if (outfile_open(&f, path, guard, err) != 0)
+		return -1;
+	if (what(arg, f.fp) != 0) {
+		outfile_abandon(&f);
+		return averr_set(err, "%s: cannot write", path);
+	}
+	return outfile_commit(&f, 0, err);
+}
+
+static int
+mesh_text(const void *mesh, FILE *fp)
+{
+	return mouth_mesh_write(mesh, fp);
+}
+
+static int
+visual_text(const void *m, FILE *fp)
+{
+	return csv_write(fp, m, "w,h1,h2");
+}
+
 /* The corpus's files: the mouth image and mesh, and for each set its
  * speech as a WAV and its true visual track as a CSV, so that "import
- * wav" and "import face" can make the same objects again. */
+ * wav" and "import face" can make the same objects again. Each is
+ * written to a temporary name and renamed into place, never through a
+ * symlink and never over the store's files. */
 static int
 write_files(struct demo_run *r, struct averr *err)
 {
+	struct outguard guard;
 	char path[4096];
-	FILE *fp;
-	int bad;
 
+	if (store_output_guard(r->st, &guard, err) != 0)
+		return -1;
 	out_path(r, "mouth.png", path, sizeof path);
-	if (image_save_png(&r->corpus.face.image, path, 6, NULL, err) != 0)
+	if (image_save_png(&r->corpus.face.image, path, 6, &guard, err) != 0)
 		return -1;
 	out_path(r, "mouth-mesh.txt", path, sizeof path);
-	fp = fopen(path, "w");
-	if (fp == NULL)
-		return averr_set(err, "%s: %s", path, strerror(errno));
-	bad = mouth_mesh_write(&r->corpus.face.mesh, fp) != 0;
-	if (fclose(fp) != 0 || bad)
-		return averr_set(err, "%s: cannot write", path);
+	if (write_text(path, &guard, mesh_text, &r->corpus.face.mesh,
+	    err) != 0)
+		return -1;
 	for (int k = 0; k < DEMO_SETS; k++) {
 		const struct demo_set *s = &r->corpus.set[k];
 		struct audio_signal sig;
@@ -119,18 +148,15 @@ write_files(struct demo_run *r, struct averr *err)
 		out_path(r, name, path, sizeof path);
 		if (demo_set_signal(s, &sig, err) != 0)
 			return -1;
-		rc = audio_save_wav(path, &sig, err);
+		rc = audio_save_wav(path, &sig, &guard, err);
 		audio_signal_free(&sig);
 		if (rc != 0)
 			return -1;
 		snprintf(name, sizeof name, "%s.csv", demo_set_suffix[k]);
 		out_path(r, name, path, sizeof path);
-		fp = fopen(path, "w");
-		if (fp == NULL)
-			return averr_set(err, "%s: %s", path, strerror(errno));
-		bad = csv_write(fp, &s->fs.visual, "w,h1,h2") != 0;
-		if (fclose(fp) != 0 || bad)
-			return averr_set(err, "%s: cannot write", path);
+		if (write_text(path, &guard, visual_text, &s->fs.visual,
+		    err) != 0)
+			return -1;
 	}
 	return 0;
 }
@@ -165,8 +191,6 @@ store_sound(struct demo_run *r, int k, struct averr *err)
 static int
 store_corpus(struct demo_run *r, struct averr *err)
 {
-	if (store_open(&r->st, r->db_path, STORE_OPEN_CREATE, err) != 0)
-		return -1;
 	if (store_begin(r->st, err) != 0)
 		return -1;
 	for (int k = 0; k < DEMO_SETS; k++)
@@ -426,7 +450,9 @@ run_demo(struct demo_run *r, struct averr *err)
 	    (unsigned long long)r->opts.seed);
 
 	stage_begin(r);
-	if (render_make_dir(r->dir, err) != 0 || write_files(r, err) != 0)
+	/* the store is opened first, so that no file is written over it */
+	if (store_open(&r->st, r->db_path, STORE_OPEN_CREATE, err) != 0 ||
+	    render_make_dir(r->dir, err) != 0 || write_files(r, err) != 0)
 		return -1;
 	stage_end(r, "files", "%s/: mouth.png, mouth-mesh.txt, "
 	    "{train,validate,test}.{wav,csv}", r->dir);

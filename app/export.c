@@ -97,7 +97,7 @@ sound_prepare(const struct app_render *r, size_t frames, const char *dir,
 		    "there", dir);
 	}
 	close(fd);
-	return audio_save_wav(tmp, s, err);
+	return audio_save_wav(tmp, s, NULL, err);
 }
 
 enum export_step { EXPORT_BEGIN, EXPORT_FORGET };

@@ -481,8 +481,9 @@ audio_load_as(const char *path, const struct audio_raw *raw,
 
 int
 audio_save_wav(const char *path, const struct audio_signal *s,
-    struct averr *err)
+    const struct outguard *guard, struct averr *err)
 {
+	struct outfile f;
 	SF_INFO info;
 	SNDFILE *sf;
 	sf_count_t n;
@@ -491,22 +492,30 @@ audio_save_wav(const char *path, const struct audio_signal *s,
 	info.samplerate = (int)s->rate;
 	info.channels = 1;
 	info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
-	if (libload_sndfile(err) != 0)
+	if (libload_sndfile(err) != 0 || outfile_open(&f, path, guard,
+	    err) != 0)
 		return -1;
-	sf = sf_open(path, SFM_WRITE, &info);
-	if (sf == NULL)
+	/* libsndfile writes the descriptor; nothing goes through f.fp's
+	 * buffer, which outfile_commit flushes and closes */
+	sf = sf_open_fd(fileno(f.fp), SFM_WRITE, &info, SF_FALSE);
+	if (sf == NULL) {
+		outfile_abandon(&f);
 		return averr_set(err, "%s: cannot write: %s", path,
 		    sf_strerror(NULL));
+	}
 	sf_command(sf, SFC_SET_CLIPPING, NULL, SF_TRUE);
 	n = sf_write_double(sf, s->x, (sf_count_t)s->n);
 	if (n != (sf_count_t)s->n) {
 		averr_set(err, "%s: cannot write: %s", path, sf_strerror(sf));
 		sf_close(sf);
+		outfile_abandon(&f);
 		return -1;
 	}
-	if (sf_close(sf) != 0)
+	if (sf_close(sf) != 0) {
+		outfile_abandon(&f);
 		return averr_set(err, "%s: cannot write", path);
-	return 0;
+	}
+	return outfile_commit(&f, 0, err);
 }
 
 void

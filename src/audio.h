@@ -9,6 +9,7 @@
 #include "error.h"
 #include "frontend.h"
 #include "matrix.h"
+#include "outfile.h"
 #include "progress.h"
 
 /* The longest signal avanim reads: samples per channel (about 25 minutes
@@ -152,9 +153,11 @@ int audio_load_as(const char *path, const struct audio_raw *raw,
 int audio_decode(const void *data, size_t size, const char *name,
     struct audio_signal *out, struct averr *err);
 
-/* Write s as a 16-bit PCM mono WAV (samples clipped to [-1, 1]). */
+/* Write s as a 16-bit PCM mono WAV (samples clipped to [-1, 1]) to path
+ * through outfile: a temporary name renamed into place, never through a
+ * symlink, never one of guard's files (NULL: none). */
 int audio_save_wav(const char *path, const struct audio_signal *s,
-    struct averr *err);
+    const struct outguard *guard, struct averr *err);
 
 /* Free the samples and leave s empty. */
 void audio_signal_free(struct audio_signal *s);

@@ -11,6 +11,7 @@
 static struct {
 	__typeof__(sf_open) *open;
 	__typeof__(sf_open_virtual) *open_virtual;
+	__typeof__(sf_open_fd) *open_fd;
 	__typeof__(sf_close) *close;
 	__typeof__(sf_strerror) *strerror;
 	__typeof__(sf_readf_double) *readf_double;
@@ -21,6 +22,7 @@ static struct {
 static const struct dynload_sym syms[] = {
 	DYNLOAD_SYM("sf_open", fn.open),
 	DYNLOAD_SYM("sf_open_virtual", fn.open_virtual),
+	DYNLOAD_SYM("sf_open_fd", fn.open_fd),
 	DYNLOAD_SYM("sf_close", fn.close),
 	DYNLOAD_SYM("sf_strerror", fn.strerror),
 	DYNLOAD_SYM("sf_readf_double", fn.readf_double),
@@ -48,6 +50,13 @@ sf_open_virtual(SF_VIRTUAL_IO *sfvirtual, int mode, SF_INFO *sfinfo,
 {
 	dynload_require(&lib);
 	return fn.open_virtual(sfvirtual, mode, sfinfo, user_data);
+}
+
+SNDFILE *
+sf_open_fd(int fd, int mode, SF_INFO *sfinfo, int close_desc)
+{
+	dynload_require(&lib);
+	return fn.open_fd(fd, mode, sfinfo, close_desc);
 }
 
 int

@@ -83,7 +83,14 @@ av list runs
 expect_out 'demo' "the run is in the store"
 
 # Again, in another process: the same corpus, replacing the first; and
-# without ffmpeg on the PATH, the video is a Y4M.
+# without ffmpeg on the PATH, the video is a Y4M. The folder holds
+# symlinks by the names of the demo's files: they are replaced, never
+# written through.
+mkdir "$TMP/out2"
+for f in mouth.png mouth-mesh.txt test.wav test.csv; do
+	echo "precious $f" >"$TMP/precious-$f"
+	ln -s "$TMP/precious-$f" "$TMP/out2/$f"
+done
 PATH=/nonexistent-avanim-test "$AVANIM" -d "$DB" demo -o "$TMP/out2" \
 	>"$TMP/out" 2>"$TMP/err"
 rc=$?
@@ -98,6 +105,11 @@ second=$(sha demo/train)
 	fail "the corpus changed between runs with the same seed: '$first', then '$second' (show said: $(head -c 300 "$TMP/err"); train.wav $(cmp -s "$TMP/out1/train.wav" "$TMP/out2/train.wav" && echo the same || echo differs))"
 cmp -s "$TMP/out1/test.wav" "$TMP/out2/test.wav" && pass "the same speech" ||
 	fail "test.wav differs between runs"
+for f in mouth.png mouth-mesh.txt test.wav test.csv; do
+	[ "$(cat "$TMP/precious-$f")" = "precious $f" ] && [ ! -L "$TMP/out2/$f" ] &&
+		pass "$f: the symlink replaced, the file it named untouched" ||
+		fail "$f: written through the symlink"
+done
 cmp -s "$TMP/out1/mouth.png" "$TMP/out2/mouth.png" && pass "the same mouth" ||
 	fail "mouth.png differs between runs"
 expect_demo '^demo: train .*run demo-2' "the second run is demo-2"
@@ -111,6 +123,19 @@ expect_rc 0 "import wav of the demo's test speech and track"
 av import face --image "$TMP/out2/mouth.png" --mesh "$TMP/out2/mouth-mesh.txt" \
 	--name mouth2
 expect_rc 0 "import face of the drawn mouth and its mesh"
+
+# A store named as one of the demo's files is never written over.
+mkdir "$TMP/guard"
+main_db=$DB DB="$TMP/guard/train.wav"
+av init
+store_dump "$TMP/guard.before"
+av demo -o "$TMP/guard"
+expect_rc 1 "demo into the folder of a store named train.wav"
+expect_err_line "train\.wav: is the store" "it says the file is the store"
+store_dump "$TMP/guard.after"
+DB=$main_db
+cmp -s "$TMP/guard.before" "$TMP/guard.after" && pass "that store as it was" ||
+	fail "the store named train.wav changed"
 
 av demo extra
 expect_rc 2 "demo takes no arguments"
