@@ -562,12 +562,59 @@ sync_eval_report(const struct sync_eval *e)
 	return text;
 }
 
+/* The sound's delay a stored sync score was made with (0 when it says
+ * none). */
+static double
+stored_shift(const char *json)
+{
+	struct jsonread doc;
+	struct averr err;
+	double shift;
+
+	if (json == NULL || jsonread_parse(json, "score", &doc, &err) != 0)
+		return 0;
+	shift = jsonread_number(&doc, "shift_ms");
+	jsonread_free(&doc);
+	return isfinite(shift) ? shift : 0;
+}
+
+/* The newest sync score of run on set made without a delay of the
+ * sound into *id, 0 when there is none: a self-test (--shift) is not
+ * the run's score, and is never replaced by it. */
+static int
+run_score_id(struct store *st, const char *run, const char *set,
+    int64_t *id, struct averr *err)
+{
+	struct eval_record *list, ev;
+	size_t n;
+	int rc = 0;
+
+	*id = 0;
+	if (store_eval_list(st, &list, &n, err) != 0)
+		return -1;
+	for (size_t k = n; k-- > 0 && *id == 0 && rc == 0;) {
+		if (strcmp(list[k].kind, "sync") != 0 ||
+		    list[k].run_name == NULL || list[k].set_name == NULL ||
+		    strcmp(list[k].run_name, run) != 0 ||
+		    strcmp(list[k].set_name, set) != 0)
+			continue;
+		if ((rc = store_eval_get(st, list[k].id, &ev, err)) != 0)
+			break;
+		if (stored_shift(ev.result) == 0)
+			*id = ev.id;
+		store_eval_free(&ev);
+	}
+	store_eval_list_free(list, n);
+	return rc;
+}
+
 int
 sync_eval_store(struct store *st, const char *run,
     const struct sync_eval *e, const char *json, int64_t *id, int *replaced,
     struct averr *err)
 {
 	struct eval_record ev;
+	int64_t old = 0;
 	int rc;
 
 	memset(&ev, 0, sizeof ev);
@@ -583,10 +630,15 @@ sync_eval_store(struct store *st, const char *run,
 		*replaced = 0;
 	if (store_begin(st, err) != 0)
 		return -1;
-	if (replaced != NULL && run != NULL)
-		rc = store_eval_replace(st, &ev, replaced, err);
-	else
+	/* a self-test is added beside the run's score, never in its place */
+	rc = replaced != NULL && run != NULL && e->shift_ms == 0 ?
+	    run_score_id(st, run, e->set, &old, err) : 0;
+	if (rc == 0 && old != 0) {
+		rc = store_eval_update(st, old, &ev, err);
+		*replaced = rc == 0;
+	} else if (rc == 0) {
 		rc = store_eval_put(st, &ev, err);
+	}
 	if (rc != 0) {
 		store_rollback(st);
 		return -1;

@@ -97,7 +97,9 @@ char *sync_eval_report(const struct sync_eval *e);
 
 /* Store e as an evaluation of kind "sync" in one transaction; with run
  * not NULL and replaced not NULL it replaces the run's earlier sync
- * score on the set (*replaced says whether). *id is its id. */
+ * score on the set (*replaced says whether), unless either was made
+ * with the sound delayed (a self-test: added, never replaced). *id is
+ * its id. */
 int sync_eval_store(struct store *st, const char *run,
     const struct sync_eval *e, const char *json, int64_t *id, int *replaced,
     struct averr *err);

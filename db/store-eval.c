@@ -63,7 +63,6 @@ int
 store_eval_replace(struct store *st, struct eval_record *ev, int *replaced,
     struct averr *err)
 {
-	sqlite3_stmt *stmt;
 	int64_t id;
 
 	*replaced = 0;
@@ -71,6 +70,18 @@ store_eval_replace(struct store *st, struct eval_record *ev, int *replaced,
 		return -1;
 	if (id == 0)
 		return store_eval_put(st, ev, err);
+	if (store_eval_update(st, id, ev, err) != 0)
+		return -1;
+	*replaced = 1;
+	return 0;
+}
+
+int
+store_eval_update(struct store *st, int64_t id, struct eval_record *ev,
+    struct averr *err)
+{
+	sqlite3_stmt *stmt;
+
 	if (store_prepare(st, &stmt, "UPDATE evaluation SET frames = ?2, "
 	    "rmse_w = ?3, rmse_h1 = ?4, rmse_h2 = ?5, rmse = ?6, result = ?7, "
 	    "created = datetime('now') WHERE id = ?1", err) != 0)
@@ -83,8 +94,10 @@ store_eval_replace(struct store *st, struct eval_record *ev, int *replaced,
 	if (store_step_done(st, stmt, "cannot replace the evaluation",
 	    err) != 0)
 		return -1;
+	if (sqlite3_changes(st->db) != 1)
+		return averr_set(err, "no evaluation eval-%lld to replace",
+		    (long long)id);
 	ev->id = id;
-	*replaced = 1;
 	return 0;
 }
 

@@ -41,6 +41,13 @@ int store_eval_put(struct store *st, struct eval_record *ev,
 int store_eval_replace(struct store *st, struct eval_record *ev,
     int *replaced, struct averr *err);
 
+/*
+ * Store ev in place of the evaluation with this id (its id kept, its
+ * time now); sets ev->id. Call inside a transaction.
+ */
+int store_eval_update(struct store *st, int64_t id, struct eval_record *ev,
+    struct averr *err);
+
 /* Load the evaluation with this id, result included. */
 int store_eval_get(struct store *st, int64_t id, struct eval_record *ev,
     struct averr *err);

@@ -164,21 +164,53 @@ av compare --track "$TMP/same.csv" --on take
 expect_rc 2 "compare --track without --sync is a usage error"
 
 # animate --model auto: the phonetic track of the take against the
-# finished runs of its front end, by their sync on the take itself. A
-# ridge run trained on the take with the track in time with it (so its
-# prediction follows the bursts) must beat the phonetic track of a buzz.
+# finished runs of its front end, by their sync on the take itself.
+# Without runs it keeps the phonetic track; the ridge run trained below
+# (its prediction follows the bursts) must beat the phonetic track of a
+# buzz.
 av animate "$TMP/take.wav" -o "$TMP/auto0" --model auto --format cues
+nosphinx=
 if grep -q "PocketSphinx\|pocketsphinx" "$TMP/err"; then
-	echo "animate --model auto: skipped: $(head -1 "$TMP/err")"
-	finish
+	nosphinx=$(head -1 "$TMP/err")
+else
+	expect_rc 0 "animate --model auto without runs"
+	expect_out '^model +auto: by sync with the take \(coherence, z\): phonetic [0-9.]+, [-0-9.]+( \(at its null\))?; phonetic (scores best|kept: nothing scores above its null)$' \
+	    "without runs it takes the phonetic track and says so"
 fi
-expect_rc 0 "animate --model auto without runs"
-expect_out '^model +auto: by sync with the take \(coherence, z\): phonetic [0-9.]+, [-0-9.]+( \(at its null\))?; phonetic (scores best|kept: nothing scores above its null)$' \
-    "without runs it takes the phonetic track and says so"
+
+# A run's score on a set is replaced by its next one, but a self-test
+# (--shift) is no score of the run: it is added beside it, and neither
+# takes the other's place. A ridge run trained on the take with the
+# track in time with it (so its prediction follows the bursts).
 av import wav "$TMP/take.wav" --name takev --visual "$TMP/same.csv"
 expect_rc 0 "import the take with the track in time with it"
 av train --train takev --valid takev --algo ridge --name intime
 expect_rc 0 "train a ridge run on it"
+# eval_id: the eval-N of the table in $TMP/out.
+eval_id() { sed -n 's/^eval-\([0-9]*\): sync of .*/\1/p' "$TMP/out"; }
+av eval --sync intime --on take
+expect_rc 0 "eval --sync the run"
+real=$(eval_id)
+av eval --sync intime --on take --shift 200
+expect_rc 0 "eval --sync the run with the sound delayed"
+shifted=$(eval_id)
+[ -n "$shifted" ] && [ "$shifted" != "$real" ] && ! grep -q "replaces" "$TMP/out" &&
+	pass "the self-test is added (eval-$shifted), the run's score (eval-$real) kept" ||
+	fail "the self-test replaced eval-$real: $(head -1 "$TMP/out")"
+av show "eval-$real"
+expect_out '^sound +take.s energy envelope at 30 frames a second$' \
+    "the run's score is still the one without the delay"
+av eval --sync intime --on take
+[ "$(eval_id)" = "$real" ] && grep -q "(replaces the earlier score)" "$TMP/out" &&
+	pass "scoring the run again replaces its score, not the self-test" ||
+	fail "scoring again: $(head -1 "$TMP/out"), the score was eval-$real"
+av show "eval-$shifted"
+expect_out '^sound +.*, delayed \+200 ms \(a self-test\)$' "and the self-test is kept"
+
+if [ -n "$nosphinx" ]; then
+	echo "animate --model auto: skipped: $nosphinx"
+	finish
+fi
 av animate "$TMP/take.wav" -o "$TMP/auto1" --model auto --format cues --json
 expect_rc 0 "animate --model auto with a run"
 "$PY" -c 'import json, re, sys
