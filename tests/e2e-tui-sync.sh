@@ -1,7 +1,8 @@
 #!/bin/sh
 # The workbench's Evaluate screen gives the run's sync score on the set's
-# sound, the figures eval --sync gives; with a second run beside it, the
-# first told from the second as compare --sync tells them.
+# sound, the figures eval --sync gives; with a second run beside it, its
+# score under the first's (both in 80 columns), and the first told from
+# the second as compare --sync tells them.
 . "$top_srcdir/tests/lib.sh"
 need_course
 PY=${PYTHON3_SYSTEM:-/usr/bin/python3}
@@ -24,6 +25,12 @@ lo, hi = sorted((s * v["interval95"][0], s * v["interval95"][1]))
 print("sync, good less stiff: %+.3f, %+.3f to %+.3f: %s" % (s * v["difference"],
     lo, hi, "apart" if v["apart"] else "not told apart"))' "$TMP/out" |
     sed 's/[+.]/\\&/g')
+# stiff's own score, as compare --sync gives it
+want_stiff=$("$PY" -c 'import json, sys
+d = [t for t in json.load(open(sys.argv[1]))["sync"] if t["track"] == "run stiff"]
+o = d[0]["overall"]
+print("stiff %.2f \\(null %.2f, pct %.0f\\)" % (o["coherence"], o["null"]["mean"],
+    o["percentile"]))' "$TMP/out")
 av eval --sync good --on mp5/validate --json
 expect_rc 0 "eval --sync the run"
 want=$("$PY" -c 'import json, sys
@@ -42,6 +49,8 @@ wait_for "^ sync of h2 with the sound: $want lag [-+][0-9]+ ms" \
     "the sync line gives what eval --sync gives ($want)"
 keys j l
 wait_for 'beside <stiff>' "stiff beside it"
+wait_for "^ +$want_stiff lag [-+][0-9]+ ms *\$" \
+    "stiff's sync, on a line of its own at 80 columns ($want_stiff)"
 wait_for "^ $want_diff\$" "the line under it tells them apart as compare --sync does"
 keys q
 finish

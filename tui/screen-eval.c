@@ -350,32 +350,32 @@ compute(struct tui *t)
 	compute_diff();
 }
 
-/* The sync line: each run's coherence of h2 with the sound's envelope
- * against its null, and the lag. */
-static void
-draw_sync(int y, int cols, const char *const *names)
+/* The sync lines from y: each run's coherence of h2 with the sound's
+ * envelope against its null, and the lag, a line each (two do not fit
+ * in 80 columns), at most last - y + 1 of them; the next free line. */
+static int
+draw_sync(int y, int last, int cols, const char *const *names)
 {
-	char part[2][128];
+	static const char head[] = "sync of h2 with the sound: ";
 
 	if (!e.have_sync[0]) {
 		draw_text(y, 1, cols - 2, COLOR_DIM, "sync: %s", e.sync_why);
-		return;
+		return y + 1;
 	}
-	for (int k = 0; k < 2; k++) {
+	for (int k = 0; k < 2 && y <= last; k++) {
 		const struct sync_score *o = &e.sync[k].r.overall;
 		char lag[24] = "-";
 
-		part[k][0] = '\0';
+		if (!e.have_sync[k])
+			continue;
 		if (isfinite(o->lag_ms))
 			snprintf(lag, sizeof lag, "%+.0f ms", o->lag_ms);
-		if (e.have_sync[k])
-			snprintf(part[k], sizeof part[k], "%s%s %.2f (null %.2f, "
-			    "pct %.0f) lag %s", k ? "   " : "", names[k],
-			    o->coherence, o->null_mean, o->percentile, lag);
+		draw_text(y++, 1, cols - 2, o->percentile < 95 ? COLOR_BAD :
+		    COLOR_NORMAL, "%-*s%s %.2f (null %.2f, pct %.0f) lag %s",
+		    (int)sizeof head - 1, k == 0 ? head : "", names[k],
+		    o->coherence, o->null_mean, o->percentile, lag);
 	}
-	draw_text(y, 1, cols - 2, e.sync[0].r.overall.percentile < 95 ?
-	    COLOR_BAD : COLOR_NORMAL, "sync of h2 with the sound: %s%s", part[0],
-	    part[1]);
+	return y;
 }
 
 /* The line under it with two runs: the first's coherence less the
@@ -566,7 +566,7 @@ eval_draw(struct tui *t, int top, int rows, int cols)
 	if (y < top + rows) {
 		const char *names[2] = { val[CH_RUN], val[CH_OTHER] };
 
-		draw_sync(y++, cols, names);
+		y = draw_sync(y, top + rows - 1, cols, names);
 		if (two && y < top + rows)
 			draw_diff(y, cols, names);
 	}
