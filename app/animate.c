@@ -310,8 +310,8 @@ why_margin(struct animate_result *res, const struct featureset *fs,
  * own sound; the best is kept, and res->why says what each scored and
  * how far the pick is ahead of the runner-up. A run must score above
  * the 95th percentile of its null to be taken. A take too short to
- * score keeps the phonetic track and says so; any other failure (a
- * run that cannot be read, out of memory) is an error. */
+ * score, or silent, keeps the phonetic track and says so; any other
+ * failure (a run that cannot be read, out of memory) is an error. */
 static int
 auto_track(const struct animate_opts *o, struct animate_job *j,
     struct animate_result *res, struct averr *err)
@@ -335,6 +335,16 @@ auto_track(const struct animate_opts *o, struct animate_job *j,
 		    (double)j->fs.audio.rows / j->fs.fps,
 		    (double)sync_min_frames(&so) / j->fs.fps);
 		return 0;
+	}
+	switch (sync_eval_silent(&j->fs, err)) {
+	case 1:
+		snprintf(res->why, sizeof res->why, "auto: phonetic, as the "
+		    "take is silent (nothing moves in time with it)");
+		return 0;
+	case 0:
+		break;
+	default:
+		return -1;
 	}
 	/* past that, a failure (out of memory) would change the pick
 	 * unseen: it is one */

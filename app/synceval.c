@@ -187,6 +187,33 @@ fail:
 	return -1;
 }
 
+/* Whether the n values of v are all the same. */
+static int
+all_same(const double *v, size_t n)
+{
+	for (size_t t = 1; t < n; t++)
+		if (v[t] != v[0])
+			return 0;
+	return 1;
+}
+
+int
+sync_eval_silent(const struct featureset *fs, struct averr *err)
+{
+	double *sound;
+	struct sync_span *spans;
+	size_t nspans;
+	const char *what;
+	int silent;
+
+	if (sync_inputs(fs, 0, &sound, &spans, &nspans, &what, err) != 0)
+		return -1;
+	silent = all_same(sound, fs->audio.rows);
+	free(sound);
+	free(spans);
+	return silent;
+}
+
 int
 sync_eval_diff(const struct featureset *fs, const struct matrix *a,
     const struct matrix *b, struct sync_diff *d, struct averr *err)
@@ -254,6 +281,20 @@ sync_eval_track(const struct featureset *fs, const struct matrix *track,
 	if (sync_inputs(fs, shift_ms, &shifted, &spans, &nspans, &e->envelope,
 	    err) != 0)
 		goto out;
+	/* nothing moves in time with a sound that does not move: no score
+	 * (a silent recording, or one delayed past its end) */
+	if (n > 0 && all_same(shifted, n)) {
+		if (shift_ms != 0)
+			averr_set(err, "%s: the sound delayed by %+g ms is the same "
+			    "in every frame (it is %.2f s long): no track can be "
+			    "in time with it", fs->name, shift_ms,
+			    (double)n / fs->fps);
+		else
+			averr_set(err, "%s: the sound is silent (its %s envelope "
+			    "is the same in every frame): no track can be in "
+			    "time with it", fs->name, e->envelope);
+		goto out;
+	}
 	mouth = malloc((n > 0 ? n : 1) * sizeof *mouth);
 	if (mouth == NULL || alloc_utts(e, nspans > 0 ? nspans : 1) != 0) {
 		averr_set(err, "out of memory");

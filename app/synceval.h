@@ -60,11 +60,16 @@ void sync_eval_free(struct sync_eval *e);
  * Score track (frames x 3, frames of fs) on fs's sound delayed by
  * shift_ms (0 for none; a self-test: the lag moves by as much) per
  * utterance and overall into *e (free with sync_eval_free); track_desc
- * goes into e->track.
+ * goes into e->track. A sound that is the same in every frame (silent,
+ * or delayed past its end) is refused: nothing is in time with it.
  */
 int sync_eval_track(const struct featureset *fs, const struct matrix *track,
     const char *track_desc, double shift_ms, struct sync_eval *e,
     struct averr *err);
+
+/* Whether fs's sound is silent: its envelope the same in every frame,
+ * which sync_eval_track refuses (1, 0, or -1 with err set). */
+int sync_eval_silent(const struct featureset *fs, struct averr *err);
 
 /* Tracks a and b (frames x 3, frames of fs) told apart by their h2's
  * coherence with fs's sound (sync_diff: a's minus b's and its 95 %

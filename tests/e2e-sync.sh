@@ -154,6 +154,25 @@ expect_refused "avanim: eval: .*take has no visual track to score" \
     "a set without a track of its own" eval --sync --on take
 expect_refused "avanim: eval: .*" "a track that is no run or set" \
     eval --sync nosuch --on take
+# A silent recording, and a sound delayed past its end, move in time
+# with nothing: refused, not scored 0 as if the track did not move.
+"$PY" -c 'import sys, wave
+w = wave.open(sys.argv[1], "wb")
+w.setnchannels(1); w.setsampwidth(2); w.setframerate(16000)
+w.writeframes(bytes(2 * 16000 * 8))' "$TMP/silent.wav"
+av import wav "$TMP/silent.wav" --name silent
+expect_rc 0 "import 8 s of digital silence"
+expect_refused "avanim: eval: silent: the sound is silent \(its energy envelope is the same in every frame\): no track can be in time with it" \
+    "a silent recording" eval --sync --neutral --on silent
+test_wav "$TMP/five.wav" 80000 16000
+av import wav "$TMP/five.wav" --name five
+expect_rc 0 "import 5 s of sound"
+expect_refused "avanim: eval: five: the sound delayed by \+10000 ms is the same in every frame \(it is 5\.[0-9]+ s long\): no track can be in time with it" \
+    "a sound delayed past its end" eval --sync --neutral --on five --shift 10000
+expect_refused "avanim: eval: five: the sound delayed by -6000 ms is the same in every frame" \
+    "a sound advanced past its start" eval --sync --neutral --on five --shift -6000
+expect_refused "avanim: compare: silent: the sound is silent" \
+    "compare --sync on a silent recording" compare --sync --neutral --on silent
 av eval --sync --shift abc --track "$TMP/same.csv" --on take
 expect_rc 2 "--shift abc is a usage error"
 av eval --sync --shift 10001 --track "$TMP/same.csv" --on take
@@ -220,6 +239,12 @@ sys.exit(d["model"] != "intime" or not re.search(r"; intime scores best, "
     r"\d+ segments: apart\)$", d["model_why"]))' "$TMP/out" &&
 	pass "it takes the run that fits the take better, and says by how much" ||
 	fail "animate --model auto: $(head -c 600 "$TMP/out")"
+# A silent take has nothing to score the tracks by: the phonetic track,
+# and the line says why.
+av animate "$TMP/silent.wav" -o "$TMP/auto3" --model auto --format cues
+expect_rc 0 "animate --model auto on a silent take"
+expect_out '^model +auto: phonetic, as the take is silent \(nothing moves in time with it\)$' \
+    "a silent take keeps the phonetic track and says why"
 # A run whose weights are damaged stops the pick, naming it: a pick
 # made without it could be another.
 if command -v sqlite3 >/dev/null 2>&1; then
