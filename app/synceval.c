@@ -603,20 +603,24 @@ sync_eval_report(const struct sync_eval *e)
 	return text;
 }
 
-/* The sound's delay a stored sync score was made with (0 when it says
- * none). */
-static double
-stored_shift(const char *json)
+/* The sound's delay a stored sync score (its JSON) was made with into
+ * *shift, 0 when it says none. */
+static int
+stored_shift(const char *json, const char *name, double *shift,
+    struct averr *err)
 {
 	struct jsonread doc;
-	struct averr err;
-	double shift;
 
-	if (json == NULL || jsonread_parse(json, "score", &doc, &err) != 0)
+	*shift = 0;
+	if (json == NULL)
 		return 0;
-	shift = jsonread_number(&doc, "shift_ms");
+	if (jsonread_parse(json, name, &doc, err) != 0)
+		return -1;
+	*shift = jsonread_number(&doc, "shift_ms");
+	if (!isfinite(*shift))
+		*shift = 0;
 	jsonread_free(&doc);
-	return isfinite(shift) ? shift : 0;
+	return 0;
 }
 
 /* The newest sync score of run on set made without a delay of the
@@ -627,6 +631,8 @@ run_score_id(struct store *st, const char *run, const char *set,
     int64_t *id, struct averr *err)
 {
 	struct eval_record *list, ev;
+	char name[32];
+	double shift;
 	size_t n;
 	int rc = 0;
 
@@ -641,7 +647,9 @@ run_score_id(struct store *st, const char *run, const char *set,
 			continue;
 		if ((rc = store_eval_get(st, list[k].id, &ev, err)) != 0)
 			break;
-		if (stored_shift(ev.result) == 0)
+		snprintf(name, sizeof name, "eval-%lld", (long long)ev.id);
+		rc = stored_shift(ev.result, name, &shift, err);
+		if (rc == 0 && shift == 0)
 			*id = ev.id;
 		store_eval_free(&ev);
 	}

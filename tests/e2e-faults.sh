@@ -1,7 +1,8 @@
 #!/bin/sh
 # Failures at every counted fault point (--enable-fault-injection,
 # src/fault.h): import, train, merge, render, animate (a run named and
-# --model auto) and the sync score (eval --sync, compare --sync), each
+# --model auto) and the sync score (eval --sync of a set and of a run,
+# whose score it replaces, compare --sync), each
 # run with
 # its N-th allocation failing (AVANIM_FAULT=malloc:N), its N-th store
 # call failing with an I/O error (sqlite:N) or a busy store (busy:N), N
@@ -51,6 +52,9 @@ burst_take "$TMP/bursts.wav" 10 || fail "a take of bursts"
 cp "$DB" "$TMP/shard.db"
 "$AVANIM" -d "$TMP/shard.db" train --train mp5/train --valid mp5/validate \
 	--name shardrun $tiny >/dev/null 2>&1 || fail "a run in the shard"
+# a run's sync score, for eval --sync to replace
+av eval --sync sndrun --on long
+expect_rc 0 "a run's sync score"
 cp "$DB" "$TMP/base.db"
 [ -e "$DB-wal" ] && fail "the store's WAL outlived its last connection"
 store_dump "$TMP/base.dump"
@@ -160,6 +164,7 @@ every "DELETE FROM export WHERE status <> 'done'" \
 every "DELETE FROM export WHERE status <> 'done'" \
 	animate "$TMP/a.wav" -o "$TMP/o" --format cues --model sndrun
 every "" eval --sync --on long
+every "" eval --sync sndrun --on long
 # --model auto scores the phonetic track and each run on the take, and
 # the pick against the runner-up: a failure there is an error, never a
 # pick made without it. sndrun, trained on bursts of buzz, follows
