@@ -126,8 +126,13 @@ sync_source_track(struct store *st, const struct sync_source *src,
 			return set_track(st, bare, fs, track, err);
 		}
 	}
-	return averr_set(err, "%s is a %s, not a run or a set", src->name,
-	    store_kind_name(kind));
+	{
+		const char *word = store_kind_name(kind);
+
+		return averr_set(err, "%s is %s %s, not a run or a set",
+		    src->name, strchr("aeiou", word[0]) != NULL ? "an" : "a",
+		    word);
+	}
 }
 
 void

@@ -154,6 +154,8 @@ expect_refused "avanim: eval: .*take has no visual track to score" \
     "a set without a track of its own" eval --sync --on take
 expect_refused "avanim: eval: .*" "a track that is no run or set" \
     eval --sync nosuch --on take
+expect_refused "avanim: eval: eval-$id is an eval, not a run or a set" \
+    "an evaluation named as the track" eval --sync "eval-$id" --on take
 # A silent recording, and a sound delayed past its end, move in time
 # with nothing: refused, not scored 0 as if the track did not move.
 "$PY" -c 'import sys, wave
