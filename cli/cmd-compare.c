@@ -59,7 +59,8 @@ track_option(void *dest, const struct optdef *o, const char *arg,
 
 static const struct optdef compare_options[] = {
 	OPT_STRING(0, "on", "SET", struct compare_request, on, "the set to "
-	    "measure on (it needs a visual track)", .flags = OPTDEF_REQUIRED),
+	    "measure on (it needs a visual track; with --sync, its sound)",
+	    .flags = OPTDEF_REQUIRED),
 	OPT_FLAG(0, "json", struct compare_request, json, "print JSON instead "
 	    "of a table"),
 	OPT_FLAG(0, "sync", struct compare_request, sync, "rank tracks by how "

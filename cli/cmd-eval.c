@@ -24,7 +24,8 @@ struct eval_cmd {
 
 static const struct optdef eval_options[] = {
 	OPT_STRING(0, "on", "SET", struct eval_cmd, q.on, "the set to "
-	    "measure on (it needs a visual track)", .flags = OPTDEF_REQUIRED),
+	    "measure on (it needs a visual track; with --sync, its sound)",
+	    .flags = OPTDEF_REQUIRED),
 	OPT_FLAG(0, "new", struct eval_cmd, q.add_new, "keep the run's "
 	    "earlier evaluation on the set and add another (by default it is "
 	    "replaced)"),
