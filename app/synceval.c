@@ -322,6 +322,10 @@ sync_eval_track(const struct featureset *fs, const struct matrix *track,
 		e->area = ra.overall;
 		sync_result_free(&ra);
 	}
+	/* the band the score averaged over: its frames show no rate above
+	 * half the frame rate (under 14 frames a second, less than 7 Hz) */
+	if (e->opts.band_hi_hz > fs->fps / 2)
+		e->opts.band_hi_hz = fs->fps / 2;
 	for (size_t i = 0; i < e->r.nutt; i++) {
 		if (nspans > 0) {
 			snprintf(e->labels[i], sizeof e->labels[i], "%s",

@@ -175,6 +175,23 @@ expect_refused "avanim: eval: five: the sound delayed by -6000 ms is the same in
     "a sound advanced past its start" eval --sync --neutral --on five --shift -6000
 expect_refused "avanim: compare: silent: the sound is silent" \
     "compare --sync on a silent recording" compare --sync --neutral --on silent
+# At 10 frames a second no rate above 5 Hz is in the frames: the band
+# the score averaged over, and says, ends there.
+av import wav "$TMP/five.wav" --name five10 --fps 10
+expect_rc 0 "import 5 s of sound at 10 frames a second"
+av show five10
+"$PY" -c 'import sys
+n = int(sys.argv[2])
+open(sys.argv[1], "w").write("".join("0,0,%d\n" % (t % 3) for t in range(n)))' \
+    "$TMP/ten.csv" "$(sed -n 's/^frames *\([0-9]*\) at.*/\1/p' "$TMP/out")"
+av eval --sync --track "$TMP/ten.csv" --on five10
+expect_rc 0 "eval --sync at 10 frames a second"
+expect_out '^coherence +[0-9.]+  \(h2 with the envelope, 2-5 Hz\)$' \
+    "the band it gives ends at 5 Hz, half the frame rate"
+av eval --sync --track "$TMP/ten.csv" --on five10 --json
+"$PY" -c 'import json, sys
+sys.exit(json.load(open(sys.argv[1]))["band_hi_hz"] != 5)' "$TMP/out" &&
+	pass "and so does band_hi_hz" || fail "band_hi_hz: $(head -c 300 "$TMP/out")"
 av eval --sync --shift abc --track "$TMP/same.csv" --on take
 expect_rc 2 "--shift abc is a usage error"
 av eval --sync --shift 10001 --track "$TMP/same.csv" --on take
