@@ -126,8 +126,13 @@ sync_source_track(struct store *st, const struct sync_source *src,
 			return set_track(st, bare, fs, track, err);
 		}
 	}
-	return averr_set(err, "%s is a %s, not a run or a set", src->name,
-	    store_kind_name(kind));
+	{
+		const char *word = store_kind_name(kind);
+
+		return averr_set(err, "%s is %s %s, not a run or a set",
+		    src->name, strchr("aeiou", word[0]) != NULL ? "an" : "a",
+		    word);
+	}
 }
 
 void
@@ -185,6 +190,33 @@ fail:
 	*sound = NULL;
 	*spans = NULL;
 	return -1;
+}
+
+/* Whether the n values of v are all the same. */
+static int
+all_same(const double *v, size_t n)
+{
+	for (size_t t = 1; t < n; t++)
+		if (v[t] != v[0])
+			return 0;
+	return 1;
+}
+
+int
+sync_eval_silent(const struct featureset *fs, struct averr *err)
+{
+	double *sound;
+	struct sync_span *spans;
+	size_t nspans;
+	const char *what;
+	int silent;
+
+	if (sync_inputs(fs, 0, &sound, &spans, &nspans, &what, err) != 0)
+		return -1;
+	silent = all_same(sound, fs->audio.rows);
+	free(sound);
+	free(spans);
+	return silent;
 }
 
 int
@@ -254,6 +286,20 @@ sync_eval_track(const struct featureset *fs, const struct matrix *track,
 	if (sync_inputs(fs, shift_ms, &shifted, &spans, &nspans, &e->envelope,
 	    err) != 0)
 		goto out;
+	/* nothing moves in time with a sound that does not move: no score
+	 * (a silent recording, or one delayed past its end) */
+	if (n > 0 && all_same(shifted, n)) {
+		if (shift_ms != 0)
+			averr_set(err, "%s: the sound delayed by %+g ms is the same "
+			    "in every frame (it is %.2f s long): no track can be "
+			    "in time with it", fs->name, shift_ms,
+			    (double)n / fs->fps);
+		else
+			averr_set(err, "%s: the sound is silent (its %s envelope "
+			    "is the same in every frame): no track can be in "
+			    "time with it", fs->name, e->envelope);
+		goto out;
+	}
 	mouth = malloc((n > 0 ? n : 1) * sizeof *mouth);
 	if (mouth == NULL || alloc_utts(e, nspans > 0 ? nspans : 1) != 0) {
 		averr_set(err, "out of memory");
@@ -276,6 +322,10 @@ sync_eval_track(const struct featureset *fs, const struct matrix *track,
 		e->area = ra.overall;
 		sync_result_free(&ra);
 	}
+	/* the band the score averaged over: its frames show no rate above
+	 * half the frame rate (under 14 frames a second, less than 7 Hz) */
+	if (e->opts.band_hi_hz > fs->fps / 2)
+		e->opts.band_hi_hz = fs->fps / 2;
 	for (size_t i = 0; i < e->r.nutt; i++) {
 		if (nspans > 0) {
 			snprintf(e->labels[i], sizeof e->labels[i], "%s",
@@ -562,12 +612,67 @@ sync_eval_report(const struct sync_eval *e)
 	return text;
 }
 
+/* The sound's delay a stored sync score (its JSON) was made with into
+ * *shift, 0 when it says none. */
+static int
+stored_shift(const char *json, const char *name, double *shift,
+    struct averr *err)
+{
+	struct jsonread doc;
+
+	*shift = 0;
+	if (json == NULL)
+		return 0;
+	if (jsonread_parse(json, name, &doc, err) != 0)
+		return -1;
+	*shift = jsonread_number(&doc, "shift_ms");
+	if (!isfinite(*shift))
+		*shift = 0;
+	jsonread_free(&doc);
+	return 0;
+}
+
+/* The newest sync score of run on set made without a delay of the
+ * sound into *id, 0 when there is none: a self-test (--shift) is not
+ * the run's score, and is never replaced by it. */
+static int
+run_score_id(struct store *st, const char *run, const char *set,
+    int64_t *id, struct averr *err)
+{
+	struct eval_record *list, ev;
+	char name[32];
+	double shift;
+	size_t n;
+	int rc = 0;
+
+	*id = 0;
+	if (store_eval_list(st, &list, &n, err) != 0)
+		return -1;
+	for (size_t k = n; k-- > 0 && *id == 0 && rc == 0;) {
+		if (strcmp(list[k].kind, "sync") != 0 ||
+		    list[k].run_name == NULL || list[k].set_name == NULL ||
+		    strcmp(list[k].run_name, run) != 0 ||
+		    strcmp(list[k].set_name, set) != 0)
+			continue;
+		if ((rc = store_eval_get(st, list[k].id, &ev, err)) != 0)
+			break;
+		snprintf(name, sizeof name, "eval-%lld", (long long)ev.id);
+		rc = stored_shift(ev.result, name, &shift, err);
+		if (rc == 0 && shift == 0)
+			*id = ev.id;
+		store_eval_free(&ev);
+	}
+	store_eval_list_free(list, n);
+	return rc;
+}
+
 int
 sync_eval_store(struct store *st, const char *run,
     const struct sync_eval *e, const char *json, int64_t *id, int *replaced,
     struct averr *err)
 {
 	struct eval_record ev;
+	int64_t old = 0;
 	int rc;
 
 	memset(&ev, 0, sizeof ev);
@@ -583,10 +688,15 @@ sync_eval_store(struct store *st, const char *run,
 		*replaced = 0;
 	if (store_begin(st, err) != 0)
 		return -1;
-	if (replaced != NULL && run != NULL)
-		rc = store_eval_replace(st, &ev, replaced, err);
-	else
+	/* a self-test is added beside the run's score, never in its place */
+	rc = replaced != NULL && run != NULL && e->shift_ms == 0 ?
+	    run_score_id(st, run, e->set, &old, err) : 0;
+	if (rc == 0 && old != 0) {
+		rc = store_eval_update(st, old, &ev, err);
+		*replaced = rc == 0;
+	} else if (rc == 0) {
 		rc = store_eval_put(st, &ev, err);
+	}
 	if (rc != 0) {
 		store_rollback(st);
 		return -1;

@@ -154,6 +154,44 @@ expect_refused "avanim: eval: .*take has no visual track to score" \
     "a set without a track of its own" eval --sync --on take
 expect_refused "avanim: eval: .*" "a track that is no run or set" \
     eval --sync nosuch --on take
+expect_refused "avanim: eval: eval-$id is an eval, not a run or a set" \
+    "an evaluation named as the track" eval --sync "eval-$id" --on take
+# A silent recording, and a sound delayed past its end, move in time
+# with nothing: refused, not scored 0 as if the track did not move.
+"$PY" -c 'import sys, wave
+w = wave.open(sys.argv[1], "wb")
+w.setnchannels(1); w.setsampwidth(2); w.setframerate(16000)
+w.writeframes(bytes(2 * 16000 * 8))' "$TMP/silent.wav"
+av import wav "$TMP/silent.wav" --name silent
+expect_rc 0 "import 8 s of digital silence"
+expect_refused "avanim: eval: silent: the sound is silent \(its energy envelope is the same in every frame\): no track can be in time with it" \
+    "a silent recording" eval --sync --neutral --on silent
+test_wav "$TMP/five.wav" 80000 16000
+av import wav "$TMP/five.wav" --name five
+expect_rc 0 "import 5 s of sound"
+expect_refused "avanim: eval: five: the sound delayed by \+10000 ms is the same in every frame \(it is 5\.[0-9]+ s long\): no track can be in time with it" \
+    "a sound delayed past its end" eval --sync --neutral --on five --shift 10000
+expect_refused "avanim: eval: five: the sound delayed by -6000 ms is the same in every frame" \
+    "a sound advanced past its start" eval --sync --neutral --on five --shift -6000
+expect_refused "avanim: compare: silent: the sound is silent" \
+    "compare --sync on a silent recording" compare --sync --neutral --on silent
+# At 10 frames a second no rate above 5 Hz is in the frames: the band
+# the score averaged over, and says, ends there.
+av import wav "$TMP/five.wav" --name five10 --fps 10
+expect_rc 0 "import 5 s of sound at 10 frames a second"
+av show five10
+"$PY" -c 'import sys
+n = int(sys.argv[2])
+open(sys.argv[1], "w").write("".join("0,0,%d\n" % (t % 3) for t in range(n)))' \
+    "$TMP/ten.csv" "$(sed -n 's/^frames *\([0-9]*\) at.*/\1/p' "$TMP/out")"
+av eval --sync --track "$TMP/ten.csv" --on five10
+expect_rc 0 "eval --sync at 10 frames a second"
+expect_out '^coherence +[0-9.]+  \(h2 with the envelope, 2-5 Hz\)$' \
+    "the band it gives ends at 5 Hz, half the frame rate"
+av eval --sync --track "$TMP/ten.csv" --on five10 --json
+"$PY" -c 'import json, sys
+sys.exit(json.load(open(sys.argv[1]))["band_hi_hz"] != 5)' "$TMP/out" &&
+	pass "and so does band_hi_hz" || fail "band_hi_hz: $(head -c 300 "$TMP/out")"
 av eval --sync --shift abc --track "$TMP/same.csv" --on take
 expect_rc 2 "--shift abc is a usage error"
 av eval --sync --shift 10001 --track "$TMP/same.csv" --on take
@@ -164,21 +202,53 @@ av compare --track "$TMP/same.csv" --on take
 expect_rc 2 "compare --track without --sync is a usage error"
 
 # animate --model auto: the phonetic track of the take against the
-# finished runs of its front end, by their sync on the take itself. A
-# ridge run trained on the take with the track in time with it (so its
-# prediction follows the bursts) must beat the phonetic track of a buzz.
+# finished runs of its front end, by their sync on the take itself.
+# Without runs it keeps the phonetic track; the ridge run trained below
+# (its prediction follows the bursts) must beat the phonetic track of a
+# buzz.
 av animate "$TMP/take.wav" -o "$TMP/auto0" --model auto --format cues
+nosphinx=
 if grep -q "PocketSphinx\|pocketsphinx" "$TMP/err"; then
-	echo "animate --model auto: skipped: $(head -1 "$TMP/err")"
-	finish
+	nosphinx=$(head -1 "$TMP/err")
+else
+	expect_rc 0 "animate --model auto without runs"
+	expect_out '^model +auto: by sync with the take \(coherence, z\): phonetic [0-9.]+, [-0-9.]+( \(at its null\))?; phonetic (scores best|kept: nothing scores above its null)$' \
+	    "without runs it takes the phonetic track and says so"
 fi
-expect_rc 0 "animate --model auto without runs"
-expect_out '^model +auto: by sync with the take \(coherence, z\): phonetic [0-9.]+, [-0-9.]+( \(at its null\))?; phonetic (scores best|kept: nothing scores above its null)$' \
-    "without runs it takes the phonetic track and says so"
+
+# A run's score on a set is replaced by its next one, but a self-test
+# (--shift) is no score of the run: it is added beside it, and neither
+# takes the other's place. A ridge run trained on the take with the
+# track in time with it (so its prediction follows the bursts).
 av import wav "$TMP/take.wav" --name takev --visual "$TMP/same.csv"
 expect_rc 0 "import the take with the track in time with it"
 av train --train takev --valid takev --algo ridge --name intime
 expect_rc 0 "train a ridge run on it"
+# eval_id: the eval-N of the table in $TMP/out.
+eval_id() { sed -n 's/^eval-\([0-9]*\): sync of .*/\1/p' "$TMP/out"; }
+av eval --sync intime --on take
+expect_rc 0 "eval --sync the run"
+real=$(eval_id)
+av eval --sync intime --on take --shift 200
+expect_rc 0 "eval --sync the run with the sound delayed"
+shifted=$(eval_id)
+[ -n "$shifted" ] && [ "$shifted" != "$real" ] && ! grep -q "replaces" "$TMP/out" &&
+	pass "the self-test is added (eval-$shifted), the run's score (eval-$real) kept" ||
+	fail "the self-test replaced eval-$real: $(head -1 "$TMP/out")"
+av show "eval-$real"
+expect_out '^sound +take.s energy envelope at 30 frames a second$' \
+    "the run's score is still the one without the delay"
+av eval --sync intime --on take
+[ "$(eval_id)" = "$real" ] && grep -q "(replaces the earlier score)" "$TMP/out" &&
+	pass "scoring the run again replaces its score, not the self-test" ||
+	fail "scoring again: $(head -1 "$TMP/out"), the score was eval-$real"
+av show "eval-$shifted"
+expect_out '^sound +.*, delayed \+200 ms \(a self-test\)$' "and the self-test is kept"
+
+if [ -n "$nosphinx" ]; then
+	echo "animate --model auto: skipped: $nosphinx"
+	finish
+fi
 av animate "$TMP/take.wav" -o "$TMP/auto1" --model auto --format cues --json
 expect_rc 0 "animate --model auto with a run"
 "$PY" -c 'import json, re, sys
@@ -188,6 +258,12 @@ sys.exit(d["model"] != "intime" or not re.search(r"; intime scores best, "
     r"\d+ segments: apart\)$", d["model_why"]))' "$TMP/out" &&
 	pass "it takes the run that fits the take better, and says by how much" ||
 	fail "animate --model auto: $(head -c 600 "$TMP/out")"
+# A silent take has nothing to score the tracks by: the phonetic track,
+# and the line says why.
+av animate "$TMP/silent.wav" -o "$TMP/auto3" --model auto --format cues
+expect_rc 0 "animate --model auto on a silent take"
+expect_out '^model +auto: phonetic, as the take is silent \(nothing moves in time with it\)$' \
+    "a silent take keeps the phonetic track and says why"
 # A run whose weights are damaged stops the pick, naming it: a pick
 # made without it could be another.
 if command -v sqlite3 >/dev/null 2>&1; then
