@@ -111,11 +111,16 @@ parse_tsv(const char *text, const char *name, struct cue_list *l,
 
 	while (next_line(&p, line, sizeof line) == 0) {
 		char *e;
+		const char *q;
 
 		lineno++;
 		if (line[0] == '\0')
 			continue;
 		t = strtod(line, &e);
+		/* A time is decimal: strtod's hex (0x10) is no time. */
+		q = line + strspn(line, " \t");
+		if (e > q && strspn(q, "0123456789.eE+-") < (size_t)(e - q))
+			e = line;
 		if (e == line || !isfinite(t) || t < 0 || (*e != '\t' &&
 		    *e != ' ') || sscanf(e, "%63s", word) != 1 ||
 		    (s = shape_of(word)) == 0)
@@ -230,6 +235,12 @@ cueread_parse(const char *text, const char *name, double dat_fps,
 	const char *p = text;
 	int rc;
 
+	/* A UTF-8 byte order mark, as Windows editors save text, is no
+	 * part of the cues. */
+	if (strncmp(p, "\xef\xbb\xbf", 3) == 0) {
+		p += 3;
+		text = p;
+	}
 	while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r')
 		p++;
 	if (strncmp(p, "MohoSwitch1", 11) == 0) {

@@ -365,6 +365,36 @@ test_cueread_layouts(void **state)
 	matrix_free(&first);
 }
 
+/* A UTF-8 byte order mark before any layout is skipped, the layout
+ * still told from what follows it. */
+static void
+test_cueread_bom(void **state)
+{
+	static const char *texts[3] = {
+		"\xef\xbb\xbf" "0.00\tX\n0.20\tD\n0.80\tX\n",
+		"\xef\xbb\xbf" "{ \"mouthCues\": [ { \"start\": 0, \"end\": 0.8, "
+		    "\"value\": \"D\" } ] }",
+		"\xef\xbb\xbf" "MohoSwitch1\r\n1 AI\r\n9 rest\r\n",
+	};
+	const enum cueread_kind kinds[3] = { CUEREAD_TSV, CUEREAD_JSON,
+	    CUEREAD_DAT };
+
+	(void)state;
+	for (int k = 0; k < 3; k++) {
+		struct cue *c;
+		size_t n;
+		double end;
+		enum cueread_kind kind;
+
+		assert_int_equal(cueread_parse(texts[k], "t", 10, &c, &n, &end,
+		    &kind, NULL), 0);
+		assert_int_equal(kind, kinds[k]);
+		assert_true(fabs(end - 0.8) < 1e-9);
+		assert_int_equal(c[n - 1].shape, 'D');
+		free(c);
+	}
+}
+
 /* Bad cue files are refused, naming the line or cue. */
 static void
 test_cueread_refuses(void **state)
@@ -381,6 +411,8 @@ test_cueread_refuses(void **state)
 		    "\"X\" }, { \"start\": 0.2, \"end\": 0.3, \"value\": \"B\" } "
 		    "] }", "not where cue 1 ends" },
 		{ "{ \"cues\": [] }", "no mouthCues" },
+		/* Times are decimal: strtod would read 0x10 as 16 s. */
+		{ "0.00\tX\n0x10\tB\n20\tX\n", "line 2" },
 	};
 
 	(void)state;
@@ -413,6 +445,7 @@ main(void)
 		cmocka_unit_test(test_min_hold),
 		cmocka_unit_test(test_no_inbetweens_and_fps),
 		cmocka_unit_test(test_cueread_layouts),
+		cmocka_unit_test(test_cueread_bom),
 		cmocka_unit_test(test_cueread_refuses),
 	};
 
