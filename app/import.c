@@ -763,6 +763,7 @@ import_cues_set(const struct import_opts *o, struct featureset *fs,
 	double end;
 	enum cueread_kind kind;
 	const char *file = o->files[0];
+	const char *nul;
 	char *prov;
 	int rc = -1;
 
@@ -771,9 +772,22 @@ import_cues_set(const struct import_opts *o, struct featureset *fs,
 		*sounds = NULL;
 	if (filebuf_read(&buf, file, 64 * 1024 * 1024, err) != 0)
 		return -1;
+	/* The text ends at a NUL: what followed it would be lost unread. */
+	nul = memchr(buf.data, '\0', buf.size);
+	if (nul != NULL) {
+		averr_set(err, "%s: byte %zu is NUL: cues are text (ASCII or "
+		    "UTF-8, not UTF-16)", file, (size_t)(nul - buf.data) + 1);
+		goto out;
+	}
 	if (cueread_parse(buf.data, file, o->fps, &c, &n, &end, &kind,
 	    err) != 0)
 		goto out;
+	if (end * o->fps > (double)(MATRIX_MAX_ELEMS / 3)) {
+		averr_set(err, "%s: the cues end at %g s, more than the %zu "
+		    "frames a set may hold at %g fps", file, end,
+		    MATRIX_MAX_ELEMS / 3, o->fps);
+		goto out;
+	}
 	if (o->audio != NULL) {
 		struct import_opts wo = *o;
 		char *files[1] = { (char *)o->audio };
@@ -785,6 +799,14 @@ import_cues_set(const struct import_opts *o, struct featureset *fs,
 		if (import_wav_set(&wo, fs, sounds, err) != 0)
 			goto out;
 		frames = fs->audio.rows;
+		/* Cues running on past the sound (beyond a frame and the
+		 * TSV's rounding to 0.01 s) were made for another. */
+		if (end > ((double)frames + 1) / o->fps + 0.005) {
+			averr_set(err, "%s: the cues end at %g s, after the "
+			    "sound %s (%zu frames, %g s at %g fps)", file, end,
+			    o->audio, frames, (double)frames / o->fps, o->fps);
+			goto out;
+		}
 	} else {
 		frames = (size_t)ceil(end * o->fps - 1e-6);
 		if (frames == 0)
