@@ -273,8 +273,24 @@ cues_frames(const struct matrix *track, double fps, double scale,
 	return 0;
 }
 
+/* The decimals of the seconds Rhubarb's files give at fps: two, as
+ * Rhubarb writes them, or as many as keep frames apart (three above 100
+ * fps), so that no cue is written as lasting no time and each time
+ * reads back to its frame. */
+static int
+time_decimals(double fps)
+{
+	int d = 2;
+
+	while (d < 9 && pow(10, d) < fps)
+		d++;
+	return d;
+}
+
 /* The cues of the frames' shapes: a cue a run, the last ending at
- * duration. *out is malloc'd, the caller's. */
+ * duration, or at its frame's end when duration is too near its start
+ * to be told from it in time_decimals. *out is malloc'd, the
+ * caller's. */
 static int
 cues_of_frames(const char *s, size_t n, double fps, double duration,
     struct cue **out, size_t *nc, struct averr *err)
@@ -295,7 +311,8 @@ cues_of_frames(const char *s, size_t n, double fps, double duration,
 		}
 		c[k++] = (struct cue){ (double)i / fps, end, s[i] };
 	}
-	if (k > 0 && c[k - 1].end > duration && duration > c[k - 1].start)
+	if (k > 0 && c[k - 1].end > duration && duration - c[k - 1].start >
+	    pow(10, -time_decimals(fps)))
 		c[k - 1].end = duration;
 	*out = c;
 	*nc = k;
@@ -343,21 +360,21 @@ made_open(struct made *m, struct averr *err)
 
 static int
 write_tsv(struct outdir *out, const struct cue *c, size_t n, double duration,
-    struct averr *err)
+    int d, struct averr *err)
 {
 	struct made m;
 
 	if (made_open(&m, err) != 0)
 		return -1;
 	for (size_t k = 0; k < n; k++)
-		fprintf(m.fp, "%.2f\t%c\n", c[k].start, c[k].shape);
-	fprintf(m.fp, "%.2f\tX\n", duration);
+		fprintf(m.fp, "%.*f\t%c\n", d, c[k].start, c[k].shape);
+	fprintf(m.fp, "%.*f\tX\n", d, duration);
 	return write_made(out, "cues.tsv", m.fp, &m.buf, &m.size, err);
 }
 
 static int
 write_json(struct outdir *out, const struct cue *c, size_t n, double duration,
-    const char *sound, struct averr *err)
+    int d, const char *sound, struct averr *err)
 {
 	struct made m;
 
@@ -368,11 +385,11 @@ write_json(struct outdir *out, const struct cue *c, size_t n, double duration,
 		put_json_string(m.fp, sound);
 	else
 		fputs("null", m.fp);
-	fprintf(m.fp, ",\n    \"duration\": %.2f\n  },\n  \"mouthCues\": [\n",
-	    duration);
+	fprintf(m.fp, ",\n    \"duration\": %.*f\n  },\n  \"mouthCues\": [\n",
+	    d, duration);
 	for (size_t k = 0; k < n; k++)
-		fprintf(m.fp, "    { \"start\": %.2f, \"end\": %.2f, \"value\": "
-		    "\"%c\" }%s\n", c[k].start, c[k].end, c[k].shape,
+		fprintf(m.fp, "    { \"start\": %.*f, \"end\": %.*f, \"value\": "
+		    "\"%c\" }%s\n", d, c[k].start, d, c[k].end, c[k].shape,
 		    k + 1 < n ? "," : "");
 	fputs("  ]\n}\n", m.fp);
 	return write_made(out, "cues.json", m.fp, &m.buf, &m.size, err);
@@ -654,10 +671,16 @@ cues_write(struct outdir *out, const struct matrix *track, double fps,
 		break;
 	default:
 		rc = cues_of_frames(s, n, rate, duration, &c, &nc, err);
+		/* Where the last cue ends, the sound's length but for a
+		 * sound only just into its last frame. */
 		if (rc == 0)
-			rc = write_tsv(out, c, nc, duration, err);
+			duration = c[nc - 1].end;
 		if (rc == 0)
-			rc = write_json(out, c, nc, duration, sound, err);
+			rc = write_tsv(out, c, nc, duration,
+			    time_decimals(rate), err);
+		if (rc == 0)
+			rc = write_json(out, c, nc, duration,
+			    time_decimals(rate), sound, err);
 		if (rc == 0)
 			rc = write_track_json(out, track, fps, scale,
 			    to_face, err);

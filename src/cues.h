@@ -128,7 +128,7 @@ int cues_frames(const struct matrix *track, double fps, double scale,
  * Write the cues of track in format into the output folder out (each
  * file whole or not there, outdir_write_all). CUE_RHUBARB: cues.tsv
  * (Rhubarb's TSV: a line "start<TAB>shape" a cue, seconds with two
- * decimals, and a last line at the end time with X), cues.json
+ * decimals, three above 100 fps, and a last line at the end time with X), cues.json
  * (Rhubarb's JSON: metadata.soundFile and metadata.duration, the
  * sound's length, and mouthCues, each with start, end and value) and
  * track.json (the continuous track: fps, scale, and frames with time t

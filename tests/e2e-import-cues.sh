@@ -2,11 +2,17 @@
 # import cues on files other tools and editors make: a byte order mark,
 # CR LF, a NUL byte (UTF-16), times far too long, cues that run past the
 # sound given with --audio. Each bad file is refused with one line
-# naming it, exit 1, and the store as it was.
+# naming it, exit 1, and the store as it was. And the cues avanim writes
+# read back: at 1000 fps, and for a sound just into its last frame.
 . "$top_srcdir/tests/lib.sh"
 
+PY=${PYTHON3_SYSTEM:-python3}
+command -v "$PY" >/dev/null 2>&1 || skip "python3 is needed to make the tracks"
+need_course
 av init
 expect_rc 0 "init"
+av import face --image "$FACE_IMG" --mesh "$FACE_MESH" --name mouth
+expect_rc 0 "import the mouth"
 # 1.49 s of sound: 45 frames at 30 fps.
 test_wav "$TMP/s.wav" 23840 16000
 
@@ -53,4 +59,57 @@ printf '0.00\tX\n0.50\tD\n3.00\tB\n3.50\tX\n' >"$TMP/after.tsv"
 expect_refused "import: .*after.tsv: the cues end at 3.5 s, after the sound" \
 	"a cue that starts after the sound ends" \
 	import cues "$TMP/after.tsv" --name after --audio "$TMP/s.wav"
+
+# --- avanim's own cues read back --------------------------------------
+visual_sha() {
+	sqlite3 "$DB" "SELECT b.sha256 FROM featureset f JOIN blob b ON b.id = f.visual_blob WHERE f.name = '$1'"
+}
+# track FILE SHAPE N ...: a track of runs of N frames of SHAPE's lips
+# (the sheet's, avanim-animate(1)).
+track() {
+	"$PY" - "$@" <<'EOF'
+import sys
+lips = {'B': (2, .5, 3), 'D': (1, 2.5, 20), 'X': (0, 0, 0)}
+with open(sys.argv[1], 'w') as f:
+    for k in range(2, len(sys.argv), 2):
+        for _ in range(int(sys.argv[k + 1])):
+            f.write('%g,%g,%g\n' % lips[sys.argv[k]])
+EOF
+}
+# increasing FILE: the TSV's times strictly increase.
+increasing() {
+	awk -F '\t' 'NR > 1 && $1 + 0 <= last + 0 { bad = 1 } { last = $1 }
+		END { exit bad }' "$1"
+}
+# At 1000 fps a D of one frame and a B of four: two decimals gave them
+# all the time 0.01, cues that last no time, which no reader takes.
+track "$TMP/fast.csv" X 10 B 4 D 1 B 5 X 20
+av render --track "$TMP/fast.csv" --face mouth --fps 1000 --format cues -o "$TMP/fast"
+expect_rc 0 "render cues at 1000 fps"
+increasing "$TMP/fast/cues.tsv" && pass "at 1000 fps the TSV's times increase" ||
+	fail "TSV at 1000 fps: $(tr '\t\n' ' ;' <"$TMP/fast/cues.tsv")"
+grep -q '"start": 0.014, "end": 0.015, "value": "D"' "$TMP/fast/cues.json" &&
+	pass "at 1000 fps the JSON's one-frame D lasts its millisecond" ||
+	fail "JSON at 1000 fps: $(tr '\n' ' ' <"$TMP/fast/cues.json")"
+av import cues "$TMP/fast/cues.tsv" --fps 1000 --name fast-tsv
+expect_rc 0 "import the 1000 fps TSV"
+av import cues "$TMP/fast/cues.json" --fps 1000 --name fast-json
+expect_rc 0 "import the 1000 fps JSON"
+yes 0 | head -40 >"$TMP/zeros.csv"
+av import csv --audio "$TMP/zeros.csv" --visual "$TMP/fast.csv" --fps 1000 --name fast
+expect_rc 0 "import the 1000 fps track as it is"
+o=$(visual_sha fast)
+[ -n "$o" ] && [ "$(visual_sha fast-tsv)" = "$o" ] && [ "$(visual_sha fast-json)" = "$o" ] &&
+	pass "the 1000 fps TSV and JSON read back to their track" ||
+	fail "1000 fps round trip: $o, tsv $(visual_sha fast-tsv), json $(visual_sha fast-json)"
+# 2.0001 s of sound: its 61st frame holds 0.1 ms of it, and a last cue
+# there ending at the sound's end was written as from 2.00 to 2.00.
+test_wav "$TMP/s2.wav" 32002 16000
+track "$TMP/last.csv" X 60 D 1
+av render --track "$TMP/last.csv" --face mouth --format cues -o "$TMP/last" --audio "$TMP/s2.wav"
+expect_rc 0 "render cues for a sound just into its last frame"
+increasing "$TMP/last/cues.tsv" && pass "the last cue lasts to its frame's end" ||
+	fail "TSV of the last frame: $(tr '\t\n' ' ;' <"$TMP/last/cues.tsv")"
+av import cues "$TMP/last/cues.tsv" --name last --audio "$TMP/s2.wav"
+expect_rc 0 "import those cues with their sound"
 finish
