@@ -59,6 +59,14 @@ shape_of_blair(const char *word)
 	return shape_of(word);
 }
 
+/* Whether word is a Preston Blair name that is no Rhubarb letter (any
+ * but E), which tells that a switch file names its shapes so. */
+static int
+blair_only(const char *word)
+{
+	return shape_of(word) == 0 && shape_of_blair(word) != 0;
+}
+
 /* Each cue ends where the next starts, the last at end; starts must
  * increase. */
 static int
@@ -144,19 +152,26 @@ parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
 {
 	char line[256], word[64];
 	const char *p = text;
-	int lineno = 1;
-	long last = 0;
+	int lineno = 1, blair = 0;
+	long last = 0, f;
 
 	next_line(&p, line, sizeof line);
+	/* Preston Blair's names (as Moho, Papagayo-NG and avanim write
+	 * them; E is C) or Rhubarb's letters (its .dat by default; E is
+	 * E): any Preston Blair name but E in the file tells which. */
+	for (const char *q = p; !blair &&
+	    next_line(&q, line, sizeof line) == 0; )
+		blair = sscanf(line, "%ld %63s", &f, word) == 2 &&
+		    blair_only(word);
 	while (next_line(&p, line, sizeof line) == 0) {
-		long f;
 		char s;
 
 		lineno++;
 		if (line[0] == '\0')
 			continue;
 		if (sscanf(line, "%ld %63s", &f, word) != 2 || f < 1 ||
-		    f > 100000000L || (s = shape_of_blair(word)) == 0)
+		    f > 100000000L || (s = blair ? shape_of_blair(word) :
+		    shape_of(word)) == 0)
 			return averr_set(err, "%s: line %d: not FRAME NAME with "
 			    "a Preston Blair name (AI, E, etc, FV, L, MBP, O, "
 			    "rest, U, WQ) or a shape A to H or X", name, lineno);

@@ -395,6 +395,34 @@ test_cueread_bom(void **state)
 	}
 }
 
+/* Switch data in Rhubarb's letters (its .dat without
+ * --datUsePrestonBlair) reads E as E; with Preston Blair's names E is
+ * C, O is E. */
+static void
+test_cueread_dat_names(void **state)
+{
+	static const char letters[] = "MohoSwitch1\n1 X\n3 E\n6 C\n9 X\n";
+	static const char blair[] = "MohoSwitch1\n1 rest\n3 E\n6 O\n9 rest\n";
+	struct cue *c;
+	size_t n;
+	double end;
+	enum cueread_kind kind;
+
+	(void)state;
+	assert_int_equal(cueread_parse(letters, "t", 24, &c, &n, &end, &kind,
+	    NULL), 0);
+	assert_int_equal(n, 3);
+	assert_int_equal(c[1].shape, 'E');
+	assert_int_equal(c[2].shape, 'C');
+	free(c);
+	assert_int_equal(cueread_parse(blair, "t", 24, &c, &n, &end, &kind,
+	    NULL), 0);
+	assert_int_equal(n, 3);
+	assert_int_equal(c[1].shape, 'C');
+	assert_int_equal(c[2].shape, 'E');
+	free(c);
+}
+
 /* Bad cue files are refused, naming the line or cue. */
 static void
 test_cueread_refuses(void **state)
@@ -446,6 +474,7 @@ main(void)
 		cmocka_unit_test(test_no_inbetweens_and_fps),
 		cmocka_unit_test(test_cueread_layouts),
 		cmocka_unit_test(test_cueread_bom),
+		cmocka_unit_test(test_cueread_dat_names),
 		cmocka_unit_test(test_cueread_refuses),
 	};
 
