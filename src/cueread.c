@@ -258,6 +258,14 @@ cueread_parse(const char *text, const char *name, double dat_fps,
 	}
 	while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r')
 		p++;
+	/* Two other files a user may give, named for what they are. */
+	if (*p == '<')
+		return averr_set(err, "%s: XML, which is not read: give "
+		    "Rhubarb's TSV or JSON (rhubarb -f tsv or -f json)", name);
+	if (strncmp(p, "lipsync version", 15) == 0)
+		return averr_set(err, "%s: a Papagayo project (.pgo), which is "
+		    "not read: give the switch data Papagayo exports (.dat)",
+		    name);
 	if (strncmp(p, "MohoSwitch1", 11) == 0) {
 		*kind = CUEREAD_DAT;
 		rc = parse_dat(p, name, dat_fps, &l, end, err);

@@ -439,6 +439,11 @@ test_cueread_refuses(void **state)
 		    "\"X\" }, { \"start\": 0.2, \"end\": 0.3, \"value\": \"B\" } "
 		    "] }", "not where cue 1 ends" },
 		{ "{ \"cues\": [] }", "no mouthCues" },
+		/* Rhubarb's XML and Papagayo's project are named. */
+		{ "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n"
+		    "<rhubarbResult>\n", "XML, which is not read" },
+		{ "lipsync version 1\nme.wav\n24\n100\n1\n",
+		    "a Papagayo project (.pgo)" },
 		/* Times are decimal: strtod would read 0x10 as 16 s. */
 		{ "0.00\tX\n0x10\tB\n20\tX\n", "line 2" },
 	};
