@@ -436,8 +436,8 @@ cmd_import_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 			return cmd_usage(&cmd_import_entry, nerr.msg);
 		if (o->wav_opts && import_kinds[k].run != import_wav)
 			return cmd_usage(&cmd_import_entry, "--labels, --coeffs, "
-			    "--context, --window, --cmn, --floor, --track, "
-			    "--text, --text-file, --lang, --align and "
+			    "--context, --window, --cmn, --floor, --raw, "
+			    "--track, --text, --text-file, --lang, --align and "
 			    "--ps-model are for import wav");
 		return import_kinds[k].run(ctx, o);
 	}

@@ -59,6 +59,11 @@ printf '0.00\tX\n0.50\tD\n3.00\tB\n3.50\tX\n' >"$TMP/after.tsv"
 expect_refused "import: .*after.tsv: the cues end at 3.5 s, after the sound" \
 	"a cue that starts after the sound ends" \
 	import cues "$TMP/after.tsv" --name after --audio "$TMP/s.wav"
+# An option of import wav's is a usage error that names it.
+av import cues "$TMP/fits.tsv" --name raw --raw 16000,s16,1
+expect_rc 2 "--raw with import cues"
+grep -q -- "--raw, .* are for import wav" "$TMP/err" &&
+	pass "the refusal names --raw" || fail "--raw refused as: $(head -1 "$TMP/err")"
 
 # --- avanim's own cues read back --------------------------------------
 visual_sha() {
