@@ -808,7 +808,11 @@ import_cues_set(const struct import_opts *o, struct featureset *fs,
 			goto out;
 		}
 	} else {
-		frames = (size_t)ceil(end * o->fps - 1e-6);
+		/* As many frames as the cues last; an end within Rhubarb's
+		 * rounding (0.005 s, or less than half a frame) of a frame's
+		 * end is that frame's end, not a sliver of one more. */
+		frames = (size_t)ceil((end - fmin(0.005, 0.5 / o->fps)) *
+		    o->fps - 1e-6);
 		if (frames == 0)
 			frames = 1;
 		if (silent_audio(fs, frames, file, err) != 0)

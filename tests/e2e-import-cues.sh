@@ -107,6 +107,23 @@ o=$(visual_sha fast)
 [ -n "$o" ] && [ "$(visual_sha fast-tsv)" = "$o" ] && [ "$(visual_sha fast-json)" = "$o" ] &&
 	pass "the 1000 fps TSV and JSON read back to their track" ||
 	fail "1000 fps round trip: $o, tsv $(visual_sha fast-tsv), json $(visual_sha fast-json)"
+# 302 frames at 30 fps end at 10.0667 s, written 10.07: that is the
+# 302nd frame's end, not 0.1 of a 303rd.
+track "$TMP/odd.csv" X 100 B 101 D 101
+av render --track "$TMP/odd.csv" --face mouth --format cues -o "$TMP/odd"
+expect_rc 0 "render 302 frames of cues"
+tail -1 "$TMP/odd/cues.tsv" | grep -q '^10.07	X$' || fail "the TSV's end: $(tail -1 "$TMP/odd/cues.tsv")"
+yes 0 | head -302 >"$TMP/zeros302.csv"
+av import csv --audio "$TMP/zeros302.csv" --visual "$TMP/odd.csv" --name odd
+expect_rc 0 "import the 302 frames as they are"
+for f in tsv json; do
+	av import cues "$TMP/odd/cues.$f" --name "odd-$f"
+	expect_out "odd-$f +302 frames" "the $f of 302 frames reads back as 302"
+done
+o=$(visual_sha odd)
+[ -n "$o" ] && [ "$(visual_sha odd-tsv)" = "$o" ] && [ "$(visual_sha odd-json)" = "$o" ] &&
+	pass "the 302 frames' TSV and JSON read back to their track" ||
+	fail "302 frames' round trip: $o, tsv $(visual_sha odd-tsv), json $(visual_sha odd-json)"
 # 2.0001 s of sound: its 61st frame holds 0.1 ms of it, and a last cue
 # there ending at the sound's end was written as from 2.00 to 2.00.
 test_wav "$TMP/s2.wav" 32002 16000
