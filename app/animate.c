@@ -510,6 +510,11 @@ make_output(const struct animate_opts *o, struct animate_job *j,
 	}
 	res->export_id = made.e.id;
 	res->frames = made.res.frames;
+	/* Cues count in their own frames (--fps) and end where the
+	 * sound does. */
+	res->fps = made.e.fps;
+	if (o->cues)
+		res->seconds = r.cue_timing.duration;
 	res->width = made.res.width;
 	res->height = made.res.height;
 	snprintf(res->format, sizeof res->format, "%s", made.e.format);

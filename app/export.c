@@ -147,13 +147,16 @@ export_finish(struct store *st, const struct app_render *r,
 	return store_commit(st, err);
 }
 
-/* The mouth cues of the track, and with a sheet each shape on the face. */
+/* The mouth cues of the track, and with a sheet each shape on the face;
+ * res->frames and *fps get the cues' own frames and rate (animate
+ * --fps, a sound shorter than the track). */
 static int
 make_cues(const struct app_render *r, struct outdir *dir,
-    struct render_result *res, struct averr *err)
+    struct render_result *res, double *fps, struct averr *err)
 {
 	struct cues_export_opts co;
-	double scale;
+	double scale, seconds;
+	char *shapes;
 
 	if (cues_face_scale(&r->face->mesh, &scale, err) != 0)
 		return -1;
@@ -170,24 +173,26 @@ make_cues(const struct app_render *r, struct outdir *dir,
 	co.mesh = &r->face->mesh;
 	co.rig = r->rig;
 	co.look = &r->look;
-	if (cues_export(r->track, &co, res->path, res->sheet, err) != 0)
+	if (cues_export(r->track, &co, res->path, res->sheet, err) != 0 ||
+	    cues_frames(r->track, co.fps, co.scale, &co.timing, &shapes,
+	    &res->frames, fps, &seconds, err) != 0)
 		return -1;
-	res->frames = r->track->rows;
+	free(shapes);
 	res->width = r->look.width;
 	res->height = r->look.height;
 	return 0;
 }
 
-/* The files: frames or a video, or the cues. */
+/* The files: frames or a video, or the cues (their rate into *fps). */
 static int
 make_files(const struct app_render *r, struct outdir *dir, const char *sound,
-    struct render_result *res, struct averr *err)
+    struct render_result *res, double *fps, struct averr *err)
 {
 	struct render_opts o;
 
 	memset(res, 0, sizeof *res);
 	if (r->cues)
-		return make_cues(r, dir, res, err);
+		return make_cues(r, dir, res, fps, err);
 	memset(&o, 0, sizeof o);
 	o.format = r->format;
 	o.dir = dir->path;
@@ -275,7 +280,7 @@ app_render_export(struct store *st, const struct app_render *r,
 	if (export_step(st, e, EXPORT_BEGIN, err) != 0)
 		goto out;
 	begun = 1;
-	if (make_files(r, &dir, sound, &out->res, err) != 0)
+	if (make_files(r, &dir, sound, &out->res, &e->fps, err) != 0)
 		goto out;
 	e->frames = (int64_t)out->res.frames;
 	e->width = out->res.width;

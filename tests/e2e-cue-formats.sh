@@ -225,6 +225,12 @@ w = wave.open(sys.argv[2], 'wb'); w.setparams(p); w.writeframes(x); w.close()
 EOF
 	av animate "$TMP/a.wav" -o "$TMP/a24" --format moho --fps 24
 	expect_rc 0 "animate --format moho --fps 24"
+	# What was made is told in the cues' frames and rate: the 37
+	# frames at 24 fps of the file, not the track's 46 at 30.
+	expect_out "^export-[0-9]+ +37 frames .* moho +24 fps +1.54 s of sound" \
+		"animate --fps 24 says the file's 37 frames at 24 fps"
+	av list exports
+	expect_out "moho +37 +[0-9]+x[0-9]+ +24 " "the export record holds the cues' 37 frames at 24 fps"
 	av animate "$TMP/a.wav" -o "$TMP/a30" --format cues --json --sheet
 	expect_rc 0 "animate --format cues"
 	"$PY" -c 'import json, sys; sys.exit(json.load(open(sys.argv[1]))["face"] != "demo-mouth")' "$TMP/out" &&

@@ -124,6 +124,13 @@ o=$(visual_sha odd)
 [ -n "$o" ] && [ "$(visual_sha odd-tsv)" = "$o" ] && [ "$(visual_sha odd-json)" = "$o" ] &&
 	pass "the 302 frames' TSV and JSON read back to their track" ||
 	fail "302 frames' round trip: $o, tsv $(visual_sha odd-tsv), json $(visual_sha odd-json)"
+# A sound shorter than the track ends the cues, and the export says
+# so: 45 frames (1.49 s at 30 fps), not the track's 302.
+av render --track "$TMP/odd.csv" --face mouth --format moho -o "$TMP/short" --audio "$TMP/s.wav"
+expect_rc 0 "render moho cues with a sound shorter than the track"
+expect_out "^export-[0-9]+ +45 frames .* moho +30 fps" "render says the cues' 45 frames"
+tail -1 "$TMP/short/cues.dat" | grep -q '^46 rest$' && pass "the .dat has the 45 frames" ||
+	fail "the .dat's end: $(tail -1 "$TMP/short/cues.dat")"
 # 2.0001 s of sound: its 61st frame holds 0.1 ms of it, and a last cue
 # there ending at the sound's end was written as from 2.00 to 2.00.
 test_wav "$TMP/s2.wav" 32002 16000
