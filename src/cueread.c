@@ -122,7 +122,7 @@ parse_tsv(const char *text, const char *name, struct cue_list *l,
 		const char *q;
 
 		lineno++;
-		if (line[0] == '\0')
+		if (line[strspn(line, " \t")] == '\0')
 			continue;
 		t = strtod(line, &e);
 		/* A time is decimal: strtod's hex (0x10) is no time. */
@@ -167,7 +167,7 @@ parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
 		char s;
 
 		lineno++;
-		if (line[0] == '\0')
+		if (line[strspn(line, " \t")] == '\0')
 			continue;
 		if (sscanf(line, "%ld %63s", &f, word) != 2 || f < 1 ||
 		    f > 100000000L || (s = blair ? shape_of_blair(word) :

@@ -366,15 +366,16 @@ test_cueread_layouts(void **state)
 }
 
 /* A UTF-8 byte order mark before any layout is skipped, the layout
- * still told from what follows it. */
+ * still told from what follows it; lines of only blanks are skipped
+ * as empty ones are. */
 static void
 test_cueread_bom(void **state)
 {
 	static const char *texts[3] = {
-		"\xef\xbb\xbf" "0.00\tX\n0.20\tD\n0.80\tX\n",
+		"\xef\xbb\xbf" "0.00\tX\n0.20\tD\n  \n0.80\tX\n\t\n",
 		"\xef\xbb\xbf" "{ \"mouthCues\": [ { \"start\": 0, \"end\": 0.8, "
 		    "\"value\": \"D\" } ] }",
-		"\xef\xbb\xbf" "MohoSwitch1\r\n1 AI\r\n9 rest\r\n",
+		"\xef\xbb\xbf" "MohoSwitch1\r\n1 AI\r\n9 rest\r\n \t\r\n",
 	};
 	const enum cueread_kind kinds[3] = { CUEREAD_TSV, CUEREAD_JSON,
 	    CUEREAD_DAT };
