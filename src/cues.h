@@ -128,9 +128,10 @@ int cues_frames(const struct matrix *track, double fps, double scale,
  * Write the cues of track in format into the output folder out (each
  * file whole or not there, outdir_write_all). CUE_RHUBARB: cues.tsv
  * (Rhubarb's TSV: a line "start<TAB>shape" a cue, seconds with two
- * decimals, three above 100 fps, and a last line at the end time with X), cues.json
- * (Rhubarb's JSON: metadata.soundFile and metadata.duration, the
- * sound's length, and mouthCues, each with start, end and value) and
+ * decimals, three above 100 fps, and a last line at the end time with
+ * X), cues.json (Rhubarb's JSON: metadata.soundFile and
+ * metadata.duration, the sound's length, and mouthCues, each with
+ * start, end and value) and
  * track.json (the continuous track: fps, scale, and frames with time t
  * at the frame's middle, w, h1, h2, in pixels of the face: the track's
  * times to_face, the scale to match). The other formats are described
