@@ -59,6 +59,14 @@ shape_of_blair(const char *word)
 	return shape_of(word);
 }
 
+/* Whether word is a Preston Blair name that is no Rhubarb letter (any
+ * but E), which tells that a switch file names its shapes so. */
+static int
+blair_only(const char *word)
+{
+	return shape_of(word) == 0 && shape_of_blair(word) != 0;
+}
+
 /* Each cue ends where the next starts, the last at end; starts must
  * increase. */
 static int
@@ -111,11 +119,16 @@ parse_tsv(const char *text, const char *name, struct cue_list *l,
 
 	while (next_line(&p, line, sizeof line) == 0) {
 		char *e;
+		const char *q;
 
 		lineno++;
-		if (line[0] == '\0')
+		if (line[strspn(line, " \t")] == '\0')
 			continue;
 		t = strtod(line, &e);
+		/* A time is decimal: strtod's hex (0x10) is no time. */
+		q = line + strspn(line, " \t");
+		if (e > q && strspn(q, "0123456789.eE+-") < (size_t)(e - q))
+			e = line;
 		if (e == line || !isfinite(t) || t < 0 || (*e != '\t' &&
 		    *e != ' ') || sscanf(e, "%63s", word) != 1 ||
 		    (s = shape_of(word)) == 0)
@@ -139,19 +152,26 @@ parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
 {
 	char line[256], word[64];
 	const char *p = text;
-	int lineno = 1;
-	long last = 0;
+	int lineno = 1, blair = 0;
+	long last = 0, f;
 
 	next_line(&p, line, sizeof line);
+	/* Preston Blair's names (as Moho, Papagayo-NG and avanim write
+	 * them; E is C) or Rhubarb's letters (its .dat by default; E is
+	 * E): any Preston Blair name but E in the file tells which. */
+	for (const char *q = p; !blair &&
+	    next_line(&q, line, sizeof line) == 0; )
+		blair = sscanf(line, "%ld %63s", &f, word) == 2 &&
+		    blair_only(word);
 	while (next_line(&p, line, sizeof line) == 0) {
-		long f;
 		char s;
 
 		lineno++;
-		if (line[0] == '\0')
+		if (line[strspn(line, " \t")] == '\0')
 			continue;
 		if (sscanf(line, "%ld %63s", &f, word) != 2 || f < 1 ||
-		    f > 100000000L || (s = shape_of_blair(word)) == 0)
+		    f > 100000000L || (s = blair ? shape_of_blair(word) :
+		    shape_of(word)) == 0)
 			return averr_set(err, "%s: line %d: not FRAME NAME with "
 			    "a Preston Blair name (AI, E, etc, FV, L, MBP, O, "
 			    "rest, U, WQ) or a shape A to H or X", name, lineno);
@@ -230,8 +250,22 @@ cueread_parse(const char *text, const char *name, double dat_fps,
 	const char *p = text;
 	int rc;
 
+	/* A UTF-8 byte order mark, as Windows editors save text, is no
+	 * part of the cues. */
+	if (strncmp(p, "\xef\xbb\xbf", 3) == 0) {
+		p += 3;
+		text = p;
+	}
 	while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r')
 		p++;
+	/* Two other files a user may give, named for what they are. */
+	if (*p == '<')
+		return averr_set(err, "%s: XML, which is not read: give "
+		    "Rhubarb's TSV or JSON (rhubarb -f tsv or -f json)", name);
+	if (strncmp(p, "lipsync version", 15) == 0)
+		return averr_set(err, "%s: a Papagayo project (.pgo), which is "
+		    "not read: give the switch data Papagayo exports (.dat)",
+		    name);
 	if (strncmp(p, "MohoSwitch1", 11) == 0) {
 		*kind = CUEREAD_DAT;
 		rc = parse_dat(p, name, dat_fps, &l, end, err);

@@ -365,6 +365,65 @@ test_cueread_layouts(void **state)
 	matrix_free(&first);
 }
 
+/* A UTF-8 byte order mark before any layout is skipped, the layout
+ * still told from what follows it; lines of only blanks are skipped
+ * as empty ones are. */
+static void
+test_cueread_bom(void **state)
+{
+	static const char *texts[3] = {
+		"\xef\xbb\xbf" "0.00\tX\n0.20\tD\n  \n0.80\tX\n\t\n",
+		"\xef\xbb\xbf" "{ \"mouthCues\": [ { \"start\": 0, \"end\": 0.8, "
+		    "\"value\": \"D\" } ] }",
+		"\xef\xbb\xbf" "MohoSwitch1\r\n1 AI\r\n9 rest\r\n \t\r\n",
+	};
+	const enum cueread_kind kinds[3] = { CUEREAD_TSV, CUEREAD_JSON,
+	    CUEREAD_DAT };
+
+	(void)state;
+	for (int k = 0; k < 3; k++) {
+		struct cue *c;
+		size_t n;
+		double end;
+		enum cueread_kind kind;
+
+		assert_int_equal(cueread_parse(texts[k], "t", 10, &c, &n, &end,
+		    &kind, NULL), 0);
+		assert_int_equal(kind, kinds[k]);
+		assert_true(fabs(end - 0.8) < 1e-9);
+		assert_int_equal(c[n - 1].shape, 'D');
+		free(c);
+	}
+}
+
+/* Switch data in Rhubarb's letters (its .dat without
+ * --datUsePrestonBlair) reads E as E; with Preston Blair's names E is
+ * C, O is E. */
+static void
+test_cueread_dat_names(void **state)
+{
+	static const char letters[] = "MohoSwitch1\n1 X\n3 E\n6 C\n9 X\n";
+	static const char blair[] = "MohoSwitch1\n1 rest\n3 E\n6 O\n9 rest\n";
+	struct cue *c;
+	size_t n;
+	double end;
+	enum cueread_kind kind;
+
+	(void)state;
+	assert_int_equal(cueread_parse(letters, "t", 24, &c, &n, &end, &kind,
+	    NULL), 0);
+	assert_int_equal(n, 3);
+	assert_int_equal(c[1].shape, 'E');
+	assert_int_equal(c[2].shape, 'C');
+	free(c);
+	assert_int_equal(cueread_parse(blair, "t", 24, &c, &n, &end, &kind,
+	    NULL), 0);
+	assert_int_equal(n, 3);
+	assert_int_equal(c[1].shape, 'C');
+	assert_int_equal(c[2].shape, 'E');
+	free(c);
+}
+
 /* Bad cue files are refused, naming the line or cue. */
 static void
 test_cueread_refuses(void **state)
@@ -381,6 +440,13 @@ test_cueread_refuses(void **state)
 		    "\"X\" }, { \"start\": 0.2, \"end\": 0.3, \"value\": \"B\" } "
 		    "] }", "not where cue 1 ends" },
 		{ "{ \"cues\": [] }", "no mouthCues" },
+		/* Rhubarb's XML and Papagayo's project are named. */
+		{ "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n"
+		    "<rhubarbResult>\n", "XML, which is not read" },
+		{ "lipsync version 1\nme.wav\n24\n100\n1\n",
+		    "a Papagayo project (.pgo)" },
+		/* Times are decimal: strtod would read 0x10 as 16 s. */
+		{ "0.00\tX\n0x10\tB\n20\tX\n", "line 2" },
 	};
 
 	(void)state;
@@ -413,6 +479,8 @@ main(void)
 		cmocka_unit_test(test_min_hold),
 		cmocka_unit_test(test_no_inbetweens_and_fps),
 		cmocka_unit_test(test_cueread_layouts),
+		cmocka_unit_test(test_cueread_bom),
+		cmocka_unit_test(test_cueread_dat_names),
 		cmocka_unit_test(test_cueread_refuses),
 	};
 

@@ -1,0 +1,144 @@
+#!/bin/sh
+# import cues on files other tools and editors make: a byte order mark,
+# CR LF, a NUL byte (UTF-16), times far too long, cues that run past the
+# sound given with --audio. Each bad file is refused with one line
+# naming it, exit 1, and the store as it was. And the cues avanim writes
+# read back: at 1000 fps, and for a sound just into its last frame.
+. "$top_srcdir/tests/lib.sh"
+
+PY=${PYTHON3_SYSTEM:-python3}
+command -v "$PY" >/dev/null 2>&1 || skip "python3 is needed to make the tracks"
+need_course
+av init
+expect_rc 0 "init"
+av import face --image "$FACE_IMG" --mesh "$FACE_MESH" --name mouth
+expect_rc 0 "import the mouth"
+# 1.49 s of sound: 45 frames at 30 fps.
+test_wav "$TMP/s.wav" 23840 16000
+
+# --- what is read ----------------------------------------------------
+printf '\357\273\277{ "mouthCues": [ { "start": 0, "end": 0.5, "value": "X" }, { "start": 0.5, "end": 1.4, "value": "D" } ] }\n' \
+	>"$TMP/bom.json"
+av import cues "$TMP/bom.json" --name bom-json
+expect_rc 0 "a JSON with a byte order mark"
+av show bom-json
+expect_out "bom.json \\(json," "the JSON with a byte order mark is read as JSON"
+printf '\357\273\277MohoSwitch1\r\n1 rest\r\n16 AI\r\n43 rest\r\n' >"$TMP/bom.dat"
+av import cues "$TMP/bom.dat" --name bom-dat
+expect_rc 0 "a .dat with a byte order mark and CR LF"
+expect_out "bom-dat +42 frames" "the .dat gives its 42 frames"
+printf '0.00\tX\n0.50\tD\n1.49\tX\n' >"$TMP/fits.tsv"
+av import cues "$TMP/fits.tsv" --name fits --audio "$TMP/s.wav"
+expect_rc 0 "cues that end with the sound"
+printf '0.00\tX\n0.50\tD\n1.53\tX\n' >"$TMP/frame-over.tsv"
+av import cues "$TMP/frame-over.tsv" --name frame-over --audio "$TMP/s.wav"
+expect_rc 0 "cues that end within a frame after the sound"
+
+# --- what is refused -------------------------------------------------
+printf '0.00\tX\n0.50\tD\0\n0.90\tB\n1.40\tX\n' >"$TMP/nul.tsv"
+expect_refused "import: .*nul.tsv: byte 14 is NUL" \
+	"a TSV with a NUL byte (its rest unread)" \
+	import cues "$TMP/nul.tsv" --name nul
+printf '\377\376\060\000\056\000\060\000\011\000\130\000\012\000' >"$TMP/utf16.tsv"
+expect_refused "import: .*utf16.tsv: byte 4 is NUL: .*UTF-16" \
+	"a UTF-16 TSV" import cues "$TMP/utf16.tsv" --name u16
+printf '0.00\tX\n1e300\tX\n' >"$TMP/forever.tsv"
+expect_refused "import: .*forever.tsv: the cues end at 1e\\+300 s, more than the 22369621 frames" \
+	"a TSV that ends after 1e300 s" import cues "$TMP/forever.tsv" --name forever
+printf '{ "mouthCues": [ { "start": 0, "end": 1e300, "value": "A" } ] }' >"$TMP/forever.json"
+expect_refused "import: .*forever.json: the cues end at" \
+	"a JSON cue of 1e300 s" import cues "$TMP/forever.json" --name forever2
+printf 'MohoSwitch1\n1 rest\n100000000 MBP\n' >"$TMP/late.dat"
+expect_refused "import: .*late.dat: the cues end at .* more than the 22369621 frames" \
+	"a .dat switching at frame 100000000" import cues "$TMP/late.dat" --name late
+printf '0.00\tX\n0.50\tD\n9.00\tX\n' >"$TMP/long.tsv"
+expect_refused "import: .*long.tsv: the cues end at 9 s, after the sound .*s.wav \\(45 frames, 1.5 s at 30 fps\\)" \
+	"cues that run on past the sound" \
+	import cues "$TMP/long.tsv" --name long --audio "$TMP/s.wav"
+printf '0.00\tX\n0.50\tD\n3.00\tB\n3.50\tX\n' >"$TMP/after.tsv"
+expect_refused "import: .*after.tsv: the cues end at 3.5 s, after the sound" \
+	"a cue that starts after the sound ends" \
+	import cues "$TMP/after.tsv" --name after --audio "$TMP/s.wav"
+# An option of import wav's is a usage error that names it.
+av import cues "$TMP/fits.tsv" --name raw --raw 16000,s16,1
+expect_rc 2 "--raw with import cues"
+grep -q -- "--raw, .* are for import wav" "$TMP/err" &&
+	pass "the refusal names --raw" || fail "--raw refused as: $(head -1 "$TMP/err")"
+
+# --- avanim's own cues read back --------------------------------------
+visual_sha() {
+	sqlite3 "$DB" "SELECT b.sha256 FROM featureset f JOIN blob b ON b.id = f.visual_blob WHERE f.name = '$1'"
+}
+# track FILE SHAPE N ...: a track of runs of N frames of SHAPE's lips
+# (the sheet's, avanim-animate(1)).
+track() {
+	"$PY" - "$@" <<'EOF'
+import sys
+lips = {'B': (2, .5, 3), 'D': (1, 2.5, 20), 'X': (0, 0, 0)}
+with open(sys.argv[1], 'w') as f:
+    for k in range(2, len(sys.argv), 2):
+        for _ in range(int(sys.argv[k + 1])):
+            f.write('%g,%g,%g\n' % lips[sys.argv[k]])
+EOF
+}
+# increasing FILE: the TSV's times strictly increase.
+increasing() {
+	awk -F '\t' 'NR > 1 && $1 + 0 <= last + 0 { bad = 1 } { last = $1 }
+		END { exit bad }' "$1"
+}
+# At 1000 fps a D of one frame and a B of four: two decimals gave them
+# all the time 0.01, cues that last no time, which no reader takes.
+track "$TMP/fast.csv" X 10 B 4 D 1 B 5 X 20
+av render --track "$TMP/fast.csv" --face mouth --fps 1000 --format cues -o "$TMP/fast"
+expect_rc 0 "render cues at 1000 fps"
+increasing "$TMP/fast/cues.tsv" && pass "at 1000 fps the TSV's times increase" ||
+	fail "TSV at 1000 fps: $(tr '\t\n' ' ;' <"$TMP/fast/cues.tsv")"
+grep -q '"start": 0.014, "end": 0.015, "value": "D"' "$TMP/fast/cues.json" &&
+	pass "at 1000 fps the JSON's one-frame D lasts its millisecond" ||
+	fail "JSON at 1000 fps: $(tr '\n' ' ' <"$TMP/fast/cues.json")"
+av import cues "$TMP/fast/cues.tsv" --fps 1000 --name fast-tsv
+expect_rc 0 "import the 1000 fps TSV"
+av import cues "$TMP/fast/cues.json" --fps 1000 --name fast-json
+expect_rc 0 "import the 1000 fps JSON"
+yes 0 | head -40 >"$TMP/zeros.csv"
+av import csv --audio "$TMP/zeros.csv" --visual "$TMP/fast.csv" --fps 1000 --name fast
+expect_rc 0 "import the 1000 fps track as it is"
+o=$(visual_sha fast)
+[ -n "$o" ] && [ "$(visual_sha fast-tsv)" = "$o" ] && [ "$(visual_sha fast-json)" = "$o" ] &&
+	pass "the 1000 fps TSV and JSON read back to their track" ||
+	fail "1000 fps round trip: $o, tsv $(visual_sha fast-tsv), json $(visual_sha fast-json)"
+# 302 frames at 30 fps end at 10.0667 s, written 10.07: that is the
+# 302nd frame's end, not 0.1 of a 303rd.
+track "$TMP/odd.csv" X 100 B 101 D 101
+av render --track "$TMP/odd.csv" --face mouth --format cues -o "$TMP/odd"
+expect_rc 0 "render 302 frames of cues"
+tail -1 "$TMP/odd/cues.tsv" | grep -q '^10.07	X$' || fail "the TSV's end: $(tail -1 "$TMP/odd/cues.tsv")"
+yes 0 | head -302 >"$TMP/zeros302.csv"
+av import csv --audio "$TMP/zeros302.csv" --visual "$TMP/odd.csv" --name odd
+expect_rc 0 "import the 302 frames as they are"
+for f in tsv json; do
+	av import cues "$TMP/odd/cues.$f" --name "odd-$f"
+	expect_out "odd-$f +302 frames" "the $f of 302 frames reads back as 302"
+done
+o=$(visual_sha odd)
+[ -n "$o" ] && [ "$(visual_sha odd-tsv)" = "$o" ] && [ "$(visual_sha odd-json)" = "$o" ] &&
+	pass "the 302 frames' TSV and JSON read back to their track" ||
+	fail "302 frames' round trip: $o, tsv $(visual_sha odd-tsv), json $(visual_sha odd-json)"
+# A sound shorter than the track ends the cues, and the export says
+# so: 45 frames (1.49 s at 30 fps), not the track's 302.
+av render --track "$TMP/odd.csv" --face mouth --format moho -o "$TMP/short" --audio "$TMP/s.wav"
+expect_rc 0 "render moho cues with a sound shorter than the track"
+expect_out "^export-[0-9]+ +45 frames .* moho +30 fps" "render says the cues' 45 frames"
+tail -1 "$TMP/short/cues.dat" | grep -q '^46 rest$' && pass "the .dat has the 45 frames" ||
+	fail "the .dat's end: $(tail -1 "$TMP/short/cues.dat")"
+# 2.0001 s of sound: its 61st frame holds 0.1 ms of it, and a last cue
+# there ending at the sound's end was written as from 2.00 to 2.00.
+test_wav "$TMP/s2.wav" 32002 16000
+track "$TMP/last.csv" X 60 D 1
+av render --track "$TMP/last.csv" --face mouth --format cues -o "$TMP/last" --audio "$TMP/s2.wav"
+expect_rc 0 "render cues for a sound just into its last frame"
+increasing "$TMP/last/cues.tsv" && pass "the last cue lasts to its frame's end" ||
+	fail "TSV of the last frame: $(tr '\t\n' ' ;' <"$TMP/last/cues.tsv")"
+av import cues "$TMP/last/cues.tsv" --name last --audio "$TMP/s2.wav"
+expect_rc 0 "import those cues with their sound"
+finish
