@@ -298,6 +298,7 @@ SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \
 SH_TESTS += tests/fuzz-replay.sh
 # --- phonetic track tests ---
 SH_TESTS += tests/e2e-phonetic.sh tests/e2e-phonetic-prons.sh
+SH_TESTS += tests/e2e-align-synth.sh
 SH_TESTS += tests/e2e-live-phones.sh
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-livephones

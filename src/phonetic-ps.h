@@ -17,6 +17,14 @@
 #define ALLPHONE_PBEAM "1e-20"
 #define ALLPHONE_LW "2.0"
 
+/* The aligner's beam, word beam and phone beam: none in effect. Its
+ * grammar is the transcript in order, so the search stays small
+ * whatever the beam; and as each phone is a word of the grammar,
+ * PocketSphinx's default word beam (7e-29) pruned the path through the
+ * transcript away on speech its model fits less well (eSpeak NG's
+ * voices: 24 of 45 English sentences could not be aligned). */
+#define ALIGN_BEAM "1e-200"
+
 /* The model's files under the model directory dir (each size bytes):
  * the acoustic model, the dictionary and the phone language model; -1
  * naming dir when one is missing. */

@@ -307,10 +307,14 @@ phonetic_decoder_new(const char *hmm, const char *dict, const char *lm,
 		    "-remove_silence", "no", "-fsgusefiller", "no",
 		    "-allphone", (char *)lm, "-allphone_ci", "yes", "-beam",
 		    ALLPHONE_BEAM, "-pbeam", ALLPHONE_PBEAM, "-lw", ALLPHONE_LW };
+		char *align[] = { "-hmm", (char *)hmm, "-dict", (char *)dict,
+		    "-remove_silence", "no", "-fsgusefiller", "no", "-beam",
+		    ALIGN_BEAM, "-pbeam", ALIGN_BEAM, "-wbeam", ALIGN_BEAM };
 
-		/* The aligner takes the first 8 arguments, the all-phone
-		 * search all of them. */
-		c = cmd_ln_parse_r(NULL, ps_args(), allphone ? 18 : 8, av, TRUE);
+		c = allphone ? cmd_ln_parse_r(NULL, ps_args(),
+		    (int)(sizeof av / sizeof av[0]), av, TRUE) :
+		    cmd_ln_parse_r(NULL, ps_args(),
+		    (int)(sizeof align / sizeof align[0]), align, TRUE);
 	}
 	if (c == NULL)
 		return NULL;
@@ -489,8 +493,10 @@ put_settings(struct phonetic_result *r, const char *path, int allphone,
 		    "\"cmudict-en-us.dict\", \"grammar\": \"the transcript's "
 		    "words in order, each by any of the dictionary's "
 		    "pronunciations, optional silence between words\", "
-		    "\"words\": %zu, \"rate\": %d, \"frate\": %d}", dir,
-		    nwords, PHONETIC_RATE, PHONETIC_FRATE);
+		    "\"words\": %zu, \"beam\": %s, \"pbeam\": %s, "
+		    "\"wbeam\": %s, \"rate\": %d, \"frate\": %d}", dir,
+		    nwords, ALIGN_BEAM, ALIGN_BEAM, ALIGN_BEAM, PHONETIC_RATE,
+		    PHONETIC_FRATE);
 }
 
 /* Whether every sample of sig is a digital zero: no sound at all, which
