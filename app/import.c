@@ -74,12 +74,12 @@ int
 import_load_visual(const char *path, struct matrix *v, char sha[65],
     struct averr *err)
 {
-	if (csv_load(path, v, NULL, err) != 0 ||
-	    sha256_file(path, sha, err) != 0)
+	if (csv_load_track(path, v, err) != 0)
 		return -1;
-	if (v->cols != 3)
-		return averr_set(err, "%s: %zu values a row, expected 3 (w, "
-		    "h1, h2)", path, v->cols);
+	if (sha256_file(path, sha, err) != 0) {
+		matrix_free(v);
+		return -1;
+	}
 	return 0;
 }
 

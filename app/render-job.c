@@ -32,15 +32,7 @@ struct render_from {
 static int
 load_track(const char *path, struct matrix *track, struct averr *err)
 {
-	if (csv_load(path, track, NULL, err) != 0)
-		return -1;
-	if (track->cols != RIG_PARAMS) {
-		averr_set(err, "%s: %zu values a row, expected %d (w, h1, h2)",
-		    path, track->cols, RIG_PARAMS);
-		matrix_free(track);
-		return -1;
-	}
-	return 0;
+	return csv_load_track(path, track, err);
 }
 
 /*

@@ -56,9 +56,9 @@ static int
 file_track(const char *path, const struct featureset *fs,
     struct matrix *track, struct averr *err)
 {
-	if (csv_load(path, track, NULL, err) != 0)
+	if (csv_load_track(path, track, err) != 0)
 		return -1;
-	if (track->cols != VIS_DIMS || track->rows != fs->audio.rows) {
+	if (track->rows != fs->audio.rows) {
 		averr_set(err, "%s: %zu x %zu values, expected %zu frames of "
 		    "w,h1,h2 (those of %s)", path, track->rows, track->cols,
 		    fs->audio.rows, fs->name);

@@ -7,6 +7,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "fileio.h"
 #include "vec.h"
@@ -80,6 +81,7 @@ struct reader {
 	struct vec vals;
 	size_t cols, rows;
 	int line, header, blank_at;
+	char names[128];	/* the header line's start, when header */
 };
 
 /* One line [p, eol) (no newline); -1 with err when it is refused. */
@@ -128,6 +130,7 @@ read_line(struct reader *r, const char *p, const char *eol, struct averr *err)
 		/* The first line names its columns. */
 		r->header = 1;
 		r->vals.n = start;
+		snprintf(r->names, sizeof r->names, "%.*s", (int)(eol - p), p);
 		return 0;
 	}
 	if (bad != 0) {
@@ -204,9 +207,11 @@ csv_parse(const char *text, size_t size, const char *name,
 	return rc;
 }
 
-int
-csv_load(const char *path, struct matrix *out, int *had_header,
-    struct averr *err)
+/* csv_load, the header line's start into names (size bytes; "" when
+ * there is none) when names is not NULL. */
+static int
+load_file(const char *path, struct matrix *out, int *had_header,
+    char *names, size_t size, struct averr *err)
 {
 	struct reader r = { .name = path };
 	char *line = NULL;
@@ -244,10 +249,83 @@ csv_load(const char *path, struct matrix *out, int *had_header,
 		    strerror(errno) : "read failed");
 	if (rc == 0)
 		rc = read_finish(&r, out, had_header, err);
+	if (rc == 0 && names != NULL)
+		snprintf(names, size, "%s", r.header ? r.names : "");
 	free(line);
 	free(r.vals.v);
 	fclose(fp);
 	return rc;
+}
+
+int
+csv_load(const char *path, struct matrix *out, int *had_header,
+    struct averr *err)
+{
+	return load_file(path, out, had_header, NULL, 0, err);
+}
+
+/* Which of w, h1, h2 the header field [f, e) names (0, 1, 2; spaces,
+ * quotes and case aside), -1 for none of them. */
+static int
+track_column(const char *f, const char *e)
+{
+	static const char *const dims[] = { "w", "h1", "h2" };
+
+	while (f < e && strchr(" \t\r\"'", *f) != NULL)
+		f++;
+	while (e > f && strchr(" \t\r\"'", e[-1]) != NULL)
+		e--;
+	for (int d = 0; d < 3; d++)
+		if ((size_t)(e - f) == strlen(dims[d]) &&
+		    strncasecmp(f, dims[d], (size_t)(e - f)) == 0)
+			return d;
+	return -1;
+}
+
+/* Whether the header names w, h1 and h2, each once, in another order. */
+static int
+track_header_reordered(const char *names)
+{
+	const char *f = names;
+	int seen = 0, inorder = 1, n = 0;
+
+	for (;;) {
+		const char *comma = strchr(f, ',');
+		const char *e = comma != NULL ? comma : f + strlen(f);
+		int d = track_column(f, e);
+
+		if (d < 0 || (seen & (1 << d)) || n >= 3)
+			return 0;
+		seen |= 1 << d;
+		inorder &= d == n;
+		n++;
+		if (comma == NULL)
+			break;
+		f = comma + 1;
+	}
+	return n == 3 && !inorder;
+}
+
+int
+csv_load_track(const char *path, struct matrix *out, struct averr *err)
+{
+	char names[128];
+
+	if (load_file(path, out, NULL, names, sizeof names, err) != 0)
+		return -1;
+	if (out->cols != 3) {
+		averr_set(err, "%s: %zu values a row, expected 3 (w, h1, h2)",
+		    path, out->cols);
+		matrix_free(out);
+		return -1;
+	}
+	if (track_header_reordered(names)) {
+		averr_set(err, "%s: its header names the columns %s; a track's "
+		    "are w,h1,h2, in that order", path, names);
+		matrix_free(out);
+		return -1;
+	}
+	return 0;
 }
 
 int

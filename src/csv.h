@@ -26,6 +26,14 @@ int csv_parse(const char *text, size_t size, const char *name,
 int csv_load(const char *path, struct matrix *out, int *had_header,
     struct averr *err);
 
+/*
+ * Read a visual track (csv_load): rows of w, h1 and h2, in pixels.
+ * Refused, naming path: another number of values a row, or a header that
+ * names those three in another order ("h2,h1,w"), whose columns would be
+ * read by their place and so as the wrong ones.
+ */
+int csv_load_track(const char *path, struct matrix *out, struct averr *err);
+
 /* Write m as CSV with an optional header line ("w,h1,h2"), each value
  * with 17 significant digits so it reads back exactly. */
 int csv_write(FILE *fp, const struct matrix *m, const char *header);

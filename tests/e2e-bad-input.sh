@@ -77,6 +77,8 @@ refused "$TMP/inf.csv" "line 2, field 1: 'inf' is not a finite number" "CSV with
 refused "$TMP/empty.csv" "no data rows" "empty CSV" csv --audio "$TMP/empty.csv" --name x
 refused "$TMP/v2.csv" "2 frames, but .*a3.csv has 3" "audio and visual of different lengths" csv --audio "$TMP/a3.csv" --visual "$TMP/v2.csv" --name x
 refused "$TMP/v3x2.csv" "2 values a row, expected 3" "visual with 2 columns" csv --audio "$TMP/a3.csv" --visual "$TMP/v3x2.csv" --name x
+printf 'w,h2,h1\n0,0,0\n1,1,1\n2,2,2\n' >"$TMP/vorder.csv"
+refused "$TMP/vorder.csv" "its header names the columns w,h2,h1; a track's are w,h1,h2, in that order" "visual whose header orders its columns otherwise" csv --audio "$TMP/a3.csv" --visual "$TMP/vorder.csv" --name x
 
 # --- faces ---
 M="$TMP/mesh.txt"

@@ -159,6 +159,11 @@ printf 'w,h1\n1,2\n3,4\n' >"$TMP/two.csv"
 av render --track "$TMP/two.csv" --face mouth -o "$TMP/bad"
 expect_rc 1 "a track with 2 columns"
 expect_err_line 'two\.csv: 2 values a row, expected 3' "names the file and the problem"
+printf 'h2,h1,w\n1,2,3\n4,5,6\n' >"$TMP/order.csv"
+av render --track "$TMP/order.csv" --face mouth -o "$TMP/bad"
+expect_rc 1 "a track whose header has its columns in another order"
+expect_err_line 'order\.csv: its header names the columns h2,h1,w; a track.s are w,h1,h2' \
+	"says so, not read by place"
 printf 'w,h1,h2\n1,2,3\n4,x,6\n' >"$TMP/nan.csv"
 av render --track "$TMP/nan.csv" --face mouth -o "$TMP/bad"
 expect_rc 1 "a track with a non-number"
@@ -169,6 +174,9 @@ expect_err_line "no face named 'nobody'" "names the face"
 store_dump "$TMP/after"
 cmp -s "$TMP/before" "$TMP/after" && pass "failed renders left the store alone" ||
 	fail "the store changed: $(diff "$TMP/before" "$TMP/after" | head -5)"
+printf ' "W" , "H1" ,"H2"\r\n1,2,3\r\n4,5,6\r\n' >"$TMP/quoted.csv"
+av render --track "$TMP/quoted.csv" --face mouth -o "$TMP/quoted" --format png
+expect_rc 0 "a header of w, h1, h2 quoted, in capitals, with CRLF"
 
 av render --track "$TMP/track.csv" --face mouth
 expect_rc 2 "no -o is a usage error"
