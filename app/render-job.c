@@ -36,8 +36,9 @@ load_track(const char *path, struct matrix *track, struct averr *err)
 }
 
 /*
- * The track q->run predicts for q->on, as "avanim predict" writes it,
- * and the set (its utterances label the contact sheet; its frame rate
+ * The track q->run predicts for q->on, as "avanim predict" writes it
+ * (without a run, q->on's own visual track: imported cues, a phonetic
+ * set, recorded lips), and the set (its utterances label the contact sheet; its frame rate
  * and sound are the video's unless the request says otherwise).
  */
 static int
@@ -85,6 +86,9 @@ export_request(const struct render_request *q, struct render_from *f,
 	if (q->run != NULL)
 		snprintf(made->track, sizeof made->track, "%s on %s", q->run,
 		    q->on);
+	else if (q->on != NULL)
+		snprintf(made->track, sizeof made->track, "%s (its own track)",
+		    q->on);
 	else
 		snprintf(made->track, sizeof made->track, "%s", q->track);
 	r->cmd = "render";
@@ -99,7 +103,7 @@ export_request(const struct render_request *q, struct render_from *f,
 	r->dir = q->dir;
 	r->replace = q->replace;
 	r->sheet = q->sheet;
-	r->fps = q->run != NULL && !q->has_fps ? f->fs.fps : q->fps;
+	r->fps = q->on != NULL && !q->has_fps ? f->fs.fps : q->fps;
 	r->sound = &f->sound;
 	r->sound_what = f->sound_what;
 	r->fit_sound = q->fit_audio;
@@ -130,7 +134,7 @@ app_render(const char *db_path, const struct render_request *q,
 	if ((q->audio != NULL && audio_load(q->audio, &f.sound, err) != 0) ||
 	    (q->track != NULL && load_track(q->track, &f.track, err) != 0) ||
 	    store_open(&f.st, db_path, STORE_OPEN_EXISTING, err) != 0 ||
-	    (q->run != NULL && run_track(q, &f, made->note, sizeof made->note,
+	    (q->on != NULL && run_track(q, &f, made->note, sizeof made->note,
 	    err) != 0) ||
 	    app_face_load(f.st, q->face, q->scale, &f.face, &f.rig, err) != 0 ||
 	    export_request(q, &f, made, &r, err) != 0)

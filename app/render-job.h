@@ -14,7 +14,7 @@
 /* What to render. Strings are borrowed. */
 struct render_request {
 	const char *run;	/* RUN --on SET: the run's prediction for */
-	const char *on;		/* the set; or */
+	const char *on;		/* the set (no run: the set's own track); or */
 	const char *track;	/* a CSV of w,h1,h2 a frame, pixels of the
 				 * data */
 	const char *face;	/* the face in the store */

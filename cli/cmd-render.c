@@ -26,7 +26,8 @@ static const struct optdef render_options[] = {
 	OPT_STRING(0, "track", "FILE", struct render_cmd, q.track, "the "
 	    "visual track, a CSV of w,h1,h2 a frame (as predict writes)"),
 	OPT_STRING(0, "on", "SET", struct render_cmd, q.on, "with RUN: the "
-	    "set whose track the run predicts"),
+	    "set whose track the run predicts; alone: the set whose own track "
+	    "to render"),
 	OPT_STRING(0, "face", "FACE", struct render_cmd, q.face, "the face to "
 	    "animate", .flags = OPTDEF_REQUIRED),
 	OPT_STRING('o', "output", "DIR", struct render_cmd, q.dir, "the "
@@ -99,9 +100,11 @@ check_request(struct render_cmd *c, int nargs, char **args)
 	}
 	if (nargs == 1)
 		a->run = args[0];
-	if ((a->run != NULL) == (a->track != NULL) ||
-	    (a->run != NULL) != (a->on != NULL)) {
-		cmd_usage(cmd, "give either RUN --on SET or --track FILE");
+	/* --on SET alone: the set's own visual track */
+	if ((a->on != NULL) == (a->track != NULL) ||
+	    (a->run != NULL && a->on == NULL)) {
+		cmd_usage(cmd, "give RUN --on SET, --on SET (its own track) or "
+		    "--track FILE");
 		return -1;
 	}
 	if (a->face == NULL || a->dir == NULL) {

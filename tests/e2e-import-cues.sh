@@ -141,4 +141,34 @@ increasing "$TMP/last/cues.tsv" && pass "the last cue lasts to its frame's end" 
 	fail "TSV of the last frame: $(tr '\t\n' ' ;' <"$TMP/last/cues.tsv")"
 av import cues "$TMP/last/cues.tsv" --name last --audio "$TMP/s2.wav"
 expect_rc 0 "import those cues with their sound"
+
+# --- a cue set rendered on its own ----------------------------------
+# render --on SET alone draws the set's own track, at its rate, with its
+# sound: the cues of "fits" (X, then D from 0.5 s) on the mouth.
+av render --on fits --face mouth -o "$TMP/own" --format png
+expect_rc 0 "render a cue set's own track"
+expect_out "^export-[0-9]+ +45 frames" "its 45 frames"
+av list exports
+expect_out "fits \\(its own track\\)" "the export names the set's own track"
+cmp -s "$TMP/own/frame_0000.png" "$TMP/own/frame_0014.png" &&
+	! cmp -s "$TMP/own/frame_0014.png" "$TMP/own/frame_0020.png" &&
+	pass "the mouth rests through X and opens for D" ||
+	fail "frames 0, 14 and 20 of the cue set do not follow its cues"
+if command -v ffprobe >/dev/null 2>&1; then
+	av render --on fits --face mouth -o "$TMP/ownmp4" --format mp4
+	expect_rc 0 "render it as an MP4"
+	ffprobe -v error -show_entries stream=codec_type -of csv=p=0 \
+		"$TMP/ownmp4/video.mp4" >"$TMP/streams" 2>&1
+	grep -q audio "$TMP/streams" && pass "the MP4 has the set's sound" ||
+		fail "streams: $(tr '\n' ' ' <"$TMP/streams")"
+fi
+av import cues "$TMP/bom.json" --name nosound-own
+store_dump "$TMP/before"
+av render --on nosound --face mouth -o "$TMP/x"
+expect_rc 1 "an unknown set"
+av render somerun --face mouth -o "$TMP/x"
+expect_rc 2 "a run without --on is a usage error"
+store_dump "$TMP/after"
+cmp -s "$TMP/before" "$TMP/after" && pass "refused renders left the store as it was" ||
+	fail "a refused render changed the store"
 finish
