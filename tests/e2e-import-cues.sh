@@ -162,10 +162,14 @@ if command -v ffprobe >/dev/null 2>&1; then
 	grep -q audio "$TMP/streams" && pass "the MP4 has the set's sound" ||
 		fail "streams: $(tr '\n' ' ' <"$TMP/streams")"
 fi
-av import cues "$TMP/bom.json" --name nosound-own
+av import wav "$TMP/s.wav" --name plain
+expect_rc 0 "a set of sound without a visual track"
 store_dump "$TMP/before"
 av render --on nosound --face mouth -o "$TMP/x"
 expect_rc 1 "an unknown set"
+av render --on plain --face mouth -o "$TMP/x"
+expect_rc 1 "a set without a visual track of its own"
+expect_err_line "plain has no visual track of its own" "it says so"
 av render somerun --face mouth -o "$TMP/x"
 expect_rc 2 "a run without --on is a usage error"
 store_dump "$TMP/after"
