@@ -159,6 +159,10 @@ wav_header(struct livein *in, struct averr *err)
 			if (!have_fmt)
 				return averr_set(err, "%s: data before the WAV "
 				    "format", in->name);
+			/* 0 and 0xFFFFFFFF: a stream's header, whose size
+			 * nobody knew when it was written */
+			in->sized = size != 0 && size != 0xFFFFFFFFu;
+			in->data_left = size;
 			return 0;
 		}
 		if (memcmp(c, "fmt ", 4) == 0) {
@@ -270,19 +274,26 @@ read_fd(struct livein *in, double *x, size_t max, size_t *n,
 	size_t bs = format_bytes(in->fmt.format), fb = bs *
 	    (size_t)in->fmt.channels, frames;
 	unsigned char buf[LIVEIN_CHUNK * 8 * 4];
-	size_t want = max < LIVEIN_CHUNK ? max : LIVEIN_CHUNK, have;
+	size_t want = max < LIVEIN_CHUNK ? max : LIVEIN_CHUNK, have, ask;
 	ssize_t r;
 
 	struct pollfd pfd = { in->fd, POLLIN, 0 };
 
 	if (want * fb > sizeof buf)
 		want = sizeof buf / fb;
+	/* the data's end, when the header gave its size: what follows is
+	 * another chunk, not sound */
+	if (in->sized && in->data_left == 0)
+		return LIVEIN_END;
 	/* a signal handler with SA_RESTART would restart a read: poll,
 	 * which never is, lets a stop be seen within 100 ms */
 	if (poll(&pfd, 1, 100) <= 0)
 		return LIVEIN_AGAIN;
 	memcpy(buf, in->carry, in->carry_n);
-	r = read(in->fd, buf + in->carry_n, want * fb - in->carry_n);
+	ask = want * fb - in->carry_n;
+	if (in->sized && ask > in->data_left)
+		ask = (size_t)in->data_left;
+	r = read(in->fd, buf + in->carry_n, ask);
 	if (r < 0 && errno == EINTR)
 		return LIVEIN_AGAIN;
 	if (r < 0)
@@ -290,6 +301,8 @@ read_fd(struct livein *in, double *x, size_t max, size_t *n,
 		    strerror(errno));
 	if (r == 0)
 		return LIVEIN_END;
+	if (in->sized)
+		in->data_left -= (uint64_t)r;
 	have = in->carry_n + (size_t)r;
 	frames = have / fb;
 	for (size_t i = 0; i < frames; i++) {

@@ -4,6 +4,7 @@
 #define AVANIM_LIVEIN_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #include "audio.h"
 #include "error.h"
@@ -38,6 +39,8 @@ struct livein {
 	struct livein_raw fmt;
 	unsigned char carry[8 * 64];
 	size_t carry_n;
+	int sized;		/* the WAV header gave the data's size */
+	uint64_t data_left;	/* with sized: the data's bytes still to read */
 	/* LIVEIN_PACED */
 	struct audio_signal sig;
 	size_t pos;
@@ -52,8 +55,10 @@ struct livein {
 #define LIVEIN_CHUNK 480
 
 /* Read a stream from fd: a WAV header first (PCM 8 to 32 bits or float,
- * the data's size not needed: a stream goes on until its end) unless raw
- * says what it is. Blocks until the header has come. */
+ * the data's size not needed: a size of 0 or 0xFFFFFFFF, as a stream's
+ * header has, goes on until the stream's end; any other ends the sound
+ * there, so that chunks after the data are not taken for sound) unless
+ * raw says what it is. Blocks until the header has come. */
 int livein_open_fd(struct livein *in, int fd, const char *name,
     const struct livein_raw *raw, struct averr *err);
 
