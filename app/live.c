@@ -867,6 +867,7 @@ computation_ms(const struct model *m, int dims, struct averr *err)
 	return best * 1000;
 }
 
+/* 0, 1 when a stop came before a stream's header, -1. */
 static int
 open_input(struct take *t, struct averr *err)
 {
@@ -884,7 +885,7 @@ open_input(struct take *t, struct averr *err)
 		rc = livein_open_alsa(&t->in, o->device, rate, err);
 	else
 		rc = livein_open_fd(&t->in, STDIN_FILENO, "standard input",
-		    o->raw, err);
+		    o->raw, o->stopped, err);
 	t->in_open = rc == 0;
 	return rc;
 }
@@ -1149,8 +1150,16 @@ app_live(const char *db_path, const struct live_opts *o,
 	} else if (check_phones_latency(&t, 0, err) != 0) {
 		goto out;
 	}
-	if (open_input(&t, err) != 0)
+	if ((rc = open_input(&t, err)) != 0) {
+		if (rc == 1) {
+			/* stopped while a stream's header was awaited */
+			res->end = LIVE_END_SIGNAL;
+			res->signal = o->stopped();
+			rc = 0;
+		}
 		goto out;
+	}
+	rc = -1;
 	if (o->phones && check_phones_latency(&t, 1, err) != 0)
 		goto out;
 	if (stream_fe_init(&t.fe, &t.ao, t.in.rate, err) != 0) {
@@ -1189,6 +1198,7 @@ app_live(const char *db_path, const struct live_opts *o,
 	rc = run_take(&t, &rr, res, err);
 	if (t.recording && record_store(&t, rc == 0 ? err : NULL) != 0)
 		rc = -1;
+	res->kept = t.rec.stored;
 	res->median_ms = lat_quantile(&t, res->frames, 0.5);
 	res->p95_ms = lat_quantile(&t, res->frames, 0.95);
 	res->seconds = (double)t.samples / t.in.rate;

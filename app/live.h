@@ -86,6 +86,8 @@ struct live_result {
 				 * past a frame before it is made */
 	double median_ms, p95_ms;	/* latency over the frames */
 	double seconds;		/* of sound */
+	size_t kept;		/* with record: the frames of the take in
+				 * the store (0: no set was written) */
 	char note[400];		/* a stopped run's warning, or "" */
 };
 

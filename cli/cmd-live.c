@@ -185,7 +185,8 @@ cmd_live_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 	case LIVE_END_SIGNAL:
 		fprintf(stderr, "avanim: live: stopped by %s after %zu frames "
 		    "(%.1f s)%s\n", signal_name(res.signal), res.frames,
-		    res.seconds, o->record != NULL ? "; the take is kept" : "");
+		    res.seconds, o->record == NULL ? "" : res.kept > 0 ?
+		    "; the take is kept" : "; no take kept: no frame was made");
 		return CMD_FAIL;
 	default:
 		fprintf(stderr, "avanim: live: %s after %zu frames (%.1f s): "

@@ -67,18 +67,28 @@ livein_raw_parse(const char *text, struct livein_raw *out, struct averr *err)
 }
 
 /* Read exactly n bytes (a header's), across short reads and signals;
- * 1 at the end before any byte, -1 on an error or a cut. */
+ * 1 at the end before any byte, 2 when stopped says so first (asked
+ * every 100 ms while nothing comes: a signal handler with SA_RESTART
+ * would restart a read that waits), -1 on an error or a cut. */
 static int
-read_exact(int fd, void *buf, size_t n, const char *name, struct averr *err)
+read_exact(int fd, void *buf, size_t n, const char *name,
+    int (*stopped)(void), struct averr *err)
 {
 	size_t got = 0;
 
 	while (got < n) {
-		ssize_t r = read(fd, (char *)buf + got, n - got);
+		struct pollfd pfd = { fd, POLLIN, 0 };
+		ssize_t r;
+		int ready;
 
-		if (r < 0 && errno == EINTR)
-			return averr_set(err, "%s: interrupted before the "
-			    "header", name);
+		if (stopped != NULL && stopped())
+			return 2;
+		ready = poll(&pfd, 1, 100);
+		if (ready == 0 || (ready < 0 && errno == EINTR))
+			continue;
+		r = read(fd, (char *)buf + got, n - got);
+		if (r < 0 && (errno == EINTR || errno == EAGAIN))
+			continue;
 		if (r < 0)
 			return averr_set(err, "%s: cannot read: %s", name,
 			    strerror(errno));
@@ -136,14 +146,17 @@ wav_format(const unsigned char *c, uint32_t size, const char *name,
 	return 0;
 }
 
-/* Read the WAV header from in->fd up to the first byte of the data. */
+/* Read the WAV header from in->fd up to the first byte of the data;
+ * 0, 1 when stopped says so first, -1. */
 static int
-wav_header(struct livein *in, struct averr *err)
+wav_header(struct livein *in, int (*stopped)(void), struct averr *err)
 {
 	unsigned char h[12], c[8], body[64];
 	int have_fmt = 0, r;
 
-	if ((r = read_exact(in->fd, h, 12, in->name, err)) != 0)
+	if ((r = read_exact(in->fd, h, 12, in->name, stopped, err)) == 2)
+		return 1;
+	if (r != 0)
 		return r > 0 ? averr_set(err, "%s: no samples", in->name) : -1;
 	if (memcmp(h, "RIFF", 4) != 0 || memcmp(h + 8, "WAVE", 4) != 0)
 		return averr_set(err, "%s: not a WAV stream (for raw PCM give "
@@ -151,7 +164,9 @@ wav_header(struct livein *in, struct averr *err)
 	for (;;) {
 		uint32_t size;
 
-		if ((r = read_exact(in->fd, c, 8, in->name, err)) != 0)
+		if ((r = read_exact(in->fd, c, 8, in->name, stopped, err)) == 2)
+			return 1;
+		if (r != 0)
 			return r > 0 ? averr_set(err, "%s: no data chunk",
 			    in->name) : -1;
 		size = le32(c + 4);
@@ -169,9 +184,9 @@ wav_header(struct livein *in, struct averr *err)
 			if (size > sizeof body)
 				return averr_set(err, "%s: a WAV format chunk "
 				    "of %u bytes", in->name, (unsigned)size);
-			if (read_exact(in->fd, body, size + (size & 1), in->name,
-			    err) != 0)
-				return -1;
+			if ((r = read_exact(in->fd, body, size + (size & 1),
+			    in->name, stopped, err)) != 0)
+				return r == 2 ? 1 : -1;
 			if (wav_format(body, size, in->name, &in->fmt, err) != 0)
 				return -1;
 			have_fmt = 1;
@@ -182,8 +197,9 @@ wav_header(struct livein *in, struct averr *err)
 			size_t n = left > sizeof body ? sizeof body :
 			    (size_t)left;
 
-			if (read_exact(in->fd, body, n, in->name, err) != 0)
-				return -1;
+			if ((r = read_exact(in->fd, body, n, in->name, stopped,
+			    err)) != 0)
+				return r == 2 ? 1 : -1;
 			left -= n;
 		}
 	}
@@ -191,16 +207,18 @@ wav_header(struct livein *in, struct averr *err)
 
 int
 livein_open_fd(struct livein *in, int fd, const char *name,
-    const struct livein_raw *raw, struct averr *err)
+    const struct livein_raw *raw, int (*stopped)(void), struct averr *err)
 {
+	int r;
+
 	memset(in, 0, sizeof *in);
 	in->kind = LIVEIN_FD;
 	in->fd = fd;
 	in->name = name;
 	if (raw != NULL)
 		in->fmt = *raw;
-	else if (wav_header(in, err) != 0)
-		return -1;
+	else if ((r = wav_header(in, stopped, err)) != 0)
+		return r;
 	in->rate = in->fmt.rate;
 	return 0;
 }

@@ -58,9 +58,11 @@ struct livein {
  * the data's size not needed: a size of 0 or 0xFFFFFFFF, as a stream's
  * header has, goes on until the stream's end; any other ends the sound
  * there, so that chunks after the data are not taken for sound) unless
- * raw says what it is. Blocks until the header has come. */
+ * raw says what it is. Blocks until the header has come, asking stopped
+ * (NULL: never) every 100 ms while it waits: 1 when stopped says so
+ * before the header has come, else 0 or -1. */
 int livein_open_fd(struct livein *in, int fd, const char *name,
-    const struct livein_raw *raw, struct averr *err);
+    const struct livein_raw *raw, int (*stopped)(void), struct averr *err);
 
 /* A sound file (anything libsndfile reads), to be given out at the pace
  * it would be spoken, from now; rate (Hz, 0: the file's) is the rate it

@@ -63,4 +63,52 @@ within "$TMP/unsized.json" "$TMP/plain.json" 0 &&
 	pass "a header without the data's size: the stream to its end" ||
 	fail "$(wc -l <"$TMP/unsized.json") frames without the size"
 
+# A producer that has not sent its header yet (a recorder still opening
+# its device, a program that waits): SIGTERM and SIGINT end live at
+# once with their line, not when the producer next writes. The fifo is
+# held open here, so live would wait on it for ever.
+# caught PID: live's handler for SIGTERM is in place (SigCgt, bit 15).
+caught() {
+	n=0
+	while [ $n -lt 200 ]; do
+		m=$(sed -n 's/^SigCgt:[[:space:]]*//p' "/proc/$1/status" 2>/dev/null)
+		[ -n "$m" ] && [ $((0x$m & 0x4000)) -ne 0 ] && return 0
+		sleep 0.02
+		n=$((n + 1))
+	done
+	return 1
+}
+# ended PID: it is gone within 5 s (killed after, so the test goes on).
+ended() {
+	n=0
+	while [ $n -lt 250 ]; do
+		kill -0 "$1" 2>/dev/null || return 0
+		sleep 0.02
+		n=$((n + 1))
+	done
+	kill -KILL "$1" 2>/dev/null
+	return 1
+}
+mkfifo "$TMP/fifo"
+store_dump "$TMP/before"
+for sig in TERM INT; do
+	exec 3<>"$TMP/fifo"
+	"$AVANIM" -d "$DB" live --model r67 --input - --record never \
+		<"$TMP/fifo" >"$TMP/out" 2>"$TMP/err" &
+	pid=$!
+	caught $pid || fail "SIG$sig: live never caught its signals"
+	kill -$sig $pid
+	ended $pid && pass "SIG$sig before the header: live ends at once" ||
+		fail "SIG$sig before the header: live still waits for it"
+	wait $pid
+	rc=$?
+	exec 3>&-
+	expect_rc 1 "SIG$sig before the header"
+	expect_err_line "stopped by SIG$sig after 0 frames.*no take kept" \
+		"SIG$sig before the header: one line, no take claimed"
+done
+store_dump "$TMP/after"
+cmp -s "$TMP/before" "$TMP/after" && pass "no take in the store" ||
+	fail "the store changed: $(diff "$TMP/before" "$TMP/after" | head -5)"
+
 finish
