@@ -8,7 +8,9 @@
 #include <fcntl.h>
 #include <math.h>
 #include <poll.h>
+#include <pthread.h>
 #include <signal.h>
+#include <stdatomic.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -61,18 +63,43 @@ struct outq {
 	int lines;		/* a frame is a line */
 };
 
-/* A take being kept in the store. */
+/* What a write of the take keeps: the first frames of the take, and
+ * the buffers that hold them (read only while the write runs). */
+struct rec_snap {
+	size_t frames;		/* frames made */
+	size_t n;		/* samples read */
+	const unsigned char *pcm;
+	const double *rows, *energy, *track;
+};
+
+/* Buffers outgrown while a write reads them, freed once it is done. */
+#define REC_RETIRED 64
+
+/* A take being kept in the store. Each write is made by a thread of its
+ * own, so that a store that is slow to write (a long take is written
+ * whole each time) or locked by another writer never holds up the
+ * sound and the frames; while it runs the take goes on growing, into
+ * new buffers when it must, the old ones kept for the write. */
 struct recorder {
 	struct store *st;
 	const char *name;
 	double rate;		/* of the samples */
-	double *x;		/* every sample so far */
-	size_t n, cap;
+	unsigned char *pcm;	/* every sample so far, 16-bit little-endian */
+	size_t n, cap;		/* samples, and the room for them */
 	double *rows, *energy, *track;
 	size_t frames, rows_cap, energy_cap, track_cap;
-	size_t rows_n;
-	double last;		/* progress_now() of the last write */
+	double last;		/* progress_now() of the last write's start */
 	size_t stored;		/* frames in the store */
+	/* the write running, if any */
+	int writing;
+	pthread_t thread;
+	struct rec_snap snap;
+	atomic_int done;
+	int job_rc;
+	size_t job_stored;
+	struct averr job_err;
+	void *retired[REC_RETIRED];
+	int nretired;
 };
 
 /* When a piece of sound came: the samples read up to its end, and the
@@ -296,12 +323,12 @@ term_quit(struct take *t)
 
 /* --- the take in the store ------------------------------------------- */
 
-/* 16-bit mono WAV bytes of x (n samples at rate Hz), malloc'd. */
+/* The 16-bit mono WAV of the n samples pcm holds at rate Hz, malloc'd. */
 static unsigned char *
-wav_bytes(const double *x, size_t n, double rate, size_t *size)
+wav_bytes(const unsigned char *pcm, size_t n, double rate, size_t *size)
 {
 	size_t bytes = 44 + 2 * n;
-	unsigned char *b = malloc(bytes), *p;
+	unsigned char *b = malloc(bytes);
 	uint32_t r = (uint32_t)rate;
 
 	if (b == NULL)
@@ -323,33 +350,29 @@ wav_bytes(const double *x, size_t n, double rate, size_t *size)
 	PUT16(b + 34, 16);
 	memcpy(b + 36, "data", 4);
 	PUT32(b + 40, (uint32_t)(2 * n));
-	p = b + 44;
-	for (size_t i = 0; i < n; i++) {
-		double v = x[i] * 32767;
-		long s = lround(v > 32767 ? 32767 : v < -32768 ? -32768 : v);
-
-		PUT16(p + 2 * i, (unsigned)(s & 0xFFFF));
-	}
 #undef PUT32
 #undef PUT16
+	memcpy(b + 44, pcm, 2 * n);
 	*size = bytes;
 	return b;
 }
 
-/* Keep the take as far as it has come: its frames with their rows,
+/* Keep the take as far as snap has it: its frames with their rows,
  * energies and track, and the sound of those frames, in one
- * transaction. */
+ * transaction; *stored the frames kept. Reads only what is constant
+ * during a take, so that it can run beside it. */
 static int
-record_store(struct take *t, struct averr *err)
+record_store(const struct take *t, const struct rec_snap *snap,
+    size_t *stored, struct averr *err)
 {
-	struct recorder *r = &t->rec;
+	const struct recorder *r = &t->rec;
 	struct featureset fs;
 	struct set_sound snd;
-	size_t dims = (size_t)t->dims, n, frames = r->frames;
+	size_t dims = (size_t)t->dims, n, frames = snap->frames;
 	char prov[512];
 	int rc = -1;
 
-	if (frames == 0 || frames == r->stored)
+	if (frames == 0)
 		return 0;
 	featureset_init(&fs);
 	memset(&snd, 0, sizeof snd);
@@ -357,24 +380,24 @@ record_store(struct take *t, struct averr *err)
 	 * fewest samples that do (rounded up, a third of a hop at 8 kHz and
 	 * 30 fps would make one frame more) */
 	n = (size_t)floor((double)frames * r->rate / t->fps + 1e-9);
-	if (n > r->n)
-		n = r->n;
+	if (n > snap->n)
+		n = snap->n;
 	if (audio_frame_count(n, r->rate, t->fps) != frames)
 		frames = audio_frame_count(n, r->rate, t->fps);
-	if (frames == 0 || frames > r->frames)
+	if (frames == 0 || frames > snap->frames)
 		return 0;
 	fs.name = (char *)r->name;
 	fs.fps = t->fps;
 	fs.fe = t->fe_desc;
 	fs.audio.rows = frames;
 	fs.audio.cols = dims;
-	fs.audio.data = r->rows;
+	fs.audio.data = (double *)snap->rows;
 	fs.energy.rows = frames;
 	fs.energy.cols = 1;
-	fs.energy.data = r->energy;
+	fs.energy.data = (double *)snap->energy;
 	fs.visual.rows = frames;
 	fs.visual.cols = 3;
-	fs.visual.data = r->track;
+	fs.visual.data = (double *)snap->track;
 	if (t->o->phones)
 		snprintf(prov, sizeof prov, "live take: %s at %g Hz; visual "
 		    "track from the phones PocketSphinx recognised live, "
@@ -388,7 +411,7 @@ record_store(struct take *t, struct averr *err)
 	fs.source = (char *)t->in.name;
 	snd.name = (char *)"live.wav";
 	snd.frames = (int64_t)frames;
-	snd.data = wav_bytes(r->x, n, r->rate, &snd.size);
+	snd.data = wav_bytes(snap->pcm, n, r->rate, &snd.size);
 	if (snd.data == NULL) {
 		averr_set(err, "out of memory");
 		goto out;
@@ -407,7 +430,7 @@ record_store(struct take *t, struct averr *err)
 	}
 	if (store_commit(r->st, err) != 0)
 		goto out;
-	r->stored = frames;
+	*stored = frames;
 	rc = 0;
 out:
 	free(snd.data);
@@ -415,14 +438,122 @@ out:
 	return rc;
 }
 
-/* Keep the samples x (n) of the take. */
+/* What the take holds now, for a write. */
+static struct rec_snap
+record_snap(const struct recorder *r)
+{
+	struct rec_snap s = { r->frames, r->n, r->pcm, r->rows, r->energy,
+	    r->track };
+
+	return s;
+}
+
+/* A write of the take, beside it. */
+static void *
+record_thread(void *arg)
+{
+	struct take *t = arg;
+	struct recorder *r = &t->rec;
+
+	r->job_rc = record_store(t, &r->snap, &r->job_stored, &r->job_err);
+	atomic_store(&r->done, 1);
+	return NULL;
+}
+
+/* Wait for the write running, if any, and take what it kept. A write
+ * that failed (the store busy past its timeout) is no error here: the
+ * next one writes the take again, and the last one, at its end, says
+ * what is wrong. */
+static void
+record_join(struct recorder *r)
+{
+	if (!r->writing)
+		return;
+	pthread_join(r->thread, NULL);
+	r->writing = 0;
+	if (r->job_rc == 0 && r->job_stored > r->stored)
+		r->stored = r->job_stored;
+	for (int i = 0; i < r->nretired; i++)
+		free(r->retired[i]);
+	r->nretired = 0;
+}
+
+/* Once a second, a write of the take as far as it has come, unless the
+ * one before is still running. */
+static int
+record_tick(struct take *t, struct averr *err)
+{
+	struct recorder *r = &t->rec;
+
+	if (r->writing && atomic_load(&r->done))
+		record_join(r);
+	if (r->writing || r->frames == r->stored ||
+	    progress_now() - r->last < RECORD_EVERY)
+		return 0;
+	r->last = progress_now();
+	r->snap = record_snap(r);
+	atomic_store(&r->done, 0);
+	r->job_rc = -1;
+	r->job_stored = 0;
+	if (pthread_create(&r->thread, NULL, record_thread, t) == 0) {
+		r->writing = 1;
+		return 0;
+	}
+	/* no thread to be had: the write here and now */
+	return record_store(t, &r->snap, &r->stored, err);
+}
+
+/* Room for need elements of size in *p (of *cap): as VEC_GROW, but while
+ * a write reads *p the old buffer is kept for it, the new one a copy. */
+static int
+record_grow(struct recorder *r, void *p, size_t need, size_t *cap,
+    size_t size)
+{
+	void **pp = p, *bigger;
+	size_t want = *cap > 0 ? *cap : 1024;
+
+	if (need <= *cap)
+		return 0;
+	while (want < need) {
+		if (want > SIZE_MAX / 2 / size)
+			return -1;
+		want *= 2;
+	}
+	if (!r->writing) {
+		if ((bigger = realloc(*pp, want * size)) == NULL)
+			return -1;
+	} else {
+		if (r->nretired == REC_RETIRED)
+			record_join(r);
+		if ((bigger = malloc(want * size)) == NULL)
+			return -1;
+		if (*pp != NULL)
+			memcpy(bigger, *pp, *cap * size);
+		if (r->writing)
+			r->retired[r->nretired++] = *pp;
+		else
+			free(*pp);
+	}
+	*pp = bigger;
+	*cap = want;
+	return 0;
+}
+
+/* Keep the samples x (n) of the take, as the WAV keeps them. */
 static int
 record_samples(struct recorder *r, const double *x, size_t n,
     struct averr *err)
 {
-	if (VEC_GROW(r->x, r->n + n, r->cap) != 0)
+	if (record_grow(r, &r->pcm, 2 * (r->n + n), &r->cap, 1) != 0)
 		return averr_set(err, "out of memory for the take");
-	memcpy(r->x + r->n, x, n * sizeof *x);
+	for (size_t i = 0; i < n; i++) {
+		double v = x[i] * 32767;
+		long s = lround(v > 32767 ? 32767 : v < -32768 ? -32768 : v);
+		unsigned char *at = r->pcm + 2 * (r->n + i);
+
+		at[0] = (unsigned char)(s & 0xFF);
+		at[1] = (unsigned char)((s >> 8) & 0xFF);
+	}
 	r->n += n;
 	return 0;
 }
@@ -435,25 +566,40 @@ record_frame(struct take *t, const double *row, double energy,
 	struct recorder *r = &t->rec;
 	size_t dims = (size_t)t->dims;
 
-	if (VEC_GROW(r->rows, (r->frames + 1) * dims, r->rows_cap) != 0 ||
-	    VEC_GROW(r->energy, r->frames + 1, r->energy_cap) != 0 ||
-	    VEC_GROW(r->track, (r->frames + 1) * 3, r->track_cap) != 0)
+	if (record_grow(r, &r->rows, (r->frames + 1) * dims, &r->rows_cap,
+	    sizeof *r->rows) != 0 ||
+	    record_grow(r, &r->energy, r->frames + 1, &r->energy_cap,
+	    sizeof *r->energy) != 0 ||
+	    record_grow(r, &r->track, (r->frames + 1) * 3, &r->track_cap,
+	    sizeof *r->track) != 0)
 		return averr_set(err, "out of memory for the take");
 	memcpy(r->rows + r->frames * dims, row, dims * sizeof *row);
 	r->energy[r->frames] = energy;
 	memcpy(r->track + r->frames * 3, p, 3 * sizeof *p);
 	r->frames++;
-	if (progress_now() - r->last >= RECORD_EVERY) {
-		r->last = progress_now();
-		return record_store(t, err);
-	}
-	return 0;
+	return record_tick(t, err);
+}
+
+/* The take's last write, once the sound has ended or live is stopped:
+ * everything, after the write running. */
+static int
+record_end(struct take *t, struct averr *err)
+{
+	struct recorder *r = &t->rec;
+	struct rec_snap snap;
+
+	record_join(r);
+	if (r->frames == r->stored)
+		return 0;
+	snap = record_snap(r);
+	return record_store(t, &snap, &r->stored, err);
 }
 
 static void
 record_free(struct recorder *r)
 {
-	free(r->x);
+	record_join(r);
+	free(r->pcm);
 	free(r->rows);
 	free(r->energy);
 	free(r->track);
@@ -1087,6 +1233,8 @@ out:
 static void
 take_free(struct take *t)
 {
+	/* a write of the take reads the input's name and the store */
+	record_join(&t->rec);
 	close_output(t);
 	if (t->lt_open)
 		live_track_free(&t->lt);
@@ -1196,7 +1344,7 @@ app_live(const char *db_path, const struct live_opts *o,
 	if (open_output(&t, err) != 0)
 		goto out;
 	rc = run_take(&t, &rr, res, err);
-	if (t.recording && record_store(&t, rc == 0 ? err : NULL) != 0)
+	if (t.recording && record_end(&t, rc == 0 ? err : NULL) != 0)
 		rc = -1;
 	res->kept = t.rec.stored;
 	res->median_ms = lat_quantile(&t, res->frames, 0.5);

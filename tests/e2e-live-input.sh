@@ -111,4 +111,56 @@ store_dump "$TMP/after"
 cmp -s "$TMP/before" "$TMP/after" && pass "no take in the store" ||
 	fail "the store changed: $(diff "$TMP/before" "$TMP/after" | head -5)"
 
+# A take kept while another program holds the store's write lock (a
+# training in another terminal, a script's long transaction): the
+# frames keep coming at their pace, and once the lock is let go the
+# take is written whole. The lock is held until every frame has come
+# (or no frame has come for 3 s); the take's last write waits for it.
+sox "$TMP/te8.wav" "$TMP/long8.wav" repeat 1
+frames=$("$AVANIM" -d "$DB" live --model r67 --input - <"$TMP/long8.wav" \
+	2>/dev/null | wc -l)
+"$PY" - "$DB" "$AVANIM" "$TMP/long8.wav" "$TMP/locked.json" "$frames" \
+	>"$TMP/gap" 2>"$TMP/err" <<'EOF'
+import select, sqlite3, subprocess, sys, time
+db, avanim, wav, out = sys.argv[1:5]
+frames = int(sys.argv[5])
+lock = sqlite3.connect(db, isolation_level=None)
+lock.execute('BEGIN IMMEDIATE')
+lock.execute('CREATE TABLE held (x)')
+p = subprocess.Popen([avanim, '-d', db, 'live', '--model', 'r67', '--input',
+                      wav, '--pace', '--record', 'locked', '--out', 'json'],
+                     stdout=subprocess.PIPE)
+buf, gap, last = b'', 0.0, time.monotonic()
+while True:
+    ready, _, _ = select.select([p.stdout], [], [], 3)
+    now = time.monotonic()
+    gap = max(gap, now - last)
+    if not ready:
+        break
+    b = p.stdout.read1(65536)
+    if not b:
+        break
+    buf += b
+    last = now
+    if buf.count(b'\n') >= frames:
+        break
+lock.execute('ROLLBACK')
+lock.close()
+buf += p.stdout.read()
+open(out, 'wb').write(buf)
+print('%.3f' % gap)
+sys.exit(p.wait())
+EOF
+rc=$?
+expect_rc 0 "live --record while another writer holds the lock"
+gap=$(cat "$TMP/gap")
+awk -v g="$gap" 'BEGIN { exit !(g < 1.0) }' &&
+	pass "a locked store holds up no frame (longest wait ${gap} s)" ||
+	fail "the frames waited ${gap:-?} s for the store's lock"
+av show locked
+given=$(wc -l <"$TMP/locked.json")
+expect_out "^frames +$given at 30 fps" "the take is kept whole once the lock is let go ($given frames)"
+av check
+expect_rc 0 "the store is sound"
+
 finish
