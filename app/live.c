@@ -1165,7 +1165,7 @@ run_take(struct take *t, struct rowring *rr, struct live_result *res,
 		if (t->samples >= limit)
 			break;
 		r = livein_read(&t->in, buf, LIVEIN_CHUNK, &n, err);
-		arrived = progress_now();
+		arrived = livein_came(&t->in, progress_now());
 		if (r == LIVEIN_ERROR)
 			return -1;
 		if (r == LIVEIN_AGAIN) {

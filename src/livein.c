@@ -353,6 +353,17 @@ livein_due(const struct livein *in)
 	return in->start + (double)(in->pos + chunk) / in->rate;
 }
 
+double
+livein_came(const struct livein *in, double now)
+{
+	double due;
+
+	if (in->kind != LIVEIN_PACED)
+		return now;
+	due = in->start + (double)in->pos / in->rate;
+	return due < now ? due : now;
+}
+
 /* A paced file: the next 10 ms once their last sample is due. */
 static int
 read_paced(struct livein *in, double *x, size_t max, size_t *n)

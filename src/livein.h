@@ -94,6 +94,12 @@ int livein_read(struct livein *in, double *x, size_t max, size_t *n,
  * 0 for the other kinds. */
 double livein_due(const struct livein *in);
 
+/* When the samples livein_read last gave came, now being progress_now():
+ * now, but for a paced file read late (live held up: a stopped process,
+ * a busy machine) the time they were due, as a sound card would have
+ * had them then. */
+double livein_came(const struct livein *in, double now);
+
 /* Close what in opened (not a descriptor it was given). */
 void livein_close(struct livein *in);
 

@@ -163,4 +163,33 @@ expect_out "^frames +$given at 30 fps" "the take is kept whole once the lock is 
 av check
 expect_rc 0 "the store is sound"
 
+# A file at its pace comes as a sound card would give it: when live is
+# held up (here stopped for 1 s), the sound it has not read yet has
+# come all the same, and the frames made from it once live goes on are
+# a second late, which their latency says.
+: >"$TMP/held.json"
+"$AVANIM" -d "$DB" live --model r67 --input "$TMP/long8.wav" --pace \
+	--out json >>"$TMP/held.json" 2>"$TMP/err" &
+pid=$!
+n=0
+while [ $n -lt 500 ] && [ "$(wc -l <"$TMP/held.json")" -lt 15 ]; do
+	sleep 0.02
+	n=$((n + 1))
+done
+kill -STOP $pid
+sleep 1
+kill -CONT $pid
+wait $pid
+rc=$?
+expect_rc 0 "a take held up for 1 s"
+"$PY" - "$TMP/held.json" <<'EOF' && pass "the frames held up say so in their latency" || fail "the frames held up are not late by their latency"
+import json, sys
+lat = [json.loads(l)['latency_ms'] for l in open(sys.argv[1])]
+print('largest latency after a stop of 1 s: %.1f ms' % max(lat))
+assert max(lat) >= 800
+EOF
+grep -Eq "95% ([5-9][0-9][0-9]|[0-9]{4,})\.[0-9] ms" "$TMP/err" &&
+	pass "the end line's 95th percentile counts them" ||
+	fail "stderr: $(cat "$TMP/err")"
+
 finish
