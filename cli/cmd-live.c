@@ -11,6 +11,7 @@
 #include "cmd.h"
 #include "live.h"
 #include "livein.h"
+#include "text.h"
 
 static int cmd_live_run(struct cmd_ctx *, void *, int, char **);
 
@@ -128,6 +129,7 @@ check_request(struct live_cmd *c, int nargs)
 {
 	const struct cmd_entry *cmd = &cmd_live_entry;
 	struct live_opts *o = &c->o;
+	struct averr err;
 
 	if (nargs != 0)
 		return cmd_usage(cmd, "live takes no operands");
@@ -143,6 +145,9 @@ check_request(struct live_cmd *c, int nargs)
 		return cmd_usage(cmd, "--pace is for --input FILE");
 	if (c->raw_given && o->source != LIVE_STDIN)
 		return cmd_usage(cmd, "--raw is for --input -");
+	/* before any sound: a name the store refuses would lose the take */
+	if (o->record != NULL && name_check(o->record, "--record", &err) != 0)
+		return cmd_usage(cmd, err.msg);
 	o->raw = c->raw_given ? &c->raw : NULL;
 	o->out = c->out_given ? (enum live_out)c->out :
 	    isatty(STDOUT_FILENO) ? LIVE_OUT_TERM : LIVE_OUT_JSON;

@@ -1,7 +1,8 @@
 #!/bin/sh
 # avanim live on what a stream on standard input may be: a WAV file with
 # chunks after its data, a producer that has not sent its header yet
-# when live is stopped, and a take kept while the store is busy.
+# when live is stopped; a take kept while the store is locked, one
+# held up, and one under a name the store refuses.
 . "$top_srcdir/tests/lib.sh"
 
 for t in espeak-ng sox; do
@@ -191,5 +192,18 @@ EOF
 grep -Eq "95% ([5-9][0-9][0-9]|[0-9]{4,})\.[0-9] ms" "$TMP/err" &&
 	pass "the end line's 95th percentile counts them" ||
 	fail "stderr: $(cat "$TMP/err")"
+
+# A take's name the store would refuse is refused before any sound,
+# not once the take is over and lost.
+store_dump "$TMP/before"
+av live --model r67 --input "$TMP/long8.wav" --pace --record "take one" \
+	--out none
+expect_rc 2 "--record with a space in the name"
+grep -q "^avanim: live: --record holds a space or a ':'" "$TMP/err" &&
+	pass "the name refused: the line says why" ||
+	fail "stderr: $(head -c 300 "$TMP/err")"
+store_dump "$TMP/after"
+cmp -s "$TMP/before" "$TMP/after" && pass "the store as it was" ||
+	fail "the store changed"
 
 finish
