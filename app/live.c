@@ -142,6 +142,7 @@ struct take {
 	char *y4m_mem;
 	size_t y4m_cap;
 	char *term;
+	int term_clear;		/* the screen to clear before the next frame */
 	size_t frame_bytes;	/* a frame's bytes out, at most */
 	size_t missed;		/* Y4M frames dropped, not yet made up for */
 	int cols, rows;
@@ -279,6 +280,32 @@ term_size(struct take *t)
 		t->cols = ws.ws_col;
 		t->rows = ws.ws_row;
 	}
+}
+
+/* Clearing the screen, before the first frame of a new size. */
+#define TERM_CLEAR "\033[2J"
+
+/* The terminal's size now: a frame's room for it, and the screen
+ * cleared before the next frame when it has changed, so that the view
+ * follows a resized window (a frame of the old width would wrap). */
+static int
+term_follow(struct take *t, struct averr *err)
+{
+	int cols = t->cols, rows = t->rows, first = t->term == NULL;
+	size_t need;
+	char *b;
+
+	term_size(t);
+	if (!first && t->cols == cols && t->rows == rows)
+		return 0;
+	need = termview_max(t->cols, t->rows) + sizeof TERM_CLEAR;
+	if ((b = realloc(t->term, need)) == NULL)
+		return averr_set(err, "out of memory");
+	t->term = b;
+	t->frame_bytes = need;
+	/* the first frame's screen is cleared as the view opens */
+	t->term_clear = !first;
+	return 0;
 }
 
 /* Keys from /dev/tty, without echo or waiting for a line. */
@@ -668,6 +695,8 @@ emit(struct take *t, size_t f, const double p[3], double e, double latency,
 	}
 	if (t->o->out == LIVE_OUT_NONE)
 		return 0;
+	if (t->o->out == LIVE_OUT_TERM && term_follow(t, err) != 0)
+		return -1;
 	if (t->q.off < t->q.len) {
 		/* no room for a frame: drop it before drawing it */
 		int r = outq_flush(&t->q, err);
@@ -714,8 +743,15 @@ emit(struct take *t, size_t f, const double p[3], double e, double latency,
 	} else {
 		struct termview_status st = { (double)f / t->fps, e, t->cue,
 		    latency, res->dropped, t->in.name, NULL };
+		size_t at = 0;
 
-		n = termview_draw(img, t->cols, t->rows, &st, t->term);
+		if (t->term_clear) {
+			/* a new size: nothing left of the old frames */
+			memcpy(t->term, TERM_CLEAR, sizeof TERM_CLEAR - 1);
+			at = sizeof TERM_CLEAR - 1;
+			t->term_clear = 0;
+		}
+		n = at + termview_draw(img, t->cols, t->rows, &st, t->term + at);
 		return outq_put(&t->q, t->term, n, &res->dropped, err);
 	}
 }
@@ -765,11 +801,8 @@ open_output(struct take *t, struct averr *err)
 			t->q.last = 0;
 		}
 	} else {
-		term_size(t);
-		t->frame_bytes = termview_max(t->cols, t->rows);
-		t->term = malloc(t->frame_bytes);
-		if (t->term == NULL)
-			return averr_set(err, "out of memory");
+		if (term_follow(t, err) != 0)
+			return -1;
 		term_keys_begin(t);
 		/* the alternate screen, the cursor hidden */
 		if (write(STDOUT_FILENO, "\033[?1049h\033[?25l\033[2J", 18) < 0)

@@ -81,6 +81,21 @@ termview_pixels(const struct image *img, int cols, int prow,
 			    (size_t)cols + (size_t)x) * 3);
 }
 
+/* Cut the line s to at most cols bytes (so at most cols columns: a
+ * character of several bytes takes one or two), never inside a UTF-8
+ * character, so that it never wraps and scrolls the view. */
+static void
+fit_line(char *s, int cols)
+{
+	size_t n = strlen(s), max = cols > 0 ? (size_t)cols : 0;
+
+	if (n <= max)
+		return;
+	while (max > 0 && ((unsigned char)s[max] & 0xC0) == 0x80)
+		max--;
+	s[max] = '\0';
+}
+
 void
 termview_lines(const struct termview_status *st, int cols, char *level,
     char *info)
@@ -103,6 +118,8 @@ termview_lines(const struct termview_status *st, int cols, char *level,
 	    "dropped %zu  %.*s  %s", st->time_s, st->latency_ms, st->dropped,
 	    cols > 60 ? cols - 60 : 0, st->source, st->keys != NULL ?
 	    st->keys : "q quits");
+	fit_line(level, cols);
+	fit_line(info, cols);
 }
 
 size_t

@@ -39,7 +39,7 @@ void termview_pixels(const struct image *img, int cols, int prow,
  * The two status lines for cols columns, as plain text (at most
  * TERMVIEW_LINE_MAX bytes each, with '\0'): the level meter and the cue
  * into level, the time, latency, dropped frames, source and keys into
- * info.
+ * info; each cut to cols bytes, so that neither wraps.
  */
 void termview_lines(const struct termview_status *st, int cols, char *level,
     char *info);

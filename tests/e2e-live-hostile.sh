@@ -1,8 +1,8 @@
 #!/bin/sh
-# avanim live on what a stream on standard input may be: a WAV file with
-# chunks after its data, a producer that has not sent its header yet
-# when live is stopped; a take kept while the store is locked, one
-# held up, and one under a name the store refuses.
+# avanim live in what a user meets: a WAV stream with chunks after its
+# data, a producer that has not sent its header yet when live is
+# stopped; a take kept while the store is locked, one held up, one
+# under a name the store refuses; a terminal resized under the view.
 . "$top_srcdir/tests/lib.sh"
 
 for t in espeak-ng sox; do
@@ -205,5 +205,60 @@ grep -q "^avanim: live: --record holds a space or a ':'" "$TMP/err" &&
 store_dump "$TMP/after"
 cmp -s "$TMP/before" "$TMP/after" && pass "the store as it was" ||
 	fail "the store changed"
+
+# The terminal view follows its window: resized from 80x24 to 40x12, the
+# frames after are drawn for 40x12, the status lines cut to fit, so that
+# nothing wraps and the screen does not scroll.
+if command -v tmux >/dev/null 2>&1; then
+	sox "$TMP/te8.wav" "$TMP/padded.wav" pad 0 8
+	T="tmux -f /dev/null -L avanim-live-hostile-$$"
+	trap '$T kill-server 2>/dev/null; rm -rf "$TMP"' EXIT
+	# shown: the view's time on its last line, or nothing
+	shown() {
+		$T capture-pane -p >"$TMP/cap" 2>/dev/null
+		tail -n 1 "$TMP/cap" | grep -Eo '^ *[0-9]+\.[0-9]+ s  latency' |
+			grep -Eo '[0-9]+\.[0-9]+'
+	}
+	# past SECONDS: wait (10 s at most) until the view shows a later time
+	past() {
+		n=0
+		while [ $n -lt 500 ]; do
+			t=$(shown)
+			[ -n "$t" ] && awk -v t="$t" -v s="$1" 'BEGIN { exit !(t > s) }' &&
+				return 0
+			sleep 0.02
+			n=$((n + 1))
+		done
+		return 1
+	}
+	if $T new-session -d -x 80 -y 24 "env TERM=tmux-256color LC_ALL=C.UTF-8 $AVANIM -d $DB live --model r67 --input $TMP/padded.wav --pace; exec sleep 600"; then
+		if past 0.3; then
+			$T resize-window -x 40 -y 12
+			# a frame drawn after the resize: 0.5 s of sound later
+			resized=$(shown)
+			if past "$(awk -v t="${resized:-0}" 'BEGIN { print t + 0.5 }')"; then
+				"$PY" - "$TMP/cap" <<'EOF' && pass "resized to 40x12: the view is drawn for it" || fail "resized to 40x12: the view is not: $(cat "$TMP/cap")"
+import sys
+lines = open(sys.argv[1], encoding='utf-8').read().split('\n')
+while lines and lines[-1] == '':
+    lines.pop()
+print('%d lines, the widest %d columns, the last: %s' % (len(lines), max(len(l) for l in lines), lines[-1].strip()))
+assert len(lines) == 12 and max(len(l) for l in lines) <= 40
+assert 'latency' in lines[-1] and lines[-2].startswith('level ')
+assert all(l.startswith('\u2580') for l in lines[:10])
+EOF
+			else
+				fail "resized to 40x12: no frame drawn for it (its last line is no status line): $(tail -n 3 "$TMP/cap")"
+			fi
+		else
+			fail "the view never showed its time: $(cat "$TMP/cap")"
+		fi
+		$T kill-server 2>/dev/null
+	else
+		skip_part "tmux cannot start a session here"
+	fi
+else
+	skip_part "tmux is needed for the terminal view"
+fi
 
 finish
