@@ -206,6 +206,20 @@ store_dump "$TMP/after"
 cmp -s "$TMP/before" "$TMP/after" && pass "the store as it was" ||
 	fail "the store changed"
 
+# The raw stream of the examples (the man page's and the README's) runs
+# with a run trained as they say, at the default bound.
+for doc in "$top_srcdir/man/avanim-live.1" "$top_srcdir/README.md"; do
+	raw=$(grep -Eo -- '--raw [0-9]+,s16,1' "$doc" | head -n 1)
+	rate=$(echo "$raw" | grep -Eo '[0-9]+' | head -n 1)
+	if [ -z "$rate" ]; then
+		fail "$(basename "$doc"): no example with --raw RATE,s16,1"
+		continue
+	fi
+	sox "$TMP/te.wav" -r "$rate" -b 16 -e signed -c 1 -t raw "$TMP/ex.raw"
+	av live --model r67 --input - $raw <"$TMP/ex.raw"
+	expect_rc 0 "$(basename "$doc")'s example: $raw"
+done
+
 # The terminal view follows its window: resized from 80x24 to 40x12, the
 # frames after are drawn for 40x12, the status lines cut to fit, so that
 # nothing wraps and the screen does not scroll.
