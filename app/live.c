@@ -63,6 +63,10 @@ struct outq {
 	int lines;		/* a frame is a line */
 };
 
+/* How a take's provenance begins: what tells a take live recorded,
+ * which a take of the same name replaces, from any other set. */
+#define TAKE_PROVENANCE "live take: "
+
 /* What a write of the take keeps: the first frames of the take, and
  * the buffers that hold them (read only while the write runs). */
 struct rec_snap {
@@ -426,13 +430,13 @@ record_store(const struct take *t, const struct rec_snap *snap,
 	fs.visual.cols = 3;
 	fs.visual.data = (double *)snap->track;
 	if (t->o->phones)
-		snprintf(prov, sizeof prov, "live take: %s at %g Hz; visual "
-		    "track from the phones PocketSphinx recognised live, "
+		snprintf(prov, sizeof prov, TAKE_PROVENANCE "%s at %g Hz; "
+		    "visual track from the phones PocketSphinx recognised live, "
 		    "%.0f ms of sound past each frame", t->in.name, r->rate,
 		    t->lookahead_ms);
 	else
-		snprintf(prov, sizeof prov, "live take: %s at %g Hz; visual "
-		    "track predicted live by run %s", t->in.name, r->rate,
+		snprintf(prov, sizeof prov, TAKE_PROVENANCE "%s at %g Hz; "
+		    "visual track predicted live by run %s", t->in.name, r->rate,
 		    t->o->run);
 	fs.provenance = prov;
 	fs.source = (char *)t->in.name;
@@ -463,6 +467,32 @@ out:
 	free(snd.data);
 	free(fs.segs);
 	return rc;
+}
+
+/* Before any sound: a set named as the take must be an earlier take,
+ * never one imported or made otherwise, which the take would replace. */
+static int
+record_check(struct store *st, const char *name, struct averr *err)
+{
+	struct featureset fs;
+	int r = store_set_exists(st, name, err), take;
+
+	if (r <= 0)
+		return r;
+	featureset_init(&fs);
+	if (store_set_get(st, name, &fs, err) != 0) {
+		featureset_free(&fs);
+		return -1;
+	}
+	take = fs.provenance != NULL && strncmp(fs.provenance,
+	    TAKE_PROVENANCE, strlen(TAKE_PROVENANCE)) == 0;
+	if (!take)
+		averr_set(err, "--record %s: a set of that name exists and is "
+		    "no earlier take (%s%s); choose another name, or delete "
+		    "the set first", name, fs.source != NULL ? "from " :
+		    "made by avanim", fs.source != NULL ? fs.source : "");
+	featureset_free(&fs);
+	return take ? 0 : -1;
 }
 
 /* What the take holds now, for a write. */
@@ -1300,6 +1330,8 @@ app_live(const char *db_path, const struct live_opts *o,
 	model_init(&t.model);
 	if (store_open(&t.st, db_path, STORE_OPEN_EXISTING, err) != 0)
 		return -1;
+	if (o->record != NULL && record_check(t.st, o->record, err) != 0)
+		goto out;
 	if (o->phones) {
 		/* the rows a live set keeps: the default front end, causal */
 		audio_opts_default(&t.ao);

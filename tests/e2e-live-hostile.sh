@@ -2,7 +2,8 @@
 # avanim live in what a user meets: a WAV stream with chunks after its
 # data, a producer that has not sent its header yet when live is
 # stopped; a take kept while the store is locked, one held up, one
-# under a name the store refuses; a terminal resized under the view.
+# under a name the store refuses, one named as an imported set; the
+# manual's raw stream; a terminal resized under the view.
 . "$top_srcdir/tests/lib.sh"
 
 for t in espeak-ng sox; do
@@ -205,6 +206,22 @@ grep -q "^avanim: live: --record holds a space or a ':'" "$TMP/err" &&
 store_dump "$TMP/after"
 cmp -s "$TMP/before" "$TMP/after" && pass "the store as it was" ||
 	fail "the store changed"
+
+# A take named as a set imported from a file would replace it, lip
+# track and all: refused before any sound; an earlier take of that name
+# is replaced, as a take recorded again.
+store_dump "$TMP/before"
+av live --model r67 --input "$TMP/te8.wav" --pace --record tr --out none
+expect_rc 1 "--record over an imported set"
+expect_err_line "^avanim: live: --record tr: a set of that name exists and is no earlier take \(from .*tr\.wav\)" \
+	"the imported set kept: one line naming it"
+store_dump "$TMP/after"
+cmp -s "$TMP/before" "$TMP/after" && pass "the store as it was" ||
+	fail "the store changed"
+av live --model r67 --input "$TMP/te8.wav" --pace --record locked --out none
+expect_rc 0 "--record over an earlier take"
+av show locked
+expect_out "^frames +$(wc -l <"$TMP/plain.json") at 30 fps" "the earlier take replaced"
 
 # The raw stream of the examples (the man page's and the README's) runs
 # with a run trained as they say, at the default bound.
