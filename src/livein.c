@@ -21,18 +21,28 @@
 #include "progress.h"
 
 /* Read exactly n bytes (a header's), across short reads and signals;
- * 1 at the end before any byte, -1 on an error or a cut. */
+ * 1 at the end before any byte, 2 when stopped says so first (asked
+ * every 100 ms while nothing comes: a signal handler with SA_RESTART
+ * would restart a read that waits), -1 on an error or a cut. */
 static int
-read_exact(int fd, void *buf, size_t n, const char *name, struct averr *err)
+read_exact(int fd, void *buf, size_t n, const char *name,
+    int (*stopped)(void), struct averr *err)
 {
 	size_t got = 0;
 
 	while (got < n) {
-		ssize_t r = read(fd, (char *)buf + got, n - got);
+		struct pollfd pfd = { fd, POLLIN, 0 };
+		ssize_t r;
+		int ready;
 
-		if (r < 0 && errno == EINTR)
-			return averr_set(err, "%s: interrupted before the "
-			    "header", name);
+		if (stopped != NULL && stopped())
+			return 2;
+		ready = poll(&pfd, 1, 100);
+		if (ready == 0 || (ready < 0 && errno == EINTR))
+			continue;
+		r = read(fd, (char *)buf + got, n - got);
+		if (r < 0 && (errno == EINTR || errno == EAGAIN))
+			continue;
 		if (r < 0)
 			return averr_set(err, "%s: cannot read: %s", name,
 			    strerror(errno));
@@ -90,14 +100,17 @@ wav_format(const unsigned char *c, uint32_t size, const char *name,
 	return 0;
 }
 
-/* Read the WAV header from in->fd up to the first byte of the data. */
+/* Read the WAV header from in->fd up to the first byte of the data;
+ * 0, 1 when stopped says so first, -1. */
 static int
-wav_header(struct livein *in, struct averr *err)
+wav_header(struct livein *in, int (*stopped)(void), struct averr *err)
 {
 	unsigned char h[12], c[8], body[64];
 	int have_fmt = 0, r;
 
-	if ((r = read_exact(in->fd, h, 12, in->name, err)) != 0)
+	if ((r = read_exact(in->fd, h, 12, in->name, stopped, err)) == 2)
+		return 1;
+	if (r != 0)
 		return r > 0 ? averr_set(err, "%s: no samples", in->name) : -1;
 	if (memcmp(h, "RIFF", 4) != 0 || memcmp(h + 8, "WAVE", 4) != 0)
 		return averr_set(err, "%s: not a WAV stream (for raw PCM give "
@@ -105,7 +118,9 @@ wav_header(struct livein *in, struct averr *err)
 	for (;;) {
 		uint32_t size;
 
-		if ((r = read_exact(in->fd, c, 8, in->name, err)) != 0)
+		if ((r = read_exact(in->fd, c, 8, in->name, stopped, err)) == 2)
+			return 1;
+		if (r != 0)
 			return r > 0 ? averr_set(err, "%s: no data chunk",
 			    in->name) : -1;
 		size = le32(c + 4);
@@ -113,15 +128,19 @@ wav_header(struct livein *in, struct averr *err)
 			if (!have_fmt)
 				return averr_set(err, "%s: data before the WAV "
 				    "format", in->name);
+			/* 0 and 0xFFFFFFFF: a stream's header, whose size
+			 * nobody knew when it was written */
+			in->sized = size != 0 && size != 0xFFFFFFFFu;
+			in->data_left = size;
 			return 0;
 		}
 		if (memcmp(c, "fmt ", 4) == 0) {
 			if (size > sizeof body)
 				return averr_set(err, "%s: a WAV format chunk "
 				    "of %u bytes", in->name, (unsigned)size);
-			if (read_exact(in->fd, body, size + (size & 1), in->name,
-			    err) != 0)
-				return -1;
+			if ((r = read_exact(in->fd, body, size + (size & 1),
+			    in->name, stopped, err)) != 0)
+				return r == 2 ? 1 : -1;
 			if (wav_format(body, size, in->name, &in->fmt, err) != 0)
 				return -1;
 			have_fmt = 1;
@@ -132,8 +151,9 @@ wav_header(struct livein *in, struct averr *err)
 			size_t n = left > sizeof body ? sizeof body :
 			    (size_t)left;
 
-			if (read_exact(in->fd, body, n, in->name, err) != 0)
-				return -1;
+			if ((r = read_exact(in->fd, body, n, in->name, stopped,
+			    err)) != 0)
+				return r == 2 ? 1 : -1;
 			left -= n;
 		}
 	}
@@ -141,16 +161,18 @@ wav_header(struct livein *in, struct averr *err)
 
 int
 livein_open_fd(struct livein *in, int fd, const char *name,
-    const struct audio_raw *raw, struct averr *err)
+    const struct audio_raw *raw, int (*stopped)(void), struct averr *err)
 {
+	int r;
+
 	memset(in, 0, sizeof *in);
 	in->kind = LIVEIN_FD;
 	in->fd = fd;
 	in->name = name;
 	if (raw != NULL)
 		in->fmt = *raw;
-	else if (wav_header(in, err) != 0)
-		return -1;
+	else if ((r = wav_header(in, stopped, err)) != 0)
+		return r;
 	in->rate = in->fmt.rate;
 	return 0;
 }
@@ -224,19 +246,26 @@ read_fd(struct livein *in, double *x, size_t max, size_t *n,
 	size_t bs = audio_pcm_bytes(in->fmt.format), fb = bs *
 	    (size_t)in->fmt.channels, frames;
 	unsigned char buf[LIVEIN_CHUNK * 8 * 4];
-	size_t want = max < LIVEIN_CHUNK ? max : LIVEIN_CHUNK, have;
+	size_t want = max < LIVEIN_CHUNK ? max : LIVEIN_CHUNK, have, ask;
 	ssize_t r;
 
 	struct pollfd pfd = { in->fd, POLLIN, 0 };
 
 	if (want * fb > sizeof buf)
 		want = sizeof buf / fb;
+	/* the data's end, when the header gave its size: what follows is
+	 * another chunk, not sound */
+	if (in->sized && in->data_left == 0)
+		return LIVEIN_END;
 	/* a signal handler with SA_RESTART would restart a read: poll,
 	 * which never is, lets a stop be seen within 100 ms */
 	if (poll(&pfd, 1, 100) <= 0)
 		return LIVEIN_AGAIN;
 	memcpy(buf, in->carry, in->carry_n);
-	r = read(in->fd, buf + in->carry_n, want * fb - in->carry_n);
+	ask = want * fb - in->carry_n;
+	if (in->sized && ask > in->data_left)
+		ask = (size_t)in->data_left;
+	r = read(in->fd, buf + in->carry_n, ask);
 	if (r < 0 && errno == EINTR)
 		return LIVEIN_AGAIN;
 	if (r < 0)
@@ -244,6 +273,8 @@ read_fd(struct livein *in, double *x, size_t max, size_t *n,
 		    strerror(errno));
 	if (r == 0)
 		return LIVEIN_END;
+	if (in->sized)
+		in->data_left -= (uint64_t)r;
 	have = in->carry_n + (size_t)r;
 	frames = have / fb;
 	for (size_t i = 0; i < frames; i++) {
@@ -274,6 +305,17 @@ livein_due(const struct livein *in)
 	if (chunk < 1)
 		chunk = 1;
 	return in->start + (double)(in->pos + chunk) / in->rate;
+}
+
+double
+livein_came(const struct livein *in, double now)
+{
+	double due;
+
+	if (in->kind != LIVEIN_PACED)
+		return now;
+	due = in->start + (double)in->pos / in->rate;
+	return due < now ? due : now;
 }
 
 /* A paced file: the next 10 ms once their last sample is due. */

@@ -4,6 +4,7 @@
 #define AVANIM_LIVEIN_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #include "audio.h"
 #include "error.h"
@@ -21,6 +22,8 @@ struct livein {
 	struct audio_raw fmt;
 	unsigned char carry[8 * 64];
 	size_t carry_n;
+	int sized;		/* the WAV header gave the data's size */
+	uint64_t data_left;	/* with sized: the data's bytes still to read */
 	/* LIVEIN_PACED */
 	struct audio_signal sig;
 	size_t pos;
@@ -35,10 +38,14 @@ struct livein {
 #define LIVEIN_CHUNK 480
 
 /* Read a stream from fd: a WAV header first (PCM 8 to 32 bits or float,
- * the data's size not needed: a stream goes on until its end) unless raw
- * says what it is. Blocks until the header has come. */
+ * the data's size not needed: a size of 0 or 0xFFFFFFFF, as a stream's
+ * header has, goes on until the stream's end; any other ends the sound
+ * there, so that chunks after the data are not taken for sound) unless
+ * raw says what it is. Blocks until the header has come, asking stopped
+ * (NULL: never) every 100 ms while it waits: 1 when stopped says so
+ * before the header has come, else 0 or -1. */
 int livein_open_fd(struct livein *in, int fd, const char *name,
-    const struct audio_raw *raw, struct averr *err);
+    const struct audio_raw *raw, int (*stopped)(void), struct averr *err);
 
 /* A sound file (anything libsndfile reads), to be given out at the pace
  * it would be spoken, from now; rate (Hz, 0: the file's) is the rate it
@@ -69,6 +76,12 @@ int livein_read(struct livein *in, double *x, size_t max, size_t *n,
 /* For a paced file: the time (progress_now()) the next samples are due;
  * 0 for the other kinds. */
 double livein_due(const struct livein *in);
+
+/* When the samples livein_read last gave came, now being progress_now():
+ * now, but for a paced file read late (live held up: a stopped process,
+ * a busy machine) the time they were due, as a sound card would have
+ * had them then. */
+double livein_came(const struct livein *in, double now);
 
 /* Close what in opened (not a descriptor it was given). */
 void livein_close(struct livein *in);
