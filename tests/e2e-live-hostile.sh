@@ -226,7 +226,9 @@ expect_out "^frames +$(wc -l <"$TMP/plain.json") at 30 fps" "the earlier take re
 # The raw stream of the examples (the man page's and the README's) runs
 # with a run trained as they say, at the default bound.
 for doc in "$top_srcdir/man/avanim-live.1" "$top_srcdir/README.md"; do
-	raw=$(grep -Eo -- '--raw [0-9]+,s16,1' "$doc" | head -n 1)
+	# the microphone's: arecord's line and the one after it
+	raw=$(grep -A1 'arecord' "$doc" | grep -Eo -- '--raw [0-9]+,s16,1' |
+		head -n 1)
 	rate=$(echo "$raw" | grep -Eo '[0-9]+' | head -n 1)
 	if [ -z "$rate" ]; then
 		fail "$(basename "$doc"): no example with --raw RATE,s16,1"
