@@ -96,7 +96,7 @@ static const struct optdef live_options[] = {
 	    0, 3600000, "refuse a run whose lookahead, window and "
 	    "computation pass this (default 100)"),
 	OPT_NUMBER(0, "seconds", "S", struct live_cmd, o.seconds, 0,
-	    31536000, "stop after S seconds of sound (default: when it ends)",
+	    31536000, "stop after S seconds of sound (default, or 0: when it ends)",
 	    .flags = OPTDEF_FROM_LO),
 	OPT_END
 };
