@@ -432,6 +432,9 @@ audio_raw_wav(const void *data, size_t size, const struct audio_raw *raw,
 		return averr_set(err, "%s: %zu bytes, not a whole number of "
 		    "sample frames of %d channel%s of %zu bytes (--raw)", name,
 		    size, raw->channels, raw->channels == 1 ? "" : "s", bs);
+	if (size / block > AUDIO_MAX_SAMPLES)
+		return averr_set(err, "%s: %zu samples, more than the %zu avanim "
+		    "reads", name, size / block, AUDIO_MAX_SAMPLES);
 	/* a WAV's sizes are 32 bits */
 	if (size > UINT32_MAX - HEAD)
 		return averr_set(err, "%s: %zu bytes, more than a WAV holds",
