@@ -230,7 +230,7 @@ job_free(struct animate_job *j)
 static int
 at_null(const struct sync_eval *e)
 {
-	return !(e->r.overall.percentile >= 95);
+	return sync_score_at_null(&e->r.overall);
 }
 
 /* Append to res->why. */
@@ -245,13 +245,12 @@ why_add(struct animate_result *res, const char *sep, const char *name,
 	    at_null(e) ? " (at its null)" : "");
 }
 
-/* Whether a scores above b (as compare --sync ranks). */
+/* Whether a is the better pick than b (sync_score_better: in time with
+ * the take over at its null, then the coherence). */
 static int
 auto_better(const struct sync_eval *a, const struct sync_eval *b)
 {
-	if (a->r.overall.coherence != b->r.overall.coherence)
-		return a->r.overall.coherence > b->r.overall.coherence;
-	return a->r.overall.z > b->r.overall.z;
+	return sync_score_better(&a->r.overall, &b->r.overall);
 }
 
 /* The runner-up of --model auto: the track that scored best of those

@@ -565,6 +565,22 @@ segment_frames(const struct sync_opts *o)
 	return nseg < 4 ? 4 : nseg;
 }
 
+int
+sync_score_at_null(const struct sync_score *s)
+{
+	return !(s->percentile >= 95);
+}
+
+int
+sync_score_better(const struct sync_score *a, const struct sync_score *b)
+{
+	if (sync_score_at_null(a) != sync_score_at_null(b))
+		return !sync_score_at_null(a);
+	if (a->coherence != b->coherence)
+		return a->coherence > b->coherence;
+	return a->z > b->z;
+}
+
 size_t
 sync_min_frames(const struct sync_opts *o)
 {

@@ -69,6 +69,15 @@ struct sync_score {
 	double z, percentile, p;
 };
 
+/* Whether s is no better than chance: under the 95th percentile of its
+ * null. */
+int sync_score_at_null(const struct sync_score *s);
+
+/* Whether a is the better pick of the two for a take: a score in time
+ * with the sound (not at its null) over one that is not; then the higher
+ * coherence; then the higher z. */
+int sync_score_better(const struct sync_score *a, const struct sync_score *b);
+
 /* The whole measurement: overall and one score per utterance. */
 struct sync_result {
 	struct sync_score overall;

@@ -445,6 +445,31 @@ test_diff_ties_not_apart(void **state)
 	assert_true(isfinite(d.lo) && d.lo < d.diff && d.diff < d.hi);
 }
 
+/* The pick for a take: a score in time with its sound (at or above the
+ * 95th percentile of its null) over one that is not, whatever their
+ * coherences; between two alike, the higher coherence, then z. */
+static void
+test_pick_prefers_in_time(void **state)
+{
+	struct sync_score in_time = { .coherence = 0.08, .z = 4,
+	    .percentile = 99 };
+	struct sync_score chance = { .coherence = 0.10, .z = 1,
+	    .percentile = 60 };
+	struct sync_score better = { .coherence = 0.09, .z = 2,
+	    .percentile = 95 };
+	struct sync_score tie = { .coherence = 0.08, .z = 5,
+	    .percentile = 99.5 };
+
+	(void)state;
+	assert_true(sync_score_at_null(&chance));
+	assert_false(sync_score_at_null(&better));
+	assert_true(sync_score_better(&in_time, &chance));
+	assert_false(sync_score_better(&chance, &in_time));
+	assert_true(sync_score_better(&better, &in_time));
+	assert_true(sync_score_better(&tie, &in_time));
+	assert_false(sync_score_better(&in_time, &in_time));
+}
+
 int
 main(void)
 {
@@ -460,6 +485,7 @@ main(void)
 		cmocka_unit_test(test_diff_tells_better_apart),
 		cmocka_unit_test(test_diff_equal_tracks_seldom_apart),
 		cmocka_unit_test(test_diff_ties_not_apart),
+		cmocka_unit_test(test_pick_prefers_in_time),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
