@@ -156,7 +156,10 @@ EOF
 rc=$?
 expect_rc 0 "live --record while another writer holds the lock"
 gap=$(cat "$TMP/gap")
-awk -v g="$gap" 'BEGIN { exit !(g < 1.0) }' &&
+# held up, the frames stop for the store's 30 s busy wait, which the
+# reader sees as its 3 s of silence; a busy machine's slowest frame is
+# far under that
+awk -v g="$gap" 'BEGIN { exit !(g < 2.5) }' &&
 	pass "a locked store holds up no frame (longest wait ${gap} s)" ||
 	fail "the frames waited ${gap:-?} s for the store's lock"
 av show locked
