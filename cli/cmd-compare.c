@@ -334,7 +334,7 @@ print_sync(const char *set, const struct sync_eval *e, const int *rank,
 			snprintf(lag, sizeof lag, "%+.0f", o->lag_ms);
 		table_addf(&t, "%d\t%s\t%.3f%s\t%.3f\t%.2f\t%.1f\t%.4f\t%s",
 		    k + 1, e[rank[k]].track, o->coherence,
-		    o->percentile < 95 ? " ~" : "  ", o->null_mean, o->z,
+		    sync_score_at_null(o) ? " ~" : "  ", o->null_mean, o->z,
 		    o->percentile, o->p, lag);
 	}
 	if (table_print(&t, stdout) != 0)

@@ -370,7 +370,7 @@ draw_sync(int y, int last, int cols, const char *const *names)
 			continue;
 		if (isfinite(o->lag_ms))
 			snprintf(lag, sizeof lag, "%+.0f ms", o->lag_ms);
-		draw_text(y++, 1, cols - 2, o->percentile < 95 ? COLOR_BAD :
+		draw_text(y++, 1, cols - 2, sync_score_at_null(o) ? COLOR_BAD :
 		    COLOR_NORMAL, "%-*s%s %.2f (null %.2f, pct %.0f) lag %s",
 		    (int)sizeof head - 1, k == 0 ? head : "", names[k],
 		    o->coherence, o->null_mean, o->percentile, lag);
