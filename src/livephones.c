@@ -298,9 +298,14 @@ take_reply(struct live_phones *lp, struct averr *err)
 	if (lp->nfirm > 0)
 		lp->spans[lp->nfirm - 1].end = lp->firm_end;
 	for (int32_t k = 0; k < h.nfirm + h.ntent; k++) {
-		if (fd_read_all(lp->from_fd, &r, sizeof r) != 0)
-			return averr_set(err, "the recogniser's reply is cut "
-			    "short");
+		/* a reply cut short is the recogniser gone in the middle
+		 * of it: the same end as between two, its log says why */
+		if (fd_read_all(lp->from_fd, &r, sizeof r) != 0) {
+			phonetic_log_reason(lp->log, why, sizeof why);
+			return averr_set(err, "%s: the recogniser stopped in "
+			    "the middle of a reply%s%s", lp->dir, why[0] ?
+			    ": " : "", why);
+		}
 		r.name[sizeof r.name - 1] = '\0';
 		if (add_span(lp, &r, err) != 0)
 			return -1;
