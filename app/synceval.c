@@ -17,6 +17,7 @@
 #include "store-eval.h"
 #include "store-set.h"
 #include "table.h"
+#include "vec.h"
 
 /* A set's own visual track (or another set's over the same frames). */
 static int
@@ -192,16 +193,6 @@ fail:
 	return -1;
 }
 
-/* Whether the n values of v are all the same. */
-static int
-all_same(const double *v, size_t n)
-{
-	for (size_t t = 1; t < n; t++)
-		if (v[t] != v[0])
-			return 0;
-	return 1;
-}
-
 int
 sync_eval_silent(const struct featureset *fs, struct averr *err)
 {
@@ -213,7 +204,7 @@ sync_eval_silent(const struct featureset *fs, struct averr *err)
 
 	if (sync_inputs(fs, 0, &sound, &spans, &nspans, &what, err) != 0)
 		return -1;
-	silent = all_same(sound, fs->audio.rows);
+	silent = vec_constant(sound, fs->audio.rows);
 	free(sound);
 	free(spans);
 	return silent;
@@ -288,7 +279,7 @@ sync_eval_track(const struct featureset *fs, const struct matrix *track,
 		goto out;
 	/* nothing moves in time with a sound that does not move: no score
 	 * (a silent recording, or one delayed past its end) */
-	if (n > 0 && all_same(shifted, n)) {
+	if (n > 0 && vec_constant(shifted, n)) {
 		if (shift_ms != 0)
 			averr_set(err, "%s: the sound delayed by %+g ms is the same "
 			    "in every frame (it is %.2f s long): no track can be "

@@ -14,6 +14,7 @@
 #include "mesh.h"
 #include "mouth.h"
 #include "rig.h"
+#include "vec.h"
 
 static const double TWO_PI = 6.283185307179586476925;
 
@@ -155,16 +156,6 @@ spectra_add(struct spectra *to, const struct spectra *from, size_t nb)
 	to->segments += from->segments;
 }
 
-/* Whether v[0 .. len) moves at all. */
-static int
-moves(const double *v, size_t len)
-{
-	for (size_t i = 1; i < len; i++)
-		if (v[i] != v[0])
-			return 1;
-	return 0;
-}
-
 /* The windowed, mean-removed segment v[0 .. len) (len <= nseg, the rest
  * zero) through the FFT. */
 static void
@@ -176,7 +167,7 @@ welch_transform(struct welch *w, const double *v, size_t len)
 		mean += v[i];
 	mean /= (double)len;
 	/* a constant is exactly its mean: no rounding left to cohere */
-	if (!moves(v, len))
+	if (vec_constant(v, len))
 		mean = v[0];
 	for (size_t i = 0; i < w->nseg; i++)
 		w->in[i] = i < len ? (v[i] - mean) * w->win[i] : 0;
@@ -293,9 +284,9 @@ xcorr_add(struct xcorr *c, const double *x, const double *y, size_t len)
 	}
 	mx /= (double)len;
 	my /= (double)len;
-	if (!moves(x, len))
+	if (vec_constant(x, len))
 		mx = x[0];
-	if (!moves(y, len))
+	if (vec_constant(y, len))
 		my = y[0];
 	for (size_t t = 0; t < len; t++) {
 		c->sxx += (x[t] - mx) * (x[t] - mx);
@@ -857,7 +848,7 @@ sync_measure(const double *mouth, const double *sound, size_t n,
 	}
 	r->nutt = j.nspan;
 	for (size_t i = 0; i < j.nspan; i++)
-		j.still[i] = !moves(mouth + j.win[i].start, j.win[i].len);
+		j.still[i] = vec_constant(mouth + j.win[i].start, j.win[i].len);
 	if (segment_spectra_init(&j, &ss) != 0) {
 		averr_set(err, "out of memory");
 		goto out;

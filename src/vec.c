@@ -34,6 +34,15 @@ vec_grow(void *pp, size_t *cap, size_t need, size_t elem, size_t first)
 }
 
 int
+vec_constant(const double *v, size_t n)
+{
+	for (size_t i = 1; i < n; i++)
+		if (v[i] != v[0])
+			return 0;
+	return 1;
+}
+
+int
 vec_cmp_double(const void *a, const void *b)
 {
 	double x = *(const double *)a, y = *(const double *)b;

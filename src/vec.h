@@ -18,6 +18,10 @@ int vec_grow(void *pp, size_t *cap, size_t need, size_t elem,
  * doubles; NaNs compare equal to everything, so keep them out). */
 int vec_cmp_double(const void *a, const void *b);
 
+/* Whether the n doubles of v are all equal to the first (1 for n 0 or
+ * 1): a signal that does not move. */
+int vec_constant(const double *v, size_t n);
+
 /* VEC_GROW(p, need, cap): room for need elements in the array p of cap
  * elements (a size_t), doubling from 16; 0, or -1 when out of memory. */
 #define VEC_GROW(p, need, cap) \
