@@ -384,7 +384,7 @@ bench_fann_train_SOURCES = bench/fann-train.c
 bench_fann_train_CFLAGS = $(AM_CFLAGS) $(FANN_CFLAGS)
 bench_fann_train_LDADD = libavcore.a $(FANN_LIBS) $(CORE_LIBS)
 endif
-EXTRA_DIST += bench/bench-train.sh bench/split-csv.py bench/cv-fann.py \
+EXTRA_DIST += bench/bench-train.sh bench/split-csv.py bench/envelope-csv.py bench/cv-fann.py \
 	bench/lib.sh
 
 CLEANFILES = tests/*.db tests/*.db-wal tests/*.db-shm

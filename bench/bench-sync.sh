@@ -59,6 +59,18 @@ if [ -f "$MAT" ] && "$AVANIM" -d "$DB" import mat "$MAT" --name mp5 >/dev/null; 
 	"$AVANIM" -d "$DB" eval --sync --on mp5/validate --json >"$TMP/out" &&
 		overall "mp5/validate recorded"
 	awk -v s="$s" -v e="$e" 'BEGIN { printf "one eval --sync on mp5/train: %.2f s\n", e - s }'
+	# Which envelope the recorded lips follow best: the same frames with
+	# their c0 replaced by the log, or the linear, RMS amplitude of the
+	# spectrum their cepstra describe (bench/envelope-csv.py).
+	if "$PY" "$(dirname "$0")/envelope-csv.py" "$MAT" "$TMP"; then
+		for e in log-rms lin-rms; do
+			"$AVANIM" -d "$DB" import csv --audio "$TMP/$e.csv" \
+			    --visual "$TMP/visual.csv" --name "env/$e" \
+			    --silence "$(cat "$TMP/silence.txt")" >/dev/null &&
+			    "$AVANIM" -d "$DB" eval --sync --on "env/$e" --json \
+			    >"$TMP/out" && overall "recorded, envelope $e"
+		done
+	fi
 else
 	echo "1. skipped: the ECE417 data is not at ${ECE417_DIR:-(unset)}"
 fi
