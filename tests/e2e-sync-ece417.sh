@@ -29,7 +29,7 @@ awk -v x="$apct" 'BEGIN { exit !(x > 99) }' &&
 	pass "recorded inner-lip area: percentile $apct of its null" ||
 	fail "recorded inner-lip area: percentile $apct, expected above 99"
 # The man page quotes the lag, rounded to 10 ms, with its sign.
-quoted=$(sed -n 's/.*the recorded lips of mp5\/train: a lag of \([-+][0-9]*\) ms.*/\1/p' \
+quoted=$(sed -n 's/.*recorded lips of mp5\/train have a lag of \([-+][0-9]*\) ms.*/\1/p' \
     "$top_srcdir/man/avanim-eval.1")
 awk -v x="$lag" -v q="$quoted" 'BEGIN { exit !(q != "" && x - q > -10 && x - q < 10) }' &&
 	pass "avanim-eval(1) quotes the measured lag ($quoted ms; measured $lag)" ||
