@@ -380,6 +380,70 @@ show_run(struct store *st, int64_t id, int as_json, struct averr *err)
 
 /* --- evaluations ---------------------------------------------------- */
 
+/* What a sync score scored, as its stored JSON says: the track's
+ * description into track (SYNC_TRACK_MAX bytes, "" when unknown) and
+ * the sound's delay into *shift; *known is 0 when the JSON cannot be
+ * read (a damaged row is listed, not an error). */
+static int
+sync_row_track(struct store *st, int64_t id, char *track, double *shift,
+    int *known, struct averr *err)
+{
+	struct eval_record ev;
+	char name[32];
+
+	*known = 0;
+	*shift = 0;
+	track[0] = '\0';
+	if (store_eval_get(st, id, &ev, err) != 0)
+		return -1;
+	snprintf(name, sizeof name, "eval-%lld", (long long)id);
+	*known = sync_stored_track(ev.result, name, track, SYNC_TRACK_MAX,
+	    shift, NULL) == 0 && track[0] != '\0';
+	store_eval_free(&ev);
+	return 0;
+}
+
+/* The longest base name of a file the table shows whole; a longer one
+ * is shown as "..." and its end (cut where a character starts), in as
+ * many bytes. */
+#define FILE_BASE_MAX 15
+
+/* The RUN cell of a sync row (size bytes), what it scored: the run's
+ * name, "set:NAME", "neutral" or "file:BASE" (the file's base name,
+ * FILE_BASE_MAX bytes at most), then a self-test's delay ("+100ms"). */
+static void
+sync_cell(char *cell, size_t size, const char *track, double shift)
+{
+	char what[SYNC_TRACK_MAX];
+
+	if (strncmp(track, "run ", 4) == 0) {
+		snprintf(what, sizeof what, "%s", track + 4);
+	} else if (strncmp(track, "set ", 4) == 0) {
+		snprintf(what, sizeof what, "set:%s", track + 4);
+	} else if (strncmp(track, "file ", 5) == 0) {
+		const char *base = strrchr(track + 5, '/');
+		size_t len;
+
+		base = base != NULL && base[1] != '\0' ? base + 1 : track + 5;
+		len = strlen(base);
+		if (len <= FILE_BASE_MAX) {
+			snprintf(what, sizeof what, "file:%s", base);
+		} else {
+			const char *end = base + len - (FILE_BASE_MAX - 3);
+
+			while (((unsigned char)*end & 0xc0) == 0x80)
+				end++;
+			snprintf(what, sizeof what, "file:...%s", end);
+		}
+	} else {
+		snprintf(what, sizeof what, "%s", track[0] ? track : "?");
+	}
+	if (shift != 0)
+		snprintf(cell, size, "%s%+gms", what, shift);
+	else
+		snprintf(cell, size, "%s", what);
+}
+
 int
 list_evals(struct store *st, struct json *j, struct averr *err)
 {
@@ -389,12 +453,24 @@ list_evals(struct store *st, struct json *j, struct averr *err)
 	static const char *const head[] = { "EVAL", "KIND", "RUN", "SET",
 	    ">FRAMES", ">RMSE W", ">H1", ">H2", ">ALL", "CREATED" };
 	static const char *const dim[4] = { "w", "h1", "h2", "all" };
+	int rc = 0;
 
 	if (store_eval_list(st, &e, &n, err) != 0)
 		return -1;
-	if (j != NULL) {
+	if (j != NULL)
 		json_array_begin(j);
-		for (size_t k = 0; k < n; k++) {
+	else
+		table_init(&t, 10, head);
+	for (size_t k = 0; k < n && rc == 0; k++) {
+		int is_sync = strcmp(e[k].kind, "sync") == 0, known = 0;
+		char track[SYNC_TRACK_MAX], cell[SYNC_TRACK_MAX + 32];
+		double shift = 0;
+
+		/* what a sync score scored is in its result alone */
+		if (is_sync && (rc = sync_row_track(st, e[k].id, track, &shift,
+		    &known, err)) != 0)
+			break;
+		if (j != NULL) {
 			char name[32];
 
 			snprintf(name, sizeof name, "eval-%lld",
@@ -404,41 +480,46 @@ list_evals(struct store *st, struct json *j, struct averr *err)
 			json_kv_string(j, "kind", e[k].kind);
 			json_kv_string(j, "run", e[k].run_name);
 			json_kv_string(j, "set", e[k].set_name);
+			/* what a sync score scored; null for the others */
+			json_kv_string(j, "track", known ? track : NULL);
+			json_kv_double(j, "shift_ms", known ? shift : NAN);
 			json_kv_int(j, "frames", e[k].frames);
 			json_key(j, "rmse");
 			json_object_begin(j);
 			/* a sync score has no error in pixels: null */
 			for (int d = 0; d < 4; d++)
-				json_kv_double(j, dim[d], strcmp(e[k].kind,
-				    "sync") == 0 ? NAN : e[k].rmse[d]);
+				json_kv_double(j, dim[d], is_sync ? NAN :
+				    e[k].rmse[d]);
 			json_object_end(j);
 			json_kv_string(j, "created", e[k].created);
 			json_object_end(j);
+		} else if (is_sync) {
+			/* the track it scored in the RUN column; no error
+			 * in pixels */
+			sync_cell(cell, sizeof cell, track, shift);
+			table_addf(&t, "eval-%lld\t%s\t%s\t%s\t%lld\t-\t-\t-\t"
+			    "-\t%s", (long long)e[k].id, e[k].kind, cell,
+			    e[k].set_name ? e[k].set_name : "-",
+			    (long long)e[k].frames, e[k].created);
+		} else {
+			table_addf(&t, "eval-%lld\t%s\t%s\t%s\t%lld\t"
+			    "%.3f\t%.3f\t%.3f\t%.3f\t%s",
+			    (long long)e[k].id, e[k].kind,
+			    e[k].run_name ? e[k].run_name : "-",
+			    e[k].set_name ? e[k].set_name : "-",
+			    (long long)e[k].frames, e[k].rmse[0],
+			    e[k].rmse[1], e[k].rmse[2], e[k].rmse[3],
+			    e[k].created);
 		}
-		json_array_end(j);
-	} else {
-		table_init(&t, 10, head);
-		for (size_t k = 0; k < n; k++)
-			if (strcmp(e[k].kind, "sync") == 0)
-				/* a sync score has no error in pixels */
-				table_addf(&t, "eval-%lld\t%s\t%s\t%s\t%lld\t-\t"
-				    "-\t-\t-\t%s", (long long)e[k].id,
-				    e[k].kind, e[k].run_name ? e[k].run_name :
-				    "-", e[k].set_name ? e[k].set_name : "-",
-				    (long long)e[k].frames, e[k].created);
-			else
-				table_addf(&t, "eval-%lld\t%s\t%s\t%s\t%lld\t"
-				    "%.3f\t%.3f\t%.3f\t%.3f\t%s",
-				    (long long)e[k].id, e[k].kind,
-				    e[k].run_name ? e[k].run_name : "-",
-				    e[k].set_name ? e[k].set_name : "-",
-				    (long long)e[k].frames, e[k].rmse[0],
-				    e[k].rmse[1], e[k].rmse[2], e[k].rmse[3],
-				    e[k].created);
-		table_print(&t, stdout);
 	}
+	if (j != NULL && rc == 0)
+		json_array_end(j);
+	else if (j == NULL && rc == 0 && table_print(&t, stdout) != 0)
+		rc = averr_set(err, "out of memory");
+	else if (j == NULL)
+		table_free(&t);
 	store_eval_list_free(e, n);
-	return 0;
+	return rc;
 }
 
 /* The lines a cross-validation adds: what was trained, and the folds. */

@@ -603,19 +603,20 @@ sync_eval_report(const struct sync_eval *e)
 	return text;
 }
 
-/* The sound's delay a stored sync score (its JSON) was made with into
- * *shift, 0 when it says none. */
-static int
-stored_shift(const char *json, const char *name, double *shift,
-    struct averr *err)
+int
+sync_stored_track(const char *json, const char *name, char *track,
+    size_t size, double *shift, struct averr *err)
 {
 	struct jsonread doc;
 
 	*shift = 0;
+	if (size > 0)
+		track[0] = '\0';
 	if (json == NULL)
 		return 0;
 	if (jsonread_parse(json, name, &doc, err) != 0)
 		return -1;
+	snprintf(track, size, "%s", text_of(&doc, "track"));
 	*shift = jsonread_number(&doc, "shift_ms");
 	if (!isfinite(*shift))
 		*shift = 0;
@@ -631,7 +632,7 @@ run_score_id(struct store *st, const char *run, const char *set,
     int64_t *id, struct averr *err)
 {
 	struct eval_record *list, ev;
-	char name[32];
+	char name[32], track[SYNC_TRACK_MAX];
 	double shift;
 	size_t n;
 	int rc = 0;
@@ -648,7 +649,8 @@ run_score_id(struct store *st, const char *run, const char *set,
 		if ((rc = store_eval_get(st, list[k].id, &ev, err)) != 0)
 			break;
 		snprintf(name, sizeof name, "eval-%lld", (long long)ev.id);
-		rc = stored_shift(ev.result, name, &shift, err);
+		rc = sync_stored_track(ev.result, name, track, sizeof track,
+		    &shift, err);
 		if (rc == 0 && shift == 0)
 			*id = ev.id;
 		store_eval_free(&ev);

@@ -133,6 +133,12 @@ int sync_compare(struct store *st, const struct sync_source *src, int n,
     const char *set, struct sync_eval *out, int *rank,
     struct sync_diff *next, struct averr *err);
 
+/* The track (its description, "" when it gives none; size bytes) and
+ * the sound's delay in ms (0 for none) of a stored sync score's JSON;
+ * name is the score's, for an error. */
+int sync_stored_track(const char *json, const char *name, char *track,
+    size_t size, double *shift, struct averr *err);
+
 /* What app_eval_sync stored. */
 struct sync_made {
 	struct sync_eval e;

@@ -91,9 +91,21 @@ expect_rc 0 "eval --sync --neutral"
 	pass "always-neutral: at the null (percentile 50, p 1)" ||
 	fail "always-neutral: percentile $(overall percentile), p $(overall p)"
 
-# Stored, listed and shown.
+# Stored, listed and shown: what each row scored, and a self-test's
+# delay, in the RUN column (the JSON's track and shift_ms).
 av list evals
-expect_out '^eval-[0-9]+ +sync +- +take ' "list shows the sync scores"
+expect_out '^eval-1 +sync +file:same\.csv +take ' "list shows the file a sync score scored"
+expect_out '^eval-4 +sync +file:same\.csv\+100ms +take ' "and a self-test's delay"
+expect_out '^eval-7 +sync +neutral +take ' "and the neutral track"
+av list evals --json
+"$PY" -c 'import json, sys
+rows = json.load(open(sys.argv[1]))
+want = [("file %s/%s.csv" % (sys.argv[2], f), ms) for f, ms in
+    (("same", 0), ("other", 0), ("lead", 0), ("same", 100), ("same", 200),
+     ("same", 300))] + [("neutral", 0)]
+sys.exit([(r["track"], r["shift_ms"]) for r in rows] != want)' "$TMP/out" "$TMP" &&
+	pass "list evals --json gives each sync score's track and shift_ms" ||
+	fail "list evals --json: $(head -c 600 "$TMP/out")"
 av list evals --json
 if command -v jq >/dev/null; then
 	jq -r --arg kind list-evals -f "$top_srcdir/tests/json-schema.jq" \
@@ -244,6 +256,7 @@ av eval --sync intime --on take
 	fail "scoring again: $(head -1 "$TMP/out"), the score was eval-$real"
 av show "eval-$shifted"
 expect_out '^sound +.*, delayed \+200 ms \(a self-test\)$' "and the self-test is kept"
+
 
 if [ -n "$nosphinx" ]; then
 	echo "animate --model auto: skipped: $nosphinx"

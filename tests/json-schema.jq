@@ -46,7 +46,10 @@ def run_row: need("name"; type == "string"), need("status"; type == "string"),
 def eval_row: need("name"; type == "string" and startswith("eval-")),
     need("kind"; . == "eval" or . == "cv" or . == "sync"),
     need("run"; str_or_null),
-    need("set"; str_or_null), need("frames"; int), need("rmse"; rmse);
+    need("set"; str_or_null), need("frames"; int), need("rmse"; rmse),
+    need("shift_ms"; num_or_null),
+    (if .kind == "sync" then need("track"; type == "string")
+     else need("track"; . == null) end);
 def export_row: need("name"; type == "string" and startswith("export-")),
     need("status"; type == "string"), need("format"; type == "string"),
     need("frames"; int), need("face"; str_or_null), need("path"; str_or_null);
