@@ -624,15 +624,24 @@ sync_stored_track(const char *json, const char *name, char *track,
 	return 0;
 }
 
-/* The newest sync score of run on set made without a delay of the
- * sound into *id, 0 when there is none: a self-test (--shift) is not
- * the run's score, and is never replaced by it. */
+/* Whether a and b are the same run, NULL for none. */
 static int
-run_score_id(struct store *st, const char *run, const char *set,
-    int64_t *id, struct averr *err)
+same_run(const char *a, const char *b)
+{
+	return a == NULL || b == NULL ? a == b : strcmp(a, b) == 0;
+}
+
+/* The newest sync score of track (its description, "run NAME", "set
+ * NAME" or "neutral") on set made without a delay of the sound into
+ * *id, 0 when there is none: a self-test (--shift) is not the track's
+ * score, and is never replaced by it. run is the track's run, NULL for
+ * none: only the scores stored with it are read. */
+static int
+track_score_id(struct store *st, const char *run, const char *track,
+    const char *set, int64_t *id, struct averr *err)
 {
 	struct eval_record *list, ev;
-	char name[32], track[SYNC_TRACK_MAX];
+	char name[32], stored[SYNC_TRACK_MAX];
 	double shift;
 	size_t n;
 	int rc = 0;
@@ -642,21 +651,30 @@ run_score_id(struct store *st, const char *run, const char *set,
 		return -1;
 	for (size_t k = n; k-- > 0 && *id == 0 && rc == 0;) {
 		if (strcmp(list[k].kind, "sync") != 0 ||
-		    list[k].run_name == NULL || list[k].set_name == NULL ||
-		    strcmp(list[k].run_name, run) != 0 ||
+		    !same_run(list[k].run_name, run) ||
+		    list[k].set_name == NULL ||
 		    strcmp(list[k].set_name, set) != 0)
 			continue;
 		if ((rc = store_eval_get(st, list[k].id, &ev, err)) != 0)
 			break;
 		snprintf(name, sizeof name, "eval-%lld", (long long)ev.id);
-		rc = sync_stored_track(ev.result, name, track, sizeof track,
+		rc = sync_stored_track(ev.result, name, stored, sizeof stored,
 		    &shift, err);
-		if (rc == 0 && shift == 0)
+		if (rc == 0 && shift == 0 && strcmp(stored, track) == 0)
 			*id = ev.id;
 		store_eval_free(&ev);
 	}
 	store_eval_list_free(list, n);
 	return rc;
+}
+
+/* Whether a later score of this track replaces the earlier: a run's,
+ * a set's and the neutral track's do; a file's does not (the file may
+ * have changed in between). */
+static int
+track_kept_up(const char *track)
+{
+	return strncmp(track, "file ", 5) != 0;
 }
 
 int
@@ -681,9 +699,10 @@ sync_eval_store(struct store *st, const char *run,
 		*replaced = 0;
 	if (store_begin(st, err) != 0)
 		return -1;
-	/* a self-test is added beside the run's score, never in its place */
-	rc = replaced != NULL && run != NULL && e->shift_ms == 0 ?
-	    run_score_id(st, run, e->set, &old, err) : 0;
+	/* a self-test is added beside the track's score, never in its
+	 * place */
+	rc = replaced != NULL && e->shift_ms == 0 && track_kept_up(e->track) ?
+	    track_score_id(st, run, e->track, e->set, &old, err) : 0;
 	if (rc == 0 && old != 0) {
 		rc = store_eval_update(st, old, &ev, err);
 		*replaced = rc == 0;

@@ -100,21 +100,23 @@ int sync_eval_print(FILE *fp, const struct sync_eval *e);
 /* sync_eval_print's text, malloc'd; NULL when out of memory. */
 char *sync_eval_report(const struct sync_eval *e);
 
-/* Store e as an evaluation of kind "sync" in one transaction; with run
- * not NULL and replaced not NULL it replaces the run's earlier sync
- * score on the set (*replaced says whether), unless either was made
- * with the sound delayed (a self-test: added, never replaced). *id is
- * its id. */
+/* Store e as an evaluation of kind "sync" in one transaction; with
+ * replaced not NULL it replaces the earlier sync score of the same track
+ * (e->track: a run's, a set's or the neutral track) on the set (*replaced
+ * says whether), unless either was made with the sound delayed (a
+ * self-test: added, never replaced); a file's track is always added.
+ * run is the track's run, NULL for none. *id is its id. */
 int sync_eval_store(struct store *st, const char *run,
     const struct sync_eval *e, const char *json, int64_t *id, int *replaced,
     struct averr *err);
 
 /*
  * What "eval --sync" does: load set, make src's track on it, score it
- * with the sound delayed by shift_ms, and store the score (a run's
- * earlier one on the set replaced unless add_new). *e, *json (malloc'd),
- * *report (sync_eval_report's, made before the score is stored; NULL
- * for none) and *id are the caller's (sync_eval_free, free); note as
+ * with the sound delayed by shift_ms, and store the score (the earlier
+ * one of the same track on the set replaced unless add_new, as
+ * sync_eval_store says). *e, *json (malloc'd), *report
+ * (sync_eval_report's, made before the score is stored; NULL for none)
+ * and *id are the caller's (sync_eval_free, free); note as
  * sync_source_track.
  */
 int sync_eval_on_set(struct store *st, const struct sync_source *src,
@@ -145,7 +147,7 @@ struct sync_made {
 	char *json;		/* the stored document, malloc'd */
 	char *report;		/* sync_eval_report's text, malloc'd */
 	int64_t id;
-	int replaced;		/* it replaced the run's earlier score */
+	int replaced;		/* it replaced the track's earlier score */
 	char note[RUN_WHY_MAX + 256];	/* a stopped run's warning, or "" */
 };
 

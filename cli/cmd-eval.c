@@ -27,8 +27,8 @@ static const struct optdef eval_options[] = {
 	    "measure on (it needs a visual track; with --sync, its sound)",
 	    .flags = OPTDEF_REQUIRED),
 	OPT_FLAG(0, "new", struct eval_cmd, q.add_new, "keep the run's "
-	    "earlier evaluation on the set and add another (by default it is "
-	    "replaced)"),
+	    "(with --sync: the track's) earlier evaluation on the set and add "
+	    "another (by default it is replaced)"),
 	OPT_FLAG(0, "json", struct eval_cmd, q.json, "print the result as "
 	    "JSON"),
 	OPT_FLAG(0, "sync", struct eval_cmd, sync, "score how well the mouth "

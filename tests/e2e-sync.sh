@@ -257,6 +257,59 @@ av eval --sync intime --on take
 av show "eval-$shifted"
 expect_out '^sound +.*, delayed \+200 ms \(a self-test\)$' "and the self-test is kept"
 
+# A set's track, the neutral track and the set's own track are replaced
+# by their next score on the set as a run's is, unless --new; a file's
+# track is always added (the file may have changed), and so is a
+# self-test, which the next score does not replace.
+# nevals: how many evaluations the store holds.
+nevals() {
+	"$AVANIM" -d "$DB" list evals --json | "$PY" -c 'import json, sys
+print(len(json.load(sys.stdin)))'
+}
+av eval --sync takev --on take
+expect_rc 0 "eval --sync another set's track"
+set1=$(eval_id) n=$(nevals)
+av eval --sync set:takev --on take
+[ "$(eval_id)" = "$set1" ] && [ "$(nevals)" = "$n" ] &&
+	grep -q "^eval-$set1: sync of set takev on take (replaces the earlier score)$" "$TMP/out" &&
+	pass "scoring the set's track again replaces eval-$set1" ||
+	fail "the set's track again: $(head -1 "$TMP/out"); $(nevals) evaluations, were $n"
+av eval --sync takev --on take --new
+set2=$(eval_id)
+av eval --sync takev --on take
+[ "$set2" != "$set1" ] && [ "$(eval_id)" = "$set2" ] && [ "$(nevals)" = $((n + 1)) ] &&
+	pass "--new adds eval-$set2, and the next score replaces that, the newest" ||
+	fail "--new gave eval-$set2, then $(head -1 "$TMP/out"); $(nevals) evaluations, were $n"
+av eval --sync takev --on take --shift 100
+selftest=$(eval_id)
+av eval --sync takev --on take
+[ "$selftest" != "$set2" ] && [ "$(eval_id)" = "$set2" ] && [ "$(nevals)" = $((n + 2)) ] &&
+	pass "a self-test of the set's track is added (eval-$selftest), and the next score replaces eval-$set2, not it" ||
+	fail "the self-test eval-$selftest, then $(head -1 "$TMP/out"); $(nevals) evaluations, were $n"
+av list evals
+expect_out "^eval-$selftest +sync +set:takev\+100ms +take " "the list marks the self-test with its delay"
+av eval --sync --neutral --on take
+grep -q "^eval-7: sync of neutral on take (replaces the earlier score)$" "$TMP/out" &&
+	pass "scoring the neutral track again replaces its score, eval-7" ||
+	fail "the neutral track again: $(head -1 "$TMP/out")"
+av eval --sync --on takev
+own=$(eval_id)
+av eval --sync takev --on takev
+[ -n "$own" ] && [ "$(eval_id)" = "$own" ] && grep -q "(replaces the earlier score)" "$TMP/out" &&
+	pass "the set's own track, named or not, is one track: eval-$own replaced" ||
+	fail "the set's own track again: $(head -1 "$TMP/out"), it was eval-$own"
+n=$(nevals)
+av eval --sync --track "$TMP/same.csv" --on take
+file=$(eval_id)
+av list evals --json
+"$PY" -c 'import json, sys
+rows = json.load(open(sys.argv[1]))
+same = [r["name"] for r in rows if r["track"] == "file " + sys.argv[2] and
+    r["shift_ms"] == 0]
+sys.exit(len(rows) != int(sys.argv[3]) + 1 or same[-1] != "eval-" + sys.argv[4]
+    or len(same) != 3)' "$TMP/out" "$TMP/same.csv" "$n" "$file" &&
+	pass "a file's track is added each time (eval-$file, its third score)" ||
+	fail "a file's track again: eval-$file: $(head -c 600 "$TMP/out")"
 
 if [ -n "$nosphinx" ]; then
 	echo "animate --model auto: skipped: $nosphinx"
