@@ -130,10 +130,11 @@ void sync_shift(const double *sound, size_t n, double shift, double *out);
 
 /*
  * The amplitude envelope of fs's sound at its frame rate into out
- * (fs->audio.rows values): the frame's energy in dBFS when the set has
- * it (the RMS of its windowed samples), held at or above 60 dB under its
- * loudest frame so that digital silence does not dominate; otherwise the
- * frame's own first cepstral coefficient (log energy), column fe.own.
+ * (fs->audio.rows values): when the set has the frames' energy (dBFS),
+ * the RMS amplitude of each frame's windowed samples, held at or above
+ * 60 dB under its loudest frame so that digital silence does not
+ * dominate; otherwise the frame's own first cepstral coefficient (log
+ * energy), column fe.own.
  * *what names the source ("energy", "c0").
  */
 int sync_envelope(const struct featureset *fs, double *out,
