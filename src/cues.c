@@ -472,19 +472,26 @@ static const struct {
 	{ "ih", 4.0, 1.0, 5.0 }, { "oh", -5.0, -2.0, 13.0 },
 	{ "ou", -8.0, -5.0, 4.0 },
 };
-#define OVR_COUNT (sizeof ovr_visemes / sizeof ovr_visemes[0])
+_Static_assert(sizeof ovr_visemes / sizeof ovr_visemes[0] == CUES_VISEMES,
+    "a row for each of the CUES_VISEMES visemes");
 /* How far (ECE417 pixels) a viseme's weight reaches: a Gaussian of
  * this width around its lips. */
 #define OVR_WIDTH 1.0
 
-/* The weights (summing to 1) of the 15 visemes for lips p at scale. */
-static void
-viseme_weights(const double *p, double scale, double *wt)
+const char *
+cues_viseme_name(size_t k)
+{
+	return k < CUES_VISEMES ? ovr_visemes[k].name : NULL;
+}
+
+void
+cues_viseme_weights(const double p[3], double scale,
+    double wt[CUES_VISEMES])
 {
 	double sum = 0, best = INFINITY;
-	double d2[OVR_COUNT];
+	double d2[CUES_VISEMES];
 
-	for (size_t k = 0; k < OVR_COUNT; k++) {
+	for (size_t k = 0; k < CUES_VISEMES; k++) {
 		double dw = p[0] / scale - ovr_visemes[k].w;
 		double d1 = p[1] / scale - ovr_visemes[k].h1;
 		double dh = p[2] / scale - ovr_visemes[k].h2;
@@ -494,11 +501,11 @@ viseme_weights(const double *p, double scale, double *wt)
 			best = d2[k];
 	}
 	/* Relative to the nearest, so lips far from all keep weights. */
-	for (size_t k = 0; k < OVR_COUNT; k++) {
+	for (size_t k = 0; k < CUES_VISEMES; k++) {
 		wt[k] = exp(-(d2[k] - best) / (2 * OVR_WIDTH * OVR_WIDTH));
 		sum += wt[k];
 	}
-	for (size_t k = 0; k < OVR_COUNT; k++)
+	for (size_t k = 0; k < CUES_VISEMES; k++)
 		wt[k] /= sum;
 }
 
@@ -508,7 +515,7 @@ write_visemes(struct outdir *out, const struct matrix *track, double fps,
     double scale, double rate, size_t n, struct averr *err)
 {
 	struct made csv, js;
-	double wt[OVR_COUNT];
+	double wt[CUES_VISEMES];
 
 	if (made_open(&csv, err) != 0)
 		return -1;
@@ -519,7 +526,7 @@ write_visemes(struct outdir *out, const struct matrix *track, double fps,
 	}
 	fputs("frame,time", csv.fp);
 	fprintf(js.fp, "{\n  \"fps\": %.17g,\n  \"visemes\": [", rate);
-	for (size_t k = 0; k < OVR_COUNT; k++) {
+	for (size_t k = 0; k < CUES_VISEMES; k++) {
 		fprintf(csv.fp, ",%s", ovr_visemes[k].name);
 		fprintf(js.fp, "%s\"%s\"", k ? ", " : "", ovr_visemes[k].name);
 	}
@@ -529,11 +536,11 @@ write_visemes(struct outdir *out, const struct matrix *track, double fps,
 		double p[3], tm = (double)i / rate;
 
 		track_at(track, fps, ((double)i + 0.5) / rate, p);
-		viseme_weights(p, scale, wt);
+		cues_viseme_weights(p, scale, wt);
 		fprintf(csv.fp, "%zu,%.4f", i, tm);
 		fprintf(js.fp, "    { \"frame\": %zu, \"time\": %.4f, "
 		    "\"weights\": [", i, tm);
-		for (size_t k = 0; k < OVR_COUNT; k++) {
+		for (size_t k = 0; k < CUES_VISEMES; k++) {
 			fprintf(csv.fp, ",%.4f", wt[k]);
 			fprintf(js.fp, "%s%.4f", k ? ", " : "", wt[k]);
 		}
@@ -550,10 +557,9 @@ write_visemes(struct outdir *out, const struct matrix *track, double fps,
 	return write_made(out, "visemes.json", js.fp, &js.buf, &js.size, err);
 }
 
-/* Live2D's mouth for lips p: ParamMouthOpenY 0 (closed) to 1 (the D
- * shape's opening), ParamMouthForm -1 (puckered, F) to 1 (spread). */
-static void
-live2d_params(const double *p, double scale, double *open, double *form)
+void
+cues_live2d_params(const double p[3], double scale, double *open,
+    double *form)
 {
 	double w = p[0] / scale, gap = (p[1] + p[2]) / scale;
 
@@ -586,7 +592,7 @@ write_live2d(struct outdir *out, const struct matrix *track, double fps,
 			double p[3], v[2];
 
 			track_at(track, fps, ((double)i + 0.5) / rate, p);
-			live2d_params(p, scale, &v[0], &v[1]);
+			cues_live2d_params(p, scale, &v[0], &v[1]);
 			fprintf(m.fp, "%s%.4f, %.4f", i ? ", 0, " : "",
 			    (double)i / rate, v[c]);
 		}

@@ -63,6 +63,31 @@ char cues_shape(const double *p, double scale);
 int cues_from_track(const struct matrix *track, double fps, double scale,
     struct cue **out, size_t *n, struct averr *err);
 
+/* The visemes of OVRLipSync and OpenXR: sil, PP, FF, TH, DD, kk, CH,
+ * SS, nn, RR, aa, E, ih, oh, ou, in this order. */
+#define CUES_VISEMES 15
+
+/* The name of viseme k ("sil" for 0), static; NULL past the last. */
+const char *cues_viseme_name(size_t k);
+
+/*
+ * The weights of the CUES_VISEMES visemes for lips p (w, h1, h2) at
+ * scale (as cues_shape): each viseme's lips in ECE417 pixels weighed by
+ * a Gaussian of width 1 px around them, relative to the nearest viseme;
+ * the weights sum to 1. What the visemes format writes a frame.
+ */
+void cues_viseme_weights(const double p[3], double scale,
+    double out[CUES_VISEMES]);
+
+/*
+ * Live2D's mouth parameters for lips p at scale (as cues_shape):
+ * *open, ParamMouthOpenY, 0 (closed) to 1 (the D shape's opening);
+ * *form, ParamMouthForm, -1 (puckered, F) to 1 (spread). What the live2d
+ * format writes a frame.
+ */
+void cues_live2d_params(const double p[3], double scale, double *open,
+    double *form);
+
 /* What a cue export writes. */
 enum cue_format {
 	CUE_NONE = 0,
