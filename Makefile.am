@@ -299,7 +299,7 @@ SH_TESTS += tests/fuzz-replay.sh
 # --- phonetic track tests ---
 SH_TESTS += tests/e2e-phonetic.sh tests/e2e-phonetic-prons.sh
 SH_TESTS += tests/e2e-align-synth.sh
-SH_TESTS += tests/e2e-live-phones.sh
+SH_TESTS += tests/e2e-live-phones.sh tests/e2e-live-visemes.sh
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-livephones
 endif

@@ -10,6 +10,7 @@
 #include <poll.h>
 #include <pthread.h>
 #include <signal.h>
+#include <stdarg.h>
 #include <stdatomic.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -165,6 +166,9 @@ struct take {
 	size_t samples;
 	size_t frames;
 	char cue;
+	double cue_scale;	/* the shapes', visemes' and Live2D's scale */
+	char *line;		/* a JSON line being made */
+	size_t line_cap;
 	double level;
 };
 
@@ -704,24 +708,90 @@ load_face(struct take *t, struct averr *err)
 	return 0;
 }
 
+/* The scale of the mouth shapes, the visemes and Live2D's parameters:
+ * with --face, animate's on that face (cues_face_scale over the face's
+ * own scale), else 1 (the thresholds in the data's pixels). */
+static int
+set_cue_scale(struct take *t, struct averr *err)
+{
+	double s;
+
+	t->cue_scale = 1;
+	if (t->o->face == NULL)
+		return 0;
+	if (cues_face_scale(&t->face.mesh, &s, err) != 0)
+		return -1;
+	if (t->face.scale > 0)
+		t->cue_scale = s / t->face.scale;
+	return 0;
+}
+
+/* Append printf(fmt, ...) to the JSON line, at *at in t->line, growing
+ * it to fit; 0, or -1. */
+static int
+line_addf(struct take *t, size_t *at, struct averr *err, const char *fmt,
+    ...)
+{
+	va_list ap;
+	int n;
+
+	if (VEC_GROW_FROM(t->line, *at + 1, t->line_cap, 512) != 0)
+		return averr_set(err, "out of memory");
+	for (;;) {
+		va_start(ap, fmt);
+		n = vsnprintf(t->line + *at, t->line_cap - *at, fmt, ap);
+		va_end(ap);
+		if (n < 0)
+			return averr_set(err, "a JSON line: %s",
+			    strerror(errno));
+		if ((size_t)n < t->line_cap - *at)
+			break;
+		if (VEC_GROW(t->line, *at + (size_t)n + 1, t->line_cap) != 0)
+			return averr_set(err, "out of memory");
+	}
+	*at += (size_t)n;
+	return 0;
+}
+
+/* Frame f's JSON line (track p, latency in ms) into t->line, its length
+ * into *n: the track, the cue, the visemes' weights, Live2D's mouth. */
+static int
+json_line(struct take *t, size_t f, const double p[3], double latency,
+    size_t *n, struct averr *err)
+{
+	double wt[CUES_VISEMES], open, form;
+
+	cues_viseme_weights(p, t->cue_scale, wt);
+	cues_live2d_params(p, t->cue_scale, &open, &form);
+	*n = 0;
+	if (line_addf(t, n, err, "{\"frame\": %zu, \"time\": %.6f, "
+	    "\"w\": %.9g, \"h1\": %.9g, \"h2\": %.9g, \"cue\": \"%c\", "
+	    "\"visemes\": [", f, (double)f / t->fps, p[0], p[1], p[2],
+	    t->cue) != 0)
+		return -1;
+	for (size_t k = 0; k < CUES_VISEMES; k++)
+		if (line_addf(t, n, err, "%s%.9g", k ? ", " : "", wt[k]) != 0)
+			return -1;
+	return line_addf(t, n, err, "], \"live2d\": {\"ParamMouthOpenY\": "
+	    "%.9g, \"ParamMouthForm\": %.9g}, \"latency_ms\": %.3f}\n",
+	    open, form, latency);
+}
+
 /* Write frame f (track p, energy e) as the output says; latency in ms.
  * 0, 1 for EPIPE, 2 when the view hook ends the take, -1. */
 static int
 emit(struct take *t, size_t f, const double p[3], double e, double latency,
     struct live_result *res, struct averr *err)
 {
-	char line[320];
 	const struct image *img;
 	size_t n;
 
-	t->cue = cues_shape(p, 1.0);
+	t->cue = cues_shape(p, t->cue_scale);
 	t->level = e;
 	if (t->o->out == LIVE_OUT_JSON) {
-		n = (size_t)snprintf(line, sizeof line, "{\"frame\": %zu, "
-		    "\"time\": %.6f, \"w\": %.9g, \"h1\": %.9g, \"h2\": %.9g, "
-		    "\"cue\": \"%c\", \"latency_ms\": %.3f}\n", f,
-		    (double)f / t->fps, p[0], p[1], p[2], t->cue, latency);
-		return outq_put(&t->q, line, n, &res->dropped, err);
+		if (json_line(t, f, p, latency, &n, err) != 0)
+			return -1;
+		return outq_put(&t->q, t->line, n, &res->dropped, err);
 	}
 	if (t->o->out == LIVE_OUT_NONE)
 		return 0;
@@ -794,9 +864,16 @@ open_output(struct take *t, struct averr *err)
 
 	t->q.fd = STDOUT_FILENO;
 	t->q.lines = t->o->out == LIVE_OUT_JSON;
-	if (t->o->out == LIVE_OUT_JSON || t->o->out == LIVE_OUT_NONE)
+	if (t->o->out == LIVE_OUT_JSON || t->o->out == LIVE_OUT_NONE) {
+		/* no drawing: the face only for the scale */
+		if (t->o->face != NULL && store_face_get(t->st, t->o->face,
+		    &t->face, err) != 0)
+			return -1;
+		if (set_cue_scale(t, err) != 0)
+			return -1;
 		goto nonblock;
-	if (load_face(t, err) != 0)
+	}
+	if (load_face(t, err) != 0 || set_cue_scale(t, err) != 0)
 		return -1;
 	if (t->o->out == LIVE_OUT_VIEW)
 		return 0;
@@ -1311,6 +1388,7 @@ take_free(struct take *t)
 	model_free(&t->model);
 	free(t->lat);
 	free(t->row);
+	free(t->line);
 	if (t->st != NULL)
 		store_close(t->st);
 }
@@ -1327,6 +1405,7 @@ app_live(const char *db_path, const struct live_opts *o,
 	memset(&t, 0, sizeof t);
 	t.o = o;
 	t.tty = -1;
+	t.cue_scale = 1;
 	model_init(&t.model);
 	if (store_open(&t.st, db_path, STORE_OPEN_EXISTING, err) != 0)
 		return -1;

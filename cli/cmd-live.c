@@ -89,7 +89,8 @@ static const struct optdef live_options[] = {
 	    "terminal, else json)",
 	    .seen = 1 + offsetof(struct live_cmd, out_given)),
 	OPT_STRING(0, "face", "FACE", struct live_cmd, o.face, "the face y4m "
-	    "and term draw (default the drawn mouth)"),
+	    "and term draw (default the drawn mouth), and the scale of the "
+	    "cue and json's visemes"),
 	OPT_STRING(0, "record", "NAME", struct live_cmd, o.record, "keep the "
 	    "take in the store as the set NAME, its sound and live track"),
 	OPT_NUMBER(0, "max-latency", "MS", struct live_cmd, o.max_latency_ms,
