@@ -728,6 +728,9 @@ set_cue_scale(struct take *t, struct averr *err)
 
 /* Append printf(fmt, ...) to the JSON line, at *at in t->line, growing
  * it to fit; 0, or -1. */
+static int line_addf(struct take *t, size_t *at, struct averr *err,
+    const char *fmt, ...) __attribute__((format(printf, 4, 5)));
+
 static int
 line_addf(struct take *t, size_t *at, struct averr *err, const char *fmt,
     ...)
