@@ -22,6 +22,7 @@
 
 #include "audio.h"
 #include "cues.h"
+#include "face-load.h"
 #include "face.h"
 #include "featureset.h"
 #include "frame.h"
@@ -677,27 +678,20 @@ struct rowring {
 				 * their rows came, 3 each */
 };
 
-/* The face drawn for Y4M and the terminal. */
+/* The face: drawn for Y4M and the terminal, its scale for the cues.
+ * Loaded as render and animate load it, so that it moves as much. */
 static int
 load_face(struct take *t, struct averr *err)
 {
+	return app_face_load(t->st, t->o->face, 0, &t->face, &t->rig, err);
+}
+
+/* The face drawn for Y4M and the terminal. */
+static int
+draw_face_init(struct take *t, struct averr *err)
+{
 	struct frame_opts fo;
 
-	face_init(&t->face);
-	if (t->o->face != NULL) {
-		if (store_face_get(t->st, t->o->face, &t->face, err) != 0)
-			return -1;
-	} else {
-		if (mouth_draw(&t->face.image, err) != 0 ||
-		    mouth_mesh(&t->face.mesh, err) != 0)
-			return -1;
-		t->face.name = strdup("demo-mouth (drawn)");
-		t->face.rig = strdup("ece417");
-		if (t->face.name == NULL || t->face.rig == NULL)
-			return averr_set(err, "out of memory");
-	}
-	if (face_rig(&t->face, "face", &t->rig, err) != 0)
-		return -1;
 	memset(&fo, 0, sizeof fo);
 	fo.outside = WARP_OUTSIDE_SOURCE;
 	fo.interior = frame_default_interior(&t->rig);
@@ -709,16 +703,14 @@ load_face(struct take *t, struct averr *err)
 }
 
 /* The scale of the mouth shapes, the visemes and Live2D's parameters:
- * with --face, animate's on that face (cues_face_scale over the face's
- * own scale), else 1 (the thresholds in the data's pixels). */
+ * animate's on the face (--face, or the drawn mouth): cues_face_scale
+ * over the face's own scale. */
 static int
 set_cue_scale(struct take *t, struct averr *err)
 {
 	double s;
 
 	t->cue_scale = 1;
-	if (t->o->face == NULL)
-		return 0;
 	if (cues_face_scale(&t->face.mesh, &s, err) != 0)
 		return -1;
 	if (t->face.scale > 0)
@@ -869,14 +861,12 @@ open_output(struct take *t, struct averr *err)
 	t->q.lines = t->o->out == LIVE_OUT_JSON;
 	if (t->o->out == LIVE_OUT_JSON || t->o->out == LIVE_OUT_NONE) {
 		/* no drawing: the face only for the scale */
-		if (t->o->face != NULL && store_face_get(t->st, t->o->face,
-		    &t->face, err) != 0)
-			return -1;
-		if (set_cue_scale(t, err) != 0)
+		if (load_face(t, err) != 0 || set_cue_scale(t, err) != 0)
 			return -1;
 		goto nonblock;
 	}
-	if (load_face(t, err) != 0 || set_cue_scale(t, err) != 0)
+	if (load_face(t, err) != 0 || set_cue_scale(t, err) != 0 ||
+	    draw_face_init(t, err) != 0)
 		return -1;
 	if (t->o->out == LIVE_OUT_VIEW)
 		return 0;

@@ -4,9 +4,9 @@
 # every line, weights in [0, 1] summing to 1, the parameters in their
 # ranges; and they are what render --format visemes and --format live2d
 # write for the same track (the lines' w, h1, h2), frame by frame, with
-# the cue as --format cues has it: without --face at the data's pixels
-# (scale 1), with --face at animate's scale on that face (the course
-# mouth, and a mouth fitted at half the data's size). A LibriVox
+# the cue as --format cues has it, at animate's scale on the face: the
+# drawn mouth without --face, the course mouth, and a mouth fitted at
+# half the drawn mouth's size. A LibriVox
 # sentence of pocketsphinx-testdata through live --phones, unpaced.
 . "$top_srcdir/tests/lib.sh"
 
@@ -95,15 +95,29 @@ for i, r in enumerate(rows):
 EOF
 }
 
-# Without --face: the data's pixels, as render on a face at the ECE417
-# mouth's size moved by the track as it is (--scale 1).
+# Without --face: animate's scale on the drawn mouth, twice the ECE417
+# mouth's size, as render on a face of the ECE417 mouth's size moved by
+# half the track (--scale 0.5).
 live plain
-offline plain --face half --scale 1
+offline plain --face half --scale 0.5
 # With --face: animate's scale on that face, the cue too.
 live mouth --face mouth
 offline mouth --face mouth
 live half --face half
 offline half --face half
+
+# The face is drawn as render draws it, moved by its own scale (0.5
+# for half): live's Y4M of the take is render's of its track, byte for
+# byte.
+"$AVANIM" -d "$DB" live --phones --input - --raw 16000,s16,1 --out y4m \
+	--face half <"$TMP/s.raw" >"$TMP/half.y4m" 2>"$TMP/err"
+rc=$?
+expect_rc 0 "live --out y4m --face half"
+av render --track "$TMP/half.csv" --face half --format y4m -o "$TMP/half-y4m"
+expect_rc 0 "render half's track --format y4m"
+cmp -s "$TMP/half.y4m" "$TMP/half-y4m/video.y4m" &&
+	pass "live draws the face as render does, at its own scale" ||
+	fail "live's Y4M on --face half is not render's"
 
 av live --phones --input - --raw 16000,s16,1 --out json --face nosuch \
 	<"$TMP/s.raw"
