@@ -109,11 +109,15 @@ write_mat(const char *kind, const char *out)
 	 * libmatio writes it. */
 	mat_t *mat = Mat_CreateVer(out, NULL, strcmp(kind, "v73") == 0 ?
 	    MAT_FT_MAT73 : MAT_FT_MAT5);
-	double *sil = malloc(3 * sizeof *sil);
+	double *sil;
 	int ok = 1;
 
 	if (mat == NULL)
 		return 1;
+	if ((sil = malloc(3 * sizeof *sil)) == NULL) {
+		Mat_Close(mat);
+		return 1;
+	}
 	compress_vars = strcmp(kind, "zlib") == 0;
 	sil[0] = -2.0;
 	sil[1] = 0.5;
