@@ -79,7 +79,6 @@ main(int argc, char **argv)
 			return finish_stdout("--version", CMD_OK);
 		} else if (strcmp(argv[i], "-h") == 0 ||
 		    strcmp(argv[i], "--help") == 0) {
-			i = argc;
 			cmd = cmd_find("help");
 			return finish_stdout("help", cmd_run(cmd, &ctx, 1,
 			    (char *[]){ "help", NULL }));
