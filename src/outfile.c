@@ -200,9 +200,10 @@ open_stream(struct outfile *f, struct averr *err)
 	return 1;
 }
 
-int
-outfile_open(struct outfile *f, const char *path,
-    const struct outguard *guard, struct averr *err)
+/* outfile_open, and with fresh outfile_open_new. */
+static int
+open_file(struct outfile *f, const char *path, const struct outguard *guard,
+    int fresh, struct averr *err)
 {
 	char dir[4096];
 	const char *slash = strrchr(path, '/');
@@ -224,7 +225,21 @@ outfile_open(struct outfile *f, const char *path,
 		release_dirfd(f);
 		return -1;
 	}
-	rc = open_stream(f, err);
+	f->fresh = fresh;
+	if (fresh) {
+		struct stat st;
+
+		rc = fstatat(f->dirfd, f->name, &st, AT_SYMLINK_NOFOLLOW) == 0 ?
+		    EEXIST : errno;
+		if (rc != ENOENT) {
+			release_dirfd(f);
+			if (rc != EEXIST)
+				return averr_set(err, "%s: %s", f->path,
+				    strerror(rc));
+			return 1;
+		}
+	}
+	rc = fresh ? 0 : open_stream(f, err);
 	if (rc != 0) {
 		if (rc < 0)
 			release_dirfd(f);
@@ -239,17 +254,60 @@ outfile_open(struct outfile *f, const char *path,
 	return 0;
 }
 
+int
+outfile_open(struct outfile *f, const char *path,
+    const struct outguard *guard, struct averr *err)
+{
+	return open_file(f, path, guard, 0, err);
+}
+
+int
+outfile_open_new(struct outfile *f, const char *path,
+    const struct outguard *guard, struct averr *err)
+{
+	return open_file(f, path, guard, 1, err);
+}
+
+/* Of a fresh file: its temporary file linked under its name, which
+ * fails when the name is taken (1); on a file system without links,
+ * renamed when the name is still free. 0, 1, or -1 with errno set. */
+static int
+link_into_place(struct outfile *f)
+{
+	struct stat st;
+
+	if (linkat(f->dirfd, f->tmp, f->dirfd, f->name, 0) == 0) {
+		unlinkat(f->dirfd, f->tmp, 0);
+		return 0;
+	}
+	if (errno == EEXIST)
+		return 1;
+	if (errno != EPERM && errno != EOPNOTSUPP && errno != ENOTSUP)
+		return -1;
+	if (fstatat(f->dirfd, f->name, &st, AT_SYMLINK_NOFOLLOW) == 0)
+		return 1;
+	return renameat(f->dirfd, f->tmp, f->dirfd, f->name) != 0 ? -1 : 0;
+}
+
 /* Rename the temporary file into place, unless its name has become a
- * guarded file meanwhile. */
+ * guarded file meanwhile (or, fresh, any file: 1). */
 static int
 rename_into_place(struct outfile *f, struct averr *err)
 {
+	int rc;
+
 	if (outguard_check(f->guard, f->dirfd, f->name, f->path, err) != 0) {
 		unlinkat(f->dirfd, f->tmp, 0);
 		f->tmp[0] = '\0';
 		return -1;
 	}
-	if (renameat(f->dirfd, f->tmp, f->dirfd, f->name) != 0) {
+	if (f->fresh && (rc = link_into_place(f)) >= 0) {
+		if (rc == 1)
+			unlinkat(f->dirfd, f->tmp, 0);
+		f->tmp[0] = '\0';
+		return rc;
+	}
+	if (f->fresh || renameat(f->dirfd, f->tmp, f->dirfd, f->name) != 0) {
 		int e = errno;
 
 		unlinkat(f->dirfd, f->tmp, 0);
@@ -290,14 +348,14 @@ finish_writing(struct outfile *f, int durable, struct averr *err)
 int
 outfile_commit(struct outfile *f, int durable, struct averr *err)
 {
+	int rc = 0;
+
 	if (finish_writing(f, durable, err) != 0)
 		return -1;
-	if (!f->stream && rename_into_place(f, err) != 0) {
-		release_dirfd(f);
-		return -1;
-	}
+	if (!f->stream)
+		rc = rename_into_place(f, err);
 	release_dirfd(f);
-	return 0;
+	return rc;
 }
 
 void

@@ -67,6 +67,7 @@ int outguard_check(const struct outguard *g, int dirfd, const char *name,
 struct outfile {
 	const struct outguard *guard;	/* never to be written; may be NULL */
 	int stream;		/* written straight into a device or FIFO */
+	int fresh;		/* outfile_open_new: never over a name */
 	int dirfd;		/* the folder (not owned) */
 	int own_dirfd;		/* dirfd is ours to close */
 	FILE *fp;		/* write here */
@@ -86,10 +87,21 @@ int outfile_open(struct outfile *f, const char *path,
     const struct outguard *guard, struct averr *err);
 
 /*
+ * As outfile_open, for a file that must not replace anything: 1 (and
+ * nothing opened) when path is there already, whatever it is (a file, a
+ * symlink, a device); its outfile_commit puts the file in place only
+ * under a name that is still free.
+ */
+int outfile_open_new(struct outfile *f, const char *path,
+    const struct outguard *guard, struct averr *err);
+
+/*
  * Write: flush and close f->fp (with fsync when durable), then rename the
  * temporary file to its name. On any failure (a full disk, EFBIG, a name
  * that has become a guarded file) the temporary file is removed, the old
- * file is left as it was, and err names the file and the reason.
+ * file is left as it was, and err names the file and the reason. Of
+ * outfile_open_new's, 1 (the temporary file removed) when something has
+ * taken the name meanwhile.
  */
 int outfile_commit(struct outfile *f, int durable, struct averr *err);
 
