@@ -491,14 +491,17 @@ cmd_warn_bad_frames(const struct cmd_entry *cmd, const int *frames, size_t n)
 	fputc('\n', stderr);
 }
 
-/* The signal that asked the command to stop: the one piece of state of
- * the process the signal handler may touch. */
+/* The signal that asked the command to stop, and how many came (the
+ * handler is never interrupted by another): the only state of the
+ * process the signal handler may touch. */
 static volatile sig_atomic_t stop_signal;
+static volatile sig_atomic_t stop_count;
 
 static void
 on_stop_signal(int sig)
 {
 	stop_signal = sig;
+	stop_count++;
 }
 
 void
@@ -507,10 +510,13 @@ cmd_stop_begin(struct cmd_stop *s)
 	struct sigaction sa;
 
 	stop_signal = 0;
+	stop_count = 0;
 	s->waiting = 0;
 	memset(&sa, 0, sizeof sa);
 	sa.sa_handler = on_stop_signal;
 	sigemptyset(&sa.sa_mask);
+	sigaddset(&sa.sa_mask, SIGINT);
+	sigaddset(&sa.sa_mask, SIGTERM);
 	sa.sa_flags = SA_RESTART;
 	sigaction(SIGINT, &sa, &s->old_int);
 	sigaction(SIGTERM, &sa, &s->old_term);
@@ -584,6 +590,12 @@ int
 cmd_stopped(void)
 {
 	return stop_signal;
+}
+
+int
+cmd_stop_count(void)
+{
+	return stop_count;
 }
 
 int

@@ -99,6 +99,8 @@ void cmd_stop_begin(struct cmd_stop *s);
 void cmd_stop_begin_waiting(struct cmd_stop *s);
 void cmd_stop_end(struct cmd_stop *s);
 int cmd_stopped(void);
+/* How many of them came since cmd_stop_begin. */
+int cmd_stop_count(void);
 /* Wait for any child to end, its status into *status: its pid; 0 when
  * stop_wakes is set and a stop signal came (at once if one already had);
  * -1 with errno set (ECHILD: no child). Between cmd_stop_begin_waiting

@@ -14,6 +14,9 @@ struct store {
 	struct averr failure;		/* the first failed call to SQLite,
 					 * or "" */
 	int migrated_from;	/* the schema version store_open upgraded, or 0 */
+	int (*cancelled)(void *);	/* store_set_cancel's, or NULL */
+	void *cancel_arg;
+	int wait_cut;		/* a wait ended by it (store_wait_cut) */
 };
 
 /* The migrations: migration[k] takes the schema from version k to k+1.

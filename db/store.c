@@ -465,6 +465,55 @@ store_close(struct store *st)
 	free(st);
 }
 
+/* As SQLite's own busy timeout, with the store's cancel asked before
+ * and after each sleep: the delays, ms, then 100 ms a time. */
+static int
+busy_wait(void *arg, int count)
+{
+	static const int delays[] = { 1, 2, 5, 10, 15, 20, 25, 25, 25, 50,
+	    50, 100 };
+	const int n = (int)(sizeof delays / sizeof *delays);
+	struct store *st = arg;
+	int waited = 0, delay;
+
+	for (int k = 0; k < count && k < n; k++)
+		waited += delays[k];
+	if (count >= n)
+		waited += (count - n) * 100;
+	delay = count < n ? delays[count] : 100;
+	if (waited + delay > STORE_BUSY_TIMEOUT_MS)
+		delay = STORE_BUSY_TIMEOUT_MS - waited;
+	if (delay <= 0)
+		return 0;
+	if (!st->cancelled(st->cancel_arg)) {
+		sqlite3_sleep(delay);
+		if (!st->cancelled(st->cancel_arg))
+			return 1;
+	}
+	st->wait_cut = 1;
+	return 0;
+}
+
+void
+store_set_cancel(struct store *st, int (*cancelled)(void *arg), void *arg)
+{
+	st->cancelled = cancelled;
+	st->cancel_arg = arg;
+	if (cancelled != NULL)
+		sqlite3_busy_handler(st->db, busy_wait, st);
+	else
+		sqlite3_busy_timeout(st->db, STORE_BUSY_TIMEOUT_MS);
+}
+
+int
+store_wait_cut(struct store *st)
+{
+	int cut = st->wait_cut;
+
+	st->wait_cut = 0;
+	return cut;
+}
+
 const char *
 store_path(const struct store *st)
 {

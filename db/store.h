@@ -52,6 +52,19 @@ int store_migrated_from(const struct store *st);
 /* Close the store; NULL is allowed. */
 void store_close(struct store *st);
 
+/*
+ * While a call waits for a lock another connection holds (up to the
+ * busy timeout), ask cancelled(arg) about every 100 ms: once it says
+ * nonzero the wait ends, and the call fails as one the lock outlasted
+ * would. NULL: wait the whole timeout. Set before any thread uses st;
+ * cancelled may be asked from the thread using it.
+ */
+void store_set_cancel(struct store *st, int (*cancelled)(void *arg),
+    void *arg);
+
+/* Whether cancelled has ended a wait since the last call. */
+int store_wait_cut(struct store *st);
+
 /* The path the store was opened with. */
 const char *store_path(const struct store *st);
 
