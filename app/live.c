@@ -29,6 +29,7 @@
 #include "livetrack.h"
 #include "model.h"
 #include "mouth.h"
+#include "outfile.h"
 #include "phonetic.h"
 #include "progress.h"
 #include "rig.h"
@@ -104,6 +105,10 @@ struct recorder {
 	struct averr job_err;
 	void *retired[REC_RETIRED];
 	int nretired;
+	int existed;		/* a set of the name was in the store */
+	/* the stop signals a write waiting on a locked store outlasts:
+	 * -1 during the take, then the one that ended it (1) or none */
+	atomic_int cancel_past;
 };
 
 /* When a piece of sound came: the samples read up to its end, and the
@@ -354,16 +359,14 @@ term_quit(struct take *t)
 
 /* --- the take in the store ------------------------------------------- */
 
-/* The 16-bit mono WAV of the n samples pcm holds at rate Hz, malloc'd. */
-static unsigned char *
-wav_bytes(const unsigned char *pcm, size_t n, double rate, size_t *size)
+/* The header of a 16-bit mono WAV of n samples at rate Hz. */
+#define WAV_HEADER 44
+static void
+wav_header(unsigned char *b, size_t n, double rate)
 {
-	size_t bytes = 44 + 2 * n;
-	unsigned char *b = malloc(bytes);
+	size_t bytes = WAV_HEADER + 2 * n;
 	uint32_t r = (uint32_t)rate;
 
-	if (b == NULL)
-		return NULL;
 #define PUT32(at, v) do { uint32_t v_ = (v); (at)[0] = (unsigned char)v_; \
 	(at)[1] = (unsigned char)(v_ >> 8); (at)[2] = (unsigned char)(v_ >> 16); \
 	(at)[3] = (unsigned char)(v_ >> 24); } while (0)
@@ -383,9 +386,38 @@ wav_bytes(const unsigned char *pcm, size_t n, double rate, size_t *size)
 	PUT32(b + 40, (uint32_t)(2 * n));
 #undef PUT32
 #undef PUT16
-	memcpy(b + 44, pcm, 2 * n);
-	*size = bytes;
+}
+
+/* The 16-bit mono WAV of the n samples pcm holds at rate Hz, malloc'd. */
+static unsigned char *
+wav_bytes(const unsigned char *pcm, size_t n, double rate, size_t *size)
+{
+	unsigned char *b = malloc(WAV_HEADER + 2 * n);
+
+	if (b == NULL)
+		return NULL;
+	wav_header(b, n, rate);
+	memcpy(b + WAV_HEADER, pcm, 2 * n);
+	*size = WAV_HEADER + 2 * n;
 	return b;
+}
+
+/* The samples of the sound a set of the take's first made frames keeps
+ * (of the have read): those of whole frames only, so that it makes as
+ * many: the fewest samples that do (rounded up, a third of a hop at
+ * 8 kHz and 30 fps would make one frame more); *frames the frames they
+ * make. */
+static size_t
+record_extent(const struct take *t, size_t made, size_t have,
+    size_t *frames)
+{
+	double rate = t->rec.rate;
+	size_t n = (size_t)floor((double)made * rate / t->fps + 1e-9);
+
+	if (n > have)
+		n = have;
+	*frames = audio_frame_count(n, rate, t->fps);
+	return n;
 }
 
 /* Keep the take as far as snap has it: its frames with their rows,
@@ -399,22 +431,15 @@ record_store(const struct take *t, const struct rec_snap *snap,
 	const struct recorder *r = &t->rec;
 	struct featureset fs;
 	struct set_sound snd;
-	size_t dims = (size_t)t->dims, n, frames = snap->frames;
+	size_t dims = (size_t)t->dims, n, frames;
 	char prov[512];
 	int rc = -1;
 
-	if (frames == 0)
+	if (snap->frames == 0)
 		return 0;
 	featureset_init(&fs);
 	memset(&snd, 0, sizeof snd);
-	/* the sound of whole frames only, so that it makes as many: the
-	 * fewest samples that do (rounded up, a third of a hop at 8 kHz and
-	 * 30 fps would make one frame more) */
-	n = (size_t)floor((double)frames * r->rate / t->fps + 1e-9);
-	if (n > snap->n)
-		n = snap->n;
-	if (audio_frame_count(n, r->rate, t->fps) != frames)
-		frames = audio_frame_count(n, r->rate, t->fps);
+	n = record_extent(t, snap->frames, snap->n, &frames);
 	if (frames == 0 || frames > snap->frames)
 		return 0;
 	fs.name = (char *)r->name;
@@ -470,13 +495,16 @@ out:
 }
 
 /* Before any sound: a set named as the take must be an earlier take,
- * never one imported or made otherwise, which the take would replace. */
+ * never one imported or made otherwise, which the take would replace;
+ * *existed whether there is one. */
 static int
-record_check(struct store *st, const char *name, struct averr *err)
+record_check(struct store *st, const char *name, int *existed,
+    struct averr *err)
 {
 	struct featureset fs;
 	int r = store_set_exists(st, name, err), take;
 
+	*existed = r > 0;
 	if (r <= 0)
 		return r;
 	featureset_init(&fs);
@@ -637,19 +665,134 @@ record_frame(struct take *t, const double *row, double energy,
 	return record_tick(t, err);
 }
 
-/* The take's last write, once the sound has ended or live is stopped:
- * everything, after the write running. */
+/* Whether a write of the take is to stop waiting for a store another
+ * writer has locked: a stop signal came after the take's end (after the
+ * one that ended it, if one did). */
 static int
-record_end(struct take *t, struct averr *err)
+record_cancelled(void *arg)
+{
+	const struct take *t = arg;
+	int past = atomic_load(&t->rec.cancel_past);
+
+	return past >= 0 && t->o->stops() > past;
+}
+
+/* s into out (size n) as one word for a POSIX shell: as it is when it
+ * holds nothing the shell reads, else in single quotes. */
+static void
+shell_word(const char *s, char *out, size_t n)
+{
+	size_t k = 0;
+
+	if (s[0] != '\0' && strspn(s, "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklm"
+	    "nopqrstuvwxyz0123456789_-+=.,/@%") == strlen(s)) {
+		snprintf(out, n, "%s", s);
+		return;
+	}
+	out[k++] = '\'';
+	for (const char *p = s; *p != '\0' && k + 6 < n; p++) {
+		if (*p == '\'') {
+			memcpy(out + k, "'\\''", 4);
+			k += 4;
+		} else {
+			out[k++] = *p;
+		}
+	}
+	out[k++] = '\'';
+	out[k] = '\0';
+}
+
+/* Tries at a free name for the take's sound beside the store. */
+#define KEEP_TRIES 100
+
+/* When the store cannot keep the take: its sound, as the set would hold
+ * it, in a new file beside the store named after it (NAME.take.wav, a
+ * '/' in NAME as '-'; NAME.take-2.wav ... when that is taken), written
+ * under a temporary name and never over a file; its path into path. */
+static int
+record_keep(const struct take *t, char *path, size_t size, struct averr *err)
+{
+	const struct recorder *r = &t->rec;
+	const char *db = store_path(r->st), *slash = strrchr(db, '/');
+	int dir = slash != NULL ? (int)(slash - db + 1) : 0, rc;
+	unsigned char head[WAV_HEADER];
+	struct outguard guard;
+	struct outfile f;
+	size_t frames, n = record_extent(t, r->frames, r->n, &frames);
+	char name[512], num[16] = "";
+
+	snprintf(name, sizeof name, "%s", r->name);
+	for (char *c = name; *c != '\0'; c++)
+		if (*c == '/')
+			*c = '-';
+	wav_header(head, n, r->rate);
+	if (store_output_guard(r->st, &guard, err) != 0)
+		return -1;
+	for (int k = 1; k <= KEEP_TRIES; k++) {
+		if (k > 1)
+			snprintf(num, sizeof num, "-%d", k);
+		if (snprintf(path, size, "%.*s%s.take%s.wav", dir, db, name,
+		    num) >= (int)size)
+			return averr_set(err, "%.*s%s.take.wav: path too long",
+			    dir, db, name);
+		if ((rc = outfile_open_new(&f, path, &guard, err)) == 1)
+			continue;
+		if (rc != 0)
+			return -1;
+		if (fwrite(head, 1, sizeof head, f.fp) != sizeof head ||
+		    fwrite(r->pcm, 1, 2 * n, f.fp) != 2 * n) {
+			int e = errno;
+
+			outfile_abandon(&f);
+			return averr_set(err, "%s: cannot write: %s", path,
+			    strerror(e));
+		}
+		if ((rc = outfile_commit(&f, 1, err)) != 1)
+			return rc;
+	}
+	return averr_set(err, "%.*s%s.take.wav to %s: all taken", dir, db,
+	    name, path);
+}
+
+/* The take's last write, once the sound has ended or live is stopped
+ * (by_signal: by a stop signal): everything, after the write running.
+ * When it fails, the take's sound is kept beside the store, and err
+ * says where and how to bring it in. */
+static int
+record_end(struct take *t, int by_signal, struct averr *err)
 {
 	struct recorder *r = &t->rec;
 	struct rec_snap snap;
+	struct averr why, keep;
+	char path[4096 + 600], held[64] = "", db[8192], word[8192], name[1100];
 
+	why.msg[0] = '\0';
+	atomic_store(&r->cancel_past, by_signal ? 1 : 0);
 	record_join(r);
 	if (r->frames == r->stored)
 		return 0;
 	snap = record_snap(r);
-	return record_store(t, &snap, &r->stored, err);
+	store_wait_cut(r->st);
+	if (record_store(t, &snap, &r->stored, &why) == 0)
+		return 0;
+	if (store_wait_cut(r->st))
+		snprintf(why.msg + strlen(why.msg), sizeof why.msg -
+		    strlen(why.msg), " (the wait cut short by a signal)");
+	if (r->stored > 0)
+		snprintf(held, sizeof held, "; its first %zu frames are in it",
+		    r->stored);
+	if (record_keep(t, path, sizeof path, &keep) != 0)
+		return averr_set(err, "--record %s: the take could not be kept "
+		    "in the store: %s%s; nor could its sound be kept beside "
+		    "it: %s", r->name, why.msg, held, keep.msg);
+	shell_word(store_path(r->st), db, sizeof db);
+	shell_word(path, word, sizeof word);
+	shell_word(r->name, name, sizeof name);
+	return averr_set(err, "--record %s: the take could not be kept in "
+	    "the store: %s%s; its sound is kept in %s; bring it in with: "
+	    "avanim -d %s import wav %s --name %s%s", r->name, why.msg, held,
+	    path, db, word, name, r->existed || r->stored > 0 ?
+	    " --replace" : "");
 }
 
 static void
@@ -1321,6 +1464,7 @@ app_live(const char *db_path, const struct live_opts *o,
 {
 	struct take t;
 	struct rowring rr = { NULL, NULL, 0, 0, NULL };
+	struct averr end;
 	int rc = -1;
 
 	memset(res, 0, sizeof *res);
@@ -1330,7 +1474,8 @@ app_live(const char *db_path, const struct live_opts *o,
 	model_init(&t.model);
 	if (store_open(&t.st, db_path, STORE_OPEN_EXISTING, err) != 0)
 		return -1;
-	if (o->record != NULL && record_check(t.st, o->record, err) != 0)
+	if (o->record != NULL && record_check(t.st, o->record,
+	    &t.rec.existed, err) != 0)
 		goto out;
 	if (o->phones) {
 		/* the rows a live set keeps: the default front end, causal */
@@ -1405,12 +1550,21 @@ app_live(const char *db_path, const struct live_opts *o,
 		t.rec.name = o->record;
 		t.rec.rate = t.in.rate;
 		t.rec.last = progress_now();
+		atomic_init(&t.rec.cancel_past, -1);
+		if (o->stops != NULL)
+			store_set_cancel(t.st, record_cancelled, &t);
 	}
 	if (open_output(&t, err) != 0)
 		goto out;
 	rc = run_take(&t, &rr, res, err);
-	if (t.recording && record_end(&t, rc == 0 ? err : NULL) != 0)
+	if (t.recording && record_end(&t, res->end == LIVE_END_SIGNAL,
+	    rc == 0 ? err : &end) != 0) {
+		/* after another error, what became of the take too */
+		if (rc != 0)
+			snprintf(err->msg + strlen(err->msg), sizeof err->msg -
+			    strlen(err->msg), "; %s", end.msg);
 		rc = -1;
+	}
 	res->kept = t.rec.stored;
 	res->median_ms = lat_quantile(&t, res->frames, 0.5);
 	res->p95_ms = lat_quantile(&t, res->frames, 0.95);

@@ -41,7 +41,10 @@ typedef int (*live_view_fn)(void *ctx, const struct image *img,
  * face Y4M and the terminal draw (NULL: the drawn mouth). record: keep
  * the take in the store as a set of this name (NULL: none). seconds:
  * stop after this much sound (0: at the end). stopped: asked between
- * pieces of sound, the signal that asks live to stop or 0. view and
+ * pieces of sound, the signal that asks live to stop or 0. stops: the
+ * stop signals so far (may be NULL): one after the one that ended the
+ * take, if one did, cuts short the take's last write while it waits
+ * for a store another writer has locked. view and
  * view_ctx: with LIVE_OUT_VIEW, the hook each frame goes to.
  * phones: instead of a run, the phones PocketSphinx recognises as the
  * sound comes (ps_model its model, NULL the Debian package's), a frame
@@ -63,6 +66,7 @@ struct live_opts {
 	double max_latency_ms;
 	double seconds;
 	int (*stopped)(void);
+	int (*stops)(void);
 	live_view_fn view;
 	void *view_ctx;
 };
@@ -99,7 +103,9 @@ struct live_result {
  * computation is above o->max_latency_ms, or whose features live cannot
  * make (see live_model_opts). With o->record the take is stored, and
  * kept as far as it has come once a second, so that a take cut short
- * keeps its frames.
+ * keeps its frames. When its last write fails (or is cut short, see
+ * stops), its sound is kept in a new file beside the store instead
+ * (NAME.take.wav), and err says so and how to bring it in.
  */
 int app_live(const char *db_path, const struct live_opts *o,
     struct live_result *res, struct averr *err);

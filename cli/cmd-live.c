@@ -175,6 +175,7 @@ cmd_live_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 	if ((rc = check_request(c, nargs)) != CMD_OK)
 		return rc;
 	o->stopped = cmd_stopped;
+	o->stops = cmd_stop_count;
 	/* a reader that goes away is an EPIPE to end on, not a signal */
 	signal(SIGPIPE, SIG_IGN);
 	cmd_stop_begin(&stop);
