@@ -496,6 +496,7 @@ make_output(const struct animate_opts *o, struct animate_job *j,
 	    err) != 0)
 		return -1;
 	r.dir = o->dir;
+	r.to_file = o->to_file;
 	r.replace = o->replace;
 	r.sheet = o->sheet;
 	r.fps = j->fs.fps;

@@ -45,7 +45,9 @@ struct animate_opts {
 	const char *ps_model;
 	const char *lang;	/* import_opts' lang and align */
 	const char *align;
-	const char *dir;
+	const char *dir;	/* the output folder, or with to_file the
+				 * video file */
+	int to_file;		/* cue_format_for_output */
 	enum render_format format;
 	enum cue_format cues;	/* CUE_NONE: frames */
 	struct cue_timing cue_timing;	/* its duration is set here */

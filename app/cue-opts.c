@@ -63,5 +63,24 @@ cue_format_option(void *dest, const struct optdef *o, const char *arg,
 	struct cue_format_choice *c = dest;
 
 	(void)o;
+	c->given = 1;
 	return cue_format_arg(arg, &c->cues, &c->format, err);
+}
+
+int
+cue_format_for_output(struct cue_format_choice *c, const char *out,
+    struct averr *err)
+{
+	enum render_format f;
+
+	if (out == NULL || !render_output_file(out, &f))
+		return 0;
+	if (c->given && (c->cues != CUE_NONE || c->format != f))
+		return averr_set(err, "-o %s is a%s file, --format %s another "
+		    "kind: give one of them (a folder -o takes any --format)",
+		    out, f == RENDER_MP4 ? "n MP4" : " Y4M", c->cues != CUE_NONE ?
+		    cue_format_name(c->cues) : render_format_name(c->format));
+	c->cues = CUE_NONE;
+	c->format = f;
+	return 1;
 }

@@ -36,7 +36,18 @@ int cue_option(void *dest, const struct optdef *o, const char *arg,
 struct cue_format_choice {
 	enum cue_format cues;
 	enum render_format format;
+	int given;		/* --format was given */
 };
+
+/*
+ * -o's path out with the --format chosen: 1 when out is the video file
+ * itself (render_output_file: a name ending in .mp4 or .y4m that is not
+ * a folder), its format then the extension's; 0 when it is a folder (c
+ * as it was); -1 (a usage error in err) when --format names another
+ * kind than the extension.
+ */
+int cue_format_for_output(struct cue_format_choice *c, const char *out,
+    struct averr *err);
 
 /* The parser of a --format row: dest is the struct cue_format_choice
  * (cue_format_arg). */

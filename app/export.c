@@ -49,6 +49,19 @@ check_folder(struct store *st, struct outdir *out, int replace,
 	return 0;
 }
 
+/* A video file -o names that is there already is refused unless replace
+ * (it is renamed over once the new one is whole); an export recorded
+ * at it goes replaced then. */
+static int
+check_file(const struct app_render *r, const struct outdir *out,
+    struct averr *err)
+{
+	if (out->file_exists && !r->replace)
+		return averr_set(err, "%s: exists; --replace writes over it",
+		    r->dir);
+	return 0;
+}
+
 /*
  * Bring the sound to frames / fps seconds: a sound more than one frame
  * longer or shorter is refused, or with fit trimmed or padded with
@@ -228,6 +241,10 @@ check_request(const struct app_render *r, struct averr *err)
 {
 	if (y4m_rate_check(r->fps, err) != 0)
 		return averr_prefix(err, "--fps");
+	if (r->to_file && (r->cues || r->sheet || r->format == RENDER_PNG))
+		return averr_set(err, "%s: one video file holds no %s; give "
+		    "-o a folder", r->dir, r->cues ? "mouth cues" : r->sheet ?
+		    "contact sheet" : "PNG frames");
 	return 0;
 }
 
@@ -239,6 +256,7 @@ app_render_export(struct store *st, const struct app_render *r,
 	struct outguard guard;
 	struct outdir dir;
 	char sound[4096 + 64] = "";
+	const char *sep;
 	int rc = -1, begun = 0;
 
 	memset(out, 0, sizeof *out);
@@ -247,25 +265,34 @@ app_render_export(struct store *st, const struct app_render *r,
 	    &out->nbad, err) != 0)
 		return -1;
 	if (store_output_guard(st, &guard, err) != 0 ||
-	    outdir_open(&dir, r->dir, &guard, err) != 0)
+	    (r->to_file ? outdir_open_file(&dir, r->dir, &guard, err) :
+	    outdir_open(&dir, r->dir, &guard, err)) != 0)
 		return -1;
-	if (check_folder(st, &dir, r->replace, err) != 0)
+	if (r->to_file ? check_file(r, &dir, err) != 0 :
+	    check_folder(st, &dir, r->replace, err) != 0)
 		goto out;
 	if (!r->cues && r->format == RENDER_MP4 && r->sound != NULL &&
 	    r->sound->n > 0 && sound_prepare(r, r->track->rows, dir.path,
 	    sound, sizeof sound, err) != 0)
 		goto out;
-	snprintf(out->path, sizeof out->path, "%s%s%s", dir.path, r->cues ?
-	    "/" : "", r->cues ? cue_format_file(r->cues) :
-	    r->format == RENDER_PNG ? "" :
-	    r->format == RENDER_Y4M ? "/video.y4m" : "/video.mp4");
+	sep = strcmp(dir.path, "/") == 0 ? "" : "/";
+	if (r->to_file)
+		snprintf(out->path, sizeof out->path, "%s%s%s", dir.path, sep,
+		    dir.file);
+	else
+		snprintf(out->path, sizeof out->path, "%s%s%s", dir.path,
+		    r->cues ? "/" : "", r->cues ? cue_format_file(r->cues) :
+		    r->format == RENDER_PNG ? "" :
+		    r->format == RENDER_Y4M ? "/video.y4m" : "/video.mp4");
 	e->run_id = r->run_id;
 	e->set_id = r->set_id;
 	e->face_id = r->face->id;
 	e->face_name = r->face->name;
 	e->track = (char *)r->track_what;
 	e->path = out->path;
-	e->folder = dir.path;
+	/* a file is its own folder: an earlier export of it is the one
+	 * replaced, not the others beside it */
+	e->folder = r->to_file ? out->path : dir.path;
 	e->fps = r->fps;
 	snprintf(e->format, sizeof e->format, "%s", r->cues ?
 	    cue_format_name(r->cues) :

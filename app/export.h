@@ -31,7 +31,9 @@ struct app_render {
 	enum cue_format cues;		/* mouth cues instead of frames
 					 * (CUE_NONE: frames) */
 	struct cue_timing cue_timing;	/* their frames and holds */
-	const char *dir;		/* the output folder */
+	const char *dir;		/* the output folder, or the video
+					 * file itself with to_file */
+	int to_file;			/* no sheet then; format y4m or mp4 */
 	int replace;			/* remove an earlier export's files */
 	int sheet;
 	double fps;
@@ -64,7 +66,7 @@ struct app_render {
 struct app_render_out {
 	struct export_record e;
 	struct render_result res;
-	char path[4096 + 16];
+	char path[4096 + 272];	/* the folder with its file name */
 	int *bad;
 	size_t nbad;
 };

@@ -101,6 +101,7 @@ export_request(const struct render_request *q, struct render_from *f,
 	if (f->sound.n > 0 && f->sound.rate > 0)
 		r->cue_timing.duration = (double)f->sound.n / f->sound.rate;
 	r->dir = q->dir;
+	r->to_file = q->to_file;
 	r->replace = q->replace;
 	r->sheet = q->sheet;
 	r->fps = q->on != NULL && !q->has_fps ? f->fs.fps : q->fps;

@@ -18,7 +18,9 @@ struct render_request {
 	const char *track;	/* a CSV of w,h1,h2 a frame, pixels of the
 				 * data */
 	const char *face;	/* the face in the store */
-	const char *dir;	/* the output folder */
+	const char *dir;	/* the output folder, or with to_file the
+				 * video file */
+	int to_file;		/* cue_format_for_output */
 	enum render_format format;
 	enum cue_format cues;	/* mouth cues instead of frames (CUE_NONE:
 				 * frames) */

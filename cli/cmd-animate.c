@@ -36,8 +36,10 @@ raw_option(void *dest, const struct optdef *row, const char *arg,
 }
 
 static const struct optdef animate_options[] = {
-	OPT_STRING('o', "output", "DIR", struct animate_cmd, o.dir, "the "
-	    "folder to write (made when missing)", .flags = OPTDEF_REQUIRED),
+	OPT_STRING('o', "output", "OUT", struct animate_cmd, o.dir, "the "
+	    "folder to write (made when missing), or the video file itself: "
+	    "a name ending in .mp4 or .y4m that is not a folder",
+	    .flags = OPTDEF_REQUIRED),
 	OPT_STRING(0, "face", "FACE", struct animate_cmd, o.face, "the face "
 	    "to animate (default the demo's drawn mouth)"),
 	OPT_STRING(0, "model", "M", struct animate_cmd, o.model, "phonetic "
@@ -66,10 +68,12 @@ static const struct optdef animate_options[] = {
 	OPT_NAME(0, "name", "SET", struct animate_cmd, o.set_name, "keep the "
 	    "set made from the sound under this name"),
 	OPT_FLAG(0, "replace", struct animate_cmd, o.replace, "remove the "
-	    "output files already in the folder (an earlier export's), and "
-	    "let --name replace a set of that name"),
+	    "output files already in the folder (an earlier export's), or "
+	    "write over the video file -o names, and let --name replace a "
+	    "set of that name"),
 	OPT_FLAG(0, "sheet", struct animate_cmd, o.sheet, "also write "
-	    "sheet.png (cues: each mouth shape on the face)"),
+	    "sheet.png (cues: each mouth shape on the face); only into a "
+	    "folder"),
 	OPT_NUMBER(0, "scale", "S", struct animate_cmd, o.scale, 0, 100,
 	    "multiply the track by S (fScale; default the face's own scale)"),
 	LOOK_OPTIONS(struct animate_cmd, o.look),
@@ -111,6 +115,11 @@ check_request(struct animate_cmd *c, int nargs, char **args)
 	struct averr err;
 	const char *why = NULL;
 
+	o->to_file = cue_format_for_output(&c->format, o->dir, &err);
+	if (o->to_file < 0) {
+		cmd_usage(&cmd_animate_entry, err.msg);
+		return -1;
+	}
 	o->format = c->format.cues != CUE_NONE ? RENDER_MP4 :
 	    c->format.format;
 	o->cues = c->format.cues;
@@ -122,7 +131,10 @@ check_request(struct animate_cmd *c, int nargs, char **args)
 	else if (o->nfiles < 1)
 		why = "animate takes one or more sound files";
 	else if (o->dir == NULL)
-		why = "-o DIR is required";
+		why = "-o OUT is required";
+	else if (o->to_file && o->sheet)
+		why = "--sheet writes sheet.png into an output folder; -o names "
+		    "a video file: give -o a folder";
 	else if (o->text != NULL && o->text_file != NULL)
 		why = "--text or --text-file, not both";
 	else if ((o->lang || o->align) && !o->text && !o->text_file)

@@ -30,13 +30,15 @@ static const struct optdef render_options[] = {
 	    "to render"),
 	OPT_STRING(0, "face", "FACE", struct render_cmd, q.face, "the face to "
 	    "animate", .flags = OPTDEF_REQUIRED),
-	OPT_STRING('o', "output", "DIR", struct render_cmd, q.dir, "the "
-	    "folder to write (made when missing)", .flags = OPTDEF_REQUIRED),
+	OPT_STRING('o', "output", "OUT", struct render_cmd, q.dir, "the "
+	    "folder to write (made when missing), or the video file itself: "
+	    "a name ending in .mp4 or .y4m that is not a folder",
+	    .flags = OPTDEF_REQUIRED),
 	OPT_CALLBACK(0, "format", "F", struct render_cmd, format,
 	    cue_format_option, 0, "png (frame_0000.png, ...), y4m "
 	    "(video.y4m), mp4 (video.mp4, needs ffmpeg), or mouth cues as "
 	    "animate writes them: cues, moho, visemes, live2d or blender; "
-	    "default png"),
+	    "default png, or the kind of -o's .mp4 or .y4m file"),
 	OPT_NUMBER(0, "scale", "S", struct render_cmd, q.scale, 0, 100,
 	    "multiply the track by S (fScale; default the face's own scale)"),
 	LOOK_OPTIONS(struct render_cmd, q.look),
@@ -53,10 +55,10 @@ static const struct optdef render_options[] = {
 	OPT_FLAG(0, "sheet", struct render_cmd, q.sheet, "also write "
 	    "sheet.png, a contact sheet: the neutral face and the most open "
 	    "frame of each digit or utterance (cues: each mouth shape on the "
-	    "face)"),
+	    "face); only into a folder"),
 	OPT_FLAG(0, "replace", struct render_cmd, q.replace, "remove the "
 	    "output files already in the folder (an earlier export's, marked "
-	    "replaced)"),
+	    "replaced), or write over the video file -o names"),
 	OPT_FLAG(0, "json", struct render_cmd, q.json, "print the export as "
 	    "JSON"),
 	OPT_END
@@ -92,6 +94,16 @@ check_request(struct render_cmd *c, int nargs, char **args)
 	struct render_request *a = &c->q;
 	struct averr err;
 
+	a->to_file = cue_format_for_output(&c->format, a->dir, &err);
+	if (a->to_file < 0) {
+		cmd_usage(cmd, err.msg);
+		return -1;
+	}
+	if (a->to_file && a->sheet) {
+		cmd_usage(cmd, "--sheet writes sheet.png into an output "
+		    "folder; -o names a video file: give -o a folder");
+		return -1;
+	}
 	a->format = c->format.cues != CUE_NONE ? RENDER_PNG : c->format.format;
 	a->cues = c->format.cues;
 	if (nargs > 1) {
@@ -109,8 +121,8 @@ check_request(struct render_cmd *c, int nargs, char **args)
 	}
 	if (a->face == NULL || a->dir == NULL) {
 		cmd_usage(cmd, a->dir != NULL ? "--face FACE is missing" :
-		    a->face != NULL ? "-o DIR is missing" :
-		    "--face FACE and -o DIR are missing");
+		    a->face != NULL ? "-o OUT is missing" :
+		    "--face FACE and -o OUT are missing");
 		return -1;
 	}
 	if (look_args_check(&a->look, &err) != 0) {

@@ -24,7 +24,7 @@ struct mp4_writer {
 	FILE *pipe;
 	struct y4m_writer y4m;
 	char path[4096];
-	char shown[4096 + 32];	/* the name messages give: path, unless
+	char shown[4096 + 320];	/* the name messages give: path, unless
 				 * the caller names the file it becomes */
 	char log[4096];
 };

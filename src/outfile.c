@@ -477,6 +477,55 @@ outdir_open(struct outdir *d, const char *path, const struct outguard *guard,
 	return 0;
 }
 
+int
+outdir_open_file(struct outdir *d, const char *path,
+    const struct outguard *guard, struct averr *err)
+{
+	char abs[4096 + OUTFILE_NAME_MAX + 2];
+	const char *slash;
+	struct stat sb;
+	int fd;
+
+	memset(d, 0, sizeof *d);
+	d->fd = d->lockfd = -1;
+	d->guard = guard;
+	if (path_absolute(path, abs, sizeof abs) != 0 ||
+	    (slash = strrchr(abs, '/')) == NULL ||
+	    strlen(slash + 1) > OUTFILE_NAME_MAX ||
+	    (size_t)(slash - abs) >= sizeof d->path)
+		return averr_set(err, "%s: path too long", path);
+	snprintf(d->file, sizeof d->file, "%s", slash + 1);
+	snprintf(d->path, sizeof d->path, "%.*s", slash == abs ? 1 :
+	    (int)(slash - abs), abs);
+	fd = open(d->path, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+	if (fd < 0)
+		return averr_set(err, "%s: %s: %s", path, errno == ENOENT ?
+		    "its folder is not there" : "cannot open its folder",
+		    errno == ENOENT ? d->path : strerror(errno));
+	if (outguard_check(guard, fd, d->file, path, err) != 0) {
+		close(fd);
+		return -1;
+	}
+	if (fstatat(fd, d->file, &sb, AT_SYMLINK_NOFOLLOW) == 0) {
+		if (!S_ISREG(sb.st_mode)) {
+			close(fd);
+			return averr_set(err, "%s: is %s; avanim writes no "
+			    "video through it", path, S_ISLNK(sb.st_mode) ?
+			    "a symlink" : S_ISDIR(sb.st_mode) ? "a folder" :
+			    "not a regular file");
+		}
+		d->file_exists = 1;
+	} else if (errno != ENOENT) {
+		int e = errno;
+
+		close(fd);
+		return averr_set(err, "%s: %s", path, strerror(e));
+	}
+	d->fd = fd;
+	remove_stale_temps(d);
+	return 0;
+}
+
 /* "DIR/NAME" for a message. */
 static void
 shown_name(const struct outdir *d, const char *name, char *out, size_t n)
@@ -493,6 +542,10 @@ outdir_file(struct outdir *d, const char *name, struct outfile *f,
 	memset(f, 0, sizeof *f);
 	if (strlen(name) > OUTFILE_NAME_MAX || strchr(name, '/') != NULL)
 		return averr_set(err, "%s: not a file name", name);
+	if (d->file[0] != '\0' && strcmp(name, d->file) != 0)
+		return averr_set(err, "%s%s%s: the output is one file, not a "
+		    "folder to write %s into", d->path, dir_sep(d->path),
+		    d->file, name);
 	shown_name(d, name, shown, sizeof shown);
 	if (outguard_check(d->guard, d->fd, name, shown, err) != 0)
 		return -1;
@@ -726,12 +779,37 @@ settle_pending(struct outdir *d)
 	d->npending = keep;
 }
 
+/* Put p in place where no file is (a hard link made, the temporary name
+ * removed): a file that came there meanwhile is left as it was. A
+ * filesystem without hard links gets a rename. */
+static int
+put_new(struct outdir *d, struct outdir_pending *p, struct averr *err)
+{
+	char shown[4096 + OUTFILE_NAME_MAX + 2];
+
+	shown_name(d, p->name, shown, sizeof shown);
+	if (linkat(d->fd, p->tmp, d->fd, p->name, 0) == 0) {
+		unlinkat(d->fd, p->tmp, 0);
+		return 0;
+	}
+	if (errno == EEXIST)
+		return averr_set(err, "%s: exists (made while this one was "
+		    "written); it is left as it was", shown);
+	if (errno != EPERM && errno != EOPNOTSUPP && errno != EXDEV)
+		return averr_set(err, "%s: cannot put the file in place: %s",
+		    shown, strerror(errno));
+	if (renameat(d->fd, p->tmp, d->fd, p->name) != 0)
+		return averr_set(err, "%s: cannot put the file in place: %s",
+		    shown, strerror(errno));
+	return 0;
+}
+
 int
 outdir_publish(struct outdir *d, int replace, struct averr *err)
 {
 	char shown[4096 + OUTFILE_NAME_MAX + 2];
 	struct old_walk w = { NULL, 0, err };
-	int rc = -1;
+	int rc = -1, keep_new = 0;
 
 	for (size_t k = 0; k < d->npending; k++) {
 		shown_name(d, d->pending[k].name, shown, sizeof shown);
@@ -757,13 +835,19 @@ outdir_publish(struct outdir *d, int replace, struct averr *err)
 		if (each_name(d, is_output_name, old_output, &w, err) < 0)
 			goto out;
 	}
+	if (replace && d->file[0] != '\0')
+		replace = 0;	/* renamed over the file; nothing else goes */
+	else if (d->file[0] != '\0')
+		keep_new = 1;
 	for (size_t k = 0; k < d->npending; k++) {
 		struct outdir_pending *p = &d->pending[k];
 
-		if (renameat(d->fd, p->tmp, d->fd, p->name) != 0) {
+		if (keep_new ? put_new(d, p, err) != 0 :
+		    renameat(d->fd, p->tmp, d->fd, p->name) != 0) {
 			shown_name(d, p->name, shown, sizeof shown);
-			averr_set(err, "%s: cannot put the file in place: %s",
-			    shown, strerror(errno));
+			if (!keep_new)
+				averr_set(err, "%s: cannot put the file in "
+				    "place: %s", shown, strerror(errno));
 			goto out;
 		}
 		/* in place: outdir_undo removes it by its name now */

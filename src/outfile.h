@@ -122,6 +122,9 @@ struct outdir {
 	int made;		/* the folder was made here */
 	const struct outguard *guard;	/* never written; may be NULL */
 	char path[4096];	/* absolute */
+	char file[OUTFILE_NAME_MAX + 1];	/* outdir_open_file: the one
+					 * file's name; "" for a folder */
+	int file_exists;	/* outdir_open_file: a file is there */
 	char **written;		/* names renamed into place */
 	size_t nwritten, cap;
 	struct outdir_pending {	/* written, not yet in place */
@@ -133,6 +136,18 @@ struct outdir {
 /* Open (or make) and lock the folder at path; guard (may be NULL) names
  * the files no output may be. *d is owned by the caller (outdir_close). */
 int outdir_open(struct outdir *d, const char *path,
+    const struct outguard *guard, struct averr *err);
+
+/*
+ * The output is one file, path itself, not a folder: d is its folder
+ * (which must exist: never made, nor locked), and d->file its name, the
+ * one name to write through d. path that is a symlink, a folder or
+ * anything but a regular file is refused, and so is one of guard's
+ * files; a regular file there is kept until outdir_publish (its name
+ * is in d->file, d->file_exists set: the caller decides whether to
+ * refuse it).
+ */
+int outdir_open_file(struct outdir *d, const char *path,
     const struct outguard *guard, struct averr *err);
 
 /* Start writing NAME inside the folder (see outfile_open). */
@@ -165,7 +180,9 @@ int outdir_find_outputs(struct outdir *d, char *first, size_t n,
  * Put every file written through d in place, each renamed over its name;
  * with replace, then remove the folder's other output files (an earlier
  * export's, render --replace) and the temporary sound files an older
- * avanim left. Every name is checked against the guard first: nothing
+ * avanim left. Opened by outdir_open_file, only its one file is put in
+ * place, and without replace not over a file that has come there since
+ * (refused, that file left as it was); nothing else is removed. Every name is checked against the guard first: nothing
  * is renamed or removed when one is a guarded file.
  */
 int outdir_publish(struct outdir *d, int replace, struct averr *err);

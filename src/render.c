@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -33,6 +34,24 @@ const char *
 render_format_name(enum render_format f)
 {
 	return format_names[f];
+}
+
+int
+render_output_file(const char *path, enum render_format *format)
+{
+	size_t n = strlen(path);
+	struct stat sb;
+
+	if (n < 5 || path[n - 5] == '/')
+		return 0;
+	if (strcasecmp(path + n - 4, ".mp4") == 0)
+		*format = RENDER_MP4;
+	else if (strcasecmp(path + n - 4, ".y4m") == 0)
+		*format = RENDER_Y4M;
+	else
+		return 0;
+	/* a folder of that name keeps its meaning */
+	return stat(path, &sb) != 0 || !S_ISDIR(sb.st_mode);
 }
 
 int
@@ -71,7 +90,7 @@ struct sink {
 	int file_open;
 	struct y4m_writer y4m;
 	struct mp4_writer mp4;
-	char path[4096 + 16];		/* the video's final path */
+	char path[4096 + OUTFILE_NAME_MAX + 2];	/* the video's final path */
 };
 
 static int
@@ -80,15 +99,18 @@ sink_open(struct sink *s, const struct render_opts *o, struct outdir *out,
 {
 	static const char *const file[] = { "frame_%04zu.png", "video.y4m",
 	    "video.mp4" };
+	/* an output that is one file: the video is it */
+	const char *name = out->file[0] != '\0' ? out->file : file[o->format];
 
 	memset(s, 0, sizeof *s);
 	s->o = o;
 	s->out = out;
 	s->mp4.pid = -1;
-	snprintf(s->path, sizeof s->path, "%s/%s", out->path, file[o->format]);
+	snprintf(s->path, sizeof s->path, "%s%s%s", out->path,
+	    strcmp(out->path, "/") == 0 ? "" : "/", name);
 	if (o->format == RENDER_PNG)
 		return 0;
-	if (outdir_file(out, file[o->format], &s->file, err) != 0)
+	if (outdir_file(out, name, &s->file, err) != 0)
 		return -1;
 	s->file_open = 1;
 	if (o->format == RENDER_Y4M)

@@ -69,6 +69,11 @@ const char *render_format_name(enum render_format f);
 void render_coded_size(enum render_format f, int width, int height, int *cw,
     int *ch);
 
+/* Whether -o's path names the video file itself: it ends in .mp4 or
+ * .y4m (any case; *format is that kind) and is not a folder (a folder so
+ * named is an output folder, as before). */
+int render_output_file(const char *path, enum render_format *format);
+
 /* Make the output folder dir when it is not there (its parent must be),
  * and refuse a path that is not a folder. */
 int render_make_dir(const char *dir, struct averr *err);

@@ -89,7 +89,7 @@ expect_err_line "no run named 'rr1'; did you mean r1\\?" "predict rr1: did you m
 # --- what is missing, and only that ---
 av render --track "$TMP/t.csv" --face mouth
 expect_rc 2 "render without -o"
-expect_err '^avanim: render: -o DIR is missing$' "render without -o: -o is missing"
+expect_err '^avanim: render: -o OUT is missing$' "render without -o: -o is missing"
 if head -1 "$TMP/err" | grep -q -- "--face"; then
 	fail "render without -o: the message names --face, which was given"
 else
