@@ -283,7 +283,8 @@ check-valgrind: all
 	@$(MAKE) $(AM_MAKEFLAGS) check TESTS="$(VALGRIND_TESTS)" \
 	    TEST_SUITE_LOG=test-suite-valgrind.log
 .PHONY: check-valgrind
-SH_TESTS += tests/e2e-safety-outputs.sh tests/e2e-safety-replace.sh
+SH_TESTS += tests/e2e-safety-outputs.sh tests/e2e-safety-replace.sh \
+	tests/e2e-output-file.sh
 # --- process and merge reliability tests ---
 SH_TESTS += tests/e2e-child-stop.sh tests/e2e-child-death.sh tests/e2e-pid-owner.sh \
 	tests/e2e-merge.sh \

@@ -78,8 +78,9 @@ cue_format_for_output(struct cue_format_choice *c, const char *out,
 	if (c->given && (c->cues != CUE_NONE || c->format != f))
 		return averr_set(err, "-o %s is a%s file, --format %s another "
 		    "kind: give one of them (a folder -o takes any --format)",
-		    out, f == RENDER_MP4 ? "n MP4" : " Y4M", c->cues != CUE_NONE ?
-		    cue_format_name(c->cues) : render_format_name(c->format));
+		    out, f == RENDER_MP4 ? "n MP4" : " Y4M",
+		    c->cues != CUE_NONE ? cue_format_name(c->cues) :
+		    render_format_name(c->format));
 	c->cues = CUE_NONE;
 	c->format = f;
 	return 1;

@@ -33,7 +33,7 @@ struct app_render {
 	struct cue_timing cue_timing;	/* their frames and holds */
 	const char *dir;		/* the output folder, or the video
 					 * file itself with to_file */
-	int to_file;			/* no sheet then; format y4m or mp4 */
+	int to_file;			/* no sheet then; y4m or mp4 */
 	int replace;			/* remove an earlier export's files */
 	int sheet;
 	double fps;

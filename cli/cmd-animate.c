@@ -133,8 +133,8 @@ check_request(struct animate_cmd *c, int nargs, char **args)
 	else if (o->dir == NULL)
 		why = "-o OUT is required";
 	else if (o->to_file && o->sheet)
-		why = "--sheet writes sheet.png into an output folder; -o names "
-		    "a video file: give -o a folder";
+		why = "--sheet writes sheet.png into an output folder; -o "
+		    "names a video file: give -o a folder";
 	else if (o->text != NULL && o->text_file != NULL)
 		why = "--text or --text-file, not both";
 	else if ((o->lang || o->align) && !o->text && !o->text_file)

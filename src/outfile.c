@@ -811,6 +811,12 @@ outdir_publish(struct outdir *d, int replace, struct averr *err)
 	struct old_walk w = { NULL, 0, err };
 	int rc = -1, keep_new = 0;
 
+	/* one file: renamed over the one there with replace, else put
+	 * where none is; the folder's other files are not the output's */
+	if (d->file[0] != '\0') {
+		keep_new = !replace;
+		replace = 0;
+	}
 	for (size_t k = 0; k < d->npending; k++) {
 		shown_name(d, d->pending[k].name, shown, sizeof shown);
 		if (outguard_check(d->guard, d->fd, d->pending[k].name, shown,
@@ -835,10 +841,6 @@ outdir_publish(struct outdir *d, int replace, struct averr *err)
 		if (each_name(d, is_output_name, old_output, &w, err) < 0)
 			goto out;
 	}
-	if (replace && d->file[0] != '\0')
-		replace = 0;	/* renamed over the file; nothing else goes */
-	else if (d->file[0] != '\0')
-		keep_new = 1;
 	for (size_t k = 0; k < d->npending; k++) {
 		struct outdir_pending *p = &d->pending[k];
 

@@ -182,8 +182,9 @@ int outdir_find_outputs(struct outdir *d, char *first, size_t n,
  * export's, render --replace) and the temporary sound files an older
  * avanim left. Opened by outdir_open_file, only its one file is put in
  * place, and without replace not over a file that has come there since
- * (refused, that file left as it was); nothing else is removed. Every name is checked against the guard first: nothing
- * is renamed or removed when one is a guarded file.
+ * (refused, that file left as it was); nothing else is removed. Every
+ * name is checked against the guard first: nothing is renamed or removed
+ * when one is a guarded file.
  */
 int outdir_publish(struct outdir *d, int replace, struct averr *err);
 

@@ -90,7 +90,7 @@ struct sink {
 	int file_open;
 	struct y4m_writer y4m;
 	struct mp4_writer mp4;
-	char path[4096 + OUTFILE_NAME_MAX + 2];	/* the video's final path */
+	char path[4096 + OUTFILE_NAME_MAX + 2];	/* the video's path */
 };
 
 static int
