@@ -268,25 +268,27 @@ outfile_open_new(struct outfile *f, const char *path,
 	return open_file(f, path, guard, 1, err);
 }
 
-/* Of a fresh file: its temporary file linked under its name, which
- * fails when the name is taken (1); on a file system without links,
+/* A fresh file: the temporary file tmp of the folder dirfd linked
+ * under name, which fails when the name is taken (1), and its temporary
+ * name removed; on a file system without links (or across devices),
  * renamed when the name is still free. 0, 1, or -1 with errno set. */
 static int
-link_into_place(struct outfile *f)
+link_fresh(int dirfd, const char *tmp, const char *name)
 {
 	struct stat st;
 
-	if (linkat(f->dirfd, f->tmp, f->dirfd, f->name, 0) == 0) {
-		unlinkat(f->dirfd, f->tmp, 0);
+	if (linkat(dirfd, tmp, dirfd, name, 0) == 0) {
+		unlinkat(dirfd, tmp, 0);
 		return 0;
 	}
 	if (errno == EEXIST)
 		return 1;
-	if (errno != EPERM && errno != EOPNOTSUPP && errno != ENOTSUP)
+	if (errno != EPERM && errno != EOPNOTSUPP && errno != ENOTSUP &&
+	    errno != EXDEV)
 		return -1;
-	if (fstatat(f->dirfd, f->name, &st, AT_SYMLINK_NOFOLLOW) == 0)
+	if (fstatat(dirfd, name, &st, AT_SYMLINK_NOFOLLOW) == 0)
 		return 1;
-	return renameat(f->dirfd, f->tmp, f->dirfd, f->name) != 0 ? -1 : 0;
+	return renameat(dirfd, tmp, dirfd, name) != 0 ? -1 : 0;
 }
 
 /* Rename the temporary file into place, unless its name has become a
@@ -301,7 +303,7 @@ rename_into_place(struct outfile *f, struct averr *err)
 		f->tmp[0] = '\0';
 		return -1;
 	}
-	if (f->fresh && (rc = link_into_place(f)) >= 0) {
+	if (f->fresh && (rc = link_fresh(f->dirfd, f->tmp, f->name)) >= 0) {
 		if (rc == 1)
 			unlinkat(f->dirfd, f->tmp, 0);
 		f->tmp[0] = '\0';
@@ -837,26 +839,19 @@ settle_pending(struct outdir *d)
 	d->npending = keep;
 }
 
-/* Put p in place where no file is (a hard link made, the temporary name
- * removed): a file that came there meanwhile is left as it was. A
- * filesystem without hard links gets a rename. */
+/* Put p in place where no file is (link_fresh): a file that came there
+ * meanwhile is left as it was. */
 static int
 put_new(struct outdir *d, struct outdir_pending *p, struct averr *err)
 {
 	char shown[4096 + OUTFILE_NAME_MAX + 2];
+	int rc = link_fresh(d->fd, p->tmp, p->name);
 
 	shown_name(d, p->name, shown, sizeof shown);
-	if (linkat(d->fd, p->tmp, d->fd, p->name, 0) == 0) {
-		unlinkat(d->fd, p->tmp, 0);
-		return 0;
-	}
-	if (errno == EEXIST)
+	if (rc == 1)
 		return averr_set(err, "%s: exists (made while this one was "
 		    "written); it is left as it was", shown);
-	if (errno != EPERM && errno != EOPNOTSUPP && errno != EXDEV)
-		return averr_set(err, "%s: cannot put the file in place: %s",
-		    shown, strerror(errno));
-	if (renameat(d->fd, p->tmp, d->fd, p->name) != 0)
+	if (rc != 0)
 		return averr_set(err, "%s: cannot put the file in place: %s",
 		    shown, strerror(errno));
 	return 0;
