@@ -221,6 +221,19 @@ store_export_list_free(struct export_record *list, size_t n)
 	store_rows_free(list, n, sizeof *list, free_row);
 }
 
+/*
+ * The exports of the folder ?1: its frames (the folder itself), the
+ * files a render into it writes, and what lies in its subfolders; not a
+ * video written as a file of its own in it (-o DIR/talk.mp4, format mp4
+ * or y4m at a name other than the folder's video.mp4 or video.y4m),
+ * which a render into the folder neither writes nor removes.
+ */
+#define IN_FOLDER \
+	"(path = ?1 OR (substr(path, 1, length(?1) + 1) = ?1 || '/' AND " \
+	"NOT (format IN ('mp4', 'y4m') AND " \
+	"instr(substr(path, length(?1) + 2), '/') = 0 AND " \
+	"substr(path, length(?1) + 2) <> 'video.' || format))) "
+
 int
 store_export_in_folder(struct store *st, const char *dir, int64_t *first,
     char *what, size_t n, struct averr *err)
@@ -236,8 +249,7 @@ store_export_in_folder(struct store *st, const char *dir, int64_t *first,
 	/* the first export (by id) in the folder, and how many there are */
 	if (store_prepare(st, &stmt, "SELECT id, format, status, frames, "
 	    "count(*) OVER () FROM export WHERE status <> 'replaced' AND "
-	    "(path = ?1 OR substr(path, 1, length(?1) + 1) = ?1 || '/') "
-	    "ORDER BY id LIMIT 1", err) != 0)
+	    IN_FOLDER "ORDER BY id LIMIT 1", err) != 0)
 		return -1;
 	store_bind_text(stmt, 1, dir);
 	rc = sqlite3_step(stmt);
@@ -263,8 +275,7 @@ store_export_mark_replaced(struct store *st, const char *dir, int64_t by,
 
 	if (store_prepare(st, &stmt, "UPDATE export SET status = 'replaced', "
 	    "replaced_by = ?2 WHERE id <> ?2 AND status <> 'replaced' AND "
-	    "(path = ?1 OR substr(path, 1, length(?1) + 1) = ?1 || '/')",
-	    err) != 0)
+	    IN_FOLDER, err) != 0)
 		return -1;
 	store_bind_text(stmt, 1, dir);
 	sqlite3_bind_int64(stmt, 2, by);

@@ -97,6 +97,17 @@ expect_rc 0 "a second --replace"
 [ "$(sqlite3 "$DB" "SELECT status FROM export WHERE path = '$TMP/o/x.y4m'")" = done ] &&
 	pass "the export of another file in that folder is left done" ||
 	fail "the other file's export became $(sqlite3 "$DB" "SELECT status FROM export WHERE path = '$TMP/o/x.y4m'")"
+# A render into the folder with --replace replaces the folder's own
+# outputs, not the videos written as files of their own in it: those
+# files stay, and so their exports stay done.
+av $R -o "$TMP/o" --format png --replace
+expect_rc 0 "render into the files' folder with --replace"
+[ -s "$TMP/o/x.y4m" ] && [ -s "$TMP/o/old.y4m" ] &&
+	pass "a render into the folder leaves the video files in it" ||
+	fail "a render into the folder removed a video file in it"
+[ "$(sqlite3 "$DB" "SELECT group_concat(status, ' ') FROM (SELECT status FROM export WHERE path IN ('$TMP/o/x.y4m', '$TMP/o/old.y4m') AND status = 'done')")" = "done done" ] &&
+	pass "their exports stay done" ||
+	fail "the video files' exports: $(sqlite3 "$DB" "SELECT id, path, status FROM export WHERE path LIKE '$TMP/o/%'")"
 
 # --- a symlink: refused, even with --replace; its target untouched --------
 echo "precious, not avanim's" >"$TMP/precious.txt"
