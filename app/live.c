@@ -27,6 +27,7 @@
 #include "featureset.h"
 #include "frame.h"
 #include "fileio.h"
+#include "import.h"
 #include "livephones.h"
 #include "livetrack.h"
 #include "model.h"
@@ -759,6 +760,52 @@ record_keep(const struct take *t, char *path, size_t size, struct averr *err)
 	    name, path);
 }
 
+/* Append printf(fmt, ...) to out (size n) at *at, cut at n. */
+static void __attribute__((format(printf, 4, 5)))
+add_text(char *out, size_t n, size_t *at, const char *fmt, ...)
+{
+	va_list ap;
+	int k;
+
+	if (*at >= n)
+		return;
+	va_start(ap, fmt);
+	k = vsnprintf(out + *at, n - *at, fmt, ap);
+	va_end(ap);
+	*at = k < 0 ? n : *at + (size_t)k < n ? *at + (size_t)k : n;
+}
+
+/* The options import wav needs to make the features the take was made
+ * with (fe, at fps frames a second) from its sound, " --cmn causal ..."
+ * into out (size n); "" when its defaults make them. */
+static void
+import_options(const struct frontend *fe, double fps, char *out, size_t n)
+{
+	struct import_opts o;
+	struct frontend d;
+	size_t at = 0;
+
+	out[0] = '\0';
+	if (fe->kind != FRONTEND_AVANIM)
+		return;
+	import_opts_default(&o);
+	frontend_avanim(&d, fps, 0, o.coeffs, o.context,
+	    FRONTEND_CMN_RECORDING);
+	if (fps != o.fps)
+		add_text(out, n, &at, " --fps %.17g", fps);
+	/* a run's settings come from text of 6 digits */
+	if (fabs(fe->window - d.window) > 1e-6 * d.window)
+		add_text(out, n, &at, " --window %.17g", fe->window);
+	if (fe->coeffs != d.coeffs)
+		add_text(out, n, &at, " --coeffs %d", fe->coeffs);
+	if (fe->context != d.context)
+		add_text(out, n, &at, " --context %d", fe->context);
+	if (fe->cmn != d.cmn)
+		add_text(out, n, &at, " --cmn %s", frontend_cmn_name(fe->cmn));
+	if (fe->floor_dbfs != d.floor_dbfs)
+		add_text(out, n, &at, " --floor %.17g", fe->floor_dbfs);
+}
+
 /* The take's last write, once the sound has ended or live is stopped
  * (by_signal: by a stop signal): everything, after the write running.
  * When it fails, the take's sound is kept beside the store, and err
@@ -770,6 +817,7 @@ record_end(struct take *t, int by_signal, struct averr *err)
 	struct rec_snap snap;
 	struct averr why, keep;
 	char path[4096 + 600], held[64] = "", db[8192], word[8192], name[1100];
+	char opts[256];
 
 	why.msg[0] = '\0';
 	atomic_store(&r->cancel_past, by_signal ? 1 : 0);
@@ -793,10 +841,11 @@ record_end(struct take *t, int by_signal, struct averr *err)
 	shell_word(store_path(r->st), db, sizeof db);
 	shell_word(path, word, sizeof word);
 	shell_word(r->name, name, sizeof name);
+	import_options(&t->fe_desc, t->fps, opts, sizeof opts);
 	return averr_set(err, "--record %s: the take could not be kept in "
 	    "the store: %s%s; its sound is kept in %s; bring it in with: "
-	    "avanim -d %s import wav %s --name %s%s", r->name, why.msg, held,
-	    path, db, word, name, r->existed || r->stored > 0 ?
+	    "avanim -d %s import wav %s --name %s%s%s", r->name, why.msg, held,
+	    path, db, word, name, opts, r->existed || r->stored > 0 ?
 	    " --replace" : "");
 }
 

@@ -111,7 +111,7 @@ awk -v t="$took" 'BEGIN { exit !(t < 5) }' &&
 	pass "the wait is cut short (${took} s after the signal)" ||
 	fail "live ended ${took} s after the signal"
 kept="$TMP/kept.take-2.wav"
-expect_err_line "^avanim: live: --record kept: the take could not be kept in the store: .*locked \(the wait cut short by a signal\); its sound is kept in $kept; bring it in with: avanim -d $DB import wav $kept --name kept\$" \
+expect_err_line "^avanim: live: --record kept: the take could not be kept in the store: .*locked \(the wait cut short by a signal\); its sound is kept in $kept; bring it in with: avanim -d $DB import wav $kept --name kept --context 0 --cmn causal\$" \
 	"one line: what failed, where the sound is, the command"
 [ "$(cat "$TMP/precious")" = precious ] && [ -L "$TMP/kept.take.wav" ] &&
 	pass "the name taken by a symlink is left alone" ||
@@ -132,6 +132,11 @@ bring_in
 expect_rc 0 "the error line's command brings the take in"
 av show kept
 expect_out "^frames +$frames at 30 fps" "the set brought in has the take's $frames frames"
+fe=$(sed -n 's/^front end  *//p' "$TMP/out")
+av show r67
+[ -n "$fe" ] && [ "$(sed -n 's/^front end  *//p' "$TMP/out")" = "$fe" ] &&
+	pass "and the features of the run that made it ($fe)" ||
+	fail "the set brought in has the front end '$fe', not the run's: $(grep '^front end' "$TMP/out")"
 
 # The same, and the WAV cannot be written either (files of at most 1 KiB
 # here): the line gives both reasons; nothing is left beside the store.
@@ -158,7 +163,7 @@ set -- $(held 0 - "$bytes" full "$TMP/short8.wav")
 rc=${1:-99}
 cat "$TMP/err"
 expect_rc 1 "a write of the take the file system refuses"
-expect_err_line "^avanim: live: --record full: the take could not be kept in the store: .*; its sound is kept in $TMP/full\.take\.wav; bring it in with: avanim -d $DB import wav $TMP/full\.take\.wav --name full\$" \
+expect_err_line "^avanim: live: --record full: the take could not be kept in the store: .*; its sound is kept in $TMP/full\.take\.wav; bring it in with: avanim -d $DB import wav $TMP/full\.take\.wav --name full --context 0 --cmn causal\$" \
 	"one line: what failed, where the sound is"
 store_dump "$TMP/after"
 cmp -s "$TMP/before" "$TMP/after" && pass "the store as it was" ||
@@ -221,14 +226,14 @@ bytes=$(( $(wc -c <"$TMP/short8.wav") + 512 ))
 set -- $(held 0 - "$bytes" cut "$TMP/short8.wav")
 rc=${1:-99}
 expect_rc 1 "an earlier take's name, the write refused"
-expect_err_line "; its sound is kept in $TMP/cut\.take\.wav; bring it in with: avanim -d $DB import wav $TMP/cut\.take\.wav --name cut --replace\$" \
+expect_err_line "; its sound is kept in $TMP/cut\.take\.wav; bring it in with: avanim -d $DB import wav $TMP/cut\.take\.wav --name cut --context 0 --cmn causal --replace\$" \
 	"the command replaces the earlier take"
 bring_in
 expect_rc 0 "the take brought in over the earlier one"
 set -- $(held 0 - "$bytes" "o'k/a&b" "$TMP/short8.wav")
 rc=${1:-99}
 expect_rc 1 "a name a shell would read, the write refused"
-expect_err_line "; its sound is kept in $TMP/o'k-a&b\.take\.wav; bring it in with: avanim -d $DB import wav '$TMP/o'\\\\''k-a&b\.take\.wav' --name 'o'\\\\''k/a&b'\$" \
+expect_err_line "; its sound is kept in $TMP/o'k-a&b\.take\.wav; bring it in with: avanim -d $DB import wav '$TMP/o'\\\\''k-a&b\.take\.wav' --name 'o'\\\\''k/a&b' --context 0 --cmn causal\$" \
 	"the name and file quoted in the command"
 bring_in
 expect_rc 0 "the take brought in under its name"
