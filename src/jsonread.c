@@ -73,7 +73,37 @@ hex4(const char *p, unsigned long *out)
 	return 0;
 }
 
-/* A string at r->p (at its opening quote); *out is malloc'd. */
+/* The escape at *p (past its backslash; the string ends at q) decoded
+ * at *o, both advanced; NULL, or what is wrong with it. */
+static const char *
+read_escape(const char **p, const char *q, char **o)
+{
+	unsigned long c;
+
+	switch (*(*p)++) {
+	case '"': *(*o)++ = '"'; break;
+	case '\\': *(*o)++ = '\\'; break;
+	case '/': *(*o)++ = '/'; break;
+	case 'b': *(*o)++ = '\b'; break;
+	case 'f': *(*o)++ = '\f'; break;
+	case 'n': *(*o)++ = '\n'; break;
+	case 'r': *(*o)++ = '\r'; break;
+	case 't': *(*o)++ = '\t'; break;
+	case 'u':
+		if (q - *p < 4 || hex4(*p, &c) != 0)
+			return "bad \\u escape";
+		*p += 4;
+		*o = put_utf8(*o, c);
+		break;
+	default:
+		return "bad escape";
+	}
+	return NULL;
+}
+
+/* A string at r->p (at its opening quote); *out is malloc'd. When it
+ * cannot be read, *out is NULL (it may be a value's, which jsonread_free
+ * frees) and r->p is at what is wrong. */
 static int
 read_string(struct reader *r, char **out)
 {
@@ -88,37 +118,22 @@ read_string(struct reader *r, char **out)
 	if ((*out = o = malloc((size_t)(q - r->p) + 1)) == NULL)
 		return fail(r, "out of memory");
 	while (r->p < q) {
-		unsigned long c;
+		const char *at = r->p, *why;
 
 		if ((unsigned char)*r->p < 0x20) {
-			free(*out);
-			return fail(r, "control character in a string");
-		}
-		if (*r->p != '\\') {
+			why = "control character in a string";
+		} else if (*r->p != '\\') {
 			*o++ = *r->p++;
 			continue;
+		} else {
+			r->p++;
+			why = read_escape(&r->p, q, &o);
 		}
-		r->p++;
-		switch (*r->p++) {
-		case '"': *o++ = '"'; break;
-		case '\\': *o++ = '\\'; break;
-		case '/': *o++ = '/'; break;
-		case 'b': *o++ = '\b'; break;
-		case 'f': *o++ = '\f'; break;
-		case 'n': *o++ = '\n'; break;
-		case 'r': *o++ = '\r'; break;
-		case 't': *o++ = '\t'; break;
-		case 'u':
-			if (q - r->p < 4 || hex4(r->p, &c) != 0) {
-				free(*out);
-				return fail(r, "bad \\u escape");
-			}
-			r->p += 4;
-			o = put_utf8(o, c);
-			break;
-		default:
+		if (why != NULL) {
 			free(*out);
-			return fail(r, "bad escape");
+			*out = NULL;
+			r->p = at;
+			return fail(r, why);
 		}
 	}
 	*o = '\0';

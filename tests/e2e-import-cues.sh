@@ -59,6 +59,14 @@ printf '0.00\tX\n0.50\tD\n3.00\tB\n3.50\tX\n' >"$TMP/after.tsv"
 expect_refused "import: .*after.tsv: the cues end at 3.5 s, after the sound" \
 	"a cue that starts after the sound ends" \
 	import cues "$TMP/after.tsv" --name after --audio "$TMP/s.wav"
+# A JSON string that cannot be read (a bad escape, a raw control
+# character) is refused with its offset, not a crash.
+printf '{ "mouthCues": [ { "start": 0, "end": 1, "value": "\\q" } ] }' >"$TMP/escape.json"
+expect_refused "import: .*escape.json: offset 51: bad escape" \
+	"a JSON with a bad escape" import cues "$TMP/escape.json" --name esc
+printf '{ "mouthCues": [ { "start": 0, "end": 1, "value": "A\n" } ] }' >"$TMP/ctl.json"
+expect_refused "import: .*ctl.json: offset 52: control character in a string" \
+	"a JSON with a new line in a string" import cues "$TMP/ctl.json" --name ctl
 # An option of import wav's is a usage error that names it.
 av import cues "$TMP/fits.tsv" --name raw --raw 16000,s16,1
 expect_rc 2 "--raw with import cues"
