@@ -321,6 +321,7 @@ FUZZ_SOURCES = tests/fuzz/fuzz.h tests/fuzz/fuzz-csv.c tests/fuzz/fuzz-mesh.c \
 	tests/fuzz/fuzz-weights.c
 FUZZ_SOURCES += tests/fuzz/fuzz-wav.c
 FUZZ_SOURCES += tests/fuzz/fuzz-mat73.c
+FUZZ_SOURCES += tests/fuzz/fuzz-cues.c tests/fuzz/fuzz-json.c
 noinst_PROGRAMS += tests/fuzz-replay
 tests_fuzz_replay_SOURCES = tests/fuzz/replay.c $(FUZZ_SOURCES)
 # its own objects' names, apart from the libFuzzer targets' in tests/fuzz/

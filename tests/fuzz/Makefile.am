@@ -10,7 +10,7 @@ LDADD = $(top_builddir)/libavcore.a $(CORE_LIBS)
 
 # Each target is fuzz-NAME.c and fuzz.h.
 FUZZ_TARGETS = fuzz-csv fuzz-mesh fuzz-image fuzz-matfile fuzz-rig \
-	fuzz-weights fuzz-wav fuzz-mat73
+	fuzz-weights fuzz-wav fuzz-mat73 fuzz-cues fuzz-json
 if ENABLE_FUZZING
 noinst_PROGRAMS = $(FUZZ_TARGETS)
 endif

@@ -21,6 +21,8 @@ int fuzz_rig(const uint8_t *data, size_t size);
 int fuzz_weights(const uint8_t *data, size_t size);
 int fuzz_wav(const uint8_t *data, size_t size);
 int fuzz_mat73(const uint8_t *data, size_t size);
+int fuzz_cues(const uint8_t *data, size_t size);
+int fuzz_json(const uint8_t *data, size_t size);
 
 /* Where the file fuzz_input_file made is named, for its removal. */
 static inline const char **

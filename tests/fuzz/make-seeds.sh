@@ -89,3 +89,25 @@ if [ -n "${3:-}" ] && [ -x "$3" ]; then
 	rm -f "$wdb" "$wdb-wal" "$wdb-shm" "$out/wa.csv" "$out/wv.csv"
 	for f in "$out"/weights/*.txt; do [ -f "$f" ] && truncations "$f"; done
 fi
+
+# Mouth cues as import cues reads them: Rhubarb's TSV and JSON,
+# Moho/Papagayo switch data with Preston Blair's names and with Rhubarb's
+# letters, a byte order mark and CR LF; truncations.
+mkdir -p "$out/cues"
+printf '0.00\tX\n0.27\tD\n0.41\tB\n0.62\tH\n0.80\tG\n1.05\tX\n' >"$out/cues/cues.tsv"
+printf '\357\273\2770.00\tA\r\n0.50\tE\r\n1.00\tX\r\n' >"$out/cues/bom-crlf.tsv"
+printf '{\n  "metadata": { "soundFile": "s.wav", "duration": 1.05 },\n  "mouthCues": [\n    { "start": 0.00, "end": 0.27, "value": "X" },\n    { "start": 0.27, "end": 0.41, "value": "D" },\n    { "start": 0.41, "end": 1.05, "value": "F" }\n  ]\n}\n' >"$out/cues/cues.json"
+printf 'MohoSwitch1\n1 rest\n9 AI\n13 MBP\n17 etc\n21 WQ\n25 FV\n29 rest\n' >"$out/cues/blair.dat"
+printf 'MohoSwitch1\r\n1 X\r\n5 C\r\n8 E\r\n12 B\r\n' >"$out/cues/letters.dat"
+for f in "$out"/cues/*; do truncations "$f"; done
+
+# JSON texts: an evaluation's figures as eval --json writes them, a
+# run's configuration, escapes and nesting; and --raw layout specs.
+mkdir -p "$out/json"
+printf '{\n  "overall": {\n    "frames": 120,\n    "rmse": { "w": 1.5, "h1": 0.25, "h2": 2.0, "all": 1.2 },\n    "corr": { "w": 0.8, "h1": 0.5, "h2": 0.9, "all": 0.7 }\n  },\n  "neutral": { "rmse": { "w": 2.0, "h1": 1.0, "h2": 3.5, "all": 2.4 } },\n  "digits": [\n    { "label": "0", "frames": 60, "rmse": { "w": 1.0 }, "corr": { "all": -0.25 }, "neutral_rmse": { "h2": 1e-07 } },\n    { "label": "nine", "frames": 60 }\n  ]\n}\n' >"$out/json/eval.json"
+printf '{"algo": "rprop", "hidden": [16, 8], "epochs": 100, "joint": false, "seed": null, "rate": -1.25e+2}' >"$out/json/config.json"
+printf '["a\\"b\\\\c\\/d", "\\b\\f\\n\\r\\t", "\\u00e9\\u20ac", "\303\251", [], {}, [[[{"k": [true]}]]]]\n' >"$out/json/escapes.json"
+printf '  -0.5e-3  \n' >"$out/json/number.json"
+printf '16000,s16,1' >"$out/json/raw-s16"
+printf '44100,f32le,2' >"$out/json/raw-f32"
+for f in "$out/json/eval.json" "$out/json/escapes.json"; do truncations "$f"; done

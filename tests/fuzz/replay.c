@@ -27,6 +27,8 @@ static const struct {
 	{ "weights", fuzz_weights },
 	{ "wav", fuzz_wav },
 	{ "mat73", fuzz_mat73 },
+	{ "cues", fuzz_cues },
+	{ "json", fuzz_json },
 	/* --- more fuzz targets --- */
 };
 
