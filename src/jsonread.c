@@ -93,6 +93,25 @@ read_escape(const char **p, const char *q, char **o)
 		if (q - *p < 4 || hex4(*p, &c) != 0)
 			return "bad \\u escape";
 		*p += 4;
+		/* A character beyond U+FFFF is a pair of surrogates, high
+		 * then low; one alone is no character. */
+		if (c >= 0xdc00 && c <= 0xdfff)
+			return "bad \\u escape: a low surrogate without its "
+			    "high one";
+		if (c >= 0xd800 && c <= 0xdbff) {
+			unsigned long lo;
+
+			if (q - *p < 6 || (*p)[0] != '\\' || (*p)[1] != 'u' ||
+			    hex4(*p + 2, &lo) != 0 || lo < 0xdc00 ||
+			    lo > 0xdfff)
+				return "bad \\u escape: a high surrogate "
+				    "without its low one";
+			*p += 6;
+			c = 0x10000 + ((c - 0xd800) << 10) + (lo - 0xdc00);
+		}
+		/* A NUL would cut the string short. */
+		if (c == 0)
+			return "\\u0000 in a string";
 		*o = put_utf8(*o, c);
 		break;
 	default:

@@ -67,6 +67,10 @@ expect_refused "import: .*escape.json: offset 51: bad escape" \
 printf '{ "mouthCues": [ { "start": 0, "end": 1, "value": "A\n" } ] }' >"$TMP/ctl.json"
 expect_refused "import: .*ctl.json: offset 52: control character in a string" \
 	"a JSON with a new line in a string" import cues "$TMP/ctl.json" --name ctl
+# A \u0000 would end the string there: "A\u0000B" is no shape A.
+printf '{ "mouthCues": [ { "start": 0, "end": 1, "value": "A\\u0000B" } ] }' >"$TMP/nul-escape.json"
+expect_refused "import: .*nul-escape.json: offset 52: \\\\u0000 in a string" \
+	"a JSON with \\u0000 in a string" import cues "$TMP/nul-escape.json" --name nul-esc
 # An option of import wav's is a usage error that names it.
 av import cues "$TMP/fits.tsv" --name raw --raw 16000,s16,1
 expect_rc 2 "--raw with import cues"

@@ -106,7 +106,7 @@ for f in "$out"/cues/*; do truncations "$f"; done
 mkdir -p "$out/json"
 printf '{\n  "overall": {\n    "frames": 120,\n    "rmse": { "w": 1.5, "h1": 0.25, "h2": 2.0, "all": 1.2 },\n    "corr": { "w": 0.8, "h1": 0.5, "h2": 0.9, "all": 0.7 }\n  },\n  "neutral": { "rmse": { "w": 2.0, "h1": 1.0, "h2": 3.5, "all": 2.4 } },\n  "digits": [\n    { "label": "0", "frames": 60, "rmse": { "w": 1.0 }, "corr": { "all": -0.25 }, "neutral_rmse": { "h2": 1e-07 } },\n    { "label": "nine", "frames": 60 }\n  ]\n}\n' >"$out/json/eval.json"
 printf '{"algo": "rprop", "hidden": [16, 8], "epochs": 100, "joint": false, "seed": null, "rate": -1.25e+2}' >"$out/json/config.json"
-printf '["a\\"b\\\\c\\/d", "\\b\\f\\n\\r\\t", "\\u00e9\\u20ac", "\303\251", [], {}, [[[{"k": [true]}]]]]\n' >"$out/json/escapes.json"
+printf '["a\\"b\\\\c\\/d", "\\b\\f\\n\\r\\t", "\\u00e9\\u20ac\\uD83D\\uDE00", "\303\251", [], {}, [[[{"k": [true]}]]]]\n' >"$out/json/escapes.json"
 printf '  -0.5e-3  \n' >"$out/json/number.json"
 printf '16000,s16,1' >"$out/json/raw-s16"
 printf '44100,f32le,2' >"$out/json/raw-f32"
