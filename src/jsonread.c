@@ -162,6 +162,40 @@ read_string(struct reader *r, char **out)
 
 static int read_value(struct reader *r, struct jsonread *v, int depth);
 
+/* The end of the JSON number at p (-?int frac? exp?: decimal, with no
+ * NaN, infinity, hex, leading zero or bare point as strtod takes them),
+ * or NULL. */
+static const char *
+number_end(const char *p)
+{
+	if (*p == '-')
+		p++;
+	if (*p == '0')
+		p++;
+	else if (*p >= '1' && *p <= '9')
+		while (*p >= '0' && *p <= '9')
+			p++;
+	else
+		return NULL;
+	if (*p == '.') {
+		p++;
+		if (!(*p >= '0' && *p <= '9'))
+			return NULL;
+		while (*p >= '0' && *p <= '9')
+			p++;
+	}
+	if (*p == 'e' || *p == 'E') {
+		p++;
+		if (*p == '+' || *p == '-')
+			p++;
+		if (!(*p >= '0' && *p <= '9'))
+			return NULL;
+		while (*p >= '0' && *p <= '9')
+			p++;
+	}
+	return p;
+}
+
 /* The elements of an array or the members of an object. */
 static int
 read_container(struct reader *r, struct jsonread *v, int depth)
@@ -244,10 +278,16 @@ read_value(struct reader *r, struct jsonread *v, int depth)
 			return 0;
 		}
 	if (*r->p == '-' || (*r->p >= '0' && *r->p <= '9')) {
+		const char *q = number_end(r->p);
+
 		v->type = JSON_NUMBER;
-		v->number = strtod(r->p, &end);
-		if (end == r->p)
+		if (q == NULL)
 			return fail(r, "bad number");
+		v->number = strtod(r->p, &end);
+		if (end != q)
+			return fail(r, "bad number");
+		if (!isfinite(v->number))
+			return fail(r, "number out of range");
 		r->p = end;
 		return 0;
 	}

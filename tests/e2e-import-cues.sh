@@ -71,6 +71,10 @@ expect_refused "import: .*ctl.json: offset 52: control character in a string" \
 printf '{ "mouthCues": [ { "start": 0, "end": 1, "value": "A\\u0000B" } ] }' >"$TMP/nul-escape.json"
 expect_refused "import: .*nul-escape.json: offset 52: \\\\u0000 in a string" \
 	"a JSON with \\u0000 in a string" import cues "$TMP/nul-escape.json" --name nul-esc
+# A number is JSON's, decimal: strtod's hex (0x1p1, 2 s) is no time.
+printf '{ "mouthCues": [ { "start": 0, "end": 0x1p1, "value": "A" } ] }' >"$TMP/hex.json"
+expect_refused "import: .*hex.json: offset 38: bad number" \
+	"a JSON with a hex number" import cues "$TMP/hex.json" --name hex
 # An option of import wav's is a usage error that names it.
 av import cues "$TMP/fits.tsv" --name raw --raw 16000,s16,1
 expect_rc 2 "--raw with import cues"
