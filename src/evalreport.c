@@ -59,6 +59,14 @@ parse_dims(const struct jsonread *v, const char *key, double *out)
 		out[d] = jsonread_number(o, dim_key[d]);
 }
 
+/* A count of frames read back: 0 for one that is none (missing, negative,
+ * or beyond what a double counts exactly). */
+static size_t
+frame_count(double v)
+{
+	return v >= 0 && v <= 9007199254740992.0 ? (size_t)v : 0;
+}
+
 int
 evalreport_parse(const char *text, const char *name,
     struct metrics_result *out, struct averr *err)
@@ -77,7 +85,7 @@ evalreport_parse(const char *text, const char *name,
 		return averr_set(err, "%s: no overall or digits figures", name);
 	}
 	frames = jsonread_number(overall, "frames");
-	out->overall.frames = isfinite(frames) ? (size_t)frames : 0;
+	out->overall.frames = frame_count(frames);
 	parse_dims(overall, "rmse", out->overall.rmse);
 	parse_dims(overall, "corr", out->overall.corr);
 	parse_dims(jsonread_get(&doc, "neutral"), "rmse",
@@ -96,7 +104,7 @@ evalreport_parse(const char *text, const char *name,
 			snprintf(row->label, sizeof row->label, "%s",
 			    label->string);
 		frames = jsonread_number(d, "frames");
-		row->frames = isfinite(frames) ? (size_t)frames : 0;
+		row->frames = frame_count(frames);
 		parse_dims(d, "rmse", row->rmse);
 		parse_dims(d, "corr", row->corr);
 		parse_dims(d, "neutral_rmse", row->neutral_rmse);
