@@ -73,7 +73,56 @@ hex4(const char *p, unsigned long *out)
 	return 0;
 }
 
-/* A string at r->p (at its opening quote); *out is malloc'd. */
+/* The escape at *p (past its backslash; the string ends at q) decoded
+ * at *o, both advanced; NULL, or what is wrong with it. */
+static const char *
+read_escape(const char **p, const char *q, char **o)
+{
+	unsigned long c;
+
+	switch (*(*p)++) {
+	case '"': *(*o)++ = '"'; break;
+	case '\\': *(*o)++ = '\\'; break;
+	case '/': *(*o)++ = '/'; break;
+	case 'b': *(*o)++ = '\b'; break;
+	case 'f': *(*o)++ = '\f'; break;
+	case 'n': *(*o)++ = '\n'; break;
+	case 'r': *(*o)++ = '\r'; break;
+	case 't': *(*o)++ = '\t'; break;
+	case 'u':
+		if (q - *p < 4 || hex4(*p, &c) != 0)
+			return "bad \\u escape";
+		*p += 4;
+		/* A character beyond U+FFFF is a pair of surrogates, high
+		 * then low; one alone is no character. */
+		if (c >= 0xdc00 && c <= 0xdfff)
+			return "bad \\u escape: a low surrogate without its "
+			    "high one";
+		if (c >= 0xd800 && c <= 0xdbff) {
+			unsigned long lo;
+
+			if (q - *p < 6 || (*p)[0] != '\\' || (*p)[1] != 'u' ||
+			    hex4(*p + 2, &lo) != 0 || lo < 0xdc00 ||
+			    lo > 0xdfff)
+				return "bad \\u escape: a high surrogate "
+				    "without its low one";
+			*p += 6;
+			c = 0x10000 + ((c - 0xd800) << 10) + (lo - 0xdc00);
+		}
+		/* A NUL would cut the string short. */
+		if (c == 0)
+			return "\\u0000 in a string";
+		*o = put_utf8(*o, c);
+		break;
+	default:
+		return "bad escape";
+	}
+	return NULL;
+}
+
+/* A string at r->p (at its opening quote); *out is malloc'd. When it
+ * cannot be read, *out is NULL (it may be a value's, which jsonread_free
+ * frees) and r->p is at what is wrong. */
 static int
 read_string(struct reader *r, char **out)
 {
@@ -88,37 +137,22 @@ read_string(struct reader *r, char **out)
 	if ((*out = o = malloc((size_t)(q - r->p) + 1)) == NULL)
 		return fail(r, "out of memory");
 	while (r->p < q) {
-		unsigned long c;
+		const char *at = r->p, *why;
 
 		if ((unsigned char)*r->p < 0x20) {
-			free(*out);
-			return fail(r, "control character in a string");
-		}
-		if (*r->p != '\\') {
+			why = "control character in a string";
+		} else if (*r->p != '\\') {
 			*o++ = *r->p++;
 			continue;
+		} else {
+			r->p++;
+			why = read_escape(&r->p, q, &o);
 		}
-		r->p++;
-		switch (*r->p++) {
-		case '"': *o++ = '"'; break;
-		case '\\': *o++ = '\\'; break;
-		case '/': *o++ = '/'; break;
-		case 'b': *o++ = '\b'; break;
-		case 'f': *o++ = '\f'; break;
-		case 'n': *o++ = '\n'; break;
-		case 'r': *o++ = '\r'; break;
-		case 't': *o++ = '\t'; break;
-		case 'u':
-			if (q - r->p < 4 || hex4(r->p, &c) != 0) {
-				free(*out);
-				return fail(r, "bad \\u escape");
-			}
-			r->p += 4;
-			o = put_utf8(o, c);
-			break;
-		default:
+		if (why != NULL) {
 			free(*out);
-			return fail(r, "bad escape");
+			*out = NULL;
+			r->p = at;
+			return fail(r, why);
 		}
 	}
 	*o = '\0';
@@ -127,6 +161,40 @@ read_string(struct reader *r, char **out)
 }
 
 static int read_value(struct reader *r, struct jsonread *v, int depth);
+
+/* The end of the JSON number at p (-?int frac? exp?: decimal, with no
+ * NaN, infinity, hex, leading zero or bare point as strtod takes them),
+ * or NULL. */
+static const char *
+number_end(const char *p)
+{
+	if (*p == '-')
+		p++;
+	if (*p == '0')
+		p++;
+	else if (*p >= '1' && *p <= '9')
+		while (*p >= '0' && *p <= '9')
+			p++;
+	else
+		return NULL;
+	if (*p == '.') {
+		p++;
+		if (!(*p >= '0' && *p <= '9'))
+			return NULL;
+		while (*p >= '0' && *p <= '9')
+			p++;
+	}
+	if (*p == 'e' || *p == 'E') {
+		p++;
+		if (*p == '+' || *p == '-')
+			p++;
+		if (!(*p >= '0' && *p <= '9'))
+			return NULL;
+		while (*p >= '0' && *p <= '9')
+			p++;
+	}
+	return p;
+}
 
 /* The elements of an array or the members of an object. */
 static int
@@ -210,10 +278,16 @@ read_value(struct reader *r, struct jsonread *v, int depth)
 			return 0;
 		}
 	if (*r->p == '-' || (*r->p >= '0' && *r->p <= '9')) {
+		const char *q = number_end(r->p);
+
 		v->type = JSON_NUMBER;
-		v->number = strtod(r->p, &end);
-		if (end == r->p)
+		if (q == NULL)
 			return fail(r, "bad number");
+		v->number = strtod(r->p, &end);
+		if (end != q)
+			return fail(r, "bad number");
+		if (!isfinite(v->number))
+			return fail(r, "number out of range");
 		r->p = end;
 		return 0;
 	}
