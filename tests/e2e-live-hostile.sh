@@ -12,20 +12,8 @@ done
 PY=${PYTHON3_SYSTEM:-python3}
 sox() { command sox -R "$@"; }
 
-# A small run for live use (causal features, no context), as
-# e2e-live.sh trains it.
-av init
-espeak-ng -w "$TMP/tr.wav" "she sells sea shells by the sea shore"
-espeak-ng -w "$TMP/va.wav" "how much wood would a woodchuck chuck"
-espeak-ng -w "$TMP/te.wav" "the quick brown fox jumps over the lazy dog"
-for s in tr va; do
-	av import wav "$TMP/$s.wav" --name $s --track phonetic --cmn causal \
-		--context 0
-	expect_rc 0 "import $s, causal"
-done
-av train --train tr --valid va --lookahead 67 --committee 1 --hidden 3 \
-	--epochs 20 --name r67
-expect_rc 0 "train --lookahead 67"
+# A small run for live use (causal features, no context).
+small_live_run
 sox "$TMP/te.wav" -r 8000 -b 16 -e signed -c 1 "$TMP/te8.wav"
 
 # A WAV file whose data is followed by another chunk (a LIST of tags,

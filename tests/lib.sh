@@ -36,6 +36,24 @@ need_ece417() {
 # laid out as the ECE417 one ($MAT: sets NAME/train, /validate, /test),
 # and the drawn mouth with its mesh ($FACE_IMG, $FACE_JPG, $FACE_MESH). Core tests
 # run on it, so a fresh clone needs nothing beside it.
+# small_live_run: a new store with r67, a small run for live use
+# (features causal and without context, 67 ms of lookahead), trained on
+# two sentences eSpeak NG says; a third in $TMP/te.wav.
+small_live_run() {
+	av init
+	espeak-ng -w "$TMP/tr.wav" "she sells sea shells by the sea shore"
+	espeak-ng -w "$TMP/va.wav" "how much wood would a woodchuck chuck"
+	espeak-ng -w "$TMP/te.wav" "the quick brown fox jumps over the lazy dog"
+	for _s in tr va; do
+		av import wav "$TMP/$_s.wav" --name $_s --track phonetic \
+			--cmn causal --context 0
+		expect_rc 0 "import $_s, causal"
+	done
+	av train --train tr --valid va --lookahead 67 --committee 1 \
+		--hidden 3 --epochs 20 --name r67
+	expect_rc 0 "train --lookahead 67"
+}
+
 need_course() {
 	_mk="${MKDATA:-$(dirname "$AVANIM")/tests/mkdata}"
 	[ -x "$_mk" ] || skip "tests/mkdata is not built"
