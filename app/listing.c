@@ -71,8 +71,10 @@ list_faces(struct store *st, struct json *j, struct averr *err)
 	struct face_summary *f;
 	size_t n;
 	struct table t;
-	static const char *const head[] = { "FACE", ">WIDTH", ">HEIGHT",
-	    "COLOUR", ">VERTICES", ">TRIANGLES", "RIG", "SOURCE" };
+	/* The image's size as WIDTHxHEIGHT, as the workbench and the
+	 * exports' table give it: the table fits 80 columns. */
+	static const char *const head[] = { "FACE", ">SIZE", "COLOUR",
+	    ">VERTICES", ">TRIANGLES", "RIG", "SOURCE" };
 
 	if (store_face_list(st, &f, &n, err) != 0)
 		return -1;
@@ -93,9 +95,9 @@ list_faces(struct store *st, struct json *j, struct averr *err)
 		}
 		json_array_end(j);
 	} else {
-		table_init(&t, 8, head);
+		table_init(&t, 7, head);
 		for (size_t k = 0; k < n; k++)
-			table_addf(&t, "%s\t%d\t%d\t%s\t%d\t%d\t%s\t%s",
+			table_addf(&t, "%s\t%dx%d\t%s\t%d\t%d\t%s\t%s",
 			    f[k].name, f[k].width, f[k].height,
 			    f[k].channels == 1 ? "gray" : "RGB", f[k].vertices,
 			    f[k].triangles, f[k].rig,

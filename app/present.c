@@ -28,9 +28,10 @@ list_runs(struct store *st, struct json *j, struct averr *err)
 	struct run_info *r;
 	size_t n;
 	struct table t;
+	/* What tells runs apart, within 80 columns: the recipe and how
+	 * well it did on what; the rest is in show and the JSON. */
 	static const char *const head[] = { "RUN", "STATUS", "ALGO", "HIDDEN",
-	    ">NETS", ">EPOCHS", ">BEST_VALID_MSE", "STOP", "TRAIN", "VALID",
-	    "STARTED" };
+	    ">VALID_MSE", "TRAIN" };
 
 	if (store_run_list(st, &r, &n, err) != 0)
 		return -1;
@@ -54,20 +55,17 @@ list_runs(struct store *st, struct json *j, struct averr *err)
 		}
 		json_array_end(j);
 	} else {
-		table_init(&t, 11, head);
+		table_init(&t, 6, head);
 		for (size_t k = 0; k < n; k++) {
 			char mse[32] = "-";
 
 			if (r[k].best_valid_mse == r[k].best_valid_mse)
 				snprintf(mse, sizeof mse, "%.5g",
 				    r[k].best_valid_mse);
-			table_addf(&t, "%s\t%s\t%s\t%s\t%d\t%d\t%s\t%s\t%s\t"
-			    "%s\t%s", r[k].name, r[k].status, r[k].algo,
-			    r[k].hidden ? r[k].hidden : "-", r[k].nets,
-			    r[k].epochs, mse, r[k].stop_reason ?
-			    r[k].stop_reason : "-", r[k].train_set ?
-			    r[k].train_set : "-", r[k].valid_set ?
-			    r[k].valid_set : "-", r[k].started);
+			table_addf(&t, "%s\t%s\t%s\t%s\t%s\t%s", r[k].name,
+			    r[k].status, r[k].algo,
+			    r[k].hidden ? r[k].hidden : "-", mse,
+			    r[k].train_set ? r[k].train_set : "-");
 		}
 		table_print(&t, stdout);
 	}
@@ -445,9 +443,9 @@ sync_cell(char *cell, size_t size, const char *track, double shift)
 		snprintf(cell, size, "%s", what);
 }
 
-/* The row of sync score ev in t: what it scored, its overall score
+/* The row of sync score ev in t: what it scored and its overall score
  * rounded as show and compare --sync print it ("?" when it cannot be
- * read), and when it was made. */
+ * read). */
 static void
 sync_row(struct table *t, const struct eval_record *ev, const char *track,
     double shift, const struct sync_score *s)
@@ -457,9 +455,8 @@ sync_row(struct table *t, const struct eval_record *ev, const char *track,
 
 	sync_cell(what, sizeof what, track, shift);
 	if (!isfinite(s->coherence)) {
-		table_addf(t, "eval-%lld\t%s\t%s\t%lld\t?\t?\t?\t?\t%s",
-		    (long long)ev->id, what, set, (long long)ev->frames,
-		    ev->created);
+		table_addf(t, "eval-%lld\t%s\t%s\t%lld\t?\t?\t?\t?",
+		    (long long)ev->id, what, set, (long long)ev->frames);
 		return;
 	}
 	/* "-" for what the score does not have: no lag without a peak */
@@ -469,9 +466,9 @@ sync_row(struct table *t, const struct eval_record *ev, const char *track,
 		snprintf(p, sizeof p, "%.4f", s->p);
 	if (isfinite(s->lag_ms))
 		snprintf(lag, sizeof lag, "%+.0f", s->lag_ms);
-	table_addf(t, "eval-%lld\t%s\t%s\t%lld\t%.3f\t%s\t%s\t%s\t%s",
+	table_addf(t, "eval-%lld\t%s\t%s\t%lld\t%.3f\t%s\t%s\t%s",
 	    (long long)ev->id, what, set, (long long)ev->frames, s->coherence,
-	    z, p, lag, ev->created);
+	    z, p, lag);
 }
 
 /* The "sync" member of a listed evaluation: a sync score's overall
@@ -499,10 +496,12 @@ list_evals(struct store *st, struct json *j, struct averr *err)
 	struct eval_record *e;
 	size_t n, nsync = 0;
 	struct table t, ts;
+	/* Within 80 columns: the figures, not when each was made (show
+	 * and the JSON give that). */
 	static const char *const head[] = { "EVAL", "KIND", "RUN", "SET",
-	    ">FRAMES", ">RMSE W", ">H1", ">H2", ">ALL", "CREATED" };
+	    ">FRAMES", ">RMSE W", ">H1", ">H2", ">ALL" };
 	static const char *const shead[] = { "EVAL", "TRACK", "SET",
-	    ">FRAMES", ">COH", ">Z", ">P", ">LAG", "CREATED" };
+	    ">FRAMES", ">COH", ">Z", ">P", ">LAG" };
 	static const char *const dim[4] = { "w", "h1", "h2", "all" };
 	int rc = 0;
 
@@ -511,8 +510,8 @@ list_evals(struct store *st, struct json *j, struct averr *err)
 	if (j != NULL) {
 		json_array_begin(j);
 	} else {
-		table_init(&t, 10, head);
-		table_init(&ts, 9, shead);
+		table_init(&t, 9, head);
+		table_init(&ts, 8, shead);
 	}
 	for (size_t k = 0; k < n && rc == 0; k++) {
 		int is_sync = strcmp(e[k].kind, "sync") == 0, known = 0;
@@ -555,13 +554,12 @@ list_evals(struct store *st, struct json *j, struct averr *err)
 			nsync++;
 		} else {
 			table_addf(&t, "eval-%lld\t%s\t%s\t%s\t%lld\t"
-			    "%.3f\t%.3f\t%.3f\t%.3f\t%s",
+			    "%.3f\t%.3f\t%.3f\t%.3f",
 			    (long long)e[k].id, e[k].kind,
 			    e[k].run_name ? e[k].run_name : "-",
 			    e[k].set_name ? e[k].set_name : "-",
 			    (long long)e[k].frames, e[k].rmse[0],
-			    e[k].rmse[1], e[k].rmse[2], e[k].rmse[3],
-			    e[k].created);
+			    e[k].rmse[1], e[k].rmse[2], e[k].rmse[3]);
 		}
 	}
 	if (j != NULL && rc == 0) {

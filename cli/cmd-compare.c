@@ -301,8 +301,10 @@ print_sync(const char *set, const struct sync_eval *e, const int *rank,
 {
 	struct table t;
 	struct json j;
-	static const char *const head[] = { ">RANK", "TRACK", ">COHERENCE",
-	    ">NULL", ">Z", ">PCT", ">P", ">LAG MS" };
+	/* COH and LAG as list evals heads them, to leave a track's path
+	 * room within 80 columns; COH over the figure, not its '~'. */
+	static const char *const head[] = { ">RANK", "TRACK", ">COH  ",
+	    ">NULL", ">Z", ">PCT", ">P", ">LAG" };
 
 	if (as_json) {
 		json_init(&j, stdout);
@@ -341,7 +343,7 @@ print_sync(const char *set, const struct sync_eval *e, const int *rank,
 		return -1;
 	printf("\nRanked by the coherence of h2 with %s's %s envelope over "
 	    "%g-%g Hz; ~ marks a track at its null (under its 95th "
-	    "percentile). Lag: positive when the mouth leads the sound.\n",
+	    "percentile). Lag: in ms, positive when the mouth leads the sound.\n",
 	    set, e[0].envelope, e[0].opts.band_lo_hz, e[0].opts.band_hi_hz);
 	print_diffs(n, next);
 	return 0;

@@ -70,9 +70,11 @@ print_text(const struct cv_request *a, int64_t id,
     const struct metrics_result *r, const struct cv_fold *folds,
     double elapsed_s)
 {
-	static const char *const head[] = { ">FOLD", ">TEST REP",
-	    ">VALID REP", ">TRAIN FRAMES", ">TEST FRAMES", ">RMSE W", ">H1",
-	    ">H2", ">ALL", ">EPOCHS" };
+	/* Within 80 columns: the repetitions by their number under TEST
+	 * and VALID, the frames under TRAIN and FRAMES, as the line under
+	 * the table says. */
+	static const char *const head[] = { ">FOLD", ">TEST", ">VALID",
+	    ">TRAIN", ">FRAMES", ">RMSE W", ">H1", ">H2", ">ALL", ">EPOCHS" };
 	struct table t;
 
 	char algo[64], valid[16];
@@ -95,6 +97,9 @@ print_text(const struct cv_request *a, int64_t id,
 		    folds[k].epochs);
 	}
 	table_print(&t, stdout);
+	printf("\nTEST: the repetition held out; VALID: the one stopped early "
+	    "on; TRAIN: the\nframes trained on; FRAMES: the held-out ones, "
+	    "the RMSE's (in pixels).\n");
 	printf("\npooled over the held-out frames:\n\n");
 	evalreport_print(stdout, r);
 }

@@ -8,8 +8,10 @@
 #include "json.h"
 #include "metrics.h"
 
-/* Width of the bars of the text table, in character cells. */
-#define EVALREPORT_BAR_CELLS 24
+/* Width of the bars of the text table, in character cells: with the
+ * mark at neutral, no wider than the column's heading, so that the
+ * table fits 80 columns. */
+#define EVALREPORT_BAR_CELLS 15
 
 /*
  * Write the figures of r as keys of the JSON object being written:
