@@ -36,7 +36,7 @@ expect_out '^demo/train +[0-9]+ +60 +3 +[0-9]+ +120 +yes' "demo/train: 120 label
 expect_out '^demo/validate +[0-9]+ +60 +3 +[0-9]+ +20 +yes' "demo/validate: 20"
 expect_out '^demo/test +[0-9]+ +60 +3 +[0-9]+ +20 +yes' "demo/test: 20"
 av list faces
-expect_out '^demo-mouth +280 +180 +gray +33 +42 +ece417' "the drawn face"
+expect_out '^demo-mouth +280x180 +gray +33 +42 +ece417' "the drawn face"
 first=$(sha demo/train)
 
 # Training, the per-digit table, rendering.
@@ -123,6 +123,45 @@ expect_rc 0 "import wav of the demo's test speech and track"
 av import face --image "$TMP/out2/mouth.png" --mesh "$TMP/out2/mouth-mesh.txt" \
 	--name mouth2
 expect_rc 0 "import face of the drawn mouth and its mesh"
+
+# The tables fit an 80-column terminal (the workbench's, or one that
+# "avanim list" is piped into) at names of ordinary lengths: a run of 14
+# characters, a set of 13, a self-test's sync score, a file's.
+av train --train demo/train --valid demo/validate --algo ridge \
+	--name ridge-lambda30 --lambda 30
+expect_rc 0 "train a ridge run"
+av eval ridge-lambda30 --on demo/validate
+expect_rc 0 "eval it on demo/validate"
+sed -n '/^DIGIT /,/^$/p' "$TMP/out" >"$TMP/table"
+[ -s "$TMP/table" ] && expect_narrow "eval's per-digit table" "$TMP/table" ||
+	fail "eval printed no per-digit table: $(head -c 300 "$TMP/out")"
+av eval --sync ridge-lambda30 --on demo/test --shift 200
+expect_rc 0 "eval --sync --shift 200 (a self-test)"
+(cd "$TMP" && "$AVANIM" -d "$DB" eval --sync --track out2/test.csv \
+	--on demo/test >"$TMP/out" 2>"$TMP/err")
+rc=$?
+expect_rc 0 "eval --sync a file's track"
+av cv --on demo/train --algo ridge
+expect_rc 0 "cv on demo/train"
+sed -n '/^ *FOLD /,/^$/p; /^DIGIT /,/^$/p' "$TMP/out" >"$TMP/table"
+[ "$(grep -c '^ *FOLD \|^DIGIT ' "$TMP/table")" = 2 ] &&
+	expect_narrow "cv's folds and pooled table" "$TMP/table" ||
+	fail "cv printed no folds and pooled table: $(head -c 300 "$TMP/out")"
+for kind in sets faces runs evals; do
+	av list $kind
+	expect_rc 0 "list $kind"
+	expect_narrow "list $kind"
+done
+grep -q '^EVAL  *TRACK ' "$TMP/out" && grep -q '^eval-.* cv ' "$TMP/out" &&
+	pass "list evals has the errors, the cv and the sync scores" ||
+	fail "list evals lacks a table: $(head -c 600 "$TMP/out")"
+(cd "$TMP" && "$AVANIM" -d "$DB" compare --sync demo ridge-lambda30 --neutral \
+	--track out2/test.csv --on demo/test >"$TMP/out" 2>"$TMP/err")
+rc=$?
+expect_rc 0 "compare --sync"
+sed -n '/^ *RANK /,/^$/p' "$TMP/out" >"$TMP/table"
+[ -s "$TMP/table" ] && expect_narrow "compare --sync's table" "$TMP/table" ||
+	fail "compare --sync printed no table: $(head -c 300 "$TMP/out")"
 
 # A store named as one of the demo's files is never written over.
 mkdir "$TMP/guard"

@@ -190,11 +190,12 @@ for what in "list evals" list; do
 	    /^EVAL +KIND +RUN +SET +FRAMES +RMSE W / { errs = NR }
 	    errs && !blank && $1 ~ /^eval-/ && $2 == "sync" { mixed = 1 }
 	    errs && !blank && /^$/ { blank = NR }
-	    blank == NR - 1 && /^EVAL +TRACK +SET +FRAMES +COH +Z +P +LAG +CREATED$/ { head = NR }
+	    blank == NR - 1 && /^EVAL +TRACK +SET +FRAMES +COH +Z +P +LAG$/ { head = NR }
 	    head && $1 == id && $2 == "r1" && $3 == "mp5/validate" && $5 == coh { row = 1 }
 	    END { exit !(errs && blank && head && row && !mixed) }' "$TMP/out" &&
 		pass "$what: the errors, then the sync score $syncid in its own table (coherence $coh)" ||
 		fail "$what: $(head -c 900 "$TMP/out")"
+	[ "$what" = list ] || expect_narrow "$what"
 done
 av show "$cvid"
 expect_out '^folds +8, by repetition' "show $cvid names the folds"

@@ -41,7 +41,7 @@ kill -9 "$pid" 2>/dev/null
 wait "$pid"
 echo "exit $?" >"$3.rc"
 sqlite3 "$db" "SELECT status, stop_reason FROM run WHERE name = 'full'" >"$3.run"
-"$AVANIM" -d "$db" list runs >"$3.list" 2>&1
+"$AVANIM" -d "$db" list runs --json >"$3.list" 2>&1
 EOS
 AVANIM="$AVANIM" unshare -rm sh "$TMP/full-train.sh" "$TMP/mnt" "$DB" "$TMP/train"
 echo "train: $(cat "$TMP/train.rc"); run: $(cat "$TMP/train.run")"

@@ -73,7 +73,7 @@ p2=$(sqlite3 "$DB" "SELECT hex(data) FROM blob, face WHERE blob.id = pixels_blob
 av list
 expect_rc 0 "list"
 expect_out "^mp5/train +3904 +60 +3 " "list shows mp5/train"
-expect_out "^mouth +130 +79 +gray +33 +42 +ece417" "list shows the face"
+expect_out "^mouth +130x79 +gray +33 +42 +ece417" "list shows the face"
 av list sets --json
 n=$(jq length "$TMP/out")
 [ "$n" = 3 ] && pass "list sets --json has 3 sets" || fail "list sets --json: $n"

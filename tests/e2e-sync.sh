@@ -99,8 +99,9 @@ av list evals
 expect_out '^eval-1 +file:same\.csv +take ' "list shows the file a sync score scored"
 expect_out '^eval-4 +file:same\.csv\+100ms +take ' "and a self-test's delay"
 expect_out '^eval-7 +neutral +take ' "and the neutral track"
-expect_out '^EVAL +TRACK +SET +FRAMES +COH +Z +P +LAG +CREATED$' \
+expect_out '^EVAL +TRACK +SET +FRAMES +COH +Z +P +LAG$' \
     "the sync scores' table has their columns"
+expect_narrow "list evals"
 grep -q 'RMSE' "$TMP/out" &&
 	fail "a store of sync scores alone lists no RMSE table: $(head -c 300 "$TMP/out")" ||
 	pass "a store of sync scores alone lists their table alone"
@@ -109,7 +110,7 @@ row=$(awk '$1 == "eval-1" { print $5, $6 }' "$TMP/out")
 [ "$row" = "$want" ] &&
 	pass "eval-1's row gives the coherence and z eval --sync --json gave ($row)" ||
 	fail "eval-1's row: coherence and z '$row', eval --sync --json gave '$want'"
-expect_out '^eval-7 +neutral +take +[0-9]+ +0\.000 +0\.00 +1\.0000 +- ' \
+expect_out '^eval-7 +neutral +take +[0-9]+ +0\.000 +0\.00 +1\.0000 +-$' \
     "the neutral track's row: coherence 0, z 0, p 1, no lag"
 # Each row as show prints the score: the same digits.
 cp "$TMP/out" "$TMP/list"

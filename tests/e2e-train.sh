@@ -68,7 +68,10 @@ expect_rc 0 "show r1"
 n=$(grep -c '"valid_mse"' "$TMP/out")
 [ "$n" -eq 15 ] && pass "show --json has a curve per network" || fail "$n curves"
 av list runs
-expect_out '^r1 +done +rprop +20 +15 ' "list runs shows r1 (5 networks for each of 3 dims)"
+expect_out '^r1 +done +rprop +20 +[0-9.]+ +syn/train$' "list runs shows r1"
+expect_narrow "list runs"
+av show r1
+expect_out '^algorithm +rprop, hidden 20, 15 networks$' "show r1 gives 5 networks for each of 3 dims"
 
 av predict r1 --on syn/valid -o "$TMP/p1.csv"
 expect_rc 0 "predict to a file"
@@ -170,8 +173,10 @@ fi
 av train --train syn/train --valid syn/valid --name dflt
 expect_rc 0 "train the default recipe"
 av list runs
-expect_out '^dflt +done +w=adam,h1=ridge,h2=adam +20 +28 ' "list runs shows the recipe and its 28 networks"
+expect_out '^dflt +done +w=adam,h1=ridge,h2=adam +20 +[0-9.]+ +syn/train$' "list runs shows the recipe"
+expect_narrow "list runs with the recipe"
 av show dflt
+expect_out '^algorithm +w=adam,h1=ridge,h2=adam, hidden 20, 28 networks$' "show gives its 28 networks"
 expect_out '^ +1 +w ' "network 1 speaks for w"
 expect_out '^ +2 +h1 ' "network 2 for h1"
 expect_out '^ +3 +h2 ' "network 3 for h2"

@@ -117,6 +117,17 @@ expect_out() {
 	else fail "$2: stdout was: $(head -c 600 "$TMP/out")"; fi
 }
 
+# expect_narrow WHAT [FILE]: every line of FILE ($TMP/out by default)
+# fits an 80-column terminal, counted in characters (UTF-8 code points,
+# as the tables measure their cells).
+expect_narrow() {
+	_w=$(LC_ALL=C sed 's/[\x80-\xbf]//g' "${2:-$TMP/out}" |
+	    LC_ALL=C awk '{ if (length > w) w = length } END { print w + 0 }')
+	if [ "$_w" -le 80 ]; then pass "$1: within 80 columns ($_w)"
+	else fail "$1: $_w columns wide: $(LC_ALL=C sed 's/[\x80-\xbf]//g' \
+	    "${2:-$TMP/out}" | LC_ALL=C awk 'length > 80' | head -3)"; fi
+}
+
 # store_dump FILE: the store's content as text, for before/after checks.
 # A store that is not there, or a file that is not SQLite, is dumped as
 # what it is (its bytes' checksum), so that comparing still says whether
