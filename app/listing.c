@@ -114,8 +114,11 @@ list_exports(struct store *st, struct json *j, struct averr *err)
 	struct export_record *e;
 	size_t n;
 	struct table t;
+	/* What was made and where, the path last and whole: its frames,
+	 * size and rate are in show, so that the rest leaves the path
+	 * room within 80 columns. */
 	static const char *const head[] = { "EXPORT", "STATUS", "FORMAT",
-	    ">FRAMES", ">SIZE", ">FPS", "FACE", "TRACK", "PATH" };
+	    "FACE", "TRACK", "PATH" };
 
 	if (store_export_list(st, &e, &n, err) != 0)
 		return -1;
@@ -144,14 +147,12 @@ list_exports(struct store *st, struct json *j, struct averr *err)
 	} else {
 		/* The track whole: "RUN on SET", or the track file as
 		 * given. */
-		table_init(&t, 9, head);
+		table_init(&t, 6, head);
 		for (size_t k = 0; k < n; k++)
-			table_addf(&t, "export-%lld\t%s\t%s\t%lld\t%dx%d\t%g\t"
-			    "%s\t%s\t%s", (long long)e[k].id, e[k].status,
-			    e[k].format, (long long)e[k].frames, e[k].width,
-			    e[k].height, e[k].fps, e[k].face_name ?
-			    e[k].face_name : "-", e[k].track ? e[k].track :
-			    "-", e[k].path);
+			table_addf(&t, "export-%lld\t%s\t%s\t%s\t%s\t%s",
+			    (long long)e[k].id, e[k].status, e[k].format,
+			    e[k].face_name ? e[k].face_name : "-",
+			    e[k].track ? e[k].track : "-", e[k].path);
 		table_print(&t, stdout);
 	}
 	store_export_list_free(e, n);

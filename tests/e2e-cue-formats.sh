@@ -234,8 +234,11 @@ EOF
 	# frames at 24 fps of the file, not the track's 46 at 30.
 	expect_out "^export-[0-9]+ +37 frames .* moho +24 fps +1.54 s of sound" \
 		"animate --fps 24 says the file's 37 frames at 24 fps"
+	id=$(sed -n 's/^\(export-[0-9]*\) .*/\1/p' "$TMP/out" | head -1)
 	av list exports
-	expect_out "moho +37 +[0-9]+x[0-9]+ +24 " "the export record holds the cues' 37 frames at 24 fps"
+	expect_out "^$id +done +moho " "list exports shows the cues' export"
+	av show "$id"
+	expect_out "^frames +37, [0-9]+ x [0-9]+ at 24 fps$" "the export record holds the cues' 37 frames at 24 fps"
 	# Without --fps switch data is written at 24 fps, the rate Moho
 	# and Papagayo-NG open it at: the same file.
 	av animate "$TMP/a.wav" -o "$TMP/adef" --format moho --json

@@ -126,7 +126,8 @@ expect_rc 0 "import face of the drawn mouth and its mesh"
 
 # The tables fit an 80-column terminal (the workbench's, or one that
 # "avanim list" is piped into) at names of ordinary lengths: a run of 14
-# characters, a set of 13, a self-test's sync score, a file's.
+# characters, a set of 13, a self-test's sync score, a file's. (The
+# exports' table ends in the path, whole, and is as wide as it.)
 av train --train demo/train --valid demo/validate --algo ridge \
 	--name ridge-lambda30 --lambda 30
 expect_rc 0 "train a ridge run"
@@ -155,8 +156,10 @@ done
 grep -q '^EVAL  *TRACK ' "$TMP/out" && grep -q '^eval-.* cv ' "$TMP/out" &&
 	pass "list evals has the errors, the cv and the sync scores" ||
 	fail "list evals lacks a table: $(head -c 600 "$TMP/out")"
+# compare --sync names a file's track by its path as given
+mkdir "$TMP/sessions" && cp "$TMP/out2/test.csv" "$TMP/sessions/ana-take-17.csv"
 (cd "$TMP" && "$AVANIM" -d "$DB" compare --sync demo ridge-lambda30 --neutral \
-	--track out2/test.csv --on demo/test >"$TMP/out" 2>"$TMP/err")
+	--track sessions/ana-take-17.csv --on demo/test >"$TMP/out" 2>"$TMP/err")
 rc=$?
 expect_rc 0 "compare --sync"
 sed -n '/^ *RANK /,/^$/p' "$TMP/out" >"$TMP/table"

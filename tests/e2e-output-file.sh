@@ -64,7 +64,9 @@ esac
 [ "$(last_path)" = "$TMP/o/x.y4m" ] && pass "the export names the file" ||
 	fail "the export's path is $(last_path)"
 av list exports
-expect_out "y4m +10 .*$TMP/o/x.y4m\$" "list exports shows the file"
+expect_out "y4m .*$TMP/o/x.y4m\$" "list exports shows the file"
+av show "$(awk -v p="$TMP/o/x.y4m" '$NF == p { print $1 }' "$TMP/out" | tail -1)"
+expect_out "^frames +10, " "and its 10 frames"
 no_temps "render -o x.y4m"
 av $R -o "$TMP/o/X.Y4M" --format y4m
 expect_rc 0 "render -o X.Y4M --format y4m (any case, the same kind)"

@@ -121,11 +121,14 @@ expect_out() {
 # fits an 80-column terminal, counted in characters (UTF-8 code points,
 # as the tables measure their cells).
 expect_narrow() {
-	_w=$(LC_ALL=C sed 's/[\x80-\xbf]//g' "${2:-$TMP/out}" |
+	_f=${2:-$TMP/out}
+	_w=$(LC_ALL=C sed 's/[\x80-\xbf]//g' "$_f" |
 	    LC_ALL=C awk '{ if (length > w) w = length } END { print w + 0 }')
+	# the first lines too wide, as printed
+	_wide=$(LC_ALL=C sed 's/[\x80-\xbf]//g' "$_f" |
+	    LC_ALL=C awk 'length > 80 { print NR "p" }' | head -3 | tr '\n' ';')
 	if [ "$_w" -le 80 ]; then pass "$1: within 80 columns ($_w)"
-	else fail "$1: $_w columns wide: $(LC_ALL=C sed 's/[\x80-\xbf]//g' \
-	    "${2:-$TMP/out}" | LC_ALL=C awk 'length > 80' | head -3)"; fi
+	else fail "$1: $_w columns wide: $(sed -n "$_wide" "$_f")"; fi
 }
 
 # store_dump FILE: the store's content as text, for before/after checks.
