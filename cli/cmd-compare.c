@@ -343,7 +343,8 @@ print_sync(const char *set, const struct sync_eval *e, const int *rank,
 		return -1;
 	printf("\nRanked by the coherence of h2 with %s's %s envelope over "
 	    "%g-%g Hz; ~ marks a track at its null (under its 95th "
-	    "percentile). Lag: in ms, positive when the mouth leads the sound.\n",
+	    "percentile). Lag: in ms, positive when the mouth leads the "
+	    "sound.\n",
 	    set, e[0].envelope, e[0].opts.band_lo_hz, e[0].opts.band_hi_hz);
 	print_diffs(n, next);
 	return 0;

@@ -98,8 +98,8 @@ print_text(const struct cv_request *a, int64_t id,
 	}
 	table_print(&t, stdout);
 	printf("\nTEST: the repetition held out; VALID: the one stopped early "
-	    "on; TRAIN: the\nframes trained on; FRAMES: the held-out ones, "
-	    "the RMSE's (in pixels).\n");
+	    "on; TRAIN: the\nframes trained on; FRAMES: the held-out frames "
+	    "the RMSE (pixels) is over.\n");
 	printf("\npooled over the held-out frames:\n\n");
 	evalreport_print(stdout, r);
 }
