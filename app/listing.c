@@ -71,8 +71,10 @@ list_faces(struct store *st, struct json *j, struct averr *err)
 	struct face_summary *f;
 	size_t n;
 	struct table t;
-	static const char *const head[] = { "FACE", ">WIDTH", ">HEIGHT",
-	    "COLOUR", ">VERTICES", ">TRIANGLES", "RIG", "SOURCE" };
+	/* The image's size as WIDTHxHEIGHT, as the workbench and the
+	 * exports' table give it: the table fits 80 columns. */
+	static const char *const head[] = { "FACE", ">SIZE", "COLOUR",
+	    ">VERTICES", ">TRIANGLES", "RIG", "SOURCE" };
 
 	if (store_face_list(st, &f, &n, err) != 0)
 		return -1;
@@ -93,9 +95,9 @@ list_faces(struct store *st, struct json *j, struct averr *err)
 		}
 		json_array_end(j);
 	} else {
-		table_init(&t, 8, head);
+		table_init(&t, 7, head);
 		for (size_t k = 0; k < n; k++)
-			table_addf(&t, "%s\t%d\t%d\t%s\t%d\t%d\t%s\t%s",
+			table_addf(&t, "%s\t%dx%d\t%s\t%d\t%d\t%s\t%s",
 			    f[k].name, f[k].width, f[k].height,
 			    f[k].channels == 1 ? "gray" : "RGB", f[k].vertices,
 			    f[k].triangles, f[k].rig,
@@ -112,8 +114,11 @@ list_exports(struct store *st, struct json *j, struct averr *err)
 	struct export_record *e;
 	size_t n;
 	struct table t;
+	/* What was made and where, the path last and whole: its frames,
+	 * size and rate are in show, so that the rest leaves the path
+	 * room within 80 columns. */
 	static const char *const head[] = { "EXPORT", "STATUS", "FORMAT",
-	    ">FRAMES", ">SIZE", ">FPS", "FACE", "TRACK", "PATH" };
+	    "FACE", "TRACK", "PATH" };
 
 	if (store_export_list(st, &e, &n, err) != 0)
 		return -1;
@@ -142,14 +147,12 @@ list_exports(struct store *st, struct json *j, struct averr *err)
 	} else {
 		/* The track whole: "RUN on SET", or the track file as
 		 * given. */
-		table_init(&t, 9, head);
+		table_init(&t, 6, head);
 		for (size_t k = 0; k < n; k++)
-			table_addf(&t, "export-%lld\t%s\t%s\t%lld\t%dx%d\t%g\t"
-			    "%s\t%s\t%s", (long long)e[k].id, e[k].status,
-			    e[k].format, (long long)e[k].frames, e[k].width,
-			    e[k].height, e[k].fps, e[k].face_name ?
-			    e[k].face_name : "-", e[k].track ? e[k].track :
-			    "-", e[k].path);
+			table_addf(&t, "export-%lld\t%s\t%s\t%s\t%s\t%s",
+			    (long long)e[k].id, e[k].status, e[k].format,
+			    e[k].face_name ? e[k].face_name : "-",
+			    e[k].track ? e[k].track : "-", e[k].path);
 		table_print(&t, stdout);
 	}
 	store_export_list_free(e, n);
