@@ -175,7 +175,14 @@ parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
 			return averr_set(err, "%s: line %d: not FRAME NAME with "
 			    "a Preston Blair name (AI, E, etc, FV, L, MBP, O, "
 			    "rest, U, WQ) or a shape A to H or X", name, lineno);
-		if (f <= last)
+		/* A frame named twice takes its last name, as a key set
+		 * twice on one frame does in Moho: Papagayo-NG writes a
+		 * rest on the frame of the shape before it. */
+		if (f == last) {
+			l->c[l->n - 1].shape = s;
+			continue;
+		}
+		if (f < last)
 			return averr_set(err, "%s: line %d: frame %ld is not "
 			    "after frame %ld", name, lineno, f, last);
 		last = f;

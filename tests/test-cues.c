@@ -438,6 +438,34 @@ test_cueread_dat_names(void **state)
 	free(c);
 }
 
+/* Papagayo-NG's export names a frame twice where a rest follows a
+ * shape (its "extra rest"): the later name is the frame's, as in Moho,
+ * not a refusal. Its phrase starts on frame 3 (after "1 rest"), MBP,
+ * AI, a rest phoneme on AI's frame, E; it ends on frame 10. */
+static void
+test_cueread_dat_papagayo(void **state)
+{
+	static const char dat[] = "MohoSwitch1\n1 rest\n3 MBP\n4 AI\n4 rest\n"
+	    "5 rest\n8 E\n11 rest\n";
+	struct cue *c;
+	size_t n;
+	double end;
+	enum cueread_kind kind;
+
+	(void)state;
+	assert_int_equal(cueread_parse(dat, "t", 24, &c, &n, &end, &kind,
+	    NULL), 0);
+	assert_int_equal(n, 5);
+	assert_int_equal(c[1].shape, 'A');
+	assert_true(fabs(c[1].end - 3.0 / 24) < 1e-12);
+	assert_int_equal(c[2].shape, 'X');
+	assert_true(fabs(c[2].start - 3.0 / 24) < 1e-12);
+	assert_int_equal(c[4].shape, 'C');
+	assert_true(fabs(c[4].start - 7.0 / 24) < 1e-12);
+	assert_true(fabs(end - 10.0 / 24) < 1e-12);
+	free(c);
+}
+
 /* Bad cue files are refused, naming the line or cue. */
 static void
 test_cueread_refuses(void **state)
@@ -496,6 +524,7 @@ main(void)
 		cmocka_unit_test(test_cueread_layouts),
 		cmocka_unit_test(test_cueread_bom),
 		cmocka_unit_test(test_cueread_dat_names),
+		cmocka_unit_test(test_cueread_dat_papagayo),
 		cmocka_unit_test(test_cueread_refuses),
 	};
 
