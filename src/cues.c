@@ -567,8 +567,10 @@ cues_live2d_params(const double p[3], double scale, double *open,
 	*form = w >= 0 ? (w >= 4 ? 1 : w / 4) : (w <= -9 ? -1 : w / 9);
 }
 
-/* mouth.motion3.json: a Live2D Cubism motion, a linear segment a
- * frame for each parameter. */
+/* mouth.motion3.json: a Live2D Cubism motion, a point a frame for each
+ * parameter joined by linear segments. A curve is never one point
+ * alone: Cubism reads a segment after the first point and counts one,
+ * so a take of one frame also has a point at its end. */
 static int
 write_live2d(struct outdir *out, const struct matrix *track, double fps,
     double scale, double rate, size_t n, double duration, struct averr *err)
@@ -576,6 +578,8 @@ write_live2d(struct outdir *out, const struct matrix *track, double fps,
 	static const char *const ids[2] = { "ParamMouthOpenY",
 	    "ParamMouthForm" };
 	struct made m;
+	/* The points a curve: a frame's each, and the end for one frame. */
+	size_t np = n > 1 ? n : 2;
 
 	if (made_open(&m, err) != 0)
 		return -1;
@@ -584,17 +588,21 @@ write_live2d(struct outdir *out, const struct matrix *track, double fps,
 	    "\"AreBeziersRestricted\": true,\n    \"CurveCount\": 2,\n    "
 	    "\"TotalSegmentCount\": %zu,\n    \"TotalPointCount\": %zu,\n    "
 	    "\"UserDataCount\": 0,\n    \"TotalUserDataSize\": 0\n  },\n  "
-	    "\"Curves\": [\n", duration, rate, 2 * (n - 1), 2 * n);
+	    "\"Curves\": [\n", duration, rate, 2 * (np - 1), 2 * np);
 	for (int c = 0; c < 2; c++) {
 		fprintf(m.fp, "    {\n      \"Target\": \"Parameter\",\n      "
 		    "\"Id\": \"%s\",\n      \"Segments\": [", ids[c]);
-		for (size_t i = 0; i < n; i++) {
+		for (size_t i = 0; i < np; i++) {
 			double p[3], v[2];
+			/* The one frame's value again at the end. */
+			size_t f = i < n ? i : n - 1;
+			double tm = i < n ? (double)i / rate :
+			    duration >= 1e-4 ? duration : 1 / rate;
 
-			track_at(track, fps, ((double)i + 0.5) / rate, p);
+			track_at(track, fps, ((double)f + 0.5) / rate, p);
 			cues_live2d_params(p, scale, &v[0], &v[1]);
-			fprintf(m.fp, "%s%.4f, %.4f", i ? ", 0, " : "",
-			    (double)i / rate, v[c]);
+			fprintf(m.fp, "%s%.4f, %.4f", i ? ", 0, " : "", tm,
+			    v[c]);
 		}
 		fprintf(m.fp, "]\n    }%s\n", c == 0 ? "," : "");
 	}
