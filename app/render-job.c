@@ -111,6 +111,12 @@ export_request(const struct render_request *q, struct render_from *f,
 	r->replace = q->replace;
 	r->sheet = q->sheet;
 	r->fps = q->on != NULL && !q->has_fps ? f->fs.fps : q->fps;
+	/* A set says its own rate: --fps is then the cues', as animate's
+	 * is, and the track stays at the set's, in step with its sound. */
+	if (q->on != NULL && q->has_fps && q->cues != CUE_NONE) {
+		r->fps = f->fs.fps;
+		r->cue_timing.fps = q->fps;
+	}
 	r->sound = &f->sound;
 	r->sound_what = f->sound_what;
 	r->fit_sound = q->fit_audio;
