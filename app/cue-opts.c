@@ -34,6 +34,19 @@ cue_args_parse(struct cue_timing *t, int key, const char *arg,
 }
 
 int
+cue_timing_check(enum cue_format f, const struct cue_timing *t,
+    struct averr *err)
+{
+	if (f == CUE_NONE || cue_format_has_shapes(f) ||
+	    (t->min_hold <= 0 && !t->no_inbetweens))
+		return 0;
+	return averr_set(err, "--min-hold and --no-inbetweens shape the mouth "
+	    "shapes of --format cues, moho and blender; %s writes each "
+	    "frame's weights, which they would not change",
+	    cue_format_name(f));
+}
+
+int
 cue_format_arg(const char *arg, enum cue_format *cues,
     enum render_format *format, struct averr *err)
 {

@@ -33,6 +33,16 @@ enum { CUE_OPT_MIN_HOLD = 1, CUE_OPT_NO_INBETWEENS, CUE_OPT_FPS };
 int cue_option(void *dest, const struct optdef *o, const char *arg,
     struct averr *err);
 
+/*
+ * Whether t's rules fit the cue format f: --min-hold and
+ * --no-inbetweens shape the cues of cues, moho and blender, and are
+ * refused (-1, a usage error in err) with visemes and live2d, whose
+ * weights they would not change; 0 otherwise (CUE_NONE is the caller's
+ * to refuse).
+ */
+int cue_timing_check(enum cue_format f, const struct cue_timing *t,
+    struct averr *err);
+
 /* What --format chose: frames of a format, or cues (CUE_NONE: frames). */
 struct cue_format_choice {
 	enum cue_format cues;

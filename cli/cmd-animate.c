@@ -150,6 +150,8 @@ check_request(struct animate_cmd *c, int nargs, char **args)
 		why = "--min-hold, --no-inbetweens and --fps time mouth cues: "
 		    "give --format cues, moho, visemes, live2d or blender "
 		    "(a video is at the sound's 30 frames a second)";
+	else if (cue_timing_check(o->cues, &o->cue_timing, &err) != 0)
+		why = err.msg;
 	if (why == NULL)
 		return 0;
 	cmd_usage(&cmd_animate_entry, why);

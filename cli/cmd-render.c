@@ -133,8 +133,11 @@ check_request(struct render_cmd *c, int nargs, char **args)
 	if (!a->cues && (a->cue_timing.min_hold > 0 ||
 	    a->cue_timing.no_inbetweens)) {
 		cmd_usage(cmd, "--min-hold and --no-inbetweens time mouth "
-		    "cues: give --format cues, moho, visemes, live2d or "
-		    "blender");
+		    "cues: give --format cues, moho or blender");
+		return -1;
+	}
+	if (cue_timing_check(a->cues, &a->cue_timing, &err) != 0) {
+		cmd_usage(cmd, err.msg);
 		return -1;
 	}
 	if (a->cues && (a->no_audio || a->fit_audio)) {

@@ -653,6 +653,12 @@ cue_format_file(enum cue_format f)
 	}
 }
 
+int
+cue_format_has_shapes(enum cue_format f)
+{
+	return f == CUE_RHUBARB || f == CUE_MOHO || f == CUE_BLENDER;
+}
+
 double
 cue_format_fps(enum cue_format f)
 {

@@ -122,6 +122,11 @@ const char *cue_format_file(enum cue_format f);
  * own; 0 (the track's) for the others. */
 double cue_format_fps(enum cue_format f);
 
+/* Whether f writes mouth shapes (cues, moho, blender), which
+ * --min-hold and --no-inbetweens shape; visemes and live2d write each
+ * frame's weights, which they would not change. */
+int cue_format_has_shapes(enum cue_format f);
+
 /* The words cue_format_parse takes, for messages ("cues, moho, ..."). */
 #define CUE_FORMAT_WORDS "cues, moho, visemes, live2d or blender"
 

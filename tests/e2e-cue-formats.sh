@@ -37,10 +37,21 @@ for fmt in cues moho visemes live2d blender; do
 	av render --track "$TMP/track.csv" --face mouth -o "$TMP/$fmt" \
 		--format "$fmt" --audio "$TMP/s.wav" $fps
 	expect_rc 0 "render --format $fmt $fps"
+	# --min-hold and --no-inbetweens shape mouth shapes; visemes and
+	# Live2D's parameters are weights a frame, which they would leave
+	# as they are: refused, not taken in silence.
+	want=0
+	case $fmt in visemes | live2d) want=2 ;; esac
 	av render --track "$TMP/track.csv" --face mouth -o "$TMP/$fmt-hold" \
 		--format "$fmt" --min-hold 3 --no-inbetweens $fps
-	expect_rc 0 "render --format $fmt --min-hold 3 --no-inbetweens $fps"
+	expect_rc $want "render --format $fmt --min-hold 3 --no-inbetweens $fps"
 done
+av render --track "$TMP/track.csv" --face mouth -o "$TMP/live2d-hold" \
+	--format live2d --min-hold 3
+expect_rc 2 "render --format live2d --min-hold 3"
+grep -q "live2d writes each frame's weights, which they would not change" "$TMP/err" &&
+	[ ! -e "$TMP/live2d-hold" ] && pass "the refusal says why, and nothing was written" ||
+	fail "--min-hold with live2d: $(head -c 300 "$TMP/err")"
 
 # The parser: each format to one shape (or weights) a frame.
 cat >"$TMP/read.py" <<'EOF'
@@ -338,4 +349,330 @@ grep -q -- "--fps time mouth cues: give --format cues" "$TMP/err" &&
 	pass "animate says --fps is for cues" || fail "animate: $(cat "$TMP/err")"
 [ ! -e "$TMP/bad" ] && [ ! -e "$TMP/bad.mp4" ] && pass "nothing was written" ||
 	fail "a refused render or animate wrote $(ls -d "$TMP"/bad*)"
+
+# --- each file as its tool reads it ---------------------------------
+# Rhubarb Lip Sync's TSV and JSON (a cue a line, the last the end with
+# X; metadata.soundFile and duration, mouthCues end to end), switch data
+# as Moho, Papagayo-NG and Rhubarb write it (MohoSwitch1, FRAME NAME
+# from frame 1, Preston Blair's names), a Cubism motion3.json (the
+# counts of Meta are those of the curves, counted as the Cubism SDK
+# counts them before it takes a motion; a curve is never one point
+# alone), and the visemes' and shape keys' files as avanim-animate(1)
+# promises them.
+# valid.py FPS SECONDS SOUND HOLD NOINB DIR...: every cue file in the
+# folders is valid for its tool, for a sound of SECONDS counted at FPS
+# (HOLD: --min-hold, NOINB: --no-inbetweens given), and the formats that
+# write shapes say the same shape each frame; prints the frames and the
+# shapes.
+cat >"$TMP/valid.py" <<'EOF'
+import csv, json, math, os, re, sys
+
+PB = {'MBP': 'A', 'etc': 'B', 'E': 'C', 'AI': 'D', 'O': 'E', 'U': 'F',
+      'FV': 'G', 'L': 'H', 'rest': 'X'}
+VIS = ['sil', 'PP', 'FF', 'TH', 'DD', 'kk', 'CH', 'SS', 'nn', 'RR', 'aa',
+       'E', 'ih', 'oh', 'ou']
+fps, dur, sound, hold, noinb = (float(sys.argv[1]), float(sys.argv[2]),
+    sys.argv[3], int(sys.argv[4]), int(sys.argv[5]))
+dirs = sys.argv[6:]
+n = max(1, math.ceil(dur * fps - 1e-6))      # the cues' frames
+dec = 2 if fps <= 100 else 3                 # Rhubarb's decimals
+shapes = set('ABCDEFGX') - (set('G') if noinb else set())
+where = ''
+
+def check(ok, msg):
+    if not ok:
+        raise SystemExit('%s: %s' % (where, msg))
+
+def frames_of(starts):
+    # starts: (seconds, shape); frame i holds the cue its middle is in
+    out, k = [], 0
+    for i in range(n):
+        t = (i + 0.5) / fps
+        while k + 1 < len(starts) and starts[k + 1][0] <= t:
+            k += 1
+        out.append(starts[k][1])
+    return ''.join(out)
+
+def rules(fr):
+    runs = [(m.group()[0], len(m.group())) for m in re.finditer(r'(.)\1*', fr)]
+    short = [r for r in runs[:-1] if r[0] != 'X' and r[1] < hold]
+    check(not short or len(runs) == 1, 'shapes held under %d frames: %s' % (hold, short))
+    check(set(fr) <= shapes, 'shapes %s, not of %s' % (set(fr) - shapes, shapes))
+
+def end_of(start):
+    # where the last cue (from start) ends: the sound's length, or its
+    # last frame's end when the sound is less than the last decimal
+    # past its start, so that no cue lasts no time
+    return round(dur if dur - start > 10 ** -dec else n / fps, dec)
+
+def tsv(p):
+    lines = open(p).read().split('\n')
+    check(lines[-1] == '' and all(lines[:-1]), 'blank lines or no final new line')
+    rows = [l.split('\t') for l in lines[:-1]]
+    check(all(len(r) == 2 and re.fullmatch(r'\d+\.\d{%d}' % dec, r[0]) for r in rows),
+          'not START<TAB>SHAPE with %d decimals' % dec)
+    t = [float(r[0]) for r in rows]
+    check(t[0] == 0 and all(b > a for a, b in zip(t, t[1:])), 'times not from 0 up')
+    check(rows[-1][1] == 'X' and len(rows) >= 2, 'no closing X')
+    check(t[-1] == end_of(t[-2]), 'ends at %g, the sound at %g' % (t[-1], dur))
+    cues = [(float(a), s) for a, s in rows[:-1]]
+    check(all(a[1] != b[1] for a, b in zip(cues, cues[1:])), 'a shape in two cues in a row')
+    return frames_of(cues)
+
+def rjson(p):
+    j = json.load(open(p))
+    m, cues = j['metadata'], j['mouthCues']
+    check(m['soundFile'] == sound, 'soundFile %r' % m['soundFile'])
+    check(m['duration'] == end_of(cues[-1]['start']), 'duration %g, the sound %g' % (m['duration'], dur))
+    check(cues[0]['start'] == 0 and cues[-1]['end'] == m['duration'], 'not 0 to duration')
+    for a, b in zip(cues, cues[1:]):
+        check(a['end'] == b['start'] and a['value'] != b['value'], 'cues %s %s' % (a, b))
+    check(all(c['end'] > c['start'] and set(c) == {'start', 'end', 'value'} for c in cues), 'a cue')
+    return frames_of([(c['start'], c['value']) for c in cues])
+
+def dat(p):
+    lines = open(p).read().split('\n')
+    check(lines[0] == 'MohoSwitch1' and lines[-1] == '', 'not MohoSwitch1 lines')
+    sw = [l.split(' ') for l in lines[1:-1]]
+    check(all(len(s) == 2 and s[0].isdigit() and s[1] in PB for s in sw), 'not FRAME NAME')
+    f = [int(s[0]) for s in sw]
+    check(f[0] == 1 and all(b > a for a, b in zip(f, f[1:])), 'frames not from 1 up')
+    check(sw[-1] == [str(n + 1), 'rest'], 'ends %s, not rest on frame %d' % (sw[-1], n + 1))
+    return frames_of([((int(f) - 1) / fps, PB[s]) for f, s in sw[:-1]])
+
+def visemes(d):
+    rows = list(csv.reader(open(os.path.join(d, 'visemes.csv'))))
+    j = json.load(open(os.path.join(d, 'visemes.json')))
+    check(rows[0] == ['frame', 'time'] + VIS and j['visemes'] == VIS, 'the visemes')
+    check(j['fps'] == fps and len(rows) - 1 == n == len(j['frames']), 'frames %d' % (len(rows) - 1))
+    for i, (r, f) in enumerate(zip(rows[1:], j['frames'])):
+        w = [float(x) for x in r[2:]]
+        check(int(r[0]) == i == f['frame'] and float(r[1]) == f['time'] == round(i / fps, 4), 'frame %d' % i)
+        check(len(w) == 15 and min(w) >= 0 and abs(sum(w) - 1) < 2e-3 and w == f['weights'], 'weights %d' % i)
+
+def live2d(p):
+    j = json.load(open(p))
+    check(set(j) == {'Version', 'Meta', 'Curves'} and j['Version'] == 3, 'keys')
+    m = j['Meta']
+    # The Cubism SDK's count (CubismMotionJson's consistency check): a
+    # point, then segments each a type and its points; reading past the
+    # array is no curve
+    segs = pts = 0
+    for c in j['Curves']:
+        s, pos = c['Segments'], 0
+        while pos < len(s):
+            if pos == 0:
+                pts, pos = pts + 1, 2
+            check(pos < len(s), '%s: a point with no segment after it' % c['Id'])
+            k = {0: 1, 1: 3, 2: 1, 3: 1}.get(s[pos])
+            check(k is not None and pos + 2 * k < len(s), '%s: segment at %d' % (c['Id'], pos))
+            pts, pos, segs = pts + k, pos + 1 + 2 * k, segs + 1
+    check(m['CurveCount'] == len(j['Curves']) == 2, 'CurveCount')
+    check(m['TotalSegmentCount'] == segs, 'TotalSegmentCount %d, the curves %d' % (m['TotalSegmentCount'], segs))
+    check(m['TotalPointCount'] == pts, 'TotalPointCount %d, the curves %d' % (m['TotalPointCount'], pts))
+    check(m['UserDataCount'] == 0 and m['TotalUserDataSize'] == 0, 'user data')
+    check(m['Fps'] == fps and m['Loop'] is False, 'Fps %g' % m['Fps'])
+    check(abs(m['Duration'] - dur) < 1e-4, 'Duration %g, the sound %g' % (m['Duration'], dur))
+    ids = {'ParamMouthOpenY': (0, 1), 'ParamMouthForm': (-1, 1)}
+    check([c['Id'] for c in j['Curves']] == list(ids), 'ids')
+    for c in j['Curves']:
+        s = c['Segments']
+        t = [s[0]] + s[3::3]
+        v = [s[1]] + s[4::3]
+        check(c['Target'] == 'Parameter' and set(s[2::3]) == {0}, 'linear segments')
+        check(t[0] == 0 and all(b > a for a, b in zip(t, t[1:])), 'times not from 0 up')
+        check(t[-1] <= m['Duration'] and len(t) == max(n, 2), '%d points for %d frames' % (len(t), n))
+        lo, hi = ids[c['Id']]
+        check(all(lo <= x <= hi for x in v), '%s out of [%g, %g]' % (c['Id'], lo, hi))
+
+def blender(p):
+    j = json.load(open(p))
+    check(j['fps'] == fps and j['frame_start'] == 1, 'fps, frame_start')
+    check(j['keys'] == sorted(shapes), 'keys %s' % j['keys'])
+    check(len(j['frames']) == n, '%d frames' % len(j['frames']))
+    check(all(sorted(r) == [0] * (len(r) - 1) + [1] for r in j['frames']), 'not one key a frame')
+    return ''.join(j['keys'][r.index(1)] for r in j['frames'])
+
+seen = {}
+for d in dirs:
+    for f, fn in (('cues.tsv', tsv), ('cues.json', rjson), ('cues.dat', dat),
+                  ('visemes.csv', lambda p: visemes(d)),
+                  ('mouth.motion3.json', live2d), ('shapekeys.json', blender)):
+        p = os.path.join(d, f)
+        if os.path.exists(p):
+            where = p
+            fr = fn(p)
+            if fr is not None:
+                rules(fr)
+                seen[p] = fr
+where = 'the formats'
+check(len(set(seen.values())) <= 1, 'the shapes differ: %s' % seen)
+print(n, next(iter(seen.values()), ''))
+EOF
+# valid WHAT FPS SECONDS SOUND HOLD NOINB DIR...: pass or fail.
+valid() {
+	_what=$1
+	shift
+	if "$PY" "$TMP/valid.py" "$@" >"$TMP/valid.out" 2>&1; then
+		pass "$_what: $(cut -c 1-60 "$TMP/valid.out")"
+	else
+		fail "$_what: $(tail -c 400 "$TMP/valid.out")"
+	fi
+}
+# seconds WAV: the sound's length.
+seconds() {
+	"$PY" -c 'import sys, wave; w = wave.open(sys.argv[1]); print(repr(w.getnframes() / w.getframerate()))' "$1"
+}
+# wav_zeros WAV SAMPLES RATE: digital silence.
+wav_zeros() {
+	"$PY" -c 'import sys, wave; w = wave.open(sys.argv[1], "wb"); w.setnchannels(1); w.setsampwidth(2); w.setframerate(int(sys.argv[3])); w.writeframes(bytes(2 * int(sys.argv[2]))); w.close()' "$@"
+}
+FORMATS="cues moho live2d visemes blender"
+
+# A long take: ten minutes of a track at 30 fps, every shape in runs of
+# 1 to 8 frames, with 600 s less 37 samples of sound at 8 kHz, as cues
+# at 24 fps.
+"$PY" - "$TMP/long.csv" <<'EOF'
+import random, sys
+lips = {'A': (-1, -3, -4), 'B': (2, .5, 3), 'C': (3, 2, 12), 'D': (1, 2.5, 20),
+        'E': (-5, -2, 13), 'F': (-9, -6, 1), 'G': (.5, 1.5, -4), 'X': (0, 0, 0)}
+r, rows = random.Random(5), []
+while len(rows) < 18000:
+    rows += [lips[r.choice('ABCDEFGX')]] * r.randint(1, 8)
+with open(sys.argv[1], 'w') as f:
+    for p in rows[:18000]:
+        f.write('%g,%g,%g\n' % p)
+EOF
+wav_zeros "$TMP/long.wav" 4799963 8000
+dirs=
+for fmt in $FORMATS; do
+	av render --track "$TMP/long.csv" --face mouth --audio "$TMP/long.wav" \
+		--format $fmt --fps 24 -o "$TMP/long-$fmt"
+	expect_rc 0 "render ten minutes as $fmt at 24 fps"
+	dirs="$dirs $TMP/long-$fmt"
+done
+valid "a ten-minute take at 24 fps" 24 "$(seconds "$TMP/long.wav")" "$TMP/long.wav" 0 0 $dirs
+av import cues "$TMP/long-cues/cues.tsv" --fps 24 --audio "$TMP/long.wav" --name long
+expect_rc 0 "import the ten-minute TSV"
+av render --on long --face mouth --audio "$TMP/long.wav" --format moho --fps 24 -o "$TMP/long-back"
+expect_rc 0 "and write it as switch data"
+cmp -s "$TMP/long-moho/cues.dat" "$TMP/long-back/cues.dat" &&
+	pass "the ten-minute TSV reads back to the same switches" ||
+	fail "ten minutes back: $(cmp "$TMP/long-moho/cues.dat" "$TMP/long-back/cues.dat" 2>&1)"
+
+# Digital silence: rest all through, in every format.
+wav_zeros "$TMP/zeros.wav" 32123 16000
+for fmt in $FORMATS; do
+	av animate "$TMP/zeros.wav" --format $fmt -o "$TMP/zeros-$fmt"
+	expect_rc 0 "animate a take of silence as $fmt"
+done
+valid "a take of silence" 30 "$(seconds "$TMP/zeros.wav")" "$TMP/zeros.wav" 0 0 \
+	"$TMP/zeros-cues" "$TMP/zeros-live2d" "$TMP/zeros-visemes" "$TMP/zeros-blender"
+valid "a take of silence as switch data" 24 "$(seconds "$TMP/zeros.wav")" "$TMP/zeros.wav" 0 0 \
+	"$TMP/zeros-moho"
+if grep -qv '	X$' "$TMP/zeros-cues/cues.tsv" ||
+	grep -q '"value": "[^X]"' "$TMP/zeros-cues/cues.json"; then
+	fail "silence has a shape but X: $(tr '\t\n' ' ;' <"$TMP/zeros-cues/cues.tsv")"
+else
+	pass "silence is X from start to end"
+fi
+
+# Shorter than one frame: refused, nothing written. Just over one
+# frame of 30 fps is one frame at 24 or 25: a Live2D curve then has
+# its end point, not a point alone (which Cubism cannot read).
+wav_zeros "$TMP/blip.wav" 500 16000
+av animate "$TMP/blip.wav" --format cues -o "$TMP/blip"
+expect_rc 1 "a sound shorter than one frame is refused"
+expect_err_line "blip.wav: 500 samples, shorter than one frame" "it says so"
+[ ! -e "$TMP/blip" ] && pass "and writes nothing" || fail "a refused take wrote $TMP/blip"
+wav_zeros "$TMP/one.wav" 600 16000
+for fps in 24 25; do
+	dirs=
+	for fmt in $FORMATS; do
+		av animate "$TMP/one.wav" --format $fmt --fps $fps -o "$TMP/one$fps-$fmt"
+		expect_rc 0 "animate 37.5 ms as $fmt at $fps fps"
+		dirs="$dirs $TMP/one$fps-$fmt"
+	done
+	valid "a take of one frame at $fps fps" $fps 0.0375 "$TMP/one.wav" 0 0 $dirs
+done
+
+# Speech: every format from animate, then at 24, 25 and 60 fps, with
+# and without the rules, from the set animate keeps (render --on SET
+# --fps gives the cues' rate, the set staying at its own). On the
+# imported mouth, as the shapes are weighed at the face's mouth size.
+if [ -d /usr/share/pocketsphinx/model/en-us ] && command -v espeak-ng >/dev/null; then
+	take="$TMP/take.wav"
+	espeak-ng -s 130 -w "$take" "mama made me mop my big muddy boots. five very funny vans"
+	secs=$(seconds "$take")
+	dirs=
+	for fmt in $FORMATS; do
+		name=
+		[ $fmt = cues ] && name="--name take"
+		# shellcheck disable=SC2086
+		av animate "$take" --face mouth --format $fmt -o "$TMP/sp-$fmt" $name
+		expect_rc 0 "animate speech as $fmt"
+		[ $fmt = moho ] || dirs="$dirs $TMP/sp-$fmt"
+	done
+	valid "speech at 30 fps" 30 "$secs" "$take" 0 0 $dirs
+	"$PY" -c 'import sys; sys.exit(len(set(sys.argv[1])) < 4)' "$(cut -d ' ' -f 2 "$TMP/valid.out")" &&
+		pass "the speech shows at least four shapes" ||
+		fail "speech's shapes: $(cat "$TMP/valid.out")"
+	valid "speech as switch data at 24 fps" 24 "$secs" "$take" 0 0 "$TMP/sp-moho"
+	for fps in 24 25 60; do
+		for rules in "" "--min-hold 3 --no-inbetweens"; do
+			tag=$fps${rules:+-rules}
+			dirs=
+			for fmt in $FORMATS; do
+				case "$fmt,$rules" in visemes,?* | live2d,?*) continue ;; esac
+				# shellcheck disable=SC2086
+				av render --on take --face mouth --audio "$take" --format $fmt \
+					--fps $fps $rules -o "$TMP/r$tag-$fmt"
+				expect_rc 0 "render the speech as $fmt at $fps fps $rules"
+				dirs="$dirs $TMP/r$tag-$fmt"
+			done
+			hold="0 0"
+			[ -n "$rules" ] && hold="3 1"
+			# shellcheck disable=SC2086
+			valid "speech at $fps fps ${rules:-without rules}" $fps "$secs" "$take" \
+				$hold $dirs
+		done
+	done
+	# The same cues as animate writes at that rate.
+	av animate "$take" --face mouth --format cues --fps 24 -o "$TMP/sp24"
+	expect_rc 0 "animate speech as cues at 24 fps"
+	cmp -s "$TMP/sp24/cues.tsv" "$TMP/r24-cues/cues.tsv" &&
+		pass "render --on SET --fps 24 writes the cues animate --fps 24 does" ||
+		fail "--fps 24: animate $(tr '\t\n' ' ;' <"$TMP/sp24/cues.tsv" | head -c 200), render $(tr '\t\n' ' ;' <"$TMP/r24-cues/cues.tsv" | head -c 200)"
+	# Round trip: each file import cues reads comes back, at its rate
+	# and with its sound, as the very same files.
+	for tag in 24 60 24-rules 60-rules; do
+		fps=${tag%-rules}
+		rules=
+		[ "$tag" != "$fps" ] && rules="--min-hold 3 --no-inbetweens"
+		bad=
+		for f in cues/cues.tsv cues/cues.json moho/cues.dat; do
+			set=rt-$tag-$(basename "$f" | tr . -)
+			av import cues "$TMP/r$tag-$f" --fps $fps --audio "$take" --name $set
+			expect_rc 0 "import the $tag $f"
+			for fmt in cues moho; do
+				# shellcheck disable=SC2086
+				av render --on $set --face mouth --audio "$take" --format $fmt \
+					--fps $fps $rules -o "$TMP/$set-$fmt"
+				expect_rc 0 "write $set as $fmt"
+			done
+			for g in cues/cues.tsv cues/cues.json moho/cues.dat; do
+				cmp -s "$TMP/r$tag-$g" "$TMP/$set-$g" ||
+					bad="$bad; $f gave another $g: $(diff "$TMP/r$tag-$g" "$TMP/$set-$g" | head -4 | tr '\t\n' ' ;')"
+			done
+		done
+		[ -z "$bad" ] &&
+			pass "at $fps fps ${rules:-without rules} the TSV, the JSON and the switch data each read back as the same three files" ||
+			fail "round trip at $tag$bad"
+	done
+	av animate "$take" --face mouth --format visemes --no-inbetweens -o "$TMP/vis-rules"
+	expect_rc 2 "animate --format visemes --no-inbetweens is refused"
+else
+	skip_part "pocketsphinx-en-us or espeak-ng is missing: speech's cues not checked"
+fi
+
 finish
