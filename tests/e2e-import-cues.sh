@@ -29,6 +29,17 @@ printf '\357\273\277MohoSwitch1\r\n1 rest\r\n16 AI\r\n43 rest\r\n' >"$TMP/bom.da
 av import cues "$TMP/bom.dat" --name bom-dat
 expect_rc 0 "a .dat with a byte order mark and CR LF"
 expect_out "bom-dat +42 frames" "the .dat gives its 42 frames"
+# Papagayo-NG's export writes a rest on the frame of the shape before it
+# (frame 4 AI, then 4 rest): the later name is the frame's, as in Moho.
+printf 'MohoSwitch1\n1 rest\n3 MBP\n4 AI\n4 rest\n5 rest\n8 E\n11 rest\n' >"$TMP/papagayo.dat"
+av import cues "$TMP/papagayo.dat" --name papagayo
+expect_rc 0 "a Papagayo-NG .dat that names frame 4 twice"
+expect_out "papagayo +10 frames .* 24 fps" "it gives its 10 frames at 24 fps"
+av render --on papagayo --face mouth --format cues -o "$TMP/papagayo"
+expect_rc 0 "render its cues"
+[ "$(tr '\t\n' ' ;' <"$TMP/papagayo/cues.tsv")" = "0.00 X;0.08 A;0.12 X;0.29 C;0.42 X;" ] &&
+	pass "frame 4 rests, as Moho shows it" ||
+	fail "the Papagayo-NG .dat's cues: $(tr '\t\n' ' ;' <"$TMP/papagayo/cues.tsv")"
 printf '0.00\tX\n0.50\tD\n1.49\tX\n' >"$TMP/fits.tsv"
 av import cues "$TMP/fits.tsv" --name fits --audio "$TMP/s.wav"
 expect_rc 0 "cues that end with the sound"
