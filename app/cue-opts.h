@@ -11,7 +11,8 @@
 
 /* Which cue option a row of CUE_OPTIONS or CUE_FPS_OPTION is (its id).
  * CUE_OPT_FPS is animate's alone (render's --fps is the track's rate,
- * which its cues count in). */
+ * which its cues count in, but for a set, which has a rate of its own:
+ * there it is the cues'). */
 enum { CUE_OPT_MIN_HOLD = 1, CUE_OPT_NO_INBETWEENS, CUE_OPT_FPS };
 
 /* The cue options both commands have, for the option table of a command

@@ -101,7 +101,7 @@ export_request(const struct render_request *q, struct render_from *f,
 	r->cue_timing = q->cue_timing;
 	/* Without --fps switch data counts at the 24 fps Moho and
 	 * Papagayo-NG open it at; --fps is the track's rate, and the
-	 * cues count in it. */
+	 * cues count in it (a set's below). */
 	if (!q->has_fps && r->cue_timing.fps == 0)
 		r->cue_timing.fps = cue_format_fps(q->cues);
 	if (f->sound.n > 0 && f->sound.rate > 0)
