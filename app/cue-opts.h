@@ -11,7 +11,8 @@
 
 /* Which cue option a row of CUE_OPTIONS or CUE_FPS_OPTION is (its id).
  * CUE_OPT_FPS is animate's alone (render's --fps is the track's rate,
- * which its cues count in). */
+ * which its cues count in, but for a set, which has a rate of its own:
+ * there it is the cues'). */
 enum { CUE_OPT_MIN_HOLD = 1, CUE_OPT_NO_INBETWEENS, CUE_OPT_FPS };
 
 /* The cue options both commands have, for the option table of a command
@@ -31,6 +32,16 @@ enum { CUE_OPT_MIN_HOLD = 1, CUE_OPT_NO_INBETWEENS, CUE_OPT_FPS };
 
 /* The parser of those rows: dest is the struct cue_timing. */
 int cue_option(void *dest, const struct optdef *o, const char *arg,
+    struct averr *err);
+
+/*
+ * Whether t's rules fit the cue format f: --min-hold and
+ * --no-inbetweens shape the cues of cues, moho and blender, and are
+ * refused (-1, a usage error in err) with visemes and live2d, whose
+ * weights they would not change; 0 otherwise (CUE_NONE is the caller's
+ * to refuse).
+ */
+int cue_timing_check(enum cue_format f, const struct cue_timing *t,
     struct averr *err);
 
 /* What --format chose: frames of a format, or cues (CUE_NONE: frames). */
