@@ -397,7 +397,8 @@ clean-local:
 	-rm -rf tests/tmp.* fuzz-work
 # --- live core and tests ---
 libavcore_a_SOURCES += src/stream.c src/stream.h
-SH_TESTS += tests/e2e-live.sh tests/e2e-live-hostile.sh tests/e2e-live-keep.sh
+SH_TESTS += tests/e2e-live.sh tests/e2e-live-hostile.sh tests/e2e-live-keep.sh \
+	tests/e2e-live-reader.sh
 EXTRA_DIST += bench/bench-live.sh
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-stream

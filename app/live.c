@@ -18,6 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/ioctl.h>
+#include <sys/stat.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -46,8 +47,14 @@
 #include "vec.h"
 #include "y4m.h"
 
-/* Latency histogram: bins of 0.1 ms up to 2 s (the rest in the last). */
-#define LAT_BINS 20000
+/* Latency histogram: bins of 0.1 ms up to 2 s, then of 10 ms up to
+ * 302 s (the rest in the last), as long as the queue and the pipe can
+ * keep a frame from a reader. */
+#define LAT_FINE 20000
+#define LAT_BINS (LAT_FINE + 30000)
+
+/* How often the end of a take looks at what a reader has read, ms. */
+#define LIVE_CHECK_MS 10
 
 /* How long the end of a take waits for a reader that stalls, s. */
 #define LIVE_DRAIN_S 3.0
@@ -66,14 +73,21 @@ struct outq {
 	int nonblock, old_flags;
 	size_t last;		/* the last frame's bytes */
 	int lines;		/* a frame is a line */
-	/* the frames queued, each counted into lat once it is written */
+	/* a pipe tells how much of what was written its reader has not
+	 * read (FIONREAD): a frame counts once it is read, else once it
+	 * is written */
+	int reads;
+	double seen;		/* ms: when the pipe was last looked at */
+	/* the frames queued, each counted into lat once it is read */
 	size_t *lat;		/* the take's histogram (borrowed) */
 	uint64_t put, sent;	/* bytes queued, bytes written, ever */
 	struct qframe {
 		uint64_t end;	/* put once its last byte was queued */
 		double base;	/* latency ms less progress_now() ms */
+		double out;	/* ms: when its last byte was written */
 	} *fr;
 	size_t fr_head, fr_n, fr_cap;
+	size_t fr_out;		/* of them, the first fr_out are written */
 };
 
 /* How a take's provenance begins: what tells a take live recorded,
@@ -194,7 +208,8 @@ struct take {
 static void
 hist_add(size_t *lat, double ms)
 {
-	long b = lround(ms * 10);
+	long b = ms < LAT_FINE / 10 ? lround(ms * 10) :
+	    LAT_FINE + lround((ms - LAT_FINE / 10) / 10);
 
 	if (b < 0)
 		b = 0;
@@ -203,18 +218,73 @@ hist_add(size_t *lat, double ms)
 	lat[b]++;
 }
 
-/* The frames queued that are written by now (all: every one, those not
- * written counted as late as now), into the histogram. */
+/* A bin's latency, ms. */
+static double
+hist_ms(size_t b)
+{
+	return b < LAT_FINE ? (double)b / 10 :
+	    LAT_FINE / 10 + (double)(b - LAT_FINE) * 10;
+}
+
+/* Of the bytes written, how many the reader has read: all, unless the
+ * pipe says some wait in it. Bytes that were in the pipe before live's
+ * are read first, so those of live's read are those written less those
+ * waiting (another writer's bytes written since count as live's). */
+static uint64_t
+outq_got(struct outq *q)
+{
+	int waiting;
+
+	if (!q->reads)
+		return q->sent;
+	if (ioctl(q->fd, FIONREAD, &waiting) != 0 || waiting < 0) {
+		/* the pipe no longer says: as written, from now on */
+		q->reads = 0;
+		return q->sent;
+	}
+	return (uint64_t)waiting < q->sent ? q->sent - (uint64_t)waiting : 0;
+}
+
+/* The frames whose last byte has just been written: when. */
+static void
+outq_stamp(struct outq *q)
+{
+	double now = -1;
+
+	while (q->fr_out < q->fr_n &&
+	    q->fr[(q->fr_head + q->fr_out) % q->fr_cap].end <= q->sent) {
+		if (now < 0)
+			now = progress_now() * 1000;
+		q->fr[(q->fr_head + q->fr_out) % q->fr_cap].out = now;
+		q->fr_out++;
+	}
+}
+
+/* The frames queued that the reader has read by now (all: every one,
+ * those not read counted as late as now), into the histogram. A frame
+ * read counts as late as the last time it was seen unread: when it was
+ * written, or the last look at the pipe since, which is at most one
+ * look (one pass of live's loop) before the reader read it. */
 static void
 outq_count(struct outq *q, int all)
 {
 	double now = progress_now() * 1000;
+	uint64_t got = 0;
 
-	while (q->fr_n > 0 && (all || q->fr[q->fr_head].end <= q->sent)) {
-		hist_add(q->lat, q->fr[q->fr_head].base + now);
+	if (!all && q->fr_out > 0)
+		got = outq_got(q);
+	while (q->fr_n > 0 && (all || (q->fr_out > 0 &&
+	    q->fr[q->fr_head].end <= got))) {
+		const struct qframe *f = &q->fr[q->fr_head];
+
+		hist_add(q->lat, f->base + (all ? now : f->out > q->seen ?
+		    f->out : q->seen));
 		q->fr_head = (q->fr_head + 1) % q->fr_cap;
 		q->fr_n--;
+		if (q->fr_out > 0)
+			q->fr_out--;
 	}
+	q->seen = now;
 }
 
 /* How much of what waits one write gives: for lines, whole lines of at
@@ -234,8 +304,8 @@ outq_piece(const struct outq *q)
 	return cut > 0 ? cut : n;
 }
 
-/* Write what waits; 0 (all or some written), 1 the reader is gone
- * (EPIPE), -1 an error. */
+/* Write what waits, and count the frames read; 0 (all or some
+ * written), 1 the reader is gone (EPIPE), -1 an error. */
 static int
 outq_flush(struct outq *q, struct averr *err)
 {
@@ -243,7 +313,7 @@ outq_flush(struct outq *q, struct averr *err)
 		ssize_t w = write(q->fd, q->buf + q->off, outq_piece(q));
 
 		if (w < 0 && (errno == EAGAIN || errno == EWOULDBLOCK))
-			return 0;
+			break;
 		if (w < 0 && errno == EINTR)
 			continue;
 		if (w < 0 && errno == EPIPE)
@@ -253,9 +323,11 @@ outq_flush(struct outq *q, struct averr *err)
 			    strerror(errno));
 		q->off += (size_t)w;
 		q->sent += (uint64_t)w;
-		outq_count(q, 0);
+		outq_stamp(q);
 	}
-	q->off = q->len = 0;
+	if (q->off == q->len)
+		q->off = q->len = 0;
+	outq_count(q, 0);
 	return 0;
 }
 
@@ -311,7 +383,7 @@ outq_put(struct outq *q, const char *b, size_t n, double lat,
 	q->put += n;
 	if (lat >= 0) {
 		q->fr[(q->fr_head + q->fr_n) % q->fr_cap] = (struct qframe){
-		    q->put, lat - progress_now() * 1000 };
+		    q->put, lat - progress_now() * 1000, -1 };
 		q->fr_n++;
 	}
 	return outq_flush(q, err);
@@ -334,16 +406,20 @@ outq_frames(const struct outq *q)
 	return (q->len - q->off + q->last - 1) / q->last;
 }
 
-/* Wait until everything queued is written, stop says so, or wait
- * seconds have passed: then what is left counts as dropped. */
+/* Wait until everything queued is written and, where the pipe tells,
+ * read, stop says so, the reader is gone, or wait seconds have passed:
+ * then what is not written counts as dropped, and what is not read as
+ * late as then. */
 static int
 outq_drain(struct outq *q, int (*stopped)(void), double wait,
     size_t *dropped, struct averr *err)
 {
 	double until = progress_now() + wait;
 
-	while (q->off < q->len) {
-		struct pollfd p = { q->fd, POLLOUT, 0 };
+	while (q->off < q->len || (q->reads && q->fr_n > 0)) {
+		/* room for more, or the reader gone; else a look at what
+		 * it has read every LIVE_CHECK_MS */
+		struct pollfd p = { q->fd, q->off < q->len ? POLLOUT : 0, 0 };
 		int r;
 
 		if ((stopped != NULL && stopped()) || progress_now() > until) {
@@ -352,9 +428,16 @@ outq_drain(struct outq *q, int (*stopped)(void), double wait,
 			outq_count(q, 1);
 			return 0;
 		}
-		if (poll(&p, 1, 100) < 0 && errno != EINTR)
+		if ((r = poll(&p, 1, LIVE_CHECK_MS)) < 0 && errno != EINTR)
 			return averr_set(err, "standard output: %s",
 			    strerror(errno));
+		if (r > 0 && q->off == q->len &&
+		    (p.revents & (POLLERR | POLLHUP))) {
+			/* the reader has gone: what it left is as late as
+			 * now */
+			outq_count(q, 1);
+			return 0;
+		}
 		if ((r = outq_flush(q, err)) != 0)
 			return r;
 	}
@@ -1138,6 +1221,16 @@ open_output(struct take *t, struct averr *err)
 	t->q.fd = STDOUT_FILENO;
 	t->q.lat = t->lat;
 	t->q.lines = t->o->out == LIVE_OUT_JSON;
+	{
+		/* a pipe (or FIFO) that says what waits in it: frames count
+		 * once read (a socket, a file, a terminal: once written) */
+		struct stat sb;
+		int waiting;
+
+		t->q.reads = fstat(STDOUT_FILENO, &sb) == 0 &&
+		    S_ISFIFO(sb.st_mode) &&
+		    ioctl(STDOUT_FILENO, FIONREAD, &waiting) == 0;
+	}
 	if (t->o->out == LIVE_OUT_JSON || t->o->out == LIVE_OUT_NONE) {
 		/* no drawing: the face only for the scale */
 		if (load_face(t, err) != 0 || set_cue_scale(t, err) != 0)
@@ -1274,9 +1367,9 @@ lat_quantile(const struct take *t, double q)
 	for (size_t b = 0; b < LAT_BINS; b++) {
 		seen += t->lat[b];
 		if (seen >= want)
-			return (double)b / 10;
+			return hist_ms(b);
 	}
-	return (double)(LAT_BINS - 1) / 10;
+	return hist_ms(LAT_BINS - 1);
 }
 
 /* The track's frames that are ready, out; arrived is when the samples
@@ -1525,7 +1618,7 @@ make_up(struct take *t, double wait, struct averr *err)
 		if ((r = outq_flush(&t->q, err)) != 0)
 			return r;
 		if (!outq_fits(&t->q, (size_t)at)) {
-			if (poll(&p, 1, 50) < 0 && errno != EINTR)
+			if (poll(&p, 1, LIVE_CHECK_MS) < 0 && errno != EINTR)
 				return averr_set(err, "standard output: %s",
 				    strerror(errno));
 			continue;
@@ -1569,6 +1662,9 @@ run_take(struct take *t, struct rowring *rr, struct live_result *res,
 		arrived = livein_came(&t->in, progress_now());
 		if (r == LIVEIN_ERROR)
 			return -1;
+		/* what the reader has read by now: a look every pass, some
+		 * 10 ms as the sound comes */
+		outq_count(&t->q, 0);
 		if (r == LIVEIN_AGAIN) {
 			if ((r = outq_flush(&t->q, err)) != 0)
 				goto out;
