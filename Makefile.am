@@ -399,6 +399,18 @@ clean-local:
 libavcore_a_SOURCES += src/stream.c src/stream.h
 SH_TESTS += tests/e2e-live.sh tests/e2e-live-hostile.sh tests/e2e-live-keep.sh \
 	tests/e2e-live-reader.sh
+SH_TESTS += tests/e2e-live-stall.sh
+# A capture device for the tests without a sound card: an ALSA plugin
+# whose samples come through a FIFO (tests/e2e-live-stall.sh).
+EXTRA_DIST += tests/alsa-fifo.c
+CLEANFILES += tests/alsa-fifo.so
+if HAVE_ALSA
+check_DATA = tests/alsa-fifo.so
+tests/alsa-fifo.so: $(srcdir)/tests/alsa-fifo.c
+	@$(MKDIR_P) tests
+	$(AM_V_CC)$(CC) $(CPPFLAGS) $(ALSA_CFLAGS) $(CFLAGS) -Wall -Wextra \
+		-fPIC -DPIC -shared -o $@ $(srcdir)/tests/alsa-fifo.c $(ALSA_LIBS)
+endif
 EXTRA_DIST += bench/bench-live.sh
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-stream

@@ -77,6 +77,7 @@ PKG_CHECK_MODULES([ALSA], [alsa], [have_alsa=yes], [have_alsa=no])
 AS_IF([test "$have_alsa" = yes], [
   AVANIM_SONAME([LIBLOAD_ALSA_SONAME], [asound], [libasound2-dev])
   AC_DEFINE([HAVE_ALSA], [1], [ALSA's headers, for live capture])])
+AM_CONDITIONAL([HAVE_ALSA], [test "x$have_alsa" = xyes])
 AC_SEARCH_LIBS([pthread_create], [pthread], [],
   [AC_MSG_ERROR([POSIX threads are required (install libc6-dev)])])
 AC_SEARCH_LIBS([sqrt], [m])

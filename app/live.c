@@ -58,6 +58,9 @@
 
 /* How long the end of a take waits for a reader that stalls, s. */
 #define LIVE_DRAIN_S 3.0
+/* A sound card that gives no sound this long is warned of (once, until
+ * sound comes again); the take goes on. */
+#define LIVE_SILENT_S 3.0
 
 /* The store is written at most this often during a take, s. */
 #define RECORD_EVERY 1.0
@@ -165,6 +168,9 @@ struct take {
 	size_t next_frame;	/* the next frame to give out */
 	double input_s;		/* seconds of sound read */
 	int dims;		/* values a row */
+	double heard;		/* progress_now() when the card last gave
+				 * sound (or capture began) */
+	int silent_warned;	/* since then */
 	struct frontend fe_desc;	/* how the rows are made */
 	struct outq q;
 	/* drawing: Y4M and the terminal */
@@ -1631,6 +1637,23 @@ make_up(struct take *t, double wait, struct averr *err)
 	return 0;
 }
 
+/* A sound card that has given nothing for LIVE_SILENT_S (a device that
+ * stopped, a USB microphone pulled out) is said once on standard error,
+ * naming it, unless the workbench's view owns the terminal; the take
+ * goes on, and SIGINT still ends it. */
+static void
+silent_card(struct take *t, double now)
+{
+	if (t->o->source != LIVE_ALSA || t->silent_warned ||
+	    now - t->heard < LIVE_SILENT_S)
+		return;
+	t->silent_warned = 1;
+	if (t->o->out != LIVE_OUT_VIEW)
+		fprintf(stderr, "avanim: live: warning: alsa:%s has given no "
+		    "sound for %.0f s; the take goes on (Ctrl-C ends it)\n",
+		    t->in.name, now - t->heard);
+}
+
 /* Read, analyse and give out until the sound ends or live is stopped. */
 static int
 run_take(struct take *t, struct rowring *rr, struct live_result *res,
@@ -1641,6 +1664,7 @@ run_take(struct take *t, struct rowring *rr, struct live_result *res,
 	    t->in.rate) : SIZE_MAX;
 	int r;
 
+	t->heard = arrived;
 	for (;;) {
 		size_t n;
 		int sig;
@@ -1666,12 +1690,15 @@ run_take(struct take *t, struct rowring *rr, struct live_result *res,
 		 * 10 ms as the sound comes */
 		outq_count(&t->q, 0);
 		if (r == LIVEIN_AGAIN) {
+			silent_card(t, arrived);
 			if ((r = outq_flush(&t->q, err)) != 0)
 				goto out;
 			continue;
 		}
 		if (r == LIVEIN_END)
 			break;
+		t->heard = arrived;
+		t->silent_warned = 0;
 		if (n > limit - t->samples)
 			n = limit - t->samples;
 		t->samples += n;

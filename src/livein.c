@@ -415,7 +415,13 @@ livein_open_alsa(struct livein *in, const char *device, double rate,
 	if (libload_alsa(err) != 0)
 		return -1;
 	snd_lib_error_set_handler(alsa_quiet);
-	if ((e = snd_pcm_open(&pcm, in->name, SND_PCM_STREAM_CAPTURE, 0)) < 0)
+	/* non-blocking: a read that waits for the card would wait on
+	 * through SIGINT (ALSA restarts its poll), so that a card that
+	 * stops giving sound would hold live for good; read_alsa waits
+	 * itself, 100 ms at a time. A device another program holds is
+	 * refused at once rather than waited for. */
+	if ((e = snd_pcm_open(&pcm, in->name, SND_PCM_STREAM_CAPTURE,
+	    SND_PCM_NONBLOCK)) < 0)
 		return averr_set(err, "alsa:%s: cannot open it for capture: %s",
 		    in->name, snd_strerror(e));
 	/* 30 ms of buffer: a period of about 10 ms reaches us at a time */
@@ -434,6 +440,31 @@ livein_open_alsa(struct livein *in, const char *device, double rate,
 	return 0;
 }
 
+/* Wait at most ms for the card to have samples (or an error to
+ * report); 0 either way, -1 when its descriptors cannot be had. A
+ * signal ends the wait: poll is never restarted. */
+static int
+wait_alsa(struct livein *in, int ms, struct averr *err)
+{
+	struct pollfd pfd[16];
+	unsigned short revents;
+	int count = snd_pcm_poll_descriptors_count(in->pcm), got;
+
+	if (count < 1 || count > (int)(sizeof pfd / sizeof pfd[0]))
+		return averr_set(err, "alsa:%s: %d poll descriptors", in->name,
+		    count);
+	if ((got = snd_pcm_poll_descriptors(in->pcm, pfd, (unsigned)count)) < 0)
+		return averr_set(err, "alsa:%s: %s", in->name,
+		    snd_strerror(got));
+	if (poll(pfd, (nfds_t)got, ms) > 0)
+		/* what the descriptors say, for the plugins that must see
+		 * it (PulseAudio's runs its main loop here); the read
+		 * that follows says what it means */
+		(void)snd_pcm_poll_descriptors_revents(in->pcm, pfd,
+		    (unsigned)got, &revents);
+	return 0;
+}
+
 static int
 read_alsa(struct livein *in, double *x, size_t max, size_t *n,
     struct averr *err)
@@ -445,7 +476,16 @@ read_alsa(struct livein *in, double *x, size_t max, size_t *n,
 		want = max;
 	if (want > LIVEIN_CHUNK)
 		want = LIVEIN_CHUNK;
+	/* the first read starts capture; after that, what has come (up
+	 * to want), or -EAGAIN when nothing has */
 	r = snd_pcm_readi(in->pcm, in->pcm_buf, (snd_pcm_uframes_t)want);
+	if (r == -EAGAIN) {
+		/* nothing yet: back to the caller within 100 ms, so that a
+		 * stop is seen while the card gives nothing */
+		if (wait_alsa(in, 100, err) != 0)
+			return LIVEIN_ERROR;
+		return LIVEIN_AGAIN;
+	}
 	if (r == -EINTR)
 		return LIVEIN_AGAIN;
 	if (r < 0) {

@@ -15,6 +15,9 @@ static struct {
 	__typeof__(snd_pcm_set_params) *set_params;
 	__typeof__(snd_pcm_readi) *readi;
 	__typeof__(snd_pcm_recover) *recover;
+	__typeof__(snd_pcm_poll_descriptors_count) *poll_count;
+	__typeof__(snd_pcm_poll_descriptors) *poll_fds;
+	__typeof__(snd_pcm_poll_descriptors_revents) *poll_revents;
 	__typeof__(snd_pcm_close) *close;
 	__typeof__(snd_strerror) *strerror;
 	__typeof__(snd_lib_error_set_handler) *set_handler;
@@ -25,6 +28,9 @@ static const struct dynload_sym syms[] = {
 	DYNLOAD_SYM("snd_pcm_set_params", fn.set_params),
 	DYNLOAD_SYM("snd_pcm_readi", fn.readi),
 	DYNLOAD_SYM("snd_pcm_recover", fn.recover),
+	DYNLOAD_SYM("snd_pcm_poll_descriptors_count", fn.poll_count),
+	DYNLOAD_SYM("snd_pcm_poll_descriptors", fn.poll_fds),
+	DYNLOAD_SYM("snd_pcm_poll_descriptors_revents", fn.poll_revents),
 	DYNLOAD_SYM("snd_pcm_close", fn.close),
 	DYNLOAD_SYM("snd_strerror", fn.strerror),
 	DYNLOAD_SYM("snd_lib_error_set_handler", fn.set_handler),
@@ -72,6 +78,29 @@ snd_pcm_recover(snd_pcm_t *pcm, int err, int silent)
 {
 	dynload_require(&lib);
 	return fn.recover(pcm, err, silent);
+}
+
+int
+snd_pcm_poll_descriptors_count(snd_pcm_t *pcm)
+{
+	dynload_require(&lib);
+	return fn.poll_count(pcm);
+}
+
+int
+snd_pcm_poll_descriptors(snd_pcm_t *pcm, struct pollfd *pfds,
+    unsigned int space)
+{
+	dynload_require(&lib);
+	return fn.poll_fds(pcm, pfds, space);
+}
+
+int
+snd_pcm_poll_descriptors_revents(snd_pcm_t *pcm, struct pollfd *pfds,
+    unsigned int nfds, unsigned short *revents)
+{
+	dynload_require(&lib);
+	return fn.poll_revents(pcm, pfds, nfds, revents);
 }
 
 int
