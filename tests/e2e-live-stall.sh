@@ -5,8 +5,11 @@
 # with its line, the take kept when a frame was made. The device is an
 # ALSA plugin of the tests (tests/alsa-fifo.c) whose samples come
 # through a FIFO the test holds open and writes to, and stops writing
-# to: ALSA waits on its descriptor as on a card's. A device that gives
-# its sound gives the pipe's track.
+# to: ALSA waits on its descriptor as on a card's. (ALSA's own file PCM
+# with a FIFO as its infile stalls too, but in a blocking read() of its
+# own inside snd_pcm_readi, whatever the mode: no caller can cut that
+# short, and no card stalls so.) A device that gives its sound gives the
+# pipe's track.
 . "$top_srcdir/tests/lib.sh"
 
 PLUGIN="$(dirname "$AVANIM")/tests/alsa-fifo.so"
