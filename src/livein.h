@@ -59,7 +59,8 @@ int livein_open_paced(struct livein *in, const char *path, double rate,
     struct averr *err);
 
 /* ALSA capture from device ("default" when NULL), mono 16-bit at rate
- * Hz; the message names the device when it cannot be opened. */
+ * Hz, opened non-blocking (a device another program holds is refused
+ * at once); the message names the device when it cannot be opened. */
 int livein_open_alsa(struct livein *in, const char *device, double rate,
     struct averr *err);
 
@@ -73,7 +74,8 @@ enum {
 
 /* The next samples, mono (the channels' mean), at most max (max >=
  * LIVEIN_CHUNK); blocks until some come (a paced file until their time),
- * or a signal. */
+ * or a signal, but a stream or a sound card for 100 ms at most before
+ * LIVEIN_AGAIN, so that the caller sees a stop while nothing comes. */
 int livein_read(struct livein *in, double *x, size_t max, size_t *n,
     struct averr *err);
 
