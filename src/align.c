@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "frontend.h"
 #include "synth.h"
@@ -21,19 +22,93 @@ struct text_word {
 	size_t first, last;	/* characters, inclusive */
 	const char *at;
 	size_t bytes;
+	int han;		/* a Han character */
 };
 
-/* Whether byte c separates words: ASCII space and punctuation but the
- * apostrophe and the hyphen. */
-static int
-is_separator(unsigned char c)
+/* The code point at p and its bytes in *len; a byte that starts no
+ * well-formed UTF-8 sequence is one character of its own (U+FFFD). */
+static uint32_t
+utf8_next(const unsigned char *p, size_t *len)
 {
-	if (c >= 0x80)
-		return 0;
-	if (c == '\'' || c == '-')
-		return 0;
-	return !((c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') ||
-	    (c >= 'A' && c <= 'Z'));
+	uint32_t c;
+	size_t n;
+
+	if (p[0] < 0x80) {
+		*len = 1;
+		return p[0];
+	}
+	if (p[0] >= 0xc2 && p[0] <= 0xdf) {
+		n = 2;
+		c = p[0] & 0x1f;
+	} else if (p[0] >= 0xe0 && p[0] <= 0xef) {
+		n = 3;
+		c = p[0] & 0x0f;
+	} else if (p[0] >= 0xf0 && p[0] <= 0xf4) {
+		n = 4;
+		c = p[0] & 0x07;
+	} else {
+		*len = 1;
+		return 0xfffd;
+	}
+	for (size_t k = 1; k < n; k++) {
+		if ((p[k] & 0xc0) != 0x80) {
+			*len = 1;
+			return 0xfffd;
+		}
+		c = c << 6 | (p[k] & 0x3f);
+	}
+	*len = n;
+	return c;
+}
+
+/* Code points that separate words as the ASCII ones do: spaces,
+ * punctuation and quotation marks of the scripts eSpeak NG reads (the
+ * Latin-1 and general punctuation blocks, Greek, Arabic, Devanagari,
+ * CJK and full-width punctuation, the byte order mark), inclusive
+ * ranges. The zero-width joiners (U+200C, U+200D) are inside words. */
+static const uint32_t separator_ranges[][2] = {
+	{ 0xa0, 0xa9 }, { 0xab, 0xb1 }, { 0xb4, 0xb4 }, { 0xb6, 0xb8 },
+	{ 0xbb, 0xbb }, { 0xbf, 0xbf }, { 0xd7, 0xd7 }, { 0xf7, 0xf7 },
+	{ 0x37e, 0x37e }, { 0x387, 0x387 }, { 0x55a, 0x55f },
+	{ 0x589, 0x58a }, { 0x5be, 0x5be }, { 0x5c0, 0x5c0 },
+	{ 0x5c3, 0x5c3 }, { 0x5f3, 0x5f4 }, { 0x60c, 0x60d },
+	{ 0x61b, 0x61b }, { 0x61e, 0x61f }, { 0x66a, 0x66d },
+	{ 0x6d4, 0x6d4 }, { 0x964, 0x965 }, { 0x970, 0x970 },
+	{ 0xe5a, 0xe5b }, { 0x10fb, 0x10fb }, { 0x1680, 0x1680 },
+	{ 0x2000, 0x200b }, { 0x200e, 0x205f }, { 0x2e00, 0x2e7f },
+	{ 0x3000, 0x3003 }, { 0x3008, 0x3011 }, { 0x3014, 0x301f },
+	{ 0x3030, 0x3030 }, { 0x303d, 0x303d }, { 0x30fb, 0x30fb },
+	{ 0xfe10, 0xfe19 }, { 0xfe30, 0xfe6b }, { 0xfeff, 0xfeff },
+	{ 0xff01, 0xff0f }, { 0xff1a, 0xff20 }, { 0xff3b, 0xff40 },
+	{ 0xff5b, 0xff65 },
+};
+
+/* Whether code point c separates words: ASCII space and punctuation but
+ * the apostrophe and the hyphen, and the others of separator_ranges. */
+static int
+is_separator(uint32_t c)
+{
+	if (c < 0x80) {
+		if (c == '\'' || c == '-')
+			return 0;
+		return !((c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') ||
+		    (c >= 'A' && c <= 'Z'));
+	}
+	for (size_t k = 0; k < sizeof separator_ranges /
+	    sizeof separator_ranges[0]; k++)
+		if (c >= separator_ranges[k][0] && c <= separator_ranges[k][1])
+			return 1;
+	return 0;
+}
+
+/* Whether c is a Han character (hanzi, kanji): Chinese and Japanese
+ * write no spaces, so each is a word of its own, as eSpeak NG's
+ * Mandarin voice reports them. */
+static int
+is_han(uint32_t c)
+{
+	return (c >= 0x3400 && c <= 0x4dbf) || (c >= 0x4e00 && c <= 0x9fff) ||
+	    (c >= 0xf900 && c <= 0xfaff) || (c >= 0x20000 && c <= 0x2ffff);
 }
 
 /* The words of text; *out is malloc'd. */
@@ -41,15 +116,17 @@ static int
 split_words(const char *text, struct text_word **out, size_t *n,
     struct averr *err)
 {
-	size_t cap = 16, k = 0, ch = 0;
+	size_t cap = 16, k = 0, ch = 0, len;
 	struct text_word *w = malloc(cap * sizeof *w);
 	const unsigned char *p = (const unsigned char *)text;
+	uint32_t c;
 
 	if (w == NULL)
 		return averr_set(err, "out of memory");
 	while (*p != '\0') {
-		if (is_separator(*p)) {
-			p++;
+		c = utf8_next(p, &len);
+		if (is_separator(c)) {
+			p += len;
 			ch++;
 			continue;
 		}
@@ -65,13 +142,17 @@ split_words(const char *text, struct text_word **out, size_t *n,
 		}
 		w[k].first = ch + 1;
 		w[k].at = (const char *)p;
-		while (*p != '\0' && !is_separator(*p)) {
-			/* Continuation bytes of UTF-8 are no characters of
-			 * their own. */
-			if ((*p & 0xc0) != 0x80)
-				ch++;
-			p++;
-		}
+		w[k].han = 0;
+		/* A character of the word at a time, a Han character alone. */
+		do {
+			p += len;
+			ch++;
+			if (is_han(c)) {
+				w[k].han = 1;
+				break;
+			}
+			c = utf8_next(p, &len);
+		} while (*p != '\0' && !is_separator(c) && !is_han(c));
 		w[k].last = ch;
 		w[k].bytes = (size_t)((const char *)p - w[k].at);
 		k++;
@@ -274,12 +355,25 @@ sounds_of(const struct synth_speech *sp)
 	return n;
 }
 
+/* The first of sp's word events inside word w (a number eSpeak NG
+ * says as several words, "42", has several), or sp->nwords. */
+static size_t
+own_event(const struct synth_speech *sp, const struct text_word *w)
+{
+	for (size_t x = 0; x < sp->nwords; x++)
+		if (sp->words[x].text_pos >= w->first &&
+		    sp->words[x].text_pos <= w->last)
+			return x;
+	return sp->nwords;
+}
+
 /*
  * Every transcript word eSpeak says on its own (each[k], the word spoken
  * alone, has a sound that is not a pause), and where each starts in the
- * text's speech sp (samples, in wstart): eSpeak reports a word event for
- * a word or a group of words it says as one ("to be"); the words of a
- * group share its time in proportion to their sounds spoken alone.
+ * text's speech sp (samples, in wstart): at the first word event inside
+ * it; eSpeak reports one event for a group of words it says as one
+ * ("to be"), and the words of a group without an event of their own
+ * share its time in proportion to their sounds spoken alone.
  */
 static int
 word_starts(const struct text_word *w, size_t nw,
@@ -295,20 +389,23 @@ word_starts(const struct text_word *w, size_t nw,
 			    w[k].bytes), w[k].at);
 	k = 0;
 	while (k < nw) {
-		size_t e = sp->nwords, g, end, from, to, total = 0, before = 0;
+		size_t e = own_event(sp, &w[k]), g, end, from, to, next;
+		size_t total = 0, before = 0;
 
-		/* The last event at or before the word's last character. */
-		for (size_t x = 0; x < sp->nwords; x++)
-			if (sp->words[x].text_pos <= w[k].last)
-				e = x;
+		/* No event of its own: the group of the last event before. */
+		if (e == sp->nwords)
+			for (size_t x = 0; x < sp->nwords; x++)
+				if (sp->words[x].text_pos < w[k].first)
+					e = x;
 		from = e < sp->nwords ? sp->words[e].start : 0;
-		to = e + 1 < sp->nwords ? sp->words[e + 1].start : sp->n;
-		/* The group: the words up to the next event's text. */
 		for (g = k + 1; g < nw; g++)
-			if (e + 1 < sp->nwords &&
-			    w[g].last >= sp->words[e + 1].text_pos)
+			if (own_event(sp, &w[g]) < sp->nwords)
 				break;
 		end = g;
+		next = end < nw ? own_event(sp, &w[end]) : sp->nwords;
+		to = next < sp->nwords ? sp->words[next].start : sp->n;
+		if (to < from)
+			to = from;
 		for (g = k; g < end; g++)
 			total += sounds_of(&each[g]);
 		for (g = k; g < end; g++) {
@@ -366,6 +463,18 @@ make_result(const struct synth_speech *sp, const double *map, size_t nmap,
 	return 0;
 }
 
+/* Whether voice is eSpeak NG's Japanese ("ja", "ja+f2", "jpx/ja",
+ * "Japanese"). */
+static int
+is_japanese(const char *voice)
+{
+	size_t n = strcspn(voice, "+");
+
+	return (n == 2 && strncasecmp(voice, "ja", 2) == 0) ||
+	    (n >= 3 && strncasecmp(voice + n - 3, "/ja", 3) == 0) ||
+	    (n == 8 && strncasecmp(voice, "japanese", 8) == 0);
+}
+
 int
 align_dtw(const struct audio_signal *sig, const char *text,
     const struct align_opts *o, const char *name,
@@ -389,6 +498,14 @@ align_dtw(const struct audio_signal *sig, const char *text,
 		free(w);
 		return averr_set(err, "%s: the transcript has no words", name);
 	}
+	for (size_t k = 0; is_japanese(o->lang) && k < nw; k++)
+		if (w[k].han) {
+			averr_set(err, "%s: eSpeak NG's Japanese reads kana, "
+			    "not kanji ('%.*s'): write the transcript in kana",
+			    name, (int)w[k].bytes, w[k].at);
+			free(w);
+			return -1;
+		}
 	/* The text, then each word alone, in one synthesizer. */
 	req = calloc(nw + 1, sizeof *req);
 	said = calloc(nw + 1, sizeof *said);

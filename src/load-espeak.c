@@ -15,6 +15,7 @@ static struct {
 	__typeof__(espeak_Synth) *synth;
 	__typeof__(espeak_Synchronize) *synchronize;
 	__typeof__(espeak_Terminate) *terminate;
+	__typeof__(espeak_ListVoices) *list_voices;
 } fn;
 
 static const struct dynload_sym syms[] = {
@@ -25,6 +26,7 @@ static const struct dynload_sym syms[] = {
 	DYNLOAD_SYM("espeak_Synth", fn.synth),
 	DYNLOAD_SYM("espeak_Synchronize", fn.synchronize),
 	DYNLOAD_SYM("espeak_Terminate", fn.terminate),
+	DYNLOAD_SYM("espeak_ListVoices", fn.list_voices),
 };
 static struct dynload_lib lib = DYNLOAD_LIB(LIBLOAD_ESPEAK_SONAME, syms);
 
@@ -85,4 +87,11 @@ espeak_Terminate(void)
 {
 	dynload_require(&lib);
 	return fn.terminate();
+}
+
+const espeak_VOICE **
+espeak_ListVoices(espeak_VOICE *voice_spec)
+{
+	dynload_require(&lib);
+	return fn.list_voices(voice_spec);
 }

@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -62,7 +63,9 @@ collect_samples(short *wav, int n, espeak_EVENT *ev)
 			    synth_rate / 1000.0 + 0.5);
 			continue;
 		}
-		if (e->type != espeakEVENT_PHONEME)
+		/* "(en)": eSpeak NG says what follows in another language,
+		 * a switch and no sound. */
+		if (e->type != espeakEVENT_PHONEME || e->id.string[0] == '(')
 			continue;
 		if (VEC_GROW_FROM(c->out->ph, c->out->nph + 1, c->phcap,
 		    32) != 0) {
@@ -132,6 +135,46 @@ synth_speech_free(struct synth_speech *s)
 	memset(s, 0, sizeof *s);
 }
 
+/* Whether a, up to its NUL or a '+', is b, case aside. */
+static int
+same_code(const char *a, size_t n, const char *b)
+{
+	return strlen(b) == n && strncasecmp(a, b, n) == 0;
+}
+
+/*
+ * Select voice name ("de", "de+f3", "German", "gmw/de"): a voice's name
+ * or file, or else a language one of the voices speaks ("fr-fr",
+ * "en-gb", as 'espeak-ng --voices' lists them, which eSpeak NG's
+ * espeak_SetVoiceByName does not take), with the variant kept.
+ */
+static int
+set_voice(const char *name)
+{
+	const espeak_VOICE **v;
+	const char *plus = strchr(name, '+');
+	size_t n = plus != NULL ? (size_t)(plus - name) : strlen(name);
+	char buf[160];
+
+	if (espeak_SetVoiceByName(name) == EE_OK)
+		return 0;
+	v = espeak_ListVoices(NULL);
+	for (size_t k = 0; v != NULL && v[k] != NULL; k++) {
+		/* languages: pairs of a priority byte and a string, to an
+		 * empty string */
+		for (const char *l = v[k]->languages; l != NULL &&
+		    l[0] != '\0' && l[1] != '\0'; l += strlen(l + 1) + 2) {
+			if (!same_code(name, n, l + 1))
+				continue;
+			if (snprintf(buf, sizeof buf, "%s%s", v[k]->identifier,
+			    plus != NULL ? plus : "") >= (int)sizeof buf)
+				return -1;
+			return espeak_SetVoiceByName(buf) == EE_OK ? 0 : -1;
+		}
+	}
+	return -1;
+}
+
 static int
 synth_speak(const struct synth_voice *voice, const char *text,
     struct synth_speech *out, struct averr *err)
@@ -141,9 +184,9 @@ synth_speak(const struct synth_voice *voice, const char *text,
 	memset(out, 0, sizeof *out);
 	if (!synth_started)
 		return averr_set(err, "the speech synthesizer is not started");
-	if (espeak_SetVoiceByName(voice->name) != EE_OK)
-		return averr_set(err, "eSpeak NG has no voice '%s'",
-		    voice->name);
+	if (set_voice(voice->name) != 0)
+		return averr_set(err, "eSpeak NG has no voice '%s' "
+		    "('espeak-ng --voices' lists them)", voice->name);
 	espeak_SetParameter(espeakRATE, voice->rate_wpm, 0);
 	espeak_SetParameter(espeakPITCH, voice->pitch, 0);
 	memset(&c, 0, sizeof c);
