@@ -46,8 +46,9 @@ enum { V_REST, V_BILABIAL, V_LABIODENTAL, V_DENTAL, V_ALVEOLAR,
 /* eSpeak NG's phoneme names, English's and those other languages add
  * (German, Finnish, Hungarian, French, Spanish, ...; avanim(5) lists them
  * with their IPA); a name matches when the phoneme equals it or equals
- * it followed by eSpeak's variant and length marks (a digit, '[', '#',
- * ';', ':'), so "aI2" is "aI", "t[" is "t" and "y:" is "y". */
+ * it followed by eSpeak's variant, length and nasal marks (a digit,
+ * '[', '#', ';', '\'', ':', '~', '-', '"'), so "aI2" is "aI", "t[" is
+ * "t", "y:" is "y" and "A~" is "A". */
 static const struct {
 	const char *ph;
 	int first, second;
@@ -76,6 +77,17 @@ static const struct {
 	{ "l^", V_ALVEOLAR, V_NONE }, { "R", V_VELAR, V_NONE },
 	{ "Q", V_VELAR, V_NONE }, { "X", V_VELAR, V_NONE },
 	{ "B", V_BILABIAL, V_NONE }, { "F", V_LABIODENTAL, V_NONE },
+	{ "pF", V_BILABIAL, V_NONE }, { "p\\", V_BILABIAL, V_NONE },
+	{ "d.", V_ALVEOLAR, V_NONE }, { "t.", V_ALVEOLAR, V_NONE },
+	{ "n.", V_ALVEOLAR, V_NONE }, { "dH", V_ALVEOLAR, V_NONE },
+	{ "t_s\\", V_POSTALVEOLAR, V_NONE }, { "t_s", V_ALVEOLAR, V_NONE },
+	{ "d_z\\", V_POSTALVEOLAR, V_NONE }, { "s\\", V_POSTALVEOLAR, V_NONE },
+	{ "ts.h", V_POSTALVEOLAR, V_NONE }, { "r`", V_ALVEOLAR, V_NONE },
+	{ "**", V_ALVEOLAR, V_NONE }, { "*", V_ALVEOLAR, V_NONE },
+	{ "gH", V_VELAR, V_NONE }, { "q", V_VELAR, V_NONE },
+	{ "N\\", V_VELAR, V_NONE }, { "H", V_GLOTTAL, V_NONE },
+	{ "J^", V_PALATAL_GLIDE, V_NONE }, { ";", V_PALATAL_GLIDE, V_NONE },
+	{ "@r", V_RHOTIC, V_NONE },
 	/* Diphthongs glide from the first viseme to the second. */
 	{ "aI@", V_OPEN, V_MID_CENTRAL }, { "aU@", V_OPEN, V_MID_CENTRAL },
 	{ "aI", V_OPEN, V_CLOSE_FRONT }, { "aU", V_OPEN, V_CLOSE_BACK },
@@ -97,6 +109,15 @@ static const struct {
 	{ "ie", V_CLOSE_FRONT, V_OPEN_MID_FRONT },
 	{ "yi", V_CLOSE_BACK, V_CLOSE_FRONT },
 	{ "y2", V_CLOSE_BACK, V_OPEN_MID_BACK },
+	{ "OY", V_OPEN_MID_BACK, V_CLOSE_BACK },
+	{ "UR", V_CLOSE_BACK, V_MID_CENTRAL },
+	{ "eU", V_OPEN_MID_FRONT, V_CLOSE_BACK },
+	{ "oI", V_OPEN_MID_BACK, V_CLOSE_FRONT },
+	{ "yE", V_CLOSE_BACK, V_OPEN_MID_FRONT },
+	{ "ja", V_PALATAL_GLIDE, V_OPEN }, { "ju", V_PALATAL_GLIDE, V_CLOSE_BACK },
+	{ "jo", V_PALATAL_GLIDE, V_OPEN_MID_BACK },
+	{ "je", V_PALATAL_GLIDE, V_OPEN_MID_FRONT },
+	{ "ong", V_CLOSE_BACK, V_VELAR },
 	/* Monophthongs. */
 	{ "a", V_OPEN, V_NONE }, { "A:", V_OPEN, V_NONE },
 	{ "A@", V_OPEN, V_NONE }, { "0", V_OPEN, V_NONE },
@@ -116,6 +137,8 @@ static const struct {
 	{ "y", V_CLOSE_BACK, V_NONE }, { "Y", V_CLOSE_BACK, V_NONE },
 	{ "2", V_OPEN_MID_BACK, V_NONE }, { "9", V_OPEN_MID_BACK, V_NONE },
 	{ "W", V_OPEN_MID_BACK, V_NONE }, { "1", V_MID_CENTRAL, V_NONE },
+	{ "Yy", V_CLOSE_BACK, V_NONE }, { "yY", V_CLOSE_BACK, V_NONE },
+	{ "8", V_MID_CENTRAL, V_NONE }, { "i.", V_MID_CENTRAL, V_NONE },
 };
 
 /* Whether name is ph followed only by variant marks. */
@@ -128,7 +151,8 @@ phoneme_matches(const char *name, const char *ph)
 		return 0;
 	for (const char *p = name + n; *p != '\0'; p++)
 		if (!((*p >= '0' && *p <= '9') || *p == '[' || *p == '#' ||
-		    *p == ';' || *p == '\'' || *p == ':'))
+		    *p == ';' || *p == '\'' || *p == ':' || *p == '~' ||
+		    *p == '-' || *p == '"'))
 			return 0;
 	return 1;
 }
@@ -137,6 +161,9 @@ const struct viseme *
 viseme_of(const char *phoneme, const struct viseme **second)
 {
 	*second = NULL;
+	/* Every pause ("_", "_:", "_!", "_|") rests the lips. */
+	if (phoneme[0] == '_')
+		return &viseme_table[V_REST];
 	/* Longest names first: the table lists "aI@" before "aI", "tS"
 	 * before "t". */
 	for (size_t k = 0; k < sizeof phoneme_map / sizeof phoneme_map[0];

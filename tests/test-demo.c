@@ -211,6 +211,49 @@ test_lip_tracks(void **state)
 	}
 }
 
+/* Every phoneme eSpeak NG 1.51 says in a paragraph of German, Spanish,
+ * French, Finnish, Russian, Greek, Arabic, Hindi, Mandarin and Japanese
+ * has a shape of its own: none falls to the neutral vowel, the shape
+ * of a name the table does not know. */
+static void
+test_viseme_every_language(void **state)
+{
+	static const char *const phonemes[] = {
+		"&", "&i", "*", "**", "0", "3", "8", ";", "?", "@", "@-",
+		"@r", "A", "A:", "A@", "A~", "B", "C", "D", "E", "E:", "E~",
+		"H", "I", "J", "J#", "J^", "N", "N\\", "O", "O:", "OY", "O~",
+		"Q", "R", "R2", "S", "S;", "T", "U", "UR", "V", "W", "W~",
+		"X", "Y", "Y:", "Yy", "Z", "_", "_!", "_:", "_j", "_|", "a",
+		"a#", "a-", "a:", "aI", "aU", "ai", "au", "b", "b#", "c#",
+		"d", "d#", "d.", "d.#", "d;", "dH", "dZ", "d_z\\", "e", "e-",
+		"e:", "eI", "eU", "ei", "e~", "f", "g", "g#", "gH", "h", "i",
+		"i.", "i:", "ie", "j", "ja", "ju", "k", "k#", "l", "l^", "m",
+		"m;", "n", "n.", "n^", "o", "o:", "o@", "oI", "ong", "p",
+		"p#", "pF", "p\\", "q", "r", "r-", "r`", "s", "s.", "s2",
+		"s;", "s[", "s\\", "t", "t#", "t.", "t.#", "t;", "tS", "tS;",
+		"t[", "t_s", "t_s\\", "ts", "ts.", "ts.h", "u", "u\"", "u#",
+		"u:", "uo", "u~", "v", "w", "x", "y", "y:", "yE", "yY", "z",
+		"z2", "z;"
+	};
+	const struct viseme *second;
+
+	(void)state;
+	for (size_t k = 0; k < sizeof phonemes / sizeof phonemes[0]; k++) {
+		const char *v = viseme_of(phonemes[k], &second)->name;
+
+		if (strcmp(v, "neutral-vowel") == 0)
+			fail_msg("eSpeak NG's phoneme '%s' has no viseme",
+			    phonemes[k]);
+	}
+	/* Pauses rest the lips, a nasal vowel is its oral one, a Hindi
+	 * retroflex stop is the tongue-tip one, Russian's ja glides. */
+	assert_string_equal(viseme_of("_!", &second)->name, "rest");
+	assert_string_equal(viseme_of("E~", &second)->name, "open-mid-front");
+	assert_string_equal(viseme_of("t.#", &second)->name, "alveolar");
+	assert_string_equal(viseme_of("ja", &second)->name, "palatal-glide");
+	assert_string_equal(second->name, "open");
+}
+
 static void
 test_viseme_table_and_track(void **state)
 {
@@ -511,6 +554,7 @@ main(void)
 		cmocka_unit_test(test_every_utterance_has_its_digit),
 		cmocka_unit_test(test_lip_tracks),
 		cmocka_unit_test(test_viseme_table_and_track),
+		cmocka_unit_test(test_viseme_every_language),
 		cmocka_unit_test(test_viseme_loudness),
 		cmocka_unit_test(test_viseme_at),
 		cmocka_unit_test(test_mouth_image_and_mesh),
