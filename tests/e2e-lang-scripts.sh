@@ -1,0 +1,123 @@
+#!/bin/sh
+# Transcripts as people type them in other languages and scripts: the
+# words of the track are the words as typed, without the punctuation
+# around them (Spanish, French, Arabic, Hindi, Chinese marks among
+# them); Chinese is a word a character; a number eSpeak NG says as
+# several words starts where its first one does; eSpeak NG's phoneme
+# names with quotes and backslashes keep the JSON whole; kanji under
+# --lang ja and an unknown --lang are refused with one line; every
+# language 'espeak-ng --voices' lists is taken.
+. "$top_srcdir/tests/lib.sh"
+
+PY=${PYTHON3_SYSTEM:-python3}
+command -v "$PY" >/dev/null 2>&1 || skip "python3 is needed to speak and read"
+SAY="$top_srcdir/tests/espeak-say.py"
+
+# say NAME VOICE RATE TEXT: $TMP/NAME.wav and the voice's phonemes in
+# $TMP/NAME.json, or skip naming the voice.
+say() {
+	"$PY" "$SAY" "$2" "$3" "$4" "$TMP/$1.wav" "$TMP/$1.json" 2>"$TMP/say" ||
+		skip "eSpeak NG has no voice $2 here: $(head -c 200 "$TMP/say")"
+}
+
+# words SET: the set's words in order, one a line, from its phones.
+words() {
+	"$AVANIM" -d "$DB" show "$1" --json >"$TMP/show.json" &&
+	"$PY" - "$TMP/show.json" <<'EOF'
+import json, sys
+prev = None
+for p in json.load(open(sys.argv[1]))['visual_track']['phones']:
+    w = p.get('word')
+    if w is not None and w != prev:
+        print(w)
+    if w is not None:
+        prev = w
+EOF
+}
+
+# expect_words SET WORD...: the set's words are these.
+expect_words() {
+	_set=$1
+	shift
+	printf '%s\n' "$@" >"$TMP/want"
+	if words "$_set" >"$TMP/got" 2>"$TMP/werr" && cmp -s "$TMP/want" "$TMP/got"; then
+		pass "$_set: the words as typed: $(tr '\n' ' ' <"$TMP/got")"
+	else
+		fail "$_set: words '$(tr '\n' ' ' <"$TMP/got")' $(head -c 300 "$TMP/werr")"
+	fi
+}
+
+DE="Der Zug fährt um 42 Minuten ab."
+ES="¿Dónde está la estación?"
+FR="« Bonjour », dit-il — puis il part…"
+CMN="我喜欢中国菜。"
+RU="Щи, любовь, объём."
+EL="Καλημέρα· πώς είσαι;"
+HI="आज मौसम अच्छा है।"
+say de de+f3 140 "$DE"
+say es es+m3 150 "$ES"
+say fr fr+f2 140 "$FR"
+say cmn cmn+f3 140 "$CMN"
+say ru ru+f3 140 "$RU"
+say el el+m3 140 "$EL"
+say hi hi+f3 140 "$HI"
+say ja ja+m3 140 "こんにちは、きょうは いい てんき です。"
+
+av init
+av import wav "$TMP/de.wav" --name de --track phonetic --lang de --text "$DE"
+expect_rc 0 "import --lang de with a number"
+expect_words de Der Zug fährt um 42 Minuten ab
+# "42" is two of eSpeak NG's words (zweiund vierzig): the word starts
+# with the first, where the speaking voice says it, within 40 ms.
+"$PY" - "$TMP/show.json" "$TMP/de.json" <<'EOF' 2>"$TMP/check" && pass "42 starts where the voice says it" || fail "42: $(head -c 300 "$TMP/check")"
+import json, sys
+a = [p for p in json.load(open(sys.argv[1]))['visual_track']['phones'] if not p['phone'].startswith('_')]
+b = [p for p in json.load(open(sys.argv[2])) if not p['phone'].startswith('_')]
+assert [p['phone'] for p in a] == [p['phone'] for p in b], 'the phonemes differ'
+k = next(i for i, p in enumerate(a) if p.get('word') == '42')
+assert abs(a[k]['start'] - b[k]['start']) < 0.04, (a[k], b[k])
+# its first phone is the ts of zwei, the one before the m of um
+assert a[k]['phone'] == 'ts' and a[k - 1]['phone'] == 'm', (a[k - 1], a[k])
+EOF
+
+av import wav "$TMP/es.wav" --name es --track phonetic --lang es --text "$ES"
+expect_rc 0 "import --lang es with ¿ and ?"
+expect_words es Dónde está la estación
+av import wav "$TMP/fr.wav" --name fr --track phonetic --lang fr --text "$FR"
+expect_rc 0 "import --lang fr with guillemets, a dash and an ellipsis"
+expect_words fr Bonjour dit-il puis il part
+av import wav "$TMP/cmn.wav" --name cmn --track phonetic --lang cmn --text "$CMN"
+expect_rc 0 "import --lang cmn"
+expect_words cmn 我 喜 欢 中 国 菜
+
+# Several files, a line of the text file each, in three scripts, under
+# one --lang: eSpeak NG reads each script in its own language.
+printf '%s\n%s\n%s\n' "$RU" "$EL" "$HI" >"$TMP/lines.txt"
+av import wav "$TMP/ru.wav" "$TMP/el.wav" "$TMP/hi.wav" --name three \
+	--track phonetic --lang ru --text-file "$TMP/lines.txt"
+expect_rc 0 "three files in three scripts, --text-file"
+expect_words three Щи любовь объём Καλημέρα πώς είσαι आज मौसम अच्छा है
+for l in ru el hi; do
+	case $l in ru) t=$RU ;; el) t=$EL ;; hi) t=$HI ;; esac
+	av import wav "$TMP/$l.wav" --name "$l" --track phonetic --lang $l --text "$t"
+	expect_rc 0 "import --lang $l"
+done
+# Russian's u" and Japanese's t_s\ are phoneme names: show --json stays JSON.
+expect_words ru Щи любовь объём
+expect_words el Καλημέρα πώς είσαι
+expect_words hi आज मौसम अच्छा है
+av import wav "$TMP/ja.wav" --name ja --track phonetic --lang ja \
+	--text "こんにちは、きょうは いい てんき です。"
+expect_rc 0 "import --lang ja in kana"
+expect_words ja こんにちは きょうは いい てんき です
+
+expect_refused "import: .*ja.wav: eSpeak NG's Japanese reads kana, not kanji \\('今'\\): write the transcript in kana" \
+	"kanji under --lang ja" import wav "$TMP/ja.wav" --name bad \
+	--track phonetic --lang ja --text "こんにちは、今日はいい天気です。"
+expect_refused "import: eSpeak NG has no voice 'xx' \\('espeak-ng --voices' lists them\\)" \
+	"an unknown --lang" import wav "$TMP/fr.wav" --name bad \
+	--track phonetic --lang xx --text "$FR"
+# fr-fr is a language 'espeak-ng --voices' lists, not a voice's name.
+av import wav "$TMP/fr.wav" --name frfr --track phonetic --lang fr-fr+m3 --text "$FR"
+expect_rc 0 "--lang fr-fr+m3: a language of the list, with a variant"
+finish
