@@ -214,13 +214,15 @@ frame_distance(const struct matrix *a, size_t i, const struct matrix *b,
 /*
  * Warp the synthetic frames syn (n of them) onto the recording's rec (m):
  * map[i] gets the mean recording frame the path pairs with synthetic
- * frame i, *cost the mean distance of the frames the path pairs.
+ * frame i, *cost the mean distance of the frames the path pairs. The
+ * first and last pad frames of syn are silence the path may skip: it
+ * starts at any of the first and ends at any of the last.
  */
 static int
-warp_path(const struct matrix *syn, const struct matrix *rec, double *map,
-    double *cost, struct averr *err)
+warp_path(const struct matrix *syn, const struct matrix *rec, size_t pad,
+    double *map, double *cost, struct averr *err)
 {
-	size_t n = syn->rows, m = rec->rows, i, j, steps = 0;
+	size_t n = syn->rows, m = rec->rows, i, j, steps = 0, end;
 	float *acc;
 	double total = 0;
 	double *sum;
@@ -239,7 +241,7 @@ warp_path(const struct matrix *syn, const struct matrix *rec, double *map,
 		for (j = 0; j < m; j++) {
 			double d = frame_distance(syn, i, rec, j), best;
 
-			if (i == 0 && j == 0)
+			if (j == 0 && i <= pad)
 				best = 0;
 			else {
 				best = DBL_MAX;
@@ -253,8 +255,12 @@ warp_path(const struct matrix *syn, const struct matrix *rec, double *map,
 			}
 			acc[i * m + j] = (float)(best + d);
 		}
-	/* Back from the end along the cheapest steps. */
-	i = n - 1;
+	/* Back from the cheapest end along the cheapest steps. */
+	end = n - 1;
+	for (i = n - 1 > pad ? n - 1 - pad : 0; i < n; i++)
+		if (acc[i * m + m - 1] < acc[end * m + m - 1])
+			end = i;
+	i = end;
 	j = m - 1;
 	for (;;) {
 		float a, b, c;
@@ -263,7 +269,7 @@ warp_path(const struct matrix *syn, const struct matrix *rec, double *map,
 		cnt[i]++;
 		total += frame_distance(syn, i, rec, j);
 		steps++;
-		if (i == 0 && j == 0)
+		if (j == 0 && i <= pad)
 			break;
 		a = i > 0 && j > 0 ? acc[(i - 1) * m + j - 1] : FLT_MAX;
 		b = i > 0 ? acc[(i - 1) * m + j] : FLT_MAX;
@@ -277,8 +283,11 @@ warp_path(const struct matrix *syn, const struct matrix *rec, double *map,
 			j--;
 		}
 	}
+	/* The skipped silence: before the path its first frame, after it
+	 * its last. */
 	for (i = 0; i < n; i++)
-		map[i] = sum[i] / (double)cnt[i];
+		map[i] = cnt[i] > 0 ? sum[i] / (double)cnt[i] : i > end ?
+		    (double)(m - 1) : 0;
 	*cost = total / (double)steps;
 	free(acc);
 	free(sum);
@@ -290,11 +299,11 @@ warp_path(const struct matrix *syn, const struct matrix *rec, double *map,
  * The cost of the path over that of a null: the same synthetic frames
  * in reverse order warped onto the recording, which match its sounds as
  * well but not their order. Near 1 for a text that is not what was
- * said. scratch is n doubles.
+ * said. scratch is n doubles; pad as warp_path takes it.
  */
 static int
-null_cost(const struct matrix *syn, const struct matrix *rec, double *scratch,
-    double *cost, struct averr *err)
+null_cost(const struct matrix *syn, const struct matrix *rec, size_t pad,
+    double *scratch, double *cost, struct averr *err)
 {
 	struct matrix r;
 	double *keep, null;
@@ -311,7 +320,7 @@ null_cost(const struct matrix *syn, const struct matrix *rec, double *scratch,
 			MATRIX_AT(&r, i, j) = MATRIX_AT(syn, syn->rows - 1 - i, j);
 	/* The path's map is kept; the null's is thrown away. */
 	memcpy(keep, scratch, syn->rows * sizeof *keep);
-	if (warp_path(&r, rec, scratch, &null, err) != 0) {
+	if (warp_path(&r, rec, pad, scratch, &null, err) != 0) {
 		free(keep);
 		matrix_free(&r);
 		return -1;
@@ -487,7 +496,8 @@ align_dtw(const struct audio_signal *sig, const char *text,
 	struct matrix a = { 0, 0, NULL }, b = { 0, 0, NULL };
 	struct text_word *w = NULL;
 	size_t nw = 0, *wstart = NULL;
-	double *map = NULL, cost = 0;
+	double *map = NULL, cost = 0, *padded = NULL;
+	size_t pad, padf;
 	double max_cost = o->max_cost > 0 ? o->max_cost : ALIGN_MAX_COST;
 	int rc = -1;
 
@@ -534,9 +544,24 @@ align_dtw(const struct audio_signal *sig, const char *text,
 	sp = said[0];
 	if (word_starts(w, nw, &sp, said + 1, name, wstart, err) != 0)
 		goto out;
+	/* Silence before and after the synthetic speech, which eSpeak NG
+	 * starts and ends almost at once: a recording's silence around
+	 * its words pairs with it, not with the first and last sounds. */
+	pad = (size_t)(ALIGN_PAD_S * sp.rate);
+	padded = calloc(sp.n + 2 * pad, sizeof *padded);
+	if (padded == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	memcpy(padded + pad, sp.x, sp.n * sizeof *padded);
+	for (size_t p = 0; p < sp.nph; p++)
+		sp.ph[p].start += pad;
+	for (size_t k = 0; k < nw; k++)
+		wstart[k] += pad;
+	padf = (size_t)(ALIGN_PAD_S * ALIGN_FPS);
 	syn.rate = sp.rate;
-	syn.n = sp.n;
-	syn.x = sp.x;
+	syn.n = sp.n + 2 * pad;
+	syn.x = padded;
 	if (align_cepstra(&syn, "the synthetic speech", &a, err) != 0 ||
 	    align_cepstra(sig, name, &b, err) != 0)
 		goto out;
@@ -551,9 +576,9 @@ align_dtw(const struct audio_signal *sig, const char *text,
 		averr_set(err, "out of memory");
 		goto out;
 	}
-	if (warp_path(&a, &b, map, &cost, err) != 0)
+	if (warp_path(&a, &b, padf, map, &cost, err) != 0)
 		goto out;
-	if (null_cost(&a, &b, map, &cost, err) != 0)
+	if (null_cost(&a, &b, padf, map, &cost, err) != 0)
 		goto out;
 	if (cost > max_cost) {
 		averr_set(err, "%s: the transcript does not fit the sound "
@@ -573,6 +598,7 @@ out:
 	if (rc != 0)
 		phonetic_result_free(out);
 	free(map);
+	free(padded);
 	free(wstart);
 	free(w);
 	matrix_free(&a);

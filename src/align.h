@@ -20,6 +20,8 @@
  * 0.83 to 0.91 for five LibriVox sentences with their own transcripts,
  * 0.96 to 1.03 for 19 of the 20 pairs with another's (0.90 for one). */
 #define ALIGN_MAX_COST 0.94
+/* Seconds of silence put before and after the synthetic speech. */
+#define ALIGN_PAD_S 0.3
 /* The rate eSpeak NG speaks the transcript at, words a minute. */
 #define ALIGN_RATE_WPM 175
 

@@ -80,6 +80,25 @@ assert abs(a[k]['start'] - b[k]['start']) < 0.04, (a[k], b[k])
 assert a[k]['phone'] == 'ts' and a[k - 1]['phone'] == 'm', (a[k - 1], a[k])
 EOF
 
+# The same sound between 0.7 s of silence: the words start 0.7 s later,
+# the first and the last within 40 ms of where the voice says them.
+if command -v sox >/dev/null 2>&1; then
+	sox "$TMP/de.wav" "$TMP/depad.wav" pad 0.7 0.7
+	av import wav "$TMP/depad.wav" --name depad --track phonetic --lang de --text "$DE"
+	expect_rc 0 "import --lang de, silence around the words"
+	"$AVANIM" -d "$DB" show depad --json >"$TMP/show.json"
+	"$PY" - "$TMP/show.json" "$TMP/de.json" <<'EOF' 2>"$TMP/check" && pass "silence around: the first and last words start where they are said" || fail "silence around: $(head -c 300 "$TMP/check")"
+import json, sys
+a = [p for p in json.load(open(sys.argv[1]))['visual_track']['phones'] if not p['phone'].startswith('_')]
+b = [p for p in json.load(open(sys.argv[2])) if not p['phone'].startswith('_')]
+assert [p['phone'] for p in a] == [p['phone'] for p in b], 'the phonemes differ'
+for k in (0, next(i for i, p in enumerate(a) if p['word'] == 'ab')):
+    assert abs(a[k]['start'] - 0.7 - b[k]['start']) < 0.04, (k, a[k], b[k])
+EOF
+else
+	echo "sox is not installed: the silence check is left out"
+fi
+
 av import wav "$TMP/es.wav" --name es --track phonetic --lang es --text "$ES"
 expect_rc 0 "import --lang es with ¿ and ?"
 expect_words es Dónde está la estación
