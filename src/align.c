@@ -83,14 +83,25 @@ static const uint32_t separator_ranges[][2] = {
 	{ 0xff5b, 0xff65 },
 };
 
-/* Whether code point c separates words: ASCII space and punctuation but
- * the apostrophe and the hyphen, and the others of separator_ranges. */
+/* Whether c joins the parts of a word (l'été, dit-il, l’été): the
+ * apostrophes (ASCII, U+2019, U+02BC) and the hyphens (ASCII, U+2010,
+ * U+2011). Before and after a word, and alone ("Paris - Berlin"), they
+ * separate. */
+static int
+is_joiner(uint32_t c)
+{
+	return c == '\'' || c == '-' || c == 0x2019 || c == 0x2bc ||
+	    c == 0x2010 || c == 0x2011;
+}
+
+/* Whether code point c separates words: ASCII space and punctuation,
+ * and the others of separator_ranges; not the joiners. */
 static int
 is_separator(uint32_t c)
 {
+	if (is_joiner(c))
+		return 0;
 	if (c < 0x80) {
-		if (c == '\'' || c == '-')
-			return 0;
 		return !((c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') ||
 		    (c >= 'A' && c <= 'Z'));
 	}
@@ -111,6 +122,15 @@ is_han(uint32_t c)
 	    (c >= 0xf900 && c <= 0xfaff) || (c >= 0x20000 && c <= 0x2ffff);
 }
 
+/* Whether the byte at p, in a word from start, is the comma or point
+ * of a number (3,5 and 1.000 are one word each): between two digits. */
+static int
+number_mark(const unsigned char *p, const char *start)
+{
+	return (*p == '.' || *p == ',') && (const char *)p > start &&
+	    p[-1] >= '0' && p[-1] <= '9' && p[1] >= '0' && p[1] <= '9';
+}
+
 /* The words of text; *out is malloc'd. */
 static int
 split_words(const char *text, struct text_word **out, size_t *n,
@@ -124,8 +144,11 @@ split_words(const char *text, struct text_word **out, size_t *n,
 	if (w == NULL)
 		return averr_set(err, "out of memory");
 	while (*p != '\0') {
+		size_t keep_ch;
+		const unsigned char *keep;
+
 		c = utf8_next(p, &len);
-		if (is_separator(c)) {
+		if (is_separator(c) || is_joiner(c)) {
 			p += len;
 			ch++;
 			continue;
@@ -143,18 +166,26 @@ split_words(const char *text, struct text_word **out, size_t *n,
 		w[k].first = ch + 1;
 		w[k].at = (const char *)p;
 		w[k].han = 0;
-		/* A character of the word at a time, a Han character alone. */
+		keep = p;
+		keep_ch = ch;
+		/* A character of the word at a time, a Han character alone;
+		 * the word ends at its last character that is no joiner. */
 		do {
 			p += len;
 			ch++;
+			if (!is_joiner(c)) {
+				keep = p;
+				keep_ch = ch;
+			}
 			if (is_han(c)) {
 				w[k].han = 1;
 				break;
 			}
 			c = utf8_next(p, &len);
-		} while (*p != '\0' && !is_separator(c) && !is_han(c));
-		w[k].last = ch;
-		w[k].bytes = (size_t)((const char *)p - w[k].at);
+		} while (*p != '\0' && (!is_separator(c) ||
+		    number_mark(p, w[k].at)) && !is_han(c));
+		w[k].last = keep_ch;
+		w[k].bytes = (size_t)((const char *)keep - w[k].at);
 		k++;
 	}
 	*out = w;
@@ -376,13 +407,36 @@ own_event(const struct synth_speech *sp, const struct text_word *w)
 	return sp->nwords;
 }
 
+/* The start (samples) of the sound of sp in [from, to) that is as far
+ * into their number as before is into total, or to when there is none
+ * left: the sounds of a group's words in turn. */
+static size_t
+nth_sound(const struct synth_speech *sp, size_t from, size_t to,
+    size_t before, size_t total)
+{
+	size_t n = 0, want, i = 0;
+
+	for (size_t p = 0; p < sp->nph; p++)
+		n += sp->ph[p].start >= from && sp->ph[p].start < to &&
+		    !is_pause(sp->ph[p].name);
+	want = (size_t)((double)n * (double)before / (double)total + 0.5);
+	for (size_t p = 0; p < sp->nph; p++) {
+		if (!(sp->ph[p].start >= from && sp->ph[p].start < to) ||
+		    is_pause(sp->ph[p].name))
+			continue;
+		if (i++ == want)
+			return sp->ph[p].start;
+	}
+	return to;
+}
+
 /*
  * Every transcript word eSpeak says on its own (each[k], the word spoken
  * alone, has a sound that is not a pause), and where each starts in the
  * text's speech sp (samples, in wstart): at the first word event inside
  * it; eSpeak reports one event for a group of words it says as one
- * ("to be"), and the words of a group without an event of their own
- * share its time in proportion to their sounds spoken alone.
+ * ("to be", "z.B."), and the words of a group without an event of their
+ * own share its sounds in proportion to their sounds spoken alone.
  */
 static int
 word_starts(const struct text_word *w, size_t nw,
@@ -418,8 +472,8 @@ word_starts(const struct text_word *w, size_t nw,
 		for (g = k; g < end; g++)
 			total += sounds_of(&each[g]);
 		for (g = k; g < end; g++) {
-			wstart[g] = from + (size_t)((double)(to - from) *
-			    (double)before / (double)total);
+			wstart[g] = g == k ? from : nth_sound(sp, from, to,
+			    before, total);
 			before += sounds_of(&each[g]);
 		}
 		k = end;

@@ -54,6 +54,8 @@ CMN="我喜欢中国菜。"
 RU="Щи, любовь, объём."
 EL="Καλημέρα· πώς είσαι;"
 HI="आज मौसम अच्छा है।"
+FR2="L’été, Paris - Berlin."
+DE2="Das kostet z.B. 3,5 Euro."
 say de de+f3 140 "$DE"
 say es es+m3 150 "$ES"
 say fr fr+f2 140 "$FR"
@@ -61,6 +63,8 @@ say cmn cmn+f3 140 "$CMN"
 say ru ru+f3 140 "$RU"
 say el el+m3 140 "$EL"
 say hi hi+f3 140 "$HI"
+say fr2 fr+f2 140 "$FR2"
+say de2 de+f3 140 "$DE2"
 say ja ja+m3 140 "こんにちは、きょうは いい てんき です。"
 
 av init
@@ -105,6 +109,16 @@ expect_words es Dónde está la estación
 av import wav "$TMP/fr.wav" --name fr --track phonetic --lang fr --text "$FR"
 expect_rc 0 "import --lang fr with guillemets, a dash and an ellipsis"
 expect_words fr Bonjour dit-il puis il part
+# The typographic apostrophe joins as the ASCII one does; a hyphen
+# between spaces is a dash, no word.
+av import wav "$TMP/fr2.wav" --name fr2 --track phonetic --lang fr --text "$FR2"
+expect_rc 0 "import --lang fr with ’ and a spaced hyphen"
+expect_words fr2 L’été Paris Berlin
+# A number with its comma is one word; the two letters of z.B., one
+# word to eSpeak NG, share its sounds.
+av import wav "$TMP/de2.wav" --name de2 --track phonetic --lang de --text "$DE2"
+expect_rc 0 "import --lang de with z.B. and 3,5"
+expect_words de2 Das kostet z B 3,5 Euro
 av import wav "$TMP/cmn.wav" --name cmn --track phonetic --lang cmn --text "$CMN"
 expect_rc 0 "import --lang cmn"
 expect_words cmn 我 喜 欢 中 国 菜
