@@ -526,6 +526,155 @@ make_result(const struct synth_speech *sp, const double *map, size_t nmap,
 	return 0;
 }
 
+/* The seconds of [start, end) in which sig is heard: 10 ms frames
+ * louder than floor (RMS, full scale 1). */
+static double
+heard(const struct audio_signal *sig, double start, double end, double floor)
+{
+	double t, sum = 0;
+
+	for (t = start; t < end; t += 0.01) {
+		size_t i0 = (size_t)(t * sig->rate), i1 = (size_t)((t + 0.01 <
+		    end ? t + 0.01 : end) * sig->rate);
+		double ss = 0;
+
+		if (i1 > sig->n)
+			i1 = sig->n;
+		if (i1 <= i0)
+			break;
+		for (size_t i = i0; i < i1; i++)
+			ss += sig->x[i] * sig->x[i];
+		if (sqrt(ss / (double)(i1 - i0)) > floor)
+			sum += (double)(i1 - i0) / sig->rate;
+	}
+	return sum;
+}
+
+/*
+ * Refuse an alignment whose words are stretched or squeezed past what a
+ * speaker's rate explains: a word heard for far longer than eSpeak NG
+ * says it, against the median word, stands for words missing from the
+ * transcript; one squeezed to next to nothing, for words that are not
+ * said. A word's time on the recording counts only where the recording
+ * is heard (ALIGN_HEARD_DB under its loud frames), so a pause the
+ * speaker makes is no stretch.
+ */
+static int
+check_stretch(const struct synth_speech *sp, size_t pad,
+    const struct audio_signal *sig, const struct text_word *w, size_t nw,
+    const char *name, const struct phonetic_result *r, struct averr *err)
+{
+	double *sd = calloc(nw, sizeof *sd), *rd = calloc(nw, sizeof *rd);
+	double *ratio = calloc(nw, sizeof *ratio), *fr, floor, med, rmed;
+	double *raw = calloc(nw, sizeof *raw);
+	size_t nr = 0, nf = (size_t)((double)sig->n / sig->rate * 100);
+	int rc = 0;
+
+	fr = calloc(nf ? nf : 1, sizeof *fr);
+	if (sd == NULL || rd == NULL || ratio == NULL || fr == NULL ||
+	    raw == NULL) {
+		free(raw);
+		free(sd);
+		free(rd);
+		free(ratio);
+		free(fr);
+		return averr_set(err, "out of memory");
+	}
+	/* The floor: ALIGN_HEARD_DB under the 95th percentile of the
+	 * recording's 10 ms RMS. */
+	for (size_t f = 0; f < nf; f++) {
+		size_t i0 = (size_t)((double)f / 100 * sig->rate);
+		size_t i1 = (size_t)((double)(f + 1) / 100 * sig->rate);
+		double ss = 0;
+
+		if (i1 > sig->n)
+			i1 = sig->n;
+		for (size_t i = i0; i < i1; i++)
+			ss += sig->x[i] * sig->x[i];
+		fr[f] = i1 > i0 ? sqrt(ss / (double)(i1 - i0)) : 0;
+	}
+	qsort(fr, nf, sizeof *fr, vec_cmp_double);
+	/* ... and 10 dB over its quiet frames (the 10th percentile), the
+	 * noise of a noisy recording. */
+	floor = nf > 0 ? fr[(size_t)(0.95 * (double)(nf - 1))] *
+	    pow(10, ALIGN_HEARD_DB / 20) : 0;
+	if (nf > 0 && fr[(size_t)(0.1 * (double)(nf - 1))] * sqrt(10) > floor)
+		floor = fr[(size_t)(0.1 * (double)(nf - 1))] * sqrt(10);
+	for (size_t p = 0; p < sp->nph && p < r->nphones; p++) {
+		int k = r->phones[p].word;
+		double e = p + 1 < sp->nph ? (double)sp->ph[p + 1].start :
+		    (double)(sp->n + pad);
+
+		if (k < 0)
+			continue;
+		sd[k] += (e - (double)sp->ph[p].start) / sp->rate;
+		rd[k] += heard(sig, r->phones[p].start, r->phones[p].end,
+		    floor);
+		raw[k] += r->phones[p].end - r->phones[p].start;
+	}
+	for (size_t k = 0; k < nw; k++)
+		if (sd[k] > 0)
+			fr[nr] = ratio[k] = rd[k] / sd[k], nr++;
+	qsort(fr, nr, sizeof *fr, vec_cmp_double);
+	med = nr > 0 ? fr[nr / 2] : 0;
+	/* The same for the words' whole time, pauses and all. */
+	nr = 0;
+	for (size_t k = 0; k < nw; k++)
+		if (sd[k] > 0)
+			fr[nr++] = raw[k] / sd[k];
+	qsort(fr, nr, sizeof *fr, vec_cmp_double);
+	rmed = nr > 0 ? fr[nr / 2] : 0;
+	/* Sound where the transcript has none: before its first word, in
+	 * its pauses, after its last word. */
+	for (size_t p = 0; rc == 0 && p <= r->nphones; p++) {
+		double a = p == 0 ? 0 : r->phones[p - 1].start;
+		double b = p == 0 ? (r->nphones > 0 ? r->phones[0].start : 0) :
+		    r->phones[p - 1].end, h;
+		int k;
+
+		if (p > 0 && r->phones[p - 1].word >= 0)
+			continue;
+		h = heard(sig, a, b, floor);
+		if (h <= ALIGN_MAX_UNSAID)
+			continue;
+		k = -1;
+		for (size_t q = p; q-- > 0;)
+			if (r->phones[q].word >= 0) {
+				k = r->phones[q].word;
+				break;
+			}
+		rc = averr_set(err, "%s: the transcript does not fit the "
+		    "sound: %.1f s of sound %s '%.*s' has none of its words: "
+		    "are words missing from it?", name, h, k >= 0 ? "after" :
+		    "before", (int)w[k >= 0 ? k : 0].bytes,
+		    w[k >= 0 ? k : 0].at);
+	}
+	for (size_t k = 0; rc == 0 && med > 0 && k < nw; k++) {
+		if (rd[k] - ALIGN_MAX_STRETCH * med * sd[k] > 0.3)
+			rc = averr_set(err, "%s: the transcript does not fit the "
+			    "sound: '%.*s' would be heard for %.1f s, %.0f times "
+			    "longer than the other words: are words missing from "
+			    "the transcript?", name, (int)w[k].bytes, w[k].at,
+			    rd[k], ratio[k] / med);
+		else if (sd[k] > 0.15 && raw[k] / sd[k] < rmed /
+		    ALIGN_MAX_STRETCH)
+			rc = raw[k] * 1000 < 1 ? averr_set(err, "%s: the "
+			    "transcript does not fit the sound: '%.*s' would "
+			    "take no time: is it said?", name, (int)w[k].bytes,
+			    w[k].at) : averr_set(err, "%s: the transcript does "
+			    "not fit the sound: '%.*s' would take %.0f ms, %.0f "
+			    "times shorter than the other words: is it said?",
+			    name, (int)w[k].bytes, w[k].at, 1000 * raw[k],
+			    rmed * sd[k] / raw[k]);
+	}
+	free(raw);
+	free(sd);
+	free(rd);
+	free(ratio);
+	free(fr);
+	return rc;
+}
+
 /* Whether voice is eSpeak NG's Japanese ("ja", "ja+f2", "jpx/ja",
  * "Japanese"). */
 static int
@@ -642,6 +791,8 @@ align_dtw(const struct audio_signal *sig, const char *text,
 	}
 	if (make_result(&sp, map, a.rows, w, nw, wstart,
 	    (double)sig->n / sig->rate, out, err) != 0)
+		goto out;
+	if (check_stretch(&sp, pad, sig, w, nw, name, out, err) != 0)
 		goto out;
 	snprintf(out->settings, sizeof out->settings, "{\"aligner\": \"dtw\", "
 	    "\"synthesizer\": \"eSpeak NG\", \"lang\": \"%s\", \"rate_wpm\": "

@@ -20,6 +20,13 @@
  * 0.83 to 0.91 for five LibriVox sentences with their own transcripts,
  * 0.96 to 1.03 for 19 of the 20 pairs with another's (0.90 for one). */
 #define ALIGN_MAX_COST 0.94
+/* How much more or less a word may be stretched than the median word
+ * (its time on the recording over eSpeak NG's), and how far under the
+ * recording's loud frames (dB) it is heard. */
+#define ALIGN_MAX_STRETCH 4.0
+#define ALIGN_HEARD_DB (-30.0)
+/* The most sound (s) heard where the transcript has no word. */
+#define ALIGN_MAX_UNSAID 0.6
 /* Seconds of silence put before and after the synthetic speech. */
 #define ALIGN_PAD_S 0.3
 /* The rate eSpeak NG speaks the transcript at, words a minute. */

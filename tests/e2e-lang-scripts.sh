@@ -56,6 +56,7 @@ EL="Καλημέρα· πώς είσαι;"
 HI="आज मौसम अच्छा है।"
 FR2="L’été, Paris - Berlin."
 DE2="Das kostet z.B. 3,5 Euro."
+ES2="¿Dónde está la estación? El tren sale a las 8 y cuarto."
 say de de+f3 140 "$DE"
 say es es+m3 150 "$ES"
 say fr fr+f2 140 "$FR"
@@ -65,6 +66,7 @@ say el el+m3 140 "$EL"
 say hi hi+f3 140 "$HI"
 say fr2 fr+f2 140 "$FR2"
 say de2 de+f3 140 "$DE2"
+say es2 es+m3 150 "$ES2"
 say ja ja+m3 140 "こんにちは、きょうは いい てんき です。"
 
 av init
@@ -143,6 +145,20 @@ av import wav "$TMP/ja.wav" --name ja --track phonetic --lang ja \
 	--text "こんにちは、きょうは いい てんき です。"
 expect_rc 0 "import --lang ja in kana"
 expect_words ja こんにちは きょうは いい てんき です
+
+# A transcript missing the sound's first or last words, or with words
+# the sound does not have, is refused, naming where.
+expect_refused "import: .*es2.wav: the transcript does not fit the sound: 1\\.[0-9] s of sound after 'estación' has none of its words: are words missing from it\\?" \
+	"the first half of the words" import wav "$TMP/es2.wav" --name bad1 \
+	--track phonetic --lang es --text "¿Dónde está la estación?"
+expect_refused "import: .*es2.wav: the transcript does not fit the sound: 1\\.[0-9] s of sound before 'El' has none of its words" \
+	"the second half of the words" import wav "$TMP/es2.wav" --name bad2 \
+	--track phonetic --lang es --text "El tren sale a las 8 y cuarto."
+expect_refused "import: .*es2.wav: the transcript does not fit the sound: 'hermana' would take [0-9]+ ms, [0-9]+ times shorter than the other words: is it said\\?" \
+	"words the sound does not have" import wav "$TMP/es2.wav" --name bad3 \
+	--track phonetic --lang es --text "$ES2 Mi hermana trabaja en Madrid."
+av import wav "$TMP/es2.wav" --name es2 --track phonetic --lang es --text "$ES2"
+expect_rc 0 "the whole transcript"
 
 expect_refused "import: .*ja.wav: eSpeak NG's Japanese reads kana, not kanji \\('今'\\): write the transcript in kana" \
 	"kanji under --lang ja" import wav "$TMP/ja.wav" --name bad \
