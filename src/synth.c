@@ -142,29 +142,20 @@ same_code(const char *a, size_t n, const char *b)
 	return strlen(b) == n && strncasecmp(a, b, n) == 0;
 }
 
-/*
- * Select voice name ("de", "de+f3", "German", "gmw/de"): a voice's name
- * or file, or else a language one of the voices speaks ("fr-fr",
- * "en-gb", as 'espeak-ng --voices' lists them, which eSpeak NG's
- * espeak_SetVoiceByName does not take), with the variant kept.
- */
+/* Select the voice that speaks language code (its n bytes) with the
+ * variant plus ("+f3", or NULL). */
 static int
-set_voice(const char *name)
+set_language(const char *code, size_t n, const char *plus)
 {
-	const espeak_VOICE **v;
-	const char *plus = strchr(name, '+');
-	size_t n = plus != NULL ? (size_t)(plus - name) : strlen(name);
+	const espeak_VOICE **v = espeak_ListVoices(NULL);
 	char buf[160];
 
-	if (espeak_SetVoiceByName(name) == EE_OK)
-		return 0;
-	v = espeak_ListVoices(NULL);
 	for (size_t k = 0; v != NULL && v[k] != NULL; k++) {
 		/* languages: pairs of a priority byte and a string, to an
 		 * empty string */
 		for (const char *l = v[k]->languages; l != NULL &&
 		    l[0] != '\0' && l[1] != '\0'; l += strlen(l + 1) + 2) {
-			if (!same_code(name, n, l + 1))
+			if (!same_code(code, n, l + 1))
 				continue;
 			if (snprintf(buf, sizeof buf, "%s%s", v[k]->identifier,
 			    plus != NULL ? plus : "") >= (int)sizeof buf)
@@ -173,6 +164,28 @@ set_voice(const char *name)
 		}
 	}
 	return -1;
+}
+
+/*
+ * Select voice name ("de", "de+f3", "German", "gmw/de"): a voice's name
+ * or file, or else a language one of the voices speaks ("fr-fr",
+ * "en-gb", as 'espeak-ng --voices' lists them, which eSpeak NG's
+ * espeak_SetVoiceByName does not take), or else the language without
+ * its region ("es-ES" is "es", "ja-JP" "ja"), with the variant kept.
+ */
+static int
+set_voice(const char *name)
+{
+	const char *plus = strchr(name, '+');
+	size_t n = plus != NULL ? (size_t)(plus - name) : strlen(name);
+	const char *dash = memchr(name, '-', n);
+
+	if (espeak_SetVoiceByName(name) == EE_OK)
+		return 0;
+	if (set_language(name, n, plus) == 0)
+		return 0;
+	return dash != NULL && dash > name ? set_language(name,
+	    (size_t)(dash - name), plus) : -1;
 }
 
 static int

@@ -125,6 +125,18 @@ av import wav "$TMP/cmn.wav" --name cmn --track phonetic --lang cmn --text "$CMN
 expect_rc 0 "import --lang cmn"
 expect_words cmn 我 喜 欢 中 国 菜
 
+# A text file as editors write it: a byte order mark, CRLF line ends,
+# and the Arabic with right-to-left marks around a word.
+say ar ar+m3 130 "مرحبا، كيف حالك اليوم؟"
+printf '\357\273\277%s\r\n' "$ES" >"$TMP/es.txt"
+av import wav "$TMP/es.wav" --name esbom --track phonetic --lang es-ES --text-file "$TMP/es.txt"
+expect_rc 0 "--lang es-ES (the language without its region), a BOM and CRLF"
+expect_words esbom Dónde está la estación
+av import wav "$TMP/ar.wav" --name ar --track phonetic --lang ar \
+	--text "$(printf 'مرحبا، \342\200\217كيف\342\200\217 \342\201\247حالك\342\201\251 اليوم؟')"
+expect_rc 0 "import --lang ar with bidirectional marks"
+expect_words ar مرحبا كيف حالك اليوم
+
 # Several files, a line of the text file each, in three scripts, under
 # one --lang: eSpeak NG reads each script in its own language.
 printf '%s\n%s\n%s\n' "$RU" "$EL" "$HI" >"$TMP/lines.txt"
