@@ -677,6 +677,34 @@ check_stretch(const struct synth_speech *sp, size_t pad,
 	return rc;
 }
 
+/* Into warning (size bytes), or "": how many of the Han characters of
+ * w eSpeak NG, speaking each alone (each[k]), says partly in another
+ * language: eSpeak NG 1.51's Mandarin says the tone number of many in
+ * English ("xi3", "zi three"), and the alignment follows that. */
+static void
+foreign_han(const struct text_word *w, size_t nw,
+    const struct synth_speech *each, const char *voice, char *warning,
+    size_t size)
+{
+	size_t han = 0, foreign = 0, first = nw;
+
+	for (size_t k = 0; k < nw; k++) {
+		han += w[k].han;
+		if (w[k].han && each[k].switches > 0) {
+			foreign++;
+			if (first == nw)
+				first = k;
+		}
+	}
+	warning[0] = '\0';
+	if (foreign > 0)
+		snprintf(warning, size, "eSpeak NG's voice %s says %zu of the "
+		    "%zu Han characters partly in another language (the first "
+		    "'%.*s'; its Mandarin says their tone numbers in "
+		    "English): the track follows that speech", voice,
+		    foreign, han, (int)w[first].bytes, w[first].at);
+}
+
 /* Whether voice is eSpeak NG's Japanese ("ja", "ja+f2", "jpx/ja",
  * "Japanese"). */
 static int
@@ -794,6 +822,8 @@ align_dtw(const struct audio_signal *sig, const char *text,
 	if (make_result(&sp, map, a.rows, w, nw, wstart,
 	    (double)sig->n / sig->rate, out, err) != 0)
 		goto out;
+	foreign_han(w, nw, said + 1, o->lang, out->warning,
+	    sizeof out->warning);
 	if (check_stretch(&sp, pad, sig, w, nw, name, out, err) != 0)
 		goto out;
 	snprintf(out->settings, sizeof out->settings, "{\"aligner\": \"dtw\", "
@@ -859,6 +889,9 @@ align_signals(const struct audio_signal *sig, size_t n,
 			    (double)frames / fps, err);
 		if (rc == 0 && k == 0)
 			memcpy(all->settings, r.settings, sizeof all->settings);
+		if (rc == 0 && r.warning[0] != '\0' && all->warning[0] == '\0')
+			snprintf(all->warning, sizeof all->warning, "%s: %.900s",
+			    names[k], r.warning);
 		phonetic_result_free(&r);
 		if (rc != 0) {
 			free(spans);

@@ -61,6 +61,7 @@ struct phonetic_result {
 	struct phonetic_word *words;
 	size_t nwords;
 	char settings[1024];
+	char warning[AVERR_MAX];	/* "" or what the caller should say */
 };
 
 /*

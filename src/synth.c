@@ -65,8 +65,12 @@ collect_samples(short *wav, int n, espeak_EVENT *ev)
 		}
 		/* "(en)": eSpeak NG says what follows in another language,
 		 * a switch and no sound. */
-		if (e->type != espeakEVENT_PHONEME || e->id.string[0] == '(')
+		if (e->type != espeakEVENT_PHONEME)
 			continue;
+		if (e->id.string[0] == '(') {
+			c->out->switches++;
+			continue;
+		}
 		if (VEC_GROW_FROM(c->out->ph, c->out->nph + 1, c->phcap,
 		    32) != 0) {
 			c->failed = 1;
@@ -245,7 +249,7 @@ child_speak(int fd, const struct synth_request *req, size_t n)
 	for (size_t k = 0; k < n; k++) {
 		struct synth_speech sp;
 		int32_t status = 0;
-		uint64_t head[3];
+		uint64_t head[4];
 
 		if ((k == 0 && synth_open(&rate, &err) != 0) ||
 		    synth_speak(&req[k].voice, req[k].text, &sp, &err) != 0) {
@@ -260,6 +264,7 @@ child_speak(int fd, const struct synth_request *req, size_t n)
 		head[0] = sp.n;
 		head[1] = sp.nph;
 		head[2] = sp.nwords;
+		head[3] = sp.switches;
 		if (fd_write_all(fd, &status, sizeof status) != 0 ||
 		    fd_write_all(fd, &rate, sizeof rate) != 0 ||
 		    fd_write_all(fd, head, sizeof head) != 0 ||
@@ -281,7 +286,7 @@ static int
 read_result(int fd, struct synth_speech *out, struct averr *err)
 {
 	int32_t status;
-	uint64_t head[3];
+	uint64_t head[4];
 
 	memset(out, 0, sizeof *out);
 	if (fd_read_all(fd, &status, sizeof status) != 0)
@@ -305,6 +310,7 @@ read_result(int fd, struct synth_speech *out, struct averr *err)
 	out->n = (size_t)head[0];
 	out->nph = (size_t)head[1];
 	out->nwords = (size_t)head[2];
+	out->switches = (size_t)head[3];
 	out->x = malloc((out->n ? out->n : 1) * sizeof *out->x);
 	out->ph = malloc((out->nph ? out->nph : 1) * sizeof *out->ph);
 	out->words = malloc((out->nwords ? out->nwords : 1) *

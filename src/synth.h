@@ -31,6 +31,8 @@ struct synth_speech {
 	struct synth_phoneme *ph;
 	size_t nwords;
 	struct synth_word *words;
+	size_t switches;	/* times eSpeak NG went over to another
+				 * language ("(en)"), which has no phoneme */
 };
 
 /* How to speak: an eSpeak voice name with an optional variant

@@ -123,6 +123,15 @@ expect_rc 0 "import --lang de with z.B. and 3,5"
 expect_words de2 Das kostet z B 3,5 Euro
 av import wav "$TMP/cmn.wav" --name cmn --track phonetic --lang cmn --text "$CMN"
 expect_rc 0 "import --lang cmn"
+# eSpeak NG 1.51's Mandarin says many tone numbers in English: said so.
+if espeak-ng -q -x -v cmn "喜" 2>/dev/null | grep -q "(en)"; then
+	expect_err_line "^avanim: import: warning: .*cmn.wav: eSpeak NG's voice cmn says [0-9]+ of the 6 Han characters partly in another language \\(the first '喜'" \
+		"cmn: the warning that eSpeak NG says some characters in English"
+elif [ -s "$TMP/err" ]; then
+	fail "cmn: stderr: $(head -c 300 "$TMP/err")"
+else
+	pass "cmn: eSpeak NG here says every character in Mandarin"
+fi
 expect_words cmn 我 喜 欢 中 国 菜
 
 # A text file as editors write it: a byte order mark, CRLF line ends,
