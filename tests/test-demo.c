@@ -212,28 +212,41 @@ test_lip_tracks(void **state)
 }
 
 /* Every phoneme eSpeak NG 1.51 says in a paragraph of German, Spanish,
- * French, Finnish, Russian, Greek, Arabic, Hindi, Mandarin and Japanese
- * has a shape of its own: none falls to the neutral vowel, the shape
- * of a name the table does not know. */
+ * French, Finnish, Russian, Greek, Arabic, Hindi, Mandarin and Japanese,
+ * and every sound its phoneme tables of these languages and of base1,
+ * base2 and consonants define (espeak-ng-data/phontab), has a shape of
+ * its own: none falls to the neutral vowel, the shape of a name the
+ * table does not know. */
 static void
 test_viseme_every_language(void **state)
 {
 	static const char *const phonemes[] = {
-		"&", "&i", "*", "**", "0", "3", "8", ";", "?", "@", "@-",
-		"@r", "A", "A:", "A@", "A~", "B", "C", "D", "E", "E:", "E~",
-		"H", "I", "J", "J#", "J^", "N", "N\\", "O", "O:", "OY", "O~",
-		"Q", "R", "R2", "S", "S;", "T", "U", "UR", "V", "W", "W~",
-		"X", "Y", "Y:", "Yy", "Z", "_", "_!", "_:", "_j", "_|", "a",
-		"a#", "a-", "a:", "aI", "aU", "ai", "au", "b", "b#", "c#",
-		"d", "d#", "d.", "d.#", "d;", "dH", "dZ", "d_z\\", "e", "e-",
-		"e:", "eI", "eU", "ei", "e~", "f", "g", "g#", "gH", "h", "i",
-		"i.", "i:", "ie", "j", "ja", "ju", "k", "k#", "l", "l^", "m",
-		"m;", "n", "n.", "n^", "o", "o:", "o@", "oI", "ong", "p",
-		"p#", "pF", "p\\", "q", "r", "r-", "r`", "s", "s.", "s2",
-		"s;", "s[", "s\\", "t", "t#", "t.", "t.#", "t;", "tS", "tS;",
-		"t[", "t_s", "t_s\\", "ts", "ts.", "ts.h", "u", "u\"", "u#",
-		"u:", "uo", "u~", "v", "w", "x", "y", "y:", "yE", "yY", "z",
-		"z2", "z;"
+		"&", "&:", "&i", "&y", "*", "**", "0", "3", "8", ";", "?",
+		"@", "@-", "@2", "@3", "@r", "A", "A:", "A@", "Au", "A~",
+		"B", "C", "D", "E", "E#", "E%", "E-", "E2", "E3", "E:", "EI",
+		"E~", "H", "I", "I#", "I2", "I3", "I:", "I^", "I~", "J",
+		"J#", "J^", "L", "L/", "N", "N-", "N\\", "O", "O:", "OY",
+		"O~", "Q", "Q\"", "Q^", "R", "R2", "R3", "R4", "S", "S;",
+		"T", "U", "UR", "U~", "V", "V#", "V~", "W", "W2", "W~", "X",
+		"Y", "Y:", "Yi", "Yy", "Z", "Z;", "_", "_!", "_:", "_j",
+		"_|", "a", "a#", "a-", "a.", "a/", "a2", "a:", "aI", "aU",
+		"ai", "au", "a~", "b", "b#", "c", "c#", "c2", "d", "d#",
+		"d.", "d.#", "d;", "dH", "dZ", "dZ;", "d[", "d_z\\", "dz",
+		"e", "e-", "e/", "e:", "eI", "eU", "ei", "eu", "ey", "e~",
+		"f", "g", "g#", "gH", "h", "i", "i.", "i2", "i:", "iA",
+		"iAu", "iE", "iR", "iU", "i[", "ie", "io", "iou", "iu", "iy",
+		"i~", "j", "j.", "j/", "ja", "ja#", "ju", "k", "k#", "k-",
+		"kh", "l", "l#", "l-", "l.", "l/", "l/2", "l/3", "l2", "l^",
+		"m", "m-", "m;", "n", "n#", "n-", "n.", "n2", "n^", "n_",
+		"o", "o-", "o/", "o:", "o@", "oI", "oU", "oi", "ong", "ou",
+		"o~", "p", "p#", "p-", "p2", "pF", "p\\", "ph", "q", "r",
+		"r\"", "r-", "r.", "r/", "r/2", "r2", "r`", "s", "s.", "s2",
+		"s;", "s[", "s\\", "t", "t#", "t-", "t.", "t.#", "t2", "t3",
+		"t;", "tS", "tS;", "tS;h", "t[", "t_s", "t_s\\", "th", "ts",
+		"ts.", "ts.h", "tsh", "u", "u\"", "u#", "u.", "u1", "u:",
+		"u@", "uA", "uI", "ua", "uai", "uei", "ui", "uo", "u~", "v",
+		"v#", "w", "w/", "w2", "x", "y", "y&", "y-", "y:", "y@",
+		"yE", "yY", "yi", "yu", "z", "z.", "z2", "z3", "z;"
 	};
 	const struct viseme *second;
 
