@@ -653,19 +653,20 @@ check_stretch(const struct synth_speech *sp, size_t pad,
 	}
 	for (size_t k = 0; rc == 0 && med > 0 && k < nw; k++) {
 		if (rd[k] - ALIGN_MAX_STRETCH * med * sd[k] > 0.3)
-			rc = averr_set(err, "%s: the transcript does not fit the "
-			    "sound: '%.*s' would be heard for %.1f s, %.0f times "
-			    "longer than the other words: are words missing from "
-			    "the transcript?", name, (int)w[k].bytes, w[k].at,
-			    rd[k], ratio[k] / med);
+			rc = averr_set(err, "%s: the transcript does not fit "
+			    "the sound: '%.*s' would be heard for %.1f s, %.0f "
+			    "times longer than the other words: are words "
+			    "missing from the transcript?", name,
+			    (int)w[k].bytes, w[k].at, rd[k], ratio[k] / med);
 		else if (sd[k] > 0.15 && raw[k] / sd[k] < rmed /
 		    ALIGN_MAX_STRETCH)
 			rc = raw[k] * 1000 < 1 ? averr_set(err, "%s: the "
 			    "transcript does not fit the sound: '%.*s' would "
 			    "take no time: is it said?", name, (int)w[k].bytes,
-			    w[k].at) : averr_set(err, "%s: the transcript does "
-			    "not fit the sound: '%.*s' would take %.0f ms, %.0f "
-			    "times shorter than the other words: is it said?",
+			    w[k].at) : averr_set(err, "%s: the transcript "
+			    "does not fit the sound: '%.*s' would take %.0f ms, "
+			    "%.0f times shorter than the other words: is it "
+			    "said?",
 			    name, (int)w[k].bytes, w[k].at, 1000 * raw[k],
 			    rmed * sd[k] / raw[k]);
 	}
@@ -890,8 +891,8 @@ align_signals(const struct audio_signal *sig, size_t n,
 		if (rc == 0 && k == 0)
 			memcpy(all->settings, r.settings, sizeof all->settings);
 		if (rc == 0 && r.warning[0] != '\0' && all->warning[0] == '\0')
-			snprintf(all->warning, sizeof all->warning, "%s: %.900s",
-			    names[k], r.warning);
+			snprintf(all->warning, sizeof all->warning,
+			    "%s: %.900s", names[k], r.warning);
 		phonetic_result_free(&r);
 		if (rc != 0) {
 			free(spans);
