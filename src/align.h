@@ -49,9 +49,15 @@ struct align_opts {
  * and of sig (the front end's, at ALIGN_FPS, each recording's mean
  * taken away, each coefficient scaled to unit variance) are warped onto
  * each other, and each phoneme's and word's start is carried along the
- * path. name names sig in messages. Fails with one line naming a word
- * eSpeak NG does not say, or the cost when the text does not fit the
- * sound. settings gets the aligner's JSON settings. out is the
+ * path. The words are the text's as typed, split at the punctuation
+ * and spaces of any script, a Han character each; the synthetic speech
+ * has ALIGN_PAD_S of silence at each end that the path may skip. name
+ * names sig in messages. Fails with one line naming a word eSpeak NG
+ * does not say, kanji under Japanese, the cost when the text does not
+ * fit the sound, or where the sound has words the text lacks or the
+ * text words the sound lacks (check_stretch). settings gets the
+ * aligner's JSON settings, warning a line for the caller to show when
+ * eSpeak NG says Han characters in another language. out is the
  * caller's (phonetic_result_free).
  */
 int align_dtw(const struct audio_signal *sig, const char *text,
