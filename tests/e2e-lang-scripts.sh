@@ -124,7 +124,9 @@ expect_words de2 Das kostet z B 3,5 Euro
 av import wav "$TMP/cmn.wav" --name cmn --track phonetic --lang cmn --text "$CMN"
 expect_rc 0 "import --lang cmn"
 # eSpeak NG 1.51's Mandarin says many tone numbers in English: said so.
-if espeak-ng -q -x -v cmn "喜" 2>/dev/null | grep -q "(en)"; then
+if ! command -v espeak-ng >/dev/null 2>&1; then
+	echo "espeak-ng (the program) is not installed: the warning is not checked"
+elif espeak-ng -q -x -v cmn "喜" 2>/dev/null | grep -q "(en)"; then
 	expect_err_line "^avanim: import: warning: .*cmn.wav: eSpeak NG's voice cmn says [0-9]+ of the 6 Han characters partly in another language \\(the first '喜'" \
 		"cmn: the warning that eSpeak NG says some characters in English"
 elif [ -s "$TMP/err" ]; then
