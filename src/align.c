@@ -196,9 +196,11 @@ split_words(const char *text, struct text_word **out, size_t *n,
 }
 
 /* The cepstra of s at ALIGN_FPS, each column at unit variance (the
- * front end takes each recording's mean away). */
+ * front end takes each recording's mean away); the mean and variance
+ * are those of the frames but the first and last skip (the silence
+ * put around synthetic speech). */
 static int
-align_cepstra(const struct audio_signal *s, const char *name,
+align_cepstra(const struct audio_signal *s, const char *name, size_t skip,
     struct matrix *out, struct averr *err)
 {
 	struct audio_opts ao;
@@ -211,18 +213,21 @@ align_cepstra(const struct audio_signal *s, const char *name,
 	if (audio_opts_check(&ao, s->rate, name, err) != 0 ||
 	    audio_analyse(s, &ao, out, NULL, err) != 0)
 		return -1;
+	if (2 * skip >= out->rows)
+		skip = 0;
 	for (size_t j = 0; j < out->cols; j++) {
 		double m = 0, v = 0;
+		size_t n = out->rows - 2 * skip;
 
-		for (size_t i = 0; i < out->rows; i++)
+		for (size_t i = skip; i < out->rows - skip; i++)
 			m += MATRIX_AT(out, i, j);
-		m /= (double)out->rows;
-		for (size_t i = 0; i < out->rows; i++) {
+		m /= (double)n;
+		for (size_t i = skip; i < out->rows - skip; i++) {
 			double d = MATRIX_AT(out, i, j) - m;
 
 			v += d * d;
 		}
-		v = sqrt(v / (double)out->rows);
+		v = sqrt(v / (double)n);
 		for (size_t i = 0; i < out->rows; i++)
 			MATRIX_AT(out, i, j) = v > 0 ? (MATRIX_AT(out, i, j) -
 			    m) / v : 0;
@@ -332,7 +337,8 @@ warp_path(const struct matrix *syn, const struct matrix *rec, size_t pad,
  * The cost of the path over that of a null: the same synthetic frames
  * in reverse order warped onto the recording, which match its sounds as
  * well but not their order. Near 1 for a text that is not what was
- * said. scratch is n doubles; pad as warp_path takes it.
+ * said. scratch is n doubles; the first and last pad frames of syn are
+ * the silence put around it, left out of the null.
  */
 static int
 null_cost(const struct matrix *syn, const struct matrix *rec, size_t pad,
@@ -340,20 +346,26 @@ null_cost(const struct matrix *syn, const struct matrix *rec, size_t pad,
 {
 	struct matrix r;
 	double *keep, null;
+	size_t n;
 
-	if (matrix_init(&r, syn->rows, syn->cols, err) != 0)
+	/* The speech without the silence put around it, pinned at both
+	 * ends: the null is the one the cost was calibrated with. */
+	if (2 * pad >= syn->rows)
+		pad = 0;
+	n = syn->rows - 2 * pad;
+	if (matrix_init(&r, n, syn->cols, err) != 0)
 		return -1;
 	keep = malloc(syn->rows * sizeof *keep);
 	if (keep == NULL) {
 		matrix_free(&r);
 		return averr_set(err, "out of memory");
 	}
-	for (size_t i = 0; i < syn->rows; i++)
+	for (size_t i = 0; i < n; i++)
 		for (size_t j = 0; j < syn->cols; j++)
-			MATRIX_AT(&r, i, j) = MATRIX_AT(syn, syn->rows - 1 - i, j);
+			MATRIX_AT(&r, i, j) = MATRIX_AT(syn, pad + n - 1 - i, j);
 	/* The path's map is kept; the null's is thrown away. */
 	memcpy(keep, scratch, syn->rows * sizeof *keep);
-	if (warp_path(&r, rec, pad, scratch, &null, err) != 0) {
+	if (warp_path(&r, rec, 0, scratch, &null, err) != 0) {
 		free(keep);
 		matrix_free(&r);
 		return -1;
@@ -647,12 +659,33 @@ check_stretch(const struct synth_speech *sp, size_t pad,
 			}
 		rc = averr_set(err, "%s: the transcript does not fit the "
 		    "sound: %.1f s of sound %s '%.*s' has none of its words: "
-		    "are words missing from it?", name, h, k >= 0 ? "after" :
+		    "are words missing from the transcript?", name, h, k >= 0 ? "after" :
 		    "before", (int)w[k >= 0 ? k : 0].bytes,
 		    w[k >= 0 ? k : 0].at);
 	}
+	/* One sound of a word heard for as long: the sound after a
+	 * transcript's last word, or before its first, goes to it. */
+	for (size_t p = 0; rc == 0 && med > 0 && p < sp->nph &&
+	    p < r->nphones; p++) {
+		int k = r->phones[p].word;
+		double e = p + 1 < sp->nph ? (double)sp->ph[p + 1].start :
+		    (double)(sp->n + pad), h;
+
+		if (k < 0)
+			continue;
+		h = heard(sig, r->phones[p].start, r->phones[p].end, floor);
+		if (h - ALIGN_MAX_STRETCH * med * (e - (double)sp->ph[p].start) /
+		    sp->rate > ALIGN_MAX_UNSAID)
+			rc = averr_set(err, "%s: the transcript does not fit "
+			    "the sound: the %s of '%.*s' would be heard for "
+			    "%.1f s: are words missing from the transcript?",
+			    name, r->phones[p].name, (int)w[k].bytes, w[k].at,
+			    h);
+	}
 	for (size_t k = 0; rc == 0 && med > 0 && k < nw; k++) {
-		if (rd[k] - ALIGN_MAX_STRETCH * med * sd[k] > 0.3)
+		if (rd[k] - ALIGN_WORD_STRETCH * med * sd[k] >
+		    ALIGN_WORD_EXCESS || rd[k] - ALIGN_MAX_STRETCH * med *
+		    sd[k] > ALIGN_WORD_EXCESS / 2)
 			rc = averr_set(err, "%s: the transcript does not fit "
 			    "the sound: '%.*s' would be heard for %.1f s, %.0f "
 			    "times longer than the other words: are words "
@@ -796,8 +829,8 @@ align_dtw(const struct audio_signal *sig, const char *text,
 	syn.rate = sp.rate;
 	syn.n = sp.n + 2 * pad;
 	syn.x = padded;
-	if (align_cepstra(&syn, "the synthetic speech", &a, err) != 0 ||
-	    align_cepstra(sig, name, &b, err) != 0)
+	if (align_cepstra(&syn, "the synthetic speech", padf, &a, err) != 0 ||
+	    align_cepstra(sig, name, 0, &b, err) != 0)
 		goto out;
 	if (a.rows * b.rows > ALIGN_MAX_CELLS) {
 		averr_set(err, "%s: too long to align at once (%.0f s of "

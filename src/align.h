@@ -20,13 +20,20 @@
  * 0.83 to 0.91 for five LibriVox sentences with their own transcripts,
  * 0.96 to 1.03 for 19 of the 20 pairs with another's (0.90 for one). */
 #define ALIGN_MAX_COST 0.94
-/* How much more or less a word may be stretched than the median word
- * (its time on the recording over eSpeak NG's), and how far under the
- * recording's loud frames (dB) it is heard. */
-#define ALIGN_MAX_STRETCH 4.0
+/* How far under the recording's loud frames (dB) it is heard. */
 #define ALIGN_HEARD_DB (-30.0)
-/* The most sound (s) heard where the transcript has no word. */
+/* The most sound (s) heard where the transcript has no word, or in one
+ * of its sounds beyond ALIGN_MAX_STRETCH times the median word's pace
+ * (time heard on the recording over eSpeak NG's); a word may be
+ * squeezed to no less than 1 / ALIGN_MAX_STRETCH of it. */
 #define ALIGN_MAX_UNSAID 0.6
+#define ALIGN_MAX_STRETCH 4.0
+/* The most a word may be heard (s) beyond ALIGN_WORD_STRETCH times
+ * that pace (on the right transcripts avanim-animate(1) measures, 0.08 s
+ * at most, on halves of them 0.26 to 1.4 s), and half that beyond
+ * ALIGN_MAX_STRETCH times it. */
+#define ALIGN_WORD_STRETCH 2.0
+#define ALIGN_WORD_EXCESS 0.5
 /* Seconds of silence put before and after the synthetic speech. */
 #define ALIGN_PAD_S 0.3
 /* The rate eSpeak NG speaks the transcript at, words a minute. */

@@ -170,11 +170,11 @@ expect_rc 0 "import --lang ja in kana"
 expect_words ja こんにちは きょうは いい てんき です
 
 # A transcript missing the sound's first or last words, or with words
-# the sound does not have, is refused, naming where.
-expect_refused "import: .*es2.wav: the transcript does not fit the sound: 1\\.[0-9] s of sound after 'estación' has none of its words: are words missing from it\\?" \
+# the sound does not have, is refused, naming the word where it shows.
+expect_refused "import: .*es2.wav: the transcript does not fit the sound: .*'estación'.*: are words missing from the transcript\\?" \
 	"the first half of the words" import wav "$TMP/es2.wav" --name bad1 \
 	--track phonetic --lang es --text "¿Dónde está la estación?"
-expect_refused "import: .*es2.wav: the transcript does not fit the sound: 1\\.[0-9] s of sound before 'El' has none of its words" \
+expect_refused "import: .*es2.wav: the transcript does not fit the sound: .*'(El|tren)'.*: are words missing from the transcript\\?" \
 	"the second half of the words" import wav "$TMP/es2.wav" --name bad2 \
 	--track phonetic --lang es --text "El tren sale a las 8 y cuarto."
 expect_refused "import: .*es2.wav: the transcript does not fit the sound: 'hermana' would take [0-9]+ ms, [0-9]+ times shorter than the other words: is it said\\?" \
