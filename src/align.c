@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "frontend.h"
 #include "synth.h"
@@ -21,19 +22,115 @@ struct text_word {
 	size_t first, last;	/* characters, inclusive */
 	const char *at;
 	size_t bytes;
+	int han;		/* a Han character */
 };
 
-/* Whether byte c separates words: ASCII space and punctuation but the
- * apostrophe and the hyphen. */
-static int
-is_separator(unsigned char c)
+/* The code point at p and its bytes in *len; a byte that starts no
+ * well-formed UTF-8 sequence is one character of its own (U+FFFD). */
+static uint32_t
+utf8_next(const unsigned char *p, size_t *len)
 {
-	if (c >= 0x80)
+	uint32_t c;
+	size_t n;
+
+	if (p[0] < 0x80) {
+		*len = 1;
+		return p[0];
+	}
+	if (p[0] >= 0xc2 && p[0] <= 0xdf) {
+		n = 2;
+		c = p[0] & 0x1f;
+	} else if (p[0] >= 0xe0 && p[0] <= 0xef) {
+		n = 3;
+		c = p[0] & 0x0f;
+	} else if (p[0] >= 0xf0 && p[0] <= 0xf4) {
+		n = 4;
+		c = p[0] & 0x07;
+	} else {
+		*len = 1;
+		return 0xfffd;
+	}
+	for (size_t k = 1; k < n; k++) {
+		if ((p[k] & 0xc0) != 0x80) {
+			*len = 1;
+			return 0xfffd;
+		}
+		c = c << 6 | (p[k] & 0x3f);
+	}
+	*len = n;
+	return c;
+}
+
+/* Code points that separate words as the ASCII ones do: spaces,
+ * punctuation and quotation marks of the scripts eSpeak NG reads (the
+ * Latin-1 and general punctuation blocks, Greek, Arabic, Devanagari,
+ * CJK and full-width punctuation, the marks and isolates of the
+ * bidirectional algorithm, the byte order mark), inclusive ranges.
+ * The zero-width joiners (U+200C, U+200D) are inside words. */
+static const uint32_t separator_ranges[][2] = {
+	{ 0xa0, 0xa9 }, { 0xab, 0xb1 }, { 0xb4, 0xb4 }, { 0xb6, 0xb8 },
+	{ 0xbb, 0xbb }, { 0xbf, 0xbf }, { 0xd7, 0xd7 }, { 0xf7, 0xf7 },
+	{ 0x37e, 0x37e }, { 0x387, 0x387 }, { 0x55a, 0x55f },
+	{ 0x589, 0x58a }, { 0x5be, 0x5be }, { 0x5c0, 0x5c0 },
+	{ 0x5c3, 0x5c3 }, { 0x5f3, 0x5f4 }, { 0x60c, 0x60d },
+	{ 0x61b, 0x61c }, { 0x61e, 0x61f }, { 0x66a, 0x66d },
+	{ 0x6d4, 0x6d4 }, { 0x964, 0x965 }, { 0x970, 0x970 },
+	{ 0xe5a, 0xe5b }, { 0x10fb, 0x10fb }, { 0x1680, 0x1680 },
+	{ 0x2000, 0x200b }, { 0x200e, 0x205f }, { 0x2066, 0x2069 },
+	{ 0x2e00, 0x2e7f },
+	{ 0x3000, 0x3003 }, { 0x3008, 0x3011 }, { 0x3014, 0x301f },
+	{ 0x3030, 0x3030 }, { 0x303d, 0x303d }, { 0x30fb, 0x30fb },
+	{ 0xfe10, 0xfe19 }, { 0xfe30, 0xfe6b }, { 0xfeff, 0xfeff },
+	{ 0xff01, 0xff0f }, { 0xff1a, 0xff20 }, { 0xff3b, 0xff40 },
+	{ 0xff5b, 0xff65 },
+};
+
+/* Whether c joins the parts of a word (l'été, dit-il, l’été): the
+ * apostrophes (ASCII, U+2019, U+02BC) and the hyphens (ASCII, U+2010,
+ * U+2011). Before and after a word, and alone ("Paris - Berlin"), they
+ * separate. */
+static int
+is_joiner(uint32_t c)
+{
+	return c == '\'' || c == '-' || c == 0x2019 || c == 0x2bc ||
+	    c == 0x2010 || c == 0x2011;
+}
+
+/* Whether code point c separates words: ASCII space and punctuation,
+ * and the others of separator_ranges; not the joiners. */
+static int
+is_separator(uint32_t c)
+{
+	if (is_joiner(c))
 		return 0;
-	if (c == '\'' || c == '-')
-		return 0;
-	return !((c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') ||
-	    (c >= 'A' && c <= 'Z'));
+	if (c < 0x80) {
+		return !((c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') ||
+		    (c >= 'A' && c <= 'Z'));
+	}
+	for (size_t k = 0; k < sizeof separator_ranges /
+	    sizeof separator_ranges[0]; k++)
+		if (c >= separator_ranges[k][0] && c <= separator_ranges[k][1])
+			return 1;
+	return 0;
+}
+
+/* Whether c is a Han character (hanzi, kanji): Chinese and Japanese
+ * write no spaces, so each is a word of its own, as eSpeak NG's
+ * Mandarin voice reports them. */
+static int
+is_han(uint32_t c)
+{
+	return (c >= 0x3400 && c <= 0x4dbf) || (c >= 0x4e00 && c <= 0x9fff) ||
+	    (c >= 0xf900 && c <= 0xfaff) || (c >= 0x20000 && c <= 0x2ffff);
+}
+
+/* Whether the byte at p, in a word from start, is the comma or point
+ * of a number (3,5 and 1.000 are one word each): between two digits. */
+static int
+number_mark(const unsigned char *p, const char *start)
+{
+	return (*p == '.' || *p == ',') && (const char *)p > start &&
+	    p[-1] >= '0' && p[-1] <= '9' && p[1] >= '0' && p[1] <= '9';
 }
 
 /* The words of text; *out is malloc'd. */
@@ -41,15 +138,20 @@ static int
 split_words(const char *text, struct text_word **out, size_t *n,
     struct averr *err)
 {
-	size_t cap = 16, k = 0, ch = 0;
+	size_t cap = 16, k = 0, ch = 0, len;
 	struct text_word *w = malloc(cap * sizeof *w);
 	const unsigned char *p = (const unsigned char *)text;
+	uint32_t c;
 
 	if (w == NULL)
 		return averr_set(err, "out of memory");
 	while (*p != '\0') {
-		if (is_separator(*p)) {
-			p++;
+		size_t keep_ch;
+		const unsigned char *keep;
+
+		c = utf8_next(p, &len);
+		if (is_separator(c) || is_joiner(c)) {
+			p += len;
 			ch++;
 			continue;
 		}
@@ -65,15 +167,27 @@ split_words(const char *text, struct text_word **out, size_t *n,
 		}
 		w[k].first = ch + 1;
 		w[k].at = (const char *)p;
-		while (*p != '\0' && !is_separator(*p)) {
-			/* Continuation bytes of UTF-8 are no characters of
-			 * their own. */
-			if ((*p & 0xc0) != 0x80)
-				ch++;
-			p++;
-		}
-		w[k].last = ch;
-		w[k].bytes = (size_t)((const char *)p - w[k].at);
+		w[k].han = 0;
+		keep = p;
+		keep_ch = ch;
+		/* A character of the word at a time, a Han character alone;
+		 * the word ends at its last character that is no joiner. */
+		do {
+			p += len;
+			ch++;
+			if (!is_joiner(c)) {
+				keep = p;
+				keep_ch = ch;
+			}
+			if (is_han(c)) {
+				w[k].han = 1;
+				break;
+			}
+			c = utf8_next(p, &len);
+		} while (*p != '\0' && (!is_separator(c) ||
+		    number_mark(p, w[k].at)) && !is_han(c));
+		w[k].last = keep_ch;
+		w[k].bytes = (size_t)((const char *)keep - w[k].at);
 		k++;
 	}
 	*out = w;
@@ -82,9 +196,11 @@ split_words(const char *text, struct text_word **out, size_t *n,
 }
 
 /* The cepstra of s at ALIGN_FPS, each column at unit variance (the
- * front end takes each recording's mean away). */
+ * front end takes each recording's mean away); the mean and variance
+ * are those of the frames but the first and last skip (the silence
+ * put around synthetic speech). */
 static int
-align_cepstra(const struct audio_signal *s, const char *name,
+align_cepstra(const struct audio_signal *s, const char *name, size_t skip,
     struct matrix *out, struct averr *err)
 {
 	struct audio_opts ao;
@@ -97,18 +213,21 @@ align_cepstra(const struct audio_signal *s, const char *name,
 	if (audio_opts_check(&ao, s->rate, name, err) != 0 ||
 	    audio_analyse(s, &ao, out, NULL, err) != 0)
 		return -1;
+	if (2 * skip >= out->rows)
+		skip = 0;
 	for (size_t j = 0; j < out->cols; j++) {
 		double m = 0, v = 0;
+		size_t n = out->rows - 2 * skip;
 
-		for (size_t i = 0; i < out->rows; i++)
+		for (size_t i = skip; i < out->rows - skip; i++)
 			m += MATRIX_AT(out, i, j);
-		m /= (double)out->rows;
-		for (size_t i = 0; i < out->rows; i++) {
+		m /= (double)n;
+		for (size_t i = skip; i < out->rows - skip; i++) {
 			double d = MATRIX_AT(out, i, j) - m;
 
 			v += d * d;
 		}
-		v = sqrt(v / (double)out->rows);
+		v = sqrt(v / (double)n);
 		for (size_t i = 0; i < out->rows; i++)
 			MATRIX_AT(out, i, j) = v > 0 ? (MATRIX_AT(out, i, j) -
 			    m) / v : 0;
@@ -133,13 +252,15 @@ frame_distance(const struct matrix *a, size_t i, const struct matrix *b,
 /*
  * Warp the synthetic frames syn (n of them) onto the recording's rec (m):
  * map[i] gets the mean recording frame the path pairs with synthetic
- * frame i, *cost the mean distance of the frames the path pairs.
+ * frame i, *cost the mean distance of the frames the path pairs. The
+ * first and last pad frames of syn are silence the path may skip: it
+ * starts at any of the first and ends at any of the last.
  */
 static int
-warp_path(const struct matrix *syn, const struct matrix *rec, double *map,
-    double *cost, struct averr *err)
+warp_path(const struct matrix *syn, const struct matrix *rec, size_t pad,
+    double *map, double *cost, struct averr *err)
 {
-	size_t n = syn->rows, m = rec->rows, i, j, steps = 0;
+	size_t n = syn->rows, m = rec->rows, i, j, steps = 0, end;
 	float *acc;
 	double total = 0;
 	double *sum;
@@ -158,7 +279,7 @@ warp_path(const struct matrix *syn, const struct matrix *rec, double *map,
 		for (j = 0; j < m; j++) {
 			double d = frame_distance(syn, i, rec, j), best;
 
-			if (i == 0 && j == 0)
+			if (j == 0 && i <= pad)
 				best = 0;
 			else {
 				best = DBL_MAX;
@@ -172,8 +293,12 @@ warp_path(const struct matrix *syn, const struct matrix *rec, double *map,
 			}
 			acc[i * m + j] = (float)(best + d);
 		}
-	/* Back from the end along the cheapest steps. */
-	i = n - 1;
+	/* Back from the cheapest end along the cheapest steps. */
+	end = n - 1;
+	for (i = n - 1 > pad ? n - 1 - pad : 0; i < n; i++)
+		if (acc[i * m + m - 1] < acc[end * m + m - 1])
+			end = i;
+	i = end;
 	j = m - 1;
 	for (;;) {
 		float a, b, c;
@@ -182,7 +307,7 @@ warp_path(const struct matrix *syn, const struct matrix *rec, double *map,
 		cnt[i]++;
 		total += frame_distance(syn, i, rec, j);
 		steps++;
-		if (i == 0 && j == 0)
+		if (j == 0 && i <= pad)
 			break;
 		a = i > 0 && j > 0 ? acc[(i - 1) * m + j - 1] : FLT_MAX;
 		b = i > 0 ? acc[(i - 1) * m + j] : FLT_MAX;
@@ -196,8 +321,11 @@ warp_path(const struct matrix *syn, const struct matrix *rec, double *map,
 			j--;
 		}
 	}
+	/* The skipped silence: before the path its first frame, after it
+	 * its last. */
 	for (i = 0; i < n; i++)
-		map[i] = sum[i] / (double)cnt[i];
+		map[i] = cnt[i] > 0 ? sum[i] / (double)cnt[i] : i > end ?
+		    (double)(m - 1) : 0;
 	*cost = total / (double)steps;
 	free(acc);
 	free(sum);
@@ -209,28 +337,35 @@ warp_path(const struct matrix *syn, const struct matrix *rec, double *map,
  * The cost of the path over that of a null: the same synthetic frames
  * in reverse order warped onto the recording, which match its sounds as
  * well but not their order. Near 1 for a text that is not what was
- * said. scratch is n doubles.
+ * said. scratch is n doubles; the first and last pad frames of syn are
+ * the silence put around it, left out of the null.
  */
 static int
-null_cost(const struct matrix *syn, const struct matrix *rec, double *scratch,
-    double *cost, struct averr *err)
+null_cost(const struct matrix *syn, const struct matrix *rec, size_t pad,
+    double *scratch, double *cost, struct averr *err)
 {
 	struct matrix r;
 	double *keep, null;
+	size_t n;
 
-	if (matrix_init(&r, syn->rows, syn->cols, err) != 0)
+	/* The speech without the silence put around it, pinned at both
+	 * ends: the null is the one the cost was calibrated with. */
+	if (2 * pad >= syn->rows)
+		pad = 0;
+	n = syn->rows - 2 * pad;
+	if (matrix_init(&r, n, syn->cols, err) != 0)
 		return -1;
 	keep = malloc(syn->rows * sizeof *keep);
 	if (keep == NULL) {
 		matrix_free(&r);
 		return averr_set(err, "out of memory");
 	}
-	for (size_t i = 0; i < syn->rows; i++)
+	for (size_t i = 0; i < n; i++)
 		for (size_t j = 0; j < syn->cols; j++)
-			MATRIX_AT(&r, i, j) = MATRIX_AT(syn, syn->rows - 1 - i, j);
+			MATRIX_AT(&r, i, j) = MATRIX_AT(syn, pad + n - 1 - i, j);
 	/* The path's map is kept; the null's is thrown away. */
 	memcpy(keep, scratch, syn->rows * sizeof *keep);
-	if (warp_path(&r, rec, scratch, &null, err) != 0) {
+	if (warp_path(&r, rec, 0, scratch, &null, err) != 0) {
 		free(keep);
 		matrix_free(&r);
 		return -1;
@@ -274,12 +409,48 @@ sounds_of(const struct synth_speech *sp)
 	return n;
 }
 
+/* The first of sp's word events inside word w (a number eSpeak NG
+ * says as several words, "42", has several), or sp->nwords. */
+static size_t
+own_event(const struct synth_speech *sp, const struct text_word *w)
+{
+	for (size_t x = 0; x < sp->nwords; x++)
+		if (sp->words[x].text_pos >= w->first &&
+		    sp->words[x].text_pos <= w->last)
+			return x;
+	return sp->nwords;
+}
+
+/* The start (samples) of the sound of sp in [from, to) that is as far
+ * into their number as before is into total, or to when there is none
+ * left: the sounds of a group's words in turn. */
+static size_t
+nth_sound(const struct synth_speech *sp, size_t from, size_t to,
+    size_t before, size_t total)
+{
+	size_t n = 0, want, i = 0;
+
+	for (size_t p = 0; p < sp->nph; p++)
+		n += sp->ph[p].start >= from && sp->ph[p].start < to &&
+		    !is_pause(sp->ph[p].name);
+	want = (size_t)((double)n * (double)before / (double)total + 0.5);
+	for (size_t p = 0; p < sp->nph; p++) {
+		if (!(sp->ph[p].start >= from && sp->ph[p].start < to) ||
+		    is_pause(sp->ph[p].name))
+			continue;
+		if (i++ == want)
+			return sp->ph[p].start;
+	}
+	return to;
+}
+
 /*
  * Every transcript word eSpeak says on its own (each[k], the word spoken
  * alone, has a sound that is not a pause), and where each starts in the
- * text's speech sp (samples, in wstart): eSpeak reports a word event for
- * a word or a group of words it says as one ("to be"); the words of a
- * group share its time in proportion to their sounds spoken alone.
+ * text's speech sp (samples, in wstart): at the first word event inside
+ * it; eSpeak reports one event for a group of words it says as one
+ * ("to be", "z.B."), and the words of a group without an event of their
+ * own share its sounds in proportion to their sounds spoken alone.
  */
 static int
 word_starts(const struct text_word *w, size_t nw,
@@ -295,25 +466,28 @@ word_starts(const struct text_word *w, size_t nw,
 			    w[k].bytes), w[k].at);
 	k = 0;
 	while (k < nw) {
-		size_t e = sp->nwords, g, end, from, to, total = 0, before = 0;
+		size_t e = own_event(sp, &w[k]), g, end, from, to, next;
+		size_t total = 0, before = 0;
 
-		/* The last event at or before the word's last character. */
-		for (size_t x = 0; x < sp->nwords; x++)
-			if (sp->words[x].text_pos <= w[k].last)
-				e = x;
+		/* No event of its own: the group of the last event before. */
+		if (e == sp->nwords)
+			for (size_t x = 0; x < sp->nwords; x++)
+				if (sp->words[x].text_pos < w[k].first)
+					e = x;
 		from = e < sp->nwords ? sp->words[e].start : 0;
-		to = e + 1 < sp->nwords ? sp->words[e + 1].start : sp->n;
-		/* The group: the words up to the next event's text. */
 		for (g = k + 1; g < nw; g++)
-			if (e + 1 < sp->nwords &&
-			    w[g].last >= sp->words[e + 1].text_pos)
+			if (own_event(sp, &w[g]) < sp->nwords)
 				break;
 		end = g;
+		next = end < nw ? own_event(sp, &w[end]) : sp->nwords;
+		to = next < sp->nwords ? sp->words[next].start : sp->n;
+		if (to < from)
+			to = from;
 		for (g = k; g < end; g++)
 			total += sounds_of(&each[g]);
 		for (g = k; g < end; g++) {
-			wstart[g] = from + (size_t)((double)(to - from) *
-			    (double)before / (double)total);
+			wstart[g] = g == k ? from : nth_sound(sp, from, to,
+			    before, total);
 			before += sounds_of(&each[g]);
 		}
 		k = end;
@@ -366,6 +540,217 @@ make_result(const struct synth_speech *sp, const double *map, size_t nmap,
 	return 0;
 }
 
+/* The seconds of [start, end) in which sig is heard: 10 ms frames
+ * louder than floor (RMS, full scale 1). */
+static double
+heard(const struct audio_signal *sig, double start, double end, double floor)
+{
+	double t, sum = 0;
+
+	for (t = start; t < end; t += 0.01) {
+		size_t i0 = (size_t)(t * sig->rate), i1 = (size_t)((t + 0.01 <
+		    end ? t + 0.01 : end) * sig->rate);
+		double ss = 0;
+
+		if (i1 > sig->n)
+			i1 = sig->n;
+		if (i1 <= i0)
+			break;
+		for (size_t i = i0; i < i1; i++)
+			ss += sig->x[i] * sig->x[i];
+		if (sqrt(ss / (double)(i1 - i0)) > floor)
+			sum += (double)(i1 - i0) / sig->rate;
+	}
+	return sum;
+}
+
+/*
+ * Refuse an alignment whose words are stretched or squeezed past what a
+ * speaker's rate explains: a word heard for far longer than eSpeak NG
+ * says it, against the median word, stands for words missing from the
+ * transcript; one squeezed to next to nothing, for words that are not
+ * said. A word's time on the recording counts only where the recording
+ * is heard (ALIGN_HEARD_DB under its loud frames), so a pause the
+ * speaker makes is no stretch.
+ */
+static int
+check_stretch(const struct synth_speech *sp, size_t pad,
+    const struct audio_signal *sig, const struct text_word *w, size_t nw,
+    const char *name, const struct phonetic_result *r, struct averr *err)
+{
+	double *sd = calloc(nw, sizeof *sd), *rd = calloc(nw, sizeof *rd);
+	double *ratio = calloc(nw, sizeof *ratio), *fr, floor, med, rmed;
+	double *raw = calloc(nw, sizeof *raw);
+	size_t nr = 0, nf = (size_t)((double)sig->n / sig->rate * 100);
+	int rc = 0;
+
+	fr = calloc(nf ? nf : 1, sizeof *fr);
+	if (sd == NULL || rd == NULL || ratio == NULL || fr == NULL ||
+	    raw == NULL) {
+		free(raw);
+		free(sd);
+		free(rd);
+		free(ratio);
+		free(fr);
+		return averr_set(err, "out of memory");
+	}
+	/* The floor: ALIGN_HEARD_DB under the 95th percentile of the
+	 * recording's 10 ms RMS. */
+	for (size_t f = 0; f < nf; f++) {
+		size_t i0 = (size_t)((double)f / 100 * sig->rate);
+		size_t i1 = (size_t)((double)(f + 1) / 100 * sig->rate);
+		double ss = 0;
+
+		if (i1 > sig->n)
+			i1 = sig->n;
+		for (size_t i = i0; i < i1; i++)
+			ss += sig->x[i] * sig->x[i];
+		fr[f] = i1 > i0 ? sqrt(ss / (double)(i1 - i0)) : 0;
+	}
+	qsort(fr, nf, sizeof *fr, vec_cmp_double);
+	/* ... and 10 dB over its quiet frames (the 10th percentile), the
+	 * noise of a noisy recording. */
+	floor = nf > 0 ? fr[(size_t)(0.95 * (double)(nf - 1))] *
+	    pow(10, ALIGN_HEARD_DB / 20) : 0;
+	if (nf > 0 && fr[(size_t)(0.1 * (double)(nf - 1))] * sqrt(10) > floor)
+		floor = fr[(size_t)(0.1 * (double)(nf - 1))] * sqrt(10);
+	for (size_t p = 0; p < sp->nph && p < r->nphones; p++) {
+		int k = r->phones[p].word;
+		double e = p + 1 < sp->nph ? (double)sp->ph[p + 1].start :
+		    (double)(sp->n + pad);
+
+		if (k < 0)
+			continue;
+		sd[k] += (e - (double)sp->ph[p].start) / sp->rate;
+		rd[k] += heard(sig, r->phones[p].start, r->phones[p].end,
+		    floor);
+		raw[k] += r->phones[p].end - r->phones[p].start;
+	}
+	for (size_t k = 0; k < nw; k++)
+		if (sd[k] > 0)
+			fr[nr] = ratio[k] = rd[k] / sd[k], nr++;
+	qsort(fr, nr, sizeof *fr, vec_cmp_double);
+	med = nr > 0 ? fr[nr / 2] : 0;
+	/* The same for the words' whole time, pauses and all. */
+	nr = 0;
+	for (size_t k = 0; k < nw; k++)
+		if (sd[k] > 0)
+			fr[nr++] = raw[k] / sd[k];
+	qsort(fr, nr, sizeof *fr, vec_cmp_double);
+	rmed = nr > 0 ? fr[nr / 2] : 0;
+	/* Sound where the transcript has none: before its first word, in
+	 * its pauses, after its last word. */
+	for (size_t p = 0; rc == 0 && p <= r->nphones; p++) {
+		double a = p == 0 ? 0 : r->phones[p - 1].start;
+		double b = p == 0 ? (r->nphones > 0 ? r->phones[0].start : 0) :
+		    r->phones[p - 1].end, h;
+		int k;
+
+		if (p > 0 && r->phones[p - 1].word >= 0)
+			continue;
+		h = heard(sig, a, b, floor);
+		if (h <= ALIGN_MAX_UNSAID)
+			continue;
+		k = -1;
+		for (size_t q = p; q-- > 0;)
+			if (r->phones[q].word >= 0) {
+				k = r->phones[q].word;
+				break;
+			}
+		rc = averr_set(err, "%s: the transcript does not fit the "
+		    "sound: %.1f s of sound %s '%.*s' has none of its words: "
+		    "are words missing from the transcript?", name, h, k >= 0 ? "after" :
+		    "before", (int)w[k >= 0 ? k : 0].bytes,
+		    w[k >= 0 ? k : 0].at);
+	}
+	/* One sound of a word heard for as long: the sound after a
+	 * transcript's last word, or before its first, goes to it. */
+	for (size_t p = 0; rc == 0 && med > 0 && p < sp->nph &&
+	    p < r->nphones; p++) {
+		int k = r->phones[p].word;
+		double e = p + 1 < sp->nph ? (double)sp->ph[p + 1].start :
+		    (double)(sp->n + pad), h;
+
+		if (k < 0)
+			continue;
+		h = heard(sig, r->phones[p].start, r->phones[p].end, floor);
+		if (h - ALIGN_MAX_STRETCH * med * (e - (double)sp->ph[p].start) /
+		    sp->rate > ALIGN_MAX_UNSAID)
+			rc = averr_set(err, "%s: the transcript does not fit "
+			    "the sound: the %s of '%.*s' would be heard for "
+			    "%.1f s: are words missing from the transcript?",
+			    name, r->phones[p].name, (int)w[k].bytes, w[k].at,
+			    h);
+	}
+	for (size_t k = 0; rc == 0 && med > 0 && k < nw; k++) {
+		if (rd[k] - ALIGN_WORD_STRETCH * med * sd[k] >
+		    ALIGN_WORD_EXCESS || rd[k] - ALIGN_MAX_STRETCH * med *
+		    sd[k] > ALIGN_WORD_EXCESS / 2)
+			rc = averr_set(err, "%s: the transcript does not fit "
+			    "the sound: '%.*s' would be heard for %.1f s, %.0f "
+			    "times longer than the other words: are words "
+			    "missing from the transcript?", name,
+			    (int)w[k].bytes, w[k].at, rd[k], ratio[k] / med);
+		else if (sd[k] > 0.15 && raw[k] / sd[k] < rmed /
+		    ALIGN_MAX_STRETCH)
+			rc = raw[k] * 1000 < 1 ? averr_set(err, "%s: the "
+			    "transcript does not fit the sound: '%.*s' would "
+			    "take no time: is it said?", name, (int)w[k].bytes,
+			    w[k].at) : averr_set(err, "%s: the transcript "
+			    "does not fit the sound: '%.*s' would take %.0f ms, "
+			    "%.0f times shorter than the other words: is it "
+			    "said?",
+			    name, (int)w[k].bytes, w[k].at, 1000 * raw[k],
+			    rmed * sd[k] / raw[k]);
+	}
+	free(raw);
+	free(sd);
+	free(rd);
+	free(ratio);
+	free(fr);
+	return rc;
+}
+
+/* Into warning (size bytes), or "": how many of the Han characters of
+ * w eSpeak NG, speaking each alone (each[k]), says partly in another
+ * language: eSpeak NG 1.51's Mandarin says the tone number of many in
+ * English ("xi3", "zi three"), and the alignment follows that. */
+static void
+foreign_han(const struct text_word *w, size_t nw,
+    const struct synth_speech *each, const char *voice, char *warning,
+    size_t size)
+{
+	size_t han = 0, foreign = 0, first = nw;
+
+	for (size_t k = 0; k < nw; k++) {
+		han += w[k].han;
+		if (w[k].han && each[k].switches > 0) {
+			foreign++;
+			if (first == nw)
+				first = k;
+		}
+	}
+	warning[0] = '\0';
+	if (foreign > 0)
+		snprintf(warning, size, "eSpeak NG's voice %s says %zu of the "
+		    "%zu Han characters partly in another language (the first "
+		    "'%.*s'; its Mandarin says their tone numbers in "
+		    "English): the track follows that speech", voice,
+		    foreign, han, (int)w[first].bytes, w[first].at);
+}
+
+/* Whether voice is eSpeak NG's Japanese ("ja", "ja+f2", "jpx/ja",
+ * "Japanese"). */
+static int
+is_japanese(const char *voice)
+{
+	size_t n = strcspn(voice, "+");
+
+	return (n == 2 && strncasecmp(voice, "ja", 2) == 0) ||
+	    (n >= 3 && strncasecmp(voice + n - 3, "/ja", 3) == 0) ||
+	    (n == 8 && strncasecmp(voice, "japanese", 8) == 0);
+}
+
 int
 align_dtw(const struct audio_signal *sig, const char *text,
     const struct align_opts *o, const char *name,
@@ -378,7 +763,8 @@ align_dtw(const struct audio_signal *sig, const char *text,
 	struct matrix a = { 0, 0, NULL }, b = { 0, 0, NULL };
 	struct text_word *w = NULL;
 	size_t nw = 0, *wstart = NULL;
-	double *map = NULL, cost = 0;
+	double *map = NULL, cost = 0, *padded = NULL;
+	size_t pad, padf;
 	double max_cost = o->max_cost > 0 ? o->max_cost : ALIGN_MAX_COST;
 	int rc = -1;
 
@@ -389,6 +775,14 @@ align_dtw(const struct audio_signal *sig, const char *text,
 		free(w);
 		return averr_set(err, "%s: the transcript has no words", name);
 	}
+	for (size_t k = 0; is_japanese(o->lang) && k < nw; k++)
+		if (w[k].han) {
+			averr_set(err, "%s: eSpeak NG's Japanese reads kana, "
+			    "not kanji ('%.*s'): write the transcript in kana",
+			    name, (int)w[k].bytes, w[k].at);
+			free(w);
+			return -1;
+		}
 	/* The text, then each word alone, in one synthesizer. */
 	req = calloc(nw + 1, sizeof *req);
 	said = calloc(nw + 1, sizeof *said);
@@ -417,11 +811,26 @@ align_dtw(const struct audio_signal *sig, const char *text,
 	sp = said[0];
 	if (word_starts(w, nw, &sp, said + 1, name, wstart, err) != 0)
 		goto out;
+	/* Silence before and after the synthetic speech, which eSpeak NG
+	 * starts and ends almost at once: a recording's silence around
+	 * its words pairs with it, not with the first and last sounds. */
+	pad = (size_t)(ALIGN_PAD_S * sp.rate);
+	padded = calloc(sp.n + 2 * pad, sizeof *padded);
+	if (padded == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	memcpy(padded + pad, sp.x, sp.n * sizeof *padded);
+	for (size_t p = 0; p < sp.nph; p++)
+		sp.ph[p].start += pad;
+	for (size_t k = 0; k < nw; k++)
+		wstart[k] += pad;
+	padf = (size_t)(ALIGN_PAD_S * ALIGN_FPS);
 	syn.rate = sp.rate;
-	syn.n = sp.n;
-	syn.x = sp.x;
-	if (align_cepstra(&syn, "the synthetic speech", &a, err) != 0 ||
-	    align_cepstra(sig, name, &b, err) != 0)
+	syn.n = sp.n + 2 * pad;
+	syn.x = padded;
+	if (align_cepstra(&syn, "the synthetic speech", padf, &a, err) != 0 ||
+	    align_cepstra(sig, name, 0, &b, err) != 0)
 		goto out;
 	if (a.rows * b.rows > ALIGN_MAX_CELLS) {
 		averr_set(err, "%s: too long to align at once (%.0f s of "
@@ -434,9 +843,9 @@ align_dtw(const struct audio_signal *sig, const char *text,
 		averr_set(err, "out of memory");
 		goto out;
 	}
-	if (warp_path(&a, &b, map, &cost, err) != 0)
+	if (warp_path(&a, &b, padf, map, &cost, err) != 0)
 		goto out;
-	if (null_cost(&a, &b, map, &cost, err) != 0)
+	if (null_cost(&a, &b, padf, map, &cost, err) != 0)
 		goto out;
 	if (cost > max_cost) {
 		averr_set(err, "%s: the transcript does not fit the sound "
@@ -447,6 +856,10 @@ align_dtw(const struct audio_signal *sig, const char *text,
 	if (make_result(&sp, map, a.rows, w, nw, wstart,
 	    (double)sig->n / sig->rate, out, err) != 0)
 		goto out;
+	foreign_han(w, nw, said + 1, o->lang, out->warning,
+	    sizeof out->warning);
+	if (check_stretch(&sp, pad, sig, w, nw, name, out, err) != 0)
+		goto out;
 	snprintf(out->settings, sizeof out->settings, "{\"aligner\": \"dtw\", "
 	    "\"synthesizer\": \"eSpeak NG\", \"lang\": \"%s\", \"rate_wpm\": "
 	    "%d, \"warp_fps\": %d, \"coeffs\": 13, \"cost\": %.4f, \"max_cost\": "
@@ -456,6 +869,7 @@ out:
 	if (rc != 0)
 		phonetic_result_free(out);
 	free(map);
+	free(padded);
 	free(wstart);
 	free(w);
 	matrix_free(&a);
@@ -509,6 +923,9 @@ align_signals(const struct audio_signal *sig, size_t n,
 			    (double)frames / fps, err);
 		if (rc == 0 && k == 0)
 			memcpy(all->settings, r.settings, sizeof all->settings);
+		if (rc == 0 && r.warning[0] != '\0' && all->warning[0] == '\0')
+			snprintf(all->warning, sizeof all->warning,
+			    "%s: %.900s", names[k], r.warning);
 		phonetic_result_free(&r);
 		if (rc != 0) {
 			free(spans);

@@ -20,6 +20,22 @@
  * 0.83 to 0.91 for five LibriVox sentences with their own transcripts,
  * 0.96 to 1.03 for 19 of the 20 pairs with another's (0.90 for one). */
 #define ALIGN_MAX_COST 0.94
+/* How far under the recording's loud frames (dB) it is heard. */
+#define ALIGN_HEARD_DB (-30.0)
+/* The most sound (s) heard where the transcript has no word, or in one
+ * of its sounds beyond ALIGN_MAX_STRETCH times the median word's pace
+ * (time heard on the recording over eSpeak NG's); a word may be
+ * squeezed to no less than 1 / ALIGN_MAX_STRETCH of it. */
+#define ALIGN_MAX_UNSAID 0.6
+#define ALIGN_MAX_STRETCH 4.0
+/* The most a word may be heard (s) beyond ALIGN_WORD_STRETCH times
+ * that pace (on the right transcripts avanim-animate(1) measures, 0.08 s
+ * at most, on halves of them 0.26 to 1.4 s), and half that beyond
+ * ALIGN_MAX_STRETCH times it. */
+#define ALIGN_WORD_STRETCH 2.0
+#define ALIGN_WORD_EXCESS 0.5
+/* Seconds of silence put before and after the synthetic speech. */
+#define ALIGN_PAD_S 0.3
 /* The rate eSpeak NG speaks the transcript at, words a minute. */
 #define ALIGN_RATE_WPM 175
 
@@ -40,9 +56,15 @@ struct align_opts {
  * and of sig (the front end's, at ALIGN_FPS, each recording's mean
  * taken away, each coefficient scaled to unit variance) are warped onto
  * each other, and each phoneme's and word's start is carried along the
- * path. name names sig in messages. Fails with one line naming a word
- * eSpeak NG does not say, or the cost when the text does not fit the
- * sound. settings gets the aligner's JSON settings. out is the
+ * path. The words are the text's as typed, split at the punctuation
+ * and spaces of any script, a Han character each; the synthetic speech
+ * has ALIGN_PAD_S of silence at each end that the path may skip. name
+ * names sig in messages. Fails with one line naming a word eSpeak NG
+ * does not say, kanji under Japanese, the cost when the text does not
+ * fit the sound, or where the sound has words the text lacks or the
+ * text words the sound lacks (check_stretch). settings gets the
+ * aligner's JSON settings, warning a line for the caller to show when
+ * eSpeak NG says Han characters in another language. out is the
  * caller's (phonetic_result_free).
  */
 int align_dtw(const struct audio_signal *sig, const char *text,

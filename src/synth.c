@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -62,8 +63,14 @@ collect_samples(short *wav, int n, espeak_EVENT *ev)
 			    synth_rate / 1000.0 + 0.5);
 			continue;
 		}
+		/* "(en)": eSpeak NG says what follows in another language,
+		 * a switch and no sound. */
 		if (e->type != espeakEVENT_PHONEME)
 			continue;
+		if (e->id.string[0] == '(') {
+			c->out->switches++;
+			continue;
+		}
 		if (VEC_GROW_FROM(c->out->ph, c->out->nph + 1, c->phcap,
 		    32) != 0) {
 			c->failed = 1;
@@ -132,6 +139,59 @@ synth_speech_free(struct synth_speech *s)
 	memset(s, 0, sizeof *s);
 }
 
+/* Whether a, up to its NUL or a '+', is b, case aside. */
+static int
+same_code(const char *a, size_t n, const char *b)
+{
+	return strlen(b) == n && strncasecmp(a, b, n) == 0;
+}
+
+/* Select the voice that speaks language code (its n bytes) with the
+ * variant plus ("+f3", or NULL). */
+static int
+set_language(const char *code, size_t n, const char *plus)
+{
+	const espeak_VOICE **v = espeak_ListVoices(NULL);
+	char buf[160];
+
+	for (size_t k = 0; v != NULL && v[k] != NULL; k++) {
+		/* languages: pairs of a priority byte and a string, to an
+		 * empty string */
+		for (const char *l = v[k]->languages; l != NULL &&
+		    l[0] != '\0' && l[1] != '\0'; l += strlen(l + 1) + 2) {
+			if (!same_code(code, n, l + 1))
+				continue;
+			if (snprintf(buf, sizeof buf, "%s%s", v[k]->identifier,
+			    plus != NULL ? plus : "") >= (int)sizeof buf)
+				return -1;
+			return espeak_SetVoiceByName(buf) == EE_OK ? 0 : -1;
+		}
+	}
+	return -1;
+}
+
+/*
+ * Select voice name ("de", "de+f3", "German", "gmw/de"): a voice's name
+ * or file, or else a language one of the voices speaks ("fr-fr",
+ * "en-gb", as 'espeak-ng --voices' lists them, which eSpeak NG's
+ * espeak_SetVoiceByName does not take), or else the language without
+ * its region ("es-ES" is "es", "ja-JP" "ja"), with the variant kept.
+ */
+static int
+set_voice(const char *name)
+{
+	const char *plus = strchr(name, '+');
+	size_t n = plus != NULL ? (size_t)(plus - name) : strlen(name);
+	const char *dash = memchr(name, '-', n);
+
+	if (espeak_SetVoiceByName(name) == EE_OK)
+		return 0;
+	if (set_language(name, n, plus) == 0)
+		return 0;
+	return dash != NULL && dash > name ? set_language(name,
+	    (size_t)(dash - name), plus) : -1;
+}
+
 static int
 synth_speak(const struct synth_voice *voice, const char *text,
     struct synth_speech *out, struct averr *err)
@@ -141,9 +201,9 @@ synth_speak(const struct synth_voice *voice, const char *text,
 	memset(out, 0, sizeof *out);
 	if (!synth_started)
 		return averr_set(err, "the speech synthesizer is not started");
-	if (espeak_SetVoiceByName(voice->name) != EE_OK)
-		return averr_set(err, "eSpeak NG has no voice '%s'",
-		    voice->name);
+	if (set_voice(voice->name) != 0)
+		return averr_set(err, "eSpeak NG has no voice '%s' "
+		    "('espeak-ng --voices' lists them)", voice->name);
 	espeak_SetParameter(espeakRATE, voice->rate_wpm, 0);
 	espeak_SetParameter(espeakPITCH, voice->pitch, 0);
 	memset(&c, 0, sizeof c);
@@ -189,7 +249,7 @@ child_speak(int fd, const struct synth_request *req, size_t n)
 	for (size_t k = 0; k < n; k++) {
 		struct synth_speech sp;
 		int32_t status = 0;
-		uint64_t head[3];
+		uint64_t head[4];
 
 		if ((k == 0 && synth_open(&rate, &err) != 0) ||
 		    synth_speak(&req[k].voice, req[k].text, &sp, &err) != 0) {
@@ -204,6 +264,7 @@ child_speak(int fd, const struct synth_request *req, size_t n)
 		head[0] = sp.n;
 		head[1] = sp.nph;
 		head[2] = sp.nwords;
+		head[3] = sp.switches;
 		if (fd_write_all(fd, &status, sizeof status) != 0 ||
 		    fd_write_all(fd, &rate, sizeof rate) != 0 ||
 		    fd_write_all(fd, head, sizeof head) != 0 ||
@@ -225,7 +286,7 @@ static int
 read_result(int fd, struct synth_speech *out, struct averr *err)
 {
 	int32_t status;
-	uint64_t head[3];
+	uint64_t head[4];
 
 	memset(out, 0, sizeof *out);
 	if (fd_read_all(fd, &status, sizeof status) != 0)
@@ -249,6 +310,7 @@ read_result(int fd, struct synth_speech *out, struct averr *err)
 	out->n = (size_t)head[0];
 	out->nph = (size_t)head[1];
 	out->nwords = (size_t)head[2];
+	out->switches = (size_t)head[3];
 	out->x = malloc((out->n ? out->n : 1) * sizeof *out->x);
 	out->ph = malloc((out->nph ? out->nph : 1) * sizeof *out->ph);
 	out->words = malloc((out->nwords ? out->nwords : 1) *
