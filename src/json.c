@@ -69,10 +69,8 @@ void json_object_end(struct json *j) { close_container(j, '}'); }
 void json_array_begin(struct json *j) { open_container(j, '['); }
 void json_array_end(struct json *j) { close_container(j, ']'); }
 
-/* A JSON string: always valid UTF-8, whatever s holds (a byte that is
- * not UTF-8 becomes U+FFFD), with every control character escaped. */
-static void
-write_string(FILE *fp, const char *s)
+void
+json_write_string(FILE *fp, const char *s)
 {
 	const unsigned char *p = (const unsigned char *)s;
 	size_t n = strlen(s), k = 0;
@@ -108,7 +106,7 @@ void
 json_key(struct json *j, const char *key)
 {
 	before_value(j);
-	write_string(j->fp, key);
+	json_write_string(j->fp, key);
 	fputs(": ", j->fp);
 	j->after_key = 1;
 }
@@ -120,7 +118,7 @@ json_string(struct json *j, const char *s)
 	if (s == NULL)
 		fputs("null", j->fp);
 	else
-		write_string(j->fp, s);
+		json_write_string(j->fp, s);
 }
 
 void

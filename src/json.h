@@ -33,6 +33,10 @@ void json_bool(struct json *j, int v);
 void json_null(struct json *j);
 /* Write text as-is as the next value (for an already-made JSON text). */
 void json_raw(struct json *j, const char *text);
+/* s as a JSON string on fp, quotes included, outside any struct json:
+ * always valid UTF-8, whatever s holds (a byte that is not UTF-8
+ * becomes U+FFFD), with every control character escaped. */
+void json_write_string(FILE *fp, const char *s);
 /* End the document with a newline. */
 void json_finish(struct json *j);
 

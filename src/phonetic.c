@@ -24,6 +24,7 @@
 #include "phonetic-ps.h"
 #include "fileio.h"
 #include "libload.h"
+#include "json.h"
 #include "strlist.h"
 #include "vec.h"
 #include "viseme.h"
@@ -1053,23 +1054,6 @@ phone_efforts(const struct phonetic_result *r, const struct audio_signal *sig,
 	return 0;
 }
 
-/* s as a JSON string: eSpeak NG's phoneme names hold quotes and
- * backslashes (Russian u", Japanese t_s\\). */
-static void
-put_json_string(FILE *fp, const char *s)
-{
-	fputc('"', fp);
-	for (const unsigned char *p = (const unsigned char *)s; *p != '\0';
-	    p++)
-		if (*p == '"' || *p == '\\')
-			fprintf(fp, "\\%c", *p);
-		else if (*p < 0x20)
-			fprintf(fp, "\\u%04x", *p);
-		else
-			fputc(*p, fp);
-	fputc('"', fp);
-}
-
 char *
 phonetic_phones_json(const struct phonetic_result *r)
 {
@@ -1084,12 +1068,12 @@ phonetic_phones_json(const struct phonetic_result *r)
 		const struct phonetic_phone *p = &r->phones[k];
 
 		fprintf(fp, "%s{\"phone\": ", k ? ", " : "");
-		put_json_string(fp, p->name);
+		json_write_string(fp, p->name);
 		fprintf(fp, ", \"start\": %.3f, \"end\": %.3f", p->start,
 		    p->end);
 		if (p->word >= 0 && (size_t)p->word < r->nwords) {
 			fputs(", \"word\": ", fp);
-			put_json_string(fp, r->words[p->word].text);
+			json_write_string(fp, r->words[p->word].text);
 		}
 		fputc('}', fp);
 	}
