@@ -1196,8 +1196,9 @@ phonetic_load_texts(const char *text, const char *text_file, int nfiles,
 		n++;
 	}
 	if (n != nfiles)
-		return averr_set(err, "%s: %d lines of words, expected one for "
-		    "each of the %d sound files", text_file, n, nfiles);
+		return averr_set(err, "%s: %d %s of words, expected one for "
+		    "each of the %d sound files", text_file, n, n == 1 ?
+		    "line" : "lines", nfiles);
 	return 0;
 }
 

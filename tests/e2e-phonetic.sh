@@ -224,6 +224,11 @@ expect_refused "nowords\.txt: the transcript for sound file 2 has no words$" \
 	"a --text-file line of no words, named" \
 	import wav "$TMP/dhd.wav" "$D/cards/004.wav" --name empty --track phonetic \
 	--text-file "$TMP/nowords.txt"
+printf 'two nine three four zero\n' >"$TMP/oneline.txt"
+expect_refused "oneline\.txt: 1 line of words, expected one for each of the 2 sound files$" \
+	"a --text-file of one line for two sound files, named" \
+	import wav "$TMP/dhd.wav" "$D/cards/004.wav" --name short --track phonetic \
+	--text-file "$TMP/oneline.txt"
 expect_refused "not a PocketSphinx model" "a model folder that is not one" \
 	import wav "$S880" --name nomodel --track phonetic --ps-model "$TMP/nowhere"
 # A model whose definition is garbage: PocketSphinx gives up on it.
