@@ -13,6 +13,7 @@
 
 #include "frontend.h"
 #include "synth.h"
+#include "text.h"
 #include "vec.h"
 #include "viseme.h"
 
@@ -25,104 +26,6 @@ struct text_word {
 	int han;		/* a Han character */
 };
 
-/* The code point at p and its bytes in *len; a byte that starts no
- * well-formed UTF-8 sequence is one character of its own (U+FFFD). */
-static uint32_t
-utf8_next(const unsigned char *p, size_t *len)
-{
-	uint32_t c;
-	size_t n;
-
-	if (p[0] < 0x80) {
-		*len = 1;
-		return p[0];
-	}
-	if (p[0] >= 0xc2 && p[0] <= 0xdf) {
-		n = 2;
-		c = p[0] & 0x1f;
-	} else if (p[0] >= 0xe0 && p[0] <= 0xef) {
-		n = 3;
-		c = p[0] & 0x0f;
-	} else if (p[0] >= 0xf0 && p[0] <= 0xf4) {
-		n = 4;
-		c = p[0] & 0x07;
-	} else {
-		*len = 1;
-		return 0xfffd;
-	}
-	for (size_t k = 1; k < n; k++) {
-		if ((p[k] & 0xc0) != 0x80) {
-			*len = 1;
-			return 0xfffd;
-		}
-		c = c << 6 | (p[k] & 0x3f);
-	}
-	*len = n;
-	return c;
-}
-
-/* Code points that separate words as the ASCII ones do: spaces,
- * punctuation and quotation marks of the scripts eSpeak NG reads (the
- * Latin-1 and general punctuation blocks, Greek, Arabic, Devanagari,
- * CJK and full-width punctuation, the marks and isolates of the
- * bidirectional algorithm, the byte order mark), inclusive ranges.
- * The zero-width joiners (U+200C, U+200D) are inside words. */
-static const uint32_t separator_ranges[][2] = {
-	{ 0xa0, 0xa9 }, { 0xab, 0xb1 }, { 0xb4, 0xb4 }, { 0xb6, 0xb8 },
-	{ 0xbb, 0xbb }, { 0xbf, 0xbf }, { 0xd7, 0xd7 }, { 0xf7, 0xf7 },
-	{ 0x37e, 0x37e }, { 0x387, 0x387 }, { 0x55a, 0x55f },
-	{ 0x589, 0x58a }, { 0x5be, 0x5be }, { 0x5c0, 0x5c0 },
-	{ 0x5c3, 0x5c3 }, { 0x5f3, 0x5f4 }, { 0x60c, 0x60d },
-	{ 0x61b, 0x61c }, { 0x61e, 0x61f }, { 0x66a, 0x66d },
-	{ 0x6d4, 0x6d4 }, { 0x964, 0x965 }, { 0x970, 0x970 },
-	{ 0xe5a, 0xe5b }, { 0x10fb, 0x10fb }, { 0x1680, 0x1680 },
-	{ 0x2000, 0x200b }, { 0x200e, 0x205f }, { 0x2066, 0x2069 },
-	{ 0x2e00, 0x2e7f },
-	{ 0x3000, 0x3003 }, { 0x3008, 0x3011 }, { 0x3014, 0x301f },
-	{ 0x3030, 0x3030 }, { 0x303d, 0x303d }, { 0x30fb, 0x30fb },
-	{ 0xfe10, 0xfe19 }, { 0xfe30, 0xfe6b }, { 0xfeff, 0xfeff },
-	{ 0xff01, 0xff0f }, { 0xff1a, 0xff20 }, { 0xff3b, 0xff40 },
-	{ 0xff5b, 0xff65 },
-};
-
-/* Whether c joins the parts of a word (l'été, dit-il, l’été): the
- * apostrophes (ASCII, U+2019, U+02BC) and the hyphens (ASCII, U+2010,
- * U+2011). Before and after a word, and alone ("Paris - Berlin"), they
- * separate. */
-static int
-is_joiner(uint32_t c)
-{
-	return c == '\'' || c == '-' || c == 0x2019 || c == 0x2bc ||
-	    c == 0x2010 || c == 0x2011;
-}
-
-/* Whether code point c separates words: ASCII space and punctuation,
- * and the others of separator_ranges; not the joiners. */
-static int
-is_separator(uint32_t c)
-{
-	if (is_joiner(c))
-		return 0;
-	if (c < 0x80) {
-		return !((c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') ||
-		    (c >= 'A' && c <= 'Z'));
-	}
-	for (size_t k = 0; k < sizeof separator_ranges /
-	    sizeof separator_ranges[0]; k++)
-		if (c >= separator_ranges[k][0] && c <= separator_ranges[k][1])
-			return 1;
-	return 0;
-}
-
-/* Whether c is a Han character (hanzi, kanji): Chinese and Japanese
- * write no spaces, so each is a word of its own, as eSpeak NG's
- * Mandarin voice reports them. */
-static int
-is_han(uint32_t c)
-{
-	return (c >= 0x3400 && c <= 0x4dbf) || (c >= 0x4e00 && c <= 0x9fff) ||
-	    (c >= 0xf900 && c <= 0xfaff) || (c >= 0x20000 && c <= 0x2ffff);
-}
 
 /* Whether the byte at p, in a word from start, is the comma or point
  * of a number (3,5 and 1.000 are one word each): between two digits. */
@@ -150,7 +53,7 @@ split_words(const char *text, struct text_word **out, size_t *n,
 		const unsigned char *keep;
 
 		c = utf8_next(p, &len);
-		if (is_separator(c) || is_joiner(c)) {
+		if (text_separates_words(c) || text_joins_words(c)) {
 			p += len;
 			ch++;
 			continue;
@@ -175,17 +78,17 @@ split_words(const char *text, struct text_word **out, size_t *n,
 		do {
 			p += len;
 			ch++;
-			if (!is_joiner(c)) {
+			if (!text_joins_words(c)) {
 				keep = p;
 				keep_ch = ch;
 			}
-			if (is_han(c)) {
+			if (text_is_han(c)) {
 				w[k].han = 1;
 				break;
 			}
 			c = utf8_next(p, &len);
-		} while (*p != '\0' && (!is_separator(c) ||
-		    number_mark(p, w[k].at)) && !is_han(c));
+		} while (*p != '\0' && (!text_separates_words(c) ||
+		    number_mark(p, w[k].at)) && !text_is_han(c));
 		w[k].last = keep_ch;
 		w[k].bytes = (size_t)((const char *)keep - w[k].at);
 		k++;

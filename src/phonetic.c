@@ -26,6 +26,7 @@
 #include "libload.h"
 #include "json.h"
 #include "strlist.h"
+#include "text.h"
 #include "vec.h"
 #include "viseme.h"
 
@@ -85,24 +86,47 @@ to_pcm16(const struct audio_signal *sig, short **out, size_t *n,
 	return 0;
 }
 
-/* The transcript's words: letters, digits, apostrophes and every byte
- * of a non-ASCII character (UTF-8) kept, everything else a separator;
- * ASCII letters in lower case when lower is set (for the dictionary),
- * else as typed (for messages). words[k] point into buf. */
+/* Whether c is part of a word of a transcript for the dictionary:
+ * letters and digits, the apostrophes, and every other character but
+ * the punctuation, spaces and hyphens of every script. */
+static int
+in_word(uint32_t c)
+{
+	if (c == '\'' || c == 0x2019 || c == 0x2bc)
+		return 1;
+	if (c < 0x80)
+		return isalnum((int)c) != 0;
+	return !text_separates_words(c) && !text_joins_words(c);
+}
+
+/* The transcript's words: letters and digits kept, the apostrophes
+ * (', U+2019, U+02BC) as the dictionary's ', the other punctuation
+ * and spaces of every script (text_separates_words) and the hyphens
+ * separators, any other character (UTF-8) kept whole; ASCII letters in
+ * lower case when lower is set (for the dictionary), else as typed
+ * (for messages). words[k] point into buf, which is rewritten (never
+ * longer). */
 static size_t
 split_words(char *buf, char **words, size_t max, int lower)
 {
-	size_t n = 0;
-	char *p = buf;
+	size_t n = 0, len;
+	char *p = buf, *to = buf;
 
-	for (char *q = buf; *q != '\0'; q++) {
-		unsigned char c = (unsigned char)*q;
+	for (const char *q = buf; *q != '\0'; q += len) {
+		uint32_t c = utf8_next((const unsigned char *)q, &len);
 
-		if (c >= 0x80 || isalnum(c) || c == '\'')
-			*q = lower && c < 0x80 ? (char)tolower(c) : (char)c;
-		else
-			*q = ' ';
+		if (!in_word(c))
+			*to++ = ' ';
+		else if (c == 0x2019 || c == 0x2bc)
+			*to++ = '\'';
+		else if (c < 0x80)
+			*to++ = lower ? (char)tolower((int)c) : (char)c;
+		else {
+			memmove(to, q, len);
+			to += len;
+		}
 	}
+	*to = '\0';
 	while (*p != '\0' && n < max + 1) {
 		while (*p == ' ')
 			p++;
@@ -1144,12 +1168,11 @@ phonetic_signals(const struct audio_signal *sig, size_t n,
 static int
 has_word(const char *s)
 {
-	for (; *s != '\0'; s++) {
-		unsigned char c = (unsigned char)*s;
+	size_t len;
 
-		if (c >= 0x80 || isalnum(c) || c == '\'')
+	for (; *s != '\0'; s += len)
+		if (in_word(utf8_next((const unsigned char *)s, &len)))
 			return 1;
-	}
 	return 0;
 }
 

@@ -41,6 +41,89 @@ utf8_decode(const unsigned char *p, size_t n, uint32_t *cp)
 	return len;
 }
 
+uint32_t
+utf8_next(const unsigned char *p, size_t *len)
+{
+	uint32_t cp;
+	size_t n = 0;
+
+	/* at most one sequence's bytes, never past the NUL */
+	while (n < 4 && p[n] != '\0')
+		n++;
+	if (n == 0) {
+		*len = 1;
+		return 0;
+	}
+	if ((*len = utf8_decode(p, n, &cp)) == 0) {
+		*len = 1;
+		return 0xfffd;
+	}
+	return cp;
+}
+
+/* Code points that separate words as the ASCII ones do: spaces,
+ * punctuation and quotation marks of the scripts eSpeak NG reads (the
+ * Latin-1 and general punctuation blocks, Greek, Arabic, Devanagari,
+ * CJK and full-width punctuation, the marks and isolates of the
+ * bidirectional algorithm, the byte order mark), inclusive ranges.
+ * The zero-width joiners (U+200C, U+200D) are inside words. */
+static const uint32_t separator_ranges[][2] = {
+	{ 0xa0, 0xa9 }, { 0xab, 0xb1 }, { 0xb4, 0xb4 }, { 0xb6, 0xb8 },
+	{ 0xbb, 0xbb }, { 0xbf, 0xbf }, { 0xd7, 0xd7 }, { 0xf7, 0xf7 },
+	{ 0x37e, 0x37e }, { 0x387, 0x387 }, { 0x55a, 0x55f },
+	{ 0x589, 0x58a }, { 0x5be, 0x5be }, { 0x5c0, 0x5c0 },
+	{ 0x5c3, 0x5c3 }, { 0x5f3, 0x5f4 }, { 0x60c, 0x60d },
+	{ 0x61b, 0x61c }, { 0x61e, 0x61f }, { 0x66a, 0x66d },
+	{ 0x6d4, 0x6d4 }, { 0x964, 0x965 }, { 0x970, 0x970 },
+	{ 0xe5a, 0xe5b }, { 0x10fb, 0x10fb }, { 0x1680, 0x1680 },
+	{ 0x2000, 0x200b }, { 0x200e, 0x205f }, { 0x2066, 0x2069 },
+	{ 0x2e00, 0x2e7f },
+	{ 0x3000, 0x3003 }, { 0x3008, 0x3011 }, { 0x3014, 0x301f },
+	{ 0x3030, 0x3030 }, { 0x303d, 0x303d }, { 0x30fb, 0x30fb },
+	{ 0xfe10, 0xfe19 }, { 0xfe30, 0xfe6b }, { 0xfeff, 0xfeff },
+	{ 0xff01, 0xff0f }, { 0xff1a, 0xff20 }, { 0xff3b, 0xff40 },
+	{ 0xff5b, 0xff65 },
+};
+
+/* Whether c joins the parts of a word (l'été, dit-il, l’été): the
+ * apostrophes (ASCII, U+2019, U+02BC) and the hyphens (ASCII, U+2010,
+ * U+2011). Before and after a word, and alone ("Paris - Berlin"), they
+ * separate. */
+int
+text_joins_words(uint32_t c)
+{
+	return c == '\'' || c == '-' || c == 0x2019 || c == 0x2bc ||
+	    c == 0x2010 || c == 0x2011;
+}
+
+/* Whether code point c separates words: ASCII space and punctuation,
+ * and the others of separator_ranges; not the joiners. */
+int
+text_separates_words(uint32_t c)
+{
+	if (text_joins_words(c))
+		return 0;
+	if (c < 0x80) {
+		return !((c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') ||
+		    (c >= 'A' && c <= 'Z'));
+	}
+	for (size_t k = 0; k < sizeof separator_ranges /
+	    sizeof separator_ranges[0]; k++)
+		if (c >= separator_ranges[k][0] && c <= separator_ranges[k][1])
+			return 1;
+	return 0;
+}
+
+/* Whether c is a Han character (hanzi, kanji): Chinese and Japanese
+ * write no spaces, so each is a word of its own, as eSpeak NG's
+ * Mandarin voice reports them. */
+int
+text_is_han(uint32_t c)
+{
+	return (c >= 0x3400 && c <= 0x4dbf) || (c >= 0x4e00 && c <= 0x9fff) ||
+	    (c >= 0xf900 && c <= 0xfaff) || (c >= 0x20000 && c <= 0x2ffff);
+}
+
 int
 text_is_control(uint32_t cp)
 {

@@ -26,6 +26,28 @@ int name_check(const char *name, const char *what, struct averr *err);
  */
 size_t utf8_decode(const unsigned char *p, size_t n, uint32_t *cp);
 
+/*
+ * The code point at p in a NUL-terminated string and its bytes in
+ * *len (at least 1): a byte that starts no well-formed UTF-8 sequence
+ * is one character of its own, U+FFFD; the NUL is 0.
+ */
+uint32_t utf8_next(const unsigned char *p, size_t *len);
+
+/*
+ * How a transcript's words are split, in every script eSpeak NG and
+ * PocketSphinx read. text_separates_words: whether cp separates words
+ * (ASCII space and punctuation, the punctuation, quotation marks and
+ * spaces of the other scripts, the bidirectional marks, the byte order
+ * mark; not the joiners). text_joins_words: whether cp joins the parts
+ * of a word (l'été, dit-il, l’été): the apostrophes (ASCII, U+2019,
+ * U+02BC) and hyphens (ASCII, U+2010, U+2011); before and after a word,
+ * and alone, they separate. text_is_han: whether cp is a Han character,
+ * a word of its own (Chinese and Japanese write no spaces).
+ */
+int text_separates_words(uint32_t cp);
+int text_joins_words(uint32_t cp);
+int text_is_han(uint32_t cp);
+
 /* Whether cp is a control character (C0, DEL or C1). */
 int text_is_control(uint32_t cp);
 

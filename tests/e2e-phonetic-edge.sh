@@ -2,7 +2,9 @@
 # The recogniser's edges, on sound made here: one second of digital
 # zeros has no phone and the mouth stays at rest (X throughout), though
 # the recogniser alone would guess phones in it; a transcript word with
-# non-ASCII letters is named as typed when the dictionary lacks it.
+# non-ASCII letters is named as typed when the dictionary lacks it; a
+# transcript typed with curly quotes, apostrophes and dashes (as a word
+# processor writes them) is aligned as its plain words.
 . "$top_srcdir/tests/lib.sh"
 [ -d /usr/share/pocketsphinx/model/en-us/en-us ] ||
 	skip "the PocketSphinx model is not installed"
@@ -35,4 +37,23 @@ av animate "$TMP/zeros.wav" -o "$TMP/text" --format cues --text "the Disposéd f
 expect_rc 1 "a transcript word the dictionary lacks"
 expect_err_line "the word 'Disposéd' is not in the dictionary" \
 	"the word is named as typed"
+
+if command -v espeak-ng >/dev/null 2>&1; then
+	espeak-ng -v en-us -s 150 -w "$TMP/said.wav" "I don't think it's there, she said." 2>/dev/null
+	av animate "$TMP/said.wav" -o "$TMP/curly" --format cues --name curly \
+		--text "“I don’t think it’s there” — she said…"
+	expect_rc 0 "a transcript with curly quotes, apostrophes and a dash"
+	# the words of its phones, each once
+	words=$("$AVANIM" -d "$DB" show curly --json | /usr/bin/python3 -c 'import json, sys
+ws = []
+for p in json.load(sys.stdin)["visual_track"]["phones"]:
+    if "word" in p and (not ws or ws[-1] != p["word"]):
+        ws.append(p["word"])
+print(" ".join(ws))' 2>&1)
+	[ "$words" = "i don't think it's there she said" ] &&
+		pass "its words are the plain ones: $words" ||
+		fail "words: $words"
+else
+	echo "skipped the curly quotes: espeak-ng is not installed"
+fi
 finish
