@@ -161,8 +161,34 @@ import_sounds_free(struct set_sound *sounds, int n)
 	free(sounds);
 }
 
+/* Say, once a file, which of o's files (without a transcript) had
+ * nothing recognised in them: their frames are the mouth at rest. r's
+ * phones are in time order, file k's from the sum of the counts before
+ * it over fps. */
+static void
+warn_unheard(const struct import_opts *o, char **texts,
+    const size_t *counts, const struct phonetic_result *r)
+{
+	size_t p = 0, frames = 0;
+
+	for (int k = 0; k < o->nfiles; k++) {
+		double end = (double)(frames + counts[k]) / o->fps;
+		int heard = 0;
+
+		for (; p < r->nphones && (k == o->nfiles - 1 ||
+		    r->phones[p].start < end); p++)
+			heard |= strcmp(r->phones[p].name, "SIL") != 0;
+		if (!heard && (texts == NULL || texts[k] == NULL))
+			fprintf(stderr, "avanim: %s: warning: %s: no speech "
+			    "recognised; the mouth rests throughout\n", o->cmd,
+			    o->files[k]);
+		frames += counts[k];
+	}
+}
+
 /* The phonetic track of the signals as fs's visual track, marked
- * derived with the recogniser's settings and the phones. */
+ * derived with the recogniser's settings and the phones. A file with
+ * nothing recognised is warned of (warn_unheard). */
 static int
 phonetic_visual(const struct import_opts *o, const struct audio_signal *sig,
     const size_t *counts, struct featureset *fs, struct averr *err)
@@ -183,6 +209,8 @@ phonetic_visual(const struct import_opts *o, const struct audio_signal *sig,
 	    (const char *const *)o->files, (const char *const *)texts,
 	    o->ps_model, o->fps, MOUTH_SCALE, o->progress, o->progress_ctx,
 	    &r, &fs->visual, err)) == 0) {
+		if (!dtw)
+			warn_unheard(o, texts, counts, &r);
 		fs->track_kind = strdup("phonetic");
 		fs->track_settings = strdup(r.settings);
 		fs->track_phones = phonetic_phones_json(&r);

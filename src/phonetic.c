@@ -612,10 +612,16 @@ recognise_here(const struct audio_signal *sig,
 		    name);
 		goto out;
 	}
-	if (ps_get_hyp(ps, NULL) == NULL) {
-		averr_set(err, o->text ? "%s: the transcript could not be "
-		    "aligned to the sound" : "%s: no speech recognised", name);
+	if (ps_get_hyp(ps, NULL) == NULL && o->text != NULL) {
+		averr_set(err, "%s: the transcript could not be aligned to "
+		    "the sound", name);
 		goto out;
+	}
+	/* nothing recognised in a take without a transcript (room tone,
+	 * noise): the mouth at rest, as for digital silence */
+	if (ps_get_hyp(ps, NULL) == NULL) {
+		rc = silent_result(sig, out, err);
+		goto settle;
 	}
 	if (collect(ps, o->text != NULL, out, err) != 0) {
 		averr_prefix(err, name);
@@ -629,14 +635,22 @@ recognise_here(const struct audio_signal *sig,
 	zeros_are_silence(out, pcm, npcm);
 	for (size_t k = 0; k < out->nphones; k++)
 		speech |= strcmp(out->phones[k].name, "SIL") != 0;
-	if (!speech) {
-		averr_set(err, "%s: no speech recognised", name);
+	if (!speech && o->text != NULL) {
+		averr_set(err, "%s: no speech recognised: the transcript's "
+		    "words could not be placed", name);
 		goto out;
+	}
+	if (!speech) {
+		phonetic_result_free(out);
+		rc = silent_result(sig, out, err);
+		goto settle;
 	}
 	if (o->text != NULL && collect_words(out, words, nw, err) != 0)
 		goto out;
-	put_settings(out, dir, o->text == NULL, nw);
 	rc = 0;
+settle:
+	if (rc == 0)
+		put_settings(out, dir, o->text == NULL, nw);
 out:
 	if (ps != NULL)
 		ps_free(ps);

@@ -65,10 +65,12 @@ struct phonetic_result {
 
 /*
  * Recognise the phones of sig. name is the file it came from, for
- * messages. Fails with a one-line message when the model cannot be
- * loaded, a transcript word is not in the dictionary, the transcript
- * cannot be aligned, no speech is recognised at all, or o->progress asked
- * to stop. PocketSphinx runs in a child process (child_fork: its own
+ * messages. A sound in which nothing is recognised without a transcript
+ * (digital silence, room tone) gives one "SIL" over all of it. Fails
+ * with a one-line message when the model cannot be loaded, a transcript
+ * word is not in the dictionary, the transcript cannot be aligned (no
+ * speech is recognised to place its words in), or o->progress asked to
+ * stop. PocketSphinx runs in a child process (child_fork: its own
  * process group, killed when avanim dies). Its log goes to a temporary
  * file. out is the caller's to free.
  */

@@ -197,11 +197,38 @@ expect_rc 0 "render --format cues"
 	pass "render writes the cues" || fail "render --format cues wrote nothing"
 
 # --- bad input: one line, exit 1, the store as it was ----------------
+# A take with no speech in it (sox's dither alone, room tone at about
+# -65 dBFS, digital zeros) is the mouth at rest, as a batch of takes
+# wants, and says so on one line; with a transcript the words cannot be
+# placed, which is an error.
 sox -n -r 16000 -b 16 -c 1 "$TMP/silence.wav" trim 0 2
-expect_refused "silence.wav: no speech recognised" "no speech at all" \
-	import wav "$TMP/silence.wav" --name quiet --track phonetic
-expect_refused "silence.wav: no speech recognised" "animate: no speech at all" \
-	animate "$TMP/silence.wav" -o "$TMP/quiet" --model phonetic
+sox -n -r 16000 -b 16 -c 1 "$TMP/tone.wav" synth 3 whitenoise vol 0.0005
+sox -D -n -r 16000 -b 16 -c 1 "$TMP/zeros.wav" trim 0 2
+av import wav "$TMP/silence.wav" --name quiet --track phonetic
+expect_rc 0 "import a take of dither"
+expect_err_line "^avanim: import: warning: .*silence\.wav: no speech recognised; the mouth rests throughout$" \
+	"import: a take of dither is warned of on one line"
+av show quiet --json
+expect_out '"phones": \[\{"phone": "SIL", "start": 0.000, "end": 2.000\}\]' \
+	"the take of dither is one silence over its two seconds"
+for take in silence tone zeros; do
+	av animate "$TMP/$take.wav" -o "$TMP/quiet-$take" --model phonetic --format cues
+	expect_rc 0 "animate a take of $take"
+	expect_err_line "^avanim: animate: warning: .*$take\.wav: no speech recognised; the mouth rests throughout$" \
+		"animate: a take of $take is warned of on one line"
+	if [ "$(cut -f2 "$TMP/quiet-$take/cues.tsv" | sort -u)" = X ]; then
+		pass "a take of $take is the mouth at rest throughout"
+	else
+		fail "a take of $take: $(tr '\n' ' ' <"$TMP/quiet-$take/cues.tsv")"
+	fi
+done
+av animate "$TMP/tone.wav" "$S880" -o "$TMP/quiet-two" --model phonetic --format cues
+expect_rc 0 "animate room tone then speech"
+expect_err_line "^avanim: animate: warning: .*tone\.wav: no speech recognised; the mouth rests throughout$" \
+	"room tone then speech: only the room tone is warned of"
+expect_refused "zeros\.wav: no speech recognised: the transcript's words could not be placed$" \
+	"a transcript over digital zeros" \
+	import wav "$TMP/zeros.wav" --name quiet2 --track phonetic --text "two nine"
 expect_refused "the word 'zzxqv' is not in the dictionary" "a word missing from the dictionary" \
 	import wav "$S880" --name missing --track phonetic --text "he was zzxqv"
 expect_refused "the word 'zzxqv' is not in the dictionary" "animate: a word missing from the dictionary" \
