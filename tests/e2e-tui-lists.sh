@@ -139,4 +139,36 @@ EOF
 	pass "the Export screen's cues hold 3 frames and have no G or H" ||
 	fail "cues from Export: $(head -c 300 "$TMP/check")"
 wait_for '^ export-[0-9]+ +done +cues ' "the cue export is listed as cues"
+# visemes and live2d write each frame's weights: the hold and the
+# in-betweens are shown not to apply, and the render goes without them.
+keys l l
+wait_for 'cues +shortest hold 3 frames, in-betweens no \(not for visemes\)$' \
+	"with visemes the hold and in-betweens are shown not to apply"
+$T capture-pane -p -e | grep 'shortest hold' >"$TMP/hold"
+grep -q '34mcues ' "$TMP/hold" && pass "and drawn dimmed" ||
+	fail "the cues row is not dimmed: $(cat -v "$TMP/hold")"
+keys m
+wait_for 'the hold and in-betweens are for cues, moho and blender, not visemes' \
+	"m with visemes says the hold is not for it"
+keys m m m
+wait_for 'cues +shortest hold 3 frames, in-betweens no \(not for visemes\)$' \
+	"the hold is kept for the shape formats"
+keys o
+n=0
+while [ $n -lt 30 ]; do keys BSpace; n=$((n + 1)); done
+keys vis Enter
+wait_for 'output +vis +\(a folder\)' "the visemes go to vis"
+keys Enter
+wait_for 'done: [0-9]+ frames in .*/vis/visemes.json' "the visemes are rendered"
+[ -s "$TMP/vis/visemes.csv" ] && pass "the visemes are written" ||
+	fail "visemes: $(ls "$TMP/vis")"
+keys l
+wait_for 'cues +shortest hold 3 frames, in-betweens no \(not for live2d\)$' \
+	"with live2d the hold and in-betweens are shown not to apply"
+keys l
+wait_for 'cues +shortest hold 3 frames, in-betweens no$' \
+	"blender takes the hold and in-betweens"
+$T capture-pane -p -e | grep 'shortest hold' >"$TMP/hold"
+! grep -q '34mcues ' "$TMP/hold" && pass "and draws them undimmed" ||
+	fail "the cues row is dimmed for blender: $(cat -v "$TMP/hold")"
 finish

@@ -236,6 +236,20 @@ write_track(struct tui *t, char *path, size_t n)
 	return rc;
 }
 
+/* Whether the shortest hold and the in-betweens apply to the format
+ * chosen: the cue formats of mouth shapes (cues, moho, blender); png,
+ * y4m and mp4 are frames, and visemes and live2d each frame's weights,
+ * which they would not change (render refuses them there). */
+static int
+timing_applies(void)
+{
+	enum cue_format f;
+
+	return x.format >= FORMAT_FIRST_CUES &&
+	    cue_format_parse(formats[x.format], &f) == 0 &&
+	    cue_format_has_shapes(f);
+}
+
 /* Whether the output is the video file itself (1), a folder (0) or
  * cannot hold what is asked (-1, the app's reason in the status line),
  * as render decides it for its -o. */
@@ -262,7 +276,7 @@ start_render(struct tui *t)
 {
 	char track[600], zoom[16], hold[16];
 	char *argv[28];
-	int a = 0, cues = x.format >= FORMAT_FIRST_CUES, to_file;
+	int a = 0, timing = timing_applies(), to_file;
 	pid_t pid;
 
 	if (x.running) {
@@ -310,12 +324,12 @@ start_render(struct tui *t)
 		argv[a++] = "--interior";
 		argv[a++] = (char *)interiors[x.interior];
 	}
-	if (cues && x.hold > 0) {
+	if (timing && x.hold > 0) {
 		snprintf(hold, sizeof hold, "%d", x.hold);
 		argv[a++] = "--min-hold";
 		argv[a++] = hold;
 	}
-	if (cues && x.no_inbetweens)
+	if (timing && x.no_inbetweens)
 		argv[a++] = "--no-inbetweens";
 	if (x.format == FORMAT_MP4 && x.sound == SOUND_NONE)
 		argv[a++] = "--no-audio";
@@ -437,6 +451,7 @@ static void
 export_draw(struct tui *t, int top, int rows, int cols)
 {
 	const struct export_record *m;
+	char note[32];
 	int y = top, body;
 
 	if (!x.loaded)
@@ -464,11 +479,17 @@ export_draw(struct tui *t, int top, int rows, int cols)
 	y++;
 	draw_text(y++, 3, cols - 4, COLOR_NORMAL, "look    %s sheet, zoom %d, "
 	    "inside %s", x.sheet ? "a" : "no", x.zoom, interiors[x.interior]);
-	draw_text(y++, 3, cols - 4, x.format >= FORMAT_FIRST_CUES ?
-	    COLOR_NORMAL : COLOR_DIM, "cues    shortest hold %s, in-betweens "
-	    "%s%s", x.hold > 0 ? (x.hold == 2 ? "2 frames" : x.hold == 3 ?
-	    "3 frames" : "4 frames") : "none", x.no_inbetweens ? "no" : "yes",
-	    x.format >= FORMAT_FIRST_CUES ? "" : " (cue formats only)");
+	/* dimmed, and said, where render would not take them */
+	if (timing_applies())
+		note[0] = '\0';
+	else if (x.format < FORMAT_FIRST_CUES)
+		snprintf(note, sizeof note, " (cue formats only)");
+	else
+		snprintf(note, sizeof note, " (not for %s)", formats[x.format]);
+	draw_text(y++, 3, cols - 4, note[0] ? COLOR_DIM : COLOR_NORMAL,
+	    "cues    shortest hold %s, in-betweens %s%s", x.hold > 0 ?
+	    (x.hold == 2 ? "2 frames" : x.hold == 3 ? "3 frames" :
+	    "4 frames") : "none", x.no_inbetweens ? "no" : "yes", note);
 	{
 		enum render_format ext;
 		int file = x.out[0] != '\0' && render_output_file(x.out, &ext);
@@ -554,10 +575,16 @@ export_key(struct tui *t, int action, int ch)
 		x.interior = (x.interior + 1) % NINTERIORS;
 		return 1;
 	case ACT_HOLD:
-		x.hold = x.hold == 0 ? 2 : x.hold == 4 ? 0 : x.hold + 1;
-		return 1;
 	case ACT_INBETWEENS:
-		x.no_inbetweens = !x.no_inbetweens;
+		if (action == ACT_HOLD)
+			x.hold = x.hold == 0 ? 2 : x.hold == 4 ? 0 :
+			    x.hold + 1;
+		else
+			x.no_inbetweens = !x.no_inbetweens;
+		/* kept for the shape formats, said not to apply here */
+		if (x.format >= FORMAT_FIRST_CUES && !timing_applies())
+			tui_status(t, "the hold and in-betweens are for cues, "
+			    "moho and blender, not %s", formats[x.format]);
 		return 1;
 	case ACT_SOUND:
 		x.sound = (x.sound + 1) % NSOUNDS;
