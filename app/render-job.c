@@ -26,6 +26,9 @@ struct render_from {
 	struct rig rig;
 	struct audio_signal sound;	/* n 0: none */
 	const char *sound_what;
+	double kept_end;		/* cues: where the set's kept sound
+					 * ends, s from its frame 0; 0: none */
+	char *kept_name;		/* cues.json: its one file, or NULL */
 	int64_t run_id;
 };
 
@@ -34,6 +37,50 @@ static int
 load_track(const char *path, struct matrix *track, struct averr *err)
 {
 	return csv_load_track(path, track, err);
+}
+
+/*
+ * Cues of a set without --audio: where the sound the set keeps ends, in
+ * seconds from the set's first frame, as animate ends them (its files
+ * one after the other, each but the last to the frames it made, the
+ * last to its own end), into f->kept_end (0 when the set keeps none),
+ * and the file's name as it was given when the set is the whole of one
+ * file (f->kept_name, for cues.json).
+ */
+static int
+kept_sound_end(struct render_from *f, struct averr *err)
+{
+	struct set_sound *s = NULL;
+	struct audio_signal last = { 0, 0, NULL };
+	int64_t before = 0;
+	int n = 0, rc = -1;
+
+	if (f->fs.sound_set == 0)
+		return 0;
+	if (store_set_sounds(f->st, f->fs.sound_set, &s, &n, err) != 0)
+		return -1;
+	if (n == 0) {
+		rc = 0;
+		goto out;
+	}
+	for (int k = 0; k + 1 < n; k++)
+		before += s[k].frames;
+	if (audio_decode(s[n - 1].data, s[n - 1].size, s[n - 1].name, &last,
+	    err) != 0)
+		goto out;
+	if (last.rate > 0)
+		f->kept_end = (double)(before - f->fs.sound_frame) / f->fs.fps +
+		    (double)last.n / last.rate;
+	if (n == 1 && f->fs.sound_frame == 0 &&
+	    (f->kept_name = strdup(s[0].name)) == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	rc = 0;
+out:
+	audio_signal_free(&last);
+	store_set_sounds_free(s, n);
+	return rc;
 }
 
 /*
@@ -56,6 +103,9 @@ run_track(const struct render_request *q, struct render_from *f,
 			return -1;
 		f->sound_what = "the set's sound";
 	}
+	if (q->cues != CUE_NONE && q->audio == NULL &&
+	    kept_sound_end(f, err) != 0)
+		return -1;
 	if (q->has_fps && q->fps != f->fs.fps && q->format == RENDER_MP4 &&
 	    !q->no_audio && (f->sound.n > 0 || q->audio != NULL))
 		return averr_set(err, "--fps %g is not the %g fps of set '%s': "
@@ -68,6 +118,7 @@ run_track(const struct render_request *q, struct render_from *f,
 static void
 render_from_free(struct render_from *f)
 {
+	free(f->kept_name);
 	matrix_free(&f->track);
 	featureset_free(&f->fs);
 	rig_free(&f->rig);
@@ -106,6 +157,9 @@ export_request(const struct render_request *q, struct render_from *f,
 		r->cue_timing.fps = cue_format_fps(q->cues);
 	if (f->sound.n > 0 && f->sound.rate > 0)
 		r->cue_timing.duration = (double)f->sound.n / f->sound.rate;
+	/* a set's cues end where its kept sound does, as animate's */
+	if (q->audio == NULL && f->kept_end > 0)
+		r->cue_timing.duration = f->kept_end;
 	r->dir = q->dir;
 	r->to_file = q->to_file;
 	r->replace = q->replace;
@@ -120,7 +174,7 @@ export_request(const struct render_request *q, struct render_from *f,
 	r->sound = &f->sound;
 	r->sound_what = f->sound_what;
 	r->fit_sound = q->fit_audio;
-	r->cues_sound = q->audio;
+	r->cues_sound = q->audio != NULL ? q->audio : f->kept_name;
 	r->segs = f->fs.segs;
 	r->nsegs = f->fs.nsegs;
 	r->run_id = f->run_id;

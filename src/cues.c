@@ -380,11 +380,9 @@ write_json(struct outdir *out, const struct cue *c, size_t n, double duration,
 
 	if (made_open(&m, err) != 0)
 		return -1;
+	/* a string always, as Rhubarb writes one: "" for no file */
 	fputs("{\n  \"metadata\": {\n    \"soundFile\": ", m.fp);
-	if (sound != NULL)
-		put_json_string(m.fp, sound);
-	else
-		fputs("null", m.fp);
+	put_json_string(m.fp, sound != NULL ? sound : "");
 	fprintf(m.fp, ",\n    \"duration\": %.*f\n  },\n  \"mouthCues\": [\n",
 	    d, duration);
 	for (size_t k = 0; k < n; k++)

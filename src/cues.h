@@ -178,7 +178,7 @@ int cues_frames(const struct matrix *track, double fps, double scale,
  * at the frame's middle, w, h1, h2, in pixels of the face: the track's
  * times to_face, the scale to match). The other formats are described
  * in avanim-animate(1). sound names the sound file in the metadata
- * (may be NULL). *main_file gets the name of the format's main file.
+ * (NULL: none, written as the empty string, never null). *main_file gets the name of the format's main file.
  */
 int cues_write(struct outdir *out, const struct matrix *track, double fps,
     double scale, double to_face, const char *sound,

@@ -52,6 +52,14 @@ expect_rc 2 "render --format live2d --min-hold 3"
 grep -q "live2d writes each frame's weights, which they would not change" "$TMP/err" &&
 	[ ! -e "$TMP/live2d-hold" ] && pass "the refusal says why, and nothing was written" ||
 	fail "--min-hold with live2d: $(head -c 300 "$TMP/err")"
+# Without a sound file cues.json's soundFile is the empty string, a
+# string as Rhubarb always writes there (never null), and reads back.
+"$PY" -c 'import json, sys; m = json.load(open(sys.argv[1]))["metadata"]; sys.exit(m["soundFile"] != "")' \
+	"$TMP/cues-hold/cues.json" &&
+	pass "cues.json without a sound file names it as \"\"" ||
+	fail "soundFile: $(grep soundFile "$TMP/cues-hold/cues.json")"
+av import cues "$TMP/cues-hold/cues.json" --name nosound
+expect_rc 0 "a cues.json of soundFile \"\" imports"
 
 # The parser: each format to one shape (or weights) a frame.
 cat >"$TMP/read.py" <<'EOF'
@@ -621,6 +629,23 @@ if [ -d /usr/share/pocketsphinx/model/en-us ] && command -v espeak-ng >/dev/null
 		pass "the speech shows at least four shapes" ||
 		fail "speech's shapes: $(cat "$TMP/valid.out")"
 	valid "speech as switch data at 24 fps" 24 "$secs" "$take" 0 0 "$TMP/sp-moho"
+	# The set's own cues without --audio end at the sound it keeps, as
+	# animate's do, and name its file: the same files on the same face.
+	dirs=
+	for fmt in $FORMATS; do
+		av render --on take --face mouth --format $fmt -o "$TMP/kept-$fmt"
+		expect_rc 0 "render the set's own $fmt without --audio"
+		[ $fmt = moho ] || dirs="$dirs $TMP/kept-$fmt"
+	done
+	valid "the set's own cues, its kept sound's length" 30 "$secs" "$take" 0 0 $dirs
+	valid "the set's own switch data, its kept sound's length" 24 "$secs" "$take" 0 0 \
+		"$TMP/kept-moho"
+	bad=
+	for f in cues/cues.tsv cues/cues.json moho/cues.dat live2d/mouth.motion3.json; do
+		cmp -s "$TMP/sp-$f" "$TMP/kept-$f" || bad="$bad ${f#*/}"
+	done
+	[ -z "$bad" ] && pass "render --on SET writes the files animate wrote for it" ||
+		fail "render --on SET and animate differ in$bad"
 	for fps in 24 25 60; do
 		for rules in "" "--min-hold 3 --no-inbetweens"; do
 			tag=$fps${rules:+-rules}

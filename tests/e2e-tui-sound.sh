@@ -14,6 +14,15 @@ sox -t raw -r 16000 -e signed -b 16 -c 1 "$PSX/tidigits/dhd.2934z.raw" \
 	"$TMP/digits.wav"
 av import wav "$TMP/digits.wav" --name digits
 expect_rc 0 "import a TIDIGITS recording"
+# 2.37 s of it (72 frames, to 2.40 s) with a track of its own (the
+# mouth at rest), which Export renders from the set, so that its cues
+# end with its sound.
+sox "$TMP/digits.wav" "$TMP/cut.wav" trim 0 37920s
+av import wav "$TMP/cut.wav" --name restful
+frames=$(sed -n 's/^restful  *\([0-9]*\) frames.*/\1/p' "$TMP/out")
+awk -v n="$frames" 'BEGIN { for (i = 0; i < n; i++) print "0,0,0" }' >"$TMP/rest.csv"
+av import wav "$TMP/cut.wav" --name restful --visual "$TMP/rest.csv" --replace
+expect_rc 0 "import it with a visual track"
 
 . "$top_srcdir/tests/tui-lib.sh"
 tui_start "\"$AVANIM\" -d \"$DB\" tui"
@@ -59,4 +68,45 @@ has_audio "$TMP/export-demo-digits/video.mp4" &&
 keys a
 wait_for 'sound +file \(type it' "a again asks for a sound file"
 keys Escape
+
+# Mouth cues end where the set's sound does (2.37 s), not at the end of
+# its last frame (2.40 s), whatever the sound row (for an MP4) says: a
+# run's on restful, then restful's own track.
+# preview WHAT: Preview on the track WHAT, then Export.
+preview() {
+	keys 4
+	wait_for 'frame 0 of' "back on Preview"
+	n=0
+	while [ $n -lt 12 ] && ! screen | grep -q "$1"; do
+		if screen | grep -q 'on restful'; then keys t; else keys s; fi
+		settle
+		n=$((n + 1))
+	done
+	wait_for "$1" "Preview takes $1"
+	keys x
+	wait_for 'cues +shortest hold' "Export, as cues"
+}
+# cues_to DIR: render into DIR; the cues end at 2.37 s.
+cues_to() {
+	keys o
+	n=0
+	while [ $n -lt 30 ]; do keys BSpace; n=$((n + 1)); done
+	keys "$1" Enter
+	wait_for "output +$1 +\\(a folder\\)" "the cues go to $1"
+	keys Enter
+	wait_for "done: [0-9]+ frames in .*$1/cues.json" "the cues are rendered into $1"
+	[ "$(tail -n 1 "$TMP/$1/cues.tsv")" = "2.37	X" ] &&
+		pass "$1: the cues end with the set's sound, at 2.37 s" ||
+		fail "$1: the cues end: $(tail -n 1 "$TMP/$1/cues.tsv"), the sound at 2.37"
+	grep -q '"soundFile": ".*cut.wav"' "$TMP/$1/cues.json" &&
+		pass "$1: cues.json names the file the set keeps" ||
+		fail "$1: $(grep soundFile "$TMP/$1/cues.json")"
+}
+keys l
+wait_for 'cues +shortest hold' "l chooses the cues"
+preview 'demo on restful'
+cues_to run-cues
+preview 'own track on restful'
+wait_for 'track +the own track of restful' "Export has restful's own track"
+cues_to own-cues
 finish

@@ -295,9 +295,10 @@ start_render(struct tui *t)
 		argv[a++] = t->sel.run;
 		argv[a++] = "--on";
 		argv[a++] = t->sel.set;
-	} else if (to_file) {
+	} else if (to_file || x.format >= FORMAT_FIRST_CUES) {
 		/* A set's own track into a video file: render reads it from
-		 * the set; the file has no folder for track.csv. */
+		 * the set; the file has no folder for track.csv. As cues:
+		 * from the set, so that they end where its sound does. */
 		argv[a++] = "--on";
 		argv[a++] = t->sel.set;
 	} else {
