@@ -24,6 +24,7 @@
 #include "phonetic-ps.h"
 #include "fileio.h"
 #include "libload.h"
+#include "json.h"
 #include "strlist.h"
 #include "vec.h"
 #include "viseme.h"
@@ -1080,11 +1081,14 @@ phonetic_phones_json(const struct phonetic_result *r)
 	for (size_t k = 0; k < r->nphones; k++) {
 		const struct phonetic_phone *p = &r->phones[k];
 
-		fprintf(fp, "%s{\"phone\": \"%s\", \"start\": %.3f, \"end\": "
-		    "%.3f", k ? ", " : "", p->name, p->start, p->end);
-		if (p->word >= 0 && (size_t)p->word < r->nwords)
-			fprintf(fp, ", \"word\": \"%s\"",
-			    r->words[p->word].text);
+		fprintf(fp, "%s{\"phone\": ", k ? ", " : "");
+		json_write_string(fp, p->name);
+		fprintf(fp, ", \"start\": %.3f, \"end\": %.3f", p->start,
+		    p->end);
+		if (p->word >= 0 && (size_t)p->word < r->nwords) {
+			fputs(", \"word\": ", fp);
+			json_write_string(fp, r->words[p->word].text);
+		}
 		fputc('}', fp);
 	}
 	fputc(']', fp);
@@ -1095,6 +1099,39 @@ phonetic_phones_json(const struct phonetic_result *r)
 	return buf;
 }
 
+/* Whether r has a phone but silence. */
+static int
+heard(const struct phonetic_result *r)
+{
+	for (size_t k = 0; k < r->nphones; k++)
+		if (strcmp(r->phones[k].name, "SIL") != 0)
+			return 1;
+	return 0;
+}
+
+/* Into warning (size bytes), or "": the files of the names unheard
+ * (nunheard of them) in which nothing was recognised, on one line,
+ * those past what the line holds counted. */
+static void
+unheard_warning(char *warning, size_t size, const char *const *names,
+    const size_t *unheard, size_t nunheard)
+{
+	size_t len = 0, k;
+
+	warning[0] = '\0';
+	for (k = 0; k < nunheard && len < size / 2; k++)
+		len += (size_t)snprintf(warning + len, size - len, "%s%s",
+		    k ? ", " : "", names[unheard[k]]);
+	if (nunheard == 0 || len >= size)
+		return;
+	if (k < nunheard)
+		len += (size_t)snprintf(warning + len, size - len, " and %zu "
+		    "other files", nunheard - k);
+	if (len < size)
+		snprintf(warning + len, size - len, ": no speech recognised; "
+		    "the mouth rests throughout");
+}
+
 int
 phonetic_signals(const struct audio_signal *sig, size_t n,
     const size_t *counts, const char *const *names, const char *const *texts,
@@ -1102,20 +1139,26 @@ phonetic_signals(const struct audio_signal *sig, size_t n,
     void *progress_ctx, struct phonetic_result *all, struct matrix *track,
     struct averr *err)
 {
-	size_t frames = 0, len, ecap = 0;
+	size_t frames = 0, len, ecap = 0, nunheard = 0, *unheard;
 	double *eff = NULL;
 	int rc;
 
 	memset(all, 0, sizeof *all);
+	if ((unheard = calloc(n > 0 ? n : 1, sizeof *unheard)) == NULL)
+		return averr_set(err, "out of memory");
 	for (size_t k = 0; k < n; k++) {
 		struct phonetic_opts o = { model_dir, texts ? texts[k] : NULL,
 		    progress, progress_ctx };
 		struct phonetic_result r;
 
 		if (phonetic_recognise(&sig[k], &o, names[k], &r, err) != 0) {
+			free(unheard);
 			phonetic_result_free(all);
 			return -1;
 		}
+		/* nothing recognised, no transcript: the mouth at rest, said */
+		if (o.text == NULL && !heard(&r))
+			unheard[nunheard++] = k;
 		if (VEC_GROW(eff, all->nphones + r.nphones, ecap) != 0)
 			rc = averr_set(err, "out of memory");
 		else if (r.nphones == 0)
@@ -1128,12 +1171,16 @@ phonetic_signals(const struct audio_signal *sig, size_t n,
 			    (double)frames / fps, err);
 		phonetic_result_free(&r);
 		if (rc != 0) {
+			free(unheard);
 			free(eff);
 			phonetic_result_free(all);
 			return -1;
 		}
 		frames += counts[k];
 	}
+	unheard_warning(all->warning, sizeof all->warning, names, unheard,
+	    nunheard);
+	free(unheard);
 	rc = phonetic_track(all, eff, frames, fps, scale, track, err);
 	free(eff);
 	if (rc != 0) {
@@ -1206,8 +1253,9 @@ phonetic_load_texts(const char *text, const char *text_file, int nfiles,
 		n++;
 	}
 	if (n != nfiles)
-		return averr_set(err, "%s: %d lines of words, expected one for "
-		    "each of the %d sound files", text_file, n, nfiles);
+		return averr_set(err, "%s: %d %s of words, expected one for "
+		    "each of the %d sound files", text_file, n, n == 1 ?
+		    "line" : "lines", nfiles);
 	return 0;
 }
 

@@ -61,6 +61,7 @@ struct phonetic_result {
 	struct phonetic_word *words;
 	size_t nwords;
 	char settings[1024];
+	char warning[AVERR_MAX];	/* "" or what the caller should say */
 };
 
 /*
@@ -109,7 +110,10 @@ int phonetic_track(const struct phonetic_result *r, const double *effort,
  * one transcript (or NULL) a signal; names name the signals in
  * messages. *all gets every phone, track the frames x 3 track (sum of
  * counts rows) scaled by scale. progress may be NULL (stage "phones"); it
- * can stop the recogniser, as in struct phonetic_opts.
+ * can stop the recogniser, as in struct phonetic_opts. The signals
+ * without a transcript in which nothing was recognised are the mouth at
+ * rest, and all->warning names them on one line ("a.wav: no speech
+ * recognised; the mouth rests throughout"), else it is "".
  */
 int phonetic_signals(const struct audio_signal *sig, size_t n,
     const size_t *counts, const char *const *names, const char *const *texts,

@@ -226,6 +226,10 @@ av animate "$TMP/tone.wav" "$S880" -o "$TMP/quiet-two" --model phonetic --format
 expect_rc 0 "animate room tone then speech"
 expect_err_line "^avanim: animate: warning: .*tone\.wav: no speech recognised; the mouth rests throughout$" \
 	"room tone then speech: only the room tone is warned of"
+av animate "$TMP/tone.wav" "$S880" "$TMP/zeros.wav" -o "$TMP/quiet-three" --model phonetic --format cues
+expect_rc 0 "animate room tone, speech and digital zeros"
+expect_err_line "^avanim: animate: warning: .*tone\.wav, .*zeros\.wav: no speech recognised; the mouth rests throughout$" \
+	"the two takes of no speech are named on one line"
 expect_refused "zeros\.wav: no speech recognised: the transcript's words could not be placed$" \
 	"a transcript over digital zeros" \
 	import wav "$TMP/zeros.wav" --name quiet2 --track phonetic --text "two nine"
@@ -251,6 +255,11 @@ expect_refused "nowords\.txt: the transcript for sound file 2 has no words$" \
 	"a --text-file line of no words, named" \
 	import wav "$TMP/dhd.wav" "$D/cards/004.wav" --name empty --track phonetic \
 	--text-file "$TMP/nowords.txt"
+printf 'two nine three four zero\n' >"$TMP/oneline.txt"
+expect_refused "oneline\.txt: 1 line of words, expected one for each of the 2 sound files$" \
+	"a --text-file of one line for two sound files, named" \
+	import wav "$TMP/dhd.wav" "$D/cards/004.wav" --name short --track phonetic \
+	--text-file "$TMP/oneline.txt"
 expect_refused "not a PocketSphinx model" "a model folder that is not one" \
 	import wav "$S880" --name nomodel --track phonetic --ps-model "$TMP/nowhere"
 # A model whose definition is garbage: PocketSphinx gives up on it.
