@@ -637,10 +637,16 @@ recognise_here(const struct audio_signal *sig,
 		    name);
 		goto out;
 	}
-	if (ps_get_hyp(ps, NULL) == NULL) {
-		averr_set(err, o->text ? "%s: the transcript could not be "
-		    "aligned to the sound" : "%s: no speech recognised", name);
+	if (ps_get_hyp(ps, NULL) == NULL && o->text != NULL) {
+		averr_set(err, "%s: the transcript could not be aligned to "
+		    "the sound", name);
 		goto out;
+	}
+	/* nothing recognised in a take without a transcript (room tone,
+	 * noise): the mouth at rest, as for digital silence */
+	if (ps_get_hyp(ps, NULL) == NULL) {
+		rc = silent_result(sig, out, err);
+		goto settle;
 	}
 	if (collect(ps, o->text != NULL, out, err) != 0) {
 		averr_prefix(err, name);
@@ -654,14 +660,22 @@ recognise_here(const struct audio_signal *sig,
 	zeros_are_silence(out, pcm, npcm);
 	for (size_t k = 0; k < out->nphones; k++)
 		speech |= strcmp(out->phones[k].name, "SIL") != 0;
-	if (!speech) {
-		averr_set(err, "%s: no speech recognised", name);
+	if (!speech && o->text != NULL) {
+		averr_set(err, "%s: no speech recognised: the transcript's "
+		    "words could not be placed", name);
 		goto out;
+	}
+	if (!speech) {
+		phonetic_result_free(out);
+		rc = silent_result(sig, out, err);
+		goto settle;
 	}
 	if (o->text != NULL && collect_words(out, words, nw, err) != 0)
 		goto out;
-	put_settings(out, dir, o->text == NULL, nw);
 	rc = 0;
+settle:
+	if (rc == 0)
+		put_settings(out, dir, o->text == NULL, nw);
 out:
 	if (ps != NULL)
 		ps_free(ps);
@@ -1109,6 +1123,39 @@ phonetic_phones_json(const struct phonetic_result *r)
 	return buf;
 }
 
+/* Whether r has a phone but silence. */
+static int
+heard(const struct phonetic_result *r)
+{
+	for (size_t k = 0; k < r->nphones; k++)
+		if (strcmp(r->phones[k].name, "SIL") != 0)
+			return 1;
+	return 0;
+}
+
+/* Into warning (size bytes), or "": the files of the names unheard
+ * (nunheard of them) in which nothing was recognised, on one line,
+ * those past what the line holds counted. */
+static void
+unheard_warning(char *warning, size_t size, const char *const *names,
+    const size_t *unheard, size_t nunheard)
+{
+	size_t len = 0, k;
+
+	warning[0] = '\0';
+	for (k = 0; k < nunheard && len < size / 2; k++)
+		len += (size_t)snprintf(warning + len, size - len, "%s%s",
+		    k ? ", " : "", names[unheard[k]]);
+	if (nunheard == 0 || len >= size)
+		return;
+	if (k < nunheard)
+		len += (size_t)snprintf(warning + len, size - len, " and %zu "
+		    "other files", nunheard - k);
+	if (len < size)
+		snprintf(warning + len, size - len, ": no speech recognised; "
+		    "the mouth rests throughout");
+}
+
 int
 phonetic_signals(const struct audio_signal *sig, size_t n,
     const size_t *counts, const char *const *names, const char *const *texts,
@@ -1116,20 +1163,26 @@ phonetic_signals(const struct audio_signal *sig, size_t n,
     void *progress_ctx, struct phonetic_result *all, struct matrix *track,
     struct averr *err)
 {
-	size_t frames = 0, len, ecap = 0;
+	size_t frames = 0, len, ecap = 0, nunheard = 0, *unheard;
 	double *eff = NULL;
 	int rc;
 
 	memset(all, 0, sizeof *all);
+	if ((unheard = calloc(n > 0 ? n : 1, sizeof *unheard)) == NULL)
+		return averr_set(err, "out of memory");
 	for (size_t k = 0; k < n; k++) {
 		struct phonetic_opts o = { model_dir, texts ? texts[k] : NULL,
 		    progress, progress_ctx };
 		struct phonetic_result r;
 
 		if (phonetic_recognise(&sig[k], &o, names[k], &r, err) != 0) {
+			free(unheard);
 			phonetic_result_free(all);
 			return -1;
 		}
+		/* nothing recognised, no transcript: the mouth at rest, said */
+		if (o.text == NULL && !heard(&r))
+			unheard[nunheard++] = k;
 		if (VEC_GROW(eff, all->nphones + r.nphones, ecap) != 0)
 			rc = averr_set(err, "out of memory");
 		else if (r.nphones == 0)
@@ -1142,12 +1195,16 @@ phonetic_signals(const struct audio_signal *sig, size_t n,
 			    (double)frames / fps, err);
 		phonetic_result_free(&r);
 		if (rc != 0) {
+			free(unheard);
 			free(eff);
 			phonetic_result_free(all);
 			return -1;
 		}
 		frames += counts[k];
 	}
+	unheard_warning(all->warning, sizeof all->warning, names, unheard,
+	    nunheard);
+	free(unheard);
 	rc = phonetic_track(all, eff, frames, fps, scale, track, err);
 	free(eff);
 	if (rc != 0) {

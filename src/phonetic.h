@@ -66,10 +66,12 @@ struct phonetic_result {
 
 /*
  * Recognise the phones of sig. name is the file it came from, for
- * messages. Fails with a one-line message when the model cannot be
- * loaded, a transcript word is not in the dictionary, the transcript
- * cannot be aligned, no speech is recognised at all, or o->progress asked
- * to stop. PocketSphinx runs in a child process (child_fork: its own
+ * messages. A sound in which nothing is recognised without a transcript
+ * (digital silence, room tone) gives one "SIL" over all of it. Fails
+ * with a one-line message when the model cannot be loaded, a transcript
+ * word is not in the dictionary, the transcript cannot be aligned (no
+ * speech is recognised to place its words in), or o->progress asked to
+ * stop. PocketSphinx runs in a child process (child_fork: its own
  * process group, killed when avanim dies). Its log goes to a temporary
  * file. out is the caller's to free.
  */
@@ -108,7 +110,10 @@ int phonetic_track(const struct phonetic_result *r, const double *effort,
  * one transcript (or NULL) a signal; names name the signals in
  * messages. *all gets every phone, track the frames x 3 track (sum of
  * counts rows) scaled by scale. progress may be NULL (stage "phones"); it
- * can stop the recogniser, as in struct phonetic_opts.
+ * can stop the recogniser, as in struct phonetic_opts. The signals
+ * without a transcript in which nothing was recognised are the mouth at
+ * rest, and all->warning names them on one line ("a.wav: no speech
+ * recognised; the mouth rests throughout"), else it is "".
  */
 int phonetic_signals(const struct audio_signal *sig, size_t n,
     const size_t *counts, const char *const *names, const char *const *texts,
