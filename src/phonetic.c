@@ -569,6 +569,16 @@ zeros_are_silence(struct phonetic_result *r, const short *pcm, size_t n)
 	}
 }
 
+/* Whether r has a phone but silence. */
+static int
+heard(const struct phonetic_result *r)
+{
+	for (size_t k = 0; k < r->nphones; k++)
+		if (strcmp(r->phones[k].name, "SIL") != 0)
+			return 1;
+	return 0;
+}
+
 /* Recognise in this process (the child of phonetic_recognise). */
 static int
 recognise_here(const struct audio_signal *sig,
@@ -582,7 +592,7 @@ recognise_here(const struct audio_signal *sig,
 	size_t nw = 0, npcm = 0, placed;
 	short *pcm = NULL;
 	ps_decoder_t *ps = NULL;
-	int rc = -1, speech = 0;
+	int rc = -1;
 
 	memset(out, 0, sizeof *out);
 	if (phonetic_model_paths(dir, hmm, dict, lm, sizeof hmm, err) != 0)
@@ -658,14 +668,12 @@ recognise_here(const struct audio_signal *sig,
 		goto out;
 	}
 	zeros_are_silence(out, pcm, npcm);
-	for (size_t k = 0; k < out->nphones; k++)
-		speech |= strcmp(out->phones[k].name, "SIL") != 0;
-	if (!speech && o->text != NULL) {
+	if (!heard(out) && o->text != NULL) {
 		averr_set(err, "%s: no speech recognised: the transcript's "
 		    "words could not be placed", name);
 		goto out;
 	}
-	if (!speech) {
+	if (!heard(out)) {
 		phonetic_result_free(out);
 		rc = silent_result(sig, out, err);
 		goto settle;
@@ -1121,16 +1129,6 @@ phonetic_phones_json(const struct phonetic_result *r)
 		return NULL;
 	}
 	return buf;
-}
-
-/* Whether r has a phone but silence. */
-static int
-heard(const struct phonetic_result *r)
-{
-	for (size_t k = 0; k < r->nphones; k++)
-		if (strcmp(r->phones[k].name, "SIL") != 0)
-			return 1;
-	return 0;
 }
 
 /* Into warning (size bytes), or "": the files of the names unheard
