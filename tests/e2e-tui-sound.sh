@@ -109,4 +109,26 @@ cues_to run-cues
 preview 'own track on restful'
 wait_for 'track +the own track of restful' "Export has restful's own track"
 cues_to own-cues
+
+# The set's own track as an MP4 into a folder: rendered from the set,
+# with the set's sound, as 'render --on SET' makes it.
+# (the sound is still a file to type, as chosen above: a goes round to
+# the set's)
+keys h
+wait_for 'sound +file \(type it' "h chooses the MP4 again"
+keys a
+wait_for 'sound +the set.s own \(kept in the store\)$' "a goes back to the set's sound"
+keys o
+n=0
+while [ $n -lt 30 ]; do keys BSpace; n=$((n + 1)); done
+keys own-mp4 Enter
+wait_for 'output +own-mp4 +\(a folder\)' "the MP4 goes to own-mp4"
+keys Enter
+wait_for 'done: [0-9]+ frames in .*own-mp4/video.mp4' "the own track's MP4 is rendered"
+has_audio "$TMP/own-mp4/video.mp4" &&
+	pass "the own track's MP4 carries the set's sound" ||
+	fail "the own track's MP4 has no sound, though the sound row says the set's own"
+[ -e "$TMP/own-mp4/track.csv" ] &&
+	fail "track.csv was written beside the video" ||
+	pass "nothing but the video in the folder"
 finish

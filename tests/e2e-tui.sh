@@ -178,8 +178,11 @@ if "$AVANIM" help train >/dev/null 2>&1; then
 	wait_for 'track +the own track of mp5/validate' "Export takes the own track"
 	keys Enter
 	wait_for 'done: 480 frames in .*export-mp5-validate/video.y4m' "the Y4M render finishes"
-	[ -f "$TMP/export-mp5-validate/track.csv" ] && [ -s "$TMP/export-mp5-validate/video.y4m" ] &&
-		pass "the track file and the video are there" || fail "no track.csv or video.y4m"
+	[ -s "$TMP/export-mp5-validate/video.y4m" ] &&
+		pass "the video is there" || fail "no video.y4m"
+	[ -e "$TMP/export-mp5-validate/track.csv" ] &&
+		fail "the set's own track was written into the folder as track.csv" ||
+		pass "the set's own track is rendered from the set, no track.csv beside"
 	# A click selects an export (drawn black on cyan, the newest first).
 	wait_for '^ export-1 +done ' "both exports are listed"
 	click_row '^ export-1 '

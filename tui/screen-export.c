@@ -5,7 +5,6 @@
 
 #include <curses.h>
 #include <dirent.h>
-#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,16 +12,12 @@
 
 #include "catalog.h"
 #include "colour.h"
-#include "csv.h"
 #include "cue-opts.h"
 #include "draw.h"
-#include "featureset.h"
 #include "keys.h"
 #include "list.h"
-#include "outfile.h"
 #include "progress.h"
 #include "render.h"
-#include "run.h"
 #include "workbench.h"
 
 enum {
@@ -191,51 +186,6 @@ export_leave(struct tui *t)
 	x.loaded = 0;
 }
 
-/* Write the track to render (the chosen run's prediction, or the set's
- * own) where render reads it: OUT/track.csv, whole or not at all. */
-static int
-write_track(struct tui *t, char *path, size_t n)
-{
-	struct averr err;
-	struct featureset fs;
-	struct matrix track;
-	struct outfile f;
-	struct outguard guard;
-	char note[RUN_WHY_MAX + 256];
-	int rc;
-
-	if (mkdir(x.out, 0777) != 0 && errno != EEXIST) {
-		tui_error(t, "%s: %s", x.out, strerror(errno));
-		return -1;
-	}
-	snprintf(path, n, "%s/track.csv", x.out);
-	featureset_init(&fs);
-	if (app_set(t->st, t->sel.set, &fs, &err) != 0 ||
-	    app_run_track(t->st, t->sel.run, &fs, &track, NULL, note, sizeof note,
-	    &err) != 0) {
-		featureset_free(&fs);
-		tui_error(t, "%s", err.msg);
-		return -1;
-	}
-	featureset_free(&fs);
-	rc = app_store_guard(t->st, &guard, &err);
-	if (rc == 0)
-		rc = outfile_open(&f, path, &guard, &err);
-	if (rc == 0 && csv_write(f.fp, &track, "w,h1,h2") != 0) {
-		outfile_abandon(&f);
-		rc = averr_set(&err, "%s: cannot write: %s", path,
-		    strerror(errno));
-	} else if (rc == 0) {
-		rc = outfile_commit(&f, 1, &err);
-	}
-	matrix_free(&track);
-	if (rc != 0)
-		tui_error(t, "%s", err.msg);
-	else if (note[0] != '\0')
-		tui_status(t, "%s", note);
-	return rc;
-}
-
 /* Whether the shortest hold and the in-betweens apply to the format
  * chosen: the cue formats of mouth shapes (cues, moho, blender); png,
  * y4m and mp4 are frames, and visemes and live2d each frame's weights,
@@ -274,7 +224,7 @@ output_kind(struct tui *t)
 static void
 start_render(struct tui *t)
 {
-	char track[600], zoom[16], hold[16];
+	char zoom[16], hold[16];
 	char *argv[28];
 	int a = 0, timing = timing_applies(), to_file;
 	pid_t pid;
@@ -295,18 +245,12 @@ start_render(struct tui *t)
 		argv[a++] = t->sel.run;
 		argv[a++] = "--on";
 		argv[a++] = t->sel.set;
-	} else if (to_file || x.format >= FORMAT_FIRST_CUES) {
-		/* A set's own track into a video file: render reads it from
-		 * the set; the file has no folder for track.csv. As cues:
-		 * from the set, so that they end where its sound does. */
+	} else {
+		/* The set's own track: render reads it from the set, as
+		 * 'render --on SET' does, so that an MP4 has the set's sound
+		 * and cues end where it does. */
 		argv[a++] = "--on";
 		argv[a++] = t->sel.set;
-	} else {
-		/* A set's own track goes as a file. */
-		if (write_track(t, track, sizeof track) != 0)
-			return;
-		argv[a++] = "--track";
-		argv[a++] = track;
 	}
 	argv[a++] = "--face";
 	argv[a++] = x.face;
