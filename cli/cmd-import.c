@@ -281,9 +281,10 @@ static void
 print_set_line(const struct featureset *fs)
 {
 	table_put_padded(stdout, fs->name, 24);
-	printf(" %6zu frames  audio %zu x %zu  visual %s%zu x %zu  "
-	    "%d utterances\n", fs->audio.rows, fs->audio.rows,
-	    fs->audio.cols, "", fs->visual.rows, fs->visual.cols, fs->nsegs);
+	printf(" %6zu frames  audio %zu x %zu  visual %zu x %zu  "
+	    "%d utterance%s\n", fs->audio.rows, fs->audio.rows,
+	    fs->audio.cols, fs->visual.rows, fs->visual.cols, fs->nsegs,
+	    fs->nsegs == 1 ? "" : "s");
 }
 
 static int

@@ -88,6 +88,11 @@ printf 'a,b\n1,2\n3,4\n-1,0.5\n' >"$TMP/a.csv"
 printf 'w,h1,h2\n0,0,0\n1,2,3\n0.5,0.25,-1\n' >"$TMP/v.csv"
 av import csv --audio "$TMP/a.csv" --visual "$TMP/v.csv" --name small --silence 0,0
 expect_rc 0 "import csv"
+# Eight speech frames are one utterance, said in the singular.
+printf 'a,b\n' >"$TMP/one.csv"
+for i in 1 2 3 4 5 6 7 8; do echo 1,1 >>"$TMP/one.csv"; done
+av import csv --audio "$TMP/one.csv" --name one --silence 0,0
+expect_out "8 frames .* 1 utterance\$" "import csv: 1 utterance, not 1 utterances"
 av show small --json
 got=$(jq -r '"\(.frames) \(.audio.cols) \(.visual.cols) \(.speech_frames)"' "$TMP/out")
 [ "$got" = "3 2 3 2" ] && pass "csv set has 3 frames, 2 speech" || fail "csv set: $got"
