@@ -1,6 +1,7 @@
 /* cmd-train.c: avanim train: train a mapping, recorded live in the store. */
 #include "config.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -115,18 +116,28 @@ print_result(const char *name, const char *status,
 		json_finish(&j);
 		return 0;
 	}
-	printf("run %s: %s (%s) after %d epochs in %.2f s, best valid MSE "
-	    "%.6g\n", name, status, train_stop_word(r->stop), r->epochs,
-	    r->elapsed_s, r->best_valid_mse);
+	/* Ridge regression alone has no validation MSE: "-", as list and
+	 * show print it, never "nan". */
+	printf("run %s: %s (%s) after %d epochs in %.2f s, best valid MSE ",
+	    name, status, train_stop_word(r->stop), r->epochs, r->elapsed_s);
+	if (isfinite(r->best_valid_mse))
+		printf("%.6g\n", r->best_valid_mse);
+	else
+		printf("-\n");
 	table_init(&t, 7, head);
 	for (int k = 0; k < r->nnets; k++) {
-		char predicts[16];
+		char predicts[16], valid[32];
 
 		model_net_text(m, k, predicts, sizeof predicts);
-		table_addf(&t, "%d\t%s\t%d\t%d\t%.6g\t%.6g\t%s", k + 1,
+		if (isfinite(r->net[k].best_valid_mse))
+			snprintf(valid, sizeof valid, "%.6g",
+			    r->net[k].best_valid_mse);
+		else
+			snprintf(valid, sizeof valid, "-");
+		table_addf(&t, "%d\t%s\t%d\t%d\t%.6g\t%s\t%s", k + 1,
 		    predicts, r->net[k].epochs,
 		    r->net[k].best_epoch, r->net[k].best_train_mse,
-		    r->net[k].best_valid_mse, train_stop_word(r->net[k].stop));
+		    valid, train_stop_word(r->net[k].stop));
 	}
 	return table_print(&t, stdout);
 }

@@ -318,6 +318,13 @@ cmp -s "$TMP/p1.csv" "$TMP/p3.csv" &&
 av train --train syn/train --valid syn/valid --name ridge --algo ridge --json
 expect_rc 0 "train ridge"
 [ "$(field stop_reason)" = solved ] && pass "ridge is solved" || fail "ridge stop $(field stop_reason)"
+# Ridge has no validation MSE: the table says "-", as list and show do.
+av train --train syn/train --valid syn/valid --name ridge-t --algo ridge
+expect_rc 0 "train ridge, the table"
+if grep -qi nan "$TMP/out"; then fail "ridge's table prints nan: $(head -3 "$TMP/out")"
+else pass "ridge's table prints no nan"; fi
+expect_out "best valid MSE -$" "ridge's summary line has no valid MSE"
+expect_out "^ +1 +[^ ]+ +1 +1 +[0-9.]+ +- +solved$" "ridge's networks show - for VALID_MSE"
 av train --train syn/train --valid syn/valid --name joint --joint --layers 8,4 --algo lm --committee 1 --context 0 --deltas none --center-inputs none
 expect_rc 0 "train a joint two-layer LM network"
 av show joint --json
