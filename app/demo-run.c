@@ -487,17 +487,17 @@ run_demo(struct demo_run *r, struct averr *err)
 	    "Y4M, without sound)" : " (with the speech)");
 
 	printf("\nThe demo is in the store %s and the folder %s:\n"
-	    "  sets      demo/train, demo/validate, demo/test (avanim show "
-	    "demo/test)\n"
+	    "  sets      demo/train, demo/validate, demo/test (avanim -d %s "
+	    "show demo/test)\n"
 	    "  face      %s (%s/mouth.png, %s/mouth-mesh.txt)\n"
-	    "  run       %s (avanim show %s), evaluated on demo/test\n"
+	    "  run       %s (avanim -d %s show %s), evaluated on demo/test\n"
 	    "  frames    %s/frame_0000.png ...\n"
 	    "  sheet     %s\n"
 	    "  video     %s (play it with: ffplay %s)\n"
 	    "Open the workbench on it with:  avanim -d %s tui\n",
-	    r->db_path, r->dir, DEMO_FACE_NAME, r->dir, r->dir, r->run,
-	    r->run, frames.path, frames.sheet, video.path, video.path,
-	    r->db_path);
+	    r->db_path, r->dir, r->db_path, DEMO_FACE_NAME, r->dir, r->dir,
+	    r->run, r->db_path, r->run, frames.path, frames.sheet, video.path,
+	    video.path, r->db_path);
 	return 0;
 }
 

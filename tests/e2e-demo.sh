@@ -27,6 +27,11 @@ grep -q " $TMP/out1/frames" "$TMP/out" && ! grep -q " out1/" "$TMP/out" &&
 	fail "exports: $(head -c 600 "$TMP/out")"
 expect_demo '^demo: corpus .* 160 utterances' "the corpus stage reports 160 utterances"
 expect_demo '^demo: store ' "the store stage ran"
+# The hints name the store the demo wrote, so each works as printed.
+grep -q "(avanim -d $DB show demo/test)" "$TMP/demo" &&
+	grep -q "(avanim -d $DB show demo)" "$TMP/demo" &&
+	pass "the demo's show hints name its store" ||
+	fail "the show hints: $(grep 'avanim.*show' "$TMP/demo")"
 for f in mouth.png mouth-mesh.txt train.wav validate.wav test.wav train.csv \
     validate.csv test.csv; do
 	[ -s "$TMP/out1/$f" ] && pass "$f written" || fail "$f missing"
