@@ -27,9 +27,16 @@ app_init(const char *db_path, int take, int *existed, int *version,
 	struct stat sb;
 
 	*existed = stat(db_path, &sb) == 0 && sb.st_size > 0;
-	if (store_open(&st, db_path, take ? STORE_OPEN_TAKE :
-	    STORE_OPEN_CREATE, err) != 0)
-		return -1;
+	/* With take, a store already there is opened as any other (nothing
+	 * is written to another program's database by the try); only a
+	 * database that is not yet one has the tables added. */
+	if (store_open(&st, db_path, STORE_OPEN_CREATE, err) != 0) {
+		if (!take || !*existed)
+			return -1;
+		if (store_open(&st, db_path, STORE_OPEN_TAKE, err) != 0)
+			return -1;
+		*existed = 2;
+	}
 	store_close(st);
 	*version = store_schema_version();
 	return 0;

@@ -6,9 +6,10 @@
 #include "error.h"
 
 /* Create the store at db_path, or bring one up to date; with take, add
- * its tables to an SQLite database of another program. *existed says
- * whether a store (a non-empty file) was there; *version is the schema
- * version. */
+ * its tables to an SQLite database of another program. *existed is 0
+ * when the store was made (no file, or an empty one), 1 when a store was
+ * there, 2 when its tables were added to another program's database;
+ * *version is the schema version. */
 int app_init(const char *db_path, int take, int *existed, int *version,
     struct averr *err);
 

@@ -40,7 +40,12 @@ cmd_init_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 		return cmd_usage(&cmd_init_entry, "init takes no arguments");
 	if (app_init(ctx->db_path, q->force, &existed, &version, &err) != 0)
 		return cmd_error(&cmd_init_entry, &err);
-	printf("%s store %s (schema version %d)\n",
-	    existed ? "opened existing" : "created", ctx->db_path, version);
+	if (existed == 2)
+		printf("added a store's tables to %s, another program's SQLite "
+		    "database (schema version %d)\n", ctx->db_path, version);
+	else
+		printf("%s store %s (schema version %d)\n",
+		    existed ? "opened existing" : "created", ctx->db_path,
+		    version);
 	return CMD_OK;
 }

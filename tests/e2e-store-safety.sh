@@ -83,6 +83,9 @@ expect_rc 0 "init --force on a foreign SQLite database"
 	fail "init --force lost the other program's rows"
 "$AVANIM" -d "$TMP/take.db" list >/dev/null 2>&1 && pass "then it is a store" ||
 	fail "after init --force it is still not a store"
+expect_out "^added a store's tables to .*take.db" "init --force says it added the tables, not that a store was there"
+"$AVANIM" -d "$TMP/take.db" init --force >"$TMP/out" 2>"$TMP/err"
+expect_out "^opened existing store .*take.db" "init --force again opens the store it made"
 refused_file "init --force on a file that is not SQLite" "not an SQLite file" "$TMP/x.db" init --force
 
 # --- schema versions avanim never wrote, both ways -------------------------
