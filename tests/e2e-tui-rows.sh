@@ -26,6 +26,13 @@ done
 . "$top_srcdir/tests/tui-lib.sh"
 tui_start "\"$AVANIM\" -d \"$DB\" tui"
 wait_for '^ set01 +40 ' "Data lists the sets"
+# At 80x24 the list of 30 sets fills the screen down to the line above
+# its footer: no more than one blank line between them.
+screen >"$TMP/data"
+gap=$(awk '/^ 30 sets, then 0 faces/ { print blank; exit }
+    /^ *$/ { blank++; next } { blank = 0 }' "$TMP/data")
+[ "$gap" = 1 ] && pass "the Data list leaves one line above its footer" ||
+	{ fail "the Data list leaves ${gap:-?} blank lines above its footer:"; sed 's/^/  | /' "$TMP/data"; }
 # The columns line up under their headings (the visual column is as
 # wide as "w,h1,h2").
 h=$(screen | grep '^ SET ' | awk '{ print index($0, " LABELS ") }')

@@ -201,15 +201,29 @@ draw_list(struct tui *t, int top, int rows, int cols)
 	draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-*s %7s %5s %7s %7s %5s "
 	    "%-6s %s", nw, "SET", "FRAMES", "DIMS", "VISUAL", "SPEECH", "UTTS",
 	    "LABELS", "SOURCE");
-	body = rows - 3 - draw_wrap_rows(cols - 2, foot) -
+	/* The heading, the list, one blank line, the footer (and the filter
+	 * under the list when there is one). */
+	body = rows - 2 - draw_wrap_rows(cols - 2, foot) -
 	    (d.list.filter[0] != '\0');
+	list_scroll(&d.list, body);
 	/* The faces have a heading of their own, which takes a row when
-	 * both kinds are listed. */
-	if (d.nsets > 0 && d.nfaces > 0)
-		body--;
+	 * both kinds are listed and it falls among the rows shown. */
+	if (d.nsets > 0 && d.nfaces > 0) {
+		int first_face = d.list.nvis;
+
+		for (int k = 0; k < d.list.nvis; k++)
+			if ((size_t)d.list.vis[k] >= d.nsets) {
+				first_face = k;
+				break;
+			}
+		if (first_face >= d.list.top &&
+		    first_face < d.list.top + body) {
+			body--;
+			list_scroll(&d.list, body);
+		}
+	}
 	d.list_rows = body;
 	d.face_head = -1;
-	list_scroll(&d.list, body);
 	for (int r = 0; r < body && d.list.top + r < d.list.nvis; r++) {
 		int i = d.list.vis[d.list.top + r];
 		int selected = d.list.top + r == d.list.sel;
