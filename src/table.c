@@ -128,11 +128,18 @@ table_print(struct table *t, FILE *fp)
 				width[c] = w;
 		}
 	for (int r = 0; r < t->nrows; r++) {
-		for (int c = 0; c < t->ncols; c++) {
-			const char *s =
-			    t->cells[(size_t)r * (size_t)t->ncols + (size_t)c];
+		const char *const *row = (const char *const *)
+		    &t->cells[(size_t)r * (size_t)t->ncols];
+		int end = t->ncols - 1;
+
+		/* Empty cells at the end of a row print nothing, so no line
+		 * ends in spaces. */
+		while (end > 0 && row[end][0] == '\0')
+			end--;
+		for (int c = 0; c <= end; c++) {
+			const char *s = row[c];
 			size_t pad = width[c] - table_display_width(s);
-			int last = c == t->ncols - 1;
+			int last = c == end;
 
 			if (t->right[c])
 				fprintf(fp, "%*s%s", (int)pad, "", s);

@@ -22,6 +22,8 @@ expect_out '^ *1  noise=(0|0\.5) hidden=3 ' "the leaderboard ranks the configura
 expect_out '^ *2  noise=(0|0\.5) hidden=3 ' "both configurations are on it"
 expect_out 'ridge regression +[0-9.]+ +[0-9.]+ +[0-9.]+' "ridge regression is beside them"
 expect_out 'neutral \(always 0\) +[0-9.]+' "and the neutral mouth"
+if grep -q ' $' "$TMP/out"; then fail "lines of the leaderboard end in spaces: $(grep -n ' $' "$TMP/out" | head -3)"
+else pass "no line of the leaderboard ends in spaces (ridge and neutral have no VS RIDGE)"; fi
 expect_out '^best h2: noise=' "the best of each dimension is named"
 after=$(cvs)
 if [ "$after" -eq $((before + 3)) ]; then
