@@ -28,16 +28,22 @@ expect_rc 0 "import it with a visual track"
 tui_start "\"$AVANIM\" -d \"$DB\" tui"
 wait_for '1 Data' "the workbench starts"
 
+# preview_on WHAT SET: Preview on the track WHAT (a run's or the own
+# track) of the set SET, choosing the set (s) and the track (t).
+preview_on() {
+	keys 4
+	wait_for 'frame 0 of' "Preview shows a frame"
+	n=0
+	while [ $n -lt 12 ] && ! screen | grep -q "$1"; do
+		if screen | grep -q "on $2\|of $2"; then keys t; else keys s; fi
+		settle
+		n=$((n + 1))
+	done
+	wait_for "$1" "Preview takes $1"
+}
+
 # Preview the demo run on digits, then export it as an MP4.
-keys 4
-wait_for 'frame 0 of' "Preview shows a frame"
-n=0
-while [ $n -lt 8 ] && ! screen | grep -q 'demo on digits'; do
-	if screen | grep -q 'on digits\|of digits'; then keys t; else keys s; fi
-	settle
-	n=$((n + 1))
-done
-wait_for 'demo on digits' "Preview takes the demo run on digits"
+preview_on 'demo on digits' digits
 keys x
 wait_for 'track +demo on digits' "x opens Export with the run's track"
 keys l l
@@ -74,15 +80,7 @@ keys Escape
 # run's on restful, then restful's own track.
 # preview WHAT: Preview on the track WHAT, then Export.
 preview() {
-	keys 4
-	wait_for 'frame 0 of' "back on Preview"
-	n=0
-	while [ $n -lt 12 ] && ! screen | grep -q "$1"; do
-		if screen | grep -q 'on restful'; then keys t; else keys s; fi
-		settle
-		n=$((n + 1))
-	done
-	wait_for "$1" "Preview takes $1"
+	preview_on "$1" restful
 	keys x
 	wait_for 'cues +shortest hold' "Export, as cues"
 }
