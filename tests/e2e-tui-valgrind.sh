@@ -1,7 +1,8 @@
 #!/bin/sh
 # The workbench under valgrind: a scripted session over every screen
 # leaves no invalid access and no leak (definite or indirect) of avanim's
-# own; ncurses keeps what it keeps.
+# own; ncurses keeps what it keeps. The Live screen plays a short take on
+# the phones PocketSphinx recognises, when espeak-ng can say one.
 . "$top_srcdir/tests/lib.sh"
 need_course
 command -v valgrind >/dev/null || skip "valgrind is not installed"
@@ -42,7 +43,21 @@ keys ' ' 5
 wait_for 'Render' "Export"
 keys '?'
 wait_for 'Keys of the Export screen' "help"
-keys x 1 / v Enter Escape
+keys x
+if command -v espeak-ng >/dev/null 2>&1 && espeak-ng -w "$TMP/take.wav" "one two three"; then
+	keys 7
+	wait_for '^Run ' "Live"
+	keys i Escape i
+	keys -l "$TMP/take.wav"
+	keys Enter
+	wait_for "input $TMP/take.wav" "the Live screen's input is the file"
+	keys p
+	wait_for '^Phones \(PocketSphinx\) +input ' "p switches Live to the phones"
+	keys s
+	wait_for 'the sound ended after [0-9]+ frames' "a take on the phones plays to its end"
+	keys p
+fi
+keys 1 / v Enter Escape
 $T resize-window -x 120 -y 40
 wait_for 'made_course_av_data.mat' "a resize"
 keys q
