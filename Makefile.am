@@ -133,26 +133,31 @@ bin_PROGRAMS = avanim
 avanim_CFLAGS = $(BASE_CFLAGS)
 # The counted fault points wrap avanim's allocations and store calls.
 avanim_LDFLAGS = $(FAULT_LDFLAGS)
-avanim_SOURCES = \
-	cli/main.c cli/cmd.c cli/cmd.h \
+avanim_SOURCES = cli/main.c
+# The commands and their table are a library of their own, which the
+# unit test of the help (tests/test-help) links too.
+noinst_LIBRARIES += libavcli.a
+libavcli_a_CFLAGS = $(BASE_CFLAGS)
+libavcli_a_SOURCES = \
+	cli/cmd.c cli/cmd.h \
 	cli/cmd-init.c cli/cmd-import.c cli/cmd-list.c cli/cmd-show.c \
 	cli/cmd-delete.c cli/cmd-help.c cli/cmd-check.c
 # --- training commands ---
-avanim_SOURCES += cli/cmd-train.c cli/cmd-predict.c cli/cmd-weights.c
+libavcli_a_SOURCES += cli/cmd-train.c cli/cmd-predict.c cli/cmd-weights.c
 # --- evaluation commands ---
-avanim_SOURCES += cli/cmd-segment.c cli/cmd-split.c cli/cmd-eval.c \
+libavcli_a_SOURCES += cli/cmd-segment.c cli/cmd-split.c cli/cmd-eval.c \
 	cli/cmd-compare.c cli/cmd-cv.c
 # --- rendering commands ---
-avanim_SOURCES += cli/cmd-render.c
+libavcli_a_SOURCES += cli/cmd-render.c
 # --- audio and demo commands ---
-avanim_SOURCES += cli/cmd-demo.c
+libavcli_a_SOURCES += cli/cmd-demo.c
 # --- workbench command ---
-avanim_SOURCES += cli/cmd-tui.c
-avanim_SOURCES += cli/cmd-sweep.c cli/cmd-merge.c
+libavcli_a_SOURCES += cli/cmd-tui.c
+libavcli_a_SOURCES += cli/cmd-sweep.c cli/cmd-merge.c
 # --- phonetic track and animate ---
-avanim_SOURCES += cli/cmd-animate.c
-avanim_LDADD = libavtui.a libavapp.a libavstore.a libavcore.a $(CURSES_LIBS) \
-	$(SQLITE_LIBS) $(CORE_LIBS)
+libavcli_a_SOURCES += cli/cmd-animate.c
+avanim_LDADD = libavcli.a libavtui.a libavapp.a libavstore.a libavcore.a \
+	$(CURSES_LIBS) $(SQLITE_LIBS) $(CORE_LIBS)
 
 # --- the face detector ---
 # OpenCV's cascade detector runs as a program of its own, so that avanim
@@ -226,6 +231,13 @@ endif
 # --- option rows ---
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-optdef
+endif
+# --- help text ---
+if HAVE_CMOCKA
+# every command's help within 80 columns, each option's words kept
+check_PROGRAMS += tests/test-help
+tests_test_help_CPPFLAGS = $(AM_CPPFLAGS) -I$(top_srcdir)/cli
+tests_test_help_LDADD = libavcli.a libavtui.a $(LDADD) $(CURSES_LIBS)
 endif
 # --- training tests ---
 SH_TESTS += tests/e2e-train.sh tests/e2e-train-real.sh \
@@ -435,7 +447,7 @@ libavcore_a_SOURCES += src/livetrack.c src/livetrack.h src/livein.c src/livein.h
 	src/load-alsa.c
 libavcore_a_SOURCES += src/termview.c src/termview.h
 libavapp_a_SOURCES += app/live.c app/live.h
-avanim_SOURCES += cli/cmd-live.c
+libavcli_a_SOURCES += cli/cmd-live.c
 dist_man_MANS += man/avanim-live.1
 # --- the workbench's Live screen ---
 libavtui_a_SOURCES += tui/screen-live.c

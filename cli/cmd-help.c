@@ -37,9 +37,13 @@ cmd_help_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 	printf("usage: avanim [-d DB] COMMAND [ARG...]\n\n"
 	    "The store is ./avanim.db unless -d DB or AVANIM_DB says "
 	    "otherwise.\n\ncommands:\n");
-	for (int k = 0; cmd_table[k] != NULL; k++)
-		printf("  %-10s %s\n", cmd_table[k]->name,
-		    cmd_table[k]->summary);
+	/* each summary wrapped under its own column */
+	for (int k = 0; cmd_table[k] != NULL; k++) {
+		int col = printf("  %-10s ", cmd_table[k]->name);
+
+		cmd_print_wrapped(stdout, cmd_table[k]->summary, col,
+		    col);
+	}
 	printf("\navanim help COMMAND and man avanim-COMMAND explain each.\n");
 	return CMD_OK;
 }

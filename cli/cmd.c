@@ -90,9 +90,6 @@ cmd_errorf(const struct cmd_entry *cmd, const char *fmt, ...)
 	return CMD_FAIL;
 }
 
-/* The usage's width: a line ends before this column. */
-#define USAGE_WIDTH 79
-
 /* One option of the usage into buf: "[-o DIR]", "[--format png|y4m]",
  * "[--json]"; without brackets when required. */
 static void
@@ -145,7 +142,7 @@ print_usage_lines(const struct cmd_entry *cmd, FILE *fp, const char *first)
 
 		usage_word(o, word, sizeof word);
 		len = (int)strlen(word);
-		if (col + 1 + len > USAGE_WIDTH && col > indent) {
+		if (col + 1 + len > CMD_WIDTH && col > indent) {
 			fprintf(fp, "\n%*s", indent - 1, "");
 			col = indent - 1;
 		}
@@ -163,8 +160,50 @@ cmd_usage(const struct cmd_entry *cmd, const char *why)
 	return CMD_USAGE;
 }
 
+/* The columns text's n bytes take: its UTF-8 characters. */
+static int
+text_columns(const char *text, size_t n)
+{
+	int cols = 0;
+
+	for (size_t k = 0; k < n; k++)
+		if (((unsigned char)text[k] & 0xC0) != 0x80)
+			cols++;
+	return cols;
+}
+
+void
+cmd_print_wrapped(FILE *fp, const char *text, int col, int indent)
+{
+	const char *p = text + strspn(text, " ");
+	int empty = 1;	/* no word on this line yet */
+
+	while (*p != '\0') {
+		size_t n = strcspn(p, " ");
+		int w = text_columns(p, n);
+
+		if (!empty && col + 1 + w > CMD_WIDTH) {
+			fprintf(fp, "\n%*s", indent, "");
+			col = indent;
+			empty = 1;
+		}
+		if (!empty) {
+			fputc(' ', fp);
+			col++;
+		}
+		fwrite(p, 1, n, fp);
+		col += w;
+		empty = 0;
+		p += n;
+		p += strspn(p, " ");
+	}
+	fputc('\n', fp);
+}
+
 /* The width of the option column of the help, less the space after it. */
 #define HELP_WORDS 19
+/* The column the options' help starts in (0-based), on every line. */
+#define HELP_COLUMN (2 + HELP_WORDS + 1)
 
 /* An option's left column in the help: "-o, --output FILE". */
 static void
@@ -184,20 +223,22 @@ cmd_print_help(const struct cmd_entry *cmd, FILE *fp)
 	char words[128];
 
 	print_usage_lines(cmd, fp, "usage:");
-	fprintf(fp, "\n%s\n", cmd->summary);
+	fputc('\n', fp);
+	cmd_print_wrapped(fp, cmd->summary, 0, 0);
 	if (cmd->options != NULL && cmd->options[0].name != NULL) {
 		fprintf(fp, "\noptions:\n");
 		for (const struct optdef *o = cmd->options; o->name != NULL;
 		    o++) {
 			/* the words and the help are at least two spaces
-			 * apart, so that scripts can tell them apart */
+			 * apart, so that scripts can tell them apart; the
+			 * help's further lines start in its column */
 			option_words(o, words, sizeof words);
 			if (strlen(words) >= HELP_WORDS)
-				fprintf(fp, "  %s\n  %-*s %s\n", words,
-				    HELP_WORDS, "", o->help);
+				fprintf(fp, "  %s\n%*s", words, HELP_COLUMN, "");
 			else
-				fprintf(fp, "  %-*s %s\n", HELP_WORDS, words,
-				    o->help);
+				fprintf(fp, "  %-*s ", HELP_WORDS, words);
+			cmd_print_wrapped(fp, o->help, HELP_COLUMN,
+			    HELP_COLUMN);
 		}
 	}
 	fprintf(fp, "\nSee man avanim-%s for the whole story.\n", cmd->name);

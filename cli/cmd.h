@@ -70,8 +70,24 @@ int cmd_errorf(const struct cmd_entry *cmd, const char *fmt, ...)
  * CMD_USAGE. why may be NULL. */
 int cmd_usage(const struct cmd_entry *cmd, const char *why);
 
-/* Print the full help of cmd (usage, summary, options) to fp. */
+/* The usage and the help fit an 80-column terminal: no line of them is
+ * longer than this many columns, but for a word that is longer alone. */
+#define CMD_WIDTH 79
+
+/* Print the full help of cmd (usage, summary, options) to fp, every
+ * line within CMD_WIDTH: the summary and each option's help wrapped
+ * with cmd_print_wrapped, an option's help in a column of its own. */
 void cmd_print_help(const struct cmd_entry *cmd, FILE *fp);
+
+/*
+ * Print text to fp, whose line already holds col columns (characters),
+ * wrapped at spaces so that no line passes CMD_WIDTH, each further line
+ * starting with indent spaces, and end it with a newline. Words are
+ * never cut: a word too long for the room left is printed whole on a
+ * line of its own. Runs of spaces print as one; joined with one space,
+ * the lines' words are text's.
+ */
+void cmd_print_wrapped(FILE *fp, const char *text, int col, int indent);
 
 
 /*

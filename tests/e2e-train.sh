@@ -208,24 +208,26 @@ expect_rc 0 "predict with the default recipe"
 av show dflt --json
 cp "$TMP/out" "$TMP/dflt.json"
 av train --help
+# one line an option, its wrapped help joined
+help_rows "$TMP/out" >"$TMP/rows"
 for pair in committee:committee hidden:hidden epochs:epochs seed:seed \
     smooth:smooth lambda:lambda noise:noise check-every:check_every lr:lr \
     patience:max_fail*.check_every; do
 	opt=${pair%%:*} key=${pair#*:}
-	said=$(sed -n "s/^  --$opt .*(default \([0-9.][0-9.]*\)[;)].*/\1/p" "$TMP/out")
+	said=$(sed -n "s/^  --$opt .*(default \([0-9.][0-9.]*\)[;)].*/\1/p" "$TMP/rows")
 	got=$(jq -r ".config | [.$key] | map(if type == \"array\" then .[0] else . end) | .[0]" \
 	    "$TMP/dflt.json" 2>/dev/null)
 	[ -n "$said" ] && awk -v a="$said" -v b="$got" 'BEGIN { exit !(a + 0 == b + 0) }' &&
 		pass "--$opt: help's default $said is the run's" ||
 		fail "--$opt: help says default '$said', a run given none records '$got'"
 done
-said=$(sed -n 's/^  --deltas .*(default \([a-z0-9,]*\))$/\1/p' "$TMP/out")
+said=$(sed -n 's/^  --deltas .*(default \([a-z0-9,]*\))$/\1/p' "$TMP/rows")
 got=$(jq -r '[.config.inputs | to_entries[] | select(.value | contains("+deltas")) | .key] | join(",")' \
     "$TMP/dflt.json" 2>/dev/null)
 [ "$got" = "$(echo "$said" | sed 's/^all$/w,h1,h2/')" ] &&
 	pass "--deltas: help's default $said is the run's ($got)" ||
 	fail "--deltas: help says default '$said', a run given none has deltas for '$got'"
-said=$(tr '\n' ' ' <"$TMP/out" | sed -n 's/.*--center-inputs .* as \([a-z0-9=,]*\) (the default).*/\1/p')
+said=$(sed -n 's/^  --center-inputs .* as \([a-z0-9=,]*\) (the default).*/\1/p' "$TMP/rows")
 got=$(jq -r '[(.config.center_inputs[] | . + "=cmn"), (.config.center_inputs_both[] | . + "=both")] | join(",")' \
     "$TMP/dflt.json" 2>/dev/null)
 [ -n "$said" ] && [ "$got" = "$said" ] &&

@@ -149,6 +149,17 @@ expect_narrow() {
 	else fail "$1: $_w columns wide: $(sed -n "$_wide" "$_f")"; fi
 }
 
+# help_rows HELP: the options of a command's help (avanim help CMD),
+# one a line: "  WORDS  HELP". The help wraps an option's text under its
+# column; here its lines are joined again, with one space.
+help_rows() {
+	sed -n '/^options:$/,/^$/p' "$1" | awk '
+		/^  -/ { if (r != "") print r; r = $0; next }
+		/^   / { sub(/^ +/, "")
+			r = r (substr(r, 3) ~ /  / ? " " : "  ") $0; next }
+		END { if (r != "") print r }'
+}
+
 # store_dump FILE: the store's content as text, for before/after checks.
 # A store that is not there, or a file that is not SQLite, is dumped as
 # what it is (its bytes' checksum), so that comparing still says whether

@@ -3,9 +3,10 @@
 # name the same long options.
 . "$top_srcdir/tests/lib.sh"
 
-# help_lines HELP: the lines of a command's help that describe options.
+# help_lines HELP: the options of a command's help, one a line with its
+# whole text (the help wraps it over several).
 help_lines() {
-	sed -n '/^options:$/,/^$/p' "$1" | grep '^  -'
+	help_rows "$1"
 }
 
 # help_options HELP: the options of a command's help, one a line: "-o V",
@@ -60,6 +61,9 @@ check_defaults() {
 }
 
 "$AVANIM" help >"$TMP/help" || fail "avanim help exits non-zero"
+# The list of commands fits an 80-column terminal, each summary wrapped
+# under its column.
+expect_narrow "avanim help" "$TMP/help"
 cmds=$(sed -n 's/^  \([a-z][a-z-]*\) .*/\1/p' "$TMP/help")
 [ -n "$cmds" ] || fail "avanim help lists no commands"
 [ -f "$top_srcdir/man/avanim.1" ] || fail "man/avanim.1 is missing"
@@ -70,6 +74,16 @@ for c in $cmds; do
 		continue
 	fi
 	"$AVANIM" help "$c" >"$TMP/h.$c" || fail "$c: avanim help $c fails"
+	expect_narrow "avanim help $c" "$TMP/h.$c"
+	# The list's summary, its lines joined, is the paragraph under the
+	# command's usage.
+	listed=$(awk -v c="$c" '/^$/ { on = 0; next } /^  [a-z]/ { on = $1 == c }
+		on { sub(/^  [a-z-]* */, ""); sub(/^ */, ""); s = s (s == "" ? "" : " ") $0 }
+		END { print s }' "$TMP/help")
+	own=$(awk '/^$/ { b++; next } b == 1 { s = s (s == "" ? "" : " ") $0 } END { print s }' "$TMP/h.$c")
+	[ -n "$own" ] && [ "$listed" = "$own" ] &&
+		pass "$c: avanim help lists the summary its help has" ||
+		fail "$c: avanim help lists '$listed', its help says '$own'"
 	# Long options in help ("--name") and in the page (".Fl \-name").
 	grep -o -- '--[a-z][a-z0-9-]*' "$TMP/h.$c" | sort -u >"$TMP/ho"
 	grep -o 'Fl \\\?-[a-z][a-z0-9-]*' "$page" | sed 's/Fl \\\?-/--/' |
