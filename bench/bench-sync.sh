@@ -61,9 +61,10 @@ if [ -f "$MAT" ] && "$AVANIM" -d "$DB" import mat "$MAT" --name mp5 >/dev/null; 
 	awk -v s="$s" -v e="$e" 'BEGIN { printf "one eval --sync on mp5/train: %.2f s\n", e - s }'
 	# Which envelope the recorded lips follow best: the same frames with
 	# their c0 replaced by the log, or the linear, RMS amplitude of the
-	# spectrum their cepstra describe (bench/envelope-csv.py).
+	# spectrum their cepstra describe, or its log within the F2 region
+	# at 16 or at 8 kHz (bench/envelope-csv.py).
 	if "$PY" "$(dirname "$0")/envelope-csv.py" "$MAT" "$TMP"; then
-		for e in log-rms lin-rms; do
+		for e in log-rms lin-rms band-0.1-0.275 band-0.2-0.55; do
 			"$AVANIM" -d "$DB" import csv --audio "$TMP/$e.csv" \
 			    --visual "$TMP/visual.csv" --name "env/$e" \
 			    --silence "$(cat "$TMP/silence.txt")" >/dev/null &&
