@@ -1839,7 +1839,10 @@ app_live(const char *db_path, const struct live_opts *o,
 	t.tty = -1;
 	t.cue_scale = 1;
 	model_init(&t.model);
-	if (store_open(&t.st, db_path, STORE_OPEN_EXISTING, err) != 0)
+	/* the phones on the drawn mouth, kept nowhere, read nothing of a
+	 * store: they run where there is none, and make none */
+	if ((!o->phones || o->record != NULL || o->face != NULL) &&
+	    store_open(&t.st, db_path, STORE_OPEN_EXISTING, err) != 0)
 		return -1;
 	if (o->record != NULL && record_check(t.st, o->record,
 	    &t.rec.existed, err) != 0)

@@ -68,6 +68,23 @@ expect_rc 0 "live --phones from a raw stream"
 within "$TMP/firm.json" "$TMP/raw.json" 1e-9 &&
 	pass "paced file and raw stream give the same track" ||
 	fail "paced and raw differ: $(tracks "$TMP/firm.json" "$TMP/raw.json")"
+# Where there is no store: the phones on the drawn mouth read nothing of
+# one and make none; to keep the take they need one.
+"$AVANIM" -d "$TMP/none.db" live --phones --lookahead 1500 --max-latency 1600 \
+	--input - --raw 16000,s16,1 --out json <"$TMP/s.raw" \
+	>"$TMP/nostore.json" 2>"$TMP/err"
+rc=$?
+expect_rc 0 "live --phones where there is no store"
+within "$TMP/firm.json" "$TMP/nostore.json" 1e-9 && [ ! -e "$TMP/none.db" ] &&
+	pass "the same track without a store, and none made" ||
+	fail "without a store: $(ls "$TMP/none.db" 2>/dev/null) $(tracks "$TMP/firm.json" "$TMP/nostore.json")"
+"$AVANIM" -d "$TMP/none.db" live --phones --record take --input - \
+	--raw 16000,s16,1 --out none <"$TMP/s.raw" >/dev/null 2>"$TMP/err"
+rc=$?
+expect_rc 1 "live --phones --record where there is no store"
+grep -q "none.db: no store here" "$TMP/err" && [ ! -e "$TMP/none.db" ] &&
+	pass "--record asks for a store and makes none" ||
+	fail "--record without a store: $(cat "$TMP/err")"
 "$PY" - "$TMP/firm.json" <<'EOF' && pass "the mouth is still in the leading silence (0.2 s) and neutral at the end" || fail "the firm track in the silences"
 import json, sys
 rows = [json.loads(l) for l in open(sys.argv[1])]
