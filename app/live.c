@@ -1727,6 +1727,10 @@ run_take(struct take *t, struct rowring *rr, struct live_result *res,
 		}
 		if (t->samples >= limit)
 			break;
+		/* a frame the reader has not had room for yet goes on as
+		 * soon as there is, not at the next samples */
+		livein_wake_on_write(&t->in, t->q.off < t->q.len ? t->q.fd :
+		    -1);
 		r = livein_read(&t->in, buf, LIVEIN_CHUNK, &n, err);
 		arrived = livein_came(&t->in, progress_now());
 		if (r == LIVEIN_ERROR)

@@ -264,6 +264,37 @@ sample_at(const unsigned char *p, enum audio_pcm f)
 	}
 }
 
+void
+livein_wake_on_write(struct livein *in, int fd)
+{
+	in->waking = fd >= 0;
+	in->wake_fd = fd;
+}
+
+/* poll the n descriptors of the source (n < 16) for ms, and the one to
+ * wake on when set: the count of the source's that are ready, 0 when
+ * none is (the time passed, or the one to wake on can be written to),
+ * -1 on a signal or an error. A signal ends the wait: poll is never
+ * restarted. */
+static int
+wait_input(const struct livein *in, struct pollfd *pfd, int n, int ms)
+{
+	struct pollfd all[16];
+	int ready = 0;
+
+	if (n > 0)
+		memcpy(all, pfd, (size_t)n * sizeof *pfd);
+	if (in->waking)
+		all[n] = (struct pollfd){ in->wake_fd, POLLOUT, 0 };
+	if (poll(all, (nfds_t)(n + in->waking), ms) < 0)
+		return -1;
+	for (int k = 0; k < n; k++) {
+		pfd[k].revents = all[k].revents;
+		ready += all[k].revents != 0;
+	}
+	return ready;
+}
+
 /* Samples from the descriptor: whole sample frames, the rest kept. */
 static int
 read_fd(struct livein *in, double *x, size_t max, size_t *n,
@@ -291,7 +322,7 @@ read_fd(struct livein *in, double *x, size_t max, size_t *n,
 	if (in->carry_n < fb) {
 		/* a signal handler with SA_RESTART would restart a read:
 		 * poll, which never is, lets a stop be seen within 100 ms */
-		if (poll(&pfd, 1, 100) <= 0)
+		if (wait_input(in, &pfd, 1, 100) <= 0)
 			return LIVEIN_AGAIN;
 		ask = want * fb - in->carry_n;
 		if (in->sized && ask > in->data_left)
@@ -367,6 +398,15 @@ read_paced(struct livein *in, double *x, size_t max, size_t *n)
 
 	if (left == 0)
 		return LIVEIN_END;
+	if (due > now && in->waking) {
+		/* the whole milliseconds to wait, never past the due time;
+		 * the rest below */
+		int ms = (int)((due - now) * 1000);
+
+		if (ms > 0 && wait_input(in, NULL, 0, ms) != 0)
+			return LIVEIN_AGAIN;
+		now = progress_now();
+	}
 	if (due > now) {
 		struct timespec ts;
 		double d = due - now;
@@ -450,13 +490,14 @@ wait_alsa(struct livein *in, int ms, struct averr *err)
 	unsigned short revents;
 	int count = snd_pcm_poll_descriptors_count(in->pcm), got;
 
-	if (count < 1 || count > (int)(sizeof pfd / sizeof pfd[0]))
+	/* one place is kept for the descriptor to wake on */
+	if (count < 1 || count > (int)(sizeof pfd / sizeof pfd[0]) - 1)
 		return averr_set(err, "alsa:%s: %d poll descriptors", in->name,
 		    count);
 	if ((got = snd_pcm_poll_descriptors(in->pcm, pfd, (unsigned)count)) < 0)
 		return averr_set(err, "alsa:%s: %s", in->name,
 		    snd_strerror(got));
-	if (poll(pfd, (nfds_t)got, ms) > 0)
+	if (wait_input(in, pfd, got, ms) > 0)
 		/* what the descriptors say, for the plugins that must see
 		 * it (PulseAudio's runs its main loop here); the read
 		 * that follows says what it means */

@@ -17,6 +17,8 @@ struct livein {
 	enum livein_kind kind;
 	double rate;		/* Hz */
 	const char *name;	/* for messages (borrowed) */
+	int waking;		/* a wait ends when wake_fd can be written */
+	int wake_fd;
 	/* LIVEIN_FD */
 	int fd;
 	struct audio_raw fmt;
@@ -78,6 +80,12 @@ enum {
  * LIVEIN_AGAIN, so that the caller sees a stop while nothing comes. */
 int livein_read(struct livein *in, double *x, size_t max, size_t *n,
     struct averr *err);
+
+/* Let livein_read's waits for sound end early, with LIVEIN_AGAIN, once
+ * fd can be written to (fd < 0: no more), so that a caller with output
+ * waiting for its reader writes it as soon as there is room, not when
+ * the next samples come. */
+void livein_wake_on_write(struct livein *in, int fd);
 
 /* For a paced file: the time (progress_now()) the next samples are due;
  * 0 for the other kinds. */
