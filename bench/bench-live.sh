@@ -4,7 +4,8 @@
 # pocketsphinx-testdata with their phonetic tracks; the fifth is fed
 # through a pipe at the pace it was spoken, as raw PCM at the run's
 # analysis rate (8 kHz, as the sound card gives it), into live with each
-# output (JSON, Y4M into ffmpeg, the terminal view), and once at 16 kHz
+# output (JSON, Y4M into ffmpeg, the terminal view, VMC bundles to a UDP
+# receiver on this machine), and once at 16 kHz
 # (json16), which live resamples: the time the resampler holds the sound
 # is latency too (over the default --max-latency, so it is raised).
 # For each:
@@ -74,19 +75,36 @@ run() {
 	case $1 in
 	json*) sink() { cat >"$TMP/$kind.json"; } ;;
 	y4m) sink() { ffmpeg -v error -y -f yuv4mpegpipe -i - "$TMP/out.mp4"; } ;;
-	term) sink() { cat >/dev/null; } ;;
+	term|vmc) sink() { cat >/dev/null; } ;;
 	esac
 	raw=$TMP/te8.raw rate=8000 bound=
 	# the resampler's wait is past the default bound: allow it
 	[ "$1" = json16 ] && raw=$TMP/te.raw rate=16000 bound="--max-latency 250"
+	# vmc: the bundles to a receiver on this machine, which counts them
+	[ "$1" = vmc ] && bound="--to 127.0.0.1:$VMC_PORT"
 	# shellcheck disable=SC2086
 	"$PY" "$TMP/pace.py" "$raw" $rate | /usr/bin/env time -f "%U %S" \
 		-o "$TMP/$1.cpu" "$AVANIM" -d "$DB" live --model live --input - \
 		--raw $rate,s16,1 $bound --out "${1%16}" 2>"$TMP/$1.err" | sink
 }
+# A VMC receiver: the bundles that reach it, counted into $TMP/vmc.count
+# when it is stopped.
+VMC_PORT=39571
+"$PY" -c 'import signal, socket, sys
+s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+s.bind(("127.0.0.1", int(sys.argv[1])))
+n = 0
+def stop(*_):
+    open(sys.argv[2], "w").write("%d\n" % n)
+    sys.exit(0)
+signal.signal(signal.SIGTERM, stop)
+while True:
+    s.recv(65536)
+    n += 1' $VMC_PORT "$TMP/vmc.count" &
+vmc_recv=$!
 printf "%-6s %10s %10s %9s %8s %12s\n" output "median ms" "p95 ms" dropped \
 	"CPU %" "RMSE px"
-for kind in json y4m term json16; do
+for kind in json y4m term vmc json16; do
 	run $kind
 	line=$(grep "the sound ended" "$TMP/$kind.err")
 	med=$(echo "$line" | sed -n 's/.*median \([0-9.]*\) ms.*/\1/p')
@@ -107,6 +125,9 @@ EOF
 	printf "%-6s %10s %10s %9s %8s %12s\n" $kind "${med:-?}" "${p95:-?}" \
 		"${drop:-?}" "$cpu" "$rmse"
 done
+kill $vmc_recv 2>/dev/null
+wait $vmc_recv 2>/dev/null
+echo "(vmc: $(cat "$TMP/vmc.count" 2>/dev/null || echo '?') bundles reached the receiver, a frame each; avanim's end line: $(sed -n 's/.*\(sent [0-9]*.*\)/\1/p' "$TMP/vmc.err" | head -1))"
 la=$(sed -n 's/.*lookahead \([0-9]*\) ms.*/\1/p' "$TMP/json.err")
 echo "lookahead ${la:-?} ms: goal median <= $((${la:-0} + 15)) ms, p95 <= $((${la:-0} + 30)) ms"
 echo "(json16: 16 kHz sound, resampled to the run's 8 kHz as it comes; the time the resampler holds it is in its latency)"
