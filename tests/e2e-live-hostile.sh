@@ -54,12 +54,16 @@ within "$TMP/unsized.json" "$TMP/plain.json" 0 &&
 # its device, a program that waits): SIGTERM and SIGINT end live at
 # once with their line, not when the producer next writes. The fifo is
 # held open here, so live would wait on it for ever.
-# caught PID: live's handler for SIGTERM is in place (SigCgt, bit 15).
+# caught PID: live's handler for SIGTERM is in place (SigCgt, bit 15),
+# in avanim itself: the shell's child before it runs avanim may have a
+# handler of its own.
 caught() {
 	n=0
+	exe=$(readlink -f "$AVANIM")
 	while [ $n -lt 200 ]; do
 		m=$(sed -n 's/^SigCgt:[[:space:]]*//p' "/proc/$1/status" 2>/dev/null)
-		[ -n "$m" ] && [ $((0x$m & 0x4000)) -ne 0 ] && return 0
+		[ "$(readlink "/proc/$1/exe" 2>/dev/null)" = "$exe" ] &&
+			[ -n "$m" ] && [ $((0x$m & 0x4000)) -ne 0 ] && return 0
 		sleep 0.02
 		n=$((n + 1))
 	done
