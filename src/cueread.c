@@ -60,11 +60,22 @@ shape_of_blair(const char *word)
 }
 
 /* Whether word is a Preston Blair name that is no Rhubarb letter (any
- * but E), which tells that a switch file names its shapes so. */
+ * but E and rest), which tells that a switch file names its shapes so.
+ * rest tells nothing: Papagayo-NG's Rhubarb set names its shapes A to H
+ * and its rest "rest". */
 static int
 blair_only(const char *word)
 {
-	return shape_of(word) == 0 && shape_of_blair(word) != 0;
+	return shape_of(word) == 0 && shape_of_blair(word) != 0 &&
+	    strcmp(word, "rest") != 0;
+}
+
+/* Whether word is a Rhubarb letter that is no Preston Blair name (any
+ * but E), which tells that a switch file names its shapes in letters. */
+static int
+letter_only(const char *word)
+{
+	return shape_of(word) != 0 && strcmp(word, "E") != 0;
 }
 
 /* Each cue ends where the next starts, the last at end; starts must
@@ -152,17 +163,25 @@ parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
 {
 	char line[256], word[64];
 	const char *p = text;
-	int lineno = 1, blair = 0;
+	int lineno = 1, blair = 0, letters_seen = 0;
 	long last = 0, f;
 
 	next_line(&p, line, sizeof line);
 	/* Preston Blair's names (as Moho, Papagayo-NG and avanim write
-	 * them; E is C) or Rhubarb's letters (its .dat by default; E is
-	 * E): any Preston Blair name but E in the file tells which. */
+	 * them; E is C) or Rhubarb's letters (its .dat by default, and
+	 * Papagayo-NG's Rhubarb set, whose rest is "rest"; E is E): any
+	 * Preston Blair name but E and rest in the file tells the first,
+	 * else any letter but E the second; a file of only E and rest is
+	 * Preston Blair's, Papagayo-NG's default. */
 	for (const char *q = p; !blair &&
-	    next_line(&q, line, sizeof line) == 0; )
-		blair = sscanf(line, "%ld %63s", &f, word) == 2 &&
-		    blair_only(word);
+	    next_line(&q, line, sizeof line) == 0; ) {
+		if (sscanf(line, "%ld %63s", &f, word) != 2)
+			continue;
+		blair = blair_only(word);
+		letters_seen |= letter_only(word);
+	}
+	if (!letters_seen)
+		blair = 1;
 	while (next_line(&p, line, sizeof line) == 0) {
 		char s;
 
@@ -171,7 +190,7 @@ parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
 			continue;
 		if (sscanf(line, "%ld %63s", &f, word) != 2 || f < 1 ||
 		    f > 100000000L || (s = blair ? shape_of_blair(word) :
-		    shape_of(word)) == 0)
+		    strcmp(word, "rest") == 0 ? 'X' : shape_of(word)) == 0)
 			return averr_set(err, "%s: line %d: not FRAME NAME with "
 			    "a Preston Blair name (AI, E, etc, FV, L, MBP, O, "
 			    "rest, U, WQ) or a shape A to H or X", name, lineno);

@@ -40,6 +40,17 @@ expect_rc 0 "render its cues"
 [ "$(tr '\t\n' ' ;' <"$TMP/papagayo/cues.tsv")" = "0.00 X;0.08 A;0.12 X;0.29 C;0.42 X;" ] &&
 	pass "frame 4 rests, as Moho shows it" ||
 	fail "the Papagayo-NG .dat's cues: $(tr '\t\n' ' ;' <"$TMP/papagayo/cues.tsv")"
+# Papagayo-NG's Rhubarb set names the shapes A to H and the rest
+# "rest": a rest says nothing of the names, E stays Rhubarb's E
+# (rounded), not Preston Blair's E (C).
+printf 'MohoSwitch1\n1 rest\n3 B\n5 E\n8 rest\n9 D\n11 rest\n' >"$TMP/pg-rhubarb.dat"
+av import cues "$TMP/pg-rhubarb.dat" --name pg-rhubarb
+expect_rc 0 "a Papagayo-NG .dat in its Rhubarb set"
+av render --on pg-rhubarb --face mouth --format cues -o "$TMP/pg-rhubarb"
+expect_rc 0 "render its cues"
+[ "$(tr '\t\n' ' ;' <"$TMP/pg-rhubarb/cues.tsv")" = "0.00 X;0.08 B;0.17 E;0.29 X;0.33 D;0.42 X;" ] &&
+	pass "its E is E and its rest X" ||
+	fail "the Rhubarb-set .dat's cues: $(tr '\t\n' ' ;' <"$TMP/pg-rhubarb/cues.tsv")"
 printf '0.00\tX\n0.50\tD\n1.49\tX\n' >"$TMP/fits.tsv"
 av import cues "$TMP/fits.tsv" --name fits --audio "$TMP/s.wav"
 expect_rc 0 "cues that end with the sound"
