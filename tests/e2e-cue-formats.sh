@@ -263,6 +263,48 @@ EOF
 pass "--min-hold 3 --no-inbetweens: no shape but X shorter than 3 frames, no G or H" ||
 	fail "rules: $(head -c 800 "$TMP/check")"
 
+# Blender's NTSC rates are 24 and 30 over a base of 1.001: shape keys
+# made at --fps 23.976 or 29.97 load there without a warning; a 24 fps
+# file of 45 frames in a 25 fps scene, 1.9 frames off by the end, is
+# warned of.
+for f in 23.976 29.97 24; do
+	av render --track "$TMP/track.csv" --face mouth -o "$TMP/blender-$f" \
+		--format blender --fps "$f"
+	expect_rc 0 "render --format blender --fps $f"
+done
+"$PY" - "$TMP" "$top_srcdir/contrib/blender/avanim_shapekeys.py" <<'EOF' >"$TMP/check" 2>&1 &&
+import contextlib, io, os, sys
+d, script = sys.argv[1], sys.argv[2]
+sys.path.insert(0, os.path.dirname(script))
+import avanim_shapekeys
+class NS:
+    def __init__(self, **kw):
+        self.__dict__.update(kw)
+class Block:
+    def __init__(self, name):
+        self.name, self.value = name, 0.0
+    def keyframe_insert(self, path, frame):
+        pass
+def said(f, fps, base):
+    blocks = dict((n, Block(n)) for n in 'ABCDEFGX')
+    obj = NS(data=NS(shape_keys=NS(key_blocks=blocks)))
+    bpy = NS(data=NS(objects={'Mouth': obj}),
+             context=NS(scene=NS(render=NS(fps=fps, fps_base=base))))
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        avanim_shapekeys.load(d + '/blender-%s/shapekeys.json' % f, 'Mouth',
+                              bpy_module=bpy)
+    return out.getvalue()
+for f, fps in (('23.976', 24), ('29.97', 30)):
+    assert said(f, fps, 1.001) == '', (f, said(f, fps, 1.001))
+w = said('24', 25, 1.0)
+assert 'the file is at 24 fps, the scene at 25' in w and 'drift 1.9 frames' in w, w
+assert said('24', 24, 1.0) == ''
+print('ok')
+EOF
+pass "shape keys at 23.976 and 29.97 load into Blender's NTSC scenes without a warning" ||
+	fail "Blender's rates: $(head -c 800 "$TMP/check")"
+
 # animate: --fps counts the frames of the cues; the cues end at the
 # sound's own length (1.538 s), not the frames'.
 if [ -d /usr/share/pocketsphinx/model/en-us ] && command -v espeak-ng >/dev/null; then

@@ -14,7 +14,9 @@ shapes; a prefix such as "mouth_" can be given) that the object has gets
 a keyframe on each frame, from frame_start on, with the file's value
 (1 on the frames that hold that shape, 0 elsewhere).  Keys the object
 lacks are reported and left out.  The scene's frame rate is not changed;
-a warning is printed when it differs from the file's.
+a warning is printed when it differs from the file's by enough to
+move the last keyframe half a frame (23.976 and 29.97 are Blender's
+NTSC rates, 24 and 30 over a base of 1.001).
 """
 
 import json
@@ -37,9 +39,16 @@ def load(path, object_name, prefix="", offset=0, bpy_module=None):
         raise ValueError("%s has no shape keys" % object_name)
     blocks = obj.data.shape_keys.key_blocks
     scene_fps = bpy.context.scene.render.fps / bpy.context.scene.render.fps_base
-    if abs(scene_fps - data["fps"]) > 1e-6:
-        print("avanim_shapekeys: the file is at %g fps, the scene at %g"
-              % (data["fps"], scene_fps))
+    # A keyframe a frame: the rates differ for the take when its last
+    # frame would play half a frame or more away from its time.  The
+    # file's 23.976 and 29.97 are Blender's NTSC rates (24 and 30 over a
+    # base of 1.001), which differ from them by a millionth.
+    drift = len(data["frames"]) * abs(1 - scene_fps / data["fps"])
+    if drift >= 0.5:
+        print("avanim_shapekeys: the file is at %.6g fps, the scene at %.6g"
+              " (%.6g / %.6g): the keys would drift %.1f frames by the end"
+              % (data["fps"], scene_fps, bpy.context.scene.render.fps,
+                 bpy.context.scene.render.fps_base, drift))
     present = {}
     for k, name in enumerate(data["keys"]):
         block = blocks.get(prefix + name)
