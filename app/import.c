@@ -805,23 +805,44 @@ silent_audio(struct featureset *fs, size_t frames, const char *file,
 
 /*
  * The common rates other than fps at which switch data read at fps as
- * ending at end (seconds) would end with a sound of len seconds: not
- * before DAT_SHORT of it, nor more than a frame (and Rhubarb's 0.005 s)
- * after. Into buf as "30", "24 or 25", "24, 25 or 30"; "" for none.
+ * ending at end (seconds) would end with a sound of len seconds (its
+ * frames at fps): into buf as "30", "24 or 25", "24, 25 or 30"; "" for
+ * none. Rates at which the cues end with the sound, within a frame of
+ * that rate and of fps (and Rhubarb's 0.005 s), as Rhubarb's, Papagayo's
+ * and avanim's own files do, are given alone when there are any; else
+ * those at which they end neither before DAT_SHORT of it nor more than
+ * a frame after. An NTSC rate (23.976, 29.97, 59.94) is given only when
+ * the whole rate beside it does not fit as well: a short take cannot
+ * tell them apart, a long one can (a 29.97 fps file read at 30 ends 0.6
+ * s early after 10 minutes). Returns whether the rates given end with
+ * the sound.
  */
-static void
+static int
 dat_rates(double end, double fps, double len, char *buf, size_t size)
 {
-	static const double rates[] = { 12, 15, 24, 25, 30, 48, 50, 60 };
+	static const double rates[] = { 12, 15, 23.976, 24, 25, 29.97, 30,
+	    48, 50, 59.94, 60 };
 	const size_t nrates = sizeof rates / sizeof rates[0];
 	double frames = end * fps, fit[sizeof rates / sizeof rates[0]];
-	size_t n = 0, used = 0;
+	int exact[sizeof rates / sizeof rates[0]];
+	int near[sizeof rates / sizeof rates[0]];
+	size_t n = 0, used = 0, nexact = 0;
 
 	for (size_t k = 0; k < nrates; k++) {
 		double e = frames / rates[k];
 
-		if (rates[k] != fps && e >= DAT_SHORT * len &&
-		    e <= len + 1 / rates[k] + 0.005)
+		exact[k] = rates[k] != fps &&
+		    fabs(e - len) <= 1 / rates[k] + 1 / fps + 0.005;
+		near[k] = rates[k] != fps && e >= DAT_SHORT * len &&
+		    e <= len + 1 / rates[k] + 0.005;
+		nexact += (size_t)exact[k];
+	}
+	for (size_t k = 0; k < nrates; k++) {
+		const int *fits = nexact > 0 ? exact : near;
+		/* 23.976 beside 24, 29.97 beside 30, 59.94 beside 60 */
+		int ntsc = rates[k] != floor(rates[k]);
+
+		if (fits[k] && !(ntsc && fits[k + 1]))
 			fit[n++] = rates[k];
 	}
 	buf[0] = '\0';
@@ -833,23 +854,25 @@ dat_rates(double end, double fps, double len, char *buf, size_t size)
 			break;
 		used += (size_t)w;
 	}
+	return nexact > 0;
 }
 
 /* What a switch file ending at end against a sound of len seconds,
  * read at fps, may be: "a switch file counted at another rate? 24 or
  * 25 fps would fit: give --fps" ("30 fps would fit: give --fps 30" for
- * one rate; "give --fps" for none). */
-static void
+ * one rate; "give --fps" for none). Returns dat_rates's. */
+static int
 dat_hint(double end, double fps, double len, char *buf, size_t size)
 {
-	char rates[64];
-	int one;
+	char rates[96];
+	int one, exact;
 
-	dat_rates(end, fps, len, rates, sizeof rates);
+	exact = dat_rates(end, fps, len, rates, sizeof rates);
 	one = rates[0] != '\0' && strchr(rates, ' ') == NULL;
 	snprintf(buf, size, "a switch file counted at another rate? %s%s"
 	    "give --fps%s%s", rates, rates[0] != '\0' ? " fps would fit: " :
 	    "", one ? " " : "", one ? rates : "");
+	return exact;
 }
 
 int
@@ -860,7 +883,8 @@ import_cues_set(const struct import_opts *o, struct featureset *fs,
 	struct cue *c = NULL;
 	size_t n = 0, frames;
 	double end, len;
-	char hint[128] = "";
+	char hint[160] = "";
+	int other_fits = 0;
 	enum cueread_kind kind;
 	const char *file = o->files[0];
 	const char *nul;
@@ -909,7 +933,7 @@ import_cues_set(const struct import_opts *o, struct featureset *fs,
 		 * TSV's rounding to 0.01 s) were made for another. */
 		len = (double)frames / fps;
 		if (kind == CUEREAD_DAT)
-			dat_hint(end, fps, len, hint, sizeof hint);
+			other_fits = dat_hint(end, fps, len, hint, sizeof hint);
 		if (end > ((double)frames + 1) / fps + 0.005) {
 			averr_set(err, "%s: the cues end at %g s, after the "
 			    "sound %s (%zu frames, %g s at %g fps)%s%s", file,
@@ -917,12 +941,19 @@ import_cues_set(const struct import_opts *o, struct featureset *fs,
 			    hint[0] != '\0' ? "; " : "", hint);
 			goto out;
 		}
-		/* Switch data ending well before its sound may be counted
-		 * at another rate: it is taken, and said. */
+		/* Switch data ending well before its sound, or short of it
+		 * where at another rate it would end with it, may be
+		 * counted at another rate: it is taken, and said. */
 		if (kind == CUEREAD_DAT && end < DAT_SHORT * len)
 			fprintf(stderr, "avanim: %s: warning: %s: the cues end "
 			    "at %g s, %.0f%% into the sound %s (%g s at %g "
 			    "fps): %s\n", o->cmd, file, end, 100 * end / len,
+			    o->audio, len, fps, hint);
+		else if (kind == CUEREAD_DAT && other_fits &&
+		    end < len - 2 / fps - 0.005)
+			fprintf(stderr, "avanim: %s: warning: %s: the cues end "
+			    "at %g s, %.3g s before the sound %s (%g s at %g "
+			    "fps): %s\n", o->cmd, file, end, len - end,
 			    o->audio, len, fps, hint);
 	} else {
 		/* As many frames as the cues last; an end within Rhubarb's

@@ -94,8 +94,9 @@ int import_wav_set_signals(const struct import_opts *o,
  * file named in the provenance. With o->audio its audio is that
  * sound's, as import wav makes it at the set's rate (sounds as
  * import_wav_set gives them), and the track is cut or padded with X to
- * the sound's frames; switch data ending before 85% of the sound is
- * warned of on stderr with the rates that would fit it. Without, the
+ * the sound's frames; switch data ending before 85% of the sound, or
+ * short of it where another common rate would end it with the sound,
+ * is warned of on stderr with the rates that would fit it. Without, the
  * audio is a column of zeros (no sound) as long as the cues.
  */
 int import_cues_set(const struct import_opts *o, struct featureset *fs,

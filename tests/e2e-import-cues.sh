@@ -218,11 +218,43 @@ grep -Eq "d24-snd +36 frames .* with its sound +24 fps" "$TMP/out" && [ ! -s "$T
 expect_refused "eval: d24-snd is at 24 fps, fits at 30 fps: a track is scored at its sound's rate" \
 	"a 24 fps track on a 30 fps set" eval --sync d24-snd --on fits
 # Read at 30 it ends at 1.17 s, 78% into the sound: taken, with a
-# warning naming the rates that would fit.
+# warning naming the rate at which it ends with the sound (at 25 it
+# would end 0.1 s early, more than a frame).
 av import cues "$TMP/d24.dat" --fps 30 --name d24-at30 --audio "$TMP/s.wav"
 expect_rc 0 "the 24 fps .dat read at 30 is taken"
-expect_err_line "^avanim: import: warning: .*d24.dat: the cues end at 1.16667 s, 78% into the sound .*s.wav \\(1.5 s at 30 fps\\): a switch file counted at another rate\\? 24 or 25 fps would fit: give --fps$" \
+expect_err_line "^avanim: import: warning: .*d24.dat: the cues end at 1.16667 s, 78% into the sound .*s.wav \\(1.5 s at 30 fps\\): a switch file counted at another rate\\? 24 fps would fit: give --fps 24$" \
 	"the warning names the file and the rates that would fit"
+# NTSC rates on a long take: a switch file counted at 29.97 ends 0.2 s
+# early after 200 s read at 30, and one at 23.976 0.17 s early read at
+# 24: the hints name the rate the cues end with the sound at, and the
+# near miss, silent before, is warned of. 200 s of 8 kHz sound.
+"$PY" - "$TMP" <<'EOF'
+import math, sys, wave
+d = sys.argv[1]
+w = wave.open(d + '/l200.wav', 'wb')
+w.setnchannels(1); w.setsampwidth(2); w.setframerate(8000)
+w.writeframes((b'\x10\x00\xf0\xff' * 20 + b'\x00\x08\x00\xf8' * 20) * (8000 * 200 // 80))
+w.close()
+for r, name in ((29.97, 'n2997'), (23.976, 'n23976')):
+    n = math.ceil(200 * r - 1e-6)
+    open('%s/%s.dat' % (d, name), 'w').write(
+        'MohoSwitch1\n1 rest\n100 AI\n%d rest\n%d rest\n' % (n - 100, n + 1))
+EOF
+expect_refused "import: .*n2997.dat: the cues end at 249.75 s, after the sound .*l200.wav \\(4800 frames, 200 s at 24 fps\\); a switch file counted at another rate\\? 29.97 fps would fit: give --fps 29.97$" \
+	"a 29.97 fps .dat of 200 s read at 24: 29.97 is named, not 30" \
+	import cues "$TMP/n2997.dat" --name n2997 --audio "$TMP/l200.wav"
+av import cues "$TMP/n2997.dat" --fps 30 --name n2997 --audio "$TMP/l200.wav"
+expect_rc 0 "the 29.97 fps .dat read at 30 is taken"
+expect_err_line "^avanim: import: warning: .*n2997.dat: the cues end at 199.8 s, 0.2 s before the sound .*l200.wav \\(200 s at 30 fps\\): a switch file counted at another rate\\? 29.97 fps would fit: give --fps 29.97$" \
+	"read at 30, the 0.2 s it falls short is warned of"
+av import cues "$TMP/n23976.dat" --name n23976 --audio "$TMP/l200.wav"
+expect_rc 0 "the 23.976 fps .dat read at 24 is taken"
+expect_err_line "^avanim: import: warning: .*n23976.dat: the cues end at 199.833 s, 0.167 s before the sound .*l200.wav \\(200 s at 24 fps\\): a switch file counted at another rate\\? 23.976 fps would fit: give --fps 23.976$" \
+	"read at 24, the 23.976 fps file's 0.167 s short is warned of"
+av import cues "$TMP/n2997.dat" --fps 29.97 --name n2997 --audio "$TMP/l200.wav" --replace
+grep -Eq "n2997 +5994 frames .* 29.97 fps" "$TMP/out" && [ ! -s "$TMP/err" ] &&
+	pass "at --fps 29.97 it is the sound's 5994 frames, without a word" ||
+	fail "the 29.97 fps .dat at 29.97: $(cat "$TMP/out" "$TMP/err")"
 # avanim writes switch data at 24 fps too: a cue at 1.0 s is frame 25,
 # and the file reads back by default to the same shapes at the same
 # times. X for 1 s, D for 0.5 s, B for 0.5 s, X for 0.5 s, at 30 fps.
