@@ -242,6 +242,9 @@ import_put_wav(struct store *st, void *arg, struct averr *err)
 
 	if (import_put_set(st, &w->p, err) != 0)
 		return -1;
+	/* Cues without --audio have no sound: none is named the set's. */
+	if (w->nsounds == 0)
+		return 0;
 	return store_set_put_sounds(st, w->p.fs.id, w->sounds, w->nsounds,
 	    err);
 }

@@ -25,6 +25,11 @@ av import cues "$TMP/bom.json" --name bom-json
 expect_rc 0 "a JSON with a byte order mark"
 av show bom-json
 expect_out "bom.json \\(json," "the JSON with a byte order mark is read as JSON"
+# Without --audio the set has no sound, and show says none.
+! grep -q '^sound ' "$TMP/out" && av show bom-json --json &&
+	"$PY" -c 'import json, sys; sys.exit(json.load(open(sys.argv[1]))["sound"] is not None)' "$TMP/out" &&
+	pass "show names no sound for cues imported without --audio" ||
+	fail "cues without --audio: $(grep sound "$TMP/out")"
 printf '\357\273\277MohoSwitch1\r\n1 rest\r\n16 AI\r\n43 rest\r\n' >"$TMP/bom.dat"
 av import cues "$TMP/bom.dat" --name bom-dat
 expect_rc 0 "a .dat with a byte order mark and CR LF"
