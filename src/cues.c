@@ -89,6 +89,20 @@ put_json_string(FILE *fp, const char *s)
 	fputc('"', fp);
 }
 
+/* A rate (frames a second) as the shortest decimal that reads back to
+ * it: 23.976, not 23.975999999999999, as an animator typed it and a
+ * tool shows it. Into buf (at least 32 bytes). */
+static const char *
+rate_text(double fps, char *buf, size_t size)
+{
+	for (int d = 1; d <= 17; d++) {
+		snprintf(buf, size, "%.*g", d, fps);
+		if (strtod(buf, NULL) == fps && strchr(buf, 'e') == NULL)
+			break;
+	}
+	return buf;
+}
+
 /* Close the memory stream mem (over *buf, *size) and write what it
  * holds as file in the output folder, whole or not at all. */
 static int
@@ -399,14 +413,16 @@ write_track_json(struct outdir *out, const struct matrix *track, double fps,
     double scale, double to_face, struct averr *err)
 {
 	struct made m;
+	char rt[32];
 
 	if (made_open(&m, err) != 0)
 		return -1;
 	/* face_scale tells a reader how to go back to the data's pixels,
 	 * which render --track takes: divide by it. */
-	fprintf(m.fp, "{\n  \"fps\": %.17g,\n  \"scale\": %.17g,\n  \"units\": "
+	fprintf(m.fp, "{\n  \"fps\": %s,\n  \"scale\": %.17g,\n  \"units\": "
 	    "\"pixels of the face\",\n  \"face_scale\": %.17g,\n  "
-	    "\"frames\": [\n", fps, scale * to_face, to_face);
+	    "\"frames\": [\n", rate_text(fps, rt, sizeof rt), scale * to_face,
+	    to_face);
 	for (size_t t = 0; t < track->rows; t++)
 		fprintf(m.fp, "    { \"t\": %.4f, \"w\": %.4f, \"h1\": %.4f, "
 		    "\"h2\": %.4f, \"shape\": \"%c\" }%s\n",
@@ -515,6 +531,7 @@ write_visemes(struct outdir *out, const struct matrix *track, double fps,
 {
 	struct made csv, js;
 	double wt[CUES_VISEMES];
+	char rt[32];
 
 	if (made_open(&csv, err) != 0)
 		return -1;
@@ -524,7 +541,8 @@ write_visemes(struct outdir *out, const struct matrix *track, double fps,
 		return -1;
 	}
 	fputs("frame,time", csv.fp);
-	fprintf(js.fp, "{\n  \"fps\": %.17g,\n  \"visemes\": [", rate);
+	fprintf(js.fp, "{\n  \"fps\": %s,\n  \"visemes\": [",
+	    rate_text(rate, rt, sizeof rt));
 	for (size_t k = 0; k < CUES_VISEMES; k++) {
 		fprintf(csv.fp, ",%s", ovr_visemes[k].name);
 		fprintf(js.fp, "%s\"%s\"", k ? ", " : "", ovr_visemes[k].name);
@@ -579,15 +597,17 @@ write_live2d(struct outdir *out, const struct matrix *track, double fps,
 	struct made m;
 	/* The points a curve: a frame's each, and the end for one frame. */
 	size_t np = n > 1 ? n : 2;
+	char rt[32];
 
 	if (made_open(&m, err) != 0)
 		return -1;
 	fprintf(m.fp, "{\n  \"Version\": 3,\n  \"Meta\": {\n    \"Duration\": "
-	    "%.4f,\n    \"Fps\": %.17g,\n    \"Loop\": false,\n    "
+	    "%.4f,\n    \"Fps\": %s,\n    \"Loop\": false,\n    "
 	    "\"AreBeziersRestricted\": true,\n    \"CurveCount\": 2,\n    "
 	    "\"TotalSegmentCount\": %zu,\n    \"TotalPointCount\": %zu,\n    "
 	    "\"UserDataCount\": 0,\n    \"TotalUserDataSize\": 0\n  },\n  "
-	    "\"Curves\": [\n", duration, rate, 2 * (np - 1), 2 * np);
+	    "\"Curves\": [\n", duration, rate_text(rate, rt, sizeof rt),
+	    2 * (np - 1), 2 * np);
 	for (int c = 0; c < 2; c++) {
 		fprintf(m.fp, "    {\n      \"Target\": \"Parameter\",\n      "
 		    "\"Id\": \"%s\",\n      \"Segments\": [", ids[c]);
@@ -617,7 +637,7 @@ write_blender(struct outdir *out, const char *s, size_t n, double rate,
     int no_inbetweens, struct averr *err)
 {
 	struct made m;
-	char keys[16];
+	char keys[16], rt[32];
 	size_t nk = 0;
 
 	for (size_t k = 0; k < cue_shape_count; k++)
@@ -625,8 +645,8 @@ write_blender(struct outdir *out, const char *s, size_t n, double rate,
 			keys[nk++] = cue_shapes[k].letter;
 	if (made_open(&m, err) != 0)
 		return -1;
-	fprintf(m.fp, "{\n  \"fps\": %.17g,\n  \"frame_start\": 1,\n  "
-	    "\"keys\": [", rate);
+	fprintf(m.fp, "{\n  \"fps\": %s,\n  \"frame_start\": 1,\n  "
+	    "\"keys\": [", rate_text(rate, rt, sizeof rt));
 	for (size_t k = 0; k < nk; k++)
 		fprintf(m.fp, "%s\"%c\"", k ? ", " : "", keys[k]);
 	fputs("],\n  \"frames\": [\n", m.fp);

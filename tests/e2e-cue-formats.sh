@@ -305,6 +305,21 @@ EOF
 pass "shape keys at 23.976 and 29.97 load into Blender's NTSC scenes without a warning" ||
 	fail "Blender's rates: $(head -c 800 "$TMP/check")"
 
+# The rate is written as given: 23.976 and 29.97, not the nearest
+# double's 17 digits (23.975999999999999), which Cubism and Blender
+# would show.
+for fmt in visemes live2d; do
+	av render --track "$TMP/track.csv" --face mouth -o "$TMP/$fmt-29.97" \
+		--format "$fmt" --fps 29.97
+	expect_rc 0 "render --format $fmt --fps 29.97"
+done
+grep -q '^  "fps": 23.976,$' "$TMP/blender-23.976/shapekeys.json" &&
+	grep -q '^  "fps": 29.97,$' "$TMP/visemes-29.97/visemes.json" &&
+	grep -q '^    "Fps": 29.97,$' "$TMP/live2d-29.97/mouth.motion3.json" &&
+	grep -q '^  "fps": 30,$' "$TMP/cues/track.json" &&
+	pass "shapekeys.json, visemes.json, the motion and track.json give the rate as typed" ||
+	fail "rates: $(grep -h -i '"fps"' "$TMP/blender-23.976/shapekeys.json" "$TMP/visemes-29.97/visemes.json" "$TMP/live2d-29.97/mouth.motion3.json" "$TMP/cues/track.json" | tr '\n' ' ')"
+
 # animate: --fps counts the frames of the cues; the cues end at the
 # sound's own length (1.538 s), not the frames'.
 if [ -d /usr/share/pocketsphinx/model/en-us ] && command -v espeak-ng >/dev/null; then
