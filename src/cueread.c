@@ -226,14 +226,31 @@ parse_json(const char *text, const char *name, struct cue_list *l,
     double *end, struct averr *err)
 {
 	struct jsonread root;
-	const struct jsonread *cues;
+	const struct jsonread *cues, *voices;
 	int rc = -1;
 
 	if (jsonread_parse(text, name, &root, err) != 0)
 		return -1;
 	cues = jsonread_get(&root, "mouthCues");
+	voices = jsonread_get(&root, "voices");
+	/* Papagayo-NG's JSON: a project (.pg2) of voices, or one voice
+	 * exported (its phrases): named for what they are. */
+	if (cues == NULL && voices != NULL && voices->type == JSON_ARRAY) {
+		averr_set(err, "%s: a Papagayo-NG project (.pg2, %zu voice%s), "
+		    "which is not read: give the switch data Papagayo-NG "
+		    "exports for a voice (MOHO, .dat)", name, voices->nkids,
+		    voices->nkids == 1 ? "" : "s");
+		goto out;
+	}
+	if (cues == NULL && jsonread_get(&root, "phrases") != NULL) {
+		averr_set(err, "%s: a Papagayo-NG voice in JSON, which is not "
+		    "read: give the switch data Papagayo-NG exports for it "
+		    "(MOHO, .dat)", name);
+		goto out;
+	}
 	if (cues == NULL || cues->type != JSON_ARRAY || cues->nkids == 0) {
-		averr_set(err, "%s: no mouthCues array of cues", name);
+		averr_set(err, "%s: no mouthCues array of cues (not Rhubarb's "
+		    "JSON)", name);
 		goto out;
 	}
 	for (size_t k = 0; k < cues->nkids; k++) {

@@ -114,6 +114,34 @@ expect_refused "import: .*nul-escape.json: offset 52: \\\\u0000 in a string" \
 printf '{ "mouthCues": [ { "start": 0, "end": 0x1p1, "value": "A" } ] }' >"$TMP/hex.json"
 expect_refused "import: .*hex.json: offset 38: bad number" \
 	"a JSON with a hex number" import cues "$TMP/hex.json" --name hex
+# Papagayo-NG's own JSON, a project of two voices (.pg2) or one voice
+# exported, is named for what it is, not taken for a Rhubarb JSON
+# without its cues.
+cat >"$TMP/scene.pg2" <<'EOF'
+{
+ "version": 2, "sound_path": "scene.wav", "fps": 24, "sound_duration": 72,
+ "num_voices": 2, "phoneme_set": "preston_blair",
+ "voices": [
+  { "name": "Anna", "start_frame": 0, "end_frame": 20, "text": "hi",
+    "num_children": 3, "used_phonemes": ["etc", "AI"],
+    "phrases": [ { "id": 0, "text": "hi", "start_frame": 0, "end_frame": 20, "tags": [],
+      "words": [ { "id": 0, "text": "hi", "start_frame": 0, "end_frame": 20, "tags": [],
+        "phonemes": [ { "id": 0, "text": "etc", "frame": 0, "tags": [] },
+                      { "id": 1, "text": "AI", "frame": 5, "tags": [] } ] } ] } ] },
+  { "name": "Ben", "start_frame": 30, "end_frame": 40, "text": "oh",
+    "num_children": 2, "used_phonemes": ["O"],
+    "phrases": [ { "id": 0, "text": "oh", "start_frame": 30, "end_frame": 40, "tags": [],
+      "words": [ { "id": 0, "text": "oh", "start_frame": 30, "end_frame": 40, "tags": [],
+        "phonemes": [ { "id": 0, "text": "O", "frame": 30, "tags": [] } ] } ] } ] }
+ ]
+}
+EOF
+expect_refused "import: .*scene.pg2: a Papagayo-NG project \\(.pg2, 2 voices\\), which is not read: give the switch data Papagayo-NG exports for a voice \\(MOHO, .dat\\)$" \
+	"a Papagayo-NG project of two voices" import cues "$TMP/scene.pg2" --name pg2
+"$PY" -c 'import json, sys; print(json.dumps(json.load(open(sys.argv[1]))["voices"][0]))' \
+	"$TMP/scene.pg2" >"$TMP/anna.json"
+expect_refused "import: .*anna.json: a Papagayo-NG voice in JSON, which is not read: give the switch data Papagayo-NG exports for it \\(MOHO, .dat\\)$" \
+	"a Papagayo-NG voice in JSON" import cues "$TMP/anna.json" --name anna
 # An option of import wav's is a usage error that names it.
 av import cues "$TMP/fits.tsv" --name raw --raw 16000,s16,1
 expect_rc 2 "--raw with import cues"
