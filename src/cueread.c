@@ -96,6 +96,14 @@ close_cues(struct cue_list *l, double end, const char *name,
 	return 0;
 }
 
+/* Whether s holds only spaces and tabs: nothing follows a line's
+ * fields (a second cue run into the line would be lost). */
+static int
+blank(const char *s)
+{
+	return s[strspn(s, " \t")] == '\0';
+}
+
 /* The next line of *p into line (without its end), advancing *p; -1 at
  * the end of the text. */
 static int
@@ -124,7 +132,7 @@ parse_tsv(const char *text, const char *name, struct cue_list *l,
 {
 	char line[256], word[64];
 	const char *p = text;
-	int lineno = 0;
+	int lineno = 0, used = 0;
 	double t = 0;
 	char s = 0;
 
@@ -141,10 +149,13 @@ parse_tsv(const char *text, const char *name, struct cue_list *l,
 		if (e > q && strspn(q, "0123456789.eE+-") < (size_t)(e - q))
 			e = line;
 		if (e == line || !isfinite(t) || t < 0 || (*e != '\t' &&
-		    *e != ' ') || sscanf(e, "%63s", word) != 1 ||
+		    *e != ' ') || sscanf(e, "%63s%n", word, &used) != 1 ||
 		    (s = shape_of(word)) == 0)
 			return averr_set(err, "%s: line %d: not START<TAB>SHAPE "
 			    "with a shape A to H or X", name, lineno);
+		if (!blank(e + used))
+			return averr_set(err, "%s: line %d: more than "
+			    "START<TAB>SHAPE (a cue a line)", name, lineno);
 		if (push(l, t, s, name, err) != 0)
 			return -1;
 	}
@@ -163,7 +174,7 @@ parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
 {
 	char line[256], word[64];
 	const char *p = text;
-	int lineno = 1, blair = 0, letters_seen = 0;
+	int lineno = 1, blair = 0, letters_seen = 0, used = 0;
 	long last = 0, f;
 
 	next_line(&p, line, sizeof line);
@@ -188,12 +199,16 @@ parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
 		lineno++;
 		if (line[strspn(line, " \t")] == '\0')
 			continue;
-		if (sscanf(line, "%ld %63s", &f, word) != 2 || f < 1 ||
-		    f > 100000000L || (s = blair ? shape_of_blair(word) :
-		    strcmp(word, "rest") == 0 ? 'X' : shape_of(word)) == 0)
+		if (sscanf(line, "%ld %63s%n", &f, word, &used) != 2 ||
+		    f < 1 || f > 100000000L || (s = blair ?
+		    shape_of_blair(word) : strcmp(word, "rest") == 0 ? 'X' :
+		    shape_of(word)) == 0)
 			return averr_set(err, "%s: line %d: not FRAME NAME with "
 			    "a Preston Blair name (AI, E, etc, FV, L, MBP, O, "
 			    "rest, U, WQ) or a shape A to H or X", name, lineno);
+		if (!blank(line + used))
+			return averr_set(err, "%s: line %d: more than FRAME "
+			    "NAME (a switch a line)", name, lineno);
 		/* A frame named twice takes its last name, as a key set
 		 * twice on one frame does in Moho: Papagayo-NG writes a
 		 * rest on the frame of the shape before it. */

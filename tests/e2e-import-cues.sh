@@ -142,6 +142,17 @@ expect_refused "import: .*scene.pg2: a Papagayo-NG project \\(.pg2, 2 voices\\),
 	"$TMP/scene.pg2" >"$TMP/anna.json"
 expect_refused "import: .*anna.json: a Papagayo-NG voice in JSON, which is not read: give the switch data Papagayo-NG exports for it \\(MOHO, .dat\\)$" \
 	"a Papagayo-NG voice in JSON" import cues "$TMP/anna.json" --name anna
+# Two cues run into one line (a line end lost) are refused, not read as
+# the first alone; a space or tab after the shape is no field.
+printf '0.00\tX 0.50\tD\n1.49\tX\n' >"$TMP/joined.tsv"
+expect_refused "import: .*joined.tsv: line 1: more than START<TAB>SHAPE \\(a cue a line\\)$" \
+	"a TSV with two cues on a line" import cues "$TMP/joined.tsv" --name joined
+printf 'MohoSwitch1\n1 rest 13 AI\n36 rest\n' >"$TMP/joined.dat"
+expect_refused "import: .*joined.dat: line 2: more than FRAME NAME \\(a switch a line\\)$" \
+	"a .dat with two switches on a line" import cues "$TMP/joined.dat" --name joined
+printf '0.00\tX \n0.50\tD\t\n1.49\tX\n' >"$TMP/trailing.tsv"
+av import cues "$TMP/trailing.tsv" --name trailing
+expect_rc 0 "a TSV with a space and a tab after the shapes"
 # An option of import wav's is a usage error that names it.
 av import cues "$TMP/fits.tsv" --name raw --raw 16000,s16,1
 expect_rc 2 "--raw with import cues"
