@@ -3,6 +3,8 @@
 
 #include "cue-opts.h"
 
+#include <sys/stat.h>
+
 #include "render.h"
 
 int
@@ -80,13 +82,60 @@ cue_format_option(void *dest, const struct optdef *o, const char *arg,
 	return cue_format_arg(arg, &c->cues, &c->format, err);
 }
 
+/* Whether path is a folder already (which keeps its meaning, whatever
+ * its name ends in). */
+static int
+is_folder(const char *path)
+{
+	struct stat sb;
+
+	return stat(path, &sb) == 0 && S_ISDIR(sb.st_mode);
+}
+
+/* -o naming a file of cues (take.dat, take.tsv): 1 with c->cues the
+ * format, 0 when out is no such file, -1 (a usage error) when the
+ * format given writes no file of that name. */
+static int
+cue_output_file(struct cue_format_choice *c, const char *out,
+    struct averr *err)
+{
+	enum cue_format told;
+
+	if (!cue_file_ext(out) || is_folder(out))
+		return 0;
+	if (c->given && c->cues == CUE_NONE)
+		return 0;
+	if (c->given) {
+		if (cue_file_part(c->cues, out, NULL) != NULL)
+			return 1;
+		return averr_set(err, "-o %s: --format %s writes %s files, "
+		    "not this kind: give -o one of those or a folder", out,
+		    cue_format_name(c->cues), c->cues == CUE_RHUBARB ?
+		    ".tsv or .json" : c->cues == CUE_MOHO ? ".dat" :
+		    c->cues == CUE_VISEMES ? ".csv or .json" :
+		    c->cues == CUE_ARKIT ? ".csv" : ".json");
+	}
+	cue_file_part(CUE_NONE, out, &told);
+	if (told == CUE_NONE)
+		return averr_set(err, "-o %s: a CSV of visemes or of ARKit's "
+		    "blendshapes: give --format visemes or arkit", out);
+	c->cues = told;
+	return 1;
+}
+
 int
 cue_format_for_output(struct cue_format_choice *c, const char *out,
     struct averr *err)
 {
 	enum render_format f;
+	int rc;
 
-	if (out == NULL || !render_output_file(out, &f))
+	if (out == NULL)
+		return 0;
+	rc = cue_output_file(c, out, err);
+	if (rc != 0)
+		return rc;
+	if (!render_output_file(out, &f))
 		return 0;
 	if (c->given && (c->cues != CUE_NONE || c->format != f))
 		return averr_set(err, "-o %s is a%s file, --format %s another "
@@ -103,6 +152,13 @@ int
 cue_output_check(const char *out, int to_file, int cues, int sheet,
     enum render_format format, struct averr *err)
 {
+	/* a file of cues (take.dat) holds them, and no sheet */
+	if (to_file && cues && cue_file_ext(out)) {
+		if (sheet)
+			return averr_set(err, "%s: one file of cues holds no "
+			    "contact sheet; give -o a folder", out);
+		return 0;
+	}
 	if (to_file && (cues || sheet || format == RENDER_PNG))
 		return averr_set(err, "%s: one video file holds no %s; give "
 		    "-o a folder", out, cues ? "mouth cues" : sheet ?

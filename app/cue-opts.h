@@ -54,9 +54,11 @@ struct cue_format_choice {
 /*
  * -o's path out with the --format chosen: 1 when out is the video file
  * itself (render_output_file: a name ending in .mp4 or .y4m that is not
- * a folder), its format then the extension's; 0 when it is a folder (c
- * as it was); -1 (a usage error in err) when --format names another
- * kind than the extension.
+ * a folder), its format then the extension's, or a file of cues (a name
+ * ending in .dat, .tsv, .json or .csv that is not a folder, with a cue
+ * --format or none: cue_file_part), c->cues then the format; 0 when it
+ * is a folder (c as it was); -1 (a usage error in err) when --format
+ * names another kind than the extension, or for .csv without --format.
  */
 int cue_format_for_output(struct cue_format_choice *c, const char *out,
     struct averr *err);
@@ -64,7 +66,8 @@ int cue_format_for_output(struct cue_format_choice *c, const char *out,
 /*
  * Whether the output out can hold what is asked: the video file itself
  * (to_file, as cue_format_for_output says) holds one Y4M or MP4 video,
- * no mouth cues (cues), contact sheet (sheet) or PNG frames (format); 0,
+ * no mouth cues (cues), contact sheet (sheet) or PNG frames (format); a
+ * file of cues (cue_file_ext) holds cues and no contact sheet; 0,
  * or -1 with the reason in err ("OUT: one video file holds no contact
  * sheet; give -o a folder"). Touches nothing.
  */

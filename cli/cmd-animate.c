@@ -39,7 +39,8 @@ raw_option(void *dest, const struct optdef *row, const char *arg,
 static const struct optdef animate_options[] = {
 	OPT_STRING('o', "output", "OUT", struct animate_cmd, o.dir, "the "
 	    "folder to write (made when missing), or the video file itself: "
-	    "a name ending in .mp4 or .y4m that is not a folder",
+	    "a name ending in .mp4 or .y4m that is not a folder, or one "
+	    "file of cues (.dat, .tsv, .json, .csv)",
 	    .flags = OPTDEF_REQUIRED),
 	OPT_STRING(0, "face", "FACE", struct animate_cmd, o.face, "the face "
 	    "to animate (default the demo's drawn mouth)"),
@@ -135,7 +136,7 @@ check_request(struct animate_cmd *c, int nargs, char **args)
 		why = "-o OUT is required";
 	else if (o->to_file && o->sheet)
 		why = "--sheet writes sheet.png into an output folder; -o "
-		    "names a video file: give -o a folder";
+		    "names one file: give -o a folder";
 	else if (o->text != NULL && o->text_file != NULL)
 		why = "--text or --text-file, not both";
 	else if ((o->lang || o->align) && !o->text && !o->text_file)

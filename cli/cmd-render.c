@@ -33,13 +33,15 @@ static const struct optdef render_options[] = {
 	    "animate", .flags = OPTDEF_REQUIRED),
 	OPT_STRING('o', "output", "OUT", struct render_cmd, q.dir, "the "
 	    "folder to write (made when missing), or the video file itself: "
-	    "a name ending in .mp4 or .y4m that is not a folder",
+	    "a name ending in .mp4 or .y4m that is not a folder, or one "
+	    "file of cues (.dat, .tsv, .json, .csv)",
 	    .flags = OPTDEF_REQUIRED),
 	OPT_CALLBACK(0, "format", "F", struct render_cmd, format,
 	    cue_format_option, 0, "png (frame_0000.png, ...), y4m "
 	    "(video.y4m), mp4 (video.mp4, needs ffmpeg), or mouth cues as "
 	    "animate writes them: " CUE_FORMAT_WORDS "; "
-	    "default png, or the kind of -o's .mp4 or .y4m file"),
+	    "default png, or the kind of -o's file (.mp4, .y4m, .dat, "
+	    ".tsv, .json)"),
 	OPT_NUMBER(0, "scale", "S", struct render_cmd, q.scale, 0, 100,
 	    "multiply the track by S (fScale; default the face's own scale)"),
 	LOOK_OPTIONS(struct render_cmd, q.look),
@@ -103,7 +105,7 @@ check_request(struct render_cmd *c, int nargs, char **args)
 	}
 	if (a->to_file && a->sheet) {
 		cmd_usage(cmd, "--sheet writes sheet.png into an output "
-		    "folder; -o names a video file: give -o a folder");
+		    "folder; -o names one file: give -o a folder");
 		return -1;
 	}
 	a->format = c->format.cues != CUE_NONE ? RENDER_PNG : c->format.format;

@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "arkit.h"
 #include "font.h"
@@ -103,19 +104,32 @@ rate_text(double fps, char *buf, size_t size)
 	return buf;
 }
 
+/* Where the cues go: the output folder, or an output of one file (d's
+ * file) and which of the format's files it is (part, cue_file_part). */
+struct cue_dest {
+	struct outdir *d;
+	const char *part;
+};
+
 /* Close the memory stream mem (over *buf, *size) and write what it
  * holds as file in the output folder, whole or not at all. */
 static int
-write_made(struct outdir *out, const char *file, FILE *mem, char **buf,
+write_made(const struct cue_dest *out, const char *file, FILE *mem, char **buf,
     size_t *size, struct averr *err)
 {
-	int rc;
+	int rc = 0;
 
 	if (fclose(mem) != 0) {
 		free(*buf);
 		return averr_set(err, "out of memory");
 	}
-	rc = outdir_write_all(out, file, *buf, *size, err);
+	/* An output of one file (-o take.dat) is the one of the format's
+	 * files its extension names, under its own name; the others are
+	 * not written. */
+	if (out->d->file[0] == '\0')
+		rc = outdir_write_all(out->d, file, *buf, *size, err);
+	else if (strcmp(file, out->part) == 0)
+		rc = outdir_write_all(out->d, out->d->file, *buf, *size, err);
 	free(*buf);
 	return rc;
 }
@@ -374,7 +388,7 @@ made_open(struct made *m, struct averr *err)
 }
 
 static int
-write_tsv(struct outdir *out, const struct cue *c, size_t n, double duration,
+write_tsv(const struct cue_dest *out, const struct cue *c, size_t n, double duration,
     int d, struct averr *err)
 {
 	struct made m;
@@ -388,7 +402,7 @@ write_tsv(struct outdir *out, const struct cue *c, size_t n, double duration,
 }
 
 static int
-write_json(struct outdir *out, const struct cue *c, size_t n, double duration,
+write_json(const struct cue_dest *out, const struct cue *c, size_t n, double duration,
     int d, const char *sound, struct averr *err)
 {
 	struct made m;
@@ -409,7 +423,7 @@ write_json(struct outdir *out, const struct cue *c, size_t n, double duration,
 }
 
 static int
-write_track_json(struct outdir *out, const struct matrix *track, double fps,
+write_track_json(const struct cue_dest *out, const struct matrix *track, double fps,
     double scale, double to_face, struct averr *err)
 {
 	struct made m;
@@ -457,7 +471,7 @@ cues_preston_blair(char shape)
  * starts, frames counted from 1, and rest on the frame after the last,
  * which marks the end. */
 static int
-write_dat(struct outdir *out, const char *s, size_t n, struct averr *err)
+write_dat(const struct cue_dest *out, const char *s, size_t n, struct averr *err)
 {
 	struct made m;
 
@@ -526,7 +540,7 @@ cues_viseme_weights(const double p[3], double scale,
 
 /* visemes.csv and visemes.json: each frame's 15 weights. */
 static int
-write_visemes(struct outdir *out, const struct matrix *track, double fps,
+write_visemes(const struct cue_dest *out, const struct matrix *track, double fps,
     double scale, double rate, size_t n, struct averr *err)
 {
 	struct made csv, js;
@@ -589,7 +603,7 @@ cues_live2d_params(const double p[3], double scale, double *open,
  * alone: Cubism reads a segment after the first point and counts one,
  * so a take of one frame also has a point at its end. */
 static int
-write_live2d(struct outdir *out, const struct matrix *track, double fps,
+write_live2d(const struct cue_dest *out, const struct matrix *track, double fps,
     double scale, double rate, size_t n, double duration, struct averr *err)
 {
 	static const char *const ids[2] = { "ParamMouthOpenY",
@@ -633,7 +647,7 @@ write_live2d(struct outdir *out, const struct matrix *track, double fps,
 /* shapekeys.json: a shape key a mouth shape, 1 on the frames that hold
  * it and 0 elsewhere. */
 static int
-write_blender(struct outdir *out, const char *s, size_t n, double rate,
+write_blender(const struct cue_dest *out, const char *s, size_t n, double rate,
     int no_inbetweens, struct averr *err)
 {
 	struct made m;
@@ -663,7 +677,7 @@ write_blender(struct outdir *out, const char *s, size_t n, double rate,
 /* arkit.csv: a header "frame,time_s" and Apple's names of the
  * blendshapes, then each frame's weights. */
 static int
-write_arkit(struct outdir *out, const struct matrix *track, double fps,
+write_arkit(const struct cue_dest *out, const struct matrix *track, double fps,
     double scale, double rate, size_t n, struct averr *err)
 {
 	struct made m;
@@ -701,6 +715,50 @@ cue_format_file(enum cue_format f)
 	}
 }
 
+/* Whether path ends in ext, in any case. */
+static int
+ends_in(const char *path, const char *ext)
+{
+	size_t n = strlen(path), k = strlen(ext);
+
+	return n > k && path[n - k - 1] != '/' &&
+	    strcasecmp(path + n - k, ext) == 0;
+}
+
+int
+cue_file_ext(const char *path)
+{
+	return ends_in(path, ".tsv") || ends_in(path, ".json") ||
+	    ends_in(path, ".dat") || ends_in(path, ".csv");
+}
+
+const char *
+cue_file_part(enum cue_format f, const char *path, enum cue_format *told)
+{
+	int tsv = ends_in(path, ".tsv"), json = ends_in(path, ".json");
+	int dat = ends_in(path, ".dat"), csv = ends_in(path, ".csv");
+
+	if (told != NULL)
+		*told = dat ? CUE_MOHO : ends_in(path, ".motion3.json") ?
+		    CUE_LIVE2D : tsv || json ? CUE_RHUBARB : CUE_NONE;
+	switch (f) {
+	case CUE_RHUBARB:
+		return tsv ? "cues.tsv" : json ? "cues.json" : NULL;
+	case CUE_MOHO:
+		return dat ? "cues.dat" : NULL;
+	case CUE_VISEMES:
+		return csv ? "visemes.csv" : json ? "visemes.json" : NULL;
+	case CUE_LIVE2D:
+		return json ? "mouth.motion3.json" : NULL;
+	case CUE_BLENDER:
+		return json ? "shapekeys.json" : NULL;
+	case CUE_ARKIT:
+		return csv ? "arkit.csv" : NULL;
+	default:
+		return NULL;
+	}
+}
+
 int
 cue_format_has_shapes(enum cue_format f)
 {
@@ -714,18 +772,26 @@ cue_format_fps(enum cue_format f)
 }
 
 int
-cues_write(struct outdir *out, const struct matrix *track, double fps,
+cues_write(struct outdir *dir, const struct matrix *track, double fps,
     double scale, double to_face, const char *sound,
     enum cue_format format, const struct cue_timing *t,
     const char **main_file, struct averr *err)
 {
 	struct cue *c = NULL;
+	struct cue_dest d = { dir, NULL }, *out = &d;
 	char *s;
 	size_t n, nc = 0;
 	double rate, duration;
 	int rc;
 
 	*main_file = cue_format_file(format);
+	if (dir->file[0] != '\0') {
+		d.part = cue_file_part(format, dir->file, NULL);
+		if (d.part == NULL)
+			return averr_set(err, "%s: not a file %s writes",
+			    dir->file, cue_format_name(format));
+		*main_file = dir->file;
+	}
 	if (cues_frames(track, fps, scale, t, &s, &n, &rate, &duration,
 	    err) != 0)
 		return -1;

@@ -114,6 +114,22 @@ const char *cue_format_name(enum cue_format f);
 /* The main file f writes in its folder ("cues.json", "cues.dat"). */
 const char *cue_format_file(enum cue_format f);
 
+/*
+ * Which of f's files a file of its own named path is, by its extension
+ * (in any case): cues .tsv (cues.tsv) or .json (cues.json), moho .dat,
+ * visemes .csv or .json, live2d .motion3.json or .json, blender .json,
+ * arkit .csv; NULL when the extension is none of f's. With f CUE_NONE,
+ * the format such a name tells alone into *told (.dat moho, .tsv and
+ * .json cues, .motion3.json live2d; CUE_NONE for .csv, which visemes
+ * and arkit both write, and for any other).
+ */
+const char *cue_file_part(enum cue_format f, const char *path,
+    enum cue_format *told);
+
+/* Whether path ends in the extension of a file of some cue format's
+ * (.tsv, .json, .dat, .csv; in any case). */
+int cue_file_ext(const char *path);
+
 /* The frames a second switch data counts in when no rate is given:
  * Rhubarb Lip Sync's --datFrameRate, Papagayo-NG's and Moho's projects
  * all default to 24. */
@@ -181,6 +197,9 @@ int cues_frames(const struct matrix *track, double fps, double scale,
  * times to_face, the scale to match). The other formats are described
  * in avanim-animate(1). sound names the sound file in the metadata
  * (NULL: none, written as the empty string, never null). *main_file gets the name of the format's main file.
+ * An out of one file (outdir_open_file) gets only the one of the
+ * format's files its name's extension says (cue_file_part), under that
+ * name, which is then *main_file.
  */
 int cues_write(struct outdir *out, const struct matrix *track, double fps,
     double scale, double to_face, const char *sound,

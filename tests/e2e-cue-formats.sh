@@ -320,6 +320,43 @@ grep -q '^  "fps": 23.976,$' "$TMP/blender-23.976/shapekeys.json" &&
 	pass "shapekeys.json, visemes.json, the motion and track.json give the rate as typed" ||
 	fail "rates: $(grep -h -i '"fps"' "$TMP/blender-23.976/shapekeys.json" "$TMP/visemes-29.97/visemes.json" "$TMP/live2d-29.97/mouth.motion3.json" "$TMP/cues/track.json" | tr '\n' ' ')"
 
+# -o naming a file of cues writes that one file, as a video's name
+# does: the format is the extension's (.dat moho, .tsv and .json
+# Rhubarb's, .motion3.json Live2D's) or the --format's file of that
+# kind (arkit's .csv); the same bytes as in a folder, nothing beside.
+mkdir "$TMP/one"
+for spec in "take.dat:moho/cues.dat:--fps 30" "take.tsv:cues/cues.tsv:" \
+	"take.json:cues/cues.json:" "m.motion3.json:live2d/mouth.motion3.json:" \
+	"w.csv:arkit/arkit.csv:--format arkit" "k.json:blender/shapekeys.json:--format blender"; do
+	f=${spec%%:*} rest=${spec#*:}
+	want=${rest%%:*} opts=${rest#*:}
+	av render --track "$TMP/track.csv" --face mouth -o "$TMP/one/$f" \
+		--audio "$TMP/s.wav" $opts
+	expect_rc 0 "render -o $f $opts"
+	[ -f "$TMP/one/$f" ] && cmp -s "$TMP/one/$f" "$TMP/$want" &&
+		grep -q "/one/$f\$" "$TMP/out" &&
+		pass "-o $f is the file, as $want" ||
+		fail "-o $f: $(ls -la "$TMP/one/$f" 2>&1 | head -3)"
+done
+[ "$(ls "$TMP/one" | tr '\n' ' ')" = "k.json m.motion3.json take.dat take.json take.tsv w.csv " ] &&
+	pass "nothing but the files named is written" ||
+	fail "beside the files: $(ls "$TMP/one" | tr '\n' ' ')"
+av render --track "$TMP/track.csv" --face mouth -o "$TMP/one/take.dat"
+expect_rc 1 "an existing file without --replace"
+grep -q "take.dat: exists; --replace writes over it" "$TMP/err" &&
+	pass "the existing file is named" || fail "existing: $(cat "$TMP/err")"
+av render --track "$TMP/track.csv" --face mouth -o "$TMP/one/take.dat" --replace
+expect_rc 0 "--replace writes over it"
+for bad in "x.csv:" "x.tsv:--format moho" "y.dat:--sheet"; do
+	f=${bad%%:*} opts=${bad#*:}
+	av render --track "$TMP/track.csv" --face mouth -o "$TMP/one/$f" $opts
+	expect_rc 2 "render -o $f $opts"
+done
+grep -q "one/y.dat: one file of cues holds no contact sheet\|names one file: give -o a folder" "$TMP/err" &&
+	[ ! -e "$TMP/one/x.csv" ] && [ ! -e "$TMP/one/x.tsv" ] && [ ! -e "$TMP/one/y.dat" ] &&
+	pass "a .csv without --format, a .tsv for moho and a sheet in a file are refused" ||
+	fail "refusals: $(cat "$TMP/err")"
+
 # animate: --fps counts the frames of the cues; the cues end at the
 # sound's own length (1.538 s), not the frames'.
 if [ -d /usr/share/pocketsphinx/model/en-us ] && command -v espeak-ng >/dev/null; then
