@@ -70,6 +70,34 @@ blair_only(const char *word)
 	    strcmp(word, "rest") != 0;
 }
 
+/* Fleming and Dobbs's mouths, Papagayo's other set, each the shape of
+ * its sounds' lips in the viseme table (as the OVR visemes of
+ * src/cues.c classify): AA D, EHSZ C (EH), FV G, GK B, IY B, MBP A,
+ * NLTDR B, O E, SH E (lips pushed forward, as CH), TH B, rest X. */
+static const struct {
+	const char *name;
+	char shape;
+	int own;	/* no Preston Blair name: tells the set */
+} fleming_dobbs[] = {
+	{ "AA", 'D', 1 }, { "EHSZ", 'C', 1 }, { "FV", 'G', 0 },
+	{ "GK", 'B', 1 }, { "IY", 'B', 1 }, { "MBP", 'A', 0 },
+	{ "NLTDR", 'B', 1 }, { "O", 'E', 0 }, { "SH", 'E', 1 },
+	{ "TH", 'B', 1 }, { "rest", 'X', 0 },
+};
+
+/* A shape's letter from Fleming and Dobbs's name; 0 for another. With
+ * own, only for a name that is none of Preston Blair's. */
+static char
+shape_of_fd(const char *word, int own)
+{
+	for (size_t k = 0; k < sizeof fleming_dobbs / sizeof fleming_dobbs[0];
+	    k++)
+		if (strcmp(word, fleming_dobbs[k].name) == 0 &&
+		    (!own || fleming_dobbs[k].own))
+			return fleming_dobbs[k].shape;
+	return 0;
+}
+
 /* Whether word is a Rhubarb letter that is no Preston Blair name (any
  * but E), which tells that a switch file names its shapes in letters. */
 static int
@@ -174,21 +202,25 @@ parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
 {
 	char line[256], word[64];
 	const char *p = text;
-	int lineno = 1, blair = 0, letters_seen = 0, used = 0;
+	int lineno = 1, blair = 0, letters_seen = 0, fd = 0, used = 0;
 	long last = 0, f;
 
 	next_line(&p, line, sizeof line);
 	/* Preston Blair's names (as Moho, Papagayo-NG and avanim write
-	 * them; E is C) or Rhubarb's letters (its .dat by default, and
-	 * Papagayo-NG's Rhubarb set, whose rest is "rest"; E is E): any
-	 * Preston Blair name but E and rest in the file tells the first,
-	 * else any letter but E the second; a file of only E and rest is
-	 * Preston Blair's, Papagayo-NG's default. */
-	for (const char *q = p; !blair &&
+	 * them; E is C), Fleming and Dobbs's (Papagayo's other set) or
+	 * Rhubarb's letters (its .dat by default, and Papagayo-NG's
+	 * Rhubarb set, whose rest is "rest"; E is E): any of Fleming and
+	 * Dobbs's names that Preston Blair has not (AA, EHSZ, GK, IY,
+	 * NLTDR, SH, TH) tells theirs, else any Preston Blair name but E
+	 * and rest Preston Blair's, else any letter but E the letters; a
+	 * file of only E and rest is Preston Blair's, Papagayo-NG's
+	 * default. */
+	for (const char *q = p; !fd &&
 	    next_line(&q, line, sizeof line) == 0; ) {
 		if (sscanf(line, "%ld %63s", &f, word) != 2)
 			continue;
-		blair = blair_only(word);
+		fd = shape_of_fd(word, 1) != 0;
+		blair |= blair_only(word);
 		letters_seen |= letter_only(word);
 	}
 	if (!letters_seen)
@@ -200,12 +232,16 @@ parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
 		if (line[strspn(line, " \t")] == '\0')
 			continue;
 		if (sscanf(line, "%ld %63s%n", &f, word, &used) != 2 ||
-		    f < 1 || f > 100000000L || (s = blair ?
-		    shape_of_blair(word) : strcmp(word, "rest") == 0 ? 'X' :
-		    shape_of(word)) == 0)
+		    f < 1 || f > 100000000L || (s = fd ? shape_of_fd(word, 0) :
+		    blair ? shape_of_blair(word) : strcmp(word, "rest") == 0 ?
+		    'X' : shape_of(word)) == 0)
 			return averr_set(err, "%s: line %d: not FRAME NAME with "
-			    "a Preston Blair name (AI, E, etc, FV, L, MBP, O, "
-			    "rest, U, WQ) or a shape A to H or X", name, lineno);
+			    "%s", name, lineno, fd ? "a Fleming and Dobbs name "
+			    "(AA, EHSZ, FV, GK, IY, MBP, NLTDR, O, rest, SH, "
+			    "TH), as the file's others are" : "a Preston "
+			    "Blair name (AI, E, etc, FV, L, MBP, O, rest, U, "
+			    "WQ), a Fleming and Dobbs name (AA, EHSZ, GK, IY, "
+			    "NLTDR, SH, TH) or a shape A to H or X");
 		if (!blank(line + used))
 			return averr_set(err, "%s: line %d: more than FRAME "
 			    "NAME (a switch a line)", name, lineno);

@@ -56,6 +56,16 @@ expect_rc 0 "render its cues"
 [ "$(tr '\t\n' ' ;' <"$TMP/pg-rhubarb/cues.tsv")" = "0.00 X;0.08 B;0.17 E;0.29 X;0.33 D;0.42 X;" ] &&
 	pass "its E is E and its rest X" ||
 	fail "the Rhubarb-set .dat's cues: $(tr '\t\n' ' ;' <"$TMP/pg-rhubarb/cues.tsv")"
+# Papagayo's Fleming and Dobbs set: its own names tell it, and each
+# mouth takes the shape of its sounds' lips (SH pushed forward, E).
+printf 'MohoSwitch1\n1 rest\n3 MBP\n5 AA\n8 EHSZ\n10 O\n12 FV\n14 SH\n16 rest\n' >"$TMP/fd.dat"
+av import cues "$TMP/fd.dat" --name fd
+expect_rc 0 "a Papagayo .dat in Fleming and Dobbs's set"
+av render --on fd --face mouth --format cues -o "$TMP/fd"
+expect_rc 0 "render its cues"
+[ "$(tr '\t\n' ' ;' <"$TMP/fd/cues.tsv")" = "0.00 X;0.08 A;0.17 D;0.29 C;0.38 E;0.46 G;0.54 E;0.62 X;" ] &&
+	pass "MBP A, AA D, EHSZ C, O E, FV G, SH E" ||
+	fail "the Fleming and Dobbs .dat's cues: $(tr '\t\n' ' ;' <"$TMP/fd/cues.tsv")"
 printf '0.00\tX\n0.50\tD\n1.49\tX\n' >"$TMP/fits.tsv"
 av import cues "$TMP/fits.tsv" --name fits --audio "$TMP/s.wav"
 expect_rc 0 "cues that end with the sound"
