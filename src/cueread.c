@@ -60,11 +60,50 @@ shape_of_blair(const char *word)
 }
 
 /* Whether word is a Preston Blair name that is no Rhubarb letter (any
- * but E), which tells that a switch file names its shapes so. */
+ * but E and rest), which tells that a switch file names its shapes so.
+ * rest tells nothing: Papagayo-NG's Rhubarb set names its shapes A to H
+ * and its rest "rest". */
 static int
 blair_only(const char *word)
 {
-	return shape_of(word) == 0 && shape_of_blair(word) != 0;
+	return shape_of(word) == 0 && shape_of_blair(word) != 0 &&
+	    strcmp(word, "rest") != 0;
+}
+
+/* Fleming and Dobbs's mouths, Papagayo's other set, each the shape of
+ * its sounds' lips in the viseme table (as the OVR visemes of
+ * src/cues.c classify): AA D, EHSZ C (EH), FV G, GK B, IY B, MBP A,
+ * NLTDR B, O E, SH E (lips pushed forward, as CH), TH B, rest X. */
+static const struct {
+	const char *name;
+	char shape;
+	int own;	/* no Preston Blair name: tells the set */
+} fleming_dobbs[] = {
+	{ "AA", 'D', 1 }, { "EHSZ", 'C', 1 }, { "FV", 'G', 0 },
+	{ "GK", 'B', 1 }, { "IY", 'B', 1 }, { "MBP", 'A', 0 },
+	{ "NLTDR", 'B', 1 }, { "O", 'E', 0 }, { "SH", 'E', 1 },
+	{ "TH", 'B', 1 }, { "rest", 'X', 0 },
+};
+
+/* A shape's letter from Fleming and Dobbs's name; 0 for another. With
+ * own, only for a name that is none of Preston Blair's. */
+static char
+shape_of_fd(const char *word, int own)
+{
+	for (size_t k = 0; k < sizeof fleming_dobbs / sizeof fleming_dobbs[0];
+	    k++)
+		if (strcmp(word, fleming_dobbs[k].name) == 0 &&
+		    (!own || fleming_dobbs[k].own))
+			return fleming_dobbs[k].shape;
+	return 0;
+}
+
+/* Whether word is a Rhubarb letter that is no Preston Blair name (any
+ * but E), which tells that a switch file names its shapes in letters. */
+static int
+letter_only(const char *word)
+{
+	return shape_of(word) != 0 && strcmp(word, "E") != 0;
 }
 
 /* Each cue ends where the next starts, the last at end; starts must
@@ -83,6 +122,14 @@ close_cues(struct cue_list *l, double end, const char *name,
 		l->c[k].end = next;
 	}
 	return 0;
+}
+
+/* Whether s holds only spaces and tabs: nothing follows a line's
+ * fields (a second cue run into the line would be lost). */
+static int
+blank(const char *s)
+{
+	return s[strspn(s, " \t")] == '\0';
 }
 
 /* The next line of *p into line (without its end), advancing *p; -1 at
@@ -113,7 +160,7 @@ parse_tsv(const char *text, const char *name, struct cue_list *l,
 {
 	char line[256], word[64];
 	const char *p = text;
-	int lineno = 0;
+	int lineno = 0, used = 0;
 	double t = 0;
 	char s = 0;
 
@@ -130,10 +177,13 @@ parse_tsv(const char *text, const char *name, struct cue_list *l,
 		if (e > q && strspn(q, "0123456789.eE+-") < (size_t)(e - q))
 			e = line;
 		if (e == line || !isfinite(t) || t < 0 || (*e != '\t' &&
-		    *e != ' ') || sscanf(e, "%63s", word) != 1 ||
+		    *e != ' ') || sscanf(e, "%63s%n", word, &used) != 1 ||
 		    (s = shape_of(word)) == 0)
 			return averr_set(err, "%s: line %d: not START<TAB>SHAPE "
 			    "with a shape A to H or X", name, lineno);
+		if (!blank(e + used))
+			return averr_set(err, "%s: line %d: more than "
+			    "START<TAB>SHAPE (a cue a line)", name, lineno);
 		if (push(l, t, s, name, err) != 0)
 			return -1;
 	}
@@ -152,29 +202,49 @@ parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
 {
 	char line[256], word[64];
 	const char *p = text;
-	int lineno = 1, blair = 0;
+	int lineno = 1, blair = 0, letters_seen = 0, fd = 0, used = 0;
 	long last = 0, f;
 
 	next_line(&p, line, sizeof line);
 	/* Preston Blair's names (as Moho, Papagayo-NG and avanim write
-	 * them; E is C) or Rhubarb's letters (its .dat by default; E is
-	 * E): any Preston Blair name but E in the file tells which. */
-	for (const char *q = p; !blair &&
-	    next_line(&q, line, sizeof line) == 0; )
-		blair = sscanf(line, "%ld %63s", &f, word) == 2 &&
-		    blair_only(word);
+	 * them; E is C), Fleming and Dobbs's (Papagayo's other set) or
+	 * Rhubarb's letters (its .dat by default, and Papagayo-NG's
+	 * Rhubarb set, whose rest is "rest"; E is E): any of Fleming and
+	 * Dobbs's names that Preston Blair has not (AA, EHSZ, GK, IY,
+	 * NLTDR, SH, TH) tells theirs, else any Preston Blair name but E
+	 * and rest Preston Blair's, else any letter but E the letters; a
+	 * file of only E and rest is Preston Blair's, Papagayo-NG's
+	 * default. */
+	for (const char *q = p; !fd &&
+	    next_line(&q, line, sizeof line) == 0; ) {
+		if (sscanf(line, "%ld %63s", &f, word) != 2)
+			continue;
+		fd = shape_of_fd(word, 1) != 0;
+		blair |= blair_only(word);
+		letters_seen |= letter_only(word);
+	}
+	if (!letters_seen)
+		blair = 1;
 	while (next_line(&p, line, sizeof line) == 0) {
 		char s;
 
 		lineno++;
 		if (line[strspn(line, " \t")] == '\0')
 			continue;
-		if (sscanf(line, "%ld %63s", &f, word) != 2 || f < 1 ||
-		    f > 100000000L || (s = blair ? shape_of_blair(word) :
-		    shape_of(word)) == 0)
+		if (sscanf(line, "%ld %63s%n", &f, word, &used) != 2 ||
+		    f < 1 || f > 100000000L || (s = fd ? shape_of_fd(word, 0) :
+		    blair ? shape_of_blair(word) : strcmp(word, "rest") == 0 ?
+		    'X' : shape_of(word)) == 0)
 			return averr_set(err, "%s: line %d: not FRAME NAME with "
-			    "a Preston Blair name (AI, E, etc, FV, L, MBP, O, "
-			    "rest, U, WQ) or a shape A to H or X", name, lineno);
+			    "%s", name, lineno, fd ? "a Fleming and Dobbs name "
+			    "(AA, EHSZ, FV, GK, IY, MBP, NLTDR, O, rest, SH, "
+			    "TH), as the file's others are" : "a Preston "
+			    "Blair name (AI, E, etc, FV, L, MBP, O, rest, U, "
+			    "WQ), a Fleming and Dobbs name (AA, EHSZ, GK, IY, "
+			    "NLTDR, SH, TH) or a shape A to H or X");
+		if (!blank(line + used))
+			return averr_set(err, "%s: line %d: more than FRAME "
+			    "NAME (a switch a line)", name, lineno);
 		/* A frame named twice takes its last name, as a key set
 		 * twice on one frame does in Moho: Papagayo-NG writes a
 		 * rest on the frame of the shape before it. */
@@ -207,14 +277,31 @@ parse_json(const char *text, const char *name, struct cue_list *l,
     double *end, struct averr *err)
 {
 	struct jsonread root;
-	const struct jsonread *cues;
+	const struct jsonread *cues, *voices;
 	int rc = -1;
 
 	if (jsonread_parse(text, name, &root, err) != 0)
 		return -1;
 	cues = jsonread_get(&root, "mouthCues");
+	voices = jsonread_get(&root, "voices");
+	/* Papagayo-NG's JSON: a project (.pg2) of voices, or one voice
+	 * exported (its phrases): named for what they are. */
+	if (cues == NULL && voices != NULL && voices->type == JSON_ARRAY) {
+		averr_set(err, "%s: a Papagayo-NG project (.pg2, %zu voice%s), "
+		    "which is not read: give the switch data Papagayo-NG "
+		    "exports for a voice (MOHO, .dat)", name, voices->nkids,
+		    voices->nkids == 1 ? "" : "s");
+		goto out;
+	}
+	if (cues == NULL && jsonread_get(&root, "phrases") != NULL) {
+		averr_set(err, "%s: a Papagayo-NG voice in JSON, which is not "
+		    "read: give the switch data Papagayo-NG exports for it "
+		    "(MOHO, .dat)", name);
+		goto out;
+	}
 	if (cues == NULL || cues->type != JSON_ARRAY || cues->nkids == 0) {
-		averr_set(err, "%s: no mouthCues array of cues", name);
+		averr_set(err, "%s: no mouthCues array of cues (not Rhubarb's "
+		    "JSON)", name);
 		goto out;
 	}
 	for (size_t k = 0; k < cues->nkids; k++) {

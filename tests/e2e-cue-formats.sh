@@ -263,6 +263,100 @@ EOF
 pass "--min-hold 3 --no-inbetweens: no shape but X shorter than 3 frames, no G or H" ||
 	fail "rules: $(head -c 800 "$TMP/check")"
 
+# Blender's NTSC rates are 24 and 30 over a base of 1.001: shape keys
+# made at --fps 23.976 or 29.97 load there without a warning; a 24 fps
+# file of 45 frames in a 25 fps scene, 1.9 frames off by the end, is
+# warned of.
+for f in 23.976 29.97 24; do
+	av render --track "$TMP/track.csv" --face mouth -o "$TMP/blender-$f" \
+		--format blender --fps "$f"
+	expect_rc 0 "render --format blender --fps $f"
+done
+"$PY" - "$TMP" "$top_srcdir/contrib/blender/avanim_shapekeys.py" <<'EOF' >"$TMP/check" 2>&1 &&
+import contextlib, io, os, sys
+d, script = sys.argv[1], sys.argv[2]
+sys.path.insert(0, os.path.dirname(script))
+import avanim_shapekeys
+class NS:
+    def __init__(self, **kw):
+        self.__dict__.update(kw)
+class Block:
+    def __init__(self, name):
+        self.name, self.value = name, 0.0
+    def keyframe_insert(self, path, frame):
+        pass
+def said(f, fps, base):
+    blocks = dict((n, Block(n)) for n in 'ABCDEFGX')
+    obj = NS(data=NS(shape_keys=NS(key_blocks=blocks)))
+    bpy = NS(data=NS(objects={'Mouth': obj}),
+             context=NS(scene=NS(render=NS(fps=fps, fps_base=base))))
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        avanim_shapekeys.load(d + '/blender-%s/shapekeys.json' % f, 'Mouth',
+                              bpy_module=bpy)
+    return out.getvalue()
+for f, fps in (('23.976', 24), ('29.97', 30)):
+    assert said(f, fps, 1.001) == '', (f, said(f, fps, 1.001))
+w = said('24', 25, 1.0)
+assert 'the file is at 24 fps, the scene at 25' in w and 'drift 1.9 frames' in w, w
+assert said('24', 24, 1.0) == ''
+print('ok')
+EOF
+pass "shape keys at 23.976 and 29.97 load into Blender's NTSC scenes without a warning" ||
+	fail "Blender's rates: $(head -c 800 "$TMP/check")"
+
+# The rate is written as given: 23.976 and 29.97, not the nearest
+# double's 17 digits (23.975999999999999), which Cubism and Blender
+# would show.
+for fmt in visemes live2d; do
+	av render --track "$TMP/track.csv" --face mouth -o "$TMP/$fmt-29.97" \
+		--format "$fmt" --fps 29.97
+	expect_rc 0 "render --format $fmt --fps 29.97"
+done
+grep -q '^  "fps": 23.976,$' "$TMP/blender-23.976/shapekeys.json" &&
+	grep -q '^  "fps": 29.97,$' "$TMP/visemes-29.97/visemes.json" &&
+	grep -q '^    "Fps": 29.97,$' "$TMP/live2d-29.97/mouth.motion3.json" &&
+	grep -q '^  "fps": 30,$' "$TMP/cues/track.json" &&
+	pass "shapekeys.json, visemes.json, the motion and track.json give the rate as typed" ||
+	fail "rates: $(grep -h -i '"fps"' "$TMP/blender-23.976/shapekeys.json" "$TMP/visemes-29.97/visemes.json" "$TMP/live2d-29.97/mouth.motion3.json" "$TMP/cues/track.json" | tr '\n' ' ')"
+
+# -o naming a file of cues writes that one file, as a video's name
+# does: the format is the extension's (.dat moho, .tsv and .json
+# Rhubarb's, .motion3.json Live2D's) or the --format's file of that
+# kind (arkit's .csv); the same bytes as in a folder, nothing beside.
+mkdir "$TMP/one"
+for spec in "take.dat:moho/cues.dat:--fps 30" "take.tsv:cues/cues.tsv:" \
+	"take.json:cues/cues.json:" "m.motion3.json:live2d/mouth.motion3.json:" \
+	"w.csv:arkit/arkit.csv:--format arkit" "k.json:blender/shapekeys.json:--format blender"; do
+	f=${spec%%:*} rest=${spec#*:}
+	want=${rest%%:*} opts=${rest#*:}
+	av render --track "$TMP/track.csv" --face mouth -o "$TMP/one/$f" \
+		--audio "$TMP/s.wav" $opts
+	expect_rc 0 "render -o $f $opts"
+	[ -f "$TMP/one/$f" ] && cmp -s "$TMP/one/$f" "$TMP/$want" &&
+		grep -q "/one/$f\$" "$TMP/out" &&
+		pass "-o $f is the file, as $want" ||
+		fail "-o $f: $(ls -la "$TMP/one/$f" 2>&1 | head -3)"
+done
+[ "$(ls "$TMP/one" | tr '\n' ' ')" = "k.json m.motion3.json take.dat take.json take.tsv w.csv " ] &&
+	pass "nothing but the files named is written" ||
+	fail "beside the files: $(ls "$TMP/one" | tr '\n' ' ')"
+av render --track "$TMP/track.csv" --face mouth -o "$TMP/one/take.dat"
+expect_rc 1 "an existing file without --replace"
+grep -q "take.dat: exists; --replace writes over it" "$TMP/err" &&
+	pass "the existing file is named" || fail "existing: $(cat "$TMP/err")"
+av render --track "$TMP/track.csv" --face mouth -o "$TMP/one/take.dat" --replace
+expect_rc 0 "--replace writes over it"
+for bad in "x.csv:" "x.tsv:--format moho" "y.dat:--sheet"; do
+	f=${bad%%:*} opts=${bad#*:}
+	av render --track "$TMP/track.csv" --face mouth -o "$TMP/one/$f" $opts
+	expect_rc 2 "render -o $f $opts"
+done
+grep -q "one/y.dat: one file of cues holds no contact sheet\|names one file: give -o a folder" "$TMP/err" &&
+	[ ! -e "$TMP/one/x.csv" ] && [ ! -e "$TMP/one/x.tsv" ] && [ ! -e "$TMP/one/y.dat" ] &&
+	pass "a .csv without --format, a .tsv for moho and a sheet in a file are refused" ||
+	fail "refusals: $(cat "$TMP/err")"
+
 # animate: --fps counts the frames of the cues; the cues end at the
 # sound's own length (1.538 s), not the frames'.
 if [ -d /usr/share/pocketsphinx/model/en-us ] && command -v espeak-ng >/dev/null; then

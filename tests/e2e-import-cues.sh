@@ -25,6 +25,11 @@ av import cues "$TMP/bom.json" --name bom-json
 expect_rc 0 "a JSON with a byte order mark"
 av show bom-json
 expect_out "bom.json \\(json," "the JSON with a byte order mark is read as JSON"
+# Without --audio the set has no sound, and show says none.
+! grep -q '^sound ' "$TMP/out" && av show bom-json --json &&
+	"$PY" -c 'import json, sys; sys.exit(json.load(open(sys.argv[1]))["sound"] is not None)' "$TMP/out" &&
+	pass "show names no sound for cues imported without --audio" ||
+	fail "cues without --audio: $(grep sound "$TMP/out")"
 printf '\357\273\277MohoSwitch1\r\n1 rest\r\n16 AI\r\n43 rest\r\n' >"$TMP/bom.dat"
 av import cues "$TMP/bom.dat" --name bom-dat
 expect_rc 0 "a .dat with a byte order mark and CR LF"
@@ -40,6 +45,27 @@ expect_rc 0 "render its cues"
 [ "$(tr '\t\n' ' ;' <"$TMP/papagayo/cues.tsv")" = "0.00 X;0.08 A;0.12 X;0.29 C;0.42 X;" ] &&
 	pass "frame 4 rests, as Moho shows it" ||
 	fail "the Papagayo-NG .dat's cues: $(tr '\t\n' ' ;' <"$TMP/papagayo/cues.tsv")"
+# Papagayo-NG's Rhubarb set names the shapes A to H and the rest
+# "rest": a rest says nothing of the names, E stays Rhubarb's E
+# (rounded), not Preston Blair's E (C).
+printf 'MohoSwitch1\n1 rest\n3 B\n5 E\n8 rest\n9 D\n11 rest\n' >"$TMP/pg-rhubarb.dat"
+av import cues "$TMP/pg-rhubarb.dat" --name pg-rhubarb
+expect_rc 0 "a Papagayo-NG .dat in its Rhubarb set"
+av render --on pg-rhubarb --face mouth --format cues -o "$TMP/pg-rhubarb"
+expect_rc 0 "render its cues"
+[ "$(tr '\t\n' ' ;' <"$TMP/pg-rhubarb/cues.tsv")" = "0.00 X;0.08 B;0.17 E;0.29 X;0.33 D;0.42 X;" ] &&
+	pass "its E is E and its rest X" ||
+	fail "the Rhubarb-set .dat's cues: $(tr '\t\n' ' ;' <"$TMP/pg-rhubarb/cues.tsv")"
+# Papagayo's Fleming and Dobbs set: its own names tell it, and each
+# mouth takes the shape of its sounds' lips (SH pushed forward, E).
+printf 'MohoSwitch1\n1 rest\n3 MBP\n5 AA\n8 EHSZ\n10 O\n12 FV\n14 SH\n16 rest\n' >"$TMP/fd.dat"
+av import cues "$TMP/fd.dat" --name fd
+expect_rc 0 "a Papagayo .dat in Fleming and Dobbs's set"
+av render --on fd --face mouth --format cues -o "$TMP/fd"
+expect_rc 0 "render its cues"
+[ "$(tr '\t\n' ' ;' <"$TMP/fd/cues.tsv")" = "0.00 X;0.08 A;0.17 D;0.29 C;0.38 E;0.46 G;0.54 E;0.62 X;" ] &&
+	pass "MBP A, AA D, EHSZ C, O E, FV G, SH E" ||
+	fail "the Fleming and Dobbs .dat's cues: $(tr '\t\n' ' ;' <"$TMP/fd/cues.tsv")"
 printf '0.00\tX\n0.50\tD\n1.49\tX\n' >"$TMP/fits.tsv"
 av import cues "$TMP/fits.tsv" --name fits --audio "$TMP/s.wav"
 expect_rc 0 "cues that end with the sound"
@@ -98,6 +124,45 @@ expect_refused "import: .*nul-escape.json: offset 52: \\\\u0000 in a string" \
 printf '{ "mouthCues": [ { "start": 0, "end": 0x1p1, "value": "A" } ] }' >"$TMP/hex.json"
 expect_refused "import: .*hex.json: offset 38: bad number" \
 	"a JSON with a hex number" import cues "$TMP/hex.json" --name hex
+# Papagayo-NG's own JSON, a project of two voices (.pg2) or one voice
+# exported, is named for what it is, not taken for a Rhubarb JSON
+# without its cues.
+cat >"$TMP/scene.pg2" <<'EOF'
+{
+ "version": 2, "sound_path": "scene.wav", "fps": 24, "sound_duration": 72,
+ "num_voices": 2, "phoneme_set": "preston_blair",
+ "voices": [
+  { "name": "Anna", "start_frame": 0, "end_frame": 20, "text": "hi",
+    "num_children": 3, "used_phonemes": ["etc", "AI"],
+    "phrases": [ { "id": 0, "text": "hi", "start_frame": 0, "end_frame": 20, "tags": [],
+      "words": [ { "id": 0, "text": "hi", "start_frame": 0, "end_frame": 20, "tags": [],
+        "phonemes": [ { "id": 0, "text": "etc", "frame": 0, "tags": [] },
+                      { "id": 1, "text": "AI", "frame": 5, "tags": [] } ] } ] } ] },
+  { "name": "Ben", "start_frame": 30, "end_frame": 40, "text": "oh",
+    "num_children": 2, "used_phonemes": ["O"],
+    "phrases": [ { "id": 0, "text": "oh", "start_frame": 30, "end_frame": 40, "tags": [],
+      "words": [ { "id": 0, "text": "oh", "start_frame": 30, "end_frame": 40, "tags": [],
+        "phonemes": [ { "id": 0, "text": "O", "frame": 30, "tags": [] } ] } ] } ] }
+ ]
+}
+EOF
+expect_refused "import: .*scene.pg2: a Papagayo-NG project \\(.pg2, 2 voices\\), which is not read: give the switch data Papagayo-NG exports for a voice \\(MOHO, .dat\\)$" \
+	"a Papagayo-NG project of two voices" import cues "$TMP/scene.pg2" --name pg2
+"$PY" -c 'import json, sys; print(json.dumps(json.load(open(sys.argv[1]))["voices"][0]))' \
+	"$TMP/scene.pg2" >"$TMP/anna.json"
+expect_refused "import: .*anna.json: a Papagayo-NG voice in JSON, which is not read: give the switch data Papagayo-NG exports for it \\(MOHO, .dat\\)$" \
+	"a Papagayo-NG voice in JSON" import cues "$TMP/anna.json" --name anna
+# Two cues run into one line (a line end lost) are refused, not read as
+# the first alone; a space or tab after the shape is no field.
+printf '0.00\tX 0.50\tD\n1.49\tX\n' >"$TMP/joined.tsv"
+expect_refused "import: .*joined.tsv: line 1: more than START<TAB>SHAPE \\(a cue a line\\)$" \
+	"a TSV with two cues on a line" import cues "$TMP/joined.tsv" --name joined
+printf 'MohoSwitch1\n1 rest 13 AI\n36 rest\n' >"$TMP/joined.dat"
+expect_refused "import: .*joined.dat: line 2: more than FRAME NAME \\(a switch a line\\)$" \
+	"a .dat with two switches on a line" import cues "$TMP/joined.dat" --name joined
+printf '0.00\tX \n0.50\tD\t\n1.49\tX\n' >"$TMP/trailing.tsv"
+av import cues "$TMP/trailing.tsv" --name trailing
+expect_rc 0 "a TSV with a space and a tab after the shapes"
 # An option of import wav's is a usage error that names it.
 av import cues "$TMP/fits.tsv" --name raw --raw 16000,s16,1
 expect_rc 2 "--raw with import cues"
@@ -207,11 +272,43 @@ grep -Eq "d24-snd +36 frames .* with its sound +24 fps" "$TMP/out" && [ ! -s "$T
 expect_refused "eval: d24-snd is at 24 fps, fits at 30 fps: a track is scored at its sound's rate" \
 	"a 24 fps track on a 30 fps set" eval --sync d24-snd --on fits
 # Read at 30 it ends at 1.17 s, 78% into the sound: taken, with a
-# warning naming the rates that would fit.
+# warning naming the rate at which it ends with the sound (at 25 it
+# would end 0.1 s early, more than a frame).
 av import cues "$TMP/d24.dat" --fps 30 --name d24-at30 --audio "$TMP/s.wav"
 expect_rc 0 "the 24 fps .dat read at 30 is taken"
-expect_err_line "^avanim: import: warning: .*d24.dat: the cues end at 1.16667 s, 78% into the sound .*s.wav \\(1.5 s at 30 fps\\): a switch file counted at another rate\\? 24 or 25 fps would fit: give --fps$" \
+expect_err_line "^avanim: import: warning: .*d24.dat: the cues end at 1.16667 s, 78% into the sound .*s.wav \\(1.5 s at 30 fps\\): a switch file counted at another rate\\? 24 fps would fit: give --fps 24$" \
 	"the warning names the file and the rates that would fit"
+# NTSC rates on a long take: a switch file counted at 29.97 ends 0.2 s
+# early after 200 s read at 30, and one at 23.976 0.17 s early read at
+# 24: the hints name the rate the cues end with the sound at, and the
+# near miss, silent before, is warned of. 200 s of 8 kHz sound.
+"$PY" - "$TMP" <<'EOF'
+import math, sys, wave
+d = sys.argv[1]
+w = wave.open(d + '/l200.wav', 'wb')
+w.setnchannels(1); w.setsampwidth(2); w.setframerate(8000)
+w.writeframes((b'\x10\x00\xf0\xff' * 20 + b'\x00\x08\x00\xf8' * 20) * (8000 * 200 // 80))
+w.close()
+for r, name in ((29.97, 'n2997'), (23.976, 'n23976')):
+    n = math.ceil(200 * r - 1e-6)
+    open('%s/%s.dat' % (d, name), 'w').write(
+        'MohoSwitch1\n1 rest\n100 AI\n%d rest\n%d rest\n' % (n - 100, n + 1))
+EOF
+expect_refused "import: .*n2997.dat: the cues end at 249.75 s, after the sound .*l200.wav \\(4800 frames, 200 s at 24 fps\\); a switch file counted at another rate\\? 29.97 fps would fit: give --fps 29.97$" \
+	"a 29.97 fps .dat of 200 s read at 24: 29.97 is named, not 30" \
+	import cues "$TMP/n2997.dat" --name n2997 --audio "$TMP/l200.wav"
+av import cues "$TMP/n2997.dat" --fps 30 --name n2997 --audio "$TMP/l200.wav"
+expect_rc 0 "the 29.97 fps .dat read at 30 is taken"
+expect_err_line "^avanim: import: warning: .*n2997.dat: the cues end at 199.8 s, 0.2 s before the sound .*l200.wav \\(200 s at 30 fps\\): a switch file counted at another rate\\? 29.97 fps would fit: give --fps 29.97$" \
+	"read at 30, the 0.2 s it falls short is warned of"
+av import cues "$TMP/n23976.dat" --name n23976 --audio "$TMP/l200.wav"
+expect_rc 0 "the 23.976 fps .dat read at 24 is taken"
+expect_err_line "^avanim: import: warning: .*n23976.dat: the cues end at 199.833 s, 0.167 s before the sound .*l200.wav \\(200 s at 24 fps\\): a switch file counted at another rate\\? 23.976 fps would fit: give --fps 23.976$" \
+	"read at 24, the 23.976 fps file's 0.167 s short is warned of"
+av import cues "$TMP/n2997.dat" --fps 29.97 --name n2997 --audio "$TMP/l200.wav" --replace
+grep -Eq "n2997 +5994 frames .* 29.97 fps" "$TMP/out" && [ ! -s "$TMP/err" ] &&
+	pass "at --fps 29.97 it is the sound's 5994 frames, without a word" ||
+	fail "the 29.97 fps .dat at 29.97: $(cat "$TMP/out" "$TMP/err")"
 # avanim writes switch data at 24 fps too: a cue at 1.0 s is frame 25,
 # and the file reads back by default to the same shapes at the same
 # times. X for 1 s, D for 0.5 s, B for 0.5 s, X for 0.5 s, at 30 fps.
