@@ -388,8 +388,8 @@ made_open(struct made *m, struct averr *err)
 }
 
 static int
-write_tsv(const struct cue_dest *out, const struct cue *c, size_t n, double duration,
-    int d, struct averr *err)
+write_tsv(const struct cue_dest *out, const struct cue *c, size_t n,
+    double duration, int d, struct averr *err)
 {
 	struct made m;
 
@@ -402,8 +402,8 @@ write_tsv(const struct cue_dest *out, const struct cue *c, size_t n, double dura
 }
 
 static int
-write_json(const struct cue_dest *out, const struct cue *c, size_t n, double duration,
-    int d, const char *sound, struct averr *err)
+write_json(const struct cue_dest *out, const struct cue *c, size_t n,
+    double duration, int d, const char *sound, struct averr *err)
 {
 	struct made m;
 
@@ -423,8 +423,8 @@ write_json(const struct cue_dest *out, const struct cue *c, size_t n, double dur
 }
 
 static int
-write_track_json(const struct cue_dest *out, const struct matrix *track, double fps,
-    double scale, double to_face, struct averr *err)
+write_track_json(const struct cue_dest *out, const struct matrix *track,
+    double fps, double scale, double to_face, struct averr *err)
 {
 	struct made m;
 	char rt[32];
@@ -471,7 +471,8 @@ cues_preston_blair(char shape)
  * starts, frames counted from 1, and rest on the frame after the last,
  * which marks the end. */
 static int
-write_dat(const struct cue_dest *out, const char *s, size_t n, struct averr *err)
+write_dat(const struct cue_dest *out, const char *s, size_t n,
+    struct averr *err)
 {
 	struct made m;
 
@@ -540,8 +541,8 @@ cues_viseme_weights(const double p[3], double scale,
 
 /* visemes.csv and visemes.json: each frame's 15 weights. */
 static int
-write_visemes(const struct cue_dest *out, const struct matrix *track, double fps,
-    double scale, double rate, size_t n, struct averr *err)
+write_visemes(const struct cue_dest *out, const struct matrix *track,
+    double fps, double scale, double rate, size_t n, struct averr *err)
 {
 	struct made csv, js;
 	double wt[CUES_VISEMES];
