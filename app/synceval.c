@@ -293,6 +293,13 @@ sync_eval_track(const struct featureset *fs, const struct matrix *track,
 			    "in every frame (it is %.2f s long): no track can be "
 			    "in time with it", fs->name, shift_ms,
 			    (double)n / fs->fps);
+		else if (shifted[0] == 0 && strcmp(e->envelope, "c0") == 0)
+			/* features that are all 0: none were made from a
+			 * sound (cues imported without --audio) */
+			averr_set(err, "%s: the set has no sound to score "
+			    "against (its audio features are 0 in every frame, "
+			    "as for cues imported without --audio; import them "
+			    "with --audio SOUND)", fs->name);
 		else
 			averr_set(err, "%s: the sound is silent (its %s envelope "
 			    "is the same in every frame): no track can be in "

@@ -30,6 +30,14 @@ expect_out "bom.json \\(json," "the JSON with a byte order mark is read as JSON"
 	"$PY" -c 'import json, sys; sys.exit(json.load(open(sys.argv[1]))["sound"] is not None)' "$TMP/out" &&
 	pass "show names no sound for cues imported without --audio" ||
 	fail "cues without --audio: $(grep sound "$TMP/out")"
+# ... and eval --sync says so, not that the sound is silent.
+printf '{ "mouthCues": [ { "start": 0, "end": 1, "value": "X" }, { "start": 1, "end": 2, "value": "D" }, { "start": 2, "end": 3.5, "value": "B" } ] }\n' \
+	>"$TMP/long.json"
+av import cues "$TMP/long.json" --name soundless
+av eval --sync --on soundless
+expect_rc 1 "eval --sync of cues without sound"
+expect_err_line "eval: soundless: the set has no sound to score against .*--audio" \
+	"eval --sync says the cues have no sound"
 printf '\357\273\277MohoSwitch1\r\n1 rest\r\n16 AI\r\n43 rest\r\n' >"$TMP/bom.dat"
 av import cues "$TMP/bom.dat" --name bom-dat
 expect_rc 0 "a .dat with a byte order mark and CR LF"
