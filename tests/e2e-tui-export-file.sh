@@ -4,7 +4,7 @@
 # (or .mp4) that is not a folder is the file, its format the extension's,
 # made by render (no folder of that name); PNG frames, a contact sheet
 # and mouth cues are refused for it in render's line; a folder of such a
-# name stays a folder.
+# name stays a folder; take.dat is one file of switch data.
 . "$top_srcdir/tests/lib.sh"
 need_course
 PY=${PYTHON3_SYSTEM:-python3}
@@ -55,7 +55,7 @@ wait_for 'output +export-mp5-validate +\(a folder\)' "the output is a folder by 
 
 # talk.y4m: the video file, its format the extension's.
 keys o
-wait_for 'output \(a folder, or a \.mp4 or \.y4m file\): export-mp5-validate' \
+wait_for "output \\(a folder, or a video's or cues' file\\): export-mp5-validate" \
 	"o asks for the output"
 n=0
 while [ $n -lt 19 ]; do keys BSpace; n=$((n + 1)); done
@@ -117,6 +117,22 @@ wait_for 'done: 480 frames in .*/old\.y4m/video\.y4m$' \
 [ "$(y4m_frames "$TMP/old.y4m/video.y4m" 2>&1 | cut -d' ' -f2)" = 480 ] &&
 	pass "old.y4m/video.y4m holds the 480 frames" ||
 	fail "old.y4m: $(ls -a "$TMP/old.y4m")"
+# take.dat: one file of switch data, its format the extension's, as
+# render -o take.dat makes it (no folder of that name).
+keys o
+n=0
+while [ $n -lt 10 ]; do keys BSpace; n=$((n + 1)); done
+keys take.dat Enter
+wait_for 'output +take\.dat +\(a file of cues\)' "take.dat is a file of cues"
+$T capture-pane -p -e | grep 'format' >"$TMP/format"
+grep -q '46m moho ' "$TMP/format" &&
+	pass "the format follows the extension: moho" ||
+	fail "the format: $(screen | grep format)"
+keys Enter
+wait_for 'done: [0-9]+ frames in .*/take\.dat$' "the cues are rendered"
+[ -f "$TMP/take.dat" ] && head -1 "$TMP/take.dat" | grep -q '^MohoSwitch1' &&
+	pass "take.dat is a file of switch data, no folder of that name" ||
+	fail "take.dat: $(ls -la "$TMP/take.dat" 2>&1 | head -3)"
 keys q
 wait_exit "the workbench quits"
 finish

@@ -39,8 +39,9 @@ static const struct tui_key export_keys[] = {
 	{ { 'l', KEY_RIGHT }, ACT_FORMAT_NEXT, "the next format: png, y4m, mp4, "
 	    "or mouth cues: cues, moho, visemes, live2d, blender, arkit" },
 	{ { 'h', KEY_LEFT }, ACT_FORMAT_PREV, "the previous format" },
-	{ { 'o' }, ACT_OUTPUT, "type the output: a folder, or the video file "
-	    "itself (a name ending in .mp4 or .y4m that is not a folder)" },
+	{ { 'o' }, ACT_OUTPUT, "type the output: a folder, or the file itself "
+	    "(a video's .mp4 or .y4m, or cues' .tsv, .json, .dat or .csv, "
+	    "that is not a folder)" },
 	{ { 'c' }, ACT_SHEET, "a contact sheet too, or not" },
 	{ { 'a' }, ACT_SOUND,
 	    "mp4 sound: the set's, none, or a file (then type its path)" },
@@ -200,25 +201,44 @@ timing_applies(void)
 	    cue_format_has_shapes(f);
 }
 
-/* Whether the output is the video file itself (1), a folder (0) or
- * cannot hold what is asked (-1, the app's reason in the status line),
- * as render decides it for its -o. */
+/* What the output names: a folder (0), the video file itself (1), or
+ * one file of the cue format chosen (2), as render decides it for its
+ * -o; or -1 when it cannot hold what is asked (the app's reason in
+ * err). */
 static int
-output_kind(struct tui *t)
+output_kind(struct averr *err)
 {
 	struct cue_format_choice c = { CUE_NONE, RENDER_PNG, 1 };
-	struct averr err;
 	enum render_format ext;
-	int to_file = render_output_file(x.out, &ext);
+	int to_file = render_output_file(x.out, &ext), kind;
 
-	if (cue_format_arg(formats[x.format], &c.cues, &c.format, &err) != 0 ||
+	if (cue_format_arg(formats[x.format], &c.cues, &c.format, err) != 0 ||
 	    cue_output_check(x.out, to_file, c.cues != CUE_NONE, x.sheet,
-	    c.format, &err) != 0 ||
-	    cue_format_for_output(&c, x.out, &err) < 0) {
-		tui_error(t, "%s", err.msg);
+	    c.format, err) != 0 ||
+	    (kind = cue_format_for_output(&c, x.out, err)) < 0)
 		return -1;
-	}
-	return to_file;
+	return to_file ? 1 : kind == 1 ? 2 : 0;
+}
+
+/* The format a file's name tells (talk.mp4, take.dat), as the
+ * format's index; -1 for a folder or a name that tells none. */
+static int
+format_of_output(void)
+{
+	enum render_format ext;
+	enum cue_format told = CUE_NONE;
+	struct stat sb;
+
+	if (x.out[0] == '\0' || (stat(x.out, &sb) == 0 && S_ISDIR(sb.st_mode)))
+		return -1;
+	if (render_output_file(x.out, &ext))
+		return ext == RENDER_MP4 ? FORMAT_MP4 : FORMAT_Y4M;
+	if (cue_file_ext(x.out))
+		cue_file_part(CUE_NONE, x.out, &told);
+	for (int k = FORMAT_FIRST_CUES; told != CUE_NONE && k < NFORMATS; k++)
+		if (strcmp(formats[k], cue_format_name(told)) == 0)
+			return k;
+	return -1;
 }
 
 static void
@@ -226,7 +246,8 @@ start_render(struct tui *t)
 {
 	char zoom[16], hold[16];
 	char *argv[28];
-	int a = 0, timing = timing_applies(), to_file;
+	int a = 0, timing = timing_applies(), kind;
+	struct averr err;
 	pid_t pid;
 
 	if (x.running) {
@@ -238,8 +259,10 @@ start_render(struct tui *t)
 		    "face");
 		return;
 	}
-	if ((to_file = output_kind(t)) < 0)
+	if ((kind = output_kind(&err)) < 0) {
+		tui_error(t, "%s", err.msg);
 		return;
+	}
 	argv[a++] = "render";
 	if (t->sel.run[0] != '\0') {
 		argv[a++] = t->sel.run;
@@ -292,8 +315,8 @@ start_render(struct tui *t)
 		x.pid = pid;
 		x.running = 1;
 		x.started = progress_now();
-		tui_status(t, "rendering %s %s", to_file ? "the video file" :
-		    "into", x.out);
+		tui_status(t, "rendering %s %s", kind == 1 ? "the video file" :
+		    kind == 2 ? "the cue file" : "into", x.out);
 	}
 }
 
@@ -441,11 +464,16 @@ export_draw(struct tui *t, int top, int rows, int cols)
 	    "4 frames") : "none", x.no_inbetweens ? "no" : "yes", note);
 	{
 		enum render_format ext;
-		int file = x.out[0] != '\0' && render_output_file(x.out, &ext);
+		struct averr err;
+		int kind = x.out[0] != '\0' ? output_kind(&err) : 0;
 
+		/* a file refused for the format: still the file it names */
+		if ((kind < 0 || kind == 1) && x.out[0] != '\0')
+			kind = render_output_file(x.out, &ext);
 		draw_text(y++, 3, cols - 4, COLOR_NORMAL, "output  %s  (%s)",
-		    x.out, !file ? "a folder" : ext == RENDER_MP4 ?
-		    "the MP4 video file" : "the Y4M video file");
+		    x.out, kind == 2 ? "a file of cues" : kind != 1 ?
+		    "a folder" : ext == RENDER_MP4 ? "the MP4 video file" :
+		    "the Y4M video file");
 	}
 	draw_sound(y++, cols);
 	if (((m = mine()) != NULL && strcmp(m->status, "running") != 0) ||
@@ -516,7 +544,7 @@ export_key(struct tui *t, int action, int ch)
 		    NFORMATS - 1)) % NFORMATS;
 		return 1;
 	case ACT_OUTPUT:
-		tui_edit_begin(t, "output (a folder, or a .mp4 or .y4m file): ",
+		tui_edit_begin(t, "output (a folder, or a video's or cues' file): ",
 		    x.out, sizeof x.out);
 		x.out_typed = 1;
 		x.out_editing = 1;
@@ -556,14 +584,13 @@ export_key(struct tui *t, int action, int ch)
 		 * one goes back to the default when typing ends, and a
 		 * video file's format is its extension's, as render's -o. */
 		if (t->edit == NULL && x.out_editing) {
-			enum render_format ext;
+			int f;
 
 			x.out_editing = 0;
 			if (x.out[0] == '\0')
 				pick(t);
-			else if (render_output_file(x.out, &ext))
-				x.format = ext == RENDER_MP4 ? FORMAT_MP4 :
-				    FORMAT_Y4M;
+			else if ((f = format_of_output()) >= 0)
+				x.format = f;
 		}
 		return 1;
 	default:
