@@ -496,44 +496,97 @@ only_ridge(const struct train_opts *o)
 }
 
 int
+train_opt_used(int key, const struct train_opts *o, char *why, size_t size)
+{
+	char algo[64];
+
+	train_opts_algo_text(o, algo, sizeof algo);
+	why[0] = '\0';
+	switch (key) {
+	case TRAIN_OPT_HIDDEN:
+	case TRAIN_OPT_LAYERS:
+		if (train_opts_has_hidden(o))
+			return 1;
+		snprintf(why, size, "ridge regression has no hidden layer");
+		return 0;
+	case TRAIN_OPT_LR:
+		if (uses_algo(o, TRAIN_ADAM))
+			return 1;
+		snprintf(why, size, "--lr is Adam's learning rate, and no "
+		    "dimension is trained with adam (--algo %s)", algo);
+		return 0;
+	case TRAIN_OPT_NOISE:
+		if (uses_algo(o, TRAIN_ADAM) || uses_algo(o, TRAIN_RPROP) ||
+		    uses_algo(o, TRAIN_GD))
+			return 1;
+		snprintf(why, size, "--noise is for adam, rprop and gd, and "
+		    "ridge and lm ignore it (--algo %s)", algo);
+		return 0;
+	case TRAIN_OPT_LAMBDA:
+		if (uses_algo(o, TRAIN_RIDGE))
+			return 1;
+		snprintf(why, size, "--lambda is ridge regression's penalty, "
+		    "and no dimension is ridge (--algo %s)", algo);
+		return 0;
+	case TRAIN_OPT_EPOCHS:
+	case TRAIN_OPT_PATIENCE:
+	case TRAIN_OPT_CHECK_EVERY:
+	case TRAIN_OPT_GOAL:
+		/* ridge is solved at once: no epochs to count, stop or
+		 * check */
+		if (!only_ridge(o))
+			return 1;
+		snprintf(why, size, "--%s is for networks trained in epochs, "
+		    "and every dimension is ridge, solved at once (--algo %s)",
+		    key == TRAIN_OPT_EPOCHS ? "epochs" :
+		    key == TRAIN_OPT_PATIENCE ? "patience" :
+		    key == TRAIN_OPT_CHECK_EVERY ? "check-every" : "goal",
+		    algo);
+		return 0;
+	case TRAIN_OPT_SEED:
+		if (!only_ridge(o))
+			return 1;
+		snprintf(why, size, "--seed draws a network's initial weights "
+		    "and noise, and every dimension is ridge, which has "
+		    "neither (--algo %s)", algo);
+		return 0;
+	case TRAIN_OPT_COMMITTEE:
+		/* every member of ridge alone fits the same frames */
+		if (!only_ridge(o))
+			return 1;
+		snprintf(why, size, "--committee: every dimension is ridge, "
+		    "solved at once on the same frames, so every member "
+		    "would be the same model (--algo %s)", algo);
+		return 0;
+	default:
+		return 1;
+	}
+}
+
+int
 train_opt_finish(struct train_opts *o, const struct train_opt_state *s,
     struct averr *err)
 {
 	long patience = s->patience != 0 ? s->patience : TRAIN_PATIENCE;
-	char algo[64];
-
-	if (!train_opts_has_hidden(o) && s->shape)
-		return averr_set(err, "ridge regression has no hidden layer");
 	/* an option no dimension's algorithm reads would be kept and do
-	 * nothing */
-	train_opts_algo_text(o, algo, sizeof algo);
-	if (s->lr && !uses_algo(o, TRAIN_ADAM))
-		return averr_set(err, "--lr is Adam's learning rate, and no "
-		    "dimension is trained with adam (--algo %s)", algo);
-	if (s->noise && o->noise > 0 && !uses_algo(o, TRAIN_ADAM) &&
-	    !uses_algo(o, TRAIN_RPROP) && !uses_algo(o, TRAIN_GD))
-		return averr_set(err, "--noise is for adam, rprop and gd, and "
-		    "ridge and lm ignore it (--algo %s)", algo);
-	if (s->lambda && !uses_algo(o, TRAIN_RIDGE))
-		return averr_set(err, "--lambda is ridge regression's penalty, "
-		    "and no dimension is ridge (--algo %s)", algo);
-	if (only_ridge(o)) {
-		/* ridge is solved at once: no epochs to count, stop or
-		 * check, and no initial weights or noise to draw (its
-		 * members are copies of one solution) */
-		const char *epochal = s->epochs ? "--epochs" :
-		    s->patience ? "--patience" : s->check_every ?
-		    "--check-every" : s->goal ? "--goal" : NULL;
+	 * nothing; --noise 0 asks for none, which is what they do */
+	const struct {
+		int key, given;
+	} given[] = {
+		{ TRAIN_OPT_HIDDEN, s->shape }, { TRAIN_OPT_LR, s->lr },
+		{ TRAIN_OPT_NOISE, s->noise && o->noise > 0 },
+		{ TRAIN_OPT_LAMBDA, s->lambda },
+		{ TRAIN_OPT_EPOCHS, s->epochs },
+		{ TRAIN_OPT_PATIENCE, s->patience != 0 },
+		{ TRAIN_OPT_CHECK_EVERY, s->check_every },
+		{ TRAIN_OPT_GOAL, s->goal }, { TRAIN_OPT_SEED, s->seed },
+	};
+	char why[256];
 
-		if (epochal != NULL)
-			return averr_set(err, "%s is for networks trained in "
-			    "epochs, and every dimension is ridge, solved at "
-			    "once (--algo %s)", epochal, algo);
-		if (s->seed)
-			return averr_set(err, "--seed draws a network's "
-			    "initial weights and noise, and every dimension "
-			    "is ridge, which has neither (--algo %s)", algo);
-	}
+	for (size_t k = 0; k < sizeof given / sizeof *given; k++)
+		if (given[k].given && !train_opt_used(given[k].key, o, why,
+		    sizeof why))
+			return averr_set(err, "%s", why);
 	if (o->lookahead_ms >= 0) {
 		/* a repetition's mean is not known until it ends: the
 		 * causal front end's running mean (import --cmn causal)

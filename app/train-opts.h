@@ -168,6 +168,17 @@ int train_opt_parse(int c, const char *arg, struct train_opts *o,
 int train_opt_finish(struct train_opts *o, const struct train_opt_state *s,
     struct averr *err);
 
+/* Whether the training option key changes what o trains: a hidden
+ * shape, --lr, --noise and --lambda only when a dimension's algorithm
+ * has or reads them, and what counts epochs, --seed and --committee
+ * only when a dimension is not ridge; every other option always. When
+ * not, why, in one line naming the option, into why of size bytes (""
+ * when it is used). train_opt_finish refuses any of these given and
+ * unused but --committee, which ridge alone settles to 1, and --noise
+ * 0, which asks for what ridge and lm do. */
+int train_opt_used(int key, const struct train_opts *o, char *why,
+    size_t size);
+
 /*
  * The value of the training option key in o as its command line gives
  * it ("rprop", "20", "0.001") into buf of size bytes: what the new-run

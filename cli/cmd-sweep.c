@@ -8,6 +8,7 @@
 #include <math.h>
 #include <signal.h>
 #include <spawn.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -36,6 +37,15 @@ static int base_option(void *, const struct optdef *, const char *,
 #define SWEEP_MAX_JOBS 64
 #define SWEEP_MAX_BASE 64
 
+/* A configuration that runs: its place in the grid's product (the first
+ * key slowest), and the grid's keys and sweep's own options it takes,
+ * those that change what it trains. */
+struct sweep_config {
+	int index;
+	unsigned keys;		/* bit k: the grid's key k */
+	uint64_t base;		/* bit k: sweep's own option k */
+};
+
 /* One option of the grid and its values. */
 struct grid_key {
 	const struct optdef *opt;
@@ -55,7 +65,11 @@ struct sweep_args {
 	const struct optdef *base[SWEEP_MAX_BASE];	/* shared options */
 	const char *base_arg[SWEEP_MAX_BASE];	/* their values or NULL */
 	int nbase;
-	int nconfigs;
+	int ngrid;		/* the grid's product */
+	struct sweep_config *cfg;	/* those that run, malloc'd */
+	int nconfigs;		/* how many: the grid's product less the
+				 * configurations the same as an earlier one
+				 * once what they do not use is left out */
 };
 
 /* A configuration's result. */
@@ -216,7 +230,7 @@ parse_grid(struct sweep_args *a)
 	}
 	if (a->nkeys == 0)
 		return usage_fail("--grid needs at least one OPTION=VALUES");
-	a->nconfigs = (int)n;
+	a->ngrid = (int)n;
 	return 0;
 }
 
@@ -264,6 +278,8 @@ add_lookaheads(struct sweep_args *a, const char *list)
 	return 0;
 }
 
+static int settle_configs(struct sweep_args *);
+
 /* The operands and what must be given; the grid cut up. -1 after a
  * usage error. */
 static int
@@ -283,7 +299,9 @@ check_args(struct sweep_args *a, int nargs)
 		return usage_fail("out of memory");
 	if (a->lookaheads != NULL && add_lookaheads(a, a->lookaheads) != 0)
 		return -1;
-	return parse_grid(a);
+	if (parse_grid(a) != 0)
+		return -1;
+	return settle_configs(a);
 }
 
 /* A growing argument vector of owned strings. */
@@ -323,20 +341,23 @@ config_value(const struct sweep_args *a, int i, int k)
 	return a->key[k].values[i % a->key[k].nvalues];
 }
 
-/* "context=10:2 noise=1" of configuration i into buf; "ridge" for -1. */
+/* "context=10:2 noise=1" of configuration c (of a->cfg) into buf, the
+ * grid's keys it takes; "ridge" for -1. */
 static void
-config_label(const struct sweep_args *a, int i, char *buf, size_t size)
+config_label(const struct sweep_args *a, int c, char *buf, size_t size)
 {
 	size_t len = 0;
 
 	buf[0] = '\0';
-	if (i < 0) {
+	if (c < 0) {
 		snprintf(buf, size, "ridge");
 		return;
 	}
 	for (int k = 0; k < a->nkeys && len < size; k++)
-		len += (size_t)snprintf(buf + len, size - len, "%s%s=%s",
-		    k ? " " : "", a->key[k].opt->name, config_value(a, i, k));
+		if ((a->cfg[c].keys >> k) & 1u)
+			len += (size_t)snprintf(buf + len, size - len,
+			    "%s%s=%s", len ? " " : "", a->key[k].opt->name,
+			    config_value(a, a->cfg[c].index, k));
 }
 
 /* The options of the ridge row, as option and value. */
@@ -375,26 +396,157 @@ ridge_takes(const struct optdef *d, const char *arg)
 			return 0;
 	}
 	return train_opt_parse(d->key, arg, &o, &s, &err) == TRAIN_OPT_DONE &&
-	    train_opt_finish(&o, &s, &err) == 0;
+	    train_opt_finish(&o, &s, &err) == 0 &&
+	    train_opt_used(d->key, &o, err.msg, sizeof err.msg);
 }
 
-/* Whether sweep's own training option k goes to configuration i: the
- * grid's value of the same option wins; the ridge row (-1) takes what
- * ridge regression uses. */
+/* Whether the grid sets sweep's own training option k itself: then the
+ * grid's value wins. */
 static int
-base_applies(const struct sweep_args *a, int i, int k)
+base_overridden(const struct sweep_args *a, int k)
 {
-	if (i < 0)
-		return ridge_takes(a->base[k], a->base_arg[k]);
 	for (int g = 0; g < a->nkeys; g++)
 		if (same_slot(a->key[g].opt, a->base[k]))
+			return 1;
+	return 0;
+}
+
+/* Every training option given to configuration i of the grid's product
+ * parsed into o: sweep's own that the grid does not set, then the
+ * grid's values; -1 with the usage error in err. */
+static int
+grid_opts(const struct sweep_args *a, int i, struct train_opts *o,
+    struct averr *err)
+{
+	struct train_opt_state s;
+
+	memset(&s, 0, sizeof s);
+	train_opts_default(o);
+	for (int k = 0; k < a->nbase; k++)
+		if (!base_overridden(a, k) && train_opt_parse(a->base[k]->key,
+		    a->base_arg[k], o, &s, err) != TRAIN_OPT_DONE)
+			return -1;
+	for (int k = 0; k < a->nkeys; k++)
+		if (train_opt_parse(a->key[k].opt->key, config_value(a, i, k),
+		    o, &s, err) != TRAIN_OPT_DONE)
+			return -1;
+	return 0;
+}
+
+/* Configuration i of the grid's product (its options o) into c: the
+ * options given to it that it uses. */
+static void
+grid_uses(const struct sweep_args *a, int i, const struct train_opts *o,
+    struct sweep_config *c)
+{
+	char why[256];
+
+	c->index = i;
+	c->keys = 0;
+	c->base = 0;
+	for (int k = 0; k < a->nbase; k++)
+		if (!base_overridden(a, k) && train_opt_used(a->base[k]->key,
+		    o, why, sizeof why))
+			c->base |= (uint64_t)1 << k;
+	for (int k = 0; k < a->nkeys; k++)
+		if (train_opt_used(a->key[k].opt->key, o, why, sizeof why))
+			c->keys |= 1u << k;
+}
+
+/* Whether configurations x and y of the grid run the same command. */
+static int
+config_same(const struct sweep_args *a, const struct sweep_config *x,
+    const struct sweep_config *y)
+{
+	if (x->keys != y->keys || x->base != y->base)
+		return 0;
+	for (int k = 0; k < a->nkeys; k++)
+		if (((x->keys >> k) & 1u) && strcmp(config_value(a, x->index,
+		    k), config_value(a, y->index, k)) != 0)
 			return 0;
 	return 1;
 }
 
-/* The cv command line of configuration i (-1: plain ridge regression,
- * the baseline), after "avanim -d DB". shard, when not NULL, is the
- * shard store it writes. */
+/* Why option key changes no configuration, in the first's words. */
+static void
+unused_why(const struct sweep_args *a, int key, char *why, size_t size)
+{
+	struct train_opts o;
+	struct averr err;
+
+	if (grid_opts(a, 0, &o, &err) != 0 ||
+	    train_opt_used(key, &o, why, size))
+		snprintf(why, size, "it changes nothing");
+}
+
+/*
+ * The configurations that run into a->cfg: each of the grid's product
+ * with only the options it uses (a ridge configuration has no --hidden,
+ * --epochs, --lr, ...), once when several become the same command.
+ * -1 after a usage error: options that do not go together, or an
+ * option, of the grid or sweep's own, that changes no configuration
+ * (nor, for sweep's own, the ridge row).
+ */
+static int
+settle_configs(struct sweep_args *a)
+{
+	unsigned keys = 0, all = (1u << a->nkeys) - 1;
+	uint64_t base = 0;
+	char why[256];
+
+	a->nconfigs = 0;
+	if ((a->cfg = malloc((size_t)a->ngrid * sizeof *a->cfg)) == NULL)
+		return usage_fail("out of memory");
+	for (int i = 0; i < a->ngrid; i++) {
+		struct sweep_config c;
+		struct train_opts o;
+		struct averr err;
+		int j = 0;
+
+		if (grid_opts(a, i, &o, &err) != 0)
+			return usage_fail(err.msg);
+		grid_uses(a, i, &o, &c);
+		keys |= c.keys;
+		base |= c.base;
+		/* only one that leaves a key out can be an earlier one */
+		for (j = 0; c.keys != all && j < a->nconfigs; j++)
+			if (config_same(a, &a->cfg[j], &c))
+				break;
+		if (c.keys == all || j == a->nconfigs)
+			a->cfg[a->nconfigs++] = c;
+	}
+	for (int k = 0; k < a->nbase; k++)
+		if (!base_overridden(a, k) && !((base >> k) & 1u) &&
+		    !ridge_takes(a->base[k], a->base_arg[k])) {
+			unused_why(a, a->base[k]->key, why, sizeof why);
+			return usage_fail(why);
+		}
+	for (int k = 0; k < a->nkeys; k++)
+		if (!((keys >> k) & 1u)) {
+			unused_why(a, a->key[k].opt->key, why, sizeof why);
+			fprintf(stderr, "avanim: sweep: --grid: %s changes none "
+			    "of the configurations: %s\n", a->key[k].opt->name,
+			    why);
+			return usage_fail(NULL);
+		}
+	return 0;
+}
+
+/* Whether sweep's own training option k goes to configuration c (of
+ * a->cfg): the grid's value of the same option wins, and it goes only
+ * where it is used; the ridge row (-1) takes what ridge regression
+ * uses. */
+static int
+base_applies(const struct sweep_args *a, int c, int k)
+{
+	if (c < 0)
+		return ridge_takes(a->base[k], a->base_arg[k]);
+	return (a->cfg[c].base >> k) & 1u;
+}
+
+/* The cv command line of configuration i of a->cfg (-1: plain ridge
+ * regression, the baseline), after "avanim -d DB". shard, when not
+ * NULL, is the shard store it writes. */
 static int
 config_args(const struct sweep_args *a, int i, const char *shard,
     struct args *l)
@@ -419,8 +571,10 @@ config_args(const struct sweep_args *a, int i, const char *shard,
 			bad |= args_add(l, "", ridge_row[k]);
 	} else {
 		for (int k = 0; k < a->nkeys; k++)
-			bad |= args_add(l, "--", a->key[k].opt->name) |
-			    args_add(l, "", config_value(a, i, k));
+			if ((a->cfg[i].keys >> k) & 1u)
+				bad |= args_add(l, "--", a->key[k].opt->name) |
+				    args_add(l, "", config_value(a,
+				    a->cfg[i].index, k));
 	}
 	if (shard != NULL)
 		bad |= args_add(l, "", "--shard") | args_add(l, "", shard);
@@ -762,6 +916,14 @@ leaderboard(const struct sweep_args *a, struct sweep_row *rows)
 	printf("\n");
 }
 
+/* What check_args made. */
+static void
+sweep_free(struct sweep_args *a)
+{
+	free(a->grid_text);
+	free(a->cfg);
+}
+
 static int
 cmd_sweep_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 {
@@ -772,29 +934,29 @@ cmd_sweep_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 
 	(void)args;
 	if (check_args(req, nargs) != 0) {
-		free(req->grid_text);
+		sweep_free(req);
 		return CMD_USAGE;
 	}
 	if (req->emit) {
 		rc = emit(req, ctx->self, ctx->db_path);
-		free(req->grid_text);
+		sweep_free(req);
 		return rc;
 	}
 	if (access(ctx->db_path, F_OK) != 0) {
-		free(req->grid_text);
+		sweep_free(req);
 		return cmd_errorf(&cmd_sweep_entry, "%s: no store here (run "
 		    "avanim init)", ctx->db_path);
 	}
 	rows = calloc((size_t)req->nconfigs + 1, sizeof *rows);
 	if (rows == NULL) {
-		free(req->grid_text);
+		sweep_free(req);
 		return cmd_errorf(&cmd_sweep_entry, "out of memory");
 	}
 	failed = run_all(req, ctx->db_path, rows, &err);
 	if (failed >= 0)
 		leaderboard(req, rows);
 	free(rows);
-	free(req->grid_text);
+	sweep_free(req);
 	if (failed < 0)
 		return cmd_error(&cmd_sweep_entry, &err);
 	if (failed > 0)

@@ -1,7 +1,8 @@
 #!/bin/sh
 # Training options given both to sweep and in its grid: the grid's value
-# wins, and the ridge row takes only what ridge regression uses; an
-# option given twice in the grid is refused. The command lines are read
+# wins, and the ridge row, like every configuration of the grid, takes
+# only what it uses (configurations left the same are one); an option
+# given twice in the grid, or that changes no configuration, is refused. The command lines are read
 # from --emit, which prints what sweep runs; the ridge row's is run.
 . "$top_srcdir/tests/lib.sh"
 need_course
@@ -73,7 +74,56 @@ else
 	fail "the ridge row: $(cat "$TMP/ridge3")"
 fi
 
+# a grid whose configurations are ridge gives them only what ridge uses:
+# the networks' options go to the others, and the grid runs
+net="--epochs 5 --patience 4 --check-every 2 --goal 0.5 --seed 3 --lr 0.02 --noise 0.5 --hidden 2 --committee 2"
+for algo in ridge w=ridge/h1=ridge/h2=ridge; do
+	av sweep --on mp5/train --grid "algo=adam,$algo" $net --emit --shards "$TMP/sh5"
+	expect_rc 0 "sweep --emit with a grid of algo=adam,$algo and a network's options"
+	grep -- "--algo $(echo $algo | tr / ,) --shard" "$TMP/out" >"$TMP/ridge5"
+	grep -- '--algo adam --shard' "$TMP/out" >"$TMP/adam5"
+	if [ "$(wc -l <"$TMP/ridge5")" -eq 1 ] &&
+	    ! grep -q -- '--epochs\|--patience\|--check-every\|--goal\|--seed\|--lr\|--noise\|--hidden\|--committee' "$TMP/ridge5"; then
+		pass "the $algo configuration leaves out every option ridge does not use"
+	else
+		fail "the $algo configuration: $(cat "$TMP/ridge5")"
+	fi
+	[ "$(grep -o -- '--epochs 5 \|--patience 4 \|--check-every 2 \|--goal 0.5 \|--seed 3 \|--lr 0.02 \|--noise 0.5 \|--hidden 2 \|--committee 2 ' "$TMP/adam5" | wc -l)" -eq 9 ] &&
+		pass "the adam configuration has them all" ||
+		fail "the adam configuration: $(cat "$TMP/adam5")"
+done
+av sweep --on mp5/train --grid 'algo=adam,ridge' $net --committee-by valid --jobs 2
+expect_rc 0 "sweep with a grid of algo=adam,ridge and a network's options runs"
+expect_out '^ *[12] +algo=ridge +[0-9]' "the ridge configuration has its figures"
+# configurations that differ only in what ridge does not use are one
+av sweep --on mp5/train --grid 'algo=adam,ridge hidden=2,3 seed=1,2' --epochs 5 \
+	--emit --shards "$TMP/sh6"
+expect_rc 0 "sweep --emit with a grid of algo, hidden and seed"
+if [ "$(wc -l <"$TMP/out")" -eq 6 ] &&
+    [ "$(grep -c -- '--algo ridge --shard' "$TMP/out")" -eq 1 ] &&
+    grep -q -- "--algo ridge --shard $TMP/sh6/config-0005.db" "$TMP/out"; then
+	pass "the four adam configurations and one ridge configuration, with the ridge row"
+else
+	fail "emitted: $(cat "$TMP/out")"
+fi
+av sweep --on mp5/train --grid 'algo=ridge,adam hidden=2,3' --epochs 5 --committee 1 \
+	--jobs 2
+expect_rc 0 "sweep with a grid of algo and hidden"
+expect_out '^sweep on mp5/train: 3 configurations' "it runs 3 configurations"
+expect_out '^ *[123] +algo=ridge +[0-9]' "the ridge configuration is labelled algo=ridge"
+
 store_dump "$TMP/before"
+# an option that changes no configuration is refused, as train refuses it
+av sweep --on mp5/train --grid 'algo=ridge hidden=2,3'
+expect_rc 2 "a grid key no configuration uses is a usage error"
+[ "$(head -1 "$TMP/err")" = "avanim: sweep: --grid: hidden changes none of the configurations: ridge regression has no hidden layer" ] &&
+	pass "it says why" || fail "stderr: $(head -c 300 "$TMP/err")"
+av sweep --on mp5/train --grid 'algo=ridge lambda=1,10' --epochs 5
+expect_rc 2 "sweep's own option no configuration uses is a usage error"
+[ "$(head -1 "$TMP/err")" = "avanim: sweep: --epochs is for networks trained in epochs, and every dimension is ridge, solved at once (--algo ridge)" ] &&
+	pass "it says why, as train does" || fail "stderr: $(head -c 300 "$TMP/err")"
+av sweep --on mp5/train --grid 'algo=adam' --lambda 4 --emit --shards "$TMP/sh7"
+expect_rc 0 "--lambda for the ridge row alone"
 av sweep --on mp5/train --grid 'hidden=2 hidden=3'
 expect_rc 2 "a key twice in the grid is a usage error"
 [ "$(head -1 "$TMP/err")" = "avanim: sweep: --grid: hidden is given twice (give its values once, comma-separated)" ] &&

@@ -67,9 +67,9 @@ else
 	pass "no message says avanim twice"
 fi
 # a configuration cv refuses as bad usage: one line, without cv's usage
-av sweep --on c/train --grid 'algo=ridge' --hidden 3 $small
+av sweep --on c/train --grid 'lookahead=33' --center-inputs w $small
 expect_rc 1 "a sweep whose configuration is bad usage for cv"
-[ "$(grep -c '^avanim: sweep: algo=ridge: cv: ridge regression has no hidden layer$' "$TMP/err")" = 1 ] &&
+[ "$(grep -c '^avanim: sweep: lookahead=33: cv: --center-inputs uses the whole repetition, which --lookahead cannot wait for: import the set with --cmn causal instead$' "$TMP/err")" = 1 ] &&
 	! grep -q '^usage: \|^ *\[--' "$TMP/err" &&
 	pass "it is one line naming the configuration, without cv's usage" ||
 	fail "stderr: $(head -c 400 "$TMP/err")"
