@@ -470,8 +470,11 @@ train_opt_parse(int c, const char *arg, struct train_opts *o,
 	case TRAIN_OPT_JOINT:
 		return parse_mode(c, o, s, err);
 	case TRAIN_OPT_COMMITTEE:
-		return parse_int("--committee", arg, 1, MODEL_MAX_COMMITTEE,
-		    &o->committee, err);
+		if (parse_int("--committee", arg, 1, MODEL_MAX_COMMITTEE,
+		    &o->committee, err) != TRAIN_OPT_DONE)
+			return TRAIN_OPT_USAGE;
+		s->committee = o->committee;
+		return TRAIN_OPT_DONE;
 	case TRAIN_OPT_SMOOTH:
 		s->smooth = 1;
 		return parse_smooth(arg, o, err);
@@ -554,9 +557,10 @@ train_opt_used(int key, const struct train_opts *o, char *why, size_t size)
 		/* every member of ridge alone fits the same frames */
 		if (!only_ridge(o))
 			return 1;
-		snprintf(why, size, "--committee: every dimension is ridge, "
-		    "solved at once on the same frames, so every member "
-		    "would be the same model (--algo %s)", algo);
+		snprintf(why, size, "--committee averages members that start "
+		    "and stop differently, and every dimension is ridge, "
+		    "whose members would all be one solution of the same "
+		    "frames (--algo %s)", algo);
 		return 0;
 	default:
 		return 1;
@@ -580,6 +584,8 @@ train_opt_finish(struct train_opts *o, const struct train_opt_state *s,
 		{ TRAIN_OPT_PATIENCE, s->patience != 0 },
 		{ TRAIN_OPT_CHECK_EVERY, s->check_every },
 		{ TRAIN_OPT_GOAL, s->goal }, { TRAIN_OPT_SEED, s->seed },
+		/* one member is what ridge alone is */
+		{ TRAIN_OPT_COMMITTEE, s->committee > 1 },
 	};
 	char why[256];
 

@@ -134,6 +134,7 @@ struct train_opt_state {
 	int goal;		/* --goal seen */
 	int seed;		/* --seed seen */
 	int check_every;	/* --check-every seen */
+	int committee;		/* --committee's K; 0 when not given */
 };
 
 /* The destination of the TRAIN_OPTIONS rows: the options and what was
@@ -174,8 +175,8 @@ int train_opt_finish(struct train_opts *o, const struct train_opt_state *s,
  * only when a dimension is not ridge; every other option always. When
  * not, why, in one line naming the option, into why of size bytes (""
  * when it is used). train_opt_finish refuses any of these given and
- * unused but --committee, which ridge alone settles to 1, and --noise
- * 0, which asks for what ridge and lm do. */
+ * unused but --committee 1 and --noise 0, which ask for what ridge
+ * alone does. */
 int train_opt_used(int key, const struct train_opts *o, char *why,
     size_t size);
 

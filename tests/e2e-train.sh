@@ -395,12 +395,29 @@ expect_rc 2 "--seed with ridge alone is bad usage"
 	pass "and says ridge has no initial weights" || fail "stderr: $(head -c 300 "$TMP/err")"
 av cv --on syn/train --reps 4 --algo ridge --epochs 30
 expect_rc 2 "cv: --epochs with ridge alone is bad usage"
+# its members would be one solution of the same frames, by either
+# --committee-by: a committee of them is refused, not recorded as 1
+for by in repetition valid; do
+	av train --train syn/train --valid syn/valid --algo w=ridge,h1=ridge,h2=ridge \
+	    --committee 3 --committee-by $by
+	expect_rc 2 "--committee 3 with ridge alone, by $by, is bad usage"
+	[ "$(head -1 "$TMP/err")" = "avanim: train: --committee averages members that start and stop differently, and every dimension is ridge, whose members would all be one solution of the same frames (--algo ridge)" ] &&
+		pass "and says its members would be one" || fail "stderr: $(head -c 300 "$TMP/err")"
+done
+av cv --on syn/train --reps 4 --algo ridge --committee 2
+expect_rc 2 "cv: --committee 2 with ridge alone is bad usage"
 store_dump "$TMP/after"
 cmp -s "$TMP/before" "$TMP/after" && pass "refused trainings leave the store as it was" || fail "the store changed"
+# --committee 1 is what ridge alone is
+av train --train syn/train --valid syn/valid --algo ridge --committee 1 --name ridge-c1 --json
+expect_rc 0 "--committee 1 with ridge alone"
+av show ridge-c1 --json
+grep -q '"committee": 1,' "$TMP/out" && pass "the run records a committee of 1" ||
+	fail "show: $(grep committee "$TMP/out")"
 # with one dimension not ridge, they are that network's
 av train --train syn/train --valid syn/valid --algo w=ridge,h1=rprop,h2=ridge \
-    --epochs 5 --seed 4 --patience 4 --check-every 2 --goal 0.5 --name mixed-opts
-expect_rc 0 "--epochs, --seed... with one dimension not ridge"
+    --epochs 5 --seed 4 --patience 4 --check-every 2 --goal 0.5 --committee 2 --name mixed-opts
+expect_rc 0 "--epochs, --seed, --committee... with one dimension not ridge"
 av predict nosuch --on syn/valid
 expect_rc 1 "predict with a missing run"
 
