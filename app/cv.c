@@ -195,6 +195,27 @@ app_cv(const char *db_path, struct cv_request *a, struct cv_made *made,
 	}
 	if (eval_check_set(&fs, err) != 0)
 		goto out;
+	/* by default the repetitions are those training counts, so that
+	 * a fold is one of them (demo/train's 12, not 8 of 15
+	 * utterances) */
+	if (a->reps == 0) {
+		int len = a->t.o.rep_len, n = fs.nsegs / len;
+
+		if (fs.nsegs == 0 || fs.nsegs % len != 0 || n > CV_MAX_REPS) {
+			averr_set(err, "%s: %d utterances are not repetitions "
+			    "of %d (give their number with --reps)", a->on,
+			    fs.nsegs, len);
+			goto out;
+		}
+		if (n < 3) {
+			averr_set(err, "%s: %d utterances are %d repetition%s of "
+			    "%d, and cross-validation needs 3 (or give their "
+			    "number with --reps)", a->on, fs.nsegs, n,
+			    n == 1 ? "" : "s", len);
+			goto out;
+		}
+		a->reps = n;
+	}
 	if (fs.nsegs == 0 || fs.nsegs % a->reps != 0) {
 		averr_set(err, "%s: %d utterances do not make %d repetitions "
 		    "of the same length (see --reps)", a->on, fs.nsegs, a->reps);

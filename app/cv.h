@@ -19,7 +19,9 @@ struct cv_request {
 	const char *on;		/* the set */
 	const char *shard;	/* store set and evaluation there, or NULL */
 	int reps;		/* the set's utterances are this many
-				 * repetitions; one fold each */
+				 * repetitions, one fold each; 0: those
+				 * of o.rep_len utterances (app_cv sets
+				 * it) */
 	int json;		/* print as JSON (the command's) */
 	struct train_args t;	/* the training options */
 	progress_fn progress;	/* before each fold ("fold"); may be NULL */

@@ -35,8 +35,8 @@ static const struct optdef cv_options[] = {
 	    0, "what the folds are (the only kind: repetitions of the "
 	    "utterances)"),
 	OPT_INT(0, "reps", "N", struct cv_request, reps, 3, CV_MAX_REPS,
-	    "the set's utterances are N repetitions (default 8); one fold "
-	    "each"),
+	    "the set's utterances are N repetitions (default: those of 10 "
+	    "utterances, as train counts them); one fold each"),
 	TRAIN_OPTIONS(struct cv_request, t),
 	OPT_STRING(0, "shard", "FILE", struct cv_request, shard, "store the "
 	    "set and the evaluation in the store FILE (made when missing) "
@@ -51,7 +51,6 @@ cv_init(void *request)
 {
 	struct cv_request *q = request;
 
-	q->reps = 8;
 	train_opts_default(&q->t.o);
 }
 

@@ -21,6 +21,7 @@
 #include "diskspace.h"
 #include "evalreport.h"
 #include "fileio.h"
+#include "jsonread.h"
 #include "metrics.h"
 #include "table.h"
 #include "train-opts.h"
@@ -77,6 +78,7 @@ struct sweep_row {
 	char label[256];
 	double rmse[METRIC_SLOTS];
 	double neutral[METRIC_SLOTS];
+	int reps;		/* the folds its cross-validation made */
 	int ok;
 };
 
@@ -88,7 +90,8 @@ static const struct optdef sweep_options[] = {
 	    "hidden=20,40'; a '/' in a value stands for a comma",
 	    .flags = OPTDEF_REQUIRED),
 	OPT_INT(0, "reps", "N", struct sweep_args, reps, 3, 100, "the set's "
-	    "utterances are N repetitions (default 8)"),
+	    "utterances are N repetitions (default: those of 10 utterances, "
+	    "as cv counts them)"),
 	OPT_INT(0, "jobs", "N", struct sweep_args, jobs, 1, SWEEP_MAX_JOBS,
 	    "configurations cross-validated at once, each its own process "
 	    "(default 1)"),
@@ -110,7 +113,6 @@ sweep_init(void *request)
 {
 	struct sweep_args *a = request;
 
-	a->reps = 8;
 	a->jobs = 1;
 	a->shards = default_shards;
 }
@@ -557,8 +559,10 @@ config_args(const struct sweep_args *a, int i, const char *shard,
 	snprintf(reps, sizeof reps, "%d", a->reps);
 	bad |= args_add(l, "", "cv") | args_add(l, "", "--on") |
 	    args_add(l, "", a->on) | args_add(l, "", "--by") |
-	    args_add(l, "", "repetition") | args_add(l, "", "--reps") |
-	    args_add(l, "", reps);
+	    args_add(l, "", "repetition");
+	/* without --reps, cv counts the set's repetitions */
+	if (a->reps > 0)
+		bad |= args_add(l, "", "--reps") | args_add(l, "", reps);
 	for (int k = 0; k < a->nbase; k++) {
 		if (!base_applies(a, i, k))
 			continue;
@@ -718,6 +722,22 @@ job_start(const struct sweep_args *a, const char *db, int i,
 	return 0;
 }
 
+/* The folds ("reps") of a cross-validation's JSON text; 0 when it
+ * does not say. */
+static int
+folds_of(const char *text)
+{
+	struct jsonread doc;
+	struct averr err;
+	double n;
+
+	if (jsonread_parse(text, "cv", &doc, &err) != 0)
+		return 0;
+	n = jsonread_number(&doc, "reps");
+	jsonread_free(&doc);
+	return n >= 1 && n <= 1000 ? (int)n : 0;
+}
+
 /* A finished job's figures into row (ok 0 and its error printed when
  * it failed); its temporary files removed. */
 static void
@@ -736,6 +756,7 @@ job_finish(const struct sweep_args *a, struct job *j, int status,
 		memcpy(row->rmse, r.overall.rmse, sizeof row->rmse);
 		memcpy(row->neutral, r.overall.neutral_rmse,
 		    sizeof row->neutral);
+		row->reps = folds_of(out.data);
 		row->ok = 1;
 		metrics_result_free(&r);
 	} else {
@@ -863,11 +884,16 @@ leaderboard(const struct sweep_args *a, struct sweep_row *rows)
 	struct sweep_row ridge = rows[a->nconfigs];
 	const double *neutral = NULL;
 	struct table t;
-	int n = a->nconfigs;
+	int n = a->nconfigs, folds = a->reps;
 
+	/* without --reps, the folds the set's repetitions made */
+	for (int i = 0; i <= n && folds == 0; i++)
+		folds = rows[i].ok ? rows[i].reps : 0;
 	qsort(rows, (size_t)n, sizeof *rows, by_all);
-	printf("sweep on %s: %d configuration%s, %d folds each\n\n", a->on,
-	    n, n == 1 ? "" : "s", a->reps);
+	printf("sweep on %s: %d configuration%s", a->on, n, n == 1 ? "" : "s");
+	if (folds > 0)
+		printf(", %d folds each", folds);
+	printf("\n\n");
 	table_init(&t, 7, head);
 	for (int i = 0; i < n; i++) {
 		if (!rows[i].ok) {

@@ -219,4 +219,33 @@ expect_rc 1 "80 utterances in 7 repetitions"
 expect_err_line "80 utterances do not make 7 repetitions" "the message says why"
 av cv --on mp5/train --by speaker
 expect_rc 2 "--by another kind"
+# without --reps the folds are the repetitions of 10 utterances that
+# train counts: 4 for 40 utterances, not 8 of 5
+av split mp5/train --train 0-39 --name four
+av cv --on four/train --algo ridge --json
+expect_rc 0 "cv on 40 utterances"
+"$PY" -c 'import json, sys; cv = json.load(open(sys.argv[1])); sys.exit(not (cv["reps"] == 4 and len(cv["folds"]) == 4))' "$TMP/out" &&
+	pass "4 folds, one a repetition" || fail "cv: $(head -c 300 "$TMP/out")"
+av split mp5/train --train 0-44 --name odd
+av cv --on odd/train --algo ridge
+expect_rc 1 "cv on 45 utterances without --reps"
+expect_err_line '^avanim: cv: odd/train: 45 utterances are not repetitions of 10 \(give their number with --reps\)$' \
+	"it asks for --reps"
+av cv --on odd/train --algo ridge --reps 5
+expect_rc 0 "cv on 45 utterances with --reps 5"
+av split mp5/train --train 0-19 --name two
+av cv --on two/train --algo ridge
+expect_rc 1 "cv on 2 repetitions"
+expect_err_line '^avanim: cv: two/train: 20 utterances are 2 repetitions of 10, and cross-validation needs 3 \(or give their number with --reps\)$' \
+	"it says 3 are needed"
+# sweep likewise, and says how many folds cv made
+av sweep --on four/train --grid 'lambda=1,10' --algo ridge
+expect_rc 0 "sweep on 40 utterances"
+expect_out '^sweep on four/train: 2 configurations, 4 folds each$' "sweep says 4 folds"
+av sweep --on four/train --grid 'lambda=1,10' --algo ridge --emit
+if [ "$(wc -l <"$TMP/out")" -eq 3 ] && ! grep -q -- '--reps' "$TMP/out"; then
+	pass "sweep --emit leaves the folds to cv"
+else
+	fail "emitted: $(cat "$TMP/out")"
+fi
 finish
