@@ -481,6 +481,39 @@ unused_why(const struct sweep_args *a, int key, char *why, size_t size)
 		snprintf(why, size, "it changes nothing");
 }
 
+/* Whether configuration c of a->cfg, as it runs, is good usage for
+ * train: its options checked across each other, as cv would, before
+ * anything runs; -1 after a usage error naming it. */
+static int
+config_check(const struct sweep_args *a, int c)
+{
+	const struct sweep_config *cf = &a->cfg[c];
+	struct train_opts o;
+	struct train_opt_state s;
+	struct averr err;
+	char label[256];
+	int bad = 0;
+
+	memset(&s, 0, sizeof s);
+	train_opts_default(&o);
+	for (int k = 0; k < a->nbase && !bad; k++)
+		bad = ((cf->base >> k) & 1u) && train_opt_parse(a->base[k]->key,
+		    a->base_arg[k], &o, &s, &err) != TRAIN_OPT_DONE;
+	for (int k = 0; k < a->nkeys && !bad; k++)
+		bad = ((cf->keys >> k) & 1u) && train_opt_parse(
+		    a->key[k].opt->key, config_value(a, cf->index, k), &o, &s,
+		    &err) != TRAIN_OPT_DONE;
+	if (!bad) {
+		train_opts_settle(&o);
+		bad = train_opt_finish(&o, &s, &err) != 0;
+	}
+	if (!bad)
+		return 0;
+	config_label(a, c, label, sizeof label);
+	fprintf(stderr, "avanim: sweep: %s: %s\n", label, err.msg);
+	return usage_fail(NULL);
+}
+
 /*
  * The configurations that run into a->cfg: each of the grid's product
  * with only the options it uses (a ridge configuration has no --hidden,
@@ -531,6 +564,9 @@ settle_configs(struct sweep_args *a)
 			    why);
 			return usage_fail(NULL);
 		}
+	for (int c = 0; c < a->nconfigs; c++)
+		if (config_check(a, c) != 0)
+			return -1;
 	return 0;
 }
 

@@ -66,13 +66,15 @@ if grep -q 'avanim: .*avanim: ' "$TMP/err"; then
 else
 	pass "no message says avanim twice"
 fi
-# a configuration cv refuses as bad usage: one line, without cv's usage
-av sweep --on c/train --grid 'lookahead=33' --center-inputs w $small
-expect_rc 1 "a sweep whose configuration is bad usage for cv"
-[ "$(grep -c '^avanim: sweep: lookahead=33: cv: --center-inputs uses the whole repetition, which --lookahead cannot wait for: import the set with --cmn causal instead$' "$TMP/err")" = 1 ] &&
-	! grep -q '^usage: \|^ *\[--' "$TMP/err" &&
-	pass "it is one line naming the configuration, without cv's usage" ||
+# a configuration cv would refuse as bad usage is refused before any
+# runs, in one line naming it
+before=$(cvs)
+av sweep --on c/train --grid 'smooth=1,3 lookahead=33' --center-inputs w $small
+expect_rc 2 "a sweep whose configuration is bad usage for cv"
+[ "$(head -1 "$TMP/err")" = "avanim: sweep: smooth=1 lookahead=33: --center-inputs uses the whole repetition, which --lookahead cannot wait for: import the set with --cmn causal instead" ] &&
+	pass "it is one line naming the configuration" ||
 	fail "stderr: $(head -c 400 "$TMP/err")"
+[ "$(cvs)" = "$before" ] && pass "and nothing ran" || fail "$(cvs) cross-validations, $before before"
 
 # a signal stops a sweep: its running cross-validations stop with it,
 # their temporary files (in TMPDIR) go, nothing is stored, and it says
