@@ -98,7 +98,8 @@ print_text(const struct cv_request *a, int64_t id,
 	table_print(&t, stdout);
 	printf("\nTEST: the repetition held out; VALID: the one stopped early "
 	    "on; TRAIN: the\nframes trained on; FRAMES: the held-out frames "
-	    "the RMSE (pixels) is over.\n");
+	    "the RMSE (pixels) is over;\nEPOCHS: those of all the fold's "
+	    "networks, added up (--epochs bounds each).\n");
 	printf("\npooled over the held-out frames:\n\n");
 	evalreport_print(stdout, r);
 }

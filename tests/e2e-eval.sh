@@ -214,6 +214,13 @@ av cv --on mp5/train --algo ridge --committee-by valid
 folds=$(grep -cE '^ +[1-8] +[1-8] +[1-8] +[0-9]+ +[0-9]+ ' "$TMP/out")
 [ "$folds" -eq 8 ] && pass "by valid, each fold names its validation repetition" ||
 	fail "$folds fold lines: $(head -c 400 "$TMP/out")"
+# EPOCHS adds up the fold's networks: one network of 2 members, 3 each
+av cv --on mp5/train --algo adam --hidden 2 --epochs 3 --committee 2 --context 0 \
+	--deltas none --center-inputs none
+[ "$(grep -cE '^ +[1-8] +[1-8] +the rest +[0-9]+ +[0-9]+ +.* 6$' "$TMP/out")" -eq 8 ] &&
+	expect_out "^EPOCHS: those of all the fold's networks, added up \(--epochs bounds each\)\.$" \
+	"6 epochs a fold, and the line under the table says they are added up" ||
+	fail "cv: $(head -c 900 "$TMP/out")"
 av cv --on mp5/train --reps 7 --algo ridge
 expect_rc 1 "80 utterances in 7 repetitions"
 expect_err_line "80 utterances do not make 7 repetitions" "the message says why"
