@@ -413,7 +413,13 @@ app_run_track(struct store *st, const char *run,
 		model_free(&m);
 		return -1;
 	}
-	rc = predict_track(&m, fs, track, err);
+	/* the run named, for compare's several and render's one alike */
+	if ((rc = predict_track(&m, fs, track, err)) != 0) {
+		char what[128];
+
+		snprintf(what, sizeof what, "run %s", run);
+		averr_prefix(err, what);
+	}
 	model_free(&m);
 	if (rc == 0 && run_id != NULL)
 		*run_id = id;

@@ -134,6 +134,9 @@ expect_refused "set 'nocmn-test' was made by .*cmn=none.*the run's" \
 	--face demo-mouth -o "$TMP/v-nocmn" --format png
 expect_refused "set 'reader-m16-16000' was made by 'avanim .*', the run's features by 'external dims=60" \
 	"an external run on avanim features" predict old --on reader-m16-16000
+# compare names the run that cannot be applied
+expect_refused "^avanim: compare: run plain: set 'nocmn-test' was made by .*cmn=none.*the run's" \
+	"compare with runs of other features" compare plain demo --on nocmn-test
 
 # Real speech: a TIDIGITS recording (raw 16 kHz PCM) and the reader,
 # rendered to MP4 with their own sound.
