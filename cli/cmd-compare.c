@@ -436,6 +436,14 @@ cmd_compare_run(struct cmd_ctx *ctx, void *request, int nargs, char **runs)
 	if (n > COMPARE_MAX_RUNS)
 		return cmd_usage(&cmd_compare_entry, "compare takes at most 14 "
 		    "RUNs");
+	/* a run twice is two equal columns, one of them marked best */
+	for (int k = 1; k < n; k++)
+		for (int j = 0; j < k; j++)
+			if (strcmp(runs[j], runs[k]) == 0) {
+				fprintf(stderr, "avanim: compare: run %s is "
+				    "named twice\n", runs[k]);
+				return cmd_usage(&cmd_compare_entry, NULL);
+			}
 	rc = app_compare(ctx->db_path, q->on, runs, n, r, notes, &err);
 	for (int k = 0; k < n; k++)
 		run_note_print(cmd_compare_entry.name, notes[k]);

@@ -137,6 +137,10 @@ marked=$(grep -E '^(rmse|corr|digit) ' "$TMP/out" | grep -c '\*')
 total=$(grep -cE '^(rmse|corr|digit) ' "$TMP/out")
 [ "$marked" -eq "$total" ] && [ "$total" -eq 18 ] && pass "each of the 18 rows has its best marked" ||
 	fail "$marked of $total rows marked"
+av compare r1 ridge r1 --on mp5/validate
+expect_rc 2 "compare with a run named twice"
+[ "$(head -1 "$TMP/err")" = "avanim: compare: run r1 is named twice" ] &&
+	pass "it says which" || fail "stderr: $(head -c 300 "$TMP/err")"
 av compare r1 ridge --on mp5/validate --json
 "$PY" - "$TMP/out" "$TMP/eval.json" <<'PYEOF' && pass "compare --json agrees with eval and picks the best" || fail "compare --json is inconsistent"
 import json, sys
