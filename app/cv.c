@@ -174,6 +174,58 @@ store_in_shard(const char *path, struct featureset *fs,
 	return rc;
 }
 
+/* Whether fs (named on) can be cross-validated in *reps repetitions:
+ * it has a visual track and its utterances make them; *reps 0 becomes
+ * the number of repetitions of len utterances, those training counts,
+ * so that a fold is one of them (demo/train's 12, not 8 of 15). */
+static int
+set_folds(const struct featureset *fs, const char *on, int len, int *reps,
+    struct averr *err)
+{
+	int n = fs->nsegs / len;
+
+	if (eval_check_set(fs, err) != 0)
+		return -1;
+	if (*reps == 0 && (fs->nsegs == 0 || fs->nsegs % len != 0 ||
+	    n > CV_MAX_REPS))
+		return averr_set(err, "%s: %d utterances are not repetitions "
+		    "of %d (give their number with --reps)", on, fs->nsegs,
+		    len);
+	if (*reps == 0 && n < 3)
+		return averr_set(err, "%s: %d utterances are %d repetition%s "
+		    "of %d, and cross-validation needs 3 (or give their "
+		    "number with --reps)", on, fs->nsegs, n, n == 1 ? "" : "s",
+		    len);
+	if (*reps == 0)
+		*reps = n;
+	if (fs->nsegs == 0 || fs->nsegs % *reps != 0)
+		return averr_set(err, "%s: %d utterances do not make %d "
+		    "repetitions of the same length (see --reps)", on,
+		    fs->nsegs, *reps);
+	return 0;
+}
+
+int
+app_cv_check(const char *db_path, const char *on, int *reps,
+    struct averr *err)
+{
+	struct store *st;
+	struct featureset fs;
+	struct train_opts o;
+	int rc;
+
+	train_opts_default(&o);
+	if (store_open(&st, db_path, STORE_OPEN_EXISTING, err) != 0)
+		return -1;
+	rc = store_set_get(st, on, &fs, err);
+	if (rc == 0) {
+		rc = set_folds(&fs, on, o.rep_len, reps, err);
+		featureset_free(&fs);
+	}
+	store_close(st);
+	return rc;
+}
+
 int
 app_cv(const char *db_path, struct cv_request *a, struct cv_made *made,
     struct averr *err)
@@ -193,34 +245,8 @@ app_cv(const char *db_path, struct cv_request *a, struct cv_made *made,
 		store_close(st);
 		return -1;
 	}
-	if (eval_check_set(&fs, err) != 0)
+	if (set_folds(&fs, a->on, a->t.o.rep_len, &a->reps, err) != 0)
 		goto out;
-	/* by default the repetitions are those training counts, so that
-	 * a fold is one of them (demo/train's 12, not 8 of 15
-	 * utterances) */
-	if (a->reps == 0) {
-		int len = a->t.o.rep_len, n = fs.nsegs / len;
-
-		if (fs.nsegs == 0 || fs.nsegs % len != 0 || n > CV_MAX_REPS) {
-			averr_set(err, "%s: %d utterances are not repetitions "
-			    "of %d (give their number with --reps)", a->on,
-			    fs.nsegs, len);
-			goto out;
-		}
-		if (n < 3) {
-			averr_set(err, "%s: %d utterances are %d repetition%s of "
-			    "%d, and cross-validation needs 3 (or give their "
-			    "number with --reps)", a->on, fs.nsegs, n,
-			    n == 1 ? "" : "s", len);
-			goto out;
-		}
-		a->reps = n;
-	}
-	if (fs.nsegs == 0 || fs.nsegs % a->reps != 0) {
-		averr_set(err, "%s: %d utterances do not make %d repetitions "
-		    "of the same length (see --reps)", a->on, fs.nsegs, a->reps);
-		goto out;
-	}
 	per = fs.nsegs / a->reps;
 	a->t.o.rep_len = per;
 	a->t.o.trace = train_trace_open();

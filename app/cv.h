@@ -58,4 +58,11 @@ int app_cv(const char *db_path, struct cv_request *q, struct cv_made *made,
     struct averr *err);
 void cv_made_free(struct cv_made *made);
 
+/* Whether the set on in the store at db_path can be cross-validated as
+ * app_cv would, before any fold trains: it exists, has a visual track,
+ * and its utterances make *reps repetitions (0: those of 10 utterances,
+ * whose number *reps becomes); 0, or -1 with the reason in err. */
+int app_cv_check(const char *db_path, const char *on, int *reps,
+    struct averr *err);
+
 #endif

@@ -20,8 +20,8 @@
 #include "cmd.h"
 #include "diskspace.h"
 #include "evalreport.h"
+#include "cv.h"
 #include "fileio.h"
-#include "jsonread.h"
 #include "metrics.h"
 #include "table.h"
 #include "train-opts.h"
@@ -78,7 +78,6 @@ struct sweep_row {
 	char label[256];
 	double rmse[METRIC_SLOTS];
 	double neutral[METRIC_SLOTS];
-	int reps;		/* the folds its cross-validation made */
 	int ok;
 };
 
@@ -758,22 +757,6 @@ job_start(const struct sweep_args *a, const char *db, int i,
 	return 0;
 }
 
-/* The folds ("reps") of a cross-validation's JSON text; 0 when it
- * does not say. */
-static int
-folds_of(const char *text)
-{
-	struct jsonread doc;
-	struct averr err;
-	double n;
-
-	if (jsonread_parse(text, "cv", &doc, &err) != 0)
-		return 0;
-	n = jsonread_number(&doc, "reps");
-	jsonread_free(&doc);
-	return n >= 1 && n <= 1000 ? (int)n : 0;
-}
-
 /* A finished job's figures into row (ok 0 and its error printed when
  * it failed); its temporary files removed. */
 static void
@@ -792,7 +775,6 @@ job_finish(const struct sweep_args *a, struct job *j, int status,
 		memcpy(row->rmse, r.overall.rmse, sizeof row->rmse);
 		memcpy(row->neutral, r.overall.neutral_rmse,
 		    sizeof row->neutral);
-		row->reps = folds_of(out.data);
 		row->ok = 1;
 		metrics_result_free(&r);
 	} else {
@@ -920,16 +902,11 @@ leaderboard(const struct sweep_args *a, struct sweep_row *rows)
 	struct sweep_row ridge = rows[a->nconfigs];
 	const double *neutral = NULL;
 	struct table t;
-	int n = a->nconfigs, folds = a->reps;
+	int n = a->nconfigs;
 
-	/* without --reps, the folds the set's repetitions made */
-	for (int i = 0; i <= n && folds == 0; i++)
-		folds = rows[i].ok ? rows[i].reps : 0;
 	qsort(rows, (size_t)n, sizeof *rows, by_all);
-	printf("sweep on %s: %d configuration%s", a->on, n, n == 1 ? "" : "s");
-	if (folds > 0)
-		printf(", %d folds each", folds);
-	printf("\n\n");
+	printf("sweep on %s: %d configuration%s, %d folds each\n\n", a->on,
+	    n, n == 1 ? "" : "s", a->reps);
 	table_init(&t, 7, head);
 	for (int i = 0; i < n; i++) {
 		if (!rows[i].ok) {
@@ -1008,6 +985,12 @@ cmd_sweep_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 		sweep_free(req);
 		return cmd_errorf(&cmd_sweep_entry, "%s: no store here (run "
 		    "avanim init)", ctx->db_path);
+	}
+	/* the set and its folds checked once, not in every process; the
+	 * folds' number then goes to each */
+	if (app_cv_check(ctx->db_path, req->on, &req->reps, &err) != 0) {
+		sweep_free(req);
+		return cmd_error(&cmd_sweep_entry, &err);
 	}
 	rows = calloc((size_t)req->nconfigs + 1, sizeof *rows);
 	if (rows == NULL) {

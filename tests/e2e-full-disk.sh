@@ -63,7 +63,7 @@ cat >"$TMP/full-sweep.sh" <<'EOS'
 mount -t tmpfs -o size=64k tmpfs "$1" || exit 90
 dd if=/dev/zero of="$1/fill" bs=4k 2>/dev/null
 TMPDIR=$1 "$AVANIM" -d "$2" sweep --on mp5/train --grid 'noise=0,1' \
-    --reps 3 >"$3.out" 2>"$3.err"
+    --reps 4 >"$3.out" 2>"$3.err"
 echo "$?" >"$3.rc"
 EOS
 AVANIM="$AVANIM" unshare -rm sh "$TMP/full-sweep.sh" "$TMP/mnt" "$DB" "$TMP/sweep"

@@ -55,10 +55,24 @@ expect_rc 2 "--jobs with --emit"
 [ "$(head -1 "$TMP/err")" = "avanim: sweep: --jobs runs the cross-validations here; with --emit, give parallel its -j instead" ] &&
 	pass "it says where -j goes instead" || fail "stderr: $(head -c 300 "$TMP/err")"
 
+# what no configuration can run on is said once, before any runs: a
+# missing set, one without a visual track, utterances that are not the
+# repetitions
+before=$(cvs)
+for on in "nosuch:no set named 'nosuch'" \
+    "c/test:c/test has no visual track to measure against" \
+    "c/train --reps 7:c/train: 80 utterances do not make 7 repetitions of the same length (see --reps)"; do
+	av sweep --on ${on%%:*} --grid 'hidden=3,4' $small --jobs 2
+	expect_rc 1 "a sweep on ${on%%:*}"
+	[ "$(cat "$TMP/err")" = "avanim: sweep: ${on#*:}" ] && [ ! -s "$TMP/out" ] &&
+		pass "it says why once, with no leaderboard" ||
+		fail "stdout: $(head -c 200 "$TMP/out") stderr: $(head -c 400 "$TMP/err")"
+done
+[ "$(cvs)" = "$before" ] && pass "and nothing ran" || fail "$(cvs) cross-validations, $before before"
 # cross-validations that fail say why once, in the sweep's words
-av sweep --on c/train --grid 'hidden=3' $small --reps 7
-expect_rc 1 "a sweep whose cross-validations all fail"
-grep -Eq '^avanim: sweep: hidden=3: cv: c/train: 80 utterances do not make 7 repetitions' "$TMP/err" &&
+av sweep --on c/train --grid 'algo=lm' $small --hidden 500 --context 0 --deltas none
+expect_rc 1 "a sweep whose cross-validations fail"
+grep -Eq '^avanim: sweep: algo=lm: cv: fold 1 \(repetition 1 held out\): Levenberg-Marquardt would need' "$TMP/err" &&
 	pass "each failure names its configuration and the cross-validation's reason" ||
 	fail "no failure names its configuration: $(head -c 400 "$TMP/err")"
 if grep -q 'avanim: .*avanim: ' "$TMP/err"; then
