@@ -377,7 +377,8 @@ ridge_option_named(const char *name)
 /*
  * Whether sweep's own training option d (value arg) goes to the ridge
  * row too: not when the row sets it itself, nor when ridge regression
- * refuses it (a network's --hidden, --lr, ...).
+ * refuses it (a network's --hidden, --lr, ...) or leaves it unused
+ * (--committee 1, --noise 0).
  */
 static int
 ridge_takes(const struct optdef *d, const char *arg)
@@ -480,33 +481,45 @@ unused_why(const struct sweep_args *a, int key, char *why, size_t size)
 		snprintf(why, size, "it changes nothing");
 }
 
-/* Whether configuration c of a->cfg, as it runs, is good usage for
- * train: its options checked across each other, as cv would, before
- * anything runs; -1 after a usage error naming it. */
+/* Whether train accepts configuration c of a->cfg as it runs, with
+ * sweep's own option extra too when it is not -1: its options checked
+ * across each other, as cv would; 0, or -1 with the usage error in
+ * err. */
 static int
-config_check(const struct sweep_args *a, int c)
+config_accepted(const struct sweep_args *a, int c, int extra,
+    struct averr *err)
 {
 	const struct sweep_config *cf = &a->cfg[c];
 	struct train_opts o;
 	struct train_opt_state s;
-	struct averr err;
-	char label[256];
 	int bad = 0;
 
 	memset(&s, 0, sizeof s);
 	train_opts_default(&o);
 	for (int k = 0; k < a->nbase && !bad; k++)
-		bad = ((cf->base >> k) & 1u) && train_opt_parse(a->base[k]->key,
-		    a->base_arg[k], &o, &s, &err) != TRAIN_OPT_DONE;
+		bad = (((cf->base >> k) & 1u) || k == extra) &&
+		    train_opt_parse(a->base[k]->key, a->base_arg[k], &o, &s,
+		    err) != TRAIN_OPT_DONE;
 	for (int k = 0; k < a->nkeys && !bad; k++)
 		bad = ((cf->keys >> k) & 1u) && train_opt_parse(
 		    a->key[k].opt->key, config_value(a, cf->index, k), &o, &s,
-		    &err) != TRAIN_OPT_DONE;
+		    err) != TRAIN_OPT_DONE;
 	if (!bad) {
 		train_opts_settle(&o);
-		bad = train_opt_finish(&o, &s, &err) != 0;
+		bad = train_opt_finish(&o, &s, err) != 0;
 	}
-	if (!bad)
+	return bad ? -1 : 0;
+}
+
+/* Whether configuration c of a->cfg, as it runs, is good usage for
+ * train, before anything runs; -1 after a usage error naming it. */
+static int
+config_check(const struct sweep_args *a, int c)
+{
+	struct averr err;
+	char label[256];
+
+	if (config_accepted(a, c, -1, &err) == 0)
 		return 0;
 	config_label(a, c, label, sizeof label);
 	fprintf(stderr, "avanim: sweep: %s: %s\n", label, err.msg);
@@ -549,12 +562,16 @@ settle_configs(struct sweep_args *a)
 		if (c.keys == all || j == a->nconfigs)
 			a->cfg[a->nconfigs++] = c;
 	}
-	for (int k = 0; k < a->nbase; k++)
+	/* sweep's own, as train refuses it (--committee 1 and --noise 0
+	 * are what ridge does; they are only left out) */
+	for (int k = 0; k < a->nbase; k++) {
+		struct averr err;
+
 		if (!base_overridden(a, k) && !((base >> k) & 1u) &&
-		    !ridge_takes(a->base[k], a->base_arg[k])) {
-			unused_why(a, a->base[k]->key, why, sizeof why);
-			return usage_fail(why);
-		}
+		    !ridge_takes(a->base[k], a->base_arg[k]) &&
+		    config_accepted(a, 0, k, &err) != 0)
+			return usage_fail(err.msg);
+	}
 	for (int k = 0; k < a->nkeys; k++)
 		if (!((keys >> k) & 1u)) {
 			unused_why(a, a->key[k].opt->key, why, sizeof why);

@@ -124,6 +124,13 @@ expect_rc 2 "sweep's own option no configuration uses is a usage error"
 	pass "it says why, as train does" || fail "stderr: $(head -c 300 "$TMP/err")"
 av sweep --on mp5/train --grid 'algo=adam' --lambda 4 --emit --shards "$TMP/sh7"
 expect_rc 0 "--lambda for the ridge row alone"
+# what train accepts for ridge alone, asking for what it does, is only
+# left out
+av sweep --on mp5/train --grid 'algo=ridge lambda=1,10' --committee 1 --noise 0 \
+	--emit --shards "$TMP/sh8"
+expect_rc 0 "--committee 1 and --noise 0 with a grid of ridge alone"
+[ "$(wc -l <"$TMP/out")" -eq 3 ] && ! grep -q -- '--committee\|--noise' "$TMP/out" &&
+	pass "they are left out of every line" || fail "emitted: $(cat "$TMP/out") $(head -c 300 "$TMP/err")"
 av sweep --on mp5/train --grid 'hidden=2 hidden=3'
 expect_rc 2 "a key twice in the grid is a usage error"
 [ "$(head -1 "$TMP/err")" = "avanim: sweep: --grid: hidden is given twice (give its values once, comma-separated)" ] &&
