@@ -23,6 +23,7 @@
 #include "cv.h"
 #include "fileio.h"
 #include "metrics.h"
+#include "progress.h"
 #include "table.h"
 #include "train-opts.h"
 
@@ -824,19 +825,23 @@ jobs_stop(const struct job *jobs, int running)
 }
 
 /* Run every configuration and the baseline, a->jobs at a time, into
- * rows (nconfigs + 1, the baseline last); the number that failed, or
- * -1 when a process could not be started or a signal (SIGINT,
- * SIGTERM) stopped the sweep: then the running cross-validations are
- * stopped and waited for, and their temporary files removed. */
+ * rows (nconfigs + 1, the baseline last), a bar on stderr when it is a
+ * terminal counting those finished; the number that failed, or -1 when
+ * a process could not be started or a signal (SIGINT, SIGTERM) stopped
+ * the sweep: then the running cross-validations are stopped and waited
+ * for, and their temporary files removed. */
 static int
 run_all(const struct sweep_args *a, const char *db, struct sweep_row *rows,
     struct averr *err)
 {
 	struct job jobs[SWEEP_MAX_JOBS];
 	struct cmd_stop stop;
+	struct progress_bar bar;
 	int running = 0, next = 0, total = a->nconfigs + 1, failed = 0;
 	int started_ok = 1, done = 0, stopping = 0;
 
+	progress_bar_init(&bar, stderr);
+	progress_bar_update(&bar, 0, total, "sweep");
 	cmd_stop_begin_waiting(&stop);
 	while (next < total || running > 0) {
 		int status;
@@ -866,6 +871,7 @@ run_all(const struct sweep_args *a, const char *db, struct sweep_row *rows,
 		if (pid < 0) {
 			jobs_stop(jobs, running);
 			cmd_stop_end(&stop);
+			progress_bar_end(&bar);
 			return averr_set(err, "waiting: %s", strerror(errno));
 		}
 		for (int k = 0; k < running; k++) {
@@ -880,15 +886,21 @@ run_all(const struct sweep_args *a, const char *db, struct sweep_row *rows,
 				unlink(jobs[k].out);
 				unlink(jobs[k].errf);
 			} else {
+				/* a failure's line, then the bar again */
+				progress_bar_end(&bar);
 				job_finish(a, &jobs[k], status, row);
 				failed += !row->ok;
 				done += row->ok;
+				bar.last_draw = 0;
+				progress_bar_update(&bar, done + failed, total,
+				    "sweep");
 			}
 			jobs[k] = jobs[--running];
 			break;
 		}
 	}
 	cmd_stop_end(&stop);
+	progress_bar_end(&bar);
 	if (stopping)
 		return averr_set(err, "stopped by a signal: %d of %d "
 		    "cross-validations done (stored)", done, total);

@@ -31,6 +31,21 @@ if [ "$after" -eq $((before + 3)) ]; then
 else
 	fail "cv evaluations before $before, after $after (3 expected more)"
 fi
+[ ! -s "$TMP/err" ] && pass "off a terminal, nothing on stderr" ||
+	fail "stderr: $(head -c 300 "$TMP/err")"
+# on a terminal (script(1) gives one), a bar counts the cross-validations
+# finished, each one as it finishes
+if command -v script >/dev/null 2>&1; then
+	script -qec "'$AVANIM' -d '$DB' sweep --on c/train --grid 'hidden=3,4' $small" \
+		/dev/null >"$TMP/tty" 2>&1 </dev/null
+	counts=$(tr '\r' '\n' <"$TMP/tty" |
+		sed -n 's/^sweep  *\[[#.]*\]  *[0-9]*% \([0-9]\/3\).*/\1/p' | sort -u | tr '\n' ' ')
+	[ "$counts" = "0/3 1/3 2/3 3/3 " ] && grep -aq 'sweep on c/train: 2 configurations' "$TMP/tty" &&
+		pass "the bar counts 0/3 to 3/3, then the leaderboard" ||
+		fail "bar counts '$counts': $(tr '\r' '\n' <"$TMP/tty" | head -c 400)"
+else
+	echo "script(1) is not installed: not checking the bar"
+fi
 # the leaderboard's figures are the stored evaluations'
 w1=$(awk '$1 == "1" { print $4 }' "$TMP/out")
 if "$AVANIM" -d "$DB" list | grep '^eval-[0-9]* *cv' | awk '{ print $6 }' |
