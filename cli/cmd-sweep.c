@@ -531,9 +531,10 @@ config_check(const struct sweep_args *a, int c)
  * The configurations that run into a->cfg: each of the grid's product
  * with only the options it uses (a ridge configuration has no --hidden,
  * --epochs, --lr, ...), once when several become the same command.
- * -1 after a usage error: options that do not go together, or an
- * option, of the grid or sweep's own, that changes no configuration
- * (nor, for sweep's own, the ridge row).
+ * -1 after a usage error: a configuration whose options do not go
+ * together, an option of the grid that changes no configuration, or
+ * one of sweep's own that changes none of them nor the ridge row and
+ * that train would refuse.
  */
 static int
 settle_configs(struct sweep_args *a)
