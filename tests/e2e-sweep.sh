@@ -31,6 +31,21 @@ if [ "$after" -eq $((before + 3)) ]; then
 else
 	fail "cv evaluations before $before, after $after (3 expected more)"
 fi
+[ ! -s "$TMP/err" ] && pass "off a terminal, nothing on stderr" ||
+	fail "stderr: $(head -c 300 "$TMP/err")"
+# on a terminal (script(1) gives one), a bar counts the cross-validations
+# finished, each one as it finishes
+if command -v script >/dev/null 2>&1; then
+	script -qec "'$AVANIM' -d '$DB' sweep --on c/train --grid 'hidden=3,4' $small" \
+		/dev/null >"$TMP/tty" 2>&1 </dev/null
+	counts=$(tr '\r' '\n' <"$TMP/tty" |
+		sed -n 's/^sweep  *\[[#.]*\]  *[0-9]*% \([0-9]\/3\).*/\1/p' | sort -u | tr '\n' ' ')
+	[ "$counts" = "0/3 1/3 2/3 3/3 " ] && grep -aq 'sweep on c/train: 2 configurations' "$TMP/tty" &&
+		pass "the bar counts 0/3 to 3/3, then the leaderboard" ||
+		fail "bar counts '$counts': $(tr '\r' '\n' <"$TMP/tty" | head -c 400)"
+else
+	echo "script(1) is not installed: not checking the bar"
+fi
 # the leaderboard's figures are the stored evaluations'
 w1=$(awk '$1 == "1" { print $4 }' "$TMP/out")
 if "$AVANIM" -d "$DB" list | grep '^eval-[0-9]* *cv' | awk '{ print $6 }' |
@@ -55,10 +70,24 @@ expect_rc 2 "--jobs with --emit"
 [ "$(head -1 "$TMP/err")" = "avanim: sweep: --jobs runs the cross-validations here; with --emit, give parallel its -j instead" ] &&
 	pass "it says where -j goes instead" || fail "stderr: $(head -c 300 "$TMP/err")"
 
+# what no configuration can run on is said once, before any runs: a
+# missing set, one without a visual track, utterances that are not the
+# repetitions
+before=$(cvs)
+for on in "nosuch:no set named 'nosuch'" \
+    "c/test:c/test has no visual track to measure against" \
+    "c/train --reps 7:c/train: 80 utterances do not make 7 repetitions of the same length (see --reps)"; do
+	av sweep --on ${on%%:*} --grid 'hidden=3,4' $small --jobs 2
+	expect_rc 1 "a sweep on ${on%%:*}"
+	[ "$(cat "$TMP/err")" = "avanim: sweep: ${on#*:}" ] && [ ! -s "$TMP/out" ] &&
+		pass "it says why once, with no leaderboard" ||
+		fail "stdout: $(head -c 200 "$TMP/out") stderr: $(head -c 400 "$TMP/err")"
+done
+[ "$(cvs)" = "$before" ] && pass "and nothing ran" || fail "$(cvs) cross-validations, $before before"
 # cross-validations that fail say why once, in the sweep's words
-av sweep --on c/train --grid 'hidden=3' $small --reps 7
-expect_rc 1 "a sweep whose cross-validations all fail"
-grep -Eq '^avanim: sweep: hidden=3: cv: c/train: 80 utterances do not make 7 repetitions' "$TMP/err" &&
+av sweep --on c/train --grid 'algo=lm' $small --hidden 500 --context 0 --deltas none
+expect_rc 1 "a sweep whose cross-validations fail"
+grep -Eq '^avanim: sweep: algo=lm: cv: fold 1 \(repetition 1 held out\): Levenberg-Marquardt would need' "$TMP/err" &&
 	pass "each failure names its configuration and the cross-validation's reason" ||
 	fail "no failure names its configuration: $(head -c 400 "$TMP/err")"
 if grep -q 'avanim: .*avanim: ' "$TMP/err"; then
@@ -66,13 +95,15 @@ if grep -q 'avanim: .*avanim: ' "$TMP/err"; then
 else
 	pass "no message says avanim twice"
 fi
-# a configuration cv refuses as bad usage: one line, without cv's usage
-av sweep --on c/train --grid 'algo=ridge' --hidden 3 $small
-expect_rc 1 "a sweep whose configuration is bad usage for cv"
-[ "$(grep -c '^avanim: sweep: algo=ridge: cv: ridge regression has no hidden layer$' "$TMP/err")" = 1 ] &&
-	! grep -q '^usage: \|^ *\[--' "$TMP/err" &&
-	pass "it is one line naming the configuration, without cv's usage" ||
+# a configuration cv would refuse as bad usage is refused before any
+# runs, in one line naming it
+before=$(cvs)
+av sweep --on c/train --grid 'smooth=1,3 lookahead=33' --center-inputs w $small
+expect_rc 2 "a sweep whose configuration is bad usage for cv"
+[ "$(head -1 "$TMP/err")" = "avanim: sweep: smooth=1 lookahead=33: --center-inputs uses the whole repetition, which --lookahead cannot wait for: import the set with --cmn causal instead" ] &&
+	pass "it is one line naming the configuration" ||
 	fail "stderr: $(head -c 400 "$TMP/err")"
+[ "$(cvs)" = "$before" ] && pass "and nothing ran" || fail "$(cvs) cross-validations, $before before"
 
 # a signal stops a sweep: its running cross-validations stop with it,
 # their temporary files (in TMPDIR) go, nothing is stored, and it says
