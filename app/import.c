@@ -201,6 +201,32 @@ phonetic_visual(const struct import_opts *o, const struct audio_signal *sig,
 	return rc;
 }
 
+/*
+ * A transcript needs speech to lay its words on: refuse a file none of
+ * whose frames is speech (featureset_is_speech, the test animate --model
+ * auto makes of a take with no speech), silence or room tone alone.
+ * counts[k] frames are file k's, in order.
+ */
+static int
+transcript_has_speech(const struct import_opts *o,
+    const struct featureset *fs, const size_t *counts, struct averr *err)
+{
+	size_t t = 0;
+
+	for (int k = 0; k < o->nfiles; k++) {
+		size_t end = t + counts[k], speech = 0;
+
+		for (; t < end && t < fs->audio.rows; t++)
+			speech += (size_t)featureset_is_speech(fs, t);
+		if (speech == 0)
+			return averr_set(err, "%s: the recording has no speech "
+			    "for the transcript's words (no frame above the "
+			    "silence floor): is it the right recording?",
+			    o->files[k]);
+	}
+	return 0;
+}
+
 /* Whether lang is English, which PocketSphinx's model speaks. */
 static int
 is_english(const char *lang)
@@ -379,11 +405,25 @@ import_wav_set_signals(const struct import_opts *o, struct featureset *fs,
 	if (audio_features_until(sig, (size_t)o->nfiles, &ao, &stop,
 	    &fs->audio, counts, &fs->energy, err) != 0)
 		goto out;
+	audio_frontend(&ao, &fs->fe);
+	fs->has_silence = 1;
+	if (o->has_silence) {
+		fs->silence[0] = o->silence[0];
+		fs->silence[1] = o->silence[1];
+	} else if (ao.cmn == FRONTEND_CMN_CAUSAL) {
+		/* the estimate looks at the whole recording, which a live
+		 * stream cannot: the energy floor alone tells silence */
+		fs->has_silence = 0;
+	} else if (audio_silence_estimate(&fs->audio, fs->silence, err) != 0) {
+		goto out;
+	}
+	if (o->track != NULL && (o->text != NULL || o->text_file != NULL) &&
+	    transcript_has_speech(o, fs, counts, err) != 0)
+		goto out;
 	if (o->track != NULL && phonetic_visual(o, sig, counts, fs, err) != 0)
 		goto out;
 	for (int k = 0; k < o->nfiles; k++)
 		snd[k].frames = (int64_t)counts[k];
-	audio_frontend(&ao, &fs->fe);
 	if (o->visual != NULL) {
 		if (import_load_visual(o->visual, &fs->visual, vsha,
 		    err) != 0)
@@ -395,17 +435,6 @@ import_wav_set_signals(const struct import_opts *o, struct featureset *fs,
 			    fs->audio.rows, o->fps);
 			goto out;
 		}
-	}
-	fs->has_silence = 1;
-	if (o->has_silence) {
-		fs->silence[0] = o->silence[0];
-		fs->silence[1] = o->silence[1];
-	} else if (ao.cmn == FRONTEND_CMN_CAUSAL) {
-		/* the estimate looks at the whole recording, which a live
-		 * stream cannot: the energy floor alone tells silence */
-		fs->has_silence = 0;
-	} else if (audio_silence_estimate(&fs->audio, fs->silence, err) != 0) {
-		goto out;
 	}
 	fs->name = strdup(o->name);
 	fs->source = strdup(o->files[0]);
