@@ -907,6 +907,155 @@ check_stretch(const struct synth_speech *sp, size_t pad,
 	return rc;
 }
 
+/* Whether a and b are the same sounds, their pauses left out. */
+static int
+same_sounds(const struct synth_speech *a, const struct synth_speech *b)
+{
+	size_t i = 0, j = 0;
+
+	for (;;) {
+		while (i < a->nph && is_pause(a->ph[i].name))
+			i++;
+		while (j < b->nph && is_pause(b->ph[j].name))
+			j++;
+		if (i == a->nph || j == b->nph)
+			return i == a->nph && j == b->nph;
+		if (strncmp(a->ph[i].name, b->ph[j].name,
+		    sizeof a->ph[i].name) != 0)
+			return 0;
+		i++;
+		j++;
+	}
+}
+
+/* The characters of w, joiners aside. */
+static size_t
+word_chars(const struct text_word *w)
+{
+	size_t n = 0, len;
+	const unsigned char *p = (const unsigned char *)w->at;
+
+	while (p < (const unsigned char *)w->at + w->bytes) {
+		n += !text_joins_words(utf8_next(p, &len));
+		p += len;
+	}
+	return n;
+}
+
+/* Whether eSpeak NG reads the word spoken alone, each, in another
+ * language from its first sound on ("(en)hello"). */
+static int
+starts_foreign(const struct synth_speech *each)
+{
+	return each->switches > 0 && each->switch_sounds == 0;
+}
+
+/*
+ * What eSpeak NG makes of the words w, each spoken alone (each[k]) by
+ * the voice of o: a word it spells as letter names, as its characters
+ * one at a time say them ("hello" under ja, "привет" under el: in
+ * another language's names, or more than ALIGN_SPELL_SOUNDS sounds a
+ * character), is not said; a word it reads in another language from
+ * its first sound ("hello" under ru) is foreign (Han characters aside,
+ * which foreign_han tells). Fails with one line naming the first when
+ * more than ALIGN_MAX_FOREIGN of the words are foreign or not said,
+ * or more than ALIGN_MAX_UNSAID_WORDS are not said; else warning (size
+ * bytes) says so when any word is not said or more than
+ * ALIGN_WARN_FOREIGN are foreign, and is left alone otherwise.
+ */
+static int
+check_language(const struct text_word *w, size_t nw,
+    const struct synth_speech *each, const struct align_opts *o,
+    const char *name, char *warning, size_t size, struct averr *err)
+{
+	struct synth_request *req = calloc(nw ? nw : 1, sizeof *req);
+	struct synth_speech *spelt = calloc(nw ? nw : 1, sizeof *spelt);
+	size_t *which = calloc(nw ? nw : 1, sizeof *which), nreq = 0;
+	size_t unsaid = 0, foreign = 0, fu = nw, ff = nw, at = 0, bytes = 0;
+	char *buf;
+	int rc = 0;
+
+	for (size_t k = 0; k < nw; k++)
+		bytes += 2 * w[k].bytes + 1;
+	buf = malloc(bytes ? bytes : 1);
+	if (req == NULL || spelt == NULL || which == NULL || buf == NULL) {
+		free(req);
+		free(spelt);
+		free(which);
+		free(buf);
+		return averr_set(err, "out of memory");
+	}
+	/* The words that may be spelled, as their characters apart. */
+	for (size_t k = 0; k < nw; k++) {
+		size_t nc = word_chars(&w[k]), len;
+		const unsigned char *p = (const unsigned char *)w[k].at;
+
+		if (w[k].han || nc < 2 || !(starts_foreign(&each[k]) ||
+		    sounds_of(&each[k]) > ALIGN_SPELL_SOUNDS * nc))
+			continue;
+		req[nreq].voice = (struct synth_voice){ o->lang, o->rate_wpm >
+		    0 ? o->rate_wpm : ALIGN_RATE_WPM, 50 };
+		req[nreq].text = buf + at;
+		while (p < (const unsigned char *)w[k].at + w[k].bytes) {
+			uint32_t c = utf8_next(p, &len);
+
+			if (!text_joins_words(c)) {
+				memcpy(buf + at, p, len);
+				at += len;
+				buf[at++] = ' ';
+			}
+			p += len;
+		}
+		buf[at++] = '\0';
+		which[nreq++] = k;
+	}
+	if (synth_batch(req, nreq, spelt, err) != 0)
+		rc = -1;
+	for (size_t j = 0, k = 0; rc == 0 && k < nw; k++) {
+		int spelled = j < nreq && which[j] == k &&
+		    same_sounds(&each[k], &spelt[j++]);
+
+		if (spelled && unsaid++ == 0)
+			fu = k;
+		else if (!spelled && !w[k].han && starts_foreign(&each[k]) &&
+		    foreign++ == 0)
+			ff = k;
+	}
+	if (rc == 0 && (unsaid + foreign > ALIGN_MAX_FOREIGN * (double)nw ||
+	    unsaid > ALIGN_MAX_UNSAID_WORDS * (double)nw)) {
+		if (unsaid >= foreign)
+			rc = averr_set(err, "%s: eSpeak NG's voice %s does not "
+			    "say %zu of the %zu words but spells %s as "
+			    "letter names (the first '%.*s'): their script is "
+			    "not one it reads", name, o->lang, unsaid, nw,
+			    unsaid == 1 ? "it" : "them", (int)w[fu].bytes,
+			    w[fu].at);
+		else
+			rc = averr_set(err, "%s: eSpeak NG's voice %s reads "
+			    "%zu of the %zu words in another language (%s, "
+			    "the first '%.*s'): is the transcript in %s?",
+			    name, o->lang, foreign, nw, each[ff].switch_lang,
+			    (int)w[ff].bytes, w[ff].at, o->lang);
+	} else if (rc == 0 && unsaid > 0)
+		snprintf(warning, size, "eSpeak NG's voice %s does not say %zu "
+		    "of the %zu words but spells %s as letter names (the "
+		    "first '%.*s'): the track mouths the letter names",
+		    o->lang, unsaid, nw, unsaid == 1 ? "it" : "them",
+		    (int)w[fu].bytes, w[fu].at);
+	else if (rc == 0 && foreign > ALIGN_WARN_FOREIGN * (double)nw)
+		snprintf(warning, size, "eSpeak NG's voice %s reads %zu of the "
+		    "%zu words in another language (%s, the first '%.*s'): "
+		    "the track follows that reading", o->lang, foreign, nw,
+		    each[ff].switch_lang, (int)w[ff].bytes, w[ff].at);
+	for (size_t j = 0; j < nreq; j++)
+		synth_speech_free(&spelt[j]);
+	free(req);
+	free(spelt);
+	free(which);
+	free(buf);
+	return rc;
+}
+
 /* Into warning (size bytes), or "": how many of the Han characters of
  * w eSpeak NG, speaking each alone (each[k]), says partly in another
  * language: eSpeak NG 1.51's Mandarin says the tone number of many in
@@ -962,6 +1111,7 @@ align_dtw(const struct audio_signal *sig, const char *text,
 	double *map = NULL, cost = 0, *padded = NULL;
 	size_t pad, padf;
 	double max_cost = o->max_cost > 0 ? o->max_cost : ALIGN_MAX_COST;
+	char lang_warning[AVERR_MAX] = "";
 	int rc = -1;
 
 	memset(out, 0, sizeof *out);
@@ -1012,7 +1162,9 @@ align_dtw(const struct audio_signal *sig, const char *text,
 		said[k].n = 0;
 	}
 	sp = said[0];
-	if (word_starts(w, nw, &sp, said + 1, name, wstart, err) != 0)
+	if (word_starts(w, nw, &sp, said + 1, name, wstart, err) != 0 ||
+	    check_language(w, nw, said + 1, o, name, lang_warning,
+	    sizeof lang_warning, err) != 0)
 		goto out;
 	/* Silence before and after the synthetic speech, which eSpeak NG
 	 * starts and ends almost at once: a recording's silence around
@@ -1059,6 +1211,12 @@ align_dtw(const struct audio_signal *sig, const char *text,
 		goto out;
 	foreign_han(w, nw, said + 1, o->lang, out->warning,
 	    sizeof out->warning);
+	if (lang_warning[0] != '\0') {
+		size_t len = strlen(out->warning);
+
+		snprintf(out->warning + len, sizeof out->warning - len, "%s%s",
+		    len > 0 ? "; " : "", lang_warning);
+	}
 	if (check_stretch(&sp, pad, sig, w, nw, name, out, err) != 0)
 		goto out;
 	snprintf(out->settings, sizeof out->settings, "{\"aligner\": \"dtw\", "

@@ -39,6 +39,19 @@
  * ALIGN_MAX_STRETCH times it. */
 #define ALIGN_WORD_STRETCH 2.0
 #define ALIGN_WORD_EXCESS 0.5
+/* What eSpeak NG does not say in the voice's own language, of the
+ * transcript's words (align_dtw): a word it spells as letter names
+ * (as its characters one at a time say them, in another language's
+ * names or in more than ALIGN_SPELL_SOUNDS sounds a character) is not
+ * said, one it reads in another language is foreign. More than
+ * ALIGN_MAX_FOREIGN of the words foreign or not said, or more than
+ * ALIGN_MAX_UNSAID_WORDS not said, is refused; any not said, or more
+ * than ALIGN_WARN_FOREIGN foreign, is warned about. A few foreign
+ * names in a sentence pass. */
+#define ALIGN_SPELL_SOUNDS 6
+#define ALIGN_MAX_FOREIGN 0.5
+#define ALIGN_MAX_UNSAID_WORDS 0.25
+#define ALIGN_WARN_FOREIGN 0.25
 /* Seconds of silence put before and after the synthetic speech. */
 #define ALIGN_PAD_S 0.3
 /* The rate eSpeak NG speaks the transcript at, words a minute. */
@@ -66,11 +79,13 @@ struct align_opts {
  * and spaces of any script, a Han character each; the synthetic speech
  * has ALIGN_PAD_S of silence at each end that the path may skip. name
  * names sig in messages. Fails with one line naming a word eSpeak NG
- * does not say, kanji under Japanese, the cost when the text does not
- * fit the sound, or where the sound has words the text lacks or the
+ * does not say, kanji under Japanese, much of the text not in lang
+ * or spelled as letter names (ALIGN_MAX_FOREIGN), the cost when the
+ * text does not fit the sound, or where the sound has words the text lacks or the
  * text words the sound lacks (check_stretch). settings gets the
  * aligner's JSON settings, warning a line for the caller to show when
- * eSpeak NG says Han characters in another language. out is the
+ * eSpeak NG says Han characters in another language, spells a word or
+ * reads more than ALIGN_WARN_FOREIGN in another language. out is the
  * caller's (phonetic_result_free).
  */
 int align_dtw(const struct audio_signal *sig, const char *text,

@@ -70,9 +70,21 @@ collect_samples(short *wav, int n, espeak_EVENT *ev)
 		if (e->type != espeakEVENT_PHONEME)
 			continue;
 		if (e->id.string[0] == '(') {
-			c->out->switches++;
+			if (c->out->switches++ == 0) {
+				char *l = c->out->switch_lang;
+				size_t len = 0;
+
+				while (len + 2 < sizeof e->id.string &&
+				    e->id.string[len + 1] != '\0' &&
+				    e->id.string[len + 1] != ')')
+					len++;
+				memcpy(l, e->id.string + 1, len);
+				l[len] = '\0';
+			}
 			continue;
 		}
+		if (c->out->switches == 0 && e->id.string[0] != '_')
+			c->out->switch_sounds++;
 		if (VEC_GROW_FROM(c->out->ph, c->out->nph + 1, c->phcap,
 		    32) != 0) {
 			c->failed = 1;
@@ -251,7 +263,7 @@ child_speak(int fd, const struct synth_request *req, size_t n)
 	for (size_t k = 0; k < n; k++) {
 		struct synth_speech sp;
 		int32_t status = 0;
-		uint64_t head[4];
+		uint64_t head[5];
 
 		if ((k == 0 && synth_open(&rate, &err) != 0) ||
 		    synth_speak(&req[k].voice, req[k].text, &sp, &err) != 0) {
@@ -267,9 +279,12 @@ child_speak(int fd, const struct synth_request *req, size_t n)
 		head[1] = sp.nph;
 		head[2] = sp.nwords;
 		head[3] = sp.switches;
+		head[4] = sp.switch_sounds;
 		if (fd_write_all(fd, &status, sizeof status) != 0 ||
 		    fd_write_all(fd, &rate, sizeof rate) != 0 ||
 		    fd_write_all(fd, head, sizeof head) != 0 ||
+		    fd_write_all(fd, sp.switch_lang,
+		    sizeof sp.switch_lang) != 0 ||
 		    fd_write_all(fd, sp.x, sp.n * sizeof *sp.x) != 0 ||
 		    fd_write_all(fd, sp.ph, sp.nph * sizeof *sp.ph) != 0 ||
 		    fd_write_all(fd, sp.words, sp.nwords *
@@ -288,7 +303,7 @@ static int
 read_result(int fd, struct synth_speech *out, struct averr *err)
 {
 	int32_t status;
-	uint64_t head[4];
+	uint64_t head[5];
 
 	memset(out, 0, sizeof *out);
 	if (fd_read_all(fd, &status, sizeof status) != 0)
@@ -304,7 +319,8 @@ read_result(int fd, struct synth_speech *out, struct averr *err)
 		return averr_set(err, "%s", msg);
 	}
 	if (fd_read_all(fd, &out->rate, sizeof out->rate) != 0 ||
-	    fd_read_all(fd, head, sizeof head) != 0)
+	    fd_read_all(fd, head, sizeof head) != 0 ||
+	    fd_read_all(fd, out->switch_lang, sizeof out->switch_lang) != 0)
 		return averr_set(err, "the speech synthesizer stopped");
 	if (head[0] > SYNTH_MAX_SAMPLES && out->rate > 0)
 		return averr_set(err, "the text is too long to speak: eSpeak NG "
@@ -317,6 +333,8 @@ read_result(int fd, struct synth_speech *out, struct averr *err)
 	out->nph = (size_t)head[1];
 	out->nwords = (size_t)head[2];
 	out->switches = (size_t)head[3];
+	out->switch_sounds = (size_t)head[4];
+	out->switch_lang[sizeof out->switch_lang - 1] = '\0';
 	out->x = malloc((out->n ? out->n : 1) * sizeof *out->x);
 	out->ph = malloc((out->nph ? out->nph : 1) * sizeof *out->ph);
 	out->words = malloc((out->nwords ? out->nwords : 1) *

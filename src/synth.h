@@ -33,6 +33,11 @@ struct synth_speech {
 	struct synth_word *words;
 	size_t switches;	/* times eSpeak NG went over to another
 				 * language ("(en)"), which has no phoneme */
+	char switch_lang[8];	/* the language of the first switch ("en"),
+				 * "" when there is none */
+	size_t switch_sounds;	/* sounds (phonemes but pauses) said before
+				 * the first switch: 0 when the text starts
+				 * in another language */
 };
 
 /* How to speak: an eSpeak voice name with an optional variant
