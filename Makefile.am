@@ -316,6 +316,7 @@ check_PROGRAMS += tests/test-livephones
 endif
 SH_TESTS += tests/e2e-cue-formats.sh tests/e2e-lang.sh tests/e2e-lang-librivox.sh
 SH_TESTS += tests/e2e-lang-scripts.sh tests/e2e-lang-long.sh
+SH_TESTS += tests/e2e-lang-check.sh
 SH_TESTS += tests/e2e-import-cues.sh
 SH_TESTS += tests/e2e-tui-lists.sh tests/man-lint.sh
 if HAVE_CMOCKA

@@ -148,13 +148,19 @@ av import wav "$TMP/ar.wav" --name ar --track phonetic --lang ar \
 expect_rc 0 "import --lang ar with bidirectional marks"
 expect_words ar مرحبا كيف حالك اليوم
 
-# Several files, a line of the text file each, in three scripts, under
-# one --lang: eSpeak NG reads each script in its own language.
+# Several files, a line of the text file each, under one --lang.
+printf '%s\n%s\n' "$DE" "$DE2" >"$TMP/lines.txt"
+av import wav "$TMP/de.wav" "$TMP/de2.wav" --name two \
+	--track phonetic --lang de --text-file "$TMP/lines.txt"
+expect_rc 0 "two files, --text-file"
+expect_words two Der Zug fährt um 42 Minuten ab Das kostet z B 3,5 Euro
+# Files in three scripts under one --lang: eSpeak NG would read the
+# Greek in Greek, not Russian; the --lang is the transcript's.
 printf '%s\n%s\n%s\n' "$RU" "$EL" "$HI" >"$TMP/lines.txt"
-av import wav "$TMP/ru.wav" "$TMP/el.wav" "$TMP/hi.wav" --name three \
+expect_refused "import: .*el.wav: eSpeak NG's voice ru reads 3 of the 3 words in another language \\(el, the first 'Καλημέρα'\\): is the transcript in ru\\?" \
+	"three files in three scripts under one --lang" import wav \
+	"$TMP/ru.wav" "$TMP/el.wav" "$TMP/hi.wav" --name three \
 	--track phonetic --lang ru --text-file "$TMP/lines.txt"
-expect_rc 0 "three files in three scripts, --text-file"
-expect_words three Щи любовь объём Καλημέρα πώς είσαι आज मौसम अच्छा है
 for l in ru el hi; do
 	case $l in ru) t=$RU ;; el) t=$EL ;; hi) t=$HI ;; esac
 	av import wav "$TMP/$l.wav" --name "$l" --track phonetic --lang $l --text "$t"

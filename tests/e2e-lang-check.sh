@@ -1,0 +1,91 @@
+#!/bin/sh
+# What eSpeak NG does not say in the language given: a transcript it
+# reads mostly in another language than --lang (English under fr, Greek
+# under ru), or with words in a script its voice cannot read, which it
+# spells as letter names (Cyrillic under el, Latin under ja), is refused
+# with one line and the store as it was; one such word in a longer
+# sentence is warned about, and foreign names in a sentence pass. A
+# transcript on a recording with no speech (silence, room tone) is
+# refused before any alignment, for --lang and for PocketSphinx alike.
+. "$top_srcdir/tests/lib.sh"
+
+PY=${PYTHON3_SYSTEM:-python3}
+command -v "$PY" >/dev/null 2>&1 || skip "python3 is needed to speak"
+SAY="$top_srcdir/tests/espeak-say.py"
+
+# say NAME VOICE TEXT: $TMP/NAME.wav, the text spoken, or skip.
+say() {
+	"$PY" "$SAY" "$2" 150 "$3" "$TMP/$1.wav" "$TMP/$1.json" 2>"$TMP/say" ||
+		skip "eSpeak NG has no voice $2 here: $(head -c 200 "$TMP/say")"
+}
+
+EN="The quick brown fox jumps over the lazy dog while the children play in the garden."
+EL="Καλημέρα· πώς είσαι;"
+ELRU="Καλημέρα привет κόσμε"
+ELRU2="Καλημέρα, πώς είσαι σήμερα; Ο καιρός είναι πολύ ωραίος, привет φίλε μου."
+JAEN="こんにちは hello です"
+FR="Demain, John et Mary vont à Manchester avec leurs amis."
+say en en+m3 "$EN"
+say el el+m3 "$EL"
+say elru el+m3 "$ELRU"
+say elru2 el+m3 "$ELRU2"
+say jaen ja+m3 "$JAEN"
+say fr fr+f2 "$FR"
+av init
+
+# 1. Much of the text in another language than --lang.
+expect_refused "^avanim: import: .*en.wav: eSpeak NG's voice fr reads [0-9]+ of the 16 words in another language \\(en, the first 'The'\\): is the transcript in fr\\?$" \
+	"an English transcript under --lang fr" import wav "$TMP/en.wav" \
+	--name bad --track phonetic --lang fr --text "$EN"
+expect_refused "^avanim: import: .*el.wav: eSpeak NG's voice ru reads 3 of the 3 words in another language \\(el, the first 'Καλημέρα'\\): is the transcript in ru\\?$" \
+	"a Greek transcript under --lang ru" import wav "$TMP/el.wav" \
+	--name bad --track phonetic --lang ru --text "$EL"
+expect_refused "^avanim: animate: .*en.wav: eSpeak NG's voice fr reads" \
+	"animate: an English transcript under --lang fr" animate "$TMP/en.wav" \
+	--lang fr --text "$EN" --format cues -o "$TMP/bad"
+[ ! -e "$TMP/bad" ] && pass "animate wrote nothing" || fail "animate wrote $TMP/bad"
+# Foreign names in a sentence are normal: no refusal, no warning.
+av import wav "$TMP/fr.wav" --name fr --track phonetic --lang fr --text "$FR"
+expect_rc 0 "a French sentence with English names under --lang fr"
+[ ! -s "$TMP/err" ] && pass "foreign names: nothing said" ||
+	fail "foreign names: stderr: $(head -c 300 "$TMP/err")"
+
+# 2. Words in a script the voice cannot read, spelled as letter names.
+expect_refused "^avanim: import: .*elru.wav: eSpeak NG's voice el does not say 1 of the 3 words but spells it as letter names \\(the first 'привет'\\): their script is not one it reads$" \
+	"a Cyrillic word in a short Greek transcript" import wav "$TMP/elru.wav" \
+	--name bad --track phonetic --lang el --text "$ELRU"
+expect_refused "^avanim: import: .*jaen.wav: eSpeak NG's voice ja does not say 1 of the 3 words but spells it as letter names \\(the first 'hello'\\)" \
+	"a Latin word in a Japanese transcript" import wav "$TMP/jaen.wav" \
+	--name bad --track phonetic --lang ja --text "$JAEN"
+av import wav "$TMP/elru2.wav" --name elru2 --track phonetic --lang el --text "$ELRU2"
+expect_rc 0 "one Cyrillic word in a longer Greek sentence"
+expect_err_line "^avanim: import: warning: .*elru2.wav: eSpeak NG's voice el does not say 1 of the 12 words but spells it as letter names \\(the first 'привет'\\): the track mouths the letter names$" \
+	"one Cyrillic word in a longer Greek sentence: the warning"
+
+# 3. No speech for the words: silence and room tone.
+"$PY" -c 'import random, struct, sys, wave
+random.seed(1)
+for name, sd in (("silent", 0), ("room", 18.4)):
+    w = wave.open(sys.argv[1] + "/" + name + ".wav", "wb")
+    w.setnchannels(1); w.setsampwidth(2); w.setframerate(16000)
+    w.writeframes(b"".join(struct.pack("<h", int(random.gauss(0, sd)))
+        for _ in range(16000 * 3)))' "$TMP"
+for t in silent room; do
+	expect_refused "^avanim: import: .*$t.wav: the recording has no speech for the transcript's words \\(no frame above the silence floor\\): is it the right recording\\?$" \
+		"--lang el on $t.wav" import wav "$TMP/$t.wav" --name bad \
+		--track phonetic --lang el --text "$EL"
+done
+if "$AVANIM" help import 2>/dev/null | grep -q -- "--align"; then
+	expect_refused "^avanim: import: .*room.wav: the recording has no speech for the transcript's words" \
+		"an English transcript on room tone (PocketSphinx)" import wav \
+		"$TMP/room.wav" --name bad --track phonetic --text "hello world"
+fi
+expect_refused "^avanim: animate: .*room.wav: the recording has no speech for the transcript's words" \
+	"animate --lang el on room tone" animate "$TMP/room.wav" --lang el \
+	--text "$EL" --format cues -o "$TMP/bad"
+# Speech and room tone in one import: the room tone is named.
+printf '%s\n%s\n' "$EL" "$EL" >"$TMP/two.txt"
+expect_refused "^avanim: import: .*room.wav: the recording has no speech" \
+	"speech and room tone, one import" import wav "$TMP/el.wav" \
+	"$TMP/room.wav" --name bad --track phonetic --lang el --text-file "$TMP/two.txt"
+finish
