@@ -928,18 +928,79 @@ same_sounds(const struct synth_speech *a, const struct synth_speech *b)
 	}
 }
 
-/* The characters of w, joiners aside. */
-static size_t
-word_chars(const struct text_word *w)
+/*
+ * The script of c, as far as telling a word's parts apart needs: Latin
+ * (ASCII letters and the Latin blocks), Greek, Cyrillic, kana, Hangul,
+ * else the 128 code points c is among; 0 for what belongs to any
+ * script (digits, joiners, combining marks, the kana length mark).
+ */
+static uint32_t
+script_of(uint32_t c)
 {
-	size_t n = 0, len;
-	const unsigned char *p = (const unsigned char *)w->at;
+	if ((c >= '0' && c <= '9') || text_joins_words(c) ||
+	    (c >= 0x300 && c <= 0x36f) || c == 0x30fc)
+		return 0;
+	if (c < 0x80 || (c >= 0xc0 && c <= 0x24f) ||
+	    (c >= 0x1e00 && c <= 0x1eff))
+		return 1;
+	if ((c >= 0x370 && c <= 0x3ff) || (c >= 0x1f00 && c <= 0x1fff))
+		return 2;
+	if (c >= 0x400 && c <= 0x52f)
+		return 3;
+	if (c >= 0x3040 && c <= 0x30ff)
+		return 4;
+	if ((c >= 0x1100 && c <= 0x11ff) || (c >= 0x3130 && c <= 0x318f) ||
+	    (c >= 0xac00 && c <= 0xd7af))
+		return 5;
+	return 16 + (c >> 7);
+}
 
-	while (p < (const unsigned char *)w->at + w->bytes) {
-		n += !text_joins_words(utf8_next(p, &len));
-		p += len;
+/* A part of a transcript's word in one script: its word, bytes and
+ * characters (joiners aside). */
+struct text_part {
+	size_t word;
+	const char *at;
+	size_t bytes, chars;
+};
+
+/* The parts of the nw words w, each word's runs of one script in turn
+ * (a word in one script is one part); *out is malloc'd. */
+static int
+split_parts(const struct text_word *w, size_t nw, struct text_part **out,
+    size_t *n, struct averr *err)
+{
+	size_t cap = nw + 1, k = 0, len;
+	struct text_part *pt = malloc(cap * sizeof *pt);
+
+	if (pt == NULL)
+		return averr_set(err, "out of memory");
+	for (size_t i = 0; i < nw; i++) {
+		const unsigned char *p = (const unsigned char *)w[i].at;
+		const unsigned char *end = p + w[i].bytes;
+		uint32_t cur = 0;
+
+		while (p < end) {
+			uint32_t c = utf8_next(p, &len), sc = script_of(c);
+
+			if (k == 0 || pt[k - 1].word != i || (sc != 0 &&
+			    cur != 0 && sc != cur)) {
+				if (VEC_GROW_FROM(pt, k + 1, cap, 16) != 0) {
+					free(pt);
+					return averr_set(err, "out of memory");
+				}
+				pt[k++] = (struct text_part){ i, (const char *)p,
+				    0, 0 };
+			}
+			if (sc != 0)
+				cur = sc;
+			pt[k - 1].bytes += len;
+			pt[k - 1].chars += !text_joins_words(c);
+			p += len;
+		}
 	}
-	return n;
+	*out = pt;
+	*n = k;
+	return 0;
 }
 
 /* Whether eSpeak NG reads the word spoken alone, each, in another
@@ -952,51 +1013,78 @@ starts_foreign(const struct synth_speech *each)
 
 /*
  * What eSpeak NG makes of the words w, each spoken alone (each[k]) by
- * the voice of o: a word it spells as letter names, as its characters
- * one at a time say them ("hello" under ja, "привет" under el: in
- * another language's names, or more than ALIGN_SPELL_SOUNDS sounds a
- * character), is not said; a word it reads in another language from
- * its first sound ("hello" under ru) is foreign (Han characters aside,
- * which foreign_han tells). Fails with one line naming the first when
- * more than ALIGN_MAX_FOREIGN of the words are foreign or not said,
- * or more than ALIGN_MAX_UNSAID_WORDS are not said; else warning (size
- * bytes) says so when any word is not said or more than
- * ALIGN_WARN_FOREIGN are foreign, and is left alone otherwise.
+ * the voice of o, and of each part of a word in another script
+ * ("Python" of "きょうはPythonです"), spoken alone too: a part it spells
+ * as letter names, as its characters one at a time say them ("hello"
+ * under ja, "привет" under el: in another language's names, or in more
+ * than ALIGN_SPELL_SOUNDS sounds a character), or gives no sound, is
+ * not said; a word it reads in another language from its first sound
+ * ("hello" under ru) is foreign (Han characters aside, which
+ * foreign_han tells). Fails with one line naming the first when more
+ * than ALIGN_MAX_FOREIGN of the characters (joiners aside) are in
+ * foreign words or parts not said, or more than ALIGN_MAX_UNSAID_CHARS
+ * in parts not said; else warning (size bytes) says so when any part
+ * is not said or more than ALIGN_WARN_FOREIGN of the characters are in
+ * foreign words, and is left alone otherwise.
  */
 static int
 check_language(const struct text_word *w, size_t nw,
     const struct synth_speech *each, const struct align_opts *o,
     const char *name, char *warning, size_t size, struct averr *err)
 {
-	struct synth_request *req = calloc(nw ? nw : 1, sizeof *req);
-	struct synth_speech *spelt = calloc(nw ? nw : 1, sizeof *spelt);
-	size_t *which = calloc(nw ? nw : 1, sizeof *which), nreq = 0;
-	size_t unsaid = 0, foreign = 0, fu = nw, ff = nw, at = 0, bytes = 0;
-	char *buf;
-	int rc = 0;
+	struct text_part *pt = NULL;
+	struct synth_request *req = NULL;
+	struct synth_speech *got = NULL;
+	size_t np = 0, nreq = 0, *alone = NULL, *apart = NULL;
+	size_t unsaid = 0, foreign = 0, fu = 0, ff = nw, at = 0, bytes = 0;
+	size_t chars = 0, uchars = 0, fchars = 0;
+	static const char skips[] = "skips", spells[] = "spells";
+	const char *how = skips;
+	char *buf = NULL, *bad = NULL, what[200] = "";
+	int rc = -1, *mixed = NULL;
 
-	for (size_t k = 0; k < nw; k++)
-		bytes += 2 * w[k].bytes + 1;
-	buf = malloc(bytes ? bytes : 1);
-	if (req == NULL || spelt == NULL || which == NULL || buf == NULL) {
-		free(req);
-		free(spelt);
-		free(which);
-		free(buf);
-		return averr_set(err, "out of memory");
+	if (split_parts(w, nw, &pt, &np, err) != 0)
+		return -1;
+	for (size_t k = 0; k < np; k++)
+		bytes += 3 * pt[k].bytes + 2;
+	req = calloc(2 * np + 1, sizeof *req);
+	got = calloc(2 * np + 1, sizeof *got);
+	alone = calloc(np + 1, sizeof *alone);
+	apart = calloc(np + 1, sizeof *apart);
+	mixed = calloc(nw + 1, sizeof *mixed);
+	bad = calloc(nw + 1, sizeof *bad);
+	buf = malloc(bytes + 1);
+	if (req == NULL || got == NULL || alone == NULL || apart == NULL ||
+	    mixed == NULL || bad == NULL || buf == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
 	}
-	/* The words that may be spelled, as their characters apart. */
-	for (size_t k = 0; k < nw; k++) {
-		size_t nc = word_chars(&w[k]), len;
-		const unsigned char *p = (const unsigned char *)w[k].at;
+	for (size_t k = 1; k < np; k++)
+		if (pt[k].word == pt[k - 1].word)
+			mixed[pt[k].word] = 1;
+	/* Each part of a word in several scripts alone, and each part
+	 * that may be spelled as its characters apart; nreq marks none. */
+	for (size_t k = 0; k < np; k++) {
+		const struct synth_speech *e = &each[pt[k].word];
+		const unsigned char *p = (const unsigned char *)pt[k].at;
+		size_t len;
 
-		if (w[k].han || nc < 2 || !(starts_foreign(&each[k]) ||
-		    sounds_of(&each[k]) > ALIGN_SPELL_SOUNDS * nc))
+		alone[k] = apart[k] = SIZE_MAX;
+		if (w[pt[k].word].han || pt[k].chars == 0)
 			continue;
-		req[nreq].voice = (struct synth_voice){ o->lang, o->rate_wpm >
-		    0 ? o->rate_wpm : ALIGN_RATE_WPM, 50 };
+		if (mixed[pt[k].word]) {
+			req[nreq].text = buf + at;
+			memcpy(buf + at, pt[k].at, pt[k].bytes);
+			at += pt[k].bytes;
+			buf[at++] = '\0';
+			alone[k] = nreq++;
+		} else if (pt[k].chars < 2 || !(starts_foreign(e) ||
+		    sounds_of(e) > ALIGN_SPELL_SOUNDS * pt[k].chars))
+			continue;
+		if (pt[k].chars < 2)
+			continue;
 		req[nreq].text = buf + at;
-		while (p < (const unsigned char *)w[k].at + w[k].bytes) {
+		while (p < (const unsigned char *)pt[k].at + pt[k].bytes) {
 			uint32_t c = utf8_next(p, &len);
 
 			if (!text_joins_words(c)) {
@@ -1007,51 +1095,91 @@ check_language(const struct text_word *w, size_t nw,
 			p += len;
 		}
 		buf[at++] = '\0';
-		which[nreq++] = k;
+		apart[k] = nreq++;
 	}
-	if (synth_batch(req, nreq, spelt, err) != 0)
-		rc = -1;
-	for (size_t j = 0, k = 0; rc == 0 && k < nw; k++) {
-		int spelled = j < nreq && which[j] == k &&
-		    same_sounds(&each[k], &spelt[j++]);
+	for (size_t j = 0; j < nreq; j++)
+		req[j].voice = (struct synth_voice){ o->lang, o->rate_wpm > 0 ?
+		    o->rate_wpm : ALIGN_RATE_WPM, 50 };
+	if (synth_batch(req, nreq, got, err) != 0)
+		goto out;
+	for (size_t k = 0; k < np; k++) {
+		const struct synth_speech *e = alone[k] != SIZE_MAX ?
+		    &got[alone[k]] : &each[pt[k].word];
+		const char *why = NULL;
 
-		if (spelled && unsaid++ == 0)
+		if (alone[k] != SIZE_MAX && sounds_of(e) == 0)
+			why = skips;
+		else if (apart[k] != SIZE_MAX && (starts_foreign(e) ||
+		    sounds_of(e) > ALIGN_SPELL_SOUNDS * pt[k].chars) &&
+		    same_sounds(e, &got[apart[k]]))
+			why = spells;
+		if (why == NULL)
+			continue;
+		uchars += pt[k].chars;
+		if (bad[pt[k].word])
+			continue;
+		bad[pt[k].word] = 1;
+		if (unsaid++ == 0) {
 			fu = k;
-		else if (!spelled && !w[k].han && starts_foreign(&each[k]) &&
-		    foreign++ == 0)
-			ff = k;
+			how = why;
+		}
 	}
-	if (rc == 0 && (unsaid + foreign > ALIGN_MAX_FOREIGN * (double)nw ||
-	    unsaid > ALIGN_MAX_UNSAID_WORDS * (double)nw)) {
-		if (unsaid >= foreign)
+	for (size_t k = 0; k < np; k++) {
+		size_t i = pt[k].word;
+
+		chars += pt[k].chars;
+		if (bad[i] || w[i].han || mixed[i] || !starts_foreign(&each[i]))
+			continue;
+		fchars += pt[k].chars;
+		if (foreign++ == 0)
+			ff = i;
+	}
+	rc = 0;
+	if (unsaid > 0) {
+		const struct text_part *f = &pt[fu];
+		const struct text_word *fw = &w[f->word];
+
+		snprintf(what, sizeof what, "%s '%.*s'%s", how == skips ?
+		    "skips" : "spells", (int)f->bytes, f->at, how == skips ?
+		    "" : " as letter names");
+		if (f->bytes != fw->bytes)
+			snprintf(what + strlen(what), sizeof what -
+			    strlen(what), " in '%.*s'", (int)(fw->bytes > 60 ?
+			    60 : fw->bytes), fw->at);
+	}
+	if (uchars + fchars > ALIGN_MAX_FOREIGN * (double)chars ||
+	    uchars > ALIGN_MAX_UNSAID_CHARS * (double)chars) {
+		if (uchars >= fchars)
 			rc = averr_set(err, "%s: eSpeak NG's voice %s does not "
-			    "say %zu of the %zu words but spells %s as "
-			    "letter names (the first '%.*s'): their script is "
-			    "not one it reads", name, o->lang, unsaid, nw,
-			    unsaid == 1 ? "it" : "them", (int)w[fu].bytes,
-			    w[fu].at);
+			    "say %.0f%% of the transcript (it %s): its script "
+			    "is not one the voice reads", name, o->lang, 100 *
+			    (double)uchars / (double)chars, what);
 		else
 			rc = averr_set(err, "%s: eSpeak NG's voice %s reads "
 			    "%zu of the %zu words in another language (%s, "
 			    "the first '%.*s'): is the transcript in %s?",
 			    name, o->lang, foreign, nw, each[ff].switch_lang,
 			    (int)w[ff].bytes, w[ff].at, o->lang);
-	} else if (rc == 0 && unsaid > 0)
-		snprintf(warning, size, "eSpeak NG's voice %s does not say %zu "
-		    "of the %zu words but spells %s as letter names (the "
-		    "first '%.*s'): the track mouths the letter names",
-		    o->lang, unsaid, nw, unsaid == 1 ? "it" : "them",
-		    (int)w[fu].bytes, w[fu].at);
-	else if (rc == 0 && foreign > ALIGN_WARN_FOREIGN * (double)nw)
+	} else if (unsaid > 0)
+		snprintf(warning, size, "eSpeak NG's voice %s does not say %.0f%% "
+		    "of the transcript (it %s): the track does not follow the "
+		    "speech there", o->lang, 100 * (double)uchars /
+		    (double)chars, what);
+	else if (fchars > ALIGN_WARN_FOREIGN * (double)chars)
 		snprintf(warning, size, "eSpeak NG's voice %s reads %zu of the "
 		    "%zu words in another language (%s, the first '%.*s'): "
 		    "the track follows that reading", o->lang, foreign, nw,
 		    each[ff].switch_lang, (int)w[ff].bytes, w[ff].at);
-	for (size_t j = 0; j < nreq; j++)
-		synth_speech_free(&spelt[j]);
+out:
+	for (size_t j = 0; got != NULL && j < nreq; j++)
+		synth_speech_free(&got[j]);
+	free(pt);
 	free(req);
-	free(spelt);
-	free(which);
+	free(got);
+	free(alone);
+	free(apart);
+	free(mixed);
+	free(bad);
 	free(buf);
 	return rc;
 }

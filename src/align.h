@@ -40,17 +40,18 @@
 #define ALIGN_WORD_STRETCH 2.0
 #define ALIGN_WORD_EXCESS 0.5
 /* What eSpeak NG does not say in the voice's own language, of the
- * transcript's words (align_dtw): a word it spells as letter names
- * (as its characters one at a time say them, in another language's
- * names or in more than ALIGN_SPELL_SOUNDS sounds a character) is not
- * said, one it reads in another language is foreign. More than
- * ALIGN_MAX_FOREIGN of the words foreign or not said, or more than
- * ALIGN_MAX_UNSAID_WORDS not said, is refused; any not said, or more
- * than ALIGN_WARN_FOREIGN foreign, is warned about. A few foreign
- * names in a sentence pass. */
+ * transcript's words and of their parts in another script (align_dtw):
+ * a part it spells as letter names (as its characters one at a time
+ * say them, in another language's names or in more than
+ * ALIGN_SPELL_SOUNDS sounds a character) or gives no sound is not said,
+ * a word it reads in another language is foreign. More than
+ * ALIGN_MAX_FOREIGN of the transcript's characters in foreign words or
+ * parts not said, or more than ALIGN_MAX_UNSAID_CHARS in parts not
+ * said, is refused; any part not said, or more than ALIGN_WARN_FOREIGN
+ * in foreign words, is warned about. A few foreign names pass. */
 #define ALIGN_SPELL_SOUNDS 6
 #define ALIGN_MAX_FOREIGN 0.5
-#define ALIGN_MAX_UNSAID_WORDS 0.25
+#define ALIGN_MAX_UNSAID_CHARS 0.25
 #define ALIGN_WARN_FOREIGN 0.25
 /* Seconds of silence put before and after the synthetic speech. */
 #define ALIGN_PAD_S 0.3

@@ -36,10 +36,10 @@ av init
 # 1. Much of the text in another language than --lang.
 expect_refused "^avanim: import: .*en.wav: eSpeak NG's voice fr reads [0-9]+ of the 16 words in another language \\(en, the first 'The'\\): is the transcript in fr\\?$" \
 	"an English transcript under --lang fr" import wav "$TMP/en.wav" \
-	--name bad --track phonetic --lang fr --text "$EN"
+	--name bad1 --track phonetic --lang fr --text "$EN"
 expect_refused "^avanim: import: .*el.wav: eSpeak NG's voice ru reads 3 of the 3 words in another language \\(el, the first 'Καλημέρα'\\): is the transcript in ru\\?$" \
 	"a Greek transcript under --lang ru" import wav "$TMP/el.wav" \
-	--name bad --track phonetic --lang ru --text "$EL"
+	--name bad2 --track phonetic --lang ru --text "$EL"
 expect_refused "^avanim: animate: .*en.wav: eSpeak NG's voice fr reads" \
 	"animate: an English transcript under --lang fr" animate "$TMP/en.wav" \
 	--lang fr --text "$EN" --format cues -o "$TMP/bad"
@@ -50,16 +50,23 @@ expect_rc 0 "a French sentence with English names under --lang fr"
 [ ! -s "$TMP/err" ] && pass "foreign names: nothing said" ||
 	fail "foreign names: stderr: $(head -c 300 "$TMP/err")"
 
-# 2. Words in a script the voice cannot read, spelled as letter names.
-expect_refused "^avanim: import: .*elru.wav: eSpeak NG's voice el does not say 1 of the 3 words but spells it as letter names \\(the first 'привет'\\): their script is not one it reads$" \
+# 2. Words in a script the voice cannot read, spelled as letter names
+# or skipped, alone or inside a word (Japanese writes no spaces).
+expect_refused "^avanim: import: .*elru.wav: eSpeak NG's voice el does not say 32% of the transcript \\(it spells 'привет' as letter names\\): its script is not one the voice reads$" \
 	"a Cyrillic word in a short Greek transcript" import wav "$TMP/elru.wav" \
-	--name bad --track phonetic --lang el --text "$ELRU"
-expect_refused "^avanim: import: .*jaen.wav: eSpeak NG's voice ja does not say 1 of the 3 words but spells it as letter names \\(the first 'hello'\\)" \
+	--name bad3 --track phonetic --lang el --text "$ELRU"
+expect_refused "^avanim: import: .*jaen.wav: eSpeak NG's voice ja does not say [0-9]+% of the transcript \\(it spells 'hello' as letter names\\)" \
 	"a Latin word in a Japanese transcript" import wav "$TMP/jaen.wav" \
-	--name bad --track phonetic --lang ja --text "$JAEN"
+	--name bad4 --track phonetic --lang ja --text "$JAEN"
+expect_refused "^avanim: import: .*jaen.wav: eSpeak NG's voice ja does not say [0-9]+% of the transcript \\(it spells 'Python' as letter names in 'きょうはPythonをべんきょうします'\\)" \
+	"a Latin word inside a Japanese one" import wav "$TMP/jaen.wav" \
+	--name bad5 --track phonetic --lang ja --text "きょうはPythonをべんきょうします。"
+expect_refused "^avanim: import: .*jaen.wav: eSpeak NG's voice ja does not say [0-9]+% of the transcript \\(it skips 'ᏣᎳᎩ' in 'こんにちはᏣᎳᎩです'\\)" \
+	"Cherokee inside a Japanese word" import wav "$TMP/jaen.wav" \
+	--name bad6 --track phonetic --lang ja --text "こんにちはᏣᎳᎩです"
 av import wav "$TMP/elru2.wav" --name elru2 --track phonetic --lang el --text "$ELRU2"
 expect_rc 0 "one Cyrillic word in a longer Greek sentence"
-expect_err_line "^avanim: import: warning: .*elru2.wav: eSpeak NG's voice el does not say 1 of the 12 words but spells it as letter names \\(the first 'привет'\\): the track mouths the letter names$" \
+expect_err_line "^avanim: import: warning: .*elru2.wav: eSpeak NG's voice el does not say 11% of the transcript \\(it spells 'привет' as letter names\\): the track does not follow the speech there$" \
 	"one Cyrillic word in a longer Greek sentence: the warning"
 
 # 3. No speech for the words: silence and room tone.
@@ -72,13 +79,13 @@ for name, sd in (("silent", 0), ("room", 18.4)):
         for _ in range(16000 * 3)))' "$TMP"
 for t in silent room; do
 	expect_refused "^avanim: import: .*$t.wav: the recording has no speech for the transcript's words \\(no frame above the silence floor\\): is it the right recording\\?$" \
-		"--lang el on $t.wav" import wav "$TMP/$t.wav" --name bad \
+		"--lang el on $t.wav" import wav "$TMP/$t.wav" --name bad7 \
 		--track phonetic --lang el --text "$EL"
 done
 if "$AVANIM" help import 2>/dev/null | grep -q -- "--align"; then
 	expect_refused "^avanim: import: .*room.wav: the recording has no speech for the transcript's words" \
 		"an English transcript on room tone (PocketSphinx)" import wav \
-		"$TMP/room.wav" --name bad --track phonetic --text "hello world"
+		"$TMP/room.wav" --name bad8 --track phonetic --text "hello world"
 fi
 expect_refused "^avanim: animate: .*room.wav: the recording has no speech for the transcript's words" \
 	"animate --lang el on room tone" animate "$TMP/room.wav" --lang el \
@@ -87,5 +94,5 @@ expect_refused "^avanim: animate: .*room.wav: the recording has no speech for th
 printf '%s\n%s\n' "$EL" "$EL" >"$TMP/two.txt"
 expect_refused "^avanim: import: .*room.wav: the recording has no speech" \
 	"speech and room tone, one import" import wav "$TMP/el.wav" \
-	"$TMP/room.wav" --name bad --track phonetic --lang el --text-file "$TMP/two.txt"
+	"$TMP/room.wav" --name bad9 --track phonetic --lang el --text-file "$TMP/two.txt"
 finish

@@ -5,7 +5,8 @@
 # them); Chinese is a word a character; a number eSpeak NG says as
 # several words starts where its first one does; eSpeak NG's phoneme
 # names with quotes and backslashes keep the JSON whole; kanji under
-# --lang ja and an unknown --lang are refused with one line; every
+# --lang ja, an unknown --lang and files in three scripts under one
+# --lang are refused with one line; every
 # language 'espeak-ng --voices' lists is taken.
 . "$top_srcdir/tests/lib.sh"
 
