@@ -930,28 +930,41 @@ same_sounds(const struct synth_speech *a, const struct synth_speech *b)
 
 /*
  * The script of c, as far as telling a word's parts apart needs: Latin
- * (ASCII letters and the Latin blocks), Greek, Cyrillic, kana, Hangul,
- * else the 128 code points c is among; 0 for what belongs to any
- * script (digits, joiners, combining marks, the kana length mark).
+ * (ASCII letters, the Latin and IPA blocks, the full-width forms),
+ * Greek, Cyrillic, Armenian, Arabic, Ethiopic, kana, Hangul, else the
+ * 128 code points c is among (each Indic script, Hebrew, Thai); 0 for
+ * what belongs to any script (digits, joiners, combining marks, the
+ * zero-width joiners, variation selectors, the kana length mark).
  */
 static uint32_t
 script_of(uint32_t c)
 {
-	if ((c >= '0' && c <= '9') || text_joins_words(c) ||
-	    (c >= 0x300 && c <= 0x36f) || c == 0x30fc)
+	static const struct {
+		uint32_t lo, hi, script;
+	} range[] = {
+		{ '0', '9', 0 }, { 0x300, 0x36f, 0 }, { 0x1ab0, 0x1aff, 0 },
+		{ 0x1dc0, 0x1dff, 0 }, { 0x200b, 0x200d, 0 },
+		{ 0x2060, 0x2060, 0 }, { 0x20d0, 0x20ff, 0 },
+		{ 0x30fc, 0x30fc, 0 }, { 0xfe00, 0xfe0f, 0 },
+		{ 0, 0x7f, 1 }, { 0xc0, 0x2ff, 1 }, { 0x1e00, 0x1eff, 1 },
+		{ 0xff21, 0xff5a, 1 },
+		{ 0x370, 0x3ff, 2 }, { 0x1f00, 0x1fff, 2 },
+		{ 0x400, 0x52f, 3 }, { 0x1c80, 0x1c8f, 3 },
+		{ 0x3040, 0x30ff, 4 }, { 0x31f0, 0x31ff, 4 },
+		{ 0xff65, 0xff9f, 4 },
+		{ 0x1100, 0x11ff, 5 }, { 0x3130, 0x318f, 5 },
+		{ 0xac00, 0xd7af, 5 },
+		{ 0x530, 0x58f, 6 },
+		{ 0x600, 0x6ff, 7 }, { 0x750, 0x77f, 7 }, { 0x8a0, 0x8ff, 7 },
+		{ 0xfb50, 0xfdff, 7 }, { 0xfe70, 0xfeff, 7 },
+		{ 0x1200, 0x139f, 8 }, { 0x2d80, 0x2ddf, 8 },
+	};
+
+	if (text_joins_words(c))
 		return 0;
-	if (c < 0x80 || (c >= 0xc0 && c <= 0x24f) ||
-	    (c >= 0x1e00 && c <= 0x1eff))
-		return 1;
-	if ((c >= 0x370 && c <= 0x3ff) || (c >= 0x1f00 && c <= 0x1fff))
-		return 2;
-	if (c >= 0x400 && c <= 0x52f)
-		return 3;
-	if (c >= 0x3040 && c <= 0x30ff)
-		return 4;
-	if ((c >= 0x1100 && c <= 0x11ff) || (c >= 0x3130 && c <= 0x318f) ||
-	    (c >= 0xac00 && c <= 0xd7af))
-		return 5;
+	for (size_t k = 0; k < sizeof range / sizeof range[0]; k++)
+		if (c >= range[k].lo && c <= range[k].hi)
+			return range[k].script;
 	return 16 + (c >> 7);
 }
 

@@ -33,7 +33,10 @@ case $phones in
 *) fail "phones: $phones" ;;
 esac
 
-av animate "$TMP/zeros.wav" -o "$TMP/text" --format cues --text "the Disposéd family"
+# (on half a second of noise after half of silence: a transcript on
+# zeros alone is refused for having no speech before any word is read)
+sox -D -R -n -r 16000 -b 16 -c 1 "$TMP/burst.wav" synth 0.5 pinknoise gain -10 pad 0.5 0
+av animate "$TMP/burst.wav" -o "$TMP/text" --format cues --text "the Disposéd family"
 expect_rc 1 "a transcript word the dictionary lacks"
 expect_err_line "the word 'Disposéd' is not in the dictionary" \
 	"the word is named as typed"

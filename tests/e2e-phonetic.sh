@@ -230,7 +230,7 @@ av animate "$TMP/tone.wav" "$S880" "$TMP/zeros.wav" -o "$TMP/quiet-three" --mode
 expect_rc 0 "animate room tone, speech and digital zeros"
 expect_err_line "^avanim: animate: warning: .*tone\.wav, .*zeros\.wav: no speech recognised; the mouth rests throughout$" \
 	"the two takes of no speech are named on one line"
-expect_refused "zeros\.wav: no speech recognised: the transcript's words could not be placed$" \
+expect_refused "zeros\.wav: the recording has no speech for the transcript's words \\(no frame above the silence floor\\): is it the right recording\\?$" \
 	"a transcript over digital zeros" \
 	import wav "$TMP/zeros.wav" --name quiet2 --track phonetic --text "two nine"
 expect_refused "the word 'zzxqv' is not in the dictionary" "a word missing from the dictionary" \
