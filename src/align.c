@@ -1153,8 +1153,8 @@ check_language(const struct text_word *w, size_t nw,
 		const struct text_word *fw = &w[f->word];
 
 		snprintf(what, sizeof what, "%s '%.*s'%s", how == skips ?
-		    "skips" : "spells", (int)f->bytes, f->at, how == skips ?
-		    "" : " as letter names");
+		    "skips" : "spells", (int)(f->bytes > 60 ? 60 : f->bytes),
+		    f->at, how == skips ? "" : " as letter names");
 		if (f->bytes != fw->bytes)
 			snprintf(what + strlen(what), sizeof what -
 			    strlen(what), " in '%.*s'", (int)(fw->bytes > 60 ?
@@ -1172,7 +1172,8 @@ check_language(const struct text_word *w, size_t nw,
 			    "%zu of the %zu words in another language (%s, "
 			    "the first '%.*s'): is the transcript in %s?",
 			    name, o->lang, foreign, nw, each[ff].switch_lang,
-			    (int)w[ff].bytes, w[ff].at, o->lang);
+			    (int)(w[ff].bytes > 60 ? 60 : w[ff].bytes),
+			    w[ff].at, o->lang);
 	} else if (unsaid > 0)
 		snprintf(warning, size, "eSpeak NG's voice %s does not say %.0f%% "
 		    "of the transcript (it %s): the track does not follow the "
@@ -1182,7 +1183,8 @@ check_language(const struct text_word *w, size_t nw,
 		snprintf(warning, size, "eSpeak NG's voice %s reads %zu of the "
 		    "%zu words in another language (%s, the first '%.*s'): "
 		    "the track follows that reading", o->lang, foreign, nw,
-		    each[ff].switch_lang, (int)w[ff].bytes, w[ff].at);
+		    each[ff].switch_lang, (int)(w[ff].bytes > 60 ? 60 :
+		    w[ff].bytes), w[ff].at);
 out:
 	for (size_t j = 0; got != NULL && j < nreq; j++)
 		synth_speech_free(&got[j]);

@@ -2,11 +2,13 @@
 # What eSpeak NG does not say in the language given: a transcript it
 # reads mostly in another language than --lang (English under fr, Greek
 # under ru), or with words in a script its voice cannot read, which it
-# spells as letter names (Cyrillic under el, Latin under ja), is refused
-# with one line and the store as it was; one such word in a longer
-# sentence is warned about, and foreign names in a sentence pass. A
-# transcript on a recording with no speech (silence, room tone) is
-# refused before any alignment, for --lang and for PocketSphinx alike.
+# spells as letter names or skips (Cyrillic under el, Latin and
+# Cherokee under ja, alone or inside a word), is refused with one line
+# and the store as it was; one such word in a longer sentence, or
+# English words for a quarter of a French one, are warned about, and
+# foreign names in a sentence pass. A transcript on a recording with
+# no speech (silence, room tone) is refused before any alignment, for
+# --lang and for PocketSphinx alike.
 . "$top_srcdir/tests/lib.sh"
 
 PY=${PYTHON3_SYSTEM:-python3}
@@ -25,12 +27,14 @@ ELRU="Καλημέρα привет κόσμε"
 ELRU2="Καλημέρα, πώς είσαι σήμερα; Ο καιρός είναι πολύ ωραίος, привет φίλε μου."
 JAEN="こんにちは hello です"
 FR="Demain, John et Mary vont à Manchester avec leurs amis."
+FREN="Ce weekend, on fait du shopping et un barbecue avec le team."
 say en en+m3 "$EN"
 say el el+m3 "$EL"
 say elru el+m3 "$ELRU"
 say elru2 el+m3 "$ELRU2"
 say jaen ja+m3 "$JAEN"
 say fr fr+f2 "$FR"
+say fren fr+f2 "$FREN"
 av init
 
 # 1. Much of the text in another language than --lang.
@@ -49,6 +53,11 @@ av import wav "$TMP/fr.wav" --name fr --track phonetic --lang fr --text "$FR"
 expect_rc 0 "a French sentence with English names under --lang fr"
 [ ! -s "$TMP/err" ] && pass "foreign names: nothing said" ||
 	fail "foreign names: stderr: $(head -c 300 "$TMP/err")"
+# English words for a quarter of the letters: taken, and said so.
+av import wav "$TMP/fren.wav" --name fren --track phonetic --lang fr --text "$FREN"
+expect_rc 0 "a French sentence with English words under --lang fr"
+expect_err_line "^avanim: import: warning: .*fren.wav: eSpeak NG's voice fr reads 3 of the 12 words in another language \\(en, the first 'weekend'\\): the track follows that reading$" \
+	"English words in a French sentence: the warning"
 
 # 2. Words in a script the voice cannot read, spelled as letter names
 # or skipped, alone or inside a word (Japanese writes no spaces).
