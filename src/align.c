@@ -907,6 +907,298 @@ check_stretch(const struct synth_speech *sp, size_t pad,
 	return rc;
 }
 
+/* Whether a and b are the same sounds, their pauses left out. */
+static int
+same_sounds(const struct synth_speech *a, const struct synth_speech *b)
+{
+	size_t i = 0, j = 0;
+
+	for (;;) {
+		while (i < a->nph && is_pause(a->ph[i].name))
+			i++;
+		while (j < b->nph && is_pause(b->ph[j].name))
+			j++;
+		if (i == a->nph || j == b->nph)
+			return i == a->nph && j == b->nph;
+		if (strncmp(a->ph[i].name, b->ph[j].name,
+		    sizeof a->ph[i].name) != 0)
+			return 0;
+		i++;
+		j++;
+	}
+}
+
+/*
+ * The script of c, as far as telling a word's parts apart needs: Latin
+ * (ASCII letters, the Latin and IPA blocks, the full-width forms),
+ * Greek, Cyrillic, Armenian, Arabic, Ethiopic, kana, Hangul, else the
+ * 128 code points c is among (each Indic script, Hebrew, Thai); 0 for
+ * what belongs to any script (digits, joiners, combining marks, the
+ * zero-width joiners, variation selectors, the kana length mark).
+ */
+static uint32_t
+script_of(uint32_t c)
+{
+	static const struct {
+		uint32_t lo, hi, script;
+	} range[] = {
+		{ '0', '9', 0 }, { 0x300, 0x36f, 0 }, { 0x1ab0, 0x1aff, 0 },
+		{ 0x1dc0, 0x1dff, 0 }, { 0x200b, 0x200d, 0 },
+		{ 0x2060, 0x2060, 0 }, { 0x20d0, 0x20ff, 0 },
+		{ 0x30fc, 0x30fc, 0 }, { 0xfe00, 0xfe0f, 0 },
+		{ 0, 0x7f, 1 }, { 0xc0, 0x2ff, 1 }, { 0x1e00, 0x1eff, 1 },
+		{ 0xff21, 0xff5a, 1 },
+		{ 0x370, 0x3ff, 2 }, { 0x1f00, 0x1fff, 2 },
+		{ 0x400, 0x52f, 3 }, { 0x1c80, 0x1c8f, 3 },
+		{ 0x3040, 0x30ff, 4 }, { 0x31f0, 0x31ff, 4 },
+		{ 0xff65, 0xff9f, 4 },
+		{ 0x1100, 0x11ff, 5 }, { 0x3130, 0x318f, 5 },
+		{ 0xac00, 0xd7af, 5 },
+		{ 0x530, 0x58f, 6 },
+		{ 0x600, 0x6ff, 7 }, { 0x750, 0x77f, 7 }, { 0x8a0, 0x8ff, 7 },
+		{ 0xfb50, 0xfdff, 7 }, { 0xfe70, 0xfeff, 7 },
+		{ 0x1200, 0x139f, 8 }, { 0x2d80, 0x2ddf, 8 },
+	};
+
+	if (text_joins_words(c))
+		return 0;
+	for (size_t k = 0; k < sizeof range / sizeof range[0]; k++)
+		if (c >= range[k].lo && c <= range[k].hi)
+			return range[k].script;
+	return 16 + (c >> 7);
+}
+
+/* A part of a transcript's word in one script: its word, bytes and
+ * characters (joiners aside). */
+struct text_part {
+	size_t word;
+	const char *at;
+	size_t bytes, chars;
+};
+
+/* The parts of the nw words w, each word's runs of one script in turn
+ * (a word in one script is one part); *out is malloc'd. */
+static int
+split_parts(const struct text_word *w, size_t nw, struct text_part **out,
+    size_t *n, struct averr *err)
+{
+	size_t cap = nw + 1, k = 0, len;
+	struct text_part *pt = malloc(cap * sizeof *pt);
+
+	if (pt == NULL)
+		return averr_set(err, "out of memory");
+	for (size_t i = 0; i < nw; i++) {
+		const unsigned char *p = (const unsigned char *)w[i].at;
+		const unsigned char *end = p + w[i].bytes;
+		uint32_t cur = 0;
+
+		while (p < end) {
+			uint32_t c = utf8_next(p, &len), sc = script_of(c);
+
+			if (k == 0 || pt[k - 1].word != i || (sc != 0 &&
+			    cur != 0 && sc != cur)) {
+				if (VEC_GROW_FROM(pt, k + 1, cap, 16) != 0) {
+					free(pt);
+					return averr_set(err, "out of memory");
+				}
+				pt[k++] = (struct text_part){ i, (const char *)p,
+				    0, 0 };
+			}
+			if (sc != 0)
+				cur = sc;
+			pt[k - 1].bytes += len;
+			pt[k - 1].chars += !text_joins_words(c);
+			p += len;
+		}
+	}
+	*out = pt;
+	*n = k;
+	return 0;
+}
+
+/* Whether eSpeak NG reads the word spoken alone, each, in another
+ * language from its first sound on ("(en)hello"). */
+static int
+starts_foreign(const struct synth_speech *each)
+{
+	return each->switches > 0 && each->switch_sounds == 0;
+}
+
+/*
+ * What eSpeak NG makes of the words w, each spoken alone (each[k]) by
+ * the voice of o, and of each part of a word in another script
+ * ("Python" of "きょうはPythonです"), spoken alone too: a part it spells
+ * as letter names, as its characters one at a time say them ("hello"
+ * under ja, "привет" under el: in another language's names, or in more
+ * than ALIGN_SPELL_SOUNDS sounds a character), or gives no sound, is
+ * not said; a word it reads in another language from its first sound
+ * ("hello" under ru) is foreign (Han characters aside, which
+ * foreign_han tells). Fails with one line naming the first when more
+ * than ALIGN_MAX_FOREIGN of the characters (joiners aside) are in
+ * foreign words or parts not said, or more than ALIGN_MAX_UNSAID_CHARS
+ * in parts not said; else warning (size bytes) says so when any part
+ * is not said or more than ALIGN_WARN_FOREIGN of the characters are in
+ * foreign words, and is left alone otherwise.
+ */
+static int
+check_language(const struct text_word *w, size_t nw,
+    const struct synth_speech *each, const struct align_opts *o,
+    const char *name, char *warning, size_t size, struct averr *err)
+{
+	struct text_part *pt = NULL;
+	struct synth_request *req = NULL;
+	struct synth_speech *got = NULL;
+	size_t np = 0, nreq = 0, *alone = NULL, *apart = NULL;
+	size_t unsaid = 0, foreign = 0, fu = 0, ff = nw, at = 0, bytes = 0;
+	size_t chars = 0, uchars = 0, fchars = 0;
+	static const char skips[] = "skips", spells[] = "spells";
+	const char *how = skips;
+	char *buf = NULL, *bad = NULL, what[200] = "";
+	int rc = -1, *mixed = NULL;
+
+	if (split_parts(w, nw, &pt, &np, err) != 0)
+		return -1;
+	for (size_t k = 0; k < np; k++)
+		bytes += 3 * pt[k].bytes + 2;
+	req = calloc(2 * np + 1, sizeof *req);
+	got = calloc(2 * np + 1, sizeof *got);
+	alone = calloc(np + 1, sizeof *alone);
+	apart = calloc(np + 1, sizeof *apart);
+	mixed = calloc(nw + 1, sizeof *mixed);
+	bad = calloc(nw + 1, sizeof *bad);
+	buf = malloc(bytes + 1);
+	if (req == NULL || got == NULL || alone == NULL || apart == NULL ||
+	    mixed == NULL || bad == NULL || buf == NULL) {
+		averr_set(err, "out of memory");
+		goto out;
+	}
+	for (size_t k = 1; k < np; k++)
+		if (pt[k].word == pt[k - 1].word)
+			mixed[pt[k].word] = 1;
+	/* Each part of a word in several scripts alone, and each part
+	 * that may be spelled as its characters apart; nreq marks none. */
+	for (size_t k = 0; k < np; k++) {
+		const struct synth_speech *e = &each[pt[k].word];
+		const unsigned char *p = (const unsigned char *)pt[k].at;
+		size_t len;
+
+		alone[k] = apart[k] = SIZE_MAX;
+		if (w[pt[k].word].han || pt[k].chars == 0)
+			continue;
+		if (mixed[pt[k].word]) {
+			req[nreq].text = buf + at;
+			memcpy(buf + at, pt[k].at, pt[k].bytes);
+			at += pt[k].bytes;
+			buf[at++] = '\0';
+			alone[k] = nreq++;
+		} else if (pt[k].chars < 2 || !(starts_foreign(e) ||
+		    sounds_of(e) > ALIGN_SPELL_SOUNDS * pt[k].chars))
+			continue;
+		if (pt[k].chars < 2)
+			continue;
+		req[nreq].text = buf + at;
+		while (p < (const unsigned char *)pt[k].at + pt[k].bytes) {
+			uint32_t c = utf8_next(p, &len);
+
+			if (!text_joins_words(c)) {
+				memcpy(buf + at, p, len);
+				at += len;
+				buf[at++] = ' ';
+			}
+			p += len;
+		}
+		buf[at++] = '\0';
+		apart[k] = nreq++;
+	}
+	for (size_t j = 0; j < nreq; j++)
+		req[j].voice = (struct synth_voice){ o->lang, o->rate_wpm > 0 ?
+		    o->rate_wpm : ALIGN_RATE_WPM, 50 };
+	if (synth_batch(req, nreq, got, err) != 0)
+		goto out;
+	for (size_t k = 0; k < np; k++) {
+		const struct synth_speech *e = alone[k] != SIZE_MAX ?
+		    &got[alone[k]] : &each[pt[k].word];
+		const char *why = NULL;
+
+		if (alone[k] != SIZE_MAX && sounds_of(e) == 0)
+			why = skips;
+		else if (apart[k] != SIZE_MAX && (starts_foreign(e) ||
+		    sounds_of(e) > ALIGN_SPELL_SOUNDS * pt[k].chars) &&
+		    same_sounds(e, &got[apart[k]]))
+			why = spells;
+		if (why == NULL)
+			continue;
+		uchars += pt[k].chars;
+		if (bad[pt[k].word])
+			continue;
+		bad[pt[k].word] = 1;
+		if (unsaid++ == 0) {
+			fu = k;
+			how = why;
+		}
+	}
+	for (size_t k = 0; k < np; k++) {
+		size_t i = pt[k].word;
+
+		chars += pt[k].chars;
+		if (bad[i] || w[i].han || mixed[i] || !starts_foreign(&each[i]))
+			continue;
+		fchars += pt[k].chars;
+		if (foreign++ == 0)
+			ff = i;
+	}
+	rc = 0;
+	if (unsaid > 0) {
+		const struct text_part *f = &pt[fu];
+		const struct text_word *fw = &w[f->word];
+
+		snprintf(what, sizeof what, "%s '%.*s'%s", how == skips ?
+		    "skips" : "spells", (int)(f->bytes > 60 ? 60 : f->bytes),
+		    f->at, how == skips ? "" : " as letter names");
+		if (f->bytes != fw->bytes)
+			snprintf(what + strlen(what), sizeof what -
+			    strlen(what), " in '%.*s'", (int)(fw->bytes > 60 ?
+			    60 : fw->bytes), fw->at);
+	}
+	if (uchars + fchars > ALIGN_MAX_FOREIGN * (double)chars ||
+	    uchars > ALIGN_MAX_UNSAID_CHARS * (double)chars) {
+		if (uchars >= fchars)
+			rc = averr_set(err, "%s: eSpeak NG's voice %s does not "
+			    "say %.0f%% of the transcript (it %s): its script "
+			    "is not one the voice reads", name, o->lang, 100 *
+			    (double)uchars / (double)chars, what);
+		else
+			rc = averr_set(err, "%s: eSpeak NG's voice %s reads "
+			    "%zu of the %zu words in another language (%s, "
+			    "the first '%.*s'): is the transcript in %s?",
+			    name, o->lang, foreign, nw, each[ff].switch_lang,
+			    (int)(w[ff].bytes > 60 ? 60 : w[ff].bytes),
+			    w[ff].at, o->lang);
+	} else if (unsaid > 0)
+		snprintf(warning, size, "eSpeak NG's voice %s does not say %.0f%% "
+		    "of the transcript (it %s): the track does not follow the "
+		    "speech there", o->lang, 100 * (double)uchars /
+		    (double)chars, what);
+	else if (fchars > ALIGN_WARN_FOREIGN * (double)chars)
+		snprintf(warning, size, "eSpeak NG's voice %s reads %zu of the "
+		    "%zu words in another language (%s, the first '%.*s'): "
+		    "the track follows that reading", o->lang, foreign, nw,
+		    each[ff].switch_lang, (int)(w[ff].bytes > 60 ? 60 :
+		    w[ff].bytes), w[ff].at);
+out:
+	for (size_t j = 0; got != NULL && j < nreq; j++)
+		synth_speech_free(&got[j]);
+	free(pt);
+	free(req);
+	free(got);
+	free(alone);
+	free(apart);
+	free(mixed);
+	free(bad);
+	free(buf);
+	return rc;
+}
+
 /* Into warning (size bytes), or "": how many of the Han characters of
  * w eSpeak NG, speaking each alone (each[k]), says partly in another
  * language: eSpeak NG 1.51's Mandarin says the tone number of many in
@@ -962,6 +1254,7 @@ align_dtw(const struct audio_signal *sig, const char *text,
 	double *map = NULL, cost = 0, *padded = NULL;
 	size_t pad, padf;
 	double max_cost = o->max_cost > 0 ? o->max_cost : ALIGN_MAX_COST;
+	char lang_warning[AVERR_MAX] = "";
 	int rc = -1;
 
 	memset(out, 0, sizeof *out);
@@ -1012,7 +1305,9 @@ align_dtw(const struct audio_signal *sig, const char *text,
 		said[k].n = 0;
 	}
 	sp = said[0];
-	if (word_starts(w, nw, &sp, said + 1, name, wstart, err) != 0)
+	if (word_starts(w, nw, &sp, said + 1, name, wstart, err) != 0 ||
+	    check_language(w, nw, said + 1, o, name, lang_warning,
+	    sizeof lang_warning, err) != 0)
 		goto out;
 	/* Silence before and after the synthetic speech, which eSpeak NG
 	 * starts and ends almost at once: a recording's silence around
@@ -1059,6 +1354,12 @@ align_dtw(const struct audio_signal *sig, const char *text,
 		goto out;
 	foreign_han(w, nw, said + 1, o->lang, out->warning,
 	    sizeof out->warning);
+	if (lang_warning[0] != '\0') {
+		size_t len = strlen(out->warning);
+
+		snprintf(out->warning + len, sizeof out->warning - len, "%s%s",
+		    len > 0 ? "; " : "", lang_warning);
+	}
 	if (check_stretch(&sp, pad, sig, w, nw, name, out, err) != 0)
 		goto out;
 	snprintf(out->settings, sizeof out->settings, "{\"aligner\": \"dtw\", "
