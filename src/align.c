@@ -98,44 +98,180 @@ split_words(const char *text, struct text_word **out, size_t *n,
 	return 0;
 }
 
-/* The cepstra of s at ALIGN_FPS, each column at unit variance (the
- * front end takes each recording's mean away); the mean and variance
- * are those of the frames but the first and last skip (the silence
- * put around synthetic speech). */
+/*
+ * In silent[] (nf flags), the pauses of the frames of energy en (dB):
+ * runs of at least ALIGN_PAUSE_MIN frames quieter than ALIGN_HEARD_DB
+ * under the loud frames (the 95th percentile) and than ALIGN_PAUSE_DB
+ * over the noise (the quietest ALIGN_PAUSE_MIN frames in a row that
+ * are not digital zeros, which a take joined with generated silence
+ * has besides its room tone).
+ */
 static int
-align_cepstra(const struct audio_signal *s, const char *name, size_t skip,
-    struct matrix *out, struct averr *err)
+find_pauses(const double *en, size_t nf, unsigned char *silent,
+    struct averr *err)
+{
+	double *sorted = malloc((nf ? nf : 1) * sizeof *sorted), floor;
+	double noise = DBL_MAX, sum = 0;
+	size_t run = 0, zeros = 0;
+
+	if (sorted == NULL)
+		return averr_set(err, "out of memory");
+	memcpy(sorted, en, nf * sizeof *sorted);
+	qsort(sorted, nf, sizeof *sorted, vec_cmp_double);
+	floor = nf > 0 ? sorted[(size_t)(0.95 * (double)(nf - 1))] +
+	    ALIGN_HEARD_DB : 0;
+	free(sorted);
+	/* The quietest run: a sum over the last ALIGN_PAUSE_MIN frames. */
+	for (size_t i = 0; i < nf; i++) {
+		sum += en[i];
+		zeros += en[i] < -150;
+		if (i >= ALIGN_PAUSE_MIN) {
+			sum -= en[i - ALIGN_PAUSE_MIN];
+			zeros -= en[i - ALIGN_PAUSE_MIN] < -150;
+		}
+		if (i + 1 >= ALIGN_PAUSE_MIN && zeros == 0 &&
+		    sum / ALIGN_PAUSE_MIN < noise)
+			noise = sum / ALIGN_PAUSE_MIN;
+	}
+	if (noise < DBL_MAX && noise + ALIGN_PAUSE_DB > floor)
+		floor = noise + ALIGN_PAUSE_DB;
+	for (size_t i = 0; i <= nf; i++) {
+		if (i < nf && en[i] <= floor) {
+			run++;
+			continue;
+		}
+		for (size_t k = i - run; k < i; k++)
+			silent[k] = run >= ALIGN_PAUSE_MIN;
+		run = 0;
+		if (i < nf)
+			silent[i] = 0;
+	}
+	return 0;
+}
+
+/*
+ * The cepstra of s at ALIGN_FPS into out, and in silent[] (malloc'd, a
+ * flag a frame) its pauses (find_pauses). Each column is at unit
+ * variance over the frames that are not pauses (the front end takes
+ * each recording's mean away), and every frame of a pause is the one
+ * frame of silence, ALIGN_SILENCE_C0 on the first column and 0 on the
+ * others: a recording's pause, of room tone or of digital zeros, is the
+ * same to the warp as eSpeak NG's and the silence put around it.
+ */
+static int
+align_cepstra(const struct audio_signal *s, const char *name,
+    struct matrix *out, unsigned char **silent, struct averr *err)
 {
 	struct audio_opts ao;
+	struct matrix en = { 0, 0, NULL };
+	size_t nf, speech = 0;
 
+	*silent = NULL;
 	audio_opts_default(&ao);
 	ao.fps = ALIGN_FPS;
 	ao.window = 0.025;
 	ao.coeffs = 13;
 	ao.context = 0;
 	if (audio_opts_check(&ao, s->rate, name, err) != 0 ||
-	    audio_analyse(s, &ao, out, NULL, err) != 0)
+	    audio_analyse(s, &ao, out, &en, err) != 0)
 		return -1;
-	if (2 * skip >= out->rows)
-		skip = 0;
+	nf = out->rows;
+	*silent = malloc(nf ? nf : 1);
+	if (*silent == NULL || find_pauses(en.data, nf, *silent, err) != 0) {
+		if (*silent == NULL)
+			averr_set(err, "out of memory");
+		free(*silent);
+		*silent = NULL;
+		matrix_free(&en);
+		matrix_free(out);
+		return -1;
+	}
+	matrix_free(&en);
+	for (size_t i = 0; i < nf; i++)
+		speech += !(*silent)[i];
 	for (size_t j = 0; j < out->cols; j++) {
 		double m = 0, v = 0;
-		size_t n = out->rows - 2 * skip;
 
-		for (size_t i = skip; i < out->rows - skip; i++)
-			m += MATRIX_AT(out, i, j);
-		m /= (double)n;
-		for (size_t i = skip; i < out->rows - skip; i++) {
-			double d = MATRIX_AT(out, i, j) - m;
+		for (size_t i = 0; i < nf; i++)
+			if (speech == 0 || !(*silent)[i])
+				m += MATRIX_AT(out, i, j);
+		m /= (double)(speech > 0 ? speech : nf);
+		for (size_t i = 0; i < nf; i++)
+			if (speech == 0 || !(*silent)[i]) {
+				double d = MATRIX_AT(out, i, j) - m;
 
-			v += d * d;
-		}
-		v = sqrt(v / (double)n);
-		for (size_t i = 0; i < out->rows; i++)
-			MATRIX_AT(out, i, j) = v > 0 ? (MATRIX_AT(out, i, j) -
-			    m) / v : 0;
+				v += d * d;
+			}
+		v = sqrt(v / (double)(speech > 0 ? speech : nf));
+		for (size_t i = 0; i < nf; i++)
+			MATRIX_AT(out, i, j) = speech > 0 && (*silent)[i] ?
+			    (j == 0 ? ALIGN_SILENCE_C0 : 0) : v > 0 ?
+			    (MATRIX_AT(out, i, j) - m) / v : 0;
 	}
 	return 0;
+}
+
+/*
+ * The frames of a (silent[] flags them) with each run of silence longer
+ * than ALIGN_PAUSE_FRAMES cut to that many, its first and last: into
+ * out (the caller's, matrix_free), and into *keep (malloc'd, out->rows
+ * of them) the frame of a each row of out is. A pause is warped as a
+ * few frames whatever its length: the pause a speaker makes between
+ * sentences pairs with eSpeak NG's at the sentence's end, however much
+ * longer, and where eSpeak NG makes none costs the warp those few
+ * frames, not the next word's sounds pulled into it.
+ */
+static int
+squeeze_pauses(const struct matrix *a, const unsigned char *silent,
+    struct matrix *out, size_t **keep, struct averr *err)
+{
+	size_t n = 0, run = 0, half = ALIGN_PAUSE_FRAMES / 2;
+
+	*keep = malloc((a->rows ? a->rows : 1) * sizeof **keep);
+	if (*keep == NULL)
+		return averr_set(err, "out of memory");
+	for (size_t i = 0; i <= a->rows; i++) {
+		if (i < a->rows && silent[i]) {
+			run++;
+			continue;
+		}
+		/* The run of silence before i: run frames to i. */
+		for (size_t k = i - run; k < i; k++)
+			if (run <= ALIGN_PAUSE_FRAMES || k < i - run + half ||
+			    k >= i - (ALIGN_PAUSE_FRAMES - half))
+				(*keep)[n++] = k;
+		run = 0;
+		if (i < a->rows)
+			(*keep)[n++] = i;
+	}
+	if (matrix_init_work(out, n, a->cols, err) != 0) {
+		free(*keep);
+		*keep = NULL;
+		return -1;
+	}
+	for (size_t r = 0; r < n; r++)
+		memcpy(&MATRIX_AT(out, r, 0), &MATRIX_AT(a, (*keep)[r], 0),
+		    a->cols * sizeof(double));
+	return 0;
+}
+
+/* The map of every frame of the synthetic speech (n of them) from
+ * that of its squeezed frames: frame keep[r] of it is row r (ns rows),
+ * whose map is cmap[r]; a frame cut from a pause is between the rows
+ * either side of it. */
+static void
+unsqueeze_map(const double *cmap, const size_t *keep, size_t ns, size_t n,
+    double *map)
+{
+	size_t r = 0;
+
+	for (size_t i = 0; i < n; i++) {
+		while (r + 1 < ns && keep[r + 1] <= i)
+			r++;
+		map[i] = i <= keep[r] || r + 1 == ns ? cmap[r] : cmap[r] +
+		    (double)(i - keep[r]) / (double)(keep[r + 1] - keep[r]) *
+		    (cmap[r + 1] - cmap[r]);
+	}
 }
 
 static double
@@ -372,70 +508,112 @@ warp_levels(const struct matrix *syn, const struct matrix *rec, size_t pad,
 	return rc;
 }
 
+/* Which frames of the synthetic speech and the recording the rows of
+ * the warped matrices are (keep, the recording's), and which rows are
+ * pauses (find_pauses): a warp of squeezed pauses. */
+struct warp_rows {
+	const size_t *keep;
+	const unsigned char *syn_pause, *rec_pause;
+};
+
+/*
+ * From the path pi, pj (np cells, from the end back) of syn (n rows)
+ * onto rec (m): map[i] the mean recording frame (rows->keep's, or the
+ * row itself when rows is NULL) of the cells of row i, *cost the mean
+ * distance of all cells. A row of speech paired with a pause of the
+ * recording as well as with its speech goes with its speech alone: a
+ * pause eSpeak NG does not make is the warp's to bridge, and does not
+ * pull the sounds either side into it. Rows before the path (silence
+ * skipped) get its first frame, those after it its last.
+ */
+static int
+path_map(const struct matrix *syn, const struct matrix *rec,
+    const size_t *pi, const size_t *pj, size_t np,
+    const struct warp_rows *rows, double *map, double *cost,
+    struct averr *err)
+{
+	size_t n = syn->rows, m = rec->rows, end = pi[0];
+	size_t *cnt = calloc(2 * (n ? n : 1), sizeof *cnt);
+	double *sum = calloc(2 * (n ? n : 1), sizeof *sum), total = 0;
+
+	if (sum == NULL || cnt == NULL) {
+		free(sum);
+		free(cnt);
+		return averr_set(err, "out of memory");
+	}
+	/* [2i]: all of row i's cells; [2i + 1]: those off the pauses. */
+	for (size_t k = 0; k < np; k++) {
+		double j = rows != NULL ? (double)rows->keep[pj[k]] :
+		    (double)pj[k];
+
+		sum[2 * pi[k]] += j;
+		cnt[2 * pi[k]]++;
+		if (rows != NULL && !rows->syn_pause[pi[k]] &&
+		    !rows->rec_pause[pj[k]]) {
+			sum[2 * pi[k] + 1] += j;
+			cnt[2 * pi[k] + 1]++;
+		}
+		total += frame_distance(syn, pi[k], rec, pj[k]);
+	}
+	for (size_t i = 0; i < n; i++) {
+		size_t w = cnt[2 * i + 1] > 0 ? 2 * i + 1 : 2 * i;
+
+		map[i] = cnt[w] > 0 ? sum[w] / (double)cnt[w] : i > end ?
+		    (rows != NULL ? (double)rows->keep[m - 1] :
+		    (double)(m - 1)) : 0;
+	}
+	*cost = total / (double)np;
+	free(sum);
+	free(cnt);
+	return 0;
+}
+
 /* warp_path for a take of more than ALIGN_MAX_CELLS: the path
  * warp_levels finds. */
 static int
 warp_long(const struct matrix *syn, const struct matrix *rec, size_t pad,
-    double *map, double *cost, struct averr *err)
+    const struct warp_rows *rows, double *map, double *cost,
+    struct averr *err)
 {
-	size_t n = syn->rows, m = rec->rows, *pi, *pj, np, *cnt, end;
-	double *sum, total = 0;
+	size_t *pi, *pj, np;
+	int rc;
 
 	if (warp_levels(syn, rec, pad, &pi, &pj, &np, err) != 0)
 		return -1;
-	sum = calloc(n, sizeof *sum);
-	cnt = calloc(n, sizeof *cnt);
-	if (sum == NULL || cnt == NULL) {
-		free(sum);
-		free(cnt);
-		free(pi);
-		free(pj);
-		return averr_set(err, "out of memory");
-	}
-	for (size_t k = 0; k < np; k++) {
-		sum[pi[k]] += (double)pj[k];
-		cnt[pi[k]]++;
-		total += frame_distance(syn, pi[k], rec, pj[k]);
-	}
-	end = pi[0];
-	for (size_t i = 0; i < n; i++)
-		map[i] = cnt[i] > 0 ? sum[i] / (double)cnt[i] : i > end ?
-		    (double)(m - 1) : 0;
-	*cost = total / (double)np;
-	free(sum);
-	free(cnt);
+	rc = path_map(syn, rec, pi, pj, np, rows, map, cost, err);
 	free(pi);
 	free(pj);
-	return 0;
+	return rc;
 }
 
 /*
  * Warp the synthetic frames syn (n of them) onto the recording's rec (m):
- * map[i] gets the mean recording frame the path pairs with synthetic
- * frame i, *cost the mean distance of the frames the path pairs. The
- * first and last pad frames of syn are silence the path may skip: it
- * starts at any of the first and ends at any of the last. Up to
- * ALIGN_MAX_CELLS the whole n x m is searched; past it, warp_long.
+ * map[i] gets the recording frame synthetic frame i goes with
+ * (path_map; rows, or NULL, says which frames the rows are), *cost the
+ * mean distance of the frames the path pairs. The first and last pad
+ * frames of syn are silence the path may skip: it starts at any of the
+ * first and ends at any of the last. Up to ALIGN_MAX_CELLS the whole
+ * n x m is searched; past it, warp_long.
  */
 static int
 warp_path(const struct matrix *syn, const struct matrix *rec, size_t pad,
-    double *map, double *cost, struct averr *err)
+    const struct warp_rows *rows, double *map, double *cost,
+    struct averr *err)
 {
-	size_t n = syn->rows, m = rec->rows, i, j, steps = 0, end;
+	size_t n = syn->rows, m = rec->rows, i, j, np = 0, end;
 	float *acc;
-	double total = 0;
-	double *sum;
-	size_t *cnt;
+	size_t *pi, *pj;
+	int rc;
 
 	if (n * m > ALIGN_MAX_CELLS)
-		return warp_long(syn, rec, pad, map, cost, err);
+		return warp_long(syn, rec, pad, rows, map, cost, err);
 	acc = malloc(n * m * sizeof *acc);
-	sum = calloc(n, sizeof *sum);
-	cnt = calloc(n, sizeof *cnt);
-	if (acc == NULL || sum == NULL || cnt == NULL) {
+	pi = malloc((n + m) * sizeof *pi);
+	pj = malloc((n + m) * sizeof *pj);
+	if (acc == NULL || pi == NULL || pj == NULL) {
 		free(acc);
-		free(sum);
-		free(cnt);
+		free(pi);
+		free(pj);
 		return averr_set(err, "out of memory");
 	}
 	for (i = 0; i < n; i++)
@@ -466,10 +644,9 @@ warp_path(const struct matrix *syn, const struct matrix *rec, size_t pad,
 	for (;;) {
 		float a, b, c;
 
-		sum[i] += (double)j;
-		cnt[i]++;
-		total += frame_distance(syn, i, rec, j);
-		steps++;
+		pi[np] = i;
+		pj[np] = j;
+		np++;
 		if (j == 0 && i <= pad)
 			break;
 		a = i > 0 && j > 0 ? acc[(i - 1) * m + j - 1] : FLT_MAX;
@@ -477,16 +654,11 @@ warp_path(const struct matrix *syn, const struct matrix *rec, size_t pad,
 		c = j > 0 ? acc[i * m + j - 1] : FLT_MAX;
 		back_step(a, b, c, &i, &j);
 	}
-	/* The skipped silence: before the path its first frame, after it
-	 * its last. */
-	for (i = 0; i < n; i++)
-		map[i] = cnt[i] > 0 ? sum[i] / (double)cnt[i] : i > end ?
-		    (double)(m - 1) : 0;
-	*cost = total / (double)steps;
 	free(acc);
-	free(sum);
-	free(cnt);
-	return 0;
+	rc = path_map(syn, rec, pi, pj, np, rows, map, cost, err);
+	free(pi);
+	free(pj);
+	return rc;
 }
 
 /*
@@ -521,7 +693,7 @@ null_cost(const struct matrix *syn, const struct matrix *rec, size_t pad,
 			MATRIX_AT(&r, i, j) = MATRIX_AT(syn, pad + n - 1 - i, j);
 	/* The path's map is kept; the null's is thrown away. */
 	memcpy(keep, scratch, syn->rows * sizeof *keep);
-	if (warp_path(&r, rec, 0, scratch, &null, err) != 0) {
+	if (warp_path(&r, rec, 0, NULL, scratch, &null, err) != 0) {
 		free(keep);
 		matrix_free(&r);
 		return -1;
@@ -1249,10 +1421,13 @@ align_dtw(const struct audio_signal *sig, const char *text,
 	char *words = NULL;
 	struct audio_signal syn;
 	struct matrix a = { 0, 0, NULL }, b = { 0, 0, NULL };
+	struct matrix fa = { 0, 0, NULL }, fb = { 0, 0, NULL };
 	struct text_word *w = NULL;
-	size_t nw = 0, *wstart = NULL;
-	double *map = NULL, cost = 0, *padded = NULL;
-	size_t pad, padf;
+	size_t nw = 0, *wstart = NULL, *akeep = NULL, *bkeep = NULL;
+	unsigned char *sa = NULL, *sb = NULL, *apause = NULL, *bpause = NULL;
+	struct warp_rows rows;
+	double *map = NULL, *cmap = NULL, cost = 0, *padded = NULL;
+	size_t pad, padf, lead = 0, trail = 0, pad_rows;
 	double max_cost = o->max_cost > 0 ? o->max_cost : ALIGN_MAX_COST;
 	char lang_warning[AVERR_MAX] = "";
 	int rc = -1;
@@ -1329,27 +1504,49 @@ align_dtw(const struct audio_signal *sig, const char *text,
 	syn.rate = sp.rate;
 	syn.n = sp.n + 2 * pad;
 	syn.x = padded;
-	if (align_cepstra(&syn, "the synthetic speech", padf, &a, err) != 0 ||
-	    align_cepstra(sig, name, 0, &b, err) != 0)
+	if (align_cepstra(&syn, "the synthetic speech", &fa, &sa, err) != 0 ||
+	    align_cepstra(sig, name, &fb, &sb, err) != 0 ||
+	    squeeze_pauses(&fa, sa, &a, &akeep, err) != 0 ||
+	    squeeze_pauses(&fb, sb, &b, &bkeep, err) != 0)
 		goto out;
 	free(padded);
 	padded = NULL;
-	map = malloc(a.rows * sizeof *map);
-	if (map == NULL) {
+	/* The silence the path may skip: the squeezed frames of the
+	 * silence around the speech, the padding and eSpeak NG's own. */
+	while (lead < a.rows && sa[akeep[lead]])
+		lead++;
+	while (trail < a.rows && sa[akeep[a.rows - 1 - trail]])
+		trail++;
+	pad_rows = lead < trail ? lead : trail;
+	if (pad_rows > padf)
+		pad_rows = padf;
+	map = malloc(fa.rows * sizeof *map);
+	cmap = malloc(a.rows * sizeof *cmap);
+	apause = malloc(a.rows);
+	bpause = malloc(b.rows);
+	if (map == NULL || cmap == NULL || apause == NULL || bpause == NULL) {
 		averr_set(err, "out of memory");
 		goto out;
 	}
-	if (warp_path(&a, &b, padf, map, &cost, err) != 0)
+	for (size_t r = 0; r < a.rows; r++)
+		apause[r] = sa[akeep[r]];
+	for (size_t r = 0; r < b.rows; r++)
+		bpause[r] = sb[bkeep[r]];
+	rows.keep = bkeep;
+	rows.syn_pause = apause;
+	rows.rec_pause = bpause;
+	if (warp_path(&a, &b, pad_rows, &rows, cmap, &cost, err) != 0)
 		goto out;
-	if (null_cost(&a, &b, padf, map, &cost, err) != 0)
+	if (null_cost(&a, &b, pad_rows, cmap, &cost, err) != 0)
 		goto out;
+	unsqueeze_map(cmap, akeep, a.rows, fa.rows, map);
 	if (cost > max_cost) {
 		averr_set(err, "%s: the transcript does not fit the sound "
 		    "(warping cost %.2f, more than %.2f)", name, cost,
 		    max_cost);
 		goto out;
 	}
-	if (make_result(&sp, map, a.rows, w, nw, wstart,
+	if (make_result(&sp, map, fa.rows, w, nw, wstart,
 	    (double)sig->n / sig->rate, out, err) != 0)
 		goto out;
 	foreign_han(w, nw, said + 1, o->lang, out->warning,
@@ -1379,11 +1576,20 @@ out:
 	if (rc != 0)
 		phonetic_result_free(out);
 	free(map);
+	free(cmap);
 	free(padded);
 	free(wstart);
 	free(w);
+	free(sa);
+	free(sb);
+	free(apause);
+	free(bpause);
+	free(akeep);
+	free(bkeep);
 	matrix_free(&a);
 	matrix_free(&b);
+	matrix_free(&fa);
+	matrix_free(&fb);
 	if (said != NULL)
 		for (size_t k = 0; k <= nw; k++)
 			synth_speech_free(&said[k]);

@@ -53,6 +53,17 @@
 #define ALIGN_MAX_FOREIGN 0.5
 #define ALIGN_MAX_UNSAID_CHARS 0.25
 #define ALIGN_WARN_FOREIGN 0.25
+/* A pause, of the recording or the synthetic speech: ALIGN_PAUSE_MIN
+ * frames or more in a row ALIGN_HEARD_DB under the loud frames and no
+ * more than ALIGN_PAUSE_DB over the noise. It is warped as
+ * ALIGN_PAUSE_FRAMES frames of it (the first and last half), whatever
+ * its length, each the one frame of silence: ALIGN_SILENCE_C0 (in
+ * standard deviations of the speech) on the first cepstral
+ * coefficient, 0 on the others. */
+#define ALIGN_PAUSE_MIN 10
+#define ALIGN_PAUSE_DB 6.0
+#define ALIGN_PAUSE_FRAMES 4
+#define ALIGN_SILENCE_C0 (-3.0)
 /* Seconds of silence put before and after the synthetic speech. */
 #define ALIGN_PAD_S 0.3
 /* The rate eSpeak NG speaks the transcript at, words a minute. */

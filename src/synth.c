@@ -5,6 +5,7 @@
 #include "libload.h"
 
 #include <errno.h>
+#include <limits.h>
 #include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -220,6 +221,9 @@ synth_speak(const struct synth_voice *voice, const char *text,
 		    "('espeak-ng --voices' lists them)", voice->name);
 	espeak_SetParameter(espeakRATE, voice->rate_wpm, 0);
 	espeak_SetParameter(espeakPITCH, voice->pitch, 0);
+	/* Every line ends a clause, as a line shorter than this does:
+	 * eSpeak NG pauses at the end of a line as at a point. */
+	espeak_SetParameter(espeakLINELENGTH, INT_MAX, 0);
 	memset(&c, 0, sizeof c);
 	c.out = out;
 	out->rate = synth_rate;

@@ -52,7 +52,7 @@ m=$(check de 2>"$TMP/check") && pass "de: word starts where the voice says them:
 	fail "de: $(tail -c 300 "$TMP/check")"
 
 # A transcript with a sentence of the middle left out is refused naming
-# the word before the gap; the sentences in another order, by the cost.
+# the word before the gap or the one after it; the sentences in another order, by the cost.
 "$PY" - "$TMP/de.txt" "$TMP/miss.txt" "$TMP/shuf.txt" <<'PYEOF'
 import random, re, sys
 s = re.split(r'(?<=\.) ', open(sys.argv[1]).read().strip())
@@ -61,7 +61,7 @@ open(sys.argv[2], 'w').write(' '.join(s[:17] + s[18:]))
 random.Random(1).shuffle(s)
 open(sys.argv[3], 'w').write(' '.join(s))
 PYEOF
-expect_refused "import: .*de.wav: the transcript does not fit the sound: .*'Jahrzehnten'.*: are words missing from the transcript\\?" \
+expect_refused "import: .*de.wav: the transcript does not fit the sound: .*'(Jahrzehnten|Großmutter)'.*: are words missing from the transcript\\?" \
 	"a sentence of the middle missing" import wav "$TMP/de.wav" --name miss \
 	--track phonetic --lang de --text-file "$TMP/miss.txt"
 expect_refused "import: .*de.wav: the transcript does not fit the sound \\(warping cost" \

@@ -184,7 +184,7 @@ expect_refused "import: .*es2.wav: the transcript does not fit the sound: .*'est
 expect_refused "import: .*es2.wav: the transcript does not fit the sound: .*'(El|tren)'.*: are words missing from the transcript\\?" \
 	"the second half of the words" import wav "$TMP/es2.wav" --name bad2 \
 	--track phonetic --lang es --text "El tren sale a las 8 y cuarto."
-expect_refused "import: .*es2.wav: the transcript does not fit the sound: 'hermana' would take [0-9]+ ms, [0-9]+ times shorter than the other words: is it said\\?" \
+expect_refused "import: .*es2.wav: the transcript does not fit the sound: 'hermana' would take (no time|[0-9]+ ms, [0-9]+ times shorter than the other words): is it said\\?" \
 	"words the sound does not have" import wav "$TMP/es2.wav" --name bad3 \
 	--track phonetic --lang es --text "$ES2 Mi hermana trabaja en Madrid."
 av import wav "$TMP/es2.wav" --name es2 --track phonetic --lang es --text "$ES2"

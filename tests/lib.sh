@@ -44,12 +44,12 @@ need_tools() {
 	done
 }
 
-# librivox_take N: the LibriVox sentences of pocketsphinx-testdata
-# ($L, their folder), each followed by 0.6 s of silence, as
-# $TMP/cycle.wav, and that cycle N times over as $TMP/take.wav (needs
-# sox).
+# librivox_take N [PAUSE]: the LibriVox sentences of
+# pocketsphinx-testdata ($L, their folder), each followed by PAUSE
+# seconds (0.6 unless given) of silence, as $TMP/cycle.wav, and that
+# cycle N times over as $TMP/take.wav (needs sox).
 librivox_take() {
-	sox -n -r 16000 -c 1 -b 16 "$TMP/pause.wav" trim 0 0.6
+	sox -n -r 16000 -c 1 -b 16 "$TMP/pause.wav" trim 0 "${2:-0.6}"
 	set -- "$1"
 	for _f in "$L"/sense_and_sensibility_01_austen_64kb-0*.wav; do
 		set -- "$@" "$_f" "$TMP/pause.wav"
