@@ -121,7 +121,8 @@ find_pauses(const double *en, size_t nf, unsigned char *silent,
 	floor = nf > 0 ? sorted[(size_t)(0.95 * (double)(nf - 1))] +
 	    ALIGN_HEARD_DB : 0;
 	free(sorted);
-	/* The quietest run: a sum over the last ALIGN_PAUSE_MIN frames. */
+	/* The quietest run: a sum over the last ALIGN_PAUSE_MIN frames,
+	 * none of them digital zeros (the front end's -200 dB). */
 	for (size_t i = 0; i < nf; i++) {
 		sum += en[i];
 		zeros += en[i] < -150;

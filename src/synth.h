@@ -64,8 +64,9 @@ struct synth_request {
  * output, phoneme events on, rand() for its breath noise seeded as a new
  * process has it) and sends the samples back through a pipe:
  * the same requests give the same samples and phonemes, bit for bit,
- * however often and in whatever order batches are made. Fails with a
- * message when the eSpeak NG data or a voice is missing.
+ * however often and in whatever order batches are made. Each line of a
+ * text ends a clause, as a point does: eSpeak NG pauses there. Fails
+ * with a message when the eSpeak NG data or a voice is missing.
  */
 int synth_batch(const struct synth_request *req, size_t n,
     struct synth_speech *out, struct averr *err);
