@@ -1,0 +1,32 @@
+#!/bin/sh
+# avanim live as a first-time user names the sound: an ALSA device given
+# as a file (hw:1,0 as arecord -l shows it, default, pulse) is refused
+# saying how to give it, with --pace or without, while a file whose name
+# has a ':' is still a file. No store: --phones runs without one.
+. "$top_srcdir/tests/lib.sh"
+
+for dev in hw:1,0 plughw:CARD=PCH,DEV=0 default pulse; do
+	av live --phones --input "$dev" --pace --out json
+	expect_rc 2 "--input $dev --pace (a device, no such file)"
+	grep -q "^avanim: live: $dev: no such file (an ALSA device is given as --input alsa:$dev)$" \
+		"$TMP/err" && pass "--input $dev: says to give alsa:$dev" ||
+		fail "--input $dev: $(head -c 300 "$TMP/err")"
+done
+av live --phones --input default --out json
+expect_rc 2 "--input default without --pace"
+grep -q "^avanim: live: default: no such file (an ALSA device is given as --input alsa:default)$" \
+	"$TMP/err" && pass "--input default without --pace: says to give alsa:default" ||
+	fail "--input default without --pace: $(head -c 300 "$TMP/err")"
+
+# A file named with a ':' that is there is a file (here not sound).
+printf 'not sound' >"$TMP/take:1.wav"
+av live --phones --input "$TMP/take:1.wav" --pace --out json
+expect_rc 1 "a file with a ':' in its name that is not sound"
+grep -q "alsa:" "$TMP/err" && fail "a file taken for a device: $(cat "$TMP/err")" ||
+	pass "a file with a ':' in its name is read as a file"
+# A missing file that names no device: as before.
+av live --phones --input "$TMP/talk.wav" --pace --out json
+expect_rc 1 "a missing file"
+expect_err_line "talk.wav: No such file or directory" "a missing file: one line"
+
+finish
