@@ -463,7 +463,8 @@ livein_open_alsa(struct livein *in, const char *device, double rate,
 	if ((e = snd_pcm_open(&pcm, in->name, SND_PCM_STREAM_CAPTURE,
 	    SND_PCM_NONBLOCK)) < 0)
 		return averr_set(err, "alsa:%s: cannot open it for capture: %s",
-		    in->name, snd_strerror(e));
+		    in->name, e == -ENOENT ? "no such device ('arecord -L' "
+		    "lists the devices there are)" : snd_strerror(e));
 	/* 30 ms of buffer: a period of about 10 ms reaches us at a time */
 	if ((e = snd_pcm_set_params(pcm, SND_PCM_FORMAT_S16_LE,
 	    SND_PCM_ACCESS_RW_INTERLEAVED, 1, (unsigned)rate, 1, 30000)) < 0) {

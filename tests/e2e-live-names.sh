@@ -2,7 +2,9 @@
 # avanim live as a first-time user names the sound: an ALSA device given
 # as a file (hw:1,0 as arecord -l shows it, default, pulse) is refused
 # saying how to give it, with --pace or without, while a file whose name
-# has a ':' is still a file. No store: --phones runs without one.
+# has a ':' is still a file; a device ALSA does not have is refused
+# saying where the names are. No store, no sound card: --phones runs
+# without either, and the device is opened before the recogniser.
 . "$top_srcdir/tests/lib.sh"
 
 for dev in hw:1,0 plughw:CARD=PCH,DEV=0 default pulse; do
@@ -29,4 +31,16 @@ av live --phones --input "$TMP/talk.wav" --pace --out json
 expect_rc 1 "a missing file"
 expect_err_line "talk.wav: No such file or directory" "a missing file: one line"
 
+# A device ALSA does not know (its configuration of the test's own: no
+# card here either way).
+printf '' >"$TMP/asound.conf"
+ALSA_CONFIG_PATH="/usr/share/alsa/alsa.conf:$TMP/asound.conf" \
+	av live --phones --input alsa:nosuchdevice --out json
+if grep -q "built without ALSA\|libasound2" "$TMP/err"; then
+	skip_part "avanim was built without ALSA or libasound is missing"
+else
+	expect_rc 1 "an unknown ALSA device"
+	expect_err_line "^avanim: live: alsa:nosuchdevice: cannot open it for capture: no such device \('arecord -L' lists the devices there are\)$" \
+		"an unknown device: one line naming it and where the names are"
+fi
 finish

@@ -176,7 +176,7 @@ EOF
 		ALSA_CONFIG_PATH="/usr/share/alsa/alsa.conf:$TMP/asound.conf" \
 			av live --model r67 --input alsa:nosuchdevice --out json
 		expect_rc 1 "an unknown ALSA device"
-		expect_err_line "alsa:nosuchdevice: cannot open it" \
+		expect_err_line "alsa:nosuchdevice: cannot open it for capture: no such device" \
 			"an unknown device: one line naming it"
 	fi
 fi
