@@ -1829,9 +1829,34 @@ take_free(struct take *t)
 }
 
 int
+live_input_check(const struct live_opts *o, struct averr *err)
+{
+	static const char *const plain[] = { "default", "sysdefault", "pulse",
+		"pipewire", "jack", "dsnoop", "hw", "plughw", "null", NULL };
+	const char *name = o->file;
+	int named = 0;
+
+	if (o->source != LIVE_FILE || name == NULL ||
+	    strchr(name, '/') != NULL || access(name, F_OK) == 0 ||
+	    errno != ENOENT)
+		return 0;
+	named = strchr(name, ':') != NULL;
+	for (size_t i = 0; !named && plain[i] != NULL; i++)
+		named = strcmp(name, plain[i]) == 0;
+	if (!named)
+		return 0;
+	return averr_set(err, "%s: no such file (an ALSA device is named "
+	    "alsa:%s)", name, name);
+}
+
+int
 app_live(const char *db_path, const struct live_opts *o,
     struct live_result *res, struct averr *err)
 {
+	if (live_input_check(o, err) != 0) {
+		memset(res, 0, sizeof *res);
+		return -1;
+	}
 	struct take t;
 	struct rowring rr = { NULL, NULL, 0, 0, NULL };
 	struct averr end;

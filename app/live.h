@@ -128,4 +128,13 @@ struct live_result {
 int app_live(const char *db_path, const struct live_opts *o,
     struct live_result *res, struct averr *err);
 
+/*
+ * 0 when o's input can be what it names; -1 with err when it is a FILE
+ * that is not there and is named as an ALSA device is (a ':' and no '/',
+ * as hw:1,0, or default, pulse, pipewire, ...), the message saying to
+ * name it alsa:DEVICE. app_live checks it first; the command line calls
+ * it to make the refusal bad usage.
+ */
+int live_input_check(const struct live_opts *o, struct averr *err);
+
 #endif

@@ -2,7 +2,6 @@
  * speaks. */
 #include "config.h"
 
-#include <errno.h>
 #include <signal.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -16,7 +15,6 @@
 #include "vmc.h"
 
 static int cmd_live_run(struct cmd_ctx *, void *, int, char **);
-static int device_named_as_file(const char *);
 
 /* What live is asked: the app's request, and what goes into it. */
 struct live_cmd {
@@ -169,11 +167,8 @@ check_request(struct live_cmd *c, int nargs)
 	if (!o->phones && (o->lookahead_ms >= 0 || o->ps_model != NULL))
 		return cmd_usage(cmd, "--lookahead and --ps-model go with "
 		    "--phones");
-	if (o->source == LIVE_FILE && device_named_as_file(o->file)) {
-		snprintf(err.msg, sizeof err.msg, "%s: no such file (an ALSA "
-		    "device is given as --input alsa:%s)", o->file, o->file);
+	if (live_input_check(o, &err) != 0)
 		return cmd_usage(cmd, err.msg);
-	}
 	if (o->source == LIVE_FILE && !c->pace)
 		return cmd_usage(cmd, "a file is fed with --pace (for a stream "
 		    "on standard input give --input -)");
@@ -191,28 +186,6 @@ check_request(struct live_cmd *c, int nargs)
 		return cmd_usage(cmd, "--to and --vmc-names go with --out vmc");
 	o->vmc_names = (enum vmc_names)c->names;
 	return CMD_OK;
-}
-
-/* Whether an --input FILE that is not there is an ALSA device's name
- * given without "alsa:" (hw:1,0 as arecord -l shows it, default, pulse,
- * pipewire): a name with no '/' that has a ':' or is one of the plain
- * names ALSA's own configuration and the sound servers' plugins give. */
-static int
-device_named_as_file(const char *name)
-{
-	static const char *const plain[] = { "default", "sysdefault", "pulse",
-		"pipewire", "jack", "dsnoop", "hw", "plughw", "null", NULL };
-	size_t i;
-
-	if (strchr(name, '/') != NULL || access(name, F_OK) == 0 ||
-	    errno != ENOENT)
-		return 0;
-	if (strchr(name, ':') != NULL)
-		return 1;
-	for (i = 0; plain[i] != NULL; i++)
-		if (strcmp(name, plain[i]) == 0)
-			return 1;
-	return 0;
 }
 
 static const char *

@@ -1,22 +1,23 @@
 #!/bin/sh
 # avanim live as a first-time user names the sound: an ALSA device given
 # as a file (hw:1,0 as arecord -l shows it, default, pulse) is refused
-# saying how to give it, with --pace or without, while a file whose name
-# has a ':' is still a file; a device ALSA does not have is refused
-# saying where the names are. No store, no sound card: --phones runs
-# without either, and the device is opened before the recogniser.
+# saying how to give it, with --pace or without and in the workbench's
+# Live screen, while a file whose name has a ':' is still a file; a
+# device ALSA does not have is refused saying where the names are. No
+# store, no sound card: --phones runs without either, and the device is
+# opened before the recogniser.
 . "$top_srcdir/tests/lib.sh"
 
 for dev in hw:1,0 plughw:CARD=PCH,DEV=0 default pulse; do
 	av live --phones --input "$dev" --pace --out json
 	expect_rc 2 "--input $dev --pace (a device, no such file)"
-	grep -q "^avanim: live: $dev: no such file (an ALSA device is given as --input alsa:$dev)$" \
+	grep -q "^avanim: live: $dev: no such file (an ALSA device is named alsa:$dev)$" \
 		"$TMP/err" && pass "--input $dev: says to give alsa:$dev" ||
 		fail "--input $dev: $(head -c 300 "$TMP/err")"
 done
 av live --phones --input default --out json
 expect_rc 2 "--input default without --pace"
-grep -q "^avanim: live: default: no such file (an ALSA device is given as --input alsa:default)$" \
+grep -q "^avanim: live: default: no such file (an ALSA device is named alsa:default)$" \
 	"$TMP/err" && pass "--input default without --pace: says to give alsa:default" ||
 	fail "--input default without --pace: $(head -c 300 "$TMP/err")"
 
@@ -30,6 +31,26 @@ grep -q "alsa:" "$TMP/err" && fail "a file taken for a device: $(cat "$TMP/err")
 av live --phones --input "$TMP/talk.wav" --pace --out json
 expect_rc 1 "a missing file"
 expect_err_line "talk.wav: No such file or directory" "a missing file: one line"
+
+# The workbench's Live screen: the same refusal for the input typed.
+if command -v tmux >/dev/null 2>&1; then
+	av init
+	. "$top_srcdir/tests/tui-lib.sh"
+	tui_start "\"$AVANIM\" -d \"$DB\" tui"
+	wait_for '7 Live' "the workbench is up"
+	keys 7
+	wait_for '^Run \(none' "7 opens Live"
+	keys p i Escape i
+	keys -l "hw:1,0"
+	keys Enter
+	wait_for "input hw:1,0 " "the input is typed as hw:1,0"
+	keys s
+	wait_for '^hw:1,0: no such file \(an ALSA device is named alsa:hw:1,0\)' \
+		"Live: hw:1,0 typed as the input says to name it alsa:hw:1,0"
+	keys q q
+else
+	skip_part "tmux is not installed (the workbench's part)"
+fi
 
 # A device ALSA does not know (its configuration of the test's own: no
 # card here either way).
