@@ -113,6 +113,20 @@ wav_format(const unsigned char *c, uint32_t size, const char *name,
 	return 0;
 }
 
+/* What wav_header returns for read_exact's r inside a chunk: 1 when
+ * stopped, -1 with err set, also when the stream ended at the chunk's
+ * first byte (read_exact's 1, which leaves err alone). */
+static int
+header_cut(const struct livein *in, int r, struct averr *err)
+{
+	if (r == 2)
+		return 1;
+	if (r == 1)
+		averr_set(err, "%s: the stream ends inside its WAV header",
+		    in->name);
+	return -1;
+}
+
 /* Read the WAV header from in->fd up to the first byte of the data;
  * 0, 1 when stopped says so first, -1. */
 static int
@@ -153,7 +167,7 @@ wav_header(struct livein *in, int (*stopped)(void), struct averr *err)
 				    "of %u bytes", in->name, (unsigned)size);
 			if ((r = read_exact(in->fd, body, size + (size & 1),
 			    in->name, stopped, err)) != 0)
-				return r == 2 ? 1 : -1;
+				return header_cut(in, r, err);
 			if (wav_format(body, size, in->name, &in->fmt, err) != 0)
 				return -1;
 			have_fmt = 1;
@@ -166,7 +180,7 @@ wav_header(struct livein *in, int (*stopped)(void), struct averr *err)
 
 			if ((r = read_exact(in->fd, body, n, in->name, stopped,
 			    err)) != 0)
-				return r == 2 ? 1 : -1;
+				return header_cut(in, r, err);
 			left -= n;
 		}
 	}
