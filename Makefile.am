@@ -422,7 +422,7 @@ libavcore_a_SOURCES += src/stream.c src/stream.h
 SH_TESTS += tests/e2e-live.sh tests/e2e-live-hostile.sh tests/e2e-live-keep.sh \
 	tests/e2e-live-reader.sh
 SH_TESTS += tests/e2e-live-stall.sh tests/e2e-live-names.sh \
-	tests/e2e-live-header.sh
+	tests/e2e-live-header.sh tests/e2e-live-short.sh
 # The mouth to a VRM avatar over the VMC protocol (live --out vmc), and
 # as ARKit's blendshapes (--vmc-names arkit, the arkit cue format).
 libavcore_a_SOURCES += src/vmc.c src/vmc.h src/arkit.c src/arkit.h

@@ -1514,9 +1514,10 @@ drain_phones(struct take *t, struct rowring *rr, double arrived, int all,
 		e = has_row ? rr->energy[f % rr->n] : t->rows_made > 0 ?
 		    rr->energy[(t->rows_made - 1) % rr->n] : -120;
 		/* behind the sound read by the wait since it came and by
-		 * how far that sound is past the frame */
-		lat = (progress_now() - arrived) * 1000 + (t->input_s - at) *
-		    1000;
+		 * how far that sound is past the frame: nothing when the
+		 * sound ended before the frame's middle (the last frame) */
+		lat = (progress_now() - arrived) * 1000 + (t->input_s > at ?
+		    t->input_s - at : 0) * 1000;
 		res->frames++;
 		memcpy(rr->track + (f % rr->n) * 3, p, sizeof p);
 		if (has_row && t->recording && record_frame(t, rr->rows +

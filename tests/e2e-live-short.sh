@@ -1,0 +1,40 @@
+#!/bin/sh
+# avanim live --phones on takes that end before a frame's middle (a
+# stream of a few ms, as --seconds shorter than a frame and the last
+# frame of any take end): every frame is made and none is said to come
+# before the sound it rests on, in JSON and in the end's line: a latency
+# is never below 0. No store: the drawn mouth.
+. "$top_srcdir/tests/lib.sh"
+
+[ -f /usr/share/pocketsphinx/model/en-us/en-us/mdef ] ||
+	skip "pocketsphinx-en-us is not installed"
+PY=${PYTHON3_SYSTEM:-python3}
+test_wav "$TMP/s.wav" 16000 16000
+
+# nonneg FILE WHAT FRAMES: FILE has FRAMES lines in order, each
+# latency_ms at least 0; the end's line says no negative latency either.
+nonneg() {
+	"$PY" - "$1" "$3" <<'EOF_PY' && pass "$2: $3 frame(s), no latency below 0" ||
+import json, sys
+rows = [json.loads(l) for l in open(sys.argv[1])]
+assert len(rows) == int(sys.argv[2]), len(rows)
+assert [r['frame'] for r in rows] == list(range(len(rows)))
+bad = [(r['frame'], r['latency_ms']) for r in rows if r['latency_ms'] < 0]
+assert not bad, bad
+EOF_PY
+		fail "$2: $(cut -c1-30,300- "$1" | tail -3)"
+	grep -Eq 'latency median [0-9]' "$TMP/err" &&
+		pass "$2: the end's line, no latency below 0" ||
+		fail "$2: the end's line: $(cat "$TMP/err")"
+}
+
+# raw streams of 10 ms and of 40 ms (the second frame's middle at 50)
+"$PY" -c 'import sys; sys.stdout.buffer.write(open(sys.argv[1], "rb").read()[44:])' \
+	"$TMP/s.wav" >"$TMP/s.raw"
+for n in 160 640; do
+	head -c $((2 * n)) "$TMP/s.raw" >"$TMP/cut.raw"
+	av live --phones --input - --raw 16000,s16,1 --out json <"$TMP/cut.raw"
+	expect_rc 0 "a raw stream of $n samples"
+	nonneg "$TMP/out" "a raw stream of $n samples" $(((n * 30 + 15999) / 16000))
+done
+finish
