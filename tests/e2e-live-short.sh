@@ -28,10 +28,11 @@ EOF_PY
 		fail "$2: the end's line: $(cat "$TMP/err")"
 }
 
-# raw streams of 10 ms and of 40 ms (the second frame's middle at 50)
+# raw streams of 1 ms (the frame's middle 15.7 ms past the end) and of
+# 40 ms (the second frame's middle at 50)
 "$PY" -c 'import sys; sys.stdout.buffer.write(open(sys.argv[1], "rb").read()[44:])' \
 	"$TMP/s.wav" >"$TMP/s.raw"
-for n in 160 640; do
+for n in 16 640; do
 	head -c $((2 * n)) "$TMP/s.raw" >"$TMP/cut.raw"
 	av live --phones --input - --raw 16000,s16,1 --out json <"$TMP/cut.raw"
 	expect_rc 0 "a raw stream of $n samples"
