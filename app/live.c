@@ -1885,8 +1885,8 @@ app_live(const char *db_path, const struct live_opts *o,
 		    "127.0.0.1:" VMC_PORT, err) != 0)
 			goto out;
 		t.vmc_open = 1;
-		snprintf(res->vmc_dest, sizeof res->vmc_dest, "%s",
-		    t.vmc.dest);
+		snprintf(res->vmc_dest, sizeof res->vmc_dest, t.vmc.addr[0] !=
+		    '\0' ? "%s (%s)" : "%s", t.vmc.dest, t.vmc.addr);
 	}
 	if (o->phones) {
 		/* the rows a live set keeps: the default front end, causal */

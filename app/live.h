@@ -101,8 +101,9 @@ struct live_result {
 	size_t refused;		/* with LIVE_OUT_VMC or vmc_too: datagrams
 				 * refused (no receiver listening) or
 				 * unreachable */
-	char vmc_dest[300];	/* with LIVE_OUT_VMC or vmc_too: where they
-				 * went, "HOST:PORT" ("" when none) */
+	char vmc_dest[340];	/* with LIVE_OUT_VMC or vmc_too: where they
+				 * went, "HOST:PORT", "HOST:PORT (ADDRESS)"
+				 * when HOST is a name ("" when none) */
 	double lookahead_ms;	/* of the run, front end's context included;
 				 * with phones, what the recogniser hears
 				 * past a frame before it is made */

@@ -283,6 +283,7 @@ vmc_open(struct vmc_sender *s, const char *dest, struct averr *err)
 
 	s->fd = -1;
 	s->refused = 0;
+	s->addr[0] = '\0';
 	if (vmc_dest_parse(dest, host, port, err) != 0)
 		return -1;
 	snprintf(s->dest, sizeof s->dest, strchr(host, ':') != NULL ?
@@ -307,6 +308,13 @@ vmc_open(struct vmc_sender *s, const char *dest, struct averr *err)
 		/* connected: the kernel tells of a refusal on a later send */
 		if (connect(fd, a->ai_addr, a->ai_addrlen) == 0) {
 			s->fd = fd;
+			/* a name's address said, as a receiver listening
+			 * on the other family (IPv4 alone, ::1 first)
+			 * refuses all */
+			if (getnameinfo(a->ai_addr, a->ai_addrlen, s->addr,
+			    sizeof s->addr, NULL, 0, NI_NUMERICHOST) != 0 ||
+			    strcmp(s->addr, host) == 0)
+				s->addr[0] = '\0';
 			break;
 		}
 		saved = errno;

@@ -100,6 +100,9 @@ int vmc_dest_parse(const char *dest, char host[VMC_HOST_MAX],
 struct vmc_sender {
 	int fd;
 	char dest[VMC_HOST_MAX + VMC_PORT_MAX + 4];	/* "HOST:PORT" */
+	char addr[64];		/* the address connected to when HOST is a
+				 * name (localhost: 127.0.0.1 or ::1), ""
+				 * when it is one */
 	size_t refused;		/* sends the receiver's host refused (no
 				 * one listening) or could not reach */
 };

@@ -232,6 +232,22 @@ n=$(wc -l <"$TMP/take.json")
 grep -Eq "after $n frames .*sent to 127.0.0.1:$PORT, [1-9][0-9]* refused" "$TMP/err" &&
 	pass "every frame made; the end line counts the refusals" ||
 	fail "end line: $(cat "$TMP/err")"
+# To a name (localhost), the end line says the address the frames went
+# to, as a receiver on the other family (IPv4 alone, ::1 first) refuses
+# every one.
+if getent hosts localhost >/dev/null 2>&1; then
+	# shellcheck disable=SC2086
+	"$AVANIM" -d "$DB" live $TAKE --out vmc --to "localhost:$PORT" \
+		--seconds 0.5 >"$TMP/out" 2>"$TMP/err"
+	rc=$?
+	expect_rc 0 "live --out vmc --to localhost"
+	grep -Eq "sent to localhost:$PORT \((127\.0\.0\.1|::1)\), [0-9]+ refused" \
+		"$TMP/err" &&
+		pass "to a name: the end line says the address it resolved to" ||
+		fail "to localhost: $(cat "$TMP/err")"
+else
+	skip_part "localhost does not resolve here"
+fi
 
 # liblo's oscdump (liblo-tools), an OSC decoder that is not the test's
 # own, reads the same bundles as a receiver built on liblo would: each
