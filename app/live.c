@@ -1620,7 +1620,7 @@ check_latency(struct take *t, struct averr *err)
 	    1000 / 2 - 500 / t->fps, comp;
 	int wait = stream_fe_ahead(&t->fe) + live_track_wait(&t->lt);
 	double held_s, sum;
-	char resampled[96] = "";
+	char resampled[96] = "", rate_note[80];
 
 	t->lookahead_ms = wait * 1000 / t->fps;
 	comp = computation_ms(&t->model, model_inputs(&t->model), err);
@@ -1637,6 +1637,9 @@ check_latency(struct take *t, struct averr *err)
 	if (held_s > 0)
 		snprintf(resampled, sizeof resampled, ", the resampler from "
 		    "%g Hz holds %.0f ms", t->in.rate, held_s * 1000);
+	/* the rate to feed named, as --raw takes it */
+	snprintf(rate_note, sizeof rate_note, " (sound at the run's %g Hz "
+	    "would be within it)", t->ao.rate > 0 ? t->ao.rate : 16000);
 	sum = t->lookahead_ms + frame_ms + comp + held_s * 1000;
 	if (sum > t->o->max_latency_ms)
 		return averr_set(err, "run %s looks %.0f ms ahead (%d frames), "
@@ -1644,8 +1647,7 @@ check_latency(struct take *t, struct averr *err)
 		    "compute: %.0f ms, over --max-latency %g ms%s", t->o->run,
 		    t->lookahead_ms, wait, frame_ms, resampled, comp, sum,
 		    t->o->max_latency_ms, sum - held_s * 1000 <=
-		    t->o->max_latency_ms ? " (sound at the run's rate would "
-		    "be within it)" : "");
+		    t->o->max_latency_ms ? rate_note : "");
 	return 0;
 }
 

@@ -231,6 +231,15 @@ for doc in "$top_srcdir/man/avanim-live.1" "$top_srcdir/README.md"; do
 	expect_rc 0 "$(basename "$doc")'s example: $raw"
 done
 
+# A microphone's 48 kHz stereo stream at the default bound: refused in
+# one line that names the rate to feed, the run's 8000 Hz (which the
+# example above runs at).
+sox "$TMP/te.wav" -r 48000 -b 16 -e signed -c 2 -t raw "$TMP/st.raw"
+av live --model r67 --input - --raw 48000,s16,2 <"$TMP/st.raw"
+expect_rc 1 "a 48 kHz stereo stream at the default bound"
+expect_err_line "the resampler from 48000 Hz holds [0-9]+ ms .*over --max-latency 100 ms \(sound at the run's 8000 Hz would be within it\)$" \
+	"a 48 kHz stream: the refusal names the run's rate to feed"
+
 # The terminal view follows its window: resized from 80x24 to 40x12, the
 # frames after are drawn for 40x12, the status lines cut to fit, so that
 # nothing wraps and the screen does not scroll.
