@@ -162,7 +162,10 @@ check_request(struct live_cmd *c, int nargs)
 
 	if (nargs != 0)
 		return cmd_usage(cmd, "live takes no operands");
-	if ((o->run == NULL) == !o->phones)
+	if (o->run != NULL && o->phones)
+		return cmd_usage(cmd, "--model and --phones: give one of them, "
+		    "not both");
+	if (o->run == NULL && !o->phones)
 		return cmd_usage(cmd, "give --model RUN or --phones");
 	if (!o->phones && (o->lookahead_ms >= 0 || o->ps_model != NULL))
 		return cmd_usage(cmd, "--lookahead and --ps-model go with "

@@ -21,6 +21,17 @@ grep -q "^avanim: live: default: no such file (an ALSA device is named alsa:defa
 	"$TMP/err" && pass "--input default without --pace: says to give alsa:default" ||
 	fail "--input default without --pace: $(head -c 300 "$TMP/err")"
 
+# Both mappings, or neither: bad usage saying which.
+av live --phones --model r1 --input - --out json </dev/null
+expect_rc 2 "--model and --phones"
+head -1 "$TMP/err" | grep -q '^avanim: live: --model and --phones: give one of them, not both$' &&
+	pass "--model and --phones: says to give one" ||
+	fail "--model and --phones: $(head -1 "$TMP/err")"
+av live --input - --out json </dev/null
+expect_rc 2 "neither --model nor --phones"
+head -1 "$TMP/err" | grep -q '^avanim: live: give --model RUN or --phones$' &&
+	pass "neither: says to give one" || fail "neither: $(head -1 "$TMP/err")"
+
 # A file named with a ':' that is there is a file (here not sound).
 printf 'not sound' >"$TMP/take:1.wav"
 av live --phones --input "$TMP/take:1.wav" --pace --out json
