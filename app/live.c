@@ -1604,11 +1604,25 @@ check_phones_latency(struct take *t, int opened, struct averr *err)
 	t->lookahead_ms = t->o->lookahead_ms >= 0 ? t->o->lookahead_ms :
 	    floor((bound - PHONES_SLACK_MS - held_ms) / 10) * 10;
 	if (t->lookahead_ms < 0 ||
-	    t->lookahead_ms + PHONES_SLACK_MS + held_ms > bound)
+	    t->lookahead_ms + PHONES_SLACK_MS + held_ms > bound) {
+		double la = t->lookahead_ms < 0 ? 0 : t->lookahead_ms;
+		double most = floor(bound - PHONES_SLACK_MS - held_ms);
+		char fit[96];
+
+		/* what would fit: the bound this needs, or the lookahead
+		 * this bound leaves, whole ms */
+		if (most >= 0 && t->o->lookahead_ms >= 0)
+			snprintf(fit, sizeof fit, " (allow --max-latency %.0f "
+			    "or more, or give --lookahead %.0f or less)", ceil(la +
+			    PHONES_SLACK_MS + held_ms), most);
+		else
+			snprintf(fit, sizeof fit, " (allow --max-latency %.0f "
+			    "or more)", ceil(la + PHONES_SLACK_MS + held_ms));
 		return averr_set(err, "--phones: %.0f ms of sound past each "
 		    "frame, %.0f ms for the recogniser and the pieces of "
-		    "sound%s are over --max-latency %g ms", t->lookahead_ms < 0 ?
-		    0 : t->lookahead_ms, PHONES_SLACK_MS, resampled, bound);
+		    "sound%s are over --max-latency %g ms%s", la,
+		    PHONES_SLACK_MS, resampled, bound, fit);
+	}
 	return 0;
 }
 

@@ -32,6 +32,37 @@ expect_rc 2 "neither --model nor --phones"
 head -1 "$TMP/err" | grep -q '^avanim: live: give --model RUN or --phones$' &&
 	pass "neither: says to give one" || fail "neither: $(head -1 "$TMP/err")"
 
+# A lookahead the bound does not fit: the line says what would, the bound
+# it needs or the lookahead the bound leaves (at 44.1 kHz less what the
+# recogniser's resampler holds).
+av live --phones --input - --raw 16000,s16,1 --lookahead 90 --out json </dev/null
+expect_rc 1 "--lookahead 90 under the default bound"
+expect_err_line '^avanim: live: --phones: 90 ms of sound past each frame, 20 ms for the recogniser and the pieces of sound are over --max-latency 100 ms \(allow --max-latency 110 or more, or give --lookahead 80 or less\)$' \
+	"--lookahead 90: says what would fit"
+av live --phones --input - --raw 16000,s16,1 --max-latency 10 --out json </dev/null
+expect_rc 1 "--max-latency 10"
+expect_err_line '\(allow --max-latency 20 or more\)$' \
+	"--max-latency 10: says the bound that would fit"
+if [ -f /usr/share/pocketsphinx/model/en-us/en-us/mdef ]; then
+	av live --phones --input - --raw 44100,s16,2 --lookahead 70 --out json </dev/null
+	expect_rc 1 "--lookahead 70 from 44.1 kHz"
+	la=$(sed -n 's/.*, \([0-9]*\) ms in the resampler from 44100 Hz are over --max-latency 100 ms (allow --max-latency \([0-9]*\) or more, or give --lookahead \([0-9]*\) or less)$/\1 \2 \3/p' "$TMP/err")
+	set -- $la
+	[ $# -eq 3 ] && [ "$2" -ge $((90 + $1 - 1)) ] && [ "$2" -le $((90 + $1 + 1)) ] &&
+		[ "$3" -ge $((80 - $1 - 1)) ] && [ "$3" -le $((80 - $1 + 1)) ] &&
+		pass "from 44.1 kHz: the bound and the lookahead that fit, the resampler's $1 ms counted" ||
+		fail "from 44.1 kHz: $(cat "$TMP/err")"
+	# the lookahead it says fits is taken
+	if [ $# -eq 3 ]; then
+		head -c 8820 /dev/zero >"$TMP/z.raw"
+		av live --phones --input - --raw 44100,s16,2 --lookahead "$3" \
+			--out json <"$TMP/z.raw"
+		expect_rc 0 "--lookahead $3 from 44.1 kHz, as the line said"
+	fi
+else
+	skip_part "pocketsphinx-en-us is not installed (the 44.1 kHz bound)"
+fi
+
 # A file named with a ':' that is there is a file (here not sound).
 printf 'not sound' >"$TMP/take:1.wav"
 av live --phones --input "$TMP/take:1.wav" --pace --out json
