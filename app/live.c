@@ -1514,9 +1514,10 @@ drain_phones(struct take *t, struct rowring *rr, double arrived, int all,
 		e = has_row ? rr->energy[f % rr->n] : t->rows_made > 0 ?
 		    rr->energy[(t->rows_made - 1) % rr->n] : -120;
 		/* behind the sound read by the wait since it came and by
-		 * how far that sound is past the frame */
-		lat = (progress_now() - arrived) * 1000 + (t->input_s - at) *
-		    1000;
+		 * how far that sound is past the frame: nothing when the
+		 * sound ended before the frame's middle (the last frame) */
+		lat = (progress_now() - arrived) * 1000 + (t->input_s > at ?
+		    t->input_s - at : 0) * 1000;
 		res->frames++;
 		memcpy(rr->track + (f % rr->n) * 3, p, sizeof p);
 		if (has_row && t->recording && record_frame(t, rr->rows +
@@ -1603,11 +1604,25 @@ check_phones_latency(struct take *t, int opened, struct averr *err)
 	t->lookahead_ms = t->o->lookahead_ms >= 0 ? t->o->lookahead_ms :
 	    floor((bound - PHONES_SLACK_MS - held_ms) / 10) * 10;
 	if (t->lookahead_ms < 0 ||
-	    t->lookahead_ms + PHONES_SLACK_MS + held_ms > bound)
+	    t->lookahead_ms + PHONES_SLACK_MS + held_ms > bound) {
+		double la = t->lookahead_ms < 0 ? 0 : t->lookahead_ms;
+		double most = floor(bound - PHONES_SLACK_MS - held_ms);
+		char fit[96];
+
+		/* what would fit: the bound this needs, or the lookahead
+		 * this bound leaves, whole ms */
+		if (most >= 0 && t->o->lookahead_ms >= 0)
+			snprintf(fit, sizeof fit, " (allow --max-latency %.0f "
+			    "or more, or give --lookahead %.0f or less)", ceil(la +
+			    PHONES_SLACK_MS + held_ms), most);
+		else
+			snprintf(fit, sizeof fit, " (allow --max-latency %.0f "
+			    "or more)", ceil(la + PHONES_SLACK_MS + held_ms));
 		return averr_set(err, "--phones: %.0f ms of sound past each "
 		    "frame, %.0f ms for the recogniser and the pieces of "
-		    "sound%s are over --max-latency %g ms", t->lookahead_ms < 0 ?
-		    0 : t->lookahead_ms, PHONES_SLACK_MS, resampled, bound);
+		    "sound%s are over --max-latency %g ms%s", la,
+		    PHONES_SLACK_MS, resampled, bound, fit);
+	}
 	return 0;
 }
 
@@ -1619,7 +1634,7 @@ check_latency(struct take *t, struct averr *err)
 	    1000 / 2 - 500 / t->fps, comp;
 	int wait = stream_fe_ahead(&t->fe) + live_track_wait(&t->lt);
 	double held_s, sum;
-	char resampled[96] = "";
+	char resampled[96] = "", rate_note[80];
 
 	t->lookahead_ms = wait * 1000 / t->fps;
 	comp = computation_ms(&t->model, model_inputs(&t->model), err);
@@ -1636,6 +1651,9 @@ check_latency(struct take *t, struct averr *err)
 	if (held_s > 0)
 		snprintf(resampled, sizeof resampled, ", the resampler from "
 		    "%g Hz holds %.0f ms", t->in.rate, held_s * 1000);
+	/* the rate to feed named, as --raw takes it */
+	snprintf(rate_note, sizeof rate_note, " (sound at the run's %g Hz "
+	    "would be within it)", t->ao.rate > 0 ? t->ao.rate : 16000);
 	sum = t->lookahead_ms + frame_ms + comp + held_s * 1000;
 	if (sum > t->o->max_latency_ms)
 		return averr_set(err, "run %s looks %.0f ms ahead (%d frames), "
@@ -1643,8 +1661,7 @@ check_latency(struct take *t, struct averr *err)
 		    "compute: %.0f ms, over --max-latency %g ms%s", t->o->run,
 		    t->lookahead_ms, wait, frame_ms, resampled, comp, sum,
 		    t->o->max_latency_ms, sum - held_s * 1000 <=
-		    t->o->max_latency_ms ? " (sound at the run's rate would "
-		    "be within it)" : "");
+		    t->o->max_latency_ms ? rate_note : "");
 	return 0;
 }
 
@@ -1829,9 +1846,34 @@ take_free(struct take *t)
 }
 
 int
+live_input_check(const struct live_opts *o, struct averr *err)
+{
+	static const char *const plain[] = { "default", "sysdefault", "pulse",
+		"pipewire", "jack", "dsnoop", "hw", "plughw", "null", NULL };
+	const char *name = o->file;
+	int named = 0;
+
+	if (o->source != LIVE_FILE || name == NULL ||
+	    strchr(name, '/') != NULL || access(name, F_OK) == 0 ||
+	    errno != ENOENT)
+		return 0;
+	named = strchr(name, ':') != NULL;
+	for (size_t i = 0; !named && plain[i] != NULL; i++)
+		named = strcmp(name, plain[i]) == 0;
+	if (!named)
+		return 0;
+	return averr_set(err, "%s: no such file (an ALSA device is named "
+	    "alsa:%s)", name, name);
+}
+
+int
 app_live(const char *db_path, const struct live_opts *o,
     struct live_result *res, struct averr *err)
 {
+	if (live_input_check(o, err) != 0) {
+		memset(res, 0, sizeof *res);
+		return -1;
+	}
 	struct take t;
 	struct rowring rr = { NULL, NULL, 0, 0, NULL };
 	struct averr end;
@@ -1859,8 +1901,8 @@ app_live(const char *db_path, const struct live_opts *o,
 		    "127.0.0.1:" VMC_PORT, err) != 0)
 			goto out;
 		t.vmc_open = 1;
-		snprintf(res->vmc_dest, sizeof res->vmc_dest, "%s",
-		    t.vmc.dest);
+		snprintf(res->vmc_dest, sizeof res->vmc_dest, t.vmc.addr[0] !=
+		    '\0' ? "%s (%s)" : "%s", t.vmc.dest, t.vmc.addr);
 	}
 	if (o->phones) {
 		/* the rows a live set keeps: the default front end, causal */

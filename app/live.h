@@ -101,8 +101,9 @@ struct live_result {
 	size_t refused;		/* with LIVE_OUT_VMC or vmc_too: datagrams
 				 * refused (no receiver listening) or
 				 * unreachable */
-	char vmc_dest[300];	/* with LIVE_OUT_VMC or vmc_too: where they
-				 * went, "HOST:PORT" ("" when none) */
+	char vmc_dest[340];	/* with LIVE_OUT_VMC or vmc_too: where they
+				 * went, "HOST:PORT", "HOST:PORT (ADDRESS)"
+				 * when HOST is a name ("" when none) */
 	double lookahead_ms;	/* of the run, front end's context included;
 				 * with phones, what the recogniser hears
 				 * past a frame before it is made */
@@ -127,5 +128,14 @@ struct live_result {
  */
 int app_live(const char *db_path, const struct live_opts *o,
     struct live_result *res, struct averr *err);
+
+/*
+ * 0 when o's input can be what it names; -1 with err when it is a FILE
+ * that is not there and is named as an ALSA device is (a ':' and no '/',
+ * as hw:1,0, or default, pulse, pipewire, ...), the message saying to
+ * name it alsa:DEVICE. app_live checks it first; the command line calls
+ * it to make the refusal bad usage.
+ */
+int live_input_check(const struct live_opts *o, struct averr *err);
 
 #endif
