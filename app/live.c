@@ -1870,16 +1870,14 @@ int
 app_live(const char *db_path, const struct live_opts *o,
     struct live_result *res, struct averr *err)
 {
-	if (live_input_check(o, err) != 0) {
-		memset(res, 0, sizeof *res);
-		return -1;
-	}
 	struct take t;
 	struct rowring rr = { NULL, NULL, 0, 0, NULL };
 	struct averr end;
 	int rc = -1;
 
 	memset(res, 0, sizeof *res);
+	if (live_input_check(o, err) != 0)
+		return -1;
 	memset(&t, 0, sizeof t);
 	t.o = o;
 	t.tty = -1;
