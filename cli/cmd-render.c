@@ -30,7 +30,7 @@ static const struct optdef render_options[] = {
 	    "set whose track the run predicts; alone: the set whose own track "
 	    "to render"),
 	OPT_STRING(0, "face", "FACE", struct render_cmd, q.face, "the face to "
-	    "animate", .flags = OPTDEF_REQUIRED),
+	    "animate (default the demo's drawn mouth, as animate's)"),
 	OPT_STRING('o', "output", "OUT", struct render_cmd, q.dir, "the "
 	    "folder to write (made when missing), or the video file itself: "
 	    "a name ending in .mp4 or .y4m that is not a folder, or one "
@@ -123,10 +123,8 @@ check_request(struct render_cmd *c, int nargs, char **args)
 		    "--track FILE");
 		return -1;
 	}
-	if (a->face == NULL || a->dir == NULL) {
-		cmd_usage(cmd, a->dir != NULL ? "--face FACE is missing" :
-		    a->face != NULL ? "-o OUT is missing" :
-		    "--face FACE and -o OUT are missing");
+	if (a->dir == NULL) {
+		cmd_usage(cmd, "-o OUT is missing");
 		return -1;
 	}
 	if (look_args_check(&a->look, &err) != 0) {

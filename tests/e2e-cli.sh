@@ -106,8 +106,10 @@ if head -1 "$TMP/err" | grep -q -- "--face"; then
 else
 	pass "render without -o: --face is not named"
 fi
-av render --track "$TMP/t.csv" -o "$TMP/r"
-expect_err '^avanim: render: --face FACE is missing$' "render without --face"
+av render --track "$TMP/t.csv"
+expect_rc 2 "render without -o or --face"
+expect_err '^avanim: render: -o OUT is missing$' \
+	"render without -o or --face: only -o is missing (--face has a default)"
 av import csv --visual "$TMP/v.csv" --name x
 expect_rc 2 "import csv without --audio"
 expect_err '^avanim: import: import csv: --audio FILE is missing$' \
