@@ -148,9 +148,11 @@ list_exports(struct store *st, struct json *j, struct averr *err)
 		}
 		json_array_end(j);
 	} else {
-		/* The track whole: "RUN on SET", or the track file as
-		 * given. */
+		/* The path whole, to copy; the track ("RUN on SET", the
+		 * track file, animate's sound) cut in its middle where the
+		 * line would pass 80 columns: show has it whole. */
 		table_init(&t, 6, head);
+		table_fit_middle(&t, 80, 4);
 		for (size_t k = 0; k < n; k++)
 			table_addf(&t, "export-%lld\t%s\t%s\t%s\t%s\t%s",
 			    (long long)e[k].id, e[k].status, e[k].format,

@@ -113,6 +113,63 @@ void
 table_fit(struct table *t, size_t width)
 {
 	t->fit = width;
+	t->cut = 0;
+}
+
+void
+table_fit_middle(struct table *t, size_t width, int col)
+{
+	t->fit = width;
+	t->cut = col >= 0 && col < t->ncols - 1 ? col + 1 : 0;
+}
+
+/* The byte offset in s where its code point k starts (its end when it
+ * has fewer). */
+static size_t
+code_point_at(const char *s, size_t k)
+{
+	size_t at = 0, w = 0;
+
+	for (; s[at] != '\0'; at++)
+		if (((unsigned char)s[at] & 0xc0) != 0x80 && w++ == k)
+			break;
+	return at;
+}
+
+/* The fewest columns a column cut in its middle keeps. */
+#define TABLE_MIDDLE_MIN 32
+
+/* Cut the cells of column t->cut - 1 in their middle to what t->fit
+ * leaves after the other columns (at least TABLE_MIDDLE_MIN); width[]
+ * of that column follows. */
+static void
+fit_middle(struct table *t, size_t *width)
+{
+	int col = t->cut - 1;
+	size_t used = 0, room;
+
+	for (int c = 0; c < t->ncols; c++)
+		if (c != col)
+			used += width[c] + 2;
+	if (used + width[col] <= t->fit)
+		return;
+	room = t->fit > used + TABLE_MIDDLE_MIN ? t->fit - used :
+	    TABLE_MIDDLE_MIN;
+	if (room >= width[col])
+		return;
+	for (int r = 0; r < t->nrows; r++) {
+		char *s = t->cells[(size_t)r * (size_t)t->ncols + (size_t)col];
+		size_t w = table_display_width(s), head, tail;
+
+		if (w <= room)
+			continue;
+		/* the first and the last code points, the dots between */
+		head = code_point_at(s, (room - 3) / 2);
+		tail = code_point_at(s, w - (room - 3 - (room - 3) / 2));
+		memcpy(s + head, "...", 3);
+		memmove(s + head + 3, s + tail, strlen(s + tail) + 1);
+	}
+	width[col] = room;
 }
 
 /* Cut the cells of the last column of t to the columns t->fit leaves
@@ -126,6 +183,10 @@ fit_last(struct table *t, size_t *width)
 
 	if (t->fit == 0 || last < 1 || t->right[last])
 		return;
+	if (t->cut > 0) {
+		fit_middle(t, width);
+		return;
+	}
 	for (int c = 0; c < last; c++)
 		used += width[c] + 2;
 	if (used + width[last] <= t->fit || used + 4 > t->fit)

@@ -19,6 +19,8 @@ struct table {
 	size_t cap;		/* cells */
 	int failed;		/* a row could not be added (out of memory) */
 	size_t fit;		/* columns a line may take, 0 for any */
+	int cut;		/* the column cut to fit: 0 the last, else
+				 * 1 + the one cut in its middle */
 };
 
 /* Start a table with the header cells (ncols of them); a header that
@@ -45,6 +47,12 @@ void table_put_padded(FILE *fp, const char *s, size_t width);
  * For a column whose whole value is elsewhere (show), never a path a user
  * needs to copy. */
 void table_fit(struct table *t, size_t width);
+
+/* Print lines of at most width columns by cutting the cells of column
+ * col (not the last: the last stays whole, a path to copy) in their
+ * middle, "..." where they are cut, to no fewer than 32 columns; a line
+ * whose other columns leave less goes past width. */
+void table_fit_middle(struct table *t, size_t width, int col);
 
 /* Print and free; -1 (nothing printed) when a row was lost. */
 int table_print(struct table *t, FILE *fp);

@@ -268,4 +268,32 @@ expect_rc 0 "a render into the killed render's folder"
 ls -a "$TMP/killed" | grep -q avanim-tmp && fail "the killed render's temporary file is still there" ||
 	pass "its temporary file was removed"
 
+# --- without --face, and list exports -------------------------------
+# No --face: the demo's drawn mouth (280 x 180), as animate draws it.
+here=$(pwd)
+cd "$TMP" || fail "cd $TMP"
+av render --track track.csv -o "$TMP/drawn" --format y4m --json
+expect_rc 0 "render without --face"
+cd "$here" || fail "cd $here"
+"$PY" -c 'import json, sys
+e = json.load(open(sys.argv[1]))
+sys.exit(not (e["width"], e["height"], e["face"]) == (280, 180, "demo-mouth"))' \
+	"$TMP/out" 2>/dev/null &&
+	pass "without --face the drawn mouth, 280 x 180" ||
+	fail "render without --face: $(cat "$TMP/out")"
+# A track whose name passes the line's room is cut in its middle, its
+# start and end kept; the path stays whole.
+long="$TMP/a-folder-of-takes-recorded-on-the-24th-of-december/track-of-the-take.csv"
+mkdir -p "${long%/*}"
+cp "$TMP/track.csv" "$long"
+av render --track "$long" -o "$TMP/cut" --format y4m
+expect_rc 0 "render a track of a long name"
+av list exports
+grep "$TMP/cut/video.y4m\$" "$TMP/out" | grep -q ' /tmp[^ ]*\.\.\.[^ ]*take\.csv  ' &&
+	pass "list exports cuts the long track in its middle, the path whole" ||
+	fail "list exports: $(grep "$TMP/cut" "$TMP/out")"
+grep -q 'y4m  *demo-mouth  *track\.csv  ' "$TMP/out" &&
+	pass "a track that fits is whole" ||
+	fail "list exports: $(grep drawn "$TMP/out")"
+
 finish
