@@ -385,6 +385,8 @@ EXTRA_DIST += bench/run bench/bench-demo.sh bench/bench-tui.sh \
 	bench/bench-cv.sh bench/bench-warp.sh bench/bench-warp-peers.py \
 	bench/bench-speed.sh bench/bench-choose.sh bench/bench-frontend.sh \
 	bench/bench-phonetic.sh bench/bench-sync.sh
+# --lang's word starts and refusals per language (bench-lang.sh).
+EXTRA_DIST += bench/bench-lang.sh
 # Training, evaluation, listing and MP4 on more data (bench-scale.sh).
 EXTRA_DIST += bench/bench-scale.sh
 # The default recipe's train and cv times (bench-train-speed.sh).
