@@ -132,25 +132,51 @@ blank(const char *s)
 	return s[strspn(s, " \t")] == '\0';
 }
 
-/* The next line of *p into line (without its end), advancing *p; -1 at
- * the end of the text. */
+/* A line of a cue file, as long as the line is: a file's lines are
+ * read whole, however long (trailing spaces, a field padded out). */
+struct line {
+	char *s;
+	size_t cap;
+};
+
+/* The next line of *p into l (without its end), advancing *p; 1 for a
+ * line, 0 at the end of the text, -1 (err set, naming name) when it
+ * cannot be held. */
 static int
-next_line(const char **p, char *line, size_t size)
+next_line(const char **p, struct line *l, const char *name,
+    struct averr *err)
 {
-	size_t n = 0;
+	size_t n = strcspn(*p, "\n");
 
 	if (**p == '\0')
-		return -1;
-	while (**p != '\0' && **p != '\n') {
-		if (n + 1 < size)
-			line[n++] = **p;
-		(*p)++;
-	}
+		return 0;
+	if (VEC_GROW(l->s, n + 1, l->cap) != 0)
+		return averr_set(err, "%s: out of memory for a line of %zu "
+		    "bytes", name, n);
+	memcpy(l->s, *p, n);
+	*p += n;
 	if (**p == '\n')
 		(*p)++;
-	if (n > 0 && line[n - 1] == '\r')
+	if (n > 0 && l->s[n - 1] == '\r')
 		n--;
-	line[n] = '\0';
+	l->s[n] = '\0';
+	return 1;
+}
+
+/* The word at the start of s (after spaces and tabs) into word (64
+ * bytes), *rest after it; -1 for none or one too long to be a name. */
+static int
+take_word(const char *s, char word[64], const char **rest)
+{
+	size_t n;
+
+	s += strspn(s, " \t");
+	n = strcspn(s, " \t");
+	if (n == 0 || n > 63)
+		return -1;
+	memcpy(word, s, n);
+	word[n] = '\0';
+	*rest = s + n;
 	return 0;
 }
 
@@ -158,14 +184,15 @@ static int
 parse_tsv(const char *text, const char *name, struct cue_list *l,
     double *end, struct averr *err)
 {
-	char line[256], word[64];
-	const char *p = text;
-	int lineno = 0, used = 0;
+	struct line ln = { NULL, 0 };
+	char word[64];
+	const char *p = text, *rest;
+	int lineno = 0, got;
 	double t = 0;
 	char s = 0;
 
-	while (next_line(&p, line, sizeof line) == 0) {
-		char *e;
+	while ((got = next_line(&p, &ln, name, err)) == 1) {
+		char *e, *line = ln.s;
 		const char *q;
 
 		lineno++;
@@ -177,16 +204,25 @@ parse_tsv(const char *text, const char *name, struct cue_list *l,
 		if (e > q && strspn(q, "0123456789.eE+-") < (size_t)(e - q))
 			e = line;
 		if (e == line || !isfinite(t) || t < 0 || (*e != '\t' &&
-		    *e != ' ') || sscanf(e, "%63s%n", word, &used) != 1 ||
-		    (s = shape_of(word)) == 0)
+		    *e != ' ') || take_word(e, word, &rest) != 0 ||
+		    (s = shape_of(word)) == 0) {
+			free(ln.s);
 			return averr_set(err, "%s: line %d: not START<TAB>SHAPE "
 			    "with a shape A to H or X", name, lineno);
-		if (!blank(e + used))
+		}
+		if (!blank(rest)) {
+			free(ln.s);
 			return averr_set(err, "%s: line %d: more than "
 			    "START<TAB>SHAPE (a cue a line)", name, lineno);
-		if (push(l, t, s, name, err) != 0)
+		}
+		if (push(l, t, s, name, err) != 0) {
+			free(ln.s);
 			return -1;
+		}
 	}
+	free(ln.s);
+	if (got < 0)
+		return -1;
 	if (l->n < 2)
 		return averr_set(err, "%s: no cues (a TSV needs a cue and its "
 		    "end line)", name);
@@ -196,16 +232,34 @@ parse_tsv(const char *text, const char *name, struct cue_list *l,
 	return close_cues(l, *end, name, err);
 }
 
+/* The frame and name of a switch line into *f and word; -1 for a line
+ * that does not start so. *rest gets what follows the name. */
+static int
+switch_line(const char *line, long *f, char word[64], const char **rest)
+{
+	char *e;
+
+	line += strspn(line, " \t");
+	if (strspn(line, "+0123456789") == 0)
+		return -1;
+	*f = strtol(line, &e, 10);
+	if (e == line || (*e != ' ' && *e != '\t'))
+		return -1;
+	return take_word(e, word, rest);
+}
+
 static int
 parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
     double *end, struct averr *err)
 {
-	char line[256], word[64];
-	const char *p = text;
-	int lineno = 1, blair = 0, letters_seen = 0, fd = 0, used = 0;
+	struct line ln = { NULL, 0 };
+	char word[64];
+	const char *p = text, *rest;
+	int lineno = 1, blair = 0, letters_seen = 0, fd = 0, got, rc = -1;
 	long last = 0, f;
 
-	next_line(&p, line, sizeof line);
+	if (next_line(&p, &ln, name, err) < 0)
+		return -1;
 	/* Preston Blair's names (as Moho, Papagayo-NG and avanim write
 	 * them; E is C), Fleming and Dobbs's (Papagayo's other set) or
 	 * Rhubarb's letters (its .dat by default, and Papagayo-NG's
@@ -216,8 +270,10 @@ parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
 	 * file of only E and rest is Preston Blair's, Papagayo-NG's
 	 * default. */
 	for (const char *q = p; !fd &&
-	    next_line(&q, line, sizeof line) == 0; ) {
-		if (sscanf(line, "%ld %63s", &f, word) != 2)
+	    (got = next_line(&q, &ln, name, err)) != 0; ) {
+		if (got < 0)
+			goto out;
+		if (switch_line(ln.s, &f, word, &rest) != 0)
 			continue;
 		fd = shape_of_fd(word, 1) != 0;
 		blair |= blair_only(word);
@@ -225,26 +281,31 @@ parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
 	}
 	if (!letters_seen)
 		blair = 1;
-	while (next_line(&p, line, sizeof line) == 0) {
+	while ((got = next_line(&p, &ln, name, err)) == 1) {
+		const char *line = ln.s;
 		char s;
 
 		lineno++;
 		if (line[strspn(line, " \t")] == '\0')
 			continue;
-		if (sscanf(line, "%ld %63s%n", &f, word, &used) != 2 ||
+		if (switch_line(line, &f, word, &rest) != 0 ||
 		    f < 1 || f > 100000000L || (s = fd ? shape_of_fd(word, 0) :
 		    blair ? shape_of_blair(word) : strcmp(word, "rest") == 0 ?
-		    'X' : shape_of(word)) == 0)
-			return averr_set(err, "%s: line %d: not FRAME NAME with "
+		    'X' : shape_of(word)) == 0) {
+			averr_set(err, "%s: line %d: not FRAME NAME with "
 			    "%s", name, lineno, fd ? "a Fleming and Dobbs name "
 			    "(AA, EHSZ, FV, GK, IY, MBP, NLTDR, O, rest, SH, "
 			    "TH), as the file's others are" : "a Preston "
 			    "Blair name (AI, E, etc, FV, L, MBP, O, rest, U, "
 			    "WQ), a Fleming and Dobbs name (AA, EHSZ, GK, IY, "
 			    "NLTDR, SH, TH) or a shape A to H or X");
-		if (!blank(line + used))
-			return averr_set(err, "%s: line %d: more than FRAME "
+			goto out;
+		}
+		if (!blank(rest)) {
+			averr_set(err, "%s: line %d: more than FRAME "
 			    "NAME (a switch a line)", name, lineno);
+			goto out;
+		}
 		/* A frame named twice takes its last name, as a key set
 		 * twice on one frame does in Moho: Papagayo-NG writes a
 		 * rest on the frame of the shape before it. */
@@ -252,15 +313,21 @@ parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
 			l->c[l->n - 1].shape = s;
 			continue;
 		}
-		if (f < last)
-			return averr_set(err, "%s: line %d: frame %ld is not "
+		if (f < last) {
+			averr_set(err, "%s: line %d: frame %ld is not "
 			    "after frame %ld", name, lineno, f, last);
+			goto out;
+		}
 		last = f;
 		if (push(l, (double)(f - 1) / fps, s, name, err) != 0)
-			return -1;
+			goto out;
 	}
-	if (l->n == 0)
-		return averr_set(err, "%s: no switches after MohoSwitch1", name);
+	if (got < 0)
+		goto out;
+	if (l->n == 0) {
+		averr_set(err, "%s: no switches after MohoSwitch1", name);
+		goto out;
+	}
 	/* A last rest marks the end (as avanim writes it); another last
 	 * shape is held for its frame. */
 	if (l->n > 1 && l->c[l->n - 1].shape == 'X') {
@@ -269,7 +336,10 @@ parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
 	} else {
 		*end = (double)last / fps;
 	}
-	return close_cues(l, *end, name, err);
+	rc = close_cues(l, *end, name, err);
+out:
+	free(ln.s);
+	return rc;
 }
 
 static int

@@ -42,6 +42,43 @@ printf '\357\273\277MohoSwitch1\r\n1 rest\r\n16 AI\r\n43 rest\r\n' >"$TMP/bom.da
 av import cues "$TMP/bom.dat" --name bom-dat
 expect_rc 0 "a .dat with a byte order mark and CR LF"
 expect_out "bom-dat +42 frames" "the .dat gives its 42 frames"
+# Lines are read whole, however long: a cue padded out past 255
+# characters is the same cue, a second cue run in after the padding is
+# refused, not cut off, and a minified Rhubarb JSON of several KB on one
+# line is read.
+"$PY" - "$TMP" <<'EOF'
+import json, sys
+d = sys.argv[1]
+pad = ' ' * 300
+open(d + '/pad.tsv', 'w').write('0.00\tX' + pad + '\n0.50\tD\n1.00\tX\n')
+open(d + '/pad2.tsv', 'w').write('0.00\tX\n0.50\tD' + pad + 'B\n1.00\tX\n')
+open(d + '/pad.dat', 'w').write('MohoSwitch1\n1 rest' + pad + '\n13 AI\n25 rest\n')
+open(d + '/pad2.dat', 'w').write('MohoSwitch1\n1 rest\n13 AI' + pad + 'MBP\n25 rest\n')
+cues, t = [], 0
+for i in range(240):
+    cues.append({'start': t / 100, 'end': (t + 10) / 100, 'value': 'XDABC'[i % 5]})
+    t += 10
+open(d + '/min.json', 'w').write(json.dumps({'metadata': {'soundFile': 'a.wav',
+    'duration': t / 100}, 'mouthCues': cues}, separators=(',', ':')))
+EOF
+av import cues "$TMP/pad.tsv" --name pad-tsv
+expect_rc 0 "a TSV line padded past 255 characters"
+av render --on pad-tsv --face mouth --format cues -o "$TMP/pad-tsv"
+[ "$(tr '\t\n' ' ;' <"$TMP/pad-tsv/cues.tsv")" = "0.00 X;0.50 D;1.00 X;" ] &&
+	pass "the padded TSV gives its cues" ||
+	fail "the padded TSV: $(tr '\t\n' ' ;' <"$TMP/pad-tsv/cues.tsv")"
+expect_refused "import: .*pad2.tsv: line 2: more than START<TAB>SHAPE" \
+	"a TSV cue run in after 300 spaces" import cues "$TMP/pad2.tsv" --name pad2
+av import cues "$TMP/pad.dat" --name pad-dat
+expect_rc 0 "a .dat line padded past 255 characters"
+expect_out "pad-dat +24 frames" "the padded .dat gives its 24 frames"
+expect_refused "import: .*pad2.dat: line 3: more than FRAME NAME" \
+	"a .dat switch run in after 300 spaces" import cues "$TMP/pad2.dat" --name pad2d
+[ "$(wc -l <"$TMP/min.json")" -eq 0 ] && [ "$(wc -c <"$TMP/min.json")" -gt 8000 ] &&
+	av import cues "$TMP/min.json" --name min-json && [ "$rc" -eq 0 ] &&
+	grep -Eq "min-json +720 frames" "$TMP/out" &&
+	pass "a minified Rhubarb JSON of 8 KB on one line is read whole" ||
+	fail "the minified JSON: $(head -c 300 "$TMP/err")"
 # Papagayo-NG's export writes a rest on the frame of the shape before it
 # (frame 4 AI, then 4 rest): the later name is the frame's, as in Moho.
 printf 'MohoSwitch1\n1 rest\n3 MBP\n4 AI\n4 rest\n5 rest\n8 E\n11 rest\n' >"$TMP/papagayo.dat"
