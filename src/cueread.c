@@ -328,9 +328,13 @@ parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
 		averr_set(err, "%s: no switches after MohoSwitch1", name);
 		goto out;
 	}
-	/* A last rest marks the end (as avanim writes it); another last
-	 * shape is held for its frame. */
-	if (l->n > 1 && l->c[l->n - 1].shape == 'X') {
+	/* The last key is the end: Rhubarb, Papagayo and avanim close
+	 * the mouth on the frame after the sound, a key Moho holds to
+	 * the end of the layer. It is a rest, or where Rhubarb's shape
+	 * set has no X the closed mouth it writes for it (A, MBP); a
+	 * last shape of another kind is held for its frame. */
+	if (l->n > 1 && (l->c[l->n - 1].shape == 'X' ||
+	    l->c[l->n - 1].shape == 'A')) {
 		l->n--;
 		*end = (double)(last - 1) / fps;
 	} else {

@@ -19,7 +19,8 @@ enum cueread_kind { CUEREAD_TSV, CUEREAD_JSON, CUEREAD_DAT };
  * The cues of the file text (NUL-terminated; name for messages), of a
  * kind told by its content: "MohoSwitch1" first is switch data (frames
  * counted from 1 at dat_fps, Preston Blair's names or Rhubarb's
- * letters; a last rest is the end), "{" first Rhubarb's JSON
+ * letters; a last rest or closed mouth, MBP or A, is the end), "{" first
+ * Rhubarb's JSON
  * (mouthCues), else Rhubarb's TSV (a "START<TAB>SHAPE" line a cue, the
  * last one the end). Shapes are A to
  * H and X. *end gets where the last cue ends (seconds; for switch data

@@ -79,6 +79,21 @@ expect_refused "import: .*pad2.dat: line 3: more than FRAME NAME" \
 	grep -Eq "min-json +720 frames" "$TMP/out" &&
 	pass "a minified Rhubarb JSON of 8 KB on one line is read whole" ||
 	fail "the minified JSON: $(head -c 300 "$TMP/err")"
+# Rhubarb's .dat for a shape set without X (--extendedShapes GH) closes
+# the mouth with A (MBP with --datUsePrestonBlair) on the frame after
+# the sound: that last key is the end, as Moho holds it to the end of
+# the layer, not one more frame of closed mouth.
+printf 'MohoSwitch1\n1 A\n5 D\n9 B\n13 A\n' >"$TMP/nox.dat"
+printf 'MohoSwitch1\n1 MBP\n5 AI\n9 etc\n13 MBP\n' >"$TMP/nox-pb.dat"
+for f in nox nox-pb; do
+	av import cues "$TMP/$f.dat" --name "$f"
+	expect_rc 0 "a Rhubarb .dat without X ($f)"
+	expect_out "$f +12 frames" "$f: the closing MBP is the end: 12 frames"
+	av render --on "$f" --face mouth --format cues -o "$TMP/$f"
+	[ "$(tr '\t\n' ' ;' <"$TMP/$f/cues.tsv")" = "0.00 A;0.17 D;0.33 B;0.50 X;" ] &&
+		pass "$f: no closed mouth after the last shape" ||
+		fail "$f: $(tr '\t\n' ' ;' <"$TMP/$f/cues.tsv")"
+done
 # Papagayo-NG's export writes a rest on the frame of the shape before it
 # (frame 4 AI, then 4 rest): the later name is the frame's, as in Moho.
 printf 'MohoSwitch1\n1 rest\n3 MBP\n4 AI\n4 rest\n5 rest\n8 E\n11 rest\n' >"$TMP/papagayo.dat"
