@@ -352,6 +352,7 @@ parse_json(const char *text, const char *name, struct cue_list *l,
 {
 	struct jsonread root;
 	const struct jsonread *cues, *voices;
+	double sound;
 	int rc = -1;
 
 	if (jsonread_parse(text, name, &root, err) != 0)
@@ -373,9 +374,30 @@ parse_json(const char *text, const char *name, struct cue_list *l,
 		    "(MOHO, .dat)", name);
 		goto out;
 	}
-	if (cues == NULL || cues->type != JSON_ARRAY || cues->nkids == 0) {
+	if (cues == NULL || cues->type != JSON_ARRAY) {
 		averr_set(err, "%s: no mouthCues array of cues (not Rhubarb's "
 		    "JSON)", name);
+		goto out;
+	}
+	/* metadata.duration is the sound's length, as Rhubarb writes it:
+	 * the cues last as long, at rest after the last one, and what
+	 * runs on past it is cut there. */
+	sound = jsonread_number(jsonread_get(&root, "metadata"), "duration");
+	if (!(isfinite(sound) && sound > 0))
+		sound = 0;
+	if (cues->nkids == 0) {
+		/* No cues for a sound: the mouth rests throughout. */
+		if (sound == 0) {
+			averr_set(err, "%s: mouthCues holds no cues, and no "
+			    "metadata.duration says how long the sound is",
+			    name);
+			goto out;
+		}
+		if (push(l, 0, 'X', name, err) != 0)
+			goto out;
+		l->c[0].end = sound;
+		*end = sound;
+		rc = 0;
 		goto out;
 	}
 	for (size_t k = 0; k < cues->nkids; k++) {
@@ -403,6 +425,20 @@ parse_json(const char *text, const char *name, struct cue_list *l,
 		l->c[l->n - 1].end = e;
 	}
 	*end = l->c[l->n - 1].end;
+	if (sound > 0 && sound < *end) {
+		while (l->n > 1 && l->c[l->n - 1].start >= sound)
+			l->n--;
+		if (l->c[l->n - 1].start >= sound) {
+			averr_set(err, "%s: mouth cue 1 starts at %g s, after "
+			    "the sound's metadata.duration (%g s)", name,
+			    l->c[0].start, sound);
+			goto out;
+		}
+		l->c[l->n - 1].end = sound;
+		*end = sound;
+	}
+	if (sound > *end)
+		*end = sound;
 	rc = 0;
 out:
 	jsonread_free(&root);

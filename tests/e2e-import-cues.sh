@@ -94,6 +94,38 @@ for f in nox nox-pb; do
 		pass "$f: no closed mouth after the last shape" ||
 		fail "$f: $(tr '\t\n' ' ;' <"$TMP/$f/cues.tsv")"
 done
+# Rhubarb's JSON says the sound's length in metadata.duration (here
+# with CR LF and a Windows soundFile): the cues last as long, at rest
+# after the last; a cue running on past it is cut there; an empty
+# mouthCues is the mouth at rest for the duration. And Rhubarb's TSV
+# with CR LF and a tab after the shape reads.
+printf '{\r\n  "metadata": {\r\n    "soundFile": "C:\\\\Users\\\\a\\\\take.wav",\r\n    "duration": 1.50\r\n  },\r\n  "mouthCues": [\r\n    { "start": 0.00, "end": 0.50, "value": "X" },\r\n    { "start": 0.50, "end": 1.00, "value": "D" }\r\n  ]\r\n}\r\n' \
+	>"$TMP/meta.json"
+av import cues "$TMP/meta.json" --name meta
+expect_rc 0 "a Rhubarb JSON with CR LF and metadata"
+expect_out "meta +45 frames" "it lasts its metadata.duration, 1.5 s (45 frames)"
+printf '{ "metadata": { "soundFile": "a.wav", "duration": 1.0 }, "mouthCues": [ { "start": 0, "end": 0.5, "value": "X" }, { "start": 0.5, "end": 1.6, "value": "D" }, { "start": 1.6, "end": 2, "value": "B" } ] }' \
+	>"$TMP/past.json"
+av import cues "$TMP/past.json" --name past
+expect_rc 0 "a JSON whose cues run on past metadata.duration"
+av render --on past --face mouth --format cues -o "$TMP/past"
+[ "$(tr '\t\n' ' ;' <"$TMP/past/cues.tsv")" = "0.00 X;0.50 D;1.00 X;" ] &&
+	pass "the cues are cut at the sound's end, 1 s" ||
+	fail "cues past the duration: $(tr '\t\n' ' ;' <"$TMP/past/cues.tsv")"
+printf '{ "metadata": { "soundFile": "a.wav", "duration": 1.0 }, "mouthCues": [] }' >"$TMP/none.json"
+av import cues "$TMP/none.json" --name none-json
+expect_rc 0 "an empty mouthCues with a duration"
+av render --on none-json --face mouth --format cues -o "$TMP/none-json"
+[ "$(tr '\t\n' ' ;' <"$TMP/none-json/cues.tsv")" = "0.00 X;1.00 X;" ] &&
+	pass "the empty cue list is 1 s at rest" ||
+	fail "the empty cue list: $(tr '\t\n' ' ;' <"$TMP/none-json/cues.tsv")"
+printf '{ "mouthCues": [] }' >"$TMP/none2.json"
+expect_refused "import: .*none2.json: mouthCues holds no cues, and no metadata.duration" \
+	"an empty mouthCues without a duration" import cues "$TMP/none2.json" --name none2
+printf '0.00\tX\t\r\n0.50\tD\t\r\n1.00\tX\t\r\n' >"$TMP/crlf.tsv"
+av import cues "$TMP/crlf.tsv" --name crlf-tsv
+expect_rc 0 "a TSV with CR LF and a tab after each shape"
+expect_out "crlf-tsv +30 frames" "it gives its 30 frames"
 # Papagayo-NG's export writes a rest on the frame of the shape before it
 # (frame 4 AI, then 4 rest): the later name is the frame's, as in Moho.
 printf 'MohoSwitch1\n1 rest\n3 MBP\n4 AI\n4 rest\n5 rest\n8 E\n11 rest\n' >"$TMP/papagayo.dat"
