@@ -248,11 +248,31 @@ switch_line(const char *line, long *f, char word[64], const char **rest)
 	return take_word(e, word, rest);
 }
 
+/* A switch file's key: its frame, its line's place, its shape. */
+struct key {
+	long frame;
+	size_t order;
+	char shape;
+};
+
+/* Keys by frame, then in the order of their lines. */
+static int
+key_cmp(const void *a, const void *b)
+{
+	const struct key *x = a, *y = b;
+
+	if (x->frame != y->frame)
+		return x->frame < y->frame ? -1 : 1;
+	return x->order < y->order ? -1 : x->order > y->order;
+}
+
 static int
 parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
     double *end, struct averr *err)
 {
 	struct line ln = { NULL, 0 };
+	struct key *keys = NULL;
+	size_t nk = 0, kcap = 0;
 	char word[64];
 	const char *p = text, *rest;
 	int lineno = 1, blair = 0, letters_seen = 0, fd = 0, got, rc = -1;
@@ -306,27 +326,36 @@ parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
 			    "NAME (a switch a line)", name, lineno);
 			goto out;
 		}
-		/* A frame named twice takes its last name, as a key set
-		 * twice on one frame does in Moho: Papagayo-NG writes a
-		 * rest on the frame of the shape before it. */
-		if (f == last) {
-			l->c[l->n - 1].shape = s;
-			continue;
-		}
-		if (f < last) {
-			averr_set(err, "%s: line %d: frame %ld is not "
-			    "after frame %ld", name, lineno, f, last);
+		if (nk >= CUEREAD_MAX_CUES) {
+			averr_set(err, "%s: more than %d switches", name,
+			    CUEREAD_MAX_CUES);
 			goto out;
 		}
-		last = f;
-		if (push(l, (double)(f - 1) / fps, s, name, err) != 0)
+		if (VEC_GROW(keys, nk + 1, kcap) != 0) {
+			averr_set(err, "out of memory");
 			goto out;
+		}
+		keys[nk] = (struct key){ f, nk, s };
+		nk++;
 	}
 	if (got < 0)
 		goto out;
-	if (l->n == 0) {
+	if (nk == 0) {
 		averr_set(err, "%s: no switches after MohoSwitch1", name);
 		goto out;
+	}
+	/* Moho keys a switch layer by frame, whatever the order of the
+	 * lines, and a frame keyed twice takes its last name: the keys in
+	 * frame order, a frame's last line its key (Papagayo-NG writes a
+	 * rest on the frame of the shape before it). */
+	qsort(keys, nk, sizeof *keys, key_cmp);
+	for (size_t k = 0; k < nk; k++) {
+		if (k + 1 < nk && keys[k + 1].frame == keys[k].frame)
+			continue;
+		last = keys[k].frame;
+		if (push(l, (double)(last - 1) / fps, keys[k].shape, name,
+		    err) != 0)
+			goto out;
 	}
 	/* The last key is the end: Rhubarb, Papagayo and avanim close
 	 * the mouth on the frame after the sound, a key Moho holds to
@@ -342,6 +371,7 @@ parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
 	}
 	rc = close_cues(l, *end, name, err);
 out:
+	free(keys);
 	free(ln.s);
 	return rc;
 }

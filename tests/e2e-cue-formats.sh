@@ -459,9 +459,9 @@ expect_out "mouth cues .*cues.tsv \\(tsv, 30 fps" "the provenance names the cue 
 printf '0.00\tX\n0.20\tQ\n0.50\tX\n' >"$TMP/bad.tsv"
 expect_refused "import: .*bad.tsv: line 2: " "a TSV with an unknown shape" \
 	import cues "$TMP/bad.tsv" --name bad
-printf 'MohoSwitch1\n1 rest\n5 MBP\n3 AI\n' >"$TMP/bad.dat"
-expect_refused "import: .*bad.dat: line 4: frame 3 is not after frame 5" \
-	"a .dat going back in time" import cues "$TMP/bad.dat" --name bad
+printf 'MohoSwitch1\n1 rest\n5 MBP\n0 AI\n' >"$TMP/bad.dat"
+expect_refused "import: .*bad.dat: line 4: not FRAME NAME" \
+	"a .dat with a frame 0" import cues "$TMP/bad.dat" --name bad
 
 # Bad words are usage errors naming what is taken.
 av render --track "$TMP/track.csv" --face mouth -o "$TMP/bad" --format dat

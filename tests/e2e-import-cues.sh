@@ -137,6 +137,15 @@ expect_rc 0 "render its cues"
 [ "$(tr '\t\n' ' ;' <"$TMP/papagayo/cues.tsv")" = "0.00 X;0.08 A;0.12 X;0.29 C;0.42 X;" ] &&
 	pass "frame 4 rests, as Moho shows it" ||
 	fail "the Papagayo-NG .dat's cues: $(tr '\t\n' ' ;' <"$TMP/papagayo/cues.tsv")"
+# Moho keys a switch layer by frame whatever the order of the lines, a
+# frame keyed twice taking its last line's name: so does import.
+printf 'MohoSwitch1\n13 AI\n1 rest\n7 MBP\n19 rest\n7 etc\n' >"$TMP/order.dat"
+av import cues "$TMP/order.dat" --name order
+expect_rc 0 "a .dat whose frames are out of order, frame 7 named twice"
+av render --on order --face mouth --format cues -o "$TMP/order"
+[ "$(tr '\t\n' ' ;' <"$TMP/order/cues.tsv")" = "0.00 X;0.25 B;0.50 D;0.75 X;" ] &&
+	pass "its keys in frame order, frame 7 its last name (etc)" ||
+	fail "the out-of-order .dat's cues: $(tr '\t\n' ' ;' <"$TMP/order/cues.tsv")"
 # Papagayo-NG's Rhubarb set names the shapes A to H and the rest
 # "rest": a rest says nothing of the names, E stays Rhubarb's E
 # (rounded), not Preston Blair's E (C).

@@ -466,6 +466,31 @@ test_cueread_dat_papagayo(void **state)
 	free(c);
 }
 
+/* Switch data is keyed by frame whatever the order of its lines, as
+ * Moho keys it; a frame named twice takes its last line's name. */
+static void
+test_cueread_dat_order(void **state)
+{
+	static const char dat[] = "MohoSwitch1\n13 AI\n1 rest\n7 MBP\n"
+	    "19 rest\n7 etc\n";
+	struct cue *c;
+	size_t n;
+	double end;
+	enum cueread_kind kind;
+
+	(void)state;
+	assert_int_equal(cueread_parse(dat, "t", 24, &c, &n, &end, &kind,
+	    NULL), 0);
+	assert_int_equal(n, 3);
+	assert_int_equal(c[0].shape, 'X');
+	assert_int_equal(c[1].shape, 'B');
+	assert_true(fabs(c[1].start - 6.0 / 24) < 1e-12);
+	assert_int_equal(c[2].shape, 'D');
+	assert_true(fabs(c[2].start - 12.0 / 24) < 1e-12);
+	assert_true(fabs(end - 18.0 / 24) < 1e-12);
+	free(c);
+}
+
 /* Bad cue files are refused, naming the line or cue. */
 static void
 test_cueread_refuses(void **state)
@@ -476,7 +501,7 @@ test_cueread_refuses(void **state)
 		{ "0.00\tX\n0.20\tQ\n0.50\tX\n", "line 2" },
 		{ "0.00\tX\n", "no cues" },
 		{ "0.00\tX\n0.50\tB\n0.40\tX\n", "does not start before" },
-		{ "MohoSwitch1\n1 rest\n5 MBP\n3 AI\n", "line 4" },
+		{ "MohoSwitch1\n1 rest\n5 MBP\nthree AI\n", "line 4" },
 		{ "MohoSwitch1\n0 rest\n", "line 2" },
 		{ "{ \"mouthCues\": [ { \"start\": 0, \"end\": 0.1, \"value\": "
 		    "\"X\" }, { \"start\": 0.2, \"end\": 0.3, \"value\": \"B\" } "
@@ -525,6 +550,7 @@ main(void)
 		cmocka_unit_test(test_cueread_bom),
 		cmocka_unit_test(test_cueread_dat_names),
 		cmocka_unit_test(test_cueread_dat_papagayo),
+		cmocka_unit_test(test_cueread_dat_order),
 		cmocka_unit_test(test_cueread_refuses),
 	};
 
