@@ -962,10 +962,15 @@ import_cues_set(const struct import_opts *o, struct featureset *fs,
 			goto out;
 		frames = fs->audio.rows;
 		/* Cues running on past the sound (beyond a frame and the
-		 * TSV's rounding to 0.01 s) were made for another. */
+		 * TSV's rounding to 0.01 s) were made for another; but a
+		 * last rest that runs on is the mouth at rest after the
+		 * sound, cut where the sound ends. */
 		len = (double)frames / fps;
 		if (kind == CUEREAD_DAT)
 			other_fits = dat_hint(end, fps, len, hint, sizeof hint);
+		if (kind != CUEREAD_DAT && n > 1 && c[n - 1].shape == 'X' &&
+		    c[n - 1].start < len && end > len)
+			end = c[n - 1].end = len;
 		if (end > ((double)frames + 1) / fps + 0.005) {
 			averr_set(err, "%s: the cues end at %g s, after the "
 			    "sound %s (%zu frames, %g s at %g fps)%s%s", file,

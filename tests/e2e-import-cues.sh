@@ -205,6 +205,15 @@ printf '0.00\tX\n0.50\tD\n9.00\tX\n' >"$TMP/long.tsv"
 expect_refused "import: .*long.tsv: the cues end at 9 s, after the sound .*s.wav \\(45 frames, 1.5 s at 30 fps\\)" \
 	"cues that run on past the sound" \
 	import cues "$TMP/long.tsv" --name long --audio "$TMP/s.wav"
+# A last rest running on past the sound is the mouth at rest after it,
+# as Rhubarb means X: cut where the sound ends, not refused.
+printf '0.00\tX\n0.50\tD\n1.20\tX\n9.00\tX\n' >"$TMP/rest.tsv"
+av import cues "$TMP/rest.tsv" --name rest-past --audio "$TMP/s.wav"
+expect_rc 0 "a last rest that runs on 7.5 s past the sound"
+expect_out "rest-past +45 frames" "it is cut at the sound's 45 frames"
+printf '{ "mouthCues": [ { "start": 0, "end": 0.5, "value": "X" }, { "start": 0.5, "end": 1.2, "value": "D" }, { "start": 1.2, "end": 9, "value": "X" } ] }' >"$TMP/rest.json"
+av import cues "$TMP/rest.json" --name rest-past-json --audio "$TMP/s.wav"
+expect_rc 0 "so is a JSON's"
 printf '0.00\tX\n0.50\tD\n3.00\tB\n3.50\tX\n' >"$TMP/after.tsv"
 expect_refused "import: .*after.tsv: the cues end at 3.5 s, after the sound" \
 	"a cue that starts after the sound ends" \
