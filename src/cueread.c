@@ -543,6 +543,10 @@ cueread_track(const struct cue *c, size_t n, double fps, size_t frames,
     struct matrix *out, struct averr *err)
 {
 	size_t k = 0;
+	/* The cues end with the frame their end falls in: a sound only
+	 * just into its last frame has that frame the last cue's, as
+	 * cues_write writes it, not a rest. */
+	double last_end = n > 0 ? ceil(c[n - 1].end * fps - 1e-6) / fps : 0;
 
 	if (matrix_init(out, frames, 3, err) != 0)
 		return -1;
@@ -550,7 +554,7 @@ cueread_track(const struct cue *c, size_t n, double fps, size_t frames,
 		double mid = ((double)t + 0.5) / fps;
 		const struct cue_shape *s;
 
-		while (k < n && c[k].end <= mid)
+		while (k < n && (k + 1 < n ? c[k].end : last_end) <= mid)
 			k++;
 		s = lips_of(k < n && c[k].start <= mid ? c[k].shape : 'X');
 		MATRIX_AT(out, t, 0) = s->w;

@@ -38,7 +38,8 @@ const char *cueread_kind_name(enum cueread_kind kind);
  * The visual track (frames x 3: w, h1, h2, ECE417 pixels) of the cues
  * at fps: each frame the lips (cue_shapes) of the cue its middle falls
  * in, H as B (its lips are those of an alveolar), X after the last
- * cue. out is the caller's.
+ * cue; the frame the last cue's end falls in is the last cue's (a
+ * sound just into its last frame). out is the caller's.
  */
 int cueread_track(const struct cue *c, size_t n, double fps, size_t frames,
     struct matrix *out, struct averr *err);

@@ -453,6 +453,40 @@ if [ -n "$o" ] && [ "$(visual_sha c-tsv)" = "$o" ] && [ "$(visual_sha c-json)" =
 else
 	fail "round trip: orig $o tsv $(visual_sha c-tsv) json $(visual_sha c-json) dat $(visual_sha c-dat) snd $(visual_sha c-snd)"
 fi
+# At 24, 25, 30 and 60 fps, with and without a sound of 0.74 s (just
+# into a last frame at each rate), the TSV, the JSON and the switch data
+# each come back through import cues as the very three files.
+test_wav "$TMP/s74.wav" 11840 16000
+bad=
+for fps in 24 25 30 60; do
+	for snd in "" "--audio $TMP/s74.wav"; do
+		tag=$fps${snd:+s}
+		for fmt in cues moho; do
+			# shellcheck disable=SC2086
+			av render --track "$TMP/track.csv" --face mouth --format $fmt \
+				--fps $fps $snd -o "$TMP/rt$tag-$fmt"
+			[ "$rc" -eq 0 ] || bad="$bad; render $tag $fmt: $(head -c 200 "$TMP/err")"
+		done
+		for f in cues/cues.tsv cues/cues.json moho/cues.dat; do
+			set=rt$tag-$(basename "$f" | tr . -)
+			# shellcheck disable=SC2086
+			av import cues "$TMP/rt$tag-$f" --fps $fps $snd --name $set
+			[ "$rc" -eq 0 ] || bad="$bad; import $tag $f: $(head -c 200 "$TMP/err")"
+			for fmt in cues moho; do
+				# shellcheck disable=SC2086
+				av render --on $set --face mouth --format $fmt --fps $fps \
+					$snd -o "$TMP/$set-$fmt"
+			done
+			for g in cues/cues.tsv cues/cues.json moho/cues.dat; do
+				cmp -s "$TMP/rt$tag-$g" "$TMP/$set-$g" ||
+					bad="$bad; $tag: $f gave another $g: $(diff "$TMP/rt$tag-$g" "$TMP/$set-$g" | head -4 | tr '\t\n' ' ;')"
+			done
+		done
+	done
+done
+[ -z "$bad" ] &&
+	pass "at 24, 25, 30 and 60 fps, with and without a sound, TSV, JSON and switch data round-trip to the same files" ||
+	fail "round trips$bad"
 av show c-snd
 expect_out "sound +kept in the store" "with --audio the set keeps its sound"
 expect_out "mouth cues .*cues.tsv \\(tsv, 30 fps" "the provenance names the cue file"

@@ -491,6 +491,22 @@ test_cueread_dat_order(void **state)
 	free(c);
 }
 
+/* The cues end with the frame their end falls in: a last cue ending
+ * 0.05 s into a frame of 0.1 s (before its middle) is that frame's. */
+static void
+test_cueread_track_last_frame(void **state)
+{
+	struct cue c[2] = { { 0, 0.1, 'X' }, { 0.1, 0.25, 'D' } };
+	struct matrix m;
+
+	(void)state;
+	assert_int_equal(cueread_track(c, 2, 10, 4, &m, NULL), 0);
+	assert_true(fabs(MATRIX_AT(&m, 1, 2) - 20) < 1e-12);
+	assert_true(fabs(MATRIX_AT(&m, 2, 2) - 20) < 1e-12);
+	assert_true(fabs(MATRIX_AT(&m, 3, 2)) < 1e-12);
+	matrix_free(&m);
+}
+
 /* Bad cue files are refused, naming the line or cue. */
 static void
 test_cueread_refuses(void **state)
@@ -551,6 +567,7 @@ main(void)
 		cmocka_unit_test(test_cueread_dat_names),
 		cmocka_unit_test(test_cueread_dat_papagayo),
 		cmocka_unit_test(test_cueread_dat_order),
+		cmocka_unit_test(test_cueread_track_last_frame),
 		cmocka_unit_test(test_cueread_refuses),
 	};
 
