@@ -191,6 +191,13 @@ parse_tsv(const char *text, const char *name, struct cue_list *l,
 	double t = 0;
 	char s = 0;
 
+	/* The CSVs of weights a frame avanim writes, named. */
+	if (strncmp(text, "frame,time", 10) == 0)
+		return averr_set(err, "%s: %s weights a frame (CSV), not mouth "
+		    "cues: give the cues.tsv, cues.json, cues.dat or "
+		    "shapekeys.json render writes for the same track", name,
+		    strncmp(text, "frame,time_s,", 13) == 0 ? "ARKit's "
+		    "blendshapes'" : "the visemes'");
 	while ((got = next_line(&p, &ln, name, err)) == 1) {
 		char *e, *line = ln.s;
 		const char *q;
@@ -376,6 +383,50 @@ out:
 	return rc;
 }
 
+/* Blender's shape keys as avanim writes them (shapekeys.json: fps,
+ * keys of shape letters, frames of a value a key, 1 for the shape the
+ * frame holds): a cue a run of frames, a frame of no key at 1 a rest. */
+static int
+parse_shapekeys(const struct jsonread *root, const char *name,
+    struct cue_list *l, double *end, struct averr *err)
+{
+	const struct jsonread *keys = jsonread_get(root, "keys");
+	const struct jsonread *frames = jsonread_get(root, "frames");
+	double fps = jsonread_number(root, "fps");
+
+	if (keys == NULL || keys->type != JSON_ARRAY || frames == NULL ||
+	    frames->type != JSON_ARRAY || !isfinite(fps) || fps <= 0 ||
+	    fps > 1000 || frames->nkids == 0)
+		return averr_set(err, "%s: not shape keys (fps, keys and "
+		    "frames, as render --format blender writes them)", name);
+	for (size_t k = 0; k < keys->nkids; k++)
+		if (keys->kids[k].type != JSON_STRING ||
+		    shape_of(keys->kids[k].string) == 0)
+			return averr_set(err, "%s: shape key %zu: not a shape A "
+			    "to H or X", name, k + 1);
+	for (size_t i = 0; i < frames->nkids; i++) {
+		const struct jsonread *f = &frames->kids[i];
+		char shape = 'X';
+
+		if (f->type != JSON_ARRAY || f->nkids != keys->nkids)
+			return averr_set(err, "%s: frame %zu: not a value for "
+			    "each of the %zu keys", name, i + 1, keys->nkids);
+		for (size_t k = 0; k < f->nkids; k++) {
+			if (f->kids[k].type != JSON_NUMBER)
+				return averr_set(err, "%s: frame %zu: key %zu "
+				    "is no number", name, i + 1, k + 1);
+			if (f->kids[k].number >= 0.5)
+				shape = keys->kids[k].string[0];
+		}
+		if (l->n > 0 && l->c[l->n - 1].shape == shape)
+			continue;
+		if (push(l, (double)i / fps, shape, name, err) != 0)
+			return -1;
+	}
+	*end = (double)frames->nkids / fps;
+	return close_cues(l, *end, name, err);
+}
+
 static int
 parse_json(const char *text, const char *name, struct cue_list *l,
     double *end, struct averr *err)
@@ -402,6 +453,25 @@ parse_json(const char *text, const char *name, struct cue_list *l,
 		averr_set(err, "%s: a Papagayo-NG voice in JSON, which is not "
 		    "read: give the switch data Papagayo-NG exports for it "
 		    "(MOHO, .dat)", name);
+		goto out;
+	}
+	if (cues == NULL && jsonread_get(&root, "keys") != NULL &&
+	    jsonread_get(&root, "frames") != NULL) {
+		rc = parse_shapekeys(&root, name, l, end, err);
+		goto out;
+	}
+	/* The files of weights a frame avanim writes beside its cues,
+	 * named for what they are. */
+	if (cues == NULL && (jsonread_get(&root, "Curves") != NULL ||
+	    jsonread_get(&root, "visemes") != NULL ||
+	    jsonread_get(&root, "face_scale") != NULL)) {
+		averr_set(err, "%s: %s, not mouth cues: give the cues.tsv, "
+		    "cues.json, cues.dat or shapekeys.json render writes for "
+		    "the same track", name, jsonread_get(&root, "Curves") !=
+		    NULL ? "a Live2D motion (motion3.json), parameters a "
+		    "frame" : jsonread_get(&root, "visemes") != NULL ?
+		    "visemes' weights a frame (visemes.json)" : "a continuous "
+		    "track (track.json)");
 		goto out;
 	}
 	if (cues == NULL || cues->type != JSON_ARRAY) {

@@ -20,10 +20,11 @@ enum cueread_kind { CUEREAD_TSV, CUEREAD_JSON, CUEREAD_DAT };
  * kind told by its content: "MohoSwitch1" first is switch data (frames
  * counted from 1 at dat_fps, Preston Blair's names or Rhubarb's
  * letters; a last rest or closed mouth, MBP or A, is the end), "{" first
- * Rhubarb's JSON
- * (mouthCues), else Rhubarb's TSV (a "START<TAB>SHAPE" line a cue, the
- * last one the end). Shapes are A to
- * H and X. *end gets where the last cue ends (seconds; for switch data
+ * Rhubarb's JSON (mouthCues; metadata.duration its length) or Blender's
+ * shape keys as render writes them (fps, keys, frames), else Rhubarb's
+ * TSV (a "START<TAB>SHAPE" line a cue, the last one the end). The files
+ * of weights a frame avanim writes (visemes, Live2D, ARKit, track.json)
+ * are refused, named. Shapes are A to H and X. *end gets where the last cue ends (seconds; for switch data
  * the last switch's frame end). Errors name the file and the line or
  * cue. *out is malloc'd, the caller's.
  */

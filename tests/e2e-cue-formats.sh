@@ -455,29 +455,31 @@ else
 fi
 # At 24, 25, 30 and 60 fps, with and without a sound of 0.74 s (just
 # into a last frame at each rate), the TSV, the JSON and the switch data
-# each come back through import cues as the very three files.
+# and Blender's shape keys each come back through import cues as the
+# very four files. The weights a frame (visemes, Live2D, ARKit, the
+# continuous track) are no cues: refused, naming what they are.
 test_wav "$TMP/s74.wav" 11840 16000
 bad=
 for fps in 24 25 30 60; do
 	for snd in "" "--audio $TMP/s74.wav"; do
 		tag=$fps${snd:+s}
-		for fmt in cues moho; do
+		for fmt in cues moho blender; do
 			# shellcheck disable=SC2086
 			av render --track "$TMP/track.csv" --face mouth --format $fmt \
 				--fps $fps $snd -o "$TMP/rt$tag-$fmt"
 			[ "$rc" -eq 0 ] || bad="$bad; render $tag $fmt: $(head -c 200 "$TMP/err")"
 		done
-		for f in cues/cues.tsv cues/cues.json moho/cues.dat; do
+		for f in cues/cues.tsv cues/cues.json moho/cues.dat blender/shapekeys.json; do
 			set=rt$tag-$(basename "$f" | tr . -)
 			# shellcheck disable=SC2086
 			av import cues "$TMP/rt$tag-$f" --fps $fps $snd --name $set
 			[ "$rc" -eq 0 ] || bad="$bad; import $tag $f: $(head -c 200 "$TMP/err")"
-			for fmt in cues moho; do
+			for fmt in cues moho blender; do
 				# shellcheck disable=SC2086
 				av render --on $set --face mouth --format $fmt --fps $fps \
 					$snd -o "$TMP/$set-$fmt"
 			done
-			for g in cues/cues.tsv cues/cues.json moho/cues.dat; do
+			for g in cues/cues.tsv cues/cues.json moho/cues.dat blender/shapekeys.json; do
 				cmp -s "$TMP/rt$tag-$g" "$TMP/$set-$g" ||
 					bad="$bad; $tag: $f gave another $g: $(diff "$TMP/rt$tag-$g" "$TMP/$set-$g" | head -4 | tr '\t\n' ' ;')"
 			done
@@ -485,8 +487,18 @@ for fps in 24 25 30 60; do
 	done
 done
 [ -z "$bad" ] &&
-	pass "at 24, 25, 30 and 60 fps, with and without a sound, TSV, JSON and switch data round-trip to the same files" ||
+	pass "at 24, 25, 30 and 60 fps, with and without a sound, TSV, JSON, switch data and shape keys round-trip to the same files" ||
 	fail "round trips$bad"
+for spec in "visemes/visemes.json:visemes' weights a frame .visemes.json." \
+	"visemes/visemes.csv:the visemes' weights a frame .CSV." \
+	"live2d/mouth.motion3.json:a Live2D motion" \
+	"arkit/arkit.csv:ARKit's blendshapes' weights a frame" \
+	"cues/track.json:a continuous track .track.json."; do
+	f=${spec%%:*}
+	want=${spec#*:}
+	expect_refused "import: .*$(basename "$f"): $want.*not mouth cues" \
+		"import cues $f" import cues "$TMP/$f" --name weights
+done
 av show c-snd
 expect_out "sound +kept in the store" "with --audio the set keeps its sound"
 expect_out "mouth cues .*cues.tsv \\(tsv, 30 fps" "the provenance names the cue file"

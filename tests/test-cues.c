@@ -507,6 +507,38 @@ test_cueread_track_last_frame(void **state)
 	matrix_free(&m);
 }
 
+/* Blender's shape keys (render --format blender) read back as cues:
+ * a cue a run of frames at the file's fps. */
+static void
+test_cueread_shapekeys(void **state)
+{
+	static const char js[] = "{ \"fps\": 10, \"frame_start\": 1, "
+	    "\"keys\": [\"A\", \"D\", \"X\"], \"frames\": [ [0, 0, 1], "
+	    "[0, 1, 0], [0, 1, 0], [1, 0, 0] ] }";
+	static const char bad[] = "{ \"fps\": 10, \"keys\": [\"A\"], "
+	    "\"frames\": [ [1], [0, 1] ] }";
+	struct averr err;
+	struct cue *c;
+	size_t n;
+	double end;
+	enum cueread_kind kind;
+
+	(void)state;
+	assert_int_equal(cueread_parse(js, "k", 30, &c, &n, &end, &kind,
+	    NULL), 0);
+	assert_int_equal(n, 3);
+	assert_int_equal(c[0].shape, 'X');
+	assert_int_equal(c[1].shape, 'D');
+	assert_true(fabs(c[1].start - 0.1) < 1e-12);
+	assert_true(fabs(c[1].end - 0.3) < 1e-12);
+	assert_int_equal(c[2].shape, 'A');
+	assert_true(fabs(end - 0.4) < 1e-12);
+	free(c);
+	assert_int_equal(cueread_parse(bad, "k", 30, &c, &n, &end, &kind,
+	    &err), -1);
+	assert_non_null(strstr(err.msg, "k: frame 2: not a value for each"));
+}
+
 /* Bad cue files are refused, naming the line or cue. */
 static void
 test_cueread_refuses(void **state)
@@ -568,6 +600,7 @@ main(void)
 		cmocka_unit_test(test_cueread_dat_papagayo),
 		cmocka_unit_test(test_cueread_dat_order),
 		cmocka_unit_test(test_cueread_track_last_frame),
+		cmocka_unit_test(test_cueread_shapekeys),
 		cmocka_unit_test(test_cueread_refuses),
 	};
 
