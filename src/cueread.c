@@ -132,25 +132,51 @@ blank(const char *s)
 	return s[strspn(s, " \t")] == '\0';
 }
 
-/* The next line of *p into line (without its end), advancing *p; -1 at
- * the end of the text. */
+/* A line of a cue file, as long as the line is: a file's lines are
+ * read whole, however long (trailing spaces, a field padded out). */
+struct line {
+	char *s;
+	size_t cap;
+};
+
+/* The next line of *p into l (without its end), advancing *p; 1 for a
+ * line, 0 at the end of the text, -1 (err set, naming name) when it
+ * cannot be held. */
 static int
-next_line(const char **p, char *line, size_t size)
+next_line(const char **p, struct line *l, const char *name,
+    struct averr *err)
 {
-	size_t n = 0;
+	size_t n = strcspn(*p, "\n");
 
 	if (**p == '\0')
-		return -1;
-	while (**p != '\0' && **p != '\n') {
-		if (n + 1 < size)
-			line[n++] = **p;
-		(*p)++;
-	}
+		return 0;
+	if (VEC_GROW(l->s, n + 1, l->cap) != 0)
+		return averr_set(err, "%s: out of memory for a line of %zu "
+		    "bytes", name, n);
+	memcpy(l->s, *p, n);
+	*p += n;
 	if (**p == '\n')
 		(*p)++;
-	if (n > 0 && line[n - 1] == '\r')
+	if (n > 0 && l->s[n - 1] == '\r')
 		n--;
-	line[n] = '\0';
+	l->s[n] = '\0';
+	return 1;
+}
+
+/* The word at the start of s (after spaces and tabs) into word (64
+ * bytes), *rest after it; -1 for none or one too long to be a name. */
+static int
+take_word(const char *s, char word[64], const char **rest)
+{
+	size_t n;
+
+	s += strspn(s, " \t");
+	n = strcspn(s, " \t");
+	if (n == 0 || n > 63)
+		return -1;
+	memcpy(word, s, n);
+	word[n] = '\0';
+	*rest = s + n;
 	return 0;
 }
 
@@ -158,14 +184,22 @@ static int
 parse_tsv(const char *text, const char *name, struct cue_list *l,
     double *end, struct averr *err)
 {
-	char line[256], word[64];
-	const char *p = text;
-	int lineno = 0, used = 0;
+	struct line ln = { NULL, 0 };
+	char word[64];
+	const char *p = text, *rest;
+	int lineno = 0, got;
 	double t = 0;
 	char s = 0;
 
-	while (next_line(&p, line, sizeof line) == 0) {
-		char *e;
+	/* The CSVs of weights a frame avanim writes, named. */
+	if (strncmp(text, "frame,time", 10) == 0)
+		return averr_set(err, "%s: %s weights a frame (CSV), not mouth "
+		    "cues: give the cues.tsv, cues.json, cues.dat or "
+		    "shapekeys.json render writes for the same track", name,
+		    strncmp(text, "frame,time_s,", 13) == 0 ? "ARKit's "
+		    "blendshapes'" : "the visemes'");
+	while ((got = next_line(&p, &ln, name, err)) == 1) {
+		char *e, *line = ln.s;
 		const char *q;
 
 		lineno++;
@@ -177,16 +211,25 @@ parse_tsv(const char *text, const char *name, struct cue_list *l,
 		if (e > q && strspn(q, "0123456789.eE+-") < (size_t)(e - q))
 			e = line;
 		if (e == line || !isfinite(t) || t < 0 || (*e != '\t' &&
-		    *e != ' ') || sscanf(e, "%63s%n", word, &used) != 1 ||
-		    (s = shape_of(word)) == 0)
+		    *e != ' ') || take_word(e, word, &rest) != 0 ||
+		    (s = shape_of(word)) == 0) {
+			free(ln.s);
 			return averr_set(err, "%s: line %d: not START<TAB>SHAPE "
 			    "with a shape A to H or X", name, lineno);
-		if (!blank(e + used))
+		}
+		if (!blank(rest)) {
+			free(ln.s);
 			return averr_set(err, "%s: line %d: more than "
 			    "START<TAB>SHAPE (a cue a line)", name, lineno);
-		if (push(l, t, s, name, err) != 0)
+		}
+		if (push(l, t, s, name, err) != 0) {
+			free(ln.s);
 			return -1;
+		}
 	}
+	free(ln.s);
+	if (got < 0)
+		return -1;
 	if (l->n < 2)
 		return averr_set(err, "%s: no cues (a TSV needs a cue and its "
 		    "end line)", name);
@@ -196,16 +239,54 @@ parse_tsv(const char *text, const char *name, struct cue_list *l,
 	return close_cues(l, *end, name, err);
 }
 
+/* The frame and name of a switch line into *f and word; -1 for a line
+ * that does not start so. *rest gets what follows the name. */
+static int
+switch_line(const char *line, long *f, char word[64], const char **rest)
+{
+	char *e;
+
+	line += strspn(line, " \t");
+	if (strspn(line, "+0123456789") == 0)
+		return -1;
+	*f = strtol(line, &e, 10);
+	if (e == line || (*e != ' ' && *e != '\t'))
+		return -1;
+	return take_word(e, word, rest);
+}
+
+/* A switch file's key: its frame, its line's place, its shape. */
+struct key {
+	long frame;
+	size_t order;
+	char shape;
+};
+
+/* Keys by frame, then in the order of their lines. */
+static int
+key_cmp(const void *a, const void *b)
+{
+	const struct key *x = a, *y = b;
+
+	if (x->frame != y->frame)
+		return x->frame < y->frame ? -1 : 1;
+	return x->order < y->order ? -1 : x->order > y->order;
+}
+
 static int
 parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
     double *end, struct averr *err)
 {
-	char line[256], word[64];
-	const char *p = text;
-	int lineno = 1, blair = 0, letters_seen = 0, fd = 0, used = 0;
+	struct line ln = { NULL, 0 };
+	struct key *keys = NULL;
+	size_t nk = 0, kcap = 0;
+	char word[64];
+	const char *p = text, *rest;
+	int lineno = 1, blair = 0, letters_seen = 0, fd = 0, got, rc = -1;
 	long last = 0, f;
 
-	next_line(&p, line, sizeof line);
+	if (next_line(&p, &ln, name, err) < 0)
+		return -1;
 	/* Preston Blair's names (as Moho, Papagayo-NG and avanim write
 	 * them; E is C), Fleming and Dobbs's (Papagayo's other set) or
 	 * Rhubarb's letters (its .dat by default, and Papagayo-NG's
@@ -216,8 +297,10 @@ parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
 	 * file of only E and rest is Preston Blair's, Papagayo-NG's
 	 * default. */
 	for (const char *q = p; !fd &&
-	    next_line(&q, line, sizeof line) == 0; ) {
-		if (sscanf(line, "%ld %63s", &f, word) != 2)
+	    (got = next_line(&q, &ln, name, err)) != 0; ) {
+		if (got < 0)
+			goto out;
+		if (switch_line(ln.s, &f, word, &rest) != 0)
 			continue;
 		fd = shape_of_fd(word, 1) != 0;
 		blair |= blair_only(word);
@@ -225,50 +308,122 @@ parse_dat(const char *text, const char *name, double fps, struct cue_list *l,
 	}
 	if (!letters_seen)
 		blair = 1;
-	while (next_line(&p, line, sizeof line) == 0) {
+	while ((got = next_line(&p, &ln, name, err)) == 1) {
+		const char *line = ln.s;
 		char s;
 
 		lineno++;
 		if (line[strspn(line, " \t")] == '\0')
 			continue;
-		if (sscanf(line, "%ld %63s%n", &f, word, &used) != 2 ||
+		if (switch_line(line, &f, word, &rest) != 0 ||
 		    f < 1 || f > 100000000L || (s = fd ? shape_of_fd(word, 0) :
 		    blair ? shape_of_blair(word) : strcmp(word, "rest") == 0 ?
-		    'X' : shape_of(word)) == 0)
-			return averr_set(err, "%s: line %d: not FRAME NAME with "
+		    'X' : shape_of(word)) == 0) {
+			averr_set(err, "%s: line %d: not FRAME NAME with "
 			    "%s", name, lineno, fd ? "a Fleming and Dobbs name "
 			    "(AA, EHSZ, FV, GK, IY, MBP, NLTDR, O, rest, SH, "
 			    "TH), as the file's others are" : "a Preston "
 			    "Blair name (AI, E, etc, FV, L, MBP, O, rest, U, "
 			    "WQ), a Fleming and Dobbs name (AA, EHSZ, GK, IY, "
 			    "NLTDR, SH, TH) or a shape A to H or X");
-		if (!blank(line + used))
-			return averr_set(err, "%s: line %d: more than FRAME "
-			    "NAME (a switch a line)", name, lineno);
-		/* A frame named twice takes its last name, as a key set
-		 * twice on one frame does in Moho: Papagayo-NG writes a
-		 * rest on the frame of the shape before it. */
-		if (f == last) {
-			l->c[l->n - 1].shape = s;
-			continue;
+			goto out;
 		}
-		if (f < last)
-			return averr_set(err, "%s: line %d: frame %ld is not "
-			    "after frame %ld", name, lineno, f, last);
-		last = f;
-		if (push(l, (double)(f - 1) / fps, s, name, err) != 0)
-			return -1;
+		if (!blank(rest)) {
+			averr_set(err, "%s: line %d: more than FRAME "
+			    "NAME (a switch a line)", name, lineno);
+			goto out;
+		}
+		if (nk >= CUEREAD_MAX_CUES) {
+			averr_set(err, "%s: more than %d switches", name,
+			    CUEREAD_MAX_CUES);
+			goto out;
+		}
+		if (VEC_GROW(keys, nk + 1, kcap) != 0) {
+			averr_set(err, "out of memory");
+			goto out;
+		}
+		keys[nk] = (struct key){ f, nk, s };
+		nk++;
 	}
-	if (l->n == 0)
-		return averr_set(err, "%s: no switches after MohoSwitch1", name);
-	/* A last rest marks the end (as avanim writes it); another last
-	 * shape is held for its frame. */
-	if (l->n > 1 && l->c[l->n - 1].shape == 'X') {
+	if (got < 0)
+		goto out;
+	if (nk == 0) {
+		averr_set(err, "%s: no switches after MohoSwitch1", name);
+		goto out;
+	}
+	/* Moho keys a switch layer by frame, whatever the order of the
+	 * lines, and a frame keyed twice takes its last name: the keys in
+	 * frame order, a frame's last line its key (Papagayo-NG writes a
+	 * rest on the frame of the shape before it). */
+	qsort(keys, nk, sizeof *keys, key_cmp);
+	for (size_t k = 0; k < nk; k++) {
+		if (k + 1 < nk && keys[k + 1].frame == keys[k].frame)
+			continue;
+		last = keys[k].frame;
+		if (push(l, (double)(last - 1) / fps, keys[k].shape, name,
+		    err) != 0)
+			goto out;
+	}
+	/* The last key is the end: Rhubarb, Papagayo and avanim close
+	 * the mouth on the frame after the sound, a key Moho holds to
+	 * the end of the layer. It is a rest, or where Rhubarb's shape
+	 * set has no X the closed mouth it writes for it (A, MBP); a
+	 * last shape of another kind is held for its frame. */
+	if (l->n > 1 && (l->c[l->n - 1].shape == 'X' ||
+	    l->c[l->n - 1].shape == 'A')) {
 		l->n--;
 		*end = (double)(last - 1) / fps;
 	} else {
 		*end = (double)last / fps;
 	}
+	rc = close_cues(l, *end, name, err);
+out:
+	free(keys);
+	free(ln.s);
+	return rc;
+}
+
+/* Blender's shape keys as avanim writes them (shapekeys.json: fps,
+ * keys of shape letters, frames of a value a key, 1 for the shape the
+ * frame holds): a cue a run of frames, a frame of no key at 1 a rest. */
+static int
+parse_shapekeys(const struct jsonread *root, const char *name,
+    struct cue_list *l, double *end, struct averr *err)
+{
+	const struct jsonread *keys = jsonread_get(root, "keys");
+	const struct jsonread *frames = jsonread_get(root, "frames");
+	double fps = jsonread_number(root, "fps");
+
+	if (keys == NULL || keys->type != JSON_ARRAY || frames == NULL ||
+	    frames->type != JSON_ARRAY || !isfinite(fps) || fps <= 0 ||
+	    fps > 1000 || frames->nkids == 0)
+		return averr_set(err, "%s: not shape keys (fps, keys and "
+		    "frames, as render --format blender writes them)", name);
+	for (size_t k = 0; k < keys->nkids; k++)
+		if (keys->kids[k].type != JSON_STRING ||
+		    shape_of(keys->kids[k].string) == 0)
+			return averr_set(err, "%s: shape key %zu: not a shape A "
+			    "to H or X", name, k + 1);
+	for (size_t i = 0; i < frames->nkids; i++) {
+		const struct jsonread *f = &frames->kids[i];
+		char shape = 'X';
+
+		if (f->type != JSON_ARRAY || f->nkids != keys->nkids)
+			return averr_set(err, "%s: frame %zu: not a value for "
+			    "each of the %zu keys", name, i + 1, keys->nkids);
+		for (size_t k = 0; k < f->nkids; k++) {
+			if (f->kids[k].type != JSON_NUMBER)
+				return averr_set(err, "%s: frame %zu: key %zu "
+				    "is no number", name, i + 1, k + 1);
+			if (f->kids[k].number >= 0.5)
+				shape = keys->kids[k].string[0];
+		}
+		if (l->n > 0 && l->c[l->n - 1].shape == shape)
+			continue;
+		if (push(l, (double)i / fps, shape, name, err) != 0)
+			return -1;
+	}
+	*end = (double)frames->nkids / fps;
 	return close_cues(l, *end, name, err);
 }
 
@@ -278,6 +433,7 @@ parse_json(const char *text, const char *name, struct cue_list *l,
 {
 	struct jsonread root;
 	const struct jsonread *cues, *voices;
+	double sound;
 	int rc = -1;
 
 	if (jsonread_parse(text, name, &root, err) != 0)
@@ -299,9 +455,49 @@ parse_json(const char *text, const char *name, struct cue_list *l,
 		    "(MOHO, .dat)", name);
 		goto out;
 	}
-	if (cues == NULL || cues->type != JSON_ARRAY || cues->nkids == 0) {
+	if (cues == NULL && jsonread_get(&root, "keys") != NULL &&
+	    jsonread_get(&root, "frames") != NULL) {
+		rc = parse_shapekeys(&root, name, l, end, err);
+		goto out;
+	}
+	/* The files of weights a frame avanim writes beside its cues,
+	 * named for what they are. */
+	if (cues == NULL && (jsonread_get(&root, "Curves") != NULL ||
+	    jsonread_get(&root, "visemes") != NULL ||
+	    jsonread_get(&root, "face_scale") != NULL)) {
+		averr_set(err, "%s: %s, not mouth cues: give the cues.tsv, "
+		    "cues.json, cues.dat or shapekeys.json render writes for "
+		    "the same track", name, jsonread_get(&root, "Curves") !=
+		    NULL ? "a Live2D motion (motion3.json), parameters a "
+		    "frame" : jsonread_get(&root, "visemes") != NULL ?
+		    "visemes' weights a frame (visemes.json)" : "a continuous "
+		    "track (track.json)");
+		goto out;
+	}
+	if (cues == NULL || cues->type != JSON_ARRAY) {
 		averr_set(err, "%s: no mouthCues array of cues (not Rhubarb's "
 		    "JSON)", name);
+		goto out;
+	}
+	/* metadata.duration is the sound's length, as Rhubarb writes it:
+	 * the cues last as long, at rest after the last one, and what
+	 * runs on past it is cut there. */
+	sound = jsonread_number(jsonread_get(&root, "metadata"), "duration");
+	if (!(isfinite(sound) && sound > 0))
+		sound = 0;
+	if (cues->nkids == 0) {
+		/* No cues for a sound: the mouth rests throughout. */
+		if (sound == 0) {
+			averr_set(err, "%s: mouthCues holds no cues, and no "
+			    "metadata.duration says how long the sound is",
+			    name);
+			goto out;
+		}
+		if (push(l, 0, 'X', name, err) != 0)
+			goto out;
+		l->c[0].end = sound;
+		*end = sound;
+		rc = 0;
 		goto out;
 	}
 	for (size_t k = 0; k < cues->nkids; k++) {
@@ -329,6 +525,20 @@ parse_json(const char *text, const char *name, struct cue_list *l,
 		l->c[l->n - 1].end = e;
 	}
 	*end = l->c[l->n - 1].end;
+	if (sound > 0 && sound < *end) {
+		while (l->n > 1 && l->c[l->n - 1].start >= sound)
+			l->n--;
+		if (l->c[l->n - 1].start >= sound) {
+			averr_set(err, "%s: mouth cue 1 starts at %g s, after "
+			    "the sound's metadata.duration (%g s)", name,
+			    l->c[0].start, sound);
+			goto out;
+		}
+		l->c[l->n - 1].end = sound;
+		*end = sound;
+	}
+	if (sound > *end)
+		*end = sound;
 	rc = 0;
 out:
 	jsonread_free(&root);
@@ -403,6 +613,10 @@ cueread_track(const struct cue *c, size_t n, double fps, size_t frames,
     struct matrix *out, struct averr *err)
 {
 	size_t k = 0;
+	/* The cues end with the frame their end falls in: a sound only
+	 * just into its last frame has that frame the last cue's, as
+	 * cues_write writes it, not a rest. */
+	double last_end = n > 0 ? ceil(c[n - 1].end * fps - 1e-6) / fps : 0;
 
 	if (matrix_init(out, frames, 3, err) != 0)
 		return -1;
@@ -410,7 +624,7 @@ cueread_track(const struct cue *c, size_t n, double fps, size_t frames,
 		double mid = ((double)t + 0.5) / fps;
 		const struct cue_shape *s;
 
-		while (k < n && c[k].end <= mid)
+		while (k < n && (k + 1 < n ? c[k].end : last_end) <= mid)
 			k++;
 		s = lips_of(k < n && c[k].start <= mid ? c[k].shape : 'X');
 		MATRIX_AT(out, t, 0) = s->w;

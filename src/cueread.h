@@ -19,10 +19,12 @@ enum cueread_kind { CUEREAD_TSV, CUEREAD_JSON, CUEREAD_DAT };
  * The cues of the file text (NUL-terminated; name for messages), of a
  * kind told by its content: "MohoSwitch1" first is switch data (frames
  * counted from 1 at dat_fps, Preston Blair's names or Rhubarb's
- * letters; a last rest is the end), "{" first Rhubarb's JSON
- * (mouthCues), else Rhubarb's TSV (a "START<TAB>SHAPE" line a cue, the
- * last one the end). Shapes are A to
- * H and X. *end gets where the last cue ends (seconds; for switch data
+ * letters; a last rest or closed mouth, MBP or A, is the end), "{" first
+ * Rhubarb's JSON (mouthCues; metadata.duration its length) or Blender's
+ * shape keys as render writes them (fps, keys, frames), else Rhubarb's
+ * TSV (a "START<TAB>SHAPE" line a cue, the last one the end). The files
+ * of weights a frame avanim writes (visemes, Live2D, ARKit, track.json)
+ * are refused, named. Shapes are A to H and X. *end gets where the last cue ends (seconds; for switch data
  * the last switch's frame end). Errors name the file and the line or
  * cue. *out is malloc'd, the caller's.
  */
@@ -37,7 +39,8 @@ const char *cueread_kind_name(enum cueread_kind kind);
  * The visual track (frames x 3: w, h1, h2, ECE417 pixels) of the cues
  * at fps: each frame the lips (cue_shapes) of the cue its middle falls
  * in, H as B (its lips are those of an alveolar), X after the last
- * cue. out is the caller's.
+ * cue; the frame the last cue's end falls in is the last cue's (a
+ * sound just into its last frame). out is the caller's.
  */
 int cueread_track(const struct cue *c, size_t n, double fps, size_t frames,
     struct matrix *out, struct averr *err);

@@ -42,6 +42,90 @@ printf '\357\273\277MohoSwitch1\r\n1 rest\r\n16 AI\r\n43 rest\r\n' >"$TMP/bom.da
 av import cues "$TMP/bom.dat" --name bom-dat
 expect_rc 0 "a .dat with a byte order mark and CR LF"
 expect_out "bom-dat +42 frames" "the .dat gives its 42 frames"
+# Lines are read whole, however long: a cue padded out past 255
+# characters is the same cue, a second cue run in after the padding is
+# refused, not cut off, and a minified Rhubarb JSON of several KB on one
+# line is read.
+"$PY" - "$TMP" <<'EOF'
+import json, sys
+d = sys.argv[1]
+pad = ' ' * 300
+open(d + '/pad.tsv', 'w').write('0.00\tX' + pad + '\n0.50\tD\n1.00\tX\n')
+open(d + '/pad2.tsv', 'w').write('0.00\tX\n0.50\tD' + pad + 'B\n1.00\tX\n')
+open(d + '/pad.dat', 'w').write('MohoSwitch1\n1 rest' + pad + '\n13 AI\n25 rest\n')
+open(d + '/pad2.dat', 'w').write('MohoSwitch1\n1 rest\n13 AI' + pad + 'MBP\n25 rest\n')
+cues, t = [], 0
+for i in range(240):
+    cues.append({'start': t / 100, 'end': (t + 10) / 100, 'value': 'XDABC'[i % 5]})
+    t += 10
+open(d + '/min.json', 'w').write(json.dumps({'metadata': {'soundFile': 'a.wav',
+    'duration': t / 100}, 'mouthCues': cues}, separators=(',', ':')))
+EOF
+av import cues "$TMP/pad.tsv" --name pad-tsv
+expect_rc 0 "a TSV line padded past 255 characters"
+av render --on pad-tsv --face mouth --format cues -o "$TMP/pad-tsv"
+[ "$(tr '\t\n' ' ;' <"$TMP/pad-tsv/cues.tsv")" = "0.00 X;0.50 D;1.00 X;" ] &&
+	pass "the padded TSV gives its cues" ||
+	fail "the padded TSV: $(tr '\t\n' ' ;' <"$TMP/pad-tsv/cues.tsv")"
+expect_refused "import: .*pad2.tsv: line 2: more than START<TAB>SHAPE" \
+	"a TSV cue run in after 300 spaces" import cues "$TMP/pad2.tsv" --name pad2
+av import cues "$TMP/pad.dat" --name pad-dat
+expect_rc 0 "a .dat line padded past 255 characters"
+expect_out "pad-dat +24 frames" "the padded .dat gives its 24 frames"
+expect_refused "import: .*pad2.dat: line 3: more than FRAME NAME" \
+	"a .dat switch run in after 300 spaces" import cues "$TMP/pad2.dat" --name pad2d
+[ "$(wc -l <"$TMP/min.json")" -eq 0 ] && [ "$(wc -c <"$TMP/min.json")" -gt 8000 ] &&
+	av import cues "$TMP/min.json" --name min-json && [ "$rc" -eq 0 ] &&
+	grep -Eq "min-json +720 frames" "$TMP/out" &&
+	pass "a minified Rhubarb JSON of 8 KB on one line is read whole" ||
+	fail "the minified JSON: $(head -c 300 "$TMP/err")"
+# Rhubarb's .dat for a shape set without X (--extendedShapes GH) closes
+# the mouth with A (MBP with --datUsePrestonBlair) on the frame after
+# the sound: that last key is the end, as Moho holds it to the end of
+# the layer, not one more frame of closed mouth.
+printf 'MohoSwitch1\n1 A\n5 D\n9 B\n13 A\n' >"$TMP/nox.dat"
+printf 'MohoSwitch1\n1 MBP\n5 AI\n9 etc\n13 MBP\n' >"$TMP/nox-pb.dat"
+for f in nox nox-pb; do
+	av import cues "$TMP/$f.dat" --name "$f"
+	expect_rc 0 "a Rhubarb .dat without X ($f)"
+	expect_out "$f +12 frames" "$f: the closing MBP is the end: 12 frames"
+	av render --on "$f" --face mouth --format cues -o "$TMP/$f"
+	[ "$(tr '\t\n' ' ;' <"$TMP/$f/cues.tsv")" = "0.00 A;0.17 D;0.33 B;0.50 X;" ] &&
+		pass "$f: no closed mouth after the last shape" ||
+		fail "$f: $(tr '\t\n' ' ;' <"$TMP/$f/cues.tsv")"
+done
+# Rhubarb's JSON says the sound's length in metadata.duration (here
+# with CR LF and a Windows soundFile): the cues last as long, at rest
+# after the last; a cue running on past it is cut there; an empty
+# mouthCues is the mouth at rest for the duration. And Rhubarb's TSV
+# with CR LF and a tab after the shape reads.
+printf '{\r\n  "metadata": {\r\n    "soundFile": "C:\\\\Users\\\\a\\\\take.wav",\r\n    "duration": 1.50\r\n  },\r\n  "mouthCues": [\r\n    { "start": 0.00, "end": 0.50, "value": "X" },\r\n    { "start": 0.50, "end": 1.00, "value": "D" }\r\n  ]\r\n}\r\n' \
+	>"$TMP/meta.json"
+av import cues "$TMP/meta.json" --name meta
+expect_rc 0 "a Rhubarb JSON with CR LF and metadata"
+expect_out "meta +45 frames" "it lasts its metadata.duration, 1.5 s (45 frames)"
+printf '{ "metadata": { "soundFile": "a.wav", "duration": 1.0 }, "mouthCues": [ { "start": 0, "end": 0.5, "value": "X" }, { "start": 0.5, "end": 1.6, "value": "D" }, { "start": 1.6, "end": 2, "value": "B" } ] }' \
+	>"$TMP/past.json"
+av import cues "$TMP/past.json" --name past
+expect_rc 0 "a JSON whose cues run on past metadata.duration"
+av render --on past --face mouth --format cues -o "$TMP/past"
+[ "$(tr '\t\n' ' ;' <"$TMP/past/cues.tsv")" = "0.00 X;0.50 D;1.00 X;" ] &&
+	pass "the cues are cut at the sound's end, 1 s" ||
+	fail "cues past the duration: $(tr '\t\n' ' ;' <"$TMP/past/cues.tsv")"
+printf '{ "metadata": { "soundFile": "a.wav", "duration": 1.0 }, "mouthCues": [] }' >"$TMP/none.json"
+av import cues "$TMP/none.json" --name none-json
+expect_rc 0 "an empty mouthCues with a duration"
+av render --on none-json --face mouth --format cues -o "$TMP/none-json"
+[ "$(tr '\t\n' ' ;' <"$TMP/none-json/cues.tsv")" = "0.00 X;1.00 X;" ] &&
+	pass "the empty cue list is 1 s at rest" ||
+	fail "the empty cue list: $(tr '\t\n' ' ;' <"$TMP/none-json/cues.tsv")"
+printf '{ "mouthCues": [] }' >"$TMP/none2.json"
+expect_refused "import: .*none2.json: mouthCues holds no cues, and no metadata.duration" \
+	"an empty mouthCues without a duration" import cues "$TMP/none2.json" --name none2
+printf '0.00\tX\t\r\n0.50\tD\t\r\n1.00\tX\t\r\n' >"$TMP/crlf.tsv"
+av import cues "$TMP/crlf.tsv" --name crlf-tsv
+expect_rc 0 "a TSV with CR LF and a tab after each shape"
+expect_out "crlf-tsv +30 frames" "it gives its 30 frames"
 # Papagayo-NG's export writes a rest on the frame of the shape before it
 # (frame 4 AI, then 4 rest): the later name is the frame's, as in Moho.
 printf 'MohoSwitch1\n1 rest\n3 MBP\n4 AI\n4 rest\n5 rest\n8 E\n11 rest\n' >"$TMP/papagayo.dat"
@@ -53,6 +137,15 @@ expect_rc 0 "render its cues"
 [ "$(tr '\t\n' ' ;' <"$TMP/papagayo/cues.tsv")" = "0.00 X;0.08 A;0.12 X;0.29 C;0.42 X;" ] &&
 	pass "frame 4 rests, as Moho shows it" ||
 	fail "the Papagayo-NG .dat's cues: $(tr '\t\n' ' ;' <"$TMP/papagayo/cues.tsv")"
+# Moho keys a switch layer by frame whatever the order of the lines, a
+# frame keyed twice taking its last line's name: so does import.
+printf 'MohoSwitch1\n13 AI\n1 rest\n7 MBP\n19 rest\n7 etc\n' >"$TMP/order.dat"
+av import cues "$TMP/order.dat" --name order
+expect_rc 0 "a .dat whose frames are out of order, frame 7 named twice"
+av render --on order --face mouth --format cues -o "$TMP/order"
+[ "$(tr '\t\n' ' ;' <"$TMP/order/cues.tsv")" = "0.00 X;0.25 B;0.50 D;0.75 X;" ] &&
+	pass "its keys in frame order, frame 7 its last name (etc)" ||
+	fail "the out-of-order .dat's cues: $(tr '\t\n' ' ;' <"$TMP/order/cues.tsv")"
 # Papagayo-NG's Rhubarb set names the shapes A to H and the rest
 # "rest": a rest says nothing of the names, E stays Rhubarb's E
 # (rounded), not Preston Blair's E (C).
@@ -112,6 +205,15 @@ printf '0.00\tX\n0.50\tD\n9.00\tX\n' >"$TMP/long.tsv"
 expect_refused "import: .*long.tsv: the cues end at 9 s, after the sound .*s.wav \\(45 frames, 1.5 s at 30 fps\\)" \
 	"cues that run on past the sound" \
 	import cues "$TMP/long.tsv" --name long --audio "$TMP/s.wav"
+# A last rest running on past the sound is the mouth at rest after it,
+# as Rhubarb means X: cut where the sound ends, not refused.
+printf '0.00\tX\n0.50\tD\n1.20\tX\n9.00\tX\n' >"$TMP/rest.tsv"
+av import cues "$TMP/rest.tsv" --name rest-past --audio "$TMP/s.wav"
+expect_rc 0 "a last rest that runs on 7.5 s past the sound"
+expect_out "rest-past +45 frames" "it is cut at the sound's 45 frames"
+printf '{ "mouthCues": [ { "start": 0, "end": 0.5, "value": "X" }, { "start": 0.5, "end": 1.2, "value": "D" }, { "start": 1.2, "end": 9, "value": "X" } ] }' >"$TMP/rest.json"
+av import cues "$TMP/rest.json" --name rest-past-json --audio "$TMP/s.wav"
+expect_rc 0 "so is a JSON's"
 printf '0.00\tX\n0.50\tD\n3.00\tB\n3.50\tX\n' >"$TMP/after.tsv"
 expect_refused "import: .*after.tsv: the cues end at 3.5 s, after the sound" \
 	"a cue that starts after the sound ends" \

@@ -466,6 +466,79 @@ test_cueread_dat_papagayo(void **state)
 	free(c);
 }
 
+/* Switch data is keyed by frame whatever the order of its lines, as
+ * Moho keys it; a frame named twice takes its last line's name. */
+static void
+test_cueread_dat_order(void **state)
+{
+	static const char dat[] = "MohoSwitch1\n13 AI\n1 rest\n7 MBP\n"
+	    "19 rest\n7 etc\n";
+	struct cue *c;
+	size_t n;
+	double end;
+	enum cueread_kind kind;
+
+	(void)state;
+	assert_int_equal(cueread_parse(dat, "t", 24, &c, &n, &end, &kind,
+	    NULL), 0);
+	assert_int_equal(n, 3);
+	assert_int_equal(c[0].shape, 'X');
+	assert_int_equal(c[1].shape, 'B');
+	assert_true(fabs(c[1].start - 6.0 / 24) < 1e-12);
+	assert_int_equal(c[2].shape, 'D');
+	assert_true(fabs(c[2].start - 12.0 / 24) < 1e-12);
+	assert_true(fabs(end - 18.0 / 24) < 1e-12);
+	free(c);
+}
+
+/* The cues end with the frame their end falls in: a last cue ending
+ * 0.05 s into a frame of 0.1 s (before its middle) is that frame's. */
+static void
+test_cueread_track_last_frame(void **state)
+{
+	struct cue c[2] = { { 0, 0.1, 'X' }, { 0.1, 0.25, 'D' } };
+	struct matrix m;
+
+	(void)state;
+	assert_int_equal(cueread_track(c, 2, 10, 4, &m, NULL), 0);
+	assert_true(fabs(MATRIX_AT(&m, 1, 2) - 20) < 1e-12);
+	assert_true(fabs(MATRIX_AT(&m, 2, 2) - 20) < 1e-12);
+	assert_true(fabs(MATRIX_AT(&m, 3, 2)) < 1e-12);
+	matrix_free(&m);
+}
+
+/* Blender's shape keys (render --format blender) read back as cues:
+ * a cue a run of frames at the file's fps. */
+static void
+test_cueread_shapekeys(void **state)
+{
+	static const char js[] = "{ \"fps\": 10, \"frame_start\": 1, "
+	    "\"keys\": [\"A\", \"D\", \"X\"], \"frames\": [ [0, 0, 1], "
+	    "[0, 1, 0], [0, 1, 0], [1, 0, 0] ] }";
+	static const char bad[] = "{ \"fps\": 10, \"keys\": [\"A\"], "
+	    "\"frames\": [ [1], [0, 1] ] }";
+	struct averr err;
+	struct cue *c;
+	size_t n;
+	double end;
+	enum cueread_kind kind;
+
+	(void)state;
+	assert_int_equal(cueread_parse(js, "k", 30, &c, &n, &end, &kind,
+	    NULL), 0);
+	assert_int_equal(n, 3);
+	assert_int_equal(c[0].shape, 'X');
+	assert_int_equal(c[1].shape, 'D');
+	assert_true(fabs(c[1].start - 0.1) < 1e-12);
+	assert_true(fabs(c[1].end - 0.3) < 1e-12);
+	assert_int_equal(c[2].shape, 'A');
+	assert_true(fabs(end - 0.4) < 1e-12);
+	free(c);
+	assert_int_equal(cueread_parse(bad, "k", 30, &c, &n, &end, &kind,
+	    &err), -1);
+	assert_non_null(strstr(err.msg, "k: frame 2: not a value for each"));
+}
+
 /* Bad cue files are refused, naming the line or cue. */
 static void
 test_cueread_refuses(void **state)
@@ -476,7 +549,7 @@ test_cueread_refuses(void **state)
 		{ "0.00\tX\n0.20\tQ\n0.50\tX\n", "line 2" },
 		{ "0.00\tX\n", "no cues" },
 		{ "0.00\tX\n0.50\tB\n0.40\tX\n", "does not start before" },
-		{ "MohoSwitch1\n1 rest\n5 MBP\n3 AI\n", "line 4" },
+		{ "MohoSwitch1\n1 rest\n5 MBP\nthree AI\n", "line 4" },
 		{ "MohoSwitch1\n0 rest\n", "line 2" },
 		{ "{ \"mouthCues\": [ { \"start\": 0, \"end\": 0.1, \"value\": "
 		    "\"X\" }, { \"start\": 0.2, \"end\": 0.3, \"value\": \"B\" } "
@@ -525,6 +598,9 @@ main(void)
 		cmocka_unit_test(test_cueread_bom),
 		cmocka_unit_test(test_cueread_dat_names),
 		cmocka_unit_test(test_cueread_dat_papagayo),
+		cmocka_unit_test(test_cueread_dat_order),
+		cmocka_unit_test(test_cueread_track_last_frame),
+		cmocka_unit_test(test_cueread_shapekeys),
 		cmocka_unit_test(test_cueread_refuses),
 	};
 
