@@ -137,7 +137,7 @@ code_point_at(const char *s, size_t k)
 }
 
 /* The fewest columns a column cut in its middle keeps. */
-#define TABLE_MIDDLE_MIN 32
+#define TABLE_MIDDLE_MIN 40
 
 /* Cut the cells of column t->cut - 1 in their middle to what t->fit
  * leaves after the other columns (at least TABLE_MIDDLE_MIN); width[]

@@ -50,7 +50,7 @@ void table_fit(struct table *t, size_t width);
 
 /* Print lines of at most width columns by cutting the cells of column
  * col (not the last: the last stays whole, a path to copy) in their
- * middle, "..." where they are cut, to no fewer than 32 columns; a line
+ * middle, "..." where they are cut, to no fewer than 40 columns; a line
  * whose other columns leave less goes past width. */
 void table_fit_middle(struct table *t, size_t width, int col);
 

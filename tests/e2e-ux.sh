@@ -26,7 +26,7 @@ av show rr --json
 b=$(jq '.best_valid_mse' "$TMP/out")
 [ "$a" = "$b" ] && pass "the same model as --committee 1 ($a)" || fail "committee 1: $a, default: $b"
 
-# --- list exports: the whole track -----------------------------------
+# --- list exports: the whole track when it fits -----------------------
 av render rr --on mp5/validate --face mouth -o "$TMP/frames"
 expect_rc 0 "render the run"
 av predict rr --on mp5/validate -o "$TMP/track.csv"
