@@ -309,7 +309,8 @@ endif
 # --- process and merge reliability tests ---
 SH_TESTS += tests/e2e-child-stop.sh tests/e2e-child-death.sh tests/e2e-pid-owner.sh \
 	tests/e2e-merge.sh \
-	tests/e2e-full-disk.sh tests/e2e-sweep-opts.sh tests/e2e-phonetic-edge.sh
+	tests/e2e-full-disk.sh tests/e2e-sweep-opts.sh tests/e2e-phonetic-edge.sh \
+	tests/e2e-sweep-labels.sh
 # --- usability tests ---
 SH_TESTS += tests/e2e-sheet.sh tests/e2e-tui-80x24.sh tests/e2e-tui-runs.sh \
 	tests/e2e-ux.sh tests/e2e-tui-eval.sh tests/e2e-tui-form.sh tests/e2e-json.sh

@@ -344,7 +344,9 @@ config_value(const struct sweep_args *a, int i, int k)
 }
 
 /* "context=10:2 noise=1" of configuration c (of a->cfg) into buf, the
- * grid's keys it takes; "ridge" for -1. */
+ * grid's keys it takes, each value's commas written '/' as --grid takes
+ * them ("algo=w=ridge/h1=adam"), so that a label pastes back into
+ * --grid; "ridge" for -1. */
 static void
 config_label(const struct sweep_args *a, int c, char *buf, size_t size)
 {
@@ -356,10 +358,18 @@ config_label(const struct sweep_args *a, int c, char *buf, size_t size)
 		return;
 	}
 	for (int k = 0; k < a->nkeys && len < size; k++)
-		if ((a->cfg[c].keys >> k) & 1u)
+		if ((a->cfg[c].keys >> k) & 1u) {
+			size_t at;
+
 			len += (size_t)snprintf(buf + len, size - len,
-			    "%s%s=%s", len ? " " : "", a->key[k].opt->name,
+			    "%s%s=", len ? " " : "", a->key[k].opt->name);
+			at = len < size ? len : size;
+			len += (size_t)snprintf(buf + at, size - at, "%s",
 			    config_value(a, a->cfg[c].index, k));
+			for (; at < size && buf[at] != '\0'; at++)
+				if (buf[at] == ',')
+					buf[at] = '/';
+		}
 }
 
 /* The options of the ridge row, as option and value. */
