@@ -942,12 +942,15 @@ leaderboard(const struct sweep_args *a, struct sweep_row *rows)
 	struct sweep_row ridge = rows[a->nconfigs];
 	const double *neutral = NULL;
 	struct table t;
-	int n = a->nconfigs;
+	char line[512];
+	int n = a->nconfigs, len, first = 1;
 
 	qsort(rows, (size_t)n, sizeof *rows, by_all);
 	printf("sweep on %s: %d configuration%s, %d folds each\n\n", a->on,
 	    n, n == 1 ? "" : "s", a->reps);
 	table_init(&t, 7, head);
+	/* 80 columns: a long configuration folds onto more lines, whole */
+	table_fold(&t, 1, 80);
 	for (int i = 0; i < n; i++) {
 		if (!rows[i].ok) {
 			table_addf(&t, "-\t%s\t-\t-\t-\t-\t-", rows[i].label);
@@ -986,13 +989,18 @@ leaderboard(const struct sweep_args *a, struct sweep_row *rows)
 				best = i;
 		if (best < 0)
 			continue;
-		printf("\nbest %s: %s, %.3f", vis_dim_name(d), rows[best].label,
-		    rows[best].rmse[d]);
-		if (ridge.ok)
-			printf(" (ridge %.3f, %+.1f%%)", ridge.rmse[d],
+		len = snprintf(line, sizeof line, "best %s: %s, %.3f",
+		    vis_dim_name(d), rows[best].label, rows[best].rmse[d]);
+		if (ridge.ok && len > 0 && (size_t)len < sizeof line)
+			snprintf(line + len, sizeof line - (size_t)len,
+			    " (ridge %.3f, %+.1f%%)", ridge.rmse[d],
 			    100 * (rows[best].rmse[d] / ridge.rmse[d] - 1));
+		if (first)
+			putchar('\n');
+		first = 0;
+		/* within 80 columns, the label whole */
+		table_print_wrapped(stdout, line, 80, 2);
 	}
-	printf("\n");
 }
 
 /* What check_args made. */

@@ -45,6 +45,7 @@ table_init(struct table *t, int ncols, const char *const *header)
 	char *cells[TABLE_MAX_COLS];
 
 	memset(t, 0, sizeof *t);
+	t->fold = -1;
 	if (ncols < 1 || ncols > TABLE_MAX_COLS)
 		return -1;
 	t->ncols = ncols;
@@ -172,6 +173,99 @@ fit_middle(struct table *t, size_t *width)
 	width[col] = room;
 }
 
+void
+table_fold(struct table *t, int col, size_t width)
+{
+	if (col >= 0 && col < t->ncols) {
+		t->fold = col;
+		t->fold_width = width;
+	}
+}
+
+/* The bytes of s that make the next line of at most room columns,
+ * broken at a space (the whole of s when it fits; a first word wider
+ * than room whole); *next is where the line after it begins. */
+static size_t
+piece(const char *s, size_t room, const char **next)
+{
+	size_t cols = 0, at = 0, brk = 0;
+	int have_brk = 0;
+
+	for (; s[at] != '\0'; at++) {
+		if (s[at] == ' ') {
+			brk = at;
+			have_brk = 1;
+		}
+		if (((unsigned char)s[at] & 0xc0) != 0x80 && ++cols > room)
+			break;
+	}
+	if (s[at] == '\0') {
+		*next = s + at;
+		return at;
+	}
+	if (!have_brk) {
+		/* the first word whole */
+		at += strcspn(s + at, " ");
+		*next = s + at + (s[at] == ' ');
+		return at;
+	}
+	*next = s + brk + 1;
+	return brk;
+}
+
+/* The columns the folded column takes: room when it has cells to fold
+ * (the widest of their lines), else its width as it is; 0 when nothing
+ * is folded. */
+static size_t
+fold_room(const struct table *t, const size_t *width)
+{
+	size_t used = 0, room, widest = 0;
+
+	if (t->fold < 0 || t->fold_width == 0)
+		return 0;
+	for (int c = 0; c < t->ncols; c++)
+		used += width[c] + (c + 1 < t->ncols ? 2 : 0);
+	if (used <= t->fold_width)
+		return 0;
+	used -= width[t->fold];
+	/* too little left to fold into: print it as it is */
+	if (used + 8 > t->fold_width)
+		return 0;
+	room = t->fold_width - used;
+	for (int r = 0; r < t->nrows; r++) {
+		const char *s = t->cells[(size_t)r * (size_t)t->ncols +
+		    (size_t)t->fold], *next;
+
+		while (*s != '\0') {
+			size_t len = piece(s, room, &next), w = 0;
+
+			for (size_t k = 0; k < len; k++)
+				if (((unsigned char)s[k] & 0xc0) != 0x80)
+					w++;
+			if (w > widest)
+				widest = w;
+			s = next;
+		}
+	}
+	return widest;
+}
+
+void
+table_print_wrapped(FILE *fp, const char *text, size_t width, size_t indent)
+{
+	const char *p = text, *next;
+	size_t room = width;
+
+	while (*p != '\0') {
+		size_t len = piece(p, room, &next);
+
+		fprintf(fp, "%*s%.*s\n", p == text ? 0 : (int)indent, "",
+		    (int)len, p);
+		p = next;
+		room = width > indent ? width - indent : 1;
+	}
+}
+
 /* Cut the cells of the last column of t to the columns t->fit leaves
  * them after the others (width[] the columns' widths), each cut one
  * ending in "..."; width[] of the last column follows. */
@@ -211,7 +305,7 @@ fit_last(struct table *t, size_t *width)
 int
 table_print(struct table *t, FILE *fp)
 {
-	size_t width[TABLE_MAX_COLS] = { 0 };
+	size_t width[TABLE_MAX_COLS] = { 0 }, room;
 
 	if (t->failed || t->ncols == 0) {
 		table_free(t);
@@ -227,9 +321,13 @@ table_print(struct table *t, FILE *fp)
 				width[c] = w;
 		}
 	fit_last(t, width);
+	room = fold_room(t, width);
+	if (room > 0)
+		width[t->fold] = room;
 	for (int r = 0; r < t->nrows; r++) {
 		const char *const *row = (const char *const *)
 		    &t->cells[(size_t)r * (size_t)t->ncols];
+		const char *rest = NULL;
 		int end = t->ncols - 1;
 
 		/* Empty cells at the end of a row print nothing, so no line
@@ -238,9 +336,21 @@ table_print(struct table *t, FILE *fp)
 			end--;
 		for (int c = 0; c <= end; c++) {
 			const char *s = row[c];
-			size_t pad = width[c] - table_display_width(s);
+			char *cut = NULL;
+			size_t pad;
 			int last = c == end;
 
+			if (room > 0 && c == t->fold) {
+				size_t len = piece(s, room, &rest);
+
+				if ((cut = strndup(s, len)) == NULL) {
+					rest = NULL;
+					cut = NULL;
+				} else
+					s = cut;
+			}
+			pad = width[c] > table_display_width(s) ?
+			    width[c] - table_display_width(s) : 0;
 			if (t->right[c])
 				fprintf(fp, "%*s%s", (int)pad, "", s);
 			else if (last)
@@ -249,8 +359,20 @@ table_print(struct table *t, FILE *fp)
 				fprintf(fp, "%s%*s", s, (int)pad, "");
 			if (!last)
 				fputs("  ", fp);
+			free(cut);
 		}
 		fputc('\n', fp);
+		/* the rest of a folded cell, under its column */
+		while (rest != NULL && *rest != '\0') {
+			size_t at = 0, len;
+			const char *next;
+
+			for (int c = 0; c < t->fold; c++)
+				at += width[c] + 2;
+			len = piece(rest, room, &next);
+			fprintf(fp, "%*s%.*s\n", (int)at, "", (int)len, rest);
+			rest = next;
+		}
 	}
 	table_free(t);
 	return 0;

@@ -21,6 +21,8 @@ struct table {
 	size_t fit;		/* columns a line may take, 0 for any */
 	int cut;		/* the column cut to fit: 0 the last, else
 				 * 1 + the one cut in its middle */
+	int fold;		/* the column table_fold folds, -1 none */
+	size_t fold_width;	/* columns its lines may take */
 };
 
 /* Start a table with the header cells (ncols of them); a header that
@@ -53,6 +55,19 @@ void table_fit(struct table *t, size_t width);
  * middle, "..." where they are cut, to no fewer than 32 columns; a line
  * whose other columns leave less goes past width. */
 void table_fit_middle(struct table *t, size_t width, int col);
+
+/* Print lines of at most width columns by folding column col: a cell of
+ * it wider than what the other columns leave is broken at its spaces
+ * onto lines of its own under the column (a word wider than that stays
+ * whole). For a column whose every word matters (a sweep's
+ * configuration), where table_fit would cut. */
+void table_fold(struct table *t, int col, size_t width);
+
+/* Print text, one paragraph, to fp in lines of at most width columns,
+ * broken at its spaces; the lines after the first begin with indent
+ * spaces. A word wider than a line stays whole. */
+void table_print_wrapped(FILE *fp, const char *text, size_t width,
+    size_t indent);
 
 /* Print and free; -1 (nothing printed) when a row was lost. */
 int table_print(struct table *t, FILE *fp);
