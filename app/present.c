@@ -22,6 +22,143 @@
 #include "table.h"
 #include "train.h"
 
+/* Whether the run's algorithm text ("ridge", "w=ridge,h1=adam,h2=lm")
+ * names name for some dimension. */
+static int
+algo_names(const char *algo, const char *name)
+{
+	size_t len = strlen(name);
+
+	for (const char *p = algo; p != NULL && *p != '\0';) {
+		const char *eq = strchr(p, '='), *end = strchr(p, ',');
+		const char *v = eq != NULL && (end == NULL || eq < end) ?
+		    eq + 1 : p;
+		size_t n = end != NULL ? (size_t)(end - v) : strlen(v);
+
+		if (n == len && strncmp(v, name, len) == 0)
+			return 1;
+		p = end != NULL ? end + 1 : NULL;
+	}
+	return 0;
+}
+
+/* Whether every dimension of the run is ridge regression: solved at
+ * once, no epochs, seed, committee or noise. */
+static int
+only_ridge(const struct run_info *r)
+{
+	return r->algo != NULL && algo_names(r->algo, "ridge") &&
+	    !algo_names(r->algo, "adam") && !algo_names(r->algo, "rprop") &&
+	    !algo_names(r->algo, "gd") && !algo_names(r->algo, "lm");
+}
+
+/* Whether the member key of a run's stored configuration applies to
+ * its algorithm (train_config_members writes the others null; a run
+ * recorded before gives them their defaults). */
+static int
+config_member_applies(const struct run_info *r, const char *key, size_t len)
+{
+	static const char *const ridge_has_not[] = { "hidden",
+	    "committee_by", "noise", "epochs", "goal", "max_fail",
+	    "check_every", "min_grad", "seed" };
+
+	if (len == 5 && strncmp(key, "noise", 5) == 0 && r->algo != NULL &&
+	    !algo_names(r->algo, "adam") && !algo_names(r->algo, "rprop") &&
+	    !algo_names(r->algo, "gd"))
+		return 0;
+	if (!only_ridge(r))
+		return 1;
+	for (size_t k = 0; k < sizeof ridge_has_not / sizeof *ridge_has_not;
+	    k++)
+		if (strlen(ridge_has_not[k]) == len &&
+		    strncmp(ridge_has_not[k], key, len) == 0)
+			return 0;
+	return 1;
+}
+
+/*
+ * The run's stored configuration (one line of JSON, as
+ * train_config_json writes it) with each top-level member that does not
+ * apply to its algorithm left out (drop) or made null: malloc'd, NULL
+ * when out of memory. Those members' values are numbers, strings
+ * without commas or null, so a value ends at the next ',' or '}'.
+ */
+static char *
+config_applying(const struct run_info *r, int drop)
+{
+	const char *c = r->config;
+	size_t len = strlen(c);
+	/* a value made null grows by 3 bytes at most, a member being 6 */
+	char *out = malloc(2 * len + 16), *o = out;
+	int depth = 0;
+
+	if (out == NULL)
+		return NULL;
+	while (*c != '\0') {
+		if (*c == '"' && depth == 1) {
+			const char *name = c + 1, *q = strchr(name, '"');
+			const char *v, *end;
+
+			if (q == NULL || strncmp(q, "\": ", 3) != 0 ||
+			    config_member_applies(r, name, (size_t)(q - name))) {
+				/* copy the key through its closing quote */
+				size_t n = q != NULL ? (size_t)(q - c) + 1 :
+				    strlen(c);
+
+				memcpy(o, c, n);
+				o += n;
+				c += n;
+				continue;
+			}
+			v = q + 3;
+			end = v + strcspn(v, ",}");
+			if (drop) {
+				/* the member and the ", " after it, or the
+				 * ", " before it when it is the last */
+				if (*end == ',') {
+					c = end + 1;
+					while (*c == ' ')
+						c++;
+				} else {
+					while (o > out && (o[-1] == ' ' ||
+					    o[-1] == ','))
+						o--;
+					c = end;
+				}
+			} else {
+				size_t n = (size_t)(v - c);
+
+				memcpy(o, c, n);
+				o += n;
+				memcpy(o, "null", 4);
+				o += 4;
+				c = end;
+			}
+			continue;
+		}
+		if (*c == '"') {
+			/* a string inside: copied whole */
+			const char *q = c + 1;
+
+			while (*q != '\0' && *q != '"')
+				q += *q == '\\' && q[1] != '\0' ? 2 : 1;
+			if (*q == '"')
+				q++;
+			memcpy(o, c, (size_t)(q - c));
+			o += q - c;
+			c = q;
+			continue;
+		}
+		if (*c == '{' || *c == '[')
+			depth++;
+		else if (*c == '}' || *c == ']')
+			depth--;
+		*o++ = *c++;
+	}
+	*o = '\0';
+	return out;
+}
+
 int
 list_runs(struct store *st, struct json *j, struct averr *err)
 {
@@ -44,7 +181,12 @@ list_runs(struct store *st, struct json *j, struct averr *err)
 			json_kv_string(j, "algo", r[k].algo);
 			json_kv_int_list(j, "hidden", r[k].hidden);
 			json_kv_int(j, "nets", r[k].nets);
-			json_kv_int(j, "epochs", r[k].epochs);
+			/* ridge alone is solved at once: no epochs */
+			json_key(j, "epochs");
+			if (only_ridge(&r[k]))
+				json_null(j);
+			else
+				json_int(j, r[k].epochs);
 			json_kv_double(j, "best_valid_mse",
 			    r[k].best_valid_mse);
 			json_kv_string(j, "stop_reason", r[k].stop_reason);
@@ -134,8 +276,8 @@ show_run_json(const struct run_info *r, const struct train_epoch *e,
     size_t n)
 {
 	struct json j;
-	char why[RUN_WHY_MAX];
-	int usable;
+	char why[RUN_WHY_MAX], *config = NULL;
+	int usable, ridge = only_ridge(r);
 
 	json_init(&j, stdout);
 	json_object_begin(&j);
@@ -146,28 +288,42 @@ show_run_json(const struct run_info *r, const struct train_epoch *e,
 	json_kv_int_list(&j, "hidden", r->hidden);
 	json_kv_int(&j, "nets", r->nets);
 	json_key(&j, "config");
-	if (r->config != NULL)
+	/* what does not apply to the algorithm null, as a run recorded
+	 * now stores it */
+	if (r->config != NULL && (config = config_applying(r, 0)) != NULL)
+		json_raw(&j, config);
+	else if (r->config != NULL)
 		json_raw(&j, r->config);
 	else
 		json_null(&j);
+	free(config);
 	json_kv_string(&j, "train_set", r->train_set);
 	json_kv_string(&j, "valid_set", r->valid_set);
 	json_kv_string(&j, "frontend", r->frontend);
-	json_kv_int(&j, "seed", r->seed);
+	json_key(&j, "seed");
+	if (ridge)
+		json_null(&j);
+	else
+		json_int(&j, r->seed);
 	json_kv_int(&j, "pid", r->pid);
 	json_kv_string(&j, "host", r->host);
 	json_kv_string(&j, "started", r->started);
 	json_kv_string(&j, "updated", r->updated[0] ? r->updated : NULL);
 	json_kv_string(&j, "finished", r->finished[0] ? r->finished : NULL);
-	json_kv_int(&j, "epochs", r->epochs);
+	/* ridge alone is solved at once: no epochs */
+	json_key(&j, "epochs");
+	if (ridge)
+		json_null(&j);
+	else
+		json_int(&j, r->epochs);
 	json_key(&j, "max_epochs");
-	if (r->max_epochs >= 0)
+	if (r->max_epochs >= 0 && !ridge)
 		json_int(&j, r->max_epochs);
 	else
 		json_null(&j);
 	json_kv_double(&j, "elapsed_s", r->elapsed_s);
 	json_key(&j, "best_epoch");
-	if (r->best_epoch >= 0)
+	if (r->best_epoch >= 0 && !ridge)
 		json_int(&j, r->best_epoch);
 	else
 		json_null(&j);
@@ -287,9 +443,11 @@ show_run_text(const struct run_info *r, const struct train_epoch *e,
 	static const char *const head[] = { ">NET", "PREDICTS", ">EPOCHS",
 	    ">BEST", ">FIRST_TRAIN", ">BEST_TRAIN", ">BEST_VALID",
 	    ">LAST_TRAIN" };
+	static const char *const ridge_head[] = { ">NET", "PREDICTS",
+	    ">TRAIN_MSE" };
 	struct table t;
-	char why[RUN_WHY_MAX];
-	int usable;
+	char why[RUN_WHY_MAX], *config;
+	int usable, ridge = only_ridge(r);
 	int joint = r->config != NULL &&
 	    strstr(r->config, "\"mode\": \"joint\"") != NULL;
 
@@ -297,17 +455,25 @@ show_run_text(const struct run_info *r, const struct train_epoch *e,
 	printf("status       %s%s%s%s\n", r->status, r->stop_reason ? " (" :
 	    "", r->stop_reason ? r->stop_reason : "", r->stop_reason ? ")" :
 	    "");
-	printf("algorithm    %s, hidden %s, %d network%s\n", r->algo,
-	    r->hidden ? r->hidden : "none", r->nets, r->nets == 1 ? "" : "s");
+	/* ridge alone: no hidden layer, seed or epochs to tell */
+	if (ridge)
+		printf("algorithm    %s, %d network%s\n", r->algo, r->nets,
+		    r->nets == 1 ? "" : "s");
+	else
+		printf("algorithm    %s, hidden %s, %d network%s\n", r->algo,
+		    r->hidden ? r->hidden : "none", r->nets,
+		    r->nets == 1 ? "" : "s");
 	printf("train        %s\n", r->train_set ? r->train_set : "-");
 	printf("front end    %s\n", r->frontend ? r->frontend :
 	    "unknown (recorded before avanim kept it)");
 	printf("valid        %s\n", r->valid_set ? r->valid_set : "-");
-	printf("seed         %lld\n", (long long)r->seed);
-	printf("epochs       %d", r->epochs);
-	if (r->best_epoch >= 0)
-		printf(" (best %d)", r->best_epoch);
-	putchar('\n');
+	if (!ridge) {
+		printf("seed         %lld\n", (long long)r->seed);
+		printf("epochs       %d", r->epochs);
+		if (r->best_epoch >= 0)
+			printf(" (best %d)", r->best_epoch);
+		putchar('\n');
+	}
 	if (!isnan(r->best_valid_mse))
 		printf("best valid   %.6g MSE (pixels^2)\n", r->best_valid_mse);
 	if (!isnan(r->elapsed_s))
@@ -320,10 +486,29 @@ show_run_text(const struct run_info *r, const struct train_epoch *e,
 	usable = run_usable(r, e, n, why, sizeof why);
 	printf("usable       %s%s%s\n", usable ? "yes" : "no",
 	    why[0] != '\0' ? ": " : "", why);
-	printf("config       %s\n", r->config ? r->config : "-");
+	/* what applies to the algorithm: a ridge run has no seed */
+	config = r->config != NULL ? config_applying(r, 1) : NULL;
+	printf("config       %s\n", config != NULL ? config : r->config ?
+	    r->config : "-");
+	free(config);
 	if (n == 0)
 		return;
 	putchar('\n');
+	if (ridge) {
+		/* solved at once: each network's training MSE, no curve */
+		table_init(&t, 3, ridge_head);
+		for (int net = 0; net < r->nets; net++) {
+			struct curve_summary c;
+			char predicts[16], f[24];
+
+			summarise(e, n, net, &c);
+			net_predicts(m, joint, net, predicts, sizeof predicts);
+			table_addf(&t, "%d\t%s\t%s", net + 1, predicts,
+			    mse_text(c.last_train, f));
+		}
+		table_print(&t, stdout);
+		return;
+	}
 	table_init(&t, 8, head);
 	for (int net = 0; net < r->nets; net++) {
 		struct curve_summary c;

@@ -872,17 +872,47 @@ center_json(struct json *j, const char *key, const struct train_opts *o,
 	json_array_end(j);
 }
 
+/* key: v when the training option opt applies to o (train_opt_used),
+ * else null: the key is there whatever the algorithm. */
+static void
+kv_int_used(struct json *j, const char *key, int64_t v, int opt,
+    const struct train_opts *o)
+{
+	char why[256];
+
+	json_key(j, key);
+	if (train_opt_used(opt, o, why, sizeof why))
+		json_int(j, v);
+	else
+		json_null(j);
+}
+
+static void
+kv_double_used(struct json *j, const char *key, double v, int opt,
+    const struct train_opts *o)
+{
+	char why[256];
+
+	json_key(j, key);
+	if (train_opt_used(opt, o, why, sizeof why))
+		json_double(j, v);
+	else
+		json_null(j);
+}
+
 void
 train_config_members(struct json *j, const struct train_opts *o)
 {
-	char text[64];
+	char text[64], why[256];
 
 	train_opts_algo_text(o, text, sizeof text);
 	json_kv_string(j, "algo", text);
 	train_opt_hidden_json(j, o);
 	json_kv_string(j, "mode", o->joint ? "joint" : "per-dim");
+	/* ridge alone is one model: a committee of 1, split no way */
 	json_kv_int(j, "committee", o->committee);
-	json_kv_string(j, "committee_by", o->stop_on == TRAIN_STOP_ON_REP ?
+	json_kv_string(j, "committee_by", !train_opt_used(TRAIN_OPT_COMMITTEE,
+	    o, why, sizeof why) ? NULL : o->stop_on == TRAIN_STOP_ON_REP ?
 	    "repetition" : "valid");
 	json_key(j, "inputs");
 	json_object_begin(j);
@@ -891,7 +921,7 @@ train_config_members(struct json *j, const struct train_opts *o)
 		json_kv_string(j, vis_dim_name(d), text);
 	}
 	json_object_end(j);
-	json_kv_double(j, "noise", o->noise);
+	kv_double_used(j, "noise", o->noise, TRAIN_OPT_NOISE, o);
 	json_key(j, "center_targets");
 	json_array_begin(j);
 	for (int d = 0; d < VIS_DIMS; d++)
@@ -900,12 +930,14 @@ train_config_members(struct json *j, const struct train_opts *o)
 	json_array_end(j);
 	center_json(j, "center_inputs", o, TRAIN_CENTER_CMN);
 	center_json(j, "center_inputs_both", o, TRAIN_CENTER_BOTH);
-	json_kv_int(j, "epochs", o->max_epochs);
-	json_kv_double(j, "goal", o->goal);
-	json_kv_int(j, "max_fail", o->max_fail);
-	json_kv_int(j, "check_every", o->valid_every);
-	json_kv_double(j, "min_grad", o->min_grad);
-	json_kv_int(j, "seed", (int64_t)o->seed);
+	/* what counts epochs and draws weights is null for ridge alone */
+	kv_int_used(j, "epochs", o->max_epochs, TRAIN_OPT_EPOCHS, o);
+	kv_double_used(j, "goal", o->goal, TRAIN_OPT_GOAL, o);
+	kv_int_used(j, "max_fail", o->max_fail, TRAIN_OPT_PATIENCE, o);
+	kv_int_used(j, "check_every", o->valid_every, TRAIN_OPT_CHECK_EVERY,
+	    o);
+	kv_double_used(j, "min_grad", o->min_grad, TRAIN_OPT_EPOCHS, o);
+	kv_int_used(j, "seed", (int64_t)o->seed, TRAIN_OPT_SEED, o);
 	json_kv_int(j, "smooth", o->smooth);
 	if (o->lookahead_ms >= 0)
 		json_kv_double(j, "lookahead_ms", o->lookahead_ms);

@@ -209,7 +209,11 @@ void train_opt_hidden_json(struct json *j, const struct train_opts *o);
 FILE *train_trace_open(void);
 
 /* The members of a configuration object for o (algorithm, inputs,
- * committee, stopping, parameters), into the open JSON object j. */
+ * committee, stopping, parameters), into the open JSON object j; a
+ * member whose option does not apply to o (train_opt_used: the epochs,
+ * seed and committee_by of ridge alone, the noise of ridge and lm) is
+ * null,
+ * an algorithm's own parameters only there when it is used. */
 struct json;
 void train_config_members(struct json *j, const struct train_opts *o);
 

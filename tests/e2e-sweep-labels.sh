@@ -40,4 +40,38 @@ for h in 3 4; do
 done
 expect_out '^best h2: algo=adam hidden=[34] lr=0.01 noise=0' "the best of h2 is named"
 
+# a ridge run shows what ridge has: no seed, epochs, noise nor curve; in
+# JSON the keys are there, null
+av train --train mp5/train --valid mp5/validate --algo ridge --name r
+expect_rc 0 "train ridge"
+av show r
+expect_rc 0 "show the ridge run"
+for line in '^seed ' '^epochs ' '"seed":' '"noise":' '"epochs":' '"max_fail":' '"committee_by":' 'hidden none' '^curves '; do
+	if grep -Eq "$line" "$TMP/out"; then fail "show of a ridge run has $line: $(grep -E -m1 "$line" "$TMP/out")"
+	else pass "show of a ridge run has no $line"; fi
+done
+expect_out '"lambda": 10' "its configuration has ridge's penalty"
+expect_out '^ *1  w +[0-9.]+$' "its table gives each network's training error"
+av show r --json
+for k in seed epochs max_epochs best_epoch; do
+	[ "$(jq -c ".$k" "$TMP/out")" = null ] && pass "JSON: the run's $k is null" ||
+		fail "JSON: the run's $k is $(jq -c ".$k" "$TMP/out")"
+done
+for k in seed noise epochs max_fail check_every goal min_grad committee_by hidden; do
+	[ "$(jq -c ".config | has(\"$k\") and .$k == null" "$TMP/out")" = true ] &&
+		pass "JSON: config.$k is there, null" ||
+		fail "JSON: config.$k is $(jq -c ".config.$k" "$TMP/out")"
+done
+[ "$(jq -c .config.lambda "$TMP/out")" = 10.0 ] || [ "$(jq -c .config.lambda "$TMP/out")" = 10 ] &&
+	pass "JSON: config.lambda is kept" || fail "JSON: config.lambda $(jq -c .config.lambda "$TMP/out")"
+av list runs --json
+[ "$(jq -c '.[] | select(.name == "r") | .epochs' "$TMP/out")" = null ] &&
+	pass "list runs --json: the ridge run's epochs null" ||
+	fail "list runs --json: epochs $(jq -c '.[] | select(.name == "r") | .epochs' "$TMP/out")"
+# a network's run still shows its seed and epochs
+av train --train mp5/train --valid mp5/validate --algo adam --hidden 3 --epochs 3 --committee 1 --name n
+av show n
+expect_out '^seed +1$' "a network's run shows its seed"
+expect_out '"noise": [0-9.]+' "and its noise"
+
 finish

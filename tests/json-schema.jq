@@ -42,9 +42,11 @@ def set_row: need("name"; type == "string"), need("frames"; int),
     need("utterances"; int), need("created"; type == "string");
 def face_row: need("name"; type == "string"), need("width"; int),
     need("height"; int), need("vertices"; int), need("triangles"; int);
-def run_row: need("name"; type == "string"), need("status"; type == "string"),
+def run_row: (.algo == "ridge") as $ridge | need("name"; type == "string"), need("status"; type == "string"),
     need("algo"; type == "string"), need("hidden"; hidden),
-    need("nets"; int), need("epochs"; int),
+    need("nets"; int),
+    # ridge alone is solved at once: its epochs null, as its hidden
+    need("epochs"; if $ridge then . == null else int end),
     need("best_valid_mse"; num_or_null),
     (if (.algo == "ridge") == (.hidden == null) then empty
      else "hidden \(.hidden | tojson) with algo \(.algo)" end);
