@@ -114,6 +114,8 @@ write_cv(struct json *j, const void *arg)
 	json_kv_string(j, "set", a->on);
 	json_kv_string(j, "by", "repetition");
 	json_kv_int(j, "reps", a->reps);
+	/* what a sweep called the configuration, or null */
+	json_kv_string(j, "label", a->label);
 	json_key(j, "config");
 	json_object_begin(j);
 	train_config_members(j, o);

@@ -18,6 +18,8 @@
 struct cv_request {
 	const char *on;		/* the set */
 	const char *shard;	/* store set and evaluation there, or NULL */
+	const char *label;	/* the configuration's name, or NULL: kept in
+				 * the evaluation ("label") */
 	int reps;		/* the set's utterances are this many
 				 * repetitions, one fold each; 0: those
 				 * of o.rep_len utterances (app_cv sets

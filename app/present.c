@@ -20,6 +20,7 @@
 #include "synceval.h"
 #include "store-run.h"
 #include "table.h"
+#include "text.h"
 #include "train.h"
 
 /* Whether the run's algorithm text ("ridge", "w=ridge,h1=adam,h2=lm")
@@ -589,6 +590,31 @@ sync_row_track(struct store *st, int64_t id, char *track, double *shift,
 	return 0;
 }
 
+/* The label a sweep gave cross-validation id (its stored "label") into
+ * label of size bytes, "" when it has none or its JSON cannot be read
+ * (a damaged row is listed, not an error). */
+static int
+cv_row_label(struct store *st, int64_t id, char *label, size_t size,
+    struct averr *err)
+{
+	struct eval_record ev;
+	struct jsonread doc;
+	const struct jsonread *l;
+
+	label[0] = '\0';
+	if (store_eval_get(st, id, &ev, err) != 0)
+		return -1;
+	if (ev.result != NULL && jsonread_parse(ev.result, "cv", &doc,
+	    NULL) == 0) {
+		l = jsonread_get(&doc, "label");
+		if (l != NULL && l->type == JSON_STRING)
+			snprintf(label, size, "%s", l->string);
+		jsonread_free(&doc);
+	}
+	store_eval_free(&ev);
+	return 0;
+}
+
 /* The longest base name of a file the table shows whole; a longer one
  * is shown as "..." and its end (cut where a character starts), in as
  * many bytes. */
@@ -689,6 +715,12 @@ list_evals(struct store *st, struct json *j, struct averr *err)
 	    ">FRAMES", ">RMSE W", ">H1", ">H2", ">ALL" };
 	static const char *const shead[] = { "EVAL", "TRACK", "SET",
 	    ">FRAMES", ">COH", ">Z", ">P", ">LAG" };
+	/* a sweep's configurations, by the labels it gave them: what
+	 * tells apart those merged from shards, whole, folded within 80
+	 * columns */
+	static const char *const lhead[] = { "EVAL", "CONFIGURATION" };
+	struct table tl;
+	size_t nlabel = 0;
 	static const char *const dim[4] = { "w", "h1", "h2", "all" };
 	int rc = 0;
 
@@ -699,10 +731,13 @@ list_evals(struct store *st, struct json *j, struct averr *err)
 	} else {
 		table_init(&t, 9, head);
 		table_init(&ts, 8, shead);
+		table_init(&tl, 2, lhead);
+		table_fold(&tl, 1, 80);
 	}
 	for (size_t k = 0; k < n && rc == 0; k++) {
 		int is_sync = strcmp(e[k].kind, "sync") == 0, known = 0;
-		char track[SYNC_TRACK_MAX];
+		int is_cv = strcmp(e[k].kind, "cv") == 0;
+		char track[SYNC_TRACK_MAX], label[512] = "";
 		struct sync_score score;
 		double shift = 0;
 
@@ -710,6 +745,9 @@ list_evals(struct store *st, struct json *j, struct averr *err)
 		 * result alone */
 		if (is_sync && (rc = sync_row_track(st, e[k].id, track, &shift,
 		    &score, &known, err)) != 0)
+			break;
+		if (is_cv && (rc = cv_row_label(st, e[k].id, label,
+		    sizeof label, err)) != 0)
 			break;
 		if (j != NULL) {
 			char name[32];
@@ -724,6 +762,9 @@ list_evals(struct store *st, struct json *j, struct averr *err)
 			/* what a sync score scored; null for the others */
 			json_kv_string(j, "track", known ? track : NULL);
 			json_kv_double(j, "shift_ms", known ? shift : NAN);
+			/* what a sweep called a cross-validation; null
+			 * for the others */
+			json_kv_string(j, "label", label[0] ? label : NULL);
 			json_kv_int(j, "frames", e[k].frames);
 			json_key(j, "rmse");
 			json_object_begin(j);
@@ -747,11 +788,17 @@ list_evals(struct store *st, struct json *j, struct averr *err)
 			    e[k].set_name ? e[k].set_name : "-",
 			    (long long)e[k].frames, e[k].rmse[0],
 			    e[k].rmse[1], e[k].rmse[2], e[k].rmse[3]);
+			if (label[0] != '\0') {
+				table_addf(&tl, "eval-%lld\t%s",
+				    (long long)e[k].id, label);
+				nlabel++;
+			}
 		}
 	}
 	if (j != NULL && rc == 0) {
 		json_array_end(j);
-	} else if (j == NULL && rc == 0 && (t.failed || ts.failed)) {
+	} else if (j == NULL && rc == 0 && (t.failed || ts.failed ||
+	    tl.failed)) {
 		rc = averr_set(err, "out of memory");
 	} else if (j == NULL && rc == 0) {
 		/* the errors as before (their header alone when there is
@@ -759,6 +806,9 @@ list_evals(struct store *st, struct json *j, struct averr *err)
 		 * there are any */
 		if (nsync < n || nsync == 0) {
 			if (table_print(&t, stdout) != 0)
+				rc = averr_set(err, "out of memory");
+			else if (nlabel > 0 && (putchar('\n'),
+			    table_print(&tl, stdout) != 0))
 				rc = averr_set(err, "out of memory");
 			else if (nsync > 0)
 				putchar('\n');
@@ -769,16 +819,20 @@ list_evals(struct store *st, struct json *j, struct averr *err)
 	if (j == NULL) {
 		table_free(&t);
 		table_free(&ts);
+		table_free(&tl);
 	}
 	store_eval_list_free(e, n);
 	return rc;
 }
 
 /* v as one line of JSON on stdout, as a run's config line has it
- * ({"key": value, ...}). */
+ * ({"key": value, ...}); the null members of v itself left out when
+ * skip_null (what does not apply to a configuration's algorithm). */
 static void
-print_json_line(const struct jsonread *v)
+print_json_line(const struct jsonread *v, int skip_null)
 {
+	int first = 1;
+
 	switch (v->type) {
 	case JSON_NULL:
 	case JSON_FALSE:
@@ -804,16 +858,20 @@ print_json_line(const struct jsonread *v)
 	case JSON_OBJECT:
 		putchar(v->type == JSON_ARRAY ? '[' : '{');
 		for (size_t k = 0; k < v->nkids; k++) {
-			if (k > 0)
+			if (skip_null && v->type == JSON_OBJECT &&
+			    v->kids[k].type == JSON_NULL)
+				continue;
+			if (!first)
 				fputs(", ", stdout);
+			first = 0;
 			if (v->type == JSON_OBJECT) {
 				struct jsonread key = { .type = JSON_STRING,
 				    .string = v->kids[k].key };
 
-				print_json_line(&key);
+				print_json_line(&key, 0);
 				fputs(": ", stdout);
 			}
-			print_json_line(&v->kids[k]);
+			print_json_line(&v->kids[k], 0);
 		}
 		putchar(v->type == JSON_ARRAY ? ']' : '}');
 		break;
@@ -825,28 +883,44 @@ static void
 show_cv_lines(const char *result, const char *name)
 {
 	struct jsonread doc;
-	const struct jsonread *config, *algo, *hidden;
+	const struct jsonread *config, *algo, *hidden, *label;
 
 	if (jsonread_parse(result, name, &doc, NULL) != 0)
 		return;
 	config = jsonread_get(&doc, "config");
 	algo = jsonread_get(config, "algo");
 	hidden = jsonread_get(config, "hidden");
+	label = jsonread_get(&doc, "label");
+	if (label != NULL && label->type == JSON_STRING) {
+		/* given on a command line: no control character reaches
+		 * the terminal */
+		char *safe = text_escape(label->string);
+
+		printf("label        %s\n", safe != NULL ? safe : "?");
+		free(safe);
+	}
 	printf("folds        %g, by repetition, each held out once\n",
 	    jsonread_number(&doc, "reps"));
 	/* as show RUN's algorithm line: ", hidden 20,10" or "none" */
-	printf("training     %s, hidden", algo != NULL &&
+	printf("training     %s", algo != NULL &&
 	    algo->type == JSON_STRING ? algo->string : "?");
-	if (hidden == NULL || hidden->nkids == 0)
-		printf(" none");
-	for (size_t k = 0; hidden != NULL && k < hidden->nkids; k++)
-		printf("%s%g", k == 0 ? " " : ",", hidden->kids[k].number);
+	/* ridge alone has no hidden layer to tell */
+	if (algo == NULL || algo->type != JSON_STRING ||
+	    strcmp(algo->string, "ridge") != 0 || (hidden != NULL &&
+	    hidden->nkids > 0)) {
+		printf(", hidden");
+		if (hidden == NULL || hidden->nkids == 0)
+			printf(" none");
+		for (size_t k = 0; hidden != NULL && k < hidden->nkids; k++)
+			printf("%s%g", k == 0 ? " " : ",",
+			    hidden->kids[k].number);
+	}
 	printf(", %.1f s for all folds\n", jsonread_number(&doc, "elapsed_s"));
 	/* the whole recipe, as show RUN gives it: what tells apart the
 	 * configurations of a sweep merged from shards */
 	if (config != NULL && config->type == JSON_OBJECT) {
 		fputs("config       ", stdout);
-		print_json_line(config);
+		print_json_line(config, 1);
 		putchar('\n');
 	}
 	jsonread_free(&doc);

@@ -38,6 +38,9 @@ static const struct optdef cv_options[] = {
 	    "the set's utterances are N repetitions (default: those of 10 "
 	    "utterances, as train counts them); one fold each"),
 	TRAIN_OPTIONS(struct cv_request, t),
+	OPT_STRING(0, "label", "TEXT", struct cv_request, label, "a name for "
+	    "the configuration, kept with the evaluation and shown by list "
+	    "and show (sweep gives each its own)"),
 	OPT_STRING(0, "shard", "FILE", struct cv_request, shard, "store the "
 	    "set and the evaluation in the store FILE (made when missing) "
 	    "instead of this one, for merge"),

@@ -308,7 +308,7 @@ check_args(struct sweep_args *a, int nargs)
 
 /* A growing argument vector of owned strings. */
 struct args {
-	char *v[2 * (SWEEP_MAX_BASE + SWEEP_MAX_KEYS) + 16];
+	char *v[2 * (SWEEP_MAX_BASE + SWEEP_MAX_KEYS) + 24];
 	int n;
 };
 
@@ -617,13 +617,20 @@ static int
 config_args(const struct sweep_args *a, int i, const char *shard,
     struct args *l)
 {
-	char reps[24];
+	char reps[24], label[256];
 	int bad = 0;
 
 	snprintf(reps, sizeof reps, "%d", a->reps);
 	bad |= args_add(l, "", "cv") | args_add(l, "", "--on") |
 	    args_add(l, "", a->on) | args_add(l, "", "--by") |
 	    args_add(l, "", "repetition");
+	/* the label goes with the evaluation: list tells the merged
+	 * configurations apart by it */
+	if (i < 0)
+		snprintf(label, sizeof label, "ridge regression");
+	else
+		config_label(a, i, label, sizeof label);
+	bad |= args_add(l, "", "--label") | args_add(l, "", label);
 	/* without --reps, cv counts the set's repetitions */
 	if (a->reps > 0)
 		bad |= args_add(l, "", "--reps") | args_add(l, "", reps);

@@ -208,7 +208,7 @@ for what in "list evals" list; do
 done
 av show "$cvid"
 expect_out '^folds +8, by repetition' "show $cvid names the folds"
-expect_out '^training +[^ ]+, hidden ([0-9,]+|none), [0-9.]+ s for all folds$' "show $cvid says hidden, as show RUN does"
+expect_out '^training +(ridge|[^ ]+, hidden ([0-9,]+|none)), [0-9.]+ s for all folds$' "show $cvid says hidden as show RUN does (none for ridge alone)"
 grep -qE '^overall +[0-9]+ ' "$TMP/out" && pass "show $cvid has the pooled table" ||
 	fail "show $cvid: $(head -c 300 "$TMP/out")"
 av cv --on mp5/train --algo ridge

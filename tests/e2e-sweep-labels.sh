@@ -74,4 +74,34 @@ av show n
 expect_out '^seed +1$' "a network's run shows its seed"
 expect_out '"noise": [0-9.]+' "and its noise"
 
+# after --emit and merge, list tells the configurations apart by their
+# labels, and show gives each its own
+av sweep --on mp5/train --grid 'hidden=3,4' --lr 0.01 $small --emit --shards "$TMP/sh"
+expect_rc 0 "sweep --emit"
+cp "$TMP/out" "$TMP/commands"
+sh "$TMP/commands" >"$TMP/emit.log" 2>&1 && pass "the emitted commands run" ||
+	fail "the emitted commands: $(head -c 300 "$TMP/emit.log")"
+av merge "$TMP"/sh/*.db
+expect_rc 0 "merge the shards"
+av list evals
+for l in 'hidden=3' 'hidden=4' 'ridge regression'; do
+	grep -Eq "^eval-[0-9]+ +$l\$" "$TMP/out" && pass "list evals names the configuration '$l'" ||
+		fail "list evals has no configuration '$l': $(cat "$TMP/out")"
+done
+expect_narrow "list evals with the configurations"
+id=$(sed -n 's/^\(eval-[0-9]*\) *hidden=4$/\1/p' "$TMP/out" | tail -1)
+av list evals --json
+[ "$(jq -r ".[] | select(.name == \"$id\") | .label" "$TMP/out")" = hidden=4 ] &&
+	pass "list evals --json gives $id its label" ||
+	fail "list evals --json: $id's label is $(jq -c ".[] | select(.name == \"$id\") | .label" "$TMP/out")"
+# a cross-validation no sweep labelled has none
+av cv --on mp5/train --algo ridge --json
+av list evals --json
+last=$(jq -r '.[-1] | [.name, .label] | @tsv' "$TMP/out")
+[ "$last" = "$(jq -r '.[-1].name' "$TMP/out")	" ] &&
+	pass "list evals --json: a cross-validation without a label has it null" ||
+	fail "list evals --json: the last is '$last'"
+av show "$id"
+expect_out '^label +hidden=4$' "show $id gives its label"
+
 finish
