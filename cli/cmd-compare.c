@@ -149,11 +149,19 @@ add_row(struct table *t, const char *name, const double *v, int n, int high,
 	w = snprintf(p, left, "%s", name);
 	p += w;
 	left -= (size_t)w;
+	char top[32] = "";
+
+	/* runs tied with the best at the figures shown are all best */
+	if (best >= 0)
+		snprintf(top, sizeof top, "%.3f", v[best]);
 	for (int k = 0; k < n; k++) {
+		char fig[32];
+
+		snprintf(fig, sizeof fig, "%.3f", v[k]);
 		if (isfinite(v[k]))
-			w = snprintf(p, left, "\t%.3f%s", v[k],
-			    k == best ? " *" : worse_than_neutral(v[k],
-			    neutral) ? " !" : "  ");
+			w = snprintf(p, left, "\t%s%s", fig,
+			    best >= 0 && strcmp(fig, top) == 0 ? " *" :
+			    worse_than_neutral(v[k], neutral) ? " !" : "  ");
 		else
 			w = snprintf(p, left, "\t-  ");
 		p += w;
@@ -204,8 +212,9 @@ print_table(char **runs, int n, const struct metrics_result *r)
 	}
 	table_print(&t, stdout);
 	snprintf(legend, sizeof legend, "RMSE over the non-silent frames "
-	    "(%zu), in pixels; * marks the best run of each row when it beats "
-	    "always-neutral, ! a run worse than neutral.", r[0].overall.frames);
+	    "(%zu), in pixels; * marks the best run of each row (each of those "
+	    "tied at the figures shown) when it beats always-neutral, ! a run "
+	    "worse than neutral.", r[0].overall.frames);
 	putchar('\n');
 	print_wrapped(legend);
 }

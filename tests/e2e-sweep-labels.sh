@@ -104,4 +104,12 @@ last=$(jq -r '.[-1] | [.name, .label] | @tsv' "$TMP/out")
 av show "$id"
 expect_out '^label +hidden=4$' "show $id gives its label"
 
+# compare: runs tied at the figures shown are both marked best
+av train --train mp5/train --valid mp5/validate --algo ridge --name r2
+av compare r r2 --on mp5/validate
+expect_rc 0 "compare two runs of the same ridge"
+if grep -E '^rmse ' "$TMP/out" | grep -Evq '^rmse [a-z0-9]+ +[0-9.]+ \* +[0-9.]+ \* +[0-9.]+$'; then
+	fail "a tie is marked for one run: $(grep -E '^rmse ' "$TMP/out" | head -2)"
+else pass "each tied row marks both runs best"; fi
+
 finish
