@@ -949,8 +949,8 @@ leaderboard(const struct sweep_args *a, struct sweep_row *rows)
 	struct sweep_row ridge = rows[a->nconfigs];
 	const double *neutral = NULL;
 	struct table t;
-	char line[512];
-	int n = a->nconfigs, len, first = 1;
+	char line[512], top[32];
+	int n = a->nconfigs, len, first = 1, ties;
 
 	qsort(rows, (size_t)n, sizeof *rows, by_all);
 	printf("sweep on %s: %d configuration%s, %d folds each\n\n", a->on,
@@ -996,8 +996,28 @@ leaderboard(const struct sweep_args *a, struct sweep_row *rows)
 				best = i;
 		if (best < 0)
 			continue;
-		len = snprintf(line, sizeof line, "best %s: %s, %.3f",
-		    vis_dim_name(d), rows[best].label, rows[best].rmse[d]);
+		/* configurations tied with it at the figures shown: a
+		 * dimension no option of the grid changes has no best */
+		snprintf(top, sizeof top, "%.3f", rows[best].rmse[d]);
+		ties = 0;
+		for (int i = 0; i < n; i++) {
+			char fig[32];
+
+			snprintf(fig, sizeof fig, "%.3f", rows[i].rmse[d]);
+			ties += rows[i].ok && strcmp(fig, top) == 0;
+		}
+		if (ties > 1 && ties == n)
+			len = snprintf(line, sizeof line, "best %s: every "
+			    "configuration alike, %.3f", vis_dim_name(d),
+			    rows[best].rmse[d]);
+		else if (ties > 1)
+			len = snprintf(line, sizeof line, "best %s: %s and %d "
+			    "more tied, %.3f", vis_dim_name(d),
+			    rows[best].label, ties - 1, rows[best].rmse[d]);
+		else
+			len = snprintf(line, sizeof line, "best %s: %s, %.3f",
+			    vis_dim_name(d), rows[best].label,
+			    rows[best].rmse[d]);
 		if (ridge.ok && len > 0 && (size_t)len < sizeof line)
 			snprintf(line + len, sizeof line - (size_t)len,
 			    " (ridge %.3f, %+.1f%%)", ridge.rmse[d],

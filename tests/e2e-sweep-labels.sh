@@ -112,4 +112,11 @@ if grep -E '^rmse ' "$TMP/out" | grep -Evq '^rmse [a-z0-9]+ +[0-9.]+ \* +[0-9.]+
 	fail "a tie is marked for one run: $(grep -E '^rmse ' "$TMP/out" | head -2)"
 else pass "each tied row marks both runs best"; fi
 
+# a dimension the grid does not change (h1 is ridge by default) has no
+# best configuration: the line says they are alike
+av sweep --on mp5/train --grid 'hidden=3,4' $small --jobs 2
+expect_rc 0 "a sweep of hidden alone"
+expect_out '^best h1: every configuration alike, [0-9.]+ \(ridge' "h1, which hidden does not change, has no best"
+expect_out '^best w: hidden=[34], ' "w has its best"
+
 finish
