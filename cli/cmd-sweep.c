@@ -958,22 +958,30 @@ leaderboard(const struct sweep_args *a, struct sweep_row *rows)
 	table_init(&t, 7, head);
 	/* 80 columns: a long configuration folds onto more lines, whole */
 	table_fold(&t, 1, 80);
-	for (int i = 0; i < n; i++) {
+	for (int i = 0, rank = 0; i < n; i++) {
+		char fig[32];
+
 		if (!rows[i].ok) {
 			table_addf(&t, "-\t%s\t-\t-\t-\t-\t-", rows[i].label);
 			continue;
 		}
+		/* configurations alike at the figures shown share a rank
+		 * (1, 1, 3): neither is ahead */
+		snprintf(fig, sizeof fig, "%.3f", rows[i].rmse[METRIC_ALL]);
+		if (i == 0 || strcmp(fig, top) != 0)
+			rank = i + 1;
+		snprintf(top, sizeof top, "%s", fig);
 		neutral = rows[i].neutral;
 		if (ridge.ok)
 			table_addf(&t, "%d\t%s\t%.3f\t%.3f\t%.3f\t%.3f\t%+.1f%%",
-			    i + 1, rows[i].label, rows[i].rmse[0],
+			    rank, rows[i].label, rows[i].rmse[0],
 			    rows[i].rmse[1], rows[i].rmse[2],
 			    rows[i].rmse[METRIC_ALL],
 			    100 * (rows[i].rmse[METRIC_ALL] /
 			    ridge.rmse[METRIC_ALL] - 1));
 		else
 			table_addf(&t, "%d\t%s\t%.3f\t%.3f\t%.3f\t%.3f\t-",
-			    i + 1, rows[i].label, rows[i].rmse[0],
+			    rank, rows[i].label, rows[i].rmse[0],
 			    rows[i].rmse[1], rows[i].rmse[2],
 			    rows[i].rmse[METRIC_ALL]);
 	}

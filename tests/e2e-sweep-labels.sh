@@ -119,4 +119,11 @@ expect_rc 0 "a sweep of hidden alone"
 expect_out '^best h1: every configuration alike, [0-9.]+ \(ridge' "h1, which hidden does not change, has no best"
 expect_out '^best w: hidden=[34], ' "w has its best"
 
+# configurations alike (a patience longer than the epochs stops nothing)
+# share their rank: neither is ahead
+av sweep --on mp5/train --grid 'patience=50,60' --hidden 3 --epochs 15 --committee 1 --check-every 1 --jobs 2
+expect_rc 0 "a sweep of two configurations that train alike"
+[ "$(grep -Ec '^ *1  patience=(50|60) ' "$TMP/out")" -eq 2 ] &&
+	pass "both are ranked 1" || fail "ranks: $(head -6 "$TMP/out")"
+
 finish
