@@ -90,7 +90,8 @@ av compare rr bad --on mp5/validate
 expect_rc 0 "compare two runs"
 cp "$TMP/out" "$TMP/cmp"
 # Each rmse and digit row: RUN1 MARK1 RUN2 MARK2 NEUTRAL, marks '*', '!'
-# or none; '*' on the lower run only when it is below neutral, '!' on
+# or none; '*' on the lower run (and on one tied with it at the figures
+# shown) only when it is below neutral, '!' on
 # every run above neutral.
 awk '/^(rmse|digit) / {
 	line = $0; sub(/^(rmse|digit) [^ ]+/, "", line)
@@ -101,7 +102,7 @@ awk '/^(rmse|digit) / {
 	}
 	neutral = v[k]; best = (v[1] <= v[2]) ? 1 : 2
 	for (r = 1; r < k; r++) {
-		want = (r == best && v[r] < neutral) ? "*" : (v[r] > neutral ? "!" : "")
+		want = (v[r] == v[best] && v[r] < neutral) ? "*" : (v[r] > neutral ? "!" : "")
 		if (mark[r] != want) { print "bad marks: " $0; bad = 1 }
 	}
 	rows++
