@@ -20,7 +20,145 @@
 #include "synceval.h"
 #include "store-run.h"
 #include "table.h"
+#include "text.h"
 #include "train.h"
+
+/* Whether the run's algorithm text ("ridge", "w=ridge,h1=adam,h2=lm")
+ * names name for some dimension. */
+static int
+algo_names(const char *algo, const char *name)
+{
+	size_t len = strlen(name);
+
+	for (const char *p = algo; p != NULL && *p != '\0';) {
+		const char *eq = strchr(p, '='), *end = strchr(p, ',');
+		const char *v = eq != NULL && (end == NULL || eq < end) ?
+		    eq + 1 : p;
+		size_t n = end != NULL ? (size_t)(end - v) : strlen(v);
+
+		if (n == len && strncmp(v, name, len) == 0)
+			return 1;
+		p = end != NULL ? end + 1 : NULL;
+	}
+	return 0;
+}
+
+/* Whether every dimension of the run is ridge regression: solved at
+ * once, no epochs, seed, committee or noise. */
+static int
+only_ridge(const struct run_info *r)
+{
+	return r->algo != NULL && algo_names(r->algo, "ridge") &&
+	    !algo_names(r->algo, "adam") && !algo_names(r->algo, "rprop") &&
+	    !algo_names(r->algo, "gd") && !algo_names(r->algo, "lm");
+}
+
+/* Whether the member key of a run's stored configuration applies to
+ * its algorithm (train_config_members writes the others null; a run
+ * recorded before gives them their defaults). */
+static int
+config_member_applies(const struct run_info *r, const char *key, size_t len)
+{
+	static const char *const ridge_has_not[] = { "hidden",
+	    "committee_by", "noise", "epochs", "goal", "max_fail",
+	    "check_every", "min_grad", "seed" };
+
+	if (len == 5 && strncmp(key, "noise", 5) == 0 && r->algo != NULL &&
+	    !algo_names(r->algo, "adam") && !algo_names(r->algo, "rprop") &&
+	    !algo_names(r->algo, "gd"))
+		return 0;
+	if (!only_ridge(r))
+		return 1;
+	for (size_t k = 0; k < sizeof ridge_has_not / sizeof *ridge_has_not;
+	    k++)
+		if (strlen(ridge_has_not[k]) == len &&
+		    strncmp(ridge_has_not[k], key, len) == 0)
+			return 0;
+	return 1;
+}
+
+/*
+ * The run's stored configuration (one line of JSON, as
+ * train_config_json writes it) with each top-level member that does not
+ * apply to its algorithm left out (drop) or made null: malloc'd, NULL
+ * when out of memory. Those members' values are numbers, strings
+ * without commas or null, so a value ends at the next ',' or '}'.
+ */
+static char *
+config_applying(const struct run_info *r, int drop)
+{
+	const char *c = r->config;
+	size_t len = strlen(c);
+	/* a value made null grows by 3 bytes at most, a member being 6 */
+	char *out = malloc(2 * len + 16), *o = out;
+	int depth = 0;
+
+	if (out == NULL)
+		return NULL;
+	while (*c != '\0') {
+		if (*c == '"' && depth == 1) {
+			const char *name = c + 1, *q = strchr(name, '"');
+			const char *v, *end;
+
+			if (q == NULL || strncmp(q, "\": ", 3) != 0 ||
+			    config_member_applies(r, name, (size_t)(q - name))) {
+				/* copy the key through its closing quote */
+				size_t n = q != NULL ? (size_t)(q - c) + 1 :
+				    strlen(c);
+
+				memcpy(o, c, n);
+				o += n;
+				c += n;
+				continue;
+			}
+			v = q + 3;
+			end = v + strcspn(v, ",}");
+			if (drop) {
+				/* the member and the ", " after it, or the
+				 * ", " before it when it is the last */
+				if (*end == ',') {
+					c = end + 1;
+					while (*c == ' ')
+						c++;
+				} else {
+					while (o > out && (o[-1] == ' ' ||
+					    o[-1] == ','))
+						o--;
+					c = end;
+				}
+			} else {
+				size_t n = (size_t)(v - c);
+
+				memcpy(o, c, n);
+				o += n;
+				memcpy(o, "null", 4);
+				o += 4;
+				c = end;
+			}
+			continue;
+		}
+		if (*c == '"') {
+			/* a string inside: copied whole */
+			const char *q = c + 1;
+
+			while (*q != '\0' && *q != '"')
+				q += *q == '\\' && q[1] != '\0' ? 2 : 1;
+			if (*q == '"')
+				q++;
+			memcpy(o, c, (size_t)(q - c));
+			o += q - c;
+			c = q;
+			continue;
+		}
+		if (*c == '{' || *c == '[')
+			depth++;
+		else if (*c == '}' || *c == ']')
+			depth--;
+		*o++ = *c++;
+	}
+	*o = '\0';
+	return out;
+}
 
 int
 list_runs(struct store *st, struct json *j, struct averr *err)
@@ -44,7 +182,12 @@ list_runs(struct store *st, struct json *j, struct averr *err)
 			json_kv_string(j, "algo", r[k].algo);
 			json_kv_int_list(j, "hidden", r[k].hidden);
 			json_kv_int(j, "nets", r[k].nets);
-			json_kv_int(j, "epochs", r[k].epochs);
+			/* ridge alone is solved at once: no epochs */
+			json_key(j, "epochs");
+			if (only_ridge(&r[k]))
+				json_null(j);
+			else
+				json_int(j, r[k].epochs);
 			json_kv_double(j, "best_valid_mse",
 			    r[k].best_valid_mse);
 			json_kv_string(j, "stop_reason", r[k].stop_reason);
@@ -134,8 +277,8 @@ show_run_json(const struct run_info *r, const struct train_epoch *e,
     size_t n)
 {
 	struct json j;
-	char why[RUN_WHY_MAX];
-	int usable;
+	char why[RUN_WHY_MAX], *config = NULL;
+	int usable, ridge = only_ridge(r);
 
 	json_init(&j, stdout);
 	json_object_begin(&j);
@@ -146,28 +289,42 @@ show_run_json(const struct run_info *r, const struct train_epoch *e,
 	json_kv_int_list(&j, "hidden", r->hidden);
 	json_kv_int(&j, "nets", r->nets);
 	json_key(&j, "config");
-	if (r->config != NULL)
+	/* what does not apply to the algorithm null, as a run recorded
+	 * now stores it */
+	if (r->config != NULL && (config = config_applying(r, 0)) != NULL)
+		json_raw(&j, config);
+	else if (r->config != NULL)
 		json_raw(&j, r->config);
 	else
 		json_null(&j);
+	free(config);
 	json_kv_string(&j, "train_set", r->train_set);
 	json_kv_string(&j, "valid_set", r->valid_set);
 	json_kv_string(&j, "frontend", r->frontend);
-	json_kv_int(&j, "seed", r->seed);
+	json_key(&j, "seed");
+	if (ridge)
+		json_null(&j);
+	else
+		json_int(&j, r->seed);
 	json_kv_int(&j, "pid", r->pid);
 	json_kv_string(&j, "host", r->host);
 	json_kv_string(&j, "started", r->started);
 	json_kv_string(&j, "updated", r->updated[0] ? r->updated : NULL);
 	json_kv_string(&j, "finished", r->finished[0] ? r->finished : NULL);
-	json_kv_int(&j, "epochs", r->epochs);
+	/* ridge alone is solved at once: no epochs */
+	json_key(&j, "epochs");
+	if (ridge)
+		json_null(&j);
+	else
+		json_int(&j, r->epochs);
 	json_key(&j, "max_epochs");
-	if (r->max_epochs >= 0)
+	if (r->max_epochs >= 0 && !ridge)
 		json_int(&j, r->max_epochs);
 	else
 		json_null(&j);
 	json_kv_double(&j, "elapsed_s", r->elapsed_s);
 	json_key(&j, "best_epoch");
-	if (r->best_epoch >= 0)
+	if (r->best_epoch >= 0 && !ridge)
 		json_int(&j, r->best_epoch);
 	else
 		json_null(&j);
@@ -287,9 +444,11 @@ show_run_text(const struct run_info *r, const struct train_epoch *e,
 	static const char *const head[] = { ">NET", "PREDICTS", ">EPOCHS",
 	    ">BEST", ">FIRST_TRAIN", ">BEST_TRAIN", ">BEST_VALID",
 	    ">LAST_TRAIN" };
+	static const char *const ridge_head[] = { ">NET", "PREDICTS",
+	    ">TRAIN_MSE" };
 	struct table t;
-	char why[RUN_WHY_MAX];
-	int usable;
+	char why[RUN_WHY_MAX], *config;
+	int usable, ridge = only_ridge(r);
 	int joint = r->config != NULL &&
 	    strstr(r->config, "\"mode\": \"joint\"") != NULL;
 
@@ -297,17 +456,25 @@ show_run_text(const struct run_info *r, const struct train_epoch *e,
 	printf("status       %s%s%s%s\n", r->status, r->stop_reason ? " (" :
 	    "", r->stop_reason ? r->stop_reason : "", r->stop_reason ? ")" :
 	    "");
-	printf("algorithm    %s, hidden %s, %d network%s\n", r->algo,
-	    r->hidden ? r->hidden : "none", r->nets, r->nets == 1 ? "" : "s");
+	/* ridge alone: no hidden layer, seed or epochs to tell */
+	if (ridge)
+		printf("algorithm    %s, %d network%s\n", r->algo, r->nets,
+		    r->nets == 1 ? "" : "s");
+	else
+		printf("algorithm    %s, hidden %s, %d network%s\n", r->algo,
+		    r->hidden ? r->hidden : "none", r->nets,
+		    r->nets == 1 ? "" : "s");
 	printf("train        %s\n", r->train_set ? r->train_set : "-");
 	printf("front end    %s\n", r->frontend ? r->frontend :
 	    "unknown (recorded before avanim kept it)");
 	printf("valid        %s\n", r->valid_set ? r->valid_set : "-");
-	printf("seed         %lld\n", (long long)r->seed);
-	printf("epochs       %d", r->epochs);
-	if (r->best_epoch >= 0)
-		printf(" (best %d)", r->best_epoch);
-	putchar('\n');
+	if (!ridge) {
+		printf("seed         %lld\n", (long long)r->seed);
+		printf("epochs       %d", r->epochs);
+		if (r->best_epoch >= 0)
+			printf(" (best %d)", r->best_epoch);
+		putchar('\n');
+	}
 	if (!isnan(r->best_valid_mse))
 		printf("best valid   %.6g MSE (pixels^2)\n", r->best_valid_mse);
 	if (!isnan(r->elapsed_s))
@@ -320,10 +487,29 @@ show_run_text(const struct run_info *r, const struct train_epoch *e,
 	usable = run_usable(r, e, n, why, sizeof why);
 	printf("usable       %s%s%s\n", usable ? "yes" : "no",
 	    why[0] != '\0' ? ": " : "", why);
-	printf("config       %s\n", r->config ? r->config : "-");
+	/* what applies to the algorithm: a ridge run has no seed */
+	config = r->config != NULL ? config_applying(r, 1) : NULL;
+	printf("config       %s\n", config != NULL ? config : r->config ?
+	    r->config : "-");
+	free(config);
 	if (n == 0)
 		return;
 	putchar('\n');
+	if (ridge) {
+		/* solved at once: each network's training MSE, no curve */
+		table_init(&t, 3, ridge_head);
+		for (int net = 0; net < r->nets; net++) {
+			struct curve_summary c;
+			char predicts[16], f[24];
+
+			summarise(e, n, net, &c);
+			net_predicts(m, joint, net, predicts, sizeof predicts);
+			table_addf(&t, "%d\t%s\t%s", net + 1, predicts,
+			    mse_text(c.last_train, f));
+		}
+		table_print(&t, stdout);
+		return;
+	}
 	table_init(&t, 8, head);
 	for (int net = 0; net < r->nets; net++) {
 		struct curve_summary c;
@@ -400,6 +586,31 @@ sync_row_track(struct store *st, int64_t id, char *track, double *shift,
 	snprintf(name, sizeof name, "eval-%lld", (long long)id);
 	*known = sync_stored_track(ev.result, name, track, SYNC_TRACK_MAX,
 	    shift, score, NULL) == 0 && track[0] != '\0';
+	store_eval_free(&ev);
+	return 0;
+}
+
+/* The label a sweep gave cross-validation id (its stored "label") into
+ * label of size bytes, "" when it has none or its JSON cannot be read
+ * (a damaged row is listed, not an error). */
+static int
+cv_row_label(struct store *st, int64_t id, char *label, size_t size,
+    struct averr *err)
+{
+	struct eval_record ev;
+	struct jsonread doc;
+	const struct jsonread *l;
+
+	label[0] = '\0';
+	if (store_eval_get(st, id, &ev, err) != 0)
+		return -1;
+	if (ev.result != NULL && jsonread_parse(ev.result, "cv", &doc,
+	    NULL) == 0) {
+		l = jsonread_get(&doc, "label");
+		if (l != NULL && l->type == JSON_STRING)
+			snprintf(label, size, "%s", l->string);
+		jsonread_free(&doc);
+	}
 	store_eval_free(&ev);
 	return 0;
 }
@@ -504,6 +715,12 @@ list_evals(struct store *st, struct json *j, struct averr *err)
 	    ">FRAMES", ">RMSE W", ">H1", ">H2", ">ALL" };
 	static const char *const shead[] = { "EVAL", "TRACK", "SET",
 	    ">FRAMES", ">COH", ">Z", ">P", ">LAG" };
+	/* a sweep's configurations, by the labels it gave them: what
+	 * tells apart those merged from shards, whole, folded within 80
+	 * columns */
+	static const char *const lhead[] = { "EVAL", "CONFIGURATION" };
+	struct table tl;
+	size_t nlabel = 0;
 	static const char *const dim[4] = { "w", "h1", "h2", "all" };
 	int rc = 0;
 
@@ -514,10 +731,13 @@ list_evals(struct store *st, struct json *j, struct averr *err)
 	} else {
 		table_init(&t, 9, head);
 		table_init(&ts, 8, shead);
+		table_init(&tl, 2, lhead);
+		table_fold(&tl, 1, 80);
 	}
 	for (size_t k = 0; k < n && rc == 0; k++) {
 		int is_sync = strcmp(e[k].kind, "sync") == 0, known = 0;
-		char track[SYNC_TRACK_MAX];
+		int is_cv = strcmp(e[k].kind, "cv") == 0;
+		char track[SYNC_TRACK_MAX], label[512] = "";
 		struct sync_score score;
 		double shift = 0;
 
@@ -525,6 +745,9 @@ list_evals(struct store *st, struct json *j, struct averr *err)
 		 * result alone */
 		if (is_sync && (rc = sync_row_track(st, e[k].id, track, &shift,
 		    &score, &known, err)) != 0)
+			break;
+		if (is_cv && (rc = cv_row_label(st, e[k].id, label,
+		    sizeof label, err)) != 0)
 			break;
 		if (j != NULL) {
 			char name[32];
@@ -539,6 +762,9 @@ list_evals(struct store *st, struct json *j, struct averr *err)
 			/* what a sync score scored; null for the others */
 			json_kv_string(j, "track", known ? track : NULL);
 			json_kv_double(j, "shift_ms", known ? shift : NAN);
+			/* what a sweep called a cross-validation; null
+			 * for the others */
+			json_kv_string(j, "label", label[0] ? label : NULL);
 			json_kv_int(j, "frames", e[k].frames);
 			json_key(j, "rmse");
 			json_object_begin(j);
@@ -562,11 +788,17 @@ list_evals(struct store *st, struct json *j, struct averr *err)
 			    e[k].set_name ? e[k].set_name : "-",
 			    (long long)e[k].frames, e[k].rmse[0],
 			    e[k].rmse[1], e[k].rmse[2], e[k].rmse[3]);
+			if (label[0] != '\0') {
+				table_addf(&tl, "eval-%lld\t%s",
+				    (long long)e[k].id, label);
+				nlabel++;
+			}
 		}
 	}
 	if (j != NULL && rc == 0) {
 		json_array_end(j);
-	} else if (j == NULL && rc == 0 && (t.failed || ts.failed)) {
+	} else if (j == NULL && rc == 0 && (t.failed || ts.failed ||
+	    tl.failed)) {
 		rc = averr_set(err, "out of memory");
 	} else if (j == NULL && rc == 0) {
 		/* the errors as before (their header alone when there is
@@ -574,6 +806,9 @@ list_evals(struct store *st, struct json *j, struct averr *err)
 		 * there are any */
 		if (nsync < n || nsync == 0) {
 			if (table_print(&t, stdout) != 0)
+				rc = averr_set(err, "out of memory");
+			else if (nlabel > 0 && (putchar('\n'),
+			    table_print(&tl, stdout) != 0))
 				rc = averr_set(err, "out of memory");
 			else if (nsync > 0)
 				putchar('\n');
@@ -584,16 +819,20 @@ list_evals(struct store *st, struct json *j, struct averr *err)
 	if (j == NULL) {
 		table_free(&t);
 		table_free(&ts);
+		table_free(&tl);
 	}
 	store_eval_list_free(e, n);
 	return rc;
 }
 
 /* v as one line of JSON on stdout, as a run's config line has it
- * ({"key": value, ...}). */
+ * ({"key": value, ...}); the null members of v itself left out when
+ * skip_null (what does not apply to a configuration's algorithm). */
 static void
-print_json_line(const struct jsonread *v)
+print_json_line(const struct jsonread *v, int skip_null)
 {
+	int first = 1;
+
 	switch (v->type) {
 	case JSON_NULL:
 	case JSON_FALSE:
@@ -619,16 +858,20 @@ print_json_line(const struct jsonread *v)
 	case JSON_OBJECT:
 		putchar(v->type == JSON_ARRAY ? '[' : '{');
 		for (size_t k = 0; k < v->nkids; k++) {
-			if (k > 0)
+			if (skip_null && v->type == JSON_OBJECT &&
+			    v->kids[k].type == JSON_NULL)
+				continue;
+			if (!first)
 				fputs(", ", stdout);
+			first = 0;
 			if (v->type == JSON_OBJECT) {
 				struct jsonread key = { .type = JSON_STRING,
 				    .string = v->kids[k].key };
 
-				print_json_line(&key);
+				print_json_line(&key, 0);
 				fputs(": ", stdout);
 			}
-			print_json_line(&v->kids[k]);
+			print_json_line(&v->kids[k], 0);
 		}
 		putchar(v->type == JSON_ARRAY ? ']' : '}');
 		break;
@@ -640,28 +883,44 @@ static void
 show_cv_lines(const char *result, const char *name)
 {
 	struct jsonread doc;
-	const struct jsonread *config, *algo, *hidden;
+	const struct jsonread *config, *algo, *hidden, *label;
 
 	if (jsonread_parse(result, name, &doc, NULL) != 0)
 		return;
 	config = jsonread_get(&doc, "config");
 	algo = jsonread_get(config, "algo");
 	hidden = jsonread_get(config, "hidden");
+	label = jsonread_get(&doc, "label");
+	if (label != NULL && label->type == JSON_STRING) {
+		/* given on a command line: no control character reaches
+		 * the terminal */
+		char *safe = text_escape(label->string);
+
+		printf("label        %s\n", safe != NULL ? safe : "?");
+		free(safe);
+	}
 	printf("folds        %g, by repetition, each held out once\n",
 	    jsonread_number(&doc, "reps"));
 	/* as show RUN's algorithm line: ", hidden 20,10" or "none" */
-	printf("training     %s, hidden", algo != NULL &&
+	printf("training     %s", algo != NULL &&
 	    algo->type == JSON_STRING ? algo->string : "?");
-	if (hidden == NULL || hidden->nkids == 0)
-		printf(" none");
-	for (size_t k = 0; hidden != NULL && k < hidden->nkids; k++)
-		printf("%s%g", k == 0 ? " " : ",", hidden->kids[k].number);
+	/* ridge alone has no hidden layer to tell */
+	if (algo == NULL || algo->type != JSON_STRING ||
+	    strcmp(algo->string, "ridge") != 0 || (hidden != NULL &&
+	    hidden->nkids > 0)) {
+		printf(", hidden");
+		if (hidden == NULL || hidden->nkids == 0)
+			printf(" none");
+		for (size_t k = 0; hidden != NULL && k < hidden->nkids; k++)
+			printf("%s%g", k == 0 ? " " : ",",
+			    hidden->kids[k].number);
+	}
 	printf(", %.1f s for all folds\n", jsonread_number(&doc, "elapsed_s"));
 	/* the whole recipe, as show RUN gives it: what tells apart the
 	 * configurations of a sweep merged from shards */
 	if (config != NULL && config->type == JSON_OBJECT) {
 		fputs("config       ", stdout);
-		print_json_line(config);
+		print_json_line(config, 1);
 		putchar('\n');
 	}
 	jsonread_free(&doc);

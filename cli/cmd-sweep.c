@@ -308,7 +308,7 @@ check_args(struct sweep_args *a, int nargs)
 
 /* A growing argument vector of owned strings. */
 struct args {
-	char *v[2 * (SWEEP_MAX_BASE + SWEEP_MAX_KEYS) + 16];
+	char *v[2 * (SWEEP_MAX_BASE + SWEEP_MAX_KEYS) + 24];
 	int n;
 };
 
@@ -344,7 +344,9 @@ config_value(const struct sweep_args *a, int i, int k)
 }
 
 /* "context=10:2 noise=1" of configuration c (of a->cfg) into buf, the
- * grid's keys it takes; "ridge" for -1. */
+ * grid's keys it takes, each value's commas written '/' as --grid takes
+ * them ("algo=w=ridge/h1=adam"), so that a label pastes back into
+ * --grid; "ridge" for -1. */
 static void
 config_label(const struct sweep_args *a, int c, char *buf, size_t size)
 {
@@ -356,10 +358,18 @@ config_label(const struct sweep_args *a, int c, char *buf, size_t size)
 		return;
 	}
 	for (int k = 0; k < a->nkeys && len < size; k++)
-		if ((a->cfg[c].keys >> k) & 1u)
+		if ((a->cfg[c].keys >> k) & 1u) {
+			size_t at;
+
 			len += (size_t)snprintf(buf + len, size - len,
-			    "%s%s=%s", len ? " " : "", a->key[k].opt->name,
+			    "%s%s=", len ? " " : "", a->key[k].opt->name);
+			at = len < size ? len : size;
+			len += (size_t)snprintf(buf + at, size - at, "%s",
 			    config_value(a, a->cfg[c].index, k));
+			for (; at < size && buf[at] != '\0'; at++)
+				if (buf[at] == ',')
+					buf[at] = '/';
+		}
 }
 
 /* The options of the ridge row, as option and value. */
@@ -607,13 +617,20 @@ static int
 config_args(const struct sweep_args *a, int i, const char *shard,
     struct args *l)
 {
-	char reps[24];
+	char reps[24], label[256];
 	int bad = 0;
 
 	snprintf(reps, sizeof reps, "%d", a->reps);
 	bad |= args_add(l, "", "cv") | args_add(l, "", "--on") |
 	    args_add(l, "", a->on) | args_add(l, "", "--by") |
 	    args_add(l, "", "repetition");
+	/* the label goes with the evaluation: list tells the merged
+	 * configurations apart by it */
+	if (i < 0)
+		snprintf(label, sizeof label, "ridge regression");
+	else
+		config_label(a, i, label, sizeof label);
+	bad |= args_add(l, "", "--label") | args_add(l, "", label);
 	/* without --reps, cv counts the set's repetitions */
 	if (a->reps > 0)
 		bad |= args_add(l, "", "--reps") | args_add(l, "", reps);
@@ -932,28 +949,39 @@ leaderboard(const struct sweep_args *a, struct sweep_row *rows)
 	struct sweep_row ridge = rows[a->nconfigs];
 	const double *neutral = NULL;
 	struct table t;
-	int n = a->nconfigs;
+	char line[512], top[32];
+	int n = a->nconfigs, len, first = 1, ties;
 
 	qsort(rows, (size_t)n, sizeof *rows, by_all);
 	printf("sweep on %s: %d configuration%s, %d folds each\n\n", a->on,
 	    n, n == 1 ? "" : "s", a->reps);
 	table_init(&t, 7, head);
-	for (int i = 0; i < n; i++) {
+	/* 80 columns: a long configuration folds onto more lines, whole */
+	table_fold(&t, 1, 80);
+	for (int i = 0, rank = 0; i < n; i++) {
+		char fig[32];
+
 		if (!rows[i].ok) {
 			table_addf(&t, "-\t%s\t-\t-\t-\t-\t-", rows[i].label);
 			continue;
 		}
+		/* configurations alike at the figures shown share a rank
+		 * (1, 1, 3): neither is ahead */
+		snprintf(fig, sizeof fig, "%.3f", rows[i].rmse[METRIC_ALL]);
+		if (i == 0 || strcmp(fig, top) != 0)
+			rank = i + 1;
+		snprintf(top, sizeof top, "%s", fig);
 		neutral = rows[i].neutral;
 		if (ridge.ok)
 			table_addf(&t, "%d\t%s\t%.3f\t%.3f\t%.3f\t%.3f\t%+.1f%%",
-			    i + 1, rows[i].label, rows[i].rmse[0],
+			    rank, rows[i].label, rows[i].rmse[0],
 			    rows[i].rmse[1], rows[i].rmse[2],
 			    rows[i].rmse[METRIC_ALL],
 			    100 * (rows[i].rmse[METRIC_ALL] /
 			    ridge.rmse[METRIC_ALL] - 1));
 		else
 			table_addf(&t, "%d\t%s\t%.3f\t%.3f\t%.3f\t%.3f\t-",
-			    i + 1, rows[i].label, rows[i].rmse[0],
+			    rank, rows[i].label, rows[i].rmse[0],
 			    rows[i].rmse[1], rows[i].rmse[2],
 			    rows[i].rmse[METRIC_ALL]);
 	}
@@ -976,13 +1004,38 @@ leaderboard(const struct sweep_args *a, struct sweep_row *rows)
 				best = i;
 		if (best < 0)
 			continue;
-		printf("\nbest %s: %s, %.3f", vis_dim_name(d), rows[best].label,
-		    rows[best].rmse[d]);
-		if (ridge.ok)
-			printf(" (ridge %.3f, %+.1f%%)", ridge.rmse[d],
+		/* configurations tied with it at the figures shown: a
+		 * dimension no option of the grid changes has no best */
+		snprintf(top, sizeof top, "%.3f", rows[best].rmse[d]);
+		ties = 0;
+		for (int i = 0; i < n; i++) {
+			char fig[32];
+
+			snprintf(fig, sizeof fig, "%.3f", rows[i].rmse[d]);
+			ties += rows[i].ok && strcmp(fig, top) == 0;
+		}
+		if (ties > 1 && ties == n)
+			len = snprintf(line, sizeof line, "best %s: every "
+			    "configuration alike, %.3f", vis_dim_name(d),
+			    rows[best].rmse[d]);
+		else if (ties > 1)
+			len = snprintf(line, sizeof line, "best %s: %s and %d "
+			    "more tied, %.3f", vis_dim_name(d),
+			    rows[best].label, ties - 1, rows[best].rmse[d]);
+		else
+			len = snprintf(line, sizeof line, "best %s: %s, %.3f",
+			    vis_dim_name(d), rows[best].label,
+			    rows[best].rmse[d]);
+		if (ridge.ok && len > 0 && (size_t)len < sizeof line)
+			snprintf(line + len, sizeof line - (size_t)len,
+			    " (ridge %.3f, %+.1f%%)", ridge.rmse[d],
 			    100 * (rows[best].rmse[d] / ridge.rmse[d] - 1));
+		if (first)
+			putchar('\n');
+		first = 0;
+		/* within 80 columns, the label whole */
+		table_print_wrapped(stdout, line, 80, 2);
 	}
-	printf("\n");
 }
 
 /* What check_args made. */
