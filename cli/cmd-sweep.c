@@ -1034,7 +1034,7 @@ leaderboard(const struct sweep_args *a, struct sweep_row *rows)
 			putchar('\n');
 		first = 0;
 		/* within 80 columns, the label whole */
-		table_print_wrapped(stdout, line, 80, 2);
+		table_print_wrapped(stdout, line, 80, 0, 2);
 	}
 }
 

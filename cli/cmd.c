@@ -11,6 +11,7 @@
 
 #include "progress.h"
 #include "suggest.h"
+#include "table.h"
 
 extern const struct cmd_entry cmd_init_entry;
 extern const struct cmd_entry cmd_import_entry;
@@ -160,44 +161,10 @@ cmd_usage(const struct cmd_entry *cmd, const char *why)
 	return CMD_USAGE;
 }
 
-/* The columns text's n bytes take: its UTF-8 characters. */
-static int
-text_columns(const char *text, size_t n)
-{
-	int cols = 0;
-
-	for (size_t k = 0; k < n; k++)
-		if (((unsigned char)text[k] & 0xC0) != 0x80)
-			cols++;
-	return cols;
-}
-
 void
 cmd_print_wrapped(FILE *fp, const char *text, int col, int indent)
 {
-	const char *p = text + strspn(text, " ");
-	int empty = 1;	/* no word on this line yet */
-
-	while (*p != '\0') {
-		size_t n = strcspn(p, " ");
-		int w = text_columns(p, n);
-
-		if (!empty && col + 1 + w > CMD_WIDTH) {
-			fprintf(fp, "\n%*s", indent, "");
-			col = indent;
-			empty = 1;
-		}
-		if (!empty) {
-			fputc(' ', fp);
-			col++;
-		}
-		fwrite(p, 1, n, fp);
-		col += w;
-		empty = 0;
-		p += n;
-		p += strspn(p, " ");
-	}
-	fputc('\n', fp);
+	table_print_wrapped(fp, text, CMD_WIDTH, (size_t)col, (size_t)indent);
 }
 
 /* The width of the option column of the help, less the space after it. */

@@ -251,19 +251,33 @@ fold_room(const struct table *t, const size_t *width)
 }
 
 void
-table_print_wrapped(FILE *fp, const char *text, size_t width, size_t indent)
+table_print_wrapped(FILE *fp, const char *text, size_t width, size_t col,
+    size_t indent)
 {
-	const char *p = text, *next;
-	size_t room = width;
+	const char *p = text + strspn(text, " ");
+	int empty = 1;	/* no word on this line yet */
 
 	while (*p != '\0') {
-		size_t len = piece(p, room, &next);
+		size_t n = strcspn(p, " "), w = 0;
 
-		fprintf(fp, "%*s%.*s\n", p == text ? 0 : (int)indent, "",
-		    (int)len, p);
-		p = next;
-		room = width > indent ? width - indent : 1;
+		for (size_t k = 0; k < n; k++)
+			w += ((unsigned char)p[k] & 0xc0) != 0x80;
+		if (!empty && col + 1 + w > width) {
+			fprintf(fp, "\n%*s", (int)indent, "");
+			col = indent;
+			empty = 1;
+		}
+		if (!empty) {
+			fputc(' ', fp);
+			col++;
+		}
+		fwrite(p, 1, n, fp);
+		col += w;
+		empty = 0;
+		p += n;
+		p += strspn(p, " ");
 	}
+	fputc('\n', fp);
 }
 
 /* Cut the cells of the last column of t to the columns t->fit leaves

@@ -63,11 +63,13 @@ void table_fit_middle(struct table *t, size_t width, int col);
  * configuration), where table_fit would cut. */
 void table_fold(struct table *t, int col, size_t width);
 
-/* Print text, one paragraph, to fp in lines of at most width columns,
- * broken at its spaces; the lines after the first begin with indent
- * spaces. A word wider than a line stays whole. */
+/* Print text, one paragraph, to fp in lines of at most width columns
+ * (UTF-8 characters), the first from column col (what is already
+ * printed on it), broken at its spaces (a run of them printed as one);
+ * the lines after the first begin with indent spaces. A word wider
+ * than a line stays whole. Ends with a newline. */
 void table_print_wrapped(FILE *fp, const char *text, size_t width,
-    size_t indent);
+    size_t col, size_t indent);
 
 /* Print and free; -1 (nothing printed) when a row was lost. */
 int table_print(struct table *t, FILE *fp);
