@@ -296,8 +296,7 @@ wait_input(const struct livein *in, struct pollfd *pfd, int n, int ms)
 	struct pollfd all[16];
 	int ready = 0;
 
-	if (n > 0)
-		memcpy(all, pfd, (size_t)n * sizeof *pfd);
+	memcpy(all, pfd, (size_t)n * sizeof *pfd);
 	if (in->waking)
 		all[n] = (struct pollfd){ in->wake_fd, POLLOUT, 0 };
 	if (poll(all, (nfds_t)(n + in->waking), ms) < 0)
@@ -413,11 +412,13 @@ read_paced(struct livein *in, double *x, size_t max, size_t *n)
 	if (left == 0)
 		return LIVEIN_END;
 	if (due > now && in->waking) {
-		/* the whole milliseconds to wait, never past the due time;
-		 * the rest below */
+		/* the whole milliseconds to wait, never past the due time
+		 * (the rest below), unless the descriptor to wake on can be
+		 * written to first (or a signal comes) */
+		struct pollfd w = { in->wake_fd, POLLOUT, 0 };
 		int ms = (int)((due - now) * 1000);
 
-		if (ms > 0 && wait_input(in, NULL, 0, ms) != 0)
+		if (ms > 0 && poll(&w, 1, ms) != 0)
 			return LIVEIN_AGAIN;
 		now = progress_now();
 	}
