@@ -400,8 +400,12 @@ for t in silent room; do
 	expect_rc 0 "animate --model auto on $t.wav, a take with no speech"
 	expect_out '^model +auto: phonetic, the mouth at rest, as the take has no speech to score \(no frame above the silence floor\)$' \
 	    "$t.wav keeps the phonetic track and says it has no speech"
-	av list exports
-	grep -F "/auto-$t/cues.json" "$TMP/out" | grep -qF "phonetic track of $TMP/$t.wav" &&
+	# (list exports cuts a long track in its middle: its JSON is whole)
+	av list exports --json
+	"$PY" -c 'import json, sys
+sys.exit(not any(e["path"].endswith(sys.argv[2]) and e["track"] == sys.argv[3]
+                 for e in json.load(open(sys.argv[1]))))' "$TMP/out" \
+	    "/auto-$t/cues.json" "phonetic track of $TMP/$t.wav" &&
 		pass "its export names the track" ||
 		fail "its export's track: $(grep -F "/auto-$t/" "$TMP/out")"
 done
