@@ -10,7 +10,9 @@
 #    trained network, and that network's track shuffled in time, and the
 #    same ranked by compare --sync, each told from the next; then
 #    the demo's validation digits (eSpeak NG), whose true track is known:
-#    it against the phonetic tracks with and without the transcript.
+#    it against the phonetic tracks with and without the transcript;
+#    then the 15 other recordings (card names, "go forward", digits,
+#    alsa-utils' channel names): the two phonetic tracks.
 # 3. Each LibriVox sentence as a 16 kHz WAV and as an 8 kHz MP3 copy: the
 #    WAV's phonetic track scored on both sounds.
 #
@@ -153,6 +155,50 @@ if [ $have_demo -eq 1 ]; then
 	fi
 	echo
 fi
+
+# --- 2c. the 15 other recordings --------------------------------------
+# The card names and "go forward" of pocketsphinx-testdata, its spoken
+# digits, and the eight channel names of alsa-utils (/usr/share/sounds/
+# alsa), as one set: the set avanim-eval(1)'s other figures of the two
+# phonetic tracks are on.
+PS=/usr/share/pocketsphinx/test/data
+AS=/usr/share/sounds/alsa
+if [ -f "$PS/goforward.raw" ] && [ -f "$PS/tidigits/dhd.2934z.raw" ] &&
+    [ -f "$AS/Front_Center.wav" ] && command -v sox >/dev/null 2>&1; then
+	sox -t raw -r 16000 -e signed -b 16 -c 1 "$PS/goforward.raw" "$TMP/goforward.wav"
+	sox -t raw -r 16000 -e signed -b 16 -c 1 "$PS/tidigits/dhd.2934z.raw" "$TMP/dhd.wav"
+	: >"$TMP/o.text"
+	o=""
+	while read -r id; do
+		o="$o $PS/cards/$id.wav"
+		grep "($id)\$" "$PS/cards/cards.transcription" |
+		    sed 's/<s> *//; s/ *<\/s>.*//' >>"$TMP/o.text"
+	done <"$PS/cards/cards.fileids"
+	o="$o $TMP/goforward.wav $TMP/dhd.wav"
+	printf 'go forward ten meters\ntwo nine three four zero\n' >>"$TMP/o.text"
+	for c in Front_Center Front_Left Front_Right Rear_Center Rear_Left \
+	    Rear_Right Side_Left Side_Right; do
+		o="$o $AS/$c.wav"
+		echo "$c" | tr '_' ' ' | tr 'A-Z' 'a-z' >>"$TMP/o.text"
+	done
+	# shellcheck disable=SC2086
+	if "$AVANIM" -d "$DB" import wav $o --name o/text --track phonetic \
+	    --text-file "$TMP/o.text" >/dev/null 2>"$TMP/err" &&
+	    "$AVANIM" -d "$DB" import wav $o --name o/sound --track phonetic \
+	    >/dev/null 2>>"$TMP/err"; then
+		header "15 other recordings (RMS)"
+		for s in text sound; do
+			"$AVANIM" -d "$DB" eval --sync o/$s --on o/text --json \
+			    >"$TMP/out" && overall "o/$s"
+		done
+		"$AVANIM" -d "$DB" compare --sync o/sound o/text --on o/text
+	else
+		echo "2c. skipped: cannot import the 15 recordings: $(head -1 "$TMP/err")"
+	fi
+else
+	echo "2c. skipped: needs pocketsphinx-testdata, alsa-utils and sox"
+fi
+echo
 
 # --- 3. 16 kHz WAV against an 8 kHz MP3 copy --------------------------
 if ! command -v ffmpeg >/dev/null; then
