@@ -24,8 +24,11 @@ if ! "$AVANIM" -d "$DB" demo -o "$TMP/demo" >"$TMP/log" 2>&1; then
 	echo "avanim demo failed: $(tail -1 "$TMP/log")"
 	exit 0
 fi
-# The demo says the digits 1234567890 once a repetition.
-reps=$(sed -n 's/.*\([0-9][0-9]*\) repetitions of the digits.*/\1/p' "$TMP/log" | tail -1)
+# The demo says the digits 1234567890 once a repetition: its test set's
+# utterances, ten a repetition.
+reps=$("$AVANIM" -d "$DB" show demo/test --json | "$PY" -c 'import json, sys
+u = json.load(sys.stdin)["utterances"]
+print((u if isinstance(u, int) else len(u)) // 10)')
 words=""
 for _ in $(seq "${reps:-2}"); do
 	words="$words one two three four five six seven eight nine zero"
