@@ -79,6 +79,7 @@ libavcore_a_SOURCES += src/ffaudio.c src/ffaudio.h
 # --- phonetic track and mouth cues core ---
 libavcore_a_SOURCES += src/phonetic.c src/phonetic.h src/cues.c src/cues.h \
 	src/cueread.c src/cueread.h src/align.c src/align.h \
+	src/langguess.c src/langguess.h \
 	src/load-pocketsphinx.c src/phonetic-ps.h src/livephones.c \
 	src/livephones.h
 libavcore_a_SOURCES += src/child.c src/child.h src/diskspace.c src/diskspace.h

@@ -12,6 +12,7 @@
 #include <strings.h>
 
 #include "frontend.h"
+#include "langguess.h"
 #include "synth.h"
 #include "text.h"
 #include "vec.h"
@@ -1372,6 +1373,31 @@ out:
 	return rc;
 }
 
+/* After warning (size bytes, "" or a warning), "; " and why text
+ * reads as another language of the Latin script than voice's (by the
+ * function words of each, langguess_other): eSpeak NG reads it by the
+ * voice's rules and tells nothing. Unchanged when it does not. */
+static void
+other_language(const char *text, const char *voice, char *warning,
+    size_t size)
+{
+	struct langguess g;
+	size_t len = strlen(warning);
+	char also[80] = "";
+
+	if (!langguess_other(text, voice, &g))
+		return;
+	if (g.also.code != NULL)
+		snprintf(also, sizeof also, " or %s (%s)", g.also.name,
+		    g.also.code);
+	snprintf(warning + len, size - len, "%sthe transcript reads as %s "
+	    "(%s)%s, not %s (%s): %zu of its %zu words are frequent in %s "
+	    "and not in %s (%s), %zu the other way round: is --lang right?",
+	    len > 0 ? "; " : "", g.other.name, g.other.code, also,
+	    g.given.name, g.given.code, g.hits, g.words, g.other.name,
+	    g.given.name, g.sample, g.given_hits);
+}
+
 /* Into warning (size bytes), or "": how many of the Han characters of
  * w eSpeak NG, speaking each alone (each[k]), says partly in another
  * language: eSpeak NG 1.51's Mandarin says the tone number of many in
@@ -1485,6 +1511,7 @@ align_dtw(const struct audio_signal *sig, const char *text,
 	    check_language(w, nw, said + 1, o, name, lang_warning,
 	    sizeof lang_warning, err) != 0)
 		goto out;
+	other_language(text, o->lang, lang_warning, sizeof lang_warning);
 	/* Silence before and after the synthetic speech, which eSpeak NG
 	 * starts and ends almost at once: a recording's silence around
 	 * its words pairs with it, not with the first and last sounds. */
