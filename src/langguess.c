@@ -15,12 +15,10 @@
 /* The longest word looked up, in bytes: a longer one is on no list. */
 #define WORD_MAX 48
 
-/* A language and its function words, lower-case NFC UTF-8, each its
- * own fold (fold_word), NULL-terminated. */
+/* A language of the lists and another code eSpeak NG may be given. */
 struct lang_list {
 	struct langguess_lang lang;
-	const char *alias;	/* another code eSpeak NG may be given */
-	const char *const *words;
+	const char *alias;
 };
 
 static const char *const en_words[] = { "the", "a", "an", "and", "or",
@@ -123,22 +121,22 @@ static const char *const nb_words[] = { "og", "i", "å", "at", "det",
 	"der", "her", "når", NULL };
 
 static const struct lang_list lists[] = {
-	{ { "en", "English" }, NULL, en_words },
-	{ { "de", "German" }, NULL, de_words },
-	{ { "es", "Spanish" }, NULL, es_words },
-	{ { "fr", "French" }, NULL, fr_words },
-	{ { "it", "Italian" }, NULL, it_words },
-	{ { "pt", "Portuguese" }, NULL, pt_words },
-	{ { "nl", "Dutch" }, NULL, nl_words },
-	{ { "pl", "Polish" }, NULL, pl_words },
-	{ { "sv", "Swedish" }, NULL, sv_words },
-	{ { "fi", "Finnish" }, NULL, fi_words },
-	{ { "cs", "Czech" }, NULL, cs_words },
-	{ { "ro", "Romanian" }, NULL, ro_words },
-	{ { "tr", "Turkish" }, NULL, tr_words },
-	{ { "hu", "Hungarian" }, NULL, hu_words },
-	{ { "da", "Danish" }, NULL, da_words },
-	{ { "nb", "Norwegian" }, "no", nb_words },
+	{ { "en", "English", en_words }, NULL },
+	{ { "de", "German", de_words }, NULL },
+	{ { "es", "Spanish", es_words }, NULL },
+	{ { "fr", "French", fr_words }, NULL },
+	{ { "it", "Italian", it_words }, NULL },
+	{ { "pt", "Portuguese", pt_words }, NULL },
+	{ { "nl", "Dutch", nl_words }, NULL },
+	{ { "pl", "Polish", pl_words }, NULL },
+	{ { "sv", "Swedish", sv_words }, NULL },
+	{ { "fi", "Finnish", fi_words }, NULL },
+	{ { "cs", "Czech", cs_words }, NULL },
+	{ { "ro", "Romanian", ro_words }, NULL },
+	{ { "tr", "Turkish", tr_words }, NULL },
+	{ { "hu", "Hungarian", hu_words }, NULL },
+	{ { "da", "Danish", da_words }, NULL },
+	{ { "nb", "Norwegian", nb_words }, "no" },
 };
 #define NLISTS (sizeof lists / sizeof lists[0])
 
@@ -235,14 +233,8 @@ put_utf8(uint32_t c, char *out)
 	return 4;
 }
 
-/*
- * The n bytes at s as a list's words are written, into out (WORD_MAX
- * + 1 bytes): lower case, a letter and a combining accent as one
- * letter, S and T with a cedilla as Romanian's with a comma, U+2019 and
- * U+02BC as the ASCII apostrophe. 0 when it does not fit.
- */
-static int
-fold_word(const char *s, size_t n, char *out)
+int
+langguess_fold(const char *s, size_t n, char *out, size_t size)
 {
 	const unsigned char *p = (const unsigned char *)s;
 	size_t at = 0, len, last = 0;
@@ -261,7 +253,7 @@ fold_word(const char *s, size_t n, char *out)
 			at = last;
 			c = one;
 		}
-		if (at + 4 > WORD_MAX)
+		if (at + 4 >= size)
 			return 0;
 		last = at;
 		at += put_utf8(c, out + at);
@@ -275,7 +267,7 @@ fold_word(const char *s, size_t n, char *out)
 static int
 on_list(const struct lang_list *l, const char *w)
 {
-	for (const char *const *p = l->words; *p != NULL; p++)
+	for (const char *const *p = l->lang.words; *p != NULL; p++)
 		if (strcmp(*p, w) == 0)
 			return 1;
 	return 0;
@@ -341,7 +333,8 @@ next_word(const unsigned char **p, char *w)
 	if (end < *p && (*end == '\'' || (end[0] == 0xe2 && end[1] == 0x80 &&
 	    end[2] == 0x99)))
 		end += *end == '\'' ? 1 : 3;
-	if (!fold_word((const char *)start, (size_t)(end - start), w))
+	if (!langguess_fold((const char *)start, (size_t)(end - start), w,
+	    WORD_MAX + 1))
 		w[0] = '\0';
 	return 1;
 }
@@ -463,7 +456,7 @@ langguess_other(const char *text, const char *voice, struct langguess *out)
 		return 0;
 	out->other = lists[best].lang;
 	out->also = tie < NLISTS ? lists[tie].lang :
-	    (struct langguess_lang){ NULL, NULL };
+	    (struct langguess_lang){ NULL, NULL, NULL };
 	out->given = g->lang;
 	out->words = words;
 	out->hits = hits[best];

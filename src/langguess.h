@@ -12,14 +12,18 @@
 #define LANGGUESS_MIN_HITS 3
 
 /* A language of the lists: its ISO 639-1 code ("nb" for Norwegian,
- * as eSpeak NG names its voice) and its English name. */
+ * as eSpeak NG names its voice), its English name and its function
+ * words (articles, prepositions, pronouns, conjunctions, the commonest
+ * forms of "to be"), lower-case NFC UTF-8, each its own fold
+ * (langguess_fold), NULL-terminated. */
 struct langguess_lang {
 	const char *code;
 	const char *name;
+	const char *const *words;
 };
 
 /* What langguess_other found: the language the transcript reads as
- * (other; also another as likely, or { NULL, NULL }) and the given
+ * (other; also another as likely, or all NULL) and the given
  * one, the transcript's words, how many of them are on the other's
  * list and not on the given one's (hits) and the reverse (given_hits),
  * and the first three distinct such words of the other language, each
@@ -42,6 +46,15 @@ const struct langguess_lang *langguess_voice(const char *voice);
 /* The k-th language of the lists (from 0), static, or NULL past the
  * last. */
 const struct langguess_lang *langguess_language(size_t k);
+
+/*
+ * The n bytes at s as the lists' words are written, into out (size
+ * bytes, NUL-terminated): lower case, a Latin letter and a combining
+ * accent as the one accented letter, S and T with a cedilla as
+ * Romanian's with a comma, U+2019 and U+02BC as the ASCII apostrophe.
+ * 1, or 0 when it does not fit.
+ */
+int langguess_fold(const char *s, size_t n, char *out, size_t size);
 
 /*
  * Whether text (UTF-8, NUL-terminated), given as in the language of

@@ -59,6 +59,39 @@ expect_rc 0 "a French sentence with English words under --lang fr"
 expect_err_line "^avanim: import: warning: .*fren.wav: eSpeak NG's voice fr reads 3 of the 12 words in another language \\(en, the first 'weekend'\\): the track follows that reading$" \
 	"English words in a French sentence: the warning"
 
+# A transcript in another language of the same script, which eSpeak
+# NG reads by the voice's rules and tells nothing of: taken, with a
+# warning naming the language its function words are of; right ones,
+# and two words, pass without one.
+ES="Mi hermana trabaja en Madrid y viene a casa cada domingo."
+DE="Ich habe gestern mit meiner Schwester telefoniert, aber sie war nicht zu Hause."
+say es es+m3 "$ES"
+say de de+f3 "$DE"
+say es2 es+m3 "el perro"
+av import wav "$TMP/es.wav" --name esde --track phonetic --lang de --text "$ES"
+expect_rc 0 "a Spanish transcript under --lang de"
+expect_err_line "^avanim: import: warning: .*es.wav: the transcript reads as Spanish \\(es\\), not German \\(de\\): 5 of its 11 words are frequent in Spanish and not in German \\('mi', 'en', 'y' \\.\\.\\.\\), 0 the other way round: is --lang right\\?$" \
+	"a Spanish transcript under --lang de: the warning"
+for l in es it pl sv; do
+	av import wav "$TMP/en.wav" --name "en$l" --track phonetic --lang "$l" --text "$EN"
+	expect_rc 0 "an English transcript under --lang $l"
+	expect_err_line "^avanim: import: warning: .*en.wav: the transcript reads as English \\(en\\), not [A-Z][a-z]+ \\($l\\): [0-9]+ of its 16 words are frequent in English .*\\('the', 'over', 'while'" \
+		"an English transcript under --lang $l: the warning"
+done
+printf '%s\n' "$ES" >"$TMP/es.txt"
+av animate "$TMP/es.wav" --lang de --text-file "$TMP/es.txt" --format cues -o "$TMP/esde"
+expect_rc 0 "animate: a Spanish transcript under --lang de"
+expect_err_line "^avanim: animate: warning: .*es.wav: the transcript reads as Spanish \\(es\\), not German \\(de\\)" \
+	"animate: a Spanish transcript under --lang de: the warning"
+av import wav "$TMP/de.wav" --name de --track phonetic --lang de --text "$DE"
+expect_rc 0 "a German transcript under --lang de"
+[ ! -s "$TMP/err" ] && pass "German under de: nothing said" ||
+	fail "German under de: stderr: $(head -c 300 "$TMP/err")"
+av import wav "$TMP/es2.wav" --name es2 --track phonetic --lang de --text "el perro"
+expect_rc 0 "two Spanish words under --lang de"
+! grep -q "reads as" "$TMP/err" && pass "two words: no language named" ||
+	fail "two words: stderr: $(head -c 300 "$TMP/err")"
+
 # 2. Words in a script the voice cannot read, spelled as letter names
 # or skipped, alone or inside a word (Japanese writes no spaces).
 expect_refused "^avanim: import: .*elru.wav: eSpeak NG's voice el does not say 32% of the transcript \\(it spells 'привет' as letter names\\): its script is not one the voice reads$" \
