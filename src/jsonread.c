@@ -4,9 +4,11 @@
 #include "jsonread.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "text.h"
 #include "vec.h"
 
 struct reader {
@@ -29,28 +31,6 @@ skip_space(struct reader *r)
 	while (*r->p == ' ' || *r->p == '\t' || *r->p == '\n' ||
 	    *r->p == '\r')
 		r->p++;
-}
-
-/* Append code point c as UTF-8. */
-static char *
-put_utf8(char *o, unsigned long c)
-{
-	if (c < 0x80) {
-		*o++ = (char)c;
-	} else if (c < 0x800) {
-		*o++ = (char)(0xc0 | (c >> 6));
-		*o++ = (char)(0x80 | (c & 0x3f));
-	} else if (c < 0x10000) {
-		*o++ = (char)(0xe0 | (c >> 12));
-		*o++ = (char)(0x80 | ((c >> 6) & 0x3f));
-		*o++ = (char)(0x80 | (c & 0x3f));
-	} else {
-		*o++ = (char)(0xf0 | (c >> 18));
-		*o++ = (char)(0x80 | ((c >> 12) & 0x3f));
-		*o++ = (char)(0x80 | ((c >> 6) & 0x3f));
-		*o++ = (char)(0x80 | (c & 0x3f));
-	}
-	return o;
 }
 
 static int
@@ -112,7 +92,7 @@ read_escape(const char **p, const char *q, char **o)
 		/* A NUL would cut the string short. */
 		if (c == 0)
 			return "\\u0000 in a string";
-		*o = put_utf8(*o, c);
+		*o += utf8_put((uint32_t)c, *o);
 		break;
 	default:
 		return "bad escape";

@@ -205,34 +205,6 @@ compose(uint32_t base, uint32_t mark)
 	return 0;
 }
 
-/* c as UTF-8 at out (room for 4 bytes); the bytes written. */
-static size_t
-put_utf8(uint32_t c, char *out)
-{
-	unsigned char *o = (unsigned char *)out;
-
-	if (c < 0x80) {
-		o[0] = (unsigned char)c;
-		return 1;
-	}
-	if (c < 0x800) {
-		o[0] = (unsigned char)(0xc0 | c >> 6);
-		o[1] = (unsigned char)(0x80 | (c & 0x3f));
-		return 2;
-	}
-	if (c < 0x10000) {
-		o[0] = (unsigned char)(0xe0 | c >> 12);
-		o[1] = (unsigned char)(0x80 | (c >> 6 & 0x3f));
-		o[2] = (unsigned char)(0x80 | (c & 0x3f));
-		return 3;
-	}
-	o[0] = (unsigned char)(0xf0 | c >> 18);
-	o[1] = (unsigned char)(0x80 | (c >> 12 & 0x3f));
-	o[2] = (unsigned char)(0x80 | (c >> 6 & 0x3f));
-	o[3] = (unsigned char)(0x80 | (c & 0x3f));
-	return 4;
-}
-
 int
 langguess_fold(const char *s, size_t n, char *out, size_t size)
 {
@@ -256,7 +228,7 @@ langguess_fold(const char *s, size_t n, char *out, size_t size)
 		if (at + 4 >= size)
 			return 0;
 		last = at;
-		at += put_utf8(c, out + at);
+		at += utf8_put(c, out + at);
 		prev = c;
 	}
 	out[at] = '\0';

@@ -33,6 +33,10 @@ size_t utf8_decode(const unsigned char *p, size_t n, uint32_t *cp);
  */
 uint32_t utf8_next(const unsigned char *p, size_t *len);
 
+/* Code point cp (at most U+10FFFF) as UTF-8 at out, which has room
+ * for 4 bytes; the bytes written (1-4), no NUL. */
+size_t utf8_put(uint32_t cp, char *out);
+
 /*
  * How a transcript's words are split, in every script eSpeak NG and
  * PocketSphinx read. text_separates_words: whether cp separates words
