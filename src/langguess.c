@@ -246,27 +246,24 @@ on_list(const struct lang_list *l, const char *w)
 }
 
 /* Whether the word (folded, w) is on list l: whole, a part between
- * hyphens, or a part before (with it) or after an apostrophe. */
+ * hyphens or after an apostrophe, or a part before an apostrophe with
+ * it (the elision "l'" of "l'homme", not "o" of "o'clock"). */
 static int
 word_on_list(const struct lang_list *l, const char *w)
 {
 	char part[WORD_MAX + 1];
 	const char *p = w;
+	size_t all = strlen(w);
 
 	if (on_list(l, w))
 		return 1;
 	while (*p != '\0') {
 		size_t n = strcspn(p, "-'");
+		size_t keep = n + (p[n] == '\'');
 
-		if (p[n] == '\'') {
-			memcpy(part, p, n + 1);
-			part[n + 1] = '\0';
-			if (n > 0 && on_list(l, part))
-				return 1;
-		}
-		memcpy(part, p, n);
-		part[n] = '\0';
-		if (n > 0 && n < strlen(w) && on_list(l, part))
+		memcpy(part, p, keep);
+		part[keep] = '\0';
+		if (n > 0 && keep < all && on_list(l, part))
 			return 1;
 		p += n + (p[n] != '\0');
 	}
@@ -301,10 +298,6 @@ next_word(const unsigned char **p, char *w)
 		if (!text_joins_words(c))
 			end = *p;
 	}
-	/* An elision's apostrophe ends a word too ("qu'", "l'"). */
-	if (end < *p && (*end == '\'' || (end[0] == 0xe2 && end[1] == 0x80 &&
-	    end[2] == 0x99)))
-		end += *end == '\'' ? 1 : 3;
 	if (!langguess_fold((const char *)start, (size_t)(end - start), w,
 	    WORD_MAX + 1))
 		w[0] = '\0';

@@ -275,6 +275,10 @@ test_short_and_mixed(void **state)
 	assert_true(langguess_other("der und die das", "en", &g));
 	assert_string_equal(g.other.code, "de");
 	assert_int_equal(g.words, 4);
+	/* quotation marks are no part of a word, an apostrophe's or not */
+	assert_true(langguess_other("\xe2\x80\x98" "der\xe2\x80\x99 'und' "
+	    "\xe2\x80\x9c" "die\xe2\x80\x9d das", "en", &g));
+	assert_string_equal(g.sample, "'der', 'und', 'die' ...");
 	assert_false(langguess_other("Ich habe gestern mit meiner Schwester "
 	    "telefoniert, aber sie war nicht zu Hause, und sie sagte: "
 	    "\"I will be there in the morning\", und dann kam sie nicht.",
