@@ -21,104 +21,102 @@ struct lang_list {
 	const char *alias;
 };
 
-static const char *const en_words[] = { "the", "a", "an", "and", "or",
-	"but", "of", "to", "in", "on", "at", "for", "with", "from", "by",
-	"is", "are", "was", "were", "be", "been", "it", "it's", "this",
-	"that", "these", "those", "he", "she", "they", "we", "you", "i",
-	"his", "her", "their", "our", "not", "what", "which", "who", "while",
-	"over", "have", "has", "will", "would", "there", "if", "don't",
-	NULL };
-static const char *const de_words[] = { "der", "die", "das", "den",
-	"dem", "des", "ein", "eine", "einen", "einem", "einer", "und", "oder",
-	"aber", "in", "im", "an", "am", "auf", "aus", "mit", "von", "vom",
-	"zu", "zum", "zur", "für", "über", "unter", "bei", "nach", "ist",
-	"sind", "war", "es", "ich", "du", "er", "sie", "wir", "ihr", "nicht",
-	"auch", "wie", "was", "dass", "sich", "noch", "so", "nur", "wenn",
-	"als", NULL };
-static const char *const es_words[] = { "el", "la", "los", "las", "un",
-	"una", "unos", "unas", "y", "o", "pero", "de", "del", "a", "al", "en",
-	"con", "por", "para", "sin", "sobre", "que", "es", "está", "son",
-	"se", "no", "lo", "le", "su", "sus", "mi", "yo", "tú", "él", "ella",
-	"nosotros", "como", "más", "muy", "este", "esta", "cada", "hay",
-	"también", "dónde", "qué", "ya", NULL };
-static const char *const fr_words[] = { "le", "la", "les", "l'", "un",
-	"une", "des", "du", "de", "d'", "et", "ou", "mais", "à", "au", "aux",
-	"en", "dans", "sur", "avec", "pour", "par", "sans", "que", "qu'",
-	"qui", "ne", "n'", "pas", "est", "sont", "il", "elle", "ils", "nous",
-	"vous", "je", "j'", "on", "ce", "c'", "cette", "son", "sa", "ses",
-	"leur", "leurs", "se", "s'", "très", "plus", NULL };
-static const char *const it_words[] = { "il", "lo", "la", "i", "gli",
-	"le", "un", "uno", "una", "un'", "l'", "e", "ed", "o", "ma", "di",
-	"del", "della", "dei", "degli", "dell'", "da", "dal", "dalla", "a",
-	"al", "alla", "all'", "in", "nel", "nella", "sul", "sulla", "con", "per", "su", "che", "non", "è",
-	"sono", "si", "mi", "ti", "ci", "io", "lui", "lei", "noi", "questo",
-	"questa", "come", "anche", "molto", "più", NULL };
-static const char *const pt_words[] = { "o", "a", "os", "as", "um",
-	"uma", "e", "ou", "mas", "de", "do", "da", "dos", "das", "em", "no",
-	"na", "nos", "nas", "por", "para", "com", "sem", "que", "não", "é",
-	"são", "está", "sobre", "se", "ele", "ela", "eu", "nós", "seu", "sua", "muito",
-	"mais", "também", "como", "este", "esta", "isso", "ao", "pelo",
-	"pela", NULL };
-static const char *const nl_words[] = { "de", "het", "een", "en", "of",
-	"maar", "van", "in", "op", "aan", "met", "voor", "naar", "bij", "uit",
-	"over", "door", "om", "is", "zijn", "was", "niet", "ook", "dat",
-	"die", "dit", "deze", "ik", "je", "jij", "hij", "zij", "ze", "wij",
-	"we", "er", "wat", "als", "nog", "wel", "geen", "heeft", "hebben",
-	"te", NULL };
-static const char *const pl_words[] = { "i", "w", "we", "z", "ze", "na",
-	"do", "od", "o", "u", "za", "po", "przez", "dla", "bez", "pod", "nad",
+static const char *const en_words[] = { "the", "a", "an", "and", "or", "but",
+	"of", "to", "in", "on", "at", "for", "with", "from", "by", "is", "are",
+	"was", "were", "be", "been", "it", "it's", "this", "that", "these",
+	"those", "he", "she", "they", "we", "you", "i", "his", "her", "their",
+	"our", "not", "what", "which", "who", "while", "over", "have", "has",
+	"will", "would", "there", "if", "don't", "as", "do", "no", "so", "my",
+	"me", "can", "all", NULL };
+static const char *const de_words[] = { "der", "die", "das", "den", "dem",
+	"des", "ein", "eine", "einen", "einem", "einer", "und", "oder", "aber",
+	"in", "im", "an", "am", "auf", "aus", "mit", "von", "vom", "zu", "zum",
+	"zur", "für", "über", "unter", "bei", "nach", "ist", "sind", "war",
+	"es", "ich", "du", "er", "sie", "wir", "ihr", "nicht", "auch", "wie",
+	"was", "dass", "sich", "noch", "so", "nur", "wenn", "als", NULL };
+static const char *const es_words[] = { "el", "la", "los", "las", "un", "una",
+	"unos", "unas", "y", "o", "pero", "de", "del", "a", "al", "en", "con",
+	"por", "para", "sin", "sobre", "que", "es", "está", "son", "se", "no",
+	"lo", "le", "su", "sus", "mi", "yo", "tú", "él", "ella", "nosotros",
+	"como", "más", "muy", "este", "esta", "cada", "hay", "también",
+	"dónde", "qué", "ya", "me", "te", "si", "porque", "cuando", NULL };
+static const char *const fr_words[] = { "le", "la", "les", "l'", "un", "une",
+	"des", "du", "de", "d'", "et", "ou", "mais", "à", "au", "aux", "en",
+	"dans", "sur", "avec", "pour", "par", "sans", "que", "qu'", "qui",
+	"ne", "n'", "pas", "est", "sont", "il", "elle", "ils", "nous", "vous",
+	"je", "j'", "on", "ce", "c'", "cette", "son", "sa", "ses", "leur",
+	"leurs", "se", "s'", "très", "plus", "lui", "si", "me", "te", "tout",
+	"comme", "mon", "ma", NULL };
+static const char *const it_words[] = { "il", "lo", "la", "i", "gli", "le",
+	"un", "uno", "una", "un'", "l'", "e", "ed", "o", "ma", "di", "del",
+	"della", "dei", "degli", "dell'", "da", "dal", "dalla", "a", "al",
+	"alla", "all'", "in", "nel", "nella", "sul", "sulla", "con", "per",
+	"su", "che", "non", "è", "sono", "si", "mi", "ti", "ci", "io", "lui",
+	"lei", "noi", "questo", "questa", "come", "anche", "molto", "più",
+	"se", "ne", NULL };
+static const char *const pt_words[] = { "o", "a", "os", "as", "um", "uma", "e",
+	"ou", "mas", "de", "do", "da", "dos", "das", "em", "no", "na", "nos",
+	"nas", "por", "para", "com", "sem", "que", "não", "é", "são", "está",
+	"sobre", "se", "ele", "ela", "eu", "nós", "seu", "sua", "muito",
+	"mais", "também", "como", "este", "esta", "isso", "ao", "pelo", "pela",
+	"me", "te", "já", "quando", "porque", NULL };
+static const char *const nl_words[] = { "de", "het", "een", "en", "of", "maar",
+	"van", "in", "op", "aan", "met", "voor", "naar", "bij", "uit", "over",
+	"door", "om", "is", "zijn", "was", "niet", "ook", "dat", "die", "dit",
+	"deze", "ik", "je", "jij", "hij", "zij", "ze", "wij", "we", "er",
+	"wat", "als", "nog", "wel", "geen", "heeft", "hebben", "te", NULL };
+static const char *const pl_words[] = { "i", "w", "we", "z", "ze", "na", "do",
+	"od", "o", "u", "za", "po", "przez", "dla", "bez", "pod", "nad",
 	"przy", "że", "się", "nie", "to", "jest", "są", "był", "była", "a",
 	"ale", "lub", "czy", "jak", "co", "ten", "ta", "tak", "już", "jego",
 	"jej", "ich", "ja", "ty", "on", "ona", "my", "wy", "oni", "mnie",
 	"też", "jeszcze", "tylko", NULL };
-static const char *const sv_words[] = { "och", "i", "att", "det", "som",
-	"en", "ett", "på", "är", "av", "för", "med", "till", "den", "inte",
-	"har", "de", "om", "men", "var", "han", "hon", "jag", "du", "vi",
-	"ni", "sig", "så", "från", "när", "kan", "ska", "eller", "också",
-	"bara", "vad", "hur", "nu", "där", "här", "efter", "vid", "mot",
+static const char *const sv_words[] = { "och", "i", "att", "det", "som", "en",
+	"ett", "på", "är", "av", "för", "med", "till", "den", "inte", "har",
+	"de", "om", "men", "var", "han", "hon", "jag", "du", "vi", "ni", "sig",
+	"så", "från", "när", "kan", "ska", "eller", "också", "bara", "vad",
+	"hur", "nu", "där", "här", "efter", "vid", "mot", "mig", "dig", "man",
 	NULL };
-static const char *const fi_words[] = { "ja", "on", "ei", "se", "että",
-	"oli", "ovat", "olen", "olet", "hän", "minä", "sinä", "me", "te",
-	"he", "tämä", "tuo", "mutta", "tai", "kun", "jos", "niin", "kuin",
-	"myös", "vain", "mitä", "mikä", "joka", "jo", "nyt", "sitten",
-	"vielä", "kanssa", "ole", "en", "et", "koko", "sen", "sitä", "siitä",
-	"hyvin", NULL };
-static const char *const cs_words[] = { "a", "i", "v", "ve", "na", "do",
-	"z", "ze", "s", "se", "o", "u", "k", "po", "za", "od", "pro", "při",
-	"bez", "že", "je", "jsou", "byl", "byla", "to", "ten", "ta", "tak",
-	"jak", "ale", "nebo", "co", "když", "jsem", "jsi", "není", "už",
-	"jen", "také", "který", "která", "které", "jeho", "její", "já", "ty",
-	"on", "ona", "my", "vy", "oni", NULL };
-static const char *const ro_words[] = { "și", "în", "de", "la", "pe",
-	"cu", "din", "a", "al", "ale", "o", "un", "nu", "să", "se", "că",
-	"ce", "care", "pentru", "este", "sunt", "era", "mai", "dar", "sau",
-	"el", "ea", "ei", "ele", "eu", "noi", "voi", "lui", "lor", "acest",
-	"această", "foarte", "fost", "au", "am", "ai", "prin", "după",
-	"până", "fără", "despre", "doar", NULL };
-static const char *const tr_words[] = { "ve", "bir", "bu", "da", "de",
-	"ile", "için", "ama", "çok", "daha", "gibi", "kadar", "sonra", "ne",
-	"mi", "ki", "o", "ben", "sen", "biz", "siz", "onlar", "var", "yok",
-	"değil", "olarak", "olan", "her", "en", "hiç", "ya", "veya", "ise",
-	"bunu", "bunun", "onun", "benim", "diye", "göre", "önce", "kendi",
+static const char *const fi_words[] = { "ja", "on", "ei", "se", "että", "oli",
+	"ovat", "olen", "olet", "hän", "minä", "sinä", "me", "te", "he",
+	"tämä", "tuo", "mutta", "tai", "kun", "jos", "niin", "kuin", "myös",
+	"vain", "mitä", "mikä", "joka", "jo", "nyt", "sitten", "vielä",
+	"kanssa", "ole", "en", "et", "koko", "sen", "sitä", "siitä", "hyvin",
 	NULL };
-static const char *const hu_words[] = { "a", "az", "és", "egy", "hogy",
-	"nem", "is", "van", "volt", "meg", "de", "ha", "mint", "már", "csak",
-	"még", "vagy", "ez", "azt", "ezt", "én", "te", "ő", "mi", "ti", "ők",
-	"ki", "minden", "nagyon", "lesz", "sem", "pedig", "után", "alatt",
-	"között", "mert", "amikor", "amely", "aki", "itt", "ott", "így",
+static const char *const cs_words[] = { "a", "i", "v", "ve", "na", "do", "z",
+	"ze", "s", "se", "o", "u", "k", "po", "za", "od", "pro", "při", "bez",
+	"že", "je", "jsou", "byl", "byla", "to", "ten", "ta", "tak", "jak",
+	"ale", "nebo", "co", "když", "jsem", "jsi", "není", "už", "jen",
+	"také", "který", "která", "které", "jeho", "její", "já", "ty", "on",
+	"ona", "my", "vy", "oni", "jako", "by", NULL };
+static const char *const ro_words[] = { "și", "în", "de", "la", "pe", "cu",
+	"din", "a", "al", "ale", "o", "un", "nu", "să", "se", "că", "ce",
+	"care", "pentru", "este", "sunt", "era", "mai", "dar", "sau", "el",
+	"ea", "ei", "ele", "eu", "noi", "voi", "lui", "lor", "acest",
+	"această", "foarte", "fost", "au", "am", "ai", "prin", "după", "până",
+	"fără", "despre", "doar", NULL };
+static const char *const tr_words[] = { "ve", "bir", "bu", "da", "de", "ile",
+	"için", "ama", "çok", "daha", "gibi", "kadar", "sonra", "ne", "mi",
+	"ki", "o", "ben", "sen", "biz", "siz", "onlar", "var", "yok", "değil",
+	"olarak", "olan", "her", "en", "hiç", "ya", "veya", "ise", "bunu",
+	"bunun", "onun", "benim", "diye", "göre", "önce", "kendi", NULL };
+static const char *const hu_words[] = { "a", "az", "és", "egy", "hogy", "nem",
+	"is", "van", "volt", "meg", "de", "ha", "mint", "már", "csak", "még",
+	"vagy", "ez", "azt", "ezt", "én", "te", "ő", "mi", "ti", "ők", "ki",
+	"minden", "nagyon", "lesz", "sem", "pedig", "után", "alatt", "között",
+	"mert", "amikor", "amely", "aki", "itt", "ott", "így", NULL };
+static const char *const da_words[] = { "og", "i", "at", "det", "en", "et",
+	"den", "er", "på", "til", "med", "som", "af", "for", "de", "ikke",
+	"har", "var", "han", "hun", "jeg", "du", "vi", "mig", "dig", "sig",
+	"men", "fra", "eller", "hvad", "hvor", "nu", "så", "også", "kan",
+	"skal", "vil", "ud", "meget", "noget", "efter", "om", "der", "her",
 	NULL };
-static const char *const da_words[] = { "og", "i", "at", "det", "en",
-	"et", "den", "er", "på", "til", "med", "som", "af", "for", "de",
-	"ikke", "har", "var", "han", "hun", "jeg", "du", "vi", "mig", "dig",
-	"sig", "men", "fra", "eller", "hvad", "hvor", "nu", "så", "også",
-	"kan", "skal", "vil", "ud", "meget", "noget", "efter", "om", "der",
-	"her", NULL };
-static const char *const nb_words[] = { "og", "i", "å", "at", "det",
-	"en", "et", "ei", "den", "er", "på", "til", "med", "som", "av", "for",
-	"de", "ikke", "har", "var", "han", "hun", "jeg", "du", "vi", "meg",
-	"deg", "seg", "men", "fra", "eller", "hva", "hvor", "nå", "så",
-	"også", "kan", "skal", "vil", "ut", "mye", "noe", "etter", "om",
-	"der", "her", "når", NULL };
+static const char *const nb_words[] = { "og", "i", "å", "at", "det", "en",
+	"et", "ei", "den", "er", "på", "til", "med", "som", "av", "for", "de",
+	"ikke", "har", "var", "han", "hun", "jeg", "du", "vi", "meg", "deg",
+	"seg", "men", "fra", "eller", "hva", "hvor", "nå", "så", "også", "kan",
+	"skal", "vil", "ut", "mye", "noe", "etter", "om", "der", "her", "når",
+	NULL };
 
 static const struct lang_list lists[] = {
 	{ { "en", "English", en_words }, NULL },
@@ -322,6 +320,8 @@ list_named(const char *s, size_t n)
 	return NULL;
 }
 
+/* The list of eSpeak NG's voice (its language: what comes before a
+ * region, a variant or a voice name's qualifier), or NULL. */
 static const struct lang_list *
 voice_list(const char *voice)
 {

@@ -108,9 +108,11 @@ test_voices(void **state)
 {
 	static const char *const voices[][2] = {
 		{ "de", "de" }, { "de+f3", "de" }, { "en-us", "en" },
-		{ "en-gb-x-rp+m3", "en" }, { "pt-br", "pt" }, { "es-419", "es" },
+		{ "en-gb-x-rp+m3", "en" }, { "pt-br", "pt" },
+		{ "es-419", "es" },
 		{ "fr-fr", "fr" }, { "es-ES", "es" }, { "nb", "nb" },
-		{ "no", "nb" }, { "German", "de" }, { "English_(America)", "en" },
+		{ "no", "nb" }, { "German", "de" },
+		{ "English_(America)", "en" },
 		{ "Spanish_(Latin_America)", "es" }, { "ru", NULL },
 		{ "cmn", NULL }, { "ca", NULL }, { "el+m3", NULL },
 		{ "", NULL }, { "d", NULL }, { "dee", NULL },
@@ -144,7 +146,8 @@ test_lists(void **state)
 		for (const char *const *w = l->words; *w != NULL; w++, n++) {
 			char f[64];
 
-			assert_true(langguess_fold(*w, strlen(*w), f, sizeof f));
+			assert_true(langguess_fold(*w, strlen(*w), f,
+			    sizeof f));
 			assert_string_equal(f, *w);
 			for (const char *const *v = l->words; v < w; v++)
 				assert_string_not_equal(*v, *w);
@@ -184,8 +187,9 @@ test_right_pass(void **state)
 	(void)state;
 	for (size_t k = 0; k < NSENT; k++)
 		if (langguess_other(sentences[k].text, sentences[k].lang, &g))
-			fail_msg("%s under %s reads as %s: %s", sentences[k].text,
-			    sentences[k].lang, g.other.code, g.sample);
+			fail_msg("%s under %s reads as %s: %s",
+			    sentences[k].text, sentences[k].lang, g.other.code,
+			    g.sample);
 }
 
 /* Under another language, a sentence is named when it is at all. */
@@ -208,8 +212,8 @@ test_wrong_named(void **state)
 			if (strcmp(g.other.code, sentences[k].lang) != 0 &&
 			    (g.also.code == NULL || strcmp(g.also.code,
 			    sentences[k].lang) != 0))
-				fail_msg("%s under %s reads as %s", sentences[k].text,
-				    l->code, g.other.code);
+				fail_msg("%s under %s reads as %s",
+				    sentences[k].text, l->code, g.other.code);
 		}
 	/* most of them are named */
 	assert_true(named > tried / 2);
