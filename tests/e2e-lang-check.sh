@@ -6,7 +6,10 @@
 # Cherokee under ja, alone or inside a word), is refused with one line
 # and the store as it was; one such word in a longer sentence, or
 # English words for a quarter of a French one, are warned about, and
-# foreign names in a sentence pass. A transcript on a recording with
+# foreign names in a sentence pass. A transcript in another language of
+# the Latin script (Spanish under de, English under es, it, pl, sv) is
+# taken with a warning naming it; German under de and two words pass
+# without one. A transcript on a recording with
 # no speech (silence, room tone) is refused before any alignment, for
 # --lang and for PocketSphinx alike.
 . "$top_srcdir/tests/lib.sh"
