@@ -79,6 +79,7 @@ libavcore_a_SOURCES += src/ffaudio.c src/ffaudio.h
 # --- phonetic track and mouth cues core ---
 libavcore_a_SOURCES += src/phonetic.c src/phonetic.h src/cues.c src/cues.h \
 	src/cueread.c src/cueread.h src/align.c src/align.h \
+	src/langguess.c src/langguess.h \
 	src/load-pocketsphinx.c src/phonetic-ps.h src/livephones.c \
 	src/livephones.h
 libavcore_a_SOURCES += src/child.c src/child.h src/diskspace.c src/diskspace.h
@@ -457,3 +458,7 @@ dist_man_MANS += man/avanim-live.1
 # --- the workbench's Live screen ---
 libavtui_a_SOURCES += tui/screen-live.c
 SH_TESTS += tests/e2e-tui-live.sh tests/e2e-tui-record.sh
+# --- which language a transcript reads as ---
+if HAVE_CMOCKA
+check_PROGRAMS += tests/test-langguess
+endif
