@@ -1784,6 +1784,7 @@ run_take(struct take *t, struct rowring *rr, struct live_result *res,
 		}
 	}
 	res->end = LIVE_END_STREAM;
+	res->limited = t->samples >= limit;
 	if (t->samples == 0)
 		return averr_set(err, "%s: no samples", t->in.name);
 	arrived = progress_now();

@@ -83,7 +83,8 @@ struct live_opts {
 
 /* How a take ended. */
 enum live_end {
-	LIVE_END_STREAM,	/* the sound ended (or --seconds) */
+	LIVE_END_STREAM,	/* the sound ended, or o->seconds did
+				 * (then limited is 1) */
 	LIVE_END_QUIT,		/* q in the terminal view, or the view hook */
 	LIVE_END_SIGNAL,	/* SIGINT or SIGTERM */
 	LIVE_END_PIPE		/* standard output was closed */
@@ -93,6 +94,8 @@ enum live_end {
 struct live_result {
 	enum live_end end;
 	int signal;		/* with LIVE_END_SIGNAL */
+	int limited;		/* with LIVE_END_STREAM: the take stopped at
+				 * o->seconds of sound */
 	size_t frames;		/* frames made */
 	size_t dropped;		/* frames not written: the reader was slow
 				 * (with LIVE_OUT_VMC: the socket was full) */

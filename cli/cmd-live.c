@@ -237,17 +237,24 @@ cmd_live_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 	case LIVE_END_PIPE:
 		return CMD_OK;
 	case LIVE_END_SIGNAL:
-		fprintf(stderr, "avanim: live: stopped by %s after %zu frames "
+		fprintf(stderr, "avanim: live: stopped by %s after %zu frame%s "
 		    "(%.1f s)%s\n", signal_name(res.signal), res.frames,
-		    res.seconds, o->record == NULL ? "" : res.kept > 0 ?
-		    "; the take is kept" : "; no take kept: no frame was made");
+		    res.frames == 1 ? "" : "s", res.seconds, o->record == NULL ?
+		    "" : res.kept > 0 ? "; the take is kept" :
+		    "; no take kept: no frame was made");
 		return CMD_FAIL;
 	default:
-		fprintf(stderr, "avanim: live: %s after %zu frames (%.1f s): "
-		    "latency median %.1f ms, 95%% %.1f ms (lookahead %.0f ms), "
-		    "%zu dropped", res.end == LIVE_END_QUIT ? "quit" :
-		    "the sound ended", res.frames, res.seconds, res.median_ms,
-		    res.p95_ms, res.lookahead_ms, res.dropped);
+		fputs("avanim: live: ", stderr);
+		if (res.end == LIVE_END_QUIT)
+			fputs("quit", stderr);
+		else if (res.limited)
+			fprintf(stderr, "--seconds %g reached", o->seconds);
+		else
+			fputs("the sound ended", stderr);
+		fprintf(stderr, " after %zu frame%s (%.1f s): latency median "
+		    "%.1f ms, 95%% %.1f ms (lookahead %.0f ms), %zu dropped",
+		    res.frames, res.frames == 1 ? "" : "s", res.seconds,
+		    res.median_ms, res.p95_ms, res.lookahead_ms, res.dropped);
 		if (o->out == LIVE_OUT_VMC)
 			vmc_summary(&res);
 		fputc('\n', stderr);

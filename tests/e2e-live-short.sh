@@ -3,7 +3,9 @@
 # stream of a few ms, as --seconds shorter than a frame and the last
 # frame of any take end): every frame is made and none is said to come
 # before the sound it rests on, in JSON and in the end's line: a latency
-# is never below 0. No store: the drawn mouth.
+# is never below 0; the end's line counts 1 frame and 2 frames in words
+# and says when --seconds, not the sound, ended the take. No store: the
+# drawn mouth.
 . "$top_srcdir/tests/lib.sh"
 
 [ -f /usr/share/pocketsphinx/model/en-us/en-us/mdef ] ||
@@ -38,4 +40,18 @@ for n in 16 640; do
 	expect_rc 0 "a raw stream of $n samples"
 	nonneg "$TMP/out" "a raw stream of $n samples" $(((n * 30 + 15999) / 16000))
 done
+# the end's line counts in words: 1 frame, 2 frames
+expect_err_line "^avanim: live: the sound ended after 2 frames \(" \
+	"2 frames: the sound ended after 2 frames"
+head -c 32 "$TMP/s.raw" >"$TMP/cut.raw"
+av live --phones --input - --raw 16000,s16,1 --out json <"$TMP/cut.raw"
+expect_err_line "^avanim: live: the sound ended after 1 frame \(" \
+	"1 frame: the sound ended after 1 frame"
+# --seconds shorter than the sound ends the take, and the line says so
+av live --phones --input - --raw 16000,s16,1 --out json --seconds 0.04 \
+	<"$TMP/s.raw"
+expect_rc 0 "--seconds 0.04 of a second's stream"
+nonneg "$TMP/out" "--seconds 0.04" 2
+expect_err_line "^avanim: live: --seconds 0.04 reached after 2 frames \(0.0 s\)" \
+	"--seconds: the line says --seconds ended it, not the sound"
 finish

@@ -143,6 +143,7 @@ expect_rc 0 "the same speech from the card"
 within "$TMP/out" "$TMP/raw.json" 0 &&
 	pass "the card gives the pipe's track" ||
 	fail "card and pipe differ: $(tracks "$TMP/out" "$TMP/raw.json")"
-expect_err_line "the sound ended after" "a card that gives sound: no warning"
+expect_err_line "^avanim: live: --seconds [0-9.]+ reached after [0-9]+ frames" \
+	"a card that gives sound: no warning, the end says --seconds"
 
 finish
