@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "cmd.h"
 #include "eval.h"
@@ -392,6 +393,58 @@ print_sync(const char *set, const struct sync_eval *e, const int *rank,
 	return 0;
 }
 
+/* Whether two --track files are one file: the same path, or the same
+ * file by another path (both found). */
+static int
+same_file(const char *a, const char *b)
+{
+	struct stat sa, sb;
+
+	if (strcmp(a, b) == 0)
+		return 1;
+	return stat(a, &sa) == 0 && stat(b, &sb) == 0 &&
+	    sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
+/* Whether compare --sync's sources a and b are one track. */
+static int
+same_source(const struct sync_source *a, const struct sync_source *b)
+{
+	if (a->neutral || b->neutral)
+		return a->neutral && b->neutral;
+	if (a->file != NULL || b->file != NULL)
+		return a->file != NULL && b->file != NULL &&
+		    same_file(a->file, b->file);
+	return strcmp(a->name, b->name) == 0;
+}
+
+/* The usage status with the line naming the first of the n tracks given
+ * twice (it would be ranked against itself), or CMD_OK. */
+static int
+refuse_twice(const struct sync_source *src, int n)
+{
+	char why[320];
+
+	for (int k = 1; k < n; k++)
+		for (int j = 0; j < k; j++) {
+			const struct sync_source *s = &src[k];
+
+			if (!same_source(&src[j], s))
+				continue;
+			if (s->neutral)
+				snprintf(why, sizeof why, "--neutral is given "
+				    "twice");
+			else if (s->file != NULL)
+				snprintf(why, sizeof why, "track %.260s is "
+				    "given twice", s->file);
+			else
+				snprintf(why, sizeof why, "%.260s is named "
+				    "twice", s->name);
+			return cmd_usage(&cmd_compare_entry, why);
+		}
+	return CMD_OK;
+}
+
 /* compare --sync: the tracks given as options, then the operands. */
 static int
 compare_sync(struct cmd_ctx *ctx, struct compare_request *q, int nargs,
@@ -410,6 +463,8 @@ compare_sync(struct cmd_ctx *ctx, struct compare_request *q, int nargs,
 		memset(&t->src[t->n], 0, sizeof t->src[t->n]);
 		t->src[t->n++].name = names[k];
 	}
+	if ((rc = refuse_twice(t->src, t->n)) != CMD_OK)
+		return rc;
 	if (app_compare_sync(ctx->db_path, t->src, t->n, q->on, e, rank, next,
 	    &err) != 0)
 		return cmd_error(&cmd_compare_entry, &err);

@@ -207,8 +207,28 @@ tr '\n' ' ' <"$TMP/out" | grep -Eq 'Each against the next: .* jackknife over the
 	pass "compare --sync says how the differences are measured" ||
 	fail "compare --sync: $(head -c 600 "$TMP/out")"
 expect_out '^  1 over 2: \+0\.[0-9]+, \+0\.[0-9]+ to \+[01]\.[0-9]+: apart$'     "the track in time is told apart from the one out of it"
-av compare --sync --track "$TMP/same.csv" --track "$TMP/same.csv" --on take
-expect_out '^  1 over 2: \+0\.000, \+0\.000 to \+0\.000: not told apart on this sound$'     "a track is not told apart from itself"
+cp "$TMP/same.csv" "$TMP/copy.csv"
+av compare --sync --track "$TMP/same.csv" --track "$TMP/copy.csv" --on take
+expect_out '^  1 over 2: \+0\.000, \+0\.000 to \+0\.000: not told apart on this sound$'     "a track is not told apart from its copy"
+# a track given twice would be ranked against itself: a usage error
+# naming it, as compare RUN RUN is
+twice() {
+	_what=$1 _pat=$2
+	shift 2
+	av compare --sync "$@" --on take
+	expect_rc 2 "compare --sync, $_what"
+	[ "$(head -1 "$TMP/err")" = "$_pat" ] && [ ! -s "$TMP/out" ] &&
+		pass "compare --sync, $_what: one line says which" ||
+		fail "compare --sync, $_what: stderr: $(head -c 300 "$TMP/err")"
+}
+twice "a file twice" "avanim: compare: track $TMP/same.csv is given twice" \
+	--track "$TMP/same.csv" --track "$TMP/other.csv" --track "$TMP/same.csv"
+twice "a file twice by two paths" \
+	"avanim: compare: track $TMP/../${TMP##*/}/same.csv is given twice" \
+	--track "$TMP/same.csv" --track "$TMP/../${TMP##*/}/same.csv"
+twice "--neutral twice" "avanim: compare: --neutral is given twice" \
+	--neutral --track "$TMP/same.csv" --neutral
+twice "a name twice" "avanim: compare: take is named twice" take take
 av compare --sync --track "$TMP/same.csv" --track "$TMP/other.csv" --on take --json
 "$PY" -c 'import json, sys
 d = json.load(open(sys.argv[1]))["sync"]
