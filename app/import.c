@@ -924,6 +924,7 @@ import_cues_set(const struct import_opts *o, struct featureset *fs,
 	/* Switch data says no rate: the one given, else the 24 fps the
 	 * tools that write it count in, its frames the set's. */
 	double dat_fps = o->has_fps ? o->fps : CUE_DAT_FPS, fps = o->fps;
+	double own;		/* the rate the file records, or 0 */
 	int rc = -1;
 
 	featureset_init(fs);
@@ -939,10 +940,20 @@ import_cues_set(const struct import_opts *o, struct featureset *fs,
 		goto out;
 	}
 	if (cueread_parse(buf.data, file, dat_fps, &c, &n, &end, &kind,
-	    err) != 0)
+	    &own, err) != 0)
 		goto out;
 	if (kind == CUEREAD_DAT)
 		fps = dat_fps;
+	/* Shape keys say their rate: the set is made at it, and an --fps
+	 * that says another is a mistake, not a resampling. */
+	if (own > 0 && o->has_fps && fabs(o->fps - own) > 1e-9 * own) {
+		averr_set(err, "%s: shape keys at %g fps, not the --fps %g "
+		    "given: the set is made at the file's rate (drop --fps)",
+		    file, own, o->fps);
+		goto out;
+	}
+	if (own > 0)
+		fps = own;
 	if (end * fps > (double)(MATRIX_MAX_ELEMS / 3)) {
 		averr_set(err, "%s: the cues end at %g s, more than the %zu "
 		    "frames a set may hold at %g fps", file, end,

@@ -164,7 +164,7 @@ static const struct optdef import_options[] = {
 	OPT_NUMBER_SEEN(0, "fps", "RATE", struct import_opts, fps, has_fps,
 	    0, 1000, "frames a second (default 30; cues: also the rate a "
 	    ".dat counts in, there 24 by default, as Rhubarb and Papagayo-NG "
-	    "write it)"),
+	    "write it; shape keys are at their own)"),
 	OPT_STRING(0, "image", "FILE", struct import_opts, image, "face: the "
 	    "neutral image, PNG or JPEG, turned upright by its EXIF "
 	    "orientation"),

@@ -385,10 +385,11 @@ out:
 
 /* Blender's shape keys as avanim writes them (shapekeys.json: fps,
  * keys of shape letters, frames of a value a key, 1 for the shape the
- * frame holds): a cue a run of frames, a frame of no key at 1 a rest. */
+ * frame holds): a cue a run of frames, a frame of no key at 1 a rest;
+ * *rate gets the fps. */
 static int
 parse_shapekeys(const struct jsonread *root, const char *name,
-    struct cue_list *l, double *end, struct averr *err)
+    struct cue_list *l, double *end, double *rate, struct averr *err)
 {
 	const struct jsonread *keys = jsonread_get(root, "keys");
 	const struct jsonread *frames = jsonread_get(root, "frames");
@@ -424,12 +425,13 @@ parse_shapekeys(const struct jsonread *root, const char *name,
 			return -1;
 	}
 	*end = (double)frames->nkids / fps;
+	*rate = fps;
 	return close_cues(l, *end, name, err);
 }
 
 static int
 parse_json(const char *text, const char *name, struct cue_list *l,
-    double *end, struct averr *err)
+    double *end, double *rate, struct averr *err)
 {
 	struct jsonread root;
 	const struct jsonread *cues, *voices;
@@ -457,7 +459,7 @@ parse_json(const char *text, const char *name, struct cue_list *l,
 	}
 	if (cues == NULL && jsonread_get(&root, "keys") != NULL &&
 	    jsonread_get(&root, "frames") != NULL) {
-		rc = parse_shapekeys(&root, name, l, end, err);
+		rc = parse_shapekeys(&root, name, l, end, rate, err);
 		goto out;
 	}
 	/* The files of weights a frame avanim writes beside its cues,
@@ -548,10 +550,11 @@ out:
 int
 cueread_parse(const char *text, const char *name, double dat_fps,
     struct cue **out, size_t *n, double *end, enum cueread_kind *kind,
-    struct averr *err)
+    double *rate, struct averr *err)
 {
 	struct cue_list l = { NULL, 0, 0 };
 	const char *p = text;
+	double own = 0;
 	int rc;
 
 	/* A UTF-8 byte order mark, as Windows editors save text, is no
@@ -575,7 +578,7 @@ cueread_parse(const char *text, const char *name, double dat_fps,
 		rc = parse_dat(p, name, dat_fps, &l, end, err);
 	} else if (*p == '{') {
 		*kind = CUEREAD_JSON;
-		rc = parse_json(text, name, &l, end, err);
+		rc = parse_json(text, name, &l, end, &own, err);
 	} else {
 		*kind = CUEREAD_TSV;
 		rc = parse_tsv(text, name, &l, end, err);
@@ -586,6 +589,8 @@ cueread_parse(const char *text, const char *name, double dat_fps,
 	}
 	*out = l.c;
 	*n = l.n;
+	if (rate != NULL)
+		*rate = own;
 	return 0;
 }
 

@@ -24,13 +24,16 @@ enum cueread_kind { CUEREAD_TSV, CUEREAD_JSON, CUEREAD_DAT };
  * shape keys as render writes them (fps, keys, frames), else Rhubarb's
  * TSV (a "START<TAB>SHAPE" line a cue, the last one the end). The files
  * of weights a frame avanim writes (visemes, Live2D, ARKit, track.json)
- * are refused, named. Shapes are A to H and X. *end gets where the last cue ends (seconds; for switch data
- * the last switch's frame end). Errors name the file and the line or
- * cue. *out is malloc'd, the caller's.
+ * are refused, named. Shapes are A to H and X. *end gets where the
+ * last cue ends (seconds; for switch data the last switch's frame end).
+ * *rate (rate may be NULL) gets the frame rate the file records, frames
+ * a second (shape keys' fps), or 0 when it records none (TSV, Rhubarb's
+ * JSON, switch data). Errors name the file and the line or cue. *out is
+ * malloc'd, the caller's.
  */
 int cueread_parse(const char *text, const char *name, double dat_fps,
     struct cue **out, size_t *n, double *end, enum cueread_kind *kind,
-    struct averr *err);
+    double *rate, struct averr *err);
 
 /* The word of kind: "tsv", "json", "dat". */
 const char *cueread_kind_name(enum cueread_kind kind);

@@ -456,6 +456,27 @@ expect_rc 0 "import the --fps 30 .dat at --fps 30"
 [ -n "$(visual_sha halves)" ] && [ "$(visual_sha m30)" = "$(visual_sha halves)" ] &&
 	pass "--fps 30 both ways round-trips to the very track" ||
 	fail "--fps 30 round trip: $(visual_sha m30), the track's $(visual_sha halves)"
+# Shape keys record their rate: the set is made at it, --fps or not;
+# an --fps that says another rate is refused, not taken as a
+# resampling. The halves track's 75 frames at 24 fps last 3.125 s.
+av render --track "$TMP/halves.csv" --face mouth --format blender --fps 24 -o "$TMP/k24"
+expect_rc 0 "render --format blender --fps 24"
+av import cues "$TMP/k24/shapekeys.json" --name k24
+expect_rc 0 "import 24 fps shape keys without --fps"
+expect_out "k24 +75 frames .* 24 fps" "the set is the file's 75 frames at 24 fps"
+[ "$(visual_sha k24)" = "$(visual_sha halves)" ] &&
+	pass "the shape keys at 24 fps read back to the very track" ||
+	fail "24 fps shape keys: $(visual_sha k24), the track's $(visual_sha halves)"
+av import cues "$TMP/k24/shapekeys.json" --fps 24 --name k24b
+expect_out "k24b +75 frames .* 24 fps" "--fps 24, the file's own rate, is taken"
+expect_refused "^avanim: import: .*k24/shapekeys.json: shape keys at 24 fps, not the --fps 30 given: the set is made at the file's rate \\(drop --fps\\)$" \
+	"24 fps shape keys with --fps 30" \
+	import cues "$TMP/k24/shapekeys.json" --fps 30 --name k24c
+test_wav "$TMP/s3.wav" 50000 16000
+av import cues "$TMP/k24/shapekeys.json" --name k24s --audio "$TMP/s3.wav"
+grep -Eq "k24s +75 frames .* 24 fps" "$TMP/out" &&
+	pass "with its sound of 3.125 s: 75 frames at the file's 24 fps" ||
+	fail "24 fps shape keys with a sound: $(cat "$TMP/out" "$TMP/err")"
 # A switch file counted at 30 and read at 24 runs on past its sound:
 # refused, with the rate that would fit.
 track "$TMP/t45.csv" X 15 D 20 X 10

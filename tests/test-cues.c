@@ -356,10 +356,13 @@ test_cueread_layouts(void **state)
 		double end;
 		enum cueread_kind kind;
 		struct matrix m;
+		double rate = -1;
 
 		assert_int_equal(cueread_parse(texts[k], "t", 10, &c, &n, &end,
-		    &kind, NULL), 0);
+		    &kind, &rate, NULL), 0);
 		assert_int_equal(kind, kinds[k]);
+		/* none of the three records a rate */
+		assert_true(rate == 0);
 		assert_true(fabs(end - 0.8) < 1e-9);
 		assert_int_equal(c[1].shape, 'D');
 		assert_int_equal(c[2].shape, 'A');
@@ -402,7 +405,7 @@ test_cueread_bom(void **state)
 		enum cueread_kind kind;
 
 		assert_int_equal(cueread_parse(texts[k], "t", 10, &c, &n, &end,
-		    &kind, NULL), 0);
+		    &kind, NULL, NULL), 0);
 		assert_int_equal(kind, kinds[k]);
 		assert_true(fabs(end - 0.8) < 1e-9);
 		assert_int_equal(c[n - 1].shape, 'D');
@@ -425,13 +428,13 @@ test_cueread_dat_names(void **state)
 
 	(void)state;
 	assert_int_equal(cueread_parse(letters, "t", 24, &c, &n, &end, &kind,
-	    NULL), 0);
+	    NULL, NULL), 0);
 	assert_int_equal(n, 3);
 	assert_int_equal(c[1].shape, 'E');
 	assert_int_equal(c[2].shape, 'C');
 	free(c);
 	assert_int_equal(cueread_parse(blair, "t", 24, &c, &n, &end, &kind,
-	    NULL), 0);
+	    NULL, NULL), 0);
 	assert_int_equal(n, 3);
 	assert_int_equal(c[1].shape, 'C');
 	assert_int_equal(c[2].shape, 'E');
@@ -453,7 +456,7 @@ test_cueread_dat_papagayo(void **state)
 	enum cueread_kind kind;
 
 	(void)state;
-	assert_int_equal(cueread_parse(dat, "t", 24, &c, &n, &end, &kind,
+	assert_int_equal(cueread_parse(dat, "t", 24, &c, &n, &end, &kind, NULL,
 	    NULL), 0);
 	assert_int_equal(n, 5);
 	assert_int_equal(c[1].shape, 'A');
@@ -479,7 +482,7 @@ test_cueread_dat_order(void **state)
 	enum cueread_kind kind;
 
 	(void)state;
-	assert_int_equal(cueread_parse(dat, "t", 24, &c, &n, &end, &kind,
+	assert_int_equal(cueread_parse(dat, "t", 24, &c, &n, &end, &kind, NULL,
 	    NULL), 0);
 	assert_int_equal(n, 3);
 	assert_int_equal(c[0].shape, 'X');
@@ -522,10 +525,13 @@ test_cueread_shapekeys(void **state)
 	size_t n;
 	double end;
 	enum cueread_kind kind;
+	double rate = 0;
 
 	(void)state;
-	assert_int_equal(cueread_parse(js, "k", 30, &c, &n, &end, &kind,
+	/* the file's own 10 fps, whatever the rate switch data counts at */
+	assert_int_equal(cueread_parse(js, "k", 30, &c, &n, &end, &kind, &rate,
 	    NULL), 0);
+	assert_true(rate == 10);
 	assert_int_equal(n, 3);
 	assert_int_equal(c[0].shape, 'X');
 	assert_int_equal(c[1].shape, 'D');
@@ -534,7 +540,7 @@ test_cueread_shapekeys(void **state)
 	assert_int_equal(c[2].shape, 'A');
 	assert_true(fabs(end - 0.4) < 1e-12);
 	free(c);
-	assert_int_equal(cueread_parse(bad, "k", 30, &c, &n, &end, &kind,
+	assert_int_equal(cueread_parse(bad, "k", 30, &c, &n, &end, &kind, NULL,
 	    &err), -1);
 	assert_non_null(strstr(err.msg, "k: frame 2: not a value for each"));
 }
@@ -573,7 +579,7 @@ test_cueread_refuses(void **state)
 		enum cueread_kind kind;
 
 		assert_int_equal(cueread_parse(bad[k].text, "f", 30, &c, &n,
-		    &end, &kind, &err), -1);
+		    &end, &kind, NULL, &err), -1);
 		assert_non_null(strstr(err.msg, bad[k].want));
 		assert_non_null(strstr(err.msg, "f: "));
 	}

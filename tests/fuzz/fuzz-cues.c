@@ -43,7 +43,7 @@ one(const char *text, double fps)
 	size_t n = 0, frames;
 	double end = 0;
 
-	if (cueread_parse(text, "fuzz.cues", fps, &c, &n, &end, &kind,
+	if (cueread_parse(text, "fuzz.cues", fps, &c, &n, &end, &kind, NULL,
 	    &err) != 0) {
 		/* One line naming the file. */
 		if (strchr(err.msg, '\n') != NULL ||
