@@ -589,6 +589,7 @@ make_output(const struct animate_opts *o, struct animate_job *j,
 	snprintf(res->format, sizeof res->format, "%s", made.e.format);
 	snprintf(res->path, sizeof res->path, "%s", made.res.path);
 	snprintf(res->sheet, sizeof res->sheet, "%s", made.res.sheet);
+	snprintf(res->warning, sizeof res->warning, "%s", made.res.warning);
 	res->bad = made.bad;
 	res->nbad = made.nbad;
 	return 0;

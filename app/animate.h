@@ -77,6 +77,8 @@ struct animate_result {
 	char format[8];
 	char note[RUN_WHY_MAX + 256];	/* what a stopped run's users say
 					 * (run_load_model), or "" */
+	char warning[AVERR_MAX];	/* the --interior picture's orientation
+					 * not read, or "" */
 	int *bad;		/* the frames that flip or collapse a
 				 * triangle, malloc'd (free it, also on
 				 * failure), NULL when none */

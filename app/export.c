@@ -192,6 +192,7 @@ make_cues(const struct app_render *r, struct outdir *dir,
 	co.mesh = &r->face->mesh;
 	co.rig = r->rig;
 	co.look = &r->look;
+	co.warning = res->warning;
 	if (cues_export(r->track, &co, res->path, res->sheet, err) != 0 ||
 	    cues_frames(r->track, co.fps, co.scale, &co.timing, &shapes,
 	    &res->frames, fps, &seconds, err) != 0)

@@ -225,6 +225,7 @@ cmd_animate_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 	cmd_stop_end(&stop);
 	progress_bar_end(&bar);
 	run_note_print(cmd_animate_entry.name, res.note);
+	cmd_warn(&cmd_animate_entry, res.warning);
 	cmd_warn_bad_frames(&cmd_animate_entry, res.bad, res.nbad);
 	free(res.bad);
 	if (rc != 0)

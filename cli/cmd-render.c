@@ -237,6 +237,7 @@ cmd_render_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 	cmd_stop_end(&stop);
 	progress_bar_end(&bar);
 	run_note_print(cmd_render_entry.name, made.note);
+	cmd_warn(&cmd_render_entry, made.out.res.warning);
 	cmd_warn_bad_frames(&cmd_render_entry, made.out.bad, made.out.nbad);
 	if (rc == 0)
 		print_result(&made.out.e, &made.out.res, made.out.bad,

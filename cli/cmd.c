@@ -469,6 +469,14 @@ out:
 	return rc;
 }
 
+void
+cmd_warn(const struct cmd_entry *cmd, const char *warning)
+{
+	if (warning[0] != '\0')
+		fprintf(stderr, "avanim: %s: warning: %s\n", cmd->name,
+		    warning);
+}
+
 /* The most runs of bad frames the warning lists one by one. */
 #define BAD_FRAME_RUNS 12
 

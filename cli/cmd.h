@@ -131,6 +131,10 @@ pid_t cmd_wait_child(const struct cmd_stop *s, int *status, int stop_wakes);
  * signal came (cmd_stopped). */
 int cmd_progress(void *bar, double done, double total, const char *what);
 
+/* When warning is not "", one line on stderr: "avanim: CMD: warning:
+ * WARNING". */
+void cmd_warn(const struct cmd_entry *cmd, const char *warning);
+
 /* When n > 0, one line on stderr: "avanim: CMD: warning: flipped or
  * degenerate triangles in N frames: 12-14, 40, ..." (frames 0-based,
  * sorted; the first 12 runs). */

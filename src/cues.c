@@ -838,7 +838,7 @@ cues_write(struct outdir *dir, const struct matrix *track, double fps,
 int
 cues_sheet(const struct image *img, const struct mesh *m,
     const struct rig *r, double scale, const struct frame_opts *look,
-    struct image *out, struct averr *err)
+    struct image *out, char *warning, struct averr *err)
 {
 	struct frame_maker fm;
 	int n = (int)cue_shape_count, pad = 8, fs, cw, ch, label;
@@ -846,6 +846,8 @@ cues_sheet(const struct image *img, const struct mesh *m,
 	memset(out, 0, sizeof *out);
 	if (frame_init(&fm, img, m, r, look, "the cue sheet", err) != 0)
 		return -1;
+	if (warning != NULL)
+		snprintf(warning, AVERR_MAX, "%s", fm.interior.warning);
 	cw = fm.width;
 	ch = fm.height;
 	fs = cw / 120 < 2 ? 2 : cw / 120 > 8 ? 8 : cw / 120;
@@ -893,7 +895,7 @@ cues_export(const struct matrix *track, const struct cues_export_opts *o,
 	if (!o->sheet)
 		return 0;
 	if (cues_sheet(o->img, o->mesh, o->rig, o->scale, o->look, &img,
-	    err) != 0)
+	    o->warning, err) != 0)
 		return -1;
 	if (snprintf(sheet, 4096, "%s/sheet.png", o->out->path) >= 4096) {
 		image_free(&img);

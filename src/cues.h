@@ -210,11 +210,12 @@ int cues_write(struct outdir *out, const struct matrix *track, double fps,
  * The sheet of the shapes: each shape of cue_shapes on the face (image
  * img, mesh m, rig r, made as render makes frames, look), the shape
  * scaled by scale, with its letter under it, in one row. out is the
- * caller's to free.
+ * caller's to free. warning (AVERR_MAX bytes, may be NULL) gets the
+ * interior picture's warning (interior_init), or "".
  */
 int cues_sheet(const struct image *img, const struct mesh *m,
     const struct rig *r, double scale, const struct frame_opts *look,
-    struct image *out, struct averr *err);
+    struct image *out, char *warning, struct averr *err);
 
 /* What cues_export writes and from what. */
 struct cues_export_opts {
@@ -232,6 +233,8 @@ struct cues_export_opts {
 	const struct mesh *mesh;
 	const struct rig *rig;
 	const struct frame_opts *look;
+	char *warning;			/* with sheet: cues_sheet's warning
+					 * (AVERR_MAX bytes), or NULL */
 };
 
 /*

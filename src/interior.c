@@ -282,8 +282,8 @@ interior_init(struct interior *in, enum interior_kind kind,
 	cavity_colours(in, lip);
 	if (in->poly0 != NULL)
 		own_cavity_colours(in, img);
-	if (kind == INTERIOR_IMAGE && image_load(&in->picture, picture, NULL,
-	    err) != 0) {
+	if (kind == INTERIOR_IMAGE && image_load(&in->picture, picture,
+	    in->warning, err) != 0) {
 		interior_free(in);
 		return -1;
 	}

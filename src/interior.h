@@ -36,6 +36,8 @@ struct interior {
 	double width0;			/* the neutral mouth width, px */
 	double back[3], edge[3], teeth[3];
 	struct image picture;
+	char warning[AVERR_MAX];	/* the picture's orientation not
+					 * read (a damaged EXIF block), or "" */
 	double *poly;			/* 2 x rig->ninner, scratch */
 	int width;
 };
@@ -47,8 +49,10 @@ int interior_kind_parse(const char *word, enum interior_kind *out);
 /*
  * Set up the layer for the neutral image img and mesh m animated by
  * rig r (both borrowed, they must outlive it). picture is the file for
- * INTERIOR_IMAGE (NULL otherwise). A rig without an inner-lip contour
- * takes only INTERIOR_SOURCE. name is for messages.
+ * INTERIOR_IMAGE (NULL otherwise); an orientation it has that cannot be
+ * read leaves the picture as stored and says so in in->warning, naming
+ * the file ("" otherwise). A rig without an inner-lip contour takes only
+ * INTERIOR_SOURCE. name is for messages.
  */
 int interior_init(struct interior *in, enum interior_kind kind,
     const char *picture, const struct image *img, const struct mesh *m,

@@ -336,6 +336,7 @@ render_track(const struct image *img, const struct mesh *m,
 		    track->cols, RIG_PARAMS);
 	if (frame_init(&fm, img, m, r, &o->look, o->dir, err) != 0)
 		return -1;
+	snprintf(res->warning, sizeof res->warning, "%s", fm.interior.warning);
 	w = fm.width;
 	h = fm.height;
 	if (out == NULL) {

@@ -59,6 +59,8 @@ struct render_result {
 					 * rest) and its label */
 	int sheet_frame[SHEET_MAX_CELLS];
 	char sheet_label[SHEET_MAX_CELLS][SHEET_LABEL_MAX];
+	char warning[AVERR_MAX];	/* the interior picture's orientation
+					 * not read (interior_init), or "" */
 };
 
 /* The format named "png", "y4m" or "mp4"; -1 for another word. */

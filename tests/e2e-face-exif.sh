@@ -5,7 +5,8 @@
 # 5 and 2 (mirrored) in JPEG and as all eight in PNG's eXIf: the stored
 # face is the upright one, --fit auto finds the mouth where it is upright,
 # the corners given are the upright image's pixels, the mouth's inside
-# picture is turned too, and a damaged block is ignored with a warning.
+# picture is turned too, and a damaged block is ignored with a warning,
+# in a face's photo and in the mouth's inside picture.
 . "$top_srcdir/tests/lib.sh"
 PY=${PYTHON3_SYSTEM:-/usr/bin/python3}
 [ -x "$PY" ] && "$PY" -c 'import cv2, numpy, PIL' 2>/dev/null ||
@@ -136,4 +137,35 @@ for f in bad.jpg o9.jpg bad.png; do
 		"$f: one warning line names the file"
 	expect_out "400 x 560 RGB" "$f: the image as stored"
 done
+# The same as the mouth's inside: drawn as stored, with the warning; the
+# render goes on. render, animate's cues sheet and animate's frames.
+for f in bad.jpg bad.png; do
+	av render --track "$TMP/open.csv" --face gup -o "$TMP/in-x$f" \
+		--interior "$TMP/p/$f"
+	expect_rc 0 "render --interior $f"
+	expect_err_line "^avanim: render: warning: $TMP/p/$f: its (EXIF block|eXIf chunk) is damaged: its orientation is ignored, the image is taken as stored$" \
+		"render --interior $f: one warning line names the file"
+done
+av render --track "$TMP/open.csv" --face gup -o "$TMP/in-sheet" \
+	--interior "$TMP/p/bad.jpg" --format cues --sheet
+expect_rc 0 "render --format cues --sheet --interior bad.jpg"
+expect_err_line "^avanim: render: warning: $TMP/p/bad.jpg: its EXIF block is damaged" \
+	"the cue sheet's picture: one warning line names the file"
+if [ -f /usr/share/pocketsphinx/model/en-us/en-us/mdef ]; then
+	test_wav "$TMP/buzz.wav" 16000 16000
+	av animate "$TMP/buzz.wav" --face gup -o "$TMP/in-anim" --model phonetic \
+		--interior "$TMP/p/bad.jpg"
+	expect_rc 0 "animate --interior bad.jpg"
+	# (the buzz holds no speech: a warning of its own says so)
+	[ "$(grep -Ec "^avanim: animate: warning: $TMP/p/bad.jpg: its EXIF block is damaged" "$TMP/err")" -eq 1 ] &&
+		pass "animate --interior bad.jpg: one warning line names the file" ||
+		fail "animate --interior bad.jpg: stderr: $(head -c 400 "$TMP/err")"
+else
+	skip_part "pocketsphinx-en-us is missing: animate --interior not checked"
+fi
+av render --track "$TMP/open.csv" --face gup -o "$TMP/in-good" \
+	--interior "$TMP/p/o6.png"
+[ "$rc" -eq 0 ] && [ ! -s "$TMP/err" ] &&
+	pass "a picture whose orientation is read: no warning" ||
+	fail "render --interior o6.png: $(head -c 300 "$TMP/err")"
 finish
