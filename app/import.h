@@ -25,7 +25,8 @@ struct import_opts {
 	const char *inner;	/* face: "top,bottom", the inner lips */
 	double fps;
 	int has_fps;		/* fps was given (import cues: switch data
-				 * counts at CUE_DAT_FPS when not) */
+				 * counts at CUE_DAT_FPS when not; shape
+				 * keys refuse another rate than theirs) */
 	int has_silence;
 	double silence[2];
 	int replace;
@@ -89,7 +90,9 @@ int import_wav_set_signals(const struct import_opts *o,
  * The feature set of another tool's mouth cues o->files[0] (import
  * cues): Rhubarb TSV or JSON, whose seconds make a set at o->fps, or
  * Moho/Papagayo switch data, counted at o->fps when o->has_fps and
- * else at CUE_DAT_FPS, its frames the set's frames at that rate. The
+ * else at CUE_DAT_FPS, its frames the set's frames at that rate, or
+ * shape keys, made at the rate they record (an o->has_fps of another
+ * rate is refused, naming the file's). The
  * visual track of the cues at the set's rate (cueread_track), the cue
  * file named in the provenance. With o->audio its audio is that
  * sound's, as import wav makes it at the set's rate (sounds as
