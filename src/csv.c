@@ -94,6 +94,11 @@ read_line(struct reader *r, const char *p, const char *eol, struct averr *err)
 	int bad = 0, badkind = 0, empty = 0, line = ++r->line;
 	char tok[80];
 
+	/* A byte order mark (a spreadsheet's "CSV UTF-8") is no part of
+	 * the first field: kept, it would make the first row of numbers a
+	 * header, and hide a header's names. */
+	if (line == 1 && eol - p >= 3 && memcmp(p, "\357\273\277", 3) == 0)
+		p += 3;
 	if (is_blank(p, eol)) {
 		if (r->blank_at == 0)
 			r->blank_at = line;
@@ -126,8 +131,10 @@ read_line(struct reader *r, const char *p, const char *eol, struct averr *err)
 			break;
 		f = comma + 1;
 	}
-	if (bad != 0 && r->rows == 0 && !r->header && !empty) {
-		/* The first line names its columns. */
+	if (bad != 0 && badkind == 1 && r->rows == 0 && !r->header &&
+	    !empty) {
+		/* The first line names its columns; NaN or infinity in it is
+		 * a row of data refused, never a header dropped. */
 		r->header = 1;
 		r->vals.n = start;
 		snprintf(r->names, sizeof r->names, "%.*s", (int)(eol - p), p);

@@ -79,6 +79,20 @@ refused "$TMP/v2.csv" "2 frames, but .*a3.csv has 3" "audio and visual of differ
 refused "$TMP/v3x2.csv" "2 values a row, expected 3" "visual with 2 columns" csv --audio "$TMP/a3.csv" --visual "$TMP/v3x2.csv" --name x
 printf 'w,h2,h1\n0,0,0\n1,1,1\n2,2,2\n' >"$TMP/vorder.csv"
 refused "$TMP/vorder.csv" "its header names the columns w,h2,h1; a track's are w,h1,h2, in that order" "visual whose header orders its columns otherwise" csv --audio "$TMP/a3.csv" --visual "$TMP/vorder.csv" --name x
+# NaN or infinity in the first row is refused, not dropped as a header.
+printf 'nan,2\n3,4\n5,6\n' >"$TMP/nan1.csv"
+printf '1e400,2\n3,4\n' >"$TMP/huge1.csv"
+refused "$TMP/nan1.csv" "line 1, field 1: 'nan' is not a finite number" "CSV with NaN in its first row" csv --audio "$TMP/nan1.csv" --name x
+refused "$TMP/huge1.csv" "line 1, field 1: '1e400' is not a finite number" "CSV with a number out of range in its first row" csv --audio "$TMP/huge1.csv" --name x
+# A byte order mark (a spreadsheet's "CSV UTF-8") hides neither the
+# first row nor a header's names.
+printf '\357\273\277h1,w,h2\n0,0,0\n1,1,1\n2,2,2\n' >"$TMP/vbom.csv"
+refused "$TMP/vbom.csv" "its header names the columns h1,w,h2; a track's are w,h1,h2, in that order" "visual with a byte order mark and its columns in another order" csv --audio "$TMP/a3.csv" --visual "$TMP/vbom.csv" --name x
+printf '\357\273\2771,2\n3,4\n5,6\n' >"$TMP/abom.csv"
+av import csv --audio "$TMP/abom.csv" --name bom
+expect_rc 0 "import a CSV with a byte order mark"
+expect_out "^bom +3 frames" "its first row is a frame, not a header"
+av delete bom
 
 # --- faces ---
 M="$TMP/mesh.txt"
