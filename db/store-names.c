@@ -126,8 +126,11 @@ static const struct {
 	  "DELETE FROM run WHERE id = ?" },
 	{ STORE_EVAL, "eval", "SELECT id FROM evaluation WHERE name = ? OR "
 	  "('eval-' || id) = ?1", "DELETE FROM evaluation WHERE id = ?" },
+	/* a path names the newest export written there, the one whose
+	 * files it holds; those it replaced keep only their export-N */
 	{ STORE_EXPORT, "export", "SELECT id FROM export WHERE "
-	  "('export-' || id) = ? OR path = ?1",
+	  "('export-' || id) = ? OR path = ?1 ORDER BY ('export-' || id) = ?1 "
+	  "DESC, id DESC LIMIT 1",
 	  "DELETE FROM export WHERE id = ?" },
 };
 #define NKINDS ((int)(sizeof kinds / sizeof kinds[0]))
@@ -337,7 +340,7 @@ store_resolve(struct store *st, const char *name, enum store_kind *kind,
 		*id = got;
 	}
 	if (!found)
-		return store_no_such(st, "set, face, run or evaluation",
+		return store_no_such(st, "set, face, run, evaluation or export",
 		    "SELECT name FROM featureset UNION ALL SELECT name FROM "
 		    "face UNION ALL SELECT name FROM run", name, err);
 	return 0;

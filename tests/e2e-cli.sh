@@ -76,7 +76,7 @@ expect_err '^avanim: train: unknown option --zzzzzz$' \
 store_dump "$TMP/before"
 av show hs/trian
 expect_rc 1 "show hs/trian"
-expect_err_line "no set, face, run or evaluation named 'hs/trian'; did you mean hs/train\\?" \
+expect_err_line "no set, face, run, evaluation or export named 'hs/trian'; did you mean hs/train\\?" \
     "show hs/trian: did you mean hs/train?"
 av train --train hs/trian --valid hs/validate --epochs 2
 expect_rc 1 "train on hs/trian"
@@ -126,4 +126,9 @@ cmp -s "$TMP/before" "$TMP/after" && pass "delete --all deletes nothing" ||
 	fail "delete --all changed the store"
 av delete -- hs/test
 expect_rc 0 "delete -- hs/test"
+# A name given twice is deleted, and said, once.
+av delete hs/validate hs/validate
+expect_rc 0 "delete a name given twice"
+[ "$(grep -c 'deleted hs/validate' "$TMP/out")" -eq 1 ] &&
+	pass "delete says it deleted it once" || fail "delete twice said: $(cat "$TMP/out")"
 finish

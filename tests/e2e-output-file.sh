@@ -96,6 +96,16 @@ expect_rc 0 "a second --replace"
 [ "$(sqlite3 "$DB" "SELECT group_concat(status, ' ') FROM (SELECT status FROM export WHERE path = '$TMP/o/old.y4m' ORDER BY id)")" = "replaced done" ] &&
 	pass "the earlier export of the file is marked replaced" ||
 	fail "the file's exports: $(sqlite3 "$DB" "SELECT id, status FROM export WHERE path = '$TMP/o/old.y4m'")"
+# The path names the export now written there, not the one it replaced:
+# show shows it, delete deletes it and leaves the other.
+av show "$TMP/o/old.y4m"
+expect_out "^status +done" "show PATH shows the export now at the path"
+cp "$DB" "$TMP/paths.db"
+"$AVANIM" -d "$TMP/paths.db" delete "$TMP/o/old.y4m" >/dev/null 2>&1 ||
+	fail "delete PATH"
+[ "$(sqlite3 "$TMP/paths.db" "SELECT group_concat(status, ' ') FROM export WHERE path = '$TMP/o/old.y4m'")" = "replaced" ] &&
+	pass "delete PATH deletes the export now at the path" ||
+	fail "after delete PATH: $(sqlite3 "$TMP/paths.db" "SELECT id, status FROM export WHERE path = '$TMP/o/old.y4m'")"
 [ "$(sqlite3 "$DB" "SELECT status FROM export WHERE path = '$TMP/o/x.y4m'")" = done ] &&
 	pass "the export of another file in that folder is left done" ||
 	fail "the other file's export became $(sqlite3 "$DB" "SELECT status FROM export WHERE path = '$TMP/o/x.y4m'")"
