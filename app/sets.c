@@ -4,6 +4,8 @@
 
 #include "sets.h"
 
+#include <errno.h>
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -92,6 +94,7 @@ parse_range(const char *opt, const char *arg, long *lo, long *hi,
 {
 	char *end;
 
+	errno = 0;
 	*lo = strtol(arg, &end, 10);
 	if (end != arg && *end == '\0') {
 		*hi = *lo;
@@ -104,6 +107,10 @@ parse_range(const char *opt, const char *arg, long *lo, long *hi,
 	} else {
 		goto bad;
 	}
+	/* a number past the range of long would read as LONG_MAX */
+	if (errno == ERANGE || *hi > INT_MAX)
+		return averr_set(err, "--%s: '%s': an utterance index past "
+		    "%d", opt, arg, INT_MAX);
 	if (*lo < 0 || *hi < *lo || arg[0] == '-' || arg[0] == '+')
 		goto bad;
 	return 0;
@@ -207,6 +214,21 @@ make_part(struct split_job *job, int p, const struct featureset *parent,
 	    err) : 0;
 }
 
+/* Refuse a new set's name that a set has already (split replaces
+ * nothing: the old set, and what was cut or measured on it, stay). */
+static int
+name_free(struct store *st, const char *name, struct averr *err)
+{
+	int have = store_set_exists(st, name, err);
+
+	if (have < 0)
+		return -1;
+	if (have)
+		return averr_set(err, "a set named '%s' exists already; choose "
+		    "another --name, or delete that set first", name);
+	return 0;
+}
+
 static int
 put_split(struct store *st, void *arg, struct averr *err)
 {
@@ -222,6 +244,7 @@ put_split(struct store *st, void *arg, struct averr *err)
 		if (!job->part[p].given)
 			continue;
 		if (make_part(job, p, &parent, err) != 0 ||
+		    name_free(st, job->out[p].name, err) != 0 ||
 		    store_set_put(st, &job->out[p], 0, err) != 0)
 			goto out;
 	}

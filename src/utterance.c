@@ -7,6 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "text.h"
+
 int
 utterance_speech_mask(const struct featureset *fs, unsigned char **mask,
     struct averr *err)
@@ -88,11 +90,21 @@ take_label(const char *s, size_t len, char out[SEGMENT_LABEL_MAX],
 		*why = "label longer than 31 bytes";
 		return -1;
 	}
-	for (size_t i = 0; i < len; i++)
-		if ((unsigned char)s[i] < 0x20 || s[i] == 0x7f) {
+	/* a label is printed in tables and JSON: UTF-8 text, no control
+	 * character (C1's either) */
+	for (size_t i = 0, n; i < len; i += n) {
+		uint32_t cp;
+
+		n = utf8_decode((const unsigned char *)s + i, len - i, &cp);
+		if (n == 0) {
+			*why = "not valid UTF-8";
+			return -1;
+		}
+		if (text_is_control(cp)) {
 			*why = "control character in a label";
 			return -1;
 		}
+	}
 	memcpy(out, s, len);
 	out[len] = '\0';
 	return 0;

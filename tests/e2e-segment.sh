@@ -108,6 +108,15 @@ av segment mp5/validate --labels-file "$TMP/ten.txt"
 expect_rc 0 "a labels file with 10 labels"
 av segment mp5/validate --labels 12 --labels-file "$TMP/ten.txt"
 expect_rc 2 "--labels and --labels-file together"
+# A label is UTF-8 text without control characters (C1's either): it
+# is printed in tables and JSON.
+printf '\377\n2\n3\n4\n5\n6\n7\n8\n9\n0\n' >"$TMP/latin1.txt"
+expect_refused "latin1.txt: line 1: not valid UTF-8" "a label file that is not UTF-8" \
+	segment mp5/validate --labels-file "$TMP/latin1.txt"
+expect_refused "label 2: control character in a label" "a label of a C1 control" \
+	segment mp5/validate --labels "a,$(printf '\302\205')"
+av segment mp5/validate --labels "é,2,3,4,5"
+expect_rc 0 "labels of UTF-8 letters"
 av segment mp5/validate --labels-file "$TMP/missing.txt"
 expect_rc 1 "a missing labels file"
 grep -q "missing.txt" "$TMP/err" && pass "the message names the missing file" ||
@@ -156,6 +165,13 @@ av split mp5/validate --test 10-12 --name bad
 expect_rc 1 "a range past the end of mp5/validate"
 av split mp5/train --train 0-9 --name rep
 expect_rc 1 "a name that exists"
+expect_err_line "split: a set named 'rep/train' exists already; choose another --name, or delete that set first\$" \
+	"the message names the set and offers no --replace, which split has not"
+av split mp5/train --train 99999999999999999999 --name bad
+expect_rc 2 "an index past the range of numbers"
+grep -q "'99999999999999999999': an utterance index past" "$TMP/err" &&
+	pass "the message gives the index as it was typed" ||
+	fail "an index past the range: $(cat "$TMP/err")"
 av split mp5/train --train 9-3 --name bad
 expect_rc 2 "a backwards range"
 av split mp5/train --name bad
