@@ -457,3 +457,5 @@ dist_man_MANS += man/avanim-live.1
 # --- the workbench's Live screen ---
 libavtui_a_SOURCES += tui/screen-live.c
 SH_TESTS += tests/e2e-tui-live.sh tests/e2e-tui-record.sh
+# --- merge given what is no shard of a sweep ---
+SH_TESTS += tests/e2e-merge-hostile.sh

@@ -209,8 +209,10 @@ merge_run(struct merge_job *j, const struct run_info *r, struct averr *err)
 	int64_t id;
 	int rc = -1;
 
-	if (strcmp(r->status, "running") == 0)
+	if (strcmp(r->status, "running") == 0) {
+		j->cnt->running++;
 		return 0;
+	}
 	if (r->has_weights && store_run_weights(j->sh, r->name, &weights,
 	    err) != 0)
 		return -1;

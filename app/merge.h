@@ -5,9 +5,10 @@
 
 #include "error.h"
 
-/* What a merge added, and what was there already. */
+/* What a merge added, what was there already, and the runs left out
+ * as still running in their shard. */
 struct merge_counts {
-	int sets, runs, evals, exports, same;
+	int sets, runs, evals, exports, same, running;
 };
 
 /*
@@ -20,7 +21,8 @@ struct merge_counts {
  * target's sets, runs and faces (by name; an export's face that the
  * target lacks is kept by name only). A set or run of a name the target
  * has with other content is refused, as is an evaluation whose result
- * is not an evaluation report. *n counts what was added.
+ * is not an evaluation report. *cnt counts what was added, and the
+ * runs left out because their shard says they are running.
  */
 int app_merge(const char *db_path, char *const *paths, int n,
     struct merge_counts *cnt, struct averr *err);

@@ -36,5 +36,13 @@ cmd_merge_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 	    "s", cnt.sets, cnt.sets == 1 ? "" : "s", cnt.runs, cnt.runs == 1 ?
 	    "" : "s", cnt.evals, cnt.evals == 1 ? "" : "s", cnt.exports,
 	    cnt.exports == 1 ? "" : "s", cnt.same);
+	/* a shard whose run was still training (or whose trainer died
+	 * there) is not all merged: say so */
+	if (cnt.running > 0)
+		printf("left out %d run%s still running in %s shard: merge "
+		    "again once %s finished\n", cnt.running,
+		    cnt.running == 1 ? " that is" : "s that are",
+		    cnt.running == 1 ? "its" : "their",
+		    cnt.running == 1 ? "it has" : "they have");
 	return CMD_OK;
 }
