@@ -8,6 +8,7 @@
 
 #include "fileio.h"
 
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,7 +16,17 @@
 int
 store_fail(struct store *st, struct averr *err, const char *what)
 {
-	averr_set(err, "%s: %s: %s", st->path, what, sqlite3_errmsg(st->db));
+	int sys = sqlite3_system_errno(st->db);
+	int ioerr = (sqlite3_extended_errcode(st->db) & 0xff) == SQLITE_IOERR;
+
+	/* SQLite says only "disk I/O error" when its -shm or -wal file
+	 * cannot grow on a full disk, even to read: say why */
+	if (ioerr && (sys == ENOSPC || sys == EDQUOT))
+		averr_set(err, "%s: %s: %s (the disk is full: %s)", st->path,
+		    what, sqlite3_errmsg(st->db), strerror(sys));
+	else
+		averr_set(err, "%s: %s: %s", st->path, what,
+		    sqlite3_errmsg(st->db));
 	store_note_failure(st, err);
 	return -1;
 }

@@ -1,7 +1,9 @@
 #!/bin/sh
 # A full disk is named as the reason: train whose store's disk fills is
 # listed as failed with the store's error, not "process died"; sweep with
-# a full TMPDIR says so in one line before any cross-validation runs.
+# a full TMPDIR says so in one line before any cross-validation runs;
+# list, split and delete of a store on a disk already full say the disk
+# is full, and leave the store as it was.
 # The full disks are small tmpfs mounts in a user namespace of the test's
 # own (unshare -rm), so the test needs no privilege.
 . "$top_srcdir/tests/lib.sh"
@@ -78,4 +80,36 @@ fi
 store_dump "$TMP/after"
 cmp -s "$TMP/before" "$TMP/after" && pass "sweep stored nothing" ||
 	fail "sweep changed the store"
+
+# A store on a disk that is full before the command: SQLite cannot make
+# its -shm file, even to read. Every command says the disk is full in
+# one line; with room made again the store is as it was.
+cat >"$TMP/full-store.sh" <<'EOS'
+mount -t tmpfs -o size=3m tmpfs "$1" || exit 90
+cp "$2" "$1/store.db" || exit 91
+dd if=/dev/zero of="$1/fill" bs=4k 2>/dev/null
+for c in "list" "split mp5/train --train 0-9 --name cut" "delete mp5/test"; do
+	# shellcheck disable=SC2086
+	"$AVANIM" -d "$1/store.db" $c >"$3.out" 2>"$3.err"
+	echo "$c: exit $? lines $(wc -l <"$3.err"): $(head -c 300 "$3.err")"
+done
+rm -f "$1/fill"
+"$AVANIM" -d "$1/store.db" check --quiet >"$3.out" 2>&1
+echo "check: exit $?"
+sqlite3 "$1/store.db" .dump >"$3.dump"
+EOS
+AVANIM="$AVANIM" unshare -rm sh "$TMP/full-store.sh" "$TMP/mnt" "$DB" "$TMP/store" \
+	>"$TMP/store.log" 2>&1
+for c in "list" "split" "delete"; do
+	if grep -Eq "^$c[^:]*: exit 1 lines 1: avanim: $c: .*store.db: .*the disk is full" "$TMP/store.log"; then
+		pass "$c on a full disk says the disk is full in one line"
+	else
+		fail "$c on a full disk: $(grep "^$c" "$TMP/store.log")"
+	fi
+done
+grep -q "^check: exit 0" "$TMP/store.log" && pass "with room again, check passes" ||
+	fail "check after the full disk: $(cat "$TMP/store.log")"
+store_dump "$TMP/before"
+cmp -s "$TMP/before" "$TMP/store.dump" && pass "the store on the full disk is as it was" ||
+	fail "the store on the full disk changed"
 finish
