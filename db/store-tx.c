@@ -17,13 +17,17 @@ int
 store_fail(struct store *st, struct averr *err, const char *what)
 {
 	int sys = sqlite3_system_errno(st->db);
-	int ioerr = (sqlite3_extended_errcode(st->db) & 0xff) == SQLITE_IOERR;
+	int code = sqlite3_extended_errcode(st->db) & 0xff;
 
 	/* SQLite says only "disk I/O error" when its -shm or -wal file
 	 * cannot grow on a full disk, even to read: say why */
-	if (ioerr && (sys == ENOSPC || sys == EDQUOT))
+	if (code == SQLITE_IOERR && (sys == ENOSPC || sys == EDQUOT))
 		averr_set(err, "%s: %s: %s (the disk is full: %s)", st->path,
 		    what, sqlite3_errmsg(st->db), strerror(sys));
+	else if (code == SQLITE_BUSY)
+		averr_set(err, "%s: %s: %s (another process is writing to "
+		    "it: try again when it is done)", st->path, what,
+		    sqlite3_errmsg(st->db));
 	else
 		averr_set(err, "%s: %s: %s", st->path, what,
 		    sqlite3_errmsg(st->db));

@@ -2,9 +2,10 @@
 # merge as a careless hand or a shared cluster gives it shards: the store
 # itself (by its path, another path to it, a symlink), the same shard
 # twice, a shard whose run is still running there (left out, and said
-# so), and files that are no shard (empty, a folder, not SQLite, a newer
-# schema): each ends as merge promises, with one line naming the shard
-# when it is refused, and the store as it was.
+# so), files that are no shard (empty, a folder, not SQLite, a newer
+# schema), and a store another process keeps locked: each ends as merge
+# promises, with one line naming the file and what is wrong when it is
+# refused, and the store as it was.
 . "$top_srcdir/tests/lib.sh"
 need_course
 command -v sqlite3 >/dev/null || skip "the sqlite3 CLI is not installed"
@@ -85,4 +86,22 @@ expect_refused "merge: .*text.db: not an avanim store" \
 	"merge a good shard and a bad one" merge "$TMP/more.db" "$TMP/text.db"
 av merge "$TMP/more.db"
 expect_out "0 sets, 1 run, 0 evaluations" "the good shard alone is merged"
+
+# --- a store another process is writing to ----------------------------------
+# (SQLite's busy answer once its wait is over, from the fault points of
+# --enable-fault-injection: the wait itself is 30 s)
+if [ "${AVANIM_FAULTS:-no}" = yes ]; then
+	store_dump "$TMP/busy.before"
+	AVANIM_FAULT=busy:3 "$AVANIM" -d "$DB" merge "$TMP/more.db" \
+		>"$TMP/out" 2>"$TMP/err"
+	rc=$?
+	expect_rc 1 "merge into a store that stays locked"
+	expect_err_line "^avanim: merge: .*store.db: .*database is locked \(another process is writing to it: try again when it is done\)$" \
+		"the message says another process is writing to the store"
+	store_dump "$TMP/busy.after"
+	cmp -s "$TMP/busy.before" "$TMP/busy.after" &&
+		pass "the locked store is as it was" || fail "the locked store changed"
+else
+	skip_part "a locked store (built without --enable-fault-injection)"
+fi
 finish
