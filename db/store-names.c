@@ -339,6 +339,9 @@ store_resolve(struct store *st, const char *name, enum store_kind *kind,
 		*kind = kinds[k].kind;
 		*id = got;
 	}
+	if (!found && only >= 0)
+		return averr_set(err, "no %s named '%s'", kinds[only].word,
+		    bare);
 	if (!found)
 		return store_no_such(st, "set, face, run, evaluation or export",
 		    "SELECT name FROM featureset UNION ALL SELECT name FROM "

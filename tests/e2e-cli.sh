@@ -87,6 +87,9 @@ expect_rc 1 "delete hs/tset"
 expect_err_line "did you mean hs/test\\?" "delete hs/tset: did you mean hs/test?"
 av show nothing-like-it
 expect_err_line "named 'nothing-like-it'$" "show nothing-like-it: no guess"
+av show run:hs/train
+expect_rc 1 "show run:hs/train, a set's name"
+expect_err_line "^avanim: show: no run named 'hs/train'$" "show run:NAME names the kind asked for"
 store_dump "$TMP/after"
 cmp -s "$TMP/before" "$TMP/after" && pass "wrong names leave the store as it was" ||
 	fail "a wrong name changed the store"
