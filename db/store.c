@@ -414,6 +414,11 @@ store_open(struct store **out, const char *path, enum store_open_mode mode,
 	int create = 0;
 
 	*out = NULL;
+	/* SQLite would make "DIR/" a file DIR, which no later command
+	 * finds by that name */
+	if (path[0] == '\0' || path[strlen(path) - 1] == '/')
+		return averr_set(err, "%s: not a file name (the store is a "
+		    "file: name it, as DIR/avanim.db)", path);
 	if (stat(path, &sb) != 0) {
 		if (mode == STORE_OPEN_EXISTING || mode == STORE_OPEN_READONLY)
 			return averr_set(err, "%s: no store here (create one "

@@ -58,6 +58,19 @@ expect_err_line "cannot open the store: there is no folder .*/no such folder$" \
 rc=$?
 expect_rc 1 "init under a file"
 expect_err_line "plainfile is not a folder$" "init says the file is no folder"
+# A path that ends in a slash names a folder, not the store's file:
+# refused, and no file made of the folder's name.
+"$AVANIM" -d "$TMP/newdir/" init >"$TMP/out" 2>"$TMP/err"
+rc=$?
+expect_rc 1 "init of a path that ends in a slash"
+expect_err_line "newdir/: not a file name \(the store is a file: name it, as DIR/avanim.db\)$" \
+	"init says the store needs a file name"
+[ ! -e "$TMP/newdir" ] && pass "no file is made of the folder's name" ||
+	fail "init of DIR/ made $(ls -ld "$TMP/newdir")"
+"$AVANIM" -d "" list >"$TMP/out" 2>"$TMP/err"
+rc=$?
+expect_rc 1 "list of an empty store path"
+expect_err_line "^avanim: list: : not a file name" "an empty path is no file name"
 
 # --- an empty file, a file that is not SQLite -----------------------------
 : >"$TMP/empty.db"
