@@ -658,6 +658,9 @@ model_parse(const char *text, size_t size, const char *name, struct model *m,
 	memcpy(r.buf, text, size);
 	r.buf[size] = '\0';
 	r.next = r.buf;
+	/* an editor's UTF-8 byte order mark is no part of the first line */
+	if (size >= 3 && memcmp(r.buf, "\357\273\277", 3) == 0)
+		r.next += 3;
 	rc = parse_all(&r, m);
 	free(r.buf);
 	if (rc != 0)

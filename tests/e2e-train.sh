@@ -125,6 +125,13 @@ av predict r1copy --on syn/valid -o "$TMP/p2.csv"
 cmp -s "$TMP/p1.csv" "$TMP/p2.csv" && pass "imported weights predict the same" || fail "imported weights predict otherwise"
 av weights export r1copy -o "$TMP/w2.txt"
 cmp -s "$TMP/w1.txt" "$TMP/w2.txt" && pass "export of the import is the same text" || fail "weights text changed"
+# An editor's byte order mark, Windows line ends: the same weights.
+{ printf '\357\273\277'; sed 's/$/\r/' "$TMP/w1.txt"; } >"$TMP/w1-edited.txt"
+av weights import "$TMP/w1-edited.txt" --name r1edited
+expect_rc 0 "weights import of a file saved by an editor (a byte order mark, CRLF)"
+av weights export r1edited -o "$TMP/w3.txt"
+cmp -s "$TMP/w1.txt" "$TMP/w3.txt" && pass "the edited file reads as the same weights" ||
+	fail "the edited file's weights differ"
 sed 's/^layer 1$/layer 7/' "$TMP/w1.txt" >"$TMP/bad.txt"
 store_dump "$TMP/before"
 av weights import "$TMP/bad.txt" --name broken
