@@ -161,6 +161,10 @@ utterance_label_text(struct segment *segs, int nsegs, const char *text,
 	const char *p = text, *endp = text + size, *why;
 	int n = 0, line = 0, blank_from = 0;
 
+	/* an editor's UTF-8 byte order mark is no part of the first label */
+	if (size >= 3 && memcmp(p, "\357\273\277", 3) == 0)
+		p += 3;
+
 	/* Count the lines up to the last one that is not blank. */
 	while (p < endp) {
 		const char *nl = memchr(p, '\n', (size_t)(endp - p));

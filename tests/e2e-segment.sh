@@ -117,6 +117,14 @@ expect_refused "label 2: control character in a label" "a label of a C1 control"
 	segment mp5/validate --labels "a,$(printf '\302\205')"
 av segment mp5/validate --labels "é,2,3,4,5"
 expect_rc 0 "labels of UTF-8 letters"
+# A labels file an editor saved with a byte order mark: its first label
+# is the one written, not the mark and it.
+{ printf '\357\273\277'; cat "$TMP/ten.txt"; } >"$TMP/ten-bom.txt"
+av segment mp5/validate --labels-file "$TMP/ten-bom.txt"
+expect_rc 0 "a labels file with a byte order mark"
+av show mp5/validate --json
+grep -q '"label": "1"' "$TMP/out" && pass "its first label is 1" ||
+	fail "the first label: $(grep -m1 '"label"' "$TMP/out")"
 av segment mp5/validate --labels-file "$TMP/missing.txt"
 expect_rc 1 "a missing labels file"
 grep -q "missing.txt" "$TMP/err" && pass "the message names the missing file" ||
