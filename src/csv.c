@@ -10,6 +10,7 @@
 #include <strings.h>
 
 #include "fileio.h"
+#include "text.h"
 #include "vec.h"
 
 /* A growing array of doubles. */
@@ -97,8 +98,8 @@ read_line(struct reader *r, const char *p, const char *eol, struct averr *err)
 	/* A byte order mark (a spreadsheet's "CSV UTF-8") is no part of
 	 * the first field: kept, it would make the first row of numbers a
 	 * header, and hide a header's names. */
-	if (line == 1 && eol - p >= 3 && memcmp(p, "\357\273\277", 3) == 0)
-		p += 3;
+	if (line == 1)
+		p += text_bom_len(p, (size_t)(eol - p));
 	if (is_blank(p, eol)) {
 		if (r->blank_at == 0)
 			r->blank_at = line;
@@ -327,8 +328,7 @@ looks_like_cues(const char *path)
 	n = fread(head, 1, sizeof head - 1, fp);
 	fclose(fp);
 	head[n] = '\0';
-	if (strncmp(head, "\357\273\277", 3) == 0)	/* a byte order mark */
-		k = 3;
+	k = text_bom_len(head, n);
 	if (strncmp(head + k, "MohoSwitch1", 11) == 0 ||
 	    (head[k] == '{' && strstr(head, "\"mouthCues\"") != NULL))
 		return 1;

@@ -10,6 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "text.h"
+
 /* A cursor over white-space separated tokens that knows its line. */
 struct tokens {
 	const char *p;
@@ -98,6 +100,8 @@ mesh_parse(struct mesh *m, const char *text, size_t size, const char *name,
 	char what[64];
 	long n;
 
+	/* an editor's byte order mark is no part of the vertex count */
+	t.p += text_bom_len(text, size);
 	memset(m, 0, sizeof *m);
 	if (next_int(&t, 3, MESH_MAX_VERTICES, &n, "the vertex count",
 	    err) != 0)

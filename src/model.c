@@ -9,6 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "text.h"
+
 #define WEIGHTS_MAGIC "avanim-weights"
 #define WEIGHTS_VERSION 4
 /* The version a model without a bounded future is written in: the same
@@ -659,8 +661,7 @@ model_parse(const char *text, size_t size, const char *name, struct model *m,
 	r.buf[size] = '\0';
 	r.next = r.buf;
 	/* an editor's UTF-8 byte order mark is no part of the first line */
-	if (size >= 3 && memcmp(r.buf, "\357\273\277", 3) == 0)
-		r.next += 3;
+	r.next += text_bom_len(r.buf, size);
 	rc = parse_all(&r, m);
 	free(r.buf);
 	if (rc != 0)

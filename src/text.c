@@ -130,6 +130,12 @@ text_is_control(uint32_t cp)
 	return cp < 0x20 || (cp >= 0x7f && cp <= 0x9f);
 }
 
+size_t
+text_bom_len(const char *p, size_t n)
+{
+	return n >= 3 && memcmp(p, "\357\273\277", 3) == 0 ? 3 : 0;
+}
+
 int
 name_check(const char *name, const char *what, struct averr *err)
 {

@@ -51,6 +51,10 @@ int text_is_han(uint32_t cp);
 /* Whether cp is a control character (C0, DEL or C1). */
 int text_is_control(uint32_t cp);
 
+/* How many bytes of the n at p are a UTF-8 byte order mark, which an
+ * editor may put at the start of a text file: 3, or 0 for none. */
+size_t text_bom_len(const char *p, size_t n);
+
 /*
  * s made safe for a terminal: control characters and bytes that are not
  * UTF-8 written as \xNN. malloc'd (NULL on out of memory), owned by the

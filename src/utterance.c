@@ -162,8 +162,7 @@ utterance_label_text(struct segment *segs, int nsegs, const char *text,
 	int n = 0, line = 0, blank_from = 0;
 
 	/* an editor's UTF-8 byte order mark is no part of the first label */
-	if (size >= 3 && memcmp(p, "\357\273\277", 3) == 0)
-		p += 3;
+	p += text_bom_len(p, size);
 
 	/* Count the lines up to the last one that is not blank. */
 	while (p < endp) {
