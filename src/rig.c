@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "face.h"
+#include "text.h"
 #include "vec.h"
 
 const char *const rig_param_names[RIG_PARAMS] = { "w", "h1", "h2" };
@@ -372,7 +373,8 @@ rig_parse(struct rig *r, const char *text, size_t size, const char *name,
 	struct rig_parser p;
 	struct rig_line ln;
 	char buf[RIG_LINE_MAX + 1];
-	size_t pos = 0;
+	/* an editor's byte order mark is no part of the first line */
+	size_t pos = text_bom_len(text, size);
 	int rc = 0, any = 0;
 
 	rig_defaults(r);

@@ -111,6 +111,10 @@ expect_rc 0 "a good face with a rig file"
 av import face --image "$TMP/ok.png" --mesh "$TMP/mesh-bom.txt" --name sqbom --rig "$R"
 expect_rc 0 "a mesh an editor saved with a byte order mark"
 av delete sqbom
+{ printf '\357\273\277'; cat "$R"; } >"$TMP/rig-bom.rig"
+av import face --image "$TMP/ok.png" --mesh "$M" --name sqbom --rig "$TMP/rig-bom.rig"
+expect_rc 0 "a rig file an editor saved with a byte order mark"
+av delete sqbom
 refused "$M" "line 1: not a rig file" "a mesh given as the rig file" face --image "$TMP/ok.png" --mesh "$M" --name y --rig "$M"
 refused "$TMP/range.txt" "vertex 3 of triangle 2 5 is out of range \(1 to 4\)" "mesh with an out-of-range triangle" face --image "$TMP/ok.png" --mesh "$TMP/range.txt" --name y --rig "$R"
 refused "$TMP/flat.txt" "triangle 1 \(vertices 1 2 3\) is degenerate" "mesh with a degenerate triangle" face --image "$TMP/ok.png" --mesh "$TMP/flat.txt" --name y --rig "$R"
