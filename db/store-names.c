@@ -356,16 +356,18 @@ refuse_running(struct store *st, int64_t id, struct averr *err)
 	sqlite3_stmt *stmt;
 	int rc = 0, step;
 
-	if (store_prepare(st, &stmt, "SELECT name, pid FROM run WHERE id = ? "
-	    "AND status = 'running'", err) != 0)
+	if (store_prepare(st, &stmt, "SELECT name, pid, coalesce(host, '?') "
+	    "FROM run WHERE id = ? AND status = 'running'", err) != 0)
 		return -1;
 	sqlite3_bind_int64(stmt, 1, id);
 	step = sqlite3_step(stmt);
 	if (step == SQLITE_ROW)
-		rc = averr_set(err, "run '%s' is training (pid %lld): stop it "
-		    "first, or use delete --force, which stops it",
+		rc = averr_set(err, "run '%s' is training (pid %lld on %s): "
+		    "stop it first, or use delete --force, which stops it "
+		    "when it trains on this host",
 		    (const char *)sqlite3_column_text(stmt, 0),
-		    (long long)sqlite3_column_int64(stmt, 1));
+		    (long long)sqlite3_column_int64(stmt, 1),
+		    (const char *)sqlite3_column_text(stmt, 2));
 	else if (step != SQLITE_DONE)
 		rc = store_fail(st, err, "cannot read the run");
 	sqlite3_finalize(stmt);

@@ -56,6 +56,12 @@ expect_rc 0 "merge a shard whose run is running"
 expect_out "3 sets, 0 runs" "the running run is not merged"
 expect_out "^left out 1 run that is still running in its shard: merge again once it has finished$" \
 	"merge says it left the running run out"
+# delete in the shard refuses the run, naming where it trains
+"$AVANIM" -d "$TMP/running.db" delete r1 >"$TMP/out" 2>"$TMP/err"
+rc=$?
+expect_rc 1 "delete a run that trains on another host"
+expect_err_line "run 'r1' is training \(pid [0-9]+ on elsewhere\)" \
+	"delete names the host the run trains on"
 sqlite3 "$TMP/running.db" "UPDATE run SET status = 'done' WHERE name = 'r1'"
 "$AVANIM" -d "$TMP/fresh2.db" merge "$TMP/running.db" >"$TMP/out" 2>"$TMP/err"
 rc=$?
