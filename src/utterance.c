@@ -120,6 +120,10 @@ utterance_label_cycle(struct segment *segs, int nsegs, const char *spec,
 
 	if (spec[0] == '\0')
 		return averr_set(err, "--labels: empty label string");
+	/* every count divides 0: labels given to nothing are a mistake */
+	if (nsegs == 0)
+		return averr_set(err, "--labels: the set has no utterances to "
+		    "label");
 	for (;;) {
 		size_t len = 1;
 

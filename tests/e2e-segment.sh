@@ -115,6 +115,8 @@ expect_refused "latin1.txt: line 1: not valid UTF-8" "a label file that is not U
 	segment mp5/validate --labels-file "$TMP/latin1.txt"
 expect_refused "label 2: control character in a label" "a label of a C1 control" \
 	segment mp5/validate --labels "a,$(printf '\302\205')"
+expect_refused "mp5/validate: --labels: the set has no utterances to label" \
+	"labels when the rule finds no utterance" segment mp5/validate --min 100000 --labels 12
 av segment mp5/validate --labels "é,2,3,4,5"
 expect_rc 0 "labels of UTF-8 letters"
 # A labels file an editor saved with a byte order mark: its first label
