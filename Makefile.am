@@ -459,3 +459,4 @@ libavtui_a_SOURCES += tui/screen-live.c
 SH_TESTS += tests/e2e-tui-live.sh tests/e2e-tui-record.sh
 # --- merge given what is no shard of a sweep ---
 SH_TESTS += tests/e2e-merge-hostile.sh
+SH_TESTS += tests/e2e-replace.sh

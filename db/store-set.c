@@ -94,8 +94,122 @@ store_set_put_segments(struct store *st, int64_t set_id,
 	return 0;
 }
 
+/* What an evaluation of a set measured, as one text: the shapes and
+ * bytes of its matrices and its front end. */
+#define FRAMES_KEY_SQL "SELECT f.audio_rows || ' ' || f.audio_cols || ' ' " \
+	"|| a.sha256 || ' ' || f.visual_rows || ' ' || f.visual_cols || ' ' " \
+	"|| coalesce(v.sha256, '-') || ' ' || coalesce(f.frontend, '-') " \
+	"FROM featureset f JOIN blob a ON a.id = f.audio_blob LEFT JOIN " \
+	"blob v ON v.id = f.visual_blob WHERE f.id = ?"
+
+/* The frames key of set id into *key (malloc'd; NULL when there is no
+ * such set). */
+static int
+frames_key(struct store *st, int64_t id, char **key, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	int rc;
+
+	*key = NULL;
+	if (store_prepare(st, &stmt, FRAMES_KEY_SQL, err) != 0)
+		return -1;
+	sqlite3_bind_int64(stmt, 1, id);
+	rc = sqlite3_step(stmt);
+	if (rc == SQLITE_ROW && store_column_dup(stmt, 0, key) != 0) {
+		sqlite3_finalize(stmt);
+		return averr_set(err, "out of memory");
+	}
+	sqlite3_finalize(stmt);
+	if (rc != SQLITE_ROW && rc != SQLITE_DONE)
+		return store_fail(st, err, "cannot read the set");
+	return 0;
+}
+
+/* Before the set of name is replaced: its evaluations held apart (in
+ * the temporary table replaced_eval, their set unlinked) so that its
+ * deletion does not take them; *key (malloc'd) is its frames key, NULL
+ * when there is no such set. */
+static int
+hold_evals(struct store *st, const char *name, char **key, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	int64_t id;
+	int rc;
+
+	*key = NULL;
+	if (store_query_int(st, "SELECT id FROM featureset WHERE name = ?",
+	    name, &id, err) != 0)
+		return -1;
+	if (id == 0)
+		return 0;
+	if (frames_key(st, id, key, err) != 0 || store_exec(st, "CREATE TEMP "
+	    "TABLE IF NOT EXISTS replaced_eval (id INTEGER PRIMARY KEY); "
+	    "DELETE FROM replaced_eval", "cannot replace the set", err) != 0)
+		return -1;
+	if (store_prepare(st, &stmt, "INSERT INTO replaced_eval SELECT id FROM "
+	    "evaluation WHERE set_id = ?1", err) != 0)
+		return -1;
+	sqlite3_bind_int64(stmt, 1, id);
+	if (store_step_done(st, stmt, "cannot replace the set", err) != 0 ||
+	    store_prepare(st, &stmt, "UPDATE evaluation SET set_id = NULL "
+	    "WHERE set_id = ?1", err) != 0)
+		return -1;
+	sqlite3_bind_int64(stmt, 1, id);
+	rc = store_step_done(st, stmt, "cannot replace the set", err);
+	return rc;
+}
+
+/* After the replacement fs is stored: the evaluations held apart are
+ * its own again when it holds the same frames as the set it replaced
+ * (old_key), and go as the old set's did otherwise. */
+static int
+settle_evals(struct store *st, const struct featureset *fs,
+    const char *old_key, struct averr *err)
+{
+	sqlite3_stmt *stmt;
+	char *key;
+	int same;
+
+	if (frames_key(st, fs->id, &key, err) != 0)
+		return -1;
+	same = key != NULL && strcmp(key, old_key) == 0;
+	free(key);
+	if (store_prepare(st, &stmt, same ? "UPDATE evaluation SET set_id = ?1 "
+	    "WHERE id IN (SELECT id FROM replaced_eval)" : "DELETE FROM "
+	    "evaluation WHERE id IN (SELECT id FROM replaced_eval)",
+	    err) != 0)
+		return -1;
+	if (same)
+		sqlite3_bind_int64(stmt, 1, fs->id);
+	if (store_step_done(st, stmt, "cannot replace the set", err) != 0)
+		return -1;
+	return store_exec(st, "DELETE FROM replaced_eval", "cannot replace "
+	    "the set", err);
+}
+
+static int
+set_put(struct store *st, struct featureset *fs, int replace,
+    struct averr *err);
+
 int
 store_set_put(struct store *st, struct featureset *fs, int replace,
+    struct averr *err)
+{
+	char *old_key = NULL;
+	int rc;
+
+	if (replace && hold_evals(st, fs->name, &old_key, err) != 0)
+		return -1;
+	rc = set_put(st, fs, replace, err);
+	if (rc == 0 && old_key != NULL)
+		rc = settle_evals(st, fs, old_key, err);
+	free(old_key);
+	return rc;
+}
+
+/* store_set_put, without the evaluations of the set it replaces. */
+static int
+set_put(struct store *st, struct featureset *fs, int replace,
     struct averr *err)
 {
 	sqlite3_stmt *stmt;
