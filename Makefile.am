@@ -462,3 +462,6 @@ SH_TESTS += tests/e2e-tui-live.sh tests/e2e-tui-record.sh
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-langguess
 endif
+# --- merge given what is no shard of a sweep ---
+SH_TESTS += tests/e2e-merge-hostile.sh
+SH_TESTS += tests/e2e-replace.sh

@@ -126,8 +126,11 @@ static const struct {
 	  "DELETE FROM run WHERE id = ?" },
 	{ STORE_EVAL, "eval", "SELECT id FROM evaluation WHERE name = ? OR "
 	  "('eval-' || id) = ?1", "DELETE FROM evaluation WHERE id = ?" },
+	/* a path names the newest export written there, the one whose
+	 * files it holds; those it replaced keep only their export-N */
 	{ STORE_EXPORT, "export", "SELECT id FROM export WHERE "
-	  "('export-' || id) = ? OR path = ?1",
+	  "('export-' || id) = ? OR path = ?1 ORDER BY ('export-' || id) = ?1 "
+	  "DESC, id DESC LIMIT 1",
 	  "DELETE FROM export WHERE id = ?" },
 };
 #define NKINDS ((int)(sizeof kinds / sizeof kinds[0]))
@@ -336,8 +339,11 @@ store_resolve(struct store *st, const char *name, enum store_kind *kind,
 		*kind = kinds[k].kind;
 		*id = got;
 	}
+	if (!found && only >= 0)
+		return averr_set(err, "no %s named '%s'", kinds[only].word,
+		    bare);
 	if (!found)
-		return store_no_such(st, "set, face, run or evaluation",
+		return store_no_such(st, "set, face, run, evaluation or export",
 		    "SELECT name FROM featureset UNION ALL SELECT name FROM "
 		    "face UNION ALL SELECT name FROM run", name, err);
 	return 0;
@@ -350,16 +356,18 @@ refuse_running(struct store *st, int64_t id, struct averr *err)
 	sqlite3_stmt *stmt;
 	int rc = 0, step;
 
-	if (store_prepare(st, &stmt, "SELECT name, pid FROM run WHERE id = ? "
-	    "AND status = 'running'", err) != 0)
+	if (store_prepare(st, &stmt, "SELECT name, pid, coalesce(host, '?') "
+	    "FROM run WHERE id = ? AND status = 'running'", err) != 0)
 		return -1;
 	sqlite3_bind_int64(stmt, 1, id);
 	step = sqlite3_step(stmt);
 	if (step == SQLITE_ROW)
-		rc = averr_set(err, "run '%s' is training (pid %lld): stop it "
-		    "first, or use delete --force, which stops it",
+		rc = averr_set(err, "run '%s' is training (pid %lld on %s): "
+		    "stop it first, or use delete --force, which stops it "
+		    "when it trains on this host",
 		    (const char *)sqlite3_column_text(stmt, 0),
-		    (long long)sqlite3_column_int64(stmt, 1));
+		    (long long)sqlite3_column_int64(stmt, 1),
+		    (const char *)sqlite3_column_text(stmt, 2));
 	else if (step != SQLITE_DONE)
 		rc = store_fail(st, err, "cannot read the run");
 	sqlite3_finalize(stmt);

@@ -9,6 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "text.h"
+
 #define WEIGHTS_MAGIC "avanim-weights"
 #define WEIGHTS_VERSION 4
 /* The version a model without a bounded future is written in: the same
@@ -658,6 +660,8 @@ model_parse(const char *text, size_t size, const char *name, struct model *m,
 	memcpy(r.buf, text, size);
 	r.buf[size] = '\0';
 	r.next = r.buf;
+	/* an editor's UTF-8 byte order mark is no part of the first line */
+	r.next += text_bom_len(r.buf, size);
 	rc = parse_all(&r, m);
 	free(r.buf);
 	if (rc != 0)
