@@ -43,10 +43,8 @@ algo_names(const char *algo, const char *name)
 	return 0;
 }
 
-/* Whether every dimension of the run is ridge regression: solved at
- * once, no epochs, seed, committee or noise. */
-static int
-only_ridge(const struct run_info *r)
+int
+run_only_ridge(const struct run_info *r)
 {
 	return r->algo != NULL && algo_names(r->algo, "ridge") &&
 	    !algo_names(r->algo, "adam") && !algo_names(r->algo, "rprop") &&
@@ -67,7 +65,7 @@ config_member_applies(const struct run_info *r, const char *key, size_t len)
 	    !algo_names(r->algo, "adam") && !algo_names(r->algo, "rprop") &&
 	    !algo_names(r->algo, "gd"))
 		return 0;
-	if (!only_ridge(r))
+	if (!run_only_ridge(r))
 		return 1;
 	for (size_t k = 0; k < sizeof ridge_has_not / sizeof *ridge_has_not;
 	    k++)
@@ -160,6 +158,12 @@ config_applying(const struct run_info *r, int drop)
 	return out;
 }
 
+char *
+run_config_shown(const struct run_info *r)
+{
+	return r->config != NULL ? config_applying(r, 1) : NULL;
+}
+
 int
 list_runs(struct store *st, struct json *j, struct averr *err)
 {
@@ -184,7 +188,7 @@ list_runs(struct store *st, struct json *j, struct averr *err)
 			json_kv_int(j, "nets", r[k].nets);
 			/* ridge alone is solved at once: no epochs */
 			json_key(j, "epochs");
-			if (only_ridge(&r[k]))
+			if (run_only_ridge(&r[k]))
 				json_null(j);
 			else
 				json_int(j, r[k].epochs);
@@ -278,7 +282,7 @@ show_run_json(const struct run_info *r, const struct train_epoch *e,
 {
 	struct json j;
 	char why[RUN_WHY_MAX], *config = NULL;
-	int usable, ridge = only_ridge(r);
+	int usable, ridge = run_only_ridge(r);
 
 	json_init(&j, stdout);
 	json_object_begin(&j);
@@ -448,7 +452,7 @@ show_run_text(const struct run_info *r, const struct train_epoch *e,
 	    ">TRAIN_MSE" };
 	struct table t;
 	char why[RUN_WHY_MAX], *config;
-	int usable, ridge = only_ridge(r);
+	int usable, ridge = run_only_ridge(r);
 	int joint = r->config != NULL &&
 	    strstr(r->config, "\"mode\": \"joint\"") != NULL;
 

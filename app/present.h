@@ -9,6 +9,8 @@
 #include "json.h"
 #include "store.h"
 
+struct run_info;
+
 /* The table of runs on stdout, or a JSON array into j when j is not
  * NULL. */
 int list_runs(struct store *st, struct json *j, struct averr *err);
@@ -25,5 +27,15 @@ int list_evals(struct store *st, struct json *j, struct averr *err);
 /* One evaluation in full on stdout: its run and set and the per-digit
  * table; with as_json, the JSON stored when it was made. */
 int show_eval(struct store *st, int64_t id, int as_json, struct averr *err);
+
+/* Whether every dimension of the run r is ridge regression: solved at
+ * once, so that epochs, a best epoch, hidden units, a seed, a
+ * committee and noise mean nothing for it. */
+int run_only_ridge(const struct run_info *r);
+
+/* The run's stored configuration as show prints it: one line of JSON
+ * with only the members that apply to its algorithm. Malloc'd, the
+ * caller frees it; NULL when the run has none or memory runs out. */
+char *run_config_shown(const struct run_info *r);
 
 #endif

@@ -4,7 +4,8 @@
 # ALGO never running into HIDDEN (cut in its own column at 80, whole at
 # 120), and EPOCHS, TIME and STARTED whole. A run's training curve has
 # its x axis in epochs; a ridge network, solved in one step, says so
-# instead of drawing a dot. The Data list puts the faces under a heading
+# instead of drawing a dot, and a ridge run shows no epochs, hidden
+# units, seed or options of epoch training. The Data list puts the faces under a heading
 # of their own. The Export screen writes mouth cues with a shortest hold
 # and no in-betweens, zoomed; ARKit's blendshapes (arkit) as render
 # --format arkit writes them, without the hold and in-betweens.
@@ -48,7 +49,9 @@ for r in rows:
     hidden = r[x_hidden:].split()[0]
     assert hidden in ('20', '-'), ('HIDDEN', hidden, r)
     epochs = r[:x_epochs_end].split()[-1]
-    assert re.fullmatch(r'\d+', epochs), ('EPOCHS', epochs, r)
+    # ridge is solved at once: it has no epochs
+    want = '-' if r.startswith(' ridge ') else r'\d+'
+    assert re.fullmatch(want, epochs), ('EPOCHS', epochs, r)
     t = r[:x_time_end].split()[-1]
     assert re.fullmatch(r'\d+\.\d', t), ('TIME', t, r)
     st = r[x_start:].strip()
@@ -85,6 +88,15 @@ click_row '^ ridge '
 keys Enter
 wait_for 'solved in one step \(epoch [0-9]+\): train MSE [0-9.e-]+, valid MSE -; no curve' \
 	"a ridge network says it was solved in one step"
+# What means nothing for ridge (epochs, a best epoch, hidden units, a
+# seed, options of training by epochs) is not shown; its lambda is.
+screen >"$TMP/ridge"
+grep -q '^ ridge, [0-9]* nets *$' "$TMP/ridge" &&
+	grep -q '^ solved at once, no epochs; [0-9.]* s, valid MSE ' "$TMP/ridge" &&
+	! grep -Eq 'best epoch|seed|=-|epochs=|hidden' "$TMP/ridge" &&
+	tr -d '\n' <"$TMP/ridge" | grep -q 'lambda=' &&
+	pass "a ridge run's details leave out what ridge has not" ||
+	{ fail "a ridge run's details:"; sed 's/^/  | /' "$TMP/ridge"; }
 keys q
 
 # The Data list: the faces under a heading of their own.

@@ -14,6 +14,7 @@
 #include "jsonread.h"
 #include "keys.h"
 #include "list.h"
+#include "present.h"
 #include "run.h"
 #include "strlist.h"
 #include "train-opts.h"
@@ -340,6 +341,8 @@ draw_list(int top, int rows, int cols)
 		if (u->max_epochs > 0 && strcmp(u->status, "running") == 0)
 			snprintf(ep, sizeof ep, "%d/%d", u->epochs,
 			    epoch_limit(u));
+		else if (run_only_ridge(u))
+			snprintf(ep, sizeof ep, "-");	/* solved at once */
 		else
 			snprintf(ep, sizeof ep, "%d", u->epochs);
 		if (sel)
@@ -405,28 +408,48 @@ config_value(const struct jsonread *v, char *buf, size_t n)
 		if (len < n)
 			len += (size_t)snprintf(buf + len, n - len, "]");
 		return len;
+	case JSON_OBJECT:
+		/* the inputs of each dimension: {w: raw; h1: ...} */
+		len = (size_t)snprintf(buf, n, "{");
+		for (size_t k = 0; k < v->nkids && len < n; k++) {
+			len += (size_t)snprintf(buf + len, n - len, "%s%s: ",
+			    k > 0 ? "; " : "", v->kids[k].key);
+			if (len < n)
+				len += config_value(&v->kids[k], buf + len,
+				    n - len);
+		}
+		if (len < n)
+			len += (size_t)snprintf(buf + len, n - len, "}");
+		return len;
 	default:
 		return (size_t)snprintf(buf, n, "-");
 	}
 }
 
-/* A run's configuration (a JSON object) as "config: key=value, ..." in
- * buf (size n), which wraps at its spaces. */
+/* A run's configuration as "config: key=value, ..." in buf (size n),
+ * which wraps at its spaces: what applies to its algorithm, as show
+ * gives it (a ridge run has no epochs, seed or noise). */
 static void
-config_text(const char *json, char *buf, size_t n)
+config_text(const struct run_info *u, char *buf, size_t n)
 {
 	struct jsonread v;
 	struct averr err;
+	char *json = run_config_shown(u);
 	size_t len;
+	int shown = 0;
 
 	len = (size_t)snprintf(buf, n, "config:");
 	if (json == NULL || jsonread_parse(json, "config", &v, &err) != 0) {
 		snprintf(buf + len, n - len, " -");
+		free(json);
 		return;
 	}
+	free(json);
 	for (size_t k = 0; k < v.nkids && len + 1 < n; k++) {
-		len += (size_t)snprintf(buf + len, n - len, "%s %s=", k ? "," :
-		    "", v.kids[k].key);
+		if (v.kids[k].type == JSON_NULL)
+			continue;
+		len += (size_t)snprintf(buf + len, n - len, "%s %s=", shown++ ?
+		    "," : "", v.kids[k].key);
 		if (len < n)
 			len += config_value(&v.kids[k], buf + len, n - len);
 	}
@@ -443,14 +466,19 @@ draw_detail(struct tui *t, int top, int rows, int cols)
 	char mse[24], conf[1024], best[24];
 	struct chart_series s[2];
 	int ch, cw, first_epoch = 0, last_epoch = 0;
+	int ridge = run_only_ridge(u);
 
 	fmt_mse(mse, sizeof mse, u->best_valid_mse);
 	draw_text(y, 1, cols - 2, COLOR_HEADING, "%s", u->name);
 	draw_text(y++, 2 + (int)strlen(u->name), 10, status_role(u->status),
 	    " %s", u->status);
-	draw_text(y++, 1, cols - 2, COLOR_NORMAL, "%s, hidden %s, %d net%s, "
-	    "seed %lld", u->algo, u->hidden ? u->hidden : "-", nnets,
-	    nnets == 1 ? "" : "s", (long long)u->seed);
+	if (ridge)
+		draw_text(y++, 1, cols - 2, COLOR_NORMAL, "%s, %d net%s",
+		    u->algo, nnets, nnets == 1 ? "" : "s");
+	else
+		draw_text(y++, 1, cols - 2, COLOR_NORMAL, "%s, hidden %s, %d "
+		    "net%s, seed %lld", u->algo, u->hidden ? u->hidden : "-",
+		    nnets, nnets == 1 ? "" : "s", (long long)u->seed);
 	draw_text(y++, 1, cols - 2, COLOR_NORMAL, "trained on %s, validated on "
 	    "%s", u->train_set ? u->train_set : "-", u->valid_set ?
 	    u->valid_set : "-");
@@ -458,13 +486,18 @@ draw_detail(struct tui *t, int top, int rows, int cols)
 		snprintf(best, sizeof best, "%d", u->best_epoch);
 	else
 		snprintf(best, sizeof best, "-");
-	draw_text(y++, 1, cols - 2, COLOR_NORMAL, "%d epochs (at most %d a "
-	    "network), %.1f s; best epoch %s, valid MSE %s", u->epochs,
-	    u->max_epochs, isnan(u->elapsed_s) ? 0.0 : u->elapsed_s, best,
-	    mse);
+	if (ridge)
+		draw_text(y++, 1, cols - 2, COLOR_NORMAL, "solved at once, no "
+		    "epochs; %.1f s, valid MSE %s", isnan(u->elapsed_s) ? 0.0 :
+		    u->elapsed_s, mse);
+	else
+		draw_text(y++, 1, cols - 2, COLOR_NORMAL, "%d epochs (at most "
+		    "%d a network), %.1f s; best epoch %s, valid MSE %s",
+		    u->epochs, u->max_epochs, isnan(u->elapsed_s) ? 0.0 :
+		    u->elapsed_s, best, mse);
 	draw_text(y++, 1, cols - 2, COLOR_NORMAL, "stopped: %s", u->stop_reason ?
 	    u->stop_reason : "-");
-	config_text(u->config, conf, sizeof conf);
+	config_text(u, conf, sizeof conf);
 	y += draw_wrap(y, 1, cols - 2, CONFIG_ROWS, COLOR_DIM, conf);
 	if (strcmp(u->status, "running") == 0 && epoch_limit(u) > 0) {
 		double p = train_progress(r.curves, r.ncurves, u->nets,
