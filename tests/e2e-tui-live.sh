@@ -7,7 +7,8 @@
 # says the latency. x stops a take; a run that looks too far ahead is
 # refused in one line; the sound card's path plays from ALSA capture of
 # a file PCM of the test's own (no sound card needed); p plays the take
-# on the phones recognised, with no run.
+# on the phones recognised, with no run. The input typed after i is
+# the path alone.
 . "$top_srcdir/tests/lib.sh"
 
 need_tools espeak-ng sox
@@ -80,10 +81,12 @@ wait_for '^ r333 ' "Runs lists r333"
 keys / r333 Enter
 keys v
 wait_for '^Run r333 ' "v opens Live on r333"
-keys i Escape i
+# The input typed after i is the file's path alone: the sound card it
+# reads at first is no text to erase.
+keys i
 keys -l "$TMP/take.wav"
 keys Enter
-wait_for "input $TMP/take.wav" "the input is the file"
+wait_for "input $TMP/take.wav   face" "the input is the file typed after i"
 keys s
 wait_for '^run r333 looks [0-9]+ ms ahead' \
 	"a run that looks too far ahead is refused"

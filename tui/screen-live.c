@@ -431,6 +431,10 @@ live_key(struct tui *t, int action, int ch)
 		tui_status(t, "no take is playing");
 		return 1;
 	case ACT_INPUT:
+		/* the sound card is what an empty input reads: a file's
+		 * path is typed from the start, not after "alsa" */
+		if (strcmp(lv.input, "alsa") == 0)
+			lv.input[0] = '\0';
 		tui_edit_begin(t, "input (a sound file or alsa[:DEVICE]): ",
 		    lv.input, sizeof lv.input);
 		return 1;
