@@ -1,6 +1,7 @@
 #!/bin/sh
 # The workbench's Evaluate screen gives the run's sync score on the set's
-# sound, the figures eval --sync gives; with a second run beside it, its
+# sound, the figures eval --sync gives (coherence, its null's mean, z,
+# the lag); with a second run beside it, its
 # score under the first's (both in 80 columns), and the first told from
 # the second as compare --sync tells them.
 . "$top_srcdir/tests/lib.sh"
@@ -29,14 +30,14 @@ print("sync, good less stiff: %+.3f, %+.3f to %+.3f: %s" % (s * v["difference"],
 want_stiff=$("$PY" -c 'import json, sys
 d = [t for t in json.load(open(sys.argv[1]))["sync"] if t["track"] == "run stiff"]
 o = d[0]["overall"]
-print("stiff %.2f \\(null %.2f, pct %.0f\\)" % (o["coherence"], o["null"]["mean"],
-    o["percentile"]))' "$TMP/out")
+print("stiff %.2f \\(null %.2f, z %.1f\\)" % (o["coherence"], o["null"]["mean"],
+    o["z"]))' "$TMP/out")
 av eval --sync good --on mp5/validate --json
 expect_rc 0 "eval --sync the run"
 want=$("$PY" -c 'import json, sys
 o = json.load(open(sys.argv[1]))["overall"]
-print("good %.2f \\(null %.2f, pct %.0f\\)" % (o["coherence"], o["null"]["mean"],
-    o["percentile"]))' "$TMP/out")
+print("good %.2f \\(null %.2f, z %.1f\\)" % (o["coherence"], o["null"]["mean"],
+    o["z"]))' "$TMP/out")
 
 . "$top_srcdir/tests/tui-lib.sh"
 tui_start "\"$AVANIM\" -d \"$DB\" tui"

@@ -352,7 +352,7 @@ compute(struct tui *t)
 }
 
 /* The sync lines from y: each run's coherence of h2 with the sound's
- * envelope against its null, and the lag, a line each (two do not fit
+ * envelope against its null (its mean and z), and the lag, a line each (two do not fit
  * in 80 columns), at most last - y + 1 of them; the next free line. */
 static int
 draw_sync(int y, int last, int cols, const char *const *names)
@@ -365,16 +365,19 @@ draw_sync(int y, int last, int cols, const char *const *names)
 	}
 	for (int k = 0; k < 2 && y <= last; k++) {
 		const struct sync_score *o = &e.sync[k].r.overall;
-		char lag[24] = "-";
+		char lag[24] = "-", z[24] = "-";
 
 		if (!e.have_sync[k])
 			continue;
 		if (isfinite(o->lag_ms))
 			snprintf(lag, sizeof lag, "%+.0f ms", o->lag_ms);
+		/* z, not the percentile, which is 100 for any good run */
+		if (isfinite(o->z))
+			snprintf(z, sizeof z, "%.1f", o->z);
 		draw_text(y++, 1, cols - 2, sync_score_at_null(o) ? COLOR_BAD :
-		    COLOR_NORMAL, "%-*s%s %.2f (null %.2f, pct %.0f) lag %s",
+		    COLOR_NORMAL, "%-*s%s %.2f (null %.2f, z %s) lag %s",
 		    (int)sizeof head - 1, k == 0 ? head : "", names[k],
-		    o->coherence, o->null_mean, o->percentile, lag);
+		    o->coherence, o->null_mean, z, lag);
 	}
 	return y;
 }
