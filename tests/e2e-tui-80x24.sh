@@ -107,6 +107,10 @@ check_help Data
 keys j j Enter
 wait_for 'mp5/validate +480 frames at 30 fps' "the set's details" >/dev/null
 check_screen "Data: a set"
+# The status line gives the details' keys, not the list's.
+screen | tail -1 | grep -q 'z/Z zoom .*q back' && ! screen | tail -1 | grep -q '/ filter' &&
+	pass "a set's details hint at their own keys" ||
+	fail "a set's details hint at: $(screen | tail -1)"
 keys q G Enter
 wait_for 'mouth +130x79 gray' "the face" >/dev/null
 check_screen "Data: the face"

@@ -525,6 +525,17 @@ data_tick(struct tui *t)
 	return 1;
 }
 
+/* A set's details have keys of their own: the list's are not theirs. */
+static const char *
+data_hints_now(struct tui *t)
+{
+	(void)t;
+	if (d.detail == DETAIL_SET)
+		return "j/k utterance  Enter zoom in  h/l scroll  z/Z zoom  "
+		    "p preview  q back";
+	return NULL;
+}
+
 const struct screen_ops screen_data_ops = {
 	.name = "Data",
 	.keys = data_keys,
@@ -534,4 +545,5 @@ const struct screen_ops screen_data_ops = {
 	.tick = data_tick,
 	.leave = data_leave,
 	.hints = "Enter open  / filter  p preview  Tab screens",
+	.hints_now = data_hints_now,
 };
