@@ -2,7 +2,8 @@
 # The workbench's Evaluate screen at 80x24: e on a run measures it on a
 # set it did not see in training (its split's test set), says so, and
 # asks when the run saw every set; errors worse than predicting neutral
-# are drawn as bad (red), and only a run that beats neutral as good.
+# are drawn as bad (red), and only a run that beats neutral as good; a
+# run that cannot be measured says why in the body.
 . "$top_srcdir/tests/lib.sh"
 need_course
 
@@ -82,6 +83,28 @@ if command -v prlimit >/dev/null 2>&1 &&
 else
 	echo "# prlimit cannot limit the workbench here: the failed eval is not tried"
 fi
+
+# A run that cannot be measured (stopped in its first networks): the
+# reason, whole, in the body where the table would be, not only in the
+# status line that the next message replaces; one without weights at
+# all says it has none rather than measuring another run in silence.
+"$AVANIM" -d "$DB" train --train hs/train --valid hs/valid --algo lm \
+    --epochs 100000 --goal 0 --name busy >/dev/null 2>&1 &
+busy=$!
+n=0
+while [ $n -lt 300 ]; do
+	av show busy
+	[ "$rc" -eq 0 ] && [ "$(awk '$1 == "epochs" { print $2 + 0 }' "$TMP/out")" -ge 2 ] 2>/dev/null && break
+	sleep 0.1
+	n=$((n + 1))
+done
+kill -TERM $busy 2>/dev/null
+wait $busy
+keys 2
+wait_for '^ busy +stopped ' "Runs lists the stopped run"
+keys G e
+wait_for '^ run busy was stopped before network [0-9]+ of [0-9]+ trained; it has no usable weights|^busy has no weights to measure yet: ' \
+    "Evaluate says why it cannot measure the run"
 keys q
 wait_exit "q quits"
 finish

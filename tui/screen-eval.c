@@ -71,6 +71,7 @@ static struct {
 	struct matrix track[2];	/* the tracks scored, while both are */
 	struct sync_diff diff;	/* the first run's sync less the second's */
 	int have_diff;
+	char why[AVERR_MAX];	/* why the first run has no table */
 	int stale;		/* recompute before drawing */
 	pid_t job;		/* the eval last started here (s) */
 } e;
@@ -294,6 +295,11 @@ eval_enter(struct tui *t)
 	if ((k = strlist_find(&e.nm.runs, t->sel.run)) >= 0)
 		e.pick[CH_RUN] = k;
 	pick_unseen_set(t);
+	/* a run without weights (one still in its first network) is no
+	 * choice: say so rather than measure another in silence */
+	if (k < 0 && t->sel.run[0] != '\0' && NRUNS > 0)
+		tui_error(t, "%s has no weights to measure yet: %s instead",
+		    t->sel.run, RUN(e.pick[CH_RUN]));
 	if (e.fs_loaded)
 		featureset_free(&e.fs);
 	e.fs_loaded = 0;
@@ -320,6 +326,7 @@ compute(struct tui *t)
 
 	e.stale = 0;
 	free_results();
+	e.why[0] = '\0';
 	if (NRUNS == 0 || NSETS == 0)
 		return;
 	if (!e.fs_loaded || strcmp(e.fs.name, SET(e.pick[CH_SET])) != 0) {
@@ -331,6 +338,7 @@ compute(struct tui *t)
 		    &err) != 0) {
 			featureset_free(&e.fs);
 			tui_error(t, "%s", err.msg);
+			snprintf(e.why, sizeof e.why, "%s", err.msg);
 			return;
 		}
 		e.fs_loaded = 1;
@@ -343,6 +351,8 @@ compute(struct tui *t)
 		if (eval_run_on_set(t->st, names[k], &e.fs, &e.res[k],
 		    NULL, 0, &err) != 0) {
 			tui_error(t, "%s", err.msg);
+			if (k == 0)
+				snprintf(e.why, sizeof e.why, "%s", err.msg);
 			continue;
 		}
 		e.have[k] = 1;
@@ -552,8 +562,14 @@ eval_draw(struct tui *t, int top, int rows, int cols)
 	    COLOR_BAD : COLOR_DIM, "%s", seen_by(e.pick[CH_RUN],
 	    val[CH_SET]) ? "a set the run saw in training: its error is "
 	    "not honest" : "a set the run did not see in training");
-	if (!e.have[0])
+	if (!e.have[0]) {
+		/* the reason whole in the body: the status line has a row
+		 * and is replaced by the next message */
+		if (e.why[0] != '\0')
+			draw_wrap(y + 1, 1, cols - 2, top + rows - y - 1,
+			    COLOR_BAD, e.why);
 		return;
+	}
 	two = e.have[1];
 	if (two)
 		draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-7s%6s %-28.27s"
