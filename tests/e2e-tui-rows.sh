@@ -1,6 +1,7 @@
 #!/bin/sh
 # The workbench's lists driven in tmux at 120x40, 80x24 and 60x20: a long
-# list keeps its selection on the screen when the terminal shrinks; in
+# list keeps its selection on the screen when the terminal shrinks, and
+# shows a set another process replaced as it is now; in
 # Runs a click selects the row under the pointer when a running run's
 # progress line is above it; in Evaluate the second run is never the
 # first.
@@ -40,6 +41,15 @@ v=$(screen | grep '^ set01 ' | awk '{ print index($0, " no ") }')
 [ -n "$h" ] && [ "$h" -gt 0 ] && [ "$h" = "$v" ] &&
 	pass "the labels column lines up with its heading" ||
 	{ fail "the labels column is at $v, its heading at $h:"; screen | sed -n 3,4p; }
+
+# A set replaced by another process (the counts as they were) shows
+# anew: no stale row.
+head -n 20 "$TMP/audio.csv" >"$TMP/audio20.csv"
+head -n 20 "$TMP/visual.csv" >"$TMP/visual20.csv"
+av import csv --audio "$TMP/audio20.csv" --visual "$TMP/visual20.csv" \
+    --name set10 --replace
+expect_rc 0 "replace set10 with 20 frames"
+wait_for '^ set10 +20 ' "the Data list shows the replaced set's frames"
 
 # The last of 30 sets selected at 120x40 still shows at 80x24, and is
 # the one Enter opens.

@@ -54,6 +54,7 @@ static struct {
 	int segs_row;		/* body row of the first utterance drawn */
 	int segs_rows;		/* and how many rows of them there are */
 	int loaded;
+	int64_t mark;		/* the store's change mark when last read */
 } d;
 
 static const char *
@@ -97,6 +98,7 @@ reload(struct tui *t)
 	}
 	list_update(&d.list, (int)(d.nsets + d.nfaces), row_name, NULL);
 	d.loaded = 1;
+	d.mark = t->store_mark;
 }
 
 static void
@@ -514,12 +516,14 @@ static int
 data_tick(struct tui *t)
 {
 	static int polls;
-	int before = d.list.n;
 
-	/* New sets from other processes show within a couple of seconds. */
+	/* Sets and faces made, deleted or replaced by other processes
+	 * show within a couple of seconds: the lists are read again when
+	 * the store has changed since they were (a replaced set leaves
+	 * the counts as they were). */
 	if (d.detail != DETAIL_NONE || ++polls % 8 != 0)
 		return 0;
-	if (t->counts.sets + t->counts.faces == before)
+	if (t->store_mark == d.mark)
 		return 0;
 	reload(t);
 	return 1;
