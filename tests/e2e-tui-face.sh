@@ -63,6 +63,16 @@ keys -l moved
 keys Enter
 wait_for 'saved as face moved' "the edited mesh is saved as a new face"
 wait_for 'moved +130x79 gray' "the Face view shows the new face"
+# Saved again under that name: refused in a line of the workbench's
+# own (nothing of import's --replace), and nothing changes.
+keys s
+wait_for 'save as face:' "s asks for a name again"
+keys -l moved
+keys Enter
+wait_for '^not saved: a face named moved exists already' "a name taken is refused"
+screen | tail -1 | grep -q -- '--replace' &&
+	fail "the refusal speaks of --replace: $(screen | tail -1)" ||
+	pass "the refusal says what to do in the workbench"
 # The colour face in colour: cells of the 256-colour cube that are not
 # grays.
 keys f

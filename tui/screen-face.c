@@ -369,6 +369,23 @@ click_vertex(struct tui *t)
 		fv.vertex = best;
 }
 
+/* Whether a face named name is in the store (1), not (0), or the list
+ * cannot be read (-1, the reason in err). */
+static int
+face_exists(struct tui *t, const char *name, struct averr *err)
+{
+	struct face_summary *list;
+	size_t n;
+	int found = 0;
+
+	if (app_faces(t->st, &list, &n, err) != 0)
+		return -1;
+	for (size_t k = 0; k < n && !found; k++)
+		found = strcmp(list[k].name, name) == 0;
+	app_faces_free(list, n);
+	return found;
+}
+
 /* Store the edited mesh as the face fv.save_name, in one transaction. */
 static void
 save_face(struct tui *t)
@@ -376,7 +393,19 @@ save_face(struct tui *t)
 	struct face nf;
 	struct averr err;
 	char from[TUI_NAME_MAX + 64];
+	int exists = face_exists(t, fv.save_name, &err);
 
+	/* the workbench never replaces a face: the store's own refusal
+	 * speaks of import's --replace */
+	if (exists != 0) {
+		if (exists > 0)
+			tui_error(t, "not saved: a face named %s exists "
+			    "already; s again with another name",
+			    fv.save_name);
+		else
+			tui_error(t, "not saved: %s", err.msg);
+		return;
+	}
 	face_init(&nf);
 	snprintf(from, sizeof from, "the workbench, from face %s",
 	    fv.fc.name);
