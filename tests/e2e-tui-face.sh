@@ -34,6 +34,15 @@ wait_for 'drawn +130x79' "Data lists the face"
 keys Enter
 wait_for 'vertex 1 of 33 \(left mouth corner\) at x 29\.6, y 36\.6' \
 	"Enter opens the Face view on vertex 1"
+# The help over the picture: nothing of the picture shows under it,
+# between the overlay and the status line.
+keys '?'
+wait_for 'Keys of the Face screen' "? shows the Face keys"
+[ -z "$(screen | sed -n 23p | tr -d ' ')" ] &&
+	pass "the row under the help is blank" ||
+	fail "the row under the help: $(screen | sed -n 23p)"
+keys Escape
+wait_gone 'Keys of the Face screen' "Esc closes the help"
 keys n
 wait_for 'vertex 2 of 33 \(outer upper lip\) at x 40\.1' "n selects vertex 2"
 keys l l l

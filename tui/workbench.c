@@ -268,6 +268,9 @@ draw_help(struct tui *t)
 		draw_fill(top + r, 0, COLS, COLOR_NORMAL);
 		draw_fill(top + r, HELP_LEFT, w, COLOR_STATUS);
 	}
+	/* and the row under it, above the status line, is blank: no part
+	 * of a picture or a table shows between the two */
+	draw_fill(top + h, 0, COLS, COLOR_NORMAL);
 	draw_text(top, HELP_LEFT + 2, w - 4, COLOR_STATUS, "Keys of the %s "
 	    "screen (%sany other key closes)", screens[t->cur]->name,
 	    n > h - 1 ? "j, k scroll, " : "");
