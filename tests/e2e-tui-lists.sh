@@ -93,7 +93,7 @@ wait_for 'solved in one step \(epoch [0-9]+\): train MSE [0-9.e-]+, valid MSE -;
 screen >"$TMP/ridge"
 grep -q '^ ridge, [0-9]* nets *$' "$TMP/ridge" &&
 	grep -q '^ solved at once, no epochs; [0-9.]* s, valid MSE ' "$TMP/ridge" &&
-	! grep -Eq 'best epoch|seed|=-|epochs=|hidden' "$TMP/ridge" &&
+	! grep -Eq 'best epoch|seed|=-|epochs=|hidden|by epoch|log axis' "$TMP/ridge" &&
 	tr -d '\n' <"$TMP/ridge" | grep -q 'lambda=' &&
 	pass "a ridge run's details leave out what ridge has not" ||
 	{ fail "a ridge run's details:"; sed 's/^/  | /' "$TMP/ridge"; }

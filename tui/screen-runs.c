@@ -463,7 +463,7 @@ draw_detail(struct tui *t, int top, int rows, int cols)
 	int y = top, x, nnets = u->nets > 0 ? u->nets : 1;
 	double *tr, *va, lo, hi;
 	size_t n = 0;
-	char mse[24], conf[1024], best[24];
+	char mse[24], conf[1024], best[24], axis[32];
 	struct chart_series s[2];
 	int ch, cw, first_epoch = 0, last_epoch = 0;
 	int ridge = run_only_ridge(u);
@@ -527,12 +527,14 @@ draw_detail(struct tui *t, int top, int rows, int cols)
 			last_epoch = r.curves[k].epoch;
 			n++;
 		}
-	/* The legend follows the heading, however long its numbers. */
-	x = 1 + snprintf(NULL, 0, "network %d of %d: MSE (px^2) by epoch, %s "
-	    "axis; ", r.net + 1, nnets, r.logscale ? "log" : "linear");
+	/* The legend follows the heading, however long its numbers; ridge
+	 * has no epochs and no axis to choose. */
+	snprintf(axis, sizeof axis, ridge ? "" : " by epoch, %s axis",
+	    r.logscale ? "log" : "linear");
+	x = 1 + snprintf(NULL, 0, "network %d of %d: MSE (px^2)%s; ",
+	    r.net + 1, nnets, axis);
 	draw_text(y, 1, cols - 2, COLOR_HEADING, "network %d of %d: MSE "
-	    "(px^2) by epoch, %s axis; ", r.net + 1, nnets, r.logscale ?
-	    "log" : "linear");
+	    "(px^2)%s; ", r.net + 1, nnets, axis);
 	draw_text(y, x, cols - x - 1, COLOR_TRAIN, "train");
 	draw_text(y++, x + 7, cols - x - 8, COLOR_VALID, "valid");
 	s[0] = (struct chart_series){ tr, n, COLOR_TRAIN };
@@ -1018,6 +1020,8 @@ runs_hints_now(struct tui *t)
 	(void)t;
 	if (r.form)
 		return "Enter start  Up/Down field  Left/Right choice  Esc close";
+	if (r.detail && run_only_ridge(&r.run))
+		return "h/l network  e evaluate  p preview  q back";
 	if (r.detail)
 		return "h/l network  L log axis  e evaluate  p preview  q back";
 	return NULL;
