@@ -5,10 +5,11 @@
 # 120), and EPOCHS, TIME and STARTED whole. A run's training curve has
 # its x axis in epochs; a ridge network, solved in one step, says so
 # instead of drawing a dot, and a ridge run shows no epochs, hidden
-# units, seed or options of epoch training. The Data list puts the faces under a heading
-# of their own. The Export screen writes mouth cues with a shortest hold
-# and no in-betweens, zoomed; ARKit's blendshapes (arkit) as render
-# --format arkit writes them, without the hold and in-betweens.
+# units, seed, options of epoch training or axis of epochs. The Data
+# list puts the faces under a heading of their own. The Export screen
+# writes mouth cues with a shortest hold and no in-betweens, zoomed;
+# ARKit's blendshapes (arkit) as render --format arkit writes them,
+# without the hold and in-betweens.
 . "$top_srcdir/tests/lib.sh"
 need_course
 PY=${PYTHON3_SYSTEM:-python3}
