@@ -104,11 +104,10 @@ got=$(y4m_frames "$TMP/talk.y4m" 2>&1)
 	fail "the exports: $("$AVANIM" -d "$DB" list exports 2>&1 | tail -3)"
 wait_for '^ export-1 +done +y4m +480 ' "Export lists it"
 
-# A folder of such a name stays a folder.
+# A folder of such a name stays a folder. (Ctrl-U erases the output
+# typed before, all of it.)
 mkdir "$TMP/old.y4m"
-keys o
-n=0
-while [ $n -lt 10 ]; do keys BSpace; n=$((n + 1)); done
+keys o C-u
 keys old.y4m Enter
 wait_for 'output +old\.y4m +\(a folder\)' "an existing folder old.y4m is a folder"
 keys Enter

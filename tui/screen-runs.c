@@ -824,6 +824,8 @@ form_type(int f, int ch)
 		return;
 	if ((ch == KEY_BACKSPACE || ch == 127 || ch == 8) && n > 0)
 		v[n - 1] = '\0';
+	else if (ch == 21)
+		v[0] = '\0';	/* Ctrl-U: the whole value */
 	else if (ch > 32 && ch < 127 && n + 1 < FORM_VALUE_MAX) {
 		v[n] = (char)ch;
 		v[n + 1] = '\0';

@@ -29,13 +29,17 @@ enum {
 	ACT_NEXT,
 	ACT_PREV,
 	ACT_SCREEN,
-	ACT_REFRESH
+	ACT_REFRESH,
+	ACT_ERASE
 };
 
 static const struct tui_key global_keys[] = {
 	{ { '?', KEY_F(1) }, ACT_HELP, "show or hide the keys of this screen" },
 	{ { 'q' }, ACT_QUIT, "go back; quit from the top of a screen" },
 	{ { 27 }, ACT_BACK, "go back, close a form or the help" },
+	/* (taken by the line being typed; nothing when none is) */
+	{ { 21 }, ACT_ERASE, "typing a name, path, filter or form value: "
+	    "erase all of it" },
 	{ { '\t' }, ACT_NEXT, "the next screen" },
 	{ { KEY_BTAB }, ACT_PREV, "the previous screen" },
 	{ { '1', '2', '3', '4', '5', '6' }, ACT_SCREEN,
@@ -392,6 +396,8 @@ edit_key(struct tui *t, int ch)
 	} else if (ch == KEY_BACKSPACE || ch == 127 || ch == 8) {
 		if (n > 0)
 			t->edit[n - 1] = '\0';
+	} else if (ch == 21) {
+		t->edit[0] = '\0';	/* Ctrl-U, as in a shell */
 	} else if (ch >= 32 && ch < 127 && n + 1 < t->edit_size) {
 		t->edit[n] = (char)ch;
 		t->edit[n + 1] = '\0';
