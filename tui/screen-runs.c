@@ -381,11 +381,12 @@ draw_list(int top, int rows, int cols)
 /* The most rows a run's configuration takes in its details. */
 #define CONFIG_ROWS 3
 
-/* One value of a run's configuration as text: arrays as [a,b]. */
+/* One value of a run's configuration as text. */
 static size_t
 config_value(const struct jsonread *v, char *buf, size_t n)
 {
 	size_t len = 0;
+	int obj;
 
 	switch (v->type) {
 	case JSON_STRING:
@@ -397,29 +398,24 @@ config_value(const struct jsonread *v, char *buf, size_t n)
 		return (size_t)snprintf(buf, n, "%s", v->type == JSON_TRUE ?
 		    "yes" : "no");
 	case JSON_ARRAY:
-		len = (size_t)snprintf(buf, n, "[");
+	case JSON_OBJECT:
+		/* arrays as [a,b], objects (the inputs of each dimension)
+		 * as {w: raw; h1: ...} */
+		obj = v->type == JSON_OBJECT;
+		len = (size_t)snprintf(buf, n, obj ? "{" : "[");
 		for (size_t k = 0; k < v->nkids && len < n; k++) {
-			if (k > 0)
+			if (obj)
+				len += (size_t)snprintf(buf + len, n - len,
+				    "%s%s: ", k > 0 ? "; " : "", v->kids[k].key);
+			else if (k > 0)
 				len += (size_t)snprintf(buf + len, n - len, ",");
 			if (len < n)
 				len += config_value(&v->kids[k], buf + len,
 				    n - len);
 		}
 		if (len < n)
-			len += (size_t)snprintf(buf + len, n - len, "]");
-		return len;
-	case JSON_OBJECT:
-		/* the inputs of each dimension: {w: raw; h1: ...} */
-		len = (size_t)snprintf(buf, n, "{");
-		for (size_t k = 0; k < v->nkids && len < n; k++) {
-			len += (size_t)snprintf(buf + len, n - len, "%s%s: ",
-			    k > 0 ? "; " : "", v->kids[k].key);
-			if (len < n)
-				len += config_value(&v->kids[k], buf + len,
-				    n - len);
-		}
-		if (len < n)
-			len += (size_t)snprintf(buf + len, n - len, "}");
+			len += (size_t)snprintf(buf + len, n - len, obj ? "}" :
+			    "]");
 		return len;
 	default:
 		return (size_t)snprintf(buf, n, "-");
