@@ -3,7 +3,8 @@
 # 1024 x 768 portrait whose mouth is 60 px wide opens zoomed to the
 # mouth; + - 0 m zoom, g pans; a vertex is selected (by key), moved and
 # saved at that zoom, and "show --json" has it moved;
-# the Preview opens zoomed to the same mouth, 0 z p zoom and pan it.
+# the Preview opens zoomed to the same mouth, 0 z p zoom and pan it,
+# and p or Esc leave pan mode.
 . "$top_srcdir/tests/lib.sh"
 PY=${PYTHON3_SYSTEM:-/usr/bin/python3}
 [ -x "$PY" ] && "$PY" -c 'import cv2, numpy' 2>/dev/null ||
@@ -87,6 +88,11 @@ wait_for 'PAN [0-9]+x[0-9]+ at' "z zooms to the mouth, p is pan mode"
 wait_for 'frame 0 of 30' "l in pan mode pans, the frame stays"
 keys p l
 wait_for 'frame 1 of 30' "p again: l steps a frame"
+keys p
+wait_for 'PAN [0-9]+x[0-9]+ at' "p: pan mode again"
+keys Escape l
+wait_for 'frame 2 of 30' "Esc leaves pan mode: l steps a frame"
+screen | grep -q 'PAN ' && fail "PAN still shows after Esc" || pass "PAN is gone"
 keys q
 wait_exit "q quits the workbench"
 

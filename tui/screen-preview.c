@@ -67,7 +67,7 @@ static const struct tui_key preview_keys[] = {
 	{ { 'z' }, ACT_ZOOM_MOUTH, "zoom to the mouth (as a large photo "
 	    "opens)" },
 	{ { 'p' }, ACT_PAN, "pan mode: hjkl and the arrows move the view, "
-	    "not the frame, until p again" },
+	    "not the frame, until p again or Esc" },
 	{ { 0 }, 0, NULL }
 };
 
@@ -431,7 +431,12 @@ go_utterance(int dir)
 static int
 preview_key(struct tui *t, int action, int ch)
 {
-	(void)ch;
+	/* Esc leaves pan mode, as p does: the keys step frames again */
+	if (p.view.panning && ch == 27) {
+		p.view.panning = 0;
+		tui_status(t, "hjkl step frames");
+		return 1;
+	}
 	if (p.view.panning && p.face_loaded)
 		switch (action) {
 		case ACT_STEP_BACK: view_pan(&p.view, -0.125, 0); return 1;
