@@ -2,8 +2,8 @@
 # The Runs screen follows the store while other processes change it,
 # rereading the runs changed since it last looked: a run trained
 # elsewhere appears, one whose row changes shows the change, a deleted
-# one goes, and a delete with a new run in its place (as many runs as
-# before) shows both.
+# one goes (its details, open, say so), and a delete with a new run in
+# its place (as many runs as before) shows both.
 . "$top_srcdir/tests/lib.sh"
 need_course
 command -v sqlite3 >/dev/null 2>&1 || skip "the sqlite3 program is missing"
@@ -26,13 +26,19 @@ av train --train mp5/train --valid mp5/validate --algo ridge --name rthree
 expect_rc 0 "train rthree in another process"
 wait_for '^ rthree +done ' "a run trained elsewhere appears"
 
-sqlite3 "$DB" "UPDATE run SET epochs = 4242 WHERE name = 'rone'"
-wait_for '^ rone +done .* 4242 ' "a changed row shows its change"
+# (a ridge run has no epochs: its time changes)
+sqlite3 "$DB" "UPDATE run SET elapsed_s = 4242 WHERE name = 'rone'"
+wait_for '^ rone +done .* 4242\.0 ' "a changed row shows its change"
 screen | grep -Eq '^ rtwo +done ' && screen | grep -Eq '^ rthree +done ' &&
 	pass "the other rows stay" || fail "rows went: $(screen)"
 
+# A run deleted while its details show: back to the list, saying so by
+# its name.
+keys g Enter
+wait_for '^ rone  done' "Enter shows rone's details"
 av delete rone
 expect_rc 0 "delete rone in another process"
+wait_for '^run rone was deleted: back to the list' "the details say the run was deleted"
 wait_gone '^ rone ' "a deleted run goes"
 
 av delete rthree

@@ -187,6 +187,16 @@ reload(struct tui *t)
 	return 1;
 }
 
+/* Whether the run of id is no longer in the list as last read. */
+static int
+run_gone(int64_t id)
+{
+	for (size_t k = 0; k < r.nruns; k++)
+		if (r.runs[k].id == id)
+			return 0;
+	return 1;
+}
+
 static int
 reload_detail(struct tui *t)
 {
@@ -196,7 +206,13 @@ reload_detail(struct tui *t)
 	size_t n;
 
 	if (app_run_by_id(t->st, r.run.id, &info, &err) != 0) {
-		tui_error(t, "%s", err.msg);
+		/* deleted by another process: say so by its name, not as the
+		 * store's "no run with id N" */
+		if (run_gone(r.run.id))
+			tui_error(t, "run %s was deleted: back to the list",
+			    r.run.name);
+		else
+			tui_error(t, "%s", err.msg);
 		free_detail();
 		return 1;
 	}
