@@ -3,7 +3,8 @@
 # sound, the figures eval --sync gives (coherence, its null's mean, z,
 # the lag); with a second run beside it, its
 # score under the first's (both in 80 columns), and the first told from
-# the second as compare --sync tells them.
+# the second as compare --sync tells them; a long run name is cut to
+# keep the numbers whole.
 . "$top_srcdir/tests/lib.sh"
 need_course
 PY=${PYTHON3_SYSTEM:-/usr/bin/python3}
@@ -53,5 +54,20 @@ wait_for 'beside <stiff>' "stiff beside it"
 wait_for "^ +$want_stiff lag [-+][0-9]+ ms *\$" \
     "stiff's sync, on a line of its own at 80 columns ($want_stiff)"
 wait_for "^ $want_diff\$" "the line under it tells them apart as compare --sync does"
+
+# A run of a long name: the name is cut, never the numbers after it.
+av train --train mp5/train --valid mp5/validate --algo ridge \
+    --name ridge-with-a-rather-long-name
+expect_rc 0 "train a run of a long name"
+keys 2
+wait_for '^ ridge-with-a-… +done ' "Runs lists it"
+keys G e
+wait_for '^ sync of h2 with the sound: ridge-with-a-r[a-z-]*… [0-9.]+ \(null [0-9.]+, z [-0-9.]+\) lag [-+][0-9]+ ms *$' \
+    "its sync line ends in the lag, whole, at 80 columns"
+# (the run saw every set: the focus is on the set, as the screen asks)
+keys j l
+wait_for 'beside <(good|stiff)>' "a second run beside it"
+wait_for '^ sync, ridge-with-a-r[a-z-]*… less (good|stiff): [-+][0-9.]+, [-+][0-9.]+ to [-+][0-9.]+: (apart|not told apart) *$' \
+    "the line that tells them apart ends whole"
 keys q
 finish

@@ -361,6 +361,21 @@ compute(struct tui *t)
 	compute_diff();
 }
 
+/* name into out (size n) in room columns at most (2 at least): whole,
+ * or cut with an ellipsis, so that the numbers after it stay whole. */
+static void
+fit_name(const char *name, int room, char *out, size_t n)
+{
+	int len = (int)strlen(name);
+
+	if (room < 2)
+		room = 2;
+	if (len <= room)
+		snprintf(out, n, "%s", name);
+	else
+		snprintf(out, n, "%.*s\u2026", room - 1, name);
+}
+
 /* The sync lines from y: each run's coherence of h2 with the sound's
  * envelope against its null (its mean and z), and the lag, a line each (two do not fit
  * in 80 columns), at most last - y + 1 of them; the next free line. */
@@ -375,7 +390,7 @@ draw_sync(int y, int last, int cols, const char *const *names)
 	}
 	for (int k = 0; k < 2 && y <= last; k++) {
 		const struct sync_score *o = &e.sync[k].r.overall;
-		char lag[24] = "-", z[24] = "-";
+		char lag[24] = "-", z[24] = "-", tail[96], name[TUI_NAME_MAX];
 
 		if (!e.have_sync[k])
 			continue;
@@ -384,10 +399,14 @@ draw_sync(int y, int last, int cols, const char *const *names)
 		/* z, not the percentile, which is 100 for any good run */
 		if (isfinite(o->z))
 			snprintf(z, sizeof z, "%.1f", o->z);
-		draw_text(y++, 1, cols - 2, sync_score_at_null(o) ? COLOR_BAD :
-		    COLOR_NORMAL, "%-*s%s %.2f (null %.2f, z %s) lag %s",
-		    (int)sizeof head - 1, k == 0 ? head : "", names[k],
+		/* the numbers whole: a long run name is what is cut */
+		snprintf(tail, sizeof tail, " %.2f (null %.2f, z %s) lag %s",
 		    o->coherence, o->null_mean, z, lag);
+		fit_name(names[k], cols - 2 - ((int)sizeof head - 1) -
+		    (int)strlen(tail), name, sizeof name);
+		draw_text(y++, 1, cols - 2, sync_score_at_null(o) ? COLOR_BAD :
+		    COLOR_NORMAL, "%-*s%s%s", (int)sizeof head - 1, k == 0 ?
+		    head : "", name, tail);
 	}
 	return y;
 }
@@ -398,18 +417,35 @@ static void
 draw_diff(int y, int cols, const char *const *names)
 {
 	const struct sync_diff *d = &e.diff;
+	char tail[128], a[TUI_NAME_MAX], b[TUI_NAME_MAX];
+	int room, la, lb;
 
 	if (!e.have_diff)
 		return;
 	if (!isfinite(d->lo))
-		draw_text(y, 1, cols - 2, COLOR_DIM, "sync, %s less %s: %+.3f "
-		    "(too few segments for an interval)", names[0], names[1],
-		    d->diff);
+		snprintf(tail, sizeof tail, ": %+.3f (too few segments for an "
+		    "interval)", d->diff);
 	else
-		draw_text(y, 1, cols - 2, COLOR_NORMAL, "sync, %s less %s: "
-		    "%+.3f, %+.3f to %+.3f: %s", names[0], names[1], d->diff,
-		    d->lo, d->hi, sync_diff_apart(d) ? "apart" :
+		snprintf(tail, sizeof tail, ": %+.3f, %+.3f to %+.3f: %s",
+		    d->diff, d->lo, d->hi, sync_diff_apart(d) ? "apart" :
 		    "not told apart");
+	/* the two names share what the words and numbers leave */
+	room = cols - 2 - (int)strlen("sync,  less ") - (int)strlen(tail);
+	la = (int)strlen(names[0]);
+	lb = (int)strlen(names[1]);
+	if (la + lb > room) {
+		/* the shorter whole when it fits in half, else half each */
+		if (lb <= room / 2)
+			la = room - lb;
+		else if (la <= room - room / 2)
+			lb = room - la;
+		else
+			la = room - room / 2, lb = room / 2;
+	}
+	fit_name(names[0], la, a, sizeof a);
+	fit_name(names[1], lb, b, sizeof b);
+	draw_text(y, 1, cols - 2, isfinite(d->lo) ? COLOR_NORMAL : COLOR_DIM,
+	    "sync, %s less %s%s", a, b, tail);
 }
 
 /* The largest RMSE the table shows in slot d, for the bars' scale. */
