@@ -71,6 +71,7 @@ static struct {
 	struct matrix track[2];	/* the tracks scored, while both are */
 	struct sync_diff diff;	/* the first run's sync less the second's */
 	int have_diff;
+	char why[AVERR_MAX];	/* why the first run has no table */
 	int stale;		/* recompute before drawing */
 	pid_t job;		/* the eval last started here (s) */
 } e;
@@ -294,6 +295,11 @@ eval_enter(struct tui *t)
 	if ((k = strlist_find(&e.nm.runs, t->sel.run)) >= 0)
 		e.pick[CH_RUN] = k;
 	pick_unseen_set(t);
+	/* a run without weights (one still in its first network) is no
+	 * choice: say so rather than measure another in silence */
+	if (k < 0 && t->sel.run[0] != '\0' && NRUNS > 0)
+		tui_error(t, "%s has no weights to measure yet: %s instead",
+		    t->sel.run, RUN(e.pick[CH_RUN]));
 	if (e.fs_loaded)
 		featureset_free(&e.fs);
 	e.fs_loaded = 0;
@@ -320,6 +326,7 @@ compute(struct tui *t)
 
 	e.stale = 0;
 	free_results();
+	e.why[0] = '\0';
 	if (NRUNS == 0 || NSETS == 0)
 		return;
 	if (!e.fs_loaded || strcmp(e.fs.name, SET(e.pick[CH_SET])) != 0) {
@@ -331,6 +338,7 @@ compute(struct tui *t)
 		    &err) != 0) {
 			featureset_free(&e.fs);
 			tui_error(t, "%s", err.msg);
+			snprintf(e.why, sizeof e.why, "%s", err.msg);
 			return;
 		}
 		e.fs_loaded = 1;
@@ -343,6 +351,8 @@ compute(struct tui *t)
 		if (eval_run_on_set(t->st, names[k], &e.fs, &e.res[k],
 		    NULL, 0, &err) != 0) {
 			tui_error(t, "%s", err.msg);
+			if (k == 0)
+				snprintf(e.why, sizeof e.why, "%s", err.msg);
 			continue;
 		}
 		e.have[k] = 1;
@@ -351,8 +361,23 @@ compute(struct tui *t)
 	compute_diff();
 }
 
+/* name into out (size n) in room columns at most (2 at least): whole,
+ * or cut with an ellipsis, so that the numbers after it stay whole. */
+static void
+fit_name(const char *name, int room, char *out, size_t n)
+{
+	int len = (int)strlen(name);
+
+	if (room < 2)
+		room = 2;
+	if (len <= room)
+		snprintf(out, n, "%s", name);
+	else
+		snprintf(out, n, "%.*s\u2026", room - 1, name);
+}
+
 /* The sync lines from y: each run's coherence of h2 with the sound's
- * envelope against its null, and the lag, a line each (two do not fit
+ * envelope against its null (its mean and z), and the lag, a line each (two do not fit
  * in 80 columns), at most last - y + 1 of them; the next free line. */
 static int
 draw_sync(int y, int last, int cols, const char *const *names)
@@ -365,16 +390,23 @@ draw_sync(int y, int last, int cols, const char *const *names)
 	}
 	for (int k = 0; k < 2 && y <= last; k++) {
 		const struct sync_score *o = &e.sync[k].r.overall;
-		char lag[24] = "-";
+		char lag[24] = "-", z[24] = "-", tail[96], name[TUI_NAME_MAX];
 
 		if (!e.have_sync[k])
 			continue;
 		if (isfinite(o->lag_ms))
 			snprintf(lag, sizeof lag, "%+.0f ms", o->lag_ms);
+		/* z, not the percentile, which is 100 for any good run */
+		if (isfinite(o->z))
+			snprintf(z, sizeof z, "%.1f", o->z);
+		/* the numbers whole: a long run name is what is cut */
+		snprintf(tail, sizeof tail, " %.2f (null %.2f, z %s) lag %s",
+		    o->coherence, o->null_mean, z, lag);
+		fit_name(names[k], cols - 2 - ((int)sizeof head - 1) -
+		    (int)strlen(tail), name, sizeof name);
 		draw_text(y++, 1, cols - 2, sync_score_at_null(o) ? COLOR_BAD :
-		    COLOR_NORMAL, "%-*s%s %.2f (null %.2f, pct %.0f) lag %s",
-		    (int)sizeof head - 1, k == 0 ? head : "", names[k],
-		    o->coherence, o->null_mean, o->percentile, lag);
+		    COLOR_NORMAL, "%-*s%s%s", (int)sizeof head - 1, k == 0 ?
+		    head : "", name, tail);
 	}
 	return y;
 }
@@ -385,18 +417,35 @@ static void
 draw_diff(int y, int cols, const char *const *names)
 {
 	const struct sync_diff *d = &e.diff;
+	char tail[128], a[TUI_NAME_MAX], b[TUI_NAME_MAX];
+	int room, la, lb;
 
 	if (!e.have_diff)
 		return;
 	if (!isfinite(d->lo))
-		draw_text(y, 1, cols - 2, COLOR_DIM, "sync, %s less %s: %+.3f "
-		    "(too few segments for an interval)", names[0], names[1],
-		    d->diff);
+		snprintf(tail, sizeof tail, ": %+.3f (too few segments for an "
+		    "interval)", d->diff);
 	else
-		draw_text(y, 1, cols - 2, COLOR_NORMAL, "sync, %s less %s: "
-		    "%+.3f, %+.3f to %+.3f: %s", names[0], names[1], d->diff,
-		    d->lo, d->hi, sync_diff_apart(d) ? "apart" :
+		snprintf(tail, sizeof tail, ": %+.3f, %+.3f to %+.3f: %s",
+		    d->diff, d->lo, d->hi, sync_diff_apart(d) ? "apart" :
 		    "not told apart");
+	/* the two names share what the words and numbers leave */
+	room = cols - 2 - (int)strlen("sync,  less ") - (int)strlen(tail);
+	la = (int)strlen(names[0]);
+	lb = (int)strlen(names[1]);
+	if (la + lb > room) {
+		/* the shorter whole when it fits in half, else half each */
+		if (lb <= room / 2)
+			la = room - lb;
+		else if (la <= room - room / 2)
+			lb = room - la;
+		else
+			la = room - room / 2, lb = room / 2;
+	}
+	fit_name(names[0], la, a, sizeof a);
+	fit_name(names[1], lb, b, sizeof b);
+	draw_text(y, 1, cols - 2, isfinite(d->lo) ? COLOR_NORMAL : COLOR_DIM,
+	    "sync, %s less %s%s", a, b, tail);
 }
 
 /* The largest RMSE the table shows in slot d, for the bars' scale. */
@@ -549,8 +598,14 @@ eval_draw(struct tui *t, int top, int rows, int cols)
 	    COLOR_BAD : COLOR_DIM, "%s", seen_by(e.pick[CH_RUN],
 	    val[CH_SET]) ? "a set the run saw in training: its error is "
 	    "not honest" : "a set the run did not see in training");
-	if (!e.have[0])
+	if (!e.have[0]) {
+		/* the reason whole in the body: the status line has a row
+		 * and is replaced by the next message */
+		if (e.why[0] != '\0')
+			draw_wrap(y + 1, 1, cols - 2, top + rows - y - 1,
+			    COLOR_BAD, e.why);
 		return;
+	}
 	two = e.have[1];
 	if (two)
 		draw_text(y++, 1, cols - 2, COLOR_HEADING, "%-7s%6s %-28.27s"

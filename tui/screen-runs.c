@@ -14,6 +14,7 @@
 #include "jsonread.h"
 #include "keys.h"
 #include "list.h"
+#include "present.h"
 #include "run.h"
 #include "strlist.h"
 #include "train-opts.h"
@@ -186,6 +187,16 @@ reload(struct tui *t)
 	return 1;
 }
 
+/* Whether the run of id is no longer in the list as last read. */
+static int
+run_gone(int64_t id)
+{
+	for (size_t k = 0; k < r.nruns; k++)
+		if (r.runs[k].id == id)
+			return 0;
+	return 1;
+}
+
 static int
 reload_detail(struct tui *t)
 {
@@ -195,7 +206,13 @@ reload_detail(struct tui *t)
 	size_t n;
 
 	if (app_run_by_id(t->st, r.run.id, &info, &err) != 0) {
-		tui_error(t, "%s", err.msg);
+		/* deleted by another process: say so by its name, not as the
+		 * store's "no run with id N" */
+		if (run_gone(r.run.id))
+			tui_error(t, "run %s was deleted: back to the list",
+			    r.run.name);
+		else
+			tui_error(t, "%s", err.msg);
 		free_detail();
 		return 1;
 	}
@@ -340,6 +357,8 @@ draw_list(int top, int rows, int cols)
 		if (u->max_epochs > 0 && strcmp(u->status, "running") == 0)
 			snprintf(ep, sizeof ep, "%d/%d", u->epochs,
 			    epoch_limit(u));
+		else if (run_only_ridge(u))
+			snprintf(ep, sizeof ep, "-");	/* solved at once */
 		else
 			snprintf(ep, sizeof ep, "%d", u->epochs);
 		if (sel)
@@ -378,11 +397,12 @@ draw_list(int top, int rows, int cols)
 /* The most rows a run's configuration takes in its details. */
 #define CONFIG_ROWS 3
 
-/* One value of a run's configuration as text: arrays as [a,b]. */
+/* One value of a run's configuration as text. */
 static size_t
 config_value(const struct jsonread *v, char *buf, size_t n)
 {
 	size_t len = 0;
+	int obj;
 
 	switch (v->type) {
 	case JSON_STRING:
@@ -394,39 +414,54 @@ config_value(const struct jsonread *v, char *buf, size_t n)
 		return (size_t)snprintf(buf, n, "%s", v->type == JSON_TRUE ?
 		    "yes" : "no");
 	case JSON_ARRAY:
-		len = (size_t)snprintf(buf, n, "[");
+	case JSON_OBJECT:
+		/* arrays as [a,b], objects (the inputs of each dimension)
+		 * as {w: raw; h1: ...} */
+		obj = v->type == JSON_OBJECT;
+		len = (size_t)snprintf(buf, n, obj ? "{" : "[");
 		for (size_t k = 0; k < v->nkids && len < n; k++) {
-			if (k > 0)
+			if (obj)
+				len += (size_t)snprintf(buf + len, n - len,
+				    "%s%s: ", k > 0 ? "; " : "", v->kids[k].key);
+			else if (k > 0)
 				len += (size_t)snprintf(buf + len, n - len, ",");
 			if (len < n)
 				len += config_value(&v->kids[k], buf + len,
 				    n - len);
 		}
 		if (len < n)
-			len += (size_t)snprintf(buf + len, n - len, "]");
+			len += (size_t)snprintf(buf + len, n - len, obj ? "}" :
+			    "]");
 		return len;
 	default:
 		return (size_t)snprintf(buf, n, "-");
 	}
 }
 
-/* A run's configuration (a JSON object) as "config: key=value, ..." in
- * buf (size n), which wraps at its spaces. */
+/* A run's configuration as "config: key=value, ..." in buf (size n),
+ * which wraps at its spaces: what applies to its algorithm, as show
+ * gives it (a ridge run has no epochs, seed or noise). */
 static void
-config_text(const char *json, char *buf, size_t n)
+config_text(const struct run_info *u, char *buf, size_t n)
 {
 	struct jsonread v;
 	struct averr err;
+	char *json = run_config_shown(u);
 	size_t len;
+	int shown = 0;
 
 	len = (size_t)snprintf(buf, n, "config:");
 	if (json == NULL || jsonread_parse(json, "config", &v, &err) != 0) {
 		snprintf(buf + len, n - len, " -");
+		free(json);
 		return;
 	}
+	free(json);
 	for (size_t k = 0; k < v.nkids && len + 1 < n; k++) {
-		len += (size_t)snprintf(buf + len, n - len, "%s %s=", k ? "," :
-		    "", v.kids[k].key);
+		if (v.kids[k].type == JSON_NULL)
+			continue;
+		len += (size_t)snprintf(buf + len, n - len, "%s %s=", shown++ ?
+		    "," : "", v.kids[k].key);
 		if (len < n)
 			len += config_value(&v.kids[k], buf + len, n - len);
 	}
@@ -440,17 +475,22 @@ draw_detail(struct tui *t, int top, int rows, int cols)
 	int y = top, x, nnets = u->nets > 0 ? u->nets : 1;
 	double *tr, *va, lo, hi;
 	size_t n = 0;
-	char mse[24], conf[1024], best[24];
+	char mse[24], conf[1024], best[24], axis[32];
 	struct chart_series s[2];
 	int ch, cw, first_epoch = 0, last_epoch = 0;
+	int ridge = run_only_ridge(u);
 
 	fmt_mse(mse, sizeof mse, u->best_valid_mse);
 	draw_text(y, 1, cols - 2, COLOR_HEADING, "%s", u->name);
 	draw_text(y++, 2 + (int)strlen(u->name), 10, status_role(u->status),
 	    " %s", u->status);
-	draw_text(y++, 1, cols - 2, COLOR_NORMAL, "%s, hidden %s, %d net%s, "
-	    "seed %lld", u->algo, u->hidden ? u->hidden : "-", nnets,
-	    nnets == 1 ? "" : "s", (long long)u->seed);
+	if (ridge)
+		draw_text(y++, 1, cols - 2, COLOR_NORMAL, "%s, %d net%s",
+		    u->algo, nnets, nnets == 1 ? "" : "s");
+	else
+		draw_text(y++, 1, cols - 2, COLOR_NORMAL, "%s, hidden %s, %d "
+		    "net%s, seed %lld", u->algo, u->hidden ? u->hidden : "-",
+		    nnets, nnets == 1 ? "" : "s", (long long)u->seed);
 	draw_text(y++, 1, cols - 2, COLOR_NORMAL, "trained on %s, validated on "
 	    "%s", u->train_set ? u->train_set : "-", u->valid_set ?
 	    u->valid_set : "-");
@@ -458,13 +498,18 @@ draw_detail(struct tui *t, int top, int rows, int cols)
 		snprintf(best, sizeof best, "%d", u->best_epoch);
 	else
 		snprintf(best, sizeof best, "-");
-	draw_text(y++, 1, cols - 2, COLOR_NORMAL, "%d epochs (at most %d a "
-	    "network), %.1f s; best epoch %s, valid MSE %s", u->epochs,
-	    u->max_epochs, isnan(u->elapsed_s) ? 0.0 : u->elapsed_s, best,
-	    mse);
+	if (ridge)
+		draw_text(y++, 1, cols - 2, COLOR_NORMAL, "solved at once, no "
+		    "epochs; %.1f s, valid MSE %s", isnan(u->elapsed_s) ? 0.0 :
+		    u->elapsed_s, mse);
+	else
+		draw_text(y++, 1, cols - 2, COLOR_NORMAL, "%d epochs (at most "
+		    "%d a network), %.1f s; best epoch %s, valid MSE %s",
+		    u->epochs, u->max_epochs, isnan(u->elapsed_s) ? 0.0 :
+		    u->elapsed_s, best, mse);
 	draw_text(y++, 1, cols - 2, COLOR_NORMAL, "stopped: %s", u->stop_reason ?
 	    u->stop_reason : "-");
-	config_text(u->config, conf, sizeof conf);
+	config_text(u, conf, sizeof conf);
 	y += draw_wrap(y, 1, cols - 2, CONFIG_ROWS, COLOR_DIM, conf);
 	if (strcmp(u->status, "running") == 0 && epoch_limit(u) > 0) {
 		double p = train_progress(r.curves, r.ncurves, u->nets,
@@ -494,12 +539,14 @@ draw_detail(struct tui *t, int top, int rows, int cols)
 			last_epoch = r.curves[k].epoch;
 			n++;
 		}
-	/* The legend follows the heading, however long its numbers. */
-	x = 1 + snprintf(NULL, 0, "network %d of %d: MSE (px^2) by epoch, %s "
-	    "axis; ", r.net + 1, nnets, r.logscale ? "log" : "linear");
+	/* The legend follows the heading, however long its numbers; ridge
+	 * has no epochs and no axis to choose. */
+	snprintf(axis, sizeof axis, ridge ? "" : " by epoch, %s axis",
+	    r.logscale ? "log" : "linear");
+	x = 1 + snprintf(NULL, 0, "network %d of %d: MSE (px^2)%s; ",
+	    r.net + 1, nnets, axis);
 	draw_text(y, 1, cols - 2, COLOR_HEADING, "network %d of %d: MSE "
-	    "(px^2) by epoch, %s axis; ", r.net + 1, nnets, r.logscale ?
-	    "log" : "linear");
+	    "(px^2)%s; ", r.net + 1, nnets, axis);
 	draw_text(y, x, cols - x - 1, COLOR_TRAIN, "train");
 	draw_text(y++, x + 7, cols - x - 8, COLOR_VALID, "valid");
 	s[0] = (struct chart_series){ tr, n, COLOR_TRAIN };
@@ -789,6 +836,8 @@ form_type(int f, int ch)
 		return;
 	if ((ch == KEY_BACKSPACE || ch == 127 || ch == 8) && n > 0)
 		v[n - 1] = '\0';
+	else if (ch == 21)
+		v[0] = '\0';	/* Ctrl-U: the whole value */
 	else if (ch > 32 && ch < 127 && n + 1 < FORM_VALUE_MAX) {
 		v[n] = (char)ch;
 		v[n + 1] = '\0';
@@ -985,6 +1034,8 @@ runs_hints_now(struct tui *t)
 	(void)t;
 	if (r.form)
 		return "Enter start  Up/Down field  Left/Right choice  Esc close";
+	if (r.detail && run_only_ridge(&r.run))
+		return "h/l network  e evaluate  p preview  q back";
 	if (r.detail)
 		return "h/l network  L log axis  e evaluate  p preview  q back";
 	return NULL;
