@@ -186,9 +186,9 @@ phonetic_visual(const struct import_opts *o, const struct audio_signal *sig,
 	    (const char *const *)o->files, (const char *const *)texts,
 	    o->ps_model, o->fps, MOUTH_SCALE, o->progress, o->progress_ctx,
 	    &r, &fs->visual, err)) == 0) {
-		if (r.warning[0] != '\0')
+		for (size_t k = 0; k < r.warnings.n; k++)
 			fprintf(stderr, "avanim: %s: warning: %s\n", o->cmd,
-			    r.warning);
+			    r.warnings.v[k]);
 		fs->track_kind = strdup("phonetic");
 		fs->track_settings = strdup(r.settings);
 		fs->track_phones = phonetic_phones_json(&r);

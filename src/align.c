@@ -13,6 +13,7 @@
 
 #include "frontend.h"
 #include "langguess.h"
+#include "strlist.h"
 #include "synth.h"
 #include "text.h"
 #include "vec.h"
@@ -1373,29 +1374,40 @@ out:
 	return rc;
 }
 
-/* After warning (size bytes, "" or a warning), "; " and why text
- * reads as another language of the Latin script than voice's (by the
- * function words of each, langguess_other): eSpeak NG reads it by the
- * voice's rules and tells nothing. Unchanged when it does not. */
+/* Into hint (size bytes), or "": why text reads as another language
+ * of the Latin script than voice's (by the function words of each,
+ * langguess_other), which eSpeak NG reads by the voice's rules and
+ * tells nothing of. */
 static void
-other_language(const char *text, const char *voice, char *warning,
-    size_t size)
+other_language(const char *text, const char *voice, char *hint, size_t size)
 {
 	struct langguess g;
-	size_t len = strlen(warning);
 	char also[80] = "";
 
+	hint[0] = '\0';
 	if (!langguess_other(text, voice, &g))
 		return;
 	if (g.also.code != NULL)
 		snprintf(also, sizeof also, " or %s (%s)", g.also.name,
 		    g.also.code);
-	snprintf(warning + len, size - len, "%sthe transcript reads as %s "
-	    "(%s)%s, not %s (%s): %zu of its %zu words are frequent in %s "
-	    "and not in %s (%s), %zu the other way round: is --lang right?",
-	    len > 0 ? "; " : "", g.other.name, g.other.code, also,
-	    g.given.name, g.given.code, g.hits, g.words, g.other.name,
-	    g.given.name, g.sample, g.given_hits);
+	snprintf(hint, size, "the transcript reads as %s (%s)%s, not %s "
+	    "(%s): %zu of its %zu words are frequent in %s and not in %s "
+	    "(%s), %zu the other way round: is --lang right?", g.other.name,
+	    g.other.code, also, g.given.name, g.given.code, g.hits, g.words,
+	    g.other.name, g.given.name, g.sample, g.given_hits);
+}
+
+/* Each of the n strings of line that is not "" as a line of
+ * out->warnings. */
+static int
+add_warnings(struct phonetic_result *out, const char *const *line, size_t n,
+    struct averr *err)
+{
+	for (size_t k = 0; k < n; k++)
+		if (line[k][0] != '\0' && strlist_add(&out->warnings,
+		    line[k]) != 0)
+			return averr_set(err, "out of memory");
+	return 0;
 }
 
 /* Into warning (size bytes), or "": how many of the Han characters of
@@ -1456,7 +1468,9 @@ align_dtw(const struct audio_signal *sig, const char *text,
 	double *map = NULL, *cmap = NULL, cost = 0, *padded = NULL;
 	size_t pad, padf, lead = 0, trail = 0, pad_rows;
 	double max_cost = o->max_cost > 0 ? o->max_cost : ALIGN_MAX_COST;
-	char lang_warning[AVERR_MAX] = "";
+	char han[AVERR_MAX] = "", lang_warning[AVERR_MAX] = "";
+	char other[AVERR_MAX] = "";
+	const char *lines[] = { han, lang_warning, other };
 	int rc = -1;
 
 	memset(out, 0, sizeof *out);
@@ -1511,7 +1525,7 @@ align_dtw(const struct audio_signal *sig, const char *text,
 	    check_language(w, nw, said + 1, o, name, lang_warning,
 	    sizeof lang_warning, err) != 0)
 		goto out;
-	other_language(text, o->lang, lang_warning, sizeof lang_warning);
+	other_language(text, o->lang, other, sizeof other);
 	/* Silence before and after the synthetic speech, which eSpeak NG
 	 * starts and ends almost at once: a recording's silence around
 	 * its words pairs with it, not with the first and last sounds. */
@@ -1570,21 +1584,17 @@ align_dtw(const struct audio_signal *sig, const char *text,
 	unsqueeze_map(cmap, akeep, a.rows, fa.rows, map);
 	if (cost > max_cost) {
 		averr_set(err, "%s: the transcript does not fit the sound "
-		    "(warping cost %.2f, more than %.2f)", name, cost,
-		    max_cost);
+		    "(warping cost %.2f, more than %.2f)%s%s", name, cost,
+		    max_cost, other[0] != '\0' ? "; " : "", other);
 		goto out;
 	}
 	if (make_result(&sp, map, fa.rows, w, nw, wstart,
 	    (double)sig->n / sig->rate, out, err) != 0)
 		goto out;
-	foreign_han(w, nw, said + 1, o->lang, out->warning,
-	    sizeof out->warning);
-	if (lang_warning[0] != '\0') {
-		size_t len = strlen(out->warning);
-
-		snprintf(out->warning + len, sizeof out->warning - len, "%s%s",
-		    len > 0 ? "; " : "", lang_warning);
-	}
+	foreign_han(w, nw, said + 1, o->lang, han, sizeof han);
+	if (add_warnings(out, lines, sizeof lines / sizeof lines[0],
+	    err) != 0)
+		goto out;
 	if (check_stretch(&sp, pad, sig, w, nw, name, out, err) != 0)
 		goto out;
 	snprintf(out->settings, sizeof out->settings, "{\"aligner\": \"dtw\", "
@@ -1624,6 +1634,23 @@ out:
 	free(said);
 	free(req);
 	free(words);
+	return rc;
+}
+
+/* "name: line" as a line of all->warnings. */
+static int
+named_warning(struct phonetic_result *all, const char *name,
+    const char *line, struct averr *err)
+{
+	char *s = malloc(strlen(name) + strlen(line) + 3);
+	int rc;
+
+	if (s == NULL)
+		return averr_set(err, "out of memory");
+	sprintf(s, "%s: %s", name, line);
+	rc = strlist_add(&all->warnings, s) != 0 ?
+	    averr_set(err, "out of memory") : 0;
+	free(s);
 	return rc;
 }
 
@@ -1667,9 +1694,8 @@ align_signals(const struct audio_signal *sig, size_t n,
 			    (double)frames / fps, err);
 		if (rc == 0 && k == 0)
 			memcpy(all->settings, r.settings, sizeof all->settings);
-		if (rc == 0 && r.warning[0] != '\0' && all->warning[0] == '\0')
-			snprintf(all->warning, sizeof all->warning,
-			    "%s: %.900s", names[k], r.warning);
+		for (size_t w = 0; rc == 0 && w < r.warnings.n; w++)
+			rc = named_warning(all, names[k], r.warnings.v[w], err);
 		phonetic_result_free(&r);
 		if (rc != 0) {
 			free(spans);

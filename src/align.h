@@ -94,11 +94,14 @@ struct align_opts {
  * does not say, kanji under Japanese, much of the text not in lang
  * or spelled as letter names (ALIGN_MAX_FOREIGN), the cost when the
  * text does not fit the sound, or where the sound has words the text lacks or the
- * text words the sound lacks (check_stretch). settings gets the
- * aligner's JSON settings, warning a line for the caller to show when
- * eSpeak NG says Han characters in another language, spells a word or
- * reads more than ALIGN_WARN_FOREIGN in another language. out is the
- * caller's (phonetic_result_free).
+ * text words the sound lacks (check_stretch); the cost's line says
+ * too when the text reads as another language of the Latin script
+ * (langguess_other). settings gets the aligner's JSON settings,
+ * warnings a line for the caller to show for each of: eSpeak NG says
+ * Han characters in another language; it spells a word or reads more
+ * than ALIGN_WARN_FOREIGN in another language; the text reads as
+ * another language of the Latin script. out is the caller's
+ * (phonetic_result_free).
  */
 int align_dtw(const struct audio_signal *sig, const char *text,
     const struct align_opts *o, const char *name,
@@ -107,8 +110,9 @@ int align_dtw(const struct audio_signal *sig, const char *text,
 /*
  * align_dtw for n signals one after the other, as import wav frames
  * them (signal k has counts[k] frames at fps), texts one a signal; all
- * gets every phone, track the frames x 3 track through the viseme
- * table (viseme_track) scaled by scale.
+ * gets every phone, and in all->warnings every signal's warnings,
+ * each line "NAME: warning"; track the frames x 3 track through the
+ * viseme table (viseme_track) scaled by scale.
  */
 int align_signals(const struct audio_signal *sig, size_t n,
     const size_t *counts, const char *const *names, const char *const *texts,

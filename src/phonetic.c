@@ -1244,6 +1244,7 @@ phonetic_result_free(struct phonetic_result *r)
 		free(r->words[k].text);
 	free(r->words);
 	free(r->phones);
+	strlist_clear(&r->warnings);
 	memset(r, 0, sizeof *r);
 }
 
@@ -1503,6 +1504,7 @@ phonetic_signals(const struct audio_signal *sig, size_t n,
 {
 	size_t frames = 0, len, ecap = 0, nunheard = 0, *unheard;
 	double *eff = NULL;
+	char line[AVERR_MAX];
 	int rc;
 
 	memset(all, 0, sizeof *all);
@@ -1540,10 +1542,12 @@ phonetic_signals(const struct audio_signal *sig, size_t n,
 		}
 		frames += counts[k];
 	}
-	unheard_warning(all->warning, sizeof all->warning, names, unheard,
-	    nunheard);
+	unheard_warning(line, sizeof line, names, unheard, nunheard);
 	free(unheard);
-	rc = phonetic_track(all, eff, frames, fps, scale, track, err);
+	rc = line[0] != '\0' && strlist_add(&all->warnings, line) != 0 ?
+	    averr_set(err, "out of memory") : 0;
+	if (rc == 0)
+		rc = phonetic_track(all, eff, frames, fps, scale, track, err);
 	free(eff);
 	if (rc != 0) {
 		phonetic_result_free(all);

@@ -8,6 +8,7 @@
 #include "error.h"
 #include "matrix.h"
 #include "progress.h"
+#include "strlist.h"
 
 /* The rate PocketSphinx's en-us model listens at; other rates are
  * resampled to it (libsamplerate, best sinc) before recognition. */
@@ -52,8 +53,9 @@ struct phonetic_word {
 
 /*
  * What was recognised, in time order. settings is a JSON object naming
- * the search and every recogniser option that shaped the result. The
- * struct owns everything (phonetic_result_free).
+ * the search and every recogniser option that shaped the result;
+ * warnings the lines the caller should say, none when the list is
+ * empty. The struct owns everything (phonetic_result_free).
  */
 struct phonetic_result {
 	struct phonetic_phone *phones;
@@ -61,7 +63,7 @@ struct phonetic_result {
 	struct phonetic_word *words;
 	size_t nwords;
 	char settings[1024];
-	char warning[AVERR_MAX];	/* "" or what the caller should say */
+	struct strlist warnings;
 };
 
 /*
@@ -112,8 +114,8 @@ int phonetic_track(const struct phonetic_result *r, const double *effort,
  * counts rows) scaled by scale. progress may be NULL (stage "phones"); it
  * can stop the recogniser, as in struct phonetic_opts. The signals
  * without a transcript in which nothing was recognised are the mouth at
- * rest, and all->warning names them on one line ("a.wav: no speech
- * recognised; the mouth rests throughout"), else it is "".
+ * rest, and all->warnings names them on one line ("a.wav: no speech
+ * recognised; the mouth rests throughout"), else it is empty.
  */
 int phonetic_signals(const struct audio_signal *sig, size_t n,
     const size_t *counts, const char *const *names, const char *const *texts,

@@ -8,8 +8,9 @@
 # English words for a quarter of a French one, are warned about, and
 # foreign names in a sentence pass. A transcript in another language of
 # the Latin script (Spanish under de, English under es, it, pl, sv) is
-# taken with a warning naming it; German under de and two words pass
-# without one. A transcript on a recording with
+# taken with a warning naming it, each file's of several in one import,
+# and a refusal for the warping cost names it too; German under de and
+# two words pass without one. A transcript on a recording with
 # no speech (silence, room tone) is refused before any alignment, for
 # --lang and for PocketSphinx alike.
 . "$top_srcdir/tests/lib.sh"
@@ -94,6 +95,23 @@ av import wav "$TMP/es2.wav" --name es2 --track phonetic --lang de --text "el pe
 expect_rc 0 "two Spanish words under --lang de"
 ! grep -q "reads as" "$TMP/err" && pass "two words: no language named" ||
 	fail "two words: stderr: $(head -c 300 "$TMP/err")"
+# Several files under one --lang, a transcript line each: every file's
+# warning is said, a line each naming its file.
+printf '%s\n%s\n' "$ES" "$EN" >"$TMP/esen.txt"
+av import wav "$TMP/es.wav" "$TMP/en.wav" --name esen --track phonetic \
+	--lang de --text-file "$TMP/esen.txt"
+expect_rc 0 "a Spanish and an English file under --lang de"
+if [ "$(wc -l <"$TMP/err")" -eq 2 ] &&
+    sed -n 1p "$TMP/err" | grep -Eq "^avanim: import: warning: .*/es\.wav: the transcript reads as Spanish \(es\), not German \(de\): .*: is --lang right\?$" &&
+    sed -n 2p "$TMP/err" | grep -Eq "^avanim: import: warning: .*/en\.wav: the transcript reads as English \(en\), not German \(de\): .*: is --lang right\?$"; then
+	pass "two files: a warning line each, naming its file"
+else
+	fail "two files: stderr was: $(head -c 900 "$TMP/err")"
+fi
+# A transcript refused for its cost says the language it reads as.
+expect_refused "^avanim: import: .*de.wav: the transcript does not fit the sound \(warping cost [0-9.]+, more than 0\.94\); the transcript reads as Spanish \(es\), not German \(de\): 5 of its 11 words are frequent in Spanish and not in German \('mi', 'en', 'y' \.\.\.\), 0 the other way round: is --lang right\?$" \
+	"a Spanish transcript on German speech under --lang de" import wav \
+	"$TMP/de.wav" --name bad10 --track phonetic --lang de --text "$ES"
 
 # 2. Words in a script the voice cannot read, spelled as letter names
 # or skipped, alone or inside a word (Japanese writes no spaces).
