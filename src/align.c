@@ -291,21 +291,70 @@ frame_distance(const struct matrix *a, size_t i, const struct matrix *b,
 	return sqrt(s);
 }
 
+/* Which frames of the synthetic speech and the recording the rows of
+ * the warped matrices are (keep, the recording's, or NULL: the rows
+ * themselves), which rows are pauses (find_pauses), and which rows of
+ * the synthetic speech are a pause it may make between two words
+ * (gap, or NULL for none) and, for the row after such a run, the row
+ * before it (skip, SIZE_MAX elsewhere): a warp of squeezed pauses. */
+struct warp_rows {
+	const size_t *keep;
+	const unsigned char *syn_pause, *rec_pause;
+	const unsigned char *gap;
+	const size_t *skip;
+};
+
+/* What pairing row i of syn with row j of rec costs the warp: their
+ * distance; for a pause it may make (rows->gap), ALIGN_GAP_COST on a
+ * pause of the recording and DBL_MAX (never) elsewhere. */
+static double
+cell_cost(const struct matrix *syn, size_t i, const struct matrix *rec,
+    size_t j, const struct warp_rows *rows)
+{
+	if (rows != NULL && rows->gap != NULL && rows->gap[i])
+		return rows->rec_pause[j] ? ALIGN_GAP_COST : DBL_MAX;
+	return frame_distance(syn, i, rec, j);
+}
+
+/* The row a path may come to row i from besides i - 1: the row before
+ * the run of a pause the warp may make, or SIZE_MAX. */
+static size_t
+skip_row(const struct warp_rows *rows, size_t i)
+{
+	return rows != NULL && rows->skip != NULL ? rows->skip[i] : SIZE_MAX;
+}
+
+/* Into skip (n), for each row of gap (n flags) after a run of flags,
+ * the row before the run; SIZE_MAX elsewhere. */
+static void
+gap_skips(const unsigned char *gap, size_t n, size_t *skip)
+{
+	size_t last = SIZE_MAX;
+
+	for (size_t i = 0; i < n; i++) {
+		skip[i] = i > 0 && gap[i - 1] && !gap[i] ? last : SIZE_MAX;
+		if (!gap[i])
+			last = i;
+	}
+}
+
 /* A cell of a band's accumulated cost, or DBL_MAX outside the band. */
 #define BAND_AT(acc, off, lo, hi, i, j) ((j) >= (lo)[i] && (j) <= (hi)[i] ? \
 	(acc)[(off)[i] + (j) - (lo)[i]] : DBL_MAX)
 
 /* One step back along a warping path from (i, j): to whichever of the
  * diagonal, the row before and the column before cost least (the
- * diagonal first on a tie, then the row before). */
+ * diagonal first on a tie, then the row before); the row before is
+ * diag_row for the diagonal and up_row for the step up. */
 static void
-back_step(double diag, double up, double left, size_t *i, size_t *j)
+back_step(double diag, double up, double left, size_t diag_row,
+    size_t up_row, size_t *i, size_t *j)
 {
 	if (diag <= up && diag <= left) {
-		(*i)--;
+		*i = diag_row;
 		(*j)--;
 	} else if (up <= left) {
-		(*i)--;
+		*i = up_row;
 	} else {
 		(*j)--;
 	}
@@ -320,8 +369,8 @@ back_step(double diag, double up, double left, size_t *i, size_t *j)
  */
 static int
 warp_band(const struct matrix *syn, const struct matrix *rec, size_t pad,
-    const size_t *lo, const size_t *hi, size_t **pi, size_t **pj,
-    size_t *np, struct averr *err)
+    const struct warp_rows *rows, const size_t *lo, const size_t *hi,
+    size_t **pi, size_t **pj, size_t *np, struct averr *err)
 {
 	size_t n = syn->rows, m = rec->rows, i, j, end = n, k = 0;
 	size_t *off = malloc((n + 1) * sizeof *off);
@@ -346,7 +395,8 @@ warp_band(const struct matrix *syn, const struct matrix *rec, size_t pad,
 	}
 	for (i = 0; i < n; i++)
 		for (j = lo[i]; j <= hi[i]; j++) {
-			double best, x;
+			double best, x, d;
+			size_t s = skip_row(rows, i);
 
 			if (j == 0 && i <= pad)
 				best = 0;
@@ -361,9 +411,17 @@ warp_band(const struct matrix *syn, const struct matrix *rec, size_t pad,
 				if (i > 0 && j > 0 && (x = BAND_AT(acc, off,
 				    lo, hi, i - 1, j - 1)) < best)
 					best = x;
+				if (s != SIZE_MAX && (x = BAND_AT(acc, off, lo,
+				    hi, s, j)) < best)
+					best = x;
+				if (s != SIZE_MAX && j > 0 && (x = BAND_AT(acc,
+				    off, lo, hi, s, j - 1)) < best)
+					best = x;
 			}
-			acc[off[i] + j - lo[i]] = best == DBL_MAX ? DBL_MAX :
-			    best + frame_distance(syn, i, rec, j);
+			d = best == DBL_MAX ? DBL_MAX : cell_cost(syn, i, rec,
+			    j, rows);
+			acc[off[i] + j - lo[i]] = d == DBL_MAX ? DBL_MAX :
+			    best + d;
 		}
 	for (i = n - 1 > pad ? n - 1 - pad : 0; i < n; i++)
 		if (BAND_AT(acc, off, lo, hi, i, m - 1) < DBL_MAX && (end ==
@@ -381,7 +439,8 @@ warp_band(const struct matrix *syn, const struct matrix *rec, size_t pad,
 	i = end;
 	j = m - 1;
 	for (;;) {
-		double a, b, c;
+		double a, b, c, x;
+		size_t s = skip_row(rows, i), ar = i - 1, br = i - 1;
 
 		(*pi)[k] = i;
 		(*pj)[k] = j;
@@ -392,7 +451,18 @@ warp_band(const struct matrix *syn, const struct matrix *rec, size_t pad,
 		    DBL_MAX;
 		b = i > 0 ? BAND_AT(acc, off, lo, hi, i - 1, j) : DBL_MAX;
 		c = j > lo[i] ? acc[off[i] + j - 1 - lo[i]] : DBL_MAX;
-		back_step(a, b, c, &i, &j);
+		/* Past a pause the warp may make, when that costs less. */
+		if (s != SIZE_MAX && j > 0 && (x = BAND_AT(acc, off, lo, hi,
+		    s, j - 1)) <= a) {
+			a = x;
+			ar = s;
+		}
+		if (s != SIZE_MAX && (x = BAND_AT(acc, off, lo, hi, s, j)) <=
+		    b) {
+			b = x;
+			br = s;
+		}
+		back_step(a, b, c, ar, br, &i, &j);
 	}
 	*np = k;
 	free(off);
@@ -415,45 +485,28 @@ halve_frames(const struct matrix *a, struct matrix *out, struct averr *err)
 	return 0;
 }
 
+static int warp_levels(const struct matrix *syn, const struct matrix *rec,
+    size_t pad, const struct warp_rows *rows, size_t **pi, size_t **pj,
+    size_t *np, struct averr *err);
+
 /*
- * The path of syn onto rec, found as FastDTW does: whole when the
- * frames are few (ALIGN_COARSE_CELLS), else the path of both at half
- * the frame rate, taken to this rate and widened by ALIGN_RADIUS frames
- * on each side, is the band this level's path is looked for in. Cells
- * as warp_band; time and memory grow with n + m.
+ * Into lo and hi (n each), the band around the path of syn (n rows)
+ * onto rec (m) at half the frame rate, taken to this rate and widened
+ * by ALIGN_RADIUS frames on each side (warp_levels).
  */
 static int
-warp_levels(const struct matrix *syn, const struct matrix *rec, size_t pad,
-    size_t **pi, size_t **pj, size_t *np, struct averr *err)
+coarse_band(const struct matrix *syn, const struct matrix *rec, size_t pad,
+    size_t *lo, size_t *hi, struct averr *err)
 {
 	size_t n = syn->rows, m = rec->rows, r = ALIGN_RADIUS;
-	size_t *lo = malloc(n * sizeof *lo), *hi = malloc(n * sizeof *hi);
 	size_t *ci = NULL, *cj = NULL, cn = 0, first = n, last = 0;
 	struct matrix cs = { 0, 0, NULL }, cr = { 0, 0, NULL };
-	int rc;
 
-	if (lo == NULL || hi == NULL) {
-		free(lo);
-		free(hi);
-		return averr_set(err, "out of memory");
-	}
-	if (n * m <= ALIGN_COARSE_CELLS || n < 4 || m < 4) {
-		for (size_t i = 0; i < n; i++) {
-			lo[i] = 0;
-			hi[i] = m - 1;
-		}
-		rc = warp_band(syn, rec, pad, lo, hi, pi, pj, np, err);
-		free(lo);
-		free(hi);
-		return rc;
-	}
 	if (halve_frames(syn, &cs, err) != 0 || halve_frames(rec, &cr,
-	    err) != 0 || warp_levels(&cs, &cr, pad / 2, &ci, &cj, &cn,
+	    err) != 0 || warp_levels(&cs, &cr, pad / 2, NULL, &ci, &cj, &cn,
 	    err) != 0) {
 		matrix_free(&cs);
 		matrix_free(&cr);
-		free(lo);
-		free(hi);
 		return -1;
 	}
 	matrix_free(&cs);
@@ -505,19 +558,80 @@ warp_levels(const struct matrix *syn, const struct matrix *rec, size_t pad,
 		if (i + 1 + pad >= n)
 			hi[i] = m - 1;
 	}
-	rc = warp_band(syn, rec, pad, lo, hi, pi, pj, np, err);
+	return 0;
+}
+
+/*
+ * The path of syn onto rec, found as FastDTW does: whole when the
+ * frames are few (ALIGN_COARSE_CELLS), else the path of both at half
+ * the frame rate, taken to this rate and widened by ALIGN_RADIUS frames
+ * on each side, is the band this level's path is looked for in. The
+ * coarse path is that of syn without the pauses the warp may make
+ * (rows->gap); a run of them takes the columns of the rows either side.
+ * Cells as warp_band; time and memory grow with n + m.
+ */
+static int
+warp_levels(const struct matrix *syn, const struct matrix *rec, size_t pad,
+    const struct warp_rows *rows, size_t **pi, size_t **pj, size_t *np,
+    struct averr *err)
+{
+	size_t n = syn->rows, m = rec->rows, nc = 0;
+	size_t *lo = malloc(n * sizeof *lo), *hi = malloc(n * sizeof *hi);
+	const unsigned char *gap = rows != NULL ? rows->gap : NULL;
+	struct matrix c = { 0, 0, NULL };
+	int rc;
+
+	if (lo == NULL || hi == NULL) {
+		free(lo);
+		free(hi);
+		return averr_set(err, "out of memory");
+	}
+	if (n * m <= ALIGN_COARSE_CELLS || n < 4 || m < 4) {
+		for (size_t i = 0; i < n; i++) {
+			lo[i] = 0;
+			hi[i] = m - 1;
+		}
+		rc = warp_band(syn, rec, pad, rows, lo, hi, pi, pj, np, err);
+		free(lo);
+		free(hi);
+		return rc;
+	}
+	for (size_t i = 0; i < n; i++)
+		nc += gap == NULL || !gap[i];
+	rc = matrix_init_work(&c, nc, syn->cols, err);
+	for (size_t i = 0, k = 0; rc == 0 && i < n; i++)
+		if (gap == NULL || !gap[i])
+			memcpy(&MATRIX_AT(&c, k++, 0), &MATRIX_AT(syn, i, 0),
+			    syn->cols * sizeof(double));
+	if (rc == 0)
+		rc = coarse_band(&c, rec, pad, lo, hi, err);
+	matrix_free(&c);
+	if (rc != 0) {
+		free(lo);
+		free(hi);
+		return -1;
+	}
+	/* The compact band (nc rows) spread over all n: backwards, a run
+	 * of gap rows from the low end of the row before it and the high
+	 * end of the row after. */
+	for (size_t i = n, k = nc, after = SIZE_MAX; i-- > 0;) {
+		if (gap == NULL || !gap[i]) {
+			k--;
+			lo[i] = lo[k];
+			hi[i] = hi[k];
+			after = i;
+			continue;
+		}
+		/* k: the compact row after the run. */
+		lo[i] = k > 0 ? lo[k - 1] : 0;
+		hi[i] = after != SIZE_MAX ? hi[after] : m - 1;
+	}
+	rc = warp_band(syn, rec, pad, rows, lo, hi, pi, pj, np, err);
 	free(lo);
 	free(hi);
 	return rc;
 }
 
-/* Which frames of the synthetic speech and the recording the rows of
- * the warped matrices are (keep, the recording's), and which rows are
- * pauses (find_pauses): a warp of squeezed pauses. */
-struct warp_rows {
-	const size_t *keep;
-	const unsigned char *syn_pause, *rec_pause;
-};
 
 /*
  * From the path pi, pj (np cells, from the end back) of syn (n rows)
@@ -546,8 +660,8 @@ path_map(const struct matrix *syn, const struct matrix *rec,
 	}
 	/* [2i]: all of row i's cells; [2i + 1]: those off the pauses. */
 	for (size_t k = 0; k < np; k++) {
-		double j = rows != NULL ? (double)rows->keep[pj[k]] :
-		    (double)pj[k];
+		double j = rows != NULL && rows->keep != NULL ?
+		    (double)rows->keep[pj[k]] : (double)pj[k];
 
 		sum[2 * pi[k]] += j;
 		cnt[2 * pi[k]]++;
@@ -562,8 +676,8 @@ path_map(const struct matrix *syn, const struct matrix *rec,
 		size_t w = cnt[2 * i + 1] > 0 ? 2 * i + 1 : 2 * i;
 
 		map[i] = cnt[w] > 0 ? sum[w] / (double)cnt[w] : i > end ?
-		    (rows != NULL ? (double)rows->keep[m - 1] :
-		    (double)(m - 1)) : 0;
+		    (rows != NULL && rows->keep != NULL ?
+		    (double)rows->keep[m - 1] : (double)(m - 1)) : 0;
 	}
 	*cost = total / (double)np;
 	free(sum);
@@ -581,7 +695,7 @@ warp_long(const struct matrix *syn, const struct matrix *rec, size_t pad,
 	size_t *pi, *pj, np;
 	int rc;
 
-	if (warp_levels(syn, rec, pad, &pi, &pj, &np, err) != 0)
+	if (warp_levels(syn, rec, pad, rows, &pi, &pj, &np, err) != 0)
 		return -1;
 	rc = path_map(syn, rec, pi, pj, np, rows, map, cost, err);
 	free(pi);
@@ -621,7 +735,8 @@ warp_path(const struct matrix *syn, const struct matrix *rec, size_t pad,
 	}
 	for (i = 0; i < n; i++)
 		for (j = 0; j < m; j++) {
-			double d = frame_distance(syn, i, rec, j), best;
+			double d = cell_cost(syn, i, rec, j, rows), best;
+			size_t s = skip_row(rows, i);
 
 			if (j == 0 && i <= pad)
 				best = 0;
@@ -634,8 +749,14 @@ warp_path(const struct matrix *syn, const struct matrix *rec, size_t pad,
 				if (i > 0 && j > 0 &&
 				    acc[(i - 1) * m + j - 1] < best)
 					best = acc[(i - 1) * m + j - 1];
+				if (s != SIZE_MAX && acc[s * m + j] < best)
+					best = acc[s * m + j];
+				if (s != SIZE_MAX && j > 0 &&
+				    acc[s * m + j - 1] < best)
+					best = acc[s * m + j - 1];
 			}
-			acc[i * m + j] = (float)(best + d);
+			acc[i * m + j] = best == DBL_MAX || d == DBL_MAX ?
+			    INFINITY : (float)(best + d);
 		}
 	/* Back from the cheapest end along the cheapest steps. */
 	end = n - 1;
@@ -646,16 +767,26 @@ warp_path(const struct matrix *syn, const struct matrix *rec, size_t pad,
 	j = m - 1;
 	for (;;) {
 		float a, b, c;
+		size_t s = skip_row(rows, i), ar = i - 1, br = i - 1;
 
 		pi[np] = i;
 		pj[np] = j;
 		np++;
 		if (j == 0 && i <= pad)
 			break;
-		a = i > 0 && j > 0 ? acc[(i - 1) * m + j - 1] : FLT_MAX;
-		b = i > 0 ? acc[(i - 1) * m + j] : FLT_MAX;
-		c = j > 0 ? acc[i * m + j - 1] : FLT_MAX;
-		back_step(a, b, c, &i, &j);
+		a = i > 0 && j > 0 ? acc[(i - 1) * m + j - 1] : INFINITY;
+		b = i > 0 ? acc[(i - 1) * m + j] : INFINITY;
+		c = j > 0 ? acc[i * m + j - 1] : INFINITY;
+		/* Past a pause the warp may make, when that costs less. */
+		if (s != SIZE_MAX && j > 0 && acc[s * m + j - 1] <= a) {
+			a = acc[s * m + j - 1];
+			ar = s;
+		}
+		if (s != SIZE_MAX && acc[s * m + j] <= b) {
+			b = acc[s * m + j];
+			br = s;
+		}
+		back_step(a, b, c, ar, br, &i, &j);
 	}
 	free(acc);
 	rc = path_map(syn, rec, pi, pj, np, rows, map, cost, err);
@@ -667,17 +798,22 @@ warp_path(const struct matrix *syn, const struct matrix *rec, size_t pad,
 /*
  * The cost of the path over that of a null: the same synthetic frames
  * in reverse order warped onto the recording, which match its sounds as
- * well but not their order. Near 1 for a text that is not what was
- * said. scratch is n doubles; the first and last pad frames of syn are
- * the silence put around it, left out of the null.
+ * well but not their order, with the same pauses it may make between
+ * words (rows->gap, reversed too). Near 1 for a text that is not what
+ * was said. scratch is n doubles; the first and last pad frames of syn
+ * are the silence put around it, left out of the null.
  */
 static int
 null_cost(const struct matrix *syn, const struct matrix *rec, size_t pad,
-    double *scratch, double *cost, struct averr *err)
+    const struct warp_rows *rows, double *scratch, double *cost,
+    struct averr *err)
 {
 	struct matrix r;
 	double *keep, null;
-	size_t n;
+	size_t n, *skip;
+	unsigned char *flags;
+	struct warp_rows rr = { NULL, NULL, rows->rec_pause, NULL, NULL };
+	int rc;
 
 	/* The speech without the silence put around it, pinned at both
 	 * ends: the null is the one the cost was calibrated with. */
@@ -687,23 +823,35 @@ null_cost(const struct matrix *syn, const struct matrix *rec, size_t pad,
 	if (matrix_init(&r, n, syn->cols, err) != 0)
 		return -1;
 	keep = malloc(syn->rows * sizeof *keep);
-	if (keep == NULL) {
+	skip = malloc((n ? n : 1) * sizeof *skip);
+	flags = malloc(2 * (n ? n : 1));
+	if (keep == NULL || skip == NULL || flags == NULL) {
+		free(keep);
+		free(skip);
+		free(flags);
 		matrix_free(&r);
 		return averr_set(err, "out of memory");
 	}
-	for (size_t i = 0; i < n; i++)
+	for (size_t i = 0; i < n; i++) {
 		for (size_t j = 0; j < syn->cols; j++)
 			MATRIX_AT(&r, i, j) = MATRIX_AT(syn, pad + n - 1 - i, j);
+		flags[i] = rows->syn_pause[pad + n - 1 - i];
+		flags[n + i] = rows->gap != NULL && rows->gap[pad + n - 1 - i];
+	}
+	gap_skips(flags + n, n, skip);
+	rr.syn_pause = flags;
+	rr.gap = flags + n;
+	rr.skip = skip;
 	/* The path's map is kept; the null's is thrown away. */
 	memcpy(keep, scratch, syn->rows * sizeof *keep);
-	if (warp_path(&r, rec, 0, NULL, scratch, &null, err) != 0) {
-		free(keep);
-		matrix_free(&r);
-		return -1;
-	}
+	rc = warp_path(&r, rec, 0, &rr, scratch, &null, err);
 	memcpy(scratch, keep, syn->rows * sizeof *keep);
 	free(keep);
+	free(skip);
+	free(flags);
 	matrix_free(&r);
+	if (rc != 0)
+		return -1;
 	*cost = null > 0 ? *cost / null : 1;
 	return 0;
 }
@@ -1450,6 +1598,138 @@ is_japanese(const char *voice)
 	    (n == 8 && strncasecmp(voice, "japanese", 8) == 0);
 }
 
+/* The row of keep (n ascending frames) that is frame f, or n. */
+static size_t
+row_of_frame(const size_t *keep, size_t n, size_t f)
+{
+	size_t a = 0, b = n;
+
+	while (a < b) {
+		size_t c = a + (b - a) / 2;
+
+		if (keep[c] < f)
+			a = c + 1;
+		else
+			b = c;
+	}
+	return a < n && keep[a] == f ? a : n;
+}
+
+/*
+ * The squeezed synthetic frames a (keep[r] the frame of row r, pause[r]
+ * whether it is a pause) with ALIGN_PAUSE_FRAMES rows of silence
+ * before the row of the first frame of each word but the first
+ * (wstart, samples at rate) where eSpeak NG makes no pause: into out
+ * (the caller's, matrix_free), and into *gap, *gpause, *skip and *real
+ * (malloc'd) its rows that are such silence, those that are pauses,
+ * the rows a path may come from past each run (gap_skips), and for
+ * each row of a its row in out.
+ */
+static int
+gap_rows(const struct matrix *a, const size_t *keep,
+    const unsigned char *pause, const size_t *wstart, size_t nw,
+    double rate, struct matrix *out, unsigned char **gap,
+    unsigned char **gpause, size_t **skip, size_t **real, struct averr *err)
+{
+	size_t n = a->rows, extra = 0, i = 0;
+	unsigned char *before = calloc(n ? n : 1, 1);
+	int rc;
+
+	*gap = *gpause = NULL;
+	*skip = *real = NULL;
+	if (before == NULL)
+		return averr_set(err, "out of memory");
+	for (size_t k = 1; k < nw; k++) {
+		size_t r = row_of_frame(keep, n, (size_t)((double)wstart[k] /
+		    rate * ALIGN_FPS));
+
+		if (r < n && r > 0 && !pause[r] && !pause[r - 1] &&
+		    !before[r]) {
+			before[r] = 1;
+			extra += ALIGN_PAUSE_FRAMES;
+		}
+	}
+	*gap = calloc(n + extra + 1, 1);
+	*gpause = calloc(n + extra + 1, 1);
+	*skip = malloc((n + extra + 1) * sizeof **skip);
+	*real = malloc((n ? n : 1) * sizeof **real);
+	rc = *gap == NULL || *gpause == NULL || *skip == NULL ||
+	    *real == NULL ? averr_set(err, "out of memory") :
+	    matrix_init_work(out, n + extra, a->cols, err);
+	if (rc != 0) {
+		free(before);
+		free(*gap);
+		free(*gpause);
+		free(*skip);
+		free(*real);
+		*gap = *gpause = NULL;
+		*skip = *real = NULL;
+		return -1;
+	}
+	for (size_t r = 0; r < n; r++) {
+		for (size_t q = 0; before[r] && q < ALIGN_PAUSE_FRAMES; q++) {
+			MATRIX_AT(out, i, 0) = ALIGN_SILENCE_C0;
+			(*gap)[i] = (*gpause)[i] = 1;
+			i++;
+		}
+		memcpy(&MATRIX_AT(out, i, 0), &MATRIX_AT(a, r, 0),
+		    a->cols * sizeof(double));
+		(*gpause)[i] = pause[r];
+		(*real)[r] = i++;
+	}
+	gap_skips(*gap, out->rows, *skip);
+	free(before);
+	return 0;
+}
+
+/*
+ * Warp the squeezed synthetic frames a onto the recording's b (rows
+ * says which frames their rows are and which are pauses; pad the rows
+ * of silence the path may skip at each end), with a pause it may make
+ * at each boundary of the words (wstart, samples at rate; gap_rows),
+ * ALIGN_GAP_COST a row, on a pause of the recording: cmap[r] the
+ * recording frame row r of a goes with, *cost the path's over the
+ * null's (null_cost), *cells the cells of the warp (for the settings).
+ */
+static int
+warp_words(const struct matrix *a, const struct matrix *b, size_t pad,
+    const size_t *akeep, struct warp_rows *rows, const size_t *wstart,
+    size_t nw, double rate, double *cmap, double *cost, size_t *cells,
+    struct averr *err)
+{
+	struct matrix g = { 0, 0, NULL };
+	unsigned char *gap, *gpause;
+	size_t *skip, *real;
+	double *gmap = NULL;
+	int rc;
+
+	if (gap_rows(a, akeep, rows->syn_pause, wstart, nw, rate, &g, &gap,
+	    &gpause, &skip, &real, err) != 0)
+		return -1;
+	rows->syn_pause = gpause;
+	rows->gap = gap;
+	rows->skip = skip;
+	*cells = g.rows * b->rows;
+	gmap = malloc((g.rows ? g.rows : 1) * sizeof *gmap);
+	rc = gmap == NULL ? averr_set(err, "out of memory") : 0;
+	if (rc == 0)
+		rc = warp_path(&g, b, pad, rows, gmap, cost, err);
+	if (rc == 0)
+		rc = null_cost(&g, b, pad, rows, gmap, cost, err);
+	for (size_t r = 0; rc == 0 && r < a->rows; r++)
+		cmap[r] = gmap[real[r]];
+	rows->gap = NULL;
+	rows->skip = NULL;
+	rows->syn_pause = NULL;
+	free(gmap);
+	free(gap);
+	free(gpause);
+	free(skip);
+	free(real);
+	matrix_free(&g);
+	return rc;
+}
+
 int
 align_dtw(const struct audio_signal *sig, const char *text,
     const struct align_opts *o, const char *name,
@@ -1466,7 +1746,7 @@ align_dtw(const struct audio_signal *sig, const char *text,
 	unsigned char *sa = NULL, *sb = NULL, *apause = NULL, *bpause = NULL;
 	struct warp_rows rows;
 	double *map = NULL, *cmap = NULL, cost = 0, *padded = NULL;
-	size_t pad, padf, lead = 0, trail = 0, pad_rows;
+	size_t pad, padf, lead = 0, trail = 0, pad_rows, cells = 0;
 	double max_cost = o->max_cost > 0 ? o->max_cost : ALIGN_MAX_COST;
 	char han[AVERR_MAX] = "", lang_warning[AVERR_MAX] = "";
 	char other[AVERR_MAX] = "";
@@ -1574,12 +1854,9 @@ align_dtw(const struct audio_signal *sig, const char *text,
 		apause[r] = sa[akeep[r]];
 	for (size_t r = 0; r < b.rows; r++)
 		bpause[r] = sb[bkeep[r]];
-	rows.keep = bkeep;
-	rows.syn_pause = apause;
-	rows.rec_pause = bpause;
-	if (warp_path(&a, &b, pad_rows, &rows, cmap, &cost, err) != 0)
-		goto out;
-	if (null_cost(&a, &b, pad_rows, cmap, &cost, err) != 0)
+	rows = (struct warp_rows){ bkeep, apause, bpause, NULL, NULL };
+	if (warp_words(&a, &b, pad_rows, akeep, &rows, wstart, nw, sp.rate,
+	    cmap, &cost, &cells, err) != 0)
 		goto out;
 	unsqueeze_map(cmap, akeep, a.rows, fa.rows, map);
 	if (cost > max_cost) {
@@ -1602,7 +1879,7 @@ align_dtw(const struct audio_signal *sig, const char *text,
 	    "%d, \"warp_fps\": %d, \"coeffs\": 13, \"cost\": %.4f, \"max_cost\": "
 	    "%.4g}", o->lang, req[0].voice.rate_wpm, ALIGN_FPS, cost, max_cost);
 	/* A long take says the band it was warped in. */
-	if (a.rows * b.rows > ALIGN_MAX_CELLS) {
+	if (cells > ALIGN_MAX_CELLS) {
 		size_t len = strlen(out->settings);
 
 		snprintf(out->settings + len - 1, sizeof out->settings - len + 1,

@@ -64,6 +64,11 @@
 #define ALIGN_PAUSE_DB 6.0
 #define ALIGN_PAUSE_FRAMES 4
 #define ALIGN_SILENCE_C0 (-3.0)
+/* What each row of a pause costs the warp where eSpeak NG makes none,
+ * between two words, paired with a pause of the recording (which alone
+ * it may pair with); the distance of two frames of speech is some 3 to
+ * 6. */
+#define ALIGN_GAP_COST 1.0
 /* Seconds of silence put before and after the synthetic speech. */
 #define ALIGN_PAD_S 0.3
 /* The rate eSpeak NG speaks the transcript at, words a minute. */

@@ -2,8 +2,10 @@
 # Any language eSpeak NG speaks: a German and a Finnish sentence spoken by
 # one eSpeak NG voice and rate are aligned with --lang and another voice
 # and rate, and the phonemes start where the speaking voice says they do
-# (its own phoneme events), within 40 ms median; a transcript that does
-# not fit and a word eSpeak NG does not say are refused with one line.
+# (its own phoneme events), within 40 ms median; every word within 60
+# ms after a long pause between two words, with or without a comma
+# there; a transcript that does not fit and a word eSpeak NG does not
+# say are refused with one line.
 . "$top_srcdir/tests/lib.sh"
 
 PY=${PYTHON3_SYSTEM:-python3}
@@ -69,6 +71,51 @@ EOF
 av animate "$TMP/de.wav" --lang de --text "$DE" --format cues -o "$TMP/cues"
 expect_rc 0 "animate --lang de --format cues"
 [ -s "$TMP/cues/cues.tsv" ] && pass "animate wrote the German cues" || fail "no cues.tsv"
+
+# A long pause between two words of a transcript without punctuation,
+# where eSpeak NG makes none: the words after it start where they are
+# said, as with a comma there, not early in the pause.
+if command -v sox >/dev/null 2>&1; then
+	P1="Anna stand am Fenster und sah"
+	P2="fünf Tauben unter dem Vordach"
+	"$PY" "$SAY" de+f3 140 "$P1" "$TMP/p1.wav" "$TMP/p1.json" &&
+	"$PY" "$SAY" de+f3 140 "$P2" "$TMP/p2.wav" "$TMP/p2.json" ||
+		fail "eSpeak NG could not say the parts"
+	sox -n -r "$(soxi -r "$TMP/p1.wav")" -c 1 -b 16 "$TMP/gap.wav" trim 0 1.8
+	sox "$TMP/p1.wav" "$TMP/gap.wav" "$TMP/p2.wav" "$TMP/pause.wav"
+	n=0
+	for t in "$P1 $P2" "$P1, $P2"; do
+		n=$((n + 1))
+		av import wav "$TMP/pause.wav" --name "pause$n" --track phonetic \
+			--lang de --text "$t"
+		expect_rc 0 "import --lang de, 1.8 s of silence after 'sah' ('$t')"
+		m=$("$AVANIM" -d "$DB" show "pause$n" --json >"$TMP/show.json" &&
+		    "$PY" - "$TMP/show.json" "$TMP/p1.json" "$TMP/p2.json" \
+		    "$(soxi -D "$TMP/p1.wav")" <<'EOF' 2>"$TMP/merr"
+import json, sys
+ph = json.load(open(sys.argv[1]))['visual_track']['phones']
+a = [p for p in ph if not p['phone'].startswith('_')]
+b = [p for p in json.load(open(sys.argv[2])) if not p['phone'].startswith('_')]
+b += [dict(p, start=p['start'] + float(sys.argv[4]) + 1.8)
+      for p in json.load(open(sys.argv[3])) if not p['phone'].startswith('_')]
+assert [p['phone'] for p in a] == [p['phone'] for p in b], 'the phonemes differ'
+d = [(abs(a[k]['start'] - b[k]['start']), a[k]['word']) for k in range(len(a))
+     if a[k].get('word') is not None and (k == 0 or a[k - 1].get('word') != a[k]['word'])]
+worst = max(d)
+msg = "%d words, the farthest %.0f ms ('%s')" % (len(d), 1000 * worst[0], worst[1])
+assert len(d) == 11 and worst[0] < 0.06, msg
+print(msg)
+EOF
+)
+		if [ -n "$m" ]; then
+			pass "'$t': every word within 60 ms of the voice's: $m"
+		else
+			fail "'$t': $(tail -c 300 "$TMP/merr")"
+		fi
+	done
+else
+	echo "sox is not installed: the long pause is not checked"
+fi
 
 # Refusals: one line, the store as it was.
 expect_refused "import: .*de.wav: the transcript does not fit the sound \\(warping cost" \
