@@ -66,8 +66,9 @@
 #define ALIGN_SILENCE_C0 (-3.0)
 /* What each row of a pause costs the warp where eSpeak NG makes none,
  * between two words, paired with a pause of the recording (which alone
- * it may pair with); the distance of two frames of speech is some 3 to
- * 6. */
+ * it may pair with): on a right transcript (French of eSpeak NG,
+ * English of LibriVox) the frames of speech the path pairs are some
+ * 3.6 to 3.8 apart, a frame of speech and one of a pause some 4.6. */
 #define ALIGN_GAP_COST 1.0
 /* Seconds of silence put before and after the synthetic speech. */
 #define ALIGN_PAD_S 0.3

@@ -5,7 +5,7 @@
 # each, are aligned as each alone: the first word after a join starts
 # within 100 ms of its place in its sentence aligned alone, with pauses
 # of 0.6 s and of 2 s, the sentences one a line of the transcript or on
-# one line, each ending in a point.
+# one line, each ending in a point or with nothing between them.
 . "$top_srcdir/tests/lib.sh"
 
 L=/usr/share/pocketsphinx/test/data/librivox
@@ -51,9 +51,10 @@ done
 command -v sox >/dev/null 2>&1 || { skip_part "sentences joined as a take (sox is not installed)"; finish; }
 sed 's/<s>//; s/<\/s>//; s/([^)]*)//; s/^ *//; s/ *$//' "$L/transcription" >"$TMP/lines.txt"
 sed 's/^./\U&/; s/$/./' "$TMP/lines.txt" | tr '\n' ' ' >"$TMP/points.txt"
+tr '\n' ' ' <"$TMP/lines.txt" >"$TMP/plain.txt"
 for pause in 0.6 2; do
 	librivox_take 1 "$pause"
-	for t in lines points; do
+	for t in lines points plain; do
 		av import wav "$TMP/cycle.wav" --name "join$pause$t" --track phonetic \
 			--align dtw --text-file "$TMP/$t.txt"
 		expect_rc 0 "five sentences, $pause s apart ($t): --align dtw"
