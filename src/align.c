@@ -632,7 +632,6 @@ warp_levels(const struct matrix *syn, const struct matrix *rec, size_t pad,
 	return rc;
 }
 
-
 /*
  * From the path pi, pj (np cells, from the end back) of syn (n rows)
  * onto rec (m): map[i] the mean recording frame (rows->keep's, or the

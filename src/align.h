@@ -93,7 +93,8 @@ struct align_opts {
  * taken away, each coefficient scaled to unit variance) are warped onto
  * each other (a take of more than ALIGN_MAX_CELLS in a band, in time and
  * memory that grow with its length), and each phoneme's and word's start
- * is carried along the path. The words are the text's as typed, split at the punctuation
+ * is carried along the path; between two words where eSpeak NG makes
+ * no pause, the warp may make one (ALIGN_GAP_COST) for a pause of sig. The words are the text's as typed, split at the punctuation
  * and spaces of any script, a Han character each; the synthetic speech
  * has ALIGN_PAD_S of silence at each end that the path may skip. name
  * names sig in messages. Fails with one line naming a word eSpeak NG
