@@ -64,6 +64,12 @@
 #define ALIGN_PAUSE_DB 6.0
 #define ALIGN_PAUSE_FRAMES 4
 #define ALIGN_SILENCE_C0 (-3.0)
+/* What each row of a pause costs the warp where eSpeak NG makes none,
+ * between two words, paired with a pause of the recording (which alone
+ * it may pair with): on a right transcript (French of eSpeak NG,
+ * English of LibriVox) the frames of speech the path pairs are some
+ * 3.6 to 3.8 apart, a frame of speech and one of a pause some 4.6. */
+#define ALIGN_GAP_COST 1.0
 /* Seconds of silence put before and after the synthetic speech. */
 #define ALIGN_PAD_S 0.3
 /* The rate eSpeak NG speaks the transcript at, words a minute. */
@@ -87,18 +93,22 @@ struct align_opts {
  * taken away, each coefficient scaled to unit variance) are warped onto
  * each other (a take of more than ALIGN_MAX_CELLS in a band, in time and
  * memory that grow with its length), and each phoneme's and word's start
- * is carried along the path. The words are the text's as typed, split at the punctuation
+ * is carried along the path; between two words where eSpeak NG makes
+ * no pause, the warp may make one (ALIGN_GAP_COST) for a pause of sig. The words are the text's as typed, split at the punctuation
  * and spaces of any script, a Han character each; the synthetic speech
  * has ALIGN_PAD_S of silence at each end that the path may skip. name
  * names sig in messages. Fails with one line naming a word eSpeak NG
  * does not say, kanji under Japanese, much of the text not in lang
  * or spelled as letter names (ALIGN_MAX_FOREIGN), the cost when the
  * text does not fit the sound, or where the sound has words the text lacks or the
- * text words the sound lacks (check_stretch). settings gets the
- * aligner's JSON settings, warning a line for the caller to show when
- * eSpeak NG says Han characters in another language, spells a word or
- * reads more than ALIGN_WARN_FOREIGN in another language. out is the
- * caller's (phonetic_result_free).
+ * text words the sound lacks (check_stretch); the cost's line says
+ * too when the text reads as another language of the Latin script
+ * (langguess_other). settings gets the aligner's JSON settings,
+ * warnings a line for the caller to show for each of: eSpeak NG says
+ * Han characters in another language; it spells a word or reads more
+ * than ALIGN_WARN_FOREIGN in another language; the text reads as
+ * another language of the Latin script. out is the caller's
+ * (phonetic_result_free).
  */
 int align_dtw(const struct audio_signal *sig, const char *text,
     const struct align_opts *o, const char *name,
@@ -107,8 +117,9 @@ int align_dtw(const struct audio_signal *sig, const char *text,
 /*
  * align_dtw for n signals one after the other, as import wav frames
  * them (signal k has counts[k] frames at fps), texts one a signal; all
- * gets every phone, track the frames x 3 track through the viseme
- * table (viseme_track) scaled by scale.
+ * gets every phone, and in all->warnings every signal's warnings,
+ * each line "NAME: warning"; track the frames x 3 track through the
+ * viseme table (viseme_track) scaled by scale.
  */
 int align_signals(const struct audio_signal *sig, size_t n,
     const size_t *counts, const char *const *names, const char *const *texts,
