@@ -147,6 +147,20 @@ farthest_vertex(const struct mesh *m, int tri, const double *xy,
 	return best;
 }
 
+/* Pull the fixed outer points (which no track moves) that the fit put
+ * outside the image onto its edge, so that a close-up of a mouth, framed
+ * tighter than the template, still fits. */
+static void
+clamp_fixed(double *xy, int width, int height)
+{
+	for (int v = FIT_FIXED_FIRST; v <= FIT_FIXED_LAST; v++) {
+		double *p = xy + 2 * v;
+
+		p[0] = p[0] < 0 ? 0 : p[0] > width - 1 ? width - 1 : p[0];
+		p[1] = p[1] < 0 ? 0 : p[1] > height - 1 ? height - 1 : p[1];
+	}
+}
+
 /* Refuse a fit that leaves the image or flips or collapses a triangle. */
 static int
 check_fit(const struct mesh *tmpl, const struct rig *r, const struct mesh *m,
@@ -224,6 +238,7 @@ meshfit_place(const struct mesh *tmpl, const struct rig *r,
 		}
 		open_inner(out->xy, &b, t);
 	}
+	clamp_fixed(out->xy, width, height);
 	if (check_fit(tmpl, r, out, &b, width, height, name, err) != 0) {
 		mesh_free(out);
 		return -1;

@@ -27,11 +27,12 @@ struct fit_target {
  * target's, then, with lips, a stretch of the lips across the mouth
  * (above and below the corners' line apart; the fixed vertices 12-23
  * stay) that takes the outer upper middle (vertex 4) and the outer
- * lower middle (between 9 and 10) to the given heights.
+ * lower middle (between 9 and 10) to the given heights. A fixed vertex
+ * that falls outside the image is moved onto its nearest edge.
  * out is a new mesh (owned by the caller) and *ratio the mouth width of
  * the fit over the template's. Refused, with the vertex or triangle
- * named (1-based) in a message that begins with name, when a vertex
- * falls outside the image or a triangle flips or collapses.
+ * named (1-based) in a message that begins with name, when a lip
+ * vertex falls outside the image or a triangle flips or collapses.
  */
 int meshfit_place(const struct mesh *tmpl, const struct rig *r,
     const struct fit_target *t, int width, int height, const char *name,

@@ -108,13 +108,34 @@ tr -d ' \n' <"$TMP/out" | sed 's/.*"n":1,"x":\([^,]*\),"y":\([^,]*\),.*"n":7,"x"
 expect_out '"mesh_source": "the demo.s drawn mouth"' "the face says its template"
 expect_out '"scale": 0\.92' "its scale is the ratio of the mouth widths"
 
-# Fits that cannot be: the mesh would leave the image, a triangle would
+# A close-up framed tighter than the template: the fixed outer points
+# that would leave the image are on its edge, the lips where asked, and
+# it renders.
+av import face --image "$TMP/big.png" --mesh "$TMP/mesh.txt" \
+	--fit 20,74,240,74 --name wide
+expect_rc 0 "a fit whose fixed outer points would leave the image"
+av show wide --json
+tr -d ' \n' <"$TMP/out" | grep -o '"n":[0-9]*,"x":[^,]*,"y":[^,}]*' |
+	sed 's/"n":\([0-9]*\),"x":\([^,]*\),"y":\(.*\)/\1 \2 \3/' >"$TMP/wide.xy"
+awk 'function near(a, b) { return a - b < 1e-6 && b - a < 1e-6 }
+    $2 < 0 || $3 < 0 || $2 > 259 || $3 > 157 { bad = 1 }
+    $1 == 12 && near($2, 0) && near($3, 0) { corner = 1 }
+    ($1 == 1 && near($2, 20) && near($3, 74)) ||
+    ($1 == 7 && near($2, 240) && near($3, 74)) { c++ }
+    END { exit !(NR == 33 && !bad && corner && c == 2) }' "$TMP/wide.xy" &&
+	pass "its outer points are on the image's edge, its corners where given" ||
+	fail "the close-up's mesh: $(tr '\n' ' ' <"$TMP/wide.xy" | head -c 300)"
+printf 'w,h1,h2\n0,0,0\n-4,2,12\n' >"$TMP/open.csv"
+av render --track "$TMP/open.csv" --face wide -o "$TMP/wide"
+expect_rc 0 "render on the close-up"
+
+# Fits that cannot be: the lips would leave the image, a triangle would
 # flip; one line, the store as it was.
 store_dump "$TMP/before"
-expect_refused 'big\.png: the fitted mesh puts vertex [0-9]+ \(fixed outer point\) at x -?[0-9.]+, y -?[0-9.]+, outside the 260 x 158 image' \
-	"a fit that leaves the image" \
+expect_refused 'big\.png: the fitted mesh puts vertex [0-9]+ \(outer upper lip[^)]*\) at x -?[0-9.]+, y -?[0-9.]+, outside the 260 x 158 image' \
+	"a fit whose lips leave the image" \
 	import face --image "$TMP/big.png" --mesh "$TMP/mesh.txt" \
-	--fit 20,74,240,74 --name wide
+	--fit 60,3,200,3 --name high
 expect_refused 'big\.png: the fitted mesh flips triangle [0-9]+ \(vertices [0-9]+, [0-9]+, [0-9]+\) at vertex [0-9]+ \(' \
 	"a fit that flips a triangle" \
 	import face --image "$TMP/big.png" --mesh "$TMP/mesh.txt" \
