@@ -519,12 +519,35 @@ jpeg_on_message(j_common_ptr cinfo, int level)
 	}
 }
 
+/*
+ * The n CMYK pixels at px (4 bytes each) as RGB (3 bytes each) in the
+ * same buffer, from its start. An Adobe file (Photoshop's, and most
+ * others) stores the inks inverted, 255 for none.
+ */
+static void
+cmyk_to_rgb(uint8_t *px, size_t n, int inverted)
+{
+	for (size_t i = 0; i < n; i++) {
+		const uint8_t *in = px + 4 * i;
+		unsigned k = inverted ? in[3] : 255u - in[3];
+		uint8_t rgb[3];
+
+		for (int c = 0; c < 3; c++) {
+			unsigned v = inverted ? in[c] : 255u - in[c];
+
+			rgb[c] = (uint8_t)((v * k + 127) / 255);
+		}
+		memcpy(px + 3 * i, rgb, 3);
+	}
+}
+
 static int
 jpeg_decode(struct image *img, const void *data, size_t size,
     const char *name, int *orientation, char *warning, struct averr *err)
 {
 	struct jpeg_decompress_struct cinfo;
 	struct jpeg_failure fail;
+	int cmyk;
 	struct rowbuf buf = { NULL, 0, 0 };
 	struct rowbuf *volatile bufp = &buf;
 
@@ -558,8 +581,10 @@ jpeg_decode(struct image *img, const void *data, size_t size,
 		}
 		break;
 	}
-	cinfo.out_color_space = cinfo.num_components == 1 ? JCS_GRAYSCALE :
-	    JCS_RGB;
+	cmyk = cinfo.jpeg_color_space == JCS_CMYK ||
+	    cinfo.jpeg_color_space == JCS_YCCK;
+	cinfo.out_color_space = cmyk ? JCS_CMYK :
+	    cinfo.num_components == 1 ? JCS_GRAYSCALE : JCS_RGB;
 	if (cinfo.image_width > IMAGE_MAX_SIDE ||
 	    cinfo.image_height > IMAGE_MAX_SIDE) {
 		jpeg_destroy_decompress(&cinfo);
@@ -592,8 +617,11 @@ jpeg_decode(struct image *img, const void *data, size_t size,
 		jpeg_read_scanlines(&cinfo, &row, 1);
 	}
 	jpeg_finish_decompress(&cinfo);
+	if (cmyk)
+		cmyk_to_rgb(buf.px, (size_t)cinfo.output_width *
+		    cinfo.output_height, cinfo.saw_Adobe_marker);
 	rowbuf_to_image(&buf, img, (int)cinfo.output_width,
-	    (int)cinfo.output_height, cinfo.output_components);
+	    (int)cinfo.output_height, cmyk ? 3 : cinfo.output_components);
 	jpeg_destroy_decompress(&cinfo);
 	return 0;
 }

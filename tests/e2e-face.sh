@@ -251,6 +251,30 @@ if command -v ffmpeg >/dev/null 2>&1 && command -v ffprobe >/dev/null 2>&1; then
 else
 	echo "ffmpeg or ffprobe is not installed: not checking MP4 sizes"
 fi
+# A CMYK JPEG (as print work and some editors save) is read as RGB in
+# its own colours: its neutral frame is the RGB image's.
+if "$PY" -c 'import PIL' 2>/dev/null; then
+	"$PY" -c 'import sys; from PIL import Image
+Image.open(sys.argv[1]).convert("CMYK").save(sys.argv[2], quality=95)' \
+		"$TMP/big.png" "$TMP/cmyk.jpg" || fail "write the CMYK JPEG"
+	av import face --image "$TMP/cmyk.jpg" --mesh "$TMP/mesh.txt" --name cmyk
+	expect_rc 0 "import face of a CMYK JPEG"
+	expect_out '^cmyk .*260 x 158 RGB' "it is an RGB face"
+	printf 'w,h1,h2\n0,0,0\n' >"$TMP/rest.csv"
+	av render --track "$TMP/rest.csv" --face cmyk -o "$TMP/cmyk" \
+		--interior source
+	expect_rc 0 "render the CMYK face"
+	"$PY" -c 'import sys, cv2, numpy as np
+a = cv2.imread(sys.argv[1]).astype(int); b = cv2.imread(sys.argv[2]).astype(int)
+d = np.abs(a - b)
+print("CMYK against RGB: mean %.2f, max %d" % (d.mean(), d.max()))
+sys.exit(not (a.shape == b.shape and d.mean() < 2 and d.max() < 40))' \
+		"$TMP/cmyk/frame_0000.png" "$TMP/big.png" &&
+		pass "the CMYK face has the RGB image's colours" ||
+		fail "the CMYK face's colours are not the image's"
+else
+	echo "no Pillow to write a CMYK JPEG: not checking one"
+fi
 av render --track "$TMP/open.csv" --face drawn -o "$TMP/bad" --zoom 2 --size 10x10
 expect_rc 2 "--zoom and --size together"
 av render --track "$TMP/open.csv" --face drawn -o "$TMP/bad" --size 10
