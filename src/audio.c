@@ -9,6 +9,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include <fftw3.h>
 #include <soxr.h>
@@ -244,15 +245,55 @@ wav_check_length(const unsigned char *head, size_t n, uint64_t size,
 	return 0;
 }
 
-/* wav_check_length on the file at path. */
+/*
+ * Whether the n bytes of head begin a container that only ffmpeg reads:
+ * MP4 (M4A, 3GP, MOV: "ftyp" at byte 4), Matroska or WebM (EBML), ASF
+ * (WMA). libsndfile would take such a file named .mp3 for MP3 and fail.
+ */
 static int
-wav_check_file(const char *path, struct averr *err)
+ffmpeg_container(const unsigned char *head, size_t n)
+{
+	static const unsigned char ebml[4] = { 0x1a, 0x45, 0xdf, 0xa3 };
+	static const unsigned char asf[4] = { 0x30, 0x26, 0xb2, 0x75 };
+
+	if (n >= 8 && memcmp(head + 4, "ftyp", 4) == 0)
+		return 1;
+	return n >= 4 && (memcmp(head, ebml, 4) == 0 ||
+	    memcmp(head, asf, 4) == 0);
+}
+
+/*
+ * Whether a file named path, of which head holds the first n bytes, is
+ * named .mp3 and holds no MPEG audio there (no ID3 tag, no frame sync):
+ * libsndfile goes by such a name, and its MP3 decoder prints to stderr
+ * as it gives up.
+ */
+static int
+mp3_in_name_only(const char *path, const unsigned char *head, size_t n)
+{
+	size_t len = strlen(path);
+
+	if (len < 4 || strcasecmp(path + len - 4, ".mp3") != 0)
+		return 0;
+	if (n >= 3 && memcmp(head, "ID3", 3) == 0)
+		return 0;
+	for (size_t i = 0; i + 1 < n; i++)
+		if (head[i] == 0xff && (head[i + 1] & 0xe0) == 0xe0)
+			return 0;
+	return 1;
+}
+
+/* wav_check_length on the file at path; *theirs set when it is one of
+ * ffmpeg_container's, or holds no MP3 though named so. */
+static int
+wav_check_file(const char *path, int *theirs, struct averr *err)
 {
 	unsigned char head[65536];
 	FILE *fp = fopen(path, "rb");
 	size_t n;
 	long size;
 
+	*theirs = 0;
 	if (fp == NULL)
 		return 0;	/* sf_open says why */
 	n = fread(head, 1, sizeof head, fp);
@@ -260,8 +301,13 @@ wav_check_file(const char *path, struct averr *err)
 	fclose(fp);
 	if (size < 0)
 		return 0;
+	*theirs = ffmpeg_container(head, n) || mp3_in_name_only(path, head, n);
 	return wav_check_length(head, n, (uint64_t)size, path, err);
 }
+
+/* libsndfile's error (not in sndfile.h) when a file it took for MP3 by
+ * its name holds no MPEG frame; the file is known to be a regular one. */
+#define SNDFILE_NO_MPEG_FRAME 7
 
 /*
  * The one place a sound file is opened: the file at path, checked, with
@@ -273,18 +319,27 @@ static int
 sound_open(const char *path, const struct audio_stop *stop, SNDFILE **sf,
     SF_INFO *info, unsigned char **wav, size_t *wav_size, struct averr *err)
 {
+	int theirs, code;
+
 	*sf = NULL;
 	*wav = NULL;
 	*wav_size = 0;
 	memset(info, 0, sizeof *info);
 	if (file_check_regular(path, err) != 0 ||
-	    wav_check_file(path, err) != 0 || libload_sndfile(err) != 0)
+	    wav_check_file(path, &theirs, err) != 0)
 		return -1;
-	*sf = sf_open(path, SFM_READ, info);
-	if (*sf != NULL)
-		return 0;
-	/* M4A, WebM, a video's soundtrack: ffmpeg's, when it is there */
-	if (sf_error(NULL) == SF_ERR_UNRECOGNISED_FORMAT)
+	if (!theirs) {
+		if (libload_sndfile(err) != 0)
+			return -1;
+		*sf = sf_open(path, SFM_READ, info);
+		if (*sf != NULL)
+			return 0;
+	}
+	/* M4A, WebM, a video's soundtrack, whatever its name says: ffmpeg's,
+	 * when it is there */
+	code = theirs ? SF_ERR_UNRECOGNISED_FORMAT : sf_error(NULL);
+	if (code == SF_ERR_UNRECOGNISED_FORMAT ||
+	    code == SNDFILE_NO_MPEG_FRAME)
 		return ffaudio_wav(path, stop != NULL ? stop->fn : NULL,
 		    stop != NULL ? stop->ctx : NULL, wav, wav_size, err);
 	return averr_set(err, "%s: not a sound file avanim can read (WAV, "

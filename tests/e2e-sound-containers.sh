@@ -180,6 +180,36 @@ set -- $got
 av import wav "$TMP/fast.m4a" --name fast
 expect_rc 0 "import an M4A with its movie box first"
 
+# A file named for another format (a voice memo renamed .mp3, a WebM
+# saved as .mp3) is read for what it holds; text named .mp3 is one line.
+cp "$TMP/memo.m4a" "$TMP/memo-renamed.mp3"
+av import wav "$TMP/memo-renamed.mp3" --name renamed
+expect_rc 0 "import an M4A named .mp3"
+[ -s "$TMP/err" ] && fail "the renamed M4A printed: $(head -c 300 "$TMP/err")" ||
+	pass "the renamed M4A gives no word on stderr"
+got=$(compare_features memo renamed)
+set -- $got
+[ $# -eq 4 ] && [ "$1" = "$2" ] && awk -v x="$3" 'BEGIN { exit !(x == 0) }' &&
+	pass "the M4A named .mp3 gives the M4A's features ($got)" ||
+	fail "the M4A named .mp3: $got"
+if [ "$have_webm" = 1 ]; then
+	cp "$TMP/take.webm" "$TMP/take-renamed.mp3"
+	av import wav "$TMP/take-renamed.mp3" --name webm-renamed
+	expect_rc 0 "import a WebM named .mp3"
+fi
+echo "not a recording" >"$TMP/words.mp3"
+store_dump "$TMP/before-words"
+av import wav "$TMP/words.mp3" --name words
+expect_rc 1 "import text named .mp3"
+expect_err_line 'words\.mp3: not a sound file avanim can read' \
+	"text named .mp3 is refused as no sound"
+grep -q 'does not exist' "$TMP/err" &&
+	fail "text named .mp3 is said not to exist: $(cat "$TMP/err")" ||
+	pass "text named .mp3 is not said to be missing"
+store_dump "$TMP/after-words"
+cmp -s "$TMP/before-words" "$TMP/after-words" &&
+	pass "the store is as it was" || fail "refusing text named .mp3 changed the store"
+
 # --- render --on SET: the video has the kept sound -------------------------
 need_course
 av import face --image "$FACE_IMG" --mesh "$FACE_MESH" --name mouth
