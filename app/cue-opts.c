@@ -3,6 +3,8 @@
 
 #include "cue-opts.h"
 
+#include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 
 #include "render.h"
@@ -123,6 +125,31 @@ cue_output_file(struct cue_format_choice *c, const char *out,
 	return 1;
 }
 
+/*
+ * A usage error when out, not a folder, is named as a video or picture
+ * file of a kind avanim does not write (talk.mov, take.mkv): made a
+ * folder, it would be a folder of that name holding video.mp4.
+ */
+static int
+foreign_video_name(const char *out, struct averr *err)
+{
+	static const char *const ext[] = { ".mov", ".mkv", ".webm", ".avi",
+	    ".m4v", ".gif", ".wmv", ".ogv", ".mpg", ".mpeg", ".flv", ".png",
+	    ".jpg", ".jpeg" };
+	const char *dot = strrchr(out, '.');
+	struct stat sb;
+
+	if (dot == NULL || strchr(dot, '/') != NULL ||
+	    (stat(out, &sb) == 0 && S_ISDIR(sb.st_mode)))
+		return 0;
+	for (size_t k = 0; k < sizeof ext / sizeof ext[0]; k++)
+		if (strcasecmp(dot, ext[k]) == 0)
+			return averr_set(err, "-o %s: avanim writes a video as "
+			    ".mp4 or .y4m, or frames and cues into a folder: "
+			    "name the file .mp4, or give a folder", out);
+	return 0;
+}
+
 int
 cue_format_for_output(struct cue_format_choice *c, const char *out,
     struct averr *err)
@@ -132,6 +159,8 @@ cue_format_for_output(struct cue_format_choice *c, const char *out,
 
 	if (out == NULL)
 		return 0;
+	if (foreign_video_name(out, err) != 0)
+		return -1;
 	rc = cue_output_file(c, out, err);
 	if (rc != 0)
 		return rc;

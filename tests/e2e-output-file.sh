@@ -140,12 +140,30 @@ av $R -o "$TMP/o/p.y4m" --sheet
 expect_rc 2 "render -o p.y4m --sheet"
 head -1 "$TMP/err" | grep -q -- "--sheet .*folder" && pass "--sheet needs a folder, it says" ||
 	fail "render --sheet: $(head -1 "$TMP/err")"
+# a video or picture name of a kind avanim does not write is not made a
+# folder of that name
+for x in talk.mov take.MKV clip.webm frame.png; do
+	av $R -o "$TMP/o/$x"
+	expect_rc 2 "render -o $x"
+	head -1 "$TMP/err" | grep -q -- "-o .*$x: avanim writes a video as \.mp4 or \.y4m" &&
+		pass "render -o $x: the usage error says what it writes" ||
+		fail "render -o $x: $(head -1 "$TMP/err")"
+	[ ! -e "$TMP/o/$x" ] && pass "render -o $x made no folder" ||
+		fail "render -o $x made $(ls -d "$TMP/o/$x")"
+done
+av animate "$TMP/none.wav" -o "$TMP/o/talk.mov"
+expect_rc 2 "animate -o talk.mov"
+[ ! -e "$TMP/o/talk.mov" ] && pass "animate -o talk.mov made no folder" ||
+	fail "animate -o talk.mov made a folder"
 store_dump "$TMP/after"
 cmp -s "$TMP/before" "$TMP/after" && pass "usage errors: store unchanged" || fail "usage errors: the store changed"
 [ ! -e "$TMP/o/p.mp4" ] && [ ! -e "$TMP/o/p.y4m" ] && pass "usage errors wrote nothing" ||
 	fail "usage errors left $(ls -d "$TMP"/o/p.* | tr '\n' ' ')"
 
-# --- a folder named x.mp4 is still a folder -------------------------------
+# --- a folder named x.mp4 or x.mkv is still a folder -----------------------
+mkdir "$TMP/o/d.mkv"
+av $R -o "$TMP/o/d.mkv"
+expect_rc 0 "render -o into a folder named d.mkv"
 mkdir "$TMP/o/d.mp4"
 av $R -o "$TMP/o/d.mp4"
 expect_rc 0 "render -o into a folder named d.mp4"
