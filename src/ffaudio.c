@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -244,6 +245,17 @@ drain(int out_fd, int log_fd, progress_fn stop, void *stop_ctx,
 	return 0;
 }
 
+/* Whether path is named as samples without a header are (.raw, .pcm),
+ * which ffmpeg cannot tell from anything else. */
+static int
+headerless_name(const char *path)
+{
+	size_t n = strlen(path);
+
+	return n >= 4 && (strcasecmp(path + n - 4, ".raw") == 0 ||
+	    strcasecmp(path + n - 4, ".pcm") == 0);
+}
+
 /* What went wrong, from ffmpeg's wait status and its first message. */
 static int
 failed(const char *path, int status, const char *reason, struct averr *err)
@@ -251,6 +263,11 @@ failed(const char *path, int status, const char *reason, struct averr *err)
 	if (strstr(reason, NO_STREAM) != NULL &&
 	    strncmp(reason, "Stream map", 10) == 0)
 		return averr_set(err, "%s: has no audio stream", path);
+	if (headerless_name(path))
+		return averr_set(err, "%s: samples without a header, it seems "
+		    "(ffmpeg cannot decode it: %s); give their rate, format "
+		    "and channels with --raw, as 16000,s16,1", path,
+		    reason[0] != '\0' ? reason : "no message");
 	if (reason[0] != '\0')
 		return averr_set(err, "%s: " KINDS ", and ffmpeg cannot decode "
 		    "it: %s", path, reason);
@@ -276,6 +293,11 @@ ffaudio_wav(const char *path, progress_fn stop, void *stop_ctx,
 
 	*wav = NULL;
 	*size = 0;
+	if (mp4_find_ffmpeg(ffmpeg, sizeof ffmpeg, &none) != 0 &&
+	    headerless_name(path))
+		return averr_set(err, "%s: samples without a header, it seems; "
+		    "give their rate, format and channels with --raw, as "
+		    "16000,s16,1", path);
 	if (mp4_find_ffmpeg(ffmpeg, sizeof ffmpeg, &none) != 0)
 		return averr_set(err, "%s: " KINDS "; reading M4A, WebM or the "
 		    "sound of a video needs ffmpeg (apt-get install ffmpeg)",

@@ -57,6 +57,14 @@ expect_rc 0 "the raw set's kept sound is scored"
 
 # Refusals: one line, exit 1 or 2, the store as it was.
 store_dump "$TMP/before"
+av animate "$TMP/take.raw" -o "$TMP/noraw.mp4"
+expect_rc 1 "a .raw file without --raw"
+expect_err_line "take\.raw: samples without a header, it seems.*--raw, as 16000,s16,1" \
+	"it names the file and says to give --raw"
+[ ! -e "$TMP/noraw.mp4" ] && pass "it wrote no video" || fail "it wrote a video"
+av import wav "$TMP/take.raw" --name noraw
+expect_rc 1 "import wav of a .raw file without --raw"
+expect_err_line "take\.raw: samples without a header, it seems" "import says so too"
 printf 'x' >>"$TMP/take.raw"
 av import wav "$TMP/take.raw" --raw 16000,s16,1 --name odd
 expect_rc 1 "a file of no whole sample frames"
@@ -111,7 +119,7 @@ else
 fi
 av animate "$TMP/take2.raw" -o "$TMP/cn" --format cues
 expect_rc 1 "without --raw a raw file is no sound file"
-expect_err_line "take2\.raw: not a sound file avanim can read \(WAV, FLAC, OGG or MP3\)" "it says so, naming the kinds it reads"
+expect_err_line "take2\.raw: samples without a header, it seems.*--raw" "it says so, and to give --raw"
 
 # TIDIGITS' digits as the package has them: 16 kHz 16-bit, no header.
 TID=/usr/share/pocketsphinx/test/data/tidigits/dhd.2934z.raw
