@@ -78,7 +78,7 @@ mp4_open(struct mp4_writer *m, const char *path, int width, int height,
 {
 	char ffmpeg[4096];
 	char *argv[40];
-	int fds[2], k = 0;
+	int fds[2], k = 0, cw, ch;
 
 	memset(m, 0, sizeof *m);
 	m->pid = -1;
@@ -112,9 +112,6 @@ mp4_open(struct mp4_writer *m, const char *path, int width, int height,
 		argv[k++] = "-b:a";
 		argv[k++] = "128k";
 	}
-	/* H.264 in 4:2:0 needs even sides. */
-	argv[k++] = "-vf";
-	argv[k++] = "pad=ceil(iw/2)*2:ceil(ih/2)*2";
 	/*
 	 * No -c:v: ffmpeg's MP4 muxer takes H.264 (libx264) when ffmpeg
 	 * was built with it and MPEG-4 part 2 otherwise, which is the choice
@@ -156,7 +153,15 @@ mp4_open(struct mp4_writer *m, const char *path, int width, int height,
 		wait_exit(m->pid);
 		return averr_set(err, "%s: out of memory", path);
 	}
-	if (y4m_open(&m->y4m, m->pipe, path, width, height, channels, fps,
+	/* H.264 in 4:2:0 needs even sides: ffmpeg's pad filter would drop
+	 * an odd last column, so the frames come padded. */
+	mp4_coded_size(width, height, &cw, &ch);
+	if ((cw != width || ch != height) &&
+	    image_init(&m->pad, cw, ch, channels, err) != 0) {
+		mp4_close(m, 1, NULL);
+		return averr_prefix(err, path);
+	}
+	if (y4m_open(&m->y4m, m->pipe, path, cw, ch, channels, fps,
 	    err) != 0) {
 		mp4_close(m, 1, NULL);
 		return -1;
@@ -164,11 +169,38 @@ mp4_open(struct mp4_writer *m, const char *path, int width, int height,
 	return 0;
 }
 
+/* img into pad (one pixel wider or taller, or both), the last column
+ * and row copied into the extra ones. */
+static void
+pad_frame(struct image *pad, const struct image *img)
+{
+	size_t c = (size_t)img->channels, row = (size_t)img->width * c;
+	size_t prow = (size_t)pad->width * c;
+
+	for (int y = 0; y < pad->height; y++) {
+		int sy = y < img->height ? y : img->height - 1;
+		uint8_t *d = pad->px + (size_t)y * prow;
+
+		memcpy(d, img->px + (size_t)sy * row, row);
+		if (pad->width > img->width)
+			memcpy(d + row, d + row - c, c);
+	}
+}
+
 int
 mp4_write_frame(struct mp4_writer *m, const struct image *img,
     struct averr *err)
 {
-	return y4m_write_frame(&m->y4m, img, err);
+	if (m->pad.px == NULL)
+		return y4m_write_frame(&m->y4m, img, err);
+	if (img->width + (img->width & 1) != m->pad.width ||
+	    img->height + (img->height & 1) != m->pad.height ||
+	    img->channels != m->pad.channels)
+		return averr_set(err, "%s: frame %zu is %d x %d, the video "
+		    "%d x %d", m->path, m->y4m.frames, img->width,
+		    img->height, m->pad.width, m->pad.height);
+	pad_frame(&m->pad, img);
+	return y4m_write_frame(&m->y4m, &m->pad, err);
 }
 
 /* The last non-blank line of the log, for a message. */
@@ -266,6 +298,7 @@ mp4_close(struct mp4_writer *m, int abandon, struct averr *err)
 		closed = fclose(m->pipe);
 	m->pipe = NULL;
 	y4m_close(&m->y4m);
+	image_free(&m->pad);
 	status = wait_exit(m->pid);
 	m->pid = -1;
 	if (abandon) {

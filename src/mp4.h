@@ -14,7 +14,8 @@
  * avanim writes YUV4MPEG2 into its standard input. The video is H.264
  * (libx264) when ffmpeg has that encoder, MPEG-4 part 2 otherwise (the
  * MP4 muxer's own choice: ffmpeg is started once per video);
- * odd sizes are padded to even ones. With a WAV file, its sound becomes
+ * odd sizes are padded to even ones with copies of the last column
+ * and row (no pixel of the frame lost, no black edge). With a WAV file, its sound becomes
  * the audio track (AAC). ffmpeg's messages go to PATH.log, which is
  * removed when all went well. A SIGPIPE from a dead ffmpeg must be
  * ignored by the caller (the write then fails with a message).
@@ -23,6 +24,7 @@ struct mp4_writer {
 	pid_t pid;
 	FILE *pipe;
 	struct y4m_writer y4m;
+	struct image pad;	/* a frame of odd sides at the even size */
 	char path[4096];
 	char shown[4096 + 320];	/* the name messages give: path, unless
 				 * the caller names the file it becomes */
@@ -34,7 +36,7 @@ struct mp4_writer {
 int mp4_find_ffmpeg(char *out, size_t outsz, struct averr *err);
 
 /* The size of the video for width x height frames: odd sides padded by
- * one pixel (4:2:0 needs even ones). */
+ * one pixel, a copy of the last column or row (4:2:0 needs even ones). */
 void mp4_coded_size(int width, int height, int *cw, int *ch);
 
 /* Start ffmpeg writing path; audio is a WAV file or NULL. */

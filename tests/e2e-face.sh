@@ -245,6 +245,20 @@ if command -v ffmpeg >/dev/null 2>&1 && command -v ffprobe >/dev/null 2>&1; then
 	[ "$rec" = "142,92" ] && [ "$got" = "$rec" ] &&
 		pass "the MP4 is padded to 142 x 92 and the export says so" ||
 		fail "recorded $rec, ffprobe $got"
+	# The padding copies the last column and row: the frame's own last
+	# column is there, and no black edge.
+	av render --track "$TMP/open.csv" --face big -o "$TMP/mp" --size 141x91
+	ffmpeg -loglevel error -y -i "$TMP/m/video.mp4" -frames:v 1 \
+		"$TMP/m0.png" || fail "ffmpeg cannot read the odd MP4's frame"
+	"$PY" -c 'import sys, cv2, numpy as np
+v = cv2.imread(sys.argv[1]).astype(int); f = cv2.imread(sys.argv[2]).astype(int)
+d = lambda a, b: float(np.abs(a - b).mean())
+got = (d(v[:91, 140], f[:, 140]), d(v[:91, 141], f[:, 140]), d(v[91, :141], f[90]))
+print("MP4 against PNG: last column %.1f, pad column %.1f, pad row %.1f" % got)
+sys.exit(not (v.shape[:2] == (92, 142) and max(got) < 8))' \
+		"$TMP/m0.png" "$TMP/mp/frame_0000.png" &&
+		pass "the odd MP4 keeps its last column and pads with copies" ||
+		fail "the odd MP4's edge is not the frame's"
 	av list exports --json
 	grep -q '"width": 142' "$TMP/out" && pass "list exports has the MP4's size" ||
 		fail "list exports: $(grep width "$TMP/out" | tail -1)"
