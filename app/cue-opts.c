@@ -126,16 +126,16 @@ cue_output_file(struct cue_format_choice *c, const char *out,
 }
 
 /*
- * A usage error when out, not a folder, is named as a video or picture
- * file of a kind avanim does not write (talk.mov, take.mkv): made a
- * folder, it would be a folder of that name holding video.mp4.
+ * A usage error when out, not a folder, is named as a video file of a
+ * kind avanim does not write (talk.mov, take.mkv): made a folder, it
+ * would be a folder of that name holding video.mp4. (A folder named
+ * frames.png is a folder, as ever.)
  */
 static int
 foreign_video_name(const char *out, struct averr *err)
 {
 	static const char *const ext[] = { ".mov", ".mkv", ".webm", ".avi",
-	    ".m4v", ".gif", ".wmv", ".ogv", ".mpg", ".mpeg", ".flv", ".png",
-	    ".jpg", ".jpeg" };
+	    ".m4v", ".gif", ".wmv", ".ogv", ".mpg", ".mpeg", ".flv" };
 	const char *dot = strrchr(out, '.');
 	struct stat sb;
 

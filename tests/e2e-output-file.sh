@@ -140,9 +140,9 @@ av $R -o "$TMP/o/p.y4m" --sheet
 expect_rc 2 "render -o p.y4m --sheet"
 head -1 "$TMP/err" | grep -q -- "--sheet .*folder" && pass "--sheet needs a folder, it says" ||
 	fail "render --sheet: $(head -1 "$TMP/err")"
-# a video or picture name of a kind avanim does not write is not made a
-# folder of that name
-for x in talk.mov take.MKV clip.webm frame.png; do
+# a video name of a kind avanim does not write is not made a folder of
+# that name (frames.png still is)
+for x in talk.mov take.MKV clip.webm anim.gif; do
 	av $R -o "$TMP/o/$x"
 	expect_rc 2 "render -o $x"
 	head -1 "$TMP/err" | grep -q -- "-o .*$x: avanim writes a video as \.mp4 or \.y4m" &&
@@ -164,6 +164,10 @@ cmp -s "$TMP/before" "$TMP/after" && pass "usage errors: store unchanged" || fai
 mkdir "$TMP/o/d.mkv"
 av $R -o "$TMP/o/d.mkv"
 expect_rc 0 "render -o into a folder named d.mkv"
+av $R -o "$TMP/o/frames.png"
+expect_rc 0 "render -o frames.png makes a folder of that name"
+[ -f "$TMP/o/frames.png/frame_0000.png" ] && pass "its frames are in frames.png/" ||
+	fail "render -o frames.png: $(ls -A "$TMP/o/frames.png" 2>&1 | head -3)"
 mkdir "$TMP/o/d.mp4"
 av $R -o "$TMP/o/d.mp4"
 expect_rc 0 "render -o into a folder named d.mp4"
