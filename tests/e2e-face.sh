@@ -108,13 +108,34 @@ tr -d ' \n' <"$TMP/out" | sed 's/.*"n":1,"x":\([^,]*\),"y":\([^,]*\),.*"n":7,"x"
 expect_out '"mesh_source": "the demo.s drawn mouth"' "the face says its template"
 expect_out '"scale": 0\.92' "its scale is the ratio of the mouth widths"
 
-# Fits that cannot be: the mesh would leave the image, a triangle would
+# A close-up framed tighter than the template: the fixed outer points
+# that would leave the image are on its edge, the lips where asked, and
+# it renders.
+av import face --image "$TMP/big.png" --mesh "$TMP/mesh.txt" \
+	--fit 20,74,240,74 --name wide
+expect_rc 0 "a fit whose fixed outer points would leave the image"
+av show wide --json
+tr -d ' \n' <"$TMP/out" | grep -o '"n":[0-9]*,"x":[^,]*,"y":[^,}]*' |
+	sed 's/"n":\([0-9]*\),"x":\([^,]*\),"y":\(.*\)/\1 \2 \3/' >"$TMP/wide.xy"
+awk 'function near(a, b) { return a - b < 1e-6 && b - a < 1e-6 }
+    $2 < 0 || $3 < 0 || $2 > 259 || $3 > 157 { bad = 1 }
+    $1 == 12 && near($2, 0) && near($3, 0) { corner = 1 }
+    ($1 == 1 && near($2, 20) && near($3, 74)) ||
+    ($1 == 7 && near($2, 240) && near($3, 74)) { c++ }
+    END { exit !(NR == 33 && !bad && corner && c == 2) }' "$TMP/wide.xy" &&
+	pass "its outer points are on the image's edge, its corners where given" ||
+	fail "the close-up's mesh: $(tr '\n' ' ' <"$TMP/wide.xy" | head -c 300)"
+printf 'w,h1,h2\n0,0,0\n-4,2,12\n' >"$TMP/open.csv"
+av render --track "$TMP/open.csv" --face wide -o "$TMP/wide"
+expect_rc 0 "render on the close-up"
+
+# Fits that cannot be: the lips would leave the image, a triangle would
 # flip; one line, the store as it was.
 store_dump "$TMP/before"
-expect_refused 'big\.png: the fitted mesh puts vertex [0-9]+ \(fixed outer point\) at x -?[0-9.]+, y -?[0-9.]+, outside the 260 x 158 image' \
-	"a fit that leaves the image" \
+expect_refused 'big\.png: the fitted mesh puts vertex [0-9]+ \(outer upper lip[^)]*\) at x -?[0-9.]+, y -?[0-9.]+, outside the 260 x 158 image' \
+	"a fit whose lips leave the image" \
 	import face --image "$TMP/big.png" --mesh "$TMP/mesh.txt" \
-	--fit 20,74,240,74 --name wide
+	--fit 60,3,200,3 --name high
 expect_refused 'big\.png: the fitted mesh flips triangle [0-9]+ \(vertices [0-9]+, [0-9]+, [0-9]+\) at vertex [0-9]+ \(' \
 	"a fit that flips a triangle" \
 	import face --image "$TMP/big.png" --mesh "$TMP/mesh.txt" \
@@ -224,11 +245,49 @@ if command -v ffmpeg >/dev/null 2>&1 && command -v ffprobe >/dev/null 2>&1; then
 	[ "$rec" = "142,92" ] && [ "$got" = "$rec" ] &&
 		pass "the MP4 is padded to 142 x 92 and the export says so" ||
 		fail "recorded $rec, ffprobe $got"
+	# The padding copies the last column and row: the frame's own last
+	# column is there, and no black edge.
+	av render --track "$TMP/open.csv" --face big -o "$TMP/mp" --size 141x91
+	ffmpeg -loglevel error -y -i "$TMP/m/video.mp4" -frames:v 1 \
+		"$TMP/m0.png" || fail "ffmpeg cannot read the odd MP4's frame"
+	"$PY" -c 'import sys, cv2, numpy as np
+v = cv2.imread(sys.argv[1]).astype(int); f = cv2.imread(sys.argv[2]).astype(int)
+d = lambda a, b: float(np.abs(a - b).mean())
+got = (d(v[:91, 140], f[:, 140]), d(v[:91, 141], f[:, 140]), d(v[91, :141], f[90]))
+print("MP4 against PNG: last column %.1f, pad column %.1f, pad row %.1f" % got)
+sys.exit(not (v.shape[:2] == (92, 142) and max(got) < 8))' \
+		"$TMP/m0.png" "$TMP/mp/frame_0000.png" &&
+		pass "the odd MP4 keeps its last column and pads with copies" ||
+		fail "the odd MP4's edge is not the frame's"
 	av list exports --json
 	grep -q '"width": 142' "$TMP/out" && pass "list exports has the MP4's size" ||
 		fail "list exports: $(grep width "$TMP/out" | tail -1)"
 else
 	echo "ffmpeg or ffprobe is not installed: not checking MP4 sizes"
+fi
+# A CMYK JPEG (as print work and some editors save) is read as RGB in
+# its own colours: its neutral frame is the RGB image's.
+if "$PY" -c 'import PIL' 2>/dev/null; then
+	"$PY" -c 'import sys; from PIL import Image
+Image.open(sys.argv[1]).convert("CMYK").save(sys.argv[2], quality=95)' \
+		"$TMP/big.png" "$TMP/cmyk.jpg" || fail "write the CMYK JPEG"
+	av import face --image "$TMP/cmyk.jpg" --mesh "$TMP/mesh.txt" --name cmyk
+	expect_rc 0 "import face of a CMYK JPEG"
+	expect_out '^cmyk .*260 x 158 RGB' "it is an RGB face"
+	printf 'w,h1,h2\n0,0,0\n' >"$TMP/rest.csv"
+	av render --track "$TMP/rest.csv" --face cmyk -o "$TMP/cmyk" \
+		--interior source
+	expect_rc 0 "render the CMYK face"
+	"$PY" -c 'import sys, cv2, numpy as np
+a = cv2.imread(sys.argv[1]).astype(int); b = cv2.imread(sys.argv[2]).astype(int)
+d = np.abs(a - b)
+print("CMYK against RGB: mean %.2f, max %d" % (d.mean(), d.max()))
+sys.exit(not (a.shape == b.shape and d.mean() < 2 and d.max() < 40))' \
+		"$TMP/cmyk/frame_0000.png" "$TMP/big.png" &&
+		pass "the CMYK face has the RGB image's colours" ||
+		fail "the CMYK face's colours are not the image's"
+else
+	echo "no Pillow to write a CMYK JPEG: not checking one"
 fi
 av render --track "$TMP/open.csv" --face drawn -o "$TMP/bad" --zoom 2 --size 10x10
 expect_rc 2 "--zoom and --size together"
