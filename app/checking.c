@@ -21,29 +21,82 @@
 #include "store-set.h"
 #include "text.h"
 
-/* One problem found: printed at once, counted. */
+/* One problem found: printed at once, counted. An allocation that
+ * failed on the way is no problem of the store: the first one is kept
+ * in oom and ends the check with an error. */
 struct check_report {
 	int problems;
 	int checked;
+	int failed;
+	struct averr oom;
 };
 
+/* 1 when msg tells of an allocation that failed ("out of memory",
+ * "FILE: out of memory", "out of memory for ..."), not of the store. */
+static int
+alloc_failure(const char *msg)
+{
+	const char *p = strstr(msg, "out of memory");
+
+	return p != NULL && (p == msg || (p - msg >= 2 && p[-2] == ':' &&
+	    p[-1] == ' '));
+}
+
+/* Keep the first allocation failure; 1 once there is one. */
+static int
+check_failed(struct check_report *r, const char *msg)
+{
+	if (!r->failed)
+		averr_set(&r->oom, "%s", msg);
+	r->failed = 1;
+	return 1;
+}
+
+/* Print and count one problem of what the store holds: a line of its
+ * own. */
+static void
+report_problem(struct check_report *r, const char *line)
+{
+	char *safe;
+
+	if (alloc_failure(line)) {
+		check_failed(r, line);
+		return;
+	}
+	safe = text_escape(line);
+	if (safe == NULL) {
+		check_failed(r, "out of memory");
+		return;
+	}
+	printf("problem: %s\n", safe);
+	free(safe);
+	r->problems++;
+}
+
+/* A problem of the object what NAME. */
 static void
 problem(struct check_report *r, const char *what, const char *name,
     const char *msg)
 {
 	size_t wl = strlen(what), nl = strlen(name);
-	char *safe_name = text_escape(name), *safe_msg = text_escape(msg);
+	char *safe_name, *safe_msg;
 
 	/* Messages from the store often name the object already. */
-	if (strncmp(msg, what, wl) == 0 && msg[wl] == ' ' &&
-	    strncmp(msg + wl + 1, name, nl) == 0)
-		printf("problem: %s\n", safe_msg ? safe_msg : "out of memory");
-	else
-		printf("problem: %s %s: %s\n", what, safe_name ? safe_name :
-		    "?", safe_msg ? safe_msg : "out of memory");
+	if (alloc_failure(msg) || (strncmp(msg, what, wl) == 0 &&
+	    msg[wl] == ' ' && strncmp(msg + wl + 1, name, nl) == 0)) {
+		report_problem(r, msg);
+		return;
+	}
+	safe_name = text_escape(name);
+	safe_msg = text_escape(msg);
+	if (safe_name == NULL || safe_msg == NULL) {
+		check_failed(r, "out of memory");
+	} else {
+		printf("problem: %s %s: %s\n", what, safe_name, safe_msg);
+		r->problems++;
+	}
 	free(safe_name);
 	free(safe_msg);
-	r->problems++;
 }
 
 /* A name that breaks the name rule (one stored by an older avanim or
@@ -239,11 +292,8 @@ static void
 storage_problem(void *arg, const char *msg)
 {
 	struct check_report *r = arg;
-	char *safe = text_escape(msg);
 
-	printf("problem: %s\n", safe != NULL ? safe : "out of memory");
-	free(safe);
-	r->problems++;
+	report_problem(r, msg);
 }
 
 /* What "check" checks beyond SQLite's own check, kind by kind. */
@@ -258,12 +308,12 @@ check_objects(struct store *st, struct check_report *r, struct averr *err)
 		return -1;
 	if (store_set_list(st, &sets, &n, err) != 0)
 		return -1;
-	for (size_t k = 0; k < n; k++)
+	for (size_t k = 0; k < n && !r->failed; k++)
 		check_set(st, &sets[k], r);
 	store_set_summaries_free(sets, n);
 	if (store_face_list(st, &faces, &n, err) != 0)
 		return -1;
-	for (size_t k = 0; k < n; k++)
+	for (size_t k = 0; k < n && !r->failed; k++)
 		check_face(st, &faces[k], r);
 	store_face_summaries_free(faces, n);
 	{
@@ -272,12 +322,12 @@ check_objects(struct store *st, struct check_report *r, struct averr *err)
 
 		if (store_run_list(st, &runs, &n, err) != 0)
 			return -1;
-		for (size_t k = 0; k < n; k++)
+		for (size_t k = 0; k < n && !r->failed; k++)
 			check_run(st, &runs[k], r);
 		store_run_list_free(runs, n);
 		if (store_export_list(st, &exports, &n, err) != 0)
 			return -1;
-		for (size_t k = 0; k < n; k++)
+		for (size_t k = 0; k < n && !r->failed; k++)
 			check_export(&exports[k], r);
 		store_export_list_free(exports, n);
 	}
@@ -287,26 +337,25 @@ check_objects(struct store *st, struct check_report *r, struct averr *err)
 int
 app_check(const char *db_path, int quiet, int *problems, struct averr *err)
 {
-	struct check_report r = { 0, 0 };
+	struct check_report r = { 0, 0, 0, { "" } };
 	struct store *st;
 
 	*problems = 0;
 	if (store_open(&st, db_path, STORE_OPEN_EXISTING, err) != 0)
 		return -1;
-	if (store_integrity_check(st, err) != 0) {
-		printf("problem: %s\n", err->msg);
-		r.problems++;
-	} else if (!quiet) {
+	if (store_integrity_check(st, err) != 0)
+		report_problem(&r, err->msg);
+	else if (!quiet)
 		printf("integrity_check: ok\n");
-	}
-	if (check_objects(st, &r, err) != 0) {
-		printf("problem: %s\n", err->msg);
-		r.problems++;
-	}
-	/* a store that failed under the checks is an error, not a problem
-	 * of what it holds */
-	if (store_failure(st) != NULL) {
-		averr_set(err, "%s", store_failure(st));
+	if (!r.failed && check_objects(st, &r, err) != 0)
+		report_problem(&r, err->msg);
+	/* a store that failed under the checks, or an allocation that
+	 * failed, is an error, not a problem of what the store holds */
+	if (store_failure(st) != NULL || r.failed) {
+		if (store_failure(st) != NULL)
+			averr_set(err, "%s", store_failure(st));
+		else
+			*err = r.oom;
 		store_close(st);
 		return -1;
 	}

@@ -215,6 +215,9 @@ load_face(struct store *st, sqlite3_stmt *stmt, const char *name,
 	    sqlite3_column_int(stmt, FACE_CHANNELS), err) != 0) {
 		sqlite3_finalize(stmt);
 		face_free(f);
+		/* an image too big to hold is no damage of the store */
+		if (strncmp(err->msg, "out of memory", 13) == 0)
+			return -1;
 		return averr_set(err, "face '%s': the stored face is damaged",
 		    name);
 	}

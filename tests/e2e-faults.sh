@@ -14,7 +14,8 @@
 # a run or export that is not done); a run that does not reach it
 # succeeds. Then list, show and check meet a busy or failing store in
 # the middle of their reading: each fails with one line, none reports
-# success (24 of their store calls, 6 busy). Under the sanitizers a leak
+# success (24 of their store calls, 6 busy); check meets a failing
+# allocation (24 of them) with an error, not a problem of the store. Under the sanitizers a leak
 # on any of these paths fails it (LeakSanitizer's report is more than
 # one line, its exit status not 1).
 . "$top_srcdir/tests/lib.sh"
@@ -186,6 +187,9 @@ SPREAD=24
 for c in list "show base" "show mp5/train" check; do
 	walk sqlite "" $c
 done
+# an allocation that fails in a check is an error, never a problem
+# reported of the store
+walk malloc "" check
 SPREAD=6
 for c in list "show base" "show mp5/train" check; do
 	walk busy "" $c
