@@ -164,11 +164,15 @@ show_set_text(const struct featureset *fs, const struct set_shape *sh)
 		printf("silence      none (every frame is speech)\n");
 	featureset_frontend(fs, &fe);
 	printf("front end    %s\n", frontend_text(&fe, fet));
-	if (fs->energy.rows > 0)
-		printf("energy       %zu frames at or under the floor of %g "
-		    "dBFS (silence)\n", featureset_energy_quiet(&fs->energy, &fe),
+	if (fs->energy.rows > 0) {
+		size_t quiet = featureset_energy_quiet(&fs->energy, &fe);
+
+		printf("energy       %zu frame%s at or under the floor of %g "
+		    "dBFS (silence)\n", quiet, text_plural(quiet),
 		    fe.floor_dbfs);
-	printf("speech       %zu frames\n", sh->speech_frames);
+	}
+	printf("speech       %zu frame%s\n", sh->speech_frames,
+	    text_plural(sh->speech_frames));
 	if (fs->sound_set != 0)
 		printf("sound        kept in the store (set:%lld from frame "
 		    "%lld); videos carry it\n", (long long)fs->sound_set,
@@ -332,8 +336,8 @@ print_face(struct store *st, int64_t id, int as_json, const char *sheet,
 		printf("face         %s\n", f.name);
 		printf("image        %d x %d %s\n", f.image.width,
 		    f.image.height, f.image.channels == 1 ? "gray" : "RGB");
-		printf("mesh         %d vertices, %d triangles\n",
-		    f.mesh.nverts, f.mesh.ntris);
+		printf("mesh         %d vertices, %d triangle%s\n",
+		    f.mesh.nverts, f.mesh.ntris, text_plural(f.mesh.ntris));
 		printf("rig          %s\n", face_rig_kind(&f));
 		printf("scale        %g\n", f.scale);
 		print_escaped("source", f.source);

@@ -15,6 +15,7 @@
 #include "look-opts.h"
 #include "mp4.h"
 #include "progress.h"
+#include "text.h"
 
 static int cmd_animate_run(struct cmd_ctx *, void *, int, char **);
 
@@ -168,8 +169,9 @@ print_result(const struct animate_result *r, int as_json)
 
 	snprintf(name, sizeof name, "export-%lld", (long long)r->export_id);
 	if (!as_json) {
-		printf("%-12s %zu frames  %d x %d  %s  %g fps  %.2f s of sound  "
-		    "model %s  %s\n", name, r->frames, r->width, r->height,
+		printf("%-12s %zu frame%s  %d x %d  %s  %g fps  %.2f s of sound  "
+		    "model %s  %s\n", name, r->frames, text_plural(r->frames),
+		    r->width, r->height,
 		    r->format, r->fps, r->seconds, r->model, r->path);
 		if (r->sheet[0] != '\0')
 			printf("%-12s %s\n", "sheet", r->sheet);

@@ -258,13 +258,14 @@ import_wav(struct cmd_ctx *ctx, const struct import_opts *o)
 	if (rc != 0)
 		return cmd_error(&cmd_import_entry, &err);
 	table_put_padded(stdout, fs.name, 24);
-	printf(" %6zu frames  audio %zu x %zu  visual %zu x %zu  "
-	    "%d utterance%s  silence %.6g,%.6g  %zu speech frames, %zu "
-	    "under %g dBFS\n", fs.audio.rows, fs.audio.rows,
-	    fs.audio.cols, fs.visual.rows, fs.visual.cols,
-	    fs.nsegs, fs.nsegs == 1 ? "" : "s", fs.silence[0], fs.silence[1],
-	    featureset_speech_frames(&fs), featureset_quiet_frames(&fs),
-	    fs.fe.floor_dbfs);
+	printf(" %6zu frame%s  audio %zu x %zu  visual %zu x %zu  "
+	    "%d utterance%s  silence %.6g,%.6g  %zu speech frame%s, %zu "
+	    "under %g dBFS\n", fs.audio.rows, text_plural(fs.audio.rows),
+	    fs.audio.rows, fs.audio.cols, fs.visual.rows, fs.visual.cols,
+	    fs.nsegs, text_plural(fs.nsegs), fs.silence[0], fs.silence[1],
+	    featureset_speech_frames(&fs),
+	    text_plural(featureset_speech_frames(&fs)),
+	    featureset_quiet_frames(&fs), fs.fe.floor_dbfs);
 	featureset_free(&fs);
 	return CMD_OK;
 }
@@ -286,8 +287,9 @@ import_cues(struct cmd_ctx *ctx, const struct import_opts *o)
 	if (app_import_cues(ctx->db_path, o, &fs, &err) != 0)
 		return cmd_error(&cmd_import_entry, &err);
 	table_put_padded(stdout, fs.name, 24);
-	printf(" %6zu frames  visual %zu x %zu  %s  %g fps\n",
-	    fs.visual.rows, fs.visual.rows, fs.visual.cols, o->audio != NULL ?
+	printf(" %6zu frame%s  visual %zu x %zu  %s  %g fps\n",
+	    fs.visual.rows, text_plural(fs.visual.rows), fs.visual.rows,
+	    fs.visual.cols, o->audio != NULL ?
 	    "with its sound" : "no sound", fs.fps);
 	featureset_free(&fs);
 	return CMD_OK;
@@ -297,10 +299,10 @@ static void
 print_set_line(const struct featureset *fs)
 {
 	table_put_padded(stdout, fs->name, 24);
-	printf(" %6zu frames  audio %zu x %zu  visual %zu x %zu  "
-	    "%d utterance%s\n", fs->audio.rows, fs->audio.rows,
-	    fs->audio.cols, fs->visual.rows, fs->visual.cols, fs->nsegs,
-	    fs->nsegs == 1 ? "" : "s");
+	printf(" %6zu frame%s  audio %zu x %zu  visual %zu x %zu  "
+	    "%d utterance%s\n", fs->audio.rows, text_plural(fs->audio.rows),
+	    fs->audio.rows, fs->audio.cols, fs->visual.rows, fs->visual.cols,
+	    fs->nsegs, text_plural(fs->nsegs));
 }
 
 static int

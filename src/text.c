@@ -257,3 +257,9 @@ text_escape(const char *s)
 	out[o] = '\0';
 	return out;
 }
+
+const char *
+text_plural(long long n)
+{
+	return n == 1 ? "" : "s";
+}

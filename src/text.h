@@ -70,4 +70,9 @@ char *text_escape(const char *s);
  * it does not fit; the length written. */
 size_t text_escape_into(const char *s, char *out, size_t n);
 
+/* The ending of an English plural for a count of n: "" for 1, "s" for
+ * any other, as in printf("%zu frame%s", n, text_plural(n)). A static
+ * string. */
+const char *text_plural(long long n);
+
 #endif

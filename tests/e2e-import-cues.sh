@@ -126,6 +126,11 @@ printf '0.00\tX\t\r\n0.50\tD\t\r\n1.00\tX\t\r\n' >"$TMP/crlf.tsv"
 av import cues "$TMP/crlf.tsv" --name crlf-tsv
 expect_rc 0 "a TSV with CR LF and a tab after each shape"
 expect_out "crlf-tsv +30 frames" "it gives its 30 frames"
+# One cue of one frame: the summary counts it in the singular.
+printf '0.00\tX\n0.03\tX\n' >"$TMP/one.tsv"
+av import cues "$TMP/one.tsv" --name one-frame
+expect_rc 0 "a TSV of one frame"
+expect_out "^one-frame +1 frame  visual" "it gives its 1 frame, not \"1 frames\""
 # Papagayo-NG's export writes a rest on the frame of the shape before it
 # (frame 4 AI, then 4 rest): the later name is the frame's, as in Moho.
 printf 'MohoSwitch1\n1 rest\n3 MBP\n4 AI\n4 rest\n5 rest\n8 E\n11 rest\n' >"$TMP/papagayo.dat"
