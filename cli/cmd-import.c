@@ -459,6 +459,11 @@ cmd_import_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 			    "required");
 		if (name_check(o->name, "--name", &nerr) != 0)
 			return cmd_usage(&cmd_import_entry, nerr.msg);
+		/* the sets' names are made from it: one line is enough */
+		if (name_parts_check(o->name, "--name", &nerr) != 0) {
+			cmd_error(&cmd_import_entry, &nerr);
+			return CMD_USAGE;
+		}
 		if (o->wav_opts && import_kinds[k].run != import_wav)
 			return cmd_usage(&cmd_import_entry, "--labels, --coeffs, "
 			    "--context, --window, --cmn, --floor, --raw, "

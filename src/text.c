@@ -191,6 +191,29 @@ name_check(const char *name, const char *what, struct averr *err)
 	return 0;
 }
 
+int
+name_parts_check(const char *name, const char *what, struct averr *err)
+{
+	char meant[NAME_MAX_BYTES + 1];
+	size_t n = strlen(name), o = 0;
+
+	if (n == 0 || n > NAME_MAX_BYTES)
+		return name_check(name, what, err);
+	if (name[0] != '/' && name[n - 1] != '/' && strstr(name, "//") == NULL)
+		return 0;
+	for (size_t k = 0; k < n; k++)
+		if (name[k] != '/' || (o > 0 && meant[o - 1] != '/'))
+			meant[o++] = name[k];
+	if (o > 0 && meant[o - 1] == '/')
+		o--;
+	meant[o] = '\0';
+	if (o == 0)
+		return averr_set(err, "%s '%s' has no part between its '/'s", what,
+		    name);
+	return averr_set(err, "%s '%s' has an empty part (a '/' at its start "
+	    "or end, or \"//\"): write '%s'", what, name, meant);
+}
+
 size_t
 text_escape_into(const char *s, char *out, size_t n)
 {

@@ -20,6 +20,14 @@
 int name_check(const char *name, const char *what, struct averr *err);
 
 /*
+ * A name that others are made from ("NAME/train"): every part between
+ * '/'s is not empty (no '/' at its start or end, no "//"). 0 when so;
+ * else -1 with a message naming what and the name with the empty parts
+ * dropped, as the name likely meant.
+ */
+int name_parts_check(const char *name, const char *what, struct averr *err);
+
+/*
  * The UTF-8 sequence at p (at most n bytes): its length (1-4) and code
  * point, or 0 when it is not valid UTF-8 (overlong, a surrogate, beyond
  * U+10FFFF, cut short).

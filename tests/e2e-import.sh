@@ -55,6 +55,24 @@ cmp -s "$TMP/before" "$TMP/after" && pass "store unchanged by the refusal" ||
 av import mat "$MAT" --name mp5 --replace
 expect_rc 0 "import --replace"
 
+# A --name with an empty part between its '/'s (the sets would be
+# "foo//train") is refused in one line that says what was meant, exit 2,
+# the store unchanged.
+store_dump "$TMP/before"
+for bad in foo/ /foo foo//bar; do
+	av import mat "$MAT" --name "$bad"
+	expect_rc 2 "import mat --name $bad"
+	meant=$(echo "$bad" | sed 's,//*,/,g; s,^/,,; s,/$,,')
+	expect_err_line "^avanim: import: --name '$bad' has an empty part .*: write '$meant'\$" \
+		"--name $bad: refused, naming $meant"
+done
+av import mat "$MAT" --name /
+expect_rc 2 "import mat --name /"
+expect_err_line "^avanim: import: --name '/' has no part between its '/'s\$" "--name /: refused"
+store_dump "$TMP/after"
+cmp -s "$TMP/before" "$TMP/after" && pass "store unchanged by the bad names" ||
+	fail "store changed by an import under a bad --name"
+
 # The face from the JPEG and from the PNG: same size, same pixels.
 av import face --image "$ECE417_DIR/mouth.jpg" --mesh "$ECE417_DIR/mesh.txt" --name mouth
 expect_rc 0 "import face (JPEG)"
