@@ -20,6 +20,14 @@
 int name_check(const char *name, const char *what, struct averr *err);
 
 /*
+ * A name that others are made from ("NAME/train"): every part between
+ * '/'s is not empty (no '/' at its start or end, no "//"). 0 when so;
+ * else -1 with a message naming what and the name with the empty parts
+ * dropped, as the name likely meant.
+ */
+int name_parts_check(const char *name, const char *what, struct averr *err);
+
+/*
  * The UTF-8 sequence at p (at most n bytes): its length (1-4) and code
  * point, or 0 when it is not valid UTF-8 (overlong, a surrogate, beyond
  * U+10FFFF, cut short).
@@ -69,5 +77,10 @@ char *text_escape(const char *s);
 /* The same into out (size n, n > 0), cut short (at a whole escape) when
  * it does not fit; the length written. */
 size_t text_escape_into(const char *s, char *out, size_t n);
+
+/* The ending of an English plural for a count of n: "" for 1, "s" for
+ * any other, as in printf("%zu frame%s", n, text_plural(n)). A static
+ * string. */
+const char *text_plural(long long n);
 
 #endif
