@@ -457,7 +457,7 @@ libavcli_a_SOURCES += cli/cmd-live.c
 dist_man_MANS += man/avanim-live.1
 # --- the workbench's Live screen ---
 libavtui_a_SOURCES += tui/screen-live.c
-SH_TESTS += tests/e2e-tui-live.sh tests/e2e-tui-record.sh
+SH_TESTS += tests/e2e-tui-live.sh tests/e2e-tui-live-end.sh tests/e2e-tui-record.sh
 # --- which language a transcript reads as ---
 if HAVE_CMOCKA
 check_PROGRAMS += tests/test-langguess

@@ -2005,3 +2005,20 @@ out:
 	take_free(&t);
 	return rc;
 }
+
+void
+live_end_line(const struct live_opts *o, const struct live_result *res,
+    const char *quit, char *buf, size_t size)
+{
+	char how[64];
+
+	if (res->end == LIVE_END_STREAM && res->limited)
+		snprintf(how, sizeof how, "--seconds %g reached", o->seconds);
+	else
+		snprintf(how, sizeof how, "%s", res->end == LIVE_END_STREAM ?
+		    "the sound ended" : quit);
+	snprintf(buf, size, "%s after %zu frame%s (%.1f s): latency median "
+	    "%.1f ms, 95%% %.1f ms (lookahead %.0f ms), %zu dropped", how,
+	    res->frames, res->frames == 1 ? "" : "s", res->seconds,
+	    res->median_ms, res->p95_ms, res->lookahead_ms, res->dropped);
+}

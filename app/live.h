@@ -141,4 +141,14 @@ int app_live(const char *db_path, const struct live_opts *o,
  */
 int live_input_check(const struct live_opts *o, struct averr *err);
 
+/*
+ * How the take o made and res tells of ended, as live's last line says
+ * it, into buf (size bytes, cut to fit): "the sound ended", "--seconds S
+ * reached", or quit (what to call a take that q or the view hook ended)
+ * when neither, then "after N frame(s) (S s)", the latency median and
+ * 95th percentile (ms), the lookahead (ms) and the frames dropped.
+ */
+void live_end_line(const struct live_opts *o, const struct live_result *res,
+    const char *quit, char *buf, size_t size);
+
 #endif

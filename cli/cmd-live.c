@@ -217,6 +217,7 @@ cmd_live_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 	struct live_result res;
 	struct cmd_stop stop;
 	struct averr err;
+	char line[AVERR_MAX];
 	int rc;
 
 	(void)args;
@@ -244,17 +245,8 @@ cmd_live_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 		    "; no take kept: no frame was made");
 		return CMD_FAIL;
 	default:
-		fputs("avanim: live: ", stderr);
-		if (res.end == LIVE_END_QUIT)
-			fputs("quit", stderr);
-		else if (res.limited)
-			fprintf(stderr, "--seconds %g reached", o->seconds);
-		else
-			fputs("the sound ended", stderr);
-		fprintf(stderr, " after %zu frame%s (%.1f s): latency median "
-		    "%.1f ms, 95%% %.1f ms (lookahead %.0f ms), %zu dropped",
-		    res.frames, res.frames == 1 ? "" : "s", res.seconds,
-		    res.median_ms, res.p95_ms, res.lookahead_ms, res.dropped);
+		live_end_line(o, &res, "quit", line, sizeof line);
+		fprintf(stderr, "avanim: live: %s", line);
 		if (o->out == LIVE_OUT_VMC)
 			vmc_summary(&res);
 		fputc('\n', stderr);

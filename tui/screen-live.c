@@ -311,15 +311,15 @@ start_take(struct tui *t)
 		tui_error(t, "%s", err.msg);
 		return;
 	}
-	n = snprintf(lv.ended, sizeof lv.ended, "%s after %zu frames (%.1f s): "
-	    "latency median %.1f ms, 95%% %.1f ms (lookahead %.0f ms), %zu "
-	    "dropped", res.end == LIVE_END_STREAM ? "the sound ended" :
-	    "stopped", res.frames, res.seconds, res.median_ms, res.p95_ms,
-	    res.lookahead_ms, res.dropped);
+	/* ended as live's last line says it; a take x, q or Esc ended is
+	 * "stopped" */
+	live_end_line(&o, &res, "stopped", lv.ended, sizeof lv.ended);
+	n = (int)strlen(lv.ended);
 	if (o.record != NULL && n > 0 && (size_t)n < sizeof lv.ended) {
 		if (res.kept > 0)
 			snprintf(lv.ended + n, sizeof lv.ended - (size_t)n,
-			    "; %zu frames kept in the set %s", res.kept, name);
+			    "; %zu frame%s kept in the set %s", res.kept,
+			    res.kept == 1 ? "" : "s", name);
 		else
 			snprintf(lv.ended + n, sizeof lv.ended - (size_t)n,
 			    "; no take kept as %s: no frame was made", name);
