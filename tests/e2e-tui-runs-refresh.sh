@@ -33,13 +33,22 @@ screen | grep -Eq '^ rtwo +done ' && screen | grep -Eq '^ rthree +done ' &&
 	pass "the other rows stay" || fail "rows went: $(screen)"
 
 # A run deleted while its details show: back to the list, saying so by
-# its name.
+# its name; the q meant as back does not quit then.
 keys g Enter
 wait_for '^ rone  done' "Enter shows rone's details"
 av delete rone
 expect_rc 0 "delete rone in another process"
 wait_for '^run rone was deleted: back to the list' "the details say the run was deleted"
 wait_gone '^ rone ' "a deleted run goes"
+# The q the user meant as "back" from the details, typed after they
+# closed on their own, leaves the workbench open on the list; the next
+# q quits as ever (below).
+keys q
+wait_for "^this is the list: run rone's details closed; q again quits" \
+	"a q after the details closed on their own does not quit"
+[ ! -s "$TMP/exit" ] && screen | grep -Eq '^ rtwo +done ' &&
+	pass "the workbench is still open on the list" ||
+	fail "the workbench quit on the q meant as back"
 
 av delete rthree
 av train --train mp5/train --valid mp5/validate --algo ridge --name rfour

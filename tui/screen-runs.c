@@ -87,6 +87,10 @@ static struct {
 	int net;			/* the network whose curves show */
 	int logscale;
 	int confirm;			/* asking whether to cancel */
+	/* The run whose details closed on their own (it was deleted
+	 * elsewhere), until the next key: a q then is the "back" meant
+	 * for the details, not a quit. */
+	char closed[TUI_NAME_MAX];
 	int select_new;			/* select the last run once there
 					 * are this many */
 	pid_t job;			/* the training last started here */
@@ -247,6 +251,7 @@ runs_leave(struct tui *t)
 	list_free(&r.list);
 	r.form = 0;
 	r.loaded = 0;
+	r.closed[0] = '\0';
 }
 
 /* The most epochs the run can take: its limit for each network, all
@@ -920,6 +925,17 @@ runs_key(struct tui *t, int action, int ch)
 	const struct run_info *u = r.detail ? &r.run : i >= 0 ? &r.runs[i] :
 	    NULL;
 
+	if (r.closed[0] != '\0') {
+		char name[sizeof r.closed];
+
+		snprintf(name, sizeof name, "%s", r.closed);
+		r.closed[0] = '\0';
+		if (ch == 'q' && !r.detail && !r.form && !r.confirm) {
+			tui_status(t, "this is the list: run %s's details "
+			    "closed; q again quits", name);
+			return 1;
+		}
+	}
 	if (r.confirm) {
 		r.confirm = 0;
 		t->status[0] = '\0';
@@ -1023,8 +1039,14 @@ runs_tick(struct tui *t)
 {
 	int changed = reload(t);
 
-	if (r.detail)
+	if (r.detail) {
+		char name[sizeof r.closed];
+
+		snprintf(name, sizeof name, "%s", r.run.name);
 		changed |= reload_detail(t);
+		if (!r.detail)
+			snprintf(r.closed, sizeof r.closed, "%s", name);
+	}
 	return changed && !r.form;
 }
 
