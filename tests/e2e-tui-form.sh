@@ -103,7 +103,8 @@ grep -qE '^ train: --epochs is for networks trained in epochs, and every dimensi
 
 # A run started here and cancelled: the training child's message ("stopped
 # by a signal") is the workbench's status line, not text written over
-# the screen, and the key bar comes back with the next key.
+# the screen, whole (its end says the run has no usable weights) in the
+# two last rows, and the key bar comes back with the next key.
 keys n
 wait_for 'New run' "the form for a long run"
 # rprop (train's recipe, lm, rprop), 9999999 epochs, patience 9999999
@@ -123,10 +124,12 @@ keys y
 wait_for '^train: stopped by a signal; run run-[0-9]+ was stopped ' \
 	"the child's message is the status line"
 screen >"$TMP/cancelled"
+# too long for one row at 80 columns, it takes the two last, whole
 [ "$(grep -c 'stopped by a signal' "$TMP/cancelled")" -eq 1 ] &&
-	[ "$(tail -n 1 "$TMP/cancelled" | grep -c '^train: stopped by a signal')" -eq 1 ] &&
+	tail -n 2 "$TMP/cancelled" | sed 's/ *$//' | tr '\n' ' ' |
+	grep -Eq '^train: stopped by a signal; run run-[0-9]+ was stopped before network [0-9]+ of [0-9]+ trained; it has no usable weights $' &&
 	grep -qE '^ run-[0-9]+ +stopped ' "$TMP/cancelled" &&
-	pass "the message is on the last line alone; the list is intact" ||
+	pass "the message is on the last two lines alone, whole; the list is intact" ||
 	{ fail "the screen after the cancel:"; sed 's/^/  | /' "$TMP/cancelled"; }
 settle
 wait_for '^Enter curves  n new run  c cancel' "the key bar is back after a key"

@@ -59,6 +59,12 @@ static const struct screen_ops *const screens[SCREEN_COUNT] = {
 	[SCREEN_LIVE] = &screen_live_ops,
 };
 
+/* The last job that failed and its last error line. */
+static pid_t failed_pid;
+static char failed_line[AVERR_MAX];
+/* Whether a screen has asked for that line, to show it whole. */
+static int failed_shown;
+
 /* Set by signal handlers, read by the loop. */
 static volatile sig_atomic_t got_quit;
 static volatile sig_atomic_t got_child;
@@ -85,6 +91,7 @@ set_status(struct tui *t, int bad, double secs, const char *fmt, va_list ap)
 {
 	vsnprintf(t->status, sizeof t->status, fmt, ap);
 	t->status_bad = bad;
+	t->status_job = 0;
 	t->status_until = secs > 0 ? progress_now() + secs : 0;
 }
 
@@ -231,7 +238,14 @@ draw_status(struct tui *t)
 		move(y, (int)(strlen(t->edit_prompt) + strlen(t->edit)));
 		return;
 	}
-	if (t->status[0] != '\0')
+	if (t->status[0] != '\0' && t->status_job && !failed_shown &&
+	    draw_wrap_rows(COLS, t->status) > 1) {
+		/* a job's line no screen shows whole: the row above too, so
+		 * that its end (why it stopped) is read, not cut */
+		draw_fill(y - 1, 0, COLS, COLOR_STATUS);
+		draw_wrap(y - 1, 0, COLS, 2, t->status_bad ? COLOR_BAD :
+		    COLOR_STATUS, t->status);
+	} else if (t->status[0] != '\0')
 		draw_text(y, 0, COLS, t->status_bad ? COLOR_BAD : COLOR_STATUS,
 		    "%s", t->status);
 	else
@@ -499,9 +513,6 @@ static struct {
 	char name[32];
 } jobs[MAX_JOBS];
 
-/* The last job that failed and its last error line. */
-static pid_t failed_pid;
-static char failed_line[AVERR_MAX];
 
 pid_t
 tui_spawn(struct tui *t, char **argv)
@@ -563,8 +574,10 @@ tui_spawn(struct tui *t, char **argv)
 const char *
 tui_job_failed(pid_t pid)
 {
-	return pid != 0 && pid == failed_pid && failed_line[0] != '\0' ?
-	    failed_line : NULL;
+	if (pid == 0 || pid != failed_pid || failed_line[0] == '\0')
+		return NULL;
+	failed_shown = 1;
+	return failed_line;
 }
 
 int
@@ -635,11 +648,14 @@ reap_children(struct tui *t)
 				failed_pid = pid;
 				snprintf(failed_line, sizeof failed_line, "%s",
 				    msg);
+				failed_shown = 0;
 			}
 			if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
 				tui_status(t, "%s finished", jobs[k].name);
-			else if (line[0] != '\0')
+			else if (line[0] != '\0') {
 				tui_error(t, "%s", msg);
+				t->status_job = 1;
+			}
 			else
 				tui_error(t, "%s ended with status %d",
 				    jobs[k].name, WIFEXITED(status) ?

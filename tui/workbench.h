@@ -101,6 +101,9 @@ struct tui {
 	char status[256];
 	int status_bad;
 	double status_until;		/* monotonic s; 0 = until replaced */
+	int status_job;			/* status is a failed job's line: two
+					 * rows when it needs them and no
+					 * screen shows it whole */
 	char *edit;			/* the text being typed in the
 					 * status line (a filter), or NULL */
 	size_t edit_size;
@@ -147,7 +150,8 @@ pid_t tui_spawn(struct tui *t, char **argv);
 int tui_job_alive(pid_t pid);
 
 /* The whole last error line of the job tui_spawn started as pid, once
- * it has failed (the status line shows as much of it as fits), without
+ * it has failed (the status line shows as much of it as fits in one row
+ * once a screen has asked for it here, else in two), without
  * "avanim: "; NULL while it runs, when it succeeded or said nothing, or
  * once another job has failed since. Static, the workbench's. */
 const char *tui_job_failed(pid_t pid);
