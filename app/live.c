@@ -44,6 +44,7 @@
 #include "store-set.h"
 #include "stream.h"
 #include "termview.h"
+#include "text.h"
 #include "vec.h"
 #include "vmc.h"
 #include "y4m.h"
@@ -2019,6 +2020,6 @@ live_end_line(const struct live_opts *o, const struct live_result *res,
 		    "the sound ended" : quit);
 	snprintf(buf, size, "%s after %zu frame%s (%.1f s): latency median "
 	    "%.1f ms, 95%% %.1f ms (lookahead %.0f ms), %zu dropped", how,
-	    res->frames, res->frames == 1 ? "" : "s", res->seconds,
+	    res->frames, text_plural((long long)res->frames), res->seconds,
 	    res->median_ms, res->p95_ms, res->lookahead_ms, res->dropped);
 }

@@ -240,7 +240,7 @@ cmd_live_run(struct cmd_ctx *ctx, void *request, int nargs, char **args)
 	case LIVE_END_SIGNAL:
 		fprintf(stderr, "avanim: live: stopped by %s after %zu frame%s "
 		    "(%.1f s)%s\n", signal_name(res.signal), res.frames,
-		    res.frames == 1 ? "" : "s", res.seconds, o->record == NULL ?
+		    text_plural((long long)res.frames), res.seconds, o->record == NULL ?
 		    "" : res.kept > 0 ? "; the take is kept" :
 		    "; no take kept: no frame was made");
 		return CMD_FAIL;

@@ -319,7 +319,7 @@ start_take(struct tui *t)
 		if (res.kept > 0)
 			snprintf(lv.ended + n, sizeof lv.ended - (size_t)n,
 			    "; %zu frame%s kept in the set %s", res.kept,
-			    res.kept == 1 ? "" : "s", name);
+			    text_plural((long long)res.kept), name);
 		else
 			snprintf(lv.ended + n, sizeof lv.ended - (size_t)n,
 			    "; no take kept as %s: no frame was made", name);
