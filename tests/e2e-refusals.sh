@@ -114,7 +114,7 @@ done
 sqlite3 "$DB" "SELECT name FROM featureset UNION ALL SELECT name FROM run ORDER BY 1" >"$TMP/names.before"
 av delete r long
 expect_rc 1 "delete of a training run"
-expect_err_line "run 'long' is training \(pid $pid\).*--force" "delete of a training run: message"
+expect_err_line "run 'long' is training \(pid $pid on [^)]*\).*--force" "delete of a training run: message"
 sqlite3 "$DB" "SELECT name FROM featureset UNION ALL SELECT name FROM run ORDER BY 1" >"$TMP/names.after"
 cmp -s "$TMP/names.before" "$TMP/names.after" && pass "nothing was deleted" || fail "delete was partial"
 av delete --force long
