@@ -21,6 +21,7 @@ list_sets(struct store *st, struct json *j, struct averr *err)
 	struct set_summary *s;
 	size_t n;
 	struct table t;
+	int rc = 0;
 	static const char *const head[] = { "SET", ">FRAMES", ">AUDIO",
 	    ">VISUAL", ">SPEECH", ">UTTS", "LABELS", "SOURCE" };
 
@@ -61,10 +62,10 @@ list_sets(struct store *st, struct json *j, struct averr *err)
 			    s[k].labelled == s[k].utterances ? "yes" :
 			    s[k].labelled == 0 ? "no" : "some",
 			    s[k].source ? path_basename(s[k].source) : "-");
-		table_print(&t, stdout);
+		rc = present_table(&t, err);
 	}
 	store_set_summaries_free(s, n);
-	return 0;
+	return rc;
 }
 
 static int
@@ -73,6 +74,7 @@ list_faces(struct store *st, struct json *j, struct averr *err)
 	struct face_summary *f;
 	size_t n;
 	struct table t;
+	int rc = 0;
 	/* The image's size as WIDTHxHEIGHT, as the workbench and the
 	 * exports' table give it: the table fits 80 columns. */
 	static const char *const head[] = { "FACE", ">SIZE", "COLOUR",
@@ -105,10 +107,10 @@ list_faces(struct store *st, struct json *j, struct averr *err)
 			    f[k].channels == 1 ? "gray" : "RGB", f[k].vertices,
 			    f[k].triangles, f[k].rig,
 			    f[k].source ? path_basename(f[k].source) : "-");
-		table_print(&t, stdout);
+		rc = present_table(&t, err);
 	}
 	store_face_summaries_free(f, n);
-	return 0;
+	return rc;
 }
 
 static int
@@ -117,6 +119,7 @@ list_exports(struct store *st, struct json *j, struct averr *err)
 	struct export_record *e;
 	size_t n;
 	struct table t;
+	int rc = 0;
 	/* What was made and where, the path last and whole: its frames,
 	 * size and rate are in show, so that the rest leaves the path
 	 * room within 80 columns. */
@@ -158,10 +161,10 @@ list_exports(struct store *st, struct json *j, struct averr *err)
 			    (long long)e[k].id, e[k].status, e[k].format,
 			    e[k].face_name ? e[k].face_name : "-",
 			    e[k].track ? e[k].track : "-", e[k].path);
-		table_print(&t, stdout);
+		rc = present_table(&t, err);
 	}
 	store_export_list_free(e, n);
-	return 0;
+	return rc;
 }
 
 /* Each kind of object "list" knows: its word and its lister. */

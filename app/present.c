@@ -158,6 +158,27 @@ config_applying(const struct run_info *r, int drop)
 	return out;
 }
 
+/* Whether the message in e says memory ran out ("...: out of memory"),
+ * which is an error, where other failures to read a stored document
+ * show it as damaged. */
+static int
+out_of_memory(const struct averr *e)
+{
+	static const char oom[] = "out of memory";
+	size_t len = strlen(e->msg);
+
+	return len >= sizeof oom - 1 &&
+	    strcmp(e->msg + len - (sizeof oom - 1), oom) == 0;
+}
+
+int
+present_table(struct table *t, struct averr *err)
+{
+	if (table_print(t, stdout) != 0)
+		return averr_set(err, "out of memory");
+	return 0;
+}
+
 char *
 run_config_shown(const struct run_info *r)
 {
@@ -174,6 +195,7 @@ list_runs(struct store *st, struct json *j, struct averr *err)
 	 * well it did on what; the rest is in show and the JSON. */
 	static const char *const head[] = { "RUN", "STATUS", "ALGO", "HIDDEN",
 	    ">VALID_MSE", "TRAIN" };
+	int rc = 0;
 
 	if (store_run_list(st, &r, &n, err) != 0)
 		return -1;
@@ -215,10 +237,10 @@ list_runs(struct store *st, struct json *j, struct averr *err)
 			    r[k].hidden ? r[k].hidden : "-", mse,
 			    r[k].train_set ? r[k].train_set : "-");
 		}
-		table_print(&t, stdout);
+		rc = present_table(&t, err);
 	}
 	store_run_list_free(r, n);
-	return 0;
+	return rc;
 }
 
 /* A summary of one network's curve. */
@@ -406,16 +428,16 @@ net_predicts(const struct model *m, int joint, int net, char *buf,
 
 /* Each network's validation curve (its training curve when it has no
  * validation) as a sparkline, with its first and last values. */
-static void
+static int
 print_sparklines(const struct run_info *r, const struct train_epoch *e,
-    size_t n, const struct model *model, int joint)
+    size_t n, const struct model *model, int joint, struct averr *err)
 {
 	int unicode = MB_CUR_MAX > 1;
 	double *v = malloc((n + 1) * sizeof *v);
 	char line[SPARK_WIDTH * 4 + 1];
 
 	if (v == NULL)
-		return;
+		return averr_set(err, "out of memory");
 	printf("\ncurves       validation MSE by epoch, lowest %s to highest "
 	    "%s\n", unicode ? "\u2581" : "_", unicode ? "\u2588" : "#");
 	for (int net = 0; net < r->nets; net++) {
@@ -439,11 +461,14 @@ print_sparklines(const struct run_info *r, const struct train_epoch *e,
 			    " (training MSE)");
 	}
 	free(v);
+	return 0;
 }
 
-static void
+/* The run in text on stdout; -1 with "out of memory" in err when its
+ * table of networks cannot be made (nothing of the table printed). */
+static int
 show_run_text(const struct run_info *r, const struct train_epoch *e,
-    size_t n, const struct model *m)
+    size_t n, const struct model *m, struct averr *err)
 {
 	static const char *const head[] = { ">NET", "PREDICTS", ">EPOCHS",
 	    ">BEST", ">FIRST_TRAIN", ">BEST_TRAIN", ">BEST_VALID",
@@ -456,6 +481,11 @@ show_run_text(const struct run_info *r, const struct train_epoch *e,
 	int joint = r->config != NULL &&
 	    strstr(r->config, "\"mode\": \"joint\"") != NULL;
 
+	/* what applies to the algorithm (a ridge run has no seed), made
+	 * before anything is printed */
+	config = r->config != NULL ? config_applying(r, 1) : NULL;
+	if (r->config != NULL && config == NULL)
+		return averr_set(err, "out of memory");
 	printf("run          %s\n", r->name);
 	printf("status       %s%s%s%s\n", r->status, r->stop_reason ? " (" :
 	    "", r->stop_reason ? r->stop_reason : "", r->stop_reason ? ")" :
@@ -491,13 +521,10 @@ show_run_text(const struct run_info *r, const struct train_epoch *e,
 	usable = run_usable(r, e, n, why, sizeof why);
 	printf("usable       %s%s%s\n", usable ? "yes" : "no",
 	    why[0] != '\0' ? ": " : "", why);
-	/* what applies to the algorithm: a ridge run has no seed */
-	config = r->config != NULL ? config_applying(r, 1) : NULL;
-	printf("config       %s\n", config != NULL ? config : r->config ?
-	    r->config : "-");
+	printf("config       %s\n", config != NULL ? config : "-");
 	free(config);
 	if (n == 0)
-		return;
+		return 0;
 	putchar('\n');
 	if (ridge) {
 		/* solved at once: each network's training MSE, no curve */
@@ -511,8 +538,7 @@ show_run_text(const struct run_info *r, const struct train_epoch *e,
 			table_addf(&t, "%d\t%s\t%s", net + 1, predicts,
 			    mse_text(c.last_train, f));
 		}
-		table_print(&t, stdout);
-		return;
+		return present_table(&t, err);
 	}
 	table_init(&t, 8, head);
 	for (int net = 0; net < r->nets; net++) {
@@ -526,8 +552,9 @@ show_run_text(const struct run_info *r, const struct train_epoch *e,
 		    mse_text(c.first_train, f[0]), mse_text(c.best_train, f[1]),
 		    mse_text(c.best_valid, f[2]), mse_text(c.last_train, f[3]));
 	}
-	table_print(&t, stdout);
-	print_sparklines(r, e, n, m, joint);
+	if (present_table(&t, err) != 0)
+		return -1;
+	return print_sparklines(r, e, n, m, joint, err);
 }
 
 int
@@ -536,6 +563,7 @@ show_run(struct store *st, int64_t id, int as_json, struct averr *err)
 	struct run_info r;
 	struct train_epoch *e;
 	size_t n;
+	int rc = 0;
 
 	if (store_run_get_id(st, id, &r, err) != 0)
 		return -1;
@@ -553,19 +581,20 @@ show_run(struct store *st, int64_t id, int as_json, struct averr *err)
 
 		/* weights that do not decode are shown as such; a store
 		 * that fails to give them is an error */
-		if (!have && r.has_weights && store_failure(st) != NULL) {
+		if (!have && r.has_weights && (store_failure(st) != NULL ||
+		    out_of_memory(&merr))) {
 			averr_set(err, "%s", merr.msg);
 			free(e);
 			store_run_free(&r);
 			return -1;
 		}
-		show_run_text(&r, e, n, have ? &m : NULL);
+		rc = show_run_text(&r, e, n, have ? &m : NULL, err);
 		if (have)
 			model_free(&m);
 	}
 	free(e);
 	store_run_free(&r);
-	return 0;
+	return rc;
 }
 
 /* --- evaluations ---------------------------------------------------- */
@@ -580,7 +609,9 @@ sync_row_track(struct store *st, int64_t id, char *track, double *shift,
     struct sync_score *score, int *known, struct averr *err)
 {
 	struct eval_record ev;
+	struct averr why = { "" };
 	char name[32];
+	int rc = 0;
 
 	*known = 0;
 	*shift = 0;
@@ -589,9 +620,11 @@ sync_row_track(struct store *st, int64_t id, char *track, double *shift,
 		return -1;
 	snprintf(name, sizeof name, "eval-%lld", (long long)id);
 	*known = sync_stored_track(ev.result, name, track, SYNC_TRACK_MAX,
-	    shift, score, NULL) == 0 && track[0] != '\0';
+	    shift, score, &why) == 0 && track[0] != '\0';
+	if (out_of_memory(&why))
+		rc = averr_set(err, "out of memory");
 	store_eval_free(&ev);
-	return 0;
+	return rc;
 }
 
 /* The label a sweep gave cross-validation id (its stored "label") into
@@ -604,19 +637,23 @@ cv_row_label(struct store *st, int64_t id, char *label, size_t size,
 	struct eval_record ev;
 	struct jsonread doc;
 	const struct jsonread *l;
+	struct averr why = { "" };
+	int rc = 0;
 
 	label[0] = '\0';
 	if (store_eval_get(st, id, &ev, err) != 0)
 		return -1;
 	if (ev.result != NULL && jsonread_parse(ev.result, "cv", &doc,
-	    NULL) == 0) {
+	    &why) == 0) {
 		l = jsonread_get(&doc, "label");
 		if (l != NULL && l->type == JSON_STRING)
 			snprintf(label, size, "%s", l->string);
 		jsonread_free(&doc);
+	} else if (out_of_memory(&why)) {
+		rc = averr_set(err, "out of memory");
 	}
 	store_eval_free(&ev);
-	return 0;
+	return rc;
 }
 
 /* The longest base name of a file the table shows whole; a longer one

@@ -10,6 +10,12 @@
 #include "store.h"
 
 struct run_info;
+struct table;
+
+/* Print the table t on stdout and free it; 0 when printed, else -1 with
+ * "out of memory" in err and nothing printed: a header or row that
+ * could not be added (table_init, table_addf) fails the whole table. */
+int present_table(struct table *t, struct averr *err);
 
 /* The table of runs on stdout, or a JSON array into j when j is not
  * NULL. */

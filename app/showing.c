@@ -23,15 +23,23 @@
 #include "utterance.h"
 
 /* "LABEL        VALUE" with the value's control characters escaped, as
- * list shows them (a file name may hold any byte); "-" for NULL. */
-static void
-print_escaped(const char *label, const char *value)
+ * list shows them (a file name may hold any byte); "-" for NULL. -1
+ * with "out of memory" in err, the line not printed, when the escaped
+ * value cannot be made. */
+static int
+print_escaped(const char *label, const char *value, struct averr *err)
 {
-	char *safe = text_escape(value);
+	char *safe;
 
-	printf("%-12s %s\n", label, value == NULL ? "-" : safe != NULL ? safe :
-	    "(out of memory)");
+	if (value == NULL) {
+		printf("%-12s -\n", label);
+		return 0;
+	}
+	if ((safe = text_escape(value)) == NULL)
+		return averr_set(err, "out of memory");
+	printf("%-12s %s\n", label, safe);
 	free(safe);
+	return 0;
 }
 
 static void
@@ -132,8 +140,12 @@ show_set_json(const struct featureset *fs, const struct set_shape *sh)
 	json_finish(&j);
 }
 
-static void
-show_set_text(const struct featureset *fs, const struct set_shape *sh)
+/* The set in text on stdout; -1 with "out of memory" in err when a
+ * line or its table of utterances cannot be made, the output then cut
+ * short. */
+static int
+show_set_text(const struct featureset *fs, const struct set_shape *sh,
+    struct averr *err)
 {
 	struct frontend fe;
 	char fet[FRONTEND_TEXT_MAX];
@@ -177,17 +189,19 @@ show_set_text(const struct featureset *fs, const struct set_shape *sh)
 		printf("sound        kept in the store (set:%lld from frame "
 		    "%lld); videos carry it\n", (long long)fs->sound_set,
 		    (long long)fs->sound_frame);
-	print_escaped("source", fs->source);
+	if (print_escaped("source", fs->source, err) != 0)
+		return -1;
 	if (fs->sha256[0])
 		printf("sha256       %s\n", fs->sha256);
 	if (fs->parent)
 		printf("parent       %s\n", fs->parent);
-	if (fs->provenance)
-		print_escaped("provenance", fs->provenance);
+	if (fs->provenance &&
+	    print_escaped("provenance", fs->provenance, err) != 0)
+		return -1;
 	printf("created      %s UTC\n", fs->created);
 	printf("utterances   %d\n", fs->nsegs);
 	if (fs->nsegs == 0)
-		return;
+		return 0;
 	putchar('\n');
 	table_init(&t, 5, head);
 	for (int k = 0; k < fs->nsegs; k++) {
@@ -199,7 +213,7 @@ show_set_text(const struct featureset *fs, const struct set_shape *sh)
 		    fs->segs[k].last, fs->segs[k].last - fs->segs[k].first + 1,
 		    label);
 	}
-	table_print(&t, stdout);
+	return present_table(&t, err);
 }
 
 static int
@@ -207,6 +221,7 @@ show_set(struct store *st, int64_t id, int as_json, struct averr *err)
 {
 	struct featureset fs;
 	struct set_shape shape;
+	int rc = 0;
 
 	/* Without the frames: a set of any length is described at once. */
 	if (store_set_get_id_head(st, id, &fs, &shape, err) != 0)
@@ -214,9 +229,9 @@ show_set(struct store *st, int64_t id, int as_json, struct averr *err)
 	if (as_json)
 		show_set_json(&fs, &shape);
 	else
-		show_set_text(&fs, &shape);
+		rc = show_set_text(&fs, &shape, err);
 	featureset_free(&fs);
-	return 0;
+	return rc;
 }
 
 /* The mesh and the rig in a face's JSON: "mesh" with "vertices" (number
@@ -299,6 +314,30 @@ show_face_sheet(struct store *st, int64_t id, const char *path,
 	return rc;
 }
 
+/* The face f in text on stdout (the sheet line when sheet is not
+ * NULL); -1 with "out of memory" in err when a line cannot be made, the
+ * output then cut short. */
+static int
+print_face_text(const struct face *f, const char *sheet, struct averr *err)
+{
+	printf("face         %s\n", f->name);
+	printf("image        %d x %d %s\n", f->image.width,
+	    f->image.height, f->image.channels == 1 ? "gray" : "RGB");
+	printf("mesh         %d vertices, %d triangle%s\n",
+	    f->mesh.nverts, f->mesh.ntris, text_plural(f->mesh.ntris));
+	printf("rig          %s\n", face_rig_kind(f));
+	printf("scale        %g\n", f->scale);
+	if (print_escaped("source", f->source, err) != 0)
+		return -1;
+	printf("sha256       %s\n", f->sha256);
+	if (print_escaped("mesh source", f->mesh_source, err) != 0)
+		return -1;
+	printf("created      %s UTC\n", f->created);
+	if (sheet != NULL && print_escaped("sheet", sheet, err) != 0)
+		return -1;
+	return 0;
+}
+
 /* The face id, as text or JSON; with sheet (NULL: none), the contact
  * sheet drawn there named too, as render names its sheet. */
 static int
@@ -307,6 +346,7 @@ print_face(struct store *st, int64_t id, int as_json, const char *sheet,
 {
 	struct face f;
 	struct json j;
+	int rc = 0;
 
 	if (store_face_get_id(st, id, &f, err) != 0)
 		return -1;
@@ -333,22 +373,10 @@ print_face(struct store *st, int64_t id, int as_json, const char *sheet,
 		json_object_end(&j);
 		json_finish(&j);
 	} else {
-		printf("face         %s\n", f.name);
-		printf("image        %d x %d %s\n", f.image.width,
-		    f.image.height, f.image.channels == 1 ? "gray" : "RGB");
-		printf("mesh         %d vertices, %d triangle%s\n",
-		    f.mesh.nverts, f.mesh.ntris, text_plural(f.mesh.ntris));
-		printf("rig          %s\n", face_rig_kind(&f));
-		printf("scale        %g\n", f.scale);
-		print_escaped("source", f.source);
-		printf("sha256       %s\n", f.sha256);
-		print_escaped("mesh source", f.mesh_source);
-		printf("created      %s UTC\n", f.created);
-		if (sheet != NULL)
-			print_escaped("sheet", sheet);
+		rc = print_face_text(&f, sheet, err);
 	}
 	face_free(&f);
-	return 0;
+	return rc;
 }
 
 static int
@@ -395,8 +423,11 @@ show_export(struct store *st, int64_t id, int as_json, struct averr *err)
 		printf("frames       %lld, %d x %d at %g fps\n",
 		    (long long)e.frames, e.width, e.height, e.fps);
 		printf("face         %s\n", e.face_name ? e.face_name : "-");
-		print_escaped("track", e.track);
-		print_escaped("path", e.path);
+		if (print_escaped("track", e.track, err) != 0 ||
+		    print_escaped("path", e.path, err) != 0) {
+			store_export_free(&e);
+			return -1;
+		}
 		printf("process      %lld on %s\n", (long long)e.pid,
 		    e.host ? e.host : "-");
 		printf("created      %s UTC\n", e.created);

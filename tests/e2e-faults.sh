@@ -15,7 +15,8 @@
 # succeeds. Then list, show and check meet a busy or failing store in
 # the middle of their reading: each fails with one line, none reports
 # success (24 of their store calls, 6 busy); check meets a failing
-# allocation (24 of them) with an error, not a problem of the store. Under the sanitizers a leak
+# allocation (24 of them) with an error, not a problem of the store, and
+# list and show of a set with an error, not a shorter answer. Under the sanitizers a leak
 # on any of these paths fails it (LeakSanitizer's report is more than
 # one line, its exit status not 1).
 . "$top_srcdir/tests/lib.sh"
@@ -188,8 +189,11 @@ for c in list "show base" "show mp5/train" check; do
 	walk sqlite "" $c
 done
 # an allocation that fails in a check is an error, never a problem
-# reported of the store
+# reported of the store; in a listing or a set's show, an error, never
+# a table left out or "(out of memory)" printed as a value
 walk malloc "" check
+walk malloc "" list
+walk malloc "" show mp5/train
 SPREAD=6
 for c in list "show base" "show mp5/train" check; do
 	walk busy "" $c
