@@ -158,17 +158,14 @@ config_applying(const struct run_info *r, int drop)
 	return out;
 }
 
-/* Whether the message in e says memory ran out ("...: out of memory"),
- * which is an error, where other failures to read a stored document
- * show it as damaged. */
+/* Whether the message in e says memory ran out ("...: out of memory",
+ * "out of memory for a network"), which is an error, where other
+ * failures to read a stored document show it as damaged. (Names hold
+ * no space, so none of them says it.) */
 static int
 out_of_memory(const struct averr *e)
 {
-	static const char oom[] = "out of memory";
-	size_t len = strlen(e->msg);
-
-	return len >= sizeof oom - 1 &&
-	    strcmp(e->msg + len - (sizeof oom - 1), oom) == 0;
+	return strstr(e->msg, "out of memory") != NULL;
 }
 
 int

@@ -189,11 +189,13 @@ for c in list "show base" "show mp5/train" check; do
 	walk sqlite "" $c
 done
 # an allocation that fails in a check is an error, never a problem
-# reported of the store; in a listing or a set's show, an error, never
-# a table left out or "(out of memory)" printed as a value
+# reported of the store; in a listing or a show, an error, never
+# a table left out, a run's weights shown as not decoding or "(out of
+# memory)" printed as a value
 walk malloc "" check
 walk malloc "" list
 walk malloc "" show mp5/train
+walk malloc "" show base
 SPREAD=6
 for c in list "show base" "show mp5/train" check; do
 	walk busy "" $c
