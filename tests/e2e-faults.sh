@@ -16,8 +16,8 @@
 # the middle of their reading: each fails with one line, none reports
 # success (24 of their store calls, 6 busy); check meets a failing
 # allocation (24 of them) with an error, not a problem of the store, and
-# list and show of a set and of a run with an error, not a shorter answer. Under the sanitizers a leak
-# on any of these paths fails it (LeakSanitizer's report is more than
+# list and show of a set and of a run with an error, not a shorter
+# answer. Under the sanitizers a leak on any of these paths fails it (LeakSanitizer's report is more than
 # one line, its exit status not 1).
 . "$top_srcdir/tests/lib.sh"
 
