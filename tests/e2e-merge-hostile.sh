@@ -10,11 +10,7 @@
 need_course
 command -v sqlite3 >/dev/null || skip "the sqlite3 CLI is not installed"
 
-course_store
-av train --train mp5/train --valid mp5/validate --algo ridge --name r1
-expect_rc 0 "a run"
-av eval r1 --on mp5/validate
-expect_rc 0 "its evaluation"
+ridge_eval_store
 
 # --- the store itself --------------------------------------------------------
 ln -s "$DB" "$TMP/link.db"

@@ -7,11 +7,7 @@
 need_course
 command -v sqlite3 >/dev/null || skip "the sqlite3 CLI is not installed"
 
-course_store
-av train --train mp5/train --valid mp5/validate --algo ridge --name r1
-expect_rc 0 "a run"
-av eval r1 --on mp5/validate
-expect_rc 0 "its evaluation on mp5/validate"
+ridge_eval_store
 evals() { sqlite3 "$DB" "SELECT count(*) FROM evaluation e JOIN featureset s ON s.id = e.set_id WHERE s.name = 'mp5/validate'"; }
 
 av import mat "$MAT" --name mp5 --replace

@@ -105,6 +105,17 @@ course_store() {
 	expect_rc 0 "import the mouth"
 }
 
+# ridge_eval_store: course_store with a ridge run r1 (trained on
+# mp5/train, validated on mp5/validate) and its evaluation on
+# mp5/validate.
+ridge_eval_store() {
+	course_store
+	av train --train mp5/train --valid mp5/validate --algo ridge --name r1
+	expect_rc 0 "a run"
+	av eval r1 --on mp5/validate
+	expect_rc 0 "its evaluation on mp5/validate"
+}
+
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 pass() { echo "ok: $*"; }
 
